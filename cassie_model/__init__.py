@@ -1,0 +1,1 @@
+"""The project's own full-order Cassie model: URDF, builder, kinematics and standing pose."""

@@ -1,0 +1,1 @@
+"""Closed-loop walking: virtual-constraint controller and simulation of the compliant Cassie."""

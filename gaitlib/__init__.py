@@ -1,0 +1,1 @@
+"""Gait library: build, cache, virtual-constraint fits and interpolation over speed."""

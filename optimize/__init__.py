@@ -1,0 +1,1 @@
+"""Full-order gait optimization of Cassie by direct collocation with constraint forces."""
