@@ -38,6 +38,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
+from pydrake.math import RollPitchYaw, RotationMatrix
 
 from cassie_model.parameters import (
     ACHILLES_HEEL_ANCHOR_M,
@@ -93,11 +94,11 @@ def _rot_z(angle: float) -> np.ndarray:
 
 
 def _rpy(R: np.ndarray) -> tuple[float, float, float]:
-    """URDF roll-pitch-yaw (R = Rz(y) Ry(p) Rx(r)) of a rotation matrix."""
-    pitch = math.asin(-max(-1.0, min(1.0, R[2, 0])))
-    roll = math.atan2(R[2, 1], R[2, 2])
-    yaw = math.atan2(R[1, 0], R[0, 0])
-    return roll, pitch, yaw
+    """URDF roll-pitch-yaw (R = Rz(y) Ry(p) Rx(r)) of a rotation matrix, gimbal-safe."""
+    rpy = RollPitchYaw(RotationMatrix(R))
+    error = np.abs(RotationMatrix(rpy).matrix() - R).max()
+    assert error < 1e-9, f"roll-pitch-yaw does not reproduce the rotation ({error:.1e})"
+    return tuple(rpy.vector())
 
 
 def _fmt(values) -> str:

@@ -266,7 +266,7 @@
     <dynamics damping="1"/>
   </joint>
   <joint name="hip_pitch_left" type="revolute">
-    <origin xyz="0 0 -0.09" rpy="0 1.57079632679 0"/>
+    <origin xyz="0 0 -0.09" rpy="0.785398163397 1.57079632679 -0.785398163397"/>
     <parent link="hip_left"/>
     <child link="thigh_left"/>
     <axis xyz="0 0 1"/>
@@ -274,7 +274,7 @@
     <dynamics damping="1"/>
   </joint>
   <joint name="knee_left" type="revolute">
-    <origin xyz="0.12 0 0.0045" rpy="0 -0 -1.2116883882e-16"/>
+    <origin xyz="0.12 0 0.0045" rpy="0 -0 -9.47634626984e-17"/>
     <parent link="thigh_left"/>
     <child link="knee_left"/>
     <axis xyz="0 0 1"/>
@@ -287,7 +287,7 @@
     <child link="shin_left"/>
   </joint>
   <joint name="ankle_joint_left" type="revolute">
-    <origin xyz="0.43476 0.02 0" rpy="0 -0 3.84916984645e-07"/>
+    <origin xyz="0.43476 0.02 0" rpy="0 -0 3.84916984634e-07"/>
     <parent link="shin_left"/>
     <child link="tarsus_left"/>
     <axis xyz="0 0 1"/>
@@ -324,7 +324,7 @@
     <dynamics damping="1"/>
   </joint>
   <joint name="hip_pitch_right" type="revolute">
-    <origin xyz="0 0 -0.09" rpy="0 1.57079632679 0"/>
+    <origin xyz="0 0 -0.09" rpy="0.785398163397 1.57079632679 -0.785398163397"/>
     <parent link="hip_right"/>
     <child link="thigh_right"/>
     <axis xyz="0 0 1"/>
@@ -332,7 +332,7 @@
     <dynamics damping="1"/>
   </joint>
   <joint name="knee_right" type="revolute">
-    <origin xyz="0.12 0 -0.0045" rpy="0 -0 -1.2116883882e-16"/>
+    <origin xyz="0.12 0 -0.0045" rpy="0 -0 -9.47634626984e-17"/>
     <parent link="thigh_right"/>
     <child link="knee_right"/>
     <axis xyz="0 0 1"/>
@@ -345,7 +345,7 @@
     <child link="shin_right"/>
   </joint>
   <joint name="ankle_joint_right" type="revolute">
-    <origin xyz="0.43476 0.02 0" rpy="0 -0 3.84916984645e-07"/>
+    <origin xyz="0.43476 0.02 0" rpy="0 -0 3.84916984634e-07"/>
     <parent link="shin_right"/>
     <child link="tarsus_right"/>
     <axis xyz="0 0 1"/>
