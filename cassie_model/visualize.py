@@ -36,7 +36,7 @@ def replay_html(
     meshcat.Delete()
     meshcat.SetProperty("/Grid", "visible", False)
     meshcat.SetProperty("/Axes", "visible", False)
-    meshcat.SetCameraPose(camera_in_world=[1.6, -2.2, 1.4], target_in_world=[0.0, 0.0, 0.6])
+    meshcat.SetCameraPose(camera_in_world=[1.1, -1.5, 1.0], target_in_world=[0.0, 0.0, 0.55])
     params = MeshcatVisualizerParams(role=Role.kIllustration, publish_period=1 / 60)
     visualizer = MeshcatVisualizer.AddToBuilder(builder, scene_graph, meshcat, params)
     diagram = builder.Build()
