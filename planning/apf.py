@@ -1,0 +1,435 @@
+"""Artificial potential field (APF) planner with local-minimum detection and escape.
+
+Frame and units: world frame, positions in metres. The potential U is a *velocity potential*:
+its negative gradient is a velocity in m/s, so the attractive gain is in 1/s and the
+repulsive gain in m^4/s. Gradient descent integrates ``q <- q - time_step_s * grad U`` with the
+speed ``|grad U|`` clipped to ``speed_limit_mps``; ``time_step_s`` is the descent step size.
+
+Potentials (Choset et al., *Principles of Robot Motion*, ch. 4):
+
+* attractive, with d = |q - q_goal|: quadratic ``0.5 * zeta * d**2`` for d <= d*, conic
+  ``d* * zeta * d - 0.5 * zeta * d***2`` beyond (value and gradient continuous at d*);
+* repulsive, per obstacle, with D(q) = |q - c| - r - robot radius the gap between the robot disc
+  and the obstacle: ``0.5 * eta * (1/D - 1/Q*)**2`` for D <= Q*, else 0; its gradient is
+  ``eta * (1/Q* - 1/D) / D**2 * grad D`` with ``grad D = (q - c) / |q - c|``.
+
+Local minima are detected when the descent is away from the goal and either the gradient is
+small (a true minimum or a saddle) or the robot has stalled: it moved less than
+``stall_radius_m`` over the last ``stall_window_steps`` steps (which also catches oscillation).
+
+Escape strategy, **boundary following** (a DistBug-style rule applied to the potential field):
+at a local minimum q_m the robot stops descending and follows the boundary of the obstacle
+nearest to it at a chosen gap c. Each step moves at the speed limit along the tangent of the
+nearest obstacle, ``s * rot90(grad D)``, plus a proportional correction along ``grad D`` that
+pulls the gap back to c. Because the "nearest obstacle" switches exactly where the offset
+circles of two obstacles meet, the robot traces the boundary of the *union* of the circles, so
+overlapping circles (a wall, a U-shaped pocket) are followed as one shape; passages narrower
+than 2c count as closed. The robot leaves the boundary and resumes gradient descent once it is
+``leave_margin_m`` closer to the goal than q_m *and* the goal lies on the free side of the
+followed obstacle, ``(q_goal - q) . grad D > 0``, so the attractive pull no longer drives it
+back into the trap. Being a planner, not a reactive controller, it traces both sides
+(s = +1 and -1) and takes the shorter detour; when trapped again near an earlier local minimum
+it takes the other side. If neither side reaches a leave point (typically when q_m sits in a
+passage narrower than 2c, where the tangents of the two walls point in opposite directions and
+the robot dithers), the next smaller gap of ``follow_clearances_m`` is tried. Unlike a random
+walk this is deterministic and, for a connected boundary with the goal outside it, reaches a
+leave point within one lap; ``max_follow_length_m`` bounds a lap when the goal is enclosed.
+"""
+
+from __future__ import annotations
+
+import enum
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from planning.errors import PlanningInputError
+from planning.path_geometry import path_length_m
+from planning.scene import Scene
+
+
+@dataclass(frozen=True)
+class ApfConfig:
+    """Potential field and gradient-descent parameters.
+
+    Attributes:
+        attractive_gain_per_s: zeta; the attractive speed is ``zeta * d`` inside d* (1/s).
+        attractive_switch_distance_m: d*, where the attraction turns from quadratic to conic (m).
+        repulsive_gain_m4_per_s: eta of the repulsive potential (m^4/s).
+        repulsive_influence_m: Q*, the gap beyond which an obstacle does not repel (m).
+        time_step_s: Gradient-descent step size: the step is ``time_step_s * velocity`` (s).
+        speed_limit_mps: Maximum speed of a step (m/s).
+        goal_tolerance_m: The goal counts as reached within this distance (m).
+        max_iterations: Upper bound on the number of path steps (descent and escape).
+        gradient_tolerance_mps: A gradient smaller than this away from the goal is a local
+            minimum (m/s).
+        stall_window_steps: Number of steps over which stalling is measured.
+        stall_radius_m: Moving less than this over the stall window is a local minimum (m).
+    """
+
+    attractive_gain_per_s: float = 1.0
+    attractive_switch_distance_m: float = 1.0
+    repulsive_gain_m4_per_s: float = 0.05
+    repulsive_influence_m: float = 1.0
+    time_step_s: float = 0.05
+    speed_limit_mps: float = 1.0
+    goal_tolerance_m: float = 0.1
+    max_iterations: int = 4000
+    gradient_tolerance_mps: float = 1e-3
+    stall_window_steps: int = 40
+    stall_radius_m: float = 0.1
+
+    def __post_init__(self) -> None:
+        _require_positive(self)
+
+
+@dataclass(frozen=True)
+class EscapeConfig:
+    """Boundary-following escape from local minima (see the module docstring).
+
+    Attributes:
+        follow_clearances_m: Gaps to keep between the robot disc and the followed obstacle,
+            tried in order until one gives a detour; a smaller gap lets the robot follow one
+            obstacle through a passage that the larger gap would treat as closed (m).
+        clearance_gain_per_m: Weight of the gap correction relative to the unit tangent (1/m).
+        leave_margin_m: Leave the boundary once this much closer to the goal than the local
+            minimum (m).
+        max_follow_length_m: Give up after following one boundary for this distance (m).
+        max_escapes: Give up after this many local minima.
+        revisit_radius_m: A local minimum within this distance of an earlier one counts as the
+            same trap, and the other following side is taken (m).
+    """
+
+    follow_clearances_m: tuple[float, ...] = (0.3, 0.15, 0.075)
+    clearance_gain_per_m: float = 4.0
+    leave_margin_m: float = 0.2
+    max_follow_length_m: float = 60.0
+    max_escapes: int = 10
+    revisit_radius_m: float = 0.5
+
+    def __post_init__(self) -> None:
+        clearances = self.follow_clearances_m
+        if not clearances or not all(math.isfinite(c) and c > 0 for c in clearances):
+            raise PlanningInputError(
+                f"EscapeConfig.follow_clearances_m must be positive numbers, got {clearances}"
+            )
+        _require_positive(self, skip=("follow_clearances_m",))
+
+
+class ApfStatus(enum.Enum):
+    """How an APF run ended."""
+
+    REACHED = "reached"
+    LOCAL_MINIMUM = "local_minimum"
+    ESCAPE_FAILED = "escape_failed"
+    COLLISION = "collision"
+    OUT_OF_BOUNDS = "out_of_bounds"
+    MAX_ITERATIONS = "max_iterations"
+
+
+@dataclass(frozen=True)
+class ApfResult:
+    """Outcome of :func:`plan_apf`.
+
+    Attributes:
+        path_m: Visited positions, shape (N, 2), world frame, metres; starts at the start.
+        times_s: Time of each position, shape (N,), seconds from the start.
+        status: Why the run ended.
+        local_minima_m: Positions where a local minimum was detected, shape (K, 2), metres.
+    """
+
+    path_m: np.ndarray
+    times_s: np.ndarray
+    status: ApfStatus
+    local_minima_m: np.ndarray
+
+    @property
+    def success(self) -> bool:
+        """True if the goal was reached."""
+        return self.status is ApfStatus.REACHED
+
+
+def attractive_potential(q_m: np.ndarray, goal_m: np.ndarray, config: ApfConfig) -> float:
+    """Attractive potential at ``q_m``: quadratic within d*, conic beyond (m^2/s).
+
+    >>> config = ApfConfig(attractive_gain_per_s=2.0, attractive_switch_distance_m=1.0)
+    >>> attractive_potential(np.array([0.5, 0.0]), np.zeros(2), config)
+    0.25
+    >>> attractive_potential(np.array([3.0, 0.0]), np.zeros(2), config)
+    5.0
+    """
+    zeta, d_star = config.attractive_gain_per_s, config.attractive_switch_distance_m
+    distance = float(np.linalg.norm(np.asarray(q_m, dtype=float) - goal_m))
+    if distance <= d_star:
+        return 0.5 * zeta * distance**2
+    return d_star * zeta * distance - 0.5 * zeta * d_star**2
+
+
+def attractive_gradient(q_m: np.ndarray, goal_m: np.ndarray, config: ApfConfig) -> np.ndarray:
+    """Gradient of :func:`attractive_potential` (m/s); magnitude capped at zeta * d*."""
+    zeta, d_star = config.attractive_gain_per_s, config.attractive_switch_distance_m
+    offset = np.asarray(q_m, dtype=float) - goal_m
+    distance = float(np.linalg.norm(offset))
+    if distance <= d_star:
+        return zeta * offset
+    return d_star * zeta * offset / distance
+
+
+def obstacle_gaps_m(
+    q_m: np.ndarray, obstacles: np.ndarray, robot_radius_m: float
+) -> tuple[np.ndarray, np.ndarray]:
+    """Gap D(q) to each obstacle and its gradient.
+
+    Args:
+        q_m: Robot position (x, y), metres.
+        obstacles: Circles, shape (M, 3): centre x, centre y, radius, metres.
+        robot_radius_m: Robot disc radius, metres.
+
+    Returns:
+        ``(gaps, unit_normals)``: gaps of shape (M,) in metres (negative inside an obstacle)
+        and grad D of shape (M, 2), the unit vectors from each centre towards ``q_m``.
+    """
+    offsets = np.asarray(q_m, dtype=float)[None, :] - obstacles[:, :2]
+    distances = np.linalg.norm(offsets, axis=1)
+    normals = offsets / np.maximum(distances, 1e-12)[:, None]
+    return distances - obstacles[:, 2] - robot_radius_m, normals
+
+
+def repulsive_potential(
+    q_m: np.ndarray, obstacles: np.ndarray, robot_radius_m: float, config: ApfConfig
+) -> float:
+    """Sum over obstacles of 0.5 eta (1/D - 1/Q*)^2 for D <= Q* (m^2/s).
+
+    Raises:
+        PlanningInputError: If ``q_m`` touches or is inside an inflated obstacle (D <= 0).
+
+    >>> config = ApfConfig(repulsive_gain_m4_per_s=2.0, repulsive_influence_m=1.0)
+    >>> repulsive_potential(np.array([1.5, 0.0]), np.array([[0.0, 0.0, 1.0]]), 0.0, config)
+    1.0
+    """
+    gaps, _ = _checked_gaps(q_m, obstacles, robot_radius_m)
+    active = gaps[gaps <= config.repulsive_influence_m]
+    inverse = 1.0 / active - 1.0 / config.repulsive_influence_m
+    return float(0.5 * config.repulsive_gain_m4_per_s * np.sum(inverse**2))
+
+
+def repulsive_gradient(
+    q_m: np.ndarray, obstacles: np.ndarray, robot_radius_m: float, config: ApfConfig
+) -> np.ndarray:
+    """Gradient of :func:`repulsive_potential`: sum of eta (1/Q* - 1/D) / D^2 grad D (m/s).
+
+    Raises:
+        PlanningInputError: If ``q_m`` touches or is inside an inflated obstacle (D <= 0).
+    """
+    gaps, normals = _checked_gaps(q_m, obstacles, robot_radius_m)
+    active = gaps <= config.repulsive_influence_m
+    gap = gaps[active]
+    weight = (
+        config.repulsive_gain_m4_per_s * (1.0 / config.repulsive_influence_m - 1.0 / gap) / gap**2
+    )
+    return np.sum(weight[:, None] * normals[active], axis=0)
+
+
+def potential(q_m: np.ndarray, scene: Scene, config: ApfConfig) -> float:
+    """Total potential U = U_att + U_rep at ``q_m`` for ``scene`` (m^2/s)."""
+    return attractive_potential(q_m, np.asarray(scene.goal), config) + repulsive_potential(
+        q_m, scene.obstacle_array, scene.robot_radius_m, config
+    )
+
+
+def potential_gradient(q_m: np.ndarray, scene: Scene, config: ApfConfig) -> np.ndarray:
+    """Gradient of :func:`potential` (m/s); the descent velocity is its negative."""
+    return attractive_gradient(q_m, np.asarray(scene.goal), config) + repulsive_gradient(
+        q_m, scene.obstacle_array, scene.robot_radius_m, config
+    )
+
+
+def plan_apf(
+    scene: Scene, *, config: ApfConfig | None = None, escape: EscapeConfig | None = None
+) -> ApfResult:
+    """Descend the potential from ``scene.start`` towards ``scene.goal``.
+
+    Args:
+        scene: Start, goal and obstacles.
+        config: Potential and descent parameters; defaults to ``ApfConfig()``.
+        escape: Boundary-following escape parameters; ``None`` gives plain APF, which stops
+            with ``ApfStatus.LOCAL_MINIMUM`` at the first local minimum.
+
+    Returns:
+        The visited path with timestamps, the end status and the detected local minima.
+    """
+    config = config or ApfConfig()
+    goal = np.asarray(scene.goal, dtype=float)
+    path = [np.asarray(scene.start, dtype=float)]
+    minima: list[np.ndarray] = []
+    descent_start = 0
+
+    def finish(status: ApfStatus) -> ApfResult:
+        return ApfResult(
+            path_m=np.array(path),
+            times_s=config.time_step_s * np.arange(len(path), dtype=float),
+            status=status,
+            local_minima_m=np.array(minima).reshape(-1, 2),
+        )
+
+    while len(path) <= config.max_iterations:
+        q = path[-1]
+        if np.linalg.norm(q - goal) <= config.goal_tolerance_m:
+            return finish(ApfStatus.REACHED)
+        velocity = -potential_gradient(q, scene, config)
+        if _is_local_minimum(path, descent_start, velocity, config):
+            if escape is None or len(minima) >= escape.max_escapes:
+                minima.append(q.copy())
+                return finish(
+                    ApfStatus.LOCAL_MINIMUM if escape is None else ApfStatus.ESCAPE_FAILED
+                )
+            revisits = sum(bool(np.linalg.norm(q - m) <= escape.revisit_radius_m) for m in minima)
+            minima.append(q.copy())
+            detour = _escape_detour(q, revisits, scene, config, escape)
+            if detour is None:
+                return finish(ApfStatus.ESCAPE_FAILED)
+            path.extend(detour)
+            descent_start = len(path) - 1
+            continue
+        path.append(q + _safe_step(q, velocity, scene, config))
+        violation = _violation(path[-1], scene)
+        if violation is not None:
+            return finish(violation)
+    return finish(ApfStatus.MAX_ITERATIONS)
+
+
+def _escape_detour(
+    q_m: np.ndarray, revisits: int, scene: Scene, config: ApfConfig, escape: EscapeConfig
+) -> list[np.ndarray] | None:
+    """Shortest boundary-following detour at the first clearance where one succeeds.
+
+    On a revisited trap (odd ``revisits``) the other side is taken if it also succeeds.
+    Without obstacles there is no boundary to follow and None is returned.
+    """
+    if not scene.obstacles:
+        return None
+    for clearance_m in escape.follow_clearances_m:
+        detours = [
+            detour
+            for side in (1.0, -1.0)
+            if (detour := _follow_boundary(q_m, side, clearance_m, scene, config, escape))
+        ]
+        if detours:
+            detours.sort(key=lambda detour: path_length_m(np.array(detour)))
+            return detours[revisits % len(detours)]
+    return None
+
+
+def _follow_boundary(
+    q_m: np.ndarray,
+    side: float,
+    clearance_m: float,
+    scene: Scene,
+    config: ApfConfig,
+    escape: EscapeConfig,
+) -> list[np.ndarray] | None:
+    """Positions of a boundary-following detour from ``q_m`` on ``side`` (+1 left, -1 right).
+
+    Returns None if the detour collides, leaves the bounds, or exceeds ``max_follow_length_m``
+    or ``config.max_iterations`` steps before the leave rule of the module docstring holds.
+    """
+    goal = np.asarray(scene.goal, dtype=float)
+    obstacles = scene.obstacle_array
+    leave_distance_m = float(np.linalg.norm(q_m - goal)) - escape.leave_margin_m
+    points: list[np.ndarray] = []
+    length_m = 0.0
+    q = q_m
+    while length_m <= escape.max_follow_length_m and len(points) < config.max_iterations:
+        gaps, normals = obstacle_gaps_m(q, obstacles, scene.robot_radius_m)
+        nearest = int(np.argmin(gaps))
+        normal = normals[nearest]
+        to_goal = goal - q
+        distance_m = float(np.linalg.norm(to_goal))
+        if distance_m <= config.goal_tolerance_m or (
+            distance_m < leave_distance_m and float(to_goal @ normal) > 0.0
+        ):
+            return points
+        correction = escape.clearance_gain_per_m * (clearance_m - gaps[nearest])
+        direction = side * _rot90(normal) + np.clip(correction, -1.0, 1.0) * normal
+        velocity = config.speed_limit_mps * direction / np.linalg.norm(direction)
+        step = _safe_step(q, velocity, scene, config)
+        q = q + step
+        length_m += float(np.linalg.norm(step))
+        points.append(q)
+        if _violation(q, scene) is not None:
+            return None
+    return None
+
+
+def _violation(q_m: np.ndarray, scene: Scene) -> ApfStatus | None:
+    """COLLISION or OUT_OF_BOUNDS if ``q_m`` is not a valid robot position, else None."""
+    if _min_gap_m(q_m, scene.obstacle_array, scene.robot_radius_m) <= 0.0:
+        return ApfStatus.COLLISION
+    x_min, x_max, y_min, y_max = scene.bounds
+    if not (x_min <= q_m[0] <= x_max and y_min <= q_m[1] <= y_max):
+        return ApfStatus.OUT_OF_BOUNDS
+    return None
+
+
+def _rot90(vector: np.ndarray) -> np.ndarray:
+    return np.array([-vector[1], vector[0]])
+
+
+def _is_local_minimum(
+    path: list[np.ndarray], descent_start: int, velocity: np.ndarray, config: ApfConfig
+) -> bool:
+    """Small gradient, or a stall (no net motion) over the last ``stall_window_steps``.
+
+    Only the steps since ``descent_start`` (the end of the last escape) count for a stall.
+    """
+    if float(np.linalg.norm(velocity)) < config.gradient_tolerance_mps:
+        return True
+    if len(path) - 1 - descent_start < config.stall_window_steps:
+        return False
+    net_motion_m = np.linalg.norm(path[-1] - path[-1 - config.stall_window_steps])
+    return bool(net_motion_m < config.stall_radius_m)
+
+
+def _safe_step(
+    q_m: np.ndarray, velocity_mps: np.ndarray, scene: Scene, config: ApfConfig
+) -> np.ndarray:
+    """Step ``time_step_s * velocity`` with the speed clipped and at most half the nearest gap.
+
+    The half-gap cap means a step can never jump through an obstacle surface.
+    """
+    speed_mps = float(np.linalg.norm(velocity_mps))
+    max_step_m = min(
+        config.speed_limit_mps * config.time_step_s,
+        0.5 * _min_gap_m(q_m, scene.obstacle_array, scene.robot_radius_m),
+    )
+    if speed_mps * config.time_step_s <= max_step_m:
+        return velocity_mps * config.time_step_s
+    return velocity_mps * (max_step_m / speed_mps)
+
+
+def _min_gap_m(q_m: np.ndarray, obstacles: np.ndarray, robot_radius_m: float) -> float:
+    if len(obstacles) == 0:
+        return math.inf
+    return float(np.min(obstacle_gaps_m(q_m, obstacles, robot_radius_m)[0]))
+
+
+def _checked_gaps(
+    q_m: np.ndarray, obstacles: np.ndarray, robot_radius_m: float
+) -> tuple[np.ndarray, np.ndarray]:
+    gaps, normals = obstacle_gaps_m(q_m, obstacles, robot_radius_m)
+    if np.any(gaps <= 0.0):
+        index = int(np.argmin(gaps))
+        raise PlanningInputError(
+            f"position {tuple(np.asarray(q_m).tolist())} is inside obstacle {index} "
+            f"inflated by the robot radius (gap {gaps[index]:.3f} m)"
+        )
+    return gaps, normals
+
+
+def _require_positive(config: object, skip: tuple[str, ...] = ()) -> None:
+    for name, value in vars(config).items():
+        if name in skip:
+            continue
+        if not (math.isfinite(value) and value > 0):
+            raise PlanningInputError(f"{type(config).__name__}.{name} must be > 0, got {value}")

@@ -1,0 +1,266 @@
+"""Seeded generator of overhead camera images of circular obstacles, with ground truth.
+
+The image is rendered as reflectance times illumination, then noised (OpenCV drawing):
+
+* floor: light grey with a faint low-frequency texture;
+* obstacles: dark, randomly tinted discs of varied radii, drawn anti-aliased with sub-pixel
+  centres, never touching each other or the image border;
+* soft shadows: each obstacle casts a blurred, partially dark disc offset along a common light
+  direction;
+* distractors: small dark specks (dirt, smaller than any obstacle) and thin dark tape strips,
+  neither touching an obstacle;
+* lighting: a linear brightness gradient across the image times a radial vignette;
+* sensor noise: additive Gaussian noise.
+
+Ground truth is in the world frame of :class:`planning.calibration.PixelCalibration` (metres).
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+
+import cv2
+import numpy as np
+
+from planning.atomic_io import atomic_write_bytes
+from planning.calibration import PixelCalibration
+from planning.errors import PlanningInputError
+from planning.scene import Circle
+
+
+@dataclass(frozen=True)
+class ObstacleImageConfig:
+    """Distribution of generated images.
+
+    Attributes:
+        width_px: Image width (px).
+        height_px: Image height (px).
+        metres_per_pixel_range: Range of the ground sampling distance (m/px).
+        obstacle_count_range: Inclusive range of the number of obstacles.
+        radius_range_m: Range of obstacle radii (m).
+        min_gap_m: Minimum distance between two obstacle edges (m).
+        shadow_strength_range: Range of the darkening at a shadow's core (fraction of light).
+        shadow_offset_fraction: Shadow offset as a fraction of the obstacle radius.
+        light_gradient: Relative brightness change across the image from the gradient.
+        vignette: Relative brightness loss in the image corners.
+        noise_sigma: Standard deviation of the additive sensor noise (grey levels).
+        speck_count_range: Inclusive range of the number of dirt specks.
+        speck_radius_px_range: Range of speck radii (px).
+        tape_count_range: Inclusive range of the number of tape strips.
+    """
+
+    width_px: int = 640
+    height_px: int = 480
+    metres_per_pixel_range: tuple[float, float] = (0.008, 0.014)
+    obstacle_count_range: tuple[int, int] = (0, 6)
+    radius_range_m: tuple[float, float] = (0.08, 0.4)
+    min_gap_m: float = 0.08
+    shadow_strength_range: tuple[float, float] = (0.25, 0.45)
+    shadow_offset_fraction: float = 0.35
+    light_gradient: float = 0.35
+    vignette: float = 0.25
+    noise_sigma: float = 5.0
+    speck_count_range: tuple[int, int] = (5, 40)
+    speck_radius_px_range: tuple[float, float] = (0.7, 2.5)
+    tape_count_range: tuple[int, int] = (0, 2)
+
+
+@dataclass(frozen=True)
+class ObstacleImage:
+    """A generated image and its ground truth.
+
+    Attributes:
+        image_bgr: 8-bit BGR image, shape (height, width, 3).
+        calibration: Pixel-to-metre calibration of the image.
+        obstacles_m: True obstacles (x, y, radius) in the world frame, metres.
+    """
+
+    image_bgr: np.ndarray
+    calibration: PixelCalibration
+    obstacles_m: tuple[Circle, ...]
+
+
+def generate_obstacle_image(
+    rng: np.random.Generator, config: ObstacleImageConfig | None = None
+) -> ObstacleImage:
+    """Render one overhead image; the same generator state gives the same image."""
+    config = config or ObstacleImageConfig()
+    height, width = config.height_px, config.width_px
+    scale = float(rng.uniform(*config.metres_per_pixel_range))
+    calibration = PixelCalibration(scale, (float(rng.uniform(-5, 5)), float(rng.uniform(-5, 5))))
+    discs_px = _place_discs(rng, config, scale)
+
+    floor = float(rng.uniform(0.7, 0.85))
+    texture = cv2.GaussianBlur(rng.normal(0.0, 0.04, (height, width)), (0, 0), 12.0)
+    reflect = np.repeat((floor * (1.0 + texture))[:, :, None], 3, axis=2).astype(np.float32)
+    reflect *= rng.uniform(0.94, 1.06, size=3).astype(np.float32)
+    _darken_shadows(reflect, rng, config, discs_px)
+    _draw_tapes(reflect, rng, config, discs_px)
+    for u, v, radius in discs_px:
+        level = float(rng.uniform(0.05, 0.2))
+        colour = tuple(float(c) for c in np.clip(level * rng.uniform(0.7, 1.3, size=3), 0, 1))
+        _disc(reflect, (u, v), radius, colour)
+    for _ in range(int(rng.integers(config.speck_count_range[0], config.speck_count_range[1] + 1))):
+        u, v = float(rng.uniform(0, width)), float(rng.uniform(0, height))
+        radius = float(rng.uniform(*config.speck_radius_px_range))
+        if all(math.hypot(u - a, v - b) > r + radius + 3.0 for a, b, r in discs_px):
+            _disc(reflect, (u, v), radius, (0.15, 0.15, 0.15))
+
+    light = _illumination(rng, config)
+    image = 255.0 * reflect * light[:, :, None]
+    image += rng.normal(0.0, config.noise_sigma, image.shape)
+    truth = tuple(
+        (*calibration.pixel_to_world(u, v, height), radius * scale) for u, v, radius in discs_px
+    )
+    return ObstacleImage(
+        image_bgr=np.clip(np.rint(image), 0, 255).astype(np.uint8),
+        calibration=calibration,
+        obstacles_m=truth,
+    )
+
+
+def write_png(path: str | os.PathLike[str], image: np.ndarray) -> Path:
+    """Encode ``image`` as PNG with OpenCV and write it atomically.
+
+    Raises:
+        PlanningInputError: If OpenCV cannot encode the array.
+    """
+    ok, encoded = cv2.imencode(".png", image)
+    if not ok:
+        raise PlanningInputError(f"cannot encode an image of shape {image.shape} as PNG")
+    return atomic_write_bytes(path, encoded.tobytes())
+
+
+def _place_discs(
+    rng: np.random.Generator, config: ObstacleImageConfig, scale: float
+) -> list[tuple[float, float, float]]:
+    """Non-overlapping discs (u, v, radius) in pixels, inside the image with a margin."""
+    count = int(rng.integers(config.obstacle_count_range[0], config.obstacle_count_range[1] + 1))
+    gap_px = config.min_gap_m / scale
+    discs: list[tuple[float, float, float]] = []
+    for _ in range(200 * max(count, 1)):
+        if len(discs) == count:
+            break
+        radius = float(rng.uniform(*config.radius_range_m)) / scale
+        margin = radius + 4.0
+        if 2 * margin >= min(config.width_px, config.height_px):
+            continue
+        u = float(rng.uniform(margin, config.width_px - margin))
+        v = float(rng.uniform(margin, config.height_px - margin))
+        if all(math.hypot(u - a, v - b) > radius + r + gap_px for a, b, r in discs):
+            discs.append((u, v, radius))
+    return discs
+
+
+def _darken_shadows(
+    reflect: np.ndarray,
+    rng: np.random.Generator,
+    config: ObstacleImageConfig,
+    discs_px: list[tuple[float, float, float]],
+) -> None:
+    angle = float(rng.uniform(0, 2 * math.pi))
+    strength = float(rng.uniform(*config.shadow_strength_range))
+    shadow = np.zeros(reflect.shape[:2], dtype=np.float32)
+    for u, v, radius in discs_px:
+        offset = config.shadow_offset_fraction * radius
+        centre = (u + offset * math.cos(angle), v + offset * math.sin(angle))
+        _disc(shadow, centre, 1.1 * radius, 1.0)
+    blur_px = max(2.0, 0.12 * float(np.mean([r for _, _, r in discs_px] or [20.0])))
+    shadow = cv2.GaussianBlur(shadow, (0, 0), blur_px)
+    reflect *= (1.0 - strength * shadow)[:, :, None]
+
+
+def _draw_tapes(
+    reflect: np.ndarray,
+    rng: np.random.Generator,
+    config: ObstacleImageConfig,
+    discs_px: list[tuple[float, float, float]],
+) -> None:
+    """Thin dark strips that do not touch any obstacle (they must be rejected as non-circular)."""
+    count = int(rng.integers(config.tape_count_range[0], config.tape_count_range[1] + 1))
+    for _ in range(20 * count):
+        if count == 0:
+            break
+        start = rng.uniform((0, 0), (config.width_px, config.height_px))
+        angle = float(rng.uniform(0, math.pi))
+        length = float(rng.uniform(60, 200))
+        end = start + length * np.array([math.cos(angle), math.sin(angle)])
+        thickness = float(rng.uniform(2.0, 6.0))
+        samples = np.linspace(start, end, 50)
+        if all(
+            np.min(np.hypot(samples[:, 0] - u, samples[:, 1] - v)) > r + thickness + 6
+            for u, v, r in discs_px
+        ):
+            _strip(reflect, start, end, thickness, (0.2, 0.2, 0.2))
+            count -= 1
+
+
+def _illumination(rng: np.random.Generator, config: ObstacleImageConfig) -> np.ndarray:
+    height, width = config.height_px, config.width_px
+    v, u = np.mgrid[0:height, 0:width].astype(np.float32)
+    angle = float(rng.uniform(0, 2 * math.pi))
+    ramp = ((u / width - 0.5) * math.cos(angle) + (v / height - 0.5) * math.sin(angle)) * 2
+    radial = ((u - width / 2) ** 2 + (v - height / 2) ** 2) / ((width / 2) ** 2 + (height / 2) ** 2)
+    return (1.0 + 0.5 * config.light_gradient * ramp) * (1.0 - config.vignette * radial)
+
+
+def _disc(
+    canvas: np.ndarray, centre: tuple[float, float], radius: float, value: float | tuple
+) -> None:
+    """Paint a filled disc (sub-pixel centre and radius) with analytic anti-aliasing."""
+    u, v = centre
+    _paint(
+        canvas,
+        (u - radius, v - radius, u + radius, v + radius),
+        value,
+        lambda uu, vv: radius - np.hypot(uu - u, vv - v),
+    )
+
+
+def _strip(
+    canvas: np.ndarray,
+    start: np.ndarray,
+    end: np.ndarray,
+    width_px: float,
+    value: float | tuple,
+) -> None:
+    """Paint a straight strip of ``width_px`` from ``start`` to ``end`` (pixel coordinates)."""
+    axis = end - start
+    length2 = float(axis @ axis)
+
+    def inside_px(uu: np.ndarray, vv: np.ndarray) -> np.ndarray:
+        t = np.clip(((uu - start[0]) * axis[0] + (vv - start[1]) * axis[1]) / length2, 0.0, 1.0)
+        return 0.5 * width_px - np.hypot(uu - start[0] - t * axis[0], vv - start[1] - t * axis[1])
+
+    low, high = np.minimum(start, end) - width_px, np.maximum(start, end) + width_px
+    _paint(canvas, (low[0], low[1], high[0], high[1]), value, inside_px)
+
+
+def _paint(
+    canvas: np.ndarray,
+    box_px: tuple[float, float, float, float],
+    value: float | tuple,
+    inside_px: Callable[[np.ndarray, np.ndarray], np.ndarray],
+) -> None:
+    """Blend ``value`` into ``canvas`` with coverage ``clip(inside_px + 0.5, 0, 1)``.
+
+    ``inside_px(u, v)`` is the signed distance (px) from each pixel centre to the shape edge,
+    positive inside; the clipped ramp is the fraction of the pixel covered by a straight edge.
+    """
+    height, width = canvas.shape[:2]
+    u0, v0 = max(int(math.floor(box_px[0])) - 1, 0), max(int(math.floor(box_px[1])) - 1, 0)
+    u1, v1 = min(int(math.ceil(box_px[2])) + 2, width), min(int(math.ceil(box_px[3])) + 2, height)
+    if u0 >= u1 or v0 >= v1:
+        return
+    vv, uu = np.mgrid[v0:v1, u0:u1].astype(np.float32)
+    coverage = np.clip(inside_px(uu, vv) + 0.5, 0.0, 1.0).astype(np.float32)
+    patch = canvas[v0:v1, u0:u1]
+    colour = np.asarray(value, dtype=np.float32)
+    if patch.ndim == 3:
+        coverage = coverage[:, :, None]
+    patch *= 1.0 - coverage
+    patch += coverage * colour

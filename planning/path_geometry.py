@@ -1,0 +1,116 @@
+"""Geometry of planar polyline paths: length, turning, clearance and simplification.
+
+A path is a float array of shape (N, 2) of waypoints (x, y) in metres, world frame.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from planning.errors import PlanningInputError
+
+
+def as_path(path_m: np.ndarray) -> np.ndarray:
+    """Return ``path_m`` as a float (N, 2) array with N >= 1 and finite entries.
+
+    Raises:
+        PlanningInputError: If the shape is wrong or an entry is not finite.
+    """
+    array = np.asarray(path_m, dtype=float)
+    if array.ndim != 2 or array.shape[1] != 2 or array.shape[0] == 0:
+        raise PlanningInputError(f"a path must have shape (N, 2) with N >= 1, got {array.shape}")
+    if not np.all(np.isfinite(array)):
+        raise PlanningInputError("a path must contain only finite coordinates")
+    return array
+
+
+def path_length_m(path_m: np.ndarray) -> float:
+    """Sum of segment lengths in metres.
+
+    >>> path_length_m(np.array([[0.0, 0.0], [3.0, 4.0], [3.0, 5.0]]))
+    6.0
+    """
+    path = as_path(path_m)
+    return float(np.sum(np.linalg.norm(np.diff(path, axis=0), axis=1)))
+
+
+def total_turning_rad(path_m: np.ndarray, *, min_segment_m: float = 1e-9) -> float:
+    """Sum of absolute heading changes between consecutive segments, radians.
+
+    Segments shorter than ``min_segment_m`` are skipped (they have no heading).
+
+    >>> round(total_turning_rad(np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]])), 6)
+    3.141593
+    """
+    steps = np.diff(as_path(path_m), axis=0)
+    steps = steps[np.linalg.norm(steps, axis=1) > min_segment_m]
+    if len(steps) < 2:
+        return 0.0
+    headings = np.arctan2(steps[:, 1], steps[:, 0])
+    turns = np.angle(np.exp(1j * np.diff(headings)))
+    return float(np.sum(np.abs(turns)))
+
+
+def min_clearance_m(path_m: np.ndarray, obstacles: np.ndarray, robot_radius_m: float) -> float:
+    """Smallest gap between the robot disc and any obstacle along the whole polyline.
+
+    The distance from each obstacle centre to each segment is exact (not sampled), so a
+    segment that cuts through an obstacle between two free waypoints gives a negative value.
+
+    Args:
+        path_m: Waypoints, shape (N, 2), metres.
+        obstacles: Circles, shape (M, 3): centre x, centre y, radius, metres.
+        robot_radius_m: Robot disc radius, metres.
+
+    Returns:
+        min over segments and obstacles of (distance to centre - radius - robot radius), metres;
+        ``inf`` if there are no obstacles.
+
+    >>> min_clearance_m(np.array([[-1.0, 1.0], [1.0, 1.0]]), np.array([[0.0, 0.0, 0.5]]), 0.25)
+    0.25
+    """
+    path = as_path(path_m)
+    circles = np.asarray(obstacles, dtype=float).reshape(-1, 3)
+    if len(circles) == 0:
+        return float("inf")
+    starts = path[:-1] if len(path) > 1 else path
+    ends = path[1:] if len(path) > 1 else path
+    seg = ends - starts
+    seg_len2 = np.maximum(np.sum(seg**2, axis=1), 1e-300)
+    rel = circles[None, :, :2] - starts[:, None, :]
+    t = np.clip(np.sum(rel * seg[:, None, :], axis=2) / seg_len2[:, None], 0.0, 1.0)
+    nearest = starts[:, None, :] + t[:, :, None] * seg[:, None, :]
+    dist = np.linalg.norm(circles[None, :, :2] - nearest, axis=2)
+    return float(np.min(dist - circles[None, :, 2] - robot_radius_m))
+
+
+def simplify_path_indices(path_m: np.ndarray, tolerance_m: float) -> np.ndarray:
+    """Ramer-Douglas-Peucker simplification; returns the indices of the kept waypoints.
+
+    The first and last waypoints are always kept; every dropped waypoint lies within
+    ``tolerance_m`` of the simplified polyline.
+
+    >>> simplify_path_indices(np.array([[0, 0], [1, 0.01], [2, 0], [2, 1]]), 0.05).tolist()
+    [0, 2, 3]
+    """
+    path = as_path(path_m)
+    if tolerance_m < 0.0:
+        raise PlanningInputError(f"tolerance_m must be >= 0, got {tolerance_m}")
+    keep = np.zeros(len(path), dtype=bool)
+    keep[[0, -1]] = True
+    stack = [(0, len(path) - 1)]
+    while stack:
+        first, last = stack.pop()
+        if last - first < 2:
+            continue
+        inner = path[first + 1 : last]
+        chord = path[last] - path[first]
+        rel = inner - path[first]
+        t = np.clip(rel @ chord / max(float(chord @ chord), 1e-300), 0.0, 1.0)
+        dist = np.linalg.norm(rel - t[:, None] * chord, axis=1)
+        worst = int(np.argmax(dist))
+        if dist[worst] > tolerance_m:
+            split = first + 1 + worst
+            keep[split] = True
+            stack.extend([(first, split), (split, last)])
+    return np.flatnonzero(keep)
