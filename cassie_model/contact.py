@@ -1,8 +1,10 @@
 """Holonomic constraints of one contact mode: a foot's toe points plus both achilles rods.
 
 A rigid foot touching the ground at its front and rear toe points gives six point-velocity
-components of rank five (the points' distance never changes), so five are kept: front x, y,
-z and rear x, z (the rear point's y is dropped). With the two rod closures that makes seven
+components of rank five: rolling about the sole line moves neither point, and motion along the
+line moves both alike. Five are kept: front x, y, z and rear y, z. The rear point's x (world)
+is dropped, the direction along the sole line for a foot that points along x, as a walking
+foot does (a foot turned 90 degrees would need rear y dropped instead). With the two rod closures that makes seven
 constraints ``phi(q)``; their Jacobian ``J`` (7 x nv, world frame) and bias ``Jdot v`` give
 ``J v = 0`` and ``J vdot + Jdot v = 0`` while the mode holds.
 
@@ -21,8 +23,8 @@ from cassie_model.parameters import (
     SIDES,
 )
 
-CONSTRAINT_NAMES = ("front_x", "front_y", "front_z", "rear_x", "rear_z", "rod_left", "rod_right")
-POINT_ROWS = np.array([0, 1, 2, 3, 5])  # of the stacked (front xyz, rear xyz) rows
+CONSTRAINT_NAMES = ("front_x", "front_y", "front_z", "rear_y", "rear_z", "rod_left", "rod_right")
+POINT_ROWS = np.array([0, 1, 2, 4, 5])  # of the stacked (front xyz, rear xyz) rows
 NUM_CONSTRAINTS = len(CONSTRAINT_NAMES)
 NORMAL_ROWS = (2, 4)  # front z, rear z within the seven
 FOOT_ROWS = 5  # the first five are the foot's, the last two the rods'

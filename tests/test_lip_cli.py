@@ -29,7 +29,7 @@ def shipped_runs(tmp_path_factory) -> dict[str, tuple[subprocess.CompletedProces
     out = tmp_path_factory.mktemp("lip_cli")
     started = {
         name: subprocess.Popen(
-            [*COMMAND, "--scenario", name, "--out", str(out), "--json"],
+            [*COMMAND, "--scenario", name, "--out", str(out), "--json", "--no-full-model"],
             cwd=REPO,
             stdout=subprocess.PIPE,
             stderr=subprocess.PIPE,

@@ -1,7 +1,9 @@
 """Command line: ``python -m planning.lip --scenario straight|turn|stairs|FILE.yaml --out DIR``.
 
 Progress over the stages is shown on stderr when it is a terminal. Exit codes: 0 success, 2 bad
-or physically impossible input (one line on stderr), 1 when an output cannot be written.
+or physically impossible input (one line on stderr), 1 when an output cannot be written, 3 when
+the full-model inverse kinematics finds no pose (one line on stderr; the other outputs and the
+JSON, with ``"status": "ik_failed"``, are still written).
 """
 
 from __future__ import annotations
@@ -15,6 +17,7 @@ from tqdm import tqdm
 
 from planning.errors import PlanningInputError
 from planning.lip.pipeline import LipRun, lip_stages
+from planning.lip.report import dynamics_summary
 from planning.lip.scenario import SHIPPED_SCENARIOS, load_scenario, resolve_scenario_path
 
 
@@ -22,7 +25,8 @@ def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="python -m planning.lip",
         description="3D-LIP walking pattern: footsteps, CoM and swing trajectories, "
-        "an xy plot (PNG) and a 3D animation (GIF).",
+        "an xy plot (PNG), a 3D animation (GIF) and, on the full Cassie model, a kinematic "
+        "playback with its inverse dynamics and a meshcat replay (HTML).",
     )
     parser.add_argument(
         "--scenario",
@@ -35,6 +39,12 @@ def _parser() -> argparse.ArgumentParser:
         action="store_true",
         help="also write <name>_plan.json and print a JSON summary on stdout",
     )
+    parser.add_argument(
+        "--no-full-model",
+        dest="full_model",
+        action="store_false",
+        help="skip the full-model stages (kinematic playback, inverse dynamics, HTML replay)",
+    )
     return parser
 
 
@@ -44,7 +54,7 @@ def main(argv: list[str] | None = None) -> int:
     try:
         scenario = load_scenario(path=resolve_scenario_path(spec=args.scenario))
         run = LipRun(scenario=scenario, out_dir=args.out)
-        stages = lip_stages(write_json=args.json)
+        stages = lip_stages(write_json=args.json, full_model=args.full_model)
         for stage in tqdm(stages, desc=scenario.name, unit="stage", disable=None):
             stage.run(run)
     except PlanningInputError as error:
@@ -57,16 +67,22 @@ def main(argv: list[str] | None = None) -> int:
     final = plan.sample(plan.duration_s).com_position_m
     summary = {
         "scenario": scenario.name,
+        "status": run.status,
         "steps": len(scenario.steps),
         "final_com_position_m": [round(float(v), 6) for v in final],
         "max_adjustment_m": round(max(f.adjustment_m for f in plan.footsteps), 6),
         "outputs": {kind: str(path) for kind, path in run.outputs.items()},
     }
+    if run.dynamics is not None:
+        summary["full_model"] = dynamics_summary(run.dynamics)
     if args.json:
         print(json.dumps(summary))
     else:
         for kind, path in run.outputs.items():
             print(f"{kind}: {path}")
+    if run.full_model_error is not None:
+        print(f"error: {run.full_model_error}", file=sys.stderr)
+        return 3
     return 0
 
 

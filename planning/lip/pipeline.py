@@ -1,5 +1,8 @@
-"""Stages of a 3D-LIP run: plan, then outputs. Later stages (e.g. full-model inverse
-kinematics and inverse dynamics) consume ``LipRun.plan`` and are appended to the list.
+"""Stages of a 3D-LIP run: plan, plots, and (by default) the full-model kinematic playback,
+its inverse dynamics and a meshcat replay; then the JSON report.
+
+A playback whose inverse kinematics fails does not stop the run: the failure is recorded in
+``LipRun.full_model_error``, the later full-model stages are skipped and the report says so.
 """
 
 from __future__ import annotations
@@ -10,11 +13,17 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from pydrake.multibody.plant import MultibodyPlant
+
+from cassie_model.builder import make_plant
 from planning.atomic_io import atomic_write_text
+from planning.lip.dynamics import DynamicEvaluation, evaluate_dynamics
 from planning.lip.pattern import generate_plan
 from planning.lip.plan import LipPlan
+from planning.lip.playback import Playback, PlaybackError, play_back
 from planning.lip.plots import write_animation, write_footprint_plot
-from planning.lip.report import plan_report
+from planning.lip.replay import full_model_replay_html
+from planning.lip.report import dynamics_report, plan_report, playback_report
 from planning.lip.scenario import Scenario
 
 
@@ -26,19 +35,37 @@ class LipRun:
         scenario: The request.
         out_dir: Directory for output files.
         plan: Set by the ``plan`` stage.
-        outputs: Files written so far, by kind (``png``, ``gif``, ``json``).
+        outputs: Files written so far, by kind (``png``, ``gif``, ``html``, ``json``).
+        playback: Set by the ``playback`` stage when inverse kinematics succeeds.
+        full_model_error: Set by the ``playback`` stage when it fails (one line).
+        dynamics: Set by the ``dynamics`` stage.
     """
 
     scenario: Scenario
     out_dir: Path
     plan: LipPlan | None = None
     outputs: dict[str, Path] = field(default_factory=dict)
+    playback: Playback | None = None
+    full_model_error: str | None = None
+    dynamics: DynamicEvaluation | None = None
+    _plant: MultibodyPlant | None = None
 
     def require_plan(self) -> LipPlan:
         """Return the plan; raise ``RuntimeError`` if the ``plan`` stage has not run."""
         if self.plan is None:
             raise RuntimeError("the plan stage must run before this stage")
         return self.plan
+
+    def fixed_plant(self) -> MultibodyPlant:
+        """Return the fixed-spring Cassie plant of the full-model stages (made once)."""
+        if self._plant is None:
+            self._plant = make_plant(variant="fixed")
+        return self._plant
+
+    @property
+    def status(self) -> str:
+        """``"ok"``, or ``"ik_failed"`` when the full-model playback failed."""
+        return "ok" if self.full_model_error is None else "ik_failed"
 
     def output_path(self, suffix: str) -> Path:
         """Return ``out_dir / <scenario name>_<suffix>``."""
@@ -70,14 +97,51 @@ def _animate(run: LipRun) -> None:
     run.outputs["gif"] = write_animation(run.require_plan(), run.output_path("lip.gif"))
 
 
+def _playback(run: LipRun) -> None:
+    try:
+        run.playback = play_back(run.require_plan(), plant=run.fixed_plant())
+    except PlaybackError as error:
+        run.full_model_error = str(error)
+
+
+def _dynamics(run: LipRun) -> None:
+    if run.playback is not None:
+        run.dynamics = evaluate_dynamics(run.require_plan(), run.playback, plant=run.fixed_plant())
+
+
+def _replay(run: LipRun) -> None:
+    if run.playback is not None:
+        html = full_model_replay_html(run.require_plan(), run.playback)
+        run.outputs["html"] = atomic_write_text(run.output_path("full_model.html"), html)
+
+
 def _json(run: LipRun) -> None:
-    text = json.dumps(plan_report(run.require_plan()), indent=1, allow_nan=False)
+    report = {"status": run.status, **plan_report(run.require_plan())}
+    if run.full_model_error is not None:
+        report["playback"] = {"status": "failed", "error": run.full_model_error}
+    if run.playback is not None:
+        report["playback"] = playback_report(run.playback)
+    if run.dynamics is not None:
+        report["dynamics"] = dynamics_report(run.dynamics)
+    text = json.dumps(report, indent=1, allow_nan=False)
     run.outputs["json"] = atomic_write_text(run.output_path("plan.json"), text + os.linesep)
 
 
-def lip_stages(*, write_json: bool) -> list[Stage]:
-    """Return the stages of a LIP run: plan, xy plot, 3D animation and optionally JSON."""
+def lip_stages(*, write_json: bool, full_model: bool = True) -> list[Stage]:
+    """Return the stages of a LIP run.
+
+    Args:
+        write_json: Add the JSON report stage (last).
+        full_model: Add the full-model stages: kinematic playback (IK), inverse dynamics and
+            the meshcat replay.
+    """
     stages = [Stage("plan", _plan), Stage("plot", _plot), Stage("animate", _animate)]
+    if full_model:
+        stages += [
+            Stage("playback", _playback),
+            Stage("dynamics", _dynamics),
+            Stage("replay", _replay),
+        ]
     if write_json:
         stages.append(Stage("json", _json))
     return stages

@@ -1,4 +1,5 @@
-"""JSON-ready summary of a :class:`~planning.lip.plan.LipPlan` (world frame, SI units)."""
+"""JSON-ready summaries of a :class:`~planning.lip.plan.LipPlan`, its full-model playback and
+the playback's inverse dynamics (world frame, SI units)."""
 
 from __future__ import annotations
 
@@ -7,8 +8,10 @@ from typing import Any
 
 import numpy as np
 
+from planning.lip.dynamics import DynamicEvaluation
 from planning.lip.pendulum import orbital_energy
 from planning.lip.plan import Footstep, LipPlan, SupportPhase
+from planning.lip.playback import Playback
 
 
 def _vector(values: Any) -> list[float]:
@@ -138,4 +141,82 @@ def plan_report(plan: LipPlan, *, samples_per_phase: int = 81) -> dict[str, Any]
             "swing_foot_m": [_vector(s.swing_foot_m) for s in samples],
             "swing_foot_velocity_mps": [_vector(s.swing_foot_velocity_mps) for s in samples],
         },
+    }
+
+
+def playback_report(playback: Playback) -> dict[str, Any]:
+    """Return the full-model kinematic playback's settings and IK residuals as JSON types."""
+    residuals = playback.residuals
+    return {
+        "status": "ok",
+        "kind": "kinematic playback: inverse kinematics per sample, not a dynamic simulation",
+        "model": "cassie fixed-spring (springs rigid at rest, achilles rods closed)",
+        "constraints": "whole-robot CoM on the LIP CoM; sole midpoints on the stance footstep "
+        "and the swing trajectory, sole lines level along the foot yaws; pelvis upright at the "
+        "mean of the two foot yaws; joint limits",
+        "sample_rate_hz": playback.sample_rate_hz,
+        "samples": int(sum(len(phase.times_s) for phase in playback.phases)),
+        "ik_residuals": {
+            "foot_position_max_m": residuals.foot_position_max_m,
+            "rod_closure_max_m": residuals.rod_closure_max_m,
+            "com_max_m": residuals.com_max_m,
+            "pelvis_orientation_max_rad": residuals.pelvis_orientation_max_rad,
+            "joint_limit_violation_max_rad": residuals.joint_limit_violation_max_rad,
+        },
+    }
+
+
+def dynamics_report(evaluation: DynamicEvaluation) -> dict[str, Any]:
+    """Return the inverse-dynamics baseline (cost, violations, residuals) as JSON types.
+
+    Sign convention of every ``*_violation*``: positive means violated, negative is a margin.
+    """
+    ratio = evaluation.torque_ratio_max
+    base_moment = np.linalg.norm(evaluation.base_residual[:, :3], axis=1)
+    base_force = np.linalg.norm(evaluation.base_residual[:, 3:], axis=1)
+    per_phase = zip(evaluation.cost_torque, evaluation.cost_posture, strict=True)
+    return {
+        "kind": "inverse dynamics of the kinematic playback, stance toe points and rods in "
+        "contact; joint rows exact, base rows least squares; unilateral and friction not imposed",
+        "differentiation": "per phase, derivative of the interpolating quintic spline of q "
+        "(quaternion rate to angular velocity by MapQDotToVelocity), then of v",
+        "cost": {
+            "units": "N^2 m^2 s",
+            "total": float(evaluation.cost_torque.sum() + evaluation.cost_posture.sum()),
+            "torque": float(evaluation.cost_torque.sum()),
+            "posture": float(evaluation.cost_posture.sum()),
+            "per_phase": [
+                {"phase": n, "torque": float(torque), "posture": float(posture)}
+                for n, (torque, posture) in enumerate(per_phase)
+            ],
+        },
+        "max_torque_ratio": float(ratio.max()),
+        "torque_ratio_by_motor": dict(zip(evaluation.motor_names, ratio.tolist(), strict=True)),
+        "torque_violation": float(ratio.max() - 1.0),
+        "friction_coefficient": evaluation.friction_coefficient,
+        "friction_violation_N": evaluation.friction_violation_N,
+        "foot_friction_violation_N": evaluation.foot_friction_violation_N,
+        "min_normal_force_N": evaluation.min_normal_force_N,
+        "unilateral_violation_N": -evaluation.min_normal_force_N,
+        "base_residual": {
+            "about": "stance sole midpoint, world frame",
+            "max_moment_Nm": float(base_moment.max()),
+            "rms_moment_Nm": float(np.sqrt(np.mean(base_moment**2))),
+            "max_force_N": float(base_force.max()),
+        },
+        "joint_equation_residual_max": evaluation.joint_residual_max,
+        "com_velocity_error_max_mps": evaluation.com_velocity_error_max_mps,
+        "samples": len(evaluation.times_s),
+    }
+
+
+def dynamics_summary(evaluation: DynamicEvaluation) -> dict[str, float]:
+    """Return the headline numbers of :func:`dynamics_report` (for a one-line summary)."""
+    report = dynamics_report(evaluation)
+    return {
+        "cost_total": round(report["cost"]["total"], 3),
+        "max_torque_ratio": round(report["max_torque_ratio"], 4),
+        "friction_violation_N": round(report["friction_violation_N"], 3),
+        "unilateral_violation_N": round(report["unilateral_violation_N"], 3),
+        "base_residual_max_moment_Nm": round(report["base_residual"]["max_moment_Nm"], 4),
     }
