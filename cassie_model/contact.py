@@ -19,6 +19,7 @@ from pydrake.multibody.tree import JacobianWrtVariable
 from cassie_model.kinematics import CassieKinematics
 from cassie_model.parameters import (
     ACHILLES_HEEL_ANCHOR_M,
+    ACHILLES_ROD_LENGTH_M,
     ACHILLES_THIGH_ANCHOR_M,
     SIDES,
 )
@@ -60,6 +61,8 @@ class ContactMode:
     def evaluate(self, context) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """``phi`` (m: toe-point world coordinates, rod length errors), ``J`` and ``Jdot v``.
 
+        The rod rows of ``phi`` are zero when the rods are closed.
+
         Reads positions and velocities from ``context``.
         """
         kin = self.kin
@@ -77,7 +80,7 @@ class ContactMode:
             J_d = Ja - Jb
             d_dot = J_d @ v
             rate = unit.dot(d_dot)
-            phi.append(np.array([length]))
+            phi.append(np.array([length - ACHILLES_ROD_LENGTH_M]))
             jac.append((unit @ J_d).reshape(1, -1))
             bias_d = (ba - bb).ravel()
             jdotv.append(np.array([unit.dot(bias_d) + (d_dot.dot(d_dot) - rate * rate) / length]))
