@@ -20,8 +20,7 @@ from pathlib import Path
 import numpy as np
 from tqdm import tqdm
 
-from planning.atomic_io import atomic_write_text
-from planning.cli_args import OneLineArgumentParser
+from cassie_model.cli import OneLineParser, atomic_write_text
 from planning.detection_evaluation import score_detections
 from planning.obstacle_detection import detect_obstacles, load_image
 from planning.obstacle_image import generate_obstacle_image, write_png
@@ -30,7 +29,7 @@ MATCH_RADIUS_M = 0.1
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = OneLineArgumentParser(
+    parser = OneLineParser(
         prog="python -m bench.detect_obstacles", description=__doc__.splitlines()[0]
     )
     parser.add_argument("--images", type=int, default=100, help="number of images (100)")

@@ -7,7 +7,7 @@ from pathlib import Path
 from tqdm import tqdm
 
 from cassie_model.builder import VARIANTS, ModelError, make_plant
-from cassie_model.cli import OneLineParser, fail, print_json, write_text_atomically
+from cassie_model.cli import OneLineParser, atomic_write_text, fail, print_json
 from cassie_model.coordinates import CassieCoordinates
 from cassie_model.info import model_info
 from cassie_model.standing import solve_standing_pose
@@ -71,7 +71,7 @@ def _show(args) -> None:
         )
     html = replay_html([0.0], q[:, None], variant=args.variant)
     try:
-        write_text_atomically(out, html)
+        atomic_write_text(out, html)
     except OSError as e:
         fail(f"cannot write {out}: {e.strerror}")
     result = {"out": str(out), "bytes": len(html), "pelvis_height_m": pose.pelvis_height_m}

@@ -4,9 +4,9 @@ A rigid foot touching the ground at its front and rear toe points gives six poin
 components of rank five: rolling about the sole line moves neither point, and motion along the
 line moves both alike. Five are kept: front x, y, z and rear y, z. The rear point's x (world)
 is dropped, the direction along the sole line for a foot that points along x, as a walking
-foot does (a foot turned 90 degrees would need rear y dropped instead). With the two rod closures that makes seven
-constraints ``phi(q)``; their Jacobian ``J`` (7 x nv, world frame) and bias ``Jdot v`` give
-``J v = 0`` and ``J vdot + Jdot v = 0`` while the mode holds.
+foot does (a foot turned 90 degrees would need rear y dropped instead). With the two rod
+closures that makes seven constraints ``phi(q)``; their Jacobian ``J`` (7 x nv, world
+frame) and bias ``Jdot v`` give ``J v = 0`` and ``J vdot + Jdot v = 0`` while the mode holds.
 
 Works on float and AutoDiffXd plants.
 """

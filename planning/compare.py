@@ -17,8 +17,7 @@ from pathlib import Path
 
 from tqdm import tqdm
 
-from planning.atomic_io import atomic_write_text
-from planning.cli_args import OneLineArgumentParser
+from cassie_model.cli import OneLineParser, atomic_write_text
 from planning.comparison import (
     PLANNERS,
     example_indices,
@@ -32,9 +31,7 @@ from planning.scene_generation import blocked_line_scene, u_pocket_scene
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = OneLineArgumentParser(
-        prog="python -m planning.compare", description=__doc__.splitlines()[0]
-    )
+    parser = OneLineParser(prog="python -m planning.compare", description=__doc__.splitlines()[0])
     parser.add_argument("--scenes", type=int, default=200, help="number of scenes (default 200)")
     parser.add_argument("--seed", type=int, default=0, help="scene generator seed (default 0)")
     parser.add_argument("--json", action="store_true", help="print the summary as JSON")

@@ -15,16 +15,14 @@ import json
 import sys
 from dataclasses import asdict
 
+from cassie_model.cli import OneLineParser
 from planning.calibration import PixelCalibration
-from planning.cli_args import OneLineArgumentParser
 from planning.errors import PlanningInputError
 from planning.obstacle_detection import detect_obstacles, load_image
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = OneLineArgumentParser(
-        prog="python -m planning.detect", description=__doc__.splitlines()[0]
-    )
+    parser = OneLineParser(prog="python -m planning.detect", description=__doc__.splitlines()[0])
     parser.add_argument("image", help="overhead image file (PNG, JPEG, ...)")
     parser.add_argument(
         "--metres-per-pixel", type=float, required=True, help="ground size of one pixel (m/px)"

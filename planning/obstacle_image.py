@@ -26,7 +26,7 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from planning.atomic_io import atomic_write_bytes
+from cassie_model.cli import atomic_write_bytes
 from planning.calibration import PixelCalibration
 from planning.errors import PlanningInputError
 from planning.scene import Circle

@@ -1,0 +1,99 @@
+"""Configuration of one gait optimization: the problem (paper's constraints) and the solver.
+
+All fields have SI units in their names. Loaded from YAML with
+``pydrake.common.yaml.yaml_load_typed`` (keyword-only loader below).
+"""
+
+import dataclasses
+import hashlib
+import json
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from pydrake.common.yaml import yaml_load_typed
+
+from cassie_model.cost import DEFAULT_POSTURE_WEIGHT
+
+FORMULATION_VERSION = 1
+"""Bumped whenever the transcription changes what a given configuration solves."""
+
+SOLVERS = ("ipopt", "snopt")
+SPEED_RANGE_MPS = (-2.0, 2.0)
+MIN_KNOTS = 5
+
+
+class ConfigError(ValueError):
+    """A configuration value outside what the formulation accepts."""
+
+
+@dataclass
+class SolverConfig:
+    """Nonlinear-program solver settings."""
+
+    name: str = "ipopt"
+    """``ipopt`` (default) or ``snopt``, both in Drake's PyPI wheel."""
+    tolerance: float = 1e-6
+    """Constraint and optimality tolerance (relative, solver units)."""
+    max_iterations: int = 3000
+    print_level: int = 0
+    """Solver console output, 0 (none) to 5."""
+
+
+@dataclass
+class GaitProblem:
+    """One periodic walking step of the fixed-spring Cassie (the paper's figure 16)."""
+
+    speed_mps: float = 0.5
+    """Average sagittal velocity of the step (m/s), in [-2, 2]."""
+    step_time_s: float = 0.4
+    num_knots: int = 16
+    """Collocation knots over the step (>= 5)."""
+    stance: str = "right"
+    posture_weight: float = DEFAULT_POSTURE_WEIGHT
+    """c in the cost ||u||^2 + c (torso and hip posture)^2 (N^2 m^2 / rad^2)."""
+    friction_coefficient: float = 0.6
+    swing_clearance_m: float = 0.15
+    """Swing toe points' height at mid-step, lower bound (m)."""
+    min_foot_distance_m: float = 0.2
+    """Horizontal distance between the feet's midpoints, lower bound (m)."""
+    pelvis_stance_distance_m: list[float] = field(default_factory=lambda: [0.5, 1.0])
+    """Pelvis origin to stance-foot midpoint distance bounds (m)."""
+    impact_vz_range_mps: list[float] = field(default_factory=lambda: [-1.0, 0.0])
+    """Swing toe points' vertical velocity at touchdown (m/s); x and y are 0."""
+    stance_width_m: float = 0.27
+    """Lateral foot spacing of the initial guess (m); not a constraint."""
+    solver: SolverConfig = field(default_factory=SolverConfig)
+
+    def validate(self) -> "GaitProblem":
+        """Check every field; return ``self``.
+
+        Raises:
+            ConfigError: naming the bad field and value.
+        """
+        lo, hi = SPEED_RANGE_MPS
+        if not lo <= self.speed_mps <= hi:
+            raise ConfigError(f"speed {self.speed_mps} m/s is outside [{lo}, {hi}] m/s")
+        if self.num_knots < MIN_KNOTS:
+            raise ConfigError(f"{self.num_knots} knots: at least {MIN_KNOTS} are needed")
+        if self.step_time_s <= 0:
+            raise ConfigError(f"step time {self.step_time_s} s must be positive")
+        if self.stance not in ("left", "right"):
+            raise ConfigError(f"stance {self.stance!r} must be 'left' or 'right'")
+        if self.solver.name not in SOLVERS:
+            raise ConfigError(f"unknown solver {self.solver.name!r}; choose {' or '.join(SOLVERS)}")
+        if self.friction_coefficient <= 0 or self.posture_weight < 0:
+            raise ConfigError("friction coefficient must be positive, posture weight >= 0")
+        return self
+
+    def key(self) -> str:
+        """Hash (hex, 16 chars) of everything that decides the solution, formulation included."""
+        payload = dataclasses.asdict(self)
+        payload["solver"].pop("print_level")
+        payload["formulation_version"] = FORMULATION_VERSION
+        text = json.dumps(payload, sort_keys=True)
+        return hashlib.sha256(text.encode()).hexdigest()[:16]
+
+
+def load_problem(*, path: Path) -> GaitProblem:
+    """Read a :class:`GaitProblem` from YAML (unknown keys are an error) and validate it."""
+    return yaml_load_typed(schema=GaitProblem, filename=str(path)).validate()

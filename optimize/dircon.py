@@ -1,0 +1,429 @@
+"""Hermite-Simpson direct collocation with constraint forces (DIRCON) for one Cassie step.
+
+One single-support step on ``problem.stance`` of the fixed-spring model, N knots over the
+fixed step time, ending in a rigid (plastic) touchdown of the swing foot; the post-impact
+state is the mirror image of the initial one, shifted by the step.
+
+Decision variables (SI units; world frame):
+
+* knots k = 0..N-1: ``q`` (19), ``v`` (18), ``a = vdot`` (18), ``u`` (10 motors),
+  ``lam`` (7: stance toe-point forces front xyz, rear xz, then the two rod tensions);
+* interval midpoints j = 0..N-2: ``qc``, ``vc``, ``ac``, ``lamc`` (collocation forces),
+  ``gam`` (DIRCON's velocity correction, 7) and ``vhat = vc + J(qc)^T gam``;
+* ``p_stance`` (5): the stance toe points' world coordinates, z fixed at 0;
+* the impact: ``v_post`` (18) and ``impulse`` (7: swing toe points, rods).
+
+Dynamics are imposed implicitly, by inverse dynamics:
+``M(q) a + C(q, v) - tau_g - tau_damping = B u + J(q)^T lam`` at knots and midpoints; the
+stance contact holds at knots at position, velocity and acceleration level. Hermite-Simpson
+interpolation defines the midpoint state; its rate defects close the collocation. The control
+is first-order hold (``u`` at a midpoint is the mean of its knots).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from pydrake.autodiffutils import AutoDiffXd
+from pydrake.multibody.tree import MultibodyForces, MultibodyForces_
+from pydrake.solvers import MathematicalProgram
+from pydrake.symbolic import Expression, asin, atan2
+from pydrake.symbolic import sqrt as sym_sqrt
+
+from cassie_model.builder import make_plant
+from cassie_model.contact import FOOT_ROWS, NUM_CONSTRAINTS, ContactMode
+from cassie_model.coordinates import CassieCoordinates
+from cassie_model.cost import POSTURE_JOINTS
+from cassie_model.outputs import swing_side
+from optimize.config import GaitProblem
+from optimize.quaternion import roll_pitch_yaw_homogeneous
+
+NUM_LAMBDA = NUM_CONSTRAINTS  # 5 toe-point components + 2 rods
+FORCE_SCALE_N = 100.0
+"""Typical force (N): constraint forces are scaled by it, dynamics residuals divided by it."""
+ACCELERATION_SCALE = 10.0
+IMPULSE_SCALE_NS = 10.0
+COST_SCALE = 1e-3
+"""The solver minimizes COST_SCALE x the paper's cost (N^2 m^2 s), about 1 at the optimum."""
+
+
+@dataclass
+class StepVariables:
+    """Decision-variable arrays of the transcription (rows are knots or midpoints)."""
+
+    q: np.ndarray
+    v: np.ndarray
+    a: np.ndarray
+    u: np.ndarray
+    lam: np.ndarray
+    qc: np.ndarray
+    vc: np.ndarray
+    ac: np.ndarray
+    lamc: np.ndarray
+    gam: np.ndarray
+    vhat: np.ndarray
+    p_stance: np.ndarray
+    v_post: np.ndarray
+    impulse: np.ndarray
+
+
+class StepModel:
+    """Float and AutoDiffXd copies of the fixed-spring plant with the step's contact modes."""
+
+    def __init__(self, stance: str) -> None:
+        self.stance, self.swing = stance, swing_side(stance)
+        self.plant = make_plant(variant="fixed")
+        self.plant_ad = self.plant.ToAutoDiffXd()
+        self.coords = CassieCoordinates(self.plant)
+        self.B = self.plant.MakeActuationMatrix()
+        self._context = self.plant.CreateDefaultContext()
+        self._context_ad = self.plant_ad.CreateDefaultContext()
+        self._modes = {
+            (side, ad): ContactMode(self.plant_ad if ad else self.plant, side)
+            for side in (stance, self.swing)
+            for ad in (False, True)
+        }
+        self.nq, self.nv, self.nu = (
+            self.plant.num_positions(),
+            self.plant.num_velocities(),
+            self.plant.num_actuators(),
+        )
+
+    def bind(self, q, v):
+        """The plant and context for the scalar type of ``q``, with (q, v) set."""
+        ad = q.dtype == object
+        plant, context = (self.plant_ad, self._context_ad) if ad else (self.plant, self._context)
+        plant.SetPositionsAndVelocities(context, np.concatenate([q, v]))
+        return plant, context, ad
+
+    def mode(self, side: str, ad: bool) -> ContactMode:
+        return self._modes[(side, ad)]
+
+    def inverse_dynamics(self, plant, context, ad: bool, a):
+        """``M a + C - tau_g - tau_damping`` at the context's state."""
+        forces = MultibodyForces_[AutoDiffXd](plant) if ad else MultibodyForces(plant)
+        plant.CalcForceElementsContribution(context, forces)
+        return plant.CalcInverseDynamics(context, a, forces)
+
+
+def _split(x, sizes):
+    out, start = [], 0
+    for n in sizes:
+        out.append(x[start : start + n])
+        start += n
+    return out
+
+
+class StepTranscription:
+    """The ``MathematicalProgram`` of one step, with its variables and constraint evaluators.
+
+    Args:
+        problem: a validated :class:`~optimize.config.GaitProblem`.
+    """
+
+    def __init__(self, problem: GaitProblem) -> None:
+        self.problem = problem.validate()
+        self.model = StepModel(problem.stance)
+        self.N = problem.num_knots
+        self.h = problem.step_time_s / (self.N - 1)
+        self.prog = MathematicalProgram()
+        self.vars = self._make_variables()
+        self._add_bounds()
+        self._set_scaling()
+        self._add_knot_constraints()
+        self._add_midpoint_constraints()
+        self._add_impact_and_periodicity()
+        self._add_task_constraints()
+        self._add_cost()
+
+    # --- variables -----------------------------------------------------------------------------
+    def _make_variables(self) -> StepVariables:
+        m, N, prog = self.model, self.N, self.prog
+
+        def block(rows, cols, name):
+            return np.array(
+                [prog.NewContinuousVariables(cols, f"{name}{i}") for i in range(rows)]
+            ).reshape(rows, cols)
+
+        return StepVariables(
+            q=block(N, m.nq, "q"),
+            v=block(N, m.nv, "v"),
+            a=block(N, m.nv, "a"),
+            u=block(N, m.nu, "u"),
+            lam=block(N, NUM_LAMBDA, "lam"),
+            qc=block(N - 1, m.nq, "qc"),
+            vc=block(N - 1, m.nv, "vc"),
+            ac=block(N - 1, m.nv, "ac"),
+            lamc=block(N - 1, NUM_LAMBDA, "lamc"),
+            gam=block(N - 1, NUM_LAMBDA, "gam"),
+            vhat=block(N - 1, m.nv, "vhat"),
+            p_stance=prog.NewContinuousVariables(FOOT_ROWS, "p_stance"),
+            v_post=prog.NewContinuousVariables(m.nv, "v_post"),
+            impulse=prog.NewContinuousVariables(NUM_LAMBDA, "impulse"),
+        )
+
+    def _add_bounds(self) -> None:
+        plant, coords, V, prog = self.model.plant, self.model.coords, self.vars, self.prog
+        q_lo, q_hi = plant.GetPositionLowerLimits(), plant.GetPositionUpperLimits()
+        q_lo[:4], q_hi[:4] = -1.0, 1.0
+        q_lo[4:7], q_hi[4:7] = -10.0, 10.0
+        v_lo, v_hi = plant.GetVelocityLowerLimits(), plant.GetVelocityUpperLimits()
+        v_lo[:6], v_hi[:6] = -20.0, 20.0
+        u_hi = np.array([plant.get_joint_actuator(i).effort_limit()
+                         for i in plant.GetJointActuatorIndices()])  # fmt: skip
+        toe = coords.actuator_names.index(f"toe_{self.problem.stance}")
+        u_lo, u_up = -u_hi.copy(), u_hi.copy()
+        u_lo[toe] = u_up[toe] = 0.0  # the stance toe is passive
+        for k in range(self.N):
+            prog.AddBoundingBoxConstraint(q_lo, q_hi, V.q[k])
+            prog.AddBoundingBoxConstraint(v_lo, v_hi, V.v[k])
+            prog.AddBoundingBoxConstraint(u_lo, u_up, V.u[k])
+        for j in range(self.N - 1):
+            prog.AddBoundingBoxConstraint(q_lo, q_hi, V.qc[j])
+        prog.AddBoundingBoxConstraint(v_lo, v_hi, V.v_post)
+        prog.AddBoundingBoxConstraint([0.0, 0.0], [0.0, 0.0], V.p_stance[[2, 4]])
+        self.torque_limits = u_hi
+
+    def _set_scaling(self) -> None:
+        """Typical magnitudes of the variables, for the solvers' variable scaling."""
+        V, prog = self.vars, self.prog
+        scales = [(V.lam, FORCE_SCALE_N), (V.lamc, FORCE_SCALE_N), (V.impulse, IMPULSE_SCALE_NS),
+                  (V.a, ACCELERATION_SCALE), (V.ac, ACCELERATION_SCALE)]  # fmt: skip
+        for variables, scale in scales:
+            for var in np.ravel(variables):
+                prog.SetVariableScaling(var, scale)
+        for row in V.u:
+            for var, limit in zip(row, self.torque_limits, strict=True):
+                prog.SetVariableScaling(var, limit)
+
+    # --- knots ---------------------------------------------------------------------------------
+    def knot_function(self, x):
+        """Residuals at one knot: dynamics, contact (acc, vel, pos), rods, unit quaternion,
+        swing-foot height, foot distance and pelvis-to-stance distance."""
+        m = self.model
+        q, v, a, u, lam, p_stance = _split(x, (m.nq, m.nv, m.nv, m.nu, NUM_LAMBDA, FOOT_ROWS))
+        plant, context, ad = m.bind(q, v)
+        phi, J, jdotv = m.mode(m.stance, ad).evaluate(context)
+        dynamics = (m.inverse_dynamics(plant, context, ad, a) - m.B @ u - J.T @ lam) / FORCE_SCALE_N
+        swing_points = m.mode(m.swing, ad).kin.contact_points_W(context, m.swing)
+        stance_points = m.mode(m.stance, ad).kin.contact_points_W(context, m.stance)
+        stance_mid = stance_points.sum(axis=1) / 2
+        swing_mid = swing_points.sum(axis=1) / 2
+        gap = (swing_mid - stance_mid)[:2]
+        pelvis = q[4:7] - stance_mid
+        return np.concatenate(
+            [
+                dynamics,
+                J @ a + jdotv,
+                J @ v,
+                phi[:FOOT_ROWS] - p_stance,
+                phi[FOOT_ROWS:],
+                [q[:4].dot(q[:4]) - 1.0],
+                swing_points[2],
+                [np.sqrt(gap.dot(gap))],
+                [np.sqrt(pelvis.dot(pelvis))],
+            ]
+        )
+
+    def _knot_bounds(self, k: int):
+        """Bounds of the knot residuals; rows implied by periodicity are left free.
+
+        The impact's ``J_swing v_post = 0`` mirrored is ``J_stance v_0 = 0`` (knot 0's
+        velocity rows), and the rod closures and quaternion norm at the last knot are knot
+        0's mirrored: imposing both would make the constraint Jacobian rank deficient.
+        """
+        p, nv, nl = self.problem, self.model.nv, NUM_LAMBDA
+        n_eq = nv + 3 * nl + 1
+        lo = np.concatenate([np.zeros(n_eq), [0.0, 0.0], [p.min_foot_distance_m],
+                             [p.pelvis_stance_distance_m[0]]])  # fmt: skip
+        hi = np.concatenate([np.zeros(n_eq), [np.inf, np.inf], [np.inf],
+                             [p.pelvis_stance_distance_m[1]]])  # fmt: skip
+        free = []
+        if k == 0:
+            free += list(range(nv + nl, nv + 2 * nl))  # J v
+        if k == self.N - 1:
+            free += list(range(nv + 3 * nl - 2, n_eq))  # rods, quaternion norm
+        lo[free], hi[free] = -np.inf, np.inf
+        return lo, hi
+
+    def _add_knot_constraints(self) -> None:
+        V = self.vars
+        self.knot_bindings = []
+        for k in range(self.N):
+            x = np.concatenate([V.q[k], V.v[k], V.a[k], V.u[k], V.lam[k], V.p_stance])
+            # The first knot is the impact instant of the previous step: both feet on the
+            # ground, so its swing-foot height and foot distance bounds still hold.
+            lo, hi = self._knot_bounds(k)
+            binding = self.prog.AddConstraint(self.knot_function, lo, hi, x, description=f"knot{k}")
+            self.knot_bindings.append(binding)
+
+    # --- midpoints -----------------------------------------------------------------------------
+    def midpoint_function(self, x):
+        """Dynamics at a midpoint and DIRCON's corrected velocity ``vhat = vc + J^T gam``."""
+        m = self.model
+        qc, vc, ac, u0, u1, lamc, gam, vhat = _split(
+            x, (m.nq, m.nv, m.nv, m.nu, m.nu, NUM_LAMBDA, NUM_LAMBDA, m.nv)
+        )
+        plant, context, ad = m.bind(qc, vc)
+        _, J, _ = m.mode(m.stance, ad).evaluate(context)
+        generalized_force = m.B @ ((u0 + u1) / 2) + J.T @ lamc
+        dynamics = (m.inverse_dynamics(plant, context, ad, ac) - generalized_force) / FORCE_SCALE_N
+        return np.concatenate([dynamics, vc + J.T @ gam - vhat])
+
+    def _add_midpoint_constraints(self) -> None:
+        V, h, prog, m = self.vars, self.h, self.prog, self.model
+        self.midpoint_bindings = []
+        for j in range(self.N - 1):
+            k0, k1 = j, j + 1
+            q0, q1, v0, v1, a0, a1 = V.q[k0], V.q[k1], V.v[k0], V.v[k1], V.a[k0], V.a[k1]
+            # Hermite-Simpson midpoint state: linear parts as linear constraints.
+            prog.AddLinearEqualityConstraint(
+                V.vc[j] - ((v0 + v1) / 2 + h / 8 * (a0 - a1)), np.zeros(m.nv)
+            )
+            prog.AddLinearEqualityConstraint(
+                V.ac[j] - (-3 / (2 * h) * (v0 - v1) - (a0 + a1) / 4), np.zeros(m.nv)
+            )
+            prog.AddLinearEqualityConstraint(
+                V.qc[j][4:] - ((q0[4:] + q1[4:]) / 2 + h / 8 * (v0[3:] - v1[3:])),
+                np.zeros(m.nq - 4),
+            )
+            prog.AddLinearEqualityConstraint(
+                -3 / (2 * h) * (q0[4:] - q1[4:]) - (v0[3:] + v1[3:]) / 4 - V.vhat[j][3:],
+                np.zeros(m.nq - 4),
+            )
+            # Quaternion part: interpolate, normalize, and match the rate (symbolic, in C++).
+            rate0 = _quaternion_rate_expr(q0[:4], v0[:3])
+            rate1 = _quaternion_rate_expr(q1[:4], v1[:3])
+            interp = (q0[:4] + q1[:4]) / 2 + h / 8 * (rate0 - rate1)
+            norm = sym_sqrt(sum(e * e for e in interp))
+            for e in V.qc[j][:4] - interp / norm:
+                prog.AddConstraint(e, 0.0, 0.0)
+            defect = (
+                -3 / (2 * h) * (q0[:4] - q1[:4])
+                - (rate0 + rate1) / 4
+                - _quaternion_rate_expr(V.qc[j][:4], V.vhat[j][:3])
+            )
+            for e in defect:
+                prog.AddConstraint(e, 0.0, 0.0)
+            x = np.concatenate([V.qc[j], V.vc[j], V.ac[j], V.u[k0], V.u[k1], V.lamc[j],
+                                V.gam[j], V.vhat[j]])  # fmt: skip
+            n = 2 * m.nv
+            binding = prog.AddConstraint(
+                self.midpoint_function, np.zeros(n), np.zeros(n), x, description=f"mid{j}"
+            )
+            self.midpoint_bindings.append(binding)
+
+    # --- impact and periodicity ----------------------------------------------------------------
+    def impact_function(self, x):
+        """Plastic touchdown of the swing foot at the last knot.
+
+        Residuals: ``M (v_post - v) - J_sw^T impulse`` (18), ``J_sw v_post`` (7), the swing
+        toe points' height (2) and their pre-impact velocity (front xyz, rear xyz).
+        """
+        m = self.model
+        q, v, v_post, impulse = _split(x, (m.nq, m.nv, m.nv, NUM_LAMBDA))
+        plant, context, ad = m.bind(q, v)
+        mode = m.mode(m.swing, ad)
+        phi, J, _ = mode.evaluate(context)
+        M = plant.CalcMassMatrix(context)
+        points = mode.kin.contact_points_W(context, m.swing)
+        J_points = plant.CalcJacobianTranslationalVelocity(
+            context, mode._kv, mode.kin.toe[m.swing], mode.kin.contact_points_toe,
+            mode.kin.world, mode.kin.world,
+        )  # fmt: skip
+        return np.concatenate(
+            [
+                (M @ (v_post - v) - J.T @ impulse) / IMPULSE_SCALE_NS,
+                J @ v_post,
+                points[2],
+                J_points @ v,
+            ]
+        )
+
+    def _add_impact_and_periodicity(self) -> None:
+        V, m, prog, p = self.vars, self.model, self.prog, self.problem
+        vz_lo, vz_hi = p.impact_vz_range_mps
+        # The touchdown heights are implied by knot 0's stance points mirrored: left free.
+        free = [-np.inf, -np.inf]
+        lo = np.concatenate([np.zeros(m.nv + NUM_LAMBDA), free, [0, 0, vz_lo, 0, 0, vz_lo]])
+        hi = np.concatenate(
+            [np.zeros(m.nv + NUM_LAMBDA), np.negative(free), [0, 0, vz_hi, 0, 0, vz_hi]]
+        )
+        x = np.concatenate([V.q[-1], V.v[-1], V.v_post, V.impulse])
+        self.impact_binding = prog.AddConstraint(self.impact_function, lo, hi, x,
+                                                 description="impact")  # fmt: skip
+        coords = m.coords
+        # q0 = mirror(qN) shifted back by one step: x advances by speed * step time.
+        mirrored_q = coords.mirror_q(V.q[-1])
+        shift = np.zeros(m.nq)
+        shift[coords.q_index("pelvis_x")] = p.speed_mps * p.step_time_s
+        prog.AddLinearEqualityConstraint(V.q[0] - (mirrored_q - shift), np.zeros(m.nq))
+        prog.AddLinearEqualityConstraint(V.v[0] - coords.mirror_v(V.v_post), np.zeros(m.nv))
+
+    # --- task constraints ----------------------------------------------------------------------
+    def clearance_function(self, q):
+        """Swing toe points' height (m) at mid-step."""
+        m = self.model
+        plant, context, ad = m.bind(q, np.zeros(m.nv, dtype=q.dtype))
+        return m.mode(m.swing, ad).kin.contact_points_W(context, m.swing)[2]
+
+    def _mid_step_q(self):
+        return self.vars.q[self.N // 2] if self.N % 2 else self.vars.qc[self.N // 2 - 1]
+
+    def _add_task_constraints(self) -> None:
+        V, p, prog = self.vars, self.problem, self.prog
+        self.clearance_binding = prog.AddConstraint(
+            self.clearance_function, [p.swing_clearance_m] * 2, [np.inf] * 2, self._mid_step_q(),
+            description="clearance",
+        )  # fmt: skip
+        mu = p.friction_coefficient
+        forces = [*(V.lam / FORCE_SCALE_N), *(V.lamc / FORCE_SCALE_N), V.impulse / IMPULSE_SCALE_NS]
+        for f in forces:
+            # front point: full cone; rear point: y only (its x is not a constraint direction)
+            prog.AddConstraint(f[0] * f[0] + f[1] * f[1] - mu * mu * f[2] * f[2] <= 0)
+            prog.AddLinearConstraint(f[2] >= 0)
+            prog.AddLinearConstraint(f[4] >= 0)
+            prog.AddLinearConstraint(f[3] <= mu * f[4])
+            prog.AddLinearConstraint(-f[3] <= mu * f[4])
+        # average torso yaw 0 (trapezoid over the knots)
+        weights = np.full(self.N, 1.0)
+        weights[[0, -1]] = 0.5
+        yaw = sum(w * _rpy_expr(q[:4])[2] for w, q in zip(weights, V.q, strict=True))
+        prog.AddConstraint(yaw, 0.0, 0.0)
+
+    # --- cost ----------------------------------------------------------------------------------
+    def _posture_expr(self, q):
+        roll, pitch, _ = _rpy_expr(q[:4])
+        hips = [q[self.model.coords.q_index(n)] for n in POSTURE_JOINTS]
+        squares = roll * roll + pitch * pitch + sum(x * x for x in hips)
+        return self.problem.posture_weight * squares
+
+    def _add_cost(self) -> None:
+        V, h = self.vars, self.h
+        torque = 0
+        posture = 0
+        for j in range(self.N - 1):
+            u0, u1 = V.u[j], V.u[j + 1]
+            uc = (u0 + u1) / 2
+            torque += h / 6 * (u0.dot(u0) + 4 * uc.dot(uc) + u1.dot(u1))
+            posture += h / 6 * (
+                self._posture_expr(V.q[j]) + 4 * self._posture_expr(V.qc[j])
+                + self._posture_expr(V.q[j + 1])
+            )  # fmt: skip
+        self.torque_cost = self.prog.AddQuadraticCost(COST_SCALE * torque)
+        self.posture_cost = self.prog.AddCost(COST_SCALE * posture)
+
+
+def _quaternion_rate_expr(quat, omega):
+    w, x, y, z = quat
+    ox, oy, oz = omega
+    return 0.5 * np.array(
+        [-x * ox - y * oy - z * oz, w * ox + z * oy - y * oz, -z * ox + w * oy + x * oz,
+         y * ox - x * oy + w * oz]
+    )  # fmt: skip
+
+
+def _rpy_expr(quat):
+    w, x, y, z = (Expression(e) for e in quat)
+    return roll_pitch_yaw_homogeneous(w, x, y, z, atan2=atan2, asin=asin)

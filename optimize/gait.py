@@ -1,0 +1,107 @@
+"""The ``Gait`` record: one optimized step with its problem, solver report and validation.
+
+Stored as two files with a common stem: ``<stem>.yaml`` (metadata, problem, costs, solver,
+validation) and ``<stem>.npz`` (arrays, loaded with ``allow_pickle=False``). Both are written
+atomically, the arrays first, so a reader never finds metadata without its arrays.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import io
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import yaml
+from pydrake.common.yaml import yaml_load_typed
+
+from cassie_model.cli import atomic_write_bytes, atomic_write_text
+from optimize.config import GaitProblem
+
+ARRAY_FIELDS = ("times_s", "q", "v", "a", "u", "lam", "qc", "vc", "ac", "lamc", "gam",
+                "v_post", "impulse")  # fmt: skip
+
+
+@dataclass
+class Gait:
+    """One periodic step (SI units, world frame; rows of the arrays are knots or midpoints)."""
+
+    problem: GaitProblem
+    status: str
+    """``solved`` or ``failed``."""
+    solver: str
+    solver_status: str
+    iterations: int
+    solve_time_s: float
+    dynamics_time_s: float
+    """Wall time spent in the Python constraint evaluators (dynamics and kinematics)."""
+    cost: dict[str, float]
+    """``total``, ``torque`` and ``posture`` (N^2 m^2 s), the paper's cost."""
+    times_s: np.ndarray
+    q: np.ndarray
+    v: np.ndarray
+    a: np.ndarray
+    u: np.ndarray
+    lam: np.ndarray
+    qc: np.ndarray
+    vc: np.ndarray
+    ac: np.ndarray
+    lamc: np.ndarray
+    gam: np.ndarray
+    v_post: np.ndarray
+    impulse: np.ndarray
+    validation: dict = field(default_factory=dict)
+
+    @property
+    def speed_mps(self) -> float:
+        return self.problem.speed_mps
+
+    def metadata(self) -> dict:
+        """Everything but the arrays, as plain YAML-able data."""
+        data = {f.name: getattr(self, f.name) for f in dataclasses.fields(self)
+                if f.name not in ARRAY_FIELDS}  # fmt: skip
+        data["problem"] = dataclasses.asdict(self.problem)
+        data["problem_key"] = self.problem.key()
+        return _plain(data)
+
+    def save(self, stem: Path) -> tuple[Path, Path]:
+        """Write ``stem.npz`` then ``stem.yaml``; return both paths."""
+        stem = Path(stem)
+        buffer = io.BytesIO()
+        np.savez(buffer, **{name: getattr(self, name) for name in ARRAY_FIELDS})
+        npz = atomic_write_bytes(stem.with_suffix(".npz"), buffer.getvalue())
+        meta = atomic_write_text(
+            stem.with_suffix(".yaml"), yaml.safe_dump(self.metadata(), sort_keys=False)
+        )
+        return meta, npz
+
+    @classmethod
+    def load(cls, stem: Path) -> Gait:
+        """Read a gait saved by :meth:`save` (``stem`` with or without a suffix).
+
+        Raises:
+            OSError, ValueError: missing, unreadable or malformed files.
+        """
+        stem = Path(stem).with_suffix("")
+        meta = yaml.safe_load(stem.with_suffix(".yaml").read_text())
+        if not isinstance(meta, dict) or "problem" not in meta:
+            raise ValueError(f"{stem.with_suffix('.yaml')} is not a gait file")
+        problem = yaml_load_typed(schema=GaitProblem, data=yaml.safe_dump(meta.pop("problem")))
+        meta.pop("problem_key", None)
+        with np.load(stem.with_suffix(".npz"), allow_pickle=False) as arrays:
+            data = {name: arrays[name] for name in ARRAY_FIELDS}
+        return cls(problem=problem, **meta, **data)
+
+
+def _plain(value):
+    """Convert NumPy scalars and arrays inside ``value`` to Python floats and lists."""
+    if isinstance(value, dict):
+        return {k: _plain(v) for k, v in value.items()}
+    if isinstance(value, list | tuple):
+        return [_plain(v) for v in value]
+    if isinstance(value, np.ndarray):
+        return value.tolist()
+    if isinstance(value, np.generic):
+        return value.item()
+    return value

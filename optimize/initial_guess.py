@@ -1,0 +1,126 @@
+"""Initial guesses for the step transcription.
+
+``standing_guess``: inverse kinematics from the standing pose at every knot, with the stance
+foot flat at the origin, the swing foot moving from one step behind to one step ahead on a
+half-sine of the clearance height, the pelvis level and moving at the target speed; rates by
+finite differences, forces carrying the weight on the stance foot.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from pydrake.multibody.inverse_kinematics import InverseKinematics
+from pydrake.solvers import Solve
+
+from cassie_model.builder import ModelError
+from cassie_model.contact import POINT_ROWS
+from cassie_model.parameters import (
+    ACHILLES_HEEL_ANCHOR_M,
+    ACHILLES_ROD_LENGTH_M,
+    ACHILLES_THIGH_ANCHOR_M,
+    SIDES,
+    TOE_CONTACT_POINTS_M,
+)
+from cassie_model.standing import solve_standing_pose
+from optimize.dircon import StepTranscription
+
+GUESS_CLEARANCE_MARGIN_M = 0.03
+
+
+def _foot_ik(tr: StepTranscription, q_seed, stance_mid_xy, swing_mid_xyz, pelvis_xy):
+    m = tr.model
+    plant = m.plant
+    ik = InverseKinematics(plant, with_joint_limits=True)
+    prog, q = ik.prog(), ik.q()
+    world = plant.world_frame()
+    prog.AddBoundingBoxConstraint([1, 0, 0, 0], [1, 0, 0, 0], q[:4])
+    prog.AddBoundingBoxConstraint(pelvis_xy, pelvis_xy, q[4:6])
+    midpoint = np.mean(list(TOE_CONTACT_POINTS_M.values()), axis=0)
+    targets = {m.stance: (*stance_mid_xy, 0.0), m.swing: tuple(swing_mid_xyz)}
+    for side in SIDES:
+        toe = plant.GetFrameByName(f"toe_{side}")
+        x, y, z = targets[side]
+        ik.AddPositionConstraint(toe, midpoint, world, [x, y, z], [x, y, z])
+        for point in TOE_CONTACT_POINTS_M.values():  # sole level and along x
+            ik.AddPositionConstraint(toe, point, world, [-np.inf, y, z], [np.inf, y, z])
+        ik.AddPointToPointDistanceConstraint(
+            plant.GetFrameByName(f"thigh_{side}"), ACHILLES_THIGH_ANCHOR_M[side],
+            plant.GetFrameByName(f"heel_spring_{side}"), ACHILLES_HEEL_ANCHOR_M[side],
+            ACHILLES_ROD_LENGTH_M, ACHILLES_ROD_LENGTH_M,
+        )  # fmt: skip
+    prog.AddQuadraticErrorCost(np.eye(len(q)) * 1e-2, q_seed, q)
+    prog.SetInitialGuess(q, q_seed)
+    result = Solve(prog)
+    if not result.is_success():
+        raise ModelError(f"no initial-guess pose for swing foot at {np.round(swing_mid_xyz, 3)}")
+    return result.GetSolution(q)
+
+
+def _least_squares_forces(tr: StepTranscription, q, v, a):
+    """Motor torques and stance forces that best explain (q, v, a), stance toe passive."""
+    m = tr.model
+    toe = m.coords.actuator_names.index(f"toe_{m.stance}")
+    active = [i for i in range(m.nu) if i != toe]
+    us, lams = [], []
+    for k in range(len(q)):
+        plant, context, _ = m.bind(q[k], v[k])
+        _, J, _ = m.mode(m.stance, False).evaluate(context)
+        tau = m.inverse_dynamics(plant, context, False, a[k])
+        A = np.hstack([m.B[:, active], J.T])
+        x = np.linalg.lstsq(A, tau, rcond=None)[0]
+        u = np.zeros(m.nu)
+        u[active] = np.clip(x[: len(active)], -tr.torque_limits[active], tr.torque_limits[active])
+        us.append(u)
+        lams.append(x[len(active) :])
+    return np.array(us), np.array(lams)
+
+
+def standing_guess(tr: StepTranscription) -> np.ndarray:
+    """A full decision-variable vector for ``tr.prog`` (see module docstring)."""
+    p, m, V, N, h = tr.problem, tr.model, tr.vars, tr.N, tr.h
+    plant, coords = m.plant, m.coords
+    step = p.speed_mps * p.step_time_s
+    width = p.stance_width_m
+    lateral = {"left": width / 2, "right": -width / 2}
+    standing = solve_standing_pose(knee_rad=-1.2, stance_width_m=width, plant=plant)
+    q_seed = standing.q.copy()
+    times = np.arange(N) * h
+    qs = []
+    for t in times:
+        s = t / p.step_time_s
+        swing = [-step + 2 * step * s, lateral[m.swing],
+                 (p.swing_clearance_m + GUESS_CLEARANCE_MARGIN_M) * np.sin(np.pi * s)]  # fmt: skip
+        pelvis = [-step / 2 + step * s, 0.0]
+        q_seed = _foot_ik(tr, q_seed, (0.0, lateral[m.stance]), swing, pelvis)
+        qs.append(q_seed)
+    q = np.array(qs)
+    context = plant.CreateDefaultContext()
+    qdot = np.gradient(q, h, axis=0)
+    v = np.empty((N, m.nv))
+    for k in range(N):
+        plant.SetPositions(context, q[k])
+        v[k] = plant.MapQDotToVelocity(context, qdot[k])
+    a = np.gradient(v, h, axis=0)
+    u, lam = _least_squares_forces(tr, q, v, a)
+    guess = np.zeros(tr.prog.num_vars())
+
+    def put(variables, values):
+        tr.prog.SetDecisionVariableValueInVector(variables, values, guess)
+
+    put(V.q, q)
+    put(V.v, v)
+    put(V.a, a)
+    put(V.u, u)
+    put(V.lam, lam)
+    qc = (q[:-1] + q[1:]) / 2
+    qc[:, :4] /= np.linalg.norm(qc[:, :4], axis=1, keepdims=True)
+    put(V.qc, qc)
+    put(V.vc, (v[:-1] + v[1:]) / 2)
+    put(V.vhat, (v[:-1] + v[1:]) / 2)
+    put(V.ac, (a[:-1] + a[1:]) / 2)
+    put(V.lamc, (lam[:-1] + lam[1:]) / 2)
+    plant.SetPositions(context, q[0])
+    points = m.mode(m.stance, False).kin.contact_points_W(context, m.stance)
+    put(V.p_stance, points.T.reshape(-1)[POINT_ROWS])
+    put(V.v_post, coords.mirror_v(v[0]))
+    return guess

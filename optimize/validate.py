@@ -1,0 +1,245 @@
+"""Checks of a solved step by computations that did not produce it.
+
+1. Dense grid: the solution interpolated as the collocation defines it (cubic Hermite q and v,
+   first-order hold u and forces) and every constraint of the problem evaluated at
+   ``num_samples`` instants; the worst violation of each, in its own units (0 = satisfied).
+2. Forward simulation: the constrained dynamics integrated with SciPy from q(0), v(0) under the
+   solved u(t), the contact and rod forces solved from the constraints at every instant; the
+   deviation of the pelvis and swing-foot positions at touchdown.
+3. Periodicity through an independent impact map: the post-impact velocity solved from the
+   plastic-impact equations, mirrored and compared with the initial state.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy.integrate import solve_ivp
+
+from cassie_model.contact import FOOT_ROWS, ContactMode
+from optimize.dircon import StepModel
+from optimize.gait import Gait
+from optimize.quaternion import position_rate, roll_pitch_yaw_homogeneous
+
+DEFAULT_SAMPLES = 201
+
+
+class DenseTrajectory:
+    """The solution between knots, as Hermite-Simpson collocation defines it."""
+
+    def __init__(self, gait: Gait, model: StepModel) -> None:
+        self.gait, self.model = gait, model
+        self.t = gait.times_s
+        self.h = self.t[1] - self.t[0]
+        self.qdot = np.array([position_rate(q, v) for q, v in zip(gait.q, gait.v, strict=True)])
+
+    def _segment(self, t: float) -> tuple[int, float]:
+        k = int(np.clip(np.searchsorted(self.t, t, side="right") - 1, 0, len(self.t) - 2))
+        return k, (t - self.t[k]) / self.h
+
+    def _hermite(self, x, xdot, t):
+        k, s = self._segment(t)
+        h00, h10 = 2 * s**3 - 3 * s**2 + 1, s**3 - 2 * s**2 + s
+        h01, h11 = -2 * s**3 + 3 * s**2, s**3 - s**2
+        value = h00 * x[k] + h10 * self.h * xdot[k] + h01 * x[k + 1] + h11 * self.h * xdot[k + 1]
+        d00, d10 = (6 * s**2 - 6 * s) / self.h, 3 * s**2 - 4 * s + 1
+        d01, d11 = (-6 * s**2 + 6 * s) / self.h, 3 * s**2 - 2 * s
+        rate = d00 * x[k] + d10 * xdot[k] + d01 * x[k + 1] + d11 * xdot[k + 1]
+        return value, rate
+
+    def q(self, t: float) -> np.ndarray:
+        q, _ = self._hermite(self.gait.q, self.qdot, t)
+        q[:4] /= np.linalg.norm(q[:4])
+        return q
+
+    def v_and_vdot(self, t: float) -> tuple[np.ndarray, np.ndarray]:
+        return self._hermite(self.gait.v, self.gait.a, t)
+
+    def hold(self, x: np.ndarray, t: float) -> np.ndarray:
+        """First-order hold of knot values ``x`` at ``t``."""
+        k, s = self._segment(t)
+        return (1 - s) * x[k] + s * x[k + 1]
+
+
+def _cone_violation(f: np.ndarray, mu: float) -> tuple[float, float]:
+    """Friction-cone and unilateral violations (N or N s) of one 7-vector of forces."""
+    front = np.hypot(f[0], f[1]) - mu * f[2]
+    rear = abs(f[3]) - mu * f[4]
+    return max(front, rear), max(-f[2], -f[4])
+
+
+def dense_violations(gait: Gait, model: StepModel, num_samples: int = DEFAULT_SAMPLES) -> dict:
+    """Worst violation of every constraint on a dense time grid (see module docstring)."""
+    p, plant = gait.problem, model.plant
+    traj = DenseTrajectory(gait, model)
+    T = p.step_time_s
+    context = plant.CreateDefaultContext()
+    stance_mode, swing_mode = ContactMode(plant, model.stance), ContactMode(plant, model.swing)
+    kin = stance_mode.kin
+    q_lo, q_hi = plant.GetPositionLowerLimits()[7:], plant.GetPositionUpperLimits()[7:]
+    v_hi = plant.GetVelocityUpperLimits()[6:]
+    u_hi = np.array([plant.get_joint_actuator(i).effort_limit()
+                     for i in plant.GetJointActuatorIndices()])  # fmt: skip
+    toe = model.coords.actuator_names.index(f"toe_{model.stance}")
+    p_stance = None
+    worst: dict[str, float] = {}
+
+    def record(name: str, value: float) -> None:
+        worst[name] = max(worst.get(name, -np.inf), float(value))
+
+    times = np.linspace(0.0, T, num_samples)
+    yaws = []
+    for t in times:
+        q = traj.q(t)
+        v, _ = traj.v_and_vdot(t)
+        u, lam = traj.hold(gait.u, t), traj.hold(gait.lam, t)
+        plant.SetPositionsAndVelocities(context, np.concatenate([q, v]))
+        phi, _, _ = stance_mode.evaluate(context)
+        if p_stance is None:
+            p_stance = phi[:FOOT_ROWS].copy()
+        record("stance_foot_drift_m", np.abs(phi[:FOOT_ROWS] - p_stance).max())
+        record("stance_foot_height_m", np.abs(phi[[2, 4]]).max())
+        record("rod_closure_m", np.abs(phi[FOOT_ROWS:]).max())
+        friction, unilateral = _cone_violation(lam, p.friction_coefficient)
+        record("friction_cone_N", friction)
+        record("normal_force_N", unilateral)
+        record("stance_toe_torque_Nm", abs(u[toe]))
+        record("torque_limits_Nm", (np.abs(u) - u_hi).max())
+        record("joint_limits_rad", max((q_lo - q[7:]).max(), (q[7:] - q_hi).max()))
+        record("joint_speed_limits_radps", (np.abs(v[6:]) - v_hi).max())
+        swing_points = kin.contact_points_W(context, model.swing)
+        stance_points = kin.contact_points_W(context, model.stance)
+        if 0.0 < t < T:
+            record("swing_foot_above_ground_m", -swing_points[2].min())
+        gap = (swing_points.mean(axis=1) - stance_points.mean(axis=1))[:2]
+        record("foot_distance_m", p.min_foot_distance_m - np.linalg.norm(gap))
+        d = np.linalg.norm(q[4:7] - stance_points.mean(axis=1))
+        lo, hi = p.pelvis_stance_distance_m
+        record("pelvis_stance_distance_m", max(lo - d, d - hi))
+        yaws.append(roll_pitch_yaw_homogeneous(*q[:4])[2])
+    for f in [*gait.lamc, gait.impulse]:
+        friction, unilateral = _cone_violation(f, p.friction_coefficient)
+        record("friction_cone_N", friction)
+        record("normal_force_N", unilateral)
+    record("average_torso_yaw_rad", abs(np.trapezoid(yaws, times) / T))
+    # mid-step clearance, touchdown foot pitch and impact velocity
+    plant.SetPositions(context, traj.q(T / 2))
+    record(
+        "swing_clearance_m",
+        p.swing_clearance_m - kin.contact_points_W(context, model.swing)[2].min(),
+    )
+    q_end, v_end = gait.q[-1], gait.v[-1]
+    plant.SetPositionsAndVelocities(context, np.concatenate([q_end, v_end]))
+    record("touchdown_foot_pitch_rad", abs(kin.foot_pitch_rad(context, model.swing)))
+    record("touchdown_foot_height_m", np.abs(kin.contact_points_W(context, model.swing)[2]).max())
+    J_points = kin.plant.CalcJacobianTranslationalVelocity(
+        context, swing_mode._kv, kin.toe[model.swing], kin.contact_points_toe, kin.world, kin.world
+    )
+    point_velocity = (J_points @ v_end).reshape(2, 3)
+    vz_lo, vz_hi = p.impact_vz_range_mps
+    record("impact_velocity_xy_mps", np.abs(point_velocity[:, :2]).max())
+    record("impact_velocity_z_mps", max((vz_lo - point_velocity[:, 2]).max(),
+                                        (point_velocity[:, 2] - vz_hi).max()))  # fmt: skip
+    x = model.coords.q_index("pelvis_x")
+    record("average_sagittal_velocity_mps", abs((gait.q[-1, x] - gait.q[0, x]) / T - p.speed_mps))
+    record("average_lateral_velocity_mps", abs(two_step_lateral_velocity_mps(gait, model)))
+    record("unit_quaternion", np.abs(np.linalg.norm(gait.q[:, :4], axis=1) - 1).max())
+    return {name: max(value, 0.0) for name, value in worst.items()}
+
+
+def two_step_lateral_velocity_mps(gait: Gait, model: StepModel) -> float:
+    """Average pelvis lateral velocity over the two-step cycle: this step, then its mirror."""
+    y = model.coords.q_index("pelvis_y")
+    first = gait.q[-1, y] - gait.q[0, y]
+    second_start, second_end = model.coords.mirror_q(gait.q[0]), model.coords.mirror_q(gait.q[-1])
+    second = second_end[y] - second_start[y]
+    return (first + second) / (2 * gait.problem.step_time_s)
+
+
+def impact_map(model: StepModel, q: np.ndarray, v_minus: np.ndarray, side: str):
+    """Plastic impact of ``side``'s foot: post-impact velocity and impulse (N s).
+
+    Solves ``[M -J^T; J 0] [v+; Lambda] = [M v-; 0]`` with the foot's five toe-point
+    components and both rods.
+    """
+    plant, context = model.plant, model.plant.CreateDefaultContext()
+    plant.SetPositionsAndVelocities(context, np.concatenate([q, v_minus]))
+    _, J, _ = ContactMode(plant, side).evaluate(context)
+    M = plant.CalcMassMatrix(context)
+    n, m = M.shape[0], J.shape[0]
+    kkt = np.block([[M, -J.T], [J, np.zeros((m, m))]])
+    solution = np.linalg.solve(kkt, np.concatenate([M @ v_minus, np.zeros(m)]))
+    return solution[:n], solution[n:]
+
+
+def periodicity_residual(gait: Gait, model: StepModel) -> float:
+    """Max |initial state - mirrored post-impact state| (rad, m, rad/s, m/s)."""
+    coords, p = model.coords, gait.problem
+    v_plus, _ = impact_map(model, gait.q[-1], gait.v[-1], model.swing)
+    q_next = coords.mirror_q(gait.q[-1])
+    q_next[coords.q_index("pelvis_x")] -= p.speed_mps * p.step_time_s
+    return float(max(np.abs(q_next - gait.q[0]).max(),
+                     np.abs(coords.mirror_v(v_plus) - gait.v[0]).max()))  # fmt: skip
+
+
+def constrained_acceleration(model: StepModel, context, u: np.ndarray, mode: ContactMode):
+    """vdot and the constraint forces of the contact mode under motor torques ``u``."""
+    plant = model.plant
+    M = plant.CalcMassMatrix(context)
+    a0 = np.zeros(model.nv)
+    bias = model.inverse_dynamics(plant, context, False, a0)  # C - tau_g - tau_damping
+    _, J, jdot_v = mode.evaluate(context)
+    m = J.shape[0]
+    kkt = np.block([[M, -J.T], [J, np.zeros((m, m))]])
+    rhs = np.concatenate([model.B @ u - bias, -jdot_v])
+    solution = np.linalg.solve(kkt, rhs)
+    return solution[: model.nv], solution[model.nv :]
+
+
+def forward_simulation(gait: Gait, model: StepModel, *, rtol: float = 1e-10) -> dict:
+    """Integrate the stance dynamics under the solved u(t) and compare at touchdown."""
+    plant = model.plant
+    context = plant.CreateDefaultContext()
+    mode = ContactMode(plant, model.stance)
+    traj = DenseTrajectory(gait, model)
+    nq = model.nq
+
+    def rates(t, x):
+        plant.SetPositionsAndVelocities(context, x)
+        vdot, _ = constrained_acceleration(model, context, traj.hold(gait.u, t), mode)
+        return np.concatenate([plant.MapVelocityToQDot(context, x[nq:]), vdot])
+
+    x0 = np.concatenate([gait.q[0], gait.v[0]])
+    T = gait.problem.step_time_s
+    sol = solve_ivp(rates, [0.0, T], x0, method="DOP853", rtol=rtol, atol=rtol)
+    q_sim = sol.y[:nq, -1]
+    kin = mode.kin
+
+    def landmarks(q):
+        plant.SetPositions(context, q)
+        return q[4:7].copy(), kin.contact_points_W(context, model.swing).mean(axis=1)
+
+    pelvis_sim, swing_sim = landmarks(q_sim)
+    pelvis_opt, swing_opt = landmarks(gait.q[-1])
+    pelvis_dev = float(np.linalg.norm(pelvis_sim - pelvis_opt))
+    swing_dev = float(np.linalg.norm(swing_sim - swing_opt))
+    return {
+        "pelvis_deviation_m": pelvis_dev,
+        "swing_foot_deviation_m": swing_dev,
+        "forward_sim_deviation_m": max(pelvis_dev, swing_dev),
+        "integrator_steps": int(sol.t.size),
+    }
+
+
+def validate(gait: Gait, model: StepModel | None = None, num_samples: int = DEFAULT_SAMPLES):
+    """The full validation report stored with every gait."""
+    model = model or StepModel(gait.problem.stance)
+    violations = dense_violations(gait, model, num_samples)
+    sim = forward_simulation(gait, model)
+    return {
+        "num_samples": num_samples,
+        "max_violation": violations,
+        "worst_violation": max(violations.values()),
+        "forward_simulation": sim,
+        "forward_sim_deviation_m": sim["forward_sim_deviation_m"],
+        "periodicity_residual": periodicity_residual(gait, model),
+    }
