@@ -13,6 +13,11 @@ Decision variables (SI units; world frame):
 * ``p_stance`` (5): the stance toe points' world coordinates, z fixed at 0;
 * the impact: ``v_post`` (18) and ``impulse`` (7: swing toe points, rods).
 
+The decision variables for ``u``, accelerations and forces are dimensionless: ``u`` in units
+of each motor's torque limit, accelerations in 10 m/s^2, forces in 100 N, impulses in 10 N s
+(:attr:`StepTranscription.units`; IPOPT ignores Drake's variable scaling, so the program is
+scaled itself).
+
 Dynamics are imposed implicitly, by inverse dynamics:
 ``M(q) a + C(q, v) - tau_g - tau_damping = B u + J(q)^T lam`` at knots and midpoints; the
 stance contact holds at knots at position, velocity and acceleration level. Hermite-Simpson
@@ -22,6 +27,7 @@ is first-order hold (``u`` at a midpoint is the mean of its knots).
 
 from __future__ import annotations
 
+import time
 from dataclasses import dataclass
 
 import numpy as np
@@ -41,7 +47,7 @@ from optimize.quaternion import roll_pitch_yaw_homogeneous
 
 NUM_LAMBDA = NUM_CONSTRAINTS  # 5 toe-point components + 2 rods
 FORCE_SCALE_N = 100.0
-"""Typical force (N): constraint forces are scaled by it, dynamics residuals divided by it."""
+"""Unit of the force decision variables (N); dynamics residuals are divided by it too."""
 ACCELERATION_SCALE = 10.0
 IMPULSE_SCALE_NS = 10.0
 COST_SCALE = 1e-3
@@ -128,14 +134,25 @@ class StepTranscription:
         self.N = problem.num_knots
         self.h = problem.step_time_s / (self.N - 1)
         self.prog = MathematicalProgram()
+        self.evaluation_time_s = 0.0
+        """Wall time spent in the Python evaluators (dynamics and kinematics), s."""
         self.vars = self._make_variables()
         self._add_bounds()
-        self._set_scaling()
         self._add_knot_constraints()
         self._add_midpoint_constraints()
         self._add_impact_and_periodicity()
         self._add_task_constraints()
         self._add_cost()
+
+    def _timed(self, function):
+        def timed(x):
+            start = time.perf_counter()
+            try:
+                return function(x)
+            finally:
+                self.evaluation_time_s += time.perf_counter() - start
+
+        return timed
 
     # --- variables -----------------------------------------------------------------------------
     def _make_variables(self) -> StepVariables:
@@ -173,7 +190,7 @@ class StepTranscription:
         u_hi = np.array([plant.get_joint_actuator(i).effort_limit()
                          for i in plant.GetJointActuatorIndices()])  # fmt: skip
         toe = coords.actuator_names.index(f"toe_{self.problem.stance}")
-        u_lo, u_up = -u_hi.copy(), u_hi.copy()
+        u_lo, u_up = -np.ones(len(u_hi)), np.ones(len(u_hi))  # in units of the limits
         u_lo[toe] = u_up[toe] = 0.0  # the stance toe is passive
         for k in range(self.N):
             prog.AddBoundingBoxConstraint(q_lo, q_hi, V.q[k])
@@ -184,18 +201,17 @@ class StepTranscription:
         prog.AddBoundingBoxConstraint(v_lo, v_hi, V.v_post)
         prog.AddBoundingBoxConstraint([0.0, 0.0], [0.0, 0.0], V.p_stance[[2, 4]])
         self.torque_limits = u_hi
+        force, acc = FORCE_SCALE_N, ACCELERATION_SCALE
+        self.units = {"u": u_hi, "a": acc, "ac": acc, "lam": force, "lamc": force,
+                      "impulse": IMPULSE_SCALE_NS}  # fmt: skip
 
-    def _set_scaling(self) -> None:
-        """Typical magnitudes of the variables, for the solvers' variable scaling."""
-        V, prog = self.vars, self.prog
-        scales = [(V.lam, FORCE_SCALE_N), (V.lamc, FORCE_SCALE_N), (V.impulse, IMPULSE_SCALE_NS),
-                  (V.a, ACCELERATION_SCALE), (V.ac, ACCELERATION_SCALE)]  # fmt: skip
-        for variables, scale in scales:
-            for var in np.ravel(variables):
-                prog.SetVariableScaling(var, scale)
-        for row in V.u:
-            for var, limit in zip(row, self.torque_limits, strict=True):
-                prog.SetVariableScaling(var, limit)
+    def to_physical(self, name: str, values):
+        """Decision values of variable group ``name`` in SI units."""
+        return np.asarray(values) * self.units.get(name, 1.0)
+
+    def to_decision(self, name: str, values):
+        """SI values of variable group ``name`` as decision values."""
+        return np.asarray(values) / self.units.get(name, 1.0)
 
     # --- knots ---------------------------------------------------------------------------------
     def knot_function(self, x):
@@ -203,6 +219,7 @@ class StepTranscription:
         swing-foot height, foot distance and pelvis-to-stance distance."""
         m = self.model
         q, v, a, u, lam, p_stance = _split(x, (m.nq, m.nv, m.nv, m.nu, NUM_LAMBDA, FOOT_ROWS))
+        a, u, lam = a * ACCELERATION_SCALE, u * self.torque_limits, lam * FORCE_SCALE_N
         plant, context, ad = m.bind(q, v)
         phi, J, jdotv = m.mode(m.stance, ad).evaluate(context)
         dynamics = (m.inverse_dynamics(plant, context, ad, a) - m.B @ u - J.T @ lam) / FORCE_SCALE_N
@@ -255,7 +272,9 @@ class StepTranscription:
             # The first knot is the impact instant of the previous step: both feet on the
             # ground, so its swing-foot height and foot distance bounds still hold.
             lo, hi = self._knot_bounds(k)
-            binding = self.prog.AddConstraint(self.knot_function, lo, hi, x, description=f"knot{k}")
+            binding = self.prog.AddConstraint(
+                self._timed(self.knot_function), lo, hi, x, description=f"knot{k}"
+            )
             self.knot_bindings.append(binding)
 
     # --- midpoints -----------------------------------------------------------------------------
@@ -265,6 +284,8 @@ class StepTranscription:
         qc, vc, ac, u0, u1, lamc, gam, vhat = _split(
             x, (m.nq, m.nv, m.nv, m.nu, m.nu, NUM_LAMBDA, NUM_LAMBDA, m.nv)
         )
+        ac, lamc = ac * ACCELERATION_SCALE, lamc * FORCE_SCALE_N
+        u0, u1 = u0 * self.torque_limits, u1 * self.torque_limits
         plant, context, ad = m.bind(qc, vc)
         _, J, _ = m.mode(m.stance, ad).evaluate(context)
         generalized_force = m.B @ ((u0 + u1) / 2) + J.T @ lamc
@@ -276,13 +297,14 @@ class StepTranscription:
         self.midpoint_bindings = []
         for j in range(self.N - 1):
             k0, k1 = j, j + 1
-            q0, q1, v0, v1, a0, a1 = V.q[k0], V.q[k1], V.v[k0], V.v[k1], V.a[k0], V.a[k1]
+            q0, q1, v0, v1 = V.q[k0], V.q[k1], V.v[k0], V.v[k1]
+            a0, a1, ac = (ACCELERATION_SCALE * x for x in (V.a[k0], V.a[k1], V.ac[j]))
             # Hermite-Simpson midpoint state: linear parts as linear constraints.
             prog.AddLinearEqualityConstraint(
                 V.vc[j] - ((v0 + v1) / 2 + h / 8 * (a0 - a1)), np.zeros(m.nv)
             )
             prog.AddLinearEqualityConstraint(
-                V.ac[j] - (-3 / (2 * h) * (v0 - v1) - (a0 + a1) / 4), np.zeros(m.nv)
+                ac - (-3 / (2 * h) * (v0 - v1) - (a0 + a1) / 4), np.zeros(m.nv)
             )
             prog.AddLinearEqualityConstraint(
                 V.qc[j][4:] - ((q0[4:] + q1[4:]) / 2 + h / 8 * (v0[3:] - v1[3:])),
@@ -310,7 +332,11 @@ class StepTranscription:
                                 V.gam[j], V.vhat[j]])  # fmt: skip
             n = 2 * m.nv
             binding = prog.AddConstraint(
-                self.midpoint_function, np.zeros(n), np.zeros(n), x, description=f"mid{j}"
+                self._timed(self.midpoint_function),
+                np.zeros(n),
+                np.zeros(n),
+                x,
+                description=f"mid{j}",
             )
             self.midpoint_bindings.append(binding)
 
@@ -323,6 +349,7 @@ class StepTranscription:
         """
         m = self.model
         q, v, v_post, impulse = _split(x, (m.nq, m.nv, m.nv, NUM_LAMBDA))
+        impulse = impulse * IMPULSE_SCALE_NS
         plant, context, ad = m.bind(q, v)
         mode = m.mode(m.swing, ad)
         phi, J, _ = mode.evaluate(context)
@@ -351,7 +378,7 @@ class StepTranscription:
             [np.zeros(m.nv + NUM_LAMBDA), np.negative(free), [0, 0, vz_hi, 0, 0, vz_hi]]
         )
         x = np.concatenate([V.q[-1], V.v[-1], V.v_post, V.impulse])
-        self.impact_binding = prog.AddConstraint(self.impact_function, lo, hi, x,
+        self.impact_binding = prog.AddConstraint(self._timed(self.impact_function), lo, hi, x,
                                                  description="impact")  # fmt: skip
         coords = m.coords
         # q0 = mirror(qN) shifted back by one step: x advances by speed * step time.
@@ -374,11 +401,11 @@ class StepTranscription:
     def _add_task_constraints(self) -> None:
         V, p, prog = self.vars, self.problem, self.prog
         self.clearance_binding = prog.AddConstraint(
-            self.clearance_function, [p.swing_clearance_m] * 2, [np.inf] * 2, self._mid_step_q(),
-            description="clearance",
+            self._timed(self.clearance_function), [p.swing_clearance_m] * 2, [np.inf] * 2,
+            self._mid_step_q(), description="clearance",
         )  # fmt: skip
         mu = p.friction_coefficient
-        forces = [*(V.lam / FORCE_SCALE_N), *(V.lamc / FORCE_SCALE_N), V.impulse / IMPULSE_SCALE_NS]
+        forces = [*V.lam, *V.lamc, V.impulse]  # dimensionless: the cones are scale-free
         for f in forces:
             # front point: full cone; rear point: y only (its x is not a constraint direction)
             prog.AddConstraint(f[0] * f[0] + f[1] * f[1] - mu * mu * f[2] * f[2] <= 0)
@@ -386,10 +413,11 @@ class StepTranscription:
             prog.AddLinearConstraint(f[4] >= 0)
             prog.AddLinearConstraint(f[3] <= mu * f[4])
             prog.AddLinearConstraint(-f[3] <= mu * f[4])
-        # average torso yaw 0 (trapezoid over the knots)
-        weights = np.full(self.N, 1.0)
-        weights[[0, -1]] = 0.5
-        yaw = sum(w * _rpy_expr(q[:4])[2] for w, q in zip(weights, V.q, strict=True))
+        # average torso yaw 0 (Simpson over knots and midpoints, as the cost is integrated)
+        yaw = sum(
+            _rpy_expr(V.q[j][:4])[2] + 4 * _rpy_expr(V.qc[j][:4])[2] + _rpy_expr(V.q[j + 1][:4])[2]
+            for j in range(self.N - 1)
+        )
         prog.AddConstraint(yaw, 0.0, 0.0)
 
     # --- cost ----------------------------------------------------------------------------------
@@ -404,7 +432,7 @@ class StepTranscription:
         torque = 0
         posture = 0
         for j in range(self.N - 1):
-            u0, u1 = V.u[j], V.u[j + 1]
+            u0, u1 = V.u[j] * self.torque_limits, V.u[j + 1] * self.torque_limits
             uc = (u0 + u1) / 2
             torque += h / 6 * (u0.dot(u0) + 4 * uc.dot(uc) + u1.dot(u1))
             posture += h / 6 * (

@@ -1,0 +1,115 @@
+"""``python -m optimize.solve``: optimize one Cassie walking step and write it with a replay.
+
+Exit codes: 0 solved, 2 bad input, 3 the solver failed (the gait is still written, with
+status ``failed`` and the solver's reason).
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+from tqdm import tqdm
+
+from cassie_model.cli import OneLineParser, fail, print_json
+from optimize.config import MIN_KNOTS, SOLVERS, ConfigError, GaitProblem, load_problem
+from optimize.gait import Gait
+from optimize.replay import write_replay
+from optimize.solver import solve_gait
+
+EXIT_SOLVER_FAILED = 3
+
+
+def _parser() -> OneLineParser:
+    parser = OneLineParser(prog="optimize.solve", description=__doc__.splitlines()[0])
+    parser.add_argument("--speed", type=float, required=True, help="target speed (m/s), -2..2")
+    parser.add_argument("--solver", default=None, help=f"one of {', '.join(SOLVERS)}")
+    parser.add_argument("--knots", type=int, default=None, help=f"knots (>= {MIN_KNOTS})")
+    parser.add_argument("--config", type=Path, default=None, help="GaitProblem YAML file")
+    parser.add_argument("--warm-start", type=Path, default=None, help="gait file to start from")
+    parser.add_argument("--out", type=Path, required=True, help="output folder")
+    parser.add_argument("--steps", type=int, default=4, help="mirrored steps in the replay")
+    parser.add_argument("--no-replay", action="store_true", help="skip the HTML replay")
+    parser.add_argument("--json", action="store_true", help="print JSON")
+    return parser
+
+
+def _problem(args) -> GaitProblem:
+    try:
+        problem = load_problem(path=args.config) if args.config else GaitProblem()
+    except (OSError, RuntimeError, ValueError) as e:
+        fail(f"cannot read config {args.config}: {e}")
+    problem.speed_mps = args.speed
+    if args.knots is not None:
+        problem.num_knots = args.knots
+    if args.solver is not None:
+        problem.solver.name = args.solver
+    try:
+        return problem.validate()
+    except ConfigError as e:
+        fail(str(e))
+
+
+def summary(gait: Gait, files: dict) -> dict:
+    """The JSON result of one solve."""
+    return {
+        "speed_mps": gait.speed_mps,
+        "status": gait.status,
+        "solver": gait.solver,
+        "solver_status": gait.solver_status,
+        "cost": gait.cost,
+        "iterations": gait.iterations,
+        "solve_time_s": gait.solve_time_s,
+        "dynamics_time_s": gait.dynamics_time_s,
+        "max_violation": gait.validation["max_violation"],
+        "worst_violation": gait.validation["worst_violation"],
+        "forward_sim_deviation_m": gait.validation["forward_sim_deviation_m"],
+        "periodicity_residual": gait.validation["periodicity_residual"],
+        "problem_key": gait.problem.key(),
+        "files": files,
+    }
+
+
+def main(argv: list[str] | None = None) -> None:
+    args = _parser().parse_args(argv)
+    problem = _problem(args)
+    warm = None
+    if args.warm_start is not None:
+        try:
+            warm = Gait.load(args.warm_start)
+        except (OSError, ValueError, KeyError) as e:
+            fail(f"cannot read warm start {args.warm_start}: {e}")
+    try:
+        args.out.mkdir(parents=True, exist_ok=True)
+    except OSError as e:
+        fail(f"cannot write to {args.out}: {e.strerror}")
+    stages = ["solve and validate", "write"] + ([] if args.no_replay else ["replay"])
+    with tqdm(total=len(stages), desc=f"gait {problem.speed_mps:+.2f} m/s", disable=None,
+              leave=False) as bar:  # fmt: skip
+        bar.set_postfix_str(stages[0])
+        gait = solve_gait(problem, warm_start=warm)
+        bar.update(1)
+        stem = args.out / f"gait_{problem.speed_mps:+.2f}".replace("+", "p").replace("-", "m")
+        meta, npz = gait.save(stem)
+        files = {"gait": str(meta), "arrays": str(npz)}
+        bar.update(1)
+        if not args.no_replay:
+            files["replay"] = str(write_replay(gait, stem.with_suffix(".html"), steps=args.steps))
+            bar.update(1)
+    result = summary(gait, files)
+    if args.json:
+        print_json(result)
+    else:
+        print(
+            f"{gait.status}: {gait.speed_mps:+.2f} m/s, cost {gait.cost['total']:.1f}, "
+            f"{gait.iterations} iterations, {gait.solve_time_s:.1f} s, worst violation "
+            f"{result['worst_violation']:.2e}, forward sim "
+            f"{result['forward_sim_deviation_m']:.2e} m"
+        )
+    if gait.status != "solved":
+        print(f"error: solver failed: {gait.solver_status}", file=sys.stderr)
+        raise SystemExit(EXIT_SOLVER_FAILED)
+
+
+if __name__ == "__main__":
+    main()

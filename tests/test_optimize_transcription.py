@@ -1,0 +1,162 @@
+"""Gait-optimization transcription: derivatives, impact map, mirror symmetry, records."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from pydrake.autodiffutils import ExtractGradient, InitializeAutoDiff
+
+from optimize.config import ConfigError, GaitProblem
+from optimize.dircon import StepTranscription
+from optimize.gait import Gait
+from optimize.initial_guess import standing_guess
+from optimize.validate import impact_map, two_step_lateral_velocity_mps
+
+KNOTS = 6
+
+
+@pytest.fixture(scope="module")
+def transcription():
+    return StepTranscription(GaitProblem(speed_mps=0.3, num_knots=KNOTS))
+
+
+@pytest.fixture(scope="module")
+def guess(transcription):
+    return standing_guess(transcription)
+
+
+def _values(tr, x, variables):
+    return np.vectorize(lambda v: x[tr.prog.FindDecisionVariableIndex(v)])(variables)
+
+
+def _central_differences(function, x, step=1e-6):
+    columns = []
+    for i in range(len(x)):
+        e = np.zeros(len(x))
+        e[i] = step
+        columns.append((function(x + e) - function(x - e)) / (2 * step))
+    return np.column_stack(columns)
+
+
+@pytest.mark.parametrize("which", ["knot", "midpoint", "impact", "clearance"])
+def test_constraint_gradients_match_finite_differences(transcription, guess, which):
+    tr = transcription
+    binding, function = {
+        "knot": (tr.knot_bindings[2], tr.knot_function),
+        "midpoint": (tr.midpoint_bindings[2], tr.midpoint_function),
+        "impact": (tr.impact_binding, tr.impact_function),
+        "clearance": (tr.clearance_binding, tr.clearance_function),
+    }[which]
+    x = tr.prog.GetBindingVariableValues(binding, guess)
+    x = x + np.random.default_rng(0).normal(scale=1e-3, size=len(x))
+    x[:4] /= np.linalg.norm(x[:4])
+    gradient = ExtractGradient(function(InitializeAutoDiff(x).ravel()))
+    numeric = _central_differences(function, x)
+    scale = max(1.0, np.abs(numeric).max())
+    np.testing.assert_allclose(gradient, numeric, atol=2e-6 * scale)
+
+
+def test_impact_map_enforces_the_new_contact_and_loses_energy(transcription, guess):
+    tr = transcription
+    model = tr.model
+    values = _values(tr, guess, tr.vars.q[-1])
+    v_minus = np.random.default_rng(1).normal(size=model.nv)
+    v_plus, impulse = impact_map(model, values, v_minus, model.swing)
+    plant, context, _ = model.bind(values, v_plus)
+    _, J, _ = model.mode(model.swing, False).evaluate(context)
+    np.testing.assert_allclose(J @ v_plus, 0.0, atol=1e-10)
+    M = plant.CalcMassMatrix(context)
+    assert v_plus @ M @ v_plus <= v_minus @ M @ v_minus + 1e-12
+    np.testing.assert_allclose(M @ (v_plus - v_minus), J.T @ impulse, atol=1e-9)
+
+
+def test_mirrored_left_stance_step_has_the_same_cost_and_residuals(transcription, guess):
+    right = transcription
+    left = StepTranscription(GaitProblem(speed_mps=0.3, num_knots=KNOTS, stance="left"))
+    coords = right.model.coords
+    mirrored = np.zeros(left.prog.num_vars())
+    mirror_by_name = {"q": coords.mirror_q, "qc": coords.mirror_q, "v": coords.mirror_v,
+                      "vc": coords.mirror_v, "vhat": coords.mirror_v, "a": coords.mirror_v,
+                      "ac": coords.mirror_v, "v_post": coords.mirror_v}  # fmt: skip
+    actuator_perm = [coords.actuator_names.index(n.replace("left", "@").replace("right", "left")
+                     .replace("@", "right")) for n in coords.actuator_names]  # fmt: skip
+    actuator_sign = np.array([-1.0 if n.startswith(("hip_roll", "hip_yaw")) else 1.0
+                              for n in coords.actuator_names])  # fmt: skip
+    force_sign = np.array([1, -1, 1, -1, 1, 1, 1])  # y components flip; rods swap
+    for name, variables in vars(right.vars).items():
+        values = (
+            right.prog.GetSolution(variables, guess)
+            if False
+            else np.vectorize(lambda v: guess[right.prog.FindDecisionVariableIndex(v)])(variables)
+        )
+        if name in mirror_by_name:
+            values = np.apply_along_axis(mirror_by_name[name], -1, values)
+        elif name == "u":
+            values = values[..., actuator_perm] * actuator_sign
+        elif name in ("lam", "lamc", "gam", "impulse", "p_stance"):
+            sign = force_sign[: values.shape[-1]]
+            values = values * sign
+            if values.shape[-1] == 7:
+                values = values[..., [0, 1, 2, 3, 4, 6, 5]]
+        left.prog.SetDecisionVariableValueInVector(getattr(left.vars, name), values, mirrored)
+    for a, b in ((right.torque_cost, left.torque_cost), (right.posture_cost, left.posture_cost)):
+        assert left.prog.EvalBinding(b, mirrored)[0] == pytest.approx(
+            right.prog.EvalBinding(a, guess)[0], rel=1e-9
+        )
+    # Residuals mirror too, up to the model's own asymmetry (Agility's pelvis CoM is 0.35 mm
+    # off the mid-plane): 2e-3 in the scaled dynamics rows is 0.2 N.
+    nv = right.model.nv
+    for a, b in zip(right.knot_bindings, left.knot_bindings, strict=True):
+        ra, rb = right.prog.EvalBinding(a, guess), left.prog.EvalBinding(b, mirrored)
+        np.testing.assert_allclose(rb[:nv], coords.mirror_v(ra[:nv]), atol=2e-3)
+        np.testing.assert_allclose(np.sort(np.abs(rb[nv:])), np.sort(np.abs(ra[nv:])), atol=2e-3)
+
+
+def test_two_step_cycle_has_zero_average_lateral_velocity(transcription, guess):
+    tr = transcription
+    q = _values(tr, guess, tr.vars.q)
+    q[:, tr.model.coords.q_index("pelvis_y")] += np.linspace(0.0, 0.05, len(q))  # a drift
+    gait = _gait_with(q, tr)
+    assert two_step_lateral_velocity_mps(gait, tr.model) == pytest.approx(0.0, abs=1e-15)
+
+
+def _gait_with(q, tr):
+    n, nv = len(q), tr.model.nv
+    zeros = np.zeros
+    return Gait(problem=tr.problem, status="failed", solver="ipopt", solver_status="test",
+                iterations=0, solve_time_s=0.0, dynamics_time_s=0.0,
+                cost={"total": 1.0, "torque": 1.0, "posture": 0.0}, times_s=np.arange(n) * tr.h,
+                q=q, v=zeros((n, nv)), a=zeros((n, nv)), u=zeros((n, 10)), lam=zeros((n, 7)),
+                qc=q[:-1], vc=zeros((n - 1, nv)), ac=zeros((n - 1, nv)), lamc=zeros((n - 1, 7)),
+                gam=zeros((n - 1, 7)), v_post=zeros(nv), impulse=zeros(7),
+                validation={"max_violation": {"a": 1e-3}})  # fmt: skip
+
+
+def test_gait_files_load_back_identically(transcription, guess, tmp_path):
+    tr = transcription
+    gait = _gait_with(_values(tr, guess, tr.vars.q), tr)
+    gait.save(tmp_path / "g")
+    again = Gait.load(tmp_path / "g")
+    assert again.problem == gait.problem and again.cost == gait.cost
+    assert again.validation == gait.validation
+    np.testing.assert_array_equal(again.q, gait.q)
+    with pytest.raises(ValueError):
+        (tmp_path / "bad.yaml").write_text("- not a gait\n")
+        Gait.load(tmp_path / "bad")
+
+
+@pytest.mark.parametrize(
+    "change, message",
+    [({"speed_mps": 2.5}, "speed 2.5 m/s"), ({"num_knots": 4}, "4 knots"),
+     ({"stance": "middle"}, "stance")],
+)  # fmt: skip
+def test_bad_problems_are_refused(change, message):
+    with pytest.raises(ConfigError, match=message):
+        GaitProblem(**change).validate()
+
+
+def test_problem_key_changes_with_every_setting():
+    base = GaitProblem()
+    assert GaitProblem().key() == base.key()
+    assert GaitProblem(num_knots=17).key() != base.key()
+    assert GaitProblem(friction_coefficient=0.5).key() != base.key()
