@@ -1,0 +1,80 @@
+"""Benchmark: cold and warm gait solves over speeds.
+
+Run from the repository root::
+
+    python -m bench.solve_gait [--speeds -1,-0.5,0,0.5,1] [--solver ipopt] [--knots 16]
+                               [--out out/bench]
+
+For every speed: a cold solve (standing-pose guess), then a warm solve started from the cold
+solution of the neighbouring speed. Prints wall time, iterations, time in the Python
+evaluators (dynamics and kinematics), worst dense-grid violation and forward-simulation
+deviation, as a Markdown table for ``docs/benchmarks.md``, and writes
+``DIR/solve_gait.json``.
+"""
+
+from __future__ import annotations
+
+import json
+import platform
+from pathlib import Path
+
+from tqdm import tqdm
+
+from cassie_model.cli import OneLineParser, atomic_write_text
+from optimize.config import GaitProblem, SolverConfig
+from optimize.solver import solve_gait
+
+
+def _row(kind: str, gait) -> dict:
+    return {
+        "kind": kind,
+        "speed_mps": gait.speed_mps,
+        "status": gait.status,
+        "solve_time_s": gait.solve_time_s,
+        "iterations": gait.iterations,
+        "dynamics_time_s": gait.dynamics_time_s,
+        "cost": gait.cost["total"],
+        "worst_violation": gait.validation["worst_violation"],
+        "forward_sim_deviation_m": gait.validation["forward_sim_deviation_m"],
+    }
+
+
+def main(argv: list[str] | None = None) -> None:
+    parser = OneLineParser(prog="python -m bench.solve_gait", description=__doc__.splitlines()[0])
+    parser.add_argument("--speeds", default="-1,-0.5,0,0.5,1", help="comma list (m/s)")
+    parser.add_argument("--solver", default="ipopt", help="ipopt or snopt")
+    parser.add_argument("--knots", type=int, default=16)
+    parser.add_argument("--out", type=Path, default=Path("out/bench"))
+    args = parser.parse_args(argv)
+    try:
+        speeds = [float(s) for s in args.speeds.split(",")]
+    except ValueError:
+        parser.error(f"--speeds must be a comma list of numbers, got {args.speeds!r}")
+
+    def problem(speed: float) -> GaitProblem:
+        return GaitProblem(speed_mps=speed, num_knots=args.knots,
+                           solver=SolverConfig(name=args.solver)).validate()  # fmt: skip
+
+    rows, cold = [], {}
+    for speed in tqdm(speeds, desc="cold solves", disable=None):
+        cold[speed] = solve_gait(problem(speed))
+        rows.append(_row("cold", cold[speed]))
+    for i, speed in enumerate(tqdm(speeds, desc="warm solves", disable=None)):
+        neighbour = speeds[i - 1] if i > 0 else speeds[min(1, len(speeds) - 1)]
+        rows.append(_row("warm", solve_gait(problem(speed), warm_start=cold[neighbour])))
+    report = {"machine": {"cpu": platform.processor() or platform.machine(),
+                          "python": platform.python_version()},
+              "solver": args.solver, "knots": args.knots, "rows": rows}  # fmt: skip
+    args.out.mkdir(parents=True, exist_ok=True)
+    atomic_write_text(args.out / "solve_gait.json", json.dumps(report, indent=2))
+    print("| kind | speed (m/s) | status | wall (s) | iterations | evaluators (s) | cost | "
+          "worst violation | forward sim (m) |")  # fmt: skip
+    print("|---|---|---|---|---|---|---|---|---|")
+    for r in rows:
+        print(f"| {r['kind']} | {r['speed_mps']:+.2f} | {r['status']} | {r['solve_time_s']:.1f} | "
+              f"{r['iterations']} | {r['dynamics_time_s']:.1f} | {r['cost']:.0f} | "
+              f"{r['worst_violation']:.1e} | {r['forward_sim_deviation_m']:.1e} |")  # fmt: skip
+
+
+if __name__ == "__main__":
+    main()
