@@ -279,7 +279,8 @@ class StepTranscription:
 
     # --- midpoints -----------------------------------------------------------------------------
     def midpoint_function(self, x):
-        """Dynamics at a midpoint and DIRCON's corrected velocity ``vhat = vc + J^T gam``."""
+        """At a midpoint: dynamics, DIRCON's ``vhat = vc + J^T gam``, the swing toe points'
+        height and the foot distance (so the interpolated foot stays above the ground)."""
         m = self.model
         qc, vc, ac, u0, u1, lamc, gam, vhat = _split(
             x, (m.nq, m.nv, m.nv, m.nu, m.nu, NUM_LAMBDA, NUM_LAMBDA, m.nv)
@@ -287,10 +288,16 @@ class StepTranscription:
         ac, lamc = ac * ACCELERATION_SCALE, lamc * FORCE_SCALE_N
         u0, u1 = u0 * self.torque_limits, u1 * self.torque_limits
         plant, context, ad = m.bind(qc, vc)
-        _, J, _ = m.mode(m.stance, ad).evaluate(context)
+        mode = m.mode(m.stance, ad)
+        _, J, _ = mode.evaluate(context)
         generalized_force = m.B @ ((u0 + u1) / 2) + J.T @ lamc
         dynamics = (m.inverse_dynamics(plant, context, ad, ac) - generalized_force) / FORCE_SCALE_N
-        return np.concatenate([dynamics, vc + J.T @ gam - vhat])
+        swing_points = mode.kin.contact_points_W(context, m.swing)
+        gap = swing_points.sum(axis=1) - mode.kin.contact_points_W(context, m.stance).sum(axis=1)
+        gap = gap[:2] / 2
+        return np.concatenate(
+            [dynamics, vc + J.T @ gam - vhat, swing_points[2], [np.sqrt(gap.dot(gap))]]
+        )
 
     def _add_midpoint_constraints(self) -> None:
         V, h, prog, m = self.vars, self.h, self.prog, self.model
@@ -331,12 +338,10 @@ class StepTranscription:
             x = np.concatenate([V.qc[j], V.vc[j], V.ac[j], V.u[k0], V.u[k1], V.lamc[j],
                                 V.gam[j], V.vhat[j]])  # fmt: skip
             n = 2 * m.nv
+            lo = np.concatenate([np.zeros(n), [0.0, 0.0, self.problem.min_foot_distance_m]])
+            hi = np.concatenate([np.zeros(n), [np.inf, np.inf, np.inf]])
             binding = prog.AddConstraint(
-                self._timed(self.midpoint_function),
-                np.zeros(n),
-                np.zeros(n),
-                x,
-                description=f"mid{j}",
+                self._timed(self.midpoint_function), lo, hi, x, description=f"mid{j}"
             )
             self.midpoint_bindings.append(binding)
 

@@ -33,6 +33,11 @@ def _solver_and_options(problem: GaitProblem, log: Path):
             "constr_viol_tol": settings.tolerance,
             "max_iter": settings.max_iterations,
             "mu_strategy": "adaptive",
+            # L-BFGS stalls near the optimum ("error in step computation"): stop at points
+            # feasible to the tolerance and near-optimal instead.
+            "acceptable_tol": 100 * settings.tolerance,
+            "acceptable_constr_viol_tol": settings.tolerance,
+            "acceptable_iter": 5,
             "spral_scaling": "ruiz",  # SPRAL's default matching scaling is 4x slower here
             "print_level": settings.print_level,
             "output_file": str(log),
@@ -48,6 +53,9 @@ def _solver_and_options(problem: GaitProblem, log: Path):
             "Major iterations limit": settings.max_iterations,
             "Iterations limit": 100 * settings.max_iterations,
             "Superbasics limit": 5000,
+            # SNOPT's own workspace estimate runs short on this problem (exit 83/84)
+            "Total real workspace": 20_000_000,
+            "Total integer workspace": 5_000_000,
             "Print file": str(log),
         }.items():
             options.SetOption(sid, key, value)

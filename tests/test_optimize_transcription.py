@@ -160,3 +160,11 @@ def test_problem_key_changes_with_every_setting():
     assert GaitProblem().key() == base.key()
     assert GaitProblem(num_knots=17).key() != base.key()
     assert GaitProblem(friction_coefficient=0.5).key() != base.key()
+
+
+def test_every_evaluator_matches_its_bounds(transcription, guess):
+    tr = transcription
+    for binding in [*tr.knot_bindings, *tr.midpoint_bindings, tr.impact_binding,
+                    tr.clearance_binding]:  # fmt: skip
+        values = tr.prog.EvalBinding(binding, guess)
+        assert values.shape == binding.evaluator().lower_bound().shape
