@@ -1,0 +1,62 @@
+"""A coarse full-order gait solve, end to end through the command line, checked independently.
+
+8 knots at 0.3 m/s with IPOPT (about 30 s here). The validation that the command reports is
+computed after the solve by the dense grid, a SciPy forward simulation and an independent
+impact map (optimize.validate); the test reads those figures and re-checks the gait file.
+"""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from optimize.dircon import StepModel
+from optimize.gait import Gait
+from optimize.validate import periodicity_residual
+
+REFERENCE_COST = 2674.8  # N^2 m^2 s, this configuration on this machine (docs/benchmarks.md)
+COST_TOLERANCE = 0.02  # relative
+DENSE_TOLERANCE = 1e-3  # in each constraint's units; 8 knots interpolate coarsely
+
+
+@pytest.fixture(scope="module")
+def solved(tmp_path_factory):
+    out = tmp_path_factory.mktemp("gait")
+    result = subprocess.run(
+        [sys.executable, "-m", "optimize.solve", "--speed", "0.3", "--knots", "8",
+         "--no-replay", "--out", str(out), "--json"],
+        capture_output=True, text=True, timeout=600,
+    )  # fmt: skip
+    assert result.returncode == 0, result.stderr
+    return json.loads(result.stdout)
+
+
+def test_coarse_solve_converges_and_passes_the_dense_check(solved):
+    assert solved["status"] == "solved"
+    assert solved["speed_mps"] == 0.3
+    assert solved["iterations"] > 0
+    assert max(solved["max_violation"].values()) <= DENSE_TOLERANCE, solved["max_violation"]
+    assert solved["forward_sim_deviation_m"] <= 0.01
+    assert solved["periodicity_residual"] <= 1e-6
+
+
+def test_coarse_solve_cost_matches_the_reference(solved):
+    assert solved["cost"]["total"] == pytest.approx(REFERENCE_COST, rel=COST_TOLERANCE)
+    assert solved["cost"]["total"] == pytest.approx(
+        solved["cost"]["torque"] + solved["cost"]["posture"], rel=1e-12
+    )
+
+
+def test_gait_file_reloads_and_is_periodic(solved):
+    gait = Gait.load(solved["files"]["gait"])
+    assert gait.status == "solved" and gait.problem.num_knots == 8
+    model = StepModel(gait.problem.stance)
+    assert periodicity_residual(gait, model) <= 1e-6
+    x = model.coords.q_index("pelvis_x")
+    assert (gait.q[-1, x] - gait.q[0, x]) / gait.problem.step_time_s == pytest.approx(0.3)
+    toe = model.coords.actuator_names.index("toe_right")
+    np.testing.assert_array_equal(gait.u[:, toe], 0.0)  # the stance toe is passive
