@@ -50,6 +50,16 @@ def _problem(args) -> GaitProblem:
         fail(str(e))
 
 
+def gait_file_stem(speed_mps: float) -> str:
+    """File stem of a gait by speed, e.g. ``gait_p0_50`` for +0.5 m/s, ``gait_m1_00`` for -1.
+
+    >>> gait_file_stem(0.5), gait_file_stem(-1.0)
+    ('gait_p0_50', 'gait_m1_00')
+    """
+    text = f"{speed_mps:+.2f}".replace("+", "p").replace("-", "m").replace(".", "_")
+    return f"gait_{text}"
+
+
 def summary(gait: Gait, files: dict) -> dict:
     """The JSON result of one solve."""
     return {
@@ -89,7 +99,7 @@ def main(argv: list[str] | None = None) -> None:
         bar.set_postfix_str(stages[0])
         gait = solve_gait(problem, warm_start=warm)
         bar.update(1)
-        stem = args.out / f"gait_{problem.speed_mps:+.2f}".replace("+", "p").replace("-", "m")
+        stem = args.out / gait_file_stem(problem.speed_mps)
         meta, npz = gait.save(stem)
         files = {"gait": str(meta), "arrays": str(npz)}
         bar.update(1)
