@@ -137,12 +137,16 @@ class StepTranscription:
         self.evaluation_time_s = 0.0
         """Wall time spent in the Python evaluators (dynamics and kinematics), s."""
         self.vars = self._make_variables()
-        self._add_bounds()
-        self._add_knot_constraints()
-        self._add_midpoint_constraints()
-        self._add_impact_and_periodicity()
-        self._add_task_constraints()
-        self._add_cost()
+        # NumPy checks the FPU flags after object-array loops over symbolic expressions and
+        # reports flags that Drake's symbolic arithmetic leaves raised; nothing is computed
+        # numerically while building, so those reports are noise.
+        with np.errstate(invalid="ignore", divide="ignore"):
+            self._add_bounds()
+            self._add_knot_constraints()
+            self._add_midpoint_constraints()
+            self._add_impact_and_periodicity()
+            self._add_task_constraints()
+            self._add_cost()
 
     def _timed(self, function):
         def timed(x):
