@@ -64,6 +64,18 @@ class StaticTorques:
         return np.abs(self.u_Nm) / self.u_limit_Nm
 
 
+def add_rod_closure(ik: InverseKinematics, plant, side: str) -> None:
+    """Constrain one achilles rod of an ``InverseKinematics`` problem to its length."""
+    ik.AddPointToPointDistanceConstraint(
+        plant.GetFrameByName(f"thigh_{side}"),
+        ACHILLES_THIGH_ANCHOR_M[side],
+        plant.GetFrameByName(f"heel_spring_{side}"),
+        ACHILLES_HEEL_ANCHOR_M[side],
+        ACHILLES_ROD_LENGTH_M,
+        ACHILLES_ROD_LENGTH_M,
+    )
+
+
 def _nominal_q(plant, coords: CassieCoordinates, knee_rad: float) -> np.ndarray:
     q = plant.GetPositions(plant.CreateDefaultContext())
     q[coords.q_index("pelvis_z")] = 1.0
@@ -123,14 +135,7 @@ def solve_standing_pose(
         midpoint = np.mean(list(TOE_CONTACT_POINTS_M.values()), axis=0)
         free = np.inf
         ik.AddPositionConstraint(toe, midpoint, world, [0.0, -free, -free], [0.0, free, free])
-        ik.AddPointToPointDistanceConstraint(
-            plant.GetFrameByName(f"thigh_{side}"),
-            ACHILLES_THIGH_ANCHOR_M[side],
-            plant.GetFrameByName(f"heel_spring_{side}"),
-            ACHILLES_HEEL_ANCHOR_M[side],
-            ACHILLES_ROD_LENGTH_M,
-            ACHILLES_ROD_LENGTH_M,
-        )
+        add_rod_closure(ik, plant, side)
         if knee_rad is not None:
             prog.AddBoundingBoxConstraint(knee_rad, knee_rad, q[coords.q_index(f"knee_{side}")])
     if pelvis_height_m is not None:

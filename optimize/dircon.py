@@ -43,7 +43,7 @@ from cassie_model.coordinates import CassieCoordinates
 from cassie_model.cost import POSTURE_JOINTS
 from cassie_model.outputs import swing_side
 from optimize.config import GaitProblem
-from optimize.quaternion import roll_pitch_yaw_homogeneous
+from optimize.quaternion import quaternion_rate, roll_pitch_yaw_homogeneous
 
 NUM_LAMBDA = NUM_CONSTRAINTS  # 5 toe-point components + 2 rods
 FORCE_SCALE_N = 100.0
@@ -326,8 +326,8 @@ class StepTranscription:
                 np.zeros(m.nq - 4),
             )
             # Quaternion part: interpolate, normalize, and match the rate (symbolic, in C++).
-            rate0 = _quaternion_rate_expr(q0[:4], v0[:3])
-            rate1 = _quaternion_rate_expr(q1[:4], v1[:3])
+            rate0 = quaternion_rate(q0[:4], v0[:3])
+            rate1 = quaternion_rate(q1[:4], v1[:3])
             interp = (q0[:4] + q1[:4]) / 2 + h / 8 * (rate0 - rate1)
             norm = sym_sqrt(sum(e * e for e in interp))
             for e in V.qc[j][:4] - interp / norm:
@@ -335,7 +335,7 @@ class StepTranscription:
             defect = (
                 -3 / (2 * h) * (q0[:4] - q1[:4])
                 - (rate0 + rate1) / 4
-                - _quaternion_rate_expr(V.qc[j][:4], V.vhat[j][:3])
+                - quaternion_rate(V.qc[j][:4], V.vhat[j][:3])
             )
             for e in defect:
                 prog.AddConstraint(e, 0.0, 0.0)
@@ -450,15 +450,6 @@ class StepTranscription:
             )  # fmt: skip
         self.torque_cost = self.prog.AddQuadraticCost(COST_SCALE * torque)
         self.posture_cost = self.prog.AddCost(COST_SCALE * posture)
-
-
-def _quaternion_rate_expr(quat, omega):
-    w, x, y, z = quat
-    ox, oy, oz = omega
-    return 0.5 * np.array(
-        [-x * ox - y * oy - z * oz, w * ox + z * oy - y * oz, -z * ox + w * oy + x * oz,
-         y * ox - x * oy + w * oz]
-    )  # fmt: skip
 
 
 def _rpy_expr(quat):

@@ -15,13 +15,10 @@ from pydrake.solvers import Solve
 from cassie_model.builder import ModelError
 from cassie_model.contact import POINT_ROWS
 from cassie_model.parameters import (
-    ACHILLES_HEEL_ANCHOR_M,
-    ACHILLES_ROD_LENGTH_M,
-    ACHILLES_THIGH_ANCHOR_M,
     SIDES,
     TOE_CONTACT_POINTS_M,
 )
-from cassie_model.standing import solve_standing_pose
+from cassie_model.standing import add_rod_closure, solve_standing_pose
 from optimize.dircon import StepTranscription
 
 GUESS_CLEARANCE_MARGIN_M = 0.03
@@ -43,11 +40,7 @@ def _foot_ik(tr: StepTranscription, q_seed, stance_mid_xy, swing_mid_xyz, pelvis
         ik.AddPositionConstraint(toe, midpoint, world, [x, y, z], [x, y, z])
         for point in TOE_CONTACT_POINTS_M.values():  # sole level and along x
             ik.AddPositionConstraint(toe, point, world, [-np.inf, y, z], [np.inf, y, z])
-        ik.AddPointToPointDistanceConstraint(
-            plant.GetFrameByName(f"thigh_{side}"), ACHILLES_THIGH_ANCHOR_M[side],
-            plant.GetFrameByName(f"heel_spring_{side}"), ACHILLES_HEEL_ANCHOR_M[side],
-            ACHILLES_ROD_LENGTH_M, ACHILLES_ROD_LENGTH_M,
-        )  # fmt: skip
+        add_rod_closure(ik, plant, side)
     prog.AddQuadraticErrorCost(np.eye(len(q)) * 1e-2, q_seed, q)
     prog.SetInitialGuess(q, q_seed)
     result = Solve(prog)

@@ -38,13 +38,10 @@ from pydrake.solvers import SnoptSolver, SolverOptions
 from cassie_model.coordinates import CassieCoordinates
 from cassie_model.kinematics import CassieKinematics
 from cassie_model.parameters import (
-    ACHILLES_HEEL_ANCHOR_M,
-    ACHILLES_ROD_LENGTH_M,
-    ACHILLES_THIGH_ANCHOR_M,
     SIDES,
     TOE_CONTACT_POINTS_M,
 )
-from cassie_model.standing import solve_standing_pose
+from cassie_model.standing import add_rod_closure, solve_standing_pose
 from planning.lip.footsteps import Side
 from planning.lip.plan import LipPlan, LipSample
 from planning.lip.swing import wrap_angle_rad
@@ -239,14 +236,7 @@ class FullModelIk:
                 toe, SOLE_MIDPOINT_TOE_M, world, X_WA, np.zeros(3), np.zeros(3)
             )
             ik.AddPositionConstraint(toe, front, world, X_WA, [0.0, 0.0, 0.0], [np.inf, 0.0, 0.0])
-            ik.AddPointToPointDistanceConstraint(
-                plant.GetFrameByName(f"thigh_{side}"),
-                ACHILLES_THIGH_ANCHOR_M[side],
-                plant.GetFrameByName(f"heel_spring_{side}"),
-                ACHILLES_HEEL_ANCHOR_M[side],
-                ACHILLES_ROD_LENGTH_M,
-                ACHILLES_ROD_LENGTH_M,
-            )
+            add_rod_closure(ik, plant, side)
         weight = self.config.regularization_weight
         prog.AddQuadraticErrorCost(weight * np.eye(len(q)), q_guess, q)
         prog.SetInitialGuess(q, q_guess)
