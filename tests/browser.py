@@ -27,20 +27,33 @@ def require_chromium() -> str:
     return CHROMIUM
 
 
-def screenshot(html: Path, *, width: int = 800, height: int = 600) -> np.ndarray:
-    """RGB screenshot (height x width x 3, uint8) of a local HTML file after 5 s of page time."""
+def screenshot(html: Path, *, width: int = 800, height: int = 600, attempts: int = 2) -> np.ndarray:
+    """RGB screenshot (height x width x 3, uint8) of a local HTML file.
+
+    Chromium's ``--timeout`` (real time) is used, not ``--virtual-time-budget``: with an
+    animated meshcat replay the virtual-time run hung about one time in six here, the real-time
+    one never did. A hung browser is killed after 60 s and tried again once.
+    """
     binary = require_chromium()
-    with tempfile.TemporaryDirectory() as profile:
-        png = Path(profile) / "shot.png"
-        subprocess.run(
-            [binary, "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
-             "--no-first-run", "--disable-background-networking", "--disable-component-update",
-             "--disable-sync", f"--user-data-dir={profile}", "--use-gl=swiftshader",
-             "--enable-unsafe-swiftshader", f"--window-size={width},{height}",
-             "--virtual-time-budget=5000", f"--screenshot={png}", Path(html).resolve().as_uri()],
-            check=True, capture_output=True, timeout=120,
-        )  # fmt: skip
-        return np.asarray(Image.open(png).convert("RGB"))
+    for attempt in range(attempts):
+        with tempfile.TemporaryDirectory() as profile:
+            png = Path(profile) / "shot.png"
+            try:
+                subprocess.run(
+                    [binary, "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
+                     "--no-first-run", "--disable-background-networking",
+                     "--disable-component-update", "--disable-sync", f"--user-data-dir={profile}",
+                     "--use-gl=swiftshader", "--enable-unsafe-swiftshader",
+                     f"--window-size={width},{height}", "--timeout=6000", f"--screenshot={png}",
+                     Path(html).resolve().as_uri()],
+                    check=True, capture_output=True, timeout=60,
+                )  # fmt: skip
+            except subprocess.TimeoutExpired:
+                if attempt + 1 == attempts:
+                    raise
+                continue
+            return np.asarray(Image.open(png).convert("RGB"))
+    raise AssertionError("unreachable")
 
 
 def cassie_pixel_fraction(image: np.ndarray) -> float:
