@@ -26,17 +26,7 @@ from optimize.solver import solve_gait
 
 
 def _row(kind: str, gait) -> dict:
-    return {
-        "kind": kind,
-        "speed_mps": gait.speed_mps,
-        "status": gait.status,
-        "solve_time_s": gait.solve_time_s,
-        "iterations": gait.iterations,
-        "dynamics_time_s": gait.dynamics_time_s,
-        "cost": gait.cost["total"],
-        "worst_violation": gait.validation["worst_violation"],
-        "forward_sim_deviation_m": gait.validation["forward_sim_deviation_m"],
-    }
+    return {"kind": kind, **gait.summary()}
 
 
 def main(argv: list[str] | None = None) -> None:
@@ -72,7 +62,7 @@ def main(argv: list[str] | None = None) -> None:
     print("|---|---|---|---|---|---|---|---|---|")
     for r in rows:
         print(f"| {r['kind']} | {r['speed_mps']:+.2f} | {r['status']} | {r['solve_time_s']:.1f} | "
-              f"{r['iterations']} | {r['dynamics_time_s']:.1f} | {r['cost']:.0f} | "
+              f"{r['iterations']} | {r['dynamics_time_s']:.1f} | {r['cost']['total']:.0f} | "
               f"{r['worst_violation']:.1e} | {r['forward_sim_deviation_m']:.1e} |")  # fmt: skip
 
 

@@ -57,6 +57,24 @@ class Gait:
     def speed_mps(self) -> float:
         return self.problem.speed_mps
 
+    def summary(self) -> dict:
+        """Key figures of the solve and its validation (the CLIs' JSON)."""
+        return {
+            "speed_mps": self.speed_mps,
+            "status": self.status,
+            "solver": self.solver,
+            "solver_status": self.solver_status,
+            "cost": self.cost,
+            "iterations": self.iterations,
+            "solve_time_s": self.solve_time_s,
+            "dynamics_time_s": self.dynamics_time_s,
+            "max_violation": self.validation["max_violation"],
+            "worst_violation": self.validation["worst_violation"],
+            "forward_sim_deviation_m": self.validation["forward_sim_deviation_m"],
+            "periodicity_residual": self.validation["periodicity_residual"],
+            "problem_key": self.problem.key(),
+        }
+
     def metadata(self) -> dict:
         """Everything but the arrays, as plain YAML-able data."""
         data = {f.name: getattr(self, f.name) for f in dataclasses.fields(self)

@@ -60,26 +60,6 @@ def gait_file_stem(speed_mps: float) -> str:
     return f"gait_{text}"
 
 
-def summary(gait: Gait, files: dict) -> dict:
-    """The JSON result of one solve."""
-    return {
-        "speed_mps": gait.speed_mps,
-        "status": gait.status,
-        "solver": gait.solver,
-        "solver_status": gait.solver_status,
-        "cost": gait.cost,
-        "iterations": gait.iterations,
-        "solve_time_s": gait.solve_time_s,
-        "dynamics_time_s": gait.dynamics_time_s,
-        "max_violation": gait.validation["max_violation"],
-        "worst_violation": gait.validation["worst_violation"],
-        "forward_sim_deviation_m": gait.validation["forward_sim_deviation_m"],
-        "periodicity_residual": gait.validation["periodicity_residual"],
-        "problem_key": gait.problem.key(),
-        "files": files,
-    }
-
-
 def main(argv: list[str] | None = None) -> None:
     args = _parser().parse_args(argv)
     problem = _problem(args)
@@ -106,7 +86,7 @@ def main(argv: list[str] | None = None) -> None:
         if not args.no_replay:
             files["replay"] = str(write_replay(gait, stem.with_suffix(".html"), steps=args.steps))
             bar.update(1)
-    result = summary(gait, files)
+    result = {**gait.summary(), "files": files}
     if args.json:
         print_json(result)
     else:
