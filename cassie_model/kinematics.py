@@ -121,7 +121,7 @@ class CassieKinematics:
             "foot_pitch": self.foot_pitch_rad(context, side),
         }
 
-    # --- Jacobians (float plants) -------------------------------------------------------------
+    # --- Jacobians ------------------------------------------------------------------------------
     def _point_jacobian_v(self, context, frame, points: np.ndarray) -> np.ndarray:
         return self.plant.CalcJacobianTranslationalVelocity(
             context, JacobianWrtVariable.kV, frame, points, self.world, self.world
@@ -147,7 +147,9 @@ class CassieKinematics:
         return np.array(rows)
 
     def contact_jacobian_v(self, context, side: str) -> np.ndarray:
-        """World velocity Jacobian (6 x nv) of the front then rear toe point of one foot."""
+        """World velocity Jacobian (6 x nv) of the front then rear toe point of one foot.
+
+        Works on float and AutoDiffXd plants."""
         return self._point_jacobian_v(context, self.toe[side], self.contact_points_toe)
 
     def close_rod(self, context, side: str) -> float:

@@ -364,10 +364,7 @@ class StepTranscription:
         phi, J, _ = mode.evaluate(context)
         M = plant.CalcMassMatrix(context)
         points = mode.kin.contact_points_W(context, m.swing)
-        J_points = plant.CalcJacobianTranslationalVelocity(
-            context, mode._kv, mode.kin.toe[m.swing], mode.kin.contact_points_toe,
-            mode.kin.world, mode.kin.world,
-        )  # fmt: skip
+        J_points = mode.kin.contact_jacobian_v(context, m.swing)
         return np.concatenate(
             [
                 (M @ (v_post - v) - J.T @ impulse) / IMPULSE_SCALE_NS,

@@ -73,7 +73,7 @@ def dense_violations(gait: Gait, model: StepModel, num_samples: int = DEFAULT_SA
     traj = DenseTrajectory(gait, model)
     T = p.step_time_s
     context = plant.CreateDefaultContext()
-    stance_mode, swing_mode = ContactMode(plant, model.stance), ContactMode(plant, model.swing)
+    stance_mode = ContactMode(plant, model.stance)
     kin = stance_mode.kin
     q_lo, q_hi = plant.GetPositionLowerLimits()[7:], plant.GetPositionUpperLimits()[7:]
     v_hi = plant.GetVelocityUpperLimits()[6:]
@@ -131,9 +131,7 @@ def dense_violations(gait: Gait, model: StepModel, num_samples: int = DEFAULT_SA
     plant.SetPositionsAndVelocities(context, np.concatenate([q_end, v_end]))
     record("touchdown_foot_pitch_rad", abs(kin.foot_pitch_rad(context, model.swing)))
     record("touchdown_foot_height_m", np.abs(kin.contact_points_W(context, model.swing)[2]).max())
-    J_points = kin.plant.CalcJacobianTranslationalVelocity(
-        context, swing_mode._kv, kin.toe[model.swing], kin.contact_points_toe, kin.world, kin.world
-    )
+    J_points = kin.contact_jacobian_v(context, model.swing)
     point_velocity = (J_points @ v_end).reshape(2, 3)
     vz_lo, vz_hi = p.impact_vz_range_mps
     record("impact_velocity_xy_mps", np.abs(point_velocity[:, :2]).max())
