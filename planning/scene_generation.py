@@ -45,6 +45,21 @@ def u_pocket_scene() -> Scene:
     )
 
 
+def enclosed_goal_scene() -> Scene:
+    """The goal inside a closed ring of 16 poles: no planner can reach it."""
+    ring = tuple(
+        (5.0 + 1.5 * math.cos(a), 1.5 * math.sin(a), 0.4)
+        for a in np.linspace(0, 2 * np.pi, 17)[:-1]
+    )
+    return Scene(
+        start=(0.0, 0.0),
+        goal=(5.0, 0.0),
+        obstacles=ring,
+        robot_radius_m=0.25,
+        bounds=(-2.0, 8.0, -4.0, 4.0),
+    )
+
+
 def u_pocket_circles(
     *,
     centre_m: tuple[float, float],

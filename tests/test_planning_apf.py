@@ -20,7 +20,12 @@ from planning.apf import (
 from planning.errors import PlanningInputError
 from planning.path_geometry import min_clearance_m, path_length_m
 from planning.scene import Scene
-from planning.scene_generation import blocked_line_scene, random_scene, u_pocket_scene
+from planning.scene_generation import (
+    blocked_line_scene,
+    enclosed_goal_scene,
+    random_scene,
+    u_pocket_scene,
+)
 
 # Central differences with h = 1e-5 m have truncation error ~h^2 * U''' and round-off
 # ~1e-16 * U / h; both are far below this relative tolerance for the points used.
@@ -173,16 +178,7 @@ def test_escape_solves_random_scenes_that_trap_plain_apf() -> None:
 
 
 def test_escape_reports_failure_when_goal_is_enclosed() -> None:
-    ring = tuple(
-        (5.0 + 1.5 * np.cos(a), 1.5 * np.sin(a), 0.4) for a in np.linspace(0, 2 * np.pi, 17)[:-1]
-    )
-    scene = Scene(
-        start=(0.0, 0.0),
-        goal=(5.0, 0.0),
-        obstacles=ring,
-        robot_radius_m=0.25,
-        bounds=(-2.0, 8.0, -4.0, 4.0),
-    )
+    scene = enclosed_goal_scene()
     result = plan_apf(scene, escape=EscapeConfig(max_follow_length_m=20.0))
     assert result.status is ApfStatus.ESCAPE_FAILED
     assert not result.success

@@ -19,7 +19,7 @@ from planning.astar import (
 from planning.errors import NoPathError, PlanningInputError
 from planning.path_geometry import min_clearance_m, path_length_m
 from planning.scene import Scene
-from planning.scene_generation import blocked_line_scene, u_pocket_scene
+from planning.scene_generation import blocked_line_scene, enclosed_goal_scene, u_pocket_scene
 
 COST_ATOL = 1e-9  # both costs are sums of 1 and sqrt(2); only round-off may differ
 
@@ -139,16 +139,7 @@ def test_plan_astar_path_in_metres_is_clear_and_near_optimal(make_scene) -> None
 
 
 def test_plan_astar_raises_for_an_enclosed_goal() -> None:
-    ring = tuple(
-        (5.0 + 1.5 * np.cos(a), 1.5 * np.sin(a), 0.4) for a in np.linspace(0, 2 * np.pi, 17)[:-1]
-    )
-    scene = Scene(
-        start=(0.0, 0.0),
-        goal=(5.0, 0.0),
-        obstacles=ring,
-        robot_radius_m=0.25,
-        bounds=(-2.0, 8.0, -4.0, 4.0),
-    )
+    scene = enclosed_goal_scene()
     with pytest.raises(NoPathError, match=r"goal \(5.0, 0.0\) is unreachable"):
         plan_astar(scene)
 
