@@ -47,41 +47,50 @@ class ContactMode:
         self.kin = CassieKinematics(plant)
         self._kv = JacobianWrtVariable.kV
 
-    def _points(self, context, frame, points):
-        world = self.kin.world
-        p = self.plant.CalcPointsPositions(context, frame, points, world)
-        J = self.plant.CalcJacobianTranslationalVelocity(
-            context, self._kv, frame, points, world, world
-        )
+    def _points(self, context, frame, points, with_bias: bool, measured_in=None):
+        """Positions, Jacobian and bias acceleration of ``points`` of ``frame``, measured in
+        and expressed in ``measured_in`` (default: the world)."""
+        A = self.kin.world if measured_in is None else measured_in
+        p = self.plant.CalcPointsPositions(context, frame, points, A)
+        J = self.plant.CalcJacobianTranslationalVelocity(context, self._kv, frame, points, A, A)
+        if not with_bias:
+            return p, J, None
         bias = self.plant.CalcBiasTranslationalAcceleration(
-            context, self._kv, frame, points, world, world
+            context, self._kv, frame, points, A, A
         )
         return p, J, bias
 
-    def evaluate(self, context) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    def evaluate(self, context, *, with_bias: bool = True):
         """``phi`` (m: toe-point world coordinates, rod length errors), ``J`` and ``Jdot v``.
 
-        The rod rows of ``phi`` are zero when the rods are closed.
+        The rod rows of ``phi`` are zero when the rods are closed. With ``with_bias=False``
+        the ``Jdot v`` returned is not computed (the costly part) and is None.
 
         Reads positions and velocities from ``context``.
         """
         kin = self.kin
-        p, J, bias = self._points(context, kin.toe[self.side], kin.contact_points_toe)
+        p, J, bias = self._points(context, kin.toe[self.side], kin.contact_points_toe, with_bias)
         phi = [p.T.reshape(-1)[POINT_ROWS]]
         jac = [J[POINT_ROWS]]
-        jdotv = [bias.T.reshape(-1)[POINT_ROWS]]
+        jdotv = [bias.T.reshape(-1)[POINT_ROWS]] if with_bias else None
         v = self.plant.GetVelocities(context)
         for side in SIDES:
-            pa, Ja, ba = self._points(context, kin.thigh[side], ACHILLES_THIGH_ANCHOR_M[side])
-            pb, Jb, bb = self._points(context, kin.heel_spring[side], ACHILLES_HEEL_ANCHOR_M[side])
-            d = (pa - pb).ravel()
+            # The rod's length is frame invariant: take the heel anchor relative to the thigh,
+            # whose anchor is fixed there (one kinematic query per rod instead of two).
+            thigh = kin.thigh[side]
+            pb, Jb, bb = self._points(
+                context, kin.heel_spring[side], ACHILLES_HEEL_ANCHOR_M[side], with_bias, thigh
+            )
+            d = ACHILLES_THIGH_ANCHOR_M[side].ravel() - pb.ravel()
             length = np.sqrt(d.dot(d))
             unit = d / length
-            J_d = Ja - Jb
+            J_d = -Jb
             d_dot = J_d @ v
             rate = unit.dot(d_dot)
             phi.append(np.array([length - ACHILLES_ROD_LENGTH_M]))
             jac.append((unit @ J_d).reshape(1, -1))
-            bias_d = (ba - bb).ravel()
-            jdotv.append(np.array([unit.dot(bias_d) + (d_dot.dot(d_dot) - rate * rate) / length]))
-        return np.concatenate(phi), np.vstack(jac), np.concatenate(jdotv)
+            if with_bias:
+                jdotv.append(
+                    np.array([-unit.dot(bb.ravel()) + (d_dot.dot(d_dot) - rate * rate) / length])
+                )
+        return np.concatenate(phi), np.vstack(jac), (np.concatenate(jdotv) if with_bias else None)

@@ -10,6 +10,8 @@ Signals (SI units, world frame; state ``x = [q; v]`` as in :mod:`cassie_model.co
 
 * motor torque command (N m, one per actuator in actuator order), clipped to the joint-side
   effort limits of the URDF by a ``Saturation`` before the plant's actuation input;
+* optional external forces (pushes): a system's list of ``ExternallyAppliedSpatialForce``,
+  into the plant's applied spatial force input;
 * ``state``: the true plant state;
 * ``state_estimate``: what a controller sees, the true state plus optional zero-mean
   Gaussian noise (seeded, redrawn every time step; it is added to every coordinate,
@@ -145,7 +147,10 @@ def _contact_material(config: SimulationConfig) -> ProximityProperties:
 
 
 def build_simulation(
-    config: SimulationConfig | None = None, controller: LeafSystem | None = None
+    config: SimulationConfig | None = None,
+    controller: LeafSystem | None = None,
+    *,
+    external_force: LeafSystem | None = None,
 ) -> CassieSimulation:
     """Build the simulation diagram, optionally closed through a controller.
 
@@ -154,6 +159,9 @@ def build_simulation(
         controller: a system with the state estimate (size nq + nv) as input port 0 and the
             motor torques (N m, size nu) as output port 0. Without it the diagram exports the
             torque command as its ``motor_torque`` input.
+        external_force: a system whose output port 0 is a list of
+            ``ExternallyAppliedSpatialForce`` (pushes), wired to the plant's applied spatial
+            force input.
     """
     config = config if config is not None else SimulationConfig()
     builder = DiagramBuilder()
@@ -187,6 +195,11 @@ def build_simulation(
         builder.Connect(estimate, delay.get_input_port())
         estimate = delay.get_output_port()
 
+    if external_force is not None:
+        builder.AddSystem(external_force)
+        builder.Connect(
+            external_force.get_output_port(0), plant.get_applied_spatial_force_input_port()
+        )
     builder.ExportOutput(plant.get_state_output_port(), "state")
     builder.ExportOutput(estimate, "state_estimate")
     if controller is None:

@@ -14,7 +14,7 @@ from pydrake.common.yaml import yaml_load_typed
 
 from cassie_model.cost import DEFAULT_POSTURE_WEIGHT
 
-FORMULATION_VERSION = 1
+FORMULATION_VERSION = 2
 """Bumped whenever the transcription changes what a given configuration solves."""
 
 SOLVERS = ("ipopt", "snopt")
@@ -35,6 +35,9 @@ class SolverConfig:
     tolerance: float = 1e-6
     """Constraint and optimality tolerance (relative, solver units)."""
     max_iterations: int = 3000
+    acceptable_cost_change: float = 1e-5
+    """IPOPT also stops at a feasible point whose relative cost change stayed below this for
+    5 iterations (``acceptable_obj_change_tol``); 0 disables that."""
     print_level: int = 0
     """Solver console output, 0 (none) to 5."""
 

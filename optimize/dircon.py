@@ -31,11 +31,9 @@ import time
 from dataclasses import dataclass
 
 import numpy as np
-from pydrake.autodiffutils import AutoDiffXd
+from pydrake.autodiffutils import AutoDiffXd, ExtractGradient, InitializeAutoDiff
 from pydrake.multibody.tree import MultibodyForces, MultibodyForces_
 from pydrake.solvers import MathematicalProgram
-from pydrake.symbolic import Expression, asin, atan2
-from pydrake.symbolic import sqrt as sym_sqrt
 
 from cassie_model.builder import make_plant
 from cassie_model.contact import FOOT_ROWS, NUM_CONSTRAINTS, ContactMode
@@ -43,13 +41,23 @@ from cassie_model.coordinates import CassieCoordinates
 from cassie_model.cost import POSTURE_JOINTS
 from cassie_model.outputs import swing_side
 from optimize.config import GaitProblem
-from optimize.quaternion import quaternion_rate, roll_pitch_yaw_homogeneous
+from optimize.quaternion import (
+    normalized,
+    position_rate,
+    quaternion_rate,
+    roll_pitch_yaw_homogeneous,
+)
 
 NUM_LAMBDA = NUM_CONSTRAINTS  # 5 toe-point components + 2 rods
 FORCE_SCALE_N = 100.0
 """Unit of the force decision variables (N); dynamics residuals are divided by it too."""
 ACCELERATION_SCALE = 10.0
 IMPULSE_SCALE_NS = 10.0
+INTERVAL_LIMIT_PHASES = (1 / 6, 1 / 3, 2 / 3, 5 / 6)
+"""Phases within each interval where the interpolated joint positions are kept in limits."""
+INTERVAL_TASK_PHASES = (0.25, 0.75)
+"""Phases within each interval where the interpolated swing-foot height, foot distance and
+pelvis-to-stance distance are kept in bounds (knots and midpoints have them too)."""
 COST_SCALE = 1e-3
 """The solver minimizes COST_SCALE x the paper's cost (N^2 m^2 s), about 1 at the optimum."""
 
@@ -147,6 +155,7 @@ class StepTranscription:
             self._add_impact_and_periodicity()
             self._add_task_constraints()
             self._add_cost()
+        self._declare_sparsity()
 
     def _timed(self, function):
         def timed(x):
@@ -157,6 +166,32 @@ class StepTranscription:
                 self.evaluation_time_s += time.perf_counter() - start
 
         return timed
+
+    def _declare_sparsity(self) -> None:
+        """Give the solver the true Jacobian pattern of each Python-function constraint.
+
+        The pattern is the union of the nonzeros of the AutoDiff Jacobian at two random
+        points (structural zeros are exact zeros in forward-mode AutoDiff); without it Drake
+        declares every binding dense, which doubles the KKT fill.
+        """
+        rng = np.random.default_rng(0)
+        groups = [
+            (self.knot_function, self.knot_bindings),
+            (self.midpoint_function, self.midpoint_bindings),
+            (self.impact_function, [self.impact_binding]),
+            (self.interval_task_function, self.interval_bindings),
+        ]
+        for function, bindings in groups:
+            n = bindings[0].variables().size
+            pattern = None
+            for _ in range(2):
+                x = rng.uniform(-1.0, 1.0, n)
+                x[:4] /= np.linalg.norm(x[:4])  # every group starts with a configuration
+                nonzero = ExtractGradient(function(InitializeAutoDiff(x).ravel())) != 0
+                pattern = nonzero if pattern is None else pattern | nonzero
+            pairs = [(int(i), int(j)) for i, j in zip(*np.nonzero(pattern), strict=True)]
+            for binding in bindings:
+                binding.evaluator().SetGradientSparsityPattern(pairs)
 
     # --- variables -----------------------------------------------------------------------------
     def _make_variables(self) -> StepVariables:
@@ -284,7 +319,8 @@ class StepTranscription:
     # --- midpoints -----------------------------------------------------------------------------
     def midpoint_function(self, x):
         """At a midpoint: dynamics, DIRCON's ``vhat = vc + J^T gam``, the swing toe points'
-        height and the foot distance (so the interpolated foot stays above the ground)."""
+        height, the foot distance and the pelvis-to-stance distance (so that the interpolated
+        motion keeps the knots' bounds between them)."""
         m = self.model
         qc, vc, ac, u0, u1, lamc, gam, vhat = _split(
             x, (m.nq, m.nv, m.nv, m.nu, m.nu, NUM_LAMBDA, NUM_LAMBDA, m.nv)
@@ -293,19 +329,37 @@ class StepTranscription:
         u0, u1 = u0 * self.torque_limits, u1 * self.torque_limits
         plant, context, ad = m.bind(qc, vc)
         mode = m.mode(m.stance, ad)
-        _, J, _ = mode.evaluate(context)
+        _, J, _ = mode.evaluate(context, with_bias=False)
         generalized_force = m.B @ ((u0 + u1) / 2) + J.T @ lamc
         dynamics = (m.inverse_dynamics(plant, context, ad, ac) - generalized_force) / FORCE_SCALE_N
         swing_points = mode.kin.contact_points_W(context, m.swing)
         gap = swing_points.sum(axis=1) - mode.kin.contact_points_W(context, m.stance).sum(axis=1)
         gap = gap[:2] / 2
+        stance_mid = mode.kin.contact_points_W(context, m.stance).sum(axis=1) / 2
+        pelvis = qc[4:7] - stance_mid
         return np.concatenate(
-            [dynamics, vc + J.T @ gam - vhat, swing_points[2], [np.sqrt(gap.dot(gap))]]
-        )
+            [dynamics, vc + J.T @ gam - vhat, swing_points[2], [np.sqrt(gap.dot(gap))],
+             [np.sqrt(pelvis.dot(pelvis))]]
+        )  # fmt: skip
+
+    def quaternion_collocation_function(self, x):
+        """Hermite-Simpson for the pelvis quaternion on one interval (8 residuals).
+
+        ``x`` = (quat0, omega0, quat1, omega1, quat_mid, omega_hat): the midpoint quaternion
+        is the normalized cubic-Hermite midpoint, and the interval's rate defect uses the
+        midpoint's DIRCON-corrected angular velocity.
+        """
+        h = self.h
+        q0, w0, q1, w1, qc, wc = _split(x, (4, 3, 4, 3, 4, 3))
+        rate0, rate1 = quaternion_rate(q0, w0), quaternion_rate(q1, w1)
+        interp = (q0 + q1) / 2 + h / 8 * (rate0 - rate1)
+        defect = -3 / (2 * h) * (q0 - q1) - (rate0 + rate1) / 4 - quaternion_rate(qc, wc)
+        return np.concatenate([qc - interp / np.sqrt(interp.dot(interp)), defect])
 
     def _add_midpoint_constraints(self) -> None:
         V, h, prog, m = self.vars, self.h, self.prog, self.model
         self.midpoint_bindings = []
+        self.interval_bindings = []
         for j in range(self.N - 1):
             k0, k1 = j, j + 1
             q0, q1, v0, v1 = V.q[k0], V.q[k1], V.v[k0], V.v[k1]
@@ -325,29 +379,67 @@ class StepTranscription:
                 -3 / (2 * h) * (q0[4:] - q1[4:]) - (v0[3:] + v1[3:]) / 4 - V.vhat[j][3:],
                 np.zeros(m.nq - 4),
             )
-            # Quaternion part: interpolate, normalize, and match the rate (symbolic, in C++).
-            rate0 = quaternion_rate(q0[:4], v0[:3])
-            rate1 = quaternion_rate(q1[:4], v1[:3])
-            interp = (q0[:4] + q1[:4]) / 2 + h / 8 * (rate0 - rate1)
-            norm = sym_sqrt(sum(e * e for e in interp))
-            for e in V.qc[j][:4] - interp / norm:
-                prog.AddConstraint(e, 0.0, 0.0)
-            defect = (
-                -3 / (2 * h) * (q0[:4] - q1[:4])
-                - (rate0 + rate1) / 4
-                - quaternion_rate(V.qc[j][:4], V.vhat[j][:3])
-            )
-            for e in defect:
-                prog.AddConstraint(e, 0.0, 0.0)
+            # Quaternion part: interpolate, normalize, and match the rate.
+            self.prog.AddConstraint(
+                self._timed(self.quaternion_collocation_function), np.zeros(8), np.zeros(8),
+                np.concatenate([q0[:4], v0[:3], q1[:4], v1[:3], V.qc[j][:4], V.vhat[j][:3]]),
+                description=f"quat{j}",
+            )  # fmt: skip
             x = np.concatenate([V.qc[j], V.vc[j], V.ac[j], V.u[k0], V.u[k1], V.lamc[j],
                                 V.gam[j], V.vhat[j]])  # fmt: skip
-            n = 2 * m.nv
-            lo = np.concatenate([np.zeros(n), [0.0, 0.0, self.problem.min_foot_distance_m]])
-            hi = np.concatenate([np.zeros(n), [np.inf, np.inf, np.inf]])
+            n, p = 2 * m.nv, self.problem
+            lo = np.concatenate([np.zeros(n), [0.0, 0.0, p.min_foot_distance_m],
+                                 [p.pelvis_stance_distance_m[0]]])  # fmt: skip
+            hi = np.concatenate([np.zeros(n), [np.inf] * 3, [p.pelvis_stance_distance_m[1]]])
+            self._add_interval_joint_limits(q0, q1, v0, v1)
+            task_lo = np.tile([0.0, 0.0, p.min_foot_distance_m, p.pelvis_stance_distance_m[0]],
+                              len(INTERVAL_TASK_PHASES))  # fmt: skip
+            task_hi = np.tile([np.inf, np.inf, np.inf, p.pelvis_stance_distance_m[1]],
+                              len(INTERVAL_TASK_PHASES))  # fmt: skip
+            self.interval_bindings.append(prog.AddConstraint(
+                self._timed(self.interval_task_function), task_lo, task_hi,
+                np.concatenate([q0, v0, q1, v1]), description=f"interval{j}",
+            ))  # fmt: skip
             binding = prog.AddConstraint(
                 self._timed(self.midpoint_function), lo, hi, x, description=f"mid{j}"
             )
             self.midpoint_bindings.append(binding)
+
+    def interval_task_function(self, x):
+        """Swing toe points' heights, foot distance and pelvis-to-stance distance (m) on the
+        interval's Hermite cubic at :data:`INTERVAL_TASK_PHASES`; ``x`` = (q0, v0, q1, v1)."""
+        m = self.model
+        q0, v0, q1, v1 = _split(x, (m.nq, m.nv, m.nq, m.nv))
+        qdot0, qdot1 = position_rate(q0, v0), position_rate(q1, v1)
+        rows = []
+        for s in INTERVAL_TASK_PHASES:
+            h00, h10 = 2 * s**3 - 3 * s**2 + 1, s**3 - 2 * s**2 + s
+            h01, h11 = -2 * s**3 + 3 * s**2, s**3 - s**2
+            q = h00 * q0 + h10 * self.h * qdot0 + h01 * q1 + h11 * self.h * qdot1
+            q = np.concatenate([normalized(q[:4]), q[4:]])
+            plant, context, ad = m.bind(q, np.zeros(m.nv, dtype=q.dtype))
+            kin = m.mode(m.stance, ad).kin
+            swing_points = kin.contact_points_W(context, m.swing)
+            stance_mid = kin.contact_points_W(context, m.stance).sum(axis=1) / 2
+            gap = (swing_points.sum(axis=1) / 2 - stance_mid)[:2]
+            pelvis = q[4:7] - stance_mid
+            rows += [swing_points[2], [np.sqrt(gap.dot(gap))], [np.sqrt(pelvis.dot(pelvis))]]
+        return np.concatenate(rows)
+
+    def _add_interval_joint_limits(self, q0, q1, v0, v1) -> None:
+        """Joint limits on the interval's Hermite cubic at :data:`INTERVAL_LIMIT_PHASES`.
+
+        Knots and midpoints are bounded by the variables' bounds; the cubic between them can
+        still overshoot a limit the gait rides on. Its value at phase s is linear in the
+        knots' (q, v) (joint rates are joint velocities), so these are linear constraints.
+        """
+        plant, h = self.model.plant, self.h
+        lo, hi = plant.GetPositionLowerLimits()[7:], plant.GetPositionUpperLimits()[7:]
+        for s in INTERVAL_LIMIT_PHASES:
+            h00, h10 = 2 * s**3 - 3 * s**2 + 1, s**3 - 2 * s**2 + s
+            h01, h11 = -2 * s**3 + 3 * s**2, s**3 - s**2
+            q = h00 * q0[7:] + h10 * h * v0[6:] + h01 * q1[7:] + h11 * h * v1[6:]
+            self.prog.AddLinearConstraint(q, lo, hi)
 
     # --- impact and periodicity ----------------------------------------------------------------
     def impact_function(self, x):
@@ -361,7 +453,7 @@ class StepTranscription:
         impulse = impulse * IMPULSE_SCALE_NS
         plant, context, ad = m.bind(q, v)
         mode = m.mode(m.swing, ad)
-        phi, J, _ = mode.evaluate(context)
+        phi, J, _ = mode.evaluate(context, with_bias=False)
         M = plant.CalcMassMatrix(context)
         points = mode.kin.contact_points_W(context, m.swing)
         J_points = mode.kin.contact_jacobian_v(context, m.swing)
@@ -420,35 +512,54 @@ class StepTranscription:
             prog.AddLinearConstraint(f[3] <= mu * f[4])
             prog.AddLinearConstraint(-f[3] <= mu * f[4])
         # average torso yaw 0 (Simpson over knots and midpoints, as the cost is integrated)
-        yaw = sum(
-            _rpy_expr(V.q[j][:4])[2] + 4 * _rpy_expr(V.qc[j][:4])[2] + _rpy_expr(V.q[j + 1][:4])[2]
-            for j in range(self.N - 1)
-        )
-        prog.AddConstraint(yaw, 0.0, 0.0)
+        quats = np.concatenate([V.q[:, :4].ravel(), V.qc[:, :4].ravel()])
+        prog.AddConstraint(self._timed(self.yaw_sum_function), [0.0], [0.0], quats,
+                           description="average_yaw")  # fmt: skip
+
+    def yaw_sum_function(self, quats):
+        """Simpson sum of the torso yaw (rad) over the step; ``quats`` = knots', midpoints'."""
+        knots, mids = quats[: 4 * self.N].reshape(-1, 4), quats[4 * self.N :].reshape(-1, 4)
+        yaw = [roll_pitch_yaw_homogeneous(*quat)[2] for quat in (*knots, *mids)]
+        weights = self._simpson_weights()
+        return np.array([np.dot(weights, yaw)])
+
+    def _simpson_weights(self) -> np.ndarray:
+        """Weights of the knots then midpoints in Simpson's rule over the step (sum = T)."""
+        knots = np.full(self.N, 2.0)
+        knots[[0, -1]] = 1.0
+        return self.h / 6 * np.concatenate([knots, np.full(self.N - 1, 4.0)])
 
     # --- cost ----------------------------------------------------------------------------------
-    def _posture_expr(self, q):
-        roll, pitch, _ = _rpy_expr(q[:4])
-        hips = [q[self.model.coords.q_index(n)] for n in POSTURE_JOINTS]
-        squares = roll * roll + pitch * pitch + sum(x * x for x in hips)
-        return self.problem.posture_weight * squares
+    def posture_function(self, x):
+        """c (roll^2 + pitch^2 + hip roll and yaw^2) at one instant, times COST_SCALE.
+
+        ``x`` = (pelvis quaternion, the four posture joints of :data:`POSTURE_JOINTS`).
+        """
+        roll, pitch, _ = roll_pitch_yaw_homogeneous(*x[:4])
+        squares = roll * roll + pitch * pitch + x[4:].dot(x[4:])
+        return np.array([COST_SCALE * self.problem.posture_weight * squares])
+
+    def cost_terms(self, x) -> dict[str, float]:
+        """The paper's cost of decision vector ``x`` by term (N^2 m^2 s), unscaled."""
+        prog = self.prog
+        torque = prog.EvalBinding(self.torque_cost, x)[0] / COST_SCALE
+        posture = sum(prog.EvalBinding(b, x)[0] for b in self.posture_costs) / COST_SCALE
+        return {"total": float(torque + posture), "torque": float(torque),
+                "posture": float(posture)}  # fmt: skip
 
     def _add_cost(self) -> None:
-        V, h = self.vars, self.h
+        V, h, coords = self.vars, self.h, self.model.coords
         torque = 0
-        posture = 0
         for j in range(self.N - 1):
             u0, u1 = V.u[j] * self.torque_limits, V.u[j + 1] * self.torque_limits
             uc = (u0 + u1) / 2
             torque += h / 6 * (u0.dot(u0) + 4 * uc.dot(uc) + u1.dot(u1))
-            posture += h / 6 * (
-                self._posture_expr(V.q[j]) + 4 * self._posture_expr(V.qc[j])
-                + self._posture_expr(V.q[j + 1])
-            )  # fmt: skip
         self.torque_cost = self.prog.AddQuadraticCost(COST_SCALE * torque)
-        self.posture_cost = self.prog.AddCost(COST_SCALE * posture)
-
-
-def _rpy_expr(quat):
-    w, x, y, z = (Expression(e) for e in quat)
-    return roll_pitch_yaw_homogeneous(w, x, y, z, atan2=atan2, asin=asin)
+        # Simpson's rule on the posture term: one weighted cost per knot and midpoint.
+        hips = [coords.q_index(n) for n in POSTURE_JOINTS]
+        self.posture_costs = []
+        for q, weight in zip([*V.q, *V.qc], self._simpson_weights(), strict=True):
+            self.posture_costs.append(self.prog.AddCost(
+                self._timed(lambda x, w=weight: w * self.posture_function(x)[0]),
+                np.concatenate([q[:4], q[hips]]),
+            ))  # fmt: skip

@@ -112,6 +112,16 @@ class Gait:
         return cls(problem=problem, **meta, **data)
 
 
+def gait_file_stem(speed_mps: float) -> str:
+    """File stem of a gait by speed, e.g. ``gait_p0_50`` for +0.5 m/s, ``gait_m1_00`` for -1.
+
+    >>> gait_file_stem(0.5), gait_file_stem(-1.0)
+    ('gait_p0_50', 'gait_m1_00')
+    """
+    text = f"{speed_mps:+.2f}".replace("+", "p").replace("-", "m").replace(".", "_")
+    return f"gait_{text}"
+
+
 def _plain(value):
     """Convert NumPy scalars and arrays inside ``value`` to Python floats and lists."""
     if isinstance(value, dict):

@@ -13,7 +13,7 @@ from tqdm import tqdm
 
 from cassie_model.cli import OneLineParser, fail, print_json
 from optimize.config import MIN_KNOTS, SOLVERS, ConfigError, GaitProblem, load_problem
-from optimize.gait import Gait
+from optimize.gait import Gait, gait_file_stem
 from optimize.replay import write_replay
 from optimize.solver import solve_gait
 
@@ -48,16 +48,6 @@ def _problem(args) -> GaitProblem:
         return problem.validate()
     except ConfigError as e:
         fail(str(e))
-
-
-def gait_file_stem(speed_mps: float) -> str:
-    """File stem of a gait by speed, e.g. ``gait_p0_50`` for +0.5 m/s, ``gait_m1_00`` for -1.
-
-    >>> gait_file_stem(0.5), gait_file_stem(-1.0)
-    ('gait_p0_50', 'gait_m1_00')
-    """
-    text = f"{speed_mps:+.2f}".replace("+", "p").replace("-", "m").replace(".", "_")
-    return f"gait_{text}"
 
 
 def main(argv: list[str] | None = None) -> None:

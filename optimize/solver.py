@@ -9,44 +9,70 @@ from __future__ import annotations
 import re
 import tempfile
 import time
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-from pydrake.solvers import IpoptSolver, SnoptSolver, SolverOptions
+from pydrake.solvers import SnoptSolver, SolverOptions
 
 from cassie_model.contact import FOOT_ROWS
-from optimize.config import GaitProblem
-from optimize.dircon import COST_SCALE, StepTranscription
+from optimize.config import GaitProblem, SolverConfig
+from optimize.dircon import StepTranscription
 from optimize.gait import Gait
 from optimize.initial_guess import standing_guess
+from optimize.nlp import solve_ipopt
 from optimize.validate import DenseTrajectory, validate
 
+WARM_START_IPOPT_OPTIONS = {"mu_init": 1e-4, "bound_push": 1e-5, "bound_frac": 1e-5}
+"""Start near the central path of a converged neighbour instead of re-centering at mu = 0.1,
+which throws most of a warm start away."""
 
-def _solver_and_options(problem: GaitProblem, log: Path):
-    settings = problem.solver
+
+@dataclass
+class SolveOutcome:
+    """What a solver run returned, in a solver-independent form."""
+
+    x: np.ndarray
+    success: bool
+    status: str
+    iterations: int
+    wall_time_s: float
+
+
+def _ipopt_options(settings: SolverConfig, *, warm: bool) -> dict:
+    options = {
+        "tol": settings.tolerance,
+        "constr_viol_tol": settings.tolerance,
+        "max_iter": settings.max_iterations,
+        "mu_strategy": "adaptive",
+        # L-BFGS crawls near the optimum (hundreds of iterations for the last 0.1 % of
+        # cost, and "error in step computation"): also stop at a point feasible to the
+        # tolerance whose cost has stopped changing. The scaled overall error is left out of
+        # that test (acceptable_tol), as L-BFGS leaves the dual infeasibility large.
+        "acceptable_tol": 1e10,
+        "acceptable_constr_viol_tol": settings.tolerance,
+        "acceptable_compl_inf_tol": 100 * settings.tolerance,
+        "acceptable_obj_change_tol": settings.acceptable_cost_change,
+        "acceptable_iter": 5,
+        "print_level": settings.print_level,
+    }
+    return options | (WARM_START_IPOPT_OPTIONS if warm else {})
+
+
+def _run_ipopt(prog, guess, settings: SolverConfig, *, warm: bool) -> SolveOutcome:
+    result = solve_ipopt(prog, guess, _ipopt_options(settings, warm=warm))
+    return SolveOutcome(x=result.x, success=result.success,
+                        status=f"{result.message} (IPOPT status {result.status})",
+                        iterations=result.iterations, wall_time_s=result.wall_time_s)  # fmt: skip
+
+
+def _run_snopt(prog, guess, settings: SolverConfig) -> SolveOutcome:
+    solver = SnoptSolver()
+    if not solver.available() or not solver.enabled():
+        raise RuntimeError("SNOPT is not available in this Drake build")
     options = SolverOptions()
-    if settings.name == "ipopt":
-        solver = IpoptSolver()
-        sid = solver.solver_id()
-        for key, value in {
-            "tol": settings.tolerance,
-            "constr_viol_tol": settings.tolerance,
-            "max_iter": settings.max_iterations,
-            "mu_strategy": "adaptive",
-            # L-BFGS stalls near the optimum ("error in step computation"): stop at points
-            # feasible to the tolerance and near-optimal instead.
-            "acceptable_tol": 100 * settings.tolerance,
-            "acceptable_constr_viol_tol": settings.tolerance,
-            "acceptable_iter": 5,
-            "spral_scaling": "ruiz",  # SPRAL's default matching scaling is 4x slower here
-            "print_level": settings.print_level,
-            "output_file": str(log),
-            "file_print_level": 3,
-        }.items():
-            options.SetOption(sid, key, value)
-    else:
-        solver = SnoptSolver()
-        sid = solver.solver_id()
+    with tempfile.TemporaryDirectory() as folder:
+        log = Path(folder) / "snopt.log"
         for key, value in {
             "Major optimality tolerance": settings.tolerance,
             "Major feasibility tolerance": settings.tolerance,
@@ -58,20 +84,18 @@ def _solver_and_options(problem: GaitProblem, log: Path):
             "Total integer workspace": 5_000_000,
             "Print file": str(log),
         }.items():
-            options.SetOption(sid, key, value)
-    if not solver.available() or not solver.enabled():
-        raise RuntimeError(f"solver {settings.name} is not available in this Drake build")
-    return solver, options
-
-
-def _iterations(log: Path) -> int:
-    """Iteration count from the solver's log (IPOPT summary line or SNOPT major count)."""
-    text = log.read_text(errors="replace") if log.exists() else ""
-    match = re.search(r"Number of Iterations\.+:\s+(\d+)", text)
-    if match:
-        return int(match.group(1))
+            options.SetOption(solver.solver_id(), key, value)
+        start = time.perf_counter()
+        result = solver.Solve(prog, guess, options)
+        wall = time.perf_counter() - start
+        text = log.read_text(errors="replace") if log.exists() else ""
     match = re.search(r"No\. of major iterations\s+(\d+)", text)
-    return int(match.group(1)) if match else -1
+    reason = str(result.get_solution_result()).split(".")[-1]
+    info = result.get_solver_details().info
+    iterations = int(match.group(1)) if match else -1
+    return SolveOutcome(x=result.GetSolution(), success=result.is_success(),
+                        status=f"{reason} (SNOPT info {info})", iterations=iterations,
+                        wall_time_s=wall)  # fmt: skip
 
 
 def guess_from_gait(tr: StepTranscription, gait: Gait) -> np.ndarray:
@@ -109,34 +133,27 @@ def solve_gait(problem: GaitProblem, *, warm_start: Gait | None = None) -> Gait:
     problem.validate()
     tr = StepTranscription(problem)
     guess = guess_from_gait(tr, warm_start) if warm_start is not None else standing_guess(tr)
-    with tempfile.TemporaryDirectory() as folder:
-        log = Path(folder) / "solver.log"
-        solver, options = _solver_and_options(problem, log)
-        tr.evaluation_time_s = 0.0
-        start = time.perf_counter()
-        result = solver.Solve(tr.prog, guess, options)
-        wall = time.perf_counter() - start
-        iterations = _iterations(log)
-    x = result.GetSolution()
-    V = tr.vars
+    tr.evaluation_time_s = 0.0
+    settings = problem.solver
+    if settings.name == "ipopt":
+        outcome = _run_ipopt(tr.prog, guess, settings, warm=warm_start is not None)
+    else:
+        outcome = _run_snopt(tr.prog, guess, settings)
+    x, V = outcome.x, tr.vars
 
     def get(variables, name=""):
-        return tr.to_physical(name, np.asarray(result.GetSolution(variables), dtype=float))
+        index = tr.prog.FindDecisionVariableIndices(variables.ravel())
+        return tr.to_physical(name, x[index].reshape(variables.shape))
 
-    torque = tr.prog.EvalBinding(tr.torque_cost, x)[0] / COST_SCALE
-    posture = tr.prog.EvalBinding(tr.posture_cost, x)[0] / COST_SCALE
-    details = result.get_solver_details()
-    reason = str(result.get_solution_result()).split(".")[-1]
-    code = getattr(details, "status", getattr(details, "info", None))
     gait = Gait(
         problem=problem,
-        status="solved" if result.is_success() else "failed",
-        solver=problem.solver.name,
-        solver_status=f"{reason} (solver code {code})",
-        iterations=iterations,
-        solve_time_s=wall,
+        status="solved" if outcome.success else "failed",
+        solver=settings.name,
+        solver_status=outcome.status,
+        iterations=outcome.iterations,
+        solve_time_s=outcome.wall_time_s,
         dynamics_time_s=tr.evaluation_time_s,
-        cost={"total": float(torque + posture), "torque": float(torque), "posture": float(posture)},
+        cost=tr.cost_terms(x),
         times_s=np.arange(tr.N) * tr.h,
         q=get(V.q), v=get(V.v), a=get(V.a, "a"), u=get(V.u, "u"), lam=get(V.lam, "lam"),
         qc=get(V.qc), vc=get(V.vc), ac=get(V.ac, "ac"), lamc=get(V.lamc, "lamc"),

@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 from cassie_model.coordinates import CassieCoordinates
+from cassie_model.cost import DEFAULT_POSTURE_WEIGHT
 from cassie_model.parameters import GRAVITY_MPS2
 from planning.lip.dynamics import (
     DynamicsConfig,
@@ -141,8 +142,9 @@ def test_cost_is_the_time_integral_of_the_gait_library_integrand(fixed_plant, st
         rows = slice(start, start + len(phase.times_s))
         start += len(phase.times_s)
         torque = np.trapezoid((evaluation.u_Nm[rows] ** 2).sum(axis=1), phase.times_s)
-        # The pelvis is upright, so only the hips contribute to the posture term (c = 1000).
-        posture = np.trapezoid(1000.0 * (phase.q[:, hips] ** 2).sum(axis=1), phase.times_s)
+        # The pelvis is upright, so only the hips contribute to the posture term.
+        c = DEFAULT_POSTURE_WEIGHT
+        posture = np.trapezoid(c * (phase.q[:, hips] ** 2).sum(axis=1), phase.times_s)
         assert evaluation.cost_torque[n] == pytest.approx(torque, rel=1e-12)
         assert evaluation.cost_posture[n] == pytest.approx(posture, rel=1e-9, abs=1e-9)
 

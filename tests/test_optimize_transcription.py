@@ -38,7 +38,7 @@ def _central_differences(function, x, step=1e-6):
     return np.column_stack(columns)
 
 
-@pytest.mark.parametrize("which", ["knot", "midpoint", "impact", "clearance"])
+@pytest.mark.parametrize("which", ["knot", "midpoint", "impact", "clearance", "interval"])
 def test_constraint_gradients_match_finite_differences(transcription, guess, which):
     tr = transcription
     binding, function = {
@@ -46,6 +46,7 @@ def test_constraint_gradients_match_finite_differences(transcription, guess, whi
         "midpoint": (tr.midpoint_bindings[2], tr.midpoint_function),
         "impact": (tr.impact_binding, tr.impact_function),
         "clearance": (tr.clearance_binding, tr.clearance_function),
+        "interval": (tr.interval_bindings[2], tr.interval_task_function),
     }[which]
     x = tr.prog.GetBindingVariableValues(binding, guess)
     x = x + np.random.default_rng(0).normal(scale=1e-3, size=len(x))
@@ -99,10 +100,9 @@ def test_mirrored_left_stance_step_has_the_same_cost_and_residuals(transcription
             if values.shape[-1] == 7:
                 values = values[..., [0, 1, 2, 3, 4, 6, 5]]
         left.prog.SetDecisionVariableValueInVector(getattr(left.vars, name), values, mirrored)
-    for a, b in ((right.torque_cost, left.torque_cost), (right.posture_cost, left.posture_cost)):
-        assert left.prog.EvalBinding(b, mirrored)[0] == pytest.approx(
-            right.prog.EvalBinding(a, guess)[0], rel=1e-9
-        )
+    right_cost, left_cost = right.cost_terms(guess), left.cost_terms(mirrored)
+    for term in ("torque", "posture"):
+        assert left_cost[term] == pytest.approx(right_cost[term], rel=1e-9)
     # Residuals mirror too, up to the model's own asymmetry (Agility's pelvis CoM is 0.35 mm
     # off the mid-plane): 2e-3 in the scaled dynamics rows is 0.2 N.
     nv = right.model.nv

@@ -1,0 +1,73 @@
+"""Benchmark: build the gait library from scratch with 1 and/or 2 workers.
+
+Run from the repository root::
+
+    python -m bench.build_library [--speeds -1:1:0.1] [--workers 1,2] [--out out/bench]
+
+Each build goes into a fresh temporary cache (the shipped ``library_cache/`` is not touched).
+Prints the wall time of every build and the per-gait solve-time distribution as a Markdown
+table for ``docs/benchmarks.md``, and writes ``DIR/build_library.json``.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import platform
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+from cassie_model.cli import OneLineParser, atomic_write_text
+from gaitlib.build_plan import SpeedSpecError, attach_speed_values, parse_speeds
+from gaitlib.builder import build_library
+from optimize.config import GaitProblem
+
+
+def main(argv: list[str] | None = None) -> None:
+    parser = OneLineParser(prog="python -m bench.build_library",
+                           description=__doc__.splitlines()[0])  # fmt: skip
+    parser.add_argument("--speeds", default="-1:1:0.1", help="as for python -m gaitlib.build")
+    parser.add_argument("--workers", default="1,2", help="comma list of worker counts")
+    parser.add_argument("--out", type=Path, default=Path("out/bench"))
+    args = parser.parse_args(attach_speed_values(sys.argv[1:] if argv is None else argv,
+                                                 ("--speeds",)))  # fmt: skip
+    try:
+        speeds = parse_speeds(args.speeds)
+        worker_counts = [int(w) for w in args.workers.split(",")]
+    except (SpeedSpecError, ValueError) as e:
+        parser.error(str(e))
+    rows = []
+    for workers in worker_counts:
+        with tempfile.TemporaryDirectory() as cache:
+            start = time.perf_counter()
+            results = build_library(speeds, cache_dir=Path(cache), problem_template=GaitProblem(),
+                                    workers=workers)  # fmt: skip
+            wall = time.perf_counter() - start
+        times = np.array([r.solve_time_s for r in results])
+        rows.append({
+            "workers": workers, "wall_time_s": wall, "gaits": len(results),
+            "failed": [r.speed_mps for r in results if r.status != "solved"],
+            "solve_time_s": {"min": float(times.min()), "median": float(np.median(times)),
+                             "max": float(times.max()), "sum": float(times.sum())},
+            "per_gait": [r.as_dict() for r in results],
+        })  # fmt: skip
+        print(f"{workers} worker(s): {wall:.0f} s for {len(results)} gaits", flush=True)
+    report = {"machine": {"cpu": platform.processor() or platform.machine(),
+                          "cores": os.cpu_count(), "python": platform.python_version()},
+              "speeds": speeds, "builds": rows}  # fmt: skip
+    args.out.mkdir(parents=True, exist_ok=True)
+    atomic_write_text(args.out / "build_library.json", json.dumps(report, indent=2))
+    print("| workers | gaits | failed | wall (s) | solve time min / median / max (s) |")
+    print("|---|---|---|---|---|")
+    for row in rows:
+        t = row["solve_time_s"]
+        print(f"| {row['workers']} | {row['gaits']} | {len(row['failed'])} | "
+              f"{row['wall_time_s']:.0f} | {t['min']:.0f} / {t['median']:.0f} / {t['max']:.0f} |")
+
+
+if __name__ == "__main__":
+    main()

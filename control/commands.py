@@ -1,0 +1,214 @@
+"""Walking commands (heading-frame velocity and yaw rate, constant or scheduled) and pushes.
+
+A velocity command is ``(vx, vy, yaw rate)`` in the robot's heading frame (x forward, y left,
+yaw rate about world z; m/s and rad/s). A schedule is piecewise constant: YAML, a list of
+``{time_s, vx_mps, vy_mps, yaw_rate_rps}`` entries with increasing times; each entry holds
+from its time to the next one's, the first also before its own time. Missing ``vy_mps`` and
+``yaw_rate_rps`` are 0.
+
+A push is a horizontal force on the pelvis (at its frame origin), constant over
+``[start_s, start_s + duration_s)``, given as ``FORCE_N:START_S:DURATION_S:DIRECTION`` with
+``DIRECTION`` an angle in degrees from the world x axis towards y, or ``x``, ``y``, ``-x``,
+``-y``. :class:`PushForce` makes it a Drake system for the plant's applied spatial force input.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import yaml
+from pydrake.common.value import AbstractValue
+from pydrake.multibody.math import SpatialForce
+from pydrake.multibody.plant import ExternallyAppliedSpatialForce, MultibodyPlant
+from pydrake.systems.framework import Context, LeafSystem
+
+_SCHEDULE_KEYS = ("time_s", "vx_mps", "vy_mps", "yaw_rate_rps")
+_DIRECTIONS_DEG = {"x": 0.0, "y": 90.0, "-x": 180.0, "-y": 270.0}
+
+
+class CommandError(ValueError):
+    """A malformed velocity command, schedule or push."""
+
+
+@dataclass(frozen=True)
+class VelocityCommand:
+    """Desired heading-frame velocity and turning rate.
+
+    Attributes:
+        vx_mps: forward speed (m/s).
+        vy_mps: leftward speed (m/s).
+        yaw_rate_rps: turning rate about world z (rad/s), counter-clockwise positive.
+    """
+
+    vx_mps: float = 0.0
+    vy_mps: float = 0.0
+    yaw_rate_rps: float = 0.0
+
+    def __post_init__(self) -> None:
+        if not all(math.isfinite(x) for x in (self.vx_mps, self.vy_mps, self.yaw_rate_rps)):
+            raise CommandError(f"velocity command {self} is not finite")
+
+
+@dataclass(frozen=True)
+class CommandSchedule:
+    """Piecewise-constant velocity commands (see the module docstring).
+
+    Attributes:
+        times_s: start time of each command (s), strictly increasing.
+        commands: the commands, one per start time.
+    """
+
+    times_s: tuple[float, ...]
+    commands: tuple[VelocityCommand, ...]
+
+    def __post_init__(self) -> None:
+        if not self.commands or len(self.times_s) != len(self.commands):
+            raise CommandError("a schedule needs one start time per command, at least one")
+        if any(b <= a for a, b in zip(self.times_s, self.times_s[1:], strict=False)):
+            raise CommandError(f"schedule times must increase strictly: {list(self.times_s)}")
+
+    @classmethod
+    def constant(cls, command: VelocityCommand) -> CommandSchedule:
+        """One command held for ever."""
+        return cls(times_s=(0.0,), commands=(command,))
+
+    def at(self, time_s: float) -> VelocityCommand:
+        """The command in force at ``time_s``."""
+        index = int(np.searchsorted(self.times_s, time_s, side="right")) - 1
+        return self.commands[max(index, 0)]
+
+    def speeds_mps(self) -> list[float]:
+        """Every forward speed the schedule commands (m/s)."""
+        return [c.vx_mps for c in self.commands]
+
+
+def schedule_from_entries(entries: Sequence[dict]) -> CommandSchedule:
+    """A schedule from a list of ``{time_s, vx_mps[, vy_mps, yaw_rate_rps]}`` mappings.
+
+    Raises:
+        CommandError: not a non-empty list of such mappings, unknown keys, values that are
+            not numbers, or times that do not increase.
+    """
+    if not isinstance(entries, list) or not entries:
+        raise CommandError("a schedule is a non-empty list of {time_s, vx_mps, ...} entries")
+    times, commands = [], []
+    for k, entry in enumerate(entries):
+        if not isinstance(entry, dict) or "time_s" not in entry or "vx_mps" not in entry:
+            raise CommandError(f"schedule entry {k} needs time_s and vx_mps: {entry!r}")
+        unknown = set(entry) - set(_SCHEDULE_KEYS)
+        if unknown:
+            raise CommandError(f"schedule entry {k} has unknown keys {sorted(unknown)}")
+        try:
+            values = {key: float(entry.get(key, 0.0)) for key in _SCHEDULE_KEYS}
+        except (TypeError, ValueError):
+            raise CommandError(f"schedule entry {k} has a value that is not a number") from None
+        if not math.isfinite(values["time_s"]):
+            raise CommandError(f"schedule entry {k} has time {values['time_s']}")
+        times.append(values.pop("time_s"))
+        commands.append(VelocityCommand(**values))
+    return CommandSchedule(times_s=tuple(times), commands=tuple(commands))
+
+
+def load_schedule(path: Path) -> CommandSchedule:
+    """Read a YAML schedule file (safe loader).
+
+    Raises:
+        OSError: unreadable file.
+        CommandError: malformed YAML or schedule.
+    """
+    try:
+        entries = yaml.safe_load(Path(path).read_text())
+    except yaml.YAMLError as e:
+        raise CommandError(f"{path} is not YAML: {str(e).splitlines()[0]}") from None
+    return schedule_from_entries(entries)
+
+
+@dataclass(frozen=True)
+class Push:
+    """A constant horizontal force on the pelvis for a while.
+
+    Attributes:
+        force_N: magnitude (N), >= 0.
+        start_s: onset (s), >= 0.
+        duration_s: length (s), > 0.
+        direction_deg: direction in the world x-y plane, from x towards y (deg).
+    """
+
+    force_N: float
+    start_s: float
+    duration_s: float
+    direction_deg: float
+
+    def __post_init__(self) -> None:
+        values = (self.force_N, self.start_s, self.duration_s, self.direction_deg)
+        if not all(math.isfinite(x) for x in values):
+            raise CommandError(f"push {self} is not finite")
+        if self.force_N < 0 or self.start_s < 0 or self.duration_s <= 0:
+            raise CommandError("a push needs force >= 0 N, start >= 0 s and duration > 0 s")
+
+    def force_W(self, time_s: float) -> np.ndarray:
+        """The force on the pelvis at ``time_s`` (N, world frame)."""
+        if not self.start_s <= time_s < self.start_s + self.duration_s:
+            return np.zeros(3)
+        angle = math.radians(self.direction_deg)
+        return self.force_N * np.array([math.cos(angle), math.sin(angle), 0.0])
+
+
+def parse_push(text: str) -> Push:
+    """A push from ``FORCE_N:START_S:DURATION_S:DIRECTION`` (see the module docstring).
+
+    >>> parse_push("50:2:0.2:y").direction_deg
+    90.0
+
+    Raises:
+        CommandError: malformed text.
+    """
+    parts = text.split(":")
+    if len(parts) != 4:
+        raise CommandError(f"push {text!r} is not FORCE_N:START_S:DURATION_S:DIRECTION")
+    force, start, duration, direction = parts
+    try:
+        direction_deg = _DIRECTIONS_DEG.get(direction.strip().lower())
+        if direction_deg is None:
+            direction_deg = float(direction)
+        return Push(float(force), float(start), float(duration), direction_deg)
+    except ValueError as e:
+        raise CommandError(f"push {text!r}: {e}") from None
+
+
+class PushForce(LeafSystem):
+    """Pushes on the pelvis as externally applied spatial forces (world frame, N).
+
+    Output port 0 ``spatial_forces``: a list of ``ExternallyAppliedSpatialForce`` for the
+    plant's ``applied_spatial_force`` input (empty when no push acts).
+
+    Args:
+        plant: the simulated plant (for the pelvis body index).
+        pushes: the pushes; overlapping ones add.
+    """
+
+    def __init__(self, plant: MultibodyPlant, pushes: Sequence[Push]) -> None:
+        super().__init__()
+        self._pelvis = plant.GetBodyByName("pelvis").index()
+        self._pushes = tuple(pushes)
+        self.DeclareAbstractOutputPort(
+            "spatial_forces",
+            lambda: AbstractValue.Make([ExternallyAppliedSpatialForce()]),
+            self._calc,
+        )
+
+    def _calc(self, context: Context, output: AbstractValue) -> None:
+        t = context.get_time()
+        force = sum((p.force_W(t) for p in self._pushes), np.zeros(3))
+        if not force.any():
+            output.set_value([])
+            return
+        applied = ExternallyAppliedSpatialForce()
+        applied.body_index = self._pelvis
+        applied.p_BoBq_B = np.zeros(3)
+        applied.F_Bq_W = SpatialForce(np.zeros(3), force)
+        output.set_value([applied])

@@ -1,0 +1,121 @@
+"""What the walking controller estimates from the state: walking velocity and foot loads.
+
+* :class:`VelocityEstimator`: the pelvis velocity averaged over a sliding time window (m/s,
+  the average displacement of the pelvis origin over the window, so a periodic gait reads
+  its own average speed at every phase when the window is one step), rotated into the
+  heading frame of the current pelvis yaw.
+* :class:`FootLoadEstimator`: the vertical ground force on a foot (N) from that leg's two
+  leaf-spring deflections, the way Cassie senses contact without force sensors. The ground's
+  wrench on the foot, taken at the toe joint as a force ``f`` in the world x-z plane and a
+  moment about the toe axis, and the achilles rod force ``lambda`` are the four unknowns of
+  the static balance of the leg's three passive joints (shin spring, tarsus, heel spring:
+  spring torques ``K delta``, none on the tarsus) and of its toe joint (the commanded toe
+  motor torque), gravity included. Leg inertia, joint damping and the lateral force are
+  ignored: standing, the estimate is within 1 % of the simulated contact force; in a
+  swinging leg it reads up to about +-40 N with no contact.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from pydrake.multibody.plant import MultibodyPlant
+from pydrake.multibody.tree import JacobianWrtVariable
+
+from cassie_model.coordinates import CassieCoordinates
+from cassie_model.kinematics import CassieKinematics
+from cassie_model.parameters import (
+    HEEL_SPRING_STIFFNESS_NM_PER_RAD,
+    KNEE_SPRING_STIFFNESS_NM_PER_RAD,
+    SIDES,
+)
+
+
+class VelocityEstimator:
+    """Sliding-window average of the pelvis horizontal velocity.
+
+    Call :meth:`add` at a steady rate; until the window has filled, the average runs over the
+    samples so far (the first sample alone gives zero).
+
+    Args:
+        window_s: window length (s).
+        sample_period_s: time between :meth:`add` calls (s).
+    """
+
+    def __init__(self, window_s: float, sample_period_s: float) -> None:
+        self._size = max(int(round(window_s / sample_period_s)), 1) + 1
+        self._xy = np.zeros((self._size, 2))
+        self._t = np.zeros(self._size)
+        self._count = 0
+
+    def copy(self) -> VelocityEstimator:
+        """An independent copy."""
+        other = VelocityEstimator.__new__(VelocityEstimator)
+        other._size, other._count = self._size, self._count
+        other._xy, other._t = self._xy.copy(), self._t.copy()
+        return other
+
+    def add(self, time_s: float, pelvis_xy_W: np.ndarray) -> None:
+        """Record the pelvis position (m, world) at ``time_s``."""
+        k = self._count % self._size
+        self._xy[k], self._t[k] = pelvis_xy_W, time_s
+        self._count += 1
+
+    def velocity_W(self) -> np.ndarray:
+        """Average velocity (m/s, world x and y) over the window."""
+        if self._count < 2:
+            return np.zeros(2)
+        newest = (self._count - 1) % self._size
+        oldest = 0 if self._count <= self._size else self._count % self._size
+        span = self._t[newest] - self._t[oldest]
+        return (self._xy[newest] - self._xy[oldest]) / span
+
+    def velocity_H(self, yaw_rad: float) -> np.ndarray:
+        """Average velocity (m/s) in the heading frame of ``yaw_rad`` (x forward, y left)."""
+        c, s = np.cos(yaw_rad), np.sin(yaw_rad)
+        vx, vy = self.velocity_W()
+        return np.array([c * vx + s * vy, -s * vx + c * vy])
+
+
+class FootLoadEstimator:
+    """Vertical ground force on a foot from its leaf-spring deflections (module docstring).
+
+    Args:
+        plant: a finalized float plant of the compliant variant.
+    """
+
+    def __init__(self, plant: MultibodyPlant) -> None:
+        self.plant = plant
+        self.context = plant.CreateDefaultContext()
+        self._kin = CassieKinematics(plant)
+        coords = CassieCoordinates(plant)
+        passive = ("knee_joint", "ankle_joint", "ankle_spring_joint")
+        self._q_index = {s: [coords.q_index(f"{j}_{s}") for j in passive] for s in SIDES}
+        self._v_index = {s: [coords.v_index(f"{j}_{s}") for j in (*passive, "toe")] for s in SIDES}
+        self._stiffness = np.array(
+            [KNEE_SPRING_STIFFNESS_NM_PER_RAD, 0.0, HEEL_SPRING_STIFFNESS_NM_PER_RAD]
+        )
+        self._toe_axis = {s: plant.GetJointByName(f"toe_{s}").revolute_axis() for s in SIDES}
+
+    def vertical_force_N(self, q: np.ndarray, side: str, toe_torque_Nm: float) -> float:
+        """Estimated upward ground force on ``side``'s foot (N); about 0 in the air.
+
+        Args:
+            q: generalized positions.
+            side: ``"left"`` or ``"right"``.
+            toe_torque_Nm: the toe motor torque of that leg (N m).
+        """
+        plant, context = self.plant, self.context
+        plant.SetPositions(context, q)
+        world, toe = plant.world_frame(), self._kin.toe[side]
+        J = plant.CalcJacobianSpatialVelocity(
+            context, JacobianWrtVariable.kV, toe, np.zeros(3), world, world
+        )  # rows: angular then translational velocity of the toe frame, world
+        R_WT = plant.CalcRelativeRotationMatrix(context, world, toe).matrix()
+        axis_W = R_WT @ self._toe_axis[side]
+        J_rod = self._kin.rod_closure_jacobian_v(context)[SIDES.index(side)]
+        rows = self._v_index[side]
+        A = np.column_stack([J[3, rows], J[5, rows], axis_W @ J[:3, rows], J_rod[rows]])
+        gravity = plant.CalcGravityGeneralizedForces(context)[rows]
+        b = np.append(self._stiffness * q[self._q_index[side]], -toe_torque_Nm) - gravity
+        f_x, f_z, _, _ = np.linalg.solve(A, b)
+        return float(f_z)

@@ -1,0 +1,97 @@
+"""Step phase and stance switching of the walking controller.
+
+The phase of a step is ``tau = (t - t_step_start) / step_time_s``, saturated at 1 for the
+desired outputs. The stance switches (the swing foot becomes the stance foot and a new step
+starts) on swing-foot touchdown: when the swing foot's vertical ground force has exceeded a
+threshold for ``touchdown_hold_s`` without a break, once ``tau >= touchdown_min_phase``; or
+unconditionally once the unsaturated phase reaches ``max_phase`` (a foot that never meets
+the ground must still become the stance foot, or the controller would hold the swing leg in
+the air for ever). The hold rejects the brief spikes of a force estimated from spring
+deflections in a swinging leg (+-40 N seen).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from cassie_model.outputs import swing_side
+
+
+@dataclass(frozen=True)
+class PhaseConfig:
+    """Timing of a step and the touchdown test.
+
+    Attributes:
+        step_time_s: nominal step duration (s), the gaits' 0.4 s.
+        touchdown_min_phase: earliest phase at which a ground force counts as touchdown.
+        max_phase: unsaturated phase at which the stance switches without touchdown.
+        touchdown_force_N: swing-foot vertical ground force that means touchdown (N).
+        touchdown_hold_s: how long the force must stay above the threshold (s).
+    """
+
+    step_time_s: float = 0.4
+    touchdown_min_phase: float = 0.5
+    max_phase: float = 1.2
+    touchdown_force_N: float = 35.0
+    touchdown_hold_s: float = 0.004
+
+    def __post_init__(self) -> None:
+        if self.step_time_s <= 0 or not 0 <= self.touchdown_min_phase <= 1 <= self.max_phase:
+            raise ValueError("need step_time_s > 0 and 0 <= touchdown_min_phase <= 1 <= max_phase")
+
+
+@dataclass
+class StepPhase:
+    """The current step: stance side, start time and count.
+
+    Attributes:
+        config: timing.
+        stance: ``"right"`` or ``"left"``.
+        step_start_s: time the current step started (s).
+        steps: completed steps (stance switches) so far.
+        loaded_since_s: since when the swing-foot force has been above the threshold (s),
+            ``None`` while it is not.
+    """
+
+    config: PhaseConfig
+    stance: str = "right"
+    step_start_s: float = 0.0
+    steps: int = 0
+    loaded_since_s: float | None = None
+
+    def raw_phase(self, time_s: float) -> float:
+        """Unsaturated phase at ``time_s``."""
+        return (time_s - self.step_start_s) / self.config.step_time_s
+
+    def tau(self, time_s: float) -> float:
+        """Phase at ``time_s``, in [0, 1]."""
+        return min(max(self.raw_phase(time_s), 0.0), 1.0)
+
+    def touchdown(self, time_s: float, swing_force_N: float) -> bool:
+        """Whether the step ends at ``time_s`` given the swing foot's vertical force (N).
+
+        Call it at every control tick: it tracks how long the force has been high.
+        """
+        config = self.config
+        if swing_force_N <= config.touchdown_force_N:
+            self.loaded_since_s = None
+        elif self.loaded_since_s is None:
+            self.loaded_since_s = time_s
+        phase = self.raw_phase(time_s)
+        if phase >= config.max_phase:
+            return True
+        return (
+            phase >= config.touchdown_min_phase
+            and self.loaded_since_s is not None
+            and time_s - self.loaded_since_s >= config.touchdown_hold_s - 1e-9
+        )
+
+    def update(self, time_s: float, swing_force_N: float) -> bool:
+        """Switch stance if the step ends at ``time_s``; return whether it switched."""
+        if not self.touchdown(time_s, swing_force_N):
+            return False
+        self.stance = swing_side(self.stance)
+        self.step_start_s = time_s
+        self.steps += 1
+        self.loaded_since_s = None
+        return True

@@ -1,0 +1,208 @@
+"""Speed and heading regulation by swing-leg placement: the library's rule and a 3D-LIP baseline.
+
+Both give offsets (rad) added to three desired outputs of the swing leg, blended in over the
+step by :func:`blend` (0 at touchdown of the previous step, 1 at the nominal touchdown), so
+the swing foot lands where the offsets say:
+
+* swing leg pitch (output 6, positive with the foot ahead of the hip): the sagittal offset;
+* swing leg roll (output 4, positive with the foot left of the hip): the lateral offset;
+* swing hip yaw (output 5): the turning offset, ``yaw_rate * step_time + k (psi_cmd - psi)``
+  (the new stance foot lands turned; as its hip yaw returns to the gait's, the pelvis turns).
+
+``library`` (Gong et al. 2019, as the gait-library paper regulates): per axis
+``delta = Kp (v_hat - v_cmd) + Kd (v_hat - v_hat_last) + Ki e``, ``v_hat`` the estimated pelvis
+velocity in the heading frame, ``v_hat_last`` its value at the previous touchdown, ``e`` the
+integral of the pelvis velocity error ``v - v_cmd`` (m; the distance walked ahead of, or to
+the left of, the commanded motion), bounded. A faster robot places its foot further ahead
+(or further left): the linear inverted pendulum's velocity is an integrator of the foot
+placement. Laterally the nominal velocity at touchdown alternates in sign with the stance
+leg, so the lateral ``v_hat_last`` is mirrored (its sign flipped) to compare like with like.
+The estimate is the pelvis velocity averaged over a short window (0.1 s sagittal, 0.05 s
+lateral), close to the velocity at touchdown, which sets the next step in the pendulum:
+a one-step average, unbiased as it is, made the loop slow and oscillatory (a 0.5 m/s walk
+swung +-0.05 m/s over six steps and a 6 N s push felled it). The short window reads the
+gait's within-step speed swing (faster than average near touchdown), and the full-order
+gait on the compliant robot needs a small standing offset to hold its speed; the integral
+removes the steady error both leave. Laterally only Kp acts by default: a lateral Kd or
+Ki, or a longer lateral window, let a four-step sway grow until the robot fell (0.3 m/s).
+
+``lip``: the foot placement of the 3D linear inverted pendulum (:mod:`planning.lip.pendulum`)
+for the commanded velocity instead: the centre of mass relative to the stance foot is
+propagated to the nominal touchdown, and the foot is placed so that the next step ends with
+the velocity of the commanded walk primitive (the velocity dead-beat placement,
+``d = Tc (C v_td - v_end) / S`` per axis); the placement becomes swing leg pitch and roll
+angles at the desired touchdown leg length, and the offsets are their differences from the
+gait's own angles at touchdown.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from control.commands import VelocityCommand
+from planning.lip.pendulum import StepHyperbolics, lip_state, time_constant_s
+
+REGULATORS = ("library", "lip")
+
+
+@dataclass(frozen=True)
+class RegulationConfig:
+    """Gains and limits of the swing-leg placement.
+
+    Attributes:
+        mode: ``"library"`` or ``"lip"`` (module docstring).
+        sagittal_kp_rad_per_mps: Kp of the swing leg pitch offset (rad per m/s).
+        sagittal_kd_rad_per_mps: Kd of the swing leg pitch offset (rad per m/s).
+        sagittal_ki_rad_per_m: Ki of the swing leg pitch offset (rad per m).
+        lateral_kp_rad_per_mps: Kp of the swing leg roll offset (rad per m/s).
+        lateral_kd_rad_per_mps: Kd of the swing leg roll offset (rad per m/s).
+        lateral_ki_rad_per_m: Ki of the swing leg roll offset (rad per m).
+        max_integral_m: bound on each velocity-error integral (m).
+        max_offset_rad: bound on each leg-angle offset (rad).
+        sagittal_window_s: velocity averaging window of the sagittal estimate (s).
+        lateral_window_s: velocity averaging window of the lateral estimate (s).
+        heading_kp: turning offset per heading error (rad/rad).
+        max_yaw_offset_rad: bound on the turning offset (rad).
+        lip_com_height_m: pendulum height of the ``lip`` baseline (m).
+        lip_step_width_m: lateral foot spacing of the ``lip`` walk primitive (m); the
+            optimized gaits' feet land 0.145 to 0.16 m apart (a 0.27 m primitive, the
+            planner's default, let the sway grow until a fall at 0.5 m/s within 12 s).
+    """
+
+    mode: str = "library"
+    sagittal_kp_rad_per_mps: float = 0.4
+    sagittal_kd_rad_per_mps: float = 0.1
+    sagittal_ki_rad_per_m: float = 0.1
+    lateral_kp_rad_per_mps: float = 0.4
+    lateral_kd_rad_per_mps: float = 0.0
+    lateral_ki_rad_per_m: float = 0.0
+    max_integral_m: float = 0.5
+    max_offset_rad: float = 0.3
+    sagittal_window_s: float = 0.1
+    lateral_window_s: float = 0.05
+    heading_kp: float = 0.5
+    max_yaw_offset_rad: float = 0.3
+    lip_com_height_m: float = 0.85
+    lip_step_width_m: float = 0.15
+
+    def __post_init__(self) -> None:
+        if self.mode not in REGULATORS:
+            raise ValueError(f"unknown regulator {self.mode!r}; choose {' or '.join(REGULATORS)}")
+
+
+def blend(tau: float) -> tuple[float, float]:
+    """Smooth step ``3 tau^2 - 2 tau^3`` on [0, 1] and its phase derivative."""
+    tau = min(max(tau, 0.0), 1.0)
+    return 3 * tau**2 - 2 * tau**3, 6 * tau * (1 - tau)
+
+
+def library_offsets(
+    v_hat_H: np.ndarray,
+    v_last_H: np.ndarray,
+    error_integral_m: np.ndarray,
+    command: VelocityCommand,
+    config: RegulationConfig,
+) -> np.ndarray:
+    """Swing leg (pitch, roll) offsets (rad) of the library rule (module docstring).
+
+    Args:
+        v_hat_H: estimated pelvis velocity now (m/s, heading frame x and y).
+        v_last_H: the estimate at the previous touchdown (m/s).
+        error_integral_m: integral of the velocity error (m, heading frame x and y).
+        command: the velocity command.
+        config: gains and bounds.
+    """
+    pitch = (
+        config.sagittal_kp_rad_per_mps * (v_hat_H[0] - command.vx_mps)
+        + config.sagittal_kd_rad_per_mps * (v_hat_H[0] - v_last_H[0])
+        + config.sagittal_ki_rad_per_m * error_integral_m[0]
+    )
+    roll = (
+        config.lateral_kp_rad_per_mps * (v_hat_H[1] - command.vy_mps)
+        + config.lateral_kd_rad_per_mps * (v_hat_H[1] + v_last_H[1])
+        + config.lateral_ki_rad_per_m * error_integral_m[1]
+    )
+    return np.clip([pitch, roll], -config.max_offset_rad, config.max_offset_rad)
+
+
+def lip_foot_offset_H(
+    com_H: np.ndarray,
+    com_velocity_H: np.ndarray,
+    remaining_s: float,
+    step_time_s: float,
+    next_stance: str,
+    command: VelocityCommand,
+    config: RegulationConfig,
+) -> np.ndarray:
+    """Where the 3D-LIP puts the swing foot, relative to the centre of mass at touchdown (m).
+
+    Args:
+        com_H: centre of mass relative to the stance foot now (m, heading frame x, y).
+        com_velocity_H: its velocity (m/s, heading frame).
+        remaining_s: time to the nominal touchdown (s).
+        step_time_s: step duration (s).
+        next_stance: the swing leg, stance leg of the next step.
+        command: the velocity command.
+        config: pendulum height and step width.
+    """
+    tc = time_constant_s(config.lip_com_height_m)
+    hyper = StepHyperbolics.from_support_time(tc_s=tc, support_time_s=step_time_s)
+    _, v_td = lip_state(com_H, com_velocity_H, remaining_s, tc)
+    c, s = hyper.cosh, hyper.sinh
+    # Walk primitive of the next step: ends at (xbar, +-ybar) from its foot, average speed
+    # 2 xbar / T forward; it ends moving towards the side of the foot after it.
+    x_bar = command.vx_mps * step_time_s / 2
+    y_bar = config.lip_step_width_m / 2
+    toward = 1.0 if next_stance == "right" else -1.0  # +1: the foot after it lands left
+    v_end = np.array(
+        [x_bar * (c + 1) / (tc * s), toward * y_bar * (c - 1) / (tc * s) + command.vy_mps]
+    )
+    return tc * (c * v_td - v_end) / s
+
+
+def leg_angles_for_foot(foot_from_hip_H: np.ndarray, leg_length_m: float) -> tuple[float, float]:
+    """Leg (pitch, roll) (rad) that reach a foot at a horizontal offset from the hip (m)."""
+    horizontal = float(np.hypot(*foot_from_hip_H))
+    depth = math.sqrt(max(leg_length_m**2 - horizontal**2, 0.01 * leg_length_m**2))
+    return math.atan2(foot_from_hip_H[0], depth), math.atan2(foot_from_hip_H[1], depth)
+
+
+def keep_foot_depth(
+    length_m: float, dlength: float, angles: np.ndarray, dangles: np.ndarray, offsets: np.ndarray
+) -> tuple[float, float]:
+    """Swing leg length (m) that keeps the foot's depth below the hip when the leg's pitch and
+    roll are offset, and its phase derivative.
+
+    The heading-frame leg vector has depth ``D = L / g(pitch, roll)`` below the hip,
+    ``g = sqrt(1 + tan^2 pitch + tan^2 roll)``; the offset leg keeps ``D``, so that moving the
+    foot ahead or aside does not lift it off its path to the ground.
+
+    Args:
+        length_m: the gait's swing leg length (m) and ``dlength`` its phase derivative.
+        dlength: phase derivative of ``length_m``.
+        angles: the gait's (pitch, roll) of the swing leg (rad).
+        dangles: their phase derivatives.
+        offsets: the (pitch, roll) offsets (rad), blended; their phase rates are ignored.
+    """
+
+    def g_and_rate(a: np.ndarray, da: np.ndarray) -> tuple[float, float]:
+        t = np.tan(a)
+        g = float(np.sqrt(1.0 + t @ t))
+        return g, float((t * (1.0 + t * t)) @ da) / g
+
+    g0, dg0 = g_and_rate(np.asarray(angles), np.asarray(dangles))
+    g1, dg1 = g_and_rate(np.asarray(angles) + offsets, np.asarray(dangles))
+    ratio = g1 / g0
+    return length_m * ratio, dlength * ratio + length_m * (dg1 * g0 - g1 * dg0) / g0**2
+
+
+def heading_offset(
+    yaw_rate_rps: float, heading_error_rad: float, step_time_s: float, config: RegulationConfig
+) -> float:
+    """Swing hip yaw offset (rad) that turns the pelvis at the commanded rate."""
+    error = math.remainder(heading_error_rad, 2 * math.pi)
+    offset = yaw_rate_rps * step_time_s + config.heading_kp * error
+    return float(np.clip(offset, -config.max_yaw_offset_rad, config.max_yaw_offset_rad))

@@ -1,0 +1,477 @@
+"""Virtual-constraint walking controller of the floating compliant Cassie, on its 10 motors.
+
+Every control period (1 ms by default: two plant steps) the controller reads the state
+estimate and:
+
+1. **Phase and stance** (:mod:`control.phase`): ``tau = (t - t_step_start) / 0.4 s``; the
+   stance switches on swing-foot touchdown, sensed as the swing foot's vertical ground force
+   estimated from its leaf-spring deflections (:class:`control.estimation.FootLoadEstimator`)
+   above 35 N once ``tau >= 0.5``, or at ``tau = 1.2`` regardless. Past ``tau = 1`` without
+   touchdown the swing leg reaches down (its length target grows at 0.3 m/s).
+2. **Desired outputs** ``h_d(tau)``, ``dh_d/dtau`` and feedforward torques ``u_ff(tau)`` from
+   the reference (a gait library, right stance; mirrored for left stance: the roll and yaw
+   outputs and the hip roll and yaw motors change sign, left and right motors swap), looked
+   up at a speed that is constant within a step and moves towards the commanded speed by at
+   most 0.1 m/s per step.
+3. **Regulation** (:mod:`control.regulation`): offsets on swing leg pitch and roll (speed)
+   and swing hip yaw (turning), blended in over the step, by the ``library`` rule or the
+   ``lip`` baseline; the swing leg length is lengthened with them so that the foot keeps its
+   depth below the hip (:func:`control.regulation.keep_foot_depth`).
+4. **Start-of-step blending**: at touchdown the errors ``h0 - h_d`` of the outputs other than
+   torso roll and pitch (and their phase rates) are added to ``h_d`` and decay to zero by a
+   cubic over ``tau < 0.3``, so the new step starts without a torque jump; the torso is
+   regulated without it.
+5. **Torques**: on the nine motors but the stance toe,
+   ``u = u_ff + Kp (J^-1 (h_d - h0)) + Kd (J^-1 (dh_d/dt - dh0/dt|rigid))``, with ``J`` the
+   9 x 9 foot-fixed output Jacobian (:mod:`control.output_kinematics`) and ``h0`` the outputs,
+   both at the *measured* state, spring deflections included. ``J^-1 (h_d - h0)`` is one
+   Newton step of inverse kinematics of the desired outputs: the law is a joint-level PD
+   towards motor angles that realize the outputs (Gong et al. 2019), and torso pitch and
+   roll are regulated through the stance hip. The damping acts on the output rates the
+   motors and the floating base cause, spring deflection rates removed
+   (:attr:`control.output_kinematics.OutputState.hdot_rigid`): with the full measured rates
+   the undamped 15-20 Hz leaf-spring ringing of the unloaded swing leg entered the damping
+   term and shook the leg (the swing foot bounced to 0.5 m). The stance toe gets the gait's
+   feedforward, zero: the stance ankle is passive, as in the optimized gaits, and no ankle
+   strategy was needed.
+
+The feedforward is the optimized gait's torques (fixed-spring model); everything else is
+feedback. Controller state (phase, velocity estimates, blending offsets, heading command,
+velocity-error integral) lives in the Drake context as one abstract value; the torque
+command is a discrete state, so the plant applies the torque computed at the previous
+control tick (one period of delay).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass, field
+from typing import Protocol
+
+import numpy as np
+from pydrake.common.value import AbstractValue
+from pydrake.multibody.plant import MultibodyPlant
+from pydrake.systems.framework import Context, LeafSystem, State
+
+from cassie_model.coordinates import CassieCoordinates
+from cassie_model.kinematics import CassieKinematics
+from cassie_model.outputs import swing_side
+from cassie_model.parameters import SIDES
+from control.commands import CommandSchedule, VelocityCommand
+from control.estimation import FootLoadEstimator, VelocityEstimator
+from control.output_kinematics import OutputKinematics
+from control.phase import PhaseConfig, StepPhase
+from control.regulation import (
+    RegulationConfig,
+    blend,
+    heading_offset,
+    keep_foot_depth,
+    leg_angles_for_foot,
+    library_offsets,
+    lip_foot_offset_H,
+)
+
+OUTPUT_MIRROR_SIGN = np.array([-1.0, -1.0, 1.0, 1.0, -1.0, -1.0, 1.0, 1.0, 1.0])
+"""Sign of each output under the left/right mirror (roll and yaw outputs flip)."""
+BLENDED_OUTPUTS = np.array([1, 3, 4, 5, 6, 7, 8])
+"""Outputs whose start-of-step error is blended out (all but torso roll and pitch)."""
+SWING_ROLL, SWING_YAW, SWING_PITCH, SWING_LENGTH = 4, 5, 6, 7
+
+
+class GaitReference(Protocol):
+    """What the controller needs of a gait library (right stance, SI units)."""
+
+    def outputs(self, speed_mps: float, tau: float) -> tuple[np.ndarray, np.ndarray, bool]:
+        """``(h_d (9,), dh_d/dtau (9,), clamped)`` at a speed and phase."""
+
+    def feedforward(self, speed_mps: float, tau: float) -> tuple[np.ndarray, np.ndarray]:
+        """``(u_ff (10,) N m, lam_ff (7,) N)`` at a speed and phase."""
+
+
+def _stance_kp() -> dict[str, float]:
+    return {"hip_roll": 400.0, "hip_yaw": 200.0, "hip_pitch": 400.0, "knee": 400.0, "toe": 0.0}
+
+
+def _stance_kd() -> dict[str, float]:
+    return {"hip_roll": 10.0, "hip_yaw": 4.0, "hip_pitch": 10.0, "knee": 5.0, "toe": 0.0}
+
+
+def _swing_kp() -> dict[str, float]:
+    return {"hip_roll": 300.0, "hip_yaw": 150.0, "hip_pitch": 300.0, "knee": 300.0, "toe": 60.0}
+
+
+def _swing_kd() -> dict[str, float]:
+    return {"hip_roll": 5.0, "hip_yaw": 3.0, "hip_pitch": 5.0, "knee": 5.0, "toe": 1.0}
+
+
+@dataclass(frozen=True)
+class WalkingGains:
+    """Joint-level PD gains per motor kind, for the stance and the swing leg.
+
+    Attributes:
+        stance_kp_Nm_per_rad: stance-leg stiffness by kind (``"hip_roll"``, ..., ``"toe"``).
+        stance_kd_Nms_per_rad: stance-leg damping by kind.
+        swing_kp_Nm_per_rad: swing-leg stiffness by kind.
+        swing_kd_Nms_per_rad: swing-leg damping by kind.
+
+    The stance gains' ``"toe"`` entries are unused: the stance toe is passive.
+    """
+
+    stance_kp_Nm_per_rad: dict[str, float] = field(default_factory=_stance_kp)
+    stance_kd_Nms_per_rad: dict[str, float] = field(default_factory=_stance_kd)
+    swing_kp_Nm_per_rad: dict[str, float] = field(default_factory=_swing_kp)
+    swing_kd_Nms_per_rad: dict[str, float] = field(default_factory=_swing_kd)
+
+
+@dataclass(frozen=True)
+class WalkingConfig:
+    """Everything the walking controller is configured with.
+
+    Attributes:
+        control_period_s: controller update period (s).
+        phase: step timing and the touchdown test.
+        gains: joint-level PD gains.
+        regulation: speed and heading regulation.
+        blend_phase: phase over which the start-of-step errors decay (dimensionless).
+        max_speed_change_mps: largest change per step of the speed the reference is looked
+            up at (m/s); the commanded speed is approached at this rate.
+        reach_rate_mps: rate at which the swing leg lengthens past the nominal touchdown
+            while no touchdown is sensed (m/s).
+        log_period_s: period of the diagnostics log (s).
+    """
+
+    control_period_s: float = 1e-3
+    phase: PhaseConfig = field(default_factory=PhaseConfig)
+    gains: WalkingGains = field(default_factory=WalkingGains)
+    regulation: RegulationConfig = field(default_factory=RegulationConfig)
+    blend_phase: float = 0.3
+    max_speed_change_mps: float = 0.1
+    reach_rate_mps: float = 0.3
+    log_period_s: float = 0.01
+
+
+@dataclass
+class WalkingMemory:
+    """The controller's state between ticks (held in the context as an abstract value).
+
+    Attributes:
+        phase: current step.
+        velocity_x: sagittal velocity estimator (window of one step).
+        velocity_y: lateral velocity estimator (short window).
+        lookup_speed_mps: speed the reference is looked up at during this step.
+        touchdown_velocity_H: velocity estimate at the previous touchdown (m/s).
+        start_error: ``h0 - h_d`` at the start of the step (blended outputs, else 0).
+        start_error_rate: its phase derivative.
+        heading_command_rad: integral of the commanded yaw rate (rad).
+        error_integral_m: integral of the pelvis velocity error, heading frame (m), bounded.
+        ticks: control updates so far.
+    """
+
+    phase: StepPhase
+    velocity_x: VelocityEstimator
+    velocity_y: VelocityEstimator
+    lookup_speed_mps: float
+    touchdown_velocity_H: np.ndarray = field(default_factory=lambda: np.zeros(2))
+    start_error: np.ndarray = field(default_factory=lambda: np.zeros(9))
+    start_error_rate: np.ndarray = field(default_factory=lambda: np.zeros(9))
+    heading_command_rad: float = 0.0
+    error_integral_m: np.ndarray = field(default_factory=lambda: np.zeros(2))
+    ticks: int = 0
+
+    def __deepcopy__(self, memo: dict) -> WalkingMemory:
+        """A copy (Drake copies the state at every update; the generic deepcopy is slow)."""
+        return WalkingMemory(
+            phase=dataclasses.replace(self.phase),
+            velocity_x=self.velocity_x.copy(),
+            velocity_y=self.velocity_y.copy(),
+            lookup_speed_mps=self.lookup_speed_mps,
+            touchdown_velocity_H=self.touchdown_velocity_H.copy(),
+            start_error=self.start_error.copy(),
+            start_error_rate=self.start_error_rate.copy(),
+            heading_command_rad=self.heading_command_rad,
+            error_integral_m=self.error_integral_m.copy(),
+            ticks=self.ticks,
+        )
+
+
+@dataclass
+class WalkingLog:
+    """Diagnostics sampled every ``log_period_s`` (lists of equal length).
+
+    Attributes:
+        times_s: sample times (s).
+        command_vx_mps, command_vy_mps: commanded velocity (m/s).
+        velocity_H: estimated heading-frame velocity (m/s, sagittal window, lateral window).
+        torque_Nm: commanded motor torques (N m, before saturation).
+        output_error: ``h0 - h_d`` (rad, m), regulation and blending included in ``h_d``.
+        placement_offset_rad: swing leg pitch, roll and swing hip yaw offsets (rad), before
+            blending.
+        phase: step phase per sample.
+        stance: stance leg per sample.
+        clamped: whether the reference held the lookup speed at the end of its range.
+        touchdown_times_s: times of the stance switches (s).
+    """
+
+    times_s: list[float] = field(default_factory=list)
+    command_vx_mps: list[float] = field(default_factory=list)
+    command_vy_mps: list[float] = field(default_factory=list)
+    velocity_H: list[np.ndarray] = field(default_factory=list)
+    torque_Nm: list[np.ndarray] = field(default_factory=list)
+    output_error: list[np.ndarray] = field(default_factory=list)
+    placement_offset_rad: list[np.ndarray] = field(default_factory=list)
+    phase: list[float] = field(default_factory=list)
+    stance: list[str] = field(default_factory=list)
+    clamped: list[bool] = field(default_factory=list)
+    touchdown_times_s: list[float] = field(default_factory=list)
+
+
+class WalkingController(LeafSystem):
+    """The walking controller (module docstring) as a Drake system.
+
+    Input port 0 ``state_estimate``: ``[q; v]`` of ``plant``. Output port 0
+    ``motor_torque``: torques (N m) in actuator order. The first step is a right-stance step
+    starting at time 0 (start the robot on the gait's initial state). :attr:`log` collects
+    diagnostics as a side effect of the updates (it is not context state).
+
+    Args:
+        plant: the simulated (compliant) plant.
+        reference: right-stance desired outputs and feedforward by speed and phase, e.g.
+            :class:`gaitlib.library.GaitLibrary`.
+        schedule: velocity commands over time.
+        config: options.
+    """
+
+    def __init__(
+        self,
+        plant: MultibodyPlant,
+        reference: GaitReference,
+        schedule: CommandSchedule,
+        config: WalkingConfig | None = None,
+    ) -> None:
+        super().__init__()
+        self.config = config if config is not None else WalkingConfig()
+        self.reference = reference
+        self.schedule = schedule
+        self.log = WalkingLog()
+        self._plant = plant
+        self._context = plant.CreateDefaultContext()
+        self._kin = CassieKinematics(plant)
+        self._coords = CassieCoordinates(plant)
+        self._outputs = OutputKinematics(plant)
+        self._loads = FootLoadEstimator(plant)
+        self._nq = plant.num_positions()
+        self._nu = len(self._coords.actuator_names)
+        self._u_mirror_perm, self._u_mirror_sign = _actuator_mirror(self._coords.actuator_names)
+        self._gains = self._gain_vectors(self.config.gains)
+        period = self.config.control_period_s
+        self._log_every = max(int(round(self.config.log_period_s / period)), 1)
+        initial = WalkingMemory(
+            phase=StepPhase(self.config.phase),
+            velocity_x=VelocityEstimator(self.config.regulation.sagittal_window_s, period),
+            velocity_y=VelocityEstimator(self.config.regulation.lateral_window_s, period),
+            lookup_speed_mps=schedule.at(0.0).vx_mps,
+            touchdown_velocity_H=np.array([schedule.at(0.0).vx_mps, 0.0]),
+        )
+        self.DeclareVectorInputPort("state_estimate", self._nq + plant.num_velocities())
+        self._memory_index = self.DeclareAbstractState(AbstractValue.Make(initial))
+        self._torque_index = self.DeclareDiscreteState(self._nu)
+        self.DeclareStateOutputPort("motor_torque", self._torque_index)
+        self.DeclarePeriodicUnrestrictedUpdateEvent(period, 0.0, self._update)
+
+    # --- setup -----------------------------------------------------------------------------
+    def _gain_vectors(self, gains: WalkingGains) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+        """(kp, kd) per actuator for each stance side."""
+        vectors = {}
+        for stance in SIDES:
+            kp, kd = np.zeros(self._nu), np.zeros(self._nu)
+            for i, name in enumerate(self._coords.actuator_names):
+                kind, side = name.rsplit("_", 1)
+                kp_by_kind, kd_by_kind = (
+                    (gains.stance_kp_Nm_per_rad, gains.stance_kd_Nms_per_rad)
+                    if side == stance
+                    else (gains.swing_kp_Nm_per_rad, gains.swing_kd_Nms_per_rad)
+                )
+                kp[i], kd[i] = kp_by_kind[kind], kd_by_kind[kind]
+            vectors[stance] = (kp, kd)
+        return vectors
+
+    # --- the control law -------------------------------------------------------------------
+    def _update(self, context: Context, state: State) -> None:
+        t = context.get_time()
+        x = self.get_input_port(0).Eval(context)
+        q, v = x[: self._nq], x[self._nq :]
+        memory: WalkingMemory = state.get_mutable_abstract_state(self._memory_index).get_value()
+        u_last = context.get_discrete_state(self._torque_index).value()
+        config = self.config
+        command = self.schedule.at(t)
+        yaw = self._yaw(q)
+        memory.velocity_x.add(t, q[4:6])
+        memory.velocity_y.add(t, q[4:6])
+        v_hat = np.array(
+            [memory.velocity_x.velocity_H(yaw)[0], memory.velocity_y.velocity_H(yaw)[1]]
+        )
+        swing = swing_side(memory.phase.stance)
+        toe = self._coords.actuator_names.index(f"toe_{swing}")
+        force = self._loads.vertical_force_N(q, swing, float(u_last[toe]))
+        switched = memory.phase.update(t, force)
+        if switched:
+            memory.touchdown_velocity_H = v_hat.copy()
+            memory.lookup_speed_mps += float(
+                np.clip(
+                    command.vx_mps - memory.lookup_speed_mps,
+                    -config.max_speed_change_mps,
+                    config.max_speed_change_mps,
+                )
+            )
+        # the regulation follows the speed the gait is looked up at, which ramps to the command
+        target = VelocityCommand(memory.lookup_speed_mps, command.vy_mps, command.yaw_rate_rps)
+        memory.heading_command_rad += command.yaw_rate_rps * config.control_period_s
+        velocity_error = _to_heading(yaw) @ v[3:5] - [target.vx_mps, target.vy_mps]
+        bound = config.regulation.max_integral_m
+        memory.error_integral_m = np.clip(
+            memory.error_integral_m + velocity_error * config.control_period_s, -bound, bound
+        )
+        stance = memory.phase.stance
+        tau = memory.phase.tau(t)
+        step_time = config.phase.step_time_s
+
+        h_d, dh_d, u_ff, clamped = self._reference(memory.lookup_speed_mps, tau, stance)
+        offsets = self._placement_offsets(q, v, v_hat, memory, target, tau, stance)
+        self._apply_offsets(h_d, dh_d, offsets, tau)
+        overdue = memory.phase.raw_phase(t) - 1.0
+        if overdue > 0.0:  # no touchdown yet: reach down for the ground
+            h_d[SWING_LENGTH] += config.reach_rate_mps * overdue * step_time
+        measured = self._outputs.evaluate(q, v, stance)
+        if switched or memory.ticks == 0:
+            memory.start_error[BLENDED_OUTPUTS] = (measured.h - h_d)[BLENDED_OUTPUTS]
+            memory.start_error_rate[BLENDED_OUTPUTS] = (measured.hdot * step_time - dh_d)[
+                BLENDED_OUTPUTS
+            ]
+        decay, ddecay = self._start_blend(tau)
+        h_d += decay[0] * memory.start_error + decay[1] * memory.start_error_rate
+        dh_d += ddecay[0] * memory.start_error + ddecay[1] * memory.start_error_rate
+        hd_dot = dh_d / step_time if memory.phase.raw_phase(t) < 1.0 else np.zeros(9)
+
+        u = self._torques(measured, h_d, hd_dot, u_ff, stance)
+        state.get_mutable_discrete_state(self._torque_index).SetFromVector(u)
+        if switched:
+            self.log.touchdown_times_s.append(t)
+        memory.ticks += 1
+        if (memory.ticks - 1) % self._log_every == 0:
+            self._record(t, command, v_hat, u, measured.h - h_d, offsets, tau, stance, clamped)
+
+    def _reference(self, speed: float, tau: float, stance: str):
+        """h_d, dh_d/dtau, u_ff for ``stance`` (mirrored from the right-stance reference)."""
+        h_d, dh_d, clamped = self.reference.outputs(speed, tau)
+        u_ff, _ = self.reference.feedforward(speed, tau)
+        h_d, dh_d, u_ff = (np.array(a, dtype=float) for a in (h_d, dh_d, u_ff))
+        if stance == "left":
+            h_d, dh_d = h_d * OUTPUT_MIRROR_SIGN, dh_d * OUTPUT_MIRROR_SIGN
+            u_ff = u_ff[self._u_mirror_perm] * self._u_mirror_sign
+        return h_d, dh_d, u_ff, bool(clamped)
+
+    def _placement_offsets(self, q, v, v_hat, memory, command, tau, stance):
+        """Swing leg pitch, roll and swing hip yaw offsets (rad)."""
+        config, step_time = self.config.regulation, self.config.phase.step_time_s
+        yaw_offset = heading_offset(
+            command.yaw_rate_rps, memory.heading_command_rad - self._yaw(q), step_time, config
+        )
+        if config.mode == "library":
+            pitch, roll = library_offsets(
+                v_hat, memory.touchdown_velocity_H, memory.error_integral_m, command, config
+            )
+            return np.array([pitch, roll, yaw_offset])
+        # lip: foot placement of the pendulum, as leg angles at the touchdown leg length
+        h_end, _, _, _ = self._reference(memory.lookup_speed_mps, 1.0, stance)
+        plant, context = self._plant, self._context
+        plant.SetPositionsAndVelocities(context, np.concatenate([q, v]))
+        com = plant.CalcCenterOfMassPositionInWorld(context)
+        com_velocity = plant.CalcCenterOfMassTranslationalVelocityInWorld(context)
+        foot = self._kin.contact_points_W(context, stance).mean(axis=1)
+        hip = plant.CalcPointsPositions(
+            context, self._kin.thigh[swing_side(stance)], np.zeros(3), self._kin.world
+        ).ravel()
+        to_H = _to_heading(self._yaw(q))
+        remaining = step_time * (1.0 - tau)
+        offset = lip_foot_offset_H(
+            to_H @ (com - foot)[:2], to_H @ com_velocity[:2], remaining, step_time,
+            swing_side(stance), command, config,
+        )  # fmt: skip
+        # the hip moves with the centre of mass until touchdown
+        foot_from_hip = offset + to_H @ (com - hip)[:2]
+        pitch, roll = leg_angles_for_foot(foot_from_hip, h_end[SWING_LENGTH])
+        limit = config.max_offset_rad
+        return np.array([
+            np.clip(pitch - h_end[SWING_PITCH], -limit, limit),
+            np.clip(roll - h_end[SWING_ROLL], -limit, limit),
+            yaw_offset,
+        ])  # fmt: skip
+
+    def _apply_offsets(self, h_d, dh_d, offsets, tau: float) -> None:
+        """Add the blended placement offsets to ``h_d`` (in place), keeping the foot depth."""
+        b, db = blend(tau)
+        angles = [SWING_PITCH, SWING_ROLL]
+        leg = keep_foot_depth(
+            h_d[SWING_LENGTH], dh_d[SWING_LENGTH], h_d[angles], dh_d[angles], b * offsets[:2]
+        )
+        h_d[SWING_LENGTH], dh_d[SWING_LENGTH] = leg
+        for index, offset in zip((SWING_PITCH, SWING_ROLL, SWING_YAW), offsets, strict=True):
+            h_d[index] += b * offset
+            dh_d[index] += db * offset
+
+    def _start_blend(self, tau: float) -> tuple[tuple[float, float], tuple[float, float]]:
+        """Cubic decay of the start error and its rate: weights and their phase derivatives."""
+        width = self.config.blend_phase
+        s = tau / width
+        if s >= 1.0:
+            return (0.0, 0.0), (0.0, 0.0)
+        h00, h10 = 1 - 3 * s**2 + 2 * s**3, (s - 2 * s**2 + s**3) * width
+        d00, d10 = (-6 * s + 6 * s**2) / width, 1 - 4 * s + 3 * s**2
+        return (h00, h10), (d00, d10)
+
+    def _torques(self, measured, h_d, hd_dot, u_ff, stance) -> np.ndarray:
+        """Joint-level PD through the foot-fixed output Jacobian, plus feedforward."""
+        columns = self._outputs.motor_columns(stance)
+        J_inv = np.linalg.inv(measured.J_motor)
+        angle_error = J_inv @ (h_d - measured.h)
+        rate_error = J_inv @ (hd_dot - measured.hdot_rigid)
+        kp, kd = self._gains[stance]
+        u = u_ff.copy()  # the stance toe keeps the gait's feedforward, zero
+        u[columns] += kp[columns] * angle_error + kd[columns] * rate_error
+        return u
+
+    def _yaw(self, q: np.ndarray) -> float:
+        w, x, y, z = q[:4]
+        return float(np.arctan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z)))
+
+    def _record(self, t, command, v_hat, u, error, offsets, tau, stance, clamped) -> None:
+        log = self.log
+        log.times_s.append(t)
+        log.command_vx_mps.append(command.vx_mps)
+        log.command_vy_mps.append(command.vy_mps)
+        log.velocity_H.append(v_hat.copy())
+        log.torque_Nm.append(u.copy())
+        log.output_error.append(error.copy())
+        log.placement_offset_rad.append(np.array(offsets, dtype=float))
+        log.phase.append(tau)
+        log.stance.append(stance)
+        log.clamped.append(clamped)
+
+
+def _to_heading(yaw_rad: float) -> np.ndarray:
+    """2 x 2 rotation from world x-y to the heading frame of ``yaw_rad``."""
+    c, s = np.cos(yaw_rad), np.sin(yaw_rad)
+    return np.array([[c, s], [-s, c]])
+
+
+def _actuator_mirror(names: list[str]) -> tuple[np.ndarray, np.ndarray]:
+    """Permutation and signs that mirror a motor-torque vector left to right."""
+    index = {n: i for i, n in enumerate(names)}
+    perm = np.empty(len(names), dtype=int)
+    sign = np.ones(len(names))
+    for i, name in enumerate(names):
+        kind, side = name.rsplit("_", 1)
+        perm[i] = index[f"{kind}_{swing_side(side)}"]
+        if kind in ("hip_roll", "hip_yaw"):
+            sign[i] = -1.0
+    return perm, sign

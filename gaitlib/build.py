@@ -1,0 +1,175 @@
+"""``python -m gaitlib.build``: build or resume the gait library over a range of speeds.
+
+Every gait is written to the cache (with its fit and a checksummed manifest entry) as soon as
+it is solved, so an interrupted build resumes where it stopped; cached gaits of the same
+problem that pass their checksums are reused unless ``--force``.
+
+Exit codes: 0 every gait solved, 1 some gait failed (recorded as failed, with the solver's
+reason), 2 bad input.
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+import tempfile
+from pathlib import Path
+
+from tqdm import tqdm
+
+from cassie_model.cli import OneLineParser, fail, print_json
+from gaitlib.build_plan import SpeedSpecError, attach_speed_values, parse_speeds
+from gaitlib.builder import EXECUTORS, BuildError, GaitResult, build_library, problem_at
+from gaitlib.manifest import DEFAULT_CACHE_DIR, ManifestError
+from gaitlib.virtual_constraints import FitConfig
+from optimize.config import MIN_KNOTS, ConfigError, GaitProblem, load_problem
+
+EXIT_GAIT_FAILED = 1
+
+
+def _parser() -> OneLineParser:
+    parser = OneLineParser(prog="gaitlib.build", description=__doc__.splitlines()[0])
+    parser.add_argument(
+        "--speeds",
+        required=True,
+        help="start:stop:step (inclusive) or a comma list, m/s, within -2..2",
+    )
+    parser.add_argument(
+        "--cache",
+        type=Path,
+        default=DEFAULT_CACHE_DIR,
+        help=f"cache folder (default {DEFAULT_CACHE_DIR})",
+    )
+    parser.add_argument("--force", action="store_true", help="solve every speed again")
+    parser.add_argument(
+        "--workers",
+        type=int,
+        default=os.cpu_count() or 1,
+        help="parallel solves (default: the number of cores)",
+    )
+    parser.add_argument(
+        "--executor",
+        choices=EXECUTORS,
+        default="process",
+        help="spawned processes, a dask.distributed cluster, or this process",
+    )
+    parser.add_argument(
+        "--scheduler",
+        default=None,
+        help="dask scheduler address (with --executor dask; default: local)",
+    )
+    parser.add_argument("--config", type=Path, default=None, help="GaitProblem YAML file")
+    parser.add_argument("--knots", type=int, default=None, help=f"knots (>= {MIN_KNOTS})")
+    parser.add_argument(
+        "--degree", type=int, default=FitConfig.degree, help="Bezier degree of the outputs"
+    )
+    parser.add_argument("--json", action="store_true", help="print JSON")
+    return parser
+
+
+def _template(args) -> GaitProblem:
+    try:
+        problem = load_problem(path=args.config) if args.config else GaitProblem()
+    except (OSError, RuntimeError, ValueError) as e:
+        fail(f"cannot read config {args.config}: {e}")
+    if args.knots is not None:
+        problem.num_knots = args.knots
+    return problem
+
+
+def _check_cache(folder: Path) -> None:
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+        with tempfile.TemporaryFile(dir=folder):
+            pass
+    except OSError as e:
+        fail(f"cannot write to cache {folder}: {e.strerror or e}")
+
+
+def _note(result: GaitResult) -> str:
+    if result.reused:
+        return "verified, reused" + (", refitted" if result.refitted else "")
+    note = result.initial_guess
+    if result.status != "solved":
+        note = f"{note}: {result.solver_status}"
+    if result.cache_issues:
+        note = f"rebuilt ({'; '.join(result.cache_issues)}), {note}"
+    return note
+
+
+def _print_table(results: list[GaitResult], folder: Path) -> None:
+    print(f"{'speed m/s':>9}  {'status':<6}  {'iter':>5}  {'time s':>7}  {'cost':>9}  note")
+    for r in results:
+        cost = f"{r.cost['total']:9.1f}" if r.cost else f"{'-':>9}"
+        print(
+            f"{r.speed_mps:+9.2f}  {r.status:<6}  {r.iterations:5d}  {r.solve_time_s:7.1f}  "
+            f"{cost}  {_note(r)}"
+        )
+    reused = sum(r.reused for r in results)
+    failed = sum(r.status != "solved" for r in results)
+    print(
+        f"{len(results)} gaits in {folder}: {reused} verified and reused, "
+        f"{len(results) - reused - failed} solved, {failed} failed"
+    )
+
+
+def main(argv: list[str] | None = None) -> None:
+    argv = sys.argv[1:] if argv is None else argv
+    args = _parser().parse_args(attach_speed_values(argv, ["--speeds"]))
+    try:
+        speeds = parse_speeds(args.speeds)
+    except SpeedSpecError as e:
+        fail(str(e))
+    template = _template(args)
+    try:
+        for speed in speeds:
+            problem_at(template, speed)
+    except ConfigError as e:
+        fail(str(e))
+    if args.workers < 1:
+        fail(f"--workers {args.workers}: at least 1 is needed")
+    if args.scheduler is not None and args.executor != "dask":
+        fail("--scheduler needs --executor dask")
+    try:
+        fit_config = FitConfig(degree=args.degree).validate()
+    except ValueError as e:
+        fail(str(e))
+    _check_cache(args.cache)
+    with tqdm(total=len(speeds), desc="gait library", unit="gait", disable=None) as bar:
+
+        def progress(result: GaitResult) -> None:
+            bar.update(1)
+            bar.set_postfix(
+                speed=f"{result.speed_mps:+.2f}",
+                status="reused" if result.reused else result.status,
+                it=result.iterations,
+                time=f"{result.solve_time_s:.0f}s",
+                cost=f"{result.cost.get('total', float('nan')):.0f}",
+            )
+            for issue in result.cache_issues:
+                bar.write(f"cache: {issue}; rebuilding it", file=sys.stderr)
+
+        try:
+            results = build_library(
+                speeds,
+                cache_dir=args.cache,
+                problem_template=template,
+                force=args.force,
+                workers=args.workers,
+                executor=args.executor,
+                scheduler=args.scheduler,
+                fit_config=fit_config,
+                progress=progress,
+            )
+        except (BuildError, ManifestError) as e:
+            fail(str(e))
+    if args.json:
+        print_json({"cache": str(args.cache), "gaits": [r.as_dict() for r in results]})
+    else:
+        _print_table(results, args.cache)
+    if any(r.status != "solved" for r in results):
+        raise SystemExit(EXIT_GAIT_FAILED)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,391 @@
+"""Build a gait library: solve the planned speeds in workers, fit them, keep the cache whole.
+
+Order: the speed nearest zero first, then the outward warm-start chains in parallel
+(:mod:`gaitlib.build_plan`). Each solve is one task in a worker (a spawned process, a
+dask.distributed worker, or this process); the parent hands every task its initial guesses,
+and is the only writer of the cache: when a task ends, the parent writes its gait, fit and
+manifest entry (:meth:`gaitlib.manifest.Manifest.store`) before it submits the next speed of
+that chain. A kill at any instant therefore leaves a cache whose manifest names only complete,
+checksummed files, and a rerun resumes: a speed whose entry has the same problem key, is
+solved and passes its checksums is reused (unless ``force``; fitted again in the parent if the
+fit settings changed); anything else is solved again.
+
+A failed solve is retried once from another initial guess: cold if it was warm, else warm from
+the nearest solved neighbouring speed (if there is one). If that fails too, the speed is
+recorded ``failed`` with the solver's reason, and the next speed of its chain warm-starts from
+the last gait of the chain that did solve.
+"""
+
+from __future__ import annotations
+
+import concurrent.futures
+import copy
+import fcntl
+import multiprocessing
+import os
+from collections.abc import Callable, Iterator, Sequence
+from contextlib import contextmanager
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+
+from gaitlib.build_plan import Chain, split_jobs, warm_start_chains
+from gaitlib.manifest import Manifest, ManifestEntry, remove_temp_files, verify
+from gaitlib.virtual_constraints import FitConfig, GaitFit, fit_gait
+from optimize.config import GaitProblem
+from optimize.gait import Gait, gait_file_stem
+from optimize.solver import solve_gait
+
+EXECUTORS = ("process", "dask", "inline")
+"""Where solves run: spawned worker processes, a dask.distributed cluster, or this process."""
+SCHEDULER_TIMEOUT_S = 20.0
+
+SolveFunction = Callable[..., Gait]
+"""``solve(problem, *, warm_start=None) -> Gait``, like :func:`optimize.solver.solve_gait`;
+a module-level function, so that worker processes can import it."""
+
+
+class BuildError(RuntimeError):
+    """The build cannot start: the cache is busy or the executor cannot be reached."""
+
+
+@dataclass
+class GaitResult:
+    """What the build did for one speed."""
+
+    speed_mps: float
+    status: str
+    """``solved`` or ``failed``."""
+    cost: dict[str, float]
+    """``total``, ``torque``, ``posture`` (N^2 m^2 s); empty when no gait was produced."""
+    solve_time_s: float
+    iterations: int
+    reused: bool
+    """True: taken from the cache after its checksums were verified, not solved again."""
+    solver_status: str
+    initial_guess: str
+    refitted: bool = False
+    """True: a reused gait whose virtual constraints were fitted again (other fit settings)."""
+    cache_issues: list[str] = field(default_factory=list)
+    """Problems found with the cached files of this speed (they were rebuilt)."""
+
+    def as_dict(self) -> dict:
+        return asdict(self)
+
+
+@dataclass
+class Guess:
+    """An initial guess for a solve: a gait to warm-start from, or None for a cold start."""
+
+    label: str
+    gait: Gait | None
+
+
+@dataclass
+class SolveOutcome:
+    """A task's result: the recorded gait (None if every attempt raised) and its fit."""
+
+    gait: Gait | None
+    fit: GaitFit | None
+    initial_guess: str
+    reason: str
+
+
+def solve_speed(
+    problem: GaitProblem, guesses: Sequence[Guess], solve: SolveFunction, fit_config: FitConfig
+) -> SolveOutcome:
+    """One task (runs in a worker): try the guesses in order until a solve succeeds, then fit.
+
+    An exception in the solver or the fit counts as a failed attempt with its message as the
+    reason; the outcome keeps the last attempt's gait.
+    """
+    outcome, tried = SolveOutcome(None, None, "", "no initial guess"), []
+    for guess in guesses:
+        label = ", then ".join([*tried, guess.label])
+        tried.append(f"{guess.label} (failed)")
+        try:
+            gait = solve(problem, warm_start=guess.gait)
+            if gait.status == "solved":
+                return SolveOutcome(gait, fit_gait(gait, fit_config), label, gait.solver_status)
+            outcome = SolveOutcome(gait, None, label, gait.solver_status)
+        except Exception as e:  # noqa: BLE001 - a crash at one speed must not end the build
+            outcome = SolveOutcome(None, None, label, f"{type(e).__name__}: {e}")
+    return outcome
+
+
+# --- executors ---------------------------------------------------------------------------------
+class _Pool:
+    """Submit tasks and wait for the first to finish (concurrent.futures semantics)."""
+
+    def submit(self, fn, *args):
+        raise NotImplementedError
+
+    def wait_any(self, futures: list) -> set:
+        done, _ = concurrent.futures.wait(futures, return_when="FIRST_COMPLETED")
+        return done
+
+
+class _InlinePool(_Pool):
+    def submit(self, fn, *args):
+        future: concurrent.futures.Future = concurrent.futures.Future()
+        try:
+            future.set_result(fn(*args))
+        except Exception as e:  # noqa: BLE001 - re-raised by future.result() like a worker's
+            future.set_exception(e)
+        return future
+
+
+class _ProcessPool(_Pool):
+    def __init__(self, executor: concurrent.futures.ProcessPoolExecutor) -> None:
+        self.executor = executor
+
+    def submit(self, fn, *args):
+        return self.executor.submit(fn, *args)
+
+
+class _DaskPool(_Pool):
+    def __init__(self, client) -> None:
+        self.client = client
+
+    def submit(self, fn, *args):
+        return self.client.submit(fn, *args, pure=False)
+
+    def wait_any(self, futures: list) -> set:
+        from distributed import wait
+
+        return set(wait(futures, return_when="FIRST_COMPLETED").done)
+
+
+@contextmanager
+def _open_pool(executor: str, workers: int, scheduler: str | None) -> Iterator[_Pool]:
+    if executor == "inline":
+        yield _InlinePool()
+    elif executor == "process":
+        context = multiprocessing.get_context("spawn")
+        pool = concurrent.futures.ProcessPoolExecutor(max_workers=workers, mp_context=context)
+        try:
+            yield _ProcessPool(pool)
+        finally:
+            pool.shutdown(wait=True, cancel_futures=True)
+    else:
+        from distributed import Client, LocalCluster
+
+        try:
+            if scheduler is None:
+                cluster = LocalCluster(n_workers=workers, threads_per_worker=1,
+                                       dashboard_address=None)  # fmt: skip
+                client = Client(cluster)
+            else:
+                cluster, client = None, Client(scheduler, timeout=SCHEDULER_TIMEOUT_S)
+        except (OSError, TimeoutError, ValueError) as e:
+            raise BuildError(f"cannot connect to the dask scheduler {scheduler}: {e}") from None
+        try:
+            yield _DaskPool(client)
+        finally:
+            client.close()
+            if cluster is not None:
+                cluster.close()
+
+
+@contextmanager
+def build_lock(folder: Path) -> Iterator[None]:
+    """Hold an exclusive ``flock`` on the cache folder itself (the OS drops it even on kill -9).
+
+    Raises:
+        BuildError: another process holds it.
+    """
+    descriptor = os.open(folder, os.O_RDONLY)
+    try:
+        try:
+            fcntl.flock(descriptor, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            raise BuildError(f"another build is writing {folder}") from None
+        yield
+    finally:
+        os.close(descriptor)
+
+
+# --- the build ---------------------------------------------------------------------------------
+def problem_at(template: GaitProblem, speed_mps: float) -> GaitProblem:
+    """A validated copy of ``template`` at ``speed_mps``.
+
+    Raises:
+        optimize.config.ConfigError: the copy is not a valid problem.
+    """
+    problem = copy.deepcopy(template)
+    problem.speed_mps = float(speed_mps)
+    return problem.validate()
+
+
+class _Build:
+    """State of one build: the cache, the results so far and the gaits to warm-start from."""
+
+    def __init__(
+        self,
+        folder: Path,
+        problems: dict[float, GaitProblem],
+        solve: SolveFunction,
+        fit_config: FitConfig,
+        progress: Callable[[GaitResult], None] | None,
+    ) -> None:
+        self.folder, self.problems = folder, problems
+        self.solve, self.fit_config, self.progress = solve, fit_config, progress
+        self.speeds = sorted(problems)
+        self.manifest = Manifest.load(folder)
+        self.results: dict[float, GaitResult] = {}
+        self.cache_issues: dict[float, list[str]] = {}
+        self._gaits: dict[float, Gait] = {}
+
+    def reuse(self, force: bool) -> None:
+        """Take every cached gait that matches its problem and its checksums."""
+        for speed in self.speeds:
+            stem = gait_file_stem(speed)
+            entry = self.manifest.entries.get(stem)
+            if entry is None or force:
+                continue
+            issues = verify(entry, self.folder)
+            if issues:
+                self.manifest.discard(stem)  # the library must not offer a damaged gait
+                self.cache_issues[speed] = issues
+                continue
+            if entry.problem_key == self.problems[speed].key() and entry.status == "solved":
+                refit = entry.fit_config != asdict(self.fit_config)
+                if refit:  # same gait, other fit settings: no need to solve again
+                    gait = Gait.load(self.folder / stem)
+                    fit = fit_gait(gait, self.fit_config)
+                    entry = self.manifest.store(gait, fit, stem=stem,
+                                                initial_guess=entry.initial_guess)  # fmt: skip
+                self._finish(speed, _result(entry, reused=True, refitted=refit))
+
+    def run(self, jobs: list[list[Chain]], pool: _Pool) -> None:
+        """Run the jobs in parallel, each chain of a job in order, until all have finished."""
+        cursors = [self._speeds_to_solve(job) for job in jobs]
+        running: dict = {}
+
+        def advance(cursor) -> None:
+            for speed, guesses in cursor:
+                args = (self.problems[speed], guesses, self.solve, self.fit_config)
+                running[pool.submit(solve_speed, *args)] = (cursor, speed)
+                return
+
+        for cursor in cursors:
+            advance(cursor)
+        while running:
+            for future in pool.wait_any(list(running)):
+                cursor, speed = running.pop(future)
+                self._record(speed, future.result())
+                advance(cursor)
+
+    def _speeds_to_solve(self, job: list[Chain]):
+        """Yield ``(speed, guesses)`` for each unsolved speed of the job, in order; each guess
+        is chosen when the previous speed has been recorded."""
+        for chain in job:
+            for k, speed in enumerate(chain.speeds_mps):
+                if speed in self.results:
+                    continue
+                warm = [v for v in (chain.seed_mps, *chain.speeds_mps[:k]) if self._solved(v)]
+                yield speed, self._guesses(speed, warm[-1] if warm else None)
+
+    def _guesses(self, speed: float, warm_mps: float | None) -> list[Guess]:
+        if warm_mps is not None:
+            return [self._warm(warm_mps), Guess("cold", None)]
+        i = self.speeds.index(speed)
+        neighbours = [v for v in self.speeds[max(i - 1, 0) : i + 2] if v != speed]
+        solved = sorted((v for v in neighbours if self._solved(v)), key=lambda v: abs(v - speed))
+        return [Guess("cold", None)] + [self._warm(v) for v in solved[:1]]
+
+    def _solved(self, speed: float | None) -> bool:
+        result = self.results.get(speed)
+        return result is not None and result.status == "solved"
+
+    def _warm(self, speed: float) -> Guess:
+        if speed not in self._gaits:
+            self._gaits[speed] = Gait.load(self.folder / gait_file_stem(speed))
+        return Guess(f"warm from {speed:+.2f} m/s", self._gaits[speed])
+
+    def _record(self, speed: float, outcome: SolveOutcome) -> None:
+        stem = gait_file_stem(speed)
+        if outcome.gait is None:
+            problem = self.problems[speed]
+            entry = ManifestEntry(
+                speed_mps=speed, problem_key=problem.key(), stem=stem, status="failed",
+                solver_status=outcome.reason, initial_guess=outcome.initial_guess, cost={},
+                solve_time_s=0.0, iterations=0,
+            )  # fmt: skip
+            self.manifest.record_failure(entry)
+        else:
+            entry = self.manifest.store(outcome.gait, outcome.fit, stem=stem,
+                                        initial_guess=outcome.initial_guess)  # fmt: skip
+            if entry.status == "solved":
+                self._gaits[speed] = outcome.gait
+        self._finish(speed, _result(entry, reused=False))
+
+    def _finish(self, speed: float, result: GaitResult) -> None:
+        result.cache_issues = self.cache_issues.get(speed, [])
+        self.results[speed] = result
+        if self.progress is not None:
+            self.progress(result)
+
+
+def _result(entry: ManifestEntry, *, reused: bool, refitted: bool = False) -> GaitResult:
+    return GaitResult(
+        speed_mps=entry.speed_mps, status=entry.status, cost=dict(entry.cost),
+        solve_time_s=entry.solve_time_s, iterations=entry.iterations, reused=reused,
+        solver_status=entry.solver_status, initial_guess=entry.initial_guess, refitted=refitted,
+    )  # fmt: skip
+
+
+def build_library(
+    speeds: Sequence[float],
+    *,
+    cache_dir: Path,
+    problem_template: GaitProblem,
+    force: bool = False,
+    workers: int = 1,
+    executor: str = "process",
+    scheduler: str | None = None,
+    solve: SolveFunction = solve_gait,
+    fit_config: FitConfig | None = None,
+    progress: Callable[[GaitResult], None] | None = None,
+) -> list[GaitResult]:
+    """Solve (or reuse) a gait at every speed and keep the cache folder consistent.
+
+    Args:
+        speeds: speeds (m/s), e.g. from :func:`gaitlib.build_plan.parse_speeds`.
+        cache_dir: the cache folder (created if missing).
+        problem_template: the problem solved at every speed (its ``speed_mps`` is replaced).
+        force: solve every speed again, even if the cache holds a matching gait.
+        workers: parallel solves (at most the number of warm-start chains are used).
+        executor: one of :data:`EXECUTORS`.
+        scheduler: address of a running dask scheduler (``executor="dask"``); None starts a
+            local cluster of ``workers`` processes.
+        solve: the solver, injectable (module docstring of :data:`SolveFunction`).
+        fit_config: how the virtual constraints are fitted.
+        progress: called with each speed's :class:`GaitResult` as soon as it is recorded.
+
+    Returns:
+        One result per speed, by increasing speed.
+
+    Raises:
+        ValueError: no speeds, fewer than one worker, or an unknown executor.
+        optimize.config.ConfigError: the template is not valid at some speed.
+        BuildError: another build holds the cache, or the dask scheduler cannot be reached.
+        OSError: the cache folder cannot be written.
+    """
+    if executor not in EXECUTORS:
+        raise ValueError(f"unknown executor {executor!r}; choose one of {', '.join(EXECUTORS)}")
+    if workers < 1:
+        raise ValueError(f"{workers} workers: at least 1 is needed")
+    plan = warm_start_chains(list(speeds))
+    problems = {v: problem_at(problem_template, v) for v in plan.speeds_mps}
+    fit_config = (fit_config or FitConfig()).validate()
+    folder = Path(cache_dir)
+    folder.mkdir(parents=True, exist_ok=True)
+    with build_lock(folder):
+        remove_temp_files(folder)
+        build = _Build(folder, problems, solve, fit_config, progress)
+        build.reuse(force)
+        if len(build.results) < len(problems):
+            with _open_pool(executor, workers, scheduler) as pool:
+                build.run([[Chain(None, (plan.centre_mps,))]], pool)
+                build.run(split_jobs(plan.chains, workers), pool)
+    return [build.results[v] for v in plan.speeds_mps]

@@ -1,0 +1,161 @@
+"""``python -m gaitlib.simulate``: walk the simulated compliant Cassie on a gait library.
+
+The floating compliant Cassie (Drake SAP, 0.5 ms steps, ground friction 0.6) walks on its
+10 motor torques under the virtual-constraint controller of
+:mod:`control.walking_controller`, following the library's gaits at the commanded speed,
+from the initial state of the library gait nearest the first commanded speed. A fall
+(pelvis below 0.55 m or torso tilted over 45 deg) ends the run.
+
+Exit codes: 0 walked the whole duration, 1 fell, 2 bad input (no library, a speed outside the
+library's range without ``--allow-extrapolation``, a malformed schedule or push).
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+from cassie_model.cli import OneLineParser, atomic_write_text, fail, print_json
+from cassie_model.visualize import replay_html
+from control.commands import (
+    CommandError,
+    CommandSchedule,
+    VelocityCommand,
+    load_schedule,
+    parse_push,
+)
+from control.plots import write_plots
+from control.regulation import REGULATORS, RegulationConfig
+from control.run import RunConfig, run_walking
+from control.walking_controller import WalkingConfig
+from gaitlib.library import CacheIntegrityError, GaitLibrary
+from gaitlib.manifest import DEFAULT_CACHE_DIR, ManifestError
+
+EXIT_FELL = 1
+
+
+def _parser() -> OneLineParser:
+    parser = OneLineParser(prog="gaitlib.simulate", description=__doc__.splitlines()[0])
+    command = parser.add_mutually_exclusive_group(required=True)
+    command.add_argument("--speed", type=float, help="constant forward speed command (m/s)")
+    command.add_argument(
+        "--schedule",
+        type=Path,
+        help="YAML list of {time_s, vx_mps, vy_mps, yaw_rate_rps} commands",
+    )
+    parser.add_argument("--duration", type=float, default=10.0, help="simulated time (s)")
+    parser.add_argument(
+        "--library",
+        type=Path,
+        default=DEFAULT_CACHE_DIR,
+        help=f"gait library folder (default {DEFAULT_CACHE_DIR})",
+    )
+    parser.add_argument(
+        "--controller",
+        choices=REGULATORS,
+        default="library",
+        help="speed regulation: the library's swing-leg rule or 3D-LIP foot placement",
+    )
+    parser.add_argument(
+        "--push",
+        action="append",
+        default=[],
+        metavar="FORCE_N:START_S:DURATION_S:DIRECTION",
+        help="push on the pelvis; DIRECTION in deg from world x, or x, y, -x, -y (repeatable)",
+    )
+    parser.add_argument("--record", type=Path, help="write a meshcat HTML replay here")
+    parser.add_argument("--plots", type=Path, help="write speed, torque and error plots here")
+    parser.add_argument(
+        "--allow-extrapolation",
+        action="store_true",
+        help="accept speeds outside the library (its end gaits are used, regulation does the rest)",
+    )
+    parser.add_argument("--json", action="store_true", help="print JSON")
+    return parser
+
+
+def _schedule(args) -> CommandSchedule:
+    try:
+        if args.schedule is not None:
+            return load_schedule(args.schedule)
+        return CommandSchedule.constant(VelocityCommand(vx_mps=args.speed))
+    except OSError as e:
+        fail(f"cannot read schedule {args.schedule}: {e.strerror or e}")
+    except CommandError as e:
+        fail(str(e))
+
+
+def _library(folder: Path) -> GaitLibrary:
+    try:
+        library = GaitLibrary.load(folder)
+    except (OSError, ManifestError, CacheIntegrityError, ValueError, KeyError) as e:
+        fail(f"cannot load the gait library: {e}")
+    if len(library.speeds) == 0:
+        fail(f"the gait library in {folder} has no solved gaits")
+    return library
+
+
+def _check_speeds(library: GaitLibrary, schedule: CommandSchedule, allow: bool) -> None:
+    lo, hi = float(library.speeds.min()), float(library.speeds.max())
+    for speed in schedule.speeds_mps():
+        if not allow and not lo - 1e-9 <= speed <= hi + 1e-9:
+            fail(
+                f"speed {speed:+.2f} m/s is outside the library's range [{lo:+.2f}, {hi:+.2f}] "
+                "m/s (use --allow-extrapolation to walk on its end gaits)"
+            )
+
+
+def _check_outputs(args) -> None:
+    """Fail now, not after the simulation, if an output cannot be written."""
+    try:
+        if args.record is not None:
+            args.record.parent.mkdir(parents=True, exist_ok=True)
+        if args.plots is not None:
+            args.plots.mkdir(parents=True, exist_ok=True)
+    except OSError as e:
+        fail(f"cannot write outputs: {e.strerror or e}")
+
+
+def main(argv: list[str] | None = None) -> None:
+    args = _parser().parse_args(argv)
+    if not (math.isfinite(args.duration) and args.duration > 0):
+        fail(f"--duration {args.duration}: must be a positive number of seconds")
+    if args.speed is not None and not math.isfinite(args.speed):
+        fail(f"--speed {args.speed}: not a number")
+    schedule = _schedule(args)
+    try:
+        pushes = [parse_push(text) for text in args.push]
+    except CommandError as e:
+        fail(str(e))
+    library = _library(args.library)
+    _check_speeds(library, schedule, args.allow_extrapolation)
+    _check_outputs(args)
+    start = library.gait(schedule.at(0.0).vx_mps)
+    config = RunConfig(
+        duration_s=args.duration,
+        controller=WalkingConfig(regulation=RegulationConfig(mode=args.controller)),
+    )
+    result = run_walking(library, schedule, start, config, pushes=pushes)
+
+    files = {}
+    if args.record is not None:
+        html = replay_html(result.times_s, result.positions, variant=config.simulation.variant)
+        files["replay"] = str(atomic_write_text(args.record, html))
+    if args.plots is not None:
+        files["plots"] = [str(p) for p in write_plots(result, args.plots)]
+    summary = {**result.summary(), "controller": args.controller, "files": files}
+    if args.json:
+        print_json(summary)
+    else:
+        state = f"fell at {result.fall_time_s:.2f} s" if result.fell else "walked"
+        print(
+            f"{state}: {result.steps} steps, mean speed {result.mean_speed_mps:+.3f} m/s, "
+            f"speed RMSE {result.speed_rmse_mps:.3f} m/s, max torque ratio "
+            f"{result.max_torque_ratio:.2f}, real-time factor {result.real_time_factor:.2f}"
+        )
+    if result.fell:
+        raise SystemExit(EXIT_FELL)
+
+
+if __name__ == "__main__":
+    main()

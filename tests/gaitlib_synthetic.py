@@ -1,0 +1,80 @@
+"""Synthetic gaits and a fast fake solver for the gait-library tests (no optimization).
+
+A synthetic gait has the shapes of a real one (fixed-spring Cassie: 19 positions, 18
+velocities, 10 motors, 7 constraint forces) and a smooth, speed-dependent motion around the
+standing pose; its "cost" is a known function of speed.
+"""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+
+from optimize.config import GaitProblem
+from optimize.gait import Gait
+
+NQ, NV, NU, NLAM = 19, 18, 10, 7
+PELVIS_X, PELVIS_Z = 4, 6
+LEFT_JOINTS, RIGHT_JOINTS = 7, 13  # first joint index of each leg in q
+HIP_PITCH, KNEE, ANKLE, TOE = 2, 3, 4, 5  # offsets within a leg
+
+
+def synthetic_cost(speed_mps: float) -> dict[str, float]:
+    torque = 1000.0 + 500.0 * speed_mps**2
+    return {"total": torque + 10.0, "torque": torque, "posture": 10.0}
+
+
+def synthetic_gait(problem: GaitProblem, status: str = "solved") -> Gait:
+    """A gait of ``problem``'s shape whose motion depends smoothly on its speed."""
+    n, T, speed = problem.num_knots, problem.step_time_s, problem.speed_mps
+    times = np.linspace(0.0, T, n)
+    tau = times / T
+    q = np.zeros((n, NQ))
+    q[:, 0] = 1.0
+    q[:, PELVIS_X] = speed * times
+    q[:, PELVIS_Z] = 1.0
+    for first, sign in ((LEFT_JOINTS, 1.0), (RIGHT_JOINTS, -1.0)):
+        swing = sign * (0.1 + 0.2 * speed) * np.cos(np.pi * tau)
+        q[:, first + HIP_PITCH] = 0.6 + swing
+        q[:, first + KNEE] = -1.2 - 0.1 * np.sin(np.pi * tau)
+        q[:, first + ANKLE] = np.deg2rad(13.0) - q[:, first + KNEE]
+        q[:, first + TOE] = -1.6
+    v = np.zeros((n, NV))
+    v[:, 3:] = np.gradient(q[:, 4:], times, axis=0)  # pelvis and joint rates
+    mids = n - 1
+    u = np.outer(np.linspace(0.0, 1.0, n), np.arange(1, NU + 1)) * (1.0 + speed)
+    lam = np.tile([0.0, 0.0, 150.0, 0.0, 150.0, 20.0, 20.0], (n, 1)) * (1.0 + 0.1 * speed)
+    return Gait(
+        problem=problem, status=status, solver="fake",
+        solver_status="Solved (synthetic)" if status == "solved" else "Infeasible (synthetic)",
+        iterations=7, solve_time_s=0.01, dynamics_time_s=0.0, cost=synthetic_cost(speed),
+        times_s=times, q=q, v=v, a=np.zeros((n, NV)), u=u, lam=lam,
+        qc=0.5 * (q[1:] + q[:-1]), vc=0.5 * (v[1:] + v[:-1]), ac=np.zeros((mids, NV)),
+        lamc=0.5 * (lam[1:] + lam[:-1]), gam=np.zeros((mids, NLAM)), v_post=v[0].copy(),
+        impulse=np.zeros(NLAM),
+    )  # fmt: skip
+
+
+def fake_solve(
+    problem: GaitProblem,
+    *,
+    warm_start: Gait | None = None,
+    fail: dict | None = None,
+    delay_s: float = 0.0,
+) -> Gait:
+    """Solve after ``delay_s``; ``fail`` maps a speed to how it fails there.
+
+    ``"always"``: every attempt fails; ``"warm"``: warm starts fail, cold ones solve;
+    ``"cold"``: cold starts fail, warm ones solve; ``"raise"``: the solver raises.
+    """
+    time.sleep(delay_s)
+    mode = (fail or {}).get(problem.speed_mps)
+    if mode == "raise":
+        raise RuntimeError("synthetic solver crash")
+    failed = (
+        mode == "always"
+        or (mode == "warm" and warm_start is not None)
+        or (mode == "cold" and warm_start is None)
+    )
+    return synthetic_gait(problem, "failed" if failed else "solved")

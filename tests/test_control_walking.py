@@ -1,0 +1,390 @@
+"""The walking controller: phase and stance switching, commands and pushes, regulation signs,
+fast outputs, foot-load sensing, closed-loop walks of the compliant Cassie, and the
+``python -m gaitlib.simulate`` CLI.
+
+The walks use ``tests/data/walking/gait_p0_50``: an 8-knot 0.5 m/s gait solved with
+``optimize.solve --knots 8`` and ``posture_weight: 30000`` (the default weight gives this
+coarse problem a 50 deg forward torso lean); the CLI tests build a one-gait library from it.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import gaitlib.simulate as simulate_cli
+from cassie_model.coordinates import CassieCoordinates
+from cassie_model.outputs import VirtualOutputs
+from control.commands import (
+    CommandError,
+    CommandSchedule,
+    Push,
+    PushForce,
+    VelocityCommand,
+    load_schedule,
+    parse_push,
+    schedule_from_entries,
+)
+from control.estimation import FootLoadEstimator, VelocityEstimator
+from control.output_kinematics import OutputKinematics
+from control.phase import PhaseConfig, StepPhase
+from control.regulation import (
+    RegulationConfig,
+    keep_foot_depth,
+    library_offsets,
+    lip_foot_offset_H,
+)
+from control.run import RunConfig, initial_state, run_walking
+from control.simulation import build_simulation, make_simulator
+from control.standing_controller import StandingController, standing_setpoint
+from control.walking_controller import WalkingConfig
+from gaitlib.builder import build_library
+from gaitlib.library import GaitLibrary
+from gaitlib.virtual_constraints import fit_gait
+from optimize.gait import Gait
+
+GAIT_STEM = Path(__file__).parent / "data" / "walking" / "gait_p0_50"
+
+
+@pytest.fixture(scope="module")
+def gait() -> Gait:
+    return Gait.load(GAIT_STEM)
+
+
+@pytest.fixture(scope="module")
+def library(gait) -> GaitLibrary:
+    return GaitLibrary([fit_gait(gait)])
+
+
+# --- phase and stance switching ------------------------------------------------------------
+
+
+def test_phase_saturates_and_touchdown_needs_half_a_step():
+    config = PhaseConfig(step_time_s=0.4, touchdown_min_phase=0.5, max_phase=1.2,
+                         touchdown_hold_s=0.0)  # fmt: skip
+    phase = StepPhase(config)
+    assert phase.tau(0.1) == pytest.approx(0.25) and phase.tau(0.5) == 1.0
+    assert not phase.update(0.19, swing_force_N=500.0)  # tau < 0.5: a scuff, not touchdown
+    assert phase.stance == "right" and phase.steps == 0
+    assert not phase.update(0.25, swing_force_N=10.0)  # below the threshold
+    assert phase.update(0.25, swing_force_N=100.0)
+    assert (phase.stance, phase.step_start_s, phase.steps) == ("left", 0.25, 1)
+    assert phase.tau(0.25) == 0.0
+
+
+def test_touchdown_force_must_hold():
+    phase = StepPhase(PhaseConfig(touchdown_force_N=35.0, touchdown_hold_s=0.004))
+    ticks = 0.3 + 1e-3 * np.arange(9)
+    forces = [50, 50, 50, 10, 50, 50, 50, 50, 50]  # a 3 ms spike, then a landing
+    switched = [phase.update(t, f) for t, f in zip(ticks, forces, strict=True)]
+    assert switched == [False] * 8 + [True]  # loaded from tick 4, held 4 ms at tick 8
+    assert phase.stance == "left" and phase.loaded_since_s is None
+
+
+def test_stance_switches_at_the_phase_limit_without_touchdown():
+    phase = StepPhase(PhaseConfig())
+    assert not phase.update(0.479, swing_force_N=0.0)
+    assert phase.update(0.48, swing_force_N=0.0)  # tau = 1.2
+    assert phase.update(0.96, swing_force_N=0.0) and phase.stance == "right"
+    assert phase.steps == 2
+
+
+def test_bad_phase_config_is_refused():
+    with pytest.raises(ValueError, match="touchdown_min_phase"):
+        PhaseConfig(max_phase=0.9)
+
+
+# --- commands and pushes -------------------------------------------------------------------
+
+
+def test_schedule_is_piecewise_constant(tmp_path):
+    path = tmp_path / "schedule.yaml"
+    path.write_text(
+        "- {time_s: 0, vx_mps: 0.3}\n- {time_s: 5, vx_mps: 0.5, vy_mps: 0.1, yaw_rate_rps: 0.2}\n"
+    )
+    schedule = load_schedule(path)
+    assert schedule.at(0.0) == VelocityCommand(0.3) == schedule.at(4.99)
+    assert schedule.at(5.0) == VelocityCommand(0.5, 0.1, 0.2) == schedule.at(100.0)
+    assert schedule.speeds_mps() == [0.3, 0.5]
+    assert CommandSchedule.constant(VelocityCommand(0.4)).at(7.0).vx_mps == 0.4
+
+
+@pytest.mark.parametrize(
+    "entries, message",
+    [
+        ({"time_s": 0, "vx_mps": 0.3}, "non-empty list"),
+        ([], "non-empty list"),
+        ([{"time_s": 0}], "needs time_s and vx_mps"),
+        ([{"time_s": 0, "vx_mps": 0.3, "speed": 1}], "unknown keys"),
+        ([{"time_s": 0, "vx_mps": "fast"}], "not a number"),
+        ([{"time_s": 1, "vx_mps": 0.3}, {"time_s": 1, "vx_mps": 0.4}], "increase strictly"),
+        ([{"time_s": 0, "vx_mps": float("nan")}], "not finite"),
+    ],
+)
+def test_malformed_schedules_are_refused(entries, message):
+    with pytest.raises(CommandError, match=message):
+        schedule_from_entries(entries)
+
+
+def test_pushes_parse_and_act_on_the_pelvis_only_while_on(compliant_plant):
+    assert parse_push("50:2:0.2:y") == Push(50.0, 2.0, 0.2, 90.0)
+    assert parse_push("30:1:0.1:-45").direction_deg == -45.0
+    for bad in ("50:2:0.2", "50:2:0:x", "a:2:0.2:x", "50:2:0.2:up"):
+        with pytest.raises(CommandError):
+            parse_push(bad)
+    push = parse_push("40:1:0.5:-x")
+    np.testing.assert_allclose(push.force_W(1.2), [-40.0, 0.0, 0.0], atol=1e-12)
+    assert not push.force_W(1.5).any() and not push.force_W(0.99).any()
+    system = PushForce(compliant_plant, [push])
+    context = system.CreateDefaultContext()
+    context.SetTime(1.2)
+    (force,) = system.get_output_port(0).Eval(context)
+    assert force.body_index == compliant_plant.GetBodyByName("pelvis").index()
+    np.testing.assert_allclose(force.F_Bq_W.translational(), [-40.0, 0.0, 0.0], atol=1e-12)
+    context.SetTime(2.0)
+    assert system.get_output_port(0).Eval(context) == []
+
+
+def test_a_push_reaches_the_plant(compliant_plant):
+    sim = build_simulation(external_force=PushForce(compliant_plant, [Push(100, 0, 1, 0)]))
+    context = sim.diagram.CreateDefaultContext()
+    plant_context = sim.plant.GetMyContextFromRoot(context)
+    forces = sim.plant.get_applied_spatial_force_input_port().Eval(plant_context)
+    np.testing.assert_allclose(forces[0].F_Bq_W.translational(), [100.0, 0.0, 0.0])
+
+
+# --- regulation ----------------------------------------------------------------------------
+
+
+def test_a_faster_robot_places_its_foot_further_ahead():
+    config = RegulationConfig()
+    command = VelocityCommand(0.5)
+    nominal = np.array([0.5, 0.0])
+    pitch, roll = library_offsets(nominal, nominal, np.zeros(2), command, config)
+    assert pitch == pytest.approx(0.0) and roll == pytest.approx(0.0)
+    fast, _ = library_offsets(np.array([0.7, 0.0]), nominal, np.zeros(2), command, config)
+    slow, _ = library_offsets(np.array([0.3, 0.0]), nominal, np.zeros(2), command, config)
+    assert fast > 0 > slow
+    ahead, _ = library_offsets(nominal, nominal, np.array([0.2, 0.0]), command, config)
+    assert ahead > 0  # ahead of the commanded motion: slow down
+    _, left = library_offsets(np.array([0.5, 0.2]), np.zeros(2), np.zeros(2), command, config)
+    assert left > 0  # drifting left: step further left
+    # the 3D-LIP baseline: more speed, foot further ahead of the centre of mass
+    offsets = [
+        lip_foot_offset_H(np.array([0.0, -0.1]), np.array([v, 0.0]), 0.1, 0.4, "left",
+                          command, config)[0]
+        for v in (0.3, 0.5, 0.7)
+    ]  # fmt: skip
+    assert offsets[0] < offsets[1] < offsets[2]
+
+
+def test_lip_placement_repeats_the_walk_primitive():
+    """A pendulum on the commanded primitive is told to step where the primitive steps."""
+    config = RegulationConfig(lip_step_width_m=0.27)
+    c = np.cosh(0.4 / np.sqrt(config.lip_com_height_m / 9.81))
+    tc = np.sqrt(config.lip_com_height_m / 9.81)
+    s = np.sinh(0.4 / tc)
+    x_bar, y_bar = 0.5 * 0.4 / 2, 0.135
+    # right stance, touchdown now: the CoM is at (xbar, ybar) moving with the primitive's
+    # terminal velocity, towards the left foot
+    velocity = np.array([x_bar * (c + 1) / (tc * s), y_bar * (c - 1) / (tc * s)])
+    offset = lip_foot_offset_H(np.array([x_bar, y_bar]), velocity, 0.0, 0.4, "left",
+                               VelocityCommand(0.5), config)  # fmt: skip
+    np.testing.assert_allclose(offset, [x_bar, y_bar], atol=1e-12)
+
+
+def test_leg_offsets_keep_the_foot_depth():
+    length, angles = 0.85, np.array([0.1, -0.05])
+    new_length, _ = keep_foot_depth(length, 0.0, angles, np.zeros(2), np.array([0.2, 0.1]))
+
+    def depth(L, a):
+        return L / np.sqrt(1 + np.tan(a[0]) ** 2 + np.tan(a[1]) ** 2)
+
+    assert new_length > length
+    assert depth(new_length, angles + [0.2, 0.1]) == pytest.approx(depth(length, angles))
+    # the phase derivative matches a finite difference along a moving leg
+    rate = np.array([0.3, -0.2])
+
+    def at(tau):
+        return keep_foot_depth(length + 0.1 * tau, 0.1, angles + rate * tau, rate,
+                               np.array([0.2, 0.1]))[0]  # fmt: skip
+
+    derivative = keep_foot_depth(length, 0.1, angles, rate, np.array([0.2, 0.1]))[1]
+    assert derivative == pytest.approx((at(1e-6) - at(-1e-6)) / 2e-6, rel=1e-6)
+
+
+# --- outputs and estimation ----------------------------------------------------------------
+
+
+def test_fast_outputs_match_the_autodiff_outputs(compliant_plant, gait):
+    coords = CassieCoordinates(compliant_plant)
+    q, _ = initial_state(coords, gait)
+    rng = np.random.default_rng(0)
+    q[7:] += 0.05 * rng.standard_normal(16)
+    v = rng.standard_normal(22)
+    fast, reference = OutputKinematics(compliant_plant), VirtualOutputs(compliant_plant)
+    for stance in ("right", "left"):
+        h, J = reference.jacobian_v(q, stance)
+        state = fast.evaluate(q, v, stance)
+        np.testing.assert_allclose(state.h, h, atol=1e-12)
+        np.testing.assert_allclose(state.J_v, J, atol=1e-12)
+        np.testing.assert_allclose(state.hdot, J @ v, atol=1e-12)
+
+
+def test_foot_fixed_jacobian_turns_the_torso_through_the_stance_hip(compliant_plant):
+    setpoint = standing_setpoint(compliant_plant)
+    fast = OutputKinematics(compliant_plant)
+    names = fast.coords.actuator_names
+    for stance in ("right", "left"):
+        J = fast.evaluate(setpoint.q, np.zeros(22), stance).J_motor
+        columns = [names[i] for i in fast.motor_columns(stance)]
+        assert f"toe_{stance}" not in columns and len(columns) == 9
+        hip_pitch = columns.index(f"hip_pitch_{stance}")
+        assert abs(J[2, hip_pitch]) == pytest.approx(1.0, abs=0.02)  # torso pitch
+        swing = "left" if stance == "right" else "right"
+        assert J[5, columns.index(f"hip_yaw_{swing}")] == pytest.approx(1.0)
+        for name in columns:
+            if name.endswith(swing):
+                assert J[2, columns.index(name)] == 0.0  # swing motors leave the torso
+
+
+def test_foot_load_estimate_matches_the_contact_force(compliant_plant):
+    setpoint = standing_setpoint(compliant_plant)
+    sim = build_simulation(controller=StandingController(compliant_plant, setpoint))
+    simulator = make_simulator(sim, setpoint.q)
+    simulator.AdvanceTo(0.5)
+    context = sim.plant.GetMyContextFromRoot(simulator.get_context())
+    q = sim.plant.GetPositions(context)
+    u = sim.plant.get_actuation_input_port().Eval(context)
+    results = sim.plant.get_contact_results_output_port().Eval(context)
+    true = {"left": 0.0, "right": 0.0}
+    for i in range(results.num_point_pair_contacts()):
+        info = results.point_pair_contact_info(i)
+        side = sim.plant.get_body(info.bodyA_index()).name().rsplit("_", 1)[1]
+        true[side] += -info.contact_force()[2]  # force on the world, body B
+    estimator = FootLoadEstimator(compliant_plant)
+    names = CassieCoordinates(compliant_plant).actuator_names
+    for side in ("left", "right"):
+        estimate = estimator.vertical_force_N(q, side, u[names.index(f"toe_{side}")])
+        assert estimate == pytest.approx(true[side], rel=0.03), side
+
+
+def test_velocity_estimator_averages_over_its_window():
+    estimator = VelocityEstimator(window_s=0.4, sample_period_s=0.01)
+    assert not estimator.velocity_W().any()
+    for k in range(100):  # 0.5 m/s forward with a 10 Hz wobble
+        t = 0.01 * k
+        estimator.add(t, np.array([0.5 * t, 0.02 * np.sin(2 * np.pi * 2.5 * t)]))
+    np.testing.assert_allclose(estimator.velocity_W(), [0.5, 0.0], atol=1e-9)
+    np.testing.assert_allclose(estimator.velocity_H(np.pi / 2), [0.0, -0.5], atol=1e-9)
+
+
+# --- closed loop ---------------------------------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def walk(library, gait):
+    schedule = CommandSchedule.constant(VelocityCommand(0.5))
+    return run_walking(library, schedule, gait, RunConfig(duration_s=3.0))
+
+
+def test_walks_for_3_s_at_the_commanded_speed(walk):
+    print(walk.summary())
+    assert not walk.fell
+    assert abs(walk.mean_speed_mps - 0.5) <= 0.15
+    steps = np.diff(walk.log.touchdown_times_s)
+    assert walk.steps >= 6 and steps.min() > 0.3 and steps.max() < 0.48
+    assert walk.max_torque_ratio < 1.0
+    assert walk.positions[4, -1] > 1.0  # pelvis x (m): it went somewhere
+
+
+def test_both_stances_track_their_outputs(walk):
+    stance = np.array(walk.log.stance)
+    error = np.array(walk.log.output_error)
+    assert {"left", "right"} <= set(stance)
+    for side in ("left", "right"):
+        rms = np.sqrt((error[stance == side] ** 2).mean(axis=0))
+        assert rms[[0, 2]].max() < 0.05  # torso roll and pitch (rad)
+        assert rms[[3, 7]].max() < 0.03  # leg lengths (m)
+
+
+def test_lip_baseline_walks_too(library, gait):
+    schedule = CommandSchedule.constant(VelocityCommand(0.5))
+    config = RunConfig(
+        duration_s=2.0, controller=WalkingConfig(regulation=RegulationConfig(mode="lip"))
+    )
+    result = run_walking(library, schedule, gait, config)
+    assert not result.fell and abs(result.mean_speed_mps - 0.5) <= 0.15
+
+
+# --- CLI -----------------------------------------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def library_folder(tmp_path_factory, gait) -> Path:
+    folder = tmp_path_factory.mktemp("library")
+
+    def solve(problem, *, warm_start=None):
+        return gait
+
+    build_library([0.5], cache_dir=folder, problem_template=gait.problem, executor="inline",
+                  solve=solve)  # fmt: skip
+    return folder
+
+
+def run_main(argv, capsys):
+    with pytest.raises(SystemExit) as exit_info:
+        simulate_cli.main(argv)
+        raise SystemExit(0)
+    out, err = capsys.readouterr()
+    return exit_info.value.code, out, [line for line in err.splitlines() if line.strip()]
+
+
+def test_cli_refuses_bad_input_in_one_line(library_folder, tmp_path, capsys):
+    bad_schedule = tmp_path / "bad.yaml"
+    bad_schedule.write_text("- {time_s: 0, vx_mps: 0.5}\n- {time_s: 0, vx_mps: 0.4}\n")
+    cases = [
+        (["--speed", "0.5", "--library", str(tmp_path / "none")], "cannot load the gait library"),
+        (["--speed", "0.8", "--library", str(library_folder)], "outside the library's range"),
+        (["--schedule", str(bad_schedule), "--library", str(library_folder)], "increase"),
+        (["--schedule", str(tmp_path / "missing.yaml")], "cannot read schedule"),
+        (["--speed", "0.5", "--push", "50:1", "--library", str(library_folder)], "push"),
+        (["--speed", "0.5", "--duration", "0"], "--duration"),
+        (["--duration", "1"], "one of the arguments --speed --schedule is required"),
+    ]
+    for argv, message in cases:
+        code, _, err = run_main(argv, capsys)
+        assert code == 2 and len(err) == 1 and message in err[0], (argv, err)
+
+
+def test_cli_walks_and_writes_json_plots_and_replay(library_folder, tmp_path, capsys):
+    argv = ["--speed", "0.5", "--duration", "1", "--library", str(library_folder), "--json",
+            "--plots", str(tmp_path / "plots"), "--record", str(tmp_path / "run.html")]  # fmt: skip
+    code, out, _ = run_main(argv, capsys)
+    result = json.loads(out)
+    assert code == 0 and result["fell"] is False and result["fall_time_s"] is None
+    for key in ("mean_speed_mps", "speed_rmse_mps", "steps", "max_torque_ratio",
+                "real_time_factor"):  # fmt: skip
+        assert key in result
+    assert sorted(p.name for p in (tmp_path / "plots").iterdir()) == [
+        "output_errors.png", "speed.png", "torques.png"
+    ]  # fmt: skip
+    assert (tmp_path / "run.html").stat().st_size > 100_000
+
+
+def test_cli_exits_1_on_a_fall(library_folder, capsys):
+    argv = ["--speed", "0.5", "--duration", "3", "--library", str(library_folder), "--json",
+            "--push", "400:0.3:0.4:y"]  # fmt: skip
+    code, out, _ = run_main(argv, capsys)
+    result = json.loads(out)
+    assert code == 1 and result["fell"] is True and result["fall_time_s"] < 3.0
+
+
+def test_cli_extrapolates_only_when_allowed(library_folder, capsys):
+    argv = ["--speed", "0.6", "--duration", "0.5", "--library", str(library_folder), "--json",
+            "--allow-extrapolation"]  # fmt: skip
+    code, out, _ = run_main(argv, capsys)
+    assert code == 0 and json.loads(out)["extrapolated"] is True
