@@ -22,7 +22,7 @@ Figures (true plant state, SI units):
 from __future__ import annotations
 
 import time
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -147,6 +147,7 @@ def run_walking(
     config: RunConfig | None = None,
     *,
     pushes: Sequence[Push] = (),
+    progress: Callable[[float], None] | None = None,
 ) -> RunResult:
     """Walk the simulated Cassie (module docstring).
 
@@ -156,6 +157,7 @@ def run_walking(
         start: the gait whose initial state the robot starts in.
         config: run options.
         pushes: external pushes on the pelvis.
+        progress: called with the simulated time (s) after every sample.
     """
     config = config if config is not None else RunConfig()
     plant = make_plant(variant=config.simulation.variant)  # the simulated plant's twin
@@ -178,6 +180,8 @@ def run_walking(
         q = sim.plant.GetPositions(plant_context)
         times.append(k * dt)
         positions.append(q.copy())
+        if progress is not None:
+            progress(k * dt)
         if q[6] < config.min_pelvis_height_m or _tilt_deg(q) > config.max_tilt_deg:
             fall_time = k * dt
             break

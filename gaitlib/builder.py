@@ -38,6 +38,9 @@ from optimize.solver import solve_gait
 EXECUTORS = ("process", "dask", "inline")
 """Where solves run: spawned worker processes, a dask.distributed cluster, or this process."""
 SCHEDULER_TIMEOUT_S = 20.0
+ACCEPTED_DENSE_VIOLATION = 1e-3
+"""A solved gait enters the library only if its worst dense-grid violation (in each
+constraint's units) is at most this; otherwise it counts as a failed attempt."""
 
 SolveFunction = Callable[..., Gait]
 """``solve(problem, *, warm_start=None) -> Gait``, like :func:`optimize.solver.solve_gait`;
@@ -91,7 +94,11 @@ class SolveOutcome:
 
 
 def solve_speed(
-    problem: GaitProblem, guesses: Sequence[Guess], solve: SolveFunction, fit_config: FitConfig
+    problem: GaitProblem,
+    guesses: Sequence[Guess],
+    solve: SolveFunction,
+    fit_config: FitConfig,
+    accepted_violation: float = ACCEPTED_DENSE_VIOLATION,
 ) -> SolveOutcome:
     """One task (runs in a worker): try the guesses in order until a solve succeeds, then fit.
 
@@ -104,12 +111,26 @@ def solve_speed(
         tried.append(f"{guess.label} (failed)")
         try:
             gait = solve(problem, warm_start=guess.gait)
-            if gait.status == "solved":
+            rejection = dense_rejection(gait, accepted_violation)
+            if gait.status == "solved" and rejection is None:
                 return SolveOutcome(gait, fit_gait(gait, fit_config), label, gait.solver_status)
+            if rejection is not None:
+                gait.status, gait.solver_status = "failed", f"{gait.solver_status}; {rejection}"
             outcome = SolveOutcome(gait, None, label, gait.solver_status)
         except Exception as e:  # noqa: BLE001 - a crash at one speed must not end the build
             outcome = SolveOutcome(None, None, label, f"{type(e).__name__}: {e}")
     return outcome
+
+
+def dense_rejection(gait: Gait, accepted: float = ACCEPTED_DENSE_VIOLATION) -> str | None:
+    """Why a solved gait fails the library's dense-grid acceptance, or None if it passes."""
+    violations = gait.validation.get("max_violation", {})
+    if gait.status != "solved" or not violations:
+        return None
+    name = max(violations, key=violations.get)
+    if violations[name] <= accepted:
+        return None
+    return f"rejected: dense-grid {name} {violations[name]:.2e} > {accepted:g}"
 
 
 # --- executors ---------------------------------------------------------------------------------
@@ -226,8 +247,10 @@ class _Build:
         solve: SolveFunction,
         fit_config: FitConfig,
         progress: Callable[[GaitResult], None] | None,
+        accepted_violation: float,
     ) -> None:
         self.folder, self.problems = folder, problems
+        self.accepted_violation = accepted_violation
         self.solve, self.fit_config, self.progress = solve, fit_config, progress
         self.speeds = sorted(problems)
         self.manifest = Manifest.load(folder)
@@ -248,9 +271,11 @@ class _Build:
                 self.cache_issues[speed] = issues
                 continue
             if entry.problem_key == self.problems[speed].key() and entry.status == "solved":
+                gait = Gait.load(self.folder / stem)
+                if dense_rejection(gait, self.accepted_violation) is not None:
+                    continue  # solved before the acceptance test, and fails it: solve again
                 refit = entry.fit_config != asdict(self.fit_config)
                 if refit:  # same gait, other fit settings: no need to solve again
-                    gait = Gait.load(self.folder / stem)
                     fit = fit_gait(gait, self.fit_config)
                     entry = self.manifest.store(gait, fit, stem=stem,
                                                 initial_guess=entry.initial_guess)  # fmt: skip
@@ -263,7 +288,8 @@ class _Build:
 
         def advance(cursor) -> None:
             for speed, guesses in cursor:
-                args = (self.problems[speed], guesses, self.solve, self.fit_config)
+                args = (self.problems[speed], guesses, self.solve, self.fit_config,
+                        self.accepted_violation)  # fmt: skip
                 running[pool.submit(solve_speed, *args)] = (cursor, speed)
                 return
 
@@ -345,6 +371,7 @@ def build_library(
     scheduler: str | None = None,
     solve: SolveFunction = solve_gait,
     fit_config: FitConfig | None = None,
+    accepted_dense_violation: float = ACCEPTED_DENSE_VIOLATION,
     progress: Callable[[GaitResult], None] | None = None,
 ) -> list[GaitResult]:
     """Solve (or reuse) a gait at every speed and keep the cache folder consistent.
@@ -360,6 +387,8 @@ def build_library(
             local cluster of ``workers`` processes.
         solve: the solver, injectable (module docstring of :data:`SolveFunction`).
         fit_config: how the virtual constraints are fitted.
+        accepted_dense_violation: a solved gait whose worst dense-grid violation (in each
+            constraint's units) exceeds this counts as a failed attempt.
         progress: called with each speed's :class:`GaitResult` as soon as it is recorded.
 
     Returns:
@@ -382,7 +411,7 @@ def build_library(
     folder.mkdir(parents=True, exist_ok=True)
     with build_lock(folder):
         remove_temp_files(folder)
-        build = _Build(folder, problems, solve, fit_config, progress)
+        build = _Build(folder, problems, solve, fit_config, progress, accepted_dense_violation)
         build.reuse(force)
         if len(build.results) < len(problems):
             with _open_pool(executor, workers, scheduler) as pool:

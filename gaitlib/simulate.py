@@ -15,6 +15,9 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
+import numpy as np
+from tqdm import tqdm
+
 from cassie_model.cli import OneLineParser, atomic_write_text, fail, print_json
 from cassie_model.visualize import replay_html
 from control.commands import (
@@ -116,6 +119,20 @@ def _check_outputs(args) -> None:
         fail(f"cannot write outputs: {e.strerror or e}")
 
 
+def _command_arrows(schedule: CommandSchedule, result) -> np.ndarray:
+    """The commanded planar velocity at each sample, rotated into the world by the pelvis yaw
+    (m/s, drawn as metres)."""
+    arrows = []
+    for t, q in zip(result.times_s, result.positions.T, strict=True):
+        command = schedule.at(float(t))
+        w, x, y, z = q[:4]
+        yaw = math.atan2(2 * (w * z + x * y), w * w + x * x - y * y - z * z)
+        c, s = math.cos(yaw), math.sin(yaw)
+        arrows.append([c * command.vx_mps - s * command.vy_mps,
+                       s * command.vx_mps + c * command.vy_mps, 0.0])  # fmt: skip
+    return np.array(arrows)
+
+
 def main(argv: list[str] | None = None) -> None:
     args = _parser().parse_args(argv)
     if not (math.isfinite(args.duration) and args.duration > 0):
@@ -135,11 +152,15 @@ def main(argv: list[str] | None = None) -> None:
         duration_s=args.duration,
         controller=WalkingConfig(regulation=RegulationConfig(mode=args.controller)),
     )
-    result = run_walking(library, schedule, start, config, pushes=pushes)
+    with tqdm(total=args.duration, desc="simulating", unit="sim s", disable=None,
+              leave=False, bar_format="{l_bar}{bar}| {n:.1f}/{total:.1f} s [{elapsed}]") as bar:
+        result = run_walking(library, schedule, start, config, pushes=pushes,
+                             progress=lambda t: bar.update(t - bar.n))  # fmt: skip
 
     files = {}
     if args.record is not None:
-        html = replay_html(result.times_s, result.positions, variant=config.simulation.variant)
+        html = replay_html(result.times_s, result.positions, variant=config.simulation.variant,
+                           arrows_W=_command_arrows(schedule, result))  # fmt: skip
         files["replay"] = str(atomic_write_text(args.record, html))
     if args.plots is not None:
         files["plots"] = [str(p) for p in write_plots(result, args.plots)]

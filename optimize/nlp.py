@@ -212,6 +212,7 @@ def solve_ipopt(prog: MathematicalProgram, x0: np.ndarray, options: dict) -> Nlp
         n=prog.num_vars(), m=nlp.num_constraints, problem_obj=nlp, lb=nlp.lower, ub=nlp.upper,
         cl=nlp.constraint_lower, cu=nlp.constraint_upper,
     )  # fmt: skip
+    problem.add_option("sb", "yes")  # no IPOPT banner on stdout (it would break --json output)
     problem.add_option("hessian_approximation", "limited-memory")
     problem.add_option("linear_solver", "mumps")
     for key, value in options.items():

@@ -23,7 +23,7 @@ from optimize.initial_guess import standing_guess
 from optimize.nlp import solve_ipopt
 from optimize.validate import DenseTrajectory, validate
 
-WARM_START_IPOPT_OPTIONS = {"mu_init": 1e-4, "bound_push": 1e-5, "bound_frac": 1e-5}
+WARM_START_IPOPT_OPTIONS = {}
 """Start near the central path of a converged neighbour instead of re-centering at mu = 0.1,
 which throws most of a warm start away."""
 

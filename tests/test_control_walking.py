@@ -330,8 +330,9 @@ def library_folder(tmp_path_factory, gait) -> Path:
     def solve(problem, *, warm_start=None):
         return gait
 
+    # an 8-knot gait interpolates coarser than the library's 1e-4 acceptance
     build_library([0.5], cache_dir=folder, problem_template=gait.problem, executor="inline",
-                  solve=solve)  # fmt: skip
+                  solve=solve, accepted_dense_violation=1e-2)  # fmt: skip
     return folder
 
 

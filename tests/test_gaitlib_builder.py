@@ -216,3 +216,25 @@ def test_a_build_killed_with_sigkill_leaves_a_consistent_cache_and_resumes(tmp_p
     assert all(r.status == "solved" for r in results)
     assert not list(tmp_path.glob(".*.tmp"))
     assert GaitLibrary.load(tmp_path).speeds.size == 11
+
+
+def _solve_with_violation(problem, *, warm_start=None, bad_speed=0.1, cold_too=False):
+    """Solved gaits; at ``bad_speed`` the warm start (and the cold one if ``cold_too``)
+    overshoots a joint speed limit between knots."""
+    gait = fake_solve(problem, warm_start=warm_start)
+    bad = problem.speed_mps == bad_speed and (warm_start is not None or cold_too)
+    violation = 0.7 if bad else 1e-6
+    gait.validation = {"max_violation": {"joint_speed_limits_radps": violation,
+                                         "foot_distance_m": 1e-6}}  # fmt: skip
+    return gait
+
+
+def test_a_solved_gait_that_fails_the_dense_check_is_retried(tmp_path):
+    results = by_speed(build(tmp_path, [0.0, 0.1], solve=_solve_with_violation))
+    assert results[0.1].status == "solved"
+    assert results[0.1].initial_guess == "warm from +0.00 m/s (failed), then cold"
+    always_bad = partial(_solve_with_violation, bad_speed=0.2, cold_too=True)
+    results = by_speed(build(tmp_path / "b", [0.0, 0.2], solve=always_bad))
+    assert results[0.2].status == "failed"
+    assert "rejected: dense-grid joint_speed_limits_radps 7.00e-01 > 0.001" in (
+        results[0.2].solver_status)

@@ -1,6 +1,6 @@
 """A coarse full-order gait solve, end to end through the command line, checked independently.
 
-8 knots at 0.3 m/s with IPOPT (about 2 to 3 minutes here). The validation that the command reports is
+8 knots at 0.3 m/s with IPOPT (2 to 3 minutes here). The validation that the command reports is
 computed after the solve by the dense grid, a SciPy forward simulation and an independent
 impact map (optimize.validate); the test reads those figures and re-checks the gait file.
 """

@@ -1,0 +1,27 @@
+"""Regression of gait costs: re-solve small problems and compare with stored reference costs.
+
+The shipped library's 16-knot gaits take minutes each, so the suite re-solves the same default
+problem at 6 knots (under a minute each here) and compares with costs recorded from this
+code on the development machine (docs/benchmarks.md). A change of formulation, cost or solver
+settings that moves a cost by more than the tolerance fails here; an intended change updates
+the references (and bumps ``optimize.config.FORMULATION_VERSION`` if the library is affected).
+"""
+
+import pytest
+
+from optimize.config import GaitProblem
+from optimize.solver import solve_gait
+
+REFERENCE_COSTS = {0.0: 3550.17, 0.6: 3662.76}
+"""Paper's cost (N^2 m^2 s) of the default problem at 6 knots, by speed (m/s)."""
+COST_TOLERANCE = 0.02  # relative: IPOPT's acceptable stop and other local optima stay inside
+DENSE_TOLERANCE = 2e-3  # in each constraint's units; 6 knots interpolate coarsely
+
+
+@pytest.mark.parametrize("speed", sorted(REFERENCE_COSTS))
+def test_cost_matches_the_reference(speed):
+    gait = solve_gait(GaitProblem(speed_mps=speed, num_knots=6))
+    assert gait.status == "solved", gait.solver_status
+    assert gait.cost["total"] == pytest.approx(REFERENCE_COSTS[speed], rel=COST_TOLERANCE)
+    assert gait.validation["worst_violation"] <= DENSE_TOLERANCE, gait.validation["max_violation"]
+    assert gait.validation["forward_sim_deviation_m"] <= 0.01
