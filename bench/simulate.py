@@ -29,6 +29,7 @@ from control.run import RunConfig, run_walking
 from control.simulation import build_simulation, make_simulator, record
 from control.standing_controller import StandingController, standing_setpoint
 from control.walking_controller import WalkingConfig
+from gaitlib.build_plan import SpeedSpecError, parse_speeds
 from gaitlib.library import GaitLibrary
 from gaitlib.manifest import DEFAULT_CACHE_DIR
 from gaitlib.virtual_constraints import fit_gait
@@ -52,9 +53,9 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--out", type=Path, default=Path("out/bench"))
     args = parser.parse_args(argv)
     try:
-        speeds = [float(s) for s in args.speeds.split(",")]
-    except ValueError:
-        parser.error(f"--speeds must be a comma list of numbers, got {args.speeds!r}")
+        speeds = parse_speeds(args.speeds)
+    except SpeedSpecError as e:
+        parser.error(str(e))
     controllers = args.controllers.split(",")
     if not set(controllers) <= set(REGULATORS):
         parser.error(f"--controllers must be among {', '.join(REGULATORS)}")

@@ -21,6 +21,7 @@ from pathlib import Path
 from tqdm import tqdm
 
 from cassie_model.cli import OneLineParser, atomic_write_text
+from gaitlib.build_plan import SpeedSpecError, parse_speeds
 from optimize.config import GaitProblem, SolverConfig
 from optimize.solver import solve_gait
 
@@ -37,9 +38,9 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--out", type=Path, default=Path("out/bench"))
     args = parser.parse_args(argv)
     try:
-        speeds = [float(s) for s in args.speeds.split(",")]
-    except ValueError:
-        parser.error(f"--speeds must be a comma list of numbers, got {args.speeds!r}")
+        speeds = parse_speeds(args.speeds)
+    except SpeedSpecError as e:
+        parser.error(str(e))
 
     def problem(speed: float) -> GaitProblem:
         return GaitProblem(speed_mps=speed, num_knots=args.knots,

@@ -22,7 +22,7 @@ from gaitlib.build_plan import SpeedSpecError, attach_speed_values, parse_speeds
 from gaitlib.builder import EXECUTORS, BuildError, GaitResult, build_library, problem_at
 from gaitlib.manifest import DEFAULT_CACHE_DIR, ManifestError
 from gaitlib.virtual_constraints import FitConfig
-from optimize.config import MIN_KNOTS, ConfigError, GaitProblem, load_problem
+from optimize.config import MIN_KNOTS, ConfigError, GaitProblem, problem_from
 
 EXIT_GAIT_FAILED = 1
 
@@ -69,9 +69,9 @@ def _parser() -> OneLineParser:
 
 def _template(args) -> GaitProblem:
     try:
-        problem = load_problem(path=args.config) if args.config else GaitProblem()
-    except (OSError, RuntimeError, ValueError) as e:
-        fail(f"cannot read config {args.config}: {e}")
+        problem = problem_from(args.config)
+    except ConfigError as e:
+        fail(str(e))
     if args.knots is not None:
         problem.num_knots = args.knots
     return problem

@@ -231,6 +231,27 @@ entries:
   fit_config:
     degree: 5
     num_samples: 101
+- speed_mps: 0.1
+  problem_key: c8ea57640aa46cad
+  stem: gait_p0_10
+  status: solved
+  solver_status: Algorithm stopped at a point that was converged, not to "desired"
+    tolerances, but to "acceptable" tolerances (see the acceptable-... options). (IPOPT
+    status 1)
+  initial_guess: warm from +0.00 m/s
+  cost:
+    total: 4518.896245841404
+    torque: 4368.728113518871
+    posture: 150.16813232253304
+  solve_time_s: 23.20266062399969
+  iterations: 62
+  sha256:
+    gait_p0_10.yaml: e2dbf9d1596f4cde0844db738f182c7b7e10a33abef7b05294c4a98f1a128228
+    gait_p0_10.npz: f32befbac62ab3927488bf447233eccc31a2775f4acba095d630bfc3eed7bb75
+    gait_p0_10_fit.npz: 296f2a20145869ceb99a60afcdf98b3eafb926c0186f00ff4c76df07eea52c5f
+  fit_config:
+    degree: 5
+    num_samples: 101
 - speed_mps: 0.2
   problem_key: 11965a72051b1191
   stem: gait_p0_20
@@ -315,6 +336,27 @@ entries:
   fit_config:
     degree: 5
     num_samples: 101
+- speed_mps: 0.6
+  problem_key: c83696952731fbe6
+  stem: gait_p0_60
+  status: solved
+  solver_status: Algorithm stopped at a point that was converged, not to "desired"
+    tolerances, but to "acceptable" tolerances (see the acceptable-... options). (IPOPT
+    status 1)
+  initial_guess: warm from +0.50 m/s (failed), then cold
+  cost:
+    total: 3649.3348513738497
+    torque: 3529.126457098689
+    posture: 120.2083942751607
+  solve_time_s: 148.5528956900016
+  iterations: 509
+  sha256:
+    gait_p0_60.yaml: b38363ffe9c1152ddd4fd4ec692b01fefa24eca0a2a7d4409142ebabf3afdee1
+    gait_p0_60.npz: 22167bc4355404ba6ca3aaa65f29559c06d2e539347a268bd5aa378d7f0ef8e9
+    gait_p0_60_fit.npz: 64bfa564933e96303e2a5625ff9744b049c4b1428c9187836bd2467a0160784a
+  fit_config:
+    degree: 5
+    num_samples: 101
 - speed_mps: 0.7
   problem_key: 6717fa38c1147071
   stem: gait_p0_70
@@ -354,6 +396,27 @@ entries:
     gait_p0_80.yaml: 8503c1642449bf3f488978ac362f1c6b66dc72166498d833d437fae07bfbf33a
     gait_p0_80.npz: dd83783ca429f41fa966867c9af79fced08151f5cd1e1d8ec121c93159f37d2a
     gait_p0_80_fit.npz: da1a315a25eacc38e3f82d06a21bb355a8f72cb51857520437c87973c0742046
+  fit_config:
+    degree: 5
+    num_samples: 101
+- speed_mps: 0.9
+  problem_key: 37878e5e68048d53
+  stem: gait_p0_90
+  status: solved
+  solver_status: Algorithm stopped at a point that was converged, not to "desired"
+    tolerances, but to "acceptable" tolerances (see the acceptable-... options). (IPOPT
+    status 1)
+  initial_guess: warm from +0.80 m/s
+  cost:
+    total: 4031.5894962613925
+    torque: 3903.927235199583
+    posture: 127.66226106180962
+  solve_time_s: 212.54556756500097
+  iterations: 627
+  sha256:
+    gait_p0_90.yaml: e360208d03976f00315366a85805952ca970f2e3e144409afb650ea10935f479
+    gait_p0_90.npz: acda332d86f1d306831b696c7c9a9d7d50f1629ed9c62049b142702057b33cf1
+    gait_p0_90_fit.npz: 1cbd9ce9c66f4d9ba18877d4355871bcd11713fb5dfa1ee411415fd5afd709cb
   fit_config:
     degree: 5
     num_samples: 101

@@ -100,3 +100,17 @@ class GaitProblem:
 def load_problem(*, path: Path) -> GaitProblem:
     """Read a :class:`GaitProblem` from YAML (unknown keys are an error) and validate it."""
     return yaml_load_typed(schema=GaitProblem, filename=str(path)).validate()
+
+
+def problem_from(path: Path | None) -> GaitProblem:
+    """The problem in YAML file ``path``, or the default problem for None.
+
+    Raises:
+        ConfigError: the file cannot be read or holds a bad problem (the message names it).
+    """
+    if path is None:
+        return GaitProblem()
+    try:
+        return load_problem(path=path)
+    except (OSError, RuntimeError, ValueError) as e:
+        raise ConfigError(f"cannot read config {path}: {e}") from None

@@ -12,7 +12,7 @@ from pathlib import Path
 from tqdm import tqdm
 
 from cassie_model.cli import OneLineParser, fail, print_json
-from optimize.config import MIN_KNOTS, SOLVERS, ConfigError, GaitProblem, load_problem
+from optimize.config import MIN_KNOTS, SOLVERS, ConfigError, GaitProblem, problem_from
 from optimize.gait import Gait, gait_file_stem
 from optimize.replay import write_replay
 from optimize.solver import solve_gait
@@ -36,9 +36,9 @@ def _parser() -> OneLineParser:
 
 def _problem(args) -> GaitProblem:
     try:
-        problem = load_problem(path=args.config) if args.config else GaitProblem()
-    except (OSError, RuntimeError, ValueError) as e:
-        fail(f"cannot read config {args.config}: {e}")
+        problem = problem_from(args.config)
+    except ConfigError as e:
+        fail(str(e))
     problem.speed_mps = args.speed
     if args.knots is not None:
         problem.num_knots = args.knots

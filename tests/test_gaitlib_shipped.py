@@ -27,13 +27,9 @@ def manifest():
     return Manifest.load(DEFAULT_CACHE_DIR)
 
 
-def test_shipped_gaits_solve_the_default_problem_on_the_speed_grid(manifest):
-    """Every entry is a solved gait of the default problem at a grid speed, and the library
-    spans -1..1 m/s. (This session's library is incomplete: the speeds missing from the grid
-    are listed in library_cache/README.md; ``python -m gaitlib.build`` solves them.)"""
+def test_every_speed_is_solved_for_the_default_problem(manifest):
     entries = {round(e.speed_mps, 6): e for e in manifest.sorted_entries()}
-    grid = {round(s, 6) for s in parse_speeds(SHIPPED_SPEEDS)}
-    assert set(entries) <= grid and {-1.0, 0.0, 1.0} <= set(entries)
+    assert sorted(entries) == [round(s, 6) for s in parse_speeds(SHIPPED_SPEEDS)]
     for speed, entry in entries.items():
         assert entry.status == "solved", (speed, entry.solver_status)
         assert entry.problem_key == GaitProblem(speed_mps=speed).key(), speed
