@@ -6,11 +6,8 @@ exception.
 
 from __future__ import annotations
 
-import re
-import tempfile
 import time
 from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
 from pydrake.solvers import SnoptSolver, SolverOptions
@@ -22,10 +19,6 @@ from optimize.gait import Gait
 from optimize.initial_guess import standing_guess
 from optimize.nlp import solve_ipopt
 from optimize.validate import DenseTrajectory, validate
-
-WARM_START_IPOPT_OPTIONS = {}
-"""Start near the central path of a converged neighbour instead of re-centering at mu = 0.1,
-which throws most of a warm start away."""
 
 
 @dataclass
@@ -39,7 +32,7 @@ class SolveOutcome:
     wall_time_s: float
 
 
-def _ipopt_options(settings: SolverConfig, *, warm: bool) -> dict:
+def _ipopt_options(settings: SolverConfig) -> dict:
     options = {
         "tol": settings.tolerance,
         "constr_viol_tol": settings.tolerance,
@@ -56,45 +49,40 @@ def _ipopt_options(settings: SolverConfig, *, warm: bool) -> dict:
         "acceptable_iter": 5,
         "print_level": settings.print_level,
     }
-    return options | (WARM_START_IPOPT_OPTIONS if warm else {})
+    return options
 
 
-def _run_ipopt(prog, guess, settings: SolverConfig, *, warm: bool) -> SolveOutcome:
-    result = solve_ipopt(prog, guess, _ipopt_options(settings, warm=warm))
+def _run_ipopt(prog, guess, settings: SolverConfig) -> SolveOutcome:
+    result = solve_ipopt(prog, guess, _ipopt_options(settings))
     return SolveOutcome(x=result.x, success=result.success,
                         status=f"{result.message} (IPOPT status {result.status})",
                         iterations=result.iterations, wall_time_s=result.wall_time_s)  # fmt: skip
 
 
 def _run_snopt(prog, guess, settings: SolverConfig) -> SolveOutcome:
+    """Drake's SNOPT; it reports no iteration count through Drake, so ``iterations`` is -1."""
     solver = SnoptSolver()
     if not solver.available() or not solver.enabled():
         raise RuntimeError("SNOPT is not available in this Drake build")
     options = SolverOptions()
-    with tempfile.TemporaryDirectory() as folder:
-        log = Path(folder) / "snopt.log"
-        for key, value in {
-            "Major optimality tolerance": settings.tolerance,
-            "Major feasibility tolerance": settings.tolerance,
-            "Major iterations limit": settings.max_iterations,
-            "Iterations limit": 100 * settings.max_iterations,
-            "Superbasics limit": 5000,
-            # SNOPT's own workspace estimate runs short on this problem (exit 83/84)
-            "Total real workspace": 20_000_000,
-            "Total integer workspace": 5_000_000,
-            "Print file": str(log),
-        }.items():
-            options.SetOption(solver.solver_id(), key, value)
-        start = time.perf_counter()
-        result = solver.Solve(prog, guess, options)
-        wall = time.perf_counter() - start
-        text = log.read_text(errors="replace") if log.exists() else ""
-    match = re.search(r"No\. of major iterations\s+(\d+)", text)
+    for key, value in {
+        "Major optimality tolerance": settings.tolerance,
+        "Major feasibility tolerance": settings.tolerance,
+        "Major iterations limit": settings.max_iterations,
+        "Iterations limit": 100 * settings.max_iterations,
+        "Superbasics limit": 5000,
+        # SNOPT's own workspace estimate runs short on this problem (exit 83/84)
+        "Total real workspace": 20_000_000,
+        "Total integer workspace": 5_000_000,
+    }.items():
+        options.SetOption(solver.solver_id(), key, value)
+    start = time.perf_counter()
+    result = solver.Solve(prog, guess, options)
+    wall = time.perf_counter() - start
     reason = str(result.get_solution_result()).split(".")[-1]
     info = result.get_solver_details().info
-    iterations = int(match.group(1)) if match else -1
     return SolveOutcome(x=result.GetSolution(), success=result.is_success(),
-                        status=f"{reason} (SNOPT info {info})", iterations=iterations,
+                        status=f"{reason} (SNOPT info {info})", iterations=-1,
                         wall_time_s=wall)  # fmt: skip
 
 
@@ -136,7 +124,7 @@ def solve_gait(problem: GaitProblem, *, warm_start: Gait | None = None) -> Gait:
     tr.evaluation_time_s = 0.0
     settings = problem.solver
     if settings.name == "ipopt":
-        outcome = _run_ipopt(tr.prog, guess, settings, warm=warm_start is not None)
+        outcome = _run_ipopt(tr.prog, guess, settings)
     else:
         outcome = _run_snopt(tr.prog, guess, settings)
     x, V = outcome.x, tr.vars
