@@ -25,6 +25,7 @@ GROUND_COLOR = np.array([0.55, 0.6, 0.65, 1.0])
 ARROW_COLOR = Rgba(0.9, 0.35, 0.1, 1.0)
 ARROW_HEIGHT_M = 1.25
 """Height of a command arrow's tail above the ground (m)."""
+CYLINDER_COLOR = np.array([0.25, 0.25, 0.3, 1.0])
 GROUND_MARGIN_M = 2.0
 
 
@@ -35,6 +36,7 @@ def replay_html(
     variant: str = "fixed",
     meshcat=None,
     arrows_W: np.ndarray | None = None,
+    cylinders_W: Sequence[tuple[float, float, float, float]] = (),
 ) -> str:
     """Meshcat HTML that plays Cassie through ``positions`` (one column per time).
 
@@ -48,12 +50,21 @@ def replay_html(
         meshcat: a ``Meshcat`` to reuse (one is started on localhost otherwise).
         arrows_W: optional (len(times_s), 3) world vectors (e.g. a commanded velocity, m/s
             drawn as m) shown as an arrow above the pelvis at each time.
+        cylinders_W: upright cylinders standing on the ground (e.g. obstacles), each
+            (centre x, centre y, radius, height) in metres, world frame; the ground covers them.
     """
     positions = np.asarray(positions, dtype=float)
     builder, plant, scene_graph = make_plant_with_scene_graph(variant=variant)
     xy = positions[4:6]
     low = np.minimum(xy.min(axis=1) - GROUND_MARGIN_M, -3.0)
     high = np.maximum(xy.max(axis=1) + GROUND_MARGIN_M, 3.0)
+    for k, (x, y, radius, height) in enumerate(cylinders_W):
+        low = np.minimum(low, [x - radius - 0.5, y - radius - 0.5])
+        high = np.maximum(high, [x + radius + 0.5, y + radius + 0.5])
+        plant.RegisterVisualGeometry(
+            plant.world_body(), RigidTransform([x, y, height / 2]), Cylinder(radius, height),
+            f"cylinder_{k}", CYLINDER_COLOR,
+        )  # fmt: skip
     centre, size = (low + high) / 2, high - low
     plant.RegisterVisualGeometry(
         plant.world_body(), RigidTransform([*centre, -0.01]), Box(*size, 0.02), "ground",

@@ -4,7 +4,8 @@
 simulation of :mod:`control.simulation` (pushes, if any, on the plant's applied spatial force
 input), starts the robot on the initial state of a right-stance gait (the fixed-spring
 solution mapped onto the compliant model, springs at rest), and advances it in samples of
-``1 / sample_rate_hz``, stopping at a fall.
+``1 / sample_rate_hz``, stopping at a fall (or where an ``on_sample`` callback, which may also
+set the next command from the state, says so).
 
 Figures (true plant state, SI units):
 
@@ -29,7 +30,7 @@ import numpy as np
 
 from cassie_model.builder import make_plant
 from cassie_model.coordinates import CassieCoordinates
-from control.commands import CommandSchedule, Push, PushForce
+from control.commands import CommandSource, Push, PushForce
 from control.simulation import SimulationConfig, build_simulation, make_simulator
 from control.walking_controller import GaitReference, WalkingConfig, WalkingController, WalkingLog
 from optimize.gait import Gait
@@ -142,22 +143,27 @@ def _yaw(q: np.ndarray) -> float:
 
 def run_walking(
     reference: GaitReference,
-    schedule: CommandSchedule,
+    schedule: CommandSource,
     start: Gait,
     config: RunConfig | None = None,
     *,
     pushes: Sequence[Push] = (),
     progress: Callable[[float], None] | None = None,
+    on_sample: Callable[[float, np.ndarray], bool | None] | None = None,
 ) -> RunResult:
     """Walk the simulated Cassie (module docstring).
 
     Args:
         reference: right-stance gait library (desired outputs and feedforward).
-        schedule: velocity commands.
+        schedule: velocity commands: a :class:`~control.commands.CommandSchedule`, or a
+            :class:`~control.commands.LiveSchedule` that ``on_sample`` writes.
         start: the gait whose initial state the robot starts in.
         config: run options.
         pushes: external pushes on the pelvis.
         progress: called with the simulated time (s) after every sample.
+        on_sample: called after every sample that is not a fall with the time (s) and the
+            true plant positions (simulation world frame), e.g. to set the next command from
+            the state; returning True ends the run there (e.g. a goal reached).
     """
     config = config if config is not None else RunConfig()
     plant = make_plant(variant=config.simulation.variant)  # the simulated plant's twin
@@ -184,6 +190,8 @@ def run_walking(
             progress(k * dt)
         if q[6] < config.min_pelvis_height_m or _tilt_deg(q) > config.max_tilt_deg:
             fall_time = k * dt
+            break
+        if on_sample is not None and on_sample(k * dt, q.copy()):
             break
     times_s, positions_a = np.array(times), np.array(positions).T
     speed = _measured_speed(times_s, positions_a, config.speed_window_s)

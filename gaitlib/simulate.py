@@ -152,8 +152,14 @@ def main(argv: list[str] | None = None) -> None:
         duration_s=args.duration,
         controller=WalkingConfig(regulation=RegulationConfig(mode=args.controller)),
     )
-    with tqdm(total=args.duration, desc="simulating", unit="sim s", disable=None,
-              leave=False, bar_format="{l_bar}{bar}| {n:.1f}/{total:.1f} s [{elapsed}]") as bar:
+    with tqdm(
+        total=args.duration,
+        desc="simulating",
+        unit="sim s",
+        disable=None,
+        leave=False,
+        bar_format="{l_bar}{bar}| {n:.1f}/{total:.1f} s [{elapsed}]",
+    ) as bar:
         result = run_walking(library, schedule, start, config, pushes=pushes,
                              progress=lambda t: bar.update(t - bar.n))  # fmt: skip
 

@@ -29,26 +29,50 @@ class DetectionScore:
     false_negatives: int
 
 
+def match_detections(
+    detected: Sequence[DetectedObstacle], truth: Sequence[Circle], *, match_radius_m: float
+) -> list[tuple[int, int]]:
+    """Pairs (detection index, true obstacle index) of minimum total centre distance.
+
+    Hungarian matching; pairs farther apart than ``match_radius_m`` (m) do not match.
+
+    >>> found = [DetectedObstacle(5.0, 5.0, 0.2, 0.9), DetectedObstacle(0.01, 0.0, 0.29, 0.9)]
+    >>> match_detections(found, [(0.0, 0.0, 0.3)], match_radius_m=0.1)
+    [(1, 0)]
+    """
+    found = _circles_of(detected)
+    real = np.asarray(truth, dtype=float).reshape(-1, 3)
+    distance = np.linalg.norm(found[:, None, :2] - real[None, :, :2], axis=2)
+    rows, cols = linear_sum_assignment(np.where(distance <= match_radius_m, distance, 1e9))
+    return [
+        (int(r), int(c))
+        for r, c in zip(rows, cols, strict=True)
+        if distance[r, c] <= match_radius_m
+    ]
+
+
 def score_detections(
     detected: Sequence[DetectedObstacle], truth: Sequence[Circle], *, match_radius_m: float
 ) -> DetectionScore:
-    """Match detections to true obstacles by minimum total centre distance (Hungarian).
-
-    Pairs farther apart than ``match_radius_m`` do not match.
+    """Match detections to true obstacles (:func:`match_detections`) and score the pairs.
 
     >>> found = [DetectedObstacle(0.01, 0.0, 0.29, 0.9), DetectedObstacle(5.0, 5.0, 0.2, 0.9)]
     >>> score = score_detections(found, [(0.0, 0.0, 0.3)], match_radius_m=0.1)
     >>> score.false_positives, score.false_negatives, [round(e, 3) for e in score.centre_errors_m]
     (1, 0, [0.01])
     """
-    found = np.array([(d.x_m, d.y_m, d.radius_m) for d in detected], dtype=float).reshape(-1, 3)
+    found = _circles_of(detected)
     real = np.asarray(truth, dtype=float).reshape(-1, 3)
-    distance = np.linalg.norm(found[:, None, :2] - real[None, :, :2], axis=2)
-    rows, cols = linear_sum_assignment(np.where(distance <= match_radius_m, distance, 1e9))
-    matched = [(r, c) for r, c in zip(rows, cols, strict=True) if distance[r, c] <= match_radius_m]
+    matched = match_detections(detected, truth, match_radius_m=match_radius_m)
     return DetectionScore(
-        centre_errors_m=tuple(float(distance[r, c]) for r, c in matched),
+        centre_errors_m=tuple(
+            float(np.linalg.norm(found[r, :2] - real[c, :2])) for r, c in matched
+        ),
         radius_errors_m=tuple(float(abs(found[r, 2] - real[c, 2])) for r, c in matched),
         false_positives=len(found) - len(matched),
         false_negatives=len(real) - len(matched),
     )
+
+
+def _circles_of(detected: Sequence[DetectedObstacle]) -> np.ndarray:
+    return np.array([(d.x_m, d.y_m, d.radius_m) for d in detected], dtype=float).reshape(-1, 3)

@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import math
 import os
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -89,11 +89,65 @@ def generate_obstacle_image(
 ) -> ObstacleImage:
     """Render one overhead image; the same generator state gives the same image."""
     config = config or ObstacleImageConfig()
-    height, width = config.height_px, config.width_px
     scale = float(rng.uniform(*config.metres_per_pixel_range))
     calibration = PixelCalibration(scale, (float(rng.uniform(-5, 5)), float(rng.uniform(-5, 5))))
     discs_px = _place_discs(rng, config, scale)
+    return _render(rng, config, calibration, discs_px)
 
+
+def render_obstacle_image(
+    obstacles_m: Sequence[Circle],
+    calibration: PixelCalibration,
+    rng: np.random.Generator,
+    config: ObstacleImageConfig | None = None,
+) -> ObstacleImage:
+    """Render given obstacles with the same floor, shadows, distractors, lighting and noise.
+
+    Args:
+        obstacles_m: Obstacles (x, y, radius) in the world frame of ``calibration``, metres.
+        calibration: Pixel-to-metre calibration; the image is ``config.width_px`` by
+            ``config.height_px`` pixels with its bottom-left corner at ``calibration.origin_m``.
+        rng: Random generator of the floor, shadows, distractors, lighting and noise.
+        config: Image size and appearance; ``metres_per_pixel_range``,
+            ``obstacle_count_range`` and ``radius_range_m`` are not used.
+
+    Returns:
+        The image, with ``obstacles_m`` as its ground truth.
+
+    Raises:
+        PlanningInputError: If an obstacle is not inside the image with a 4 px margin, or two
+            obstacles overlap.
+    """
+    config = config or ObstacleImageConfig()
+    scale = calibration.metres_per_pixel
+    discs_px = []
+    for index, (x_m, y_m, radius_m) in enumerate(obstacles_m):
+        u, v = calibration.world_to_pixel(x_m, y_m, config.height_px)
+        radius_px = radius_m / scale
+        margin = radius_px + 4.0
+        inside_u = margin <= u <= config.width_px - margin
+        if not (inside_u and margin <= v <= config.height_px - margin):
+            raise PlanningInputError(
+                f"obstacle {index} {(x_m, y_m, radius_m)} is not inside the "
+                f"{config.width_px} x {config.height_px} px image with a 4 px margin"
+            )
+        for other, (a, b, r) in enumerate(discs_px):
+            if math.hypot(u - a, v - b) <= radius_px + r:
+                raise PlanningInputError(f"obstacles {other} and {index} overlap")
+        discs_px.append((u, v, radius_px))
+    image = _render(rng, config, calibration, discs_px)
+    return ObstacleImage(image.image_bgr, calibration, tuple(tuple(o) for o in obstacles_m))
+
+
+def _render(
+    rng: np.random.Generator,
+    config: ObstacleImageConfig,
+    calibration: PixelCalibration,
+    discs_px: list[tuple[float, float, float]],
+) -> ObstacleImage:
+    """Floor, shadows, tapes, discs, specks, lighting and noise around ``discs_px``."""
+    height, width = config.height_px, config.width_px
+    scale = calibration.metres_per_pixel
     floor = float(rng.uniform(0.7, 0.85))
     texture = cv2.GaussianBlur(rng.normal(0.0, 0.04, (height, width)), (0, 0), 12.0)
     reflect = np.repeat((floor * (1.0 + texture))[:, :, None], 3, axis=2).astype(np.float32)

@@ -112,12 +112,24 @@ def load_scene(*, path: str | os.PathLike[str]) -> Scene:
         raise PlanningInputError(f"scene file {file_path} is not valid YAML: {error}") from error
     if not isinstance(document, dict):
         raise PlanningInputError(f"scene file {file_path} must hold a mapping, got {document!r}")
+    try:
+        return load_scene_document(document)
+    except PlanningInputError as error:
+        raise PlanningInputError(f"scene file {file_path}: {error}") from None
+
+
+def load_scene_document(document: dict[str, Any]) -> Scene:
+    """A scene from an already parsed YAML mapping (the layout of :func:`load_scene`).
+
+    Raises:
+        PlanningInputError: A missing or unknown key, or an invalid value.
+    """
     unknown = sorted(set(map(str, document)) - _SCENE_KEYS)
     missing = sorted(_SCENE_KEYS - set(map(str, document)))
     if unknown:
-        raise PlanningInputError(f"scene file {file_path}: unknown keys {unknown}")
+        raise PlanningInputError(f"unknown keys {unknown}")
     if missing:
-        raise PlanningInputError(f"scene file {file_path}: missing keys {missing}")
+        raise PlanningInputError(f"missing keys {missing}")
     obstacles = document["obstacles"]
     if obstacles is None:
         obstacles = []

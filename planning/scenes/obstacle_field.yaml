@@ -1,0 +1,40 @@
+# An obstacle field: the APF planner (with its local-minimum escape) plans around the obstacles
+# detected in obstacle_field.png, and the walk tracks that plan at a constant forward speed
+# (planning.guidance, law "apf_plan"). Regenerate the image with
+# `python tools/make_run_scenes.py`.
+#
+# Guidance tuning: see slalom.yaml; the preview reads the plan 0.8 s (0.48 m) ahead to make up
+# for the lag of the controller's lateral response. The reactive law (law: apf, with
+# repulsive_gain_m4_per_s 0.1 and no tracking keys) also reaches the goal here, closer to the
+# obstacles.
+description: an obstacle field, crossed along the APF plan around the detected obstacles
+start: [0.0, 0.0]
+goal: [12.0, 0.0]
+bounds: {x_min: -1.0, x_max: 13.0, y_min: -2.0, y_max: 2.0}
+robot_radius_m: 0.25
+image:
+  file: obstacle_field.png
+  metres_per_pixel: 0.015
+  origin_m: [-1.0, -2.0]
+obstacles:  # ground truth: scoring and the image generator only, never planning
+  - [3.0, 0.2, 0.3]
+  - [3.6, -1.4, 0.25]
+  - [6.5, -0.5, 0.3]
+  - [7.0, 1.3, 0.25]
+  - [9.5, 0.3, 0.3]
+  - [10.0, -1.5, 0.2]
+speed_mps: 0.6
+timeout_s: 40.0
+goal_tolerance_m: 0.3
+guidance:
+  law: apf_plan
+  min_forward_speed_mps: 0.6
+  max_lateral_speed_mps: 0.15
+  attractive_switch_distance_m: 1.0
+  repulsive_gain_m4_per_s: 0.1
+  repulsive_influence_m: 1.0
+  feedforward_scale: 0.4
+  lateral_gain_per_s: 0.3
+  preview_s: 0.8
+  correction_gain_m4_per_s: 0.002
+  correction_influence_m: 0.2
