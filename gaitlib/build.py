@@ -19,7 +19,14 @@ from tqdm import tqdm
 
 from cassie_model.cli import OneLineParser, fail, print_json
 from gaitlib.build_plan import SpeedSpecError, attach_speed_values, parse_speeds
-from gaitlib.builder import EXECUTORS, BuildError, GaitResult, build_library, problem_at
+from gaitlib.builder import (
+    EXECUTORS,
+    FIRST_GUESSES,
+    BuildError,
+    GaitResult,
+    build_library,
+    problem_at,
+)
 from gaitlib.manifest import DEFAULT_CACHE_DIR, ManifestError
 from gaitlib.virtual_constraints import FitConfig
 from optimize.config import MIN_KNOTS, ConfigError, GaitProblem, problem_from
@@ -57,6 +64,13 @@ def _parser() -> OneLineParser:
         "--scheduler",
         default=None,
         help="dask scheduler address (with --executor dask; default: local)",
+    )
+    parser.add_argument(
+        "--first-guess",
+        choices=FIRST_GUESSES,
+        default="cold",
+        help="initial guess tried first at each speed: the standing pose (cold) or the chain's "
+        "previous gait (warm); the other is the retry",
     )
     parser.add_argument("--config", type=Path, default=None, help="GaitProblem YAML file")
     parser.add_argument("--knots", type=int, default=None, help=f"knots (>= {MIN_KNOTS})")
@@ -159,6 +173,7 @@ def main(argv: list[str] | None = None) -> None:
                 executor=args.executor,
                 scheduler=args.scheduler,
                 fit_config=fit_config,
+                first_guess=args.first_guess,
                 progress=progress,
             )
         except (BuildError, ManifestError) as e:

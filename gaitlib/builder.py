@@ -10,10 +10,14 @@ checksummed files, and a rerun resumes: a speed whose entry has the same problem
 solved and passes its checksums is reused (unless ``force``; fitted again in the parent if the
 fit settings changed); anything else is solved again.
 
-A failed solve is retried once from another initial guess: cold if it was warm, else warm from
-the nearest solved neighbouring speed (if there is one). If that fails too, the speed is
-recorded ``failed`` with the solver's reason, and the next speed of its chain warm-starts from
-the last gait of the chain that did solve.
+Each speed is first solved from the guess ``first_guess`` names: ``cold`` (the standing-pose
+guess; the default, as IPOPT's L-BFGS took about twice the iterations from a neighbouring
+speed's gait and ended at costlier optima) or ``warm`` (the previous gait of its chain). With
+``cold`` the centre speed does not hold the chains back: it heads the first chain.
+A failed solve is retried once from the other guess: cold if it was warm, else warm from the
+previous gait of its chain or the nearest solved neighbouring speed (if there is one). If that
+fails too, the speed is recorded ``failed`` with the solver's reason, and the next speed of
+its chain warm-starts from the last gait of the chain that did solve.
 """
 
 from __future__ import annotations
@@ -36,6 +40,7 @@ from optimize.gait import Gait, gait_file_stem
 from optimize.solver import solve_gait
 
 EXECUTORS = ("process", "dask", "inline")
+FIRST_GUESSES = ("cold", "warm")
 """Where solves run: spawned worker processes, a dask.distributed cluster, or this process."""
 SCHEDULER_TIMEOUT_S = 20.0
 ACCEPTED_DENSE_VIOLATION = 1e-3
@@ -248,8 +253,10 @@ class _Build:
         fit_config: FitConfig,
         progress: Callable[[GaitResult], None] | None,
         accepted_violation: float,
+        first_guess: str,
     ) -> None:
         self.folder, self.problems = folder, problems
+        self.first_guess = first_guess
         self.accepted_violation = accepted_violation
         self.solve, self.fit_config, self.progress = solve, fit_config, progress
         self.speeds = sorted(problems)
@@ -313,7 +320,8 @@ class _Build:
 
     def _guesses(self, speed: float, warm_mps: float | None) -> list[Guess]:
         if warm_mps is not None:
-            return [self._warm(warm_mps), Guess("cold", None)]
+            guesses = [self._warm(warm_mps), Guess("cold", None)]
+            return guesses if self.first_guess == "warm" else guesses[::-1]
         i = self.speeds.index(speed)
         neighbours = [v for v in self.speeds[max(i - 1, 0) : i + 2] if v != speed]
         solved = sorted((v for v in neighbours if self._solved(v)), key=lambda v: abs(v - speed))
@@ -372,6 +380,7 @@ def build_library(
     solve: SolveFunction = solve_gait,
     fit_config: FitConfig | None = None,
     accepted_dense_violation: float = ACCEPTED_DENSE_VIOLATION,
+    first_guess: str = "cold",
     progress: Callable[[GaitResult], None] | None = None,
 ) -> list[GaitResult]:
     """Solve (or reuse) a gait at every speed and keep the cache folder consistent.
@@ -389,13 +398,14 @@ def build_library(
         fit_config: how the virtual constraints are fitted.
         accepted_dense_violation: a solved gait whose worst dense-grid violation (in each
             constraint's units) exceeds this counts as a failed attempt.
+        first_guess: one of :data:`FIRST_GUESSES` (module docstring).
         progress: called with each speed's :class:`GaitResult` as soon as it is recorded.
 
     Returns:
         One result per speed, by increasing speed.
 
     Raises:
-        ValueError: no speeds, fewer than one worker, or an unknown executor.
+        ValueError: no speeds, fewer than one worker, an unknown executor or first guess.
         optimize.config.ConfigError: the template is not valid at some speed.
         BuildError: another build holds the cache, or the dask scheduler cannot be reached.
         OSError: the cache folder cannot be written.
@@ -404,6 +414,8 @@ def build_library(
         raise ValueError(f"unknown executor {executor!r}; choose one of {', '.join(EXECUTORS)}")
     if workers < 1:
         raise ValueError(f"{workers} workers: at least 1 is needed")
+    if first_guess not in FIRST_GUESSES:
+        raise ValueError(f"unknown first guess {first_guess!r}; choose cold or warm")
     plan = warm_start_chains(list(speeds))
     problems = {v: problem_at(problem_template, v) for v in plan.speeds_mps}
     fit_config = (fit_config or FitConfig()).validate()
@@ -411,10 +423,16 @@ def build_library(
     folder.mkdir(parents=True, exist_ok=True)
     with build_lock(folder):
         remove_temp_files(folder)
-        build = _Build(folder, problems, solve, fit_config, progress, accepted_dense_violation)
+        build = _Build(folder, problems, solve, fit_config, progress, accepted_dense_violation,
+                       first_guess)  # fmt: skip
         build.reuse(force)
         if len(build.results) < len(problems):
             with _open_pool(executor, workers, scheduler) as pool:
-                build.run([[Chain(None, (plan.centre_mps,))]], pool)
-                build.run(split_jobs(plan.chains, workers), pool)
+                if first_guess == "warm":
+                    build.run([[Chain(None, (plan.centre_mps,))]], pool)
+                    build.run(split_jobs(plan.chains, workers), pool)
+                else:
+                    chains = list(plan.chains) or [Chain(None, ())]
+                    chains[0] = Chain(None, (plan.centre_mps, *chains[0].speeds_mps))
+                    build.run(split_jobs(chains, workers), pool)
     return [build.results[v] for v in plan.speeds_mps]

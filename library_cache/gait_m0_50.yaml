@@ -19,48 +19,49 @@ problem:
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
+    objective_scale: 0.1
     print_level: 0
 status: solved
 solver: ipopt
 solver_status: Algorithm stopped at a point that was converged, not to "desired" tolerances,
   but to "acceptable" tolerances (see the acceptable-... options). (IPOPT status 1)
-iterations: 738
-solve_time_s: 268.1392548570002
-dynamics_time_s: 138.54994327826535
+iterations: 273
+solve_time_s: 81.95208599299804
+dynamics_time_s: 42.798029741479695
 cost:
-  total: 3890.970439248471
-  torque: 3768.8120647380215
-  posture: 122.15837451044945
+  total: 3606.1391116463456
+  torque: 3485.438128121153
+  posture: 120.70098352519229
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.5398982225564573e-05
-    stance_foot_height_m: 3.766686123458929e-06
-    rod_closure_m: 5.145735060274603e-09
+    stance_foot_drift_m: 2.3015636847201204e-06
+    stance_foot_height_m: 7.084594959988477e-07
+    rod_closure_m: 2.4364044115543493e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
     joint_limits_rad: 0.0
     joint_speed_limits_radps: 0.0
-    foot_distance_m: 3.181770881749424e-05
-    pelvis_stance_distance_m: 2.816109699654845e-06
+    foot_distance_m: 0.0
+    pelvis_stance_distance_m: 2.948835686744644e-08
     swing_foot_above_ground_m: 0.0
-    average_torso_yaw_rad: 5.088433558617924e-07
-    swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.104180259925524e-07
-    touchdown_foot_height_m: 9.893936302185491e-09
-    impact_velocity_xy_mps: 1.7799401952345306e-09
-    impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 1.2656542480726785e-14
+    average_torso_yaw_rad: 3.343102645734196e-07
+    swing_clearance_m: 6.847132777432208e-09
+    touchdown_foot_pitch_rad: 5.22422534165067e-11
+    touchdown_foot_height_m: 5.129852792551404e-11
+    impact_velocity_xy_mps: 4.208400121208834e-09
+    impact_velocity_z_mps: 9.416647239746112e-09
+    average_sagittal_velocity_mps: 5.551115123125783e-16
     average_lateral_velocity_mps: 0.0
-    unit_quaternion: 1.6610135489258937e-10
-  worst_violation: 3.181770881749424e-05
+    unit_quaternion: 3.642806056802783e-10
+  worst_violation: 2.3015636847201204e-06
   forward_simulation:
-    pelvis_deviation_m: 0.0003696645261589219
-    swing_foot_deviation_m: 0.0016685384734076007
-    forward_sim_deviation_m: 0.0016685384734076007
-    integrator_steps: 211
-  forward_sim_deviation_m: 0.0016685384734076007
-  periodicity_residual: 4.1165588715585955e-09
-problem_key: bfa6cfc20c3e78d0
+    pelvis_deviation_m: 1.7638430219308024e-05
+    swing_foot_deviation_m: 0.00020545038069485626
+    forward_sim_deviation_m: 0.00020545038069485626
+    integrator_steps: 169
+  forward_sim_deviation_m: 0.00020545038069485626
+  periodicity_residual: 2.060499659783943e-08
+problem_key: 418122dfe502ff3e

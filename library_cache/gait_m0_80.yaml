@@ -19,48 +19,49 @@ problem:
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
+    objective_scale: 0.1
     print_level: 0
 status: solved
 solver: ipopt
 solver_status: Algorithm stopped at a point that was converged, not to "desired" tolerances,
   but to "acceptable" tolerances (see the acceptable-... options). (IPOPT status 1)
-iterations: 336
-solve_time_s: 157.70270527899993
-dynamics_time_s: 84.54100889096662
+iterations: 272
+solve_time_s: 91.29417222200209
+dynamics_time_s: 45.44524828486465
 cost:
-  total: 4136.322559807743
-  torque: 3985.5630118225895
-  posture: 150.7595479851536
+  total: 3781.217670247198
+  torque: 3651.2115912379463
+  posture: 130.00607900925158
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.185418740667522e-05
-    stance_foot_height_m: 3.5838716914218804e-06
-    rod_closure_m: 5.316851736658634e-09
+    stance_foot_drift_m: 3.329585708145011e-06
+    stance_foot_height_m: 1.9122029732906998e-06
+    rod_closure_m: 4.3698611396081333e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
     joint_limits_rad: 0.0
     joint_speed_limits_radps: 0.0
-    foot_distance_m: 0.0001192528665146797
-    pelvis_stance_distance_m: 0.0
+    foot_distance_m: 4.9733703788801265e-05
+    pelvis_stance_distance_m: 9.965870795269893e-09
     swing_foot_above_ground_m: 0.0
-    average_torso_yaw_rad: 1.599947414268263e-07
-    swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 9.376479812711544e-11
-    touchdown_foot_height_m: 1.1575634895066855e-10
-    impact_velocity_xy_mps: 3.1525605865666058e-09
-    impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 4.3298697960381105e-15
+    average_torso_yaw_rad: 3.871777975636946e-07
+    swing_clearance_m: 8.806666035310329e-09
+    touchdown_foot_pitch_rad: 1.0012369853832552e-10
+    touchdown_foot_height_m: 8.35650021402401e-11
+    impact_velocity_xy_mps: 2.027866621406836e-09
+    impact_velocity_z_mps: 8.992266264939985e-09
+    average_sagittal_velocity_mps: 1.1102230246251565e-16
     average_lateral_velocity_mps: 0.0
-    unit_quaternion: 3.107061274931766e-10
-  worst_violation: 0.0001192528665146797
+    unit_quaternion: 1.9052137645303446e-10
+  worst_violation: 4.9733703788801265e-05
   forward_simulation:
-    pelvis_deviation_m: 0.0005000165071075809
-    swing_foot_deviation_m: 0.005567525180889354
-    forward_sim_deviation_m: 0.005567525180889354
-    integrator_steps: 203
-  forward_sim_deviation_m: 0.005567525180889354
-  periodicity_residual: 4.674231446344379e-09
-problem_key: d2999d8ca013f71b
+    pelvis_deviation_m: 2.0615958703178136e-05
+    swing_foot_deviation_m: 0.00011734599718015931
+    forward_sim_deviation_m: 0.00011734599718015931
+    integrator_steps: 181
+  forward_sim_deviation_m: 0.00011734599718015931
+  periodicity_residual: 3.927309866202933e-09
+problem_key: 144a1504dcb6743f

@@ -19,48 +19,49 @@ problem:
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
+    objective_scale: 0.1
     print_level: 0
 status: solved
 solver: ipopt
 solver_status: Algorithm stopped at a point that was converged, not to "desired" tolerances,
   but to "acceptable" tolerances (see the acceptable-... options). (IPOPT status 1)
-iterations: 710
-solve_time_s: 237.6128783889999
-dynamics_time_s: 127.76042523543583
+iterations: 326
+solve_time_s: 115.21147591599947
+dynamics_time_s: 56.97425645240219
 cost:
-  total: 4084.647965962651
-  torque: 3946.7130236387834
-  posture: 137.93494232386797
+  total: 3844.6523734656234
+  torque: 3718.639720197715
+  posture: 126.01265326790814
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.3378306447292543e-05
-    stance_foot_height_m: 3.182077902529057e-06
-    rod_closure_m: 3.8030343318951054e-09
+    stance_foot_drift_m: 4.581535419517779e-06
+    stance_foot_height_m: 2.0523553544357642e-06
+    rod_closure_m: 2.3331725440556284e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
     joint_limits_rad: 0.0
     joint_speed_limits_radps: 0.0
-    foot_distance_m: 0.00017871483063161553
-    pelvis_stance_distance_m: 1.0047161103088342e-08
+    foot_distance_m: 5.598201982898177e-06
+    pelvis_stance_distance_m: 9.947101142770975e-09
     swing_foot_above_ground_m: 0.0
-    average_torso_yaw_rad: 1.8116505349379843e-08
+    average_torso_yaw_rad: 3.7374911828185614e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 5.95167520988205e-11
-    touchdown_foot_height_m: 4.8502757366009064e-11
-    impact_velocity_xy_mps: 1.6687567588288903e-09
-    impact_velocity_z_mps: 9.925689825607265e-09
-    average_sagittal_velocity_mps: 5.417888360170764e-14
+    touchdown_foot_pitch_rad: 9.666814456973012e-13
+    touchdown_foot_height_m: 6.957281972752583e-13
+    impact_velocity_xy_mps: 1.4925171100142415e-11
+    impact_velocity_z_mps: 0.0
+    average_sagittal_velocity_mps: 2.220446049250313e-16
     average_lateral_velocity_mps: 0.0
-    unit_quaternion: 1.8528880652013413e-09
-  worst_violation: 0.00017871483063161553
+    unit_quaternion: 2.0872192862952943e-14
+  worst_violation: 5.598201982898177e-06
   forward_simulation:
-    pelvis_deviation_m: 0.0003264963346745022
-    swing_foot_deviation_m: 0.0031513014003659206
-    forward_sim_deviation_m: 0.0031513014003659206
-    integrator_steps: 206
-  forward_sim_deviation_m: 0.0031513014003659206
-  periodicity_residual: 1.7770290516860854e-09
-problem_key: 4319968a42c5ba28
+    pelvis_deviation_m: 3.614588090058982e-05
+    swing_foot_deviation_m: 0.0009454706590610743
+    forward_sim_deviation_m: 0.0009454706590610743
+    integrator_steps: 192
+  forward_sim_deviation_m: 0.0009454706590610743
+  periodicity_residual: 5.2016169149737834e-12
+problem_key: e43ee3481099cbdc

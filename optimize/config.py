@@ -14,7 +14,7 @@ from pydrake.common.yaml import yaml_load_typed
 
 from cassie_model.cost import DEFAULT_POSTURE_WEIGHT
 
-FORMULATION_VERSION = 2
+FORMULATION_VERSION = 3
 """Bumped whenever the transcription changes what a given configuration solves."""
 
 SOLVERS = ("ipopt", "snopt")
@@ -38,6 +38,10 @@ class SolverConfig:
     acceptable_cost_change: float = 1e-5
     """IPOPT also stops at a feasible point whose relative cost change stayed below this for
     5 iterations (``acceptable_obj_change_tol``); 0 disables that."""
+    objective_scale: float = 0.1
+    """IPOPT's ``obj_scaling_factor``: the solver sees the cost (a few thousand N^2 m^2 s)
+    times this. At 1, L-BFGS weighs the cost so heavily against the constraints that cold
+    solves took about three times as many iterations (461 against 161 at 0.5 m/s)."""
     print_level: int = 0
     """Solver console output, 0 (none) to 5."""
 
@@ -84,6 +88,8 @@ class GaitProblem:
             raise ConfigError(f"stance {self.stance!r} must be 'left' or 'right'")
         if self.solver.name not in SOLVERS:
             raise ConfigError(f"unknown solver {self.solver.name!r}; choose {' or '.join(SOLVERS)}")
+        if not self.solver.objective_scale > 0:
+            raise ConfigError(f"objective scale {self.solver.objective_scale} must be positive")
         if self.friction_coefficient <= 0 or self.posture_weight < 0:
             raise ConfigError("friction coefficient must be positive, posture weight >= 0")
         return self

@@ -31,7 +31,7 @@ import time
 from dataclasses import dataclass
 
 import numpy as np
-from pydrake.autodiffutils import AutoDiffXd, ExtractGradient, InitializeAutoDiff
+from pydrake.autodiffutils import AutoDiffXd, ExtractGradient, ExtractValue, InitializeAutoDiff
 from pydrake.multibody.tree import MultibodyForces, MultibodyForces_
 from pydrake.solvers import MathematicalProgram
 
@@ -54,8 +54,9 @@ FORCE_SCALE_N = 100.0
 ACCELERATION_SCALE = 10.0
 IMPULSE_SCALE_NS = 10.0
 INTERVAL_LIMIT_PHASES = (1 / 6, 1 / 3, 2 / 3, 5 / 6)
-"""Phases within each interval where the interpolated joint positions are kept in limits."""
-INTERVAL_TASK_PHASES = (0.25, 0.75)
+"""Phases within each interval where the interpolated joint positions and speeds are kept in
+limits."""
+INTERVAL_TASK_PHASES = (1 / 6, 1 / 3, 2 / 3, 5 / 6)
 """Phases within each interval where the interpolated swing-foot height, foot distance and
 pelvis-to-stance distance are kept in bounds (knots and midpoints have them too)."""
 COST_SCALE = 1e-3
@@ -144,6 +145,9 @@ class StepTranscription:
         self.prog = MathematicalProgram()
         self.evaluation_time_s = 0.0
         """Wall time spent in the Python evaluators (dynamics and kinematics), s."""
+        self.jacobians: dict[str, object] = {}
+        """Constraint description -> ``f(x) -> (values, dense Jacobian)``, for the bindings
+        whose Jacobian has a cheaper form than AutoDiff over all their variables."""
         self.vars = self._make_variables()
         # NumPy checks the FPU flags after object-array loops over symbolic expressions and
         # reports flags that Drake's symbolic arithmetic leaves raised; nothing is computed
@@ -237,6 +241,7 @@ class StepTranscription:
             prog.AddBoundingBoxConstraint(u_lo, u_up, V.u[k])
         for j in range(self.N - 1):
             prog.AddBoundingBoxConstraint(q_lo, q_hi, V.qc[j])
+            prog.AddBoundingBoxConstraint(v_lo, v_hi, V.vc[j])
         prog.AddBoundingBoxConstraint(v_lo, v_hi, V.v_post)
         prog.AddBoundingBoxConstraint([0.0, 0.0], [0.0, 0.0], V.p_stance[[2, 4]])
         self.torque_limits = u_hi
@@ -314,6 +319,7 @@ class StepTranscription:
             binding = self.prog.AddConstraint(
                 self._timed(self.knot_function), lo, hi, x, description=f"knot{k}"
             )
+            self.jacobians[f"knot{k}"] = self._timed(self.knot_jacobian)
             self.knot_bindings.append(binding)
 
     # --- midpoints -----------------------------------------------------------------------------
@@ -341,6 +347,59 @@ class StepTranscription:
             [dynamics, vc + J.T @ gam - vhat, swing_points[2], [np.sqrt(gap.dot(gap))],
              [np.sqrt(pelvis.dot(pelvis))]]
         )  # fmt: skip
+
+    def _state_jacobian(self, function, x):
+        """Values and AutoDiff Jacobian of ``function`` in the leading state ``(q, v)`` of
+        ``x`` only (the other variables passed as floats)."""
+        nz = self.model.nq + self.model.nv
+        state = InitializeAutoDiff(x[:nz]).ravel()
+        y = function(np.concatenate([state, x[nz:].astype(object)]))
+        G = np.zeros((len(y), len(x)))
+        G[:, :nz] = ExtractGradient(y)
+        return ExtractValue(y).ravel(), G
+
+    def _mass_and_contact_jacobian(self, q, v):
+        """M(q) and the stance constraints' J(q), in float."""
+        m = self.model
+        plant, context, _ = m.bind(q, v)
+        _, J, _ = m.mode(m.stance, False).evaluate(context, with_bias=False)
+        return plant.CalcMassMatrix(context), J
+
+    def knot_jacobian(self, x):
+        """:meth:`knot_function` and its Jacobian. Accelerations, torques, forces and the
+        stance-point offsets enter it linearly, with coefficients M, B, J and I that depend
+        on q alone: their columns are filled in closed form, and AutoDiff runs over (q, v)
+        only (37 directions instead of 77)."""
+        m, nq, nv, nu = self.model, self.model.nq, self.model.nv, self.model.nu
+        value, G = self._state_jacobian(self.knot_function, x)
+        M, J = self._mass_and_contact_jacobian(x[:nq], x[nq : nq + nv])
+        a_col, u_col = nq + nv, nq + 2 * nv
+        lam_col, p_col = u_col + nu, u_col + nu + NUM_LAMBDA
+        G[:nv, a_col:u_col] = M * (ACCELERATION_SCALE / FORCE_SCALE_N)
+        G[:nv, u_col:lam_col] = -m.B * (self.torque_limits / FORCE_SCALE_N)
+        G[:nv, lam_col:p_col] = -J.T
+        G[nv : nv + NUM_LAMBDA, a_col:u_col] = J * ACCELERATION_SCALE
+        phi_row = nv + 2 * NUM_LAMBDA
+        G[phi_row : phi_row + FOOT_ROWS, p_col:] = -np.eye(FOOT_ROWS)
+        return value, G
+
+    def midpoint_jacobian(self, x):
+        """:meth:`midpoint_function` and its Jacobian (as :meth:`knot_jacobian`: AutoDiff
+        over (qc, vc), the linear columns in closed form)."""
+        m, nq, nv, nu = self.model, self.model.nq, self.model.nv, self.model.nu
+        value, G = self._state_jacobian(self.midpoint_function, x)
+        M, J = self._mass_and_contact_jacobian(x[:nq], x[nq : nq + nv])
+        ac_col, u0_col = nq + nv, nq + 2 * nv
+        lam_col = u0_col + 2 * nu
+        gam_col, vhat_col = lam_col + NUM_LAMBDA, lam_col + 2 * NUM_LAMBDA
+        G[:nv, ac_col:u0_col] = M * (ACCELERATION_SCALE / FORCE_SCALE_N)
+        half_B = -m.B * (self.torque_limits / (2 * FORCE_SCALE_N))
+        G[:nv, u0_col : u0_col + nu] = half_B
+        G[:nv, u0_col + nu : lam_col] = half_B
+        G[:nv, lam_col:gam_col] = -J.T
+        G[nv : 2 * nv, gam_col:vhat_col] = J.T
+        G[nv : 2 * nv, vhat_col:] = -np.eye(nv)
+        return value, G
 
     def quaternion_collocation_function(self, x):
         """Hermite-Simpson for the pelvis quaternion on one interval (8 residuals).
@@ -391,7 +450,7 @@ class StepTranscription:
             lo = np.concatenate([np.zeros(n), [0.0, 0.0, p.min_foot_distance_m],
                                  [p.pelvis_stance_distance_m[0]]])  # fmt: skip
             hi = np.concatenate([np.zeros(n), [np.inf] * 3, [p.pelvis_stance_distance_m[1]]])
-            self._add_interval_joint_limits(q0, q1, v0, v1)
+            self._add_interval_joint_limits(q0, q1, v0, v1, a0, a1)
             task_lo = np.tile([0.0, 0.0, p.min_foot_distance_m, p.pelvis_stance_distance_m[0]],
                               len(INTERVAL_TASK_PHASES))  # fmt: skip
             task_hi = np.tile([np.inf, np.inf, np.inf, p.pelvis_stance_distance_m[1]],
@@ -403,6 +462,7 @@ class StepTranscription:
             binding = prog.AddConstraint(
                 self._timed(self.midpoint_function), lo, hi, x, description=f"mid{j}"
             )
+            self.jacobians[f"mid{j}"] = self._timed(self.midpoint_jacobian)
             self.midpoint_bindings.append(binding)
 
     def interval_task_function(self, x):
@@ -426,20 +486,25 @@ class StepTranscription:
             rows += [swing_points[2], [np.sqrt(gap.dot(gap))], [np.sqrt(pelvis.dot(pelvis))]]
         return np.concatenate(rows)
 
-    def _add_interval_joint_limits(self, q0, q1, v0, v1) -> None:
-        """Joint limits on the interval's Hermite cubic at :data:`INTERVAL_LIMIT_PHASES`.
+    def _add_interval_joint_limits(self, q0, q1, v0, v1, a0, a1) -> None:
+        """Joint position and speed limits on the interval's Hermite cubics at
+        :data:`INTERVAL_LIMIT_PHASES`.
 
-        Knots and midpoints are bounded by the variables' bounds; the cubic between them can
-        still overshoot a limit the gait rides on. Its value at phase s is linear in the
-        knots' (q, v) (joint rates are joint velocities), so these are linear constraints.
+        Knots and midpoints are bounded by the variables' bounds; the cubics between them can
+        still overshoot a limit the gait rides on. Their values at phase s are linear in the
+        knots' (q, v) and (v, a) (joint rates are joint velocities), so these are linear
+        constraints. ``a0``, ``a1`` are the knots' accelerations in SI units (expressions).
         """
         plant, h = self.model.plant, self.h
         lo, hi = plant.GetPositionLowerLimits()[7:], plant.GetPositionUpperLimits()[7:]
+        v_lo, v_hi = plant.GetVelocityLowerLimits()[6:], plant.GetVelocityUpperLimits()[6:]
         for s in INTERVAL_LIMIT_PHASES:
             h00, h10 = 2 * s**3 - 3 * s**2 + 1, s**3 - 2 * s**2 + s
             h01, h11 = -2 * s**3 + 3 * s**2, s**3 - s**2
             q = h00 * q0[7:] + h10 * h * v0[6:] + h01 * q1[7:] + h11 * h * v1[6:]
             self.prog.AddLinearConstraint(q, lo, hi)
+            v = h00 * v0[6:] + h10 * h * a0[6:] + h01 * v1[6:] + h11 * h * a1[6:]
+            self.prog.AddLinearConstraint(v, v_lo, v_hi)
 
     # --- impact and periodicity ----------------------------------------------------------------
     def impact_function(self, x):

@@ -9,7 +9,8 @@ on the same systems. This module hands the program to the IPOPT of ``cyipopt``:
 * quadratic constraints and costs use their closed-form gradients;
 * every other constraint or cost is evaluated by its Drake evaluator, with AutoDiffXd for
   derivatives, on the Jacobian pattern it declares (``SetGradientSparsityPattern``) or dense
-  over its variables.
+  over its variables; a constraint may instead come with its own function giving values and
+  Jacobian (``jacobians``, by the binding's description).
 
 The Hessian of the Lagrangian is IPOPT's limited-memory (L-BFGS) approximation, as in
 Drake's IPOPT.
@@ -64,13 +65,16 @@ class _Block:
     """``linear``, ``quadratic`` or ``generic``."""
     matrices: tuple = ()
     """``(A,)`` of a linear constraint, ``(Q, b)`` of a quadratic one (constant)."""
+    jacobian: object = None
+    """``f(x) -> (values, dense Jacobian)`` replacing AutoDiff of a generic constraint."""
 
 
 class ProgramNlp:
     """The cyipopt problem interface of a ``MathematicalProgram`` (see module docstring)."""
 
-    def __init__(self, prog: MathematicalProgram) -> None:
+    def __init__(self, prog: MathematicalProgram, jacobians: dict | None = None) -> None:
         self.prog = prog
+        jacobians = jacobians or {}
         n = prog.num_vars()
         self.lower, self.upper = np.full(n, -np.inf), np.full(n, np.inf)
         self.blocks: list[_Block] = []
@@ -88,7 +92,7 @@ class ProgramNlp:
                         "quadratic": lambda e: ((e.Q() + e.Q().T) / 2, e.b()),
                         "generic": lambda e: ()}[kind](evaluator)  # fmt: skip
             block = _Block(evaluator, row, evaluator.num_constraints(), index, offset, pattern,
-                           kind, matrices)  # fmt: skip
+                           kind, matrices, jacobians.get(evaluator.get_description()))  # fmt: skip
             self.blocks.append(block)
             rows.append(row + pattern[0])
             cols.append(index[pattern[1]])
@@ -191,6 +195,8 @@ class ProgramNlp:
                 Q, lin = b.matrices
                 G = (Q @ xi + lin).reshape(1, -1)
                 value = [0.5 * xi @ Q @ xi + lin @ xi]
+            elif b.jacobian is not None:
+                value, G = b.jacobian(xi)
             else:
                 y = b.evaluator.Eval(InitializeAutoDiff(xi).ravel())
                 G, value = ExtractGradient(y), ExtractValue(y).ravel()
@@ -205,9 +211,12 @@ class ProgramNlp:
         return True
 
 
-def solve_ipopt(prog: MathematicalProgram, x0: np.ndarray, options: dict) -> NlpResult:
-    """Run IPOPT (MUMPS, L-BFGS Hessian) from ``x0`` with IPOPT ``options``."""
-    nlp = ProgramNlp(prog)
+def solve_ipopt(
+    prog: MathematicalProgram, x0: np.ndarray, options: dict, jacobians: dict | None = None
+) -> NlpResult:
+    """Run IPOPT (MUMPS, L-BFGS Hessian) from ``x0`` with IPOPT ``options``; ``jacobians``
+    as in :class:`ProgramNlp`."""
+    nlp = ProgramNlp(prog, jacobians)
     problem = cyipopt.Problem(
         n=prog.num_vars(), m=nlp.num_constraints, problem_obj=nlp, lb=nlp.lower, ub=nlp.upper,
         cl=nlp.constraint_lower, cu=nlp.constraint_upper,

@@ -38,6 +38,7 @@ def _ipopt_options(settings: SolverConfig) -> dict:
         "constr_viol_tol": settings.tolerance,
         "max_iter": settings.max_iterations,
         "mu_strategy": "adaptive",
+        "obj_scaling_factor": settings.objective_scale,
         # L-BFGS crawls near the optimum (hundreds of iterations for the last 0.1 % of
         # cost, and "error in step computation"): also stop at a point feasible to the
         # tolerance whose cost has stopped changing. The scaled overall error is left out of
@@ -52,8 +53,8 @@ def _ipopt_options(settings: SolverConfig) -> dict:
     return options
 
 
-def _run_ipopt(prog, guess, settings: SolverConfig) -> SolveOutcome:
-    result = solve_ipopt(prog, guess, _ipopt_options(settings))
+def _run_ipopt(tr: StepTranscription, guess, settings: SolverConfig) -> SolveOutcome:
+    result = solve_ipopt(tr.prog, guess, _ipopt_options(settings), tr.jacobians)
     return SolveOutcome(x=result.x, success=result.success,
                         status=f"{result.message} (IPOPT status {result.status})",
                         iterations=result.iterations, wall_time_s=result.wall_time_s)  # fmt: skip
@@ -124,7 +125,7 @@ def solve_gait(problem: GaitProblem, *, warm_start: Gait | None = None) -> Gait:
     tr.evaluation_time_s = 0.0
     settings = problem.solver
     if settings.name == "ipopt":
-        outcome = _run_ipopt(tr.prog, guess, settings)
+        outcome = _run_ipopt(tr, guess, settings)
     else:
         outcome = _run_snopt(tr.prog, guess, settings)
     x, V = outcome.x, tr.vars

@@ -24,7 +24,8 @@ TEMPLATE = GaitProblem(num_knots=6)
 
 
 def build(cache, speeds, **kwargs):
-    options = {"problem_template": TEMPLATE, "executor": "inline", "solve": fake_solve}
+    options = {"problem_template": TEMPLATE, "executor": "inline", "solve": fake_solve,
+               "first_guess": "warm"}  # fmt: skip
     return build_library(speeds, cache_dir=cache, **{**options, **kwargs})
 
 
@@ -48,6 +49,23 @@ def test_build_solves_outward_from_zero_with_warm_starts(tmp_path):
     assert all(verify(entry, tmp_path) == [] for entry in manifest.entries.values())
     library = GaitLibrary.load(tmp_path)
     np.testing.assert_array_equal(library.speeds, [-0.2, -0.1, 0.0, 0.1, 0.2])
+
+
+def test_cold_first_builds_solve_each_speed_cold_and_retry_warm_from_the_chain(tmp_path):
+    seen = []
+    solve = partial(fake_solve, fail={0.2: "cold"})
+    results = build(tmp_path, [-0.2, -0.1, 0.0, 0.1, 0.2], first_guess="cold", solve=solve,
+                    progress=seen.append)  # fmt: skip
+    assert [r.speed_mps for r in seen] == [0.0, 0.1, 0.2, -0.1, -0.2]
+    guesses = {r.speed_mps: r.initial_guess for r in results}
+    assert guesses == {0.0: "cold", 0.1: "cold", 0.2: "cold (failed), then warm from +0.10 m/s",
+                       -0.1: "cold", -0.2: "cold"}  # fmt: skip
+    assert all(r.status == "solved" for r in results)
+
+
+def test_an_unknown_first_guess_is_refused(tmp_path):
+    with pytest.raises(ValueError, match="first guess"):
+        build(tmp_path, [0.0], first_guess="lukewarm")
 
 
 def test_rerun_reuses_verified_gaits_unless_forced_or_changed(tmp_path):
@@ -237,4 +255,5 @@ def test_a_solved_gait_that_fails_the_dense_check_is_retried(tmp_path):
     results = by_speed(build(tmp_path / "b", [0.0, 0.2], solve=always_bad))
     assert results[0.2].status == "failed"
     assert "rejected: dense-grid joint_speed_limits_radps 7.00e-01 > 0.001" in (
-        results[0.2].solver_status)
+        results[0.2].solver_status
+    )

@@ -12,7 +12,7 @@ import pytest
 from optimize.config import GaitProblem
 from optimize.solver import solve_gait
 
-REFERENCE_COSTS = {0.0: 3550.17, 0.6: 3662.76}
+REFERENCE_COSTS = {0.0: 3564.25, 0.6: 3662.79}
 """Paper's cost (N^2 m^2 s) of the default problem at 6 knots, by speed (m/s)."""
 COST_TOLERANCE = 0.02  # relative: IPOPT's acceptable stop and other local optima stay inside
 DENSE_TOLERANCE = 2e-3  # in each constraint's units; 6 knots interpolate coarsely

@@ -8,7 +8,6 @@ import numpy as np
 import pytest
 
 from gaitlib.build_plan import parse_speeds
-from gaitlib.builder import ACCEPTED_DENSE_VIOLATION
 from gaitlib.library import GaitLibrary
 from gaitlib.manifest import DEFAULT_CACHE_DIR, Manifest, verify
 from optimize.config import GaitProblem
@@ -16,10 +15,11 @@ from optimize.dircon import StepModel
 from optimize.validate import dense_violations, periodicity_residual
 
 SHIPPED_SPEEDS = "-1:1:0.1"
-DENSE_TOLERANCE = ACCEPTED_DENSE_VIOLATION
-"""Worst dense-grid violation accepted (1e-3 in each constraint's units: m, rad, N, ...), the
-build's own acceptance. Most shipped gaits are within 1e-4; -1.0 to -0.8 m/s exceed it in the
-foot-distance bound between collocation points, by at most 0.18 mm."""
+DENSE_TOLERANCE = 1e-4
+"""Worst dense-grid violation accepted in each constraint's units (m, rad, N, ...): the gait
+optimization's own figure, tighter than the build's acceptance
+(:data:`gaitlib.builder.ACCEPTED_DENSE_VIOLATION`). The shipped gaits reach 8.6e-5 (foot
+distance at +1.0 m/s)."""
 
 
 @pytest.fixture(scope="module")

@@ -2,6 +2,7 @@
 
 import numpy as np
 import pytest
+from pydrake.autodiffutils import ExtractGradient, ExtractValue, InitializeAutoDiff
 from pydrake.solvers import BoundingBoxConstraint, MathematicalProgram
 
 from optimize.config import GaitProblem
@@ -38,7 +39,7 @@ def test_step_jacobian_matches_finite_differences_on_its_declared_pattern():
     tr = StepTranscription(GaitProblem(speed_mps=0.3, num_knots=5))
     x = standing_guess(tr)
     x = x + np.random.default_rng(1).normal(scale=1e-3, size=len(x))
-    nlp = ProgramNlp(tr.prog)
+    nlp = ProgramNlp(tr.prog, tr.jacobians)
     J = _dense_jacobian(nlp, x)
     step = 1e-6
     numeric = np.empty_like(J)
@@ -53,6 +54,23 @@ def test_step_jacobian_matches_finite_differences_on_its_declared_pattern():
         if not isinstance(b.evaluator(), BoundingBoxConstraint)
     ])  # fmt: skip
     np.testing.assert_allclose(nlp.constraints(x), drake_values, rtol=1e-12, atol=1e-12)
+
+
+def test_closed_form_jacobian_columns_equal_full_autodiff():
+    """Knot and midpoint Jacobians (AutoDiff over the state, the linear columns in closed
+    form) equal AutoDiff over every variable, at a random point."""
+    tr = StepTranscription(GaitProblem(speed_mps=0.3, num_knots=5))
+    rng = np.random.default_rng(2)
+    x = standing_guess(tr) + rng.normal(scale=0.05, size=tr.prog.num_vars())
+    bindings = {b.evaluator().get_description(): b for b in tr.prog.GetAllConstraints()}
+    assert set(tr.jacobians) == {f"knot{k}" for k in range(5)} | {f"mid{j}" for j in range(4)}
+    for name, jacobian in tr.jacobians.items():
+        binding = bindings[name]
+        xi = x[tr.prog.FindDecisionVariableIndices(binding.variables())]
+        y = binding.evaluator().Eval(InitializeAutoDiff(xi).ravel())
+        value, G = jacobian(xi)
+        np.testing.assert_allclose(value, ExtractValue(y).ravel(), rtol=0, atol=1e-12)
+        np.testing.assert_allclose(G, ExtractGradient(y), rtol=1e-10, atol=1e-10, err_msg=name)
 
 
 def test_bounds_come_from_the_bounding_boxes():

@@ -1,6 +1,6 @@
 """A coarse full-order gait solve, end to end through the command line, checked independently.
 
-8 knots at 0.3 m/s with IPOPT (2 to 3 minutes here). The validation that the command reports is
+8 knots at 0.3 m/s with IPOPT (10 to 30 s here). The validation that the command reports is
 computed after the solve by the dense grid, a SciPy forward simulation and an independent
 impact map (optimize.validate); the test reads those figures and re-checks the gait file.
 """
@@ -18,7 +18,7 @@ from optimize.dircon import StepModel
 from optimize.gait import Gait
 from optimize.validate import periodicity_residual
 
-REFERENCE_COST = 3543.5  # N^2 m^2 s, this configuration on this machine (docs/benchmarks.md)
+REFERENCE_COST = 3558.9  # N^2 m^2 s, this configuration on this machine (docs/benchmarks.md)
 COST_TOLERANCE = 0.02  # relative
 DENSE_TOLERANCE = 1e-3  # in each constraint's units; 8 knots interpolate coarsely
 
