@@ -26,6 +26,20 @@ def fail(message: str, code: int = EXIT_BAD_INPUT) -> NoReturn:
     raise SystemExit(code)
 
 
+def prepare_outputs(*, files=(), folders=()) -> None:
+    """Create the parent folders of ``files`` and the ``folders`` (None entries skipped), or
+    fail with one line: before long work, so that its results are not lost at the end."""
+    try:
+        for path in files:
+            if path is not None:
+                Path(path).parent.mkdir(parents=True, exist_ok=True)
+        for path in folders:
+            if path is not None:
+                Path(path).mkdir(parents=True, exist_ok=True)
+    except OSError as e:
+        fail(f"cannot write outputs: {e.strerror or e}")
+
+
 def print_json(data: object) -> None:
     """Print ``data`` as indented JSON on stdout."""
     print(json.dumps(data, indent=2, sort_keys=False))

@@ -25,6 +25,17 @@ _BASE_V_SIGN = {"pelvis_wx": -1, "pelvis_wy": 1, "pelvis_wz": -1,
                 "pelvis_vx": 1, "pelvis_vy": -1, "pelvis_vz": 1}  # fmt: skip
 
 
+def pelvis_yaw_rad(q: np.ndarray) -> float:
+    """Heading of the pelvis: yaw of its quaternion ``q[:4]`` about world z (rad, in
+    (-pi, pi], counter-clockwise positive).
+
+    >>> round(pelvis_yaw_rad(np.array([np.cos(0.3), 0.0, 0.0, np.sin(0.3)])), 12)
+    0.6
+    """
+    w, x, y, z = q[:4]
+    return float(np.arctan2(2 * (w * z + x * y), w * w + x * x - y * y - z * z))
+
+
 def _strip(name: str) -> str:
     for suffix in ("_q", "_w"):
         if name.endswith(suffix) and not name.startswith("pelvis_"):

@@ -30,6 +30,8 @@ from pydrake.multibody.math import SpatialForce
 from pydrake.multibody.plant import ExternallyAppliedSpatialForce, MultibodyPlant
 from pydrake.systems.framework import Context, LeafSystem
 
+from cassie_model.coordinates import pelvis_yaw_rad
+
 _SCHEDULE_KEYS = ("time_s", "vx_mps", "vy_mps", "yaw_rate_rps")
 _DIRECTIONS_DEG = {"x": 0.0, "y": 90.0, "-x": 180.0, "-y": 270.0}
 
@@ -137,6 +139,20 @@ class LiveSchedule:
     def frozen(self) -> CommandSchedule:
         """The commands so far as an immutable :class:`CommandSchedule`."""
         return CommandSchedule(times_s=tuple(self._times_s), commands=tuple(self._commands))
+
+
+def command_arrows_W(source, times_s: np.ndarray, positions: np.ndarray) -> np.ndarray:
+    """The commanded planar velocity of ``source`` (anything with ``at(time_s)``) at each
+    time, rotated from the heading frame into the world by the pelvis yaw of ``positions``
+    (nq, len(times_s)): (len(times_s), 3), m/s (a replay draws them as metres)."""
+    arrows = []
+    for t, q in zip(times_s, np.asarray(positions).T, strict=True):
+        command = source.at(float(t))
+        yaw = pelvis_yaw_rad(q)
+        c, s = math.cos(yaw), math.sin(yaw)
+        arrows.append([c * command.vx_mps - s * command.vy_mps,
+                       s * command.vx_mps + c * command.vy_mps, 0.0])  # fmt: skip
+    return np.array(arrows)
 
 
 def schedule_from_entries(entries: Sequence[dict]) -> CommandSchedule:

@@ -16,13 +16,17 @@ from pathlib import Path
 import numpy as np
 
 from gaitlib import bezier
-from gaitlib.manifest import MANIFEST_NAME, Manifest, ManifestEntry, verify
+from gaitlib.manifest import MANIFEST_NAME, Manifest, ManifestEntry, ManifestError, verify
 from gaitlib.virtual_constraints import GaitFit
 from optimize.gait import Gait
 
 
 class CacheIntegrityError(ValueError):
     """A cache file that is missing or whose checksum differs from the manifest's."""
+
+
+class LibraryUnusableError(ValueError):
+    """A library folder that cannot be walked on (the message says why, in one line)."""
 
 
 class GaitLibrary:
@@ -79,6 +83,21 @@ class GaitLibrary:
                 raise CacheIntegrityError(f"{entry.fit_name} belongs to another problem")
             fits.append(fit)
         return cls(fits, folder=folder, entries=entries)
+
+    @classmethod
+    def load_walkable(cls, path: Path | str) -> GaitLibrary:
+        """:meth:`load`, and at least one solved gait.
+
+        Raises:
+            LibraryUnusableError: what :meth:`load` raises, or no solved gait (one line).
+        """
+        try:
+            library = cls.load(path)
+        except (OSError, ManifestError, CacheIntegrityError, ValueError, KeyError) as e:
+            raise LibraryUnusableError(f"cannot load the gait library: {e}") from None
+        if len(library.speeds) == 0:
+            raise LibraryUnusableError(f"the gait library in {path} has no solved gaits")
+        return library
 
     @property
     def speeds(self) -> np.ndarray:

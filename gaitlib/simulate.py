@@ -15,15 +15,15 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
-import numpy as np
 from tqdm import tqdm
 
-from cassie_model.cli import OneLineParser, atomic_write_text, fail, print_json
+from cassie_model.cli import OneLineParser, atomic_write_text, fail, prepare_outputs, print_json
 from cassie_model.visualize import replay_html
 from control.commands import (
     CommandError,
     CommandSchedule,
     VelocityCommand,
+    command_arrows_W,
     load_schedule,
     parse_push,
 )
@@ -31,8 +31,8 @@ from control.plots import write_plots
 from control.regulation import REGULATORS, RegulationConfig
 from control.run import RunConfig, run_walking
 from control.walking_controller import WalkingConfig
-from gaitlib.library import CacheIntegrityError, GaitLibrary
-from gaitlib.manifest import DEFAULT_CACHE_DIR, ManifestError
+from gaitlib.library import GaitLibrary, LibraryUnusableError
+from gaitlib.manifest import DEFAULT_CACHE_DIR
 
 EXIT_FELL = 1
 
@@ -88,16 +88,6 @@ def _schedule(args) -> CommandSchedule:
         fail(str(e))
 
 
-def _library(folder: Path) -> GaitLibrary:
-    try:
-        library = GaitLibrary.load(folder)
-    except (OSError, ManifestError, CacheIntegrityError, ValueError, KeyError) as e:
-        fail(f"cannot load the gait library: {e}")
-    if len(library.speeds) == 0:
-        fail(f"the gait library in {folder} has no solved gaits")
-    return library
-
-
 def _check_speeds(library: GaitLibrary, schedule: CommandSchedule, allow: bool) -> None:
     lo, hi = float(library.speeds.min()), float(library.speeds.max())
     for speed in schedule.speeds_mps():
@@ -106,31 +96,6 @@ def _check_speeds(library: GaitLibrary, schedule: CommandSchedule, allow: bool) 
                 f"speed {speed:+.2f} m/s is outside the library's range [{lo:+.2f}, {hi:+.2f}] "
                 "m/s (use --allow-extrapolation to walk on its end gaits)"
             )
-
-
-def _check_outputs(args) -> None:
-    """Fail now, not after the simulation, if an output cannot be written."""
-    try:
-        if args.record is not None:
-            args.record.parent.mkdir(parents=True, exist_ok=True)
-        if args.plots is not None:
-            args.plots.mkdir(parents=True, exist_ok=True)
-    except OSError as e:
-        fail(f"cannot write outputs: {e.strerror or e}")
-
-
-def _command_arrows(schedule: CommandSchedule, result) -> np.ndarray:
-    """The commanded planar velocity at each sample, rotated into the world by the pelvis yaw
-    (m/s, drawn as metres)."""
-    arrows = []
-    for t, q in zip(result.times_s, result.positions.T, strict=True):
-        command = schedule.at(float(t))
-        w, x, y, z = q[:4]
-        yaw = math.atan2(2 * (w * z + x * y), w * w + x * x - y * y - z * z)
-        c, s = math.cos(yaw), math.sin(yaw)
-        arrows.append([c * command.vx_mps - s * command.vy_mps,
-                       s * command.vx_mps + c * command.vy_mps, 0.0])  # fmt: skip
-    return np.array(arrows)
 
 
 def main(argv: list[str] | None = None) -> None:
@@ -144,9 +109,12 @@ def main(argv: list[str] | None = None) -> None:
         pushes = [parse_push(text) for text in args.push]
     except CommandError as e:
         fail(str(e))
-    library = _library(args.library)
+    try:
+        library = GaitLibrary.load_walkable(args.library)
+    except LibraryUnusableError as e:
+        fail(str(e))
     _check_speeds(library, schedule, args.allow_extrapolation)
-    _check_outputs(args)
+    prepare_outputs(files=[args.record], folders=[args.plots])
     start = library.gait(schedule.at(0.0).vx_mps)
     config = RunConfig(
         duration_s=args.duration,
@@ -165,8 +133,9 @@ def main(argv: list[str] | None = None) -> None:
 
     files = {}
     if args.record is not None:
+        arrows_W = command_arrows_W(schedule, result.times_s, result.positions)
         html = replay_html(result.times_s, result.positions, variant=config.simulation.variant,
-                           arrows_W=_command_arrows(schedule, result))  # fmt: skip
+                           arrows_W=arrows_W)  # fmt: skip
         files["replay"] = str(atomic_write_text(args.record, html))
     if args.plots is not None:
         files["plots"] = [str(p) for p in write_plots(result, args.plots)]

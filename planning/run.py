@@ -27,13 +27,14 @@ from pathlib import Path
 import numpy as np
 from tqdm import tqdm
 
-from cassie_model.cli import OneLineParser, atomic_write_text, fail, print_json
+from cassie_model.cli import OneLineParser, atomic_write_text, fail, prepare_outputs, print_json
+from cassie_model.coordinates import pelvis_yaw_rad
 from cassie_model.visualize import replay_html
-from control.commands import LiveSchedule, VelocityCommand
+from control.commands import LiveSchedule, VelocityCommand, command_arrows_W
 from control.plots import write_plots
 from control.run import RunConfig, RunResult, run_walking
-from gaitlib.library import CacheIntegrityError, GaitLibrary
-from gaitlib.manifest import DEFAULT_CACHE_DIR, ManifestError
+from gaitlib.library import GaitLibrary, LibraryUnusableError
+from gaitlib.manifest import DEFAULT_CACHE_DIR
 from planning.apf import ApfConfig, EscapeConfig, plan_apf
 from planning.astar import plan_astar
 from planning.detection_evaluation import match_detections
@@ -130,32 +131,6 @@ def _guidance(scene: RunScene, planning: Scene, library: GaitLibrary) -> Guidanc
     )
 
 
-def _library(folder: Path) -> GaitLibrary:
-    try:
-        library = GaitLibrary.load(folder)
-    except (OSError, ManifestError, CacheIntegrityError, ValueError, KeyError) as e:
-        fail(f"cannot load the gait library: {e}")
-    if len(library.speeds) == 0:
-        fail(f"the gait library in {folder} has no solved gaits")
-    return library
-
-
-def _check_outputs(args) -> None:
-    """Fail now, not after the simulation, if an output cannot be written."""
-    try:
-        if args.record is not None:
-            args.record.parent.mkdir(parents=True, exist_ok=True)
-        if args.plots is not None:
-            args.plots.mkdir(parents=True, exist_ok=True)
-    except OSError as e:
-        fail(f"cannot write outputs: {e.strerror or e}")
-
-
-def _yaw(q: np.ndarray) -> float:
-    w, x, y, z = q[:4]
-    return math.atan2(2 * (w * z + x * y), w * w + x * x - y * y - z * z)
-
-
 def _velocity_command(command: PlanarCommand) -> VelocityCommand:
     return VelocityCommand(command.vx_mps, command.vy_mps, command.yaw_rate_radps)
 
@@ -166,13 +141,15 @@ def _walk(scene: RunScene, guidance: Guidance, library: GaitLibrary):
     first = guidance.command(start_xy, 0.0)
     gait = library.gait(first.vx_mps)
     offset = start_xy - gait.q[0][4:6]  # simulation world -> scene frame
-    commands = LiveSchedule(_velocity_command(guidance.command(start_xy, _yaw(gait.q[0]))))
+    commands = LiveSchedule(
+        _velocity_command(guidance.command(start_xy, pelvis_yaw_rad(gait.q[0])))
+    )
 
     def on_sample(t: float, q: np.ndarray) -> bool:
         position = q[4:6] + offset
         if guidance.reached(position):
             return True
-        commands.set(t, _velocity_command(guidance.command(position, _yaw(q))))
+        commands.set(t, _velocity_command(guidance.command(position, pelvis_yaw_rad(q))))
         return False
 
     config = RunConfig(duration_s=scene.timeout_s)
@@ -247,18 +224,6 @@ def _detections(scene: RunScene, detected: list[DetectedObstacle]) -> dict:
             "false_positives": len(detected) - len(pairs)}  # fmt: skip
 
 
-def _command_arrows(commands: LiveSchedule, result: RunResult) -> np.ndarray:
-    """The commanded planar velocity at each sample, rotated into the world by the pelvis yaw
-    (m/s, drawn as metres)."""
-    arrows = []
-    for t, q in zip(result.times_s, result.positions.T, strict=True):
-        command = commands.at(float(t))
-        c, s = math.cos(_yaw(q)), math.sin(_yaw(q))
-        arrows.append([c * command.vx_mps - s * command.vy_mps,
-                       s * command.vx_mps + c * command.vy_mps, 0.0])  # fmt: skip
-    return np.array(arrows)
-
-
 def _reference(guidance: Guidance, scene: RunScene) -> np.ndarray | None:
     """The tracked reference path sampled for the plot (K, 2), metres; None for ``apf``."""
     if guidance.reference is None:
@@ -275,12 +240,15 @@ def main(argv: list[str] | None = None) -> None:
         planning = _planning_scene(scene, detected)
     except PlanningInputError as e:  # NoPathError included
         fail(str(e))
-    library = _library(args.library)
+    try:
+        library = GaitLibrary.load_walkable(args.library)
+    except LibraryUnusableError as e:
+        fail(str(e))
     try:
         guidance = _guidance(scene, planning, library)
     except PlanningInputError as e:
         fail(str(e))
-    _check_outputs(args)
+    prepare_outputs(files=[args.record], folders=[args.plots])
     result, commands, offset, config = _walk(scene, guidance, library)
 
     positions = result.positions.copy()
@@ -297,7 +265,7 @@ def main(argv: list[str] | None = None) -> None:
             result.times_s,
             positions,
             variant=config.simulation.variant,
-            arrows_W=_command_arrows(commands, result),
+            arrows_W=command_arrows_W(commands, result.times_s, result.positions),
             cylinders_W=cylinders,
         )
         files["replay"] = str(atomic_write_text(args.record, html))
