@@ -12,7 +12,9 @@
   spring torques ``K delta``, none on the tarsus) and of its toe joint (the commanded toe
   motor torque), gravity included. Leg inertia, joint damping and the lateral force are
   ignored: standing, the estimate is within 1 % of the simulated contact force; in a
-  swinging leg it reads up to about +-40 N with no contact.
+  swinging leg it reads up to about +-40 N with no contact (over 100 N just after liftoff,
+  35 to 50 N for tens of ms as a fast swing brakes). :meth:`FootLoadEstimator.clearance_m`,
+  the foot's height above the other foot from the leg kinematics, tells those apart.
 """
 
 from __future__ import annotations
@@ -95,6 +97,16 @@ class FootLoadEstimator:
             [KNEE_SPRING_STIFFNESS_NM_PER_RAD, 0.0, HEEL_SPRING_STIFFNESS_NM_PER_RAD]
         )
         self._toe_axis = {s: plant.GetJointByName(f"toe_{s}").revolute_axis() for s in SIDES}
+
+    def clearance_m(self, q: np.ndarray, side: str) -> float:
+        """Height (m) of ``side``'s lowest foot contact point above the other foot's, from the
+        leg kinematics of ``q`` (spring deflections included); about 0 with both feet down
+        on flat ground.
+        """
+        self.plant.SetPositions(self.context, q)
+        z = {s: self._kin.contact_points_W(self.context, s)[2].min() for s in SIDES}
+        other = SIDES[1 - SIDES.index(side)]
+        return float(z[side] - z[other])
 
     def vertical_force_N(self, q: np.ndarray, side: str, toe_torque_Nm: float) -> float:
         """Estimated upward ground force on ``side``'s foot (N); about 0 in the air.

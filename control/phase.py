@@ -8,6 +8,14 @@ unconditionally once the unsaturated phase reaches ``max_phase`` (a foot that ne
 the ground must still become the stance foot, or the controller would hold the swing leg in
 the air for ever). The hold rejects the brief spikes of a force estimated from spring
 deflections in a swinging leg (+-40 N seen).
+
+The force must also come with the swing foot near the ground: its lowest contact point at
+most ``touchdown_max_clearance_m`` above the stance foot's, from the leg kinematics of the
+measured state (the ground is flat). The spring-deflection force ignores the leg's inertia,
+and a fast swing leg braking at the end of its swing reads a sustained 35 to 50 N with the
+foot still 0.04 to 0.13 m up: at -0.75 m/s such a false touchdown at ``tau = 0.77`` made the
+airborne foot the stance foot, the real landing came a step late and the robot fell; a higher
+force threshold alone only delays real touchdowns (the force rises over a few ms).
 """
 
 from __future__ import annotations
@@ -27,6 +35,8 @@ class PhaseConfig:
         max_phase: unsaturated phase at which the stance switches without touchdown.
         touchdown_force_N: swing-foot vertical ground force that means touchdown (N).
         touchdown_hold_s: how long the force must stay above the threshold (s).
+        touchdown_max_clearance_m: highest swing-foot clearance above the stance foot at
+            which a force counts as touchdown (m).
     """
 
     step_time_s: float = 0.4
@@ -34,6 +44,7 @@ class PhaseConfig:
     max_phase: float = 1.2
     touchdown_force_N: float = 35.0
     touchdown_hold_s: float = 0.004
+    touchdown_max_clearance_m: float = 0.03
 
     def __post_init__(self) -> None:
         if self.step_time_s <= 0 or not 0 <= self.touchdown_min_phase <= 1 <= self.max_phase:
@@ -67,13 +78,15 @@ class StepPhase:
         """Phase at ``time_s``, in [0, 1]."""
         return min(max(self.raw_phase(time_s), 0.0), 1.0)
 
-    def touchdown(self, time_s: float, swing_force_N: float) -> bool:
-        """Whether the step ends at ``time_s`` given the swing foot's vertical force (N).
+    def touchdown(self, time_s: float, swing_force_N: float, clearance_m: float = 0.0) -> bool:
+        """Whether the step ends at ``time_s`` given the swing foot's vertical force (N) and
+        its clearance above the stance foot (m).
 
         Call it at every control tick: it tracks how long the force has been high.
         """
         config = self.config
-        if swing_force_N <= config.touchdown_force_N:
+        grounded = clearance_m <= config.touchdown_max_clearance_m
+        if swing_force_N <= config.touchdown_force_N or not grounded:
             self.loaded_since_s = None
         elif self.loaded_since_s is None:
             self.loaded_since_s = time_s
@@ -86,9 +99,9 @@ class StepPhase:
             and time_s - self.loaded_since_s >= config.touchdown_hold_s - 1e-9
         )
 
-    def update(self, time_s: float, swing_force_N: float) -> bool:
+    def update(self, time_s: float, swing_force_N: float, clearance_m: float = 0.0) -> bool:
         """Switch stance if the step ends at ``time_s``; return whether it switched."""
-        if not self.touchdown(time_s, swing_force_N):
+        if not self.touchdown(time_s, swing_force_N, clearance_m):
             return False
         self.stance = swing_side(self.stance)
         self.step_start_s = time_s

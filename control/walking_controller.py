@@ -6,7 +6,8 @@ estimate and:
 1. **Phase and stance** (:mod:`control.phase`): ``tau = (t - t_step_start) / 0.4 s``; the
    stance switches on swing-foot touchdown, sensed as the swing foot's vertical ground force
    estimated from its leaf-spring deflections (:class:`control.estimation.FootLoadEstimator`)
-   above 35 N once ``tau >= 0.5``, or at ``tau = 1.2`` regardless. Past ``tau = 1`` without
+   above 35 N with the swing foot within 0.03 m of the stance foot's height (leg
+   kinematics) once ``tau >= 0.5``, or at ``tau = 1.2`` regardless. Past ``tau = 1`` without
    touchdown the swing leg reaches down (its length target grows at 0.3 m/s).
 2. **Desired outputs** ``h_d(tau)``, ``dh_d/dtau`` and feedforward torques ``u_ff(tau)`` from
    the reference (a gait library, right stance; mirrored for left stance: the roll and yaw
@@ -313,7 +314,7 @@ class WalkingController(LeafSystem):
         swing = swing_side(memory.phase.stance)
         toe = self._coords.actuator_names.index(f"toe_{swing}")
         force = self._loads.vertical_force_N(q, swing, float(u_last[toe]))
-        switched = memory.phase.update(t, force)
+        switched = memory.phase.update(t, force, self._loads.clearance_m(q, swing))
         if switched:
             memory.touchdown_velocity_H = v_hat.copy()
             memory.lookup_speed_mps += float(

@@ -84,6 +84,14 @@ def test_touchdown_force_must_hold():
     assert phase.stance == "left" and phase.loaded_since_s is None
 
 
+def test_a_force_with_the_foot_in_the_air_is_not_touchdown():
+    phase = StepPhase(PhaseConfig(touchdown_hold_s=0.0, touchdown_max_clearance_m=0.03))
+    assert not phase.update(0.3, swing_force_N=40.0, clearance_m=0.13)  # a braking swing leg
+    assert phase.loaded_since_s is None and phase.stance == "right"
+    assert phase.update(0.31, swing_force_N=40.0, clearance_m=0.005)
+    assert phase.stance == "left"
+
+
 def test_stance_switches_at_the_phase_limit_without_touchdown():
     phase = StepPhase(PhaseConfig())
     assert not phase.update(0.479, swing_force_N=0.0)
