@@ -99,18 +99,19 @@ def main(argv: list[str] | None = None) -> None:
     args.out.mkdir(parents=True, exist_ok=True)
     atomic_write_text(args.out / "walking_targets.json",
                       json.dumps({"runs": results, "largest_push_survived_N": pushes}, indent=2))
-    print("| run | controller | fell | mean speed (m/s) | RMSE last 5 s (m/s) | steps | "
-          "max torque ratio | real-time factor |")
-    print("|---|---|---|---|---|---|---|---|")
+    print("| run | controller | fell | mean speed (m/s) | RMSE last 5 s (m/s) | lateral (m/s) | "
+          "yaw rate (rad/s) | steps | max torque ratio | real-time factor |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     for r in results:
         if r.get("push") and r["push"][0] != 50:
             continue
         if "error" in r:
-            print(f"| {r['name']} | {r['controller']} | error: {r['error']} | | | | | |")
+            print(f"| {r['name']} | {r['controller']} | error: {r['error']} | | | | | | | |")
             continue
         fell = f"yes, at {r['fall_time_s']:.1f} s" if r["fell"] else "no"
         print(f"| {r['name']} | {r['controller']} | {fell} | {r['mean_speed_mps']:+.3f} | "
-              f"{r['speed_rmse_mps']:.3f} | {r['steps']} | {r['max_torque_ratio']:.2f} | "
+              f"{r['speed_rmse_mps']:.3f} | {r['mean_lateral_speed_mps']:+.3f} | "
+              f"{r['mean_yaw_rate_rps']:+.3f} | {r['steps']} | {r['max_torque_ratio']:.2f} | "
               f"{r['real_time_factor']:.2f} |")
     print("\n| controller | " + " | ".join(PUSH_DIRECTIONS) + " |")
     print("|---|" + "---|" * len(PUSH_DIRECTIONS))

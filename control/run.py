@@ -15,6 +15,9 @@ Figures (true plant state, SI units):
   along the pelvis heading, so the within-step speed swing of walking averages out;
 * ``mean_speed_mps`` and ``speed_rmse_mps`` (against the commanded forward speed): over the
   last ``score_window_s`` (5 s), or over the run after its first step if it is shorter;
+* ``mean_lateral_speed_mps``: the pelvis velocity to the left of the heading, averaged over
+  two steps (the lateral sway's period) at each sample, then over the score window;
+  ``mean_yaw_rate_rps``: the heading's change over the score window per second;
 * ``max_torque_ratio``: the largest commanded motor torque over its limit (above 1 the
   command was saturated);
 * ``real_time_factor``: simulated time per wall-clock time of the simulator's advance.
@@ -29,7 +32,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from cassie_model.builder import make_plant
-from cassie_model.coordinates import CassieCoordinates
+from cassie_model.coordinates import CassieCoordinates, pelvis_yaw_rad
 from control.commands import CommandSource, Push, PushForce
 from control.simulation import SimulationConfig, build_simulation, make_simulator
 from control.walking_controller import GaitReference, WalkingConfig, WalkingController, WalkingLog
@@ -74,6 +77,9 @@ class RunResult:
         command_vx_mps: commanded forward speed at those times (m/s).
         mean_speed_mps: mean measured speed over the score window (m/s).
         speed_rmse_mps: RMS of measured minus commanded speed over the window (m/s).
+        lateral_speed_mps: measured leftward speed at the sample times (m/s).
+        mean_lateral_speed_mps: its mean over the score window (m/s).
+        mean_yaw_rate_rps: heading change over the score window per second (rad/s).
         steps: stance switches.
         extrapolated: whether the gait library was asked for a speed outside its range (its
             end gait was used).
@@ -92,6 +98,9 @@ class RunResult:
     command_vx_mps: np.ndarray
     mean_speed_mps: float
     speed_rmse_mps: float
+    lateral_speed_mps: np.ndarray
+    mean_lateral_speed_mps: float
+    mean_yaw_rate_rps: float
     steps: int
     extrapolated: bool
     max_torque_ratio: float
@@ -107,6 +116,8 @@ class RunResult:
             "fall_time_s": self.fall_time_s,
             "mean_speed_mps": self.mean_speed_mps,
             "speed_rmse_mps": self.speed_rmse_mps,
+            "mean_lateral_speed_mps": self.mean_lateral_speed_mps,
+            "mean_yaw_rate_rps": self.mean_yaw_rate_rps,
             "steps": self.steps,
             "extrapolated": self.extrapolated,
             "max_torque_ratio": self.max_torque_ratio,
@@ -134,11 +145,6 @@ def _tilt_deg(q: np.ndarray) -> float:
     """Angle (deg) between the pelvis z axis and the world vertical, from the quaternion."""
     w, x, y, _ = q[:4] / np.linalg.norm(q[:4])
     return float(np.degrees(np.arccos(np.clip(1 - 2 * (x * x + y * y), -1.0, 1.0))))
-
-
-def _yaw(q: np.ndarray) -> float:
-    w, x, y, z = q[:4]
-    return float(np.arctan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z)))
 
 
 def run_walking(
@@ -195,6 +201,7 @@ def run_walking(
             break
     times_s, positions_a = np.array(times), np.array(positions).T
     speed = _measured_speed(times_s, positions_a, config.speed_window_s)
+    lateral = _measured_speed(times_s, positions_a, 2 * config.speed_window_s, lateral=True)
     command = np.array([schedule.at(t).vx_mps for t in times_s])
     window = _score_window(times_s, config)
     error = speed[window] - command[window]
@@ -208,6 +215,9 @@ def run_walking(
         command_vx_mps=command,
         mean_speed_mps=float(speed[window].mean()),
         speed_rmse_mps=float(np.sqrt(np.mean(error**2))),
+        lateral_speed_mps=lateral,
+        mean_lateral_speed_mps=float(lateral[window].mean()),
+        mean_yaw_rate_rps=_yaw_rate(times_s[window], positions_a[:, window]),
         steps=len(controller.log.touchdown_times_s),
         extrapolated=any(controller.log.clamped),
         max_torque_ratio=float((np.abs(torques) / sim.u_limit_Nm).max()),
@@ -218,16 +228,27 @@ def run_walking(
     )
 
 
-def _measured_speed(times_s: np.ndarray, positions: np.ndarray, window_s: float) -> np.ndarray:
-    """Pelvis velocity over the last ``window_s`` along the heading (m/s), per sample."""
+def _yaw_rate(times_s: np.ndarray, positions: np.ndarray) -> float:
+    """Heading change from the first to the last sample per second (rad/s)."""
+    if len(times_s) < 2:
+        return 0.0
+    yaw = np.unwrap([pelvis_yaw_rad(q) for q in positions.T])
+    return float((yaw[-1] - yaw[0]) / (times_s[-1] - times_s[0]))
+
+
+def _measured_speed(
+    times_s: np.ndarray, positions: np.ndarray, window_s: float, lateral: bool = False
+) -> np.ndarray:
+    """Pelvis velocity over the last ``window_s`` along the heading (m/s), or to its left
+    with ``lateral``, per sample."""
     speed = np.zeros(len(times_s))
     for k in range(1, len(times_s)):
         j = int(np.searchsorted(times_s, times_s[k] - window_s - 1e-9))
         j = min(max(j, 0), k - 1)
         displacement = positions[4:6, k] - positions[4:6, j]
-        yaw = _yaw(positions[:, k])
-        forward = np.array([np.cos(yaw), np.sin(yaw)])
-        speed[k] = displacement @ forward / (times_s[k] - times_s[j])
+        yaw = pelvis_yaw_rad(positions[:, k])
+        axis = np.array([-np.sin(yaw), np.cos(yaw)] if lateral else [np.cos(yaw), np.sin(yaw)])
+        speed[k] = displacement @ axis / (times_s[k] - times_s[j])
     return speed
 
 

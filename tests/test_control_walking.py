@@ -37,7 +37,7 @@ from control.regulation import (
     library_offsets,
     lip_foot_offset_H,
 )
-from control.run import RunConfig, initial_state, run_walking
+from control.run import RunConfig, _measured_speed, _yaw_rate, initial_state, run_walking
 from control.simulation import build_simulation, make_simulator
 from control.standing_controller import StandingController, standing_setpoint
 from control.walking_controller import WalkingConfig
@@ -397,3 +397,23 @@ def test_cli_extrapolates_only_when_allowed(library_folder, capsys):
             "--allow-extrapolation"]  # fmt: skip
     code, out, _ = run_main(argv, capsys)
     assert code == 0 and json.loads(out)["extrapolated"] is True
+
+
+def test_measured_lateral_speed_and_yaw_rate_on_a_turning_glide():
+    """A pelvis gliding at (a, b) = (0.3, 0.1) m/s (forward, left) while turning at r = 0.2
+    rad/s. Over a window w the mean velocity in the current heading frame is R(phi) (a, b)
+    averaged over phi in [-r w, 0]: mean cos = sin(rw) / rw, mean sin = -(1 - cos rw) / rw."""
+    a, b, r, dt = 0.3, 0.1, 0.2, 0.02
+    times = np.arange(0.0, 5.0, dt)
+    yaw = r * times
+    v_world = np.stack([a * np.cos(yaw) - b * np.sin(yaw), a * np.sin(yaw) + b * np.cos(yaw)])
+    positions = np.zeros((19, len(times)))
+    positions[0], positions[3] = np.cos(yaw / 2), np.sin(yaw / 2)
+    positions[4:6, 1:] = np.cumsum((v_world[:, :-1] + v_world[:, 1:]) / 2 * dt, axis=1)
+    for window, lateral in ((0.4, False), (0.8, True)):
+        rw = r * window
+        mean_cos, mean_sin = np.sin(rw) / rw, -(1 - np.cos(rw)) / rw
+        expected = a * mean_sin + b * mean_cos if lateral else a * mean_cos - b * mean_sin
+        measured = _measured_speed(times, positions, window, lateral=lateral)
+        np.testing.assert_allclose(measured[50:], expected, atol=1e-5)
+    assert _yaw_rate(times, positions) == pytest.approx(r, abs=1e-9)
