@@ -51,8 +51,10 @@ def _runs(folder: Path) -> list[dict]:
                                                 for i, v in enumerate(steps)])  # fmt: skip
     runs.append({"name": "schedule 0/0.5/1/-0.5/0", "controller": "library",
                  "args": ["--schedule", str(schedule), "--duration", "25"]})  # fmt: skip
-    for name, command in (("vy +0.2", {"vy_mps": 0.2}), ("vy -0.2", {"vy_mps": -0.2}),
-                          ("yaw rate 0.3", {"vx_mps": 0.5, "yaw_rate_rps": 0.3})):  # fmt: skip
+    lateral_and_turning = (("vy +0.2", {"vx_mps": 0.0, "vy_mps": 0.2}),
+                           ("vy -0.2", {"vx_mps": 0.0, "vy_mps": -0.2}),
+                           ("yaw rate 0.3", {"vx_mps": 0.5, "yaw_rate_rps": 0.3}))  # fmt: skip
+    for name, command in lateral_and_turning:
         path = _schedule_file(folder, name.replace(" ", "_"),
                               [{"time_s": 0.0, **command}])  # fmt: skip
         runs.append({"name": name, "controller": "library",
@@ -97,10 +99,14 @@ def main(argv: list[str] | None = None) -> None:
     pushes = {c: {d: _largest_survived(results, c, d) for d in PUSH_DIRECTIONS}
               for c in CONTROLLERS}  # fmt: skip
     args.out.mkdir(parents=True, exist_ok=True)
-    atomic_write_text(args.out / "walking_targets.json",
-                      json.dumps({"runs": results, "largest_push_survived_N": pushes}, indent=2))
-    print("| run | controller | fell | mean speed (m/s) | RMSE last 5 s (m/s) | lateral (m/s) | "
-          "yaw rate (rad/s) | steps | max torque ratio | real-time factor |")
+    atomic_write_text(
+        args.out / "walking_targets.json",
+        json.dumps({"runs": results, "largest_push_survived_N": pushes}, indent=2),
+    )
+    print(
+        "| run | controller | fell | mean speed (m/s) | RMSE last 5 s (m/s) | lateral (m/s) | "
+        "yaw rate (rad/s) | steps | max torque ratio | real-time factor |"
+    )
     print("|---|---|---|---|---|---|---|---|---|---|")
     for r in results:
         if r.get("push") and r["push"][0] != 50:
@@ -109,10 +115,12 @@ def main(argv: list[str] | None = None) -> None:
             print(f"| {r['name']} | {r['controller']} | error: {r['error']} | | | | | | | |")
             continue
         fell = f"yes, at {r['fall_time_s']:.1f} s" if r["fell"] else "no"
-        print(f"| {r['name']} | {r['controller']} | {fell} | {r['mean_speed_mps']:+.3f} | "
-              f"{r['speed_rmse_mps']:.3f} | {r['mean_lateral_speed_mps']:+.3f} | "
-              f"{r['mean_yaw_rate_rps']:+.3f} | {r['steps']} | {r['max_torque_ratio']:.2f} | "
-              f"{r['real_time_factor']:.2f} |")
+        print(
+            f"| {r['name']} | {r['controller']} | {fell} | {r['mean_speed_mps']:+.3f} | "
+            f"{r['speed_rmse_mps']:.3f} | {r['mean_lateral_speed_mps']:+.3f} | "
+            f"{r['mean_yaw_rate_rps']:+.3f} | {r['steps']} | {r['max_torque_ratio']:.2f} | "
+            f"{r['real_time_factor']:.2f} |"
+        )
     print("\n| controller | " + " | ".join(PUSH_DIRECTIONS) + " |")
     print("|---|" + "---|" * len(PUSH_DIRECTIONS))
     for controller, by_direction in pushes.items():
