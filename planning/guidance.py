@@ -16,8 +16,9 @@ Three laws, all evaluated afresh at every sample of the run from the current sta
 * **apf_plan** and **slalom** (:func:`tracking_velocity_W`): a constant forward speed vx and a
   lateral velocity that tracks a reference path y_ref(x) (a :class:`LateralReference`),
   ``vy = c_ff vx dy_ref/dx + k_y (y_ref(x') - y)`` with both terms read a preview distance
-  ahead, ``x' = x + vx T_p``, plus the APF repulsion of the detected obstacles (its own small
-  gain and influence) as a correction. For ``apf_plan`` the
+  ahead, ``x' = x + vx T_p``, plus the lateral part of the APF repulsion of the detected
+  obstacles (its own small gain and influence) as a correction (vx is left to the goal
+  approach below, so a pole does not stop or reverse the walk). For ``apf_plan`` the
   reference is the path the APF planner (:func:`planning.apf.plan_apf`, with its local-minimum
   escape) plans offline around the detected obstacles (:class:`PathReference`). For
   ``slalom`` it is the gait-library paper's slalom through a row of poles at spacing s
@@ -25,8 +26,12 @@ Three laws, all evaluated afresh at every sample of the run from the current sta
   sides, whose feed-forward is the paper's law
   ``vy = vx * A * pi / s * cos(pi * (x - x_0) / s)`` (x_0 half a spacing before the first
   pole). The walking controller's lateral response is neither exact nor instantaneous (a
-  0.1 m/s command walks at about 0.2 to 0.3 m/s, a second or so late), hence the feed-forward
-  scale c_ff, the position feedback k_y and the preview T_p.
+  0.05 to 0.1 m/s command walks at about 1.5 to 2 times that, settling over a second or two,
+  with a transient of up to 3 times at a step), hence the feed-forward scale c_ff, the
+  position feedback k_y and the preview T_p. Near the goal vx falls with the x distance left
+  to the goal's x (:func:`goal_approach_factor`, within ``slow_down_radius_m``) and turns
+  backward past it, and at or past the goal's x the lateral reference is the goal's y, so a
+  robot that comes up beside the goal stops and closes on it instead of walking on.
 
 :func:`heading_command` then rotates the world velocity into the heading frame and clips vx to
 ``forward_speed_range_mps`` (the gait library's range, or the part of it the controller walks
@@ -55,7 +60,10 @@ class GuidanceConfig:
         max_lateral_speed_mps: Clip bound of the lateral command |vy| (m/s).
         goal_tolerance_m: Within this distance of the goal the command is zero (m).
         slow_down_radius_m: The APF speed falls linearly to 0 at the goal within this
-            distance; 0 keeps the cruise speed up to the goal tolerance (m).
+            distance; 0 keeps the cruise speed up to the goal tolerance. The tracking laws'
+            forward speed falls linearly to 0 at the goal's x within this x distance (at
+            least the goal tolerance) and turns backward past it
+            (:func:`goal_approach_factor`) (m).
         attractive_gain_per_s: zeta of the attraction (1/s).
         attractive_switch_distance_m: d*, where the attraction turns conic (m).
         repulsive_gain_m4_per_s: eta of the repulsion (m^4/s).
@@ -106,7 +114,8 @@ class TrackingGains:
         lateral_gain_per_s: k_y of the lateral position feedback (1/s).
         preview_s: The reference is read this far ahead, at ``x + vx * preview_s``, to make
             up for the lag of the walking controller's lateral response (s).
-        correction_gain_m4_per_s: eta of the APF repulsion added as a correction (m^4/s).
+        correction_gain_m4_per_s: eta of the APF repulsion whose lateral part is added as a
+            correction (m^4/s).
         correction_influence_m: Q* of that repulsion (m).
     """
 
@@ -395,12 +404,17 @@ def tracking_velocity_W(
     [0.6, 0.2356]
     """
     x_m, y_m = (float(c) for c in position_m)
-    if math.hypot(goal_m[0] - x_m, goal_m[1] - y_m) <= config.goal_tolerance_m:
+    goal_x_m, goal_y_m = (float(c) for c in goal_m)
+    if math.hypot(goal_x_m - x_m, goal_y_m - y_m) <= config.goal_tolerance_m:
         return np.zeros(2)
-    vx = config.cruise_speed_mps
+    vx = config.cruise_speed_mps * goal_approach_factor(goal_x_m - x_m, config)
     x_ahead_m = x_m + vx * gains.preview_s
-    vy = gains.feedforward_scale * vx * reference.reference_slope(x_ahead_m)
-    vy += gains.lateral_gain_per_s * (reference.reference_y_m(x_ahead_m) - y_m)
+    if x_ahead_m < goal_x_m:
+        y_ref_m = reference.reference_y_m(x_ahead_m)
+        vy = gains.feedforward_scale * vx * reference.reference_slope(x_ahead_m)
+    else:  # at or past the goal's x the reference is the goal itself
+        y_ref_m, vy = goal_y_m, 0.0
+    vy += gains.lateral_gain_per_s * (y_ref_m - y_m)
     correction = repulsive_velocity_W(
         np.array([x_m, y_m]),
         obstacles_m,
@@ -409,7 +423,23 @@ def tracking_velocity_W(
         influence_m=gains.correction_influence_m,
         min_gap_m=config.min_gap_m,
     )
-    return np.array([vx, vy]) + correction
+    return np.array([vx, vy + correction[1]])
+
+
+def goal_approach_factor(ahead_m: float, config: GuidanceConfig) -> float:
+    """The tracking laws' forward-speed factor, from the x distance left to the goal (m).
+
+    1 farther than the approach radius (``slow_down_radius_m``, at least the goal tolerance)
+    from the goal's x, falling linearly to 0 at the goal's x and to -1 one radius past it: a
+    robot that passes the goal's x beside the goal stops and walks back to it instead of
+    walking on (the forward clip range bounds how fast it walks back).
+
+    >>> config = GuidanceConfig(goal_tolerance_m=0.3, slow_down_radius_m=2.0)
+    >>> [goal_approach_factor(d, config) for d in (5.0, 1.0, 0.0, -1.0, -5.0)]
+    [1.0, 0.5, 0.0, -0.5, -1.0]
+    """
+    radius_m = max(config.slow_down_radius_m, config.goal_tolerance_m)
+    return min(1.0, max(-1.0, ahead_m / radius_m))
 
 
 def heading_command(

@@ -22,7 +22,7 @@ Frame: the planning world frame of :mod:`planning.scene` (x, y on the ground, me
       min_forward_speed_mps: 0.6                    # vx clip range, default [0, speed_mps]
       max_forward_speed_mps: 0.6
       max_lateral_speed_mps: 0.15                   # |vy| clip, default 0.15
-      slow_down_radius_m: 0.0                       # apf: slow down near the goal
+      slow_down_radius_m: 0.0                       # slow down near the goal (all laws)
       attractive_switch_distance_m: 1.0             # apf, apf_plan: the APF potential
       repulsive_gain_m4_per_s: 0.05
       repulsive_influence_m: 1.0
@@ -64,17 +64,17 @@ _OPTIONAL = ("description", "goal_tolerance_m", "guidance")
 _IMAGE_KEYS = ("file", "metres_per_pixel", "origin_m")
 _POTENTIAL_KEYS = ("attractive_switch_distance_m", "repulsive_gain_m4_per_s",
                    "repulsive_influence_m")  # fmt: skip
-_APF_KEYS = ("slow_down_radius_m", *_POTENTIAL_KEYS)
 _TRACKING_KEYS = ("feedforward_scale", "lateral_gain_per_s", "preview_s",
                   "correction_gain_m4_per_s", "correction_influence_m")  # fmt: skip
 _SLALOM_KEYS = ("amplitude_m", "first_side")
 _LAW_KEYS = {
-    "apf": _APF_KEYS,
+    "apf": _POTENTIAL_KEYS,
     "apf_plan": (*_POTENTIAL_KEYS, *_TRACKING_KEYS),
     "slalom": (*_TRACKING_KEYS, *_SLALOM_KEYS),
 }
-_COMMON_KEYS = ("law", "min_forward_speed_mps", "max_forward_speed_mps", "max_lateral_speed_mps")
-_GUIDANCE_KEYS = (*_COMMON_KEYS, *_APF_KEYS, *_TRACKING_KEYS, *_SLALOM_KEYS)
+_COMMON_KEYS = ("law", "min_forward_speed_mps", "max_forward_speed_mps", "max_lateral_speed_mps",
+                "slow_down_radius_m")  # fmt: skip
+_GUIDANCE_KEYS = (*_COMMON_KEYS, *_POTENTIAL_KEYS, *_TRACKING_KEYS, *_SLALOM_KEYS)
 _SIDES = {"left": 1, "right": -1}
 
 

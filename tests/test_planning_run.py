@@ -327,6 +327,36 @@ def test_tracking_law_feedforward_feedback_and_goal_stop() -> None:
     assert not np.any(velocity(11.8, 0.1))
 
 
+def test_tracking_law_slows_near_the_goal_and_walks_back_past_it() -> None:
+    course = SlalomCourse(2.0, 4.0, 3, 0.0, 0.5, 1)
+    config = GuidanceConfig(cruise_speed_mps=0.4, slow_down_radius_m=1.0)
+    gains = TrackingGains(feedforward_scale=0.5, lateral_gain_per_s=0.2, preview_s=1.0)
+    goal = np.array([12.0, 0.0])
+
+    def velocity(x: float, y: float) -> np.ndarray:
+        return tracking_velocity_W(np.array([x, y]), goal, course, NO_OBSTACLES, 0.25, config,
+                                   gains)  # fmt: skip
+
+    assert velocity(10.0, 0.5)[0] == pytest.approx(0.4, abs=1e-12)  # cruise far from the goal
+    assert velocity(11.5, 0.0)[0] == pytest.approx(0.2, abs=1e-12)  # half the radius left
+    beside = velocity(12.0, 0.5)  # level with the goal, off to its side: close in sideways
+    assert beside == pytest.approx([0.0, -0.2 * 0.5], abs=1e-12)
+    past = velocity(12.5, -0.4)  # past the goal's x: walk back, steer to the goal's y
+    assert past[0] == pytest.approx(-0.2, abs=1e-12) and past[1] == pytest.approx(0.08)
+    command = heading_command(velocity(14.0, 0.0), 0.0,
+                              GuidanceConfig(forward_speed_range_mps=(-0.25, 0.4)))  # fmt: skip
+    assert command.vx_mps == -0.25  # the clip range bounds the walk back
+
+
+def test_tracking_correction_is_lateral_only() -> None:
+    course = SlalomCourse(2.0, 4.0, 3, 0.0, 0.5, 1)
+    config = GuidanceConfig(cruise_speed_mps=0.4)
+    pole = np.array([[2.3, 0.2, 0.1]])  # ahead and to the right of the robot at (2.0, 0.5)
+    v = tracking_velocity_W(np.array([2.0, 0.5]), np.array([12.0, 0.0]), course, pole, 0.25,
+                            config, TrackingGains(lateral_gain_per_s=0.0))  # fmt: skip
+    assert v[0] == pytest.approx(0.4, abs=1e-12) and v[1] > 0.0
+
+
 def test_path_reference_smooths_and_refuses_backtracking() -> None:
     x = np.linspace(0.0, 6.0, 121)
     y = np.where(x < 3.0, 0.0, 0.5)  # a step, smoothed into a ramp
@@ -362,17 +392,17 @@ def test_live_schedule_answers_for_past_times() -> None:
 
 def test_short_closed_loop_walk_moves_towards_the_goal(tmp_path: Path, capsys) -> None:
     document = _scene_document()
-    document["timeout_s"] = 2.5
+    document["timeout_s"] = 3.0
     path = _write(tmp_path, document)
     record, plots = tmp_path / "run.html", tmp_path / "plots"
     argv = ["--scene", str(path), "--json", "--record", str(record), "--plots", str(plots)]
     with pytest.raises(SystemExit) as stop:
         run_cli.main(argv)
-    assert stop.value.code == 1  # 2.5 s is not enough to reach the goal
+    assert stop.value.code == 1  # 3 s is not enough to reach the goal
     summary = json.loads(capsys.readouterr().out)
     assert summary["fell"] is False and summary["reached"] is False
-    assert summary["time_s"] == pytest.approx(2.5)
-    assert summary["final_position_m"][0] > 1.0  # about 0.6 m/s from x = 0
+    assert summary["time_s"] == pytest.approx(3.0)
+    assert summary["final_position_m"][0] > 1.0  # about 0.4 m/s from x = 0
     assert summary["final_distance_m"] < 12.0 - 1.0
     assert summary["min_clearance_m"] > 0.0
     assert summary["steps"] >= 4

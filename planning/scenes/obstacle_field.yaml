@@ -3,10 +3,12 @@
 # (planning.guidance, law "apf_plan"). Regenerate the image with
 # `python tools/make_run_scenes.py`.
 #
-# Guidance tuning: see slalom.yaml; the preview reads the plan 0.8 s (0.48 m) ahead to make up
-# for the lag of the controller's lateral response. The reactive law (law: apf, with
-# repulsive_gain_m4_per_s 0.1 and no tracking keys) also reaches the goal here, closer to the
-# obstacles.
+# Guidance tuning: the slalom's lateral gains (see slalom.yaml) at 0.3 m/s; at 0.4 m/s the
+# plan's steeper turns between the obstacles held the lateral command at its clip for seconds
+# and the sway it excited ended in a fall at 17.9 s. The preview reads the plan 1 s (0.3 m)
+# ahead. It reaches the goal in about 40 s, clearance about 0.24 m. The reactive law (law:
+# apf, with repulsive_gain_m4_per_s 0.1 and no tracking keys) was not re-run on the rebuilt
+# library.
 description: an obstacle field, crossed along the APF plan around the detected obstacles
 start: [0.0, 0.0]
 goal: [12.0, 0.0]
@@ -23,18 +25,19 @@ obstacles:  # ground truth: scoring and the image generator only, never planning
   - [7.0, 1.3, 0.25]
   - [9.5, 0.3, 0.3]
   - [10.0, -1.5, 0.2]
-speed_mps: 0.6
-timeout_s: 40.0
+speed_mps: 0.3
+timeout_s: 50.0
 goal_tolerance_m: 0.3
 guidance:
   law: apf_plan
-  min_forward_speed_mps: 0.6
-  max_lateral_speed_mps: 0.15
+  min_forward_speed_mps: -0.25
+  max_lateral_speed_mps: 0.12
+  slow_down_radius_m: 1.0
   attractive_switch_distance_m: 1.0
   repulsive_gain_m4_per_s: 0.1
   repulsive_influence_m: 1.0
-  feedforward_scale: 0.4
-  lateral_gain_per_s: 0.3
-  preview_s: 0.8
+  feedforward_scale: 0.5
+  lateral_gain_per_s: 0.15
+  preview_s: 1.0
   correction_gain_m4_per_s: 0.002
   correction_influence_m: 0.2

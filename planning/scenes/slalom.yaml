@@ -2,10 +2,18 @@
 # the pole spacing (planning.guidance, law "slalom"), the pole row fitted to the poles detected
 # in slalom.png. Regenerate the image with `python tools/make_run_scenes.py`.
 #
-# Guidance tuning (the walking controller is not tuned here): 0.6 m/s is the slowest forward
-# speed the shipped library walks steadily (0.1 to 0.4 m/s fell within 7 s when this scene was
-# made); the controller walks about 2 to 3 times the commanded lateral speed, a second or so
-# late, hence the feed-forward scale 0.4 on the paper's cosine and the lateral feedback.
+# Guidance tuning (the walking controller is not tuned here), measured on the rebuilt gait
+# library with the touchdown-detection fix: 0.4 m/s is inside the range the controller walks
+# well (-0.25 to 0.75 m/s); at vx 0.4 a lateral command of 0.05 to 0.1 m/s walks at about 1.5
+# to 2 times that, settling over a second or two, in bursts of up to 3 times (the pelvis sways
+# in a 2 to 3 s oscillation while moving sideways), and large or fast-changing lateral
+# commands excite that sway until a fall (0.15 m/s clip, feedback 0.25 to 0.3 /s: falls at
+# 15.5 s at the second pole). Hence the feed-forward scale 0.5 on the paper's cosine, a soft
+# lateral feedback (0.15 /s), a 0.12 m/s lateral clip, a 1 s preview (0.4 m) for the lag, and
+# an amplitude of 0.6 m (0.25 m of nominal clearance; the walked path swings about 0.1 m past
+# the cosine). It reaches the goal in about 30 s, clearance about 0.17 m. Within 1 m of the
+# goal's x the forward speed falls off, and past it the robot walks back (down to -0.25 m/s)
+# towards the goal instead of walking on.
 description: slalom through a row of three poles (the gait-library paper's cosine law)
 start: [0.0, 0.0]
 goal: [12.0, 0.0]
@@ -19,16 +27,18 @@ obstacles:  # ground truth: scoring and the image generator only, never planning
   - [2.0, 0.0, 0.1]
   - [6.0, 0.0, 0.1]
   - [10.0, 0.0, 0.1]
-speed_mps: 0.6
+speed_mps: 0.4
 timeout_s: 40.0
 goal_tolerance_m: 0.3
 guidance:
   law: slalom
-  min_forward_speed_mps: 0.6
-  max_lateral_speed_mps: 0.15
-  feedforward_scale: 0.4
-  lateral_gain_per_s: 0.3
+  min_forward_speed_mps: -0.25
+  max_lateral_speed_mps: 0.12
+  slow_down_radius_m: 1.0
+  feedforward_scale: 0.5
+  lateral_gain_per_s: 0.15
+  preview_s: 1.0
   correction_gain_m4_per_s: 0.002
   correction_influence_m: 0.2
-  amplitude_m: 0.5
+  amplitude_m: 0.6
   first_side: left
