@@ -43,6 +43,7 @@ from control.standing_controller import StandingController, standing_setpoint
 from control.walking_controller import WalkingConfig
 from gaitlib.builder import build_library
 from gaitlib.library import GaitLibrary
+from gaitlib.manifest import DEFAULT_CACHE_DIR
 from gaitlib.virtual_constraints import fit_gait
 from optimize.gait import Gait
 
@@ -307,6 +308,17 @@ def test_walks_for_3_s_at_the_commanded_speed(walk):
     assert walk.steps >= 6 and steps.min() > 0.3 and steps.max() < 0.48
     assert walk.max_torque_ratio < 1.0
     assert walk.positions[4, -1] > 1.0  # pelvis x (m): it went somewhere
+
+
+def test_walks_for_3_s_on_the_shipped_library():
+    """The issue's check on the shipped 16-knot library: 3 s at 0.5 m/s, no fall, mean speed
+    within 0.15 m/s of the command."""
+    library = GaitLibrary.load(DEFAULT_CACHE_DIR)
+    schedule = CommandSchedule.constant(VelocityCommand(0.5))
+    result = run_walking(library, schedule, library.gait(0.5), RunConfig(duration_s=3.0))
+    assert not result.fell
+    assert abs(result.mean_speed_mps - 0.5) <= 0.15
+    assert result.steps >= 6 and result.max_torque_ratio < 1.0
 
 
 def test_both_stances_track_their_outputs(walk):
