@@ -65,8 +65,10 @@ def main(argv: list[str] | None = None) -> None:
     print("|---|---|---|---|---|")
     for row in rows:
         t = row["solve_time_s"]
-        print(f"| {row['workers']} | {row['gaits']} | {len(row['failed'])} | "
-              f"{row['wall_time_s']:.0f} | {t['min']:.0f} / {t['median']:.0f} / {t['max']:.0f} |")
+        print(
+            f"| {row['workers']} | {row['gaits']} | {len(row['failed'])} | "
+            f"{row['wall_time_s']:.0f} | {t['min']:.0f} / {t['median']:.0f} / {t['max']:.0f} |"
+        )
 
 
 if __name__ == "__main__":

@@ -1,14 +1,18 @@
-"""Shared pieces of the command-line tools: one-line errors, JSON output, atomic writes."""
+"""Shared pieces of the command-line tools: one-line errors, JSON output, atomic writes,
+PNG figures, progress bars."""
 
 from __future__ import annotations
 
 import argparse
+import io
 import json
 import os
 import sys
 import tempfile
 from pathlib import Path
 from typing import NoReturn
+
+from tqdm import tqdm
 
 EXIT_BAD_INPUT = 2
 
@@ -38,6 +42,29 @@ def prepare_outputs(*, files=(), folders=()) -> None:
                 Path(path).mkdir(parents=True, exist_ok=True)
     except OSError as e:
         fail(f"cannot write outputs: {e.strerror or e}")
+
+
+def write_figure_png(
+    figure,
+    path: str | os.PathLike[str],
+    *,
+    dpi: int = 100,
+    bbox_inches: str | None = None,
+    tight_layout: bool = True,
+) -> Path:
+    """Write a matplotlib ``figure`` as a PNG, atomically; ``tight_layout`` first (leave it
+    off for a figure with its own layout engine)."""
+    if tight_layout:
+        figure.tight_layout()
+    buffer = io.BytesIO()
+    figure.savefig(buffer, format="png", dpi=dpi, bbox_inches=bbox_inches)
+    return atomic_write_bytes(path, buffer.getvalue())
+
+
+def simulated_time_bar(total_s: float, description: str) -> tqdm:
+    """A progress bar over simulated time (s); update it with ``bar.update(t - bar.n)``."""
+    return tqdm(total=total_s, desc=description, unit="sim s", disable=None, leave=False,
+                bar_format="{l_bar}{bar}| {n:.1f}/{total:.1f} s [{elapsed}]")  # fmt: skip
 
 
 def print_json(data: object) -> None:

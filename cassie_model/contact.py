@@ -55,9 +55,7 @@ class ContactMode:
         J = self.plant.CalcJacobianTranslationalVelocity(context, self._kv, frame, points, A, A)
         if not with_bias:
             return p, J, None
-        bias = self.plant.CalcBiasTranslationalAcceleration(
-            context, self._kv, frame, points, A, A
-        )
+        bias = self.plant.CalcBiasTranslationalAcceleration(context, self._kv, frame, points, A, A)
         return p, J, bias
 
     def evaluate(self, context, *, with_bias: bool = True):

@@ -5,13 +5,12 @@ Drawn off-screen with ``matplotlib.figure.Figure`` and written atomically.
 
 from __future__ import annotations
 
-import io
 from pathlib import Path
 
 import numpy as np
 from matplotlib.figure import Figure
 
-from cassie_model.cli import atomic_write_bytes
+from cassie_model.cli import write_figure_png
 from cassie_model.outputs import OUTPUT_NAMES
 from control.run import RunResult
 
@@ -40,7 +39,7 @@ def write_plots(result: RunResult, folder: Path) -> list[Path]:
         ax.axvline(t, color="0.9", lw=0.5, zorder=0)
     ax.set(xlabel="time (s)", ylabel="forward speed (m/s)", title="Speed")
     ax.legend(loc="best")
-    paths.append(_save(fig, folder / PLOT_NAMES[0]))
+    paths.append(write_figure_png(fig, folder / PLOT_NAMES[0]))
 
     fig = Figure(figsize=(8, 5))
     ax = fig.subplots()
@@ -52,7 +51,7 @@ def write_plots(result: RunResult, folder: Path) -> list[Path]:
     ax.axhline(-1.0, color="k", lw=0.5)
     ax.set(xlabel="time (s)", ylabel="torque / limit", title="Commanded motor torques")
     ax.legend(loc="upper right", ncol=2, fontsize=7)
-    paths.append(_save(fig, folder / PLOT_NAMES[1]))
+    paths.append(write_figure_png(fig, folder / PLOT_NAMES[1]))
 
     fig = Figure(figsize=(10, 7))
     axes = fig.subplots(3, 3, sharex=True)
@@ -65,12 +64,5 @@ def write_plots(result: RunResult, folder: Path) -> list[Path]:
     for ax in axes[-1]:
         ax.set_xlabel("time (s)")
     fig.suptitle("Output tracking errors h0 - h_d")
-    paths.append(_save(fig, folder / PLOT_NAMES[2]))
+    paths.append(write_figure_png(fig, folder / PLOT_NAMES[2]))
     return paths
-
-
-def _save(fig: Figure, path: Path) -> Path:
-    fig.tight_layout()
-    buffer = io.BytesIO()
-    fig.savefig(buffer, format="png", dpi=100)
-    return atomic_write_bytes(path, buffer.getvalue())

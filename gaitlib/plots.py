@@ -13,7 +13,6 @@ Figures (matplotlib, drawn off-screen with ``matplotlib.figure.Figure``, written
 from __future__ import annotations
 
 import html
-import io
 from collections.abc import Callable, Sequence
 from pathlib import Path
 
@@ -23,7 +22,7 @@ from matplotlib.cm import ScalarMappable
 from matplotlib.colors import Normalize
 from matplotlib.figure import Figure
 
-from cassie_model.cli import atomic_write_bytes, atomic_write_text
+from cassie_model.cli import atomic_write_text, write_figure_png
 from gaitlib.library import GaitLibrary
 from gaitlib.virtual_constraints import OUTPUT_UNITS, describe_outputs
 from optimize.dircon import StepModel
@@ -35,12 +34,6 @@ DPI = 110
 PHASE_SAMPLES = 101
 FIRST_JOINT = 7
 """Index of the first joint in q (after the pelvis quaternion and position)."""
-
-
-def _save(figure: Figure, path: Path) -> Path:
-    buffer = io.BytesIO()
-    figure.savefig(buffer, format="png", dpi=DPI, bbox_inches="tight")
-    return atomic_write_bytes(path, buffer.getvalue())
 
 
 def _speed_axis(ax, title: str, ylabel: str) -> None:
@@ -209,7 +202,11 @@ def write_report(
     model = StepModel(library.fits[0].stance)
     images, replays = [], []
     for name, draw in FIGURES.items():
-        images.append(_save(draw(library, model), out / f"{name}.png"))
+        figure = draw(library, model)
+        path = out / f"{name}.png"
+        images.append(
+            write_figure_png(figure, path, dpi=DPI, bbox_inches="tight", tight_layout=False)
+        )
         if progress is not None:
             progress(images[-1].name)
     for speed in replay_speeds:

@@ -15,9 +15,14 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
-from tqdm import tqdm
-
-from cassie_model.cli import OneLineParser, atomic_write_text, fail, prepare_outputs, print_json
+from cassie_model.cli import (
+    OneLineParser,
+    atomic_write_text,
+    fail,
+    prepare_outputs,
+    print_json,
+    simulated_time_bar,
+)
 from cassie_model.visualize import replay_html
 from control.commands import (
     CommandError,
@@ -120,14 +125,7 @@ def main(argv: list[str] | None = None) -> None:
         duration_s=args.duration,
         controller=WalkingConfig(regulation=RegulationConfig(mode=args.controller)),
     )
-    with tqdm(
-        total=args.duration,
-        desc="simulating",
-        unit="sim s",
-        disable=None,
-        leave=False,
-        bar_format="{l_bar}{bar}| {n:.1f}/{total:.1f} s [{elapsed}]",
-    ) as bar:
+    with simulated_time_bar(args.duration, "simulating") as bar:
         result = run_walking(library, schedule, start, config, pushes=pushes,
                              progress=lambda t: bar.update(t - bar.n))  # fmt: skip
 

@@ -25,9 +25,15 @@ import math
 from pathlib import Path
 
 import numpy as np
-from tqdm import tqdm
 
-from cassie_model.cli import OneLineParser, atomic_write_text, fail, prepare_outputs, print_json
+from cassie_model.cli import (
+    OneLineParser,
+    atomic_write_text,
+    fail,
+    prepare_outputs,
+    print_json,
+    simulated_time_bar,
+)
 from cassie_model.coordinates import pelvis_yaw_rad
 from cassie_model.visualize import replay_html
 from control.commands import LiveSchedule, VelocityCommand, command_arrows_W
@@ -153,14 +159,7 @@ def _walk(scene: RunScene, guidance: Guidance, library: GaitLibrary):
         return False
 
     config = RunConfig(duration_s=scene.timeout_s)
-    with tqdm(
-        total=scene.timeout_s,
-        desc="walking",
-        unit="sim s",
-        disable=None,
-        leave=False,
-        bar_format="{l_bar}{bar}| {n:.1f}/{total:.1f} s [{elapsed}]",
-    ) as bar:
+    with simulated_time_bar(scene.timeout_s, "walking") as bar:
         result = run_walking(library, commands, gait, config, on_sample=on_sample,
                              progress=lambda t: bar.update(t - bar.n))  # fmt: skip
     return result, commands, offset, config

@@ -8,7 +8,6 @@ against the walked world velocity (averaged over a stride). World frame, metres,
 
 from __future__ import annotations
 
-import io
 from collections.abc import Sequence
 from pathlib import Path
 
@@ -16,7 +15,7 @@ import numpy as np
 from matplotlib.figure import Figure
 from matplotlib.patches import Circle
 
-from cassie_model.cli import atomic_write_bytes
+from cassie_model.cli import write_figure_png
 from planning.scene import Scene
 
 PLOT_NAMES = ("path.png", "commands.png")
@@ -76,7 +75,7 @@ def write_run_plots(
            title=title or "Closed-loop run")  # fmt: skip
     ax.set_aspect("equal")
     ax.legend(loc="upper left", fontsize=7, ncol=3)
-    paths = [_save(fig, folder / PLOT_NAMES[0])]
+    paths = [write_figure_png(fig, folder / PLOT_NAMES[0])]
 
     fig = Figure(figsize=(9, 5))
     axes = fig.subplots(2, 1, sharex=True)
@@ -89,7 +88,7 @@ def write_run_plots(
         ax.legend(loc="best", fontsize=7)
     axes[-1].set_xlabel("time (s)")
     fig.suptitle("Commands and walked velocity")
-    paths.append(_save(fig, folder / PLOT_NAMES[1]))
+    paths.append(write_figure_png(fig, folder / PLOT_NAMES[1]))
     return paths
 
 
@@ -108,10 +107,3 @@ def walked_velocity_mps(
         j = min(int(np.searchsorted(times, times[k] - window_s - 1e-9)), k - 1)
         velocity[k] = (path_m[k] - path_m[j]) / (times[k] - times[j])
     return velocity
-
-
-def _save(fig: Figure, path: Path) -> Path:
-    fig.tight_layout()
-    buffer = io.BytesIO()
-    fig.savefig(buffer, format="png", dpi=100)
-    return atomic_write_bytes(path, buffer.getvalue())
