@@ -223,11 +223,19 @@ def repulsive_gradient(
         PlanningInputError: If ``q_m`` touches or is inside an inflated obstacle (D <= 0).
     """
     gaps, normals = _checked_gaps(q_m, obstacles, robot_radius_m)
-    active = gaps <= config.repulsive_influence_m
-    gap = gaps[active]
-    weight = (
-        config.repulsive_gain_m4_per_s * (1.0 / config.repulsive_influence_m - 1.0 / gap) / gap**2
+    return -repulsive_descent(
+        gaps, normals, config.repulsive_gain_m4_per_s, config.repulsive_influence_m
     )
+
+
+def repulsive_descent(
+    gaps_m: np.ndarray, normals: np.ndarray, gain_m4_per_s: float, influence_m: float
+) -> np.ndarray:
+    """``-grad U_rep`` from the gaps D (m) and their gradients (unit normals, (M, 2)):
+    the sum of eta (1/D - 1/Q*) / D^2 grad D over the obstacles with D <= Q* (m/s)."""
+    active = gaps_m <= influence_m
+    gap = gaps_m[active]
+    weight = gain_m4_per_s * (1.0 / gap - 1.0 / influence_m) / gap**2
     return np.sum(weight[:, None] * normals[active], axis=0)
 
 

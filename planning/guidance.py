@@ -46,7 +46,7 @@ from typing import Protocol
 
 import numpy as np
 
-from planning.apf import ApfConfig, attractive_gradient, obstacle_gaps_m
+from planning.apf import ApfConfig, attractive_gradient, obstacle_gaps_m, repulsive_descent
 from planning.errors import PlanningInputError
 
 
@@ -340,10 +340,7 @@ def repulsive_velocity_W(
     if len(obstacles) == 0:
         return np.zeros(2)
     gaps, normals = obstacle_gaps_m(np.asarray(position_m, dtype=float), obstacles, robot_radius_m)
-    active = gaps <= influence_m
-    gap = np.maximum(gaps[active], min_gap_m)
-    weight = gain_m4_per_s * (1.0 / gap - 1.0 / influence_m) / gap**2
-    return np.sum(weight[:, None] * normals[active], axis=0)
+    return repulsive_descent(np.maximum(gaps, min_gap_m), normals, gain_m4_per_s, influence_m)
 
 
 def apf_velocity_W(

@@ -49,13 +49,12 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-import yaml
 
 from planning.calibration import PixelCalibration
 from planning.errors import PlanningInputError
 from planning.guidance import GuidanceConfig, TrackingGains
 from planning.obstacle_detection import DetectedObstacle
-from planning.scene import Scene, load_scene_document
+from planning.scene import Scene, load_scene_document, read_scene_yaml
 
 LAWS = ("apf", "apf_plan", "slalom")
 _REQUIRED = ("start", "goal", "bounds", "robot_radius_m", "image", "obstacles", "speed_mps",
@@ -148,13 +147,7 @@ def load_run_scene(path: str | os.PathLike[str]) -> RunScene:
             bad value; the message names the file and the value.
     """
     file_path = Path(path)
-    try:
-        document = yaml.safe_load(file_path.read_text(encoding="utf-8"))
-    except (OSError, UnicodeDecodeError) as error:
-        raise PlanningInputError(f"cannot read scene file {file_path}: {error}") from None
-    except yaml.YAMLError as error:
-        first = str(error).splitlines()[0]
-        raise PlanningInputError(f"scene file {file_path} is not valid YAML: {first}") from None
+    document = read_scene_yaml(file_path)
     try:
         return _run_scene(file_path, document)
     except PlanningInputError as error:

@@ -104,18 +104,28 @@ def load_scene(*, path: str | os.PathLike[str]) -> Scene:
             or a value is invalid (see :class:`Scene`).
     """
     file_path = Path(path)
-    try:
-        document = yaml.safe_load(file_path.read_text(encoding="utf-8"))
-    except (OSError, UnicodeDecodeError) as error:
-        raise PlanningInputError(f"cannot read scene file {file_path}: {error}") from error
-    except yaml.YAMLError as error:
-        raise PlanningInputError(f"scene file {file_path} is not valid YAML: {error}") from error
+    document = read_scene_yaml(file_path)
     if not isinstance(document, dict):
         raise PlanningInputError(f"scene file {file_path} must hold a mapping, got {document!r}")
     try:
         return load_scene_document(document)
     except PlanningInputError as error:
         raise PlanningInputError(f"scene file {file_path}: {error}") from None
+
+
+def read_scene_yaml(file_path: Path) -> Any:
+    """The YAML document of a scene file (``yaml.safe_load``).
+
+    Raises:
+        PlanningInputError: The file cannot be read, or is not YAML (one line naming it).
+    """
+    try:
+        return yaml.safe_load(file_path.read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError) as error:
+        raise PlanningInputError(f"cannot read scene file {file_path}: {error}") from None
+    except yaml.YAMLError as error:
+        first = str(error).splitlines()[0]
+        raise PlanningInputError(f"scene file {file_path} is not valid YAML: {first}") from None
 
 
 def load_scene_document(document: dict[str, Any]) -> Scene:
