@@ -54,7 +54,7 @@ from pydrake.common.value import AbstractValue
 from pydrake.multibody.plant import MultibodyPlant
 from pydrake.systems.framework import Context, LeafSystem, State
 
-from cassie_model.coordinates import CassieCoordinates
+from cassie_model.coordinates import CassieCoordinates, pelvis_yaw_rad
 from cassie_model.kinematics import CassieKinematics
 from cassie_model.outputs import swing_side
 from cassie_model.parameters import SIDES
@@ -305,7 +305,7 @@ class WalkingController(LeafSystem):
         u_last = context.get_discrete_state(self._torque_index).value()
         config = self.config
         command = self.schedule.at(t)
-        yaw = self._yaw(q)
+        yaw = pelvis_yaw_rad(q)
         memory.velocity_x.add(t, q[4:6])
         memory.velocity_y.add(t, q[4:6])
         v_hat = np.array(
@@ -375,7 +375,7 @@ class WalkingController(LeafSystem):
         """Swing leg pitch, roll and swing hip yaw offsets (rad)."""
         config, step_time = self.config.regulation, self.config.phase.step_time_s
         yaw_offset = heading_offset(
-            command.yaw_rate_rps, memory.heading_command_rad - self._yaw(q), step_time, config
+            command.yaw_rate_rps, memory.heading_command_rad - pelvis_yaw_rad(q), step_time, config
         )
         if config.mode == "library":
             pitch, roll = library_offsets(
@@ -392,7 +392,7 @@ class WalkingController(LeafSystem):
         hip = plant.CalcPointsPositions(
             context, self._kin.thigh[swing_side(stance)], np.zeros(3), self._kin.world
         ).ravel()
-        to_H = _to_heading(self._yaw(q))
+        to_H = _to_heading(pelvis_yaw_rad(q))
         remaining = step_time * (1.0 - tau)
         offset = lip_foot_offset_H(
             to_H @ (com - foot)[:2], to_H @ com_velocity[:2], remaining, step_time,
@@ -440,10 +440,6 @@ class WalkingController(LeafSystem):
         u = u_ff.copy()  # the stance toe keeps the gait's feedforward, zero
         u[columns] += kp[columns] * angle_error + kd[columns] * rate_error
         return u
-
-    def _yaw(self, q: np.ndarray) -> float:
-        w, x, y, z = q[:4]
-        return float(np.arctan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z)))
 
     def _record(self, t, command, v_hat, u, error, offsets, tau, stance, clamped) -> None:
         log = self.log
