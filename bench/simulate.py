@@ -61,7 +61,7 @@ def main(argv: list[str] | None = None) -> None:
         parser.error(f"--controllers must be among {', '.join(REGULATORS)}")
     if args.gait:
         gaits = [Gait.load(stem) for stem in args.gait]
-        library = GaitLibrary([fit_gait(gait) for gait in gaits])
+        library = GaitLibrary([fit_gait(gait) for gait in gaits], gaits=gaits)
 
         def start(speed: float) -> Gait:
             return min(gaits, key=lambda gait: abs(gait.speed_mps - speed))

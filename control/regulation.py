@@ -9,22 +9,29 @@ the swing foot lands where the offsets say:
 * swing hip yaw (output 5): the turning offset, ``yaw_rate * step_time + k (psi_cmd - psi)``
   (the new stance foot lands turned; as its hip yaw returns to the gait's, the pelvis turns).
 
-``library`` (Gong et al. 2019, as the gait-library paper regulates): per axis
+``library``: sagittally (Gong et al. 2019, as the gait-library paper regulates)
 ``delta = Kp (v_hat - v_cmd) + Kd (v_hat - v_hat_last) + Ki e``, ``v_hat`` the estimated pelvis
-velocity in the heading frame, ``v_hat_last`` its value at the previous touchdown, ``e`` the
-integral of the pelvis velocity error ``v - v_cmd`` (m; the distance walked ahead of, or to
-the left of, the commanded motion), bounded. A faster robot places its foot further ahead
-(or further left): the linear inverted pendulum's velocity is an integrator of the foot
-placement. Laterally the nominal velocity at touchdown alternates in sign with the stance
-leg, so the lateral ``v_hat_last`` is mirrored (its sign flipped) to compare like with like.
-The estimate is the pelvis velocity averaged over a short window (0.1 s sagittal, 0.05 s
-lateral), close to the velocity at touchdown, which sets the next step in the pendulum:
-a one-step average, unbiased as it is, made the loop slow and oscillatory (a 0.5 m/s walk
-swung +-0.05 m/s over six steps and a 6 N s push felled it). The short window reads the
-gait's within-step speed swing (faster than average near touchdown), and the full-order
-gait on the compliant robot needs a small standing offset to hold its speed; the integral
-removes the steady error both leave. Laterally only Kp acts by default: a lateral Kd or
-Ki, or a longer lateral window, let a four-step sway grow until the robot fell (0.3 m/s).
+velocity along the heading, ``v_hat_last`` its value at the previous touchdown, ``e`` the
+integral of the pelvis velocity error ``v - v_cmd`` (m; the distance walked ahead of the
+commanded motion), bounded. A faster robot places its foot further ahead: the linear
+inverted pendulum's velocity is an integrator of the foot placement. The estimate is the
+pelvis velocity averaged over a short window (0.1 s), close to the velocity at touchdown,
+which sets the next step in the pendulum: a one-step average, unbiased as it is, made the
+loop slow and oscillatory (a 0.5 m/s walk swung +-0.05 m/s over six steps and a 6 N s push
+felled it). The short window reads the gait's within-step speed swing (faster than average
+near touchdown), and the full-order gait on the compliant robot needs a small standing
+offset to hold its speed; the integral removes the steady error both leave.
+
+Laterally the offset is ``Kp_y (v_td - v_td_gait - k_y vy_cmd)``: ``v_td`` is the centre of
+mass velocity at the nominal touchdown as the 3D-LIP predicts it from the current state
+(:mod:`control.touchdown_prediction`), ``v_td_gait`` the same prediction along the gait at
+the same speed and phase (mirrored for left stance), ``k_y`` a command gain. The prediction
+is nearly constant over a step, so the loop sees a lateral disturbance at once and without
+the sway of the velocity itself: with a windowed lateral velocity instead (0.05 or 0.1 s),
+the lateral sway grew over three to five steps until a fall at -1, 0.25 and +1 m/s, and a
+lateral Kd or an integral destabilized it. ``k_y = 0.71``: with ``k_y = 1`` a 0.2 m/s command
+walked at 0.28 m/s (vx = 0); the pendulum's own answer (a touchdown velocity 1.15 times the
+command plus a feedforward foot shift of ``vy T / 2``) walked at 0.10 m/s.
 
 ``lip``: the foot placement of the 3D linear inverted pendulum (:mod:`planning.lip.pendulum`)
 for the commanded velocity instead: the centre of mass relative to the stance foot is
@@ -57,16 +64,17 @@ class RegulationConfig:
         sagittal_kp_rad_per_mps: Kp of the swing leg pitch offset (rad per m/s).
         sagittal_kd_rad_per_mps: Kd of the swing leg pitch offset (rad per m/s).
         sagittal_ki_rad_per_m: Ki of the swing leg pitch offset (rad per m).
-        lateral_kp_rad_per_mps: Kp of the swing leg roll offset (rad per m/s).
-        lateral_kd_rad_per_mps: Kd of the swing leg roll offset (rad per m/s).
-        lateral_ki_rad_per_m: Ki of the swing leg roll offset (rad per m).
-        max_integral_m: bound on each velocity-error integral (m).
+        lateral_kp_rad_per_mps: Kp of the swing leg roll offset, per m/s of predicted
+            touchdown velocity error (rad per m/s).
+        lateral_command_gain: ``k_y``, the touchdown velocity shift per m/s of lateral
+            command (dimensionless).
+        max_integral_m: bound on the sagittal velocity-error integral (m).
         max_offset_rad: bound on each leg-angle offset (rad).
         sagittal_window_s: velocity averaging window of the sagittal estimate (s).
-        lateral_window_s: velocity averaging window of the lateral estimate (s).
         heading_kp: turning offset per heading error (rad/rad).
         max_yaw_offset_rad: bound on the turning offset (rad).
-        lip_com_height_m: pendulum height of the ``lip`` baseline (m).
+        lip_com_height_m: pendulum height of the touchdown predictions (``library``) and of
+            the ``lip`` baseline's placement (m).
         lip_step_width_m: lateral foot spacing of the ``lip`` walk primitive (m); the
             optimized gaits' feet land 0.145 to 0.16 m apart (a 0.27 m primitive, the
             planner's default, let the sway grow until a fall at 0.5 m/s within 12 s).
@@ -76,13 +84,11 @@ class RegulationConfig:
     sagittal_kp_rad_per_mps: float = 0.4
     sagittal_kd_rad_per_mps: float = 0.1
     sagittal_ki_rad_per_m: float = 0.1
-    lateral_kp_rad_per_mps: float = 0.4
-    lateral_kd_rad_per_mps: float = 0.0
-    lateral_ki_rad_per_m: float = 0.0
+    lateral_kp_rad_per_mps: float = 0.3
+    lateral_command_gain: float = 0.71
     max_integral_m: float = 0.5
     max_offset_rad: float = 0.3
     sagittal_window_s: float = 0.1
-    lateral_window_s: float = 0.05
     heading_kp: float = 0.5
     max_yaw_offset_rad: float = 0.3
     lip_com_height_m: float = 0.85
@@ -100,31 +106,33 @@ def blend(tau: float) -> tuple[float, float]:
 
 
 def library_offsets(
-    v_hat_H: np.ndarray,
-    v_last_H: np.ndarray,
-    error_integral_m: np.ndarray,
+    v_hat_x_mps: float,
+    v_last_x_mps: float,
+    distance_error_m: float,
+    touchdown_y_mps: float,
+    gait_touchdown_y_mps: float,
     command: VelocityCommand,
     config: RegulationConfig,
 ) -> np.ndarray:
     """Swing leg (pitch, roll) offsets (rad) of the library rule (module docstring).
 
     Args:
-        v_hat_H: estimated pelvis velocity now (m/s, heading frame x and y).
-        v_last_H: the estimate at the previous touchdown (m/s).
-        error_integral_m: integral of the velocity error (m, heading frame x and y).
+        v_hat_x_mps: estimated pelvis velocity along the heading now (m/s).
+        v_last_x_mps: the estimate at the previous touchdown (m/s).
+        distance_error_m: integral of the sagittal velocity error (m).
+        touchdown_y_mps: predicted lateral touchdown velocity of the robot (m/s, heading
+            frame, positive to the left).
+        gait_touchdown_y_mps: the same prediction along the gait at this phase (m/s).
         command: the velocity command.
         config: gains and bounds.
     """
     pitch = (
-        config.sagittal_kp_rad_per_mps * (v_hat_H[0] - command.vx_mps)
-        + config.sagittal_kd_rad_per_mps * (v_hat_H[0] - v_last_H[0])
-        + config.sagittal_ki_rad_per_m * error_integral_m[0]
+        config.sagittal_kp_rad_per_mps * (v_hat_x_mps - command.vx_mps)
+        + config.sagittal_kd_rad_per_mps * (v_hat_x_mps - v_last_x_mps)
+        + config.sagittal_ki_rad_per_m * distance_error_m
     )
-    roll = (
-        config.lateral_kp_rad_per_mps * (v_hat_H[1] - command.vy_mps)
-        + config.lateral_kd_rad_per_mps * (v_hat_H[1] + v_last_H[1])
-        + config.lateral_ki_rad_per_m * error_integral_m[1]
-    )
+    target_y = gait_touchdown_y_mps + config.lateral_command_gain * command.vy_mps
+    roll = config.lateral_kp_rad_per_mps * (touchdown_y_mps - target_y)
     return np.clip([pitch, roll], -config.max_offset_rad, config.max_offset_rad)
 
 

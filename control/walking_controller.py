@@ -7,17 +7,20 @@ estimate and:
    stance switches on swing-foot touchdown, sensed as the swing foot's vertical ground force
    estimated from its leaf-spring deflections (:class:`control.estimation.FootLoadEstimator`)
    above 35 N with the swing foot within 0.03 m of the stance foot's height (leg
-   kinematics) once ``tau >= 0.5``, or at ``tau = 1.2`` regardless. Past ``tau = 1`` without
-   touchdown the swing leg reaches down (its length target grows at 0.3 m/s).
+   kinematics) once ``tau >= 0.9``, or at ``tau = 1`` regardless. With a later limit
+   (``PhaseConfig.max_phase > 1``) the swing leg reaches down past ``tau = 1`` without
+   touchdown (its length target grows at 0.3 m/s).
 2. **Desired outputs** ``h_d(tau)``, ``dh_d/dtau`` and feedforward torques ``u_ff(tau)`` from
    the reference (a gait library, right stance; mirrored for left stance: the roll and yaw
    outputs and the hip roll and yaw motors change sign, left and right motors swap), looked
    up at a speed that is constant within a step and moves towards the commanded speed by at
    most 0.1 m/s per step.
 3. **Regulation** (:mod:`control.regulation`): offsets on swing leg pitch and roll (speed)
-   and swing hip yaw (turning), blended in over the step, by the ``library`` rule or the
-   ``lip`` baseline; the swing leg length is lengthened with them so that the foot keeps its
-   depth below the hip (:func:`control.regulation.keep_foot_depth`).
+   and swing hip yaw (turning), blended in over the step, by the ``library`` rule (sagittal:
+   a windowed velocity estimate; lateral: the 3D-LIP prediction of the touchdown velocity
+   against the gait's own, :mod:`control.touchdown_prediction`) or the ``lip`` baseline;
+   the swing leg length is lengthened with them so that the foot keeps its depth below the
+   hip (:func:`control.regulation.keep_foot_depth`).
 4. **Start-of-step blending**: at touchdown the errors ``h0 - h_d`` of the outputs other than
    torso roll and pitch (and their phase rates) are added to ``h_d`` and decay to zero by a
    cubic over ``tau < 0.3``, so the new step starts without a torque jump; the torso is
@@ -71,6 +74,14 @@ from control.regulation import (
     library_offsets,
     lip_foot_offset_H,
 )
+from control.touchdown_prediction import (
+    NominalTouchdownPrediction,
+    com_state_H,
+    heading_rotation,
+    predicted_touchdown_velocity_H,
+)
+from optimize.gait import Gait
+from planning.lip.pendulum import time_constant_s
 
 OUTPUT_MIRROR_SIGN = np.array([-1.0, -1.0, 1.0, 1.0, -1.0, -1.0, 1.0, 1.0, 1.0])
 """Sign of each output under the left/right mirror (roll and yaw outputs flip)."""
@@ -87,6 +98,13 @@ class GaitReference(Protocol):
 
     def feedforward(self, speed_mps: float, tau: float) -> tuple[np.ndarray, np.ndarray]:
         """``(u_ff (10,) N m, lam_ff (7,) N)`` at a speed and phase."""
+
+    @property
+    def speeds(self) -> np.ndarray:
+        """The speeds of the stored gaits (m/s)."""
+
+    def gait(self, speed_mps: float) -> Gait:
+        """The stored gait nearest a speed (for its touchdown-velocity predictions)."""
 
 
 def _stance_kp() -> dict[str, float]:
@@ -137,7 +155,7 @@ class WalkingConfig:
         max_speed_change_mps: largest change per step of the speed the reference is looked
             up at (m/s); the commanded speed is approached at this rate.
         reach_rate_mps: rate at which the swing leg lengthens past the nominal touchdown
-            while no touchdown is sensed (m/s).
+            while no touchdown is sensed (m/s; only with ``phase.max_phase > 1``).
         log_period_s: period of the diagnostics log (s).
     """
 
@@ -157,40 +175,37 @@ class WalkingMemory:
 
     Attributes:
         phase: current step.
-        velocity_x: sagittal velocity estimator (window of one step).
-        velocity_y: lateral velocity estimator (short window).
+        velocity: pelvis velocity estimator (sagittal window).
         lookup_speed_mps: speed the reference is looked up at during this step.
-        touchdown_velocity_H: velocity estimate at the previous touchdown (m/s).
+        touchdown_speed_mps: sagittal velocity estimate at the previous touchdown (m/s).
         start_error: ``h0 - h_d`` at the start of the step (blended outputs, else 0).
         start_error_rate: its phase derivative.
         heading_command_rad: integral of the commanded yaw rate (rad).
-        error_integral_m: integral of the pelvis velocity error, heading frame (m), bounded.
+        distance_error_m: integral of the sagittal pelvis velocity error (m), bounded.
         ticks: control updates so far.
     """
 
     phase: StepPhase
-    velocity_x: VelocityEstimator
-    velocity_y: VelocityEstimator
+    velocity: VelocityEstimator
     lookup_speed_mps: float
-    touchdown_velocity_H: np.ndarray = field(default_factory=lambda: np.zeros(2))
+    touchdown_speed_mps: float = 0.0
     start_error: np.ndarray = field(default_factory=lambda: np.zeros(9))
     start_error_rate: np.ndarray = field(default_factory=lambda: np.zeros(9))
     heading_command_rad: float = 0.0
-    error_integral_m: np.ndarray = field(default_factory=lambda: np.zeros(2))
+    distance_error_m: float = 0.0
     ticks: int = 0
 
     def __deepcopy__(self, memo: dict) -> WalkingMemory:
         """A copy (Drake copies the state at every update; the generic deepcopy is slow)."""
         return WalkingMemory(
             phase=dataclasses.replace(self.phase),
-            velocity_x=self.velocity_x.copy(),
-            velocity_y=self.velocity_y.copy(),
+            velocity=self.velocity.copy(),
             lookup_speed_mps=self.lookup_speed_mps,
-            touchdown_velocity_H=self.touchdown_velocity_H.copy(),
+            touchdown_speed_mps=self.touchdown_speed_mps,
             start_error=self.start_error.copy(),
             start_error_rate=self.start_error_rate.copy(),
             heading_command_rad=self.heading_command_rad,
-            error_integral_m=self.error_integral_m.copy(),
+            distance_error_m=self.distance_error_m,
             ticks=self.ticks,
         )
 
@@ -202,7 +217,7 @@ class WalkingLog:
     Attributes:
         times_s: sample times (s).
         command_vx_mps, command_vy_mps: commanded velocity (m/s).
-        velocity_H: estimated heading-frame velocity (m/s, sagittal window, lateral window).
+        velocity_H: estimated heading-frame pelvis velocity (m/s, sagittal window).
         torque_Nm: commanded motor torques (N m, before saturation).
         output_error: ``h0 - h_d`` (rad, m), regulation and blending included in ``h_d``.
         placement_offset_rad: swing leg pitch, roll and swing hip yaw offsets (rad), before
@@ -266,12 +281,20 @@ class WalkingController(LeafSystem):
         self._gains = self._gain_vectors(self.config.gains)
         period = self.config.control_period_s
         self._log_every = max(int(round(self.config.log_period_s / period)), 1)
+        regulation = self.config.regulation
+        self._tc_s = time_constant_s(regulation.lip_com_height_m)
+        self._gait_touchdown = (
+            NominalTouchdownPrediction.from_gaits(
+                [reference.gait(speed) for speed in reference.speeds], tc_s=self._tc_s
+            )
+            if regulation.mode == "library"
+            else None
+        )
         initial = WalkingMemory(
             phase=StepPhase(self.config.phase),
-            velocity_x=VelocityEstimator(self.config.regulation.sagittal_window_s, period),
-            velocity_y=VelocityEstimator(self.config.regulation.lateral_window_s, period),
+            velocity=VelocityEstimator(regulation.sagittal_window_s, period),
             lookup_speed_mps=schedule.at(0.0).vx_mps,
-            touchdown_velocity_H=np.array([schedule.at(0.0).vx_mps, 0.0]),
+            touchdown_speed_mps=schedule.at(0.0).vx_mps,
         )
         self.DeclareVectorInputPort("state_estimate", self._nq + plant.num_velocities())
         self._memory_index = self.DeclareAbstractState(AbstractValue.Make(initial))
@@ -306,17 +329,14 @@ class WalkingController(LeafSystem):
         config = self.config
         command = self.schedule.at(t)
         yaw = pelvis_yaw_rad(q)
-        memory.velocity_x.add(t, q[4:6])
-        memory.velocity_y.add(t, q[4:6])
-        v_hat = np.array(
-            [memory.velocity_x.velocity_H(yaw)[0], memory.velocity_y.velocity_H(yaw)[1]]
-        )
+        memory.velocity.add(t, q[4:6])
+        v_hat = memory.velocity.velocity_H(yaw)
         swing = swing_side(memory.phase.stance)
         toe = self._coords.actuator_names.index(f"toe_{swing}")
         force = self._loads.vertical_force_N(q, swing, float(u_last[toe]))
         switched = memory.phase.update(t, force, self._loads.clearance_m(q, swing))
         if switched:
-            memory.touchdown_velocity_H = v_hat.copy()
+            memory.touchdown_speed_mps = float(v_hat[0])
             memory.lookup_speed_mps += float(
                 np.clip(
                     command.vx_mps - memory.lookup_speed_mps,
@@ -327,11 +347,10 @@ class WalkingController(LeafSystem):
         # the regulation follows the speed the gait is looked up at, which ramps to the command
         target = VelocityCommand(memory.lookup_speed_mps, command.vy_mps, command.yaw_rate_rps)
         memory.heading_command_rad += command.yaw_rate_rps * config.control_period_s
-        velocity_error = _to_heading(yaw) @ v[3:5] - [target.vx_mps, target.vy_mps]
+        velocity_error = float(heading_rotation(yaw)[0] @ v[3:5]) - target.vx_mps
         bound = config.regulation.max_integral_m
-        memory.error_integral_m = np.clip(
-            memory.error_integral_m + velocity_error * config.control_period_s, -bound, bound
-        )
+        distance = memory.distance_error_m + velocity_error * config.control_period_s
+        memory.distance_error_m = float(np.clip(distance, -bound, bound))
         stance = memory.phase.stance
         tau = memory.phase.tau(t)
         step_time = config.phase.step_time_s
@@ -377,29 +396,29 @@ class WalkingController(LeafSystem):
         yaw_offset = heading_offset(
             command.yaw_rate_rps, memory.heading_command_rad - pelvis_yaw_rad(q), step_time, config
         )
+        plant, context = self._plant, self._context
+        plant.SetPositionsAndVelocities(context, np.concatenate([q, v]))
+        com_H, com_velocity_H = com_state_H(plant, context, self._kin, stance)
+        remaining = step_time * (1.0 - tau)
         if config.mode == "library":
+            touchdown = predicted_touchdown_velocity_H(com_H, com_velocity_H, remaining, self._tc_s)
+            gait_touchdown = self._gait_touchdown.at(memory.lookup_speed_mps, tau, stance)
             pitch, roll = library_offsets(
-                v_hat, memory.touchdown_velocity_H, memory.error_integral_m, command, config
-            )
+                float(v_hat[0]), memory.touchdown_speed_mps, memory.distance_error_m,
+                float(touchdown[1]), float(gait_touchdown[1]), command, config,
+            )  # fmt: skip
             return np.array([pitch, roll, yaw_offset])
         # lip: foot placement of the pendulum, as leg angles at the touchdown leg length
         h_end, _, _, _ = self._reference(memory.lookup_speed_mps, 1.0, stance)
-        plant, context = self._plant, self._context
-        plant.SetPositionsAndVelocities(context, np.concatenate([q, v]))
+        offset = lip_foot_offset_H(
+            com_H, com_velocity_H, remaining, step_time, swing_side(stance), command, config
+        )
         com = plant.CalcCenterOfMassPositionInWorld(context)
-        com_velocity = plant.CalcCenterOfMassTranslationalVelocityInWorld(context)
-        foot = self._kin.contact_points_W(context, stance).mean(axis=1)
         hip = plant.CalcPointsPositions(
             context, self._kin.thigh[swing_side(stance)], np.zeros(3), self._kin.world
         ).ravel()
-        to_H = _to_heading(pelvis_yaw_rad(q))
-        remaining = step_time * (1.0 - tau)
-        offset = lip_foot_offset_H(
-            to_H @ (com - foot)[:2], to_H @ com_velocity[:2], remaining, step_time,
-            swing_side(stance), command, config,
-        )  # fmt: skip
         # the hip moves with the centre of mass until touchdown
-        foot_from_hip = offset + to_H @ (com - hip)[:2]
+        foot_from_hip = offset + heading_rotation(pelvis_yaw_rad(q)) @ (com - hip)[:2]
         pitch, roll = leg_angles_for_foot(foot_from_hip, h_end[SWING_LENGTH])
         limit = config.max_offset_rad
         return np.array([
@@ -453,12 +472,6 @@ class WalkingController(LeafSystem):
         log.phase.append(tau)
         log.stance.append(stance)
         log.clamped.append(clamped)
-
-
-def _to_heading(yaw_rad: float) -> np.ndarray:
-    """2 x 2 rotation from world x-y to the heading frame of ``yaw_rad``."""
-    c, s = np.cos(yaw_rad), np.sin(yaw_rad)
-    return np.array([[c, s], [-s, c]])
 
 
 def _actuator_mirror(names: list[str]) -> tuple[np.ndarray, np.ndarray]:

@@ -36,6 +36,7 @@ class GaitLibrary:
         fits: one fit per speed (any order; one stance and one Bezier degree).
         folder: the cache folder holding the gaits (needed by :meth:`gait` only).
         entries: the folder's manifest entries, failed ones included (for reports).
+        gaits: the fitted gaits themselves, for :meth:`gait` without a folder.
 
     Raises:
         ValueError: repeated speeds, mixed stances or mixed degrees.
@@ -47,8 +48,10 @@ class GaitLibrary:
         *,
         folder: Path | None = None,
         entries: Sequence[ManifestEntry] = (),
+        gaits: Sequence[Gait] = (),
     ) -> None:
         self.fits = sorted(fits, key=lambda fit: fit.speed_mps)
+        self._gaits = {gait.problem.key(): gait for gait in gaits}
         self.folder = None if folder is None else Path(folder)
         self.entries = sorted(entries, key=lambda entry: entry.speed_mps)
         self._speeds = np.array([fit.speed_mps for fit in self.fits], dtype=float)
@@ -110,13 +113,16 @@ class GaitLibrary:
         return self.fits[int(np.argmin(np.abs(self._speeds - speed_mps)))]
 
     def gait(self, speed_mps: float) -> Gait:
-        """The stored gait at the speed nearest ``speed_mps`` (re-verified before reading).
+        """The stored gait at the speed nearest ``speed_mps`` (re-verified before reading,
+        unless it was given in memory).
 
         Raises:
-            LookupError: the library has no gaits or no folder.
+            LookupError: the library has no gaits, or neither the gait nor a folder.
             CacheIntegrityError: its files changed since the library was loaded.
         """
         fit = self.nearest(speed_mps)
+        if fit.problem_key in self._gaits:
+            return self._gaits[fit.problem_key]
         if self.folder is None:
             raise LookupError("this library has no cache folder to read gaits from")
         entry = next(e for e in self.entries if e.problem_key == fit.problem_key)

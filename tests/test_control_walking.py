@@ -47,17 +47,15 @@ from gaitlib.manifest import DEFAULT_CACHE_DIR
 from gaitlib.virtual_constraints import fit_gait
 from optimize.gait import Gait
 
-GAIT_STEM = Path(__file__).parent / "data" / "walking" / "gait_p0_50"
-
 
 @pytest.fixture(scope="module")
-def gait() -> Gait:
-    return Gait.load(GAIT_STEM)
+def gait(walking_gait) -> Gait:
+    return walking_gait
 
 
 @pytest.fixture(scope="module")
 def library(gait) -> GaitLibrary:
-    return GaitLibrary([fit_gait(gait)])
+    return GaitLibrary([fit_gait(gait)], gaits=[gait])
 
 
 # --- phase and stance switching ------------------------------------------------------------
@@ -78,7 +76,7 @@ def test_phase_saturates_and_touchdown_needs_half_a_step():
 
 def test_touchdown_force_must_hold():
     phase = StepPhase(PhaseConfig(touchdown_force_N=35.0, touchdown_hold_s=0.004))
-    ticks = 0.3 + 1e-3 * np.arange(9)
+    ticks = 0.37 + 1e-3 * np.arange(9)  # from tau = 0.925
     forces = [50, 50, 50, 10, 50, 50, 50, 50, 50]  # a 3 ms spike, then a landing
     switched = [phase.update(t, f) for t, f in zip(ticks, forces, strict=True)]
     assert switched == [False] * 8 + [True]  # loaded from tick 4, held 4 ms at tick 8
@@ -87,18 +85,26 @@ def test_touchdown_force_must_hold():
 
 def test_a_force_with_the_foot_in_the_air_is_not_touchdown():
     phase = StepPhase(PhaseConfig(touchdown_hold_s=0.0, touchdown_max_clearance_m=0.03))
-    assert not phase.update(0.3, swing_force_N=40.0, clearance_m=0.13)  # a braking swing leg
+    assert not phase.update(0.37, swing_force_N=40.0, clearance_m=0.13)  # a braking swing leg
     assert phase.loaded_since_s is None and phase.stance == "right"
-    assert phase.update(0.31, swing_force_N=40.0, clearance_m=0.005)
+    assert phase.update(0.375, swing_force_N=40.0, clearance_m=0.005)
     assert phase.stance == "left"
 
 
 def test_stance_switches_at_the_phase_limit_without_touchdown():
     phase = StepPhase(PhaseConfig())
-    assert not phase.update(0.479, swing_force_N=0.0)
-    assert phase.update(0.48, swing_force_N=0.0)  # tau = 1.2
-    assert phase.update(0.96, swing_force_N=0.0) and phase.stance == "right"
+    assert not phase.update(0.399, swing_force_N=0.0)
+    assert phase.update(0.4, swing_force_N=0.0)  # tau = 1, the default limit
+    assert phase.update(0.8, swing_force_N=0.0) and phase.stance == "right"
     assert phase.steps == 2
+    late = StepPhase(PhaseConfig(max_phase=1.2))
+    assert not late.update(0.479, swing_force_N=0.0) and late.update(0.48, swing_force_N=0.0)
+
+
+def test_default_touchdowns_count_from_nine_tenths_of_a_step():
+    phase = StepPhase(PhaseConfig(touchdown_hold_s=0.0))
+    assert not phase.update(0.355, swing_force_N=500.0)  # tau = 0.8875: an early landing
+    assert phase.update(0.361, swing_force_N=500.0)  # tau = 0.9025
 
 
 def test_bad_phase_config_is_refused():
@@ -171,23 +177,28 @@ def test_a_push_reaches_the_plant(compliant_plant):
 def test_a_faster_robot_places_its_foot_further_ahead():
     config = RegulationConfig()
     command = VelocityCommand(0.5)
-    nominal = np.array([0.5, 0.0])
-    pitch, roll = library_offsets(nominal, nominal, np.zeros(2), command, config)
+
+    def offsets(v_x=0.5, distance=0.0, touchdown_y=0.1, vy=0.0):
+        walk = VelocityCommand(0.5, vy)
+        return library_offsets(v_x, 0.5, distance, touchdown_y, 0.1, walk, config)
+
+    pitch, roll = offsets()
     assert pitch == pytest.approx(0.0) and roll == pytest.approx(0.0)
-    fast, _ = library_offsets(np.array([0.7, 0.0]), nominal, np.zeros(2), command, config)
-    slow, _ = library_offsets(np.array([0.3, 0.0]), nominal, np.zeros(2), command, config)
-    assert fast > 0 > slow
-    ahead, _ = library_offsets(nominal, nominal, np.array([0.2, 0.0]), command, config)
-    assert ahead > 0  # ahead of the commanded motion: slow down
-    _, left = library_offsets(np.array([0.5, 0.2]), np.zeros(2), np.zeros(2), command, config)
-    assert left > 0  # drifting left: step further left
+    assert offsets(v_x=0.7)[0] > 0 > offsets(v_x=0.3)[0]
+    assert offsets(distance=0.2)[0] > 0  # ahead of the commanded motion: slow down
+    assert offsets(touchdown_y=0.3)[1] > 0  # drifting left: step further left
+    # a left command asks for a touchdown velocity k_y vy to the left of the gait's
+    assert offsets(touchdown_y=0.1 + config.lateral_command_gain * 0.2, vy=0.2)[1] == (
+        pytest.approx(0.0)
+    )
+    assert offsets(vy=0.2)[1] < 0  # to walk left, first step right
     # the 3D-LIP baseline: more speed, foot further ahead of the centre of mass
-    offsets = [
+    ahead = [
         lip_foot_offset_H(np.array([0.0, -0.1]), np.array([v, 0.0]), 0.1, 0.4, "left",
                           command, config)[0]
         for v in (0.3, 0.5, 0.7)
     ]  # fmt: skip
-    assert offsets[0] < offsets[1] < offsets[2]
+    assert ahead[0] < ahead[1] < ahead[2]
 
 
 def test_lip_placement_repeats_the_walk_primitive():

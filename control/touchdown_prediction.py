@@ -1,0 +1,127 @@
+"""The centre-of-mass velocity at the nominal touchdown as the 3D-LIP predicts it, and the
+same prediction along the library's own gaits.
+
+The prediction propagates the centre of mass, relative to the stance foot, as a linear
+inverted pendulum (:func:`planning.lip.pendulum.lip_state`) from now to the end of the
+nominal step. Along a walking gait it is nearly constant over the step (within about
+0.05 m/s laterally on the shipped gaits, against a 0.3 m/s swing of the velocity itself),
+so it says early and without the phase lag of a velocity average where the step will end.
+The lateral speed regulation (:mod:`control.regulation`) compares the robot's prediction
+with the gait's own at the same phase, which cancels what the pendulum model leaves out.
+
+Frames: the heading frame is the world frame turned by the pelvis yaw (x ahead, y left);
+the stance foot is the midpoint of its two toe contact points.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+from pydrake.multibody.plant import MultibodyPlant
+
+from cassie_model.builder import make_plant
+from cassie_model.coordinates import pelvis_yaw_rad
+from cassie_model.kinematics import CassieKinematics
+from optimize.gait import Gait
+from planning.lip.pendulum import lip_state
+
+
+def heading_rotation(yaw_rad: float) -> np.ndarray:
+    """2 x 2 rotation from world x-y to the heading frame of ``yaw_rad``."""
+    c, s = np.cos(yaw_rad), np.sin(yaw_rad)
+    return np.array([[c, s], [-s, c]])
+
+
+def com_state_H(
+    plant: MultibodyPlant, context, kin: CassieKinematics, stance: str
+) -> tuple[np.ndarray, np.ndarray]:
+    """Centre of mass relative to the stance foot (m) and its velocity (m/s), heading frame,
+    horizontal components, at the state in ``context``."""
+    q = plant.GetPositions(context)
+    to_H = heading_rotation(pelvis_yaw_rad(q))
+    com = plant.CalcCenterOfMassPositionInWorld(context)
+    velocity = plant.CalcCenterOfMassTranslationalVelocityInWorld(context)
+    foot = kin.contact_points_W(context, stance).mean(axis=1)
+    return to_H @ (com - foot)[:2], to_H @ velocity[:2]
+
+
+def predicted_touchdown_velocity_H(
+    com_from_foot_H: np.ndarray, com_velocity_H: np.ndarray, remaining_s: float, tc_s: float
+) -> np.ndarray:
+    """Centre-of-mass velocity (m/s, heading frame) at the end of the step, by the LIP.
+
+    Args:
+        com_from_foot_H: centre of mass relative to the stance foot (m).
+        com_velocity_H: its velocity (m/s).
+        remaining_s: time to the nominal touchdown (s, clipped at 0).
+        tc_s: pendulum time constant ``sqrt(z / g)`` (s).
+
+    >>> v = predicted_touchdown_velocity_H(np.array([0.0, 0.1]), np.zeros(2), 0.0, 0.3)
+    >>> v.tolist()
+    [0.0, 0.0]
+    """
+    _, velocity = lip_state(com_from_foot_H, com_velocity_H, max(remaining_s, 0.0), tc_s)
+    return np.asarray(velocity, dtype=float)
+
+
+class NominalTouchdownPrediction:
+    """The gaits' own predicted touchdown velocity by speed and phase (right stance).
+
+    Args:
+        speeds_mps: gait speeds (S,), increasing.
+        phases: phases of the samples (N,), from 0 to 1.
+        velocity_H: predictions ``(S, N, 2)`` (m/s, heading frame) of right-stance gaits.
+    """
+
+    def __init__(self, speeds_mps: np.ndarray, phases: np.ndarray, velocity_H: np.ndarray):
+        self.speeds_mps = np.asarray(speeds_mps, dtype=float)
+        self.phases = np.asarray(phases, dtype=float)
+        self.velocity_H = np.asarray(velocity_H, dtype=float)
+
+    @classmethod
+    def from_gaits(cls, gaits: Sequence[Gait], *, tc_s: float) -> NominalTouchdownPrediction:
+        """Predictions at the knots of right-stance gaits of the fixed-spring model.
+
+        Raises:
+            ValueError: no gaits, a left-stance gait, or gaits with different knot phases.
+        """
+        if not gaits:
+            raise ValueError("no gaits to predict touchdown velocities from")
+        if any(gait.problem.stance != "right" for gait in gaits):
+            raise ValueError("the touchdown predictions need right-stance gaits")
+        plant = make_plant(variant="fixed")
+        context, kin = plant.CreateDefaultContext(), CassieKinematics(plant)
+        gaits = sorted(gaits, key=lambda gait: gait.speed_mps)
+        phases = gaits[0].times_s / gaits[0].times_s[-1]
+        rows = []
+        for gait in gaits:
+            step_time_s = gait.times_s[-1]
+            if not np.allclose(gait.times_s / step_time_s, phases):
+                raise ValueError("the gaits' knot phases differ")
+            row = []
+            for t, q, v in zip(gait.times_s, gait.q, gait.v, strict=True):
+                plant.SetPositionsAndVelocities(context, np.concatenate([q, v]))
+                com_H, com_velocity_H = com_state_H(plant, context, kin, "right")
+                row.append(
+                    predicted_touchdown_velocity_H(com_H, com_velocity_H, step_time_s - t, tc_s)
+                )
+            rows.append(row)
+        return cls(np.array([gait.speed_mps for gait in gaits]), phases, np.array(rows))
+
+    def at(self, speed_mps: float, tau: float, stance: str) -> np.ndarray:
+        """The prediction (m/s, heading frame) at a speed and phase, for ``stance``.
+
+        Linear in phase and in speed, held at the ends; a left stance mirrors y.
+        """
+        tau = float(np.clip(tau, 0.0, 1.0))
+        speeds, last = self.speeds_mps, len(self.speeds_mps) - 1
+        j = int(np.clip(np.searchsorted(speeds, speed_mps), 1, max(last, 1)))
+        i, j = (0, 0) if last == 0 else (j - 1, j)
+        w = 0.0 if i == j else (speed_mps - speeds[i]) / (speeds[j] - speeds[i])
+        w = float(np.clip(w, 0.0, 1.0))
+        rows = (1.0 - w) * self.velocity_H[i] + w * self.velocity_H[j]
+        velocity = np.array([np.interp(tau, self.phases, rows[:, k]) for k in (0, 1)])
+        if stance == "left":
+            velocity[1] = -velocity[1]
+        return velocity
