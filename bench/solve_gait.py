@@ -5,11 +5,14 @@ Run from the repository root::
     python -m bench.solve_gait [--speeds -1,-0.5,0,0.5,1] [--solver ipopt] [--knots 16]
                                [--out out/bench]
 
-For every speed: a cold solve (standing-pose guess), then a warm solve started from the cold
-solution of the neighbouring speed. Prints wall time, iterations, time in the Python
-evaluators (dynamics and kinematics), worst dense-grid violation and forward-simulation
-deviation, as a Markdown table for ``docs/benchmarks.md``, and writes
-``DIR/solve_gait.json``.
+For every speed v: a cold solve (standing-pose guess), then a warm solve started from the cold
+solution of the neighbouring library speed one 0.1 m/s step nearer zero, v - 0.1 sign(v) (0.1
+for v = 0), as the library build warm-starts each speed from that neighbour (a neighbour not
+in the list gets a cold solve of its own, a row of kind ``cold``). An IPOPT warm solve is
+primal-dual (the neighbour's decision vector and multipliers, optimize.solver). Prints wall
+time, iterations, time in the Python evaluators (dynamics and kinematics), worst dense-grid
+violation and forward-simulation deviation, as a Markdown table for
+``docs/benchmarks.md``, and writes ``DIR/solve_gait.json``.
 """
 
 from __future__ import annotations
@@ -21,13 +24,26 @@ from pathlib import Path
 from tqdm import tqdm
 
 from cassie_model.cli import OneLineParser, atomic_write_text
-from gaitlib.build_plan import SpeedSpecError, parse_speeds
+from gaitlib.build_plan import SPEED_DECIMALS, SpeedSpecError, parse_speeds
 from optimize.config import GaitProblem, SolverConfig
 from optimize.solver import solve_gait
+
+LIBRARY_STEP_MPS = 0.1
 
 
 def _row(kind: str, gait) -> dict:
     return {"kind": kind, **gait.summary()}
+
+
+def warm_neighbour(speed: float) -> float:
+    """The library speed a warm solve at ``speed`` starts from: one step nearer zero.
+
+    >>> warm_neighbour(0.5), warm_neighbour(-1.0), warm_neighbour(0.0)
+    (0.4, -0.9, 0.1)
+    """
+    if speed == 0:
+        return LIBRARY_STEP_MPS
+    return round(speed - LIBRARY_STEP_MPS * (1 if speed > 0 else -1), SPEED_DECIMALS) + 0.0
 
 
 def main(argv: list[str] | None = None) -> None:
@@ -47,12 +63,13 @@ def main(argv: list[str] | None = None) -> None:
                            solver=SolverConfig(name=args.solver)).validate()  # fmt: skip
 
     rows, cold = [], {}
-    for speed in tqdm(speeds, desc="cold solves", disable=None):
+    cold_speeds = sorted({*speeds, *(warm_neighbour(v) for v in speeds)})
+    for speed in tqdm(cold_speeds, desc="cold solves", disable=None):
         cold[speed] = solve_gait(problem(speed))
         rows.append(_row("cold", cold[speed]))
-    for i, speed in enumerate(tqdm(speeds, desc="warm solves", disable=None)):
-        neighbour = speeds[i - 1] if i > 0 else speeds[min(1, len(speeds) - 1)]
-        rows.append(_row("warm", solve_gait(problem(speed), warm_start=cold[neighbour])))
+    for speed in tqdm(speeds, desc="warm solves", disable=None):
+        neighbour = cold[warm_neighbour(speed)]
+        rows.append(_row("warm", solve_gait(problem(speed), warm_start=neighbour)))
     report = {"machine": {"cpu": platform.processor() or platform.machine(),
                           "python": platform.python_version()},
               "solver": args.solver, "knots": args.knots, "rows": rows}  # fmt: skip

@@ -22,6 +22,11 @@ SPEED_RANGE_MPS = (-2.0, 2.0)
 MIN_KNOTS = 5
 
 
+WARM_START_FIELDS = ("primal_dual_warm_start", "warm_start_mu_init", "warm_start_bound_push",
+                     "warm_start_mult_bound_push")  # fmt: skip
+""":class:`SolverConfig` fields that shape only a warm start (not in :meth:`GaitProblem.key`)."""
+
+
 class ConfigError(ValueError):
     """A configuration value outside what the formulation accepts."""
 
@@ -44,6 +49,20 @@ class SolverConfig:
     solves took about three times as many iterations (461 against 161 at 0.5 m/s)."""
     print_level: int = 0
     """Solver console output, 0 (none) to 5."""
+    primal_dual_warm_start: bool = True
+    """IPOPT, warm start from an IPOPT gait of the same transcription (knots, stance, step
+    time): start from its decision vector and multipliers with ``warm_start_init_point``
+    (45 iterations from 0.4 to 0.5 m/s, against 550 to 1150 from its primal point alone).
+    False, or another gait: the primal-only warm start (the gait resampled at the knots)."""
+    warm_start_mu_init: float = 1e-6
+    """IPOPT's ``mu_init`` in a primal-dual warm start: a small barrier parameter, so that
+    the solve starts near the given optimum rather than back at the default 0.1."""
+    warm_start_bound_push: float = 1e-9
+    """IPOPT's ``warm_start_bound_push`` and ``warm_start_slack_bound_push`` in a
+    primal-dual warm start: how far the start is moved inside its bounds."""
+    warm_start_mult_bound_push: float = 1e-9
+    """IPOPT's ``warm_start_mult_bound_push`` in a primal-dual warm start: how far the bound
+    multipliers are moved away from zero."""
 
 
 @dataclass
@@ -90,14 +109,22 @@ class GaitProblem:
             raise ConfigError(f"unknown solver {self.solver.name!r}; choose {' or '.join(SOLVERS)}")
         if not self.solver.objective_scale > 0:
             raise ConfigError(f"objective scale {self.solver.objective_scale} must be positive")
+        if not (self.solver.warm_start_mu_init > 0 and self.solver.warm_start_bound_push > 0
+                and self.solver.warm_start_mult_bound_push > 0):  # fmt: skip
+            raise ConfigError("warm-start barrier parameter and bound pushes must be positive")
         if self.friction_coefficient <= 0 or self.posture_weight < 0:
             raise ConfigError("friction coefficient must be positive, posture weight >= 0")
         return self
 
     def key(self) -> str:
-        """Hash (hex, 16 chars) of everything that decides the solution, formulation included."""
+        """Hash (hex, 16 chars) of everything that decides the solution, formulation included.
+
+        Left out: the console output and the warm-start settings, which, like the initial
+        guess itself (not part of the problem), only change where a solve starts.
+        """
         payload = dataclasses.asdict(self)
-        payload["solver"].pop("print_level")
+        for name in WARM_START_FIELDS + ("print_level",):
+            payload["solver"].pop(name)
         payload["formulation_version"] = FORMULATION_VERSION
         text = json.dumps(payload, sort_keys=True)
         return hashlib.sha256(text.encode()).hexdigest()[:16]

@@ -32,7 +32,7 @@ from dataclasses import dataclass
 
 import numpy as np
 from pydrake.autodiffutils import AutoDiffXd, ExtractGradient, ExtractValue, InitializeAutoDiff
-from pydrake.multibody.tree import MultibodyForces, MultibodyForces_
+from pydrake.multibody.tree import JacobianWrtVariable, MultibodyForces, MultibodyForces_
 from pydrake.solvers import MathematicalProgram
 
 from cassie_model.builder import make_plant
@@ -120,6 +120,20 @@ class StepModel:
         forces = MultibodyForces_[AutoDiffXd](plant) if ad else MultibodyForces(plant)
         plant.CalcForceElementsContribution(context, forces)
         return plant.CalcInverseDynamics(context, a, forces)
+
+
+def _position_rate_jacobian(q, v):
+    """d(position_rate(q, v))/dq and d/dv (float): the quaternion rate
+    ``0.5 [0, omega] (x) quat`` is linear in each of quat and omega."""
+    w, x, y, z = q[:4]
+    ox, oy, oz = v[:3]
+    nq, nv = len(q), len(v)
+    dq, dv = np.zeros((nq, nq)), np.zeros((nq, nv))
+    dq[:4, :4] = 0.5 * np.array([[0, -ox, -oy, -oz], [ox, 0, -oz, oy], [oy, oz, 0, -ox],
+                                 [oz, -oy, ox, 0]])  # fmt: skip
+    dv[:4, :3] = 0.5 * np.array([[-x, -y, -z], [w, z, -y], [-z, w, x], [y, -x, w]])
+    dv[4:, 3:] = np.eye(nv - 3)
+    return dq, dv
 
 
 def _split(x, sizes):
@@ -459,11 +473,32 @@ class StepTranscription:
                 self._timed(self.interval_task_function), task_lo, task_hi,
                 np.concatenate([q0, v0, q1, v1]), description=f"interval{j}",
             ))  # fmt: skip
+            self.jacobians[f"interval{j}"] = self._timed(self.interval_task_jacobian)
             binding = prog.AddConstraint(
                 self._timed(self.midpoint_function), lo, hi, x, description=f"mid{j}"
             )
             self.jacobians[f"mid{j}"] = self._timed(self.midpoint_jacobian)
             self.midpoint_bindings.append(binding)
+
+    def _hermite_weights(self):
+        """(h00, h10 h, h01, h11 h) of the interval's cubic at each of
+        :data:`INTERVAL_TASK_PHASES`."""
+        h = self.h
+        return [(2 * s**3 - 3 * s**2 + 1, (s**3 - 2 * s**2 + s) * h, -2 * s**3 + 3 * s**2,
+                 (s**3 - s**2) * h) for s in INTERVAL_TASK_PHASES]  # fmt: skip
+
+    def _task_rows(self, context, q):
+        """Swing toe points' heights, foot distance and pelvis-to-stance distance at the
+        configuration set in ``context`` (its pelvis position ``q[4:7]``), with the points."""
+        m = self.model
+        kin = m.mode(m.stance, q.dtype == object).kin
+        swing_points = kin.contact_points_W(context, m.swing)
+        stance_points = kin.contact_points_W(context, m.stance)
+        stance_mid = stance_points.sum(axis=1) / 2
+        gap = (swing_points.sum(axis=1) / 2 - stance_mid)[:2]
+        pelvis = q[4:7] - stance_mid
+        rows = [swing_points[2], [np.sqrt(gap.dot(gap))], [np.sqrt(pelvis.dot(pelvis))]]
+        return rows, gap, pelvis
 
     def interval_task_function(self, x):
         """Swing toe points' heights, foot distance and pelvis-to-stance distance (m) on the
@@ -472,19 +507,53 @@ class StepTranscription:
         q0, v0, q1, v1 = _split(x, (m.nq, m.nv, m.nq, m.nv))
         qdot0, qdot1 = position_rate(q0, v0), position_rate(q1, v1)
         rows = []
-        for s in INTERVAL_TASK_PHASES:
-            h00, h10 = 2 * s**3 - 3 * s**2 + 1, s**3 - 2 * s**2 + s
-            h01, h11 = -2 * s**3 + 3 * s**2, s**3 - s**2
-            q = h00 * q0 + h10 * self.h * qdot0 + h01 * q1 + h11 * self.h * qdot1
+        for w00, w10, w01, w11 in self._hermite_weights():
+            q = w00 * q0 + w10 * qdot0 + w01 * q1 + w11 * qdot1
             q = np.concatenate([normalized(q[:4]), q[4:]])
-            plant, context, ad = m.bind(q, np.zeros(m.nv, dtype=q.dtype))
-            kin = m.mode(m.stance, ad).kin
-            swing_points = kin.contact_points_W(context, m.swing)
-            stance_mid = kin.contact_points_W(context, m.stance).sum(axis=1) / 2
-            gap = (swing_points.sum(axis=1) / 2 - stance_mid)[:2]
-            pelvis = q[4:7] - stance_mid
-            rows += [swing_points[2], [np.sqrt(gap.dot(gap))], [np.sqrt(pelvis.dot(pelvis))]]
+            _, context, _ = m.bind(q, np.zeros(m.nv, dtype=q.dtype))
+            rows += self._task_rows(context, q)[0]
         return np.concatenate(rows)
+
+    def interval_task_jacobian(self, x):
+        """:meth:`interval_task_function` and its Jacobian, without AutoDiff: the chain rule
+        through the Hermite interpolation, the quaternion normalization and the toe points'
+        position Jacobians (``JacobianWrtVariable.kQDot``) of the float plant."""
+        m, nq, nv = self.model, self.model.nq, self.model.nv
+        q0, v0, q1, v1 = _split(x, (nq, nv, nq, nv))
+        # d(qdot)/d(q, v) of position_rate: the quaternion rate is bilinear in (quat, omega)
+        rate_jacobians = [_position_rate_jacobian(q, v) for q, v in ((q0, v0), (q1, v1))]
+        qdot0, qdot1 = position_rate(q0, v0), position_rate(q1, v1)
+        kin = m.mode(m.stance, False).kin
+        plant, values, blocks = m.plant, [], []
+        for w00, w10, w01, w11 in self._hermite_weights():
+            p = w00 * q0 + w10 * qdot0 + w01 * q1 + w11 * qdot1
+            # dp/dx, x = (q0, v0, q1, v1)
+            dp = np.hstack([w00 * np.eye(nq) + w10 * rate_jacobians[0][0],
+                            w10 * rate_jacobians[0][1],
+                            w01 * np.eye(nq) + w11 * rate_jacobians[1][0],
+                            w11 * rate_jacobians[1][1]])  # fmt: skip
+            norm = np.sqrt(p[:4].dot(p[:4]))
+            unit = p[:4] / norm
+            dp[:4] = (np.eye(4) - np.outer(unit, unit)) / norm @ dp[:4]
+            q = np.concatenate([p[:4] / norm, p[4:]])
+            _, context, _ = m.bind(q, np.zeros(nv))
+            rows, gap, pelvis = self._task_rows(context, q)
+            J_swing, J_stance = (
+                plant.CalcJacobianTranslationalVelocity(
+                    context, JacobianWrtVariable.kQDot, kin.toe[side], kin.contact_points_toe,
+                    kin.world, kin.world,
+                ).reshape(2, 3, nq)
+                for side in (m.swing, m.stance)
+            )  # fmt: skip
+            stance_mid = J_stance.sum(axis=0) / 2
+            gap_J = (J_swing.sum(axis=0) / 2 - stance_mid)[:2]
+            pelvis_J = -stance_mid
+            pelvis_J[:, 4:7] += np.eye(3)
+            G = np.vstack([J_swing[:, 2], gap @ gap_J / rows[1][0],
+                           pelvis @ pelvis_J / rows[2][0]])  # fmt: skip
+            values += rows
+            blocks.append(G @ dp)
+        return np.concatenate(values), np.vstack(blocks)
 
     def _add_interval_joint_limits(self, q0, q1, v0, v1, a0, a1) -> None:
         """Joint position and speed limits on the interval's Hermite cubics at

@@ -3,6 +3,11 @@
 Stored as two files with a common stem: ``<stem>.yaml`` (metadata, problem, costs, solver,
 validation) and ``<stem>.npz`` (arrays, loaded with ``allow_pickle=False``). Both are written
 atomically, the arrays first, so a reader never finds metadata without its arrays.
+
+An IPOPT gait also keeps the solver's final point for a primal-dual warm start of a
+neighbouring speed (:data:`SOLVER_ARRAY_FIELDS`: the decision vector and the constraint and
+bound multipliers, in the transcription's variable and constraint order). SNOPT gaits, and
+files written before these arrays existed, have them empty.
 """
 
 from __future__ import annotations
@@ -21,6 +26,13 @@ from optimize.config import GaitProblem
 
 ARRAY_FIELDS = ("times_s", "q", "v", "a", "u", "lam", "qc", "vc", "ac", "lamc", "gam",
                 "v_post", "impulse")  # fmt: skip
+SOLVER_ARRAY_FIELDS = ("decision", "mult_g", "mult_x_L", "mult_x_U")
+"""Optional arrays (empty when absent): IPOPT's final decision vector (solver scaling) and
+its constraint, variable lower-bound and upper-bound multipliers."""
+
+
+def _empty() -> np.ndarray:
+    return np.zeros(0)
 
 
 @dataclass
@@ -52,6 +64,26 @@ class Gait:
     v_post: np.ndarray
     impulse: np.ndarray
     validation: dict = field(default_factory=dict)
+    initial_guess: str = ""
+    """How the solve started: ``cold`` (standing-pose guess), ``warm-primal`` (another gait
+    resampled at the knots) or ``warm-primal-dual`` (another gait's decision vector and
+    multipliers, IPOPT's warm-start options); empty in older files."""
+    decision: np.ndarray = field(default_factory=_empty)
+    """IPOPT's final decision vector, in the solver's variable order and scaling."""
+    mult_g: np.ndarray = field(default_factory=_empty)
+    """IPOPT's constraint multipliers (constraint order of :class:`optimize.nlp.ProgramNlp`)."""
+    mult_x_L: np.ndarray = field(default_factory=_empty)
+    """IPOPT's variable lower-bound multipliers."""
+    mult_x_U: np.ndarray = field(default_factory=_empty)
+    """IPOPT's variable upper-bound multipliers."""
+
+    @property
+    def multipliers(self) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
+        """``(mult_g, mult_x_L, mult_x_U)`` for :func:`optimize.nlp.solve_ipopt`, or None
+        when the gait has none (SNOPT, older files)."""
+        if len(self.decision) == 0 or len(self.mult_x_L) != len(self.decision):
+            return None
+        return self.mult_g, self.mult_x_L, self.mult_x_U
 
     @property
     def speed_mps(self) -> float:
@@ -78,7 +110,7 @@ class Gait:
     def metadata(self) -> dict:
         """Everything but the arrays, as plain YAML-able data."""
         data = {f.name: getattr(self, f.name) for f in dataclasses.fields(self)
-                if f.name not in ARRAY_FIELDS}  # fmt: skip
+                if f.name not in (*ARRAY_FIELDS, *SOLVER_ARRAY_FIELDS)}  # fmt: skip
         data["problem"] = dataclasses.asdict(self.problem)
         data["problem_key"] = self.problem.key()
         return _plain(data)
@@ -87,7 +119,8 @@ class Gait:
         """Write ``stem.npz`` then ``stem.yaml``; return both paths."""
         stem = Path(stem)
         buffer = io.BytesIO()
-        np.savez(buffer, **{name: getattr(self, name) for name in ARRAY_FIELDS})
+        names = (*ARRAY_FIELDS, *SOLVER_ARRAY_FIELDS)
+        np.savez(buffer, **{name: np.asarray(getattr(self, name)) for name in names})
         npz = atomic_write_bytes(stem.with_suffix(".npz"), buffer.getvalue())
         meta = atomic_write_text(
             stem.with_suffix(".yaml"), yaml.safe_dump(self.metadata(), sort_keys=False)
@@ -109,6 +142,7 @@ class Gait:
         meta.pop("problem_key", None)
         with np.load(stem.with_suffix(".npz"), allow_pickle=False) as arrays:
             data = {name: arrays[name] for name in ARRAY_FIELDS}
+            data |= {name: arrays[name] for name in SOLVER_ARRAY_FIELDS if name in arrays}
         return cls(problem=problem, **meta, **data)
 
 

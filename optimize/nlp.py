@@ -49,6 +49,9 @@ class NlpResult:
     wall_time_s: float
     evaluation_time_s: float
     """Wall time spent evaluating costs, constraints and their derivatives, s."""
+    multipliers: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
+    """IPOPT's final constraint, lower-bound and upper-bound multipliers, for a primal-dual
+    warm start of the same program (``solve_ipopt(..., multipliers=...)``)."""
 
 
 @dataclass
@@ -211,11 +214,24 @@ class ProgramNlp:
         return True
 
 
+def num_nlp_constraints(prog: MathematicalProgram) -> int:
+    """Rows of the constraint vector IPOPT sees (every constraint but the bounding boxes,
+    which become variable bounds): the length of ``NlpResult.multipliers[0]``."""
+    return sum(b.evaluator().num_constraints() for b in prog.GetAllConstraints()
+               if not isinstance(b.evaluator(), BoundingBoxConstraint))  # fmt: skip
+
+
 def solve_ipopt(
-    prog: MathematicalProgram, x0: np.ndarray, options: dict, jacobians: dict | None = None
+    prog: MathematicalProgram,
+    x0: np.ndarray,
+    options: dict,
+    jacobians: dict | None = None,
+    multipliers: tuple | None = None,
 ) -> NlpResult:
     """Run IPOPT (MUMPS, L-BFGS Hessian) from ``x0`` with IPOPT ``options``; ``jacobians``
-    as in :class:`ProgramNlp`."""
+    as in :class:`ProgramNlp`. ``multipliers`` (an earlier :attr:`NlpResult.multipliers` of
+    a program with the same constraints) start the duals; IPOPT uses them only with
+    ``warm_start_init_point`` set."""
     nlp = ProgramNlp(prog, jacobians)
     problem = cyipopt.Problem(
         n=prog.num_vars(), m=nlp.num_constraints, problem_obj=nlp, lb=nlp.lower, ub=nlp.upper,
@@ -227,11 +243,14 @@ def solve_ipopt(
     for key, value in options.items():
         problem.add_option(key, value)
     start = time.perf_counter()
-    x, info = problem.solve(np.clip(x0, nlp.lower, nlp.upper))
+    lagrange, zl, zu = multipliers if multipliers is not None else ([], [], [])
+    x, info = problem.solve(np.clip(x0, nlp.lower, nlp.upper), lagrange=lagrange, zl=zl, zu=zu)
     wall = time.perf_counter() - start
     status = int(info["status"])
     message = info["status_msg"]
     message = message.decode() if isinstance(message, bytes) else str(message)
     return NlpResult(x=np.asarray(x), success=status in SUCCESS_STATUSES, status=status,
                      message=message, iterations=nlp.iterations, wall_time_s=wall,
-                     evaluation_time_s=nlp.evaluation_time_s)  # fmt: skip
+                     evaluation_time_s=nlp.evaluation_time_s,
+                     multipliers=(np.asarray(info["mult_g"]), np.asarray(info["mult_x_L"]),
+                                  np.asarray(info["mult_x_U"])))  # fmt: skip

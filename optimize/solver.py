@@ -17,7 +17,7 @@ from optimize.config import GaitProblem, SolverConfig
 from optimize.dircon import StepTranscription
 from optimize.gait import Gait
 from optimize.initial_guess import standing_guess
-from optimize.nlp import solve_ipopt
+from optimize.nlp import num_nlp_constraints, solve_ipopt
 from optimize.validate import DenseTrajectory, validate
 
 
@@ -30,6 +30,8 @@ class SolveOutcome:
     status: str
     iterations: int
     wall_time_s: float
+    multipliers: tuple | None = None
+    """IPOPT's ``(mult_g, mult_x_L, mult_x_U)``; None from SNOPT."""
 
 
 def _ipopt_options(settings: SolverConfig) -> dict:
@@ -53,11 +55,28 @@ def _ipopt_options(settings: SolverConfig) -> dict:
     return options
 
 
-def _run_ipopt(tr: StepTranscription, guess, settings: SolverConfig) -> SolveOutcome:
-    result = solve_ipopt(tr.prog, guess, _ipopt_options(settings), tr.jacobians)
+def _warm_start_options(settings: SolverConfig) -> dict:
+    """IPOPT's options for a primal-dual warm start (on top of :func:`_ipopt_options`)."""
+    push = settings.warm_start_bound_push
+    return {
+        "warm_start_init_point": "yes",
+        "mu_init": settings.warm_start_mu_init,
+        "warm_start_bound_push": push,
+        "warm_start_slack_bound_push": push,
+        "warm_start_mult_bound_push": settings.warm_start_mult_bound_push,
+    }
+
+
+def _run_ipopt(tr: StepTranscription, guess, settings: SolverConfig,
+               multipliers: tuple | None = None) -> SolveOutcome:  # fmt: skip
+    options = _ipopt_options(settings)
+    if multipliers is not None:
+        options |= _warm_start_options(settings)
+    result = solve_ipopt(tr.prog, guess, options, tr.jacobians, multipliers=multipliers)
     return SolveOutcome(x=result.x, success=result.success,
                         status=f"{result.message} (IPOPT status {result.status})",
-                        iterations=result.iterations, wall_time_s=result.wall_time_s)  # fmt: skip
+                        iterations=result.iterations, wall_time_s=result.wall_time_s,
+                        multipliers=result.multipliers)  # fmt: skip
 
 
 def _run_snopt(prog, guess, settings: SolverConfig) -> SolveOutcome:
@@ -88,7 +107,8 @@ def _run_snopt(prog, guess, settings: SolverConfig) -> SolveOutcome:
 
 
 def guess_from_gait(tr: StepTranscription, gait: Gait) -> np.ndarray:
-    """Warm start: the gait resampled at this transcription's knots and midpoints."""
+    """Warm start: the gait resampled at this transcription's knots and midpoints (its
+    midpoint forces and velocity corrections as they are, at the same knots)."""
     traj = DenseTrajectory(gait, tr.model)
     times = np.arange(tr.N) * tr.h
     mids = times[:-1] + tr.h / 2
@@ -108,7 +128,12 @@ def guess_from_gait(tr: StepTranscription, gait: Gait) -> np.ndarray:
     put(V.vc, [traj.v_and_vdot(t)[0] for t in mids])
     put(V.vhat, [traj.v_and_vdot(t)[0] for t in mids])
     put(V.ac, [traj.v_and_vdot(t)[1] for t in mids], "ac")
-    put(V.lamc, [traj.hold(gait.lam, t) for t in mids], "lamc")
+    same_knots = len(gait.times_s) == tr.N and np.isclose(gait.times_s[-1], times[-1])
+    if same_knots:  # the midpoint forces and velocity corrections themselves
+        put(V.lamc, gait.lamc, "lamc")
+        put(V.gam, gait.gam)
+    else:
+        put(V.lamc, [traj.hold(gait.lam, t) for t in mids], "lamc")
     put(V.v_post, gait.v_post)
     put(V.impulse, gait.impulse, "impulse")
     _, context, _ = tr.model.bind(gait.q[0], gait.v[0])
@@ -117,15 +142,54 @@ def guess_from_gait(tr: StepTranscription, gait: Gait) -> np.ndarray:
     return guess
 
 
+def primal_dual_start(tr: StepTranscription, gait: Gait) -> tuple | None:
+    """``(x, multipliers)`` of ``gait`` for a primal-dual warm start of ``tr``, or None.
+
+    Only a solved IPOPT gait of the same transcription qualifies: same knots, stance and step
+    time, and its decision vector and multipliers sized for ``tr``'s variables and IPOPT's
+    constraint rows (the variable and constraint order of a transcription depends only on
+    those, not on the speed or the other bounds).
+    """
+    p, q = tr.problem, gait.problem
+    multipliers = gait.multipliers
+    if (
+        not p.solver.primal_dual_warm_start
+        or p.solver.name != "ipopt"
+        or gait.solver != "ipopt"
+        or gait.status != "solved"
+        or multipliers is None
+        or (p.num_knots, p.stance, p.step_time_s) != (q.num_knots, q.stance, q.step_time_s)
+    ):
+        return None
+    n = tr.prog.num_vars()
+    mult_g, mult_x_L, mult_x_U = multipliers
+    if not (len(gait.decision) == len(mult_x_L) == len(mult_x_U) == n
+            and len(mult_g) == num_nlp_constraints(tr.prog)):  # fmt: skip
+        return None
+    return np.array(gait.decision, dtype=float), tuple(np.array(m, dtype=float)
+                                                       for m in multipliers)  # fmt: skip
+
+
 def solve_gait(problem: GaitProblem, *, warm_start: Gait | None = None) -> Gait:
-    """Optimize one step; the returned gait carries its validation report."""
+    """Optimize one step; the returned gait carries its validation report.
+
+    ``warm_start``: a gait to start from; primal-dual (:func:`primal_dual_start`) when it
+    qualifies, else primal-only (:func:`guess_from_gait`). ``Gait.initial_guess`` records
+    which (``cold``, ``warm-primal-dual`` or ``warm-primal``).
+    """
     problem.validate()
     tr = StepTranscription(problem)
-    guess = guess_from_gait(tr, warm_start) if warm_start is not None else standing_guess(tr)
+    multipliers = None
+    if warm_start is None:
+        guess, kind = standing_guess(tr), "cold"
+    elif (start := primal_dual_start(tr, warm_start)) is not None:
+        (guess, multipliers), kind = start, "warm-primal-dual"
+    else:
+        guess, kind = guess_from_gait(tr, warm_start), "warm-primal"
     tr.evaluation_time_s = 0.0
     settings = problem.solver
     if settings.name == "ipopt":
-        outcome = _run_ipopt(tr, guess, settings)
+        outcome = _run_ipopt(tr, guess, settings, multipliers)
     else:
         outcome = _run_snopt(tr.prog, guess, settings)
     x, V = outcome.x, tr.vars
@@ -147,6 +211,11 @@ def solve_gait(problem: GaitProblem, *, warm_start: Gait | None = None) -> Gait:
         q=get(V.q), v=get(V.v), a=get(V.a, "a"), u=get(V.u, "u"), lam=get(V.lam, "lam"),
         qc=get(V.qc), vc=get(V.vc), ac=get(V.ac, "ac"), lamc=get(V.lamc, "lamc"),
         gam=get(V.gam), v_post=get(V.v_post), impulse=get(V.impulse, "impulse"),
+        initial_guess=kind,
     )  # fmt: skip
+    if outcome.multipliers is not None:
+        gait.decision = np.array(x, dtype=float)
+        gait.mult_g, gait.mult_x_L, gait.mult_x_U = (np.array(m, dtype=float)
+                                                     for m in outcome.multipliers)  # fmt: skip
     gait.validation = validate(gait, tr.model)
     return gait

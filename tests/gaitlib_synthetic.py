@@ -52,7 +52,9 @@ def synthetic_gait(problem: GaitProblem, status: str = "solved") -> Gait:
         times_s=times, q=q, v=v, a=np.zeros((n, NV)), u=u, lam=lam,
         qc=0.5 * (q[1:] + q[:-1]), vc=0.5 * (v[1:] + v[:-1]), ac=np.zeros((mids, NV)),
         lamc=0.5 * (lam[1:] + lam[:-1]), gam=np.zeros((mids, NLAM)), v_post=v[0].copy(),
-        impulse=np.zeros(NLAM),
+        impulse=np.zeros(NLAM), initial_guess="cold",
+        decision=np.linspace(0.0, 1.0, 5), mult_g=np.full(3, speed), mult_x_L=np.ones(5),
+        mult_x_U=np.zeros(5),
     )  # fmt: skip
 
 
@@ -66,12 +68,15 @@ def fake_solve(
     """Solve after ``delay_s``; ``fail`` maps a speed to how it fails there.
 
     ``"always"``: every attempt fails; ``"warm"``: warm starts fail, cold ones solve;
-    ``"cold"``: cold starts fail, warm ones solve; ``"raise"``: the solver raises.
+    ``"cold"``: cold starts fail, warm ones solve; ``"raise"``: the solver raises. A warm
+    start must come with its multipliers (a primal-dual warm start), else the solver raises.
     """
     time.sleep(delay_s)
     mode = (fail or {}).get(problem.speed_mps)
     if mode == "raise":
         raise RuntimeError("synthetic solver crash")
+    if warm_start is not None and warm_start.multipliers is None:
+        raise RuntimeError("warm start without its multipliers")
     failed = (
         mode == "always"
         or (mode == "warm" and warm_start is not None)

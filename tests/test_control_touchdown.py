@@ -45,8 +45,9 @@ def test_a_gait_predicts_its_own_touchdown_nearly_constantly(walking_gait, fixed
     assert abs(lateral.mean()) > 0.05  # right stance: the step ends moving left
     # the last knot: no time left, the prediction is the centre-of-mass velocity itself
     context = fixed_plant.CreateDefaultContext()
-    fixed_plant.SetPositionsAndVelocities(context, np.concatenate([walking_gait.q[-1],
-                                                                   walking_gait.v[-1]]))
+    fixed_plant.SetPositionsAndVelocities(
+        context, np.concatenate([walking_gait.q[-1], walking_gait.v[-1]])
+    )
     com_velocity = fixed_plant.CalcCenterOfMassTranslationalVelocityInWorld(context)
     yaw = heading_rotation(pelvis_yaw_rad(walking_gait.q[-1]))
     np.testing.assert_allclose(nominal.at(0.5, 1.0, "right"), yaw @ com_velocity[:2],

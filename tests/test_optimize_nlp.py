@@ -58,12 +58,14 @@ def test_step_jacobian_matches_finite_differences_on_its_declared_pattern():
 
 def test_closed_form_jacobian_columns_equal_full_autodiff():
     """Knot and midpoint Jacobians (AutoDiff over the state, the linear columns in closed
-    form) equal AutoDiff over every variable, at a random point."""
+    form) and the interval tasks' (no AutoDiff) equal AutoDiff over every variable, at a
+    random point."""
     tr = StepTranscription(GaitProblem(speed_mps=0.3, num_knots=5))
     rng = np.random.default_rng(2)
     x = standing_guess(tr) + rng.normal(scale=0.05, size=tr.prog.num_vars())
     bindings = {b.evaluator().get_description(): b for b in tr.prog.GetAllConstraints()}
-    assert set(tr.jacobians) == {f"knot{k}" for k in range(5)} | {f"mid{j}" for j in range(4)}
+    assert set(tr.jacobians) == ({f"knot{k}" for k in range(5)} | {f"mid{j}" for j in range(4)}
+                                 | {f"interval{j}" for j in range(4)})  # fmt: skip
     for name, jacobian in tr.jacobians.items():
         binding = bindings[name]
         xi = x[tr.prog.FindDecisionVariableIndices(binding.variables())]

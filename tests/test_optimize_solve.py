@@ -60,3 +60,27 @@ def test_gait_file_reloads_and_is_periodic(solved):
     assert (gait.q[-1, x] - gait.q[0, x]) / gait.problem.step_time_s == pytest.approx(0.3)
     toe = model.coords.actuator_names.index("toe_right")
     np.testing.assert_array_equal(gait.u[:, toe], 0.0)  # the stance toe is passive
+
+
+@pytest.fixture(scope="module")
+def warm(solved, tmp_path_factory):
+    out = tmp_path_factory.mktemp("warm")
+    result = subprocess.run(
+        [sys.executable, "-m", "optimize.solve", "--speed", "0.4", "--knots", "8",
+         "--warm-start", solved["files"]["gait"], "--no-replay", "--out", str(out), "--json"],
+        capture_output=True, text=True, timeout=600,
+    )  # fmt: skip
+    assert result.returncode == 0, result.stderr
+    return json.loads(result.stdout)
+
+
+def test_gait_keeps_its_multipliers_and_warm_starts_primal_dual(solved, warm):
+    cold = Gait.load(solved["files"]["gait"])
+    assert cold.initial_guess == "cold" and cold.multipliers is not None
+    assert len(cold.decision) == len(cold.mult_x_L) == len(cold.mult_x_U)
+    gait = Gait.load(warm["files"]["gait"])
+    assert gait.initial_guess == "warm-primal-dual" and gait.multipliers is not None
+    assert warm["status"] == "solved"
+    assert max(warm["max_violation"].values()) <= DENSE_TOLERANCE, warm["max_violation"]
+    assert warm["forward_sim_deviation_m"] <= 0.01
+    assert warm["iterations"] < solved["iterations"]

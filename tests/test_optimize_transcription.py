@@ -2,14 +2,19 @@
 
 from __future__ import annotations
 
+import dataclasses
+import pickle
+
 import numpy as np
 import pytest
 from pydrake.autodiffutils import ExtractGradient, InitializeAutoDiff
 
 from optimize.config import ConfigError, GaitProblem
 from optimize.dircon import StepTranscription
-from optimize.gait import Gait
+from optimize.gait import ARRAY_FIELDS, Gait
 from optimize.initial_guess import standing_guess
+from optimize.nlp import num_nlp_constraints
+from optimize.solver import primal_dual_start
 from optimize.validate import impact_map, two_step_lateral_velocity_mps
 
 KNOTS = 6
@@ -145,6 +150,60 @@ def test_gait_files_load_back_identically(transcription, guess, tmp_path):
         Gait.load(tmp_path / "bad")
 
 
+def _with_multipliers(gait, tr, x):
+    gait.status, gait.decision = "solved", x.copy()
+    gait.mult_g = np.linspace(-1.0, 1.0, num_nlp_constraints(tr.prog))
+    gait.mult_x_L, gait.mult_x_U = np.full(len(x), 0.5), np.full(len(x), 0.25)
+    return gait
+
+
+def test_solver_arrays_load_back_and_older_files_have_none(transcription, guess, tmp_path):
+    tr = transcription
+    gait = _with_multipliers(_gait_with(_values(tr, guess, tr.vars.q), tr), tr, guess)
+    gait.initial_guess = "warm-primal-dual"
+    gait.save(tmp_path / "g")
+    again = Gait.load(tmp_path / "g")
+    assert again.initial_guess == "warm-primal-dual"
+    for name in ("decision", "mult_g", "mult_x_L", "mult_x_U"):
+        np.testing.assert_array_equal(getattr(again, name), getattr(gait, name))
+    sent = pickle.loads(pickle.dumps(gait))  # what a worker process receives or returns
+    for got, want in zip(sent.multipliers, gait.multipliers, strict=True):
+        np.testing.assert_array_equal(got, want)
+    with np.load(tmp_path / "g.npz") as arrays:  # a file written before the solver arrays
+        old = {name: arrays[name] for name in ARRAY_FIELDS}
+    np.savez(tmp_path / "old.npz", **old)
+    (tmp_path / "old.yaml").write_text(
+        (tmp_path / "g.yaml").read_text().replace("initial_guess: warm-primal-dual\n", "")
+    )
+    old_gait = Gait.load(tmp_path / "old")
+    assert old_gait.multipliers is None and old_gait.decision.shape == (0,)
+    assert old_gait.initial_guess == ""
+    assert primal_dual_start(tr, old_gait) is None
+
+
+def test_primal_dual_start_needs_a_solved_ipopt_gait_of_the_same_transcription(
+    transcription, guess
+):
+    tr = transcription
+    gait = _with_multipliers(_gait_with(_values(tr, guess, tr.vars.q), tr), tr, guess)
+    x, (mult_g, mult_x_L, mult_x_U) = primal_dual_start(tr, gait)
+    np.testing.assert_array_equal(x, guess)
+    np.testing.assert_array_equal(mult_g, gait.mult_g)
+    np.testing.assert_array_equal(mult_x_U, gait.mult_x_U)
+    other_speed = dataclasses.replace(gait, problem=GaitProblem(speed_mps=0.4, num_knots=KNOTS))
+    assert primal_dual_start(tr, other_speed) is not None  # the speed is only a bound
+    for change in [{"status": "failed"}, {"solver": "snopt"}, {"mult_g": gait.mult_g[:-1]},
+                   {"decision": guess[:-1]},
+                   {"problem": GaitProblem(speed_mps=0.3, num_knots=KNOTS, stance="left")},
+                   {"problem": GaitProblem(speed_mps=0.3, num_knots=KNOTS + 1)}]:  # fmt: skip
+        assert primal_dual_start(tr, dataclasses.replace(gait, **change)) is None, change
+    tr.problem.solver.primal_dual_warm_start = False
+    try:
+        assert primal_dual_start(tr, gait) is None
+    finally:
+        tr.problem.solver.primal_dual_warm_start = True
+
+
 @pytest.mark.parametrize(
     "change, message",
     [({"speed_mps": 2.5}, "speed 2.5 m/s"), ({"num_knots": 4}, "4 knots"),
@@ -160,6 +219,9 @@ def test_problem_key_changes_with_every_setting():
     assert GaitProblem().key() == base.key()
     assert GaitProblem(num_knots=17).key() != base.key()
     assert GaitProblem(friction_coefficient=0.5).key() != base.key()
+    warm = GaitProblem()
+    warm.solver.warm_start_mu_init = 1e-4  # shapes only where a warm solve starts
+    assert warm.key() == base.key()
 
 
 def test_every_evaluator_matches_its_bounds(transcription, guess):
