@@ -3,12 +3,12 @@
 # (planning.guidance, law "apf_plan"). Regenerate the image with
 # `python tools/make_run_scenes.py`.
 #
-# Guidance tuning: the slalom's lateral gains (see slalom.yaml) at 0.3 m/s; at 0.4 m/s the
-# plan's steeper turns between the obstacles held the lateral command at its clip for seconds
-# and the sway it excited ended in a fall at 17.9 s. The preview reads the plan 1 s (0.3 m)
-# ahead. It reaches the goal in about 40 s, clearance about 0.24 m. The reactive law (law:
-# apf, with repulsive_gain_m4_per_s 0.1 and no tracking keys) was not re-run on the rebuilt
-# library.
+# Guidance: the slalom's tracking gains (see slalom.yaml) at 0.3 m/s; the preview reads the
+# plan 1 s (0.3 m) ahead. It reaches the goal in about 40 s, clearance about 0.14 m. (At 0.4
+# m/s, on the earlier controller, the plan's steeper turns between the obstacles held the
+# lateral command at its clip for seconds and the sway it excited ended in a fall at 17.9 s.)
+# The reactive law (law: apf, with repulsive_gain_m4_per_s 0.1 and no tracking keys) was not
+# re-run on the current controller.
 description: an obstacle field, crossed along the APF plan around the detected obstacles
 start: [0.0, 0.0]
 goal: [12.0, 0.0]
@@ -31,13 +31,13 @@ goal_tolerance_m: 0.3
 guidance:
   law: apf_plan
   min_forward_speed_mps: -0.25
-  max_lateral_speed_mps: 0.12
+  max_lateral_speed_mps: 0.15
   slow_down_radius_m: 1.0
   attractive_switch_distance_m: 1.0
   repulsive_gain_m4_per_s: 0.1
   repulsive_influence_m: 1.0
-  feedforward_scale: 0.5
-  lateral_gain_per_s: 0.15
+  feedforward_scale: 1.0
+  lateral_gain_per_s: 0.5
   preview_s: 1.0
   correction_gain_m4_per_s: 0.002
   correction_influence_m: 0.2

@@ -2,18 +2,15 @@
 # the pole spacing (planning.guidance, law "slalom"), the pole row fitted to the poles detected
 # in slalom.png. Regenerate the image with `python tools/make_run_scenes.py`.
 #
-# Guidance tuning (the walking controller is not tuned here), measured on the rebuilt gait
-# library with the touchdown-detection fix: 0.4 m/s is inside the range the controller walks
-# well (-0.25 to 0.75 m/s); at vx 0.4 a lateral command of 0.05 to 0.1 m/s walks at about 1.5
-# to 2 times that, settling over a second or two, in bursts of up to 3 times (the pelvis sways
-# in a 2 to 3 s oscillation while moving sideways), and large or fast-changing lateral
-# commands excite that sway until a fall (0.15 m/s clip, feedback 0.25 to 0.3 /s: falls at
-# 15.5 s at the second pole). Hence the feed-forward scale 0.5 on the paper's cosine, a soft
-# lateral feedback (0.15 /s), a 0.12 m/s lateral clip, a 1 s preview (0.4 m) for the lag, and
-# an amplitude of 0.6 m (0.25 m of nominal clearance; the walked path swings about 0.1 m past
-# the cosine). It reaches the goal in about 30 s, clearance about 0.17 m. Within 1 m of the
-# goal's x the forward speed falls off, and past it the robot walks back (down to -0.25 m/s)
-# towards the goal instead of walking on.
+# Guidance: the tracking gains are planning.guidance's defaults (feed-forward scale 1 on the
+# paper's cosine, lateral feedback 0.5 /s, lateral clip 0.15 m/s) with a 1 s preview (0.4 m)
+# for the walk's lag and an amplitude of 0.6 m (0.25 m of nominal clearance). 0.4 m/s is well
+# inside the range the controller walks (-1 to 1 m/s). It reaches the goal in about 30 s,
+# clearance about 0.16 m. (With the earlier controller, whose lateral speed ran 1.5 to 2 times
+# the command, this scene needed a feed-forward scale of 0.5, feedback 0.15 /s and a 0.12 m/s
+# clip; on the current controller those leave 5 mm of clearance.) Within 1 m of the goal's x
+# the forward speed falls off, and past it the robot walks back (down to -0.25 m/s) towards
+# the goal instead of walking on.
 description: slalom through a row of three poles (the gait-library paper's cosine law)
 start: [0.0, 0.0]
 goal: [12.0, 0.0]
@@ -33,10 +30,10 @@ goal_tolerance_m: 0.3
 guidance:
   law: slalom
   min_forward_speed_mps: -0.25
-  max_lateral_speed_mps: 0.12
+  max_lateral_speed_mps: 0.15
   slow_down_radius_m: 1.0
-  feedforward_scale: 0.5
-  lateral_gain_per_s: 0.15
+  feedforward_scale: 1.0
+  lateral_gain_per_s: 0.5
   preview_s: 1.0
   correction_gain_m4_per_s: 0.002
   correction_influence_m: 0.2
