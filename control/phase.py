@@ -17,11 +17,10 @@ foot still 0.04 to 0.13 m up: at -0.75 m/s such a false touchdown at ``tau = 0.7
 airborne foot the stance foot, the real landing came a step late and the robot fell; a higher
 force threshold alone only delays real touchdowns (the force rises over a few ms).
 
-By default touchdowns count from ``tau = 0.9`` and the step ends at ``tau = 1`` at the latest,
-keeping the steps close to the gaits' timing. With touchdowns from 0.5 and a limit at 1.2,
-steps at +-1 m/s lasted 0.2 to 0.48 s (a swing foot skimming the ground 1 to 3 mm up for
-50 ms before it loaded, then early landings), and that jitter grew into falls within 4 s;
-with the window [0.9, 1] they last 0.36 to 0.4 s.
+By default the step ends at ``tau = 1`` at the latest, at the gaits' timing. With a limit of
+1.2, steps at +-1 m/s lasted 0.2 to 0.48 s (a swing foot skimming the ground 1 to 3 mm up
+for 50 ms before it loaded, then early landings), and that jitter grew into falls within
+3 s at -1, -0.75 and +1 m/s; with the limit at 1 they last 0.38 to 0.4 s.
 """
 
 from __future__ import annotations
@@ -46,7 +45,7 @@ class PhaseConfig:
     """
 
     step_time_s: float = 0.4
-    touchdown_min_phase: float = 0.9
+    touchdown_min_phase: float = 0.5
     max_phase: float = 1.0
     touchdown_force_N: float = 35.0
     touchdown_hold_s: float = 0.004

@@ -7,7 +7,7 @@ estimate and:
    stance switches on swing-foot touchdown, sensed as the swing foot's vertical ground force
    estimated from its leaf-spring deflections (:class:`control.estimation.FootLoadEstimator`)
    above 35 N with the swing foot within 0.03 m of the stance foot's height (leg
-   kinematics) once ``tau >= 0.9``, or at ``tau = 1`` regardless. With a later limit
+   kinematics) once ``tau >= 0.5``, or at ``tau = 1`` regardless. With a later limit
    (``PhaseConfig.max_phase > 1``) the swing leg reaches down past ``tau = 1`` without
    touchdown (its length target grows at 0.3 m/s).
 2. **Desired outputs** ``h_d(tau)``, ``dh_d/dtau`` and feedforward torques ``u_ff(tau)`` from

@@ -76,7 +76,7 @@ def test_phase_saturates_and_touchdown_needs_half_a_step():
 
 def test_touchdown_force_must_hold():
     phase = StepPhase(PhaseConfig(touchdown_force_N=35.0, touchdown_hold_s=0.004))
-    ticks = 0.37 + 1e-3 * np.arange(9)  # from tau = 0.925
+    ticks = 0.3 + 1e-3 * np.arange(9)
     forces = [50, 50, 50, 10, 50, 50, 50, 50, 50]  # a 3 ms spike, then a landing
     switched = [phase.update(t, f) for t, f in zip(ticks, forces, strict=True)]
     assert switched == [False] * 8 + [True]  # loaded from tick 4, held 4 ms at tick 8
@@ -85,9 +85,9 @@ def test_touchdown_force_must_hold():
 
 def test_a_force_with_the_foot_in_the_air_is_not_touchdown():
     phase = StepPhase(PhaseConfig(touchdown_hold_s=0.0, touchdown_max_clearance_m=0.03))
-    assert not phase.update(0.37, swing_force_N=40.0, clearance_m=0.13)  # a braking swing leg
+    assert not phase.update(0.3, swing_force_N=40.0, clearance_m=0.13)  # a braking swing leg
     assert phase.loaded_since_s is None and phase.stance == "right"
-    assert phase.update(0.375, swing_force_N=40.0, clearance_m=0.005)
+    assert phase.update(0.31, swing_force_N=40.0, clearance_m=0.005)
     assert phase.stance == "left"
 
 
@@ -99,12 +99,6 @@ def test_stance_switches_at_the_phase_limit_without_touchdown():
     assert phase.steps == 2
     late = StepPhase(PhaseConfig(max_phase=1.2))
     assert not late.update(0.479, swing_force_N=0.0) and late.update(0.48, swing_force_N=0.0)
-
-
-def test_default_touchdowns_count_from_nine_tenths_of_a_step():
-    phase = StepPhase(PhaseConfig(touchdown_hold_s=0.0))
-    assert not phase.update(0.355, swing_force_N=500.0)  # tau = 0.8875: an early landing
-    assert phase.update(0.361, swing_force_N=500.0)  # tau = 0.9025
 
 
 def test_bad_phase_config_is_refused():
