@@ -2,7 +2,8 @@
 
 Run from the repository root::
 
-    python -m bench.build_library [--speeds -1:1:0.1] [--workers 1,2] [--out out/bench]
+    python -m bench.build_library [--speeds -1:1:0.1] [--workers 1,2] [--first-guess cold|warm]
+        [--out out/bench]
 
 Each build goes into a fresh temporary cache (the shipped ``library_cache/`` is not touched).
 Prints the wall time of every build and the per-gait solve-time distribution as a Markdown
@@ -23,7 +24,7 @@ import numpy as np
 
 from cassie_model.cli import OneLineParser, atomic_write_text
 from gaitlib.build_plan import SpeedSpecError, attach_speed_values, parse_speeds
-from gaitlib.builder import build_library
+from gaitlib.builder import FIRST_GUESSES, build_library
 from optimize.config import GaitProblem
 
 
@@ -32,6 +33,8 @@ def main(argv: list[str] | None = None) -> None:
                            description=__doc__.splitlines()[0])  # fmt: skip
     parser.add_argument("--speeds", default="-1:1:0.1", help="as for python -m gaitlib.build")
     parser.add_argument("--workers", default="1,2", help="comma list of worker counts")
+    parser.add_argument("--first-guess", choices=FIRST_GUESSES, default="cold",
+                        help="as for python -m gaitlib.build")  # fmt: skip
     parser.add_argument("--out", type=Path, default=Path("out/bench"))
     args = parser.parse_args(attach_speed_values(sys.argv[1:] if argv is None else argv,
                                                  ("--speeds",)))  # fmt: skip
@@ -45,7 +48,7 @@ def main(argv: list[str] | None = None) -> None:
         with tempfile.TemporaryDirectory() as cache:
             start = time.perf_counter()
             results = build_library(speeds, cache_dir=Path(cache), problem_template=GaitProblem(),
-                                    workers=workers)  # fmt: skip
+                                    workers=workers, first_guess=args.first_guess)  # fmt: skip
             wall = time.perf_counter() - start
         times = np.array([r.solve_time_s for r in results])
         rows.append({
@@ -58,7 +61,7 @@ def main(argv: list[str] | None = None) -> None:
         print(f"{workers} worker(s): {wall:.0f} s for {len(results)} gaits", flush=True)
     report = {"machine": {"cpu": platform.processor() or platform.machine(),
                           "cores": os.cpu_count(), "python": platform.python_version()},
-              "speeds": speeds, "builds": rows}  # fmt: skip
+              "speeds": speeds, "first_guess": args.first_guess, "builds": rows}  # fmt: skip
     args.out.mkdir(parents=True, exist_ok=True)
     atomic_write_text(args.out / "build_library.json", json.dumps(report, indent=2))
     print("| workers | gaits | failed | wall (s) | solve time min / median / max (s) |")

@@ -23,7 +23,7 @@ MIN_KNOTS = 5
 
 
 WARM_START_FIELDS = ("primal_dual_warm_start", "warm_start_mu_init", "warm_start_bound_push",
-                     "warm_start_mult_bound_push")  # fmt: skip
+                     "warm_start_mult_bound_push", "warm_start_max_iterations")  # fmt: skip
 """:class:`SolverConfig` fields that shape only a warm start (not in :meth:`GaitProblem.key`)."""
 
 
@@ -63,6 +63,10 @@ class SolverConfig:
     warm_start_mult_bound_push: float = 1e-9
     """IPOPT's ``warm_start_mult_bound_push`` in a primal-dual warm start: how far the bound
     multipliers are moved away from zero."""
+    warm_start_max_iterations: int = 200
+    """IPOPT's iteration cap in a primal-dual warm start. Most converge in 40 to 180
+    iterations; the rare one that wanders (1807 iterations, 509 s at 0.4 m/s in a 0.1 m/s
+    chain) is cut off as failed, and the library build retries that speed cold."""
 
 
 @dataclass
@@ -110,8 +114,11 @@ class GaitProblem:
         if not self.solver.objective_scale > 0:
             raise ConfigError(f"objective scale {self.solver.objective_scale} must be positive")
         if not (self.solver.warm_start_mu_init > 0 and self.solver.warm_start_bound_push > 0
-                and self.solver.warm_start_mult_bound_push > 0):  # fmt: skip
-            raise ConfigError("warm-start barrier parameter and bound pushes must be positive")
+                and self.solver.warm_start_mult_bound_push > 0
+                and self.solver.warm_start_max_iterations > 0):  # fmt: skip
+            raise ConfigError(
+                "warm-start barrier parameter, bound pushes and iteration cap must be positive"
+            )
         if self.friction_coefficient <= 0 or self.posture_weight < 0:
             raise ConfigError("friction coefficient must be positive, posture weight >= 0")
         return self

@@ -64,6 +64,7 @@ def _warm_start_options(settings: SolverConfig) -> dict:
         "warm_start_bound_push": push,
         "warm_start_slack_bound_push": push,
         "warm_start_mult_bound_push": settings.warm_start_mult_bound_push,
+        "max_iter": settings.warm_start_max_iterations,
     }
 
 

@@ -14,6 +14,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from browser import cassie_pixel_fraction, screenshot
 
 import gaitlib.simulate as simulate_cli
 from cassie_model.coordinates import CassieCoordinates
@@ -399,6 +400,7 @@ def test_cli_walks_and_writes_json_plots_and_replay(library_folder, tmp_path, ca
         "output_errors.png", "speed.png", "torques.png"
     ]  # fmt: skip
     assert (tmp_path / "run.html").stat().st_size > 100_000
+    assert cassie_pixel_fraction(screenshot(tmp_path / "run.html")) > 0.01  # it plays
 
 
 def test_cli_exits_1_on_a_fall(library_folder, capsys):

@@ -84,3 +84,4 @@ def test_gait_keeps_its_multipliers_and_warm_starts_primal_dual(solved, warm):
     assert max(warm["max_violation"].values()) <= DENSE_TOLERANCE, warm["max_violation"]
     assert warm["forward_sim_deviation_m"] <= 0.01
     assert warm["iterations"] < solved["iterations"]
+    assert warm["iterations"] <= gait.problem.solver.warm_start_max_iterations
