@@ -33,7 +33,7 @@ def main(argv: list[str] | None = None) -> None:
                            description=__doc__.splitlines()[0])  # fmt: skip
     parser.add_argument("--speeds", default="-1:1:0.1", help="as for python -m gaitlib.build")
     parser.add_argument("--workers", default="1,2", help="comma list of worker counts")
-    parser.add_argument("--first-guess", choices=FIRST_GUESSES, default="cold",
+    parser.add_argument("--first-guess", choices=FIRST_GUESSES, default="warm",
                         help="as for python -m gaitlib.build")  # fmt: skip
     parser.add_argument("--out", type=Path, default=Path("out/bench"))
     args = parser.parse_args(attach_speed_values(sys.argv[1:] if argv is None else argv,

@@ -68,7 +68,7 @@ def _parser() -> OneLineParser:
     parser.add_argument(
         "--first-guess",
         choices=FIRST_GUESSES,
-        default="cold",
+        default="warm",
         help="initial guess tried first at each speed: the standing pose (cold) or the chain's "
         "previous gait (warm); the other is the retry",
     )

@@ -10,10 +10,14 @@ checksummed files, and a rerun resumes: a speed whose entry has the same problem
 solved and passes its checksums is reused (unless ``force``; fitted again in the parent if the
 fit settings changed); anything else is solved again.
 
-Each speed is first solved from the guess ``first_guess`` names: ``cold`` (the standing-pose
-guess; the default, as IPOPT's L-BFGS took about twice the iterations from a neighbouring
-speed's gait and ended at costlier optima) or ``warm`` (the previous gait of its chain). With
-``cold`` the centre speed does not hold the chains back: it heads the first chain.
+Each speed is first solved from the guess ``first_guess`` names: ``warm`` (the previous gait
+of its chain; the default: a primal-dual warm start from the 0.1 m/s neighbour, its decision
+vector and IPOPT multipliers, took a median 25 s against 60 to 90 s cold, and the 21-gait
+build 635 s instead of 25 min; its optima are within a few per cent of the cold ones, either
+way) or ``cold`` (the standing-pose guess; with primal-only warm starts, before the
+multipliers were stored, L-BFGS took about twice the iterations warm and ended at costlier
+optima). With ``cold`` the centre speed does not hold the chains back: it heads the first
+chain.
 A failed solve is retried once from the other guess: cold if it was warm, else warm from the
 previous gait of its chain or the nearest solved neighbouring speed (if there is one). If that
 fails too, the speed is recorded ``failed`` with the solver's reason, and the next speed of
@@ -380,7 +384,7 @@ def build_library(
     solve: SolveFunction = solve_gait,
     fit_config: FitConfig | None = None,
     accepted_dense_violation: float = ACCEPTED_DENSE_VIOLATION,
-    first_guess: str = "cold",
+    first_guess: str = "warm",
     progress: Callable[[GaitResult], None] | None = None,
 ) -> list[GaitResult]:
     """Solve (or reuse) a gait at every speed and keep the cache folder consistent.
