@@ -23,14 +23,15 @@ from pydrake.multibody.plant import MultibodyPlant
 from cassie_model.builder import make_plant
 from cassie_model.coordinates import pelvis_yaw_rad
 from cassie_model.kinematics import CassieKinematics
+from gaitlib.library import speed_bracket
 from optimize.gait import Gait
+from planning.lip.footsteps import rotation
 from planning.lip.pendulum import lip_state
 
 
 def heading_rotation(yaw_rad: float) -> np.ndarray:
     """2 x 2 rotation from world x-y to the heading frame of ``yaw_rad``."""
-    c, s = np.cos(yaw_rad), np.sin(yaw_rad)
-    return np.array([[c, s], [-s, c]])
+    return rotation(-yaw_rad)
 
 
 def com_state_H(
@@ -115,11 +116,7 @@ class NominalTouchdownPrediction:
         Linear in phase and in speed, held at the ends; a left stance mirrors y.
         """
         tau = float(np.clip(tau, 0.0, 1.0))
-        speeds, last = self.speeds_mps, len(self.speeds_mps) - 1
-        j = int(np.clip(np.searchsorted(speeds, speed_mps), 1, max(last, 1)))
-        i, j = (0, 0) if last == 0 else (j - 1, j)
-        w = 0.0 if i == j else (speed_mps - speeds[i]) / (speeds[j] - speeds[i])
-        w = float(np.clip(w, 0.0, 1.0))
+        (i, j, w), _ = speed_bracket(self.speeds_mps, speed_mps)
         rows = (1.0 - w) * self.velocity_H[i] + w * self.velocity_H[j]
         velocity = np.array([np.interp(tau, self.phases, rows[:, k]) for k in (0, 1)])
         if stance == "left":

@@ -164,13 +164,26 @@ class GaitLibrary:
         """Indices of the stored speeds around ``speed_mps``, the weight of the upper one,
         and whether the speed was clamped to the stored range."""
         self._require_gaits()
-        s, last = self._speeds, len(self._speeds) - 1
-        if speed_mps <= s[0]:
-            return (0, 0, 0.0), bool(speed_mps < s[0])
-        if speed_mps >= s[last]:
-            return (last, last, 0.0), bool(speed_mps > s[last])
-        j = int(np.searchsorted(s, speed_mps, side="right"))
-        return (j - 1, j, float((speed_mps - s[j - 1]) / (s[j] - s[j - 1]))), False
+        return speed_bracket(self._speeds, speed_mps)
+
+
+def speed_bracket(speeds_mps: np.ndarray, speed_mps: float) -> tuple[tuple[int, int, float], bool]:
+    """Indices ``(i, j)`` of the increasing ``speeds_mps`` around ``speed_mps``, the weight
+    ``w`` of ``j`` for linear interpolation, and whether the speed was clamped to the range
+    (then ``i == j`` is the nearest end).
+
+    >>> speed_bracket(np.array([0.0, 0.5, 1.0]), 0.75)
+    ((1, 2, 0.5), False)
+    >>> speed_bracket(np.array([0.0, 0.5, 1.0]), 1.5)
+    ((2, 2, 0.0), True)
+    """
+    s, last = speeds_mps, len(speeds_mps) - 1
+    if speed_mps <= s[0]:
+        return (0, 0, 0.0), bool(speed_mps < s[0])
+    if speed_mps >= s[last]:
+        return (last, last, 0.0), bool(speed_mps > s[last])
+    j = int(np.searchsorted(s, speed_mps, side="right"))
+    return (j - 1, j, float((speed_mps - s[j - 1]) / (s[j] - s[j - 1]))), False
 
 
 def _profiles_at(fit: GaitFit, tau: float) -> tuple[np.ndarray, np.ndarray]:

@@ -136,6 +136,12 @@ def _position_rate_jacobian(q, v):
     return dq, dv
 
 
+def hermite_basis(s: float) -> tuple[float, float, float, float]:
+    """Cubic Hermite basis ``(h00, h10, h01, h11)`` at phase ``s`` in [0, 1] of an interval:
+    ``x(s) = h00 x0 + h10 h xdot0 + h01 x1 + h11 h xdot1`` for an interval of length h."""
+    return 2 * s**3 - 3 * s**2 + 1, s**3 - 2 * s**2 + s, -2 * s**3 + 3 * s**2, s**3 - s**2
+
+
 def _split(x, sizes):
     out, start = [], 0
     for n in sizes:
@@ -484,8 +490,8 @@ class StepTranscription:
         """(h00, h10 h, h01, h11 h) of the interval's cubic at each of
         :data:`INTERVAL_TASK_PHASES`."""
         h = self.h
-        return [(2 * s**3 - 3 * s**2 + 1, (s**3 - 2 * s**2 + s) * h, -2 * s**3 + 3 * s**2,
-                 (s**3 - s**2) * h) for s in INTERVAL_TASK_PHASES]  # fmt: skip
+        return [(h00, h10 * h, h01, h11 * h)
+                for h00, h10, h01, h11 in map(hermite_basis, INTERVAL_TASK_PHASES)]  # fmt: skip
 
     def _task_rows(self, context, q):
         """Swing toe points' heights, foot distance and pelvis-to-stance distance at the
@@ -568,8 +574,7 @@ class StepTranscription:
         lo, hi = plant.GetPositionLowerLimits()[7:], plant.GetPositionUpperLimits()[7:]
         v_lo, v_hi = plant.GetVelocityLowerLimits()[6:], plant.GetVelocityUpperLimits()[6:]
         for s in INTERVAL_LIMIT_PHASES:
-            h00, h10 = 2 * s**3 - 3 * s**2 + 1, s**3 - 2 * s**2 + s
-            h01, h11 = -2 * s**3 + 3 * s**2, s**3 - s**2
+            h00, h10, h01, h11 = hermite_basis(s)
             q = h00 * q0[7:] + h10 * h * v0[6:] + h01 * q1[7:] + h11 * h * v1[6:]
             self.prog.AddLinearConstraint(q, lo, hi)
             v = h00 * v0[6:] + h10 * h * a0[6:] + h01 * v1[6:] + h11 * h * a1[6:]

@@ -16,7 +16,7 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 from cassie_model.contact import FOOT_ROWS, ContactMode
-from optimize.dircon import StepModel
+from optimize.dircon import StepModel, hermite_basis
 from optimize.gait import Gait
 from optimize.quaternion import position_rate, roll_pitch_yaw_homogeneous
 
@@ -38,8 +38,7 @@ class DenseTrajectory:
 
     def _hermite(self, x, xdot, t):
         k, s = self._segment(t)
-        h00, h10 = 2 * s**3 - 3 * s**2 + 1, s**3 - 2 * s**2 + s
-        h01, h11 = -2 * s**3 + 3 * s**2, s**3 - s**2
+        h00, h10, h01, h11 = hermite_basis(s)
         value = h00 * x[k] + h10 * self.h * xdot[k] + h01 * x[k + 1] + h11 * self.h * xdot[k + 1]
         d00, d10 = (6 * s**2 - 6 * s) / self.h, 3 * s**2 - 4 * s + 1
         d01, d11 = (-6 * s**2 + 6 * s) / self.h, 3 * s**2 - 2 * s
