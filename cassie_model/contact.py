@@ -16,6 +16,7 @@ from __future__ import annotations
 import numpy as np
 from pydrake.multibody.tree import JacobianWrtVariable
 
+from cassie_model.autodiff import GradientMatrix
 from cassie_model.kinematics import CassieKinematics
 from cassie_model.parameters import (
     ACHILLES_HEEL_ANCHOR_M,
@@ -82,13 +83,53 @@ class ContactMode:
             d = ACHILLES_THIGH_ANCHOR_M[side].ravel() - pb.ravel()
             length = np.sqrt(d.dot(d))
             unit = d / length
-            J_d = -Jb
-            d_dot = J_d @ v
+            J_b = GradientMatrix(Jb)  # d = anchor - pb, so d's Jacobian is -Jb
+            d_dot = -J_b.dot(v)
             rate = unit.dot(d_dot)
             phi.append(np.array([length - ACHILLES_ROD_LENGTH_M]))
-            jac.append((unit @ J_d).reshape(1, -1))
+            jac.append(-J_b.tdot(unit).reshape(1, -1))
             if with_bias:
                 jdotv.append(
                     np.array([-unit.dot(bb.ravel()) + (d_dot.dot(d_dot) - rate * rate) / length])
                 )
         return np.concatenate(phi), np.vstack(jac), (np.concatenate(jdotv) if with_bias else None)
+
+    def _point_motion_W(self, context, frame, points, accelerations):
+        """World positions, velocities and accelerations of ``points`` (columns, in
+        ``frame``), given every body's spatial acceleration in the world."""
+        body = frame.body()
+        p_WQ = self.plant.CalcPointsPositions(context, frame, points, self.kin.world)
+        p_WBo = self.plant.EvalBodyPoseInWorld(context, body).translation()
+        V_WB = self.plant.EvalBodySpatialVelocityInWorld(context, body)
+        A_WB = accelerations[int(body.index())]
+        offsets = [p_WQ[:, i] - p_WBo for i in range(p_WQ.shape[1])]
+        return (
+            p_WQ,
+            [V_WB.Shift(p).translational() for p in offsets],
+            [A_WB.Shift(p, V_WB.rotational()).translational() for p in offsets],
+        )
+
+    def constraint_acceleration(self, context, vdot) -> np.ndarray:
+        """``J vdot + Jdot v`` (the seven constraints' second time derivative) at the
+        context's state for generalized accelerations ``vdot``.
+
+        One pass over the bodies' spatial accelerations instead of :meth:`evaluate`'s bias
+        queries, three times cheaper in AutoDiffXd; equal to them to round-off.
+        """
+        kin, plant = self.kin, self.plant
+        accelerations = plant.CalcSpatialAccelerationsFromVdot(context, vdot)
+        _, _, toe = self._point_motion_W(context, kin.toe[self.side], kin.contact_points_toe,
+                                         accelerations)  # fmt: skip
+        out = [np.concatenate(toe)[POINT_ROWS]]
+        for side in SIDES:
+            (a, (va,), (aa,)), (b, (vb,), (ab,)) = (
+                self._point_motion_W(context, frame, anchor, accelerations)
+                for frame, anchor in ((kin.thigh[side], ACHILLES_THIGH_ANCHOR_M[side]),
+                                      (kin.heel_spring[side], ACHILLES_HEEL_ANCHOR_M[side]))
+            )  # fmt: skip
+            d = (a - b).ravel()
+            length = np.sqrt(d.dot(d))
+            unit, d_dot = d / length, va - vb
+            rate = unit.dot(d_dot)
+            out.append(np.array([unit.dot(aa - ab) + (d_dot.dot(d_dot) - rate * rate) / length]))
+        return np.concatenate(out)

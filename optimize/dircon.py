@@ -35,6 +35,7 @@ from pydrake.autodiffutils import AutoDiffXd, ExtractGradient, ExtractValue, Ini
 from pydrake.multibody.tree import JacobianWrtVariable, MultibodyForces, MultibodyForces_
 from pydrake.solvers import MathematicalProgram
 
+from cassie_model.autodiff import GradientMatrix
 from cassie_model.builder import make_plant
 from cassie_model.contact import FOOT_ROWS, NUM_CONSTRAINTS, ContactMode
 from cassie_model.coordinates import CassieCoordinates
@@ -285,26 +286,34 @@ class StepTranscription:
         q, v, a, u, lam, p_stance = _split(x, (m.nq, m.nv, m.nv, m.nu, NUM_LAMBDA, FOOT_ROWS))
         a, u, lam = a * ACCELERATION_SCALE, u * self.torque_limits, lam * FORCE_SCALE_N
         plant, context, ad = m.bind(q, v)
-        phi, J, jdotv = m.mode(m.stance, ad).evaluate(context)
-        dynamics = (m.inverse_dynamics(plant, context, ad, a) - m.B @ u - J.T @ lam) / FORCE_SCALE_N
-        swing_points = m.mode(m.swing, ad).kin.contact_points_W(context, m.swing)
-        stance_points = m.mode(m.stance, ad).kin.contact_points_W(context, m.stance)
-        stance_mid = stance_points.sum(axis=1) / 2
-        swing_mid = swing_points.sum(axis=1) / 2
-        gap = (swing_mid - stance_mid)[:2]
-        pelvis = q[4:7] - stance_mid
+        mode = m.mode(m.stance, ad)
+        phi, J, _ = mode.evaluate(context, with_bias=False)
+        J = GradientMatrix(J)
+        dynamics = (
+            m.inverse_dynamics(plant, context, ad, a) - m.B @ u - J.tdot(lam)
+        ) / FORCE_SCALE_N
         return np.concatenate(
             [
                 dynamics,
-                J @ a + jdotv,
-                J @ v,
+                mode.constraint_acceleration(context, a),
+                J.dot(v),
                 phi[:FOOT_ROWS] - p_stance,
                 phi[FOOT_ROWS:],
                 [q[:4].dot(q[:4]) - 1.0],
-                swing_points[2],
-                [np.sqrt(gap.dot(gap))],
-                [np.sqrt(pelvis.dot(pelvis))],
+                self._foot_geometry(mode, context, q),
             ]
+        )
+
+    def _foot_geometry(self, mode: ContactMode, context, q):
+        """The swing toe points' heights (m), the horizontal distance between the feet's
+        midpoints (m) and the pelvis origin's distance to the stance foot's midpoint (m)."""
+        m = self.model
+        swing_points = mode.kin.contact_points_W(context, m.swing)
+        stance_mid = mode.kin.contact_points_W(context, m.stance).sum(axis=1) / 2
+        gap = (swing_points.sum(axis=1) / 2 - stance_mid)[:2]
+        pelvis = q[4:7] - stance_mid
+        return np.concatenate(
+            [swing_points[2], [np.sqrt(gap.dot(gap))], [np.sqrt(pelvis.dot(pelvis))]]
         )
 
     def _knot_bounds(self, k: int):
@@ -356,17 +365,12 @@ class StepTranscription:
         plant, context, ad = m.bind(qc, vc)
         mode = m.mode(m.stance, ad)
         _, J, _ = mode.evaluate(context, with_bias=False)
-        generalized_force = m.B @ ((u0 + u1) / 2) + J.T @ lamc
+        J = GradientMatrix(J)
+        generalized_force = m.B @ ((u0 + u1) / 2) + J.tdot(lamc)
         dynamics = (m.inverse_dynamics(plant, context, ad, ac) - generalized_force) / FORCE_SCALE_N
-        swing_points = mode.kin.contact_points_W(context, m.swing)
-        gap = swing_points.sum(axis=1) - mode.kin.contact_points_W(context, m.stance).sum(axis=1)
-        gap = gap[:2] / 2
-        stance_mid = mode.kin.contact_points_W(context, m.stance).sum(axis=1) / 2
-        pelvis = qc[4:7] - stance_mid
         return np.concatenate(
-            [dynamics, vc + J.T @ gam - vhat, swing_points[2], [np.sqrt(gap.dot(gap))],
-             [np.sqrt(pelvis.dot(pelvis))]]
-        )  # fmt: skip
+            [dynamics, vc + J.tdot(gam) - vhat, self._foot_geometry(mode, context, qc)]
+        )
 
     def _state_jacobian(self, function, x):
         """Values and AutoDiff Jacobian of ``function`` in the leading state ``(q, v)`` of
