@@ -56,3 +56,8 @@ def test_velocity_and_acceleration_terms_match_an_integrated_motion(fixed_plant,
     second = (phi_at(h) - 2 * phi_at(0) + phi_at(-h)) / h**2
     np.testing.assert_allclose(first, J @ v, atol=1e-5)
     np.testing.assert_allclose(second, J @ acceleration + jdot_v, atol=1e-4)
+    plant.SetPositionsAndVelocities(context, np.concatenate([q, v]))
+    np.testing.assert_allclose(second, mode.constraint_acceleration(context, acceleration),
+                               atol=1e-4)  # fmt: skip
+    np.testing.assert_allclose(mode.constraint_acceleration(context, acceleration),
+                               J @ acceleration + jdot_v, atol=1e-10)  # fmt: skip
