@@ -18,6 +18,10 @@ way) or ``cold`` (the standing-pose guess; with primal-only warm starts, before 
 multipliers were stored, L-BFGS took about twice the iterations warm and ended at costlier
 optima). With ``cold`` the centre speed does not hold the chains back: it heads the first
 chain.
+A worker whose chains are done takes over the outer half of the longest unfinished chain
+(if at least :data:`MIN_STEAL_SPEEDS` speeds are left in it): it solves the outermost speed
+cold and works inward while the chain's own worker goes on outward, so that one chain slowed
+by its cold retries does not hold the whole build back.
 A failed solve is retried once from the other guess: cold if it was warm, else warm from the
 previous gait of its chain or the nearest solved neighbouring speed (if there is one). If that
 fails too, the speed is recorded ``failed`` with the solver's reason, and the next speed of
@@ -47,6 +51,9 @@ EXECUTORS = ("process", "dask", "inline")
 FIRST_GUESSES = ("cold", "warm")
 """Where solves run: spawned worker processes, a dask.distributed cluster, or this process."""
 SCHEDULER_TIMEOUT_S = 20.0
+MIN_STEAL_SPEEDS = 3
+"""An idle worker takes over part of a chain only if at least this many speeds are left in
+it: it starts cold (about 2 to 4 warm solves' time), so taking 1 of 2 would not pay."""
 ACCEPTED_DENSE_VIOLATION = 1e-3
 """A solved gait enters the library only if its worst dense-grid violation (in each
 constraint's units) is at most this; otherwise it counts as a failed attempt."""
@@ -90,6 +97,15 @@ class Guess:
 
     label: str
     gait: Gait | None
+
+
+@dataclass
+class _Segment:
+    """Speeds of a chain still to solve, in order, and the speed whose gait warm-starts the
+    next of them (the chain's seed, then its last success; None: a cold start)."""
+
+    speeds: list[float]
+    warm_mps: float | None
 
 
 @dataclass
@@ -292,35 +308,73 @@ class _Build:
                                                 initial_guess=entry.initial_guess)  # fmt: skip
                 self._finish(speed, _result(entry, reused=True, refitted=refit))
 
-    def run(self, jobs: list[list[Chain]], pool: _Pool) -> None:
-        """Run the jobs in parallel, each chain of a job in order, until all have finished."""
-        cursors = [self._speeds_to_solve(job) for job in jobs]
+    def run(self, jobs: list[list[Chain]], pool: _Pool, workers: int) -> None:
+        """Run the jobs in parallel, each chain of a job in order, until all have finished.
+
+        A worker whose job is done takes over the far end of the longest unfinished chain
+        (:meth:`_steal`), so that one slow chain does not hold the build back.
+        """
+        queues = [[_Segment(list(c.speeds_mps), c.seed_mps) for c in job] for job in jobs]
+        queues += [[] for _ in range(workers - len(queues))]
         running: dict = {}
 
-        def advance(cursor) -> None:
-            for speed, guesses in cursor:
-                args = (self.problems[speed], guesses, self.solve, self.fit_config,
-                        self.accepted_violation)  # fmt: skip
-                running[pool.submit(solve_speed, *args)] = (cursor, speed)
+        def start(queue: list[_Segment]) -> None:
+            segment = self._next_segment(queue) or self._steal(queues, queue)
+            if segment is None:
                 return
+            speed = segment.speeds.pop(0)
+            warm = segment.warm_mps if self._solved(segment.warm_mps) else None
+            args = (self.problems[speed], self._guesses(speed, warm), self.solve,
+                    self.fit_config, self.accepted_violation)  # fmt: skip
+            running[pool.submit(solve_speed, *args)] = (queue, segment, speed)
 
-        for cursor in cursors:
-            advance(cursor)
+        for queue in queues:
+            start(queue)
         while running:
-            for future in pool.wait_any(list(running)):
-                cursor, speed = running.pop(future)
+            done = pool.wait_any(list(running))
+            for future in [f for f in running if f in done]:  # in submission order
+                queue, segment, speed = running.pop(future)
                 self._record(speed, future.result())
-                advance(cursor)
+                if self._solved(speed):
+                    segment.warm_mps = speed
+                start(queue)
 
-    def _speeds_to_solve(self, job: list[Chain]):
-        """Yield ``(speed, guesses)`` for each unsolved speed of the job, in order; each guess
-        is chosen when the previous speed has been recorded."""
-        for chain in job:
-            for k, speed in enumerate(chain.speeds_mps):
-                if speed in self.results:
-                    continue
-                warm = [v for v in (chain.seed_mps, *chain.speeds_mps[:k]) if self._solved(v)]
-                yield speed, self._guesses(speed, warm[-1] if warm else None)
+    def _next_segment(self, queue: list[_Segment]) -> _Segment | None:
+        """The first segment of ``queue`` with a speed left to solve; speeds already done
+        (reused) are dropped from its front, a solved one becoming the next warm start."""
+        while queue:
+            segment = queue[0]
+            while segment.speeds and segment.speeds[0] in self.results:
+                done = segment.speeds.pop(0)
+                if self._solved(done):
+                    segment.warm_mps = done
+            if segment.speeds:
+                return segment
+            queue.pop(0)
+        return None
+
+    def _steal(self, queues: list[list[_Segment]], thief: list[_Segment]) -> _Segment | None:
+        """Give ``thief`` (an idle worker's queue) the outer part of the longest segment.
+
+        The segment must have at least :data:`MIN_STEAL_SPEEDS` speeds left; the thief takes
+        the outer ``n // 2`` of its ``n``, solves the outermost first (cold, as it has no
+        solved neighbour on that side) and works inward, while the owner goes on outward.
+        """
+        segments = [
+            seg
+            for queue in queues
+            for seg in queue
+            if len([v for v in seg.speeds if v not in self.results]) >= MIN_STEAL_SPEEDS
+        ]
+        if not segments:
+            return None
+        victim = max(segments, key=lambda seg: len(seg.speeds))
+        victim.speeds = [v for v in victim.speeds if v not in self.results]
+        keep = len(victim.speeds) - len(victim.speeds) // 2
+        stolen = _Segment(victim.speeds[keep:][::-1], None)
+        victim.speeds = victim.speeds[:keep]
+        thief.append(stolen)
+        return stolen
 
     def _guesses(self, speed: float, warm_mps: float | None) -> list[Guess]:
         if warm_mps is not None:
@@ -433,10 +487,10 @@ def build_library(
         if len(build.results) < len(problems):
             with _open_pool(executor, workers, scheduler) as pool:
                 if first_guess == "warm":
-                    build.run([[Chain(None, (plan.centre_mps,))]], pool)
-                    build.run(split_jobs(plan.chains, workers), pool)
+                    build.run([[Chain(None, (plan.centre_mps,))]], pool, workers=1)
+                    build.run(split_jobs(plan.chains, workers), pool, workers)
                 else:
                     chains = list(plan.chains) or [Chain(None, ())]
                     chains[0] = Chain(None, (plan.centre_mps, *chains[0].speeds_mps))
-                    build.run(split_jobs(chains, workers), pool)
+                    build.run(split_jobs(chains, workers), pool, workers)
     return [build.results[v] for v in plan.speeds_mps]

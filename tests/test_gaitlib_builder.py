@@ -257,3 +257,28 @@ def test_a_solved_gait_that_fails_the_dense_check_is_retried(tmp_path):
     assert "rejected: dense-grid joint_speed_limits_radps 7.00e-01 > 0.001" in (
         results[0.2].solver_status
     )
+
+
+def test_an_idle_worker_takes_over_the_outer_half_of_the_longest_chain(tmp_path):
+    speeds = [-0.1, 0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6]
+    results = by_speed(build(tmp_path, speeds, workers=2))
+    guesses = {v: r.initial_guess for v, r in results.items()}
+    # -0.1 is done at once; the other worker's chain still has 0.3 to 0.6 left: the idle
+    # worker solves 0.6 cold and 0.5 warm from it, the chain's worker 0.3 and 0.4.
+    warm = {-0.1: 0.0, 0.1: 0.0, 0.2: 0.1, 0.3: 0.2, 0.4: 0.3, 0.5: 0.6}
+    assert guesses == {0.0: "cold", 0.6: "cold"} | {
+        v: f"warm from {w:+.2f} m/s" for v, w in warm.items()
+    }
+    assert all(r.status == "solved" for r in results.values())
+    one_worker = by_speed(build(tmp_path / "one", speeds, workers=1))
+    assert [r.initial_guess for r in one_worker.values()].count("cold") == 1
+
+
+def test_a_resumed_chain_warm_starts_from_its_last_reused_gait(tmp_path):
+    build(tmp_path, [0.0, 0.1, 0.2, 0.3])
+    manifest = Manifest.load(tmp_path)
+    del manifest.entries["gait_p0_30"]  # killed before 0.3 was recorded
+    manifest.save()
+    results = by_speed(build(tmp_path, [0.0, 0.1, 0.2, 0.3], workers=2))
+    assert [results[v].reused for v in (0.0, 0.1, 0.2, 0.3)] == [True, True, True, False]
+    assert results[0.3].initial_guess == "warm from +0.20 m/s"
