@@ -54,13 +54,16 @@ class SolverConfig:
     time): start from its decision vector and multipliers with ``warm_start_init_point``
     (45 iterations from 0.4 to 0.5 m/s, against 550 to 1150 from its primal point alone).
     False, or another gait: the primal-only warm start (the gait resampled at the knots)."""
-    warm_start_mu_init: float = 1e-6
+    warm_start_mu_init: float = 1e-4
     """IPOPT's ``mu_init`` in a primal-dual warm start: a small barrier parameter, so that
-    the solve starts near the given optimum rather than back at the default 0.1."""
-    warm_start_bound_push: float = 1e-9
+    the solve starts near the given optimum rather than back at the default 0.1. At 1e-6
+    (with bound pushes of 1e-9) 2 of 8 warm solves 0.1 m/s apart hit the iteration cap and
+    the others took 32 to 105 iterations; at 1e-4 (pushes 1e-6) none did, 37 to 96
+    (docs/benchmarks.md, "Warm-start settings")."""
+    warm_start_bound_push: float = 1e-6
     """IPOPT's ``warm_start_bound_push`` and ``warm_start_slack_bound_push`` in a
     primal-dual warm start: how far the start is moved inside its bounds."""
-    warm_start_mult_bound_push: float = 1e-9
+    warm_start_mult_bound_push: float = 1e-6
     """IPOPT's ``warm_start_mult_bound_push`` in a primal-dual warm start: how far the bound
     multipliers are moved away from zero."""
     warm_start_max_iterations: int = 200

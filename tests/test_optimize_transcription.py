@@ -220,7 +220,7 @@ def test_problem_key_changes_with_every_setting():
     assert GaitProblem(num_knots=17).key() != base.key()
     assert GaitProblem(friction_coefficient=0.5).key() != base.key()
     warm = GaitProblem()
-    warm.solver.warm_start_mu_init = 1e-4  # shapes only where a warm solve starts
+    warm.solver.warm_start_mu_init = 1e-3  # shapes only where a warm solve starts
     warm.solver.warm_start_max_iterations = 50  # and when a warm start is given up
     assert warm.key() == base.key()
 
