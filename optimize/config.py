@@ -56,10 +56,11 @@ class SolverConfig:
     False, or another gait: the primal-only warm start (the gait resampled at the knots)."""
     warm_start_mu_init: float = 1e-4
     """IPOPT's ``mu_init`` in a primal-dual warm start: a small barrier parameter, so that
-    the solve starts near the given optimum rather than back at the default 0.1. At 1e-6
-    (with bound pushes of 1e-9) 2 of 8 warm solves 0.1 m/s apart hit the iteration cap and
-    the others took 32 to 105 iterations; at 1e-4 (pushes 1e-6) none did, 37 to 96
-    (docs/benchmarks.md, "Warm-start settings")."""
+    the solve starts near the given optimum rather than back at the default 0.1. In two
+    library-like chains over 20 speeds and 4 paired starts, 0.1 m/s apart, 4 of 24 warm
+    solves hit the iteration cap at 1e-4 (bound pushes 1e-6) against 6 of 24 at 1e-6
+    (pushes 1e-9), and the chains took 723 s against 815 s (docs/benchmarks.md,
+    "Warm-start settings")."""
     warm_start_bound_push: float = 1e-6
     """IPOPT's ``warm_start_bound_push`` and ``warm_start_slack_bound_push`` in a
     primal-dual warm start: how far the start is moved inside its bounds."""
