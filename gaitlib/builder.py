@@ -13,7 +13,7 @@ fit settings changed); anything else is solved again.
 Each speed is first solved from the guess ``first_guess`` names: ``warm`` (the previous gait
 of its chain; the default: a primal-dual warm start from the 0.1 m/s neighbour, its decision
 vector and IPOPT multipliers, took a median 25 s against 60 to 90 s cold, and the 21-gait
-build 635 s instead of 25 min; its optima are within a few per cent of the cold ones, either
+build 546 s instead of 25 min; its optima are within a few per cent of the cold ones, either
 way) or ``cold`` (the standing-pose guess; with primal-only warm starts, before the
 multipliers were stored, L-BFGS took about twice the iterations warm and ended at costlier
 optima). With ``cold`` the centre speed does not hold the chains back: it heads the first
