@@ -113,8 +113,9 @@ class ContactMode:
         """``J vdot + Jdot v`` (the seven constraints' second time derivative) at the
         context's state for generalized accelerations ``vdot``.
 
-        One pass over the bodies' spatial accelerations instead of :meth:`evaluate`'s bias
-        queries, three times cheaper in AutoDiffXd; equal to them to round-off.
+        One pass over the bodies' spatial accelerations instead of :meth:`evaluate`'s three
+        bias queries (0.47 against 0.72 ms in AutoDiffXd over 37 derivatives); equal to
+        ``J vdot + Jdot v`` from :meth:`evaluate` to round-off.
         """
         kin, plant = self.kin, self.plant
         accelerations = plant.CalcSpatialAccelerationsFromVdot(context, vdot)
