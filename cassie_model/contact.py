@@ -48,51 +48,37 @@ class ContactMode:
         self.kin = CassieKinematics(plant)
         self._kv = JacobianWrtVariable.kV
 
-    def _points(self, context, frame, points, with_bias: bool, measured_in=None):
-        """Positions, Jacobian and bias acceleration of ``points`` of ``frame``, measured in
-        and expressed in ``measured_in`` (default: the world)."""
-        A = self.kin.world if measured_in is None else measured_in
-        p = self.plant.CalcPointsPositions(context, frame, points, A)
-        J = self.plant.CalcJacobianTranslationalVelocity(context, self._kv, frame, points, A, A)
-        if not with_bias:
-            return p, J, None
-        bias = self.plant.CalcBiasTranslationalAcceleration(context, self._kv, frame, points, A, A)
-        return p, J, bias
-
     def evaluate(self, context, *, with_bias: bool = True):
         """``phi`` (m: toe-point world coordinates, rod length errors), ``J`` and ``Jdot v``.
 
-        The rod rows of ``phi`` are zero when the rods are closed. With ``with_bias=False``
-        the ``Jdot v`` returned is not computed (the costly part) and is None.
+        The rod rows of ``phi`` are zero when the rods are closed. ``Jdot v`` is
+        :meth:`constraint_acceleration` at zero ``vdot``; with ``with_bias=False`` it is not
+        computed and is None.
 
         Reads positions and velocities from ``context``.
         """
-        kin = self.kin
-        p, J, bias = self._points(context, kin.toe[self.side], kin.contact_points_toe, with_bias)
-        phi = [p.T.reshape(-1)[POINT_ROWS]]
-        jac = [J[POINT_ROWS]]
-        jdotv = [bias.T.reshape(-1)[POINT_ROWS]] if with_bias else None
-        v = self.plant.GetVelocities(context)
+        kin, plant, world = self.kin, self.plant, self.kin.world
+        toe, points = kin.toe[self.side], kin.contact_points_toe
+        p = plant.CalcPointsPositions(context, toe, points, world)
+        J = plant.CalcJacobianTranslationalVelocity(context, self._kv, toe, points, world, world)
+        phi, jac = [p.T.reshape(-1)[POINT_ROWS]], [J[POINT_ROWS]]
         for side in SIDES:
             # The rod's length is frame invariant: take the heel anchor relative to the thigh,
             # whose anchor is fixed there (one kinematic query per rod instead of two).
-            thigh = kin.thigh[side]
-            pb, Jb, bb = self._points(
-                context, kin.heel_spring[side], ACHILLES_HEEL_ANCHOR_M[side], with_bias, thigh
-            )
+            thigh, heel = kin.thigh[side], kin.heel_spring[side]
+            anchor = ACHILLES_HEEL_ANCHOR_M[side]
+            pb = plant.CalcPointsPositions(context, heel, anchor, thigh)
+            Jb = plant.CalcJacobianTranslationalVelocity(context, self._kv, heel, anchor, thigh,
+                                                         thigh)  # fmt: skip
             d = ACHILLES_THIGH_ANCHOR_M[side].ravel() - pb.ravel()
             length = np.sqrt(d.dot(d))
-            unit = d / length
-            J_b = GradientMatrix(Jb)  # d = anchor - pb, so d's Jacobian is -Jb
-            d_dot = -J_b.dot(v)
-            rate = unit.dot(d_dot)
             phi.append(np.array([length - ACHILLES_ROD_LENGTH_M]))
-            jac.append(-J_b.tdot(unit).reshape(1, -1))
-            if with_bias:
-                jdotv.append(
-                    np.array([-unit.dot(bb.ravel()) + (d_dot.dot(d_dot) - rate * rate) / length])
-                )
-        return np.concatenate(phi), np.vstack(jac), (np.concatenate(jdotv) if with_bias else None)
+            # d = anchor - pb, so d's Jacobian is -Jb
+            jac.append(-GradientMatrix(Jb).tdot(d / length).reshape(1, -1))
+        jdot_v = None
+        if with_bias:
+            jdot_v = self.constraint_acceleration(context, 0 * plant.GetVelocities(context))
+        return np.concatenate(phi), np.vstack(jac), jdot_v
 
     def _point_motion_W(self, context, frame, points, accelerations):
         """World positions, velocities and accelerations of ``points`` (columns, in
@@ -113,9 +99,8 @@ class ContactMode:
         """``J vdot + Jdot v`` (the seven constraints' second time derivative) at the
         context's state for generalized accelerations ``vdot``.
 
-        One pass over the bodies' spatial accelerations instead of :meth:`evaluate`'s three
-        bias queries (0.47 against 0.72 ms in AutoDiffXd over 37 derivatives); equal to
-        ``J vdot + Jdot v`` from :meth:`evaluate` to round-off.
+        One pass over the bodies' spatial accelerations (0.47 ms in AutoDiffXd over 37
+        derivatives, against 0.72 ms for three bias-acceleration queries).
         """
         kin, plant = self.kin, self.plant
         accelerations = plant.CalcSpatialAccelerationsFromVdot(context, vdot)
