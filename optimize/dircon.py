@@ -300,20 +300,8 @@ class StepTranscription:
                 phi[:FOOT_ROWS] - p_stance,
                 phi[FOOT_ROWS:],
                 [q[:4].dot(q[:4]) - 1.0],
-                self._foot_geometry(mode, context, q),
+                *self._task_rows(context, q)[0],
             ]
-        )
-
-    def _foot_geometry(self, mode: ContactMode, context, q):
-        """The swing toe points' heights (m), the horizontal distance between the feet's
-        midpoints (m) and the pelvis origin's distance to the stance foot's midpoint (m)."""
-        m = self.model
-        swing_points = mode.kin.contact_points_W(context, m.swing)
-        stance_mid = mode.kin.contact_points_W(context, m.stance).sum(axis=1) / 2
-        gap = (swing_points.sum(axis=1) / 2 - stance_mid)[:2]
-        pelvis = q[4:7] - stance_mid
-        return np.concatenate(
-            [swing_points[2], [np.sqrt(gap.dot(gap))], [np.sqrt(pelvis.dot(pelvis))]]
         )
 
     def _knot_bounds(self, k: int):
@@ -368,9 +356,7 @@ class StepTranscription:
         J = GradientMatrix(J)
         generalized_force = m.B @ ((u0 + u1) / 2) + J.tdot(lamc)
         dynamics = (m.inverse_dynamics(plant, context, ad, ac) - generalized_force) / FORCE_SCALE_N
-        return np.concatenate(
-            [dynamics, vc + J.tdot(gam) - vhat, self._foot_geometry(mode, context, qc)]
-        )
+        return np.concatenate([dynamics, vc + J.tdot(gam) - vhat, *self._task_rows(context, qc)[0]])
 
     def _state_jacobian(self, function, x):
         """Values and AutoDiff Jacobian of ``function`` in the leading state ``(q, v)`` of
@@ -499,7 +485,8 @@ class StepTranscription:
 
     def _task_rows(self, context, q):
         """Swing toe points' heights, foot distance and pelvis-to-stance distance at the
-        configuration set in ``context`` (its pelvis position ``q[4:7]``), with the points."""
+        configuration set in ``context`` (its pelvis position ``q[4:7]``), as a list of row
+        arrays, with the feet's horizontal gap and the pelvis-to-stance vector (m)."""
         m = self.model
         kin = m.mode(m.stance, q.dtype == object).kin
         swing_points = kin.contact_points_W(context, m.swing)
