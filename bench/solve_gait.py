@@ -3,15 +3,18 @@
 Run from the repository root::
 
     python -m bench.solve_gait [--speeds -1,-0.5,0,0.5,1] [--solver ipopt] [--knots 16]
-                               [--out out/bench]
+                               [--hessian exact,lbfgs] [--out out/bench]
 
 For every speed v: a cold solve (standing-pose guess), then a warm solve started from the cold
 solution of the neighbouring library speed one 0.1 m/s step nearer zero, v - 0.1 sign(v) (0.1
 for v = 0), as the library build warm-starts each speed from that neighbour (a neighbour not
 in the list gets a cold solve of its own, a row of kind ``cold``). An IPOPT warm solve is
-primal-dual (the neighbour's decision vector and multipliers, optimize.solver). Prints wall
-time, iterations, time in the Python evaluators (dynamics and kinematics), worst dense-grid
-violation and forward-simulation deviation, as a Markdown table for
+primal-dual (the neighbour's decision vector and multipliers, optimize.solver). Each IPOPT
+Hessian mode of ``--hessian`` runs the whole set in turn, in the same process, and the summary
+gives each mode's medians and the ratio of the cold medians. Prints IPOPT's wall time, the
+end-to-end time of each solve (transcription, symbolic functions, IPOPT and validation),
+iterations, time in the cost and constraint callbacks, worst dense-grid violation and
+forward-simulation deviation, as a Markdown table for
 ``docs/benchmarks.md``, and writes ``DIR/solve_gait.json``.
 """
 
@@ -19,13 +22,15 @@ from __future__ import annotations
 
 import json
 import platform
+import statistics
+import time
 from pathlib import Path
 
 from tqdm import tqdm
 
 from cassie_model.cli import OneLineParser, atomic_write_text
 from gaitlib.build_plan import SPEED_DECIMALS, SpeedSpecError, parse_speeds
-from optimize.config import GaitProblem, SolverConfig
+from optimize.config import HESSIANS, GaitProblem, SolverConfig
 from optimize.solver import solve_gait
 
 LIBRARY_STEP_MPS = 0.1
@@ -46,10 +51,16 @@ def warm_neighbour(speed: float) -> float:
     return round(speed - LIBRARY_STEP_MPS * (1 if speed > 0 else -1), SPEED_DECIMALS) + 0.0
 
 
+def _median(values):
+    return float(statistics.median(values)) if values else float("nan")
+
+
 def main(argv: list[str] | None = None) -> None:
     parser = OneLineParser(prog="python -m bench.solve_gait", description=__doc__.splitlines()[0])
     parser.add_argument("--speeds", default="-1,-0.5,0,0.5,1", help="comma list (m/s)")
     parser.add_argument("--solver", default="ipopt", help="ipopt or snopt")
+    parser.add_argument("--hessian", default="exact,lbfgs",
+                        help="comma list of IPOPT Hessian modes, each run in turn (exact, lbfgs)")
     parser.add_argument("--knots", type=int, default=16)
     parser.add_argument("--out", type=Path, default=Path("out/bench"))
     args = parser.parse_args(argv)
@@ -57,31 +68,59 @@ def main(argv: list[str] | None = None) -> None:
         speeds = parse_speeds(args.speeds)
     except SpeedSpecError as e:
         parser.error(str(e))
+    modes = args.hessian.split(",")
+    for mode in modes:
+        if mode not in HESSIANS:
+            parser.error(f"unknown Hessian mode {mode!r}; choose from {', '.join(HESSIANS)}")
 
-    def problem(speed: float) -> GaitProblem:
-        return GaitProblem(speed_mps=speed, num_knots=args.knots,
-                           solver=SolverConfig(name=args.solver)).validate()  # fmt: skip
+    def problem(speed: float, mode: str) -> GaitProblem:
+        solver = SolverConfig(name=args.solver, hessian=mode)
+        return GaitProblem(speed_mps=speed, num_knots=args.knots, solver=solver).validate()
 
-    rows, cold = [], {}
+    def timed(kind, mode, speed, warm_start=None):
+        start = time.perf_counter()
+        gait = solve_gait(problem(speed, mode), warm_start=warm_start)
+        row = {"kind": kind, "hessian": mode, **gait.summary(),
+               "end_to_end_s": time.perf_counter() - start}
+        return gait, row
+
+    rows = []
     cold_speeds = sorted({*speeds, *(warm_neighbour(v) for v in speeds)})
-    for speed in tqdm(cold_speeds, desc="cold solves", disable=None):
-        cold[speed] = solve_gait(problem(speed))
-        rows.append(_row("cold", cold[speed]))
-    for speed in tqdm(speeds, desc="warm solves", disable=None):
-        neighbour = cold[warm_neighbour(speed)]
-        rows.append(_row("warm", solve_gait(problem(speed), warm_start=neighbour)))
+    for mode in modes:
+        cold = {}
+        for speed in tqdm(cold_speeds, desc=f"{mode}: cold solves", disable=None):
+            cold[speed], row = timed("cold", mode, speed)
+            rows.append(row)
+        for speed in tqdm(speeds, desc=f"{mode}: warm solves", disable=None):
+            rows.append(timed("warm", mode, speed, cold[warm_neighbour(speed)])[1])
+    summary = {}
+    for mode in modes:
+        for kind in ("cold", "warm"):
+            picked = [r for r in rows if r["hessian"] == mode and r["kind"] == kind
+                      and r["speed_mps"] in speeds]  # fmt: skip
+            summary[f"{mode}_{kind}_median_s"] = _median([r["solve_time_s"] for r in picked])
+            summary[f"{mode}_{kind}_median_iterations"] = _median(
+                [r["iterations"] for r in picked])
+    if "exact" in modes and "lbfgs" in modes:
+        summary["cold_median_ratio_lbfgs_over_exact"] = (summary["lbfgs_cold_median_s"]
+                                                         / summary["exact_cold_median_s"])
     report = {"machine": {"cpu": platform.processor() or platform.machine(),
                           "python": platform.python_version()},
-              "solver": args.solver, "knots": args.knots, "rows": rows}  # fmt: skip
+              "solver": args.solver, "knots": args.knots, "rows": rows,
+              "summary": summary}  # fmt: skip
     args.out.mkdir(parents=True, exist_ok=True)
     atomic_write_text(args.out / "solve_gait.json", json.dumps(report, indent=2))
-    print("| kind | speed (m/s) | status | wall (s) | iterations | evaluators (s) | cost | "
-          "worst violation | forward sim (m) |")  # fmt: skip
-    print("|---|---|---|---|---|---|---|---|---|")
+    print("| Hessian | kind | speed (m/s) | IPOPT status | wall (s) | end to end (s) | "
+          "iterations | evaluators (s) | cost | worst violation | forward sim (m) |")  # fmt: skip
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
-        print(f"| {r['kind']} | {r['speed_mps']:+.2f} | {r['status']} | {r['solve_time_s']:.1f} | "
-              f"{r['iterations']} | {r['dynamics_time_s']:.1f} | {r['cost']['total']:.0f} | "
+        status = r["solver_status"].split("IPOPT status ")[-1].split(",")[0].rstrip(")")
+        print(f"| {r['hessian']} | {r['kind']} | {r['speed_mps']:+.2f} | {status} | "
+              f"{r['solve_time_s']:.1f} | {r['end_to_end_s']:.1f} | {r['iterations']} | "
+              f"{r['dynamics_time_s']:.1f} | {r['cost']['total']:.1f} | "
               f"{r['worst_violation']:.1e} | {r['forward_sim_deviation_m']:.1e} |")  # fmt: skip
+    for key, value in summary.items():
+        print(f"{key}: {value:.2f}")
 
 
 if __name__ == "__main__":

@@ -29,7 +29,7 @@ from gaitlib.builder import (
 )
 from gaitlib.manifest import DEFAULT_CACHE_DIR, ManifestError
 from gaitlib.virtual_constraints import FitConfig
-from optimize.config import MIN_KNOTS, ConfigError, GaitProblem, problem_from
+from optimize.config import HESSIANS, MIN_KNOTS, ConfigError, GaitProblem, problem_from
 
 EXIT_GAIT_FAILED = 1
 
@@ -74,6 +74,8 @@ def _parser() -> OneLineParser:
     )
     parser.add_argument("--config", type=Path, default=None, help="GaitProblem YAML file")
     parser.add_argument("--knots", type=int, default=None, help=f"knots (>= {MIN_KNOTS})")
+    parser.add_argument("--hessian", choices=HESSIANS, default=None,
+                        help="IPOPT's Hessian: exact second derivatives (default) or lbfgs")
     parser.add_argument(
         "--degree", type=int, default=FitConfig.degree, help="Bezier degree of the outputs"
     )
@@ -88,6 +90,8 @@ def _template(args) -> GaitProblem:
         fail(str(e))
     if args.knots is not None:
         problem.num_knots = args.knots
+    if args.hessian is not None:
+        problem.solver.hessian = args.hessian
     return problem
 
 

@@ -14,10 +14,11 @@ from pydrake.common.yaml import yaml_load_typed
 
 from cassie_model.cost import DEFAULT_POSTURE_WEIGHT
 
-FORMULATION_VERSION = 3
+FORMULATION_VERSION = 4
 """Bumped whenever the transcription changes what a given configuration solves."""
 
 SOLVERS = ("ipopt", "snopt")
+HESSIANS = ("exact", "lbfgs")
 SPEED_RANGE_MPS = (-2.0, 2.0)
 MIN_KNOTS = 5
 
@@ -25,6 +26,9 @@ MIN_KNOTS = 5
 WARM_START_FIELDS = ("primal_dual_warm_start", "warm_start_mu_init", "warm_start_bound_push",
                      "warm_start_mult_bound_push", "warm_start_max_iterations")  # fmt: skip
 """:class:`SolverConfig` fields that shape only a warm start (not in :meth:`GaitProblem.key`)."""
+PATH_FIELDS = WARM_START_FIELDS + ("hessian", "exact_mu_init", "print_level")
+""":class:`SolverConfig` fields that change how a solve gets to its optimum, not the problem
+(not in :meth:`GaitProblem.key`)."""
 
 
 class ConfigError(ValueError):
@@ -37,6 +41,12 @@ class SolverConfig:
 
     name: str = "ipopt"
     """``ipopt`` (default) or ``snopt``, both in Drake's PyPI wheel."""
+    hessian: str = "exact"
+    """IPOPT's Hessian of the Lagrangian: ``exact`` (second derivatives of the CasADi twin
+    of the transcription, :mod:`optimize.exact_nlp`) or ``lbfgs`` (IPOPT's limited-memory
+    quasi-Newton approximation, first derivatives from Drake AutoDiff)."""
+    exact_mu_init: float = 1e-4
+    """IPOPT's first barrier parameter ``mu_init`` in a cold exact-Hessian solve."""
     tolerance: float = 1e-6
     """Constraint and optimality tolerance (relative, solver units)."""
     max_iterations: int = 3000
@@ -115,9 +125,13 @@ class GaitProblem:
             raise ConfigError(f"stance {self.stance!r} must be 'left' or 'right'")
         if self.solver.name not in SOLVERS:
             raise ConfigError(f"unknown solver {self.solver.name!r}; choose {' or '.join(SOLVERS)}")
+        if self.solver.hessian not in HESSIANS:
+            raise ConfigError(f"unknown Hessian {self.solver.hessian!r}; choose "
+                              f"{' or '.join(HESSIANS)}")  # fmt: skip
         if not self.solver.objective_scale > 0:
             raise ConfigError(f"objective scale {self.solver.objective_scale} must be positive")
         if not (self.solver.warm_start_mu_init > 0 and self.solver.warm_start_bound_push > 0
+                and self.solver.exact_mu_init > 0
                 and self.solver.warm_start_mult_bound_push > 0
                 and self.solver.warm_start_max_iterations > 0):  # fmt: skip
             raise ConfigError(
@@ -130,11 +144,12 @@ class GaitProblem:
     def key(self) -> str:
         """Hash (hex, 16 chars) of everything that decides the solution, formulation included.
 
-        Left out: the console output and the warm-start settings, which, like the initial
-        guess itself (not part of the problem), only change where a solve starts.
+        Left out: the console output, the Hessian mode and the warm-start settings, which,
+        like the initial guess itself (not part of the problem), only change how a solve
+        reaches its optimum.
         """
         payload = dataclasses.asdict(self)
-        for name in WARM_START_FIELDS + ("print_level",):
+        for name in PATH_FIELDS:
             payload["solver"].pop(name)
         payload["formulation_version"] = FORMULATION_VERSION
         text = json.dumps(payload, sort_keys=True)

@@ -10,7 +10,8 @@ Decision variables (SI units; world frame):
   ``lam`` (7: stance toe-point forces front xyz, rear xz, then the two rod tensions);
 * interval midpoints j = 0..N-2: ``qc``, ``vc``, ``ac``, ``lamc`` (collocation forces),
   ``gam`` (DIRCON's velocity correction, 7) and ``vhat = vc + J(qc)^T gam``;
-* ``p_stance`` (5): the stance toe points' world coordinates, z fixed at 0;
+* ``p_stance`` (5): the stance toe points' world coordinates, z fixed at 0 and the front
+  point's x at 0;
 * the impact: ``v_post`` (18) and ``impulse`` (7: swing toe points, rods).
 
 The decision variables for ``u``, accelerations and forces are dimensionless: ``u`` in units
@@ -43,6 +44,7 @@ from cassie_model.cost import POSTURE_JOINTS
 from cassie_model.outputs import swing_side
 from optimize.config import GaitProblem
 from optimize.quaternion import (
+    angular_velocity_W,
     normalized,
     position_rate,
     quaternion_rate,
@@ -264,7 +266,9 @@ class StepTranscription:
             prog.AddBoundingBoxConstraint(q_lo, q_hi, V.qc[j])
             prog.AddBoundingBoxConstraint(v_lo, v_hi, V.vc[j])
         prog.AddBoundingBoxConstraint(v_lo, v_hi, V.v_post)
-        prog.AddBoundingBoxConstraint([0.0, 0.0], [0.0, 0.0], V.p_stance[[2, 4]])
+        # toe points on the ground, the front one at x = 0: the world's origin pins the step,
+        # which could otherwise slide along x at no cost (a flat direction of the Hessian)
+        prog.AddBoundingBoxConstraint(np.zeros(3), np.zeros(3), V.p_stance[[0, 2, 4]])
         self.torque_limits = u_hi
         force, acc = FORCE_SCALE_N, ACCELERATION_SCALE
         self.units = {"u": u_hi, "a": acc, "ac": acc, "lam": force, "lamc": force,
@@ -309,7 +313,9 @@ class StepTranscription:
 
         The impact's ``J_swing v_post = 0`` mirrored is ``J_stance v_0 = 0`` (knot 0's
         velocity rows), and the rod closures and quaternion norm at the last knot are knot
-        0's mirrored: imposing both would make the constraint Jacobian rank deficient.
+        0's mirrored; the swing toe points' heights at the first and last knot are the other
+        end's stance toe points mirrored (0 m). Imposing both would make the constraint
+        Jacobian rank deficient, and the exact-Hessian solver's steps ill-conditioned.
         """
         p, nv, nl = self.problem, self.model.nv, NUM_LAMBDA
         n_eq = nv + 3 * nl + 1
@@ -318,10 +324,13 @@ class StepTranscription:
         hi = np.concatenate([np.zeros(n_eq), [np.inf, np.inf], [np.inf],
                              [p.pelvis_stance_distance_m[1]]])  # fmt: skip
         free = []
+        swing_heights = [n_eq, n_eq + 1]
         if k == 0:
             free += list(range(nv + nl, nv + 2 * nl))  # J v
+            free += swing_heights  # knot N-1's stance toe points mirrored: on the ground
         if k == self.N - 1:
             free += list(range(nv + 3 * nl - 2, n_eq))  # rods, quaternion norm
+            free += swing_heights  # knot 0's stance toe points mirrored: on the ground
         lo[free], hi[free] = -np.inf, np.inf
         return lo, hi
 
@@ -412,18 +421,22 @@ class StepTranscription:
         return value, G
 
     def quaternion_collocation_function(self, x):
-        """Hermite-Simpson for the pelvis quaternion on one interval (8 residuals).
+        """Hermite-Simpson for the pelvis quaternion on one interval (7 residuals).
 
         ``x`` = (quat0, omega0, quat1, omega1, quat_mid, omega_hat): the midpoint quaternion
-        is the normalized cubic-Hermite midpoint, and the interval's rate defect uses the
-        midpoint's DIRCON-corrected angular velocity.
+        is the normalized cubic-Hermite midpoint (4 rows); the cubic's midpoint rate, as an
+        angular velocity in W (``2 rate (x) conj(quat_mid)``), equals the midpoint's
+        DIRCON-corrected angular velocity (3 rows, rad/s). Only the rate's three tangent
+        directions are matched: its fourth, radial one would restate the knots' unit norms
+        and make the constraint Jacobian nearly rank deficient.
         """
         h = self.h
         q0, w0, q1, w1, qc, wc = _split(x, (4, 3, 4, 3, 4, 3))
         rate0, rate1 = quaternion_rate(q0, w0), quaternion_rate(q1, w1)
         interp = (q0 + q1) / 2 + h / 8 * (rate0 - rate1)
-        defect = -3 / (2 * h) * (q0 - q1) - (rate0 + rate1) / 4 - quaternion_rate(qc, wc)
-        return np.concatenate([qc - interp / np.sqrt(interp.dot(interp)), defect])
+        rate = -3 / (2 * h) * (q0 - q1) - (rate0 + rate1) / 4
+        return np.concatenate([qc - interp / np.sqrt(interp.dot(interp)),
+                               angular_velocity_W(qc, rate) - wc * qc.dot(qc)])  # fmt: skip
 
     def _add_midpoint_constraints(self) -> None:
         V, h, prog, m = self.vars, self.h, self.prog, self.model
@@ -450,7 +463,7 @@ class StepTranscription:
             )
             # Quaternion part: interpolate, normalize, and match the rate.
             self.prog.AddConstraint(
-                self._timed(self.quaternion_collocation_function), np.zeros(8), np.zeros(8),
+                self._timed(self.quaternion_collocation_function), np.zeros(7), np.zeros(7),
                 np.concatenate([q0[:4], v0[:3], q1[:4], v1[:3], V.qc[j][:4], V.vhat[j][:3]]),
                 description=f"quat{j}",
             )  # fmt: skip
@@ -600,11 +613,13 @@ class StepTranscription:
         V, m, prog, p = self.vars, self.model, self.prog, self.problem
         vz_lo, vz_hi = p.impact_vz_range_mps
         # The touchdown heights are implied by knot 0's stance points mirrored: left free.
+        # So is the rear point's x velocity: a rigid foot flat on the ground, its front point
+        # still in x and y and its rear point still in y, cannot move its rear point in x.
         free = [-np.inf, -np.inf]
-        lo = np.concatenate([np.zeros(m.nv + NUM_LAMBDA), free, [0, 0, vz_lo, 0, 0, vz_lo]])
-        hi = np.concatenate(
-            [np.zeros(m.nv + NUM_LAMBDA), np.negative(free), [0, 0, vz_hi, 0, 0, vz_hi]]
-        )
+        lo = np.concatenate([np.zeros(m.nv + NUM_LAMBDA), free,
+                             [0, 0, vz_lo, -np.inf, 0, vz_lo]])  # fmt: skip
+        hi = np.concatenate([np.zeros(m.nv + NUM_LAMBDA), np.negative(free),
+                             [0, 0, vz_hi, np.inf, 0, vz_hi]])  # fmt: skip
         x = np.concatenate([V.q[-1], V.v[-1], V.v_post, V.impulse])
         self.impact_binding = prog.AddConstraint(self._timed(self.impact_function), lo, hi, x,
                                                  description="impact")  # fmt: skip
@@ -688,8 +703,12 @@ class StepTranscription:
         # Simpson's rule on the posture term: one weighted cost per knot and midpoint.
         hips = [coords.q_index(n) for n in POSTURE_JOINTS]
         self.posture_costs = []
-        for q, weight in zip([*V.q, *V.qc], self._simpson_weights(), strict=True):
-            self.posture_costs.append(self.prog.AddCost(
+        self.posture_weights = self._simpson_weights()
+        """Simpson weight (s) of each posture cost, knots then midpoints."""
+        for i, (q, weight) in enumerate(zip([*V.q, *V.qc], self.posture_weights, strict=True)):
+            binding = self.prog.AddCost(
                 self._timed(lambda x, w=weight: w * self.posture_function(x)[0]),
                 np.concatenate([q[:4], q[hips]]),
-            ))  # fmt: skip
+            )
+            binding.evaluator().set_description(f"posture{i}")
+            self.posture_costs.append(binding)

@@ -88,6 +88,9 @@ def standing_guess(tr: StepTranscription) -> np.ndarray:
         qs.append(q_seed)
     q = np.array(qs)
     context = plant.CreateDefaultContext()
+    plant.SetPositions(context, q[0])
+    front = m.mode(m.stance, False).kin.contact_points_W(context, m.stance)[0, 0]
+    q[:, coords.q_index("pelvis_x")] -= front  # the stance front toe point at x = 0
     qdot = np.gradient(q, h, axis=0)
     v = np.empty((N, m.nv))
     for k in range(N):

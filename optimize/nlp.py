@@ -227,18 +227,22 @@ def solve_ipopt(
     options: dict,
     jacobians: dict | None = None,
     multipliers: tuple | None = None,
+    nlp: ProgramNlp | None = None,
 ) -> NlpResult:
-    """Run IPOPT (MUMPS, L-BFGS Hessian) from ``x0`` with IPOPT ``options``; ``jacobians``
-    as in :class:`ProgramNlp`. ``multipliers`` (an earlier :attr:`NlpResult.multipliers` of
-    a program with the same constraints) start the duals; IPOPT uses them only with
-    ``warm_start_init_point`` set."""
-    nlp = ProgramNlp(prog, jacobians)
+    """Run IPOPT (MUMPS) from ``x0`` with IPOPT ``options``; ``jacobians`` as in
+    :class:`ProgramNlp`. ``multipliers`` (an earlier :attr:`NlpResult.multipliers` of a
+    program with the same constraints) start the duals; IPOPT uses them only with
+    ``warm_start_init_point`` set. ``nlp``: the problem interface to use instead of a
+    :class:`ProgramNlp` of ``prog``; one with a ``hessian`` method gets the exact-Hessian
+    mode, else IPOPT's limited-memory (L-BFGS) approximation."""
+    nlp = nlp if nlp is not None else ProgramNlp(prog, jacobians)
+    exact = hasattr(nlp, "hessian")
     problem = cyipopt.Problem(
         n=prog.num_vars(), m=nlp.num_constraints, problem_obj=nlp, lb=nlp.lower, ub=nlp.upper,
         cl=nlp.constraint_lower, cu=nlp.constraint_upper,
     )  # fmt: skip
     problem.add_option("sb", "yes")  # no IPOPT banner on stdout (it would break --json output)
-    problem.add_option("hessian_approximation", "limited-memory")
+    problem.add_option("hessian_approximation", "exact" if exact else "limited-memory")
     problem.add_option("linear_solver", "mumps")
     for key, value in options.items():
         problem.add_option(key, value)

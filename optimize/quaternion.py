@@ -24,6 +24,23 @@ def quaternion_rate(quat, omega_W):
     )  # fmt: skip
 
 
+def angular_velocity_W(quat, rate):
+    """The vector part of ``2 rate (x) conj(quat)``: the angular velocity (rad/s, world
+    frame) of a quaternion moving at ``rate``, times ``|quat|^2``; the inverse of
+    :func:`quaternion_rate` (any scalar type that supports arithmetic).
+
+    >>> q = np.array([np.cos(0.2), 0.0, np.sin(0.2), 0.0])
+    >>> np.round(angular_velocity_W(q, quaternion_rate(q, np.array([0.1, -0.2, 0.3]))), 12)
+    array([ 0.1, -0.2,  0.3])
+    """
+    cw, cx, cy, cz = (quat[i] for i in range(4))
+    dw, dx, dy, dz = (rate[i] for i in range(4))
+    # 2 (cw d_vec - dw c_vec - d_vec x c_vec)
+    return 2 * np.array([cw * dx - dw * cx - (dy * cz - dz * cy),
+                         cw * dy - dw * cy - (dz * cx - dx * cz),
+                         cw * dz - dw * cz - (dx * cy - dy * cx)])  # fmt: skip
+
+
 def position_rate(q, v):
     """qdot of the full generalized position (pelvis quaternion first) from v."""
     return np.concatenate([quaternion_rate(q[:4], v[:3]), v[3:]])

@@ -12,7 +12,14 @@ from pathlib import Path
 from tqdm import tqdm
 
 from cassie_model.cli import OneLineParser, fail, print_json
-from optimize.config import MIN_KNOTS, SOLVERS, ConfigError, GaitProblem, problem_from
+from optimize.config import (
+    HESSIANS,
+    MIN_KNOTS,
+    SOLVERS,
+    ConfigError,
+    GaitProblem,
+    problem_from,
+)
 from optimize.gait import Gait, gait_file_stem
 from optimize.replay import write_replay
 from optimize.solver import solve_gait
@@ -25,6 +32,8 @@ def _parser() -> OneLineParser:
     parser.add_argument("--speed", type=float, required=True, help="target speed (m/s), -2..2")
     parser.add_argument("--solver", default=None, help=f"one of {', '.join(SOLVERS)}")
     parser.add_argument("--knots", type=int, default=None, help=f"knots (>= {MIN_KNOTS})")
+    parser.add_argument("--hessian", choices=HESSIANS, default=None,
+                        help="IPOPT's Hessian: exact second derivatives (default) or lbfgs")
     parser.add_argument("--config", type=Path, default=None, help="GaitProblem YAML file")
     parser.add_argument("--warm-start", type=Path, default=None, help="gait file to start from")
     parser.add_argument("--out", type=Path, required=True, help="output folder")
@@ -42,6 +51,8 @@ def _problem(args) -> GaitProblem:
     problem.speed_mps = args.speed
     if args.knots is not None:
         problem.num_knots = args.knots
+    if args.hessian is not None:
+        problem.solver.hessian = args.hessian
     if args.solver is not None:
         problem.solver.name = args.solver
     try:

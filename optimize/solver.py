@@ -15,9 +15,11 @@ from pydrake.solvers import SnoptSolver, SolverOptions
 from cassie_model.contact import FOOT_ROWS
 from optimize.config import GaitProblem, SolverConfig
 from optimize.dircon import StepTranscription
+from optimize.exact_nlp import ExactProgramNlp
 from optimize.gait import Gait
 from optimize.initial_guess import standing_guess
 from optimize.nlp import num_nlp_constraints, solve_ipopt
+from optimize.symbolic import SymbolicStep
 from optimize.validate import DenseTrajectory, validate
 
 
@@ -32,9 +34,31 @@ class SolveOutcome:
     wall_time_s: float
     multipliers: tuple | None = None
     """IPOPT's ``(mult_g, mult_x_L, mult_x_U)``; None from SNOPT."""
+    evaluation_time_s: float | None = None
+    """Wall time in the cost and constraint callbacks (s); None where not measured."""
 
 
 def _ipopt_options(settings: SolverConfig) -> dict:
+    if settings.hessian == "exact":
+        # Newton steps, stopped by IPOPT's own test at the tolerance. Each setting below cut
+        # a cold solve's iterations (docs/benchmarks.md, "Exact Hessian"): the monotone
+        # barrier update (the adaptive one drives mu to its floor while the dual
+        # infeasibility is still large), a small first barrier parameter (the standing
+        # guess is near the constraints it will hold), the inertia-free curvature test
+        # (Chiang and Zavala 2016: a step of positive curvature is taken without the Hessian
+        # regularization that the nonconvex dynamics otherwise ask for at every iteration),
+        # and MUMPS's AMD ordering (faster factorizations of these KKT systems).
+        return {
+            "tol": settings.tolerance,
+            "constr_viol_tol": settings.tolerance,
+            "max_iter": settings.max_iterations,
+            "mu_strategy": "monotone",
+            "mu_init": settings.exact_mu_init,
+            "neg_curv_test_tol": 1e-12,
+            "mumps_pivot_order": 0,
+            "obj_scaling_factor": settings.objective_scale,
+            "print_level": settings.print_level,
+        }
     options = {
         "tol": settings.tolerance,
         "constr_viol_tol": settings.tolerance,
@@ -73,11 +97,15 @@ def _run_ipopt(tr: StepTranscription, guess, settings: SolverConfig,
     options = _ipopt_options(settings)
     if multipliers is not None:
         options |= _warm_start_options(settings)
-    result = solve_ipopt(tr.prog, guess, options, tr.jacobians, multipliers=multipliers)
+    nlp = ExactProgramNlp(tr.prog, SymbolicStep(tr)) if settings.hessian == "exact" else None
+    result = solve_ipopt(tr.prog, guess, options, tr.jacobians, multipliers=multipliers,
+                         nlp=nlp)  # fmt: skip
     return SolveOutcome(x=result.x, success=result.success,
-                        status=f"{result.message} (IPOPT status {result.status})",
+                        status=f"{result.message} (IPOPT status {result.status}, "
+                               f"{settings.hessian} Hessian)",
                         iterations=result.iterations, wall_time_s=result.wall_time_s,
-                        multipliers=result.multipliers)  # fmt: skip
+                        multipliers=result.multipliers,
+                        evaluation_time_s=result.evaluation_time_s)  # fmt: skip
 
 
 def _run_snopt(prog, guess, settings: SolverConfig) -> SolveOutcome:
@@ -206,7 +234,8 @@ def solve_gait(problem: GaitProblem, *, warm_start: Gait | None = None) -> Gait:
         solver_status=outcome.status,
         iterations=outcome.iterations,
         solve_time_s=outcome.wall_time_s,
-        dynamics_time_s=tr.evaluation_time_s,
+        dynamics_time_s=(outcome.evaluation_time_s if outcome.evaluation_time_s is not None
+                         else tr.evaluation_time_s),
         cost=tr.cost_terms(x),
         times_s=np.arange(tr.N) * tr.h,
         q=get(V.q), v=get(V.v), a=get(V.a, "a"), u=get(V.u, "u"), lam=get(V.lam, "lam"),

@@ -1,0 +1,255 @@
+"""IPOPT with the exact Hessian of the Lagrangian on the step program (cyipopt, MUMPS).
+
+The Drake ``MathematicalProgram`` of :class:`optimize.dircon.StepTranscription` stays the one
+definition of the problem (:class:`optimize.nlp.ProgramNlp` reads its bounds, linear and
+quadratic constraints and costs, and its row order); each Python-function constraint or cost
+is evaluated instead by its CasADi twin (:class:`optimize.symbolic.SymbolicStep`, found by the
+binding's description), which also gives its sparse Jacobian and the sparse Hessian of its
+multiplier-weighted sum. Every repeated function (16 knots, 15 midpoints, ...) is evaluated
+for all its instances in one ``map`` call, and the pieces are scattered into IPOPT's sparse
+arrays through index arrays built once.
+
+Rows are :class:`~optimize.nlp.ProgramNlp`'s, so multipliers carry over between this and the
+limited-memory mode for primal-dual warm starts.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+import casadi as ca
+import numpy as np
+
+from optimize.nlp import ProgramNlp
+from optimize.symbolic import SymbolicStep
+
+
+@dataclass
+class _Group:
+    """All bindings of one symbolic function."""
+
+    value: ca.Function
+    jacobian: ca.Function
+    hessian: ca.Function
+    index: np.ndarray
+    """(instances, local variables) decision-variable indices."""
+    rows: np.ndarray | None
+    """(instances, rows) constraint rows; None for a cost."""
+    weights: np.ndarray | None = None
+    """Per-instance cost weights (for a cost group)."""
+    jac_offsets: np.ndarray | None = None
+    hess_positions: np.ndarray | None = None
+
+
+def _derivatives(function: ca.Function) -> tuple[ca.Function, ca.Function]:
+    """The Jacobian of ``function`` and the lower triangle of the Hessian of
+    ``weights' function``, as functions of (x) and (x, weights)."""
+    x = ca.SX.sym("x", function.size1_in(0))
+    y = function(x)
+    w = ca.SX.sym("w", y.size1())
+    jac = ca.Function(f"{function.name()}_jac", [x], [ca.jacobian(y, x)])
+    hess = ca.Function(f"{function.name()}_hess", [x, w],
+                       [ca.tril(ca.hessian(ca.dot(w, y), x)[0])])  # fmt: skip
+    return jac, hess
+
+
+def _lower_pairs(rows, cols):
+    """(row, col) with row >= col."""
+    return np.maximum(rows, cols), np.minimum(rows, cols)
+
+
+class ExactProgramNlp(ProgramNlp):
+    """The cyipopt problem of a step transcription with exact second derivatives.
+
+    Args:
+        prog: the transcription's program.
+        symbolic: the CasADi functions of its Python-function bindings.
+    """
+
+    def __init__(self, prog, symbolic: SymbolicStep) -> None:
+        super().__init__(prog)
+        n = prog.num_vars()
+        members: dict[str, list] = {}
+        fixed_rows, fixed_cols, fixed_blocks = [], [], []
+        for b in self.blocks:
+            if b.kind == "generic":
+                function = symbolic.function_for(b.evaluator.get_description())
+                members.setdefault(function.name(), []).append(b)
+            else:
+                fixed_blocks.append(b)
+                fixed_rows.append(b.row + b.pattern[0])
+                fixed_cols.append(b.index[b.pattern[1]])
+        self._fixed = fixed_blocks
+        self.groups: list[_Group] = []
+        jac_rows, jac_cols = list(fixed_rows), list(fixed_cols)
+        offset = sum(len(r) for r in fixed_rows)
+        for name, blocks in members.items():
+            value = symbolic.functions[name]
+            jac, hess = _derivatives(value)
+            index = np.array([b.index for b in blocks])
+            rows = np.array([b.row + np.arange(b.rows) for b in blocks])
+            group = _Group(value.map(len(blocks)), jac.map(len(blocks)),
+                           hess.map(len(blocks)), index, rows)  # fmt: skip
+            r, c = jac.sparsity_out(0).get_triplet()
+            r, c = np.asarray(r), np.asarray(c)
+            jac_rows.append((rows[:, r]).ravel())
+            jac_cols.append((index[:, c]).ravel())
+            group.jac_offsets = offset + np.arange(len(blocks) * len(r))
+            offset += len(blocks) * len(r)
+            self.groups.append(group)
+        self._rows = np.concatenate(jac_rows).astype(np.int64)
+        self._cols = np.concatenate(jac_cols).astype(np.int64)
+        self.num_nonzeros = offset
+        self._fixed_nonzeros = sum(len(r) for r in fixed_rows)
+        self._add_cost_groups(symbolic)
+        self._hessian_pattern(n)
+
+    def _add_cost_groups(self, symbolic: SymbolicStep) -> None:
+        """Quadratic costs keep their matrices; the others are weighted symbolic costs."""
+        quadratic, generic = [], []
+        for evaluator, index, q in self.costs:
+            if q is not None:
+                quadratic.append((index, q))
+            else:
+                generic.append((evaluator, index))
+        self._quadratic_costs = quadratic
+        if not generic:
+            return
+        tr_weights = symbolic.tr.posture_weights
+        names = [b.evaluator().get_description() for b in symbolic.tr.posture_costs]
+        weight_of = dict(zip(names, tr_weights, strict=True))
+        value = symbolic.functions["posture"]
+        for evaluator, _ in generic:
+            if evaluator.get_description() not in weight_of:
+                raise KeyError(f"no symbolic form for cost {evaluator.get_description()!r}")
+        _, hess = _derivatives(value)
+        x = ca.SX.sym("x", value.size1_in(0))
+        grad = ca.Function("posture_grad", [x], [ca.gradient(value(x), x)])
+        index = np.array([i for _, i in generic])
+        self.cost_group = _Group(value.map(len(generic)), grad.map(len(generic)),
+                                 hess.map(len(generic)), index, None,
+                                 weights=np.array([weight_of[e.get_description()]
+                                                   for e, _ in generic]))  # fmt: skip
+
+    def _hessian_pattern(self, n: int) -> None:
+        """The union of every piece's lower-triangle pattern, and where each piece's
+        nonzeros land in it."""
+        rows, cols, pieces = [], [], []
+
+        def add(r, c):
+            r, c = _lower_pairs(np.asarray(r, dtype=np.int64), np.asarray(c, dtype=np.int64))
+            pieces.append(len(r))
+            rows.append(r)
+            cols.append(c)
+
+        for index, (Q, _, _) in self._quadratic_costs:
+            i, j = np.nonzero(np.tril(Q))
+            add(index[i], index[j])
+        for b in self._fixed:
+            if b.kind == "quadratic":
+                Q, _ = b.matrices
+                i, j = np.nonzero(np.tril(Q))
+                add(b.index[i], b.index[j])
+        for group in [*self.groups, self.cost_group]:
+            r, c = group.hessian.sparsity_out(0).get_triplet()
+            k = group.index.shape[0]
+            # the mapped output is the instances' blocks side by side: columns c + i * n_local
+            nloc = group.index.shape[1]
+            r, c = np.asarray(r), np.asarray(c)
+            inst = c // nloc
+            add(group.index[inst, r % nloc], group.index[inst, c % nloc])
+            del k
+        rows, cols = np.concatenate(rows), np.concatenate(cols)
+        keys, positions = np.unique(rows * n + cols, return_inverse=True)
+        self._hess_rows, self._hess_cols = keys // n, keys % n
+        self._hess_positions = positions
+        self._hess_pieces = np.cumsum([0, *pieces])
+
+    # --- cyipopt interface -----------------------------------------------------------------
+    def _local(self, group: _Group, x: np.ndarray) -> np.ndarray:
+        return x[group.index].T  # (local variables, instances), column per instance
+
+    def objective(self, x: np.ndarray) -> float:
+        start = time.perf_counter()
+        total = 0.0
+        for index, (Q, lin, constant) in self._quadratic_costs:
+            xi = x[index]
+            total += 0.5 * xi @ Q @ xi + lin @ xi + constant
+        g = self.cost_group
+        total += float(np.asarray(g.value(self._local(g, x))).ravel() @ g.weights)
+        self.evaluation_time_s += time.perf_counter() - start
+        return total
+
+    def gradient(self, x: np.ndarray) -> np.ndarray:
+        start = time.perf_counter()
+        out = np.zeros(len(x))
+        for index, (Q, lin, _) in self._quadratic_costs:
+            out[index] += Q @ x[index] + lin
+        g = self.cost_group
+        grads = np.asarray(g.jacobian(self._local(g, x))) * g.weights  # (local, instances)
+        np.add.at(out, g.index.T, grads)
+        self.evaluation_time_s += time.perf_counter() - start
+        return out
+
+    def constraints(self, x: np.ndarray) -> np.ndarray:
+        start = time.perf_counter()
+        c = np.empty(self.num_constraints)
+        for b in self._fixed:
+            xi = x[b.index]
+            if b.kind == "linear":
+                c[b.row : b.row + b.rows] = b.matrices[0] @ xi
+            else:
+                Q, lin = b.matrices
+                c[b.row] = 0.5 * xi @ Q @ xi + lin @ xi
+        for group in self.groups:
+            values = np.asarray(group.value(self._local(group, x)))  # (rows, instances)
+            c[group.rows] = values.T
+        self.evaluation_time_s += time.perf_counter() - start
+        return c
+
+    def jacobian(self, x: np.ndarray) -> np.ndarray:
+        start = time.perf_counter()
+        values = np.empty(self.num_nonzeros)
+        offset = 0
+        for b in self._fixed:
+            i, j = b.pattern
+            xi = x[b.index]
+            if b.kind == "linear":
+                values[offset : offset + len(i)] = b.matrices[0][i, j]
+            else:
+                Q, lin = b.matrices
+                values[offset : offset + len(i)] = (Q @ xi + lin)[j]
+            offset += len(i)
+        for group in self.groups:
+            J = group.jacobian(self._local(group, x))
+            values[group.jac_offsets] = np.asarray(J.nonzeros()).reshape(
+                len(group.index), -1
+            ).ravel()  # fmt: skip
+        self.evaluation_time_s += time.perf_counter() - start
+        return values
+
+    def hessianstructure(self) -> tuple[np.ndarray, np.ndarray]:
+        return self._hess_rows, self._hess_cols
+
+    def hessian(self, x: np.ndarray, lagrange: np.ndarray, obj_factor: float) -> np.ndarray:
+        start = time.perf_counter()
+        parts = []
+        for _, (Q, _, _) in self._quadratic_costs:
+            i, j = np.nonzero(np.tril(Q))
+            parts.append(obj_factor * Q[i, j])
+        for b in self._fixed:
+            if b.kind == "quadratic":
+                Q, _ = b.matrices
+                i, j = np.nonzero(np.tril(Q))
+                parts.append(lagrange[b.row] * Q[i, j])
+        for group in self.groups:
+            weights = lagrange[group.rows].T  # (rows, instances)
+            parts.append(np.asarray(group.hessian(self._local(group, x), weights).nonzeros()))
+        g = self.cost_group
+        weights = (obj_factor * g.weights).reshape(1, -1)
+        parts.append(np.asarray(g.hessian(self._local(g, x), weights).nonzeros()))
+        values = np.bincount(self._hess_positions, weights=np.concatenate(parts),
+                             minlength=len(self._hess_rows))  # fmt: skip
+        self.evaluation_time_s += time.perf_counter() - start
+        return values

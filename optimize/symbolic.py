@@ -1,0 +1,186 @@
+"""The step transcription's nonlinear constraints and costs as CasADi functions.
+
+Each function takes the same local vector, in the same units, as the Drake evaluator of
+:class:`optimize.dircon.StepTranscription` that it stands for (by the binding's
+description) and returns the same rows; its derivatives of any order come from CasADi. The
+Drake evaluators remain the reference: ``tests/test_optimize_exact.py`` compares values and
+Jacobians at random points.
+"""
+
+from __future__ import annotations
+
+import casadi as ca
+
+from cassie_model.contact import FOOT_ROWS, NUM_CONSTRAINTS
+from cassie_model.symbolic import SymbolicCassie, position_rate
+from optimize.dircon import (
+    ACCELERATION_SCALE,
+    COST_SCALE,
+    FORCE_SCALE_N,
+    IMPULSE_SCALE_NS,
+    StepTranscription,
+)
+from optimize.quaternion import angular_velocity_W, roll_pitch_yaw_homogeneous
+
+NUM_LAMBDA = NUM_CONSTRAINTS
+
+
+def _split(x, sizes):
+    out, start = [], 0
+    for n in sizes:
+        out.append(x[start : start + n])
+        start += n
+    return out
+
+
+def _quaternion_rate(quat, omega):
+    return position_rate(ca.vertcat(quat, ca.SX.zeros(3)), ca.vertcat(omega, ca.SX.zeros(3)))[:4]
+
+
+class SymbolicStep:
+    """CasADi twins of a transcription's Python-function constraints and costs.
+
+    Args:
+        tr: the transcription whose evaluators these functions reproduce.
+
+    Attributes:
+        functions: binding description prefix (``knot``, ``mid``, ``interval``, ``quat``,
+            ``impact``, ``clearance``, ``average_yaw``, ``posture``) -> ``casadi.Function``
+            of the binding's local vector.
+    """
+
+    def __init__(self, tr: StepTranscription) -> None:
+        self.tr = tr
+        m = tr.model
+        self.sym = SymbolicCassie(m.plant)
+        self.nq, self.nv, self.nu = m.nq, m.nv, m.nu
+        self.stance, self.swing = m.stance, m.swing
+        self.B = ca.DM(m.B)
+        self.torque_limits = ca.DM(tr.torque_limits)
+        q, v, a = (ca.SX.sym(n, k) for n, k in (("q", m.nq), ("v", m.nv), ("a", m.nv)))
+        sym = self.sym
+        phi = sym.contact_phi(q, m.stance)
+        # primitives, called (inlined) by the functions below
+        self._id = ca.Function("inverse_dynamics", [q, v, a], [sym.inverse_dynamics(q, v, a)])
+        self._stance = ca.Function("stance", [q, v, a], [
+            phi, sym.velocity_jacobian(phi, q), sym.second_rate(phi, q, v, a)])  # fmt: skip
+        self._mass = ca.Function("mass", [q], [sym.mass_matrix(q)])
+        self.functions = {
+            "knot": self._knot(),
+            "mid": self._midpoint(),
+            "interval": self._interval(),
+            "quat": self._quaternion_collocation(),
+            "impact": self._impact(),
+            "clearance": self._clearance(),
+            "average_yaw": self._yaw_sum(),
+            "posture": self._posture(),
+        }
+
+    def function_for(self, description: str) -> ca.Function:
+        """The function of a binding, by its description (``knot3`` -> ``knot``)."""
+        name = description.rstrip("0123456789")
+        try:
+            return self.functions[name]
+        except KeyError:
+            raise KeyError(f"no symbolic form for constraint or cost {description!r}") from None
+
+    # --- shared rows --------------------------------------------------------------------------
+    def _task_rows(self, q):
+        """Swing toe points' heights, foot distance and pelvis-to-stance distance (m)."""
+        poses = self.sym.body_poses_W(q)
+        swing = self.sym.toe_points_W(q, self.swing, poses)
+        stance = self.sym.toe_points_W(q, self.stance, poses)
+        stance_mid = (stance[:, 0] + stance[:, 1]) / 2
+        gap = ((swing[:, 0] + swing[:, 1]) / 2 - stance_mid)[:2]
+        pelvis = q[4:7] - stance_mid
+        return ca.vertcat(swing[2, 0], swing[2, 1], ca.sqrt(ca.dot(gap, gap)),
+                          ca.sqrt(ca.dot(pelvis, pelvis)))  # fmt: skip
+
+    # --- functions ----------------------------------------------------------------------------
+    def _knot(self) -> ca.Function:
+        x = ca.SX.sym("x", self.nq + 2 * self.nv + self.nu + NUM_LAMBDA + FOOT_ROWS)
+        q, v, a, u, lam, p_stance = _split(
+            x, (self.nq, self.nv, self.nv, self.nu, NUM_LAMBDA, FOOT_ROWS)
+        )
+        a, u, lam = a * ACCELERATION_SCALE, u * self.torque_limits, lam * FORCE_SCALE_N
+        phi, J, acc = self._stance(q, v, a)
+        dynamics = (self._id(q, v, a) - self.B @ u - J.T @ lam) / FORCE_SCALE_N
+        rows = ca.vertcat(dynamics, acc, J @ v, phi[:FOOT_ROWS] - p_stance, phi[FOOT_ROWS:],
+                          ca.dot(q[:4], q[:4]) - 1.0, self._task_rows(q))  # fmt: skip
+        return ca.Function("knot", [x], [rows])
+
+    def _midpoint(self) -> ca.Function:
+        nq, nv, nu = self.nq, self.nv, self.nu
+        x = ca.SX.sym("x", nq + 3 * nv + 2 * nu + 2 * NUM_LAMBDA)
+        qc, vc, ac, u0, u1, lamc, gam, vhat = _split(
+            x, (nq, nv, nv, nu, nu, NUM_LAMBDA, NUM_LAMBDA, nv)
+        )
+        ac, lamc = ac * ACCELERATION_SCALE, lamc * FORCE_SCALE_N
+        u = (u0 + u1) / 2 * self.torque_limits
+        _, J, _ = self._stance(qc, vc, ca.SX.zeros(nv))
+        dynamics = (self._id(qc, vc, ac) - self.B @ u - J.T @ lamc) / FORCE_SCALE_N
+        rows = ca.vertcat(dynamics, vc + J.T @ gam - vhat, self._task_rows(qc))
+        return ca.Function("mid", [x], [rows])
+
+    def _interval(self) -> ca.Function:
+        nq, nv = self.nq, self.nv
+        x = ca.SX.sym("x", 2 * (nq + nv))
+        q0, v0, q1, v1 = _split(x, (nq, nv, nq, nv))
+        qdot0, qdot1 = position_rate(q0, v0), position_rate(q1, v1)
+        rows = []
+        for w00, w10, w01, w11 in self.tr._hermite_weights():
+            q = w00 * q0 + w10 * qdot0 + w01 * q1 + w11 * qdot1
+            quat = q[:4] / ca.sqrt(ca.dot(q[:4], q[:4]))
+            rows.append(self._task_rows(ca.vertcat(quat, q[4:])))
+        return ca.Function("interval", [x], [ca.vertcat(*rows)])
+
+    def _quaternion_collocation(self) -> ca.Function:
+        h = self.tr.h
+        x = ca.SX.sym("x", 21)
+        q0, w0, q1, w1, qc, wc = _split(x, (4, 3, 4, 3, 4, 3))
+        rate0, rate1 = _quaternion_rate(q0, w0), _quaternion_rate(q1, w1)
+        interp = (q0 + q1) / 2 + h / 8 * (rate0 - rate1)
+        rate = -3 / (2 * h) * (q0 - q1) - (rate0 + rate1) / 4
+        omega = ca.vertcat(*angular_velocity_W(qc, rate))
+        rows = ca.vertcat(qc - interp / ca.sqrt(ca.dot(interp, interp)),
+                          omega - wc * ca.dot(qc, qc))  # fmt: skip
+        return ca.Function("quat", [x], [rows])
+
+    def _impact(self) -> ca.Function:
+        nq, nv, sym = self.nq, self.nv, self.sym
+        x = ca.SX.sym("x", nq + 2 * nv + NUM_LAMBDA)
+        q, v, v_post, impulse = _split(x, (nq, nv, nv, NUM_LAMBDA))
+        impulse = impulse * IMPULSE_SCALE_NS
+        phi = sym.contact_phi(q, self.swing)
+        J = sym.velocity_jacobian(phi, q)
+        points = sym.toe_points_W(q, self.swing)
+        point_velocity = ca.jtimes(ca.reshape(points, 6, 1), q, position_rate(q, v))
+        rows = ca.vertcat((self._mass(q) @ (v_post - v) - J.T @ impulse) / IMPULSE_SCALE_NS,
+                          J @ v_post, points[2, :].T, point_velocity)  # fmt: skip
+        return ca.Function("impact", [x], [rows])
+
+    def _clearance(self) -> ca.Function:
+        q = ca.SX.sym("q", self.nq)
+        return ca.Function("clearance", [q], [self.sym.toe_points_W(q, self.swing)[2, :].T])
+
+    def _yaw_sum(self) -> ca.Function:
+        N = self.tr.N
+        quats = ca.SX.sym("quats", 4 * (2 * N - 1))
+        weights = self.tr._simpson_weights()
+        total = 0
+        for i, weight in enumerate(weights):
+            w, x, y, z = (quats[4 * i + k] for k in range(4))
+            total += weight * roll_pitch_yaw_homogeneous(w, x, y, z, atan2=ca.atan2,
+                                                         asin=ca.asin)[2]  # fmt: skip
+        return ca.Function("average_yaw", [quats], [total])
+
+    def _posture(self) -> ca.Function:
+        """Posture cost of one instant before its Simpson weight: ``x`` = (pelvis
+        quaternion, the four posture joints)."""
+        x = ca.SX.sym("x", 8)
+        roll, pitch, _ = roll_pitch_yaw_homogeneous(*(x[k] for k in range(4)), atan2=ca.atan2,
+                                                    asin=ca.asin)  # fmt: skip
+        hips = x[4:]
+        value = COST_SCALE * self.tr.problem.posture_weight * (
+            roll * roll + pitch * pitch + ca.dot(hips, hips))  # fmt: skip
+        return ca.Function("posture", [x], [value])

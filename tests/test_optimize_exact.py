@@ -1,0 +1,186 @@
+"""The exact-Hessian NLP (:mod:`optimize.symbolic`, :mod:`optimize.exact_nlp`) against Drake's.
+
+The step transcription's Python-function constraints and costs are Drake evaluators
+(:class:`optimize.dircon.StepTranscription`); :class:`~optimize.symbolic.SymbolicStep` restates
+each as a CasADi function so that :class:`~optimize.exact_nlp.ExactProgramNlp` can give IPOPT
+the exact Hessian of the Lagrangian. The Drake program stays the definition of the problem,
+so on one small transcription (0.5 m/s, 6 knots, built once for the module) these tests check:
+
+(a) every symbolic function, at every binding of the program, equals its Drake evaluator in
+    value and in Jacobian (Drake's by AutoDiffXd) at a random point (decision values uniform
+    in [-1, 1], each knot's and midpoint's quaternion normalized); the posture costs' Drake
+    evaluators carry the Simpson weight ``tr.posture_weights[i]``, the symbolic ones do not;
+(b) :class:`~optimize.exact_nlp.ExactProgramNlp`'s constraints, objective, gradient and
+    constraint Jacobian equal those of the Drake-based :class:`~optimize.nlp.ProgramNlp`
+    (same row order) at the standing initial guess clipped to the bounds, so that the two
+    interfaces are the same NLP and multipliers carry over between them;
+(c) ``ExactProgramNlp.hessian`` (random multipliers, objective factor 0.7; the returned lower
+    triangle symmetrized) times three random directions equals central finite differences
+    (step 1e-6) of the Lagrangian's gradient ``obj_factor grad f + J^T lambda`` computed from
+    ``ProgramNlp``, i.e. from Drake's evaluators alone, to 1e-5 of the largest entry; at the
+    initial guess and at a perturbed point, where the velocity-dependent terms are nonzero.
+
+Values and first derivatives are compared to an absolute ``1e-9 * max(1, scale)``, with
+``scale`` the largest magnitude of the Drake-side array.
+"""
+
+from __future__ import annotations
+
+import re
+
+import casadi as ca
+import numpy as np
+import pytest
+import scipy.sparse as sp
+from pydrake.autodiffutils import ExtractGradient, ExtractValue, InitializeAutoDiff
+
+from optimize.config import GaitProblem
+from optimize.dircon import StepTranscription
+from optimize.exact_nlp import ExactProgramNlp
+from optimize.initial_guess import standing_guess
+from optimize.nlp import ProgramNlp
+from optimize.symbolic import SymbolicStep
+
+TOLERANCE = 1e-9
+HESSIAN_STEP = 1e-6
+HESSIAN_TOLERANCE = 1e-5
+
+
+def _assert_close(actual, expected, name: str, tolerance: float = TOLERANCE) -> None:
+    expected = np.asarray(expected, dtype=float)
+    actual = np.asarray(actual, dtype=float).reshape(expected.shape)
+    scale = max(1.0, float(np.abs(expected).max(initial=0.0)))
+    np.testing.assert_allclose(actual, expected, rtol=0, atol=tolerance * scale, err_msg=name)
+
+
+@pytest.fixture(scope="module")
+def tr() -> StepTranscription:
+    return StepTranscription(GaitProblem(speed_mps=0.5, num_knots=6))
+
+
+@pytest.fixture(scope="module")
+def symbolic(tr) -> SymbolicStep:
+    return SymbolicStep(tr)
+
+
+@pytest.fixture(scope="module")
+def nlps(tr, symbolic) -> tuple[ExactProgramNlp, ProgramNlp]:
+    return ExactProgramNlp(tr.prog, symbolic), ProgramNlp(tr.prog, tr.jacobians)
+
+
+@pytest.fixture(scope="module")
+def guess(tr, nlps) -> np.ndarray:
+    _, reference = nlps
+    return np.clip(standing_guess(tr), reference.lower, reference.upper)
+
+
+def _quaternion_indices(tr) -> list[np.ndarray]:
+    """Decision-variable indices of every knot's and midpoint's pelvis quaternion."""
+    return [np.asarray(tr.prog.FindDecisionVariableIndices(q[:4]))
+            for q in (*tr.vars.q, *tr.vars.qc)]  # fmt: skip
+
+
+def _normalize_quaternions(tr, x: np.ndarray) -> np.ndarray:
+    x = x.copy()
+    for index in _quaternion_indices(tr):
+        x[index] /= np.linalg.norm(x[index])
+    return x
+
+
+def _python_bindings(tr) -> list:
+    """Every constraint and cost binding evaluated by a Python function (a description)."""
+    return [b for b in (*tr.prog.GetAllConstraints(), *tr.prog.GetAllCosts())
+            if b.evaluator().get_description()]  # fmt: skip
+
+
+def _dense(rows, cols, values, shape) -> np.ndarray:
+    out = np.zeros(shape)
+    np.add.at(out, (np.asarray(rows), np.asarray(cols)), values)
+    return out
+
+
+# --- (a) symbolic functions against Drake's evaluators ------------------------------------------
+def test_every_python_binding_has_a_symbolic_twin(tr, symbolic):
+    """Each described binding maps to a symbolic function, and each function is used."""
+    names = {b.evaluator().get_description().rstrip("0123456789") for b in _python_bindings(tr)}
+    assert names == set(symbolic.functions)
+    for b in _python_bindings(tr):
+        assert symbolic.function_for(b.evaluator().get_description()).name() in symbolic.functions
+
+
+@pytest.mark.parametrize("name", ["knot", "mid", "interval", "quat", "impact", "clearance",
+                                  "average_yaw", "posture"])  # fmt: skip
+def test_symbolic_function_matches_drake_evaluator(tr, symbolic, name):
+    """Value and Jacobian of every binding of one function, at a random point."""
+    rng = np.random.default_rng(7)
+    x = _normalize_quaternions(tr, rng.uniform(-1.0, 1.0, tr.prog.num_vars()))
+    function = symbolic.functions[name]
+    local = ca.SX.sym("x", function.size1_in(0))
+    y = function(local)
+    with_jacobian = ca.Function("with_jacobian", [local], [y, ca.jacobian(y, local)])
+    bindings = [b for b in _python_bindings(tr)
+                if re.fullmatch(rf"{name}\d*", b.evaluator().get_description())]  # fmt: skip
+    assert bindings
+    for binding in bindings:
+        description = binding.evaluator().get_description()
+        xi = x[tr.prog.FindDecisionVariableIndices(binding.variables())]
+        y = binding.evaluator().Eval(InitializeAutoDiff(xi).ravel())
+        value, jacobian = ExtractValue(y).ravel(), ExtractGradient(y)
+        sym_value, sym_jacobian = (np.asarray(r) for r in with_jacobian(xi))
+        if name == "posture":  # the Drake cost includes its Simpson weight
+            weight = tr.posture_weights[int(description.removeprefix("posture"))]
+            sym_value, sym_jacobian = weight * sym_value, weight * sym_jacobian
+        _assert_close(sym_value, value, f"{description} value")
+        _assert_close(sym_jacobian, jacobian, f"{description} Jacobian")
+
+
+# --- (b) the two NLP interfaces at the initial guess --------------------------------------------
+def test_exact_nlp_equals_drake_nlp_at_the_initial_guess(tr, nlps, guess):
+    """Constraints, objective, gradient and dense Jacobian agree row for row."""
+    exact, reference = nlps
+    n, m = tr.prog.num_vars(), reference.num_constraints
+    assert exact.num_constraints == m
+    _assert_close(exact.constraints(guess), reference.constraints(guess), "constraints")
+    _assert_close(exact.objective(guess), reference.objective(guess), "objective")
+    _assert_close(exact.gradient(guess), reference.gradient(guess), "gradient")
+    J_exact = _dense(*exact.jacobianstructure(), exact.jacobian(guess), (m, n))
+    J_reference = _dense(*reference.jacobianstructure(), reference.jacobian(guess), (m, n))
+    _assert_close(J_exact, J_reference, "constraint Jacobian")
+
+
+# --- (c) the exact Hessian of the Lagrangian ----------------------------------------------------
+def _lagrangian_gradient(reference: ProgramNlp, x, lagrange, obj_factor) -> np.ndarray:
+    """``obj_factor grad f + J^T lambda`` from the Drake evaluators."""
+    rows, cols = reference.jacobianstructure()
+    J = sp.coo_matrix((reference.jacobian(x), (rows, cols)),
+                      shape=(reference.num_constraints, len(x)))  # fmt: skip
+    return obj_factor * reference.gradient(x) + J.T @ lagrange
+
+
+@pytest.mark.parametrize("point", ["guess", "perturbed"])
+def test_exact_hessian_matches_finite_differences_of_the_lagrangian_gradient(
+    tr, nlps, guess, point
+):
+    """``H d`` equals the central difference of the Drake-side Lagrangian gradient along d."""
+    exact, reference = nlps
+    n = tr.prog.num_vars()
+    rng = np.random.default_rng(3)
+    x = guess
+    if point == "perturbed":
+        x = _normalize_quaternions(tr, guess + rng.normal(scale=0.05, size=n))
+    lagrange = rng.normal(size=reference.num_constraints)
+    obj_factor = 0.7
+    rows, cols = exact.hessianstructure()
+    assert np.all(rows >= cols), "the Hessian structure is the lower triangle"
+    lower = _dense(rows, cols, exact.hessian(x, lagrange, obj_factor), (n, n))
+    H = lower + lower.T - np.diag(np.diag(lower))
+    for k in range(3):
+        d = rng.normal(size=n)
+        numeric = (_lagrangian_gradient(reference, x + HESSIAN_STEP * d, lagrange, obj_factor)
+                   - _lagrangian_gradient(reference, x - HESSIAN_STEP * d, lagrange, obj_factor)
+                   ) / (2 * HESSIAN_STEP)  # fmt: skip
+        exact_product = H @ d
+        scale = np.abs(numeric).max()
+        np.testing.assert_allclose(exact_product, numeric, rtol=0,
+                                   atol=HESSIAN_TOLERANCE * scale,
+                                   err_msg=f"H d, direction {k}")  # fmt: skip
