@@ -22,6 +22,9 @@ A worker whose chains are done takes over the outer half of the longest unfinish
 (if at least :data:`MIN_STEAL_SPEEDS` speeds are left in it): it solves the outermost speed
 cold and works inward while the chain's own worker goes on outward, so that one chain slowed
 by its cold retries does not hold the whole build back.
+When all speeds are done, a gait whose cost lies more than 1 % above the line through its
+neighbours' costs (a poorer local optimum) is re-solved warm from each neighbour, and the
+cheapest valid of the three is kept (:meth:`_Build.resolve_outliers`).
 A failed solve is retried once from the other guess: cold if it was warm, else warm from the
 previous gait of its chain or the nearest solved neighbouring speed (if there is one). If that
 fails too, the speed is recorded ``failed`` with the solver's reason, and the next speed of
@@ -54,6 +57,11 @@ SCHEDULER_TIMEOUT_S = 20.0
 MIN_STEAL_SPEEDS = 3
 """An idle worker takes over part of a chain only if at least this many speeds are left in
 it: it starts cold (about 2 to 4 warm solves' time), so taking 1 of 2 would not pay."""
+OUTLIER_COST_MARGIN = 0.01
+"""A gait whose cost lies more than this fraction above the line through its two
+neighbours' costs is re-solved warm from each of them (:meth:`_Build.resolve_outliers`)."""
+OUTLIER_LABEL = "outlier re-solved"
+"""Marks, in a gait's ``initial_guess``, that the outlier pass re-solved it."""
 ACCEPTED_DENSE_VIOLATION = 1e-3
 """A solved gait enters the library only if its worst dense-grid violation (in each
 constraint's units) is at most this; otherwise it counts as a failed attempt."""
@@ -145,6 +153,29 @@ def solve_speed(
         except Exception as e:  # noqa: BLE001 - a crash at one speed must not end the build
             outcome = SolveOutcome(None, None, label, f"{type(e).__name__}: {e}")
     return outcome
+
+
+def cost_outliers(results: dict[float, GaitResult],
+                  margin: float = OUTLIER_COST_MARGIN) -> list[float]:  # fmt: skip
+    """Speeds whose solved gait costs more than ``(1 + margin)`` times the line through the
+    costs of its two solved neighbouring speeds: a poorer local optimum than theirs.
+
+    >>> from types import SimpleNamespace as R
+    >>> costs = {0.0: 100.0, 0.1: 104.0, 0.2: 102.0, 0.3: 103.0}
+    >>> cost_outliers({v: R(status="solved", cost={"total": c}) for v, c in costs.items()})
+    [0.1]
+    """
+    speeds = sorted(results)
+    flagged = []
+    for a, v, b in zip(speeds, speeds[1:], speeds[2:], strict=False):
+        trio = [results[x] for x in (a, v, b)]
+        if any(r.status != "solved" or "total" not in r.cost for r in trio):
+            continue
+        ca, cv, cb = (r.cost["total"] for r in trio)
+        line = ca + (cb - ca) * (v - a) / (b - a)
+        if cv > (1.0 + margin) * line:
+            flagged.append(v)
+    return flagged
 
 
 def dense_rejection(gait: Gait, accepted: float = ACCEPTED_DENSE_VIOLATION) -> str | None:
@@ -339,6 +370,42 @@ class _Build:
                     segment.warm_mps = speed
                 start(queue)
 
+    def resolve_outliers(self, pool: _Pool) -> None:
+        """Re-solve each :func:`cost_outliers` speed warm from each of its two neighbours
+        (in parallel) and keep the cheapest valid gait of the three; its ``initial_guess``
+        then says :data:`OUTLIER_LABEL` and which start won. A speed re-solved before is not
+        re-solved again."""
+        flagged = [v for v in cost_outliers(self.results)
+                   if OUTLIER_LABEL not in self.results[v].initial_guess]  # fmt: skip
+        running = {}
+        for speed in flagged:
+            i = self.speeds.index(speed)
+            for neighbour in (self.speeds[i - 1], self.speeds[i + 1]):
+                args = (self.problems[speed], [self._warm(neighbour)], self.solve,
+                        self.fit_config, self.accepted_violation)  # fmt: skip
+                running[pool.submit(solve_speed, *args)] = speed
+        outcomes: dict[float, list[SolveOutcome]] = {v: [] for v in flagged}
+        while running:
+            done = pool.wait_any(list(running))
+            for future in [f for f in running if f in done]:
+                outcomes[running.pop(future)].append(future.result())
+        for speed, tries in outcomes.items():
+            current = self.results[speed]
+            valid = [o for o in tries if o.gait is not None and o.fit is not None
+                     and o.gait.status == "solved"]  # fmt: skip
+            best = min(valid, key=lambda o: o.gait.cost["total"], default=None)
+            stem = gait_file_stem(speed)
+            if best is not None and best.gait.cost["total"] < current.cost["total"]:
+                gait, fit = best.gait, best.fit
+                label = f"{OUTLIER_LABEL}: {best.initial_guess} (was {current.initial_guess})"
+            else:
+                gait = self._gaits.get(speed) or Gait.load(self.folder / stem)
+                fit = GaitFit.load(self.folder / f"{stem}_fit.npz")
+                label = f"{current.initial_guess}; {OUTLIER_LABEL}, kept"
+            entry = self.manifest.store(gait, fit, stem=stem, initial_guess=label)
+            self._gaits[speed] = gait
+            self._finish(speed, _result(entry, reused=False))
+
     def _next_segment(self, queue: list[_Segment]) -> _Segment | None:
         """The first segment of ``queue`` with a speed left to solve; speeds already done
         (reused) are dropped from its front, a solved one becoming the next warm start."""
@@ -493,4 +560,7 @@ def build_library(
                     chains = list(plan.chains) or [Chain(None, ())]
                     chains[0] = Chain(None, (plan.centre_mps, *chains[0].speeds_mps))
                     build.run(split_jobs(chains, workers), pool, workers)
+        if cost_outliers(build.results):
+            with _open_pool(executor, workers, scheduler) as pool:
+                build.resolve_outliers(pool)
     return [build.results[v] for v in plan.speeds_mps]

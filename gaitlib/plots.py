@@ -23,6 +23,7 @@ from matplotlib.colors import Normalize
 from matplotlib.figure import Figure
 
 from cassie_model.cli import atomic_write_text, write_figure_png
+from gaitlib.builder import OUTLIER_LABEL
 from gaitlib.library import GaitLibrary
 from gaitlib.virtual_constraints import OUTPUT_UNITS, describe_outputs
 from optimize.dircon import StepModel
@@ -155,13 +156,19 @@ def _index_html(library: GaitLibrary, images: Sequence[Path], replays: Sequence[
     errors = {fit.problem_key: fit.fit_error.max() for fit in library.fits}
     for entry in library.entries:
         error = errors.get(entry.problem_key)
+        residual = None
+        if entry.status == "solved":
+            residual = library.gait(entry.speed_mps).validation.get("dynamics_residual_N")
         cells = [f"{entry.speed_mps:+.2f}", entry.status, f"{entry.cost.get('total', np.nan):.1f}",
                  str(entry.iterations), f"{entry.solve_time_s:.1f}",
-                 "" if error is None else f"{error:.1e}", entry.initial_guess,
-                 entry.solver_status]  # fmt: skip
+                 "" if error is None else f"{error:.1e}",
+                 "" if residual is None else f"{residual:.2f}",
+                 "yes" if OUTLIER_LABEL in entry.initial_guess else "",
+                 entry.initial_guess, entry.solver_status]  # fmt: skip
         rows.append("<tr>" + "".join(f"<td>{html.escape(c)}</td>" for c in cells) + "</tr>")
     header = ["speed (m/s)", "status", "cost", "iterations", "solve time (s)",
-              "max fit error (rad or m)", "initial guess", "solver"]  # fmt: skip
+              "max fit error (rad or m)", "dynamics residual between knots (N or N m)",
+              "re-solved as a cost outlier", "initial guess", "solver"]  # fmt: skip
     links = "".join(f'<li><a href="{p.name}">{html.escape(p.stem)}</a></li>' for p in replays)
     figures = "".join(f'<p><img src="{p.name}" alt="{p.stem}"></p>' for p in images)
     folder = html.escape(str(library.folder))

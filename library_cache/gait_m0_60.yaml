@@ -13,55 +13,67 @@ problem:
   impact_vz_range_mps:
   - -1.0
   - 0.0
+  swing_foot_pitch: whole_swing
   stance_width_m: 0.27
   solver:
     name: ipopt
+    hessian: exact
+    exact_mu_init: 0.0001
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
     objective_scale: 0.1
     print_level: 0
+    primal_dual_warm_start: true
+    warm_start_mu_init: 0.0001
+    warm_start_bound_push: 1.0e-06
+    warm_start_mult_bound_push: 1.0e-06
+    warm_start_max_iterations: 200
 status: solved
 solver: ipopt
-solver_status: Algorithm stopped at a point that was converged, not to "desired" tolerances,
-  but to "acceptable" tolerances (see the acceptable-... options). (IPOPT status 1)
-iterations: 120
-solve_time_s: 40.58434801900148
-dynamics_time_s: 19.584110108760797
+solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
+  the convergence tolerances (can be specified by options). (IPOPT status 0, exact
+  Hessian)
+iterations: 18
+solve_time_s: 5.606138675999773
+dynamics_time_s: 3.219764452000163
 cost:
-  total: 3815.5939086922335
-  torque: 3685.7431461850147
-  posture: 129.8507625072191
+  total: 3646.6427348104185
+  torque: 3533.469900732857
+  posture: 113.17283407756156
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 5.120465382632555e-06
-    stance_foot_height_m: 1.6317315960842627e-06
-    rod_closure_m: 2.6362635408005985e-09
+    stance_foot_drift_m: 3.3053838047775175e-05
+    stance_foot_height_m: 9.290088587306233e-06
+    rod_closure_m: 4.748919035790777e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
     joint_limits_rad: 0.0
     joint_speed_limits_radps: 0.0
-    foot_distance_m: 2.1327357423467364e-05
-    pelvis_stance_distance_m: 1.0125856153564428e-08
+    foot_distance_m: 1.4386532267457453e-05
+    pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    average_torso_yaw_rad: 4.933340324686335e-08
+    swing_foot_pitch_rad: 8.127049826157294e-05
+    average_torso_yaw_rad: 1.2356092282580491e-06
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 2.5383293110606917e-10
-    touchdown_foot_height_m: 1.1257642734685547e-10
-    impact_velocity_xy_mps: 4.3237575464427636e-09
-    impact_velocity_z_mps: 6.2070653061852e-09
-    average_sagittal_velocity_mps: 2.4424906541753444e-15
+    touchdown_foot_pitch_rad: 1.1849347069925037e-11
+    touchdown_foot_height_m: 3.787976182723085e-11
+    impact_velocity_xy_mps: 4.921334978424952e-09
+    impact_velocity_z_mps: 0.0
+    average_sagittal_velocity_mps: 1.2434497875801753e-14
     average_lateral_velocity_mps: 0.0
-    unit_quaternion: 8.720928423855412e-10
-  worst_violation: 2.1327357423467364e-05
+    unit_quaternion: 7.240386068474436e-11
+  worst_violation: 8.127049826157294e-05
   forward_simulation:
-    pelvis_deviation_m: 0.00022097149629540658
-    swing_foot_deviation_m: 0.0007494587024429278
-    forward_sim_deviation_m: 0.0007494587024429278
-    integrator_steps: 205
-  forward_sim_deviation_m: 0.0007494587024429278
-  periodicity_residual: 5.861787388816708e-09
-problem_key: 673a5a72ad6a9365
+    pelvis_deviation_m: 0.00026679449576065095
+    swing_foot_deviation_m: 0.0029775464138277375
+    forward_sim_deviation_m: 0.0029775464138277375
+    integrator_steps: 188
+  forward_sim_deviation_m: 0.0029775464138277375
+  periodicity_residual: 4.80918371792427e-09
+  dynamics_residual_N: 5.0788276417851606
+initial_guess: warm-primal-dual
+problem_key: 8a7cafb52854c53d

@@ -1,443 +1,443 @@
 format_version: 1
 entries:
 - speed_mps: -1.0
-  problem_key: 0464916d3bdc09e5
+  problem_key: c1bb3b0f0e07508e
   stem: gait_m1_00
   status: solved
-  solver_status: Algorithm stopped at a point that was converged, not to "desired"
-    tolerances, but to "acceptable" tolerances (see the acceptable-... options). (IPOPT
-    status 1)
-  initial_guess: cold
+  solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
+    the convergence tolerances (can be specified by options). (IPOPT status 0, exact
+    Hessian)
+  initial_guess: warm from -0.90 m/s
   cost:
-    total: 3945.3355818283285
-    torque: 3817.3427675267753
-    posture: 127.99281430155295
-  solve_time_s: 94.76234424100039
-  iterations: 243
+    total: 3976.869285614972
+    torque: 3861.3181446986696
+    posture: 115.55114091630227
+  solve_time_s: 14.538947701000325
+  iterations: 54
   sha256:
-    gait_m1_00.yaml: a81575c4bf128c8c6c3b2c831cf056bdba6312292a636fd236d2130d29cf9157
-    gait_m1_00.npz: f7c41205af3433017df23505127361126c10c19016889b5358f00b0b5d3dc2ad
-    gait_m1_00_fit.npz: 4208482548a29cbeb2c4688dd6ad67dc57b4527a63224d7710a91123df007109
+    gait_m1_00.yaml: 3df3c97015bb97f17ba430e135b8f0449fcd24145bbac1351cf1b33c45f3c668
+    gait_m1_00.npz: d159b10a5aec37b8076a7d780cd659c48b994bf8734c1c94db0a5668fa4f5852
+    gait_m1_00_fit.npz: 0a1df8551c53a655579c0680e48aa364f1861f224d60df0b81080a18ef3348a5
   fit_config:
     degree: 5
     num_samples: 101
 - speed_mps: -0.9
-  problem_key: e43ee3481099cbdc
+  problem_key: ed345f722f95e5c5
   stem: gait_m0_90
   status: solved
-  solver_status: Algorithm stopped at a point that was converged, not to "desired"
-    tolerances, but to "acceptable" tolerances (see the acceptable-... options). (IPOPT
-    status 1)
-  initial_guess: cold
+  solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
+    the convergence tolerances (can be specified by options). (IPOPT status 0, exact
+    Hessian)
+  initial_guess: warm from -0.80 m/s
   cost:
-    total: 3844.6523734656234
-    torque: 3718.639720197715
-    posture: 126.01265326790814
-  solve_time_s: 115.21147591599947
-  iterations: 326
+    total: 3878.5513763258878
+    torque: 3763.653393447559
+    posture: 114.89798287832846
+  solve_time_s: 8.604777454000214
+  iterations: 23
   sha256:
-    gait_m0_90.yaml: 09b6511a5e98d52deeb6be20f27949b9094e18e5d5d9679251b327fbbc4f2d72
-    gait_m0_90.npz: 3e765cb27205a1110eaa228d6183db4a0404783effa0acefbb54efdf130fcc5a
-    gait_m0_90_fit.npz: c021319791cef61dea45ee6808dad3dff1cf6f200f942ef63cce5f66c05a743e
+    gait_m0_90.yaml: fbca26e0db48f0e75fe2a300a7fdeb90d5b32cf9eb7717b7ed249eea1b52502d
+    gait_m0_90.npz: 6d69e5f34f8b43eeddfced6e1bb81159290e6e8d5872a1104ee48bbda439dedb
+    gait_m0_90_fit.npz: a132b4eab3d12629ab65dd93b3406d9f4e6808ef6cdc9c73882641c0f5f86f27
   fit_config:
     degree: 5
     num_samples: 101
 - speed_mps: -0.8
-  problem_key: 144a1504dcb6743f
+  problem_key: 8d8285e8c9e484af
   stem: gait_m0_80
   status: solved
-  solver_status: Algorithm stopped at a point that was converged, not to "desired"
-    tolerances, but to "acceptable" tolerances (see the acceptable-... options). (IPOPT
-    status 1)
-  initial_guess: cold
+  solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
+    the convergence tolerances (can be specified by options). (IPOPT status 0, exact
+    Hessian)
+  initial_guess: warm from -0.70 m/s
   cost:
-    total: 3781.217670247198
-    torque: 3651.2115912379463
-    posture: 130.00607900925158
-  solve_time_s: 91.29417222200209
-  iterations: 272
+    total: 3790.2813540853685
+    torque: 3676.406810709051
+    posture: 113.87454337631739
+  solve_time_s: 5.536390872000084
+  iterations: 20
   sha256:
-    gait_m0_80.yaml: 2da2698f5fc669b0f7c6be14212209db47f93a09303443e5329038d43d1baaf5
-    gait_m0_80.npz: 15e766e38364d4c6eccf286e5f1843abc1440fd73bba8f1dfcbaa3aac67ed103
-    gait_m0_80_fit.npz: 105b16850ff3b21a716591484487b40f78a34e177e83977a03f32f612bf0736f
+    gait_m0_80.yaml: 43a73972f0527a8343a94fcb6c730d02bb39a90fee0074275b41c874850fe3cd
+    gait_m0_80.npz: e2291d351d35ffca63393f63eef8e8deac77f0581c02fe55dd8c9db6d316410c
+    gait_m0_80_fit.npz: b73608c6dd364fe9064d9a32c38e732bc54f1de683347f0e486ca281874e467b
   fit_config:
     degree: 5
     num_samples: 101
 - speed_mps: -0.7
-  problem_key: 8b5d0a9481a1414b
+  problem_key: 5752db4172091160
   stem: gait_m0_70
   status: solved
-  solver_status: Algorithm stopped at a point that was converged, not to "desired"
-    tolerances, but to "acceptable" tolerances (see the acceptable-... options). (IPOPT
-    status 1)
-  initial_guess: cold
+  solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
+    the convergence tolerances (can be specified by options). (IPOPT status 0, exact
+    Hessian)
+  initial_guess: warm from -0.60 m/s
   cost:
-    total: 3709.7257883476814
-    torque: 3581.500790972147
-    posture: 128.2249973755343
-  solve_time_s: 82.9298812119996
-  iterations: 233
+    total: 3712.1907426216835
+    torque: 3598.7252533134356
+    posture: 113.46548930824802
+  solve_time_s: 5.359758188999876
+  iterations: 19
   sha256:
-    gait_m0_70.yaml: ca66c64a584e19f02f8f25b159f090942f434185504bc72f38df65a609655ef2
-    gait_m0_70.npz: cc9cc77e56ecddd3e231ab53006182e393e6332ffb3f7c8241882887bf6db66a
-    gait_m0_70_fit.npz: 0f0e208cda7f06067dad23408dc7896c34af527855236143998324e77785e984
+    gait_m0_70.yaml: 2ab5609ec470c3aaec44ed551458e598a2d0715c0974cf08eafec5780d70abb1
+    gait_m0_70.npz: 5f4a52bc965b3c0a83a961df820d0b34de277a5eaf45866dea1df4c8dfcb6ab9
+    gait_m0_70_fit.npz: 854d65cd695f24746bf1cecab0d3b8010d99b87b07da73c06a1e8ede40f10074
   fit_config:
     degree: 5
     num_samples: 101
 - speed_mps: -0.6
-  problem_key: 673a5a72ad6a9365
+  problem_key: 8a7cafb52854c53d
   stem: gait_m0_60
   status: solved
-  solver_status: Algorithm stopped at a point that was converged, not to "desired"
-    tolerances, but to "acceptable" tolerances (see the acceptable-... options). (IPOPT
-    status 1)
-  initial_guess: cold
+  solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
+    the convergence tolerances (can be specified by options). (IPOPT status 0, exact
+    Hessian)
+  initial_guess: warm from -0.50 m/s
   cost:
-    total: 3815.5939086922335
-    torque: 3685.7431461850147
-    posture: 129.8507625072191
-  solve_time_s: 40.58434801900148
-  iterations: 120
+    total: 3646.6427348104185
+    torque: 3533.469900732857
+    posture: 113.17283407756156
+  solve_time_s: 5.606138675999773
+  iterations: 18
   sha256:
-    gait_m0_60.yaml: 57bfb06958eef3ad7b93114b7559abc63a4e33db0ec31d939cce6c22ca957c9b
-    gait_m0_60.npz: 1dc7aada08f15811f33d46a26482ccf3aa63ff22d9ad7c32041d4c2569d9f742
-    gait_m0_60_fit.npz: b9749d9e94637dc291a8f35ff93a8042430c2d75199b02fa2211cca49adea1a5
+    gait_m0_60.yaml: 18535e1d41f2310e632b9ff7f1aa95443f5694523b63273294cffaacb95c3896
+    gait_m0_60.npz: f54349be0b4a439cfd463b872e01e37fc336b1c2cc3c0cb92c0aff00397588e6
+    gait_m0_60_fit.npz: daa8071b472f473f29907910d586cd953bf745cacb05e05bb4fc0f9f984374ce
   fit_config:
     degree: 5
     num_samples: 101
 - speed_mps: -0.5
-  problem_key: 418122dfe502ff3e
+  problem_key: 53cbd17fef48f196
   stem: gait_m0_50
   status: solved
-  solver_status: Algorithm stopped at a point that was converged, not to "desired"
-    tolerances, but to "acceptable" tolerances (see the acceptable-... options). (IPOPT
-    status 1)
-  initial_guess: cold
+  solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
+    the convergence tolerances (can be specified by options). (IPOPT status 0, exact
+    Hessian)
+  initial_guess: warm from -0.40 m/s
   cost:
-    total: 3606.1391116463456
-    torque: 3485.438128121153
-    posture: 120.70098352519229
-  solve_time_s: 81.95208599299804
-  iterations: 273
+    total: 3592.884226284962
+    torque: 3480.459708100025
+    posture: 112.42451818493679
+  solve_time_s: 7.676294662000146
+  iterations: 26
   sha256:
-    gait_m0_50.yaml: 96d33508548f103aef448cda87fc715ec301524bf0004f42a6b676070cc5e169
-    gait_m0_50.npz: 98d746c65a9672e3031c86286903d86f934c3f9040a57556a8ae9ca23beebc50
-    gait_m0_50_fit.npz: 6d6685dc17c8d0f2aa42f306103b12ae31bfa451bf4d00bd488b5ecfd582ba5d
+    gait_m0_50.yaml: de8d64d58dd5da06cfa251c6586f876073cc53a2dd97c52b3dc9c86413bdcde6
+    gait_m0_50.npz: 0ba19484f808f5d1117004b23100701779746ea6e385160ce29c90ec5a44674d
+    gait_m0_50_fit.npz: d8ef094562bf27edb310fdda9d296fd5dbdfe55c8322af17de12feec287dcc0f
   fit_config:
     degree: 5
     num_samples: 101
 - speed_mps: -0.4
-  problem_key: c1187a4697b8087a
+  problem_key: ecd4d460567b97b7
   stem: gait_m0_40
   status: solved
-  solver_status: Algorithm stopped at a point that was converged, not to "desired"
-    tolerances, but to "acceptable" tolerances (see the acceptable-... options). (IPOPT
-    status 1)
-  initial_guess: cold
+  solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
+    the convergence tolerances (can be specified by options). (IPOPT status 0, exact
+    Hessian)
+  initial_guess: warm from -0.30 m/s
   cost:
-    total: 3607.152692254397
-    torque: 3506.583175793367
-    posture: 100.56951646103015
-  solve_time_s: 55.05627639999875
-  iterations: 156
+    total: 3550.631999890978
+    torque: 3440.4915054880066
+    posture: 110.14049440297147
+  solve_time_s: 9.546535395999854
+  iterations: 30
   sha256:
-    gait_m0_40.yaml: 72692ab4873e89a2921b363d0c01e1c2cc545018a9e56712580e06b9df419822
-    gait_m0_40.npz: b65fe68554ad5ca114bef6790ea3f4d37c3a49bbd7c034d2c6450b56342f0be4
-    gait_m0_40_fit.npz: a14dca3008bb510fb7fb4a758bd27d820a7a76bba5f6f03afada0cde5e24fdab
+    gait_m0_40.yaml: a4f669a94e7fe822767515ce603528bc63bcbfaa83cd5591f583242adf94dbd6
+    gait_m0_40.npz: 2fb1e289a52c687aa2a47eb94bdfc4dbb1e23ec4051894653c6fd9ad4ff08ace
+    gait_m0_40_fit.npz: a4759e402afb0db5265b98466a04ae39b0bd31f9ccc9d95c8f098ed41fc7a155
   fit_config:
     degree: 5
     num_samples: 101
 - speed_mps: -0.3
-  problem_key: f53d47ce24ac40da
+  problem_key: 147b90e0f5412850
   stem: gait_m0_30
   status: solved
-  solver_status: Algorithm stopped at a point that was converged, not to "desired"
-    tolerances, but to "acceptable" tolerances (see the acceptable-... options). (IPOPT
-    status 1)
-  initial_guess: cold
+  solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
+    the convergence tolerances (can be specified by options). (IPOPT status 0, exact
+    Hessian)
+  initial_guess: warm from -0.20 m/s
   cost:
-    total: 3567.043395955704
-    torque: 3470.3796387060424
-    posture: 96.66375724966177
-  solve_time_s: 79.47871144100282
-  iterations: 216
+    total: 3527.882235294501
+    torque: 3442.4991916068248
+    posture: 85.3830436876761
+  solve_time_s: 6.359735915999863
+  iterations: 19
   sha256:
-    gait_m0_30.yaml: 09fa7f595a98abb8661f3d39705d31c181826414960731e0b186b13f79fde9c0
-    gait_m0_30.npz: aad8fcf84d8de82eb8b994472d5f94902cb6c708f348c7b6b7de3ca85c89c7ce
-    gait_m0_30_fit.npz: e30c2cb3a9f6898959429065bc3d63c9a5a6bf78b14e0c0d13c6485264484a75
+    gait_m0_30.yaml: 9f90946ae9021c541f0417db6387849307e8373621065f7f301e54001cef7da5
+    gait_m0_30.npz: 0ab3d503b99bce1a9e1b74343bd3c94a6c2115a1a0779ff3b811814c72978fe4
+    gait_m0_30_fit.npz: 824133ece2b7d3480cea57bd269147067ee42bcecc13cb722a1414c405be007a
   fit_config:
     degree: 5
     num_samples: 101
 - speed_mps: -0.2
-  problem_key: 2bc58690cb00a1d6
+  problem_key: 4f03b35cec6d4956
   stem: gait_m0_20
   status: solved
-  solver_status: Algorithm stopped at a point that was converged, not to "desired"
-    tolerances, but to "acceptable" tolerances (see the acceptable-... options). (IPOPT
-    status 1)
-  initial_guess: cold
+  solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
+    the convergence tolerances (can be specified by options). (IPOPT status 0, exact
+    Hessian)
+  initial_guess: warm from -0.10 m/s
   cost:
-    total: 3552.8391083468027
-    torque: 3466.474024291438
-    posture: 86.36508405536445
-  solve_time_s: 46.532115001999045
-  iterations: 145
+    total: 3523.352262051587
+    torque: 3453.3423332841417
+    posture: 70.00992876744519
+  solve_time_s: 6.221955259999959
+  iterations: 22
   sha256:
-    gait_m0_20.yaml: cd7443bc864d6102a6eaca8f68b09b96379dea2587a489e2a4abf139539651e0
-    gait_m0_20.npz: 8f8534dd54919ece930c69bc895846299478cfb489c31a4d62417fd152a1a0c1
-    gait_m0_20_fit.npz: d1d17e02d0f09aaab731a0fb172025725e667d79cdf3dd8be30ef0fcc5aaa037
+    gait_m0_20.yaml: 0a0a6c06603c1727360e256156b48eeac475710f2ae27e6a2f1c2b377062c738
+    gait_m0_20.npz: 06cf19fc6331a565091ff8ebd2eaae180c617d2cae188261cdd4dd94e6e28719
+    gait_m0_20_fit.npz: 69ed5fbdb9df63cfb89d5004024332b32a88bb6aa810464f08d75b437f17974e
   fit_config:
     degree: 5
     num_samples: 101
 - speed_mps: -0.1
-  problem_key: 112bffdb5d6f8b62
+  problem_key: d1373c25d95c3b73
   stem: gait_m0_10
   status: solved
-  solver_status: Algorithm stopped at a point that was converged, not to "desired"
-    tolerances, but to "acceptable" tolerances (see the acceptable-... options). (IPOPT
-    status 1)
-  initial_guess: cold
+  solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
+    the convergence tolerances (can be specified by options). (IPOPT status 0, exact
+    Hessian)
+  initial_guess: warm from +0.00 m/s
   cost:
-    total: 3564.846449347912
-    torque: 3490.3730431959702
-    posture: 74.47340615194162
-  solve_time_s: 405.43609949200254
-  iterations: 890
+    total: 3522.121807505078
+    torque: 3458.649684279484
+    posture: 63.47212322559396
+  solve_time_s: 6.712531191999915
+  iterations: 24
   sha256:
-    gait_m0_10.yaml: 3e9b40b3c1aa294f71e508ad7eb8c09add4adddd32c976bf100bae43656956ba
-    gait_m0_10.npz: b9535c29f9ee9a731b067299b4f4f1a7c58849673a20f015a6dbb54aaa6b4867
-    gait_m0_10_fit.npz: 7efece523610dc116f5b01904d79f3f99e0a6872a5282a9bd3fabfbbfe64b08b
+    gait_m0_10.yaml: 72dac9598f7b431ed2a9da24e0a80e3a1a5aa05a33eb8d252d8e1db27515de15
+    gait_m0_10.npz: a576cc9e12016a075caa89b4d8eddd21635b7c6223d73fc0b0a26eb2a03d62c0
+    gait_m0_10_fit.npz: 14264522b838365ba5d95672225a70028f25bd9340a4c6120bed0a38139511cd
   fit_config:
     degree: 5
     num_samples: 101
 - speed_mps: 0.0
-  problem_key: d372f35e6cad1f27
+  problem_key: 9a53fdd12a0537df
   stem: gait_p0_00
   status: solved
-  solver_status: Algorithm stopped at a point that was converged, not to "desired"
-    tolerances, but to "acceptable" tolerances (see the acceptable-... options). (IPOPT
-    status 1)
+  solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
+    the convergence tolerances (can be specified by options). (IPOPT status 0, exact
+    Hessian)
   initial_guess: cold
   cost:
-    total: 3572.1594176423687
-    torque: 3497.814629929969
-    posture: 74.34478771239948
-  solve_time_s: 62.65707868299796
-  iterations: 163
+    total: 3520.445781919005
+    torque: 3458.3248057798555
+    posture: 62.120976139149796
+  solve_time_s: 31.266866517999915
+  iterations: 87
   sha256:
-    gait_p0_00.yaml: 069b59ec658722334808f249e9d6b7d848c8a1a4f13b7bb327aadf9ce652d089
-    gait_p0_00.npz: 9471ba95a40749692c9cda4dd5fb1eb7d98e5bac12166a32929bac2afb750ae5
-    gait_p0_00_fit.npz: 57f6eee8a78adf4ab886766e38dbfe3800e88197d58a98c8901d73c64304afe4
+    gait_p0_00.yaml: e9a25e86f0c8c3e8dbc88fae55179d29f4261e73164fd5b7116682979ef0084c
+    gait_p0_00.npz: a898d0e36f8f1a61444cdd02474a9038fbc1997436ded6775e2a92f2a5b59a28
+    gait_p0_00_fit.npz: e7190a164a5c94f8fe90f9a42693cc14ca3b250c9a8a08e955516a53ad7b3dc1
   fit_config:
     degree: 5
     num_samples: 101
 - speed_mps: 0.1
-  problem_key: 26eb07248c91e7c6
+  problem_key: 8875a14bb5e12aec
   stem: gait_p0_10
   status: solved
-  solver_status: Algorithm stopped at a point that was converged, not to "desired"
-    tolerances, but to "acceptable" tolerances (see the acceptable-... options). (IPOPT
-    status 1)
-  initial_guess: cold
+  solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
+    the convergence tolerances (can be specified by options). (IPOPT status 0, exact
+    Hessian)
+  initial_guess: warm from +0.00 m/s
   cost:
-    total: 3547.8681034922915
-    torque: 3472.2199653078915
-    posture: 75.64813818439991
-  solve_time_s: 296.282350614998
-  iterations: 587
+    total: 3516.887117019019
+    torque: 3452.02551787104
+    posture: 64.86159914797896
+  solve_time_s: 6.455860414999734
+  iterations: 23
   sha256:
-    gait_p0_10.yaml: e4f33c42db2318ee03a523457dd2579bee7c8a717f4172ac2eab62a970c4acd4
-    gait_p0_10.npz: 615a80765aa5ce070b16e3d007b985d482b702006214f41082c67bca5121b6cd
-    gait_p0_10_fit.npz: 834559b64c0950444047c7df3416b36540456604e5ca1506e74af921f4c78ac9
+    gait_p0_10.yaml: fde3fdcb3d3729c5fc0ae9f0659f54839e753b0cf6307dd6144326e9a56bf494
+    gait_p0_10.npz: 8bf7c758fa74113e25c86c02a5201cb885989fd5c1a175b9991504b1a4b928ae
+    gait_p0_10_fit.npz: 4ff13582fc9c47285ca9f2da417dad5ce9af3e15e0faac2c924acd936aa990bf
   fit_config:
     degree: 5
     num_samples: 101
 - speed_mps: 0.2
-  problem_key: 47da4e0b4b654891
+  problem_key: ee9336f837edb82c
   stem: gait_p0_20
   status: solved
-  solver_status: Algorithm stopped at a point that was converged, not to "desired"
-    tolerances, but to "acceptable" tolerances (see the acceptable-... options). (IPOPT
-    status 1)
-  initial_guess: cold
+  solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
+    the convergence tolerances (can be specified by options). (IPOPT status 0, exact
+    Hessian)
+  initial_guess: warm from +0.10 m/s
   cost:
-    total: 3556.389328160528
-    torque: 3471.8561408538617
-    posture: 84.5331873066663
-  solve_time_s: 220.66274961300223
-  iterations: 632
+    total: 3512.018440154948
+    torque: 3439.228721114592
+    posture: 72.78971904035578
+  solve_time_s: 8.535225375999744
+  iterations: 27
   sha256:
-    gait_p0_20.yaml: 9d849f88b0edc78186d907e7033a67fdc92b97d05f07510e923eb21efa32cffa
-    gait_p0_20.npz: f0fd5a2bfcda2a539d9d12e8eb318d7de0a37ca4422a07d9fb7db4da1509c27e
-    gait_p0_20_fit.npz: 05aa7e5d35d37e93fc05883ae267a7d6438e740cedf3f8f16957097bfaf70022
+    gait_p0_20.yaml: ef866bc988f97f973b896236f6e219a045414f4a16369e5aba5d0740ad01ad34
+    gait_p0_20.npz: 4db098c16453c4c54be1f749e41d79a0fa2e4feed932ed6d14782dd092ae9936
+    gait_p0_20_fit.npz: 24dd2c6893d367ccc0e93d063e75c919deefd396c923795d02393ba8cc965bdc
   fit_config:
     degree: 5
     num_samples: 101
 - speed_mps: 0.3
-  problem_key: f39b72a94b70e340
+  problem_key: c45583dfe975163c
   stem: gait_p0_30
   status: solved
-  solver_status: Algorithm stopped at a point that was converged, not to "desired"
-    tolerances, but to "acceptable" tolerances (see the acceptable-... options). (IPOPT
-    status 1)
-  initial_guess: cold
+  solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
+    the convergence tolerances (can be specified by options). (IPOPT status 0, exact
+    Hessian)
+  initial_guess: warm from +0.20 m/s
   cost:
-    total: 3566.29552218069
-    torque: 3472.589216945449
-    posture: 93.70630523524103
-  solve_time_s: 73.90592568899956
-  iterations: 246
+    total: 3509.5202970510854
+    torque: 3420.1714120978027
+    posture: 89.34888495328268
+  solve_time_s: 12.33279177400027
+  iterations: 39
   sha256:
-    gait_p0_30.yaml: 386157783fd37f2c94c4fecbee174f8a99b6daf159d1e2d9db01d256429695fd
-    gait_p0_30.npz: 9db41cdde47f1dc96cdc72989efcfeea9b6512b38c13de703bbd166d36927e26
-    gait_p0_30_fit.npz: 1fc42f7290fca1756595f18bff972a82abc8ac8160cf62a59da21905ed74d7a3
+    gait_p0_30.yaml: 98766eb07c71ab190ea47ed3f1269a80ce445dbec77b7631d7c54be125f0c438
+    gait_p0_30.npz: 0b56c8c0642e9ae695e98fc2b651f5bcd8f36fe2497865246ccd077cf98ef0c8
+    gait_p0_30_fit.npz: a92655feae335cdc91a826a153bbb1b26785f1d904d6c46e99651ab28bdbba49
   fit_config:
     degree: 5
     num_samples: 101
 - speed_mps: 0.4
-  problem_key: a39b24e2dde4b4e7
+  problem_key: 77501f65a7f29588
   stem: gait_p0_40
   status: solved
-  solver_status: Algorithm stopped at a point that was converged, not to "desired"
-    tolerances, but to "acceptable" tolerances (see the acceptable-... options). (IPOPT
-    status 1)
-  initial_guess: cold
+  solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
+    the convergence tolerances (can be specified by options). (IPOPT status 0, exact
+    Hessian)
+  initial_guess: warm from +0.30 m/s
   cost:
-    total: 3573.7848649264006
-    torque: 3457.327623049905
-    posture: 116.45724187649556
-  solve_time_s: 65.20603312300227
-  iterations: 208
+    total: 3525.1000535993558
+    torque: 3412.1689634608774
+    posture: 112.93109013847852
+  solve_time_s: 13.745388426000318
+  iterations: 41
   sha256:
-    gait_p0_40.yaml: 9072cd6fde7fd8171742bb7d8d1966148e9eb6e24d231d5e1e688143ea51ae73
-    gait_p0_40.npz: 9f51469c93712c58e93a9a62dce08b2f85340fbde77233fa34a3e7200ca73935
-    gait_p0_40_fit.npz: e148f6591d2d18e1e02a9ad154d4043cb90dbcd1dc1870089ef308be9f281e6d
+    gait_p0_40.yaml: 1bb2660ed08678a4a151202372232c0f7780c9a45fd701f20bcacaaea7e6785e
+    gait_p0_40.npz: c2e01352a5859ae5c917d0b4404f57e9156af0bb05b90bf16d6e658e76d3362c
+    gait_p0_40_fit.npz: eba387fe81a424063680aa86dd055f96f423f55f42d9d1c9639e23521906c390
   fit_config:
     degree: 5
     num_samples: 101
 - speed_mps: 0.5
-  problem_key: 572085a87534947a
+  problem_key: 032c15fdb25403da
   stem: gait_p0_50
   status: solved
-  solver_status: Algorithm stopped at a point that was converged, not to "desired"
-    tolerances, but to "acceptable" tolerances (see the acceptable-... options). (IPOPT
-    status 1)
-  initial_guess: cold
+  solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
+    the convergence tolerances (can be specified by options). (IPOPT status 0, exact
+    Hessian)
+  initial_guess: warm from +0.40 m/s
   cost:
-    total: 3609.9355146131497
-    torque: 3492.919145622769
-    posture: 117.01636899038057
-  solve_time_s: 56.10784931100352
-  iterations: 161
+    total: 3558.615245706027
+    torque: 3441.4734667667663
+    posture: 117.14177893926083
+  solve_time_s: 9.149539817999994
+  iterations: 32
   sha256:
-    gait_p0_50.yaml: f747f0ccfcc311e22a8a70992e67e44fa6f0d614238cde064efe661ea324e668
-    gait_p0_50.npz: 068f06af2a2731fe009067567128d403cfaf9e50526cad20273ebcde6d23fe47
-    gait_p0_50_fit.npz: 054903771c220d705f943de7bd546840361722d72f22cdf7e7d7f6d91efad33a
+    gait_p0_50.yaml: d8dc04c2f2e407a268d88190572d648643c630c957d77a4a4d8777fcb7f373e2
+    gait_p0_50.npz: bddf78d4d66af85e24cb5a549db477a78796b12b24a465b9d95e33decc1fdf3a
+    gait_p0_50_fit.npz: c51ea1f3099a5d7d40296f7e574e4f3b4bdab9addc0570481ab772a430f8ef7b
   fit_config:
     degree: 5
     num_samples: 101
 - speed_mps: 0.6
-  problem_key: 4f881ceaa654168f
+  problem_key: 51b89bca24e1282d
   stem: gait_p0_60
   status: solved
-  solver_status: Algorithm stopped at a point that was converged, not to "desired"
-    tolerances, but to "acceptable" tolerances (see the acceptable-... options). (IPOPT
-    status 1)
-  initial_guess: cold
+  solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
+    the convergence tolerances (can be specified by options). (IPOPT status 0, exact
+    Hessian)
+  initial_guess: warm from +0.50 m/s
   cost:
-    total: 3652.203582348362
-    torque: 3529.4799030200816
-    posture: 122.72367932828062
-  solve_time_s: 147.6188586649987
-  iterations: 459
+    total: 3604.6162868903593
+    torque: 3485.1357606692873
+    posture: 119.48052622107186
+  solve_time_s: 10.566915869999775
+  iterations: 33
   sha256:
-    gait_p0_60.yaml: 34f515853ecb7d7651321e9dd92b938ee0e9ba3063fc54cf30aca272472f0ddb
-    gait_p0_60.npz: 7a453583c1dfa6e47e9ca873fb9fafdc220765a4978be6eb65e1a25d323219a0
-    gait_p0_60_fit.npz: 4e777f3fdac6990d87800435cfd659c0030269470fa5661e7a558a86f2ac1006
+    gait_p0_60.yaml: e3c2f220cf96e206ba804014cda108d748149326db415659b8cf0bfaa0acfae0
+    gait_p0_60.npz: 26147d0e5e3bcdd0d93a811b0bcbf8e4d46ce74c5dfc28f737cfb2f34d5811e7
+    gait_p0_60_fit.npz: 710a068811a98caae86de555540d37ae71d4c4a2619198f121b0353bd4fb8062
   fit_config:
     degree: 5
     num_samples: 101
 - speed_mps: 0.7
-  problem_key: 8aae1bc87a118769
+  problem_key: b28977db05b4b283
   stem: gait_p0_70
   status: solved
-  solver_status: Algorithm stopped at a point that was converged, not to "desired"
-    tolerances, but to "acceptable" tolerances (see the acceptable-... options). (IPOPT
-    status 1)
-  initial_guess: cold
+  solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
+    the convergence tolerances (can be specified by options). (IPOPT status 0, exact
+    Hessian)
+  initial_guess: warm from +0.60 m/s
   cost:
-    total: 3718.164741037893
-    torque: 3595.863270705403
-    posture: 122.30147033248964
-  solve_time_s: 136.79405138199945
-  iterations: 373
+    total: 3663.3128454769912
+    torque: 3541.9058957125085
+    posture: 121.40694976448282
+  solve_time_s: 11.519238785999732
+  iterations: 40
   sha256:
-    gait_p0_70.yaml: 0d866c34dc7ce5ba4fd027216f8a5b266e356f415327119c8421f02e2aaaa6af
-    gait_p0_70.npz: 6dbb828ca74de235c49298f0764a33c5781233e2d0acff4f2deab95909376c26
-    gait_p0_70_fit.npz: 8cfb1debf3ff7b635e539c3afc04d75a3e74efa6445840e8bdd3741d62958042
+    gait_p0_70.yaml: 0b304959a77e64942b06d2936093cc83f4e17c393e3e423d2fc230103cc94c60
+    gait_p0_70.npz: 88e99f96c314fd76a74551ca9fa5433d585332e5a82f0a4cb837b0fb25846d54
+    gait_p0_70_fit.npz: ef64ec899803ff4d73f6a6e4fa6e2db2a36727ebfcf18bfe9a79c4e6476901d6
   fit_config:
     degree: 5
     num_samples: 101
 - speed_mps: 0.8
-  problem_key: c867f99d4dcb466a
+  problem_key: 06a4c4f2319d2617
   stem: gait_p0_80
   status: solved
-  solver_status: Algorithm stopped at a point that was converged, not to "desired"
-    tolerances, but to "acceptable" tolerances (see the acceptable-... options). (IPOPT
-    status 1)
-  initial_guess: cold
+  solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
+    the convergence tolerances (can be specified by options). (IPOPT status 0, exact
+    Hessian)
+  initial_guess: warm from +0.70 m/s
   cost:
-    total: 3798.823432131236
-    torque: 3674.9901834641037
-    posture: 123.83324866713225
-  solve_time_s: 166.72641120900153
-  iterations: 491
+    total: 3734.8894346545694
+    torque: 3611.4879735462514
+    posture: 123.40146110831789
+  solve_time_s: 8.270336288999715
+  iterations: 22
   sha256:
-    gait_p0_80.yaml: 59af30155be3d82bf827b85a52d2b2319c31772e8b33aed8725348268dfe0c74
-    gait_p0_80.npz: 0eda313b94b471494b1e4a8dd171920b500154204317511b25147aa1bf67a467
-    gait_p0_80_fit.npz: 247542b639b7d5e5fdb9c8194917b829f81c77e7c28641880805ad26cfa03fff
+    gait_p0_80.yaml: 1b57b6d843bf54a25d32a0794ee36ffb6202b9471d67cc21b6e53b4f136a3f5a
+    gait_p0_80.npz: a61bad2b71b1d92a1e93501cfde0625a1174a55fc1dd29cca0288a04b8298c1c
+    gait_p0_80_fit.npz: 4f79753d6a917ad2b68fa543953de781a269a916570503d298086feae6f4b751
   fit_config:
     degree: 5
     num_samples: 101
 - speed_mps: 0.9
-  problem_key: c12ef22d0d141ad6
+  problem_key: bdab22fac1af48d4
   stem: gait_p0_90
   status: solved
-  solver_status: Algorithm stopped at a point that was converged, not to "desired"
-    tolerances, but to "acceptable" tolerances (see the acceptable-... options). (IPOPT
-    status 1)
-  initial_guess: cold
+  solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
+    the convergence tolerances (can be specified by options). (IPOPT status 0, exact
+    Hessian)
+  initial_guess: warm from +0.80 m/s
   cost:
-    total: 3877.8641095207804
-    torque: 3752.423316057607
-    posture: 125.44079346317369
-  solve_time_s: 136.42044045000148
-  iterations: 411
+    total: 3816.9039682301423
+    torque: 3691.708658087067
+    posture: 125.19531014307557
+  solve_time_s: 6.683421158999408
+  iterations: 22
   sha256:
-    gait_p0_90.yaml: 2d7165bef11482a6359152009541054734448a7a8324c70e47854f85b6192d8e
-    gait_p0_90.npz: 071f399ecf4a6ae695ca24f6883b6bb5b70a6789308785f4aacd470f09c830c2
-    gait_p0_90_fit.npz: efc1607a7e8d6e4688ac42490719a7a9d637fad6eec8eff6bcae121ae36e096c
+    gait_p0_90.yaml: 1b032adb1fb283ea2b165d5ccac655b0ce95377485e6f57645a08655dc645b49
+    gait_p0_90.npz: d02863baf3298b25e27ae16d9023a1bf3cf0acba54966c3248c5200e02631d92
+    gait_p0_90_fit.npz: 10c043eba6e077a4e7d66066991d875a3522912331c8b4eff67447fe1d648d9f
   fit_config:
     degree: 5
     num_samples: 101
 - speed_mps: 1.0
-  problem_key: 6598499b9ae5468c
+  problem_key: 055f62a5323b1ebd
   stem: gait_p1_00
   status: solved
-  solver_status: Algorithm stopped at a point that was converged, not to "desired"
-    tolerances, but to "acceptable" tolerances (see the acceptable-... options). (IPOPT
-    status 1)
-  initial_guess: cold
+  solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
+    the convergence tolerances (can be specified by options). (IPOPT status 0, exact
+    Hessian)
+  initial_guess: warm from +0.90 m/s
   cost:
-    total: 3991.7128431155634
-    torque: 3869.4815779927153
-    posture: 122.23126512284793
-  solve_time_s: 110.73008187499727
-  iterations: 282
+    total: 3970.1250017580946
+    torque: 3836.778441260922
+    posture: 133.34656049717236
+  solve_time_s: 6.186418602000231
+  iterations: 23
   sha256:
-    gait_p1_00.yaml: e5bff706e62f48a9b3622cde05d7dddd9fe43ce97715f1360578f331a8adb269
-    gait_p1_00.npz: a8ffafd21b74a2c5e485c79aea19a3a146d073e50f2e4bf997de2960edd7e5bd
-    gait_p1_00_fit.npz: c942be4723d8fd45df6534552aa3dd44a4f5907c83811d377733da26dbaf9156
+    gait_p1_00.yaml: 20448d59cdcf698a9fc58d58dc36b12fc11c0340737303683cb0242b5492cb6c
+    gait_p1_00.npz: 1c5bbf39cecf226cf262f6bef3e4f5466f9aab26320b9e40b98327d2abf0d36e
+    gait_p1_00_fit.npz: 3192d12f4686b23bc23d1a785f10e7a691f1ee5890e9d4a8120b129315c9da9b
   fit_config:
     degree: 5
     num_samples: 101

@@ -19,6 +19,7 @@ FORMULATION_VERSION = 4
 
 SOLVERS = ("ipopt", "snopt")
 HESSIANS = ("exact", "lbfgs")
+SWING_FOOT_PITCH_READINGS = ("whole_swing", "touchdown")
 SPEED_RANGE_MPS = (-2.0, 2.0)
 MIN_KNOTS = 5
 
@@ -104,6 +105,10 @@ class GaitProblem:
     """Pelvis origin to stance-foot midpoint distance bounds (m)."""
     impact_vz_range_mps: list[float] = field(default_factory=lambda: [-1.0, 0.0])
     """Swing toe points' vertical velocity at touchdown (m/s); x and y are 0."""
+    swing_foot_pitch: str = "whole_swing"
+    """The paper's "absolute swing foot pitch = 0 rad": ``whole_swing`` (at every knot and
+    interval midpoint of the swing, the table as written) or ``touchdown`` (only at the
+    touchdown, where the landing holds it)."""
     stance_width_m: float = 0.27
     """Lateral foot spacing of the initial guess (m); not a constraint."""
     solver: SolverConfig = field(default_factory=SolverConfig)
@@ -137,6 +142,9 @@ class GaitProblem:
             raise ConfigError(
                 "warm-start barrier parameter, bound pushes and iteration cap must be positive"
             )
+        if self.swing_foot_pitch not in SWING_FOOT_PITCH_READINGS:
+            raise ConfigError(f"swing foot pitch {self.swing_foot_pitch!r}: choose "
+                              f"{' or '.join(SWING_FOOT_PITCH_READINGS)}")  # fmt: skip
         if self.friction_coefficient <= 0 or self.posture_weight < 0:
             raise ConfigError("friction coefficient must be positive, posture weight >= 0")
         return self

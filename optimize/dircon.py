@@ -305,6 +305,7 @@ class StepTranscription:
                 phi[FOOT_ROWS:],
                 [q[:4].dot(q[:4]) - 1.0],
                 *self._task_rows(context, q)[0],
+                [self._swing_foot_pitch(context, ad)],
             ]
         )
 
@@ -319,12 +320,13 @@ class StepTranscription:
         """
         p, nv, nl = self.problem, self.model.nv, NUM_LAMBDA
         n_eq = nv + 3 * nl + 1
+        pitch_lo, pitch_hi = self._swing_pitch_bounds()
         lo = np.concatenate([np.zeros(n_eq), [0.0, 0.0], [p.min_foot_distance_m],
-                             [p.pelvis_stance_distance_m[0]]])  # fmt: skip
+                             [p.pelvis_stance_distance_m[0]], [pitch_lo]])  # fmt: skip
         hi = np.concatenate([np.zeros(n_eq), [np.inf, np.inf], [np.inf],
-                             [p.pelvis_stance_distance_m[1]]])  # fmt: skip
+                             [p.pelvis_stance_distance_m[1]], [pitch_hi]])  # fmt: skip
         free = []
-        swing_heights = [n_eq, n_eq + 1]
+        swing_heights = [n_eq, n_eq + 1, n_eq + 4]  # and the foot's pitch
         if k == 0:
             free += list(range(nv + nl, nv + 2 * nl))  # J v
             free += swing_heights  # knot N-1's stance toe points mirrored: on the ground
@@ -365,7 +367,8 @@ class StepTranscription:
         J = GradientMatrix(J)
         generalized_force = m.B @ ((u0 + u1) / 2) + J.tdot(lamc)
         dynamics = (m.inverse_dynamics(plant, context, ad, ac) - generalized_force) / FORCE_SCALE_N
-        return np.concatenate([dynamics, vc + J.tdot(gam) - vhat, *self._task_rows(context, qc)[0]])
+        return np.concatenate([dynamics, vc + J.tdot(gam) - vhat, *self._task_rows(context, qc)[0],
+                               [self._swing_foot_pitch(context, ad)]])  # fmt: skip
 
     def _state_jacobian(self, function, x):
         """Values and AutoDiff Jacobian of ``function`` in the leading state ``(q, v)`` of
@@ -470,9 +473,11 @@ class StepTranscription:
             x = np.concatenate([V.qc[j], V.vc[j], V.ac[j], V.u[k0], V.u[k1], V.lamc[j],
                                 V.gam[j], V.vhat[j]])  # fmt: skip
             n, p = 2 * m.nv, self.problem
+            pitch_lo, pitch_hi = self._swing_pitch_bounds()
             lo = np.concatenate([np.zeros(n), [0.0, 0.0, p.min_foot_distance_m],
-                                 [p.pelvis_stance_distance_m[0]]])  # fmt: skip
-            hi = np.concatenate([np.zeros(n), [np.inf] * 3, [p.pelvis_stance_distance_m[1]]])
+                                 [p.pelvis_stance_distance_m[0], pitch_lo]])  # fmt: skip
+            hi = np.concatenate([np.zeros(n), [np.inf] * 3,
+                                 [p.pelvis_stance_distance_m[1], pitch_hi]])  # fmt: skip
             self._add_interval_joint_limits(q0, q1, v0, v1, a0, a1)
             task_lo = np.tile([0.0, 0.0, p.min_foot_distance_m, p.pelvis_stance_distance_m[0]],
                               len(INTERVAL_TASK_PHASES))  # fmt: skip
@@ -509,6 +514,21 @@ class StepTranscription:
         pelvis = q[4:7] - stance_mid
         rows = [swing_points[2], [np.sqrt(gap.dot(gap))], [np.sqrt(pelvis.dot(pelvis))]]
         return rows, gap, pelvis
+
+    def _swing_foot_pitch(self, context, ad: bool):
+        """Absolute pitch (rad, positive toe down) of the swing foot's sole line."""
+        m = self.model
+        front, rear = m.mode(m.stance, ad).kin.contact_points_W(context, m.swing).T
+        d = front - rear
+        return -np.arctan2(d[2], np.sqrt(d[0] * d[0] + d[1] * d[1]))
+
+    def _swing_pitch_bounds(self) -> tuple[float, float]:
+        """Bounds of the swing-foot pitch rows: 0 under the whole-swing reading of the
+        paper's table, free under the touchdown-only one (the touchdown itself holds the
+        foot flat: both toe points land at height 0)."""
+        if self.problem.swing_foot_pitch == "whole_swing":
+            return 0.0, 0.0
+        return -np.inf, np.inf
 
     def interval_task_function(self, x):
         """Swing toe points' heights, foot distance and pelvis-to-stance distance (m) on the

@@ -104,6 +104,7 @@ class Gait:
             "worst_violation": self.validation["worst_violation"],
             "forward_sim_deviation_m": self.validation["forward_sim_deviation_m"],
             "periodicity_residual": self.validation["periodicity_residual"],
+            "dynamics_residual_N": self.validation.get("dynamics_residual_N"),
             "problem_key": self.problem.key(),
         }
 

@@ -96,6 +96,12 @@ class SymbolicStep:
         return ca.vertcat(swing[2, 0], swing[2, 1], ca.sqrt(ca.dot(gap, gap)),
                           ca.sqrt(ca.dot(pelvis, pelvis)))  # fmt: skip
 
+    def _swing_foot_pitch(self, q):
+        """Absolute pitch (rad, positive toe down) of the swing foot's sole line."""
+        points = self.sym.toe_points_W(q, self.swing)
+        d = points[:, 0] - points[:, 1]
+        return -ca.atan2(d[2], ca.sqrt(d[0] * d[0] + d[1] * d[1]))
+
     # --- functions ----------------------------------------------------------------------------
     def _knot(self) -> ca.Function:
         x = ca.SX.sym("x", self.nq + 2 * self.nv + self.nu + NUM_LAMBDA + FOOT_ROWS)
@@ -106,7 +112,8 @@ class SymbolicStep:
         phi, J, acc = self._stance(q, v, a)
         dynamics = (self._id(q, v, a) - self.B @ u - J.T @ lam) / FORCE_SCALE_N
         rows = ca.vertcat(dynamics, acc, J @ v, phi[:FOOT_ROWS] - p_stance, phi[FOOT_ROWS:],
-                          ca.dot(q[:4], q[:4]) - 1.0, self._task_rows(q))  # fmt: skip
+                          ca.dot(q[:4], q[:4]) - 1.0, self._task_rows(q),
+                          self._swing_foot_pitch(q))  # fmt: skip
         return ca.Function("knot", [x], [rows])
 
     def _midpoint(self) -> ca.Function:
@@ -119,7 +126,8 @@ class SymbolicStep:
         u = (u0 + u1) / 2 * self.torque_limits
         _, J, _ = self._stance(qc, vc, ca.SX.zeros(nv))
         dynamics = (self._id(qc, vc, ac) - self.B @ u - J.T @ lamc) / FORCE_SCALE_N
-        rows = ca.vertcat(dynamics, vc + J.T @ gam - vhat, self._task_rows(qc))
+        rows = ca.vertcat(dynamics, vc + J.T @ gam - vhat, self._task_rows(qc),
+                          self._swing_foot_pitch(qc))  # fmt: skip
         return ca.Function("mid", [x], [rows])
 
     def _interval(self) -> ca.Function:

@@ -109,6 +109,8 @@ def dense_violations(gait: Gait, model: StepModel, num_samples: int = DEFAULT_SA
         stance_points = kin.contact_points_W(context, model.stance)
         if 0.0 < t < T:
             record("swing_foot_above_ground_m", -swing_points[2].min())
+            if p.swing_foot_pitch == "whole_swing":
+                record("swing_foot_pitch_rad", abs(kin.foot_pitch_rad(context, model.swing)))
         gap = (swing_points.mean(axis=1) - stance_points.mean(axis=1))[:2]
         record("foot_distance_m", p.min_foot_distance_m - np.linalg.norm(gap))
         d = np.linalg.norm(q[4:7] - stance_points.mean(axis=1))
@@ -141,6 +143,26 @@ def dense_violations(gait: Gait, model: StepModel, num_samples: int = DEFAULT_SA
     record("average_lateral_velocity_mps", abs(two_step_lateral_velocity_mps(gait, model)))
     record("unit_quaternion", np.abs(np.linalg.norm(gait.q[:, :4], axis=1) - 1).max())
     return {name: max(value, 0.0) for name, value in worst.items()}
+
+
+def dynamics_residual_N(gait: Gait, model: StepModel, num_samples: int = DEFAULT_SAMPLES):
+    """Largest component (N or N m) of ``M vdot + C - tau_g - tau_damping - B u - J^T lam``
+    along the gait's own interpolation (the collocation cubics, first-order-hold torques and
+    forces) on a dense time grid: how well the motion between the knots obeys the dynamics
+    that the collocation imposes only at knots and midpoints."""
+    plant = model.plant
+    context = plant.CreateDefaultContext()
+    mode = ContactMode(plant, model.stance)
+    traj = DenseTrajectory(gait, model)
+    worst = 0.0
+    for t in np.linspace(0.0, gait.problem.step_time_s, num_samples):
+        v, vdot = traj.v_and_vdot(t)
+        plant.SetPositionsAndVelocities(context, np.concatenate([traj.q(t), v]))
+        _, J, _ = mode.evaluate(context, with_bias=False)
+        residual = (model.inverse_dynamics(plant, context, False, vdot)
+                    - model.B @ traj.hold(gait.u, t) - J.T @ traj.hold(gait.lam, t))  # fmt: skip
+        worst = max(worst, float(np.abs(residual).max()))
+    return worst
 
 
 def two_step_lateral_velocity_mps(gait: Gait, model: StepModel) -> float:
@@ -239,4 +261,5 @@ def validate(gait: Gait, model: StepModel | None = None, num_samples: int = DEFA
         "forward_simulation": sim,
         "forward_sim_deviation_m": sim["forward_sim_deviation_m"],
         "periodicity_residual": periodicity_residual(gait, model),
+        "dynamics_residual_N": dynamics_residual_N(gait, model, num_samples),
     }

@@ -64,8 +64,13 @@ def fake_solve(
     warm_start: Gait | None = None,
     fail: dict | None = None,
     delay_s: float = 0.0,
+    cold_cost_factor: dict | None = None,
+    cost_factor: dict | None = None,
 ) -> Gait:
     """Solve after ``delay_s``; ``fail`` maps a speed to how it fails there.
+
+    ``cold_cost_factor`` and ``cost_factor`` map a speed to a factor on its cost: of the cold
+    solves only (a poorer local optimum that a warm start avoids), or of every solve.
 
     ``"always"``: every attempt fails; ``"warm"``: warm starts fail, cold ones solve;
     ``"cold"``: cold starts fail, warm ones solve; ``"raise"``: the solver raises. A warm
@@ -82,4 +87,9 @@ def fake_solve(
         or (mode == "warm" and warm_start is not None)
         or (mode == "cold" and warm_start is None)
     )
-    return synthetic_gait(problem, "failed" if failed else "solved")
+    gait = synthetic_gait(problem, "failed" if failed else "solved")
+    factor = (cost_factor or {}).get(problem.speed_mps, 1.0)
+    if warm_start is None:
+        factor *= (cold_cost_factor or {}).get(problem.speed_mps, 1.0)
+    gait.cost = {name: value * factor for name, value in gait.cost.items()}
+    return gait

@@ -12,7 +12,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from gaitlib_synthetic import fake_solve
+from gaitlib_synthetic import fake_solve, synthetic_cost
 
 from gaitlib.builder import BuildError, build_library, build_lock
 from gaitlib.library import GaitLibrary
@@ -61,6 +61,29 @@ def test_cold_first_builds_solve_each_speed_cold_and_retry_warm_from_the_chain(t
     assert guesses == {0.0: "cold", 0.1: "cold", 0.2: "cold (failed), then warm from +0.10 m/s",
                        -0.1: "cold", -0.2: "cold"}  # fmt: skip
     assert all(r.status == "solved" for r in results)
+
+
+def test_a_cost_outlier_is_re_solved_warm_from_its_neighbours_and_the_cheapest_kept(tmp_path):
+    speeds = [0.0, 0.1, 0.2, 0.3]
+    solve = partial(fake_solve, cold_cost_factor={0.1: 1.05})  # 5 % above its neighbours
+    results = by_speed(build(tmp_path, speeds, first_guess="cold", solve=solve))
+    outlier = results[0.1]
+    assert outlier.cost["total"] == pytest.approx(synthetic_cost(0.1)["total"], rel=1e-12)
+    assert outlier.initial_guess.startswith("outlier re-solved: warm from")
+    assert "(was cold)" in outlier.initial_guess
+    assert all(results[v].initial_guess == "cold" for v in (0.0, 0.2, 0.3))
+    assert Manifest.load(tmp_path).entries["gait_p0_10"].initial_guess == outlier.initial_guess
+    assert all(r.reused for r in build(tmp_path, speeds, solve=solve))
+
+
+def test_an_outlier_that_no_neighbour_improves_is_kept_and_marked_once(tmp_path):
+    speeds = [0.0, 0.1, 0.2]
+    solve = partial(fake_solve, cost_factor={0.1: 1.05})  # every start ends there
+    (_, outlier, _) = build(tmp_path, speeds, first_guess="cold", solve=solve)
+    assert outlier.cost["total"] == pytest.approx(1.05 * synthetic_cost(0.1)["total"])
+    assert outlier.initial_guess == "cold; outlier re-solved, kept"
+    again = build(tmp_path, speeds, solve=solve)  # marked: not re-solved again
+    assert again[1].reused and again[1].initial_guess == outlier.initial_guess
 
 
 def test_an_unknown_first_guess_is_refused(tmp_path):
@@ -206,7 +229,7 @@ import time
 from functools import partial
 from pathlib import Path
 from pathlib import Path
-from gaitlib_synthetic import fake_solve
+from gaitlib_synthetic import fake_solve, synthetic_cost
 from gaitlib.builder import build_library
 from optimize.config import GaitProblem
 build_library([round(0.1 * i, 1) for i in range(-5, 6)], cache_dir=Path(sys.argv[1]),

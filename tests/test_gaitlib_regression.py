@@ -12,9 +12,9 @@ import pytest
 from optimize.config import GaitProblem
 from optimize.solver import solve_gait
 
-REFERENCE_COSTS = {0.0: 3564.25, 0.6: 3662.79}
+REFERENCE_COSTS = {0.0: 3510.60, 0.6: 3637.55}
 """Paper's cost (N^2 m^2 s) of the default problem at 6 knots, by speed (m/s)."""
-COST_TOLERANCE = 0.02  # relative: IPOPT's acceptable stop and other local optima stay inside
+COST_TOLERANCE = 0.01  # relative: IPOPT stops at its tolerance (status 0) on every CPU
 DENSE_TOLERANCE = 2e-3  # in each constraint's units; 6 knots interpolate coarsely
 
 
@@ -22,6 +22,7 @@ DENSE_TOLERANCE = 2e-3  # in each constraint's units; 6 knots interpolate coarse
 def test_cost_matches_the_reference(speed):
     gait = solve_gait(GaitProblem(speed_mps=speed, num_knots=6))
     assert gait.status == "solved", gait.solver_status
+    assert "IPOPT status 0" in gait.solver_status
     assert gait.cost["total"] == pytest.approx(REFERENCE_COSTS[speed], rel=COST_TOLERANCE)
     assert gait.validation["worst_violation"] <= DENSE_TOLERANCE, gait.validation["max_violation"]
     assert gait.validation["forward_sim_deviation_m"] <= 0.01

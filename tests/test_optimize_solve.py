@@ -1,8 +1,11 @@
 """A coarse full-order gait solve, end to end through the command line, checked independently.
 
-8 knots at 0.3 m/s with IPOPT (10 to 30 s here). The validation that the command reports is
-computed after the solve by the dense grid, a SciPy forward simulation and an independent
-impact map (optimize.validate); the test reads those figures and re-checks the gait file.
+8 knots at 0.3 m/s with the exact-Hessian IPOPT (about 5 s here), then a primal-dual warm
+start at 0.4 m/s from it. The validation that the command reports is computed after the solve
+by the dense grid, a SciPy forward simulation and an independent impact map
+(optimize.validate); the test reads those figures and re-checks the gait file. Verdicts rest
+on IPOPT's status (0: the tolerance met) and on costs against stored references at a
+tolerance, never on iteration counts, which differ between CPUs.
 """
 
 from __future__ import annotations
@@ -18,8 +21,9 @@ from optimize.dircon import StepModel
 from optimize.gait import Gait
 from optimize.validate import periodicity_residual
 
-REFERENCE_COST = 3558.9  # N^2 m^2 s, this configuration on this machine (docs/benchmarks.md)
-COST_TOLERANCE = 0.02  # relative
+REFERENCE_COST = 3494.43  # N^2 m^2 s, the cold solve at 0.3 m/s (docs/benchmarks.md)
+REFERENCE_WARM_COST = 3512.40  # at 0.4 m/s; a cold solve there gives the same to 1e-6
+COST_TOLERANCE = 0.01  # relative: the same optimum found through another CPU's round-off
 DENSE_TOLERANCE = 1e-3  # in each constraint's units; 8 knots interpolate coarsely
 
 
@@ -37,6 +41,7 @@ def solved(tmp_path_factory):
 
 def test_coarse_solve_converges_and_passes_the_dense_check(solved):
     assert solved["status"] == "solved"
+    assert "IPOPT status 0, exact Hessian" in solved["solver_status"]
     assert solved["speed_mps"] == 0.3
     assert solved["iterations"] > 0
     assert max(solved["max_violation"].values()) <= DENSE_TOLERANCE, solved["max_violation"]
@@ -81,7 +86,7 @@ def test_gait_keeps_its_multipliers_and_warm_starts_primal_dual(solved, warm):
     gait = Gait.load(warm["files"]["gait"])
     assert gait.initial_guess == "warm-primal-dual" and gait.multipliers is not None
     assert warm["status"] == "solved"
+    assert "IPOPT status 0" in warm["solver_status"]
+    assert warm["cost"]["total"] == pytest.approx(REFERENCE_WARM_COST, rel=COST_TOLERANCE)
     assert max(warm["max_violation"].values()) <= DENSE_TOLERANCE, warm["max_violation"]
     assert warm["forward_sim_deviation_m"] <= 0.01
-    assert warm["iterations"] < solved["iterations"]
-    assert warm["iterations"] <= gait.problem.solver.warm_start_max_iterations
