@@ -3,7 +3,8 @@
 Run from the repository root::
 
     python -m bench.solve_gait [--speeds -1,-0.5,0,0.5,1] [--solver ipopt] [--knots 16]
-                               [--hessian exact,lbfgs] [--out out/bench]
+                               [--hessian exact,lbfgs] [--swing-foot-pitch whole_swing|touchdown]
+                               [--out out/bench]
 
 For every speed v: a cold solve (standing-pose guess), then a warm solve started from the cold
 solution of the neighbouring library speed one 0.1 m/s step nearer zero, v - 0.1 sign(v) (0.1
@@ -30,7 +31,7 @@ from tqdm import tqdm
 
 from cassie_model.cli import OneLineParser, atomic_write_text
 from gaitlib.build_plan import SPEED_DECIMALS, SpeedSpecError, parse_speeds
-from optimize.config import HESSIANS, GaitProblem, SolverConfig
+from optimize.config import HESSIANS, SWING_FOOT_PITCH_READINGS, GaitProblem, SolverConfig
 from optimize.solver import solve_gait
 
 LIBRARY_STEP_MPS = 0.1
@@ -62,6 +63,9 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--hessian", default="exact,lbfgs",
                         help="comma list of IPOPT Hessian modes, each run in turn (exact, lbfgs)")
     parser.add_argument("--knots", type=int, default=16)
+    parser.add_argument("--swing-foot-pitch", choices=SWING_FOOT_PITCH_READINGS,
+                        default=GaitProblem.swing_foot_pitch,
+                        help="reading of the paper's swing-foot pitch row (default: whole_swing)")
     parser.add_argument("--out", type=Path, default=Path("out/bench"))
     args = parser.parse_args(argv)
     try:
@@ -75,7 +79,8 @@ def main(argv: list[str] | None = None) -> None:
 
     def problem(speed: float, mode: str) -> GaitProblem:
         solver = SolverConfig(name=args.solver, hessian=mode)
-        return GaitProblem(speed_mps=speed, num_knots=args.knots, solver=solver).validate()
+        return GaitProblem(speed_mps=speed, num_knots=args.knots, solver=solver,
+                           swing_foot_pitch=args.swing_foot_pitch).validate()  # fmt: skip
 
     def timed(kind, mode, speed, warm_start=None):
         start = time.perf_counter()
@@ -106,19 +111,22 @@ def main(argv: list[str] | None = None) -> None:
                                                          / summary["exact_cold_median_s"])
     report = {"machine": {"cpu": platform.processor() or platform.machine(),
                           "python": platform.python_version()},
-              "solver": args.solver, "knots": args.knots, "rows": rows,
+              "solver": args.solver, "knots": args.knots,
+              "swing_foot_pitch": args.swing_foot_pitch, "rows": rows,
               "summary": summary}  # fmt: skip
     args.out.mkdir(parents=True, exist_ok=True)
     atomic_write_text(args.out / "solve_gait.json", json.dumps(report, indent=2))
     print("| Hessian | kind | speed (m/s) | IPOPT status | wall (s) | end to end (s) | "
-          "iterations | evaluators (s) | cost | worst violation | forward sim (m) |")  # fmt: skip
-    print("|---|---|---|---|---|---|---|---|---|---|---|")
+          "iterations | evaluators (s) | cost | worst violation | forward sim (m) | "
+          "dynamics residual (N) |")  # fmt: skip
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
         status = r["solver_status"].split("IPOPT status ")[-1].split(",")[0].rstrip(")")
         print(f"| {r['hessian']} | {r['kind']} | {r['speed_mps']:+.2f} | {status} | "
               f"{r['solve_time_s']:.1f} | {r['end_to_end_s']:.1f} | {r['iterations']} | "
               f"{r['dynamics_time_s']:.1f} | {r['cost']['total']:.1f} | "
-              f"{r['worst_violation']:.1e} | {r['forward_sim_deviation_m']:.1e} |")  # fmt: skip
+              f"{r['worst_violation']:.1e} | {r['forward_sim_deviation_m']:.1e} | "
+              f"{r['dynamics_residual_N']:.2f} |")  # fmt: skip
     for key, value in summary.items():
         print(f"{key}: {value:.2f}")
 

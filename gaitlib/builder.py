@@ -10,14 +10,11 @@ checksummed files, and a rerun resumes: a speed whose entry has the same problem
 solved and passes its checksums is reused (unless ``force``; fitted again in the parent if the
 fit settings changed); anything else is solved again.
 
-Each speed is first solved from the guess ``first_guess`` names: ``warm`` (the previous gait
-of its chain; the default: a primal-dual warm start from the 0.1 m/s neighbour, its decision
-vector and IPOPT multipliers, took a median 25 s against 60 to 90 s cold, and the 21-gait
-build 546 s instead of 25 min; its optima are within a few per cent of the cold ones, either
-way) or ``cold`` (the standing-pose guess; with primal-only warm starts, before the
-multipliers were stored, L-BFGS took about twice the iterations warm and ended at costlier
-optima). With ``cold`` the centre speed does not hold the chains back: it heads the first
-chain.
+Each speed is first solved from the guess ``first_guess`` names: ``warm`` (the default: a
+primal-dual warm start from the chain's previous gait, 0.1 m/s away, its decision vector and
+IPOPT multipliers) or ``cold`` (the standing-pose guess); docs/benchmarks.md gives both
+builds' times. With ``cold`` the centre speed does not hold the chains back: it heads the
+first chain.
 A worker whose chains are done takes over the outer half of the longest unfinished chain
 (if at least :data:`MIN_STEAL_SPEEDS` speeds are left in it): it solves the outermost speed
 cold and works inward while the chain's own worker goes on outward, so that one chain slowed
