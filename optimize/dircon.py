@@ -145,7 +145,12 @@ def hermite_basis(s: float) -> tuple[float, float, float, float]:
     return 2 * s**3 - 3 * s**2 + 1, s**3 - 2 * s**2 + s, -2 * s**3 + 3 * s**2, s**3 - s**2
 
 
-def _split(x, sizes):
+def split_vector(x, sizes):
+    """Consecutive pieces of ``x`` of the given ``sizes`` (any sliceable vector).
+
+    >>> split_vector(np.arange(5), (2, 3))
+    [array([0, 1]), array([2, 3, 4])]
+    """
     out, start = [], 0
     for n in sizes:
         out.append(x[start : start + n])
@@ -287,7 +292,7 @@ class StepTranscription:
         """Residuals at one knot: dynamics, contact (acc, vel, pos), rods, unit quaternion,
         swing-foot height, foot distance and pelvis-to-stance distance."""
         m = self.model
-        q, v, a, u, lam, p_stance = _split(x, (m.nq, m.nv, m.nv, m.nu, NUM_LAMBDA, FOOT_ROWS))
+        q, v, a, u, lam, p_stance = split_vector(x, (m.nq, m.nv, m.nv, m.nu, NUM_LAMBDA, FOOT_ROWS))
         a, u, lam = a * ACCELERATION_SCALE, u * self.torque_limits, lam * FORCE_SCALE_N
         plant, context, ad = m.bind(q, v)
         mode = m.mode(m.stance, ad)
@@ -356,7 +361,7 @@ class StepTranscription:
         height, the foot distance and the pelvis-to-stance distance (so that the interpolated
         motion keeps the knots' bounds between them)."""
         m = self.model
-        qc, vc, ac, u0, u1, lamc, gam, vhat = _split(
+        qc, vc, ac, u0, u1, lamc, gam, vhat = split_vector(
             x, (m.nq, m.nv, m.nv, m.nu, m.nu, NUM_LAMBDA, NUM_LAMBDA, m.nv)
         )
         ac, lamc = ac * ACCELERATION_SCALE, lamc * FORCE_SCALE_N
@@ -434,7 +439,7 @@ class StepTranscription:
         and make the constraint Jacobian nearly rank deficient.
         """
         h = self.h
-        q0, w0, q1, w1, qc, wc = _split(x, (4, 3, 4, 3, 4, 3))
+        q0, w0, q1, w1, qc, wc = split_vector(x, (4, 3, 4, 3, 4, 3))
         rate0, rate1 = quaternion_rate(q0, w0), quaternion_rate(q1, w1)
         interp = (q0 + q1) / 2 + h / 8 * (rate0 - rate1)
         rate = -3 / (2 * h) * (q0 - q1) - (rate0 + rate1) / 4
@@ -534,7 +539,7 @@ class StepTranscription:
         """Swing toe points' heights, foot distance and pelvis-to-stance distance (m) on the
         interval's Hermite cubic at :data:`INTERVAL_TASK_PHASES`; ``x`` = (q0, v0, q1, v1)."""
         m = self.model
-        q0, v0, q1, v1 = _split(x, (m.nq, m.nv, m.nq, m.nv))
+        q0, v0, q1, v1 = split_vector(x, (m.nq, m.nv, m.nq, m.nv))
         qdot0, qdot1 = position_rate(q0, v0), position_rate(q1, v1)
         rows = []
         for w00, w10, w01, w11 in self._hermite_weights():
@@ -549,7 +554,7 @@ class StepTranscription:
         through the Hermite interpolation, the quaternion normalization and the toe points'
         position Jacobians (``JacobianWrtVariable.kQDot``) of the float plant."""
         m, nq, nv = self.model, self.model.nq, self.model.nv
-        q0, v0, q1, v1 = _split(x, (nq, nv, nq, nv))
+        q0, v0, q1, v1 = split_vector(x, (nq, nv, nq, nv))
         # d(qdot)/d(q, v) of position_rate: the quaternion rate is bilinear in (quat, omega)
         rate_jacobians = [_position_rate_jacobian(q, v) for q, v in ((q0, v0), (q1, v1))]
         qdot0, qdot1 = position_rate(q0, v0), position_rate(q1, v1)
@@ -612,7 +617,7 @@ class StepTranscription:
         toe points' height (2) and their pre-impact velocity (front xyz, rear xyz).
         """
         m = self.model
-        q, v, v_post, impulse = _split(x, (m.nq, m.nv, m.nv, NUM_LAMBDA))
+        q, v, v_post, impulse = split_vector(x, (m.nq, m.nv, m.nv, NUM_LAMBDA))
         impulse = impulse * IMPULSE_SCALE_NS
         plant, context, ad = m.bind(q, v)
         mode = m.mode(m.swing, ad)

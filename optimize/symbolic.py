@@ -19,18 +19,11 @@ from optimize.dircon import (
     FORCE_SCALE_N,
     IMPULSE_SCALE_NS,
     StepTranscription,
+    split_vector,
 )
 from optimize.quaternion import angular_velocity_W, roll_pitch_yaw_homogeneous
 
 NUM_LAMBDA = NUM_CONSTRAINTS
-
-
-def _split(x, sizes):
-    out, start = [], 0
-    for n in sizes:
-        out.append(x[start : start + n])
-        start += n
-    return out
 
 
 def _quaternion_rate(quat, omega):
@@ -105,7 +98,7 @@ class SymbolicStep:
     # --- functions ----------------------------------------------------------------------------
     def _knot(self) -> ca.Function:
         x = ca.SX.sym("x", self.nq + 2 * self.nv + self.nu + NUM_LAMBDA + FOOT_ROWS)
-        q, v, a, u, lam, p_stance = _split(
+        q, v, a, u, lam, p_stance = split_vector(
             x, (self.nq, self.nv, self.nv, self.nu, NUM_LAMBDA, FOOT_ROWS)
         )
         a, u, lam = a * ACCELERATION_SCALE, u * self.torque_limits, lam * FORCE_SCALE_N
@@ -119,7 +112,7 @@ class SymbolicStep:
     def _midpoint(self) -> ca.Function:
         nq, nv, nu = self.nq, self.nv, self.nu
         x = ca.SX.sym("x", nq + 3 * nv + 2 * nu + 2 * NUM_LAMBDA)
-        qc, vc, ac, u0, u1, lamc, gam, vhat = _split(
+        qc, vc, ac, u0, u1, lamc, gam, vhat = split_vector(
             x, (nq, nv, nv, nu, nu, NUM_LAMBDA, NUM_LAMBDA, nv)
         )
         ac, lamc = ac * ACCELERATION_SCALE, lamc * FORCE_SCALE_N
@@ -133,7 +126,7 @@ class SymbolicStep:
     def _interval(self) -> ca.Function:
         nq, nv = self.nq, self.nv
         x = ca.SX.sym("x", 2 * (nq + nv))
-        q0, v0, q1, v1 = _split(x, (nq, nv, nq, nv))
+        q0, v0, q1, v1 = split_vector(x, (nq, nv, nq, nv))
         qdot0, qdot1 = position_rate(q0, v0), position_rate(q1, v1)
         rows = []
         for w00, w10, w01, w11 in self.tr._hermite_weights():
@@ -145,7 +138,7 @@ class SymbolicStep:
     def _quaternion_collocation(self) -> ca.Function:
         h = self.tr.h
         x = ca.SX.sym("x", 21)
-        q0, w0, q1, w1, qc, wc = _split(x, (4, 3, 4, 3, 4, 3))
+        q0, w0, q1, w1, qc, wc = split_vector(x, (4, 3, 4, 3, 4, 3))
         rate0, rate1 = _quaternion_rate(q0, w0), _quaternion_rate(q1, w1)
         interp = (q0 + q1) / 2 + h / 8 * (rate0 - rate1)
         rate = -3 / (2 * h) * (q0 - q1) - (rate0 + rate1) / 4
@@ -157,7 +150,7 @@ class SymbolicStep:
     def _impact(self) -> ca.Function:
         nq, nv, sym = self.nq, self.nv, self.sym
         x = ca.SX.sym("x", nq + 2 * nv + NUM_LAMBDA)
-        q, v, v_post, impulse = _split(x, (nq, nv, nv, NUM_LAMBDA))
+        q, v, v_post, impulse = split_vector(x, (nq, nv, nv, NUM_LAMBDA))
         impulse = impulse * IMPULSE_SCALE_NS
         phi = sym.contact_phi(q, self.swing)
         J = sym.velocity_jacobian(phi, q)

@@ -121,13 +121,18 @@ def context(fixed_plant):
     return fixed_plant.CreateDefaultContext()
 
 
+def _evaluate_at(symbolic, context, seed):
+    """A random state, the symbolic values there, and ``context`` set to it."""
+    plant = symbolic.plant
+    q, v, a = _random_state(plant, seed)
+    plant.SetPositionsAndVelocities(context, np.concatenate([q, v]))
+    return plant, q, v, a, symbolic(q, v, a)
+
+
 @pytest.mark.parametrize("seed", SEEDS)
 def test_dynamics_match_drake(symbolic, context, seed):
     """Inverse dynamics, mass matrix and the bias-plus-gravity term equal Drake's."""
-    plant = symbolic.plant
-    q, v, a = _random_state(plant, seed)
-    values = symbolic(q, v, a)
-    plant.SetPositionsAndVelocities(context, np.concatenate([q, v]))
+    plant, q, v, a, values = _evaluate_at(symbolic, context, seed)
     forces = MultibodyForces(plant)
     plant.CalcForceElementsContribution(context, forces)
     _assert_close(values["inverse_dynamics"], plant.CalcInverseDynamics(context, a, forces),
@@ -144,13 +149,9 @@ def test_dynamics_match_drake(symbolic, context, seed):
                   "M a + bias")  # fmt: skip
 
 
-@pytest.mark.parametrize("seed", SEEDS)
-def test_kinematics_match_drake(symbolic, context, seed):
-    """Body poses, toe points, rod length errors and the centre of mass equal Drake's."""
+def _assert_poses_and_toes_match(symbolic, values, context) -> CassieKinematics:
+    """Every body's pose and both feet's toe points equal Drake's at ``context``."""
     plant = symbolic.plant
-    q, v, a = _random_state(plant, seed)
-    values = symbolic(q, v, a)
-    plant.SetPositionsAndVelocities(context, np.concatenate([q, v]))
     for name in symbolic.body_names:
         X = plant.EvalBodyPoseInWorld(context, plant.GetBodyByName(name))
         _assert_close(values[f"R_{name}"], X.rotation().matrix(), f"R_W{name}")
@@ -159,6 +160,14 @@ def test_kinematics_match_drake(symbolic, context, seed):
     for side in SIDES:
         _assert_close(values[f"toe_{side}"], kinematics.contact_points_W(context, side),
                       f"toe points {side}")  # fmt: skip
+    return kinematics
+
+
+@pytest.mark.parametrize("seed", SEEDS)
+def test_kinematics_match_drake(symbolic, context, seed):
+    """Body poses, toe points, rod length errors and the centre of mass equal Drake's."""
+    plant, q, v, a, values = _evaluate_at(symbolic, context, seed)
+    kinematics = _assert_poses_and_toes_match(symbolic, values, context)
     _assert_close(values["rods"], kinematics.rod_closure_residual_m(context), "rod errors")
     _assert_close(values["com"], plant.CalcCenterOfMassPositionInWorld(context), "CoM")
 
@@ -167,10 +176,7 @@ def test_kinematics_match_drake(symbolic, context, seed):
 @pytest.mark.parametrize("seed", SEEDS)
 def test_contact_constraints_match_contact_mode(symbolic, context, seed, side):
     """phi, its velocity Jacobian and ``J a + Jdot v`` equal :class:`ContactMode`'s."""
-    plant = symbolic.plant
-    q, v, a = _random_state(plant, seed)
-    values = symbolic(q, v, a)
-    plant.SetPositionsAndVelocities(context, np.concatenate([q, v]))
+    plant, q, v, a, values = _evaluate_at(symbolic, context, seed)
     mode = ContactMode(plant, side)
     phi, J, _ = mode.evaluate(context, with_bias=False)
     _assert_close(values[f"phi_{side}"], phi, f"phi {side}")
@@ -193,11 +199,4 @@ def test_non_unit_quaternion_rotates_as_drake(symbolic, context):
     _assert_close(values["R_pelvis"], unit_values["R_pelvis"], "homogeneous in |quat|")
     _assert_close(values["R_pelvis"].T @ values["R_pelvis"], np.eye(3), "orthonormal")
     # the rotation carries through the tree: every body and the toe points follow Drake's
-    for name in symbolic.body_names:
-        X = plant.EvalBodyPoseInWorld(context, plant.GetBodyByName(name))
-        _assert_close(values[f"R_{name}"], X.rotation().matrix(), f"R_W{name}")
-        _assert_close(values[f"p_{name}"], X.translation(), f"p_W{name}")
-    kinematics = CassieKinematics(plant)
-    for side in SIDES:
-        _assert_close(values[f"toe_{side}"], kinematics.contact_points_W(context, side),
-                      f"toe points {side}")  # fmt: skip
+    _assert_poses_and_toes_match(symbolic, values, context)
