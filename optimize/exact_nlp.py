@@ -39,7 +39,7 @@ class _Group:
     weights: np.ndarray | None = None
     """Per-instance cost weights (for a cost group)."""
     jac_offsets: np.ndarray | None = None
-    hess_positions: np.ndarray | None = None
+    """Where the instances' Jacobian nonzeros go in IPOPT's Jacobian array."""
 
 
 def _derivatives(function: ca.Function) -> tuple[ca.Function, ca.Function]:
@@ -101,7 +101,6 @@ class ExactProgramNlp(ProgramNlp):
         self._rows = np.concatenate(jac_rows).astype(np.int64)
         self._cols = np.concatenate(jac_cols).astype(np.int64)
         self.num_nonzeros = offset
-        self._fixed_nonzeros = sum(len(r) for r in fixed_rows)
         self._add_cost_groups(symbolic)
         self._hessian_pattern(n)
 
@@ -114,6 +113,7 @@ class ExactProgramNlp(ProgramNlp):
             else:
                 generic.append((evaluator, index))
         self._quadratic_costs = quadratic
+        self.cost_group = None
         if not generic:
             return
         tr_weights = symbolic.tr.posture_weights
@@ -151,20 +151,20 @@ class ExactProgramNlp(ProgramNlp):
                 Q, _ = b.matrices
                 i, j = np.nonzero(np.tril(Q))
                 add(b.index[i], b.index[j])
-        for group in [*self.groups, self.cost_group]:
+        for group in self._symbolic_groups():
             r, c = group.hessian.sparsity_out(0).get_triplet()
-            k = group.index.shape[0]
             # the mapped output is the instances' blocks side by side: columns c + i * n_local
             nloc = group.index.shape[1]
             r, c = np.asarray(r), np.asarray(c)
-            inst = c // nloc
-            add(group.index[inst, r % nloc], group.index[inst, c % nloc])
-            del k
+            add(group.index[c // nloc, r], group.index[c // nloc, c % nloc])
         rows, cols = np.concatenate(rows), np.concatenate(cols)
         keys, positions = np.unique(rows * n + cols, return_inverse=True)
         self._hess_rows, self._hess_cols = keys // n, keys % n
         self._hess_positions = positions
         self._hess_pieces = np.cumsum([0, *pieces])
+
+    def _symbolic_groups(self) -> list[_Group]:
+        return [*self.groups, *([self.cost_group] if self.cost_group is not None else [])]
 
     # --- cyipopt interface -----------------------------------------------------------------
     def _local(self, group: _Group, x: np.ndarray) -> np.ndarray:
@@ -177,7 +177,8 @@ class ExactProgramNlp(ProgramNlp):
             xi = x[index]
             total += 0.5 * xi @ Q @ xi + lin @ xi + constant
         g = self.cost_group
-        total += float(np.asarray(g.value(self._local(g, x))).ravel() @ g.weights)
+        if g is not None:
+            total += float(np.asarray(g.value(self._local(g, x))).ravel() @ g.weights)
         self.evaluation_time_s += time.perf_counter() - start
         return total
 
@@ -187,8 +188,9 @@ class ExactProgramNlp(ProgramNlp):
         for index, (Q, lin, _) in self._quadratic_costs:
             out[index] += Q @ x[index] + lin
         g = self.cost_group
-        grads = np.asarray(g.jacobian(self._local(g, x))) * g.weights  # (local, instances)
-        np.add.at(out, g.index.T, grads)
+        if g is not None:
+            grads = np.asarray(g.jacobian(self._local(g, x))) * g.weights  # (local, instances)
+            np.add.at(out, g.index.T, grads)
         self.evaluation_time_s += time.perf_counter() - start
         return out
 
@@ -222,10 +224,8 @@ class ExactProgramNlp(ProgramNlp):
                 values[offset : offset + len(i)] = (Q @ xi + lin)[j]
             offset += len(i)
         for group in self.groups:
-            J = group.jacobian(self._local(group, x))
-            values[group.jac_offsets] = np.asarray(J.nonzeros()).reshape(
-                len(group.index), -1
-            ).ravel()  # fmt: skip
+            # the mapped Jacobian's nonzeros: instance by instance, each in column order
+            values[group.jac_offsets] = group.jacobian(self._local(group, x)).nonzeros()
         self.evaluation_time_s += time.perf_counter() - start
         return values
 
@@ -247,8 +247,9 @@ class ExactProgramNlp(ProgramNlp):
             weights = lagrange[group.rows].T  # (rows, instances)
             parts.append(np.asarray(group.hessian(self._local(group, x), weights).nonzeros()))
         g = self.cost_group
-        weights = (obj_factor * g.weights).reshape(1, -1)
-        parts.append(np.asarray(g.hessian(self._local(g, x), weights).nonzeros()))
+        if g is not None:
+            weights = (obj_factor * g.weights).reshape(1, -1)
+            parts.append(np.asarray(g.hessian(self._local(g, x), weights).nonzeros()))
         values = np.bincount(self._hess_positions, weights=np.concatenate(parts),
                              minlength=len(self._hess_rows))  # fmt: skip
         self.evaluation_time_s += time.perf_counter() - start
