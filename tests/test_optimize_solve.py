@@ -90,3 +90,19 @@ def test_gait_keeps_its_multipliers_and_warm_starts_primal_dual(solved, warm):
     assert warm["cost"]["total"] == pytest.approx(REFERENCE_WARM_COST, rel=COST_TOLERANCE)
     assert max(warm["max_violation"].values()) <= DENSE_TOLERANCE, warm["max_violation"]
     assert warm["forward_sim_deviation_m"] <= 0.01
+
+
+@pytest.mark.slow
+def test_the_quasi_newton_mode_reaches_the_same_optimum(solved, tmp_path):
+    """``--hessian lbfgs`` (IPOPT's L-BFGS on Drake AutoDiff Jacobians) solves the same
+    problem to the exact-Hessian reference cost (about a minute here)."""
+    result = subprocess.run(
+        [sys.executable, "-m", "optimize.solve", "--speed", "0.3", "--knots", "8",
+         "--hessian", "lbfgs", "--no-replay", "--out", str(tmp_path), "--json"],
+        capture_output=True, text=True, timeout=1200,
+    )  # fmt: skip
+    assert result.returncode == 0, result.stderr
+    lbfgs = json.loads(result.stdout)
+    assert "lbfgs Hessian" in lbfgs["solver_status"]
+    assert lbfgs["cost"]["total"] == pytest.approx(REFERENCE_COST, rel=COST_TOLERANCE)
+    assert max(lbfgs["max_violation"].values()) <= DENSE_TOLERANCE, lbfgs["max_violation"]
