@@ -63,6 +63,9 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--hessian", default="exact,lbfgs",
                         help="comma list of IPOPT Hessian modes, each run in turn (exact, lbfgs)")
     parser.add_argument("--knots", type=int, default=16)
+    parser.add_argument("--compiled", action="store_true",
+                        help="exact mode: CasADi functions compiled to C (cached; the first "
+                        "solve compiles for minutes)")
     parser.add_argument("--swing-foot-pitch", choices=SWING_FOOT_PITCH_READINGS,
                         default=GaitProblem.swing_foot_pitch,
                         help="reading of the paper's swing-foot pitch row (default: whole_swing)")
@@ -78,7 +81,7 @@ def main(argv: list[str] | None = None) -> None:
             parser.error(f"unknown Hessian mode {mode!r}; choose from {', '.join(HESSIANS)}")
 
     def problem(speed: float, mode: str) -> GaitProblem:
-        solver = SolverConfig(name=args.solver, hessian=mode)
+        solver = SolverConfig(name=args.solver, hessian=mode, compiled=args.compiled)
         return GaitProblem(speed_mps=speed, num_knots=args.knots, solver=solver,
                            swing_foot_pitch=args.swing_foot_pitch).validate()  # fmt: skip
 
@@ -91,6 +94,8 @@ def main(argv: list[str] | None = None) -> None:
 
     rows = []
     cold_speeds = sorted({*speeds, *(warm_neighbour(v) for v in speeds)})
+    if args.compiled and "exact" in modes:  # compile once, outside the timed solves
+        solve_gait(problem(cold_speeds[0], "exact"))
     for mode in modes:
         cold = {}
         for speed in tqdm(cold_speeds, desc=f"{mode}: cold solves", disable=None):

@@ -27,7 +27,7 @@ MIN_KNOTS = 5
 WARM_START_FIELDS = ("primal_dual_warm_start", "warm_start_mu_init", "warm_start_bound_push",
                      "warm_start_mult_bound_push", "warm_start_max_iterations")  # fmt: skip
 """:class:`SolverConfig` fields that shape only a warm start (not in :meth:`GaitProblem.key`)."""
-PATH_FIELDS = WARM_START_FIELDS + ("hessian", "exact_mu_init", "print_level")
+PATH_FIELDS = WARM_START_FIELDS + ("hessian", "compiled", "exact_mu_init", "print_level")
 """:class:`SolverConfig` fields that change how a solve gets to its optimum, not the problem
 (not in :meth:`GaitProblem.key`)."""
 
@@ -46,6 +46,10 @@ class SolverConfig:
     """IPOPT's Hessian of the Lagrangian: ``exact`` (second derivatives of the CasADi twin
     of the transcription, :mod:`optimize.exact_nlp`) or ``lbfgs`` (IPOPT's limited-memory
     quasi-Newton approximation, first derivatives from Drake AutoDiff)."""
+    compiled: bool = False
+    """Exact Hessian: evaluate the CasADi functions as C compiled by gcc (cached on disk,
+    :func:`optimize.exact_nlp.compile_functions`; the first solve of a transcription compiles
+    for minutes) instead of in CasADi's virtual machine."""
     exact_mu_init: float = 1e-4
     """IPOPT's first barrier parameter ``mu_init`` in a cold exact-Hessian solve."""
     tolerance: float = 1e-6

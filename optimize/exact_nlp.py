@@ -15,8 +15,13 @@ limited-memory mode for primal-dual warm starts.
 
 from __future__ import annotations
 
+import hashlib
+import os
+import subprocess
+import tempfile
 import time
 from dataclasses import dataclass
+from pathlib import Path
 
 import casadi as ca
 import numpy as np
@@ -54,6 +59,47 @@ def _derivatives(function: ca.Function) -> tuple[ca.Function, ca.Function]:
     return jac, hess
 
 
+COMPILE_CACHE_DIR = Path(os.environ.get("GAITLIB_CACHE", Path.home() / ".cache" / "gaitlib"))
+"""Where compiled CasADi functions are kept (``$GAITLIB_CACHE``, else ``~/.cache/gaitlib``)."""
+
+
+def compile_functions(functions: list[ca.Function], *, flags: str = "-O1",
+                      cache_dir: Path | None = None) -> list[ca.Function]:  # fmt: skip
+    """The same functions as C compiled by ``gcc`` and loaded back, cached on disk by the
+    SHA-256 of their generated source (a later process with the same transcription loads
+    them at once); the compilations of a call run in parallel, one per core."""
+    folder = (cache_dir or COMPILE_CACHE_DIR) / f"casadi-{ca.__version__}"
+    folder.mkdir(parents=True, exist_ok=True)
+    jobs, libraries = [], []
+    with tempfile.TemporaryDirectory(dir=folder) as scratch:
+        for function in functions:
+            source = Path(scratch) / f"{function.name()}.c"
+            generator = ca.CodeGenerator(source.name, {"with_header": False})
+            generator.add(function)
+            generator.generate(f"{scratch}/")
+            digest = hashlib.sha256(source.read_bytes() + flags.encode()).hexdigest()[:20]
+            library = folder / f"{function.name()}-{digest}.so"
+            libraries.append(library)
+            if not library.exists():
+                jobs.append((source, library))
+        running: list = []
+        for source, library in jobs:
+            while len(running) >= (os.cpu_count() or 1):
+                _finish_compile(*running.pop(0))
+            partial = library.with_suffix(f".{os.getpid()}.tmp")
+            command = ["gcc", "-shared", "-fPIC", flags, str(source), "-o", str(partial)]
+            running.append((subprocess.Popen(command), partial, library))
+        for job in running:
+            _finish_compile(*job)
+    return [ca.external(f.name(), str(lib)) for f, lib in zip(functions, libraries, strict=True)]
+
+
+def _finish_compile(process, partial: Path, library: Path) -> None:
+    if process.wait() != 0:
+        raise RuntimeError(f"gcc failed to compile {library.name}")
+    os.replace(partial, library)  # atomic: another process may load it at once
+
+
 def _lower_pairs(rows, cols):
     """(row, col) with row >= col."""
     return np.maximum(rows, cols), np.minimum(rows, cols)
@@ -67,8 +113,9 @@ class ExactProgramNlp(ProgramNlp):
         symbolic: the CasADi functions of its Python-function bindings.
     """
 
-    def __init__(self, prog, symbolic: SymbolicStep) -> None:
+    def __init__(self, prog, symbolic: SymbolicStep, *, compiled: bool = False) -> None:
         super().__init__(prog)
+        self._compiled = compiled
         n = prog.num_vars()
         members: dict[str, list] = {}
         fixed_rows, fixed_cols, fixed_blocks = [], [], []
@@ -86,7 +133,7 @@ class ExactProgramNlp(ProgramNlp):
         offset = sum(len(r) for r in fixed_rows)
         for name, blocks in members.items():
             value = symbolic.functions[name]
-            jac, hess = _derivatives(value)
+            value, jac, hess = self._maybe_compiled([value, *_derivatives(value)])
             index = np.array([b.index for b in blocks])
             rows = np.array([b.row + np.arange(b.rows) for b in blocks])
             group = _Group(value.map(len(blocks)), jac.map(len(blocks)),
@@ -126,11 +173,15 @@ class ExactProgramNlp(ProgramNlp):
         _, hess = _derivatives(value)
         x = ca.SX.sym("x", value.size1_in(0))
         grad = ca.Function("posture_grad", [x], [ca.gradient(value(x), x)])
+        value, grad, hess = self._maybe_compiled([value, grad, hess])
         index = np.array([i for _, i in generic])
         self.cost_group = _Group(value.map(len(generic)), grad.map(len(generic)),
                                  hess.map(len(generic)), index, None,
                                  weights=np.array([weight_of[e.get_description()]
                                                    for e, _ in generic]))  # fmt: skip
+
+    def _maybe_compiled(self, functions: list[ca.Function]) -> list[ca.Function]:
+        return compile_functions(functions) if self._compiled else functions
 
     def _hessian_pattern(self, n: int) -> None:
         """The union of every piece's lower-triangle pattern, and where each piece's

@@ -97,7 +97,9 @@ def _run_ipopt(tr: StepTranscription, guess, settings: SolverConfig,
     options = _ipopt_options(settings)
     if multipliers is not None:
         options |= _warm_start_options(settings)
-    nlp = ExactProgramNlp(tr.prog, SymbolicStep(tr)) if settings.hessian == "exact" else None
+    nlp = None
+    if settings.hessian == "exact":
+        nlp = ExactProgramNlp(tr.prog, SymbolicStep(tr), compiled=settings.compiled)
     result = solve_ipopt(tr.prog, guess, options, tr.jacobians, multipliers=multipliers,
                          nlp=nlp)  # fmt: skip
     return SolveOutcome(x=result.x, success=result.success,

@@ -36,7 +36,7 @@ from pydrake.autodiffutils import ExtractGradient, ExtractValue, InitializeAutoD
 
 from optimize.config import GaitProblem
 from optimize.dircon import StepTranscription
-from optimize.exact_nlp import ExactProgramNlp
+from optimize.exact_nlp import ExactProgramNlp, compile_functions
 from optimize.initial_guess import standing_guess
 from optimize.nlp import ProgramNlp
 from optimize.symbolic import SymbolicStep
@@ -184,3 +184,20 @@ def test_exact_hessian_matches_finite_differences_of_the_lagrangian_gradient(
         np.testing.assert_allclose(exact_product, numeric, rtol=0,
                                    atol=HESSIAN_TOLERANCE * scale,
                                    err_msg=f"H d, direction {k}")  # fmt: skip
+
+
+def test_compiled_functions_equal_the_virtual_machine_and_are_cached(symbolic, tmp_path):
+    """gcc-compiled twins give the virtual machine's values; a second call loads them from
+    the cache without compiling (no new file)."""
+    quat = symbolic.functions["quat"]
+    x = ca.SX.sym("x", quat.size1_in(0))
+    jac = ca.Function("quat_jac", [x], [ca.jacobian(quat(x), x)])
+    compiled = compile_functions([quat, jac], cache_dir=tmp_path)
+    point = np.random.default_rng(3).uniform(-1.0, 1.0, quat.size1_in(0))
+    for vm, cc in zip([quat, jac], compiled, strict=True):
+        np.testing.assert_allclose(np.array(cc(point)), np.array(vm(point)), rtol=1e-12,
+                                   atol=1e-12)  # fmt: skip
+    files = sorted(p.name for p in tmp_path.rglob("*.so"))
+    assert len(files) == 2
+    compile_functions([quat, jac], cache_dir=tmp_path)
+    assert sorted(p.name for p in tmp_path.rglob("*.so")) == files
