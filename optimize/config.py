@@ -56,12 +56,12 @@ class SolverConfig:
     """Constraint and optimality tolerance (relative, solver units)."""
     max_iterations: int = 3000
     acceptable_cost_change: float = 1e-5
-    """IPOPT also stops at a feasible point whose relative cost change stayed below this for
-    5 iterations (``acceptable_obj_change_tol``); 0 disables that."""
+    """``lbfgs`` mode only: IPOPT also stops at a feasible point whose relative cost change
+    stayed below this for 5 iterations (``acceptable_obj_change_tol``); 0 disables that. The
+    exact mode stops at the tolerance alone."""
     objective_scale: float = 0.1
     """IPOPT's ``obj_scaling_factor``: the solver sees the cost (a few thousand N^2 m^2 s)
-    times this. At 1, L-BFGS weighs the cost so heavily against the constraints that cold
-    solves took about three times as many iterations (461 against 161 at 0.5 m/s)."""
+    times this (docs/benchmarks.md gives the runs that chose it)."""
     print_level: int = 0
     """Solver console output, 0 (none) to 5."""
     primal_dual_warm_start: bool = True

@@ -41,10 +41,10 @@ class SolveOutcome:
 def _ipopt_options(settings: SolverConfig) -> dict:
     if settings.hessian == "exact":
         # Newton steps, stopped by IPOPT's own test at the tolerance. Each setting below cut
-        # a cold solve's iterations (docs/benchmarks.md, "Exact Hessian"): the monotone
-        # barrier update (the adaptive one drives mu to its floor while the dual
-        # infeasibility is still large), a small first barrier parameter (the standing
-        # guess is near the constraints it will hold), the inertia-free curvature test
+        # a cold solve's iterations (docs/benchmarks.md, "Gait optimization with the exact
+        # Hessian"): the monotone barrier update (the adaptive one drives mu to its floor
+        # while the dual infeasibility is still large), a small first barrier parameter
+        # (the standing guess is near the constraints it will hold), the inertia-free curvature test
         # (Chiang and Zavala 2016: a step of positive curvature is taken without the Hessian
         # regularization that the nonconvex dynamics otherwise ask for at every iteration),
         # and MUMPS's AMD ordering (faster factorizations of these KKT systems).
