@@ -15,11 +15,23 @@ What it does, from ``agility/cassie.xml`` (degrees, MuJoCo body frames):
   and bends the tarsus up to 0.9 degrees off the 13 deg - knee relation at deep knee bends).
 * Bodies without a joint of their own are merged into their parent link as a composite rigid
   body: the knee spring (fixed to the knee output), and the rod and crank masses as point
-  masses (achilles rod split between its thigh and heel-spring ends by its first moment;
-  foot crank and plantar rod placed on the tarsus at their CoM in Agility's reference pose).
-  Total mass is preserved exactly; the rods' own rotational inertia (< 0.005 kg m^2) is dropped.
+  masses (achilles rod split between its thigh and heel-spring ends by its first moment).
+  Total mass is preserved exactly; the rods' and crank's own rotational inertia
+  (< 0.005 kg m^2) is dropped.
+* Foot crank and plantar rod: the toe motor drives the crank, which closes a four-bar with
+  the plantar rod and the foot (MJCF ``connect`` ``<side>-plantar-rod-eq``). The loop is solved
+  in closed form at the middle of the toe's range, -85 deg, chosen because no toe angle in
+  range is farther from it (55 deg); there the crank sits at -78.76 deg and turns 1.0082 times
+  the toe rate. The linkage is nearly a parallelogram (over the toe's range the crank stays
+  within 0.9 deg of its offset from the toe at -85 deg), so crank and rod become two point
+  masses whose combined first moment turns with the toe: the crank and the rod's crank-end
+  share (by its first moment) at the crank pivot on the tarsus, and the rod's foot-end share
+  on the toe link, at the point that gives the turning first moment of both at that pose.
 * Joint ranges, damping, reflected rotor inertia (rotor inertia and gear ratio), joint-side
-  torque limits (gear x motor limit) and joint speed limits (no-load speed / gear).
+  torque limits (gear x motor limit) and joint speed limits (no-load speed / gear). The
+  foot crank's damping (1 N m s/rad; not a joint here) is reflected onto the toe joint at the
+  same pose, which keeps the power it dissipates: toe damping = toe's + crank's x
+  (d crank / d toe)^2 = 1 + 1.0082^2 = 2.0165 N m s/rad.
 * Two variants: ``compliant`` (shin and heel-spring joints revolute, springs added in code) and
   ``fixed`` (those two joints welded at zero deflection).
 
@@ -185,6 +197,101 @@ class Composite:
         return self.inertia_about_origin + self.mass * skew @ skew
 
 
+@dataclass
+class PlantarLumping:
+    """The foot crank and plantar rod of one leg as two point masses, and the crank's rate.
+
+    Points in the link frames (m): ``tarsus_point`` in ``tarsus_<side>``, ``toe_point`` in
+    ``toe_<side>``. Angles are MuJoCo hinge values at the representative toe angle.
+    """
+
+    toe_deg: float
+    crank_deg: float
+    rod_deg: float
+    crank_rate_ratio: float  # d(crank angle) / d(toe angle) at the representative pose
+    crank_damping: float  # N m s/rad, the MJCF foot-crank joint's
+    rod_foot_fraction: float  # share of the rod's mass at its foot end (first moment)
+    tarsus_mass: float
+    tarsus_point: np.ndarray
+    toe_mass: float
+    toe_point: np.ndarray
+
+
+def _cross2(a: np.ndarray, b: np.ndarray) -> float:
+    return float(a[0] * b[1] - a[1] * b[0])
+
+
+def plantar_lumping(
+    bodies: dict[str, Body], connect: tuple[str, str, np.ndarray], side: str
+) -> PlantarLumping:
+    """Close the plantar four-bar at the middle of the toe range and lump crank and rod.
+
+    All four bodies turn about parallel z axes in the tarsus frame, so the loop is planar:
+    the rod pivot ``B`` lies on the circle of the crank radius about the crank pivot ``A``,
+    at the rod length from the foot's connect point ``C``; of the two intersections, the
+    one whose crank angle is nearer the toe angle (the parallelogram branch). Velocity
+    analysis of ``A + AB(crank) + BC(rod) = D + DC(toe)`` gives
+    ``d crank / d toe = (DC x BC) / (AB x BC)`` (planar cross products).
+
+    Masses (kg): the crank and the rod's crank-end share at ``A`` on the tarsus; the rod's
+    foot-end share on the toe link at ``DC`` plus the turning first moment about ``A`` of the
+    crank and that crank-end share, divided by the toe mass, in the toe frame. The first
+    moment of both bodies is exact at the pose, and turns with the toe as it would if the
+    linkage were a parallelogram.
+    """
+    crank, rod, foot = (bodies[f"{side}-{p}"] for p in ("foot-crank", "plantar-rod", "foot"))
+    assert crank.children == [rod.name] and connect[:2] == (rod.name, foot.name)
+    anchor = connect[2]
+    for body in (crank, rod, foot):
+        assert np.allclose(body.R, np.eye(3)) and _ref_rad(body) == 0.0, body.name
+    on_axis = np.allclose(np.cross(rod.com, anchor), 0.0) and rod.com @ anchor > 0
+    assert on_axis, "plantar-rod CoM off the segment to its anchor"
+    A, b, D = crank.pos, rod.pos, foot.pos  # tarsus, crank and tarsus frames
+    d = A + b + anchor - D  # foot's connect point (foot frame): the anchor at qpos0
+    lo, hi = (math.radians(v) for v in _vec(foot.joint.get("range"), 2))
+    toe = 0.5 * (lo + hi)
+
+    C = D + _rot_z(toe) @ d
+    AC = (C - A)[:2]
+    radius, length, dist = np.linalg.norm(b[:2]), np.linalg.norm(anchor[:2]), np.linalg.norm(AC)
+    along = (radius**2 - length**2 + dist**2) / (2 * dist)
+    across = math.sqrt(radius**2 - along**2)
+    unit = AC / dist
+    normal = np.array([-unit[1], unit[0]])
+    best = None
+    for sign in (1.0, -1.0):
+        AB = along * unit + sign * across * normal
+        angle = math.atan2(AB[1], AB[0]) - math.atan2(b[1], b[0])
+        gap = abs(math.remainder(angle - toe, 2 * math.pi))
+        if best is None or gap < best[0]:
+            best = (gap, angle, AB)
+    _, crank_angle, AB = best
+    R_crank = _rot_z(crank_angle)
+    B = A + R_crank @ b
+    BC = (C - B)[:2]
+    rod_angle = math.atan2(BC[1], BC[0]) - crank_angle - math.atan2(anchor[1], anchor[0])
+    closure = A + R_crank @ (b + _rot_z(rod_angle) @ anchor) - C
+    assert np.abs(closure).max() < 1e-12, f"plantar four-bar not closed ({closure})"
+    ratio = _cross2((C - D)[:2], BC) / _cross2(AB, BC)
+
+    foot_fraction = float(np.linalg.norm(rod.com) / np.linalg.norm(anchor))
+    crank_end = rod.mass * (1.0 - foot_fraction)
+    toe_mass = rod.mass * foot_fraction
+    turning = crank.mass * (R_crank @ crank.com) + crank_end * (B - A)  # first moment about A
+    return PlantarLumping(
+        toe_deg=math.degrees(toe),
+        crank_deg=math.degrees(crank_angle),
+        rod_deg=math.degrees(rod_angle),
+        crank_rate_ratio=ratio,
+        crank_damping=float(crank.joint.get("damping", "0")),
+        rod_foot_fraction=foot_fraction,
+        tarsus_mass=crank.mass + crank_end,
+        tarsus_point=A.copy(),
+        toe_mass=toe_mass,
+        toe_point=d + _rot_z(toe).T @ turning / toe_mass,
+    )
+
+
 def _side_name(body_name: str) -> tuple[str, str]:
     side, _, rest = body_name.partition("-")
     return side, rest
@@ -231,6 +338,10 @@ def _convert_meshes(root: ET.Element, stl_dir: Path, out_dir: Path) -> dict[str,
 def build_urdf(root: ET.Element, obj_names: dict[str, str], *, variant: str) -> str:
     """Return the URDF text of one variant."""
     bodies = _parse_bodies(root)
+    connects = {
+        c.get("name"): (c.get("body1"), c.get("body2"), _vec(c.get("anchor")))
+        for c in root.find("equality").findall("connect")
+    }
     links: list[str] = []
     joints: list[str] = []
     transmissions: list[str] = []
@@ -269,6 +380,7 @@ def build_urdf(root: ET.Element, obj_names: dict[str, str], *, variant: str) -> 
         heel_anchor = ACHILLES_HEEL_ANCHOR_M[side]
         thigh_anchor = ACHILLES_THIGH_ANCHOR_M[side]
         assert np.allclose(thigh_anchor, rod.pos), "rod origin moved in the MJCF"
+        plantar = plantar_lumping(bodies, connects[f"{side}-plantar-rod-eq"], side)
         for agility, (link, joint) in LINKS.items():
             body = bodies[f"{side}-{agility}"]
             name = f"{link}_{side}"
@@ -293,14 +405,21 @@ def build_urdf(root: ET.Element, obj_names: dict[str, str], *, variant: str) -> 
                     comp.add(rod.mass * (1 - rod_com_fraction), thigh_anchor, np.zeros((3, 3)))
                     notes.append(f"+ {1 - rod_com_fraction:.4f} of {child_name} at its thigh end")
                 elif child_part == "foot-crank":
-                    comp.add(child.mass, child.pos + child.R @ child.com, np.zeros((3, 3)))
-                    plantar = bodies[child.children[0]]
-                    p_plantar = child.pos + child.R @ (plantar.pos + plantar.R @ plantar.com)
-                    comp.add(plantar.mass, p_plantar, np.zeros((3, 3)))
-                    notes.append(f"+ {child_name} and {plantar.name} as point masses")
+                    comp.add(plantar.tarsus_mass, plantar.tarsus_point, np.zeros((3, 3)))
+                    notes.append(
+                        f"+ {child_name} and {1 - plantar.rod_foot_fraction:.4f} of "
+                        f"{child.children[0]} at the crank pivot"
+                    )
             if agility == "heel-spring":
                 comp.add(rod.mass * rod_com_fraction, heel_anchor, np.zeros((3, 3)))
                 notes.append(f"+ {rod_com_fraction:.4f} of {rod.name} at its heel end")
+            if agility == "foot":
+                comp.add(plantar.toe_mass, plantar.toe_point, np.zeros((3, 3)))
+                notes.append(
+                    f"+ {plantar.rod_foot_fraction:.4f} of {side}-plantar-rod, carrying the "
+                    f"crank and rod's turning first moment at toe {plantar.toe_deg:.4g} deg, "
+                    f"crank {plantar.crank_deg:.4g} deg"
+                )
             extra = ""
             if agility == "foot":
                 for point_name, xyz in TOE_CONTACT_POINTS_M.items():
@@ -324,6 +443,8 @@ def build_urdf(root: ET.Element, obj_names: dict[str, str], *, variant: str) -> 
                 continue
             jel = body.joint
             damping = float(jel.get("damping", "0"))
+            if agility == "foot":
+                damping += plantar.crank_damping * plantar.crank_rate_ratio**2
             limit = ""
             if jel.get("limited", "true") == "true" and jel.get("range"):
                 lo, hi = (math.radians(v) for v in _vec(jel.get("range"), 2))

@@ -86,11 +86,11 @@
     </visual>
   </link>
   <link name="tarsus_left">
-    <!-- Agility left-tarsus; + left-foot-crank and left-plantar-rod as point masses -->
+    <!-- Agility left-tarsus; + left-foot-crank and 0.4918 of left-plantar-rod at the crank pivot -->
     <inertial>
-      <origin xyz="0.125468301354 -0.0313926541346 0.00324658030583" rpy="0 0 0"/>
-      <mass value="1.0267"/>
-      <inertia ixx="0.000464697702541" ixy="0.000276806523069" ixz="-0.000193990520636" iyy="0.0175810654516" iyz="7.32253530867e-06" izz="0.0175920814879"/>
+      <origin xyz="0.100448670913 -0.0312326638482 0.00328154742338" rpy="0 0 0"/>
+      <mass value="0.966431200731"/>
+      <inertia ixx="0.000480515107749" ixy="0.000209735301037" ixz="0.000138492355863" iyy="0.0140920915587" iyz="7.45981809099e-06" izz="0.0140864474716"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 -0 0"/>
@@ -112,11 +112,11 @@
     </visual>
   </link>
   <link name="toe_left">
-    <!-- Agility left-foot -->
+    <!-- Agility left-foot; + 0.5082 of left-plantar-rod, carrying the crank and rod's turning first moment at toe -85 deg, crank -78.76 deg -->
     <inertial>
-      <origin xyz="0.00474 0.02748 -0.00014" rpy="0 0 0"/>
-      <mass value="0.1498"/>
-      <inertia ixx="0.00017388" ixy="0.00011814" ixz="1.36e-06" iyy="0.00016793" iyz="-4e-07" izz="0.00033261"/>
+      <origin xyz="0.0373163124405 0.0233109408536 0.000670743032074" rpy="0 0 0"/>
+      <mass value="0.210068799269"/>
+      <inertia ixx="0.000183298415367" ixy="0.000189052174888" ixz="-1.24300542213e-05" iyy="0.000722368760627" iyz="1.36482687489e-06" izz="0.000895780775997"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 -0 0"/>
@@ -203,11 +203,11 @@
     </visual>
   </link>
   <link name="tarsus_right">
-    <!-- Agility right-tarsus; + right-foot-crank and right-plantar-rod as point masses -->
+    <!-- Agility right-tarsus; + right-foot-crank and 0.4918 of right-plantar-rod at the crank pivot -->
     <inertial>
-      <origin xyz="0.125468301354 -0.0313926541346 -0.00324658030583" rpy="0 0 0"/>
-      <mass value="1.0267"/>
-      <inertia ixx="0.000464697702541" ixy="0.000276806523069" ixz="0.000193990520636" iyy="0.0175810654516" iyz="-7.32253530867e-06" izz="0.0175920814879"/>
+      <origin xyz="0.100448670913 -0.0312326638482 -0.00328154742338" rpy="0 0 0"/>
+      <mass value="0.966431200731"/>
+      <inertia ixx="0.000480515107749" ixy="0.000209735301037" ixz="-0.000138492355863" iyy="0.0140920915587" iyz="-7.45981809099e-06" izz="0.0140864474716"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 -0 0"/>
@@ -229,11 +229,11 @@
     </visual>
   </link>
   <link name="toe_right">
-    <!-- Agility right-foot -->
+    <!-- Agility right-foot; + 0.5082 of right-plantar-rod, carrying the crank and rod's turning first moment at toe -85 deg, crank -78.76 deg -->
     <inertial>
-      <origin xyz="0.00474 0.02748 0.00014" rpy="0 0 0"/>
-      <mass value="0.1498"/>
-      <inertia ixx="0.00017388" ixy="0.00011814" ixz="-1.36e-06" iyy="0.00016793" iyz="4e-07" izz="0.00033261"/>
+      <origin xyz="0.0373163124405 0.0233109408536 -0.000670743032074" rpy="0 0 0"/>
+      <mass value="0.210068799269"/>
+      <inertia ixx="0.000183298415367" ixy="0.000189052174888" ixz="1.24300542213e-05" iyy="0.000722368760627" iyz="-1.36482687489e-06" izz="0.000895780775997"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 -0 0"/>
@@ -305,7 +305,7 @@
     <child link="toe_left"/>
     <axis xyz="0 0 1"/>
     <limit lower="-2.44346095279" upper="-0.523598775598" effort="45" velocity="11.5191730632"/>
-    <dynamics damping="1"/>
+    <dynamics damping="2.01648181284"/>
   </joint>
   <joint name="hip_roll_right" type="revolute">
     <origin xyz="0.021 -0.135 0" rpy="0 1.57079632679 0"/>
@@ -363,7 +363,7 @@
     <child link="toe_right"/>
     <axis xyz="0 0 1"/>
     <limit lower="-2.44346095279" upper="-0.523598775598" effort="45" velocity="11.5191730632"/>
-    <dynamics damping="1"/>
+    <dynamics damping="2.01648181284"/>
   </joint>
   <transmission name="hip_roll_left_transmission">
     <type>transmission_interface/SimpleTransmission</type>
