@@ -60,15 +60,24 @@ def main(argv: list[str] | None = None) -> None:
     parser = OneLineParser(prog="python -m bench.solve_gait", description=__doc__.splitlines()[0])
     parser.add_argument("--speeds", default="-1,-0.5,0,0.5,1", help="comma list (m/s)")
     parser.add_argument("--solver", default="ipopt", help="ipopt or snopt")
-    parser.add_argument("--hessian", default="exact,lbfgs",
-                        help="comma list of IPOPT Hessian modes, each run in turn (exact, lbfgs)")
+    parser.add_argument(
+        "--hessian",
+        default="exact,lbfgs",
+        help="comma list of IPOPT Hessian modes, each run in turn (exact, lbfgs)",
+    )
     parser.add_argument("--knots", type=int, default=16)
-    parser.add_argument("--compiled", action="store_true",
-                        help="exact mode: CasADi functions compiled to C (cached; the first "
-                        "solve compiles for minutes)")
-    parser.add_argument("--swing-foot-pitch", choices=SWING_FOOT_PITCH_READINGS,
-                        default=GaitProblem.swing_foot_pitch,
-                        help="reading of the paper's swing-foot pitch row (default: whole_swing)")
+    parser.add_argument(
+        "--compiled",
+        action="store_true",
+        help="exact mode: CasADi functions compiled to C (cached; the first "
+        "solve compiles for minutes)",
+    )
+    parser.add_argument(
+        "--swing-foot-pitch",
+        choices=SWING_FOOT_PITCH_READINGS,
+        default=GaitProblem.swing_foot_pitch,
+        help="reading of the paper's swing-foot pitch row (default: whole_swing)",
+    )
     parser.add_argument("--out", type=Path, default=Path("out/bench"))
     args = parser.parse_args(argv)
     try:
@@ -88,8 +97,12 @@ def main(argv: list[str] | None = None) -> None:
     def timed(kind, mode, speed, warm_start=None):
         start = time.perf_counter()
         gait = solve_gait(problem(speed, mode), warm_start=warm_start)
-        row = {"kind": kind, "hessian": mode, **gait.summary(),
-               "end_to_end_s": time.perf_counter() - start}
+        row = {
+            "kind": kind,
+            "hessian": mode,
+            **gait.summary(),
+            "end_to_end_s": time.perf_counter() - start,
+        }
         return gait, row
 
     rows = []
@@ -109,11 +122,11 @@ def main(argv: list[str] | None = None) -> None:
             picked = [r for r in rows if r["hessian"] == mode and r["kind"] == kind
                       and r["speed_mps"] in speeds]  # fmt: skip
             summary[f"{mode}_{kind}_median_s"] = _median([r["solve_time_s"] for r in picked])
-            summary[f"{mode}_{kind}_median_iterations"] = _median(
-                [r["iterations"] for r in picked])
+            summary[f"{mode}_{kind}_median_iterations"] = _median([r["iterations"] for r in picked])
     if "exact" in modes and "lbfgs" in modes:
-        summary["cold_median_ratio_lbfgs_over_exact"] = (summary["lbfgs_cold_median_s"]
-                                                         / summary["exact_cold_median_s"])
+        summary["cold_median_ratio_lbfgs_over_exact"] = (
+            summary["lbfgs_cold_median_s"] / summary["exact_cold_median_s"]
+        )
     report = {"machine": {"cpu": platform.processor() or platform.machine(),
                           "python": platform.python_version()},
               "solver": args.solver, "knots": args.knots,

@@ -74,8 +74,12 @@ def _parser() -> OneLineParser:
     )
     parser.add_argument("--config", type=Path, default=None, help="GaitProblem YAML file")
     parser.add_argument("--knots", type=int, default=None, help=f"knots (>= {MIN_KNOTS})")
-    parser.add_argument("--hessian", choices=HESSIANS, default=None,
-                        help="IPOPT's Hessian: exact second derivatives (default) or lbfgs")
+    parser.add_argument(
+        "--hessian",
+        choices=HESSIANS,
+        default=None,
+        help="IPOPT's Hessian: exact second derivatives (default) or lbfgs",
+    )
     parser.add_argument(
         "--degree", type=int, default=FitConfig.degree, help="Bezier degree of the outputs"
     )

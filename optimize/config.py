@@ -5,6 +5,7 @@ All fields have SI units in their names. Loaded from YAML with
 """
 
 import dataclasses
+import functools
 import hashlib
 import json
 from dataclasses import dataclass, field
@@ -12,6 +13,7 @@ from pathlib import Path
 
 from pydrake.common.yaml import yaml_load_typed
 
+from cassie_model.builder import model_path
 from cassie_model.cost import DEFAULT_POSTURE_WEIGHT
 
 FORMULATION_VERSION = 4
@@ -48,7 +50,7 @@ class SolverConfig:
     quasi-Newton approximation, first derivatives from Drake AutoDiff)."""
     compiled: bool = False
     """Exact Hessian: evaluate the CasADi functions as C compiled by gcc (cached on disk,
-    :func:`optimize.exact_nlp.compile_functions`; the first solve of a transcription compiles
+    :func:`optimize.exact_nlp.function_set`; the first solve of a transcription compiles
     for minutes) instead of in CasADi's virtual machine."""
     exact_mu_init: float = 1e-4
     """IPOPT's first barrier parameter ``mu_init`` in a cold exact-Hessian solve."""
@@ -156,16 +158,23 @@ class GaitProblem:
     def key(self) -> str:
         """Hash (hex, 16 chars) of everything that decides the solution, formulation included.
 
-        Left out: the console output, the Hessian mode and the warm-start settings, which,
-        like the initial guess itself (not part of the problem), only change how a solve
-        reaches its optimum.
+        The robot model is in it as the SHA-256 of the fixed-spring URDF that the
+        transcription reads. Left out: the console output, the Hessian mode and the warm-start
+        settings, which, like the initial guess itself (not part of the problem), only change
+        how a solve reaches its optimum.
         """
         payload = dataclasses.asdict(self)
         for name in PATH_FIELDS:
             payload["solver"].pop(name)
         payload["formulation_version"] = FORMULATION_VERSION
+        payload["model_sha256"] = _model_digest()
         text = json.dumps(payload, sort_keys=True)
         return hashlib.sha256(text.encode()).hexdigest()[:16]
+
+
+@functools.cache
+def _model_digest() -> str:
+    return hashlib.sha256(model_path("fixed").read_bytes()).hexdigest()
 
 
 def load_problem(*, path: Path) -> GaitProblem:

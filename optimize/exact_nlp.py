@@ -47,41 +47,69 @@ class _Group:
     """Where the instances' Jacobian nonzeros go in IPOPT's Jacobian array."""
 
 
-def _derivatives(function: ca.Function) -> tuple[ca.Function, ca.Function]:
-    """The Jacobian of ``function`` and the lower triangle of the Hessian of
-    ``weights' function``, as functions of (x) and (x, weights)."""
+DERIVATIVES = ("value", "jacobian", "gradient", "hessian")
+"""What :func:`derived` makes of a function of one vector: itself, its Jacobian, the gradient
+of a scalar, and the lower triangle of the Hessian of ``weights' f(x)`` (inputs x, weights)."""
+
+DERIVATION_REVISION = 1
+"""Part of every compiled function's cache key; raise it when :func:`derived` changes."""
+
+
+def derived(function: ca.Function, kind: str) -> ca.Function:
+    """``function`` (of one input vector) or one of its derivatives (:data:`DERIVATIVES`)."""
+    if kind == "value":
+        return function
+    name = derived_name(function, kind)
     x = ca.SX.sym("x", function.size1_in(0))
     y = function(x)
+    if kind == "jacobian":
+        return ca.Function(name, [x], [ca.jacobian(y, x)])
+    if kind == "gradient":
+        return ca.Function(name, [x], [ca.gradient(y, x)])
     w = ca.SX.sym("w", y.size1())
-    jac = ca.Function(f"{function.name()}_jac", [x], [ca.jacobian(y, x)])
-    hess = ca.Function(f"{function.name()}_hess", [x, w],
-                       [ca.tril(ca.hessian(ca.dot(w, y), x)[0])])  # fmt: skip
-    return jac, hess
+    return ca.Function(name, [x, w], [ca.tril(ca.hessian(ca.dot(w, y), x)[0])])
 
 
 COMPILE_CACHE_DIR = Path(os.environ.get("GAITLIB_CACHE", Path.home() / ".cache" / "gaitlib"))
 """Where compiled CasADi functions are kept (``$GAITLIB_CACHE``, else ``~/.cache/gaitlib``)."""
 
 
-def compile_functions(functions: list[ca.Function], *, flags: str = "-O1",
-                      cache_dir: Path | None = None) -> list[ca.Function]:  # fmt: skip
-    """The same functions as C compiled by ``gcc`` and loaded back, cached on disk by the
-    SHA-256 of their generated source (a later process with the same transcription loads
-    them at once); the compilations of a call run in parallel, one per core."""
+def function_set(
+    function: ca.Function,
+    kinds: tuple[str, ...],
+    *,
+    compiled: bool,
+    flags: str = "-O1",
+    cache_dir: Path | None = None,
+) -> list[ca.Function]:
+    """``function``'s derivatives of the given kinds, in CasADi's virtual machine or as C
+    compiled by ``gcc`` and loaded back.
+
+    Compiled functions are cached on disk, keyed by the SHA-256 of ``function``'s own
+    serialized graph, the kind, the compiler flags and :data:`DERIVATION_REVISION`: a later
+    process with the same transcription loads them without building or generating anything.
+    The compilations of a call run in parallel, one per core.
+    """
+    if not compiled:
+        return [derived(function, kind) for kind in kinds]
     folder = (cache_dir or COMPILE_CACHE_DIR) / f"casadi-{ca.__version__}"
     folder.mkdir(parents=True, exist_ok=True)
-    jobs, libraries = [], []
+    graph = function.serialize().encode()
+    libraries, jobs = [], []
     with tempfile.TemporaryDirectory(dir=folder) as scratch:
-        for function in functions:
-            source = Path(scratch) / f"{function.name()}.c"
-            generator = ca.CodeGenerator(source.name, {"with_header": False})
-            generator.add(function)
-            generator.generate(f"{scratch}/")
-            digest = hashlib.sha256(source.read_bytes() + flags.encode()).hexdigest()[:20]
-            library = folder / f"{function.name()}-{digest}.so"
+        for kind in kinds:
+            key = graph + f"|{kind}|{flags}|{DERIVATION_REVISION}".encode()
+            digest = hashlib.sha256(key).hexdigest()[:20]
+            library = folder / f"{function.name()}-{kind}-{digest}.so"
             libraries.append(library)
-            if not library.exists():
-                jobs.append((source, library))
+            if library.exists():
+                continue
+            target = derived(function, kind)
+            source = Path(scratch) / f"{target.name()}.c"
+            generator = ca.CodeGenerator(source.name, {"with_header": False})
+            generator.add(target)
+            generator.generate(f"{scratch}/")
+            jobs.append((source, library))
         running: list = []
         for source, library in jobs:
             while len(running) >= (os.cpu_count() or 1):
@@ -91,7 +119,16 @@ def compile_functions(functions: list[ca.Function], *, flags: str = "-O1",
             running.append((subprocess.Popen(command), partial, library))
         for job in running:
             _finish_compile(*job)
-    return [ca.external(f.name(), str(lib)) for f, lib in zip(functions, libraries, strict=True)]
+    return [ca.external(derived_name(function, kind), str(library))
+            for kind, library in zip(kinds, libraries, strict=True)]  # fmt: skip
+
+
+def derived_name(function: ca.Function, kind: str) -> str:
+    """The name :func:`derived` gives ``function``'s derivative of this kind."""
+    suffixes = {"value": "", "jacobian": "_jac", "gradient": "_grad", "hessian": "_hess"}
+    if kind not in suffixes:
+        raise ValueError(f"unknown derivative {kind!r}; expected one of {DERIVATIVES}")
+    return function.name() + suffixes[kind]
 
 
 def _finish_compile(process, partial: Path, library: Path) -> None:
@@ -132,8 +169,9 @@ class ExactProgramNlp(ProgramNlp):
         jac_rows, jac_cols = list(fixed_rows), list(fixed_cols)
         offset = sum(len(r) for r in fixed_rows)
         for name, blocks in members.items():
-            value = symbolic.functions[name]
-            value, jac, hess = self._maybe_compiled([value, *_derivatives(value)])
+            value, jac, hess = function_set(symbolic.functions[name],
+                                            ("value", "jacobian", "hessian"),
+                                            compiled=compiled)  # fmt: skip
             index = np.array([b.index for b in blocks])
             rows = np.array([b.row + np.arange(b.rows) for b in blocks])
             group = _Group(value.map(len(blocks)), jac.map(len(blocks)),
@@ -166,22 +204,17 @@ class ExactProgramNlp(ProgramNlp):
         tr_weights = symbolic.tr.posture_weights
         names = [b.evaluator().get_description() for b in symbolic.tr.posture_costs]
         weight_of = dict(zip(names, tr_weights, strict=True))
-        value = symbolic.functions["posture"]
         for evaluator, _ in generic:
             if evaluator.get_description() not in weight_of:
                 raise KeyError(f"no symbolic form for cost {evaluator.get_description()!r}")
-        _, hess = _derivatives(value)
-        x = ca.SX.sym("x", value.size1_in(0))
-        grad = ca.Function("posture_grad", [x], [ca.gradient(value(x), x)])
-        value, grad, hess = self._maybe_compiled([value, grad, hess])
+        value, grad, hess = function_set(symbolic.functions["posture"],
+                                         ("value", "gradient", "hessian"),
+                                         compiled=self._compiled)  # fmt: skip
         index = np.array([i for _, i in generic])
         self.cost_group = _Group(value.map(len(generic)), grad.map(len(generic)),
                                  hess.map(len(generic)), index, None,
                                  weights=np.array([weight_of[e.get_description()]
                                                    for e, _ in generic]))  # fmt: skip
-
-    def _maybe_compiled(self, functions: list[ca.Function]) -> list[ca.Function]:
-        return compile_functions(functions) if self._compiled else functions
 
     def _hessian_pattern(self, n: int) -> None:
         """The union of every piece's lower-triangle pattern, and where each piece's

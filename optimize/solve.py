@@ -32,8 +32,12 @@ def _parser() -> OneLineParser:
     parser.add_argument("--speed", type=float, required=True, help="target speed (m/s), -2..2")
     parser.add_argument("--solver", default=None, help=f"one of {', '.join(SOLVERS)}")
     parser.add_argument("--knots", type=int, default=None, help=f"knots (>= {MIN_KNOTS})")
-    parser.add_argument("--hessian", choices=HESSIANS, default=None,
-                        help="IPOPT's Hessian: exact second derivatives (default) or lbfgs")
+    parser.add_argument(
+        "--hessian",
+        choices=HESSIANS,
+        default=None,
+        help="IPOPT's Hessian: exact second derivatives (default) or lbfgs",
+    )
     parser.add_argument("--config", type=Path, default=None, help="GaitProblem YAML file")
     parser.add_argument("--warm-start", type=Path, default=None, help="gait file to start from")
     parser.add_argument("--out", type=Path, required=True, help="output folder")

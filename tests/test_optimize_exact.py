@@ -36,7 +36,7 @@ from pydrake.autodiffutils import ExtractGradient, ExtractValue, InitializeAutoD
 
 from optimize.config import GaitProblem
 from optimize.dircon import StepTranscription
-from optimize.exact_nlp import ExactProgramNlp, compile_functions
+from optimize.exact_nlp import ExactProgramNlp, function_set
 from optimize.initial_guess import standing_guess
 from optimize.nlp import ProgramNlp
 from optimize.symbolic import SymbolicStep
@@ -190,14 +190,17 @@ def test_compiled_functions_equal_the_virtual_machine_and_are_cached(symbolic, t
     """gcc-compiled twins give the virtual machine's values; a second call loads them from
     the cache without compiling (no new file)."""
     quat = symbolic.functions["quat"]
-    x = ca.SX.sym("x", quat.size1_in(0))
-    jac = ca.Function("quat_jac", [x], [ca.jacobian(quat(x), x)])
-    compiled = compile_functions([quat, jac], cache_dir=tmp_path)
-    point = np.random.default_rng(3).uniform(-1.0, 1.0, quat.size1_in(0))
-    for vm, cc in zip([quat, jac], compiled, strict=True):
-        np.testing.assert_allclose(np.array(cc(point)), np.array(vm(point)), rtol=1e-12,
+    kinds = ("value", "jacobian", "hessian")
+    vm = function_set(quat, kinds, compiled=False)
+    compiled = function_set(quat, kinds, compiled=True, cache_dir=tmp_path)
+    rng = np.random.default_rng(3)
+    point = rng.uniform(-1.0, 1.0, quat.size1_in(0))
+    weights = rng.uniform(-1.0, 1.0, quat.size1_out(0))
+    for v, c in zip(vm, compiled, strict=True):
+        args = [point] if v.n_in() == 1 else [point, weights]
+        np.testing.assert_allclose(np.array(c(*args)), np.array(v(*args)), rtol=1e-12,
                                    atol=1e-12)  # fmt: skip
     files = sorted(p.name for p in tmp_path.rglob("*.so"))
-    assert len(files) == 2
-    compile_functions([quat, jac], cache_dir=tmp_path)
+    assert len(files) == 3
+    function_set(quat, kinds, compiled=True, cache_dir=tmp_path)
     assert sorted(p.name for p in tmp_path.rglob("*.so")) == files
