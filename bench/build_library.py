@@ -25,7 +25,10 @@ import numpy as np
 from cassie_model.cli import OneLineParser, atomic_write_text
 from gaitlib.build_plan import SpeedSpecError, attach_speed_values, parse_speeds
 from gaitlib.builder import FIRST_GUESSES, build_library
-from optimize.config import GaitProblem
+from optimize.config import GaitProblem, SolverConfig
+from optimize.dircon import StepTranscription
+from optimize.exact_nlp import ExactProgramNlp
+from optimize.symbolic import SymbolicStep
 
 
 def main(argv: list[str] | None = None) -> None:
@@ -35,6 +38,8 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--workers", default="1,2", help="comma list of worker counts")
     parser.add_argument("--first-guess", choices=FIRST_GUESSES, default="warm",
                         help="as for python -m gaitlib.build")  # fmt: skip
+    parser.add_argument("--compiled", action="store_true",
+                        help="as for python -m gaitlib.build (compiled once before the timing)")
     parser.add_argument("--out", type=Path, default=Path("out/bench"))
     args = parser.parse_args(attach_speed_values(sys.argv[1:] if argv is None else argv,
                                                  ("--speeds",)))  # fmt: skip
@@ -43,11 +48,15 @@ def main(argv: list[str] | None = None) -> None:
         worker_counts = [int(w) for w in args.workers.split(",")]
     except (SpeedSpecError, ValueError) as e:
         parser.error(str(e))
+    template = GaitProblem(solver=SolverConfig(compiled=args.compiled))
+    if args.compiled:  # the first transcription compiles: outside the timed builds
+        transcription = StepTranscription(template)
+        ExactProgramNlp(transcription.prog, SymbolicStep(transcription), compiled=True)
     rows = []
     for workers in worker_counts:
         with tempfile.TemporaryDirectory() as cache:
             start = time.perf_counter()
-            results = build_library(speeds, cache_dir=Path(cache), problem_template=GaitProblem(),
+            results = build_library(speeds, cache_dir=Path(cache), problem_template=template,
                                     workers=workers, first_guess=args.first_guess)  # fmt: skip
             wall = time.perf_counter() - start
         times = np.array([r.solve_time_s for r in results])
@@ -61,7 +70,8 @@ def main(argv: list[str] | None = None) -> None:
         print(f"{workers} worker(s): {wall:.0f} s for {len(results)} gaits", flush=True)
     report = {"machine": {"cpu": platform.processor() or platform.machine(),
                           "cores": os.cpu_count(), "python": platform.python_version()},
-              "speeds": speeds, "first_guess": args.first_guess, "builds": rows}  # fmt: skip
+              "speeds": speeds, "first_guess": args.first_guess, "compiled": args.compiled,
+              "builds": rows}  # fmt: skip
     args.out.mkdir(parents=True, exist_ok=True)
     atomic_write_text(args.out / "build_library.json", json.dumps(report, indent=2))
     print("| workers | gaits | failed | wall (s) | solve time min / median / max (s) |")

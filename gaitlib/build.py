@@ -81,6 +81,12 @@ def _parser() -> OneLineParser:
         help="IPOPT's Hessian: exact second derivatives (default) or lbfgs",
     )
     parser.add_argument(
+        "--compiled",
+        action="store_true",
+        help="exact Hessian: CasADi functions compiled to C by gcc (cached on disk; the first "
+        "solve of a transcription compiles for minutes)",
+    )
+    parser.add_argument(
         "--degree", type=int, default=FitConfig.degree, help="Bezier degree of the outputs"
     )
     parser.add_argument("--json", action="store_true", help="print JSON")
@@ -96,6 +102,8 @@ def _template(args) -> GaitProblem:
         problem.num_knots = args.knots
     if args.hessian is not None:
         problem.solver.hessian = args.hessian
+    if args.compiled:
+        problem.solver.compiled = True
     return problem
 
 

@@ -18,7 +18,9 @@ problem:
   solver:
     name: ipopt
     hessian: exact
+    compiled: true
     exact_mu_init: 0.0001
+    cold_start: touchdown_first
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -34,19 +36,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 24
-solve_time_s: 6.712531191999915
-dynamics_time_s: 4.134267495002405
+iterations: 20
+solve_time_s: 2.6444350749998193
+dynamics_time_s: 0.5136423740000282
 cost:
-  total: 3522.121807505078
-  torque: 3458.649684279484
-  posture: 63.47212322559396
+  total: 3519.4851840565634
+  torque: 3454.6707439910365
+  posture: 64.81444006552707
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 7.893533882238901e-06
-    stance_foot_height_m: 2.660364918423419e-06
-    rod_closure_m: 2.305506896504994e-10
+    stance_foot_drift_m: 7.1339953334054185e-06
+    stance_foot_height_m: 2.62608446201934e-06
+    rod_closure_m: 2.161389955901427e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -56,24 +58,24 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 8.489725725066227e-05
-    average_torso_yaw_rad: 4.687610927480118e-07
+    swing_foot_pitch_rad: 7.191449305960178e-05
+    average_torso_yaw_rad: 4.0331117056800726e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.4688799759893848e-12
-    touchdown_foot_height_m: 4.3327841314777515e-13
-    impact_velocity_xy_mps: 1.3577194923897196e-11
+    touchdown_foot_pitch_rad: 1.6109445124608088e-10
+    touchdown_foot_height_m: 1.492945350678454e-11
+    impact_velocity_xy_mps: 8.110843940922763e-11
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 2.636779683484747e-16
+    average_sagittal_velocity_mps: 2.7755575615628914e-17
     average_lateral_velocity_mps: 0.0
-    unit_quaternion: 4.3582915054685145e-12
-  worst_violation: 8.489725725066227e-05
+    unit_quaternion: 3.9332981316420046e-12
+  worst_violation: 7.191449305960178e-05
   forward_simulation:
-    pelvis_deviation_m: 0.0002674791443352277
-    swing_foot_deviation_m: 0.002939853222836419
-    forward_sim_deviation_m: 0.002939853222836419
-    integrator_steps: 189
-  forward_sim_deviation_m: 0.002939853222836419
-  periodicity_residual: 3.7758796089804036e-11
-  dynamics_residual_N: 1.9421300520310218
+    pelvis_deviation_m: 0.000206580567896513
+    swing_foot_deviation_m: 0.002307226664789967
+    forward_sim_deviation_m: 0.002307226664789967
+    integrator_steps: 211
+  forward_sim_deviation_m: 0.002307226664789967
+  periodicity_residual: 1.9810941775944002e-10
+  dynamics_residual_N: 1.6881204900160327
 initial_guess: warm-primal-dual
-problem_key: d1373c25d95c3b73
+problem_key: 04adc7e5d990b231

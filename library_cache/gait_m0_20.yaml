@@ -18,7 +18,9 @@ problem:
   solver:
     name: ipopt
     hessian: exact
+    compiled: true
     exact_mu_init: 0.0001
+    cold_start: touchdown_first
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -34,19 +36,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 22
-solve_time_s: 6.221955259999959
-dynamics_time_s: 3.8063172070064866
+iterations: 34
+solve_time_s: 4.449612005999825
+dynamics_time_s: 0.8902517230017111
 cost:
-  total: 3523.352262051587
-  torque: 3453.3423332841417
-  posture: 70.00992876744519
+  total: 3515.9959926891775
+  torque: 3444.540374006217
+  posture: 71.4556186829605
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 9.552726306996662e-06
-    stance_foot_height_m: 2.983061127795339e-06
-    rod_closure_m: 2.5212421039810806e-10
+    stance_foot_drift_m: 8.072742740714012e-06
+    stance_foot_height_m: 2.9526386578215824e-06
+    rod_closure_m: 2.375258878473119e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -56,24 +58,24 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 8.464183174151106e-05
-    average_torso_yaw_rad: 5.335121441554975e-07
+    swing_foot_pitch_rad: 7.222861980917779e-05
+    average_torso_yaw_rad: 4.6113427972830864e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 7.795753942068739e-13
-    touchdown_foot_height_m: 1.9181808919022103e-12
-    impact_velocity_xy_mps: 2.929860798417394e-10
+    touchdown_foot_pitch_rad: 1.497745550231119e-10
+    touchdown_foot_height_m: 1.4465942332897441e-11
+    impact_velocity_xy_mps: 6.044574007990633e-10
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 2.7755575615628914e-17
+    average_sagittal_velocity_mps: 3.3861802251067274e-15
     average_lateral_velocity_mps: 0.0
-    unit_quaternion: 2.290034828433818e-11
-  worst_violation: 8.464183174151106e-05
+    unit_quaternion: 2.5070168163665585e-11
+  worst_violation: 7.222861980917779e-05
   forward_simulation:
-    pelvis_deviation_m: 0.00029270577039994223
-    swing_foot_deviation_m: 0.003021731727714312
-    forward_sim_deviation_m: 0.003021731727714312
-    integrator_steps: 184
-  forward_sim_deviation_m: 0.003021731727714312
-  periodicity_residual: 4.692440880305071e-10
-  dynamics_residual_N: 2.778838256645031
+    pelvis_deviation_m: 0.0002287259851161038
+    swing_foot_deviation_m: 0.002377357724382075
+    forward_sim_deviation_m: 0.002377357724382075
+    integrator_steps: 201
+  forward_sim_deviation_m: 0.002377357724382075
+  periodicity_residual: 7.709301530489654e-10
+  dynamics_residual_N: 2.432014855554449
 initial_guess: warm-primal-dual
-problem_key: 4f03b35cec6d4956
+problem_key: e6add841c8883910

@@ -18,7 +18,9 @@ problem:
   solver:
     name: ipopt
     hessian: exact
+    compiled: true
     exact_mu_init: 0.0001
+    cold_start: touchdown_first
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -34,19 +36,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 19
-solve_time_s: 6.359735915999863
-dynamics_time_s: 3.6353549370041947
+iterations: 20
+solve_time_s: 2.5792335750002167
+dynamics_time_s: 0.4619041199989624
 cost:
-  total: 3527.882235294501
-  torque: 3442.4991916068248
-  posture: 85.3830436876761
+  total: 3515.8735812732666
+  torque: 3428.853498415988
+  posture: 87.02008285727861
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.3492843738541205e-05
-    stance_foot_height_m: 3.5370993309649656e-06
-    rod_closure_m: 2.9181157490398846e-10
+    stance_foot_drift_m: 1.0898210837551048e-05
+    stance_foot_height_m: 3.5114349976120285e-06
+    rod_closure_m: 2.7755597820089406e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -56,24 +58,24 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 8.368560358495186e-05
-    average_torso_yaw_rad: 6.627976257341395e-07
+    swing_foot_pitch_rad: 7.185892769467192e-05
+    average_torso_yaw_rad: 5.821367131205357e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 4.2716514455724433e-13
-    touchdown_foot_height_m: 3.6279312887188553e-13
-    impact_velocity_xy_mps: 1.4818879456868217e-10
+    touchdown_foot_pitch_rad: 5.209767689277375e-13
+    touchdown_foot_height_m: 8.975042931069765e-13
+    impact_velocity_xy_mps: 5.599031793757092e-10
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 0.0
+    average_sagittal_velocity_mps: 6.716849298982197e-15
     average_lateral_velocity_mps: 0.0
-    unit_quaternion: 6.24078566602293e-12
-  worst_violation: 8.368560358495186e-05
+    unit_quaternion: 1.294453433331455e-11
+  worst_violation: 7.185892769467192e-05
   forward_simulation:
-    pelvis_deviation_m: 0.00030772919938147804
-    swing_foot_deviation_m: 0.003072006130054821
-    forward_sim_deviation_m: 0.003072006130054821
-    integrator_steps: 188
-  forward_sim_deviation_m: 0.003072006130054821
-  periodicity_residual: 2.4147744914770897e-10
-  dynamics_residual_N: 3.6023276155865247
+    pelvis_deviation_m: 0.00024207345287189844
+    swing_foot_deviation_m: 0.0024197068124283427
+    forward_sim_deviation_m: 0.0024197068124283427
+    integrator_steps: 219
+  forward_sim_deviation_m: 0.0024197068124283427
+  periodicity_residual: 7.992911332799224e-10
+  dynamics_residual_N: 3.187731812642575
 initial_guess: warm-primal-dual
-problem_key: 147b90e0f5412850
+problem_key: eb0731236fda6803

@@ -18,7 +18,9 @@ problem:
   solver:
     name: ipopt
     hessian: exact
+    compiled: true
     exact_mu_init: 0.0001
+    cold_start: touchdown_first
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -34,19 +36,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 30
-solve_time_s: 9.546535395999854
-dynamics_time_s: 5.588870098002644
+iterations: 20
+solve_time_s: 3.303306586999952
+dynamics_time_s: 0.6308376609963489
 cost:
-  total: 3550.631999890978
-  torque: 3440.4915054880066
-  posture: 110.14049440297147
+  total: 3534.0801233898596
+  torque: 3421.6260405959683
+  posture: 112.4540827938911
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.994187907071454e-05
-    stance_foot_height_m: 5.7894203054562055e-06
-    rod_closure_m: 3.7244751727172343e-10
+    stance_foot_drift_m: 1.6880273023919812e-05
+    stance_foot_height_m: 5.332450754846896e-06
+    rod_closure_m: 3.5917424590081737e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -56,24 +58,24 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 8.191057938533293e-05
-    average_torso_yaw_rad: 9.116928050673621e-07
+    swing_foot_pitch_rad: 7.072201923483809e-05
+    average_torso_yaw_rad: 8.206714477112425e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.4425824850186904e-13
-    touchdown_foot_height_m: 8.795464356836646e-13
-    impact_velocity_xy_mps: 3.957723038183758e-12
+    touchdown_foot_pitch_rad: 1.631160559453015e-14
+    touchdown_foot_height_m: 9.9777824891234e-13
+    impact_velocity_xy_mps: 2.457900809965663e-11
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 1.27675647831893e-15
+    average_sagittal_velocity_mps: 3.3306690738754696e-16
     average_lateral_velocity_mps: 0.0
-    unit_quaternion: 9.001688283660769e-13
-  worst_violation: 8.191057938533293e-05
+    unit_quaternion: 1.1055600879217309e-12
+  worst_violation: 7.072201923483809e-05
   forward_simulation:
-    pelvis_deviation_m: 0.00030176837227138364
-    swing_foot_deviation_m: 0.0030211143866859607
-    forward_sim_deviation_m: 0.0030211143866859607
-    integrator_steps: 186
-  forward_sim_deviation_m: 0.0030211143866859607
-  periodicity_residual: 1.5342127568374053e-10
-  dynamics_residual_N: 4.181552208961051
+    pelvis_deviation_m: 0.00023502004965859295
+    swing_foot_deviation_m: 0.002369139093691471
+    forward_sim_deviation_m: 0.002369139093691471
+    integrator_steps: 222
+  forward_sim_deviation_m: 0.002369139093691471
+  periodicity_residual: 1.2883150102283025e-10
+  dynamics_residual_N: 3.6588044880877817
 initial_guess: warm-primal-dual
-problem_key: ecd4d460567b97b7
+problem_key: 9927bb5855ee924d

@@ -18,7 +18,9 @@ problem:
   solver:
     name: ipopt
     hessian: exact
+    compiled: true
     exact_mu_init: 0.0001
+    cold_start: touchdown_first
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -34,46 +36,46 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 18
-solve_time_s: 5.606138675999773
-dynamics_time_s: 3.219764452000163
+iterations: 42
+solve_time_s: 8.076190451000002
+dynamics_time_s: 2.0459657459982736
 cost:
-  total: 3646.6427348104185
-  torque: 3533.469900732857
-  posture: 113.17283407756156
+  total: 3622.5252296320746
+  torque: 3507.1036663633417
+  posture: 115.4215632687327
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 3.3053838047775175e-05
-    stance_foot_height_m: 9.290088587306233e-06
-    rod_closure_m: 4.748919035790777e-10
+    stance_foot_drift_m: 2.7704225133914906e-05
+    stance_foot_height_m: 8.079552989141703e-06
+    rod_closure_m: 4.740152714788337e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
     joint_limits_rad: 0.0
     joint_speed_limits_radps: 0.0
-    foot_distance_m: 1.4386532267457453e-05
+    foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 8.127049826157294e-05
-    average_torso_yaw_rad: 1.2356092282580491e-06
+    swing_foot_pitch_rad: 7.144218234318126e-05
+    average_torso_yaw_rad: 1.089288519488807e-06
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.1849347069925037e-11
-    touchdown_foot_height_m: 3.787976182723085e-11
-    impact_velocity_xy_mps: 4.921334978424952e-09
+    touchdown_foot_pitch_rad: 6.901798386680708e-13
+    touchdown_foot_height_m: 2.2957122314259948e-12
+    impact_velocity_xy_mps: 3.204636556120022e-11
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 1.2434497875801753e-14
+    average_sagittal_velocity_mps: 0.0
     average_lateral_velocity_mps: 0.0
-    unit_quaternion: 7.240386068474436e-11
-  worst_violation: 8.127049826157294e-05
+    unit_quaternion: 6.87983003899717e-12
+  worst_violation: 7.144218234318126e-05
   forward_simulation:
-    pelvis_deviation_m: 0.00026679449576065095
-    swing_foot_deviation_m: 0.0029775464138277375
-    forward_sim_deviation_m: 0.0029775464138277375
-    integrator_steps: 188
-  forward_sim_deviation_m: 0.0029775464138277375
-  periodicity_residual: 4.80918371792427e-09
-  dynamics_residual_N: 5.0788276417851606
+    pelvis_deviation_m: 0.000206250961733304
+    swing_foot_deviation_m: 0.002353399281002028
+    forward_sim_deviation_m: 0.002353399281002028
+    integrator_steps: 220
+  forward_sim_deviation_m: 0.002353399281002028
+  periodicity_residual: 9.246625687353571e-11
+  dynamics_residual_N: 4.440952314402054
 initial_guess: warm-primal-dual
-problem_key: 8a7cafb52854c53d
+problem_key: 8f9c8447ca58655b

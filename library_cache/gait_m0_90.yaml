@@ -18,7 +18,9 @@ problem:
   solver:
     name: ipopt
     hessian: exact
+    compiled: true
     exact_mu_init: 0.0001
+    cold_start: touchdown_first
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -34,46 +36,46 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 23
-solve_time_s: 8.604777454000214
-dynamics_time_s: 4.728687850002643
+iterations: 17
+solve_time_s: 2.242738774999907
+dynamics_time_s: 0.4298087130005115
 cost:
-  total: 3878.5513763258878
-  torque: 3763.653393447559
-  posture: 114.89798287832846
+  total: 3849.2110844172166
+  torque: 3733.1584133123315
+  posture: 116.05267110488514
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 4.4198399986650205e-05
-    stance_foot_height_m: 1.1977443272845334e-05
-    rod_closure_m: 6.854650180798671e-10
+    stance_foot_drift_m: 3.337759080206115e-05
+    stance_foot_height_m: 8.43598102882176e-06
+    rod_closure_m: 7.464440177074039e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
     joint_limits_rad: 0.0
     joint_speed_limits_radps: 0.0
-    foot_distance_m: 3.167817053040256e-05
+    foot_distance_m: 5.514916038346085e-05
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 8.069047477363263e-05
-    average_torso_yaw_rad: 1.3034479475610133e-06
+    swing_foot_pitch_rad: 7.334170856871724e-05
+    average_torso_yaw_rad: 1.04023224635659e-06
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 2.8130358457864457e-12
-    touchdown_foot_height_m: 7.0014133379814325e-12
-    impact_velocity_xy_mps: 4.5900065415160896e-09
+    touchdown_foot_pitch_rad: 2.1129496905499906e-13
+    touchdown_foot_height_m: 6.44061193266765e-13
+    impact_velocity_xy_mps: 7.351930609439394e-11
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 1.4432899320127035e-15
+    average_sagittal_velocity_mps: 0.0
     average_lateral_velocity_mps: 0.0
-    unit_quaternion: 6.112466088836754e-11
-  worst_violation: 8.069047477363263e-05
+    unit_quaternion: 1.9810819651411293e-12
+  worst_violation: 7.334170856871724e-05
   forward_simulation:
-    pelvis_deviation_m: 0.00020384996041076495
-    swing_foot_deviation_m: 0.002515022391262139
-    forward_sim_deviation_m: 0.002515022391262139
-    integrator_steps: 180
-  forward_sim_deviation_m: 0.002515022391262139
-  periodicity_residual: 4.881264281664244e-09
-  dynamics_residual_N: 5.07141748955533
+    pelvis_deviation_m: 0.00015040687778239824
+    swing_foot_deviation_m: 0.0019304387627295165
+    forward_sim_deviation_m: 0.0019304387627295165
+    integrator_steps: 222
+  forward_sim_deviation_m: 0.0019304387627295165
+  periodicity_residual: 7.596723250458126e-11
+  dynamics_residual_N: 4.0652292368467045
 initial_guess: warm-primal-dual
-problem_key: ed345f722f95e5c5
+problem_key: ac1bff7bf31ff3b8

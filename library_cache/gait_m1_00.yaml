@@ -18,7 +18,9 @@ problem:
   solver:
     name: ipopt
     hessian: exact
+    compiled: true
     exact_mu_init: 0.0001
+    cold_start: touchdown_first
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -34,46 +36,46 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 54
-solve_time_s: 14.538947701000325
-dynamics_time_s: 9.923336191985982
+iterations: 21
+solve_time_s: 4.613215911000225
+dynamics_time_s: 1.022066277003887
 cost:
-  total: 3976.869285614972
-  torque: 3861.3181446986696
-  posture: 115.55114091630227
+  total: 3948.232461683721
+  torque: 3832.1530601682607
+  posture: 116.07940151546
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 4.401486432771551e-05
-    stance_foot_height_m: 1.2145212898058422e-05
-    rod_closure_m: 7.850031735756602e-10
+    stance_foot_drift_m: 3.035540118624669e-05
+    stance_foot_height_m: 8.150686064113677e-06
+    rod_closure_m: 8.953445762571732e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
     joint_limits_rad: 0.0
     joint_speed_limits_radps: 0.0
-    foot_distance_m: 6.735740320207295e-05
+    foot_distance_m: 5.401180621866786e-05
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 8.080491559339332e-05
-    average_torso_yaw_rad: 1.2194495775208307e-06
+    swing_foot_pitch_rad: 7.464262340240033e-05
+    average_torso_yaw_rad: 8.860056088539486e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.1927762129990449e-12
-    touchdown_foot_height_m: 4.544663256833559e-12
-    impact_velocity_xy_mps: 3.162989870020283e-10
+    touchdown_foot_pitch_rad: 1.0927184372179634e-12
+    touchdown_foot_height_m: 2.2601885640849417e-11
+    impact_velocity_xy_mps: 9.301639181114041e-10
     impact_velocity_z_mps: 0.0
     average_sagittal_velocity_mps: 0.0
     average_lateral_velocity_mps: 0.0
-    unit_quaternion: 5.418110404775689e-12
-  worst_violation: 8.080491559339332e-05
+    unit_quaternion: 3.8758329878874065e-11
+  worst_violation: 7.464262340240033e-05
   forward_simulation:
-    pelvis_deviation_m: 0.00019223989996214246
-    swing_foot_deviation_m: 0.002450617644190603
-    forward_sim_deviation_m: 0.002450617644190603
-    integrator_steps: 191
-  forward_sim_deviation_m: 0.002450617644190603
-  periodicity_residual: 3.8255998369152167e-10
-  dynamics_residual_N: 4.874075427228824
+    pelvis_deviation_m: 0.0001460425737178468
+    swing_foot_deviation_m: 0.002007025300856392
+    forward_sim_deviation_m: 0.002007025300856392
+    integrator_steps: 193
+  forward_sim_deviation_m: 0.002007025300856392
+  periodicity_residual: 1.7180037392705572e-09
+  dynamics_residual_N: 3.7093980547570133
 initial_guess: warm-primal-dual
-problem_key: c1bb3b0f0e07508e
+problem_key: a5fca593b540d257

@@ -18,7 +18,9 @@ problem:
   solver:
     name: ipopt
     hessian: exact
+    compiled: true
     exact_mu_init: 0.0001
+    cold_start: touchdown_first
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -34,19 +36,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 87
-solve_time_s: 31.266866517999915
-dynamics_time_s: 17.37922370200249
+iterations: 58
+solve_time_s: 10.29305127499947
+dynamics_time_s: 2.4459251269995548
 cost:
-  total: 3520.445781919005
-  torque: 3458.3248057798555
-  posture: 62.120976139149796
+  total: 3522.4764960054827
+  torque: 3459.070042721311
+  posture: 63.40645328417163
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 7.4601102518917495e-06
-    stance_foot_height_m: 2.4739581313201753e-06
-    rod_closure_m: 2.1695456542403235e-10
+    stance_foot_drift_m: 6.724844122035778e-06
+    stance_foot_height_m: 2.440757338850741e-06
+    rod_closure_m: 2.0353063678868466e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -56,24 +58,24 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 8.47010481320759e-05
-    average_torso_yaw_rad: 4.279060884819895e-07
+    swing_foot_pitch_rad: 7.116013944072763e-05
+    average_torso_yaw_rad: 3.683562265544601e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.0371555387464493e-11
-    touchdown_foot_height_m: 2.029709733619711e-12
-    impact_velocity_xy_mps: 1.8489487718653663e-10
+    touchdown_foot_pitch_rad: 2.945673069912311e-11
+    touchdown_foot_height_m: 2.674298282823173e-12
+    impact_velocity_xy_mps: 6.415490361177945e-11
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 1.8388068845354155e-15
+    average_sagittal_velocity_mps: 6.591949208711867e-16
     average_lateral_velocity_mps: 0.0
-    unit_quaternion: 8.518519223343901e-12
-  worst_violation: 8.47010481320759e-05
+    unit_quaternion: 7.51532169829261e-12
+  worst_violation: 7.116013944072763e-05
   forward_simulation:
-    pelvis_deviation_m: 0.00023922570364726798
-    swing_foot_deviation_m: 0.00285291967679856
-    forward_sim_deviation_m: 0.00285291967679856
-    integrator_steps: 173
-  forward_sim_deviation_m: 0.00285291967679856
-  periodicity_residual: 6.576722499929133e-10
-  dynamics_residual_N: 1.2208943568768866
-initial_guess: cold
-problem_key: 9a53fdd12a0537df
+    pelvis_deviation_m: 0.00018243586110287455
+    swing_foot_deviation_m: 0.0022266635143062415
+    forward_sim_deviation_m: 0.0022266635143062415
+    integrator_steps: 201
+  forward_sim_deviation_m: 0.0022266635143062415
+  periodicity_residual: 6.41393604894347e-11
+  dynamics_residual_N: 1.161484347753742
+initial_guess: cold, touchdown-only first
+problem_key: e88b5c23ad539d87

@@ -18,7 +18,9 @@ problem:
   solver:
     name: ipopt
     hessian: exact
+    compiled: true
     exact_mu_init: 0.0001
+    cold_start: touchdown_first
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -34,19 +36,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 23
-solve_time_s: 6.455860414999734
-dynamics_time_s: 3.9607173029994556
+iterations: 20
+solve_time_s: 2.587715377999757
+dynamics_time_s: 0.4899309970023751
 cost:
-  total: 3516.887117019019
-  torque: 3452.02551787104
-  posture: 64.86159914797896
+  total: 3523.4981042279965
+  torque: 3457.3693098954755
+  posture: 66.12879433252093
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 7.540734975039487e-06
-    stance_foot_height_m: 2.4547782605660595e-06
-    rod_closure_m: 2.109987740084307e-10
+    stance_foot_drift_m: 6.8423998591526924e-06
+    stance_foot_height_m: 2.430310710559158e-06
+    rod_closure_m: 1.9865098455085217e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -56,24 +58,24 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 8.41444164381591e-05
-    average_torso_yaw_rad: 4.011718205968926e-07
+    swing_foot_pitch_rad: 7.00866775274922e-05
+    average_torso_yaw_rad: 3.4349925888212704e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 3.8550689524497005e-12
-    touchdown_foot_height_m: 7.465833506969943e-13
-    impact_velocity_xy_mps: 3.8515191036481156e-11
+    touchdown_foot_pitch_rad: 3.46375751267731e-11
+    touchdown_foot_height_m: 4.10972644804275e-12
+    impact_velocity_xy_mps: 5.962153947630666e-11
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 8.187894806610529e-16
+    average_sagittal_velocity_mps: 3.7470027081099033e-16
     average_lateral_velocity_mps: 0.0
-    unit_quaternion: 6.224132320653553e-12
-  worst_violation: 8.41444164381591e-05
+    unit_quaternion: 6.764144799831229e-12
+  worst_violation: 7.00866775274922e-05
   forward_simulation:
-    pelvis_deviation_m: 0.0002121343722467628
-    swing_foot_deviation_m: 0.0027783346184936815
-    forward_sim_deviation_m: 0.0027783346184936815
-    integrator_steps: 177
-  forward_sim_deviation_m: 0.0027783346184936815
-  periodicity_residual: 3.1220737106707475e-10
-  dynamics_residual_N: 1.3153583378197524
+    pelvis_deviation_m: 0.000159867881865731
+    swing_foot_deviation_m: 0.0021506489760403542
+    forward_sim_deviation_m: 0.0021506489760403542
+    integrator_steps: 204
+  forward_sim_deviation_m: 0.0021506489760403542
+  periodicity_residual: 2.693003597897814e-10
+  dynamics_residual_N: 1.1355340437500558
 initial_guess: warm-primal-dual
-problem_key: 8875a14bb5e12aec
+problem_key: 85952c940a29cfb2

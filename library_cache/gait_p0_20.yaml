@@ -18,7 +18,9 @@ problem:
   solver:
     name: ipopt
     hessian: exact
+    compiled: true
     exact_mu_init: 0.0001
+    cold_start: touchdown_first
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -34,19 +36,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 27
-solve_time_s: 8.535225375999744
-dynamics_time_s: 5.00156144599805
+iterations: 37
+solve_time_s: 5.201666337000006
+dynamics_time_s: 1.0692014049959653
 cost:
-  total: 3512.018440154948
-  torque: 3439.228721114592
-  posture: 72.78971904035578
+  total: 3523.2853103519415
+  torque: 3449.1929471309804
+  posture: 74.09236322096089
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 8.061670624670558e-06
-    stance_foot_height_m: 2.659063773752246e-06
-    rod_closure_m: 2.1284907170127099e-10
+    stance_foot_drift_m: 7.3507514644910454e-06
+    stance_foot_height_m: 2.6548609446189197e-06
+    rod_closure_m: 2.011133481971683e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -56,24 +58,24 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 8.328283729423994e-05
-    average_torso_yaw_rad: 3.864658525528286e-07
+    swing_foot_pitch_rad: 6.877162589321801e-05
+    average_torso_yaw_rad: 3.295325771569932e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 9.487347011029293e-12
-    touchdown_foot_height_m: 2.0542179068883115e-12
-    impact_velocity_xy_mps: 1.1835826069228617e-10
+    touchdown_foot_pitch_rad: 4.023118274477249e-12
+    touchdown_foot_height_m: 2.7166255356370073e-12
+    impact_velocity_xy_mps: 3.4456942854532713e-10
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 4.996003610813204e-16
+    average_sagittal_velocity_mps: 3.635980405647388e-15
     average_lateral_velocity_mps: 0.0
-    unit_quaternion: 6.158629162200668e-12
-  worst_violation: 8.328283729423994e-05
+    unit_quaternion: 1.5122347818419257e-11
+  worst_violation: 6.877162589321801e-05
   forward_simulation:
-    pelvis_deviation_m: 0.0001871138525391651
-    swing_foot_deviation_m: 0.002715953856191214
-    forward_sim_deviation_m: 0.002715953856191214
-    integrator_steps: 169
-  forward_sim_deviation_m: 0.002715953856191214
-  periodicity_residual: 2.0228796415722172e-10
-  dynamics_residual_N: 1.5382144950830412
+    pelvis_deviation_m: 0.00013897898182820164
+    swing_foot_deviation_m: 0.0020769276716041144
+    forward_sim_deviation_m: 0.0020769276716041144
+    integrator_steps: 201
+  forward_sim_deviation_m: 0.0020769276716041144
+  periodicity_residual: 5.32155208787799e-10
+  dynamics_residual_N: 1.1822971598995764
 initial_guess: warm-primal-dual
-problem_key: ee9336f837edb82c
+problem_key: 9887070ac0834998

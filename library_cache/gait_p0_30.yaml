@@ -18,7 +18,9 @@ problem:
   solver:
     name: ipopt
     hessian: exact
+    compiled: true
     exact_mu_init: 0.0001
+    cold_start: touchdown_first
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -34,19 +36,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 39
-solve_time_s: 12.33279177400027
-dynamics_time_s: 7.469111025001894
+iterations: 23
+solve_time_s: 2.747751021000113
+dynamics_time_s: 0.5476949039962165
 cost:
-  total: 3509.5202970510854
-  torque: 3420.1714120978027
-  posture: 89.34888495328268
+  total: 3525.8081665633026
+  torque: 3435.0551245286542
+  posture: 90.7530420346482
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 9.566916023967531e-06
-    stance_foot_height_m: 3.281794942557037e-06
-    rod_closure_m: 2.3241353286351796e-10
+    stance_foot_drift_m: 8.73236791880394e-06
+    stance_foot_height_m: 3.316642426608174e-06
+    rod_closure_m: 2.192626080699256e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -56,24 +58,24 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 8.209926515443574e-05
-    average_torso_yaw_rad: 4.115842244984975e-07
+    swing_foot_pitch_rad: 6.717436652365521e-05
+    average_torso_yaw_rad: 3.570410872299557e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.5584346691437438e-12
-    touchdown_foot_height_m: 1.6950538195281695e-12
-    impact_velocity_xy_mps: 1.1931858973079912e-10
+    touchdown_foot_pitch_rad: 9.608331383256045e-13
+    touchdown_foot_height_m: 5.059980212607229e-13
+    impact_velocity_xy_mps: 2.539877336227292e-10
     impact_velocity_z_mps: 0.0
     average_sagittal_velocity_mps: 0.0
     average_lateral_velocity_mps: 0.0
-    unit_quaternion: 3.453903829608862e-12
-  worst_violation: 8.209926515443574e-05
+    unit_quaternion: 8.136824547477772e-12
+  worst_violation: 6.717436652365521e-05
   forward_simulation:
-    pelvis_deviation_m: 0.0001644033100736181
-    swing_foot_deviation_m: 0.00263841585700109
-    forward_sim_deviation_m: 0.00263841585700109
-    integrator_steps: 183
-  forward_sim_deviation_m: 0.00263841585700109
-  periodicity_residual: 1.4538015236098545e-10
-  dynamics_residual_N: 1.6816676369150425
+    pelvis_deviation_m: 0.00011951511202719749
+    swing_foot_deviation_m: 0.001981772088056778
+    forward_sim_deviation_m: 0.001981772088056778
+    integrator_steps: 206
+  forward_sim_deviation_m: 0.001981772088056778
+  periodicity_residual: 2.247650954245728e-10
+  dynamics_residual_N: 1.3005842495794013
 initial_guess: warm-primal-dual
-problem_key: c45583dfe975163c
+problem_key: 49618e52fd9f9cf9

@@ -18,7 +18,9 @@ problem:
   solver:
     name: ipopt
     hessian: exact
+    compiled: true
     exact_mu_init: 0.0001
+    cold_start: touchdown_first
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -34,46 +36,46 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 33
-solve_time_s: 10.566915869999775
-dynamics_time_s: 6.260578181004803
+iterations: 35
+solve_time_s: 4.802842045999569
+dynamics_time_s: 1.1468169749978188
 cost:
-  total: 3604.6162868903593
-  torque: 3485.1357606692873
-  posture: 119.48052622107186
+  total: 3639.5417811189254
+  torque: 3518.1013439293342
+  posture: 121.44043718959105
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.2952071331132076e-05
-    stance_foot_height_m: 6.387132701062004e-06
-    rod_closure_m: 3.2390035098472936e-10
+    stance_foot_drift_m: 1.1610192407668363e-05
+    stance_foot_height_m: 6.52428451294873e-06
+    rod_closure_m: 3.134710269137031e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
     joint_limits_rad: 0.0
     joint_speed_limits_radps: 0.0
-    foot_distance_m: 1.3468637273611472e-05
+    foot_distance_m: 4.2470806113359405e-06
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 8.066718922505482e-05
-    average_torso_yaw_rad: 5.285758472150376e-07
+    swing_foot_pitch_rad: 6.480300862474402e-05
+    average_torso_yaw_rad: 4.7307377783580365e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.168348589011139e-12
-    touchdown_foot_height_m: 6.813438702124586e-13
-    impact_velocity_xy_mps: 1.562704826651995e-11
+    touchdown_foot_pitch_rad: 7.519252335039506e-14
+    touchdown_foot_height_m: 4.242786677544075e-13
+    impact_velocity_xy_mps: 1.1760661888793322e-12
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 1.6653345369377348e-15
+    average_sagittal_velocity_mps: 0.0
     average_lateral_velocity_mps: 0.0
-    unit_quaternion: 8.630873793435967e-13
-  worst_violation: 8.066718922505482e-05
+    unit_quaternion: 3.33288951992472e-13
+  worst_violation: 6.480300862474402e-05
   forward_simulation:
-    pelvis_deviation_m: 0.00011342678983693869
-    swing_foot_deviation_m: 0.002481420081777038
-    forward_sim_deviation_m: 0.002481420081777038
-    integrator_steps: 173
-  forward_sim_deviation_m: 0.002481420081777038
-  periodicity_residual: 2.409067390019004e-11
-  dynamics_residual_N: 2.2551592734826773
+    pelvis_deviation_m: 7.654691585738442e-05
+    swing_foot_deviation_m: 0.0017729662378019203
+    forward_sim_deviation_m: 0.0017729662378019203
+    integrator_steps: 203
+  forward_sim_deviation_m: 0.0017729662378019203
+  periodicity_residual: 2.007505273127208e-12
+  dynamics_residual_N: 1.7113033817635692
 initial_guess: warm-primal-dual
-problem_key: 51b89bca24e1282d
+problem_key: c1a408208b6ac95b

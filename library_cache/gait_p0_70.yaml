@@ -18,7 +18,9 @@ problem:
   solver:
     name: ipopt
     hessian: exact
+    compiled: true
     exact_mu_init: 0.0001
+    cold_start: touchdown_first
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -34,19 +36,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 40
-solve_time_s: 11.519238785999732
-dynamics_time_s: 7.09933935999652
+iterations: 36
+solve_time_s: 5.779718722000325
+dynamics_time_s: 1.255163405995063
 cost:
-  total: 3663.3128454769912
-  torque: 3541.9058957125085
-  posture: 121.40694976448282
+  total: 3705.7451056536524
+  torque: 3582.1126107488785
+  posture: 123.63249490477395
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.3235786124526916e-05
-    stance_foot_height_m: 7.549894541686308e-06
-    rod_closure_m: 3.508926482709285e-10
+    stance_foot_drift_m: 1.1841793393890798e-05
+    stance_foot_height_m: 7.731958997891919e-06
+    rod_closure_m: 3.4484881616947405e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -56,24 +58,24 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 8.06772278385244e-05
-    average_torso_yaw_rad: 5.442412985795335e-07
+    swing_foot_pitch_rad: 6.444718135651122e-05
+    average_torso_yaw_rad: 4.855036586323171e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 3.104774879505202e-13
-    touchdown_foot_height_m: 2.638118890008201e-12
-    impact_velocity_xy_mps: 1.7371732698168163e-10
+    touchdown_foot_pitch_rad: 1.516183632213522e-12
+    touchdown_foot_height_m: 1.0385386994826717e-11
+    impact_velocity_xy_mps: 7.429571454581341e-10
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 1.1102230246251565e-16
+    average_sagittal_velocity_mps: 8.770761894538737e-15
     average_lateral_velocity_mps: 0.0
-    unit_quaternion: 1.2543299732215019e-11
-  worst_violation: 8.06772278385244e-05
+    unit_quaternion: 4.102873596423251e-11
+  worst_violation: 6.444718135651122e-05
   forward_simulation:
-    pelvis_deviation_m: 0.00010240019390577893
-    swing_foot_deviation_m: 0.0024626389639777445
-    forward_sim_deviation_m: 0.0024626389639777445
-    integrator_steps: 171
-  forward_sim_deviation_m: 0.0024626389639777445
-  periodicity_residual: 3.890904265446693e-10
-  dynamics_residual_N: 2.5077048425614006
+    pelvis_deviation_m: 6.781384243509606e-05
+    swing_foot_deviation_m: 0.0017359773365248578
+    forward_sim_deviation_m: 0.0017359773365248578
+    integrator_steps: 205
+  forward_sim_deviation_m: 0.0017359773365248578
+  periodicity_residual: 1.488321355047617e-09
+  dynamics_residual_N: 1.9307292506695077
 initial_guess: warm-primal-dual
-problem_key: b28977db05b4b283
+problem_key: e97b7c31d628dc29

@@ -18,7 +18,9 @@ problem:
   solver:
     name: ipopt
     hessian: exact
+    compiled: true
     exact_mu_init: 0.0001
+    cold_start: touchdown_first
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -34,46 +36,46 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 22
-solve_time_s: 8.270336288999715
-dynamics_time_s: 4.602472588003366
+iterations: 67
+solve_time_s: 9.162419266999677
+dynamics_time_s: 1.8855173550000472
 cost:
-  total: 3734.8894346545694
-  torque: 3611.4879735462514
-  posture: 123.40146110831789
+  total: 3785.2019687053676
+  torque: 3659.4672087018885
+  posture: 125.73476000347908
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.313375493008917e-05
-    stance_foot_height_m: 8.735699586225054e-06
-    rod_closure_m: 3.8253489265116514e-10
+    stance_foot_drift_m: 1.2957755176817853e-05
+    stance_foot_height_m: 8.857576684000168e-06
+    rod_closure_m: 3.803802828272751e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
     joint_limits_rad: 0.0
     joint_speed_limits_radps: 0.0
-    foot_distance_m: 2.1746909074582543e-05
+    foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 8.046600083168529e-05
-    average_torso_yaw_rad: 5.711689143091808e-07
+    swing_foot_pitch_rad: 6.382323814697048e-05
+    average_torso_yaw_rad: 5.101436885445766e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 7.64393665682794e-12
-    touchdown_foot_height_m: 3.840136542088146e-12
-    impact_velocity_xy_mps: 3.9630042476812566e-10
+    touchdown_foot_pitch_rad: 2.5317720456116904e-11
+    touchdown_foot_height_m: 2.4020022082460457e-12
+    impact_velocity_xy_mps: 7.686886197011411e-11
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 6.5503158452884236e-15
+    average_sagittal_velocity_mps: 1.7763568394002505e-15
     average_lateral_velocity_mps: 0.0
-    unit_quaternion: 3.667954828756592e-12
-  worst_violation: 8.046600083168529e-05
+    unit_quaternion: 4.4853010194856324e-13
+  worst_violation: 6.382323814697048e-05
   forward_simulation:
-    pelvis_deviation_m: 9.283930196725194e-05
-    swing_foot_deviation_m: 0.0024379295837195264
-    forward_sim_deviation_m: 0.0024379295837195264
-    integrator_steps: 162
-  forward_sim_deviation_m: 0.0024379295837195264
-  periodicity_residual: 3.5295411038305247e-10
-  dynamics_residual_N: 2.7833911282917594
+    pelvis_deviation_m: 5.9961236071897766e-05
+    swing_foot_deviation_m: 0.0016898149723078894
+    forward_sim_deviation_m: 0.0016898149723078894
+    integrator_steps: 193
+  forward_sim_deviation_m: 0.0016898149723078894
+  periodicity_residual: 7.264500112569294e-11
+  dynamics_residual_N: 2.1717792249893364
 initial_guess: warm-primal-dual
-problem_key: 06a4c4f2319d2617
+problem_key: a5b8731067c660b2

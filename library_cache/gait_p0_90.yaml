@@ -18,7 +18,9 @@ problem:
   solver:
     name: ipopt
     hessian: exact
+    compiled: true
     exact_mu_init: 0.0001
+    cold_start: touchdown_first
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -34,46 +36,46 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 22
-solve_time_s: 6.683421158999408
-dynamics_time_s: 4.088873745014098
+iterations: 19
+solve_time_s: 3.822412856000028
+dynamics_time_s: 0.8030417919981119
 cost:
-  total: 3816.9039682301423
-  torque: 3691.708658087067
-  posture: 125.19531014307557
+  total: 3892.340019294542
+  torque: 3764.187052065523
+  posture: 128.15296722901917
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.3027551872935028e-05
-    stance_foot_height_m: 9.06608988636426e-06
-    rod_closure_m: 4.21270129891127e-10
-    friction_cone_N: 0.0
+    stance_foot_drift_m: 1.7446359460118743e-05
+    stance_foot_height_m: 1.0291514661316115e-05
+    rod_closure_m: 3.749986987600096e-10
+    friction_cone_N: 4.7263066704772427e-07
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
     joint_limits_rad: 0.0
     joint_speed_limits_radps: 0.0
-    foot_distance_m: 6.604256080258719e-05
+    foot_distance_m: 5.7784378909353507e-05
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 7.999241898785308e-05
-    average_torso_yaw_rad: 5.993214217199679e-07
+    swing_foot_pitch_rad: 6.079101424285909e-05
+    average_torso_yaw_rad: 6.613754947285173e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 4.239959189434388e-11
-    touchdown_foot_height_m: 4.158555444444545e-12
-    impact_velocity_xy_mps: 8.717582211659192e-12
+    touchdown_foot_pitch_rad: 3.2543642381282104e-14
+    touchdown_foot_height_m: 4.572314749040629e-13
+    impact_velocity_xy_mps: 2.296223974851408e-11
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 7.771561172376096e-16
+    average_sagittal_velocity_mps: 0.0
     average_lateral_velocity_mps: 0.0
-    unit_quaternion: 9.392486788328824e-14
-  worst_violation: 7.999241898785308e-05
+    unit_quaternion: 2.020605904817785e-13
+  worst_violation: 6.079101424285909e-05
   forward_simulation:
-    pelvis_deviation_m: 8.583152935387842e-05
-    swing_foot_deviation_m: 0.002413093885269261
-    forward_sim_deviation_m: 0.002413093885269261
-    integrator_steps: 177
-  forward_sim_deviation_m: 0.002413093885269261
-  periodicity_residual: 1.2062795207157251e-11
-  dynamics_residual_N: 3.020118255366528
+    pelvis_deviation_m: 5.165598616451327e-05
+    swing_foot_deviation_m: 0.0015780058162883019
+    forward_sim_deviation_m: 0.0015780058162883019
+    integrator_steps: 197
+  forward_sim_deviation_m: 0.0015780058162883019
+  periodicity_residual: 1.9733104039687532e-11
+  dynamics_residual_N: 2.468436982734042
 initial_guess: warm-primal-dual
-problem_key: bdab22fac1af48d4
+problem_key: 99d5519309b7e3dd

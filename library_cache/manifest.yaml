@@ -1,7 +1,7 @@
 format_version: 1
 entries:
 - speed_mps: -1.0
-  problem_key: c1bb3b0f0e07508e
+  problem_key: a5fca593b540d257
   stem: gait_m1_00
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -9,20 +9,20 @@ entries:
     Hessian)
   initial_guess: warm from -0.90 m/s
   cost:
-    total: 3976.869285614972
-    torque: 3861.3181446986696
-    posture: 115.55114091630227
-  solve_time_s: 14.538947701000325
-  iterations: 54
+    total: 3948.232461683721
+    torque: 3832.1530601682607
+    posture: 116.07940151546
+  solve_time_s: 4.613215911000225
+  iterations: 21
   sha256:
-    gait_m1_00.yaml: 3df3c97015bb97f17ba430e135b8f0449fcd24145bbac1351cf1b33c45f3c668
-    gait_m1_00.npz: d159b10a5aec37b8076a7d780cd659c48b994bf8734c1c94db0a5668fa4f5852
-    gait_m1_00_fit.npz: 0a1df8551c53a655579c0680e48aa364f1861f224d60df0b81080a18ef3348a5
+    gait_m1_00.yaml: b93eb9483708bbe3f297314f5a6610bd32800c3d12c785ab4a5bfdbd406ebd3c
+    gait_m1_00.npz: feb4417d2df7be0d9901adaabbd7ae02da8f03af14b1f895d57eaf9375829775
+    gait_m1_00_fit.npz: 37b3bac51f5d277cdd598916b86e6a4c2b0bbdb0430d897d62d820ce7f085ea1
   fit_config:
     degree: 5
     num_samples: 101
 - speed_mps: -0.9
-  problem_key: ed345f722f95e5c5
+  problem_key: ac1bff7bf31ff3b8
   stem: gait_m0_90
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -30,20 +30,20 @@ entries:
     Hessian)
   initial_guess: warm from -0.80 m/s
   cost:
-    total: 3878.5513763258878
-    torque: 3763.653393447559
-    posture: 114.89798287832846
-  solve_time_s: 8.604777454000214
-  iterations: 23
+    total: 3849.2110844172166
+    torque: 3733.1584133123315
+    posture: 116.05267110488514
+  solve_time_s: 2.242738774999907
+  iterations: 17
   sha256:
-    gait_m0_90.yaml: fbca26e0db48f0e75fe2a300a7fdeb90d5b32cf9eb7717b7ed249eea1b52502d
-    gait_m0_90.npz: 6d69e5f34f8b43eeddfced6e1bb81159290e6e8d5872a1104ee48bbda439dedb
-    gait_m0_90_fit.npz: a132b4eab3d12629ab65dd93b3406d9f4e6808ef6cdc9c73882641c0f5f86f27
+    gait_m0_90.yaml: f84c0f04170ae91dee3d32435766db9736992f1daba7af15990c5f1f29afe157
+    gait_m0_90.npz: 8a8987bb32752a3c1d912e3f9325aa13ac3a5352c62c3b973756feb5887888b1
+    gait_m0_90_fit.npz: d61988b38a5a2e140893f5727f59b9849316b443ec120fee278bb74b357ed126
   fit_config:
     degree: 5
     num_samples: 101
 - speed_mps: -0.8
-  problem_key: 8d8285e8c9e484af
+  problem_key: 48b4115d6379af20
   stem: gait_m0_80
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -51,20 +51,20 @@ entries:
     Hessian)
   initial_guess: warm from -0.70 m/s
   cost:
-    total: 3790.2813540853685
-    torque: 3676.406810709051
-    posture: 113.87454337631739
-  solve_time_s: 5.536390872000084
-  iterations: 20
+    total: 3761.7765608743116
+    torque: 3645.987322696651
+    posture: 115.78923817766066
+  solve_time_s: 2.265757420999762
+  iterations: 18
   sha256:
-    gait_m0_80.yaml: 43a73972f0527a8343a94fcb6c730d02bb39a90fee0074275b41c874850fe3cd
-    gait_m0_80.npz: e2291d351d35ffca63393f63eef8e8deac77f0581c02fe55dd8c9db6d316410c
-    gait_m0_80_fit.npz: b73608c6dd364fe9064d9a32c38e732bc54f1de683347f0e486ca281874e467b
+    gait_m0_80.yaml: 3ed0d93cd3b1a58b34fa4fd270752140aa78bb34229015d55c27f0ad18a69c71
+    gait_m0_80.npz: bae2fc394acdcf9743014254b7daa4a48f2032513fb3990875bd6cb702db38f9
+    gait_m0_80_fit.npz: 4550460001be9db8dcfa3de6bb082437481ba7741301878732533a8e22cc1604
   fit_config:
     degree: 5
     num_samples: 101
 - speed_mps: -0.7
-  problem_key: 5752db4172091160
+  problem_key: 469c5c1daba0a556
   stem: gait_m0_70
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -72,20 +72,20 @@ entries:
     Hessian)
   initial_guess: warm from -0.60 m/s
   cost:
-    total: 3712.1907426216835
-    torque: 3598.7252533134356
-    posture: 113.46548930824802
-  solve_time_s: 5.359758188999876
-  iterations: 19
+    total: 3685.3648162996
+    torque: 3569.733221842578
+    posture: 115.63159445702179
+  solve_time_s: 5.053666353999688
+  iterations: 37
   sha256:
-    gait_m0_70.yaml: 2ab5609ec470c3aaec44ed551458e598a2d0715c0974cf08eafec5780d70abb1
-    gait_m0_70.npz: 5f4a52bc965b3c0a83a961df820d0b34de277a5eaf45866dea1df4c8dfcb6ab9
-    gait_m0_70_fit.npz: 854d65cd695f24746bf1cecab0d3b8010d99b87b07da73c06a1e8ede40f10074
+    gait_m0_70.yaml: 51c54262b7b4bbdb6d1cc0b3aa26cd08bc8362ef6f9d374dc4bcd53f0f187571
+    gait_m0_70.npz: 6ef722718e10b99b2b5b06e02e474d1eea0a2cdb662773546caec36626715caf
+    gait_m0_70_fit.npz: f5649e895f5822ee579efdf65ff45a376e5b36e764cdbc942f1c5580859418ed
   fit_config:
     degree: 5
     num_samples: 101
 - speed_mps: -0.6
-  problem_key: 8a7cafb52854c53d
+  problem_key: 8f9c8447ca58655b
   stem: gait_m0_60
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -93,20 +93,20 @@ entries:
     Hessian)
   initial_guess: warm from -0.50 m/s
   cost:
-    total: 3646.6427348104185
-    torque: 3533.469900732857
-    posture: 113.17283407756156
-  solve_time_s: 5.606138675999773
-  iterations: 18
+    total: 3622.5252296320746
+    torque: 3507.1036663633417
+    posture: 115.4215632687327
+  solve_time_s: 8.076190451000002
+  iterations: 42
   sha256:
-    gait_m0_60.yaml: 18535e1d41f2310e632b9ff7f1aa95443f5694523b63273294cffaacb95c3896
-    gait_m0_60.npz: f54349be0b4a439cfd463b872e01e37fc336b1c2cc3c0cb92c0aff00397588e6
-    gait_m0_60_fit.npz: daa8071b472f473f29907910d586cd953bf745cacb05e05bb4fc0f9f984374ce
+    gait_m0_60.yaml: cf012bfe0e96750cee1f4971433fed5052aa232d857fe6b296f17e9bfca1d75e
+    gait_m0_60.npz: 7de5a9e858d735be9b9e8908cdd0f3a99bf3e61f7b59b6d35d74d65853078058
+    gait_m0_60_fit.npz: 531cb93eea1f4a1badced689042848746ccf98a8a4c971a96f2c3356aeff70e2
   fit_config:
     degree: 5
     num_samples: 101
 - speed_mps: -0.5
-  problem_key: 53cbd17fef48f196
+  problem_key: 2c47adcd30bf7c87
   stem: gait_m0_50
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -114,20 +114,20 @@ entries:
     Hessian)
   initial_guess: warm from -0.40 m/s
   cost:
-    total: 3592.884226284962
-    torque: 3480.459708100025
-    posture: 112.42451818493679
-  solve_time_s: 7.676294662000146
-  iterations: 26
+    total: 3572.279877542836
+    torque: 3457.648113917256
+    posture: 114.63176362557991
+  solve_time_s: 3.9764831769998636
+  iterations: 30
   sha256:
-    gait_m0_50.yaml: de8d64d58dd5da06cfa251c6586f876073cc53a2dd97c52b3dc9c86413bdcde6
-    gait_m0_50.npz: 0ba19484f808f5d1117004b23100701779746ea6e385160ce29c90ec5a44674d
-    gait_m0_50_fit.npz: d8ef094562bf27edb310fdda9d296fd5dbdfe55c8322af17de12feec287dcc0f
+    gait_m0_50.yaml: 5fc61ab6a647590a0b35472780b0dc2eef887e999e080fe2771f3626e2701120
+    gait_m0_50.npz: a0137045abaab02049c971a097a174fbb8216d7b69e09427dd27c64f5b452c58
+    gait_m0_50_fit.npz: 3e38092202b35297750a5b126b76364aa55d66e4dcff5e124dcdec00807449e0
   fit_config:
     degree: 5
     num_samples: 101
 - speed_mps: -0.4
-  problem_key: ecd4d460567b97b7
+  problem_key: 9927bb5855ee924d
   stem: gait_m0_40
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -135,20 +135,20 @@ entries:
     Hessian)
   initial_guess: warm from -0.30 m/s
   cost:
-    total: 3550.631999890978
-    torque: 3440.4915054880066
-    posture: 110.14049440297147
-  solve_time_s: 9.546535395999854
-  iterations: 30
+    total: 3534.0801233898596
+    torque: 3421.6260405959683
+    posture: 112.4540827938911
+  solve_time_s: 3.303306586999952
+  iterations: 20
   sha256:
-    gait_m0_40.yaml: a4f669a94e7fe822767515ce603528bc63bcbfaa83cd5591f583242adf94dbd6
-    gait_m0_40.npz: 2fb1e289a52c687aa2a47eb94bdfc4dbb1e23ec4051894653c6fd9ad4ff08ace
-    gait_m0_40_fit.npz: a4759e402afb0db5265b98466a04ae39b0bd31f9ccc9d95c8f098ed41fc7a155
+    gait_m0_40.yaml: f5dcb98b5301028d8a2b8f495072858ec66495a0af25147e3bbe39cec831a6ab
+    gait_m0_40.npz: ada5d6259f59a79c25cd14e248396b9360c4c451de7408e7bd9463c5994a28f0
+    gait_m0_40_fit.npz: 3b6f2409efb1228b48b4039b74384147f5003fa410b75ebba283570fe29f45c3
   fit_config:
     degree: 5
     num_samples: 101
 - speed_mps: -0.3
-  problem_key: 147b90e0f5412850
+  problem_key: eb0731236fda6803
   stem: gait_m0_30
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -156,20 +156,20 @@ entries:
     Hessian)
   initial_guess: warm from -0.20 m/s
   cost:
-    total: 3527.882235294501
-    torque: 3442.4991916068248
-    posture: 85.3830436876761
-  solve_time_s: 6.359735915999863
-  iterations: 19
+    total: 3515.8735812732666
+    torque: 3428.853498415988
+    posture: 87.02008285727861
+  solve_time_s: 2.5792335750002167
+  iterations: 20
   sha256:
-    gait_m0_30.yaml: 9f90946ae9021c541f0417db6387849307e8373621065f7f301e54001cef7da5
-    gait_m0_30.npz: 0ab3d503b99bce1a9e1b74343bd3c94a6c2115a1a0779ff3b811814c72978fe4
-    gait_m0_30_fit.npz: 824133ece2b7d3480cea57bd269147067ee42bcecc13cb722a1414c405be007a
+    gait_m0_30.yaml: 3daf1bd6edbff7c4189bd91b42d201b206bb8e364d53c8ec86f2f2d543181ceb
+    gait_m0_30.npz: b47bba543ec84c20da0821011394f89b1b0b431444545c1a9d5151b855f68c8f
+    gait_m0_30_fit.npz: 870d608504ecf841992c5920fde281544061b44a88ce50cef15ee2a41157a56e
   fit_config:
     degree: 5
     num_samples: 101
 - speed_mps: -0.2
-  problem_key: 4f03b35cec6d4956
+  problem_key: e6add841c8883910
   stem: gait_m0_20
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -177,20 +177,20 @@ entries:
     Hessian)
   initial_guess: warm from -0.10 m/s
   cost:
-    total: 3523.352262051587
-    torque: 3453.3423332841417
-    posture: 70.00992876744519
-  solve_time_s: 6.221955259999959
-  iterations: 22
+    total: 3515.9959926891775
+    torque: 3444.540374006217
+    posture: 71.4556186829605
+  solve_time_s: 4.449612005999825
+  iterations: 34
   sha256:
-    gait_m0_20.yaml: 0a0a6c06603c1727360e256156b48eeac475710f2ae27e6a2f1c2b377062c738
-    gait_m0_20.npz: 06cf19fc6331a565091ff8ebd2eaae180c617d2cae188261cdd4dd94e6e28719
-    gait_m0_20_fit.npz: 69ed5fbdb9df63cfb89d5004024332b32a88bb6aa810464f08d75b437f17974e
+    gait_m0_20.yaml: 48fba7d82f1aa9a909c3ee9956b88ea11b926b061a06c40c57d4745bd8ed511f
+    gait_m0_20.npz: e6ece0c05e48bcf2a73ee1d206b7e4fed8388cfaee19518a93b91b399570a905
+    gait_m0_20_fit.npz: 9a9333f31641df49fa3dbd06a056f1d68974e2b6d21190d80e65764872009c26
   fit_config:
     degree: 5
     num_samples: 101
 - speed_mps: -0.1
-  problem_key: d1373c25d95c3b73
+  problem_key: 04adc7e5d990b231
   stem: gait_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -198,20 +198,20 @@ entries:
     Hessian)
   initial_guess: warm from +0.00 m/s
   cost:
-    total: 3522.121807505078
-    torque: 3458.649684279484
-    posture: 63.47212322559396
-  solve_time_s: 6.712531191999915
-  iterations: 24
+    total: 3519.4851840565634
+    torque: 3454.6707439910365
+    posture: 64.81444006552707
+  solve_time_s: 2.6444350749998193
+  iterations: 20
   sha256:
-    gait_m0_10.yaml: 72dac9598f7b431ed2a9da24e0a80e3a1a5aa05a33eb8d252d8e1db27515de15
-    gait_m0_10.npz: a576cc9e12016a075caa89b4d8eddd21635b7c6223d73fc0b0a26eb2a03d62c0
-    gait_m0_10_fit.npz: 14264522b838365ba5d95672225a70028f25bd9340a4c6120bed0a38139511cd
+    gait_m0_10.yaml: a0b8fc51f72a1588aceed63ec297b4596ac5c8495f17f72ef1da9883fa59ffd9
+    gait_m0_10.npz: c78d803f4432d6342ca3652c82cc8829cb28338efd278557e65b135367e4f66f
+    gait_m0_10_fit.npz: 4ef9d7663d07af1247dde5c59bd41a0a253b3b93e671d8ac0c3f20c5c4a85d9a
   fit_config:
     degree: 5
     num_samples: 101
 - speed_mps: 0.0
-  problem_key: 9a53fdd12a0537df
+  problem_key: e88b5c23ad539d87
   stem: gait_p0_00
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -219,20 +219,20 @@ entries:
     Hessian)
   initial_guess: cold
   cost:
-    total: 3520.445781919005
-    torque: 3458.3248057798555
-    posture: 62.120976139149796
-  solve_time_s: 31.266866517999915
-  iterations: 87
+    total: 3522.4764960054827
+    torque: 3459.070042721311
+    posture: 63.40645328417163
+  solve_time_s: 10.29305127499947
+  iterations: 58
   sha256:
-    gait_p0_00.yaml: e9a25e86f0c8c3e8dbc88fae55179d29f4261e73164fd5b7116682979ef0084c
-    gait_p0_00.npz: a898d0e36f8f1a61444cdd02474a9038fbc1997436ded6775e2a92f2a5b59a28
-    gait_p0_00_fit.npz: e7190a164a5c94f8fe90f9a42693cc14ca3b250c9a8a08e955516a53ad7b3dc1
+    gait_p0_00.yaml: 17e5ef97379dddcef72e2c964be54465c4180b8c513ab42f47bb605b66146f12
+    gait_p0_00.npz: d34001a62dc7b5c93fe7482277a7563b60a5415db340ccf6d7bc359f84586f89
+    gait_p0_00_fit.npz: d186532fe08f4a507f7495ac9b555f26b86bb6afc84227f1fd130fde8bd9c102
   fit_config:
     degree: 5
     num_samples: 101
 - speed_mps: 0.1
-  problem_key: 8875a14bb5e12aec
+  problem_key: 85952c940a29cfb2
   stem: gait_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -240,20 +240,20 @@ entries:
     Hessian)
   initial_guess: warm from +0.00 m/s
   cost:
-    total: 3516.887117019019
-    torque: 3452.02551787104
-    posture: 64.86159914797896
-  solve_time_s: 6.455860414999734
-  iterations: 23
+    total: 3523.4981042279965
+    torque: 3457.3693098954755
+    posture: 66.12879433252093
+  solve_time_s: 2.587715377999757
+  iterations: 20
   sha256:
-    gait_p0_10.yaml: fde3fdcb3d3729c5fc0ae9f0659f54839e753b0cf6307dd6144326e9a56bf494
-    gait_p0_10.npz: 8bf7c758fa74113e25c86c02a5201cb885989fd5c1a175b9991504b1a4b928ae
-    gait_p0_10_fit.npz: 4ff13582fc9c47285ca9f2da417dad5ce9af3e15e0faac2c924acd936aa990bf
+    gait_p0_10.yaml: 65a9caa0d555e49336ffee20d74c2ce9f37f1fc75e0752777ce72b3834a5eafe
+    gait_p0_10.npz: 1479f8f2e3f2830847b0904d3e7b0facf12e4352e348d54c2ab3661cf4725e7f
+    gait_p0_10_fit.npz: 20881b39a8ce8a7261aa6c4c9cb0f6953b5692d65fcade6661cb2dac363228d1
   fit_config:
     degree: 5
     num_samples: 101
 - speed_mps: 0.2
-  problem_key: ee9336f837edb82c
+  problem_key: 9887070ac0834998
   stem: gait_p0_20
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -261,20 +261,20 @@ entries:
     Hessian)
   initial_guess: warm from +0.10 m/s
   cost:
-    total: 3512.018440154948
-    torque: 3439.228721114592
-    posture: 72.78971904035578
-  solve_time_s: 8.535225375999744
-  iterations: 27
+    total: 3523.2853103519415
+    torque: 3449.1929471309804
+    posture: 74.09236322096089
+  solve_time_s: 5.201666337000006
+  iterations: 37
   sha256:
-    gait_p0_20.yaml: ef866bc988f97f973b896236f6e219a045414f4a16369e5aba5d0740ad01ad34
-    gait_p0_20.npz: 4db098c16453c4c54be1f749e41d79a0fa2e4feed932ed6d14782dd092ae9936
-    gait_p0_20_fit.npz: 24dd2c6893d367ccc0e93d063e75c919deefd396c923795d02393ba8cc965bdc
+    gait_p0_20.yaml: 8ada67eff11803d0f0ff881acd8ae51218be2e36ef8c622ed6cdeb850c1c7ddc
+    gait_p0_20.npz: d89e9bb7fba30ab049e56aecd735dc2bb3036dfff54524be885acd603d484f3d
+    gait_p0_20_fit.npz: 331160157474b52cb7b9d20e1dd1490aa04f2656be2ba79f1ec9fa8a91571bb1
   fit_config:
     degree: 5
     num_samples: 101
 - speed_mps: 0.3
-  problem_key: c45583dfe975163c
+  problem_key: 49618e52fd9f9cf9
   stem: gait_p0_30
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -282,20 +282,20 @@ entries:
     Hessian)
   initial_guess: warm from +0.20 m/s
   cost:
-    total: 3509.5202970510854
-    torque: 3420.1714120978027
-    posture: 89.34888495328268
-  solve_time_s: 12.33279177400027
-  iterations: 39
+    total: 3525.8081665633026
+    torque: 3435.0551245286542
+    posture: 90.7530420346482
+  solve_time_s: 2.747751021000113
+  iterations: 23
   sha256:
-    gait_p0_30.yaml: 98766eb07c71ab190ea47ed3f1269a80ce445dbec77b7631d7c54be125f0c438
-    gait_p0_30.npz: 0b56c8c0642e9ae695e98fc2b651f5bcd8f36fe2497865246ccd077cf98ef0c8
-    gait_p0_30_fit.npz: a92655feae335cdc91a826a153bbb1b26785f1d904d6c46e99651ab28bdbba49
+    gait_p0_30.yaml: adb33768fb5eaa727891dcfd3adc3f19b61f18df2227389bfbe3f5856df67ab8
+    gait_p0_30.npz: d59c8189f2edbdedc7ccb0b84817033afcffe160bf7cdf1fa229b388c2164e10
+    gait_p0_30_fit.npz: ec35a0c532297cafde9cae80daae91dcbac9ea5b41deecf53008bcc9492090c0
   fit_config:
     degree: 5
     num_samples: 101
 - speed_mps: 0.4
-  problem_key: 77501f65a7f29588
+  problem_key: 9f8d494488c2ec59
   stem: gait_p0_40
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -303,20 +303,20 @@ entries:
     Hessian)
   initial_guess: warm from +0.30 m/s
   cost:
-    total: 3525.1000535993558
-    torque: 3412.1689634608774
-    posture: 112.93109013847852
-  solve_time_s: 13.745388426000318
-  iterations: 41
+    total: 3546.974441698334
+    torque: 3432.459057235506
+    posture: 114.51538446282805
+  solve_time_s: 4.164165491999938
+  iterations: 32
   sha256:
-    gait_p0_40.yaml: 1bb2660ed08678a4a151202372232c0f7780c9a45fd701f20bcacaaea7e6785e
-    gait_p0_40.npz: c2e01352a5859ae5c917d0b4404f57e9156af0bb05b90bf16d6e658e76d3362c
-    gait_p0_40_fit.npz: eba387fe81a424063680aa86dd055f96f423f55f42d9d1c9639e23521906c390
+    gait_p0_40.yaml: 8fe166bf86467f6df3e66bc564b5efc5fac3bda0bf9a5aa16ac4783d9878335d
+    gait_p0_40.npz: 62ac6fa3d1fdf490b323e7b293373ca99d68869ab778338ef50e769bde30d14a
+    gait_p0_40_fit.npz: 5131aafb741a64df672f374abeab8585b791430c4c8badc746a546c6a756b524
   fit_config:
     degree: 5
     num_samples: 101
 - speed_mps: 0.5
-  problem_key: 032c15fdb25403da
+  problem_key: ca031f220737231d
   stem: gait_p0_50
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -324,20 +324,20 @@ entries:
     Hessian)
   initial_guess: warm from +0.40 m/s
   cost:
-    total: 3558.615245706027
-    torque: 3441.4734667667663
-    posture: 117.14177893926083
-  solve_time_s: 9.149539817999994
-  iterations: 32
+    total: 3586.6910204643427
+    torque: 3467.7153697463023
+    posture: 118.97565071804047
+  solve_time_s: 3.1376221460000124
+  iterations: 22
   sha256:
-    gait_p0_50.yaml: d8dc04c2f2e407a268d88190572d648643c630c957d77a4a4d8777fcb7f373e2
-    gait_p0_50.npz: bddf78d4d66af85e24cb5a549db477a78796b12b24a465b9d95e33decc1fdf3a
-    gait_p0_50_fit.npz: c51ea1f3099a5d7d40296f7e574e4f3b4bdab9addc0570481ab772a430f8ef7b
+    gait_p0_50.yaml: 4d0dee8252f2adfc160cbd0b43bb4bc56dc80c95274d1104a989bb6af089d8b7
+    gait_p0_50.npz: 5e8df1af7399c441404b1168eba450b2998a4d7ce9888468bf9539252193a79b
+    gait_p0_50_fit.npz: fe442d8f8b82d81dd5aee25b93271cf1c1ebb6c0f37d4494a841f49ed1a1d726
   fit_config:
     degree: 5
     num_samples: 101
 - speed_mps: 0.6
-  problem_key: 51b89bca24e1282d
+  problem_key: c1a408208b6ac95b
   stem: gait_p0_60
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -345,20 +345,20 @@ entries:
     Hessian)
   initial_guess: warm from +0.50 m/s
   cost:
-    total: 3604.6162868903593
-    torque: 3485.1357606692873
-    posture: 119.48052622107186
-  solve_time_s: 10.566915869999775
-  iterations: 33
+    total: 3639.5417811189254
+    torque: 3518.1013439293342
+    posture: 121.44043718959105
+  solve_time_s: 4.802842045999569
+  iterations: 35
   sha256:
-    gait_p0_60.yaml: e3c2f220cf96e206ba804014cda108d748149326db415659b8cf0bfaa0acfae0
-    gait_p0_60.npz: 26147d0e5e3bcdd0d93a811b0bcbf8e4d46ce74c5dfc28f737cfb2f34d5811e7
-    gait_p0_60_fit.npz: 710a068811a98caae86de555540d37ae71d4c4a2619198f121b0353bd4fb8062
+    gait_p0_60.yaml: d62719be7eaf596e0e861a8bc0d4534a97e6f49278832e3b9cd791a9c19f60ce
+    gait_p0_60.npz: ac9d5464f1b8f755088358053d573db0cf6b71c9a74c0625a10ec4772acd1fce
+    gait_p0_60_fit.npz: 949be9d655eec250b5654f82df948938ae6cb461b3254bde38fc0f5c0c694974
   fit_config:
     degree: 5
     num_samples: 101
 - speed_mps: 0.7
-  problem_key: b28977db05b4b283
+  problem_key: e97b7c31d628dc29
   stem: gait_p0_70
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -366,20 +366,20 @@ entries:
     Hessian)
   initial_guess: warm from +0.60 m/s
   cost:
-    total: 3663.3128454769912
-    torque: 3541.9058957125085
-    posture: 121.40694976448282
-  solve_time_s: 11.519238785999732
-  iterations: 40
+    total: 3705.7451056536524
+    torque: 3582.1126107488785
+    posture: 123.63249490477395
+  solve_time_s: 5.779718722000325
+  iterations: 36
   sha256:
-    gait_p0_70.yaml: 0b304959a77e64942b06d2936093cc83f4e17c393e3e423d2fc230103cc94c60
-    gait_p0_70.npz: 88e99f96c314fd76a74551ca9fa5433d585332e5a82f0a4cb837b0fb25846d54
-    gait_p0_70_fit.npz: ef64ec899803ff4d73f6a6e4fa6e2db2a36727ebfcf18bfe9a79c4e6476901d6
+    gait_p0_70.yaml: 8b36cc80f6a1f4c7495bcc09a5f4345791bd258bf6d7d28105d3024bf891d1d2
+    gait_p0_70.npz: 79e3ed0b79a5c6779133a7cf59fcab6a46b92e89c40bfe55f0713fbb34cd7cfe
+    gait_p0_70_fit.npz: 93d1c96c1c877816359c42fee5cb66fcf7c64d9438aff439b2b3dbe8550bc7a3
   fit_config:
     degree: 5
     num_samples: 101
 - speed_mps: 0.8
-  problem_key: 06a4c4f2319d2617
+  problem_key: a5b8731067c660b2
   stem: gait_p0_80
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -387,20 +387,20 @@ entries:
     Hessian)
   initial_guess: warm from +0.70 m/s
   cost:
-    total: 3734.8894346545694
-    torque: 3611.4879735462514
-    posture: 123.40146110831789
-  solve_time_s: 8.270336288999715
-  iterations: 22
+    total: 3785.2019687053676
+    torque: 3659.4672087018885
+    posture: 125.73476000347908
+  solve_time_s: 9.162419266999677
+  iterations: 67
   sha256:
-    gait_p0_80.yaml: 1b57b6d843bf54a25d32a0794ee36ffb6202b9471d67cc21b6e53b4f136a3f5a
-    gait_p0_80.npz: a61bad2b71b1d92a1e93501cfde0625a1174a55fc1dd29cca0288a04b8298c1c
-    gait_p0_80_fit.npz: 4f79753d6a917ad2b68fa543953de781a269a916570503d298086feae6f4b751
+    gait_p0_80.yaml: 0445ca4728bb84cab90624af95ff4bc656d1d3ba5652bb5a7aaf4a18323ef3cf
+    gait_p0_80.npz: 46f65dc749c068b47daec373ce26f82b6c98274fc41b9c43d498004c7f89141e
+    gait_p0_80_fit.npz: a9cf5f72c0d12bdba7e4b589855f1e3efab21d6c71d44b580b0201903d6d5036
   fit_config:
     degree: 5
     num_samples: 101
 - speed_mps: 0.9
-  problem_key: bdab22fac1af48d4
+  problem_key: 99d5519309b7e3dd
   stem: gait_p0_90
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -408,20 +408,20 @@ entries:
     Hessian)
   initial_guess: warm from +0.80 m/s
   cost:
-    total: 3816.9039682301423
-    torque: 3691.708658087067
-    posture: 125.19531014307557
-  solve_time_s: 6.683421158999408
-  iterations: 22
+    total: 3892.340019294542
+    torque: 3764.187052065523
+    posture: 128.15296722901917
+  solve_time_s: 3.822412856000028
+  iterations: 19
   sha256:
-    gait_p0_90.yaml: 1b032adb1fb283ea2b165d5ccac655b0ce95377485e6f57645a08655dc645b49
-    gait_p0_90.npz: d02863baf3298b25e27ae16d9023a1bf3cf0acba54966c3248c5200e02631d92
-    gait_p0_90_fit.npz: 10c043eba6e077a4e7d66066991d875a3522912331c8b4eff67447fe1d648d9f
+    gait_p0_90.yaml: 0e6975a14fc0a093cae18c6965dd277df5b65959bac6a498a6a3ba52cee8619b
+    gait_p0_90.npz: 520c9d4357f0bf1865cc32e2132639aaa774ea2e1d815111ec4c3816535d586c
+    gait_p0_90_fit.npz: 59eaa767f46863a09d06af83989bd7edec18d4b0860ebade7e8f7fd67e74b5b1
   fit_config:
     degree: 5
     num_samples: 101
 - speed_mps: 1.0
-  problem_key: 055f62a5323b1ebd
+  problem_key: 41136a6c29a6bfe9
   stem: gait_p1_00
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -429,15 +429,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.90 m/s
   cost:
-    total: 3970.1250017580946
-    torque: 3836.778441260922
-    posture: 133.34656049717236
-  solve_time_s: 6.186418602000231
+    total: 4125.4529911234995
+    torque: 3962.7138613648417
+    posture: 162.73912975865753
+  solve_time_s: 3.3575396169999294
   iterations: 23
   sha256:
-    gait_p1_00.yaml: 20448d59cdcf698a9fc58d58dc36b12fc11c0340737303683cb0242b5492cb6c
-    gait_p1_00.npz: 1c5bbf39cecf226cf262f6bef3e4f5466f9aab26320b9e40b98327d2abf0d36e
-    gait_p1_00_fit.npz: 3192d12f4686b23bc23d1a785f10e7a691f1ee5890e9d4a8120b129315c9da9b
+    gait_p1_00.yaml: bfbf2ce151cbd97a755058540bb42e129717c29fded6ba282592843c59097c6d
+    gait_p1_00.npz: 807d172f2f10abdd9883d959ac6fd80fea2149e521beaac1fccfca1a00e5753e
+    gait_p1_00_fit.npz: 51e43f2ea9795fb5c3be5b818d11996f0058c2f2703993ec182c70e7a416b161
   fit_config:
     degree: 5
     num_samples: 101

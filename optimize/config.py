@@ -22,6 +22,7 @@ FORMULATION_VERSION = 4
 SOLVERS = ("ipopt", "snopt")
 HESSIANS = ("exact", "lbfgs")
 SWING_FOOT_PITCH_READINGS = ("whole_swing", "touchdown")
+COLD_STARTS = ("touchdown_first", "standing")
 SPEED_RANGE_MPS = (-2.0, 2.0)
 MIN_KNOTS = 5
 
@@ -29,7 +30,8 @@ MIN_KNOTS = 5
 WARM_START_FIELDS = ("primal_dual_warm_start", "warm_start_mu_init", "warm_start_bound_push",
                      "warm_start_mult_bound_push", "warm_start_max_iterations")  # fmt: skip
 """:class:`SolverConfig` fields that shape only a warm start (not in :meth:`GaitProblem.key`)."""
-PATH_FIELDS = WARM_START_FIELDS + ("hessian", "compiled", "exact_mu_init", "print_level")
+PATH_FIELDS = WARM_START_FIELDS + ("hessian", "compiled", "exact_mu_init", "print_level",
+                                   "cold_start")  # fmt: skip
 """:class:`SolverConfig` fields that change how a solve gets to its optimum, not the problem
 (not in :meth:`GaitProblem.key`)."""
 
@@ -54,6 +56,12 @@ class SolverConfig:
     for minutes) instead of in CasADi's virtual machine."""
     exact_mu_init: float = 1e-4
     """IPOPT's first barrier parameter ``mu_init`` in a cold exact-Hessian solve."""
+    cold_start: str = "touchdown_first"
+    """IPOPT, a solve with no gait to start from, under the whole-swing foot-pitch reading:
+    ``touchdown_first`` solves the same problem with the touchdown-only reading from the
+    standing guess, then this one from that optimum (primal-dual); ``standing`` starts this
+    one from the standing guess directly. The first converges in far fewer and steadier
+    iterations (docs/benchmarks.md, "Cold starts")."""
     tolerance: float = 1e-6
     """Constraint and optimality tolerance (relative, solver units)."""
     max_iterations: int = 3000
@@ -139,6 +147,9 @@ class GaitProblem:
         if self.solver.hessian not in HESSIANS:
             raise ConfigError(f"unknown Hessian {self.solver.hessian!r}; choose "
                               f"{' or '.join(HESSIANS)}")  # fmt: skip
+        if self.solver.cold_start not in COLD_STARTS:
+            raise ConfigError(f"unknown cold start {self.solver.cold_start!r}; choose "
+                              f"{' or '.join(COLD_STARTS)}")  # fmt: skip
         if not self.solver.objective_scale > 0:
             raise ConfigError(f"objective scale {self.solver.objective_scale} must be positive")
         if not (self.solver.warm_start_mu_init > 0 and self.solver.warm_start_bound_push > 0

@@ -320,8 +320,11 @@ class StepTranscription:
         The impact's ``J_swing v_post = 0`` mirrored is ``J_stance v_0 = 0`` (knot 0's
         velocity rows), and the rod closures and quaternion norm at the last knot are knot
         0's mirrored; the swing toe points' heights at the first and last knot are the other
-        end's stance toe points mirrored (0 m). Imposing both would make the constraint
-        Jacobian rank deficient, and the exact-Hessian solver's steps ill-conditioned.
+        end's stance toe points mirrored (0 m); under the whole-swing pitch reading, the front
+        toe point's height equals the rear one's wherever the pitch row holds
+        (:meth:`_implied_swing_height_rows`). Imposing both would make the constraint Jacobian
+        rank deficient where they are active, and the exact-Hessian solver's steps
+        ill-conditioned.
         """
         p, nv, nl = self.problem, self.model.nv, NUM_LAMBDA
         n_eq = nv + 3 * nl + 1
@@ -332,6 +335,8 @@ class StepTranscription:
                              [p.pelvis_stance_distance_m[1]], [pitch_hi]])  # fmt: skip
         free = []
         swing_heights = [n_eq, n_eq + 1, n_eq + 4]  # and the foot's pitch
+        if 0 < k < self.N - 1:
+            free += self._implied_swing_height_rows(n_eq)
         if k == 0:
             free += list(range(nv + nl, nv + 2 * nl))  # J v
             free += swing_heights  # knot N-1's stance toe points mirrored: on the ground
@@ -483,6 +488,8 @@ class StepTranscription:
                                  [p.pelvis_stance_distance_m[0], pitch_lo]])  # fmt: skip
             hi = np.concatenate([np.zeros(n), [np.inf] * 3,
                                  [p.pelvis_stance_distance_m[1], pitch_hi]])  # fmt: skip
+            implied = self._implied_swing_height_rows(n)
+            lo[implied], hi[implied] = -np.inf, np.inf
             self._add_interval_joint_limits(q0, q1, v0, v1, a0, a1)
             task_lo = np.tile([0.0, 0.0, p.min_foot_distance_m, p.pelvis_stance_distance_m[0]],
                               len(INTERVAL_TASK_PHASES))  # fmt: skip
@@ -526,6 +533,13 @@ class StepTranscription:
         front, rear = m.mode(m.stance, ad).kin.contact_points_W(context, m.swing).T
         d = front - rear
         return -np.arctan2(d[2], np.sqrt(d[0] * d[0] + d[1] * d[1]))
+
+    def _implied_swing_height_rows(self, first: int) -> list[int]:
+        """The front swing toe point's height row (index ``first``, the rear one's follows) where
+        a zero-pitch row sits beside it: a level sole puts both points at one height, so the
+        rear point's ``>= 0`` covers it; with the foot still on the ground, the three rows
+        would be active with rank two."""
+        return [first] if self.problem.swing_foot_pitch == "whole_swing" else []
 
     def _swing_pitch_bounds(self) -> tuple[float, float]:
         """Bounds of the swing-foot pitch rows: 0 under the whole-swing reading of the

@@ -38,6 +38,12 @@ def _parser() -> OneLineParser:
         default=None,
         help="IPOPT's Hessian: exact second derivatives (default) or lbfgs",
     )
+    parser.add_argument(
+        "--compiled",
+        action="store_true",
+        help="exact Hessian: CasADi functions compiled to C by gcc (cached on disk; the first "
+        "solve of a transcription compiles for minutes)",
+    )
     parser.add_argument("--config", type=Path, default=None, help="GaitProblem YAML file")
     parser.add_argument("--warm-start", type=Path, default=None, help="gait file to start from")
     parser.add_argument("--out", type=Path, required=True, help="output folder")
@@ -57,6 +63,8 @@ def _problem(args) -> GaitProblem:
         problem.num_knots = args.knots
     if args.hessian is not None:
         problem.solver.hessian = args.hessian
+    if args.compiled:
+        problem.solver.compiled = True
     if args.solver is not None:
         problem.solver.name = args.solver
     try:

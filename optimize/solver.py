@@ -6,6 +6,7 @@ exception.
 
 from __future__ import annotations
 
+import dataclasses
 import time
 from dataclasses import dataclass
 
@@ -201,28 +202,64 @@ def primal_dual_start(tr: StepTranscription, gait: Gait) -> tuple | None:
                                                        for m in multipliers)  # fmt: skip
 
 
+COLD_TOUCHDOWN_FIRST = "cold, touchdown-only first"
+"""``Gait.initial_guess`` of a cold solve started from the touchdown-only optimum."""
+
+
+def _touchdown_first(problem: GaitProblem) -> bool:
+    settings = problem.solver
+    return (settings.name == "ipopt" and settings.cold_start == "touchdown_first"
+            and problem.swing_foot_pitch == "whole_swing")  # fmt: skip
+
+
+def _touchdown_first_solve(problem: GaitProblem) -> SolveOutcome:
+    """The problem under the touchdown-only pitch reading, from the standing guess. Its rows
+    are the whole-swing problem's (only bounds differ), so its multipliers carry over."""
+    relaxed = StepTranscription(dataclasses.replace(problem, swing_foot_pitch="touchdown"))
+    return _run_ipopt(relaxed, standing_guess(relaxed), problem.solver)
+
+
+def _after(first: SolveOutcome, second: SolveOutcome) -> SolveOutcome:
+    """``second`` with ``first``'s iterations and times added (one two-stage solve)."""
+    evaluation = (None if first.evaluation_time_s is None or second.evaluation_time_s is None
+                  else first.evaluation_time_s + second.evaluation_time_s)  # fmt: skip
+    return dataclasses.replace(second, iterations=first.iterations + second.iterations,
+                               wall_time_s=first.wall_time_s + second.wall_time_s,
+                               evaluation_time_s=evaluation)  # fmt: skip
+
+
 def solve_gait(problem: GaitProblem, *, warm_start: Gait | None = None) -> Gait:
     """Optimize one step; the returned gait carries its validation report.
 
     ``warm_start``: a gait to start from; primal-dual (:func:`primal_dual_start`) when it
-    qualifies, else primal-only (:func:`guess_from_gait`). ``Gait.initial_guess`` records
-    which (``cold``, ``warm-primal-dual`` or ``warm-primal``).
+    qualifies, else primal-only (:func:`guess_from_gait`); with none, the standing guess, or
+    first the touchdown-only optimum (``SolverConfig.cold_start``). ``Gait.initial_guess``
+    records which (``cold``, :data:`COLD_TOUCHDOWN_FIRST`, ``warm-primal-dual`` or
+    ``warm-primal``); ``iterations`` and times count both stages of a two-stage solve.
     """
     problem.validate()
     tr = StepTranscription(problem)
-    multipliers = None
-    if warm_start is None:
+    settings = problem.solver
+    multipliers, first = None, None
+    if warm_start is None and _touchdown_first(problem):
+        first = _touchdown_first_solve(problem)
+    if first is not None and first.success:
+        guess, multipliers, kind = first.x, first.multipliers, COLD_TOUCHDOWN_FIRST
+    elif first is not None:  # recorded: the second stage starts from the standing guess
+        guess, kind = standing_guess(tr), f"cold (touchdown-only first failed: {first.status})"
+    elif warm_start is None:
         guess, kind = standing_guess(tr), "cold"
     elif (start := primal_dual_start(tr, warm_start)) is not None:
         (guess, multipliers), kind = start, "warm-primal-dual"
     else:
         guess, kind = guess_from_gait(tr, warm_start), "warm-primal"
     tr.evaluation_time_s = 0.0
-    settings = problem.solver
     if settings.name == "ipopt":
         outcome = _run_ipopt(tr, guess, settings, multipliers)
     else:
         outcome = _run_snopt(tr.prog, guess, settings)
+    if first is not None:
+        outcome = _after(first, outcome)
     x, V = outcome.x, tr.vars
 
     def get(variables, name=""):

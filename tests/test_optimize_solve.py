@@ -1,9 +1,10 @@
 """A coarse full-order gait solve, end to end through the command line, checked independently.
 
-8 knots at 0.3 m/s with the exact-Hessian IPOPT (about 5 s here), then a primal-dual warm
-start at 0.4 m/s from it. The validation that the command reports is computed after the solve
-by the dense grid, a SciPy forward simulation and an independent impact map
-(optimize.validate); the test reads those figures and re-checks the gait file. Verdicts rest
+8 knots at 0.3 m/s with the exact-Hessian IPOPT, cold (the touchdown-only problem first, then
+the whole-swing one from it), then a primal-dual warm start at 0.4 m/s from it. The validation
+that the command reports is computed after the solve by the dense grid, a SciPy forward
+simulation and an independent impact map (optimize.validate); the test reads those figures and
+re-checks the gait file. Verdicts rest
 on IPOPT's status (0: the tolerance met) and on costs against stored references at a
 tolerance, never on iteration counts, which differ between CPUs.
 """
@@ -19,10 +20,11 @@ import pytest
 
 from optimize.dircon import StepModel
 from optimize.gait import Gait
+from optimize.solver import COLD_TOUCHDOWN_FIRST
 from optimize.validate import periodicity_residual
 
-REFERENCE_COST = 3494.43  # N^2 m^2 s, the cold solve at 0.3 m/s (docs/benchmarks.md)
-REFERENCE_WARM_COST = 3512.40  # at 0.4 m/s; a cold solve there gives the same to 1e-6
+REFERENCE_COST = 3528.29  # N^2 m^2 s, the cold solve at 0.3 m/s (docs/benchmarks.md)
+REFERENCE_WARM_COST = 3555.27  # at 0.4 m/s; a cold solve there finds 3551.23 (0.11 % less)
 COST_TOLERANCE = 0.01  # relative: the same optimum found through another CPU's round-off
 DENSE_TOLERANCE = 1e-3  # in each constraint's units; 8 knots interpolate coarsely
 
@@ -81,7 +83,7 @@ def warm(solved, tmp_path_factory):
 
 def test_gait_keeps_its_multipliers_and_warm_starts_primal_dual(solved, warm):
     cold = Gait.load(solved["files"]["gait"])
-    assert cold.initial_guess == "cold" and cold.multipliers is not None
+    assert cold.initial_guess == COLD_TOUCHDOWN_FIRST and cold.multipliers is not None
     assert len(cold.decision) == len(cold.mult_x_L) == len(cold.mult_x_U)
     gait = Gait.load(warm["files"]["gait"])
     assert gait.initial_guess == "warm-primal-dual" and gait.multipliers is not None

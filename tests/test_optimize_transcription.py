@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 from pydrake.autodiffutils import ExtractGradient, InitializeAutoDiff
 
-from optimize.config import ConfigError, GaitProblem
+from optimize.config import ConfigError, GaitProblem, SolverConfig
 from optimize.dircon import StepTranscription
 from optimize.gait import ARRAY_FIELDS, Gait
 from optimize.initial_guess import standing_guess
@@ -207,7 +207,9 @@ def test_primal_dual_start_needs_a_solved_ipopt_gait_of_the_same_transcription(
 @pytest.mark.parametrize(
     "change, message",
     [({"speed_mps": 2.5}, "speed 2.5 m/s"), ({"num_knots": 4}, "4 knots"),
-     ({"stance": "middle"}, "stance")],
+     ({"stance": "middle"}, "stance"), ({"swing_foot_pitch": "mid"}, "swing foot pitch 'mid'"),
+     ({"solver": SolverConfig(cold_start="guess")}, "cold start 'guess'"),
+     ({"solver": SolverConfig(hessian="bfgs")}, "Hessian 'bfgs'")],
 )  # fmt: skip
 def test_bad_problems_are_refused(change, message):
     with pytest.raises(ConfigError, match=message):
@@ -223,6 +225,8 @@ def test_problem_key_changes_with_every_setting():
     warm.solver.warm_start_mu_init = 1e-3  # shapes only where a warm solve starts
     warm.solver.warm_start_max_iterations = 50  # and when a warm start is given up
     assert warm.key() == base.key()
+    path = GaitProblem(solver=SolverConfig(cold_start="standing", compiled=True))
+    assert path.key() == base.key()  # how a cold solve starts, not what it solves
 
 
 def test_every_evaluator_matches_its_bounds(transcription, guess):
