@@ -6,7 +6,7 @@ phase grid of the interpolated solution (:class:`optimize.validate.DenseTrajecto
 collocation defines it) and fitted by least squares with one Bezier polynomial per output.
 The feedforward profiles are the solution's own knot values: motor torques ``u`` (N m, 10
 motors in the plant's actuator order) and stance constraint forces ``lam`` (N, 7: front toe
-point xyz, rear toe point xz, the two achilles rods), at the knot phases; between knots they
+point xyz, rear toe point yz, the two achilles rods), at the knot phases; between knots they
 are first-order holds, as the transcription defines them.
 
 A :class:`GaitFit` is stored as one NumPy file (``allow_pickle=False``), written atomically.

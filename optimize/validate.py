@@ -3,6 +3,8 @@
 1. Dense grid: the solution interpolated as the collocation defines it (cubic Hermite q and v,
    first-order hold u and forces) and every constraint of the problem evaluated at
    ``num_samples`` instants; the worst violation of each, in its own units (0 = satisfied).
+   The paper's zero average lateral velocity is not among them: over the two-step cycle (this
+   step, then its mirror image) it holds by construction.
 2. Forward simulation: the constrained dynamics integrated with SciPy from q(0), v(0) under the
    solved u(t), the contact and rod forces solved from the constraints at every instant; the
    deviation of the pelvis and swing-foot positions at touchdown.
@@ -140,7 +142,6 @@ def dense_violations(gait: Gait, model: StepModel, num_samples: int = DEFAULT_SA
                                         (point_velocity[:, 2] - vz_hi).max()))  # fmt: skip
     x = model.coords.q_index("pelvis_x")
     record("average_sagittal_velocity_mps", abs((gait.q[-1, x] - gait.q[0, x]) / T - p.speed_mps))
-    record("average_lateral_velocity_mps", abs(two_step_lateral_velocity_mps(gait, model)))
     record("unit_quaternion", np.abs(np.linalg.norm(gait.q[:, :4], axis=1) - 1).max())
     return {name: max(value, 0.0) for name, value in worst.items()}
 
@@ -163,15 +164,6 @@ def dynamics_residual_N(gait: Gait, model: StepModel, num_samples: int = DEFAULT
                     - model.B @ traj.hold(gait.u, t) - J.T @ traj.hold(gait.lam, t))  # fmt: skip
         worst = max(worst, float(np.abs(residual).max()))
     return worst
-
-
-def two_step_lateral_velocity_mps(gait: Gait, model: StepModel) -> float:
-    """Average pelvis lateral velocity over the two-step cycle: this step, then its mirror."""
-    y = model.coords.q_index("pelvis_y")
-    first = gait.q[-1, y] - gait.q[0, y]
-    second_start, second_end = model.coords.mirror_q(gait.q[0]), model.coords.mirror_q(gait.q[-1])
-    second = second_end[y] - second_start[y]
-    return (first + second) / (2 * gait.problem.step_time_s)
 
 
 def impact_map(model: StepModel, q: np.ndarray, v_minus: np.ndarray, side: str):

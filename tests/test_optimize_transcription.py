@@ -15,7 +15,7 @@ from optimize.gait import ARRAY_FIELDS, Gait
 from optimize.initial_guess import standing_guess
 from optimize.nlp import num_nlp_constraints
 from optimize.solver import primal_dual_start
-from optimize.validate import impact_map, two_step_lateral_velocity_mps
+from optimize.validate import impact_map
 
 KNOTS = 6
 
@@ -115,14 +115,6 @@ def test_mirrored_left_stance_step_has_the_same_cost_and_residuals(transcription
         ra, rb = right.prog.EvalBinding(a, guess), left.prog.EvalBinding(b, mirrored)
         np.testing.assert_allclose(rb[:nv], coords.mirror_v(ra[:nv]), atol=2e-3)
         np.testing.assert_allclose(np.sort(np.abs(rb[nv:])), np.sort(np.abs(ra[nv:])), atol=2e-3)
-
-
-def test_two_step_cycle_has_zero_average_lateral_velocity(transcription, guess):
-    tr = transcription
-    q = _values(tr, guess, tr.vars.q)
-    q[:, tr.model.coords.q_index("pelvis_y")] += np.linspace(0.0, 0.05, len(q))  # a drift
-    gait = _gait_with(q, tr)
-    assert two_step_lateral_velocity_mps(gait, tr.model) == pytest.approx(0.0, abs=1e-15)
 
 
 def _gait_with(q, tr):
