@@ -57,11 +57,12 @@ class SolverConfig:
     exact_mu_init: float = 1e-4
     """IPOPT's first barrier parameter ``mu_init`` in a cold exact-Hessian solve."""
     cold_start: str = "touchdown_first"
-    """IPOPT, a solve with no gait to start from, under the whole-swing foot-pitch reading:
+    """Exact-Hessian IPOPT, a solve with no gait to start from, under the whole-swing reading:
     ``touchdown_first`` solves the same problem with the touchdown-only reading from the
     standing guess, then this one from that optimum (primal-dual); ``standing`` starts this
-    one from the standing guess directly. The first converges in far fewer and steadier
-    iterations (docs/benchmarks.md, "Cold starts")."""
+    one from the standing guess directly. The first converges in fewer and steadier
+    iterations (docs/benchmarks.md, session 7). The ``lbfgs`` mode always starts directly:
+    its second stage needs more iterations than a warm start's cap."""
     tolerance: float = 1e-6
     """Constraint and optimality tolerance (relative, solver units)."""
     max_iterations: int = 3000

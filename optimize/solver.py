@@ -208,7 +208,8 @@ COLD_TOUCHDOWN_FIRST = "cold, touchdown-only first"
 
 def _touchdown_first(problem: GaitProblem) -> bool:
     settings = problem.solver
-    return (settings.name == "ipopt" and settings.cold_start == "touchdown_first"
+    return (settings.name == "ipopt" and settings.hessian == "exact"
+            and settings.cold_start == "touchdown_first"
             and problem.swing_foot_pitch == "whole_swing")  # fmt: skip
 
 
