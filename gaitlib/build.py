@@ -29,7 +29,8 @@ from gaitlib.builder import (
 )
 from gaitlib.manifest import DEFAULT_CACHE_DIR, ManifestError
 from gaitlib.virtual_constraints import FitConfig
-from optimize.config import HESSIANS, MIN_KNOTS, ConfigError, GaitProblem, problem_from
+from optimize.config import ConfigError, GaitProblem
+from optimize.options import add_problem_options, problem_from_options
 
 EXIT_GAIT_FAILED = 1
 
@@ -72,20 +73,7 @@ def _parser() -> OneLineParser:
         help="initial guess tried first at each speed: the standing pose (cold) or the chain's "
         "previous gait (warm); the other is the retry",
     )
-    parser.add_argument("--config", type=Path, default=None, help="GaitProblem YAML file")
-    parser.add_argument("--knots", type=int, default=None, help=f"knots (>= {MIN_KNOTS})")
-    parser.add_argument(
-        "--hessian",
-        choices=HESSIANS,
-        default=None,
-        help="IPOPT's Hessian: exact second derivatives (default) or lbfgs",
-    )
-    parser.add_argument(
-        "--compiled",
-        action="store_true",
-        help="exact Hessian: CasADi functions compiled to C by gcc (cached on disk; the first "
-        "solve of a transcription compiles for minutes)",
-    )
+    add_problem_options(parser)
     parser.add_argument(
         "--degree", type=int, default=FitConfig.degree, help="Bezier degree of the outputs"
     )
@@ -95,16 +83,9 @@ def _parser() -> OneLineParser:
 
 def _template(args) -> GaitProblem:
     try:
-        problem = problem_from(args.config)
+        return problem_from_options(args)
     except ConfigError as e:
         fail(str(e))
-    if args.knots is not None:
-        problem.num_knots = args.knots
-    if args.hessian is not None:
-        problem.solver.hessian = args.hessian
-    if args.compiled:
-        problem.solver.compiled = True
-    return problem
 
 
 def _check_cache(folder: Path) -> None:

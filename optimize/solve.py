@@ -12,15 +12,9 @@ from pathlib import Path
 from tqdm import tqdm
 
 from cassie_model.cli import OneLineParser, fail, print_json
-from optimize.config import (
-    HESSIANS,
-    MIN_KNOTS,
-    SOLVERS,
-    ConfigError,
-    GaitProblem,
-    problem_from,
-)
+from optimize.config import SOLVERS, ConfigError, GaitProblem
 from optimize.gait import Gait, gait_file_stem
+from optimize.options import add_problem_options, problem_from_options
 from optimize.replay import write_replay
 from optimize.solver import solve_gait
 
@@ -31,20 +25,7 @@ def _parser() -> OneLineParser:
     parser = OneLineParser(prog="optimize.solve", description=__doc__.splitlines()[0])
     parser.add_argument("--speed", type=float, required=True, help="target speed (m/s), -2..2")
     parser.add_argument("--solver", default=None, help=f"one of {', '.join(SOLVERS)}")
-    parser.add_argument("--knots", type=int, default=None, help=f"knots (>= {MIN_KNOTS})")
-    parser.add_argument(
-        "--hessian",
-        choices=HESSIANS,
-        default=None,
-        help="IPOPT's Hessian: exact second derivatives (default) or lbfgs",
-    )
-    parser.add_argument(
-        "--compiled",
-        action="store_true",
-        help="exact Hessian: CasADi functions compiled to C by gcc (cached on disk; the first "
-        "solve of a transcription compiles for minutes)",
-    )
-    parser.add_argument("--config", type=Path, default=None, help="GaitProblem YAML file")
+    add_problem_options(parser)
     parser.add_argument("--warm-start", type=Path, default=None, help="gait file to start from")
     parser.add_argument("--out", type=Path, required=True, help="output folder")
     parser.add_argument("--steps", type=int, default=4, help="mirrored steps in the replay")
@@ -55,16 +36,10 @@ def _parser() -> OneLineParser:
 
 def _problem(args) -> GaitProblem:
     try:
-        problem = problem_from(args.config)
+        problem = problem_from_options(args)
     except ConfigError as e:
         fail(str(e))
     problem.speed_mps = args.speed
-    if args.knots is not None:
-        problem.num_knots = args.knots
-    if args.hessian is not None:
-        problem.solver.hessian = args.hessian
-    if args.compiled:
-        problem.solver.compiled = True
     if args.solver is not None:
         problem.solver.name = args.solver
     try:
