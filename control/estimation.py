@@ -21,15 +21,14 @@ from __future__ import annotations
 
 import numpy as np
 from pydrake.multibody.plant import MultibodyPlant
-from pydrake.multibody.tree import JacobianWrtVariable
 
 from cassie_model.coordinates import CassieCoordinates
-from cassie_model.kinematics import CassieKinematics
 from cassie_model.parameters import (
     HEEL_SPRING_STIFFNESS_NM_PER_RAD,
     KNEE_SPRING_STIFFNESS_NM_PER_RAD,
     SIDES,
 )
+from control.state_kinematics import KinematicsSnapshot, solve
 
 
 class VelocityEstimator:
@@ -86,9 +85,6 @@ class FootLoadEstimator:
     """
 
     def __init__(self, plant: MultibodyPlant) -> None:
-        self.plant = plant
-        self.context = plant.CreateDefaultContext()
-        self._kin = CassieKinematics(plant)
         coords = CassieCoordinates(plant)
         passive = ("knee_joint", "ankle_joint", "ankle_spring_joint")
         self._q_index = {s: [coords.q_index(f"{j}_{s}") for j in passive] for s in SIDES}
@@ -98,36 +94,34 @@ class FootLoadEstimator:
         )
         self._toe_axis = {s: plant.GetJointByName(f"toe_{s}").revolute_axis() for s in SIDES}
 
-    def clearance_m(self, q: np.ndarray, side: str) -> float:
+    @staticmethod
+    def clearance_m(snapshot: KinematicsSnapshot, side: str) -> float:
         """Height (m) of ``side``'s lowest foot contact point above the other foot's, from the
-        leg kinematics of ``q`` (spring deflections included); about 0 with both feet down
-        on flat ground.
+        leg kinematics (spring deflections included); about 0 with both feet down on flat
+        ground.
         """
-        self.plant.SetPositions(self.context, q)
-        z = {s: self._kin.contact_points_W(self.context, s)[2].min() for s in SIDES}
         other = SIDES[1 - SIDES.index(side)]
-        return float(z[side] - z[other])
+        legs = snapshot.legs
+        return float(legs[side].contact_W[2].min() - legs[other].contact_W[2].min())
 
-    def vertical_force_N(self, q: np.ndarray, side: str, toe_torque_Nm: float) -> float:
+    def vertical_force_N(
+        self, snapshot: KinematicsSnapshot, side: str, toe_torque_Nm: float
+    ) -> float:
         """Estimated upward ground force on ``side``'s foot (N); about 0 in the air.
 
         Args:
-            q: generalized positions.
+            snapshot: the kinematics at the state.
             side: ``"left"`` or ``"right"``.
             toe_torque_Nm: the toe motor torque of that leg (N m).
         """
-        plant, context = self.plant, self.context
-        plant.SetPositions(context, q)
-        world, toe = plant.world_frame(), self._kin.toe[side]
-        J = plant.CalcJacobianSpatialVelocity(
-            context, JacobianWrtVariable.kV, toe, np.zeros(3), world, world
-        )  # rows: angular then translational velocity of the toe frame, world
-        R_WT = plant.CalcRelativeRotationMatrix(context, world, toe).matrix()
-        axis_W = R_WT @ self._toe_axis[side]
-        J_rod = self._kin.rod_closure_jacobian_v(context)[SIDES.index(side)]
+        leg = snapshot.legs[side]
+        axis_W = leg.R_WT @ self._toe_axis[side]
         rows = self._v_index[side]
-        A = np.column_stack([J[3, rows], J[5, rows], axis_W @ J[:3, rows], J_rod[rows]])
-        gravity = plant.CalcGravityGeneralizedForces(context)[rows]
-        b = np.append(self._stiffness * q[self._q_index[side]], -toe_torque_Nm) - gravity
-        f_x, f_z, _, _ = np.linalg.solve(A, b)
+        A = np.column_stack([
+            leg.J_toe[0, rows], leg.J_toe[2, rows], axis_W @ leg.J_toe_angular[:, rows],
+            leg.J_rod[rows],
+        ])  # fmt: skip
+        deflection = self._stiffness * snapshot.q[self._q_index[side]]
+        b = np.append(deflection, -toe_torque_Nm) - snapshot.gravity[rows]
+        f_x, f_z, _, _ = solve(A, b)
         return float(f_z)

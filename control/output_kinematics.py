@@ -2,9 +2,9 @@
 
 The same nine outputs as :func:`cassie_model.outputs.virtual_outputs` (torso roll, stance hip
 yaw, torso pitch, stance leg length, swing leg roll, swing hip yaw, swing leg pitch, swing leg
-length, swing foot pitch; rad and m), computed from double-precision point Jacobians instead
-of AutoDiffXd, so that a controller can evaluate them at every control tick (0.2 to 0.4 ms
-here with the foot-fixed Jacobian, against 0.5 to 1 ms for h0 and J_v through AutoDiffXd).
+length, swing foot pitch; rad and m), computed from the double-precision points and Jacobians
+of a :class:`~control.state_kinematics.KinematicsSnapshot` instead of AutoDiffXd, so that a
+controller can evaluate them at every control tick.
 
 Two Jacobians (9 x nv unless said otherwise):
 
@@ -19,17 +19,16 @@ Two Jacobians (9 x nv unless said otherwise):
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
-from pydrake.math import RollPitchYaw
 from pydrake.multibody.plant import MultibodyPlant
-from pydrake.multibody.tree import JacobianWrtVariable
 
 from cassie_model.coordinates import CassieCoordinates
-from cassie_model.kinematics import CassieKinematics
 from cassie_model.outputs import swing_side
 from cassie_model.parameters import SIDES
+from control.state_kinematics import KinematicsSnapshot, solve
 
 SPRING_JOINTS = ("knee_joint", "ankle_spring_joint")
 """Spring deflection joints of each leg (compliant variant)."""
@@ -57,16 +56,9 @@ class OutputState:
     J_motor: np.ndarray | None
 
 
-def _heading_rotation(yaw: float) -> tuple[np.ndarray, np.ndarray]:
-    """``R_HW`` (world to heading) and its derivative with respect to yaw."""
-    c, s = np.cos(yaw), np.sin(yaw)
-    R = np.array([[c, s, 0.0], [-s, c, 0.0], [0.0, 0.0, 1.0]])
-    dR = np.array([[-s, c, 0.0], [-c, -s, 0.0], [0.0, 0.0, 0.0]])
-    return R, dR
-
-
 class OutputKinematics:
-    """h0, its rates and Jacobians on a float Cassie plant (either variant).
+    """h0, its rates and Jacobians on a float Cassie plant (either variant), from a
+    :class:`~control.state_kinematics.KinematicsSnapshot` of that plant.
 
     Args:
         plant: a finalized float Cassie plant (it may hold a ground too).
@@ -75,124 +67,117 @@ class OutputKinematics:
     def __init__(self, plant: MultibodyPlant) -> None:
         self.plant = plant
         self.coords = CassieCoordinates(plant)
-        self.kin = CassieKinematics(plant)
-        self.context = plant.CreateDefaultContext()
         self.nv = plant.num_velocities()
         names = self.coords.velocity_names
-        self.spring_velocity_indices = [
-            i for i, n in enumerate(names) if n.rsplit("_", 1)[0] in SPRING_JOINTS
-        ]
-        self._motor_v = [self.coords.v_index(n) for n in self.coords.actuator_names]
-        self._tarsus_v = {s: self.coords.v_index(f"ankle_joint_{s}") for s in SIDES}
+        self.spring_velocity_indices = np.array(
+            [i for i, n in enumerate(names) if n.rsplit("_", 1)[0] in SPRING_JOINTS]
+        )
+        self._tarsus_v = [self.coords.v_index(f"ankle_joint_{s}") for s in SIDES]
+        self._hip_yaw = {s: self.coords.v_index(f"hip_yaw_{s}") for s in SIDES}
+        self._hip_yaw_q = {s: self.coords.q_index(f"hip_yaw_{s}") for s in SIDES}
+        motor_v = [self.coords.v_index(n) for n in self.coords.actuator_names]
+        self._columns, self._motor_v, self._dependent_v = {}, {}, {}
+        for stance in SIDES:
+            toe = self.coords.actuator_names.index(f"toe_{stance}")
+            self._columns[stance] = [i for i in range(len(motor_v)) if i != toe]
+            self._motor_v[stance] = np.array([motor_v[i] for i in self._columns[stance]])
+            held = {*self.spring_velocity_indices, self.coords.v_index(f"toe_{stance}")}
+            self._dependent_v[stance] = np.array(
+                [i for i in range(self.nv) if i not in held and i not in self._motor_v[stance]]
+            )
 
     def motor_columns(self, stance: str) -> list[int]:
         """Actuator indices of ``J_motor``'s columns: every motor but the stance toe."""
-        toe = self.coords.actuator_names.index(f"toe_{stance}")
-        return [i for i in range(len(self.coords.actuator_names)) if i != toe]
+        return list(self._columns[stance])
 
     def evaluate(
-        self, q: np.ndarray, v: np.ndarray, stance: str, *, motor_jacobian: bool = True
+        self, snapshot: KinematicsSnapshot, stance: str, *, motor_jacobian: bool = True
     ) -> OutputState:
-        """Outputs, rates and Jacobians for ``stance`` at the state ``(q, v)``."""
-        plant, context, kin = self.plant, self.context, self.kin
-        plant.SetPositions(context, q)
+        """Outputs, rates and Jacobians for ``stance`` at the snapshot's state."""
+        q, v = snapshot.q, snapshot.v
         swing = swing_side(stance)
-        R_WP = plant.CalcRelativeRotationMatrix(context, kin.world, kin.pelvis)
-        rpy = RollPitchYaw(R_WP)
-        J_rpy = np.zeros((3, self.nv))
-        J_rpy[:, :3] = np.column_stack(
-            [rpy.CalcRpyDtFromAngularVelocityInParent(e) for e in np.eye(3)]
-        )
-        R_HW, dR_HW = _heading_rotation(rpy.yaw_angle())
-        J_yaw = J_rpy[2]
-
-        def heading(vector_W: np.ndarray, J_W: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-            return R_HW @ vector_W, R_HW @ J_W + np.outer(dR_HW @ vector_W, J_yaw)
-
+        R = snapshot.R_WP
+        yaw, pitch = math.atan2(R[1, 0], R[0, 0]), math.asin(max(-1.0, min(1.0, -R[2, 0])))
+        roll = math.atan2(R[2, 1], R[2, 2])
+        cy, sy, cp, sp = math.cos(yaw), math.sin(yaw), math.cos(pitch), math.sin(pitch)
+        # rpy rates per world angular velocity (R = Rz(yaw) Ry(pitch) Rx(roll))
         J = np.zeros((9, self.nv))
+        J[0, :2] = cy / cp, sy / cp
+        J[2, :2] = -sy, cy
+        J_yaw = np.zeros(self.nv)
+        J_yaw[:3] = sp * cy / cp, sp * sy / cp, 1.0
         h = np.zeros(9)
-        h[0], h[2] = rpy.roll_angle(), rpy.pitch_angle()
-        J[0], J[2] = J_rpy[0], J_rpy[1]
+        h[0], h[2] = roll, pitch
         for row, side in ((1, stance), (5, swing)):
-            index = self.coords.q_index(f"hip_yaw_{side}")
-            h[row] = q[index]
-            J[row, self.coords.v_index(f"hip_yaw_{side}")] = 1.0
-        for side, rows in ((stance, {"length": 3}), (swing, {"roll": 4, "pitch": 6, "length": 7})):
-            r, J_r = heading(*self._leg_vector_W(side))
-            for name, row in rows.items():
-                h[row], J[row] = _leg_angle(name, r, J_r)
-        d, J_d = heading(*self._sole_vector_W(swing))
-        h[8], J[8] = _foot_pitch(d, J_d)
-        J_rod = self.kin.rod_closure_jacobian_v(context)
-        J_motor = self._foot_fixed_jacobian(J, J_rod, stance) if motor_jacobian else None
+            h[row] = q[self._hip_yaw_q[side]]
+            J[row, self._hip_yaw[side]] = 1.0
+        # the stance leg, swing leg and swing sole vectors, turned into the heading frame
+        stance_leg, swing_leg = snapshot.legs[stance], snapshot.legs[swing]
+        contact, J_contact = swing_leg.contact_W, swing_leg.J_contact
+        vectors_W = np.column_stack([
+            stance_leg.toe_W - stance_leg.hip_W, swing_leg.toe_W - swing_leg.hip_W,
+            contact[:, 0] - contact[:, 1],
+        ])  # fmt: skip
+        J_W = np.stack([
+            stance_leg.J_toe - stance_leg.J_hip, swing_leg.J_toe - swing_leg.J_hip,
+            J_contact[:3] - J_contact[3:],
+        ])  # fmt: skip
+        R_HW = np.array([[cy, sy, 0.0], [-sy, cy, 0.0], [0.0, 0.0, 1.0]])
+        dR_HW = np.array([[-sy, cy, 0.0], [-cy, -sy, 0.0], [0.0, 0.0, 0.0]])
+        vectors_H = R_HW @ vectors_W
+        J_H = R_HW @ J_W + (dR_HW @ vectors_W).T[:, :, None] * J_yaw
+        h[3], J[3] = _leg_angle("length", vectors_H[:, 0], J_H[0])
+        for name, row in (("roll", 4), ("pitch", 6), ("length", 7)):
+            h[row], J[row] = _leg_angle(name, vectors_H[:, 1], J_H[1])
+        h[8], J[8] = _foot_pitch(vectors_H[:, 2], J_H[2])
+        J_motor = self._foot_fixed_jacobian(J, snapshot, stance) if motor_jacobian else None
         return OutputState(
-            h=h, hdot=J @ v, hdot_rigid=J @ self._rigid_rates(v, J_rod), J_v=J, J_motor=J_motor
+            h=h,
+            hdot=J @ v,
+            hdot_rigid=J @ self._rigid_rates(v, snapshot.J_rod),
+            J_v=J,
+            J_motor=J_motor,
         )
 
     def _rigid_rates(self, v: np.ndarray, J_rod: np.ndarray) -> np.ndarray:
         """``v`` with zero spring rates and the tarsus rates that keep the rods closed."""
         rigid = v.copy()
         rigid[self.spring_velocity_indices] = 0.0
-        for row, side in enumerate(SIDES):
-            tarsus = self._tarsus_v[side]
+        for row, tarsus in enumerate(self._tarsus_v):
             rigid[tarsus] = 0.0
             rigid[tarsus] = -(J_rod[row] @ rigid) / J_rod[row, tarsus]
         return rigid
 
-    def _point_W(self, frame, point: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        p = self.plant.CalcPointsPositions(self.context, frame, point, self.kin.world).ravel()
-        J = self.plant.CalcJacobianTranslationalVelocity(
-            self.context, JacobianWrtVariable.kV, frame, point, self.kin.world, self.kin.world
-        )
-        return p, J
-
-    def _leg_vector_W(self, side: str) -> tuple[np.ndarray, np.ndarray]:
-        hip, J_hip = self._point_W(self.kin.thigh[side], np.zeros(3))
-        toe, J_toe = self._point_W(self.kin.toe[side], np.zeros(3))
-        return toe - hip, J_toe - J_hip
-
-    def _sole_vector_W(self, side: str) -> tuple[np.ndarray, np.ndarray]:
-        points = self.kin.contact_points_toe
-        front, J_front = self._point_W(self.kin.toe[side], points[:, 0])
-        rear, J_rear = self._point_W(self.kin.toe[side], points[:, 1])
-        return front - rear, J_front - J_rear
-
-    def _foot_fixed_jacobian(self, J: np.ndarray, J_rod: np.ndarray, stance: str) -> np.ndarray:
+    def _foot_fixed_jacobian(
+        self, J: np.ndarray, snapshot: KinematicsSnapshot, stance: str
+    ) -> np.ndarray:
         """``J_motor``: J_v restricted to motions that keep the stance foot still."""
-        plant, context = self.plant, self.context
-        J_foot = plant.CalcJacobianSpatialVelocity(
-            context, JacobianWrtVariable.kV, self.kin.toe[stance], np.zeros(3),
-            self.kin.world, self.kin.world,
-        )  # fmt: skip
-        held = [*self.spring_velocity_indices, self.coords.v_index(f"toe_{stance}")]
-        selector = np.zeros((len(held), self.nv))
-        selector[np.arange(len(held)), held] = 1.0
-        A = np.vstack([J_foot, J_rod, selector])
-        columns = [self._motor_v[i] for i in self.motor_columns(stance)]
-        dependent = [i for i in range(self.nv) if i not in columns]
-        # A v = 0 with v = [v_dependent; v_motor]: v_dependent = -A_d^-1 A_m v_motor.
-        N = np.zeros((self.nv, len(columns)))
-        N[columns, np.arange(len(columns))] = 1.0
-        N[dependent] = -np.linalg.solve(A[:, dependent], A[:, columns])
-        return J @ N
+        leg = snapshot.legs[stance]
+        # stance toe link still (6), rods closed (2); springs and stance toe held (not unknowns)
+        A = np.vstack([leg.J_toe_angular, leg.J_toe, snapshot.J_rod])
+        columns, dependent = self._motor_v[stance], self._dependent_v[stance]
+        # A v = 0 with v = [v_dependent; v_motor; v_held = 0]: v_dependent = -A_d^-1 A_m v_motor.
+        N_dependent = -solve(A[:, dependent], A[:, columns])
+        return J[:, columns] + J[:, dependent] @ N_dependent
 
 
 def _leg_angle(name: str, r: np.ndarray, J_r: np.ndarray) -> tuple[float, np.ndarray]:
     """Leg length (m), pitch or roll (rad) of the heading-frame leg vector, and its gradient."""
     if name == "length":
-        length = float(np.linalg.norm(r))
+        length = math.sqrt(r @ r)
         return length, r @ J_r / length
     i = 0 if name == "pitch" else 1  # pitch atan2(r_x, -r_z), roll atan2(r_y, -r_z)
-    a, b = r[i], -r[2]
-    return float(np.arctan2(a, b)), (b * J_r[i] + a * J_r[2]) / (a * a + b * b)
+    a, b = float(r[i]), -float(r[2])
+    return math.atan2(a, b), (b * J_r[i] + a * J_r[2]) / (a * a + b * b)
 
 
 def _foot_pitch(d: np.ndarray, J_d: np.ndarray) -> tuple[float, np.ndarray]:
     """Sole pitch ``-atan2(d_z, |d_xy|)`` (rad, toe down positive) and its gradient."""
-    horizontal = float(np.hypot(d[0], d[1]))
-    J_horizontal = (d[0] * J_d[0] + d[1] * J_d[1]) / horizontal
-    denominator = d[2] * d[2] + horizontal * horizontal
+    x, y, z = float(d[0]), float(d[1]), float(d[2])
+    horizontal = math.hypot(x, y)
+    J_horizontal = (x * J_d[0] + y * J_d[1]) / horizontal
+    denominator = z * z + horizontal * horizontal
     return (
-        float(-np.arctan2(d[2], horizontal)),
-        -(horizontal * J_d[2] - d[2] * J_horizontal) / denominator,
+        -math.atan2(z, horizontal),
+        -(horizontal * J_d[2] - z * J_horizontal) / denominator,
     )

@@ -83,6 +83,14 @@ class StepPhase:
         """Phase at ``time_s``, in [0, 1]."""
         return min(max(self.raw_phase(time_s), 0.0), 1.0)
 
+    def needs_force(self, time_s: float) -> bool:
+        """Whether :meth:`update` at ``time_s`` can use the swing-foot force: a force read
+        earlier than one hold time before the touchdown window opens cannot decide a
+        touchdown, so the caller may pass 0 N there without changing the outcome."""
+        config = self.config
+        opens = config.touchdown_min_phase - config.touchdown_hold_s / config.step_time_s
+        return self.raw_phase(time_s) >= opens - 1e-9
+
     def touchdown(self, time_s: float, swing_force_N: float, clearance_m: float = 0.0) -> bool:
         """Whether the step ends at ``time_s`` given the swing foot's vertical force (N) and
         its clearance above the stance foot (m).

@@ -213,4 +213,4 @@ def heading_offset(
     """Swing hip yaw offset (rad) that turns the pelvis at the commanded rate."""
     error = math.remainder(heading_error_rad, 2 * math.pi)
     offset = yaw_rate_rps * step_time_s + config.heading_kp * error
-    return float(np.clip(offset, -config.max_yaw_offset_rad, config.max_yaw_offset_rad))
+    return min(max(offset, -config.max_yaw_offset_rad), config.max_yaw_offset_rad)

@@ -15,10 +15,10 @@ the stance foot is the midpoint of its two toe contact points.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 
 import numpy as np
-from pydrake.multibody.plant import MultibodyPlant
 
 from cassie_model.builder import make_plant
 from cassie_model.coordinates import pelvis_yaw_rad
@@ -35,16 +35,22 @@ def heading_rotation(yaw_rad: float) -> np.ndarray:
 
 
 def com_state_H(
-    plant: MultibodyPlant, context, kin: CassieKinematics, stance: str
+    com_W: np.ndarray, com_velocity_W: np.ndarray, stance_contact_W: np.ndarray, yaw_rad: float
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Centre of mass relative to the stance foot (m) and its velocity (m/s), heading frame,
-    horizontal components, at the state in ``context``."""
-    q = plant.GetPositions(context)
-    to_H = heading_rotation(pelvis_yaw_rad(q))
-    com = plant.CalcCenterOfMassPositionInWorld(context)
-    velocity = plant.CalcCenterOfMassTranslationalVelocityInWorld(context)
-    foot = kin.contact_points_W(context, stance).mean(axis=1)
-    return to_H @ (com - foot)[:2], to_H @ velocity[:2]
+    """Centre of mass relative to the stance foot (m) and its velocity (m/s), horizontal
+    components in the heading frame of ``yaw_rad``.
+
+    Args:
+        com_W: centre of mass in the world (m).
+        com_velocity_W: its velocity (m/s).
+        stance_contact_W: the stance foot's contact points as columns (3 x n, m); the foot is
+            their mean.
+        yaw_rad: pelvis heading (rad).
+    """
+    c, s = math.cos(yaw_rad), math.sin(yaw_rad)
+    x, y = com_W[:2] - stance_contact_W[:2].sum(axis=1) / stance_contact_W.shape[1]
+    vx, vy = com_velocity_W[:2]
+    return np.array([c * x + s * y, c * y - s * x]), np.array([c * vx + s * vy, c * vy - s * vx])
 
 
 def predicted_touchdown_velocity_H(
@@ -79,6 +85,7 @@ class NominalTouchdownPrediction:
         self.speeds_mps = np.asarray(speeds_mps, dtype=float)
         self.phases = np.asarray(phases, dtype=float)
         self.velocity_H = np.asarray(velocity_H, dtype=float)
+        self._rows: dict[float, np.ndarray] = {}
 
     @classmethod
     def from_gaits(cls, gaits: Sequence[Gait], *, tc_s: float) -> NominalTouchdownPrediction:
@@ -103,7 +110,12 @@ class NominalTouchdownPrediction:
             row = []
             for t, q, v in zip(gait.times_s, gait.q, gait.v, strict=True):
                 plant.SetPositionsAndVelocities(context, np.concatenate([q, v]))
-                com_H, com_velocity_H = com_state_H(plant, context, kin, "right")
+                com_H, com_velocity_H = com_state_H(
+                    plant.CalcCenterOfMassPositionInWorld(context),
+                    plant.CalcCenterOfMassTranslationalVelocityInWorld(context),
+                    kin.contact_points_W(context, "right"),
+                    pelvis_yaw_rad(q),
+                )
                 row.append(
                     predicted_touchdown_velocity_H(com_H, com_velocity_H, step_time_s - t, tc_s)
                 )
@@ -115,10 +127,18 @@ class NominalTouchdownPrediction:
 
         Linear in phase and in speed, held at the ends; a left stance mirrors y.
         """
-        tau = float(np.clip(tau, 0.0, 1.0))
-        (i, j, w), _ = speed_bracket(self.speeds_mps, speed_mps)
-        rows = (1.0 - w) * self.velocity_H[i] + w * self.velocity_H[j]
-        velocity = np.array([np.interp(tau, self.phases, rows[:, k]) for k in (0, 1)])
+        tau = min(max(float(tau), 0.0), 1.0)
+        rows = self._rows.get(speed_mps)
+        if rows is None:
+            (i, j, w), _ = speed_bracket(self.speeds_mps, speed_mps)
+            rows = (1.0 - w) * self.velocity_H[i] + w * self.velocity_H[j]
+            if len(self._rows) >= 8:
+                self._rows.clear()
+            self._rows[speed_mps] = rows
+        phases = self.phases
+        k = max(min(int(np.searchsorted(phases, tau, side="right")), len(phases) - 1), 1)
+        w = (tau - phases[k - 1]) / (phases[k] - phases[k - 1])
+        velocity = (1.0 - w) * rows[k - 1] + w * rows[k]
         if stance == "left":
             velocity[1] = -velocity[1]
         return velocity

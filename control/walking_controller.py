@@ -48,7 +48,9 @@ control tick (one period of delay).
 
 from __future__ import annotations
 
+import copy
 import dataclasses
+import math
 from dataclasses import dataclass, field
 from typing import Protocol
 
@@ -58,7 +60,6 @@ from pydrake.multibody.plant import MultibodyPlant
 from pydrake.systems.framework import Context, LeafSystem, State
 
 from cassie_model.coordinates import CassieCoordinates, pelvis_yaw_rad
-from cassie_model.kinematics import CassieKinematics
 from cassie_model.outputs import swing_side
 from cassie_model.parameters import SIDES
 from control.commands import CommandSchedule, VelocityCommand
@@ -74,12 +75,14 @@ from control.regulation import (
     library_offsets,
     lip_foot_offset_H,
 )
+from control.state_kinematics import StateKinematics, solve
 from control.touchdown_prediction import (
     NominalTouchdownPrediction,
     com_state_H,
     heading_rotation,
     predicted_touchdown_velocity_H,
 )
+from gaitlib.library import SpeedSlice
 from optimize.gait import Gait
 from planning.lip.pendulum import time_constant_s
 
@@ -93,11 +96,8 @@ SWING_ROLL, SWING_YAW, SWING_PITCH, SWING_LENGTH = 4, 5, 6, 7
 class GaitReference(Protocol):
     """What the controller needs of a gait library (right stance, SI units)."""
 
-    def outputs(self, speed_mps: float, tau: float) -> tuple[np.ndarray, np.ndarray, bool]:
-        """``(h_d (9,), dh_d/dtau (9,), clamped)`` at a speed and phase."""
-
-    def feedforward(self, speed_mps: float, tau: float) -> tuple[np.ndarray, np.ndarray]:
-        """``(u_ff (10,) N m, lam_ff (7,) N)`` at a speed and phase."""
+    def at_speed(self, speed_mps: float) -> SpeedSlice:
+        """Desired outputs and feedforward by phase at a speed (right stance)."""
 
     @property
     def speeds(self) -> np.ndarray:
@@ -198,7 +198,7 @@ class WalkingMemory:
     def __deepcopy__(self, memo: dict) -> WalkingMemory:
         """A copy (Drake copies the state at every update; the generic deepcopy is slow)."""
         return WalkingMemory(
-            phase=dataclasses.replace(self.phase),
+            phase=copy.copy(self.phase),
             velocity=self.velocity.copy(),
             lookup_speed_mps=self.lookup_speed_mps,
             touchdown_speed_mps=self.touchdown_speed_mps,
@@ -270,11 +270,12 @@ class WalkingController(LeafSystem):
         self.schedule = schedule
         self.log = WalkingLog()
         self._plant = plant
-        self._context = plant.CreateDefaultContext()
-        self._kin = CassieKinematics(plant)
         self._coords = CassieCoordinates(plant)
+        self._kinematics = StateKinematics(plant)
         self._outputs = OutputKinematics(plant)
         self._loads = FootLoadEstimator(plant)
+        self._slices: dict[tuple[float, str], SpeedSlice] = {}
+        self._toe_actuator = {s: self._coords.actuator_names.index(f"toe_{s}") for s in SIDES}
         self._nq = plant.num_positions()
         self._nu = len(self._coords.actuator_names)
         self._u_mirror_perm, self._u_mirror_sign = _actuator_mirror(self._coords.actuator_names)
@@ -331,37 +332,40 @@ class WalkingController(LeafSystem):
         yaw = pelvis_yaw_rad(q)
         memory.velocity.add(t, q[4:6])
         v_hat = memory.velocity.velocity_H(yaw)
+        snapshot = self._kinematics.read(q, v)
         swing = swing_side(memory.phase.stance)
-        toe = self._coords.actuator_names.index(f"toe_{swing}")
-        force = self._loads.vertical_force_N(q, swing, float(u_last[toe]))
-        switched = memory.phase.update(t, force, self._loads.clearance_m(q, swing))
+        force = (
+            self._loads.vertical_force_N(snapshot, swing, float(u_last[self._toe_actuator[swing]]))
+            if memory.phase.needs_force(t)
+            else 0.0
+        )
+        switched = memory.phase.update(t, force, self._loads.clearance_m(snapshot, swing))
         if switched:
             memory.touchdown_speed_mps = float(v_hat[0])
-            memory.lookup_speed_mps += float(
-                np.clip(
-                    command.vx_mps - memory.lookup_speed_mps,
-                    -config.max_speed_change_mps,
-                    config.max_speed_change_mps,
-                )
+            change = config.max_speed_change_mps
+            memory.lookup_speed_mps += min(
+                max(command.vx_mps - memory.lookup_speed_mps, -change), change
             )
         # the regulation follows the speed the gait is looked up at, which ramps to the command
         target = VelocityCommand(memory.lookup_speed_mps, command.vy_mps, command.yaw_rate_rps)
         memory.heading_command_rad += command.yaw_rate_rps * config.control_period_s
-        velocity_error = float(heading_rotation(yaw)[0] @ v[3:5]) - target.vx_mps
+        velocity_error = math.cos(yaw) * v[3] + math.sin(yaw) * v[4] - target.vx_mps
         bound = config.regulation.max_integral_m
         distance = memory.distance_error_m + velocity_error * config.control_period_s
-        memory.distance_error_m = float(np.clip(distance, -bound, bound))
+        memory.distance_error_m = float(min(max(distance, -bound), bound))
         stance = memory.phase.stance
         tau = memory.phase.tau(t)
         step_time = config.phase.step_time_s
 
-        h_d, dh_d, u_ff, clamped = self._reference(memory.lookup_speed_mps, tau, stance)
-        offsets = self._placement_offsets(q, v, v_hat, memory, target, tau, stance)
+        reference = self._slice(memory.lookup_speed_mps, stance)
+        h_d, dh_d = reference.outputs(tau)
+        u_ff, _ = reference.feedforward(tau)
+        offsets = self._placement_offsets(snapshot, yaw, v_hat, memory, target, tau, stance)
         self._apply_offsets(h_d, dh_d, offsets, tau)
         overdue = memory.phase.raw_phase(t) - 1.0
         if overdue > 0.0:  # no touchdown yet: reach down for the ground
             h_d[SWING_LENGTH] += config.reach_rate_mps * overdue * step_time
-        measured = self._outputs.evaluate(q, v, stance)
+        measured = self._outputs.evaluate(snapshot, stance)
         if switched or memory.ticks == 0:
             memory.start_error[BLENDED_OUTPUTS] = (measured.h - h_d)[BLENDED_OUTPUTS]
             memory.start_error_rate[BLENDED_OUTPUTS] = (measured.hdot * step_time - dh_d)[
@@ -378,27 +382,37 @@ class WalkingController(LeafSystem):
             self.log.touchdown_times_s.append(t)
         memory.ticks += 1
         if (memory.ticks - 1) % self._log_every == 0:
-            self._record(t, command, v_hat, u, measured.h - h_d, offsets, tau, stance, clamped)
+            self._record(
+                t, command, v_hat, u, measured.h - h_d, offsets, tau, stance, reference.clamped
+            )
 
-    def _reference(self, speed: float, tau: float, stance: str):
-        """h_d, dh_d/dtau, u_ff for ``stance`` (mirrored from the right-stance reference)."""
-        h_d, dh_d, clamped = self.reference.outputs(speed, tau)
-        u_ff, _ = self.reference.feedforward(speed, tau)
-        h_d, dh_d, u_ff = (np.array(a, dtype=float) for a in (h_d, dh_d, u_ff))
-        if stance == "left":
-            h_d, dh_d = h_d * OUTPUT_MIRROR_SIGN, dh_d * OUTPUT_MIRROR_SIGN
-            u_ff = u_ff[self._u_mirror_perm] * self._u_mirror_sign
-        return h_d, dh_d, u_ff, bool(clamped)
+    def _slice(self, speed_mps: float, stance: str) -> SpeedSlice:
+        """The reference at a speed for ``stance`` (mirrored from the right-stance library),
+        kept while the speed is in use (it changes at most once per step)."""
+        key = (speed_mps, stance)
+        cached = self._slices.get(key)
+        if cached is None:
+            cached = self.reference.at_speed(speed_mps)
+            if stance == "left":
+                cached = dataclasses.replace(
+                    cached,
+                    coefficients=cached.coefficients * OUTPUT_MIRROR_SIGN,
+                    u_ff=cached.u_ff[:, self._u_mirror_perm] * self._u_mirror_sign,
+                )
+            if len(self._slices) >= 8:
+                self._slices.clear()
+            self._slices[key] = cached
+        return cached
 
-    def _placement_offsets(self, q, v, v_hat, memory, command, tau, stance):
+    def _placement_offsets(self, snapshot, yaw, v_hat, memory, command, tau, stance):
         """Swing leg pitch, roll and swing hip yaw offsets (rad)."""
         config, step_time = self.config.regulation, self.config.phase.step_time_s
         yaw_offset = heading_offset(
-            command.yaw_rate_rps, memory.heading_command_rad - pelvis_yaw_rad(q), step_time, config
+            command.yaw_rate_rps, memory.heading_command_rad - yaw, step_time, config
         )
-        plant, context = self._plant, self._context
-        plant.SetPositionsAndVelocities(context, np.concatenate([q, v]))
-        com_H, com_velocity_H = com_state_H(plant, context, self._kin, stance)
+        com_H, com_velocity_H = com_state_H(
+            snapshot.com_W, snapshot.com_velocity_W, snapshot.legs[stance].contact_W, yaw
+        )
         remaining = step_time * (1.0 - tau)
         if config.mode == "library":
             touchdown = predicted_touchdown_velocity_H(com_H, com_velocity_H, remaining, self._tc_s)
@@ -409,16 +423,13 @@ class WalkingController(LeafSystem):
             )  # fmt: skip
             return np.array([pitch, roll, yaw_offset])
         # lip: foot placement of the pendulum, as leg angles at the touchdown leg length
-        h_end, _, _, _ = self._reference(memory.lookup_speed_mps, 1.0, stance)
+        h_end, _ = self._slice(memory.lookup_speed_mps, stance).outputs(1.0)
         offset = lip_foot_offset_H(
             com_H, com_velocity_H, remaining, step_time, swing_side(stance), command, config
         )
-        com = plant.CalcCenterOfMassPositionInWorld(context)
-        hip = plant.CalcPointsPositions(
-            context, self._kin.thigh[swing_side(stance)], np.zeros(3), self._kin.world
-        ).ravel()
+        hip = snapshot.legs[swing_side(stance)].hip_W
         # the hip moves with the centre of mass until touchdown
-        foot_from_hip = offset + heading_rotation(pelvis_yaw_rad(q)) @ (com - hip)[:2]
+        foot_from_hip = offset + heading_rotation(yaw) @ (snapshot.com_W - hip)[:2]
         pitch, roll = leg_angles_for_foot(foot_from_hip, h_end[SWING_LENGTH])
         limit = config.max_offset_rad
         return np.array([
@@ -452,9 +463,8 @@ class WalkingController(LeafSystem):
     def _torques(self, measured, h_d, hd_dot, u_ff, stance) -> np.ndarray:
         """Joint-level PD through the foot-fixed output Jacobian, plus feedforward."""
         columns = self._outputs.motor_columns(stance)
-        J_inv = np.linalg.inv(measured.J_motor)
-        angle_error = J_inv @ (h_d - measured.h)
-        rate_error = J_inv @ (hd_dot - measured.hdot_rigid)
+        errors = np.column_stack([h_d - measured.h, hd_dot - measured.hdot_rigid])
+        angle_error, rate_error = solve(measured.J_motor, errors).T
         kp, kd = self._gains[stance]
         u = u_ff.copy()  # the stance toe keeps the gait's feedforward, zero
         u[columns] += kp[columns] * angle_error + kd[columns] * rate_error

@@ -9,10 +9,20 @@ the outputs (rad or m); derivatives are per unit phase.
 
 from __future__ import annotations
 
+import math
+from functools import cache
+
 import numpy as np
-from scipy.special import comb
 
 DEFAULT_DEGREE = 5
+
+
+@cache
+def _binomials(degree: int) -> np.ndarray:
+    """``C(degree, k)`` for ``k = 0 .. degree`` (read-only)."""
+    values = np.array([math.comb(degree, k) for k in range(degree + 1)], dtype=float)
+    values.flags.writeable = False
+    return values
 
 
 def bernstein_basis(tau: np.ndarray, degree: int) -> np.ndarray:
@@ -22,8 +32,25 @@ def bernstein_basis(tau: np.ndarray, degree: int) -> np.ndarray:
     [[1.0, 0.0, 0.0], [0.25, 0.5, 0.25], [0.0, 0.0, 1.0]]
     """
     tau = np.atleast_1d(np.asarray(tau, dtype=float))[:, None]
-    k = np.arange(degree + 1)[None, :]
-    return comb(degree, k) * tau**k * (1.0 - tau) ** (degree - k)
+    k = np.arange(degree + 1)
+    return _binomials(degree) * tau**k * (1.0 - tau) ** (degree - k)
+
+
+def scalar_basis(tau: float, degree: int) -> np.ndarray:
+    """Bernstein polynomials of ``degree`` at one phase, shape ``(degree + 1,)``.
+
+    >>> scalar_basis(0.5, 2).tolist()
+    [0.25, 0.5, 0.25]
+    """
+    k = _powers(degree)
+    return _binomials(degree) * tau**k * (1.0 - tau) ** k[::-1]
+
+
+@cache
+def _powers(degree: int) -> np.ndarray:
+    values = np.arange(degree + 1, dtype=float)
+    values.flags.writeable = False
+    return values
 
 
 def evaluate(coefficients: np.ndarray, tau) -> tuple[np.ndarray, np.ndarray]:

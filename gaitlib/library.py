@@ -11,6 +11,7 @@ clipped to [0, 1].
 from __future__ import annotations
 
 from collections.abc import Sequence
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -27,6 +28,52 @@ class CacheIntegrityError(ValueError):
 
 class LibraryUnusableError(ValueError):
     """A library folder that cannot be walked on (the message says why, in one line)."""
+
+
+@dataclass(frozen=True)
+class SpeedSlice:
+    """A gait library at one speed (right stance): desired outputs and feedforward by phase.
+
+    Attributes:
+        speed_mps: the speed it was taken at (m/s).
+        clamped: whether that speed was outside the stored range (the end gait is used).
+        coefficients: Bezier coefficients of the 9 outputs, ``(degree + 1, 9)`` (rad or m).
+        phase: knot phases of the feedforward profiles (increasing, in [0, 1]).
+        u_ff: feedforward motor torques at those phases, ``(len(phase), 10)`` (N m).
+        lam_ff: stance constraint forces at those phases, ``(len(phase), 7)`` (N).
+    """
+
+    speed_mps: float
+    clamped: bool
+    coefficients: np.ndarray
+    phase: np.ndarray
+    u_ff: np.ndarray
+    lam_ff: np.ndarray
+
+    def __post_init__(self) -> None:
+        rates = (len(self.coefficients) - 1) * np.diff(self.coefficients, axis=0)
+        object.__setattr__(self, "_rate_coefficients", rates)
+
+    def outputs(self, tau: float) -> tuple[np.ndarray, np.ndarray]:
+        """``(h_d (9,), dh_d/dtau (9,))`` at phase ``tau`` (clipped to [0, 1])."""
+        tau = min(max(float(tau), 0.0), 1.0)
+        degree = len(self.coefficients) - 1
+        value = bezier.scalar_basis(tau, degree) @ self.coefficients
+        if degree == 0:
+            return value, np.zeros_like(value)
+        return value, bezier.scalar_basis(tau, degree - 1) @ self._rate_coefficients
+
+    def feedforward(self, tau: float) -> tuple[np.ndarray, np.ndarray]:
+        """``(u_ff (10,) N m, lam_ff (7,) N)`` at phase ``tau`` (clipped to [0, 1]), linear
+        between knots."""
+        tau = min(max(float(tau), 0.0), 1.0)
+        k = min(int(np.searchsorted(self.phase, tau, side="right")), len(self.phase) - 1)
+        k = max(k, 1)
+        w = (tau - self.phase[k - 1]) / (self.phase[k] - self.phase[k - 1])
+        return (
+            (1.0 - w) * self.u_ff[k - 1] + w * self.u_ff[k],
+            (1.0 - w) * self.lam_ff[k - 1] + w * self.lam_ff[k],
+        )
 
 
 class GaitLibrary:
@@ -129,6 +176,33 @@ class GaitLibrary:
         _check(entry, self.folder)
         return Gait.load(self.folder / entry.stem)
 
+    def at_speed(self, speed_mps: float) -> SpeedSlice:
+        """The library at one speed: outputs and feedforward as functions of phase only.
+
+        Args:
+            speed_mps: commanded speed (m/s); held at the nearest stored speed outside the
+                stored range (the slice says so in ``clamped``).
+        """
+        (i, j, w), clamped = self._bracket(speed_mps)
+        low, high = self.fits[i], self.fits[j]
+        phase = np.union1d(low.phase, high.phase)
+
+        def blend(profile_low: np.ndarray, profile_high: np.ndarray) -> np.ndarray:
+            # a blend of two first-order holds is the first-order hold on the union of knots
+            def at(fit: GaitFit, profile: np.ndarray) -> np.ndarray:
+                return np.column_stack([np.interp(phase, fit.phase, c) for c in profile.T])
+
+            return (1.0 - w) * at(low, profile_low) + w * at(high, profile_high)
+
+        return SpeedSlice(
+            speed_mps=float(speed_mps),
+            clamped=clamped,
+            coefficients=(1.0 - w) * low.coefficients + w * high.coefficients,
+            phase=phase,
+            u_ff=blend(low.u_ff, high.u_ff),
+            lam_ff=blend(low.lam_ff, high.lam_ff),
+        )
+
     def outputs(self, speed_mps: float, tau: float) -> tuple[np.ndarray, np.ndarray, bool]:
         """Desired outputs at a speed and phase.
 
@@ -140,21 +214,16 @@ class GaitLibrary:
             ``(h_d, dh_d/dtau, clamped)``: the 9 outputs (rad or m), their phase derivatives,
             and whether ``speed_mps`` was outside the stored range (then the end gait is used).
         """
-        (i, j, w), clamped = self._bracket(speed_mps)
-        coefficients = (1.0 - w) * self.fits[i].coefficients + w * self.fits[j].coefficients
-        h, dh = bezier.evaluate(coefficients, float(np.clip(tau, 0.0, 1.0)))
-        return h, dh, clamped
+        at = self.at_speed(speed_mps)
+        h, dh = at.outputs(tau)
+        return h, dh, at.clamped
 
     def feedforward(self, speed_mps: float, tau: float) -> tuple[np.ndarray, np.ndarray]:
         """Feedforward motor torques (10, N m) and stance forces (7, N) at a speed and phase.
 
         Linear in phase between knots, then linear in speed; held outside the stored speeds.
         """
-        (i, j, w), _ = self._bracket(speed_mps)
-        tau = float(np.clip(tau, 0.0, 1.0))
-        u_i, lam_i = _profiles_at(self.fits[i], tau)
-        u_j, lam_j = _profiles_at(self.fits[j], tau)
-        return (1.0 - w) * u_i + w * u_j, (1.0 - w) * lam_i + w * lam_j
+        return self.at_speed(speed_mps).feedforward(tau)
 
     def _require_gaits(self) -> None:
         if not self.fits:
@@ -184,13 +253,6 @@ def speed_bracket(speeds_mps: np.ndarray, speed_mps: float) -> tuple[tuple[int, 
         return (last, last, 0.0), bool(speed_mps > s[last])
     j = int(np.searchsorted(s, speed_mps, side="right"))
     return (j - 1, j, float((speed_mps - s[j - 1]) / (s[j] - s[j - 1]))), False
-
-
-def _profiles_at(fit: GaitFit, tau: float) -> tuple[np.ndarray, np.ndarray]:
-    def hold(x: np.ndarray) -> np.ndarray:
-        return np.array([np.interp(tau, fit.phase, column) for column in x.T])
-
-    return hold(fit.u_ff), hold(fit.lam_ff)
 
 
 def _check(entry: ManifestEntry, folder: Path) -> None:

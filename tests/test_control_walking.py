@@ -41,6 +41,7 @@ from control.regulation import (
 from control.run import RunConfig, _measured_speed, _yaw_rate, initial_state, run_walking
 from control.simulation import build_simulation, make_simulator
 from control.standing_controller import StandingController, standing_setpoint
+from control.state_kinematics import StateKinematics
 from control.walking_controller import WalkingConfig
 from gaitlib.builder import build_library
 from gaitlib.library import GaitLibrary
@@ -241,9 +242,10 @@ def test_fast_outputs_match_the_autodiff_outputs(compliant_plant, gait):
     q[7:] += 0.05 * rng.standard_normal(16)
     v = rng.standard_normal(22)
     fast, reference = OutputKinematics(compliant_plant), VirtualOutputs(compliant_plant)
+    snapshot = StateKinematics(compliant_plant).read(q, v)
     for stance in ("right", "left"):
         h, J = reference.jacobian_v(q, stance)
-        state = fast.evaluate(q, v, stance)
+        state = fast.evaluate(snapshot, stance)
         np.testing.assert_allclose(state.h, h, atol=1e-12)
         np.testing.assert_allclose(state.J_v, J, atol=1e-12)
         np.testing.assert_allclose(state.hdot, J @ v, atol=1e-12)
@@ -252,9 +254,10 @@ def test_fast_outputs_match_the_autodiff_outputs(compliant_plant, gait):
 def test_foot_fixed_jacobian_turns_the_torso_through_the_stance_hip(compliant_plant):
     setpoint = standing_setpoint(compliant_plant)
     fast = OutputKinematics(compliant_plant)
+    snapshot = StateKinematics(compliant_plant).read(setpoint.q, np.zeros(22))
     names = fast.coords.actuator_names
     for stance in ("right", "left"):
-        J = fast.evaluate(setpoint.q, np.zeros(22), stance).J_motor
+        J = fast.evaluate(snapshot, stance).J_motor
         columns = [names[i] for i in fast.motor_columns(stance)]
         assert f"toe_{stance}" not in columns and len(columns) == 9
         hip_pitch = columns.index(f"hip_pitch_{stance}")
@@ -281,9 +284,10 @@ def test_foot_load_estimate_matches_the_contact_force(compliant_plant):
         side = sim.plant.get_body(info.bodyA_index()).name().rsplit("_", 1)[1]
         true[side] += -info.contact_force()[2]  # force on the world, body B
     estimator = FootLoadEstimator(compliant_plant)
+    snapshot = StateKinematics(compliant_plant).read(q, sim.plant.GetVelocities(context))
     names = CassieCoordinates(compliant_plant).actuator_names
     for side in ("left", "right"):
-        estimate = estimator.vertical_force_N(q, side, u[names.index(f"toe_{side}")])
+        estimate = estimator.vertical_force_N(snapshot, side, u[names.index(f"toe_{side}")])
         assert estimate == pytest.approx(true[side], rel=0.03), side
 
 
