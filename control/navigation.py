@@ -1,0 +1,200 @@
+"""Walking to a goal around obstacles seen in an overhead image: the closed-loop pipeline.
+
+Overhead image -> obstacle detection (:mod:`planning.obstacle_detection`) -> planning scene
+(checked reachable by A*) -> guidance law (:mod:`planning.guidance`: reactive APF, tracking of
+the APF planner's path, or the paper's slalom) -> velocity commands at every 20 ms sample of the
+closed-loop walk (:func:`control.run.run_walking`, the library controller). The ground-truth
+obstacles only score the run: the clearance is the smallest gap between the pelvis disc (the
+scene's robot radius) and any true obstacle along the walked path.
+
+The scene frame is the simulation's world frame shifted so that the pelvis starts at the
+scene's start; the robot starts on the library gait nearest the first command, facing +x.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from collections.abc import Callable
+
+import numpy as np
+
+from cassie_model.coordinates import pelvis_yaw_rad
+from control.commands import LiveSchedule, VelocityCommand
+from control.run import RunConfig, RunResult, run_walking
+from gaitlib.library import GaitLibrary
+from planning.apf import ApfConfig, EscapeConfig, plan_apf
+from planning.astar import plan_astar
+from planning.detection_evaluation import match_detections
+from planning.errors import PlanningInputError
+from planning.guidance import Guidance, PathReference, PlanarCommand, SlalomCourse
+from planning.obstacle_detection import DetectedObstacle, detect_obstacles, load_image
+from planning.path_geometry import min_clearance_m
+from planning.run_scene import RunScene
+from planning.scene import Scene
+
+MATCH_RADIUS_M = 0.2
+"""A detection farther than this from every true obstacle is a false positive (m)."""
+
+
+def detect_scene_obstacles(scene: RunScene) -> list[DetectedObstacle]:
+    """Obstacles found in the scene's image; no obstacle at all is bad input."""
+    found = detect_obstacles(load_image(scene.image_path), scene.calibration)
+    if not found:
+        raise PlanningInputError(
+            f"no obstacles detected in {scene.image_path} (the scene lists "
+            f"{len(scene.truth.obstacles)}): nothing to plan around"
+        )
+    return found
+
+
+def planning_scene(scene: RunScene, detected: list[DetectedObstacle]) -> Scene:
+    """The scene with the detected obstacles, its goal checked reachable (A*).
+
+    Raises:
+        PlanningInputError: Start or goal inside a detected obstacle, or an unreachable goal
+            (``NoPathError``).
+    """
+    planning = scene.planning_scene(detected)
+    plan_astar(planning)
+    return planning
+
+
+def scene_guidance(scene: RunScene, planning: Scene, library: GaitLibrary) -> Guidance:
+    """The scene's law on the detected obstacles, its vx range narrowed to the library's.
+
+    Raises:
+        PlanningInputError: A speed outside the library, a failed APF plan, or detected poles
+            that do not make a slalom.
+    """
+    low, high = scene.guidance.forward_speed_range_mps
+    lo, hi = float(library.speeds.min()), float(library.speeds.max())
+    if not lo - 1e-9 <= scene.guidance.cruise_speed_mps <= hi + 1e-9:
+        raise PlanningInputError(
+            f"speed_mps {scene.guidance.cruise_speed_mps} is outside the gait library's range "
+            f"[{lo:+.2f}, {hi:+.2f}] m/s"
+        )
+    config = dataclasses.replace(
+        scene.guidance, forward_speed_range_mps=(max(low, lo), min(high, hi))
+    )
+    obstacles = planning.obstacle_array
+    reference = None
+    if scene.law == "apf_plan":
+        apf = ApfConfig(
+            attractive_switch_distance_m=config.attractive_switch_distance_m,
+            repulsive_gain_m4_per_s=config.repulsive_gain_m4_per_s,
+            repulsive_influence_m=config.repulsive_influence_m,
+        )
+        planned = plan_apf(planning, config=apf, escape=EscapeConfig())
+        if not planned.success:
+            raise PlanningInputError(
+                f"the APF planner found no path to the goal ({planned.status.value})"
+            )
+        reference = PathReference.from_path(planned.path_m)
+    elif scene.law == "slalom":
+        reference = SlalomCourse.from_poles(
+            obstacles, amplitude_m=scene.slalom.amplitude_m, first_side=scene.slalom.first_side
+        )
+    return Guidance(
+        planning.goal, obstacles, planning.robot_radius_m, config, reference, scene.tracking
+    )
+
+
+def _velocity_command(command: PlanarCommand) -> VelocityCommand:
+    return VelocityCommand(command.vx_mps, command.vy_mps, command.yaw_rate_radps)
+
+
+def walk_scene(
+    scene: RunScene,
+    guidance: Guidance,
+    library: GaitLibrary,
+    progress: Callable[[float], None] | None = None,
+) -> tuple[RunResult, LiveSchedule, np.ndarray, RunConfig]:
+    """Run the closed loop from the scene's start until the goal, a fall or the timeout.
+
+    Args:
+        scene: the run scene.
+        guidance: its guidance law on the detected obstacles.
+        library: the gait library walked on.
+        progress: called with the simulated time (s) after every sample.
+
+    Returns:
+        The run, the commands issued, the offset from the simulation world to the scene frame
+        (m, x and y) and the run's configuration.
+    """
+    start_xy = np.asarray(scene.truth.start, dtype=float)
+    first = guidance.command(start_xy, 0.0)
+    gait = library.gait(first.vx_mps)
+    offset = start_xy - gait.q[0][4:6]  # simulation world -> scene frame
+    commands = LiveSchedule(
+        _velocity_command(guidance.command(start_xy, pelvis_yaw_rad(gait.q[0])))
+    )
+
+    def on_sample(t: float, q: np.ndarray) -> bool:
+        position = q[4:6] + offset
+        if guidance.reached(position):
+            return True
+        commands.set(t, _velocity_command(guidance.command(position, pelvis_yaw_rad(q))))
+        return False
+
+    config = RunConfig(duration_s=scene.timeout_s)
+    result = run_walking(library, commands, gait, config, on_sample=on_sample, progress=progress)
+    return result, commands, offset, config
+
+
+def score_walk(scene: RunScene, result: RunResult, path_m: np.ndarray) -> dict:
+    """Reached, fell, clearance and the failure reason (JSON-able)."""
+    truth = scene.truth
+    tolerance = scene.guidance.goal_tolerance_m
+    distances = np.linalg.norm(path_m - np.asarray(truth.goal), axis=1)
+    reached = bool(distances[-1] <= tolerance) and not result.fell
+    per_obstacle = [min_clearance_m(path_m, np.array([o]), truth.robot_radius_m)
+                    for o in truth.obstacles]  # fmt: skip
+    clearance = float(min(per_obstacle))
+    nearest = int(np.argmin(per_obstacle))
+    reasons = []
+    if result.fell:
+        x, y = path_m[-1]
+        reasons.append(f"fell at {result.fall_time_s:.2f} s at ({x:.2f}, {y:.2f}) m")
+    elif not reached:
+        reasons.append(f"timed out {distances[-1]:.2f} m from the goal")
+    if clearance <= 0.0:
+        reasons.append(f"touched obstacle {nearest} (clearance {clearance:.3f} m)")
+    return {
+        "success": reached and clearance > 0.0,
+        "reached": reached,
+        "fell": result.fell,
+        "fall_time_s": result.fall_time_s,
+        "min_clearance_m": clearance,
+        "nearest_obstacle": nearest,
+        "clearance_per_obstacle_m": per_obstacle,
+        "time_s": float(result.times_s[-1]),
+        "final_distance_m": float(distances[-1]),
+        "final_position_m": [float(c) for c in path_m[-1]],
+        "goal_tolerance_m": tolerance,
+        "failure": "; ".join(reasons) or None,
+    }
+
+
+def detection_report(scene: RunScene, detected: list[DetectedObstacle]) -> dict:
+    """Each detection with its errors against the matched true obstacle (JSON-able)."""
+    truth = np.asarray(scene.truth.obstacles, dtype=float)
+    pairs = dict(match_detections(detected, scene.truth.obstacles, match_radius_m=MATCH_RADIUS_M))
+    rows = []
+    for index, found in enumerate(detected):
+        row = {
+            "x_m": found.x_m,
+            "y_m": found.y_m,
+            "radius_m": found.radius_m,
+            "truth_index": pairs.get(index),
+            "centre_error_m": None,
+            "radius_error_m": None,
+        }
+        if index in pairs:
+            real = truth[pairs[index]]
+            row["centre_error_m"] = float(math.hypot(found.x_m - real[0], found.y_m - real[1]))
+            row["radius_error_m"] = float(abs(found.radius_m - real[2]))
+        rows.append(row)
+    missed = sorted(set(range(len(truth))) - set(pairs.values()))
+    return {"obstacles": rows, "missed_truth": missed,
+            "false_positives": len(detected) - len(pairs)}  # fmt: skip
