@@ -31,17 +31,37 @@ def fail(message: str, code: int = EXIT_BAD_INPUT) -> NoReturn:
 
 
 def prepare_outputs(*, files=(), folders=()) -> None:
-    """Create the parent folders of ``files`` and the ``folders`` (None entries skipped), or
-    fail with one line: before long work, so that its results are not lost at the end."""
+    """Create the parent folders of ``files`` and the ``folders`` (None entries skipped) and
+    check that a file can be created in each, or fail with one line (exit code 2): before long
+    work, so that its results are not lost at the end."""
+    targets = [Path(p).parent for p in files if p is not None]
+    targets += [Path(p) for p in folders if p is not None]
     try:
-        for path in files:
-            if path is not None:
-                Path(path).parent.mkdir(parents=True, exist_ok=True)
-        for path in folders:
-            if path is not None:
-                Path(path).mkdir(parents=True, exist_ok=True)
+        for folder in targets:
+            folder.mkdir(parents=True, exist_ok=True)
+            fd, probe = tempfile.mkstemp(dir=folder, prefix=".write-check.", suffix=".tmp")
+            os.close(fd)
+            os.unlink(probe)
     except OSError as e:
-        fail(f"cannot write outputs: {e.strerror or e}")
+        where = f" {e.filename}" if e.filename else ""
+        fail(f"cannot write outputs{where}: {e.strerror or e}")
+
+
+def bounded_int(minimum: int, maximum: int | None = None):
+    """An argparse ``type`` for an integer in ``[minimum, maximum]`` (no upper bound if None);
+    a bad value is a one-line usage error naming the bound."""
+
+    def parse(text: str) -> int:
+        try:
+            value = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"not an integer: {text!r}") from None
+        if value < minimum or (maximum is not None and value > maximum):
+            bound = f">= {minimum}" if maximum is None else f"in [{minimum}, {maximum}]"
+            raise argparse.ArgumentTypeError(f"must be {bound}, got {value}")
+        return value
+
+    return parse
 
 
 def write_figure_png(

@@ -179,8 +179,8 @@ def plan_astar(scene: Scene, *, config: AstarConfig | None = None) -> AstarResul
     occupied = occupancy_grid(scene, config)
     res = config.resolution_m
     x_min, _, y_min, _ = scene.bounds
-    start = _cell_of(scene, scene.start, occupied.shape, res)
-    goal = _cell_of(scene, scene.goal, occupied.shape, res)
+    start = cell_of(scene, scene.start, occupied.shape, res)
+    goal = cell_of(scene, scene.goal, occupied.shape, res)
     for name, point, cell in (("start", scene.start, start), ("goal", scene.goal, goal)):
         if occupied[cell]:
             raise PlanningInputError(
@@ -201,7 +201,8 @@ def plan_astar(scene: Scene, *, config: AstarConfig | None = None) -> AstarResul
     return AstarResult(path_m=path, cost_m=grid_path.cost_cells * res, expanded=grid_path.expanded)
 
 
-def _cell_of(scene: Scene, point: tuple[float, float], shape: tuple[int, int], res: float) -> Cell:
+def cell_of(scene: Scene, point: tuple[float, float], shape: tuple[int, int], res: float) -> Cell:
+    """Grid cell (row, col) holding ``point`` (metres) on a grid of ``shape`` and side ``res``."""
     x_min, _, y_min, _ = scene.bounds
     row = min(int((point[1] - y_min) / res), shape[0] - 1)
     col = min(int((point[0] - x_min) / res), shape[1] - 1)

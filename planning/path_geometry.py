@@ -70,18 +70,9 @@ def min_clearance_m(path_m: np.ndarray, obstacles: np.ndarray, robot_radius_m: f
     0.25
     """
     path = as_path(path_m)
-    circles = np.asarray(obstacles, dtype=float).reshape(-1, 3)
-    if len(circles) == 0:
-        return float("inf")
-    starts = path[:-1] if len(path) > 1 else path
-    ends = path[1:] if len(path) > 1 else path
-    seg = ends - starts
-    seg_len2 = np.maximum(np.sum(seg**2, axis=1), 1e-300)
-    rel = circles[None, :, :2] - starts[:, None, :]
-    t = np.clip(np.sum(rel * seg[:, None, :], axis=2) / seg_len2[:, None], 0.0, 1.0)
-    nearest = starts[:, None, :] + t[:, :, None] * seg[:, None, :]
-    dist = np.linalg.norm(circles[None, :, :2] - nearest, axis=2)
-    return float(np.min(dist - circles[None, :, 2] - robot_radius_m))
+    if len(path) == 1:
+        return float(segment_clearances_m(path, path, obstacles, robot_radius_m)[0])
+    return float(np.min(segment_clearances_m(path[:-1], path[1:], obstacles, robot_radius_m)))
 
 
 def simplify_path_indices(path_m: np.ndarray, tolerance_m: float) -> np.ndarray:
@@ -114,3 +105,77 @@ def simplify_path_indices(path_m: np.ndarray, tolerance_m: float) -> np.ndarray:
             keep[split] = True
             stack.extend([(first, split), (split, last)])
     return np.flatnonzero(keep)
+
+
+def segment_clearances_m(
+    a_m: np.ndarray, b_m: np.ndarray, obstacles: np.ndarray, robot_radius_m: float
+) -> np.ndarray:
+    """Smallest robot-obstacle gap along each segment ``a -> b`` (exact, not sampled).
+
+    Args:
+        a_m: Segment starts, shape (S, 2), metres.
+        b_m: Segment ends, shape (S, 2), metres.
+        obstacles: Circles, shape (M, 3): centre x, centre y, radius, metres.
+        robot_radius_m: Robot disc radius, metres.
+
+    Returns:
+        Shape (S,): min over obstacles of (distance to the segment - radius - robot radius),
+        metres; ``inf`` where there are no obstacles.
+    """
+    a = np.asarray(a_m, dtype=float).reshape(-1, 2)
+    b = np.asarray(b_m, dtype=float).reshape(-1, 2)
+    circles = np.asarray(obstacles, dtype=float).reshape(-1, 3)
+    if len(circles) == 0:
+        return np.full(len(a), np.inf)
+    seg = b - a
+    seg_len2 = np.maximum(np.sum(seg**2, axis=1), 1e-300)
+    rel = circles[None, :, :2] - a[:, None, :]
+    t = np.clip(np.einsum("smk,sk->sm", rel, seg) / seg_len2[:, None], 0.0, 1.0)
+    nearest = a[:, None, :] + t[:, :, None] * seg[:, None, :]
+    distance = np.linalg.norm(circles[None, :, :2] - nearest, axis=2)
+    return np.min(distance - circles[None, :, 2] - robot_radius_m, axis=1)
+
+
+def shortcut_path(
+    path_m: np.ndarray, obstacles: np.ndarray, robot_radius_m: float, *, min_gap_m: float
+) -> np.ndarray:
+    """Shorten a polyline by straight shortcuts between its waypoints, keeping clearance.
+
+    From the first waypoint, the path jumps to the farthest later waypoint whose straight
+    segment keeps a robot-obstacle gap of at least ``min(min_gap_m, g)``, where g is the
+    smallest gap of the original path between the two waypoints; then repeats from there.
+    Hence the result is never longer than the input and its smallest gap is at least
+    ``min(min_gap_m, smallest gap of the input)``.
+
+    Args:
+        path_m: Waypoints, shape (N, 2), metres.
+        obstacles: Circles, shape (M, 3): centre x, centre y, radius, metres.
+        robot_radius_m: Robot disc radius, metres.
+        min_gap_m: Gap a shortcut must keep to the obstacles (>= 0), metres.
+
+    Returns:
+        The kept waypoints, shape (K, 2), a subsequence of ``path_m`` with both ends.
+
+    >>> path = np.array([[0.0, 0.0], [1.0, 1.0], [2.0, 0.0]])
+    >>> shortcut_path(path, np.array([[1.0, -1.0, 0.5]]), 0.1, min_gap_m=0.2).tolist()
+    [[0.0, 0.0], [2.0, 0.0]]
+    >>> shortcut_path(path, np.array([[1.0, 0.2, 0.5]]), 0.1, min_gap_m=0.2).tolist()
+    [[0.0, 0.0], [1.0, 1.0], [2.0, 0.0]]
+    """
+    path = as_path(path_m)
+    if not (np.isfinite(min_gap_m) and min_gap_m >= 0.0):
+        raise PlanningInputError(f"min_gap_m must be >= 0, got {min_gap_m}")
+    if len(path) < 3:
+        return path.copy()
+    original = segment_clearances_m(path[:-1], path[1:], obstacles, robot_radius_m)
+    kept = [0]
+    while kept[-1] < len(path) - 1:
+        anchor = kept[-1]
+        later = path[anchor + 1 :]
+        gaps = segment_clearances_m(
+            np.broadcast_to(path[anchor], later.shape), later, obstacles, robot_radius_m
+        )
+        required = np.minimum(min_gap_m, np.minimum.accumulate(original[anchor:]))
+        ok = np.flatnonzero(gaps >= required - 1e-12)
+        kept.append(anchor + 1 + int(ok[-1]))
+    return path[kept]

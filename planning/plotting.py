@@ -23,7 +23,10 @@ from planning.scene import Scene  # noqa: E402
 _STYLES = {
     "apf": {"color": "tab:orange", "linestyle": "--", "zorder": 4},
     "apf_escape": {"color": "tab:green", "linestyle": "-", "zorder": 3},
+    "apf_escape_shortcut": {"color": "tab:olive", "linestyle": "-.", "zorder": 3},
     "astar": {"color": "tab:blue", "linestyle": ":", "zorder": 2},
+    "theta_star": {"color": "tab:purple", "linestyle": "-", "zorder": 2},
+    "exact": {"color": "black", "linestyle": "-", "linewidth": 0.8, "zorder": 5},
 }
 
 
@@ -35,8 +38,8 @@ def draw_scene(axes: Axes, scene: Scene, paths: Mapping[str, np.ndarray]) -> Non
             Circle((cx, cy), radius + scene.robot_radius_m, fill=False, ls=":", color="0.6")
         )
     for name, path in paths.items():
-        style = _STYLES.get(name, {})
-        axes.plot(path[:, 0], path[:, 1], linewidth=1.4, label=name, **style)
+        style = {"linewidth": 1.4} | _STYLES.get(name, {})
+        axes.plot(path[:, 0], path[:, 1], label=name, **style)
     axes.plot(*scene.start, "ko", markersize=5)
     axes.plot(*scene.goal, "k*", markersize=9)
     x_min, x_max, y_min, y_max = scene.bounds

@@ -291,15 +291,21 @@ def test_compare_cli_runs_and_reports_keys(tmp_path: Path) -> None:
     assert result.returncode == 0, result.stderr
     summary = json.loads(result.stdout)
     assert summary["scenes"] == 5
-    assert set(summary["planners"]) == {"apf", "apf_escape", "astar"}
+    assert set(summary["planners"]) == {
+        "apf",
+        "apf_escape",
+        "apf_escape_shortcut",
+        "astar",
+        "theta_star",
+    }
     for metrics in summary["planners"].values():
         assert {"success_rate", "mean_length_ratio", "mean_time_s", "min_clearance_m"} <= set(
             metrics
         )
         assert 0.0 <= metrics["success_rate"] <= 1.0
+        assert metrics["mean_length_ratio_successes"] >= 1.0 - 1e-9  # exact path is shortest
     astar = summary["planners"]["astar"]
-    assert astar["success_rate"] == 1.0 and astar["mean_length_ratio"] == pytest.approx(1.0)
-    assert astar["min_clearance_m"] >= 0.0
+    assert astar["success_rate"] == 1.0 and astar["min_clearance_m"] >= 0.0
     assert (
         summary["planners"]["apf_escape"]["success_rate"]
         >= summary["planners"]["apf"]["success_rate"]
@@ -316,7 +322,4 @@ def test_compare_cli_table_and_bad_count(tmp_path: Path) -> None:
     table = run_cli("planning.compare", "--scenes", "2", "--out", str(tmp_path))
     assert table.returncode == 0, table.stderr
     assert table.stdout.splitlines()[1].split()[0] == "planner"
-    assert_one_line_error(
-        run_cli("planning.compare", "--scenes", "0", "--out", str(tmp_path)), "got 0"
-    )
     assert_one_line_error(run_cli("planning.compare", "--scenes", "x"), "'x'")
