@@ -16,6 +16,7 @@ from __future__ import annotations
 import dataclasses
 import math
 from collections.abc import Callable
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -198,3 +199,58 @@ def detection_report(scene: RunScene, detected: list[DetectedObstacle]) -> dict:
     missed = sorted(set(range(len(truth))) - set(pairs.values()))
     return {"obstacles": rows, "missed_truth": missed,
             "false_positives": len(detected) - len(pairs)}  # fmt: skip
+
+
+@dataclass
+class Navigation:
+    """A finished walk to a scene's goal.
+
+    Attributes:
+        detected: the obstacles found in the scene's image.
+        guidance: the guidance law on them.
+        result: the closed-loop run (simulation world frame).
+        commands: the velocity commands issued.
+        config: the run's configuration.
+        positions: the run's positions with the pelvis x, y in the scene frame (nq, samples).
+        path_m: the pelvis path in the scene frame (samples, 2), metres.
+        summary: :func:`score_walk`'s figures, the steps, :func:`detection_report` and the
+            run's own summary (JSON-able).
+    """
+
+    detected: list[DetectedObstacle]
+    guidance: Guidance
+    result: RunResult
+    commands: LiveSchedule
+    config: RunConfig
+    positions: np.ndarray
+    path_m: np.ndarray
+    summary: dict
+
+    @property
+    def path_length_m(self) -> float:
+        """Length of the walked pelvis path (m)."""
+        return float(np.linalg.norm(np.diff(self.path_m, axis=0), axis=1).sum())
+
+
+def navigate(
+    scene: RunScene, library: GaitLibrary, progress: Callable[[float], None] | None = None
+) -> Navigation:
+    """Detect, plan, guide and walk one scene (module docstring).
+
+    Raises:
+        PlanningInputError: before any walking, for no detected obstacle, a start or goal in a
+            detected obstacle, an unreachable goal, a speed outside the library, a failed APF
+            plan or poles that make no slalom.
+    """
+    detected = detect_scene_obstacles(scene)
+    planning = planning_scene(scene, detected)
+    guidance = scene_guidance(scene, planning, library)
+    result, commands, offset, config = walk_scene(scene, guidance, library, progress)
+    positions = result.positions.copy()
+    positions[4:6] += offset[:, None]
+    path_m = positions[4:6].T
+    summary = {"scene": str(scene.path), "law": scene.law, **score_walk(scene, result, path_m)}
+    summary["steps"] = result.steps
+    summary["detected"] = detection_report(scene, detected)
+    summary["walking"] = result.summary()
+    return Navigation(detected, guidance, result, commands, config, positions, path_m, summary)

@@ -26,14 +26,7 @@ from cassie_model.cli import (
 )
 from cassie_model.visualize import replay_html
 from control.commands import command_arrows_W
-from control.navigation import (
-    detect_scene_obstacles,
-    detection_report,
-    planning_scene,
-    scene_guidance,
-    score_walk,
-    walk_scene,
-)
+from control.navigation import navigate
 from control.plots import write_plots
 from gaitlib.library import GaitLibrary, LibraryUnusableError
 from gaitlib.manifest import DEFAULT_CACHE_DIR
@@ -76,38 +69,27 @@ def main(argv: list[str] | None = None) -> None:
     args = _parser().parse_args(argv)
     try:
         scene = load_run_scene(args.scene)
-        detected = detect_scene_obstacles(scene)
-        planning = planning_scene(scene, detected)
-    except PlanningInputError as e:  # NoPathError included
+    except PlanningInputError as e:
         fail(str(e))
     try:
         library = GaitLibrary.load_walkable(args.library)
     except LibraryUnusableError as e:
         fail(str(e))
-    try:
-        guidance = scene_guidance(scene, planning, library)
-    except PlanningInputError as e:
-        fail(str(e))
     prepare_outputs(files=[args.record], folders=[args.plots])
     with simulated_time_bar(scene.timeout_s, "walking") as bar:
-        result, commands, offset, config = walk_scene(
-            scene, guidance, library, progress=lambda t: bar.update(t - bar.n)
-        )
-
-    positions = result.positions.copy()
-    positions[4:6] += offset[:, None]
-    path_m = positions[4:6].T
-    summary = {"scene": str(scene.path), "law": scene.law, **score_walk(scene, result, path_m)}
-    summary["steps"] = result.steps
-    summary["detected"] = detection_report(scene, detected)
-    summary["walking"] = result.summary()
+        try:
+            walk = navigate(scene, library, progress=lambda t: bar.update(t - bar.n))
+        except PlanningInputError as e:  # NoPathError included; raised before any walking
+            fail(str(e))
+    result, commands, positions, path_m = walk.result, walk.commands, walk.positions, walk.path_m
+    summary = walk.summary
     files = {}
     if args.record is not None:
         cylinders = [(x, y, r, OBSTACLE_HEIGHT_M) for x, y, r in scene.truth.obstacles]
         html = replay_html(
             result.times_s,
             positions,
-            variant=config.simulation.variant,
+            variant=walk.config.simulation.variant,
             arrows_W=command_arrows_W(commands, result.times_s, result.positions),
             cylinders_W=cylinders,
         )
@@ -117,12 +99,12 @@ def main(argv: list[str] | None = None) -> None:
         written = write_run_plots(
             args.plots,
             truth=scene.truth,
-            detected_m=obstacle_array(detected),
+            detected_m=obstacle_array(walk.detected),
             path_m=path_m,
             times_s=result.times_s,
             commands_mps=np.array([(c.vx_mps, c.vy_mps) for c in sampled]),
             goal_tolerance_m=scene.guidance.goal_tolerance_m,
-            reference_m=_reference(guidance, scene),
+            reference_m=_reference(walk.guidance, scene),
             title=scene.description,
         )
         files["plots"] = [str(p) for p in written + write_plots(result, args.plots)]
