@@ -4,9 +4,8 @@ A velocity command is ``(vx, vy, yaw rate)`` in the robot's heading frame (x for
 yaw rate about world z; m/s and rad/s). A schedule is piecewise constant: YAML, a list of
 ``{time_s, vx_mps, vy_mps, yaw_rate_rps}`` entries with increasing times; each entry holds
 from its time to the next one's, the first also before its own time. Missing ``vy_mps`` and
-``yaw_rate_rps`` are 0. A :class:`LiveSchedule` is a schedule written while the robot walks (a
-reactive planner sets the next command from the state); anything with ``at(time_s)`` is a
-:class:`CommandSource`.
+``yaw_rate_rps`` are 0. :class:`ScheduleSource` is a schedule as a Drake source system, whose
+``velocity_command`` output the walking controller reads.
 
 A push is a horizontal force on the pelvis (at its frame origin), constant over
 ``[start_s, start_s + duration_s)``, given as ``FORCE_N:START_S:DURATION_S:DIRECTION`` with
@@ -16,12 +15,10 @@ A push is a horizontal force on the pelvis (at its frame origin), constant over
 
 from __future__ import annotations
 
-import bisect
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Protocol
 
 import numpy as np
 import yaml
@@ -92,53 +89,42 @@ class CommandSchedule:
         return [c.vx_mps for c in self.commands]
 
 
-class CommandSource(Protocol):
-    """Anything that gives the velocity command in force at a time (what the controller reads)."""
+class ScheduleSource(LeafSystem):
+    """A schedule as a Drake source system.
 
-    def at(self, time_s: float) -> VelocityCommand:
-        """The command in force at ``time_s`` (s)."""
-        ...
-
-
-class LiveSchedule:
-    """A piecewise-constant schedule written during a run, e.g. by a reactive planner.
-
-    Each :meth:`set` starts a command at its time; :meth:`at` answers like
-    :meth:`CommandSchedule.at`, so the commands of past times stay queryable after the run.
+    Output port ``velocity_command``: ``(vx m/s, vy m/s, yaw rate rad/s)`` of the command in
+    force at the context's time.
 
     Args:
-        initial: the command from time 0.
+        schedule: the commands.
     """
 
-    def __init__(self, initial: VelocityCommand) -> None:
-        self._times_s: list[float] = [0.0]
-        self._commands: list[VelocityCommand] = [initial]
+    def __init__(self, schedule: CommandSchedule) -> None:
+        super().__init__()
+        self.schedule = schedule
+        self.DeclareVectorOutputPort("velocity_command", 3, self._calc)
 
-    def set(self, time_s: float, command: VelocityCommand) -> None:
-        """Hold ``command`` from ``time_s`` (s) on; a time earlier than the last one is refused.
+    def _calc(self, context: Context, output) -> None:
+        command = self.schedule.at(context.get_time())
+        output.SetFromVector([command.vx_mps, command.vy_mps, command.yaw_rate_rps])
 
-        Raises:
-            CommandError: ``time_s`` not finite or before the last command's time.
-        """
-        if not math.isfinite(time_s) or time_s < self._times_s[-1]:
-            raise CommandError(f"command time {time_s} s is before {self._times_s[-1]} s")
-        if time_s == self._times_s[-1]:
-            self._commands[-1] = command
-        elif command != self._commands[-1]:
-            self._times_s.append(float(time_s))
-            self._commands.append(command)
 
-    def at(self, time_s: float) -> VelocityCommand:
-        """The command in force at ``time_s``."""
-        return self._commands[max(bisect.bisect_right(self._times_s, time_s) - 1, 0)]
+def schedule_from_samples(times_s: np.ndarray, commands: np.ndarray) -> CommandSchedule:
+    """The piecewise-constant schedule of sampled commands ``(3, N)`` at ``times_s`` (N,):
+    each sample's command holds until the next sample that differs.
 
-    def speeds_mps(self) -> list[float]:
-        """Every forward speed commanded so far (m/s)."""
-        return [c.vx_mps for c in self._commands]
-
-    def frozen(self) -> CommandSchedule:
-        """The commands so far as an immutable :class:`CommandSchedule`."""
-        return CommandSchedule(times_s=tuple(self._times_s), commands=tuple(self._commands))
+    >>> schedule = schedule_from_samples(np.array([0.0, 1.0, 2.0]),
+    ...                                  np.array([[0.5, 0.5, 1.0], [0, 0, 0], [0, 0, 0]]))
+    >>> schedule.times_s, schedule.at(1.5).vx_mps
+    ((0.0, 2.0), 0.5)
+    """
+    times, entries = [], []
+    for t, (vx, vy, yaw_rate) in zip(times_s, np.asarray(commands).T, strict=True):
+        command = VelocityCommand(float(vx), float(vy), float(yaw_rate))
+        if not entries or command != entries[-1]:
+            times.append(float(t))
+            entries.append(command)
+    return CommandSchedule(times_s=tuple(times), commands=tuple(entries))
 
 
 def command_arrows_W(source, times_s: np.ndarray, positions: np.ndarray) -> np.ndarray:

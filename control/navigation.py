@@ -9,6 +9,7 @@ scene's robot radius) and any true obstacle along the walked path.
 
 The scene frame is the simulation's world frame shifted so that the pelvis starts at the
 scene's start; the robot starts on the library gait nearest the first command, facing +x.
+The guidance reads the state estimate, as the controller does (:class:`GuidanceCommands`).
 """
 
 from __future__ import annotations
@@ -19,9 +20,10 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
+from pydrake.multibody.plant import MultibodyPlant
+from pydrake.systems.framework import Context, LeafSystem
 
 from cassie_model.coordinates import pelvis_yaw_rad
-from control.commands import LiveSchedule, VelocityCommand
 from control.run import RunConfig, RunResult, run_walking
 from gaitlib.library import GaitLibrary
 from planning.apf import ApfConfig, EscapeConfig, plan_apf
@@ -101,8 +103,58 @@ def scene_guidance(scene: RunScene, planning: Scene, library: GaitLibrary) -> Gu
     )
 
 
-def _velocity_command(command: PlanarCommand) -> VelocityCommand:
-    return VelocityCommand(command.vx_mps, command.vy_mps, command.yaw_rate_radps)
+class GuidanceCommands(LeafSystem):
+    """A guidance law as a Drake system: velocity commands from the estimated pelvis pose.
+
+    Input port ``state_estimate``: ``[q; v]`` of the simulated plant. Output port
+    ``velocity_command``: ``(vx m/s, vy m/s, yaw rate rad/s)``, heading frame, updated every
+    ``period_s`` from the estimated pelvis position (in the scene frame: the simulation world
+    shifted by ``offset_m``) and yaw. Once the estimate is within the goal tolerance the
+    command is zero and :meth:`finished` is true.
+
+    Args:
+        guidance: the law with its scene.
+        num_states: size of the state estimate (nq + nv).
+        offset_m: scene frame minus simulation world frame (m, x and y).
+        initial: the command before the first update.
+        period_s: update period (s).
+    """
+
+    def __init__(
+        self,
+        guidance: Guidance,
+        num_states: int,
+        offset_m: np.ndarray,
+        initial: PlanarCommand,
+        period_s: float = 0.02,
+    ) -> None:
+        super().__init__()
+        self.guidance = guidance
+        self._offset_m = np.asarray(offset_m, dtype=float)
+        self.DeclareVectorInputPort("state_estimate", num_states)
+        start = [initial.vx_mps, initial.vy_mps, initial.yaw_rate_radps]
+        self._command_index = self.DeclareDiscreteState(np.array(start, dtype=float))
+        self._reached_index = self.DeclareDiscreteState(1)
+        self.DeclareStateOutputPort("velocity_command", self._command_index)
+        self.DeclarePeriodicDiscreteUpdateEvent(period_s, 0.0, self._update)
+
+    def _update(self, context: Context, state) -> None:
+        q = self.get_input_port(0).Eval(context)
+        position_m = q[4:6] + self._offset_m
+        reached = self.guidance.reached(position_m)
+        command = (
+            PlanarCommand(0.0, 0.0, 0.0)
+            if reached
+            else self.guidance.command(position_m, pelvis_yaw_rad(q))
+        )
+        state.get_mutable_vector(self._command_index).SetFromVector(
+            [command.vx_mps, command.vy_mps, command.yaw_rate_radps]
+        )
+        state.get_mutable_vector(self._reached_index).SetAtIndex(0, float(reached))
+
+    def finished(self, context: Context) -> bool:
+        """Whether the estimate reached the goal (at this system's context)."""
+        return bool(context.get_discrete_state(self._reached_index).GetAtIndex(0) > 0.5)
 
 
 def walk_scene(
@@ -110,37 +162,31 @@ def walk_scene(
     guidance: Guidance,
     library: GaitLibrary,
     progress: Callable[[float], None] | None = None,
-) -> tuple[RunResult, LiveSchedule, np.ndarray, RunConfig]:
+) -> tuple[RunResult, np.ndarray, RunConfig]:
     """Run the closed loop from the scene's start until the goal, a fall or the timeout.
 
     Args:
         scene: the run scene.
         guidance: its guidance law on the detected obstacles.
         library: the gait library walked on.
-        progress: called with the simulated time (s) after every sample.
+        progress: called with the simulated time (s) about every sample.
 
     Returns:
-        The run, the commands issued, the offset from the simulation world to the scene frame
-        (m, x and y) and the run's configuration.
+        The run, the offset from the simulation world to the scene frame (m, x and y) and the
+        run's configuration.
     """
     start_xy = np.asarray(scene.truth.start, dtype=float)
-    first = guidance.command(start_xy, 0.0)
-    gait = library.gait(first.vx_mps)
+    gait = library.gait(guidance.command(start_xy, 0.0).vx_mps)
     offset = start_xy - gait.q[0][4:6]  # simulation world -> scene frame
-    commands = LiveSchedule(
-        _velocity_command(guidance.command(start_xy, pelvis_yaw_rad(gait.q[0])))
-    )
-
-    def on_sample(t: float, q: np.ndarray) -> bool:
-        position = q[4:6] + offset
-        if guidance.reached(position):
-            return True
-        commands.set(t, _velocity_command(guidance.command(position, pelvis_yaw_rad(q))))
-        return False
-
     config = RunConfig(duration_s=scene.timeout_s)
-    result = run_walking(library, commands, gait, config, on_sample=on_sample, progress=progress)
-    return result, commands, offset, config
+    first = guidance.command(start_xy, pelvis_yaw_rad(gait.q[0]))
+
+    def commands(plant: MultibodyPlant) -> GuidanceCommands:
+        return GuidanceCommands(guidance, plant.num_multibody_states(), offset, first,
+                                period_s=1.0 / config.sample_rate_hz)  # fmt: skip
+
+    result = run_walking(library, commands, gait, config, progress=progress)
+    return result, offset, config
 
 
 def score_walk(scene: RunScene, result: RunResult, path_m: np.ndarray) -> dict:
@@ -208,8 +254,8 @@ class Navigation:
     Attributes:
         detected: the obstacles found in the scene's image.
         guidance: the guidance law on them.
-        result: the closed-loop run (simulation world frame).
-        commands: the velocity commands issued.
+        result: the closed-loop run (simulation world frame; its ``commands`` are those the
+            guidance issued).
         config: the run's configuration.
         positions: the run's positions with the pelvis x, y in the scene frame (nq, samples).
         path_m: the pelvis path in the scene frame (samples, 2), metres.
@@ -220,7 +266,6 @@ class Navigation:
     detected: list[DetectedObstacle]
     guidance: Guidance
     result: RunResult
-    commands: LiveSchedule
     config: RunConfig
     positions: np.ndarray
     path_m: np.ndarray
@@ -245,7 +290,7 @@ def navigate(
     detected = detect_scene_obstacles(scene)
     planning = planning_scene(scene, detected)
     guidance = scene_guidance(scene, planning, library)
-    result, commands, offset, config = walk_scene(scene, guidance, library, progress)
+    result, offset, config = walk_scene(scene, guidance, library, progress)
     positions = result.positions.copy()
     positions[4:6] += offset[:, None]
     path_m = positions[4:6].T
@@ -253,4 +298,4 @@ def navigate(
     summary["steps"] = result.steps
     summary["detected"] = detection_report(scene, detected)
     summary["walking"] = result.summary()
-    return Navigation(detected, guidance, result, commands, config, positions, path_m, summary)
+    return Navigation(detected, guidance, result, config, positions, path_m, summary)

@@ -1,16 +1,19 @@
 """Closed-loop walking runs: build the diagram, start on a gait, simulate, detect falls, score.
 
-:func:`run_walking` puts a :class:`~control.walking_controller.WalkingController` in the SAP
-simulation of :mod:`control.simulation` (pushes, if any, on the plant's applied spatial force
-input), starts the robot on the initial state of a right-stance gait (the fixed-spring
-solution mapped onto the compliant model, springs at rest), and advances it in samples of
-``1 / sample_rate_hz``, stopping at a fall (or where an ``on_sample`` callback, which may also
-set the next command from the state, says so).
+:func:`build_walking_diagram` makes the closed loop one Drake diagram on one plant: the SAP
+simulation of :mod:`control.simulation`, the :class:`~control.walking_controller.WalkingController`
+on its state estimate, a command source on the controller's ``velocity_command`` input (a
+schedule, or a system such as guidance that reads the estimate), pushes on the plant's applied
+spatial force input, and loggers of the true state, the commands (at ``sample_rate_hz``) and the
+controller's diagnostics. :func:`run_walking` starts the robot on the initial state of a
+right-stance gait (the fixed-spring solution mapped onto the compliant model, springs at rest)
+and advances it to the run's end; the simulator's monitor ends it early at a fall or when the
+command source is finished.
 
 Figures (true plant state, SI units):
 
 * fall: pelvis height below ``min_pelvis_height_m`` or torso tilt (angle between the pelvis
-  z axis and the world vertical) above ``max_tilt_deg``, checked at every sample;
+  z axis and the world vertical) above ``max_tilt_deg``, checked at every simulator step;
 * measured speed: the pelvis velocity averaged over the last step time (0.4 s) and taken
   along the pelvis heading, so the within-step speed swing of walking averages out;
 * ``mean_speed_mps`` and ``speed_rmse_mps`` (against the commanded forward speed): over the
@@ -25,16 +28,32 @@ Figures (true plant state, SI units):
 
 from __future__ import annotations
 
+import math
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
+from typing import Protocol
 
 import numpy as np
+from pydrake.multibody.plant import MultibodyPlant
+from pydrake.systems.framework import Context, DiagramBuilder, EventStatus, LeafSystem
+from pydrake.systems.primitives import LogVectorOutput, VectorLogSink
 
 from cassie_model.builder import make_plant
 from cassie_model.coordinates import CassieCoordinates, pelvis_yaw_rad
-from control.commands import CommandSource, Push, PushForce
-from control.simulation import SimulationConfig, build_simulation, make_simulator
+from control.commands import (
+    CommandSchedule,
+    Push,
+    PushForce,
+    ScheduleSource,
+    schedule_from_samples,
+)
+from control.simulation import (
+    CassieSimulation,
+    SimulationConfig,
+    add_simulated_cassie,
+    make_simulator,
+)
 from control.walking_controller import GaitReference, WalkingConfig, WalkingController, WalkingLog
 from optimize.gait import Gait
 
@@ -75,6 +94,8 @@ class RunResult:
         positions: (nq, len(times_s)) plant positions at those times.
         speed_mps: measured forward speed at those times (m/s, see the module docstring).
         command_vx_mps: commanded forward speed at those times (m/s).
+        commands: the commands of the run as a piecewise-constant schedule (sampled at the
+            sample times).
         mean_speed_mps: mean measured speed over the score window (m/s).
         speed_rmse_mps: RMS of measured minus commanded speed over the window (m/s).
         lateral_speed_mps: measured leftward speed at the sample times (m/s).
@@ -96,6 +117,7 @@ class RunResult:
     positions: np.ndarray
     speed_mps: np.ndarray
     command_vx_mps: np.ndarray
+    commands: CommandSchedule
     mean_speed_mps: float
     speed_rmse_mps: float
     lateral_speed_mps: np.ndarray
@@ -143,89 +165,188 @@ def initial_state(coords: CassieCoordinates, gait: Gait) -> tuple[np.ndarray, np
 
 def _tilt_deg(q: np.ndarray) -> float:
     """Angle (deg) between the pelvis z axis and the world vertical, from the quaternion."""
-    w, x, y, _ = q[:4] / np.linalg.norm(q[:4])
-    return float(np.degrees(np.arccos(np.clip(1 - 2 * (x * x + y * y), -1.0, 1.0))))
+    w, x, y, z = (float(c) for c in q[:4])
+    cosine = 1.0 - 2.0 * (x * x + y * y) / (w * w + x * x + y * y + z * z)
+    return math.degrees(math.acos(min(max(cosine, -1.0), 1.0)))
+
+
+class CommandSystem(Protocol):
+    """A command source for :func:`run_walking`: a Drake ``LeafSystem`` with a
+    ``velocity_command`` output ``(vx m/s, vy m/s, yaw rate rad/s)``, optionally a
+    ``state_estimate`` input (wired to the simulation's estimate), that says when its task is
+    done (e.g. a goal reached)."""
+
+    def finished(self, context: Context) -> bool:
+        """Whether the run may end, at the system's own ``context``."""
+        ...
+
+
+@dataclass
+class WalkingDiagram:
+    """The closed loop as one Drake diagram: plant, estimate, controller, commands, loggers.
+
+    Attributes:
+        sim: the simulation (diagram and plant handles).
+        controller: the walking controller.
+        commands: the command source.
+        state_log: samples of the true plant state at the run's sample rate.
+        command_log: samples of the command source's output at the same times.
+        diagnostics_log: samples of the controller's ``diagnostics`` output.
+    """
+
+    sim: CassieSimulation
+    controller: WalkingController
+    commands: LeafSystem
+    state_log: VectorLogSink
+    command_log: VectorLogSink
+    diagnostics_log: VectorLogSink
+
+
+CommandFactory = Callable[[MultibodyPlant], LeafSystem]
+"""Makes a :class:`CommandSystem` on the simulated plant (for its sizes and frames)."""
+
+
+def build_walking_diagram(
+    reference: GaitReference,
+    commands: CommandSchedule | CommandFactory,
+    config: RunConfig,
+    pushes: Sequence[Push] = (),
+) -> WalkingDiagram:
+    """Wire the walking controller, its commands, pushes and loggers to one simulated plant.
+
+    Args:
+        reference: right-stance gait library.
+        commands: a schedule (made a :class:`~control.commands.ScheduleSource`) or a
+            factory of a :class:`CommandSystem` on the simulated plant (e.g. guidance reading
+            the state estimate).
+        config: run options.
+        pushes: external pushes on the pelvis.
+    """
+    parts = add_simulated_cassie(DiagramBuilder(), config.simulation)
+    builder, plant = parts.builder, parts.plant
+    controller = builder.AddNamedSystem(
+        "walking_controller", WalkingController(plant, reference, config.controller)
+    )
+    builder.Connect(parts.estimate, controller.GetInputPort("state_estimate"))
+    builder.Connect(controller.GetOutputPort("motor_torque"), parts.saturation.get_input_port())
+    source = ScheduleSource(commands) if isinstance(commands, CommandSchedule) else commands(plant)
+    builder.AddNamedSystem("commands", source)
+    if source.HasInputPort("state_estimate"):
+        builder.Connect(parts.estimate, source.GetInputPort("state_estimate"))
+    command = source.GetOutputPort("velocity_command")
+    builder.Connect(command, controller.GetInputPort("velocity_command"))
+    if pushes:
+        push = builder.AddNamedSystem("pushes", PushForce(plant, pushes))
+        builder.Connect(push.get_output_port(0), plant.get_applied_spatial_force_input_port())
+    period = 1.0 / config.sample_rate_hz
+    state_log = LogVectorOutput(plant.get_state_output_port(), builder, period)
+    command_log = LogVectorOutput(command, builder, period)
+    diagnostics = controller.GetOutputPort("diagnostics")
+    diagnostics_log = LogVectorOutput(diagnostics, builder, config.controller.log_period_s)
+    return WalkingDiagram(parts.build(), controller, source, state_log, command_log,
+                          diagnostics_log)  # fmt: skip
 
 
 def run_walking(
     reference: GaitReference,
-    schedule: CommandSource,
+    commands: CommandSchedule | CommandFactory,
     start: Gait,
     config: RunConfig | None = None,
     *,
     pushes: Sequence[Push] = (),
     progress: Callable[[float], None] | None = None,
-    on_sample: Callable[[float, np.ndarray], bool | None] | None = None,
 ) -> RunResult:
     """Walk the simulated Cassie (module docstring).
 
+    The run ends at ``config.duration_s``, at a fall, or when a :class:`CommandSystem`
+    source says it is finished; the simulator's monitor checks both at every step.
+
     Args:
         reference: right-stance gait library (desired outputs and feedforward).
-        schedule: velocity commands: a :class:`~control.commands.CommandSchedule`, or a
-            :class:`~control.commands.LiveSchedule` that ``on_sample`` writes.
+        commands: a schedule, or a factory of a :class:`CommandSystem`.
         start: the gait whose initial state the robot starts in.
         config: run options.
         pushes: external pushes on the pelvis.
-        progress: called with the simulated time (s) after every sample.
-        on_sample: called after every sample that is not a fall with the time (s) and the
-            true plant positions (simulation world frame), e.g. to set the next command from
-            the state; returning True ends the run there (e.g. a goal reached).
+        progress: called with the simulated time (s) about every sample period.
     """
     config = config if config is not None else RunConfig()
-    plant = make_plant(variant=config.simulation.variant)  # the simulated plant's twin
-    controller = WalkingController(plant, reference, schedule, config.controller)
-    external = PushForce(plant, pushes) if pushes else None
-    sim = build_simulation(config.simulation, controller, external_force=external)
+    loop = build_walking_diagram(reference, commands, config, pushes)
+    sim = loop.sim
     coords = CassieCoordinates(sim.plant)
     q0, v0 = initial_state(coords, start)
     simulator = make_simulator(sim, q0, v0)
-    plant_context = sim.plant.GetMyContextFromRoot(simulator.get_context())
+    root = simulator.get_context()
+    plant_context = sim.plant.GetMyContextFromRoot(root)
+    source_context = loop.commands.GetMyContextFromRoot(root)
+    finished = getattr(loop.commands, "finished", None)
+    period = 1.0 / config.sample_rate_hz
+    ending: dict[str, float | str] = {}
+    next_report = [period]
 
-    dt = 1.0 / config.sample_rate_hz
-    count = int(round(config.duration_s * config.sample_rate_hz))
-    times, positions = [0.0], [q0.copy()]
-    fall_time, wall = None, 0.0
-    for k in range(1, count + 1):
-        tic = time.perf_counter()
-        simulator.AdvanceTo(k * dt)
-        wall += time.perf_counter() - tic
+    def monitor(context: Context) -> EventStatus:
+        t = context.get_time()
         q = sim.plant.GetPositions(plant_context)
-        times.append(k * dt)
-        positions.append(q.copy())
-        if progress is not None:
-            progress(k * dt)
         if q[6] < config.min_pelvis_height_m or _tilt_deg(q) > config.max_tilt_deg:
-            fall_time = k * dt
-            break
-        if on_sample is not None and on_sample(k * dt, q.copy()):
-            break
-    times_s, positions_a = np.array(times), np.array(positions).T
+            ending.update(reason="fell", time_s=t)
+            return EventStatus.ReachedTermination(sim.diagram, "fell")
+        if finished is not None and finished(source_context):
+            ending.update(reason="finished", time_s=t)
+            return EventStatus.ReachedTermination(sim.diagram, "finished")
+        if progress is not None and t >= next_report[0]:
+            progress(t)
+            next_report[0] = t + period
+        return EventStatus.Succeeded()
+
+    simulator.set_monitor(monitor)
+    tic = time.perf_counter()
+    simulator.AdvanceTo(config.duration_s)
+    wall = time.perf_counter() - tic
+    end_time = root.get_time()
+    times_s, samples = _samples(loop.state_log.FindLog(root), end_time)
+    _, command_samples = _samples(loop.command_log.FindLog(root), end_time)
+    if times_s[-1] < end_time - 1e-9:  # the state at the end, if between samples
+        times_s = np.append(times_s, end_time)
+        samples = np.column_stack([samples, sim.plant.GetPositionsAndVelocities(plant_context)])
+        command_samples = np.column_stack(
+            [command_samples, loop.commands.GetOutputPort("velocity_command").Eval(source_context)]
+        )
+    positions_a = samples[: coords.num_positions]
+    log = WalkingLog.from_samples(loop.diagnostics_log.FindLog(root).data())
     speed = _measured_speed(times_s, positions_a, config.speed_window_s)
     lateral = _measured_speed(times_s, positions_a, 2 * config.speed_window_s, lateral=True)
-    command = np.array([schedule.at(t).vx_mps for t in times_s])
+    command = command_samples[0]
     window = _score_window(times_s, config)
     error = speed[window] - command[window]
-    torques = np.array(controller.log.torque_Nm) if controller.log.torque_Nm else np.zeros((1, 10))
+    fell = ending.get("reason") == "fell"
+    torques = log.torque_Nm if len(log.torque_Nm) else np.zeros((1, 10))
     return RunResult(
-        fell=fall_time is not None,
-        fall_time_s=fall_time,
+        fell=fell,
+        fall_time_s=float(ending["time_s"]) if fell else None,
         times_s=times_s,
         positions=positions_a,
         speed_mps=speed,
         command_vx_mps=command,
+        commands=schedule_from_samples(times_s, command_samples),
         mean_speed_mps=float(speed[window].mean()),
         speed_rmse_mps=float(np.sqrt(np.mean(error**2))),
         lateral_speed_mps=lateral,
         mean_lateral_speed_mps=float(lateral[window].mean()),
         mean_yaw_rate_rps=_yaw_rate(times_s[window], positions_a[:, window]),
-        steps=len(controller.log.touchdown_times_s),
-        extrapolated=any(controller.log.clamped),
+        steps=len(log.touchdown_times_s),
+        extrapolated=bool(np.any(log.clamped)),
         max_torque_ratio=float((np.abs(torques) / sim.u_limit_Nm).max()),
-        real_time_factor=float(times_s[-1] / wall) if wall > 0 else float("inf"),
-        log=controller.log,
+        real_time_factor=float(end_time / wall) if wall > 0 else float("inf"),
+        log=log,
         u_limit_Nm=sim.u_limit_Nm,
         actuator_names=coords.actuator_names,
     )
+
+
+def _samples(log, end_time_s: float) -> tuple[np.ndarray, np.ndarray]:
+    """A logger's sample times and data up to ``end_time_s``, each time once."""
+    times, first = np.unique(log.sample_times(), return_index=True)
+    keep = times <= end_time_s + 1e-9
+    return times[keep], log.data()[:, first][:, keep]
 
 
 def _yaw_rate(times_s: np.ndarray, positions: np.ndarray) -> float:

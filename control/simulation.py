@@ -146,25 +146,54 @@ def _contact_material(config: SimulationConfig) -> ProximityProperties:
     return properties
 
 
-def build_simulation(
-    config: SimulationConfig | None = None,
-    controller: LeafSystem | None = None,
-    *,
-    external_force: LeafSystem | None = None,
-) -> CassieSimulation:
-    """Build the simulation diagram, optionally closed through a controller.
+@dataclass
+class SimulatedCassie:
+    """The plant side of a simulation diagram being built (see :func:`add_simulated_cassie`).
 
-    Args:
-        config: options (defaults if omitted).
-        controller: a system with the state estimate (size nq + nv) as input port 0 and the
-            motor torques (N m, size nu) as output port 0. Without it the diagram exports the
-            torque command as its ``motor_torque`` input.
-        external_force: a system whose output port 0 is a list of
-            ``ExternallyAppliedSpatialForce`` (pushes), wired to the plant's applied spatial
-            force input.
+    Attributes:
+        builder: the diagram builder holding it.
+        plant: the discrete Cassie plant with the ground.
+        config: the options it was built with.
+        saturation: the effort-limit saturation; its input is the motor torque command (N m).
+        estimate: the output port of the state estimate (true state, noise, delay).
+        estimate_delay: the estimate delay block (``None`` without delay).
+        u_limit_Nm: effort limit per actuator (N m), in actuator order.
+    """
+
+    builder: DiagramBuilder
+    plant: MultibodyPlant
+    config: SimulationConfig
+    saturation: Saturation
+    estimate: OutputPort
+    estimate_delay: DiscreteTimeDelay | None
+    u_limit_Nm: np.ndarray
+
+    def build(self) -> CassieSimulation:
+        """Export ``state`` and ``state_estimate`` (and ``motor_torque`` if the saturation's
+        input is still free) and build the diagram."""
+        self.builder.ExportOutput(self.plant.get_state_output_port(), "state")
+        self.builder.ExportOutput(self.estimate, "state_estimate")
+        if not self.builder.IsConnectedOrExported(self.saturation.get_input_port()):
+            self.builder.ExportInput(self.saturation.get_input_port(), "motor_torque")
+        return CassieSimulation(
+            diagram=self.builder.Build(),
+            plant=self.plant,
+            config=self.config,
+            saturation=self.saturation,
+            estimate_delay=self.estimate_delay,
+            u_limit_Nm=self.u_limit_Nm,
+        )
+
+
+def add_simulated_cassie(
+    builder: DiagramBuilder, config: SimulationConfig | None = None
+) -> SimulatedCassie:
+    """Add the plant, the ground, the effort limits and the state estimate to ``builder``.
+
+    Controllers, command sources, pushes and loggers are then made on
+    :attr:`SimulatedCassie.plant` itself (one plant) and wired to its ports.
     """
     config = config if config is not None else SimulationConfig()
-    builder = DiagramBuilder()
     plant, scene_graph = AddMultibodyPlantSceneGraph(builder, config.time_step_s)
     plant.set_discrete_contact_approximation(DiscreteContactApproximation.kSap)
     plant.set_contact_model(ContactModel.kPoint)
@@ -194,28 +223,38 @@ def build_simulation(
         )
         builder.Connect(estimate, delay.get_input_port())
         estimate = delay.get_output_port()
+    return SimulatedCassie(builder, plant, config, saturation, estimate, delay, u_limit)
 
+
+def build_simulation(
+    config: SimulationConfig | None = None,
+    controller: LeafSystem | None = None,
+    *,
+    external_force: LeafSystem | None = None,
+) -> CassieSimulation:
+    """Build the simulation diagram, optionally closed through a controller.
+
+    Args:
+        config: options (defaults if omitted).
+        controller: a system with the state estimate (size nq + nv) as input port 0 and the
+            motor torques (N m, size nu) as output port 0. Without it the diagram exports the
+            torque command as its ``motor_torque`` input.
+        external_force: a system whose output port 0 is a list of
+            ``ExternallyAppliedSpatialForce`` (pushes), wired to the plant's applied spatial
+            force input.
+    """
+    sim = add_simulated_cassie(DiagramBuilder(), config)
+    builder = sim.builder
     if external_force is not None:
         builder.AddSystem(external_force)
         builder.Connect(
-            external_force.get_output_port(0), plant.get_applied_spatial_force_input_port()
+            external_force.get_output_port(0), sim.plant.get_applied_spatial_force_input_port()
         )
-    builder.ExportOutput(plant.get_state_output_port(), "state")
-    builder.ExportOutput(estimate, "state_estimate")
-    if controller is None:
-        builder.ExportInput(saturation.get_input_port(), "motor_torque")
-    else:
+    if controller is not None:
         builder.AddSystem(controller)
-        builder.Connect(estimate, controller.get_input_port(0))
-        builder.Connect(controller.get_output_port(0), saturation.get_input_port())
-    return CassieSimulation(
-        diagram=builder.Build(),
-        plant=plant,
-        config=config,
-        saturation=saturation,
-        estimate_delay=delay,
-        u_limit_Nm=u_limit,
-    )
+        builder.Connect(sim.estimate, controller.get_input_port(0))
+        builder.Connect(controller.get_output_port(0), sim.saturation.get_input_port())
+    return sim.build()
 
 
 def _add_estimate(builder: DiagramBuilder, plant: MultibodyPlant, config: SimulationConfig):

@@ -62,7 +62,7 @@ from pydrake.systems.framework import Context, LeafSystem, State
 from cassie_model.coordinates import CassieCoordinates, pelvis_yaw_rad
 from cassie_model.outputs import swing_side
 from cassie_model.parameters import SIDES
-from control.commands import CommandSchedule, VelocityCommand
+from control.commands import VelocityCommand
 from control.estimation import FootLoadEstimator, VelocityEstimator
 from control.output_kinematics import OutputKinematics
 from control.phase import PhaseConfig, StepPhase
@@ -210,15 +210,30 @@ class WalkingMemory:
         )
 
 
+DIAGNOSTICS = {
+    "time_s": 1, "command": 3, "velocity_H": 2, "torque_Nm": 10, "output_error": 9,
+    "placement_offset_rad": 3, "phase": 1, "left_stance": 1, "clamped": 1,
+    "touchdown_time_s": 1,
+}  # fmt: skip
+"""Fields of the controller's ``diagnostics`` output (name: size), in order (module
+docstring of :class:`WalkingLog` for their meaning)."""
+_SLICES = {}
+_start = 0
+for _name, _size in DIAGNOSTICS.items():
+    _SLICES[_name] = slice(_start, _start + _size)
+    _start += _size
+DIAGNOSTICS_SIZE = _start
+
+
 @dataclass
 class WalkingLog:
-    """Diagnostics sampled every ``log_period_s`` (lists of equal length).
+    """Diagnostics of a run, decoded from samples of the controller's ``diagnostics`` output.
 
     Attributes:
-        times_s: sample times (s).
+        times_s: times of the control updates sampled (s).
         command_vx_mps, command_vy_mps: commanded velocity (m/s).
-        velocity_H: estimated heading-frame pelvis velocity (m/s, sagittal window).
-        torque_Nm: commanded motor torques (N m, before saturation).
+        velocity_H: estimated heading-frame pelvis velocity (m/s, sagittal window), (N, 2).
+        torque_Nm: commanded motor torques (N m, before saturation), (N, 10).
         output_error: ``h0 - h_d`` (rad, m), regulation and blending included in ``h_d``.
         placement_offset_rad: swing leg pitch, roll and swing hip yaw offsets (rad), before
             blending.
@@ -228,32 +243,62 @@ class WalkingLog:
         touchdown_times_s: times of the stance switches (s).
     """
 
-    times_s: list[float] = field(default_factory=list)
-    command_vx_mps: list[float] = field(default_factory=list)
-    command_vy_mps: list[float] = field(default_factory=list)
-    velocity_H: list[np.ndarray] = field(default_factory=list)
-    torque_Nm: list[np.ndarray] = field(default_factory=list)
-    output_error: list[np.ndarray] = field(default_factory=list)
-    placement_offset_rad: list[np.ndarray] = field(default_factory=list)
-    phase: list[float] = field(default_factory=list)
-    stance: list[str] = field(default_factory=list)
-    clamped: list[bool] = field(default_factory=list)
-    touchdown_times_s: list[float] = field(default_factory=list)
+    times_s: np.ndarray
+    command_vx_mps: np.ndarray
+    command_vy_mps: np.ndarray
+    velocity_H: np.ndarray
+    torque_Nm: np.ndarray
+    output_error: np.ndarray
+    placement_offset_rad: np.ndarray
+    phase: np.ndarray
+    stance: list[str]
+    clamped: np.ndarray
+    touchdown_times_s: list[float]
+
+    @classmethod
+    def from_samples(cls, samples: np.ndarray) -> WalkingLog:
+        """Decode samples ``(DIAGNOSTICS_SIZE, N)`` of the ``diagnostics`` output; samples
+        taken before the first control update (time NaN) are dropped."""
+        data = np.asarray(samples, dtype=float).reshape(DIAGNOSTICS_SIZE, -1)
+        data = data[:, ~np.isnan(data[_SLICES["time_s"]][0])]
+        # a repeated update time is the same update sampled twice
+        _, first = np.unique(data[_SLICES["time_s"]][0], return_index=True)
+        data = data[:, np.sort(first)]
+
+        def field(name: str) -> np.ndarray:
+            return data[_SLICES[name]].T
+
+        touchdowns = np.unique(field("touchdown_time_s")[:, 0])
+        return cls(
+            times_s=field("time_s")[:, 0],
+            command_vx_mps=field("command")[:, 0],
+            command_vy_mps=field("command")[:, 1],
+            velocity_H=field("velocity_H"),
+            torque_Nm=field("torque_Nm"),
+            output_error=field("output_error"),
+            placement_offset_rad=field("placement_offset_rad"),
+            phase=field("phase")[:, 0],
+            stance=["left" if s > 0.5 else "right" for s in field("left_stance")[:, 0]],
+            clamped=field("clamped")[:, 0] > 0.5,
+            touchdown_times_s=[float(t) for t in touchdowns if t > 0.0],
+        )
 
 
 class WalkingController(LeafSystem):
     """The walking controller (module docstring) as a Drake system.
 
-    Input port 0 ``state_estimate``: ``[q; v]`` of ``plant``. Output port 0
-    ``motor_torque``: torques (N m) in actuator order. The first step is a right-stance step
-    starting at time 0 (start the robot on the gait's initial state). :attr:`log` collects
-    diagnostics as a side effect of the updates (it is not context state).
+    Input ports: 0 ``state_estimate``, ``[q; v]`` of ``plant``; 1 ``velocity_command``,
+    ``(vx m/s, vy m/s, yaw rate rad/s)`` in the heading frame. Output ports: 0
+    ``motor_torque``, torques (N m) in actuator order; 1 ``diagnostics``, the quantities of
+    the last control update in the layout of :data:`DIAGNOSTICS` (decode samples of it with
+    :meth:`WalkingLog.from_samples`; its time is NaN before the first update). The first step
+    is a right-stance step starting at time 0 (start the robot on the gait's initial state);
+    the gait is looked up at the first command's forward speed then.
 
     Args:
         plant: the simulated (compliant) plant.
         reference: right-stance desired outputs and feedforward by speed and phase, e.g.
             :class:`gaitlib.library.GaitLibrary`.
-        schedule: velocity commands over time.
         config: options.
     """
 
@@ -261,14 +306,11 @@ class WalkingController(LeafSystem):
         self,
         plant: MultibodyPlant,
         reference: GaitReference,
-        schedule: CommandSchedule,
         config: WalkingConfig | None = None,
     ) -> None:
         super().__init__()
         self.config = config if config is not None else WalkingConfig()
         self.reference = reference
-        self.schedule = schedule
-        self.log = WalkingLog()
         self._plant = plant
         self._coords = CassieCoordinates(plant)
         self._kinematics = StateKinematics(plant)
@@ -281,7 +323,6 @@ class WalkingController(LeafSystem):
         self._u_mirror_perm, self._u_mirror_sign = _actuator_mirror(self._coords.actuator_names)
         self._gains = self._gain_vectors(self.config.gains)
         period = self.config.control_period_s
-        self._log_every = max(int(round(self.config.log_period_s / period)), 1)
         regulation = self.config.regulation
         self._tc_s = time_constant_s(regulation.lip_com_height_m)
         self._gait_touchdown = (
@@ -294,13 +335,17 @@ class WalkingController(LeafSystem):
         initial = WalkingMemory(
             phase=StepPhase(self.config.phase),
             velocity=VelocityEstimator(regulation.sagittal_window_s, period),
-            lookup_speed_mps=schedule.at(0.0).vx_mps,
-            touchdown_speed_mps=schedule.at(0.0).vx_mps,
+            lookup_speed_mps=0.0,
         )
         self.DeclareVectorInputPort("state_estimate", self._nq + plant.num_velocities())
+        self.DeclareVectorInputPort("velocity_command", 3)
         self._memory_index = self.DeclareAbstractState(AbstractValue.Make(initial))
         self._torque_index = self.DeclareDiscreteState(self._nu)
+        diagnostics = np.zeros(DIAGNOSTICS_SIZE)
+        diagnostics[_SLICES["time_s"]] = np.nan
+        self._diagnostics_index = self.DeclareDiscreteState(diagnostics)
         self.DeclareStateOutputPort("motor_torque", self._torque_index)
+        self.DeclareStateOutputPort("diagnostics", self._diagnostics_index)
         self.DeclarePeriodicUnrestrictedUpdateEvent(period, 0.0, self._update)
 
     # --- setup -----------------------------------------------------------------------------
@@ -328,7 +373,10 @@ class WalkingController(LeafSystem):
         memory: WalkingMemory = state.get_mutable_abstract_state(self._memory_index).get_value()
         u_last = context.get_discrete_state(self._torque_index).value()
         config = self.config
-        command = self.schedule.at(t)
+        vx, vy, yaw_rate = self.get_input_port(1).Eval(context)
+        command = VelocityCommand(float(vx), float(vy), float(yaw_rate))
+        if memory.ticks == 0:  # the gait is looked up at the first command's speed
+            memory.lookup_speed_mps = memory.touchdown_speed_mps = command.vx_mps
         yaw = pelvis_yaw_rad(q)
         memory.velocity.add(t, q[4:6])
         v_hat = memory.velocity.velocity_H(yaw)
@@ -378,13 +426,21 @@ class WalkingController(LeafSystem):
 
         u = self._torques(measured, h_d, hd_dot, u_ff, stance)
         state.get_mutable_discrete_state(self._torque_index).SetFromVector(u)
-        if switched:
-            self.log.touchdown_times_s.append(t)
         memory.ticks += 1
-        if (memory.ticks - 1) % self._log_every == 0:
-            self._record(
-                t, command, v_hat, u, measured.h - h_d, offsets, tau, stance, reference.clamped
-            )
+        diagnostics = state.get_mutable_discrete_state(self._diagnostics_index)
+        last_touchdown = t if switched else diagnostics.GetAtIndex(DIAGNOSTICS_SIZE - 1)
+        diagnostics.SetFromVector(
+            np.concatenate(
+                [
+                    (t, command.vx_mps, command.vy_mps, command.yaw_rate_rps),
+                    v_hat,
+                    u,
+                    measured.h - h_d,
+                    offsets,
+                    (tau, stance == "left", reference.clamped, last_touchdown),
+                ]
+            )  # fmt: skip
+        )
 
     def _slice(self, speed_mps: float, stance: str) -> SpeedSlice:
         """The reference at a speed for ``stance`` (mirrored from the right-stance library),
@@ -469,19 +525,6 @@ class WalkingController(LeafSystem):
         u = u_ff.copy()  # the stance toe keeps the gait's feedforward, zero
         u[columns] += kp[columns] * angle_error + kd[columns] * rate_error
         return u
-
-    def _record(self, t, command, v_hat, u, error, offsets, tau, stance, clamped) -> None:
-        log = self.log
-        log.times_s.append(t)
-        log.command_vx_mps.append(command.vx_mps)
-        log.command_vy_mps.append(command.vy_mps)
-        log.velocity_H.append(v_hat.copy())
-        log.torque_Nm.append(u.copy())
-        log.output_error.append(error.copy())
-        log.placement_offset_rad.append(np.array(offsets, dtype=float))
-        log.phase.append(tau)
-        log.stance.append(stance)
-        log.clamped.append(clamped)
 
 
 def _actuator_mirror(names: list[str]) -> tuple[np.ndarray, np.ndarray]:

@@ -81,7 +81,8 @@ def main(argv: list[str] | None = None) -> None:
             walk = navigate(scene, library, progress=lambda t: bar.update(t - bar.n))
         except PlanningInputError as e:  # NoPathError included; raised before any walking
             fail(str(e))
-    result, commands, positions, path_m = walk.result, walk.commands, walk.positions, walk.path_m
+    result, positions, path_m = walk.result, walk.positions, walk.path_m
+    commands = result.commands
     summary = walk.summary
     files = {}
     if args.record is not None:

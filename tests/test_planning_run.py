@@ -12,7 +12,6 @@ import pytest
 import yaml
 
 import planning.run as run_cli
-from control.commands import CommandError, LiveSchedule, VelocityCommand
 from planning.calibration import PixelCalibration
 from planning.detection_evaluation import score_detections
 from planning.errors import PlanningInputError
@@ -369,22 +368,6 @@ def test_path_reference_smooths_and_refuses_backtracking() -> None:
     back = np.array([[0.0, 0.0], [1.0, 0.0], [0.5, 0.5], [2.0, 0.5]])
     with pytest.raises(PlanningInputError, match="turns back 0.50 m"):
         PathReference.from_path(back)
-
-
-# --- live commands -----------------------------------------------------------------------------
-
-
-def test_live_schedule_answers_for_past_times() -> None:
-    live = LiveSchedule(VelocityCommand(0.6))
-    live.set(0.02, VelocityCommand(0.6, 0.1))
-    live.set(0.04, VelocityCommand(0.6, 0.1))  # unchanged: no new entry
-    live.set(0.06, VelocityCommand(0.6, -0.1))
-    assert live.at(0.0).vy_mps == 0.0 and live.at(0.03).vy_mps == 0.1
-    assert live.at(0.06).vy_mps == -0.1 and live.at(100.0).vy_mps == -0.1
-    assert live.frozen().times_s == (0.0, 0.02, 0.06)
-    assert live.speeds_mps() == [0.6, 0.6, 0.6]
-    with pytest.raises(CommandError, match="before"):
-        live.set(0.05, VelocityCommand(0.6))
 
 
 # --- a short closed-loop walk ------------------------------------------------------------------
