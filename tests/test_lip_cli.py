@@ -115,3 +115,57 @@ def test_help():
     result = _run("--help")
     assert result.returncode == 0
     assert "--scenario" in result.stdout and "--json" in result.stdout
+
+
+def test_stairs_playback_reports_the_limits_it_breaks(tmp_path):
+    result = _run("--scenario", "stairs", "--out", str(tmp_path), "--json")
+    assert result.returncode == 4, result.stderr
+    errors = [line for line in result.stderr.splitlines() if line.startswith("error")]
+    assert len(errors) == 1 and "breaks its limits" in errors[0]
+    summary = json.loads(result.stdout)
+    assert summary["status"] == "limits_exceeded"
+    worst = {v["kind"]: v for v in summary["violations"]}
+    assert set(worst) == {"torque_limit_exceeded", "pulling_contact"}
+    assert worst["torque_limit_exceeded"]["value"] == pytest.approx(1.397, abs=0.01)
+    assert worst["torque_limit_exceeded"]["where"] == "toe_right"
+    assert worst["pulling_contact"]["value"] == pytest.approx(-179.5, abs=2.0)
+    assert summary["full_model"]["max_torque_ratio"] == pytest.approx(
+        worst["torque_limit_exceeded"]["value"], abs=1e-4
+    )
+    report = json.loads((tmp_path / "stairs_plan.json").read_text())
+    assert report["status"] == "limits_exceeded" and report["violations"] == summary["violations"]
+    assert (tmp_path / "stairs_full_model.html").exists()  # the outputs are still written
+
+
+def _main_exit(argv: list[str], capsys) -> tuple[int, list[str]]:
+    """Exit code and stderr lines of ``planning.lip``'s ``main`` called in-process."""
+    from planning.lip.__main__ import main
+
+    try:
+        code = main(argv)
+    except SystemExit as exit_:
+        code = exit_.code
+    return code, [line for line in capsys.readouterr().err.splitlines() if line.strip()]
+
+
+def test_non_utf8_scenario_exits_2_with_one_line(tmp_path, capsys):
+    scenario = tmp_path / "latin1.yaml"
+    scenario.write_bytes("name: caf\xe9\nsteps: {sx_m: [0.3], sy_m: [0.2]}\n".encode("latin-1"))
+    code, lines = _main_exit(["--scenario", str(scenario), "--out", str(tmp_path / "o")], capsys)
+    assert code == 2 and len(lines) == 1 and "not UTF-8" in lines[0]
+    assert not (tmp_path / "o").exists()
+
+
+def test_unwritable_out_is_refused_before_any_output(tmp_path, capsys, monkeypatch):
+    import planning.lip.pipeline as pipeline
+
+    monkeypatch.setattr(pipeline, "_plot", lambda run: pytest.fail("an output stage ran"))
+    blocker = tmp_path / "file"
+    blocker.write_text("")
+    code, lines = _main_exit(["--scenario", "straight", "--out", str(blocker / "out")], capsys)
+    assert code == 2 and len(lines) == 1 and "cannot write outputs" in lines[0]
+
+
+def test_usage_error_is_one_line(capsys):
+    code, lines = _main_exit(["--out", "x"], capsys)
+    assert code == 2 and len(lines) == 1 and "--scenario" in lines[0]

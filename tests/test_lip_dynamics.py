@@ -11,7 +11,12 @@ from cassie_model.coordinates import CassieCoordinates
 from cassie_model.cost import DEFAULT_POSTURE_WEIGHT
 from cassie_model.parameters import GRAVITY_MPS2
 from planning.lip.dynamics import (
+    FRICTION_EXCEEDED,
+    PULLING_CONTACT,
+    TORQUE_LIMIT_EXCEEDED,
+    DynamicEvaluation,
     DynamicsConfig,
+    LimitViolation,
     StanceInverseDynamics,
     evaluate_dynamics,
     phase_rates,
@@ -178,3 +183,40 @@ def test_straight_walk_baseline_is_within_torque_limits_and_weight_borne(fixed_p
     cost = report["cost"]
     assert cost["total"] == pytest.approx(cost["torque"] + cost["posture"])
     assert cost["torque"] > 0.0 and cost["posture"] >= 0.0
+
+
+def _evaluation(u_Nm, toe_forces_N) -> DynamicEvaluation:
+    """A two-sample, two-motor evaluation with the given torques and toe forces."""
+    return DynamicEvaluation(
+        times_s=np.array([0.0, 0.5]),
+        stance_sides=("left", "right"),
+        u_Nm=np.asarray(u_Nm, dtype=float),
+        u_limit_Nm=np.array([10.0, 20.0]),
+        motor_names=("a", "b"),
+        toe_forces_N=np.asarray(toe_forces_N, dtype=float),
+        base_residual=np.zeros((2, 6)),
+        joint_residual_max=0.0,
+        com_velocity_error_max_mps=0.0,
+        cost_torque=np.zeros(1),
+        cost_posture=np.zeros(1),
+        friction_coefficient=0.5,
+    )
+
+
+PUSHING = [[[0.0, 0.0, 100.0], [0.0, 0.0, 50.0]]] * 2
+
+
+def test_limit_violations_name_the_worst_sample_of_each_limit():
+    within = _evaluation([[9.0, -19.0], [-10.0, 20.0]], PUSHING)
+    assert within.limit_violations() == ()  # at the limits is within them
+    torque = _evaluation([[9.0, -25.0], [11.0, 5.0]], PUSHING)
+    assert torque.limit_violations() == (LimitViolation(TORQUE_LIMIT_EXCEEDED, 1.25, 0.0, "b"),)
+    pulling = [[[0.0, 0.0, 100.0], [0.0, 0.0, 50.0]], [[0.0, 0.0, 200.0], [0.0, 0.0, -7.0]]]
+    assert _evaluation(np.zeros((2, 2)), pulling).limit_violations() == (
+        LimitViolation(PULLING_CONTACT, -7.0, 0.5, "right foot, rear toe point"),
+    )
+    # 40 + 40 N sideways on a 150 N foot with mu = 0.5: 5 N outside the cone
+    slipping = [[[40.0, 0.0, 100.0], [40.0, 0.0, 50.0]], PUSHING[0]]
+    assert _evaluation(np.zeros((2, 2)), slipping).limit_violations() == (
+        LimitViolation(FRICTION_EXCEEDED, 5.0, 0.0, "left foot"),
+    )

@@ -149,14 +149,23 @@ def full_model_run(tmp_path_factory):
 
 def test_cli_full_model_writes_html_and_json_with_the_keys(fixed_plant, full_model_run):
     result, out = full_model_run
-    assert result.returncode == 0, result.stderr
+    # the kinematic playback needs the ground to pull on a rear toe point near the end: an
+    # honest status and exit code 4, with every output still written
+    assert result.returncode == 4, result.stderr
+    errors = [line for line in result.stderr.splitlines() if line.startswith("error")]
+    assert errors == [errors[0]] and "pulling normal force" in errors[0]
     summary = json.loads(result.stdout)
     html, report_path = out / "short_full_model.html", out / "short_plan.json"
-    assert summary["status"] == "ok"
+    assert summary["status"] == "limits_exceeded"
+    assert [v["kind"] for v in summary["violations"]] == ["pulling_contact"]
     assert summary["outputs"]["html"] == str(html)
     assert 1e6 < html.stat().st_size < 10e6
     report = json.loads(report_path.read_text())
-    assert report["status"] == "ok"
+    assert report["status"] == "limits_exceeded"
+    assert report["violations"] == summary["violations"]
+    pulling = report["violations"][0]
+    assert pulling["value"] == report["dynamics"]["min_normal_force_N"] < 0.0
+    assert 0.0 <= pulling["time_s"] <= report["summary"]["duration_s"]
     playback = report["playback"]
     assert playback["sample_rate_hz"] == 200.0
     assert playback["samples"] == 3 * 81
@@ -184,7 +193,7 @@ def test_cli_full_model_writes_html_and_json_with_the_keys(fixed_plant, full_mod
 
 def test_replay_shows_the_robot_in_chromium(full_model_run):
     result, out = full_model_run
-    assert result.returncode == 0, result.stderr
+    assert result.returncode == 4, result.stderr  # limits exceeded, the replay written
     image = screenshot(out / "short_full_model.html")
     assert cassie_pixel_fraction(image) > 0.002
 

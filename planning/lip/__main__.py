@@ -1,28 +1,39 @@
 """Command line: ``python -m planning.lip --scenario straight|turn|stairs|FILE.yaml --out DIR``.
 
-Progress over the stages is shown on stderr when it is a terminal. Exit codes: 0 success, 2 bad
-or physically impossible input (one line on stderr), 1 when an output cannot be written, 3 when
-the full-model inverse kinematics finds no pose (one line on stderr; the other outputs and the
-JSON, with ``"status": "ik_failed"``, are still written).
+Progress over the stages is shown on stderr when it is a terminal. Exit codes (each failure is
+one line on stderr):
+
+* 0: success;
+* 2: bad or physically impossible input, or an output folder that cannot be written (checked
+  once the plan is made, before any output);
+* 1: an output that cannot be written later on;
+* 3: the full-model inverse kinematics finds no pose (the other outputs and the JSON, with
+  ``"status": "ik_failed"``, are still written);
+* 4: the full-model playback breaks a physical limit: a motor torque above its effort limit, a
+  pulling contact or a slipping foot (all outputs are written, the JSON with
+  ``"status": "limits_exceeded"`` and the worst figure of each limit under ``violations``).
 """
 
 from __future__ import annotations
 
-import argparse
 import json
 import sys
 from pathlib import Path
 
 from tqdm import tqdm
 
+from cassie_model.cli import OneLineParser, prepare_outputs
 from planning.errors import PlanningInputError
-from planning.lip.pipeline import LipRun, lip_stages
-from planning.lip.report import dynamics_summary
+from planning.lip.pipeline import PLAN_STAGE, LipRun, lip_stages
+from planning.lip.report import dynamics_summary, violations_line, violations_report
 from planning.lip.scenario import SHIPPED_SCENARIOS, load_scenario, resolve_scenario_path
 
+EXIT_IK_FAILED = 3
+EXIT_LIMITS_EXCEEDED = 4
 
-def _parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(
+
+def _parser() -> OneLineParser:
+    parser = OneLineParser(
         prog="python -m planning.lip",
         description="3D-LIP walking pattern: footsteps, CoM and swing trajectories, "
         "an xy plot (PNG), a 3D animation (GIF) and, on the full Cassie model, a kinematic "
@@ -55,7 +66,11 @@ def main(argv: list[str] | None = None) -> int:
         scenario = load_scenario(path=resolve_scenario_path(spec=args.scenario))
         run = LipRun(scenario=scenario, out_dir=args.out)
         stages = lip_stages(write_json=args.json, full_model=args.full_model)
+        checked = False
         for stage in tqdm(stages, desc=scenario.name, unit="stage", disable=None):
+            if stage.name != PLAN_STAGE and not checked:
+                prepare_outputs(folders=[args.out])  # the plan is valid; before any output
+                checked = True
             stage.run(run)
     except PlanningInputError as error:
         print(f"error: {error}", file=sys.stderr)
@@ -68,6 +83,7 @@ def main(argv: list[str] | None = None) -> int:
     summary = {
         "scenario": scenario.name,
         "status": run.status,
+        "violations": violations_report(run.violations),
         "steps": len(scenario.steps),
         "final_com_position_m": [round(float(v), 6) for v in final],
         "max_adjustment_m": round(max(f.adjustment_m for f in plan.footsteps), 6),
@@ -82,7 +98,10 @@ def main(argv: list[str] | None = None) -> int:
             print(f"{kind}: {path}")
     if run.full_model_error is not None:
         print(f"error: {run.full_model_error}", file=sys.stderr)
-        return 3
+        return EXIT_IK_FAILED
+    if run.violations:
+        print(f"error: {violations_line(run.violations)}", file=sys.stderr)
+        return EXIT_LIMITS_EXCEEDED
     return 0
 
 

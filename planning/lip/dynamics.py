@@ -185,6 +185,33 @@ class StanceInverseDynamics:
         return transform
 
 
+TORQUE_LIMIT_EXCEEDED = "torque_limit_exceeded"
+PULLING_CONTACT = "pulling_contact"
+FRICTION_EXCEEDED = "friction_exceeded"
+
+
+@dataclass(frozen=True)
+class LimitViolation:
+    """A physical limit that the played-back motion breaks, at its worst sample.
+
+    Attributes:
+        kind: ``"torque_limit_exceeded"`` (a motor torque above its effort limit),
+            ``"pulling_contact"`` (a negative toe-point normal force: the ground would have to
+            pull) or ``"friction_exceeded"`` (the stance foot's resultant force outside the
+            friction cone).
+        value: The worst figure: ``|u| / limit`` (dimensionless) for a torque, the normal
+            force (N, negative) for a pulling contact, ``|f_t| - mu f_n`` (N, positive) for
+            friction.
+        time_s: Time of the worst sample, seconds from the start of the plan.
+        where: The motor, or the stance foot (and toe point).
+    """
+
+    kind: str
+    value: float
+    time_s: float
+    where: str
+
+
 @dataclass(frozen=True)
 class DynamicEvaluation:
     """Inverse-dynamics baseline of a playback (every sample of every phase).
@@ -247,6 +274,50 @@ class DynamicEvaluation:
     def min_normal_force_N(self) -> float:
         """Most negative (smallest) toe-point normal force, N (< 0: the ground pulls)."""
         return float(self.toe_forces_N[..., 2].min())
+
+    def limit_violations(self) -> tuple[LimitViolation, ...]:
+        """The limits the motion breaks (see :class:`LimitViolation`), none if it is within
+        every motor's effort limit, every contact pushes and the feet do not slip.
+
+        The thresholds are the limits themselves (ratio 1, 0 N, the cone), without margin.
+        """
+        found = []
+        ratio = np.abs(self.u_Nm) / self.u_limit_Nm
+        sample, motor = np.unravel_index(int(np.argmax(ratio)), ratio.shape)
+        if ratio[sample, motor] > 1.0:
+            found.append(
+                LimitViolation(
+                    TORQUE_LIMIT_EXCEEDED,
+                    float(ratio[sample, motor]),
+                    float(self.times_s[sample]),
+                    self.motor_names[motor],
+                )
+            )
+        normal = self.toe_forces_N[..., 2]
+        sample, point = np.unravel_index(int(np.argmin(normal)), normal.shape)
+        if normal[sample, point] < 0.0:
+            where = f"{self.stance_sides[sample]} foot, {('front', 'rear')[point]} toe point"
+            found.append(
+                LimitViolation(
+                    PULLING_CONTACT,
+                    float(normal[sample, point]),
+                    float(self.times_s[sample]),
+                    where,
+                )
+            )
+        total = self.toe_forces_N.sum(axis=1)
+        slip = np.hypot(total[:, 0], total[:, 1]) - self.friction_coefficient * total[:, 2]
+        sample = int(np.argmax(slip))
+        if slip[sample] > 0.0:
+            found.append(
+                LimitViolation(
+                    FRICTION_EXCEEDED,
+                    float(slip[sample]),
+                    float(self.times_s[sample]),
+                    f"{self.stance_sides[sample]} foot",
+                )
+            )
+        return tuple(found)
 
 
 @dataclass(frozen=True)

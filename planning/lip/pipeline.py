@@ -3,6 +3,8 @@ its inverse dynamics and a meshcat replay; then the JSON report.
 
 A playback whose inverse kinematics fails does not stop the run: the failure is recorded in
 ``LipRun.full_model_error``, the later full-model stages are skipped and the report says so.
+A playback whose inverse dynamics breaks a physical limit (motor torque, pulling contact,
+friction) is written out too, and its status says which limits it breaks.
 """
 
 from __future__ import annotations
@@ -17,14 +19,24 @@ from pydrake.multibody.plant import MultibodyPlant
 
 from cassie_model.builder import make_plant
 from cassie_model.cli import atomic_write_text
-from planning.lip.dynamics import DynamicEvaluation, evaluate_dynamics
+from planning.lip.dynamics import DynamicEvaluation, LimitViolation, evaluate_dynamics
 from planning.lip.pattern import generate_plan
 from planning.lip.plan import LipPlan
 from planning.lip.playback import Playback, PlaybackError, play_back
 from planning.lip.plots import write_animation, write_footprint_plot
 from planning.lip.replay import full_model_replay_html
-from planning.lip.report import dynamics_report, plan_report, playback_report
+from planning.lip.report import (
+    dynamics_report,
+    plan_report,
+    playback_report,
+    violations_report,
+)
 from planning.lip.scenario import Scenario
+
+PLAN_STAGE = "plan"
+"""Name of the first stage, which only computes (it writes no file)."""
+IK_FAILED = "ik_failed"
+LIMITS_EXCEEDED = "limits_exceeded"
 
 
 @dataclass
@@ -63,9 +75,17 @@ class LipRun:
         return self._plant
 
     @property
+    def violations(self) -> tuple[LimitViolation, ...]:
+        """The physical limits the full-model playback breaks (none without dynamics)."""
+        return () if self.dynamics is None else self.dynamics.limit_violations()
+
+    @property
     def status(self) -> str:
-        """``"ok"``, or ``"ik_failed"`` when the full-model playback failed."""
-        return "ok" if self.full_model_error is None else "ik_failed"
+        """``"ok"``; ``"ik_failed"`` when the full-model playback found no pose; or
+        ``"limits_exceeded"`` when its inverse dynamics breaks a limit (:attr:`violations`)."""
+        if self.full_model_error is not None:
+            return IK_FAILED
+        return LIMITS_EXCEEDED if self.violations else "ok"
 
     def output_path(self, suffix: str) -> Path:
         """Return ``out_dir / <scenario name>_<suffix>``."""
@@ -116,7 +136,11 @@ def _replay(run: LipRun) -> None:
 
 
 def _json(run: LipRun) -> None:
-    report = {"status": run.status, **plan_report(run.require_plan())}
+    report = {
+        "status": run.status,
+        "violations": violations_report(run.violations),
+        **plan_report(run.require_plan()),
+    }
     if run.full_model_error is not None:
         report["playback"] = {"status": "failed", "error": run.full_model_error}
     if run.playback is not None:
@@ -135,7 +159,7 @@ def lip_stages(*, write_json: bool, full_model: bool = True) -> list[Stage]:
         full_model: Add the full-model stages: kinematic playback (IK), inverse dynamics and
             the meshcat replay.
     """
-    stages = [Stage("plan", _plan), Stage("plot", _plot), Stage("animate", _animate)]
+    stages = [Stage(PLAN_STAGE, _plan), Stage("plot", _plot), Stage("animate", _animate)]
     if full_model:
         stages += [
             Stage("playback", _playback),

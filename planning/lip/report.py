@@ -8,7 +8,7 @@ from typing import Any
 
 import numpy as np
 
-from planning.lip.dynamics import DynamicEvaluation
+from planning.lip.dynamics import DynamicEvaluation, LimitViolation
 from planning.lip.pendulum import orbital_energy
 from planning.lip.plan import Footstep, LipPlan, SupportPhase
 from planning.lip.playback import Playback
@@ -220,3 +220,25 @@ def dynamics_summary(evaluation: DynamicEvaluation) -> dict[str, float]:
         "unilateral_violation_N": round(report["unilateral_violation_N"], 3),
         "base_residual_max_moment_Nm": round(report["base_residual"]["max_moment_Nm"], 4),
     }
+
+
+def violations_report(violations: tuple[LimitViolation, ...]) -> list[dict[str, Any]]:
+    """Return each broken limit with its worst figure as JSON types (see
+    :class:`~planning.lip.dynamics.LimitViolation` for the units of ``value``)."""
+    return [
+        {"kind": v.kind, "value": v.value, "time_s": v.time_s, "where": v.where} for v in violations
+    ]
+
+
+def violations_line(violations: tuple[LimitViolation, ...]) -> str:
+    """One line naming each broken limit and its worst figure."""
+    texts = {
+        "torque_limit_exceeded": "motor torque {value:.2f} times its limit ({where})",
+        "pulling_contact": "pulling normal force {value:.1f} N ({where})",
+        "friction_exceeded": "friction cone exceeded by {value:.1f} N ({where})",
+    }
+    parts = [
+        texts[v.kind].format(value=v.value, where=v.where) + f" at t = {v.time_s:.3f} s"
+        for v in violations
+    ]
+    return "the full-model playback breaks its limits: " + "; ".join(parts)

@@ -389,6 +389,10 @@ def load_scenario(*, path: str | os.PathLike[str]) -> Scenario:
         return scenario_from_dict(data, default_name=source.stem)
     except OSError as error:
         raise PlanningInputError(f"{source}: cannot read ({error.strerror})") from None
+    except UnicodeDecodeError as error:
+        raise PlanningInputError(
+            f"{source}: not UTF-8 text (byte {error.start}: {error.reason})"
+        ) from None
     except yaml.YAMLError as error:
         mark = getattr(error, "problem_mark", None)
         where = f" at line {mark.line + 1}" if mark is not None else ""
