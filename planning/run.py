@@ -14,8 +14,9 @@ scene's start; the robot starts on the library gait nearest the first command, f
 
 Exit codes: 0 the goal was reached (within the scene's tolerance) with no fall and a positive
 clearance; 1 the run failed (fell, timed out, or touched an obstacle); 2 bad input (malformed
-scene, unreadable or empty image, no obstacles detected, start or goal inside an obstacle,
-unreachable goal, a speed outside the gait library).
+or non-UTF-8 scene, unreadable or empty image, no obstacles detected, start or goal inside an
+obstacle, unreachable goal, a speed outside the gait library, a ``--record`` or ``--plots``
+destination that cannot be written, checked right after the scene is read).
 """
 
 from __future__ import annotations
@@ -235,6 +236,10 @@ def main(argv: list[str] | None = None) -> None:
     args = _parser().parse_args(argv)
     try:
         scene = load_run_scene(args.scene)
+    except PlanningInputError as e:
+        fail(str(e))
+    prepare_outputs(files=[args.record], folders=[args.plots])
+    try:
         detected = _detect(scene)
         planning = _planning_scene(scene, detected)
     except PlanningInputError as e:  # NoPathError included
@@ -247,7 +252,6 @@ def main(argv: list[str] | None = None) -> None:
         guidance = _guidance(scene, planning, library)
     except PlanningInputError as e:
         fail(str(e))
-    prepare_outputs(files=[args.record], folders=[args.plots])
     result, commands, offset, config = _walk(scene, guidance, library)
 
     positions = result.positions.copy()

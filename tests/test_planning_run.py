@@ -411,3 +411,26 @@ def test_short_closed_loop_walk_moves_towards_the_goal(tmp_path: Path, capsys) -
     assert max(o["centre_error_m"] for o in summary["detected"]["obstacles"]) < 0.02
     assert record.stat().st_size > 10_000
     assert {p.name for p in plots.iterdir()} >= {"path.png", "commands.png", "speed.png"}
+
+
+def test_cli_non_utf8_scene(tmp_path: Path, capsys) -> None:
+    path = tmp_path / "latin1.yaml"
+    path.write_bytes(
+        ("description: caf\xe9\n" + yaml.safe_dump(_scene_document())).encode("latin-1")
+    )
+    code, err = _exit_code(["--scene", str(path)], capsys)
+    assert code == 2
+    _assert_one_line(err, "cannot read scene file", "utf-8")
+
+
+@pytest.mark.parametrize("flag", ["--record", "--plots"])
+def test_cli_unwritable_output_is_refused_before_detection(
+    tmp_path: Path, capsys, monkeypatch, flag: str
+) -> None:
+    monkeypatch.setattr(run_cli, "_detect", lambda scene: pytest.fail("detection ran"))
+    blocker = tmp_path / "file"
+    blocker.write_text("")
+    scene = _write(tmp_path, _scene_document())
+    code, err = _exit_code(["--scene", str(scene), flag, str(blocker / "out" / "x.html")], capsys)
+    assert code == 2
+    _assert_one_line(err, "cannot write outputs")
