@@ -83,3 +83,43 @@ def test_bad_config_is_rejected() -> None:
         ComparisonConfig(shortcut_gap_m=-0.1)
     with pytest.raises(PlanningInputError, match="max_draws_per_scene"):
         ComparisonConfig(max_draws_per_scene=0)
+
+
+def _compare_exit(argv: list[str], capsys) -> tuple[int, list[str]]:
+    """Exit code and stderr lines of ``planning.compare``'s ``main`` called in-process."""
+    from planning.compare import main
+
+    try:
+        code = main(argv)
+    except SystemExit as exit_:
+        code = exit_.code
+    return code, [line for line in capsys.readouterr().err.splitlines() if line.strip()]
+
+
+@pytest.mark.parametrize(
+    ("argv", "needle"),
+    [
+        (["--seed", "-1"], "--seed: must be >= 0, got -1"),
+        (["--scenes", "0"], "--scenes: must be in [1, 100000], got 0"),
+        (["--scenes", "-5"], "got -5"),
+        (["--scenes", "1000000"], "got 1000000"),
+        (["--seed", "1.5"], "not an integer: '1.5'"),
+    ],
+)
+def test_compare_cli_bad_values_exit_2_with_one_line(argv, needle, tmp_path, capsys) -> None:
+    code, lines = _compare_exit([*argv, "--out", str(tmp_path / "out")], capsys)
+    assert code == 2 and len(lines) == 1 and lines[0].startswith("error:"), lines
+    assert needle in lines[0]
+    assert not (tmp_path / "out").exists()
+
+
+def test_compare_cli_refuses_an_unwritable_out_before_the_scenes(
+    tmp_path, capsys, monkeypatch
+) -> None:
+    import planning.compare as cli
+
+    monkeypatch.setattr(cli, "iter_scene_runs", lambda *a, **k: pytest.fail("scenes ran"))
+    blocker = tmp_path / "file"
+    blocker.write_text("")
+    code, lines = _compare_exit(["--scenes", "2", "--out", str(blocker / "out")], capsys)
+    assert code == 2 and len(lines) == 1 and "cannot write outputs" in lines[0], lines
