@@ -6,8 +6,9 @@ writes the replay, plots and JSON.
 
 Exit codes: 0 the goal was reached (within the scene's tolerance) with no fall and a positive
 clearance; 1 the run failed (fell, timed out, or touched an obstacle); 2 bad input (malformed
-scene, unreadable or empty image, no obstacles detected, start or goal inside an obstacle,
-unreachable goal, a speed outside the gait library).
+or non-UTF-8 scene, unreadable or empty image, no obstacles detected, start or goal inside an
+obstacle, unreachable goal, a speed outside the gait library, a ``--record`` or ``--plots``
+destination that cannot be written, checked right after the scene is read).
 """
 
 from __future__ import annotations
@@ -71,11 +72,11 @@ def main(argv: list[str] | None = None) -> None:
         scene = load_run_scene(args.scene)
     except PlanningInputError as e:
         fail(str(e))
+    prepare_outputs(files=[args.record], folders=[args.plots])
     try:
         library = GaitLibrary.load_walkable(args.library)
     except LibraryUnusableError as e:
         fail(str(e))
-    prepare_outputs(files=[args.record], folders=[args.plots])
     with simulated_time_bar(scene.timeout_s, "walking") as bar:
         try:
             walk = navigate(scene, library, progress=lambda t: bar.update(t - bar.n))
