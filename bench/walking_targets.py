@@ -75,7 +75,10 @@ def _simulate(run: dict, library: Path) -> dict:
     done = subprocess.run(command, capture_output=True, text=True, timeout=1800)
     if done.returncode not in (0, 1):
         return {**run, "error": done.stderr.strip().splitlines()[-1:]}
-    return {**run, **json.loads(done.stdout)}
+    try:
+        return {**run, **json.loads(done.stdout)}
+    except json.JSONDecodeError:
+        return {**run, "error": [f"no JSON on stdout (exit {done.returncode})"]}
 
 
 def _largest_survived(results: list[dict], controller: str, direction: str):
