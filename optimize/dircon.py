@@ -40,7 +40,7 @@ from cassie_model.autodiff import GradientMatrix
 from cassie_model.builder import make_plant
 from cassie_model.contact import FOOT_ROWS, NUM_CONSTRAINTS, ContactMode
 from cassie_model.coordinates import CassieCoordinates
-from cassie_model.cost import POSTURE_JOINTS
+from cassie_model.cost import POSTURE_JOINTS, posture_integrand, torque_integrand
 from cassie_model.outputs import swing_side
 from optimize.config import GaitProblem
 from optimize.quaternion import (
@@ -720,8 +720,8 @@ class StepTranscription:
         ``x`` = (pelvis quaternion, the four posture joints of :data:`POSTURE_JOINTS`).
         """
         roll, pitch, _ = roll_pitch_yaw_homogeneous(*x[:4])
-        squares = roll * roll + pitch * pitch + x[4:].dot(x[4:])
-        return np.array([COST_SCALE * self.problem.posture_weight * squares])
+        posture = posture_integrand(roll, pitch, x[4:], weight=self.problem.posture_weight)
+        return np.array([COST_SCALE * posture])
 
     def cost_terms(self, x) -> dict[str, float]:
         """The paper's cost of decision vector ``x`` by term (N^2 m^2 s), unscaled."""
@@ -737,7 +737,9 @@ class StepTranscription:
         for j in range(self.N - 1):
             u0, u1 = V.u[j] * self.torque_limits, V.u[j + 1] * self.torque_limits
             uc = (u0 + u1) / 2
-            torque += h / 6 * (u0.dot(u0) + 4 * uc.dot(uc) + u1.dot(u1))
+            torque += (
+                h / 6 * (torque_integrand(u0) + 4 * torque_integrand(uc) + torque_integrand(u1))
+            )
         self.torque_cost = self.prog.AddQuadraticCost(COST_SCALE * torque)
         # Simpson's rule on the posture term: one weighted cost per knot and midpoint.
         hips = [coords.q_index(n) for n in POSTURE_JOINTS]

@@ -12,6 +12,7 @@ from __future__ import annotations
 import casadi as ca
 
 from cassie_model.contact import FOOT_ROWS, NUM_CONSTRAINTS
+from cassie_model.cost import POSTURE_JOINTS, posture_integrand
 from cassie_model.symbolic import SymbolicCassie, position_rate
 from optimize.dircon import (
     ACCELERATION_SCALE,
@@ -181,7 +182,7 @@ class SymbolicStep:
         x = ca.SX.sym("x", 8)
         roll, pitch, _ = roll_pitch_yaw_homogeneous(*(x[k] for k in range(4)), atan2=ca.atan2,
                                                     asin=ca.asin)  # fmt: skip
-        hips = x[4:]
-        value = COST_SCALE * self.tr.problem.posture_weight * (
-            roll * roll + pitch * pitch + ca.dot(hips, hips))  # fmt: skip
+        hips = [x[4 + k] for k in range(len(POSTURE_JOINTS))]
+        value = COST_SCALE * posture_integrand(roll, pitch, hips,
+                                               weight=self.tr.problem.posture_weight)  # fmt: skip
         return ca.Function("posture", [x], [value])
