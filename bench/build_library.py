@@ -38,8 +38,11 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--workers", default="1,2", help="comma list of worker counts")
     parser.add_argument("--first-guess", choices=FIRST_GUESSES, default="warm",
                         help="as for python -m gaitlib.build")  # fmt: skip
-    parser.add_argument("--compiled", action="store_true",
-                        help="as for python -m gaitlib.build (compiled once before the timing)")
+    parser.add_argument(
+        "--compiled",
+        action="store_true",
+        help="as for python -m gaitlib.build (compiled once before the timing)",
+    )
     parser.add_argument("--out", type=Path, default=Path("out/bench"))
     args = parser.parse_args(attach_speed_values(sys.argv[1:] if argv is None else argv,
                                                  ("--speeds",)))  # fmt: skip

@@ -36,7 +36,8 @@ def match_detections(
 
     Hungarian matching; pairs farther apart than ``match_radius_m`` (m) do not match.
 
-    >>> found = [DetectedObstacle(5.0, 5.0, 0.2, 0.9), DetectedObstacle(0.01, 0.0, 0.29, 0.9)]
+    >>> found = [DetectedObstacle(5.0, 5.0, 0.2, "dark", 1.0, 0.0),
+    ...          DetectedObstacle(0.01, 0.0, 0.29, "dark", 1.0, 0.0)]
     >>> match_detections(found, [(0.0, 0.0, 0.3)], match_radius_m=0.1)
     [(1, 0)]
     """
@@ -56,7 +57,8 @@ def score_detections(
 ) -> DetectionScore:
     """Match detections to true obstacles (:func:`match_detections`) and score the pairs.
 
-    >>> found = [DetectedObstacle(0.01, 0.0, 0.29, 0.9), DetectedObstacle(5.0, 5.0, 0.2, 0.9)]
+    >>> found = [DetectedObstacle(0.01, 0.0, 0.29, "dark", 1.0, 0.0),
+    ...          DetectedObstacle(5.0, 5.0, 0.2, "dark", 1.0, 0.0)]
     >>> score = score_detections(found, [(0.0, 0.0, 0.3)], match_radius_m=0.1)
     >>> score.false_positives, score.false_negatives, [round(e, 3) for e in score.centre_errors_m]
     (1, 0, [0.01])

@@ -1,19 +1,42 @@
-"""Find dark circular obstacles in an overhead camera image (OpenCV).
+"""Find circular obstacles in an overhead camera image (OpenCV).
 
 Pipeline:
 
-1. grayscale;
-2. flat-field: estimate the floor brightness by a grey morphological closing (dark objects up
-   to ``max_radius_m`` are removed) on a downsampled, smoothed copy, then divide, which cancels
-   lighting gradients and vignetting;
-3. threshold: a pixel is obstacle if darker than ``darkness_threshold`` times the local floor;
-   soft shadows darken the floor by less than that and drop out here;
-4. external contours; a contour touching the image border is dropped (its circle is cut);
-5. filters: the equivalent radius ``sqrt(area / pi)`` must lie in [min_radius_m, max_radius_m]
-   (rejects dirt and noise) and the circularity ``4 pi area / perimeter^2`` must reach
-   ``min_circularity`` (rejects strips, merged blobs and shadow fragments);
-6. centre from the blob's image moments and radius from its pixel area, converted to metres
-   with :class:`planning.calibration.PixelCalibration` (world frame, x right, y up).
+1. scale check: the obstacle radius range in pixels (:func:`radius_range_px`) must start at
+   :data:`MIN_RADIUS_PX` or more and its smallest disc must fit in the image, so that a wrong
+   scale is refused before any filtering (and no filter grows with a tiny scale);
+2. contrast images, each zero on the floor and positive on an obstacle, so that both obstacle
+   kinds go through the same steps:
+
+   * ``dark``: ``1 - gray / floor`` and ``bright``: ``1 - floor / gray``, where ``floor`` is
+     the floor brightness under each pixel (:func:`floor_brightness`, objects up to the
+     largest radius removed); the ratio cancels lighting gradients and vignetting, and both
+     are 1 - (darker / brighter), so a dark obstacle and its bright-on-dark mirror score alike;
+     when both kinds are searched, a candidate must also differ from the local median
+     (:func:`median_floor`) by half the threshold, so that the floor between bright obstacles
+     is not taken for a dark one; edges of bright obstacles are located on
+     ``gray / floor - 1``, which is linear in the grey level;
+   * ``colour`` (when the obstacle colour is given): each pixel's colour divided by the local
+     floor brightness (:func:`median_floor`, so lighting cancels), projected onto the line
+     from the floor's colour (the image median) to the obstacle's, 0 on the floor and 1 on
+     the obstacle; this separates colours of equal brightness;
+
+3. candidates: connected regions above ``min_contrast`` after a light Gaussian smoothing;
+   regions smaller than half the smallest obstacle radius are counted as specks (dirt, sensor
+   noise) and go no further;
+4. each candidate is re-thresholded at half its own contrast (95th percentile of the region),
+   which puts the outline near the edge whatever the obstacle's contrast; every point of the
+   outline is moved along the contrast gradient to the sub-pixel position of the steepest
+   contrast change (the edge of a blurred step), which is where a blurred edge really is;
+5. circles are fitted to these edge points (:func:`planning.circle_fitting.fit_circles`):
+   one per disc, so touching or overlapping discs come apart, each from the visible part of
+   its outline;
+6. each circle must have a radius in range, lie inside the image and be filled by the
+   region; edge points no circle explains are reported as an unexplained outline.
+
+Nothing is dropped silently: every candidate or circle that fails a step is a
+:class:`RejectedCandidate` with its reason. Output positions are in the world frame of
+:class:`planning.calibration.PixelCalibration` (x right, y up, metres).
 """
 
 from __future__ import annotations
@@ -27,42 +50,108 @@ import cv2
 import numpy as np
 
 from planning.calibration import PixelCalibration
+from planning.circle_fitting import CircleFit, fit_circles
 from planning.errors import PlanningInputError
+
+CONTRASTS = ("dark", "bright", "either")
+MIN_RADIUS_PX = 2.0
+"""Smallest obstacle radius (px) whose edge can be fitted; a finer scale is needed below it."""
+
+REJECTION_REASONS = (
+    "radius_below_min",
+    "radius_above_max",
+    "cut_by_border",
+    "not_filled",
+    "no_circular_outline",
+    "outline_unexplained",
+    "below_half_contrast",
+    "gap_between_obstacles",
+    "deep_overlap",
+)
+"""Reasons a candidate is rejected; see :class:`RejectedCandidate`."""
+
+# Edge search along the gradient: +- 3 px around the outline, in quarter pixels.
+_SEARCH_PX = 3.0
+_SEARCH_STEP_PX = 0.25
+_MIN_CHROMA_DISTANCE = 0.03
+# The candidate threshold is at least this many standard deviations of the smoothed contrast
+# image's noise, so that sensor noise on a dark floor does not make candidates.
+_NOISE_FACTOR = 5.0
+# An obstacle whose edge points lie on obstacles of the other contrast for this share is the
+# floor enclosed between them.
+_GAP_SHARE = 0.5
+# Largest share of the smaller disc's area two circles of one region may have in common.
+_MAX_OVERLAP_SHARE = 0.5
 
 
 @dataclass(frozen=True)
 class DetectionConfig:
-    """Detection thresholds.
+    """How obstacles look and the filters they must pass.
 
     Attributes:
-        darkness_threshold: Obstacle pixels are darker than this fraction of the local floor.
+        contrast: ``"dark"`` (darker than the floor), ``"bright"`` (brighter) or ``"either"``;
+            not used when ``obstacle_rgb`` is given.
+        obstacle_rgb: Colour of the obstacles as imaged under the scene's light (R, G, B,
+            0-255), or None to find them by brightness contrast; a colour whose chromaticity
+            equals the floor's is refused.
+        min_contrast: Candidate threshold on the contrast image: 1 - (darker / brighter) for
+            brightness contrast (0.25: a quarter darker than the floor, or the floor a quarter
+            darker than the obstacle) or the fraction of the way from the floor's
+            chromaticity to the obstacle's.
         min_radius_m: Smallest obstacle radius reported (m).
-        max_radius_m: Largest obstacle radius reported; also the size the floor estimate
-            removes, so larger dark regions are treated as floor (m).
-        min_circularity: Smallest ``4 pi area / perimeter^2`` accepted (1 for a disc).
-        background_downsample: Downsampling factor of the floor estimate.
+        max_radius_m: Largest obstacle radius reported (m); also the size of the objects the
+            floor estimate removes.
+        min_arc_fraction: Smallest fraction of a circle's circumference its edge points must
+            cover (1 for a lone disc; an overlapped disc shows only part of its outline).
+        min_fill: Smallest fraction of a circle's interior that must lie in its region (rejects
+            arcs fitted to the outline of non-circular shapes).
+        edge_tolerance_px: Largest distance of an edge point from its circle (px).
+        smoothing_px: Standard deviation of the Gaussian smoothing of the contrast image (px).
+        background_downsample: Downsampling factor of the floor estimate (speed).
     """
 
-    darkness_threshold: float = 0.45
+    contrast: str = "either"
+    obstacle_rgb: tuple[int, int, int] | None = None
+    min_contrast: float = 0.25
     min_radius_m: float = 0.05
-    max_radius_m: float = 0.6
-    min_circularity: float = 0.8
+    max_radius_m: float = 0.8
+    min_arc_fraction: float = 1.0 / 3.0
+    min_fill: float = 0.9
+    edge_tolerance_px: float = 1.5
+    smoothing_px: float = 1.0
     background_downsample: int = 4
 
     def __post_init__(self) -> None:
-        if not 0.0 < self.darkness_threshold < 1.0:
-            raise PlanningInputError(
-                f"darkness_threshold must be in (0, 1), got {self.darkness_threshold}"
-            )
-        if not 0.0 < self.min_radius_m < self.max_radius_m:
+        if self.contrast not in CONTRASTS:
+            raise PlanningInputError(f"contrast must be one of {CONTRASTS}, got {self.contrast!r}")
+        if self.obstacle_rgb is not None:
+            rgb = tuple(self.obstacle_rgb)
+            if len(rgb) != 3 or not all(
+                isinstance(c, (int, np.integer)) and not isinstance(c, bool) and 0 <= c <= 255
+                for c in rgb
+            ):
+                raise PlanningInputError(
+                    f"obstacle_rgb must be three integers 0-255, got {self.obstacle_rgb!r}"
+                )
+        if not 0.0 < self.min_contrast < 1.0:
+            raise PlanningInputError(f"min_contrast must be in (0, 1), got {self.min_contrast}")
+        if not (
+            math.isfinite(self.min_radius_m)
+            and math.isfinite(self.max_radius_m)
+            and 0.0 < self.min_radius_m < self.max_radius_m
+        ):
             raise PlanningInputError(
                 f"need 0 < min_radius_m < max_radius_m, got {self.min_radius_m}, "
                 f"{self.max_radius_m}"
             )
-        if not 0.0 < self.min_circularity <= 1.0:
-            raise PlanningInputError(
-                f"min_circularity must be in (0, 1], got {self.min_circularity}"
-            )
+        for name in ("min_arc_fraction", "min_fill"):
+            value = getattr(self, name)
+            if not 0.0 < value <= 1.0:
+                raise PlanningInputError(f"{name} must be in (0, 1], got {value}")
+        for name in ("edge_tolerance_px", "smoothing_px"):
+            value = getattr(self, name)
+            if not (math.isfinite(value) and value > 0.0):
+                raise PlanningInputError(f"{name} must be > 0, got {value}")
         if self.background_downsample < 1:
             raise PlanningInputError(
                 f"background_downsample must be >= 1, got {self.background_downsample}"
@@ -77,17 +166,72 @@ class DetectedObstacle:
         x_m: Centre x in the world frame (m).
         y_m: Centre y in the world frame (m).
         radius_m: Radius (m).
-        circularity: ``4 pi area / perimeter^2`` of the contour (dimensionless).
+        contrast: ``"dark"``, ``"bright"`` or ``"colour"``: the contrast image it was found in.
+        arc_fraction: Fraction of its circumference seen as edge (1 for a lone disc).
+        edge_rms_m: Root-mean-square distance of its edge points from the circle (m).
     """
 
     x_m: float
     y_m: float
     radius_m: float
-    circularity: float
+    contrast: str
+    arc_fraction: float
+    edge_rms_m: float
+
+
+@dataclass(frozen=True)
+class RejectedCandidate:
+    """A candidate region or fitted circle that is not reported as an obstacle.
+
+    Attributes:
+        x_m: Centre x of the circle, or of the region or edge points, world frame (m).
+        y_m: Centre y (m).
+        size_m: The circle's radius, or the region's equivalent radius sqrt(area / pi) (m).
+        contrast: The contrast image it came from (as in :class:`DetectedObstacle`).
+        reason: One of :data:`REJECTION_REASONS`: ``radius_below_min`` /
+            ``radius_above_max`` (circle outside the radius range), ``cut_by_border`` (circle
+            not inside the image), ``not_filled`` (circle interior not covered by the region),
+            ``no_circular_outline`` (no circle covers enough of the region's outline),
+            ``outline_unexplained`` (part of a region's outline fits no circle; the circles
+            found on the rest are reported separately), ``below_half_contrast`` (part of a
+            candidate fainter than half the contrast of the rest of it),
+            ``gap_between_obstacles`` (a circle whose edge lies on obstacles of the other
+            contrast: the floor enclosed between them), ``deep_overlap`` (a circle covering
+            more than half of a smaller one's area, or the reverse, in the same region: the
+            one with less of its outline in view is rejected, as a disc more than half hidden,
+            or the outer edge of a shadow round an obstacle).
+        detail: The measured value behind the reason, in words.
+    """
+
+    x_m: float
+    y_m: float
+    size_m: float
+    contrast: str
+    reason: str
+    detail: str
+
+
+@dataclass(frozen=True)
+class DetectionReport:
+    """Everything one detection run found.
+
+    Attributes:
+        obstacles: Accepted obstacles, sorted by x then y.
+        rejected: Candidates and circles that failed a filter, with reasons.
+        specks: Regions above the contrast threshold smaller than half the smallest obstacle
+            radius (not candidates).
+        radius_range_px: Radius range searched (px): the configured range, its top cut to
+            half the shorter image side.
+    """
+
+    obstacles: tuple[DetectedObstacle, ...]
+    rejected: tuple[RejectedCandidate, ...]
+    specks: int
+    radius_range_px: tuple[float, float]
 
 
 def load_image(path: str | os.PathLike[str]) -> np.ndarray:
-    """Read an image file as 8-bit grayscale.
+    """Read an image file as 8-bit BGR (a grayscale file gives three equal channels).
 
     Raises:
         PlanningInputError: If the file is missing, empty or not a decodable image.
@@ -105,7 +249,7 @@ def load_image(path: str | os.PathLike[str]) -> np.ndarray:
     log_level = cv2.utils.logging.getLogLevel()
     cv2.utils.logging.setLogLevel(cv2.utils.logging.LOG_LEVEL_SILENT)
     try:
-        image = cv2.imdecode(data, cv2.IMREAD_GRAYSCALE)
+        image = cv2.imdecode(data, cv2.IMREAD_COLOR)
     finally:
         cv2.utils.logging.setLogLevel(log_level)
     if image is None or image.size == 0:
@@ -113,61 +257,96 @@ def load_image(path: str | os.PathLike[str]) -> np.ndarray:
     return image
 
 
-def detect_obstacles(
-    image: np.ndarray, calibration: PixelCalibration, config: DetectionConfig | None = None
-) -> list[DetectedObstacle]:
-    """Detect circular obstacles; see the module docstring for the pipeline.
+def radius_range_px(
+    calibration: PixelCalibration, config: DetectionConfig, image_shape: tuple[int, ...]
+) -> tuple[float, float]:
+    """The obstacle radius range in pixels for an image, checked against the image.
 
     Args:
-        image: 8-bit grayscale (H, W) or BGR (H, W, 3) image from an overhead camera.
-        calibration: Pixel-to-metre calibration of the image.
-        config: Thresholds; defaults to ``DetectionConfig()``.
+        calibration: Scale of the image.
+        config: The radius range in metres.
+        image_shape: Shape of the image array, (height, width[, channels]).
 
     Returns:
-        The obstacles sorted by x then y; empty if there are none.
+        (smallest, largest) radius (px); the largest is cut to half the shorter image side, as
+        a larger disc cannot lie inside the image.
+
+    Raises:
+        PlanningInputError: If the smallest radius is below :data:`MIN_RADIUS_PX` pixels, or
+            its disc does not fit in the image; the message names the scale.
+    """
+    scale = calibration.metres_per_pixel
+    height, width = int(image_shape[0]), int(image_shape[1])
+    low = config.min_radius_m / scale
+    if low < MIN_RADIUS_PX:
+        raise PlanningInputError(
+            f"metres_per_pixel {scale:g} makes the smallest obstacle radius "
+            f"({config.min_radius_m:g} m) {low:.3g} px, below the {MIN_RADIUS_PX:g} px an edge "
+            "fit needs: give the image's true scale or a larger smallest radius"
+        )
+    fit = 0.5 * min(height, width)
+    if low > fit:
+        raise PlanningInputError(
+            f"metres_per_pixel {scale:g} makes the smallest obstacle radius "
+            f"({config.min_radius_m:g} m) {low:.3g} px, too large for the {width} x {height} px "
+            f"image (at most {fit:g} px): give the image's true scale or a smaller radius range"
+        )
+    return (low, min(config.max_radius_m / scale, fit))
+
+
+def find_obstacles(
+    image: np.ndarray, calibration: PixelCalibration, config: DetectionConfig | None = None
+) -> DetectionReport:
+    """Detect circular obstacles and report the rejected candidates; see the module docstring.
+
+    Args:
+        image: 8-bit grayscale (H, W) or BGR (H, W, 3) image from an overhead camera; BGR is
+            needed for a colour model.
+        calibration: Pixel-to-metre calibration of the image.
+        config: Appearance and filters; defaults to ``DetectionConfig()``.
+
+    Returns:
+        The accepted obstacles, the rejected candidates and the speck count.
 
     Raises:
         PlanningInputError: If the image is not an 8-bit grayscale or BGR array of at least
-            8 x 8 pixels.
+            8 x 8 pixels, the scale does not suit it (:func:`radius_range_px`), or a colour
+            model is asked of a grayscale image or has the floor's chromaticity.
     """
     config = config or DetectionConfig()
     gray = _grayscale(image)
-    scale = calibration.metres_per_pixel
-    max_radius_px = config.max_radius_m / scale
-    min_radius_px = config.min_radius_m / scale
-    floor = floor_brightness(gray, max_radius_px, config.background_downsample)
-    mask = (gray.astype(np.float32) < config.darkness_threshold * floor).astype(np.uint8)
-    contours, _ = cv2.findContours(mask, cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_NONE)
-    height, width = gray.shape
-    found = []
-    for contour in contours:
-        x, y, w, h = cv2.boundingRect(contour)
-        if x == 0 or y == 0 or x + w == width or y + h == height:
-            continue
-        blob = np.zeros((h, w), dtype=np.uint8)
-        cv2.drawContours(blob, [contour], -1, 1, thickness=cv2.FILLED, offset=(-x, -y))
-        moments = cv2.moments(blob, binaryImage=True)
-        area_px = moments["m00"]
-        radius_px = math.sqrt(area_px / math.pi)
-        if not min_radius_px <= radius_px <= max_radius_px:
-            continue
-        circularity = 4.0 * math.pi * area_px / max(cv2.arcLength(contour, True), 1.0) ** 2
-        if circularity < config.min_circularity:
-            continue
-        u = x + moments["m10"] / area_px
-        v = y + moments["m01"] / area_px
-        x_m, y_m = calibration.pixel_to_world(u, v, height)
-        found.append(DetectedObstacle(x_m, y_m, radius_px * scale, min(circularity, 1.0)))
-    return sorted(found, key=lambda o: (o.x_m, o.y_m))
+    radii_px = radius_range_px(calibration, config, gray.shape)
+    finder = _Finder(gray.shape, calibration, config, radii_px)
+    for name, contrast, edge, noise in _contrast_images(image, gray, radii_px[1], config):
+        finder.search(name, contrast, edge, noise)
+    finder.drop_gaps()
+    obstacles = sorted(finder.obstacles, key=lambda o: (o.x_m, o.y_m))
+    return DetectionReport(tuple(obstacles), tuple(finder.rejected), finder.specks, radii_px)
 
 
-def floor_brightness(gray: np.ndarray, max_radius_px: float, downsample: int) -> np.ndarray:
-    """Floor brightness under each pixel, with dark objects up to ``max_radius_px`` removed.
+def detect_obstacles(
+    image: np.ndarray, calibration: PixelCalibration, config: DetectionConfig | None = None
+) -> list[DetectedObstacle]:
+    """The accepted obstacles of :func:`find_obstacles`, sorted by x then y."""
+    return list(find_obstacles(image, calibration, config).obstacles)
+
+
+def floor_brightness(
+    gray: np.ndarray, max_radius_px: float, downsample: int, obstacles: str = "dark"
+) -> np.ndarray:
+    """Floor brightness under each pixel, with objects up to ``max_radius_px`` removed.
+
+    Grey morphology with a disc a quarter larger than the largest obstacle, on a downsampled
+    and smoothed copy, smoothed again and scaled back up: for dark obstacles a closing (removes
+    dark objects) then an opening (removes bright ones), for bright obstacles the opposite
+    order. The obstacles' own kind goes first so that neighbouring obstacles are removed one by
+    one rather than merged by the other operation into a mass too large to remove.
 
     Args:
         gray: 8-bit grayscale image.
-        max_radius_px: Radius of the largest dark object to remove (px).
+        max_radius_px: Radius of the largest object to remove (px).
         downsample: Work on an image this many times smaller (speed).
+        obstacles: ``"dark"`` or ``"bright"``: the kind of obstacle searched for.
 
     Returns:
         float32 array of the image's shape, grey levels.
@@ -178,9 +357,373 @@ def floor_brightness(gray: np.ndarray, max_radius_px: float, downsample: int) ->
     small = cv2.GaussianBlur(small, (0, 0), 1.0)
     kernel_px = 2 * math.ceil(1.25 * max_radius_px / downsample) + 1
     kernel = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (kernel_px, kernel_px))
-    closed = cv2.morphologyEx(small, cv2.MORPH_CLOSE, kernel, borderType=cv2.BORDER_REPLICATE)
-    closed = cv2.GaussianBlur(closed, (0, 0), 0.25 * kernel_px)
-    return cv2.resize(closed, (width, height), interpolation=cv2.INTER_LINEAR)
+    order = (cv2.MORPH_CLOSE, cv2.MORPH_OPEN)
+    for operation in order if obstacles == "dark" else order[::-1]:
+        small = cv2.morphologyEx(small, operation, kernel, borderType=cv2.BORDER_REPLICATE)
+    floor = cv2.GaussianBlur(small, (0, 0), 0.25 * kernel_px)
+    return cv2.resize(floor, (width, height), interpolation=cv2.INTER_LINEAR)
+
+
+def median_floor(gray: np.ndarray, max_radius_px: float, downsample: int) -> np.ndarray:
+    """Local median brightness in a window of twice the largest obstacle radius (float32).
+
+    The floor wherever obstacles cover less than half of the window; used to tell which side
+    of an edge is floor when obstacles may be darker or brighter than it.
+    """
+    height, width = gray.shape
+    small_size = (max(1, width // downsample), max(1, height // downsample))
+    small = cv2.resize(gray, small_size, interpolation=cv2.INTER_AREA)
+    kernel_px = 2 * math.ceil(2.0 * max_radius_px / downsample) + 1
+    median = cv2.medianBlur(small, kernel_px).astype(np.float32)
+    median = cv2.GaussianBlur(median, (0, 0), 0.1 * kernel_px)
+    return np.maximum(cv2.resize(median, (width, height), interpolation=cv2.INTER_LINEAR), 1.0)
+
+
+def _contrast_images(
+    image: np.ndarray, gray: np.ndarray, max_radius_px: float, config: DetectionConfig
+) -> list[tuple[str, np.ndarray, np.ndarray, np.ndarray]]:
+    """The (name, contrast image, edge image, noise) searched (module docstring).
+
+    Both images are float32, zero on the floor and positive on an obstacle. The contrast image
+    is bounded by 1 and is thresholded; the edge image is linear in the grey level (the same
+    for dark obstacles, ``gray / floor - 1`` for bright ones) so that the steepest change of a
+    blurred edge stays where the edge is. The noise is the standard deviation of the smoothed
+    contrast image's noise under each pixel.
+    """
+    if config.obstacle_rgb is not None:
+        colour = _colour_contrast(image, gray, max_radius_px, config)
+        noise = np.float32(_noise_sigma(colour, config.smoothing_px))
+        return [("colour", colour, colour, np.full_like(colour, noise))]
+    level = np.maximum(gray.astype(np.float32), 1.0)
+    noise_grey = _noise_sigma(gray.astype(np.float32), config.smoothing_px)
+    images = []
+    # Searching both kinds, the floor is also told by a local median, so that the floor
+    # between bright obstacles is not taken for dark ones (nor the reverse).
+    median = None
+    if config.contrast == "either":
+        median = median_floor(gray, max_radius_px, config.background_downsample)
+    for name in ("dark", "bright"):
+        if config.contrast not in (name, "either"):
+            continue
+        floor = floor_brightness(gray, max_radius_px, config.background_downsample, name)
+        ratio = level / np.maximum(floor, 1.0)
+        if name == "dark":
+            contrast = np.maximum(1.0 - ratio, -1.0)
+            edge = contrast
+        else:
+            contrast, edge = np.maximum(1.0 - 1.0 / ratio, -1.0), ratio - 1.0
+        if median is not None:
+            relative = level / median if name == "dark" else median / level
+            contrast = np.where(relative < 1.0 - 0.5 * config.min_contrast, contrast, 0.0)
+        # Contrast noise at a floor pixel: grey-level noise over the floor brightness.
+        noise = (noise_grey / np.maximum(floor, 1.0)).astype(np.float32)
+        images.append((name, contrast.astype(np.float32), edge.astype(np.float32), noise))
+    return images
+
+
+def _colour_contrast(
+    image: np.ndarray, gray: np.ndarray, max_radius_px: float, config: DetectionConfig
+) -> np.ndarray:
+    """Colour contrast image: 0 on the floor's colour, 1 on the obstacle's (module docstring)."""
+    array = np.asarray(image)
+    rgb = tuple(config.obstacle_rgb)
+    if array.ndim != 3:
+        raise PlanningInputError(
+            f"a colour model (obstacle_rgb {rgb}) needs a BGR image, got shape {array.shape}"
+        )
+    # Colour divided by the local floor brightness: linear in the pixel values (so a blurred
+    # edge keeps its place) and free of lighting gradients.
+    light = median_floor(gray, max_radius_px, config.background_downsample)
+    normalised = array.astype(np.float32) / light[:, :, None]
+    step = max(1, gray.size // 50_000)
+    floor = np.median(normalised.reshape(-1, 3)[::step], axis=0)
+    target = np.array(rgb[::-1], dtype=np.float32) / float(np.median(gray))
+    direction = target - floor
+    distance = float(np.linalg.norm(direction / (1.0 + floor.sum())))
+    chroma_distance = float(
+        np.linalg.norm(target / max(target.sum(), 1e-6) - floor / max(floor.sum(), 1e-6))
+    )
+    if chroma_distance < _MIN_CHROMA_DISTANCE or distance == 0.0:
+        raise PlanningInputError(
+            f"obstacle_rgb {rgb} has nearly the floor's chromaticity (distance "
+            f"{chroma_distance:.3f} < {_MIN_CHROMA_DISTANCE}): find the obstacles by brightness "
+            "contrast instead"
+        )
+    return ((normalised - floor) @ (direction / float(direction @ direction))).astype(np.float32)
+
+
+class _Finder:
+    """Candidates, edge points, circle fits and filters on one image (module docstring)."""
+
+    def __init__(
+        self,
+        shape: tuple[int, int],
+        calibration: PixelCalibration,
+        config: DetectionConfig,
+        radii_px: tuple[float, float],
+    ) -> None:
+        self.height, self.width = shape
+        self.calibration = calibration
+        self.config = config
+        self.radii_px = radii_px
+        self.obstacles: list[DetectedObstacle] = []
+        self.rejected: list[RejectedCandidate] = []
+        self.specks = 0
+        self._circles_px: list[tuple[float, float, float]] = []
+        self._edges_px: list[np.ndarray] = []
+
+    def search(self, name: str, contrast: np.ndarray, edge: np.ndarray, noise: np.ndarray) -> None:
+        """Candidates of one contrast image (above the threshold and ``_NOISE_FACTOR`` times
+        the noise); edges located on the matching edge image."""
+        smooth = cv2.GaussianBlur(contrast, (0, 0), self.config.smoothing_px)
+        edge = cv2.GaussianBlur(edge, (0, 0), self.config.smoothing_px)
+        gradient_u = cv2.Sobel(edge, cv2.CV_32F, 1, 0, ksize=3) / 8.0
+        gradient_v = cv2.Sobel(edge, cv2.CV_32F, 0, 1, ksize=3) / 8.0
+        threshold = np.maximum(self.config.min_contrast, _NOISE_FACTOR * noise)
+        seeds = (smooth > threshold).astype(np.uint8)
+        count, labels, stats, _ = cv2.connectedComponentsWithStats(seeds, connectivity=8)
+        speck_area = math.pi * (0.5 * self.radii_px[0]) ** 2
+        margin = int(math.ceil(self.radii_px[1])) + 4
+        for label in range(1, count):
+            x, y, w, h, area = (int(s) for s in stats[label])
+            if area < speck_area:
+                self.specks += 1
+                continue
+            u0, v0 = max(x - margin, 0), max(y - margin, 0)
+            u1, v1 = min(x + w + margin, self.width), min(y + h + margin, self.height)
+            window = smooth[v0:v1, u0:u1]
+            seed = labels[v0:v1, u0:u1] == label
+            level = 0.5 * float(np.percentile(window[seed], 95))
+            region = (window > level).astype(np.uint8)
+            parts, part_labels = cv2.connectedComponents(region, connectivity=8)
+            covered = np.zeros_like(seed)
+            for part in np.unique(part_labels[seed & (region > 0)]):
+                if part == 0:
+                    continue
+                blob = part_labels == part
+                covered |= blob
+                self._blob(name, blob, (u0, v0), edge, gradient_u, gradient_v)
+            self._uncovered(name, seed & ~covered, (u0, v0), level)
+
+    def _blob(
+        self,
+        name: str,
+        blob: np.ndarray,
+        offset: tuple[int, int],
+        smooth: np.ndarray,
+        gradient_u: np.ndarray,
+        gradient_v: np.ndarray,
+    ) -> None:
+        """Edge points of one region, the circles through them, and their filters."""
+        mask = blob.astype(np.uint8)
+        contours, _ = cv2.findContours(mask, cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_NONE)
+        outline = max(contours, key=len)[:, 0, :].astype(np.float32) + np.float32(offset)
+        points, normals = _edge_points(outline, smooth, gradient_u, gradient_v)
+        area_px = float(mask.sum())
+        centre = outline.mean(axis=0)
+        if len(points) < 6:
+            self._reject(name, centre, math.sqrt(area_px / math.pi), "no_circular_outline",
+                         f"{len(points)} edge points")  # fmt: skip
+            return
+        low, high = self.radii_px
+        circles, leftover = fit_circles(
+            points,
+            normals,
+            radius_range_px=(0.5 * low, max(1.5 * high, 2.0 * math.sqrt(area_px / math.pi))),
+            tolerance_px=self.config.edge_tolerance_px,
+            min_arc_fraction=self.config.min_arc_fraction,
+        )
+        if not circles:
+            self._reject(name, centre, math.sqrt(area_px / math.pi), "no_circular_outline",
+                         f"no circle covers {self.config.min_arc_fraction:.2f} of its outline "
+                         f"within {self.config.edge_tolerance_px:g} px")  # fmt: skip
+            return
+        kept: list[CircleFit] = []
+        for circle in sorted(circles, key=lambda c: -c.arc_fraction):
+            share = max((_overlap_share(circle, other) for other in kept), default=0.0)
+            if share > _MAX_OVERLAP_SHARE:
+                self._reject(name, np.array([circle.u_px, circle.v_px]), circle.radius_px,
+                             "deep_overlap", f"{share:.2f} of the smaller disc under another "
+                             "circle with more of its outline in view")  # fmt: skip
+                continue
+            kept.append(circle)
+            self._circle(name, circle, points[circle.inliers], mask, offset)
+        if len(leftover) > max(8, 0.15 * len(points)):
+            self._reject(name, points[leftover].mean(axis=0),
+                         math.sqrt(area_px / math.pi), "outline_unexplained",
+                         f"{len(leftover)} of {len(points)} edge points on no circle")  # fmt: skip
+
+    def _circle(
+        self,
+        name: str,
+        circle: CircleFit,
+        edge_px: np.ndarray,
+        mask: np.ndarray,
+        offset: tuple[int, int],
+    ) -> None:
+        """Filter one fitted circle and record it as an obstacle or a rejection."""
+        u, v, radius = circle.u_px, circle.v_px, circle.radius_px
+        if self._duplicate(u, v, radius):
+            return
+        low, high = self.radii_px
+        scale = self.calibration.metres_per_pixel
+        centre = np.array([u, v])
+        if radius < low:
+            reason, detail = (
+                "radius_below_min",
+                f"radius {radius * scale:.3f} m < {low * scale:g} m",
+            )
+        elif radius > high:
+            reason, detail = (
+                "radius_above_max",
+                f"radius {radius * scale:.3f} m > {high * scale:g} m",
+            )
+        elif (
+            u - radius < -0.5
+            or v - radius < -0.5
+            or u + radius > self.width - 0.5
+            or (v + radius > self.height - 0.5)
+        ):
+            reason, detail = "cut_by_border", "the circle is not inside the image"
+        else:
+            fill = _fill_fraction(mask, (u - offset[0], v - offset[1]), radius - 1.5)
+            if fill < self.config.min_fill:
+                reason, detail = "not_filled", f"{fill:.2f} of its interior in the region"
+            else:
+                self._circles_px.append((u, v, radius))
+                self._edges_px.append(edge_px)
+                x_m, y_m = self.calibration.pixel_to_world(u, v, self.height)
+                self.obstacles.append(DetectedObstacle(x_m, y_m, radius * scale, name,
+                                                       circle.arc_fraction,
+                                                       circle.rms_px * scale))  # fmt: skip
+                return
+        self._reject(name, centre, radius, reason, detail)
+
+    def drop_gaps(self) -> None:
+        """Reject obstacles whose edge lies on obstacles of the other contrast (floor pockets
+        enclosed by a cluster, found when both contrasts are searched)."""
+        tolerance = self.config.edge_tolerance_px
+        gaps = []
+        for index, (obstacle, edge) in enumerate(zip(self.obstacles, self._edges_px, strict=True)):
+            on_others = np.zeros(len(edge), dtype=bool)
+            for other, (u, v, radius) in zip(self.obstacles, self._circles_px, strict=True):
+                if other.contrast != obstacle.contrast:
+                    distance = np.hypot(edge[:, 0] - u, edge[:, 1] - v)
+                    on_others |= np.abs(distance - radius) <= tolerance
+            if on_others.mean() >= _GAP_SHARE:
+                gaps.append((index, on_others.mean()))
+        for index, share in reversed(gaps):
+            obstacle = self.obstacles.pop(index)
+            u, v, radius = self._circles_px.pop(index)
+            self._edges_px.pop(index)
+            self._reject(obstacle.contrast, np.array([u, v]), radius, "gap_between_obstacles",
+                         f"{share:.2f} of its edge on obstacles of the other contrast")  # fmt: skip
+
+    def _uncovered(
+        self, name: str, rest: np.ndarray, offset: tuple[int, int], level: float
+    ) -> None:
+        """Report the part of a candidate left out by its half-contrast regions, if sizeable."""
+        rest = cv2.erode(rest.astype(np.uint8), np.ones((3, 3), np.uint8))
+        count, _, stats, centroids = cv2.connectedComponentsWithStats(rest, connectivity=8)
+        for label in range(1, count):
+            area = float(stats[label, cv2.CC_STAT_AREA])
+            radius = math.sqrt(area / math.pi)
+            if radius >= 0.5 * self.radii_px[0]:
+                centre = centroids[label] + np.asarray(offset, dtype=float)
+                self._reject(name, centre, radius, "below_half_contrast",
+                             f"fainter than the contrast {level:.2f}")  # fmt: skip
+
+    def _duplicate(self, u: float, v: float, radius: float) -> bool:
+        """Whether an obstacle was already found there (from another candidate or contrast
+        image)."""
+        return any(
+            math.hypot(u - a, v - b) < 0.3 * min(radius, r) and abs(radius - r) < 0.3 * r
+            for a, b, r in self._circles_px
+        )
+
+    def _reject(
+        self, name: str, centre_px: np.ndarray, size_px: float, reason: str, detail: str
+    ) -> None:
+        x_m, y_m = self.calibration.pixel_to_world(
+            float(centre_px[0]), float(centre_px[1]), self.height
+        )
+        size_m = size_px * self.calibration.metres_per_pixel
+        self.rejected.append(RejectedCandidate(x_m, y_m, size_m, name, reason, detail))
+
+
+def _noise_sigma(image: np.ndarray, smoothing_px: float) -> float:
+    """Standard deviation of the noise of ``image`` (float32) after the Gaussian smoothing of
+    ``smoothing_px``, in the image's units (robust, from the pixel residuals).
+
+    The residual of each pixel from a 2 px Gaussian average is mostly noise (the floor covers
+    most pixels); its median absolute value gives the pixel noise, and white noise smoothed by
+    a Gaussian of sigma s px keeps 1 / (2 sqrt(pi) s) of it.
+    """
+    step = max(1, image.size // 100_000)
+    residual = (image - cv2.GaussianBlur(image, (0, 0), 2.0)).reshape(-1)[::step]
+    pixel = 1.4826 * float(np.median(np.abs(residual))) / 0.93
+    return pixel * min(1.0, 1.0 / (2.0 * math.sqrt(math.pi) * smoothing_px))
+
+
+def _edge_points(
+    outline: np.ndarray, smooth: np.ndarray, gradient_u: np.ndarray, gradient_v: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """Sub-pixel edge points and outward normals of an outline (module docstring, step 4).
+
+    Each outline pixel is moved along the contrast gradient to the maximum of the contrast's
+    fall-off within +- 3 px (parabola through the three samples around the largest one); points
+    without a clear interior maximum are dropped.
+    """
+    iu, iv = outline[:, 0].astype(int), outline[:, 1].astype(int)
+    gradient = np.column_stack([gradient_u[iv, iu], gradient_v[iv, iu]])
+    magnitude = np.hypot(gradient[:, 0], gradient[:, 1])
+    keep = magnitude > 1e-6
+    outline, normals = outline[keep], -gradient[keep] / magnitude[keep, None]
+    steps = np.arange(-_SEARCH_PX, _SEARCH_PX + 1e-9, _SEARCH_STEP_PX, dtype=np.float32)
+    map_u = (outline[:, 0, None] + steps[None, :] * normals[:, 0, None]).astype(np.float32)
+    map_v = (outline[:, 1, None] + steps[None, :] * normals[:, 1, None]).astype(np.float32)
+    samples = cv2.remap(smooth, map_u, map_v, cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE)
+    fall = samples[:, :-2] - samples[:, 2:]  # contrast drop over two steps, centred
+    peak = np.argmax(fall, axis=1)
+    rows = np.arange(len(fall))
+    inner = (peak > 0) & (peak < fall.shape[1] - 1)
+    peak_c = np.clip(peak, 1, fall.shape[1] - 2)
+    left, mid, right = fall[rows, peak_c - 1], fall[rows, peak_c], fall[rows, peak_c + 1]
+    curvature = left - 2.0 * mid + right
+    good = inner & (mid > 0) & (curvature < 0)
+    shift = np.where(good, 0.5 * (left - right) / np.where(curvature < 0, curvature, -1.0), 0.0)
+    t = steps[1 + peak_c] + shift * _SEARCH_STEP_PX
+    points = outline + t[:, None] * normals
+    return points[good].astype(float), normals[good].astype(float)
+
+
+def _overlap_share(a: CircleFit, b: CircleFit) -> float:
+    """Area common to two circles as a share of the smaller one's area."""
+    distance = math.hypot(a.u_px - b.u_px, a.v_px - b.v_px)
+    r1, r2 = sorted((a.radius_px, b.radius_px))
+    if distance >= r1 + r2:
+        return 0.0
+    if distance <= r2 - r1:
+        return 1.0
+    # Lens area of two intersecting circles.
+    alpha = math.acos(np.clip((distance**2 + r1**2 - r2**2) / (2 * distance * r1), -1, 1))
+    beta = math.acos(np.clip((distance**2 + r2**2 - r1**2) / (2 * distance * r2), -1, 1))
+    lens = r1**2 * (alpha - math.sin(2 * alpha) / 2) + r2**2 * (beta - math.sin(2 * beta) / 2)
+    return lens / (math.pi * r1**2)
+
+
+def _fill_fraction(mask: np.ndarray, centre_px: tuple[float, float], radius_px: float) -> float:
+    """Share of the pixels within ``radius_px`` of ``centre_px`` that are set in ``mask``."""
+    if radius_px <= 0.5:
+        return 1.0
+    height, width = mask.shape
+    u, v = centre_px
+    u0, u1 = max(int(u - radius_px), 0), min(int(u + radius_px) + 2, width)
+    v0, v1 = max(int(v - radius_px), 0), min(int(v + radius_px) + 2, height)
+    vv, uu = np.mgrid[v0:v1, u0:u1]
+    inside = (uu - u) ** 2 + (vv - v) ** 2 <= radius_px**2
+    total = int(np.count_nonzero(inside))
+    return float(np.count_nonzero(mask[v0:v1, u0:u1][inside])) / total if total else 0.0
 
 
 def _grayscale(image: np.ndarray) -> np.ndarray:

@@ -3,20 +3,36 @@
 The image is rendered as reflectance times illumination, then noised (OpenCV drawing):
 
 * floor: light grey with a faint low-frequency texture;
-* obstacles: dark, randomly tinted discs of varied radii, drawn anti-aliased with sub-pixel
-  centres, never touching each other or the image border;
+* obstacles: discs of varied radii, drawn anti-aliased with sub-pixel centres, inside the
+  image; apart from each other by ``min_gap_m`` except for ``overlap_count_range`` discs, each
+  laid over one earlier disc (its centre outside that disc, so each of the two keeps at least
+  half of its outline in view); their look is one of:
+
+  - dark, randomly tinted discs of absolute reflectance 0.05 to 0.2 (the default);
+  - grey discs of ``obstacle_ratio_range`` times the floor's brightness;
+  - the bright-on-dark mirror of the former (``bright_on_dark``): the floor at the range's
+    lowest ratio of the usual floor and each disc the floor divided by its ratio, so the
+    brightness ratios are the same as in the dark case;
+  - colour pairs of equal brightness (``colour_pairs``): a floor and an obstacle colour of
+    different hues with the same OpenCV grey level, so only colour tells them apart (the
+    obstacle colour is recorded for the detector's colour model);
 * soft shadows: each obstacle casts a blurred, partially dark disc offset along a common light
   direction;
 * distractors: small dark specks (dirt, smaller than any obstacle) and thin dark tape strips,
   neither touching an obstacle;
 * lighting: a linear brightness gradient across the image times a radial vignette;
+* optics: a Gaussian blur of ``blur_px``;
 * sensor noise: additive Gaussian noise.
+
+The default configuration draws the same random numbers as before the look options existed, so
+a seed gives the same images.
 
 Ground truth is in the world frame of :class:`planning.calibration.PixelCalibration` (metres).
 """
 
 from __future__ import annotations
 
+import colorsys
 import math
 import os
 from collections.abc import Callable, Sequence
@@ -30,6 +46,8 @@ from cassie_model.cli import atomic_write_bytes
 from planning.calibration import PixelCalibration
 from planning.errors import PlanningInputError
 from planning.scene import Circle
+
+_LUMA_RGB = np.array([0.299, 0.587, 0.114])
 
 
 @dataclass(frozen=True)
@@ -51,6 +69,14 @@ class ObstacleImageConfig:
         speck_count_range: Inclusive range of the number of dirt specks.
         speck_radius_px_range: Range of speck radii (px).
         tape_count_range: Inclusive range of the number of tape strips.
+        obstacle_ratio_range: Range of an obstacle's grey brightness as a fraction of the
+            floor's, or None for dark obstacles of absolute reflectance 0.05 to 0.2.
+        bright_on_dark: The bright-on-dark mirror of ``obstacle_ratio_range`` (module
+            docstring); needs that range.
+        colour_pairs: Floor and obstacles in two colours of equal grey level (module
+            docstring); excludes the two options above.
+        overlap_count_range: Inclusive range of the number of obstacles laid over another.
+        blur_px: Standard deviation of the optical Gaussian blur (px); 0 for none.
     """
 
     width_px: int = 640
@@ -67,6 +93,31 @@ class ObstacleImageConfig:
     speck_count_range: tuple[int, int] = (5, 40)
     speck_radius_px_range: tuple[float, float] = (0.7, 2.5)
     tape_count_range: tuple[int, int] = (0, 2)
+    obstacle_ratio_range: tuple[float, float] | None = None
+    bright_on_dark: bool = False
+    colour_pairs: bool = False
+    overlap_count_range: tuple[int, int] = (0, 0)
+    blur_px: float = 0.0
+
+    def __post_init__(self) -> None:
+        ratios = self.obstacle_ratio_range
+        if ratios is not None and not 0.0 < ratios[0] <= ratios[1] < 1.0:
+            raise PlanningInputError(
+                f"obstacle_ratio_range must be 0 < low <= high < 1, got {ratios}"
+            )
+        if self.bright_on_dark and ratios is None:
+            raise PlanningInputError("bright_on_dark needs an obstacle_ratio_range")
+        if self.colour_pairs and (ratios is not None or self.bright_on_dark):
+            raise PlanningInputError(
+                "colour_pairs excludes obstacle_ratio_range and bright_on_dark"
+            )
+        low, high = self.overlap_count_range
+        if not 0 <= low <= high:
+            raise PlanningInputError(
+                f"overlap_count_range must be 0 <= low <= high, got {self.overlap_count_range}"
+            )
+        if not (math.isfinite(self.blur_px) and self.blur_px >= 0.0):
+            raise PlanningInputError(f"blur_px must be >= 0, got {self.blur_px}")
 
 
 @dataclass(frozen=True)
@@ -77,11 +128,14 @@ class ObstacleImage:
         image_bgr: 8-bit BGR image, shape (height, width, 3).
         calibration: Pixel-to-metre calibration of the image.
         obstacles_m: True obstacles (x, y, radius) in the world frame, metres.
+        obstacle_rgb: The obstacles' colour (R, G, B, 0-255) at unit light for
+            ``colour_pairs`` images, None otherwise.
     """
 
     image_bgr: np.ndarray
     calibration: PixelCalibration
     obstacles_m: tuple[Circle, ...]
+    obstacle_rgb: tuple[int, int, int] | None = None
 
 
 def generate_obstacle_image(
@@ -150,14 +204,20 @@ def _render(
     scale = calibration.metres_per_pixel
     floor = float(rng.uniform(0.7, 0.85))
     texture = cv2.GaussianBlur(rng.normal(0.0, 0.04, (height, width)), (0, 0), 12.0)
-    reflect = np.repeat((floor * (1.0 + texture))[:, :, None], 3, axis=2).astype(np.float32)
+    obstacle_bgr = None
+    if config.colour_pairs:
+        floor_bgr, obstacle_bgr = _colour_pair(rng)
+        base = floor_bgr
+    elif config.bright_on_dark:
+        base = floor * config.obstacle_ratio_range[0]
+    else:
+        base = floor
+    reflect = ((1.0 + texture)[:, :, None] * base * np.ones(3)).astype(np.float32)
     reflect *= rng.uniform(0.94, 1.06, size=3).astype(np.float32)
     _darken_shadows(reflect, rng, config, discs_px)
     _draw_tapes(reflect, rng, config, discs_px)
     for u, v, radius in discs_px:
-        level = float(rng.uniform(0.05, 0.2))
-        colour = tuple(float(c) for c in np.clip(level * rng.uniform(0.7, 1.3, size=3), 0, 1))
-        _disc(reflect, (u, v), radius, colour)
+        _disc(reflect, (u, v), radius, _obstacle_colour(rng, config, floor, obstacle_bgr))
     for _ in range(int(rng.integers(config.speck_count_range[0], config.speck_count_range[1] + 1))):
         u, v = float(rng.uniform(0, width)), float(rng.uniform(0, height))
         radius = float(rng.uniform(*config.speck_radius_px_range))
@@ -166,15 +226,60 @@ def _render(
 
     light = _illumination(rng, config)
     image = 255.0 * reflect * light[:, :, None]
+    if config.blur_px > 0.0:
+        image = cv2.GaussianBlur(image, (0, 0), config.blur_px)
     image += rng.normal(0.0, config.noise_sigma, image.shape)
     truth = tuple(
         (*calibration.pixel_to_world(u, v, height), radius * scale) for u, v, radius in discs_px
     )
+    rgb = None
+    if obstacle_bgr is not None:
+        rgb = tuple(int(c) for c in np.clip(np.rint(255.0 * obstacle_bgr[::-1]), 0, 255))
     return ObstacleImage(
         image_bgr=np.clip(np.rint(image), 0, 255).astype(np.uint8),
         calibration=calibration,
         obstacles_m=truth,
+        obstacle_rgb=rgb,
     )
+
+
+def _obstacle_colour(
+    rng: np.random.Generator,
+    config: ObstacleImageConfig,
+    floor: float,
+    obstacle_bgr: np.ndarray | None,
+) -> tuple[float, float, float]:
+    """Reflectance (B, G, R) of one obstacle (module docstring)."""
+    if obstacle_bgr is not None:
+        colour = obstacle_bgr * rng.uniform(0.97, 1.03, size=3)
+    elif config.obstacle_ratio_range is not None:
+        ratio = float(rng.uniform(*config.obstacle_ratio_range))
+        grey = (
+            floor * config.obstacle_ratio_range[0] / ratio
+            if config.bright_on_dark
+            else (floor * ratio)
+        )
+        colour = grey * rng.uniform(0.95, 1.05, size=3)
+    else:
+        level = float(rng.uniform(0.05, 0.2))
+        colour = level * rng.uniform(0.7, 1.3, size=3)
+    return tuple(float(c) for c in np.clip(colour, 0, 1))
+
+
+def _colour_pair(rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
+    """A floor and an obstacle reflectance (B, G, R) of hues 120 to 240 deg apart and the same
+    OpenCV grey level (0.299 R + 0.587 G + 0.114 B)."""
+    hue = float(rng.uniform(0.0, 1.0))
+    hues = (hue + float(rng.uniform(1.0 / 3.0, 2.0 / 3.0))) % 1.0, hue
+    saturations = rng.uniform(0.5, 0.8, size=2)
+    luma = float(rng.uniform(0.35, 0.5))
+    colours = []
+    for h, s in zip(hues, saturations, strict=True):
+        rgb = np.array(colorsys.hsv_to_rgb(h, float(s), 1.0))
+        colours.append(rgb / float(rgb @ _LUMA_RGB))
+    luma = min(luma, 0.95 / max(float(np.max(c)) for c in colours))
+    floor_rgb, obstacle_rgb = (luma * c for c in colours)
+    return floor_rgb[::-1].copy(), obstacle_rgb[::-1].copy()
 
 
 def write_png(path: str | os.PathLike[str], image: np.ndarray) -> Path:
@@ -207,7 +312,44 @@ def _place_discs(
         v = float(rng.uniform(margin, config.height_px - margin))
         if all(math.hypot(u - a, v - b) > radius + r + gap_px for a, b, r in discs):
             discs.append((u, v, radius))
+    low, high = config.overlap_count_range
+    if high > 0:
+        _overlap_discs(rng, config, scale, discs, int(rng.integers(low, high + 1)))
     return discs
+
+
+def _overlap_discs(
+    rng: np.random.Generator,
+    config: ObstacleImageConfig,
+    scale: float,
+    discs: list[tuple[float, float, float]],
+    count: int,
+) -> None:
+    """Append up to ``count`` discs, each over one earlier disc: centre distance between the
+    larger radius and the sum of the radii; the gap to all other discs is kept."""
+    gap_px = config.min_gap_m / scale
+    placed = 0
+    for _ in range(50 * count):
+        if placed == count or not discs:
+            break
+        partner = discs[int(rng.integers(len(discs)))]
+        radius = float(rng.uniform(*config.radius_range_m)) / scale
+        distance = float(rng.uniform(max(radius, partner[2]), radius + partner[2]))
+        angle = float(rng.uniform(0.0, 2.0 * math.pi))
+        u = partner[0] + distance * math.cos(angle)
+        v = partner[1] + distance * math.sin(angle)
+        margin = radius + 4.0
+        if not (
+            margin <= u <= config.width_px - margin and margin <= v <= config.height_px - margin
+        ):
+            continue
+        if all(
+            math.hypot(u - a, v - b) > radius + r + gap_px
+            for a, b, r in discs
+            if (a, b, r) != partner
+        ):
+            discs.append((u, v, radius))
+            placed += 1
 
 
 def _darken_shadows(

@@ -2,16 +2,27 @@
 
 from __future__ import annotations
 
+import io
+import json
+from contextlib import redirect_stderr
 from dataclasses import replace
 from pathlib import Path
 
+import cv2
 import numpy as np
 import pytest
 
+import planning.detect as detect_cli
 from planning.calibration import PixelCalibration
 from planning.detection_evaluation import score_detections
 from planning.errors import PlanningInputError
-from planning.obstacle_detection import DetectionConfig, detect_obstacles, load_image
+from planning.obstacle_detection import (
+    REJECTION_REASONS,
+    DetectionConfig,
+    detect_obstacles,
+    find_obstacles,
+    load_image,
+)
 from planning.obstacle_image import ObstacleImageConfig, generate_obstacle_image, write_png
 
 CENTRE_TOL_M = 0.02  # issue target
@@ -54,21 +65,27 @@ def test_filters_reject_specks_and_strips_but_keep_discs() -> None:
     image[(xx - 80) ** 2 + (yy - 100) ** 2 <= 30**2] = 40  # disc, r = 30 px = 0.3 m
     image[(xx - 200) ** 2 + (yy - 50) ** 2 <= 2**2] = 40  # speck, r = 2 px
     image[140:145, 160:280] = 40  # strip 5 x 120 px
-    calibration = PixelCalibration(0.01)
-    found = detect_obstacles(image, calibration)
-    assert len(found) == 1
-    assert found[0].x_m == pytest.approx(0.805, abs=0.005)
-    assert found[0].y_m == pytest.approx(2.0 - 1.005, abs=0.005)
-    assert found[0].radius_m == pytest.approx(0.30, abs=0.01)
-    loose = DetectionConfig(min_radius_m=0.01, min_circularity=0.05)
-    assert len(detect_obstacles(image, calibration, loose)) == 3
+    report = find_obstacles(image, PixelCalibration(0.01))
+    assert len(report.obstacles) == 1
+    found = report.obstacles[0]
+    assert found.x_m == pytest.approx(0.805, abs=0.005)
+    assert found.y_m == pytest.approx(2.0 - 1.005, abs=0.005)
+    assert found.radius_m == pytest.approx(0.30, abs=0.01)
+    assert found.contrast == "dark" and found.arc_fraction == 1.0
+    speck = [r for r in report.rejected if abs(r.x_m - 2.005) < 0.05 and abs(r.y_m - 1.495) < 0.05]
+    assert report.specks == 1 or speck  # a speck is counted or rejected, never lost
+    strip = [r for r in report.rejected if 1.6 < r.x_m < 2.8 and 0.5 < r.y_m < 0.6]
+    assert strip and {r.reason for r in strip} <= set(REJECTION_REASONS)
+    assert all(r.reason != "radius_below_min" or r.size_m < 0.05 for r in report.rejected)
 
 
-def test_obstacle_cut_by_the_border_is_not_reported() -> None:
+def test_obstacle_cut_by_the_border_is_reported_not_detected() -> None:
     image = np.full((100, 100), 200, dtype=np.uint8)
     yy, xx = np.mgrid[0:100, 0:100]
     image[(xx - 2) ** 2 + (yy - 50) ** 2 <= 15**2] = 30
-    assert detect_obstacles(image, PixelCalibration(0.01)) == []
+    report = find_obstacles(image, PixelCalibration(0.01))
+    assert report.obstacles == ()
+    assert "cut_by_border" in {r.reason for r in report.rejected}
 
 
 def test_origin_shifts_detections() -> None:
@@ -118,3 +135,112 @@ def test_detect_rejects_bad_arrays() -> None:
         detect_obstacles(np.zeros((50, 50), dtype=np.float32), calibration)
     with pytest.raises(PlanningInputError, match="at least 8 x 8"):
         detect_obstacles(np.zeros((4, 50), dtype=np.uint8), calibration)
+
+
+# --- harder looks (issue 18): blur, noise, low contrast, bright-on-dark, colour, overlaps ---
+
+HARD_TOL_M = 0.01  # issue 18 target for centre and radius
+
+
+def _score_looks(config: ObstacleImageConfig, seed: int, images: int, colour: bool = False):
+    rng = np.random.default_rng(seed)
+    totals = {"obstacles": 0, "fp": 0, "fn": 0, "centre": [], "radius": []}
+    for _ in range(images):
+        generated = generate_obstacle_image(rng, config)
+        detection = DetectionConfig(obstacle_rgb=generated.obstacle_rgb) if colour else None
+        found = detect_obstacles(generated.image_bgr, generated.calibration, detection)
+        score = score_detections(found, generated.obstacles_m, match_radius_m=MATCH_RADIUS_M)
+        totals["obstacles"] += len(generated.obstacles_m)
+        totals["fp"] += score.false_positives
+        totals["fn"] += score.false_negatives
+        totals["centre"] += score.centre_errors_m
+        totals["radius"] += score.radius_errors_m
+    return totals
+
+
+HARD = ObstacleImageConfig(
+    obstacle_count_range=(2, 4),
+    radius_range_m=(0.1, 0.75),
+    shadow_strength_range=(0.1, 0.2),
+    blur_px=1.8,
+    noise_sigma=15.0,
+)
+
+
+@pytest.mark.parametrize(
+    ("name", "config", "colour"),
+    [
+        ("blurred low contrast", replace(HARD, obstacle_ratio_range=(0.4, 0.45)), False),
+        ("bright on dark", replace(HARD, obstacle_ratio_range=(0.25, 0.45), bright_on_dark=True),
+         False),
+        ("colour pairs of equal brightness", replace(HARD, colour_pairs=True), True),
+        ("overlapping", replace(HARD, obstacle_ratio_range=(0.25, 0.45),
+                                overlap_count_range=(2, 2)), False),
+    ],
+)  # fmt: skip
+def test_detection_on_harder_looks_within_one_centimetre(name, config, colour) -> None:
+    totals = _score_looks(config, seed=18, images=4, colour=colour)
+    assert totals["obstacles"] >= 8, name
+    assert totals["fp"] == 0 and totals["fn"] == 0, name
+    assert max(totals["centre"]) <= HARD_TOL_M, name
+    assert max(totals["radius"]) <= HARD_TOL_M, name
+
+
+def test_overlapping_generator_lays_discs_over_each_other() -> None:
+    config = replace(HARD, obstacle_ratio_range=(0.25, 0.45), overlap_count_range=(2, 2))
+    generated = generate_obstacle_image(np.random.default_rng(18), config)
+    circles = np.asarray(generated.obstacles_m)
+    gaps = [
+        np.hypot(*(a[:2] - b[:2])) - a[2] - b[2]
+        for i, a in enumerate(circles)
+        for b in circles[i + 1 :]
+    ]
+    assert min(gaps) <= 0.0  # at least one pair touches or overlaps
+
+
+def test_equal_brightness_colours_need_the_colour_model() -> None:
+    config = replace(HARD, colour_pairs=True, blur_px=0.0, noise_sigma=2.0)
+    generated = generate_obstacle_image(np.random.default_rng(4), config)
+    gray = cv2.cvtColor(generated.image_bgr, cv2.COLOR_BGR2GRAY)
+    assert generated.obstacle_rgb is not None
+    assert detect_obstacles(gray, generated.calibration) == []  # no brightness contrast
+    found = detect_obstacles(
+        generated.image_bgr,
+        generated.calibration,
+        DetectionConfig(obstacle_rgb=generated.obstacle_rgb),
+    )
+    assert len(found) == len(generated.obstacles_m) >= 2
+
+
+def test_scale_checked_against_the_image() -> None:
+    image = np.full((480, 640), 200, dtype=np.uint8)
+    with pytest.raises(PlanningInputError, match="metres_per_pixel 1e-06 .* too large"):
+        find_obstacles(image, PixelCalibration(1e-6))
+    with pytest.raises(PlanningInputError, match="metres_per_pixel 0.1 .* below the 2 px"):
+        find_obstacles(image, PixelCalibration(0.1))
+    report = find_obstacles(image, PixelCalibration(0.001))  # largest radius cut to 240 px
+    assert report.radius_range_px == pytest.approx((50.0, 240.0))
+
+
+@pytest.mark.parametrize("scale", ["1e-6", "1e-5", "0.5"])
+def test_detect_cli_refuses_bad_scales_with_one_line(tmp_path: Path, scale: str) -> None:
+    path = write_png(tmp_path / "floor.png", np.full((480, 640, 3), 200, dtype=np.uint8))
+    stderr = io.StringIO()
+    with redirect_stderr(stderr):
+        code = detect_cli.main([str(path), "--metres-per-pixel", scale])
+    lines = stderr.getvalue().strip().splitlines()
+    assert code == 2
+    assert len(lines) == 1 and lines[0].startswith("error: metres_per_pixel")
+
+
+def test_detect_cli_json_lists_rejections(tmp_path: Path, capsys) -> None:
+    image = np.full((200, 300, 3), 200, dtype=np.uint8)
+    cv2.circle(image, (80, 100), 30, (40, 40, 40), -1)
+    cv2.rectangle(image, (160, 140), (280, 145), (40, 40, 40), -1)
+    path = write_png(tmp_path / "scene.png", image)
+    assert detect_cli.main([str(path), "--metres-per-pixel", "0.01", "--json"]) == 0
+    payload = json.loads(capsys.readouterr().out)
+    assert len(payload["obstacles"]) == 1
+    assert payload["rejected"] and all(
+        r["reason"] in REJECTION_REASONS for r in payload["rejected"]
+    )
