@@ -14,8 +14,9 @@ turns between dark obstacles, their bright-on-dark mirror and colour pairs of eq
 (detected with the obstacle colour given).
 Each image goes through a PNG file on disk (image -> PNG -> ``load_image`` -> detector).
 Prints the found share, false positives and negatives, the centre and radius errors (maximum,
-95th percentile, mean), the rejected candidates by reason, whether every miss was reported as
-a rejected candidate nearby, and the mean times per image (per look for the sweep), and writes
+95th percentile, mean, count above 1 cm), the rejected candidates by reason, whether every
+miss was reported as a rejected candidate nearby, and the mean times per image (per look for
+the sweep), and writes
 them to ``DIR/detect_obstacles_SOURCE.json`` (``DIR/detect_obstacles.json`` for
 ``generated``).
 """
@@ -46,6 +47,7 @@ from planning.obstacle_image import (
 )
 
 MATCH_RADIUS_M = 0.1
+TOLERANCE_M = 0.01  # issue 18's centre and radius target
 DRAKE_BOUNDS = (0.0, 12.0, -1.5, 1.5)
 SOURCES = ("generated", "drake", "sweep")
 SWEEP_LOOKS = ("dark", "bright", "colour")
@@ -138,6 +140,8 @@ class _Tally:
             "misses_reported": self.misses_reported,
             **_distribution("centre_error_m", centre),
             **_distribution("radius_error_m", radius),
+            "centre_errors_over_1cm": int(np.count_nonzero(centre > TOLERANCE_M)),
+            "radius_errors_over_1cm": int(np.count_nonzero(radius > TOLERANCE_M)),
             "rejected": dict(sorted(self.rejected.items())),
             "mean_detect_time_s": self.detect_time_s / max(self.images, 1),
             "mean_image_time_s": self.make_time_s / max(self.images, 1),
