@@ -76,7 +76,7 @@ def _parser() -> OneLineParser:
 
 def _detect(scene: RunScene) -> list[DetectedObstacle]:
     """Obstacles found in the scene's image; no obstacle at all is bad input."""
-    found = detect_obstacles(load_image(scene.image_path), scene.calibration)
+    found = detect_obstacles(load_image(scene.image_path), scene.calibration, scene.detection)
     if not found:
         raise PlanningInputError(
             f"no obstacles detected in {scene.image_path} (the scene lists "

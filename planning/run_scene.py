@@ -12,6 +12,8 @@ Frame: the planning world frame of :mod:`planning.scene` (x, y on the ground, me
       file: slalom.png                              # relative to this YAML file
       metres_per_pixel: 0.015
       origin_m: [-1.0, -1.5]                        # world x, y of the bottom-left corner
+      contrast: dark                                # optional: dark, bright or either (default)
+      obstacle_rgb: [200, 40, 30]                   # optional: obstacle colour (colour model)
     obstacles:                                      # ground truth: scoring only, never planning
       - [2.0, 0.0, 0.1]                             # x, y, radius (or {x: .., y: .., r: ..})
     speed_mps: 0.6                                  # cruise speed
@@ -53,7 +55,7 @@ import numpy as np
 from planning.calibration import PixelCalibration
 from planning.errors import PlanningInputError
 from planning.guidance import GuidanceConfig, TrackingGains
-from planning.obstacle_detection import DetectedObstacle
+from planning.obstacle_detection import DetectedObstacle, DetectionConfig
 from planning.scene import Scene, load_scene_document, read_scene_yaml
 
 LAWS = ("apf", "apf_plan", "slalom")
@@ -61,6 +63,7 @@ _REQUIRED = ("start", "goal", "bounds", "robot_radius_m", "image", "obstacles", 
              "timeout_s")  # fmt: skip
 _OPTIONAL = ("description", "goal_tolerance_m", "guidance")
 _IMAGE_KEYS = ("file", "metres_per_pixel", "origin_m")
+_IMAGE_OPTIONAL = ("contrast", "obstacle_rgb")
 _POTENTIAL_KEYS = ("attractive_switch_distance_m", "repulsive_gain_m4_per_s",
                    "repulsive_influence_m")  # fmt: skip
 _TRACKING_KEYS = ("feedforward_scale", "lateral_gain_per_s", "preview_s",
@@ -106,6 +109,7 @@ class RunScene:
             the clip range is not yet narrowed to the gait library's.
         tracking: The tracking gains (``apf_plan`` and ``slalom``).
         slalom: The slalom settings, or None for the other laws.
+        detection: How the obstacles look in the image (contrast or colour model).
     """
 
     path: Path
@@ -118,6 +122,7 @@ class RunScene:
     guidance: GuidanceConfig
     tracking: TrackingGains
     slalom: SlalomSettings | None
+    detection: DetectionConfig = DetectionConfig()
 
     def planning_scene(self, detected: Sequence[DetectedObstacle]) -> Scene:
         """The scene the planner sees: the truth's start, goal and bounds, detected obstacles.
@@ -162,12 +167,13 @@ def _run_scene(file_path: Path, document: Any) -> RunScene:
     if not truth.obstacles:
         raise PlanningInputError("obstacles must list at least one ground-truth obstacle")
     image = document["image"]
-    _check_keys("image", image, _IMAGE_KEYS, ())
+    _check_keys("image", image, _IMAGE_KEYS, _IMAGE_OPTIONAL)
     if not isinstance(image["file"], str) or not image["file"]:
         raise PlanningInputError(f"image.file must be a file name, got {image['file']!r}")
     origin = _number_list("image.origin_m", image["origin_m"], 2)
     calibration = PixelCalibration(_number("image.metres_per_pixel", image["metres_per_pixel"]),
                                    (origin[0], origin[1]))  # fmt: skip
+    detection = _detection(image)
     speed = _number("speed_mps", document["speed_mps"])
     timeout = _number("timeout_s", document["timeout_s"])
     tolerance = _number("goal_tolerance_m", document.get("goal_tolerance_m", 0.3))
@@ -223,7 +229,24 @@ def _run_scene(file_path: Path, document: Any) -> RunScene:
         guidance=guidance,
         tracking=tracking,
         slalom=slalom,
+        detection=detection,
     )
+
+
+def _detection(image: dict) -> DetectionConfig:
+    """The detector's configuration from the image block's optional look keys."""
+    rgb = image.get("obstacle_rgb")
+    if rgb is not None and not (
+        isinstance(rgb, list) and len(rgb) == 3 and all(type(c) is int for c in rgb)
+    ):
+        raise PlanningInputError(f"image.obstacle_rgb must be a list of 3 integers, got {rgb!r}")
+    try:
+        return DetectionConfig(
+            contrast=image.get("contrast", "either"),
+            obstacle_rgb=None if rgb is None else (rgb[0], rgb[1], rgb[2]),
+        )
+    except PlanningInputError as error:
+        raise PlanningInputError(f"image.{error}") from None
 
 
 def _check_keys(where: str, mapping: Any, required: Sequence[str], optional: Sequence[str]) -> None:

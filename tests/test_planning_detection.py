@@ -11,6 +11,7 @@ from pathlib import Path
 import cv2
 import numpy as np
 import pytest
+import yaml
 
 import planning.detect as detect_cli
 from planning.calibration import PixelCalibration
@@ -24,10 +25,12 @@ from planning.obstacle_detection import (
     load_image,
 )
 from planning.obstacle_image import ObstacleImageConfig, generate_obstacle_image, write_png
+from planning.run_scene import load_run_scene
 
 CENTRE_TOL_M = 0.02  # issue target
 RADIUS_TOL_M = 0.02  # issue target
 MATCH_RADIUS_M = 0.1
+SCENES = Path(__file__).resolve().parents[1] / "planning" / "scenes"
 
 
 def test_detection_within_two_centimetres_on_generated_images(tmp_path: Path) -> None:
@@ -244,3 +247,22 @@ def test_detect_cli_json_lists_rejections(tmp_path: Path, capsys) -> None:
     assert payload["rejected"] and all(
         r["reason"] in REJECTION_REASONS for r in payload["rejected"]
     )
+
+
+def test_obstacle_outside_the_radius_range_is_reported() -> None:
+    image = np.full((200, 300), 200, dtype=np.uint8)
+    cv2.circle(image, (150, 100), 30, 40, -1)  # r = 0.3 m
+    report = find_obstacles(image, PixelCalibration(0.01), DetectionConfig(max_radius_m=0.2))
+    assert report.obstacles == ()
+    [rejected] = [r for r in report.rejected if r.reason == "radius_above_max"]
+    assert rejected.size_m == pytest.approx(0.30, abs=0.01)
+    assert (rejected.x_m, rejected.y_m) == pytest.approx((1.505, 0.995), abs=0.01)
+
+
+def test_run_scene_gives_the_detector_its_colour_model(tmp_path: Path) -> None:
+    scene = tmp_path / "scene.yaml"
+    document = yaml.safe_load((SCENES / "slalom.yaml").read_text())
+    document["image"].update(file=str(SCENES / "slalom.png"), obstacle_rgb=[200, 40, 30])
+    scene.write_text(yaml.safe_dump(document))
+    loaded = load_run_scene(scene)
+    assert loaded.detection.obstacle_rgb == (200, 40, 30)
