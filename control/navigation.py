@@ -42,7 +42,7 @@ MATCH_RADIUS_M = 0.2
 
 def detect_scene_obstacles(scene: RunScene) -> list[DetectedObstacle]:
     """Obstacles found in the scene's image; no obstacle at all is bad input."""
-    found = detect_obstacles(load_image(scene.image_path), scene.calibration)
+    found = detect_obstacles(load_image(scene.image_path), scene.calibration, scene.detection)
     if not found:
         raise PlanningInputError(
             f"no obstacles detected in {scene.image_path} (the scene lists "
