@@ -36,6 +36,17 @@ def pelvis_yaw_rad(q: np.ndarray) -> float:
     return float(np.arctan2(2 * (w * z + x * y), w * w + x * x - y * y - z * z))
 
 
+def heading_rotation(yaw_rad) -> np.ndarray:
+    """``R_HW`` (2 x 2): world x-y components to the heading frame of ``yaw_rad`` (x forward,
+    y left). Works on floats and AutoDiffXd.
+
+    >>> heading_rotation(np.pi / 2).round(12).tolist()
+    [[0.0, 1.0], [-1.0, 0.0]]
+    """
+    c, s = np.cos(yaw_rad), np.sin(yaw_rad)
+    return np.array([[c, s], [-s, c]])
+
+
 def _strip(name: str) -> str:
     for suffix in ("_q", "_w"):
         if name.endswith(suffix) and not name.startswith("pelvis_"):

@@ -24,6 +24,7 @@ from pydrake.math import RollPitchYaw_
 from pydrake.multibody.tree import JacobianWrtVariable
 from scipy.optimize import brentq
 
+from cassie_model.coordinates import heading_rotation
 from cassie_model.parameters import (
     ACHILLES_HEEL_ANCHOR_M,
     ACHILLES_ROD_LENGTH_M,
@@ -71,10 +72,9 @@ class CassieKinematics:
         return RollPitchYaw_[type(R.matrix()[0, 0])](R).vector()
 
     def _to_heading(self, context, vectors_W: np.ndarray) -> np.ndarray:
-        yaw = self.pelvis_rpy(context)[2]
-        c, s = np.cos(yaw), np.sin(yaw)
         x, y, z = vectors_W
-        return np.array([c * x + s * y, -s * x + c * y, z])
+        x_H, y_H = heading_rotation(self.pelvis_rpy(context)[2]) @ np.array([x, y])
+        return np.array([x_H, y_H, z])
 
     # --- closure ----------------------------------------------------------------------------
     def rod_closure_residual_m(self, context) -> np.ndarray:

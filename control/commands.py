@@ -27,7 +27,7 @@ from pydrake.multibody.math import SpatialForce
 from pydrake.multibody.plant import ExternallyAppliedSpatialForce, MultibodyPlant
 from pydrake.systems.framework import Context, LeafSystem
 
-from cassie_model.coordinates import pelvis_yaw_rad
+from cassie_model.coordinates import heading_rotation, pelvis_yaw_rad
 
 _SCHEDULE_KEYS = ("time_s", "vx_mps", "vy_mps", "yaw_rate_rps")
 _DIRECTIONS_DEG = {"x": 0.0, "y": 90.0, "-x": 180.0, "-y": 270.0}
@@ -134,10 +134,8 @@ def command_arrows_W(source, times_s: np.ndarray, positions: np.ndarray) -> np.n
     arrows = []
     for t, q in zip(times_s, np.asarray(positions).T, strict=True):
         command = source.at(float(t))
-        yaw = pelvis_yaw_rad(q)
-        c, s = math.cos(yaw), math.sin(yaw)
-        arrows.append([c * command.vx_mps - s * command.vy_mps,
-                       s * command.vx_mps + c * command.vy_mps, 0.0])  # fmt: skip
+        x_W, y_W = heading_rotation(pelvis_yaw_rad(q)).T @ [command.vx_mps, command.vy_mps]
+        arrows.append([x_W, y_W, 0.0])
     return np.array(arrows)
 
 

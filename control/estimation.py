@@ -22,7 +22,7 @@ from __future__ import annotations
 import numpy as np
 from pydrake.multibody.plant import MultibodyPlant
 
-from cassie_model.coordinates import CassieCoordinates
+from cassie_model.coordinates import CassieCoordinates, heading_rotation
 from cassie_model.parameters import (
     HEEL_SPRING_STIFFNESS_NM_PER_RAD,
     KNEE_SPRING_STIFFNESS_NM_PER_RAD,
@@ -72,9 +72,7 @@ class VelocityEstimator:
 
     def velocity_H(self, yaw_rad: float) -> np.ndarray:
         """Average velocity (m/s) in the heading frame of ``yaw_rad`` (x forward, y left)."""
-        c, s = np.cos(yaw_rad), np.sin(yaw_rad)
-        vx, vy = self.velocity_W()
-        return np.array([c * vx + s * vy, -s * vx + c * vy])
+        return heading_rotation(yaw_rad) @ self.velocity_W()
 
 
 class FootLoadEstimator:

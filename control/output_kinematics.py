@@ -25,11 +25,12 @@ from dataclasses import dataclass
 import numpy as np
 from pydrake.multibody.plant import MultibodyPlant
 
-from cassie_model.coordinates import CassieCoordinates
+from cassie_model.coordinates import CassieCoordinates, heading_rotation
 from cassie_model.outputs import swing_side
 from cassie_model.parameters import SIDES
 from control.state_kinematics import KinematicsSnapshot, solve
 
+_QUARTER_TURN = np.array([[0.0, 1.0], [-1.0, 0.0]])
 SPRING_JOINTS = ("knee_joint", "ankle_spring_joint")
 """Spring deflection joints of each leg (compliant variant)."""
 
@@ -122,8 +123,9 @@ class OutputKinematics:
             stance_leg.J_toe - stance_leg.J_hip, swing_leg.J_toe - swing_leg.J_hip,
             J_contact[:3] - J_contact[3:],
         ])  # fmt: skip
-        R_HW = np.array([[cy, sy, 0.0], [-sy, cy, 0.0], [0.0, 0.0, 1.0]])
-        dR_HW = np.array([[-sy, cy, 0.0], [-cy, -sy, 0.0], [0.0, 0.0, 0.0]])
+        R_HW, dR_HW = np.eye(3), np.zeros((3, 3))
+        R_HW[:2, :2] = heading_rotation(yaw)
+        dR_HW[:2, :2] = R_HW[:2, :2] @ _QUARTER_TURN  # d R_HW / d yaw
         vectors_H = R_HW @ vectors_W
         J_H = R_HW @ J_W + (dR_HW @ vectors_W).T[:, :, None] * J_yaw
         h[3], J[3] = _leg_angle("length", vectors_H[:, 0], J_H[0])

@@ -40,7 +40,7 @@ from pydrake.systems.framework import Context, DiagramBuilder, EventStatus, Leaf
 from pydrake.systems.primitives import LogVectorOutput, VectorLogSink
 
 from cassie_model.builder import make_plant
-from cassie_model.coordinates import CassieCoordinates, pelvis_yaw_rad
+from cassie_model.coordinates import CassieCoordinates, heading_rotation, pelvis_yaw_rad
 from control.commands import (
     CommandSchedule,
     Push,
@@ -367,8 +367,7 @@ def _measured_speed(
         j = int(np.searchsorted(times_s, times_s[k] - window_s - 1e-9))
         j = min(max(j, 0), k - 1)
         displacement = positions[4:6, k] - positions[4:6, j]
-        yaw = pelvis_yaw_rad(positions[:, k])
-        axis = np.array([-np.sin(yaw), np.cos(yaw)] if lateral else [np.cos(yaw), np.sin(yaw)])
+        axis = heading_rotation(pelvis_yaw_rad(positions[:, k]))[1 if lateral else 0]
         speed[k] = displacement @ axis / (times_s[k] - times_s[j])
     return speed
 

@@ -110,19 +110,31 @@ class CassieSimulation:
     Attributes:
         diagram: the diagram; exports ``state`` and ``state_estimate`` outputs, and a
             ``motor_torque`` input (N m) unless a controller was wired in.
-        plant: the discrete Cassie plant inside ``diagram``.
-        config: the options it was built with.
-        saturation: the effort-limit saturation in front of the plant's actuation input.
-        estimate_delay: the estimate delay block (``None`` without delay).
-        u_limit_Nm: effort limit per actuator (N m), in actuator order.
+        parts: the plant side it was built from (plant, options, saturation, estimate).
     """
 
     diagram: Diagram
-    plant: MultibodyPlant
-    config: SimulationConfig
-    saturation: Saturation
-    estimate_delay: DiscreteTimeDelay | None
-    u_limit_Nm: np.ndarray
+    parts: SimulatedCassie
+
+    @property
+    def plant(self) -> MultibodyPlant:
+        """The discrete Cassie plant inside :attr:`diagram`."""
+        return self.parts.plant
+
+    @property
+    def config(self) -> SimulationConfig:
+        """The options it was built with."""
+        return self.parts.config
+
+    @property
+    def estimate_delay(self) -> DiscreteTimeDelay | None:
+        """The estimate delay block (``None`` without delay)."""
+        return self.parts.estimate_delay
+
+    @property
+    def u_limit_Nm(self) -> np.ndarray:
+        """Effort limit per actuator (N m), in actuator order."""
+        return self.parts.u_limit_Nm
 
     @property
     def state_output(self) -> OutputPort:
@@ -175,14 +187,7 @@ class SimulatedCassie:
         self.builder.ExportOutput(self.estimate, "state_estimate")
         if not self.builder.IsConnectedOrExported(self.saturation.get_input_port()):
             self.builder.ExportInput(self.saturation.get_input_port(), "motor_torque")
-        return CassieSimulation(
-            diagram=self.builder.Build(),
-            plant=self.plant,
-            config=self.config,
-            saturation=self.saturation,
-            estimate_delay=self.estimate_delay,
-            u_limit_Nm=self.u_limit_Nm,
-        )
+        return CassieSimulation(diagram=self.builder.Build(), parts=self)
 
 
 def add_simulated_cassie(

@@ -103,7 +103,6 @@ class StateKinematics:
         self.plant = plant
         self.kin = CassieKinematics(plant)
         self.context = plant.CreateDefaultContext()
-        self._nq = plant.num_positions()
         self._thigh_points = {
             s: np.column_stack([np.zeros(3), ACHILLES_THIGH_ANCHOR_M[s]]) for s in SIDES
         }

@@ -15,23 +15,16 @@ the stance foot is the midpoint of its two toe contact points.
 
 from __future__ import annotations
 
-import math
 from collections.abc import Sequence
 
 import numpy as np
 
 from cassie_model.builder import make_plant
-from cassie_model.coordinates import pelvis_yaw_rad
+from cassie_model.coordinates import heading_rotation, pelvis_yaw_rad
 from cassie_model.kinematics import CassieKinematics
 from gaitlib.library import speed_bracket
 from optimize.gait import Gait
-from planning.lip.footsteps import rotation
 from planning.lip.pendulum import lip_state
-
-
-def heading_rotation(yaw_rad: float) -> np.ndarray:
-    """2 x 2 rotation from world x-y to the heading frame of ``yaw_rad``."""
-    return rotation(-yaw_rad)
 
 
 def com_state_H(
@@ -47,10 +40,9 @@ def com_state_H(
             their mean.
         yaw_rad: pelvis heading (rad).
     """
-    c, s = math.cos(yaw_rad), math.sin(yaw_rad)
-    x, y = com_W[:2] - stance_contact_W[:2].sum(axis=1) / stance_contact_W.shape[1]
-    vx, vy = com_velocity_W[:2]
-    return np.array([c * x + s * y, c * y - s * x]), np.array([c * vx + s * vy, c * vy - s * vx])
+    R_HW = heading_rotation(yaw_rad)
+    foot_W = stance_contact_W[:2].sum(axis=1) / stance_contact_W.shape[1]
+    return R_HW @ (com_W[:2] - foot_W), R_HW @ com_velocity_W[:2]
 
 
 def predicted_touchdown_velocity_H(

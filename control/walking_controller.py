@@ -50,7 +50,6 @@ from __future__ import annotations
 
 import copy
 import dataclasses
-import math
 from dataclasses import dataclass, field
 from typing import Protocol
 
@@ -59,7 +58,7 @@ from pydrake.common.value import AbstractValue
 from pydrake.multibody.plant import MultibodyPlant
 from pydrake.systems.framework import Context, LeafSystem, State
 
-from cassie_model.coordinates import CassieCoordinates, pelvis_yaw_rad
+from cassie_model.coordinates import CassieCoordinates, heading_rotation, pelvis_yaw_rad
 from cassie_model.outputs import swing_side
 from cassie_model.parameters import SIDES
 from control.commands import VelocityCommand
@@ -79,7 +78,6 @@ from control.state_kinematics import StateKinematics, solve
 from control.touchdown_prediction import (
     NominalTouchdownPrediction,
     com_state_H,
-    heading_rotation,
     predicted_touchdown_velocity_H,
 )
 from gaitlib.library import SpeedSlice
@@ -397,7 +395,7 @@ class WalkingController(LeafSystem):
         # the regulation follows the speed the gait is looked up at, which ramps to the command
         target = VelocityCommand(memory.lookup_speed_mps, command.vy_mps, command.yaw_rate_rps)
         memory.heading_command_rad += command.yaw_rate_rps * config.control_period_s
-        velocity_error = math.cos(yaw) * v[3] + math.sin(yaw) * v[4] - target.vx_mps
+        velocity_error = float(heading_rotation(yaw)[0] @ v[3:5]) - target.vx_mps
         bound = config.regulation.max_integral_m
         distance = memory.distance_error_m + velocity_error * config.control_period_s
         memory.distance_error_m = float(min(max(distance, -bound), bound))

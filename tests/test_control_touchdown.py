@@ -6,10 +6,9 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
-from cassie_model.coordinates import pelvis_yaw_rad
+from cassie_model.coordinates import heading_rotation, pelvis_yaw_rad
 from control.touchdown_prediction import (
     NominalTouchdownPrediction,
-    heading_rotation,
     predicted_touchdown_velocity_H,
 )
 from gaitlib.library import GaitLibrary
