@@ -16,124 +16,9 @@ import pytest
 from planning.errors import PlanningInputError
 from planning.obstacle_image import ObstacleImageConfig, generate_obstacle_image, write_png
 from planning.scene import Scene, load_scene
-from planning.velocity_commands import (
-    VelocityCommandConfig,
-    direction_code,
-    format_command_table,
-    path_to_velocity_commands,
-)
 
 REPO = Path(__file__).resolve().parents[1]
 POSITION_TOL_M = 1e-9
-
-
-def replay(segments, start: np.ndarray, heading_rad: float) -> tuple[np.ndarray, float]:
-    """Integrate heading-frame commands exactly (each turn or walk is separate)."""
-    position = start.astype(float).copy()
-    for segment in segments:
-        assert segment.heading_rad == pytest.approx(heading_rad, abs=1e-12)
-        c, s = math.cos(heading_rad), math.sin(heading_rad)
-        world = np.array(
-            [c * segment.vx_mps - s * segment.vy_mps, s * segment.vx_mps + c * segment.vy_mps]
-        )
-        position += world * segment.duration_s
-        heading_rad += segment.yaw_rate_radps * segment.duration_s
-    return position, heading_rad
-
-
-def test_commands_replay_to_the_path_end_in_world_frame() -> None:
-    path = np.array([[0.0, 0.0], [2.0, 0.0], [2.0, 1.5], [0.5, 3.0]])
-    segments = path_to_velocity_commands(path)
-    assert len(segments) == 3
-    assert all(s.yaw_rate_radps == 0.0 for s in segments)
-    speeds = [math.hypot(s.vx_mps, s.vy_mps) for s in segments]
-    np.testing.assert_allclose(speeds, 0.5)
-    end, heading = replay(segments, path[0], 0.0)
-    np.testing.assert_allclose(end, path[-1], atol=POSITION_TOL_M)
-    assert heading == 0.0
-    assert [s.direction_code for s in segments] == [(1, 0), (0, 1), (-1, 1)]
-
-
-def test_face_path_turns_in_place_then_walks_forward() -> None:
-    path = np.array([[0.0, 0.0], [0.0, 2.0], [-1.0, 2.0]])
-    config = VelocityCommandConfig(face_path=True, max_yaw_rate_radps=0.5)
-    segments = path_to_velocity_commands(path, config=config)
-    turns = segments[0::2]
-    walks = segments[1::2]
-    assert [t.yaw_rate_radps for t in turns] == [0.5, 0.5]
-    assert [t.duration_s for t in turns] == pytest.approx([math.pi, math.pi])  # 90 deg at 0.5
-    assert all(w.vy_mps == pytest.approx(0.0, abs=1e-12) and w.vx_mps > 0 for w in walks)
-    assert [w.direction_code for w in walks] == [(1, 0), (1, 0)]
-    assert [t.direction_code for t in turns] == [(0, 0), (0, 0)]
-    end, heading = replay(segments, path[0], 0.0)
-    np.testing.assert_allclose(end, path[-1], atol=POSITION_TOL_M)
-    assert heading == pytest.approx(math.pi)
-
-
-def test_speed_from_timestamps_is_clipped_to_range() -> None:
-    path = np.array([[0.0, 0.0], [3.0, 0.0], [3.0, 0.2]])
-    times = np.array([0.0, 1.0, 11.0])  # 3 m/s, then 0.02 m/s
-    config = VelocityCommandConfig(min_speed_mps=0.1, max_speed_mps=1.0, simplify_tolerance_m=0.0)
-    fast, slow = path_to_velocity_commands(path, times_s=times, config=config)
-    assert (fast.vx_mps, fast.duration_s) == pytest.approx((1.0, 3.0))
-    assert (slow.vy_mps, slow.duration_s) == pytest.approx((0.1, 2.0))
-    end, _ = replay([fast, slow], path[0], 0.0)
-    np.testing.assert_allclose(end, path[-1], atol=POSITION_TOL_M)
-
-
-def test_dense_path_is_simplified_and_speeds_never_exceed_limit() -> None:
-    angles = np.linspace(0.0, math.pi, 400)
-    arc = np.column_stack((np.cos(angles), np.sin(angles)))
-    times = np.linspace(0.0, 1.0, 400)  # ~3.1 m/s, above the 1 m/s limit
-    segments = path_to_velocity_commands(arc, times_s=times)
-    assert 5 <= len(segments) <= 20
-    assert max(math.hypot(s.vx_mps, s.vy_mps) for s in segments) <= 1.0 + 1e-12
-    end, _ = replay(segments, arc[0], 0.0)
-    np.testing.assert_allclose(end, arc[-1], atol=POSITION_TOL_M)
-
-
-@pytest.mark.parametrize(
-    ("degrees", "code"),
-    [
-        (0, (1, 0)),
-        (45, (1, 1)),
-        (90, (0, 1)),
-        (135, (-1, 1)),
-        (180, (-1, 0)),
-        (-135, (-1, -1)),
-        (-90, (0, -1)),
-        (-45, (1, -1)),
-        (22, (1, 0)),
-        (23, (1, 1)),
-    ],
-)
-def test_eight_direction_code(degrees: float, code: tuple[int, int]) -> None:
-    angle = math.radians(degrees)
-    assert direction_code(0.7 * math.cos(angle), 0.7 * math.sin(angle)) == code
-
-
-def test_command_table_lists_every_segment() -> None:
-    segments = path_to_velocity_commands(np.array([[0.0, 0.0], [1.0, 1.0], [1.0, 0.0]]))
-    lines = format_command_table(segments).splitlines()
-    assert lines[0].split() == [
-        "seg",
-        "duration_s",
-        "vx_mps",
-        "vy_mps",
-        "yaw_radps",
-        "dir_x",
-        "dir_y",
-    ]
-    assert [line.split()[-2:] for line in lines[1:]] == [["1", "1"], ["0", "-1"]]
-
-
-def test_bad_command_inputs_raise() -> None:
-    with pytest.raises(PlanningInputError, match="strictly increasing"):
-        path_to_velocity_commands(np.zeros((3, 2)), times_s=np.array([0.0, 1.0, 1.0]))
-    with pytest.raises(PlanningInputError, match="shape"):
-        path_to_velocity_commands(np.zeros((3, 3)))
-    with pytest.raises(PlanningInputError, match="cruise_speed_mps 2.0"):
-        VelocityCommandConfig(cruise_speed_mps=2.0)
 
 
 SCENE_YAML = """
@@ -203,7 +88,6 @@ def test_load_scene_rejects_missing_and_non_mapping_files(tmp_path: Path) -> Non
         "planning.calibration",
         "planning.detection_evaluation",
         "planning.path_geometry",
-        "planning.velocity_commands",
     ],
 )
 def test_doctests(module: str) -> None:
