@@ -1,10 +1,9 @@
 """Matrix-vector products of AutoDiffXd arrays through their value and gradient arrays.
 
 NumPy multiplies object arrays element by element in Python, one AutoDiffXd per product and
-sum; a 7 x 18 contact Jacobian times a force vector costs about 0.25 ms that way. Split into
-float value and gradient arrays, the same product is two NumPy contractions, exact to
-round-off. Inputs may be float arrays, object arrays of floats, or AutoDiffXd arrays that
-share one derivative count.
+sum, which is slow for the contact Jacobians. Split into float value and gradient arrays, the
+same product is two NumPy contractions, exact to round-off. Inputs may be float arrays, object
+arrays of floats, or AutoDiffXd arrays that share one derivative count.
 """
 
 from __future__ import annotations

@@ -99,8 +99,8 @@ class ContactMode:
         """``J vdot + Jdot v`` (the seven constraints' second time derivative) at the
         context's state for generalized accelerations ``vdot``.
 
-        One pass over the bodies' spatial accelerations (0.47 ms in AutoDiffXd over 37
-        derivatives, against 0.72 ms for three bias-acceleration queries).
+        One pass over the bodies' spatial accelerations, cheaper in AutoDiffXd than three
+        bias-acceleration queries.
         """
         kin, plant = self.kin, self.plant
         accelerations = plant.CalcSpatialAccelerationsFromVdot(context, vdot)

@@ -16,8 +16,9 @@ import numpy as np
 
 DEFAULT_POSTURE_WEIGHT = 30000.0
 """The paper leaves c open. 30000 N^2 m^2/rad^2 makes 0.1 rad of posture error cost as much as
-about 17 N m of torque on every motor; at 1000 the optimal step leans the torso 35 to 55 deg
-forward to save torque, a gait the walking controller cannot hold."""
+about 17 N m of torque on every motor; a much smaller weight lets the optimal step lean the
+torso far forward to save torque (docs/benchmarks.md, "Reasons behind the controller's
+defaults")."""
 
 POSTURE_JOINTS = ("hip_roll_left", "hip_yaw_left", "hip_roll_right", "hip_yaw_right")
 

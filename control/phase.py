@@ -7,20 +7,16 @@ threshold for ``touchdown_hold_s`` without a break, once ``tau >= touchdown_min_
 unconditionally once the unsaturated phase reaches ``max_phase`` (a foot that never meets
 the ground must still become the stance foot, or the controller would hold the swing leg in
 the air for ever). The hold rejects the brief spikes of a force estimated from spring
-deflections in a swinging leg (+-40 N seen).
+deflections in a swinging leg.
 
 The force must also come with the swing foot near the ground: its lowest contact point at
 most ``touchdown_max_clearance_m`` above the stance foot's, from the leg kinematics of the
-measured state (the ground is flat). The spring-deflection force ignores the leg's inertia,
-and a fast swing leg braking at the end of its swing reads a sustained 35 to 50 N with the
-foot still 0.04 to 0.13 m up: at -0.75 m/s such a false touchdown at ``tau = 0.77`` made the
-airborne foot the stance foot, the real landing came a step late and the robot fell; a higher
-force threshold alone only delays real touchdowns (the force rises over a few ms).
+measured state (the ground is flat), because the spring-deflection force ignores the leg's
+inertia and a braking swing leg reads a sustained false load with the foot still in the air.
 
-By default the step ends at ``tau = 1`` at the latest, at the gaits' timing. With a limit of
-1.2, steps at +-1 m/s lasted 0.2 to 0.48 s (a swing foot skimming the ground 1 to 3 mm up
-for 50 ms before it loaded, then early landings), and that jitter grew into falls within
-3 s at -1, -0.75 and +1 m/s; with the limit at 1 they last 0.38 to 0.4 s.
+By default the step ends at ``tau = 1`` at the latest, at the gaits' timing. The measured
+reasons for these defaults are in docs/benchmarks.md ("Reasons behind the controller's
+defaults").
 """
 
 from __future__ import annotations

@@ -41,9 +41,9 @@ def _default_kd() -> dict[str, float]:
 class StandingGains:
     """PD gains per motor joint kind (both sides alike).
 
-    The damping is low on purpose: four times these values (10 N m s/rad at the knee) drives
-    a fast leg-spring chatter, about 40 Hz, with the feet slipping at the friction limit, at
-    0.5 ms and 0.1 ms time steps alike (the spring angles are inside the loop).
+    The damping is low on purpose: higher damping drives a fast leg-spring chatter with the
+    feet slipping (the spring angles are inside the loop; docs/benchmarks.md, "Reasons behind
+    the controller's defaults").
 
     Attributes:
         kp_Nm_per_rad: proportional gains by joint kind (``"hip_roll"``, ..., ``"toe"``).

@@ -33,11 +33,9 @@ estimate and:
    towards motor angles that realize the outputs (Gong et al. 2019), and torso pitch and
    roll are regulated through the stance hip. The damping acts on the output rates the
    motors and the floating base cause, spring deflection rates removed
-   (:attr:`control.output_kinematics.OutputState.hdot_rigid`): with the full measured rates
-   the undamped 15-20 Hz leaf-spring ringing of the unloaded swing leg entered the damping
-   term and shook the leg (the swing foot bounced to 0.5 m). The stance toe gets the gait's
-   feedforward, zero: the stance ankle is passive, as in the optimized gaits, and no ankle
-   strategy was needed.
+   (:attr:`control.output_kinematics.OutputState.hdot_rigid`), so that the undamped ringing
+   of the unloaded swing leg's leaf springs does not enter the damping term. The stance toe
+   gets the gait's feedforward, zero: the stance ankle is passive, as in the optimized gaits.
 
 The feedforward is the optimized gait's torques (fixed-spring model); everything else is
 feedback. Controller state (phase, velocity estimates, blending offsets, heading command,

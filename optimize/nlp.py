@@ -1,8 +1,8 @@
 """IPOPT with the MUMPS linear solver (through cyipopt) on a Drake ``MathematicalProgram``.
 
-Drake's own IPOPT build factors the KKT systems of the step transcription with SPRAL, about
-0.35 s per factorization at 16 knots on this machine; MUMPS takes a few tens of milliseconds
-on the same systems. This module hands the program to the IPOPT of ``cyipopt``:
+Drake's own IPOPT build factors the KKT systems of the step transcription with SPRAL, an
+order of magnitude slower than MUMPS on them (docs/benchmarks.md). This module hands the
+program to the IPOPT of ``cyipopt``:
 
 * bounding-box constraints become variable bounds;
 * linear constraints keep their constant, sparse Jacobians;
