@@ -48,12 +48,11 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-import yaml
 
 from planning.calibration import PixelCalibration
 from planning.errors import PlanningInputError
 from planning.obstacle_image import ObstacleImage, write_png
-from planning.scene import Bounds, Circle
+from planning.scene import Bounds, Circle, load_scene_document, read_scene_yaml
 
 GROUND_RGBA = (0.7, 0.7, 0.7, 1.0)
 OBSTACLE_RGBA = (0.1, 0.1, 0.1, 1.0)
@@ -153,23 +152,22 @@ def render_scene_file(
 ) -> ObstacleImage:
     """:func:`render_scene` of the ``obstacles`` and ``bounds`` of a scene YAML file.
 
+    The file is a scene (:func:`planning.scene.load_scene`) or a run scene; its start, goal,
+    bounds, robot radius and obstacles are read and checked as a scene's.
+
     Raises:
-        PlanningInputError: If the file cannot be read or lacks valid ``obstacles`` or
-            ``bounds``.
+        PlanningInputError: If the file cannot be read or is not a valid scene.
     """
     file_path = Path(path)
+    document = read_scene_yaml(file_path)
+    keys = ("start", "goal", "bounds", "robot_radius_m", "obstacles")
+    if not isinstance(document, dict) or any(key not in document for key in keys):
+        raise PlanningInputError(f"scene {file_path} needs the keys {', '.join(keys)}")
     try:
-        document = yaml.safe_load(file_path.read_text(encoding="utf-8"))
-    except (OSError, yaml.YAMLError) as error:
-        raise PlanningInputError(f"cannot read scene {file_path}: {error}") from error
-    if not isinstance(document, dict) or "obstacles" not in document or "bounds" not in document:
-        raise PlanningInputError(f"scene {file_path} needs 'obstacles' and 'bounds'")
-    bounds = document["bounds"]
-    try:
-        box = tuple(float(bounds[key]) for key in ("x_min", "x_max", "y_min", "y_max"))
-        obstacles = [_circle(entry) for entry in document["obstacles"] or []]
-    except (KeyError, TypeError, ValueError) as error:
-        raise PlanningInputError(f"scene {file_path}: bad obstacles or bounds ({error})") from None
+        truth = load_scene_document({key: document[key] for key in keys})
+    except PlanningInputError as error:
+        raise PlanningInputError(f"scene file {file_path}: {error}") from None
+    obstacles, box = truth.obstacles, truth.bounds
     return render_scene(obstacles, box, pole_height_m=pole_height_m, camera=camera)
 
 
@@ -295,10 +293,3 @@ def _quiet_drake() -> Iterator[None]:
         yield
     finally:
         logger.setLevel(level)
-
-
-def _circle(entry: object) -> Circle:
-    if isinstance(entry, dict):
-        return (float(entry["x"]), float(entry["y"]), float(entry["r"]))
-    x, y, r = entry  # type: ignore[misc]
-    return (float(x), float(y), float(r))
