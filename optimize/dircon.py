@@ -29,7 +29,7 @@ is first-order hold (``u`` at a midpoint is the mean of its knots).
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field, fields
 
 import numpy as np
 from pydrake.autodiffutils import AutoDiffXd, ExtractGradient, ExtractValue, InitializeAutoDiff
@@ -66,24 +66,31 @@ COST_SCALE = 1e-3
 """The solver minimizes COST_SCALE x the paper's cost (N^2 m^2 s), about 1 at the optimum."""
 
 
+def _group(rows: str, columns: str):
+    """A decision-variable group: ``rows`` ``"knots"``, ``"midpoints"`` or ``"one"`` (a
+    vector); ``columns`` the name of its width (``nq``, ``nv``, ``nu``, ``lambda``, ``foot``)."""
+    return field(metadata={"rows": rows, "columns": columns})
+
+
 @dataclass
 class StepVariables:
-    """Decision-variable arrays of the transcription (rows are knots or midpoints)."""
+    """Decision-variable arrays of the transcription (rows are knots or midpoints); each
+    field's metadata gives its shape, from which the transcription makes the variables."""
 
-    q: np.ndarray
-    v: np.ndarray
-    a: np.ndarray
-    u: np.ndarray
-    lam: np.ndarray
-    qc: np.ndarray
-    vc: np.ndarray
-    ac: np.ndarray
-    lamc: np.ndarray
-    gam: np.ndarray
-    vhat: np.ndarray
-    p_stance: np.ndarray
-    v_post: np.ndarray
-    impulse: np.ndarray
+    q: np.ndarray = _group("knots", "nq")
+    v: np.ndarray = _group("knots", "nv")
+    a: np.ndarray = _group("knots", "nv")
+    u: np.ndarray = _group("knots", "nu")
+    lam: np.ndarray = _group("knots", "lambda")
+    qc: np.ndarray = _group("midpoints", "nq")
+    vc: np.ndarray = _group("midpoints", "nv")
+    ac: np.ndarray = _group("midpoints", "nv")
+    lamc: np.ndarray = _group("midpoints", "lambda")
+    gam: np.ndarray = _group("midpoints", "lambda")
+    vhat: np.ndarray = _group("midpoints", "nv")
+    p_stance: np.ndarray = _group("one", "foot")
+    v_post: np.ndarray = _group("one", "nv")
+    impulse: np.ndarray = _group("one", "lambda")
 
 
 class StepModel:
@@ -229,27 +236,19 @@ class StepTranscription:
     def _make_variables(self) -> StepVariables:
         m, N, prog = self.model, self.N, self.prog
 
-        def block(rows, cols, name):
-            return np.array(
-                [prog.NewContinuousVariables(cols, f"{name}{i}") for i in range(rows)]
-            ).reshape(rows, cols)
+        sizes = {"nq": m.nq, "nv": m.nv, "nu": m.nu, "lambda": NUM_LAMBDA, "foot": FOOT_ROWS}
+        rows = {"knots": N, "midpoints": N - 1}
 
-        return StepVariables(
-            q=block(N, m.nq, "q"),
-            v=block(N, m.nv, "v"),
-            a=block(N, m.nv, "a"),
-            u=block(N, m.nu, "u"),
-            lam=block(N, NUM_LAMBDA, "lam"),
-            qc=block(N - 1, m.nq, "qc"),
-            vc=block(N - 1, m.nv, "vc"),
-            ac=block(N - 1, m.nv, "ac"),
-            lamc=block(N - 1, NUM_LAMBDA, "lamc"),
-            gam=block(N - 1, NUM_LAMBDA, "gam"),
-            vhat=block(N - 1, m.nv, "vhat"),
-            p_stance=prog.NewContinuousVariables(FOOT_ROWS, "p_stance"),
-            v_post=prog.NewContinuousVariables(m.nv, "v_post"),
-            impulse=prog.NewContinuousVariables(NUM_LAMBDA, "impulse"),
-        )
+        def group(spec) -> np.ndarray:
+            name, cols = spec.name, sizes[spec.metadata["columns"]]
+            if spec.metadata["rows"] == "one":
+                return prog.NewContinuousVariables(cols, name)
+            count = rows[spec.metadata["rows"]]
+            return np.array(
+                [prog.NewContinuousVariables(cols, f"{name}{i}") for i in range(count)]
+            ).reshape(count, cols)
+
+        return StepVariables(**{spec.name: group(spec) for spec in fields(StepVariables)})
 
     def _add_bounds(self) -> None:
         plant, coords, V, prog = self.model.plant, self.model.coords, self.vars, self.prog

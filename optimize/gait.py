@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import dataclasses
 import io
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields
 from pathlib import Path
 
 import numpy as np
@@ -24,8 +24,6 @@ from pydrake.common.yaml import yaml_load_typed
 from cassie_model.cli import atomic_write_bytes, atomic_write_text
 from optimize.config import GaitProblem
 
-ARRAY_FIELDS = ("times_s", "q", "v", "a", "u", "lam", "qc", "vc", "ac", "lamc", "gam",
-                "v_post", "impulse")  # fmt: skip
 SOLVER_ARRAY_FIELDS = ("decision", "mult_g", "mult_x_L", "mult_x_U")
 """Optional arrays (empty when absent): IPOPT's final decision vector (solver scaling) and
 its constraint, variable lower-bound and upper-bound multipliers."""
@@ -76,6 +74,12 @@ class Gait:
     """IPOPT's variable lower-bound multipliers."""
     mult_x_U: np.ndarray = field(default_factory=_empty)
     """IPOPT's variable upper-bound multipliers."""
+
+    @staticmethod
+    def trajectory_fields() -> tuple[str, ...]:
+        """The decision-variable groups the record stores (knot and midpoint arrays and the
+        post-impact vectors), in field order; with ``times_s`` they are :data:`ARRAY_FIELDS`."""
+        return _TRAJECTORY_FIELDS
 
     @property
     def multipliers(self) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
@@ -168,3 +172,12 @@ def _plain(value):
     if isinstance(value, np.generic):
         return value.item()
     return value
+
+
+_TRAJECTORY_FIELDS = tuple(
+    f.name
+    for f in fields(Gait)
+    if f.type in ("np.ndarray", np.ndarray) and f.name not in ("times_s", *SOLVER_ARRAY_FIELDS)
+)
+ARRAY_FIELDS = ("times_s", *_TRAJECTORY_FIELDS)
+"""The arrays every gait file holds: the knot times and the trajectory fields."""

@@ -278,9 +278,7 @@ def solve_gait(problem: GaitProblem, *, warm_start: Gait | None = None) -> Gait:
                          else tr.evaluation_time_s),
         cost=tr.cost_terms(x),
         times_s=np.arange(tr.N) * tr.h,
-        q=get(V.q), v=get(V.v), a=get(V.a, "a"), u=get(V.u, "u"), lam=get(V.lam, "lam"),
-        qc=get(V.qc), vc=get(V.vc), ac=get(V.ac, "ac"), lamc=get(V.lamc, "lamc"),
-        gam=get(V.gam), v_post=get(V.v_post), impulse=get(V.impulse, "impulse"),
+        **{name: get(getattr(V, name), name) for name in Gait.trajectory_fields()},
         initial_guess=kind,
     )  # fmt: skip
     if outcome.multipliers is not None:
