@@ -23,21 +23,28 @@ each geometry gets twice the stiffness and half the time constant of the configu
 effective pair values; friction (combined ``2 mu1 mu2 / (mu1 + mu2)``) is ``mu`` on both.
 """
 
-from __future__ import annotations
-
+import math
+import os
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 from pydrake.common import RandomDistribution, RandomGenerator
-from pydrake.geometry import AddContactMaterial, HalfSpace, ProximityProperties, RoleAssign
-from pydrake.math import RigidTransform
+from pydrake.common.yaml import yaml_load_typed
+from pydrake.geometry import AddContactMaterial, ProximityProperties, RoleAssign
 from pydrake.multibody.plant import (
     AddMultibodyPlantSceneGraph,
     ContactModel,
     CoulombFriction,
     DiscreteContactApproximation,
     MultibodyPlant,
+)
+from pydrake.multibody.tree import (
+    ForceElementIndex,
+    ModelInstanceIndex,
+    RevoluteSpring,
+    RotationalInertia,
+    SpatialInertia,
 )
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import Context, Diagram, DiagramBuilder, LeafSystem, OutputPort
@@ -50,14 +57,17 @@ from pydrake.systems.primitives import (
 )
 
 from cassie_model.builder import VARIANTS, ModelError, add_cassie
+from control.terrain import Terrain, add_terrain
 
 MAX_TIME_STEP_S = 1e-3
 """Largest plant time step accepted (s)."""
 
 
-@dataclass(frozen=True)
+@dataclass
 class SimulationConfig:
-    """Plant, ground contact and state-estimate options.
+    """Plant, ground contact and state-estimate options; a YAML file of it (keys equal to the
+    field names, :func:`load_simulation_config`) describes a simulated plant that differs from
+    the controller's model.
 
     Attributes:
         time_step_s: discrete plant period (s), in (0, 1 ms].
@@ -72,6 +82,10 @@ class SimulationConfig:
             velocity (rad/s or m/s).
         noise_seed: seed of the noise generator.
         estimate_delay_steps: delay of the state estimate, in plant time steps.
+        terrain: the ground (:mod:`control.terrain`).
+        link_mass_scale: factor on every Cassie link's mass and rotational inertia.
+        pelvis_payload_kg: mass added at the pelvis's centre of mass (kg).
+        spring_stiffness_scale: factor on the knee and heel leaf-spring stiffnesses.
     """
 
     time_step_s: float = 5e-4
@@ -83,8 +97,20 @@ class SimulationConfig:
     velocity_noise_std: float = 0.0
     noise_seed: int = 0
     estimate_delay_steps: int = 0
+    terrain: Terrain = field(default_factory=Terrain)
+    link_mass_scale: float = 1.0
+    pelvis_payload_kg: float = 0.0
+    spring_stiffness_scale: float = 1.0
 
     def __post_init__(self) -> None:
+        self.validate()
+
+    def validate(self) -> "SimulationConfig":
+        """Check every value; returns self.
+
+        Raises:
+            ModelError: a bad value (the message names it).
+        """
         if not 0.0 < self.time_step_s <= MAX_TIME_STEP_S:
             raise ModelError(f"time step {self.time_step_s} s is outside (0, 1 ms]")
         if self.friction_coefficient <= 0 or self.contact_stiffness_N_per_m <= 0:
@@ -97,6 +123,16 @@ class SimulationConfig:
             raise ModelError("noise standard deviations must not be negative")
         if self.estimate_delay_steps < 0:
             raise ModelError("the estimate delay must not be negative")
+        for name in ("link_mass_scale", "spring_stiffness_scale"):
+            value = getattr(self, name)
+            if not (math.isfinite(value) and 0.1 <= value <= 10.0):
+                raise ModelError(f"{name} {value} is outside [0.1, 10]")
+        if not (math.isfinite(self.pelvis_payload_kg) and 0.0 <= self.pelvis_payload_kg <= 100):
+            raise ModelError(f"pelvis_payload_kg {self.pelvis_payload_kg} is outside [0, 100]")
+        if not isinstance(self.terrain, Terrain):
+            raise ModelError(f"terrain {self.terrain!r} is not a terrain")
+        self.terrain.validate()
+        return self
 
     @property
     def has_noise(self) -> bool:
@@ -114,7 +150,7 @@ class CassieSimulation:
     """
 
     diagram: Diagram
-    parts: SimulatedCassie
+    parts: "SimulatedCassie"
 
     @property
     def plant(self) -> MultibodyPlant:
@@ -170,6 +206,7 @@ class SimulatedCassie:
         estimate: the output port of the state estimate (true state, noise, delay).
         estimate_delay: the estimate delay block (``None`` without delay).
         u_limit_Nm: effort limit per actuator (N m), in actuator order.
+        instance: Cassie's model instance in the plant.
     """
 
     builder: DiagramBuilder
@@ -179,8 +216,9 @@ class SimulatedCassie:
     estimate: OutputPort
     estimate_delay: DiscreteTimeDelay | None
     u_limit_Nm: np.ndarray
+    instance: ModelInstanceIndex
 
-    def build(self) -> CassieSimulation:
+    def build(self) -> "CassieSimulation":
         """Export ``state`` and ``state_estimate`` (and ``motor_torque`` if the saturation's
         input is still free) and build the diagram."""
         self.builder.ExportOutput(self.plant.get_state_output_port(), "state")
@@ -204,9 +242,7 @@ def add_simulated_cassie(
     plant.set_contact_model(ContactModel.kPoint)
     model = add_cassie(plant, variant=config.variant)
     material = _contact_material(config)
-    plant.RegisterCollisionGeometry(
-        plant.world_body(), RigidTransform(), HalfSpace(), "ground", material
-    )
+    add_terrain(plant, config.terrain, material)
     for body_index in plant.GetBodyIndices(model.instance):
         for geometry in plant.GetCollisionGeometriesForBody(plant.get_body(body_index)):
             scene_graph.AssignRole(plant.get_source_id(), geometry, material, RoleAssign.kReplace)
@@ -228,7 +264,8 @@ def add_simulated_cassie(
         )
         builder.Connect(estimate, delay.get_input_port())
         estimate = delay.get_output_port()
-    return SimulatedCassie(builder, plant, config, saturation, estimate, delay, u_limit)
+    return SimulatedCassie(builder, plant, config, saturation, estimate, delay, u_limit,
+                           model.instance)  # fmt: skip
 
 
 def build_simulation(
@@ -295,6 +332,7 @@ def make_simulator(
     if sim.config.has_noise:
         sim.diagram.SetRandomContext(context, RandomGenerator(sim.config.noise_seed))
     plant_context = sim.plant.GetMyMutableContextFromRoot(context)
+    _apply_mismatch(sim, plant_context)
     v0 = np.zeros(sim.plant.num_velocities()) if v0 is None else v0
     sim.plant.SetPositionsAndVelocities(plant_context, np.concatenate([q0, v0]))
     if sim.estimate_delay is not None:
@@ -304,6 +342,56 @@ def make_simulator(
         buffer.SetFromVector(np.tile(x0, buffer.size() // len(x0)))
     simulator.Initialize()
     return simulator
+
+
+def _apply_mismatch(sim: CassieSimulation, plant_context: Context) -> None:
+    """Set the simulated plant's link masses and spring stiffnesses of its configuration in
+    its context (the controller's own contexts keep the nominal model)."""
+    config, plant = sim.config, sim.plant
+    for index in plant.GetBodyIndices(sim.parts.instance):
+        body = plant.get_body(index)
+        nominal = body.default_spatial_inertia()
+        mass = nominal.get_mass()
+        if mass == 0.0:
+            continue
+        com = nominal.get_com()
+        central = nominal.Shift(com).CalcRotationalInertia().CopyToFullMatrix3()
+        scale = config.link_mass_scale
+        mass, central = mass * scale, central * scale
+        if body.name() == "pelvis":
+            mass += config.pelvis_payload_kg  # a point mass at the pelvis's centre of mass
+        body.SetSpatialInertiaInBodyFrame(
+            plant_context,
+            SpatialInertia.MakeFromCentralInertia(mass, com, _rotational_inertia(central)),
+        )
+    for index in range(plant.num_force_elements()):
+        element = plant.get_force_element(ForceElementIndex(index))
+        if isinstance(element, RevoluteSpring):
+            stiffness = element.default_stiffness() * config.spring_stiffness_scale
+            element.SetStiffness(plant_context, stiffness)
+
+
+def _rotational_inertia(matrix: np.ndarray) -> RotationalInertia:
+    return RotationalInertia(matrix[0, 0], matrix[1, 1], matrix[2, 2],
+                             matrix[0, 1], matrix[0, 2], matrix[1, 2])  # fmt: skip
+
+
+def load_simulation_config(path: str | os.PathLike[str]) -> SimulationConfig:
+    """A :class:`SimulationConfig` from YAML (``yaml_load_typed``: keys equal to the field
+    names, unknown keys an error), validated.
+
+    Raises:
+        ModelError: an unreadable file or a bad value (one line naming it).
+    """
+    try:
+        config = yaml_load_typed(schema=SimulationConfig, filename=str(path))
+    except (OSError, RuntimeError, ValueError, TypeError, AssertionError) as error:
+        first = str(error).strip().splitlines()[0] if str(error).strip() else type(error).__name__
+        raise ModelError(f"plant config {path}: {first}") from None
+    try:
+        return config.validate()
+    except ModelError as error:
+        raise ModelError(f"plant config {path}: {error}") from None
 
 
 @dataclass

@@ -6,15 +6,22 @@ The floating compliant Cassie (Drake SAP, 0.5 ms steps, ground friction 0.6) wal
 from the initial state of the library gait nearest the first commanded speed. A fall
 (pelvis below 0.55 m or torso tilted over 45 deg) ends the run.
 
+The simulated plant may differ from the controller's model (``--plant-config``: link masses,
+a pelvis payload, spring stiffness, friction, sensor noise and delay) and walk on a terrain the
+controller is not told of (``--terrain``, :mod:`control.terrain`).
+
 Exit codes: 0 walked the whole duration, 1 fell, 2 bad input (no library, a speed outside the
-library's range without ``--allow-extrapolation``, a malformed schedule or push).
+library's range without ``--allow-extrapolation``, a malformed schedule, push, terrain or
+plant config).
 """
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from pathlib import Path
 
+from cassie_model.builder import ModelError
 from cassie_model.cli import (
     OneLineParser,
     atomic_write_text,
@@ -35,6 +42,8 @@ from control.commands import (
 from control.plots import write_plots
 from control.regulation import REGULATORS, RegulationConfig
 from control.run import RunConfig, run_walking
+from control.simulation import SimulationConfig, load_simulation_config
+from control.terrain import parse_terrain
 from control.walking_controller import WalkingConfig
 from gaitlib.library import GaitLibrary, LibraryUnusableError
 from gaitlib.manifest import DEFAULT_CACHE_DIR
@@ -71,6 +80,17 @@ def _parser() -> OneLineParser:
         metavar="FORCE_N:START_S:DURATION_S:DIRECTION",
         help="push on the pelvis; DIRECTION in deg from world x, or x, y, -x, -y (repeatable)",
     )
+    parser.add_argument(
+        "--terrain",
+        help="ground the controller is not told of: flat, slope:DEG (+ uphill along x), "
+        "side_slope:DEG or bumps:HEIGHT_M[:SEED] (overrides the plant config's)",
+    )
+    parser.add_argument(
+        "--plant-config",
+        type=Path,
+        help="YAML of control.simulation.SimulationConfig: the simulated plant (masses, "
+        "springs, friction, noise, delay, terrain) where it differs from the controller's model",
+    )
     parser.add_argument("--record", type=Path, help="write a meshcat HTML replay here")
     parser.add_argument("--plots", type=Path, help="write speed, torque and error plots here")
     parser.add_argument(
@@ -93,6 +113,18 @@ def _schedule(args) -> CommandSchedule:
         fail(str(e))
 
 
+def _simulation(args) -> SimulationConfig:
+    """The simulated plant of ``--plant-config`` (defaults without), ``--terrain`` applied."""
+    try:
+        config = SimulationConfig() if args.plant_config is None else (
+            load_simulation_config(args.plant_config))  # fmt: skip
+        if args.terrain is not None:
+            config = dataclasses.replace(config, terrain=parse_terrain(args.terrain))
+    except ModelError as e:
+        fail(str(e))
+    return config
+
+
 def _check_speeds(library: GaitLibrary, schedule: CommandSchedule, allow: bool) -> None:
     lo, hi = float(library.speeds.min()), float(library.speeds.max())
     for speed in schedule.speeds_mps():
@@ -110,6 +142,7 @@ def main(argv: list[str] | None = None) -> None:
     if args.speed is not None and not math.isfinite(args.speed):
         fail(f"--speed {args.speed}: not a number")
     schedule = _schedule(args)
+    simulation = _simulation(args)
     try:
         pushes = [parse_push(text) for text in args.push]
     except CommandError as e:
@@ -123,6 +156,7 @@ def main(argv: list[str] | None = None) -> None:
     start = library.gait(schedule.at(0.0).vx_mps)
     config = RunConfig(
         duration_s=args.duration,
+        simulation=simulation,
         controller=WalkingConfig(regulation=RegulationConfig(mode=args.controller)),
     )
     with simulated_time_bar(args.duration, "simulating") as bar:
