@@ -195,6 +195,7 @@ class Push:
     start_s: float
     duration_s: float
     direction_deg: float
+    step_phase: float | None = None
 
     def __post_init__(self) -> None:
         values = (self.force_N, self.start_s, self.duration_s, self.direction_deg)
@@ -202,13 +203,22 @@ class Push:
             raise CommandError(f"push {self} is not finite")
         if self.force_N < 0 or self.start_s < 0 or self.duration_s <= 0:
             raise CommandError("a push needs force >= 0 N, start >= 0 s and duration > 0 s")
+        if self.step_phase is not None and not 0.0 <= self.step_phase < 1.0:
+            raise CommandError(f"a push's step phase {self.step_phase} is outside [0, 1)")
 
-    def force_W(self, time_s: float) -> np.ndarray:
-        """The force on the pelvis at ``time_s`` (N, world frame)."""
-        if not self.start_s <= time_s < self.start_s + self.duration_s:
+    def force_W(self, time_s: float, onset_s: float | None = None) -> np.ndarray:
+        """The force on the pelvis at ``time_s`` (N, world frame), for a push that begins at
+        ``onset_s`` (default ``start_s``)."""
+        onset_s = self.start_s if onset_s is None else onset_s
+        if not onset_s <= time_s < onset_s + self.duration_s:
             return np.zeros(3)
         angle = math.radians(self.direction_deg)
         return self.force_N * np.array([math.cos(angle), math.sin(angle), 0.0])
+
+    @property
+    def impulse_Ns(self) -> float:
+        """Force times duration (N s)."""
+        return self.force_N * self.duration_s
 
 
 def parse_push(text: str) -> Push:
@@ -237,26 +247,59 @@ class PushForce(LeafSystem):
     """Pushes on the pelvis as externally applied spatial forces (world frame, N).
 
     Output port 0 ``spatial_forces``: a list of ``ExternallyAppliedSpatialForce`` for the
-    plant's ``applied_spatial_force`` input (empty when no push acts).
+    plant's ``applied_spatial_force`` input (empty when no push acts). A push with a
+    ``step_phase`` begins at that phase of the first step that starts at or after its
+    ``start_s``: the system then has a ``touchdown_time`` input (s, the time the current step
+    began, e.g. from the walking controller's diagnostics) and latches each onset in its
+    discrete state (NaN until known), checked every ``step_time_s / 400``.
 
     Args:
         plant: the simulated plant (for the pelvis body index).
         pushes: the pushes; overlapping ones add.
+        step_time_s: the nominal step duration (s) that a step phase is a fraction of.
     """
 
-    def __init__(self, plant: MultibodyPlant, pushes: Sequence[Push]) -> None:
+    def __init__(
+        self, plant: MultibodyPlant, pushes: Sequence[Push], step_time_s: float = 0.4
+    ) -> None:
         super().__init__()
         self._pelvis = plant.GetBodyByName("pelvis").index()
         self._pushes = tuple(pushes)
+        self._step_time_s = step_time_s
+        self.phased = any(p.step_phase is not None for p in self._pushes)
+        if self.phased:
+            self.DeclareVectorInputPort("touchdown_time", 1)
+            self._onsets = self.DeclareDiscreteState(np.full(len(self._pushes), np.nan))
+            self.DeclarePeriodicDiscreteUpdateEvent(step_time_s / 400, 0.0, self._latch)
         self.DeclareAbstractOutputPort(
             "spatial_forces",
             lambda: AbstractValue.Make([ExternallyAppliedSpatialForce()]),
             self._calc,
         )
 
+    def _latch(self, context: Context, state) -> None:
+        touchdown = float(self.get_input_port(0).Eval(context)[0])
+        onsets = state.get_mutable_vector(self._onsets)
+        for k, push in enumerate(self._pushes):
+            if push.step_phase is not None and np.isnan(onsets.GetAtIndex(k)):
+                if touchdown >= push.start_s - 1e-9:
+                    onsets.SetAtIndex(k, touchdown + push.step_phase * self._step_time_s)
+
+    def onsets_s(self, context: Context) -> list[float | None]:
+        """When each push began or begins (s), ``None`` for a phased one not yet latched."""
+        if not self.phased:
+            return [p.start_s for p in self._pushes]
+        latched = context.get_discrete_state(self._onsets).value()
+        return [p.start_s if p.step_phase is None else
+                (None if np.isnan(latched[k]) else float(latched[k]))
+                for k, p in enumerate(self._pushes)]  # fmt: skip
+
     def _calc(self, context: Context, output: AbstractValue) -> None:
         t = context.get_time()
-        force = sum((p.force_W(t) for p in self._pushes), np.zeros(3))
+        force = np.zeros(3)
+        for push, onset in zip(self._pushes, self.onsets_s(context), strict=True):
+            if onset is not None:
+                force += push.force_W(t, onset)
         if not force.any():
             output.set_value([])
             return

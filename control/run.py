@@ -37,7 +37,7 @@ from typing import Protocol
 import numpy as np
 from pydrake.multibody.plant import MultibodyPlant
 from pydrake.systems.framework import Context, DiagramBuilder, EventStatus, LeafSystem
-from pydrake.systems.primitives import LogVectorOutput, VectorLogSink
+from pydrake.systems.primitives import Demultiplexer, LogVectorOutput, VectorLogSink
 
 from cassie_model.builder import make_plant
 from cassie_model.coordinates import CassieCoordinates, heading_rotation, pelvis_yaw_rad
@@ -54,7 +54,13 @@ from control.simulation import (
     add_simulated_cassie,
     make_simulator,
 )
-from control.walking_controller import GaitReference, WalkingConfig, WalkingController, WalkingLog
+from control.walking_controller import (
+    DIAGNOSTICS_SIZE,
+    GaitReference,
+    WalkingConfig,
+    WalkingController,
+    WalkingLog,
+)
 from optimize.gait import Gait
 
 
@@ -106,6 +112,7 @@ class RunResult:
             end gait was used).
         max_torque_ratio: largest |commanded torque| / limit.
         real_time_factor: simulated time per wall-clock time.
+        push_onsets_s: when each push began (s), ``None`` for one whose step never came.
         log: the controller's diagnostics.
         u_limit_Nm: motor torque limits (N m), actuator order.
         actuator_names: motor names, actuator order.
@@ -127,6 +134,7 @@ class RunResult:
     extrapolated: bool
     max_torque_ratio: float
     real_time_factor: float
+    push_onsets_s: list[float | None]
     log: WalkingLog
     u_limit_Nm: np.ndarray
     actuator_names: list[str]
@@ -192,6 +200,7 @@ class WalkingDiagram:
         state_log: samples of the true plant state at the run's sample rate.
         command_log: samples of the command source's output at the same times.
         diagnostics_log: samples of the controller's ``diagnostics`` output.
+        pushes: the push system, or ``None`` without pushes.
     """
 
     sim: CassieSimulation
@@ -200,6 +209,7 @@ class WalkingDiagram:
     state_log: VectorLogSink
     command_log: VectorLogSink
     diagnostics_log: VectorLogSink
+    pushes: PushForce | None = None
 
 
 CommandFactory = Callable[[MultibodyPlant], LeafSystem]
@@ -235,16 +245,25 @@ def build_walking_diagram(
         builder.Connect(parts.estimate, source.GetInputPort("state_estimate"))
     command = source.GetOutputPort("velocity_command")
     builder.Connect(command, controller.GetInputPort("velocity_command"))
+    push = None
     if pushes:
-        push = builder.AddNamedSystem("pushes", PushForce(plant, pushes))
-        builder.Connect(push.get_output_port(0), plant.get_applied_spatial_force_input_port())
+        step_time_s = config.controller.phase.step_time_s
+        push = builder.AddNamedSystem("pushes", PushForce(plant, pushes, step_time_s))
+        builder.Connect(push.GetOutputPort("spatial_forces"),
+                        plant.get_applied_spatial_force_input_port())  # fmt: skip
+        if push.phased:
+            touchdown = builder.AddNamedSystem(
+                "touchdown_time", Demultiplexer([DIAGNOSTICS_SIZE - 1, 1])
+            )
+            builder.Connect(controller.GetOutputPort("diagnostics"), touchdown.get_input_port())
+            builder.Connect(touchdown.get_output_port(1), push.GetInputPort("touchdown_time"))
     period = 1.0 / config.sample_rate_hz
     state_log = LogVectorOutput(plant.get_state_output_port(), builder, period)
     command_log = LogVectorOutput(command, builder, period)
     diagnostics = controller.GetOutputPort("diagnostics")
     diagnostics_log = LogVectorOutput(diagnostics, builder, config.controller.log_period_s)
     return WalkingDiagram(parts.build(), controller, source, state_log, command_log,
-                          diagnostics_log)  # fmt: skip
+                          diagnostics_log, push)  # fmt: skip
 
 
 def run_walking(
@@ -336,6 +355,9 @@ def run_walking(
         extrapolated=bool(np.any(log.clamped)),
         max_torque_ratio=float((np.abs(torques) / sim.u_limit_Nm).max()),
         real_time_factor=float(end_time / wall) if wall > 0 else float("inf"),
+        push_onsets_s=[]
+        if loop.pushes is None
+        else loop.pushes.onsets_s(loop.pushes.GetMyContextFromRoot(root)),  # fmt: skip
         log=log,
         u_limit_Nm=sim.u_limit_Nm,
         actuator_names=coords.actuator_names,
