@@ -22,9 +22,9 @@ from pathlib import Path
 
 import numpy as np
 
-from cassie_model.cli import OneLineParser, atomic_write_text
-from gaitlib.build_plan import SpeedSpecError, attach_speed_values, parse_speeds
-from gaitlib.builder import FIRST_GUESSES, build_library
+from common.cli import OneLineParser, atomic_write_text
+from gaitlib.core.build_plan import SpeedSpecError, attach_speed_values, parse_speeds
+from gaitlib.core.builder import FIRST_GUESSES, build_library
 from optimize.config import GaitProblem, SolverConfig
 from optimize.dircon import StepTranscription
 from optimize.exact_nlp import ExactProgramNlp

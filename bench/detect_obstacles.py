@@ -36,7 +36,7 @@ from pathlib import Path
 import numpy as np
 from tqdm import tqdm
 
-from cassie_model.cli import OneLineParser, atomic_write_text, prepare_outputs, print_json
+from common.cli import OneLineParser, atomic_write_text, prepare_outputs, print_json
 from planning.detection_evaluation import match_detections, score_detections
 from planning.obstacle_detection import DetectionConfig, find_obstacles, load_image
 from planning.obstacle_image import (

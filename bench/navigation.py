@@ -36,10 +36,10 @@ import numpy as np
 import yaml
 from tqdm import tqdm
 
-from cassie_model.cli import OneLineParser, atomic_write_text, prepare_outputs
+from common.cli import OneLineParser, atomic_write_text, prepare_outputs
 from control.navigation import navigate
-from gaitlib.library import GaitLibrary
-from gaitlib.manifest import DEFAULT_CACHE_DIR
+from gaitlib.core.library import GaitLibrary
+from gaitlib.core.manifest import DEFAULT_CACHE_DIR
 from planning.calibration import PixelCalibration
 from planning.errors import NoPathError, PlanningInputError
 from planning.obstacle_image import ObstacleImageConfig, render_obstacle_image, write_png

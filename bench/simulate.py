@@ -22,17 +22,17 @@ import time
 from pathlib import Path
 
 from cassie_model.builder import make_plant
-from cassie_model.cli import OneLineParser, atomic_write_text
+from common.cli import OneLineParser, atomic_write_text
 from control.commands import CommandSchedule, VelocityCommand
 from control.regulation import REGULATORS, RegulationConfig
 from control.run import RunConfig, run_walking
 from control.simulation import build_simulation, make_simulator, record
 from control.standing_controller import StandingController, standing_setpoint
 from control.walking_controller import WalkingConfig
-from gaitlib.build_plan import SpeedSpecError, parse_speeds
-from gaitlib.library import GaitLibrary
-from gaitlib.manifest import DEFAULT_CACHE_DIR
-from gaitlib.virtual_constraints import fit_gait
+from gaitlib.core.build_plan import SpeedSpecError, parse_speeds
+from gaitlib.core.library import GaitLibrary
+from gaitlib.core.manifest import DEFAULT_CACHE_DIR
+from gaitlib.core.virtual_constraints import fit_gait
 from optimize.gait import Gait
 
 

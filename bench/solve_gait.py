@@ -29,8 +29,8 @@ from pathlib import Path
 
 from tqdm import tqdm
 
-from cassie_model.cli import OneLineParser, atomic_write_text
-from gaitlib.build_plan import SPEED_DECIMALS, SpeedSpecError, parse_speeds
+from common.cli import OneLineParser, atomic_write_text
+from gaitlib.core.build_plan import SPEED_DECIMALS, SpeedSpecError, parse_speeds
 from optimize.config import HESSIANS, SWING_FOOT_PITCH_READINGS, GaitProblem, SolverConfig
 from optimize.solver import solve_gait
 

@@ -24,8 +24,8 @@ from pathlib import Path
 import yaml
 from tqdm import tqdm
 
-from cassie_model.cli import OneLineParser, atomic_write_text
-from gaitlib.manifest import DEFAULT_CACHE_DIR
+from common.cli import OneLineParser, atomic_write_text
+from gaitlib.core.manifest import DEFAULT_CACHE_DIR
 
 SPEEDS_MPS = (-1.0, -0.75, -0.5, -0.25, 0.0, 0.25, 0.5, 0.75, 1.0)
 CONTROLLERS = ("library", "lip")

@@ -7,10 +7,10 @@ from pathlib import Path
 from tqdm import tqdm
 
 from cassie_model.builder import VARIANTS, ModelError, make_plant
-from cassie_model.cli import OneLineParser, atomic_write_text, fail, print_json
 from cassie_model.coordinates import CassieCoordinates
 from cassie_model.info import model_info
 from cassie_model.standing import solve_standing_pose
+from common.cli import OneLineParser, atomic_write_text, fail, print_json
 
 
 def _add_pose_arguments(parser: OneLineParser) -> None:

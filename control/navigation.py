@@ -25,7 +25,7 @@ from pydrake.systems.framework import Context, LeafSystem
 
 from cassie_model.coordinates import pelvis_yaw_rad
 from control.run import RunConfig, RunResult, run_walking
-from gaitlib.library import GaitLibrary
+from gaitlib.core.library import GaitLibrary
 from planning.apf import ApfConfig, EscapeConfig, plan_apf
 from planning.astar import plan_astar
 from planning.detection_evaluation import match_detections

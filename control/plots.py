@@ -10,8 +10,8 @@ from pathlib import Path
 import numpy as np
 from matplotlib.figure import Figure
 
-from cassie_model.cli import write_figure_png
 from cassie_model.outputs import OUTPUT_NAMES
+from common.cli import write_figure_png
 from control.run import RunResult
 
 PLOT_NAMES = ("speed.png", "torques.png", "output_errors.png")

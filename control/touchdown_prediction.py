@@ -22,7 +22,7 @@ import numpy as np
 from cassie_model.builder import make_plant
 from cassie_model.coordinates import heading_rotation, pelvis_yaw_rad
 from cassie_model.kinematics import CassieKinematics
-from gaitlib.library import speed_bracket
+from gaitlib.core.library import speed_bracket
 from optimize.gait import Gait
 from planning.lip.pendulum import lip_state
 

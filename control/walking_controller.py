@@ -78,7 +78,7 @@ from control.touchdown_prediction import (
     com_state_H,
     predicted_touchdown_velocity_H,
 )
-from gaitlib.library import SpeedSlice
+from gaitlib.core.library import SpeedSlice
 from optimize.gait import Gait
 from planning.lip.pendulum import time_constant_s
 
@@ -294,7 +294,7 @@ class WalkingController(LeafSystem):
     Args:
         plant: the simulated (compliant) plant.
         reference: right-stance desired outputs and feedforward by speed and phase, e.g.
-            :class:`gaitlib.library.GaitLibrary`.
+            :class:`gaitlib.core.library.GaitLibrary`.
         config: options.
     """
 

@@ -17,9 +17,9 @@ from pathlib import Path
 
 from tqdm import tqdm
 
-from cassie_model.cli import OneLineParser, fail, print_json
-from gaitlib.build_plan import SpeedSpecError, attach_speed_values, parse_speeds
-from gaitlib.builder import (
+from common.cli import OneLineParser, fail, print_json
+from gaitlib.core.build_plan import SpeedSpecError, attach_speed_values, parse_speeds
+from gaitlib.core.builder import (
     EXECUTORS,
     FIRST_GUESSES,
     BuildError,
@@ -27,8 +27,8 @@ from gaitlib.builder import (
     build_library,
     problem_at,
 )
-from gaitlib.manifest import DEFAULT_CACHE_DIR, ManifestError
-from gaitlib.virtual_constraints import FitConfig
+from gaitlib.core.manifest import DEFAULT_CACHE_DIR, ManifestError
+from gaitlib.core.virtual_constraints import FitConfig
 from optimize.config import ConfigError, GaitProblem
 from optimize.options import add_problem_options, problem_from_options
 

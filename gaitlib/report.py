@@ -11,11 +11,11 @@ from pathlib import Path
 import numpy as np
 from tqdm import tqdm
 
-from cassie_model.cli import OneLineParser, fail, print_json
-from gaitlib.build_plan import SpeedSpecError, attach_speed_values, parse_speeds
-from gaitlib.library import CacheIntegrityError, GaitLibrary
-from gaitlib.manifest import DEFAULT_CACHE_DIR, ManifestError
-from gaitlib.plots import report_file_count, write_report
+from common.cli import OneLineParser, fail, print_json
+from gaitlib.core.build_plan import SpeedSpecError, attach_speed_values, parse_speeds
+from gaitlib.core.library import CacheIntegrityError, GaitLibrary
+from gaitlib.core.manifest import DEFAULT_CACHE_DIR, ManifestError
+from gaitlib.core.plots import report_file_count, write_report
 
 
 def _parser() -> OneLineParser:

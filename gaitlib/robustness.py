@@ -24,7 +24,7 @@ import numpy as np
 from matplotlib.figure import Figure
 from tqdm import tqdm
 
-from cassie_model.cli import (
+from common.cli import (
     OneLineParser,
     atomic_write_text,
     bounded_int,
@@ -34,8 +34,8 @@ from cassie_model.cli import (
 )
 from control.regulation import REGULATORS
 from control.robustness import PushTrial, largest_survived, push_survived
-from gaitlib.library import GaitLibrary, LibraryUnusableError
-from gaitlib.manifest import DEFAULT_CACHE_DIR
+from gaitlib.core.library import GaitLibrary, LibraryUnusableError
+from gaitlib.core.manifest import DEFAULT_CACHE_DIR
 
 _LIBRARY: dict[str, GaitLibrary] = {}
 

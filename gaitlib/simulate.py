@@ -22,7 +22,8 @@ import math
 from pathlib import Path
 
 from cassie_model.builder import ModelError
-from cassie_model.cli import (
+from cassie_model.visualize import replay_html
+from common.cli import (
     OneLineParser,
     atomic_write_text,
     fail,
@@ -30,7 +31,6 @@ from cassie_model.cli import (
     print_json,
     simulated_time_bar,
 )
-from cassie_model.visualize import replay_html
 from control.commands import (
     CommandError,
     CommandSchedule,
@@ -45,8 +45,8 @@ from control.run import RunConfig, run_walking
 from control.simulation import SimulationConfig, load_simulation_config
 from control.terrain import parse_terrain
 from control.walking_controller import WalkingConfig
-from gaitlib.library import GaitLibrary, LibraryUnusableError
-from gaitlib.manifest import DEFAULT_CACHE_DIR
+from gaitlib.core.library import GaitLibrary, LibraryUnusableError
+from gaitlib.core.manifest import DEFAULT_CACHE_DIR
 
 EXIT_FELL = 1
 

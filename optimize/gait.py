@@ -21,7 +21,7 @@ import numpy as np
 import yaml
 from pydrake.common.yaml import yaml_load_typed
 
-from cassie_model.cli import atomic_write_bytes, atomic_write_text
+from common.cli import atomic_write_bytes, atomic_write_text
 from optimize.config import GaitProblem
 
 SOLVER_ARRAY_FIELDS = ("decision", "mult_g", "mult_x_L", "mult_x_U")

@@ -6,8 +6,8 @@ from pathlib import Path
 
 import numpy as np
 
-from cassie_model.cli import atomic_write_text
 from cassie_model.visualize import replay_html
+from common.cli import atomic_write_text
 from optimize.dircon import StepModel
 from optimize.gait import Gait
 from optimize.validate import DenseTrajectory

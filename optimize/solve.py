@@ -11,7 +11,7 @@ from pathlib import Path
 
 from tqdm import tqdm
 
-from cassie_model.cli import OneLineParser, fail, print_json
+from common.cli import OneLineParser, fail, print_json
 from optimize.config import SOLVERS, ConfigError, GaitProblem
 from optimize.gait import Gait, gait_file_stem
 from optimize.options import add_problem_options, problem_from_options

@@ -20,7 +20,7 @@ from pathlib import Path
 
 from tqdm import tqdm
 
-from cassie_model.cli import OneLineParser, atomic_write_text, bounded_int, prepare_outputs
+from common.cli import OneLineParser, atomic_write_text, bounded_int, prepare_outputs
 from planning.comparison import (
     PLANNERS,
     example_indices,

@@ -20,7 +20,7 @@ from __future__ import annotations
 import sys
 from dataclasses import asdict
 
-from cassie_model.cli import OneLineParser, print_json
+from common.cli import OneLineParser, print_json
 from planning.calibration import PixelCalibration
 from planning.errors import PlanningInputError
 from planning.obstacle_detection import (

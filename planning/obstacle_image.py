@@ -42,7 +42,7 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from cassie_model.cli import atomic_write_bytes
+from common.cli import atomic_write_bytes
 from planning.calibration import PixelCalibration
 from planning.errors import PlanningInputError
 from planning.scene import Circle

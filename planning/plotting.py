@@ -17,7 +17,7 @@ import numpy as np  # noqa: E402
 from matplotlib.axes import Axes  # noqa: E402
 from matplotlib.patches import Circle  # noqa: E402
 
-from cassie_model.cli import atomic_write_bytes  # noqa: E402
+from common.cli import atomic_write_bytes  # noqa: E402
 from planning.scene import Scene  # noqa: E402
 
 _STYLES = {

@@ -17,7 +17,8 @@ from pathlib import Path
 
 import numpy as np
 
-from cassie_model.cli import (
+from cassie_model.visualize import replay_html
+from common.cli import (
     OneLineParser,
     atomic_write_text,
     fail,
@@ -25,12 +26,11 @@ from cassie_model.cli import (
     print_json,
     simulated_time_bar,
 )
-from cassie_model.visualize import replay_html
 from control.commands import command_arrows_W
 from control.navigation import navigate
 from control.plots import write_plots
-from gaitlib.library import GaitLibrary, LibraryUnusableError
-from gaitlib.manifest import DEFAULT_CACHE_DIR
+from gaitlib.core.library import GaitLibrary, LibraryUnusableError
+from gaitlib.core.manifest import DEFAULT_CACHE_DIR
 from planning.errors import PlanningInputError
 from planning.guidance import Guidance
 from planning.run_plots import write_run_plots

@@ -15,7 +15,7 @@ import numpy as np
 from matplotlib.figure import Figure
 from matplotlib.patches import Circle
 
-from cassie_model.cli import write_figure_png
+from common.cli import write_figure_png
 from planning.scene import Scene
 
 PLOT_NAMES = ("path.png", "commands.png")

@@ -15,7 +15,7 @@ import re
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
-PACKAGES = ("cassie_model", "optimize", "gaitlib", "control", "planning", "bench", "tools")
+PACKAGES = ("common", "cassie_model", "optimize", "gaitlib", "control", "planning", "bench", "tools")
 
 
 def declared_layers(text: str) -> list[list[str]]:

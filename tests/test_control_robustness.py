@@ -10,8 +10,8 @@ import gaitlib.robustness as robustness_cli
 from control.commands import CommandError, CommandSchedule, Push, VelocityCommand
 from control.robustness import PushTrial, largest_survived, push_survived
 from control.run import RunConfig, run_walking
-from gaitlib.library import GaitLibrary
-from gaitlib.manifest import DEFAULT_CACHE_DIR
+from gaitlib.core.library import GaitLibrary
+from gaitlib.core.manifest import DEFAULT_CACHE_DIR
 
 
 @pytest.fixture(scope="module")

@@ -11,8 +11,8 @@ from control.touchdown_prediction import (
     NominalTouchdownPrediction,
     predicted_touchdown_velocity_H,
 )
-from gaitlib.library import GaitLibrary
-from gaitlib.virtual_constraints import fit_gait
+from gaitlib.core.library import GaitLibrary
+from gaitlib.core.virtual_constraints import fit_gait
 
 
 def test_prediction_matches_integrating_the_pendulum():

@@ -43,10 +43,10 @@ from control.simulation import build_simulation, make_simulator
 from control.standing_controller import StandingController, standing_setpoint
 from control.state_kinematics import StateKinematics
 from control.walking_controller import WalkingConfig
-from gaitlib.builder import build_library
-from gaitlib.library import GaitLibrary
-from gaitlib.manifest import DEFAULT_CACHE_DIR
-from gaitlib.virtual_constraints import fit_gait
+from gaitlib.core.builder import build_library
+from gaitlib.core.library import GaitLibrary
+from gaitlib.core.manifest import DEFAULT_CACHE_DIR
+from gaitlib.core.virtual_constraints import fit_gait
 from optimize.gait import Gait
 
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from gaitlib import bezier
+from gaitlib.core import bezier
 
 
 def test_derivative_matches_central_differences():

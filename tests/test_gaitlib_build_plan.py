@@ -4,7 +4,13 @@ from __future__ import annotations
 
 import pytest
 
-from gaitlib.build_plan import Chain, SpeedSpecError, parse_speeds, split_jobs, warm_start_chains
+from gaitlib.core.build_plan import (
+    Chain,
+    SpeedSpecError,
+    parse_speeds,
+    split_jobs,
+    warm_start_chains,
+)
 from optimize.gait import gait_file_stem
 
 

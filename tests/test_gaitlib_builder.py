@@ -14,10 +14,10 @@ import numpy as np
 import pytest
 from gaitlib_synthetic import fake_solve, synthetic_cost
 
-from gaitlib.builder import BuildError, build_library, build_lock
-from gaitlib.library import GaitLibrary
-from gaitlib.manifest import Manifest, verify
-from gaitlib.virtual_constraints import FitConfig
+from gaitlib.core.builder import BuildError, build_library, build_lock
+from gaitlib.core.library import GaitLibrary
+from gaitlib.core.manifest import Manifest, verify
+from gaitlib.core.virtual_constraints import FitConfig
 from optimize.config import ConfigError, GaitProblem
 
 TEMPLATE = GaitProblem(num_knots=6)
@@ -230,7 +230,7 @@ from functools import partial
 from pathlib import Path
 from pathlib import Path
 from gaitlib_synthetic import fake_solve, synthetic_cost
-from gaitlib.builder import build_library
+from gaitlib.core.builder import build_library
 from optimize.config import GaitProblem
 build_library([round(0.1 * i, 1) for i in range(-5, 6)], cache_dir=Path(sys.argv[1]),
               problem_template=GaitProblem(num_knots=6), executor="inline",

@@ -13,7 +13,7 @@ from gaitlib_synthetic import fake_solve
 
 import gaitlib.build as build_cli
 import gaitlib.report as report_cli
-from gaitlib.builder import build_library
+from gaitlib.core.builder import build_library
 from optimize.config import GaitProblem
 
 

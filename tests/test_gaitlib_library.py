@@ -6,10 +6,10 @@ import numpy as np
 import pytest
 from gaitlib_synthetic import synthetic_gait
 
-from gaitlib import bezier
-from gaitlib.library import CacheIntegrityError, GaitLibrary
-from gaitlib.manifest import DEFAULT_CACHE_DIR, MANIFEST_NAME, Manifest
-from gaitlib.virtual_constraints import GaitFit, fit_gait, sample_outputs
+from gaitlib.core import bezier
+from gaitlib.core.library import CacheIntegrityError, GaitLibrary
+from gaitlib.core.manifest import DEFAULT_CACHE_DIR, MANIFEST_NAME, Manifest
+from gaitlib.core.virtual_constraints import GaitFit, fit_gait, sample_outputs
 from optimize.config import GaitProblem
 from optimize.gait import gait_file_stem
 

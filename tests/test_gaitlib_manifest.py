@@ -5,8 +5,8 @@ from __future__ import annotations
 import pytest
 from gaitlib_synthetic import synthetic_gait
 
-from gaitlib.manifest import Manifest, ManifestEntry, ManifestError, remove_temp_files, verify
-from gaitlib.virtual_constraints import fit_gait
+from gaitlib.core.manifest import Manifest, ManifestEntry, ManifestError, remove_temp_files, verify
+from gaitlib.core.virtual_constraints import fit_gait
 from optimize.config import GaitProblem
 
 

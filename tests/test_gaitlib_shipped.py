@@ -7,9 +7,9 @@ from the gait's own report.
 import numpy as np
 import pytest
 
-from gaitlib.build_plan import parse_speeds
-from gaitlib.library import GaitLibrary
-from gaitlib.manifest import DEFAULT_CACHE_DIR, Manifest, verify
+from gaitlib.core.build_plan import parse_speeds
+from gaitlib.core.library import GaitLibrary
+from gaitlib.core.manifest import DEFAULT_CACHE_DIR, Manifest, verify
 from optimize.config import GaitProblem
 from optimize.dircon import StepModel
 from optimize.validate import dense_violations, periodicity_residual
@@ -18,7 +18,7 @@ SHIPPED_SPEEDS = "-1:1:0.1"
 DENSE_TOLERANCE = 1e-4
 """Worst dense-grid violation accepted in each constraint's units (m, rad, N, ...): the gait
 optimization's own figure, tighter than the build's acceptance
-(:data:`gaitlib.builder.ACCEPTED_DENSE_VIOLATION`). The shipped gaits reach 8.6e-5 (foot
+(:data:`gaitlib.core.builder.ACCEPTED_DENSE_VIOLATION`). The shipped gaits reach 8.6e-5 (foot
 distance at +1.0 m/s)."""
 
 

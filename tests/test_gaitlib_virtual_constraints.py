@@ -9,8 +9,8 @@ import pytest
 from gaitlib_synthetic import synthetic_gait
 
 from cassie_model.outputs import OUTPUT_NAMES
-from gaitlib import bezier
-from gaitlib.virtual_constraints import FitConfig, GaitFit, fit_gait, sample_outputs
+from gaitlib.core import bezier
+from gaitlib.core.virtual_constraints import FitConfig, GaitFit, fit_gait, sample_outputs
 from optimize.config import GaitProblem
 
 

@@ -21,7 +21,7 @@ from pathlib import Path
 
 import numpy as np
 
-from cassie_model.cli import OneLineParser, fail
+from common.cli import OneLineParser, fail
 from planning.errors import PlanningInputError
 from planning.obstacle_image import ObstacleImageConfig, render_obstacle_image, write_png
 from planning.run_scene import RunScene, load_run_scene

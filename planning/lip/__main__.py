@@ -22,7 +22,7 @@ from pathlib import Path
 
 from tqdm import tqdm
 
-from cassie_model.cli import OneLineParser, prepare_outputs
+from common.cli import OneLineParser, prepare_outputs
 from planning.errors import PlanningInputError
 from planning.lip.pipeline import PLAN_STAGE, LipRun, lip_stages
 from planning.lip.report import dynamics_summary, violations_line, violations_report

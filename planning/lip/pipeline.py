@@ -18,7 +18,7 @@ from pathlib import Path
 from pydrake.multibody.plant import MultibodyPlant
 
 from cassie_model.builder import make_plant
-from cassie_model.cli import atomic_write_text
+from common.cli import atomic_write_text
 from planning.lip.dynamics import DynamicEvaluation, LimitViolation, evaluate_dynamics
 from planning.lip.pattern import generate_plan
 from planning.lip.plan import LipPlan

@@ -21,7 +21,7 @@ from matplotlib.animation import PillowWriter  # noqa: E402
 from matplotlib.patches import Polygon  # noqa: E402
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection  # noqa: E402
 
-from cassie_model.cli import atomic_write_bytes  # noqa: E402
+from common.cli import atomic_write_bytes  # noqa: E402
 from planning.lip.footsteps import rotation  # noqa: E402
 from planning.lip.plan import Footstep, LipPlan  # noqa: E402
 

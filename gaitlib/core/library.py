@@ -16,9 +16,9 @@ from pathlib import Path
 
 import numpy as np
 
-from gaitlib import bezier
-from gaitlib.manifest import MANIFEST_NAME, Manifest, ManifestEntry, ManifestError, verify
-from gaitlib.virtual_constraints import GaitFit
+from gaitlib.core import bezier
+from gaitlib.core.manifest import MANIFEST_NAME, Manifest, ManifestEntry, ManifestError, verify
+from gaitlib.core.virtual_constraints import GaitFit
 from optimize.gait import Gait
 
 
@@ -115,7 +115,7 @@ class GaitLibrary:
 
         Raises:
             FileNotFoundError: the folder has no manifest.
-            gaitlib.manifest.ManifestError: the manifest is malformed.
+            gaitlib.core.manifest.ManifestError: the manifest is malformed.
             CacheIntegrityError: a file is missing or altered (the message names it).
         """
         folder = Path(path)

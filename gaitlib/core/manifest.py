@@ -5,7 +5,7 @@ Layout of a cache folder::
     manifest.yaml            one entry per speed (below), rewritten atomically
     gait_p0_50.yaml          the optimize.gait.Gait of +0.50 m/s (metadata)
     gait_p0_50.npz           its arrays
-    gait_p0_50_fit.npz       its gaitlib.virtual_constraints.GaitFit (solved gaits only)
+    gait_p0_50_fit.npz       its gaitlib.core.virtual_constraints.GaitFit (solved gaits only)
 
 A manifest entry records ``speed_mps``, ``problem_key`` (``GaitProblem.key()``), ``stem``,
 ``status`` (``solved`` or ``failed``), ``solver_status`` (the solver's reason),
@@ -30,17 +30,17 @@ from pathlib import Path
 
 import yaml
 
-from cassie_model.cli import atomic_write_text
-from gaitlib.virtual_constraints import GaitFit
+from common.cli import atomic_write_text
+from gaitlib.core.virtual_constraints import GaitFit
 from optimize.gait import Gait
 
-DEFAULT_CACHE_DIR = Path(__file__).resolve().parents[1] / "library_cache"
+DEFAULT_CACHE_DIR = Path(__file__).resolve().parents[2] / "library_cache"
 """The shipped library, ``library_cache/`` at the repository root."""
 MANIFEST_NAME = "manifest.yaml"
 MANIFEST_FORMAT_VERSION = 1
 FIT_SUFFIX = "_fit.npz"
 TEMP_PATTERN = ".*.tmp"
-"""Temporary files of ``cassie_model.cli.atomic_write_bytes``."""
+"""Temporary files of ``common.cli.atomic_write_bytes``."""
 STATUSES = ("solved", "failed")
 
 

@@ -20,10 +20,10 @@ from pathlib import Path
 
 import numpy as np
 
-from cassie_model.cli import atomic_write_bytes
 from cassie_model.kinematics import CassieKinematics
 from cassie_model.outputs import OUTPUT_NAMES, virtual_outputs
-from gaitlib import bezier
+from common.cli import atomic_write_bytes
+from gaitlib.core import bezier
 from optimize.dircon import StepModel
 from optimize.gait import Gait
 from optimize.validate import DenseTrajectory

@@ -22,10 +22,10 @@ from matplotlib.cm import ScalarMappable
 from matplotlib.colors import Normalize
 from matplotlib.figure import Figure
 
-from cassie_model.cli import atomic_write_text, write_figure_png
-from gaitlib.builder import OUTLIER_LABEL
-from gaitlib.library import GaitLibrary
-from gaitlib.virtual_constraints import OUTPUT_UNITS, describe_outputs
+from common.cli import atomic_write_text, write_figure_png
+from gaitlib.core.builder import OUTLIER_LABEL
+from gaitlib.core.library import GaitLibrary
+from gaitlib.core.virtual_constraints import OUTPUT_UNITS, describe_outputs
 from optimize.dircon import StepModel
 from optimize.gait import gait_file_stem
 from optimize.replay import write_replay

@@ -1,10 +1,10 @@
 """Build a gait library: solve the planned speeds in workers, fit them, keep the cache whole.
 
 Order: the speed nearest zero first, then the outward warm-start chains in parallel
-(:mod:`gaitlib.build_plan`). Each solve is one task in a worker (a spawned process, a
+(:mod:`gaitlib.core.build_plan`). Each solve is one task in a worker (a spawned process, a
 dask.distributed worker, or this process); the parent hands every task its initial guesses,
 and is the only writer of the cache: when a task ends, the parent writes its gait, fit and
-manifest entry (:meth:`gaitlib.manifest.Manifest.store`) before it submits the next speed of
+manifest entry (:meth:`gaitlib.core.manifest.Manifest.store`) before it submits the next speed of
 that chain. A kill at any instant therefore leaves a cache whose manifest names only complete,
 checksummed files, and a rerun resumes: a speed whose entry has the same problem key, is
 solved and passes its checksums is reused (unless ``force``; fitted again in the parent if the
@@ -40,9 +40,9 @@ from contextlib import contextmanager
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
-from gaitlib.build_plan import Chain, split_jobs, warm_start_chains
-from gaitlib.manifest import Manifest, ManifestEntry, remove_temp_files, verify
-from gaitlib.virtual_constraints import FitConfig, GaitFit, fit_gait
+from gaitlib.core.build_plan import Chain, split_jobs, warm_start_chains
+from gaitlib.core.manifest import Manifest, ManifestEntry, remove_temp_files, verify
+from gaitlib.core.virtual_constraints import FitConfig, GaitFit, fit_gait
 from optimize.config import GaitProblem
 from optimize.gait import Gait, gait_file_stem
 from optimize.solver import solve_gait
@@ -508,7 +508,7 @@ def build_library(
     """Solve (or reuse) a gait at every speed and keep the cache folder consistent.
 
     Args:
-        speeds: speeds (m/s), e.g. from :func:`gaitlib.build_plan.parse_speeds`.
+        speeds: speeds (m/s), e.g. from :func:`gaitlib.core.build_plan.parse_speeds`.
         cache_dir: the cache folder (created if missing).
         problem_template: the problem solved at every speed (its ``speed_mps`` is replaced).
         force: solve every speed again, even if the cache holds a matching gait.
