@@ -30,7 +30,10 @@ Pipeline:
    contrast change (the edge of a blurred step), which is where a blurred edge really is;
 5. circles are fitted to these edge points (:func:`planning.circle_fitting.fit_circles`):
    one per disc, so touching or overlapping discs come apart, each from the visible part of
-   its outline;
+   its outline; each circle is then refitted to edge positions measured on radial profiles
+   of the edge image around it (:func:`_refine_circle`), leaving out the profiles near where
+   another disc's outline crosses it and keeping, inside another disc, the step of a disc
+   lying on top;
 6. each circle must have a radius in range, lie inside the image and be filled by the
    region; edge points no circle explains are reported as an unexplained outline.
 
@@ -50,7 +53,7 @@ import cv2
 import numpy as np
 
 from planning.calibration import PixelCalibration
-from planning.circle_fitting import CircleFit, fit_circles
+from planning.circle_fitting import CircleFit, arc_fraction, fit_circle, fit_circles
 from planning.errors import PlanningInputError
 
 CONTRASTS = ("dark", "bright", "either")
@@ -82,6 +85,17 @@ _NOISE_FACTOR = 5.0
 _GAP_SHARE = 0.5
 # Largest share of the smaller disc's area two circles of one region may have in common.
 _MAX_OVERLAP_SHARE = 0.5
+# Refit of each circle on radial profiles (:func:`_refine_circle`): profiles closer than this
+# to another circle of the region are left out (px); each spans this much either side of the
+# circle (px); its edge may lie this far from the circle (px); its levels are averaged over
+# the profiles within this arc length (px); its step must be this share of the median step
+# on the floor side; the refit turns linear (Huber) beyond this residual (px).
+_CLEARANCE_PX = 4.0
+_PROFILE_HALF_PX = 4.0
+_PROFILE_TOLERANCE_PX = 3.0
+_LEVEL_ARC_PX = 3.0
+_MIN_STEP_SHARE = 0.2
+_HUBER_PX = 0.5
 
 
 @dataclass(frozen=True)
@@ -547,6 +561,7 @@ class _Finder:
                              "circle with more of its outline in view")  # fmt: skip
                 continue
             kept.append(circle)
+        for circle in [_refine_circle(c, [o for o in kept if o is not c], smooth) for c in kept]:
             self._circle(name, circle, points[circle.inliers], mask, offset)
         if len(leftover) > max(8, 0.15 * len(points)):
             self._reject(name, points[leftover].mean(axis=0),
@@ -695,6 +710,90 @@ def _edge_points(
     t = steps[1 + peak_c] + shift * _SEARCH_STEP_PX
     points = outline + t[:, None] * normals
     return points[good].astype(float), normals[good].astype(float)
+
+
+def _refine_circle(circle: CircleFit, others: list[CircleFit], edge: np.ndarray) -> CircleFit:
+    """The circle refitted to edge positions measured on radial profiles of ``edge``.
+
+    Profiles of ``edge`` (the contrast image whose steps are the obstacle edges) are sampled
+    along the circle's radius about every pixel of its circumference, ``_PROFILE_HALF_PX``
+    either side of it. Profiles within ``_CLEARANCE_PX`` of another circle of the region are
+    left out: where two discs' outlines cross, blur mixes their edges. The edge position on a
+    profile is its start plus the area under it scaled between its inner level H and its
+    outer level L, sum((f - L) / (H - L)) * step: for any symmetric blur this is where the step
+    is, and it averages the noise of every sample rather than resting on the few around a
+    gradient peak. The levels are averaged over the profiles within ``_LEVEL_ARC_PX`` along
+    the circle (they change slowly, with light and shadow). A profile is used if its step
+    H - L is at least ``_MIN_STEP_SHARE`` of the median step on the floor side and its edge
+    lies within ``_PROFILE_TOLERANCE_PX`` of the circle; inside another disc this keeps the edge of
+    a disc lying on top (its own step against the other's level) and drops the hidden part
+    of one lying underneath (no step). The circle is refitted to the positions with Huber
+    loss, twice; the first fit is kept if fewer than 6 profiles are usable or they cover less
+    than half of the arc the first fit was made on.
+
+    Args:
+        circle: A circle fitted to the region's outline (pixels).
+        others: The other circles of the same region.
+        edge: Smoothed edge image the outline was located on (float32).
+
+    Returns:
+        The refitted circle, with the first fit's inliers and arc fraction.
+    """
+    u, v, radius = circle.u_px, circle.v_px, circle.radius_px
+    count = max(24, int(round(2.0 * math.pi * radius)))
+    angles = np.linspace(-math.pi, math.pi, count, endpoint=False)
+    half = min(_PROFILE_HALF_PX, 0.8 * radius)
+    steps = np.arange(-half, half + 1e-9, _SEARCH_STEP_PX, dtype=np.float32)
+    ends = max(2, int(round(1.0 / _SEARCH_STEP_PX)))
+    height, width = edge.shape
+    centre_radius = (u, v, radius)
+    points = np.zeros((0, 2))
+    for _ in range(2):
+        cu, cv, cr = centre_radius
+        cos, sin = np.cos(angles), np.sin(angles)
+        ring_u, ring_v = cu + cr * cos, cv + cr * sin
+        clear = np.ones(count, dtype=bool)
+        floor_side = np.ones(count, dtype=bool)
+        for other in others:
+            distance = np.hypot(ring_u - other.u_px, ring_v - other.v_px) - other.radius_px
+            clear &= np.abs(distance) >= _CLEARANCE_PX
+            floor_side &= distance > 0.0
+        rho = (cr + steps)[None, :]
+        map_u = (cu + rho * cos[:, None]).astype(np.float32)
+        map_v = (cv + rho * sin[:, None]).astype(np.float32)
+        clear &= (
+            (map_u.min(axis=1) >= 0) & (map_u.max(axis=1) <= width - 1)
+            & (map_v.min(axis=1) >= 0) & (map_v.max(axis=1) <= height - 1)
+        )  # fmt: skip
+        samples = cv2.remap(edge, map_u, map_v, cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE)
+        # Averaging over neighbours stays on one side of another disc's outline: those on
+        # either side are at least twice the clearance apart.
+        gap = np.abs(np.angle(np.exp(1j * (angles[:, None] - angles[None, :]))))
+        near = ((gap * cr <= _LEVEL_ARC_PX) & clear[None, :]).astype(np.float32)
+        weight = np.maximum(near.sum(axis=1), 1.0)
+        high = near @ samples[:, :ends].mean(axis=1) / weight
+        low = near @ samples[:, -ends:].mean(axis=1) / weight
+        step = high - low
+        reference = np.abs(step[clear & floor_side])
+        if reference.size == 0:
+            return circle
+        usable = clear & (np.abs(step) >= _MIN_STEP_SHARE * float(np.median(reference)))
+        usable &= np.abs(step) > 1e-6
+        share = (samples - low[:, None]) / np.where(usable, step, 1.0)[:, None]
+        position = (
+            cr + steps[0] + (share[:, :-1] + share[:, 1:]).sum(axis=1) * (0.5 * _SEARCH_STEP_PX)
+        )
+        usable &= np.abs(position - cr) <= _PROFILE_TOLERANCE_PX
+        if usable.sum() < 6:
+            return circle
+        points = np.column_stack([cu + position * cos, cv + position * sin])[usable]
+        if arc_fraction(points, (cu, cv), cr) < 0.5 * circle.arc_fraction:
+            return circle
+        centre_radius = fit_circle(points, huber_px=_HUBER_PX)
+    u, v, radius = centre_radius
+    residual = np.hypot(points[:, 0] - u, points[:, 1] - v) - radius
+    return CircleFit(u, v, radius, circle.inliers, circle.arc_fraction,
+                     float(np.sqrt(np.mean(residual**2))))  # fmt: skip
 
 
 def _overlap_share(a: CircleFit, b: CircleFit) -> float:

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import io
 import json
+import math
 from contextlib import redirect_stderr
 from dataclasses import replace
 from pathlib import Path
@@ -266,3 +267,36 @@ def test_run_scene_gives_the_detector_its_colour_model(tmp_path: Path) -> None:
     scene.write_text(yaml.safe_dump(document))
     loaded = load_run_scene(scene)
     assert loaded.detection.obstacle_rgb == (200, 40, 30)
+
+
+def _painted_discs(shape, discs_px, levels, floor, blur_px, noise, rng):
+    """Grey image of discs painted in order (later ones on top) with exact sub-pixel coverage
+    (4 x 4 supersampling), Gaussian blur and additive noise."""
+    height, width = shape
+    fine_v, fine_u = (np.mgrid[0 : 4 * height, 0 : 4 * width] + 0.5) / 4.0 - 0.5
+    image = np.full(shape, floor, dtype=np.float32)
+    for (u, v, radius), level in zip(discs_px, levels, strict=True):
+        inside = ((fine_u - u) ** 2 + (fine_v - v) ** 2 <= radius**2).astype(np.float32)
+        cover = cv2.resize(inside, (width, height), interpolation=cv2.INTER_AREA)
+        image = image * (1.0 - cover) + level * cover
+    image = cv2.GaussianBlur(image, (0, 0), blur_px) + rng.normal(0.0, noise, shape)
+    return np.clip(np.rint(image), 0, 255).astype(np.uint8)
+
+
+@pytest.mark.parametrize("angle_deg", [0.0, 60.0, 180.0, 330.0])
+def test_overlapping_discs_both_centres_within_one_centimetre(angle_deg: float) -> None:
+    scale = 0.014  # m/px: 1 cm is 0.71 px
+    angle = math.radians(angle_deg)
+    big = (100.3, 80.6, 36.0)  # 0.5 m; the small disc's centre 4 px outside it
+    small = (big[0] + 40.0 * math.cos(angle), big[1] + 40.0 * math.sin(angle), 10.4)  # 0.15 m
+    rng = np.random.default_rng(int(angle_deg))
+    for discs in ((big, small), (small, big)):  # the small disc on top, then underneath
+        image = _painted_discs((160, 200), discs, (60.0, 90.0), 200.0, 2.0, 8.0, rng)
+        calibration = PixelCalibration(scale)
+        report = find_obstacles(image, calibration)
+        assert len(report.obstacles) == 2
+        for u, v, radius in discs:
+            x, y = calibration.pixel_to_world(u, v, image.shape[0])
+            found = min(report.obstacles, key=lambda o: math.hypot(o.x_m - x, o.y_m - y))
+            assert math.hypot(found.x_m - x, found.y_m - y) <= HARD_TOL_M
+            assert abs(found.radius_m - radius * scale) <= HARD_TOL_M
