@@ -4,6 +4,7 @@ Run from the repository root::
 
     python -m bench.detect_obstacles [--images 100] [--seed 0]
                                      [--source generated|drake|sweep] [--out out/bench] [--json]
+                                     [--grey-ratio LOW HIGH] [--shadow-strength LOW HIGH]
 
 ``--source generated`` (default): :func:`planning.obstacle_image.generate_obstacle_image`
 (soft shadows, lighting gradient, vignette, noise, specks, tape). ``--source drake``:
@@ -23,6 +24,7 @@ them to ``DIR/detect_obstacles_SOURCE.json`` (``DIR/detect_obstacles.json`` for
 
 from __future__ import annotations
 
+import functools
 import json
 import math
 import sys
@@ -71,29 +73,36 @@ def drake_image(rng: np.random.Generator) -> ObstacleImage:
     return render_scene(obstacles, DRAKE_BOUNDS, pole_height_m=pole_height_m, camera=camera)
 
 
-def sweep_case(rng: np.random.Generator, index: int) -> tuple[str, ObstacleImage, DetectionConfig]:
+def sweep_case(
+    rng: np.random.Generator,
+    index: int,
+    *,
+    ratio_range: tuple[float, float] = SWEEP_RATIO_RANGE,
+    shadow_strength_range: tuple[float, float] = SWEEP_SHADOW_STRENGTH,
+) -> tuple[str, ObstacleImage, DetectionConfig]:
     """One image of the sweep, its look and the detector configuration for it.
 
     The look cycles through :data:`SWEEP_LOOKS` with ``index``. Each image draws its optical
     blur (px), noise sigma (grey levels) and lighting gradient uniformly from
     :data:`SWEEP_BLUR_PX`, :data:`SWEEP_NOISE_SIGMA` and :data:`SWEEP_LIGHT_GRADIENT`; 1 to 5
     separate obstacles and 0 to 2 laid over one of them, radii in :data:`SWEEP_RADIUS_RANGE_M`,
-    grey ratios in :data:`SWEEP_RATIO_RANGE` (dark and bright looks), shadows darkening by
-    :data:`SWEEP_SHADOW_STRENGTH`, the generator's vignette, specks and tape. Dark and bright
-    images are searched for either contrast; colour images with the obstacle colour given.
+    grey ratios in ``ratio_range`` (dark and bright looks), shadows darkening the floor by
+    ``shadow_strength_range`` at their core, the generator's vignette, specks and tape. Dark
+    and bright images are searched for either contrast; colour images with the obstacle colour
+    given.
     """
     look = SWEEP_LOOKS[index % len(SWEEP_LOOKS)]
     config = ObstacleImageConfig(
         obstacle_count_range=(1, 5),
         overlap_count_range=(0, 2),
         radius_range_m=SWEEP_RADIUS_RANGE_M,
-        obstacle_ratio_range=None if look == "colour" else SWEEP_RATIO_RANGE,
+        obstacle_ratio_range=None if look == "colour" else ratio_range,
         bright_on_dark=look == "bright",
         colour_pairs=look == "colour",
         blur_px=float(rng.uniform(*SWEEP_BLUR_PX)),
         noise_sigma=float(rng.uniform(*SWEEP_NOISE_SIGMA)),
         light_gradient=float(rng.uniform(*SWEEP_LIGHT_GRADIENT)),
-        shadow_strength_range=SWEEP_SHADOW_STRENGTH,
+        shadow_strength_range=shadow_strength_range,
     )
     image = generate_obstacle_image(rng, config)
     detection = DetectionConfig(obstacle_rgb=image.obstacle_rgb)
@@ -170,6 +179,24 @@ def _parser() -> OneLineParser:
         default="generated",
         help="generated images, Drake renders or the condition sweep (generated)",
     )
+    parser.add_argument(
+        "--grey-ratio",
+        type=float,
+        nargs=2,
+        metavar=("LOW", "HIGH"),
+        default=SWEEP_RATIO_RANGE,
+        help="sweep: obstacle / floor grey ratio range of the dark look (its mirror for the "
+        f"bright look) ({SWEEP_RATIO_RANGE[0]:g} {SWEEP_RATIO_RANGE[1]:g})",
+    )
+    parser.add_argument(
+        "--shadow-strength",
+        type=float,
+        nargs=2,
+        metavar=("LOW", "HIGH"),
+        default=SWEEP_SHADOW_STRENGTH,
+        help="sweep: range of the shadows' darkening of the floor at their core "
+        f"({SWEEP_SHADOW_STRENGTH[0]:g} {SWEEP_SHADOW_STRENGTH[1]:g})",
+    )
     parser.add_argument("--out", type=Path, default=Path("out/bench"), help="output directory")
     parser.add_argument("--json", action="store_true", help="print JSON instead of a table")
     return parser
@@ -182,6 +209,12 @@ def main(argv: list[str] | None = None) -> int:
         parser.error(f"--images must be >= 1, got {args.images}")
     if args.seed < 0:
         parser.error(f"--seed must be >= 0, got {args.seed}")
+    low, high = args.grey_ratio
+    if not 0.0 < low <= high < 1.0:
+        parser.error(f"--grey-ratio must be 0 < LOW <= HIGH < 1, got {low:g} {high:g}")
+    low, high = args.shadow_strength
+    if not 0.0 <= low <= high < 1.0:
+        parser.error(f"--shadow-strength must be 0 <= LOW <= HIGH < 1, got {low:g} {high:g}")
     name = (
         "detect_obstacles.json"
         if args.source == "generated"
@@ -190,6 +223,12 @@ def main(argv: list[str] | None = None) -> int:
     prepare_outputs(files=[args.out / name])
     rng = np.random.default_rng(args.seed)
     make_case = CASES[args.source]
+    if args.source == "sweep":
+        make_case = functools.partial(
+            sweep_case,
+            ratio_range=tuple(args.grey_ratio),
+            shadow_strength_range=tuple(args.shadow_strength),
+        )
     tallies: dict[str, _Tally] = {}
     with tempfile.TemporaryDirectory() as folder:
         for index in tqdm(range(args.images), desc="images", file=sys.stderr, disable=None):
@@ -207,6 +246,11 @@ def main(argv: list[str] | None = None) -> int:
         "source": args.source,
         "images": args.images,
         "seed": args.seed,
+        **(
+            {"grey_ratio": list(args.grey_ratio), "shadow_strength": list(args.shadow_strength)}
+            if args.source == "sweep"
+            else {}
+        ),
         "all": _merged(tallies.values()).summary(),
     }
     if args.source == "sweep":

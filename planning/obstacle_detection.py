@@ -30,10 +30,10 @@ Pipeline:
    contrast change (the edge of a blurred step), which is where a blurred edge really is;
 5. circles are fitted to these edge points (:func:`planning.circle_fitting.fit_circles`):
    one per disc, so touching or overlapping discs come apart, each from the visible part of
-   its outline; each circle is then refitted to edge positions measured on radial profiles
-   of the edge image around it (:func:`_refine_circle`), leaving out the profiles near where
-   another disc's outline crosses it and keeping, inside another disc, the step of a disc
-   lying on top;
+   its outline; where one region holds several circles (discs that touch or overlap), each
+   is then refitted to edge positions measured on radial profiles of the edge image around
+   it (:func:`_refine_circle`), leaving out the profiles near where another disc's outline
+   crosses it and keeping, inside another disc, the step of a disc lying on top;
 6. each circle must have a radius in range, lie inside the image and be filled by the
    region; edge points no circle explains are reported as an unexplained outline.
 
@@ -561,7 +561,9 @@ class _Finder:
                              "circle with more of its outline in view")  # fmt: skip
                 continue
             kept.append(circle)
-        for circle in [_refine_circle(c, [o for o in kept if o is not c], smooth) for c in kept]:
+        if len(kept) > 1:  # discs that touch or overlap: each refitted to its own visible arc
+            kept = [_refine_circle(c, [o for o in kept if o is not c], smooth) for c in kept]
+        for circle in kept:
             self._circle(name, circle, points[circle.inliers], mask, offset)
         if len(leftover) > max(8, 0.15 * len(points)):
             self._reject(name, points[leftover].mean(axis=0),
