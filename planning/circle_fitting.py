@@ -39,22 +39,19 @@ class CircleFit:
     rms_px: float
 
 
-def fit_circle(
-    points_px: np.ndarray, weights: np.ndarray | None = None, huber_px: float | None = None
-) -> tuple[float, float, float]:
-    """Weighted least-squares circle through points: algebraic (Kasa) start, geometric
-    refinement, optionally robust.
+def fit_circle(points_px: np.ndarray, huber_px: float | None = None) -> tuple[float, float, float]:
+    """Least-squares circle through points: algebraic (Kasa) start, geometric refinement,
+    optionally robust.
 
     Args:
         points_px: (N, 2) points (u, v), N >= 3, not all on one line (px).
-        weights: (N,) non-negative weights of the points, or None for equal weights.
         huber_px: Residual (px) beyond which a point's weight falls off as 1 / |residual|
             (Huber loss), so that a few points off the circle do not pull it; None for plain
             least squares.
 
     Returns:
-        Centre u, centre v and radius (px), minimising the (weighted, Huber) sum of the
-        distances from the points to the circle.
+        Centre u, centre v and radius (px), minimising the sum of squared (or, with
+        ``huber_px``, Huber) distances from the points to the circle.
 
     >>> angles = np.linspace(0.0, 2.0 * np.pi, 12, endpoint=False)
     >>> points = np.column_stack([3.0 + 2.0 * np.cos(angles), -1.0 + 2.0 * np.sin(angles)])
@@ -62,21 +59,19 @@ def fit_circle(
     [3.0, -1.0, 2.0]
     """
     points = np.asarray(points_px, dtype=float)
-    base = np.ones(len(points)) if weights is None else np.asarray(weights, dtype=float)
-    mean = (base[:, None] * points).sum(axis=0) / base.sum()
+    mean = points.mean(axis=0)
     x, y = (points - mean).T
-    root = np.sqrt(base)
-    design = np.column_stack([x, y, np.ones_like(x)]) * root[:, None]
-    solution, *_ = np.linalg.lstsq(design, (x * x + y * y) * root, rcond=None)
+    design = np.column_stack([x, y, np.ones_like(x)])
+    solution, *_ = np.linalg.lstsq(design, x * x + y * y, rcond=None)
     cx, cy = 0.5 * solution[0], 0.5 * solution[1]
     radius = math.sqrt(max(solution[2] + cx * cx + cy * cy, 1e-12))
     for _ in range(30):
         dx, dy = x - cx, y - cy
         distance = np.maximum(np.hypot(dx, dy), 1e-12)
         residual = distance - radius
-        weight = base
+        weight = np.ones_like(residual)
         if huber_px is not None:
-            weight = base * np.minimum(1.0, huber_px / np.maximum(np.abs(residual), 1e-12))
+            weight = np.minimum(1.0, huber_px / np.maximum(np.abs(residual), 1e-12))
         root = np.sqrt(weight)
         jacobian = np.column_stack([-dx / distance, -dy / distance, -np.ones_like(x)])
         step, *_ = np.linalg.lstsq(jacobian * root[:, None], -residual * root, rcond=None)
