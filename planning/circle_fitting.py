@@ -39,15 +39,19 @@ class CircleFit:
     rms_px: float
 
 
-def fit_circle(points_px: np.ndarray) -> tuple[float, float, float]:
-    """Least-squares circle through points: algebraic (Kasa) start, geometric refinement.
+def fit_circle(points_px: np.ndarray, huber_px: float | None = None) -> tuple[float, float, float]:
+    """Least-squares circle through points: algebraic (Kasa) start, geometric refinement,
+    optionally robust.
 
     Args:
         points_px: (N, 2) points (u, v), N >= 3, not all on one line (px).
+        huber_px: Residual (px) beyond which a point's weight falls off as 1 / |residual|
+            (Huber loss), so that a few points off the circle do not pull it; None for plain
+            least squares.
 
     Returns:
-        Centre u, centre v and radius (px), minimising the sum of squared distances from the
-        points to the circle.
+        Centre u, centre v and radius (px), minimising the sum of squared (or, with
+        ``huber_px``, Huber) distances from the points to the circle.
 
     >>> angles = np.linspace(0.0, 2.0 * np.pi, 12, endpoint=False)
     >>> points = np.column_stack([3.0 + 2.0 * np.cos(angles), -1.0 + 2.0 * np.sin(angles)])
@@ -61,11 +65,16 @@ def fit_circle(points_px: np.ndarray) -> tuple[float, float, float]:
     solution, *_ = np.linalg.lstsq(design, x * x + y * y, rcond=None)
     cx, cy = 0.5 * solution[0], 0.5 * solution[1]
     radius = math.sqrt(max(solution[2] + cx * cx + cy * cy, 1e-12))
-    for _ in range(20):
+    for _ in range(30):
         dx, dy = x - cx, y - cy
         distance = np.maximum(np.hypot(dx, dy), 1e-12)
+        residual = distance - radius
+        weight = np.ones_like(residual)
+        if huber_px is not None:
+            weight = np.minimum(1.0, huber_px / np.maximum(np.abs(residual), 1e-12))
+        root = np.sqrt(weight)
         jacobian = np.column_stack([-dx / distance, -dy / distance, -np.ones_like(x)])
-        step, *_ = np.linalg.lstsq(jacobian, -(distance - radius), rcond=None)
+        step, *_ = np.linalg.lstsq(jacobian * root[:, None], -residual * root, rcond=None)
         cx, cy, radius = cx + step[0], cy + step[1], radius + step[2]
         if float(np.max(np.abs(step))) < 1e-9:
             break
