@@ -11,15 +11,18 @@ Each field is a run scene of :mod:`planning.run_scene` written to ``DIR/fields/`
 between them, and an overhead image rendered from them
 (:func:`planning.obstacle_image.render_obstacle_image`: shadows, specks, tape, lighting
 gradient, vignette, noise). The walk is the whole pipeline of :mod:`control.navigation`:
-detection in the image, the APF plan around the detected obstacles, tracking it at
-``SPEED_MPS`` on the shipped gait library. A field whose true obstacles leave no path inside
+detection in the image, the shortest path that keeps a margin from the detected obstacles
+(:mod:`planning.margin_plan`, the largest of ``GUIDANCE["margins_m"]`` that leaves a path),
+followed by arc length at up to ``SPEED_MPS`` (law ``margin_path`` of :mod:`planning.guidance`)
+on the shipped gait library. A field whose true obstacles leave no path inside
 the bounds (by the exact shortest path of :mod:`planning.shortest_path`) is drawn again; the
 count of those redraws is reported.
 
 Per field: reached, fell, collided (clearance to a true obstacle <= 0), the smallest clearance,
 the time, the walked path length over the true shortest path around the true obstacles
-inflated by the robot radius, detections missed and false. Prints a table and the totals and
-writes ``DIR/navigation.json``; ``planning.run --scene DIR/fields/field_NNN.yaml`` reruns one.
+inflated by the robot radius, the margin the plan kept, detections missed and false. Prints a
+table and the totals and writes ``DIR/navigation.json``; ``planning.run --scene
+DIR/fields/field_NNN.yaml`` reruns one.
 """
 
 from __future__ import annotations
@@ -64,20 +67,18 @@ METRES_PER_PIXEL = 0.015
 MARGIN_M = 1.0
 """Free border of the image and the planning bounds around the field (m)."""
 GUIDANCE = {
-    "law": "apf_plan",
+    "law": "margin_path",
     "min_forward_speed_mps": -0.25,
-    "max_lateral_speed_mps": 0.15,
+    "max_lateral_speed_mps": 0.2,
     "slow_down_radius_m": 1.0,
-    "attractive_switch_distance_m": 1.0,
-    "repulsive_gain_m4_per_s": 0.1,
-    "repulsive_influence_m": 1.0,
-    "feedforward_scale": 1.0,
-    "lateral_gain_per_s": 0.5,
-    "preview_s": 1.0,
+    "margins_m": [0.2, 0.15, 0.1, 0.05],
+    "cross_track_gain_per_s": 0.5,
+    "preview_s": 0.5,
+    "max_turn_rate_radps": 0.5,
     "correction_gain_m4_per_s": 0.002,
     "correction_influence_m": 0.2,
 }
-"""The guidance of the shipped obstacle-field scene (``planning/scenes/obstacle_field.yaml``)."""
+"""The guidance of every field: follow the margin plan (a run-scene ``guidance`` mapping)."""
 ROBOT_RADIUS_M = 0.25
 """Pelvis disc radius (m)."""
 
@@ -169,6 +170,7 @@ def run_field(scene_file: Path, library_dir: Path) -> dict:
             for k in ("success", "reached", "fell", "min_clearance_m", "time_s", "failure")
         },  # fmt: skip
         "collided": summary["min_clearance_m"] <= 0.0,
+        "margin_m": summary["plan"]["margin_m"],
         "path_length_m": outcome.path_length_m,
         "shortest_length_m": shortest.length_m,
         "length_ratio": outcome.path_length_m / shortest.length_m,
@@ -198,6 +200,9 @@ def _totals(rows: list[dict]) -> dict:
         "mean_time_s": mean("time_s", reached),
         "mean_length_ratio": mean("length_ratio", reached),
         "max_length_ratio": max((r["length_ratio"] for r in reached), default=None),
+        "margins_m": {
+            str(m): sum(r.get("margin_m") == m for r in rows) for m in GUIDANCE["margins_m"]
+        },  # fmt: skip
         "missed_detections": sum(r.get("missed_detections", 0) for r in rows),
         "false_detections": sum(r.get("false_detections", 0) for r in rows),
     }
@@ -242,16 +247,16 @@ def main(argv: list[str] | None = None) -> int:
         print(json.dumps(totals, indent=2))
         return 0
     print("| field | reached | fell | min clearance (m) | time (s) | length / shortest | "
-          "missed / false detections | failure |")  # fmt: skip
-    print("|---|---|---|---|---|---|---|---|")
+          "margin (m) | missed / false detections | failure |")  # fmt: skip
+    print("|---|---|---|---|---|---|---|---|---|")
     for r in rows:
         if "time_s" not in r:
-            print(f"| {r['field']} | no | no | - | - | - | - | {r['failure']} |")
+            print(f"| {r['field']} | no | no | - | - | - | - | - | {r['failure']} |")
             continue
         print(f"| {r['field']} | {'yes' if r['reached'] else 'no'} | "
               f"{'yes' if r['fell'] else 'no'} | {r['min_clearance_m']:.3f} | {r['time_s']:.1f} | "
-              f"{r['length_ratio']:.3f} | {r['missed_detections']} / {r['false_detections']} | "
-              f"{r['failure'] or ''} |")  # fmt: skip
+              f"{r['length_ratio']:.3f} | {r['margin_m']:.2f} | {r['missed_detections']} / "
+              f"{r['false_detections']} | {r['failure'] or ''} |")  # fmt: skip
     print(json.dumps(totals))
     return 0
 

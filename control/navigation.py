@@ -2,10 +2,11 @@
 
 Overhead image -> obstacle detection (:mod:`planning.obstacle_detection`) -> planning scene
 (checked reachable by A*) -> guidance law (:mod:`planning.guidance`: reactive APF, tracking of
-the APF planner's path, or the paper's slalom) -> velocity commands at every 20 ms sample of the
-closed-loop walk (:func:`control.run.run_walking`, the library controller). The ground-truth
-obstacles only score the run: the clearance is the smallest gap between the pelvis disc (the
-scene's robot radius) and any true obstacle along the walked path.
+the APF planner's path, the paper's slalom, or following the shortest path that keeps a margin
+from the detected obstacles, :mod:`planning.margin_plan`) -> velocity commands at every 20 ms
+sample of the closed-loop walk (:func:`control.run.run_walking`, the library controller). The
+ground-truth obstacles only score the run: the clearance is the smallest gap between the pelvis
+disc (the scene's robot radius) and any true obstacle along the walked path.
 
 The scene frame is the simulation's world frame shifted so that the pelvis starts at the
 scene's start; the robot starts on the library gait nearest the first command, facing +x.
@@ -28,7 +29,8 @@ from planning.apf import ApfConfig, EscapeConfig, plan_apf
 from planning.astar import plan_astar
 from planning.detection_evaluation import match_detections
 from planning.errors import PlanningInputError
-from planning.guidance import Guidance, PathReference, PlanarCommand, SlalomCourse
+from planning.guidance import ArcLengthPath, Guidance, PathReference, PlanarCommand, SlalomCourse
+from planning.margin_plan import plan_with_margin
 from planning.obstacle_detection import DetectedObstacle, detect_obstacles, load_image
 from planning.path_geometry import min_clearance_m
 from planning.run_scene import RunScene
@@ -61,12 +63,17 @@ def planning_scene(scene: RunScene, detected: list[DetectedObstacle]) -> Scene:
     return planning
 
 
-def scene_guidance(scene: RunScene, planning: Scene, library: GaitLibrary) -> Guidance:
+def scene_guidance(scene: RunScene, planning: Scene, library: GaitLibrary) -> tuple[Guidance, dict]:
     """The scene's law on the detected obstacles, its vx range narrowed to the library's.
 
+    Returns:
+        The guidance and a JSON-able report of its plan: for ``margin_path`` the margin kept,
+        the larger margins refused (with their reasons), the planned length and the planned
+        clearance to the detected obstacles; empty for the other laws.
+
     Raises:
-        PlanningInputError: A speed outside the library, a failed APF plan, or detected poles
-            that do not make a slalom.
+        PlanningInputError: A speed outside the library, a failed APF plan, no path with any
+            of the margins, or detected poles that do not make a slalom.
     """
     low, high = scene.guidance.forward_speed_range_mps
     lo, hi = float(library.speeds.min()), float(library.speeds.max())
@@ -79,8 +86,17 @@ def scene_guidance(scene: RunScene, planning: Scene, library: GaitLibrary) -> Gu
         scene.guidance, forward_speed_range_mps=(max(low, lo), min(high, hi))
     )
     obstacles = planning.obstacle_array
-    reference = None
-    if scene.law == "apf_plan":
+    reference, path, report = None, None, {}
+    if scene.law == "margin_path":
+        plan = plan_with_margin(planning, scene.margin_plan)
+        path = ArcLengthPath.from_path(plan.path_m)
+        report = {
+            "margin_m": plan.margin_m,
+            "refused_margins": [{"margin_m": m, "reason": why} for m, why in plan.refused],
+            "planned_length_m": plan.length_m,
+            "planned_clearance_m": plan.clearance_m,
+        }
+    elif scene.law == "apf_plan":
         apf = ApfConfig(
             attractive_switch_distance_m=config.attractive_switch_distance_m,
             repulsive_gain_m4_per_s=config.repulsive_gain_m4_per_s,
@@ -96,9 +112,17 @@ def scene_guidance(scene: RunScene, planning: Scene, library: GaitLibrary) -> Gu
         reference = SlalomCourse.from_poles(
             obstacles, amplitude_m=scene.slalom.amplitude_m, first_side=scene.slalom.first_side
         )
-    return Guidance(
-        planning.goal, obstacles, planning.robot_radius_m, config, reference, scene.tracking
+    guidance = Guidance(
+        planning.goal,
+        obstacles,
+        planning.robot_radius_m,
+        config,
+        reference,
+        scene.tracking,
+        path,
+        scene.following,
     )
+    return guidance, report
 
 
 def _velocity_command(command: PlanarCommand) -> VelocityCommand:
@@ -240,16 +264,17 @@ def navigate(
     Raises:
         PlanningInputError: before any walking, for no detected obstacle, a start or goal in a
             detected obstacle, an unreachable goal, a speed outside the library, a failed APF
-            plan or poles that make no slalom.
+            plan, no path with any margin, or poles that make no slalom.
     """
     detected = detect_scene_obstacles(scene)
     planning = planning_scene(scene, detected)
-    guidance = scene_guidance(scene, planning, library)
+    guidance, plan = scene_guidance(scene, planning, library)
     result, commands, offset, config = walk_scene(scene, guidance, library, progress)
     positions = result.positions.copy()
     positions[4:6] += offset[:, None]
     path_m = positions[4:6].T
     summary = {"scene": str(scene.path), "law": scene.law, **score_walk(scene, result, path_m)}
+    summary["plan"] = plan
     summary["steps"] = result.steps
     summary["detected"] = detection_report(scene, detected)
     summary["walking"] = result.summary()

@@ -6,7 +6,7 @@ m/s) with a yaw rate (rad/s, counter-clockwise). The heading is held: the yaw ra
 walking controller keeps the heading it started with), and the world velocity is rotated into
 the heading frame by the measured yaw.
 
-Three laws, all evaluated afresh at every sample of the run from the current state:
+Four laws, all evaluated afresh at every sample of the run from the current state:
 
 * **apf** (:func:`apf_velocity_W`, reactive): the descent direction ``-grad U / |grad U|`` of
   the potential of :mod:`planning.apf` (conic-quadratic attraction to the goal, repulsion from
@@ -33,9 +33,19 @@ Three laws, all evaluated afresh at every sample of the run from the current sta
   backward past it, and at or past the goal's x the lateral reference is the goal's y, so a
   robot that comes up beside the goal stops and closes on it instead of walking on.
 
+* **margin_path** (:func:`path_following_velocity_W`): a path followed by arc length in any
+  direction (an :class:`ArcLengthPath`, the shortest path that keeps a margin from the detected
+  obstacles, :mod:`planning.margin_plan`): a speed along the path's tangent read a preview
+  ahead, slowed where the path bends (a bound on the rate at which the commanded direction
+  turns) and over the last stretch before the goal, a pull toward the nearest point of the
+  path, and the part of the APF repulsion of the detected obstacles normal to the path. The
+  path need not be monotone in x: it may turn sideways or back.
+
 :func:`heading_command` then rotates the world velocity into the heading frame and clips vx to
 ``forward_speed_range_mps`` (the gait library's range, or the part of it the controller walks
-well) and vy to ``+-max_lateral_speed_mps``.
+well) and vy to ``+-max_lateral_speed_mps``; for ``margin_path``,
+:func:`scaled_heading_command` scales the whole velocity into those ranges instead, keeping
+its direction, so that a sideways stretch of the path is walked slower rather than cut across.
 """
 
 from __future__ import annotations
@@ -48,6 +58,12 @@ import numpy as np
 
 from planning.apf import ApfConfig, attractive_gradient, obstacle_gaps_m, repulsive_descent
 from planning.errors import PlanningInputError
+from planning.path_geometry import (
+    as_path,
+    cumulative_lengths_m,
+    project_onto_path,
+    vertex_curvatures_per_m,
+)
 
 
 @dataclass(frozen=True)
@@ -130,6 +146,37 @@ class TrackingGains:
         for name in names:
             _require(name, getattr(self, name), positive=False)
         _require("correction_influence_m", self.correction_influence_m, positive=True)
+
+
+@dataclass(frozen=True)
+class PathFollowingGains:
+    """Gains of the arc-length path-following law (``margin_path``).
+
+    Attributes:
+        cross_track_gain_per_s: k_n, the gain of the velocity toward the nearest point of the
+            path (1/s).
+        preview_s: The path's tangent is read this far ahead along the path, at
+            ``s + v * preview_s``, to make up for the lag of the walking controller's
+            response (s).
+        max_turn_rate_radps: The speed along the path is at most this over the largest path
+            curvature within the preview distance at the cruise speed, so that the commanded
+            velocity turns no faster than this where the path bends (rad/s).
+        correction_gain_m4_per_s: eta of the APF repulsion whose part normal to the path is
+            added as a correction (m^4/s).
+        correction_influence_m: Q* of that repulsion (m).
+    """
+
+    cross_track_gain_per_s: float = 0.5
+    preview_s: float = 0.5
+    max_turn_rate_radps: float = 0.5
+    correction_gain_m4_per_s: float = 0.002
+    correction_influence_m: float = 0.2
+
+    def __post_init__(self) -> None:
+        for name in ("cross_track_gain_per_s", "preview_s", "correction_gain_m4_per_s"):
+            _require(name, getattr(self, name), positive=False)
+        for name in ("max_turn_rate_radps", "correction_influence_m"):
+            _require(name, getattr(self, name), positive=True)
 
 
 class LateralReference(Protocol):
@@ -295,6 +342,62 @@ class SlalomCourse:
 
 
 @dataclass(frozen=True)
+class ArcLengthPath:
+    """A planned path followed by arc length, in any direction (e.g. a margin plan).
+
+    Attributes:
+        points_m: Waypoints (N, 2), world frame, no two consecutive ones equal (m).
+        s_m: Arc length of each waypoint from the first (m).
+        curvature_per_m: Discrete curvature at each waypoint
+            (:func:`planning.path_geometry.vertex_curvatures_per_m`) (1/m).
+    """
+
+    points_m: np.ndarray
+    s_m: np.ndarray
+    curvature_per_m: np.ndarray
+
+    @classmethod
+    def from_path(cls, path_m: np.ndarray) -> ArcLengthPath:
+        """The path of waypoints ``path_m`` (N, 2), repeated waypoints dropped.
+
+        Raises:
+            PlanningInputError: Fewer than two distinct waypoints.
+
+        >>> path = ArcLengthPath.from_path(np.array([[0.0, 0.0], [3.0, 4.0], [3.0, 4.0]]))
+        >>> path.length_m, path.tangent_at(1.0).tolist()
+        (5.0, [0.6, 0.8])
+        """
+        path = as_path(path_m)
+        keep = np.concatenate(([True], np.any(np.diff(path, axis=0) != 0.0, axis=1)))
+        path = path[keep]
+        if len(path) < 2:
+            raise PlanningInputError("the planned path has fewer than two distinct points")
+        return cls(path, cumulative_lengths_m(path), vertex_curvatures_per_m(path))
+
+    @property
+    def length_m(self) -> float:
+        """Total length (m)."""
+        return float(self.s_m[-1])
+
+    def nearest(self, position_m: np.ndarray) -> tuple[float, np.ndarray]:
+        """Arc length (m) and point (2,) of the path nearest to ``position_m``."""
+        return project_onto_path(self.points_m, position_m)
+
+    def tangent_at(self, s_m: float) -> np.ndarray:
+        """Unit tangent (2,) of the segment at arc length ``s_m`` (clamped to the path)."""
+        k = int(np.clip(np.searchsorted(self.s_m, s_m, side="right") - 1, 0, len(self.s_m) - 2))
+        step = self.points_m[k + 1] - self.points_m[k]
+        return step / np.linalg.norm(step)
+
+    def max_curvature_per_m(self, from_m: float, to_m: float) -> float:
+        """Largest curvature at the waypoints of the segments that arc lengths ``from_m`` to
+        ``to_m`` (>= ``from_m``) touch, both ends of each segment included (1/m)."""
+        first = max(int(np.searchsorted(self.s_m, from_m, side="right")) - 1, 0)
+        last = min(int(np.searchsorted(self.s_m, to_m, side="left")), len(self.s_m) - 1)
+        return float(self.curvature_per_m[first : max(last, first) + 1].max())
+
+
+@dataclass(frozen=True)
 class PlanarCommand:
     """A heading-frame walking command.
 
@@ -423,6 +526,58 @@ def tracking_velocity_W(
     return np.array([vx, vy + correction[1]])
 
 
+def path_following_velocity_W(
+    position_m: np.ndarray,
+    goal_m: np.ndarray,
+    path: ArcLengthPath,
+    obstacles_m: np.ndarray,
+    robot_radius_m: float,
+    config: GuidanceConfig,
+    gains: PathFollowingGains,
+) -> np.ndarray:
+    """The path-following law (``margin_path``): world velocity (2,) in m/s; zero at the goal.
+
+    With s the arc length of the path point nearest to the robot and f that point,
+    ``v_W = v t(s + v T_p) + k_n (f - p) + (c . n) n``: a speed v along the tangent t read a
+    preview ahead, a pull toward the path, and the part of the APF repulsion c of the
+    detected obstacles normal to the path (n is t turned left). v is the cruise speed,
+    at most ``max_turn_rate_radps`` over the largest curvature within the preview distance
+    at the cruise speed, and falls linearly to 0 over the last ``slow_down_radius_m`` of the
+    path. Past the path's end (s at its end) only the pull toward the goal is left.
+
+    >>> path = ArcLengthPath.from_path(np.array([[0.0, 0.0], [0.0, 4.0]]))
+    >>> v = path_following_velocity_W(np.array([0.1, 1.0]), np.array([0.0, 4.0]), path,
+    ...                               np.zeros((0, 3)), 0.25, GuidanceConfig(cruise_speed_mps=0.3),
+    ...                               PathFollowingGains(cross_track_gain_per_s=0.5))
+    >>> [round(float(c), 6) for c in v]  # 0.3 along +y, 0.5 * 0.1 back toward the path
+    [-0.05, 0.3]
+    """
+    position = np.asarray(position_m, dtype=float)
+    goal = np.asarray(goal_m, dtype=float)
+    if float(np.linalg.norm(goal - position)) <= config.goal_tolerance_m:
+        return np.zeros(2)
+    s_m, foot_m = path.nearest(position)
+    speed = config.cruise_speed_mps
+    if config.slow_down_radius_m > 0.0:
+        speed *= min(1.0, (path.length_m - s_m) / config.slow_down_radius_m)
+    window_m = config.cruise_speed_mps * gains.preview_s
+    curvature = path.max_curvature_per_m(s_m, s_m + window_m)
+    if curvature > 0.0:
+        speed = min(speed, gains.max_turn_rate_radps / curvature)
+    tangent = path.tangent_at(s_m + speed * gains.preview_s)
+    normal = np.array([-tangent[1], tangent[0]])
+    correction = repulsive_velocity_W(
+        position,
+        obstacles_m,
+        robot_radius_m,
+        gain_m4_per_s=gains.correction_gain_m4_per_s,
+        influence_m=gains.correction_influence_m,
+        min_gap_m=config.min_gap_m,
+    )
+    feedback = gains.cross_track_gain_per_s * (foot_m - position)
+    return speed * tangent + feedback + float(correction @ normal) * normal
+
+
 def goal_approach_factor(ahead_m: float, config: GuidanceConfig) -> float:
     """The tracking laws' forward-speed factor, from the x distance left to the goal (m).
 
@@ -469,6 +624,36 @@ def heading_command(
     return PlanarCommand(min(max(vx, low), high), min(max(vy, -lateral), lateral), 0.0)
 
 
+def scaled_heading_command(
+    velocity_W: np.ndarray, yaw_rad: float, config: GuidanceConfig
+) -> PlanarCommand:
+    """World velocity to a heading-frame command scaled down to the clip ranges (yaw rate 0).
+
+    Unlike :func:`heading_command`, which clips each component, the whole velocity is scaled
+    by the largest factor <= 1 that brings vx within ``forward_speed_range_mps`` and |vy|
+    within ``max_lateral_speed_mps``, so the command keeps the direction asked for (a path
+    that turns sideways is walked slower, not cut across). A range whose lower end is
+    positive cannot be met by scaling; vx is then clipped to it.
+
+    >>> scaled_heading_command(np.array([0.1, 0.4]), 0.0, GuidanceConfig(max_lateral_speed_mps=0.2))
+    PlanarCommand(vx_mps=0.05, vy_mps=0.2, yaw_rate_radps=0.0)
+    """
+    if not np.any(velocity_W):
+        return PlanarCommand(0.0, 0.0, 0.0)
+    c, s = math.cos(yaw_rad), math.sin(yaw_rad)
+    vx = c * float(velocity_W[0]) + s * float(velocity_W[1])
+    vy = -s * float(velocity_W[0]) + c * float(velocity_W[1])
+    low, high = config.forward_speed_range_mps
+    factor = 1.0
+    if vx > high > 0.0:
+        factor = high / vx
+    elif vx < low < 0.0:
+        factor = low / vx
+    if abs(vy) > config.max_lateral_speed_mps:
+        factor = min(factor, config.max_lateral_speed_mps / abs(vy))
+    return PlanarCommand(min(max(factor * vx, low), high), factor * vy, 0.0)
+
+
 @dataclass(frozen=True)
 class Guidance:
     """A law with its scene: what the closed loop asks at every sample.
@@ -479,8 +664,10 @@ class Guidance:
         robot_radius_m: Robot disc radius (m).
         config: Shared parameters.
         reference: The tracked reference path (``apf_plan``, ``slalom``), or None for the
-            reactive ``apf`` law.
+            reactive ``apf`` law and ``margin_path``.
         gains: The tracking gains (used with ``reference``).
+        path: The path followed by arc length (``margin_path``), or None.
+        following: The path-following gains (used with ``path``).
     """
 
     goal_m: tuple[float, float]
@@ -489,10 +676,28 @@ class Guidance:
     config: GuidanceConfig
     reference: LateralReference | None = None
     gains: TrackingGains = field(default_factory=TrackingGains)
+    path: ArcLengthPath | None = None
+    following: PathFollowingGains = field(default_factory=PathFollowingGains)
+
+    def __post_init__(self) -> None:
+        if self.reference is not None and self.path is not None:
+            raise PlanningInputError(
+                "a guidance tracks a reference y(x) or follows a path, not both"
+            )
 
     def velocity_W(self, position_m: np.ndarray) -> np.ndarray:
         """Desired world velocity (2,) at ``position_m`` (m/s)."""
         goal = np.asarray(self.goal_m, dtype=float)
+        if self.path is not None:
+            return path_following_velocity_W(
+                position_m,
+                goal,
+                self.path,
+                self.obstacles_m,
+                self.robot_radius_m,
+                self.config,
+                self.following,
+            )
         if self.reference is None:
             return apf_velocity_W(
                 position_m, goal, self.obstacles_m, self.robot_radius_m, self.config
@@ -508,7 +713,10 @@ class Guidance:
         )
 
     def command(self, position_m: np.ndarray, yaw_rad: float) -> PlanarCommand:
-        """Heading-frame command at ``position_m`` (m) and heading ``yaw_rad`` (rad)."""
+        """Heading-frame command at ``position_m`` (m) and heading ``yaw_rad`` (rad): scaled
+        into the clip ranges when following a path, clipped otherwise."""
+        if self.path is not None:
+            return scaled_heading_command(self.velocity_W(position_m), yaw_rad, self.config)
         return heading_command(self.velocity_W(position_m), yaw_rad, self.config)
 
     def reached(self, position_m: np.ndarray) -> bool:

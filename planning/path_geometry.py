@@ -5,6 +5,8 @@ A path is a float array of shape (N, 2) of waypoints (x, y) in metres, world fra
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from planning.errors import PlanningInputError
@@ -179,3 +181,67 @@ def shortcut_path(
         ok = np.flatnonzero(gaps >= required - 1e-12)
         kept.append(anchor + 1 + int(ok[-1]))
     return path[kept]
+
+
+def cumulative_lengths_m(path_m: np.ndarray) -> np.ndarray:
+    """Arc length from the first waypoint to each waypoint, shape (N,), metres.
+
+    >>> cumulative_lengths_m(np.array([[0.0, 0.0], [3.0, 4.0], [3.0, 5.0]])).tolist()
+    [0.0, 5.0, 6.0]
+    """
+    steps = np.linalg.norm(np.diff(as_path(path_m), axis=0), axis=1)
+    return np.concatenate(([0.0], np.cumsum(steps)))
+
+
+def project_onto_path(path_m: np.ndarray, point_m: np.ndarray) -> tuple[float, np.ndarray]:
+    """The point of a polyline nearest to ``point_m`` (exact, over every segment).
+
+    Args:
+        path_m: Waypoints, shape (N, 2) with N >= 2 and no zero-length segment, metres.
+        point_m: The point (x, y), metres.
+
+    Returns:
+        The arc length of the nearest point from the first waypoint (m) and the point (2,);
+        of equally near points the one with the smallest arc length.
+
+    >>> s, foot = project_onto_path(np.array([[0.0, 0.0], [2.0, 0.0], [2.0, 2.0]]),
+    ...                             np.array([2.5, 1.5]))
+    >>> s, foot.tolist()
+    (3.5, [2.0, 1.5])
+    """
+    path = as_path(path_m)
+    a, b = path[:-1], path[1:]
+    seg = b - a
+    seg_len2 = np.sum(seg**2, axis=1)
+    if len(seg) == 0 or np.any(seg_len2 <= 0.0):
+        raise PlanningInputError("project_onto_path needs >= 2 waypoints and no repeated one")
+    point = np.asarray(point_m, dtype=float).reshape(2)
+    t = np.clip(np.einsum("sk,sk->s", point - a, seg) / seg_len2, 0.0, 1.0)
+    nearest = a + t[:, None] * seg
+    k = int(np.argmin(np.sum((nearest - point) ** 2, axis=1)))
+    starts = cumulative_lengths_m(path)
+    return float(starts[k] + t[k] * math.sqrt(seg_len2[k])), nearest[k]
+
+
+def vertex_curvatures_per_m(path_m: np.ndarray) -> np.ndarray:
+    """Discrete curvature at each waypoint: its heading change over the mean of its two
+    segment lengths (1/m), 0 at the ends; shape (N,).
+
+    On a circle of radius R sampled at angle steps d it is ``d / (2 R sin(d / 2))``, 1/R to
+    within 0.01 % for d <= 2 degrees.
+
+    >>> vertex_curvatures_per_m(np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 1.0]])).round(4).tolist()
+    [0.0, 1.5708, 0.0]
+    """
+    path = as_path(path_m)
+    curvature = np.zeros(len(path))
+    if len(path) < 3:
+        return curvature
+    steps = np.diff(path, axis=0)
+    lengths = np.linalg.norm(steps, axis=1)
+    if np.any(lengths <= 0.0):
+        raise PlanningInputError("vertex_curvatures_per_m needs a path without repeated waypoints")
+    headings = np.arctan2(steps[:, 1], steps[:, 0])
+    turns = np.abs(np.angle(np.exp(1j * np.diff(headings))))
+    curvature[1:-1] = turns / (0.5 * (lengths[:-1] + lengths[1:]))
+    return curvature

@@ -58,7 +58,9 @@ def _parser() -> OneLineParser:
 
 
 def _reference(guidance: Guidance, scene: RunScene) -> np.ndarray | None:
-    """The tracked reference path sampled for the plot (K, 2), metres; None for ``apf``."""
+    """The tracked or followed path sampled for the plot (K, 2), metres; None for ``apf``."""
+    if guidance.path is not None:
+        return guidance.path.points_m
     if guidance.reference is None:
         return None
     x = np.linspace(scene.truth.start[0], scene.truth.goal[0], 400)

@@ -18,7 +18,8 @@ Frame: the planning world frame of :mod:`planning.scene` (x, y on the ground, me
     timeout_s: 40.0                                 # simulated time limit (s)
     goal_tolerance_m: 0.3                           # optional, default 0.3
     guidance:                                       # optional
-      law: apf_plan                                 # apf (default), apf_plan or slalom
+      law: apf_plan                                 # apf (default), apf_plan, slalom or
+                                                    #   margin_path
       min_forward_speed_mps: 0.6                    # vx clip range, default [0, speed_mps]
       max_forward_speed_mps: 0.6
       max_lateral_speed_mps: 0.15                   # |vy| clip, default 0.15
@@ -33,8 +34,15 @@ Frame: the planning world frame of :mod:`planning.scene` (x, y on the ground, me
       correction_influence_m: 0.2
       amplitude_m: 0.5                              # slalom: distance of the path from a pole
       first_side: left                              # slalom: pass the first pole on its left
+      margins_m: [0.2, 0.15, 0.1, 0.05]             # margin_path: planning.margin_plan
+      cross_track_gain_per_s: 0.5                   # margin_path: following gains
+      max_turn_rate_radps: 0.5                      #   (planning.guidance.PathFollowingGains,
+                                                    #   with preview_s, correction_*)
 
-The laws are those of :mod:`planning.guidance`; a key of another law is an error. The start
+The laws are those of :mod:`planning.guidance`; a key of another law is an error. The
+``margin_path`` law follows the plan of :mod:`planning.margin_plan` by arc length; its
+forward speed range must include 0 (``min_forward_speed_mps`` <= 0), so that the scaled command
+can walk the path in every direction. The start
 and goal are checked against the ground-truth obstacles here and against the detected ones by
 :meth:`RunScene.planning_scene`.
 """
@@ -44,7 +52,7 @@ from __future__ import annotations
 import math
 import os
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -52,11 +60,12 @@ import numpy as np
 
 from planning.calibration import PixelCalibration
 from planning.errors import PlanningInputError
-from planning.guidance import GuidanceConfig, TrackingGains
+from planning.guidance import GuidanceConfig, PathFollowingGains, TrackingGains
+from planning.margin_plan import MarginPlanConfig
 from planning.obstacle_detection import DetectedObstacle
 from planning.scene import Scene, load_scene_document, read_scene_yaml
 
-LAWS = ("apf", "apf_plan", "slalom")
+LAWS = ("apf", "apf_plan", "slalom", "margin_path")
 _REQUIRED = ("start", "goal", "bounds", "robot_radius_m", "image", "obstacles", "speed_mps",
              "timeout_s")  # fmt: skip
 _OPTIONAL = ("description", "goal_tolerance_m", "guidance")
@@ -66,14 +75,19 @@ _POTENTIAL_KEYS = ("attractive_switch_distance_m", "repulsive_gain_m4_per_s",
 _TRACKING_KEYS = ("feedforward_scale", "lateral_gain_per_s", "preview_s",
                   "correction_gain_m4_per_s", "correction_influence_m")  # fmt: skip
 _SLALOM_KEYS = ("amplitude_m", "first_side")
+_FOLLOWING_KEYS = ("cross_track_gain_per_s", "preview_s", "max_turn_rate_radps",
+                   "correction_gain_m4_per_s", "correction_influence_m")  # fmt: skip
+_MARGIN_KEYS = ("margins_m", *_FOLLOWING_KEYS)
 _LAW_KEYS = {
     "apf": _POTENTIAL_KEYS,
     "apf_plan": (*_POTENTIAL_KEYS, *_TRACKING_KEYS),
     "slalom": (*_TRACKING_KEYS, *_SLALOM_KEYS),
+    "margin_path": _MARGIN_KEYS,
 }
 _COMMON_KEYS = ("law", "min_forward_speed_mps", "max_forward_speed_mps", "max_lateral_speed_mps",
                 "slow_down_radius_m")  # fmt: skip
-_GUIDANCE_KEYS = (*_COMMON_KEYS, *_POTENTIAL_KEYS, *_TRACKING_KEYS, *_SLALOM_KEYS)
+_GUIDANCE_KEYS = tuple(dict.fromkeys((*_COMMON_KEYS, *_POTENTIAL_KEYS, *_TRACKING_KEYS,
+                                      *_SLALOM_KEYS, *_MARGIN_KEYS)))  # fmt: skip
 _SIDES = {"left": 1, "right": -1}
 
 
@@ -106,6 +120,8 @@ class RunScene:
             the clip range is not yet narrowed to the gait library's.
         tracking: The tracking gains (``apf_plan`` and ``slalom``).
         slalom: The slalom settings, or None for the other laws.
+        margin_plan: The margin planner's settings (``margin_path``), or None.
+        following: The path-following gains (``margin_path``).
     """
 
     path: Path
@@ -118,6 +134,8 @@ class RunScene:
     guidance: GuidanceConfig
     tracking: TrackingGains
     slalom: SlalomSettings | None
+    margin_plan: MarginPlanConfig | None = None
+    following: PathFollowingGains = field(default_factory=PathFollowingGains)
 
     def planning_scene(self, detected: Sequence[DetectedObstacle]) -> Scene:
         """The scene the planner sees: the truth's start, goal and bounds, detected obstacles.
@@ -184,14 +202,32 @@ def _run_scene(file_path: Path, document: Any) -> RunScene:
     if misplaced:
         raise PlanningInputError(f"guidance keys {misplaced} do not apply to the {law} law")
     numbers = {key: _number(f"guidance.{key}", settings[key])
-               for key in settings if key not in ("law", "first_side")}  # fmt: skip
+               for key in settings if key not in ("law", "first_side", "margins_m")}  # fmt: skip
     low = numbers.pop("min_forward_speed_mps", 0.0)
     high = numbers.pop("max_forward_speed_mps", speed)
     if not low <= speed <= high:
         raise PlanningInputError(
             f"speed_mps {speed} is outside guidance.min/max_forward_speed_mps [{low}, {high}]"
         )
-    tracking = TrackingGains(**{k: numbers.pop(k) for k in _TRACKING_KEYS if k in numbers})
+    margin_plan, following, tracking = None, PathFollowingGains(), TrackingGains()
+    if law == "margin_path":
+        if low > 0.0:
+            raise PlanningInputError(
+                f"guidance.min_forward_speed_mps must be <= 0 for the margin_path law (it walks "
+                f"the path in every direction), got {low}"
+            )
+        following = PathFollowingGains(**{k: numbers.pop(k) for k in _FOLLOWING_KEYS
+                                          if k in numbers})  # fmt: skip
+        margins = settings.get("margins_m", list(MarginPlanConfig().margins_m))
+        if not isinstance(margins, list):
+            raise PlanningInputError(
+                f"guidance.margins_m must be a list of numbers, got {margins!r}"
+            )
+        margin_plan = MarginPlanConfig(
+            margins_m=tuple(_number("guidance.margins_m", m) for m in margins)
+        )
+    else:
+        tracking = TrackingGains(**{k: numbers.pop(k) for k in _TRACKING_KEYS if k in numbers})
     slalom = None
     if law == "slalom":
         side = settings.get("first_side", "left")
@@ -223,6 +259,8 @@ def _run_scene(file_path: Path, document: Any) -> RunScene:
         guidance=guidance,
         tracking=tracking,
         slalom=slalom,
+        margin_plan=margin_plan,
+        following=following,
     )
 
 

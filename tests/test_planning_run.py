@@ -101,6 +101,59 @@ def test_malformed_scenes_are_rejected_naming_the_value(tmp_path: Path, edit, me
     assert str(path) in str(error.value)
 
 
+MARGIN_GUIDANCE = {"law": "margin_path", "min_forward_speed_mps": -0.25,
+                   "max_lateral_speed_mps": 0.2, "slow_down_radius_m": 1.0,
+                   "margins_m": [0.2, 0.1], "cross_track_gain_per_s": 0.4, "preview_s": 0.5,
+                   "max_turn_rate_radps": 0.6, "correction_gain_m4_per_s": 0.001,
+                   "correction_influence_m": 0.15}  # fmt: skip
+
+
+def _margin_document() -> dict:
+    document = _scene_document("obstacle_field.yaml")
+    document["guidance"] = dict(MARGIN_GUIDANCE)
+    return document
+
+
+def test_margin_path_scene_loads_its_planner_and_gains(tmp_path: Path) -> None:
+    scene = load_run_scene(_write(tmp_path, _margin_document()))
+    assert scene.law == "margin_path"
+    assert scene.margin_plan.margins_m == (0.2, 0.1)
+    assert scene.following.cross_track_gain_per_s == 0.4
+    assert scene.following.preview_s == 0.5 and scene.following.max_turn_rate_radps == 0.6
+    assert scene.following.correction_influence_m == 0.15
+    assert scene.guidance.max_lateral_speed_mps == 0.2
+    assert scene.guidance.forward_speed_range_mps == (-0.25, 0.3)
+    assert scene.tracking == TrackingGains()  # the y(x) tracking gains are not touched
+    document = _margin_document()
+    del document["guidance"]["margins_m"]
+    default = load_run_scene(_write(tmp_path, document)).margin_plan
+    assert default.margins_m == (0.2, 0.15, 0.1, 0.05)
+
+
+@pytest.mark.parametrize(
+    ("edit", "message"),
+    [
+        (lambda g: g.update(lateral_gain_per_s=0.5), "do not apply to the margin_path law"),
+        (lambda g: g.update(amplitude_m=0.5), "do not apply to the margin_path law"),
+        (lambda g: g.update(margins_m=0.2), "margins_m must be a list of numbers"),
+        (lambda g: g.update(margins_m=[0.1, 0.2]), "strictly decreasing"),
+        (lambda g: g.update(margins_m=[0.2, "x"]), "guidance.margins_m must be a number"),
+        (lambda g: g.update(margins_m=[]), "at least one margin"),
+        (lambda g: g.update(min_forward_speed_mps=0.1), "must be <= 0 for the margin_path law"),
+        (lambda g: g.update(max_turn_rate_radps=0.0), "max_turn_rate_radps must be > 0"),
+        (lambda g: g.update(cross_track_gain_per_s=-1), "cross_track_gain_per_s must be >= 0"),
+        (lambda g: g.update(law="apf_plan"), "do not apply to the apf_plan law"),
+    ],
+)
+def test_margin_path_keys_are_validated(tmp_path: Path, edit, message) -> None:
+    document = _margin_document()
+    edit(document["guidance"])
+    path = _write(tmp_path, document)
+    with pytest.raises(PlanningInputError) as error:
+        load_run_scene(path)
+    assert message in str(error.value) and str(path) in str(error.value)
+
+
 def test_scene_file_that_is_not_yaml_or_not_a_mapping(tmp_path: Path) -> None:
     bad = tmp_path / "bad.yaml"
     bad.write_text("start: [0, 0\n")
