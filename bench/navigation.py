@@ -73,7 +73,7 @@ GUIDANCE = {
     "slow_down_radius_m": 1.0,
     "margins_m": [0.2, 0.15, 0.1, 0.05],
     "cross_track_gain_per_s": 0.5,
-    "preview_s": 0.5,
+    "preview_s": 0.0,
     "max_turn_rate_radps": 0.5,
     "correction_gain_m4_per_s": 0.002,
     "correction_influence_m": 0.2,

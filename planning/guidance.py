@@ -167,7 +167,7 @@ class PathFollowingGains:
     """
 
     cross_track_gain_per_s: float = 0.5
-    preview_s: float = 0.5
+    preview_s: float = 0.0
     max_turn_rate_radps: float = 0.5
     correction_gain_m4_per_s: float = 0.002
     correction_influence_m: float = 0.2
