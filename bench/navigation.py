@@ -19,8 +19,9 @@ the bounds (by the exact shortest path of :mod:`planning.shortest_path`) is draw
 count of those redraws is reported.
 
 Per field: reached, fell, collided (clearance to a true obstacle <= 0), the smallest clearance,
-the time, the walked path length over the true shortest path around the true obstacles
-inflated by the robot radius, the margin the plan kept, detections missed and false. Prints a
+the time, the walked path length (the pelvis path, its sway included) and the planned path
+length over the true shortest path around the true obstacles inflated by the robot radius, the
+margin the plan kept, detections missed and false. Prints a
 table and the totals and writes ``DIR/navigation.json``; ``planning.run --scene
 DIR/fields/field_NNN.yaml`` reruns one.
 """
@@ -72,11 +73,11 @@ GUIDANCE = {
     "max_lateral_speed_mps": 0.2,
     "slow_down_radius_m": 1.0,
     "margins_m": [0.2, 0.15, 0.1, 0.05],
-    "cross_track_gain_per_s": 0.5,
+    "cross_track_gain_per_s": 0.4,
     "preview_s": 0.0,
     "max_turn_rate_radps": 0.5,
-    "correction_gain_m4_per_s": 0.002,
-    "correction_influence_m": 0.2,
+    "correction_gain_m4_per_s": 0.0005,
+    "correction_influence_m": 0.15,
 }
 """The guidance of every field: follow the margin plan (a run-scene ``guidance`` mapping)."""
 ROBOT_RADIUS_M = 0.25
@@ -174,6 +175,7 @@ def run_field(scene_file: Path, library_dir: Path) -> dict:
         "path_length_m": outcome.path_length_m,
         "shortest_length_m": shortest.length_m,
         "length_ratio": outcome.path_length_m / shortest.length_m,
+        "planned_length_ratio": summary["plan"]["planned_length_m"] / shortest.length_m,
         "missed_detections": len(summary["detected"]["missed_truth"]),
         "false_detections": summary["detected"]["false_positives"],
         "real_time_factor": summary["walking"]["real_time_factor"],
@@ -200,6 +202,7 @@ def _totals(rows: list[dict]) -> dict:
         "mean_time_s": mean("time_s", reached),
         "mean_length_ratio": mean("length_ratio", reached),
         "max_length_ratio": max((r["length_ratio"] for r in reached), default=None),
+        "mean_planned_length_ratio": mean("planned_length_ratio", walked),
         "margins_m": {
             str(m): sum(r.get("margin_m") == m for r in rows) for m in GUIDANCE["margins_m"]
         },  # fmt: skip

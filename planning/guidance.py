@@ -166,11 +166,11 @@ class PathFollowingGains:
         correction_influence_m: Q* of that repulsion (m).
     """
 
-    cross_track_gain_per_s: float = 0.5
+    cross_track_gain_per_s: float = 0.4
     preview_s: float = 0.0
     max_turn_rate_radps: float = 0.5
-    correction_gain_m4_per_s: float = 0.002
-    correction_influence_m: float = 0.2
+    correction_gain_m4_per_s: float = 0.0005
+    correction_influence_m: float = 0.15
 
     def __post_init__(self) -> None:
         for name in ("cross_track_gain_per_s", "preview_s", "correction_gain_m4_per_s"):

@@ -168,7 +168,10 @@ def test_following_an_arc_slows_to_the_turn_rate_and_reads_the_preview() -> None
 def test_following_correction_is_normal_to_the_path() -> None:
     path = ArcLengthPath.from_path(np.array([[0.0, 0.0], [6.0, 0.0]]))
     gains = PathFollowingGains(
-        cross_track_gain_per_s=0.0, preview_s=0.0, correction_gain_m4_per_s=0.01
+        cross_track_gain_per_s=0.0,
+        preview_s=0.0,
+        correction_gain_m4_per_s=0.01,
+        correction_influence_m=0.2,
     )
     pole = np.array([[2.4, -0.3, 0.1]])  # ahead and to the right of the robot at (2, 0)
     v = _velocity(path, [2.0, 0.0], obstacles=pole, gains=gains)

@@ -103,9 +103,9 @@ def test_malformed_scenes_are_rejected_naming_the_value(tmp_path: Path, edit, me
 
 MARGIN_GUIDANCE = {"law": "margin_path", "min_forward_speed_mps": -0.25,
                    "max_lateral_speed_mps": 0.2, "slow_down_radius_m": 1.0,
-                   "margins_m": [0.2, 0.1], "cross_track_gain_per_s": 0.4, "preview_s": 0.5,
+                   "margins_m": [0.2, 0.1], "cross_track_gain_per_s": 0.3, "preview_s": 0.5,
                    "max_turn_rate_radps": 0.6, "correction_gain_m4_per_s": 0.001,
-                   "correction_influence_m": 0.15}  # fmt: skip
+                   "correction_influence_m": 0.12}  # fmt: skip
 
 
 def _margin_document() -> dict:
@@ -118,9 +118,9 @@ def test_margin_path_scene_loads_its_planner_and_gains(tmp_path: Path) -> None:
     scene = load_run_scene(_write(tmp_path, _margin_document()))
     assert scene.law == "margin_path"
     assert scene.margin_plan.margins_m == (0.2, 0.1)
-    assert scene.following.cross_track_gain_per_s == 0.4
+    assert scene.following.cross_track_gain_per_s == 0.3
     assert scene.following.preview_s == 0.5 and scene.following.max_turn_rate_radps == 0.6
-    assert scene.following.correction_influence_m == 0.15
+    assert scene.following.correction_influence_m == 0.12
     assert scene.guidance.max_lateral_speed_mps == 0.2
     assert scene.guidance.forward_speed_range_mps == (-0.25, 0.3)
     assert scene.tracking == TrackingGains()  # the y(x) tracking gains are not touched
