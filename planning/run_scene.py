@@ -35,16 +35,15 @@ Frame: the planning world frame of :mod:`planning.scene` (x, y on the ground, me
       amplitude_m: 0.5                              # slalom: distance of the path from a pole
       first_side: left                              # slalom: pass the first pole on its left
       margins_m: [0.2, 0.15, 0.1, 0.05]             # margin_path: planning.margin_plan
-      cross_track_gain_per_s: 0.5                   # margin_path: following gains
+      cross_track_gain_per_s: 0.4                   # margin_path: following gains
       max_turn_rate_radps: 0.5                      #   (planning.guidance.PathFollowingGains,
                                                     #   with preview_s, correction_*)
 
 The laws are those of :mod:`planning.guidance`; a key of another law is an error. The
-``margin_path`` law follows the plan of :mod:`planning.margin_plan` by arc length; its
-forward speed range must include 0 (``min_forward_speed_mps`` <= 0), so that the scaled command
-can walk the path in every direction. The start
-and goal are checked against the ground-truth obstacles here and against the detected ones by
-:meth:`RunScene.planning_scene`.
+``margin_path`` law follows the plan of :mod:`planning.margin_plan` by arc length; its forward
+speed range must include 0 (``min_forward_speed_mps`` <= 0), so that the scaled command can walk
+the path in every direction. The start and goal are checked against the ground-truth obstacles
+here and against the detected ones by :meth:`RunScene.planning_scene`.
 """
 
 from __future__ import annotations
