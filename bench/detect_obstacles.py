@@ -6,9 +6,9 @@ Run from the repository root::
                                      [--source generated|drake|sweep] [--out out/bench] [--json]
                                      [--grey-ratio LOW HIGH] [--shadow-strength LOW HIGH]
 
-``--source generated`` (default): :func:`planning.obstacle_image.generate_obstacle_image`
+``--source generated`` (default): :func:`planning.perception.obstacle_image.generate_obstacle_image`
 (soft shadows, lighting gradient, vignette, noise, specks, tape). ``--source drake``:
-:func:`planning.scene_render.render_scene` of seeded 12 m x 3 m scenes of 0 to 6 poles,
+:func:`planning.perception.scene_render.render_scene` of seeded 12 m x 3 m scenes of 0 to 6 poles,
 radius 0.1 to 0.3 m, pole height 0.5 to 1.5 m, 0.008 to 0.014 m/px, camera 500 m up.
 ``--source sweep``: the generator over the conditions of :func:`sweep_case`, the images taking
 turns between dark obstacles, their bright-on-dark mirror and colour pairs of equal brightness
@@ -39,9 +39,9 @@ import numpy as np
 from tqdm import tqdm
 
 from common.cli import OneLineParser, atomic_write_text, prepare_outputs, print_json
-from planning.detection_evaluation import match_detections, score_detections
-from planning.obstacle_detection import DetectionConfig, find_obstacles, load_image
-from planning.obstacle_image import (
+from planning.perception.detection_evaluation import match_detections, score_detections
+from planning.perception.obstacle_detection import DetectionConfig, find_obstacles, load_image
+from planning.perception.obstacle_image import (
     ObstacleImage,
     ObstacleImageConfig,
     generate_obstacle_image,
@@ -65,7 +65,7 @@ Case = Callable[[np.random.Generator, int], tuple[str, ObstacleImage, DetectionC
 
 def drake_image(rng: np.random.Generator) -> ObstacleImage:
     """A Drake render of a seeded scene (see the module docstring)."""
-    from planning.scene_render import OverheadCamera, random_obstacles, render_scene
+    from planning.perception.scene_render import OverheadCamera, random_obstacles, render_scene
 
     obstacles = random_obstacles(rng, DRAKE_BOUNDS, count_range=(0, 6), radius_range_m=(0.1, 0.3))
     camera = OverheadCamera(metres_per_pixel=float(rng.uniform(0.008, 0.014)))

@@ -5,18 +5,18 @@ Run from the repository root::
     python -m bench.navigation [--fields 50] [--seed 0] [--obstacles 20] [--workers 2]
                                [--library DIR] [--out out/bench/navigation] [--json]
 
-Each field is a run scene of :mod:`planning.run_scene` written to ``DIR/fields/``: start
+Each field is a run scene of :mod:`planning.navigation.run_scene` written to ``DIR/fields/``: start
 (0, 0), goal (``FIELD_LENGTH_M``, 0), ``--obstacles`` discs (radius 0.1 to 0.25 m, at least
 ``MIN_GAP_M`` apart, edges clear of the start and goal by ``ENDPOINT_CLEARANCE_M``) scattered
 between them, and an overhead image rendered from them
-(:func:`planning.obstacle_image.render_obstacle_image`: shadows, specks, tape, lighting
-gradient, vignette, noise). The walk is the whole pipeline of :mod:`control.navigation`:
-detection in the image, the shortest path that keeps a margin from the detected obstacles
-(:mod:`planning.margin_plan`, the largest of ``GUIDANCE["margins_m"]`` that leaves a path),
-followed by arc length at up to ``SPEED_MPS`` (law ``margin_path`` of :mod:`planning.guidance`)
-on the shipped gait library. A field whose true obstacles leave no path inside
-the bounds (by the exact shortest path of :mod:`planning.shortest_path`) is drawn again; the
-count of those redraws is reported.
+(:func:`planning.perception.obstacle_image.render_obstacle_image`: shadows, specks, tape, lighting
+gradient, vignette, noise). The walk is the whole pipeline of :mod:`control.navigation`: detection
+in the image, the shortest path that keeps a margin from the detected obstacles
+(:mod:`planning.paths.margin_plan`, the largest of ``GUIDANCE["margins_m"]`` that leaves a path),
+followed by arc length at up to ``SPEED_MPS`` (law ``margin_path`` of
+:mod:`planning.navigation.guidance`) on the shipped gait library. A field whose true obstacles
+leave no path inside the bounds (by the exact shortest path of :mod:`planning.paths.shortest_path`)
+is drawn again; the count of those redraws is reported.
 
 Per field: reached, fell, collided (clearance to a true obstacle <= 0), the smallest clearance,
 the time, the walked path length (the pelvis path, its sway included) and the planned path
@@ -44,12 +44,12 @@ from common.cli import OneLineParser, atomic_write_text, prepare_outputs
 from control.navigation import navigate
 from gaitlib.core.library import GaitLibrary
 from gaitlib.core.manifest import DEFAULT_CACHE_DIR
-from planning.calibration import PixelCalibration
 from planning.errors import NoPathError, PlanningInputError
-from planning.obstacle_image import ObstacleImageConfig, render_obstacle_image, write_png
-from planning.run_scene import load_run_scene
-from planning.scene import Scene
-from planning.shortest_path import shortest_path
+from planning.navigation.run_scene import load_run_scene
+from planning.paths.scene import Scene
+from planning.paths.shortest_path import shortest_path
+from planning.perception.calibration import PixelCalibration
+from planning.perception.obstacle_image import ObstacleImageConfig, render_obstacle_image, write_png
 
 FIELD_LENGTH_M = 10.0
 """Distance from the start to the goal (m)."""

@@ -1,12 +1,12 @@
 """Walking to a goal around obstacles seen in an overhead image: the closed-loop pipeline.
 
-Overhead image -> obstacle detection (:mod:`planning.obstacle_detection`) -> planning scene
-(checked reachable by A*) -> guidance law (:mod:`planning.guidance`: reactive APF, tracking of
-the APF planner's path, the paper's slalom, or following the shortest path that keeps a margin
-from the detected obstacles, :mod:`planning.margin_plan`) -> velocity commands at every 20 ms
-sample of the closed-loop walk (:func:`control.run.run_walking`, the library controller). The
-ground-truth obstacles only score the run: the clearance is the smallest gap between the pelvis
-disc (the scene's robot radius) and any true obstacle along the walked path.
+Overhead image -> obstacle detection (:mod:`planning.perception.obstacle_detection`) -> planning
+scene (checked reachable by A*) -> guidance law (:mod:`planning.navigation.guidance`: reactive APF,
+tracking of the APF planner's path, the paper's slalom, or following the shortest path that keeps a
+margin from the detected obstacles, :mod:`planning.paths.margin_plan`) -> velocity commands at
+every 20 ms sample of the closed-loop walk (:func:`control.run.run_walking`, the library
+controller). The ground-truth obstacles only score the run: the clearance is the smallest gap
+between the pelvis disc (the scene's robot radius) and any true obstacle along the walked path.
 
 The scene frame is the simulation's world frame shifted so that the pelvis starts at the
 scene's start; the robot starts on the library gait nearest the first command, facing +x.
@@ -27,16 +27,22 @@ from pydrake.systems.framework import Context, LeafSystem
 from cassie_model.coordinates import pelvis_yaw_rad
 from control.run import RunConfig, RunResult, run_walking
 from gaitlib.core.library import GaitLibrary
-from planning.apf import ApfConfig, EscapeConfig, plan_apf
-from planning.astar import plan_astar
-from planning.detection_evaluation import match_detections
 from planning.errors import PlanningInputError
-from planning.guidance import ArcLengthPath, Guidance, PathReference, PlanarCommand, SlalomCourse
-from planning.margin_plan import plan_with_margin
-from planning.obstacle_detection import DetectedObstacle, detect_obstacles, load_image
-from planning.path_geometry import min_clearance_m
-from planning.run_scene import RunScene
-from planning.scene import Scene
+from planning.navigation.guidance import (
+    ArcLengthPath,
+    Guidance,
+    PathReference,
+    PlanarCommand,
+    SlalomCourse,
+)
+from planning.navigation.run_scene import RunScene
+from planning.paths.apf import ApfConfig, EscapeConfig, plan_apf
+from planning.paths.astar import plan_astar
+from planning.paths.margin_plan import plan_with_margin
+from planning.paths.path_geometry import min_clearance_m
+from planning.paths.scene import Scene
+from planning.perception.detection_evaluation import match_detections
+from planning.perception.obstacle_detection import DetectedObstacle, detect_obstacles, load_image
 
 MATCH_RADIUS_M = 0.2
 """A detection farther than this from every true obstacle is a false positive (m)."""

@@ -1,1 +1,3 @@
-"""Reduced-order and path planning: 3D-LIP walking patterns, APF and A* planners."""
+"""Reduced-order and path planning: the 3D-LIP (``lip``), path planners (``paths``), overhead
+images and obstacle detection (``perception``) and walking guidance (``navigation``); the
+modules at this level are command lines."""

@@ -7,7 +7,7 @@ Usage::
 
 Writes ``compare.json``, ``compare_paths.png`` (example random scenes) and ``trap_scenes.png``
 (the two APF trap scenes) into DIR and prints the summary (JSON with ``--json``, else a table;
-the metrics are those of :mod:`planning.comparison`). Exit code 2 with one line on stderr on
+the metrics are those of :mod:`planning.paths.comparison`). Exit code 2 with one line on stderr on
 bad arguments (a scene count outside [1, MAX_SCENES], a negative seed) or an output folder
 that cannot be written, checked before the scenes are run.
 """
@@ -21,16 +21,16 @@ from pathlib import Path
 from tqdm import tqdm
 
 from common.cli import OneLineParser, atomic_write_text, bounded_int, prepare_outputs
-from planning.comparison import (
+from planning.errors import PlanningInputError
+from planning.paths.comparison import (
     PLANNERS,
     example_indices,
     iter_scene_runs,
     run_planners,
     summarize,
 )
-from planning.errors import PlanningInputError
-from planning.plotting import save_scene_grid
-from planning.scene_generation import blocked_line_scene, u_pocket_scene
+from planning.paths.plotting import save_scene_grid
+from planning.paths.scene_generation import blocked_line_scene, u_pocket_scene
 
 MAX_SCENES = 100_000
 """Largest accepted ``--scenes`` (about an hour of planning)."""

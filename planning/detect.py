@@ -9,7 +9,7 @@ Usage::
 Prints the obstacles (centre x, y and radius in metres, world frame; ``--origin`` is the world
 position of the image's bottom-left corner), darker or brighter than the floor (``--contrast``,
 default either) or of a given colour (``--obstacle-rgb``, as imaged). ``--json`` also lists
-every rejected candidate with its reason (:mod:`planning.obstacle_detection`); the table
+every rejected candidate with its reason (:mod:`planning.perception.obstacle_detection`); the table
 notes their number on stderr. An image without obstacles prints an empty list and a note on
 stderr, exit code 0. Bad input, including a scale that does not suit the image: one line on
 stderr, exit code 2.
@@ -21,9 +21,9 @@ import sys
 from dataclasses import asdict
 
 from common.cli import OneLineParser, print_json
-from planning.calibration import PixelCalibration
 from planning.errors import PlanningInputError
-from planning.obstacle_detection import (
+from planning.perception.calibration import PixelCalibration
+from planning.perception.obstacle_detection import (
     CONTRASTS,
     DetectionConfig,
     find_obstacles,

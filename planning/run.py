@@ -32,9 +32,9 @@ from control.plots import write_plots
 from gaitlib.core.library import GaitLibrary, LibraryUnusableError
 from gaitlib.core.manifest import DEFAULT_CACHE_DIR
 from planning.errors import PlanningInputError
-from planning.guidance import Guidance
-from planning.run_plots import write_run_plots
-from planning.run_scene import RunScene, load_run_scene, obstacle_array
+from planning.navigation.guidance import Guidance
+from planning.navigation.run_plots import write_run_plots
+from planning.navigation.run_scene import RunScene, load_run_scene, obstacle_array
 
 EXIT_FAILED = 1
 MATCH_RADIUS_M = 0.2

@@ -5,7 +5,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from planning.apf import (
+from planning.errors import PlanningInputError
+from planning.paths.apf import (
     ApfConfig,
     ApfStatus,
     EscapeConfig,
@@ -17,10 +18,9 @@ from planning.apf import (
     repulsive_gradient,
     repulsive_potential,
 )
-from planning.errors import PlanningInputError
-from planning.path_geometry import min_clearance_m, path_length_m
-from planning.scene import Scene
-from planning.scene_generation import (
+from planning.paths.path_geometry import min_clearance_m, path_length_m
+from planning.paths.scene import Scene
+from planning.paths.scene_generation import (
     blocked_line_scene,
     enclosed_goal_scene,
     random_scene,

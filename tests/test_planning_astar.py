@@ -9,17 +9,17 @@ import pytest
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import dijkstra
 
-from planning.astar import (
+from planning.errors import NoPathError, PlanningInputError
+from planning.paths.astar import (
     AstarConfig,
     astar_grid,
     occupancy_grid,
     octile_distance,
     plan_astar,
 )
-from planning.errors import NoPathError, PlanningInputError
-from planning.path_geometry import min_clearance_m, path_length_m
-from planning.scene import Scene
-from planning.scene_generation import blocked_line_scene, enclosed_goal_scene, u_pocket_scene
+from planning.paths.path_geometry import min_clearance_m, path_length_m
+from planning.paths.scene import Scene
+from planning.paths.scene_generation import blocked_line_scene, enclosed_goal_scene, u_pocket_scene
 
 COST_ATOL = 1e-9  # both costs are sums of 1 and sqrt(2); only round-off may differ
 

@@ -14,8 +14,12 @@ import numpy as np
 import pytest
 
 from planning.errors import PlanningInputError
-from planning.obstacle_image import ObstacleImageConfig, generate_obstacle_image, write_png
-from planning.scene import Scene, load_scene
+from planning.paths.scene import Scene, load_scene
+from planning.perception.obstacle_image import (
+    ObstacleImageConfig,
+    generate_obstacle_image,
+    write_png,
+)
 
 REPO = Path(__file__).resolve().parents[1]
 POSITION_TOL_M = 1e-9
@@ -83,11 +87,11 @@ def test_load_scene_rejects_missing_and_non_mapping_files(tmp_path: Path) -> Non
 @pytest.mark.parametrize(
     "module",
     [
-        "planning.apf",
-        "planning.astar",
-        "planning.calibration",
-        "planning.detection_evaluation",
-        "planning.path_geometry",
+        "planning.paths.apf",
+        "planning.paths.astar",
+        "planning.perception.calibration",
+        "planning.perception.detection_evaluation",
+        "planning.paths.path_geometry",
     ],
 )
 def test_doctests(module: str) -> None:

@@ -6,16 +6,16 @@ import math
 
 import pytest
 
-from planning.astar import AstarConfig
-from planning.comparison import (
+from planning.errors import NoPathError, PlanningInputError
+from planning.paths.astar import AstarConfig
+from planning.paths.comparison import (
     PLANNERS,
     ComparisonConfig,
     iter_scene_runs,
     run_planners,
     summarize,
 )
-from planning.errors import NoPathError, PlanningInputError
-from planning.scene_generation import enclosed_goal_scene
+from planning.paths.scene_generation import enclosed_goal_scene
 
 RATIO_ABS = 0.005
 """Tolerance on a mean length ratio: the planners are deterministic, the margin absorbs

@@ -15,18 +15,22 @@ import pytest
 import yaml
 
 import planning.detect as detect_cli
-from planning.calibration import PixelCalibration
-from planning.detection_evaluation import score_detections
 from planning.errors import PlanningInputError
-from planning.obstacle_detection import (
+from planning.navigation.run_scene import load_run_scene
+from planning.perception.calibration import PixelCalibration
+from planning.perception.detection_evaluation import score_detections
+from planning.perception.obstacle_detection import (
     REJECTION_REASONS,
     DetectionConfig,
     detect_obstacles,
     find_obstacles,
     load_image,
 )
-from planning.obstacle_image import ObstacleImageConfig, generate_obstacle_image, write_png
-from planning.run_scene import load_run_scene
+from planning.perception.obstacle_image import (
+    ObstacleImageConfig,
+    generate_obstacle_image,
+    write_png,
+)
 
 CENTRE_TOL_M = 0.02  # issue target
 RADIUS_TOL_M = 0.02  # issue target

@@ -1,5 +1,5 @@
-"""The crowded-field planner (planning.margin_plan) and the path-following law that walks it
-(planning.guidance: ArcLengthPath, path_following_velocity_W, scaled_heading_command)."""
+"""The crowded-field planner (planning.paths.margin_plan) and the path-following law that walks it
+(planning.navigation.guidance: ArcLengthPath, path_following_velocity_W, scaled_heading_command)."""
 
 from __future__ import annotations
 
@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from planning.errors import NoPathError, PlanningInputError
-from planning.guidance import (
+from planning.navigation.guidance import (
     ArcLengthPath,
     Guidance,
     GuidanceConfig,
@@ -18,14 +18,14 @@ from planning.guidance import (
     path_following_velocity_W,
     scaled_heading_command,
 )
-from planning.margin_plan import MarginPlanConfig, plan_with_margin
-from planning.path_geometry import (
+from planning.paths.margin_plan import MarginPlanConfig, plan_with_margin
+from planning.paths.path_geometry import (
     min_clearance_m,
     project_onto_path,
     segment_clearances_m,
     vertex_curvatures_per_m,
 )
-from planning.scene import Scene
+from planning.paths.scene import Scene
 
 NO_OBSTACLES = np.zeros((0, 3))
 ROBOT_M = 0.25

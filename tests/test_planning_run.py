@@ -12,10 +12,8 @@ import pytest
 import yaml
 
 import planning.run as run_cli
-from planning.calibration import PixelCalibration
-from planning.detection_evaluation import score_detections
 from planning.errors import PlanningInputError
-from planning.guidance import (
+from planning.navigation.guidance import (
     GuidanceConfig,
     PathReference,
     SlalomCourse,
@@ -25,9 +23,11 @@ from planning.guidance import (
     repulsive_velocity_W,
     tracking_velocity_W,
 )
-from planning.obstacle_detection import detect_obstacles, load_image
-from planning.obstacle_image import ObstacleImageConfig, render_obstacle_image, write_png
-from planning.run_scene import load_run_scene
+from planning.navigation.run_scene import load_run_scene
+from planning.perception.calibration import PixelCalibration
+from planning.perception.detection_evaluation import score_detections
+from planning.perception.obstacle_detection import detect_obstacles, load_image
+from planning.perception.obstacle_image import ObstacleImageConfig, render_obstacle_image, write_png
 
 SCENES = Path(__file__).resolve().parents[1] / "planning" / "scenes"
 SHIPPED = ("slalom.yaml", "obstacle_field.yaml")

@@ -2,7 +2,7 @@
 
 Measured (Drake 1.51, default OverheadCamera: 500 m up, 0.01 m/px): on the scenes below the
 worst centre error is 1.8 mm and the worst radius error 4.3 mm (the 1.5 m poles at the far
-ends; the radius bias is the parallax stretch d h / (pi H) of planning.scene_render).
+ends; the radius bias is the parallax stretch d h / (pi H) of planning.perception.scene_render).
 """
 
 from __future__ import annotations
@@ -13,11 +13,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from planning.detection_evaluation import score_detections
 from planning.errors import PlanningInputError
-from planning.obstacle_detection import detect_obstacles, load_image
-from planning.obstacle_image import write_png
-from planning.scene_render import OverheadCamera, render_scene, render_scene_file
+from planning.perception.detection_evaluation import score_detections
+from planning.perception.obstacle_detection import detect_obstacles, load_image
+from planning.perception.obstacle_image import write_png
+from planning.perception.scene_render import OverheadCamera, render_scene, render_scene_file
 
 CENTRE_TOL_M = 0.02  # issue target
 RADIUS_TOL_M = 0.02  # issue target

@@ -15,21 +15,21 @@ import numpy as np
 import pytest
 
 from planning.errors import NoPathError, PlanningInputError
-from planning.path_geometry import (
+from planning.paths.path_geometry import (
     min_clearance_m,
     path_length_m,
     segment_clearances_m,
     shortcut_path,
 )
-from planning.scene import Scene
-from planning.scene_generation import (
+from planning.paths.scene import Scene
+from planning.paths.scene_generation import (
     blocked_line_scene,
     enclosed_goal_scene,
     random_scene,
     u_pocket_scene,
 )
-from planning.shortest_path import shortest_path
-from planning.theta_star import plan_theta_star
+from planning.paths.shortest_path import shortest_path
+from planning.paths.theta_star import plan_theta_star
 
 POLYGON_VERTICES = 128
 """Vertices of each circumscribed polygon of the brute force; its vertex radius exceeds the
@@ -174,7 +174,7 @@ def test_enclosed_goal_is_proven_unreachable() -> None:
 
 @pytest.mark.parametrize("seed", range(3))
 def test_every_grid_planner_is_at_least_the_exact_length(seed: int) -> None:
-    from planning.astar import plan_astar
+    from planning.paths.astar import plan_astar
 
     scene = random_scene(np.random.default_rng(seed))
     exact = shortest_path(scene).length_m
@@ -201,7 +201,7 @@ def test_theta_star_reports_an_enclosed_goal() -> None:
 
 def test_shortcut_keeps_the_gap_and_never_lengthens() -> None:
     scene = u_pocket_scene()
-    from planning.apf import EscapeConfig, plan_apf
+    from planning.paths.apf import EscapeConfig, plan_apf
 
     path = plan_apf(scene, escape=EscapeConfig()).path_m
     obstacles, robot = scene.obstacle_array, scene.robot_radius_m

@@ -5,7 +5,7 @@ Run from the repository root::
     python tools/make_run_scenes.py [planning/scenes/slalom.yaml ...]
 
 For each run scene (default: every ``planning/scenes/*.yaml``) the image named by its
-``image.file`` is rendered by :func:`planning.obstacle_image.render_obstacle_image` (soft
+``image.file`` is rendered by :func:`planning.perception.obstacle_image.render_obstacle_image` (soft
 shadows, specks and tape, lighting gradient, vignette, sensor noise) with the scene's
 calibration, covering the scene's bounds from ``image.origin_m``, and written atomically. The
 random appearance is seeded by the file name, so a rerun writes the same images.
@@ -23,8 +23,8 @@ import numpy as np
 
 from common.cli import OneLineParser, fail
 from planning.errors import PlanningInputError
-from planning.obstacle_image import ObstacleImageConfig, render_obstacle_image, write_png
-from planning.run_scene import RunScene, load_run_scene
+from planning.navigation.run_scene import RunScene, load_run_scene
+from planning.perception.obstacle_image import ObstacleImageConfig, render_obstacle_image, write_png
 
 SCENES_DIR = Path(__file__).resolve().parents[1] / "planning" / "scenes"
 

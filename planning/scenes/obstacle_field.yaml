@@ -1,6 +1,6 @@
 # An obstacle field: the APF planner (with its local-minimum escape) plans around the obstacles
 # detected in obstacle_field.png, and the walk tracks that plan at a constant forward speed
-# (planning.guidance, law "apf_plan"). Regenerate the image with
+# (planning.navigation.guidance, law "apf_plan"). Regenerate the image with
 # `python tools/make_run_scenes.py`.
 #
 # Guidance: the slalom's tracking gains (see slalom.yaml) at 0.3 m/s; the preview reads the

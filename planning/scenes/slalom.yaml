@@ -1,8 +1,8 @@
 # The gait-library paper's slalom: constant forward speed, lateral velocity a cosine of x with
-# the pole spacing (planning.guidance, law "slalom"), the pole row fitted to the poles detected
+# the pole spacing (planning.navigation.guidance, law "slalom"), the pole row fitted to the poles detected
 # in slalom.png. Regenerate the image with `python tools/make_run_scenes.py`.
 #
-# Guidance: the tracking gains are planning.guidance's defaults (feed-forward scale 1 on the
+# Guidance: the tracking gains are planning.navigation.guidance's defaults (feed-forward scale 1 on the
 # paper's cosine, lateral feedback 0.5 /s, lateral clip 0.15 m/s) with a 1 s preview (0.4 m)
 # for the walk's lag and an amplitude of 0.6 m (0.25 m of nominal clearance). 0.4 m/s is well
 # inside the range the controller walks (-1 to 1 m/s). It reaches the goal in about 30 s,

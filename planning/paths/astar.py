@@ -18,7 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from planning.errors import NoPathError, PlanningInputError
-from planning.scene import Scene
+from planning.paths.scene import Scene
 
 _SQRT2 = math.sqrt(2.0)
 _MOVES = tuple(

@@ -28,7 +28,7 @@ Pipeline:
    which puts the outline near the edge whatever the obstacle's contrast; every point of the
    outline is moved along the contrast gradient to the sub-pixel position of the steepest
    contrast change (the edge of a blurred step), which is where a blurred edge really is;
-5. circles are fitted to these edge points (:func:`planning.circle_fitting.fit_circles`):
+5. circles are fitted to these edge points (:func:`planning.perception.circle_fitting.fit_circles`):
    one per disc, so touching or overlapping discs come apart, each from the visible part of
    its outline; where one region holds several circles (discs that touch or overlap), each
    is then refitted to edge positions measured on radial profiles of the edge image around
@@ -39,7 +39,7 @@ Pipeline:
 
 Nothing is dropped silently: every candidate or circle that fails a step is a
 :class:`RejectedCandidate` with its reason. Output positions are in the world frame of
-:class:`planning.calibration.PixelCalibration` (x right, y up, metres).
+:class:`planning.perception.calibration.PixelCalibration` (x right, y up, metres).
 """
 
 from __future__ import annotations
@@ -52,9 +52,9 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from planning.calibration import PixelCalibration
-from planning.circle_fitting import CircleFit, arc_fraction, fit_circle, fit_circles
 from planning.errors import PlanningInputError
+from planning.perception.calibration import PixelCalibration
+from planning.perception.circle_fitting import CircleFit, arc_fraction, fit_circle, fit_circles
 
 CONTRASTS = ("dark", "bright", "either")
 MIN_RADIUS_PX = 2.0

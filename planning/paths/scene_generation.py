@@ -10,7 +10,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from planning.scene import Circle, Scene
+from planning.paths.scene import Circle, Scene
 
 
 def blocked_line_scene() -> Scene:

@@ -30,8 +30,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from planning.errors import NoPathError, PlanningInputError
-from planning.path_geometry import segment_clearances_m
-from planning.scene import Scene
+from planning.paths.path_geometry import segment_clearances_m
+from planning.paths.scene import Scene
 
 _TWO_PI = 2.0 * math.pi
 

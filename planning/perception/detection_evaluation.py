@@ -8,8 +8,8 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import linear_sum_assignment
 
-from planning.obstacle_detection import DetectedObstacle
-from planning.scene import Circle
+from planning.paths.scene import Circle
+from planning.perception.obstacle_detection import DetectedObstacle
 
 
 @dataclass(frozen=True)

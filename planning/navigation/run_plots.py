@@ -16,7 +16,7 @@ from matplotlib.figure import Figure
 from matplotlib.patches import Circle
 
 from common.cli import write_figure_png
-from planning.scene import Scene
+from planning.paths.scene import Scene
 
 PLOT_NAMES = ("path.png", "commands.png")
 VELOCITY_WINDOW_S = 0.8

@@ -8,8 +8,9 @@ optical axis: the top faces and the ground are lit evenly, the cylinder sides, s
 stay dark). The image covers the bounds plus ``camera.margin_m`` on every side.
 
 Camera frame: optical axis -z of the world, image u along world +x and v along world -y, so
-the image is the planning frame seen from above, as :class:`planning.calibration.PixelCalibration`
-expects (nadir at the image centre, square pixels).
+the image is the planning frame seen from above, as
+:class:`planning.perception.calibration.PixelCalibration` expects (nadir at the image centre,
+square pixels).
 
 Calibration. A straight-down pinhole camera at height H with focal length f (px) maps the
 horizontal plane at height z linearly, (H - z) / f metres per pixel. Seen from above, a pole of
@@ -33,7 +34,7 @@ height / 2 - 0.5).
 The shipped slalom scene's example, ``docs/slalom_drake_render.png``, is made from the
 repository root by::
 
-    from planning.scene_render import write_scene_render
+    from planning.perception.scene_render import write_scene_render
     write_scene_render("planning/scenes/slalom.yaml", "docs/slalom_drake_render.png")
 """
 
@@ -49,10 +50,10 @@ from pathlib import Path
 
 import numpy as np
 
-from planning.calibration import PixelCalibration
 from planning.errors import PlanningInputError
-from planning.obstacle_image import ObstacleImage, write_png
-from planning.scene import Bounds, Circle, load_scene_document, read_scene_yaml
+from planning.paths.scene import Bounds, Circle, load_scene_document, read_scene_yaml
+from planning.perception.calibration import PixelCalibration
+from planning.perception.obstacle_image import ObstacleImage, write_png
 
 GROUND_RGBA = (0.7, 0.7, 0.7, 1.0)
 OBSTACLE_RGBA = (0.1, 0.1, 0.1, 1.0)
@@ -152,7 +153,7 @@ def render_scene_file(
 ) -> ObstacleImage:
     """:func:`render_scene` of the ``obstacles`` and ``bounds`` of a scene YAML file.
 
-    The file is a scene (:func:`planning.scene.load_scene`) or a run scene; its start, goal,
+    The file is a scene (:func:`planning.paths.scene.load_scene`) or a run scene; its start, goal,
     bounds, robot radius and obstacles are read and checked as a scene's.
 
     Raises:

@@ -27,7 +27,8 @@ The image is rendered as reflectance times illumination, then noised (OpenCV dra
 The default configuration draws the same random numbers as before the look options existed, so
 a seed gives the same images.
 
-Ground truth is in the world frame of :class:`planning.calibration.PixelCalibration` (metres).
+Ground truth is in the world frame of
+:class:`planning.perception.calibration.PixelCalibration` (metres).
 """
 
 from __future__ import annotations
@@ -43,9 +44,9 @@ import cv2
 import numpy as np
 
 from common.cli import atomic_write_bytes
-from planning.calibration import PixelCalibration
 from planning.errors import PlanningInputError
-from planning.scene import Circle
+from planning.paths.scene import Circle
+from planning.perception.calibration import PixelCalibration
 
 _LUMA_RGB = np.array([0.299, 0.587, 0.114])
 

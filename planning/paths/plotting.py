@@ -18,7 +18,7 @@ from matplotlib.axes import Axes  # noqa: E402
 from matplotlib.patches import Circle  # noqa: E402
 
 from common.cli import atomic_write_bytes  # noqa: E402
-from planning.scene import Scene  # noqa: E402
+from planning.paths.scene import Scene  # noqa: E402
 
 _STYLES = {
     "apf": {"color": "tab:orange", "linestyle": "--", "zorder": 4},

@@ -1,6 +1,6 @@
 """Closed-loop run scenes: planning scene, overhead image, ground truth and guidance (YAML).
 
-Frame: the planning world frame of :mod:`planning.scene` (x, y on the ground, metres). Layout
+Frame: the planning world frame of :mod:`planning.paths.scene` (x, y on the ground, metres). Layout
 (read with ``yaml.safe_load``; unknown keys are errors)::
 
     description: a slalom through three poles       # optional
@@ -30,19 +30,19 @@ Frame: the planning world frame of :mod:`planning.scene` (x, y on the ground, me
       repulsive_gain_m4_per_s: 0.05
       repulsive_influence_m: 1.0
       feedforward_scale: 1.0                        # apf_plan, slalom: tracking gains
-      lateral_gain_per_s: 0.5                       #   (planning.guidance.TrackingGains)
+      lateral_gain_per_s: 0.5                       #   (planning.navigation.guidance.TrackingGains)
       preview_s: 0.0
       correction_gain_m4_per_s: 0.002
       correction_influence_m: 0.2
       amplitude_m: 0.5                              # slalom: distance of the path from a pole
       first_side: left                              # slalom: pass the first pole on its left
-      margins_m: [0.2, 0.15, 0.1, 0.05]             # margin_path: planning.margin_plan
+      margins_m: [0.2, 0.15, 0.1, 0.05]             # margin_path: planning.paths.margin_plan
       cross_track_gain_per_s: 0.4                   # margin_path: following gains
-      max_turn_rate_radps: 0.5                      #   (planning.guidance.PathFollowingGains,
+      max_turn_rate_radps: 0.5                      #   (guidance.PathFollowingGains,
                                                     #   with preview_s, correction_*)
 
-The laws are those of :mod:`planning.guidance`; a key of another law is an error. The
-``margin_path`` law follows the plan of :mod:`planning.margin_plan` by arc length; its forward
+The laws are those of :mod:`planning.navigation.guidance`; a key of another law is an error. The
+``margin_path`` law follows the plan of :mod:`planning.paths.margin_plan` by arc length; its forward
 speed range must include 0 (``min_forward_speed_mps`` <= 0), so that the scaled command can walk
 the path in every direction. The start and goal are checked against the ground-truth obstacles
 here and against the detected ones by :meth:`RunScene.planning_scene`.
@@ -59,12 +59,12 @@ from typing import Any
 
 import numpy as np
 
-from planning.calibration import PixelCalibration
 from planning.errors import PlanningInputError
-from planning.guidance import GuidanceConfig, PathFollowingGains, TrackingGains
-from planning.margin_plan import MarginPlanConfig
-from planning.obstacle_detection import DetectedObstacle, DetectionConfig
-from planning.scene import Scene, load_scene_document, read_scene_yaml
+from planning.navigation.guidance import GuidanceConfig, PathFollowingGains, TrackingGains
+from planning.paths.margin_plan import MarginPlanConfig
+from planning.paths.scene import Scene, load_scene_document, read_scene_yaml
+from planning.perception.calibration import PixelCalibration
+from planning.perception.obstacle_detection import DetectedObstacle, DetectionConfig
 
 LAWS = ("apf", "apf_plan", "slalom", "margin_path")
 _REQUIRED = ("start", "goal", "bounds", "robot_radius_m", "image", "obstacles", "speed_mps",
@@ -117,7 +117,7 @@ class RunScene:
         image_path: The overhead image.
         calibration: Its pixel-to-metre calibration.
         timeout_s: Simulated time limit (s).
-        law: ``"apf"``, ``"apf_plan"`` or ``"slalom"`` (:mod:`planning.guidance`).
+        law: ``"apf"``, ``"apf_plan"`` or ``"slalom"`` (:mod:`planning.navigation.guidance`).
         guidance: Guidance parameters (cruise speed, clip ranges, goal tolerance, APF gains);
             the clip range is not yet narrowed to the gait library's.
         tracking: The tracking gains (``apf_plan`` and ``slalom``).

@@ -45,8 +45,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from planning.errors import PlanningInputError
-from planning.path_geometry import path_length_m
-from planning.scene import Scene
+from planning.paths.path_geometry import path_length_m
+from planning.paths.scene import Scene
 
 
 @dataclass(frozen=True)

@@ -2,15 +2,15 @@
 
 Planners (:data:`PLANNERS`), all on the same scenes:
 
-* ``apf``: plain artificial potential field (:func:`planning.apf.plan_apf`);
+* ``apf``: plain artificial potential field (:func:`planning.paths.apf.plan_apf`);
 * ``apf_escape``: APF with boundary-following escape from local minima;
 * ``apf_escape_shortcut``: the ``apf_escape`` path shortened by straight shortcuts that keep a
-  gap of ``shortcut_gap_m`` (:func:`planning.path_geometry.shortcut_path`);
+  gap of ``shortcut_gap_m`` (:func:`planning.paths.path_geometry.shortcut_path`);
 * ``astar``: 8-connected A* on the inflated occupancy grid, unsmoothed;
 * ``theta_star``: Lazy Theta* on the same grid with exact line of sight.
 
 The yardstick of every length is the exact shortest path around the inflated circles
-(:func:`planning.shortest_path.shortest_path`), so a ratio is >= 1 for any collision-free
+(:func:`planning.paths.shortest_path.shortest_path`), so a ratio is >= 1 for any collision-free
 path. A scene that the exact planner proves unreachable (the inflated discs separate the goal
 from the start) cannot be solved by any planner; it is replaced by the next draw and the
 replacements are counted in the summary. Every other failure is kept. A successful path is
@@ -44,19 +44,19 @@ from typing import Any
 
 import numpy as np
 
-from planning.apf import ApfConfig, ApfStatus, EscapeConfig, plan_apf
-from planning.astar import AstarConfig, plan_astar
 from planning.errors import NoPathError, PlanningInputError
-from planning.path_geometry import (
+from planning.paths.apf import ApfConfig, ApfStatus, EscapeConfig, plan_apf
+from planning.paths.astar import AstarConfig, plan_astar
+from planning.paths.path_geometry import (
     min_clearance_m,
     path_length_m,
     shortcut_path,
     total_turning_rad,
 )
-from planning.scene import Scene
-from planning.scene_generation import RandomSceneConfig, random_scene
-from planning.shortest_path import ExactPath, ExactPathConfig, shortest_path
-from planning.theta_star import plan_theta_star
+from planning.paths.scene import Scene
+from planning.paths.scene_generation import RandomSceneConfig, random_scene
+from planning.paths.shortest_path import ExactPath, ExactPathConfig, shortest_path
+from planning.paths.theta_star import plan_theta_star
 
 PLANNERS = ("apf", "apf_escape", "apf_escape_shortcut", "astar", "theta_star")
 REACHED = ApfStatus.REACHED.value

@@ -9,7 +9,7 @@ the heading frame by the measured yaw.
 Four laws, all evaluated afresh at every sample of the run from the current state:
 
 * **apf** (:func:`apf_velocity_W`, reactive): the descent direction ``-grad U / |grad U|`` of
-  the potential of :mod:`planning.apf` (conic-quadratic attraction to the goal, repulsion from
+  the potential of :mod:`planning.paths.apf` (conic-quadratic attraction to the goal, repulsion from
   the obstacles detected in the image) at the robot's position, times the cruise speed;
   slowed linearly within ``slow_down_radius_m`` of the goal and zero within
   ``goal_tolerance_m``.
@@ -19,7 +19,7 @@ Four laws, all evaluated afresh at every sample of the run from the current stat
   ahead, ``x' = x + vx T_p``, plus the lateral part of the APF repulsion of the detected
   obstacles (its own small gain and influence) as a correction (vx is left to the goal
   approach below, so a pole does not stop or reverse the walk). For ``apf_plan`` the
-  reference is the path the APF planner (:func:`planning.apf.plan_apf`, with its local-minimum
+  reference is the path the APF planner (:func:`planning.paths.apf.plan_apf`, with its local-minimum
   escape) plans offline around the detected obstacles (:class:`PathReference`). For
   ``slalom`` it is the gait-library paper's slalom through a row of poles at spacing s
   (:class:`SlalomCourse`): the cosine path that passes each pole at distance A on alternate
@@ -35,7 +35,7 @@ Four laws, all evaluated afresh at every sample of the run from the current stat
 
 * **margin_path** (:func:`path_following_velocity_W`): a path followed by arc length in any
   direction (an :class:`ArcLengthPath`, the shortest path that keeps a margin from the detected
-  obstacles, :mod:`planning.margin_plan`): a speed along the path's tangent read a preview
+  obstacles, :mod:`planning.paths.margin_plan`): a speed along the path's tangent read a preview
   ahead, slowed where the path bends (a bound on the rate at which the commanded direction
   turns) and over the last stretch before the goal, a pull toward the nearest point of the
   path, and the part of the APF repulsion of the detected obstacles normal to the path. The
@@ -57,9 +57,9 @@ from typing import Protocol
 import numpy as np
 
 from cassie_model.coordinates import heading_rotation
-from planning.apf import ApfConfig, attractive_gradient, obstacle_gaps_m, repulsive_descent
 from planning.errors import PlanningInputError
-from planning.path_geometry import (
+from planning.paths.apf import ApfConfig, attractive_gradient, obstacle_gaps_m, repulsive_descent
+from planning.paths.path_geometry import (
     as_path,
     cumulative_lengths_m,
     project_onto_path,
@@ -350,7 +350,7 @@ class ArcLengthPath:
         points_m: Waypoints (N, 2), world frame, no two consecutive ones equal (m).
         s_m: Arc length of each waypoint from the first (m).
         curvature_per_m: Discrete curvature at each waypoint
-            (:func:`planning.path_geometry.vertex_curvatures_per_m`) (1/m).
+            (:func:`planning.paths.path_geometry.vertex_curvatures_per_m`) (1/m).
     """
 
     points_m: np.ndarray
@@ -422,7 +422,7 @@ def repulsive_velocity_W(
     influence_m: float,
     min_gap_m: float,
 ) -> np.ndarray:
-    """``-grad U_rep`` of :mod:`planning.apf` (m/s), each gap clamped at ``min_gap_m``.
+    """``-grad U_rep`` of :mod:`planning.paths.apf` (m/s), each gap clamped at ``min_gap_m``.
 
     Args:
         position_m: Robot position (x, y), world frame (m).

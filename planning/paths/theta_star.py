@@ -1,16 +1,16 @@
 """Any-angle grid planner: Lazy Theta* with exact line of sight, then shortcuts.
 
-The search runs on the occupancy grid of :mod:`planning.astar` (same cells, same
+The search runs on the occupancy grid of :mod:`planning.paths.astar` (same cells, same
 resolution): a vertex is the centre of a free cell, except that the start and goal cells use
 the exact start and goal points. Lazy Theta* (Nash, Koenig and Tovey 2010) lets a vertex take
 any earlier vertex as its parent when the straight segment between them is free, so paths are
 not restricted to the 8 grid headings. Line of sight is checked exactly against the obstacle
 discs grown by the robot radius (not by rasterising the segment), so a segment counts as free
 when its gap to every obstacle is >= 0. Costs and the heuristic are Euclidean distances in
-metres (the heuristic is consistent). A final pass of :func:`planning.path_geometry.
+metres (the heuristic is consistent). A final pass of :func:`planning.paths.path_geometry.
 shortcut_path` with zero gap removes the vertices that the search left on straight runs.
 
-Grid moves between adjacent free cells (with the corner rule of :mod:`planning.astar`) stay
+Grid moves between adjacent free cells (with the corner rule of :mod:`planning.paths.astar`) stay
 inside free cells, so every returned segment has a gap >= 0 to every inflated obstacle.
 """
 
@@ -22,10 +22,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from planning.astar import AstarConfig, cell_of, occupancy_grid
 from planning.errors import NoPathError, PlanningInputError
-from planning.path_geometry import path_length_m, shortcut_path
-from planning.scene import Scene
+from planning.paths.astar import AstarConfig, cell_of, occupancy_grid
+from planning.paths.path_geometry import path_length_m, shortcut_path
+from planning.paths.scene import Scene
 
 _NEIGHBOURS = tuple(
     (d_row, d_col) for d_row in (-1, 0, 1) for d_col in (-1, 0, 1) if d_row or d_col

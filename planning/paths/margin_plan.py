@@ -3,7 +3,7 @@
 Frame and units: the scene's world frame, metres. The planner grows every obstacle of the
 scene (for the closed loop: the obstacles detected in the image, never the ground truth) by
 the robot radius plus a margin and takes the exact shortest path around the grown discs
-(:func:`planning.shortest_path.shortest_path`, the tangent visibility graph). Such a path is
+(:func:`planning.paths.shortest_path.shortest_path`, the tangent visibility graph). Such a path is
 a chain of straight tangent segments and arcs of the grown circles, so its heading is
 continuous and its curvature is at most ``1 / (r + robot radius + margin)`` for the smallest
 obstacle radius r it wraps: a path a walking controller can follow at a speed bounded by its
@@ -23,9 +23,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from planning.errors import NoPathError, PlanningInputError
-from planning.path_geometry import min_clearance_m
-from planning.scene import Scene
-from planning.shortest_path import ExactPathConfig, shortest_path
+from planning.paths.path_geometry import min_clearance_m
+from planning.paths.scene import Scene
+from planning.paths.shortest_path import ExactPathConfig, shortest_path
 
 
 @dataclass(frozen=True)
