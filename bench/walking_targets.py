@@ -53,7 +53,7 @@ def _runs(folder: Path) -> list[dict]:
                  "args": ["--schedule", str(schedule), "--duration", "25"]})  # fmt: skip
     lateral_and_turning = (("vy +0.2", {"vx_mps": 0.0, "vy_mps": 0.2}),
                            ("vy -0.2", {"vx_mps": 0.0, "vy_mps": -0.2}),
-                           ("yaw rate 0.3", {"vx_mps": 0.5, "yaw_rate_rps": 0.3}))  # fmt: skip
+                           ("yaw rate 0.3", {"vx_mps": 0.5, "yaw_rate_radps": 0.3}))  # fmt: skip
     for name, command in lateral_and_turning:
         path = _schedule_file(folder, name.replace(" ", "_"),
                               [{"time_s": 0.0, **command}])  # fmt: skip
@@ -121,7 +121,7 @@ def main(argv: list[str] | None = None) -> None:
         print(
             f"| {r['name']} | {r['controller']} | {fell} | {r['mean_speed_mps']:+.3f} | "
             f"{r['speed_rmse_mps']:.3f} | {r['mean_lateral_speed_mps']:+.3f} | "
-            f"{r['mean_yaw_rate_rps']:+.3f} | {r['steps']} | {r['max_torque_ratio']:.2f} | "
+            f"{r['mean_yaw_rate_radps']:+.3f} | {r['steps']} | {r['max_torque_ratio']:.2f} | "
             f"{r['real_time_factor']:.2f} |"
         )
     print("\n| controller | " + " | ".join(PUSH_DIRECTIONS) + " |")

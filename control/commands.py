@@ -2,9 +2,9 @@
 
 A velocity command is ``(vx, vy, yaw rate)`` in the robot's heading frame (x forward, y left,
 yaw rate about world z; m/s and rad/s). A schedule is piecewise constant: YAML, a list of
-``{time_s, vx_mps, vy_mps, yaw_rate_rps}`` entries with increasing times; each entry holds
+``{time_s, vx_mps, vy_mps, yaw_rate_radps}`` entries with increasing times; each entry holds
 from its time to the next one's, the first also before its own time. Missing ``vy_mps`` and
-``yaw_rate_rps`` are 0. :class:`ScheduleSource` is a schedule as a Drake source system, whose
+``yaw_rate_radps`` are 0. :class:`ScheduleSource` is a schedule as a Drake source system, whose
 ``velocity_command`` output the walking controller reads.
 
 A push is a horizontal force on the pelvis (at its frame origin), constant over
@@ -28,32 +28,10 @@ from pydrake.multibody.plant import ExternallyAppliedSpatialForce, MultibodyPlan
 from pydrake.systems.framework import Context, LeafSystem
 
 from cassie_model.coordinates import heading_rotation, pelvis_yaw_rad
+from common.velocity_command import CommandError, VelocityCommand
 
-_SCHEDULE_KEYS = ("time_s", "vx_mps", "vy_mps", "yaw_rate_rps")
+_SCHEDULE_KEYS = ("time_s", "vx_mps", "vy_mps", "yaw_rate_radps")
 _DIRECTIONS_DEG = {"x": 0.0, "y": 90.0, "-x": 180.0, "-y": 270.0}
-
-
-class CommandError(ValueError):
-    """A malformed velocity command, schedule or push."""
-
-
-@dataclass(frozen=True)
-class VelocityCommand:
-    """Desired heading-frame velocity and turning rate.
-
-    Attributes:
-        vx_mps: forward speed (m/s).
-        vy_mps: leftward speed (m/s).
-        yaw_rate_rps: turning rate about world z (rad/s), counter-clockwise positive.
-    """
-
-    vx_mps: float = 0.0
-    vy_mps: float = 0.0
-    yaw_rate_rps: float = 0.0
-
-    def __post_init__(self) -> None:
-        if not all(math.isfinite(x) for x in (self.vx_mps, self.vy_mps, self.yaw_rate_rps)):
-            raise CommandError(f"velocity command {self} is not finite")
 
 
 @dataclass(frozen=True)
@@ -106,7 +84,7 @@ class ScheduleSource(LeafSystem):
 
     def _calc(self, context: Context, output) -> None:
         command = self.schedule.at(context.get_time())
-        output.SetFromVector([command.vx_mps, command.vy_mps, command.yaw_rate_rps])
+        output.SetFromVector(command.as_array())
 
 
 def schedule_from_samples(times_s: np.ndarray, commands: np.ndarray) -> CommandSchedule:
@@ -140,7 +118,7 @@ def command_arrows_W(source, times_s: np.ndarray, positions: np.ndarray) -> np.n
 
 
 def schedule_from_entries(entries: Sequence[dict]) -> CommandSchedule:
-    """A schedule from a list of ``{time_s, vx_mps[, vy_mps, yaw_rate_rps]}`` mappings.
+    """A schedule from a list of ``{time_s, vx_mps[, vy_mps, yaw_rate_radps]}`` mappings.
 
     Raises:
         CommandError: not a non-empty list of such mappings, unknown keys, values that are

@@ -25,6 +25,7 @@ from pydrake.multibody.plant import MultibodyPlant
 from pydrake.systems.framework import Context, LeafSystem
 
 from cassie_model.coordinates import pelvis_yaw_rad
+from common.velocity_command import VelocityCommand
 from control.run import RunConfig, RunResult, run_walking
 from gaitlib.core.library import GaitLibrary
 from planning.errors import PlanningInputError
@@ -32,7 +33,6 @@ from planning.navigation.guidance import (
     ArcLengthPath,
     Guidance,
     PathReference,
-    PlanarCommand,
     SlalomCourse,
 )
 from planning.navigation.run_scene import RunScene
@@ -155,15 +155,14 @@ class GuidanceCommands(LeafSystem):
         guidance: Guidance,
         num_states: int,
         offset_m: np.ndarray,
-        initial: PlanarCommand,
+        initial: VelocityCommand,
         period_s: float = 0.02,
     ) -> None:
         super().__init__()
         self.guidance = guidance
         self._offset_m = np.asarray(offset_m, dtype=float)
         self.DeclareVectorInputPort("state_estimate", num_states)
-        start = [initial.vx_mps, initial.vy_mps, initial.yaw_rate_radps]
-        self._command_index = self.DeclareDiscreteState(np.array(start, dtype=float))
+        self._command_index = self.DeclareDiscreteState(initial.as_array())
         self._reached_index = self.DeclareDiscreteState(1)
         self.DeclareStateOutputPort("velocity_command", self._command_index)
         self.DeclarePeriodicDiscreteUpdateEvent(period_s, 0.0, self._update)
@@ -173,13 +172,11 @@ class GuidanceCommands(LeafSystem):
         position_m = q[4:6] + self._offset_m
         reached = self.guidance.reached(position_m)
         command = (
-            PlanarCommand(0.0, 0.0, 0.0)
+            VelocityCommand(0.0, 0.0, 0.0)
             if reached
             else self.guidance.command(position_m, pelvis_yaw_rad(q))
         )
-        state.get_mutable_vector(self._command_index).SetFromVector(
-            [command.vx_mps, command.vy_mps, command.yaw_rate_radps]
-        )
+        state.get_mutable_vector(self._command_index).SetFromVector(command.as_array())
         state.get_mutable_vector(self._reached_index).SetAtIndex(0, float(reached))
 
     def finished(self, context: Context) -> bool:

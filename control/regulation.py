@@ -208,9 +208,9 @@ def keep_foot_depth(
 
 
 def heading_offset(
-    yaw_rate_rps: float, heading_error_rad: float, step_time_s: float, config: RegulationConfig
+    yaw_rate_radps: float, heading_error_rad: float, step_time_s: float, config: RegulationConfig
 ) -> float:
     """Swing hip yaw offset (rad) that turns the pelvis at the commanded rate."""
     error = math.remainder(heading_error_rad, 2 * math.pi)
-    offset = yaw_rate_rps * step_time_s + config.heading_kp * error
+    offset = yaw_rate_radps * step_time_s + config.heading_kp * error
     return min(max(offset, -config.max_yaw_offset_rad), config.max_yaw_offset_rad)

@@ -20,7 +20,7 @@ Figures (true plant state, SI units):
   last ``score_window_s`` (5 s), or over the run after its first step if it is shorter;
 * ``mean_lateral_speed_mps``: the pelvis velocity to the left of the heading, averaged over
   two steps (the lateral sway's period) at each sample, then over the score window;
-  ``mean_yaw_rate_rps``: the heading's change over the score window per second;
+  ``mean_yaw_rate_radps``: the heading's change over the score window per second;
 * ``max_torque_ratio``: the largest commanded motor torque over its limit (above 1 the
   command was saturated);
 * ``real_time_factor``: simulated time per wall-clock time of the simulator's advance.
@@ -106,7 +106,7 @@ class RunResult:
         speed_rmse_mps: RMS of measured minus commanded speed over the window (m/s).
         lateral_speed_mps: measured leftward speed at the sample times (m/s).
         mean_lateral_speed_mps: its mean over the score window (m/s).
-        mean_yaw_rate_rps: heading change over the score window per second (rad/s).
+        mean_yaw_rate_radps: heading change over the score window per second (rad/s).
         steps: stance switches.
         extrapolated: whether the gait library was asked for a speed outside its range (its
             end gait was used).
@@ -129,7 +129,7 @@ class RunResult:
     speed_rmse_mps: float
     lateral_speed_mps: np.ndarray
     mean_lateral_speed_mps: float
-    mean_yaw_rate_rps: float
+    mean_yaw_rate_radps: float
     steps: int
     extrapolated: bool
     max_torque_ratio: float
@@ -147,7 +147,7 @@ class RunResult:
             "mean_speed_mps": self.mean_speed_mps,
             "speed_rmse_mps": self.speed_rmse_mps,
             "mean_lateral_speed_mps": self.mean_lateral_speed_mps,
-            "mean_yaw_rate_rps": self.mean_yaw_rate_rps,
+            "mean_yaw_rate_radps": self.mean_yaw_rate_radps,
             "steps": self.steps,
             "extrapolated": self.extrapolated,
             "max_torque_ratio": self.max_torque_ratio,
@@ -350,7 +350,7 @@ def run_walking(
         speed_rmse_mps=float(np.sqrt(np.mean(error**2))),
         lateral_speed_mps=lateral,
         mean_lateral_speed_mps=float(lateral[window].mean()),
-        mean_yaw_rate_rps=_yaw_rate(times_s[window], positions_a[:, window]),
+        mean_yaw_rate_radps=_yaw_rate(times_s[window], positions_a[:, window]),
         steps=len(log.touchdown_times_s),
         extrapolated=bool(np.any(log.clamped)),
         max_torque_ratio=float((np.abs(torques) / sim.u_limit_Nm).max()),

@@ -391,8 +391,8 @@ class WalkingController(LeafSystem):
                 max(command.vx_mps - memory.lookup_speed_mps, -change), change
             )
         # the regulation follows the speed the gait is looked up at, which ramps to the command
-        target = VelocityCommand(memory.lookup_speed_mps, command.vy_mps, command.yaw_rate_rps)
-        memory.heading_command_rad += command.yaw_rate_rps * config.control_period_s
+        target = VelocityCommand(memory.lookup_speed_mps, command.vy_mps, command.yaw_rate_radps)
+        memory.heading_command_rad += command.yaw_rate_radps * config.control_period_s
         velocity_error = float(heading_rotation(yaw)[0] @ v[3:5]) - target.vx_mps
         bound = config.regulation.max_integral_m
         distance = memory.distance_error_m + velocity_error * config.control_period_s
@@ -428,7 +428,7 @@ class WalkingController(LeafSystem):
         diagnostics.SetFromVector(
             np.concatenate(
                 [
-                    (t, command.vx_mps, command.vy_mps, command.yaw_rate_rps),
+                    (t, command.vx_mps, command.vy_mps, command.yaw_rate_radps),
                     v_hat,
                     u,
                     measured.h - h_d,
@@ -460,7 +460,7 @@ class WalkingController(LeafSystem):
         """Swing leg pitch, roll and swing hip yaw offsets (rad)."""
         config, step_time = self.config.regulation, self.config.phase.step_time_s
         yaw_offset = heading_offset(
-            command.yaw_rate_rps, memory.heading_command_rad - yaw, step_time, config
+            command.yaw_rate_radps, memory.heading_command_rad - yaw, step_time, config
         )
         com_H, com_velocity_H = com_state_H(
             snapshot.com_W, snapshot.com_velocity_W, snapshot.legs[stance].contact_W, yaw

@@ -58,7 +58,7 @@ def _parser() -> OneLineParser:
     command.add_argument(
         "--schedule",
         type=Path,
-        help="YAML list of {time_s, vx_mps, vy_mps, yaw_rate_rps} commands",
+        help="YAML list of {time_s, vx_mps, vy_mps, yaw_rate_radps} commands",
     )
     parser.add_argument("--duration", type=float, default=10.0, help="simulated time (s)")
     parser.add_argument(

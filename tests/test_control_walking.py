@@ -114,7 +114,7 @@ def test_bad_phase_config_is_refused():
 def test_schedule_is_piecewise_constant(tmp_path):
     path = tmp_path / "schedule.yaml"
     path.write_text(
-        "- {time_s: 0, vx_mps: 0.3}\n- {time_s: 5, vx_mps: 0.5, vy_mps: 0.1, yaw_rate_rps: 0.2}\n"
+        "- {time_s: 0, vx_mps: 0.3}\n- {time_s: 5, vx_mps: 0.5, vy_mps: 0.1, yaw_rate_radps: 0.2}\n"
     )
     schedule = load_schedule(path)
     assert schedule.at(0.0) == VelocityCommand(0.3) == schedule.at(4.99)

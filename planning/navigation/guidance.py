@@ -57,6 +57,7 @@ from typing import Protocol
 import numpy as np
 
 from cassie_model.coordinates import heading_rotation
+from common.velocity_command import VelocityCommand
 from planning.errors import PlanningInputError
 from planning.paths.apf import ApfConfig, attractive_gradient, obstacle_gaps_m, repulsive_descent
 from planning.paths.path_geometry import (
@@ -398,21 +399,6 @@ class ArcLengthPath:
         return float(self.curvature_per_m[first : max(last, first) + 1].max())
 
 
-@dataclass(frozen=True)
-class PlanarCommand:
-    """A heading-frame walking command.
-
-    Attributes:
-        vx_mps: Forward velocity (m/s).
-        vy_mps: Leftward velocity (m/s).
-        yaw_rate_radps: Heading rate, counter-clockwise positive (rad/s).
-    """
-
-    vx_mps: float
-    vy_mps: float
-    yaw_rate_radps: float = 0.0
-
-
 def repulsive_velocity_W(
     position_m: np.ndarray,
     obstacles_m: np.ndarray,
@@ -597,7 +583,7 @@ def goal_approach_factor(ahead_m: float, config: GuidanceConfig) -> float:
 
 def heading_command(
     velocity_W: np.ndarray, yaw_rad: float, config: GuidanceConfig
-) -> PlanarCommand:
+) -> VelocityCommand:
     """World velocity to a clipped heading-frame command with the heading held (yaw rate 0).
 
     Args:
@@ -613,19 +599,19 @@ def heading_command(
     >>> round(command.vx_mps, 9), round(command.vy_mps, 9)
     (0.3, 0.0)
     >>> heading_command(np.array([0.2, 0.4]), 0.0, GuidanceConfig(forward_speed_range_mps=(0.5, 1)))
-    PlanarCommand(vx_mps=0.5, vy_mps=0.15, yaw_rate_radps=0.0)
+    VelocityCommand(vx_mps=0.5, vy_mps=0.15, yaw_rate_radps=0.0)
     """
     if not np.any(velocity_W):
-        return PlanarCommand(0.0, 0.0, 0.0)
+        return VelocityCommand(0.0, 0.0, 0.0)
     vx, vy = (float(c) for c in heading_rotation(yaw_rad) @ np.asarray(velocity_W, float))
     low, high = config.forward_speed_range_mps
     lateral = config.max_lateral_speed_mps
-    return PlanarCommand(min(max(vx, low), high), min(max(vy, -lateral), lateral), 0.0)
+    return VelocityCommand(min(max(vx, low), high), min(max(vy, -lateral), lateral), 0.0)
 
 
 def scaled_heading_command(
     velocity_W: np.ndarray, yaw_rad: float, config: GuidanceConfig
-) -> PlanarCommand:
+) -> VelocityCommand:
     """World velocity to a heading-frame command scaled down to the clip ranges (yaw rate 0).
 
     Unlike :func:`heading_command`, which clips each component, the whole velocity is scaled
@@ -635,10 +621,10 @@ def scaled_heading_command(
     positive cannot be met by scaling; vx is then clipped to it.
 
     >>> scaled_heading_command(np.array([0.1, 0.4]), 0.0, GuidanceConfig(max_lateral_speed_mps=0.2))
-    PlanarCommand(vx_mps=0.05, vy_mps=0.2, yaw_rate_radps=0.0)
+    VelocityCommand(vx_mps=0.05, vy_mps=0.2, yaw_rate_radps=0.0)
     """
     if not np.any(velocity_W):
-        return PlanarCommand(0.0, 0.0, 0.0)
+        return VelocityCommand(0.0, 0.0, 0.0)
     vx, vy = (float(c) for c in heading_rotation(yaw_rad) @ np.asarray(velocity_W, float))
     low, high = config.forward_speed_range_mps
     factor = 1.0
@@ -648,7 +634,7 @@ def scaled_heading_command(
         factor = low / vx
     if abs(vy) > config.max_lateral_speed_mps:
         factor = min(factor, config.max_lateral_speed_mps / abs(vy))
-    return PlanarCommand(min(max(factor * vx, low), high), factor * vy, 0.0)
+    return VelocityCommand(min(max(factor * vx, low), high), factor * vy, 0.0)
 
 
 @dataclass(frozen=True)
@@ -709,7 +695,7 @@ class Guidance:
             self.gains,
         )
 
-    def command(self, position_m: np.ndarray, yaw_rad: float) -> PlanarCommand:
+    def command(self, position_m: np.ndarray, yaw_rad: float) -> VelocityCommand:
         """Heading-frame command at ``position_m`` (m) and heading ``yaw_rad`` (rad): scaled
         into the clip ranges when following a path, clipped otherwise."""
         if self.path is not None:
