@@ -36,7 +36,7 @@ from planning.navigation.guidance import (
     SlalomCourse,
 )
 from planning.navigation.run_scene import RunScene
-from planning.paths.apf import ApfConfig, EscapeConfig, plan_apf
+from planning.paths.apf import EscapeConfig, plan_apf
 from planning.paths.astar import plan_astar
 from planning.paths.margin_plan import plan_with_margin
 from planning.paths.path_geometry import min_clearance_m
@@ -105,12 +105,7 @@ def scene_guidance(scene: RunScene, planning: Scene, library: GaitLibrary) -> tu
             "planned_clearance_m": plan.clearance_m,
         }
     elif scene.law == "apf_plan":
-        apf = ApfConfig(
-            attractive_switch_distance_m=config.attractive_switch_distance_m,
-            repulsive_gain_m4_per_s=config.repulsive_gain_m4_per_s,
-            repulsive_influence_m=config.repulsive_influence_m,
-        )
-        planned = plan_apf(planning, config=apf, escape=EscapeConfig())
+        planned = plan_apf(planning, config=config.apf, escape=EscapeConfig())
         if not planned.success:
             raise PlanningInputError(
                 f"the APF planner found no path to the goal ({planned.status.value})"

@@ -46,6 +46,12 @@ def test_shipped_scene_loads(name: str) -> None:
     assert scene.guidance.goal_tolerance_m == pytest.approx(0.3)
 
 
+def test_apf_plan_scene_reads_its_potential_into_the_apf_config() -> None:
+    scene = load_run_scene(SCENES / "obstacle_field.yaml")
+    assert scene.guidance.apf.repulsive_gain_m4_per_s == pytest.approx(0.1)
+    assert scene.guidance.apf.attractive_gain_per_s == pytest.approx(1.0)  # the default
+
+
 @pytest.mark.parametrize("name", SHIPPED)
 def test_detection_on_the_shipped_images_within_two_centimetres(name: str) -> None:
     scene = load_run_scene(SCENES / name)
@@ -86,6 +92,14 @@ def _write(tmp_path: Path, document: dict, name: str = "scene.yaml") -> Path:
         (lambda d: d["guidance"].update(first_side="up"), "first_side must be left or right"),
         (lambda d: d["guidance"].pop("amplitude_m"), "amplitude_m is required"),
         (lambda d: d["guidance"].update(law="apf"), "do not apply to the apf law"),
+        (
+            lambda d: d.update(guidance={"law": "apf", "apf": {"eta": 1.0}}),
+            "guidance.apf has unknown keys ['eta']",
+        ),
+        (
+            lambda d: d.update(guidance={"law": "apf", "apf": {"repulsive_gain_m4_per_s": -1.0}}),
+            "repulsive_gain_m4_per_s",
+        ),
         (lambda d: d["guidance"].update(lateral_gain_per_s=-1), "lateral_gain_per_s must be >= 0"),
         (lambda d: d["guidance"].update(min_forward_speed_mps=0.7), "outside guidance.min/max"),
         (lambda d: d.update(start=[2.0, 0.1]), "start (2.0, 0.1) is inside obstacle 0"),

@@ -82,10 +82,8 @@ class GuidanceConfig:
             forward speed falls linearly to 0 at the goal's x within this x distance (at
             least the goal tolerance) and turns backward past it
             (:func:`goal_approach_factor`) (m).
-        attractive_gain_per_s: zeta of the attraction (1/s).
-        attractive_switch_distance_m: d*, where the attraction turns conic (m).
-        repulsive_gain_m4_per_s: eta of the repulsion (m^4/s).
-        repulsive_influence_m: Q*, the gap beyond which an obstacle does not repel (m).
+        apf: The potential field of the ``apf`` law and of the ``apf_plan`` law's planner
+            (attraction zeta and d*, repulsion eta and Q*; :class:`planning.paths.apf.ApfConfig`).
         min_gap_m: The repulsion is evaluated at no smaller gap than this, so a robot that
             touches an obstacle still gets a finite command (m).
     """
@@ -95,10 +93,7 @@ class GuidanceConfig:
     max_lateral_speed_mps: float = 0.15
     goal_tolerance_m: float = 0.3
     slow_down_radius_m: float = 0.0
-    attractive_gain_per_s: float = 1.0
-    attractive_switch_distance_m: float = 1.0
-    repulsive_gain_m4_per_s: float = 0.05
-    repulsive_influence_m: float = 1.0
+    apf: ApfConfig = field(default_factory=ApfConfig)
     min_gap_m: float = 0.02
 
     def __post_init__(self) -> None:
@@ -112,10 +107,6 @@ class GuidanceConfig:
             "cruise_speed_mps",
             "max_lateral_speed_mps",
             "goal_tolerance_m",
-            "attractive_gain_per_s",
-            "attractive_switch_distance_m",
-            "repulsive_gain_m4_per_s",
-            "repulsive_influence_m",
             "min_gap_m",
         ):
             _require(name, getattr(self, name), positive=True)
@@ -451,16 +442,12 @@ def apf_velocity_W(
     distance_m = float(np.linalg.norm(goal - position))
     if distance_m <= config.goal_tolerance_m:
         return np.zeros(2)
-    apf = ApfConfig(
-        attractive_gain_per_s=config.attractive_gain_per_s,
-        attractive_switch_distance_m=config.attractive_switch_distance_m,
-    )
-    descent = -attractive_gradient(position, goal, apf) + repulsive_velocity_W(
+    descent = -attractive_gradient(position, goal, config.apf) + repulsive_velocity_W(
         position,
         obstacles_m,
         robot_radius_m,
-        gain_m4_per_s=config.repulsive_gain_m4_per_s,
-        influence_m=config.repulsive_influence_m,
+        gain_m4_per_s=config.apf.repulsive_gain_m4_per_s,
+        influence_m=config.apf.repulsive_influence_m,
         min_gap_m=config.min_gap_m,
     )
     norm = float(np.linalg.norm(descent))

@@ -26,9 +26,11 @@ Frame: the planning world frame of :mod:`planning.paths.scene` (x, y on the grou
       max_forward_speed_mps: 0.6
       max_lateral_speed_mps: 0.15                   # |vy| clip, default 0.15
       slow_down_radius_m: 0.0                       # slow down near the goal (all laws)
-      attractive_switch_distance_m: 1.0             # apf, apf_plan: the APF potential
-      repulsive_gain_m4_per_s: 0.05
-      repulsive_influence_m: 1.0
+      apf:                                          # apf, apf_plan: the APF potential
+        attractive_gain_per_s: 1.0                  #   (planning.paths.apf.ApfConfig fields)
+        attractive_switch_distance_m: 1.0
+        repulsive_gain_m4_per_s: 0.05
+        repulsive_influence_m: 1.0
       feedforward_scale: 1.0                        # apf_plan, slalom: tracking gains
       lateral_gain_per_s: 0.5                       #   (planning.navigation.guidance.TrackingGains)
       preview_s: 0.0
@@ -61,6 +63,7 @@ import numpy as np
 
 from planning.errors import PlanningInputError
 from planning.navigation.guidance import GuidanceConfig, PathFollowingGains, TrackingGains
+from planning.paths.apf import ApfConfig
 from planning.paths.margin_plan import MarginPlanConfig
 from planning.paths.scene import Scene, load_scene_document, read_scene_yaml
 from planning.perception.calibration import PixelCalibration
@@ -72,8 +75,8 @@ _REQUIRED = ("start", "goal", "bounds", "robot_radius_m", "image", "obstacles", 
 _OPTIONAL = ("description", "goal_tolerance_m", "guidance")
 _IMAGE_KEYS = ("file", "metres_per_pixel", "origin_m")
 _IMAGE_OPTIONAL = ("contrast", "obstacle_rgb")
-_POTENTIAL_KEYS = ("attractive_switch_distance_m", "repulsive_gain_m4_per_s",
-                   "repulsive_influence_m")  # fmt: skip
+_POTENTIAL_KEYS = ("attractive_gain_per_s", "attractive_switch_distance_m",
+                   "repulsive_gain_m4_per_s", "repulsive_influence_m")  # fmt: skip
 _TRACKING_KEYS = ("feedforward_scale", "lateral_gain_per_s", "preview_s",
                   "correction_gain_m4_per_s", "correction_influence_m")  # fmt: skip
 _SLALOM_KEYS = ("amplitude_m", "first_side")
@@ -81,14 +84,14 @@ _FOLLOWING_KEYS = ("cross_track_gain_per_s", "preview_s", "max_turn_rate_radps",
                    "correction_gain_m4_per_s", "correction_influence_m")  # fmt: skip
 _MARGIN_KEYS = ("margins_m", *_FOLLOWING_KEYS)
 _LAW_KEYS = {
-    "apf": _POTENTIAL_KEYS,
-    "apf_plan": (*_POTENTIAL_KEYS, *_TRACKING_KEYS),
+    "apf": ("apf",),
+    "apf_plan": ("apf", *_TRACKING_KEYS),
     "slalom": (*_TRACKING_KEYS, *_SLALOM_KEYS),
     "margin_path": _MARGIN_KEYS,
 }
 _COMMON_KEYS = ("law", "min_forward_speed_mps", "max_forward_speed_mps", "max_lateral_speed_mps",
                 "slow_down_radius_m")  # fmt: skip
-_GUIDANCE_KEYS = tuple(dict.fromkeys((*_COMMON_KEYS, *_POTENTIAL_KEYS, *_TRACKING_KEYS,
+_GUIDANCE_KEYS = tuple(dict.fromkeys((*_COMMON_KEYS, "apf", *_TRACKING_KEYS,
                                       *_SLALOM_KEYS, *_MARGIN_KEYS)))  # fmt: skip
 _SIDES = {"left": 1, "right": -1}
 
@@ -206,8 +209,13 @@ def _run_scene(file_path: Path, document: Any) -> RunScene:
     misplaced = sorted(set(settings) - {*_COMMON_KEYS, *_LAW_KEYS[law]})
     if misplaced:
         raise PlanningInputError(f"guidance keys {misplaced} do not apply to the {law} law")
+    not_numbers = ("law", "first_side", "margins_m", "apf")
     numbers = {key: _number(f"guidance.{key}", settings[key])
-               for key in settings if key not in ("law", "first_side", "margins_m")}  # fmt: skip
+               for key in settings if key not in not_numbers}  # fmt: skip
+    apf_settings = settings.get("apf") or {}
+    _check_keys("guidance.apf", apf_settings, (), _POTENTIAL_KEYS)
+    apf = ApfConfig(**{key: _number(f"guidance.apf.{key}", value)
+                       for key, value in apf_settings.items()})  # fmt: skip
     low = numbers.pop("min_forward_speed_mps", 0.0)
     high = numbers.pop("max_forward_speed_mps", speed)
     if not low <= speed <= high:
@@ -248,6 +256,7 @@ def _run_scene(file_path: Path, document: Any) -> RunScene:
         cruise_speed_mps=speed,
         forward_speed_range_mps=(low, high),
         goal_tolerance_m=tolerance,
+        apf=apf,
         **numbers,
     )
     description = document.get("description", "")

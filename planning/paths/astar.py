@@ -167,6 +167,26 @@ def astar_grid(occupied: np.ndarray, start: Cell, goal: Cell) -> GridPath:
     return GridPath(cells=cells, cost_cells=cost[goal_index], expanded=expanded)
 
 
+def endpoint_cells(scene: Scene, config: AstarConfig) -> tuple[np.ndarray, Cell, Cell]:
+    """The inflated occupancy grid and the start and goal cells of ``scene``.
+
+    Raises:
+        PlanningInputError: If the start or goal cell overlaps an inflated obstacle at this
+            resolution (the point itself is free but closer than one cell to an obstacle).
+    """
+    occupied = occupancy_grid(scene, config)
+    res = config.resolution_m
+    start = cell_of(scene, scene.start, occupied.shape, res)
+    goal = cell_of(scene, scene.goal, occupied.shape, res)
+    for name, point, cell in (("start", scene.start, start), ("goal", scene.goal, goal)):
+        if occupied[cell]:
+            raise PlanningInputError(
+                f"{name} {point} is free but its {res} m grid cell overlaps an obstacle "
+                "inflated by the robot radius; use a finer resolution_m"
+            )
+    return occupied, start, goal
+
+
 def plan_astar(scene: Scene, *, config: AstarConfig | None = None) -> AstarResult:
     """Plan from ``scene.start`` to ``scene.goal`` on the inflated occupancy grid.
 
@@ -176,17 +196,9 @@ def plan_astar(scene: Scene, *, config: AstarConfig | None = None) -> AstarResul
         NoPathError: If the goal is unreachable.
     """
     config = config or AstarConfig()
-    occupied = occupancy_grid(scene, config)
+    occupied, start, goal = endpoint_cells(scene, config)
     res = config.resolution_m
     x_min, _, y_min, _ = scene.bounds
-    start = cell_of(scene, scene.start, occupied.shape, res)
-    goal = cell_of(scene, scene.goal, occupied.shape, res)
-    for name, point, cell in (("start", scene.start, start), ("goal", scene.goal, goal)):
-        if occupied[cell]:
-            raise PlanningInputError(
-                f"{name} {point} is free but its {res} m grid cell overlaps an obstacle "
-                "inflated by the robot radius; use a finer resolution_m"
-            )
     try:
         grid_path = astar_grid(occupied, start, goal)
     except NoPathError as error:

@@ -22,8 +22,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from planning.errors import NoPathError, PlanningInputError
-from planning.paths.astar import AstarConfig, cell_of, occupancy_grid
+from planning.errors import NoPathError
+from planning.paths.astar import AstarConfig, endpoint_cells
 from planning.paths.path_geometry import path_length_m, shortcut_path
 from planning.paths.scene import Scene
 
@@ -56,18 +56,10 @@ def plan_theta_star(scene: Scene, *, config: AstarConfig | None = None) -> Theta
         NoPathError: If the goal is unreachable on the grid.
     """
     config = config or AstarConfig()
-    occupied = occupancy_grid(scene, config)
+    occupied, start, goal = endpoint_cells(scene, config)
     rows, cols = occupied.shape
     res = config.resolution_m
     x_min, _, y_min, _ = scene.bounds
-    start = cell_of(scene, scene.start, occupied.shape, res)
-    goal = cell_of(scene, scene.goal, occupied.shape, res)
-    for name, point, cell in (("start", scene.start, start), ("goal", scene.goal, goal)):
-        if occupied[cell]:
-            raise PlanningInputError(
-                f"{name} {point} is free but its {res} m grid cell overlaps an obstacle "
-                "inflated by the robot radius; use a finer resolution_m"
-            )
     start_index, goal_index = start[0] * cols + start[1], goal[0] * cols + goal[1]
     exact = {start_index: scene.start, goal_index: scene.goal}
     free = (~occupied).ravel().tolist()

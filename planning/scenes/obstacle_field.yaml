@@ -33,9 +33,10 @@ guidance:
   min_forward_speed_mps: -0.25
   max_lateral_speed_mps: 0.15
   slow_down_radius_m: 1.0
-  attractive_switch_distance_m: 1.0
-  repulsive_gain_m4_per_s: 0.1
-  repulsive_influence_m: 1.0
+  apf:
+    attractive_switch_distance_m: 1.0
+    repulsive_gain_m4_per_s: 0.1
+    repulsive_influence_m: 1.0
   feedforward_scale: 1.0
   lateral_gain_per_s: 0.5
   preview_s: 1.0
