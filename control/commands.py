@@ -25,7 +25,7 @@ import yaml
 from pydrake.common.value import AbstractValue
 from pydrake.multibody.math import SpatialForce
 from pydrake.multibody.plant import ExternallyAppliedSpatialForce, MultibodyPlant
-from pydrake.systems.framework import Context, LeafSystem
+from pydrake.systems.framework import BasicVector, Context, LeafSystem
 
 from cassie_model.coordinates import heading_rotation, pelvis_yaw_rad
 from common.velocity_command import CommandError, VelocityCommand
@@ -229,7 +229,9 @@ class PushForce(LeafSystem):
     ``step_phase`` begins at that phase of the first step that starts at or after its
     ``start_s``: the system then has a ``touchdown_time`` input (s, the time the current step
     began, e.g. from the walking controller's diagnostics) and latches each onset in its
-    discrete state (NaN until known), checked every ``step_time_s / 400``.
+    discrete state (NaN until known), checked every ``step_time_s / 400``. A numeric parameter
+    scales each push's force (1 by default; :meth:`set_force_scales`), so that one diagram and
+    one context can be reused for pushes of several strengths.
 
     Args:
         plant: the simulated plant (for the pelvis body index).
@@ -245,6 +247,7 @@ class PushForce(LeafSystem):
         self._pushes = tuple(pushes)
         self._step_time_s = step_time_s
         self.phased = any(p.step_phase is not None for p in self._pushes)
+        self._scales = self.DeclareNumericParameter(BasicVector(np.ones(len(self._pushes))))
         if self.phased:
             self.DeclareVectorInputPort("touchdown_time", 1)
             self._onsets = self.DeclareDiscreteState(np.full(len(self._pushes), np.nan))
@@ -272,12 +275,20 @@ class PushForce(LeafSystem):
                 (None if np.isnan(latched[k]) else float(latched[k]))
                 for k, p in enumerate(self._pushes)]  # fmt: skip
 
+    def set_force_scales(self, context: Context, scales: Sequence[float]) -> None:
+        """Scale each push's force by ``scales`` (one factor >= 0 per push) in ``context``."""
+        values = np.asarray(scales, dtype=float)
+        if values.shape != (len(self._pushes),) or not np.all(values >= 0):
+            raise CommandError(f"need {len(self._pushes)} force scales >= 0, got {scales}")
+        context.get_mutable_numeric_parameter(self._scales).SetFromVector(values)
+
     def _calc(self, context: Context, output: AbstractValue) -> None:
         t = context.get_time()
         force = np.zeros(3)
-        for push, onset in zip(self._pushes, self.onsets_s(context), strict=True):
+        scales = context.get_numeric_parameter(self._scales).value()
+        for k, (push, onset) in enumerate(zip(self._pushes, self.onsets_s(context), strict=True)):
             if onset is not None:
-                force += push.force_W(t, onset)
+                force += scales[k] * push.force_W(t, onset)
         if not force.any():
             output.set_value([])
             return

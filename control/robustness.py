@@ -6,14 +6,32 @@ walking direction at the start), and counts as survived if the robot has not fal
 ``recover_s`` after the push ended (falls as in :mod:`control.run`). The largest force survived
 for a fixed duration is found by bisection over ``[0, max_force_N]``, which assumes that a
 robot that survives a push also survives every weaker one in the same direction and phase.
+
+:class:`PushCell` runs the trials of one direction, phase and duration on one diagram: the
+walk up to ``settle_s`` is push-free and the same for every force, so it is simulated once and
+each force continues from a copy of that context (the push's force scaled by a parameter of
+:class:`~control.commands.PushForce`), which ends where one :func:`~control.run.run_walking`
+of the whole trial would.
 """
 
+import dataclasses
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
+import numpy as np
+from pydrake.systems.analysis import SimulatorStatus
+from pydrake.systems.framework import Context, EventStatus
+
+from cassie_model.coordinates import CassieCoordinates
 from control.commands import CommandSchedule, Push, VelocityCommand
 from control.regulation import RegulationConfig
-from control.run import RunConfig, run_walking
+from control.run import (
+    RunConfig,
+    build_walking_diagram,
+    has_fallen,
+    initial_state,
+)
+from control.simulation import make_simulator
 from control.walking_controller import GaitReference, WalkingConfig
 from optimize.gait import Gait
 
@@ -97,20 +115,69 @@ class PushTrial:
                     step_phase=self.step_phase)  # fmt: skip
 
 
-def push_survived(reference: GaitReference, start: Gait, trial: PushTrial) -> bool:
-    """Whether the robot walking on ``reference`` from ``start`` survives ``trial``.
+class PushCell:
+    """The trials of one direction, step phase and duration of ``trial`` (its force aside),
+    continuing from one push-free walk up to ``trial.settle_s`` (module docstring).
 
     Raises:
-        RuntimeError: the push never began (no step started after ``settle_s``).
+        RuntimeError: the robot fell before ``settle_s``.
     """
-    config = trial.run_config()
-    schedule = CommandSchedule.constant(VelocityCommand(trial.speed_mps))
-    result = run_walking(reference, schedule, start, config, pushes=[trial.push()])
-    onset = result.push_onsets_s[0]
-    if onset is None:
-        if result.fell:
-            return False
-        raise RuntimeError(f"the push of {trial} never began")
-    if result.fell and result.fall_time_s < onset:
-        raise RuntimeError(f"the robot fell at {result.fall_time_s:.2f} s before the push")
-    return not result.fell
+
+    def __init__(self, reference: GaitReference, start: Gait, trial: PushTrial) -> None:
+        self.trial = trial
+        self._config = trial.run_config()
+        schedule = CommandSchedule.constant(VelocityCommand(trial.speed_mps))
+        unit = dataclasses.replace(trial, force_N=1.0).push()
+        self._loop = build_walking_diagram(reference, schedule, self._config, pushes=[unit])
+        sim = self._loop.sim
+        q0, v0 = initial_state(CassieCoordinates(sim.plant), start)
+        self._simulator = make_simulator(sim, q0, v0)
+        self._simulator.set_monitor(self._monitor)
+        pushes = self._loop.pushes
+        pushes.set_force_scales(pushes.GetMyMutableContextFromRoot(
+            self._simulator.get_mutable_context()), [0.0])  # fmt: skip
+        if self._advance(trial.settle_s):
+            raise RuntimeError(f"the robot fell before {trial.settle_s} s, before any push")
+        self._settled = self._simulator.get_context().Clone()
+
+    def _monitor(self, context: Context) -> EventStatus:
+        plant = self._loop.sim.plant
+        if has_fallen(plant.GetPositions(plant.GetMyContextFromRoot(context)), self._config):
+            return EventStatus.ReachedTermination(self._loop.sim.diagram, "fell")
+        return EventStatus.Succeeded()
+
+    def _advance(self, time_s: float) -> bool:
+        """Advance to ``time_s``; whether the run ended at a fall."""
+        status = self._simulator.AdvanceTo(time_s)
+        return status.reason() == SimulatorStatus.ReturnReason.kReachedTerminationCondition
+
+    def samples(self) -> tuple[np.ndarray, np.ndarray]:
+        """The true plant state of the last :meth:`survives`, from the start: sample times (s)
+        and ``[q; v]`` (nq + nv, samples), one sample per time (the copy's restart at
+        ``settle_s`` logs that time again; the later sample is kept)."""
+        log = self._loop.state_log.FindLog(self._simulator.get_context())
+        times_s = log.sample_times()
+        keep = np.append(np.diff(times_s) > 1e-12, True)
+        return times_s[keep], log.data()[:, keep]
+
+    def survives(self, force_N: float) -> bool:
+        """Whether the robot survives this cell's push with force ``force_N`` (N).
+
+        Raises:
+            RuntimeError: the push never began (no step started after ``settle_s``).
+        """
+        context = self._settled.Clone()
+        pushes = self._loop.pushes
+        pushes.set_force_scales(pushes.GetMyMutableContextFromRoot(context), [force_N])
+        self._simulator.reset_context(context)
+        self._simulator.Initialize()  # the event times of the settled context, not the last run's
+        fell = self._advance(self._config.duration_s)
+        root = self._simulator.get_context()
+        onset = pushes.onsets_s(pushes.GetMyContextFromRoot(root))[0]
+        if onset is None:
+            if fell:
+                return False
+            raise RuntimeError(f"the push of {self.trial} never began")
+        if fell and root.get_time() < onset:
+            raise RuntimeError(f"the robot fell at {root.get_time():.2f} s before the push")
+        return not fell

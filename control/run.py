@@ -171,6 +171,11 @@ def initial_state(coords: CassieCoordinates, gait: Gait) -> tuple[np.ndarray, np
     return q0, v0
 
 
+def has_fallen(q: np.ndarray, config: RunConfig) -> bool:
+    """Whether the plant positions ``q`` count as a fall under ``config`` (module docstring)."""
+    return bool(q[6] < config.min_pelvis_height_m or _tilt_deg(q) > config.max_tilt_deg)
+
+
 def _tilt_deg(q: np.ndarray) -> float:
     """Angle (deg) between the pelvis z axis and the world vertical, from the quaternion."""
     w, x, y, z = (float(c) for c in q[:4])
@@ -304,8 +309,7 @@ def run_walking(
 
     def monitor(context: Context) -> EventStatus:
         t = context.get_time()
-        q = sim.plant.GetPositions(plant_context)
-        if q[6] < config.min_pelvis_height_m or _tilt_deg(q) > config.max_tilt_deg:
+        if has_fallen(sim.plant.GetPositions(plant_context), config):
             ending.update(reason="fell", time_s=t)
             return EventStatus.ReachedTermination(sim.diagram, "fell")
         if finished is not None and finished(source_context):

@@ -1,19 +1,18 @@
 """``python -m gaitlib.robustness``: the push envelope of the walking controller.
 
-For every push direction (``--directions`` evenly spaced from the walking direction, world x)
-and step phase (``--phases``) and each push duration (``--durations``), the largest impulse
-survived while walking at ``--speed`` on the gait library (:mod:`control.robustness`:
-bisection on the force, ``--iterations`` halvings of ``[0, --max-impulse / duration]``; the
-push comes on the first step after 3 s of walking, and the robot must still stand 3 s after
-it). Cells run in parallel processes (``--workers``). Writes ``envelope.json``,
-``envelope.md`` (a table, N s, direction x phase) and ``envelope.png`` (a polar plot per
-duration, the smallest over the phases) to ``--out``.
+For every push direction (``--directions`` evenly spaced from the walking direction, world x) and
+step phase (``--phases``) and each push duration (``--durations``), the largest impulse survived
+while walking at ``--speed`` on the gait library (:mod:`control.robustness`: bisection on the
+force, ``--iterations`` halvings of ``[0, --max-impulse / duration]``; the push comes on the first
+step after 3 s of walking, and the robot must still stand 3 s after it; the push-free first 3 s are
+simulated once per cell, :class:`control.robustness.PushCell`). Cells run in parallel processes
+(``--workers``). Writes ``envelope.json``, ``envelope.md`` (a table, N s, direction x phase) and
+``envelope.png`` (a polar plot per duration, the smallest over the phases) to ``--out``.
 
 Exit codes: 0 done, 2 bad input.
 """
 
 import concurrent.futures
-import dataclasses
 import json
 import math
 import multiprocessing
@@ -33,7 +32,7 @@ from common.cli import (
     write_figure_png,
 )
 from control.regulation import REGULATORS
-from control.robustness import PushTrial, largest_survived, push_survived
+from control.robustness import PushCell, PushTrial, largest_survived
 from gaitlib.core.library import GaitLibrary, LibraryUnusableError
 from gaitlib.core.manifest import DEFAULT_CACHE_DIR
 
@@ -58,10 +57,8 @@ def _cell(library_dir: str, trial: PushTrial, high_N: float, iterations: int) ->
     start = library.gait(trial.speed_mps)
     tic = time.perf_counter()
 
-    def survives(force_N: float) -> bool:
-        return push_survived(library, start, dataclasses.replace(trial, force_N=force_N))
-
-    result = largest_survived(survives, high_N, iterations)
+    cell = PushCell(library, start, trial)
+    result = largest_survived(cell.survives, high_N, iterations)
     return {
         "direction_deg": trial.direction_deg,
         "step_phase": trial.step_phase,

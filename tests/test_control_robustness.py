@@ -2,13 +2,12 @@
 
 from __future__ import annotations
 
-import dataclasses
-
+import numpy as np
 import pytest
 
 import gaitlib.robustness as robustness_cli
 from control.commands import CommandError, CommandSchedule, Push, VelocityCommand
-from control.robustness import PushTrial, largest_survived, push_survived
+from control.robustness import PushCell, PushTrial, largest_survived
 from control.run import RunConfig, run_walking
 from gaitlib.core.library import GaitLibrary
 from gaitlib.core.manifest import DEFAULT_CACHE_DIR
@@ -51,11 +50,21 @@ def test_a_phased_push_begins_at_its_phase_of_the_first_step_after_its_start(lib
         Push(20.0, 1.0, 0.1, 90.0, step_phase=1.0)
 
 
-def test_a_small_push_is_survived_and_a_large_one_is_not(library) -> None:
-    trial = PushTrial(0.5, "library", 90.0, 0.25, 0.1, settle_s=1.0, recover_s=1.5)
+def test_a_push_cell_survives_a_small_push_not_a_large_one_and_ends_as_one_run(library) -> None:
+    trial = PushTrial(0.5, "library", 90.0, 0.25, 0.1, force_N=50.0, settle_s=1.0, recover_s=1.5)
     start = library.gait(0.5)
-    assert push_survived(library, start, dataclasses.replace(trial, force_N=50.0))
-    assert not push_survived(library, start, dataclasses.replace(trial, force_N=1500.0))
+    cell = PushCell(library, start, trial)
+    assert not cell.survives(1500.0)
+    assert cell.survives(50.0)  # from the same copy of the settled walk, untouched by the fall
+    schedule = CommandSchedule.constant(VelocityCommand(0.5))
+    whole = run_walking(library, schedule, start, trial.run_config(), pushes=[trial.push()])
+    assert not whole.fell
+    times_s, samples = cell.samples()
+    n = min(len(times_s), len(whole.times_s) - 1)  # run_walking may append the end state
+    np.testing.assert_allclose(times_s[:n], whole.times_s[:n], rtol=0, atol=1e-9)
+    np.testing.assert_allclose(samples[: whole.positions.shape[0], :n], whole.positions[:, :n],
+                               rtol=0, atol=1e-9)  # fmt: skip
+    assert times_s[n - 1] >= trial.run_config().duration_s - 0.05
 
 
 @pytest.mark.parametrize(
