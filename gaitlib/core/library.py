@@ -160,8 +160,8 @@ class GaitLibrary:
         return self.fits[int(np.argmin(np.abs(self._speeds - speed_mps)))]
 
     def gait(self, speed_mps: float) -> Gait:
-        """The stored gait at the speed nearest ``speed_mps`` (re-verified before reading,
-        unless it was given in memory).
+        """The stored gait at the speed nearest ``speed_mps``: verified against the manifest
+        when first read, then kept in memory (as a gait given in memory is).
 
         Raises:
             LookupError: the library has no gaits, or neither the gait nor a folder.
@@ -174,7 +174,8 @@ class GaitLibrary:
             raise LookupError("this library has no cache folder to read gaits from")
         entry = next(e for e in self.entries if e.problem_key == fit.problem_key)
         _check(entry, self.folder)
-        return Gait.load(self.folder / entry.stem)
+        gait = self._gaits[fit.problem_key] = Gait.load(self.folder / entry.stem)
+        return gait
 
     def at_speed(self, speed_mps: float) -> SpeedSlice:
         """The library at one speed: outputs and feedforward as functions of phase only.
