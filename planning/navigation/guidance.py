@@ -58,7 +58,7 @@ import numpy as np
 
 from cassie_model.coordinates import heading_rotation
 from common.velocity_command import VelocityCommand
-from planning.errors import PlanningInputError
+from planning.errors import PlanningInputError, require_numbers
 from planning.paths.apf import ApfConfig, attractive_gradient, obstacle_gaps_m, repulsive_descent
 from planning.paths.path_geometry import (
     as_path,
@@ -103,14 +103,9 @@ class GuidanceConfig:
                 f"forward_speed_range_mps must be (low, high) with low <= high, "
                 f"got {self.forward_speed_range_mps}"
             )
-        for name in (
-            "cruise_speed_mps",
-            "max_lateral_speed_mps",
-            "goal_tolerance_m",
-            "min_gap_m",
-        ):
-            _require(name, getattr(self, name), positive=True)
-        _require("slow_down_radius_m", self.slow_down_radius_m, positive=False)
+        positive = ("cruise_speed_mps", "max_lateral_speed_mps", "goal_tolerance_m", "min_gap_m")
+        require_numbers(self, positive, positive=True)
+        require_numbers(self, ["slow_down_radius_m"], positive=False)
 
 
 @dataclass(frozen=True)
@@ -136,9 +131,8 @@ class TrackingGains:
 
     def __post_init__(self) -> None:
         names = ("feedforward_scale", "lateral_gain_per_s", "preview_s", "correction_gain_m4_per_s")
-        for name in names:
-            _require(name, getattr(self, name), positive=False)
-        _require("correction_influence_m", self.correction_influence_m, positive=True)
+        require_numbers(self, names, positive=False)
+        require_numbers(self, ["correction_influence_m"], positive=True)
 
 
 @dataclass(frozen=True)
@@ -166,10 +160,9 @@ class PathFollowingGains:
     correction_influence_m: float = 0.15
 
     def __post_init__(self) -> None:
-        for name in ("cross_track_gain_per_s", "preview_s", "correction_gain_m4_per_s"):
-            _require(name, getattr(self, name), positive=False)
-        for name in ("max_turn_rate_radps", "correction_influence_m"):
-            _require(name, getattr(self, name), positive=True)
+        names = ("cross_track_gain_per_s", "preview_s", "correction_gain_m4_per_s")
+        require_numbers(self, names, positive=False)
+        require_numbers(self, ["max_turn_rate_radps", "correction_influence_m"], positive=True)
 
 
 class LateralReference(Protocol):
@@ -271,8 +264,7 @@ class SlalomCourse:
     first_side: int
 
     def __post_init__(self) -> None:
-        _require("spacing_m", self.spacing_m, positive=True)
-        _require("amplitude_m", self.amplitude_m, positive=True)
+        require_numbers(self, ("spacing_m", "amplitude_m"), positive=True)
         if self.first_side not in (1, -1):
             raise PlanningInputError(f"first_side must be +1 or -1, got {self.first_side}")
 
@@ -702,10 +694,3 @@ def _moving_average(values: np.ndarray, width_samples: float) -> np.ndarray:
     width = 2 * half + 1
     padded = np.pad(values, (half, half), mode="edge")
     return np.convolve(padded, np.ones(width) / width, mode="valid")
-
-
-def _require(name: str, value: float, *, positive: bool) -> None:
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
-        raise PlanningInputError(f"{name} must be a finite number, got {value!r}")
-    if (value <= 0.0) if positive else (value < 0.0):
-        raise PlanningInputError(f"{name} must be {'> 0' if positive else '>= 0'}, got {value}")

@@ -40,11 +40,11 @@ from __future__ import annotations
 
 import enum
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 
 import numpy as np
 
-from planning.errors import PlanningInputError
+from planning.errors import PlanningInputError, require_numbers
 from planning.paths.path_geometry import path_length_m
 from planning.paths.scene import Scene
 
@@ -81,7 +81,7 @@ class ApfConfig:
     stall_radius_m: float = 0.1
 
     def __post_init__(self) -> None:
-        _require_positive(self)
+        require_numbers(self, [f.name for f in fields(self)], positive=True)
 
 
 @dataclass(frozen=True)
@@ -114,7 +114,8 @@ class EscapeConfig:
             raise PlanningInputError(
                 f"EscapeConfig.follow_clearances_m must be positive numbers, got {clearances}"
             )
-        _require_positive(self, skip=("follow_clearances_m",))
+        names = [f.name for f in fields(self) if f.name != "follow_clearances_m"]
+        require_numbers(self, names, positive=True)
 
 
 class ApfStatus(enum.Enum):
@@ -433,11 +434,3 @@ def _checked_gaps(
             f"inflated by the robot radius (gap {gaps[index]:.3f} m)"
         )
     return gaps, normals
-
-
-def _require_positive(config: object, skip: tuple[str, ...] = ()) -> None:
-    for name, value in vars(config).items():
-        if name in skip:
-            continue
-        if not (math.isfinite(value) and value > 0):
-            raise PlanningInputError(f"{type(config).__name__}.{name} must be > 0, got {value}")

@@ -29,7 +29,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from planning.errors import NoPathError, PlanningInputError
+from planning.errors import NoPathError, require_numbers
 from planning.paths.path_geometry import segment_clearances_m
 from planning.paths.scene import Scene
 
@@ -51,10 +51,7 @@ class ExactPathConfig:
     arc_step_rad: float = math.radians(5.0)
 
     def __post_init__(self) -> None:
-        for name in ("tolerance_m", "arc_step_rad"):
-            value = getattr(self, name)
-            if not (math.isfinite(value) and value > 0.0):
-                raise PlanningInputError(f"ExactPathConfig.{name} must be > 0, got {value}")
+        require_numbers(self, ("tolerance_m", "arc_step_rad"), positive=True)
 
 
 @dataclass(frozen=True)

@@ -52,7 +52,7 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from planning.errors import PlanningInputError
+from planning.errors import PlanningInputError, require_numbers
 from planning.perception.calibration import PixelCalibration
 from planning.perception.circle_fitting import CircleFit, arc_fraction, fit_circle, fit_circles
 
@@ -162,10 +162,7 @@ class DetectionConfig:
             value = getattr(self, name)
             if not 0.0 < value <= 1.0:
                 raise PlanningInputError(f"{name} must be in (0, 1], got {value}")
-        for name in ("edge_tolerance_px", "smoothing_px"):
-            value = getattr(self, name)
-            if not (math.isfinite(value) and value > 0.0):
-                raise PlanningInputError(f"{name} must be > 0, got {value}")
+        require_numbers(self, ("edge_tolerance_px", "smoothing_px"), positive=True)
         if self.background_downsample < 1:
             raise PlanningInputError(
                 f"background_downsample must be >= 1, got {self.background_downsample}"

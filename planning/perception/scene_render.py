@@ -50,7 +50,7 @@ from pathlib import Path
 
 import numpy as np
 
-from planning.errors import PlanningInputError
+from planning.errors import PlanningInputError, require_numbers
 from planning.paths.scene import Bounds, Circle, load_scene_document, read_scene_yaml
 from planning.perception.calibration import PixelCalibration
 from planning.perception.obstacle_image import ObstacleImage, write_png
@@ -75,12 +75,8 @@ class OverheadCamera:
     margin_m: float = 0.5
 
     def __post_init__(self) -> None:
-        for name in ("metres_per_pixel", "height_m"):
-            value = getattr(self, name)
-            if not (math.isfinite(value) and value > 0.0):
-                raise PlanningInputError(f"{name} must be > 0 and finite, got {value}")
-        if not (math.isfinite(self.margin_m) and self.margin_m >= 0.0):
-            raise PlanningInputError(f"margin_m must be >= 0 and finite, got {self.margin_m}")
+        require_numbers(self, ("metres_per_pixel", "height_m"), positive=True)
+        require_numbers(self, ["margin_m"], positive=False)
 
 
 def render_scene(
