@@ -304,3 +304,16 @@ def test_overlapping_discs_both_centres_within_one_centimetre(angle_deg: float) 
             found = min(report.obstacles, key=lambda o: math.hypot(o.x_m - x, o.y_m - y))
             assert math.hypot(found.x_m - x, found.y_m - y) <= HARD_TOL_M
             assert abs(found.radius_m - radius * scale) <= HARD_TOL_M
+
+
+def test_a_disc_hidden_between_two_others_is_reported_not_lost() -> None:
+    small, left, right = (100.0, 62.0, 14.0), (58.0, 80.0, 42.0), (142.0, 80.0, 42.0)
+    rng = np.random.default_rng(0)
+    image = _painted_discs((160, 200), (small, left, right), (200.0, 190.0, 195.0), 60.0, 1.5,
+                           8.0, rng)  # fmt: skip
+    calibration = PixelCalibration(0.01)
+    report = find_obstacles(image, calibration)
+    assert len(report.obstacles) == 2  # the two large discs; of the small one a sliver shows
+    x, y = calibration.pixel_to_world(small[0], small[1], image.shape[0])
+    near = [r for r in report.rejected if math.hypot(r.x_m - x, r.y_m - y) <= 0.14 + 0.1]
+    assert any(r.reason == "outline_unexplained" for r in near)

@@ -70,6 +70,7 @@ REJECTION_REASONS = (
     "below_half_contrast",
     "gap_between_obstacles",
     "deep_overlap",
+    "partial_outline",
 )
 """Reasons a candidate is rejected; see :class:`RejectedCandidate`."""
 
@@ -85,6 +86,11 @@ _NOISE_FACTOR = 5.0
 _GAP_SHARE = 0.5
 # Largest share of the smaller disc's area two circles of one region may have in common.
 _MAX_OVERLAP_SHARE = 0.5
+# A region's only circle must lie on at least this share of the region's edge points.
+_MIN_LONE_SHARE = 0.5
+# Edge points on no circle, more than this many, are reported as an unexplained outline (the
+# visible sliver of a disc hidden between others has a few tens).
+_MIN_LEFTOVER_POINTS = 8
 # Refit of each circle on radial profiles (:func:`_refine_circle`): profiles closer than this
 # to another circle of the region are left out (px); each spans this much either side of the
 # circle (px); its edge may lie this far from the circle (px); its levels are averaged over
@@ -210,7 +216,9 @@ class RejectedCandidate:
             contrast: the floor enclosed between them), ``deep_overlap`` (a circle covering
             more than half of a smaller one's area, or the reverse, in the same region: the
             one with less of its outline in view is rejected, as a disc more than half hidden,
-            or the outer edge of a shadow round an obstacle).
+            or the outer edge of a shadow round an obstacle), ``partial_outline`` (the only
+            circle of its region lies on less than half of the region's outline: a
+            non-circular blob, such as a shadow's crescent, with a circular piece).
         detail: The measured value behind the reason, in words.
     """
 
@@ -560,9 +568,10 @@ class _Finder:
             kept.append(circle)
         if len(kept) > 1:  # discs that touch or overlap: each refitted to its own visible arc
             kept = [_refine_circle(c, [o for o in kept if o is not c], smooth) for c in kept]
+        lone_outline = len(points) if len(kept) == 1 else None
         for circle in kept:
-            self._circle(name, circle, points[circle.inliers], mask, offset)
-        if len(leftover) > max(8, 0.15 * len(points)):
+            self._circle(name, circle, points[circle.inliers], mask, offset, lone_outline)
+        if len(leftover) > _MIN_LEFTOVER_POINTS:
             self._reject(name, points[leftover].mean(axis=0),
                          math.sqrt(area_px / math.pi), "outline_unexplained",
                          f"{len(leftover)} of {len(points)} edge points on no circle")  # fmt: skip
@@ -574,8 +583,10 @@ class _Finder:
         edge_px: np.ndarray,
         mask: np.ndarray,
         offset: tuple[int, int],
+        lone_outline: int | None = None,
     ) -> None:
-        """Filter one fitted circle and record it as an obstacle or a rejection."""
+        """Filter one fitted circle and record it as an obstacle or a rejection
+        (``lone_outline``: the region's edge-point count when the circle is its only one)."""
         u, v, radius = circle.u_px, circle.v_px, circle.radius_px
         if self._duplicate(u, v, radius):
             return
@@ -599,6 +610,11 @@ class _Finder:
             or (v + radius > self.height - 0.5)
         ):
             reason, detail = "cut_by_border", "the circle is not inside the image"
+        elif lone_outline is not None and len(edge_px) < _MIN_LONE_SHARE * lone_outline:
+            reason, detail = (
+                "partial_outline",
+                f"the region's one circle lies on {len(edge_px)} of its {lone_outline} edge points",
+            )
         else:
             fill = _fill_fraction(mask, (u - offset[0], v - offset[1]), radius - 1.5)
             if fill < self.config.min_fill:
