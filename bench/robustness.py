@@ -96,7 +96,7 @@ def walk(library: Path, speed_mps: float, duration_s: float, terrain: str, plant
         tic = time.perf_counter()
         done = subprocess.run(command, capture_output=True, text=True, check=False)
         wall = time.perf_counter() - tic
-    if done.returncode != 0:
+    if done.returncode not in (0, 1):  # gaitlib.simulate: 0 walked the whole run, 1 fell
         raise RuntimeError(f"{' '.join(command)} exited {done.returncode}: {done.stderr[-400:]}")
     summary = json.loads(done.stdout)
     return {key: summary[key] for key in ("fell", "fall_time_s", "mean_speed_mps",
