@@ -67,14 +67,15 @@ LIMITS = {
     "side slope (deg)": (0.0, 20.0, lambda x: ("side_slope:" + f"{x:.4f}", {})),
     "bump height (m), field 0": (0.0, 0.12, lambda x: (f"bumps:{x:.5f}:0", {})),
     "link mass scale, above 1": (0.0, 1.0, lambda x: ("flat", {"link_mass_scale": 1 + x})),
-    "link mass scale, below 1": (0.0, 0.9, lambda x: ("flat", {"link_mass_scale": 1 - x})),
+    "link mass scale, below 1": (0.0, 0.85, lambda x: ("flat", {"link_mass_scale": 1 - x})),
     "pelvis payload (kg)": (0.0, 40.0, lambda x: ("flat", {"pelvis_payload_kg": x})),
     "spring scale, above 1": (0.0, 4.0, lambda x: ("flat", {"spring_stiffness_scale": 1 + x})),
-    "spring scale, below 1": (0.0, 0.9, lambda x: ("flat", {"spring_stiffness_scale": 1 - x})),
+    "spring scale, below 1": (0.0, 0.85, lambda x: ("flat", {"spring_stiffness_scale": 1 - x})),
     "friction, below 0.6": (0.0, 0.59, lambda x: ("flat", {"friction_coefficient": 0.6 - x})),
     "estimate delay (ms)": (0.0, 40.0, lambda x: ("flat", {"estimate_delay_steps": round(2 * x)})),
 }  # fmt: skip
-"""Per boundary: the searched range of x and the (terrain, plant-config keys) of a value x."""
+"""Per boundary: the searched range of x and the (terrain, plant-config keys) of a value x
+(scales stay within SimulationConfig's [0.1, 10])."""
 LIMIT_ITERATIONS = 5
 """Bisection halvings of each boundary's range."""
 
