@@ -45,22 +45,29 @@ PAYLOAD_FRACTION = 0.2
 """The pelvis payload as a fraction of the simulated robot's mass (:func:`robot_mass_kg`)."""
 BUMP_FIELDS = 10
 """Seeded bump fields walked."""
-CONDITIONS = [
-    ("flat", "flat", {}),
-    ("slope +5 deg (uphill)", "slope:5", {}),
-    ("slope -5 deg (downhill)", "slope:-5", {}),
-    ("side slope 3 deg", "side_slope:3", {}),
-    *[(f"bumps 1.5 cm, field {k}", f"bumps:0.015:{k}", {}) for k in range(BUMP_FIELDS)],
-    ("link masses +10 %", "flat", {"link_mass_scale": 1.1}),
-    ("link masses -10 %", "flat", {"link_mass_scale": 0.9}),
-    ("pelvis payload +20 % of the mass", "flat", {"pelvis_payload_kg": PAYLOAD_FRACTION}),
-    ("springs +20 %", "flat", {"spring_stiffness_scale": 1.2}),
-    ("springs -20 %", "flat", {"spring_stiffness_scale": 0.8}),
-    ("friction 0.4", "flat", {"friction_coefficient": 0.4}),
-    ("noise 1 mm, 0.05 rad/s, delay 1 ms", "flat",
-     {"position_noise_std": 0.001, "velocity_noise_std": 0.05, "estimate_delay_steps": 2}),
-]  # fmt: skip
-"""(name, terrain, plant-config keys) of every run; the payload is scaled by the robot's mass."""
+
+
+def conditions(robot_mass_kg: float) -> list[tuple[str, str, dict]]:
+    """(name, terrain, plant-config keys) of every run (module docstring); the payload is
+    ``PAYLOAD_FRACTION`` of ``robot_mass_kg``."""
+    return [
+        ("flat", "flat", {}),
+        ("slope +5 deg (uphill)", "slope:5", {}),
+        ("slope -5 deg (downhill)", "slope:-5", {}),
+        ("side slope 3 deg", "side_slope:3", {}),
+        *[(f"bumps 1.5 cm, field {k}", f"bumps:0.015:{k}", {}) for k in range(BUMP_FIELDS)],
+        ("link masses +10 %", "flat", {"link_mass_scale": 1.1}),
+        ("link masses -10 %", "flat", {"link_mass_scale": 0.9}),
+        ("pelvis payload +20 % of the mass", "flat",
+         {"pelvis_payload_kg": PAYLOAD_FRACTION * robot_mass_kg}),
+        ("springs +20 %", "flat", {"spring_stiffness_scale": 1.2}),
+        ("springs -20 %", "flat", {"spring_stiffness_scale": 0.8}),
+        ("friction 0.4", "flat", {"friction_coefficient": 0.4}),
+        ("noise 1 mm, 0.05 rad/s, delay 1 ms", "flat",
+         {"position_noise_std": 0.001, "velocity_noise_std": 0.05, "estimate_delay_steps": 2}),
+    ]  # fmt: skip
+
+
 LIMITS = {
     "uphill slope (deg)": (0.0, 20.0, lambda x: ("slope:" + f"{x:.4f}", {})),
     "downhill slope (deg)": (0.0, 20.0, lambda x: ("slope:" + f"{-x:.4f}", {})),
@@ -172,11 +179,8 @@ def main(argv: list[str] | None = None) -> int:
     prepare_outputs(folders=[args.out])
     tic = time.perf_counter()
     mass_kg = robot_mass_kg()
-    conditions = [(name, terrain, {key: value * mass_kg if key == "pelvis_payload_kg" else value
-                                   for key, value in plant.items()})
-                  for name, terrain, plant in CONDITIONS]  # fmt: skip
     jobs = [(name, speed, terrain, plant) for speed in speeds
-            for name, terrain, plant in conditions]  # fmt: skip
+            for name, terrain, plant in conditions(mass_kg)]  # fmt: skip
     with concurrent.futures.ThreadPoolExecutor(args.workers) as pool:
         futures = [pool.submit(walk, args.library, speed, args.duration, terrain, plant)
                    for _, speed, terrain, plant in jobs]  # fmt: skip
