@@ -25,9 +25,8 @@ Four laws, all evaluated afresh at every sample of the run from the current stat
   (:class:`SlalomCourse`): the cosine path that passes each pole at distance A on alternate
   sides, whose feed-forward is the paper's law
   ``vy = vx * A * pi / s * cos(pi * (x - x_0) / s)`` (x_0 half a spacing before the first
-  pole). The walking controller's lateral response is neither exact nor instantaneous (a
-  0.05 to 0.1 m/s command walks at about 1.5 to 2 times that, settling over a second or two,
-  with a transient of up to 3 times at a step), hence the feed-forward scale c_ff, the
+  pole). The walking controller's lateral response is neither exact nor instantaneous
+  (docs/benchmarks.md, "Closed-loop planning"), hence the feed-forward scale c_ff, the
   position feedback k_y and the preview T_p. Near the goal vx falls with the x distance left
   to the goal's x (:func:`goal_approach_factor`, within ``slow_down_radius_m``) and turns
   backward past it, and at or past the goal's x the lateral reference is the goal's y, so a
