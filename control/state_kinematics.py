@@ -1,24 +1,23 @@
 """Everything the walking controller reads from the leg kinematics at one state, in one pass.
 
-:class:`StateKinematics` sets a float Cassie plant's context once per control tick and reads,
-in batched Drake calls, the points and Jacobians that the outputs
-(:mod:`control.output_kinematics`), the foot-load estimate (:mod:`control.estimation`) and the
-centre-of-mass state (:mod:`control.touchdown_prediction`) are computed from. Every quantity
-is in the world frame ``W``; Jacobians are with respect to the generalized velocities ``v``.
+:class:`StateKinematics` evaluates the plant's compiled kinematics
+(:mod:`control.kinematics_function`) once per control tick: the points and Jacobians that the
+outputs (:mod:`control.output_kinematics`), the foot-load estimate (:mod:`control.estimation`)
+and the centre-of-mass state (:mod:`control.touchdown_prediction`) are computed from, and the
+outputs themselves. Every quantity is in the world frame ``W``; Jacobians are with respect to
+the generalized velocities ``v``.
 """
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
 from pydrake.multibody.plant import MultibodyPlant
-from pydrake.multibody.tree import JacobianWrtVariable
 from scipy.linalg import lapack
 
-from cassie_model.kinematics import CassieKinematics
-from cassie_model.parameters import ACHILLES_HEEL_ANCHOR_M, ACHILLES_THIGH_ANCHOR_M, SIDES
+from cassie_model.parameters import SIDES
+from control.kinematics_function import LEG_FIELDS, OUTPUT_FIELDS, KinematicsFunction
 
 
 def solve(A: np.ndarray, B: np.ndarray) -> np.ndarray:
@@ -64,9 +63,6 @@ class LegState:
     J_rod: np.ndarray
 
 
-_KV = JacobianWrtVariable.kV
-
-
 @dataclass
 class KinematicsSnapshot:
     """The kinematic quantities at one state ``(q, v)`` (world frame).
@@ -80,6 +76,8 @@ class KinematicsSnapshot:
         gravity: gravity generalized forces ``tau_g(q)`` (nv, N or N m).
         com_W: whole-robot centre of mass (m).
         com_velocity_W: its velocity (m/s).
+        outputs: per stance, the virtual outputs ``(h, J_v, hdot, hdot_rigid)`` of
+            :class:`control.output_kinematics.OutputState`.
     """
 
     q: np.ndarray
@@ -90,62 +88,52 @@ class KinematicsSnapshot:
     gravity: np.ndarray
     com_W: np.ndarray
     com_velocity_W: np.ndarray
+    outputs: dict[str, tuple[np.ndarray, ...]]
 
 
 class StateKinematics:
     """Reads a :class:`KinematicsSnapshot` from a float Cassie plant (either variant).
 
+    All quantities come from one evaluation of the plant's compiled kinematics
+    (:class:`control.kinematics_function.KinematicsFunction`).
+
     Args:
         plant: a finalized float Cassie plant (it may hold a ground too).
+        compiled: compile the kinematics with ``gcc`` (else CasADi's virtual machine).
     """
 
-    def __init__(self, plant: MultibodyPlant) -> None:
+    def __init__(self, plant: MultibodyPlant, *, compiled: bool = True) -> None:
         self.plant = plant
-        self.kin = CassieKinematics(plant)
-        self.context = plant.CreateDefaultContext()
-        self._thigh_points = {
-            s: np.column_stack([np.zeros(3), ACHILLES_THIGH_ANCHOR_M[s]]) for s in SIDES
-        }
-        self._heel_points = {s: np.asarray(ACHILLES_HEEL_ANCHOR_M[s]).reshape(3, 1) for s in SIDES}
-        self._toe_points = np.column_stack([np.zeros(3), self.kin.contact_points_toe])
+        self.function = KinematicsFunction(plant, compiled=compiled)
+        slices = self.function.slices
+        self._legs = [(side, [slices[f"{side}.{name}"] for name in LEG_FIELDS]) for side in SIDES]
+        self._outputs = [
+            (stance, [slices[f"outputs_{stance}.{name}"] for name in OUTPUT_FIELDS])
+            for stance in SIDES
+        ]
+        self._body = [slices[name] for name in ("R_WP", "gravity", "com_W", "com_velocity_W")]
 
     def read(self, q: np.ndarray, v: np.ndarray) -> KinematicsSnapshot:
-        """The snapshot at ``(q, v)``."""
-        plant, context, kin = self.plant, self.context, self.kin
-        plant.SetPositions(context, q)
-        plant.SetVelocities(context, v)
-        world, kv = kin.world, _KV
-        points, jacobian = plant.CalcPointsPositions, plant.CalcJacobianTranslationalVelocity
-        legs = {}
-        for side in SIDES:
-            thigh, heel, toe = kin.thigh[side], kin.heel_spring[side], kin.toe[side]
-            thigh_points, heel_point = self._thigh_points[side], self._heel_points[side]
-            p_thigh = points(context, thigh, thigh_points, world)
-            J_thigh = jacobian(context, kv, thigh, thigh_points, world, world)
-            p_heel = points(context, heel, heel_point, world)
-            J_heel = jacobian(context, kv, heel, heel_point, world, world)
-            p_toe = points(context, toe, self._toe_points, world)
-            J_toe = jacobian(context, kv, toe, self._toe_points, world, world)
-            rod = p_thigh[:, 1] - p_heel[:, 0]
-            direction = rod / math.sqrt(rod @ rod)
-            legs[side] = LegState(
-                hip_W=p_thigh[:, 0],
-                J_hip=J_thigh[:3],
-                toe_W=p_toe[:, 0],
-                J_toe=J_toe[:3],
-                J_toe_angular=plant.CalcJacobianAngularVelocity(context, kv, toe, world, world),
-                R_WT=toe.CalcRotationMatrixInWorld(context).matrix(),
-                contact_W=p_toe[:, 1:],
-                J_contact=J_toe[3:],
-                J_rod=direction @ (J_thigh[3:] - J_heel),
-            )
+        """The snapshot at ``(q, v)`` (its arrays are views of one array of its own)."""
+        values = self.function(q, v)
+        legs = {
+            side: LegState(*[values[part].reshape(shape) for part, shape in parts])
+            for side, parts in self._legs
+        }
+        R_WP, gravity, com_W, com_velocity_W = (
+            values[part].reshape(shape) for part, shape in self._body
+        )
         return KinematicsSnapshot(
             q=q,
             v=v,
-            R_WP=kin.pelvis.CalcRotationMatrixInWorld(context).matrix(),
+            R_WP=R_WP,
             legs=legs,
             J_rod=np.array([legs[s].J_rod for s in SIDES]),
-            gravity=plant.CalcGravityGeneralizedForces(context),
-            com_W=plant.CalcCenterOfMassPositionInWorld(context),
-            com_velocity_W=plant.CalcCenterOfMassTranslationalVelocityInWorld(context),
+            gravity=gravity,
+            com_W=com_W,
+            com_velocity_W=com_velocity_W,
+            outputs={
+                stance: tuple(values[part].reshape(shape) for part, shape in parts)
+                for stance, parts in self._outputs
+            },
         )

@@ -1,0 +1,117 @@
+"""The controller's compiled kinematics against Drake's plant, quantity by quantity."""
+
+from __future__ import annotations
+
+import numpy as np
+from pydrake.multibody.tree import JacobianWrtVariable
+
+from cassie_model.kinematics import CassieKinematics
+from cassie_model.parameters import ACHILLES_HEEL_ANCHOR_M, ACHILLES_THIGH_ANCHOR_M, SIDES
+from control.kinematics_function import KinematicsFunction
+from control.standing_controller import standing_setpoint
+from control.state_kinematics import StateKinematics
+
+
+def _random_states(plant, count: int, seed: int):
+    """Standing posture with random joint offsets, pelvis rotation and velocities."""
+    rng = np.random.default_rng(seed)
+    q0 = standing_setpoint(plant).q
+    for _ in range(count):
+        q = q0.copy()
+        quaternion = np.array([1.0, *(0.2 * rng.standard_normal(3))])
+        q[:4] = quaternion / np.linalg.norm(quaternion)
+        q[4:7] += 0.1 * rng.standard_normal(3)
+        q[7:] += 0.1 * rng.standard_normal(len(q) - 7)
+        yield q, rng.standard_normal(plant.num_velocities())
+
+
+def _drake_leg(plant, context, kin: CassieKinematics, side: str) -> dict[str, np.ndarray]:
+    """The leg quantities of :class:`control.state_kinematics.LegState` from Drake's calls."""
+    world, kv = kin.world, JacobianWrtVariable.kV
+    thigh, heel, toe = kin.thigh[side], kin.heel_spring[side], kin.toe[side]
+
+    def point(body, p):
+        p = np.asarray(p, dtype=float).reshape(3, 1)
+        return (
+            plant.CalcPointsPositions(context, body, p, world)[:, 0],
+            plant.CalcJacobianTranslationalVelocity(context, kv, body, p, world, world),
+        )
+
+    hip, J_hip = point(thigh, np.zeros(3))
+    anchor, J_anchor = point(thigh, ACHILLES_THIGH_ANCHOR_M[side])
+    heel_point, J_heel = point(heel, ACHILLES_HEEL_ANCHOR_M[side])
+    toe_point, J_toe = point(toe, np.zeros(3))
+    contacts = [point(toe, p) for p in kin.contact_points_toe.T]
+    rod = anchor - heel_point
+    return {
+        "hip_W": hip, "J_hip": J_hip, "toe_W": toe_point, "J_toe": J_toe,
+        "J_toe_angular": plant.CalcJacobianAngularVelocity(context, kv, toe, world, world),
+        "R_WT": toe.CalcRotationMatrixInWorld(context).matrix(),
+        "contact_W": np.column_stack([c[0] for c in contacts]),
+        "J_contact": np.vstack([c[1] for c in contacts]),
+        "J_rod": rod @ (J_anchor - J_heel) / np.linalg.norm(rod),
+    }  # fmt: skip
+
+
+def test_snapshot_equals_drake_at_random_states(compliant_plant):
+    """Every point, orientation, Jacobian, gravity force and the centre of mass agree with the
+    Drake plant to 1e-9 (in their units) at random states."""
+    plant = compliant_plant
+    kin, context = CassieKinematics(plant), plant.CreateDefaultContext()
+    kinematics = StateKinematics(plant)
+    for q, v in _random_states(plant, 4, seed=3):
+        plant.SetPositions(context, q)
+        plant.SetVelocities(context, v)
+        snapshot = kinematics.read(q, v)
+        for side in SIDES:
+            leg = snapshot.legs[side]
+            for name, expected in _drake_leg(plant, context, kin, side).items():
+                np.testing.assert_allclose(getattr(leg, name), expected, atol=1e-9, err_msg=name)
+        pelvis = kin.pelvis.CalcRotationMatrixInWorld(context).matrix()
+        np.testing.assert_allclose(snapshot.R_WP, pelvis, atol=1e-9)
+        np.testing.assert_allclose(
+            snapshot.gravity, plant.CalcGravityGeneralizedForces(context), atol=1e-9
+        )
+        np.testing.assert_allclose(
+            snapshot.com_W, plant.CalcCenterOfMassPositionInWorld(context), atol=1e-9
+        )
+        np.testing.assert_allclose(
+            snapshot.com_velocity_W,
+            plant.CalcCenterOfMassTranslationalVelocityInWorld(context),
+            atol=1e-9,
+        )
+
+
+def test_rigid_output_rates_keep_the_rods_closed_and_the_springs_still(compliant_plant):
+    """``hdot_rigid`` is the output rate of a velocity with zero spring rates whose tarsus
+    rates keep both rod lengths constant."""
+    plant = compliant_plant
+    kinematics = StateKinematics(plant)
+    names = [plant.get_joint(i).name() for i in plant.GetJointIndices()]
+    springs = [plant.GetJointByName(n).velocity_start() for n in names
+               if n.startswith(("knee_joint", "ankle_spring_joint"))]  # fmt: skip
+    tarsus = [plant.GetJointByName(f"ankle_joint_{s}").velocity_start() for s in SIDES]
+    assert len(springs) == 4
+    q, v = next(_random_states(plant, 1, seed=5))
+    snapshot = kinematics.read(q, v)
+    rigid = v.copy()
+    rigid[springs] = 0.0
+    # solve the two rod rows for the two tarsus rates
+    A = snapshot.J_rod[:, tarsus]
+    rigid[tarsus] = 0.0
+    rigid[tarsus] = np.linalg.solve(A, -snapshot.J_rod @ rigid)
+    np.testing.assert_allclose(snapshot.J_rod @ rigid, 0.0, atol=1e-12)
+    for stance in SIDES:
+        h, J_v, hdot, hdot_rigid = snapshot.outputs[stance]
+        np.testing.assert_allclose(hdot, J_v @ v, atol=1e-9)
+        np.testing.assert_allclose(hdot_rigid, J_v @ rigid, atol=1e-9)
+
+
+def test_compiled_and_virtual_machine_agree(compliant_plant):
+    """gcc's build of the function gives the CasADi virtual machine's values."""
+    q, v = next(_random_states(compliant_plant, 1, seed=7))
+    compiled = KinematicsFunction(compliant_plant)(q, v)
+    interpreted = KinematicsFunction(compliant_plant, compiled=False)(q, v)
+    assert compiled.shape == interpreted.shape
+    np.testing.assert_allclose(compiled, interpreted, rtol=1e-12, atol=1e-12)
+    assert np.abs(compiled).max() > 1.0  # not a vector of zeros
