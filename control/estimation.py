@@ -35,38 +35,52 @@ class VelocityEstimator:
     """Sliding-window average of the pelvis horizontal velocity.
 
     Call :meth:`add` at a steady rate; until the window has filled, the average runs over the
-    samples so far (the first sample alone gives zero).
+    samples so far (the first sample alone gives zero). The samples live in one vector,
+    ``[count, times (size), x y pairs (2 size)]``, of the estimator's own or given as
+    ``storage`` (e.g. a view of a Drake discrete state, which the estimator then updates in
+    place).
 
     Args:
         window_s: window length (s).
         sample_period_s: time between :meth:`add` calls (s).
+        storage: a vector of :meth:`storage_size` entries holding an estimator's samples
+            (all zeros: none yet), or ``None`` for a new one.
     """
 
-    def __init__(self, window_s: float, sample_period_s: float) -> None:
-        self._size = max(int(round(window_s / sample_period_s)), 1) + 1
-        self._xy = np.zeros((self._size, 2))
-        self._t = np.zeros(self._size)
-        self._count = 0
+    def __init__(
+        self, window_s: float, sample_period_s: float, storage: np.ndarray | None = None
+    ) -> None:
+        self._size = self.window_samples(window_s, sample_period_s)
+        if storage is None:
+            storage = np.zeros(self.storage_size(window_s, sample_period_s))
+        self._data = storage
+        self._t = storage[1 : 1 + self._size]
+        self._xy = storage[1 + self._size :].reshape(self._size, 2)
 
-    def copy(self) -> VelocityEstimator:
-        """An independent copy."""
-        other = VelocityEstimator.__new__(VelocityEstimator)
-        other._size, other._count = self._size, self._count
-        other._xy, other._t = self._xy.copy(), self._t.copy()
-        return other
+    @staticmethod
+    def window_samples(window_s: float, sample_period_s: float) -> int:
+        """Samples kept: the window's periods plus one."""
+        return max(int(round(window_s / sample_period_s)), 1) + 1
+
+    @classmethod
+    def storage_size(cls, window_s: float, sample_period_s: float) -> int:
+        """Length of the vector that holds an estimator's samples."""
+        return 1 + 3 * cls.window_samples(window_s, sample_period_s)
 
     def add(self, time_s: float, pelvis_xy_W: np.ndarray) -> None:
         """Record the pelvis position (m, world) at ``time_s``."""
-        k = self._count % self._size
+        count = int(self._data[0])
+        k = count % self._size
         self._xy[k], self._t[k] = pelvis_xy_W, time_s
-        self._count += 1
+        self._data[0] = count + 1
 
     def velocity_W(self) -> np.ndarray:
         """Average velocity (m/s, world x and y) over the window."""
-        if self._count < 2:
+        count = int(self._data[0])
+        if count < 2:
             return np.zeros(2)
-        newest = (self._count - 1) % self._size
-        oldest = 0 if self._count <= self._size else self._count % self._size
+        newest = (count - 1) % self._size
+        oldest = 0 if count <= self._size else count % self._size
         span = self._t[newest] - self._t[oldest]
         return (self._xy[newest] - self._xy[oldest]) / span
 

@@ -21,9 +21,13 @@ defaults").
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
+import numpy as np
+
 from cassie_model.outputs import swing_side
+from cassie_model.parameters import SIDES
 
 
 @dataclass(frozen=True)
@@ -70,6 +74,27 @@ class StepPhase:
     step_start_s: float = 0.0
     steps: int = 0
     loaded_since_s: float | None = None
+
+    VECTOR_SIZE = 4
+    """Entries of :meth:`to_vector`: stance (its index in ``SIDES``), step start (s), steps,
+    loaded since (s, NaN for ``None``)."""
+
+    def to_vector(self) -> np.ndarray:
+        """The step as numbers (for a Drake discrete state)."""
+        loaded = math.nan if self.loaded_since_s is None else self.loaded_since_s
+        return np.array([SIDES.index(self.stance), self.step_start_s, self.steps, loaded])
+
+    @classmethod
+    def from_vector(cls, config: PhaseConfig, vector: np.ndarray) -> StepPhase:
+        """The step stored by :meth:`to_vector`.
+
+        >>> step = StepPhase(PhaseConfig(), "left", 0.8, 2, None)
+        >>> StepPhase.from_vector(step.config, step.to_vector()) == step
+        True
+        """
+        stance, start, steps, loaded = (float(x) for x in vector[: cls.VECTOR_SIZE])
+        return cls(config, SIDES[int(stance)], start, int(steps),
+                   None if math.isnan(loaded) else loaded)  # fmt: skip
 
     def raw_phase(self, time_s: float) -> float:
         """Unsaturated phase at ``time_s``."""

@@ -39,20 +39,18 @@ estimate and:
 
 The feedforward is the optimized gait's torques (fixed-spring model); everything else is
 feedback. Controller state (phase, velocity estimates, blending offsets, heading command,
-velocity-error integral) lives in the Drake context as one abstract value; the torque
-command is a discrete state, so the plant applies the torque computed at the previous
-control tick (one period of delay).
+velocity-error integral) lives in the Drake context as one discrete-state vector
+(:class:`WalkingMemory`); the torque command is a discrete state too, so the plant applies
+the torque computed at the previous control tick (one period of delay).
 """
 
 from __future__ import annotations
 
-import copy
 import dataclasses
 from dataclasses import dataclass, field
 from typing import Protocol
 
 import numpy as np
-from pydrake.common.value import AbstractValue
 from pydrake.multibody.plant import MultibodyPlant
 from pydrake.systems.framework import Context, LeafSystem, State
 
@@ -165,45 +163,69 @@ class WalkingConfig:
     log_period_s: float = 0.01
 
 
+_MEMORY_SCALARS = ("lookup_speed_mps", "touchdown_speed_mps", "heading_command_rad",
+                   "distance_error_m", "ticks")  # fmt: skip
+
+
 @dataclass
 class WalkingMemory:
-    """The controller's state between ticks (held in the context as an abstract value).
+    """The controller's state between ticks, stored in the context as one discrete-state
+    vector (:meth:`layout`): Drake copies a vector at every update in C++, where an abstract
+    Python value would be deep-copied twice a tick.
 
     Attributes:
         phase: current step.
-        velocity: pelvis velocity estimator (sagittal window).
+        velocity: pelvis velocity estimator (sagittal window), on a view of the vector.
         lookup_speed_mps: speed the reference is looked up at during this step.
         touchdown_speed_mps: sagittal velocity estimate at the previous touchdown (m/s).
-        start_error: ``h0 - h_d`` at the start of the step (blended outputs, else 0).
-        start_error_rate: its phase derivative.
         heading_command_rad: integral of the commanded yaw rate (rad).
         distance_error_m: integral of the sagittal pelvis velocity error (m), bounded.
         ticks: control updates so far.
+        start_error: ``h0 - h_d`` at the start of the step (blended outputs, else 0), a view.
+        start_error_rate: its phase derivative, a view.
     """
 
     phase: StepPhase
     velocity: VelocityEstimator
     lookup_speed_mps: float
-    touchdown_speed_mps: float = 0.0
-    start_error: np.ndarray = field(default_factory=lambda: np.zeros(9))
-    start_error_rate: np.ndarray = field(default_factory=lambda: np.zeros(9))
-    heading_command_rad: float = 0.0
-    distance_error_m: float = 0.0
-    ticks: int = 0
+    touchdown_speed_mps: float
+    heading_command_rad: float
+    distance_error_m: float
+    ticks: int
+    start_error: np.ndarray
+    start_error_rate: np.ndarray
 
-    def __deepcopy__(self, memo: dict) -> WalkingMemory:
-        """A copy (Drake copies the state at every update; the generic deepcopy is slow)."""
-        return WalkingMemory(
-            phase=copy.copy(self.phase),
-            velocity=self.velocity.copy(),
-            lookup_speed_mps=self.lookup_speed_mps,
-            touchdown_speed_mps=self.touchdown_speed_mps,
-            start_error=self.start_error.copy(),
-            start_error_rate=self.start_error_rate.copy(),
-            heading_command_rad=self.heading_command_rad,
-            distance_error_m=self.distance_error_m,
-            ticks=self.ticks,
+    @staticmethod
+    def layout(velocity_size: int) -> dict[str, slice]:
+        """Where each part sits in the vector, given the estimator's storage size."""
+        sizes = {"phase": StepPhase.VECTOR_SIZE, "scalars": len(_MEMORY_SCALARS),
+                 "start_error": 9, "start_error_rate": 9, "velocity": velocity_size}  # fmt: skip
+        parts, start = {}, 0
+        for name, size in sizes.items():
+            parts[name] = slice(start, start + size)
+            start += size
+        return parts
+
+    @classmethod
+    def on(cls, vector: np.ndarray, parts: dict[str, slice], config: WalkingConfig):
+        """The memory stored in ``vector`` (the velocity and start errors as views of it)."""
+        regulation = config.regulation
+        scalars = vector[parts["scalars"]].tolist()
+        return cls(
+            StepPhase.from_vector(config.phase, vector[parts["phase"]]),
+            VelocityEstimator(
+                regulation.sagittal_window_s, config.control_period_s, vector[parts["velocity"]]
+            ),  # fmt: skip
+            *scalars[:4],
+            int(scalars[4]),
+            vector[parts["start_error"]],
+            vector[parts["start_error_rate"]],
         )
+
+    def store(self, vector: np.ndarray, parts: dict[str, slice]) -> None:
+        """Write the phase and the scalars back into ``vector`` (the views are in it)."""
+        vector[parts["phase"]] = self.phase.to_vector()
+        vector[parts["scalars"]] = [getattr(self, name) for name in _MEMORY_SCALARS]
 
 
 DIAGNOSTICS = {
@@ -328,14 +350,14 @@ class WalkingController(LeafSystem):
             if regulation.mode == "library"
             else None
         )
-        initial = WalkingMemory(
-            phase=StepPhase(self.config.phase),
-            velocity=VelocityEstimator(regulation.sagittal_window_s, period),
-            lookup_speed_mps=0.0,
+        self._memory_parts = WalkingMemory.layout(
+            VelocityEstimator.storage_size(regulation.sagittal_window_s, period)
         )
+        initial = np.zeros(self._memory_parts["velocity"].stop)
+        initial[self._memory_parts["phase"]] = StepPhase(self.config.phase).to_vector()
         self.DeclareVectorInputPort("state_estimate", self._nq + plant.num_velocities())
         self.DeclareVectorInputPort("velocity_command", 3)
-        self._memory_index = self.DeclareAbstractState(AbstractValue.Make(initial))
+        self._memory_index = self.DeclareDiscreteState(initial)
         self._torque_index = self.DeclareDiscreteState(self._nu)
         diagnostics = np.zeros(DIAGNOSTICS_SIZE)
         diagnostics[_SLICES["time_s"]] = np.nan
@@ -366,7 +388,8 @@ class WalkingController(LeafSystem):
         t = context.get_time()
         x = self.get_input_port(0).Eval(context)
         q, v = x[: self._nq], x[self._nq :]
-        memory: WalkingMemory = state.get_mutable_abstract_state(self._memory_index).get_value()
+        stored = state.get_mutable_discrete_state(self._memory_index).get_mutable_value()
+        memory = WalkingMemory.on(stored, self._memory_parts, self.config)
         u_last = context.get_discrete_state(self._torque_index).value()
         config = self.config
         vx, vy, yaw_rate = self.get_input_port(1).Eval(context)
@@ -423,6 +446,7 @@ class WalkingController(LeafSystem):
         u = self._torques(measured, h_d, hd_dot, u_ff, stance)
         state.get_mutable_discrete_state(self._torque_index).SetFromVector(u)
         memory.ticks += 1
+        memory.store(stored, self._memory_parts)
         diagnostics = state.get_mutable_discrete_state(self._diagnostics_index)
         last_touchdown = t if switched else diagnostics.GetAtIndex(DIAGNOSTICS_SIZE - 1)
         diagnostics.SetFromVector(
