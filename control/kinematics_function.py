@@ -20,6 +20,7 @@ import casadi as ca
 import numpy as np
 from pydrake.multibody.plant import MultibodyPlant
 
+from cassie_model.coordinates import CassieCoordinates
 from cassie_model.outputs import swing_side
 from cassie_model.parameters import (
     ACHILLES_HEEL_ANCHOR_M,
@@ -38,8 +39,9 @@ SPRING_JOINTS = ("knee_joint", "ankle_spring_joint")
 LEG_FIELDS = ("hip_W", "J_hip", "toe_W", "J_toe", "J_toe_angular", "R_WT", "contact_W",
               "J_contact", "J_rod")  # fmt: skip
 """Per-leg quantities (:class:`control.state_kinematics.LegState`'s fields)."""
-OUTPUT_FIELDS = ("h", "J_v", "hdot", "hdot_rigid")
-"""Per-stance output quantities: h0, its velocity Jacobian, its rate, its rigid rate."""
+OUTPUT_FIELDS = ("h", "J_v", "hdot", "hdot_rigid", "J_motor")
+"""Per-stance output quantities: h0, its velocity Jacobian, its rate, its rigid rate and the
+foot-fixed Jacobian (:mod:`control.output_kinematics`)."""
 
 
 def _leg_fields(nv: int) -> dict[str, tuple[int, ...]]:
@@ -51,7 +53,7 @@ def _leg_fields(nv: int) -> dict[str, tuple[int, ...]]:
 
 
 def _output_fields(nv: int) -> dict[str, tuple[int, ...]]:
-    return {"h": (9,), "J_v": (9, nv), "hdot": (9,), "hdot_rigid": (9,)}
+    return {"h": (9,), "J_v": (9, nv), "hdot": (9,), "hdot_rigid": (9,), "J_motor": (9, 9)}
 
 
 def layout(nv: int) -> dict[str, tuple[int, ...]]:
@@ -149,10 +151,18 @@ def _build(plant: MultibodyPlant) -> tuple[ca.Function, dict[str, tuple[int, ...
     tarsus = [joint[f"ankle_joint_{s}"].velocity_start() for s in SIDES]
     J_rods = ca.vertcat(*(legs[s]["J_rod"].T for s in SIDES))
     rigid = _rigid_rates(v, springs, tarsus, J_rods)
+    coords = CassieCoordinates(plant)
     for stance in SIDES:
         h = _outputs(q, stance, legs, values["R_WP"], joint)
         J_v = jacobian(h)
-        outputs = {"h": h, "J_v": J_v, "hdot": J_v @ v, "hdot_rigid": J_v @ rigid}
+        _, motor, dependent = foot_fixed_columns(coords, stance)
+        leg = legs[stance]
+        # stance toe link still (6), rods closed (2); springs and stance toe held (not unknowns):
+        # A v = 0 with v = [v_dependent; v_motor; 0] gives v_dependent = -A_d^-1 A_m v_motor
+        A = ca.vertcat(leg["J_toe_angular"], leg["J_toe"], J_rods)
+        N_dependent = -ca.solve(A[:, dependent], A[:, motor])
+        outputs = {"h": h, "J_v": J_v, "hdot": J_v @ v, "hdot_rigid": J_v @ rigid,
+                   "J_motor": J_v[:, motor] + J_v[:, dependent] @ N_dependent}  # fmt: skip
         values.update({f"outputs_{stance}.{k}": e for k, e in outputs.items()})
     com = symbolic.center_of_mass_W(q)
     J_com = jacobian(com)
@@ -163,6 +173,20 @@ def _build(plant: MultibodyPlant) -> tuple[ca.Function, dict[str, tuple[int, ...
     # CasADi stores matrices column-major: stack the transposes to read them back row-major
     stacked = ca.vertcat(*(ca.reshape(values[name].T, -1, 1) for name in fields))
     return ca.Function("controller_kinematics", [q, v], [ca.densify(stacked)]), fields
+
+
+def foot_fixed_columns(coords: CassieCoordinates, stance: str) -> tuple[list[int], ...]:
+    """The columns of the foot-fixed Jacobian for ``stance``: actuator indices (every motor but
+    the stance toe), their velocity indices, and the dependent velocities (neither those nor
+    held: not a spring deflection, not the stance toe), in ``v`` order."""
+    names = coords.velocity_names
+    held = {i for i, n in enumerate(names) if n.rsplit("_", 1)[0] in SPRING_JOINTS}
+    held.add(coords.v_index(f"toe_{stance}"))
+    toe = coords.actuator_names.index(f"toe_{stance}")
+    actuators = [i for i in range(len(coords.actuator_names)) if i != toe]
+    motor = [coords.v_index(coords.actuator_names[i]) for i in actuators]
+    dependent = [i for i in range(len(names)) if i not in held and i not in motor]
+    return actuators, motor, dependent
 
 
 def _rigid_rates(v: ca.SX, springs: list[int], tarsus: list[int], J_rod: ca.SX) -> ca.SX:

@@ -27,8 +27,8 @@ from pydrake.multibody.plant import MultibodyPlant
 
 from cassie_model.coordinates import CassieCoordinates
 from cassie_model.parameters import SIDES
-from control.kinematics_function import SPRING_JOINTS
-from control.state_kinematics import KinematicsSnapshot, solve
+from control.kinematics_function import foot_fixed_columns
+from control.state_kinematics import KinematicsSnapshot
 
 
 @dataclass
@@ -64,19 +64,7 @@ class OutputKinematics:
     def __init__(self, plant: MultibodyPlant) -> None:
         self.plant = plant
         self.coords = CassieCoordinates(plant)
-        self.nv = plant.num_velocities()
-        names = self.coords.velocity_names
-        springs = [i for i, n in enumerate(names) if n.rsplit("_", 1)[0] in SPRING_JOINTS]
-        motor_v = [self.coords.v_index(n) for n in self.coords.actuator_names]
-        self._columns, self._motor_v, self._dependent_v = {}, {}, {}
-        for stance in SIDES:
-            toe = self.coords.actuator_names.index(f"toe_{stance}")
-            self._columns[stance] = [i for i in range(len(motor_v)) if i != toe]
-            self._motor_v[stance] = np.array([motor_v[i] for i in self._columns[stance]])
-            held = {*springs, self.coords.v_index(f"toe_{stance}")}
-            self._dependent_v[stance] = np.array(
-                [i for i in range(self.nv) if i not in held and i not in self._motor_v[stance]]
-            )
+        self._columns = {stance: foot_fixed_columns(self.coords, stance)[0] for stance in SIDES}
 
     def motor_columns(self, stance: str) -> list[int]:
         """Actuator indices of ``J_motor``'s columns: every motor but the stance toe."""
@@ -86,18 +74,6 @@ class OutputKinematics:
         self, snapshot: KinematicsSnapshot, stance: str, *, motor_jacobian: bool = True
     ) -> OutputState:
         """Outputs, rates and Jacobians for ``stance`` at the snapshot's state."""
-        h, J, hdot, hdot_rigid = snapshot.outputs[stance]
-        J_motor = self._foot_fixed_jacobian(J, snapshot, stance) if motor_jacobian else None
-        return OutputState(h=h, hdot=hdot, hdot_rigid=hdot_rigid, J_v=J, J_motor=J_motor)
-
-    def _foot_fixed_jacobian(
-        self, J: np.ndarray, snapshot: KinematicsSnapshot, stance: str
-    ) -> np.ndarray:
-        """``J_motor``: J_v restricted to motions that keep the stance foot still."""
-        leg = snapshot.legs[stance]
-        # stance toe link still (6), rods closed (2); springs and stance toe held (not unknowns)
-        A = np.vstack([leg.J_toe_angular, leg.J_toe, snapshot.J_rod])
-        columns, dependent = self._motor_v[stance], self._dependent_v[stance]
-        # A v = 0 with v = [v_dependent; v_motor; v_held = 0]: v_dependent = -A_d^-1 A_m v_motor.
-        N_dependent = -solve(A[:, dependent], A[:, columns])
-        return J[:, columns] + J[:, dependent] @ N_dependent
+        h, J, hdot, hdot_rigid, J_motor = snapshot.outputs[stance]
+        return OutputState(h=h, hdot=hdot, hdot_rigid=hdot_rigid, J_v=J,
+                           J_motor=J_motor if motor_jacobian else None)  # fmt: skip

@@ -5,9 +5,10 @@ from __future__ import annotations
 import numpy as np
 from pydrake.multibody.tree import JacobianWrtVariable
 
+from cassie_model.coordinates import CassieCoordinates
 from cassie_model.kinematics import CassieKinematics
 from cassie_model.parameters import ACHILLES_HEEL_ANCHOR_M, ACHILLES_THIGH_ANCHOR_M, SIDES
-from control.kinematics_function import KinematicsFunction
+from control.kinematics_function import KinematicsFunction, foot_fixed_columns
 from control.standing_controller import standing_setpoint
 from control.state_kinematics import StateKinematics
 
@@ -102,7 +103,7 @@ def test_rigid_output_rates_keep_the_rods_closed_and_the_springs_still(compliant
     rigid[tarsus] = np.linalg.solve(A, -snapshot.J_rod @ rigid)
     np.testing.assert_allclose(snapshot.J_rod @ rigid, 0.0, atol=1e-12)
     for stance in SIDES:
-        h, J_v, hdot, hdot_rigid = snapshot.outputs[stance]
+        h, J_v, hdot, hdot_rigid, _ = snapshot.outputs[stance]
         np.testing.assert_allclose(hdot, J_v @ v, atol=1e-9)
         np.testing.assert_allclose(hdot_rigid, J_v @ rigid, atol=1e-9)
 
@@ -115,3 +116,24 @@ def test_compiled_and_virtual_machine_agree(compliant_plant):
     assert compiled.shape == interpreted.shape
     np.testing.assert_allclose(compiled, interpreted, rtol=1e-12, atol=1e-12)
     assert np.abs(compiled).max() > 1.0  # not a vector of zeros
+
+
+def test_foot_fixed_jacobian_is_the_output_rate_of_a_foot_fixed_motion(compliant_plant):
+    """For motor rates ``w``, the velocity with the dependent rates of ``A v = 0`` (stance toe
+    link still, rods closed, springs and stance toe held) has output rate ``J_motor w``."""
+    plant = compliant_plant
+    coords = CassieCoordinates(plant)
+    kinematics = StateKinematics(plant)
+    q, _ = next(_random_states(plant, 1, seed=11))
+    snapshot = kinematics.read(q, np.zeros(plant.num_velocities()))
+    w = np.random.default_rng(2).standard_normal(9)
+    for stance in SIDES:
+        _, motor, dependent = foot_fixed_columns(coords, stance)
+        leg = snapshot.legs[stance]
+        A = np.vstack([leg.J_toe_angular, leg.J_toe, snapshot.J_rod])
+        v = np.zeros(plant.num_velocities())
+        v[motor] = w
+        v[dependent] = np.linalg.lstsq(A[:, dependent], -A[:, motor] @ w, rcond=None)[0]
+        np.testing.assert_allclose(A @ v, 0.0, atol=1e-10)
+        _, J_v, _, _, J_motor = snapshot.outputs[stance]
+        np.testing.assert_allclose(J_motor @ w, J_v @ v, atol=1e-9)

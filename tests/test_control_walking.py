@@ -266,7 +266,7 @@ def test_foot_fixed_jacobian_turns_the_torso_through_the_stance_hip(compliant_pl
         assert J[5, columns.index(f"hip_yaw_{swing}")] == pytest.approx(1.0)
         for name in columns:
             if name.endswith(swing):
-                assert J[2, columns.index(name)] == 0.0  # swing motors leave the torso
+                assert abs(J[2, columns.index(name)]) < 1e-12  # swing motors leave the torso
 
 
 def test_foot_load_estimate_matches_the_contact_force(compliant_plant):
