@@ -25,7 +25,9 @@ import yaml
 from pydrake.common.value import AbstractValue
 from pydrake.multibody.math import SpatialForce
 from pydrake.multibody.plant import ExternallyAppliedSpatialForce, MultibodyPlant
-from pydrake.systems.framework import BasicVector, Context, LeafSystem
+from pydrake.systems.framework import BasicVector, Context, Diagram, DiagramBuilder, LeafSystem
+from pydrake.systems.primitives import TrajectorySource
+from pydrake.trajectories import PiecewisePolynomial
 
 from cassie_model.coordinates import heading_rotation, pelvis_yaw_rad
 from common.velocity_command import CommandError, VelocityCommand
@@ -67,8 +69,9 @@ class CommandSchedule:
         return [c.vx_mps for c in self.commands]
 
 
-class ScheduleSource(LeafSystem):
-    """A schedule as a Drake source system.
+class ScheduleSource(Diagram):
+    """A schedule as a Drake source system: a zero-order-hold ``TrajectorySource`` (evaluated
+    in C++, as it is read at every control tick).
 
     Output port ``velocity_command``: ``(vx m/s, vy m/s, yaw rate rad/s)`` of the command in
     force at the context's time.
@@ -80,11 +83,17 @@ class ScheduleSource(LeafSystem):
     def __init__(self, schedule: CommandSchedule) -> None:
         super().__init__()
         self.schedule = schedule
-        self.DeclareVectorOutputPort("velocity_command", 3, self._calc)
-
-    def _calc(self, context: Context, output) -> None:
-        command = self.schedule.at(context.get_time())
-        output.SetFromVector(command.as_array())
+        times = [*schedule.times_s, schedule.times_s[-1] + 1.0]
+        # the held last command is repeated at the extra break; a time beyond the breaks (or
+        # before the first) takes the nearest end's command
+        samples = np.column_stack([c.as_array() for c in (*schedule.commands,
+                                                          schedule.commands[-1])])  # fmt: skip
+        builder = DiagramBuilder()
+        source = builder.AddNamedSystem(
+            "trajectory", TrajectorySource(PiecewisePolynomial.ZeroOrderHold(times, samples))
+        )
+        builder.ExportOutput(source.get_output_port(), "velocity_command")
+        builder.BuildInto(self)
 
 
 def schedule_from_samples(times_s: np.ndarray, commands: np.ndarray) -> CommandSchedule:

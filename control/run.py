@@ -172,15 +172,21 @@ def initial_state(coords: CassieCoordinates, gait: Gait) -> tuple[np.ndarray, np
 
 
 def has_fallen(q: np.ndarray, config: RunConfig) -> bool:
-    """Whether the plant positions ``q`` count as a fall under ``config`` (module docstring)."""
-    return bool(q[6] < config.min_pelvis_height_m or _tilt_deg(q) > config.max_tilt_deg)
+    """Whether the plant positions ``q`` count as a fall under ``config`` (module docstring).
 
+    The tilt test compares cosines: the pelvis z axis's vertical component, from the
+    quaternion, against the cosine of ``max_tilt_deg`` (checked at every simulator step, so
+    kept to a few float operations).
 
-def _tilt_deg(q: np.ndarray) -> float:
-    """Angle (deg) between the pelvis z axis and the world vertical, from the quaternion."""
-    w, x, y, z = (float(c) for c in q[:4])
+    >>> tilted = np.array([math.cos(0.4), math.sin(0.4), 0, 0, 0, 0, 1.0])  # 45.8 deg roll
+    >>> has_fallen(tilted, RunConfig()), has_fallen(np.array([1.0, 0, 0, 0, 0, 0, 1]), RunConfig())
+    (True, False)
+    """
+    w, x, y, z, _, _, height = q[:7].tolist()
     cosine = 1.0 - 2.0 * (x * x + y * y) / (w * w + x * x + y * y + z * z)
-    return math.degrees(math.acos(min(max(cosine, -1.0), 1.0)))
+    return height < config.min_pelvis_height_m or cosine < math.cos(
+        math.radians(config.max_tilt_deg)
+    )
 
 
 class CommandSystem(Protocol):

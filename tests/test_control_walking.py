@@ -24,6 +24,7 @@ from control.commands import (
     CommandSchedule,
     Push,
     PushForce,
+    ScheduleSource,
     VelocityCommand,
     load_schedule,
     parse_push,
@@ -121,6 +122,20 @@ def test_schedule_is_piecewise_constant(tmp_path):
     assert schedule.at(5.0) == VelocityCommand(0.5, 0.1, 0.2) == schedule.at(100.0)
     assert schedule.speeds_mps() == [0.3, 0.5]
     assert CommandSchedule.constant(VelocityCommand(0.4)).at(7.0).vx_mps == 0.4
+
+
+def test_schedule_source_outputs_the_command_in_force():
+    """The Drake source gives ``schedule.at(t)`` before, at and between its times and after."""
+    schedule = CommandSchedule(
+        times_s=(0.5, 1.0, 2.0),
+        commands=(VelocityCommand(0.1), VelocityCommand(0.2, 0.1), VelocityCommand(-0.3, 0, 0.2)),
+    )
+    source = ScheduleSource(schedule)
+    context = source.CreateDefaultContext()
+    for t in (0.0, 0.5, 0.7, 1.0, 1.5, 2.0, 2.5, 10.0):
+        context.SetTime(t)
+        output = source.GetOutputPort("velocity_command").Eval(context)
+        np.testing.assert_array_equal(output, schedule.at(t).as_array(), err_msg=f"t = {t}")
 
 
 @pytest.mark.parametrize(
