@@ -12,6 +12,8 @@ left and right legs swap, lateral positions and the roll and yaw of every body c
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from pydrake.multibody.plant import MultibodyPlant
 
@@ -32,8 +34,8 @@ def pelvis_yaw_rad(q: np.ndarray) -> float:
     >>> round(pelvis_yaw_rad(np.array([np.cos(0.3), 0.0, 0.0, np.sin(0.3)])), 12)
     0.6
     """
-    w, x, y, z = q[:4]
-    return float(np.arctan2(2 * (w * z + x * y), w * w + x * x - y * y - z * z))
+    w, x, y, z = (float(c) for c in q[:4])
+    return math.atan2(2 * (w * z + x * y), w * w + x * x - y * y - z * z)
 
 
 def heading_rotation(yaw_rad) -> np.ndarray:

@@ -19,10 +19,12 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from pydrake.multibody.plant import MultibodyPlant
 
-from cassie_model.coordinates import CassieCoordinates, heading_rotation
+from cassie_model.coordinates import CassieCoordinates
 from cassie_model.parameters import (
     HEEL_SPRING_STIFFNESS_NM_PER_RAD,
     KNEE_SPRING_STIFFNESS_NM_PER_RAD,
@@ -86,7 +88,9 @@ class VelocityEstimator:
 
     def velocity_H(self, yaw_rad: float) -> np.ndarray:
         """Average velocity (m/s) in the heading frame of ``yaw_rad`` (x forward, y left)."""
-        return heading_rotation(yaw_rad) @ self.velocity_W()
+        x, y = self.velocity_W().tolist()
+        c, s = math.cos(yaw_rad), math.sin(yaw_rad)
+        return np.array([c * x + s * y, c * y - s * x])
 
 
 class FootLoadEstimator:

@@ -92,7 +92,7 @@ class StepPhase:
         >>> StepPhase.from_vector(step.config, step.to_vector()) == step
         True
         """
-        stance, start, steps, loaded = (float(x) for x in vector[: cls.VECTOR_SIZE])
+        stance, start, steps, loaded = vector[: cls.VECTOR_SIZE].tolist()
         return cls(config, SIDES[int(stance)], start, int(steps),
                    None if math.isnan(loaded) else loaded)  # fmt: skip
 

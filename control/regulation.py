@@ -113,7 +113,7 @@ def library_offsets(
     gait_touchdown_y_mps: float,
     command: VelocityCommand,
     config: RegulationConfig,
-) -> np.ndarray:
+) -> tuple[float, float]:
     """Swing leg (pitch, roll) offsets (rad) of the library rule (module docstring).
 
     Args:
@@ -133,7 +133,8 @@ def library_offsets(
     )
     target_y = gait_touchdown_y_mps + config.lateral_command_gain * command.vy_mps
     roll = config.lateral_kp_rad_per_mps * (touchdown_y_mps - target_y)
-    return np.clip([pitch, roll], -config.max_offset_rad, config.max_offset_rad)
+    limit = config.max_offset_rad
+    return min(max(pitch, -limit), limit), min(max(roll, -limit), limit)
 
 
 def lip_foot_offset_H(

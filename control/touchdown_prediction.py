@@ -15,12 +15,14 @@ the stance foot is the midpoint of its two toe contact points.
 
 from __future__ import annotations
 
+import bisect
+import math
 from collections.abc import Sequence
 
 import numpy as np
 
 from cassie_model.builder import make_plant
-from cassie_model.coordinates import heading_rotation, pelvis_yaw_rad
+from cassie_model.coordinates import pelvis_yaw_rad
 from cassie_model.kinematics import CassieKinematics
 from gaitlib.core.library import speed_bracket
 from optimize.gait import Gait
@@ -40,9 +42,10 @@ def com_state_H(
             their mean.
         yaw_rad: pelvis heading (rad).
     """
-    R_HW = heading_rotation(yaw_rad)
-    foot_W = stance_contact_W[:2].sum(axis=1) / stance_contact_W.shape[1]
-    return R_HW @ (com_W[:2] - foot_W), R_HW @ com_velocity_W[:2]
+    c, s = math.cos(yaw_rad), math.sin(yaw_rad)
+    x, y = (com_W[:2] - stance_contact_W[:2].mean(axis=1)).tolist()
+    vx, vy = com_velocity_W[:2].tolist()
+    return np.array([c * x + s * y, c * y - s * x]), np.array([c * vx + s * vy, c * vy - s * vx])
 
 
 def predicted_touchdown_velocity_H(
@@ -78,6 +81,7 @@ class NominalTouchdownPrediction:
         self.phases = np.asarray(phases, dtype=float)
         self.velocity_H = np.asarray(velocity_H, dtype=float)
         self._rows: dict[float, np.ndarray] = {}
+        self._phase_list = self.phases.tolist()
 
     @classmethod
     def from_gaits(cls, gaits: Sequence[Gait], *, tc_s: float) -> NominalTouchdownPrediction:
@@ -128,7 +132,7 @@ class NominalTouchdownPrediction:
                 self._rows.clear()
             self._rows[speed_mps] = rows
         phases = self.phases
-        k = max(min(int(np.searchsorted(phases, tau, side="right")), len(phases) - 1), 1)
+        k = max(min(bisect.bisect_right(self._phase_list, tau), len(phases) - 1), 1)
         w = (tau - phases[k - 1]) / (phases[k] - phases[k - 1])
         velocity = (1.0 - w) * rows[k - 1] + w * rows[k]
         if stance == "left":

@@ -47,6 +47,7 @@ the torque computed at the previous control tick (one period of delay).
 from __future__ import annotations
 
 import dataclasses
+import math
 from dataclasses import dataclass, field
 from typing import Protocol
 
@@ -355,8 +356,10 @@ class WalkingController(LeafSystem):
         )
         initial = np.zeros(self._memory_parts["velocity"].stop)
         initial[self._memory_parts["phase"]] = StepPhase(self.config.phase).to_vector()
-        self.DeclareVectorInputPort("state_estimate", self._nq + plant.num_velocities())
-        self.DeclareVectorInputPort("velocity_command", 3)
+        self._state_port = self.DeclareVectorInputPort(
+            "state_estimate", self._nq + plant.num_velocities()
+        )
+        self._command_port = self.DeclareVectorInputPort("velocity_command", 3)
         self._memory_index = self.DeclareDiscreteState(initial)
         self._torque_index = self.DeclareDiscreteState(self._nu)
         diagnostics = np.zeros(DIAGNOSTICS_SIZE)
@@ -386,14 +389,13 @@ class WalkingController(LeafSystem):
     # --- the control law -------------------------------------------------------------------
     def _update(self, context: Context, state: State) -> None:
         t = context.get_time()
-        x = self.get_input_port(0).Eval(context)
+        x = self._state_port.Eval(context)
         q, v = x[: self._nq], x[self._nq :]
         stored = state.get_mutable_discrete_state(self._memory_index).get_mutable_value()
         memory = WalkingMemory.on(stored, self._memory_parts, self.config)
         u_last = context.get_discrete_state(self._torque_index).value()
         config = self.config
-        vx, vy, yaw_rate = self.get_input_port(1).Eval(context)
-        command = VelocityCommand(float(vx), float(vy), float(yaw_rate))
+        command = VelocityCommand(*self._command_port.Eval(context).tolist())
         if memory.ticks == 0:  # the gait is looked up at the first command's speed
             memory.lookup_speed_mps = memory.touchdown_speed_mps = command.vx_mps
         yaw = pelvis_yaw_rad(q)
@@ -416,7 +418,8 @@ class WalkingController(LeafSystem):
         # the regulation follows the speed the gait is looked up at, which ramps to the command
         target = VelocityCommand(memory.lookup_speed_mps, command.vy_mps, command.yaw_rate_radps)
         memory.heading_command_rad += command.yaw_rate_radps * config.control_period_s
-        velocity_error = float(heading_rotation(yaw)[0] @ v[3:5]) - target.vx_mps
+        vx_W, vy_W = v[3:5].tolist()
+        velocity_error = math.cos(yaw) * vx_W + math.sin(yaw) * vy_W - target.vx_mps
         bound = config.regulation.max_integral_m
         distance = memory.distance_error_m + velocity_error * config.control_period_s
         memory.distance_error_m = float(min(max(distance, -bound), bound))

@@ -10,6 +10,7 @@ clipped to [0, 1].
 
 from __future__ import annotations
 
+import bisect
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -53,6 +54,7 @@ class SpeedSlice:
     def __post_init__(self) -> None:
         rates = (len(self.coefficients) - 1) * np.diff(self.coefficients, axis=0)
         object.__setattr__(self, "_rate_coefficients", rates)
+        object.__setattr__(self, "_phase_list", np.asarray(self.phase).tolist())
 
     def outputs(self, tau: float) -> tuple[np.ndarray, np.ndarray]:
         """``(h_d (9,), dh_d/dtau (9,))`` at phase ``tau`` (clipped to [0, 1])."""
@@ -67,7 +69,7 @@ class SpeedSlice:
         """``(u_ff (10,) N m, lam_ff (7,) N)`` at phase ``tau`` (clipped to [0, 1]), linear
         between knots."""
         tau = min(max(float(tau), 0.0), 1.0)
-        k = min(int(np.searchsorted(self.phase, tau, side="right")), len(self.phase) - 1)
+        k = min(bisect.bisect_right(self._phase_list, tau), len(self.phase) - 1)
         k = max(k, 1)
         w = (tau - self.phase[k - 1]) / (self.phase[k] - self.phase[k - 1])
         return (
