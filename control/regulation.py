@@ -197,13 +197,16 @@ def keep_foot_depth(
         offsets: the (pitch, roll) offsets (rad), blended; their phase rates are ignored.
     """
 
-    def g_and_rate(a: np.ndarray, da: np.ndarray) -> tuple[float, float]:
-        t = np.tan(a)
-        g = float(np.sqrt(1.0 + t @ t))
-        return g, float((t * (1.0 + t * t)) @ da) / g
+    pitch, roll = float(angles[0]), float(angles[1])
+    dpitch, droll = float(dangles[0]), float(dangles[1])
 
-    g0, dg0 = g_and_rate(np.asarray(angles), np.asarray(dangles))
-    g1, dg1 = g_and_rate(np.asarray(angles) + offsets, np.asarray(dangles))
+    def g_and_rate(pitch: float, roll: float) -> tuple[float, float]:
+        tp, tr = math.tan(pitch), math.tan(roll)
+        g = math.sqrt(1.0 + tp * tp + tr * tr)
+        return g, (tp * (1.0 + tp * tp) * dpitch + tr * (1.0 + tr * tr) * droll) / g
+
+    g0, dg0 = g_and_rate(pitch, roll)
+    g1, dg1 = g_and_rate(pitch + float(offsets[0]), roll + float(offsets[1]))
     ratio = g1 / g0
     return length_m * ratio, dlength * ratio + length_m * (dg1 * g0 - g1 * dg0) / g0**2
 

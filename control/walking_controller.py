@@ -86,6 +86,8 @@ OUTPUT_MIRROR_SIGN = np.array([-1.0, -1.0, 1.0, 1.0, -1.0, -1.0, 1.0, 1.0, 1.0])
 BLENDED_OUTPUTS = np.array([1, 3, 4, 5, 6, 7, 8])
 """Outputs whose start-of-step error is blended out (all but torso roll and pitch)."""
 SWING_ROLL, SWING_YAW, SWING_PITCH, SWING_LENGTH = 4, 5, 6, 7
+_LEG_ANGLES = [SWING_PITCH, SWING_ROLL]
+_PLACED = [SWING_PITCH, SWING_ROLL, SWING_YAW]
 
 
 class GaitReference(Protocol):
@@ -340,7 +342,12 @@ class WalkingController(LeafSystem):
         self._nq = plant.num_positions()
         self._nu = len(self._coords.actuator_names)
         self._u_mirror_perm, self._u_mirror_sign = _actuator_mirror(self._coords.actuator_names)
-        self._gains = self._gain_vectors(self.config.gains)
+        gains = self._gain_vectors(self.config.gains)
+        self._pd = {}  # per stance: J_motor's columns and their gains
+        for stance in SIDES:
+            columns = np.array(self._outputs.motor_columns(stance))
+            kp, kd = gains[stance]
+            self._pd[stance] = (columns, kp[columns], kd[columns])
         period = self.config.control_period_s
         regulation = self.config.regulation
         self._tc_s = time_constant_s(regulation.lip_com_height_m)
@@ -520,14 +527,13 @@ class WalkingController(LeafSystem):
     def _apply_offsets(self, h_d, dh_d, offsets, tau: float) -> None:
         """Add the blended placement offsets to ``h_d`` (in place), keeping the foot depth."""
         b, db = blend(tau)
-        angles = [SWING_PITCH, SWING_ROLL]
-        leg = keep_foot_depth(
-            h_d[SWING_LENGTH], dh_d[SWING_LENGTH], h_d[angles], dh_d[angles], b * offsets[:2]
-        )
+        pitch, roll, yaw = (float(o) for o in offsets)
+        angles, rates = h_d[_LEG_ANGLES].tolist(), dh_d[_LEG_ANGLES].tolist()
+        leg = keep_foot_depth(float(h_d[SWING_LENGTH]), float(dh_d[SWING_LENGTH]), angles,
+                              rates, (b * pitch, b * roll))  # fmt: skip
         h_d[SWING_LENGTH], dh_d[SWING_LENGTH] = leg
-        for index, offset in zip((SWING_PITCH, SWING_ROLL, SWING_YAW), offsets, strict=True):
-            h_d[index] += b * offset
-            dh_d[index] += db * offset
+        h_d[_PLACED] += (b * pitch, b * roll, b * yaw)
+        dh_d[_PLACED] += (db * pitch, db * roll, db * yaw)
 
     def _start_blend(self, tau: float) -> tuple[tuple[float, float], tuple[float, float]]:
         """Cubic decay of the start error and its rate: weights and their phase derivatives."""
@@ -541,12 +547,13 @@ class WalkingController(LeafSystem):
 
     def _torques(self, measured, h_d, hd_dot, u_ff, stance) -> np.ndarray:
         """Joint-level PD through the foot-fixed output Jacobian, plus feedforward."""
-        columns = self._outputs.motor_columns(stance)
-        errors = np.column_stack([h_d - measured.h, hd_dot - measured.hdot_rigid])
-        angle_error, rate_error = solve(measured.J_motor, errors).T
-        kp, kd = self._gains[stance]
+        columns, kp, kd = self._pd[stance]
+        errors = np.empty((9, 2))
+        errors[:, 0] = h_d - measured.h
+        errors[:, 1] = hd_dot - measured.hdot_rigid
+        joint_errors = solve(measured.J_motor, errors)
         u = u_ff.copy()  # the stance toe keeps the gait's feedforward, zero
-        u[columns] += kp[columns] * angle_error + kd[columns] * rate_error
+        u[columns] += kp * joint_errors[:, 0] + kd * joint_errors[:, 1]
         return u
 
 
