@@ -30,6 +30,11 @@ POINT_ROWS = np.array([0, 1, 2, 4, 5])  # of the stacked (front xyz, rear xyz) r
 NUM_CONSTRAINTS = len(CONSTRAINT_NAMES)
 NORMAL_ROWS = (2, 4)  # front z, rear z within the seven
 FOOT_ROWS = 5  # the first five are the foot's, the last two the rods'
+CONSTRAINT_MIRROR_PERM = np.array([0, 1, 2, 3, 4, 6, 5])
+CONSTRAINT_MIRROR_SIGN = np.array([1.0, -1.0, 1.0, -1.0, 1.0, 1.0, 1.0])
+"""The constraint forces of the mirrored motion (the other foot in contact) are
+``lam[CONSTRAINT_MIRROR_PERM] * CONSTRAINT_MIRROR_SIGN``: the world y components change sign,
+the two rods swap (a rod's force is along it, unchanged by the mirror)."""
 
 
 class ContactMode:

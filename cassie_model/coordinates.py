@@ -8,11 +8,14 @@ dairlib's without Drake's suffix, e.g. ``"knee_left"``; base names are ``"pelvis
 
 The mirror map reflects the robot through the pelvis's sagittal (x-z) plane of the world:
 left and right legs swap, lateral positions and the roll and yaw of every body change sign.
+Motor torques mirror as the joints they drive: left and right motors swap, and the hip roll
+and hip yaw torques change sign (:func:`actuator_mirror`).
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 
 import numpy as np
 from pydrake.multibody.plant import MultibodyPlant
@@ -63,6 +66,31 @@ def _other_side(name: str) -> str:
     return name
 
 
+def actuator_mirror(names: Sequence[str]) -> tuple[np.ndarray, np.ndarray]:
+    """Permutation and signs that mirror a motor-torque vector left to right.
+
+    The mirrored torques are ``u[perm] * sign``: left and right motors swap, and the hip
+    roll and hip yaw torques change sign (as their joints' angles do in
+    :meth:`CassieCoordinates.mirror_q`).
+
+    Args:
+        names: actuator names without the ``_motor`` suffix, e.g. ``"hip_roll_left"``.
+
+    >>> perm, sign = actuator_mirror(["hip_roll_left", "knee_left", "hip_roll_right",
+    ...                               "knee_right"])
+    >>> perm.tolist(), sign.tolist()
+    ([2, 3, 0, 1], [-1.0, 1.0, -1.0, 1.0])
+    """
+    index = {n: i for i, n in enumerate(names)}
+    perm = np.empty(len(names), dtype=int)
+    sign = np.ones(len(names))
+    for i, name in enumerate(names):
+        perm[i] = index[_other_side(name)]
+        if name.rsplit("_", 1)[0] in _MIRROR_NEGATED_JOINTS:
+            sign[i] = -1.0
+    return perm, sign
+
+
 class CassieCoordinates:
     """Index maps and the mirror map of one Cassie plant (either variant).
 
@@ -78,6 +106,7 @@ class CassieCoordinates:
         self._v_index = {n: i for i, n in enumerate(self.velocity_names)}
         self.q_mirror_perm, self.q_mirror_sign = self._mirror(self.position_names, _BASE_Q_SIGN)
         self.v_mirror_perm, self.v_mirror_sign = self._mirror(self.velocity_names, _BASE_V_SIGN)
+        self.u_mirror_perm, self.u_mirror_sign = actuator_mirror(self.actuator_names)
 
     @property
     def num_positions(self) -> int:
@@ -122,6 +151,10 @@ class CassieCoordinates:
     def mirror_v(self, v: np.ndarray) -> np.ndarray:
         """Mirror image of a velocity vector (works on float and AutoDiffXd arrays)."""
         return v[self.v_mirror_perm] * self.v_mirror_sign
+
+    def mirror_u(self, u: np.ndarray) -> np.ndarray:
+        """Mirror image of a motor-torque vector, or of rows of them (last axis: actuators)."""
+        return u[..., self.u_mirror_perm] * self.u_mirror_sign
 
     @staticmethod
     def _mirror(names: list[str], base_sign: dict[str, int]) -> tuple[np.ndarray, np.ndarray]:

@@ -39,6 +39,10 @@ OUTPUT_NAMES = (
     "swing_leg_length",
     "swing_foot_pitch",
 )
+OUTPUT_MIRROR_SIGN = np.array([-1.0, -1.0, 1.0, 1.0, -1.0, -1.0, 1.0, 1.0, 1.0])
+"""Sign of each output under the left/right mirror: h0 of the mirrored motion for the other
+stance is ``h0 * OUTPUT_MIRROR_SIGN`` (the roll and yaw outputs flip; the outputs are named by
+stance and swing leg, so none swap)."""
 
 
 def swing_side(stance: str) -> str:

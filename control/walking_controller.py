@@ -56,7 +56,7 @@ from pydrake.multibody.plant import MultibodyPlant
 from pydrake.systems.framework import Context, LeafSystem, State
 
 from cassie_model.coordinates import CassieCoordinates, heading_rotation, pelvis_yaw_rad
-from cassie_model.outputs import swing_side
+from cassie_model.outputs import OUTPUT_MIRROR_SIGN, swing_side
 from cassie_model.parameters import SIDES
 from control.commands import VelocityCommand
 from control.estimation import FootLoadEstimator, VelocityEstimator
@@ -81,8 +81,6 @@ from gaitlib.core.library import SpeedSlice
 from optimize.gait import Gait
 from planning.lip.pendulum import time_constant_s
 
-OUTPUT_MIRROR_SIGN = np.array([-1.0, -1.0, 1.0, 1.0, -1.0, -1.0, 1.0, 1.0, 1.0])
-"""Sign of each output under the left/right mirror (roll and yaw outputs flip)."""
 BLENDED_OUTPUTS = np.array([1, 3, 4, 5, 6, 7, 8])
 """Outputs whose start-of-step error is blended out (all but torso roll and pitch)."""
 SWING_ROLL, SWING_YAW, SWING_PITCH, SWING_LENGTH = 4, 5, 6, 7
@@ -341,7 +339,6 @@ class WalkingController(LeafSystem):
         self._toe_actuator = {s: self._coords.actuator_names.index(f"toe_{s}") for s in SIDES}
         self._nq = plant.num_positions()
         self._nu = len(self._coords.actuator_names)
-        self._u_mirror_perm, self._u_mirror_sign = _actuator_mirror(self._coords.actuator_names)
         gains = self._gain_vectors(self.config.gains)
         self._pd = {}  # per stance: J_motor's columns and their gains
         for stance in SIDES:
@@ -483,7 +480,7 @@ class WalkingController(LeafSystem):
                 cached = dataclasses.replace(
                     cached,
                     coefficients=cached.coefficients * OUTPUT_MIRROR_SIGN,
-                    u_ff=cached.u_ff[:, self._u_mirror_perm] * self._u_mirror_sign,
+                    u_ff=self._coords.mirror_u(cached.u_ff),
                 )
             if len(self._slices) >= 8:
                 self._slices.clear()
@@ -555,16 +552,3 @@ class WalkingController(LeafSystem):
         u = u_ff.copy()  # the stance toe keeps the gait's feedforward, zero
         u[columns] += kp * joint_errors[:, 0] + kd * joint_errors[:, 1]
         return u
-
-
-def _actuator_mirror(names: list[str]) -> tuple[np.ndarray, np.ndarray]:
-    """Permutation and signs that mirror a motor-torque vector left to right."""
-    index = {n: i for i, n in enumerate(names)}
-    perm = np.empty(len(names), dtype=int)
-    sign = np.ones(len(names))
-    for i, name in enumerate(names):
-        kind, side = name.rsplit("_", 1)
-        perm[i] = index[f"{kind}_{swing_side(side)}"]
-        if kind in ("hip_roll", "hip_yaw"):
-            sign[i] = -1.0
-    return perm, sign
