@@ -1,13 +1,15 @@
-"""Exception types raised by the planning package on bad input, and the one check of a
-configuration's numbers that raises them."""
+"""Exception types raised by the planning package on bad input, and the check of a
+configuration's numbers that raises them (:func:`common.config.require_numbers`)."""
 
 from __future__ import annotations
 
-import math
 from collections.abc import Iterable
 
+from common.config import ConfigError
+from common.config import require_numbers as _require_numbers
 
-class PlanningInputError(ValueError):
+
+class PlanningInputError(ConfigError):
     """Raised when a scene, a path, an image or a parameter cannot be used.
 
     The message always names the offending value so that a CLI can print it on one line.
@@ -18,12 +20,12 @@ class NoPathError(PlanningInputError):
     """Raised when the goal cannot be reached from the start (e.g. by A* on a blocked grid)."""
 
 
-def require_numbers(config: object, names: Iterable[str], *, positive: bool) -> None:
-    """Check that each attribute ``names`` of ``config`` is a finite number, > 0 if
-    ``positive`` else >= 0.
-
-    Raises:
-        PlanningInputError: naming the class, the attribute and its value.
+def require_numbers(
+    config: object, names: Iterable[str], *, positive: bool | None, where: str | None = None
+) -> None:
+    """:func:`common.config.require_numbers` raising :class:`PlanningInputError`: each
+    attribute ``names`` of ``config`` is a finite number, > 0 if ``positive``, >= 0 if False,
+    of any sign if None.
 
     >>> from dataclasses import dataclass
     >>> @dataclass
@@ -34,16 +36,4 @@ def require_numbers(config: object, names: Iterable[str], *, positive: bool) -> 
     ...
     planning.errors.PlanningInputError: Gains.k_per_s must be >= 0, got -1.0
     """
-    for name in names:
-        value = getattr(config, name)
-        where = f"{type(config).__name__}.{name}"
-        if (
-            isinstance(value, bool)
-            or not isinstance(value, (int, float))
-            or not math.isfinite(value)
-        ):
-            raise PlanningInputError(f"{where} must be a finite number, got {value!r}")
-        if (value <= 0.0) if positive else (value < 0.0):
-            raise PlanningInputError(
-                f"{where} must be {'> 0' if positive else '>= 0'}, got {value}"
-            )
+    _require_numbers(config, names, positive=positive, error=PlanningInputError, where=where)

@@ -92,7 +92,15 @@ def _bad_file(tmp_path: Path, text: str) -> str:
         ("pendulum: {com_height_m: 0}\nsteps: {sx_m: [0.3], sy_m: [0.2]}", "com_height_m"),
         ("steps: {sx_m: [0.0, 1.5, 0.0], sy_m: [0.2, 0.2, 0.2]}", "sx_m=1.5"),
         ("steps: {sx_m: [0.0, 0.3], sy_m: [0.2]}", "steps.sy_m"),
-        ("steps: [unclosed", "invalid YAML"),
+        ("steps: [unclosed", "not valid YAML"),
+        (
+            "steps: {sx_m: [0.3], sy_m: [0.2]}\nswing: {apex_m: 0.1}",
+            "swing has unknown keys ['apex_m']",
+        ),
+        (
+            "steps: {sx_m: [0.3], sy_m: [0.2]}\nswing: {clearance_m: high}",
+            "swing.clearance_m must be a number, got 'high'",
+        ),
     ],
 )
 def test_bad_input_exits_2_with_one_line(tmp_path, text, fragment):

@@ -17,6 +17,7 @@ from planning.lip.scenario import (
     Scenario,
     load_scenario,
     resolve_scenario_path,
+    scenario_from_dict,
 )
 
 MINIMAL = """
@@ -59,9 +60,9 @@ def test_minimal_file_takes_defaults_and_file_name(tmp_path):
         (MINIMAL + "pendulum: {com_height_m: 0.0}", r"pendulum.com_height_m must be > 0"),
         (MINIMAL + "pendulum: {com_height_m: 1.2}", r"below limits.max_leg_length_m"),
         (MINIMAL + "pendulum: {com_height_m: .nan}", r"com_height_m must be a finite number"),
-        (MINIMAL + "pendulum: {com_height_m: true}", r"com_height_m must be a finite number"),
-        (MINIMAL + "pendulum: {zc: 0.8}", r"unknown key pendulum.zc"),
-        (MINIMAL + "extra: 1", r"unknown key extra"),
+        (MINIMAL + "pendulum: {com_height_m: true}", r"com_height_m must be a number, got True"),
+        (MINIMAL + "pendulum: {zc: 0.8}", r"pendulum has unknown keys \['zc'\]"),
+        (MINIMAL + "extra: 1", r"unknown keys \['extra'\]"),
         (MINIMAL + "swing: {clearance_m: -0.1}", r"swing.clearance_m must be >= 0"),
         (MINIMAL + "foot_placement: {weight_velocity: 0}", r"weight_velocity must be > 0"),
         (MINIMAL + "output: {animation_fps: 2.5}", r"animation_fps must be an integer"),
@@ -73,14 +74,20 @@ def test_minimal_file_takes_defaults_and_file_name(tmp_path):
         (MINIMAL + "initial: {com_start: given}", r"initial.com_xy_m must be a pair"),
         (MINIMAL + "initial: {support_foot_xy_m: [0, 0, 0]}", r"must be a pair"),
         ("steps: {sx_m: [0.0, 0.3], sy_m: [0.2]}", r"steps.sy_m has 1 entries"),
-        ("steps: {sx_m: [0.0, 'x'], sy_m: [0.2, 0.2]}", r"steps.sx_m\[n=2\] must be a finite"),
-        ("steps: {sx_m: [0.0]}", r"steps.sy_m is missing"),
+        ("steps: {sx_m: [0.0, 'x'], sy_m: [0.2, 0.2]}", r"steps.sx_m must be a number, got 'x'"),
+        ("steps: {sx_m: [0.0]}", r"steps is missing keys \['sy_m'\]"),
         ("steps: {sx_m: [0.3], sy_m: [-0.2]}", r"steps\[n=1\].sy_m must be >= 0"),
-        ("steps: {sx_m: [0.3], sy_m: [0.2], sz: [1]}", r"unknown key steps.sz"),
+        ("steps: {sx_m: [0.3], sy_m: [0.2], sz: [1]}", r"steps has unknown keys \['sz'\]"),
         ("steps: {sx_m: [], sy_m: []}", r"non-empty list"),
-        ("name: x", r"steps is missing"),
-        ("- 1\n- 2", r"scenario must be a mapping"),
-        ("steps: [unclosed", r"invalid YAML at line 1"),
+        ("name: x", r"missing keys \['steps'\]"),
+        ("- 1\n- 2", r"the document must be a mapping"),
+        (MINIMAL + "output: {animation_fps: fast}", r"output.animation_fps must be an integer"),
+        (
+            MINIMAL + "initial: {heading_deg: [0]}",
+            r"initial.heading_deg must be a number, got \[0\]",
+        ),
+        (MINIMAL + "pendulum: []", r"pendulum must be a mapping"),
+        ("steps: [unclosed", r"not valid YAML at line 1"),
     ],
 )
 def test_bad_values_are_named(tmp_path, text, message):
@@ -89,6 +96,30 @@ def test_bad_values_are_named(tmp_path, text, message):
         load_scenario(path=path)
     assert str(caught.value).startswith(f"{path}: ")
     assert "\n" not in str(caught.value)
+
+
+def test_unknown_key_and_wrong_type_are_named(tmp_path):
+    with pytest.raises(PlanningInputError, match=r"swing has unknown keys \['height_m'\]"):
+        load_scenario(path=_write(tmp_path, MINIMAL + "swing: {height_m: 0.1}"))
+    with pytest.raises(
+        PlanningInputError, match=r"limits.max_leg_length_m must be a number, got 'long'"
+    ):
+        load_scenario(path=_write(tmp_path, MINIMAL + "limits: {max_leg_length_m: long}"))
+
+
+def test_non_utf8_file_is_refused(tmp_path):
+    path = tmp_path / "latin.yaml"
+    path.write_bytes(MINIMAL.encode() + "description: caf\xe9\n".encode("latin-1"))
+    with pytest.raises(PlanningInputError, match=r"not UTF-8 text \(byte \d+"):
+        load_scenario(path=path)
+
+
+def test_dict_scenario_is_read_like_a_file():
+    scenario = scenario_from_dict({"steps": {"sx_m": (0.0, 0.3), "sy_m": [0.2, 0.2]}},
+                                  default_name="d")  # fmt: skip
+    assert scenario.name == "d" and scenario.steps[1] == StepRow(0.3, 0.2, 0.0, 0.0)
+    with pytest.raises(PlanningInputError, match=r"scenario: unknown keys \['stepz'\]"):
+        scenario_from_dict({"stepz": {}}, default_name="d")
 
 
 def test_missing_file_is_an_input_error(tmp_path):

@@ -1,7 +1,9 @@
 """Scenario configuration (dataclasses) and its validated YAML loader.
 
-A scenario file has the sections below; every section and every field except ``steps`` may be
-left out to take the Cassie default shown. Unknown keys are rejected.
+A scenario file has the sections below; every section and every field except ``steps`` (and
+its ``sx_m`` and ``sy_m``) may be left out to take the Cassie default shown. The keys are the
+field names of :class:`ScenarioFile` and its sections, read with ``yaml_load_typed``
+(:func:`common.config.load_config`); unknown keys and values of the wrong type are rejected.
 
 .. code-block:: yaml
 
@@ -38,14 +40,12 @@ from __future__ import annotations
 import math
 import os
 import re
-from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field, fields
 from pathlib import Path
 from typing import Any, Literal, get_args
 
-import yaml
-
-from planning.errors import PlanningInputError
+from common.config import check_number, load_config
+from planning.errors import PlanningInputError, require_numbers
 from planning.lip.footsteps import Side, StepRow
 
 SCENARIO_DIR = Path(__file__).resolve().parent / "scenarios"
@@ -53,28 +53,11 @@ SHIPPED_SCENARIOS = ("straight", "turn", "stairs")
 ComStart = Literal["walk_primitive", "given"]
 
 
-def _finite(where: str, value: float) -> None:
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
-        raise PlanningInputError(f"{where} must be a finite number, got {value!r}")
-
-
-def _positive(where: str, value: float) -> None:
-    _finite(where, value)
-    if value <= 0.0:
-        raise PlanningInputError(f"{where} must be > 0, got {value!r}")
-
-
-def _non_negative(where: str, value: float) -> None:
-    _finite(where, value)
-    if value < 0.0:
-        raise PlanningInputError(f"{where} must be >= 0, got {value!r}")
-
-
-def _xy(where: str, value: Sequence[float]) -> None:
+def _xy(where: str, value: Any) -> None:
     if not isinstance(value, (tuple, list)) or len(value) != 2:
         raise PlanningInputError(f"{where} must be a pair [x, y], got {value!r}")
     for axis, component in zip("xy", value, strict=True):
-        _finite(f"{where}[{axis}]", component)
+        check_number(f"{where}[{axis}]", component, positive=None, error=PlanningInputError)
 
 
 @dataclass(frozen=True)
@@ -92,9 +75,7 @@ class PendulumConfig:
     gravity_mps2: float = 9.81
 
     def __post_init__(self) -> None:
-        _positive("pendulum.com_height_m", self.com_height_m)
-        _positive("pendulum.support_time_s", self.support_time_s)
-        _positive("pendulum.gravity_mps2", self.gravity_mps2)
+        require_numbers(self, [f.name for f in fields(self)], positive=True, where="pendulum")
 
 
 @dataclass(frozen=True)
@@ -134,8 +115,7 @@ class InitialState:
         _xy("initial.support_foot_xy_m", self.support_foot_xy_m)
         if self.swing_foot_xy_m is not None:
             _xy("initial.swing_foot_xy_m", self.swing_foot_xy_m)
-        _finite("initial.heading_deg", self.heading_deg)
-        _finite("initial.ground_height_m", self.ground_height_m)
+        require_numbers(self, ("heading_deg", "ground_height_m"), positive=None, where="initial")
         if self.com_start not in get_args(ComStart):
             raise PlanningInputError(
                 f"initial.com_start must be one of {get_args(ComStart)}, got {self.com_start!r}"
@@ -163,8 +143,7 @@ class FootPlacementWeights:
     weight_velocity: float = 1.0
 
     def __post_init__(self) -> None:
-        _positive("foot_placement.weight_position", self.weight_position)
-        _positive("foot_placement.weight_velocity", self.weight_velocity)
+        require_numbers(self, [f.name for f in fields(self)], positive=True, where="foot_placement")
 
 
 @dataclass(frozen=True)
@@ -178,7 +157,7 @@ class SwingConfig:
     clearance_m: float = 0.15
 
     def __post_init__(self) -> None:
-        _non_negative("swing.clearance_m", self.clearance_m)
+        require_numbers(self, ["clearance_m"], positive=False, where="swing")
 
 
 @dataclass(frozen=True)
@@ -192,7 +171,7 @@ class LimitsConfig:
     max_leg_length_m: float = 1.0
 
     def __post_init__(self) -> None:
-        _positive("limits.max_leg_length_m", self.max_leg_length_m)
+        require_numbers(self, ["max_leg_length_m"], positive=True, where="limits")
 
 
 @dataclass(frozen=True)
@@ -210,7 +189,7 @@ class OutputConfig:
     animation_fps: int = 20
 
     def __post_init__(self) -> None:
-        _finite("output.sample_period_s", self.sample_period_s)
+        require_numbers(self, ["sample_period_s"], positive=None, where="output")
         if self.sample_period_s < 1e-3:
             raise PlanningInputError(
                 f"output.sample_period_s must be >= 0.001 s, got {self.sample_period_s!r}"
@@ -221,12 +200,10 @@ class OutputConfig:
 
 
 @dataclass(frozen=True)
-class Scenario:
-    """A complete walking-pattern request.
+class ScenarioSettings:
+    """The sections of a scenario besides its name and steps.
 
     Attributes:
-        name: Scenario name, used for output file names.
-        steps: The step-parameter table, rows 1..N (at least one row).
         description: Free text.
         pendulum: LIP parameters.
         initial: State at t = 0.
@@ -236,8 +213,6 @@ class Scenario:
         output: Output sampling.
     """
 
-    name: str
-    steps: tuple[StepRow, ...]
     description: str = ""
     pendulum: PendulumConfig = field(default_factory=PendulumConfig)
     initial: InitialState = field(default_factory=InitialState)
@@ -247,23 +222,40 @@ class Scenario:
     output: OutputConfig = field(default_factory=OutputConfig)
 
     def __post_init__(self) -> None:
-        if not isinstance(self.name, str) or not re.fullmatch(r"[A-Za-z0-9_.-]+", self.name):
-            raise PlanningInputError(
-                f"name must be letters, digits, '_', '.' or '-' (it names files), got {self.name!r}"
-            )
         if not isinstance(self.description, str):
             raise PlanningInputError(f"description must be a string, got {self.description!r}")
-        if not self.steps:
-            raise PlanningInputError("steps must hold at least one row")
-        for n, row in enumerate(self.steps, start=1):
-            for item in fields(StepRow):
-                _finite(f"steps[n={n}].{item.name}", getattr(row, item.name))
-            _non_negative(f"steps[n={n}].sy_m", row.sy_m)
         if self.pendulum.com_height_m >= self.limits.max_leg_length_m:
             raise PlanningInputError(
                 f"pendulum.com_height_m = {self.pendulum.com_height_m} m must be below "
                 f"limits.max_leg_length_m = {self.limits.max_leg_length_m} m"
             )
+
+
+@dataclass(frozen=True, kw_only=True)
+class Scenario(ScenarioSettings):
+    """A complete walking-pattern request: the settings (:class:`ScenarioSettings`), a name and
+    the step rows.
+
+    Attributes:
+        name: Scenario name, used for output file names.
+        steps: The step-parameter table, rows 1..N (at least one row).
+    """
+
+    name: str
+    steps: tuple[StepRow, ...]
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.name, str) or not re.fullmatch(r"[A-Za-z0-9_.-]+", self.name):
+            raise PlanningInputError(
+                f"name must be letters, digits, '_', '.' or '-' (it names files), got {self.name!r}"
+            )
+        super().__post_init__()
+        if not self.steps:
+            raise PlanningInputError("steps must hold at least one row")
+        for n, row in enumerate(self.steps, start=1):
+            require_numbers(row, [f.name for f in fields(StepRow)], positive=None,
+                            where=f"steps[n={n}]")  # fmt: skip
+            require_numbers(row, ["sy_m"], positive=False, where=f"steps[n={n}]")
 
     @property
     def initial_heading_rad(self) -> float:
@@ -271,60 +263,72 @@ class Scenario:
         return math.radians(self.initial.heading_deg)
 
 
-_STEP_COLUMNS = ("sx_m", "sy_m", "s_theta_deg", "ground_height_m")
+@dataclass(frozen=True)
+class StepTable:
+    """The step-parameter table as a file writes it: one list per parameter, entry n - 1 of
+    each for row n (all of one length).
 
+    Attributes:
+        sx_m: Step lengths ``s_x``, metres.
+        sy_m: Step widths ``s_y`` (>= 0), metres.
+        s_theta_deg: Heading increments, degrees; None: all 0.
+        ground_height_m: World ground height under each footstep, metres; None: all at the
+            initial ground height.
+    """
 
-def _mapping(where: str, value: Any) -> Mapping[str, Any]:
-    if value is None:
-        return {}
-    if not isinstance(value, Mapping):
-        raise PlanningInputError(f"{where} must be a mapping, got {value!r}")
-    return value
+    sx_m: tuple[float, ...]
+    sy_m: tuple[float, ...]
+    s_theta_deg: tuple[float, ...] | None = None
+    ground_height_m: tuple[float, ...] | None = None
 
+    def __post_init__(self) -> None:
+        columns = {f.name: getattr(self, f.name) for f in fields(self)}
+        count = len(self.sx_m)
+        for key, column in columns.items():
+            if column is None:
+                continue
+            if not column:
+                raise PlanningInputError(f"steps.{key} must be a non-empty list, got []")
+            if len(column) != count:
+                raise PlanningInputError(
+                    f"steps.{key} has {len(column)} entries, steps.sx_m has {count}"
+                )
+            for n, entry in enumerate(column, start=1):
+                check_number(f"steps.{key}[n={n}]", entry, positive=None,
+                             error=PlanningInputError)  # fmt: skip
 
-def _section(cls: type, where: str, raw: Any, convert: Mapping[str, Callable[[Any], Any]]) -> Any:
-    """Build the dataclass ``cls`` from the mapping ``raw``, rejecting unknown keys."""
-    data = _mapping(where, raw)
-    known = {f.name for f in fields(cls)}
-    for key in data:
-        if key not in known:
-            raise PlanningInputError(f"unknown key {where}.{key} (expected one of {sorted(known)})")
-    return cls(**{key: convert.get(key, lambda v: v)(value) for key, value in data.items()})
-
-
-def _pair(value: Any) -> Any:
-    return tuple(value) if isinstance(value, list) else value
-
-
-def _steps(raw: Any, initial_ground_m: float) -> tuple[StepRow, ...]:
-    data = _mapping("steps", raw)
-    for key in data:
-        if key not in _STEP_COLUMNS:
-            raise PlanningInputError(f"unknown key steps.{key} (expected one of {_STEP_COLUMNS})")
-    for key in ("sx_m", "sy_m"):
-        if key not in data:
-            raise PlanningInputError(f"steps.{key} is missing")
-    columns: dict[str, list[Any]] = {}
-    for key, value in data.items():
-        if not isinstance(value, list) or not value:
-            raise PlanningInputError(f"steps.{key} must be a non-empty list, got {value!r}")
-        columns[key] = value
-    count = len(columns["sx_m"])
-    for key, column in columns.items():
-        if len(column) != count:
-            raise PlanningInputError(
-                f"steps.{key} has {len(column)} entries, steps.sx_m has {count}"
-            )
-        for n, entry in enumerate(column, start=1):
-            _finite(f"steps.{key}[n={n}]", entry)
-    turns = columns.get("s_theta_deg", [0.0] * count)
-    grounds = columns.get("ground_height_m", [initial_ground_m] * count)
-    return tuple(
-        StepRow(float(sx), float(sy), math.radians(turn), float(ground))
-        for sx, sy, turn, ground in zip(
-            columns["sx_m"], columns["sy_m"], turns, grounds, strict=True
+    def rows(self, initial_ground_m: float) -> tuple[StepRow, ...]:
+        """The rows 1..N, headings in radians."""
+        count = len(self.sx_m)
+        turns = self.s_theta_deg or (0.0,) * count
+        grounds = self.ground_height_m or (initial_ground_m,) * count
+        return tuple(
+            StepRow(float(sx), float(sy), math.radians(turn), float(ground))
+            for sx, sy, turn, ground in zip(self.sx_m, self.sy_m, turns, grounds, strict=True)
         )
-    )
+
+
+@dataclass(frozen=True, kw_only=True)
+class ScenarioFile(ScenarioSettings):
+    """A scenario file (the module docstring): the settings, the step table and an optional
+    name.
+
+    Attributes:
+        steps: The step-parameter table.
+        name: Scenario name; None takes the file's stem.
+    """
+
+    steps: StepTable
+    name: str | None = None
+
+    def scenario(self, *, default_name: str) -> Scenario:
+        """The :class:`Scenario`, named ``default_name`` if the file gives no name."""
+        settings = {f.name: getattr(self, f.name) for f in fields(ScenarioSettings)}
+        return Scenario(
+            name=default_name if self.name is None else self.name,
+            steps=self.steps.rows(self.initial.ground_height_m),
+            **settings,
+        )
 
 
 def scenario_from_dict(data: Any, *, default_name: str) -> Scenario:
@@ -337,66 +341,27 @@ def scenario_from_dict(data: Any, *, default_name: str) -> Scenario:
     Raises:
         PlanningInputError: Naming the first bad key or value.
     """
-    top = _mapping("scenario", data)
-    sections = {
-        "name",
-        "description",
-        "pendulum",
-        "initial",
-        "steps",
-        "foot_placement",
-        "swing",
-        "limits",
-        "output",
-    }
-    for key in top:
-        if key not in sections:
-            raise PlanningInputError(f"unknown key {key} (expected one of {sorted(sections)})")
-    if "steps" not in top:
-        raise PlanningInputError("steps is missing")
-    pair_fields = {"support_foot_xy_m", "swing_foot_xy_m", "com_xy_m", "com_velocity_xy_mps"}
-    initial = _section(
-        InitialState, "initial", top.get("initial"), dict.fromkeys(pair_fields, _pair)
-    )
-    return Scenario(
-        name=top.get("name", default_name),
-        description=top.get("description", ""),
-        pendulum=_section(PendulumConfig, "pendulum", top.get("pendulum"), {}),
-        initial=initial,
-        steps=_steps(top["steps"], initial.ground_height_m),
-        foot_placement=_section(
-            FootPlacementWeights, "foot_placement", top.get("foot_placement"), {}
-        ),
-        swing=_section(SwingConfig, "swing", top.get("swing"), {}),
-        limits=_section(LimitsConfig, "limits", top.get("limits"), {}),
-        output=_section(OutputConfig, "output", top.get("output"), {}),
-    )
+    document = load_config(ScenarioFile, document=data, error=PlanningInputError, what="scenario")
+    try:
+        return document.scenario(default_name=default_name)
+    except PlanningInputError as error:
+        raise PlanningInputError(f"scenario: {error}") from None
 
 
 def load_scenario(*, path: str | os.PathLike[str]) -> Scenario:
-    """Load and validate a scenario YAML file (``yaml.safe_load``).
+    """Load and validate a scenario YAML file (:class:`ScenarioFile`, UTF-8).
 
     Args:
         path: The YAML file.
 
     Raises:
-        PlanningInputError: If the file cannot be read or parsed, or a value is invalid; the
-            message starts with ``path``.
+        PlanningInputError: If the file cannot be read or parsed, a key is unknown or missing,
+            or a value is invalid; the message starts with ``path`` (or is ``cannot read``).
     """
     source = Path(path)
+    document = load_config(ScenarioFile, path=source, error=PlanningInputError)
     try:
-        data = yaml.safe_load(source.read_text(encoding="utf-8"))
-        return scenario_from_dict(data, default_name=source.stem)
-    except OSError as error:
-        raise PlanningInputError(f"{source}: cannot read ({error.strerror})") from None
-    except UnicodeDecodeError as error:
-        raise PlanningInputError(
-            f"{source}: not UTF-8 text (byte {error.start}: {error.reason})"
-        ) from None
-    except yaml.YAMLError as error:
-        mark = getattr(error, "problem_mark", None)
-        where = f" at line {mark.line + 1}" if mark is not None else ""
-        raise PlanningInputError(f"{source}: invalid YAML{where}") from None
+        return document.scenario(default_name=source.stem)
     except PlanningInputError as error:
         raise PlanningInputError(f"{source}: {error}") from None
 
