@@ -112,7 +112,9 @@ def load_config(
         except OSError as e:
             raise error(f"cannot read {label}: {e.strerror or e}") from None
         except UnicodeDecodeError as e:
-            raise error(f"{label}: not UTF-8 text (byte {e.start}: {e.reason})") from None
+            raise error(
+                f"cannot read {label}: not utf-8 text (byte {e.start}: {e.reason})"
+            ) from None
         try:
             document = yaml_load_data(text) if text.strip() else None
         except yaml.YAMLError as e:

@@ -32,11 +32,11 @@ robot_radius_m: 0.3
 bounds: {x_min: -1.0, x_max: 6.0, y_min: -3.0, y_max: 3.0}
 obstacles:
   - [2.5, 0.0, 0.5]
-  - {x: 4.0, y: 1.5, r: 0.3}
+  - [4.0, 1.5, 0.3]
 """
 
 
-def test_load_scene_reads_both_obstacle_forms(tmp_path: Path) -> None:
+def test_load_scene_reads_the_file(tmp_path: Path) -> None:
     path = tmp_path / "scene.yaml"
     path.write_text(SCENE_YAML)
     scene = load_scene(path=path)
@@ -60,8 +60,12 @@ def test_load_scene_reads_both_obstacle_forms(tmp_path: Path) -> None:
         (("robot_radius_m: 0.3", "robot_radius_m: -0.3"), "robot_radius_m must be >= 0"),
         (("robot_radius_m: 0.3", "robot_radius: 0.3"), "unknown keys"),
         (("- [2.5, 0.0, 0.5]", "- [2.5, 0.0, 0.0]"), "obstacle 0 radius must be > 0"),
-        (("- [2.5, 0.0, 0.5]", "- [2.5, .nan, 0.5]"), "obstacle 0 must be finite"),
-        (("{x: 4.0, y: 1.5, r: 0.3}", "{x: 4.0, y: 1.5}"), "obstacle 1 must have keys"),
+        (("- [2.5, 0.0, 0.5]", "- [2.5, .nan, 0.5]"), "obstacle 0 must be a finite number"),
+        (("- [4.0, 1.5, 0.3]", "- {x: 4.0, y: 1.5, r: 0.3}"), "obstacles must be a list of num"),
+        (("robot_radius_m: 0.3", "robot_radius_m: wide"), "robot_radius_m must be a number"),
+        (("x_max: 6.0", "x_max: 6.0, z_max: 1.0"), r"bounds has unknown keys \['z_max'\]"),
+        (("y_max: 3.0", "y_max: [3.0]"), r"bounds.y_max must be a number, got \[3.0\]"),
+        (("bounds: {", "bounds_m: {"), r"unknown keys \['bounds_m'\]"),
         (("x_max: 6.0", "x_max: -2.0"), "x_min < x_max"),
         (("start: [0.0, 0.0]", "start: [0.0, 0.0"), "not valid YAML"),
     ],
@@ -75,12 +79,27 @@ def test_load_scene_rejects_malformed_files(tmp_path: Path, edit, message: str) 
         load_scene(path=path)
 
 
+def test_load_scene_names_an_unknown_key_and_a_wrong_type(tmp_path: Path) -> None:
+    path = tmp_path / "scene.yaml"
+    path.write_text(SCENE_YAML + "speed_mps: 1.0\n")
+    with pytest.raises(PlanningInputError, match=r"scene\.yaml: unknown keys \['speed_mps'\]"):
+        load_scene(path=path)
+    path.write_text(SCENE_YAML.replace("goal: [5.0, 0.5]", "goal: [5.0, north]"))
+    with pytest.raises(
+        PlanningInputError, match=r"scene\.yaml: goal must be a number, got 'north'"
+    ):
+        load_scene(path=path)
+    path.write_bytes(SCENE_YAML.encode() + b"# \xff\n")
+    with pytest.raises(PlanningInputError, match="not utf-8 text"):
+        load_scene(path=path)
+
+
 def test_load_scene_rejects_missing_and_non_mapping_files(tmp_path: Path) -> None:
     with pytest.raises(PlanningInputError, match="cannot read scene file"):
         load_scene(path=tmp_path / "missing.yaml")
     listing = tmp_path / "list.yaml"
     listing.write_text("- 1\n- 2\n")
-    with pytest.raises(PlanningInputError, match="must hold a mapping"):
+    with pytest.raises(PlanningInputError, match="must be a mapping"):
         load_scene(path=listing)
 
 

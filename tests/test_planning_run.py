@@ -105,6 +105,16 @@ def _write(tmp_path: Path, document: dict, name: str = "scene.yaml") -> Path:
         (lambda d: d.update(start=[2.0, 0.1]), "start (2.0, 0.1) is inside obstacle 0"),
         (lambda d: d.update(goal=[10.0, 0.2]), "goal (10.0, 0.2) is inside obstacle 2"),
         (lambda d: d.update(goal=[20.0, 0.0]), "outside the bounds"),
+        (lambda d: d["image"].update(scale=2), "image has unknown keys ['scale']"),
+        (
+            lambda d: d["guidance"].update(preview_s="long"),
+            "guidance.preview_s must be a number, got 'long'",
+        ),
+        (lambda d: d["image"].update(file=3), "image.file must be a string, got 3"),
+        (
+            lambda d: d["obstacles"].append({"x": 1, "y": 1, "r": 0.1}),
+            "obstacles must be a list of",
+        ),
     ],
 )
 def test_malformed_scenes_are_rejected_naming_the_value(tmp_path: Path, edit, message) -> None:

@@ -1,7 +1,8 @@
 """Closed-loop run scenes: planning scene, overhead image, ground truth and guidance (YAML).
 
 Frame: the planning world frame of :mod:`planning.paths.scene` (x, y on the ground, metres). Layout
-(read with ``yaml.safe_load``; unknown keys are errors)::
+(:class:`RunSceneFile`, read with ``yaml_load_typed``: the keys are its field names and those of
+its sections; unknown keys and values of the wrong type are errors)::
 
     description: a slalom through three poles       # optional
     start: [0.0, 0.0]                               # pelvis start (m)
@@ -15,7 +16,7 @@ Frame: the planning world frame of :mod:`planning.paths.scene` (x, y on the grou
       contrast: dark                                # optional: dark, bright or either (default)
       obstacle_rgb: [200, 40, 30]                   # optional: obstacle colour (colour model)
     obstacles:                                      # ground truth: scoring only, never planning
-      - [2.0, 0.0, 0.1]                             # x, y, radius (or {x: .., y: .., r: ..})
+      - [2.0, 0.0, 0.1]                             # x, y, radius
     speed_mps: 0.6                                  # cruise speed
     timeout_s: 40.0                                 # simulated time limit (s)
     goal_tolerance_m: 0.3                           # optional, default 0.3
@@ -52,48 +53,228 @@ here and against the detected ones by :meth:`RunScene.planning_scene`.
 
 from __future__ import annotations
 
-import math
 import os
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import asdict, dataclass, field, fields
 from pathlib import Path
-from typing import Any
 
 import numpy as np
 
-from planning.errors import PlanningInputError
+from common.config import load_config
+from planning.errors import PlanningInputError, require_numbers
 from planning.navigation.guidance import GuidanceConfig, PathFollowingGains, TrackingGains
 from planning.paths.apf import ApfConfig
 from planning.paths.margin_plan import MarginPlanConfig
-from planning.paths.scene import Scene, load_scene_document, read_scene_yaml
+from planning.paths.scene import Scene, SceneFile
 from planning.perception.calibration import PixelCalibration
 from planning.perception.obstacle_detection import DetectedObstacle, DetectionConfig
 
 LAWS = ("apf", "apf_plan", "slalom", "margin_path")
-_REQUIRED = ("start", "goal", "bounds", "robot_radius_m", "image", "obstacles", "speed_mps",
-             "timeout_s")  # fmt: skip
-_OPTIONAL = ("description", "goal_tolerance_m", "guidance")
-_IMAGE_KEYS = ("file", "metres_per_pixel", "origin_m")
-_IMAGE_OPTIONAL = ("contrast", "obstacle_rgb")
-_POTENTIAL_KEYS = ("attractive_gain_per_s", "attractive_switch_distance_m",
-                   "repulsive_gain_m4_per_s", "repulsive_influence_m")  # fmt: skip
-_TRACKING_KEYS = ("feedforward_scale", "lateral_gain_per_s", "preview_s",
-                  "correction_gain_m4_per_s", "correction_influence_m")  # fmt: skip
-_SLALOM_KEYS = ("amplitude_m", "first_side")
-_FOLLOWING_KEYS = ("cross_track_gain_per_s", "preview_s", "max_turn_rate_radps",
-                   "correction_gain_m4_per_s", "correction_influence_m")  # fmt: skip
-_MARGIN_KEYS = ("margins_m", *_FOLLOWING_KEYS)
+_TRACKING_KEYS = tuple(f.name for f in fields(TrackingGains))
+_FOLLOWING_KEYS = tuple(f.name for f in fields(PathFollowingGains))
 _LAW_KEYS = {
     "apf": ("apf",),
     "apf_plan": ("apf", *_TRACKING_KEYS),
-    "slalom": (*_TRACKING_KEYS, *_SLALOM_KEYS),
-    "margin_path": _MARGIN_KEYS,
+    "slalom": (*_TRACKING_KEYS, "amplitude_m", "first_side"),
+    "margin_path": ("margins_m", *_FOLLOWING_KEYS),
 }
 _COMMON_KEYS = ("law", "min_forward_speed_mps", "max_forward_speed_mps", "max_lateral_speed_mps",
                 "slow_down_radius_m")  # fmt: skip
-_GUIDANCE_KEYS = tuple(dict.fromkeys((*_COMMON_KEYS, "apf", *_TRACKING_KEYS,
-                                      *_SLALOM_KEYS, *_MARGIN_KEYS)))  # fmt: skip
 _SIDES = {"left": 1, "right": -1}
+
+
+@dataclass(frozen=True)
+class ImageSettings:
+    """The ``image`` section: the overhead camera image and how its obstacles look.
+
+    Attributes:
+        file: The image file, relative to the scene file.
+        metres_per_pixel: Pixel size on the ground (m).
+        origin_m: World x, y of the image's bottom-left corner (m).
+        contrast: ``dark``, ``bright`` or ``either`` (:class:`DetectionConfig`).
+        obstacle_rgb: The obstacles' colour (a colour model), or None.
+    """
+
+    file: str
+    metres_per_pixel: float
+    origin_m: tuple[float, ...]
+    contrast: str = "either"
+    obstacle_rgb: tuple[int, ...] | None = None
+
+    def __post_init__(self) -> None:
+        if not self.file:
+            raise PlanningInputError(f"image.file must be a file name, got {self.file!r}")
+        rgb = self.obstacle_rgb
+        if rgb is not None and len(rgb) != 3:
+            raise PlanningInputError(
+                f"image.obstacle_rgb must be a list of 3 integers, got {rgb!r}"
+            )
+
+    def calibration(self) -> PixelCalibration:
+        """The image's pixel-to-metre calibration."""
+        return PixelCalibration(self.metres_per_pixel, self.origin_m)
+
+    def detection(self) -> DetectionConfig:
+        """The detector's configuration from the look keys."""
+        try:
+            return DetectionConfig(contrast=self.contrast, obstacle_rgb=self.obstacle_rgb)
+        except PlanningInputError as error:
+            raise PlanningInputError(f"image.{error}") from None
+
+
+@dataclass(frozen=True)
+class ApfPotential:
+    """``guidance.apf``: the APF potential's gains (:class:`planning.paths.apf.ApfConfig`
+    fields; None keeps its default)."""
+
+    attractive_gain_per_s: float | None = None
+    attractive_switch_distance_m: float | None = None
+    repulsive_gain_m4_per_s: float | None = None
+    repulsive_influence_m: float | None = None
+
+    def config(self) -> ApfConfig:
+        return ApfConfig(**{key: value for key, value in asdict(self).items() if value is not None})
+
+
+@dataclass(frozen=True)
+class GuidanceSettings:
+    """The ``guidance`` section (module docstring); a key left out (None) takes its default,
+    a key of another law is an error.
+
+    Attributes:
+        law: ``apf``, ``apf_plan``, ``slalom`` or ``margin_path``.
+        min_forward_speed_mps, max_forward_speed_mps: The vx clip range (default
+            ``[0, speed_mps]``).
+        max_lateral_speed_mps, slow_down_radius_m: :class:`GuidanceConfig` fields.
+        apf: The APF potential (``apf``, ``apf_plan``).
+        feedforward_scale, lateral_gain_per_s, preview_s, correction_gain_m4_per_s,
+            correction_influence_m: :class:`TrackingGains` (``apf_plan``, ``slalom``) or, with
+            ``preview_s`` and ``correction_*``, :class:`PathFollowingGains` (``margin_path``).
+        amplitude_m: The slalom's distance of the path from a pole (m), required by it.
+        first_side: The slalom passes the first pole on its ``left`` (default) or ``right``.
+        margins_m: The margin planner's margins (``margin_path``, :class:`MarginPlanConfig`).
+        cross_track_gain_per_s, max_turn_rate_radps: :class:`PathFollowingGains`.
+    """
+
+    law: str = "apf"
+    min_forward_speed_mps: float | None = None
+    max_forward_speed_mps: float | None = None
+    max_lateral_speed_mps: float | None = None
+    slow_down_radius_m: float | None = None
+    apf: ApfPotential | None = None
+    feedforward_scale: float | None = None
+    lateral_gain_per_s: float | None = None
+    preview_s: float | None = None
+    correction_gain_m4_per_s: float | None = None
+    correction_influence_m: float | None = None
+    amplitude_m: float | None = None
+    first_side: str | None = None
+    margins_m: tuple[float, ...] | None = None
+    cross_track_gain_per_s: float | None = None
+    max_turn_rate_radps: float | None = None
+
+    def __post_init__(self) -> None:
+        if self.law not in LAWS:
+            raise PlanningInputError(f"guidance.law must be one of {list(LAWS)}, got {self.law!r}")
+        misplaced = sorted(set(self.given()) - {*_COMMON_KEYS, *_LAW_KEYS[self.law]})
+        if misplaced:
+            raise PlanningInputError(
+                f"guidance keys {misplaced} do not apply to the {self.law} law"
+            )
+        if self.first_side is not None and self.first_side not in _SIDES:
+            raise PlanningInputError(
+                f"guidance.first_side must be left or right, got {self.first_side!r}"
+            )
+        if self.law == "slalom" and self.amplitude_m is None:
+            raise PlanningInputError("guidance.amplitude_m is required by the slalom law")
+        if self.amplitude_m is not None:
+            require_numbers(self, ["amplitude_m"], positive=True, where="guidance")
+
+    def given(self, names: Sequence[str] | None = None) -> dict:
+        """The keys given (not None) among ``names`` (default all), with their values."""
+        names = [f.name for f in fields(self)] if names is None else names
+        return {name: getattr(self, name) for name in names if getattr(self, name) is not None}
+
+
+@dataclass(frozen=True)
+class RunSceneFile(SceneFile):
+    """A run scene file (module docstring): a scene file's keys and these.
+
+    Attributes:
+        image: The overhead image.
+        speed_mps: Cruise speed (m/s).
+        timeout_s: Simulated time limit (s).
+        description: Free text.
+        goal_tolerance_m: Distance from the goal that counts as reached (m).
+        guidance: The guidance law and its parameters.
+    """
+
+    image: ImageSettings
+    speed_mps: float
+    timeout_s: float
+    description: str = ""
+    goal_tolerance_m: float = 0.3
+    guidance: GuidanceSettings = field(default_factory=GuidanceSettings)
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        if not self.obstacles:
+            raise PlanningInputError("obstacles must list at least one ground-truth obstacle")
+        require_numbers(self, ("speed_mps", "timeout_s", "goal_tolerance_m"), positive=True,
+                        where="")  # fmt: skip
+
+    def run_scene(self, path: Path) -> RunScene:
+        """The :class:`RunScene` of this file at ``path``.
+
+        Raises:
+            PlanningInputError: A value the guidance, the calibration or the detector refuse.
+        """
+        settings, speed = self.guidance, self.speed_mps
+        law = settings.law
+        low = settings.given(["min_forward_speed_mps"]).get("min_forward_speed_mps", 0.0)
+        high = settings.given(["max_forward_speed_mps"]).get("max_forward_speed_mps", speed)
+        if not low <= speed <= high:
+            raise PlanningInputError(
+                f"speed_mps {speed} is outside guidance.min/max_forward_speed_mps [{low}, {high}]"
+            )
+        margin_plan, following, tracking = None, PathFollowingGains(), TrackingGains()
+        if law == "margin_path":
+            if low > 0.0:
+                raise PlanningInputError(
+                    f"guidance.min_forward_speed_mps must be <= 0 for the margin_path law (it "
+                    f"walks the path in every direction), got {low}"
+                )
+            following = PathFollowingGains(**settings.given(_FOLLOWING_KEYS))
+            margins = settings.margins_m
+            margin_plan = MarginPlanConfig() if margins is None else MarginPlanConfig(margins)
+        else:
+            tracking = TrackingGains(**settings.given(_TRACKING_KEYS))
+        slalom = None
+        if law == "slalom":
+            side = _SIDES[settings.first_side or "left"]
+            slalom = SlalomSettings(float(settings.amplitude_m), side)
+        guidance = GuidanceConfig(
+            cruise_speed_mps=speed,
+            forward_speed_range_mps=(low, high),
+            goal_tolerance_m=self.goal_tolerance_m,
+            apf=(settings.apf or ApfPotential()).config(),
+            **settings.given(["max_lateral_speed_mps", "slow_down_radius_m"]),
+        )
+        return RunScene(
+            path=path,
+            description=self.description,
+            truth=self.scene,
+            image_path=path.parent / self.image.file,
+            calibration=self.image.calibration(),
+            timeout_s=self.timeout_s,
+            law=law,
+            guidance=guidance,
+            tracking=tracking,
+            slalom=slalom,
+            detection=self.image.detection(),
+            margin_plan=margin_plan,
+            following=following,
+        )
 
 
 @dataclass(frozen=True)
@@ -165,160 +346,19 @@ class RunScene:
 
 
 def load_run_scene(path: str | os.PathLike[str]) -> RunScene:
-    """Read and validate a run scene (module docstring).
+    """Read and validate a run scene (:class:`RunSceneFile`, UTF-8).
 
     Raises:
-        PlanningInputError: An unreadable or malformed file, a missing or unknown key, or a
-            bad value; the message names the file and the value.
+        PlanningInputError: An unreadable or malformed file, a missing or unknown key, a
+            value of the wrong type, or a bad value; the message names the file and the value.
     """
     file_path = Path(path)
-    document = read_scene_yaml(file_path)
+    document = load_config(RunSceneFile, path=file_path, error=PlanningInputError,
+                           what="scene file")  # fmt: skip
     try:
-        return _run_scene(file_path, document)
+        return document.run_scene(file_path)
     except PlanningInputError as error:
         raise PlanningInputError(f"scene file {file_path}: {error}") from None
-
-
-def _run_scene(file_path: Path, document: Any) -> RunScene:
-    _check_keys("the scene", document, _REQUIRED, _OPTIONAL)
-    truth = load_scene_document(
-        {key: document[key] for key in ("start", "goal", "bounds", "robot_radius_m", "obstacles")}
-    )
-    if not truth.obstacles:
-        raise PlanningInputError("obstacles must list at least one ground-truth obstacle")
-    image = document["image"]
-    _check_keys("image", image, _IMAGE_KEYS, _IMAGE_OPTIONAL)
-    if not isinstance(image["file"], str) or not image["file"]:
-        raise PlanningInputError(f"image.file must be a file name, got {image['file']!r}")
-    origin = _number_list("image.origin_m", image["origin_m"], 2)
-    calibration = PixelCalibration(_number("image.metres_per_pixel", image["metres_per_pixel"]),
-                                   (origin[0], origin[1]))  # fmt: skip
-    detection = _detection(image)
-    speed = _number("speed_mps", document["speed_mps"])
-    timeout = _number("timeout_s", document["timeout_s"])
-    tolerance = _number("goal_tolerance_m", document.get("goal_tolerance_m", 0.3))
-    for name, value in (("speed_mps", speed), ("timeout_s", timeout),
-                        ("goal_tolerance_m", tolerance)):  # fmt: skip
-        if value <= 0.0:
-            raise PlanningInputError(f"{name} must be > 0, got {value}")
-    settings = document.get("guidance") or {}
-    _check_keys("guidance", settings, (), _GUIDANCE_KEYS)
-    law = settings.get("law", "apf")
-    if law not in LAWS:
-        raise PlanningInputError(f"guidance.law must be one of {list(LAWS)}, got {law!r}")
-    misplaced = sorted(set(settings) - {*_COMMON_KEYS, *_LAW_KEYS[law]})
-    if misplaced:
-        raise PlanningInputError(f"guidance keys {misplaced} do not apply to the {law} law")
-    not_numbers = ("law", "first_side", "margins_m", "apf")
-    numbers = {key: _number(f"guidance.{key}", settings[key])
-               for key in settings if key not in not_numbers}  # fmt: skip
-    apf_settings = settings.get("apf") or {}
-    _check_keys("guidance.apf", apf_settings, (), _POTENTIAL_KEYS)
-    apf = ApfConfig(**{key: _number(f"guidance.apf.{key}", value)
-                       for key, value in apf_settings.items()})  # fmt: skip
-    low = numbers.pop("min_forward_speed_mps", 0.0)
-    high = numbers.pop("max_forward_speed_mps", speed)
-    if not low <= speed <= high:
-        raise PlanningInputError(
-            f"speed_mps {speed} is outside guidance.min/max_forward_speed_mps [{low}, {high}]"
-        )
-    margin_plan, following, tracking = None, PathFollowingGains(), TrackingGains()
-    if law == "margin_path":
-        if low > 0.0:
-            raise PlanningInputError(
-                f"guidance.min_forward_speed_mps must be <= 0 for the margin_path law (it walks "
-                f"the path in every direction), got {low}"
-            )
-        following = PathFollowingGains(**{k: numbers.pop(k) for k in _FOLLOWING_KEYS
-                                          if k in numbers})  # fmt: skip
-        margins = settings.get("margins_m", list(MarginPlanConfig().margins_m))
-        if not isinstance(margins, list):
-            raise PlanningInputError(
-                f"guidance.margins_m must be a list of numbers, got {margins!r}"
-            )
-        margin_plan = MarginPlanConfig(
-            margins_m=tuple(_number("guidance.margins_m", m) for m in margins)
-        )
-    else:
-        tracking = TrackingGains(**{k: numbers.pop(k) for k in _TRACKING_KEYS if k in numbers})
-    slalom = None
-    if law == "slalom":
-        side = settings.get("first_side", "left")
-        if side not in _SIDES:
-            raise PlanningInputError(f"guidance.first_side must be left or right, got {side!r}")
-        if "amplitude_m" not in numbers:
-            raise PlanningInputError("guidance.amplitude_m is required by the slalom law")
-        amplitude = numbers.pop("amplitude_m")
-        if amplitude <= 0.0:
-            raise PlanningInputError(f"guidance.amplitude_m must be > 0, got {amplitude}")
-        slalom = SlalomSettings(amplitude, _SIDES[side])
-    guidance = GuidanceConfig(
-        cruise_speed_mps=speed,
-        forward_speed_range_mps=(low, high),
-        goal_tolerance_m=tolerance,
-        apf=apf,
-        **numbers,
-    )
-    description = document.get("description", "")
-    if not isinstance(description, str):
-        raise PlanningInputError(f"description must be text, got {description!r}")
-    return RunScene(
-        path=file_path,
-        description=description,
-        truth=truth,
-        image_path=file_path.parent / image["file"],
-        calibration=calibration,
-        timeout_s=timeout,
-        law=law,
-        guidance=guidance,
-        tracking=tracking,
-        slalom=slalom,
-        detection=detection,
-        margin_plan=margin_plan,
-        following=following,
-    )
-
-
-def _detection(image: dict) -> DetectionConfig:
-    """The detector's configuration from the image block's optional look keys."""
-    rgb = image.get("obstacle_rgb")
-    if rgb is not None and not (
-        isinstance(rgb, list) and len(rgb) == 3 and all(type(c) is int for c in rgb)
-    ):
-        raise PlanningInputError(f"image.obstacle_rgb must be a list of 3 integers, got {rgb!r}")
-    try:
-        return DetectionConfig(
-            contrast=image.get("contrast", "either"),
-            obstacle_rgb=None if rgb is None else (rgb[0], rgb[1], rgb[2]),
-        )
-    except PlanningInputError as error:
-        raise PlanningInputError(f"image.{error}") from None
-
-
-def _check_keys(where: str, mapping: Any, required: Sequence[str], optional: Sequence[str]) -> None:
-    if not isinstance(mapping, dict):
-        raise PlanningInputError(f"{where} must be a mapping, got {mapping!r}")
-    keys = set(map(str, mapping))
-    unknown = sorted(keys - set(required) - set(optional))
-    missing = [key for key in required if key not in keys]
-    if unknown:
-        raise PlanningInputError(f"{where} has unknown keys {unknown}")
-    if missing:
-        raise PlanningInputError(f"{where} is missing keys {missing}")
-
-
-def _number(name: str, value: Any) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise PlanningInputError(f"{name} must be a number, got {value!r}")
-    if not math.isfinite(value):
-        raise PlanningInputError(f"{name} must be finite, got {value!r}")
-    return float(value)
-
-
-def _number_list(name: str, value: Any, count: int) -> list[float]:
-    if not isinstance(value, list) or len(value) != count:
-        raise PlanningInputError(f"{name} must be a list of {count} numbers, got {value!r}")
-    return [_number(name, item) for item in value]
 
 
 def obstacle_array(obstacles: Sequence[DetectedObstacle]) -> np.ndarray:

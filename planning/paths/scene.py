@@ -1,4 +1,4 @@
-"""Planar planning scene shared by the APF and A* planners, and its YAML loader.
+"""Planar planning scene shared by the APF and A* planners, and its YAML file (:class:`SceneFile`).
 
 Frame: a fixed world frame on the ground, x and y in metres (z up, viewed from above).
 """
@@ -9,21 +9,17 @@ import functools
 import math
 import os
 from collections.abc import Sequence
-from dataclasses import dataclass
-from pathlib import Path
+from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
-import yaml
 
+from common.config import check_number, load_config
 from planning.errors import PlanningInputError
 
 Point = tuple[float, float]
 Circle = tuple[float, float, float]
 Bounds = tuple[float, float, float, float]
-
-_SCENE_KEYS = frozenset({"start", "goal", "obstacles", "robot_radius_m", "bounds"})
-_BOUND_KEYS = ("x_min", "x_max", "y_min", "y_max")
 
 
 @dataclass(frozen=True)
@@ -80,10 +76,19 @@ class Scene:
                 )
 
 
-def load_scene(*, path: str | os.PathLike[str]) -> Scene:
-    """Load a scene from a YAML file read with ``yaml.safe_load``.
+@dataclass(frozen=True)
+class SceneBounds:
+    """The workspace rectangle of a scene file (metres, world frame)."""
 
-    Expected layout (metres)::
+    x_min: float
+    x_max: float
+    y_min: float
+    y_max: float
+
+
+@dataclass(frozen=True)
+class SceneFile:
+    """A scene file: its keys are these fields (read with ``yaml_load_typed``), metres::
 
         start: [0.0, 0.0]
         goal: [5.0, 0.0]
@@ -91,91 +96,51 @@ def load_scene(*, path: str | os.PathLike[str]) -> Scene:
         bounds: {x_min: -1.0, x_max: 6.0, y_min: -3.0, y_max: 3.0}
         obstacles:
           - [2.5, 0.0, 0.5]       # x, y, radius
-          - {x: 4.0, y: 1.0, r: 0.3}
+
+    Attributes:
+        start, goal, robot_radius_m, obstacles: as in :class:`Scene`.
+        bounds: The workspace rectangle.
+        scene: The validated :class:`Scene` (built on construction).
+    """
+
+    start: tuple[float, ...]
+    goal: tuple[float, ...]
+    robot_radius_m: float
+    bounds: SceneBounds
+    obstacles: tuple[tuple[float, ...], ...]
+    scene: Scene = field(init=False, repr=False, compare=False)
+
+    def __post_init__(self) -> None:
+        box = self.bounds
+        scene = Scene(start=self.start, goal=self.goal, obstacles=self.obstacles,
+                      robot_radius_m=self.robot_radius_m,
+                      bounds=(box.x_min, box.x_max, box.y_min, box.y_max))  # fmt: skip
+        object.__setattr__(self, "scene", scene)
+
+
+def load_scene(*, path: str | os.PathLike[str], allow_unknown: bool = False) -> Scene:
+    """Load a scene from a YAML file (:class:`SceneFile`, UTF-8).
 
     Args:
         path: YAML file.
+        allow_unknown: Ignore keys that are not a scene's (to read the scene of a larger file,
+            e.g. a run scene); those it has are still checked.
 
     Returns:
         The validated scene.
 
     Raises:
         PlanningInputError: If the file cannot be read or parsed, a key is missing or unknown,
-            or a value is invalid (see :class:`Scene`).
+            or a value is invalid (see :class:`Scene`); one line naming the file.
     """
-    file_path = Path(path)
-    document = read_scene_yaml(file_path)
-    if not isinstance(document, dict):
-        raise PlanningInputError(f"scene file {file_path} must hold a mapping, got {document!r}")
-    try:
-        return load_scene_document(document)
-    except PlanningInputError as error:
-        raise PlanningInputError(f"scene file {file_path}: {error}") from None
-
-
-def read_scene_yaml(file_path: Path) -> Any:
-    """The YAML document of a scene file (``yaml.safe_load``).
-
-    Raises:
-        PlanningInputError: The file cannot be read, or is not YAML (one line naming it).
-    """
-    try:
-        return yaml.safe_load(file_path.read_text(encoding="utf-8"))
-    except (OSError, UnicodeDecodeError) as error:
-        raise PlanningInputError(f"cannot read scene file {file_path}: {error}") from None
-    except yaml.YAMLError as error:
-        first = str(error).splitlines()[0]
-        raise PlanningInputError(f"scene file {file_path} is not valid YAML: {first}") from None
-
-
-def load_scene_document(document: dict[str, Any]) -> Scene:
-    """A scene from an already parsed YAML mapping (the layout of :func:`load_scene`).
-
-    Raises:
-        PlanningInputError: A missing or unknown key, or an invalid value.
-    """
-    unknown = sorted(set(map(str, document)) - _SCENE_KEYS)
-    missing = sorted(_SCENE_KEYS - set(map(str, document)))
-    if unknown:
-        raise PlanningInputError(f"unknown keys {unknown}")
-    if missing:
-        raise PlanningInputError(f"missing keys {missing}")
-    obstacles = document["obstacles"]
-    if obstacles is None:
-        obstacles = []
-    if not isinstance(obstacles, list):
-        raise PlanningInputError(f"obstacles must be a list, got {obstacles!r}")
-    bounds = document["bounds"]
-    if isinstance(bounds, dict):
-        if sorted(map(str, bounds)) != sorted(_BOUND_KEYS):
-            raise PlanningInputError(
-                f"bounds must have exactly the keys {_BOUND_KEYS}, got {bounds}"
-            )
-        bounds = [bounds[key] for key in _BOUND_KEYS]
-    return Scene(
-        start=document["start"],
-        goal=document["goal"],
-        obstacles=tuple(_obstacle_entry(index, entry) for index, entry in enumerate(obstacles)),
-        robot_radius_m=document["robot_radius_m"],
-        bounds=bounds,
-    )
-
-
-def _obstacle_entry(index: int, entry: Any) -> Any:
-    if isinstance(entry, dict):
-        if sorted(map(str, entry)) != ["r", "x", "y"]:
-            raise PlanningInputError(f"obstacle {index} must have keys x, y, r; got {entry}")
-        return (entry["x"], entry["y"], entry["r"])
-    return entry
+    return load_config(SceneFile, path=path, error=PlanningInputError, what="scene file",
+                       allow_unknown=allow_unknown).scene  # fmt: skip
 
 
 def _finite(name: str, value: Any) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
-        raise PlanningInputError(f"{name} must be a number, got {value!r}")
-    number = float(value)
-    if not math.isfinite(number):
-        raise PlanningInputError(f"{name} must be finite, got {value!r}")
-    return number
+    if isinstance(value, (np.integer, np.floating)):
+        value = float(value)
+    return check_number(name, value, positive=None, error=PlanningInputError)
 
 
 def _numbers(name: str, value: Any, count: int) -> tuple[float, ...]:

@@ -51,7 +51,7 @@ from pathlib import Path
 import numpy as np
 
 from planning.errors import PlanningInputError, require_numbers
-from planning.paths.scene import Bounds, Circle, load_scene_document, read_scene_yaml
+from planning.paths.scene import Bounds, Circle, load_scene
 from planning.perception.calibration import PixelCalibration
 from planning.perception.obstacle_image import ObstacleImage, write_png
 
@@ -155,15 +155,7 @@ def render_scene_file(
     Raises:
         PlanningInputError: If the file cannot be read or is not a valid scene.
     """
-    file_path = Path(path)
-    document = read_scene_yaml(file_path)
-    keys = ("start", "goal", "bounds", "robot_radius_m", "obstacles")
-    if not isinstance(document, dict) or any(key not in document for key in keys):
-        raise PlanningInputError(f"scene {file_path} needs the keys {', '.join(keys)}")
-    try:
-        truth = load_scene_document({key: document[key] for key in keys})
-    except PlanningInputError as error:
-        raise PlanningInputError(f"scene file {file_path}: {error}") from None
+    truth = load_scene(path=path, allow_unknown=True)
     obstacles, box = truth.obstacles, truth.bounds
     return render_scene(obstacles, box, pole_height_m=pole_height_m, camera=camera)
 
