@@ -97,7 +97,7 @@ def load_config(
         document: its parsed content (a mapping; tuples are taken as lists).
         error: the exception type raised.
         what: a noun put before the file name in messages (e.g. ``"scene file"``).
-        list_field: a document that is a list is read as ``{list_field: document}``.
+        list_field: the document is a list, read as ``{list_field: document}``.
         allow_unknown: ignore keys the schema does not have (for reading a part of a file).
 
     Raises:
@@ -122,7 +122,9 @@ def load_config(
             where = f" at line {mark.line + 1}" if mark is not None else ""
             problem = getattr(e, "problem", None) or str(e).splitlines()[0]
             raise error(f"{label}: not valid YAML{where}: {problem}") from None
-    if list_field is not None and isinstance(document, list):
+    if list_field is not None:
+        if not isinstance(document, list):
+            raise error(f"{label}: the document must be a list, got {document!r}")
         document = {list_field: document}
     if document is None:
         document = {}
@@ -290,7 +292,10 @@ def _diagnose(hint: Any, value: Any, where: str, allow_unknown: bool) -> str | N
         if not isinstance(value, list):
             of = " of numbers" if item in (float, int) else ""
             return f"{where} must be a list{of}, got {value!r}"
-        found = (_diagnose(item, entry, where, allow_unknown) for entry in value)
+        # entries that are sections are named by index, numbers by the list
+        indexed = dataclasses.is_dataclass(_optional(item) or item)
+        found = (_diagnose(item, entry, f"{where}[{k}]" if indexed else where, allow_unknown)
+                 for k, entry in enumerate(value))  # fmt: skip
         return next((problem for problem in found if problem), None)
     if typing.get_origin(hint) is typing.Literal:
         hint = type(typing.get_args(hint)[0])

@@ -2,10 +2,11 @@
 
 A velocity command is ``(vx, vy, yaw rate)`` in the robot's heading frame (x forward, y left,
 yaw rate about world z; m/s and rad/s). A schedule is piecewise constant: YAML, a list of
-``{time_s, vx_mps, vy_mps, yaw_rate_radps}`` entries with increasing times; each entry holds
-from its time to the next one's, the first also before its own time. Missing ``vy_mps`` and
-``yaw_rate_radps`` are 0. :class:`ScheduleSource` is a schedule as a Drake source system, whose
-``velocity_command`` output the walking controller reads.
+``{time_s, vx_mps, vy_mps, yaw_rate_radps}`` entries (:class:`ScheduleEntry`, read with
+``yaml_load_typed``) with increasing times; each entry holds from its time to the next one's,
+the first also before its own time. Missing ``vy_mps`` and ``yaw_rate_radps`` are 0.
+:class:`ScheduleSource` is a schedule as a Drake source system, whose ``velocity_command``
+output the walking controller reads.
 
 A push is a horizontal force on the pelvis (at its frame origin), constant over
 ``[start_s, start_s + duration_s)``, given as ``FORCE_N:START_S:DURATION_S:DIRECTION`` with
@@ -16,21 +17,21 @@ A push is a horizontal force on the pelvis (at its frame origin), constant over
 from __future__ import annotations
 
 import math
+import os
 from collections.abc import Sequence
-from dataclasses import dataclass
-from pathlib import Path
+from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
-import yaml
 from pydrake.common.value import AbstractValue
 from pydrake.multibody.math import SpatialForce
 from pydrake.multibody.plant import ExternallyAppliedSpatialForce, MultibodyPlant
 from pydrake.systems.framework import BasicVector, Context, LeafSystem
 
 from cassie_model.coordinates import heading_rotation, pelvis_yaw_rad
+from common.config import load_config, require_numbers
 from common.velocity_command import CommandError, VelocityCommand
 
-_SCHEDULE_KEYS = ("time_s", "vx_mps", "vy_mps", "yaw_rate_radps")
 _DIRECTIONS_DEG = {"x": 0.0, "y": 90.0, "-x": 180.0, "-y": 270.0}
 
 
@@ -117,45 +118,68 @@ def command_arrows_W(source, times_s: np.ndarray, positions: np.ndarray) -> np.n
     return np.array(arrows)
 
 
-def schedule_from_entries(entries: Sequence[dict]) -> CommandSchedule:
-    """A schedule from a list of ``{time_s, vx_mps[, vy_mps, yaw_rate_radps]}`` mappings.
+@dataclass(frozen=True)
+class ScheduleEntry:
+    """One entry of a schedule file.
+
+    Attributes:
+        time_s: when the command begins (s).
+        vx_mps, vy_mps, yaw_rate_radps: the command (:class:`VelocityCommand`; m/s, rad/s).
+    """
+
+    time_s: float
+    vx_mps: float
+    vy_mps: float = 0.0
+    yaw_rate_radps: float = 0.0
+
+
+@dataclass(frozen=True)
+class ScheduleFile:
+    """A schedule file: the list of its entries (the file is the list itself).
+
+    Attributes:
+        entries: the entries, times increasing.
+        schedule: their :class:`CommandSchedule` (built on construction).
+    """
+
+    entries: tuple[ScheduleEntry, ...]
+    schedule: CommandSchedule = field(init=False, repr=False, compare=False)
+
+    def __post_init__(self) -> None:
+        if not self.entries:
+            raise CommandError("a schedule is a non-empty list of {time_s, vx_mps, ...} entries")
+        for k, entry in enumerate(self.entries):
+            require_numbers(entry, ["time_s"], positive=None, error=CommandError,
+                            where=f"entries[{k}]")  # fmt: skip
+        schedule = CommandSchedule(
+            times_s=tuple(float(e.time_s) for e in self.entries),
+            commands=tuple(VelocityCommand(e.vx_mps, e.vy_mps, e.yaw_rate_radps)
+                           for e in self.entries),
+        )  # fmt: skip
+        object.__setattr__(self, "schedule", schedule)
+
+
+def schedule_from_entries(entries: Any) -> CommandSchedule:
+    """A schedule from a list of ``{time_s, vx_mps[, vy_mps, yaw_rate_radps]}`` mappings
+    (a parsed schedule file).
 
     Raises:
-        CommandError: not a non-empty list of such mappings, unknown keys, values that are
-            not numbers, or times that do not increase.
+        CommandError: not a non-empty list of such mappings, unknown or missing keys, values
+            that are not numbers, or times that do not increase (one line naming them).
     """
-    if not isinstance(entries, list) or not entries:
-        raise CommandError("a schedule is a non-empty list of {time_s, vx_mps, ...} entries")
-    times, commands = [], []
-    for k, entry in enumerate(entries):
-        if not isinstance(entry, dict) or "time_s" not in entry or "vx_mps" not in entry:
-            raise CommandError(f"schedule entry {k} needs time_s and vx_mps: {entry!r}")
-        unknown = set(entry) - set(_SCHEDULE_KEYS)
-        if unknown:
-            raise CommandError(f"schedule entry {k} has unknown keys {sorted(unknown)}")
-        try:
-            values = {key: float(entry.get(key, 0.0)) for key in _SCHEDULE_KEYS}
-        except (TypeError, ValueError):
-            raise CommandError(f"schedule entry {k} has a value that is not a number") from None
-        if not math.isfinite(values["time_s"]):
-            raise CommandError(f"schedule entry {k} has time {values['time_s']}")
-        times.append(values.pop("time_s"))
-        commands.append(VelocityCommand(**values))
-    return CommandSchedule(times_s=tuple(times), commands=tuple(commands))
+    return load_config(ScheduleFile, document=entries, error=CommandError, what="schedule",
+                       list_field="entries").schedule  # fmt: skip
 
 
-def load_schedule(path: Path) -> CommandSchedule:
-    """Read a YAML schedule file (safe loader).
+def load_schedule(path: str | os.PathLike[str]) -> CommandSchedule:
+    """Read a YAML schedule file (UTF-8, :class:`ScheduleFile`).
 
     Raises:
-        OSError: unreadable file.
-        CommandError: malformed YAML or schedule.
+        CommandError: an unreadable file, malformed YAML or a bad schedule (one line naming
+            the file and the value).
     """
-    try:
-        entries = yaml.safe_load(Path(path).read_text())
-    except yaml.YAMLError as e:
-        raise CommandError(f"{path} is not YAML: {str(e).splitlines()[0]}") from None
-    return schedule_from_entries(entries)
+    return load_config(ScheduleFile, path=path, error=CommandError, what="schedule",
+                       list_field="entries").schedule  # fmt: skip
 
 
 @dataclass(frozen=True)

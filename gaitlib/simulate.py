@@ -107,8 +107,6 @@ def _schedule(args) -> CommandSchedule:
         if args.schedule is not None:
             return load_schedule(args.schedule)
         return CommandSchedule.constant(VelocityCommand(vx_mps=args.speed))
-    except OSError as e:
-        fail(f"cannot read schedule {args.schedule}: {e.strerror or e}")
     except CommandError as e:
         fail(str(e))
 

@@ -126,11 +126,16 @@ def test_schedule_is_piecewise_constant(tmp_path):
 @pytest.mark.parametrize(
     "entries, message",
     [
-        ({"time_s": 0, "vx_mps": 0.3}, "non-empty list"),
+        ({"time_s": 0, "vx_mps": 0.3}, "must be a list"),
         ([], "non-empty list"),
-        ([{"time_s": 0}], "needs time_s and vx_mps"),
-        ([{"time_s": 0, "vx_mps": 0.3, "speed": 1}], "unknown keys"),
-        ([{"time_s": 0, "vx_mps": "fast"}], "not a number"),
+        ([{"time_s": 0}], r"entries\[0\] is missing keys \['vx_mps'\]"),
+        ([{"time_s": 0, "vx_mps": 0.3, "speed": 1}], r"entries\[0\] has unknown keys \['speed'\]"),
+        ([{"time_s": 0, "vx_mps": "fast"}], r"entries\[0\].vx_mps must be a number, got 'fast'"),
+        (
+            [{"time_s": 0, "vx_mps": 0.3}, {"time_s": [1], "vx_mps": 0.3}],
+            r"time_s must be a number",
+        ),
+        ([{"time_s": float("inf"), "vx_mps": 0.3}], r"entries\[0\].time_s must be a finite number"),
         ([{"time_s": 1, "vx_mps": 0.3}, {"time_s": 1, "vx_mps": 0.4}], "increase strictly"),
         ([{"time_s": 0, "vx_mps": float("nan")}], "not finite"),
     ],
@@ -138,6 +143,21 @@ def test_schedule_is_piecewise_constant(tmp_path):
 def test_malformed_schedules_are_refused(entries, message):
     with pytest.raises(CommandError, match=message):
         schedule_from_entries(entries)
+
+
+def test_schedule_file_names_an_unknown_key_and_a_wrong_type(tmp_path):
+    path = tmp_path / "schedule.yaml"
+    path.write_text("- {time_s: 0, vx_mps: 0.3, vz_mps: 0.1}\n")
+    with pytest.raises(
+        CommandError, match=r"schedule .*: entries\[0\] has unknown keys \['vz_mps'\]"
+    ):
+        load_schedule(path)
+    path.write_text("- {time_s: 0, vx_mps: [0.3]}\n")
+    with pytest.raises(CommandError, match=r"entries\[0\].vx_mps must be a number, got \[0.3\]"):
+        load_schedule(path)
+    path.write_bytes(b"- {time_s: 0, vx_mps: 0.3} # \xe9\n")
+    with pytest.raises(CommandError, match="not utf-8 text"):
+        load_schedule(path)
 
 
 def test_pushes_parse_and_act_on_the_pelvis_only_while_on(compliant_plant):
