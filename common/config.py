@@ -89,7 +89,8 @@ def load_config(
     allow_unknown: bool = False,
 ) -> T:
     """The frozen dataclass ``schema`` read from the YAML file ``path`` (UTF-8) or from an
-    already parsed ``document``, through ``yaml_load_typed``.
+    already parsed ``document``, through ``yaml_load_typed`` (a document, or a file read
+    into ``list_field``, is handed to it as ``yaml.safe_dump`` text).
 
     Args:
         schema: a dataclass (frozen or not) whose fields are the file's keys.
@@ -106,15 +107,15 @@ def load_config(
             its dataclass refuses; one line starting with ``what`` and the file.
     """
     label = f"{what} {path}".strip() if path is not None else (what or schema.__name__)
+    text = None
     if path is not None:
         try:
             text = Path(path).read_bytes().decode("utf-8")
         except OSError as e:
             raise error(f"cannot read {label}: {e.strerror or e}") from None
         except UnicodeDecodeError as e:
-            raise error(
-                f"cannot read {label}: not utf-8 text (byte {e.start}: {e.reason})"
-            ) from None
+            reason = f"utf-8 decoding fails at byte {e.start}: {e.reason}"
+            raise error(f"cannot read {label}: not UTF-8 text ({reason})") from None
         try:
             document = yaml_load_data(text) if text.strip() else None
         except yaml.YAMLError as e:
@@ -125,15 +126,15 @@ def load_config(
     if list_field is not None:
         if not isinstance(document, list):
             raise error(f"{label}: the document must be a list, got {document!r}")
-        document = {list_field: document}
+        document, text = {list_field: document}, None
     if document is None:
-        document = {}
+        document, text = {}, None
     if not isinstance(document, Mapping):
         raise error(f"{label}: the document must be a mapping, got {document!r}")
     try:
         mirror = yaml_load_typed(
             schema=_mirror(schema),
-            data=yaml.safe_dump(_plain(document)),
+            data=yaml.safe_dump(_plain(document)) if text is None else text,
             allow_yaml_with_no_schema=allow_unknown,
         )
     except (RuntimeError, ValueError, TypeError, AssertionError) as e:

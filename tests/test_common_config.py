@@ -82,7 +82,7 @@ def test_unreadable_and_non_utf8_files_and_the_error_type(tmp_path):
         load_config(Outer, path=tmp_path / "absent.yaml", error=ValueError)
     path = tmp_path / "latin.yaml"
     path.write_bytes("point_m: [1, 2]\nlabel: caf\xe9\n".encode("latin-1"))
-    with pytest.raises(ConfigError, match=r"not utf-8 text \(byte 26: invalid"):
+    with pytest.raises(ConfigError, match=r"not UTF-8 text \(utf-8 decoding fails at byte 26"):
         load_config(Outer, path=path)
 
 

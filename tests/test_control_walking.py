@@ -156,7 +156,7 @@ def test_schedule_file_names_an_unknown_key_and_a_wrong_type(tmp_path):
     with pytest.raises(CommandError, match=r"entries\[0\].vx_mps must be a number, got \[0.3\]"):
         load_schedule(path)
     path.write_bytes(b"- {time_s: 0, vx_mps: 0.3} # \xe9\n")
-    with pytest.raises(CommandError, match="not utf-8 text"):
+    with pytest.raises(CommandError, match="not UTF-8 text"):
         load_schedule(path)
 
 

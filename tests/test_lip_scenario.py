@@ -110,7 +110,7 @@ def test_unknown_key_and_wrong_type_are_named(tmp_path):
 def test_non_utf8_file_is_refused(tmp_path):
     path = tmp_path / "latin.yaml"
     path.write_bytes(MINIMAL.encode() + "description: caf\xe9\n".encode("latin-1"))
-    with pytest.raises(PlanningInputError, match=r"not utf-8 text \(byte \d+"):
+    with pytest.raises(PlanningInputError, match=r"not UTF-8 text \(utf-8 .* byte \d+"):
         load_scenario(path=path)
 
 

@@ -90,7 +90,7 @@ def test_load_scene_names_an_unknown_key_and_a_wrong_type(tmp_path: Path) -> Non
     ):
         load_scene(path=path)
     path.write_bytes(SCENE_YAML.encode() + b"# \xff\n")
-    with pytest.raises(PlanningInputError, match="not utf-8 text"):
+    with pytest.raises(PlanningInputError, match="not UTF-8 text"):
         load_scene(path=path)
 
 
