@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pytest
 
@@ -167,6 +169,25 @@ def test_plain_apf_is_trapped_and_escape_reaches_goal(make_scene) -> None:
     assert path_length_m(escaped.path_m) < 2.5 * straight_m
 
 
+def test_rollout_choice_backtracks_out_of_the_pocket_and_shortens_the_path() -> None:
+    scene = u_pocket_scene()
+    simple = plan_apf(scene, escape=EscapeConfig(rollout_choice=False))
+    planned = plan_apf(scene, escape=EscapeConfig())
+    no_backtrack = plan_apf(scene, escape=EscapeConfig(backtrack_gaps_m=()))
+    assert simple.success and planned.success and no_backtrack.success
+    np.testing.assert_array_equal(planned.local_minima_m, simple.local_minima_m)
+    # the simple rule and the rollouts without backtracking start at the minimum...
+    for result in (simple, no_backtrack):
+        assert np.min(np.linalg.norm(result.path_m - result.local_minima_m[0], axis=1)) == 0.0
+    # ...the backtracked escape leaves the trapped descent before the bottom of the pocket
+    assert np.min(np.linalg.norm(planned.path_m - planned.local_minima_m[0], axis=1)) > 0.5
+    lengths = [path_length_m(r.path_m) for r in (planned, no_backtrack, simple)]
+    assert lengths[0] < lengths[1] <= lengths[2]
+    steps = np.linalg.norm(np.diff(planned.path_m, axis=0), axis=1)
+    assert steps.max() <= CONFIG.speed_limit_mps * CONFIG.time_step_s * (1 + 1e-12)
+    assert min_clearance_m(planned.path_m, scene.obstacle_array, scene.robot_radius_m) > 0.1
+
+
 def test_escape_solves_random_scenes_that_trap_plain_apf() -> None:
     rng = np.random.default_rng(7)
     scenes = [random_scene(rng) for _ in range(30)]
@@ -191,3 +212,8 @@ def test_bad_config_is_rejected() -> None:
         EscapeConfig(follow_clearances_m=(0.3, -0.1))
     with pytest.raises(PlanningInputError, match="leave_margin_m"):
         EscapeConfig(leave_margin_m=0.0)
+    with pytest.raises(PlanningInputError, match="backtrack_gaps_m"):
+        EscapeConfig(backtrack_gaps_m=(1.0, math.nan))
+    with pytest.raises(PlanningInputError, match="rollout_choice"):
+        EscapeConfig(rollout_choice=1)
+    EscapeConfig(backtrack_gaps_m=())  # no backtracking is valid

@@ -33,8 +33,8 @@ def test_table_on_seed_5(seed_5: dict) -> None:
     assert seed_5["unsolvable_draws_replaced"] == 0 and seed_5["exact_outside_bounds"] == 0
     expected = {  # success rate, mean length ratio over the planner's successes
         "apf": (0.625, 1.054),
-        "apf_escape": (1.0, 1.160),
-        "apf_escape_shortcut": (1.0, 1.022),
+        "apf_escape": (1.0, 1.068),  # rollout-chosen escapes with backtracking (was 1.160)
+        "apf_escape_shortcut": (1.0, 1.021),
         "astar": (1.0, 1.053),
         "theta_star": (1.0, 1.003),
     }

@@ -25,15 +25,28 @@ pulls the gap back to c. Because the "nearest obstacle" switches exactly where t
 circles of two obstacles meet, the robot traces the boundary of the *union* of the circles, so
 overlapping circles (a wall, a U-shaped pocket) are followed as one shape; passages narrower
 than 2c count as closed. The robot leaves the boundary and resumes gradient descent once it is
-``leave_margin_m`` closer to the goal than q_m *and* the goal lies on the free side of the
-followed obstacle, ``(q_goal - q) . grad D > 0``, so the attractive pull no longer drives it
-back into the trap. Being a planner, not a reactive controller, it traces both sides
-(s = +1 and -1) and takes the shorter detour; when trapped again near an earlier local minimum
-it takes the other side. If neither side reaches a leave point (typically when q_m sits in a
-passage narrower than 2c, where the tangents of the two walls point in opposite directions and
-the robot dithers), the next smaller gap of ``follow_clearances_m`` is tried. Unlike a random
-walk this is deterministic and, for a connected boundary with the goal outside it, reaches a
-leave point within one lap; ``max_follow_length_m`` bounds a lap when the goal is enclosed.
+``leave_margin_m`` closer to the goal than where the following began *and* the goal lies on
+the free side of the followed obstacle, ``(q_goal - q) . grad D > 0``, so the attractive pull
+no longer drives it back into the trap. Unlike a random walk this is deterministic and, for a
+connected boundary with the goal outside it, reaches a leave point within one lap;
+``max_follow_length_m`` bounds a lap when the goal is enclosed.
+
+Which escape, **chosen by rollouts** (``rollout_choice``): being a planner, not a reactive
+controller, it tries every candidate escape and simulates each to the goal. A candidate is a
+start point, a gap of ``follow_clearances_m`` and a side (s = +1 or -1). The start is q_m or a
+backtrack point: where the trapped descent first came within each of ``backtrack_gaps_m`` of
+the obstacle union holding q_m, so the planned path need not enter the trap and come out again
+(the backtracking of Barraquand and Latombe's randomized potential-field planner, with boundary
+following in place of its random walk). Each detour is rolled out by descent to the goal,
+escaping further minima by the simple rule below; a rollout that falls back into the same trap
+(a minimum within ``revisit_radius_m`` of q_m) is rejected. The candidate with the shortest
+path from the start of the trapped descent through the detour and the rollout to the goal is
+taken, and the trapped descent beyond its start point is dropped from the path. The simple rule
+(used inside the rollouts, as the fallback when no rollout reaches the goal, and alone with
+``rollout_choice=False``): follow from q_m, at the first gap where a side reaches a leave
+point, the side with the shorter detour; when trapped again near an earlier local minimum, the
+other side. The rollouts make an escape cost tens of descents (a bound on the length ends a
+rollout once it cannot beat the best candidate so far).
 """
 
 from __future__ import annotations
@@ -89,9 +102,10 @@ class EscapeConfig:
     """Boundary-following escape from local minima (see the module docstring).
 
     Attributes:
-        follow_clearances_m: Gaps to keep between the robot disc and the followed obstacle,
-            tried in order until one gives a detour; a smaller gap lets the robot follow one
-            obstacle through a passage that the larger gap would treat as closed (m).
+        follow_clearances_m: Gaps to keep between the robot disc and the followed obstacle:
+            all are candidates of the rollout choice, the simple rule tries them in order until
+            one gives a detour; a smaller gap lets the robot follow one obstacle through a
+            passage that the larger gap would treat as closed (m).
         clearance_gain_per_m: Weight of the gap correction relative to the unit tangent (1/m).
         leave_margin_m: Leave the boundary once this much closer to the goal than the local
             minimum (m).
@@ -99,23 +113,38 @@ class EscapeConfig:
         max_escapes: Give up after this many local minima.
         revisit_radius_m: A local minimum within this distance of an earlier one counts as the
             same trap, and the other following side is taken (m).
+        rollout_choice: Choose each escape by rollouts (start, gap and side whose continuation
+            to the goal is shortest); False takes the shortest detour from the minimum at the
+            first gap that gives one (the rule used inside the rollouts).
+        backtrack_gaps_m: Besides the minimum, start the escape (rollout choice only) where
+            the descent first came within each of these gaps of the obstacle union that holds
+            the minimum; empty: escapes start at the minimum (m).
     """
 
-    follow_clearances_m: tuple[float, ...] = (0.3, 0.15, 0.075)
+    follow_clearances_m: tuple[float, ...] = (0.3, 0.15)
     clearance_gain_per_m: float = 4.0
     leave_margin_m: float = 0.2
     max_follow_length_m: float = 60.0
     max_escapes: int = 10
     revisit_radius_m: float = 0.5
+    rollout_choice: bool = True
+    backtrack_gaps_m: tuple[float, ...] = (1.0, 0.5)
 
     def __post_init__(self) -> None:
-        clearances = self.follow_clearances_m
-        if not clearances or not all(math.isfinite(c) and c > 0 for c in clearances):
+        for name in ("follow_clearances_m", "backtrack_gaps_m"):
+            gaps = getattr(self, name)
+            if (not gaps and name == "follow_clearances_m") or not all(
+                isinstance(g, (int, float)) and math.isfinite(g) and g > 0 for g in gaps
+            ):
+                raise PlanningInputError(
+                    f"EscapeConfig.{name} must be positive numbers, got {gaps}"
+                )
+        if not isinstance(self.rollout_choice, bool):
             raise PlanningInputError(
-                f"EscapeConfig.follow_clearances_m must be positive numbers, got {clearances}"
+                f"EscapeConfig.rollout_choice must be a bool, got {self.rollout_choice!r}"
             )
-        names = [f.name for f in fields(self) if f.name != "follow_clearances_m"]
-        require_numbers(self, names, positive=True)
+        tuples = ("follow_clearances_m", "backtrack_gaps_m", "rollout_choice")
+        require_numbers(self, [f.name for f in fields(self) if f.name not in tuples], positive=True)
 
 
 class ApfStatus(enum.Enum):
@@ -266,63 +295,241 @@ def plan_apf(
             with ``ApfStatus.LOCAL_MINIMUM`` at the first local minimum.
 
     Returns:
-        The visited path with timestamps, the end status and the detected local minima.
+        The path from the start (without the trapped descents that an escape backtracked
+        from) with timestamps, the end status and the detected local minima.
     """
     config = config or ApfConfig()
-    goal = np.asarray(scene.goal, dtype=float)
-    path = [np.asarray(scene.start, dtype=float)]
     minima: list[np.ndarray] = []
-    descent_start = 0
+    path = [np.asarray(scene.start, dtype=float)]
+    lookahead = escape is not None and escape.rollout_choice
+    status = _descend(path, minima, _Field(scene, config), escape, lookahead=lookahead)
+    return ApfResult(
+        path_m=np.array(path),
+        times_s=config.time_step_s * np.arange(len(path), dtype=float),
+        status=status,
+        local_minima_m=np.array(minima).reshape(-1, 2),
+    )
 
-    def finish(status: ApfStatus) -> ApfResult:
-        return ApfResult(
-            path_m=np.array(path),
-            times_s=config.time_step_s * np.arange(len(path), dtype=float),
-            status=status,
-            local_minima_m=np.array(minima).reshape(-1, 2),
+
+class _Field:
+    """The scene and potential of one run, with the gaps of a position computed once."""
+
+    def __init__(self, scene: Scene, config: ApfConfig) -> None:
+        self.scene = scene
+        self.config = config
+        self.goal = np.asarray(scene.goal, dtype=float)
+        self.obstacles = scene.obstacle_array
+
+    def gaps(self, q_m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        return obstacle_gaps_m(q_m, self.obstacles, self.scene.robot_radius_m)
+
+    def descent(self, q_m: np.ndarray, gaps: np.ndarray, normals: np.ndarray) -> np.ndarray:
+        """``-grad U`` at ``q_m`` from its gaps (as :func:`potential_gradient`, m/s)."""
+        config = self.config
+        repulsive = -repulsive_descent(
+            gaps, normals, config.repulsive_gain_m4_per_s, config.repulsive_influence_m
         )
+        return -(attractive_gradient(q_m, self.goal, config) + repulsive)
 
-    while len(path) <= config.max_iterations:
+    def step(self, velocity_mps: np.ndarray, gaps: np.ndarray) -> np.ndarray:
+        """Step ``time_step_s * velocity``, speed clipped and at most half the nearest gap.
+
+        The half-gap cap means a step can never jump through an obstacle surface.
+        """
+        config = self.config
+        min_gap_m = float(np.min(gaps)) if len(gaps) else math.inf
+        max_step_m = min(config.speed_limit_mps * config.time_step_s, 0.5 * min_gap_m)
+        speed_mps = float(np.linalg.norm(velocity_mps))
+        if speed_mps * config.time_step_s <= max_step_m:
+            return velocity_mps * config.time_step_s
+        return velocity_mps * (max_step_m / speed_mps)
+
+    def violation(self, q_m: np.ndarray, gaps: np.ndarray) -> ApfStatus | None:
+        """COLLISION or OUT_OF_BOUNDS if ``q_m`` (with these gaps) is not valid, else None."""
+        if len(gaps) and float(np.min(gaps)) <= 0.0:
+            return ApfStatus.COLLISION
+        x_min, x_max, y_min, y_max = self.scene.bounds
+        if not (x_min <= q_m[0] <= x_max and y_min <= q_m[1] <= y_max):
+            return ApfStatus.OUT_OF_BOUNDS
+        return None
+
+
+def _descend(
+    path: list[np.ndarray],
+    minima: list[np.ndarray],
+    field: _Field,
+    escape: EscapeConfig | None,
+    *,
+    lookahead: bool,
+    trap_m: np.ndarray | None = None,
+    max_points: int | None = None,
+    max_length_m: float = math.inf,
+) -> ApfStatus:
+    """Extend ``path`` (in place) by descent and escapes until the run ends; its status.
+
+    With ``lookahead`` each escape is chosen by rollouts (:func:`_planned_escape`), else by
+    :func:`_escape_detour`. A rollout passes the trap it starts from as ``trap_m`` and fails
+    at a local minimum within ``revisit_radius_m`` of it. ``max_points`` bounds the path
+    (default ``config.max_iterations + 1``); beyond ``max_length_m`` of added path the run
+    ends with MAX_ITERATIONS.
+    """
+    config = field.config
+    max_points = config.max_iterations + 1 if max_points is None else max_points
+    descent_start = len(path) - 1
+    gaps, normals = field.gaps(path[-1])
+    length_m = 0.0
+    while len(path) <= max_points - 1:
         q = path[-1]
-        if np.linalg.norm(q - goal) <= config.goal_tolerance_m:
-            return finish(ApfStatus.REACHED)
-        velocity = -potential_gradient(q, scene, config)
+        if np.linalg.norm(q - field.goal) <= config.goal_tolerance_m:
+            return ApfStatus.REACHED
+        velocity = field.descent(q, gaps, normals)
         if _is_local_minimum(path, descent_start, velocity, config):
             if escape is None or len(minima) >= escape.max_escapes:
                 minima.append(q.copy())
-                return finish(
-                    ApfStatus.LOCAL_MINIMUM if escape is None else ApfStatus.ESCAPE_FAILED
-                )
+                return ApfStatus.LOCAL_MINIMUM if escape is None else ApfStatus.ESCAPE_FAILED
+            if trap_m is not None and np.linalg.norm(q - trap_m) <= escape.revisit_radius_m:
+                return ApfStatus.ESCAPE_FAILED
             revisits = sum(bool(np.linalg.norm(q - m) <= escape.revisit_radius_m) for m in minima)
             minima.append(q.copy())
-            detour = _escape_detour(q, revisits, scene, config, escape)
+            begin = len(path) - 1
+            detour = None
+            if lookahead:
+                begin, detour = _planned_escape(path, descent_start, minima, field, escape)
             if detour is None:
-                return finish(ApfStatus.ESCAPE_FAILED)
+                begin = len(path) - 1
+                detour = _escape_detour(q, revisits, field, escape, max_length_m - length_m)
+            if detour is None:
+                return ApfStatus.ESCAPE_FAILED
+            length_m += path_length_m(np.array([path[begin], *detour]))
+            del path[begin + 1 :]
             path.extend(detour)
             descent_start = len(path) - 1
+            gaps, normals = field.gaps(path[-1])
             continue
-        path.append(q + _safe_step(q, velocity, scene, config))
-        violation = _violation(path[-1], scene)
+        step = field.step(velocity, gaps)
+        length_m += float(np.linalg.norm(step))
+        if length_m > max_length_m:
+            return ApfStatus.MAX_ITERATIONS
+        path.append(q + step)
+        gaps, normals = field.gaps(path[-1])
+        violation = field.violation(path[-1], gaps)
         if violation is not None:
-            return finish(violation)
-    return finish(ApfStatus.MAX_ITERATIONS)
+            return violation
+    return ApfStatus.MAX_ITERATIONS
+
+
+def _planned_escape(
+    path: list[np.ndarray],
+    descent_start: int,
+    minima: list[np.ndarray],
+    field: _Field,
+    escape: EscapeConfig,
+) -> tuple[int, list[np.ndarray] | None]:
+    """The escape whose whole continuation to the goal is shortest: ``(begin, detour)``.
+
+    Candidates: every start (the minimum ``path[-1]`` and the backtrack points of
+    :func:`_backtrack_indices`) x every follow gap x both sides. Each detour is rolled out
+    to the goal by descent with the :func:`_escape_detour` rule; the cost is the path
+    from ``path[descent_start]`` to the start, the detour and the rollout. ``(begin, None)``
+    if no rollout reaches the goal.
+    """
+    q_m = path[-1]
+    config = field.config
+    lengths = np.concatenate(
+        ([0.0], np.cumsum(np.linalg.norm(np.diff(np.array(path[descent_start:]), axis=0), axis=1)))
+    )
+    best_m, best = math.inf, (len(path) - 1, None)
+    for begin in (len(path) - 1, *_backtrack_indices(path, descent_start, field, escape)):
+        for clearance_m in escape.follow_clearances_m:
+            for side in (1.0, -1.0):
+                before_m = lengths[begin - descent_start]
+                detour = _follow_boundary(
+                    path[begin], side, clearance_m, field, escape, best_m - before_m
+                )
+                if not detour:
+                    continue
+                cost_m = before_m + path_length_m(np.array([path[begin], *detour]))
+                if cost_m >= best_m:
+                    continue
+                rollout = [detour[-1]]
+                status = _descend(
+                    rollout,
+                    list(minima),
+                    field,
+                    escape,
+                    lookahead=False,
+                    trap_m=q_m,
+                    max_points=config.max_iterations + 1 - begin - len(detour),
+                    max_length_m=best_m - cost_m,
+                )
+                if status is not ApfStatus.REACHED:
+                    continue
+                cost_m += path_length_m(np.array(rollout)) + float(
+                    np.linalg.norm(rollout[-1] - field.goal)
+                )
+                if cost_m < best_m:
+                    best_m, best = cost_m, (begin, detour)
+    return best
+
+
+def _backtrack_indices(
+    path: list[np.ndarray], descent_start: int, field: _Field, escape: EscapeConfig
+) -> list[int]:
+    """Where the current descent first came within each of ``backtrack_gaps_m`` of the trap.
+
+    The trap is the union of the obstacles linked (closer than twice robot radius plus the
+    first follow gap) to the obstacle nearest to the minimum ``path[-1]``.
+    """
+    if not escape.backtrack_gaps_m:
+        return []
+    obstacles, robot_m = field.obstacles, field.scene.robot_radius_m
+    nearest = int(np.argmin(field.gaps(path[-1])[0]))
+    trap = obstacles[_linked_obstacles(obstacles, nearest, robot_m + escape.follow_clearances_m[0])]
+    descent = np.array(path[descent_start:])
+    offsets = descent[:, None, :] - trap[None, :, :2]
+    gaps = np.min(np.linalg.norm(offsets, axis=2) - trap[None, :, 2], axis=1) - robot_m
+    indices = []
+    for gap_m in escape.backtrack_gaps_m:
+        inside = np.flatnonzero(gaps <= gap_m)
+        index = descent_start + int(inside[0]) if len(inside) else len(path) - 1
+        if index not in indices and index < len(path) - 1:
+            indices.append(index)
+    return indices
+
+
+def _linked_obstacles(obstacles: np.ndarray, index: int, grow_m: float) -> np.ndarray:
+    """Indices of the obstacles connected to ``index`` when every circle grows by ``grow_m``."""
+    centres, radii = obstacles[:, :2], obstacles[:, 2] + grow_m
+    distances = np.linalg.norm(centres[:, None, :] - centres[None, :, :], axis=2)
+    linked = distances < radii[:, None] + radii[None, :]
+    members, frontier = {index}, [index]
+    while frontier:
+        for other in np.flatnonzero(linked[frontier.pop()]).tolist():
+            if other not in members:
+                members.add(other)
+                frontier.append(other)
+    return np.array(sorted(members))
 
 
 def _escape_detour(
-    q_m: np.ndarray, revisits: int, scene: Scene, config: ApfConfig, escape: EscapeConfig
+    q_m: np.ndarray,
+    revisits: int,
+    field: _Field,
+    escape: EscapeConfig,
+    max_length_m: float = math.inf,
 ) -> list[np.ndarray] | None:
     """Shortest boundary-following detour at the first clearance where one succeeds.
 
     On a revisited trap (odd ``revisits``) the other side is taken if it also succeeds.
     Without obstacles there is no boundary to follow and None is returned.
     """
-    if not scene.obstacles:
+    if not len(field.obstacles):
         return None
     for clearance_m in escape.follow_clearances_m:
         detours = [
             detour
             for side in (1.0, -1.0)
-            if (detour := _follow_boundary(q_m, side, clearance_m, scene, config, escape))
+            if (detour := _follow_boundary(q_m, side, clearance_m, field, escape, max_length_m))
         ]
         if detours:
             detours.sort(key=lambda detour: path_length_m(np.array(detour)))
@@ -334,23 +541,26 @@ def _follow_boundary(
     q_m: np.ndarray,
     side: float,
     clearance_m: float,
-    scene: Scene,
-    config: ApfConfig,
+    field: _Field,
     escape: EscapeConfig,
+    max_length_m: float = math.inf,
 ) -> list[np.ndarray] | None:
     """Positions of a boundary-following detour from ``q_m`` on ``side`` (+1 left, -1 right).
 
     Returns None if the detour collides, leaves the bounds, or exceeds ``max_follow_length_m``
-    or ``config.max_iterations`` steps before the leave rule of the module docstring holds.
+    (or ``max_length_m`` if shorter) or ``config.max_iterations`` steps before the leave rule
+    of the module docstring holds.
     """
-    goal = np.asarray(scene.goal, dtype=float)
-    obstacles = scene.obstacle_array
+    config, goal = field.config, field.goal
+    if not len(field.obstacles):
+        return None
     leave_distance_m = float(np.linalg.norm(q_m - goal)) - escape.leave_margin_m
     points: list[np.ndarray] = []
     length_m = 0.0
     q = q_m
-    while length_m <= escape.max_follow_length_m and len(points) < config.max_iterations:
-        gaps, normals = obstacle_gaps_m(q, obstacles, scene.robot_radius_m)
+    gaps, normals = field.gaps(q)
+    limit_m = min(escape.max_follow_length_m, max_length_m)
+    while length_m <= limit_m and len(points) < config.max_iterations:
         nearest = int(np.argmin(gaps))
         normal = normals[nearest]
         to_goal = goal - q
@@ -362,22 +572,13 @@ def _follow_boundary(
         correction = escape.clearance_gain_per_m * (clearance_m - gaps[nearest])
         direction = side * _rot90(normal) + np.clip(correction, -1.0, 1.0) * normal
         velocity = config.speed_limit_mps * direction / np.linalg.norm(direction)
-        step = _safe_step(q, velocity, scene, config)
+        step = field.step(velocity, gaps)
         q = q + step
         length_m += float(np.linalg.norm(step))
         points.append(q)
-        if _violation(q, scene) is not None:
+        gaps, normals = field.gaps(q)
+        if field.violation(q, gaps) is not None:
             return None
-    return None
-
-
-def _violation(q_m: np.ndarray, scene: Scene) -> ApfStatus | None:
-    """COLLISION or OUT_OF_BOUNDS if ``q_m`` is not a valid robot position, else None."""
-    if _min_gap_m(q_m, scene.obstacle_array, scene.robot_radius_m) <= 0.0:
-        return ApfStatus.COLLISION
-    x_min, x_max, y_min, y_max = scene.bounds
-    if not (x_min <= q_m[0] <= x_max and y_min <= q_m[1] <= y_max):
-        return ApfStatus.OUT_OF_BOUNDS
     return None
 
 
@@ -398,29 +599,6 @@ def _is_local_minimum(
         return False
     net_motion_m = np.linalg.norm(path[-1] - path[-1 - config.stall_window_steps])
     return bool(net_motion_m < config.stall_radius_m)
-
-
-def _safe_step(
-    q_m: np.ndarray, velocity_mps: np.ndarray, scene: Scene, config: ApfConfig
-) -> np.ndarray:
-    """Step ``time_step_s * velocity`` with the speed clipped and at most half the nearest gap.
-
-    The half-gap cap means a step can never jump through an obstacle surface.
-    """
-    speed_mps = float(np.linalg.norm(velocity_mps))
-    max_step_m = min(
-        config.speed_limit_mps * config.time_step_s,
-        0.5 * _min_gap_m(q_m, scene.obstacle_array, scene.robot_radius_m),
-    )
-    if speed_mps * config.time_step_s <= max_step_m:
-        return velocity_mps * config.time_step_s
-    return velocity_mps * (max_step_m / speed_mps)
-
-
-def _min_gap_m(q_m: np.ndarray, obstacles: np.ndarray, robot_radius_m: float) -> float:
-    if len(obstacles) == 0:
-        return math.inf
-    return float(np.min(obstacle_gaps_m(q_m, obstacles, robot_radius_m)[0]))
 
 
 def _checked_gaps(
