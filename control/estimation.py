@@ -22,15 +22,9 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from pydrake.multibody.plant import MultibodyPlant
 
-from cassie_model.coordinates import CassieCoordinates
-from cassie_model.parameters import (
-    HEEL_SPRING_STIFFNESS_NM_PER_RAD,
-    KNEE_SPRING_STIFFNESS_NM_PER_RAD,
-    SIDES,
-)
-from control.state_kinematics import KinematicsSnapshot, solve
+from cassie_model.parameters import SIDES
+from control.state_kinematics import KinematicsSnapshot
 
 
 class VelocityEstimator:
@@ -96,19 +90,10 @@ class VelocityEstimator:
 class FootLoadEstimator:
     """Vertical ground force on a foot from its leaf-spring deflections (module docstring).
 
-    Args:
-        plant: a finalized float plant of the compliant variant.
+    The balance is solved symbolically in the tick's compiled kinematics
+    (:mod:`control.kinematics_function`), which gives the force at zero toe torque and its
+    change per N m of toe torque; this class combines them with the commanded toe torque.
     """
-
-    def __init__(self, plant: MultibodyPlant) -> None:
-        coords = CassieCoordinates(plant)
-        passive = ("knee_joint", "ankle_joint", "ankle_spring_joint")
-        self._q_index = {s: [coords.q_index(f"{j}_{s}") for j in passive] for s in SIDES}
-        self._v_index = {s: [coords.v_index(f"{j}_{s}") for j in (*passive, "toe")] for s in SIDES}
-        self._stiffness = np.array(
-            [KNEE_SPRING_STIFFNESS_NM_PER_RAD, 0.0, HEEL_SPRING_STIFFNESS_NM_PER_RAD]
-        )
-        self._toe_axis = {s: plant.GetJointByName(f"toe_{s}").revolute_axis() for s in SIDES}
 
     @staticmethod
     def clearance_m(snapshot: KinematicsSnapshot, side: str) -> float:
@@ -120,9 +105,8 @@ class FootLoadEstimator:
         legs = snapshot.legs
         return float(legs[side].contact_W[2].min() - legs[other].contact_W[2].min())
 
-    def vertical_force_N(
-        self, snapshot: KinematicsSnapshot, side: str, toe_torque_Nm: float
-    ) -> float:
+    @staticmethod
+    def vertical_force_N(snapshot: KinematicsSnapshot, side: str, toe_torque_Nm: float) -> float:
         """Estimated upward ground force on ``side``'s foot (N); about 0 in the air.
 
         Args:
@@ -130,14 +114,5 @@ class FootLoadEstimator:
             side: ``"left"`` or ``"right"``.
             toe_torque_Nm: the toe motor torque of that leg (N m).
         """
-        leg = snapshot.legs[side]
-        axis_W = leg.R_WT @ self._toe_axis[side]
-        rows = self._v_index[side]
-        A = np.column_stack([
-            leg.J_toe[0, rows], leg.J_toe[2, rows], axis_W @ leg.J_toe_angular[:, rows],
-            leg.J_rod[rows],
-        ])  # fmt: skip
-        deflection = self._stiffness * snapshot.q[self._q_index[side]]
-        b = np.append(deflection, -toe_torque_Nm) - snapshot.gravity[rows]
-        f_x, f_z, _, _ = solve(A, b)
-        return float(f_z)
+        at_zero, per_torque = snapshot.legs[side].vertical_force_terms_N.tolist()
+        return at_zero + per_torque * toe_torque_Nm

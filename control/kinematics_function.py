@@ -25,6 +25,8 @@ from cassie_model.outputs import swing_side
 from cassie_model.parameters import (
     ACHILLES_HEEL_ANCHOR_M,
     ACHILLES_THIGH_ANCHOR_M,
+    HEEL_SPRING_STIFFNESS_NM_PER_RAD,
+    KNEE_SPRING_STIFFNESS_NM_PER_RAD,
     SIDES,
     TOE_CONTACT_POINTS_M,
 )
@@ -34,10 +36,18 @@ from optimize.quaternion import roll_pitch_yaw_homogeneous
 
 SPRING_JOINTS = ("knee_joint", "ankle_spring_joint")
 """Spring deflection joints of each leg (compliant variant)."""
+FOOT_LOAD_JOINTS = ("knee_joint", "ankle_joint", "ankle_spring_joint")
+"""The passive joints of a leg in the foot-load balance: shin spring, tarsus, heel spring."""
+FOOT_LOAD_STIFFNESS_NM_PER_RAD = (
+    KNEE_SPRING_STIFFNESS_NM_PER_RAD,
+    0.0,
+    HEEL_SPRING_STIFFNESS_NM_PER_RAD,
+)
+"""Their stiffnesses (the tarsus has no spring)."""
 
 
 LEG_FIELDS = ("hip_W", "J_hip", "toe_W", "J_toe", "J_toe_angular", "R_WT", "contact_W",
-              "J_contact", "J_rod")  # fmt: skip
+              "J_contact", "J_rod", "vertical_force_terms_N")  # fmt: skip
 """Per-leg quantities (:class:`control.state_kinematics.LegState`'s fields)."""
 OUTPUT_FIELDS = ("h", "J_v", "hdot", "hdot_rigid", "J_motor")
 """Per-stance output quantities: h0, its velocity Jacobian, its rate, its rigid rate and the
@@ -48,7 +58,7 @@ def _leg_fields(nv: int) -> dict[str, tuple[int, ...]]:
     return {
         "hip_W": (3,), "J_hip": (3, nv), "toe_W": (3,), "J_toe": (3, nv),
         "J_toe_angular": (3, nv), "R_WT": (3, 3), "contact_W": (3, 2), "J_contact": (6, nv),
-        "J_rod": (nv,),
+        "J_rod": (nv,), "vertical_force_terms_N": (2,),
     }  # fmt: skip
 
 
@@ -168,6 +178,10 @@ def _build(plant: MultibodyPlant) -> tuple[ca.Function, dict[str, tuple[int, ...
     J_com = jacobian(com)
     total_mass = sum(mass for mass, _, _ in symbolic.inertia)
     values["gravity"] = total_mass * (J_com.T @ ca.DM(symbolic.gravity_W))
+    for side in SIDES:
+        values[f"{side}.vertical_force_terms_N"] = _vertical_force_terms(
+            q, legs[side], values["gravity"], joint, side
+        )
     values["com_W"], values["com_velocity_W"] = com, J_com @ v
     fields = layout(nv)
     # CasADi stores matrices column-major: stack the transposes to read them back row-major
@@ -187,6 +201,29 @@ def foot_fixed_columns(coords: CassieCoordinates, stance: str) -> tuple[list[int
     motor = [coords.v_index(coords.actuator_names[i]) for i in actuators]
     dependent = [i for i in range(len(names)) if i not in held and i not in motor]
     return actuators, motor, dependent
+
+
+def _vertical_force_terms(q: ca.SX, leg: dict, gravity: ca.SX, joint: dict, side: str) -> ca.SX:
+    """``(f0, df/du)``: the foot-load estimate of :class:`control.estimation.FootLoadEstimator`
+    is ``f0 + df/du * u_toe`` (N, with the toe motor torque ``u_toe`` in N m).
+
+    The static balance of the leg's shin spring, tarsus, heel spring and toe joints (rows)
+    in the four unknowns ground force x and z at the toe joint, moment about the toe axis and
+    rod force (columns); it is linear in the toe torque, hence the two terms.
+    """
+    passive = [joint[f"{name}_{side}"] for name in FOOT_LOAD_JOINTS]
+    rows = [j.velocity_start() for j in passive] + [joint[f"toe_{side}"].velocity_start()]
+    axis_W = leg["R_WT"] @ ca.DM(joint[f"toe_{side}"].revolute_axis())
+    A = ca.horzcat(
+        leg["J_toe"][0, rows].T, leg["J_toe"][2, rows].T,
+        (axis_W.T @ leg["J_toe_angular"][:, rows]).T, leg["J_rod"][rows],
+    )  # fmt: skip
+    deflection = [k * q[j.position_start()] for k, j in
+                  zip(FOOT_LOAD_STIFFNESS_NM_PER_RAD, passive, strict=True)]  # fmt: skip
+    b0 = ca.vertcat(*deflection, 0) - gravity[rows]
+    at_zero = ca.solve(A, b0)
+    per_torque = ca.solve(A, ca.DM([0.0, 0.0, 0.0, -1.0]))
+    return ca.vertcat(at_zero[1], per_torque[1])
 
 
 def _rigid_rates(v: ca.SX, springs: list[int], tarsus: list[int], J_rod: ca.SX) -> ca.SX:

@@ -50,6 +50,8 @@ class LegState:
         J_contact: their translational Jacobians, front rows then rear rows (6 x nv).
         J_rod: Jacobian of the achilles rod length (1 x nv flattened to nv): the rate at which
             the rod's two anchors separate, per unit ``v``.
+        vertical_force_terms_N: the foot-load estimate's force at zero toe torque (N) and
+            its change per N m of toe torque (:class:`control.estimation.FootLoadEstimator`).
     """
 
     hip_W: np.ndarray
@@ -61,6 +63,7 @@ class LegState:
     contact_W: np.ndarray
     J_contact: np.ndarray
     J_rod: np.ndarray
+    vertical_force_terms_N: np.ndarray
 
 
 @dataclass

@@ -334,7 +334,7 @@ class WalkingController(LeafSystem):
         self._coords = CassieCoordinates(plant)
         self._kinematics = StateKinematics(plant)
         self._outputs = OutputKinematics(plant)
-        self._loads = FootLoadEstimator(plant)
+        self._loads = FootLoadEstimator()
         self._slices: dict[tuple[float, str], SpeedSlice] = {}
         self._toe_actuator = {s: self._coords.actuator_names.index(f"toe_{s}") for s in SIDES}
         self._nq = plant.num_positions()

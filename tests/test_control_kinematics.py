@@ -3,11 +3,19 @@
 from __future__ import annotations
 
 import numpy as np
+import pytest
 from pydrake.multibody.tree import JacobianWrtVariable
 
 from cassie_model.coordinates import CassieCoordinates
 from cassie_model.kinematics import CassieKinematics
-from cassie_model.parameters import ACHILLES_HEEL_ANCHOR_M, ACHILLES_THIGH_ANCHOR_M, SIDES
+from cassie_model.parameters import (
+    ACHILLES_HEEL_ANCHOR_M,
+    ACHILLES_THIGH_ANCHOR_M,
+    HEEL_SPRING_STIFFNESS_NM_PER_RAD,
+    KNEE_SPRING_STIFFNESS_NM_PER_RAD,
+    SIDES,
+)
+from control.estimation import FootLoadEstimator
 from control.kinematics_function import KinematicsFunction, foot_fixed_columns
 from control.standing_controller import standing_setpoint
 from control.state_kinematics import StateKinematics
@@ -137,3 +145,37 @@ def test_foot_fixed_jacobian_is_the_output_rate_of_a_foot_fixed_motion(compliant
         np.testing.assert_allclose(A @ v, 0.0, atol=1e-10)
         _, J_v, _, _, J_motor = snapshot.outputs[stance]
         np.testing.assert_allclose(J_motor @ w, J_v @ v, atol=1e-9)
+
+
+def test_foot_load_terms_solve_the_leg_balance(compliant_plant):
+    """The compiled foot-load terms give, at any toe torque, the ground force z of the static
+    balance of the shin spring, tarsus, heel spring and toe joints, solved here with NumPy
+    from Drake's Jacobians and gravity forces."""
+    plant = compliant_plant
+    kin, context = CassieKinematics(plant), plant.CreateDefaultContext()
+    estimator = FootLoadEstimator()
+    kinematics = StateKinematics(plant)
+    stiffness = [KNEE_SPRING_STIFFNESS_NM_PER_RAD, 0.0, HEEL_SPRING_STIFFNESS_NM_PER_RAD]
+    for q, v in _random_states(plant, 2, seed=13):
+        plant.SetPositions(context, q)
+        plant.SetVelocities(context, v)
+        snapshot = kinematics.read(q, v)
+        gravity = plant.CalcGravityGeneralizedForces(context)
+        for side in SIDES:
+            leg = _drake_leg(plant, context, kin, side)
+            joints = [plant.GetJointByName(f"{n}_{side}") for n in
+                      ("knee_joint", "ankle_joint", "ankle_spring_joint", "toe")]  # fmt: skip
+            rows = [j.velocity_start() for j in joints]
+            axis_W = leg["R_WT"] @ joints[3].revolute_axis()
+            J_toe, J_angular = leg["J_toe"], leg["J_toe_angular"]
+            A = np.column_stack(
+                [J_toe[0, rows], J_toe[2, rows], axis_W @ J_angular[:, rows], leg["J_rod"][rows]]
+            )
+            deflection = [
+                k * q[j.position_start()] for k, j in zip(stiffness, joints, strict=False)
+            ]
+            for toe_torque_Nm in (0.0, 7.5, -20.0):
+                b = np.append(deflection, -toe_torque_Nm) - gravity[rows]
+                expected = np.linalg.solve(A, b)[1]
+                estimate = estimator.vertical_force_N(snapshot, side, toe_torque_Nm)
+                assert estimate == pytest.approx(expected, abs=1e-7), (side, toe_torque_Nm)

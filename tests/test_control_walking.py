@@ -318,7 +318,7 @@ def test_foot_load_estimate_matches_the_contact_force(compliant_plant):
         info = results.point_pair_contact_info(i)
         side = sim.plant.get_body(info.bodyA_index()).name().rsplit("_", 1)[1]
         true[side] += -info.contact_force()[2]  # force on the world, body B
-    estimator = FootLoadEstimator(compliant_plant)
+    estimator = FootLoadEstimator()
     snapshot = StateKinematics(compliant_plant).read(q, sim.plant.GetVelocities(context))
     names = CassieCoordinates(compliant_plant).actuator_names
     for side in ("left", "right"):
