@@ -43,7 +43,7 @@ def com_state_H(
         yaw_rad: pelvis heading (rad).
     """
     c, s = math.cos(yaw_rad), math.sin(yaw_rad)
-    x, y = (com_W[:2] - stance_contact_W[:2].mean(axis=1)).tolist()
+    x, y = (com_W[:2] - stance_contact_W[:2].sum(axis=1) / stance_contact_W.shape[1]).tolist()
     vx, vy = com_velocity_W[:2].tolist()
     return np.array([c * x + s * y, c * y - s * x]), np.array([c * vx + s * vy, c * vy - s * vx])
 
