@@ -35,9 +35,25 @@ def solve(A: np.ndarray, B: np.ndarray) -> np.ndarray:
     return x
 
 
-@dataclass
-class LegState:
-    """One leg's points and Jacobians (world frame, ``nv`` columns).
+class _Views:
+    """Named parts of one array, each made a view (``values[part].reshape(shape)``) when read:
+    a tick reads a few of the many quantities the compiled kinematics gives."""
+
+    __slots__ = ("_parts", "_values")
+
+    def __init__(self, values: np.ndarray, parts: dict[str, tuple[slice, tuple[int, ...]]]):
+        self._values, self._parts = values, parts
+
+    def __getattr__(self, name: str) -> np.ndarray:
+        try:
+            part, shape = self._parts[name]
+        except KeyError:
+            raise AttributeError(name) from None
+        return self._values[part].reshape(shape)
+
+
+class LegState(_Views):
+    """One leg's points and Jacobians (world frame, ``nv`` columns), as views of a snapshot.
 
     Attributes:
         hip_W: hip-pitch joint (origin of ``thigh_<side>``) (m).
@@ -54,16 +70,20 @@ class LegState:
             its change per N m of toe torque (:class:`control.estimation.FootLoadEstimator`).
     """
 
-    hip_W: np.ndarray
-    J_hip: np.ndarray
-    toe_W: np.ndarray
-    J_toe: np.ndarray
-    J_toe_angular: np.ndarray
-    R_WT: np.ndarray
-    contact_W: np.ndarray
-    J_contact: np.ndarray
-    J_rod: np.ndarray
-    vertical_force_terms_N: np.ndarray
+    __slots__ = ()
+
+
+class StanceOutputs:
+    """The outputs ``(h, J_v, hdot, hdot_rigid, J_motor)`` by stance, made when read."""
+
+    __slots__ = ("_parts", "_values")
+
+    def __init__(self, values: np.ndarray, parts: dict[str, list]):
+        self._values, self._parts = values, parts
+
+    def __getitem__(self, stance: str) -> tuple[np.ndarray, ...]:
+        values = self._values
+        return tuple(values[part].reshape(shape) for part, shape in self._parts[stance])
 
 
 @dataclass
@@ -91,7 +111,7 @@ class KinematicsSnapshot:
     gravity: np.ndarray
     com_W: np.ndarray
     com_velocity_W: np.ndarray
-    outputs: dict[str, tuple[np.ndarray, ...]]
+    outputs: StanceOutputs
 
 
 class StateKinematics:
@@ -109,20 +129,20 @@ class StateKinematics:
         self.plant = plant
         self.function = KinematicsFunction(plant, compiled=compiled)
         slices = self.function.slices
-        self._legs = [(side, [slices[f"{side}.{name}"] for name in LEG_FIELDS]) for side in SIDES]
-        self._outputs = [
-            (stance, [slices[f"outputs_{stance}.{name}"] for name in OUTPUT_FIELDS])
+        self._legs = {
+            side: {name: slices[f"{side}.{name}"] for name in LEG_FIELDS} for side in SIDES
+        }
+        self._outputs = {
+            stance: [slices[f"outputs_{stance}.{name}"] for name in OUTPUT_FIELDS]
             for stance in SIDES
-        ]
+        }
         self._body = [slices[name] for name in ("R_WP", "gravity", "com_W", "com_velocity_W")]
+        rods = [slices[f"{side}.J_rod"][0] for side in SIDES]
+        self._rods = np.r_[tuple(np.arange(part.start, part.stop) for part in rods)]
 
     def read(self, q: np.ndarray, v: np.ndarray) -> KinematicsSnapshot:
         """The snapshot at ``(q, v)`` (its arrays are views of one array of its own)."""
         values = self.function(q, v)
-        legs = {
-            side: LegState(*[values[part].reshape(shape) for part, shape in parts])
-            for side, parts in self._legs
-        }
         R_WP, gravity, com_W, com_velocity_W = (
             values[part].reshape(shape) for part, shape in self._body
         )
@@ -130,13 +150,10 @@ class StateKinematics:
             q=q,
             v=v,
             R_WP=R_WP,
-            legs=legs,
-            J_rod=np.array([legs[s].J_rod for s in SIDES]),
+            legs={side: LegState(values, parts) for side, parts in self._legs.items()},
+            J_rod=values[self._rods].reshape(len(SIDES), -1),
             gravity=gravity,
             com_W=com_W,
             com_velocity_W=com_velocity_W,
-            outputs={
-                stance: tuple(values[part].reshape(shape) for part, shape in parts)
-                for stance, parts in self._outputs
-            },
+            outputs=StanceOutputs(values, self._outputs),
         )
