@@ -445,9 +445,10 @@ class WalkingController(LeafSystem):
             memory.start_error_rate[BLENDED_OUTPUTS] = (measured.hdot * step_time - dh_d)[
                 BLENDED_OUTPUTS
             ]
-        decay, ddecay = self._start_blend(tau)
-        h_d += decay[0] * memory.start_error + decay[1] * memory.start_error_rate
-        dh_d += ddecay[0] * memory.start_error + ddecay[1] * memory.start_error_rate
+        if tau < config.blend_phase:  # the start errors are blended out by then
+            decay, ddecay = self._start_blend(tau)
+            h_d += decay[0] * memory.start_error + decay[1] * memory.start_error_rate
+            dh_d += ddecay[0] * memory.start_error + ddecay[1] * memory.start_error_rate
         hd_dot = dh_d / step_time if memory.phase.raw_phase(t) < 1.0 else np.zeros(9)
 
         u = self._torques(measured, h_d, hd_dot, u_ff, stance)

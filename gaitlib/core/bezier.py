@@ -36,21 +36,20 @@ def bernstein_basis(tau: np.ndarray, degree: int) -> np.ndarray:
     return _binomials(degree) * tau**k * (1.0 - tau) ** (degree - k)
 
 
-def scalar_basis(tau: float, degree: int) -> np.ndarray:
-    """Bernstein polynomials of ``degree`` at one phase, shape ``(degree + 1,)``.
+def monomial_coefficients(coefficients: np.ndarray) -> np.ndarray:
+    """The same curve in powers of ``tau``: ``y(tau) = sum_j c[j] tau^j``, ``c`` shaped like
+    ``coefficients`` (``c[j] = sum_k alpha[k] C(M, k) C(M - k, j - k) (-1)^(j - k)``).
 
-    >>> scalar_basis(0.5, 2).tolist()
-    [0.25, 0.5, 0.25]
+    >>> monomial_coefficients(np.array([[0.0], [1.0], [1.0]])).ravel().tolist()  # 2t - t^2
+    [0.0, 2.0, -1.0]
     """
-    k = _powers(degree)
-    return _binomials(degree) * tau**k * (1.0 - tau) ** k[::-1]
-
-
-@cache
-def _powers(degree: int) -> np.ndarray:
-    values = np.arange(degree + 1, dtype=float)
-    values.flags.writeable = False
-    return values
+    alpha = np.asarray(coefficients, dtype=float)
+    degree = alpha.shape[0] - 1
+    change = np.zeros((degree + 1, degree + 1))
+    for k in range(degree + 1):
+        for j in range(k, degree + 1):
+            change[j, k] = math.comb(degree, k) * math.comb(degree - k, j - k) * (-1) ** (j - k)
+    return np.tensordot(change, alpha, axes=(1, 0))
 
 
 def evaluate(coefficients: np.ndarray, tau) -> tuple[np.ndarray, np.ndarray]:

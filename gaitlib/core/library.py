@@ -52,18 +52,20 @@ class SpeedSlice:
     lam_ff: np.ndarray
 
     def __post_init__(self) -> None:
-        rates = (len(self.coefficients) - 1) * np.diff(self.coefficients, axis=0)
-        object.__setattr__(self, "_rate_coefficients", rates)
+        # the curves in powers of tau (one power vector per evaluation), value and rate
+        monomial = bezier.monomial_coefficients(np.asarray(self.coefficients, dtype=float))
+        powers = np.arange(len(monomial), dtype=float)
+        object.__setattr__(self, "_monomial", monomial)
+        object.__setattr__(self, "_monomial_rate", (powers[1:, None] * monomial[1:]))
+        object.__setattr__(self, "_powers", powers)
         object.__setattr__(self, "_phase_list", np.asarray(self.phase).tolist())
+        object.__setattr__(self, "_ff", np.hstack([self.u_ff, self.lam_ff]))
 
     def outputs(self, tau: float) -> tuple[np.ndarray, np.ndarray]:
         """``(h_d (9,), dh_d/dtau (9,))`` at phase ``tau`` (clipped to [0, 1])."""
         tau = min(max(float(tau), 0.0), 1.0)
-        degree = len(self.coefficients) - 1
-        value = bezier.scalar_basis(tau, degree) @ self.coefficients
-        if degree == 0:
-            return value, np.zeros_like(value)
-        return value, bezier.scalar_basis(tau, degree - 1) @ self._rate_coefficients
+        t = tau**self._powers
+        return t @ self._monomial, t[:-1] @ self._monomial_rate
 
     def feedforward(self, tau: float) -> tuple[np.ndarray, np.ndarray]:
         """``(u_ff (10,) N m, lam_ff (7,) N)`` at phase ``tau`` (clipped to [0, 1]), linear
@@ -71,11 +73,11 @@ class SpeedSlice:
         tau = min(max(float(tau), 0.0), 1.0)
         k = min(bisect.bisect_right(self._phase_list, tau), len(self.phase) - 1)
         k = max(k, 1)
-        w = (tau - self.phase[k - 1]) / (self.phase[k] - self.phase[k - 1])
-        return (
-            (1.0 - w) * self.u_ff[k - 1] + w * self.u_ff[k],
-            (1.0 - w) * self.lam_ff[k - 1] + w * self.lam_ff[k],
-        )
+        phases = self._phase_list
+        w = (tau - phases[k - 1]) / (phases[k] - phases[k - 1])
+        both = (1.0 - w) * self._ff[k - 1] + w * self._ff[k]
+        nu = self.u_ff.shape[1]
+        return both[:nu], both[nu:]
 
 
 class GaitLibrary:
