@@ -23,7 +23,6 @@ import math
 
 import numpy as np
 
-from cassie_model.parameters import SIDES
 from control.state_kinematics import KinematicsSnapshot
 
 
@@ -72,19 +71,24 @@ class VelocityEstimator:
 
     def velocity_W(self) -> np.ndarray:
         """Average velocity (m/s, world x and y) over the window."""
-        count = int(self._data[0])
-        if count < 2:
-            return np.zeros(2)
-        newest = (count - 1) % self._size
-        oldest = 0 if count <= self._size else count % self._size
-        span = self._t[newest] - self._t[oldest]
-        return (self._xy[newest] - self._xy[oldest]) / span
+        return np.array(self._velocity_W())
 
     def velocity_H(self, yaw_rad: float) -> np.ndarray:
         """Average velocity (m/s) in the heading frame of ``yaw_rad`` (x forward, y left)."""
-        x, y = self.velocity_W().tolist()
+        x, y = self._velocity_W()
         c, s = math.cos(yaw_rad), math.sin(yaw_rad)
         return np.array([c * x + s * y, c * y - s * x])
+
+    def _velocity_W(self) -> tuple[float, float]:
+        count = int(self._data[0])
+        if count < 2:
+            return 0.0, 0.0
+        newest = (count - 1) % self._size
+        oldest = 0 if count <= self._size else count % self._size
+        t, xy = self._t, self._xy
+        span = float(t[newest] - t[oldest])
+        (x1, y1), (x0, y0) = xy[newest].tolist(), xy[oldest].tolist()
+        return (x1 - x0) / span, (y1 - y0) / span
 
 
 class FootLoadEstimator:
@@ -101,9 +105,7 @@ class FootLoadEstimator:
         leg kinematics (spring deflections included); about 0 with both feet down on flat
         ground.
         """
-        other = SIDES[1 - SIDES.index(side)]
-        legs = snapshot.legs
-        return float(legs[side].contact_W[2].min() - legs[other].contact_W[2].min())
+        return float(snapshot.legs[side].clearance_m)
 
     @staticmethod
     def vertical_force_N(snapshot: KinematicsSnapshot, side: str, toe_torque_Nm: float) -> float:

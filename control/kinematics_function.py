@@ -47,7 +47,7 @@ FOOT_LOAD_STIFFNESS_NM_PER_RAD = (
 
 
 LEG_FIELDS = ("hip_W", "J_hip", "toe_W", "J_toe", "J_toe_angular", "R_WT", "contact_W",
-              "J_contact", "J_rod", "vertical_force_terms_N")  # fmt: skip
+              "J_contact", "J_rod", "vertical_force_terms_N", "clearance_m")  # fmt: skip
 """Per-leg quantities (:class:`control.state_kinematics.LegState`'s fields)."""
 OUTPUT_FIELDS = ("h", "J_v", "hdot", "hdot_rigid", "J_motor")
 """Per-stance output quantities: h0, its velocity Jacobian, its rate, its rigid rate and the
@@ -58,7 +58,7 @@ def _leg_fields(nv: int) -> dict[str, tuple[int, ...]]:
     return {
         "hip_W": (3,), "J_hip": (3, nv), "toe_W": (3,), "J_toe": (3, nv),
         "J_toe_angular": (3, nv), "R_WT": (3, 3), "contact_W": (3, 2), "J_contact": (6, nv),
-        "J_rod": (nv,), "vertical_force_terms_N": (2,),
+        "J_rod": (nv,), "vertical_force_terms_N": (2,), "clearance_m": (),
     }  # fmt: skip
 
 
@@ -178,10 +178,13 @@ def _build(plant: MultibodyPlant) -> tuple[ca.Function, dict[str, tuple[int, ...
     J_com = jacobian(com)
     total_mass = sum(mass for mass, _, _ in symbolic.inertia)
     values["gravity"] = total_mass * (J_com.T @ ca.DM(symbolic.gravity_W))
+    lowest = {side: ca.fmin(legs[side]["contact_W"][2, 0], legs[side]["contact_W"][2, 1])
+              for side in SIDES}  # fmt: skip
     for side in SIDES:
         values[f"{side}.vertical_force_terms_N"] = _vertical_force_terms(
             q, legs[side], values["gravity"], joint, side
         )
+        values[f"{side}.clearance_m"] = lowest[side] - lowest[swing_side(side)]
     values["com_W"], values["com_velocity_W"] = com, J_com @ v
     fields = layout(nv)
     # CasADi stores matrices column-major: stack the transposes to read them back row-major

@@ -68,6 +68,8 @@ class LegState(_Views):
             the rod's two anchors separate, per unit ``v``.
         vertical_force_terms_N: the foot-load estimate's force at zero toe torque (N) and
             its change per N m of toe torque (:class:`control.estimation.FootLoadEstimator`).
+        clearance_m: height of the leg's lowest foot contact point above the other leg's
+            (m).
     """
 
     __slots__ = ()

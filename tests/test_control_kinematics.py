@@ -72,10 +72,14 @@ def test_snapshot_equals_drake_at_random_states(compliant_plant):
         plant.SetPositions(context, q)
         plant.SetVelocities(context, v)
         snapshot = kinematics.read(q, v)
+        drake = {side: _drake_leg(plant, context, kin, side) for side in SIDES}
         for side in SIDES:
             leg = snapshot.legs[side]
-            for name, expected in _drake_leg(plant, context, kin, side).items():
+            for name, expected in drake[side].items():
                 np.testing.assert_allclose(getattr(leg, name), expected, atol=1e-9, err_msg=name)
+            other = SIDES[1 - SIDES.index(side)]
+            lowest = drake[side]["contact_W"][2].min() - drake[other]["contact_W"][2].min()
+            assert float(leg.clearance_m) == pytest.approx(lowest, abs=1e-9)
         pelvis = kin.pelvis.CalcRotationMatrixInWorld(context).matrix()
         np.testing.assert_allclose(snapshot.R_WP, pelvis, atol=1e-9)
         np.testing.assert_allclose(
