@@ -52,6 +52,18 @@ def heading_rotation(yaw_rad) -> np.ndarray:
     return np.array([[c, s], [-s, c]])
 
 
+def to_heading(yaw_rad: float, x_W: float, y_W: float) -> tuple[float, float]:
+    """``heading_rotation(yaw_rad) @ (x_W, y_W)`` on floats (for code run at every control
+    tick, where a 2 x 2 NumPy product costs more than the arithmetic).
+
+    >>> yaw, xy = 0.7, np.array([0.3, -1.2])
+    >>> np.allclose(to_heading(yaw, *xy), heading_rotation(yaw) @ xy)
+    True
+    """
+    c, s = math.cos(yaw_rad), math.sin(yaw_rad)
+    return c * x_W + s * y_W, c * y_W - s * x_W
+
+
 def _strip(name: str) -> str:
     for suffix in ("_q", "_w"):
         if name.endswith(suffix) and not name.startswith("pelvis_"):

@@ -19,10 +19,9 @@
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
+from cassie_model.coordinates import to_heading
 from control.state_kinematics import KinematicsSnapshot
 
 
@@ -75,9 +74,7 @@ class VelocityEstimator:
 
     def velocity_H(self, yaw_rad: float) -> np.ndarray:
         """Average velocity (m/s) in the heading frame of ``yaw_rad`` (x forward, y left)."""
-        x, y = self._velocity_W()
-        c, s = math.cos(yaw_rad), math.sin(yaw_rad)
-        return np.array([c * x + s * y, c * y - s * x])
+        return np.array(to_heading(yaw_rad, *self._velocity_W()))
 
     def _velocity_W(self) -> tuple[float, float]:
         count = int(self._data[0])

@@ -16,13 +16,12 @@ the stance foot is the midpoint of its two toe contact points.
 from __future__ import annotations
 
 import bisect
-import math
 from collections.abc import Sequence
 
 import numpy as np
 
 from cassie_model.builder import make_plant
-from cassie_model.coordinates import pelvis_yaw_rad
+from cassie_model.coordinates import pelvis_yaw_rad, to_heading
 from cassie_model.kinematics import CassieKinematics
 from gaitlib.core.library import speed_bracket
 from optimize.gait import Gait
@@ -42,10 +41,9 @@ def com_state_H(
             their mean.
         yaw_rad: pelvis heading (rad).
     """
-    c, s = math.cos(yaw_rad), math.sin(yaw_rad)
     x, y = (com_W[:2] - stance_contact_W[:2].sum(axis=1) / stance_contact_W.shape[1]).tolist()
     vx, vy = com_velocity_W[:2].tolist()
-    return np.array([c * x + s * y, c * y - s * x]), np.array([c * vx + s * vy, c * vy - s * vx])
+    return np.array(to_heading(yaw_rad, x, y)), np.array(to_heading(yaw_rad, vx, vy))
 
 
 def predicted_touchdown_velocity_H(

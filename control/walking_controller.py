@@ -47,7 +47,6 @@ the torque computed at the previous control tick (one period of delay).
 from __future__ import annotations
 
 import dataclasses
-import math
 from dataclasses import dataclass, field
 from typing import Protocol
 
@@ -55,7 +54,12 @@ import numpy as np
 from pydrake.multibody.plant import MultibodyPlant
 from pydrake.systems.framework import Context, LeafSystem, State
 
-from cassie_model.coordinates import CassieCoordinates, heading_rotation, pelvis_yaw_rad
+from cassie_model.coordinates import (
+    CassieCoordinates,
+    heading_rotation,
+    pelvis_yaw_rad,
+    to_heading,
+)
 from cassie_model.outputs import OUTPUT_MIRROR_SIGN, swing_side
 from cassie_model.parameters import SIDES
 from control.commands import VelocityCommand
@@ -422,8 +426,7 @@ class WalkingController(LeafSystem):
         # the regulation follows the speed the gait is looked up at, which ramps to the command
         target = VelocityCommand(memory.lookup_speed_mps, command.vy_mps, command.yaw_rate_radps)
         memory.heading_command_rad += command.yaw_rate_radps * config.control_period_s
-        vx_W, vy_W = v[3:5].tolist()
-        velocity_error = math.cos(yaw) * vx_W + math.sin(yaw) * vy_W - target.vx_mps
+        velocity_error = to_heading(yaw, *v[3:5].tolist())[0] - target.vx_mps
         bound = config.regulation.max_integral_m
         distance = memory.distance_error_m + velocity_error * config.control_period_s
         memory.distance_error_m = float(min(max(distance, -bound), bound))
