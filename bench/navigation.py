@@ -43,7 +43,7 @@ from tqdm import tqdm
 from common.cli import OneLineParser, atomic_write_text, prepare_outputs
 from control.navigation import navigate
 from gaitlib.core.library import GaitLibrary
-from gaitlib.core.manifest import DEFAULT_CACHE_DIR
+from gaitlib.core.manifest import add_library_argument
 from planning.errors import NoPathError, PlanningInputError
 from planning.navigation.run_scene import load_run_scene
 from planning.paths.scene import Scene
@@ -217,7 +217,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--seed", type=int, default=0, help="field seed (default 0)")
     parser.add_argument("--obstacles", type=int, default=20, help="obstacles per field (20)")
     parser.add_argument("--workers", type=int, default=2, help="parallel walks (default 2)")
-    parser.add_argument("--library", type=Path, default=DEFAULT_CACHE_DIR)
+    add_library_argument(parser)
     parser.add_argument("--out", type=Path, default=Path("out/bench/navigation"))
     parser.add_argument("--json", action="store_true", help="print the totals as JSON")
     args = parser.parse_args(argv)

@@ -39,7 +39,7 @@ from tqdm import tqdm
 from cassie_model.builder import make_plant
 from common.cli import OneLineParser, atomic_write_text, bounded_int, fail, prepare_outputs
 from control.robustness import largest_survived
-from gaitlib.core.manifest import DEFAULT_CACHE_DIR
+from gaitlib.core.manifest import add_library_argument
 
 PAYLOAD_FRACTION = 0.2
 """The pelvis payload as a fraction of the simulated robot's mass (:func:`robot_mass_kg`)."""
@@ -167,7 +167,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--limit-duration", type=float, default=10.0,
                         help="run length of a boundary probe (s)")  # fmt: skip
     parser.add_argument("--workers", type=bounded_int(1, 64), default=2)
-    parser.add_argument("--library", type=Path, default=DEFAULT_CACHE_DIR)
+    add_library_argument(parser)
     parser.add_argument("--out", type=Path, default=Path("out/bench/robustness"))
     parser.add_argument("--json", action="store_true", help="print the results as JSON")
     args = parser.parse_args(argv)

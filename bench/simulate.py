@@ -37,7 +37,7 @@ from control.standing_controller import StandingController, standing_setpoint
 from control.walking_controller import WalkingConfig
 from gaitlib.core.build_plan import SpeedSpecError, parse_speeds
 from gaitlib.core.library import GaitLibrary
-from gaitlib.core.manifest import DEFAULT_CACHE_DIR
+from gaitlib.core.manifest import add_library_argument
 from gaitlib.core.virtual_constraints import fit_gait
 from optimize.gait import Gait
 
@@ -51,7 +51,7 @@ def _standing_real_time_factor(duration_s: float) -> float:
 
 def main(argv: list[str] | None = None) -> None:
     parser = OneLineParser(prog="python -m bench.simulate", description=__doc__.splitlines()[0])
-    parser.add_argument("--library", type=Path, default=DEFAULT_CACHE_DIR)
+    add_library_argument(parser)
     parser.add_argument("--gait", type=Path, action="append", default=[], help="gait file stem")
     parser.add_argument("--speeds", default="0.3,0.5", help="comma list (m/s)")
     parser.add_argument("--duration", type=float, default=10.0, help="seconds per walk")

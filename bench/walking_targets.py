@@ -25,7 +25,7 @@ import yaml
 from tqdm import tqdm
 
 from common.cli import OneLineParser, atomic_write_text
-from gaitlib.core.manifest import DEFAULT_CACHE_DIR
+from gaitlib.core.manifest import add_library_argument
 
 SPEEDS_MPS = (-1.0, -0.75, -0.5, -0.25, 0.0, 0.25, 0.5, 0.75, 1.0)
 CONTROLLERS = ("library", "lip")
@@ -90,7 +90,7 @@ def _largest_survived(results: list[dict], controller: str, direction: str):
 def main(argv: list[str] | None = None) -> None:
     parser = OneLineParser(prog="python -m bench.walking_targets",
                            description=__doc__.splitlines()[0])  # fmt: skip
-    parser.add_argument("--library", type=Path, default=DEFAULT_CACHE_DIR)
+    add_library_argument(parser)
     parser.add_argument("--workers", type=int, default=2)
     parser.add_argument("--out", type=Path, default=Path("out/bench"))
     args = parser.parse_args(argv)

@@ -17,18 +17,13 @@ from pathlib import Path
 from common.cli import OneLineParser, fail, prepare_outputs, print_json
 from gaitlib.core.export import build_export, write_export
 from gaitlib.core.library import GaitLibrary, LibraryUnusableError
-from gaitlib.core.manifest import DEFAULT_CACHE_DIR
+from gaitlib.core.manifest import add_library_argument
 
 
 def _parser() -> OneLineParser:
     parser = OneLineParser(prog="gaitlib.export", description=__doc__.splitlines()[0])
     parser.add_argument("--out", type=Path, required=True, help="output folder")
-    parser.add_argument(
-        "--library",
-        type=Path,
-        default=DEFAULT_CACHE_DIR,
-        help=f"gait library folder (default {DEFAULT_CACHE_DIR})",
-    )
+    add_library_argument(parser)
     parser.add_argument("--json", action="store_true", help="print a JSON summary")
     return parser
 

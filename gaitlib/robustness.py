@@ -34,7 +34,7 @@ from common.cli import (
 from control.regulation import REGULATORS
 from control.robustness import PushCell, PushTrial, largest_survived
 from gaitlib.core.library import GaitLibrary, LibraryUnusableError
-from gaitlib.core.manifest import DEFAULT_CACHE_DIR
+from gaitlib.core.manifest import add_library_argument
 
 _LIBRARY: dict[str, GaitLibrary] = {}
 
@@ -106,7 +106,7 @@ def main(argv: list[str] | None = None) -> int:
                            description=__doc__.splitlines()[0])  # fmt: skip
     parser.add_argument("--speed", type=float, default=0.5, help="walking speed (m/s)")
     parser.add_argument("--controller", choices=REGULATORS, default="library")
-    parser.add_argument("--library", type=Path, default=DEFAULT_CACHE_DIR)
+    add_library_argument(parser)
     parser.add_argument("--directions", type=bounded_int(1, 72), default=8,
                         help="evenly spaced push directions (default 8)")  # fmt: skip
     parser.add_argument("--phases", default="0,0.25,0.5,0.75", help="step phases, in [0, 1)")

@@ -46,7 +46,7 @@ from control.simulation import SimulationConfig, load_simulation_config
 from control.terrain import parse_terrain
 from control.walking_controller import WalkingConfig
 from gaitlib.core.library import GaitLibrary, LibraryUnusableError
-from gaitlib.core.manifest import DEFAULT_CACHE_DIR
+from gaitlib.core.manifest import add_library_argument
 
 EXIT_FELL = 1
 
@@ -61,12 +61,7 @@ def _parser() -> OneLineParser:
         help="YAML list of {time_s, vx_mps, vy_mps, yaw_rate_radps} commands",
     )
     parser.add_argument("--duration", type=float, default=10.0, help="simulated time (s)")
-    parser.add_argument(
-        "--library",
-        type=Path,
-        default=DEFAULT_CACHE_DIR,
-        help=f"gait library folder (default {DEFAULT_CACHE_DIR})",
-    )
+    add_library_argument(parser)
     parser.add_argument(
         "--controller",
         choices=REGULATORS,

@@ -30,7 +30,7 @@ from control.commands import command_arrows_W
 from control.navigation import navigate
 from control.plots import write_plots
 from gaitlib.core.library import GaitLibrary, LibraryUnusableError
-from gaitlib.core.manifest import DEFAULT_CACHE_DIR
+from gaitlib.core.manifest import add_library_argument
 from planning.errors import PlanningInputError
 from planning.navigation.guidance import Guidance
 from planning.navigation.run_plots import write_run_plots
@@ -46,12 +46,7 @@ OBSTACLE_HEIGHT_M = 1.0
 def _parser() -> OneLineParser:
     parser = OneLineParser(prog="python -m planning.run", description=__doc__.splitlines()[0])
     parser.add_argument("--scene", type=Path, required=True, help="run scene YAML file")
-    parser.add_argument(
-        "--library",
-        type=Path,
-        default=DEFAULT_CACHE_DIR,
-        help=f"gait library folder (default {DEFAULT_CACHE_DIR})",
-    )
+    add_library_argument(parser)
     parser.add_argument("--record", type=Path, help="write a meshcat HTML replay here")
     parser.add_argument("--plots", type=Path, help="write path, command and walking plots here")
     parser.add_argument("--json", action="store_true", help="print JSON")

@@ -36,6 +36,19 @@ from optimize.gait import Gait
 
 DEFAULT_CACHE_DIR = Path(__file__).resolve().parents[2] / "library_cache"
 """The shipped library, ``library_cache/`` at the repository root."""
+
+
+def add_library_argument(parser) -> None:
+    """The ``--library DIR`` option of every command that reads a gait library (an
+    ``argparse`` parser; default :data:`DEFAULT_CACHE_DIR`)."""
+    parser.add_argument(
+        "--library",
+        type=Path,
+        default=DEFAULT_CACHE_DIR,
+        help=f"gait library folder (default {DEFAULT_CACHE_DIR})",
+    )
+
+
 MANIFEST_NAME = "manifest.yaml"
 MANIFEST_FORMAT_VERSION = 1
 FIT_SUFFIX = "_fit.npz"
