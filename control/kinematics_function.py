@@ -92,7 +92,13 @@ class KinematicsFunction:
 
     def __init__(self, plant: MultibodyPlant, *, compiled: bool = True) -> None:
         function, self.fields = _build(plant)
-        (self._function,) = function_set(function, ("value",), compiled=compiled)
+        try:
+            (self._function,) = function_set(function, ("value",), compiled=compiled)
+        except FileNotFoundError as e:  # no gcc on this machine
+            raise RuntimeError(
+                f"cannot compile the controller's kinematics ({e}); install gcc or set "
+                "WalkingConfig.compiled_kinematics = False"
+            ) from e
         self._buffer, self._evaluate = self._function.buffer()
         self._q = np.zeros(plant.num_positions())
         self._v = np.zeros(plant.num_velocities())

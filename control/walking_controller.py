@@ -156,6 +156,9 @@ class WalkingConfig:
         reach_rate_mps: rate at which the swing leg lengthens past the nominal touchdown
             while no touchdown is sensed (m/s; only with ``phase.max_phase > 1``).
         log_period_s: period of the diagnostics log (s).
+        compiled_kinematics: evaluate the tick's kinematics as C compiled by ``gcc`` (cached
+            on disk, :mod:`control.kinematics_function`); ``False`` runs the same function in
+            CasADi's virtual machine, several times slower, for a machine without a compiler.
     """
 
     control_period_s: float = 1e-3
@@ -166,6 +169,7 @@ class WalkingConfig:
     max_speed_change_mps: float = 0.1
     reach_rate_mps: float = 0.3
     log_period_s: float = 0.01
+    compiled_kinematics: bool = True
 
 
 _MEMORY_SCALARS = ("lookup_speed_mps", "touchdown_speed_mps", "heading_command_rad",
@@ -336,7 +340,7 @@ class WalkingController(LeafSystem):
         self.reference = reference
         self._plant = plant
         self._coords = CassieCoordinates(plant)
-        self._kinematics = StateKinematics(plant)
+        self._kinematics = StateKinematics(plant, compiled=self.config.compiled_kinematics)
         self._outputs = OutputKinematics(plant)
         self._loads = FootLoadEstimator()
         self._slices: dict[tuple[float, str], SpeedSlice] = {}
