@@ -81,10 +81,14 @@ class _Joint:
 
 
 class SymbolicCassie:
-    """CasADi model of one Cassie plant without springs (the ``fixed`` variant).
+    """CasADi model of one Cassie plant.
+
+    Its kinematics hold for either variant (the compliant variant's spring deflections are
+    revolute joints of the tree); its dynamics are those of the ``fixed`` variant, for which
+    the tests check them (spring torques are not modelled).
 
     Args:
-        plant: a finalized float plant holding Cassie alone, fixed-spring variant.
+        plant: a finalized float plant holding Cassie (a ground may be registered).
     """
 
     def __init__(self, plant: MultibodyPlant) -> None:

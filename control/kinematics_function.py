@@ -87,7 +87,7 @@ class KinematicsFunction:
     Args:
         plant: a finalized float Cassie plant (either variant; a ground may be registered).
         compiled: generate C and compile it with ``gcc`` (cached on disk); ``False`` runs the
-            same graph in CasADi's virtual machine (about 30 times slower, no compiler).
+            same graph in CasADi's virtual machine (slower; no compiler needed).
     """
 
     def __init__(self, plant: MultibodyPlant, *, compiled: bool = True) -> None:
