@@ -162,12 +162,10 @@ def _build(plant: MultibodyPlant) -> tuple[ca.Function, dict[str, tuple[int, ...
         values.update({f"{side}.{k}": e for k, e in leg.items()})
     names = [plant.get_joint(i).name() for i in plant.GetJointIndices()]
     joint = {n: plant.GetJointByName(n) for n in names}
-    springs = [joint[f"{j}_{s}"].velocity_start() for j in SPRING_JOINTS for s in SIDES
-               if f"{j}_{s}" in joint]  # fmt: skip
-    tarsus = [joint[f"ankle_joint_{s}"].velocity_start() for s in SIDES]
-    J_rods = ca.vertcat(*(legs[s]["J_rod"].T for s in SIDES))
-    rigid = _rigid_rates(v, springs, tarsus, J_rods)
     coords = CassieCoordinates(plant)
+    tarsus = [coords.v_index(f"ankle_joint_{s}") for s in SIDES]
+    J_rods = ca.vertcat(*(legs[s]["J_rod"].T for s in SIDES))
+    rigid = _rigid_rates(v, spring_velocities(coords), tarsus, J_rods)
     for stance in SIDES:
         h = _outputs(q, stance, legs, values["R_WP"], joint)
         J_v = jacobian(h)
@@ -198,13 +196,17 @@ def _build(plant: MultibodyPlant) -> tuple[ca.Function, dict[str, tuple[int, ...
     return ca.Function("controller_kinematics", [q, v], [ca.densify(stacked)]), fields
 
 
+def spring_velocities(coords: CassieCoordinates) -> list[int]:
+    """Velocity indices of the leaf-spring deflections (none in the fixed variant)."""
+    return [i for i, n in enumerate(coords.velocity_names) if n.rsplit("_", 1)[0] in SPRING_JOINTS]
+
+
 def foot_fixed_columns(coords: CassieCoordinates, stance: str) -> tuple[list[int], ...]:
     """The columns of the foot-fixed Jacobian for ``stance``: actuator indices (every motor but
     the stance toe), their velocity indices, and the dependent velocities (neither those nor
     held: not a spring deflection, not the stance toe), in ``v`` order."""
     names = coords.velocity_names
-    held = {i for i, n in enumerate(names) if n.rsplit("_", 1)[0] in SPRING_JOINTS}
-    held.add(coords.v_index(f"toe_{stance}"))
+    held = {*spring_velocities(coords), coords.v_index(f"toe_{stance}")}
     toe = coords.actuator_names.index(f"toe_{stance}")
     actuators = [i for i in range(len(coords.actuator_names)) if i != toe]
     motor = [coords.v_index(coords.actuator_names[i]) for i in actuators]
