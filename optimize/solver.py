@@ -155,7 +155,7 @@ def guess_from_gait(tr: StepTranscription, gait: Gait) -> np.ndarray:
     put(V.v, [traj.v_and_vdot(t)[0] for t in times])
     put(V.a, [traj.v_and_vdot(t)[1] for t in times], "a")
     put(V.u, [traj.hold(gait.u, t) for t in times], "u")
-    put(V.lam, [traj.hold(gait.lam, t) for t in times], "lam")
+    put(V.lam, [traj.forces(t) for t in times], "lam")
     put(V.qc, [traj.q(t) for t in mids])
     put(V.vc, [traj.v_and_vdot(t)[0] for t in mids])
     put(V.vhat, [traj.v_and_vdot(t)[0] for t in mids])
@@ -165,7 +165,7 @@ def guess_from_gait(tr: StepTranscription, gait: Gait) -> np.ndarray:
         put(V.lamc, gait.lamc, "lamc")
         put(V.gam, gait.gam)
     else:
-        put(V.lamc, [traj.hold(gait.lam, t) for t in mids], "lamc")
+        put(V.lamc, [traj.forces(t) for t in mids], "lamc")
     put(V.v_post, gait.v_post)
     put(V.impulse, gait.impulse, "impulse")
     _, context, _ = tr.model.bind(gait.q[0], gait.v[0])

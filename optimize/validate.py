@@ -1,7 +1,8 @@
 """Checks of a solved step by computations that did not produce it.
 
 1. Dense grid: the solution interpolated as the collocation defines it (cubic Hermite q and v,
-   first-order hold u and forces) and every constraint of the problem evaluated at
+   first-order hold u, constraint forces quadratic through each interval's knot, midpoint and
+   knot values) and every constraint of the problem evaluated at
    ``num_samples`` instants; the worst violation of each, in its own units (0 = satisfied).
    The paper's zero average lateral velocity is not among them: over the two-step cycle (this
    step, then its mirror image) it holds by construction.
@@ -60,6 +61,16 @@ class DenseTrajectory:
         k, s = self._segment(t)
         return (1 - s) * x[k] + s * x[k + 1]
 
+    def forces(self, t: float) -> np.ndarray:
+        """The stance constraint forces at ``t`` (N): the quadratic through the interval's knot,
+        midpoint and knot forces, the three at which the collocation imposes the dynamics (the
+        acceleration, the derivative of the velocity cubic, is the quadratic through its knot
+        and midpoint values too)."""
+        k, s = self._segment(t)
+        lam = self.gait.lam
+        return (2 * (s - 0.5) * (s - 1) * lam[k] - 4 * s * (s - 1) * self.gait.lamc[k]
+                + 2 * s * (s - 0.5) * lam[k + 1])  # fmt: skip
+
 
 def _cone_violation(f: np.ndarray, mu: float) -> tuple[float, float]:
     """Friction-cone and unilateral violations (N or N s) of one 7-vector of forces."""
@@ -92,7 +103,7 @@ def dense_violations(gait: Gait, model: StepModel, num_samples: int = DEFAULT_SA
     for t in times:
         q = traj.q(t)
         v, _ = traj.v_and_vdot(t)
-        u, lam = traj.hold(gait.u, t), traj.hold(gait.lam, t)
+        u, lam = traj.hold(gait.u, t), traj.forces(t)
         plant.SetPositionsAndVelocities(context, np.concatenate([q, v]))
         phi, _, _ = stance_mode.evaluate(context)
         if p_stance is None:
@@ -148,9 +159,10 @@ def dense_violations(gait: Gait, model: StepModel, num_samples: int = DEFAULT_SA
 
 def dynamics_residual_N(gait: Gait, model: StepModel, num_samples: int = DEFAULT_SAMPLES):
     """Largest component (N or N m) of ``M vdot + C - tau_g - tau_damping - B u - J^T lam``
-    along the gait's own interpolation (the collocation cubics, first-order-hold torques and
-    forces) on a dense time grid: how well the motion between the knots obeys the dynamics
-    that the collocation imposes only at knots and midpoints."""
+    along the gait's own interpolation (the collocation cubics, first-order-hold torques,
+    quadratic forces: :class:`DenseTrajectory`) on a dense time grid: how well the motion
+    between the knots obeys the dynamics that the collocation imposes only at knots and
+    midpoints."""
     plant = model.plant
     context = plant.CreateDefaultContext()
     mode = ContactMode(plant, model.stance)
@@ -161,7 +173,7 @@ def dynamics_residual_N(gait: Gait, model: StepModel, num_samples: int = DEFAULT
         plant.SetPositionsAndVelocities(context, np.concatenate([traj.q(t), v]))
         _, J, _ = mode.evaluate(context, with_bias=False)
         residual = (model.inverse_dynamics(plant, context, False, vdot)
-                    - model.B @ traj.hold(gait.u, t) - J.T @ traj.hold(gait.lam, t))  # fmt: skip
+                    - model.B @ traj.hold(gait.u, t) - J.T @ traj.forces(t))  # fmt: skip
         worst = max(worst, float(np.abs(residual).max()))
     return worst
 

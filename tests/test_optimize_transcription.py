@@ -15,7 +15,7 @@ from optimize.gait import ARRAY_FIELDS, Gait
 from optimize.initial_guess import standing_guess
 from optimize.nlp import num_nlp_constraints
 from optimize.solver import primal_dual_start
-from optimize.validate import impact_map
+from optimize.validate import DenseTrajectory, impact_map
 
 KNOTS = 6
 
@@ -60,6 +60,24 @@ def test_constraint_gradients_match_finite_differences(transcription, guess, whi
     numeric = _central_differences(function, x)
     scale = max(1.0, np.abs(numeric).max())
     np.testing.assert_allclose(gradient, numeric, atol=2e-6 * scale)
+
+
+def test_forces_between_knots_are_the_quadratic_through_knot_midpoint_and_knot(
+    transcription, guess
+):
+    tr = transcription
+    gait = _gait_with(_values(tr, guess, tr.vars.q), tr)
+    rng = np.random.default_rng(2)
+    gait.lam, gait.lamc = rng.normal(size=gait.lam.shape), rng.normal(size=gait.lamc.shape)
+    traj = DenseTrajectory(gait, tr.model)
+    for k in range(tr.N - 1):
+        t0, h = gait.times_s[k], gait.times_s[k + 1] - gait.times_s[k]
+        np.testing.assert_allclose(traj.forces(t0), gait.lam[k], atol=1e-12)
+        np.testing.assert_allclose(traj.forces(t0 + h / 2), gait.lamc[k], atol=1e-12)
+        np.testing.assert_allclose(traj.forces(t0 + h * (1 - 1e-12)), gait.lam[k + 1],
+                                   atol=1e-9)  # fmt: skip
+        quarter = (3 * gait.lam[k] + 6 * gait.lamc[k] - gait.lam[k + 1]) / 8
+        np.testing.assert_allclose(traj.forces(t0 + h / 4), quarter, atol=1e-12)
 
 
 def test_impact_map_enforces_the_new_contact_and_loses_energy(transcription, guess):
