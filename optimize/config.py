@@ -36,6 +36,11 @@ PATH_FIELDS = WARM_START_FIELDS + ("hessian", "compiled", "exact_mu_init", "prin
 (not in :meth:`GaitProblem.key`)."""
 
 
+LEGACY_DEFAULTS = {"refined_end_intervals": 0, "lift_off_pitch_rate": False}
+""":class:`GaitProblem` fields added after formulation 4, with the values that solve what it
+solved: left out of :meth:`GaitProblem.key` at these values, so that such keys stay valid."""
+
+
 class ConfigError(ValueError):
     """A configuration value outside what the formulation accepts."""
 
@@ -108,6 +113,9 @@ class GaitProblem:
     step_time_s: float = 0.4
     num_knots: int = 16
     """Collocation knots over the step (>= 5)."""
+    refined_end_intervals: int = 0
+    """Graded mesh: the first and last this many intervals are half as long as the others
+    (lift-off and touchdown, where the motion changes fastest); 0 is the uniform mesh."""
     stance: str = "right"
     posture_weight: float = DEFAULT_POSTURE_WEIGHT
     """c in the cost ||u||^2 + c (torso and hip posture)^2 (N^2 m^2 / rad^2)."""
@@ -124,6 +132,13 @@ class GaitProblem:
     """The paper's "absolute swing foot pitch = 0 rad": ``whole_swing`` (at every knot and
     interval midpoint of the swing, the table as written) or ``touchdown`` (only at the
     touchdown, where the landing holds it)."""
+    lift_off_pitch_rate: bool = False
+    """Whole-swing reading: also hold the swing foot's pitch rate at 0 at lift-off (the stance
+    foot's right after the impact), which a pitch held at 0 through the swing implies there.
+    Without it the collocation leaves that one rate free and the gait hides it between the
+    collocation points; on this model every touchdown impulse turns the lifting foot, so held
+    pitch means an impulse-free touchdown (docs/benchmarks.md, session 8). Free under the
+    touchdown reading."""
     stance_width_m: float = 0.27
     """Lateral foot spacing of the initial guess (m); not a constraint."""
     solver: SolverConfig = field(default_factory=SolverConfig)
@@ -139,6 +154,11 @@ class GaitProblem:
             raise ConfigError(f"speed {self.speed_mps} m/s is outside [{lo}, {hi}] m/s")
         if self.num_knots < MIN_KNOTS:
             raise ConfigError(f"{self.num_knots} knots: at least {MIN_KNOTS} are needed")
+        if not 0 <= 2 * self.refined_end_intervals < self.num_knots - 1:
+            raise ConfigError(
+                f"{self.refined_end_intervals} refined end intervals: 0 or more, "
+                f"fewer than half of the {self.num_knots - 1} intervals"
+            )
         if self.step_time_s <= 0:
             raise ConfigError(f"step time {self.step_time_s} s must be positive")
         if self.stance not in ("left", "right"):
@@ -178,6 +198,9 @@ class GaitProblem:
         payload = dataclasses.asdict(self)
         for name in PATH_FIELDS:
             payload["solver"].pop(name)
+        for name, legacy in LEGACY_DEFAULTS.items():  # keys from before these fields
+            if payload[name] == legacy:
+                payload.pop(name)
         payload["formulation_version"] = FORMULATION_VERSION
         payload["model_sha256"] = _model_digest()
         text = json.dumps(payload, sort_keys=True)

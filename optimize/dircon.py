@@ -1,8 +1,10 @@
 """Hermite-Simpson direct collocation with constraint forces (DIRCON) for one Cassie step.
 
 One single-support step on ``problem.stance`` of the fixed-spring model, N knots over the
-fixed step time, ending in a rigid (plastic) touchdown of the swing foot; the post-impact
-state is the mirror image of the initial one, shifted by the step.
+fixed step time (uniformly spaced, or with the first and last ``refined_end_intervals``
+intervals half as long: :func:`interval_lengths`), ending in a rigid (plastic) touchdown of
+the swing foot; the post-impact state is the mirror image of the initial one, shifted by the
+step.
 
 Decision variables (SI units; world frame):
 
@@ -30,6 +32,7 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass, field, fields
+from functools import partial
 
 import numpy as np
 from pydrake.autodiffutils import AutoDiffXd, ExtractGradient, ExtractValue, InitializeAutoDiff
@@ -152,6 +155,20 @@ def hermite_basis(s: float) -> tuple[float, float, float, float]:
     return 2 * s**3 - 3 * s**2 + 1, s**3 - 2 * s**2 + s, -2 * s**3 + 3 * s**2, s**3 - s**2
 
 
+def interval_lengths(problem: GaitProblem) -> np.ndarray:
+    """The N - 1 interval lengths (s) of the problem's mesh: uniform, or with the first and last
+    ``refined_end_intervals`` intervals half as long as the others (lift-off and touchdown,
+    where the motion changes fastest).
+
+    >>> interval_lengths(GaitProblem(num_knots=7, step_time_s=0.5, refined_end_intervals=1))
+    array([0.05, 0.1 , 0.1 , 0.1 , 0.1 , 0.05])
+    """
+    n, r = problem.num_knots - 1, problem.refined_end_intervals
+    weights = np.ones(n)
+    weights[:r] = weights[n - r :] = 0.5
+    return problem.step_time_s * weights / weights.sum()
+
+
 def split_vector(x, sizes):
     """Consecutive pieces of ``x`` of the given ``sizes`` (any sliceable vector).
 
@@ -176,7 +193,10 @@ class StepTranscription:
         self.problem = problem.validate()
         self.model = StepModel(problem.stance)
         self.N = problem.num_knots
-        self.h = problem.step_time_s / (self.N - 1)
+        self.hs = interval_lengths(problem)
+        """Length of each of the N - 1 intervals (s)."""
+        self.times = np.concatenate([[0.0], np.cumsum(self.hs)[:-1], [problem.step_time_s]])
+        """Knot times (s), from 0 to the step time."""
         self.prog = MathematicalProgram()
         self.evaluation_time_s = 0.0
         """Wall time spent in the Python evaluators (dynamics and kinematics), s."""
@@ -432,7 +452,7 @@ class StepTranscription:
         G[nv : 2 * nv, vhat_col:] = -np.eye(nv)
         return value, G
 
-    def quaternion_collocation_function(self, x):
+    def quaternion_collocation_function(self, x, h: float):
         """Hermite-Simpson for the pelvis quaternion on one interval (7 residuals).
 
         ``x`` = (quat0, omega0, quat1, omega1, quat_mid, omega_hat): the midpoint quaternion
@@ -440,9 +460,8 @@ class StepTranscription:
         angular velocity in W (``2 rate (x) conj(quat_mid)``), equals the midpoint's
         DIRCON-corrected angular velocity (3 rows, rad/s). Only the rate's three tangent
         directions are matched: its fourth, radial one would restate the knots' unit norms
-        and make the constraint Jacobian nearly rank deficient.
+        and make the constraint Jacobian nearly rank deficient. ``h``: the interval's length.
         """
-        h = self.h
         q0, w0, q1, w1, qc, wc = split_vector(x, (4, 3, 4, 3, 4, 3))
         rate0, rate1 = quaternion_rate(q0, w0), quaternion_rate(q1, w1)
         interp = (q0 + q1) / 2 + h / 8 * (rate0 - rate1)
@@ -451,11 +470,11 @@ class StepTranscription:
                                angular_velocity_W(qc, rate) - wc * qc.dot(qc)])  # fmt: skip
 
     def _add_midpoint_constraints(self) -> None:
-        V, h, prog, m = self.vars, self.h, self.prog, self.model
+        V, prog, m = self.vars, self.prog, self.model
         self.midpoint_bindings = []
         self.interval_bindings = []
         for j in range(self.N - 1):
-            k0, k1 = j, j + 1
+            k0, k1, h = j, j + 1, float(self.hs[j])
             q0, q1, v0, v1 = V.q[k0], V.q[k1], V.v[k0], V.v[k1]
             a0, a1, ac = (ACCELERATION_SCALE * x for x in (V.a[k0], V.a[k1], V.ac[j]))
             # Hermite-Simpson midpoint state: linear parts as linear constraints.
@@ -475,7 +494,8 @@ class StepTranscription:
             )
             # Quaternion part: interpolate, normalize, and match the rate.
             self.prog.AddConstraint(
-                self._timed(self.quaternion_collocation_function), np.zeros(7), np.zeros(7),
+                self._timed(partial(self.quaternion_collocation_function, h=h)), np.zeros(7),
+                np.zeros(7),
                 np.concatenate([q0[:4], v0[:3], q1[:4], v1[:3], V.qc[j][:4], V.vhat[j][:3]]),
                 description=f"quat{j}",
             )  # fmt: skip
@@ -489,26 +509,27 @@ class StepTranscription:
                                  [p.pelvis_stance_distance_m[1], pitch_hi]])  # fmt: skip
             implied = self._implied_swing_height_rows(n)
             lo[implied], hi[implied] = -np.inf, np.inf
-            self._add_interval_joint_limits(q0, q1, v0, v1, a0, a1)
+            self._add_interval_joint_limits(q0, q1, v0, v1, a0, a1, h)
             task_lo = np.tile([0.0, 0.0, p.min_foot_distance_m, p.pelvis_stance_distance_m[0]],
                               len(INTERVAL_TASK_PHASES))  # fmt: skip
             task_hi = np.tile([np.inf, np.inf, np.inf, p.pelvis_stance_distance_m[1]],
                               len(INTERVAL_TASK_PHASES))  # fmt: skip
             self.interval_bindings.append(prog.AddConstraint(
-                self._timed(self.interval_task_function), task_lo, task_hi,
+                self._timed(partial(self.interval_task_function, h=h)), task_lo, task_hi,
                 np.concatenate([q0, v0, q1, v1]), description=f"interval{j}",
             ))  # fmt: skip
-            self.jacobians[f"interval{j}"] = self._timed(self.interval_task_jacobian)
+            self.jacobians[f"interval{j}"] = self._timed(partial(self.interval_task_jacobian,
+                                                                 h=h))  # fmt: skip
             binding = prog.AddConstraint(
                 self._timed(self.midpoint_function), lo, hi, x, description=f"mid{j}"
             )
             self.jacobians[f"mid{j}"] = self._timed(self.midpoint_jacobian)
             self.midpoint_bindings.append(binding)
 
-    def _hermite_weights(self):
-        """(h00, h10 h, h01, h11 h) of the interval's cubic at each of
+    @staticmethod
+    def hermite_weights(h: float):
+        """(h00, h10 h, h01, h11 h) of the cubic of an interval of length ``h`` at each of
         :data:`INTERVAL_TASK_PHASES`."""
-        h = self.h
         return [(h00, h10 * h, h01, h11 * h)
                 for h00, h10, h01, h11 in map(hermite_basis, INTERVAL_TASK_PHASES)]  # fmt: skip
 
@@ -533,6 +554,16 @@ class StepTranscription:
         d = front - rear
         return -np.arctan2(d[2], np.sqrt(d[0] * d[0] + d[1] * d[1]))
 
+    def _foot_pitch_rate(self, context, ad: bool, side: str, v):
+        """Rate (rad/s) of the absolute pitch of ``side``'s sole line at velocity ``v``."""
+        kin = self.model.mode(side, ad).kin
+        front, rear = kin.contact_points_W(context, side).T
+        rates = GradientMatrix(kin.contact_jacobian_v(context, side)).dot(v)
+        d, dd = front - rear, rates[:3] - rates[3:]
+        r2 = d[0] * d[0] + d[1] * d[1]
+        r = np.sqrt(r2)
+        return -(r * dd[2] - d[2] * (d[0] * dd[0] + d[1] * dd[1]) / r) / (r2 + d[2] * d[2])
+
     def _implied_swing_height_rows(self, first: int) -> list[int]:
         """The front swing toe point's height row (index ``first``, the rear one's follows) where
         a zero-pitch row sits beside it: a level sole puts both points at one height, so the
@@ -548,21 +579,22 @@ class StepTranscription:
             return 0.0, 0.0
         return -np.inf, np.inf
 
-    def interval_task_function(self, x):
+    def interval_task_function(self, x, h: float | None = None):
         """Swing toe points' heights, foot distance and pelvis-to-stance distance (m) on the
-        interval's Hermite cubic at :data:`INTERVAL_TASK_PHASES`; ``x`` = (q0, v0, q1, v1)."""
+        Hermite cubic of an interval of length ``h`` (the first interval's if None) at
+        :data:`INTERVAL_TASK_PHASES`; ``x`` = (q0, v0, q1, v1)."""
         m = self.model
         q0, v0, q1, v1 = split_vector(x, (m.nq, m.nv, m.nq, m.nv))
         qdot0, qdot1 = position_rate(q0, v0), position_rate(q1, v1)
         rows = []
-        for w00, w10, w01, w11 in self._hermite_weights():
+        for w00, w10, w01, w11 in self.hermite_weights(self.hs[0] if h is None else h):
             q = w00 * q0 + w10 * qdot0 + w01 * q1 + w11 * qdot1
             q = np.concatenate([normalized(q[:4]), q[4:]])
             _, context, _ = m.bind(q, np.zeros(m.nv, dtype=q.dtype))
             rows += self._task_rows(context, q)[0]
         return np.concatenate(rows)
 
-    def interval_task_jacobian(self, x):
+    def interval_task_jacobian(self, x, h: float):
         """:meth:`interval_task_function` and its Jacobian, without AutoDiff: the chain rule
         through the Hermite interpolation, the quaternion normalization and the toe points'
         position Jacobians (``JacobianWrtVariable.kQDot``) of the float plant."""
@@ -573,7 +605,7 @@ class StepTranscription:
         qdot0, qdot1 = position_rate(q0, v0), position_rate(q1, v1)
         kin = m.mode(m.stance, False).kin
         plant, values, blocks = m.plant, [], []
-        for w00, w10, w01, w11 in self._hermite_weights():
+        for w00, w10, w01, w11 in self.hermite_weights(h):
             p = w00 * q0 + w10 * qdot0 + w01 * q1 + w11 * qdot1
             # dp/dx, x = (q0, v0, q1, v1)
             dp = np.hstack([w00 * np.eye(nq) + w10 * rate_jacobians[0][0],
@@ -603,16 +635,17 @@ class StepTranscription:
             blocks.append(G @ dp)
         return np.concatenate(values), np.vstack(blocks)
 
-    def _add_interval_joint_limits(self, q0, q1, v0, v1, a0, a1) -> None:
+    def _add_interval_joint_limits(self, q0, q1, v0, v1, a0, a1, h: float) -> None:
         """Joint position and speed limits on the interval's Hermite cubics at
         :data:`INTERVAL_LIMIT_PHASES`.
 
         Knots and midpoints are bounded by the variables' bounds; the cubics between them can
         still overshoot a limit the gait rides on. Their values at phase s are linear in the
         knots' (q, v) and (v, a) (joint rates are joint velocities), so these are linear
-        constraints. ``a0``, ``a1`` are the knots' accelerations in SI units (expressions).
+        constraints. ``a0``, ``a1`` are the knots' accelerations in SI units (expressions),
+        ``h`` the interval's length.
         """
-        plant, h = self.model.plant, self.h
+        plant = self.model.plant
         lo, hi = plant.GetPositionLowerLimits()[7:], plant.GetPositionUpperLimits()[7:]
         v_lo, v_hi = plant.GetVelocityLowerLimits()[6:], plant.GetVelocityUpperLimits()[6:]
         for s in INTERVAL_LIMIT_PHASES:
@@ -627,7 +660,9 @@ class StepTranscription:
         """Plastic touchdown of the swing foot at the last knot.
 
         Residuals: ``M (v_post - v) - J_sw^T impulse`` (18), ``J_sw v_post`` (7), the swing
-        toe points' height (2) and their pre-impact velocity (front xyz, rear xyz).
+        toe points' height (2) and their pre-impact velocity (front xyz, rear xyz); with
+        ``GaitProblem.lift_off_pitch_rate``, also the stance foot's pitch rate after the impact
+        (rad/s): the rate at which it lifts off, knot 0's swing foot mirrored.
         """
         m = self.model
         q, v, v_post, impulse = split_vector(x, (m.nq, m.nv, m.nv, NUM_LAMBDA))
@@ -638,12 +673,16 @@ class StepTranscription:
         M = plant.CalcMassMatrix(context)
         points = mode.kin.contact_points_W(context, m.swing)
         J_points = mode.kin.contact_jacobian_v(context, m.swing)
+        lift_off = []
+        if self.problem.lift_off_pitch_rate:
+            lift_off = [self._foot_pitch_rate(context, ad, m.stance, v_post)]
         return np.concatenate(
             [
                 (M @ (v_post - v) - J.T @ impulse) / IMPULSE_SCALE_NS,
                 J @ v_post,
                 points[2],
                 J_points @ v,
+                lift_off,
             ]
         )
 
@@ -658,6 +697,9 @@ class StepTranscription:
                              [0, 0, vz_lo, -np.inf, 0, vz_lo]])  # fmt: skip
         hi = np.concatenate([np.zeros(m.nv + NUM_LAMBDA), np.negative(free),
                              [0, 0, vz_hi, np.inf, 0, vz_hi]])  # fmt: skip
+        if p.lift_off_pitch_rate:
+            rate_lo, rate_hi = self._swing_pitch_bounds()
+            lo, hi = np.append(lo, rate_lo), np.append(hi, rate_hi)
         x = np.concatenate([V.q[-1], V.v[-1], V.v_post, V.impulse])
         self.impact_binding = prog.AddConstraint(self._timed(self.impact_function), lo, hi, x,
                                                  description="impact")  # fmt: skip
@@ -708,9 +750,10 @@ class StepTranscription:
 
     def _simpson_weights(self) -> np.ndarray:
         """Weights of the knots then midpoints in Simpson's rule over the step (sum = T)."""
-        knots = np.full(self.N, 2.0)
-        knots[[0, -1]] = 1.0
-        return self.h / 6 * np.concatenate([knots, np.full(self.N - 1, 4.0)])
+        knots = np.zeros(self.N)
+        knots[:-1] += self.hs
+        knots[1:] += self.hs
+        return np.concatenate([knots, 4 * self.hs]) / 6
 
     # --- cost ----------------------------------------------------------------------------------
     def posture_function(self, x):
@@ -731,9 +774,9 @@ class StepTranscription:
                 "posture": float(posture)}  # fmt: skip
 
     def _add_cost(self) -> None:
-        V, h, coords = self.vars, self.h, self.model.coords
+        V, coords = self.vars, self.model.coords
         torque = 0
-        for j in range(self.N - 1):
+        for j, h in enumerate(self.hs):
             u0, u1 = V.u[j] * self.torque_limits, V.u[j + 1] * self.torque_limits
             uc = (u0 + u1) / 2
             torque += (

@@ -70,14 +70,13 @@ def _least_squares_forces(tr: StepTranscription, q, v, a):
 
 def standing_guess(tr: StepTranscription) -> np.ndarray:
     """A full decision-variable vector for ``tr.prog`` (see module docstring)."""
-    p, m, V, N, h = tr.problem, tr.model, tr.vars, tr.N, tr.h
+    p, m, V, N, times = tr.problem, tr.model, tr.vars, tr.N, tr.times
     plant, coords = m.plant, m.coords
     step = p.speed_mps * p.step_time_s
     width = p.stance_width_m
     lateral = {"left": width / 2, "right": -width / 2}
     standing = solve_standing_pose(knee_rad=-1.2, stance_width_m=width, plant=plant)
     q_seed = standing.q.copy()
-    times = np.arange(N) * h
     qs = []
     for t in times:
         s = t / p.step_time_s
@@ -91,12 +90,12 @@ def standing_guess(tr: StepTranscription) -> np.ndarray:
     plant.SetPositions(context, q[0])
     front = m.mode(m.stance, False).kin.contact_points_W(context, m.stance)[0, 0]
     q[:, coords.q_index("pelvis_x")] -= front  # the stance front toe point at x = 0
-    qdot = np.gradient(q, h, axis=0)
+    qdot = np.gradient(q, times, axis=0)
     v = np.empty((N, m.nv))
     for k in range(N):
         plant.SetPositions(context, q[k])
         v[k] = plant.MapQDotToVelocity(context, qdot[k])
-    a = np.gradient(v, h, axis=0)
+    a = np.gradient(v, times, axis=0)
     u, lam = _least_squares_forces(tr, q, v, a)
     guess = np.zeros(tr.prog.num_vars())
 

@@ -98,6 +98,12 @@ def _run_ipopt(tr: StepTranscription, guess, settings: SolverConfig,
     options = _ipopt_options(settings)
     if multipliers is not None:
         options |= _warm_start_options(settings)
+    if settings.hessian == "exact" and tr.problem.lift_off_pitch_rate:
+        # An impulse-free touchdown leaves the lift-off rate row, the impact's and the
+        # touchdown speed bounds dependent at the optimum; IPOPT's permanent perturbation of
+        # the constraint block keeps the steps defined (cold at 0.5 m/s, 18 knots, 2 refined
+        # end intervals: 671 iterations without it, 64 with it; docs/benchmarks.md, session 8).
+        options["perturb_always_cd"] = "yes"
     nlp = None
     if settings.hessian == "exact":
         nlp = ExactProgramNlp(tr.prog, SymbolicStep(tr), compiled=settings.compiled)
@@ -142,8 +148,8 @@ def guess_from_gait(tr: StepTranscription, gait: Gait) -> np.ndarray:
     """Warm start: the gait resampled at this transcription's knots and midpoints (its
     midpoint forces and velocity corrections as they are, at the same knots)."""
     traj = DenseTrajectory(gait, tr.model)
-    times = np.arange(tr.N) * tr.h
-    mids = times[:-1] + tr.h / 2
+    times = tr.times
+    mids = times[:-1] + tr.hs / 2
     guess = np.zeros(tr.prog.num_vars())
     V = tr.vars
 
@@ -160,7 +166,7 @@ def guess_from_gait(tr: StepTranscription, gait: Gait) -> np.ndarray:
     put(V.vc, [traj.v_and_vdot(t)[0] for t in mids])
     put(V.vhat, [traj.v_and_vdot(t)[0] for t in mids])
     put(V.ac, [traj.v_and_vdot(t)[1] for t in mids], "ac")
-    same_knots = len(gait.times_s) == tr.N and np.isclose(gait.times_s[-1], times[-1])
+    same_knots = len(gait.times_s) == tr.N and np.allclose(gait.times_s, times)
     if same_knots:  # the midpoint forces and velocity corrections themselves
         put(V.lamc, gait.lamc, "lamc")
         put(V.gam, gait.gam)
@@ -190,7 +196,8 @@ def primal_dual_start(tr: StepTranscription, gait: Gait) -> tuple | None:
         or gait.solver != "ipopt"
         or gait.status != "solved"
         or multipliers is None
-        or (p.num_knots, p.stance, p.step_time_s) != (q.num_knots, q.stance, q.step_time_s)
+        or (p.num_knots, p.refined_end_intervals, p.stance, p.step_time_s)
+        != (q.num_knots, q.refined_end_intervals, q.stance, q.step_time_s)
     ):
         return None
     n = tr.prog.num_vars()
@@ -277,7 +284,7 @@ def solve_gait(problem: GaitProblem, *, warm_start: Gait | None = None) -> Gait:
         dynamics_time_s=(outcome.evaluation_time_s if outcome.evaluation_time_s is not None
                          else tr.evaluation_time_s),
         cost=tr.cost_terms(x),
-        times_s=np.arange(tr.N) * tr.h,
+        times_s=tr.times.copy(),
         **{name: get(getattr(V, name), name) for name in Gait.trajectory_fields()},
         initial_guess=kind,
     )  # fmt: skip

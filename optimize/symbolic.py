@@ -59,20 +59,29 @@ class SymbolicStep:
         self._stance = ca.Function("stance", [q, v, a], [
             phi, sym.velocity_jacobian(phi, q), sym.second_rate(phi, q, v, a)])  # fmt: skip
         self._mass = ca.Function("mass", [q], [sym.mass_matrix(q)])
+        # The interval functions depend on the interval's length: one function per distinct
+        # length of the mesh (the longest keeps the plain name, that of a uniform mesh).
+        lengths = sorted({float(h) for h in tr.hs}, reverse=True)
+        self._length_suffix = {h: "" if i == 0 else f"_h{chr(ord('a') + i)}"
+                               for i, h in enumerate(lengths)}  # fmt: skip
         self.functions = {
             "knot": self._knot(),
             "mid": self._midpoint(),
-            "interval": self._interval(),
-            "quat": self._quaternion_collocation(),
             "impact": self._impact(),
             "clearance": self._clearance(),
             "average_yaw": self._yaw_sum(),
             "posture": self._posture(),
         }
+        for h, suffix in self._length_suffix.items():
+            self.functions["interval" + suffix] = self._interval(h, "interval" + suffix)
+            self.functions["quat" + suffix] = self._quaternion_collocation(h, "quat" + suffix)
 
     def function_for(self, description: str) -> ca.Function:
-        """The function of a binding, by its description (``knot3`` -> ``knot``)."""
+        """The function of a binding, by its description (``knot3`` -> ``knot``; ``quat3`` and
+        ``interval3`` -> the function of interval 3's length)."""
         name = description.rstrip("0123456789")
+        if name in ("interval", "quat") and description != name:
+            name += self._length_suffix[float(self.tr.hs[int(description[len(name) :])])]
         try:
             return self.functions[name]
         except KeyError:
@@ -90,9 +99,10 @@ class SymbolicStep:
         return ca.vertcat(swing[2, 0], swing[2, 1], ca.sqrt(ca.dot(gap, gap)),
                           ca.sqrt(ca.dot(pelvis, pelvis)))  # fmt: skip
 
-    def _swing_foot_pitch(self, q):
-        """Absolute pitch (rad, positive toe down) of the swing foot's sole line."""
-        points = self.sym.toe_points_W(q, self.swing)
+    def _swing_foot_pitch(self, q, side: str | None = None):
+        """Absolute pitch (rad, positive toe down) of the swing foot's sole line (or
+        ``side``'s)."""
+        points = self.sym.toe_points_W(q, side or self.swing)
         d = points[:, 0] - points[:, 1]
         return -ca.atan2(d[2], ca.sqrt(d[0] * d[0] + d[1] * d[1]))
 
@@ -124,20 +134,21 @@ class SymbolicStep:
                           self._swing_foot_pitch(qc))  # fmt: skip
         return ca.Function("mid", [x], [rows])
 
-    def _interval(self) -> ca.Function:
+    def _interval(self, h: float, name: str) -> ca.Function:
+        """The interval task rows on the cubic of an interval of length ``h``."""
         nq, nv = self.nq, self.nv
         x = ca.SX.sym("x", 2 * (nq + nv))
         q0, v0, q1, v1 = split_vector(x, (nq, nv, nq, nv))
         qdot0, qdot1 = position_rate(q0, v0), position_rate(q1, v1)
         rows = []
-        for w00, w10, w01, w11 in self.tr._hermite_weights():
+        for w00, w10, w01, w11 in self.tr.hermite_weights(h):
             q = w00 * q0 + w10 * qdot0 + w01 * q1 + w11 * qdot1
             quat = q[:4] / ca.sqrt(ca.dot(q[:4], q[:4]))
             rows.append(self._task_rows(ca.vertcat(quat, q[4:])))
-        return ca.Function("interval", [x], [ca.vertcat(*rows)])
+        return ca.Function(name, [x], [ca.vertcat(*rows)])
 
-    def _quaternion_collocation(self) -> ca.Function:
-        h = self.tr.h
+    def _quaternion_collocation(self, h: float, name: str) -> ca.Function:
+        """The quaternion collocation of an interval of length ``h``."""
         x = ca.SX.sym("x", 21)
         q0, w0, q1, w1, qc, wc = split_vector(x, (4, 3, 4, 3, 4, 3))
         rate0, rate1 = _quaternion_rate(q0, w0), _quaternion_rate(q1, w1)
@@ -146,7 +157,7 @@ class SymbolicStep:
         omega = ca.vertcat(*angular_velocity_W(qc, rate))
         rows = ca.vertcat(qc - interp / ca.sqrt(ca.dot(interp, interp)),
                           omega - wc * ca.dot(qc, qc))  # fmt: skip
-        return ca.Function("quat", [x], [rows])
+        return ca.Function(name, [x], [rows])
 
     def _impact(self) -> ca.Function:
         nq, nv, sym = self.nq, self.nv, self.sym
@@ -157,9 +168,12 @@ class SymbolicStep:
         J = sym.velocity_jacobian(phi, q)
         points = sym.toe_points_W(q, self.swing)
         point_velocity = ca.jtimes(ca.reshape(points, 6, 1), q, position_rate(q, v))
-        rows = ca.vertcat((self._mass(q) @ (v_post - v) - J.T @ impulse) / IMPULSE_SCALE_NS,
-                          J @ v_post, points[2, :].T, point_velocity)  # fmt: skip
-        return ca.Function("impact", [x], [rows])
+        rows = [(self._mass(q) @ (v_post - v) - J.T @ impulse) / IMPULSE_SCALE_NS,
+                J @ v_post, points[2, :].T, point_velocity]  # fmt: skip
+        if self.tr.problem.lift_off_pitch_rate:
+            pitch = self._swing_foot_pitch(q, self.stance)
+            rows.append(ca.jtimes(pitch, q, position_rate(q, v_post)))
+        return ca.Function("impact", [x], [ca.vertcat(*rows)])
 
     def _clearance(self) -> ca.Function:
         q = ca.SX.sym("q", self.nq)

@@ -32,19 +32,20 @@ class DenseTrajectory:
     def __init__(self, gait: Gait, model: StepModel) -> None:
         self.gait, self.model = gait, model
         self.t = gait.times_s
-        self.h = self.t[1] - self.t[0]
+        self.hs = np.diff(self.t)
         self.qdot = np.array([position_rate(q, v) for q, v in zip(gait.q, gait.v, strict=True)])
 
     def _segment(self, t: float) -> tuple[int, float]:
         k = int(np.clip(np.searchsorted(self.t, t, side="right") - 1, 0, len(self.t) - 2))
-        return k, (t - self.t[k]) / self.h
+        return k, (t - self.t[k]) / self.hs[k]
 
     def _hermite(self, x, xdot, t):
         k, s = self._segment(t)
+        h = self.hs[k]
         h00, h10, h01, h11 = hermite_basis(s)
-        value = h00 * x[k] + h10 * self.h * xdot[k] + h01 * x[k + 1] + h11 * self.h * xdot[k + 1]
-        d00, d10 = (6 * s**2 - 6 * s) / self.h, 3 * s**2 - 4 * s + 1
-        d01, d11 = (-6 * s**2 + 6 * s) / self.h, 3 * s**2 - 2 * s
+        value = h00 * x[k] + h10 * h * xdot[k] + h01 * x[k + 1] + h11 * h * xdot[k + 1]
+        d00, d10 = (6 * s**2 - 6 * s) / h, 3 * s**2 - 4 * s + 1
+        d01, d11 = (-6 * s**2 + 6 * s) / h, 3 * s**2 - 2 * s
         rate = d00 * x[k] + d10 * xdot[k] + d01 * x[k + 1] + d11 * xdot[k + 1]
         return value, rate
 

@@ -112,14 +112,41 @@ def test_every_python_binding_has_a_symbolic_twin(tr, symbolic):
                                   "average_yaw", "posture"])  # fmt: skip
 def test_symbolic_function_matches_drake_evaluator(tr, symbolic, name):
     """Value and Jacobian of every binding of one function, at a random point."""
+    bindings = [b for b in _python_bindings(tr)
+                if re.fullmatch(rf"{name}\d*", b.evaluator().get_description())]  # fmt: skip
+    _check_twin(tr, symbolic, symbolic.functions[name], bindings)
+
+
+def test_graded_mesh_and_lift_off_rate_have_their_twins():
+    """A graded mesh (one function per interval length) with the lift-off pitch-rate row."""
+    tr = StepTranscription(GaitProblem(speed_mps=0.5, num_knots=7, refined_end_intervals=1,
+                                       lift_off_pitch_rate=True))  # fmt: skip
+    symbolic = SymbolicStep(tr)
+    assert {"quat", "quat_hb", "interval", "interval_hb"} <= set(symbolic.functions)
+    for name in ("impact", "quat", "quat_hb", "interval", "interval_hb", "average_yaw"):
+        function = symbolic.functions[name]
+        bindings = [
+            b
+            for b in _python_bindings(tr)
+            if symbolic.function_for(b.evaluator().get_description()) is function
+        ]
+        assert bindings, name
+        _check_twin(tr, symbolic, function, bindings)
+    short = [
+        b.evaluator().get_description()
+        for b in _python_bindings(tr)
+        if symbolic.function_for(b.evaluator().get_description()).name() == "quat_hb"
+    ]
+    assert short == ["quat0", "quat5"]
+
+
+def _check_twin(tr, symbolic, function, bindings) -> None:
     rng = np.random.default_rng(7)
     x = _normalize_quaternions(tr, rng.uniform(-1.0, 1.0, tr.prog.num_vars()))
-    function = symbolic.functions[name]
+    name = function.name()
     local = ca.SX.sym("x", function.size1_in(0))
     y = function(local)
     with_jacobian = ca.Function("with_jacobian", [local], [y, ca.jacobian(y, local)])
-    bindings = [b for b in _python_bindings(tr)
-                if re.fullmatch(rf"{name}\d*", b.evaluator().get_description())]  # fmt: skip
     assert bindings
     for binding in bindings:
         description = binding.evaluator().get_description()

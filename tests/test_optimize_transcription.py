@@ -10,7 +10,7 @@ import pytest
 from pydrake.autodiffutils import ExtractGradient, InitializeAutoDiff
 
 from optimize.config import ConfigError, GaitProblem, SolverConfig
-from optimize.dircon import StepTranscription
+from optimize.dircon import StepTranscription, interval_lengths
 from optimize.gait import ARRAY_FIELDS, Gait
 from optimize.initial_guess import standing_guess
 from optimize.nlp import num_nlp_constraints
@@ -30,6 +30,21 @@ def guess(transcription):
     return standing_guess(transcription)
 
 
+@pytest.fixture(scope="module")
+def graded():
+    """A graded mesh and the lift-off pitch rate: the options the default problem leaves off."""
+    return StepTranscription(
+        GaitProblem(
+            speed_mps=0.3, num_knots=KNOTS + 1, refined_end_intervals=1, lift_off_pitch_rate=True
+        )
+    )
+
+
+@pytest.fixture(scope="module")
+def graded_guess(graded):
+    return standing_guess(graded)
+
+
 def _values(tr, x, variables):
     return np.vectorize(lambda v: x[tr.prog.FindDecisionVariableIndex(v)])(variables)
 
@@ -43,15 +58,19 @@ def _central_differences(function, x, step=1e-6):
     return np.column_stack(columns)
 
 
-@pytest.mark.parametrize("which", ["knot", "midpoint", "impact", "clearance", "interval"])
-def test_constraint_gradients_match_finite_differences(transcription, guess, which):
-    tr = transcription
+@pytest.mark.parametrize("which", ["knot", "midpoint", "impact", "clearance", "interval",
+                                   "graded impact", "graded interval"])  # fmt: skip
+def test_constraint_gradients_match_finite_differences(transcription, guess, graded,
+                                                       graded_guess, which):  # fmt: skip
+    tr, guess = (graded, graded_guess) if which.startswith("graded") else (transcription, guess)
     binding, function = {
         "knot": (tr.knot_bindings[2], tr.knot_function),
         "midpoint": (tr.midpoint_bindings[2], tr.midpoint_function),
         "impact": (tr.impact_binding, tr.impact_function),
         "clearance": (tr.clearance_binding, tr.clearance_function),
         "interval": (tr.interval_bindings[2], tr.interval_task_function),
+        "graded impact": (tr.impact_binding, tr.impact_function),
+        "graded interval": (tr.interval_bindings[0], tr.interval_bindings[0].evaluator().Eval),
     }[which]
     x = tr.prog.GetBindingVariableValues(binding, guess)
     x = x + np.random.default_rng(0).normal(scale=1e-3, size=len(x))
@@ -60,6 +79,50 @@ def test_constraint_gradients_match_finite_differences(transcription, guess, whi
     numeric = _central_differences(function, x)
     scale = max(1.0, np.abs(numeric).max())
     np.testing.assert_allclose(gradient, numeric, atol=2e-6 * scale)
+
+
+def test_graded_mesh_halves_the_end_intervals(graded, graded_guess):
+    tr, T = graded, graded.problem.step_time_s
+    h = T / (KNOTS - 1)  # the regular interval: one knot more than the uniform mesh's
+    np.testing.assert_allclose(tr.hs, [h / 2] + [h] * (KNOTS - 2) + [h / 2])
+    assert tr.times[0] == 0.0 and tr.times[-1] == T
+    np.testing.assert_allclose(np.diff(tr.times), tr.hs)
+    assert tr._simpson_weights().sum() == pytest.approx(T)
+    np.testing.assert_array_equal(interval_lengths(GaitProblem(num_knots=KNOTS)),
+                                  np.full(KNOTS - 1, 0.4 / (KNOTS - 1)))  # fmt: skip
+    # the dense trajectory interpolates each interval on its own length
+    gait = _gait_with(_values(tr, graded_guess, tr.vars.q), tr)
+    gait.v = _values(tr, graded_guess, tr.vars.v)
+    traj = DenseTrajectory(gait, tr.model)
+    for k in range(tr.N):
+        q = gait.q[k].copy()
+        q[:4] /= np.linalg.norm(q[:4])
+        np.testing.assert_allclose(traj.q(tr.times[k]), q, atol=1e-12)
+
+
+def test_lift_off_pitch_rate_is_the_lifting_foots_and_held_only_in_whole_swing(
+    graded, graded_guess
+):
+    tr, m = graded, graded.model
+    x = tr.prog.GetBindingVariableValues(tr.impact_binding, graded_guess)
+    q, v_post = x[: m.nq], x[m.nq + m.nv : m.nq + 2 * m.nv]
+    # the stance foot's pitch rate after the impact, by finite differences of its pitch
+    plant, context, _ = m.bind(q, v_post)
+    kin = m.mode(m.stance, False).kin
+    qdot = plant.MapVelocityToQDot(context, v_post)
+
+    def pitch(q):
+        plant.SetPositions(context, q)
+        return kin.foot_pitch_rad(context, m.stance)
+
+    rate = (pitch(q + 1e-6 * qdot) - pitch(q - 1e-6 * qdot)) / 2e-6
+    assert tr.impact_function(x)[-1] == pytest.approx(rate, abs=1e-7)
+    lo, hi = (b[-1] for b in (tr.impact_binding.evaluator().lower_bound(),
+                              tr.impact_binding.evaluator().upper_bound()))  # fmt: skip
+    assert lo == hi == 0.0
+    relaxed = StepTranscription(dataclasses.replace(tr.problem, swing_foot_pitch="touchdown"))
+    assert relaxed.impact_binding.evaluator().upper_bound()[-1] == np.inf  # the same rows
+    assert num_nlp_constraints(relaxed.prog) == num_nlp_constraints(tr.prog)
 
 
 def test_forces_between_knots_are_the_quadratic_through_knot_midpoint_and_knot(
@@ -140,7 +203,7 @@ def _gait_with(q, tr):
     zeros = np.zeros
     return Gait(problem=tr.problem, status="failed", solver="ipopt", solver_status="test",
                 iterations=0, solve_time_s=0.0, dynamics_time_s=0.0,
-                cost={"total": 1.0, "torque": 1.0, "posture": 0.0}, times_s=np.arange(n) * tr.h,
+                cost={"total": 1.0, "torque": 1.0, "posture": 0.0}, times_s=tr.times,
                 q=q, v=zeros((n, nv)), a=zeros((n, nv)), u=zeros((n, 10)), lam=zeros((n, 7)),
                 qc=q[:-1], vc=zeros((n - 1, nv)), ac=zeros((n - 1, nv)), lamc=zeros((n - 1, 7)),
                 gam=zeros((n - 1, 7)), v_post=zeros(nv), impulse=zeros(7),
@@ -205,7 +268,9 @@ def test_primal_dual_start_needs_a_solved_ipopt_gait_of_the_same_transcription(
     for change in [{"status": "failed"}, {"solver": "snopt"}, {"mult_g": gait.mult_g[:-1]},
                    {"decision": guess[:-1]},
                    {"problem": GaitProblem(speed_mps=0.3, num_knots=KNOTS, stance="left")},
-                   {"problem": GaitProblem(speed_mps=0.3, num_knots=KNOTS + 1)}]:  # fmt: skip
+                   {"problem": GaitProblem(speed_mps=0.3, num_knots=KNOTS + 1)},
+                   {"problem": GaitProblem(speed_mps=0.3, num_knots=KNOTS,
+                                           refined_end_intervals=1)}]:  # fmt: skip
         assert primal_dual_start(tr, dataclasses.replace(gait, **change)) is None, change
     tr.problem.solver.primal_dual_warm_start = False
     try:
@@ -218,6 +283,8 @@ def test_primal_dual_start_needs_a_solved_ipopt_gait_of_the_same_transcription(
     "change, message",
     [({"speed_mps": 2.5}, "speed 2.5 m/s"), ({"num_knots": 4}, "4 knots"),
      ({"stance": "middle"}, "stance"), ({"swing_foot_pitch": "mid"}, "swing foot pitch 'mid'"),
+     ({"num_knots": 7, "refined_end_intervals": 3}, "3 refined end intervals"),
+     ({"refined_end_intervals": -1}, "-1 refined end intervals"),
      ({"solver": SolverConfig(cold_start="guess")}, "cold start 'guess'"),
      ({"solver": SolverConfig(hessian="bfgs")}, "Hessian 'bfgs'")],
 )  # fmt: skip
@@ -231,6 +298,8 @@ def test_problem_key_changes_with_every_setting():
     assert GaitProblem().key() == base.key()
     assert GaitProblem(num_knots=17).key() != base.key()
     assert GaitProblem(friction_coefficient=0.5).key() != base.key()
+    assert GaitProblem(refined_end_intervals=1).key() != base.key()
+    assert GaitProblem(lift_off_pitch_rate=True).key() != base.key()
     warm = GaitProblem()
     warm.solver.warm_start_mu_init = 1e-3  # shapes only where a warm solve starts
     warm.solver.warm_start_max_iterations = 50  # and when a warm start is given up
@@ -242,6 +311,6 @@ def test_problem_key_changes_with_every_setting():
 def test_every_evaluator_matches_its_bounds(transcription, guess):
     tr = transcription
     for binding in [*tr.knot_bindings, *tr.midpoint_bindings, tr.impact_binding,
-                    tr.clearance_binding]:  # fmt: skip
+                    tr.clearance_binding, *tr.interval_bindings]:  # fmt: skip
         values = tr.prog.EvalBinding(binding, guess)
         assert values.shape == binding.evaluator().lower_bound().shape
