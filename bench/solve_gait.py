@@ -2,7 +2,7 @@
 
 Run from the repository root::
 
-    python -m bench.solve_gait [--speeds -1,-0.5,0,0.5,1] [--solver ipopt] [--knots 16]
+    python -m bench.solve_gait [--speeds -1,-0.5,0,0.5,1] [--solver ipopt] [--knots 18]
                                [--hessian exact,lbfgs] [--swing-foot-pitch whole_swing|touchdown]
                                [--out out/bench]
 
@@ -65,7 +65,7 @@ def main(argv: list[str] | None = None) -> None:
         default="exact,lbfgs",
         help="comma list of IPOPT Hessian modes, each run in turn (exact, lbfgs)",
     )
-    parser.add_argument("--knots", type=int, default=16)
+    parser.add_argument("--knots", type=int, default=GaitProblem.num_knots)
     parser.add_argument(
         "--compiled",
         action="store_true",

@@ -16,7 +16,7 @@ from pydrake.common.yaml import yaml_load_typed
 from cassie_model.builder import model_path
 from cassie_model.cost import DEFAULT_POSTURE_WEIGHT
 
-FORMULATION_VERSION = 4
+FORMULATION_VERSION = 5
 """Bumped whenever the transcription changes what a given configuration solves."""
 
 SOLVERS = ("ipopt", "snopt")
@@ -34,11 +34,6 @@ PATH_FIELDS = WARM_START_FIELDS + ("hessian", "compiled", "exact_mu_init", "prin
                                    "cold_start")  # fmt: skip
 """:class:`SolverConfig` fields that change how a solve gets to its optimum, not the problem
 (not in :meth:`GaitProblem.key`)."""
-
-
-LEGACY_DEFAULTS = {"refined_end_intervals": 0, "lift_off_pitch_rate": False}
-""":class:`GaitProblem` fields added after formulation 4, with the values that solve what it
-solved: left out of :meth:`GaitProblem.key` at these values, so that such keys stay valid."""
 
 
 class ConfigError(ValueError):
@@ -111,11 +106,14 @@ class GaitProblem:
     speed_mps: float = 0.5
     """Average sagittal velocity of the step (m/s), in [-2, 2]."""
     step_time_s: float = 0.4
-    num_knots: int = 16
+    num_knots: int = 18
     """Collocation knots over the step (>= 5)."""
-    refined_end_intervals: int = 0
+    refined_end_intervals: int = 2
     """Graded mesh: the first and last this many intervals are half as long as the others
-    (lift-off and touchdown, where the motion changes fastest); 0 is the uniform mesh."""
+    (lift-off and touchdown, where the motion changes fastest); 0 is the uniform mesh. With
+    the default 18 knots the regular interval is the 16-knot uniform mesh's (26.7 ms), and the
+    lift-off and touchdown halves resolve what it left in intervals 0, 1 and N-2: stance-foot
+    drift, dynamics residual, forward-simulation error (docs/benchmarks.md, "formulation 5")."""
     stance: str = "right"
     posture_weight: float = DEFAULT_POSTURE_WEIGHT
     """c in the cost ||u||^2 + c (torso and hip posture)^2 (N^2 m^2 / rad^2)."""
@@ -132,13 +130,15 @@ class GaitProblem:
     """The paper's "absolute swing foot pitch = 0 rad": ``whole_swing`` (at every knot and
     interval midpoint of the swing, the table as written) or ``touchdown`` (only at the
     touchdown, where the landing holds it)."""
-    lift_off_pitch_rate: bool = False
+    lift_off_pitch_rate: bool = True
     """Whole-swing reading: also hold the swing foot's pitch rate at 0 at lift-off (the stance
     foot's right after the impact), which a pitch held at 0 through the swing implies there.
-    Without it the collocation leaves that one rate free and the gait hides it between the
-    collocation points; on this model every touchdown impulse turns the lifting foot, so held
-    pitch means an impulse-free touchdown (docs/benchmarks.md, session 8). Free under the
-    touchdown reading."""
+    Without it (formulation 4) the collocation leaves that one rate free and the gait hides it
+    between the collocation points: it lands at -1 m/s, the impulse turns the lifting foot
+    and the whip that undoes it is most of the forward-simulation drift. On this model every
+    touchdown impulse turns the lifting foot, so a held pitch means an impulse-free touchdown,
+    at 1.6 to 5.8 % more cost (docs/benchmarks.md, "formulation 5"). Free under the touchdown
+    reading."""
     stance_width_m: float = 0.27
     """Lateral foot spacing of the initial guess (m); not a constraint."""
     solver: SolverConfig = field(default_factory=SolverConfig)
@@ -154,10 +154,10 @@ class GaitProblem:
             raise ConfigError(f"speed {self.speed_mps} m/s is outside [{lo}, {hi}] m/s")
         if self.num_knots < MIN_KNOTS:
             raise ConfigError(f"{self.num_knots} knots: at least {MIN_KNOTS} are needed")
-        if not 0 <= 2 * self.refined_end_intervals < self.num_knots - 1:
+        if not 0 <= 2 * self.refined_end_intervals <= self.num_knots - 1:
             raise ConfigError(
                 f"{self.refined_end_intervals} refined end intervals: 0 or more, "
-                f"fewer than half of the {self.num_knots - 1} intervals"
+                f"at most half of the {self.num_knots - 1} intervals"
             )
         if self.step_time_s <= 0:
             raise ConfigError(f"step time {self.step_time_s} s must be positive")
@@ -198,9 +198,6 @@ class GaitProblem:
         payload = dataclasses.asdict(self)
         for name in PATH_FIELDS:
             payload["solver"].pop(name)
-        for name, legacy in LEGACY_DEFAULTS.items():  # keys from before these fields
-            if payload[name] == legacy:
-                payload.pop(name)
         payload["formulation_version"] = FORMULATION_VERSION
         payload["model_sha256"] = _model_digest()
         text = json.dumps(payload, sort_keys=True)

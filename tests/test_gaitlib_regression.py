@@ -1,7 +1,7 @@
 """Regression of gait costs: re-solve small problems and compare with stored reference costs.
 
-The shipped library's 16-knot gaits take minutes each, so the suite re-solves the same default
-problem at 7 knots (seconds each here) and compares with costs recorded from this
+The shipped library's 18-knot gaits take seconds to minutes each, so the suite re-solves the
+same default problem at 7 knots (seconds each here) and compares with costs recorded from this
 code on the development machine (docs/benchmarks.md). A change of formulation, cost or solver
 settings that moves a cost by more than the tolerance fails here; an intended change updates
 the references (and bumps ``optimize.config.FORMULATION_VERSION`` if the library is affected).
@@ -12,7 +12,7 @@ import pytest
 from optimize.config import GaitProblem
 from optimize.solver import solve_gait
 
-REFERENCE_COSTS = {0.0: 3528.34, 0.6: 3675.56}
+REFERENCE_COSTS = {0.0: 3742.41, 0.6: 3987.69}
 """Paper's cost (N^2 m^2 s) of the default problem at 7 knots, by speed (m/s)."""
 KNOTS = 7  # at 6, the whole-swing toe motion is too coarse for a forward simulation within 1 cm
 COST_TOLERANCE = 0.01  # relative: IPOPT stops at its tolerance (status 0) on every CPU

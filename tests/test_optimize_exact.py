@@ -26,8 +26,6 @@ Values and first derivatives are compared to an absolute ``1e-9 * max(1, scale)`
 
 from __future__ import annotations
 
-import re
-
 import casadi as ca
 import numpy as np
 import pytest
@@ -102,19 +100,23 @@ def _dense(rows, cols, values, shape) -> np.ndarray:
 # --- (a) symbolic functions against Drake's evaluators ------------------------------------------
 def test_every_python_binding_has_a_symbolic_twin(tr, symbolic):
     """Each described binding maps to a symbolic function, and each function is used."""
-    names = {b.evaluator().get_description().rstrip("0123456789") for b in _python_bindings(tr)}
-    assert names == set(symbolic.functions)
-    for b in _python_bindings(tr):
-        assert symbolic.function_for(b.evaluator().get_description()).name() in symbolic.functions
+    used = {symbolic.function_for(b.evaluator().get_description()).name()
+            for b in _python_bindings(tr)}  # fmt: skip
+    assert used == set(symbolic.functions)
 
 
-@pytest.mark.parametrize("name", ["knot", "mid", "interval", "quat", "impact", "clearance",
-                                  "average_yaw", "posture"])  # fmt: skip
+@pytest.mark.parametrize("name", ["knot", "mid", "interval", "interval_hb", "quat", "quat_hb",
+                                  "impact", "clearance", "average_yaw", "posture"])  # fmt: skip
 def test_symbolic_function_matches_drake_evaluator(tr, symbolic, name):
-    """Value and Jacobian of every binding of one function, at a random point."""
-    bindings = [b for b in _python_bindings(tr)
-                if re.fullmatch(rf"{name}\d*", b.evaluator().get_description())]  # fmt: skip
-    _check_twin(tr, symbolic, symbolic.functions[name], bindings)
+    """Value and Jacobian of every binding of one function (the default graded mesh has two
+    interval lengths: ``quat`` and ``quat_hb``, ...), at a random point."""
+    function = symbolic.functions[name]
+    bindings = [
+        b
+        for b in _python_bindings(tr)
+        if symbolic.function_for(b.evaluator().get_description()) is function
+    ]
+    _check_twin(tr, symbolic, function, bindings)
 
 
 def test_graded_mesh_and_lift_off_rate_have_their_twins():

@@ -88,7 +88,8 @@ def test_graded_mesh_halves_the_end_intervals(graded, graded_guess):
     assert tr.times[0] == 0.0 and tr.times[-1] == T
     np.testing.assert_allclose(np.diff(tr.times), tr.hs)
     assert tr._simpson_weights().sum() == pytest.approx(T)
-    np.testing.assert_array_equal(interval_lengths(GaitProblem(num_knots=KNOTS)),
+    np.testing.assert_array_equal(interval_lengths(GaitProblem(num_knots=KNOTS,
+                                                               refined_end_intervals=0)),
                                   np.full(KNOTS - 1, 0.4 / (KNOTS - 1)))  # fmt: skip
     # the dense trajectory interpolates each interval on its own length
     gait = _gait_with(_values(tr, graded_guess, tr.vars.q), tr)
@@ -283,7 +284,7 @@ def test_primal_dual_start_needs_a_solved_ipopt_gait_of_the_same_transcription(
     "change, message",
     [({"speed_mps": 2.5}, "speed 2.5 m/s"), ({"num_knots": 4}, "4 knots"),
      ({"stance": "middle"}, "stance"), ({"swing_foot_pitch": "mid"}, "swing foot pitch 'mid'"),
-     ({"num_knots": 7, "refined_end_intervals": 3}, "3 refined end intervals"),
+     ({"num_knots": 7, "refined_end_intervals": 4}, "4 refined end intervals"),
      ({"refined_end_intervals": -1}, "-1 refined end intervals"),
      ({"solver": SolverConfig(cold_start="guess")}, "cold start 'guess'"),
      ({"solver": SolverConfig(hessian="bfgs")}, "Hessian 'bfgs'")],
@@ -299,7 +300,7 @@ def test_problem_key_changes_with_every_setting():
     assert GaitProblem(num_knots=17).key() != base.key()
     assert GaitProblem(friction_coefficient=0.5).key() != base.key()
     assert GaitProblem(refined_end_intervals=1).key() != base.key()
-    assert GaitProblem(lift_off_pitch_rate=True).key() != base.key()
+    assert GaitProblem(lift_off_pitch_rate=False).key() != base.key()
     warm = GaitProblem()
     warm.solver.warm_start_mu_init = 1e-3  # shapes only where a warm solve starts
     warm.solver.warm_start_max_iterations = 50  # and when a warm start is given up
