@@ -20,7 +20,10 @@ estimate and:
    a windowed velocity estimate; lateral: the 3D-LIP prediction of the touchdown velocity
    against the gait's own, :mod:`control.touchdown_prediction`) or the ``lip`` baseline;
    the swing leg length is lengthened with them so that the foot keeps its depth below the
-   hip (:func:`control.regulation.keep_foot_depth`).
+   hip (:func:`control.regulation.keep_foot_depth`). The turning offset regulates the
+   heading walked: the pelvis yaw less the gait's own pelvis yaw at the same speed and
+   phase (a gait may swing the pelvis about its walking direction within a step), against
+   the integral of the commanded yaw rate.
 4. **Start-of-step blending**: at touchdown the errors ``h0 - h_d`` of the outputs other than
    torso roll and pitch (and their phase rates) are added to ``h_d`` and decay to zero by a
    cubic over ``tau < 0.3``, so the new step starts without a torque jump; the torso is
@@ -36,6 +39,11 @@ estimate and:
    (:attr:`control.output_kinematics.OutputState.hdot_rigid`), so that the undamped ringing
    of the unloaded swing leg's leaf springs does not enter the damping term. The stance toe
    gets the gait's feedforward, zero: the stance ankle is passive, as in the optimized gaits.
+   The gaits' double support is instantaneous (an impact), but the trailing foot of the
+   robot keeps part of the weight for a while after the touchdown: its leg's swing
+   feedforward (at ``tau = 0`` a strong knee flexion in backward walking) is scaled by the
+   share of the load its foot has shed since the switch (estimated from its springs), never
+   decreasing, and applied in full from ``tau = blend_phase`` at the latest.
 
 The feedforward is the optimized gait's torques (fixed-spring model); everything else is
 feedback. Controller state (phase, velocity estimates, blending offsets, heading command,
@@ -47,6 +55,7 @@ the torque computed at the previous control tick (one period of delay).
 from __future__ import annotations
 
 import dataclasses
+import math
 from dataclasses import dataclass, field
 from typing import Protocol
 
@@ -64,6 +73,7 @@ from cassie_model.outputs import OUTPUT_MIRROR_SIGN, swing_side
 from cassie_model.parameters import SIDES
 from control.commands import VelocityCommand
 from control.estimation import FootLoadEstimator, VelocityEstimator
+from control.footstep import FootstepConfig, plan_footstep
 from control.output_kinematics import OutputKinematics
 from control.phase import PhaseConfig, StepPhase
 from control.regulation import (
@@ -76,7 +86,9 @@ from control.regulation import (
     lip_foot_offset_H,
 )
 from control.state_kinematics import StateKinematics, solve
+from control.terrain import Terrain
 from control.touchdown_prediction import (
+    LateralTouchdownPrediction,
     NominalTouchdownPrediction,
     com_state_H,
     predicted_touchdown_velocity_H,
@@ -98,6 +110,11 @@ class GaitReference(Protocol):
     def at_speed(self, speed_mps: float) -> SpeedSlice:
         """Desired outputs and feedforward by phase at a speed (right stance)."""
 
+    def at(self, speed_mps: float, step_height_m: float = 0.0,
+           lateral_speed_mps: float = 0.0) -> SpeedSlice:  # fmt: skip
+        """The same at a speed, step height (m) and lateral speed (m/s); a library without
+        such gaits holds its flat ones and says so in ``clamped_axes``."""
+
     @property
     def speeds(self) -> np.ndarray:
         """The speeds of the stored gaits (m/s)."""
@@ -111,7 +128,7 @@ def _stance_kp() -> dict[str, float]:
 
 
 def _stance_kd() -> dict[str, float]:
-    return {"hip_roll": 10.0, "hip_yaw": 4.0, "hip_pitch": 10.0, "knee": 5.0, "toe": 0.0}
+    return {"hip_roll": 10.0, "hip_yaw": 4.0, "hip_pitch": 20.0, "knee": 12.0, "toe": 0.0}
 
 
 def _swing_kp() -> dict[str, float]:
@@ -132,7 +149,10 @@ class WalkingGains:
         swing_kp_Nm_per_rad: swing-leg stiffness by kind.
         swing_kd_Nms_per_rad: swing-leg damping by kind.
 
-    The stance gains' ``"toe"`` entries are unused: the stance toe is passive.
+    The stance gains' ``"toe"`` entries are unused: the stance toe is passive. The stance
+    hip pitch and knee damping also damp the loaded leg's bounce on its leaf springs after a
+    touchdown (the measured reasons: docs/benchmarks.md, "Reasons behind the controller's
+    defaults").
     """
 
     stance_kp_Nm_per_rad: dict[str, float] = field(default_factory=_stance_kp)
@@ -159,6 +179,10 @@ class WalkingConfig:
         compiled_kinematics: evaluate the tick's kinematics as C compiled by ``gcc`` (cached
             on disk, :mod:`control.kinematics_function`); ``False`` runs the same function in
             CasADi's virtual machine, several times slower, for a machine without a compiler.
+        footstep: the foot's size and margins for footsteps on a known terrain.
+        swing_feedforward_on_unloading: engage the swing leg's feedforward as its foot sheds
+            its load after the stance switch (module docstring, step 5); ``False`` applies
+            it at once, as in the gaits, whose double support is instantaneous.
     """
 
     control_period_s: float = 1e-3
@@ -170,10 +194,14 @@ class WalkingConfig:
     reach_rate_mps: float = 0.3
     log_period_s: float = 0.01
     compiled_kinematics: bool = True
+    footstep: FootstepConfig = field(default_factory=FootstepConfig)
+    swing_feedforward_on_unloading: bool = True
 
 
-_MEMORY_SCALARS = ("lookup_speed_mps", "touchdown_speed_mps", "heading_command_rad",
-                   "distance_error_m", "ticks")  # fmt: skip
+_MEMORY_SCALARS = ("lookup_speed_mps", "lookup_lateral_mps", "touchdown_speed_mps",
+                   "heading_command_rad", "distance_error_m", "step_height_m", "footstep_x_m",
+                   "footstep_y_m", "footstep_back_m", "footstep_ahead_m", "switch_load_N",
+                   "swing_feedforward_share", "ticks")  # fmt: skip
 
 
 @dataclass
@@ -186,9 +214,19 @@ class WalkingMemory:
         phase: current step.
         velocity: pelvis velocity estimator (sagittal window), on a view of the vector.
         lookup_speed_mps: speed the reference is looked up at during this step.
+        lookup_lateral_mps: lateral speed it is looked up at (m/s; 0 unless the library
+            holds lateral gaits).
         touchdown_speed_mps: sagittal velocity estimate at the previous touchdown (m/s).
         heading_command_rad: integral of the commanded yaw rate (rad).
         distance_error_m: integral of the sagittal pelvis velocity error (m), bounded.
+        step_height_m: height of this step's planned footstep above the stance foot (m),
+            from the known terrain (0 without one).
+        footstep_x_m, footstep_y_m: this step's planned footstep (m, world x-y) on a known
+            terrain; NaN before it is planned (and without a known terrain).
+        footstep_back_m, footstep_ahead_m: how far the foot may land behind and ahead of
+            it along the heading and stay on its tread (m).
+        switch_load_N: estimated vertical force on the swing foot at the stance switch (N).
+        swing_feedforward_share: share of the swing leg's feedforward applied (0 to 1).
         ticks: control updates so far.
         start_error: ``h0 - h_d`` at the start of the step (blended outputs, else 0), a view.
         start_error_rate: its phase derivative, a view.
@@ -197,9 +235,17 @@ class WalkingMemory:
     phase: StepPhase
     velocity: VelocityEstimator
     lookup_speed_mps: float
+    lookup_lateral_mps: float
     touchdown_speed_mps: float
     heading_command_rad: float
     distance_error_m: float
+    step_height_m: float
+    footstep_x_m: float
+    footstep_y_m: float
+    footstep_back_m: float
+    footstep_ahead_m: float
+    switch_load_N: float
+    swing_feedforward_share: float
     ticks: int
     start_error: np.ndarray
     start_error_rate: np.ndarray
@@ -225,8 +271,8 @@ class WalkingMemory:
             VelocityEstimator(
                 regulation.sagittal_window_s, config.control_period_s, vector[parts["velocity"]]
             ),  # fmt: skip
-            *scalars[:4],
-            int(scalars[4]),
+            *scalars[:12],
+            int(scalars[12]),
             vector[parts["start_error"]],
             vector[parts["start_error_rate"]],
         )
@@ -240,7 +286,7 @@ class WalkingMemory:
 DIAGNOSTICS = {
     "time_s": 1, "command": 3, "velocity_H": 2, "torque_Nm": 10, "output_error": 9,
     "placement_offset_rad": 3, "phase": 1, "left_stance": 1, "clamped": 1,
-    "touchdown_time_s": 1,
+    "step_height_m": 1, "touchdown_time_s": 1,
 }  # fmt: skip
 """Fields of the controller's ``diagnostics`` output (name: size), in order (module
 docstring of :class:`WalkingLog` for their meaning)."""
@@ -267,6 +313,7 @@ class WalkingLog:
         phase: step phase per sample.
         stance: stance leg per sample.
         clamped: whether the reference held the lookup speed at the end of its range.
+        step_height_m: the step height the reference was looked up at (m), per sample.
         touchdown_times_s: times of the stance switches (s).
     """
 
@@ -280,6 +327,7 @@ class WalkingLog:
     phase: np.ndarray
     stance: list[str]
     clamped: np.ndarray
+    step_height_m: np.ndarray
     touchdown_times_s: list[float]
 
     @classmethod
@@ -307,6 +355,7 @@ class WalkingLog:
             phase=field("phase")[:, 0],
             stance=["left" if s > 0.5 else "right" for s in field("left_stance")[:, 0]],
             clamped=field("clamped")[:, 0] > 0.5,
+            step_height_m=field("step_height_m")[:, 0],
             touchdown_times_s=[float(t) for t in touchdowns if t > 0.0],
         )
 
@@ -322,11 +371,26 @@ class WalkingController(LeafSystem):
     is a right-stance step starting at time 0 (start the robot on the gait's initial state);
     the gait is looked up at the first command's forward speed then.
 
+    Given a known terrain, the gait's own footstep (one step length, the looked-up speed
+    times the step time, ahead of the stance foot along the heading) is moved at the step's
+    first tick by the least distance that keeps the sole on one tread
+    (:func:`control.footstep.plan_footstep`). The step's gait is looked up at half the swing
+    foot's rise, from the tread it lifts off to the one it lands on: the periodic staircase
+    gait whose swing foot rises as much (it lifts off one step height below the stance foot
+    and lands one above), also where steps alternate between a rise and none. For the whole
+    step the footstep that the speed regulation
+    predicts (the swing leg's touchdown pitch and roll, from the hip where the 3D-LIP puts the
+    centre of mass at touchdown) is kept on that tread: where it would leave it, the swing
+    leg's pitch is changed to land ``footstep.aim_inside_m`` inside the tread's usable
+    part.
+
     Args:
         plant: the simulated (compliant) plant.
         reference: right-stance desired outputs and feedforward by speed and phase, e.g.
             :class:`gaitlib.core.library.GaitLibrary`.
         config: options.
+        terrain: the known ground (``height_m(x_m, y_m)``, world frame), or None: flat as far
+            as the controller knows.
     """
 
     def __init__(
@@ -334,17 +398,24 @@ class WalkingController(LeafSystem):
         plant: MultibodyPlant,
         reference: GaitReference,
         config: WalkingConfig | None = None,
+        terrain: Terrain | None = None,
     ) -> None:
         super().__init__()
         self.config = config if config is not None else WalkingConfig()
         self.reference = reference
+        self._terrain = terrain
+        self._lateral_gaits = len(getattr(reference, "lateral_speeds", ())) > 1
         self._plant = plant
         self._coords = CassieCoordinates(plant)
         self._kinematics = StateKinematics(plant, compiled=self.config.compiled_kinematics)
         self._outputs = OutputKinematics(plant)
         self._loads = FootLoadEstimator()
-        self._slices: dict[tuple[float, str], SpeedSlice] = {}
+        self._slices: dict[tuple[float, float, str], SpeedSlice] = {}
         self._toe_actuator = {s: self._coords.actuator_names.index(f"toe_{s}") for s in SIDES}
+        self._leg_actuators = {
+            s: [i for i, n in enumerate(self._coords.actuator_names) if n.endswith(f"_{s}")]
+            for s in SIDES
+        }
         self._nq = plant.num_positions()
         self._nu = len(self._coords.actuator_names)
         gains = self._gain_vectors(self.config.gains)
@@ -356,13 +427,7 @@ class WalkingController(LeafSystem):
         period = self.config.control_period_s
         regulation = self.config.regulation
         self._tc_s = time_constant_s(regulation.lip_com_height_m)
-        self._gait_touchdown = (
-            NominalTouchdownPrediction.from_gaits(
-                [reference.gait(speed) for speed in reference.speeds], tc_s=self._tc_s
-            )
-            if regulation.mode == "library"
-            else None
-        )
+        self._gait_touchdown = self._touchdown_predictions(reference)
         self._memory_parts = WalkingMemory.layout(
             VelocityEstimator.storage_size(regulation.sagittal_window_s, period)
         )
@@ -382,6 +447,24 @@ class WalkingController(LeafSystem):
         self.DeclarePeriodicUnrestrictedUpdateEvent(period, 0.0, self._update)
 
     # --- setup -----------------------------------------------------------------------------
+    def _touchdown_predictions(self, reference: GaitReference) -> LateralTouchdownPrediction:
+        """The gaits' own touchdown predictions, per stored lateral speed where the library
+        holds lateral gaits (on flat ground)."""
+        laterals = reference.lateral_speeds if self._lateral_gaits else np.zeros(1)
+        points = getattr(reference, "points", None)
+        by_lateral = {}
+        for lateral in laterals:
+            if points is None:
+                speeds = reference.speeds
+            else:
+                line = (points[:, 1] == lateral) & (points[:, 2] == 0.0)
+                speeds = np.unique(points[line, 0]) if line.any() else reference.speeds
+            gaits = [reference.gait(speed, 0.0, float(lateral)) for speed in speeds]
+            by_lateral[float(lateral)] = NominalTouchdownPrediction.from_gaits(
+                gaits, tc_s=self._tc_s
+            )
+        return LateralTouchdownPrediction(by_lateral)
+
     def _gain_vectors(self, gains: WalkingGains) -> dict[str, tuple[np.ndarray, np.ndarray]]:
         """(kp, kd) per actuator for each stance side."""
         vectors = {}
@@ -427,6 +510,10 @@ class WalkingController(LeafSystem):
             memory.lookup_speed_mps += min(
                 max(command.vx_mps - memory.lookup_speed_mps, -change), change
             )
+            if self._lateral_gaits:
+                memory.lookup_lateral_mps += min(
+                    max(command.vy_mps - memory.lookup_lateral_mps, -change), change
+                )
         # the regulation follows the speed the gait is looked up at, which ramps to the command
         target = VelocityCommand(memory.lookup_speed_mps, command.vy_mps, command.yaw_rate_radps)
         memory.heading_command_rad += command.yaw_rate_radps * config.control_period_s
@@ -437,10 +524,14 @@ class WalkingController(LeafSystem):
         stance = memory.phase.stance
         tau = memory.phase.tau(t)
         step_time = config.phase.step_time_s
+        if switched or memory.ticks == 0:  # planned at this tick's placement (known terrain)
+            memory.footstep_x_m = memory.footstep_y_m = math.nan
 
-        reference = self._slice(memory.lookup_speed_mps, stance)
+        reference = self._reference(memory, stance)
         h_d, dh_d = reference.outputs(tau)
         u_ff, _ = reference.feedforward(tau)
+        if config.swing_feedforward_on_unloading:
+            u_ff = self._unloading_feedforward(u_ff, snapshot, u_last, memory, switched, tau)
         offsets = self._placement_offsets(snapshot, yaw, v_hat, memory, target, tau, stance)
         self._apply_offsets(h_d, dh_d, offsets, tau)
         overdue = memory.phase.raw_phase(t) - 1.0
@@ -472,18 +563,34 @@ class WalkingController(LeafSystem):
                     u,
                     measured.h - h_d,
                     offsets,
-                    (tau, stance == "left", reference.clamped, last_touchdown),
+                    (
+                        tau,
+                        stance == "left",
+                        reference.clamped,
+                        memory.step_height_m,
+                        last_touchdown,
+                    ),
                 ]
             )  # fmt: skip
         )
 
-    def _slice(self, speed_mps: float, stance: str) -> SpeedSlice:
-        """The reference at a speed for ``stance`` (mirrored from the right-stance library),
-        kept while the speed is in use (it changes at most once per step)."""
-        key = (speed_mps, stance)
+    def _reference(self, memory: WalkingMemory, stance: str) -> SpeedSlice:
+        """The reference of this step: at its looked-up speed, step height and lateral
+        speed, for ``stance``."""
+        return self._slice(memory.lookup_speed_mps, memory.step_height_m,
+                           memory.lookup_lateral_mps, stance)  # fmt: skip
+
+    def _slice(self, speed_mps: float, step_height_m: float, lateral_mps: float,
+               stance: str) -> SpeedSlice:  # fmt: skip
+        """The reference at a speed, step height and lateral speed for ``stance``, kept while
+        they are in use (they change at most once a step). A left step is the mirror image
+        of the right-stance library's step at the opposite lateral speed (the two steps of
+        a lateral gait are each other's mirror images at opposite lateral speeds)."""
+        key = (speed_mps, step_height_m, lateral_mps, stance)
         cached = self._slices.get(key)
         if cached is None:
-            cached = self.reference.at_speed(speed_mps)
+            sign = -1.0 if stance == "left" else 1.0
+            cached = self.reference.at(speed_mps, step_height_m, sign * lateral_mps)
             if stance == "left":
                 cached = dataclasses.replace(
                     cached,
@@ -498,26 +605,41 @@ class WalkingController(LeafSystem):
     def _placement_offsets(self, snapshot, yaw, v_hat, memory, command, tau, stance):
         """Swing leg pitch, roll and swing hip yaw offsets (rad)."""
         config, step_time = self.config.regulation, self.config.phase.step_time_s
-        yaw_offset = heading_offset(
-            command.yaw_rate_radps, memory.heading_command_rad - yaw, step_time, config
+        # the heading walked is the pelvis yaw less the gait's own yaw swing at this phase
+        gait_yaw = self._gait_touchdown.pelvis_yaw_at(
+            memory.lookup_speed_mps, tau, stance, memory.lookup_lateral_mps
         )
+        yaw_offset = heading_offset(
+            command.yaw_rate_radps, memory.heading_command_rad - (yaw - gait_yaw), step_time,
+            config,
+        )  # fmt: skip
         com_H, com_velocity_H = com_state_H(
             snapshot.com_W, snapshot.com_velocity_W, snapshot.legs[stance].contact_W, yaw
         )
         remaining = step_time * (1.0 - tau)
         if config.mode == "library":
             touchdown = predicted_touchdown_velocity_H(com_H, com_velocity_H, remaining, self._tc_s)
-            gait_touchdown = self._gait_touchdown.at(memory.lookup_speed_mps, tau, stance)
+            gait_touchdown = self._gait_touchdown.at(memory.lookup_speed_mps, tau, stance,
+                                                     memory.lookup_lateral_mps)  # fmt: skip
+            # the lateral command beyond the lateral speed the gait itself walks
+            beyond = dataclasses.replace(command, vy_mps=command.vy_mps - memory.lookup_lateral_mps)
             pitch, roll = library_offsets(
                 float(v_hat[0]), memory.touchdown_speed_mps, memory.distance_error_m,
-                float(touchdown[1]), float(gait_touchdown[1]), command, config,
+                float(touchdown[1]), float(gait_touchdown[1]), beyond, config,
             )  # fmt: skip
+            if self._terrain is not None:
+                pitch = self._pitch_on_tread(snapshot, yaw, memory, pitch, roll, com_H,
+                                             com_velocity_H, remaining, stance)  # fmt: skip
             return np.array([pitch, roll, yaw_offset])
         # lip: foot placement of the pendulum, as leg angles at the touchdown leg length
-        h_end, _ = self._slice(memory.lookup_speed_mps, stance).outputs(1.0)
+        h_end, _ = self._reference(memory, stance).outputs(1.0)
         offset = lip_foot_offset_H(
             com_H, com_velocity_H, remaining, step_time, swing_side(stance), command, config
         )
+        if self._terrain is not None:  # foot from the centre of mass at touchdown
+            com_touchdown_H = self._com_touchdown_H(com_H, com_velocity_H, remaining)
+            offset = self._on_tread_H(com_touchdown_H + offset, memory, snapshot, yaw,
+                                      stance) - com_touchdown_H  # fmt: skip
         hip = snapshot.legs[swing_side(stance)].hip_W
         # the hip moves with the centre of mass until touchdown
         foot_from_hip = offset + heading_rotation(yaw) @ (snapshot.com_W - hip)[:2]
@@ -529,6 +651,63 @@ class WalkingController(LeafSystem):
             yaw_offset,
         ])  # fmt: skip
 
+    def _com_touchdown_H(self, com_H, com_velocity_H, remaining_s) -> np.ndarray:
+        """The 3D-LIP's centre of mass at touchdown, from the stance foot (m, heading)."""
+        c, s = math.cosh(remaining_s / self._tc_s), math.sinh(remaining_s / self._tc_s)
+        return com_H * c + com_velocity_H * self._tc_s * s
+
+    def _on_tread_H(self, foot_H, memory, snapshot, yaw, stance) -> np.ndarray:
+        """A predicted footstep (m, from the stance foot, heading frame) kept on its tread of
+        the known terrain, planning that tread at the step's first call (class docstring)."""
+        stance_xy = snapshot.legs[stance].contact_W.mean(axis=1)[:2]
+        to_world = heading_rotation(yaw).T
+        foot_W = stance_xy + to_world @ foot_H
+        if math.isnan(memory.footstep_x_m):  # from the gait's own step
+            step_m = memory.lookup_speed_mps * self.config.phase.step_time_s
+            nominal = stance_xy + to_world @ np.array([step_m, foot_H[1]])
+            plan = plan_footstep(self._terrain.height_m, stance_xy, nominal, to_world[:, 0],
+                                 self.config.footstep)  # fmt: skip
+            # the periodic staircase gait whose swing foot rises as much: it lifts off one
+            # step height below the stance foot and lands one above
+            liftoff_xy = snapshot.legs[swing_side(stance)].contact_W.mean(axis=1)[:2]
+            height = self._terrain.height_m
+            rise = plan.step_height_m + height(*stance_xy) - height(*liftoff_xy)
+            memory.step_height_m = float(rise) / 2
+            memory.footstep_x_m, memory.footstep_y_m = (float(c) for c in plan.xy_W)
+            memory.footstep_back_m, memory.footstep_ahead_m = plan.range_m
+        centre = np.array([memory.footstep_x_m, memory.footstep_y_m])
+        along = float(to_world[:, 0] @ (foot_W - centre))
+        back, ahead = memory.footstep_back_m, memory.footstep_ahead_m
+        if back <= along <= ahead:
+            return foot_H
+        inside = min(self.config.footstep.aim_inside_m, (ahead - back) / 2)
+        kept = back + inside if along < back else ahead - inside
+        return foot_H + np.array([kept - along, 0.0])
+
+    def _pitch_on_tread(self, snapshot, yaw, memory, pitch, roll, com_H, com_velocity_H,
+                        remaining_s, stance) -> float:  # fmt: skip
+        """The regulation's swing leg pitch offset (rad), changed where its footstep would
+        leave the planned tread (class docstring)."""
+        h_end, _ = self._reference(memory, stance).outputs(1.0)
+        tan_pitch = math.tan(h_end[SWING_PITCH] + pitch)
+        tan_roll = math.tan(h_end[SWING_ROLL] + roll)
+        depth = h_end[SWING_LENGTH] / math.sqrt(1.0 + tan_pitch**2 + tan_roll**2)
+        swing = snapshot.legs[swing_side(stance)]
+        to_heading = heading_rotation(yaw)
+        hip_touchdown_H = (self._com_touchdown_H(com_H, com_velocity_H, remaining_s)
+                           + to_heading @ (swing.hip_W - snapshot.com_W)[:2])  # fmt: skip
+        # the sole's midpoint from the toe joint, where the leg ends: the swing foot is kept
+        # level, so its offset now is its offset at touchdown
+        sole_H = to_heading @ (swing.contact_W.mean(axis=1) - swing.toe_W)[:2]
+        foot_H = hip_touchdown_H + depth * np.array([tan_pitch, tan_roll]) + sole_H
+        kept_H = self._on_tread_H(foot_H, memory, snapshot, yaw, stance)
+        if kept_H[0] == foot_H[0]:
+            return pitch
+        reach = kept_H[0] - sole_H[0] - hip_touchdown_H[0]
+        needed = math.atan2(reach, depth) - h_end[SWING_PITCH]
+        limit = self.config.footstep.max_pitch_offset_rad
+        return float(min(max(needed, -limit), limit))
+
     def _apply_offsets(self, h_d, dh_d, offsets, tau: float) -> None:
         """Add the blended placement offsets to ``h_d`` (in place), keeping the foot depth."""
         b, db = blend(tau)
@@ -539,6 +718,26 @@ class WalkingController(LeafSystem):
         h_d[SWING_LENGTH], dh_d[SWING_LENGTH] = leg
         h_d[_PLACED] += (b * pitch, b * roll, b * yaw)
         dh_d[_PLACED] += (db * pitch, db * roll, db * yaw)
+
+    def _unloading_feedforward(self, u_ff, snapshot, u_last, memory, switched, tau):
+        """``u_ff`` with the swing leg's part scaled by the share of its foot's load shed
+        since the stance switch (never decreasing; all of it from ``tau = blend_phase``)."""
+        if memory.ticks == 0:  # the first step starts on the gait, its swing foot in the air
+            memory.swing_feedforward_share = 1.0
+        if memory.swing_feedforward_share >= 1.0 and not switched:
+            return u_ff
+        swing = swing_side(memory.phase.stance)
+        toe_torque = float(u_last[self._toe_actuator[swing]])
+        load = self._loads.vertical_force_N(snapshot, swing, toe_torque)
+        if switched:
+            memory.switch_load_N = max(load, 1.0)
+            memory.swing_feedforward_share = 0.0
+        shed = 1.0 if tau >= self.config.blend_phase else 1.0 - load / memory.switch_load_N
+        share = memory.swing_feedforward_share = max(memory.swing_feedforward_share,
+                                                     min(max(shed, 0.0), 1.0))  # fmt: skip
+        u_ff = u_ff.copy()
+        u_ff[self._leg_actuators[swing]] *= share
+        return u_ff
 
     def _start_blend(self, tau: float) -> tuple[tuple[float, float], tuple[float, float]]:
         """Cubic decay of the start error and its rate: weights and their phase derivatives."""

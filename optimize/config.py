@@ -24,7 +24,13 @@ HESSIANS = ("exact", "lbfgs")
 SWING_FOOT_PITCH_READINGS = ("whole_swing", "touchdown")
 COLD_STARTS = ("touchdown_first", "standing")
 SPEED_RANGE_MPS = (-2.0, 2.0)
+LATERAL_SPEED_RANGE_MPS = (-0.5, 0.5)
+STEP_HEIGHT_RANGE_M = (-0.2, 0.2)
 MIN_KNOTS = 5
+GRID_AXES = {"speed_mps": 0.5, "lateral_speed_mps": 0.0, "step_height_m": 0.0}
+"""The named axes of a gait space (:class:`GaitProblem` fields) with their defaults. An axis
+other than speed at its default is left out of :meth:`GaitProblem.key`, so adding an axis
+keeps every earlier key."""
 
 
 WARM_START_FIELDS = ("primal_dual_warm_start", "warm_start_mu_init", "warm_start_bound_push",
@@ -34,6 +40,13 @@ PATH_FIELDS = WARM_START_FIELDS + ("hessian", "compiled", "exact_mu_init", "prin
                                    "cold_start")  # fmt: skip
 """:class:`SolverConfig` fields that change how a solve gets to its optimum, not the problem
 (not in :meth:`GaitProblem.key`)."""
+
+
+def full_grid_point(speed_mps: float, grid: dict[str, float]) -> dict[str, float]:
+    """A stored gait's value on every :data:`GRID_AXES` axis: its ``grid`` (which may lack
+    axes added later, or be empty in files written before the axes existed) with the
+    defaults filled in and its speed."""
+    return {**GRID_AXES, **grid, "speed_mps": float(speed_mps)}
 
 
 class ConfigError(ValueError):
@@ -105,6 +118,14 @@ class GaitProblem:
 
     speed_mps: float = 0.5
     """Average sagittal velocity of the step (m/s), in [-2, 2]."""
+    lateral_speed_mps: float = 0.0
+    """Average lateral velocity (m/s, +y left), in [-0.5, 0.5]. A gait with lateral speed is
+    not its own mirror image: its periodic unit is two steps, solved as a pair
+    (:mod:`optimize.pair`, :func:`optimize.solver.solve_gait_pair`); the one-step
+    transcription takes 0 only."""
+    step_height_m: float = 0.0
+    """Height each step lands above the last (m), in [-0.2, 0.2]: a periodic staircase, the
+    state repeats mirrored and shifted by the step's length and this height."""
     step_time_s: float = 0.4
     num_knots: int = 18
     """Collocation knots over the step (>= 5)."""
@@ -119,7 +140,8 @@ class GaitProblem:
     """c in the cost ||u||^2 + c (torso and hip posture)^2 (N^2 m^2 / rad^2)."""
     friction_coefficient: float = 0.6
     swing_clearance_m: float = 0.15
-    """Swing toe points' height at mid-step, lower bound (m)."""
+    """Swing toe points' height at mid-step above the higher of the two treads, lower bound
+    (m)."""
     min_foot_distance_m: float = 0.2
     """Horizontal distance between the feet's midpoints, lower bound (m)."""
     pelvis_stance_distance_m: list[float] = field(default_factory=lambda: [0.5, 1.0])
@@ -152,6 +174,13 @@ class GaitProblem:
         lo, hi = SPEED_RANGE_MPS
         if not lo <= self.speed_mps <= hi:
             raise ConfigError(f"speed {self.speed_mps} m/s is outside [{lo}, {hi}] m/s")
+        lo, hi = LATERAL_SPEED_RANGE_MPS
+        if not lo <= self.lateral_speed_mps <= hi:
+            raise ConfigError(f"lateral speed {self.lateral_speed_mps} m/s is outside "
+                              f"[{lo}, {hi}] m/s")  # fmt: skip
+        lo, hi = STEP_HEIGHT_RANGE_M
+        if not lo <= self.step_height_m <= hi:
+            raise ConfigError(f"step height {self.step_height_m} m is outside [{lo}, {hi}] m")
         if self.num_knots < MIN_KNOTS:
             raise ConfigError(f"{self.num_knots} knots: at least {MIN_KNOTS} are needed")
         if not 0 <= 2 * self.refined_end_intervals <= self.num_knots - 1:
@@ -187,17 +216,37 @@ class GaitProblem:
             raise ConfigError("friction coefficient must be positive, posture weight >= 0")
         return self
 
+    def grid_point(self) -> dict[str, float]:
+        """The problem's value on every :data:`GRID_AXES` axis."""
+        return {name: float(getattr(self, name)) for name in GRID_AXES}
+
+    @property
+    def swing_floor_m(self) -> float:
+        """Lowest height (m, world z) the swing toe points may take between lift-off and
+        touchdown: the lower of the two treads they move between (0 on flat ground)."""
+        return -abs(self.step_height_m)
+
+    @property
+    def mid_step_floor_m(self) -> float:
+        """Height (m, world z) that the swing toe points clear at mid-step: the clearance
+        above the higher of the stance and the landing tread."""
+        return self.swing_clearance_m + max(0.0, self.step_height_m)
+
     def key(self) -> str:
         """Hash (hex, 16 chars) of everything that decides the solution, formulation included.
 
         The robot model is in it as the SHA-256 of the fixed-spring URDF that the
         transcription reads. Left out: the console output, the Hessian mode and the warm-start
         settings, which, like the initial guess itself (not part of the problem), only change
-        how a solve reaches its optimum.
+        how a solve reaches its optimum. So is every :data:`GRID_AXES` axis at its default
+        value, so that the keys of problems that do not use an axis stay as they were.
         """
         payload = dataclasses.asdict(self)
         for name in PATH_FIELDS:
             payload["solver"].pop(name)
+        for name, default in GRID_AXES.items():
+            if name != "speed_mps" and payload[name] == default:
+                payload.pop(name)
         payload["formulation_version"] = FORMULATION_VERSION
         payload["model_sha256"] = _model_digest()
         text = json.dumps(payload, sort_keys=True)
