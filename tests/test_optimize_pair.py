@@ -34,7 +34,10 @@ KNOTS = 7
 SPEED_MPS = 0.3
 LATERAL_MPS = 0.2
 COST_TOLERANCE = 1e-4  # relative: the pair at lateral speed 0 against the one step
-DENSE_TOLERANCE = 1e-3  # in each constraint's units; 7 knots interpolate coarsely
+# In each constraint's units. 7 knots with two halved intervals at each end leave a regular
+# interval 4 times the default mesh's, and the whole-swing pitch between collocation points
+# grows as its fourth power (about 1e-5 rad on the default mesh).
+DENSE_TOLERANCE = 3e-3
 
 
 @pytest.fixture(scope="module")
