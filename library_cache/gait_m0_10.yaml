@@ -1,7 +1,10 @@
 problem:
   speed_mps: -0.1
+  lateral_speed_mps: 0.0
+  step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 16
+  num_knots: 18
+  refined_end_intervals: 2
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -14,6 +17,7 @@ problem:
   - -1.0
   - 0.0
   swing_foot_pitch: whole_swing
+  lift_off_pitch_rate: true
   stance_width_m: 0.27
   solver:
     name: ipopt
@@ -36,19 +40,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 20
-solve_time_s: 2.6444350749998193
-dynamics_time_s: 0.5136423740000282
+iterations: 35
+solve_time_s: 12.139487363001535
+dynamics_time_s: 3.7669814699875133
 cost:
-  total: 3519.4851840565634
-  torque: 3454.6707439910365
-  posture: 64.81444006552707
+  total: 3685.7473442102337
+  torque: 3613.0667169207013
+  posture: 72.68062728953257
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 7.1339953334054185e-06
-    stance_foot_height_m: 2.62608446201934e-06
-    rod_closure_m: 2.161389955901427e-10
+    stance_foot_drift_m: 1.791236225276438e-06
+    stance_foot_height_m: 2.7326433728325217e-07
+    rod_closure_m: 1.2977929841895275e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -58,24 +62,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 7.191449305960178e-05
-    average_torso_yaw_rad: 4.0331117056800726e-07
+    swing_foot_pitch_rad: 8.939405345118004e-06
+    average_torso_yaw_rad: 2.612390158122452e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.6109445124608088e-10
-    touchdown_foot_height_m: 1.492945350678454e-11
-    impact_velocity_xy_mps: 8.110843940922763e-11
+    touchdown_foot_pitch_rad: 1.3556853900441234e-11
+    touchdown_foot_height_m: 1.4655499036564379e-12
+    impact_velocity_xy_mps: 2.4426142532230077e-12
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 2.7755575615628914e-17
-    average_lateral_velocity_mps: 0.0
-    unit_quaternion: 3.9332981316420046e-12
-  worst_violation: 7.191449305960178e-05
+    average_sagittal_velocity_mps: 1.249000902703301e-16
+    unit_quaternion: 2.1338486533295509e-13
+  worst_violation: 8.939405345118004e-06
   forward_simulation:
-    pelvis_deviation_m: 0.000206580567896513
-    swing_foot_deviation_m: 0.002307226664789967
-    forward_sim_deviation_m: 0.002307226664789967
-    integrator_steps: 211
-  forward_sim_deviation_m: 0.002307226664789967
-  periodicity_residual: 1.9810941775944002e-10
-  dynamics_residual_N: 1.6881204900160327
+    pelvis_deviation_m: 1.0086607970261728e-05
+    swing_foot_deviation_m: 6.508199000542327e-05
+    forward_sim_deviation_m: 6.508199000542327e-05
+    integrator_steps: 224
+  forward_sim_deviation_m: 6.508199000542327e-05
+  periodicity_residual: 1.5429793998045227e-08
+  dynamics_residual_N: 0.1768313190698656
 initial_guess: warm-primal-dual
-problem_key: 04adc7e5d990b231
+problem_key: acb830bb58cb1954

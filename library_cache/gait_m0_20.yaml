@@ -1,7 +1,10 @@
 problem:
   speed_mps: -0.2
+  lateral_speed_mps: 0.0
+  step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 16
+  num_knots: 18
+  refined_end_intervals: 2
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -14,6 +17,7 @@ problem:
   - -1.0
   - 0.0
   swing_foot_pitch: whole_swing
+  lift_off_pitch_rate: true
   stance_width_m: 0.27
   solver:
     name: ipopt
@@ -36,19 +40,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 34
-solve_time_s: 4.449612005999825
-dynamics_time_s: 0.8902517230017111
+iterations: 28
+solve_time_s: 7.228000710998458
+dynamics_time_s: 2.1748626490116294
 cost:
-  total: 3515.9959926891775
-  torque: 3444.540374006217
-  posture: 71.4556186829605
+  total: 3676.4491966113765
+  torque: 3595.6358285740102
+  posture: 80.8133680373663
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 8.072742740714012e-06
-    stance_foot_height_m: 2.9526386578215824e-06
-    rod_closure_m: 2.375258878473119e-10
+    stance_foot_drift_m: 1.4921759219216346e-06
+    stance_foot_height_m: 2.877323374839147e-07
+    rod_closure_m: 1.3511913810049236e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -58,24 +62,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 7.222861980917779e-05
-    average_torso_yaw_rad: 4.6113427972830864e-07
+    swing_foot_pitch_rad: 9.116745493451417e-06
+    average_torso_yaw_rad: 2.73848572744992e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.497745550231119e-10
-    touchdown_foot_height_m: 1.4465942332897441e-11
-    impact_velocity_xy_mps: 6.044574007990633e-10
+    touchdown_foot_pitch_rad: 2.601844316181559e-11
+    touchdown_foot_height_m: 2.5451793450592675e-12
+    impact_velocity_xy_mps: 2.539858297637143e-11
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 3.3861802251067274e-15
-    average_lateral_velocity_mps: 0.0
-    unit_quaternion: 2.5070168163665585e-11
-  worst_violation: 7.222861980917779e-05
+    average_sagittal_velocity_mps: 8.881784197001252e-16
+    unit_quaternion: 7.450262629049575e-12
+  worst_violation: 9.116745493451417e-06
   forward_simulation:
-    pelvis_deviation_m: 0.0002287259851161038
-    swing_foot_deviation_m: 0.002377357724382075
-    forward_sim_deviation_m: 0.002377357724382075
-    integrator_steps: 201
-  forward_sim_deviation_m: 0.002377357724382075
-  periodicity_residual: 7.709301530489654e-10
-  dynamics_residual_N: 2.432014855554449
+    pelvis_deviation_m: 9.986736728020667e-06
+    swing_foot_deviation_m: 7.235157147772327e-05
+    forward_sim_deviation_m: 7.235157147772327e-05
+    integrator_steps: 211
+  forward_sim_deviation_m: 7.235157147772327e-05
+  periodicity_residual: 1.5796412344837307e-08
+  dynamics_residual_N: 0.18418668011893224
 initial_guess: warm-primal-dual
-problem_key: e6add841c8883910
+problem_key: 6787fc7afbb80d45

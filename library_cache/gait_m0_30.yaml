@@ -1,7 +1,10 @@
 problem:
   speed_mps: -0.3
+  lateral_speed_mps: 0.0
+  step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 16
+  num_knots: 18
+  refined_end_intervals: 2
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -14,6 +17,7 @@ problem:
   - -1.0
   - 0.0
   swing_foot_pitch: whole_swing
+  lift_off_pitch_rate: true
   stance_width_m: 0.27
   solver:
     name: ipopt
@@ -36,19 +40,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 20
-solve_time_s: 2.5792335750002167
-dynamics_time_s: 0.4619041199989624
+iterations: 28
+solve_time_s: 6.739574671999435
+dynamics_time_s: 2.024748149993684
 cost:
-  total: 3515.8735812732666
-  torque: 3428.853498415988
-  posture: 87.02008285727861
+  total: 3670.414053880923
+  torque: 3572.58596177102
+  posture: 97.82809210990322
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.0898210837551048e-05
-    stance_foot_height_m: 3.5114349976120285e-06
-    rod_closure_m: 2.7755597820089406e-10
+    stance_foot_drift_m: 9.641373406726883e-07
+    stance_foot_height_m: 3.495701032252274e-07
+    rod_closure_m: 1.3704204437914314e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -58,24 +62,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 7.185892769467192e-05
-    average_torso_yaw_rad: 5.821367131205357e-07
+    swing_foot_pitch_rad: 9.415254138864132e-06
+    average_torso_yaw_rad: 3.0842704098761175e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 5.209767689277375e-13
-    touchdown_foot_height_m: 8.975042931069765e-13
-    impact_velocity_xy_mps: 5.599031793757092e-10
+    touchdown_foot_pitch_rad: 9.815528558710463e-12
+    touchdown_foot_height_m: 1.196057142216489e-12
+    impact_velocity_xy_mps: 2.14483986127334e-12
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 6.716849298982197e-15
-    average_lateral_velocity_mps: 0.0
-    unit_quaternion: 1.294453433331455e-11
-  worst_violation: 7.185892769467192e-05
+    average_sagittal_velocity_mps: 5.551115123125783e-16
+    unit_quaternion: 4.973799150320701e-14
+  worst_violation: 9.415254138864132e-06
   forward_simulation:
-    pelvis_deviation_m: 0.00024207345287189844
-    swing_foot_deviation_m: 0.0024197068124283427
-    forward_sim_deviation_m: 0.0024197068124283427
-    integrator_steps: 219
-  forward_sim_deviation_m: 0.0024197068124283427
-  periodicity_residual: 7.992911332799224e-10
-  dynamics_residual_N: 3.187731812642575
+    pelvis_deviation_m: 9.455494938289717e-06
+    swing_foot_deviation_m: 7.823570328222778e-05
+    forward_sim_deviation_m: 7.823570328222778e-05
+    integrator_steps: 211
+  forward_sim_deviation_m: 7.823570328222778e-05
+  periodicity_residual: 1.98125827965967e-08
+  dynamics_residual_N: 0.19437230931010774
 initial_guess: warm-primal-dual
-problem_key: eb0731236fda6803
+problem_key: 5d1f2203a03a0a73

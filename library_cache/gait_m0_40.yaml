@@ -1,7 +1,10 @@
 problem:
   speed_mps: -0.4
+  lateral_speed_mps: 0.0
+  step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 16
+  num_knots: 18
+  refined_end_intervals: 2
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -14,6 +17,7 @@ problem:
   - -1.0
   - 0.0
   swing_foot_pitch: whole_swing
+  lift_off_pitch_rate: true
   stance_width_m: 0.27
   solver:
     name: ipopt
@@ -36,19 +40,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 20
-solve_time_s: 3.303306586999952
-dynamics_time_s: 0.6308376609963489
+iterations: 25
+solve_time_s: 6.275670432998595
+dynamics_time_s: 1.9802749279988348
 cost:
-  total: 3534.0801233898596
-  torque: 3421.6260405959683
-  posture: 112.4540827938911
+  total: 3684.222204439949
+  torque: 3563.822595671496
+  posture: 120.39960876845316
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.6880273023919812e-05
-    stance_foot_height_m: 5.332450754846896e-06
-    rod_closure_m: 3.5917424590081737e-10
+    stance_foot_drift_m: 1.2591933116479215e-06
+    stance_foot_height_m: 4.2410596207131945e-07
+    rod_closure_m: 1.33426047987939e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -58,24 +62,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 7.072201923483809e-05
-    average_torso_yaw_rad: 8.206714477112425e-07
+    swing_foot_pitch_rad: 9.62437106486628e-06
+    average_torso_yaw_rad: 3.99801949657933e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.631160559453015e-14
-    touchdown_foot_height_m: 9.9777824891234e-13
-    impact_velocity_xy_mps: 2.457900809965663e-11
+    touchdown_foot_pitch_rad: 1.0061077899513978e-12
+    touchdown_foot_height_m: 5.154418558639406e-13
+    impact_velocity_xy_mps: 5.192513086171857e-12
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 3.3306690738754696e-16
-    average_lateral_velocity_mps: 0.0
-    unit_quaternion: 1.1055600879217309e-12
-  worst_violation: 7.072201923483809e-05
+    average_sagittal_velocity_mps: 8.881784197001252e-16
+    unit_quaternion: 1.7852386235972517e-13
+  worst_violation: 9.62437106486628e-06
   forward_simulation:
-    pelvis_deviation_m: 0.00023502004965859295
-    swing_foot_deviation_m: 0.002369139093691471
-    forward_sim_deviation_m: 0.002369139093691471
-    integrator_steps: 222
-  forward_sim_deviation_m: 0.002369139093691471
-  periodicity_residual: 1.2883150102283025e-10
-  dynamics_residual_N: 3.6588044880877817
+    pelvis_deviation_m: 8.954101642845354e-06
+    swing_foot_deviation_m: 8.795856793552004e-05
+    forward_sim_deviation_m: 8.795856793552004e-05
+    integrator_steps: 224
+  forward_sim_deviation_m: 8.795856793552004e-05
+  periodicity_residual: 2.2554865974910854e-08
+  dynamics_residual_N: 0.20901204405647178
 initial_guess: warm-primal-dual
-problem_key: 9927bb5855ee924d
+problem_key: b3cecec9f9e83f46

@@ -1,7 +1,10 @@
 problem:
   speed_mps: -0.7
+  lateral_speed_mps: 0.0
+  step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 16
+  num_knots: 18
+  refined_end_intervals: 2
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -14,6 +17,7 @@ problem:
   - -1.0
   - 0.0
   swing_foot_pitch: whole_swing
+  lift_off_pitch_rate: true
   stance_width_m: 0.27
   solver:
     name: ipopt
@@ -36,46 +40,45 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 37
-solve_time_s: 5.053666353999688
-dynamics_time_s: 1.0248462380018282
+iterations: 23
+solve_time_s: 4.648699691002548
+dynamics_time_s: 1.3987941800005501
 cost:
-  total: 3685.3648162996
-  torque: 3569.733221842578
-  posture: 115.63159445702179
+  total: 3811.1307727255194
+  torque: 3680.411567166072
+  posture: 130.7192055594473
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 3.100059208099859e-05
-    stance_foot_height_m: 8.687961450128123e-06
-    rod_closure_m: 5.480613740616036e-10
+    stance_foot_drift_m: 1.6536399651129186e-06
+    stance_foot_height_m: 6.920477488639443e-07
+    rod_closure_m: 1.617239675510973e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
     joint_limits_rad: 0.0
     joint_speed_limits_radps: 0.0
-    foot_distance_m: 2.3551025395807113e-05
+    foot_distance_m: 2.2462264272243848e-05
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 7.213778547868264e-05
-    average_torso_yaw_rad: 1.101339682958724e-06
+    swing_foot_pitch_rad: 9.613467902993002e-06
+    average_torso_yaw_rad: 5.30888023572533e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 7.142494030209751e-13
-    touchdown_foot_height_m: 9.573460080236629e-12
-    impact_velocity_xy_mps: 3.8377517830312513e-10
+    touchdown_foot_pitch_rad: 2.545525514036153e-12
+    touchdown_foot_height_m: 6.935285679077197e-13
+    impact_velocity_xy_mps: 7.480616820432218e-12
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 1.1102230246251565e-16
-    average_lateral_velocity_mps: 0.0
-    unit_quaternion: 2.6814328535351706e-11
-  worst_violation: 7.213778547868264e-05
+    average_sagittal_velocity_mps: 2.220446049250313e-16
+    unit_quaternion: 6.128431095930864e-14
+  worst_violation: 2.2462264272243848e-05
   forward_simulation:
-    pelvis_deviation_m: 0.00018654309018579954
-    swing_foot_deviation_m: 0.002235773724664497
-    forward_sim_deviation_m: 0.002235773724664497
-    integrator_steps: 211
-  forward_sim_deviation_m: 0.002235773724664497
-  periodicity_residual: 9.036396075856601e-10
-  dynamics_residual_N: 4.518586475190702
+    pelvis_deviation_m: 1.0113128815846932e-05
+    swing_foot_deviation_m: 0.00014218337060046578
+    forward_sim_deviation_m: 0.00014218337060046578
+    integrator_steps: 222
+  forward_sim_deviation_m: 0.00014218337060046578
+  periodicity_residual: 2.1763240265482153e-08
+  dynamics_residual_N: 0.3835958063629601
 initial_guess: warm-primal-dual
-problem_key: 469c5c1daba0a556
+problem_key: 4f9b4ee4b9665e18

@@ -1,7 +1,10 @@
 problem:
   speed_mps: -0.9
+  lateral_speed_mps: 0.0
+  step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 16
+  num_knots: 18
+  refined_end_intervals: 2
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -14,6 +17,7 @@ problem:
   - -1.0
   - 0.0
   swing_foot_pitch: whole_swing
+  lift_off_pitch_rate: true
   stance_width_m: 0.27
   solver:
     name: ipopt
@@ -36,46 +40,45 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 17
-solve_time_s: 2.242738774999907
-dynamics_time_s: 0.4298087130005115
+iterations: 21
+solve_time_s: 4.278758250002284
+dynamics_time_s: 1.3838125940019381
 cost:
-  total: 3849.2110844172166
-  torque: 3733.1584133123315
-  posture: 116.05267110488514
+  total: 3949.802565347215
+  torque: 3818.3339432432435
+  posture: 131.4686221039714
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 3.337759080206115e-05
-    stance_foot_height_m: 8.43598102882176e-06
-    rod_closure_m: 7.464440177074039e-10
+    stance_foot_drift_m: 2.0015302417547565e-06
+    stance_foot_height_m: 1.362031373478012e-06
+    rod_closure_m: 1.8033663451433313e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
     joint_limits_rad: 0.0
     joint_speed_limits_radps: 0.0
-    foot_distance_m: 5.514916038346085e-05
+    foot_distance_m: 4.175407943204923e-05
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 7.334170856871724e-05
-    average_torso_yaw_rad: 1.04023224635659e-06
+    swing_foot_pitch_rad: 9.833144024978266e-06
+    average_torso_yaw_rad: 4.133892387886591e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 2.1129496905499906e-13
-    touchdown_foot_height_m: 6.44061193266765e-13
-    impact_velocity_xy_mps: 7.351930609439394e-11
+    touchdown_foot_pitch_rad: 4.1902127708114625e-12
+    touchdown_foot_height_m: 9.66803026525298e-13
+    impact_velocity_xy_mps: 1.2924404602099315e-11
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 0.0
-    average_lateral_velocity_mps: 0.0
-    unit_quaternion: 1.9810819651411293e-12
-  worst_violation: 7.334170856871724e-05
+    average_sagittal_velocity_mps: 7.771561172376096e-16
+    unit_quaternion: 2.7355895326763857e-13
+  worst_violation: 4.175407943204923e-05
   forward_simulation:
-    pelvis_deviation_m: 0.00015040687778239824
-    swing_foot_deviation_m: 0.0019304387627295165
-    forward_sim_deviation_m: 0.0019304387627295165
-    integrator_steps: 222
-  forward_sim_deviation_m: 0.0019304387627295165
-  periodicity_residual: 7.596723250458126e-11
-  dynamics_residual_N: 4.0652292368467045
+    pelvis_deviation_m: 1.1466368894408869e-05
+    swing_foot_deviation_m: 0.00016534434775756395
+    forward_sim_deviation_m: 0.00016534434775756395
+    integrator_steps: 232
+  forward_sim_deviation_m: 0.00016534434775756395
+  periodicity_residual: 2.992383477118388e-08
+  dynamics_residual_N: 0.48274702652234147
 initial_guess: warm-primal-dual
-problem_key: ac1bff7bf31ff3b8
+problem_key: a10b053d5e905b0c

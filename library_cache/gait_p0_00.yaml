@@ -1,7 +1,10 @@
 problem:
   speed_mps: 0.0
+  lateral_speed_mps: 0.0
+  step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 16
+  num_knots: 18
+  refined_end_intervals: 2
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -14,6 +17,7 @@ problem:
   - -1.0
   - 0.0
   swing_foot_pitch: whole_swing
+  lift_off_pitch_rate: true
   stance_width_m: 0.27
   solver:
     name: ipopt
@@ -36,19 +40,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 58
-solve_time_s: 10.29305127499947
-dynamics_time_s: 2.4459251269995548
+iterations: 87
+solve_time_s: 13.401756189996377
+dynamics_time_s: 4.044213781042345
 cost:
-  total: 3522.4764960054827
-  torque: 3459.070042721311
-  posture: 63.40645328417163
+  total: 3694.28881171006
+  torque: 3623.9644741380703
+  posture: 70.32433757199006
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 6.724844122035778e-06
-    stance_foot_height_m: 2.440757338850741e-06
-    rod_closure_m: 2.0353063678868466e-10
+    stance_foot_drift_m: 1.997073217782641e-06
+    stance_foot_height_m: 3.1192559214743287e-07
+    rod_closure_m: 1.272950633790515e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -58,24 +62,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 7.116013944072763e-05
-    average_torso_yaw_rad: 3.683562265544601e-07
+    swing_foot_pitch_rad: 8.891657822294444e-06
+    average_torso_yaw_rad: 2.544650139794859e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 2.945673069912311e-11
-    touchdown_foot_height_m: 2.674298282823173e-12
-    impact_velocity_xy_mps: 6.415490361177945e-11
+    touchdown_foot_pitch_rad: 3.071678233909863e-11
+    touchdown_foot_height_m: 3.0980426557469798e-12
+    impact_velocity_xy_mps: 3.953304697490445e-12
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 6.591949208711867e-16
-    average_lateral_velocity_mps: 0.0
-    unit_quaternion: 7.51532169829261e-12
-  worst_violation: 7.116013944072763e-05
+    average_sagittal_velocity_mps: 6.938893903907228e-17
+    unit_quaternion: 5.524469770534779e-13
+  worst_violation: 8.891657822294444e-06
   forward_simulation:
-    pelvis_deviation_m: 0.00018243586110287455
-    swing_foot_deviation_m: 0.0022266635143062415
-    forward_sim_deviation_m: 0.0022266635143062415
-    integrator_steps: 201
-  forward_sim_deviation_m: 0.0022266635143062415
-  periodicity_residual: 6.41393604894347e-11
-  dynamics_residual_N: 1.161484347753742
+    pelvis_deviation_m: 9.943884599806572e-06
+    swing_foot_deviation_m: 5.8514023686257595e-05
+    forward_sim_deviation_m: 5.8514023686257595e-05
+    integrator_steps: 223
+  forward_sim_deviation_m: 5.8514023686257595e-05
+  periodicity_residual: 1.577803365737651e-08
+  dynamics_residual_N: 0.16551440245837057
 initial_guess: cold, touchdown-only first
-problem_key: e88b5c23ad539d87
+problem_key: 5c60bf8dc389f3e1

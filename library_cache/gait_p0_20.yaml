@@ -1,7 +1,10 @@
 problem:
   speed_mps: 0.2
+  lateral_speed_mps: 0.0
+  step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 16
+  num_knots: 18
+  refined_end_intervals: 2
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -14,6 +17,7 @@ problem:
   - -1.0
   - 0.0
   swing_foot_pitch: whole_swing
+  lift_off_pitch_rate: true
   stance_width_m: 0.27
   solver:
     name: ipopt
@@ -36,19 +40,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 37
-solve_time_s: 5.201666337000006
-dynamics_time_s: 1.0692014049959653
+iterations: 22
+solve_time_s: 7.28817166799854
+dynamics_time_s: 2.2032628979941364
 cost:
-  total: 3523.2853103519415
-  torque: 3449.1929471309804
-  posture: 74.09236322096089
+  total: 3707.114788637649
+  torque: 3626.375388410489
+  posture: 80.73940022715966
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 7.3507514644910454e-06
-    stance_foot_height_m: 2.6548609446189197e-06
-    rod_closure_m: 2.011133481971683e-10
+    stance_foot_drift_m: 2.0901812826101818e-06
+    stance_foot_height_m: 3.409368896992171e-07
+    rod_closure_m: 1.3171275181633746e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -58,24 +62,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 6.877162589321801e-05
-    average_torso_yaw_rad: 3.295325771569932e-07
+    swing_foot_pitch_rad: 9.121186325727433e-06
+    average_torso_yaw_rad: 2.5817971832778125e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 4.023118274477249e-12
-    touchdown_foot_height_m: 2.7166255356370073e-12
-    impact_velocity_xy_mps: 3.4456942854532713e-10
+    touchdown_foot_pitch_rad: 1.4365153634256033e-10
+    touchdown_foot_height_m: 1.3354747863125738e-11
+    impact_velocity_xy_mps: 4.989936241983628e-11
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 3.635980405647388e-15
-    average_lateral_velocity_mps: 0.0
-    unit_quaternion: 1.5122347818419257e-11
-  worst_violation: 6.877162589321801e-05
+    average_sagittal_velocity_mps: 3.608224830031759e-16
+    unit_quaternion: 7.901457266257239e-12
+  worst_violation: 9.121186325727433e-06
   forward_simulation:
-    pelvis_deviation_m: 0.00013897898182820164
-    swing_foot_deviation_m: 0.0020769276716041144
-    forward_sim_deviation_m: 0.0020769276716041144
-    integrator_steps: 201
-  forward_sim_deviation_m: 0.0020769276716041144
-  periodicity_residual: 5.32155208787799e-10
-  dynamics_residual_N: 1.1822971598995764
+    pelvis_deviation_m: 9.051382212557338e-06
+    swing_foot_deviation_m: 4.8016386192998915e-05
+    forward_sim_deviation_m: 4.8016386192998915e-05
+    integrator_steps: 219
+  forward_sim_deviation_m: 4.8016386192998915e-05
+  periodicity_residual: 1.693615403475235e-08
+  dynamics_residual_N: 0.29360372094691733
 initial_guess: warm-primal-dual
-problem_key: 9887070ac0834998
+problem_key: 7d0e82943442e95c

@@ -1,7 +1,10 @@
 problem:
   speed_mps: 0.3
+  lateral_speed_mps: 0.0
+  step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 16
+  num_knots: 18
+  refined_end_intervals: 2
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -14,6 +17,7 @@ problem:
   - -1.0
   - 0.0
   swing_foot_pitch: whole_swing
+  lift_off_pitch_rate: true
   stance_width_m: 0.27
   solver:
     name: ipopt
@@ -36,19 +40,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 23
-solve_time_s: 2.747751021000113
-dynamics_time_s: 0.5476949039962165
+iterations: 34
+solve_time_s: 8.046356096998352
+dynamics_time_s: 2.3832468690306996
 cost:
-  total: 3525.8081665633026
-  torque: 3435.0551245286542
-  posture: 90.7530420346482
+  total: 3715.961658417485
+  torque: 3619.2146440312063
+  posture: 96.747014386279
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 8.73236791880394e-06
-    stance_foot_height_m: 3.316642426608174e-06
-    rod_closure_m: 2.192626080699256e-10
+    stance_foot_drift_m: 1.7548817825979723e-06
+    stance_foot_height_m: 4.269963449973768e-07
+    rod_closure_m: 1.3484768857097151e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -58,24 +62,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 6.717436652365521e-05
-    average_torso_yaw_rad: 3.570410872299557e-07
+    swing_foot_pitch_rad: 9.435098797213597e-06
+    average_torso_yaw_rad: 3.2133703594490123e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 9.608331383256045e-13
-    touchdown_foot_height_m: 5.059980212607229e-13
-    impact_velocity_xy_mps: 2.539877336227292e-10
+    touchdown_foot_pitch_rad: 9.99897444504309e-12
+    touchdown_foot_height_m: 1.1503922814348755e-12
+    impact_velocity_xy_mps: 3.36689842672655e-11
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 0.0
-    average_lateral_velocity_mps: 0.0
-    unit_quaternion: 8.136824547477772e-12
-  worst_violation: 6.717436652365521e-05
+    average_sagittal_velocity_mps: 2.220446049250313e-16
+    unit_quaternion: 1.6657786261475849e-12
+  worst_violation: 9.435098797213597e-06
   forward_simulation:
-    pelvis_deviation_m: 0.00011951511202719749
-    swing_foot_deviation_m: 0.001981772088056778
-    forward_sim_deviation_m: 0.001981772088056778
-    integrator_steps: 206
-  forward_sim_deviation_m: 0.001981772088056778
-  periodicity_residual: 2.247650954245728e-10
-  dynamics_residual_N: 1.3005842495794013
+    pelvis_deviation_m: 7.85266962631938e-06
+    swing_foot_deviation_m: 4.2353332678906706e-05
+    forward_sim_deviation_m: 4.2353332678906706e-05
+    integrator_steps: 219
+  forward_sim_deviation_m: 4.2353332678906706e-05
+  periodicity_residual: 1.714112096706799e-08
+  dynamics_residual_N: 0.3219051889950837
 initial_guess: warm-primal-dual
-problem_key: 49618e52fd9f9cf9
+problem_key: 96d7a761af8af8de

@@ -1,7 +1,10 @@
 problem:
   speed_mps: 0.4
+  lateral_speed_mps: 0.0
+  step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 16
+  num_knots: 18
+  refined_end_intervals: 2
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -14,6 +17,7 @@ problem:
   - -1.0
   - 0.0
   swing_foot_pitch: whole_swing
+  lift_off_pitch_rate: true
   stance_width_m: 0.27
   solver:
     name: ipopt
@@ -36,46 +40,45 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 32
-solve_time_s: 4.164165491999938
-dynamics_time_s: 0.8281044359960106
+iterations: 27
+solve_time_s: 7.975191641999118
+dynamics_time_s: 2.7861139239612385
 cost:
-  total: 3546.974441698334
-  torque: 3432.459057235506
-  posture: 114.51538446282805
+  total: 3744.907323818273
+  torque: 3626.3524208860294
+  posture: 118.55490293224373
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.0618301208867309e-05
-    stance_foot_height_m: 4.5185522964119595e-06
-    rod_closure_m: 2.6017155096980105e-10
+    stance_foot_drift_m: 1.6235542765058453e-06
+    stance_foot_height_m: 5.660587115222104e-07
+    rod_closure_m: 1.3464418469055772e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
     joint_limits_rad: 0.0
     joint_speed_limits_radps: 0.0
-    foot_distance_m: 7.427647623903244e-07
+    foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 6.57373877512639e-05
-    average_torso_yaw_rad: 4.3213040749998273e-07
+    swing_foot_pitch_rad: 9.681859358012538e-06
+    average_torso_yaw_rad: 4.2103980226241254e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 2.7279767902715563e-12
-    touchdown_foot_height_m: 1.4334228248813474e-12
-    impact_velocity_xy_mps: 1.2936511410710505e-10
+    touchdown_foot_pitch_rad: 4.540816808524525e-11
+    touchdown_foot_height_m: 5.818054371609094e-12
+    impact_velocity_xy_mps: 2.4619500882394618e-11
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 5.551115123125783e-17
-    average_lateral_velocity_mps: 0.0
-    unit_quaternion: 6.6908700802059684e-12
-  worst_violation: 6.57373877512639e-05
+    average_sagittal_velocity_mps: 2.6645352591003757e-15
+    unit_quaternion: 2.7922109069322687e-12
+  worst_violation: 9.681859358012538e-06
   forward_simulation:
-    pelvis_deviation_m: 0.00010144468453087481
-    swing_foot_deviation_m: 0.0018528508860746582
-    forward_sim_deviation_m: 0.0018528508860746582
-    integrator_steps: 208
-  forward_sim_deviation_m: 0.0018528508860746582
-  periodicity_residual: 1.3158718559225235e-10
-  dynamics_residual_N: 1.484881382066078
+    pelvis_deviation_m: 7.211749709226365e-06
+    swing_foot_deviation_m: 3.6928067845355245e-05
+    forward_sim_deviation_m: 3.6928067845355245e-05
+    integrator_steps: 211
+  forward_sim_deviation_m: 3.6928067845355245e-05
+  periodicity_residual: 1.7140814545513194e-08
+  dynamics_residual_N: 0.3387769711057409
 initial_guess: warm-primal-dual
-problem_key: 9f8d494488c2ec59
+problem_key: b32a7892c8993acb

@@ -1,7 +1,10 @@
 problem:
   speed_mps: 0.6
+  lateral_speed_mps: 0.0
+  step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 16
+  num_knots: 18
+  refined_end_intervals: 2
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -14,6 +17,7 @@ problem:
   - -1.0
   - 0.0
   swing_foot_pitch: whole_swing
+  lift_off_pitch_rate: true
   stance_width_m: 0.27
   solver:
     name: ipopt
@@ -36,46 +40,45 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 35
-solve_time_s: 4.802842045999569
-dynamics_time_s: 1.1468169749978188
+iterations: 34
+solve_time_s: 9.935236707999138
+dynamics_time_s: 3.4004556289910397
 cost:
-  total: 3639.5417811189254
-  torque: 3518.1013439293342
-  posture: 121.44043718959105
+  total: 3849.7382687146987
+  torque: 3723.7178332999733
+  posture: 126.02043541472524
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.1610192407668363e-05
-    stance_foot_height_m: 6.52428451294873e-06
-    rod_closure_m: 3.134710269137031e-10
+    stance_foot_drift_m: 1.807795288223668e-06
+    stance_foot_height_m: 8.089110970291302e-07
+    rod_closure_m: 1.249341741171861e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
     joint_limits_rad: 0.0
     joint_speed_limits_radps: 0.0
-    foot_distance_m: 4.2470806113359405e-06
+    foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 6.480300862474402e-05
-    average_torso_yaw_rad: 4.7307377783580365e-07
+    swing_foot_pitch_rad: 9.562945788907747e-06
+    average_torso_yaw_rad: 5.16644777394772e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 7.519252335039506e-14
-    touchdown_foot_height_m: 4.242786677544075e-13
-    impact_velocity_xy_mps: 1.1760661888793322e-12
+    touchdown_foot_pitch_rad: 1.5673073868990904e-10
+    touchdown_foot_height_m: 2.1353627199793834e-11
+    impact_velocity_xy_mps: 8.022513486860561e-10
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 0.0
-    average_lateral_velocity_mps: 0.0
-    unit_quaternion: 3.33288951992472e-13
-  worst_violation: 6.480300862474402e-05
+    average_sagittal_velocity_mps: 6.8833827526759706e-15
+    unit_quaternion: 2.0938561995365035e-10
+  worst_violation: 9.562945788907747e-06
   forward_simulation:
-    pelvis_deviation_m: 7.654691585738442e-05
-    swing_foot_deviation_m: 0.0017729662378019203
-    forward_sim_deviation_m: 0.0017729662378019203
-    integrator_steps: 203
-  forward_sim_deviation_m: 0.0017729662378019203
-  periodicity_residual: 2.007505273127208e-12
-  dynamics_residual_N: 1.7113033817635692
+    pelvis_deviation_m: 7.565707544880136e-06
+    swing_foot_deviation_m: 3.882590049429689e-05
+    forward_sim_deviation_m: 3.882590049429689e-05
+    integrator_steps: 220
+  forward_sim_deviation_m: 3.882590049429689e-05
+  periodicity_residual: 1.7428497312010904e-08
+  dynamics_residual_N: 0.44070378611163896
 initial_guess: warm-primal-dual
-problem_key: c1a408208b6ac95b
+problem_key: 85382aa14b5feec8

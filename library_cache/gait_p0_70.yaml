@@ -1,7 +1,10 @@
 problem:
   speed_mps: 0.7
+  lateral_speed_mps: 0.0
+  step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 16
+  num_knots: 18
+  refined_end_intervals: 2
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -14,6 +17,7 @@ problem:
   - -1.0
   - 0.0
   swing_foot_pitch: whole_swing
+  lift_off_pitch_rate: true
   stance_width_m: 0.27
   solver:
     name: ipopt
@@ -36,46 +40,45 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 36
-solve_time_s: 5.779718722000325
-dynamics_time_s: 1.255163405995063
+iterations: 25
+solve_time_s: 5.514060753001104
+dynamics_time_s: 1.6765737419955258
 cost:
-  total: 3705.7451056536524
-  torque: 3582.1126107488785
-  posture: 123.63249490477395
+  total: 3920.0545737814496
+  torque: 3791.9955203675604
+  posture: 128.0590534138892
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.1841793393890798e-05
-    stance_foot_height_m: 7.731958997891919e-06
-    rod_closure_m: 3.4484881616947405e-10
+    stance_foot_drift_m: 1.989344213797206e-06
+    stance_foot_height_m: 9.2685762877881e-07
+    rod_closure_m: 1.1920919806840402e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
     joint_limits_rad: 0.0
     joint_speed_limits_radps: 0.0
-    foot_distance_m: 0.0
+    foot_distance_m: 3.311033548825115e-05
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 6.444718135651122e-05
-    average_torso_yaw_rad: 4.855036586323171e-07
+    swing_foot_pitch_rad: 9.528337512844507e-06
+    average_torso_yaw_rad: 5.542710200035807e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.516183632213522e-12
-    touchdown_foot_height_m: 1.0385386994826717e-11
-    impact_velocity_xy_mps: 7.429571454581341e-10
+    touchdown_foot_pitch_rad: 8.176999927657187e-11
+    touchdown_foot_height_m: 9.306125314800795e-12
+    impact_velocity_xy_mps: 3.0024593922206577e-12
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 8.770761894538737e-15
-    average_lateral_velocity_mps: 0.0
-    unit_quaternion: 4.102873596423251e-11
-  worst_violation: 6.444718135651122e-05
+    average_sagittal_velocity_mps: 8.881784197001252e-16
+    unit_quaternion: 1.6275869541004795e-13
+  worst_violation: 3.311033548825115e-05
   forward_simulation:
-    pelvis_deviation_m: 6.781384243509606e-05
-    swing_foot_deviation_m: 0.0017359773365248578
-    forward_sim_deviation_m: 0.0017359773365248578
-    integrator_steps: 205
-  forward_sim_deviation_m: 0.0017359773365248578
-  periodicity_residual: 1.488321355047617e-09
-  dynamics_residual_N: 1.9307292506695077
+    pelvis_deviation_m: 7.813360418132344e-06
+    swing_foot_deviation_m: 4.1518991020072894e-05
+    forward_sim_deviation_m: 4.1518991020072894e-05
+    integrator_steps: 215
+  forward_sim_deviation_m: 4.1518991020072894e-05
+  periodicity_residual: 1.788605530350651e-08
+  dynamics_residual_N: 0.4886445680969924
 initial_guess: warm-primal-dual
-problem_key: e97b7c31d628dc29
+problem_key: befb0205c6287273

@@ -1,7 +1,10 @@
 problem:
   speed_mps: 1.0
+  lateral_speed_mps: 0.0
+  step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 16
+  num_knots: 18
+  refined_end_intervals: 2
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -14,6 +17,7 @@ problem:
   - -1.0
   - 0.0
   swing_foot_pitch: whole_swing
+  lift_off_pitch_rate: true
   stance_width_m: 0.27
   solver:
     name: ipopt
@@ -36,46 +40,45 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 23
-solve_time_s: 3.3575396169999294
-dynamics_time_s: 0.8125958790010372
+iterations: 22
+solve_time_s: 3.098224572997424
+dynamics_time_s: 0.8854451199695177
 cost:
-  total: 4125.4529911234995
-  torque: 3962.7138613648417
-  posture: 162.73912975865753
+  total: 4189.86047402284
+  torque: 4055.930187993491
+  posture: 133.93028602934947
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.074133190765881e-05
-    stance_foot_height_m: 1.1175766743885818e-05
-    rod_closure_m: 3.3956404354995584e-10
-    friction_cone_N: 7.357447298073083e-07
+    stance_foot_drift_m: 2.3988285747927884e-06
+    stance_foot_height_m: 1.1686907863406315e-06
+    rod_closure_m: 1.4497048006489877e-10
+    friction_cone_N: 1.7711608016857412e-08
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
     joint_limits_rad: 0.0
     joint_speed_limits_radps: 0.0
-    foot_distance_m: 8.27194399618536e-05
+    foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 5.694042911244888e-05
-    average_torso_yaw_rad: 8.326826449796959e-07
+    swing_foot_pitch_rad: 9.678993609701328e-06
+    average_torso_yaw_rad: 6.479291948368465e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.34471285145151e-13
-    touchdown_foot_height_m: 4.5437265061565313e-13
-    impact_velocity_xy_mps: 2.5817507853798105e-11
+    touchdown_foot_pitch_rad: 8.159379415174703e-11
+    touchdown_foot_height_m: 9.49738204747419e-12
+    impact_velocity_xy_mps: 1.7085901107567053e-12
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 0.0
-    average_lateral_velocity_mps: 0.0
-    unit_quaternion: 2.1049828546892968e-13
-  worst_violation: 8.27194399618536e-05
+    average_sagittal_velocity_mps: 1.1102230246251565e-16
+    unit_quaternion: 2.398081733190338e-14
+  worst_violation: 9.678993609701328e-06
   forward_simulation:
-    pelvis_deviation_m: 8.256878644895079e-05
-    swing_foot_deviation_m: 0.0014825175481303504
-    forward_sim_deviation_m: 0.0014825175481303504
-    integrator_steps: 189
-  forward_sim_deviation_m: 0.0014825175481303504
-  periodicity_residual: 2.2605917138207587e-11
-  dynamics_residual_N: 3.3072570366909204
+    pelvis_deviation_m: 8.571231271998813e-06
+    swing_foot_deviation_m: 5.093829577708498e-05
+    forward_sim_deviation_m: 5.093829577708498e-05
+    integrator_steps: 220
+  forward_sim_deviation_m: 5.093829577708498e-05
+  periodicity_residual: 1.6766680932533973e-08
+  dynamics_residual_N: 0.6149019249851015
 initial_guess: warm-primal-dual
-problem_key: 41136a6c29a6bfe9
+problem_key: 8416948256418b64
