@@ -35,6 +35,7 @@ import copy
 import fcntl
 import multiprocessing
 import os
+import socket
 from collections.abc import Callable, Iterator, Sequence
 from contextlib import contextmanager
 from dataclasses import asdict, dataclass, field
@@ -93,6 +94,9 @@ class GaitResult:
     """Problems found with the cached files of this speed (they were rebuilt)."""
     lateral_speed_mps: float = 0.0
     step_height_m: float = 0.0
+    worker: str = ""
+    """``host:pid`` of the process that solved the gait (:func:`worker_id`; the manifest
+    entry's, for a reused gait); empty if not recorded."""
 
     @property
     def point(self) -> GridPoint:
@@ -127,6 +131,13 @@ class SolveOutcome:
     fit: GaitFit | None
     initial_guess: str
     reason: str
+    worker: str = ""
+    """``host:pid`` of the process that ran the task (:func:`worker_id`)."""
+
+
+def worker_id() -> str:
+    """``host:pid`` of this process: where a task ran, recorded with its gait."""
+    return f"{socket.gethostname()}:{os.getpid()}"
 
 
 def solve_speed(
@@ -141,7 +152,8 @@ def solve_speed(
     An exception in the solver or the fit counts as a failed attempt with its message as the
     reason; the outcome keeps the last attempt's gait.
     """
-    outcome, tried = SolveOutcome(None, None, "", "no initial guess"), []
+    worker = worker_id()
+    outcome, tried = SolveOutcome(None, None, "", "no initial guess", worker), []
     for guess in guesses:
         label = ", then ".join([*tried, guess.label])
         tried.append(f"{guess.label} (failed)")
@@ -149,12 +161,13 @@ def solve_speed(
             gait = solve(problem, warm_start=guess.gait)
             rejection = dense_rejection(gait, accepted_violation)
             if gait.status == "solved" and rejection is None:
-                return SolveOutcome(gait, fit_gait(gait, fit_config), label, gait.solver_status)
+                fit = fit_gait(gait, fit_config)
+                return SolveOutcome(gait, fit, label, gait.solver_status, worker)
             if rejection is not None:
                 gait.status, gait.solver_status = "failed", f"{gait.solver_status}; {rejection}"
-            outcome = SolveOutcome(gait, None, label, gait.solver_status)
+            outcome = SolveOutcome(gait, None, label, gait.solver_status, worker)
         except Exception as e:  # noqa: BLE001 - a crash at one speed must not end the build
-            outcome = SolveOutcome(None, None, label, f"{type(e).__name__}: {e}")
+            outcome = SolveOutcome(None, None, label, f"{type(e).__name__}: {e}", worker)
     return outcome
 
 
@@ -365,7 +378,8 @@ class _Build:
                 if refit:  # same gait, other fit settings: no need to solve again
                     fit = fit_gait(gait, self.fit_config)
                     entry = self.manifest.store(gait, fit, stem=stem,
-                                                initial_guess=entry.initial_guess)  # fmt: skip
+                                                initial_guess=entry.initial_guess,
+                                                worker=entry.worker)  # fmt: skip
                 self._finish(speed, _result(entry, reused=True, refitted=refit))
 
     def run(self, jobs: list[list[Chain]], pool: _Pool, workers: int) -> None:
@@ -426,13 +440,14 @@ class _Build:
             best = min(valid, key=lambda o: o.gait.cost["total"], default=None)
             stem = speed.stem
             if best is not None and best.gait.cost["total"] < current.cost["total"]:
-                gait, fit = best.gait, best.fit
+                gait, fit, worker = best.gait, best.fit, best.worker
                 label = f"{OUTLIER_LABEL}: {best.initial_guess} (was {current.initial_guess})"
             else:
                 gait = self._gaits.get(speed) or Gait.load(self.folder / stem)
                 fit = GaitFit.load(self.folder / f"{stem}_fit.npz")
                 label = f"{current.initial_guess}; {OUTLIER_LABEL}, kept"
-            entry = self.manifest.store(gait, fit, stem=stem, initial_guess=label)
+                worker = current.worker
+            entry = self.manifest.store(gait, fit, stem=stem, initial_guess=label, worker=worker)
             self._gaits[speed] = gait
             self._finish(speed, _result(entry, reused=False))
 
@@ -498,12 +513,13 @@ class _Build:
                 speed_mps=speed.speed_mps, problem_key=problem.key(), stem=stem,
                 status="failed", solver_status=outcome.reason,
                 initial_guess=outcome.initial_guess, cost={}, solve_time_s=0.0, iterations=0,
-                grid=problem.grid_point(),
+                grid=problem.grid_point(), worker=outcome.worker,
             )  # fmt: skip
             self.manifest.record_failure(entry)
         else:
             entry = self.manifest.store(outcome.gait, outcome.fit, stem=stem,
-                                        initial_guess=outcome.initial_guess)  # fmt: skip
+                                        initial_guess=outcome.initial_guess,
+                                        worker=outcome.worker)  # fmt: skip
             if entry.status == "solved":
                 self._gaits[speed] = outcome.gait
         self._finish(speed, _result(entry, reused=False))
@@ -522,6 +538,7 @@ def _result(entry: ManifestEntry, *, reused: bool, refitted: bool = False) -> Ga
         solve_time_s=entry.solve_time_s, iterations=entry.iterations, reused=reused,
         solver_status=entry.solver_status, initial_guess=entry.initial_guess, refitted=refitted,
         lateral_speed_mps=point["lateral_speed_mps"], step_height_m=point["step_height_m"],
+        worker=entry.worker,
     )  # fmt: skip
 
 

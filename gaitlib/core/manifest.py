@@ -11,8 +11,9 @@ A manifest entry records ``speed_mps``, ``grid`` (the value on every grid axis: 
 lateral speed, step height), ``problem_key`` (``GaitProblem.key()``), ``stem``,
 ``status`` (``solved`` or ``failed``), ``solver_status`` (the solver's reason),
 ``initial_guess`` (``cold`` or ``warm from <speed>``), ``cost`` (N^2 m^2 s), ``solve_time_s``,
-``iterations``, ``sha256`` (the SHA-256 of every file of the entry, by file name) and
-``fit_config`` (the fit's Bezier ``degree`` and ``num_samples``; none for a failed gait).
+``iterations``, ``sha256`` (the SHA-256 of every file of the entry, by file name),
+``fit_config`` (the fit's Bezier ``degree`` and ``num_samples``; none for a failed gait) and
+``worker`` (``host:pid`` of the process that solved it; empty in older manifests).
 
 One build at a time writes the folder: it holds an exclusive ``flock`` on the folder.
 Consistency under a kill at any instant: every file is written atomically (temporary file,
@@ -84,6 +85,8 @@ class ManifestEntry:
     grid: dict[str, float] = field(default_factory=dict)
     """The gait's value on every grid axis by name (``GaitProblem.grid_point()``); an axis
     missing here (or the whole dict, in a version-1 manifest) is at its default."""
+    worker: str = ""
+    """``host:pid`` of the process that solved the gait (empty: not recorded)."""
 
     @property
     def point(self) -> dict[str, float]:
@@ -196,9 +199,10 @@ class Manifest:
             self.save()
 
     def store(
-        self, gait: Gait, fit: GaitFit | None, *, stem: str, initial_guess: str
+        self, gait: Gait, fit: GaitFit | None, *, stem: str, initial_guess: str, worker: str = ""
     ) -> ManifestEntry:
-        """Write a gait (and its fit, for a solved gait) under ``stem`` and record it.
+        """Write a gait (and its fit, for a solved gait) under ``stem`` and record it, with
+        ``worker`` (``host:pid``) as the process that solved it.
 
         The order (old entry dropped, files written, new entry saved) keeps the folder
         consistent if the process is killed at any instant (module docstring).
@@ -226,6 +230,7 @@ class Manifest:
             sha256={path.name: sha256_file(path) for path in files},
             fit_config=None if fit is None else asdict(fit.config),
             grid=gait.problem.grid_point(),
+            worker=worker,
         )
         self.entries[stem] = entry
         self.save()
