@@ -30,6 +30,7 @@ from gaitlib.core.build_plan import (
 from gaitlib.core.builder import (
     EXECUTORS,
     FIRST_GUESSES,
+    SCHEDULER_TIMEOUT_S,
     BuildError,
     GaitResult,
     build_library,
@@ -86,6 +87,12 @@ def _parser() -> OneLineParser:
         "--scheduler",
         default=None,
         help="dask scheduler address (with --executor dask; default: local)",
+    )
+    parser.add_argument(
+        "--scheduler-timeout",
+        type=float,
+        default=SCHEDULER_TIMEOUT_S,
+        help=f"seconds to wait to connect to --scheduler (default {SCHEDULER_TIMEOUT_S:g})",
     )
     parser.add_argument(
         "--first-guess",
@@ -170,6 +177,8 @@ def main(argv: list[str] | None = None) -> None:
         fail(f"--workers {args.workers}: at least 1 is needed")
     if args.scheduler is not None and args.executor != "dask":
         fail("--scheduler needs --executor dask")
+    if not args.scheduler_timeout > 0:
+        fail(f"--scheduler-timeout {args.scheduler_timeout:g}: it must be positive")
     try:
         fit_config = FitConfig(degree=args.degree).validate()
     except ValueError as e:
@@ -198,6 +207,7 @@ def main(argv: list[str] | None = None) -> None:
                 workers=args.workers,
                 executor=args.executor,
                 scheduler=args.scheduler,
+                scheduler_timeout_s=args.scheduler_timeout,
                 fit_config=fit_config,
                 first_guess=args.first_guess,
                 progress=progress,

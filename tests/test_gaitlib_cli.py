@@ -36,6 +36,8 @@ def run_main(main, argv, capsys):
         (["--speeds", "0.5", "--knots", "3"], "3 knots: at least 5 are needed"),
         (["--speeds", "0.5", "--workers", "0"], "--workers 0: at least 1"),
         (["--speeds", "0.5", "--scheduler", "tcp://x:1"], "--scheduler needs --executor dask"),
+        (["--speeds", "0.5", "--executor", "dask", "--scheduler-timeout", "0"],
+         "--scheduler-timeout 0: it must be positive"),
         (["--speeds", "0.5", "--config", "/no/such.yaml"], "cannot read config"),
         (["--speeds", "0.5", "--executor", "mpi"], "invalid choice: 'mpi'"),
         (["--speeds", "0.5", "--degree", "0"], "Bezier degree 0 must be >= 1"),

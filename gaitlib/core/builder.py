@@ -52,6 +52,7 @@ EXECUTORS = ("process", "dask", "inline")
 FIRST_GUESSES = ("cold", "warm")
 """Where solves run: spawned worker processes, a dask.distributed cluster, or this process."""
 SCHEDULER_TIMEOUT_S = 20.0
+"""How long (s) a build waits to connect to a given dask scheduler before it gives up."""
 MIN_STEAL_SPEEDS = 3
 """An idle worker takes over part of a chain only if at least this many speeds are left in
 it: it starts cold (about 2 to 4 warm solves' time), so taking 1 of 2 would not pay."""
@@ -261,7 +262,8 @@ class _DaskPool(_Pool):
 
 
 @contextmanager
-def _open_pool(executor: str, workers: int, scheduler: str | None) -> Iterator[_Pool]:
+def _open_pool(executor: str, workers: int, scheduler: str | None,
+               scheduler_timeout_s: float = SCHEDULER_TIMEOUT_S) -> Iterator[_Pool]:  # fmt: skip
     if executor == "inline":
         yield _InlinePool()
     elif executor == "process":
@@ -280,7 +282,7 @@ def _open_pool(executor: str, workers: int, scheduler: str | None) -> Iterator[_
                                        dashboard_address=None)  # fmt: skip
                 client = Client(cluster)
             else:
-                cluster, client = None, Client(scheduler, timeout=SCHEDULER_TIMEOUT_S)
+                cluster, client = None, Client(scheduler, timeout=scheduler_timeout_s)
         except (OSError, TimeoutError, ValueError) as e:
             raise BuildError(f"cannot connect to the dask scheduler {scheduler}: {e}") from None
         try:
@@ -564,6 +566,7 @@ def build_library(
     workers: int = 1,
     executor: str = "process",
     scheduler: str | None = None,
+    scheduler_timeout_s: float = SCHEDULER_TIMEOUT_S,
     solve: SolveFunction = solve_grid_point,
     fit_config: FitConfig | None = None,
     accepted_dense_violation: float = ACCEPTED_DENSE_VIOLATION,
@@ -583,6 +586,7 @@ def build_library(
         executor: one of :data:`EXECUTORS`.
         scheduler: address of a running dask scheduler (``executor="dask"``); None starts a
             local cluster of ``workers`` processes.
+        scheduler_timeout_s: how long to wait to connect to ``scheduler`` (s).
         solve: the solver, injectable (module docstring of :data:`SolveFunction`).
         fit_config: how the virtual constraints are fitted.
         accepted_dense_violation: a solved gait whose worst dense-grid violation (in each
@@ -607,6 +611,8 @@ def build_library(
         raise ValueError(f"unknown executor {executor!r}; choose one of {', '.join(EXECUTORS)}")
     if workers < 1:
         raise ValueError(f"{workers} workers: at least 1 is needed")
+    if not scheduler_timeout_s > 0:
+        raise ValueError(f"scheduler timeout {scheduler_timeout_s} s: it must be positive")
     if first_guess not in FIRST_GUESSES:
         raise ValueError(f"unknown first guess {first_guess!r}; choose cold or warm")
     if step_heights is None:
@@ -624,7 +630,7 @@ def build_library(
                        first_guess)  # fmt: skip
         build.reuse(force)
         if len(build.results) < len(problems):
-            with _open_pool(executor, workers, scheduler) as pool:
+            with _open_pool(executor, workers, scheduler, scheduler_timeout_s) as pool:
                 centre, *phases = plan.phases
                 if first_guess == "warm":
                     build.run([list(centre)], pool, workers=1)
@@ -637,6 +643,6 @@ def build_library(
                 for phase in phases:
                     build.run(split_jobs(phase, workers), pool, workers)
         if cost_outliers(build.results):
-            with _open_pool(executor, workers, scheduler) as pool:
+            with _open_pool(executor, workers, scheduler, scheduler_timeout_s) as pool:
                 build.resolve_outliers(pool)
     return [build.results[v] for v in plan.points]
