@@ -11,6 +11,7 @@ import time
 
 import numpy as np
 
+from gaitlib.core.build_plan import GridPoint
 from optimize.config import GaitProblem
 from optimize.gait import Gait
 
@@ -99,4 +100,16 @@ def fake_solve(
     if warm_start is None:
         factor *= (cold_cost_factor or {}).get(problem.speed_mps, 1.0)
     gait.cost = {name: value * factor for name, value in gait.cost.items()}
+    return gait
+
+
+def traced_solve(problem: GaitProblem, *, warm_start: Gait | None = None,
+                 delay_s: float = 0.0) -> Gait:  # fmt: skip
+    """:func:`fake_solve`, whose ``solver_status`` names the start it was actually given:
+    ``... from cold`` or ``... from <grid point label>`` of the warm start's gait (as
+    :attr:`gaitlib.core.build_plan.GridPoint.label` writes it), so that a test can check
+    what reached a worker, not only what the builder meant to send."""
+    gait = fake_solve(problem, warm_start=warm_start, delay_s=delay_s)
+    start = "cold" if warm_start is None else GridPoint(**warm_start.problem.grid_point()).label
+    gait.solver_status = f"{gait.solver_status} from {start}"
     return gait
