@@ -35,6 +35,7 @@ import copy
 import fcntl
 import multiprocessing
 import os
+import socket
 from collections.abc import Callable, Iterator, Sequence
 from contextlib import contextmanager
 from dataclasses import asdict, dataclass, field
@@ -51,6 +52,7 @@ EXECUTORS = ("process", "dask", "inline")
 FIRST_GUESSES = ("cold", "warm")
 """Where solves run: spawned worker processes, a dask.distributed cluster, or this process."""
 SCHEDULER_TIMEOUT_S = 20.0
+"""How long (s) a build waits to connect to a given dask scheduler before it gives up."""
 MIN_STEAL_SPEEDS = 3
 """An idle worker takes over part of a chain only if at least this many speeds are left in
 it: it starts cold (about 2 to 4 warm solves' time), so taking 1 of 2 would not pay."""
@@ -93,6 +95,9 @@ class GaitResult:
     """Problems found with the cached files of this speed (they were rebuilt)."""
     lateral_speed_mps: float = 0.0
     step_height_m: float = 0.0
+    worker: str = ""
+    """``host:pid`` of the process that solved the gait (:func:`worker_id`; the manifest
+    entry's, for a reused gait); empty if not recorded."""
 
     @property
     def point(self) -> GridPoint:
@@ -127,6 +132,13 @@ class SolveOutcome:
     fit: GaitFit | None
     initial_guess: str
     reason: str
+    worker: str = ""
+    """``host:pid`` of the process that ran the task (:func:`worker_id`)."""
+
+
+def worker_id() -> str:
+    """``host:pid`` of this process: where a task ran, recorded with its gait."""
+    return f"{socket.gethostname()}:{os.getpid()}"
 
 
 def solve_speed(
@@ -141,7 +153,8 @@ def solve_speed(
     An exception in the solver or the fit counts as a failed attempt with its message as the
     reason; the outcome keeps the last attempt's gait.
     """
-    outcome, tried = SolveOutcome(None, None, "", "no initial guess"), []
+    worker = worker_id()
+    outcome, tried = SolveOutcome(None, None, "", "no initial guess", worker), []
     for guess in guesses:
         label = ", then ".join([*tried, guess.label])
         tried.append(f"{guess.label} (failed)")
@@ -149,12 +162,13 @@ def solve_speed(
             gait = solve(problem, warm_start=guess.gait)
             rejection = dense_rejection(gait, accepted_violation)
             if gait.status == "solved" and rejection is None:
-                return SolveOutcome(gait, fit_gait(gait, fit_config), label, gait.solver_status)
+                fit = fit_gait(gait, fit_config)
+                return SolveOutcome(gait, fit, label, gait.solver_status, worker)
             if rejection is not None:
                 gait.status, gait.solver_status = "failed", f"{gait.solver_status}; {rejection}"
-            outcome = SolveOutcome(gait, None, label, gait.solver_status)
+            outcome = SolveOutcome(gait, None, label, gait.solver_status, worker)
         except Exception as e:  # noqa: BLE001 - a crash at one speed must not end the build
-            outcome = SolveOutcome(None, None, label, f"{type(e).__name__}: {e}")
+            outcome = SolveOutcome(None, None, label, f"{type(e).__name__}: {e}", worker)
     return outcome
 
 
@@ -248,7 +262,8 @@ class _DaskPool(_Pool):
 
 
 @contextmanager
-def _open_pool(executor: str, workers: int, scheduler: str | None) -> Iterator[_Pool]:
+def _open_pool(executor: str, workers: int, scheduler: str | None,
+               scheduler_timeout_s: float = SCHEDULER_TIMEOUT_S) -> Iterator[_Pool]:  # fmt: skip
     if executor == "inline":
         yield _InlinePool()
     elif executor == "process":
@@ -267,7 +282,7 @@ def _open_pool(executor: str, workers: int, scheduler: str | None) -> Iterator[_
                                        dashboard_address=None)  # fmt: skip
                 client = Client(cluster)
             else:
-                cluster, client = None, Client(scheduler, timeout=SCHEDULER_TIMEOUT_S)
+                cluster, client = None, Client(scheduler, timeout=scheduler_timeout_s)
         except (OSError, TimeoutError, ValueError) as e:
             raise BuildError(f"cannot connect to the dask scheduler {scheduler}: {e}") from None
         try:
@@ -365,7 +380,8 @@ class _Build:
                 if refit:  # same gait, other fit settings: no need to solve again
                     fit = fit_gait(gait, self.fit_config)
                     entry = self.manifest.store(gait, fit, stem=stem,
-                                                initial_guess=entry.initial_guess)  # fmt: skip
+                                                initial_guess=entry.initial_guess,
+                                                worker=entry.worker)  # fmt: skip
                 self._finish(speed, _result(entry, reused=True, refitted=refit))
 
     def run(self, jobs: list[list[Chain]], pool: _Pool, workers: int) -> None:
@@ -426,13 +442,14 @@ class _Build:
             best = min(valid, key=lambda o: o.gait.cost["total"], default=None)
             stem = speed.stem
             if best is not None and best.gait.cost["total"] < current.cost["total"]:
-                gait, fit = best.gait, best.fit
+                gait, fit, worker = best.gait, best.fit, best.worker
                 label = f"{OUTLIER_LABEL}: {best.initial_guess} (was {current.initial_guess})"
             else:
                 gait = self._gaits.get(speed) or Gait.load(self.folder / stem)
                 fit = GaitFit.load(self.folder / f"{stem}_fit.npz")
                 label = f"{current.initial_guess}; {OUTLIER_LABEL}, kept"
-            entry = self.manifest.store(gait, fit, stem=stem, initial_guess=label)
+                worker = current.worker
+            entry = self.manifest.store(gait, fit, stem=stem, initial_guess=label, worker=worker)
             self._gaits[speed] = gait
             self._finish(speed, _result(entry, reused=False))
 
@@ -498,12 +515,13 @@ class _Build:
                 speed_mps=speed.speed_mps, problem_key=problem.key(), stem=stem,
                 status="failed", solver_status=outcome.reason,
                 initial_guess=outcome.initial_guess, cost={}, solve_time_s=0.0, iterations=0,
-                grid=problem.grid_point(),
+                grid=problem.grid_point(), worker=outcome.worker,
             )  # fmt: skip
             self.manifest.record_failure(entry)
         else:
             entry = self.manifest.store(outcome.gait, outcome.fit, stem=stem,
-                                        initial_guess=outcome.initial_guess)  # fmt: skip
+                                        initial_guess=outcome.initial_guess,
+                                        worker=outcome.worker)  # fmt: skip
             if entry.status == "solved":
                 self._gaits[speed] = outcome.gait
         self._finish(speed, _result(entry, reused=False))
@@ -522,6 +540,7 @@ def _result(entry: ManifestEntry, *, reused: bool, refitted: bool = False) -> Ga
         solve_time_s=entry.solve_time_s, iterations=entry.iterations, reused=reused,
         solver_status=entry.solver_status, initial_guess=entry.initial_guess, refitted=refitted,
         lateral_speed_mps=point["lateral_speed_mps"], step_height_m=point["step_height_m"],
+        worker=entry.worker,
     )  # fmt: skip
 
 
@@ -547,6 +566,7 @@ def build_library(
     workers: int = 1,
     executor: str = "process",
     scheduler: str | None = None,
+    scheduler_timeout_s: float = SCHEDULER_TIMEOUT_S,
     solve: SolveFunction = solve_grid_point,
     fit_config: FitConfig | None = None,
     accepted_dense_violation: float = ACCEPTED_DENSE_VIOLATION,
@@ -566,6 +586,7 @@ def build_library(
         executor: one of :data:`EXECUTORS`.
         scheduler: address of a running dask scheduler (``executor="dask"``); None starts a
             local cluster of ``workers`` processes.
+        scheduler_timeout_s: how long to wait to connect to ``scheduler`` (s).
         solve: the solver, injectable (module docstring of :data:`SolveFunction`).
         fit_config: how the virtual constraints are fitted.
         accepted_dense_violation: a solved gait whose worst dense-grid violation (in each
@@ -590,6 +611,8 @@ def build_library(
         raise ValueError(f"unknown executor {executor!r}; choose one of {', '.join(EXECUTORS)}")
     if workers < 1:
         raise ValueError(f"{workers} workers: at least 1 is needed")
+    if not scheduler_timeout_s > 0:
+        raise ValueError(f"scheduler timeout {scheduler_timeout_s} s: it must be positive")
     if first_guess not in FIRST_GUESSES:
         raise ValueError(f"unknown first guess {first_guess!r}; choose cold or warm")
     if step_heights is None:
@@ -607,7 +630,7 @@ def build_library(
                        first_guess)  # fmt: skip
         build.reuse(force)
         if len(build.results) < len(problems):
-            with _open_pool(executor, workers, scheduler) as pool:
+            with _open_pool(executor, workers, scheduler, scheduler_timeout_s) as pool:
                 centre, *phases = plan.phases
                 if first_guess == "warm":
                     build.run([list(centre)], pool, workers=1)
@@ -620,6 +643,6 @@ def build_library(
                 for phase in phases:
                     build.run(split_jobs(phase, workers), pool, workers)
         if cost_outliers(build.results):
-            with _open_pool(executor, workers, scheduler) as pool:
+            with _open_pool(executor, workers, scheduler, scheduler_timeout_s) as pool:
                 build.resolve_outliers(pool)
     return [build.results[v] for v in plan.points]
