@@ -20,9 +20,11 @@ estimate and:
    a windowed velocity estimate; lateral: the 3D-LIP prediction of the touchdown velocity
    against the gait's own, :mod:`control.touchdown_prediction`) or the ``lip`` baseline;
    the swing leg length is lengthened with them so that the foot keeps its depth below the
-   hip (:func:`control.regulation.keep_foot_depth`). The turning offset regulates the
-   heading walked: the pelvis yaw less the gait's own pelvis yaw at the same speed and
-   phase (a gait may swing the pelvis about its walking direction within a step), against
+   hip (:func:`control.regulation.keep_foot_depth`), and from ``tau = 0.7`` on by up to 3 cm
+   more, so that the foot lands moving down (``WalkingConfig.landing_extension_m``). The
+   turning offset regulates the heading walked: the pelvis yaw less the gait's own pelvis yaw
+   at the same speed and phase (a gait may swing the pelvis about its walking direction
+   within a step), against
    the integral of the commanded yaw rate.
 4. **Start-of-step blending**: at touchdown the errors ``h0 - h_d`` of the outputs other than
    torso roll and pitch (and their phase rates) are added to ``h_d`` and decay to zero by a
@@ -175,6 +177,13 @@ class WalkingConfig:
             up at (m/s); the commanded speed is approached at this rate.
         reach_rate_mps: rate at which the swing leg lengthens past the nominal touchdown
             while no touchdown is sensed (m/s; only with ``phase.max_phase > 1``).
+        landing_extension_m: how far the swing leg length target reaches past the gait's by
+            the nominal touchdown (m), added as ``e w^2`` with ``w`` rising from 0 at
+            ``landing_start_phase`` to 1 at ``tau = 1``: the gaits land the foot at zero
+            vertical speed, and a foot that comes down a little late would otherwise hover
+            at the stance switch; the extension lands it a little early, moving down
+            (``2 e / ((1 - landing_start_phase) T)`` m/s at ``tau = 1``).
+        landing_start_phase: phase at which the landing extension begins (0 to 1).
         log_period_s: period of the diagnostics log (s).
         compiled_kinematics: evaluate the tick's kinematics as C compiled by ``gcc`` (cached
             on disk, :mod:`control.kinematics_function`); ``False`` runs the same function in
@@ -192,10 +201,17 @@ class WalkingConfig:
     blend_phase: float = 0.3
     max_speed_change_mps: float = 0.1
     reach_rate_mps: float = 0.3
+    landing_extension_m: float = 0.03
+    landing_start_phase: float = 0.7
     log_period_s: float = 0.01
     compiled_kinematics: bool = True
     footstep: FootstepConfig = field(default_factory=FootstepConfig)
     swing_feedforward_on_unloading: bool = True
+
+    def __post_init__(self) -> None:
+        if not 0.0 <= self.landing_start_phase < 1.0 or self.landing_extension_m < 0.0:
+            raise ValueError(f"landing_start_phase {self.landing_start_phase} must be in [0, 1)"
+                             f" and landing_extension_m {self.landing_extension_m} >= 0")
 
 
 _MEMORY_SCALARS = ("lookup_speed_mps", "lookup_lateral_mps", "touchdown_speed_mps",
@@ -534,6 +550,11 @@ class WalkingController(LeafSystem):
             u_ff = self._unloading_feedforward(u_ff, snapshot, u_last, memory, switched, tau)
         offsets = self._placement_offsets(snapshot, yaw, v_hat, memory, target, tau, stance)
         self._apply_offsets(h_d, dh_d, offsets, tau)
+        if config.landing_extension_m and tau > config.landing_start_phase:
+            span = 1.0 - config.landing_start_phase
+            w = min((tau - config.landing_start_phase) / span, 1.0)
+            h_d[SWING_LENGTH] += config.landing_extension_m * w * w
+            dh_d[SWING_LENGTH] += config.landing_extension_m * 2.0 * w / span
         overdue = memory.phase.raw_phase(t) - 1.0
         if overdue > 0.0:  # no touchdown yet: reach down for the ground
             h_d[SWING_LENGTH] += config.reach_rate_mps * overdue * step_time
