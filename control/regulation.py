@@ -31,9 +31,9 @@ the same speed and phase (mirrored for left stance), ``k_y`` a command gain. The
 is nearly constant over a step, so the loop sees a lateral disturbance at once and without
 the sway of the velocity itself: with a windowed lateral velocity instead (0.05 or 0.1 s),
 the lateral sway grew over three to five steps until a fall at -1, 0.25 and +1 m/s, and a
-lateral Kd or an integral destabilized it. ``k_y = 0.71``: with ``k_y = 1`` a 0.2 m/s command
-walked at 0.28 m/s (vx = 0); the pendulum's own answer (a touchdown velocity 1.15 times the
-command plus a feedforward foot shift of ``vy T / 2``) walked at 0.10 m/s.
+lateral Kd or an integral destabilized it. ``k_y`` is calibrated so that a lateral command
+on the shipped library's straight gaits is walked at its speed (docs/benchmarks.md, "Reasons
+behind the controller's defaults").
 
 ``lip``: the foot placement of the 3D linear inverted pendulum (:mod:`planning.lip.pendulum`)
 for the commanded velocity instead: the centre of mass relative to the stance foot is
@@ -87,7 +87,7 @@ class RegulationConfig:
     sagittal_kd_rad_per_mps: float = 0.1
     sagittal_ki_rad_per_m: float = 0.1
     lateral_kp_rad_per_mps: float = 0.3
-    lateral_command_gain: float = 0.71
+    lateral_command_gain: float = 0.5
     max_integral_m: float = 0.5
     max_offset_rad: float = 0.3
     sagittal_window_s: float = 0.1

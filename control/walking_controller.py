@@ -24,8 +24,7 @@ estimate and:
    more, so that the foot lands moving down (``WalkingConfig.landing_extension_m``). The
    turning offset regulates the heading walked: the pelvis yaw less the gait's own pelvis yaw
    at the same speed and phase (a gait may swing the pelvis about its walking direction
-   within a step), against
-   the integral of the commanded yaw rate.
+   within a step), against the integral of the commanded yaw rate.
 4. **Start-of-step blending**: at touchdown the errors ``h0 - h_d`` of the outputs other than
    torso roll and pitch (and their phase rates) are added to ``h_d`` and decay to zero by a
    cubic over ``tau < 0.3``, so the new step starts without a torque jump; the torso is
