@@ -20,7 +20,7 @@ estimate and:
    a windowed velocity estimate; lateral: the 3D-LIP prediction of the touchdown velocity
    against the gait's own, :mod:`control.touchdown_prediction`) or the ``lip`` baseline;
    the swing leg length is lengthened with them so that the foot keeps its depth below the
-   hip (:func:`control.regulation.keep_foot_depth`), and from ``tau = 0.7`` on by up to 3 cm
+   hip (:func:`control.regulation.keep_foot_depth`), and from ``tau = 0.75`` on by up to 3 cm
    more, so that the foot lands moving down (``WalkingConfig.landing_extension_m``). The
    turning offset regulates the heading walked: the pelvis yaw less the gait's own pelvis yaw
    at the same speed and phase (a gait may swing the pelvis about its walking direction
@@ -201,7 +201,7 @@ class WalkingConfig:
     max_speed_change_mps: float = 0.1
     reach_rate_mps: float = 0.3
     landing_extension_m: float = 0.03
-    landing_start_phase: float = 0.7
+    landing_start_phase: float = 0.75
     log_period_s: float = 0.01
     compiled_kinematics: bool = True
     footstep: FootstepConfig = field(default_factory=FootstepConfig)
