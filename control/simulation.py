@@ -17,6 +17,13 @@ Signals (SI units, world frame; state ``x = [q; v]`` as in :mod:`cassie_model.co
   Gaussian noise (seeded, redrawn every time step; it is added to every coordinate,
   quaternion included, unnormalized) and an optional delay of whole time steps.
 
+The plant's output ports are live (``SetUseSampledOutputPorts(False)``): the plant keeps no
+abstract copy of each step's results and advances by a discrete update; a port such as the
+contact results is computed from the current state and inputs when evaluated (the contact
+solve of the step about to be taken from them). Discrete updates at the same time all read
+the state before the step: a controller that updates on a discrete event sets the torque for
+its next tick, and the estimate delay holds one plant step less than the delay it gives.
+
 Contact: the ground and the four toe points (zero-radius spheres) carry the same material.
 Drake combines point stiffnesses in series and SAP dissipation time constants by sum, so
 each geometry gets twice the stiffness and half the time constant of the configured
@@ -240,6 +247,7 @@ def add_simulated_cassie(
     plant, scene_graph = AddMultibodyPlantSceneGraph(builder, config.time_step_s)
     plant.set_discrete_contact_approximation(DiscreteContactApproximation.kSap)
     plant.set_contact_model(ContactModel.kPoint)
+    plant.SetUseSampledOutputPorts(False)  # live ports: no per-step copy of the step's results
     model = add_cassie(plant, variant=config.variant)
     material = _contact_material(config)
     add_terrain(plant, config.terrain, material)
@@ -258,9 +266,11 @@ def add_simulated_cassie(
     delay = None
     if config.estimate_delay_steps > 0:
         size = plant.num_multibody_states()
+        # the block updates with the plant's step, from the state before it, so it holds one
+        # step less than the delay
         delay = builder.AddNamedSystem(
             "estimate_delay",
-            DiscreteTimeDelay(config.time_step_s, config.estimate_delay_steps, size),
+            DiscreteTimeDelay(config.time_step_s, config.estimate_delay_steps - 1, size),
         )
         builder.Connect(estimate, delay.get_input_port())
         estimate = delay.get_output_port()

@@ -48,8 +48,9 @@ estimate and:
 The feedforward is the optimized gait's torques (fixed-spring model); everything else is
 feedback. Controller state (phase, velocity estimates, blending offsets, heading command,
 velocity-error integral) lives in the Drake context as one discrete-state vector
-(:class:`WalkingMemory`); the torque command is a discrete state too, so the plant applies
-the torque computed at the previous control tick (one period of delay).
+(:class:`WalkingMemory`); the torque command is a discrete state too, updated by a periodic
+discrete-update event at the same time as the plant's step, so the plant applies the torque
+computed at the previous control tick (one period of delay).
 """
 
 from __future__ import annotations
@@ -61,7 +62,7 @@ from typing import Protocol
 
 import numpy as np
 from pydrake.multibody.plant import MultibodyPlant
-from pydrake.systems.framework import Context, LeafSystem, State
+from pydrake.systems.framework import Context, DiscreteValues, LeafSystem
 
 from cassie_model.coordinates import (
     CassieCoordinates,
@@ -444,7 +445,7 @@ class WalkingController(LeafSystem):
         self._diagnostics_index = self.DeclareDiscreteState(diagnostics)
         self.DeclareStateOutputPort("motor_torque", self._torque_index)
         self.DeclareStateOutputPort("diagnostics", self._diagnostics_index)
-        self.DeclarePeriodicUnrestrictedUpdateEvent(period, 0.0, self._update)
+        self.DeclarePeriodicDiscreteUpdateEvent(period, 0.0, self._update)
 
     # --- setup -----------------------------------------------------------------------------
     def _touchdown_predictions(self, reference: GaitReference) -> LateralTouchdownPrediction:
@@ -482,11 +483,11 @@ class WalkingController(LeafSystem):
         return vectors
 
     # --- the control law -------------------------------------------------------------------
-    def _update(self, context: Context, state: State) -> None:
+    def _update(self, context: Context, state: DiscreteValues) -> None:
         t = context.get_time()
         x = self._state_port.Eval(context)
         q, v = x[: self._nq], x[self._nq :]
-        stored = state.get_mutable_discrete_state(self._memory_index).get_mutable_value()
+        stored = state.get_mutable_vector(self._memory_index).get_mutable_value()
         memory = WalkingMemory.on(stored, self._memory_parts, self.config)
         u_last = context.get_discrete_state(self._torque_index).value()
         config = self.config
@@ -550,10 +551,10 @@ class WalkingController(LeafSystem):
         hd_dot = dh_d / step_time if memory.phase.raw_phase(t) < 1.0 else np.zeros(9)
 
         u = self._torques(measured, h_d, hd_dot, u_ff, stance)
-        state.get_mutable_discrete_state(self._torque_index).SetFromVector(u)
+        state.get_mutable_vector(self._torque_index).SetFromVector(u)
         memory.ticks += 1
         memory.store(stored, self._memory_parts)
-        diagnostics = state.get_mutable_discrete_state(self._diagnostics_index)
+        diagnostics = state.get_mutable_vector(self._diagnostics_index)
         last_touchdown = t if switched else diagnostics.GetAtIndex(DIAGNOSTICS_SIZE - 1)
         diagnostics.SetFromVector(
             np.concatenate(
