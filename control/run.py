@@ -313,6 +313,9 @@ def run_walking(
     simulator = make_simulator(sim, q0, v0)
     root = simulator.get_context()
     plant_context = sim.plant.GetMyContextFromRoot(root)
+    # the plant's one discrete state vector, [q; v] (live output ports: no other state)
+    plant_state = plant_context.get_discrete_state_vector()
+    succeeded = EventStatus.Succeeded()
     source_context = loop.commands.GetMyContextFromRoot(root)
     finished = getattr(loop.commands, "finished", None)
     period = 1.0 / config.sample_rate_hz
@@ -320,17 +323,16 @@ def run_walking(
     next_report = [period]
 
     def monitor(context: Context) -> EventStatus:
-        t = context.get_time()
-        if has_fallen(sim.plant.GetPositions(plant_context), config):
-            ending.update(reason="fell", time_s=t)
+        if has_fallen(plant_state.value(), config):
+            ending.update(reason="fell", time_s=context.get_time())
             return EventStatus.ReachedTermination(sim.diagram, "fell")
         if finished is not None and finished(source_context):
-            ending.update(reason="finished", time_s=t)
+            ending.update(reason="finished", time_s=context.get_time())
             return EventStatus.ReachedTermination(sim.diagram, "finished")
-        if progress is not None and t >= next_report[0]:
-            progress(t)
-            next_report[0] = t + period
-        return EventStatus.Succeeded()
+        if progress is not None and context.get_time() >= next_report[0]:
+            progress(context.get_time())
+            next_report[0] = context.get_time() + period
+        return succeeded
 
     simulator.set_monitor(monitor)
     tic = time.perf_counter()
