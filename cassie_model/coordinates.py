@@ -37,7 +37,7 @@ def pelvis_yaw_rad(q: np.ndarray) -> float:
     >>> round(pelvis_yaw_rad(np.array([np.cos(0.3), 0.0, 0.0, np.sin(0.3)])), 12)
     0.6
     """
-    w, x, y, z = (float(c) for c in q[:4])
+    w, x, y, z = np.asarray(q[:4], dtype=float).tolist()
     return math.atan2(2 * (w * z + x * y), w * w + x * x - y * y - z * z)
 
 

@@ -623,7 +623,9 @@ class WalkingController(LeafSystem):
             gait_touchdown = self._gait_touchdown.at(memory.lookup_speed_mps, tau, stance,
                                                      memory.lookup_lateral_mps)  # fmt: skip
             # the lateral command beyond the lateral speed the gait itself walks
-            beyond = dataclasses.replace(command, vy_mps=command.vy_mps - memory.lookup_lateral_mps)
+            beyond = VelocityCommand(
+                command.vx_mps, command.vy_mps - memory.lookup_lateral_mps, command.yaw_rate_radps
+            )
             pitch, roll = library_offsets(
                 float(v_hat[0]), memory.touchdown_speed_mps, memory.distance_error_m,
                 float(touchdown[1]), float(gait_touchdown[1]), beyond, config,
