@@ -49,8 +49,9 @@ estimate and:
 The feedforward is the optimized gait's torques (fixed-spring model); everything else is
 feedback. Controller state (phase, velocity estimates, blending offsets, heading command,
 velocity-error integral) lives in the Drake context as one discrete-state vector
-(:class:`WalkingMemory`); the torque command is a discrete state too, so the plant applies
-the torque computed at the previous control tick (one period of delay).
+(:class:`WalkingMemory`); the torque command is a discrete state too, updated by a periodic
+discrete-update event at the same time as the plant's step, so the plant applies the torque
+computed at the previous control tick (one period of delay).
 """
 
 from __future__ import annotations
@@ -62,7 +63,7 @@ from typing import Protocol
 
 import numpy as np
 from pydrake.multibody.plant import MultibodyPlant
-from pydrake.systems.framework import Context, LeafSystem, State
+from pydrake.systems.framework import Context, DiscreteValues, LeafSystem
 
 from cassie_model.coordinates import (
     CassieCoordinates,
@@ -459,7 +460,7 @@ class WalkingController(LeafSystem):
         self._diagnostics_index = self.DeclareDiscreteState(diagnostics)
         self.DeclareStateOutputPort("motor_torque", self._torque_index)
         self.DeclareStateOutputPort("diagnostics", self._diagnostics_index)
-        self.DeclarePeriodicUnrestrictedUpdateEvent(period, 0.0, self._update)
+        self.DeclarePeriodicDiscreteUpdateEvent(period, 0.0, self._update)
 
     # --- setup -----------------------------------------------------------------------------
     def _touchdown_predictions(self, reference: GaitReference) -> LateralTouchdownPrediction:
@@ -497,11 +498,11 @@ class WalkingController(LeafSystem):
         return vectors
 
     # --- the control law -------------------------------------------------------------------
-    def _update(self, context: Context, state: State) -> None:
+    def _update(self, context: Context, state: DiscreteValues) -> None:
         t = context.get_time()
         x = self._state_port.Eval(context)
         q, v = x[: self._nq], x[self._nq :]
-        stored = state.get_mutable_discrete_state(self._memory_index).get_mutable_value()
+        stored = state.get_mutable_vector(self._memory_index).get_mutable_value()
         memory = WalkingMemory.on(stored, self._memory_parts, self.config)
         u_last = context.get_discrete_state(self._torque_index).value()
         config = self.config
@@ -570,10 +571,10 @@ class WalkingController(LeafSystem):
         hd_dot = dh_d / step_time if memory.phase.raw_phase(t) < 1.0 else np.zeros(9)
 
         u = self._torques(measured, h_d, hd_dot, u_ff, stance)
-        state.get_mutable_discrete_state(self._torque_index).SetFromVector(u)
+        state.get_mutable_vector(self._torque_index).SetFromVector(u)
         memory.ticks += 1
         memory.store(stored, self._memory_parts)
-        diagnostics = state.get_mutable_discrete_state(self._diagnostics_index)
+        diagnostics = state.get_mutable_vector(self._diagnostics_index)
         last_touchdown = t if switched else diagnostics.GetAtIndex(DIAGNOSTICS_SIZE - 1)
         diagnostics.SetFromVector(
             np.concatenate(
@@ -642,7 +643,9 @@ class WalkingController(LeafSystem):
             gait_touchdown = self._gait_touchdown.at(memory.lookup_speed_mps, tau, stance,
                                                      memory.lookup_lateral_mps)  # fmt: skip
             # the lateral command beyond the lateral speed the gait itself walks
-            beyond = dataclasses.replace(command, vy_mps=command.vy_mps - memory.lookup_lateral_mps)
+            beyond = VelocityCommand(
+                command.vx_mps, command.vy_mps - memory.lookup_lateral_mps, command.yaw_rate_radps
+            )
             pitch, roll = library_offsets(
                 float(v_hat[0]), memory.touchdown_speed_mps, memory.distance_error_m,
                 float(touchdown[1]), float(gait_touchdown[1]), beyond, config,
