@@ -15,6 +15,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 from browser import cassie_pixel_fraction, screenshot
+from cli_runner import run_main
 
 import gaitlib.simulate as simulate_cli
 from cassie_model.coordinates import CassieCoordinates
@@ -434,14 +435,6 @@ def library_folder(tmp_path_factory, gait) -> Path:
     return folder
 
 
-def run_main(argv, capsys):
-    with pytest.raises(SystemExit) as exit_info:
-        simulate_cli.main(argv)
-        raise SystemExit(0)
-    out, err = capsys.readouterr()
-    return exit_info.value.code, out, [line for line in err.splitlines() if line.strip()]
-
-
 def test_cli_refuses_bad_input_in_one_line(library_folder, tmp_path, capsys):
     bad_schedule = tmp_path / "bad.yaml"
     bad_schedule.write_text("- {time_s: 0, vx_mps: 0.5}\n- {time_s: 0, vx_mps: 0.4}\n")
@@ -455,14 +448,14 @@ def test_cli_refuses_bad_input_in_one_line(library_folder, tmp_path, capsys):
         (["--duration", "1"], "one of the arguments --speed --schedule is required"),
     ]
     for argv, message in cases:
-        code, _, err = run_main(argv, capsys)
+        code, _, err = run_main(simulate_cli.main, argv, capsys)
         assert code == 2 and len(err) == 1 and message in err[0], (argv, err)
 
 
 def test_cli_walks_and_writes_json_plots_and_replay(library_folder, tmp_path, capsys):
     argv = ["--speed", "0.5", "--duration", "1", "--library", str(library_folder), "--json",
             "--plots", str(tmp_path / "plots"), "--record", str(tmp_path / "run.html")]  # fmt: skip
-    code, out, _ = run_main(argv, capsys)
+    code, out, _ = run_main(simulate_cli.main, argv, capsys)
     result = json.loads(out)
     assert code == 0 and result["fell"] is False and result["fall_time_s"] is None
     for key in ("mean_speed_mps", "speed_rmse_mps", "steps", "max_torque_ratio",
@@ -478,7 +471,7 @@ def test_cli_walks_and_writes_json_plots_and_replay(library_folder, tmp_path, ca
 def test_cli_exits_1_on_a_fall(library_folder, capsys):
     argv = ["--speed", "0.5", "--duration", "3", "--library", str(library_folder), "--json",
             "--push", "400:0.3:0.4:y"]  # fmt: skip
-    code, out, _ = run_main(argv, capsys)
+    code, out, _ = run_main(simulate_cli.main, argv, capsys)
     result = json.loads(out)
     assert code == 1 and result["fell"] is True and result["fall_time_s"] < 3.0
 
@@ -486,7 +479,7 @@ def test_cli_exits_1_on_a_fall(library_folder, capsys):
 def test_cli_extrapolates_only_when_allowed(library_folder, capsys):
     argv = ["--speed", "0.6", "--duration", "0.5", "--library", str(library_folder), "--json",
             "--allow-extrapolation"]  # fmt: skip
-    code, out, _ = run_main(argv, capsys)
+    code, out, _ = run_main(simulate_cli.main, argv, capsys)
     assert code == 0 and json.loads(out)["extrapolated"] is True
 
 

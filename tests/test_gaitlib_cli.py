@@ -9,21 +9,13 @@ import sys
 from functools import partial
 
 import pytest
+from cli_runner import run_main
 from gaitlib_synthetic import fake_solve
 
 import gaitlib.build as build_cli
 import gaitlib.report as report_cli
 from gaitlib.core.builder import build_library
 from optimize.config import GaitProblem
-
-
-def run_main(main, argv, capsys):
-    """Run a CLI's main in this process; return (exit code, stdout, stderr lines)."""
-    with pytest.raises(SystemExit) as exit_info:
-        main(argv)
-        raise SystemExit(0)
-    out, err = capsys.readouterr()
-    return exit_info.value.code, out, [line for line in err.splitlines() if line.strip()]
 
 
 @pytest.mark.parametrize(

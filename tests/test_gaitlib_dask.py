@@ -24,6 +24,7 @@ from functools import partial
 from pathlib import Path
 
 import pytest
+from cli_runner import run_main
 from gaitlib_synthetic import traced_solve
 
 import gaitlib.build as build_cli
@@ -171,15 +172,6 @@ def cluster(tmp_path):
         yield running
 
 
-def run_main(argv, capsys):
-    """Run ``gaitlib.build``'s main in this process; return (exit code, stdout, stderr)."""
-    with pytest.raises(SystemExit) as exit_info:
-        build_cli.main(argv)
-        raise SystemExit(0)
-    out, err = capsys.readouterr()
-    return exit_info.value.code, out, err
-
-
 def worker_of(pid: int) -> str:
     """The ``worker`` field a task run in process ``pid`` of this host records."""
     return f"{socket.gethostname()}:{pid}"
@@ -192,7 +184,7 @@ def test_a_grid_is_built_on_two_dask_worker_processes(cluster, tmp_path, capsys,
     argv = ["--speeds", "0,0.1", "--step-height", "-0.05:0.05:0.05", "--knots", "6",
             "--executor", "dask", "--scheduler", cluster.address, "--workers", "2",
             "--cache", str(cache), "--json"]  # fmt: skip
-    code, out, err = run_main(argv, capsys)
+    code, out, err = run_main(build_cli.main, argv, capsys)
     assert code == 0, err
     gaits = {GridPoint(g["speed_mps"], g["lateral_speed_mps"], g["step_height_m"]): g
              for g in json.loads(out)["gaits"]}  # fmt: skip

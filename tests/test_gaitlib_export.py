@@ -22,6 +22,7 @@ import textwrap
 
 import numpy as np
 import pytest
+from cli_runner import run_main
 
 import gaitlib.export as export_cli
 from cassie_model.contact import (
@@ -352,33 +353,26 @@ def test_the_reader_needs_no_gaitlib(exported, library):
     np.testing.assert_allclose(result["h"], h_ref, rtol=0, atol=TOLERANCE)
 
 
-def run_main(argv, capsys):
-    with pytest.raises(SystemExit) as exit_info:
-        export_cli.main(argv)
-        raise SystemExit(0)
-    out, err = capsys.readouterr()
-    return exit_info.value.code, out, [line for line in err.splitlines() if line.strip()]
-
-
 def test_a_bad_out_is_refused_in_one_line(tmp_path, capsys):
     a_file = tmp_path / "a_file"
     a_file.write_text("not a folder")
-    code, out, err = run_main(["--out", str(a_file)], capsys)
+    code, out, err = run_main(export_cli.main, ["--out", str(a_file)], capsys)
     assert (code, out, len(err)) == (2, "", 1)
     assert "not a folder" in err[0]
-    code, _, err = run_main(["--out", str(a_file / "below")], capsys)
+    code, _, err = run_main(export_cli.main, ["--out", str(a_file / "below")], capsys)
     assert (code, len(err)) == (2, 1)
     assert "cannot write outputs" in err[0]
     assert a_file.read_text() == "not a folder"
 
 
 def test_a_missing_library_is_refused_in_one_line(tmp_path, capsys):
-    code, _, err = run_main(["--out", str(tmp_path / "out"), "--library", str(tmp_path)], capsys)
+    argv = ["--out", str(tmp_path / "out"), "--library", str(tmp_path)]
+    code, _, err = run_main(export_cli.main, argv, capsys)
     assert (code, len(err)) == (2, 1)
     assert "no manifest.yaml" in err[0]
 
 
 def test_help(capsys):
-    code, out, _ = run_main(["--help"], capsys)
+    code, out, _ = run_main(export_cli.main, ["--help"], capsys)
     assert code == 0
     assert "--out" in out and "--library" in out and "--json" in out
