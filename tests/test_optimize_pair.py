@@ -225,12 +225,21 @@ def test_active_set_is_regular_and_the_free_rows_are_implied(lateral):
     the coupling leave no redundant row), the reduced Hessian is positive definite with the
     pin and singular without it, and the rows each step's ``_knot_bounds`` and impact leave
     free (implied by one step's periodicity) are implied by the coupling: adding them adds no
-    rank."""
-    _, a, _ = lateral
-    tr = PairTranscription(a.problem)
+    rank. The pair is solved here in formulation 4 (uniform mesh, no lift-off pitch-rate
+    row): the default problem's touchdown is impulse-free, where that row, the impact's rows
+    and the touchdown speed bounds are dependent (the solver perturbs the constraint block,
+    ``perturb_always_cd``), which hides what this test is about."""
+    _, start, _ = lateral
+    problem = dataclasses.replace(start.problem, lift_off_pitch_rate=False,
+                                  refined_end_intervals=0)  # fmt: skip
+    a, _ = solve_gait_pair(problem, warm_start=start)
+    assert "IPOPT status 0" in a.solver_status
+    tr = PairTranscription(problem)
     nlp = ExactProgramNlp(tr.prog, SymbolicStep(tr))
     x, (mult_g, _, _) = a.decision, a.multipliers
     c, J = nlp.constraints(x), _dense_jacobian(nlp, x)
+    nv, nl, N = tr.model.nv, NUM_LAMBDA, tr.N
+    start = {b.evaluator.get_description(): b.row for b in nlp.blocks if b.kind == "generic"}
     tol = 1e-6
     active = ((nlp.constraint_lower == nlp.constraint_upper)
               | (np.abs(c - nlp.constraint_lower) < tol)
@@ -257,9 +266,7 @@ def test_active_set_is_regular_and_the_free_rows_are_implied(lateral):
     pin = _pin_row(nlp, tr)
     unpinned = np.vstack([np.delete(J, pin, axis=0)[np.delete(active, pin)], identity])
     assert abs(reduced_eigenvalues(unpinned)[0]) < 1e-10
-    nv, nl, N = tr.model.nv, NUM_LAMBDA, tr.N
     n_eq = nv + 3 * nl + 1
-    start = {b.evaluator.get_description(): b.row for b in nlp.blocks if b.kind == "generic"}
     implied = []
     for prefix in ("", PAIR_PREFIX):
         first, last = start[f"{prefix}knot0"], start[f"{prefix}knot{N - 1}"]
