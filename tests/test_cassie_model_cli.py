@@ -73,6 +73,7 @@ def test_standing_html_is_self_contained_and_holds_the_meshes(standing_html):
         assert f"/cassie/{link}".encode() in payload
 
 
+@pytest.mark.slow
 def test_standing_html_draws_the_robot_in_a_real_browser(standing_html, tmp_path):
     image = screenshot(standing_html)
     assert cassie_pixel_fraction(image) > 0.01  # the robot is drawn, in its colour

@@ -89,6 +89,7 @@ def test_contact_forces_carry_the_weight_at_the_end(standing_run):
     assert np.hypot(force[0], force[1]) <= 0.05 * weight
 
 
+@pytest.mark.slow
 def test_recording_replays_in_a_browser(standing_run, tmp_path):
     recording = standing_run.recording
     assert recording.positions.shape == (23, 101)

@@ -452,6 +452,7 @@ def test_cli_refuses_bad_input_in_one_line(library_folder, tmp_path, capsys):
         assert code == 2 and len(err) == 1 and message in err[0], (argv, err)
 
 
+@pytest.mark.slow
 def test_cli_walks_and_writes_json_plots_and_replay(library_folder, tmp_path, capsys):
     argv = ["--speed", "0.5", "--duration", "1", "--library", str(library_folder), "--json",
             "--plots", str(tmp_path / "plots"), "--record", str(tmp_path / "run.html")]  # fmt: skip

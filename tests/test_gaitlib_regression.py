@@ -19,11 +19,9 @@ COST_TOLERANCE = 0.01  # relative: IPOPT stops at its tolerance (status 0) on ev
 DENSE_TOLERANCE = 2e-3  # in each constraint's units; 7 knots interpolate coarsely
 
 
-@pytest.mark.parametrize(
-    "speed",
-    # one speed in the default suite (each solve takes 20 to 30 s), the other with the slow set
-    [0.0, pytest.param(0.6, marks=pytest.mark.slow)],
-)
+@pytest.mark.slow  # 20 to 30 s a solve; the default suite's small cold solve against its
+# reference cost is tests/test_optimize_solve.py
+@pytest.mark.parametrize("speed", sorted(REFERENCE_COSTS))
 def test_cost_matches_the_reference(speed):
     gait = solve_gait(GaitProblem(speed_mps=speed, num_knots=KNOTS))
     assert gait.status == "solved", gait.solver_status

@@ -47,6 +47,7 @@ def shipped_runs(tmp_path_factory) -> dict[str, tuple[subprocess.CompletedProces
     return runs
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name", SHIPPED_SCENARIOS)
 def test_shipped_scenario_writes_png_gif_json(shipped_runs, name):
     result, out = shipped_runs[name]
@@ -125,6 +126,7 @@ def test_help():
     assert "--scenario" in result.stdout and "--json" in result.stdout
 
 
+@pytest.mark.slow
 def test_stairs_playback_reports_the_limits_it_breaks(tmp_path):
     result = _run("--scenario", "stairs", "--out", str(tmp_path), "--json")
     assert result.returncode == 4, result.stderr

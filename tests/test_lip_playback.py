@@ -191,6 +191,7 @@ def test_cli_full_model_writes_html_and_json_with_the_keys(fixed_plant, full_mod
     assert summary["full_model"]["cost_total"] == pytest.approx(dynamics["cost"]["total"], rel=1e-6)
 
 
+@pytest.mark.slow
 def test_replay_shows_the_robot_in_chromium(full_model_run):
     result, out = full_model_run
     assert result.returncode == 4, result.stderr  # limits exceeded, the replay written

@@ -68,6 +68,7 @@ def model():
     return StepModel("right")
 
 
+@pytest.mark.slow
 def test_pair_at_zero_lateral_speed_is_the_one_step_gait(straight, lateral):
     _, start, _ = lateral
     problem = dataclasses.replace(straight.problem, lateral_speed_mps=0.0)
