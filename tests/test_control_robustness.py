@@ -39,6 +39,7 @@ def test_bisection_stops_when_the_upper_end_survives() -> None:
         largest_survived(lambda force: True, 0.0, 5)
 
 
+@pytest.mark.slow
 def test_a_phased_push_begins_at_its_phase_of_the_first_step_after_its_start(library) -> None:
     push = Push(20.0, 1.0, 0.1, 90.0, step_phase=0.5)
     schedule = CommandSchedule.constant(VelocityCommand(0.5))

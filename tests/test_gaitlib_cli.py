@@ -88,6 +88,7 @@ def cache(tmp_path):
     return folder
 
 
+@pytest.mark.slow
 def test_report_writes_figures_replays_and_an_index(cache, tmp_path):
     out = tmp_path / "report"
     result = subprocess.run(

@@ -135,6 +135,7 @@ def test_lateral_speeds_walk_out_from_straight_and_interpolate(tmp_path):
     assert Manifest.load(tmp_path).entries["gait_p0_10_vy_m0_10"].grid["lateral_speed_mps"] == -0.1
 
 
+@pytest.mark.slow
 def test_the_report_draws_the_grid(grid, tmp_path):
     folder, _, _ = grid
     files = write_report(GaitLibrary.load(folder), tmp_path)

@@ -147,6 +147,7 @@ def full_model_run(tmp_path_factory):
     return _cli("--scenario", str(scenario), "--out", str(out), "--json"), out
 
 
+@pytest.mark.slow
 def test_cli_full_model_writes_html_and_json_with_the_keys(fixed_plant, full_model_run):
     result, out = full_model_run
     # the kinematic playback needs the ground to pull on a rear toe point near the end: an
@@ -199,6 +200,7 @@ def test_replay_shows_the_robot_in_chromium(full_model_run):
     assert cassie_pixel_fraction(image) > 0.002
 
 
+@pytest.mark.slow
 def test_cli_without_full_model_skips_it(tmp_path):
     scenario = tmp_path / "short.yaml"
     scenario.write_text(yaml.safe_dump(SHORT_STRAIGHT))
@@ -209,6 +211,7 @@ def test_cli_without_full_model_skips_it(tmp_path):
     assert "playback" not in report and "dynamics" not in report
 
 
+@pytest.mark.slow
 def test_cli_reports_failed_ik_with_exit_code_3(tmp_path):
     scenario = tmp_path / "too_high.yaml"
     scenario.write_text(yaml.safe_dump(TOO_HIGH))

@@ -207,6 +207,7 @@ def _pin_row(nlp, tr: PairTranscription) -> int:
     return next(b.row for b in nlp.blocks if b.kind == "linear" and set(b.index) == pinned)
 
 
+@pytest.mark.slow
 def test_the_pin_alone_holds_the_gait_in_y(lateral):
     """Moving the gait along y (A by +dy, B by -dy in their frames) is a flat direction of
     every constraint but the pin, and of the cost."""

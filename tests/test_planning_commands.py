@@ -191,6 +191,7 @@ def test_detect_cli_bad_input_exits_2(tmp_path: Path, image_file, args, needle: 
     assert_one_line_error(run_cli("planning.detect", *argv), needle)
 
 
+@pytest.mark.slow
 def test_compare_cli_runs_and_reports_keys(tmp_path: Path) -> None:
     result = run_cli(
         "planning.compare", "--scenes", "5", "--seed", "3", "--json", "--out", str(tmp_path)
@@ -225,6 +226,7 @@ def test_compare_cli_runs_and_reports_keys(tmp_path: Path) -> None:
         assert (tmp_path / figure).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
+@pytest.mark.slow
 def test_compare_cli_table_and_bad_count(tmp_path: Path) -> None:
     table = run_cli("planning.compare", "--scenes", "2", "--out", str(tmp_path))
     assert table.returncode == 0, table.stderr

@@ -453,6 +453,7 @@ def test_path_reference_smooths_and_refuses_backtracking() -> None:
 # --- a short closed-loop walk ------------------------------------------------------------------
 
 
+@pytest.mark.slow
 def test_short_closed_loop_walk_moves_towards_the_goal(tmp_path: Path, capsys) -> None:
     document = _scene_document()
     document["timeout_s"] = 3.0
