@@ -108,9 +108,7 @@ def _run_ipopt(tr: StepTranscription | PairTranscription, guess, settings: Solve
     if settings.hessian == "exact" and tr.problem.lift_off_pitch_rate:
         # An impulse-free touchdown leaves the lift-off rate row, the impact's rows and the
         # touchdown speed bounds dependent at the optimum; IPOPT's permanent perturbation of
-        # the constraint block keeps the steps defined (cold at 0.5 m/s, 18 knots, 2 refined
-        # end intervals: 671 iterations without it, 64 with it; docs/benchmarks.md,
-        # "formulation 5").
+        # the constraint block keeps the steps defined (docs/benchmarks.md, "formulation 5").
         options["perturb_always_cd"] = "yes"
     nlp = None
     if settings.hessian == "exact":
