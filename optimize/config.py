@@ -33,8 +33,9 @@ other than speed at its default is left out of :meth:`GaitProblem.key`, so addin
 keeps every earlier key."""
 
 
-WARM_START_FIELDS = ("primal_dual_warm_start", "warm_start_mu_init", "warm_start_bound_push",
-                     "warm_start_mult_bound_push", "warm_start_max_iterations")  # fmt: skip
+WARM_START_FIELDS = ("primal_dual_warm_start", "warm_start_mu_init", "second_stage_mu_init",
+                     "warm_start_bound_push", "warm_start_mult_bound_push",
+                     "warm_start_max_iterations")  # fmt: skip
 """:class:`SolverConfig` fields that shape only a warm start (not in :meth:`GaitProblem.key`)."""
 PATH_FIELDS = WARM_START_FIELDS + ("hessian", "compiled", "exact_mu_init", "print_level",
                                    "cold_start")  # fmt: skip
@@ -91,15 +92,16 @@ class SolverConfig:
     primal_dual_warm_start: bool = True
     """IPOPT, warm start from an IPOPT gait of the same transcription (knots, stance, step
     time): start from its decision vector and multipliers with ``warm_start_init_point``
-    (45 iterations from 0.4 to 0.5 m/s, against 550 to 1150 from its primal point alone).
-    False, or another gait: the primal-only warm start (the gait resampled at the knots)."""
-    warm_start_mu_init: float = 1e-4
-    """IPOPT's ``mu_init`` in a primal-dual warm start: a small barrier parameter, so that
-    the solve starts near the given optimum rather than back at the default 0.1. In two
-    library-like chains over 20 speeds and 4 paired starts, 0.1 m/s apart, 4 of 24 warm
-    solves hit the iteration cap at 1e-4 (bound pushes 1e-6) against 6 of 24 at 1e-6
-    (pushes 1e-9), and the chains took 723 s against 815 s (docs/benchmarks.md,
-    "Warm-start settings")."""
+    (a fraction of the iterations of its primal point alone, docs/benchmarks.md). False, or
+    another gait: the primal-only warm start (the gait resampled at the knots)."""
+    warm_start_mu_init: float = 1e-5
+    """IPOPT's ``mu_init`` in a primal-dual warm start from a solved gait: a small barrier
+    parameter, so that the solve starts near the given optimum rather than back at the
+    default 0.1 (docs/benchmarks.md, "Warm-start barrier, session 13")."""
+    second_stage_mu_init: float = 1e-4
+    """IPOPT's ``mu_init`` in the second stage of a ``touchdown_first`` cold solve, started
+    primal-dual from the touchdown-only optimum, which lies farther from its optimum than a
+    neighbouring gait does."""
     warm_start_bound_push: float = 1e-6
     """IPOPT's ``warm_start_bound_push`` and ``warm_start_slack_bound_push`` in a
     primal-dual warm start: how far the start is moved inside its bounds."""
@@ -107,9 +109,8 @@ class SolverConfig:
     """IPOPT's ``warm_start_mult_bound_push`` in a primal-dual warm start: how far the bound
     multipliers are moved away from zero."""
     warm_start_max_iterations: int = 200
-    """IPOPT's iteration cap in a primal-dual warm start. Most converge in 40 to 180
-    iterations; the rare one that wanders (1807 iterations, 509 s at 0.4 m/s in a 0.1 m/s
-    chain) is cut off as failed, and the library build retries that speed cold."""
+    """IPOPT's iteration cap in a primal-dual warm start: a rare start that wanders is cut
+    off as failed, and the library build retries that grid point cold."""
 
 
 @dataclass
@@ -203,7 +204,7 @@ class GaitProblem:
         if not self.solver.objective_scale > 0:
             raise ConfigError(f"objective scale {self.solver.objective_scale} must be positive")
         if not (self.solver.warm_start_mu_init > 0 and self.solver.warm_start_bound_push > 0
-                and self.solver.exact_mu_init > 0
+                and self.solver.exact_mu_init > 0 and self.solver.second_stage_mu_init > 0
                 and self.solver.warm_start_mult_bound_push > 0
                 and self.solver.warm_start_max_iterations > 0):  # fmt: skip
             raise ConfigError(

@@ -105,6 +105,7 @@ def _run_ipopt(tr: StepTranscription | PairTranscription, guess, settings: Solve
         options |= _warm_start_options(settings)
         if last_stage:
             options["max_iter"] = settings.max_iterations
+            options["mu_init"] = settings.second_stage_mu_init
     if settings.hessian == "exact" and tr.problem.lift_off_pitch_rate:
         # An impulse-free touchdown leaves the lift-off rate row, the impact's rows and the
         # touchdown speed bounds dependent at the optimum; IPOPT's permanent perturbation of
