@@ -262,10 +262,14 @@ def forward_simulation(gait: Gait, model: StepModel, *, rtol: float = 1e-10) -> 
         vdot, _ = constrained_acceleration(model, context, traj.hold(gait.u, t), mode)
         return np.concatenate([plant.MapVelocityToQDot(context, x[nq:]), vdot])
 
-    x0 = np.concatenate([gait.q[0], gait.v[0]])
-    T = gait.problem.step_time_s
-    sol = solve_ivp(rates, [0.0, T], x0, method="DOP853", rtol=rtol, atol=rtol)
-    q_sim = sol.y[:nq, -1]
+    # interval by interval: the first-order hold of u has a kink at every knot, which an
+    # adaptive integrator crossing it meets with rejected steps
+    x = np.concatenate([gait.q[0], gait.v[0]])
+    steps = 0
+    for t0, t1 in zip(gait.times_s[:-1], gait.times_s[1:], strict=True):
+        sol = solve_ivp(rates, [t0, t1], x, method="DOP853", rtol=rtol, atol=rtol)
+        x, steps = sol.y[:, -1], steps + sol.t.size - 1
+    q_sim = x[:nq]
     kin = mode.kin
 
     def landmarks(q):
@@ -280,7 +284,7 @@ def forward_simulation(gait: Gait, model: StepModel, *, rtol: float = 1e-10) -> 
         "pelvis_deviation_m": pelvis_dev,
         "swing_foot_deviation_m": swing_dev,
         "forward_sim_deviation_m": max(pelvis_dev, swing_dev),
-        "integrator_steps": int(sol.t.size),
+        "integrator_steps": int(steps),
     }
 
 
