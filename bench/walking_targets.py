@@ -6,7 +6,8 @@ Run from the repository root::
 
 Runs (library controller and the 3D-LIP baseline where marked): 20 s at every speed of
 -1, -0.75, ..., 1 m/s (both); the schedule 0 -> 0.5 -> 1.0 -> -0.5 -> 0 m/s, 5 s each;
-lateral commands vy = +-0.2 m/s and a yaw rate of 0.3 rad/s at 0.5 m/s; a 50 N, 0.2 s lateral
+lateral commands vy = +-0.3 m/s at 0 and 0.5 m/s, the diagonal commands (vx, vy) = (0.8, 0.2)
+and (-0.5, -0.3) m/s, and a yaw rate of 0.3 rad/s at 0.5 m/s; a 50 N, 0.2 s lateral
 push at 0.5 m/s (both); and a sweep of 0.2 s pushes in the four directions at 0.5 m/s for the
 largest survived (both). Prints Markdown tables for ``docs/benchmarks.md`` and writes
 ``DIR/walking_targets.json``.
@@ -32,6 +33,9 @@ CONTROLLERS = ("library", "lip")
 PUSH_FORCES_N = (50, 100, 150, 200, 250, 300)
 PUSH_DIRECTIONS = ("x", "-x", "y", "-y")
 PUSH_SPEED_MPS = 0.5
+LATERAL_COMMANDS_MPS = ((0.0, 0.3), (0.0, -0.3), (0.5, 0.3), (0.5, -0.3), (0.8, 0.2),
+                        (-0.5, -0.3))  # fmt: skip
+"""(vx, vy) commands (m/s): issue 15's lateral and diagonal targets."""
 
 
 def _schedule_file(folder: Path, name: str, entries: list[dict]) -> Path:
@@ -51,9 +55,11 @@ def _runs(folder: Path) -> list[dict]:
                                                 for i, v in enumerate(steps)])  # fmt: skip
     runs.append({"name": "schedule 0/0.5/1/-0.5/0", "controller": "library",
                  "args": ["--schedule", str(schedule), "--duration", "25"]})  # fmt: skip
-    lateral_and_turning = (("vy +0.2", {"vx_mps": 0.0, "vy_mps": 0.2}),
-                           ("vy -0.2", {"vx_mps": 0.0, "vy_mps": -0.2}),
-                           ("yaw rate 0.3", {"vx_mps": 0.5, "yaw_rate_radps": 0.3}))  # fmt: skip
+    lateral_and_turning = [
+        *((f"vx {vx:+.1f} vy {vy:+.1f}", {"vx_mps": vx, "vy_mps": vy})
+          for vx, vy in LATERAL_COMMANDS_MPS),
+        ("yaw rate 0.3", {"vx_mps": 0.5, "yaw_rate_radps": 0.3}),
+    ]  # fmt: skip
     for name, command in lateral_and_turning:
         path = _schedule_file(folder, name.replace(" ", "_"),
                               [{"time_s": 0.0, **command}])  # fmt: skip
@@ -108,20 +114,21 @@ def main(argv: list[str] | None = None) -> None:
     )
     print(
         "| run | controller | fell | mean speed (m/s) | RMSE last 5 s (m/s) | lateral (m/s) | "
-        "yaw rate (rad/s) | steps | max torque ratio | real-time factor |"
+        "lateral RMSE (m/s) | yaw rate (rad/s) | steps | max torque ratio | real-time factor |"
     )
-    print("|---|---|---|---|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
     for r in results:
         if r.get("push") and r["push"][0] != 50:
             continue
         if "error" in r:
-            print(f"| {r['name']} | {r['controller']} | error: {r['error']} | | | | | | | |")
+            print(f"| {r['name']} | {r['controller']} | error: {r['error']} | | | | | | | | |")
             continue
         fell = f"yes, at {r['fall_time_s']:.1f} s" if r["fell"] else "no"
         print(
             f"| {r['name']} | {r['controller']} | {fell} | {r['mean_speed_mps']:+.3f} | "
             f"{r['speed_rmse_mps']:.3f} | {r['mean_lateral_speed_mps']:+.3f} | "
-            f"{r['mean_yaw_rate_radps']:+.3f} | {r['steps']} | {r['max_torque_ratio']:.2f} | "
+            f"{r['lateral_speed_rmse_mps']:.3f} | {r['mean_yaw_rate_radps']:+.3f} | "
+            f"{r['steps']} | {r['max_torque_ratio']:.2f} | "
             f"{r['real_time_factor']:.2f} |"
         )
     print("\n| controller | " + " | ".join(PUSH_DIRECTIONS) + " |")

@@ -33,7 +33,13 @@ the sway of the velocity itself: with a windowed lateral velocity instead (0.05 
 the lateral sway grew over three to five steps until a fall at -1, 0.25 and +1 m/s, and a
 lateral Kd or an integral destabilized it. ``k_y`` is calibrated so that a lateral command
 on the shipped library's straight gaits is walked at its speed (docs/benchmarks.md, "Reasons
-behind the controller's defaults").
+behind the controller's defaults"). A slow stride integral ``s`` removes the steady lateral
+error that the prediction and ``k_y`` leave (the gait's own lateral speed is not walked
+exactly where the touchdown comes early or late): at every touchdown ``s += g (vy_cmd -
+vy_stride)``, bounded, ``vy_stride`` the pelvis's mean lateral velocity over the last two
+steps (a stride: one of each stance, so the sway cancels), and the target becomes
+``v_td_gait + k_y vy_cmd + s``. Once a step and on the stride's mean, it is far slower than
+the step-rate lateral loop that a per-tick integral destabilized.
 
 ``lip``: the foot placement of the 3D linear inverted pendulum (:mod:`planning.lip.pendulum`)
 for the commanded velocity instead: the centre of mass relative to the stance foot is
@@ -70,6 +76,9 @@ class RegulationConfig:
             touchdown velocity error (rad per m/s).
         lateral_command_gain: ``k_y``, the touchdown velocity shift per m/s of lateral
             command (dimensionless).
+        lateral_integral_gain: ``g``, the stride integral's share of each stride's lateral
+            speed error (dimensionless, per step; 0 disables it).
+        max_lateral_shift_mps: bound on the stride integral (m/s).
         max_integral_m: bound on the sagittal velocity-error integral (m).
         max_offset_rad: bound on each leg-angle offset (rad).
         sagittal_window_s: velocity averaging window of the sagittal estimate (s).
@@ -88,6 +97,8 @@ class RegulationConfig:
     sagittal_ki_rad_per_m: float = 0.1
     lateral_kp_rad_per_mps: float = 0.3
     lateral_command_gain: float = 0.5
+    lateral_integral_gain: float = 0.1
+    max_lateral_shift_mps: float = 0.15
     max_integral_m: float = 0.5
     max_offset_rad: float = 0.3
     sagittal_window_s: float = 0.1
@@ -99,6 +110,20 @@ class RegulationConfig:
     def __post_init__(self) -> None:
         if self.mode not in REGULATORS:
             raise ValueError(f"unknown regulator {self.mode!r}; choose {' or '.join(REGULATORS)}")
+
+
+def stride_shift_mps(shift_mps: float, command_vy_mps: float, stride_vy_mps: float,
+                     config: RegulationConfig) -> float:
+    """The stride integral after a touchdown (module docstring), bounded (m/s).
+
+    >>> stride_shift_mps(0.0, 0.5, 0.25, RegulationConfig(lateral_integral_gain=0.5))
+    0.125
+    >>> stride_shift_mps(0.14, 0.3, 0.0, RegulationConfig())
+    0.15
+    """
+    bound = config.max_lateral_shift_mps
+    shift = shift_mps + config.lateral_integral_gain * (command_vy_mps - stride_vy_mps)
+    return min(max(shift, -bound), bound)
 
 
 def blend(tau: float) -> tuple[float, float]:
@@ -115,6 +140,7 @@ def library_offsets(
     gait_touchdown_y_mps: float,
     command: VelocityCommand,
     config: RegulationConfig,
+    lateral_shift_mps: float = 0.0,
 ) -> tuple[float, float]:
     """Swing leg (pitch, roll) offsets (rad) of the library rule (module docstring).
 
@@ -127,13 +153,15 @@ def library_offsets(
         gait_touchdown_y_mps: the same prediction along the gait at this phase (m/s).
         command: the velocity command.
         config: gains and bounds.
+        lateral_shift_mps: the stride integral ``s`` (m/s).
     """
     pitch = (
         config.sagittal_kp_rad_per_mps * (v_hat_x_mps - command.vx_mps)
         + config.sagittal_kd_rad_per_mps * (v_hat_x_mps - v_last_x_mps)
         + config.sagittal_ki_rad_per_m * distance_error_m
     )
-    target_y = gait_touchdown_y_mps + config.lateral_command_gain * command.vy_mps
+    target_y = (gait_touchdown_y_mps + config.lateral_command_gain * command.vy_mps
+                + lateral_shift_mps)  # fmt: skip
     roll = config.lateral_kp_rad_per_mps * (touchdown_y_mps - target_y)
     limit = config.max_offset_rad
     return min(max(pitch, -limit), limit), min(max(roll, -limit), limit)

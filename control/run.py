@@ -110,6 +110,8 @@ class RunResult:
         speed_rmse_mps: RMS of measured minus commanded speed over the window (m/s).
         lateral_speed_mps: measured leftward speed at the sample times (m/s).
         mean_lateral_speed_mps: its mean over the score window (m/s).
+        lateral_speed_rmse_mps: RMS of it minus the commanded lateral speed over the window
+            (m/s).
         mean_yaw_rate_radps: heading change over the score window per second (rad/s).
         steps: stance switches.
         extrapolated: whether the gait library was asked for a speed outside its range (its
@@ -133,6 +135,7 @@ class RunResult:
     speed_rmse_mps: float
     lateral_speed_mps: np.ndarray
     mean_lateral_speed_mps: float
+    lateral_speed_rmse_mps: float
     mean_yaw_rate_radps: float
     steps: int
     extrapolated: bool
@@ -151,6 +154,7 @@ class RunResult:
             "mean_speed_mps": self.mean_speed_mps,
             "speed_rmse_mps": self.speed_rmse_mps,
             "mean_lateral_speed_mps": self.mean_lateral_speed_mps,
+            "lateral_speed_rmse_mps": self.lateral_speed_rmse_mps,
             "mean_yaw_rate_radps": self.mean_yaw_rate_radps,
             "steps": self.steps,
             "extrapolated": self.extrapolated,
@@ -368,6 +372,9 @@ def run_walking(
         speed_rmse_mps=float(np.sqrt(np.mean(error**2))),
         lateral_speed_mps=lateral,
         mean_lateral_speed_mps=float(lateral[window].mean()),
+        lateral_speed_rmse_mps=float(
+            np.sqrt(np.mean((lateral[window] - command_samples[1][window]) ** 2))
+        ),
         mean_yaw_rate_radps=_yaw_rate(times_s[window], positions_a[:, window]),
         steps=len(log.touchdown_times_s),
         extrapolated=bool(np.any(log.clamped)),

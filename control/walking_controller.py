@@ -86,6 +86,7 @@ from control.regulation import (
     leg_angles_for_foot,
     library_offsets,
     lip_foot_offset_H,
+    stride_shift_mps,
 )
 from control.state_kinematics import StateKinematics, solve
 from control.terrain import Terrain
@@ -217,7 +218,9 @@ class WalkingConfig:
 _MEMORY_SCALARS = ("lookup_speed_mps", "lookup_lateral_mps", "touchdown_speed_mps",
                    "heading_command_rad", "distance_error_m", "step_height_m", "footstep_x_m",
                    "footstep_y_m", "footstep_back_m", "footstep_ahead_m", "switch_load_N",
-                   "swing_feedforward_share", "ticks")  # fmt: skip
+                   "swing_feedforward_share", "lateral_shift_mps", "stride_x_m", "stride_y_m",
+                   "stride_t_s", "last_touchdown_x_m", "last_touchdown_y_m",
+                   "last_touchdown_t_s", "ticks")  # fmt: skip
 
 
 @dataclass
@@ -243,6 +246,10 @@ class WalkingMemory:
             it along the heading and stay on its tread (m).
         switch_load_N: estimated vertical force on the swing foot at the stance switch (N).
         swing_feedforward_share: share of the swing leg's feedforward applied (0 to 1).
+        lateral_shift_mps: the regulation's stride integral (m/s, :mod:`control.regulation`).
+        stride_x_m, stride_y_m, stride_t_s: pelvis position (m, world x-y) and time (s) at
+            the touchdown before the last; NaN until there was one.
+        last_touchdown_x_m, last_touchdown_y_m, last_touchdown_t_s: the same at the last.
         ticks: control updates so far.
         start_error: ``h0 - h_d`` at the start of the step (blended outputs, else 0), a view.
         start_error_rate: its phase derivative, a view.
@@ -262,6 +269,13 @@ class WalkingMemory:
     footstep_ahead_m: float
     switch_load_N: float
     swing_feedforward_share: float
+    lateral_shift_mps: float
+    stride_x_m: float
+    stride_y_m: float
+    stride_t_s: float
+    last_touchdown_x_m: float
+    last_touchdown_y_m: float
+    last_touchdown_t_s: float
     ticks: int
     start_error: np.ndarray
     start_error_rate: np.ndarray
@@ -287,8 +301,8 @@ class WalkingMemory:
             VelocityEstimator(
                 regulation.sagittal_window_s, config.control_period_s, vector[parts["velocity"]]
             ),  # fmt: skip
-            *scalars[:12],
-            int(scalars[12]),
+            *scalars[:-1],
+            int(scalars[-1]),
             vector[parts["start_error"]],
             vector[parts["start_error_rate"]],
         )
@@ -449,6 +463,9 @@ class WalkingController(LeafSystem):
         )
         initial = np.zeros(self._memory_parts["velocity"].stop)
         initial[self._memory_parts["phase"]] = StepPhase(self.config.phase).to_vector()
+        scalars = initial[self._memory_parts["scalars"]]  # a view
+        for name in ("stride_t_s", "last_touchdown_t_s"):
+            scalars[_MEMORY_SCALARS.index(name)] = math.nan
         self._state_port = self.DeclareVectorInputPort(
             "state_estimate", self._nq + plant.num_velocities()
         )
@@ -521,6 +538,7 @@ class WalkingController(LeafSystem):
         )
         switched = memory.phase.update(t, force, self._loads.clearance_m(snapshot, swing))
         if switched:
+            self._stride_update(memory, t, q, yaw, command.vy_mps)
             memory.touchdown_speed_mps = float(v_hat[0])
             change = config.max_speed_change_mps
             memory.lookup_speed_mps += min(
@@ -595,6 +613,23 @@ class WalkingController(LeafSystem):
             )  # fmt: skip
         )
 
+    def _stride_update(self, memory: WalkingMemory, t: float, q: np.ndarray, yaw: float,
+                       command_vy_mps: float) -> None:  # fmt: skip
+        """At a touchdown: the stride integral from the stride that ends now, and the
+        touchdown history moved on."""
+        if not math.isnan(memory.stride_t_s) and t > memory.stride_t_s:
+            _, dy_H = to_heading(yaw, float(q[4]) - memory.stride_x_m,
+                                 float(q[5]) - memory.stride_y_m)  # fmt: skip
+            memory.lateral_shift_mps = stride_shift_mps(
+                memory.lateral_shift_mps, command_vy_mps, dy_H / (t - memory.stride_t_s),
+                self.config.regulation,
+            )  # fmt: skip
+        memory.stride_x_m = memory.last_touchdown_x_m
+        memory.stride_y_m = memory.last_touchdown_y_m
+        memory.stride_t_s = memory.last_touchdown_t_s
+        memory.last_touchdown_x_m, memory.last_touchdown_y_m = float(q[4]), float(q[5])
+        memory.last_touchdown_t_s = t
+
     def _reference(self, memory: WalkingMemory, stance: str) -> SpeedSlice:
         """The reference of this step: at its looked-up speed, step height and lateral
         speed, for ``stance``."""
@@ -649,6 +684,7 @@ class WalkingController(LeafSystem):
             pitch, roll = library_offsets(
                 float(v_hat[0]), memory.touchdown_speed_mps, memory.distance_error_m,
                 float(touchdown[1]), float(gait_touchdown[1]), beyond, config,
+                memory.lateral_shift_mps,
             )  # fmt: skip
             if self._terrain is not None:
                 pitch = self._pitch_on_tread(snapshot, yaw, memory, pitch, roll, com_H,
