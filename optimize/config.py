@@ -16,7 +16,7 @@ from pydrake.common.yaml import yaml_load_typed
 from cassie_model.builder import model_path
 from cassie_model.cost import DEFAULT_POSTURE_WEIGHT
 
-FORMULATION_VERSION = 5
+FORMULATION_VERSION = 6
 """Bumped whenever the transcription changes what a given configuration solves."""
 
 SOLVERS = ("ipopt", "snopt")
@@ -145,6 +145,12 @@ class GaitProblem:
     (m)."""
     min_foot_distance_m: float = 0.2
     """Horizontal distance between the feet's midpoints, lower bound (m)."""
+    foot_distance_margin_m: float = 1e-4
+    """How much more than ``min_foot_distance_m`` the collocation points keep (m). The paper's
+    bound is strict ("> 0.2 m"); a passing swing foot rides on it, and between the points
+    where it is imposed (knots, midpoints, :data:`~optimize.dircon.INTERVAL_TASK_PHASES`) the
+    interpolated gap bends below them. The margin keeps the continuous motion above the
+    bound itself."""
     pelvis_stance_distance_m: list[float] = field(default_factory=lambda: [0.5, 1.0])
     """Pelvis origin to stance-foot midpoint distance bounds (m)."""
     impact_vz_range_mps: list[float] = field(default_factory=lambda: [-1.0, 0.0])
@@ -162,6 +168,15 @@ class GaitProblem:
     touchdown impulse turns the lifting foot, so a held pitch means an impulse-free touchdown,
     at 1.6 to 5.8 % more cost (docs/benchmarks.md, "formulation 5"). Free under the touchdown
     reading."""
+    swing_pitch_rate: bool = False
+    """Whole-swing reading: also hold the swing foot's pitch rate at 0 at every knot inside
+    the swing, which a pitch held at 0 through the swing implies. With the pitch and its rate
+    0 at both ends of an interval, the pitch along the interval's cubic has no error term of
+    low order left between the collocation points; but with the torques first-order hold,
+    the motion that keeps it there costs markedly more, and cold solves land in worse optima.
+    The swing's end knots are left to the lift-off
+    rate (knot 0, mirrored) and the touchdown velocity rows (the last knot). Free under the
+    touchdown reading."""
     stance_width_m: float = 0.27
     """Lateral foot spacing of the initial guess (m); not a constraint."""
     solver: SolverConfig = field(default_factory=SolverConfig)
@@ -213,6 +228,9 @@ class GaitProblem:
         if self.swing_foot_pitch not in SWING_FOOT_PITCH_READINGS:
             raise ConfigError(f"swing foot pitch {self.swing_foot_pitch!r}: choose "
                               f"{' or '.join(SWING_FOOT_PITCH_READINGS)}")  # fmt: skip
+        if self.foot_distance_margin_m < 0:
+            raise ConfigError(f"foot distance margin {self.foot_distance_margin_m} m must be "
+                              ">= 0")  # fmt: skip
         if self.friction_coefficient <= 0 or self.posture_weight < 0:
             raise ConfigError("friction coefficient must be positive, posture weight >= 0")
         return self
@@ -232,6 +250,12 @@ class GaitProblem:
         """Height (m, world z) that the swing toe points clear at mid-step: the clearance
         above the higher of the stance and the landing tread."""
         return self.swing_clearance_m + max(0.0, self.step_height_m)
+
+    @property
+    def foot_distance_floor_m(self) -> float:
+        """Lower bound (m) of the feet's horizontal distance at the collocation points: the
+        paper's bound with :attr:`foot_distance_margin_m`."""
+        return self.min_foot_distance_m + self.foot_distance_margin_m
 
     def key(self) -> str:
         """Hash (hex, 16 chars) of everything that decides the solution, formulation included.

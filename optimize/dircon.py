@@ -364,7 +364,8 @@ class StepTranscription:
     # --- knots ---------------------------------------------------------------------------------
     def knot_function(self, x):
         """Residuals at one knot: dynamics, contact (acc, vel, pos), rods, unit quaternion,
-        swing-foot height, foot distance and pelvis-to-stance distance."""
+        swing-foot height, foot distance, pelvis-to-stance distance, swing-foot pitch and, with
+        ``GaitProblem.swing_pitch_rate``, its rate."""
         m = self.model
         q, v, a, u, lam, p_stance = split_vector(x, (m.nq, m.nv, m.nv, m.nu, NUM_LAMBDA, FOOT_ROWS))
         a, u, lam = a * ACCELERATION_SCALE, u * self.torque_limits, lam * FORCE_SCALE_N
@@ -385,6 +386,8 @@ class StepTranscription:
                 [q[:4].dot(q[:4]) - 1.0],
                 *self._task_rows(context, q)[0],
                 [self._swing_foot_pitch(context, ad)],
+                [self._foot_pitch_rate(context, ad, m.swing, v)] if self.problem.swing_pitch_rate
+                else [],
             ]
         )
 
@@ -405,12 +408,17 @@ class StepTranscription:
         n_eq = nv + 3 * nl + 1
         pitch_lo, pitch_hi = self._swing_pitch_bounds()
         floor = p.swing_floor_m
-        lo = np.concatenate([np.zeros(n_eq), [floor, floor], [p.min_foot_distance_m],
+        lo = np.concatenate([np.zeros(n_eq), [floor, floor], [p.foot_distance_floor_m],
                              [p.pelvis_stance_distance_m[0]], [pitch_lo]])  # fmt: skip
         hi = np.concatenate([np.zeros(n_eq), [np.inf, np.inf], [np.inf],
                              [p.pelvis_stance_distance_m[1]], [pitch_hi]])  # fmt: skip
-        free = []
         swing_heights = [n_eq, n_eq + 1, n_eq + 4]  # and the foot's pitch
+        if p.swing_pitch_rate:
+            lo, hi = np.append(lo, pitch_lo), np.append(hi, pitch_hi)
+            # at the swing's ends the rate is knot 0's lift-off rate (the impact's, mirrored)
+            # and the last knot's touchdown velocity rows
+            swing_heights.append(n_eq + 5)
+        free = []
         if 0 < k < self.N - 1:
             free += self._implied_swing_height_rows(n_eq)
         if k == 0:
@@ -561,14 +569,15 @@ class StepTranscription:
             n, p = 2 * m.nv, self.problem
             pitch_lo, pitch_hi = self._swing_pitch_bounds()
             floor = p.swing_floor_m
-            lo = np.concatenate([np.zeros(n), [floor, floor, p.min_foot_distance_m],
+            lo = np.concatenate([np.zeros(n), [floor, floor, p.foot_distance_floor_m],
                                  [p.pelvis_stance_distance_m[0], pitch_lo]])  # fmt: skip
             hi = np.concatenate([np.zeros(n), [np.inf] * 3,
                                  [p.pelvis_stance_distance_m[1], pitch_hi]])  # fmt: skip
             implied = self._implied_swing_height_rows(n)
             lo[implied], hi[implied] = -np.inf, np.inf
             self._add_interval_joint_limits(q0, q1, v0, v1, a0, a1, h)
-            task_lo = np.tile([floor, floor, p.min_foot_distance_m, p.pelvis_stance_distance_m[0]],
+            task_lo = np.tile([floor, floor, p.foot_distance_floor_m,
+                               p.pelvis_stance_distance_m[0]],
                               len(INTERVAL_TASK_PHASES))  # fmt: skip
             task_hi = np.tile([np.inf, np.inf, np.inf, p.pelvis_stance_distance_m[1]],
                               len(INTERVAL_TASK_PHASES))  # fmt: skip

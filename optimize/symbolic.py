@@ -120,10 +120,12 @@ class SymbolicStep:
         a, u, lam = a * ACCELERATION_SCALE, u * self.torque_limits, lam * FORCE_SCALE_N
         phi, J, acc = self._stance(q, v, a)
         dynamics = (self._id(q, v, a) - self.B @ u - J.T @ lam) / FORCE_SCALE_N
-        rows = ca.vertcat(dynamics, acc, J @ v, phi[:FOOT_ROWS] - p_stance, phi[FOOT_ROWS:],
-                          ca.dot(q[:4], q[:4]) - 1.0, self._task_rows(q),
-                          self._swing_foot_pitch(q))  # fmt: skip
-        return ca.Function("knot", [x], [rows])
+        pitch = self._swing_foot_pitch(q)
+        rows = [dynamics, acc, J @ v, phi[:FOOT_ROWS] - p_stance, phi[FOOT_ROWS:],
+                ca.dot(q[:4], q[:4]) - 1.0, self._task_rows(q), pitch]  # fmt: skip
+        if self.tr.problem.swing_pitch_rate:
+            rows.append(ca.jtimes(pitch, q, position_rate(q, v)))
+        return ca.Function("knot", [x], [ca.vertcat(*rows)])
 
     def _midpoint(self) -> ca.Function:
         nq, nv, nu = self.nq, self.nv, self.nu

@@ -142,6 +142,17 @@ def test_graded_mesh_and_lift_off_rate_have_their_twins():
     assert short == ["quat0", "quat5"]
 
 
+def test_swing_pitch_rate_row_has_its_twin():
+    """The knot function with the swing-foot pitch-rate row (``swing_pitch_rate``)."""
+    tr = StepTranscription(GaitProblem(speed_mps=0.5, num_knots=7, refined_end_intervals=1,
+                                       swing_pitch_rate=True))  # fmt: skip
+    symbolic = SymbolicStep(tr)
+    function = symbolic.functions["knot"]
+    bindings = [b for b in _python_bindings(tr)
+                if symbolic.function_for(b.evaluator().get_description()) is function]  # fmt: skip
+    _check_twin(tr, symbolic, function, bindings)
+
+
 def _check_twin(tr, symbolic, function, bindings) -> None:
     rng = np.random.default_rng(7)
     x = _normalize_quaternions(tr, rng.uniform(-1.0, 1.0, tr.prog.num_vars()))

@@ -14,6 +14,7 @@ from optimize.dircon import StepTranscription, interval_lengths
 from optimize.gait import ARRAY_FIELDS, Gait
 from optimize.initial_guess import standing_guess
 from optimize.nlp import num_nlp_constraints
+from optimize.quaternion import position_rate
 from optimize.solver import primal_dual_start
 from optimize.validate import DenseTrajectory, impact_map
 
@@ -301,6 +302,8 @@ def test_problem_key_changes_with_every_setting():
     assert GaitProblem(friction_coefficient=0.5).key() != base.key()
     assert GaitProblem(refined_end_intervals=1).key() != base.key()
     assert GaitProblem(lift_off_pitch_rate=False).key() != base.key()
+    assert GaitProblem(swing_pitch_rate=True).key() != base.key()
+    assert GaitProblem(foot_distance_margin_m=0.0).key() != base.key()
     warm = GaitProblem()
     warm.solver.warm_start_mu_init = 1e-3  # shapes only where a warm solve starts
     warm.solver.warm_start_max_iterations = 50  # and when a warm start is given up
@@ -315,3 +318,45 @@ def test_every_evaluator_matches_its_bounds(transcription, guess):
                     tr.clearance_binding, *tr.interval_bindings]:  # fmt: skip
         values = tr.prog.EvalBinding(binding, guess)
         assert values.shape == binding.evaluator().lower_bound().shape
+
+
+def test_foot_distance_margin_bounds_every_collocation_point():
+    """Knots, midpoints and interval phases keep the paper's 0.2 m plus the margin."""
+    p = GaitProblem(num_knots=7, refined_end_intervals=1, foot_distance_margin_m=1e-3)
+    tr = StepTranscription(p)
+    floor = p.min_foot_distance_m + 1e-3
+    n_eq = tr.model.nv + 3 * 7 + 1
+    for k in range(tr.N):
+        assert tr._knot_bounds(k)[0][n_eq + 2] == floor
+    for binding in tr.interval_bindings:
+        assert np.all(binding.evaluator().lower_bound()[2::4] == floor)
+    for binding in tr.midpoint_bindings:
+        assert binding.evaluator().lower_bound()[2 * tr.model.nv + 2] == floor
+    with pytest.raises(ConfigError, match="margin"):
+        GaitProblem(foot_distance_margin_m=-1e-4).validate()
+
+
+def test_swing_pitch_rate_is_the_swing_foots_and_held_inside_the_swing():
+    """With ``swing_pitch_rate`` the knot's last row is the swing foot's pitch rate
+    (finite differences of its pitch along qdot), held at 0 at interior knots only."""
+    tr = StepTranscription(GaitProblem(num_knots=7, refined_end_intervals=1,
+                                       swing_pitch_rate=True))  # fmt: skip
+    m, rng = tr.model, np.random.default_rng(3)
+    q = tr.model.plant.GetPositions(tr.model.plant.CreateDefaultContext())
+    q = q + 0.05 * rng.standard_normal(len(q))
+    q[:4] /= np.linalg.norm(q[:4])
+    v = rng.standard_normal(m.nv)
+    x = np.concatenate([q, v, np.zeros(m.nv + m.nu + 7 + 5)])
+    rate = tr.knot_function(x)[-1]
+    qdot = position_rate(q, v)
+
+    def pitch(q):
+        _, context, _ = m.bind(q, np.zeros(m.nv))
+        return tr._swing_foot_pitch(context, False)
+
+    assert rate == pytest.approx((pitch(q + 1e-6 * qdot) - pitch(q - 1e-6 * qdot)) / 2e-6,
+                                 rel=1e-5, abs=1e-8)  # fmt: skip
+    bounds = [tr._knot_bounds(k) for k in range(tr.N)]
+    assert [(lo[-1], hi[-1]) for lo, hi in bounds[1:-1]] == [(0.0, 0.0)] * (tr.N - 2)
+    for lo, hi in (bounds[0], bounds[-1]):
+        assert (lo[-1], hi[-1]) == (-np.inf, np.inf)
