@@ -173,10 +173,10 @@ class GaitProblem:
     the swing, which a pitch held at 0 through the swing implies. With the pitch and its rate
     0 at both ends of an interval, the pitch along the interval's cubic has no error term of
     low order left between the collocation points; but with the torques first-order hold,
-    the motion that keeps it there costs markedly more, and cold solves land in worse optima.
-    The swing's end knots are left to the lift-off
-    rate (knot 0, mirrored) and the touchdown velocity rows (the last knot). Free under the
-    touchdown reading."""
+    the motion that keeps it there costs markedly more, and cold solves land in worse optima
+    (docs/benchmarks.md, "Dense-grid violations, formulation 6"). The swing's end knots are
+    left to the lift-off rate (knot 0, mirrored) and the touchdown velocity rows (the last
+    knot). Free under the touchdown reading."""
     stance_width_m: float = 0.27
     """Lateral foot spacing of the initial guess (m); not a constraint."""
     solver: SolverConfig = field(default_factory=SolverConfig)
