@@ -10,6 +10,7 @@ problem:
   friction_coefficient: 0.6
   swing_clearance_m: 0.15
   min_foot_distance_m: 0.2
+  foot_distance_margin_m: 0.0001
   pelvis_stance_distance_m:
   - 0.5
   - 1.0
@@ -18,6 +19,7 @@ problem:
   - 0.0
   swing_foot_pitch: whole_swing
   lift_off_pitch_rate: true
+  swing_pitch_rate: false
   stance_width_m: 0.27
   solver:
     name: ipopt
@@ -31,7 +33,8 @@ problem:
     objective_scale: 0.1
     print_level: 0
     primal_dual_warm_start: true
-    warm_start_mu_init: 0.0001
+    warm_start_mu_init: 1.0e-05
+    second_stage_mu_init: 0.0001
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -40,19 +43,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 28
-solve_time_s: 7.228000710998458
-dynamics_time_s: 2.1748626490116294
+iterations: 13
+solve_time_s: 1.7873624999992899
+dynamics_time_s: 0.5451915180237847
 cost:
-  total: 3676.4491966113765
-  torque: 3595.6358285740102
-  posture: 80.8133680373663
+  total: 3676.5507872397984
+  torque: 3595.8074397021132
+  posture: 80.74334753768512
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.4921759219216346e-06
-    stance_foot_height_m: 2.877323374839147e-07
-    rod_closure_m: 1.3511913810049236e-10
+    stance_foot_drift_m: 1.4937075576149095e-06
+    stance_foot_height_m: 2.8765958486748344e-07
+    rod_closure_m: 1.354522050078799e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -62,23 +65,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.116745493451417e-06
-    average_torso_yaw_rad: 2.73848572744992e-07
+    swing_foot_pitch_rad: 9.12735606136386e-06
+    average_torso_yaw_rad: 2.7390309810017017e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 2.601844316181559e-11
-    touchdown_foot_height_m: 2.5451793450592675e-12
-    impact_velocity_xy_mps: 2.539858297637143e-11
+    touchdown_foot_pitch_rad: 1.4056227738057192e-11
+    touchdown_foot_height_m: 1.4988496555012887e-12
+    impact_velocity_xy_mps: 6.542544284116047e-13
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 8.881784197001252e-16
-    unit_quaternion: 7.450262629049575e-12
-  worst_violation: 9.116745493451417e-06
+    average_sagittal_velocity_mps: 1.942890293094024e-16
+    unit_quaternion: 3.68594044175552e-14
+  worst_violation: 9.12735606136386e-06
   forward_simulation:
-    pelvis_deviation_m: 9.986736728020667e-06
-    swing_foot_deviation_m: 7.235157147772327e-05
-    forward_sim_deviation_m: 7.235157147772327e-05
-    integrator_steps: 211
-  forward_sim_deviation_m: 7.235157147772327e-05
-  periodicity_residual: 1.5796412344837307e-08
-  dynamics_residual_N: 0.18418668011893224
+    pelvis_deviation_m: 9.991619939212985e-06
+    swing_foot_deviation_m: 7.24172929037045e-05
+    forward_sim_deviation_m: 7.24172929037045e-05
+    integrator_steps: 99
+  forward_sim_deviation_m: 7.24172929037045e-05
+  periodicity_residual: 1.271787263279478e-07
+  dynamics_residual_N: 0.1841874598443809
 initial_guess: warm-primal-dual
-problem_key: 6787fc7afbb80d45
+problem_key: 1f9d2f414622f253

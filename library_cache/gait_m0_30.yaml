@@ -10,6 +10,7 @@ problem:
   friction_coefficient: 0.6
   swing_clearance_m: 0.15
   min_foot_distance_m: 0.2
+  foot_distance_margin_m: 0.0001
   pelvis_stance_distance_m:
   - 0.5
   - 1.0
@@ -18,6 +19,7 @@ problem:
   - 0.0
   swing_foot_pitch: whole_swing
   lift_off_pitch_rate: true
+  swing_pitch_rate: false
   stance_width_m: 0.27
   solver:
     name: ipopt
@@ -31,7 +33,8 @@ problem:
     objective_scale: 0.1
     print_level: 0
     primal_dual_warm_start: true
-    warm_start_mu_init: 0.0001
+    warm_start_mu_init: 1.0e-05
+    second_stage_mu_init: 0.0001
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -40,19 +43,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 28
-solve_time_s: 6.739574671999435
-dynamics_time_s: 2.024748149993684
+iterations: 16
+solve_time_s: 2.368447726999875
+dynamics_time_s: 0.7423113989934791
 cost:
-  total: 3670.414053880923
-  torque: 3572.58596177102
-  posture: 97.82809210990322
+  total: 3670.4127869039935
+  torque: 3572.6358501908812
+  posture: 97.77693671311219
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 9.641373406726883e-07
-    stance_foot_height_m: 3.495701032252274e-07
-    rod_closure_m: 1.3704204437914314e-10
+    stance_foot_drift_m: 1.0791537506799065e-06
+    stance_foot_height_m: 3.4561304437102924e-07
+    rod_closure_m: 1.4491652322590198e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -62,23 +65,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.415254138864132e-06
-    average_torso_yaw_rad: 3.0842704098761175e-07
+    swing_foot_pitch_rad: 1.0090914776490309e-05
+    average_torso_yaw_rad: 3.1584172648514274e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 9.815528558710463e-12
-    touchdown_foot_height_m: 1.196057142216489e-12
-    impact_velocity_xy_mps: 2.14483986127334e-12
+    touchdown_foot_pitch_rad: 1.18949559105435e-10
+    touchdown_foot_height_m: 1.0695243302105695e-11
+    impact_velocity_xy_mps: 5.896371932379019e-12
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 5.551115123125783e-16
-    unit_quaternion: 4.973799150320701e-14
-  worst_violation: 9.415254138864132e-06
+    average_sagittal_velocity_mps: 7.216449660063518e-16
+    unit_quaternion: 9.015010959956271e-14
+  worst_violation: 1.0090914776490309e-05
   forward_simulation:
-    pelvis_deviation_m: 9.455494938289717e-06
-    swing_foot_deviation_m: 7.823570328222778e-05
-    forward_sim_deviation_m: 7.823570328222778e-05
-    integrator_steps: 211
-  forward_sim_deviation_m: 7.823570328222778e-05
-  periodicity_residual: 1.98125827965967e-08
-  dynamics_residual_N: 0.19437230931010774
+    pelvis_deviation_m: 9.631633701769258e-06
+    swing_foot_deviation_m: 8.024973048288682e-05
+    forward_sim_deviation_m: 8.024973048288682e-05
+    integrator_steps: 100
+  forward_sim_deviation_m: 8.024973048288682e-05
+  periodicity_residual: 1.3325179836765066e-06
+  dynamics_residual_N: 0.19553117589513036
 initial_guess: warm-primal-dual
-problem_key: 5d1f2203a03a0a73
+problem_key: 59773ec64f475685

@@ -10,6 +10,7 @@ problem:
   friction_coefficient: 0.6
   swing_clearance_m: 0.15
   min_foot_distance_m: 0.2
+  foot_distance_margin_m: 0.0001
   pelvis_stance_distance_m:
   - 0.5
   - 1.0
@@ -18,6 +19,7 @@ problem:
   - 0.0
   swing_foot_pitch: whole_swing
   lift_off_pitch_rate: true
+  swing_pitch_rate: false
   stance_width_m: 0.27
   solver:
     name: ipopt
@@ -31,7 +33,8 @@ problem:
     objective_scale: 0.1
     print_level: 0
     primal_dual_warm_start: true
-    warm_start_mu_init: 0.0001
+    warm_start_mu_init: 1.0e-05
+    second_stage_mu_init: 0.0001
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -40,19 +43,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 25
-solve_time_s: 6.275670432998595
-dynamics_time_s: 1.9802749279988348
+iterations: 27
+solve_time_s: 3.5811055840022163
+dynamics_time_s: 1.0699027800146723
 cost:
-  total: 3684.222204439949
-  torque: 3563.822595671496
-  posture: 120.39960876845316
+  total: 3683.9886643009686
+  torque: 3563.33936373241
+  posture: 120.64930056855825
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.2591933116479215e-06
-    stance_foot_height_m: 4.2410596207131945e-07
-    rod_closure_m: 1.33426047987939e-10
+    stance_foot_drift_m: 1.36926234810264e-06
+    stance_foot_height_m: 4.1979553749155185e-07
+    rod_closure_m: 1.5143897247327232e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -62,23 +65,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.62437106486628e-06
-    average_torso_yaw_rad: 3.99801949657933e-07
+    swing_foot_pitch_rad: 1.0650112099851575e-05
+    average_torso_yaw_rad: 4.11960353802524e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.0061077899513978e-12
-    touchdown_foot_height_m: 5.154418558639406e-13
-    impact_velocity_xy_mps: 5.192513086171857e-12
+    touchdown_foot_pitch_rad: 3.806492990989189e-10
+    touchdown_foot_height_m: 3.329138353880268e-11
+    impact_velocity_xy_mps: 2.831809092773696e-11
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 8.881784197001252e-16
-    unit_quaternion: 1.7852386235972517e-13
-  worst_violation: 9.62437106486628e-06
+    average_sagittal_velocity_mps: 3.3306690738754696e-16
+    unit_quaternion: 1.475042310516983e-12
+  worst_violation: 1.0650112099851575e-05
   forward_simulation:
-    pelvis_deviation_m: 8.954101642845354e-06
-    swing_foot_deviation_m: 8.795856793552004e-05
-    forward_sim_deviation_m: 8.795856793552004e-05
-    integrator_steps: 224
-  forward_sim_deviation_m: 8.795856793552004e-05
-  periodicity_residual: 2.2554865974910854e-08
-  dynamics_residual_N: 0.20901204405647178
+    pelvis_deviation_m: 9.21497964435052e-06
+    swing_foot_deviation_m: 9.07025988528244e-05
+    forward_sim_deviation_m: 9.07025988528244e-05
+    integrator_steps: 101
+  forward_sim_deviation_m: 9.07025988528244e-05
+  periodicity_residual: 3.3222754401984744e-06
+  dynamics_residual_N: 0.21107894882911893
 initial_guess: warm-primal-dual
-problem_key: b3cecec9f9e83f46
+problem_key: 6ebac8f590624dfd

@@ -10,6 +10,7 @@ problem:
   friction_coefficient: 0.6
   swing_clearance_m: 0.15
   min_foot_distance_m: 0.2
+  foot_distance_margin_m: 0.0001
   pelvis_stance_distance_m:
   - 0.5
   - 1.0
@@ -18,6 +19,7 @@ problem:
   - 0.0
   swing_foot_pitch: whole_swing
   lift_off_pitch_rate: true
+  swing_pitch_rate: false
   stance_width_m: 0.27
   solver:
     name: ipopt
@@ -31,7 +33,8 @@ problem:
     objective_scale: 0.1
     print_level: 0
     primal_dual_warm_start: true
-    warm_start_mu_init: 0.0001
+    warm_start_mu_init: 1.0e-05
+    second_stage_mu_init: 0.0001
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -40,19 +43,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 26
-solve_time_s: 8.1882421779992
-dynamics_time_s: 2.8984162399974593
+iterations: 33
+solve_time_s: 5.122534328998881
+dynamics_time_s: 1.6209682900152984
 cost:
-  total: 3757.4555434961153
-  torque: 3628.105840367465
-  posture: 129.3497031286501
+  total: 3757.3075120923777
+  torque: 3627.990135637604
+  posture: 129.3173764547739
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.4636237740811575e-06
-    stance_foot_height_m: 5.835548340590857e-07
-    rod_closure_m: 1.5427981114868317e-10
+    stance_foot_drift_m: 1.2794098775970042e-06
+    stance_foot_height_m: 5.872130796960584e-07
+    rod_closure_m: 1.5443590850594546e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -62,23 +65,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.900970662884691e-06
-    average_torso_yaw_rad: 5.147944938117387e-07
+    swing_foot_pitch_rad: 1.0776439984238718e-05
+    average_torso_yaw_rad: 5.21826829687471e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 5.2877053364961146e-12
-    touchdown_foot_height_m: 2.973184198840073e-12
-    impact_velocity_xy_mps: 5.6286812016859145e-11
+    touchdown_foot_pitch_rad: 2.5165748011700954e-10
+    touchdown_foot_height_m: 2.2870219607007414e-11
+    impact_velocity_xy_mps: 1.8708146143353588e-11
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 2.9976021664879227e-15
-    unit_quaternion: 6.7554850602391525e-12
-  worst_violation: 9.900970662884691e-06
+    average_sagittal_velocity_mps: 2.220446049250313e-16
+    unit_quaternion: 6.226130722097878e-13
+  worst_violation: 1.0776439984238718e-05
   forward_simulation:
-    pelvis_deviation_m: 1.0037618249179518e-05
-    swing_foot_deviation_m: 0.00013000859473891437
-    forward_sim_deviation_m: 0.00013000859473891437
-    integrator_steps: 225
-  forward_sim_deviation_m: 0.00013000859473891437
-  periodicity_residual: 2.0487786855927226e-08
-  dynamics_residual_N: 0.3329117969815769
+    pelvis_deviation_m: 9.973741784969733e-06
+    swing_foot_deviation_m: 0.00013178900345555352
+    forward_sim_deviation_m: 0.00013178900345555352
+    integrator_steps: 101
+  forward_sim_deviation_m: 0.00013178900345555352
+  periodicity_residual: 2.2977315977668056e-06
+  dynamics_residual_N: 0.33271537352845293
 initial_guess: warm-primal-dual
-problem_key: 3d7d267e30b1ddbf
+problem_key: 3ba43f9d1b6c6f31

@@ -10,6 +10,7 @@ problem:
   friction_coefficient: 0.6
   swing_clearance_m: 0.15
   min_foot_distance_m: 0.2
+  foot_distance_margin_m: 0.0001
   pelvis_stance_distance_m:
   - 0.5
   - 1.0
@@ -18,6 +19,7 @@ problem:
   - 0.0
   swing_foot_pitch: whole_swing
   lift_off_pitch_rate: true
+  swing_pitch_rate: false
   stance_width_m: 0.27
   solver:
     name: ipopt
@@ -31,7 +33,8 @@ problem:
     objective_scale: 0.1
     print_level: 0
     primal_dual_warm_start: true
-    warm_start_mu_init: 0.0001
+    warm_start_mu_init: 1.0e-05
+    second_stage_mu_init: 0.0001
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -40,20 +43,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 87
-solve_time_s: 13.401756189996377
-dynamics_time_s: 4.044213781042345
+iterations: 96
+solve_time_s: 10.733157745002245
+dynamics_time_s: 3.1927731939285877
 cost:
-  total: 3694.28881171006
-  torque: 3623.9644741380703
-  posture: 70.32433757199006
+  total: 3694.350870240282
+  torque: 3624.0710457531954
+  posture: 70.2798244870864
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.997073217782641e-06
-    stance_foot_height_m: 3.1192559214743287e-07
-    rod_closure_m: 1.272950633790515e-10
-    friction_cone_N: 0.0
+    stance_foot_drift_m: 1.981717450777465e-06
+    stance_foot_height_m: 3.1010263280145667e-07
+    rod_closure_m: 1.2252898695663816e-10
+    friction_cone_N: 6.864471341798998e-06
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -62,23 +65,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 8.891657822294444e-06
-    average_torso_yaw_rad: 2.544650139794859e-07
+    swing_foot_pitch_rad: 8.602479736025419e-06
+    average_torso_yaw_rad: 2.5198209278905876e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 3.071678233909863e-11
-    touchdown_foot_height_m: 3.0980426557469798e-12
-    impact_velocity_xy_mps: 3.953304697490445e-12
+    touchdown_foot_pitch_rad: 3.5630721157937437e-10
+    touchdown_foot_height_m: 3.2241584402292744e-11
+    impact_velocity_xy_mps: 6.772662985987665e-11
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 6.938893903907228e-17
-    unit_quaternion: 5.524469770534779e-13
-  worst_violation: 8.891657822294444e-06
+    average_sagittal_velocity_mps: 3.122502256758253e-16
+    unit_quaternion: 8.113509863960644e-13
+  worst_violation: 8.602479736025419e-06
   forward_simulation:
-    pelvis_deviation_m: 9.943884599806572e-06
-    swing_foot_deviation_m: 5.8514023686257595e-05
-    forward_sim_deviation_m: 5.8514023686257595e-05
-    integrator_steps: 223
-  forward_sim_deviation_m: 5.8514023686257595e-05
-  periodicity_residual: 1.577803365737651e-08
-  dynamics_residual_N: 0.16551440245837057
+    pelvis_deviation_m: 9.879023753523423e-06
+    swing_foot_deviation_m: 5.713623811878409e-05
+    forward_sim_deviation_m: 5.713623811878409e-05
+    integrator_steps: 100
+  forward_sim_deviation_m: 5.713623811878409e-05
+  periodicity_residual: 1.24951025570752e-06
+  dynamics_residual_N: 0.1648126670057577
 initial_guess: cold, touchdown-only first
-problem_key: 5c60bf8dc389f3e1
+problem_key: 994eae0e718ba51d

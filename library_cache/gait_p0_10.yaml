@@ -10,6 +10,7 @@ problem:
   friction_coefficient: 0.6
   swing_clearance_m: 0.15
   min_foot_distance_m: 0.2
+  foot_distance_margin_m: 0.0001
   pelvis_stance_distance_m:
   - 0.5
   - 1.0
@@ -18,6 +19,7 @@ problem:
   - 0.0
   swing_foot_pitch: whole_swing
   lift_off_pitch_rate: true
+  swing_pitch_rate: false
   stance_width_m: 0.27
   solver:
     name: ipopt
@@ -31,7 +33,8 @@ problem:
     objective_scale: 0.1
     print_level: 0
     primal_dual_warm_start: true
-    warm_start_mu_init: 0.0001
+    warm_start_mu_init: 1.0e-05
+    second_stage_mu_init: 0.0001
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -40,20 +43,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 23
-solve_time_s: 7.681660024001758
-dynamics_time_s: 2.6007021950063063
+iterations: 17
+solve_time_s: 2.3488069140003063
+dynamics_time_s: 0.660985418013297
 cost:
-  total: 3701.2983814614227
-  torque: 3628.209542165042
-  posture: 73.08883929638091
+  total: 3701.301592803431
+  torque: 3628.2435869510605
+  posture: 73.0580058523704
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.1356655958010284e-06
-    stance_foot_height_m: 3.399043279964098e-07
-    rod_closure_m: 1.2831169460270075e-10
-    friction_cone_N: 0.0
+    stance_foot_drift_m: 2.1078952777142668e-06
+    stance_foot_height_m: 3.364675515982185e-07
+    rod_closure_m: 1.210825884001565e-10
+    friction_cone_N: 1.1647149098680998e-05
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -62,23 +65,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 8.998791017236229e-06
-    average_torso_yaw_rad: 2.503234734942258e-07
+    swing_foot_pitch_rad: 8.478470172482434e-06
+    average_torso_yaw_rad: 2.453587838479633e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.8126132471508022e-11
-    touchdown_foot_height_m: 2.428841849866359e-12
-    impact_velocity_xy_mps: 1.0054151955429802e-11
+    touchdown_foot_pitch_rad: 3.3348421195352723e-10
+    touchdown_foot_height_m: 3.099549089613518e-11
+    impact_velocity_xy_mps: 1.9853535482283746e-11
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 1.249000902703301e-16
-    unit_quaternion: 7.553957459549565e-13
-  worst_violation: 8.998791017236229e-06
+    average_sagittal_velocity_mps: 1.6653345369377348e-16
+    unit_quaternion: 5.81534820298657e-13
+  worst_violation: 1.1647149098680998e-05
   forward_simulation:
-    pelvis_deviation_m: 9.604844811755813e-06
-    swing_foot_deviation_m: 5.298226518142558e-05
-    forward_sim_deviation_m: 5.298226518142558e-05
-    integrator_steps: 224
-  forward_sim_deviation_m: 5.298226518142558e-05
-  periodicity_residual: 1.6306808126032024e-08
-  dynamics_residual_N: 0.22996991150224133
+    pelvis_deviation_m: 9.499441029071436e-06
+    swing_foot_deviation_m: 5.0707160827718345e-05
+    forward_sim_deviation_m: 5.0707160827718345e-05
+    integrator_steps: 100
+  forward_sim_deviation_m: 5.0707160827718345e-05
+  periodicity_residual: 1.9629435152879182e-06
+  dynamics_residual_N: 0.22827364926766336
 initial_guess: warm-primal-dual
-problem_key: 6d23eb1a37e8924b
+problem_key: 7fbcd6d0094046ef

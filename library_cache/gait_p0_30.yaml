@@ -10,6 +10,7 @@ problem:
   friction_coefficient: 0.6
   swing_clearance_m: 0.15
   min_foot_distance_m: 0.2
+  foot_distance_margin_m: 0.0001
   pelvis_stance_distance_m:
   - 0.5
   - 1.0
@@ -18,6 +19,7 @@ problem:
   - 0.0
   swing_foot_pitch: whole_swing
   lift_off_pitch_rate: true
+  swing_pitch_rate: false
   stance_width_m: 0.27
   solver:
     name: ipopt
@@ -31,7 +33,8 @@ problem:
     objective_scale: 0.1
     print_level: 0
     primal_dual_warm_start: true
-    warm_start_mu_init: 0.0001
+    warm_start_mu_init: 1.0e-05
+    second_stage_mu_init: 0.0001
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -40,20 +43,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 34
-solve_time_s: 8.046356096998352
-dynamics_time_s: 2.3832468690306996
+iterations: 13
+solve_time_s: 2.0583703789961874
+dynamics_time_s: 0.5898445170168998
 cost:
-  total: 3715.961658417485
-  torque: 3619.2146440312063
-  posture: 96.747014386279
+  total: 3715.9295788647955
+  torque: 3619.1890269543314
+  posture: 96.74055191046394
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.7548817825979723e-06
-    stance_foot_height_m: 4.269963449973768e-07
-    rod_closure_m: 1.3484768857097151e-10
-    friction_cone_N: 0.0
+    stance_foot_drift_m: 1.7345466702262113e-06
+    stance_foot_height_m: 4.214201375848936e-07
+    rod_closure_m: 1.2579204344831396e-10
+    friction_cone_N: 1.2519594896937633e-05
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -62,23 +65,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.435098797213597e-06
-    average_torso_yaw_rad: 3.2133703594490123e-07
+    swing_foot_pitch_rad: 8.8127885749175e-06
+    average_torso_yaw_rad: 3.1433920804290437e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 9.99897444504309e-12
-    touchdown_foot_height_m: 1.1503922814348755e-12
-    impact_velocity_xy_mps: 3.36689842672655e-11
+    touchdown_foot_pitch_rad: 2.7465389995940924e-10
+    touchdown_foot_height_m: 2.638428364676315e-11
+    impact_velocity_xy_mps: 1.2943569827061907e-11
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 2.220446049250313e-16
-    unit_quaternion: 1.6657786261475849e-12
-  worst_violation: 9.435098797213597e-06
+    average_sagittal_velocity_mps: 4.440892098500626e-16
+    unit_quaternion: 4.4364512064021255e-13
+  worst_violation: 1.2519594896937633e-05
   forward_simulation:
-    pelvis_deviation_m: 7.85266962631938e-06
-    swing_foot_deviation_m: 4.2353332678906706e-05
-    forward_sim_deviation_m: 4.2353332678906706e-05
-    integrator_steps: 219
-  forward_sim_deviation_m: 4.2353332678906706e-05
-  periodicity_residual: 1.714112096706799e-08
-  dynamics_residual_N: 0.3219051889950837
+    pelvis_deviation_m: 7.74253335932808e-06
+    swing_foot_deviation_m: 4.041946805251845e-05
+    forward_sim_deviation_m: 4.041946805251845e-05
+    integrator_steps: 100
+  forward_sim_deviation_m: 4.041946805251845e-05
+  periodicity_residual: 1.782592752519463e-06
+  dynamics_residual_N: 0.31902400889814686
 initial_guess: warm-primal-dual
-problem_key: 96d7a761af8af8de
+problem_key: a74cb67b6255af3b

@@ -10,6 +10,7 @@ problem:
   friction_coefficient: 0.6
   swing_clearance_m: 0.15
   min_foot_distance_m: 0.2
+  foot_distance_margin_m: 0.0001
   pelvis_stance_distance_m:
   - 0.5
   - 1.0
@@ -18,6 +19,7 @@ problem:
   - 0.0
   swing_foot_pitch: whole_swing
   lift_off_pitch_rate: true
+  swing_pitch_rate: false
   stance_width_m: 0.27
   solver:
     name: ipopt
@@ -31,7 +33,8 @@ problem:
     objective_scale: 0.1
     print_level: 0
     primal_dual_warm_start: true
-    warm_start_mu_init: 0.0001
+    warm_start_mu_init: 1.0e-05
+    second_stage_mu_init: 0.0001
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -40,45 +43,45 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 38
-solve_time_s: 9.198581265998655
-dynamics_time_s: 2.9035042989889916
+iterations: 13
+solve_time_s: 2.3088426789981895
+dynamics_time_s: 0.684531881037401
 cost:
-  total: 3791.20109898763
-  torque: 3667.992040573288
-  posture: 123.20905841434221
+  total: 3791.1763397807713
+  torque: 3667.9748314076646
+  posture: 123.20150837310666
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.6024337048947679e-06
-    stance_foot_height_m: 6.800482215199577e-07
-    rod_closure_m: 1.2996881348925626e-10
-    friction_cone_N: 0.0
+    stance_foot_drift_m: 1.5958944758615035e-06
+    stance_foot_height_m: 6.666658050255569e-07
+    rod_closure_m: 1.2294831819303909e-10
+    friction_cone_N: 9.941261356364822e-06
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
     joint_limits_rad: 0.0
     joint_speed_limits_radps: 0.0
-    foot_distance_m: 2.7253154541995173e-06
+    foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.632799723706682e-06
-    average_torso_yaw_rad: 4.7681518726633634e-07
+    swing_foot_pitch_rad: 9.168764712955693e-06
+    average_torso_yaw_rad: 4.6906412131514884e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 5.80559483568206e-11
-    touchdown_foot_height_m: 6.331858648511712e-12
-    impact_velocity_xy_mps: 2.949640531824116e-12
+    touchdown_foot_pitch_rad: 4.704107518002899e-10
+    touchdown_foot_height_m: 4.5966931649932263e-11
+    impact_velocity_xy_mps: 8.3278514292906e-12
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 1.4432899320127035e-15
-    unit_quaternion: 1.0886846979474285e-11
-  worst_violation: 9.632799723706682e-06
+    average_sagittal_velocity_mps: 1.6653345369377348e-15
+    unit_quaternion: 3.905764600631301e-12
+  worst_violation: 9.941261356364822e-06
   forward_simulation:
-    pelvis_deviation_m: 7.410054139435698e-06
-    swing_foot_deviation_m: 3.778214493101487e-05
-    forward_sim_deviation_m: 3.778214493101487e-05
-    integrator_steps: 209
-  forward_sim_deviation_m: 3.778214493101487e-05
-  periodicity_residual: 1.71619596311956e-08
-  dynamics_residual_N: 0.39292978278068524
+    pelvis_deviation_m: 7.329774959853268e-06
+    swing_foot_deviation_m: 3.733848966622257e-05
+    forward_sim_deviation_m: 3.733848966622257e-05
+    integrator_steps: 101
+  forward_sim_deviation_m: 3.733848966622257e-05
+  periodicity_residual: 1.1154089427645175e-06
+  dynamics_residual_N: 0.39025739684088734
 initial_guess: warm-primal-dual
-problem_key: 34aca901567a3a22
+problem_key: 9409d764de452f03

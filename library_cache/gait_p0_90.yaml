@@ -10,6 +10,7 @@ problem:
   friction_coefficient: 0.6
   swing_clearance_m: 0.15
   min_foot_distance_m: 0.2
+  foot_distance_margin_m: 0.0001
   pelvis_stance_distance_m:
   - 0.5
   - 1.0
@@ -18,6 +19,7 @@ problem:
   - 0.0
   swing_foot_pitch: whole_swing
   lift_off_pitch_rate: true
+  swing_pitch_rate: false
   stance_width_m: 0.27
   solver:
     name: ipopt
@@ -31,7 +33,8 @@ problem:
     objective_scale: 0.1
     print_level: 0
     primal_dual_warm_start: true
-    warm_start_mu_init: 0.0001
+    warm_start_mu_init: 1.0e-05
+    second_stage_mu_init: 0.0001
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -40,45 +43,45 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 50
-solve_time_s: 13.972720282999944
-dynamics_time_s: 4.3977964999721735
+iterations: 11
+solve_time_s: 1.9208859479986131
+dynamics_time_s: 0.5483370289803133
 cost:
-  total: 4090.1451137339805
-  torque: 3958.3760719995107
-  posture: 131.76904173446954
+  total: 4090.1118665033196
+  torque: 3958.367773431542
+  posture: 131.74409307177774
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.289773079269808e-06
-    stance_foot_height_m: 1.1589772340933613e-06
-    rod_closure_m: 1.3468848258924027e-10
-    friction_cone_N: 5.520872117016145e-09
+    stance_foot_drift_m: 2.278692078465372e-06
+    stance_foot_height_m: 1.1298347272759024e-06
+    rod_closure_m: 1.3393974818143306e-10
+    friction_cone_N: 9.319816040053736e-06
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
     joint_limits_rad: 0.0
     joint_speed_limits_radps: 0.0
-    foot_distance_m: 6.542793652253298e-05
+    foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.536253976169361e-06
-    average_torso_yaw_rad: 6.199078082184516e-07
+    swing_foot_pitch_rad: 9.244660066713154e-06
+    average_torso_yaw_rad: 6.099559410289654e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 9.548054032923668e-11
-    touchdown_foot_height_m: 1.3351209027234745e-11
-    impact_velocity_xy_mps: 2.029748313869817e-10
+    touchdown_foot_pitch_rad: 1.2891360284386345e-10
+    touchdown_foot_height_m: 1.3410092480903302e-11
+    impact_velocity_xy_mps: 5.2589044230444415e-12
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 2.1094237467877974e-15
-    unit_quaternion: 2.8241853300414732e-12
-  worst_violation: 6.542793652253298e-05
+    average_sagittal_velocity_mps: 1.1102230246251565e-16
+    unit_quaternion: 3.175237850427948e-14
+  worst_violation: 9.319816040053736e-06
   forward_simulation:
-    pelvis_deviation_m: 8.322533913900602e-06
-    swing_foot_deviation_m: 4.782313972380042e-05
-    forward_sim_deviation_m: 4.782313972380042e-05
-    integrator_steps: 219
-  forward_sim_deviation_m: 4.782313972380042e-05
-  periodicity_residual: 1.7221442938364362e-08
-  dynamics_residual_N: 0.5764135018645167
+    pelvis_deviation_m: 8.213699569619152e-06
+    swing_foot_deviation_m: 4.7749975204700284e-05
+    forward_sim_deviation_m: 4.7749975204700284e-05
+    integrator_steps: 101
+  forward_sim_deviation_m: 4.7749975204700284e-05
+  periodicity_residual: 9.683840413998723e-07
+  dynamics_residual_N: 0.5722278122446625
 initial_guess: warm-primal-dual
-problem_key: 6fcfc0b739eacf09
+problem_key: d827aa8082732226

@@ -1,7 +1,7 @@
 format_version: 2
 entries:
 - speed_mps: -1.0
-  problem_key: 97f6b245e70087b1
+  problem_key: ff6675cd4ef036f7
   stem: gait_m1_00
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -9,15 +9,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.90 m/s
   cost:
-    total: 4036.9170412011676
-    torque: 3905.640241446726
-    posture: 131.2767997544417
-  solve_time_s: 5.82051308500013
-  iterations: 23
+    total: 4036.247803550063
+    torque: 3905.125901519347
+    posture: 131.12190203071614
+  solve_time_s: 3.690946080998401
+  iterations: 37
   sha256:
-    gait_m1_00.yaml: 8d0fac5a5560f24b645c2a354353edc4fab5c347ba26d0fdc5ec765fca1b4dba
-    gait_m1_00.npz: 9b8b86452e8be39d77e33be5b0e0748a0526ad329a9661074e678ada18a9c7fc
-    gait_m1_00_fit.npz: d8d8470b2e6ed536fd15035da986fb157613168dfa5edd72939064d08410d450
+    gait_m1_00.yaml: e7dc02da462c64edc9fc939a72453cd5ab93236723addf9cde61892c3b53a0c7
+    gait_m1_00.npz: 55645312d3dddcc1b65a35f023185f4c939a002c70060f1e3fc37a442eefa031
+    gait_m1_00_fit.npz: 0da711503b5d4f832282e17396c4145ffcabed94b92b85870e4fd3c08da4702a
   fit_config:
     degree: 5
     num_samples: 101
@@ -25,8 +25,9 @@ entries:
     speed_mps: -1.0
     lateral_speed_mps: 0.0
     step_height_m: 0.0
+  worker: vm:17988
 - speed_mps: -0.9
-  problem_key: a10b053d5e905b0c
+  problem_key: 3c7aa00d8a1f53fc
   stem: gait_m0_90
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -34,15 +35,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.80 m/s
   cost:
-    total: 3949.802565347215
-    torque: 3818.3339432432435
-    posture: 131.4686221039714
-  solve_time_s: 4.278758250002284
-  iterations: 21
+    total: 3949.221968845194
+    torque: 3817.884846832809
+    posture: 131.33712201238492
+  solve_time_s: 3.3017633749987
+  iterations: 35
   sha256:
-    gait_m0_90.yaml: 52a0150d4f8281e1fa440a9e08bc02de09e62825ba82b2a5d0590db69d1676b0
-    gait_m0_90.npz: 316b05a2327d3a267ec48c6b101b01c7cb63404f6c10eb0ecd9fcd1bd60b306c
-    gait_m0_90_fit.npz: 964c1191b8970e941c3658784c7fcec20ba2bc9eeae1f3bd3c69a41d6ebc1dd4
+    gait_m0_90.yaml: 6f4c9db6df8d2b7d930996e531a75044d10d77bb4e9a73af30107d23fa2da931
+    gait_m0_90.npz: ea9d0caebaebb35cb140fc9d37c119acd07b4f416c5c5dd726935d403f85e7e3
+    gait_m0_90_fit.npz: f93f29ccb6860ef154d5a4f1679de66dfdad27e796788a81b6ed24db53de464e
   fit_config:
     degree: 5
     num_samples: 101
@@ -50,8 +51,9 @@ entries:
     speed_mps: -0.9
     lateral_speed_mps: 0.0
     step_height_m: 0.0
+  worker: vm:17985
 - speed_mps: -0.8
-  problem_key: 12bdf5f5bb8c6a2d
+  problem_key: 664d3f3488a2120a
   stem: gait_m0_80
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -59,15 +61,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.70 m/s
   cost:
-    total: 3874.874467419743
-    torque: 3743.6149356552696
-    posture: 131.259531764473
-  solve_time_s: 5.6051658210017195
-  iterations: 27
+    total: 3874.380693048578
+    torque: 3743.2622559229717
+    posture: 131.11843712560628
+  solve_time_s: 3.8590273540030466
+  iterations: 25
   sha256:
-    gait_m0_80.yaml: 5abe71caed3eacd9cdfdde9ed28235213ebb4f71615d4597327806ee04443271
-    gait_m0_80.npz: f288ff217955a83d0c6c0083afa295391f47e44e727e24a3f451b861d157b052
-    gait_m0_80_fit.npz: f2f067b673f87bc119ad95772317a2833c332a494336c2563313716da4e3b3db
+    gait_m0_80.yaml: 8e8b708532840414baf9fb08e490358619c72d8e0d513aa129dcefb9fd30d582
+    gait_m0_80.npz: 4f6bb4656d46f0121f788dec472b639e9e5ae3ed4aa3edcf6a3c1f50f5b64aca
+    gait_m0_80_fit.npz: 1df946a2d4c97f17cb8004436aaf7d6abebd50234697f024102cd0c8714b6d64
   fit_config:
     degree: 5
     num_samples: 101
@@ -75,8 +77,9 @@ entries:
     speed_mps: -0.8
     lateral_speed_mps: 0.0
     step_height_m: 0.0
+  worker: vm:17988
 - speed_mps: -0.7
-  problem_key: 4f9b4ee4b9665e18
+  problem_key: 1cf2ebeb9752756c
   stem: gait_m0_70
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -84,15 +87,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.60 m/s
   cost:
-    total: 3811.1307727255194
-    torque: 3680.411567166072
-    posture: 130.7192055594473
-  solve_time_s: 4.648699691002548
-  iterations: 23
+    total: 3810.904597498354
+    torque: 3680.2398560055485
+    posture: 130.66474149280546
+  solve_time_s: 5.874295294001058
+  iterations: 39
   sha256:
-    gait_m0_70.yaml: 149d152b16c9097347f9ee8a0548b1a3cad34a0ccae17cc401613d4aa2b0c931
-    gait_m0_70.npz: 7d3d08ed12e75f418e2eb3d7438d3944396704cb3c915cd7baa5f6129581cc92
-    gait_m0_70_fit.npz: d3e4378e2070e1872af83aba4d231075f1ee9a34d2cb83c715945a6643c3a56d
+    gait_m0_70.yaml: 4129333a819f6e85b8ec1bb620fe4f0262e7228affec18c57ae23d276d8e98fe
+    gait_m0_70.npz: be7b3b16e4c5609c7618dc06103d2edb2566099cd9e031092e0962436101c2fc
+    gait_m0_70_fit.npz: ab43f5fbc0392cd3720d80e0699777ea066a4829ba55e2c5554e596840f069e4
   fit_config:
     degree: 5
     num_samples: 101
@@ -100,8 +103,9 @@ entries:
     speed_mps: -0.7
     lateral_speed_mps: 0.0
     step_height_m: 0.0
+  worker: vm:17988
 - speed_mps: -0.6
-  problem_key: 3d7d267e30b1ddbf
+  problem_key: 3ba43f9d1b6c6f31
   stem: gait_m0_60
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -109,15 +113,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.50 m/s
   cost:
-    total: 3757.4555434961153
-    torque: 3628.105840367465
-    posture: 129.3497031286501
-  solve_time_s: 8.1882421779992
-  iterations: 26
+    total: 3757.3075120923777
+    torque: 3627.990135637604
+    posture: 129.3173764547739
+  solve_time_s: 5.122534328998881
+  iterations: 33
   sha256:
-    gait_m0_60.yaml: dc63da0adab1c3b0be2fc4b56b2cdba2b1ea492e1f3b41ae63ae2c6ff5917d86
-    gait_m0_60.npz: e7ef7c0001f120d0fc35282ae5fb26f6b74df975fe7335567215d58a57bb5c4e
-    gait_m0_60_fit.npz: 64b653e30043f48c6e80d347477d7eb2dd30852e5ff3952235f73de5a45a66a3
+    gait_m0_60.yaml: fd64f0fe8b791b42f8a71baeda086746e1a5b42710a3247339c081df0d74b184
+    gait_m0_60.npz: 68cbeacbe69017d75a2a5bfba8a5e0f49809fccf9bb5109d4b8b7652610e730a
+    gait_m0_60_fit.npz: d68d98f5148bde2fa06d1939c1428a55117f1e52449357c4315542281e2d5cde
   fit_config:
     degree: 5
     num_samples: 101
@@ -125,8 +129,9 @@ entries:
     speed_mps: -0.6
     lateral_speed_mps: 0.0
     step_height_m: 0.0
+  worker: vm:17988
 - speed_mps: -0.5
-  problem_key: 5f3e3bae7c1e5f04
+  problem_key: 2dbba3e05aaa259e
   stem: gait_m0_50
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -134,15 +139,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.40 m/s
   cost:
-    total: 3714.9715708622025
-    torque: 3588.6358605029145
-    posture: 126.33571035928789
-  solve_time_s: 10.031480525001825
-  iterations: 36
+    total: 3714.8393552032503
+    torque: 3588.4124576482322
+    posture: 126.42689755501817
+  solve_time_s: 4.290728225998464
+  iterations: 30
   sha256:
-    gait_m0_50.yaml: 160ca3c7754f724071f88d8ca35acd4b16bf7b21d2b3db720735c5b5ff7eceee
-    gait_m0_50.npz: f5489ad1af527a033cc449ccc684e10df487a80e4be5a47c18adcf0b0b97a123
-    gait_m0_50_fit.npz: e2e0a6b70d73f26ead3ae97daada33b428e8510e1391e1e24b1b2e70655e040c
+    gait_m0_50.yaml: 8fa06af53057509c53787a4ce32d8d375d2f67248e6e54f639db3a89c54442e5
+    gait_m0_50.npz: 98ecedebc29a5ba248d9262cec426b5474695cc04fb471265b31958bdb3c2af0
+    gait_m0_50_fit.npz: f7695bde23a3e9e7a4c8971f8c6fbbee8c84bbd3abd77927d47e35583fbea619
   fit_config:
     degree: 5
     num_samples: 101
@@ -150,8 +155,9 @@ entries:
     speed_mps: -0.5
     lateral_speed_mps: 0.0
     step_height_m: 0.0
+  worker: vm:17988
 - speed_mps: -0.4
-  problem_key: b3cecec9f9e83f46
+  problem_key: 6ebac8f590624dfd
   stem: gait_m0_40
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -159,15 +165,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.30 m/s
   cost:
-    total: 3684.222204439949
-    torque: 3563.822595671496
-    posture: 120.39960876845316
-  solve_time_s: 6.275670432998595
-  iterations: 25
+    total: 3683.9886643009686
+    torque: 3563.33936373241
+    posture: 120.64930056855825
+  solve_time_s: 3.5811055840022163
+  iterations: 27
   sha256:
-    gait_m0_40.yaml: 4098efdd98f47c52601769c1a02dfce088551b2322b967cfa8ece3a0b797bcc2
-    gait_m0_40.npz: 833f02f9242bf76b18600768ea32f2f55fc0189679aaf841c902aaf6f2e8c250
-    gait_m0_40_fit.npz: b61f1f32ab9f87977e8e7f77123f365a9dadcc3b65b0595cc783145edac14cab
+    gait_m0_40.yaml: 0b58d060273853e096a8cfbf559dff20c446d464471c81878de740c0472b6d44
+    gait_m0_40.npz: 879536d04a66ea69e933ed1a617c70be86945ac95ba97a0c1b2700f48061d7c0
+    gait_m0_40_fit.npz: dcb27a2fc8ce336812b8820143b26607493282c61391cf37d8d9909bb5ced8b3
   fit_config:
     degree: 5
     num_samples: 101
@@ -175,8 +181,9 @@ entries:
     speed_mps: -0.4
     lateral_speed_mps: 0.0
     step_height_m: 0.0
+  worker: vm:17988
 - speed_mps: -0.3
-  problem_key: 5d1f2203a03a0a73
+  problem_key: 59773ec64f475685
   stem: gait_m0_30
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -184,15 +191,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.20 m/s
   cost:
-    total: 3670.414053880923
-    torque: 3572.58596177102
-    posture: 97.82809210990322
-  solve_time_s: 6.739574671999435
-  iterations: 28
+    total: 3670.4127869039935
+    torque: 3572.6358501908812
+    posture: 97.77693671311219
+  solve_time_s: 2.368447726999875
+  iterations: 16
   sha256:
-    gait_m0_30.yaml: e8702ff951069b496758c4d1bfaa9e44147d381fbcc146764c0d15758224e8b5
-    gait_m0_30.npz: 5207c3bc906e4b4b0173fda3656f6c3aed4811d5c36f757e78cb89dde7a55e97
-    gait_m0_30_fit.npz: 218070526acb94512b7b5cd4d4f37016eb82aaaf2ab7b442a2d25f3e5ee36482
+    gait_m0_30.yaml: ad0827054ad02e9236029cb77c67c95181bbe42f2ba1d372d2ab4ea140c8a989
+    gait_m0_30.npz: ac99d024555397c7e03456a21e1460e07c8d0b9058d9d48813cb17209aef3956
+    gait_m0_30_fit.npz: 472a652cecbe43fdec8684b556f35c45cc27aef1c6e7412fdf33c2e3e3093ce4
   fit_config:
     degree: 5
     num_samples: 101
@@ -200,8 +207,9 @@ entries:
     speed_mps: -0.3
     lateral_speed_mps: 0.0
     step_height_m: 0.0
+  worker: vm:17988
 - speed_mps: -0.2
-  problem_key: 6787fc7afbb80d45
+  problem_key: 1f9d2f414622f253
   stem: gait_m0_20
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -209,15 +217,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.10 m/s
   cost:
-    total: 3676.4491966113765
-    torque: 3595.6358285740102
-    posture: 80.8133680373663
-  solve_time_s: 7.228000710998458
-  iterations: 28
+    total: 3676.5507872397984
+    torque: 3595.8074397021132
+    posture: 80.74334753768512
+  solve_time_s: 1.7873624999992899
+  iterations: 13
   sha256:
-    gait_m0_20.yaml: b2f497d86c4808dbf4bfcdfd11b459279ed93f9f123db5d05c411a292c053b13
-    gait_m0_20.npz: 143feaa876e7166ff6c83c69170c764bb36a070294c663f8c1abbd26c2be0d32
-    gait_m0_20_fit.npz: c0964eee6b43523958ae735480b075ed2d82199ca5158e23939283fc0fb41296
+    gait_m0_20.yaml: 0a4b86fb86936d502cf2929828416c7505ebf33e33e2eba62f2ccc9434247f78
+    gait_m0_20.npz: 48d8f028190c458bd5e239e42e1cdba07aa512e6e2e76d87f6649cb2642dd208
+    gait_m0_20_fit.npz: 58fe4cd366c9e75012598ee3cb3437ba718567712c1f509a8c64ead00837288f
   fit_config:
     degree: 5
     num_samples: 101
@@ -225,8 +233,9 @@ entries:
     speed_mps: -0.2
     lateral_speed_mps: 0.0
     step_height_m: 0.0
+  worker: vm:17988
 - speed_mps: -0.1
-  problem_key: acb830bb58cb1954
+  problem_key: 52a377e271e7c0b3
   stem: gait_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -234,15 +243,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.00 m/s
   cost:
-    total: 3685.7473442102337
-    torque: 3613.0667169207013
-    posture: 72.68062728953257
-  solve_time_s: 12.139487363001535
-  iterations: 35
+    total: 3685.851749544754
+    torque: 3613.2259235307006
+    posture: 72.6258260140534
+  solve_time_s: 1.7142292499993346
+  iterations: 12
   sha256:
-    gait_m0_10.yaml: 02742c01d5c4f7f32b98f9d57dfdc63fef868e60eab47e8a4873bfb4bfb8f701
-    gait_m0_10.npz: fa36e0d0635b8446a2f650fce1ddc96810bb5ff28b43e42b68448f7d0759a8ca
-    gait_m0_10_fit.npz: 9cbb3e3e5d2838d4494570429ddc5e1bf449a949746a51eb0651908c9a6bb899
+    gait_m0_10.yaml: 1de326ded9b587376312f275d4b5887dc9f4854a5b92ace7639c311fc600d2f9
+    gait_m0_10.npz: 1f28f09e0c049102725ac6b8e035a2c2d53064c46daf37a4efd42e6c8c2cbd56
+    gait_m0_10_fit.npz: 95ae2b4b22ab372b000614b9694ab575f1911a2c699590954637243ac1d058b0
   fit_config:
     degree: 5
     num_samples: 101
@@ -250,8 +259,9 @@ entries:
     speed_mps: -0.1
     lateral_speed_mps: 0.0
     step_height_m: 0.0
+  worker: vm:17988
 - speed_mps: 0.0
-  problem_key: 5c60bf8dc389f3e1
+  problem_key: 994eae0e718ba51d
   stem: gait_p0_00
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -259,15 +269,15 @@ entries:
     Hessian)
   initial_guess: cold
   cost:
-    total: 3694.28881171006
-    torque: 3623.9644741380703
-    posture: 70.32433757199006
-  solve_time_s: 13.401756189996377
-  iterations: 87
+    total: 3694.350870240282
+    torque: 3624.0710457531954
+    posture: 70.2798244870864
+  solve_time_s: 10.733157745002245
+  iterations: 96
   sha256:
-    gait_p0_00.yaml: 8a7e552bcf3e212056d160b16f4a4a2d058e5065c0ebb43bbb5d34fae6d52f19
-    gait_p0_00.npz: 03d38851836476951c5837e6fd6fef3c72de69c11664ab9061f30319327bb761
-    gait_p0_00_fit.npz: 62bbdd007aed68a4aa925e9ff7a86633fc765f95e71cb11a19ebbf769ac309c9
+    gait_p0_00.yaml: c398a76641131c4899087c43268cf6ea9c1eefcb1eb134d92f1a71c468116627
+    gait_p0_00.npz: e8278ad8aba550d1583224c6c7375739eaa9058e9417be653880269d3598a6e8
+    gait_p0_00_fit.npz: ceb10089869c9278ca26f934bb6b80b41ce87a115e85e712156e6cdc209fd7ce
   fit_config:
     degree: 5
     num_samples: 101
@@ -275,8 +285,9 @@ entries:
     speed_mps: 0.0
     lateral_speed_mps: 0.0
     step_height_m: 0.0
+  worker: vm:17985
 - speed_mps: 0.1
-  problem_key: 6d23eb1a37e8924b
+  problem_key: 7fbcd6d0094046ef
   stem: gait_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -284,15 +295,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.00 m/s
   cost:
-    total: 3701.2983814614227
-    torque: 3628.209542165042
-    posture: 73.08883929638091
-  solve_time_s: 7.681660024001758
-  iterations: 23
+    total: 3701.301592803431
+    torque: 3628.2435869510605
+    posture: 73.0580058523704
+  solve_time_s: 2.3488069140003063
+  iterations: 17
   sha256:
-    gait_p0_10.yaml: 5578cc903e6689551dd7bc0bfb4fb83fd81337779f58e9a27b44ba9492167100
-    gait_p0_10.npz: f99afc93712962ee2fb232aef434bdc132471689fa4a4c804be0172a6485da05
-    gait_p0_10_fit.npz: 59a2791dbe29e5412d7b249b3e03b64e833a96ed75e80ffc911576dae09c3937
+    gait_p0_10.yaml: da27caa5319b360d5fc0859210e61d3576329bff7c6129542e6d2c17b71e3044
+    gait_p0_10.npz: 5d1db71bda99b8315c5503864b0c80a59a1abc162bb9c39f42f9360be96cb9f4
+    gait_p0_10_fit.npz: e7ccf5a1f4332d0d7779084087693b90c057e7de9a1d4e5a473143aebc5396f5
   fit_config:
     degree: 5
     num_samples: 101
@@ -300,8 +311,9 @@ entries:
     speed_mps: 0.1
     lateral_speed_mps: 0.0
     step_height_m: 0.0
+  worker: vm:17985
 - speed_mps: 0.2
-  problem_key: 7d0e82943442e95c
+  problem_key: a863950227412ac6
   stem: gait_p0_20
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -309,15 +321,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.10 m/s
   cost:
-    total: 3707.114788637649
-    torque: 3626.375388410489
-    posture: 80.73940022715966
-  solve_time_s: 7.28817166799854
-  iterations: 22
+    total: 3707.079531097497
+    torque: 3626.3744349122394
+    posture: 80.7050961852572
+  solve_time_s: 1.8183135540020885
+  iterations: 12
   sha256:
-    gait_p0_20.yaml: 0b99a6d418a7b095cb8e3c273cb0cbc4dbf0251f631cc8dd7509e370efea593c
-    gait_p0_20.npz: 3c6a96c2f97d80e854d09da7a495cb67441ee5932ee3113b0f51db5981b150aa
-    gait_p0_20_fit.npz: 136222face15aed32a350d9c8ad9c92f6c1aed6b87c34563d07214de0cd57d4a
+    gait_p0_20.yaml: 7351381515a05c2c834d27b1a75586ab694383ed30cc12b4539ba541d905e0dc
+    gait_p0_20.npz: 4ccff8f5f42fab153a62028a18d7731f9aa739804e1480223918b1bcffb059a1
+    gait_p0_20_fit.npz: afc46a92e179f1bb7a863d67893dd9ed9579af74c217f5b5d2f2b57e0c8b0582
   fit_config:
     degree: 5
     num_samples: 101
@@ -325,8 +337,9 @@ entries:
     speed_mps: 0.2
     lateral_speed_mps: 0.0
     step_height_m: 0.0
+  worker: vm:17985
 - speed_mps: 0.3
-  problem_key: 96d7a761af8af8de
+  problem_key: a74cb67b6255af3b
   stem: gait_p0_30
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -334,15 +347,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.20 m/s
   cost:
-    total: 3715.961658417485
-    torque: 3619.2146440312063
-    posture: 96.747014386279
-  solve_time_s: 8.046356096998352
-  iterations: 34
+    total: 3715.9295788647955
+    torque: 3619.1890269543314
+    posture: 96.74055191046394
+  solve_time_s: 2.0583703789961874
+  iterations: 13
   sha256:
-    gait_p0_30.yaml: 4880ea489610673b5bf80526e5e326b34cc666ff0b0b1a6f0fae304c03674620
-    gait_p0_30.npz: 4f4130a7b5d1932aa13a33db5c196b0deff077d14a16cec2b957a007f2d7574a
-    gait_p0_30_fit.npz: 51c4b5caa40e3e87fa2e8f21c819e80d08f705e234e326a19c55654e1cb4fe10
+    gait_p0_30.yaml: efc2553911af6c8995f199af96e69c16da10b6a66a258a0e637b74b2a9277b58
+    gait_p0_30.npz: 72018c48a8f00a86d5235d28bf274fa6effab1c584db5d75066c59d87aeed673
+    gait_p0_30_fit.npz: fedb40bea46d6f989738d56768b1914aa89ccd7489692c74f974a54e7c09bcd9
   fit_config:
     degree: 5
     num_samples: 101
@@ -350,8 +363,9 @@ entries:
     speed_mps: 0.3
     lateral_speed_mps: 0.0
     step_height_m: 0.0
+  worker: vm:17985
 - speed_mps: 0.4
-  problem_key: b32a7892c8993acb
+  problem_key: b52968d9c5d1b36e
   stem: gait_p0_40
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -359,15 +373,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.30 m/s
   cost:
-    total: 3744.907323818273
-    torque: 3626.3524208860294
-    posture: 118.55490293224373
-  solve_time_s: 7.975191641999118
-  iterations: 27
+    total: 3744.881200021007
+    torque: 3626.315473793132
+    posture: 118.56572622787496
+  solve_time_s: 1.950294253998436
+  iterations: 13
   sha256:
-    gait_p0_40.yaml: 657174b0cd8c53038634f775341a218034bfa65471f3f51be12ee717e52c7801
-    gait_p0_40.npz: b6c07b85f000712d89eb7992e40238ff35d12dadfbd6a450c9e0cba7b544bdba
-    gait_p0_40_fit.npz: 21a5521de919cc99c40331df52d40f593eb9dbaa0d990e29db2c2a3f57c62f5d
+    gait_p0_40.yaml: caa962f27e01a21ae2873bd6df696fb4aef0be91def08fcdd66d185643f0cd3d
+    gait_p0_40.npz: 48a85d631584f452bf20fa3052396613662810f5163f70084c34578c35745b28
+    gait_p0_40_fit.npz: 84e3338fead1a0bec4ac58584eb7453321440a2c6905de88601cd47be2ddf6eb
   fit_config:
     degree: 5
     num_samples: 101
@@ -375,8 +389,9 @@ entries:
     speed_mps: 0.4
     lateral_speed_mps: 0.0
     step_height_m: 0.0
+  worker: vm:17985
 - speed_mps: 0.5
-  problem_key: 34aca901567a3a22
+  problem_key: 9409d764de452f03
   stem: gait_p0_50
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -384,15 +399,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.40 m/s
   cost:
-    total: 3791.20109898763
-    torque: 3667.992040573288
-    posture: 123.20905841434221
-  solve_time_s: 9.198581265998655
-  iterations: 38
+    total: 3791.1763397807713
+    torque: 3667.9748314076646
+    posture: 123.20150837310666
+  solve_time_s: 2.3088426789981895
+  iterations: 13
   sha256:
-    gait_p0_50.yaml: 75bb93c69d32b0fc78892217c7313fb97f72b210f7edf0c3e989a5d924644b86
-    gait_p0_50.npz: 68f5b2c879e2174c6a7824daa6b26734f35134f1dc63154d268add0bb3ca86e7
-    gait_p0_50_fit.npz: cf39eca317e1340291e5bb6180ea4cde6759fa918e09d52a921d1e3b74154aa8
+    gait_p0_50.yaml: afa3a2c775cc2f17567c9a807e3f442c3bccba8d7aed30008bf6c0f1f54a83f8
+    gait_p0_50.npz: 2a5b0fba5e49c3ce4e53edbc8ab2afea7838cbe8bb577b560ee536ddc487d1e6
+    gait_p0_50_fit.npz: 03f118860a0cb6e07c243964a300be2dc95a9f4c049c25615bf285fdf0d5da6e
   fit_config:
     degree: 5
     num_samples: 101
@@ -400,8 +415,9 @@ entries:
     speed_mps: 0.5
     lateral_speed_mps: 0.0
     step_height_m: 0.0
+  worker: vm:17985
 - speed_mps: 0.6
-  problem_key: 85382aa14b5feec8
+  problem_key: b95a1bd285796025
   stem: gait_p0_60
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -409,15 +425,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.50 m/s
   cost:
-    total: 3849.7382687146987
-    torque: 3723.7178332999733
-    posture: 126.02043541472524
-  solve_time_s: 9.935236707999138
-  iterations: 34
+    total: 3849.6904674043094
+    torque: 3723.675669449265
+    posture: 126.01479795504416
+  solve_time_s: 2.06612141700316
+  iterations: 12
   sha256:
-    gait_p0_60.yaml: 2be28ab5f2699478153882725043bc8a04cead90b2989ad0e914d7af40ce14ac
-    gait_p0_60.npz: 2c91f90dce612e832477c88a54760daac1a241f07711559b02a1a44c7ee61dea
-    gait_p0_60_fit.npz: 7bbe082a02576bda7570942b495644b8985cb2816d1ded489b6ee564f5501312
+    gait_p0_60.yaml: 998ccd3d606df7f61e4f6e4c546d83f79608952a3645385996b6d18d20a9c32e
+    gait_p0_60.npz: c442888152d3b1159fe9385763cecfc3e875a9f000d1ec935134ada6a0c08162
+    gait_p0_60_fit.npz: b61b93c4f52babe45786d74ce15d145ea299de3857824353021fbe6dd1bef36c
   fit_config:
     degree: 5
     num_samples: 101
@@ -425,8 +441,9 @@ entries:
     speed_mps: 0.6
     lateral_speed_mps: 0.0
     step_height_m: 0.0
+  worker: vm:17985
 - speed_mps: 0.7
-  problem_key: befb0205c6287273
+  problem_key: ad7da888db81f3da
   stem: gait_p0_70
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -434,15 +451,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.60 m/s
   cost:
-    total: 3920.0545737814496
-    torque: 3791.9955203675604
-    posture: 128.0590534138892
-  solve_time_s: 5.514060753001104
-  iterations: 25
+    total: 3920.001145472897
+    torque: 3791.9337303463026
+    posture: 128.0674151265943
+  solve_time_s: 1.8471980789981899
+  iterations: 11
   sha256:
-    gait_p0_70.yaml: 9f780d95169bde8c2fecc0de77eef196571835b2e972e157930fefa87f71884b
-    gait_p0_70.npz: bcd3403d1e5507192f1ff459afb072219a79675e66552f793b028f2a4bcb3ad7
-    gait_p0_70_fit.npz: b44b0c6e230382ca131ec4bf212a6392f81128bc147ddce9d959145a5bf98277
+    gait_p0_70.yaml: e0e2f0ae18926c8b44691fb4e2b26411b148a6251b73d559e1c8b36138b5f9d0
+    gait_p0_70.npz: 3c7d920bedc0d6a6c164c88fcda3680800bf5ef8726e13e03a233b1dc03e5b86
+    gait_p0_70_fit.npz: b463d6706c33767afffc30d9da9839b3a1334ba19c40d00731f10458ab6132c8
   fit_config:
     degree: 5
     num_samples: 101
@@ -450,8 +467,9 @@ entries:
     speed_mps: 0.7
     lateral_speed_mps: 0.0
     step_height_m: 0.0
+  worker: vm:17985
 - speed_mps: 0.8
-  problem_key: 26fb58e7778bc2ad
+  problem_key: 19ee585bfc30a3a6
   stem: gait_p0_80
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -459,15 +477,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.70 m/s
   cost:
-    total: 4000.243891255342
-    torque: 3870.3341755074784
-    posture: 129.9097157478637
-  solve_time_s: 8.908797772997787
-  iterations: 39
+    total: 4000.1972790094005
+    torque: 3870.2935798805115
+    posture: 129.9036991288888
+  solve_time_s: 1.683925557998009
+  iterations: 10
   sha256:
-    gait_p0_80.yaml: 90942afc972103c2c0ace72f6e03f3e95093ef17e82eb888fe14355414317da7
-    gait_p0_80.npz: 9b133efe43282a2fe2df3542e9c6e5f122200af69e473065199aff4f448bb1fa
-    gait_p0_80_fit.npz: 0fb1cfa39c67047bdeeab6f7f4aef7de26cb7ce7e7f725bb1c59408a5afe5d5c
+    gait_p0_80.yaml: af4f95c55d84f2e021b0286cd836d846198e53c8e0c30fde48c9e073a623cfd4
+    gait_p0_80.npz: d0b578d700eedca1d3a1de6beb565aa2b6732cc378a4b724fdab888ecfb136ab
+    gait_p0_80_fit.npz: 7a5a0a556b0b2f3d0aee6f95153231cee936487c5dcd60faa0d74377907bf311
   fit_config:
     degree: 5
     num_samples: 101
@@ -475,8 +493,9 @@ entries:
     speed_mps: 0.8
     lateral_speed_mps: 0.0
     step_height_m: 0.0
+  worker: vm:17985
 - speed_mps: 0.9
-  problem_key: 6fcfc0b739eacf09
+  problem_key: d827aa8082732226
   stem: gait_p0_90
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -484,15 +503,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.80 m/s
   cost:
-    total: 4090.1451137339805
-    torque: 3958.3760719995107
-    posture: 131.76904173446954
-  solve_time_s: 13.972720282999944
-  iterations: 50
+    total: 4090.1118665033196
+    torque: 3958.367773431542
+    posture: 131.74409307177774
+  solve_time_s: 1.9208859479986131
+  iterations: 11
   sha256:
-    gait_p0_90.yaml: 9e516b491f9cf496c0aba177cac5aebf600b9aa4d542645827c96fe9edc06116
-    gait_p0_90.npz: a37bbbd8c0efd25bd9d68344334426e8dfcf437bd0b9bc1adf8170ac4951b5cd
-    gait_p0_90_fit.npz: 486e8396e516a306ccb57bc621a0530f0b5e947f4a2aa905e2a830a692b2f3b8
+    gait_p0_90.yaml: 6ac4cf83fc735018e5bda38158d006039f58ed074106a0ef768de332542ca3c1
+    gait_p0_90.npz: a9a7054b63d353d56f8748dcc0ed2f977ffde578e15bb30a58619d9c6b0d028b
+    gait_p0_90_fit.npz: 93f50b08ce96e06ddc1bc263b4355035042c0d0cc290f84f92c782483bfaf231
   fit_config:
     degree: 5
     num_samples: 101
@@ -500,8 +519,9 @@ entries:
     speed_mps: 0.9
     lateral_speed_mps: 0.0
     step_height_m: 0.0
+  worker: vm:17985
 - speed_mps: 1.0
-  problem_key: 8416948256418b64
+  problem_key: 8638e9adca587211
   stem: gait_p1_00
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -509,15 +529,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.90 m/s
   cost:
-    total: 4189.86047402284
-    torque: 4055.930187993491
-    posture: 133.93028602934947
-  solve_time_s: 3.098224572997424
-  iterations: 22
+    total: 4189.849997933843
+    torque: 4055.970644806556
+    posture: 133.87935312728698
+  solve_time_s: 1.7354001469939249
+  iterations: 12
   sha256:
-    gait_p1_00.yaml: a2db5305c1a79333d5a9a82252a966929fe95ff1ef50235c0590797cdf344476
-    gait_p1_00.npz: d87a6e14935bbda9a14e1b60cbabaf5b42114814d05d0894be6f69a5e48e4511
-    gait_p1_00_fit.npz: 45def13583f11dd609f3e7321d84a4c64db284ba8e44146321dd0eb721a60c53
+    gait_p1_00.yaml: 25750a9b8231529a354e6ebf21573645fdf46bb08d5a71ecf46f24067506f023
+    gait_p1_00.npz: b2f17f6952135165d032950dea24974b5217a2841e43c89e488cbd0b90b46ad8
+    gait_p1_00_fit.npz: 31c7e5915996359ef59ef54c8463a703bab74bd560c82e73d7dfca3dc8221690
   fit_config:
     degree: 5
     num_samples: 101
@@ -525,3 +545,4 @@ entries:
     speed_mps: 1.0
     lateral_speed_mps: 0.0
     step_height_m: 0.0
+  worker: vm:17985
