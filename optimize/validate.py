@@ -27,6 +27,11 @@ from optimize.gait import Gait
 from optimize.quaternion import position_rate, roll_pitch_yaw_homogeneous
 
 DEFAULT_SAMPLES = 201
+PERIODICITY_TOLERANCE = 1e-5
+"""The periodicity residual (rad, m, rad/s, m/s) that a gait solved to IPOPT's tolerance
+keeps: its post-impact velocity is a decision variable whose impact rows hold to 1e-6 in the
+program's scaled units, and :func:`periodicity_residual` recomputes it with the independent
+impact map, so the two agree to that tolerance carried through the inverse mass matrix."""
 
 
 class DenseTrajectory:

@@ -12,14 +12,14 @@ from gaitlib.core.library import GaitLibrary
 from gaitlib.core.manifest import DEFAULT_CACHE_DIR, Manifest, verify
 from optimize.config import GaitProblem
 from optimize.dircon import StepModel
-from optimize.validate import dense_violations, periodicity_residual
+from optimize.validate import PERIODICITY_TOLERANCE, dense_violations, periodicity_residual
 
 SHIPPED_SPEEDS = "-1:1:0.1"
 DENSE_TOLERANCE = 1e-4
 """Worst dense-grid violation accepted in each constraint's units (m, rad, N, ...): the gait
 optimization's own figure, tighter than the build's acceptance
-(:data:`gaitlib.core.builder.ACCEPTED_DENSE_VIOLATION`). The shipped gaits reach 8.6e-5 (foot
-distance at +1.0 m/s)."""
+(:data:`gaitlib.core.builder.ACCEPTED_DENSE_VIOLATION`). The shipped gaits reach 1.3e-5
+(docs/benchmarks.md)."""
 
 
 @pytest.fixture(scope="module")
@@ -52,5 +52,5 @@ def test_every_gait_passes_the_dense_validation(manifest, model):
         worst = dense_violations(gait, model)
         bad = {name: value for name, value in worst.items() if value > DENSE_TOLERANCE}
         assert not bad, (float(speed), bad)
-        assert periodicity_residual(gait, model) < 1e-6, float(speed)
+        assert periodicity_residual(gait, model) < PERIODICITY_TOLERANCE, float(speed)
         assert np.isfinite(gait.cost["total"])

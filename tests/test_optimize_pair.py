@@ -28,7 +28,7 @@ from optimize.pair import PairTranscription
 from optimize.replay import walking_positions
 from optimize.solver import solve_gait, solve_gait_pair
 from optimize.symbolic import SymbolicStep
-from optimize.validate import impact_map, periodicity_residual
+from optimize.validate import PERIODICITY_TOLERANCE, impact_map, periodicity_residual
 
 KNOTS = 7
 SPEED_MPS = 0.3
@@ -88,8 +88,8 @@ def test_lateral_pair_converges_and_passes_the_checks(lateral, model):
         assert "IPOPT status 0, exact Hessian" in step["solver_status"]
         assert step["worst_violation"] <= DENSE_TOLERANCE, step["max_violation"]
         assert step["forward_sim_deviation_m"] <= 0.01
-    assert periodicity_residual(a, model, b) <= 1e-6
-    assert periodicity_residual(b, model, a) <= 1e-6
+    assert periodicity_residual(a, model, b) <= PERIODICITY_TOLERANCE
+    assert periodicity_residual(b, model, a) <= PERIODICITY_TOLERANCE
     assert summary["cost"]["total"] == pytest.approx(
         (summary["step_cost"]["total"] + summary["partner_step"]["step_cost"]["total"]) / 2
     )

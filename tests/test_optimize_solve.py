@@ -21,7 +21,7 @@ import pytest
 from optimize.dircon import StepModel
 from optimize.gait import Gait
 from optimize.solver import COLD_TOUCHDOWN_FIRST
-from optimize.validate import periodicity_residual
+from optimize.validate import PERIODICITY_TOLERANCE, periodicity_residual
 
 REFERENCE_COST = 3763.2  # N^2 m^2 s, the cold solve at 0.3 m/s (docs/benchmarks.md)
 REFERENCE_WARM_COST = 3792.85  # at 0.4 m/s, warm from the 0.3 m/s gait
@@ -48,7 +48,7 @@ def test_coarse_solve_converges_and_passes_the_dense_check(solved):
     assert solved["iterations"] > 0
     assert max(solved["max_violation"].values()) <= DENSE_TOLERANCE, solved["max_violation"]
     assert solved["forward_sim_deviation_m"] <= 0.01
-    assert solved["periodicity_residual"] <= 1e-6
+    assert solved["periodicity_residual"] <= PERIODICITY_TOLERANCE
 
 
 def test_coarse_solve_cost_matches_the_reference(solved):
@@ -62,7 +62,7 @@ def test_gait_file_reloads_and_is_periodic(solved):
     gait = Gait.load(solved["files"]["gait"])
     assert gait.status == "solved" and gait.problem.num_knots == 9
     model = StepModel(gait.problem.stance)
-    assert periodicity_residual(gait, model) <= 1e-6
+    assert periodicity_residual(gait, model) <= PERIODICITY_TOLERANCE
     x = model.coords.q_index("pelvis_x")
     assert (gait.q[-1, x] - gait.q[0, x]) / gait.problem.step_time_s == pytest.approx(0.3)
     toe = model.coords.actuator_names.index("toe_right")

@@ -21,7 +21,7 @@ from optimize.dircon import StepModel
 from optimize.gait import Gait, gait_file_stem
 from optimize.replay import walking_positions
 from optimize.solver import solve_gait
-from optimize.validate import periodicity_residual
+from optimize.validate import PERIODICITY_TOLERANCE, periodicity_residual
 
 KNOTS = 7
 SPEED_MPS = 0.3
@@ -60,7 +60,7 @@ def test_staircase_step_lands_one_height_up_and_repeats(staircase):
     z = model.coords.q_index("pelvis_z")
     assert gait.q[-1, z] - gait.q[0, z] == pytest.approx(h, abs=1e-6)
     # the independent impact map, mirrored and moved back by the step (length and height)
-    assert periodicity_residual(gait, model) <= 1e-6
+    assert periodicity_residual(gait, model) <= PERIODICITY_TOLERANCE
     violations = gait.validation["max_violation"]
     assert violations["swing_clearance_m"] <= 2e-3, violations
     assert violations["swing_foot_above_ground_m"] <= 2e-3, violations
