@@ -12,7 +12,7 @@ steps, largest torque ratio, wall time and real-time factor; and, as the plant's
 the same motion, the real-time factor of the plant alone replaying the walk's motor torques
 (every control tick's, held as the walk held them, from a C++ trajectory source: no Python
 in the loop), right after each walk, with the largest distance between the replayed and the
-walked pelvis (m; the replay is valid while it stays small). A walk's ratio is its real-time
+walked pelvis after t = 0 (m; 0 when the replay repeats the walk exactly, as it does). A walk's ratio is its real-time
 factor over its replay's (the controller's share of the walk's time is 1 minus it). A virtual
 machine's speed drifts by tens of per cent over minutes, so only neighbouring runs are
 compared. ``--gait`` (repeatable) fits gait files into a library in memory instead of
@@ -81,7 +81,9 @@ def _replay(result, start: Gait, config: RunConfig) -> tuple[float, float]:
     end_s = float(result.times_s[-1])
     recording = record(sim, make_simulator(sim, q0, v0), end_s, rate_hz=config.sample_rate_hz)
     n = min(recording.positions.shape[1], result.positions.shape[1])
-    gap = recording.positions[4:7, :n] - result.positions[4:7, :n]
+    # from the second sample: the walk's logger sampled t = 0 at initialization, the
+    # recording after the updates at t = 0
+    gap = recording.positions[4:7, 1:n] - result.positions[4:7, 1:n]
     return recording.real_time_factor, float(np.linalg.norm(gap, axis=0).max())
 
 
