@@ -12,12 +12,12 @@ steps, largest torque ratio, wall time and real-time factor; and, as the plant's
 the same motion, the real-time factor of the plant alone replaying the walk's motor torques
 (every control tick's, held as the walk held them, from a C++ trajectory source: no Python
 in the loop), right after each walk, with the largest distance between the replayed and the
-walked pelvis after t = 0 (m; 0 when the replay repeats the walk exactly, as it does). A walk's ratio is its real-time
-factor over its replay's (the controller's share of the walk's time is 1 minus it). A virtual
-machine's speed drifts by tens of per cent over minutes, so only neighbouring runs are
-compared. ``--gait`` (repeatable) fits gait files into a library in memory instead of
-reading a built one. Prints a Markdown table for ``docs/benchmarks.md`` and writes
-``DIR/simulate.json``.
+walked pelvis after t = 0 (m; 0 when the replay repeats the walk exactly, as it does). A
+walk's ratio is its real-time factor over its replay's (the controller's share of the walk's
+time is 1 minus it). A virtual machine's speed drifts by tens of per cent over minutes, so
+only neighbouring runs are compared. ``--gait`` (repeatable) fits gait files into a library
+in memory instead of reading a built one. Prints a Markdown table for ``docs/benchmarks.md``
+and writes ``DIR/simulate.json``.
 """
 
 from __future__ import annotations
