@@ -44,15 +44,18 @@ def _material() -> ProximityProperties:
     return properties
 
 
-def _terrain_query(terrain: Terrain) -> QueryObject:
-    """The query object of a scene graph holding the terrain alone."""
+def _terrain_query(terrain: Terrain) -> tuple[QueryObject, tuple]:
+    """The query object of a scene graph holding the terrain alone, and what it reads from:
+    the diagram and its context, which the caller keeps alive while it queries (the query
+    object points into them)."""
     builder = DiagramBuilder()
     plant, _ = AddMultibodyPlantSceneGraph(builder, 0.0)
     add_terrain(plant, terrain, _material())
     plant.Finalize()
     diagram = builder.Build()
     context = diagram.CreateDefaultContext()
-    return plant.get_geometry_query_input_port().Eval(plant.GetMyContextFromRoot(context))
+    query = plant.get_geometry_query_input_port().Eval(plant.GetMyContextFromRoot(context))
+    return query, (diagram, context)
 
 
 def _probe_height_m(query: QueryObject, x_m: float, y_m: float,
@@ -84,7 +87,7 @@ def _interior_points_x(edges_x_m: np.ndarray, per_span: int = 4) -> np.ndarray:
 def _assert_heights_match_the_geometry(
     terrain: Terrain, xs: np.ndarray, ys: np.ndarray, probe_range_m=(-1.5, 1.5)
 ) -> None:
-    query = _terrain_query(terrain)
+    query, _owners = _terrain_query(terrain)
     x_grid, y_grid = np.meshgrid(xs, ys)
     heights = terrain.height_m(x_grid, y_grid)
     assert heights.shape == x_grid.shape
