@@ -463,9 +463,7 @@ class WalkingController(LeafSystem):
         )
         initial = np.zeros(self._memory_parts["velocity"].stop)
         initial[self._memory_parts["phase"]] = StepPhase(self.config.phase).to_vector()
-        scalars = initial[self._memory_parts["scalars"]]  # a view
-        for name in ("stride_t_s", "last_touchdown_t_s"):
-            scalars[_MEMORY_SCALARS.index(name)] = math.nan
+        initial[self._memory_parts["scalars"]] = self.initial_memory_scalars()
         self._state_port = self.DeclareVectorInputPort(
             "state_estimate", self._nq + plant.num_velocities()
         )
@@ -612,6 +610,15 @@ class WalkingController(LeafSystem):
                 ]
             )  # fmt: skip
         )
+
+    @staticmethod
+    def initial_memory_scalars() -> np.ndarray:
+        """The memory's scalars before the first tick: 0, the touchdown times NaN (none
+        yet)."""
+        scalars = np.zeros(len(_MEMORY_SCALARS))
+        for name in ("stride_t_s", "last_touchdown_t_s"):
+            scalars[_MEMORY_SCALARS.index(name)] = math.nan
+        return scalars
 
     def _stride_update(self, memory: WalkingMemory, t: float, q: np.ndarray, yaw: float,
                        command_vy_mps: float) -> None:  # fmt: skip

@@ -360,6 +360,33 @@ def test_swing_feedforward_engages_as_the_trailing_foot_unloads(compliant_plant,
     np.testing.assert_allclose(scaled(250.0, False, controller.config.blend_phase), u_ff)
 
 
+def test_stride_integral_takes_the_two_step_mean_lateral_speed(compliant_plant, library):
+    """At each touchdown the stride integral adds ``g`` times the command less the pelvis's
+    mean lateral velocity (heading frame) since the touchdown before the last; nothing
+    before two touchdowns, and bounded."""
+    from control.walking_controller import WalkingController, WalkingMemory
+
+    controller = WalkingController(compliant_plant, library)
+    config = controller.config.regulation
+    parts = controller._memory_parts
+    vector = np.zeros(parts["velocity"].stop)
+    vector[parts["scalars"]] = controller.initial_memory_scalars()
+    memory = WalkingMemory.on(vector, parts, controller.config)
+    q = np.zeros(controller._nq)
+    yaw = np.pi / 2  # heading +y: the pelvis moving -x in the world moves left (+y_H)
+    for k, t in enumerate((0.4, 0.8)):  # 0.2 m/s to the left, command 0.3 m/s
+        q[4] = -0.2 * t
+        controller._stride_update(memory, t, q, yaw, 0.3)
+        assert memory.lateral_shift_mps == 0.0, k  # no stride ended yet
+    q[4] = -0.2 * 1.2
+    controller._stride_update(memory, 1.2, q, yaw, 0.3)
+    assert memory.lateral_shift_mps == pytest.approx(config.lateral_integral_gain * 0.1)
+    for t in np.arange(1.6, 60.0, 0.4):  # the robot never speeds up: the bound holds
+        q[4] = -0.2 * t
+        controller._stride_update(memory, float(t), q, yaw, 0.3)
+    assert memory.lateral_shift_mps == pytest.approx(config.max_lateral_shift_mps)
+
+
 def test_velocity_estimator_averages_over_its_window():
     estimator = VelocityEstimator(window_s=0.4, sample_period_s=0.01)
     assert not estimator.velocity_W().any()
