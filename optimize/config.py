@@ -97,7 +97,7 @@ class SolverConfig:
     warm_start_mu_init: float = 1e-5
     """IPOPT's ``mu_init`` in a primal-dual warm start from a solved gait: a small barrier
     parameter, so that the solve starts near the given optimum rather than back at the
-    default 0.1 (docs/benchmarks.md, "Warm-start barrier, session 13")."""
+    default 0.1 (docs/benchmarks.md, session 13, "Warm-start barrier")."""
     second_stage_mu_init: float = 1e-4
     """IPOPT's ``mu_init`` in the second stage of a ``touchdown_first`` cold solve, started
     primal-dual from the touchdown-only optimum, which lies farther from its optimum than a
