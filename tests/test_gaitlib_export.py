@@ -38,7 +38,9 @@ from gaitlib.core.library import GaitLibrary
 from gaitlib.core.manifest import DEFAULT_CACHE_DIR, Manifest, ManifestEntry
 from optimize.gait import Gait
 
-SPEEDS_MPS = (-0.7, 0.0, 0.9)
+POINTS = ((-0.7, 0.0, 0.0), (0.0, 0.0, 0.0), (0.9, 0.0, 0.0), (0.4, 0.2, 0.05),
+          (-0.6, -0.3, -0.1), (1.0, 0.1, 0.1), (-1.0, 0.3, 0.0))
+"""(vx m/s, vy m/s, step height m) compared: the speed line's and the grid's, corners too."""
 PHASES = (0.0, 0.03, 0.2, 0.37, 0.5, 0.81, 0.99, 1.0)
 TOLERANCE = 1e-12
 
@@ -139,11 +141,19 @@ def reader(exported):
     return PlainReader(exported[0])
 
 
-def _controller_slice(library, coords, speed_mps, stance):
-    """``GaitLibrary.at_speed`` as the controller uses it: mirrored for left stance (outputs'
-    roll and yaw and motors as ``WalkingController._slice`` does; the stance forces, which
-    the controller does not use, by the contact constraints' mirror)."""
-    at = library.at_speed(speed_mps)
+def _axis_values(reader, vx_mps, vy_mps=0.0, step_height_m=0.0):
+    """The keyword arguments of :meth:`PlainReader.point` for the axes the export has."""
+    values = {"vx_mps": vx_mps, "vy_mps": vy_mps, "step_height_m": step_height_m}
+    return {axis["name"]: values[axis["name"]] for axis in reader.header["axes"]}
+
+
+def _controller_slice(library, coords, point, stance):
+    """``GaitLibrary.at`` as the controller uses it at ``point`` (vx, vy, h): for left stance
+    the right-stance step at the opposite lateral speed, mirrored (outputs' roll and yaw and
+    motors as ``WalkingController._slice`` does; the stance forces, which the controller does
+    not use, by the contact constraints' mirror)."""
+    vx, vy, h = point
+    at = library.at(vx, h, vy if stance == "right" else -vy)
     if stance == "right":
         return at
     return dataclasses.replace(
@@ -158,10 +168,12 @@ def _controller_slice(library, coords, speed_mps, stance):
 def test_the_export_reproduces_the_library(library, reader, fixed_plant, stance):
     coords = CassieCoordinates(fixed_plant)
     taus = [*PHASES, *library.fits[0].phase[[1, 7, 14]].tolist()]  # on knots too
-    for speed in SPEEDS_MPS:
-        expected = _controller_slice(library, coords, speed, stance)
-        p, s = reader.point(vx_mps=speed), reader.stance(stance)
-        assert reader.arrays["step_time_s"][p, s] == library.nearest(speed).step_time_s
+    for point in POINTS:
+        expected = _controller_slice(library, coords, point, stance)
+        p, s = reader.point(**_axis_values(reader, *point)), reader.stance(stance)
+        vx, vy, h = point
+        step_time_s = library.nearest(vx, h, vy if stance == "right" else -vy).step_time_s
+        assert reader.arrays["step_time_s"][p, s] == step_time_s
         for tau in taus:
             h, dh = reader.outputs(p, s, tau)
             h_ref, dh_ref = expected.outputs(tau)
@@ -200,8 +212,9 @@ def test_the_csv_files_carry_the_npz_numbers(reader):
 
     def key(row):
         p, s = int(row["point"]), stances.index(row["stance"])
-        assert int(row["vx_mps_index"]) == a["point_axis_index"][p, 0]
-        assert float(row["vx_mps"]) == a["point_axis_value"][p, 0]
+        for j, axis in enumerate(reader.header["axes"]):
+            assert int(row[f"{axis['name']}_index"]) == a["point_axis_index"][p, j]
+            assert float(row[axis["name"]]) == a["point_axis_value"][p, j]
         return p, s
 
     def rebuild(name, shape, column, index_of):
@@ -234,12 +247,13 @@ def test_the_csv_files_carry_the_npz_numbers(reader):
         values, rows = rebuild(name, a[array].shape, column, index_of)
         np.testing.assert_array_equal(values, a[array], err_msg=f"{name} {column}")
         if array != "phase":
-            assert rows == a[array].size  # one row per number, none repeated
+            # one row per number, none repeated (a stance the library lacks is NaN, no row)
+            assert rows == np.count_nonzero(~np.isnan(a[array]))
     points = reader.csv_rows("points.csv")
     assert len(points) == a["step_time_s"].size
     for row in points:
         p, s = key(row)
-        assert float(row["step_time_s"]) == a["step_time_s"][p, s]
+        np.testing.assert_array_equal(float(row["step_time_s"]), a["step_time_s"][p, s])
         assert int(row["num_knots"]) == a["num_knots"][p, s]
         assert int(row["degree"]) == a["coefficients"].shape[2] - 1
         assert row["problem_key"] == a["point_problem_key"][p]
@@ -249,13 +263,21 @@ def test_the_header_states_grid_provenance_and_units(reader, library):
     header, a = reader.header, reader.arrays
     manifest = Manifest.load(DEFAULT_CACHE_DIR).sorted_entries()
     assert header["format"] == "gaitlib-export" and header["format_version"] == 1
-    (axis,) = header["axes"]
-    assert (axis["name"], axis["unit"]) == ("vx_mps", "m/s")
-    assert axis["values"] == [e.speed_mps for e in manifest] == a["axis_vx_mps"].tolist()
-    assert [p["problem_key"] for p in header["points"]] == [e.problem_key for e in manifest]
-    assert a["point_problem_key"].tolist() == [e.problem_key for e in manifest]
-    assert [p["axis_value"]["vx_mps"] for p in header["points"]] == library.speeds.tolist()
-    assert header["skipped"] == []
+    names = {"vx_mps": "speed_mps", "vy_mps": "lateral_speed_mps",
+             "step_height_m": "step_height_m"}  # fmt: skip
+    assert [(axis["name"], axis["unit"]) for axis in header["axes"]] == [
+        ("vx_mps", "m/s"), ("vy_mps", "m/s"), ("step_height_m", "m")]  # fmt: skip
+    for axis in header["axes"]:
+        stored = sorted({e.point[names[axis["name"]]] for e in manifest})
+        assert axis["values"] == stored == a[f"axis_{axis['name']}"].tolist()
+    solved = [e for e in manifest if e.status == "solved"]
+    assert [p["problem_key"] for p in header["points"]] == [e.problem_key for e in solved]
+    assert a["point_problem_key"].tolist() == [e.problem_key for e in solved]
+    for p, entry in zip(header["points"], solved, strict=True):
+        assert p["axis_value"] == {axis: entry.point[field] for axis, field in names.items()}
+    assert [s["stem"] for s in header["skipped"]] == [
+        e.stem for e in manifest if e.status != "solved"]  # fmt: skip
+    assert len(header["points"]) == len(library.fits)
     assert header["source"]["library_folder"] == str(DEFAULT_CACHE_DIR.resolve())
     assert header["gaitlib"]["version"] == "0.1.0"
     git = header["gaitlib"]["git"]
@@ -267,14 +289,25 @@ def test_the_header_states_grid_provenance_and_units(reader, library):
     assert header["bezier_degree"] == a["coefficients"].shape[2] - 1
     # every array in the NPZ is described, with as many dimensions as it has
     for name, array in a.items():
-        described = header["arrays"]["axis_<name>" if name.startswith("axis_v") else name]
+        described = header["arrays"]["axis_<name>" if name.startswith("axis_") else name]
         assert len(described["dims"]) == array.ndim, name
 
 
 def test_the_header_mirror_rule_maps_right_to_left(reader):
-    """The rule as the header states it, applied by a reader, gives the exported left stance."""
+    """The rule as the header states it, applied by a reader to the right stance at the
+    opposite lateral speed, gives the exported left stance."""
     a, rule = reader.arrays, reader.header["mirror"]
     right, left = reader.stance("right"), reader.stance("left")
+    def flipped(values):
+        return dict(values, vy_mps=-values["vy_mps"] + 0.0) if "vy_mps" in values else values
+
+    index = {tuple(p["axis_value"].items()): p["point"] for p in reader.header["points"]}
+    pairs = [(p["point"], index.get(tuple(flipped(p["axis_value"]).items())))
+             for p in reader.header["points"]]  # fmt: skip
+    # a point whose opposite lateral speed failed has no left stance
+    assert all(np.isnan(a["step_time_s"][p, left]) for p, o in pairs if o is None)
+    points, opposite = zip(*[(p, o) for p, o in pairs if o is not None], strict=True)
+    points, opposite = list(points), list(opposite)
     for array, kind, names in (("coefficients", "outputs", a["output_names"]),
                                ("u_ff", "actuators", a["actuator_names"]),
                                ("lam_ff", "constraints", a["constraint_names"])):  # fmt: skip
@@ -283,7 +316,8 @@ def test_the_header_mirror_rule_maps_right_to_left(reader):
         source = [names.index(r["from"]) for r in rule[kind]]
         sign = np.array([r["sign"] for r in rule[kind]])
         np.testing.assert_array_equal(
-            a[array][:, left], a[array][:, right][..., source] * sign, err_msg=array
+            a[array][points, left], a[array][opposite, right][..., source] * sign,
+            err_msg=array,
         )
 
 
@@ -322,25 +356,27 @@ def test_failed_gaits_are_listed_as_skipped(library):
     with_failure = GaitLibrary(library.fits, folder=library.folder,
                                entries=[*library.entries, failed])  # fmt: skip
     export = build_export(with_failure)
-    assert export.axes[0].values[-1] == 1.1
+    values = {axis.name: list(axis.values) for axis in export.axes}
+    assert values["vx_mps"][-1] == 1.1
     assert export.num_points == len(library.fits)
-    assert export.skipped == [{
-        "axis_index": {"vx_mps": len(export.axes[0].values) - 1},
-        "axis_value": {"vx_mps": 1.1},
+    at = {name: {"vx_mps": 1.1}.get(name, 0.0) for name in values}
+    assert [s for s in export.skipped if s["stem"] == "gait_p1_10"] == [{
+        "axis_index": {name: values[name].index(value) for name, value in at.items()},
+        "axis_value": at,
         "problem_key": "0" * 16,
         "stem": "gait_p1_10",
         "reason": "failed: kIterationLimit (solver code -1)",
     }]  # fmt: skip
 
 
-def test_the_reader_needs_no_gaitlib(exported, library):
+def test_the_reader_needs_no_gaitlib(exported, reader, library):
     """:class:`PlainReader` run in an isolated interpreter: no project module is loaded."""
     folder, _ = exported
     source = textwrap.dedent(inspect.getsource(PlainReader))
     script = source + textwrap.dedent(f"""
         import sys, json
         r = PlainReader({str(folder)!r})
-        h, _ = r.outputs(r.point(vx_mps=0.0), r.stance("right"), 0.5)
+        h, _ = r.outputs(r.point(**{_axis_values(reader, 0.0)!r}), r.stance("right"), 0.5)
         project = {{"gaitlib", "cassie_model", "optimize", "control", "planning", "common"}}
         loaded = sorted(m for m in sys.modules if m.split(".")[0] in project)
         print(json.dumps({{"h": h.tolist(), "loaded": loaded}}))

@@ -1,25 +1,56 @@
 """The shipped library in ``library_cache/``: complete, checksummed, and every gait valid.
 
-The validation here is recomputed from the stored arrays (dense grid and impact map), not read
-from the gait's own report.
+The library is the speed line (``--speeds -1:1:0.1``) and the gait space of issue 15
+(``--speeds -1:1:0.2 --lateral -0.3:0.3:0.1 --step-height -0.1:0.1:0.05``). The validation
+here is recomputed from the stored arrays (dense grid, impact map, the two steps' average
+velocities), not read from the gait's own report. The default suite validates the line and
+a fixed sample of the space; the ``slow`` test validates every gait.
 """
+
+import itertools
 
 import numpy as np
 import pytest
 
-from gaitlib.core.build_plan import parse_speeds
+from gaitlib.core.build_plan import GridPoint, parse_speeds, parse_step_heights
+from gaitlib.core.builder import problem_at
 from gaitlib.core.library import GaitLibrary
 from gaitlib.core.manifest import DEFAULT_CACHE_DIR, Manifest, verify
 from optimize.config import GaitProblem
 from optimize.dircon import StepModel
-from optimize.validate import PERIODICITY_TOLERANCE, dense_violations, periodicity_residual
+from optimize.gait import Gait
+from optimize.validate import (
+    PERIODICITY_TOLERANCE,
+    dense_violations,
+    periodicity_residual,
+    validate_pair,
+)
 
-SHIPPED_SPEEDS = "-1:1:0.1"
+LINE_SPEEDS = "-1:1:0.1"
+GRID_SPEEDS, GRID_LATERAL, GRID_HEIGHTS = "-1:1:0.2", "-0.3:0.3:0.1", "-0.1:0.1:0.05"
 DENSE_TOLERANCE = 1e-4
 """Worst dense-grid violation accepted in each constraint's units (m, rad, N, ...): the gait
 optimization's own figure, tighter than the build's acceptance
-(:data:`gaitlib.core.builder.ACCEPTED_DENSE_VIOLATION`). The shipped gaits reach 1.3e-5
-(docs/benchmarks.md)."""
+(:data:`gaitlib.core.builder.ACCEPTED_DENSE_VIOLATION`); docs/benchmarks.md gives the shipped
+gaits' worst."""
+AVERAGE_VELOCITY_TOLERANCE_MPS = 1e-6
+"""A two-step gait's average velocities against its grid point (m/s): equality constraints of
+the solve, met to its tolerance."""
+SAMPLE_EVERY = 17
+"""The default suite validates the line and every SAMPLE_EVERY-th point of the space (in
+manifest order, a prime step so that the sample crosses every axis), corners included."""
+
+
+def _rounded(point: GridPoint) -> GridPoint:
+    return GridPoint(*(round(value, 6) for value in point))
+
+
+def shipped_points() -> list[GridPoint]:
+    """Every grid point the shipped library holds, in no particular order."""
+    line = [GridPoint(v) for v in parse_speeds(LINE_SPEEDS)]
+    axes = parse_speeds(GRID_SPEEDS), parse_speeds(GRID_LATERAL), parse_step_heights(GRID_HEIGHTS)
+    space = [GridPoint(*p) for p in itertools.product(*axes)]
+    return sorted({_rounded(p) for p in line + space})
 
 
 @pytest.fixture(scope="module")
@@ -27,12 +58,17 @@ def manifest():
     return Manifest.load(DEFAULT_CACHE_DIR)
 
 
-def test_every_speed_is_solved_for_the_default_problem(manifest):
-    entries = {round(e.speed_mps, 6): e for e in manifest.sorted_entries()}
-    assert sorted(entries) == [round(s, 6) for s in parse_speeds(SHIPPED_SPEEDS)]
-    for speed, entry in entries.items():
-        assert entry.status == "solved", (speed, entry.solver_status)
-        assert entry.problem_key == GaitProblem(speed_mps=speed).key(), speed
+@pytest.fixture(scope="module")
+def entries(manifest):
+    return {_rounded(GridPoint(**e.point)): e for e in manifest.sorted_entries()}
+
+
+def test_every_point_is_solved_for_the_default_problem(entries):
+    assert sorted(entries) == shipped_points()
+    assert len(entries) == 21 + 11 * 7 * 5 - 11
+    for point, entry in entries.items():
+        assert entry.status == "solved", (point, entry.solver_status)
+        assert entry.problem_key == problem_at(GaitProblem(), point).key(), point
 
 
 def test_checksums_match(manifest):
@@ -45,12 +81,64 @@ def model():
     return StepModel("right")
 
 
-def test_every_gait_passes_the_dense_validation(manifest, model):
+def _check_gait(point: GridPoint, gaits: dict, model: StepModel) -> None:
+    """Dense grid, periodicity through the impact map (into the pair's other step at the
+    opposite lateral speed for a two-step gait) and the two steps' average velocities."""
+    gait = gaits[point]
+    worst = dense_violations(gait, model)
+    bad = {name: value for name, value in worst.items() if value > DENSE_TOLERANCE}
+    assert not bad, (point, bad)
+    assert np.isfinite(gait.cost["total"])
+    if point.lateral_speed_mps == 0.0:
+        assert periodicity_residual(gait, model) < PERIODICITY_TOLERANCE, point
+        return
+    partner = gaits[_rounded(point._replace(lateral_speed_mps=-point.lateral_speed_mps))]
+    pair = validate_pair(gait, partner, model)
+    assert pair["periodicity_a_to_b"] < PERIODICITY_TOLERANCE, (point, pair)
+    assert pair["periodicity_b_to_a"] < PERIODICITY_TOLERANCE, (point, pair)
+    assert pair["average_sagittal_velocity_error_mps"] < AVERAGE_VELOCITY_TOLERANCE_MPS, point
+    assert pair["average_lateral_velocity_error_mps"] < AVERAGE_VELOCITY_TOLERANCE_MPS, point
+
+
+class _Gaits(dict):
+    """Gaits by grid point, read from the shipped folder when first asked for."""
+
+    def __init__(self, entries: dict) -> None:
+        super().__init__()
+        self.entries = entries
+
+    def __missing__(self, point: GridPoint) -> Gait:
+        gait = self[point] = Gait.load(DEFAULT_CACHE_DIR / self.entries[point].stem)
+        return gait
+
+
+def sampled_points() -> list[GridPoint]:
+    """The line, every :data:`SAMPLE_EVERY`-th point of the space and its eight corners."""
+    points = shipped_points()
+    line = [p for p in points if p.lateral_speed_mps == 0.0 and p.step_height_m == 0.0]
+    corners = [_rounded(GridPoint(*c)) for c in itertools.product((-1.0, 1.0), (-0.3, 0.3),
+                                                                  (-0.1, 0.1))]  # fmt: skip
+    return sorted(set(line + points[::SAMPLE_EVERY] + corners))
+
+
+def test_the_line_and_a_sample_of_the_space_pass_the_validation(entries, model):
+    gaits = _Gaits(entries)
+    for point in sampled_points():
+        _check_gait(point, gaits, model)
+
+
+@pytest.mark.slow
+def test_every_gait_passes_the_validation(entries, model):
+    gaits = _Gaits(entries)
+    for point in shipped_points():
+        _check_gait(point, gaits, model)
+
+
+def test_the_library_interpolates_the_whole_space():
     library = GaitLibrary.load(DEFAULT_CACHE_DIR)
-    for speed in library.speeds:
-        gait = library.gait(float(speed))
-        worst = dense_violations(gait, model)
-        bad = {name: value for name, value in worst.items() if value > DENSE_TOLERANCE}
-        assert not bad, (float(speed), bad)
-        assert periodicity_residual(gait, model) < PERIODICITY_TOLERANCE, float(speed)
-        assert np.isfinite(gait.cost["total"])
+    assert library.speeds.tolist() == [round(v, 6) for v in parse_speeds(LINE_SPEEDS)]
+    assert library.lateral_speeds.tolist() == parse_speeds(GRID_LATERAL)
+    assert library.step_heights.tolist() == parse_step_heights(GRID_HEIGHTS)
+    at = library.at(0.5, 0.05, 0.2)
+    assert not at.clamped
+    assert library.at(0.5, 0.12, 0.0).clamped_axes == ("step_height_m",)

@@ -426,7 +426,7 @@ def csv_texts(export: LibraryExport) -> dict[str, str]:
             tables["points.csv"].append(cells + [export.problem_keys[p],
                                                  float(export.step_time_s[p, s]), export.degree,
                                                  n])  # fmt: skip
-            for k in range(export.degree + 1):
+            for k in range(export.degree + 1 if n else 0):  # none for a stance not held
                 for i, (name, unit) in enumerate(zip(OUTPUT_NAMES, OUTPUT_UNITS, strict=True)):
                     value = float(export.coefficients[p, s, k, i])
                     tables["coefficients.csv"].append(cells + [name, unit, k, value])
