@@ -16,7 +16,7 @@ from pydrake.common.yaml import yaml_load_typed
 from cassie_model.builder import model_path
 from cassie_model.cost import DEFAULT_POSTURE_WEIGHT
 
-FORMULATION_VERSION = 6
+FORMULATION_VERSION = 7
 """Bumped whenever the transcription changes what a given configuration solves."""
 
 SOLVERS = ("ipopt", "snopt")

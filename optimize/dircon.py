@@ -65,6 +65,9 @@ limits."""
 INTERVAL_TASK_PHASES = (1 / 6, 1 / 3, 2 / 3, 5 / 6)
 """Phases within each interval where the interpolated swing-foot height, foot distance and
 pelvis-to-stance distance are kept in bounds (knots and midpoints have them too)."""
+INTERVAL_FORCE_PHASES = (1 / 4, 3 / 4)
+"""Phases within each interval where the interpolated stance forces (:func:`force_basis`) are
+kept in the friction cones (knots and midpoints have them too)."""
 COST_SCALE = 1e-3
 """The solver minimizes COST_SCALE x the paper's cost (N^2 m^2 s), about 1 at the optimum."""
 PAIR_PREFIX = "b_"
@@ -190,6 +193,17 @@ def hermite_basis(s: float) -> tuple[float, float, float, float]:
     """Cubic Hermite basis ``(h00, h10, h01, h11)`` at phase ``s`` in [0, 1] of an interval:
     ``x(s) = h00 x0 + h10 h xdot0 + h01 x1 + h11 h xdot1`` for an interval of length h."""
     return 2 * s**3 - 3 * s**2 + 1, s**3 - 2 * s**2 + s, -2 * s**3 + 3 * s**2, s**3 - s**2
+
+
+def force_basis(s: float) -> tuple[float, float, float]:
+    """Quadratic basis ``(b0, bc, b1)`` at phase ``s`` in [0, 1] of an interval: the force
+    ``b0 lam0 + bc lamc + b1 lam1`` through the knot, midpoint and knot forces, the three at
+    which the collocation imposes the dynamics.
+
+    >>> force_basis(0.25)
+    (0.375, 0.75, -0.125)
+    """
+    return 2 * (s - 0.5) * (s - 1), -4 * s * (s - 1), 2 * s * (s - 0.5)
 
 
 def interval_lengths(problem: GaitProblem) -> np.ndarray:
@@ -801,7 +815,12 @@ class StepTranscription:
             self._mid_step_q(), description=f"{self.prefix}clearance",
         )  # fmt: skip
         mu = p.friction_coefficient
-        forces = [*V.lam, *V.lamc, V.impulse]  # dimensionless: the cones are scale-free
+        # dimensionless: the cones are scale-free; between the knots the forces are the
+        # quadratics of force_basis, held in the cones at INTERVAL_FORCE_PHASES too
+        between = [b0 * V.lam[j] + bc * V.lamc[j] + b1 * V.lam[j + 1]
+                   for j in range(self.N - 1)
+                   for b0, bc, b1 in map(force_basis, INTERVAL_FORCE_PHASES)]  # fmt: skip
+        forces = [*V.lam, *V.lamc, *between, V.impulse]
         for f in forces:
             # front point: full cone; rear point: y only (its x is not a constraint direction)
             prog.AddConstraint(f[0] * f[0] + f[1] * f[1] - mu * mu * f[2] * f[2] <= 0)

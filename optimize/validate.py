@@ -22,7 +22,7 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 from cassie_model.contact import FOOT_ROWS, ContactMode
-from optimize.dircon import StepModel, hermite_basis, step_shift_q
+from optimize.dircon import StepModel, force_basis, hermite_basis, step_shift_q
 from optimize.gait import Gait
 from optimize.quaternion import position_rate, roll_pitch_yaw_homogeneous
 
@@ -76,9 +76,8 @@ class DenseTrajectory:
         acceleration, the derivative of the velocity cubic, is the quadratic through its knot
         and midpoint values too)."""
         k, s = self._segment(t)
-        lam = self.gait.lam
-        return (2 * (s - 0.5) * (s - 1) * lam[k] - 4 * s * (s - 1) * self.gait.lamc[k]
-                + 2 * s * (s - 0.5) * lam[k + 1])  # fmt: skip
+        b0, bc, b1 = force_basis(s)
+        return b0 * self.gait.lam[k] + bc * self.gait.lamc[k] + b1 * self.gait.lam[k + 1]
 
 
 def _cone_violation(f: np.ndarray, mu: float) -> tuple[float, float]:
