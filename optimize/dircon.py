@@ -37,7 +37,7 @@ from functools import partial
 import numpy as np
 from pydrake.autodiffutils import AutoDiffXd, ExtractGradient, ExtractValue, InitializeAutoDiff
 from pydrake.multibody.tree import JacobianWrtVariable, MultibodyForces, MultibodyForces_
-from pydrake.solvers import MathematicalProgram
+from pydrake.solvers import MathematicalProgram, QuadraticConstraint
 
 from cassie_model.autodiff import GradientMatrix
 from cassie_model.builder import make_plant
@@ -65,6 +65,8 @@ limits."""
 INTERVAL_TASK_PHASES = (1 / 6, 1 / 3, 2 / 3, 5 / 6)
 """Phases within each interval where the interpolated swing-foot height, foot distance and
 pelvis-to-stance distance are kept in bounds (knots and midpoints have them too)."""
+INDEFINITE = QuadraticConstraint.HessianType.kIndefinite
+"""The friction cones' Hessian type, given so that Drake need not factor each to find it."""
 INTERVAL_FORCE_PHASES = (1 / 4, 3 / 4)
 """Phases within each interval where the interpolated stance forces (:func:`force_basis`) are
 kept in the friction cones (knots and midpoints have them too)."""
@@ -823,7 +825,8 @@ class StepTranscription:
         forces = [*V.lam, *V.lamc, *between, V.impulse]
         for f in forces:
             # front point: full cone; rear point: y only (its x is not a constraint direction)
-            prog.AddConstraint(f[0] * f[0] + f[1] * f[1] - mu * mu * f[2] * f[2] <= 0)
+            cone = f[0] * f[0] + f[1] * f[1] - mu * mu * f[2] * f[2]
+            prog.AddQuadraticConstraint(cone, -np.inf, 0.0, INDEFINITE)
             prog.AddLinearConstraint(f[2] >= 0)
             prog.AddLinearConstraint(f[4] >= 0)
             prog.AddLinearConstraint(f[3] <= mu * f[4])
