@@ -53,6 +53,11 @@ def add_library_argument(parser) -> None:
 
 
 MANIFEST_NAME = "manifest.yaml"
+SAFE_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+SAFE_DUMPER = getattr(yaml, "CSafeDumper", yaml.SafeDumper)
+"""PyYAML's safe loader and dumper, libyaml's C versions where PyYAML has them: the same
+documents, read and written several times faster, which matters for a gait space's manifest
+(hundreds of entries) that a build rewrites after every gait (docs/benchmarks.md)."""
 MANIFEST_FORMAT_VERSION = 2
 READABLE_FORMAT_VERSIONS = (1, 2)
 """Version 1 has no ``grid``: its gaits are speeds on flat ground."""
@@ -167,7 +172,7 @@ class Manifest:
         if not path.exists():
             return cls(folder)
         try:
-            data = yaml.safe_load(path.read_text())
+            data = yaml.load(path.read_text(), Loader=SAFE_LOADER)
             if not isinstance(data, dict) or not isinstance(data.get("entries"), list):
                 raise ValueError("no list of entries")
             if data.get("format_version") not in READABLE_FORMAT_VERSIONS:
@@ -191,7 +196,8 @@ class Manifest:
             "format_version": MANIFEST_FORMAT_VERSION,
             "entries": [asdict(entry) for entry in self.sorted_entries()],
         }
-        return atomic_write_text(self.path, yaml.safe_dump(data, sort_keys=False))
+        text = yaml.dump(data, Dumper=SAFE_DUMPER, sort_keys=False)
+        return atomic_write_text(self.path, text)
 
     def discard(self, stem: str) -> None:
         """Drop the entry of ``stem`` (if any) and save."""
