@@ -2,8 +2,8 @@
 
 Run from the repository root::
 
-    python -m bench.build_library [--speeds -1:1:0.1] [--step-height A:B:S] [--workers 1,2]
-        [--first-guess cold|warm] [--out out/bench]
+    python -m bench.build_library [--speeds -1:1:0.1] [--step-height A:B:S] [--lateral A:B:S]
+        [--workers 1,2] [--first-guess cold|warm] [--compiled] [--out out/bench]
 
 Each build goes into a fresh temporary cache (the shipped ``library_cache/`` is not touched).
 Prints the wall time of every build and the per-gait solve-time distribution as a Markdown
@@ -26,6 +26,7 @@ from common.cli import OneLineParser, atomic_write_text
 from gaitlib.core.build_plan import (
     SpeedSpecError,
     attach_speed_values,
+    parse_lateral_speeds,
     parse_speeds,
     parse_step_heights,
 )
@@ -41,6 +42,7 @@ def main(argv: list[str] | None = None) -> None:
                            description=__doc__.splitlines()[0])  # fmt: skip
     parser.add_argument("--speeds", default="-1:1:0.1", help="as for python -m gaitlib.build")
     parser.add_argument("--step-height", default="0", help="as for python -m gaitlib.build")
+    parser.add_argument("--lateral", default="0", help="as for python -m gaitlib.build")
     parser.add_argument("--workers", default="1,2", help="comma list of worker counts")
     parser.add_argument("--first-guess", choices=FIRST_GUESSES, default="warm",
                         help="as for python -m gaitlib.build")  # fmt: skip
@@ -50,11 +52,12 @@ def main(argv: list[str] | None = None) -> None:
         help="as for python -m gaitlib.build (compiled once before the timing)",
     )
     parser.add_argument("--out", type=Path, default=Path("out/bench"))
-    args = parser.parse_args(attach_speed_values(sys.argv[1:] if argv is None else argv,
-                                                 ("--speeds", "--step-height")))  # fmt: skip
+    argv = sys.argv[1:] if argv is None else argv
+    args = parser.parse_args(attach_speed_values(argv, ("--speeds", "--step-height", "--lateral")))
     try:
         speeds = parse_speeds(args.speeds)
         heights = parse_step_heights(args.step_height)
+        laterals = parse_lateral_speeds(args.lateral)
         worker_counts = [int(w) for w in args.workers.split(",")]
     except (SpeedSpecError, ValueError) as e:
         parser.error(str(e))
@@ -68,7 +71,7 @@ def main(argv: list[str] | None = None) -> None:
             start = time.perf_counter()
             results = build_library(speeds, cache_dir=Path(cache), problem_template=template,
                                     workers=workers, first_guess=args.first_guess,
-                                    step_heights=heights)  # fmt: skip
+                                    step_heights=heights, lateral_speeds=laterals)  # fmt: skip
             wall = time.perf_counter() - start
         times = np.array([r.solve_time_s for r in results])
         rows.append({
@@ -81,7 +84,8 @@ def main(argv: list[str] | None = None) -> None:
         print(f"{workers} worker(s): {wall:.0f} s for {len(results)} gaits", flush=True)
     report = {"machine": {"cpu": platform.processor() or platform.machine(),
                           "cores": os.cpu_count(), "python": platform.python_version()},
-              "speeds": speeds, "step_heights": heights, "first_guess": args.first_guess,
+              "speeds": speeds, "step_heights": heights, "lateral_speeds": laterals,
+              "first_guess": args.first_guess,
               "compiled": args.compiled,
               "builds": rows}  # fmt: skip
     args.out.mkdir(parents=True, exist_ok=True)
