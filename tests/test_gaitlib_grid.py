@@ -3,16 +3,18 @@ grid, the manifest's named axes and multilinear interpolation (fast fake solver)
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 import yaml
-from gaitlib_synthetic import fake_solve, synthetic_cost
+from gaitlib_synthetic import fake_solve, synthetic_cost, synthetic_gait
 
 from cassie_model.outputs import OUTPUT_MIRROR_SIGN
 from control.walking_controller import WalkingConfig, WalkingController
 from gaitlib.build import main as build_main
 from gaitlib.core.build_plan import GridPoint, SpeedSpecError, parse_step_heights
-from gaitlib.core.builder import build_library
+from gaitlib.core.builder import PAIR_LABEL, build_library
 from gaitlib.core.export import build_export
 from gaitlib.core.library import GaitLibrary
 from gaitlib.core.manifest import MANIFEST_NAME, Manifest
@@ -179,3 +181,38 @@ def test_the_controller_takes_a_left_step_from_the_opposite_gait(tmp_path, compl
     right_at_opposite = prediction.at(0.05, 0.5, "right", -0.1)
     np.testing.assert_allclose(left_y, right_at_opposite * np.array([1.0, -1.0]))
     assert not np.allclose(prediction.at(0.05, 0.5, "right", 0.1), right_at_opposite)
+
+
+def fake_solve_costlier_to_the_right(problem: GaitProblem, *, warm_start=None):
+    """:func:`fake_solve`, its cost 0.1 % higher at negative lateral speeds (to the right)."""
+    gait = fake_solve(problem, warm_start=warm_start)
+    if problem.lateral_speed_mps < 0.0:
+        gait.cost = {name: 1.001 * value for name, value in gait.cost.items()}
+    return gait
+
+
+def fake_pair_solve(problem: GaitProblem, *, warm_start=None):
+    """Both steps of a synthetic two-step gait, marked as the pair solve's."""
+    mirror = dataclasses.replace(problem, lateral_speed_mps=-problem.lateral_speed_mps)
+    steps = synthetic_gait(problem), synthetic_gait(mirror)
+    for step in steps:
+        step.solver_status = "pair (synthetic)"
+    return steps
+
+
+def test_a_pair_whose_steps_do_not_join_is_made_whole(tmp_path):
+    """Synthetic steps never join through the impact map, so the pair pass re-solves the
+    pair: the cheaper point keeps its step A, the costlier one takes step B."""
+    results = build_library([0.0], lateral_speeds=[-0.1, 0.0, 0.1], cache_dir=tmp_path,
+                            problem_template=TEMPLATE, executor="inline",
+                            solve=fake_solve_costlier_to_the_right,
+                            solve_pair=fake_pair_solve)  # fmt: skip
+    guesses = {r.lateral_speed_mps: r.initial_guess for r in results}
+    assert guesses[0.1].endswith("; pair re-solved")
+    assert guesses[-0.1].startswith(f"{PAIR_LABEL} +0.00 m/s, vy +0.10 m/s (was ")
+    assert guesses[0.0] == "cold"
+    manifest = Manifest.load(tmp_path)
+    for stem in ("gait_p0_00_vy_p0_10", "gait_p0_00_vy_m0_10"):
+        assert manifest.entries[stem].solver_status == "pair (synthetic)"
+    assert manifest.entries["gait_p0_00"].solver_status == "Solved (synthetic)"
+    assert len(GaitLibrary.load(tmp_path).fits) == 3

@@ -22,6 +22,10 @@ by its cold retries does not hold the whole build back.
 When all speeds are done, a gait whose cost lies more than 1 % above the line through its
 neighbours' costs (a poorer local optimum) is re-solved warm from each neighbour, and the
 cheapest valid of the three is kept (:meth:`_Build.resolve_outliers`).
+Last, every lateral pair is made whole: the right steps stored at +vy and -vy must be the two
+steps of one two-step gait, but they come from two solves, which may find different optima;
+where they do not join (:func:`pair_mismatches`), the cheaper point is solved again warm from
+itself and its other step replaces the costlier point's gait (:meth:`_Build.resolve_pairs`).
 A failed solve is retried once from the other guess: cold if it was warm, else warm from the
 previous gait of its chain or the nearest solved neighbouring speed (if there is one). If that
 fails too, the speed is recorded ``failed`` with the solver's reason, and the next speed of
@@ -45,8 +49,10 @@ from gaitlib.core.build_plan import Chain, GridPoint, grid_plan, split_jobs
 from gaitlib.core.manifest import Manifest, ManifestEntry, remove_temp_files, verify
 from gaitlib.core.virtual_constraints import FitConfig, GaitFit, fit_gait
 from optimize.config import GaitProblem
+from optimize.dircon import StepModel
 from optimize.gait import Gait
 from optimize.solver import solve_gait, solve_gait_pair
+from optimize.validate import PERIODICITY_TOLERANCE, validate_pair
 
 EXECUTORS = ("process", "dask", "inline")
 FIRST_GUESSES = ("cold", "warm")
@@ -65,9 +71,17 @@ ACCEPTED_DENSE_VIOLATION = 1e-3
 """A solved gait enters the library only if its worst dense-grid violation (in each
 constraint's units) is at most this; otherwise it counts as a failed attempt."""
 
+PAIR_LABEL = "the other step of"
+"""Begins the ``initial_guess`` of a gait stored by the pair pass: the other step of its mirror
+point's two-step solve (:meth:`_Build.resolve_pairs`)."""
+
 SolveFunction = Callable[..., Gait]
 """``solve(problem, *, warm_start=None) -> Gait``, like :func:`optimize.solver.solve_gait`;
 a module-level function, so that worker processes can import it."""
+PairSolveFunction = Callable[..., tuple[Gait, Gait]]
+"""``solve_pair(problem, *, warm_start=None) -> (a, b)``, like
+:func:`optimize.solver.solve_gait_pair`: a two-step gait's right step and the right step of its
+mirror image."""
 
 
 class BuildError(RuntimeError):
@@ -170,6 +184,51 @@ def solve_speed(
         except Exception as e:  # noqa: BLE001 - a crash at one speed must not end the build
             outcome = SolveOutcome(None, None, label, f"{type(e).__name__}: {e}", worker)
     return outcome
+
+
+def solve_pair_steps(
+    problem: GaitProblem,
+    guess: Guess,
+    solve_pair: PairSolveFunction,
+    fit_config: FitConfig,
+    accepted_violation: float = ACCEPTED_DENSE_VIOLATION,
+) -> tuple[SolveOutcome, SolveOutcome] | None:
+    """One task (runs in a worker): the two-step gait at ``problem``'s point from ``guess``,
+    both steps accepted and fitted: ``(step A at the point, step B at its mirror point)``, or
+    None if the solve raised or a step was not accepted."""
+    worker = worker_id()
+    try:
+        steps = solve_pair(problem, warm_start=guess.gait)
+        outcomes = []
+        for gait in steps:
+            if gait.status != "solved" or dense_rejection(gait, accepted_violation) is not None:
+                return None
+            outcomes.append(SolveOutcome(gait, fit_gait(gait, fit_config), guess.label,
+                                         gait.solver_status, worker))  # fmt: skip
+        return outcomes[0], outcomes[1]
+    except Exception:  # noqa: BLE001 - the pair stays as it was
+        return None
+
+
+def mirror_point(point: GridPoint) -> GridPoint:
+    """The point at the opposite lateral speed."""
+    return point._replace(lateral_speed_mps=-point.lateral_speed_mps + 0.0)
+
+
+def pair_mismatches(gaits: dict[GridPoint, Gait], model: StepModel) -> list[GridPoint]:
+    """The points at positive lateral speed whose stored right step and their mirror point's
+    do not join into one two-step gait: the periodicity residual through the impact map
+    (:func:`optimize.validate.validate_pair`), either way, above
+    :data:`~optimize.validate.PERIODICITY_TOLERANCE`. ``gaits``: the solved gaits by point."""
+    mismatched = []
+    for point, gait in sorted(gaits.items()):
+        mirror = mirror_point(point)
+        if point.lateral_speed_mps <= 0.0 or mirror not in gaits:
+            continue
+        check = validate_pair(gait, gaits[mirror], model)
+        if max(check["periodicity_a_to_b"], check["periodicity_b_to_a"]) > PERIODICITY_TOLERANCE:
+            mismatched.append(point)
+    return mismatched
 
 
 def cost_outliers(results: dict, margin: float = OUTLIER_COST_MARGIN) -> list:
@@ -453,6 +512,41 @@ class _Build:
             self._gaits[speed] = gait
             self._finish(speed, _result(entry, reused=False))
 
+    def lateral_gaits(self) -> dict[GridPoint, Gait]:
+        """The solved gaits at lateral speeds other than 0, by point."""
+        return {point: self._warm(point).gait for point in self.speeds
+                if point.lateral_speed_mps != 0.0 and self._solved(point)}  # fmt: skip
+
+    def resolve_pairs(self, pool: _Pool, mismatched: list[GridPoint],
+                      solve_pair: PairSolveFunction) -> None:  # fmt: skip
+        """Make each :func:`pair_mismatches` pair whole: solve the cheaper of its two points
+        again warm from its own gait (primal-dual: it stays at its optimum), keep that step
+        and store the solve's other step at the costlier point (its ``initial_guess`` then
+        begins with :data:`PAIR_LABEL`). A pair whose solve fails stays as it was."""
+        running = {}
+        for point in mismatched:
+            pair = (point, mirror_point(point))
+            keep, other = sorted(pair, key=lambda p: self.results[p].cost["total"])
+            args = (self.problems[keep], self._warm(keep), solve_pair, self.fit_config,
+                    self.accepted_violation)  # fmt: skip
+            running[pool.submit(solve_pair_steps, *args)] = (keep, other)
+        while running:
+            done = pool.wait_any(list(running))
+            for future in [f for f in running if f in done]:
+                keep, other = running.pop(future)
+                outcomes = future.result()
+                if outcomes is None:
+                    continue
+                was = self.results[other].initial_guess
+                label = {keep: f"{self.results[keep].initial_guess}; pair re-solved",
+                         other: f"{PAIR_LABEL} {keep.label} (was {was})"}  # fmt: skip
+                for point, outcome in zip((keep, other), outcomes, strict=True):
+                    entry = self.manifest.store(outcome.gait, outcome.fit, stem=point.stem,
+                                                initial_guess=label[point],
+                                                worker=outcome.worker)  # fmt: skip
+                    self._gaits[point] = outcome.gait
+                    self._finish(point, _result(entry, reused=False))
+
     def _next_segment(self, queue: list[_Segment]) -> _Segment | None:
         """The first segment of ``queue`` with a speed left to solve; speeds already done
         (reused) are dropped from its front, a solved one becoming the next warm start."""
@@ -568,6 +662,7 @@ def build_library(
     scheduler: str | None = None,
     scheduler_timeout_s: float = SCHEDULER_TIMEOUT_S,
     solve: SolveFunction = solve_grid_point,
+    solve_pair: PairSolveFunction | None = None,
     fit_config: FitConfig | None = None,
     accepted_dense_violation: float = ACCEPTED_DENSE_VIOLATION,
     first_guess: str = "warm",
@@ -588,6 +683,9 @@ def build_library(
             local cluster of ``workers`` processes.
         scheduler_timeout_s: how long to wait to connect to ``scheduler`` (s).
         solve: the solver, injectable (module docstring of :data:`SolveFunction`).
+        solve_pair: the two-step solver of the pair pass (:meth:`_Build.resolve_pairs`);
+            None: :func:`optimize.solver.solve_gait_pair` with the default ``solve``, and no
+            pair pass with another one (whose gaits need not be physical).
         fit_config: how the virtual constraints are fitted.
         accepted_dense_violation: a solved gait whose worst dense-grid violation (in each
             constraint's units) exceeds this counts as a failed attempt.
@@ -645,4 +743,11 @@ def build_library(
         if cost_outliers(build.results):
             with _open_pool(executor, workers, scheduler, scheduler_timeout_s) as pool:
                 build.resolve_outliers(pool)
+        if solve_pair is None and solve is solve_grid_point:
+            solve_pair = solve_gait_pair
+        lateral = build.lateral_gaits() if solve_pair is not None else {}
+        mismatched = pair_mismatches(lateral, StepModel("right")) if lateral else []
+        if mismatched:
+            with _open_pool(executor, workers, scheduler, scheduler_timeout_s) as pool:
+                build.resolve_pairs(pool, mismatched, solve_pair)
     return [build.results[v] for v in plan.points]
