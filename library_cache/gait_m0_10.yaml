@@ -43,19 +43,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 12
-solve_time_s: 1.7142292499993346
-dynamics_time_s: 0.4756143910199171
+iterations: 11
+solve_time_s: 1.2478252220025752
+dynamics_time_s: 0.35426630402798764
 cost:
-  total: 3685.851749544754
-  torque: 3613.2259235307006
-  posture: 72.6258260140534
+  total: 3685.8576783380745
+  torque: 3613.232322127683
+  posture: 72.62535621039153
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.78987896008731e-06
-    stance_foot_height_m: 2.7330982736717413e-07
-    rod_closure_m: 1.281883488246649e-10
+    stance_foot_drift_m: 1.79210173485711e-06
+    stance_foot_height_m: 2.73224497748803e-07
+    rod_closure_m: 1.2981926644783925e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,23 +65,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 8.894265876160489e-06
-    average_torso_yaw_rad: 2.6087222246450243e-07
+    swing_foot_pitch_rad: 8.938212582113382e-06
+    average_torso_yaw_rad: 2.6119481115422104e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 2.5217949128043837e-10
-    touchdown_foot_height_m: 2.2675451794018642e-11
-    impact_velocity_xy_mps: 1.0841272324313422e-11
+    touchdown_foot_pitch_rad: 1.4121832220070311e-11
+    touchdown_foot_height_m: 1.5002651898576858e-12
+    impact_velocity_xy_mps: 8.171630039299771e-12
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 3.608224830031759e-16
-    unit_quaternion: 1.2212453270876722e-12
-  worst_violation: 8.894265876160489e-06
+    average_sagittal_velocity_mps: 2.7755575615628914e-17
+    unit_quaternion: 1.5136780717739384e-12
+  worst_violation: 8.938212582113382e-06
   forward_simulation:
-    pelvis_deviation_m: 1.0077983938794031e-05
-    swing_foot_deviation_m: 6.491285569582091e-05
-    forward_sim_deviation_m: 6.491285569582091e-05
+    pelvis_deviation_m: 1.0089776702713983e-05
+    swing_foot_deviation_m: 6.511199642579388e-05
+    forward_sim_deviation_m: 6.511199642579388e-05
     integrator_steps: 99
-  forward_sim_deviation_m: 6.491285569582091e-05
-  periodicity_residual: 2.549620864433777e-07
-  dynamics_residual_N: 0.17672625764036276
+  forward_sim_deviation_m: 6.511199642579388e-05
+  periodicity_residual: 1.7015380326945717e-08
+  dynamics_residual_N: 0.17682063996952557
 initial_guess: warm-primal-dual
-problem_key: 52a377e271e7c0b3
+problem_key: e7a193cb015af01b

@@ -43,19 +43,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 13
-solve_time_s: 1.7873624999992899
-dynamics_time_s: 0.5451915180237847
+iterations: 11
+solve_time_s: 1.1475806559974444
+dynamics_time_s: 0.31426392999856034
 cost:
-  total: 3676.5507872397984
-  torque: 3595.8074397021132
-  posture: 80.74334753768512
+  total: 3676.551411981611
+  torque: 3595.807848618568
+  posture: 80.74356336304312
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.4937075576149095e-06
-    stance_foot_height_m: 2.8765958486748344e-07
-    rod_closure_m: 1.354522050078799e-10
+    stance_foot_drift_m: 1.4929134907332164e-06
+    stance_foot_height_m: 2.876852580671607e-07
+    rod_closure_m: 1.3504219964488584e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,23 +65,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.12735606136386e-06
-    average_torso_yaw_rad: 2.7390309810017017e-07
+    swing_foot_pitch_rad: 9.115887231030923e-06
+    average_torso_yaw_rad: 2.7379731432135247e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.4056227738057192e-11
-    touchdown_foot_height_m: 1.4988496555012887e-12
-    impact_velocity_xy_mps: 6.542544284116047e-13
+    touchdown_foot_pitch_rad: 3.300573823245397e-11
+    touchdown_foot_height_m: 3.1219887786093636e-12
+    impact_velocity_xy_mps: 3.697264716606696e-12
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 1.942890293094024e-16
-    unit_quaternion: 3.68594044175552e-14
-  worst_violation: 9.12735606136386e-06
+    average_sagittal_velocity_mps: 5.828670879282072e-16
+    unit_quaternion: 1.0682565942943256e-12
+  worst_violation: 9.115887231030923e-06
   forward_simulation:
-    pelvis_deviation_m: 9.991619939212985e-06
-    swing_foot_deviation_m: 7.24172929037045e-05
-    forward_sim_deviation_m: 7.24172929037045e-05
+    pelvis_deviation_m: 9.989557815018962e-06
+    swing_foot_deviation_m: 7.237598963117974e-05
+    forward_sim_deviation_m: 7.237598963117974e-05
     integrator_steps: 99
-  forward_sim_deviation_m: 7.24172929037045e-05
-  periodicity_residual: 1.271787263279478e-07
-  dynamics_residual_N: 0.1841874598443809
+  forward_sim_deviation_m: 7.237598963117974e-05
+  periodicity_residual: 1.7627600379377384e-08
+  dynamics_residual_N: 0.18416826552747345
 initial_guess: warm-primal-dual
-problem_key: 1f9d2f414622f253
+problem_key: d13ad29ba6d77bcc

@@ -43,19 +43,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 16
-solve_time_s: 2.368447726999875
-dynamics_time_s: 0.7423113989934791
+iterations: 13
+solve_time_s: 1.913655693999317
+dynamics_time_s: 0.5478557620081119
 cost:
-  total: 3670.4127869039935
-  torque: 3572.6358501908812
-  posture: 97.77693671311219
+  total: 3670.5003992807397
+  torque: 3572.771590251447
+  posture: 97.72880902929295
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.0791537506799065e-06
-    stance_foot_height_m: 3.4561304437102924e-07
-    rod_closure_m: 1.4491652322590198e-10
+    stance_foot_drift_m: 9.645439999761418e-07
+    stance_foot_height_m: 3.4950042526737946e-07
+    rod_closure_m: 1.3629153361449653e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,23 +65,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.0090914776490309e-05
-    average_torso_yaw_rad: 3.1584172648514274e-07
+    swing_foot_pitch_rad: 9.416237021752452e-06
+    average_torso_yaw_rad: 3.0857893849693934e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.18949559105435e-10
-    touchdown_foot_height_m: 1.0695243302105695e-11
-    impact_velocity_xy_mps: 5.896371932379019e-12
+    touchdown_foot_pitch_rad: 8.485177877062918e-12
+    touchdown_foot_height_m: 1.268075922045142e-12
+    impact_velocity_xy_mps: 4.018063659572135e-11
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 7.216449660063518e-16
-    unit_quaternion: 9.015010959956271e-14
-  worst_violation: 1.0090914776490309e-05
+    average_sagittal_velocity_mps: 1.4432899320127035e-15
+    unit_quaternion: 6.075140390748857e-13
+  worst_violation: 9.416237021752452e-06
   forward_simulation:
-    pelvis_deviation_m: 9.631633701769258e-06
-    swing_foot_deviation_m: 8.024973048288682e-05
-    forward_sim_deviation_m: 8.024973048288682e-05
-    integrator_steps: 100
-  forward_sim_deviation_m: 8.024973048288682e-05
-  periodicity_residual: 1.3325179836765066e-06
-  dynamics_residual_N: 0.19553117589513036
+    pelvis_deviation_m: 9.459839243377577e-06
+    swing_foot_deviation_m: 7.827246663621456e-05
+    forward_sim_deviation_m: 7.827246663621456e-05
+    integrator_steps: 99
+  forward_sim_deviation_m: 7.827246663621456e-05
+  periodicity_residual: 2.343639132762476e-08
+  dynamics_residual_N: 0.1943904287982008
 initial_guess: warm-primal-dual
-problem_key: 59773ec64f475685
+problem_key: 8f7ec8ecab758486

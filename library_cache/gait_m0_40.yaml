@@ -43,19 +43,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 27
-solve_time_s: 3.5811055840022163
-dynamics_time_s: 1.0699027800146723
+iterations: 22
+solve_time_s: 2.3902265729993815
+dynamics_time_s: 0.7006251560014789
 cost:
-  total: 3683.9886643009686
-  torque: 3563.33936373241
-  posture: 120.64930056855825
+  total: 3684.280324073773
+  torque: 3563.956405812847
+  posture: 120.323918260926
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.36926234810264e-06
-    stance_foot_height_m: 4.1979553749155185e-07
-    rod_closure_m: 1.5143897247327232e-10
+    stance_foot_drift_m: 1.2596851528129394e-06
+    stance_foot_height_m: 4.2417932302751815e-07
+    rod_closure_m: 1.3336720616763387e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,23 +65,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.0650112099851575e-05
-    average_torso_yaw_rad: 4.11960353802524e-07
+    swing_foot_pitch_rad: 9.625003680372498e-06
+    average_torso_yaw_rad: 3.9989218899249244e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 3.806492990989189e-10
-    touchdown_foot_height_m: 3.329138353880268e-11
-    impact_velocity_xy_mps: 2.831809092773696e-11
+    touchdown_foot_pitch_rad: 9.171673679930854e-11
+    touchdown_foot_height_m: 9.143664991828615e-12
+    impact_velocity_xy_mps: 2.6127081401150498e-11
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 3.3306690738754696e-16
-    unit_quaternion: 1.475042310516983e-12
-  worst_violation: 1.0650112099851575e-05
+    average_sagittal_velocity_mps: 4.440892098500626e-16
+    unit_quaternion: 2.2142288003124122e-12
+  worst_violation: 9.625003680372498e-06
   forward_simulation:
-    pelvis_deviation_m: 9.21497964435052e-06
-    swing_foot_deviation_m: 9.07025988528244e-05
-    forward_sim_deviation_m: 9.07025988528244e-05
+    pelvis_deviation_m: 8.954058587747309e-06
+    swing_foot_deviation_m: 8.796377574086781e-05
+    forward_sim_deviation_m: 8.796377574086781e-05
     integrator_steps: 101
-  forward_sim_deviation_m: 9.07025988528244e-05
-  periodicity_residual: 3.3222754401984744e-06
-  dynamics_residual_N: 0.21107894882911893
+  forward_sim_deviation_m: 8.796377574086781e-05
+  periodicity_residual: 2.788515168772321e-08
+  dynamics_residual_N: 0.2090512851372779
 initial_guess: warm-primal-dual
-problem_key: 6ebac8f590624dfd
+problem_key: 56c64d2c09d1abc9

@@ -43,19 +43,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 30
-solve_time_s: 4.290728225998464
-dynamics_time_s: 1.313556979970599
+iterations: 12
+solve_time_s: 1.3562869189991034
+dynamics_time_s: 0.3873655769857578
 cost:
-  total: 3714.8393552032503
-  torque: 3588.4124576482322
-  posture: 126.42689755501817
+  total: 3715.027077792505
+  torque: 3588.7533041365155
+  posture: 126.27377365598983
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.2626762392331514e-06
-    stance_foot_height_m: 4.961108989523511e-07
-    rod_closure_m: 1.4732692843466566e-10
+    stance_foot_drift_m: 1.3020306615374455e-06
+    stance_foot_height_m: 4.918468595252468e-07
+    rod_closure_m: 1.4691636796015928e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,23 +65,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.0169194595963575e-05
-    average_torso_yaw_rad: 4.783139272531616e-07
+    swing_foot_pitch_rad: 1.0002766071763764e-05
+    average_torso_yaw_rad: 4.701600605247578e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 2.5558348466159356e-10
-    touchdown_foot_height_m: 2.271813986931548e-11
-    impact_velocity_xy_mps: 9.916956145161748e-12
+    touchdown_foot_pitch_rad: 4.334650049130831e-11
+    touchdown_foot_height_m: 4.402180009410728e-12
+    impact_velocity_xy_mps: 5.971225250367418e-11
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 1.1102230246251565e-16
-    unit_quaternion: 5.755396159656812e-13
-  worst_violation: 1.0169194595963575e-05
+    average_sagittal_velocity_mps: 1.609823385706477e-15
+    unit_quaternion: 1.3909762230923661e-11
+  worst_violation: 1.0002766071763764e-05
   forward_simulation:
-    pelvis_deviation_m: 1.0030896435513403e-05
-    swing_foot_deviation_m: 0.00011322302936992631
-    forward_sim_deviation_m: 0.00011322302936992631
+    pelvis_deviation_m: 9.992875855539378e-06
+    swing_foot_deviation_m: 0.000111264143215904
+    forward_sim_deviation_m: 0.000111264143215904
     integrator_steps: 101
-  forward_sim_deviation_m: 0.00011322302936992631
-  periodicity_residual: 2.276072362028536e-06
-  dynamics_residual_N: 0.26374374589289395
+  forward_sim_deviation_m: 0.000111264143215904
+  periodicity_residual: 2.520053010712786e-08
+  dynamics_residual_N: 0.2636235587079625
 initial_guess: warm-primal-dual
-problem_key: 2dbba3e05aaa259e
+problem_key: 02069e735c5bfea4

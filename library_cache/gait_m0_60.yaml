@@ -43,19 +43,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 33
-solve_time_s: 5.122534328998881
-dynamics_time_s: 1.6209682900152984
+iterations: 11
+solve_time_s: 1.4581113230015035
+dynamics_time_s: 0.44003856203198666
 cost:
-  total: 3757.3075120923777
-  torque: 3627.990135637604
-  posture: 129.3173764547739
+  total: 3757.512968152024
+  torque: 3628.220989790409
+  posture: 129.2919783616146
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.2794098775970042e-06
-    stance_foot_height_m: 5.872130796960584e-07
-    rod_closure_m: 1.5443590850594546e-10
+    stance_foot_drift_m: 1.4626668847494972e-06
+    stance_foot_height_m: 5.836201084560844e-07
+    rod_closure_m: 1.5429801880628702e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,23 +65,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.0776439984238718e-05
-    average_torso_yaw_rad: 5.21826829687471e-07
+    swing_foot_pitch_rad: 9.90159979697708e-06
+    average_torso_yaw_rad: 5.149331640198675e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 2.5165748011700954e-10
-    touchdown_foot_height_m: 2.2870219607007414e-11
-    impact_velocity_xy_mps: 1.8708146143353588e-11
+    touchdown_foot_pitch_rad: 1.918960937186749e-12
+    touchdown_foot_height_m: 3.858525304822891e-11
+    impact_velocity_xy_mps: 1.0252668956878264e-09
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 2.220446049250313e-16
-    unit_quaternion: 6.226130722097878e-13
-  worst_violation: 1.0776439984238718e-05
+    average_sagittal_velocity_mps: 1.3433698597964394e-14
+    unit_quaternion: 1.1551004597265546e-10
+  worst_violation: 9.90159979697708e-06
   forward_simulation:
-    pelvis_deviation_m: 9.973741784969733e-06
-    swing_foot_deviation_m: 0.00013178900345555352
-    forward_sim_deviation_m: 0.00013178900345555352
+    pelvis_deviation_m: 1.0041473336507313e-05
+    swing_foot_deviation_m: 0.0001300478740394219
+    forward_sim_deviation_m: 0.0001300478740394219
     integrator_steps: 101
-  forward_sim_deviation_m: 0.00013178900345555352
-  periodicity_residual: 2.2977315977668056e-06
-  dynamics_residual_N: 0.33271537352845293
+  forward_sim_deviation_m: 0.0001300478740394219
+  periodicity_residual: 2.6108013473358227e-08
+  dynamics_residual_N: 0.33292538386669435
 initial_guess: warm-primal-dual
-problem_key: 3ba43f9d1b6c6f31
+problem_key: 79c481ae1a8dba5a

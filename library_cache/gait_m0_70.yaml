@@ -43,19 +43,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 39
-solve_time_s: 5.874295294001058
-dynamics_time_s: 1.8573693589569302
+iterations: 13
+solve_time_s: 1.3490318190015387
+dynamics_time_s: 0.38271566999173956
 cost:
-  total: 3810.904597498354
-  torque: 3680.2398560055485
-  posture: 130.66474149280546
+  total: 3811.1874459854057
+  torque: 3680.5247619356282
+  posture: 130.6626840497773
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.3536761820365228e-06
-    stance_foot_height_m: 6.930900213336644e-07
-    rod_closure_m: 1.6790813184286435e-10
+    stance_foot_drift_m: 1.6526693929763692e-06
+    stance_foot_height_m: 6.92517045909613e-07
+    rod_closure_m: 1.6169277028410534e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,23 +65,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.1766898552646018e-05
-    average_torso_yaw_rad: 5.375947583299324e-07
+    swing_foot_pitch_rad: 9.613979330669542e-06
+    average_torso_yaw_rad: 5.307515193932622e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 3.0688969062339756e-10
-    touchdown_foot_height_m: 2.8570680543626992e-11
-    impact_velocity_xy_mps: 3.3963720724727864e-11
+    touchdown_foot_pitch_rad: 3.269458440963734e-11
+    touchdown_foot_height_m: 3.137212711834536e-12
+    impact_velocity_xy_mps: 4.568723871445357e-13
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 6.661338147750939e-16
-    unit_quaternion: 3.041789042868004e-12
-  worst_violation: 1.1766898552646018e-05
+    average_sagittal_velocity_mps: 1.1102230246251565e-16
+    unit_quaternion: 8.43769498715119e-15
+  worst_violation: 9.613979330669542e-06
   forward_simulation:
-    pelvis_deviation_m: 9.90260056979352e-06
-    swing_foot_deviation_m: 0.00014393158154774762
-    forward_sim_deviation_m: 0.00014393158154774762
+    pelvis_deviation_m: 1.011541793844405e-05
+    swing_foot_deviation_m: 0.00014221563639872441
+    forward_sim_deviation_m: 0.00014221563639872441
     integrator_steps: 101
-  forward_sim_deviation_m: 0.00014393158154774762
-  periodicity_residual: 2.853299552352251e-06
-  dynamics_residual_N: 0.3833493129371295
+  forward_sim_deviation_m: 0.00014221563639872441
+  periodicity_residual: 2.849575020391626e-08
+  dynamics_residual_N: 0.38368449962247375
 initial_guess: warm-primal-dual
-problem_key: 1cf2ebeb9752756c
+problem_key: e0b103fc7aef97a9

@@ -43,19 +43,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 25
-solve_time_s: 3.8590273540030466
-dynamics_time_s: 1.5100157880369807
+iterations: 12
+solve_time_s: 2.5284147419952205
+dynamics_time_s: 0.7718309119736659
 cost:
-  total: 3874.380693048578
-  torque: 3743.2622559229717
-  posture: 131.11843712560628
+  total: 3874.9304490077316
+  torque: 3743.726221147854
+  posture: 131.20422785987742
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.6318408099513793e-06
-    stance_foot_height_m: 1.009904970629416e-06
-    rod_closure_m: 1.8922441391566736e-10
+    stance_foot_drift_m: 1.736456442677503e-06
+    stance_foot_height_m: 1.0113629779345823e-06
+    rod_closure_m: 1.702854524054942e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,23 +65,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.304913285962045e-05
-    average_torso_yaw_rad: 4.979066786214154e-07
+    swing_foot_pitch_rad: 1.068048140739697e-05
+    average_torso_yaw_rad: 4.90956187382003e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 4.706859405219909e-10
-    touchdown_foot_height_m: 4.452251761710713e-11
-    impact_velocity_xy_mps: 4.192024505300651e-11
+    touchdown_foot_pitch_rad: 8.650525838066399e-11
+    touchdown_foot_height_m: 7.847889005319075e-12
+    impact_velocity_xy_mps: 5.378045231374529e-12
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 6.661338147750939e-16
-    unit_quaternion: 2.1826984664130578e-12
-  worst_violation: 1.304913285962045e-05
+    average_sagittal_velocity_mps: 2.220446049250313e-16
+    unit_quaternion: 2.0961010704922955e-13
+  worst_violation: 1.068048140739697e-05
   forward_simulation:
-    pelvis_deviation_m: 1.031161121643238e-05
-    swing_foot_deviation_m: 0.0001574840773248351
-    forward_sim_deviation_m: 0.0001574840773248351
+    pelvis_deviation_m: 1.0021532847500812e-05
+    swing_foot_deviation_m: 0.00015485691787507828
+    forward_sim_deviation_m: 0.00015485691787507828
     integrator_steps: 101
-  forward_sim_deviation_m: 0.0001574840773248351
-  periodicity_residual: 4.4302150118968875e-06
-  dynamics_residual_N: 0.4410749368978486
+  forward_sim_deviation_m: 0.00015485691787507828
+  periodicity_residual: 3.779150170579726e-08
+  dynamics_residual_N: 0.4486908636293627
 initial_guess: warm-primal-dual
-problem_key: 664d3f3488a2120a
+problem_key: 1ab14d71caa858b4

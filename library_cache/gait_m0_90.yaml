@@ -43,19 +43,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 35
-solve_time_s: 3.3017633749987
-dynamics_time_s: 1.06984198797727
+iterations: 14
+solve_time_s: 3.878643200005172
+dynamics_time_s: 1.3957344440277666
 cost:
-  total: 3949.221968845194
-  torque: 3817.884846832809
-  posture: 131.33712201238492
+  total: 3949.858275945399
+  torque: 3818.446225742389
+  posture: 131.41205020301
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.0236495545666866e-06
-    stance_foot_height_m: 1.356442113201184e-06
-    rod_closure_m: 1.9039103626994347e-10
+    stance_foot_drift_m: 2.001892552241924e-06
+    stance_foot_height_m: 1.3619382355847809e-06
+    rod_closure_m: 1.8025181347525177e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,23 +65,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.2574218906330847e-05
-    average_torso_yaw_rad: 4.185823734381786e-07
+    swing_foot_pitch_rad: 9.846021515584604e-06
+    average_torso_yaw_rad: 4.1325373210032365e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 4.748868155130447e-10
-    touchdown_foot_height_m: 4.6045500745606205e-11
-    impact_velocity_xy_mps: 5.547695636209937e-11
+    touchdown_foot_pitch_rad: 2.709204917140523e-10
+    touchdown_foot_height_m: 2.62618329860409e-11
+    impact_velocity_xy_mps: 1.8732439210911167e-11
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 5.551115123125783e-16
-    unit_quaternion: 2.12674322597195e-12
-  worst_violation: 1.2574218906330847e-05
+    average_sagittal_velocity_mps: 9.992007221626409e-16
+    unit_quaternion: 8.186784583585904e-13
+  worst_violation: 9.846021515584604e-06
   forward_simulation:
-    pelvis_deviation_m: 1.1539008865624197e-05
-    swing_foot_deviation_m: 0.00016714812256755001
-    forward_sim_deviation_m: 0.00016714812256755001
-    integrator_steps: 103
-  forward_sim_deviation_m: 0.00016714812256755001
-  periodicity_residual: 4.5567529889933844e-06
-  dynamics_residual_N: 0.47199831147514004
+    pelvis_deviation_m: 1.1475695303616394e-05
+    swing_foot_deviation_m: 0.00016547169097069506
+    forward_sim_deviation_m: 0.00016547169097069506
+    integrator_steps: 104
+  forward_sim_deviation_m: 0.00016547169097069506
+  periodicity_residual: 4.605221221032352e-08
+  dynamics_residual_N: 0.48258036447258235
 initial_guess: warm-primal-dual
-problem_key: 3c7aa00d8a1f53fc
+problem_key: dd7a95af6fa76aa7

@@ -43,19 +43,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 37
-solve_time_s: 3.690946080998401
-dynamics_time_s: 1.2264054069237318
+iterations: 19
+solve_time_s: 2.1977724699972896
+dynamics_time_s: 0.7731117520670523
 cost:
-  total: 4036.247803550063
-  torque: 3905.125901519347
-  posture: 131.12190203071614
+  total: 4036.972777734119
+  torque: 3905.7538415858717
+  posture: 131.21893614824754
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.610216285253708e-06
-    stance_foot_height_m: 1.4227531644483982e-06
-    rod_closure_m: 1.9288848296383776e-10
+    stance_foot_drift_m: 2.6133558414381808e-06
+    stance_foot_height_m: 1.2827651191607559e-06
+    rod_closure_m: 1.8783774535791053e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,23 +65,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.209471650523292e-05
-    average_torso_yaw_rad: 2.675303459320766e-07
+    swing_foot_pitch_rad: 9.916911763527562e-06
+    average_torso_yaw_rad: 2.650565178951257e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 4.738577919064531e-10
-    touchdown_foot_height_m: 4.677495196725445e-11
-    impact_velocity_xy_mps: 5.806333192026614e-11
+    touchdown_foot_pitch_rad: 2.1442520595299343e-11
+    touchdown_foot_height_m: 2.507064000845105e-12
+    impact_velocity_xy_mps: 4.45693482120646e-12
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 5.551115123125783e-16
-    unit_quaternion: 1.8904877663317166e-12
-  worst_violation: 1.209471650523292e-05
+    average_sagittal_velocity_mps: 8.881784197001252e-16
+    unit_quaternion: 5.591083152012288e-13
+  worst_violation: 9.916911763527562e-06
   forward_simulation:
-    pelvis_deviation_m: 1.4958066240393838e-05
-    swing_foot_deviation_m: 0.00020480366497481226
-    forward_sim_deviation_m: 0.00020480366497481226
-    integrator_steps: 103
-  forward_sim_deviation_m: 0.00020480366497481226
-  periodicity_residual: 4.697539925824223e-06
-  dynamics_residual_N: 0.4108573773552253
+    pelvis_deviation_m: 1.5105677902457932e-05
+    swing_foot_deviation_m: 0.00020387536697882445
+    forward_sim_deviation_m: 0.00020387536697882445
+    integrator_steps: 104
+  forward_sim_deviation_m: 0.00020387536697882445
+  periodicity_residual: 5.76901906523819e-08
+  dynamics_residual_N: 0.42090267819890226
 initial_guess: warm-primal-dual
-problem_key: ff6675cd4ef036f7
+problem_key: 8e38ea7d36d3f20d

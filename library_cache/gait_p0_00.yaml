@@ -43,20 +43,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 96
-solve_time_s: 10.733157745002245
-dynamics_time_s: 3.1927731939285877
+iterations: 78
+solve_time_s: 10.263600233993202
+dynamics_time_s: 3.2131704739731504
 cost:
-  total: 3694.350870240282
-  torque: 3624.0710457531954
-  posture: 70.2798244870864
+  total: 3694.4014958569655
+  torque: 3624.128152201423
+  posture: 70.27334365554289
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.981717450777465e-06
-    stance_foot_height_m: 3.1010263280145667e-07
-    rod_closure_m: 1.2252898695663816e-10
-    friction_cone_N: 6.864471341798998e-06
+    stance_foot_drift_m: 1.9980222621257537e-06
+    stance_foot_height_m: 3.1213830721521507e-07
+    rod_closure_m: 1.2726442122357184e-10
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,23 +65,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 8.602479736025419e-06
-    average_torso_yaw_rad: 2.5198209278905876e-07
+    swing_foot_pitch_rad: 8.890315466947363e-06
+    average_torso_yaw_rad: 2.544266581239933e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 3.5630721157937437e-10
-    touchdown_foot_height_m: 3.2241584402292744e-11
-    impact_velocity_xy_mps: 6.772662985987665e-11
+    touchdown_foot_pitch_rad: 3.1191728552726674e-11
+    touchdown_foot_height_m: 3.1406890976803936e-12
+    impact_velocity_xy_mps: 4.241782272651484e-12
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 3.122502256758253e-16
-    unit_quaternion: 8.113509863960644e-13
-  worst_violation: 8.602479736025419e-06
+    average_sagittal_velocity_mps: 6.938893903907228e-17
+    unit_quaternion: 5.526690216584029e-13
+  worst_violation: 8.890315466947363e-06
   forward_simulation:
-    pelvis_deviation_m: 9.879023753523423e-06
-    swing_foot_deviation_m: 5.713623811878409e-05
-    forward_sim_deviation_m: 5.713623811878409e-05
+    pelvis_deviation_m: 9.94677195967653e-06
+    swing_foot_deviation_m: 5.854125048259858e-05
+    forward_sim_deviation_m: 5.854125048259858e-05
     integrator_steps: 100
-  forward_sim_deviation_m: 5.713623811878409e-05
-  periodicity_residual: 1.24951025570752e-06
-  dynamics_residual_N: 0.1648126670057577
+  forward_sim_deviation_m: 5.854125048259858e-05
+  periodicity_residual: 1.7413352315642783e-08
+  dynamics_residual_N: 0.16550886991561864
 initial_guess: cold, touchdown-only first
-problem_key: 994eae0e718ba51d
+problem_key: df2d6b0d5b47ca34

@@ -43,20 +43,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 17
-solve_time_s: 2.3488069140003063
-dynamics_time_s: 0.660985418013297
+iterations: 11
+solve_time_s: 1.266199105004489
+dynamics_time_s: 0.34253970700956415
 cost:
-  total: 3701.301592803431
-  torque: 3628.2435869510605
-  posture: 73.0580058523704
+  total: 3701.4089985061105
+  torque: 3628.3752235431493
+  posture: 73.03377496296125
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.1078952777142668e-06
-    stance_foot_height_m: 3.364675515982185e-07
-    rod_closure_m: 1.210825884001565e-10
-    friction_cone_N: 1.1647149098680998e-05
+    stance_foot_drift_m: 2.1367174259101507e-06
+    stance_foot_height_m: 3.4011337841227673e-07
+    rod_closure_m: 1.280929806668496e-10
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,23 +65,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 8.478470172482434e-06
-    average_torso_yaw_rad: 2.453587838479633e-07
+    swing_foot_pitch_rad: 8.997456954629856e-06
+    average_torso_yaw_rad: 2.5028063683661065e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 3.3348421195352723e-10
-    touchdown_foot_height_m: 3.099549089613518e-11
-    impact_velocity_xy_mps: 1.9853535482283746e-11
+    touchdown_foot_pitch_rad: 1.4297798638471795e-11
+    touchdown_foot_height_m: 4.283615129274665e-12
+    impact_velocity_xy_mps: 7.381514843807224e-11
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 1.6653345369377348e-16
-    unit_quaternion: 5.81534820298657e-13
-  worst_violation: 1.1647149098680998e-05
+    average_sagittal_velocity_mps: 3.3306690738754696e-16
+    unit_quaternion: 9.625411578895182e-12
+  worst_violation: 8.997456954629856e-06
   forward_simulation:
-    pelvis_deviation_m: 9.499441029071436e-06
-    swing_foot_deviation_m: 5.0707160827718345e-05
-    forward_sim_deviation_m: 5.0707160827718345e-05
+    pelvis_deviation_m: 9.60767568501545e-06
+    swing_foot_deviation_m: 5.3006934466275444e-05
+    forward_sim_deviation_m: 5.3006934466275444e-05
     integrator_steps: 100
-  forward_sim_deviation_m: 5.0707160827718345e-05
-  periodicity_residual: 1.9629435152879182e-06
-  dynamics_residual_N: 0.22827364926766336
+  forward_sim_deviation_m: 5.3006934466275444e-05
+  periodicity_residual: 1.843985453220398e-08
+  dynamics_residual_N: 0.22999092724976578
 initial_guess: warm-primal-dual
-problem_key: 7fbcd6d0094046ef
+problem_key: f01eb35513a754a3

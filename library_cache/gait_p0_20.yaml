@@ -43,20 +43,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 12
-solve_time_s: 1.8183135540020885
-dynamics_time_s: 0.5781990400137147
+iterations: 11
+solve_time_s: 1.2938706900022225
+dynamics_time_s: 0.36327029798849253
 cost:
-  total: 3707.079531097497
-  torque: 3626.3744349122394
-  posture: 80.7050961852572
+  total: 3707.2183084168196
+  torque: 3626.5487539070014
+  posture: 80.66955450981821
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.0552557150332884e-06
-    stance_foot_height_m: 3.3610675593404027e-07
-    rod_closure_m: 1.2194445453417302e-10
-    friction_cone_N: 1.3342867025985624e-05
+    stance_foot_drift_m: 2.0912868445993604e-06
+    stance_foot_height_m: 3.411497114108597e-07
+    rod_closure_m: 1.3313627977851183e-10
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,23 +65,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 8.485131097071268e-06
-    average_torso_yaw_rad: 2.5145859291862563e-07
+    swing_foot_pitch_rad: 9.119740927461383e-06
+    average_torso_yaw_rad: 2.5813961392821654e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 3.6862100178030063e-10
-    touchdown_foot_height_m: 3.496081202314372e-11
-    impact_velocity_xy_mps: 2.118293387920467e-11
+    touchdown_foot_pitch_rad: 2.4180403702139265e-10
+    touchdown_foot_height_m: 2.7106768218931876e-11
+    impact_velocity_xy_mps: 3.302623174938901e-10
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 2.7755575615628914e-17
-    unit_quaternion: 9.026113190202523e-13
-  worst_violation: 1.3342867025985624e-05
+    average_sagittal_velocity_mps: 4.690692279041286e-15
+    unit_quaternion: 1.9403145756768936e-11
+  worst_violation: 9.119740927461383e-06
   forward_simulation:
-    pelvis_deviation_m: 8.921063153336576e-06
-    swing_foot_deviation_m: 4.535941476167598e-05
-    forward_sim_deviation_m: 4.535941476167598e-05
-    integrator_steps: 100
-  forward_sim_deviation_m: 4.535941476167598e-05
-  periodicity_residual: 2.1808982954008016e-06
-  dynamics_residual_N: 0.29098856944204776
+    pelvis_deviation_m: 9.054662913551636e-06
+    swing_foot_deviation_m: 4.804726301851729e-05
+    forward_sim_deviation_m: 4.804726301851729e-05
+    integrator_steps: 101
+  forward_sim_deviation_m: 4.804726301851729e-05
+  periodicity_residual: 1.9656035687987128e-08
+  dynamics_residual_N: 0.29366620806079347
 initial_guess: warm-primal-dual
-problem_key: a863950227412ac6
+problem_key: f87bc6820a23c55d

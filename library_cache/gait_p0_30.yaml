@@ -43,20 +43,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 13
-solve_time_s: 2.0583703789961874
-dynamics_time_s: 0.5898445170168998
+iterations: 12
+solve_time_s: 1.4981609560054494
+dynamics_time_s: 0.41089098097290844
 cost:
-  total: 3715.9295788647955
-  torque: 3619.1890269543314
-  posture: 96.74055191046394
+  total: 3716.0504471455733
+  torque: 3619.4030825078785
+  posture: 96.64736463769468
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.7345466702262113e-06
-    stance_foot_height_m: 4.214201375848936e-07
-    rod_closure_m: 1.2579204344831396e-10
-    friction_cone_N: 1.2519594896937633e-05
+    stance_foot_drift_m: 1.7554325917185087e-06
+    stance_foot_height_m: 4.269504307388705e-07
+    rod_closure_m: 1.35558564373639e-10
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,23 +65,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 8.8127885749175e-06
-    average_torso_yaw_rad: 3.1433920804290437e-07
+    swing_foot_pitch_rad: 9.433478987343427e-06
+    average_torso_yaw_rad: 3.2141930266709005e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 2.7465389995940924e-10
-    touchdown_foot_height_m: 2.638428364676315e-11
-    impact_velocity_xy_mps: 1.2943569827061907e-11
+    touchdown_foot_pitch_rad: 1.0214259789808165e-10
+    touchdown_foot_height_m: 1.3413138655327117e-11
+    impact_velocity_xy_mps: 9.481931086650908e-10
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 4.440892098500626e-16
-    unit_quaternion: 4.4364512064021255e-13
-  worst_violation: 1.2519594896937633e-05
+    average_sagittal_velocity_mps: 2.4980018054066022e-15
+    unit_quaternion: 2.5812907367139815e-11
+  worst_violation: 9.433478987343427e-06
   forward_simulation:
-    pelvis_deviation_m: 7.74253335932808e-06
-    swing_foot_deviation_m: 4.041946805251845e-05
-    forward_sim_deviation_m: 4.041946805251845e-05
+    pelvis_deviation_m: 7.854344593263991e-06
+    swing_foot_deviation_m: 4.2368280930428766e-05
+    forward_sim_deviation_m: 4.2368280930428766e-05
     integrator_steps: 100
-  forward_sim_deviation_m: 4.041946805251845e-05
-  periodicity_residual: 1.782592752519463e-06
-  dynamics_residual_N: 0.31902400889814686
+  forward_sim_deviation_m: 4.2368280930428766e-05
+  periodicity_residual: 2.0452345150800966e-08
+  dynamics_residual_N: 0.3219634566077545
 initial_guess: warm-primal-dual
-problem_key: a74cb67b6255af3b
+problem_key: 057f3c73cb9c9e5a

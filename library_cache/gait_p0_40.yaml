@@ -44,19 +44,19 @@ solver_status: Algorithm terminated successfully at a locally optimal point, sat
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
 iterations: 13
-solve_time_s: 1.950294253998436
-dynamics_time_s: 0.5569552260349155
+solve_time_s: 1.4038770680053858
+dynamics_time_s: 0.40136678997805575
 cost:
-  total: 3744.881200021007
-  torque: 3626.315473793132
-  posture: 118.56572622787496
+  total: 3744.9665562006257
+  torque: 3626.4800271742397
+  posture: 118.48652902638618
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.6137289234607888e-06
-    stance_foot_height_m: 5.564348949660403e-07
-    rod_closure_m: 1.2682166428135133e-10
-    friction_cone_N: 1.0927086186226627e-05
+    stance_foot_drift_m: 1.6236650970669064e-06
+    stance_foot_height_m: 5.661239268622831e-07
+    rod_closure_m: 1.347872924384319e-10
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,23 +65,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.155841044949897e-06
-    average_torso_yaw_rad: 4.141457488147232e-07
+    swing_foot_pitch_rad: 9.680710398750551e-06
+    average_torso_yaw_rad: 4.212246872733593e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 4.182237191363813e-10
-    touchdown_foot_height_m: 4.2485598372721256e-11
-    impact_velocity_xy_mps: 1.860867918090925e-10
+    touchdown_foot_pitch_rad: 6.249712114736448e-11
+    touchdown_foot_height_m: 1.7631215931679378e-11
+    impact_velocity_xy_mps: 8.61992144329804e-11
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 8.215650382226158e-15
-    unit_quaternion: 5.165423644371003e-12
-  worst_violation: 1.0927086186226627e-05
+    average_sagittal_velocity_mps: 7.827072323607354e-15
+    unit_quaternion: 3.687494753989995e-12
+  worst_violation: 9.680710398750551e-06
   forward_simulation:
-    pelvis_deviation_m: 7.134193270647028e-06
-    swing_foot_deviation_m: 3.61446465180553e-05
-    forward_sim_deviation_m: 3.61446465180553e-05
+    pelvis_deviation_m: 7.212556902882087e-06
+    swing_foot_deviation_m: 3.693323365548857e-05
+    forward_sim_deviation_m: 3.693323365548857e-05
     integrator_steps: 100
-  forward_sim_deviation_m: 3.61446465180553e-05
-  periodicity_residual: 1.256608395783232e-06
-  dynamics_residual_N: 0.3365207325553339
+  forward_sim_deviation_m: 3.693323365548857e-05
+  periodicity_residual: 2.085975880916635e-08
+  dynamics_residual_N: 0.3387703586931803
 initial_guess: warm-primal-dual
-problem_key: b52968d9c5d1b36e
+problem_key: 9dc4b57bcdeaf1ec

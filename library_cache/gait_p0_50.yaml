@@ -43,20 +43,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 13
-solve_time_s: 2.3088426789981895
-dynamics_time_s: 0.684531881037401
+iterations: 12
+solve_time_s: 1.5151721680012997
+dynamics_time_s: 0.4731033529533306
 cost:
-  total: 3791.1763397807713
-  torque: 3667.9748314076646
-  posture: 123.20150837310666
+  total: 3791.2593530568215
+  torque: 3668.1122149641847
+  posture: 123.14713809263705
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.5958944758615035e-06
-    stance_foot_height_m: 6.666658050255569e-07
-    rod_closure_m: 1.2294831819303909e-10
-    friction_cone_N: 9.941261356364822e-06
+    stance_foot_drift_m: 1.6022865686471377e-06
+    stance_foot_height_m: 6.801001987827293e-07
+    rod_closure_m: 1.29939947690616e-10
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,23 +65,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.168764712955693e-06
-    average_torso_yaw_rad: 4.6906412131514884e-07
+    swing_foot_pitch_rad: 9.631161806561842e-06
+    average_torso_yaw_rad: 4.770737524115425e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 4.704107518002899e-10
-    touchdown_foot_height_m: 4.5966931649932263e-11
-    impact_velocity_xy_mps: 8.3278514292906e-12
+    touchdown_foot_pitch_rad: 5.7140031810485795e-11
+    touchdown_foot_height_m: 6.380132533401195e-12
+    impact_velocity_xy_mps: 5.723671536728148e-12
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 1.6653345369377348e-15
-    unit_quaternion: 3.905764600631301e-12
-  worst_violation: 9.941261356364822e-06
+    average_sagittal_velocity_mps: 2.220446049250313e-16
+    unit_quaternion: 1.3185674774263134e-11
+  worst_violation: 9.631161806561842e-06
   forward_simulation:
-    pelvis_deviation_m: 7.329774959853268e-06
-    swing_foot_deviation_m: 3.733848966622257e-05
-    forward_sim_deviation_m: 3.733848966622257e-05
+    pelvis_deviation_m: 7.411454751306784e-06
+    swing_foot_deviation_m: 3.779018894576158e-05
+    forward_sim_deviation_m: 3.779018894576158e-05
     integrator_steps: 101
-  forward_sim_deviation_m: 3.733848966622257e-05
-  periodicity_residual: 1.1154089427645175e-06
-  dynamics_residual_N: 0.39025739684088734
+  forward_sim_deviation_m: 3.779018894576158e-05
+  periodicity_residual: 2.157822875936688e-08
+  dynamics_residual_N: 0.3929612187564242
 initial_guess: warm-primal-dual
-problem_key: 9409d764de452f03
+problem_key: cacb21f3ef4930aa

@@ -43,20 +43,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 12
-solve_time_s: 2.06612141700316
-dynamics_time_s: 0.5897843720231322
+iterations: 11
+solve_time_s: 1.2583231009994051
+dynamics_time_s: 0.36848026694497094
 cost:
-  total: 3849.6904674043094
-  torque: 3723.675669449265
-  posture: 126.01479795504416
+  total: 3849.797344314095
+  torque: 3723.8361164829125
+  posture: 125.96122783118244
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.7975048999599452e-06
-    stance_foot_height_m: 7.872443717818478e-07
-    rod_closure_m: 1.17441056879386e-10
-    friction_cone_N: 1.1486512240251036e-05
+    stance_foot_drift_m: 1.8079669722587122e-06
+    stance_foot_height_m: 8.089495393479029e-07
+    rod_closure_m: 1.2461864873358763e-10
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,23 +65,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.064176323589317e-06
-    average_torso_yaw_rad: 5.057734176719571e-07
+    swing_foot_pitch_rad: 9.56097245005047e-06
+    average_torso_yaw_rad: 5.169183962502096e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.7290393434330906e-10
-    touchdown_foot_height_m: 1.6195877972080552e-11
-    impact_velocity_xy_mps: 1.5363972594162334e-10
+    touchdown_foot_pitch_rad: 1.2272915704370708e-10
+    touchdown_foot_height_m: 3.2704637609182186e-11
+    impact_velocity_xy_mps: 1.3703214396532104e-09
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 2.9976021664879227e-15
-    unit_quaternion: 4.820810417527355e-12
-  worst_violation: 1.1486512240251036e-05
+    average_sagittal_velocity_mps: 8.881784197001252e-15
+    unit_quaternion: 1.6153656190454058e-10
+  worst_violation: 9.56097245005047e-06
   forward_simulation:
-    pelvis_deviation_m: 7.457028979511362e-06
-    swing_foot_deviation_m: 3.854866596276373e-05
-    forward_sim_deviation_m: 3.854866596276373e-05
+    pelvis_deviation_m: 7.566897250500117e-06
+    swing_foot_deviation_m: 3.882910597785663e-05
+    forward_sim_deviation_m: 3.882910597785663e-05
     integrator_steps: 100
-  forward_sim_deviation_m: 3.854866596276373e-05
-  periodicity_residual: 1.2634616173290425e-06
-  dynamics_residual_N: 0.4366991353937255
+  forward_sim_deviation_m: 3.882910597785663e-05
+  periodicity_residual: 2.3089540945875342e-08
+  dynamics_residual_N: 0.44072658113793395
 initial_guess: warm-primal-dual
-problem_key: b95a1bd285796025
+problem_key: b670e75d4d4fa72b

@@ -43,20 +43,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 11
-solve_time_s: 1.8471980789981899
-dynamics_time_s: 0.4883954539473052
+iterations: 10
+solve_time_s: 1.0787368150049588
+dynamics_time_s: 0.30586768702050904
 cost:
-  total: 3920.001145472897
-  torque: 3791.9337303463026
-  posture: 128.0674151265943
+  total: 3920.1139047755287
+  torque: 3792.113860621563
+  posture: 128.00004415396552
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.9778455557159513e-06
-    stance_foot_height_m: 8.99755076375075e-07
-    rod_closure_m: 1.1788636733456315e-10
-    friction_cone_N: 1.145711915549482e-05
+    stance_foot_drift_m: 1.989402430402354e-06
+    stance_foot_height_m: 9.267778467714205e-07
+    rod_closure_m: 1.1905654240251806e-10
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,23 +65,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.074787453297323e-06
-    average_torso_yaw_rad: 5.432728374555208e-07
+    swing_foot_pitch_rad: 9.526259909527924e-06
+    average_torso_yaw_rad: 5.545273941225635e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.5913729728116057e-10
-    touchdown_foot_height_m: 1.607031868688935e-11
-    impact_velocity_xy_mps: 5.484723786253198e-12
+    touchdown_foot_pitch_rad: 4.0051237885982094e-11
+    touchdown_foot_height_m: 4.61415627928119e-12
+    impact_velocity_xy_mps: 1.3016848883495857e-12
     impact_velocity_z_mps: 0.0
     average_sagittal_velocity_mps: 2.220446049250313e-16
-    unit_quaternion: 3.175237850427948e-14
-  worst_violation: 1.145711915549482e-05
+    unit_quaternion: 7.549516567451064e-15
+  worst_violation: 9.526259909527924e-06
   forward_simulation:
-    pelvis_deviation_m: 7.70233795469949e-06
-    swing_foot_deviation_m: 4.148283733849157e-05
-    forward_sim_deviation_m: 4.148283733849157e-05
+    pelvis_deviation_m: 7.814492161085644e-06
+    swing_foot_deviation_m: 4.1522812986516405e-05
+    forward_sim_deviation_m: 4.1522812986516405e-05
     integrator_steps: 101
-  forward_sim_deviation_m: 4.148283733849157e-05
-  periodicity_residual: 1.2337910595405788e-06
-  dynamics_residual_N: 0.48457443666560707
+  forward_sim_deviation_m: 4.1522812986516405e-05
+  periodicity_residual: 2.4352869054666826e-08
+  dynamics_residual_N: 0.4886706956282332
 initial_guess: warm-primal-dual
-problem_key: ad7da888db81f3da
+problem_key: a2b14db529a07f20

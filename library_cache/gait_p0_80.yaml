@@ -43,20 +43,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 10
-solve_time_s: 1.683925557998009
-dynamics_time_s: 0.4738050120358821
+iterations: 9
+solve_time_s: 0.9628126399984467
+dynamics_time_s: 0.25995531700755237
 cost:
-  total: 4000.1972790094005
-  torque: 3870.2935798805115
-  posture: 129.9036991288888
+  total: 4000.3029507964275
+  torque: 3870.451729568167
+  posture: 129.85122122826056
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.1278203632194015e-06
-    stance_foot_height_m: 1.0126639224047884e-06
-    rod_closure_m: 1.2521816916688522e-10
-    friction_cone_N: 1.0592186700326981e-05
+    stance_foot_drift_m: 2.139525371022688e-06
+    stance_foot_height_m: 1.042241475845973e-06
+    rod_closure_m: 1.2578849073463516e-10
+    friction_cone_N: 4.1259841503469335e-09
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,23 +65,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.141682464034498e-06
-    average_torso_yaw_rad: 5.794408051876081e-07
+    swing_foot_pitch_rad: 9.51502240163293e-06
+    average_torso_yaw_rad: 5.905478697113692e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.428798780447274e-10
-    touchdown_foot_height_m: 1.465118304455615e-11
-    impact_velocity_xy_mps: 4.44641177176075e-12
+    touchdown_foot_pitch_rad: 3.168115628937035e-11
+    touchdown_foot_height_m: 3.761525813050781e-12
+    impact_velocity_xy_mps: 8.760252722880835e-13
     impact_velocity_z_mps: 0.0
     average_sagittal_velocity_mps: 1.1102230246251565e-16
-    unit_quaternion: 2.9753977059954195e-14
-  worst_violation: 1.0592186700326981e-05
+    unit_quaternion: 2.886579864025407e-15
+  worst_violation: 9.51502240163293e-06
   forward_simulation:
-    pelvis_deviation_m: 7.992382706338858e-06
-    swing_foot_deviation_m: 4.512327682944808e-05
-    forward_sim_deviation_m: 4.512327682944808e-05
+    pelvis_deviation_m: 8.10540906295649e-06
+    swing_foot_deviation_m: 4.512994621706301e-05
+    forward_sim_deviation_m: 4.512994621706301e-05
     integrator_steps: 101
-  forward_sim_deviation_m: 4.512327682944808e-05
-  periodicity_residual: 1.1172938134684784e-06
-  dynamics_residual_N: 0.5315581577367254
+  forward_sim_deviation_m: 4.512994621706301e-05
+  periodicity_residual: 2.4950928878553214e-08
+  dynamics_residual_N: 0.5358388679199138
 initial_guess: warm-primal-dual
-problem_key: 19ee585bfc30a3a6
+problem_key: f725eec18dd579d3

@@ -43,20 +43,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 11
-solve_time_s: 1.9208859479986131
-dynamics_time_s: 0.5483370289803133
+iterations: 9
+solve_time_s: 1.8680484270007582
+dynamics_time_s: 0.487308447030955
 cost:
-  total: 4090.1118665033196
-  torque: 3958.367773431542
-  posture: 131.74409307177774
+  total: 4090.2042393158786
+  torque: 3958.4932571392683
+  posture: 131.7109821766104
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.278692078465372e-06
-    stance_foot_height_m: 1.1298347272759024e-06
-    rod_closure_m: 1.3393974818143306e-10
-    friction_cone_N: 9.319816040053736e-06
+    stance_foot_drift_m: 2.2896765673532937e-06
+    stance_foot_height_m: 1.1583342587467849e-06
+    rod_closure_m: 1.345255018492253e-10
+    friction_cone_N: 2.19625188083067e-08
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,23 +65,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.244660066713154e-06
-    average_torso_yaw_rad: 6.099559410289654e-07
+    swing_foot_pitch_rad: 9.534595196918592e-06
+    average_torso_yaw_rad: 6.200510883490502e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.2891360284386345e-10
-    touchdown_foot_height_m: 1.3410092480903302e-11
-    impact_velocity_xy_mps: 5.2589044230444415e-12
+    touchdown_foot_pitch_rad: 1.244107244428876e-10
+    touchdown_foot_height_m: 1.372572194791033e-11
+    impact_velocity_xy_mps: 6.275424624391235e-12
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 1.1102230246251565e-16
-    unit_quaternion: 3.175237850427948e-14
-  worst_violation: 9.319816040053736e-06
+    average_sagittal_velocity_mps: 2.220446049250313e-16
+    unit_quaternion: 9.947598300641403e-14
+  worst_violation: 9.534595196918592e-06
   forward_simulation:
-    pelvis_deviation_m: 8.213699569619152e-06
-    swing_foot_deviation_m: 4.7749975204700284e-05
-    forward_sim_deviation_m: 4.7749975204700284e-05
+    pelvis_deviation_m: 8.323430319853877e-06
+    swing_foot_deviation_m: 4.782327626613664e-05
+    forward_sim_deviation_m: 4.782327626613664e-05
     integrator_steps: 101
-  forward_sim_deviation_m: 4.7749975204700284e-05
-  periodicity_residual: 9.683840413998723e-07
-  dynamics_residual_N: 0.5722278122446625
+  forward_sim_deviation_m: 4.782327626613664e-05
+  periodicity_residual: 2.4964048161990604e-08
+  dynamics_residual_N: 0.5764041407077514
 initial_guess: warm-primal-dual
-problem_key: d827aa8082732226
+problem_key: 75539ac89c852351

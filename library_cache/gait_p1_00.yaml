@@ -43,20 +43,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 12
-solve_time_s: 1.7354001469939249
-dynamics_time_s: 0.507451057957951
+iterations: 9
+solve_time_s: 3.1325636689944076
+dynamics_time_s: 0.8681655880209291
 cost:
-  total: 4189.849997933843
-  torque: 4055.970644806556
-  posture: 133.87935312728698
+  total: 4189.919980661842
+  torque: 4056.047468126383
+  posture: 133.87251253545833
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.3912091752786857e-06
-    stance_foot_height_m: 1.185569180682522e-06
-    rod_closure_m: 1.4443379825479497e-10
-    friction_cone_N: 7.395596715352129e-06
+    stance_foot_drift_m: 2.3985456833741647e-06
+    stance_foot_height_m: 1.1701819780177147e-06
+    rod_closure_m: 1.4496748246273228e-10
+    friction_cone_N: 3.6131200899151446e-08
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,23 +65,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.466964508818611e-06
-    average_torso_yaw_rad: 6.402698033715869e-07
+    swing_foot_pitch_rad: 9.677397392619214e-06
+    average_torso_yaw_rad: 6.47921400837026e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.3219864085739014e-10
-    touchdown_foot_height_m: 1.4004852832982806e-11
-    impact_velocity_xy_mps: 8.264944284519515e-12
+    touchdown_foot_pitch_rad: 4.458673949814705e-11
+    touchdown_foot_height_m: 5.208056208516609e-12
+    impact_velocity_xy_mps: 8.920968076666508e-13
     impact_velocity_z_mps: 0.0
     average_sagittal_velocity_mps: 0.0
-    unit_quaternion: 4.8627768478581856e-14
-  worst_violation: 9.466964508818611e-06
+    unit_quaternion: 5.995204332975845e-15
+  worst_violation: 9.677397392619214e-06
   forward_simulation:
-    pelvis_deviation_m: 8.469225420790537e-06
-    swing_foot_deviation_m: 5.0672173140859796e-05
-    forward_sim_deviation_m: 5.0672173140859796e-05
+    pelvis_deviation_m: 8.571471746136405e-06
+    swing_foot_deviation_m: 5.093174818735485e-05
+    forward_sim_deviation_m: 5.093174818735485e-05
     integrator_steps: 102
-  forward_sim_deviation_m: 5.0672173140859796e-05
-  periodicity_residual: 7.609587417967134e-07
-  dynamics_residual_N: 0.6108597305820105
+  forward_sim_deviation_m: 5.093174818735485e-05
+  periodicity_residual: 2.410765143068261e-08
+  dynamics_residual_N: 0.6148476967092087
 initial_guess: warm-primal-dual
-problem_key: 8638e9adca587211
+problem_key: 8deea372331d3952

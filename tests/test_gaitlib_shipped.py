@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 
 from gaitlib.core.build_plan import GridPoint, parse_speeds, parse_step_heights
-from gaitlib.core.builder import problem_at
+from gaitlib.core.builder import mirror_point, pair_mismatches, problem_at
 from gaitlib.core.library import GaitLibrary
 from gaitlib.core.manifest import DEFAULT_CACHE_DIR, Manifest, verify
 from optimize.config import GaitProblem
@@ -142,3 +142,15 @@ def test_the_library_interpolates_the_whole_space():
     at = library.at(0.5, 0.05, 0.2)
     assert not at.clamped
     assert library.at(0.5, 0.12, 0.0).clamped_axes == ("step_height_m",)
+
+
+def test_every_lateral_pair_joins_into_one_two_step_gait(entries, model):
+    """The right steps stored at +vy and -vy are the two steps of one gait (the build's pair
+    pass); a step of another speed in its place is found."""
+    gaits = _Gaits(entries)
+    lateral = {p: gaits[p] for p in shipped_points() if p.lateral_speed_mps != 0.0}
+    assert len(lateral) == 11 * 6 * 5
+    assert pair_mismatches(lateral, model) == []
+    point = _rounded(GridPoint(0.4, 0.2, 0.05))
+    lateral[mirror_point(point)] = gaits[_rounded(GridPoint(0.6, -0.2, 0.05))]
+    assert pair_mismatches(lateral, model) == [point]

@@ -1,0 +1,98 @@
+problem:
+  speed_mps: -0.4
+  lateral_speed_mps: -0.2
+  step_height_m: -0.05
+  step_time_s: 0.4
+  num_knots: 18
+  refined_end_intervals: 2
+  stance: right
+  posture_weight: 30000.0
+  friction_coefficient: 0.6
+  swing_clearance_m: 0.15
+  min_foot_distance_m: 0.2
+  foot_distance_margin_m: 0.0001
+  pelvis_stance_distance_m:
+  - 0.5
+  - 1.0
+  impact_vz_range_mps:
+  - -1.0
+  - 0.0
+  swing_foot_pitch: whole_swing
+  lift_off_pitch_rate: true
+  swing_pitch_rate: false
+  stance_width_m: 0.27
+  solver:
+    name: ipopt
+    hessian: exact
+    compiled: true
+    exact_mu_init: 0.0001
+    cold_start: touchdown_first
+    tolerance: 1.0e-06
+    max_iterations: 3000
+    acceptable_cost_change: 1.0e-05
+    objective_scale: 0.1
+    print_level: 0
+    primal_dual_warm_start: true
+    warm_start_mu_init: 1.0e-05
+    second_stage_mu_init: 0.0001
+    warm_start_bound_push: 1.0e-06
+    warm_start_mult_bound_push: 1.0e-06
+    warm_start_max_iterations: 200
+status: solved
+solver: ipopt
+solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
+  the convergence tolerances (can be specified by options). (IPOPT status 0, exact
+  Hessian)
+iterations: 14
+solve_time_s: 9.725254386001325
+dynamics_time_s: 2.7224564140706207
+cost:
+  total: 4047.295004802727
+  torque: 3949.6674023966125
+  posture: 97.62760240611468
+validation:
+  num_samples: 201
+  max_violation:
+    stance_foot_drift_m: 2.02419601830206e-06
+    stance_foot_height_m: 9.856489121690126e-07
+    rod_closure_m: 1.0013767592909062e-10
+    friction_cone_N: 0.0
+    normal_force_N: 0.0
+    stance_toe_torque_Nm: 0.0
+    torque_limits_Nm: 0.0
+    joint_limits_rad: 0.0
+    joint_speed_limits_radps: 0.0
+    foot_distance_m: 0.0
+    pelvis_stance_distance_m: 0.0
+    swing_foot_above_ground_m: 0.0
+    swing_foot_pitch_rad: 8.000225182195779e-06
+    average_torso_yaw_rad: 2.621461852908742e-07
+    swing_clearance_m: 0.0
+    touchdown_foot_pitch_rad: 2.9581335452103756e-11
+    touchdown_foot_height_m: 3.0982091892006736e-12
+    impact_velocity_xy_mps: 7.46607636825658e-13
+    impact_velocity_z_mps: 0.0
+    unit_quaternion: 6.439293542825908e-15
+  worst_violation: 8.000225182195779e-06
+  forward_simulation:
+    pelvis_deviation_m: 1.128447727129297e-05
+    swing_foot_deviation_m: 0.00010379374111017385
+    forward_sim_deviation_m: 0.00010379374111017385
+    integrator_steps: 100
+  forward_sim_deviation_m: 0.00010379374111017385
+  periodicity_residual: 1.0884843643088615e-07
+  dynamics_residual_N: 0.2017201075654711
+  pair:
+    periodicity_a_to_b: 4.962480091436072e-08
+    periodicity_b_to_a: 1.0884843643088615e-07
+    average_sagittal_velocity_mps: -0.40000000000000036
+    average_lateral_velocity_mps: -0.20000000000000004
+    average_sagittal_velocity_error_mps: 3.3306690738754696e-16
+    average_lateral_velocity_error_mps: 2.7755575615628914e-17
+initial_guess: warm-primal-dual
+partner: gait_m0_40_vy_p0_20_h_m0_05
+step_cost:
+  total: 4101.425462965858
+  torque: 4003.22783756745
+  posture: 98.19762539840835
+problem_key: b43a896fec816e92

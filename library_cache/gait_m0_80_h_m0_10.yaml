@@ -1,0 +1,87 @@
+problem:
+  speed_mps: -0.8
+  lateral_speed_mps: 0.0
+  step_height_m: -0.1
+  step_time_s: 0.4
+  num_knots: 18
+  refined_end_intervals: 2
+  stance: right
+  posture_weight: 30000.0
+  friction_coefficient: 0.6
+  swing_clearance_m: 0.15
+  min_foot_distance_m: 0.2
+  foot_distance_margin_m: 0.0001
+  pelvis_stance_distance_m:
+  - 0.5
+  - 1.0
+  impact_vz_range_mps:
+  - -1.0
+  - 0.0
+  swing_foot_pitch: whole_swing
+  lift_off_pitch_rate: true
+  swing_pitch_rate: false
+  stance_width_m: 0.27
+  solver:
+    name: ipopt
+    hessian: exact
+    compiled: true
+    exact_mu_init: 0.0001
+    cold_start: touchdown_first
+    tolerance: 1.0e-06
+    max_iterations: 3000
+    acceptable_cost_change: 1.0e-05
+    objective_scale: 0.1
+    print_level: 0
+    primal_dual_warm_start: true
+    warm_start_mu_init: 1.0e-05
+    second_stage_mu_init: 0.0001
+    warm_start_bound_push: 1.0e-06
+    warm_start_mult_bound_push: 1.0e-06
+    warm_start_max_iterations: 200
+status: solved
+solver: ipopt
+solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
+  the convergence tolerances (can be specified by options). (IPOPT status 0, exact
+  Hessian)
+iterations: 13
+solve_time_s: 2.3488314999995055
+dynamics_time_s: 0.680143019897514
+cost:
+  total: 4391.905257607829
+  torque: 4250.257727669393
+  posture: 141.6475299384364
+validation:
+  num_samples: 201
+  max_violation:
+    stance_foot_drift_m: 2.6170994457952457e-06
+    stance_foot_height_m: 2.617100751854673e-06
+    rod_closure_m: 1.5098922112599666e-10
+    friction_cone_N: 0.0
+    normal_force_N: 0.0
+    stance_toe_torque_Nm: 0.0
+    torque_limits_Nm: 0.0
+    joint_limits_rad: 0.0
+    joint_speed_limits_radps: 0.0
+    foot_distance_m: 0.0
+    pelvis_stance_distance_m: 0.0
+    swing_foot_above_ground_m: 0.0
+    swing_foot_pitch_rad: 1.0982412224724271e-05
+    average_torso_yaw_rad: 4.6344149512889295e-07
+    swing_clearance_m: 0.0
+    touchdown_foot_pitch_rad: 1.6882273083915367e-11
+    touchdown_foot_height_m: 1.7828793996699233e-12
+    impact_velocity_xy_mps: 4.5323467201541234e-13
+    impact_velocity_z_mps: 0.0
+    average_sagittal_velocity_mps: 1.1102230246251565e-16
+    unit_quaternion: 6.439293542825908e-15
+  worst_violation: 1.0982412224724271e-05
+  forward_simulation:
+    pelvis_deviation_m: 1.1522372664027464e-05
+    swing_foot_deviation_m: 0.00013170422273507578
+    forward_sim_deviation_m: 0.00013170422273507578
+    integrator_steps: 98
+  forward_sim_deviation_m: 0.00013170422273507578
+  periodicity_residual: 3.289894423552653e-08
+  dynamics_residual_N: 0.3432517817428753
+initial_guess: warm-primal-dual
+problem_key: 7b06d231e1a356d7

@@ -1,0 +1,98 @@
+problem:
+  speed_mps: -1.0
+  lateral_speed_mps: -0.1
+  step_height_m: -0.05
+  step_time_s: 0.4
+  num_knots: 18
+  refined_end_intervals: 2
+  stance: right
+  posture_weight: 30000.0
+  friction_coefficient: 0.6
+  swing_clearance_m: 0.15
+  min_foot_distance_m: 0.2
+  foot_distance_margin_m: 0.0001
+  pelvis_stance_distance_m:
+  - 0.5
+  - 1.0
+  impact_vz_range_mps:
+  - -1.0
+  - 0.0
+  swing_foot_pitch: whole_swing
+  lift_off_pitch_rate: true
+  swing_pitch_rate: false
+  stance_width_m: 0.27
+  solver:
+    name: ipopt
+    hessian: exact
+    compiled: true
+    exact_mu_init: 0.0001
+    cold_start: touchdown_first
+    tolerance: 1.0e-06
+    max_iterations: 3000
+    acceptable_cost_change: 1.0e-05
+    objective_scale: 0.1
+    print_level: 0
+    primal_dual_warm_start: true
+    warm_start_mu_init: 1.0e-05
+    second_stage_mu_init: 0.0001
+    warm_start_bound_push: 1.0e-06
+    warm_start_mult_bound_push: 1.0e-06
+    warm_start_max_iterations: 200
+status: solved
+solver: ipopt
+solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
+  the convergence tolerances (can be specified by options). (IPOPT status 0, exact
+  Hessian)
+iterations: 15
+solve_time_s: 5.045970577004482
+dynamics_time_s: 1.3219023700075923
+cost:
+  total: 4279.811031045683
+  torque: 4138.343084563463
+  posture: 141.46794648222098
+validation:
+  num_samples: 201
+  max_violation:
+    stance_foot_drift_m: 2.916163315533349e-06
+    stance_foot_height_m: 1.9668212053666756e-06
+    rod_closure_m: 1.8501267184944936e-10
+    friction_cone_N: 0.0
+    normal_force_N: 0.0
+    stance_toe_torque_Nm: 0.0
+    torque_limits_Nm: 0.0
+    joint_limits_rad: 0.0
+    joint_speed_limits_radps: 0.0
+    foot_distance_m: 0.0
+    pelvis_stance_distance_m: 0.0
+    swing_foot_above_ground_m: 0.0
+    swing_foot_pitch_rad: 1.1609183698377095e-05
+    average_torso_yaw_rad: 2.9794133431671616e-07
+    swing_clearance_m: 0.0
+    touchdown_foot_pitch_rad: 3.224128091172495e-13
+    touchdown_foot_height_m: 6.50049458705837e-13
+    impact_velocity_xy_mps: 4.6629367034256575e-15
+    impact_velocity_z_mps: 0.0
+    unit_quaternion: 3.3306690738754696e-15
+  worst_violation: 1.1609183698377095e-05
+  forward_simulation:
+    pelvis_deviation_m: 1.4809877895730612e-05
+    swing_foot_deviation_m: 0.0001740226524034469
+    forward_sim_deviation_m: 0.0001740226524034469
+    integrator_steps: 101
+  forward_sim_deviation_m: 0.0001740226524034469
+  periodicity_residual: 2.394711735020927e-07
+  dynamics_residual_N: 0.37020005120661637
+  pair:
+    periodicity_a_to_b: 3.216989424847938e-08
+    periodicity_b_to_a: 2.394711735020927e-07
+    average_sagittal_velocity_mps: -1.0
+    average_lateral_velocity_mps: -0.09999999999999998
+    average_sagittal_velocity_error_mps: 0.0
+    average_lateral_velocity_error_mps: 2.7755575615628914e-17
+initial_guess: warm-primal-dual from one step
+partner: gait_m1_00_vy_p0_10_h_m0_05
+step_cost:
+  total: 4292.973653196399
+  torque: 4151.688791182599
+  posture: 141.2848620138006
+problem_key: 1cc51f648d1041d3

@@ -1,0 +1,98 @@
+problem:
+  speed_mps: -1.0
+  lateral_speed_mps: -0.1
+  step_height_m: -0.1
+  step_time_s: 0.4
+  num_knots: 18
+  refined_end_intervals: 2
+  stance: right
+  posture_weight: 30000.0
+  friction_coefficient: 0.6
+  swing_clearance_m: 0.15
+  min_foot_distance_m: 0.2
+  foot_distance_margin_m: 0.0001
+  pelvis_stance_distance_m:
+  - 0.5
+  - 1.0
+  impact_vz_range_mps:
+  - -1.0
+  - 0.0
+  swing_foot_pitch: whole_swing
+  lift_off_pitch_rate: true
+  swing_pitch_rate: false
+  stance_width_m: 0.27
+  solver:
+    name: ipopt
+    hessian: exact
+    compiled: true
+    exact_mu_init: 0.0001
+    cold_start: touchdown_first
+    tolerance: 1.0e-06
+    max_iterations: 3000
+    acceptable_cost_change: 1.0e-05
+    objective_scale: 0.1
+    print_level: 0
+    primal_dual_warm_start: true
+    warm_start_mu_init: 1.0e-05
+    second_stage_mu_init: 0.0001
+    warm_start_bound_push: 1.0e-06
+    warm_start_mult_bound_push: 1.0e-06
+    warm_start_max_iterations: 200
+status: solved
+solver: ipopt
+solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
+  the convergence tolerances (can be specified by options). (IPOPT status 0, exact
+  Hessian)
+iterations: 20
+solve_time_s: 21.50761652700021
+dynamics_time_s: 6.294870393947349
+cost:
+  total: 4542.106966176863
+  torque: 4393.124502327817
+  posture: 148.98246384904655
+validation:
+  num_samples: 201
+  max_violation:
+    stance_foot_drift_m: 2.8299315881497034e-06
+    stance_foot_height_m: 2.42092427262669e-06
+    rod_closure_m: 2.025672962702174e-10
+    friction_cone_N: 0.0
+    normal_force_N: 0.0
+    stance_toe_torque_Nm: 0.0
+    torque_limits_Nm: 0.0
+    joint_limits_rad: 0.0
+    joint_speed_limits_radps: 0.0
+    foot_distance_m: 0.0
+    pelvis_stance_distance_m: 0.0
+    swing_foot_above_ground_m: 0.0
+    swing_foot_pitch_rad: 1.1789326791963458e-05
+    average_torso_yaw_rad: 2.513608013355803e-07
+    swing_clearance_m: 0.0
+    touchdown_foot_pitch_rad: 2.8008220337924937e-14
+    touchdown_foot_height_m: 6.200318036775343e-13
+    impact_velocity_xy_mps: 8.489736691430494e-15
+    impact_velocity_z_mps: 0.0
+    unit_quaternion: 4.440892098500626e-16
+  worst_violation: 1.1789326791963458e-05
+  forward_simulation:
+    pelvis_deviation_m: 1.490775523218231e-05
+    swing_foot_deviation_m: 0.00014958084917738156
+    forward_sim_deviation_m: 0.00014958084917738156
+    integrator_steps: 99
+  forward_sim_deviation_m: 0.00014958084917738156
+  periodicity_residual: 1.667227838009211e-07
+  dynamics_residual_N: 0.30525366262373765
+  pair:
+    periodicity_a_to_b: 3.173728679861654e-08
+    periodicity_b_to_a: 1.667227838009211e-07
+    average_sagittal_velocity_mps: -1.0
+    average_lateral_velocity_mps: -0.10000000000000002
+    average_sagittal_velocity_error_mps: 0.0
+    average_lateral_velocity_error_mps: 1.3877787807814457e-17
+initial_guess: warm-primal-dual from one step
+partner: gait_m1_00_vy_p0_10_h_m0_10
+step_cost:
+  total: 4555.207072100932
+  torque: 4406.363490275367
+  posture: 148.8435818255652
+problem_key: cd5c272b1a56a106

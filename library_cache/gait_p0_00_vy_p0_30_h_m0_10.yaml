@@ -1,0 +1,98 @@
+problem:
+  speed_mps: 0.0
+  lateral_speed_mps: 0.3
+  step_height_m: -0.1
+  step_time_s: 0.4
+  num_knots: 18
+  refined_end_intervals: 2
+  stance: right
+  posture_weight: 30000.0
+  friction_coefficient: 0.6
+  swing_clearance_m: 0.15
+  min_foot_distance_m: 0.2
+  foot_distance_margin_m: 0.0001
+  pelvis_stance_distance_m:
+  - 0.5
+  - 1.0
+  impact_vz_range_mps:
+  - -1.0
+  - 0.0
+  swing_foot_pitch: whole_swing
+  lift_off_pitch_rate: true
+  swing_pitch_rate: false
+  stance_width_m: 0.27
+  solver:
+    name: ipopt
+    hessian: exact
+    compiled: true
+    exact_mu_init: 0.0001
+    cold_start: touchdown_first
+    tolerance: 1.0e-06
+    max_iterations: 3000
+    acceptable_cost_change: 1.0e-05
+    objective_scale: 0.1
+    print_level: 0
+    primal_dual_warm_start: true
+    warm_start_mu_init: 1.0e-05
+    second_stage_mu_init: 0.0001
+    warm_start_bound_push: 1.0e-06
+    warm_start_mult_bound_push: 1.0e-06
+    warm_start_max_iterations: 200
+status: solved
+solver: ipopt
+solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
+  the convergence tolerances (can be specified by options). (IPOPT status 0, exact
+  Hessian)
+iterations: 11
+solve_time_s: 10.284138797993364
+dynamics_time_s: 3.081602500991721
+cost:
+  total: 4594.2387515388
+  torque: 4472.837640267973
+  posture: 121.40111127082645
+validation:
+  num_samples: 201
+  max_violation:
+    stance_foot_drift_m: 3.010063379271788e-06
+    stance_foot_height_m: 1.2667638185706598e-06
+    rod_closure_m: 1.1957124179673428e-10
+    friction_cone_N: 0.0
+    normal_force_N: 0.0
+    stance_toe_torque_Nm: 0.0
+    torque_limits_Nm: 0.0
+    joint_limits_rad: 0.0
+    joint_speed_limits_radps: 0.0
+    foot_distance_m: 0.0
+    pelvis_stance_distance_m: 0.0
+    swing_foot_above_ground_m: 0.0
+    swing_foot_pitch_rad: 6.993073707698553e-06
+    average_torso_yaw_rad: 2.9384048738038265e-07
+    swing_clearance_m: 0.0
+    touchdown_foot_pitch_rad: 1.9675567908492042e-10
+    touchdown_foot_height_m: 1.7558843268261626e-11
+    impact_velocity_xy_mps: 1.5397239039316446e-11
+    impact_velocity_z_mps: 0.0
+    unit_quaternion: 2.091660178393795e-13
+  worst_violation: 6.993073707698553e-06
+  forward_simulation:
+    pelvis_deviation_m: 7.312045874904826e-06
+    swing_foot_deviation_m: 8.399005183192829e-05
+    forward_sim_deviation_m: 8.399005183192829e-05
+    integrator_steps: 99
+  forward_sim_deviation_m: 8.399005183192829e-05
+  periodicity_residual: 1.6756195764244808e-08
+  dynamics_residual_N: 0.14549895884276864
+  pair:
+    periodicity_a_to_b: 1.4271587883696313e-08
+    periodicity_b_to_a: 1.6756195764244808e-08
+    average_sagittal_velocity_mps: 1.214306433183765e-16
+    average_lateral_velocity_mps: 0.30000000000000016
+    average_sagittal_velocity_error_mps: 1.214306433183765e-16
+    average_lateral_velocity_error_mps: 1.6653345369377348e-16
+initial_guess: warm-primal-dual
+partner: gait_p0_00_vy_m0_30_h_m0_10
+step_cost:
+  total: 4426.769490478439
+  torque: 4308.180408125672
+  posture: 118.58908235276736
+problem_key: 596738b2d2c4f889

@@ -1,0 +1,98 @@
+problem:
+  speed_mps: 0.2
+  lateral_speed_mps: -0.3
+  step_height_m: -0.05
+  step_time_s: 0.4
+  num_knots: 18
+  refined_end_intervals: 2
+  stance: right
+  posture_weight: 30000.0
+  friction_coefficient: 0.6
+  swing_clearance_m: 0.15
+  min_foot_distance_m: 0.2
+  foot_distance_margin_m: 0.0001
+  pelvis_stance_distance_m:
+  - 0.5
+  - 1.0
+  impact_vz_range_mps:
+  - -1.0
+  - 0.0
+  swing_foot_pitch: whole_swing
+  lift_off_pitch_rate: true
+  swing_pitch_rate: false
+  stance_width_m: 0.27
+  solver:
+    name: ipopt
+    hessian: exact
+    compiled: true
+    exact_mu_init: 0.0001
+    cold_start: touchdown_first
+    tolerance: 1.0e-06
+    max_iterations: 3000
+    acceptable_cost_change: 1.0e-05
+    objective_scale: 0.1
+    print_level: 0
+    primal_dual_warm_start: true
+    warm_start_mu_init: 1.0e-05
+    second_stage_mu_init: 0.0001
+    warm_start_bound_push: 1.0e-06
+    warm_start_mult_bound_push: 1.0e-06
+    warm_start_max_iterations: 200
+status: solved
+solver: ipopt
+solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
+  the convergence tolerances (can be specified by options). (IPOPT status 0, exact
+  Hessian)
+iterations: 13
+solve_time_s: 11.109261801000684
+dynamics_time_s: 3.5265378039621282
+cost:
+  total: 4297.420532004175
+  torque: 4187.019882977049
+  posture: 110.40064902712633
+validation:
+  num_samples: 201
+  max_violation:
+    stance_foot_drift_m: 3.779646759002886e-06
+    stance_foot_height_m: 7.108709010744674e-07
+    rod_closure_m: 1.2415157790712783e-10
+    friction_cone_N: 0.0
+    normal_force_N: 0.0
+    stance_toe_torque_Nm: 0.0
+    torque_limits_Nm: 0.0
+    joint_limits_rad: 0.0
+    joint_speed_limits_radps: 0.0
+    foot_distance_m: 0.0
+    pelvis_stance_distance_m: 0.0
+    swing_foot_above_ground_m: 0.0
+    swing_foot_pitch_rad: 9.091648333671409e-06
+    average_torso_yaw_rad: 2.4319562690598186e-07
+    swing_clearance_m: 0.0
+    touchdown_foot_pitch_rad: 3.3568393142895927e-10
+    touchdown_foot_height_m: 3.210926663443914e-11
+    impact_velocity_xy_mps: 7.697788847321752e-11
+    impact_velocity_z_mps: 0.0
+    unit_quaternion: 1.7670309659933991e-12
+  worst_violation: 9.091648333671409e-06
+  forward_simulation:
+    pelvis_deviation_m: 9.371100084682696e-06
+    swing_foot_deviation_m: 0.0001095130362012454
+    forward_sim_deviation_m: 0.0001095130362012454
+    integrator_steps: 99
+  forward_sim_deviation_m: 0.0001095130362012454
+  periodicity_residual: 2.145784305795928e-08
+  dynamics_residual_N: 0.2124678203459247
+  pair:
+    periodicity_a_to_b: 2.145784305795928e-08
+    periodicity_b_to_a: 1.4872949538613511e-08
+    average_sagittal_velocity_mps: 0.2000000000000006
+    average_lateral_velocity_mps: -0.3000000000000001
+    average_sagittal_velocity_error_mps: 5.828670879282072e-16
+    average_lateral_velocity_error_mps: 1.1102230246251565e-16
+initial_guess: warm-primal-dual
+partner: gait_p0_20_vy_p0_30_h_m0_05
+step_cost:
+  total: 4455.941200087363
+  torque: 4343.5430195969375
+  posture: 112.39818049042532
+problem_key: 670da02a8b73e5c8

@@ -1,0 +1,98 @@
+problem:
+  speed_mps: 0.6
+  lateral_speed_mps: -0.1
+  step_height_m: -0.1
+  step_time_s: 0.4
+  num_knots: 18
+  refined_end_intervals: 2
+  stance: right
+  posture_weight: 30000.0
+  friction_coefficient: 0.6
+  swing_clearance_m: 0.15
+  min_foot_distance_m: 0.2
+  foot_distance_margin_m: 0.0001
+  pelvis_stance_distance_m:
+  - 0.5
+  - 1.0
+  impact_vz_range_mps:
+  - -1.0
+  - 0.0
+  swing_foot_pitch: whole_swing
+  lift_off_pitch_rate: true
+  swing_pitch_rate: false
+  stance_width_m: 0.27
+  solver:
+    name: ipopt
+    hessian: exact
+    compiled: true
+    exact_mu_init: 0.0001
+    cold_start: touchdown_first
+    tolerance: 1.0e-06
+    max_iterations: 3000
+    acceptable_cost_change: 1.0e-05
+    objective_scale: 0.1
+    print_level: 0
+    primal_dual_warm_start: true
+    warm_start_mu_init: 1.0e-05
+    second_stage_mu_init: 0.0001
+    warm_start_bound_push: 1.0e-06
+    warm_start_mult_bound_push: 1.0e-06
+    warm_start_max_iterations: 200
+status: solved
+solver: ipopt
+solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
+  the convergence tolerances (can be specified by options). (IPOPT status 0, exact
+  Hessian)
+iterations: 11
+solve_time_s: 10.342254036993836
+dynamics_time_s: 2.9567963629742735
+cost:
+  total: 4477.3711773527475
+  torque: 4339.8193409726055
+  posture: 137.55183638014213
+validation:
+  num_samples: 201
+  max_violation:
+    stance_foot_drift_m: 2.2168322206528313e-06
+    stance_foot_height_m: 1.1482707505741652e-06
+    rod_closure_m: 1.3693113309898308e-10
+    friction_cone_N: 3.426880367681376e-08
+    normal_force_N: 0.0
+    stance_toe_torque_Nm: 0.0
+    torque_limits_Nm: 0.0
+    joint_limits_rad: 0.0
+    joint_speed_limits_radps: 0.0
+    foot_distance_m: 0.0
+    pelvis_stance_distance_m: 0.0
+    swing_foot_above_ground_m: 0.0
+    swing_foot_pitch_rad: 1.0207620178657907e-05
+    average_torso_yaw_rad: 4.26664284491657e-07
+    swing_clearance_m: 0.0
+    touchdown_foot_pitch_rad: 3.54539510945774e-11
+    touchdown_foot_height_m: 3.615691079872363e-12
+    impact_velocity_xy_mps: 1.4596501785035798e-10
+    impact_velocity_z_mps: 0.0
+    unit_quaternion: 3.90176779774265e-12
+  worst_violation: 1.0207620178657907e-05
+  forward_simulation:
+    pelvis_deviation_m: 6.491087213400075e-06
+    swing_foot_deviation_m: 3.2300939996242925e-05
+    forward_sim_deviation_m: 3.2300939996242925e-05
+    integrator_steps: 102
+  forward_sim_deviation_m: 3.2300939996242925e-05
+  periodicity_residual: 2.3451046438083267e-08
+  dynamics_residual_N: 0.3710747947694344
+  pair:
+    periodicity_a_to_b: 2.3451046438083267e-08
+    periodicity_b_to_a: 2.0632236585882424e-08
+    average_sagittal_velocity_mps: 0.6000000000000002
+    average_lateral_velocity_mps: -0.09999999999999763
+    average_sagittal_velocity_error_mps: 2.220446049250313e-16
+    average_lateral_velocity_error_mps: 2.373101715136272e-15
+initial_guess: warm-primal-dual from one step
+partner: gait_p0_60_vy_p0_10_h_m0_10
+step_cost:
+  total: 4508.60970686436
+  torque: 4368.040836386642
+  posture: 140.5688704777189
+problem_key: f83d7cbcb6fd3d01

@@ -1,0 +1,87 @@
+problem:
+  speed_mps: 0.8
+  lateral_speed_mps: 0.0
+  step_height_m: -0.05
+  step_time_s: 0.4
+  num_knots: 18
+  refined_end_intervals: 2
+  stance: right
+  posture_weight: 30000.0
+  friction_coefficient: 0.6
+  swing_clearance_m: 0.15
+  min_foot_distance_m: 0.2
+  foot_distance_margin_m: 0.0001
+  pelvis_stance_distance_m:
+  - 0.5
+  - 1.0
+  impact_vz_range_mps:
+  - -1.0
+  - 0.0
+  swing_foot_pitch: whole_swing
+  lift_off_pitch_rate: true
+  swing_pitch_rate: false
+  stance_width_m: 0.27
+  solver:
+    name: ipopt
+    hessian: exact
+    compiled: true
+    exact_mu_init: 0.0001
+    cold_start: touchdown_first
+    tolerance: 1.0e-06
+    max_iterations: 3000
+    acceptable_cost_change: 1.0e-05
+    objective_scale: 0.1
+    print_level: 0
+    primal_dual_warm_start: true
+    warm_start_mu_init: 1.0e-05
+    second_stage_mu_init: 0.0001
+    warm_start_bound_push: 1.0e-06
+    warm_start_mult_bound_push: 1.0e-06
+    warm_start_max_iterations: 200
+status: solved
+solver: ipopt
+solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
+  the convergence tolerances (can be specified by options). (IPOPT status 0, exact
+  Hessian)
+iterations: 15
+solve_time_s: 2.5910143950022757
+dynamics_time_s: 0.9325144169706618
+cost:
+  total: 4301.169334382683
+  torque: 4166.467874717394
+  posture: 134.7014596652892
+validation:
+  num_samples: 201
+  max_violation:
+    stance_foot_drift_m: 2.2225428620639698e-06
+    stance_foot_height_m: 8.022016470682347e-07
+    rod_closure_m: 1.3773271412276245e-10
+    friction_cone_N: 6.832878417703736e-09
+    normal_force_N: 0.0
+    stance_toe_torque_Nm: 0.0
+    torque_limits_Nm: 0.0
+    joint_limits_rad: 0.0
+    joint_speed_limits_radps: 0.0
+    foot_distance_m: 0.0
+    pelvis_stance_distance_m: 0.0
+    swing_foot_above_ground_m: 0.0
+    swing_foot_pitch_rad: 9.92528169915561e-06
+    average_torso_yaw_rad: 5.234105913758894e-07
+    swing_clearance_m: 0.0
+    touchdown_foot_pitch_rad: 2.4823916435045437e-10
+    touchdown_foot_height_m: 2.6032280497911842e-11
+    impact_velocity_xy_mps: 2.9648505872614805e-11
+    impact_velocity_z_mps: 0.0
+    average_sagittal_velocity_mps: 4.440892098500626e-16
+    unit_quaternion: 5.018208071305708e-13
+  worst_violation: 9.92528169915561e-06
+  forward_simulation:
+    pelvis_deviation_m: 6.365174210029195e-06
+    swing_foot_deviation_m: 3.436503521546312e-05
+    forward_sim_deviation_m: 3.436503521546312e-05
+    integrator_steps: 101
+  forward_sim_deviation_m: 3.436503521546312e-05
+  periodicity_residual: 2.597601578280262e-08
+  dynamics_residual_N: 0.4472922820280303
+initial_guess: warm-primal-dual
+problem_key: 3bc87ed546a82c76

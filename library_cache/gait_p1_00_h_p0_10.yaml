@@ -1,0 +1,87 @@
+problem:
+  speed_mps: 1.0
+  lateral_speed_mps: 0.0
+  step_height_m: 0.1
+  step_time_s: 0.4
+  num_knots: 18
+  refined_end_intervals: 2
+  stance: right
+  posture_weight: 30000.0
+  friction_coefficient: 0.6
+  swing_clearance_m: 0.15
+  min_foot_distance_m: 0.2
+  foot_distance_margin_m: 0.0001
+  pelvis_stance_distance_m:
+  - 0.5
+  - 1.0
+  impact_vz_range_mps:
+  - -1.0
+  - 0.0
+  swing_foot_pitch: whole_swing
+  lift_off_pitch_rate: true
+  swing_pitch_rate: false
+  stance_width_m: 0.27
+  solver:
+    name: ipopt
+    hessian: exact
+    compiled: true
+    exact_mu_init: 0.0001
+    cold_start: touchdown_first
+    tolerance: 1.0e-06
+    max_iterations: 3000
+    acceptable_cost_change: 1.0e-05
+    objective_scale: 0.1
+    print_level: 0
+    primal_dual_warm_start: true
+    warm_start_mu_init: 1.0e-05
+    second_stage_mu_init: 0.0001
+    warm_start_bound_push: 1.0e-06
+    warm_start_mult_bound_push: 1.0e-06
+    warm_start_max_iterations: 200
+status: solved
+solver: ipopt
+solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
+  the convergence tolerances (can be specified by options). (IPOPT status 0, exact
+  Hessian)
+iterations: 39
+solve_time_s: 11.695078675998957
+dynamics_time_s: 4.058866238963674
+cost:
+  total: 5049.484123667329
+  torque: 4901.961586642396
+  posture: 147.52253702493326
+validation:
+  num_samples: 201
+  max_violation:
+    stance_foot_drift_m: 2.477641306744549e-06
+    stance_foot_height_m: 2.2163104974326497e-06
+    rod_closure_m: 3.3182034897549784e-10
+    friction_cone_N: 5.685933110553614e-08
+    normal_force_N: 0.0
+    stance_toe_torque_Nm: 0.0
+    torque_limits_Nm: 0.0
+    joint_limits_rad: 0.0
+    joint_speed_limits_radps: 0.0
+    foot_distance_m: 0.0
+    pelvis_stance_distance_m: 0.0
+    swing_foot_above_ground_m: 0.0
+    swing_foot_pitch_rad: 1.2849434762847505e-05
+    average_torso_yaw_rad: 6.678003584858518e-07
+    swing_clearance_m: 0.0
+    touchdown_foot_pitch_rad: 1.1804907890780914e-11
+    touchdown_foot_height_m: 1.7596063495162184e-12
+    impact_velocity_xy_mps: 1.4290790772975015e-12
+    impact_velocity_z_mps: 0.0
+    average_sagittal_velocity_mps: 0.0
+    unit_quaternion: 1.709077324107966e-12
+  worst_violation: 1.2849434762847505e-05
+  forward_simulation:
+    pelvis_deviation_m: 1.3390712831866951e-05
+    swing_foot_deviation_m: 6.452762058337603e-05
+    forward_sim_deviation_m: 6.452762058337603e-05
+    integrator_steps: 103
+  forward_sim_deviation_m: 6.452762058337603e-05
+  periodicity_residual: 2.0802574773881588e-08
+  dynamics_residual_N: 0.6089277109237727
+initial_guess: warm-primal-dual
+problem_key: 28ba5c4dd95b1255
