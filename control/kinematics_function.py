@@ -117,10 +117,15 @@ class KinematicsFunction:
         """All quantities of :func:`layout` at ``(q, v)``, stacked in one new array; the part
         of a quantity is ``values[part].reshape(shape)`` with ``(part, shape) =
         slices[name]`` (row-major)."""
+        return self.evaluate(q, v).copy()
+
+    def evaluate(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
+        """The same as :meth:`__call__` in the function's own result array: the same array
+        at every call, overwritten by the next."""
         self._q[:] = q
         self._v[:] = v
         self._evaluate()
-        return self._result.copy()
+        return self._result
 
 
 def _build(plant: MultibodyPlant) -> tuple[ca.Function, dict[str, tuple[int, ...]]]:

@@ -36,10 +36,8 @@ def solve(A: np.ndarray, B: np.ndarray) -> np.ndarray:
 
 
 class _Views:
-    """Named parts of one array, each made a view (``values[part].reshape(shape)``) when read:
-    a tick reads a few of the many quantities the compiled kinematics gives."""
-
-    __slots__ = ("_parts", "_values")
+    """Named parts of one array, each made a view (``values[part].reshape(shape)``) when first
+    read and kept: a tick reads a few of the many quantities the compiled kinematics gives."""
 
     def __init__(self, values: np.ndarray, parts: dict[str, tuple[slice, tuple[int, ...]]]):
         self._values, self._parts = values, parts
@@ -49,7 +47,8 @@ class _Views:
             part, shape = self._parts[name]
         except KeyError:
             raise AttributeError(name) from None
-        return self._values[part].reshape(shape)
+        view = self.__dict__[name] = self._values[part].reshape(shape)
+        return view
 
 
 class LegState(_Views):
@@ -72,20 +71,24 @@ class LegState(_Views):
             (m).
     """
 
-    __slots__ = ()
-
 
 class StanceOutputs:
-    """The outputs ``(h, J_v, hdot, hdot_rigid, J_motor)`` by stance, made when read."""
+    """The outputs ``(h, J_v, hdot, hdot_rigid, J_motor)`` by stance, views made when first
+    read and kept."""
 
-    __slots__ = ("_parts", "_values")
+    __slots__ = ("_made", "_parts", "_values")
 
     def __init__(self, values: np.ndarray, parts: dict[str, list]):
-        self._values, self._parts = values, parts
+        self._values, self._parts, self._made = values, parts, {}
 
     def __getitem__(self, stance: str) -> tuple[np.ndarray, ...]:
-        values = self._values
-        return tuple(values[part].reshape(shape) for part, shape in self._parts[stance])
+        made = self._made.get(stance)
+        if made is None:
+            values = self._values
+            made = self._made[stance] = tuple(
+                values[part].reshape(shape) for part, shape in self._parts[stance]
+            )
+        return made
 
 
 @dataclass
@@ -141,10 +144,27 @@ class StateKinematics:
         self._body = [slices[name] for name in ("R_WP", "gravity", "com_W", "com_velocity_W")]
         rods = [slices[f"{side}.J_rod"][0] for side in SIDES]
         self._rods = np.r_[tuple(np.arange(part.start, part.stop) for part in rods)]
+        self._current: KinematicsSnapshot | None = None
 
     def read(self, q: np.ndarray, v: np.ndarray) -> KinematicsSnapshot:
         """The snapshot at ``(q, v)`` (its arrays are views of one array of its own)."""
-        values = self.function(q, v)
+        return self._snapshot(self.function(q, v), q, v)
+
+    def update(self, q: np.ndarray, v: np.ndarray) -> KinematicsSnapshot:
+        """The snapshot at ``(q, v)`` in this reader's own snapshot: the same object, arrays
+        and views at every call, overwritten by the next (for a caller that uses one state
+        at a time, such as a control tick)."""
+        values = self.function.evaluate(q, v)
+        snapshot = self._current
+        if snapshot is None:
+            snapshot = self._current = self._snapshot(values, q, v)
+        else:
+            snapshot.q, snapshot.v = q, v
+            np.take(values, self._rods, out=snapshot.J_rod.reshape(-1))
+        return snapshot
+
+    def _snapshot(self, values: np.ndarray, q: np.ndarray, v: np.ndarray) -> KinematicsSnapshot:
+        """The snapshot whose arrays are views of ``values`` (``J_rod`` a copy)."""
         R_WP, gravity, com_W, com_velocity_W = (
             values[part].reshape(shape) for part, shape in self._body
         )

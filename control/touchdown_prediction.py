@@ -27,7 +27,7 @@ from cassie_model.coordinates import pelvis_yaw_rad, to_heading
 from cassie_model.kinematics import CassieKinematics
 from gaitlib.core.library import speed_bracket
 from optimize.gait import Gait
-from planning.lip.pendulum import lip_state
+from planning.lip.pendulum import lip_velocity_mps
 
 
 def com_state_H(
@@ -43,8 +43,10 @@ def com_state_H(
             their mean.
         yaw_rad: pelvis heading (rad).
     """
-    x, y = (com_W[:2] - stance_contact_W[:2].sum(axis=1) / stance_contact_W.shape[1]).tolist()
-    vx, vy = com_velocity_W[:2].tolist()
+    feet_x, feet_y = stance_contact_W[:2].tolist()
+    com_x, com_y, _ = com_W.tolist()
+    x, y = com_x - sum(feet_x) / len(feet_x), com_y - sum(feet_y) / len(feet_y)
+    vx, vy, _ = com_velocity_W.tolist()
     return np.array(to_heading(yaw_rad, x, y)), np.array(to_heading(yaw_rad, vx, vy))
 
 
@@ -63,8 +65,8 @@ def predicted_touchdown_velocity_H(
     >>> v.tolist()
     [0.0, 0.0]
     """
-    _, velocity = lip_state(com_from_foot_H, com_velocity_H, max(remaining_s, 0.0), tc_s)
-    return np.asarray(velocity, dtype=float)
+    return np.array(lip_velocity_mps(com_from_foot_H.tolist(), com_velocity_H.tolist(),
+                                     max(remaining_s, 0.0), tc_s))  # fmt: skip
 
 
 class NominalTouchdownPrediction:
@@ -138,34 +140,34 @@ class NominalTouchdownPrediction:
 
         Linear in phase and in speed, held at the ends; a left stance mirrors y.
         """
-        row = self._row(speed_mps, tau)
-        velocity = row[:2].copy()
-        if stance == "left":
-            velocity[1] = -velocity[1]
-        return velocity
+        return np.array(self.state_at(speed_mps, tau, stance)[:2])
 
     def pelvis_yaw_at(self, speed_mps: float, tau: float, stance: str) -> float:
         """The gaits' pelvis yaw (rad) at a speed and phase, for ``stance``: the yaw the
         gait turns the pelvis by about its walking direction (world x). Linear in phase and
         speed, held at the ends; a left stance mirrors it."""
-        yaw = float(self._row(speed_mps, tau)[2])
-        return -yaw if stance == "left" else yaw
+        return self.state_at(speed_mps, tau, stance)[2]
 
-    def _row(self, speed_mps: float, tau: float) -> np.ndarray:
+    def state_at(self, speed_mps: float, tau: float, stance: str) -> tuple[float, float, float]:
+        """:meth:`at` and :meth:`pelvis_yaw_at` at once: ``(vx m/s, vy m/s, yaw rad)``."""
+        vx, vy, yaw = self._row(speed_mps, tau)
+        return (vx, -vy, -yaw) if stance == "left" else (vx, vy, yaw)
+
+    def _row(self, speed_mps: float, tau: float) -> list[float]:
         """(vx, vy, pelvis yaw) of the right-stance gaits at a speed and phase."""
         tau = min(max(float(tau), 0.0), 1.0)
         rows = self._rows.get(speed_mps)
         if rows is None:
             (i, j, w), _ = speed_bracket(self.speeds_mps, speed_mps)
             table = np.concatenate([self.velocity_H, self.yaw_rad[..., None]], axis=2)
-            rows = (1.0 - w) * table[i] + w * table[j]
+            rows = ((1.0 - w) * table[i] + w * table[j]).tolist()
             if len(self._rows) >= 8:
                 self._rows.clear()
             self._rows[speed_mps] = rows
-        phases = self.phases
-        k = max(min(bisect.bisect_right(self._phase_list, tau), len(phases) - 1), 1)
+        phases = self._phase_list
+        k = max(min(bisect.bisect_right(phases, tau), len(phases) - 1), 1)
         w = (tau - phases[k - 1]) / (phases[k] - phases[k - 1])
-        return (1.0 - w) * rows[k - 1] + w * rows[k]
+        return [(1.0 - w) * a + w * b for a, b in zip(rows[k - 1], rows[k], strict=True)]
 
 
 class LateralTouchdownPrediction:
@@ -187,18 +189,21 @@ class LateralTouchdownPrediction:
 
     def at(self, speed_mps: float, tau: float, stance: str, lateral_mps: float = 0.0):
         """The prediction (m/s, heading frame) at a speed, phase and lateral speed."""
-        return self._blend("at", speed_mps, tau, stance, lateral_mps)
+        return np.array(self.state_at(speed_mps, tau, stance, lateral_mps)[:2])
 
     def pelvis_yaw_at(self, speed_mps: float, tau: float, stance: str,
                       lateral_mps: float = 0.0) -> float:  # fmt: skip
         """The gaits' pelvis yaw (rad) at a speed, phase and lateral speed
         (:meth:`NominalTouchdownPrediction.pelvis_yaw_at`)."""
-        return float(self._blend("pelvis_yaw_at", speed_mps, tau, stance, lateral_mps))
+        return self.state_at(speed_mps, tau, stance, lateral_mps)[2]
 
-    def _blend(self, method: str, speed_mps: float, tau: float, stance: str, lateral_mps: float):
+    def state_at(self, speed_mps: float, tau: float, stance: str,
+                 lateral_mps: float = 0.0) -> tuple[float, ...]:  # fmt: skip
+        """:meth:`at` and :meth:`pelvis_yaw_at` at once: ``(vx m/s, vy m/s, yaw rad)``."""
         own = -lateral_mps if stance == "left" else lateral_mps
         (i, j, w), _ = speed_bracket(self.lateral_mps, own)
-        low = getattr(self._predictions[i], method)(speed_mps, tau, stance)
+        low = self._predictions[i].state_at(speed_mps, tau, stance)
         if j == i:
             return low
-        return (1.0 - w) * low + w * getattr(self._predictions[j], method)(speed_mps, tau, stance)
+        high = self._predictions[j].state_at(speed_mps, tau, stance)
+        return tuple((1.0 - w) * a + w * b for a, b in zip(low, high, strict=True))

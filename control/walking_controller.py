@@ -527,7 +527,7 @@ class WalkingController(LeafSystem):
         yaw = pelvis_yaw_rad(q)
         memory.velocity.add(t, q[4:6])
         v_hat = memory.velocity.velocity_H(yaw)
-        snapshot = self._kinematics.read(q, v)
+        snapshot = self._kinematics.update(q, v)
         swing = swing_side(memory.phase.stance)
         force = (
             self._loads.vertical_force_N(snapshot, swing, float(u_last[self._toe_actuator[swing]]))
@@ -669,7 +669,7 @@ class WalkingController(LeafSystem):
         """Swing leg pitch, roll and swing hip yaw offsets (rad)."""
         config, step_time = self.config.regulation, self.config.phase.step_time_s
         # the heading walked is the pelvis yaw less the gait's own yaw swing at this phase
-        gait_yaw = self._gait_touchdown.pelvis_yaw_at(
+        _, gait_touchdown_y, gait_yaw = self._gait_touchdown.state_at(
             memory.lookup_speed_mps, tau, stance, memory.lookup_lateral_mps
         )
         yaw_offset = heading_offset(
@@ -682,15 +682,13 @@ class WalkingController(LeafSystem):
         remaining = step_time * (1.0 - tau)
         if config.mode == "library":
             touchdown = predicted_touchdown_velocity_H(com_H, com_velocity_H, remaining, self._tc_s)
-            gait_touchdown = self._gait_touchdown.at(memory.lookup_speed_mps, tau, stance,
-                                                     memory.lookup_lateral_mps)  # fmt: skip
             # the lateral command beyond the lateral speed the gait itself walks
             beyond = VelocityCommand(
                 command.vx_mps, command.vy_mps - memory.lookup_lateral_mps, command.yaw_rate_radps
             )
             pitch, roll = library_offsets(
                 float(v_hat[0]), memory.touchdown_speed_mps, memory.distance_error_m,
-                float(touchdown[1]), float(gait_touchdown[1]), beyond, config,
+                float(touchdown[1]), gait_touchdown_y, beyond, config,
                 memory.lateral_shift_mps,
             )  # fmt: skip
             if self._terrain is not None:

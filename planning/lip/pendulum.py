@@ -62,6 +62,20 @@ def lip_state(
     return x0 * cosh + tc_s * v0 * sinh, x0 / tc_s * sinh + v0 * cosh
 
 
+def lip_velocity_mps(
+    position_m: list[float], velocity_mps: list[float], time_s: float, tc_s: float
+) -> list[float]:
+    """The velocity of :func:`lip_state` on plain floats, per axis (for code run at every
+    control tick, where NumPy's per-call cost exceeds the arithmetic).
+
+    >>> lip_velocity_mps([0.1, 0.0], [0.0, 0.2], 0.0, 0.3)
+    [0.0, 0.2]
+    """
+    tau = time_s / tc_s
+    cosh, sinh = math.cosh(tau), math.sinh(tau)
+    return [x0 / tc_s * sinh + v0 * cosh for x0, v0 in zip(position_m, velocity_mps, strict=True)]
+
+
 def orbital_energy(position_m: ArrayLike, velocity_mps: ArrayLike, tc_s: float) -> NDArray:
     """Return the LIP orbital energy ``E = v^2 / 2 - (g / zc) x^2 / 2`` per axis, m^2/s^2.
 
