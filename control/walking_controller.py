@@ -103,8 +103,6 @@ from planning.lip.pendulum import time_constant_s
 BLENDED_OUTPUTS = np.array([1, 3, 4, 5, 6, 7, 8])
 """Outputs whose start-of-step error is blended out (all but torso roll and pitch)."""
 SWING_ROLL, SWING_YAW, SWING_PITCH, SWING_LENGTH = 4, 5, 6, 7
-_LEG_ANGLES = [SWING_PITCH, SWING_ROLL]
-_PLACED = [SWING_PITCH, SWING_ROLL, SWING_YAW]
 
 
 class GaitReference(Protocol):
@@ -547,14 +545,14 @@ class WalkingController(LeafSystem):
                     max(command.vy_mps - memory.lookup_lateral_mps, -change), change
                 )
         # the regulation follows the speed the gait is looked up at, which ramps to the command
-        target = VelocityCommand(memory.lookup_speed_mps, command.vy_mps, command.yaw_rate_radps)
         memory.heading_command_rad += command.yaw_rate_radps * config.control_period_s
-        velocity_error = to_heading(yaw, *v[3:5].tolist())[0] - target.vx_mps
+        velocity_error = to_heading(yaw, *v[3:5].tolist())[0] - memory.lookup_speed_mps
         bound = config.regulation.max_integral_m
         distance = memory.distance_error_m + velocity_error * config.control_period_s
         memory.distance_error_m = float(min(max(distance, -bound), bound))
         stance = memory.phase.stance
-        tau = memory.phase.tau(t)
+        raw_phase = memory.phase.raw_phase(t)
+        tau = min(max(raw_phase, 0.0), 1.0)
         step_time = config.phase.step_time_s
         if switched or memory.ticks == 0:  # planned at this tick's placement (known terrain)
             memory.footstep_x_m = memory.footstep_y_m = math.nan
@@ -564,14 +562,14 @@ class WalkingController(LeafSystem):
         u_ff, _ = reference.feedforward(tau)
         if config.swing_feedforward_on_unloading:
             u_ff = self._unloading_feedforward(u_ff, snapshot, u_last, memory, switched, tau)
-        offsets = self._placement_offsets(snapshot, yaw, v_hat, memory, target, tau, stance)
+        offsets = self._placement_offsets(snapshot, yaw, v_hat, memory, command, tau, stance)
         self._apply_offsets(h_d, dh_d, offsets, tau)
         if config.landing_extension_m and tau > config.landing_start_phase:
             span = 1.0 - config.landing_start_phase
             w = min((tau - config.landing_start_phase) / span, 1.0)
             h_d[SWING_LENGTH] += config.landing_extension_m * w * w
             dh_d[SWING_LENGTH] += config.landing_extension_m * 2.0 * w / span
-        overdue = memory.phase.raw_phase(t) - 1.0
+        overdue = raw_phase - 1.0
         if overdue > 0.0:  # no touchdown yet: reach down for the ground
             h_d[SWING_LENGTH] += config.reach_rate_mps * overdue * step_time
         measured = self._outputs.evaluate(snapshot, stance)
@@ -584,7 +582,7 @@ class WalkingController(LeafSystem):
             decay, ddecay = self._start_blend(tau)
             h_d += decay[0] * memory.start_error + decay[1] * memory.start_error_rate
             dh_d += ddecay[0] * memory.start_error + ddecay[1] * memory.start_error_rate
-        hd_dot = dh_d / step_time if memory.phase.raw_phase(t) < 1.0 else np.zeros(9)
+        hd_dot = dh_d / step_time if raw_phase < 1.0 else np.zeros(9)
 
         u = self._torques(measured, h_d, hd_dot, u_ff, stance)
         state.get_mutable_vector(self._torque_index).SetFromVector(u)
@@ -666,7 +664,8 @@ class WalkingController(LeafSystem):
         return cached
 
     def _placement_offsets(self, snapshot, yaw, v_hat, memory, command, tau, stance):
-        """Swing leg pitch, roll and swing hip yaw offsets (rad)."""
+        """Swing leg pitch, roll and swing hip yaw offsets (rad), towards ``command`` at the
+        forward speed the gait is looked up at."""
         config, step_time = self.config.regulation, self.config.phase.step_time_s
         # the heading walked is the pelvis yaw less the gait's own yaw swing at this phase
         _, gait_touchdown_y, gait_yaw = self._gait_touchdown.state_at(
@@ -683,9 +682,9 @@ class WalkingController(LeafSystem):
         if config.mode == "library":
             touchdown = predicted_touchdown_velocity_H(com_H, com_velocity_H, remaining, self._tc_s)
             # the lateral command beyond the lateral speed the gait itself walks
-            beyond = VelocityCommand(
-                command.vx_mps, command.vy_mps - memory.lookup_lateral_mps, command.yaw_rate_radps
-            )
+            beyond = VelocityCommand(memory.lookup_speed_mps,
+                                     command.vy_mps - memory.lookup_lateral_mps,
+                                     command.yaw_rate_radps)  # fmt: skip
             pitch, roll = library_offsets(
                 float(v_hat[0]), memory.touchdown_speed_mps, memory.distance_error_m,
                 float(touchdown[1]), gait_touchdown_y, beyond, config,
@@ -694,11 +693,12 @@ class WalkingController(LeafSystem):
             if self._terrain is not None:
                 pitch = self._pitch_on_tread(snapshot, yaw, memory, pitch, roll, com_H,
                                              com_velocity_H, remaining, stance)  # fmt: skip
-            return np.array([pitch, roll, yaw_offset])
+            return pitch, roll, yaw_offset
         # lip: foot placement of the pendulum, as leg angles at the touchdown leg length
         h_end, _ = self._reference(memory, stance).outputs(1.0)
+        target = VelocityCommand(memory.lookup_speed_mps, command.vy_mps, command.yaw_rate_radps)
         offset = lip_foot_offset_H(
-            com_H, com_velocity_H, remaining, step_time, swing_side(stance), command, config
+            com_H, com_velocity_H, remaining, step_time, swing_side(stance), target, config
         )
         if self._terrain is not None:  # foot from the centre of mass at touchdown
             com_touchdown_H = self._com_touchdown_H(com_H, com_velocity_H, remaining)
@@ -709,11 +709,11 @@ class WalkingController(LeafSystem):
         foot_from_hip = offset + heading_rotation(yaw) @ (snapshot.com_W - hip)[:2]
         pitch, roll = leg_angles_for_foot(foot_from_hip, h_end[SWING_LENGTH])
         limit = config.max_offset_rad
-        return np.array([
-            np.clip(pitch - h_end[SWING_PITCH], -limit, limit),
-            np.clip(roll - h_end[SWING_ROLL], -limit, limit),
+        return (
+            float(np.clip(pitch - h_end[SWING_PITCH], -limit, limit)),
+            float(np.clip(roll - h_end[SWING_ROLL], -limit, limit)),
             yaw_offset,
-        ])  # fmt: skip
+        )  # fmt: skip
 
     def _com_touchdown_H(self, com_H, com_velocity_H, remaining_s) -> np.ndarray:
         """The 3D-LIP's centre of mass at touchdown, from the stance foot (m, heading)."""
@@ -773,15 +773,22 @@ class WalkingController(LeafSystem):
         return float(min(max(needed, -limit), limit))
 
     def _apply_offsets(self, h_d, dh_d, offsets, tau: float) -> None:
-        """Add the blended placement offsets to ``h_d`` (in place), keeping the foot depth."""
+        """Add the blended placement offsets ``(pitch, roll, yaw)`` (rad) to ``h_d`` (in
+        place), keeping the foot depth."""
         b, db = blend(tau)
-        pitch, roll, yaw = (float(o) for o in offsets)
-        angles, rates = h_d[_LEG_ANGLES].tolist(), dh_d[_LEG_ANGLES].tolist()
-        leg = keep_foot_depth(float(h_d[SWING_LENGTH]), float(dh_d[SWING_LENGTH]), angles,
-                              rates, (b * pitch, b * roll))  # fmt: skip
+        pitch, roll, yaw = offsets
+        values, rates = h_d.tolist(), dh_d.tolist()
+        leg = keep_foot_depth(values[SWING_LENGTH], rates[SWING_LENGTH],
+                              (values[SWING_PITCH], values[SWING_ROLL]),
+                              (rates[SWING_PITCH], rates[SWING_ROLL]),
+                              (b * pitch, b * roll))  # fmt: skip
         h_d[SWING_LENGTH], dh_d[SWING_LENGTH] = leg
-        h_d[_PLACED] += (b * pitch, b * roll, b * yaw)
-        dh_d[_PLACED] += (db * pitch, db * roll, db * yaw)
+        h_d[SWING_PITCH] = values[SWING_PITCH] + b * pitch
+        h_d[SWING_ROLL] = values[SWING_ROLL] + b * roll
+        h_d[SWING_YAW] = values[SWING_YAW] + b * yaw
+        dh_d[SWING_PITCH] = rates[SWING_PITCH] + db * pitch
+        dh_d[SWING_ROLL] = rates[SWING_ROLL] + db * roll
+        dh_d[SWING_YAW] = rates[SWING_YAW] + db * yaw
 
     def _unloading_feedforward(self, u_ff, snapshot, u_last, memory, switched, tau):
         """``u_ff`` with the swing leg's part scaled by the share of its foot's load shed
