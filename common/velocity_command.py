@@ -39,7 +39,8 @@ class VelocityCommand:
     yaw_rate_radps: float = 0.0
 
     def __post_init__(self) -> None:
-        if not all(math.isfinite(x) for x in (self.vx_mps, self.vy_mps, self.yaw_rate_radps)):
+        if not (math.isfinite(self.vx_mps) and math.isfinite(self.vy_mps)
+                and math.isfinite(self.yaw_rate_radps)):  # fmt: skip
             raise CommandError(f"velocity command {self} is not finite")
 
     def as_array(self) -> np.ndarray:

@@ -81,8 +81,12 @@ class StepPhase:
 
     def to_vector(self) -> np.ndarray:
         """The step as numbers (for a Drake discrete state)."""
+        return np.array(self.to_values())
+
+    def to_values(self) -> tuple[float, float, float, float]:
+        """The entries of :meth:`to_vector` as floats."""
         loaded = math.nan if self.loaded_since_s is None else self.loaded_since_s
-        return np.array([SIDES.index(self.stance), self.step_start_s, self.steps, loaded])
+        return SIDES.index(self.stance), self.step_start_s, self.steps, loaded
 
     @classmethod
     def from_vector(cls, config: PhaseConfig, vector: np.ndarray) -> StepPhase:
@@ -92,7 +96,12 @@ class StepPhase:
         >>> StepPhase.from_vector(step.config, step.to_vector()) == step
         True
         """
-        stance, start, steps, loaded = vector[: cls.VECTOR_SIZE].tolist()
+        return cls.from_values(config, vector[: cls.VECTOR_SIZE].tolist())
+
+    @classmethod
+    def from_values(cls, config: PhaseConfig, values: list[float]) -> StepPhase:
+        """The step stored by :meth:`to_values` (its first :data:`VECTOR_SIZE` entries)."""
+        stance, start, steps, loaded = values[: cls.VECTOR_SIZE]
         return cls(config, SIDES[int(stance)], start, int(steps),
                    None if math.isnan(loaded) else loaded)  # fmt: skip
 

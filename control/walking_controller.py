@@ -58,6 +58,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import operator
 from dataclasses import dataclass, field
 from typing import Protocol
 
@@ -219,6 +220,7 @@ _MEMORY_SCALARS = ("lookup_speed_mps", "lookup_lateral_mps", "touchdown_speed_mp
                    "swing_feedforward_share", "lateral_shift_mps", "stride_x_m", "stride_y_m",
                    "stride_t_s", "last_touchdown_x_m", "last_touchdown_y_m",
                    "last_touchdown_t_s", "ticks")  # fmt: skip
+_memory_scalars = operator.attrgetter(*_MEMORY_SCALARS)
 
 
 @dataclass
@@ -293,22 +295,22 @@ class WalkingMemory:
     def on(cls, vector: np.ndarray, parts: dict[str, slice], config: WalkingConfig):
         """The memory stored in ``vector`` (the velocity and start errors as views of it)."""
         regulation = config.regulation
-        scalars = vector[parts["scalars"]].tolist()
+        # the phase, then the scalars (the layout's first two parts)
+        head = vector[: parts["scalars"].stop].tolist()
         return cls(
-            StepPhase.from_vector(config.phase, vector[parts["phase"]]),
+            StepPhase.from_values(config.phase, head),
             VelocityEstimator(
                 regulation.sagittal_window_s, config.control_period_s, vector[parts["velocity"]]
             ),  # fmt: skip
-            *scalars[:-1],
-            int(scalars[-1]),
+            *head[StepPhase.VECTOR_SIZE : -1],
+            int(head[-1]),
             vector[parts["start_error"]],
             vector[parts["start_error_rate"]],
         )
 
     def store(self, vector: np.ndarray, parts: dict[str, slice]) -> None:
         """Write the phase and the scalars back into ``vector`` (the views are in it)."""
-        vector[parts["phase"]] = self.phase.to_vector()
-        vector[parts["scalars"]] = [getattr(self, name) for name in _MEMORY_SCALARS]
+        vector[: parts["scalars"].stop] = (*self.phase.to_values(), *_memory_scalars(self))
 
 
 DIAGNOSTICS = {
@@ -584,30 +586,18 @@ class WalkingController(LeafSystem):
             dh_d += ddecay[0] * memory.start_error + ddecay[1] * memory.start_error_rate
         hd_dot = dh_d / step_time if raw_phase < 1.0 else np.zeros(9)
 
-        u = self._torques(measured, h_d, hd_dot, u_ff, stance)
-        state.get_mutable_vector(self._torque_index).SetFromVector(u)
+        u = state.get_mutable_vector(self._torque_index).get_mutable_value()
+        self._torques(measured, h_d, hd_dot, u_ff, stance, u)
         memory.ticks += 1
         memory.store(stored, self._memory_parts)
-        diagnostics = state.get_mutable_vector(self._diagnostics_index)
-        last_touchdown = t if switched else diagnostics.GetAtIndex(DIAGNOSTICS_SIZE - 1)
-        diagnostics.SetFromVector(
-            np.concatenate(
-                [
-                    (t, command.vx_mps, command.vy_mps, command.yaw_rate_radps),
-                    v_hat,
-                    u,
-                    measured.h - h_d,
-                    offsets,
-                    (
-                        tau,
-                        stance == "left",
-                        reference.clamped,
-                        memory.step_height_m,
-                        last_touchdown,
-                    ),
-                ]
-            )  # fmt: skip
-        )
+        diagnostics = state.get_mutable_vector(self._diagnostics_index).get_mutable_value()
+        diagnostics[:-1] = [
+            t, command.vx_mps, command.vy_mps, command.yaw_rate_radps, *v_hat.tolist(),
+            *u.tolist(), *(measured.h - h_d).tolist(), *offsets, tau, stance == "left",
+            reference.clamped, memory.step_height_m,
+        ]  # fmt: skip
+        if switched:  # the last entry: the time of the last touchdown
+            diagnostics[-1] = t
 
     @staticmethod
     def initial_memory_scalars() -> np.ndarray:
@@ -820,13 +810,13 @@ class WalkingController(LeafSystem):
         d00, d10 = (-6 * s + 6 * s**2) / width, 1 - 4 * s + 3 * s**2
         return (h00, h10), (d00, d10)
 
-    def _torques(self, measured, h_d, hd_dot, u_ff, stance) -> np.ndarray:
-        """Joint-level PD through the foot-fixed output Jacobian, plus feedforward."""
+    def _torques(self, measured, h_d, hd_dot, u_ff, stance, u: np.ndarray) -> None:
+        """Joint-level PD through the foot-fixed output Jacobian, plus feedforward, written
+        into ``u`` (N m, actuator order)."""
         columns, kp, kd = self._pd[stance]
         errors = np.empty((9, 2))
         errors[:, 0] = h_d - measured.h
         errors[:, 1] = hd_dot - measured.hdot_rigid
         joint_errors = solve(measured.J_motor, errors)
-        u = u_ff.copy()  # the stance toe keeps the gait's feedforward, zero
+        u[:] = u_ff  # the stance toe keeps the gait's feedforward, zero
         u[columns] += kp * joint_errors[:, 0] + kd * joint_errors[:, 1]
-        return u
