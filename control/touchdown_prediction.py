@@ -200,6 +200,8 @@ class LateralTouchdownPrediction:
     def state_at(self, speed_mps: float, tau: float, stance: str,
                  lateral_mps: float = 0.0) -> tuple[float, ...]:  # fmt: skip
         """:meth:`at` and :meth:`pelvis_yaw_at` at once: ``(vx m/s, vy m/s, yaw rad)``."""
+        if len(self._predictions) == 1:  # straight gaits only
+            return self._predictions[0].state_at(speed_mps, tau, stance)
         own = -lateral_mps if stance == "left" else lateral_mps
         (i, j, w), _ = speed_bracket(self.lateral_mps, own)
         low = self._predictions[i].state_at(speed_mps, tau, stance)

@@ -454,6 +454,9 @@ class WalkingController(LeafSystem):
             columns = np.array(self._outputs.motor_columns(stance))
             kp, kd = gains[stance]
             self._pd[stance] = (columns, kp[columns], kd[columns])
+        # the output errors of a tick (position, rate), its two columns as views
+        errors = np.zeros((9, 2), order="F")
+        self._output_errors = (errors, errors[:, 0], errors[:, 1])
         period = self.config.control_period_s
         regulation = self.config.regulation
         self._tc_s = time_constant_s(regulation.lip_com_height_m)
@@ -814,9 +817,9 @@ class WalkingController(LeafSystem):
         """Joint-level PD through the foot-fixed output Jacobian, plus feedforward, written
         into ``u`` (N m, actuator order)."""
         columns, kp, kd = self._pd[stance]
-        errors = np.empty((9, 2))
-        errors[:, 0] = h_d - measured.h
-        errors[:, 1] = hd_dot - measured.hdot_rigid
+        errors, position_errors, rate_errors = self._output_errors
+        np.subtract(h_d, measured.h, out=position_errors)
+        np.subtract(hd_dot, measured.hdot_rigid, out=rate_errors)
         joint_errors = solve(measured.J_motor, errors)
         u[:] = u_ff  # the stance toe keeps the gait's feedforward, zero
         u[columns] += kp * joint_errors[:, 0] + kd * joint_errors[:, 1]
