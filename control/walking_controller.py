@@ -520,9 +520,10 @@ class WalkingController(LeafSystem):
         t = context.get_time()
         x = self._state_port.Eval(context)
         q, v = x[: self._nq], x[self._nq :]
-        stored = state.get_mutable_vector(self._memory_index).get_mutable_value()
+        # the update starts from the current discrete state: the memory and the last torques
+        stored = state.get_mutable_value(self._memory_index)
         memory = WalkingMemory.on(stored, self._memory_parts, self.config)
-        u_last = context.get_discrete_state(self._torque_index).value()
+        u = state.get_mutable_value(self._torque_index)  # the last tick's until written
         config = self.config
         command = VelocityCommand(*self._command_port.Eval(context).tolist())
         if memory.ticks == 0:  # the gait is looked up at the first command's speed
@@ -533,7 +534,7 @@ class WalkingController(LeafSystem):
         snapshot = self._kinematics.update(q, v)
         swing = swing_side(memory.phase.stance)
         force = (
-            self._loads.vertical_force_N(snapshot, swing, float(u_last[self._toe_actuator[swing]]))
+            self._loads.vertical_force_N(snapshot, swing, float(u[self._toe_actuator[swing]]))
             if memory.phase.needs_force(t)
             else 0.0
         )
@@ -566,7 +567,7 @@ class WalkingController(LeafSystem):
         h_d, dh_d = reference.outputs(tau)
         u_ff, _ = reference.feedforward(tau)
         if config.swing_feedforward_on_unloading:
-            u_ff = self._unloading_feedforward(u_ff, snapshot, u_last, memory, switched, tau)
+            u_ff = self._unloading_feedforward(u_ff, snapshot, u, memory, switched, tau)
         offsets = self._placement_offsets(snapshot, yaw, v_hat, memory, command, tau, stance)
         self._apply_offsets(h_d, dh_d, offsets, tau)
         if config.landing_extension_m and tau > config.landing_start_phase:
@@ -589,11 +590,10 @@ class WalkingController(LeafSystem):
             dh_d += ddecay[0] * memory.start_error + ddecay[1] * memory.start_error_rate
         hd_dot = dh_d / step_time if raw_phase < 1.0 else np.zeros(9)
 
-        u = state.get_mutable_vector(self._torque_index).get_mutable_value()
         self._torques(measured, h_d, hd_dot, u_ff, stance, u)
         memory.ticks += 1
         memory.store(stored, self._memory_parts)
-        diagnostics = state.get_mutable_vector(self._diagnostics_index).get_mutable_value()
+        diagnostics = state.get_mutable_value(self._diagnostics_index)
         diagnostics[:-1] = [
             t, command.vx_mps, command.vy_mps, command.yaw_rate_radps, *v_hat.tolist(),
             *u.tolist(), *(measured.h - h_d).tolist(), *offsets, tau, stance == "left",
