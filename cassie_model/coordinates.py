@@ -37,7 +37,15 @@ def pelvis_yaw_rad(q: np.ndarray) -> float:
     >>> round(pelvis_yaw_rad(np.array([np.cos(0.3), 0.0, 0.0, np.sin(0.3)])), 12)
     0.6
     """
-    w, x, y, z = np.asarray(q[:4], dtype=float).tolist()
+    return quaternion_yaw_rad(*np.asarray(q[:4], dtype=float).tolist())
+
+
+def quaternion_yaw_rad(w: float, x: float, y: float, z: float) -> float:
+    """:func:`pelvis_yaw_rad` of the quaternion ``(w, x, y, z)`` on floats.
+
+    >>> quaternion_yaw_rad(1.0, 0.0, 0.0, 0.0)
+    0.0
+    """
     return math.atan2(2 * (w * z + x * y), w * w + x * x - y * y - z * z)
 
 

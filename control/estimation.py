@@ -19,6 +19,8 @@
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 import numpy as np
 
 from cassie_model.coordinates import to_heading
@@ -61,8 +63,8 @@ class VelocityEstimator:
         """Length of the vector that holds an estimator's samples."""
         return 1 + 3 * cls.window_samples(window_s, sample_period_s)
 
-    def add(self, time_s: float, pelvis_xy_W: np.ndarray) -> None:
-        """Record the pelvis position (m, world) at ``time_s``."""
+    def add(self, time_s: float, pelvis_xy_W: Sequence[float]) -> None:
+        """Record the pelvis position (m, world x and y) at ``time_s``."""
         count = int(self._data[0])
         k = count % self._size
         self._xy[k], self._t[k] = pelvis_xy_W, time_s
@@ -72,9 +74,9 @@ class VelocityEstimator:
         """Average velocity (m/s, world x and y) over the window."""
         return np.array(self._velocity_W())
 
-    def velocity_H(self, yaw_rad: float) -> np.ndarray:
+    def velocity_H(self, yaw_rad: float) -> tuple[float, float]:
         """Average velocity (m/s) in the heading frame of ``yaw_rad`` (x forward, y left)."""
-        return np.array(to_heading(yaw_rad, *self._velocity_W()))
+        return to_heading(yaw_rad, *self._velocity_W())
 
     def _velocity_W(self) -> tuple[float, float]:
         count = int(self._data[0])

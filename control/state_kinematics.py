@@ -100,7 +100,6 @@ class KinematicsSnapshot:
         v: generalized velocities.
         R_WP: pelvis orientation (3 x 3).
         legs: :class:`LegState` by side.
-        J_rod: the two rods' length Jacobians, left then right (2 x nv).
         gravity: gravity generalized forces ``tau_g(q)`` (nv, N or N m).
         com_W: whole-robot centre of mass (m).
         com_velocity_W: its velocity (m/s).
@@ -112,11 +111,15 @@ class KinematicsSnapshot:
     v: np.ndarray
     R_WP: np.ndarray
     legs: dict[str, LegState]
-    J_rod: np.ndarray
     gravity: np.ndarray
     com_W: np.ndarray
     com_velocity_W: np.ndarray
     outputs: StanceOutputs
+
+    @property
+    def J_rod(self) -> np.ndarray:
+        """The two rods' length Jacobians, left then right (2 x nv; a copy)."""
+        return np.vstack([self.legs[side].J_rod for side in SIDES])
 
 
 class StateKinematics:
@@ -142,8 +145,6 @@ class StateKinematics:
             for stance in SIDES
         }
         self._body = [slices[name] for name in ("R_WP", "gravity", "com_W", "com_velocity_W")]
-        rods = [slices[f"{side}.J_rod"][0] for side in SIDES]
-        self._rods = np.r_[tuple(np.arange(part.start, part.stop) for part in rods)]
         self._current: KinematicsSnapshot | None = None
 
     def read(self, q: np.ndarray, v: np.ndarray) -> KinematicsSnapshot:
@@ -160,11 +161,10 @@ class StateKinematics:
             snapshot = self._current = self._snapshot(values, q, v)
         else:
             snapshot.q, snapshot.v = q, v
-            np.take(values, self._rods, out=snapshot.J_rod.reshape(-1))
         return snapshot
 
     def _snapshot(self, values: np.ndarray, q: np.ndarray, v: np.ndarray) -> KinematicsSnapshot:
-        """The snapshot whose arrays are views of ``values`` (``J_rod`` a copy)."""
+        """The snapshot whose arrays are views of ``values``."""
         R_WP, gravity, com_W, com_velocity_W = (
             values[part].reshape(shape) for part, shape in self._body
         )
@@ -173,7 +173,6 @@ class StateKinematics:
             v=v,
             R_WP=R_WP,
             legs={side: LegState(values, parts) for side, parts in self._legs.items()},
-            J_rod=values[self._rods].reshape(len(SIDES), -1),
             gravity=gravity,
             com_W=com_W,
             com_velocity_W=com_velocity_W,

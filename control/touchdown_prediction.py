@@ -43,11 +43,19 @@ def com_state_H(
             their mean.
         yaw_rad: pelvis heading (rad).
     """
+    position, velocity = com_state_values_H(com_W, com_velocity_W, stance_contact_W, yaw_rad)
+    return np.array(position), np.array(velocity)
+
+
+def com_state_values_H(
+    com_W: np.ndarray, com_velocity_W: np.ndarray, stance_contact_W: np.ndarray, yaw_rad: float
+) -> tuple[tuple[float, float], tuple[float, float]]:
+    """:func:`com_state_H` as floats (for code run at every control tick)."""
     feet_x, feet_y = stance_contact_W[:2].tolist()
     com_x, com_y, _ = com_W.tolist()
     x, y = com_x - sum(feet_x) / len(feet_x), com_y - sum(feet_y) / len(feet_y)
     vx, vy, _ = com_velocity_W.tolist()
-    return np.array(to_heading(yaw_rad, x, y)), np.array(to_heading(yaw_rad, vx, vy))
+    return to_heading(yaw_rad, x, y), to_heading(yaw_rad, vx, vy)
 
 
 def predicted_touchdown_velocity_H(
@@ -65,8 +73,18 @@ def predicted_touchdown_velocity_H(
     >>> v.tolist()
     [0.0, 0.0]
     """
-    return np.array(lip_velocity_mps(com_from_foot_H.tolist(), com_velocity_H.tolist(),
-                                     max(remaining_s, 0.0), tc_s))  # fmt: skip
+    return np.array(predicted_touchdown_velocity_values_H(
+        np.asarray(com_from_foot_H, dtype=float).tolist(),
+        np.asarray(com_velocity_H, dtype=float).tolist(), remaining_s, tc_s,
+    ))  # fmt: skip
+
+
+def predicted_touchdown_velocity_values_H(
+    com_from_foot_H: Sequence[float], com_velocity_H: Sequence[float], remaining_s: float,
+    tc_s: float,
+) -> list[float]:  # fmt: skip
+    """:func:`predicted_touchdown_velocity_H` on floats (for code run at every control tick)."""
+    return lip_velocity_mps(com_from_foot_H, com_velocity_H, max(remaining_s, 0.0), tc_s)
 
 
 class NominalTouchdownPrediction:

@@ -59,6 +59,7 @@ from __future__ import annotations
 import dataclasses
 import math
 import operator
+import struct
 from dataclasses import dataclass, field
 from typing import Protocol
 
@@ -69,7 +70,7 @@ from pydrake.systems.framework import Context, DiscreteValues, LeafSystem
 from cassie_model.coordinates import (
     CassieCoordinates,
     heading_rotation,
-    pelvis_yaw_rad,
+    quaternion_yaw_rad,
     to_heading,
 )
 from cassie_model.outputs import OUTPUT_MIRROR_SIGN, swing_side
@@ -94,8 +95,8 @@ from control.terrain import Terrain
 from control.touchdown_prediction import (
     LateralTouchdownPrediction,
     NominalTouchdownPrediction,
-    com_state_H,
-    predicted_touchdown_velocity_H,
+    com_state_values_H,
+    predicted_touchdown_velocity_values_H,
 )
 from gaitlib.core.library import SpeedSlice
 from optimize.gait import Gait
@@ -221,6 +222,7 @@ _MEMORY_SCALARS = ("lookup_speed_mps", "lookup_lateral_mps", "touchdown_speed_mp
                    "stride_t_s", "last_touchdown_x_m", "last_touchdown_y_m",
                    "last_touchdown_t_s", "ticks")  # fmt: skip
 _memory_scalars = operator.attrgetter(*_MEMORY_SCALARS)
+_PACK_COMMAND = struct.Struct("3d").pack
 
 
 @dataclass
@@ -441,6 +443,7 @@ class WalkingController(LeafSystem):
         self._outputs = OutputKinematics(plant)
         self._loads = FootLoadEstimator()
         self._slices: dict[tuple[float, float, str], SpeedSlice] = {}
+        self._commands: dict[bytes, VelocityCommand] = {}
         self._toe_actuator = {s: self._coords.actuator_names.index(f"toe_{s}") for s in SIDES}
         self._leg_actuators = {
             s: [i for i, n in enumerate(self._coords.actuator_names) if n.endswith(f"_{s}")]
@@ -525,11 +528,12 @@ class WalkingController(LeafSystem):
         memory = WalkingMemory.on(stored, self._memory_parts, self.config)
         u = state.get_mutable_value(self._torque_index)  # the last tick's until written
         config = self.config
-        command = VelocityCommand(*self._command_port.Eval(context).tolist())
+        command = self._velocity_command(*self._command_port.Eval(context).tolist())
         if memory.ticks == 0:  # the gait is looked up at the first command's speed
             memory.lookup_speed_mps = memory.touchdown_speed_mps = command.vx_mps
-        yaw = pelvis_yaw_rad(q)
-        memory.velocity.add(t, q[4:6])
+        qw, qx, qy, qz, x_W, y_W = x[:6].tolist()  # pelvis quaternion and position
+        yaw = quaternion_yaw_rad(qw, qx, qy, qz)
+        memory.velocity.add(t, (x_W, y_W))
         v_hat = memory.velocity.velocity_H(yaw)
         snapshot = self._kinematics.update(q, v)
         swing = swing_side(memory.phase.stance)
@@ -541,7 +545,7 @@ class WalkingController(LeafSystem):
         switched = memory.phase.update(t, force, self._loads.clearance_m(snapshot, swing))
         if switched:
             self._stride_update(memory, t, q, yaw, command.vy_mps)
-            memory.touchdown_speed_mps = float(v_hat[0])
+            memory.touchdown_speed_mps = v_hat[0]
             change = config.max_speed_change_mps
             memory.lookup_speed_mps += min(
                 max(command.vx_mps - memory.lookup_speed_mps, -change), change
@@ -595,7 +599,7 @@ class WalkingController(LeafSystem):
         memory.store(stored, self._memory_parts)
         diagnostics = state.get_mutable_value(self._diagnostics_index)
         diagnostics[:-1] = [
-            t, command.vx_mps, command.vy_mps, command.yaw_rate_radps, *v_hat.tolist(),
+            t, command.vx_mps, command.vy_mps, command.yaw_rate_radps, *v_hat,
             *u.tolist(), *(measured.h - h_d).tolist(), *offsets, tau, stance == "left",
             reference.clamped, memory.step_height_m,
         ]  # fmt: skip
@@ -610,6 +614,19 @@ class WalkingController(LeafSystem):
         for name in ("stride_t_s", "last_touchdown_t_s"):
             scalars[_MEMORY_SCALARS.index(name)] = math.nan
         return scalars
+
+    def _velocity_command(self, vx_mps: float, vy_mps: float,
+                          yaw_rate_radps: float) -> VelocityCommand:  # fmt: skip
+        """``VelocityCommand(vx_mps, vy_mps, yaw_rate_radps)``, the one made for the same
+        values (bit for bit) kept: a tick's commands change at most once a step."""
+        key = _PACK_COMMAND(vx_mps, vy_mps, yaw_rate_radps)
+        command = self._commands.get(key)
+        if command is None:
+            command = VelocityCommand(vx_mps, vy_mps, yaw_rate_radps)
+            if len(self._commands) >= 8:
+                self._commands.clear()
+            self._commands[key] = command
+        return command
 
     def _stride_update(self, memory: WalkingMemory, t: float, q: np.ndarray, yaw: float,
                        command_vy_mps: float) -> None:  # fmt: skip
@@ -668,25 +685,29 @@ class WalkingController(LeafSystem):
             command.yaw_rate_radps, memory.heading_command_rad - (yaw - gait_yaw), step_time,
             config,
         )  # fmt: skip
-        com_H, com_velocity_H = com_state_H(
+        com_H, com_velocity_H = com_state_values_H(
             snapshot.com_W, snapshot.com_velocity_W, snapshot.legs[stance].contact_W, yaw
         )
         remaining = step_time * (1.0 - tau)
         if config.mode == "library":
-            touchdown = predicted_touchdown_velocity_H(com_H, com_velocity_H, remaining, self._tc_s)
+            _, touchdown_y = predicted_touchdown_velocity_values_H(
+                com_H, com_velocity_H, remaining, self._tc_s
+            )
             # the lateral command beyond the lateral speed the gait itself walks
-            beyond = VelocityCommand(memory.lookup_speed_mps,
-                                     command.vy_mps - memory.lookup_lateral_mps,
-                                     command.yaw_rate_radps)  # fmt: skip
+            beyond = self._velocity_command(memory.lookup_speed_mps,
+                                            command.vy_mps - memory.lookup_lateral_mps,
+                                            command.yaw_rate_radps)  # fmt: skip
             pitch, roll = library_offsets(
-                float(v_hat[0]), memory.touchdown_speed_mps, memory.distance_error_m,
-                float(touchdown[1]), gait_touchdown_y, beyond, config,
+                v_hat[0], memory.touchdown_speed_mps, memory.distance_error_m,
+                touchdown_y, gait_touchdown_y, beyond, config,
                 memory.lateral_shift_mps,
             )  # fmt: skip
             if self._terrain is not None:
-                pitch = self._pitch_on_tread(snapshot, yaw, memory, pitch, roll, com_H,
-                                             com_velocity_H, remaining, stance)  # fmt: skip
+                pitch = self._pitch_on_tread(snapshot, yaw, memory, pitch, roll,
+                                             np.array(com_H), np.array(com_velocity_H),
+                                             remaining, stance)  # fmt: skip
             return pitch, roll, yaw_offset
+        com_H, com_velocity_H = np.array(com_H), np.array(com_velocity_H)
         # lip: foot placement of the pendulum, as leg angles at the touchdown leg length
         h_end, _ = self._reference(memory, stance).outputs(1.0)
         target = VelocityCommand(memory.lookup_speed_mps, command.vy_mps, command.yaw_rate_radps)

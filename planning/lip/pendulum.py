@@ -10,6 +10,7 @@ plane slope, so the 3D solution is the 2D one applied to each horizontal axis.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -63,7 +64,7 @@ def lip_state(
 
 
 def lip_velocity_mps(
-    position_m: list[float], velocity_mps: list[float], time_s: float, tc_s: float
+    position_m: Sequence[float], velocity_mps: Sequence[float], time_s: float, tc_s: float
 ) -> list[float]:
     """The velocity of :func:`lip_state` on plain floats, per axis (for code run at every
     control tick, where NumPy's per-call cost exceeds the arithmetic).
