@@ -229,16 +229,20 @@ def keep_foot_depth(
 
     pitch, roll = float(angles[0]), float(angles[1])
     dpitch, droll = float(dangles[0]), float(dangles[1])
-
-    def g_and_rate(pitch: float, roll: float) -> tuple[float, float]:
-        tp, tr = math.tan(pitch), math.tan(roll)
-        g = math.sqrt(1.0 + tp * tp + tr * tr)
-        return g, (tp * (1.0 + tp * tp) * dpitch + tr * (1.0 + tr * tr) * droll) / g
-
-    g0, dg0 = g_and_rate(pitch, roll)
-    g1, dg1 = g_and_rate(pitch + float(offsets[0]), roll + float(offsets[1]))
+    g0, dg0 = _depth_factor_and_rate(pitch, roll, dpitch, droll)
+    g1, dg1 = _depth_factor_and_rate(pitch + float(offsets[0]), roll + float(offsets[1]),
+                                     dpitch, droll)  # fmt: skip
     ratio = g1 / g0
     return length_m * ratio, dlength * ratio + length_m * (dg1 * g0 - g1 * dg0) / g0**2
+
+
+def _depth_factor_and_rate(pitch: float, roll: float, dpitch: float,
+                           droll: float) -> tuple[float, float]:  # fmt: skip
+    """``g = sqrt(1 + tan^2 pitch + tan^2 roll)`` of :func:`keep_foot_depth` and its phase
+    derivative, given the angles' phase derivatives."""
+    tp, tr = math.tan(pitch), math.tan(roll)
+    g = math.sqrt(1.0 + tp * tp + tr * tr)
+    return g, (tp * (1.0 + tp * tp) * dpitch + tr * (1.0 + tr * tr) * droll) / g
 
 
 def heading_offset(

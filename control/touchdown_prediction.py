@@ -171,7 +171,7 @@ class NominalTouchdownPrediction:
         vx, vy, yaw = self._row(speed_mps, tau)
         return (vx, -vy, -yaw) if stance == "left" else (vx, vy, yaw)
 
-    def _row(self, speed_mps: float, tau: float) -> list[float]:
+    def _row(self, speed_mps: float, tau: float) -> tuple[float, float, float]:
         """(vx, vy, pelvis yaw) of the right-stance gaits at a speed and phase."""
         tau = min(max(float(tau), 0.0), 1.0)
         rows = self._rows.get(speed_mps)
@@ -185,7 +185,8 @@ class NominalTouchdownPrediction:
         phases = self._phase_list
         k = max(min(bisect.bisect_right(phases, tau), len(phases) - 1), 1)
         w = (tau - phases[k - 1]) / (phases[k] - phases[k - 1])
-        return [(1.0 - w) * a + w * b for a, b in zip(rows[k - 1], rows[k], strict=True)]
+        (vx0, vy0, yaw0), (vx1, vy1, yaw1) = rows[k - 1], rows[k]
+        return (1.0 - w) * vx0 + w * vx1, (1.0 - w) * vy0 + w * vy1, (1.0 - w) * yaw0 + w * yaw1
 
 
 class LateralTouchdownPrediction:

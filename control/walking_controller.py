@@ -452,11 +452,11 @@ class WalkingController(LeafSystem):
         self._nq = plant.num_positions()
         self._nu = len(self._coords.actuator_names)
         gains = self._gain_vectors(self.config.gains)
-        self._pd = {}  # per stance: J_motor's columns and their gains
+        self._pd = {}  # per stance: J_motor's columns and their (kp, kd) gains as columns
         for stance in SIDES:
             columns = np.array(self._outputs.motor_columns(stance))
             kp, kd = gains[stance]
-            self._pd[stance] = (columns, kp[columns], kd[columns])
+            self._pd[stance] = (columns, np.column_stack([kp[columns], kd[columns]]))
         # the output errors of a tick (position, rate), its two columns as views
         errors = np.zeros((9, 2), order="F")
         self._output_errors = (errors, errors[:, 0], errors[:, 1])
@@ -837,10 +837,10 @@ class WalkingController(LeafSystem):
     def _torques(self, measured, h_d, hd_dot, u_ff, stance, u: np.ndarray) -> None:
         """Joint-level PD through the foot-fixed output Jacobian, plus feedforward, written
         into ``u`` (N m, actuator order)."""
-        columns, kp, kd = self._pd[stance]
+        columns, gains = self._pd[stance]
         errors, position_errors, rate_errors = self._output_errors
         np.subtract(h_d, measured.h, out=position_errors)
         np.subtract(hd_dot, measured.hdot_rigid, out=rate_errors)
         joint_errors = solve(measured.J_motor, errors)
         u[:] = u_ff  # the stance toe keeps the gait's feedforward, zero
-        u[columns] += kp * joint_errors[:, 0] + kd * joint_errors[:, 1]
+        u[columns] += (gains * joint_errors).sum(axis=1)  # kp e + kd de/dt per motor
