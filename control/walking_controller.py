@@ -78,7 +78,7 @@ from cassie_model.parameters import SIDES
 from control.commands import VelocityCommand
 from control.estimation import FootLoadEstimator, VelocityEstimator
 from control.footstep import FootstepConfig, plan_footstep
-from control.output_kinematics import OutputKinematics
+from control.output_kinematics import OutputKinematics, OutputState
 from control.phase import PhaseConfig, StepPhase
 from control.regulation import (
     RegulationConfig,
@@ -444,6 +444,7 @@ class WalkingController(LeafSystem):
         self._loads = FootLoadEstimator()
         self._slices: dict[tuple[float, float, str], SpeedSlice] = {}
         self._commands: dict[bytes, VelocityCommand] = {}
+        self._measured: dict[str, OutputState] = {}
         self._toe_actuator = {s: self._coords.actuator_names.index(f"toe_{s}") for s in SIDES}
         self._leg_actuators = {
             s: [i for i, n in enumerate(self._coords.actuator_names) if n.endswith(f"_{s}")]
@@ -582,7 +583,9 @@ class WalkingController(LeafSystem):
         overdue = raw_phase - 1.0
         if overdue > 0.0:  # no touchdown yet: reach down for the ground
             h_d[SWING_LENGTH] += config.reach_rate_mps * overdue * step_time
-        measured = self._outputs.evaluate(snapshot, stance)
+        measured = self._measured.get(stance)
+        if measured is None:  # views of the reused snapshot's arrays: made once per stance
+            measured = self._measured[stance] = self._outputs.evaluate(snapshot, stance)
         if switched or memory.ticks == 0:
             memory.start_error[BLENDED_OUTPUTS] = (measured.h - h_d)[BLENDED_OUTPUTS]
             memory.start_error_rate[BLENDED_OUTPUTS] = (measured.hdot * step_time - dh_d)[
