@@ -527,7 +527,7 @@ class WalkingController(LeafSystem):
         # the update starts from the current discrete state: the memory and the last torques
         stored = state.get_mutable_value(self._memory_index)
         memory = WalkingMemory.on(stored, self._memory_parts, self.config)
-        u = state.get_mutable_value(self._torque_index)  # the last tick's until written
+        u = state.get_mutable_value(self._torque_index)  # the last torques until written
         config = self.config
         command = self._velocity_command(*self._command_port.Eval(context).tolist())
         if memory.ticks == 0:  # the gait is looked up at the first command's speed
@@ -620,8 +620,9 @@ class WalkingController(LeafSystem):
 
     def _velocity_command(self, vx_mps: float, vy_mps: float,
                           yaw_rate_radps: float) -> VelocityCommand:  # fmt: skip
-        """``VelocityCommand(vx_mps, vy_mps, yaw_rate_radps)``, the one made for the same
-        values (bit for bit) kept: a tick's commands change at most once a step."""
+        """``VelocityCommand(vx_mps, vy_mps, yaw_rate_radps)``; the last few made are kept
+        by their values (bit for bit) and returned again, as most commands repeat from one
+        tick to the next."""
         key = _PACK_COMMAND(vx_mps, vy_mps, yaw_rate_radps)
         command = self._commands.get(key)
         if command is None:
