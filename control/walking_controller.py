@@ -58,6 +58,8 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import operator
+import struct
 from dataclasses import dataclass, field
 from typing import Protocol
 
@@ -68,7 +70,7 @@ from pydrake.systems.framework import Context, DiscreteValues, LeafSystem
 from cassie_model.coordinates import (
     CassieCoordinates,
     heading_rotation,
-    pelvis_yaw_rad,
+    quaternion_yaw_rad,
     to_heading,
 )
 from cassie_model.outputs import OUTPUT_MIRROR_SIGN, swing_side
@@ -76,7 +78,7 @@ from cassie_model.parameters import SIDES
 from control.commands import VelocityCommand
 from control.estimation import FootLoadEstimator, VelocityEstimator
 from control.footstep import FootstepConfig, plan_footstep
-from control.output_kinematics import OutputKinematics
+from control.output_kinematics import OutputKinematics, OutputState
 from control.phase import PhaseConfig, StepPhase
 from control.regulation import (
     RegulationConfig,
@@ -93,8 +95,8 @@ from control.terrain import Terrain
 from control.touchdown_prediction import (
     LateralTouchdownPrediction,
     NominalTouchdownPrediction,
-    com_state_H,
-    predicted_touchdown_velocity_H,
+    com_state_values_H,
+    predicted_touchdown_velocity_values_H,
 )
 from gaitlib.core.library import SpeedSlice
 from optimize.gait import Gait
@@ -103,8 +105,6 @@ from planning.lip.pendulum import time_constant_s
 BLENDED_OUTPUTS = np.array([1, 3, 4, 5, 6, 7, 8])
 """Outputs whose start-of-step error is blended out (all but torso roll and pitch)."""
 SWING_ROLL, SWING_YAW, SWING_PITCH, SWING_LENGTH = 4, 5, 6, 7
-_LEG_ANGLES = [SWING_PITCH, SWING_ROLL]
-_PLACED = [SWING_PITCH, SWING_ROLL, SWING_YAW]
 
 
 class GaitReference(Protocol):
@@ -221,6 +221,8 @@ _MEMORY_SCALARS = ("lookup_speed_mps", "lookup_lateral_mps", "touchdown_speed_mp
                    "swing_feedforward_share", "lateral_shift_mps", "stride_x_m", "stride_y_m",
                    "stride_t_s", "last_touchdown_x_m", "last_touchdown_y_m",
                    "last_touchdown_t_s", "ticks")  # fmt: skip
+_memory_scalars = operator.attrgetter(*_MEMORY_SCALARS)
+_PACK_COMMAND = struct.Struct("3d").pack
 
 
 @dataclass
@@ -295,22 +297,22 @@ class WalkingMemory:
     def on(cls, vector: np.ndarray, parts: dict[str, slice], config: WalkingConfig):
         """The memory stored in ``vector`` (the velocity and start errors as views of it)."""
         regulation = config.regulation
-        scalars = vector[parts["scalars"]].tolist()
+        # the phase, then the scalars (the layout's first two parts)
+        head = vector[: parts["scalars"].stop].tolist()
         return cls(
-            StepPhase.from_vector(config.phase, vector[parts["phase"]]),
+            StepPhase.from_values(config.phase, head),
             VelocityEstimator(
                 regulation.sagittal_window_s, config.control_period_s, vector[parts["velocity"]]
             ),  # fmt: skip
-            *scalars[:-1],
-            int(scalars[-1]),
+            *head[StepPhase.VECTOR_SIZE : -1],
+            int(head[-1]),
             vector[parts["start_error"]],
             vector[parts["start_error_rate"]],
         )
 
     def store(self, vector: np.ndarray, parts: dict[str, slice]) -> None:
         """Write the phase and the scalars back into ``vector`` (the views are in it)."""
-        vector[parts["phase"]] = self.phase.to_vector()
-        vector[parts["scalars"]] = [getattr(self, name) for name in _MEMORY_SCALARS]
+        vector[: parts["scalars"].stop] = (*self.phase.to_values(), *_memory_scalars(self))
 
 
 DIAGNOSTICS = {
@@ -441,6 +443,8 @@ class WalkingController(LeafSystem):
         self._outputs = OutputKinematics(plant)
         self._loads = FootLoadEstimator()
         self._slices: dict[tuple[float, float, str], SpeedSlice] = {}
+        self._commands: dict[bytes, VelocityCommand] = {}
+        self._measured: dict[str, OutputState] = {}
         self._toe_actuator = {s: self._coords.actuator_names.index(f"toe_{s}") for s in SIDES}
         self._leg_actuators = {
             s: [i for i, n in enumerate(self._coords.actuator_names) if n.endswith(f"_{s}")]
@@ -449,11 +453,14 @@ class WalkingController(LeafSystem):
         self._nq = plant.num_positions()
         self._nu = len(self._coords.actuator_names)
         gains = self._gain_vectors(self.config.gains)
-        self._pd = {}  # per stance: J_motor's columns and their gains
+        self._pd = {}  # per stance: J_motor's columns and their (kp, kd) gains as columns
         for stance in SIDES:
             columns = np.array(self._outputs.motor_columns(stance))
             kp, kd = gains[stance]
-            self._pd[stance] = (columns, kp[columns], kd[columns])
+            self._pd[stance] = (columns, np.column_stack([kp[columns], kd[columns]]))
+        # the output errors of a tick (position, rate), its two columns as views
+        errors = np.zeros((9, 2), order="F")
+        self._output_errors = (errors, errors[:, 0], errors[:, 1])
         period = self.config.control_period_s
         regulation = self.config.regulation
         self._tc_s = time_constant_s(regulation.lip_com_height_m)
@@ -517,27 +524,29 @@ class WalkingController(LeafSystem):
         t = context.get_time()
         x = self._state_port.Eval(context)
         q, v = x[: self._nq], x[self._nq :]
-        stored = state.get_mutable_vector(self._memory_index).get_mutable_value()
+        # the update starts from the current discrete state: the memory and the last torques
+        stored = state.get_mutable_value(self._memory_index)
         memory = WalkingMemory.on(stored, self._memory_parts, self.config)
-        u_last = context.get_discrete_state(self._torque_index).value()
+        u = state.get_mutable_value(self._torque_index)  # the last torques until written
         config = self.config
-        command = VelocityCommand(*self._command_port.Eval(context).tolist())
+        command = self._velocity_command(*self._command_port.Eval(context).tolist())
         if memory.ticks == 0:  # the gait is looked up at the first command's speed
             memory.lookup_speed_mps = memory.touchdown_speed_mps = command.vx_mps
-        yaw = pelvis_yaw_rad(q)
-        memory.velocity.add(t, q[4:6])
+        qw, qx, qy, qz, x_W, y_W = x[:6].tolist()  # pelvis quaternion and position
+        yaw = quaternion_yaw_rad(qw, qx, qy, qz)
+        memory.velocity.add(t, (x_W, y_W))
         v_hat = memory.velocity.velocity_H(yaw)
-        snapshot = self._kinematics.read(q, v)
+        snapshot = self._kinematics.update(q, v)
         swing = swing_side(memory.phase.stance)
         force = (
-            self._loads.vertical_force_N(snapshot, swing, float(u_last[self._toe_actuator[swing]]))
+            self._loads.vertical_force_N(snapshot, swing, float(u[self._toe_actuator[swing]]))
             if memory.phase.needs_force(t)
             else 0.0
         )
         switched = memory.phase.update(t, force, self._loads.clearance_m(snapshot, swing))
         if switched:
             self._stride_update(memory, t, q, yaw, command.vy_mps)
-            memory.touchdown_speed_mps = float(v_hat[0])
+            memory.touchdown_speed_mps = v_hat[0]
             change = config.max_speed_change_mps
             memory.lookup_speed_mps += min(
                 max(command.vx_mps - memory.lookup_speed_mps, -change), change
@@ -547,14 +556,14 @@ class WalkingController(LeafSystem):
                     max(command.vy_mps - memory.lookup_lateral_mps, -change), change
                 )
         # the regulation follows the speed the gait is looked up at, which ramps to the command
-        target = VelocityCommand(memory.lookup_speed_mps, command.vy_mps, command.yaw_rate_radps)
         memory.heading_command_rad += command.yaw_rate_radps * config.control_period_s
-        velocity_error = to_heading(yaw, *v[3:5].tolist())[0] - target.vx_mps
+        velocity_error = to_heading(yaw, *v[3:5].tolist())[0] - memory.lookup_speed_mps
         bound = config.regulation.max_integral_m
         distance = memory.distance_error_m + velocity_error * config.control_period_s
         memory.distance_error_m = float(min(max(distance, -bound), bound))
         stance = memory.phase.stance
-        tau = memory.phase.tau(t)
+        raw_phase = memory.phase.raw_phase(t)
+        tau = min(max(raw_phase, 0.0), 1.0)
         step_time = config.phase.step_time_s
         if switched or memory.ticks == 0:  # planned at this tick's placement (known terrain)
             memory.footstep_x_m = memory.footstep_y_m = math.nan
@@ -563,18 +572,20 @@ class WalkingController(LeafSystem):
         h_d, dh_d = reference.outputs(tau)
         u_ff, _ = reference.feedforward(tau)
         if config.swing_feedforward_on_unloading:
-            u_ff = self._unloading_feedforward(u_ff, snapshot, u_last, memory, switched, tau)
-        offsets = self._placement_offsets(snapshot, yaw, v_hat, memory, target, tau, stance)
+            u_ff = self._unloading_feedforward(u_ff, snapshot, u, memory, switched, tau)
+        offsets = self._placement_offsets(snapshot, yaw, v_hat, memory, command, tau, stance)
         self._apply_offsets(h_d, dh_d, offsets, tau)
         if config.landing_extension_m and tau > config.landing_start_phase:
             span = 1.0 - config.landing_start_phase
             w = min((tau - config.landing_start_phase) / span, 1.0)
             h_d[SWING_LENGTH] += config.landing_extension_m * w * w
             dh_d[SWING_LENGTH] += config.landing_extension_m * 2.0 * w / span
-        overdue = memory.phase.raw_phase(t) - 1.0
+        overdue = raw_phase - 1.0
         if overdue > 0.0:  # no touchdown yet: reach down for the ground
             h_d[SWING_LENGTH] += config.reach_rate_mps * overdue * step_time
-        measured = self._outputs.evaluate(snapshot, stance)
+        measured = self._measured.get(stance)
+        if measured is None:  # views of the reused snapshot's arrays: made once per stance
+            measured = self._measured[stance] = self._outputs.evaluate(snapshot, stance)
         if switched or memory.ticks == 0:
             memory.start_error[BLENDED_OUTPUTS] = (measured.h - h_d)[BLENDED_OUTPUTS]
             memory.start_error_rate[BLENDED_OUTPUTS] = (measured.hdot * step_time - dh_d)[
@@ -584,32 +595,19 @@ class WalkingController(LeafSystem):
             decay, ddecay = self._start_blend(tau)
             h_d += decay[0] * memory.start_error + decay[1] * memory.start_error_rate
             dh_d += ddecay[0] * memory.start_error + ddecay[1] * memory.start_error_rate
-        hd_dot = dh_d / step_time if memory.phase.raw_phase(t) < 1.0 else np.zeros(9)
+        hd_dot = dh_d / step_time if raw_phase < 1.0 else np.zeros(9)
 
-        u = self._torques(measured, h_d, hd_dot, u_ff, stance)
-        state.get_mutable_vector(self._torque_index).SetFromVector(u)
+        self._torques(measured, h_d, hd_dot, u_ff, stance, u)
         memory.ticks += 1
         memory.store(stored, self._memory_parts)
-        diagnostics = state.get_mutable_vector(self._diagnostics_index)
-        last_touchdown = t if switched else diagnostics.GetAtIndex(DIAGNOSTICS_SIZE - 1)
-        diagnostics.SetFromVector(
-            np.concatenate(
-                [
-                    (t, command.vx_mps, command.vy_mps, command.yaw_rate_radps),
-                    v_hat,
-                    u,
-                    measured.h - h_d,
-                    offsets,
-                    (
-                        tau,
-                        stance == "left",
-                        reference.clamped,
-                        memory.step_height_m,
-                        last_touchdown,
-                    ),
-                ]
-            )  # fmt: skip
-        )
+        diagnostics = state.get_mutable_value(self._diagnostics_index)
+        diagnostics[:-1] = [
+            t, command.vx_mps, command.vy_mps, command.yaw_rate_radps, *v_hat,
+            *u.tolist(), *(measured.h - h_d).tolist(), *offsets, tau, stance == "left",
+            reference.clamped, memory.step_height_m,
+        ]  # fmt: skip
+        if switched:  # the last entry: the time of the last touchdown
+            diagnostics[-1] = t
 
     @staticmethod
     def initial_memory_scalars() -> np.ndarray:
@@ -619,6 +617,20 @@ class WalkingController(LeafSystem):
         for name in ("stride_t_s", "last_touchdown_t_s"):
             scalars[_MEMORY_SCALARS.index(name)] = math.nan
         return scalars
+
+    def _velocity_command(self, vx_mps: float, vy_mps: float,
+                          yaw_rate_radps: float) -> VelocityCommand:  # fmt: skip
+        """``VelocityCommand(vx_mps, vy_mps, yaw_rate_radps)``; the last few made are kept
+        by their values (bit for bit) and returned again, as most commands repeat from one
+        tick to the next."""
+        key = _PACK_COMMAND(vx_mps, vy_mps, yaw_rate_radps)
+        command = self._commands.get(key)
+        if command is None:
+            command = VelocityCommand(vx_mps, vy_mps, yaw_rate_radps)
+            if len(self._commands) >= 8:
+                self._commands.clear()
+            self._commands[key] = command
+        return command
 
     def _stride_update(self, memory: WalkingMemory, t: float, q: np.ndarray, yaw: float,
                        command_vy_mps: float) -> None:  # fmt: skip
@@ -666,41 +678,45 @@ class WalkingController(LeafSystem):
         return cached
 
     def _placement_offsets(self, snapshot, yaw, v_hat, memory, command, tau, stance):
-        """Swing leg pitch, roll and swing hip yaw offsets (rad)."""
+        """Swing leg pitch, roll and swing hip yaw offsets (rad), towards ``command`` at the
+        forward speed the gait is looked up at."""
         config, step_time = self.config.regulation, self.config.phase.step_time_s
         # the heading walked is the pelvis yaw less the gait's own yaw swing at this phase
-        gait_yaw = self._gait_touchdown.pelvis_yaw_at(
+        _, gait_touchdown_y, gait_yaw = self._gait_touchdown.state_at(
             memory.lookup_speed_mps, tau, stance, memory.lookup_lateral_mps
         )
         yaw_offset = heading_offset(
             command.yaw_rate_radps, memory.heading_command_rad - (yaw - gait_yaw), step_time,
             config,
         )  # fmt: skip
-        com_H, com_velocity_H = com_state_H(
+        com_H, com_velocity_H = com_state_values_H(
             snapshot.com_W, snapshot.com_velocity_W, snapshot.legs[stance].contact_W, yaw
         )
         remaining = step_time * (1.0 - tau)
         if config.mode == "library":
-            touchdown = predicted_touchdown_velocity_H(com_H, com_velocity_H, remaining, self._tc_s)
-            gait_touchdown = self._gait_touchdown.at(memory.lookup_speed_mps, tau, stance,
-                                                     memory.lookup_lateral_mps)  # fmt: skip
-            # the lateral command beyond the lateral speed the gait itself walks
-            beyond = VelocityCommand(
-                command.vx_mps, command.vy_mps - memory.lookup_lateral_mps, command.yaw_rate_radps
+            _, touchdown_y = predicted_touchdown_velocity_values_H(
+                com_H, com_velocity_H, remaining, self._tc_s
             )
+            # the lateral command beyond the lateral speed the gait itself walks
+            beyond = self._velocity_command(memory.lookup_speed_mps,
+                                            command.vy_mps - memory.lookup_lateral_mps,
+                                            command.yaw_rate_radps)  # fmt: skip
             pitch, roll = library_offsets(
-                float(v_hat[0]), memory.touchdown_speed_mps, memory.distance_error_m,
-                float(touchdown[1]), float(gait_touchdown[1]), beyond, config,
+                v_hat[0], memory.touchdown_speed_mps, memory.distance_error_m,
+                touchdown_y, gait_touchdown_y, beyond, config,
                 memory.lateral_shift_mps,
             )  # fmt: skip
             if self._terrain is not None:
-                pitch = self._pitch_on_tread(snapshot, yaw, memory, pitch, roll, com_H,
-                                             com_velocity_H, remaining, stance)  # fmt: skip
-            return np.array([pitch, roll, yaw_offset])
+                pitch = self._pitch_on_tread(snapshot, yaw, memory, pitch, roll,
+                                             np.array(com_H), np.array(com_velocity_H),
+                                             remaining, stance)  # fmt: skip
+            return pitch, roll, yaw_offset
+        com_H, com_velocity_H = np.array(com_H), np.array(com_velocity_H)
         # lip: foot placement of the pendulum, as leg angles at the touchdown leg length
         h_end, _ = self._reference(memory, stance).outputs(1.0)
+        target = VelocityCommand(memory.lookup_speed_mps, command.vy_mps, command.yaw_rate_radps)
         offset = lip_foot_offset_H(
-            com_H, com_velocity_H, remaining, step_time, swing_side(stance), command, config
+            com_H, com_velocity_H, remaining, step_time, swing_side(stance), target, config
         )
         if self._terrain is not None:  # foot from the centre of mass at touchdown
             com_touchdown_H = self._com_touchdown_H(com_H, com_velocity_H, remaining)
@@ -711,11 +727,11 @@ class WalkingController(LeafSystem):
         foot_from_hip = offset + heading_rotation(yaw) @ (snapshot.com_W - hip)[:2]
         pitch, roll = leg_angles_for_foot(foot_from_hip, h_end[SWING_LENGTH])
         limit = config.max_offset_rad
-        return np.array([
-            np.clip(pitch - h_end[SWING_PITCH], -limit, limit),
-            np.clip(roll - h_end[SWING_ROLL], -limit, limit),
+        return (
+            float(np.clip(pitch - h_end[SWING_PITCH], -limit, limit)),
+            float(np.clip(roll - h_end[SWING_ROLL], -limit, limit)),
             yaw_offset,
-        ])  # fmt: skip
+        )  # fmt: skip
 
     def _com_touchdown_H(self, com_H, com_velocity_H, remaining_s) -> np.ndarray:
         """The 3D-LIP's centre of mass at touchdown, from the stance foot (m, heading)."""
@@ -775,15 +791,22 @@ class WalkingController(LeafSystem):
         return float(min(max(needed, -limit), limit))
 
     def _apply_offsets(self, h_d, dh_d, offsets, tau: float) -> None:
-        """Add the blended placement offsets to ``h_d`` (in place), keeping the foot depth."""
+        """Add the blended placement offsets ``(pitch, roll, yaw)`` (rad) to ``h_d`` (in
+        place), keeping the foot depth."""
         b, db = blend(tau)
-        pitch, roll, yaw = (float(o) for o in offsets)
-        angles, rates = h_d[_LEG_ANGLES].tolist(), dh_d[_LEG_ANGLES].tolist()
-        leg = keep_foot_depth(float(h_d[SWING_LENGTH]), float(dh_d[SWING_LENGTH]), angles,
-                              rates, (b * pitch, b * roll))  # fmt: skip
+        pitch, roll, yaw = offsets
+        values, rates = h_d.tolist(), dh_d.tolist()
+        leg = keep_foot_depth(values[SWING_LENGTH], rates[SWING_LENGTH],
+                              (values[SWING_PITCH], values[SWING_ROLL]),
+                              (rates[SWING_PITCH], rates[SWING_ROLL]),
+                              (b * pitch, b * roll))  # fmt: skip
         h_d[SWING_LENGTH], dh_d[SWING_LENGTH] = leg
-        h_d[_PLACED] += (b * pitch, b * roll, b * yaw)
-        dh_d[_PLACED] += (db * pitch, db * roll, db * yaw)
+        h_d[SWING_PITCH] = values[SWING_PITCH] + b * pitch
+        h_d[SWING_ROLL] = values[SWING_ROLL] + b * roll
+        h_d[SWING_YAW] = values[SWING_YAW] + b * yaw
+        dh_d[SWING_PITCH] = rates[SWING_PITCH] + db * pitch
+        dh_d[SWING_ROLL] = rates[SWING_ROLL] + db * roll
+        dh_d[SWING_YAW] = rates[SWING_YAW] + db * yaw
 
     def _unloading_feedforward(self, u_ff, snapshot, u_last, memory, switched, tau):
         """``u_ff`` with the swing leg's part scaled by the share of its foot's load shed
@@ -815,13 +838,13 @@ class WalkingController(LeafSystem):
         d00, d10 = (-6 * s + 6 * s**2) / width, 1 - 4 * s + 3 * s**2
         return (h00, h10), (d00, d10)
 
-    def _torques(self, measured, h_d, hd_dot, u_ff, stance) -> np.ndarray:
-        """Joint-level PD through the foot-fixed output Jacobian, plus feedforward."""
-        columns, kp, kd = self._pd[stance]
-        errors = np.empty((9, 2))
-        errors[:, 0] = h_d - measured.h
-        errors[:, 1] = hd_dot - measured.hdot_rigid
+    def _torques(self, measured, h_d, hd_dot, u_ff, stance, u: np.ndarray) -> None:
+        """Joint-level PD through the foot-fixed output Jacobian, plus feedforward, written
+        into ``u`` (N m, actuator order)."""
+        columns, gains = self._pd[stance]
+        errors, position_errors, rate_errors = self._output_errors
+        np.subtract(h_d, measured.h, out=position_errors)
+        np.subtract(hd_dot, measured.hdot_rigid, out=rate_errors)
         joint_errors = solve(measured.J_motor, errors)
-        u = u_ff.copy()  # the stance toe keeps the gait's feedforward, zero
-        u[columns] += kp * joint_errors[:, 0] + kd * joint_errors[:, 1]
-        return u
+        u[:] = u_ff  # the stance toe keeps the gait's feedforward, zero
+        u[columns] += (gains * joint_errors).sum(axis=1)  # kp e + kd de/dt per motor

@@ -10,6 +10,7 @@ plane slope, so the 3D solution is the 2D one applied to each horizontal axis.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -60,6 +61,20 @@ def lip_state(
     tau = np.asarray(time_s, dtype=float) / tc_s
     cosh, sinh = np.cosh(tau), np.sinh(tau)
     return x0 * cosh + tc_s * v0 * sinh, x0 / tc_s * sinh + v0 * cosh
+
+
+def lip_velocity_mps(
+    position_m: Sequence[float], velocity_mps: Sequence[float], time_s: float, tc_s: float
+) -> list[float]:
+    """The velocity of :func:`lip_state` on plain floats, per axis (for code run at every
+    control tick, where NumPy's per-call cost exceeds the arithmetic).
+
+    >>> lip_velocity_mps([0.1, 0.0], [0.0, 0.2], 0.0, 0.3)
+    [0.0, 0.2]
+    """
+    tau = time_s / tc_s
+    cosh, sinh = math.cosh(tau), math.sinh(tau)
+    return [x0 / tc_s * sinh + v0 * cosh for x0, v0 in zip(position_m, velocity_mps, strict=True)]
 
 
 def orbital_energy(position_m: ArrayLike, velocity_mps: ArrayLike, tc_s: float) -> NDArray:
