@@ -75,7 +75,7 @@ from cassie_model.outputs import OUTPUT_MIRROR_SIGN, swing_side
 from cassie_model.parameters import SIDES
 from control.commands import VelocityCommand
 from control.estimation import FootLoadEstimator, VelocityEstimator
-from control.footstep import FootstepConfig, plan_footstep
+from control.footstep import FootstepConfig, plan_footstep, plan_footsteps, terrain_is_level
 from control.output_kinematics import OutputKinematics
 from control.phase import PhaseConfig, StepPhase
 from control.regulation import (
@@ -216,7 +216,8 @@ class WalkingConfig:
 
 
 _MEMORY_SCALARS = ("lookup_speed_mps", "lookup_lateral_mps", "touchdown_speed_mps",
-                   "heading_command_rad", "distance_error_m", "step_height_m", "footstep_x_m",
+                   "heading_command_rad", "distance_error_m", "step_height_m", "gait_speed_mps",
+                   "footstep_x_m",
                    "footstep_y_m", "footstep_back_m", "footstep_ahead_m", "switch_load_N",
                    "swing_feedforward_share", "lateral_shift_mps", "stride_x_m", "stride_y_m",
                    "stride_t_s", "last_touchdown_x_m", "last_touchdown_y_m",
@@ -240,6 +241,8 @@ class WalkingMemory:
         distance_error_m: integral of the sagittal pelvis velocity error (m), bounded.
         step_height_m: height of this step's planned footstep above the stance foot (m),
             from the known terrain (0 without one).
+        gait_speed_mps: speed this step's gait is looked up at where a footstep plan sets
+            it (m/s, ``footstep.plan_gait_speed``); NaN: ``lookup_speed_mps``.
         footstep_x_m, footstep_y_m: this step's planned footstep (m, world x-y) on a known
             terrain; NaN before it is planned (and without a known terrain).
         footstep_back_m, footstep_ahead_m: how far the foot may land behind and ahead of
@@ -263,6 +266,7 @@ class WalkingMemory:
     heading_command_rad: float
     distance_error_m: float
     step_height_m: float
+    gait_speed_mps: float
     footstep_x_m: float
     footstep_y_m: float
     footstep_back_m: float
@@ -557,7 +561,7 @@ class WalkingController(LeafSystem):
         tau = memory.phase.tau(t)
         step_time = config.phase.step_time_s
         if switched or memory.ticks == 0:  # planned at this tick's placement (known terrain)
-            memory.footstep_x_m = memory.footstep_y_m = math.nan
+            memory.footstep_x_m = memory.footstep_y_m = memory.gait_speed_mps = math.nan
 
         reference = self._reference(memory, stance)
         h_d, dh_d = reference.outputs(tau)
@@ -616,7 +620,7 @@ class WalkingController(LeafSystem):
         """The memory's scalars before the first tick: 0, the touchdown times NaN (none
         yet)."""
         scalars = np.zeros(len(_MEMORY_SCALARS))
-        for name in ("stride_t_s", "last_touchdown_t_s"):
+        for name in ("stride_t_s", "last_touchdown_t_s", "gait_speed_mps"):
             scalars[_MEMORY_SCALARS.index(name)] = math.nan
         return scalars
 
@@ -640,8 +644,9 @@ class WalkingController(LeafSystem):
     def _reference(self, memory: WalkingMemory, stance: str) -> SpeedSlice:
         """The reference of this step: at its looked-up speed, step height and lateral
         speed, for ``stance``."""
-        return self._slice(memory.lookup_speed_mps, memory.step_height_m,
-                           memory.lookup_lateral_mps, stance)  # fmt: skip
+        speed = (memory.lookup_speed_mps if math.isnan(memory.gait_speed_mps)
+                 else memory.gait_speed_mps)  # fmt: skip
+        return self._slice(speed, memory.step_height_m, memory.lookup_lateral_mps, stance)
 
     def _slice(self, speed_mps: float, step_height_m: float, lateral_mps: float,
                stance: str) -> SpeedSlice:  # fmt: skip
@@ -704,8 +709,8 @@ class WalkingController(LeafSystem):
         )
         if self._terrain is not None:  # foot from the centre of mass at touchdown
             com_touchdown_H = self._com_touchdown_H(com_H, com_velocity_H, remaining)
-            offset = self._on_tread_H(com_touchdown_H + offset, memory, snapshot, yaw,
-                                      stance) - com_touchdown_H  # fmt: skip
+            offset = self._on_tread_H(com_touchdown_H + offset, memory, snapshot, yaw, stance,
+                                      com_H, com_velocity_H, remaining) - com_touchdown_H
         hip = snapshot.legs[swing_side(stance)].hip_W
         # the hip moves with the centre of mass until touchdown
         foot_from_hip = offset + heading_rotation(yaw) @ (snapshot.com_W - hip)[:2]
@@ -722,25 +727,16 @@ class WalkingController(LeafSystem):
         c, s = math.cosh(remaining_s / self._tc_s), math.sinh(remaining_s / self._tc_s)
         return com_H * c + com_velocity_H * self._tc_s * s
 
-    def _on_tread_H(self, foot_H, memory, snapshot, yaw, stance) -> np.ndarray:
+    def _on_tread_H(self, foot_H, memory, snapshot, yaw, stance, com_H, com_velocity_H,
+                    remaining_s) -> np.ndarray:  # fmt: skip
         """A predicted footstep (m, from the stance foot, heading frame) kept on its tread of
         the known terrain, planning that tread at the step's first call (class docstring)."""
         stance_xy = snapshot.legs[stance].contact_W.mean(axis=1)[:2]
         to_world = heading_rotation(yaw).T
         foot_W = stance_xy + to_world @ foot_H
-        if math.isnan(memory.footstep_x_m):  # from the gait's own step
-            step_m = memory.lookup_speed_mps * self.config.phase.step_time_s
-            nominal = stance_xy + to_world @ np.array([step_m, foot_H[1]])
-            plan = plan_footstep(self._terrain.height_m, stance_xy, nominal, to_world[:, 0],
-                                 self.config.footstep)  # fmt: skip
-            # the periodic staircase gait whose swing foot rises as much: it lifts off one
-            # step height below the stance foot and lands one above
-            liftoff_xy = snapshot.legs[swing_side(stance)].contact_W.mean(axis=1)[:2]
-            height = self._terrain.height_m
-            rise = plan.step_height_m + height(*stance_xy) - height(*liftoff_xy)
-            memory.step_height_m = float(rise) / 2
-            memory.footstep_x_m, memory.footstep_y_m = (float(c) for c in plan.xy_W)
-            memory.footstep_back_m, memory.footstep_ahead_m = plan.range_m
+        if math.isnan(memory.footstep_x_m):
+            self._plan_step(memory, snapshot, stance, stance_xy, to_world, foot_H[1], com_H,
+                            com_velocity_H, remaining_s)  # fmt: skip
         centre = np.array([memory.footstep_x_m, memory.footstep_y_m])
         along = float(to_world[:, 0] @ (foot_W - centre))
         back, ahead = memory.footstep_back_m, memory.footstep_ahead_m
@@ -749,6 +745,44 @@ class WalkingController(LeafSystem):
         inside = min(self.config.footstep.aim_inside_m, (ahead - back) / 2)
         kept = back + inside if along < back else ahead - inside
         return foot_H + np.array([kept - along, 0.0])
+
+    def _plan_step(self, memory, snapshot, stance, stance_xy, to_world, lateral_m, com_H,
+                   com_velocity_H, remaining_s) -> None:  # fmt: skip
+        """This step's footstep, the range it may land in and its step height (class
+        docstring), into ``memory``."""
+        config, step_time = self.config.footstep, self.config.phase.step_time_s
+        height = self._terrain.height_m
+        direction = to_world[:, 0]
+        lateral_W = to_world @ np.array([0.0, lateral_m])
+        plan = None
+        if config.plan_steps > 0 and not terrain_is_level(height, stance_xy, direction,
+                                                          lateral_W, config):  # fmt: skip
+            plan = plan_footsteps(height, stance_xy, direction, lateral_W, float(com_H[0]),
+                                  float(com_velocity_H[0]), remaining_s,
+                                  memory.lookup_speed_mps, step_time, self._tc_s, config)
+        if plan is not None:
+            xy, step_height = plan.xy_W[0], float(plan.step_height_m[0])
+            back = max(plan.range_m[0], -config.plan_tolerance_m)
+            ahead = min(plan.range_m[1], config.plan_tolerance_m)
+            if config.plan_gait_speed:
+                step_m = float(direction @ (xy - stance_xy))
+                # walking forward, a step back is the gait of a step in place
+                lowest = max(float(self.reference.speeds.min()), min(memory.lookup_speed_mps, 0.0))
+                memory.gait_speed_mps = min(max(step_m / step_time, lowest),
+                                            float(self.reference.speeds.max()))  # fmt: skip
+        else:  # from the gait's own step
+            step_m = memory.lookup_speed_mps * step_time
+            nominal = stance_xy + to_world @ np.array([step_m, lateral_m])
+            footstep = plan_footstep(height, stance_xy, nominal, direction, config)
+            xy, step_height = footstep.xy_W, footstep.step_height_m
+            back, ahead = footstep.range_m
+        # the periodic staircase gait whose swing foot rises as much: it lifts off one
+        # step height below the stance foot and lands one above
+        liftoff_xy = snapshot.legs[swing_side(stance)].contact_W.mean(axis=1)[:2]
+        rise = step_height + height(*stance_xy) - height(*liftoff_xy)
+        memory.step_height_m = float(rise) / 2
+        memory.footstep_x_m, memory.footstep_y_m = (float(c) for c in xy)
+        memory.footstep_back_m, memory.footstep_ahead_m = back, ahead
 
     def _pitch_on_tread(self, snapshot, yaw, memory, pitch, roll, com_H, com_velocity_H,
                         remaining_s, stance) -> float:  # fmt: skip
@@ -766,7 +800,8 @@ class WalkingController(LeafSystem):
         # level, so its offset now is its offset at touchdown
         sole_H = to_heading @ (swing.contact_W.mean(axis=1) - swing.toe_W)[:2]
         foot_H = hip_touchdown_H + depth * np.array([tan_pitch, tan_roll]) + sole_H
-        kept_H = self._on_tread_H(foot_H, memory, snapshot, yaw, stance)
+        kept_H = self._on_tread_H(foot_H, memory, snapshot, yaw, stance, com_H, com_velocity_H,
+                                  remaining_s)  # fmt: skip
         if kept_H[0] == foot_H[0]:
             return pitch
         reach = kept_H[0] - sole_H[0] - hip_touchdown_H[0]

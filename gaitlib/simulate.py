@@ -40,6 +40,7 @@ from control.commands import (
     load_schedule,
     parse_push,
 )
+from control.footstep import FootstepConfig
 from control.plots import write_plots
 from control.regulation import REGULATORS, RegulationConfig
 from control.run import RunConfig, run_walking
@@ -88,6 +89,15 @@ def _parser() -> OneLineParser:
         help="tell the controller the terrain's heights (experimental): footsteps are kept on "
         "treads and each step's gait is looked up at its step height (a library with "
         "staircase gaits, gaitlib.build --step-height)",
+    )
+    parser.add_argument(
+        "--footstep-plan",
+        type=int,
+        default=0,
+        metavar="STEPS",
+        help="with --known-terrain: plan this many footsteps together where the ground ahead "
+        "is not flat, by the speeds they make (control.footstep.plan_footsteps); 0 (the "
+        "default) moves one footstep at a time",
     )
     parser.add_argument(
         "--plant-config",
@@ -141,6 +151,8 @@ def main(argv: list[str] | None = None) -> None:
     args = _parser().parse_args(argv)
     if not (math.isfinite(args.duration) and args.duration > 0):
         fail(f"--duration {args.duration}: must be a positive number of seconds")
+    if args.footstep_plan < 0:
+        fail(f"--footstep-plan {args.footstep_plan}: must be 0 or more steps")
     if args.speed is not None and not math.isfinite(args.speed):
         fail(f"--speed {args.speed}: not a number")
     schedule = _schedule(args)
@@ -159,7 +171,8 @@ def main(argv: list[str] | None = None) -> None:
     config = RunConfig(
         duration_s=args.duration,
         simulation=simulation,
-        controller=WalkingConfig(regulation=RegulationConfig(mode=args.controller)),
+        controller=WalkingConfig(regulation=RegulationConfig(mode=args.controller),
+                                 footstep=FootstepConfig(plan_steps=args.footstep_plan)),
         known_terrain=args.known_terrain,
     )
     with simulated_time_bar(args.duration, "simulating") as bar:
