@@ -56,6 +56,10 @@ class FootstepConfig:
         aim_inside_m: where a footstep would leave its tread, it is aimed this far inside
             the tread's usable part (m; at most half of it), against the error of the
             touchdown prediction.
+        retarget_unreachable: where the swing leg cannot reach its footstep's tread within
+            ``max_pitch_offset_rad``, during the step, the footstep moves to the level
+            position nearest the middle of what it can reach (the step height it was looked up
+            at is kept): a foot landing short of or past its tread would land on a riser.
         plan_steps: footsteps planned together where the terrain ahead is not flat
             (:func:`plan_footsteps`); 0 keeps the one-step move of :func:`plan_footstep`.
         plan_min_step_m, plan_max_step_m: shortest and longest planned step, from the
@@ -85,16 +89,19 @@ class FootstepConfig:
     level_tolerance_m: float = 1e-3
     max_pitch_offset_rad: float = 0.1
     aim_inside_m: float = 0.05
+    retarget_unreachable: bool = True
     plan_steps: int = 0
     plan_min_step_m: float = -0.05
     plan_max_step_m: float = 0.4
     plan_resolution_m: float = 0.01
     plan_speed_weight: float = 1.0
-    plan_step_weight_per_m2: float = 1.0
-    plan_tolerance_m: float = 0.02
+    plan_step_weight_per_m2: float = 0.0
+    plan_placement_weight_per_m2: float = 4.0
+    plan_reach_m: float = 0.08
+    plan_tolerance_m: float = 0.03
     plan_speed_bin_mps: float = 0.05
     plan_pivot_m: float = -0.02
-    plan_gait_speed: bool = True
+    plan_gait_speed: bool = False
 
     def __post_init__(self) -> None:
         if self.plan_steps < 0 or self.plan_resolution_m <= 0.0 or not (
@@ -194,6 +201,11 @@ PLAN_SPEED_SPAN_MPS = 1.0
 """Planned sequences this much faster or slower than the speed to walk at share the end bins
 of the speed (m/s): they are all far from it."""
 
+PLAN_BEYOND_REACH_WEIGHT_PER_M2 = 1e3
+"""Cost of a planned footstep's distance beyond ``plan_reach_m`` from the regulation's, per
+m^2: large against the speed errors' (a footstep out of reach is planned only where none
+is in reach)."""
+
 PLAN_MAX_SEQUENCES = 2000
 """The cheapest this many planned sequences are planned on at each footstep."""
 
@@ -271,6 +283,7 @@ def plan_footsteps(
     step_time_s: float,
     tc_s: float,
     config: FootstepConfig = FootstepConfig(),
+    feedback_m_per_mps: float = 0.0,
 ) -> FootstepPlan | None:
     """The next ``config.plan_steps`` footsteps, chosen together by the speeds they make
     (module docstring).
@@ -299,6 +312,8 @@ def plan_footsteps(
         step_time_s: the step time of the planned steps (s).
         tc_s: the 3D-LIP's time constant ``sqrt(z / g)`` (s).
         config: foot size, margins, step bounds and weights.
+        feedback_m_per_mps: how much further ahead the speed regulation puts the foot per
+            m/s of speed above ``speed_mps`` at touchdown (m per m/s).
 
     Returns:
         The plan, or None if no sequence of level footsteps fits the step bounds (or
@@ -358,8 +373,16 @@ def plan_footsteps(
         x1 = x0 * cT + v0 * tc_s * sT
         mean_speed = (x1 - x0) / step_time_s
         step_m = (candidate - last[parent]) * r
+        # where the regulation puts the foot: the periodic pendulum's footstep half a
+        # nominal step ahead of the centre of mass, moved by the speed error at touchdown
+        regulated = (com_abs[parent] + 0.5 * nominal_m - pivot
+                     + feedback_m_per_mps * (velocity[parent] - speed_mps))  # fmt: skip
+        away = candidate * r - regulated
+        beyond = np.maximum(np.abs(away) - config.plan_reach_m, 0.0)
         cost = (cost[parent] + config.plan_speed_weight * (mean_speed - speed_mps) ** 2
-                + config.plan_step_weight_per_m2 * (step_m - nominal_m) ** 2)  # fmt: skip
+                + config.plan_step_weight_per_m2 * (step_m - nominal_m) ** 2
+                + config.plan_placement_weight_per_m2 * away**2
+                + PLAN_BEYOND_REACH_WEIGHT_PER_M2 * beyond**2)  # fmt: skip
         velocity = x0 / tc_s * sT + v0 * cT
         com_abs = x1 + candidate * r + pivot
         positions = np.column_stack([positions[parent], candidate])

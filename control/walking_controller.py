@@ -751,6 +751,7 @@ class WalkingController(LeafSystem):
         """This step's footstep, the range it may land in and its step height (class
         docstring), into ``memory``."""
         config, step_time = self.config.footstep, self.config.phase.step_time_s
+        regulation = self.config.regulation
         height = self._terrain.height_m
         direction = to_world[:, 0]
         lateral_W = to_world @ np.array([0.0, lateral_m])
@@ -759,7 +760,9 @@ class WalkingController(LeafSystem):
                                                           lateral_W, config):  # fmt: skip
             plan = plan_footsteps(height, stance_xy, direction, lateral_W, float(com_H[0]),
                                   float(com_velocity_H[0]), remaining_s,
-                                  memory.lookup_speed_mps, step_time, self._tc_s, config)
+                                  memory.lookup_speed_mps, step_time, self._tc_s, config,
+                                  regulation.sagittal_kp_rad_per_mps
+                                  * regulation.lip_com_height_m)  # fmt: skip
         if plan is not None:
             xy, step_height = plan.xy_W[0], float(plan.step_height_m[0])
             back = max(plan.range_m[0], -config.plan_tolerance_m)
@@ -807,7 +810,37 @@ class WalkingController(LeafSystem):
         reach = kept_H[0] - sole_H[0] - hip_touchdown_H[0]
         needed = math.atan2(reach, depth) - h_end[SWING_PITCH]
         limit = self.config.footstep.max_pitch_offset_rad
+        if abs(needed) > limit and self.config.footstep.retarget_unreachable:
+            # the foot lands between these (m, heading x from the stance foot)
+            ends = [hip_touchdown_H[0] + sole_H[0]
+                    + depth * math.tan(h_end[SWING_PITCH] + bound) for bound in (-limit, limit)]
+            if self._retarget(memory, snapshot, yaw, stance, min(ends), max(ends)):
+                return self._pitch_on_tread(snapshot, yaw, memory, pitch, roll, com_H,
+                                            com_velocity_H, remaining_s, stance)  # fmt: skip
         return float(min(max(needed, -limit), limit))
+
+    def _retarget(self, memory, snapshot, yaw, stance, near_m, far_m) -> bool:
+        """Move this step's footstep to a level one between ``near_m`` and ``far_m`` (m,
+        heading x from the stance foot), the reach of the swing leg, nearest its middle;
+        False (nothing changed) if there is none or the footstep is already in reach."""
+        stance_xy = snapshot.legs[stance].contact_W.mean(axis=1)[:2]
+        to_world = heading_rotation(yaw).T
+        direction = to_world[:, 0]
+        centre = np.array([memory.footstep_x_m, memory.footstep_y_m])
+        along = float(direction @ (centre - stance_xy))
+        if along + memory.footstep_ahead_m >= near_m and along + memory.footstep_back_m <= far_m:
+            return False
+        middle = 0.5 * (near_m + far_m)
+        config = dataclasses.replace(self.config.footstep, max_shift_m=0.5 * (far_m - near_m))
+        lateral = centre - stance_xy - along * direction
+        plan = plan_footstep(self._terrain.height_m, stance_xy,
+                             stance_xy + middle * direction + lateral, direction,
+                             config)  # fmt: skip
+        if not plan.level:
+            return False
+        memory.footstep_x_m, memory.footstep_y_m = (float(c) for c in plan.xy_W)
+        memory.footstep_back_m, memory.footstep_ahead_m = plan.range_m
+        return True
 
     def _apply_offsets(self, h_d, dh_d, offsets, tau: float) -> None:
         """Add the blended placement offsets to ``h_d`` (in place), keeping the foot depth."""

@@ -7,9 +7,11 @@ import pytest
 from cassie_model.builder import make_plant
 from cassie_model.coordinates import CassieCoordinates
 from control.commands import CommandSchedule, VelocityCommand
+from control.footstep import FootstepConfig
 from control.run import RunConfig, run_walking
 from control.simulation import SimulationConfig
 from control.terrain import Terrain
+from control.walking_controller import WalkingConfig
 from gaitlib.core.library import GaitLibrary
 from gaitlib.core.manifest import DEFAULT_CACHE_DIR
 
@@ -23,8 +25,9 @@ def library() -> GaitLibrary:
     return GaitLibrary.load(DEFAULT_CACHE_DIR)
 
 
-def _walk(library, terrain, duration_s, known):
+def _walk(library, terrain, duration_s, known, footstep: FootstepConfig | None = None):
     config = RunConfig(duration_s=duration_s, simulation=SimulationConfig(terrain=terrain),
+                       controller=WalkingConfig(footstep=footstep or FootstepConfig()),
                        known_terrain=known)  # fmt: skip
     commands = CommandSchedule.constant(VelocityCommand(SPEED_MPS, 0.0, 0.0))
     return run_walking(library, commands, library.gait(SPEED_MPS), config)
@@ -44,5 +47,12 @@ def test_a_walk_onto_a_5_cm_step(library):
 def test_a_known_flat_ground_changes_nothing(library):
     unknown = _walk(library, Terrain(), 1.0, known=False)
     known = _walk(library, Terrain(), 1.0, known=True)
+    np.testing.assert_allclose(known.positions, unknown.positions, atol=1e-9)
+    assert np.all(known.log.step_height_m == 0.0)
+
+
+def test_a_known_flat_ground_with_a_footstep_plan_changes_nothing(library):
+    unknown = _walk(library, Terrain(), 1.0, known=False)
+    known = _walk(library, Terrain(), 1.0, known=True, footstep=FootstepConfig(plan_steps=5))
     np.testing.assert_allclose(known.positions, unknown.positions, atol=1e-9)
     assert np.all(known.log.step_height_m == 0.0)
