@@ -319,16 +319,17 @@ def plan_footsteps(
         The plan, or None if no sequence of level footsteps fits the step bounds (or
         ``plan_steps`` is 0).
 
-    On stairs of 0.3 m treads from x = 1 m, the robot at 0.3 m/s with its stance foot just
-    behind the first riser, the plan steps onto the first tread (a long step, out of reach
-    of the one-step move) and then once more onto the same tread:
+    On stairs of 0.3 m treads from x = 1 m, the robot at 0.35 m/s with its stance foot
+    0.3 m before the first riser and the centre of mass 0.079 m behind it (a flat gait's
+    touchdown at 0.3 m/s), the plan makes two steps on the floor, a long one onto the first
+    tread (0.26 m) and a short one beside it:
 
     >>> stairs = lambda x, y: np.clip(np.floor((np.asarray(x) - 1.0) / 0.3) + 1, 0, 5) * 0.1
-    >>> plan = plan_footsteps(stairs, np.array([0.88, 0.0]), np.array([1.0, 0.0]),
-    ...                       np.array([0.0, 0.2]), -0.06, 0.33, 0.4, 0.3, 0.4, 0.294,
-    ...                       FootstepConfig(plan_steps=3))
+    >>> plan = plan_footsteps(stairs, np.array([0.7, 0.0]), np.array([1.0, 0.0]),
+    ...                       np.array([0.0, 0.2]), -0.079, 0.35, 0.4, 0.3, 0.4, 0.294,
+    ...                       FootstepConfig(plan_steps=4), 0.34)
     >>> [round(float(x), 2) for x in plan.xy_W[:, 0]], plan.step_height_m.round(2).tolist()
-    ([1.13, 1.17, 1.43], [0.1, 0.1, 0.2])
+    ([0.85, 0.86, 1.12, 1.17], [0.0, 0.0, 0.1, 0.1])
     """
     direction = np.asarray(direction_xy_W, dtype=float)
     direction = direction / np.linalg.norm(direction)

@@ -4,7 +4,13 @@ against the stairs' own riser positions, and the controller's step-height lookup
 import numpy as np
 import pytest
 
-from control.footstep import FootstepConfig, plan_footstep, plan_footsteps, terrain_is_level
+from control.footstep import (
+    PLAN_BEYOND_REACH_WEIGHT_PER_M2,
+    FootstepConfig,
+    plan_footstep,
+    plan_footsteps,
+    terrain_is_level,
+)
 from control.terrain import Terrain
 
 STAIRS = Terrain(kind="stairs", stairs_rise_m=0.1, stairs_run_m=0.3, stairs_count=3)
@@ -73,9 +79,13 @@ def _cost(stance_x: float, com_m: float, com_mps: float, xs, config: FootstepCon
     com_abs, last, cost = stance_x + x + pivot, stance_x, 0.0
     for foot in xs:
         x0 = com_abs - foot - pivot
+        # the regulation's footstep (feedback 0: half a nominal step ahead of the pendulum)
+        away = foot - (com_abs + 0.5 * speed_mps * STEP_S - pivot)
         x1, v = _lip(x0, v, STEP_S)
         cost += config.plan_speed_weight * ((x1 - x0) / STEP_S - speed_mps) ** 2
         cost += config.plan_step_weight_per_m2 * (foot - last - speed_mps * STEP_S) ** 2
+        cost += config.plan_placement_weight_per_m2 * away**2
+        cost += PLAN_BEYOND_REACH_WEIGHT_PER_M2 * max(abs(away) - config.plan_reach_m, 0.0) ** 2
         com_abs, last = x1 + foot + pivot, foot
     return cost + config.plan_speed_weight * (v - speed_mps) ** 2
 
