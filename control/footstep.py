@@ -56,6 +56,11 @@ class FootstepConfig:
         aim_inside_m: where a footstep would leave its tread, it is aimed this far inside
             the tread's usable part (m; at most half of it), against the error of the
             touchdown prediction.
+        gait_step_height: the step height a step's gait is looked up at: ``"half_rise"``,
+            half the swing foot's rise from the tread it lifts off to the one it lands on
+            (the periodic staircase gait whose swing foot rises as much), or
+            ``"landing"``, the landing tread's height above the stance foot (the periodic
+            staircase gait that lands as high).
         retarget_unreachable: where the swing leg cannot reach its footstep's tread within
             ``max_pitch_offset_rad``, during the step, the footstep moves to the level
             position nearest the middle of what it can reach (the step height it was looked up
@@ -80,6 +85,12 @@ class FootstepConfig:
         plan_gait_speed: look a planned step's gait up at the speed whose own step is the
             planned one (step length over step time), so that its swing leg reaches the
             footstep; ``False`` keeps the speed the regulation walks at.
+        plan_min_passing_speed_mps: the least speed at which the plan's pendulum passes
+            over its pivot in each planned stance (m/s; below it, the cost of
+            :data:`PLAN_SLOW_WEIGHT`).
+        plan_replan_period_s: the plan is made again this often during a step, from the
+            estimated state (s; 0: once, at the step's start): the pendulum's error grows
+            about fourfold over a step.
     """
 
     half_length_m: float = SOLE_HALF_LENGTH_M
@@ -90,6 +101,7 @@ class FootstepConfig:
     max_pitch_offset_rad: float = 0.1
     aim_inside_m: float = 0.05
     retarget_unreachable: bool = True
+    gait_step_height: str = "half_rise"
     plan_steps: int = 0
     plan_min_step_m: float = -0.05
     plan_max_step_m: float = 0.4
@@ -102,8 +114,13 @@ class FootstepConfig:
     plan_speed_bin_mps: float = 0.05
     plan_pivot_m: float = -0.02
     plan_gait_speed: bool = False
+    plan_replan_period_s: float = 0.1
+    plan_min_passing_speed_mps: float = 0.2
 
     def __post_init__(self) -> None:
+        if self.gait_step_height not in ("half_rise", "landing"):
+            raise ValueError(f"gait_step_height {self.gait_step_height!r}: not 'half_rise' "
+                             "or 'landing'")  # fmt: skip
         if self.plan_steps < 0 or self.plan_resolution_m <= 0.0 or not (
                 self.plan_min_step_m < self.plan_max_step_m):  # fmt: skip
             raise ValueError(f"footstep plan: plan_steps {self.plan_steps} must be >= 0, "
@@ -205,6 +222,11 @@ PLAN_BEYOND_REACH_WEIGHT_PER_M2 = 1e3
 """Cost of a planned footstep's distance beyond ``plan_reach_m`` from the regulation's, per
 m^2: large against the speed errors' (a footstep out of reach is planned only where none
 is in reach)."""
+
+PLAN_SLOW_WEIGHT = 100.0
+"""Cost of the pendulum passing its pivot slower than ``plan_min_passing_speed_mps``, per
+(m/s)^2: large against the speed errors' (the robot near a stall is at the mercy of any
+error)."""
 
 PLAN_MAX_SEQUENCES = 2000
 """The cheapest this many planned sequences are planned on at each footstep."""
@@ -380,7 +402,11 @@ def plan_footsteps(
                      + feedback_m_per_mps * (velocity[parent] - speed_mps))  # fmt: skip
         away = candidate * r - regulated
         beyond = np.maximum(np.abs(away) - config.plan_reach_m, 0.0)
+        # the speed over the pivot (0: the centre of mass falls back before it)
+        over = np.where(x0 < 0.0, np.sqrt(np.maximum(v0**2 - (x0 / tc_s) ** 2, 0.0)), v0)
+        slow = np.maximum(config.plan_min_passing_speed_mps - over, 0.0)
         cost = (cost[parent] + config.plan_speed_weight * (mean_speed - speed_mps) ** 2
+                + PLAN_SLOW_WEIGHT * slow**2
                 + config.plan_step_weight_per_m2 * (step_m - nominal_m) ** 2
                 + config.plan_placement_weight_per_m2 * away**2
                 + PLAN_BEYOND_REACH_WEIGHT_PER_M2 * beyond**2)  # fmt: skip

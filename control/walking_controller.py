@@ -411,12 +411,19 @@ class WalkingController(LeafSystem):
     (:func:`control.footstep.plan_footstep`). The step's gait is looked up at half the swing
     foot's rise, from the tread it lifts off to the one it lands on: the periodic staircase
     gait whose swing foot rises as much (it lifts off one step height below the stance foot
-    and lands one above), also where steps alternate between a rise and none. For the whole
+    and lands one above), also where steps alternate between a rise and none
+    (``footstep.gait_step_height``). For the whole
     step the footstep that the speed regulation
     predicts (the swing leg's touchdown pitch and roll, from the hip where the 3D-LIP puts the
     centre of mass at touchdown) is kept on that tread: where it would leave it, the swing
     leg's pitch is changed to land ``footstep.aim_inside_m`` inside the tread's usable
-    part.
+    part; where that takes more than ``footstep.max_pitch_offset_rad``, the footstep moves
+    to the level position nearest the middle of the leg's reach
+    (``footstep.retarget_unreachable``). With ``footstep.plan_steps`` > 0 and the ground
+    ahead not flat, the footstep is instead the first of a plan of that many
+    (:func:`control.footstep.plan_footsteps`, from the estimated centre of mass), made at
+    the step's first tick and again every ``footstep.plan_replan_period_s``; the foot may
+    land ``footstep.plan_tolerance_m`` either side of it.
 
     Args:
         plant: the simulated (compliant) plant.
@@ -728,15 +735,21 @@ class WalkingController(LeafSystem):
         return com_H * c + com_velocity_H * self._tc_s * s
 
     def _on_tread_H(self, foot_H, memory, snapshot, yaw, stance, com_H, com_velocity_H,
-                    remaining_s) -> np.ndarray:  # fmt: skip
+                    remaining_s, replan: bool = True) -> np.ndarray:  # fmt: skip
         """A predicted footstep (m, from the stance foot, heading frame) kept on its tread of
-        the known terrain, planning that tread at the step's first call (class docstring)."""
+        the known terrain, planning that tread at the step's first call (class docstring)
+        and, with ``replan``, again every ``footstep.plan_replan_period_s``."""
         stance_xy = snapshot.legs[stance].contact_W.mean(axis=1)[:2]
         to_world = heading_rotation(yaw).T
         foot_W = stance_xy + to_world @ foot_H
+        config = self.config.footstep
+        period = round(config.plan_replan_period_s / self.config.control_period_s)
         if math.isnan(memory.footstep_x_m):
             self._plan_step(memory, snapshot, stance, stance_xy, to_world, foot_H[1], com_H,
                             com_velocity_H, remaining_s)  # fmt: skip
+        elif replan and config.plan_steps > 0 and period > 0 and memory.ticks % period == 0:
+            self._plan_step(memory, snapshot, stance, stance_xy, to_world, foot_H[1], com_H,
+                            com_velocity_H, remaining_s, again=True)  # fmt: skip
         centre = np.array([memory.footstep_x_m, memory.footstep_y_m])
         along = float(to_world[:, 0] @ (foot_W - centre))
         back, ahead = memory.footstep_back_m, memory.footstep_ahead_m
@@ -747,9 +760,10 @@ class WalkingController(LeafSystem):
         return foot_H + np.array([kept - along, 0.0])
 
     def _plan_step(self, memory, snapshot, stance, stance_xy, to_world, lateral_m, com_H,
-                   com_velocity_H, remaining_s) -> None:  # fmt: skip
+                   com_velocity_H, remaining_s, again: bool = False) -> None:  # fmt: skip
         """This step's footstep, the range it may land in and its step height (class
-        docstring), into ``memory``."""
+        docstring), into ``memory``; ``again``: the footstep and range only, planned anew
+        from the estimated state (the step keeps the gait it was looked up at)."""
         config, step_time = self.config.footstep, self.config.phase.step_time_s
         regulation = self.config.regulation
         height = self._terrain.height_m
@@ -767,12 +781,14 @@ class WalkingController(LeafSystem):
             xy, step_height = plan.xy_W[0], float(plan.step_height_m[0])
             back = max(plan.range_m[0], -config.plan_tolerance_m)
             ahead = min(plan.range_m[1], config.plan_tolerance_m)
-            if config.plan_gait_speed:
+            if config.plan_gait_speed and not again:
                 step_m = float(direction @ (xy - stance_xy))
                 # walking forward, a step back is the gait of a step in place
                 lowest = max(float(self.reference.speeds.min()), min(memory.lookup_speed_mps, 0.0))
                 memory.gait_speed_mps = min(max(step_m / step_time, lowest),
                                             float(self.reference.speeds.max()))  # fmt: skip
+        elif again:
+            return
         else:  # from the gait's own step
             step_m = memory.lookup_speed_mps * step_time
             nominal = stance_xy + to_world @ np.array([step_m, lateral_m])
@@ -783,12 +799,14 @@ class WalkingController(LeafSystem):
         # step height below the stance foot and lands one above
         liftoff_xy = snapshot.legs[swing_side(stance)].contact_W.mean(axis=1)[:2]
         rise = step_height + height(*stance_xy) - height(*liftoff_xy)
-        memory.step_height_m = float(rise) / 2
+        if not again:
+            memory.step_height_m = (float(rise) / 2 if config.gait_step_height == "half_rise"
+                                    else float(step_height))  # fmt: skip
         memory.footstep_x_m, memory.footstep_y_m = (float(c) for c in xy)
         memory.footstep_back_m, memory.footstep_ahead_m = back, ahead
 
     def _pitch_on_tread(self, snapshot, yaw, memory, pitch, roll, com_H, com_velocity_H,
-                        remaining_s, stance) -> float:  # fmt: skip
+                        remaining_s, stance, replan: bool = True) -> float:  # fmt: skip
         """The regulation's swing leg pitch offset (rad), changed where its footstep would
         leave the planned tread (class docstring)."""
         h_end, _ = self._reference(memory, stance).outputs(1.0)
@@ -804,7 +822,7 @@ class WalkingController(LeafSystem):
         sole_H = to_heading @ (swing.contact_W.mean(axis=1) - swing.toe_W)[:2]
         foot_H = hip_touchdown_H + depth * np.array([tan_pitch, tan_roll]) + sole_H
         kept_H = self._on_tread_H(foot_H, memory, snapshot, yaw, stance, com_H, com_velocity_H,
-                                  remaining_s)  # fmt: skip
+                                  remaining_s, replan)  # fmt: skip
         if kept_H[0] == foot_H[0]:
             return pitch
         reach = kept_H[0] - sole_H[0] - hip_touchdown_H[0]
@@ -816,7 +834,7 @@ class WalkingController(LeafSystem):
                     + depth * math.tan(h_end[SWING_PITCH] + bound) for bound in (-limit, limit)]
             if self._retarget(memory, snapshot, yaw, stance, min(ends), max(ends)):
                 return self._pitch_on_tread(snapshot, yaw, memory, pitch, roll, com_H,
-                                            com_velocity_H, remaining_s, stance)  # fmt: skip
+                                            com_velocity_H, remaining_s, stance, False)
         return float(min(max(needed, -limit), limit))
 
     def _retarget(self, memory, snapshot, yaw, stance, near_m, far_m) -> bool:

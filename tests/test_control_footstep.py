@@ -1,17 +1,21 @@
 """Footsteps on a known terrain: the least move that keeps the sole on one tread, checked
 against the stairs' own riser positions, and the controller's step-height lookup."""
 
+from types import SimpleNamespace
+
 import numpy as np
 import pytest
 
 from control.footstep import (
     PLAN_BEYOND_REACH_WEIGHT_PER_M2,
+    PLAN_SLOW_WEIGHT,
     FootstepConfig,
     plan_footstep,
     plan_footsteps,
     terrain_is_level,
 )
 from control.terrain import Terrain
+from control.walking_controller import WalkingConfig, WalkingController
 
 STAIRS = Terrain(kind="stairs", stairs_rise_m=0.1, stairs_run_m=0.3, stairs_count=3)
 CONFIG = FootstepConfig()
@@ -81,6 +85,9 @@ def _cost(stance_x: float, com_m: float, com_mps: float, xs, config: FootstepCon
         x0 = com_abs - foot - pivot
         # the regulation's footstep (feedback 0: half a nominal step ahead of the pendulum)
         away = foot - (com_abs + 0.5 * speed_mps * STEP_S - pivot)
+        # the speed over the pivot, from the orbital energy
+        over = np.sqrt(max(v**2 - (x0 / TC_S) ** 2, 0.0)) if x0 < 0.0 else v
+        cost += PLAN_SLOW_WEIGHT * max(config.plan_min_passing_speed_mps - over, 0.0) ** 2
         x1, v = _lip(x0, v, STEP_S)
         cost += config.plan_speed_weight * ((x1 - x0) / STEP_S - speed_mps) ** 2
         cost += config.plan_step_weight_per_m2 * (foot - last - speed_mps * STEP_S) ** 2
@@ -165,3 +172,25 @@ def test_no_plan_without_steps_or_without_level_footsteps():
     assert _plan(1.2, 2, comb)[0] is None
     with pytest.raises(ValueError, match="plan_steps"):
         FootstepConfig(plan_steps=-1)
+    with pytest.raises(ValueError, match="gait_step_height"):
+        FootstepConfig(gait_step_height="tread")
+
+
+def test_a_footstep_out_of_reach_moves_to_the_tread_the_leg_reaches():
+    """WalkingController._retarget on the stairs: stance foot at 0.8 m, footstep planned at
+    the floor's last level position (0.88 m), the swing leg reaching 0.25 to 0.43 m ahead
+    (1.05 to 1.23 m): the footstep moves to the first tread (level from 1.117 to 1.183 m),
+    at its position nearest the middle of the reach, 1.14 m."""
+    contact = np.array([[0.8 - 0.087, 0.8 + 0.087], [0.1, 0.1], [0.0, 0.0]])
+    snapshot = SimpleNamespace(legs={"right": SimpleNamespace(contact_W=contact)})
+    memory = SimpleNamespace(footstep_x_m=0.88, footstep_y_m=-0.1, footstep_back_m=-0.18,
+                             footstep_ahead_m=0.0)  # fmt: skip
+    owner = SimpleNamespace(_terrain=STAIRS, config=WalkingConfig())
+    assert WalkingController._retarget(owner, memory, snapshot, 0.0, "right", 0.25, 0.43)
+    assert memory.footstep_x_m == pytest.approx(1.14, abs=1e-9)
+    assert memory.footstep_y_m == pytest.approx(-0.1)
+    back, ahead = memory.footstep_back_m, memory.footstep_ahead_m
+    assert 1.14 + back == pytest.approx(1.12, abs=0.006)  # the tread's usable part
+    assert 1.14 + ahead == pytest.approx(1.18, abs=0.006)
+    # in reach already: nothing changes
+    assert not WalkingController._retarget(owner, memory, snapshot, 0.0, "right", 0.25, 0.43)
