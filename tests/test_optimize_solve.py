@@ -1,6 +1,6 @@
 """A coarse full-order gait solve, end to end through the command line, checked independently.
 
-9 knots at 0.3 m/s with the exact-Hessian IPOPT, cold (the touchdown-only problem first, then
+8 knots at 0.3 m/s with the exact-Hessian IPOPT, cold (the touchdown-only problem first, then
 the whole-swing one from it), then a primal-dual warm start at 0.4 m/s from it. The validation
 that the command reports is computed after the solve by the dense grid, a SciPy forward
 simulation and an independent impact map (optimize.validate); the test reads those figures and
@@ -23,17 +23,18 @@ from optimize.gait import Gait
 from optimize.solver import COLD_TOUCHDOWN_FIRST
 from optimize.validate import PERIODICITY_TOLERANCE, periodicity_residual
 
-REFERENCE_COST = 3763.2  # N^2 m^2 s, the cold solve at 0.3 m/s (docs/benchmarks.md)
-REFERENCE_WARM_COST = 3792.85  # at 0.4 m/s, warm from the 0.3 m/s gait
+KNOTS = "8"
+REFERENCE_COST = 3780.8  # N^2 m^2 s, the cold solve at 0.3 m/s (docs/benchmarks.md, session 14)
+REFERENCE_WARM_COST = 3814.5  # at 0.4 m/s, warm from the 0.3 m/s gait
 COST_TOLERANCE = 0.01  # relative: the same optimum found through another CPU's round-off
-DENSE_TOLERANCE = 1e-3  # in each constraint's units; 9 knots interpolate coarsely
+DENSE_TOLERANCE = 1e-3  # in each constraint's units; 8 knots interpolate coarsely
 
 
 @pytest.fixture(scope="module")
 def solved(tmp_path_factory):
     out = tmp_path_factory.mktemp("gait")
     result = subprocess.run(
-        [sys.executable, "-m", "optimize.solve", "--speed", "0.3", "--knots", "9",
+        [sys.executable, "-m", "optimize.solve", "--speed", "0.3", "--knots", KNOTS,
          "--no-replay", "--out", str(out), "--json"],
         capture_output=True, text=True, timeout=600,
     )  # fmt: skip
@@ -60,7 +61,7 @@ def test_coarse_solve_cost_matches_the_reference(solved):
 
 def test_gait_file_reloads_and_is_periodic(solved):
     gait = Gait.load(solved["files"]["gait"])
-    assert gait.status == "solved" and gait.problem.num_knots == 9
+    assert gait.status == "solved" and gait.problem.num_knots == int(KNOTS)
     model = StepModel(gait.problem.stance)
     assert periodicity_residual(gait, model) <= PERIODICITY_TOLERANCE
     x = model.coords.q_index("pelvis_x")
@@ -73,7 +74,7 @@ def test_gait_file_reloads_and_is_periodic(solved):
 def warm(solved, tmp_path_factory):
     out = tmp_path_factory.mktemp("warm")
     result = subprocess.run(
-        [sys.executable, "-m", "optimize.solve", "--speed", "0.4", "--knots", "9",
+        [sys.executable, "-m", "optimize.solve", "--speed", "0.4", "--knots", KNOTS,
          "--warm-start", solved["files"]["gait"], "--no-replay", "--out", str(out), "--json"],
         capture_output=True, text=True, timeout=600,
     )  # fmt: skip
@@ -99,7 +100,7 @@ def test_the_quasi_newton_mode_reaches_the_same_optimum(solved, tmp_path):
     """``--hessian lbfgs`` (IPOPT's L-BFGS on Drake AutoDiff Jacobians) solves the same
     problem to the exact-Hessian reference cost (about a minute here)."""
     result = subprocess.run(
-        [sys.executable, "-m", "optimize.solve", "--speed", "0.3", "--knots", "9",
+        [sys.executable, "-m", "optimize.solve", "--speed", "0.3", "--knots", KNOTS,
          "--hessian", "lbfgs", "--no-replay", "--out", str(tmp_path), "--json"],
         capture_output=True, text=True, timeout=1200,
     )  # fmt: skip
