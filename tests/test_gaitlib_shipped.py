@@ -36,7 +36,7 @@ gaits' worst."""
 AVERAGE_VELOCITY_TOLERANCE_MPS = 1e-6
 """A two-step gait's average velocities against its grid point (m/s): equality constraints of
 the solve, met to its tolerance."""
-SAMPLE_EVERY = 17
+SAMPLE_EVERY = 29
 """The default suite validates the line and every SAMPLE_EVERY-th point of the space (in
 manifest order, a prime step so that the sample crosses every axis), corners included."""
 
@@ -144,13 +144,15 @@ def test_the_library_interpolates_the_whole_space():
     assert library.at(0.5, 0.12, 0.0).clamped_axes == ("step_height_m",)
 
 
-def test_every_lateral_pair_joins_into_one_two_step_gait(entries, model):
+def test_the_sampled_lateral_pairs_join_into_one_two_step_gait(entries, model):
     """The right steps stored at +vy and -vy are the two steps of one gait (the build's pair
-    pass); a step of another speed in its place is found."""
+    pass; every pair in the ``slow`` test); a step of another speed in its place is found."""
     gaits = _Gaits(entries)
-    lateral = {p: gaits[p] for p in shipped_points() if p.lateral_speed_mps != 0.0}
-    assert len(lateral) == 11 * 6 * 5
+    sample = [p for p in sampled_points() if p.lateral_speed_mps != 0.0]
+    lateral = {q: gaits[q] for p in sample for q in (p, _rounded(mirror_point(p)))}
+    assert len(lateral) >= 10
     assert pair_mismatches(lateral, model) == []
     point = _rounded(GridPoint(0.4, 0.2, 0.05))
+    lateral[point] = gaits[point]
     lateral[mirror_point(point)] = gaits[_rounded(GridPoint(0.6, -0.2, 0.05))]
     assert pair_mismatches(lateral, model) == [point]
