@@ -5,7 +5,8 @@ it is solved, so an interrupted build resumes where it stopped; cached gaits of 
 problem that pass their checksums are reused unless ``--force``.
 
 Exit codes: 0 every gait solved, 1 some gait failed (recorded as failed, with the solver's
-reason), 2 bad input.
+reason) or a lateral pair's two steps do not join (each such pair named on stderr; a rerun
+tries its re-solve again), 2 bad input.
 """
 
 from __future__ import annotations
@@ -133,6 +134,8 @@ def _note(result: GaitResult) -> str:
         note = f"{note}: {result.solver_status}"
     if result.cache_issues:
         note = f"rebuilt ({'; '.join(result.cache_issues)}), {note}"
+    if result.pair_issue:
+        note = f"{note}; pair: {result.pair_issue}"
     return note
 
 
@@ -147,9 +150,11 @@ def _print_table(results: list[GaitResult], folder: Path) -> None:
         )
     reused = sum(r.reused for r in results)
     failed = sum(r.status != "solved" for r in results)
+    unjoined = sum(bool(r.pair_issue) for r in results)
     print(
         f"{len(results)} gaits in {folder}: {reused} verified and reused, "
         f"{len(results) - reused - failed} solved, {failed} failed"
+        + (f", {unjoined} lateral gaits whose pair does not join" if unjoined else "")
     )
 
 
@@ -220,7 +225,11 @@ def main(argv: list[str] | None = None) -> None:
         print_json({"cache": str(args.cache), "gaits": [r.as_dict() for r in results]})
     else:
         _print_table(results, args.cache)
-    if any(r.status != "solved" for r in results):
+    for r in results:
+        if r.pair_issue and r.lateral_speed_mps > 0.0:
+            print(f"pair {r.point.label} and vy {-r.lateral_speed_mps:+.2f} m/s: {r.pair_issue}",
+                  file=sys.stderr)  # fmt: skip
+    if any(r.status != "solved" or r.pair_issue for r in results):
         raise SystemExit(EXIT_GAIT_FAILED)
 
 

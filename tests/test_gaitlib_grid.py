@@ -216,3 +216,31 @@ def test_a_pair_whose_steps_do_not_join_is_made_whole(tmp_path):
         assert manifest.entries[stem].solver_status == "pair (synthetic)"
     assert manifest.entries["gait_p0_00"].solver_status == "Solved (synthetic)"
     assert len(GaitLibrary.load(tmp_path).fits) == 3
+
+
+def failing_pair_solve(problem: GaitProblem, *, warm_start=None):
+    """A two-step solve that does not converge."""
+    steps = fake_pair_solve(problem, warm_start=warm_start)
+    steps[0].status, steps[0].solver_status = "failed", "Maximum_Iterations_Exceeded"
+    return steps
+
+
+def test_a_pair_that_cannot_be_made_whole_is_reported(tmp_path):
+    """When the pair re-solve fails, both points keep their gaits, and their results, the
+    build's table and its exit code say that the pair does not join."""
+    kwargs = dict(lateral_speeds=[-0.1, 0.0, 0.1], cache_dir=tmp_path, problem_template=TEMPLATE,
+                  executor="inline", solve=fake_solve_costlier_to_the_right)  # fmt: skip
+    results = build_library([0.0], solve_pair=failing_pair_solve, **kwargs)
+    issues = {r.lateral_speed_mps: r.pair_issue for r in results}
+    assert issues[0.0] == ""
+    for vy in (-0.1, 0.1):
+        assert "do not join" in issues[vy] and "Maximum_Iterations_Exceeded" in issues[vy]
+    assert all(r.status == "solved" and "pair" not in r.initial_guess for r in results)
+    # a rerun tries the pair again; its synthetic steps are stored but never join through
+    # the impact map, which the check after the re-solve reports
+    results = build_library([0.0], solve_pair=fake_pair_solve, **kwargs)
+    by_vy = {r.lateral_speed_mps: r for r in results}
+    assert by_vy[0.1].initial_guess.endswith("; pair re-solved")
+    assert by_vy[0.0].pair_issue == ""
+    for vy in (-0.1, 0.1):
+        assert by_vy[vy].pair_issue == "its steps do not join after the re-solve"

@@ -112,6 +112,10 @@ class GaitResult:
     worker: str = ""
     """``host:pid`` of the process that solved the gait (:func:`worker_id`; the manifest
     entry's, for a reused gait); empty if not recorded."""
+    pair_issue: str = ""
+    """Why this lateral point's stored step and its mirror point's do not join into one
+    two-step gait after the pair pass (:meth:`_Build.resolve_pairs`); empty if they join or
+    the point has no pair. Such a gait is stored but is not a walkable two-step gait."""
 
     @property
     def point(self) -> GridPoint:
@@ -192,22 +196,25 @@ def solve_pair_steps(
     solve_pair: PairSolveFunction,
     fit_config: FitConfig,
     accepted_violation: float = ACCEPTED_DENSE_VIOLATION,
-) -> tuple[SolveOutcome, SolveOutcome] | None:
+) -> tuple[SolveOutcome, SolveOutcome] | str:
     """One task (runs in a worker): the two-step gait at ``problem``'s point from ``guess``,
     both steps accepted and fitted: ``(step A at the point, step B at its mirror point)``, or
-    None if the solve raised or a step was not accepted."""
+    why not (the solve raised, or a step was not solved or not accepted)."""
     worker = worker_id()
     try:
         steps = solve_pair(problem, warm_start=guess.gait)
         outcomes = []
-        for gait in steps:
-            if gait.status != "solved" or dense_rejection(gait, accepted_violation) is not None:
-                return None
+        for name, gait in zip("AB", steps, strict=True):
+            if gait.status != "solved":
+                return f"step {name} {gait.status} ({gait.solver_status})"
+            rejection = dense_rejection(gait, accepted_violation)
+            if rejection is not None:
+                return f"step {name} not accepted: {rejection}"
             outcomes.append(SolveOutcome(gait, fit_gait(gait, fit_config), guess.label,
                                          gait.solver_status, worker))  # fmt: skip
         return outcomes[0], outcomes[1]
-    except Exception:  # noqa: BLE001 - the pair stays as it was
-        return None
+    except Exception as e:  # noqa: BLE001 - reported as the pair's issue, the build goes on
+        return f"the two-step solve raised {type(e).__name__}: {e}"
 
 
 def mirror_point(point: GridPoint) -> GridPoint:
@@ -522,7 +529,9 @@ class _Build:
         """Make each :func:`pair_mismatches` pair whole: solve the cheaper of its two points
         again warm from its own gait (primal-dual: it stays at its optimum), keep that step
         and store the solve's other step at the costlier point (its ``initial_guess`` then
-        begins with :data:`PAIR_LABEL`). A pair whose solve fails stays as it was."""
+        begins with :data:`PAIR_LABEL`). A pair whose solve fails keeps its gaits, and both
+        points' results say why in ``pair_issue``; so does a re-solved pair that still does
+        not join (checked again)."""
         running = {}
         for point in mismatched:
             pair = (point, mirror_point(point))
@@ -535,7 +544,10 @@ class _Build:
             for future in [f for f in running if f in done]:
                 keep, other = running.pop(future)
                 outcomes = future.result()
-                if outcomes is None:
+                if isinstance(outcomes, str):
+                    issue = f"its steps do not join and the pair re-solve failed: {outcomes}"
+                    for point in (keep, other):
+                        self.results[point].pair_issue = issue
                     continue
                 was = self.results[other].initial_guess
                 label = {keep: f"{self.results[keep].initial_guess}; pair re-solved",
@@ -546,6 +558,9 @@ class _Build:
                                                 worker=outcome.worker)  # fmt: skip
                     self._gaits[point] = outcome.gait
                     self._finish(point, _result(entry, reused=False))
+                if pair_mismatches({p: self._gaits[p] for p in (keep, other)}, StepModel("right")):
+                    for point in (keep, other):
+                        self.results[point].pair_issue = "its steps do not join after the re-solve"
 
     def _next_segment(self, queue: list[_Segment]) -> _Segment | None:
         """The first segment of ``queue`` with a speed left to solve; speeds already done
