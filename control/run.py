@@ -192,9 +192,13 @@ def has_fallen(q: np.ndarray, config: RunConfig) -> bool:
     """
     w, x, y, z, _, _, height = q[:7].tolist()
     cosine = 1.0 - 2.0 * (x * x + y * y) / (w * w + x * x + y * y + z * z)
-    return height < config.min_pelvis_height_m or cosine < math.cos(
-        math.radians(config.max_tilt_deg)
-    )
+    min_height_m, min_cosine = _fall_thresholds(config)
+    return height < min_height_m or cosine < min_cosine
+
+
+def _fall_thresholds(config: RunConfig) -> tuple[float, float]:
+    """(lowest pelvis height (m), lowest cosine of the torso tilt) of ``config``'s fall test."""
+    return config.min_pelvis_height_m, math.cos(math.radians(config.max_tilt_deg))
 
 
 class CommandSystem(Protocol):
@@ -317,8 +321,10 @@ def run_walking(
     simulator = make_simulator(sim, q0, v0)
     root = simulator.get_context()
     plant_context = sim.plant.GetMyContextFromRoot(root)
-    # the plant's one discrete state vector, [q; v] (live output ports: no other state)
-    plant_state = plant_context.get_discrete_state_vector()
+    # the plant's one discrete state vector, [q; v] (live output ports: no other state), as
+    # one view made here: the simulator writes every step's state into the same memory
+    x = plant_context.get_discrete_state_vector().value()
+    min_height_m, min_cosine = _fall_thresholds(config)
     succeeded = EventStatus.Succeeded()
     source_context = loop.commands.GetMyContextFromRoot(root)
     finished = getattr(loop.commands, "finished", None)
@@ -326,8 +332,14 @@ def run_walking(
     ending: dict[str, float | str] = {}
     next_report = [period]
 
+    # called after every plant step: has_fallen's test inlined on the view, and nothing else
+    # where there is nothing else to check (the Python run at every step is most of the
+    # monitor's cost)
     def monitor(context: Context) -> EventStatus:
-        if has_fallen(plant_state.value(), config):
+        w, qx, qy, qz, _, _, height = x[:7].tolist()
+        if height < min_height_m or (
+            1.0 - 2.0 * (qx * qx + qy * qy) / (w * w + qx * qx + qy * qy + qz * qz) < min_cosine
+        ):
             ending.update(reason="fell", time_s=context.get_time())
             return EventStatus.ReachedTermination(sim.diagram, "fell")
         if finished is not None and finished(source_context):
