@@ -18,6 +18,7 @@ the stance foot is the midpoint of its two toe contact points.
 from __future__ import annotations
 
 import bisect
+import math
 from collections.abc import Sequence
 
 import numpy as np
@@ -205,6 +206,14 @@ class LateralTouchdownPrediction:
             raise ValueError("no gaits to predict touchdown velocities from")
         self.lateral_mps = np.array(sorted(by_lateral_mps), dtype=float)
         self._predictions = [by_lateral_mps[v] for v in self.lateral_mps]
+        # the lateral bracket of the last few lateral speeds, keyed by value and sign (a
+        # lookup's lateral speed changes only at a stance switch)
+        self._brackets: dict[tuple[float, float], tuple[int, int, float]] = {}
+        # every table entry finite: at a weight of 0 the lower prediction is then the result
+        self._finite = all(
+            np.isfinite(p.velocity_H).all() and np.isfinite(p.yaw_rad).all()
+            for p in self._predictions
+        )
 
     def at(self, speed_mps: float, tau: float, stance: str, lateral_mps: float = 0.0):
         """The prediction (m/s, heading frame) at a speed, phase and lateral speed."""
@@ -222,9 +231,19 @@ class LateralTouchdownPrediction:
         if len(self._predictions) == 1:  # straight gaits only
             return self._predictions[0].state_at(speed_mps, tau, stance)
         own = -lateral_mps if stance == "left" else lateral_mps
-        (i, j, w), _ = speed_bracket(self.lateral_mps, own)
+        key = (own, math.copysign(1.0, own))
+        bracket = self._brackets.get(key)
+        if bracket is None:
+            bracket, _ = speed_bracket(self.lateral_mps, own)
+            if len(self._brackets) >= 8:
+                self._brackets.clear()
+            self._brackets[key] = bracket
+        i, j, w = bracket
         low = self._predictions[i].state_at(speed_mps, tau, stance)
         if j == i:
             return low
-        high = self._predictions[j].state_at(speed_mps, tau, stance)
-        return tuple((1.0 - w) * a + w * b for a, b in zip(low, high, strict=True))
+        # on a stored lateral speed: (1 - 0) a + 0 b is a itself for a finite b and a != 0
+        if w == 0.0 and self._finite and 0.0 not in low:
+            return low
+        (a0, a1, a2), (b0, b1, b2) = low, self._predictions[j].state_at(speed_mps, tau, stance)
+        return (1.0 - w) * a0 + w * b0, (1.0 - w) * a1 + w * b1, (1.0 - w) * a2 + w * b2
