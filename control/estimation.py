@@ -26,6 +26,9 @@ import numpy as np
 from cassie_model.coordinates import to_heading
 from control.state_kinematics import KinematicsSnapshot
 
+_SAMPLES: dict[tuple[float, float], int] = {}
+"""Samples per (window, sample period) made so far (:meth:`VelocityEstimator.on`)."""
+
 
 class VelocityEstimator:
     """Sliding-window average of the pelvis horizontal velocity.
@@ -52,6 +55,21 @@ class VelocityEstimator:
         self._data = storage
         self._t = storage[1 : 1 + self._size]
         self._xy = storage[1 + self._size :].reshape(self._size, 2)
+
+    @classmethod
+    def on(cls, window_s: float, sample_period_s: float, storage: np.ndarray) -> VelocityEstimator:
+        """The estimator on ``storage`` (as ``VelocityEstimator(window_s, sample_period_s,
+        storage)``), its sample count kept per window and period: made at every control
+        tick on the tick's memory."""
+        key = (window_s, sample_period_s)
+        size = _SAMPLES.get(key)
+        if size is None:
+            size = _SAMPLES[key] = cls.window_samples(window_s, sample_period_s)
+        estimator = cls.__new__(cls)
+        estimator._size, estimator._data = size, storage
+        estimator._t = storage[1 : 1 + size]
+        estimator._xy = storage[1 + size :].reshape(size, 2)
+        return estimator
 
     @staticmethod
     def window_samples(window_s: float, sample_period_s: float) -> int:

@@ -223,6 +223,10 @@ _MEMORY_SCALARS = ("lookup_speed_mps", "lookup_lateral_mps", "touchdown_speed_mp
                    "stride_t_s", "last_touchdown_x_m", "last_touchdown_y_m",
                    "last_touchdown_t_s", "ticks")  # fmt: skip
 _memory_scalars = operator.attrgetter(*_MEMORY_SCALARS)
+_PACK_HEAD = struct.Struct(f"{StepPhase.VECTOR_SIZE + len(_MEMORY_SCALARS)}d")
+"""The memory's phase and scalars (the layout's first two parts) as doubles, written into
+the memory vector in place (``pack_into``: the same values as a slice assignment, without
+NumPy's conversion of a sequence)."""
 _PACK_COMMAND = struct.Struct("3d").pack
 
 
@@ -305,7 +309,7 @@ class WalkingMemory:
         head = vector[: parts["scalars"].stop].tolist()
         return cls(
             StepPhase.from_values(config.phase, head),
-            VelocityEstimator(
+            VelocityEstimator.on(
                 regulation.sagittal_window_s, config.control_period_s, vector[parts["velocity"]]
             ),  # fmt: skip
             *head[StepPhase.VECTOR_SIZE : -1],
@@ -316,7 +320,7 @@ class WalkingMemory:
 
     def store(self, vector: np.ndarray, parts: dict[str, slice]) -> None:
         """Write the phase and the scalars back into ``vector`` (the views are in it)."""
-        vector[: parts["scalars"].stop] = (*self.phase.to_values(), *_memory_scalars(self))
+        _PACK_HEAD.pack_into(vector, 0, *self.phase.to_values(), *_memory_scalars(self))
 
 
 DIAGNOSTICS = {
@@ -332,6 +336,8 @@ for _name, _size in DIAGNOSTICS.items():
     _SLICES[_name] = slice(_start, _start + _size)
     _start += _size
 DIAGNOSTICS_SIZE = _start
+_PACK_DIAGNOSTICS = struct.Struct(f"{DIAGNOSTICS_SIZE - 1}d")
+"""A tick's diagnostics but the last touchdown time, written in place as doubles."""
 
 
 @dataclass
@@ -464,11 +470,11 @@ class WalkingController(LeafSystem):
         self._nq = plant.num_positions()
         self._nu = len(self._coords.actuator_names)
         gains = self._gain_vectors(self.config.gains)
-        self._pd = {}  # per stance: J_motor's columns and their (kp, kd) gains as columns
+        self._pd = {}  # per stance: J_motor's columns and their kp and kd gains
         for stance in SIDES:
             columns = np.array(self._outputs.motor_columns(stance))
             kp, kd = gains[stance]
-            self._pd[stance] = (columns, np.column_stack([kp[columns], kd[columns]]))
+            self._pd[stance] = (columns, kp[columns], kd[columns])
         # the output errors of a tick (position, rate), its two columns as views
         errors = np.zeros((9, 2), order="F")
         self._output_errors = (errors, errors[:, 0], errors[:, 1])
@@ -612,11 +618,11 @@ class WalkingController(LeafSystem):
         memory.ticks += 1
         memory.store(stored, self._memory_parts)
         diagnostics = state.get_mutable_value(self._diagnostics_index)
-        diagnostics[:-1] = [
-            t, command.vx_mps, command.vy_mps, command.yaw_rate_radps, *v_hat,
+        _PACK_DIAGNOSTICS.pack_into(
+            diagnostics, 0, t, command.vx_mps, command.vy_mps, command.yaw_rate_radps, *v_hat,
             *u.tolist(), *(measured.h - h_d).tolist(), *offsets, tau, stance == "left",
             reference.clamped, memory.step_height_m,
-        ]  # fmt: skip
+        )  # fmt: skip
         if switched:  # the last entry: the time of the last touchdown
             diagnostics[-1] = t
 
@@ -927,10 +933,16 @@ class WalkingController(LeafSystem):
     def _torques(self, measured, h_d, hd_dot, u_ff, stance, u: np.ndarray) -> None:
         """Joint-level PD through the foot-fixed output Jacobian, plus feedforward, written
         into ``u`` (N m, actuator order)."""
-        columns, gains = self._pd[stance]
+        columns, kp, kd = self._pd[stance]
         errors, position_errors, rate_errors = self._output_errors
         np.subtract(h_d, measured.h, out=position_errors)
         np.subtract(hd_dot, measured.hdot_rigid, out=rate_errors)
         joint_errors = solve(measured.J_motor, errors)
         u[:] = u_ff  # the stance toe keeps the gait's feedforward, zero
-        u[columns] += (gains * joint_errors).sum(axis=1)  # kp e + kd de/dt per motor
+        # kp e + kd de/dt per motor, as the row sum of the (kp, kd) and error columns was:
+        # that sum, (0 + kp e) + kd de, differs from kp e + kd de only in a zero's sign, which
+        # the + 0.0 makes the same
+        pd = kp * joint_errors[:, 0]
+        pd += kd * joint_errors[:, 1]
+        pd += 0.0
+        u[columns] += pd
