@@ -29,6 +29,7 @@ Figures (true plant state, SI units):
 from __future__ import annotations
 
 import math
+import struct
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
@@ -196,6 +197,10 @@ def has_fallen(q: np.ndarray, config: RunConfig) -> bool:
     return height < min_height_m or cosine < min_cosine
 
 
+_PELVIS = struct.Struct("7d").unpack_from
+"""The pelvis quaternion and position ``q[:7]`` from a buffer of the plant state."""
+
+
 def _fall_thresholds(config: RunConfig) -> tuple[float, float]:
     """(lowest pelvis height (m), lowest cosine of the torso tilt) of ``config``'s fall test."""
     return config.min_pelvis_height_m, math.cos(math.radians(config.max_tilt_deg))
@@ -322,8 +327,8 @@ def run_walking(
     root = simulator.get_context()
     plant_context = sim.plant.GetMyContextFromRoot(root)
     # the plant's one discrete state vector, [q; v] (live output ports: no other state), as
-    # one view made here: the simulator writes every step's state into the same memory
-    x = plant_context.get_discrete_state_vector().value()
+    # one view made here (a buffer): the simulator writes every step's state into the same memory
+    x = memoryview(plant_context.get_discrete_state_vector().value())
     min_height_m, min_cosine = _fall_thresholds(config)
     succeeded = EventStatus.Succeeded()
     source_context = loop.commands.GetMyContextFromRoot(root)
@@ -336,7 +341,7 @@ def run_walking(
     # where there is nothing else to check (the Python run at every step is most of the
     # monitor's cost)
     def monitor(context: Context) -> EventStatus:
-        w, qx, qy, qz, _, _, height = x[:7].tolist()
+        w, qx, qy, qz, _, _, height = _PELVIS(x)
         if height < min_height_m or (
             1.0 - 2.0 * (qx * qx + qy * qy) / (w * w + qx * qx + qy * qy + qz * qz) < min_cosine
         ):
