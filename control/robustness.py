@@ -132,6 +132,7 @@ class PushCell:
         sim = self._loop.sim
         q0, v0 = initial_state(CassieCoordinates(sim.plant), start)
         self._simulator = make_simulator(sim, q0, v0)
+        self._ground = self._config.simulation.terrain.height_function()
         self._simulator.set_monitor(self._monitor)
         pushes = self._loop.pushes
         pushes.set_force_scales(pushes.GetMyMutableContextFromRoot(
@@ -142,7 +143,8 @@ class PushCell:
 
     def _monitor(self, context: Context) -> EventStatus:
         plant = self._loop.sim.plant
-        if has_fallen(plant.GetPositions(plant.GetMyContextFromRoot(context)), self._config):
+        if has_fallen(plant.GetPositions(plant.GetMyContextFromRoot(context)), self._config,
+                      self._ground):  # fmt: skip
             return EventStatus.ReachedTermination(self._loop.sim.diagram, "fell")
         return EventStatus.Succeeded()
 

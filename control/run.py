@@ -12,8 +12,9 @@ command source is finished.
 
 Figures (true plant state, SI units):
 
-* fall: pelvis height below ``min_pelvis_height_m`` or torso tilt (angle between the pelvis
-  z axis and the world vertical) above ``max_tilt_deg``, checked at every simulator step;
+* fall: pelvis height above the ground under it below ``min_pelvis_height_m`` or torso tilt
+  (angle between the pelvis z axis and the world vertical) above ``max_tilt_deg``, checked
+  at every simulator step;
 * measured speed: the pelvis velocity averaged over the last step time (0.4 s) and taken
   along the pelvis heading, so the within-step speed swing of walking averages out;
 * ``mean_speed_mps`` and ``speed_rmse_mps`` (against the commanded forward speed): over the
@@ -180,18 +181,26 @@ def initial_state(coords: CassieCoordinates, gait: Gait) -> tuple[np.ndarray, np
     return q0, v0
 
 
-def has_fallen(q: np.ndarray, config: RunConfig) -> bool:
+def has_fallen(q: np.ndarray, config: RunConfig,
+               ground: Callable[[float, float], float] | None = None) -> bool:  # fmt: skip
     """Whether the plant positions ``q`` count as a fall under ``config`` (module docstring).
 
-    The tilt test compares cosines: the pelvis z axis's vertical component, from the
-    quaternion, against the cosine of ``max_tilt_deg`` (checked at every simulator step, so
-    kept to a few float operations).
+    The pelvis height is taken above the ground under the pelvis, ``ground(x, y)`` (m; None:
+    flat ground at 0; pass ``config.simulation.terrain.height_function()``, made once), so that
+    walking down a slope or into a pit is not a fall. The tilt test compares cosines: the
+    pelvis z axis's vertical component, from the quaternion, against the cosine of
+    ``max_tilt_deg`` (checked at every simulator step, so kept to a few float operations).
 
     >>> tilted = np.array([math.cos(0.4), math.sin(0.4), 0, 0, 0, 0, 1.0])  # 45.8 deg roll
     >>> has_fallen(tilted, RunConfig()), has_fallen(np.array([1.0, 0, 0, 0, 0, 0, 1]), RunConfig())
     (True, False)
+    >>> downhill = np.array([1.0, 0, 0, 0, 6.0, 0, 0.5])  # 0.5 m above the world origin
+    >>> has_fallen(downhill, RunConfig()), has_fallen(downhill, RunConfig(), lambda x, y: -0.5)
+    (True, False)
     """
-    w, x, y, z, _, _, height = q[:7].tolist()
+    w, x, y, z, px, py, height = q[:7].tolist()
+    if ground is not None:
+        height -= ground(px, py)
     cosine = 1.0 - 2.0 * (x * x + y * y) / (w * w + x * x + y * y + z * z)
     min_height_m, min_cosine = _fall_thresholds(config)
     return height < min_height_m or cosine < min_cosine
@@ -330,6 +339,7 @@ def run_walking(
     # one view made here (a buffer): the simulator writes every step's state into the same memory
     x = memoryview(plant_context.get_discrete_state_vector().value())
     min_height_m, min_cosine = _fall_thresholds(config)
+    ground = config.simulation.terrain.height_function()  # None on flat ground
     succeeded = EventStatus.Succeeded()
     source_context = loop.commands.GetMyContextFromRoot(root)
     finished = getattr(loop.commands, "finished", None)
@@ -341,7 +351,9 @@ def run_walking(
     # where there is nothing else to check (the Python run at every step is most of the
     # monitor's cost)
     def monitor(context: Context) -> EventStatus:
-        w, qx, qy, qz, _, _, height = _PELVIS(x)
+        w, qx, qy, qz, px, py, height = _PELVIS(x)
+        if ground is not None:
+            height -= ground(px, py)
         if height < min_height_m or (
             1.0 - 2.0 * (qx * qx + qy * qy) / (w * w + qx * qx + qy * qy + qz * qz) < min_cosine
         ):

@@ -21,7 +21,9 @@ terrain is given on the command line as ``flat``, ``slope:DEG``, ``side_slope:DE
 ``bumps:HEIGHT_M[:SEED]`` or ``stairs:RISE_M:RUN_M:COUNT`` (:func:`parse_terrain`).
 """
 
+import bisect
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -166,6 +168,41 @@ class Terrain:
         levels = self.stairs_rise_m * np.concatenate([np.arange(count + 1),
                                                       np.arange(count - 1, -1, -1)])  # fmt: skip
         return edges, levels
+
+    def height_function(self) -> Callable[[float, float], float] | None:
+        """:meth:`height_m` at one point on floats, for code run at every simulator step
+        (the fall test): a function of (x m, y m), or None on flat ground (height 0).
+
+        >>> slope = Terrain(kind="slope", slope_deg=-5.0, slope_start_m=0.5).height_function()
+        >>> round(slope(0.4, 0.0), 6), round(slope(1.5, 0.0), 6)
+        (0.0, -0.087489)
+        """
+        grade, start = math.tan(math.radians(self.slope_deg)), self.slope_start_m
+        if self.kind == "slope":
+            return lambda x, y: grade * (x - start) if x > start else 0.0
+        if self.kind == "side_slope":
+            return lambda x, y: grade * y
+        if self.kind == "bumps":
+            half, top = self.bump_size_m / 2, self.bump_height_m
+            boxes = [(cx - half, cx + half, cy - half, cy + half)
+                     for cx, cy in self.bump_centres_m().tolist()]  # fmt: skip
+
+            def bumps(x: float, y: float) -> float:
+                for x0, x1, y0, y1 in boxes:
+                    if x0 <= x <= x1 and y0 <= y <= y1:
+                        return top
+                return 0.0
+
+            return bumps
+        if self.kind == "stairs":
+            edges, levels = (a.tolist() for a in self.stairs_profile_m())
+
+            def stairs(x: float, y: float) -> float:
+                return max(levels[bisect.bisect_left(edges, x)],
+                           levels[bisect.bisect_right(edges, x)])  # fmt: skip
+
+            return stairs
+        return None
 
     def height_m(self, x_m: float | np.ndarray, y_m: float | np.ndarray) -> float | np.ndarray:
         """Height of the ground surface above the world point (x, y) (m).

@@ -2,11 +2,13 @@
 
 from __future__ import annotations
 
+import json
 import math
 from pathlib import Path
 
 import numpy as np
 import pytest
+from cli_runner import run_main
 from pydrake.multibody.tree import ForceElementIndex, RevoluteSpring
 
 import gaitlib.simulate as simulate_cli
@@ -123,3 +125,29 @@ def test_bad_plant_configs_are_refused_in_one_line(
     assert exit_info.value.code == 2
     err = capsys.readouterr().err.strip()
     assert len(err.splitlines()) == 1 and message in err and "Traceback" not in err
+
+
+@pytest.mark.parametrize("spec", ["slope:-5", "slope:4", "side_slope:3", "bumps:0.015:3",
+                                  "stairs:0.1:0.3:5", "stairs:-0.1:0.3:3"])  # fmt: skip
+def test_the_scalar_height_is_the_arrays(spec):
+    """The fall test's scalar ground height (pure Python) equals the NumPy one everywhere."""
+    terrain = parse_terrain(spec)
+    rng = np.random.default_rng(1)
+    x, y = rng.uniform(-1.0, 13.0, 4000), rng.uniform(-1.5, 1.5, 4000)
+    height = terrain.height_function()
+    scalar = [height(a, b) for a, b in zip(x.tolist(), y.tolist(), strict=True)]
+    np.testing.assert_array_equal(scalar, terrain.height_m(x, y))
+    assert np.count_nonzero(scalar) > 20
+    assert parse_terrain("flat").height_function() is None
+
+
+@pytest.mark.slow
+def test_walking_down_a_slope_past_the_fall_height_is_not_a_fall(capsys):
+    """5 deg downhill at 0.5 m/s for 12 s: the pelvis ends about 0.5 m below the world
+    origin's height, which a fall test in world heights (``min_pelvis_height_m`` 0.55 m
+    below a 1 m pelvis) read as a fall near 11 s; above the ground it is walking."""
+    argv = ["--speed", "0.5", "--duration", "12", "--terrain", "slope:-5", "--json"]
+    code, out, _ = run_main(simulate_cli.main, argv, capsys)
+    result = json.loads(out)
+    assert code == 0 and result["fell"] is False
+    assert result["mean_speed_mps"] == pytest.approx(0.5, abs=0.05)
