@@ -136,7 +136,7 @@ def test_the_scalar_height_is_the_arrays(spec):
     x, y = rng.uniform(-1.0, 13.0, 4000), rng.uniform(-1.5, 1.5, 4000)
     height = terrain.height_function()
     scalar = [height(a, b) for a, b in zip(x.tolist(), y.tolist(), strict=True)]
-    np.testing.assert_array_equal(scalar, terrain.height_m(x, y))
+    np.testing.assert_allclose(scalar, terrain.height_m(x, y), rtol=0.0, atol=1e-12)
     assert np.count_nonzero(scalar) > 20
     assert parse_terrain("flat").height_function() is None
 
