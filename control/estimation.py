@@ -49,12 +49,15 @@ class VelocityEstimator:
     def __init__(
         self, window_s: float, sample_period_s: float, storage: np.ndarray | None = None
     ) -> None:
-        self._size = self.window_samples(window_s, sample_period_s)
         if storage is None:
             storage = np.zeros(self.storage_size(window_s, sample_period_s))
-        self._data = storage
-        self._t = storage[1 : 1 + self._size]
-        self._xy = storage[1 + self._size :].reshape(self._size, 2)
+        self._attach(self.window_samples(window_s, sample_period_s), storage)
+
+    def _attach(self, size: int, storage: np.ndarray) -> None:
+        """Keep ``size`` samples in ``storage`` (views of its times and x y pairs)."""
+        self._size, self._data = size, storage
+        self._t = storage[1 : 1 + size]
+        self._xy = storage[1 + size :].reshape(size, 2)
 
     @classmethod
     def on(cls, window_s: float, sample_period_s: float, storage: np.ndarray) -> VelocityEstimator:
@@ -66,9 +69,7 @@ class VelocityEstimator:
         if size is None:
             size = _SAMPLES[key] = cls.window_samples(window_s, sample_period_s)
         estimator = cls.__new__(cls)
-        estimator._size, estimator._data = size, storage
-        estimator._t = storage[1 : 1 + size]
-        estimator._xy = storage[1 + size :].reshape(size, 2)
+        estimator._attach(size, storage)
         return estimator
 
     @staticmethod

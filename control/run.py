@@ -198,11 +198,17 @@ def has_fallen(q: np.ndarray, config: RunConfig,
     >>> has_fallen(downhill, RunConfig()), has_fallen(downhill, RunConfig(), lambda x, y: -0.5)
     (True, False)
     """
-    w, x, y, z, px, py, height = q[:7].tolist()
+    return _pelvis_fell(q[:7].tolist(), *_fall_thresholds(config), ground)
+
+
+def _pelvis_fell(pose: Sequence[float], min_height_m: float, min_cosine: float,
+                 ground: Callable[[float, float], float] | None) -> bool:  # fmt: skip
+    """The fall test on the pelvis pose ``(w, x, y, z, px, py, pz)`` (quaternion, position m),
+    with :func:`_fall_thresholds` and the ground of :func:`has_fallen`."""
+    w, x, y, z, px, py, height = pose
     if ground is not None:
         height -= ground(px, py)
     cosine = 1.0 - 2.0 * (x * x + y * y) / (w * w + x * x + y * y + z * z)
-    min_height_m, min_cosine = _fall_thresholds(config)
     return height < min_height_m or cosine < min_cosine
 
 
@@ -347,16 +353,11 @@ def run_walking(
     ending: dict[str, float | str] = {}
     next_report = [period]
 
-    # called after every plant step: has_fallen's test inlined on the view, and nothing else
-    # where there is nothing else to check (the Python run at every step is most of the
-    # monitor's cost)
+    # called after every plant step: has_fallen's test on the view, and nothing else where
+    # there is nothing else to check (the Python run at every step is most of the monitor's
+    # cost)
     def monitor(context: Context) -> EventStatus:
-        w, qx, qy, qz, px, py, height = _PELVIS(x)
-        if ground is not None:
-            height -= ground(px, py)
-        if height < min_height_m or (
-            1.0 - 2.0 * (qx * qx + qy * qy) / (w * w + qx * qx + qy * qy + qz * qz) < min_cosine
-        ):
+        if _pelvis_fell(_PELVIS(x), min_height_m, min_cosine, ground):
             ending.update(reason="fell", time_s=context.get_time())
             return EventStatus.ReachedTermination(sim.diagram, "fell")
         if finished is not None and finished(source_context):
