@@ -3,7 +3,7 @@
 Run from the repository root::
 
     python -m bench.interpolation_error [--library DIR] [--points 20] [--seed 0] [--compiled]
-        [--out out/bench]
+        [--grid-of OLD_DIR] [--out out/bench]
 
 Draws seeded points strictly inside the library's grid of speeds, step heights and lateral
 speeds (on no stored value of any axis the grid spans), solves the gait there warm from the
@@ -11,7 +11,9 @@ nearest stored one (a two-step gait where the lateral speed is not 0, its right 
 fits it as the library fits its gaits, and compares its virtual-constraint outputs with the
 library's interpolated ones on 101 phases. Prints the largest error of each output (rad or m)
 and the point where it occurs as a Markdown table for ``docs/benchmarks.md``, and writes
-``DIR/interpolation_error.json``.
+``OUT/interpolation_error.json``. ``--grid-of OLD_DIR`` draws the points from another library's
+grid (the same seeded points as a run on that library: a before/after comparison of a refined
+grid, whose added speeds would otherwise change which draws are kept).
 """
 
 from __future__ import annotations
@@ -79,11 +81,19 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--points", type=int, default=20, help="off-grid points")
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--compiled", action="store_true", help="as for python -m gaitlib.build")
+    parser.add_argument(
+        "--grid-of",
+        type=Path,
+        default=None,
+        metavar="OLD_DIR",
+        help="draw the points from this library's grid (default: --library)",
+    )
     parser.add_argument("--out", type=Path, default=Path("out/bench"))
     args = parser.parse_args(sys.argv[1:] if argv is None else argv)
     library = GaitLibrary.load_walkable(args.library)
+    grid = library if args.grid_of is None else GaitLibrary.load_walkable(args.grid_of)
     rows = []
-    for v, h, vy in tqdm(off_grid_points(library, args.points, args.seed),
+    for v, h, vy in tqdm(off_grid_points(grid, args.points, args.seed),
                          desc="off-grid gaits", disable=None):  # fmt: skip
         gait = _solve(library, v, h, vy, args.compiled)
         point = {"speed_mps": v, "step_height_m": h, "lateral_speed_mps": vy}
@@ -99,6 +109,7 @@ def main(argv: list[str] | None = None) -> None:
     solved = [r for r in rows if r["status"] == "solved"]
     worst = np.array([r["max_error"] for r in solved]) if solved else np.zeros((0, 9))
     report = {"library": str(args.library), "seed": args.seed, "points": rows,
+              "grid_of": str(args.grid_of or args.library),
               "max_error_by_output": worst.max(axis=0).tolist() if solved else [],
               "max_error": float(worst.max()) if solved else None}  # fmt: skip
     args.out.mkdir(parents=True, exist_ok=True)
