@@ -60,15 +60,18 @@ def test_stored_points_are_not_added_again() -> None:
 
 
 def test_build_commands_list_the_cell_ends_and_group_heights() -> None:
-    new = [(0.5, -0.2, 0.05), (0.5, 0.2, 0.05), (0.5, -0.2, -0.05), (0.5, 0.2, -0.05),
-           (-0.3, 0.0, 0.0)]  # fmt: skip
-    assert build_commands(new, 0.2) == [
+    points, costs = _space({(-0.2, 0.05): 0.5, (-0.2, -0.05): 0.5, (0.0, 0.0): -0.3})
+    assert build_commands(flagged_cells(points, costs)[0]) == [
         "--speeds -0.4,-0.3,-0.2 --lateral 0 --step-height 0",
         "--speeds 0.4,0.5,0.6 --lateral -0.2,0.2 --step-height -0.05,0.05",
     ]
 
 
-def test_the_rule_on_the_shipped_library(capsys) -> None:
+def test_the_command_line_on_the_shipped_library(capsys) -> None:
     assert refine_main(["--library", "library_cache", "--json"]) == 0
     report = json.loads(capsys.readouterr().out)
-    assert report["new_points"] == []
+    assert report["factor"] == 1.5 and report["threshold"] > 0
+    new = {(p["speed_mps"], p["lateral_speed_mps"], p["step_height_m"])
+           for p in report["new_points"]}  # fmt: skip
+    assert new == {(v, -vy + 0.0, h) for v, vy, h in new}  # both signs of every lateral speed
+    assert all(c.startswith("python -m gaitlib.build --speeds ") for c in report["commands"])

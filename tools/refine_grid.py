@@ -52,11 +52,7 @@ def main(argv: list[str] | None = None) -> int:
     costs = [e.cost["total"] for e in entries]
     cells, threshold = flagged_cells(points, costs, args.factor)
     new = refinement_points(points, costs, args.factor)
-    widths = {round(c.speeds_mps[1] - c.speeds_mps[0], 6) for c in cells}
-    if len(widths) > 1:
-        fail(f"flagged cells of several widths {sorted(widths)}: give the commands by hand")
-    commands = [COMMAND.format(args=a, library=args.library)
-                for a in build_commands(new, widths.pop())] if cells else []  # fmt: skip
+    commands = [COMMAND.format(args=a, library=args.library) for a in build_commands(cells)]
     if args.json:
         print_json({"threshold": threshold, "factor": args.factor,
                     "cells": [{"lateral_speed_mps": c.lateral_speed_mps,

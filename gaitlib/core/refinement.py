@@ -20,9 +20,13 @@ with at least three speeds, the second divided difference of the cost at each in
    ``-vy``, same step height) gets it too: a point at ``vy`` stores the right step of a two-step
    gait whose left step is the mirror of the point at ``-vy``, so the two are built together.
 
-Points that are already stored are not returned. :func:`build_commands` groups the points into
+Points that are already stored are not returned. :func:`build_commands` groups the cells into
 ``python -m gaitlib.build`` commands whose speed lists also hold each midpoint's cell ends (so
 that every new gait is warm-started from a stored neighbour on its line).
+
+The rule is one pass over the grid as built: its threshold follows the median, and a refined
+line has new interior speeds, so the rule applied again to a refined library may flag other
+cells (docs/benchmarks.md, session 16, lists what it flags on the shipped library).
 """
 
 from __future__ import annotations
@@ -145,29 +149,26 @@ def _spec(values: Sequence[float]) -> str:
     return ",".join(f"{x + 0.0:g}" for x in sorted(values))
 
 
-def build_commands(new_points: Sequence[tuple[float, float, float]],
-                   grid_step_mps: float) -> list[str]:  # fmt: skip
-    """``python -m gaitlib.build`` argument strings that build ``new_points`` (and reuse the
-    stored cell ends listed with them as warm starts).
+def build_commands(cells: Sequence[FlaggedCell]) -> list[str]:
+    """``python -m gaitlib.build`` argument strings that build the midpoints of ``cells`` on
+    their lines and the mirrored lines, each speed list holding the cells' ends too (stored
+    gaits, reused as warm starts; a midpoint already stored is reused as well).
 
-    Points are grouped by lateral speed magnitude and speed set; heights sharing one speed set
-    go into one command. Each midpoint's speed list also holds the speeds
-    ``grid_step_mps / 2`` either side of it (the cell's ends, already stored).
+    Lines are grouped by lateral speed magnitude and speed list; step heights sharing one
+    list go into one command.
 
-    >>> build_commands([(-0.5, -0.3, 0.0), (-0.5, 0.3, 0.0)], 0.2)
+    >>> build_commands([FlaggedCell(-0.3, 0.0, (-0.6, -0.4), (2e3, 2e3))])
     ['--speeds -0.6,-0.5,-0.4 --lateral -0.3,0.3 --step-height 0']
     """
-    half = grid_step_mps / 2.0
     speeds: dict[tuple[float, float], set[float]] = defaultdict(set)
-    for v, vy, h in new_points:
-        speeds[(abs(vy), h)].add(v)
+    for c in cells:
+        speeds[(abs(c.lateral_speed_mps), c.step_height_m)] |= {*c.speeds_mps, c.midpoint_mps}
     groups: dict[tuple[float, tuple[float, ...]], list[float]] = defaultdict(list)
     for (ay, h), vs in sorted(speeds.items()):
         groups[(ay, tuple(sorted(vs)))].append(h)
     commands = []
     for (ay, vs), heights in sorted(groups.items()):
-        listed = {round(v + k * half, DECIMALS) for v in vs for k in (-1, 0, 1)}
         lateral = _spec({ay, -ay}) if ay else "0"
-        commands.append(f"--speeds {_spec(listed)} --lateral {lateral} "
+        commands.append(f"--speeds {_spec(vs)} --lateral {lateral} "
                         f"--step-height {_spec(heights)}")  # fmt: skip
     return commands
