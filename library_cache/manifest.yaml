@@ -78,6 +78,32 @@ entries:
     lateral_speed_mps: -0.3
     step_height_m: -0.1
   worker: vm:29666
+- speed_mps: -0.5
+  problem_key: 3280a710f9783772
+  stem: gait_m0_50_vy_m0_30_h_m0_10
+  status: solved
+  solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
+    the convergence tolerances (can be specified by options). (IPOPT status 0, exact
+    Hessian)
+  initial_guess: warm from -0.50 m/s, vy -0.30 m/s, h -0.05 m; pair re-solved
+  cost:
+    total: 4382.562445084799
+    torque: 4226.043978291515
+    posture: 156.51846679328497
+  solve_time_s: 3.7194719160033856
+  iterations: 12
+  sha256:
+    gait_m0_50_vy_m0_30_h_m0_10.yaml: c89b4cc33c19440c49a3e0a056ff992a2d43bb1d59b7d6c8b3b8582cf1785972
+    gait_m0_50_vy_m0_30_h_m0_10.npz: ba4586e4766e5bca6f2386af04de6e99efeb80c35e0224a9bd47b7e95998dcdd
+    gait_m0_50_vy_m0_30_h_m0_10_fit.npz: c6038e5fa79637d6fa06330fe977725f08beef5dcb107b31d0bfc8bba049e5f3
+  fit_config:
+    degree: 5
+    num_samples: 101
+  grid:
+    speed_mps: -0.5
+    lateral_speed_mps: -0.3
+    step_height_m: -0.1
+  worker: vm:9949
 - speed_mps: -0.4
   problem_key: cf79c9c43f3ec6a9
   stem: gait_m0_40_vy_m0_30_h_m0_10
@@ -208,6 +234,33 @@ entries:
     lateral_speed_mps: -0.3
     step_height_m: -0.1
   worker: vm:2241
+- speed_mps: 0.5
+  problem_key: 36e744a5effc70a1
+  stem: gait_p0_50_vy_m0_30_h_m0_10
+  status: solved
+  solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
+    the convergence tolerances (can be specified by options). (IPOPT status 0, exact
+    Hessian)
+  initial_guess: the other step of +0.50 m/s, vy +0.30 m/s, h -0.10 m (was warm from
+    +0.50 m/s, vy -0.30 m/s, h -0.05 m)
+  cost:
+    total: 4516.449301428353
+    torque: 4360.98610692522
+    posture: 155.46319450313194
+  solve_time_s: 3.148562596004922
+  iterations: 12
+  sha256:
+    gait_p0_50_vy_m0_30_h_m0_10.yaml: 8d41c43ed8286b03252441ec8afd3a00a2ea66f0c06b904b0e255cfd6999cc85
+    gait_p0_50_vy_m0_30_h_m0_10.npz: 3de01003d70b5b9f2beae81b0b1592c24796564b432fb969620577109e0837ce
+    gait_p0_50_vy_m0_30_h_m0_10_fit.npz: 2212ae51fa8d960cef06060bc56a462de7f68c9539df67471e609aed8d136148
+  fit_config:
+    degree: 5
+    num_samples: 101
+  grid:
+    speed_mps: 0.5
+    lateral_speed_mps: -0.3
+    step_height_m: -0.1
+  worker: vm:9949
 - speed_mps: 0.6
   problem_key: a8006afdd745d5dd
   stem: gait_p0_60_vy_m0_30_h_m0_10
@@ -365,6 +418,32 @@ entries:
     lateral_speed_mps: -0.3
     step_height_m: -0.05
   worker: vm:9492
+- speed_mps: -0.5
+  problem_key: 82fa0099cbbee117
+  stem: gait_m0_50_vy_m0_30_h_m0_05
+  status: solved
+  solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
+    the convergence tolerances (can be specified by options). (IPOPT status 0, exact
+    Hessian)
+  initial_guess: warm from -0.50 m/s, vy -0.30 m/s; pair re-solved
+  cost:
+    total: 4104.737974480958
+    torque: 3954.1333977109607
+    posture: 150.60457676999684
+  solve_time_s: 2.9788283800007775
+  iterations: 12
+  sha256:
+    gait_m0_50_vy_m0_30_h_m0_05.yaml: 34eb6bb278624fcfc3a1b0054be725513dd53a4c32c41f12857c94418db0fc4a
+    gait_m0_50_vy_m0_30_h_m0_05.npz: c4a156b5a96946e3eb2ccd32b9add88a7d2d38e332864a2aacbc5f727781f82a
+    gait_m0_50_vy_m0_30_h_m0_05_fit.npz: a82b261353fa96afe47df47a1157f6c940009eb16beb5e5fc3490af0f51898bd
+  fit_config:
+    degree: 5
+    num_samples: 101
+  grid:
+    speed_mps: -0.5
+    lateral_speed_mps: -0.3
+    step_height_m: -0.05
+  worker: vm:9949
 - speed_mps: -0.4
   problem_key: 2c75697d6aa06e1b
   stem: gait_m0_40_vy_m0_30_h_m0_05
@@ -495,6 +574,33 @@ entries:
     lateral_speed_mps: -0.3
     step_height_m: -0.05
   worker: vm:2241
+- speed_mps: 0.5
+  problem_key: a82b44a63097bf8f
+  stem: gait_p0_50_vy_m0_30_h_m0_05
+  status: solved
+  solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
+    the convergence tolerances (can be specified by options). (IPOPT status 0, exact
+    Hessian)
+  initial_guess: the other step of +0.50 m/s, vy +0.30 m/s, h -0.05 m (was warm from
+    +0.50 m/s, vy -0.30 m/s)
+  cost:
+    total: 4216.6225897811055
+    torque: 4064.4497852997397
+    posture: 152.1728044813663
+  solve_time_s: 4.185357615002431
+  iterations: 11
+  sha256:
+    gait_p0_50_vy_m0_30_h_m0_05.yaml: 502c70bcdebfeb578addbad4edebf4596855d718b630ee65abc3f820c4f0b458
+    gait_p0_50_vy_m0_30_h_m0_05.npz: b286ffcc5618fe1ff9a0b4ce53d754c24acbb1afc6eca390ee825766014d92c8
+    gait_p0_50_vy_m0_30_h_m0_05_fit.npz: dfcbcb0962a4fc10d157d1ffaae6cb29ff4764638dd58b4594118c21a394bcf1
+  fit_config:
+    degree: 5
+    num_samples: 101
+  grid:
+    speed_mps: 0.5
+    lateral_speed_mps: -0.3
+    step_height_m: -0.05
+  worker: vm:9949
 - speed_mps: 0.6
   problem_key: 793bdf3279a24f14
   stem: gait_p0_60_vy_m0_30_h_m0_05
@@ -651,6 +757,33 @@ entries:
     lateral_speed_mps: -0.3
     step_height_m: 0.0
   worker: vm:2241
+- speed_mps: -0.5
+  problem_key: 1947b05ca705d9ae
+  stem: gait_m0_50_vy_m0_30
+  status: solved
+  solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
+    the convergence tolerances (can be specified by options). (IPOPT status 0, exact
+    Hessian)
+  initial_guess: the other step of -0.50 m/s, vy +0.30 m/s (was warm from -0.40 m/s,
+    vy -0.30 m/s)
+  cost:
+    total: 3824.0650029683475
+    torque: 3676.914562152597
+    posture: 147.15044081575053
+  solve_time_s: 3.9444936780055286
+  iterations: 15
+  sha256:
+    gait_m0_50_vy_m0_30.yaml: a92e3dfe67a1f0140a773ade9bf5b42a455000e32bd7b734cffc38ee8ffae59d
+    gait_m0_50_vy_m0_30.npz: 70450c81864e6f90bcbbca4f770a2b0899feb8bf337bc2590d192bdabed8b8d7
+    gait_m0_50_vy_m0_30_fit.npz: 824df010d3eeef228ecf438e39c8be3f461ad215ad41fcfba513c8cef09841a9
+  fit_config:
+    degree: 5
+    num_samples: 101
+  grid:
+    speed_mps: -0.5
+    lateral_speed_mps: -0.3
+    step_height_m: 0.0
+  worker: vm:9949
 - speed_mps: -0.4
   problem_key: 45585d53cd0a8f58
   stem: gait_m0_40_vy_m0_30
@@ -781,6 +914,33 @@ entries:
     lateral_speed_mps: -0.3
     step_height_m: 0.0
   worker: vm:2241
+- speed_mps: 0.5
+  problem_key: 3e86375893e310c1
+  stem: gait_p0_50_vy_m0_30
+  status: solved
+  solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
+    the convergence tolerances (can be specified by options). (IPOPT status 0, exact
+    Hessian)
+  initial_guess: the other step of +0.50 m/s, vy +0.30 m/s (was warm from +0.40 m/s,
+    vy -0.30 m/s)
+  cost:
+    total: 3904.3713525398953
+    torque: 3761.722655007593
+    posture: 142.64869753230215
+  solve_time_s: 3.9420266109955264
+  iterations: 14
+  sha256:
+    gait_p0_50_vy_m0_30.yaml: 04c68651f6f9bf9d09dd0d91402c7e0b398c1be207847d6be4e591696fafd26e
+    gait_p0_50_vy_m0_30.npz: a664b6124c2e26631a6976c424952f62f159fb1abf0a17b3cb8e7cd017c47339
+    gait_p0_50_vy_m0_30_fit.npz: d792cac895b079cecad5f11faacd55547da0932fa579e3dd0bdc8adb78f585cd
+  fit_config:
+    degree: 5
+    num_samples: 101
+  grid:
+    speed_mps: 0.5
+    lateral_speed_mps: -0.3
+    step_height_m: 0.0
+  worker: vm:9949
 - speed_mps: 0.6
   problem_key: 432c5acfe62e73e8
   stem: gait_p0_60_vy_m0_30
@@ -937,6 +1097,32 @@ entries:
     lateral_speed_mps: -0.3
     step_height_m: 0.05
   worker: vm:2241
+- speed_mps: -0.5
+  problem_key: 366d3e682f6ec1e3
+  stem: gait_m0_50_vy_m0_30_h_p0_05
+  status: solved
+  solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
+    the convergence tolerances (can be specified by options). (IPOPT status 0, exact
+    Hessian)
+  initial_guess: warm from -0.50 m/s, vy -0.30 m/s; pair re-solved
+  cost:
+    total: 4277.9417598280215
+    torque: 4130.452539922617
+    posture: 147.4892199054044
+  solve_time_s: 2.9077042610006174
+  iterations: 11
+  sha256:
+    gait_m0_50_vy_m0_30_h_p0_05.yaml: e69634fa1ba70c4556cf86e340a9bbb51bbff9aff0d35dd7915c086768892463
+    gait_m0_50_vy_m0_30_h_p0_05.npz: 14f81d2971519524c9dd913931a0086e897795505ffa083546c0fdff9c161e99
+    gait_m0_50_vy_m0_30_h_p0_05_fit.npz: 934bccac6848166cbbe59d66b01467ff5411583207e45c56111395dbdbe489cc
+  fit_config:
+    degree: 5
+    num_samples: 101
+  grid:
+    speed_mps: -0.5
+    lateral_speed_mps: -0.3
+    step_height_m: 0.05
+  worker: vm:9949
 - speed_mps: -0.4
   problem_key: 3eca3cfaf456b5c1
   stem: gait_m0_40_vy_m0_30_h_p0_05
@@ -1067,6 +1253,33 @@ entries:
     lateral_speed_mps: -0.3
     step_height_m: 0.05
   worker: vm:2241
+- speed_mps: 0.5
+  problem_key: 195782e98ec52948
+  stem: gait_p0_50_vy_m0_30_h_p0_05
+  status: solved
+  solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
+    the convergence tolerances (can be specified by options). (IPOPT status 0, exact
+    Hessian)
+  initial_guess: the other step of +0.50 m/s, vy +0.30 m/s, h +0.05 m (was warm from
+    +0.50 m/s, vy -0.30 m/s)
+  cost:
+    total: 4353.099921443317
+    torque: 4205.005143589031
+    posture: 148.09477785428527
+  solve_time_s: 2.6730328659905354
+  iterations: 10
+  sha256:
+    gait_p0_50_vy_m0_30_h_p0_05.yaml: 11b7b10335a1ab32f3f5d97d63cf2ffd4fd8937fe68c9a2b3c6df7c801ca7162
+    gait_p0_50_vy_m0_30_h_p0_05.npz: d315db8cf97caa823fcc9798d5cba6defc8929390305fe7859eccdcb08445311
+    gait_p0_50_vy_m0_30_h_p0_05_fit.npz: 2ea904f3d2aaa743460ca375afe0f7ec23c35ea045cc9fd7babf000433a02d71
+  fit_config:
+    degree: 5
+    num_samples: 101
+  grid:
+    speed_mps: 0.5
+    lateral_speed_mps: -0.3
+    step_height_m: 0.05
+  worker: vm:9949
 - speed_mps: 0.6
   problem_key: f9734575162f2488
   stem: gait_p0_60_vy_m0_30_h_p0_05
@@ -1223,6 +1436,32 @@ entries:
     lateral_speed_mps: -0.3
     step_height_m: 0.1
   worker: vm:9489
+- speed_mps: -0.5
+  problem_key: 584aba488ef442c8
+  stem: gait_m0_50_vy_m0_30_h_p0_10
+  status: solved
+  solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
+    the convergence tolerances (can be specified by options). (IPOPT status 0, exact
+    Hessian)
+  initial_guess: warm from -0.50 m/s, vy -0.30 m/s, h +0.05 m; pair re-solved
+  cost:
+    total: 4710.543943182658
+    torque: 4562.937961109714
+    posture: 147.6059820729441
+  solve_time_s: 2.5463724650035147
+  iterations: 10
+  sha256:
+    gait_m0_50_vy_m0_30_h_p0_10.yaml: 6b9612e809319da3d8aedaf004e1e58898f59651850d68c16a97cdc66fae261e
+    gait_m0_50_vy_m0_30_h_p0_10.npz: a7ec0d5eb9f540ab95fa1d1dc9fde6aa258679db2ae4cbea62a7d1cc599a029b
+    gait_m0_50_vy_m0_30_h_p0_10_fit.npz: ef83f4bbb097148ac0cc801057ca53639f104f023b9a4f68db341564035939c8
+  fit_config:
+    degree: 5
+    num_samples: 101
+  grid:
+    speed_mps: -0.5
+    lateral_speed_mps: -0.3
+    step_height_m: 0.1
+  worker: vm:9949
 - speed_mps: -0.4
   problem_key: 754b874c8a27122b
   stem: gait_m0_40_vy_m0_30_h_p0_10
@@ -1353,6 +1592,33 @@ entries:
     lateral_speed_mps: -0.3
     step_height_m: 0.1
   worker: vm:2241
+- speed_mps: 0.5
+  problem_key: 764d27582b759c94
+  stem: gait_p0_50_vy_m0_30_h_p0_10
+  status: solved
+  solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
+    the convergence tolerances (can be specified by options). (IPOPT status 0, exact
+    Hessian)
+  initial_guess: the other step of +0.50 m/s, vy +0.30 m/s, h +0.10 m (was warm from
+    +0.50 m/s, vy -0.30 m/s, h +0.05 m)
+  cost:
+    total: 4790.376736734518
+    torque: 4637.526897097279
+    posture: 152.8498396372388
+  solve_time_s: 2.8555500689981272
+  iterations: 9
+  sha256:
+    gait_p0_50_vy_m0_30_h_p0_10.yaml: a2578f179b70ae3d543a09828553b4e618dbd9ccde1f860b1c52508906de5ea2
+    gait_p0_50_vy_m0_30_h_p0_10.npz: 5ec12d7527a1a7139207352c5076b06d725cbd534c5de050f92cf03eb57dab94
+    gait_p0_50_vy_m0_30_h_p0_10_fit.npz: c239327ca0be5465a326a4276a1ab8ee95fa15bde0bfaac7db1fd459d5efc4d5
+  fit_config:
+    degree: 5
+    num_samples: 101
+  grid:
+    speed_mps: 0.5
+    lateral_speed_mps: -0.3
+    step_height_m: 0.1
+  worker: vm:9949
 - speed_mps: 0.6
   problem_key: 4e071713dc5657f6
   stem: gait_p0_60_vy_m0_30_h_p0_10
@@ -2081,6 +2347,32 @@ entries:
     lateral_speed_mps: -0.2
     step_height_m: 0.0
   worker: vm:2241
+- speed_mps: -0.5
+  problem_key: f466ea4effe767a9
+  stem: gait_m0_50_vy_m0_20
+  status: solved
+  solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
+    the convergence tolerances (can be specified by options). (IPOPT status 0, exact
+    Hessian)
+  initial_guess: warm from -0.40 m/s, vy -0.20 m/s; pair re-solved
+  cost:
+    total: 3764.193128562409
+    torque: 3632.157256011552
+    posture: 132.03587255085733
+  solve_time_s: 4.503528022003593
+  iterations: 18
+  sha256:
+    gait_m0_50_vy_m0_20.yaml: cabbc3da66f013574c9afe5358e8dcb8180978d2fb85a0fae62af8b56cd7581a
+    gait_m0_50_vy_m0_20.npz: 45618d6c7626017a403d86f78b01233d098f4500676025069ab28837295153a8
+    gait_m0_50_vy_m0_20_fit.npz: 198ae1089cd360191cd0f71dfea202ffed5830b70c6c89c963683d4d1ecb59b3
+  fit_config:
+    degree: 5
+    num_samples: 101
+  grid:
+    speed_mps: -0.5
+    lateral_speed_mps: -0.2
+    step_height_m: 0.0
+  worker: vm:10121
 - speed_mps: -0.4
   problem_key: 7c4ba233f61263a2
   stem: gait_m0_40_vy_m0_20
@@ -2211,6 +2503,32 @@ entries:
     lateral_speed_mps: -0.2
     step_height_m: 0.0
   worker: vm:2241
+- speed_mps: 0.5
+  problem_key: 13ff2f41b105f737
+  stem: gait_p0_50_vy_m0_20
+  status: solved
+  solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
+    the convergence tolerances (can be specified by options). (IPOPT status 0, exact
+    Hessian)
+  initial_guess: warm from +0.40 m/s, vy -0.20 m/s
+  cost:
+    total: 3841.328510127361
+    torque: 3709.729510023363
+    posture: 131.59900010399767
+  solve_time_s: 4.111704341004952
+  iterations: 16
+  sha256:
+    gait_p0_50_vy_m0_20.yaml: c41c48dce4c668d1d9b2ddfee7e44a08b61f59da458313c21f17d4641f4b76b6
+    gait_p0_50_vy_m0_20.npz: d9358644f3f4f1a81e8beef8a196794e3516429fd1d9b1f6faf8e98f2fc46179
+    gait_p0_50_vy_m0_20_fit.npz: 15321bb7f086341995a2058653f5e49aa0487f237bb035f3a8c2ca6cd21488a1
+  fit_config:
+    degree: 5
+    num_samples: 101
+  grid:
+    speed_mps: 0.5
+    lateral_speed_mps: -0.2
+    step_height_m: 0.0
+  worker: vm:10013
 - speed_mps: 0.6
   problem_key: 1a560eaadd2b61bd
   stem: gait_p0_60_vy_m0_20
@@ -8061,6 +8379,33 @@ entries:
     lateral_speed_mps: 0.2
     step_height_m: 0.0
   worker: vm:2238
+- speed_mps: -0.5
+  problem_key: 2ec9658238bc5bd6
+  stem: gait_m0_50_vy_p0_20
+  status: solved
+  solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
+    the convergence tolerances (can be specified by options). (IPOPT status 0, exact
+    Hessian)
+  initial_guess: the other step of -0.50 m/s, vy -0.20 m/s (was warm from -0.50 m/s,
+    vy -0.20 m/s)
+  cost:
+    total: 3764.193128562409
+    torque: 3632.157256011552
+    posture: 132.03587255085733
+  solve_time_s: 4.503528022003593
+  iterations: 18
+  sha256:
+    gait_m0_50_vy_p0_20.yaml: fe33d60d54004caa7821e2a1561ce6ef8935e31a2c648be16be9aba8b22c4160
+    gait_m0_50_vy_p0_20.npz: 4da2231e27b3752c812026657c485da9cfd57dec08d7131c4d3539578d82f8c0
+    gait_m0_50_vy_p0_20_fit.npz: bd7a124d662c18206ca068ef7a664779bebcb1495e8c1be09619a3a4af714eaf
+  fit_config:
+    degree: 5
+    num_samples: 101
+  grid:
+    speed_mps: -0.5
+    lateral_speed_mps: 0.2
+    step_height_m: 0.0
+  worker: vm:10121
 - speed_mps: -0.4
   problem_key: f477bc3b5a57917f
   stem: gait_m0_40_vy_p0_20
@@ -8192,6 +8537,32 @@ entries:
     lateral_speed_mps: 0.2
     step_height_m: 0.0
   worker: vm:2238
+- speed_mps: 0.5
+  problem_key: 17ba0a59ea175d2e
+  stem: gait_p0_50_vy_p0_20
+  status: solved
+  solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
+    the convergence tolerances (can be specified by options). (IPOPT status 0, exact
+    Hessian)
+  initial_guess: warm from +0.50 m/s, vy -0.20 m/s
+  cost:
+    total: 3841.328525923629
+    torque: 3709.729532762375
+    posture: 131.59899316125393
+  solve_time_s: 8.029654475001735
+  iterations: 26
+  sha256:
+    gait_p0_50_vy_p0_20.yaml: 285c1d475f6f128a1b46cafa1b7bbe227b5182663e3503fa41f086b1a2dfb586
+    gait_p0_50_vy_p0_20.npz: fa2fe57e3836dec29d977430002c8158f13665e77404e4b300d695a4d0f33400
+    gait_p0_50_vy_p0_20_fit.npz: 72ae94360e3145a737b195152fd5e8d54099dc543f8b65bceff3d2172ee0a60b
+  fit_config:
+    degree: 5
+    num_samples: 101
+  grid:
+    speed_mps: 0.5
+    lateral_speed_mps: 0.2
+    step_height_m: 0.0
+  worker: vm:10013
 - speed_mps: 0.6
   problem_key: db63570a78e04d6b
   stem: gait_p0_60_vy_p0_20
@@ -8921,6 +9292,33 @@ entries:
     lateral_speed_mps: 0.3
     step_height_m: -0.1
   worker: vm:29669
+- speed_mps: -0.5
+  problem_key: 5413a240c9c3325c
+  stem: gait_m0_50_vy_p0_30_h_m0_10
+  status: solved
+  solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
+    the convergence tolerances (can be specified by options). (IPOPT status 0, exact
+    Hessian)
+  initial_guess: the other step of -0.50 m/s, vy -0.30 m/s, h -0.10 m (was warm from
+    -0.50 m/s, vy -0.30 m/s, h -0.10 m)
+  cost:
+    total: 4382.562445084799
+    torque: 4226.043978291515
+    posture: 156.51846679328497
+  solve_time_s: 3.7194719160033856
+  iterations: 12
+  sha256:
+    gait_m0_50_vy_p0_30_h_m0_10.yaml: 13d61384fa10b22ace613494a36fc13d1f98fa1f8171ae1636bc60d9aa79ef0f
+    gait_m0_50_vy_p0_30_h_m0_10.npz: 5ec2a0fbb23fde38e6a6e96aaa5cded9781abe51a55f8f653ca80086d2fd6861
+    gait_m0_50_vy_p0_30_h_m0_10_fit.npz: 0b0b67ca473ebc038a5fbaeeb727c2242baff3bafaa3be59ffa79a8a4d196e09
+  fit_config:
+    degree: 5
+    num_samples: 101
+  grid:
+    speed_mps: -0.5
+    lateral_speed_mps: 0.3
+    step_height_m: -0.1
+  worker: vm:9949
 - speed_mps: -0.4
   problem_key: 478c6540c6dd03ef
   stem: gait_m0_40_vy_p0_30_h_m0_10
@@ -9051,6 +9449,32 @@ entries:
     lateral_speed_mps: 0.3
     step_height_m: -0.1
   worker: vm:2238
+- speed_mps: 0.5
+  problem_key: ec3e48f6c27cdb7a
+  stem: gait_p0_50_vy_p0_30_h_m0_10
+  status: solved
+  solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
+    the convergence tolerances (can be specified by options). (IPOPT status 0, exact
+    Hessian)
+  initial_guess: warm from +0.50 m/s, vy -0.30 m/s, h -0.10 m; pair re-solved
+  cost:
+    total: 4516.449301428353
+    torque: 4360.98610692522
+    posture: 155.46319450313194
+  solve_time_s: 3.148562596004922
+  iterations: 12
+  sha256:
+    gait_p0_50_vy_p0_30_h_m0_10.yaml: f245a5171d6f7adcc33c0c0dd24db7b8dd03eaca7ebc931aab724584ff367287
+    gait_p0_50_vy_p0_30_h_m0_10.npz: e4d22dd2442ab7efc9afb6f1b5a60d2a73cb12e013313bc9a6b09876ffa116da
+    gait_p0_50_vy_p0_30_h_m0_10_fit.npz: 3a5947c8792988861300def4e3ff7870cefa1ab3dabdbe6a8419808c65935b10
+  fit_config:
+    degree: 5
+    num_samples: 101
+  grid:
+    speed_mps: 0.5
+    lateral_speed_mps: 0.3
+    step_height_m: -0.1
+  worker: vm:9949
 - speed_mps: 0.6
   problem_key: bd29a2e2a026880c
   stem: gait_p0_60_vy_p0_30_h_m0_10
@@ -9207,6 +9631,33 @@ entries:
     lateral_speed_mps: 0.3
     step_height_m: -0.05
   worker: vm:9492
+- speed_mps: -0.5
+  problem_key: 865254c403fc44d0
+  stem: gait_m0_50_vy_p0_30_h_m0_05
+  status: solved
+  solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
+    the convergence tolerances (can be specified by options). (IPOPT status 0, exact
+    Hessian)
+  initial_guess: the other step of -0.50 m/s, vy -0.30 m/s, h -0.05 m (was warm from
+    -0.50 m/s, vy -0.30 m/s, h -0.05 m)
+  cost:
+    total: 4104.737974480958
+    torque: 3954.1333977109607
+    posture: 150.60457676999684
+  solve_time_s: 2.9788283800007775
+  iterations: 12
+  sha256:
+    gait_m0_50_vy_p0_30_h_m0_05.yaml: 74b6ea83d2e1cbd3f82695cf3b5ab056a67deb5af9f40026db709d4557f69f07
+    gait_m0_50_vy_p0_30_h_m0_05.npz: 31aa14ff8d2ac1042037d33f4d3de50388d527cfff79b98e503a19844bcb6b56
+    gait_m0_50_vy_p0_30_h_m0_05_fit.npz: 20ed8440229722733df11bf04b2735de7c7d2f0b3971f06f4804474f3b895f59
+  fit_config:
+    degree: 5
+    num_samples: 101
+  grid:
+    speed_mps: -0.5
+    lateral_speed_mps: 0.3
+    step_height_m: -0.05
+  worker: vm:9949
 - speed_mps: -0.4
   problem_key: 4ba28675aafbfba6
   stem: gait_m0_40_vy_p0_30_h_m0_05
@@ -9337,6 +9788,32 @@ entries:
     lateral_speed_mps: 0.3
     step_height_m: -0.05
   worker: vm:2238
+- speed_mps: 0.5
+  problem_key: 92a73f2216ef7913
+  stem: gait_p0_50_vy_p0_30_h_m0_05
+  status: solved
+  solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
+    the convergence tolerances (can be specified by options). (IPOPT status 0, exact
+    Hessian)
+  initial_guess: warm from +0.50 m/s, vy -0.30 m/s, h -0.05 m; pair re-solved
+  cost:
+    total: 4216.6225897811055
+    torque: 4064.4497852997397
+    posture: 152.1728044813663
+  solve_time_s: 4.185357615002431
+  iterations: 11
+  sha256:
+    gait_p0_50_vy_p0_30_h_m0_05.yaml: e85fb82cf928aa06234331a1b5db0375feeec189da2e1c75c80cdf61be9368fc
+    gait_p0_50_vy_p0_30_h_m0_05.npz: 569006b8872eeb5fa13c7da1eae2311152851d709c694365986c9565a4432c3d
+    gait_p0_50_vy_p0_30_h_m0_05_fit.npz: ed2075f0cac94be6206e005be3c5c6c19247ae5c1a6f44c2d0d4e34f7d4fefd9
+  fit_config:
+    degree: 5
+    num_samples: 101
+  grid:
+    speed_mps: 0.5
+    lateral_speed_mps: 0.3
+    step_height_m: -0.05
+  worker: vm:9949
 - speed_mps: 0.6
   problem_key: 7e0e7e995ef30b72
   stem: gait_p0_60_vy_p0_30_h_m0_05
@@ -9493,6 +9970,32 @@ entries:
     lateral_speed_mps: 0.3
     step_height_m: 0.0
   worker: vm:2238
+- speed_mps: -0.5
+  problem_key: 03c72fe619b503e1
+  stem: gait_m0_50_vy_p0_30
+  status: solved
+  solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
+    the convergence tolerances (can be specified by options). (IPOPT status 0, exact
+    Hessian)
+  initial_guess: warm from -0.50 m/s, vy -0.30 m/s; pair re-solved
+  cost:
+    total: 3824.0650029683475
+    torque: 3676.914562152597
+    posture: 147.15044081575053
+  solve_time_s: 3.9444936780055286
+  iterations: 15
+  sha256:
+    gait_m0_50_vy_p0_30.yaml: 3362cefbaae8a1db5234ed7541609e544a608bc2189692eb4d5dde286539bc66
+    gait_m0_50_vy_p0_30.npz: bb3d50199c2aef808516f3a692950616b1adf8545b32f9131b6bb539b2e37c12
+    gait_m0_50_vy_p0_30_fit.npz: c466870e5596d5446a982aad996f6ded2a300cfe4eb782a9e7c206977083d0e5
+  fit_config:
+    degree: 5
+    num_samples: 101
+  grid:
+    speed_mps: -0.5
+    lateral_speed_mps: 0.3
+    step_height_m: 0.0
+  worker: vm:9949
 - speed_mps: -0.4
   problem_key: 8a7b987bb2b58658
   stem: gait_m0_40_vy_p0_30
@@ -9624,6 +10127,32 @@ entries:
     lateral_speed_mps: 0.3
     step_height_m: 0.0
   worker: vm:2238
+- speed_mps: 0.5
+  problem_key: 15ef1167ae2de8c5
+  stem: gait_p0_50_vy_p0_30
+  status: solved
+  solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
+    the convergence tolerances (can be specified by options). (IPOPT status 0, exact
+    Hessian)
+  initial_guess: warm from +0.50 m/s, vy -0.30 m/s; pair re-solved
+  cost:
+    total: 3904.3713525398953
+    torque: 3761.722655007593
+    posture: 142.64869753230215
+  solve_time_s: 3.9420266109955264
+  iterations: 14
+  sha256:
+    gait_p0_50_vy_p0_30.yaml: c9629f80ccfc04262bf9df6c574a8f3da05d6c42f91ce17c9660f5954459b810
+    gait_p0_50_vy_p0_30.npz: 08086281dcf216fee1c8b7976ffcad16734d36a2131c22c71fcebf880fde4b76
+    gait_p0_50_vy_p0_30_fit.npz: d51387c7b100274df8c0a9bb335aa787e0845954107d5198dbf2684ad70b0f51
+  fit_config:
+    degree: 5
+    num_samples: 101
+  grid:
+    speed_mps: 0.5
+    lateral_speed_mps: 0.3
+    step_height_m: 0.0
+  worker: vm:9949
 - speed_mps: 0.6
   problem_key: 760036c189949c5f
   stem: gait_p0_60_vy_p0_30
@@ -9780,6 +10309,33 @@ entries:
     lateral_speed_mps: 0.3
     step_height_m: 0.05
   worker: vm:2238
+- speed_mps: -0.5
+  problem_key: aa3afd4f72096383
+  stem: gait_m0_50_vy_p0_30_h_p0_05
+  status: solved
+  solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
+    the convergence tolerances (can be specified by options). (IPOPT status 0, exact
+    Hessian)
+  initial_guess: the other step of -0.50 m/s, vy -0.30 m/s, h +0.05 m (was warm from
+    -0.50 m/s, vy -0.30 m/s, h +0.05 m)
+  cost:
+    total: 4277.9417598280215
+    torque: 4130.452539922617
+    posture: 147.4892199054044
+  solve_time_s: 2.9077042610006174
+  iterations: 11
+  sha256:
+    gait_m0_50_vy_p0_30_h_p0_05.yaml: 1a9f4c0036741c6e58d448e25b5f4b03a646c37ec2d58e009b37e5b54df05c8f
+    gait_m0_50_vy_p0_30_h_p0_05.npz: 9b8fca7ab91179b94beb9c8379415d5255eee9a3a056e495dd4150686da4f260
+    gait_m0_50_vy_p0_30_h_p0_05_fit.npz: 6f61f09a3de0d888d58c437b494e97fb92ff7f2f7ee65c5a3b8fa8ca564ef91e
+  fit_config:
+    degree: 5
+    num_samples: 101
+  grid:
+    speed_mps: -0.5
+    lateral_speed_mps: 0.3
+    step_height_m: 0.05
+  worker: vm:9949
 - speed_mps: -0.4
   problem_key: 22c8b01fdbaca24b
   stem: gait_m0_40_vy_p0_30_h_p0_05
@@ -9910,6 +10466,32 @@ entries:
     lateral_speed_mps: 0.3
     step_height_m: 0.05
   worker: vm:2238
+- speed_mps: 0.5
+  problem_key: 6e178cbfc822d6f8
+  stem: gait_p0_50_vy_p0_30_h_p0_05
+  status: solved
+  solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
+    the convergence tolerances (can be specified by options). (IPOPT status 0, exact
+    Hessian)
+  initial_guess: warm from +0.50 m/s, vy -0.30 m/s, h +0.05 m; pair re-solved
+  cost:
+    total: 4353.099921443317
+    torque: 4205.005143589031
+    posture: 148.09477785428527
+  solve_time_s: 2.6730328659905354
+  iterations: 10
+  sha256:
+    gait_p0_50_vy_p0_30_h_p0_05.yaml: 312adff6b9ae4169d2acd704527682b7d1c8bb80fabedf619b5bb72d781cf838
+    gait_p0_50_vy_p0_30_h_p0_05.npz: 4f9842ce676075e88a59e7e7018cc4553415aec2d552608ac85560d9345c445a
+    gait_p0_50_vy_p0_30_h_p0_05_fit.npz: 68c21de2af59b1cfa2e3f337211768de90b843d04b61915af2c9df071f5d8398
+  fit_config:
+    degree: 5
+    num_samples: 101
+  grid:
+    speed_mps: 0.5
+    lateral_speed_mps: 0.3
+    step_height_m: 0.05
+  worker: vm:9949
 - speed_mps: 0.6
   problem_key: 3881e9505374ec25
   stem: gait_p0_60_vy_p0_30_h_p0_05
@@ -10068,6 +10650,33 @@ entries:
     lateral_speed_mps: 0.3
     step_height_m: 0.1
   worker: vm:9489
+- speed_mps: -0.5
+  problem_key: bf81ee1f1f5e4784
+  stem: gait_m0_50_vy_p0_30_h_p0_10
+  status: solved
+  solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
+    the convergence tolerances (can be specified by options). (IPOPT status 0, exact
+    Hessian)
+  initial_guess: the other step of -0.50 m/s, vy -0.30 m/s, h +0.10 m (was warm from
+    -0.50 m/s, vy -0.30 m/s, h +0.10 m)
+  cost:
+    total: 4710.543943182658
+    torque: 4562.937961109714
+    posture: 147.6059820729441
+  solve_time_s: 2.5463724650035147
+  iterations: 10
+  sha256:
+    gait_m0_50_vy_p0_30_h_p0_10.yaml: 0f1418c7c4cf65b2e6c6b6f6123578a07d90e8618e33c1a5110003edda0588ac
+    gait_m0_50_vy_p0_30_h_p0_10.npz: 53814874360117225c8047b2bf208655dc77a6004b059c27ce18a445ee0c4c34
+    gait_m0_50_vy_p0_30_h_p0_10_fit.npz: 85742c68a5dbc8d4221dcf46623f33bf12dc3dfccddcf51b2a46a4daf94bcab6
+  fit_config:
+    degree: 5
+    num_samples: 101
+  grid:
+    speed_mps: -0.5
+    lateral_speed_mps: 0.3
+    step_height_m: 0.1
+  worker: vm:9949
 - speed_mps: -0.4
   problem_key: 33b4e8c0555904c4
   stem: gait_m0_40_vy_p0_30_h_p0_10
@@ -10198,6 +10807,32 @@ entries:
     lateral_speed_mps: 0.3
     step_height_m: 0.1
   worker: vm:2238
+- speed_mps: 0.5
+  problem_key: 6ed3a7522a8ac475
+  stem: gait_p0_50_vy_p0_30_h_p0_10
+  status: solved
+  solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
+    the convergence tolerances (can be specified by options). (IPOPT status 0, exact
+    Hessian)
+  initial_guess: warm from +0.50 m/s, vy -0.30 m/s, h +0.10 m; pair re-solved
+  cost:
+    total: 4790.376736734518
+    torque: 4637.526897097279
+    posture: 152.8498396372388
+  solve_time_s: 2.8555500689981272
+  iterations: 9
+  sha256:
+    gait_p0_50_vy_p0_30_h_p0_10.yaml: ec9d2e7bf876c187612274a5a3630a675c3acbd5261f8ef7139f15017101b95e
+    gait_p0_50_vy_p0_30_h_p0_10.npz: 9ffdfd5fad389f69543a62e97451d66652a4fe1619fb8cf737b7862584d4a61d
+    gait_p0_50_vy_p0_30_h_p0_10_fit.npz: ebca5fcec3b1e7ff28296c82ae8717d6367fda273b13264ac18fa5caa39bbd45
+  fit_config:
+    degree: 5
+    num_samples: 101
+  grid:
+    speed_mps: 0.5
+    lateral_speed_mps: 0.3
+    step_height_m: 0.1
+  worker: vm:9949
 - speed_mps: 0.6
   problem_key: dcae26ad88f077c6
   stem: gait_p0_60_vy_p0_30_h_p0_10

@@ -1,7 +1,9 @@
 """The shipped library in ``library_cache/``: complete, checksummed, and every gait valid.
 
-The library is the speed line (``--speeds -1:1:0.1``) and the gait space of issue 15
-(``--speeds -1:1:0.2 --lateral -0.3:0.3:0.1 --step-height -0.1:0.1:0.05``). The validation
+The library is the speed line (``--speeds -1:1:0.1``), the gait space of issue 15
+(``--speeds -1:1:0.2 --lateral -0.3:0.3:0.1 --step-height -0.1:0.1:0.05``) and the midpoints
+that :mod:`gaitlib.core.refinement` adds where the space bends along speed (``REFINED``). The
+validation
 here is recomputed from the stored arrays (dense grid, impact map, the two steps' average
 velocities), not read from the gait's own report. The default suite validates the line and
 a fixed sample of the space; the ``slow`` test validates every gait.
@@ -12,10 +14,16 @@ import itertools
 import numpy as np
 import pytest
 
-from gaitlib.core.build_plan import GridPoint, parse_speeds, parse_step_heights
+from gaitlib.core.build_plan import (
+    GridPoint,
+    parse_lateral_speeds,
+    parse_speeds,
+    parse_step_heights,
+)
 from gaitlib.core.builder import mirror_point, pair_mismatches, problem_at
 from gaitlib.core.library import GaitLibrary
 from gaitlib.core.manifest import DEFAULT_CACHE_DIR, Manifest, verify
+from gaitlib.core.refinement import refinement_points
 from optimize.config import GaitProblem
 from optimize.dircon import StepModel
 from optimize.gait import Gait
@@ -28,6 +36,9 @@ from optimize.validate import (
 
 LINE_SPEEDS = "-1:1:0.1"
 GRID_SPEEDS, GRID_LATERAL, GRID_HEIGHTS = "-1:1:0.2", "-0.3:0.3:0.1", "-0.1:0.1:0.05"
+REFINED = (("-0.5,0.5", "-0.3,0.3", "-0.1:0.1:0.05"), ("-0.5,0.5", "-0.2,0.2", "0"))
+"""The refinement's points (``python -m tools.refine_grid``, session 16): speeds x lateral
+speeds x step heights, as for ``python -m gaitlib.build``."""
 DENSE_TOLERANCE = 1e-4
 """Worst dense-grid violation accepted in each constraint's units (m, rad, N, ...): the gait
 optimization's own figure, tighter than the build's acceptance
@@ -50,7 +61,16 @@ def shipped_points() -> list[GridPoint]:
     line = [GridPoint(v) for v in parse_speeds(LINE_SPEEDS)]
     axes = parse_speeds(GRID_SPEEDS), parse_speeds(GRID_LATERAL), parse_step_heights(GRID_HEIGHTS)
     space = [GridPoint(*p) for p in itertools.product(*axes)]
-    return sorted({_rounded(p) for p in line + space})
+    return sorted({_rounded(p) for p in line + space + refined_points()})
+
+
+def refined_points() -> list[GridPoint]:
+    """The points of :data:`REFINED`."""
+    points = []
+    for speeds, laterals, heights in REFINED:
+        axes = parse_speeds(speeds), parse_lateral_speeds(laterals), parse_step_heights(heights)
+        points += [_rounded(GridPoint(*p)) for p in itertools.product(*axes)]
+    return points
 
 
 @pytest.fixture(scope="module")
@@ -65,7 +85,7 @@ def entries(manifest):
 
 def test_every_point_is_solved_for_the_default_problem(entries):
     assert sorted(entries) == shipped_points()
-    assert len(entries) == 21 + 11 * 7 * 5 - 11
+    assert len(entries) == 21 + 11 * 7 * 5 - 11 + 2 * 2 * 5 + 2 * 2
     for point, entry in entries.items():
         assert entry.status == "solved", (point, entry.solver_status)
         assert entry.problem_key == problem_at(GaitProblem(), point).key(), point
@@ -113,12 +133,13 @@ class _Gaits(dict):
 
 
 def sampled_points() -> list[GridPoint]:
-    """The line, every :data:`SAMPLE_EVERY`-th point of the space and its eight corners."""
+    """The line, every :data:`SAMPLE_EVERY`-th point of the space, its eight corners and the
+    refinement's points."""
     points = shipped_points()
     line = [p for p in points if p.lateral_speed_mps == 0.0 and p.step_height_m == 0.0]
     corners = [_rounded(GridPoint(*c)) for c in itertools.product((-1.0, 1.0), (-0.3, 0.3),
                                                                   (-0.1, 0.1))]  # fmt: skip
-    return sorted(set(line + points[::SAMPLE_EVERY] + corners))
+    return sorted(set(line + points[::SAMPLE_EVERY] + corners + refined_points()))
 
 
 def test_the_line_and_a_sample_of_the_space_pass_the_validation(entries, model):
@@ -156,3 +177,13 @@ def test_the_sampled_lateral_pairs_join_into_one_two_step_gait(entries, model):
     lateral[point] = gaits[point]
     lateral[mirror_point(point)] = gaits[_rounded(GridPoint(0.6, -0.2, 0.05))]
     assert pair_mismatches(lateral, model) == [point]
+
+
+def test_the_refined_points_are_the_rule_on_the_regular_grid(entries):
+    """:data:`REFINED` is what :func:`gaitlib.core.refinement.refinement_points` adds to the
+    line and the space (the library without the refined points)."""
+    refined = set(refined_points())
+    regular = [(p, e.cost["total"]) for p, e in entries.items() if p not in refined]
+    points = np.array([tuple(p) for p, _ in regular])
+    new = refinement_points(points, [c for _, c in regular])
+    assert {_rounded(GridPoint(*p)) for p in new} == refined

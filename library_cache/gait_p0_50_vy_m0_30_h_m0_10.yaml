@@ -1,0 +1,98 @@
+problem:
+  speed_mps: 0.5
+  lateral_speed_mps: -0.3
+  step_height_m: -0.1
+  step_time_s: 0.4
+  num_knots: 18
+  refined_end_intervals: 2
+  stance: right
+  posture_weight: 30000.0
+  friction_coefficient: 0.6
+  swing_clearance_m: 0.15
+  min_foot_distance_m: 0.2
+  foot_distance_margin_m: 0.0001
+  pelvis_stance_distance_m:
+  - 0.5
+  - 1.0
+  impact_vz_range_mps:
+  - -1.0
+  - 0.0
+  swing_foot_pitch: whole_swing
+  lift_off_pitch_rate: true
+  swing_pitch_rate: false
+  stance_width_m: 0.27
+  solver:
+    name: ipopt
+    hessian: exact
+    compiled: true
+    exact_mu_init: 0.0001
+    cold_start: touchdown_first
+    tolerance: 1.0e-06
+    max_iterations: 3000
+    acceptable_cost_change: 1.0e-05
+    objective_scale: 0.1
+    print_level: 0
+    primal_dual_warm_start: true
+    warm_start_mu_init: 1.0e-05
+    second_stage_mu_init: 0.0001
+    warm_start_bound_push: 1.0e-06
+    warm_start_mult_bound_push: 1.0e-06
+    warm_start_max_iterations: 200
+status: solved
+solver: ipopt
+solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
+  the convergence tolerances (can be specified by options). (IPOPT status 0, exact
+  Hessian)
+iterations: 12
+solve_time_s: 3.148562596004922
+dynamics_time_s: 0.8880065580451628
+cost:
+  total: 4516.449301428353
+  torque: 4360.98610692522
+  posture: 155.46319450313194
+validation:
+  num_samples: 201
+  max_violation:
+    stance_foot_drift_m: 3.4446852960889895e-06
+    stance_foot_height_m: 1.2014351597061657e-06
+    rod_closure_m: 1.2423650996851165e-10
+    friction_cone_N: 5.986185685074569e-07
+    normal_force_N: 0.0
+    stance_toe_torque_Nm: 0.0
+    torque_limits_Nm: 0.0
+    joint_limits_rad: 0.0
+    joint_speed_limits_radps: 0.0
+    foot_distance_m: 0.0
+    pelvis_stance_distance_m: 0.0
+    swing_foot_above_ground_m: 0.0
+    swing_foot_pitch_rad: 1.0495379508569858e-05
+    average_torso_yaw_rad: 2.798696798042479e-07
+    swing_clearance_m: 0.0
+    touchdown_foot_pitch_rad: 3.718531265366549e-10
+    touchdown_foot_height_m: 3.558445205165128e-11
+    impact_velocity_xy_mps: 3.9122483030951116e-11
+    impact_velocity_z_mps: 0.0
+    unit_quaternion: 1.7401635687974704e-12
+  worst_violation: 1.0495379508569858e-05
+  forward_simulation:
+    pelvis_deviation_m: 8.482591662198284e-06
+    swing_foot_deviation_m: 3.7983602930690324e-05
+    forward_sim_deviation_m: 3.7983602930690324e-05
+    integrator_steps: 102
+  forward_sim_deviation_m: 3.7983602930690324e-05
+  periodicity_residual: 3.764296585551108e-08
+  dynamics_residual_N: 0.3876072335532541
+  pair:
+    periodicity_a_to_b: 3.764296585551108e-08
+    periodicity_b_to_a: 1.8406731139286592e-08
+    average_sagittal_velocity_mps: 0.5000000000000275
+    average_lateral_velocity_mps: -0.29999999999999444
+    average_sagittal_velocity_error_mps: 2.7533531010703882e-14
+    average_lateral_velocity_error_mps: 5.551115123125783e-15
+initial_guess: warm-primal-dual
+partner: gait_p0_50_vy_p0_30_h_m0_10
+step_cost:
+  total: 4599.710340781208
+  torque: 4435.262953804027
+  posture: 164.4473869771812
+problem_key: 36e744a5effc70a1

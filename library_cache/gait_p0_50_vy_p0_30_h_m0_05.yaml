@@ -1,0 +1,98 @@
+problem:
+  speed_mps: 0.5
+  lateral_speed_mps: 0.3
+  step_height_m: -0.05
+  step_time_s: 0.4
+  num_knots: 18
+  refined_end_intervals: 2
+  stance: right
+  posture_weight: 30000.0
+  friction_coefficient: 0.6
+  swing_clearance_m: 0.15
+  min_foot_distance_m: 0.2
+  foot_distance_margin_m: 0.0001
+  pelvis_stance_distance_m:
+  - 0.5
+  - 1.0
+  impact_vz_range_mps:
+  - -1.0
+  - 0.0
+  swing_foot_pitch: whole_swing
+  lift_off_pitch_rate: true
+  swing_pitch_rate: false
+  stance_width_m: 0.27
+  solver:
+    name: ipopt
+    hessian: exact
+    compiled: true
+    exact_mu_init: 0.0001
+    cold_start: touchdown_first
+    tolerance: 1.0e-06
+    max_iterations: 3000
+    acceptable_cost_change: 1.0e-05
+    objective_scale: 0.1
+    print_level: 0
+    primal_dual_warm_start: true
+    warm_start_mu_init: 1.0e-05
+    second_stage_mu_init: 0.0001
+    warm_start_bound_push: 1.0e-06
+    warm_start_mult_bound_push: 1.0e-06
+    warm_start_max_iterations: 200
+status: solved
+solver: ipopt
+solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
+  the convergence tolerances (can be specified by options). (IPOPT status 0, exact
+  Hessian)
+iterations: 11
+solve_time_s: 4.185357615002431
+dynamics_time_s: 1.302352759958012
+cost:
+  total: 4216.6225897811055
+  torque: 4064.4497852997397
+  posture: 152.1728044813663
+validation:
+  num_samples: 201
+  max_violation:
+    stance_foot_drift_m: 7.278453968431742e-06
+    stance_foot_height_m: 7.473380538303154e-07
+    rod_closure_m: 1.3810919075041284e-10
+    friction_cone_N: 0.0
+    normal_force_N: 0.0
+    stance_toe_torque_Nm: 0.0
+    torque_limits_Nm: 0.0
+    joint_limits_rad: 0.0
+    joint_speed_limits_radps: 0.0
+    foot_distance_m: 0.0
+    pelvis_stance_distance_m: 0.0
+    swing_foot_above_ground_m: 0.0
+    swing_foot_pitch_rad: 1.1955971688580375e-05
+    average_torso_yaw_rad: 2.871526160646079e-07
+    swing_clearance_m: 0.0
+    touchdown_foot_pitch_rad: 2.8829370434195922e-11
+    touchdown_foot_height_m: 2.979561042337764e-12
+    impact_velocity_xy_mps: 6.101630312116413e-11
+    impact_velocity_z_mps: 0.0
+    unit_quaternion: 3.903322109977125e-12
+  worst_violation: 1.1955971688580375e-05
+  forward_simulation:
+    pelvis_deviation_m: 8.625868353228637e-06
+    swing_foot_deviation_m: 0.0002037429838418316
+    forward_sim_deviation_m: 0.0002037429838418316
+    integrator_steps: 100
+  forward_sim_deviation_m: 0.0002037429838418316
+  periodicity_residual: 4.397403774447639e-08
+  dynamics_residual_N: 0.5450505405328769
+  pair:
+    periodicity_a_to_b: 1.9788869654036034e-08
+    periodicity_b_to_a: 4.397403774447639e-08
+    average_sagittal_velocity_mps: 0.499999999999985
+    average_lateral_velocity_mps: 0.30000000000000226
+    average_sagittal_velocity_error_mps: 1.4988010832439613e-14
+    average_lateral_velocity_error_mps: 2.275957200481571e-15
+initial_guess: warm-primal-dual
+partner: gait_p0_50_vy_m0_30_h_m0_05
+step_cost:
+  total: 4135.456735562666
+  torque: 3991.026846546304
+  posture: 144.4298890163618
+problem_key: 92a73f2216ef7913
