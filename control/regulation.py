@@ -11,18 +11,21 @@ the swing foot lands where the offsets say:
   ``psi`` the heading walked: the pelvis yaw less the gait's own pelvis yaw at the same speed
   and phase, so that the loop does not fight the yaw swing the gait was optimized with.
 
-``library``: sagittally (Gong et al. 2019, as the gait-library paper regulates)
-``delta = Kp (v_hat - v_cmd) + Kd (v_hat - v_hat_last) + Ki e``, ``v_hat`` the estimated pelvis
-velocity along the heading, ``v_hat_last`` its value at the previous touchdown, ``e`` the
-integral of the pelvis velocity error ``v - v_cmd`` (m; the distance walked ahead of the
-commanded motion), bounded. A faster robot places its foot further ahead: the linear
-inverted pendulum's velocity is an integrator of the foot placement. The estimate is the
-pelvis velocity averaged over a short window (0.1 s), close to the velocity at touchdown,
-which sets the next step in the pendulum: a one-step average, unbiased as it is, made the
-loop slow and oscillatory (a 0.5 m/s walk swung +-0.05 m/s over six steps and a 6 N s push
-felled it). The short window reads the gait's within-step speed swing (faster than average
-near touchdown), and the full-order gait on the compliant robot needs a small standing
-offset to hold its speed; the integral removes the steady error both leave.
+``library``: sagittally (Gong et al. 2019, as the gait-library paper regulates) ``delta = Kp
+(v_hat - v_cmd) + Kd (v_hat - v_hat_last) + Ki e``, ``v_hat`` the estimated pelvis velocity
+along the heading, ``v_hat_last`` its value at the previous touchdown, ``e`` the integral of
+the pelvis velocity error ``v - v_cmd`` (m; the distance walked ahead of the commanded motion),
+bounded. Beyond a knee of ``|v_hat - v_cmd|`` the proportional term grows with a smaller slope
+(:func:`sagittal_proportional_rad`): walking errors stay below the knee and see the full gain,
+while the error a push leaves sees less of it, so that the step after a push does not overshoot
+into a fall the other way. A faster robot places its foot further ahead: the linear inverted
+pendulum's velocity is an integrator of the foot placement. The estimate is the pelvis velocity
+averaged over a short window (0.1 s), close to the velocity at touchdown, which sets the next
+step in the pendulum: a one-step average, unbiased as it is, made the loop slow and oscillatory
+(a 0.5 m/s walk swung +-0.05 m/s over six steps and a 6 N s push felled it). The short window
+reads the gait's within-step speed swing (faster than average near touchdown), and the
+full-order gait on the compliant robot needs a small standing offset to hold its speed; the
+integral removes the steady error both leave.
 
 Laterally the offset is ``Kp_y (v_td - v_td_gait - k_y vy_cmd)``: ``v_td`` is the centre of
 mass velocity at the nominal touchdown as the 3D-LIP predicts it from the current state
@@ -70,6 +73,10 @@ class RegulationConfig:
     Attributes:
         mode: ``"library"`` or ``"lip"`` (module docstring).
         sagittal_kp_rad_per_mps: Kp of the swing leg pitch offset (rad per m/s).
+        sagittal_knee_mps: speed error beyond which the proportional term has the slope
+            ``sagittal_kp_beyond_knee_rad_per_mps`` (m/s, > 0; ``inf``: linear throughout).
+        sagittal_kp_beyond_knee_rad_per_mps: slope of the proportional term beyond the knee
+            (rad per m/s).
         sagittal_kd_rad_per_mps: Kd of the swing leg pitch offset (rad per m/s).
         sagittal_ki_rad_per_m: Ki of the swing leg pitch offset (rad per m).
         lateral_kp_rad_per_mps: Kp of the swing leg roll offset, per m/s of predicted
@@ -93,6 +100,8 @@ class RegulationConfig:
 
     mode: str = "library"
     sagittal_kp_rad_per_mps: float = 0.4
+    sagittal_knee_mps: float = 0.15
+    sagittal_kp_beyond_knee_rad_per_mps: float = 0.2
     sagittal_kd_rad_per_mps: float = 0.1
     sagittal_ki_rad_per_m: float = 0.1
     lateral_kp_rad_per_mps: float = 0.3
@@ -110,6 +119,26 @@ class RegulationConfig:
     def __post_init__(self) -> None:
         if self.mode not in REGULATORS:
             raise ValueError(f"unknown regulator {self.mode!r}; choose {' or '.join(REGULATORS)}")
+        if not self.sagittal_knee_mps > 0.0:
+            raise ValueError(f"sagittal_knee_mps {self.sagittal_knee_mps} must be > 0 m/s")
+
+
+def sagittal_proportional_rad(error_mps: float, config: RegulationConfig) -> float:
+    """The proportional term of the sagittal offset (rad) at a speed error (m/s): slope
+    ``sagittal_kp_rad_per_mps`` up to the knee, ``sagittal_kp_beyond_knee_rad_per_mps``
+    beyond it, continuous and odd.
+
+    >>> config = RegulationConfig(sagittal_kp_rad_per_mps=0.4, sagittal_knee_mps=0.2,
+    ...                           sagittal_kp_beyond_knee_rad_per_mps=0.1)
+    >>> [round(sagittal_proportional_rad(e, config), 6) for e in (0.1, -0.5)]
+    [0.04, -0.11]
+    """
+    knee = config.sagittal_knee_mps
+    if abs(error_mps) <= knee:
+        return config.sagittal_kp_rad_per_mps * error_mps
+    edge = math.copysign(knee, error_mps)
+    return (config.sagittal_kp_rad_per_mps * edge
+            + config.sagittal_kp_beyond_knee_rad_per_mps * (error_mps - edge))
 
 
 def stride_shift_mps(shift_mps: float, command_vy_mps: float, stride_vy_mps: float,
@@ -156,7 +185,7 @@ def library_offsets(
         lateral_shift_mps: the stride integral ``s`` (m/s).
     """
     pitch = (
-        config.sagittal_kp_rad_per_mps * (v_hat_x_mps - command.vx_mps)
+        sagittal_proportional_rad(v_hat_x_mps - command.vx_mps, config)
         + config.sagittal_kd_rad_per_mps * (v_hat_x_mps - v_last_x_mps)
         + config.sagittal_ki_rad_per_m * distance_error_m
     )

@@ -10,6 +10,7 @@ coarse problem a 50 deg forward torso lean); the CLI tests build a one-gait libr
 from __future__ import annotations
 
 import json
+import math
 from pathlib import Path
 
 import numpy as np
@@ -39,6 +40,7 @@ from control.regulation import (
     keep_foot_depth,
     library_offsets,
     lip_foot_offset_H,
+    sagittal_proportional_rad,
 )
 from control.run import RunConfig, _measured_speed, _yaw_rate, initial_state, run_walking
 from control.simulation import build_simulation, make_simulator
@@ -231,6 +233,27 @@ def test_a_faster_robot_places_its_foot_further_ahead():
         for v in (0.3, 0.5, 0.7)
     ]  # fmt: skip
     assert ahead[0] < ahead[1] < ahead[2]
+
+
+def test_the_sagittal_gain_bends_at_its_knee():
+    """Below the knee the proportional term is Kp e; beyond it the slope is the smaller one,
+    continuous at the knee and odd; an infinite knee is the linear rule."""
+    config = RegulationConfig(sagittal_knee_mps=0.15, sagittal_kp_beyond_knee_rad_per_mps=0.2)
+    kp = config.sagittal_kp_rad_per_mps
+    for e in (0.0, 0.05, -0.1, 0.15):
+        assert sagittal_proportional_rad(e, config) == pytest.approx(kp * e, abs=1e-15)
+    assert sagittal_proportional_rad(0.55, config) == pytest.approx(kp * 0.15 + 0.2 * 0.4)
+    assert sagittal_proportional_rad(-0.55, config) == -sagittal_proportional_rad(0.55, config)
+    eps = 1e-9
+    assert abs(sagittal_proportional_rad(0.15 + eps, config)
+               - sagittal_proportional_rad(0.15 - eps, config)) < 1e-8  # fmt: skip
+    linear = RegulationConfig(sagittal_knee_mps=math.inf)
+    assert sagittal_proportional_rad(0.8, linear) == pytest.approx(kp * 0.8)
+    walk = VelocityCommand(0.5)
+    bent = library_offsets(0.9, 0.9, 0.0, 0.1, 0.1, walk, config)[0]
+    assert bent == pytest.approx(kp * 0.15 + 0.2 * 0.25)
+    with pytest.raises(ValueError, match="sagittal_knee_mps"):
+        RegulationConfig(sagittal_knee_mps=0.0)
 
 
 def test_lip_placement_repeats_the_walk_primitive():
