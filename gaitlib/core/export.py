@@ -30,8 +30,11 @@ forces' world y components change sign and the two rods swap.
 of degree ``n`` is ``h_i(tau) = sum_k C(n, k) tau^k (1 - tau)^(n - k) c[k, i]`` (rad or m) and
 ``dh_i/dtau = n sum_k C(n - 1, k) tau^k (1 - tau)^(n - 1 - k) (c[k + 1, i] - c[k, i])``.
 Feedforward torques (N m) and forces (N) are linear in phase between knots. Between grid
-points gaitlib interpolates coefficients and feedforward linearly along the axis and holds
-the end points outside.
+points gaitlib interpolates coefficients and feedforward multilinearly, in this order:
+linearly between the two stored lateral speeds around the query, at each of them between the
+two stored step heights, and at each (lateral speed, step height) line between the two of
+*that line's* speeds around the query (a line may hold more speeds than others where the
+space was refined, ``gaitlib.core.refinement``); each axis is held at its end outside.
 
 **Writing.** Every file is written atomically (temporary file, rename). ``header.json`` is
 removed first and written last, so a folder with a header holds a complete export whose
@@ -550,8 +553,11 @@ def header_fields(export: LibraryExport, files: Sequence[ExportedFile]) -> dict:
                 "rods' forces along the rods"
             ),
             "grid": (
-                "gaitlib interpolates coefficients and feedforward linearly along the axis "
-                "between neighbouring points and holds the end points outside"
+                "gaitlib interpolates coefficients and feedforward multilinearly: between "
+                "the two stored vy_mps around the query, at each between the two stored "
+                "step_height_m, and at each (vy_mps, step_height_m) line between the two of "
+                "that line's own vx_mps around it (a refined line holds more speeds); each "
+                "axis is held at its end outside"
             ),
         },
         "mirror": export.mirror,
