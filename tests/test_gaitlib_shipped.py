@@ -50,6 +50,9 @@ the solve, met to its tolerance."""
 SAMPLE_EVERY = 29
 """The default suite validates the line and every SAMPLE_EVERY-th point of the space (in
 manifest order, a prime step so that the sample crosses every axis), corners included."""
+REFINED_SAMPLE_EVERY = 7
+"""... and every REFINED_SAMPLE_EVERY-th of the refinement's 24 points from the second: 4
+points, both speed signs, both lateral signs, |vy| 0.2 and 0.3 m/s, four step heights."""
 
 
 def _rounded(point: GridPoint) -> GridPoint:
@@ -133,13 +136,15 @@ class _Gaits(dict):
 
 
 def sampled_points() -> list[GridPoint]:
-    """The line, every :data:`SAMPLE_EVERY`-th point of the space, its eight corners and the
-    refinement's points."""
+    """The line, every :data:`SAMPLE_EVERY`-th point of the space, its eight corners and
+    a sample of the refinement's points (:data:`REFINED_SAMPLE_EVERY`; all in the
+    ``slow`` test)."""
     points = shipped_points()
     line = [p for p in points if p.lateral_speed_mps == 0.0 and p.step_height_m == 0.0]
     corners = [_rounded(GridPoint(*c)) for c in itertools.product((-1.0, 1.0), (-0.3, 0.3),
                                                                   (-0.1, 0.1))]  # fmt: skip
-    return sorted(set(line + points[::SAMPLE_EVERY] + corners + refined_points()))
+    refined = refined_points()[1::REFINED_SAMPLE_EVERY]
+    return sorted(set(line + points[::SAMPLE_EVERY] + corners + refined))
 
 
 def test_the_line_and_a_sample_of_the_space_pass_the_validation(entries, model):
