@@ -7,6 +7,7 @@ import json
 import numpy as np
 import pytest
 
+from gaitlib.core.manifest import DEFAULT_CACHE_DIR
 from gaitlib.core.refinement import (
     build_commands,
     flagged_cells,
@@ -68,10 +69,18 @@ def test_build_commands_list_the_cell_ends_and_group_heights() -> None:
 
 
 def test_the_command_line_on_the_shipped_library(capsys) -> None:
-    assert refine_main(["--library", "library_cache", "--json"]) == 0
+    assert refine_main(["--library", str(DEFAULT_CACHE_DIR), "--json"]) == 0
     report = json.loads(capsys.readouterr().out)
     assert report["factor"] == 1.5 and report["threshold"] > 0
     new = {(p["speed_mps"], p["lateral_speed_mps"], p["step_height_m"])
            for p in report["new_points"]}  # fmt: skip
     assert new == {(v, -vy + 0.0, h) for v, vy, h in new}  # both signs of every lateral speed
     assert all(c.startswith("python -m gaitlib.build --speeds ") for c in report["commands"])
+
+
+def test_a_bad_factor_is_refused_in_one_line(capsys) -> None:
+    with pytest.raises(SystemExit) as exit_info:
+        refine_main(["--library", str(DEFAULT_CACHE_DIR), "--factor", "-1"])
+    assert exit_info.value.code != 0
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "--factor -1" in err[0]

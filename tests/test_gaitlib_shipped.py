@@ -2,11 +2,10 @@
 
 The library is the speed line (``--speeds -1:1:0.1``), the gait space of issue 15
 (``--speeds -1:1:0.2 --lateral -0.3:0.3:0.1 --step-height -0.1:0.1:0.05``) and the midpoints
-that :mod:`gaitlib.core.refinement` adds where the space bends along speed (``REFINED``). The
-validation
-here is recomputed from the stored arrays (dense grid, impact map, the two steps' average
-velocities), not read from the gait's own report. The default suite validates the line and
-a fixed sample of the space; the ``slow`` test validates every gait.
+that :mod:`gaitlib.core.refinement` adds where the space bends along speed (``REFINED``).
+The validation here is recomputed from the stored arrays (dense grid, impact map, the two
+steps' average velocities), not read from the gait's own report. The default suite validates
+the line and a fixed sample of the space; the ``slow`` test validates every gait.
 """
 
 import itertools

@@ -22,8 +22,8 @@ from gaitlib.core.manifest import Manifest, ManifestError, add_library_argument
 from gaitlib.core.refinement import (
     DEFAULT_FACTOR,
     build_commands,
+    cell_midpoints,
     flagged_cells,
-    refinement_points,
 )
 from optimize.config import GRID_AXES
 
@@ -43,6 +43,8 @@ def main(argv: list[str] | None = None) -> int:
                              f"(default {DEFAULT_FACTOR})")  # fmt: skip
     parser.add_argument("--json", action="store_true", help="print JSON")
     args = parser.parse_args(sys.argv[1:] if argv is None else argv)
+    if not args.factor > 0.0:
+        fail(f"--factor {args.factor}: must be a positive number of medians")
     try:
         entries = [e for e in Manifest.load(args.library).sorted_entries()
                    if e.status == "solved"]  # fmt: skip
@@ -51,7 +53,7 @@ def main(argv: list[str] | None = None) -> int:
     points = np.array([[e.point[a] for a in GRID_AXES] for e in entries], dtype=float)
     costs = [e.cost["total"] for e in entries]
     cells, threshold = flagged_cells(points, costs, args.factor)
-    new = refinement_points(points, costs, args.factor)
+    new = cell_midpoints(cells, points)
     commands = [COMMAND.format(args=a, library=args.library) for a in build_commands(cells)]
     if args.json:
         print_json({"threshold": threshold, "factor": args.factor,

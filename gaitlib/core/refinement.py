@@ -118,8 +118,8 @@ def flagged_cells(points: np.ndarray, costs: Sequence[float],
 def refinement_points(
     points: np.ndarray, costs: Sequence[float], factor: float = DEFAULT_FACTOR
 ) -> list[tuple[float, float, float]]:
-    """The new grid points of the rule (module docstring): each flagged cell's midpoint on its
-    line and on the mirrored line, less the points already stored.
+    """The new grid points of the rule (module docstring): :func:`cell_midpoints` of the
+    :func:`flagged_cells`.
 
     Args:
         points: as for :func:`flagged_cells`.
@@ -135,9 +135,16 @@ def refinement_points(
     >>> refinement_points(pts, cost)
     [(0.5, -0.1, 0.0), (0.5, 0.1, 0.0)]
     """
+    return cell_midpoints(flagged_cells(points, costs, factor)[0], points)
+
+
+def cell_midpoints(cells: Sequence[FlaggedCell],
+                   points: np.ndarray) -> list[tuple[float, float, float]]:  # fmt: skip
+    """Each cell's midpoint on its line and on the mirrored line (rule step 3), less the
+    stored ``points`` (``(n, 3)`` as for :func:`flagged_cells`); sorted."""
     stored = {tuple(p) for p in np.round(np.asarray(points, dtype=float), DECIMALS).tolist()}
     new = set()
-    for cell in flagged_cells(points, costs, factor)[0]:
+    for cell in cells:
         for vy in {cell.lateral_speed_mps, -cell.lateral_speed_mps}:
             point = (cell.midpoint_mps, round(vy + 0.0, DECIMALS), cell.step_height_m)
             if point not in stored:
