@@ -27,6 +27,16 @@ reads the gait's within-step speed swing (faster than average near touchdown), a
 full-order gait on the compliant robot needs a small standing offset to hold its speed; the
 integral removes the steady error both leave.
 
+The window sees a push only as it passes through it: after a push the velocity at touchdown
+can differ from ``v_hat`` by most of the push (a push late in a step is read by the next
+step's window when that step is half over; a push early in a step leaves ``v_hat`` high
+through the next step although its placement has already stopped the robot). The error the
+proportional term acts on is therefore ``v_hat - v_cmd`` plus the part of its difference from
+``v_td_x - v_td_x_gait``, the 3D-LIP's predicted touchdown speed against the gait's own at the
+same phase (as laterally, below), beyond a dead band (:func:`sagittal_error_mps`). In walking
+the two errors agree within the band and the rule is the windowed one; the sagittal rule on
+the prediction alone fell at -1 and +1 m/s.
+
 Laterally the offset is ``Kp_y (v_td - v_td_gait - k_y vy_cmd)``: ``v_td`` is the centre of
 mass velocity at the nominal touchdown as the 3D-LIP predicts it from the current state
 (:mod:`control.touchdown_prediction`), ``v_td_gait`` the same prediction along the gait at
@@ -77,6 +87,10 @@ class RegulationConfig:
             ``sagittal_kp_beyond_knee_rad_per_mps`` (m/s, > 0; ``inf``: linear throughout).
         sagittal_kp_beyond_knee_rad_per_mps: slope of the proportional term beyond the knee
             (rad per m/s).
+        sagittal_prediction_deadband_mps: how far the 3D-LIP's predicted touchdown speed
+            error may differ from the windowed estimate's error before the difference beyond
+            it enters the sagittal error (m/s, >= 0; ``inf``: the windowed estimate alone),
+            so that a push is answered in the step it happens in, not a window later.
         sagittal_kd_rad_per_mps: Kd of the swing leg pitch offset (rad per m/s).
         sagittal_ki_rad_per_m: Ki of the swing leg pitch offset (rad per m).
         lateral_kp_rad_per_mps: Kp of the swing leg roll offset, per m/s of predicted
@@ -102,6 +116,7 @@ class RegulationConfig:
     sagittal_kp_rad_per_mps: float = 0.4
     sagittal_knee_mps: float = 0.15
     sagittal_kp_beyond_knee_rad_per_mps: float = 0.2
+    sagittal_prediction_deadband_mps: float = 0.3
     sagittal_kd_rad_per_mps: float = 0.1
     sagittal_ki_rad_per_m: float = 0.1
     lateral_kp_rad_per_mps: float = 0.3
@@ -121,6 +136,9 @@ class RegulationConfig:
             raise ValueError(f"unknown regulator {self.mode!r}; choose {' or '.join(REGULATORS)}")
         if not self.sagittal_knee_mps > 0.0:
             raise ValueError(f"sagittal_knee_mps {self.sagittal_knee_mps} must be > 0 m/s")
+        band = self.sagittal_prediction_deadband_mps
+        if not band >= 0.0:
+            raise ValueError(f"sagittal_prediction_deadband_mps {band} must be >= 0 m/s")
 
 
 def sagittal_proportional_rad(error_mps: float, config: RegulationConfig) -> float:
@@ -139,6 +157,23 @@ def sagittal_proportional_rad(error_mps: float, config: RegulationConfig) -> flo
     edge = math.copysign(knee, error_mps)
     return (config.sagittal_kp_rad_per_mps * edge
             + config.sagittal_kp_beyond_knee_rad_per_mps * (error_mps - edge))
+
+
+def sagittal_error_mps(window_error_mps: float, predicted_error_mps: float,
+                       config: RegulationConfig) -> float:  # fmt: skip
+    """The sagittal speed error (m/s) the proportional term acts on: the windowed estimate's
+    error ``v_hat - v_cmd`` plus the part of its difference from the predicted touchdown
+    speed error ``v_td - v_td_gait`` beyond ``sagittal_prediction_deadband_mps``.
+
+    >>> config = RegulationConfig(sagittal_prediction_deadband_mps=0.2)
+    >>> [round(sagittal_error_mps(0.9, p, config), 6) for p in (0.8, -0.1)]
+    [0.9, 0.1]
+    """
+    gap = predicted_error_mps - window_error_mps
+    band = config.sagittal_prediction_deadband_mps
+    if abs(gap) <= band:
+        return window_error_mps
+    return window_error_mps + gap - math.copysign(band, gap)
 
 
 def stride_shift_mps(shift_mps: float, command_vy_mps: float, stride_vy_mps: float,
@@ -170,6 +205,8 @@ def library_offsets(
     command: VelocityCommand,
     config: RegulationConfig,
     lateral_shift_mps: float = 0.0,
+    touchdown_x_mps: float | None = None,
+    gait_touchdown_x_mps: float = 0.0,
 ) -> tuple[float, float]:
     """Swing leg (pitch, roll) offsets (rad) of the library rule (module docstring).
 
@@ -183,9 +220,15 @@ def library_offsets(
         command: the velocity command.
         config: gains and bounds.
         lateral_shift_mps: the stride integral ``s`` (m/s).
+        touchdown_x_mps: predicted sagittal touchdown velocity of the robot (m/s, heading
+            frame); None: the windowed estimate alone.
+        gait_touchdown_x_mps: the same prediction along the gait at this phase (m/s).
     """
+    error = v_hat_x_mps - command.vx_mps
+    if touchdown_x_mps is not None:
+        error = sagittal_error_mps(error, touchdown_x_mps - gait_touchdown_x_mps, config)
     pitch = (
-        sagittal_proportional_rad(v_hat_x_mps - command.vx_mps, config)
+        sagittal_proportional_rad(error, config)
         + config.sagittal_kd_rad_per_mps * (v_hat_x_mps - v_last_x_mps)
         + config.sagittal_ki_rad_per_m * distance_error_m
     )

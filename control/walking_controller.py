@@ -17,8 +17,9 @@ estimate and:
    most 0.1 m/s per step.
 3. **Regulation** (:mod:`control.regulation`): offsets on swing leg pitch and roll (speed)
    and swing hip yaw (turning), blended in over the step, by the ``library`` rule (sagittal:
-   a windowed velocity estimate; lateral: the 3D-LIP prediction of the touchdown velocity
-   against the gait's own, :mod:`control.touchdown_prediction`) or the ``lip`` baseline;
+   a windowed velocity estimate, and the 3D-LIP prediction where the two differ beyond a
+   dead band; lateral: the 3D-LIP prediction of the touchdown velocity against the gait's
+   own, :mod:`control.touchdown_prediction`) or the ``lip`` baseline;
    the swing leg length is lengthened with them so that the foot keeps its depth below the
    hip (:func:`control.regulation.keep_foot_depth`), and from ``tau = 0.75`` on by up to 3 cm
    more, so that the foot lands moving down (``WalkingConfig.landing_extension_m``). The
@@ -700,7 +701,7 @@ class WalkingController(LeafSystem):
         forward speed the gait is looked up at."""
         config, step_time = self.config.regulation, self.config.phase.step_time_s
         # the heading walked is the pelvis yaw less the gait's own yaw swing at this phase
-        _, gait_touchdown_y, gait_yaw = self._gait_touchdown.state_at(
+        gait_touchdown_x, gait_touchdown_y, gait_yaw = self._gait_touchdown.state_at(
             memory.lookup_speed_mps, tau, stance, memory.lookup_lateral_mps
         )
         yaw_offset = heading_offset(
@@ -712,7 +713,7 @@ class WalkingController(LeafSystem):
         )
         remaining = step_time * (1.0 - tau)
         if config.mode == "library":
-            _, touchdown_y = predicted_touchdown_velocity_values_H(
+            touchdown_x, touchdown_y = predicted_touchdown_velocity_values_H(
                 com_H, com_velocity_H, remaining, self._tc_s
             )
             # the lateral command beyond the lateral speed the gait itself walks
@@ -722,7 +723,7 @@ class WalkingController(LeafSystem):
             pitch, roll = library_offsets(
                 v_hat[0], memory.touchdown_speed_mps, memory.distance_error_m,
                 touchdown_y, gait_touchdown_y, beyond, config,
-                memory.lateral_shift_mps,
+                memory.lateral_shift_mps, touchdown_x, gait_touchdown_x,
             )  # fmt: skip
             if self._terrain is not None:
                 pitch = self._pitch_on_tread(snapshot, yaw, memory, pitch, roll,

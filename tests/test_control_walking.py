@@ -40,6 +40,7 @@ from control.regulation import (
     keep_foot_depth,
     library_offsets,
     lip_foot_offset_H,
+    sagittal_error_mps,
     sagittal_proportional_rad,
 )
 from control.run import RunConfig, _measured_speed, _yaw_rate, initial_state, run_walking
@@ -254,6 +255,26 @@ def test_the_sagittal_gain_bends_at_its_knee():
     assert bent == pytest.approx(kp * 0.15 + 0.2 * 0.25)
     with pytest.raises(ValueError, match="sagittal_knee_mps"):
         RegulationConfig(sagittal_knee_mps=0.0)
+
+
+def test_the_sagittal_error_takes_the_prediction_beyond_its_dead_band():
+    """Within the band the windowed error is used; beyond it the prediction's difference
+    from it enters less the band, continuously; an infinite band is the windowed rule."""
+    config = RegulationConfig(sagittal_prediction_deadband_mps=0.3)
+    assert sagittal_error_mps(0.2, 0.45, config) == 0.2
+    assert sagittal_error_mps(0.9, -0.1, config) == pytest.approx(0.2)
+    assert sagittal_error_mps(-0.1, -1.4, config) == pytest.approx(-1.1)
+    eps = 1e-9
+    assert abs(sagittal_error_mps(0.0, 0.3 + eps, config)
+               - sagittal_error_mps(0.0, 0.3 - eps, config)) < 1e-8  # fmt: skip
+    windowed = RegulationConfig(sagittal_prediction_deadband_mps=math.inf)
+    assert sagittal_error_mps(0.9, -0.1, windowed) == 0.9
+    walk = VelocityCommand(0.5)
+    # a robot read at 1.4 m/s by the window but predicted to touch down at the gait's speed
+    pitch = library_offsets(1.4, 1.4, 0.0, 0.1, 0.1, walk, config, 0.0, 0.45, 0.45)[0]
+    assert pitch == pytest.approx(sagittal_proportional_rad(0.3, config))
+    with pytest.raises(ValueError, match="sagittal_prediction_deadband_mps"):
+        RegulationConfig(sagittal_prediction_deadband_mps=-0.1)
 
 
 def test_lip_placement_repeats_the_walk_primitive():
