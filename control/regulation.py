@@ -34,8 +34,9 @@ through the next step although its placement has already stopped the robot). The
 proportional term acts on is therefore ``v_hat - v_cmd`` plus the part of its difference from
 ``v_td_x - v_td_x_gait``, the 3D-LIP's predicted touchdown speed against the gait's own at the
 same phase (as laterally, below), beyond a dead band (:func:`sagittal_error_mps`). In walking
-the two errors agree within the band and the rule is the windowed one; the sagittal rule on
-the prediction alone fell at -1 and +1 m/s.
+the two errors agree within the band and the rule is the windowed one, which walks the whole
+speed range where the prediction alone does not (docs/benchmarks.md, "Reasons behind the
+controller's defaults").
 
 Laterally the offset is ``Kp_y (v_td - v_td_gait - k_y vy_cmd)``: ``v_td`` is the centre of
 mass velocity at the nominal touchdown as the 3D-LIP predicts it from the current state
