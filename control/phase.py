@@ -14,7 +14,9 @@ most ``touchdown_max_clearance_m`` above the stance foot's, from the leg kinemat
 measured state (the ground is flat), because the spring-deflection force ignores the leg's
 inertia and a braking swing leg reads a sustained false load with the foot still in the air.
 
-By default the step ends at ``tau = 1`` at the latest, at the gaits' timing. The measured
+By default the step ends at ``tau = 1`` at the latest, at the gaits' timing. A step can be
+given another duration while it runs (:meth:`StepPhase.retime`, the controller's step timing,
+:mod:`control.step_timing`): its phase is kept and only the time left changes. The measured
 reasons for these defaults are in docs/benchmarks.md ("Reasons behind the controller's
 defaults").
 """
@@ -63,10 +65,12 @@ class StepPhase:
     Attributes:
         config: timing.
         stance: ``"right"`` or ``"left"``.
-        step_start_s: time the current step started (s).
+        step_start_s: time the current step started (s); after :meth:`retime`, the time it
+            would have started at its present duration.
         steps: completed steps (stance switches) so far.
         loaded_since_s: since when the swing-foot force has been above the threshold (s),
             ``None`` while it is not.
+        duration_s: this step's duration (s); NaN: ``config.step_time_s``.
     """
 
     config: PhaseConfig
@@ -74,10 +78,15 @@ class StepPhase:
     step_start_s: float = 0.0
     steps: int = 0
     loaded_since_s: float | None = None
+    duration_s: float = math.nan
 
-    VECTOR_SIZE = 4
+    VECTOR_SIZE = 5
     """Entries of :meth:`to_vector`: stance (its index in ``SIDES``), step start (s), steps,
-    loaded since (s, NaN for ``None``)."""
+    loaded since (s, NaN for ``None``), duration (s)."""
+
+    def __post_init__(self) -> None:
+        if math.isnan(self.duration_s):
+            self.duration_s = self.config.step_time_s
 
     def to_vector(self) -> np.ndarray:
         """The step as numbers (for a Drake discrete state)."""
@@ -86,7 +95,7 @@ class StepPhase:
     def to_values(self) -> tuple[float, float, float, float]:
         """The entries of :meth:`to_vector` as floats."""
         loaded = math.nan if self.loaded_since_s is None else self.loaded_since_s
-        return SIDES.index(self.stance), self.step_start_s, self.steps, loaded
+        return SIDES.index(self.stance), self.step_start_s, self.steps, loaded, self.duration_s
 
     @classmethod
     def from_vector(cls, config: PhaseConfig, vector: np.ndarray) -> StepPhase:
@@ -101,13 +110,30 @@ class StepPhase:
     @classmethod
     def from_values(cls, config: PhaseConfig, values: list[float]) -> StepPhase:
         """The step stored by :meth:`to_values` (its first :data:`VECTOR_SIZE` entries)."""
-        stance, start, steps, loaded = values[: cls.VECTOR_SIZE]
+        stance, start, steps, loaded, duration = values[: cls.VECTOR_SIZE]
         return cls(config, SIDES[int(stance)], start, int(steps),
-                   None if math.isnan(loaded) else loaded)  # fmt: skip
+                   None if math.isnan(loaded) else loaded, duration)  # fmt: skip
 
     def raw_phase(self, time_s: float) -> float:
         """Unsaturated phase at ``time_s``."""
-        return (time_s - self.step_start_s) / self.config.step_time_s
+        return (time_s - self.step_start_s) / self.duration_s
+
+    def remaining_s(self, time_s: float) -> float:
+        """Time to this step's nominal end at ``time_s`` (s, 0 once past it)."""
+        return self.duration_s * (1.0 - self.tau(time_s))
+
+    def retime(self, time_s: float, duration_s: float) -> None:
+        """Give this step the duration ``duration_s`` (s, > 0) from ``time_s`` on, at the
+        same phase: the time left becomes ``duration_s (1 - tau)``.
+
+        >>> step = StepPhase(PhaseConfig(step_time_s=0.4))
+        >>> step.retime(0.2, 0.3)
+        >>> round(step.raw_phase(0.2), 12), round(step.remaining_s(0.2), 12)
+        (0.5, 0.15)
+        """
+        raw = self.raw_phase(time_s)
+        self.duration_s = float(duration_s)
+        self.step_start_s = time_s - raw * self.duration_s
 
     def tau(self, time_s: float) -> float:
         """Phase at ``time_s``, in [0, 1]."""
@@ -118,7 +144,7 @@ class StepPhase:
         earlier than one hold time before the touchdown window opens cannot decide a
         touchdown, so the caller may pass 0 N there without changing the outcome."""
         config = self.config
-        opens = config.touchdown_min_phase - config.touchdown_hold_s / config.step_time_s
+        opens = config.touchdown_min_phase - config.touchdown_hold_s / self.duration_s
         return self.raw_phase(time_s) >= opens - 1e-9
 
     def touchdown(self, time_s: float, swing_force_N: float, clearance_m: float = 0.0) -> bool:
@@ -150,4 +176,5 @@ class StepPhase:
         self.step_start_s = time_s
         self.steps += 1
         self.loaded_since_s = None
+        self.duration_s = self.config.step_time_s
         return True

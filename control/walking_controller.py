@@ -9,7 +9,9 @@ estimate and:
    above 35 N with the swing foot within 0.03 m of the stance foot's height (leg
    kinematics) once ``tau >= 0.5``, or at ``tau = 1`` regardless. With a later limit
    (``PhaseConfig.max_phase > 1``) the swing leg reaches down past ``tau = 1`` without
-   touchdown (its length target grows at 0.3 m/s).
+   touchdown (its length target grows at 0.3 m/s). Up to half a step, the step is shortened
+   (down to 0.3 s, at its phase) where the 3D-LIP's touchdown velocity leaves the band that
+   foot placement answers (:mod:`control.step_timing`, ``library`` regulation only).
 2. **Desired outputs** ``h_d(tau)``, ``dh_d/dtau`` and feedforward torques ``u_ff(tau)`` from
    the reference (a gait library, right stance; mirrored for left stance: the roll and yaw
    outputs and the hip roll and yaw motors change sign, left and right motors swap), looked
@@ -92,6 +94,7 @@ from control.regulation import (
     stride_shift_mps,
 )
 from control.state_kinematics import StateKinematics, solve
+from control.step_timing import StepTimingConfig, shortened_remaining_s
 from control.terrain import Terrain
 from control.touchdown_prediction import (
     LateralTouchdownPrediction,
@@ -194,6 +197,8 @@ class WalkingConfig:
         swing_feedforward_on_unloading: engage the swing leg's feedforward as its foot sheds
             its load after the stance switch (module docstring, step 5); ``False`` applies
             it at once, as in the gaits, whose double support is instantaneous.
+        step_timing: when a step is shortened (:mod:`control.step_timing`; the ``library``
+            regulation only).
     """
 
     control_period_s: float = 1e-3
@@ -209,6 +214,7 @@ class WalkingConfig:
     compiled_kinematics: bool = True
     footstep: FootstepConfig = field(default_factory=FootstepConfig)
     swing_feedforward_on_unloading: bool = True
+    step_timing: StepTimingConfig = field(default_factory=StepTimingConfig)
 
     def __post_init__(self) -> None:
         if not 0.0 <= self.landing_start_phase < 1.0 or self.landing_extension_m < 0.0:
@@ -482,6 +488,7 @@ class WalkingController(LeafSystem):
         period = self.config.control_period_s
         regulation = self.config.regulation
         self._tc_s = time_constant_s(regulation.lip_com_height_m)
+        self._timing = self.config.step_timing.enabled and regulation.mode == "library"
         self._gait_touchdown = self._touchdown_predictions(reference)
         self._memory_parts = WalkingMemory.layout(
             VelocityEstimator.storage_size(regulation.sagittal_window_s, period)
@@ -580,9 +587,11 @@ class WalkingController(LeafSystem):
         distance = memory.distance_error_m + velocity_error * config.control_period_s
         memory.distance_error_m = float(min(max(distance, -bound), bound))
         stance = memory.phase.stance
+        if self._timing and memory.phase.raw_phase(t) <= config.step_timing.latest_phase:
+            self._retime(memory, snapshot, yaw, t)
         raw_phase = memory.phase.raw_phase(t)
         tau = min(max(raw_phase, 0.0), 1.0)
-        step_time = config.phase.step_time_s
+        step_time = memory.phase.duration_s
         if switched or memory.ticks == 0:  # planned at this tick's placement (known terrain)
             memory.footstep_x_m = memory.footstep_y_m = memory.gait_speed_mps = math.nan
 
@@ -696,6 +705,25 @@ class WalkingController(LeafSystem):
             self._slices[key] = cached
         return cached
 
+    def _retime(self, memory: WalkingMemory, snapshot, yaw: float, t: float) -> None:
+        """Shorten the step if the 3D-LIP says so (:mod:`control.step_timing`)."""
+        phase, timing = memory.phase, self.config.step_timing
+        tau, stance = phase.tau(t), phase.stance
+        remaining = phase.remaining_s(t)
+        shortest = timing.min_step_time_s * (1.0 - tau)
+        if remaining <= shortest:
+            return
+        gait_x, gait_y, _ = self._gait_touchdown.state_at(
+            memory.lookup_speed_mps, tau, stance, memory.lookup_lateral_mps
+        )
+        com_H, com_velocity_H = com_state_values_H(
+            snapshot.com_W, snapshot.com_velocity_W, snapshot.legs[stance].contact_W, yaw
+        )
+        left = shortened_remaining_s(com_H, com_velocity_H, remaining, shortest,
+                                     (gait_x, gait_y), self._tc_s, timing)  # fmt: skip
+        if left < remaining:
+            phase.retime(t, left / (1.0 - tau))
+
     def _placement_offsets(self, snapshot, yaw, v_hat, memory, command, tau, stance):
         """Swing leg pitch, roll and swing hip yaw offsets (rad), towards ``command`` at the
         forward speed the gait is looked up at."""
@@ -711,7 +739,7 @@ class WalkingController(LeafSystem):
         com_H, com_velocity_H = com_state_values_H(
             snapshot.com_W, snapshot.com_velocity_W, snapshot.legs[stance].contact_W, yaw
         )
-        remaining = step_time * (1.0 - tau)
+        remaining = memory.phase.duration_s * (1.0 - tau)
         if config.mode == "library":
             touchdown_x, touchdown_y = predicted_touchdown_velocity_values_H(
                 com_H, com_velocity_H, remaining, self._tc_s
