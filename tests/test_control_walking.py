@@ -460,15 +460,19 @@ def test_walks_for_3_s_at_the_commanded_speed(walk):
     assert walk.positions[4, -1] > 1.0  # pelvis x (m): it went somewhere
 
 
-def test_walks_for_3_s_on_the_shipped_library():
-    """The issue's check on the shipped 16-knot library: 3 s at 0.5 m/s, no fall, mean speed
-    within 0.15 m/s of the command."""
+def test_walks_for_3_s_on_the_shipped_library(monkeypatch):
+    """The issue's check on the shipped library: 3 s at 0.5 m/s, no fall, mean speed within
+    0.15 m/s of the command; on flat ground the step timing (``control.step_timing``) leaves
+    every step at its nominal time."""
     library = GaitLibrary.load(DEFAULT_CACHE_DIR)
     schedule = CommandSchedule.constant(VelocityCommand(0.5))
+    retimed = []
+    monkeypatch.setattr(StepPhase, "retime", lambda self, t, d: retimed.append((t, d)))
     result = run_walking(library, schedule, library.gait(0.5), RunConfig(duration_s=3.0))
     assert not result.fell
     assert abs(result.mean_speed_mps - 0.5) <= 0.15
     assert result.steps >= 6 and result.max_torque_ratio < 1.0
+    assert retimed == []
 
 
 def test_both_stances_track_their_outputs(walk):
