@@ -116,6 +116,8 @@ class RunResult:
             (m/s).
         mean_yaw_rate_radps: heading change over the score window per second (rad/s).
         steps: stance switches.
+        shortened_steps_s: planned duration (s) of each step the step timing shortened
+            (:mod:`control.step_timing`), in order.
         extrapolated: whether the gait library was asked for a speed outside its range (its
             end gait was used).
         max_torque_ratio: largest |commanded torque| / limit.
@@ -140,6 +142,7 @@ class RunResult:
     lateral_speed_rmse_mps: float
     mean_yaw_rate_radps: float
     steps: int
+    shortened_steps_s: list[float]
     extrapolated: bool
     max_torque_ratio: float
     real_time_factor: float
@@ -159,6 +162,8 @@ class RunResult:
             "lateral_speed_rmse_mps": self.lateral_speed_rmse_mps,
             "mean_yaw_rate_radps": self.mean_yaw_rate_radps,
             "steps": self.steps,
+            "steps_shortened": len(self.shortened_steps_s),
+            "shortest_step_s": min(self.shortened_steps_s, default=None),
             "extrapolated": self.extrapolated,
             "max_torque_ratio": self.max_torque_ratio,
             "real_time_factor": self.real_time_factor,
@@ -407,6 +412,7 @@ def run_walking(
         ),
         mean_yaw_rate_radps=_yaw_rate(times_s[window], positions_a[:, window]),
         steps=len(log.touchdown_times_s),
+        shortened_steps_s=log.shortened_steps_s(config.controller.phase.step_time_s),
         extrapolated=bool(np.any(log.clamped)),
         max_torque_ratio=float((np.abs(torques) / sim.u_limit_Nm).max()),
         real_time_factor=float(end_time / wall) if wall > 0 else float("inf"),

@@ -333,7 +333,7 @@ class WalkingMemory:
 DIAGNOSTICS = {
     "time_s": 1, "command": 3, "velocity_H": 2, "torque_Nm": 10, "output_error": 9,
     "placement_offset_rad": 3, "phase": 1, "left_stance": 1, "clamped": 1,
-    "step_height_m": 1, "touchdown_time_s": 1,
+    "step_height_m": 1, "step_duration_s": 1, "touchdown_time_s": 1,
 }  # fmt: skip
 """Fields of the controller's ``diagnostics`` output (name: size), in order (module
 docstring of :class:`WalkingLog` for their meaning)."""
@@ -363,6 +363,8 @@ class WalkingLog:
         stance: stance leg per sample.
         clamped: whether the reference held the lookup speed at the end of its range.
         step_height_m: the step height the reference was looked up at (m), per sample.
+        step_duration_s: the duration planned for the step in progress (s), per sample: the
+            nominal step time unless the step timing shortened the step.
         touchdown_times_s: times of the stance switches (s).
     """
 
@@ -377,6 +379,7 @@ class WalkingLog:
     stance: list[str]
     clamped: np.ndarray
     step_height_m: np.ndarray
+    step_duration_s: np.ndarray
     touchdown_times_s: list[float]
 
     @classmethod
@@ -405,8 +408,24 @@ class WalkingLog:
             stance=["left" if s > 0.5 else "right" for s in field("left_stance")[:, 0]],
             clamped=field("clamped")[:, 0] > 0.5,
             step_height_m=field("step_height_m")[:, 0],
+            step_duration_s=field("step_duration_s")[:, 0],
             touchdown_times_s=[float(t) for t in touchdowns if t > 0.0],
         )
+
+    def shortened_steps_s(self, nominal_s: float) -> list[float]:
+        """The shortest planned duration (s) of each sampled step planned shorter than
+        ``nominal_s`` (s), in order; a sample at a touchdown belongs to the step it starts.
+
+        >>> log = WalkingLog.from_samples(np.zeros((DIAGNOSTICS_SIZE, 0)))
+        >>> log.times_s, log.step_duration_s = np.array([0.1, 0.3, 0.5, 0.7]), np.array(
+        ...     [0.4, 0.3, 0.4, 0.4])
+        >>> log.touchdown_times_s = [0.5]
+        >>> log.shortened_steps_s(0.4)
+        [0.3]
+        """
+        step = np.searchsorted(self.touchdown_times_s, self.times_s, side="right")
+        planned = [self.step_duration_s[step == k].min() for k in np.unique(step)]
+        return [float(d) for d in planned if d < nominal_s - 1e-9]
 
 
 class WalkingController(LeafSystem):
@@ -631,7 +650,7 @@ class WalkingController(LeafSystem):
         _PACK_DIAGNOSTICS.pack_into(
             diagnostics, 0, t, command.vx_mps, command.vy_mps, command.yaw_rate_radps, *v_hat,
             *u.tolist(), *(measured.h - h_d).tolist(), *offsets, tau, stance == "left",
-            reference.clamped, memory.step_height_m,
+            reference.clamped, memory.step_height_m, memory.phase.duration_s,
         )  # fmt: skip
         if switched:  # the last entry: the time of the last touchdown
             diagnostics[-1] = t

@@ -472,7 +472,8 @@ def test_walks_for_3_s_on_the_shipped_library(monkeypatch):
     assert not result.fell
     assert abs(result.mean_speed_mps - 0.5) <= 0.15
     assert result.steps >= 6 and result.max_torque_ratio < 1.0
-    assert retimed == []
+    assert retimed == [] and result.shortened_steps_s == []
+    assert result.summary()["steps_shortened"] == 0
 
 
 def test_both_stances_track_their_outputs(walk):
