@@ -1,4 +1,5 @@
-"""Figures of a walking run: speed, motor torques and output tracking errors (PNG).
+"""Figures of a walking run: speed (with the planned step durations), motor torques and output
+tracking errors (PNG).
 
 Drawn off-screen with ``matplotlib.figure.Figure`` and written atomically.
 """
@@ -39,6 +40,10 @@ def write_plots(result: RunResult, folder: Path) -> list[Path]:
         ax.axvline(t, color="0.9", lw=0.5, zorder=0)
     ax.set(xlabel="time (s)", ylabel="forward speed (m/s)", title="Speed")
     ax.legend(loc="best")
+    if len(times):  # the step timing's work: the duration planned for each step
+        steps = ax.twinx()
+        steps.step(times, log.step_duration_s, where="post", color="0.6", lw=0.8)
+        steps.set_ylabel("planned step duration (s)", color="0.4")
     paths.append(write_figure_png(fig, folder / PLOT_NAMES[0]))
 
     fig = Figure(figsize=(8, 5))
