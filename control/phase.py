@@ -119,7 +119,8 @@ class StepPhase:
         return (time_s - self.step_start_s) / self.duration_s
 
     def remaining_s(self, time_s: float) -> float:
-        """Time to this step's nominal end at ``time_s`` (s, 0 once past it)."""
+        """Time left at ``time_s`` to this step's planned end, ``tau = 1`` at its present duration
+        (s, 0 once past it)."""
         return self.duration_s * (1.0 - self.tau(time_s))
 
     def retime(self, time_s: float, duration_s: float) -> None:
