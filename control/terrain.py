@@ -13,8 +13,8 @@ The walking controller is not told about the terrain; it is a disturbance. Kinds
   rising ``stairs_rise_m`` over a tread ``stairs_run_m`` deep, the top tread (the landing)
   ``stairs_landing_m`` deep, then as many steps down (same rise and run) to the flat ground at
   z = 0; a negative rise gives the mirror image, steps down into a pit and up out of it
-  (:meth:`Terrain.stairs_profile_m`). One box per tread, spanning the width in y, and one
-  flat slab on either side.
+  (:meth:`Terrain.stairs_profile_m`). Nested boxes spanning the width in y: one per tread
+  height over every run of treads at least that high, so that no seam lies under a tread.
 
 :meth:`Terrain.height_m` gives the surface height of every kind at any horizontal point. A
 terrain is given on the command line as ``flat``, ``slope:DEG``, ``side_slope:DEG``,
@@ -325,16 +325,28 @@ def add_terrain(plant: MultibodyPlant, terrain: Terrain, material: ProximityProp
 
 
 def _add_stairs(plant: MultibodyPlant, terrain: Terrain, material: ProximityProperties) -> int:
-    """One box per tread of :meth:`Terrain.stairs_profile_m` and a flat slab on either side,
-    all with their bottoms :data:`_SLAB_THICKNESS_M` below the lowest surface; returns how many
-    boxes."""
+    """The stairs of :meth:`Terrain.stairs_profile_m` as nested boxes; returns how many.
+
+    For each tread height, one box spans every run of consecutive treads at least that high
+    (the lowest height spans the whole ground), its top at that height and its bottom
+    :data:`_SLAB_THICKNESS_M` below the lowest surface. A tread is then the top face of one
+    box, and the boxes of lower treads continue under it. Adjacent boxes of one tread each
+    would meet in a seam under every riser: a zero-radius contact point that lands within
+    penetration depth of the seam is nearer the boxes' side faces than their tops, gets only
+    horizontal contact forces from both, and sinks through the step.
+    """
     edges, levels = terrain.stairs_profile_m()
     bottom_m = min(0.0, float(levels.min())) - _SLAB_THICKNESS_M
     starts = np.concatenate([[edges[0] - _SLAB_LENGTH_M], edges])
     ends = np.concatenate([edges, [edges[-1] + _SLAB_LENGTH_M]])
-    for index, (start, end, top) in enumerate(zip(starts, ends, levels, strict=True)):
+    boxes = []
+    for top in np.unique(levels):
+        high = np.flatnonzero(levels >= top)
+        runs = np.split(high, np.flatnonzero(np.diff(high) > 1) + 1)
+        boxes += [(starts[run[0]], ends[run[-1]], float(top)) for run in runs]
+    for index, (start, end, top) in enumerate(boxes):
         pose = RigidTransform([(start + end) / 2, 0.0, (top + bottom_m) / 2])
         box = Box(end - start, _SLAB_WIDTH_M, top - bottom_m)
         plant.RegisterCollisionGeometry(plant.world_body(), pose, box, f"ground_stairs_{index}",
                                         material)  # fmt: skip
-    return len(levels)
+    return len(boxes)

@@ -261,6 +261,42 @@ def test_spheres_come_to_rest_on_the_treads() -> None:
             assert position[2] == pytest.approx(height + radius_m - sag_m, abs=2e-5)
 
 
+def test_contact_points_beside_a_riser_rest_on_the_lower_tread() -> None:
+    # A zero-radius contact point (the robot's toe points) carrying 10 kg sinks about 1 mm
+    # into the tread at rest; dropped 0.3 mm past a riser on the lower tread, it is then
+    # nearer the riser's plane than the tread's top. Boxes that met in a seam under the
+    # riser gave it only the seam's side faces to push on: it sank through the step.
+    stairs = Terrain(kind="stairs", stairs_rise_m=0.01, stairs_run_m=0.3, stairs_count=3,
+                     stairs_start_m=0.0)  # fmt: skip
+    edges, _ = stairs.stairs_profile_m()
+    offset_m, mass_kg, stiffness_N_per_m = 3e-4, 10.0, 1e5  # two 2e5 N/m in series
+    up = len(edges) // 2  # the lower side of a riser: before it going up, after it going down
+    xs = np.concatenate([edges[:up] - offset_m, edges[up:] + offset_m])
+    heights = stairs.height_m(xs, 0.0)
+    builder = DiagramBuilder()
+    plant, _ = AddMultibodyPlantSceneGraph(builder, 5e-4)
+    plant.set_discrete_contact_approximation(DiscreteContactApproximation.kSap)
+    plant.set_contact_model(ContactModel.kPoint)
+    add_terrain(plant, stairs, _material())
+    points = []
+    for k in range(len(xs)):
+        body = plant.AddRigidBody(f"point_{k}", SpatialInertia.SolidSphereWithMass(mass_kg, 0.01))
+        plant.RegisterCollisionGeometry(body, RigidTransform(), Sphere(0.0), "point",
+                                        _material())  # fmt: skip
+        points.append(body)
+    plant.Finalize()
+    diagram = builder.Build()
+    simulator = Simulator(diagram)
+    context = plant.GetMyMutableContextFromRoot(simulator.get_mutable_context())
+    for body, x, height in zip(points, xs, heights, strict=True):
+        plant.SetFreeBodyPose(context, body, RigidTransform([x, 0.0, height + 0.002]))
+    simulator.AdvanceTo(0.5)
+    sag_m = mass_kg * GRAVITY_MPS2 / stiffness_N_per_m
+    for body, x, height in zip(points, xs, heights, strict=True):
+        position = plant.EvalBodyPoseInWorld(context, body).translation()
+        assert position[2] == pytest.approx(height - sag_m, abs=1e-4), (x, position)
+
+
 def test_cassie_stands_on_the_landing(compliant_plant) -> None:
     # the top tread, 0.2 m up, runs from x = -0.7 m to 0.8 m under the robot standing at x = 0
     stairs = Terrain(kind="stairs", stairs_rise_m=0.1, stairs_run_m=0.3, stairs_count=2,
