@@ -227,38 +227,45 @@ def test_simulate_refuses_a_too_high_rise(capsys) -> None:
     assert len(err.splitlines()) == 1 and "stairs_rise_m 0.4" in err
 
 
+def _dropped_spheres(terrain: Terrain, xs: np.ndarray, *, radius_m: float, mass_kg: float,
+                     drop_m: float, time_step_s: float, duration_s: float):  # fmt: skip
+    """Where free spheres (point contact, SAP) dropped from ``drop_m`` above the terrain at
+    each of ``xs`` (y = 0) are after ``duration_s``: an array (len(xs), 3) of world positions
+    (m)."""
+    builder = DiagramBuilder()
+    plant, _ = AddMultibodyPlantSceneGraph(builder, time_step_s)
+    plant.set_discrete_contact_approximation(DiscreteContactApproximation.kSap)
+    plant.set_contact_model(ContactModel.kPoint)
+    add_terrain(plant, terrain, _material())
+    balls = []
+    for k in range(len(xs)):
+        ball = plant.AddRigidBody(f"ball_{k}", SpatialInertia.SolidSphereWithMass(
+            mass_kg, max(radius_m, 0.01)))  # fmt: skip
+        plant.RegisterCollisionGeometry(ball, RigidTransform(), Sphere(radius_m), "ball",
+                                        _material())  # fmt: skip
+        balls.append(ball)
+    plant.Finalize()
+    simulator = Simulator(builder.Build())
+    context = plant.GetMyMutableContextFromRoot(simulator.get_mutable_context())
+    for ball, x, height in zip(balls, xs, terrain.height_m(xs, 0.0), strict=True):
+        plant.SetFreeBodyPose(context, ball, RigidTransform([x, 0.0, height + drop_m]))
+    simulator.AdvanceTo(duration_s)
+    return np.array([plant.EvalBodyPoseInWorld(context, ball).translation() for ball in balls])
+
+
 def test_spheres_come_to_rest_on_the_treads() -> None:
     stairs = Terrain(kind="stairs", stairs_rise_m=0.12, stairs_run_m=0.3, stairs_count=2,
                      stairs_start_m=0.0)  # fmt: skip
     pit = Terrain(kind="stairs", stairs_rise_m=-0.12, stairs_count=2, stairs_start_m=0.0)
     radius_m, mass_kg, stiffness_N_per_m = 0.04, 1.0, 1e5
+    sag_m = mass_kg * GRAVITY_MPS2 / stiffness_N_per_m  # the two 2e5 N/m materials in series
     for terrain in (stairs, pit):
-        builder = DiagramBuilder()
-        plant, _ = AddMultibodyPlantSceneGraph(builder, 1e-3)
-        plant.set_discrete_contact_approximation(DiscreteContactApproximation.kSap)
-        plant.set_contact_model(ContactModel.kPoint)
-        add_terrain(plant, terrain, _material())
         xs = _interior_points_x(terrain.stairs_profile_m()[0], per_span=1)
-        balls = []
-        for k in range(len(xs)):
-            ball = plant.AddRigidBody(f"ball_{k}", SpatialInertia.SolidSphereWithMass(
-                mass_kg, radius_m))  # fmt: skip
-            plant.RegisterCollisionGeometry(ball, RigidTransform(), Sphere(radius_m), "ball",
-                                            _material())  # fmt: skip
-            balls.append(ball)
-        plant.Finalize()
-        diagram = builder.Build()
-        simulator = Simulator(diagram)
-        context = plant.GetMyMutableContextFromRoot(simulator.get_mutable_context())
+        positions = _dropped_spheres(terrain, xs, radius_m=radius_m, mass_kg=mass_kg,
+                                     drop_m=0.1, time_step_s=1e-3, duration_s=1.0)  # fmt: skip
+        assert positions[:, 0] == pytest.approx(xs, abs=1e-6)
         heights = terrain.height_m(xs, 0.0)
-        for ball, x, height in zip(balls, xs, heights, strict=True):
-            plant.SetFreeBodyPose(context, ball, RigidTransform([x, 0.0, height + 0.1]))
-        simulator.AdvanceTo(1.0)
-        sag_m = mass_kg * GRAVITY_MPS2 / stiffness_N_per_m  # the two 2e5 N/m materials in series
-        for ball, x, height in zip(balls, xs, heights, strict=True):
-            position = plant.EvalBodyPoseInWorld(context, ball).translation()
-            assert position[0] == pytest.approx(x, abs=1e-6)
-            assert position[2] == pytest.approx(height + radius_m - sag_m, abs=2e-5)
+        assert positions[:, 2] == pytest.approx(heights + radius_m - sag_m, abs=2e-5)
 
 
 def test_contact_points_beside_a_riser_rest_on_the_lower_tread() -> None:
@@ -272,29 +279,10 @@ def test_contact_points_beside_a_riser_rest_on_the_lower_tread() -> None:
     offset_m, mass_kg, stiffness_N_per_m = 3e-4, 10.0, 1e5  # two 2e5 N/m in series
     up = len(edges) // 2  # the lower side of a riser: before it going up, after it going down
     xs = np.concatenate([edges[:up] - offset_m, edges[up:] + offset_m])
-    heights = stairs.height_m(xs, 0.0)
-    builder = DiagramBuilder()
-    plant, _ = AddMultibodyPlantSceneGraph(builder, 5e-4)
-    plant.set_discrete_contact_approximation(DiscreteContactApproximation.kSap)
-    plant.set_contact_model(ContactModel.kPoint)
-    add_terrain(plant, stairs, _material())
-    points = []
-    for k in range(len(xs)):
-        body = plant.AddRigidBody(f"point_{k}", SpatialInertia.SolidSphereWithMass(mass_kg, 0.01))
-        plant.RegisterCollisionGeometry(body, RigidTransform(), Sphere(0.0), "point",
-                                        _material())  # fmt: skip
-        points.append(body)
-    plant.Finalize()
-    diagram = builder.Build()
-    simulator = Simulator(diagram)
-    context = plant.GetMyMutableContextFromRoot(simulator.get_mutable_context())
-    for body, x, height in zip(points, xs, heights, strict=True):
-        plant.SetFreeBodyPose(context, body, RigidTransform([x, 0.0, height + 0.002]))
-    simulator.AdvanceTo(0.5)
+    positions = _dropped_spheres(stairs, xs, radius_m=0.0, mass_kg=mass_kg, drop_m=0.002,
+                                 time_step_s=5e-4, duration_s=0.5)  # fmt: skip
     sag_m = mass_kg * GRAVITY_MPS2 / stiffness_N_per_m
-    for body, x, height in zip(points, xs, heights, strict=True):
-        position = plant.EvalBodyPoseInWorld(context, body).translation()
-        assert position[2] == pytest.approx(height - sag_m, abs=1e-4), (x, position)
+    assert positions[:, 2] == pytest.approx(stairs.height_m(xs, 0.0) - sag_m, abs=1e-4)
 
 
 def test_cassie_stands_on_the_landing(compliant_plant) -> None:
