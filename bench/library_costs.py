@@ -7,11 +7,11 @@ Run from the repository root::
 
 ``REF`` is a library folder or ``REV:FOLDER``, the manifest of that folder at git revision
 ``REV`` (e.g. ``4d58917:library_cache``, the library shipped when issue 14 was filed). Both
-manifests are read with a safe YAML loader; the grid points both hold (forward speed, lateral
-speed, step height) are compared by the paper's cost. Prints a Markdown table for
-``docs/benchmarks.md`` (cost, reference cost, change in percent, IPOPT's status line) and the
-largest change, and writes ``OUT/library_costs.json``. Exit code 1 if a change exceeds
-``--limit-percent``.
+manifests are read by :class:`gaitlib.core.manifest.Manifest`; the solved grid points both
+hold (forward speed, lateral speed, step height) are compared by the paper's cost. Prints a
+Markdown table for ``docs/benchmarks.md`` (cost, reference cost, change in percent, IPOPT's
+status line) and the largest change, and writes ``OUT/library_costs.json``. Exit code 1 if a
+change exceeds ``--limit-percent``.
 """
 
 from __future__ import annotations
@@ -21,41 +21,36 @@ import subprocess
 import sys
 from pathlib import Path
 
-import yaml
-
 from common.cli import OneLineParser, atomic_write_text, fail, print_json
+from gaitlib.core.manifest import MANIFEST_NAME, Manifest, ManifestEntry, ManifestError
+from optimize.config import GRID_AXES
 
-AXES = ("speed_mps", "lateral_speed_mps", "step_height_m")
+AXES = tuple(GRID_AXES)
 
 
-def read_manifest(reference: str) -> dict:
+def read_manifest(reference: str) -> Manifest:
     """The manifest of a library folder, or of ``REV:FOLDER`` at a git revision."""
     folder = Path(reference)
-    if folder.is_dir():
-        text = (folder / "manifest.yaml").read_text()
-    elif ":" in reference:
+    try:
+        if folder.is_dir():
+            return Manifest.load(folder)
+        if ":" not in reference:
+            fail(f"reference {reference!r}: neither a library folder nor REV:FOLDER")
         revision, path = reference.split(":", 1)
-        shown = subprocess.run(["git", "show", f"{revision}:{path.rstrip('/')}/manifest.yaml"],
+        shown = subprocess.run(["git", "show", f"{revision}:{path.rstrip('/')}/{MANIFEST_NAME}"],
                                capture_output=True, text=True)  # fmt: skip
         if shown.returncode != 0:
             fail(f"reference {reference!r}: {shown.stderr.strip().splitlines()[-1]}")
-        text = shown.stdout
-    else:
-        fail(f"reference {reference!r}: neither a library folder nor REV:FOLDER")
-    data = yaml.safe_load(text)
-    if not isinstance(data, dict) or not isinstance(data.get("entries"), list):
-        fail(f"reference {reference!r}: not a library manifest")
-    return data
+        return Manifest.from_text(Path(path), shown.stdout, reference)
+    except ManifestError as e:
+        fail(str(e))
 
 
-def costs_by_point(manifest: dict) -> dict[tuple[float, ...], dict]:
-    """Grid point (speed, lateral speed, step height) -> its entry; the axes absent from an
-    entry (a manifest written before the axis existed) are 0."""
-    out = {}
-    for entry in manifest["entries"]:
-        grid = entry.get("grid") or entry
-        out[tuple(round(float(grid.get(axis, 0.0)), 6) for axis in AXES)] = entry
-    return out
+def costs_by_point(manifest: Manifest) -> dict[tuple[float, ...], ManifestEntry]:
+    """Grid point (speed, lateral speed, step height) -> its solved entry (the axes a
+    version-1 manifest lacks at their defaults)."""
+    return {tuple(round(entry.point[axis], 6) for axis in AXES): entry
+            for entry in manifest.entries.values() if entry.status == "solved"}  # fmt: skip
 
 
 def main(argv: list[str] | None = None) -> None:
@@ -69,8 +64,8 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--out", default="out/bench", help="folder of the JSON file")
     parser.add_argument("--json", action="store_true", help="print JSON")
     args = parser.parse_args(argv)
-    if not Path(args.library, "manifest.yaml").is_file():
-        fail(f"--library {args.library}: no manifest.yaml there")
+    if not Path(args.library, MANIFEST_NAME).is_file():
+        fail(f"--library {args.library}: no {MANIFEST_NAME} there")
     ours = costs_by_point(read_manifest(args.library))
     theirs = costs_by_point(read_manifest(args.reference))
     common = sorted(set(ours) & set(theirs))
@@ -78,10 +73,10 @@ def main(argv: list[str] | None = None) -> None:
         fail(f"--library {args.library} and --reference {args.reference} share no grid point")
     rows = []
     for point in common:
-        cost, reference = ours[point]["cost"]["total"], theirs[point]["cost"]["total"]
+        cost, reference = ours[point].cost["total"], theirs[point].cost["total"]
         rows.append({**dict(zip(AXES, point, strict=True)), "cost": cost,
                      "reference_cost": reference, "change_percent": 100 * (cost / reference - 1),
-                     "solver_status": ours[point].get("solver_status", "")})  # fmt: skip
+                     "solver_status": ours[point].solver_status})  # fmt: skip
     worst = max(rows, key=lambda row: row["change_percent"])
     result = {"library": args.library, "reference": args.reference, "rows": rows,
               "largest_change_percent": worst["change_percent"],

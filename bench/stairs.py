@@ -46,7 +46,7 @@ def walk(library: str, rise_m: float, run_m: float, count: int, speed_mps: float
                        known_terrain=known)  # fmt: skip
     schedule = CommandSchedule.constant(VelocityCommand(vx_mps=speed_mps))
     result = run_walking(gaits, schedule, gaits.gait(speed_mps), config)
-    end_x_m = float(result.positions[4, -1])
+    end_x_m = float(result.positions[4, -1])  # q[4]: the pelvis x (the floating base first)
     last_riser_m = float(terrain.stairs_profile_m()[0][-1])
     return {"rise_m": rise_m, "known_terrain": known, "fell": result.fell,
             "fall_time_s": result.fall_time_s, "end_x_m": end_x_m,

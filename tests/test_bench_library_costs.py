@@ -14,17 +14,20 @@ from tests.cli_runner import run_main
 
 def _library(folder: Path, costs: dict[tuple[float, float, float], float], *,
              grid: bool = True) -> Path:  # fmt: skip
-    """A manifest holding only what the comparison reads; ``grid=False`` writes the format-1
+    """A library manifest of solved entries with these costs; ``grid=False`` writes format-1
     entries (speed only, no ``grid`` block)."""
     entries = []
     for (vx, vy, h), cost in costs.items():
-        entry = {"speed_mps": vx, "cost": {"total": cost},
-                 "solver_status": "done (IPOPT status 0, exact Hessian)"}  # fmt: skip
+        entry = {"speed_mps": vx, "problem_key": "0", "stem": f"gait_{vx}_{vy}_{h}",
+                 "status": "solved", "solver_status": "done (IPOPT status 0, exact Hessian)",
+                 "initial_guess": "cold", "cost": {"total": cost}, "solve_time_s": 1.0,
+                 "iterations": 1}  # fmt: skip
         if grid:
             entry["grid"] = {"speed_mps": vx, "lateral_speed_mps": vy, "step_height_m": h}
         entries.append(entry)
     folder.mkdir()
-    (folder / "manifest.yaml").write_text(yaml.safe_dump({"entries": entries}))
+    manifest = {"format_version": 2 if grid else 1, "entries": entries}
+    (folder / "manifest.yaml").write_text(yaml.safe_dump(manifest))
     return folder
 
 

@@ -172,18 +172,32 @@ class Manifest:
         if not path.exists():
             return cls(folder)
         try:
-            data = yaml.load(path.read_text(), Loader=SAFE_LOADER)
+            text = path.read_text()
+        except (OSError, UnicodeDecodeError) as e:
+            raise ManifestError(f"cannot read {path}: {e}") from None
+        return cls.from_text(folder, text, str(path))
+
+    @classmethod
+    def from_text(cls, folder: Path, text: str, source: str) -> Manifest:
+        """The manifest of ``folder`` from its YAML ``text`` (read elsewhere, e.g. from git);
+        ``source`` names it in errors.
+
+        Raises:
+            ManifestError: the text is malformed.
+        """
+        try:
+            data = yaml.load(text, Loader=SAFE_LOADER)
             if not isinstance(data, dict) or not isinstance(data.get("entries"), list):
                 raise ValueError("no list of entries")
             if data.get("format_version") not in READABLE_FORMAT_VERSIONS:
                 raise ValueError(f"format version {data.get('format_version')!r}, "
                                  f"expected one of {READABLE_FORMAT_VERSIONS}")  # fmt: skip
             entries = [ManifestEntry(**item) for item in data["entries"]]
-        except (OSError, UnicodeDecodeError, yaml.YAMLError, TypeError, ValueError) as e:
-            raise ManifestError(f"cannot read {path}: {e}") from None
+        except (yaml.YAMLError, TypeError, ValueError) as e:
+            raise ManifestError(f"cannot read {source}: {e}") from None
         for entry in entries:
             if entry.status not in STATUSES:
-                raise ManifestError(f"{path}: {entry.stem} has unknown status {entry.status!r}")
+                raise ManifestError(f"{source}: {entry.stem} has unknown status {entry.status!r}")
         return cls(folder, {entry.stem: entry for entry in entries})
 
     def sorted_entries(self) -> list[ManifestEntry]:
