@@ -3,6 +3,7 @@
 Run from the repository root::
 
     python -m bench.solve_gait [--speeds -1,-0.5,0,0.5,1] [--solver ipopt] [--knots 18]
+                               [--collocation hermite_simpson|lobatto]
                                [--hessian exact,lbfgs] [--swing-foot-pitch whole_swing|touchdown]
                                [--out out/bench]
 
@@ -31,7 +32,13 @@ from tqdm import tqdm
 
 from common.cli import OneLineParser, atomic_write_text
 from gaitlib.core.build_plan import SPEED_DECIMALS, SpeedSpecError, parse_speeds
-from optimize.config import HESSIANS, SWING_FOOT_PITCH_READINGS, GaitProblem, SolverConfig
+from optimize.config import (
+    COLLOCATIONS,
+    HESSIANS,
+    SWING_FOOT_PITCH_READINGS,
+    GaitProblem,
+    SolverConfig,
+)
 from optimize.solver import solve_gait
 
 LIBRARY_STEP_MPS = 0.1
@@ -66,6 +73,8 @@ def main(argv: list[str] | None = None) -> None:
         help="comma list of IPOPT Hessian modes, each run in turn (exact, lbfgs)",
     )
     parser.add_argument("--knots", type=int, default=GaitProblem.num_knots)
+    parser.add_argument("--collocation", choices=COLLOCATIONS, default=GaitProblem.collocation,
+                        help="transcription between knots (lobatto needs odd --knots)")
     parser.add_argument(
         "--compiled",
         action="store_true",
@@ -92,6 +101,7 @@ def main(argv: list[str] | None = None) -> None:
     def problem(speed: float, mode: str) -> GaitProblem:
         solver = SolverConfig(name=args.solver, hessian=mode, compiled=args.compiled)
         return GaitProblem(speed_mps=speed, num_knots=args.knots, solver=solver,
+                           collocation=args.collocation,
                            swing_foot_pitch=args.swing_foot_pitch).validate()  # fmt: skip
 
     def timed(kind, mode, speed, warm_start=None):
@@ -129,7 +139,7 @@ def main(argv: list[str] | None = None) -> None:
         )
     report = {"machine": {"cpu": platform.processor() or platform.machine(),
                           "python": platform.python_version()},
-              "solver": args.solver, "knots": args.knots,
+              "solver": args.solver, "knots": args.knots, "collocation": args.collocation,
               "swing_foot_pitch": args.swing_foot_pitch, "rows": rows,
               "summary": summary}  # fmt: skip
     args.out.mkdir(parents=True, exist_ok=True)

@@ -23,6 +23,7 @@ SOLVERS = ("ipopt", "snopt")
 HESSIANS = ("exact", "lbfgs")
 SWING_FOOT_PITCH_READINGS = ("whole_swing", "touchdown")
 COLD_STARTS = ("touchdown_first", "standing")
+COLLOCATIONS = ("hermite_simpson", "lobatto")
 SPEED_RANGE_MPS = (-2.0, 2.0)
 LATERAL_SPEED_RANGE_MPS = (-0.5, 0.5)
 STEP_HEIGHT_RANGE_M = (-0.2, 0.2)
@@ -136,6 +137,13 @@ class GaitProblem:
     the default 18 knots the regular interval is the 16-knot uniform mesh's (26.7 ms), and the
     lift-off and touchdown halves resolve what it left in intervals 0, 1 and N-2: stance-foot
     drift, dynamics residual, forward-simulation error (docs/benchmarks.md, "formulation 5")."""
+    collocation: str = "hermite_simpson"
+    """The transcription between knots (:mod:`optimize.dircon`): ``hermite_simpson`` (cubic
+    q per interval, the dynamics at knots and interval midpoints, first-order-hold torques) or
+    ``lobatto`` (quintic Hermite q through each interval's knot positions, velocities and
+    accelerations, the dynamics at the knots and at the two interior Lobatto points
+    ``(1 -+ 1/sqrt(5)) / 2`` of every interval, where the torques are free: order 6 in place
+    of 4, at fewer knots; it needs an odd knot count, so that mid-step is a knot)."""
     stance: str = "right"
     posture_weight: float = DEFAULT_POSTURE_WEIGHT
     """c in the cost ||u||^2 + c (torso and hip posture)^2 (N^2 m^2 / rad^2)."""
@@ -228,6 +236,12 @@ class GaitProblem:
         if self.swing_foot_pitch not in SWING_FOOT_PITCH_READINGS:
             raise ConfigError(f"swing foot pitch {self.swing_foot_pitch!r}: choose "
                               f"{' or '.join(SWING_FOOT_PITCH_READINGS)}")  # fmt: skip
+        if self.collocation not in COLLOCATIONS:
+            raise ConfigError(f"collocation {self.collocation!r}: choose "
+                              f"{' or '.join(COLLOCATIONS)}")  # fmt: skip
+        if self.collocation == "lobatto" and self.num_knots % 2 == 0:
+            raise ConfigError(f"{self.num_knots} knots: Lobatto collocation needs an odd "
+                              "count (mid-step is a knot)")  # fmt: skip
         if self.foot_distance_margin_m < 0:
             raise ConfigError(f"foot distance margin {self.foot_distance_margin_m} m must be "
                               ">= 0")  # fmt: skip
@@ -264,7 +278,8 @@ class GaitProblem:
         transcription reads. Left out: the console output, the Hessian mode and the warm-start
         settings, which, like the initial guess itself (not part of the problem), only change
         how a solve reaches its optimum. So is every :data:`GRID_AXES` axis at its default
-        value, so that the keys of problems that do not use an axis stay as they were.
+        value, and the collocation when it is Hermite-Simpson, so that the keys of problems
+        that do not use an axis or the later transcription stay as they were.
         """
         payload = dataclasses.asdict(self)
         for name in PATH_FIELDS:
@@ -272,6 +287,8 @@ class GaitProblem:
         for name, default in GRID_AXES.items():
             if name != "speed_mps" and payload[name] == default:
                 payload.pop(name)
+        if payload["collocation"] == "hermite_simpson":  # the keys from before the choice
+            payload.pop("collocation")
         payload["formulation_version"] = FORMULATION_VERSION
         payload["model_sha256"] = _model_digest()
         text = json.dumps(payload, sort_keys=True)

@@ -1,4 +1,5 @@
-"""Hermite-Simpson direct collocation with constraint forces (DIRCON) for one Cassie step.
+"""Direct collocation with constraint forces (DIRCON) for one Cassie step: Hermite-Simpson,
+or quintic Hermite collocation at Lobatto points (``GaitProblem.collocation``).
 
 One single-support step on ``problem.stance`` of the fixed-spring model, N knots over the
 fixed step time (uniformly spaced, or with the first and last ``refined_end_intervals``
@@ -26,6 +27,15 @@ Dynamics are imposed implicitly, by inverse dynamics:
 stance contact holds at knots at position, velocity and acceleration level. Hermite-Simpson
 interpolation defines the midpoint state; its rate defects close the collocation. The control
 is first-order hold (``u`` at a midpoint is the mean of its knots).
+
+Under ``collocation: lobatto`` the "midpoint" groups hold two interior nodes per interval
+(rows ``2 j`` and ``2 j + 1`` at phases :data:`LOBATTO_NODES`): each interval's q is the quintic
+Hermite polynomial of its two knots' (q, qdot, qddot) (:func:`quintic_state`; the quaternion
+normalized, the angular velocity and acceleration from its rates), the nodes' (qc, vc, ac) are
+that quintic's, and the dynamics hold there with torques ``uc`` of their own. With the stance
+contact held at position, velocity and acceleration at both knots, its drift along the quintic
+has no first-order part, so no velocity correction (``gam``, ``vhat``: no rows) is needed. The
+cost and the average yaw use the Lobatto quadrature of the four nodes (exact to degree 5).
 """
 
 from __future__ import annotations
@@ -65,6 +75,14 @@ limits."""
 INTERVAL_TASK_PHASES = (1 / 6, 1 / 3, 2 / 3, 5 / 6)
 """Phases within each interval where the interpolated swing-foot height, foot distance and
 pelvis-to-stance distance are kept in bounds (knots and midpoints have them too)."""
+LOBATTO_NODES = ((1 - 1 / np.sqrt(5)) / 2, (1 + 1 / np.sqrt(5)) / 2)
+"""Phases of the two interior nodes of an interval under Lobatto collocation: with the knots,
+the four-point Gauss-Lobatto rule."""
+LOBATTO_WEIGHTS = (1 / 12, 5 / 12, 5 / 12, 1 / 12)
+"""Quadrature weights (times the interval's length) of the knot, the two nodes and the knot."""
+LOBATTO_INTERVAL_PHASES = (0.1, 0.5, 0.9)
+"""Phases between the Lobatto nodes where the interpolated swing-foot height, foot distance,
+pelvis-to-stance distance, joint positions and speeds and the stance forces are bounded."""
 INDEFINITE = QuadraticConstraint.HessianType.kIndefinite
 """The friction cones' Hessian type, given so that Drake need not factor each to find it."""
 INTERVAL_FORCE_PHASES = (1 / 4, 3 / 4)
@@ -77,14 +95,16 @@ PAIR_PREFIX = "b_"
 
 
 def _group(rows: str, columns: str):
-    """A decision-variable group: ``rows`` ``"knots"``, ``"midpoints"`` or ``"one"`` (a
-    vector); ``columns`` the name of its width (``nq``, ``nv``, ``nu``, ``lambda``, ``foot``)."""
+    """A decision-variable group: ``rows`` ``"knots"``, ``"nodes"`` (the interior collocation
+    nodes), ``"corrections"`` (DIRCON's, one per Hermite-Simpson midpoint), ``"free_torques"``
+    (one per Lobatto node) or ``"one"`` (a vector); ``columns`` the name of its width (``nq``,
+    ``nv``, ``nu``, ``lambda``, ``foot``)."""
     return field(metadata={"rows": rows, "columns": columns})
 
 
 @dataclass
 class StepVariables:
-    """Decision-variable arrays of the transcription (rows are knots or midpoints); each
+    """Decision-variable arrays of the transcription (rows are knots or interior nodes); each
     field's metadata gives its shape, from which the transcription makes the variables."""
 
     q: np.ndarray = _group("knots", "nq")
@@ -92,12 +112,13 @@ class StepVariables:
     a: np.ndarray = _group("knots", "nv")
     u: np.ndarray = _group("knots", "nu")
     lam: np.ndarray = _group("knots", "lambda")
-    qc: np.ndarray = _group("midpoints", "nq")
-    vc: np.ndarray = _group("midpoints", "nv")
-    ac: np.ndarray = _group("midpoints", "nv")
-    lamc: np.ndarray = _group("midpoints", "lambda")
-    gam: np.ndarray = _group("midpoints", "lambda")
-    vhat: np.ndarray = _group("midpoints", "nv")
+    qc: np.ndarray = _group("nodes", "nq")
+    vc: np.ndarray = _group("nodes", "nv")
+    ac: np.ndarray = _group("nodes", "nv")
+    lamc: np.ndarray = _group("nodes", "lambda")
+    gam: np.ndarray = _group("corrections", "lambda")
+    vhat: np.ndarray = _group("corrections", "nv")
+    uc: np.ndarray = _group("free_torques", "nu")
     p_stance: np.ndarray = _group("one", "foot")
     v_post: np.ndarray = _group("one", "nv")
     impulse: np.ndarray = _group("one", "lambda")
@@ -208,6 +229,86 @@ def force_basis(s: float) -> tuple[float, float, float]:
     return 2 * (s - 0.5) * (s - 1), -4 * s * (s - 1), 2 * s * (s - 0.5)
 
 
+_QUINTIC_COEFFICIENTS = np.array([
+    [1, 0, 0, -10, 15, -6],
+    [0, 1, 0, -6, 8, -3],
+    [0, 0, 0.5, -1.5, 1.5, -0.5],
+    [0, 0, 0, 10, -15, 6],
+    [0, 0, 0, -4, 7, -3],
+    [0, 0, 0, 0.5, -1, 0.5],
+])  # fmt: skip
+"""Rows: the quintic Hermite basis functions' coefficients of s^0 .. s^5."""
+
+
+def quintic_basis(s: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Quintic Hermite basis at phase ``s`` in [0, 1], and its first and second derivatives in
+    s: ``x(s) = sum_i H_i c_i`` with ``c = (x0, h xdot0, h^2 xddot0, x1, h xdot1, h^2 xddot1)``
+    for an interval of length h.
+
+    >>> [float(round(b, 4)) for b in quintic_basis(0.5)[0]]
+    [0.5, 0.1562, 0.0156, 0.5, -0.1562, 0.0156]
+    """
+    k = np.arange(6)
+    powers = np.array([s**i for i in k])
+    first = np.array([i * s ** (i - 1) if i >= 1 else 0.0 for i in k])
+    second = np.array([i * (i - 1) * s ** (i - 2) if i >= 2 else 0.0 for i in k])
+    C = _QUINTIC_COEFFICIENTS
+    return C @ powers, C @ first, C @ second
+
+
+def lagrange_basis(s: float) -> tuple[float, float, float, float]:
+    """Cubic Lagrange basis at phase ``s`` through the knot, the two :data:`LOBATTO_NODES` and
+    the knot: how the torques and forces of a Lobatto interval are interpolated.
+
+    >>> [float(round(b, 12)) for b in lagrange_basis(LOBATTO_NODES[0])]
+    [0.0, 1.0, 0.0, 0.0]
+    """
+    nodes = (0.0, *LOBATTO_NODES, 1.0)
+    out = []
+    for i, si in enumerate(nodes):
+        b = 1.0
+        for j, sj in enumerate(nodes):
+            if j != i:
+                b *= (s - sj) / (si - sj)
+        out.append(float(b))
+    return tuple(out)
+
+
+def _dot(a, b):
+    return sum(a[i] * b[i] for i in range(len(a)))
+
+
+def quintic_state(q0, v0, a0, q1, v1, a1, h: float, s: float):
+    """``(q, v, a)`` at phase ``s`` of a Lobatto interval of length ``h`` (s) from its knots'
+    positions, velocities and accelerations (SI; float or AutoDiffXd arrays).
+
+    The quintic Hermite polynomial of (q, qdot, qddot) at both knots, with the pelvis
+    quaternion normalized; the angular velocity and acceleration (world frame) are those of
+    the normalized quaternion's first and second rates.
+    """
+    H, dH, ddH = quintic_basis(s)
+    qdot0, qdot1 = position_rate(q0, v0), position_rate(q1, v1)
+    qddot0 = np.concatenate([quaternion_rate(qdot0[:4], v0[:3]) + quaternion_rate(q0[:4], a0[:3]),
+                             a0[3:]])  # fmt: skip
+    qddot1 = np.concatenate([quaternion_rate(qdot1[:4], v1[:3]) + quaternion_rate(q1[:4], a1[:3]),
+                             a1[3:]])  # fmt: skip
+    c = (q0, h * qdot0, h * h * qddot0, q1, h * qdot1, h * h * qddot1)
+    p = sum(H[i] * c[i] for i in range(6))
+    dp = sum(dH[i] * c[i] for i in range(6)) / h
+    ddp = sum(ddH[i] * c[i] for i in range(6)) / (h * h)
+    quat, rate, accel = p[:4], dp[:4], ddp[:4]
+    r = np.sqrt(_dot(quat, quat))
+    n = quat / r
+    r_dot = _dot(n, rate)
+    n_dot = (rate - n * r_dot) / r
+    r_ddot = _dot(n_dot, rate) + _dot(n, accel)
+    n_ddot = (accel - 2 * n_dot * r_dot - n * r_ddot) / r
+    q = np.concatenate([n, p[4:]])
+    v = np.concatenate([angular_velocity_W(n, n_dot), dp[4:]])
+    a = np.concatenate([angular_velocity_W(n, n_ddot), ddp[4:]])
+    return q, v, a
+
+
 def interval_lengths(problem: GaitProblem) -> np.ndarray:
     """The N - 1 interval lengths (s) of the problem's mesh: uniform, or with the first and last
     ``refined_end_intervals`` intervals half as long as the others (lift-off and touchdown,
@@ -268,6 +369,12 @@ class StepTranscription:
         """Length of each of the N - 1 intervals (s)."""
         self.times = np.concatenate([[0.0], np.cumsum(self.hs)[:-1], [problem.step_time_s]])
         """Knot times (s), from 0 to the step time."""
+        self.lobatto = problem.collocation == "lobatto"
+        phases = LOBATTO_NODES if self.lobatto else (0.5,)
+        self.node_phases = [(j, s) for j in range(self.N - 1) for s in phases]
+        """``(interval, phase in it)`` of each interior node (the rows of ``qc``)."""
+        self.node_times = np.array([self.times[j] + s * self.hs[j] for j, s in self.node_phases])
+        """Times (s) of the interior nodes."""
         self.prog = prog if prog is not None else MathematicalProgram()
         self.evaluation_time_s = 0.0
         """Wall time spent in the Python evaluators (dynamics and kinematics), s."""
@@ -281,7 +388,10 @@ class StepTranscription:
         with np.errstate(invalid="ignore", divide="ignore"):
             self._add_bounds()
             self._add_knot_constraints()
-            self._add_midpoint_constraints()
+            if self.lobatto:
+                self._add_lobatto_constraints()
+            else:
+                self._add_midpoint_constraints()
             self._add_impact_and_periodicity()
             self._add_task_constraints()
             self._add_cost()
@@ -305,12 +415,14 @@ class StepTranscription:
         declares every binding dense, which doubles the KKT fill.
         """
         rng = np.random.default_rng(0)
+        interval = self.quintic_task_function if self.lobatto else self.interval_task_function
         groups = [
             (self.knot_function, self.knot_bindings),
-            (self.midpoint_function, self.midpoint_bindings),
+            (self.node_function if self.lobatto else self.midpoint_function,
+             self.midpoint_bindings),
             (self.impact_function, [self.impact_binding]),
-            (self.interval_task_function, self.interval_bindings),
-        ]
+            (interval, self.interval_bindings),
+        ]  # fmt: skip
         for function, bindings in groups:
             n = bindings[0].variables().size
             pattern = None
@@ -328,7 +440,9 @@ class StepTranscription:
         m, N, prog = self.model, self.N, self.prog
 
         sizes = {"nq": m.nq, "nv": m.nv, "nu": m.nu, "lambda": NUM_LAMBDA, "foot": FOOT_ROWS}
-        rows = {"knots": N, "midpoints": N - 1}
+        nodes = len(self.node_phases)
+        rows = {"knots": N, "nodes": nodes, "corrections": 0 if self.lobatto else N - 1,
+                "free_torques": nodes if self.lobatto else 0}  # fmt: skip
 
         def group(spec) -> np.ndarray:
             name, cols = self.prefix + spec.name, sizes[spec.metadata["columns"]]
@@ -357,16 +471,18 @@ class StepTranscription:
             prog.AddBoundingBoxConstraint(q_lo, q_hi, V.q[k])
             prog.AddBoundingBoxConstraint(v_lo, v_hi, V.v[k])
             prog.AddBoundingBoxConstraint(u_lo, u_up, V.u[k])
-        for j in range(self.N - 1):
-            prog.AddBoundingBoxConstraint(q_lo, q_hi, V.qc[j])
-            prog.AddBoundingBoxConstraint(v_lo, v_hi, V.vc[j])
+        for n in range(len(self.node_phases)):
+            prog.AddBoundingBoxConstraint(q_lo, q_hi, V.qc[n])
+            prog.AddBoundingBoxConstraint(v_lo, v_hi, V.vc[n])
+        for uc in V.uc:
+            prog.AddBoundingBoxConstraint(u_lo, u_up, uc)
         prog.AddBoundingBoxConstraint(v_lo, v_hi, V.v_post)
         # toe points on the ground, the front one at x = 0: the world's origin pins the step,
         # which could otherwise slide along x at no cost (a flat direction of the Hessian)
         prog.AddBoundingBoxConstraint(np.zeros(3), np.zeros(3), V.p_stance[[0, 2, 4]])
         self.torque_limits = u_hi
         force, acc = FORCE_SCALE_N, ACCELERATION_SCALE
-        self.units = {"u": u_hi, "a": acc, "ac": acc, "lam": force, "lamc": force,
+        self.units = {"u": u_hi, "uc": u_hi, "a": acc, "ac": acc, "lam": force, "lamc": force,
                       "impulse": IMPULSE_SCALE_NS}  # fmt: skip
 
     def to_physical(self, name: str, values):
@@ -609,6 +725,121 @@ class StepTranscription:
             self.jacobians[f"{self.prefix}mid{j}"] = self._timed(self.midpoint_jacobian)
             self.midpoint_bindings.append(binding)
 
+    # --- Lobatto nodes -------------------------------------------------------------------------
+    def node_function(self, x):
+        """At a Lobatto node: dynamics under the node's own torques, the swing toe points'
+        height, the foot distance, the pelvis-to-stance distance and the swing-foot pitch;
+        ``x`` = (qc, vc, ac, uc, lamc)."""
+        m = self.model
+        qc, vc, ac, uc, lamc = split_vector(x, (m.nq, m.nv, m.nv, m.nu, NUM_LAMBDA))
+        ac, lamc = ac * ACCELERATION_SCALE, lamc * FORCE_SCALE_N
+        uc = uc * self.torque_limits
+        plant, context, ad = m.bind(qc, vc)
+        _, J, _ = m.mode(m.stance, ad).evaluate(context, with_bias=False)
+        J = GradientMatrix(J)
+        dynamics = (m.inverse_dynamics(plant, context, ad, ac) - m.B @ uc
+                    - J.tdot(lamc)) / FORCE_SCALE_N  # fmt: skip
+        return np.concatenate([dynamics, *self._task_rows(context, qc)[0],
+                               [self._swing_foot_pitch(context, ad)]])  # fmt: skip
+
+    @staticmethod
+    def node_quaternion_function(x, h: float, s: float):
+        """The pelvis rotation at a Lobatto node against its interval's quintic (10 residuals):
+        the node's quaternion against the normalized quintic's (4), its angular velocity
+        (3, rad/s) and acceleration (3, in units of :data:`ACCELERATION_SCALE`).
+
+        ``x`` = (quat0, omega0, alpha0, quat1, omega1, alpha1, quat, omega, alpha) of the two
+        knots and the node, accelerations in decision units; ``h``: the interval's length
+        (s), ``s``: the node's phase.
+        """
+        q0, w0, al0, q1, w1, al1, qc, wc, alc = split_vector(x, (4, 3, 3) * 3)
+        zero = np.zeros(3, dtype=x.dtype)
+        q, v, a = quintic_state(
+            np.concatenate([q0, zero]), np.concatenate([w0, zero]),
+            np.concatenate([al0 * ACCELERATION_SCALE, zero]), np.concatenate([q1, zero]),
+            np.concatenate([w1, zero]), np.concatenate([al1 * ACCELERATION_SCALE, zero]), h, s,
+        )  # fmt: skip
+        return np.concatenate([qc - q[:4], wc - v[:3], alc - a[:3] / ACCELERATION_SCALE])
+
+    def quintic_task_function(self, x, h: float | None = None):
+        """Swing toe points' heights, foot distance and pelvis-to-stance distance (m) on the
+        quintic of a Lobatto interval of length ``h`` (the first interval's if None) at
+        :data:`LOBATTO_INTERVAL_PHASES`; ``x`` = (q0, v0, a0, q1, v1, a1), accelerations in
+        decision units."""
+        m = self.model
+        q0, v0, a0, q1, v1, a1 = split_vector(x, (m.nq, m.nv, m.nv) * 2)
+        a0, a1 = a0 * ACCELERATION_SCALE, a1 * ACCELERATION_SCALE
+        h = self.hs[0] if h is None else h
+        rows = []
+        for s in LOBATTO_INTERVAL_PHASES:
+            q, _, _ = quintic_state(q0, v0, a0, q1, v1, a1, h, s)
+            _, context, _ = m.bind(q, np.zeros(m.nv, dtype=q.dtype))
+            rows += self._task_rows(context, q)[0]
+        return np.concatenate(rows)
+
+    def _add_lobatto_constraints(self) -> None:
+        V, prog, m, p = self.vars, self.prog, self.model, self.problem
+        self.midpoint_bindings, self.interval_bindings = [], []
+        pitch_lo, pitch_hi = self._swing_pitch_bounds()
+        floor = p.swing_floor_m
+        lo = np.concatenate([np.zeros(m.nv), [floor, floor, p.foot_distance_floor_m],
+                             [p.pelvis_stance_distance_m[0], pitch_lo]])  # fmt: skip
+        hi = np.concatenate([np.zeros(m.nv), [np.inf] * 3,
+                             [p.pelvis_stance_distance_m[1], pitch_hi]])  # fmt: skip
+        implied = self._implied_swing_height_rows(m.nv)
+        lo[implied], hi[implied] = -np.inf, np.inf
+        acc = ACCELERATION_SCALE
+        for n, (j, s) in enumerate(self.node_phases):
+            h, k0, k1 = float(self.hs[j]), j, j + 1
+            # the quintic of the pelvis position and the joints: linear in the knots
+            c = self._quintic_coefficients(k0, k1, h, slice(4, None), slice(3, None))
+            H, dH, ddH = quintic_basis(s)
+            prog.AddLinearEqualityConstraint(V.qc[n][4:] - sum(H[i] * c[i] for i in range(6)),
+                                             np.zeros(m.nq - 4))  # fmt: skip
+            prog.AddLinearEqualityConstraint(
+                V.vc[n][3:] - sum(dH[i] * c[i] for i in range(6)) / h, np.zeros(m.nv - 3))
+            prog.AddLinearEqualityConstraint(
+                acc * V.ac[n][3:] - sum(ddH[i] * c[i] for i in range(6)) / (h * h),
+                np.zeros(m.nv - 3))  # fmt: skip
+            rotation = np.concatenate([V.q[k0][:4], V.v[k0][:3], V.a[k0][:3], V.q[k1][:4],
+                                       V.v[k1][:3], V.a[k1][:3], V.qc[n][:4], V.vc[n][:3],
+                                       V.ac[n][:3]])  # fmt: skip
+            prog.AddConstraint(
+                self._timed(partial(self.node_quaternion_function, h=h, s=s)), np.zeros(10),
+                np.zeros(10), rotation, description=f"{self.prefix}lquat{n}",
+            )  # fmt: skip
+            x = np.concatenate([V.qc[n], V.vc[n], V.ac[n], V.uc[n], V.lamc[n]])
+            self.midpoint_bindings.append(prog.AddConstraint(
+                self._timed(self.node_function), lo, hi, x, description=f"{self.prefix}node{n}"))
+        task_lo = np.tile([floor, floor, p.foot_distance_floor_m, p.pelvis_stance_distance_m[0]],
+                          len(LOBATTO_INTERVAL_PHASES))  # fmt: skip
+        task_hi = np.tile([np.inf, np.inf, np.inf, p.pelvis_stance_distance_m[1]],
+                          len(LOBATTO_INTERVAL_PHASES))  # fmt: skip
+        plant = m.plant
+        q_lo, q_hi = plant.GetPositionLowerLimits()[7:], plant.GetPositionUpperLimits()[7:]
+        v_lo, v_hi = plant.GetVelocityLowerLimits()[6:], plant.GetVelocityUpperLimits()[6:]
+        for j in range(self.N - 1):
+            h = float(self.hs[j])
+            x = np.concatenate([V.q[j], V.v[j], V.a[j], V.q[j + 1], V.v[j + 1], V.a[j + 1]])
+            self.interval_bindings.append(prog.AddConstraint(
+                self._timed(partial(self.quintic_task_function, h=h)), task_lo, task_hi, x,
+                description=f"{self.prefix}interval{j}",
+            ))  # fmt: skip
+            # joint positions and speeds on the quintic, between the nodes: linear
+            c = self._quintic_coefficients(j, j + 1, h, slice(7, None), slice(6, None))
+            for s in LOBATTO_INTERVAL_PHASES:
+                H, dH, _ = quintic_basis(s)
+                prog.AddLinearConstraint(sum(H[i] * c[i] for i in range(6)), q_lo, q_hi)
+                prog.AddLinearConstraint(sum(dH[i] * c[i] for i in range(6)) / h, v_lo, v_hi)
+
+    def _quintic_coefficients(self, k0: int, k1: int, h: float, q_part: slice, v_part: slice):
+        """The quintic's coefficient vectors ``(x0, h xdot0, h^2 xddot0, x1, h xdot1,
+        h^2 xddot1)`` (expressions) of the coordinates ``q_part`` whose rates are the velocities
+        ``v_part`` (the pelvis position and the joints: ``qdot = v``)."""
+        V, acc = self.vars, ACCELERATION_SCALE
+        return (V.q[k0][q_part], h * V.v[k0][v_part], h * h * acc * V.a[k0][v_part],
+                V.q[k1][q_part], h * V.v[k1][v_part], h * h * acc * V.a[k1][v_part])
+
     @staticmethod
     def hermite_weights(h: float):
         """(h00, h10 h, h01, h11 h) of the cubic of an interval of length ``h`` at each of
@@ -819,9 +1050,15 @@ class StepTranscription:
         mu = p.friction_coefficient
         # dimensionless: the cones are scale-free; between the knots the forces are the
         # quadratics of force_basis, held in the cones at INTERVAL_FORCE_PHASES too
-        between = [b0 * V.lam[j] + bc * V.lamc[j] + b1 * V.lam[j + 1]
-                   for j in range(self.N - 1)
-                   for b0, bc, b1 in map(force_basis, INTERVAL_FORCE_PHASES)]  # fmt: skip
+        if self.lobatto:
+            between = [sum(b * f for b, f in zip(lagrange_basis(s), (V.lam[j], V.lamc[2 * j],
+                                                                     V.lamc[2 * j + 1],
+                                                                     V.lam[j + 1]), strict=True))
+                       for j in range(self.N - 1) for s in LOBATTO_INTERVAL_PHASES]  # fmt: skip
+        else:
+            between = [b0 * V.lam[j] + bc * V.lamc[j] + b1 * V.lam[j + 1]
+                       for j in range(self.N - 1)
+                       for b0, bc, b1 in map(force_basis, INTERVAL_FORCE_PHASES)]  # fmt: skip
         forces = [*V.lam, *V.lamc, *between, V.impulse]
         for f in forces:
             # front point: full cone; rear point: y only (its x is not a constraint direction)
@@ -831,24 +1068,30 @@ class StepTranscription:
             prog.AddLinearConstraint(f[4] >= 0)
             prog.AddLinearConstraint(f[3] <= mu * f[4])
             prog.AddLinearConstraint(-f[3] <= mu * f[4])
-        # average torso yaw 0 (Simpson over knots and midpoints, as the cost is integrated)
+        # average torso yaw 0 (the cost's quadrature over knots and nodes)
         quats = np.concatenate([V.q[:, :4].ravel(), V.qc[:, :4].ravel()])
         prog.AddConstraint(self._timed(self.yaw_sum_function), [0.0], [0.0], quats,
                            description=f"{self.prefix}average_yaw")  # fmt: skip
 
     def yaw_sum_function(self, quats):
-        """Simpson sum of the torso yaw (rad) over the step; ``quats`` = knots', midpoints'."""
+        """Quadrature sum of the torso yaw (rad s) over the step (:meth:`_quadrature_weights`);
+        ``quats`` = knots', nodes'."""
         knots, mids = quats[: 4 * self.N].reshape(-1, 4), quats[4 * self.N :].reshape(-1, 4)
         yaw = [roll_pitch_yaw_homogeneous(*quat)[2] for quat in (*knots, *mids)]
-        weights = self._simpson_weights()
+        weights = self._quadrature_weights()
         return np.array([np.dot(weights, yaw)])
 
-    def _simpson_weights(self) -> np.ndarray:
-        """Weights of the knots then midpoints in Simpson's rule over the step (sum = T)."""
+    def _quadrature_weights(self) -> np.ndarray:
+        """Weights (s) of the knots then the nodes in the step's quadrature (sum = T):
+        Simpson's rule, or the four-point Lobatto rule (:data:`LOBATTO_WEIGHTS`)."""
+        edge, inner = (LOBATTO_WEIGHTS[0], LOBATTO_WEIGHTS[1:3]) if self.lobatto else (1 / 6,
+                                                                                       (4 / 6,))
         knots = np.zeros(self.N)
-        knots[:-1] += self.hs
-        knots[1:] += self.hs
-        return np.concatenate([knots, 4 * self.hs]) / 6
+        knots[:-1] += edge * self.hs
+        knots[1:] += edge * self.hs
+        nodes = np.array([inner[i % len(inner)] * self.hs[j]
+                          for i, (j, _) in enumerate(self.node_phases)])  # fmt: skip
+        return np.concatenate([knots, nodes])
 
     # --- cost ----------------------------------------------------------------------------------
     def posture_function(self, x):
@@ -873,16 +1116,22 @@ class StepTranscription:
         torque = 0
         for j, h in enumerate(self.hs):
             u0, u1 = V.u[j] * self.torque_limits, V.u[j + 1] * self.torque_limits
+            if self.lobatto:
+                inner = (V.uc[2 * j] * self.torque_limits, V.uc[2 * j + 1] * self.torque_limits)
+                us = (u0, *inner, u1)
+                torque += h * sum(w * torque_integrand(u)
+                                  for w, u in zip(LOBATTO_WEIGHTS, us, strict=True))  # fmt: skip
+                continue
             uc = (u0 + u1) / 2
             torque += (
                 h / 6 * (torque_integrand(u0) + 4 * torque_integrand(uc) + torque_integrand(u1))
             )
         self.torque_cost = self.prog.AddQuadraticCost(COST_SCALE * torque)
-        # Simpson's rule on the posture term: one weighted cost per knot and midpoint.
+        # the quadrature on the posture term: one weighted cost per knot and node
         hips = [coords.q_index(n) for n in POSTURE_JOINTS]
         self.posture_costs = []
-        self.posture_weights = self._simpson_weights()
-        """Simpson weight (s) of each posture cost, knots then midpoints."""
+        self.posture_weights = self._quadrature_weights()
+        """Quadrature weight (s) of each posture cost, knots then nodes."""
         for i, (q, weight) in enumerate(zip([*V.q, *V.qc], self.posture_weights, strict=True)):
             binding = self.prog.AddCost(
                 self._timed(lambda x, w=weight: w * self.posture_function(x)[0]),

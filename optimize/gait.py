@@ -35,7 +35,9 @@ def _empty() -> np.ndarray:
 
 @dataclass
 class Gait:
-    """One periodic step (SI units, world frame; rows of the arrays are knots or midpoints)."""
+    """One periodic step (SI units, world frame; rows of the arrays are knots or interior
+    collocation nodes: Hermite-Simpson's interval midpoints, or Lobatto's two points per
+    interval, :attr:`optimize.dircon.StepTranscription.node_phases`)."""
 
     problem: GaitProblem
     status: str
@@ -61,6 +63,10 @@ class Gait:
     gam: np.ndarray
     v_post: np.ndarray
     impulse: np.ndarray
+    uc: np.ndarray = field(default_factory=_empty)
+    """Motor torques at the interior collocation nodes (N m; Lobatto collocation, whose
+    torques are free there); empty under Hermite-Simpson (first-order hold) and in older
+    files."""
     validation: dict = field(default_factory=dict)
     initial_guess: str = ""
     """How the solve started: ``cold`` (standing-pose guess), ``warm-primal`` (another gait
@@ -163,7 +169,9 @@ class Gait:
         problem = yaml_load_typed(schema=GaitProblem, data=yaml.safe_dump(meta.pop("problem")))
         meta.pop("problem_key", None)
         with np.load(stem.with_suffix(".npz"), allow_pickle=False) as arrays:
-            data = {name: arrays[name] for name in ARRAY_FIELDS}
+            data = {name: arrays[name] for name in ARRAY_FIELDS if name != "uc"}
+            if "uc" in arrays:  # files from before Lobatto collocation have none
+                data["uc"] = arrays["uc"]
             data |= {name: arrays[name] for name in SOLVER_ARRAY_FIELDS if name in arrays}
         return cls(problem=problem, **meta, **data)
 

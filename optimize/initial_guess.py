@@ -110,13 +110,23 @@ def standing_guess(tr: StepTranscription) -> np.ndarray:
     put(V.a, tr.to_decision("a", a))
     put(V.u, tr.to_decision("u", u))
     put(V.lam, tr.to_decision("lam", lam))
-    qc = (q[:-1] + q[1:]) / 2
+    # interior nodes: between their knots, linearly
+    j = np.array([j for j, _ in tr.node_phases])
+    phase = np.array([s for _, s in tr.node_phases])[:, None]
+
+    def between(x):
+        return (1 - phase) * x[j] + phase * x[j + 1]
+
+    qc = between(q)
     qc[:, :4] /= np.linalg.norm(qc[:, :4], axis=1, keepdims=True)
     put(V.qc, qc)
-    put(V.vc, (v[:-1] + v[1:]) / 2)
-    put(V.vhat, (v[:-1] + v[1:]) / 2)
-    put(V.ac, tr.to_decision("ac", (a[:-1] + a[1:]) / 2))
-    put(V.lamc, tr.to_decision("lamc", (lam[:-1] + lam[1:]) / 2))
+    put(V.vc, between(v))
+    if len(V.vhat):
+        put(V.vhat, between(v))
+    if len(V.uc):
+        put(V.uc, tr.to_decision("uc", between(u)))
+    put(V.ac, tr.to_decision("ac", between(a)))
+    put(V.lamc, tr.to_decision("lamc", between(lam)))
     plant.SetPositions(context, q[0])
     points = m.mode(m.stance, False).kin.contact_points_W(context, m.stance)
     put(V.p_stance, points.T.reshape(-1)[POINT_ROWS])

@@ -82,6 +82,7 @@ class PairTranscription:
         pa, pb = self.a.vars.p_stance[FRONT_TOE_Y], self.b.vars.p_stance[FRONT_TOE_Y]
         self.pin = self.prog.AddLinearEqualityConstraint(pa - pb, 0.0)
         self.N, self.hs, self.times = self.a.N, self.a.hs, self.a.times
+        self.lobatto, self.node_phases = self.a.lobatto, self.a.node_phases
         self.torque_limits, self.units = self.a.torque_limits, self.a.units
         self.jacobians = {**self.a.jacobians, **self.b.jacobians}
         self.posture_costs = [*self.a.posture_costs, *self.b.posture_costs]
@@ -98,8 +99,8 @@ class PairTranscription:
 
     hermite_weights = staticmethod(StepTranscription.hermite_weights)
 
-    def _simpson_weights(self) -> np.ndarray:
-        return self.a._simpson_weights()
+    def _quadrature_weights(self) -> np.ndarray:
+        return self.a._quadrature_weights()
 
     def cost_terms(self, x) -> dict[str, float]:
         """The pair's cost per step (the mean of both steps' :meth:`cost_terms`, N^2 m^2 s):

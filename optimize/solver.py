@@ -152,29 +152,34 @@ def _run_snopt(prog, guess, settings: SolverConfig) -> SolveOutcome:
 
 
 def guess_from_gait(tr: StepTranscription, gait: Gait) -> np.ndarray:
-    """Warm start: the gait resampled at this transcription's knots and midpoints (its
-    midpoint forces and velocity corrections as they are, at the same knots)."""
+    """Warm start: the gait resampled at this transcription's knots and interior nodes (of a
+    Hermite-Simpson gait at the same knots, its midpoint forces and velocity corrections as
+    they are); either collocation from either."""
     traj = DenseTrajectory(gait, tr.model)
     times = tr.times
-    mids = times[:-1] + tr.hs / 2
+    mids = tr.node_times
     guess = np.zeros(tr.prog.num_vars())
     V = tr.vars
 
     def put(variables, values, name=""):
+        if len(variables) == 0:
+            return
         values = tr.to_decision(name, values)
         tr.prog.SetDecisionVariableValueInVector(variables, values, guess)
 
     put(V.q, [traj.q(t) for t in times])
     put(V.v, [traj.v_and_vdot(t)[0] for t in times])
     put(V.a, [traj.v_and_vdot(t)[1] for t in times], "a")
-    put(V.u, [traj.hold(gait.u, t) for t in times], "u")
+    put(V.u, [traj.torques(t) for t in times], "u")
     put(V.lam, [traj.forces(t) for t in times], "lam")
     put(V.qc, [traj.q(t) for t in mids])
     put(V.vc, [traj.v_and_vdot(t)[0] for t in mids])
     put(V.vhat, [traj.v_and_vdot(t)[0] for t in mids])
     put(V.ac, [traj.v_and_vdot(t)[1] for t in mids], "ac")
-    same_knots = len(gait.times_s) == tr.N and np.allclose(gait.times_s, times)
-    if same_knots:  # the midpoint forces and velocity corrections themselves
+    put(V.uc, [traj.torques(t) for t in mids], "uc")
+    same_knots = (len(gait.times_s) == tr.N and np.allclose(gait.times_s, times)
+                  and gait.problem.collocation == tr.problem.collocation)  # fmt: skip
+    if same_knots and not tr.lobatto:  # the midpoint forces and velocity corrections themselves
         put(V.lamc, gait.lamc, "lamc")
         put(V.gam, gait.gam)
     else:
@@ -203,8 +208,8 @@ def primal_dual_start(tr: StepTranscription, gait: Gait) -> tuple | None:
         or gait.solver != "ipopt"
         or gait.status != "solved"
         or multipliers is None
-        or (p.num_knots, p.refined_end_intervals, p.stance, p.step_time_s)
-        != (q.num_knots, q.refined_end_intervals, q.stance, q.step_time_s)
+        or (p.num_knots, p.refined_end_intervals, p.stance, p.step_time_s, p.collocation)
+        != (q.num_knots, q.refined_end_intervals, q.stance, q.step_time_s, q.collocation)
     ):
         return None
     n = tr.prog.num_vars()

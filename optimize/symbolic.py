@@ -19,8 +19,11 @@ from optimize.dircon import (
     COST_SCALE,
     FORCE_SCALE_N,
     IMPULSE_SCALE_NS,
+    LOBATTO_INTERVAL_PHASES,
+    LOBATTO_NODES,
     PAIR_PREFIX,
     StepTranscription,
+    quintic_basis,
     split_vector,
 )
 from optimize.quaternion import angular_velocity_W, roll_pitch_yaw_homogeneous
@@ -30,6 +33,33 @@ NUM_LAMBDA = NUM_CONSTRAINTS
 
 def _quaternion_rate(quat, omega):
     return position_rate(ca.vertcat(quat, ca.SX.zeros(3)), ca.vertcat(omega, ca.SX.zeros(3)))[:4]
+
+
+def quintic_state(q0, v0, a0, q1, v1, a1, h: float, s: float):
+    """:func:`optimize.dircon.quintic_state` in CasADi: ``(q, v, a)`` at phase ``s`` of a
+    Lobatto interval of length ``h`` from its knots' (q, v, a) (SI)."""
+    H, dH, ddH = quintic_basis(s)
+
+    def second_rate(q, v, a):
+        qdot = position_rate(q, v)
+        quat = _quaternion_rate(qdot[:4], v[:3]) + _quaternion_rate(q[:4], a[:3])
+        return qdot, ca.vertcat(quat, a[3:])
+
+    qdot0, qddot0 = second_rate(q0, v0, a0)
+    qdot1, qddot1 = second_rate(q1, v1, a1)
+    c = (q0, h * qdot0, h * h * qddot0, q1, h * qdot1, h * h * qddot1)
+    p = sum(float(H[i]) * c[i] for i in range(6))
+    dp = sum(float(dH[i]) * c[i] for i in range(6)) / h
+    ddp = sum(float(ddH[i]) * c[i] for i in range(6)) / (h * h)
+    quat, rate, accel = p[:4], dp[:4], ddp[:4]
+    r = ca.sqrt(ca.dot(quat, quat))
+    n = quat / r
+    r_dot = ca.dot(n, rate)
+    n_dot = (rate - n * r_dot) / r
+    r_ddot = ca.dot(n_dot, rate) + ca.dot(n, accel)
+    n_ddot = (accel - 2 * n_dot * r_dot - n * r_ddot) / r
+    return (ca.vertcat(n, p[4:]), ca.vertcat(*angular_velocity_W(n, n_dot), dp[4:]),
+            ca.vertcat(*angular_velocity_W(n, n_ddot), ddp[4:]))  # fmt: skip
 
 
 class SymbolicStep:
@@ -69,15 +99,24 @@ class SymbolicStep:
                                for i, h in enumerate(lengths)}  # fmt: skip
         self.functions = {
             "knot": self._knot(),
-            "mid": self._midpoint(),
             "impact": self._impact(),
             "clearance": self._clearance(),
             "average_yaw": self._yaw_sum(),
             "posture": self._posture(),
         }
-        for h, suffix in self._length_suffix.items():
-            self.functions["interval" + suffix] = self._interval(h, "interval" + suffix)
-            self.functions["quat" + suffix] = self._quaternion_collocation(h, "quat" + suffix)
+        if tr.lobatto:
+            self.functions["node"] = self._node()
+            for h, suffix in self._length_suffix.items():
+                name = "interval" + suffix
+                self.functions[name] = self._quintic_interval(h, name)
+                for i, s in enumerate(LOBATTO_NODES):
+                    name = f"lquat{suffix}_{i}"
+                    self.functions[name] = self._node_quaternion(h, s, name)
+        else:
+            self.functions["mid"] = self._midpoint()
+            for h, suffix in self._length_suffix.items():
+                self.functions["interval" + suffix] = self._interval(h, "interval" + suffix)
+                self.functions["quat" + suffix] = self._quaternion_collocation(h, "quat" + suffix)
 
     def function_for(self, description: str) -> ca.Function:
         """The function of a binding, by its description (``knot3`` -> ``knot``; ``quat3`` and
@@ -87,6 +126,10 @@ class SymbolicStep:
         name = local.rstrip("0123456789")
         if name in ("interval", "quat") and local != name:
             name += self._length_suffix[float(self.tr.hs[int(local[len(name) :])])]
+        elif name == "lquat" and local != name:
+            node = int(local[len(name) :])
+            interval = self.tr.node_phases[node][0]
+            name += f"{self._length_suffix[float(self.tr.hs[interval])]}_{node % 2}"
         try:
             return self.functions[name]
         except KeyError:
@@ -141,6 +184,40 @@ class SymbolicStep:
                           self._swing_foot_pitch(qc))  # fmt: skip
         return ca.Function("mid", [x], [rows])
 
+    def _node(self) -> ca.Function:
+        nq, nv, nu = self.nq, self.nv, self.nu
+        x = ca.SX.sym("x", nq + 2 * nv + nu + NUM_LAMBDA)
+        qc, vc, ac, uc, lamc = split_vector(x, (nq, nv, nv, nu, NUM_LAMBDA))
+        ac, lamc = ac * ACCELERATION_SCALE, lamc * FORCE_SCALE_N
+        _, J, _ = self._stance(qc, vc, ca.SX.zeros(nv))
+        dynamics = (self._id(qc, vc, ac) - self.B @ (uc * self.torque_limits)
+                    - J.T @ lamc) / FORCE_SCALE_N  # fmt: skip
+        rows = ca.vertcat(dynamics, self._task_rows(qc), self._swing_foot_pitch(qc))
+        return ca.Function("node", [x], [rows])
+
+    def _node_quaternion(self, h: float, s: float, name: str) -> ca.Function:
+        """The pelvis rotation at a Lobatto node of phase ``s`` in an interval of length
+        ``h``."""
+        x = ca.SX.sym("x", 30)
+        q0, w0, al0, q1, w1, al1, qc, wc, alc = split_vector(x, (4, 3, 3) * 3)
+        z = ca.SX.zeros(3)
+        acc = ACCELERATION_SCALE
+        q, v, a = quintic_state(ca.vertcat(q0, z), ca.vertcat(w0, z), ca.vertcat(al0 * acc, z),
+                                ca.vertcat(q1, z), ca.vertcat(w1, z), ca.vertcat(al1 * acc, z),
+                                h, s)  # fmt: skip
+        rows = ca.vertcat(qc - q[:4], wc - v[:3], alc - a[:3] / acc)
+        return ca.Function(name, [x], [rows])
+
+    def _quintic_interval(self, h: float, name: str) -> ca.Function:
+        """The interval task rows on the quintic of a Lobatto interval of length ``h``."""
+        nq, nv = self.nq, self.nv
+        x = ca.SX.sym("x", 2 * (nq + 2 * nv))
+        q0, v0, a0, q1, v1, a1 = split_vector(x, (nq, nv, nv) * 2)
+        acc = ACCELERATION_SCALE
+        rows = [self._task_rows(quintic_state(q0, v0, a0 * acc, q1, v1, a1 * acc, h, s)[0])
+                for s in LOBATTO_INTERVAL_PHASES]  # fmt: skip
+        return ca.Function(name, [x], [ca.vertcat(*rows)])
+
     def _interval(self, h: float, name: str) -> ca.Function:
         """The interval task rows on the cubic of an interval of length ``h``."""
         nq, nv = self.nq, self.nv
@@ -187,9 +264,8 @@ class SymbolicStep:
         return ca.Function("clearance", [q], [self.sym.toe_points_W(q, self.swing)[2, :].T])
 
     def _yaw_sum(self) -> ca.Function:
-        N = self.tr.N
-        quats = ca.SX.sym("quats", 4 * (2 * N - 1))
-        weights = self.tr._simpson_weights()
+        quats = ca.SX.sym("quats", 4 * (self.tr.N + len(self.tr.node_phases)))
+        weights = self.tr._quadrature_weights()
         total = 0
         for i, weight in enumerate(weights):
             w, x, y, z = (quats[4 * i + k] for k in range(4))

@@ -1,8 +1,10 @@
 """Checks of a solved step by computations that did not produce it.
 
-1. Dense grid: the solution interpolated as the collocation defines it (cubic Hermite q and v,
-   first-order hold u, constraint forces quadratic through each interval's knot, midpoint and
-   knot values) and every constraint of the problem evaluated at
+1. Dense grid: the solution interpolated as the collocation defines it (Hermite-Simpson: cubic
+   Hermite q and v, first-order hold u, constraint forces quadratic through each interval's
+   knot, midpoint and knot values; Lobatto: the quintic of q with its rates, torques and forces
+   cubic through each interval's knot, node, node and knot values) and every constraint of
+   the problem evaluated at
    ``num_samples`` instants; the worst violation of each, in its own units (0 = satisfied).
    The paper's zero average lateral velocity is not among them: over the two-step cycle (this
    step, then its mirror image) it holds by construction; a pair's is checked over its two
@@ -22,7 +24,15 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 from cassie_model.contact import FOOT_ROWS, ContactMode
-from optimize.dircon import StepModel, force_basis, hermite_basis, step_shift_q
+from optimize.dircon import (
+    LOBATTO_NODES,
+    StepModel,
+    force_basis,
+    hermite_basis,
+    lagrange_basis,
+    quintic_state,
+    step_shift_q,
+)
 from optimize.gait import Gait
 from optimize.quaternion import position_rate, roll_pitch_yaw_homogeneous
 
@@ -35,12 +45,14 @@ impact map, so the two agree to that tolerance carried through the inverse mass 
 
 
 class DenseTrajectory:
-    """The solution between knots, as Hermite-Simpson collocation defines it."""
+    """The solution between knots, as its collocation (``GaitProblem.collocation``) defines
+    it."""
 
     def __init__(self, gait: Gait, model: StepModel) -> None:
         self.gait, self.model = gait, model
         self.t = gait.times_s
         self.hs = np.diff(self.t)
+        self.lobatto = gait.problem.collocation == "lobatto"
         self.qdot = np.array([position_rate(q, v) for q, v in zip(gait.q, gait.v, strict=True)])
 
     def _segment(self, t: float) -> tuple[int, float]:
@@ -57,24 +69,53 @@ class DenseTrajectory:
         rate = d00 * x[k] + d10 * xdot[k] + d01 * x[k + 1] + d11 * xdot[k + 1]
         return value, rate
 
+    def node_times(self) -> np.ndarray:
+        """Times (s) of the interior collocation nodes: each interval's midpoint
+        (Hermite-Simpson) or its two :data:`~optimize.dircon.LOBATTO_NODES` (Lobatto)."""
+        phases = LOBATTO_NODES if self.lobatto else (0.5,)
+        return np.array([t + s * h for t, h in zip(self.t[:-1], self.hs, strict=True)
+                         for s in phases])  # fmt: skip
+
+    def _quintic(self, t: float):
+        k, s = self._segment(t)
+        g = self.gait
+        return quintic_state(g.q[k], g.v[k], g.a[k], g.q[k + 1], g.v[k + 1], g.a[k + 1],
+                             self.hs[k], s)  # fmt: skip
+
     def q(self, t: float) -> np.ndarray:
+        if self.lobatto:
+            return self._quintic(t)[0]
         q, _ = self._hermite(self.gait.q, self.qdot, t)
         q[:4] /= np.linalg.norm(q[:4])
         return q
 
     def v_and_vdot(self, t: float) -> tuple[np.ndarray, np.ndarray]:
+        if self.lobatto:
+            return self._quintic(t)[1:]
         return self._hermite(self.gait.v, self.gait.a, t)
 
-    def hold(self, x: np.ndarray, t: float) -> np.ndarray:
-        """First-order hold of knot values ``x`` at ``t``."""
+    def _cubic(self, knots: np.ndarray, nodes: np.ndarray, t: float) -> np.ndarray:
+        """The cubic through a Lobatto interval's knot, node, node and knot values."""
         k, s = self._segment(t)
-        return (1 - s) * x[k] + s * x[k + 1]
+        values = (knots[k], nodes[2 * k], nodes[2 * k + 1], knots[k + 1])
+        return sum(b * x for b, x in zip(lagrange_basis(s), values, strict=True))
+
+    def torques(self, t: float) -> np.ndarray:
+        """The motor torques at ``t`` (N m): first-order hold of the knots' (Hermite-Simpson),
+        or the cubic through the interval's knot and node torques (Lobatto)."""
+        if self.lobatto:
+            return self._cubic(self.gait.u, self.gait.uc, t)
+        k, s = self._segment(t)
+        return (1 - s) * self.gait.u[k] + s * self.gait.u[k + 1]
 
     def forces(self, t: float) -> np.ndarray:
-        """The stance constraint forces at ``t`` (N): the quadratic through the interval's knot,
-        midpoint and knot forces, the three at which the collocation imposes the dynamics (the
-        acceleration, the derivative of the velocity cubic, is the quadratic through its knot
-        and midpoint values too)."""
+        """The stance constraint forces at ``t`` (N): through the interval's values at the
+        collocation points, where the dynamics are imposed (Hermite-Simpson: the quadratic
+        through the knot, midpoint and knot forces; the acceleration, the derivative of the
+        velocity cubic, is the quadratic through its knot and midpoint values too; Lobatto:
+        the cubic through the knot, the two nodes and the knot)."""
+        if self.lobatto:
+            return self._cubic(self.gait.lam, self.gait.lamc, t)
         k, s = self._segment(t)
         b0, bc, b1 = force_basis(s)
         return b0 * self.gait.lam[k] + bc * self.gait.lamc[k] + b1 * self.gait.lam[k + 1]
@@ -111,7 +152,7 @@ def dense_violations(gait: Gait, model: StepModel, num_samples: int = DEFAULT_SA
     for t in times:
         q = traj.q(t)
         v, _ = traj.v_and_vdot(t)
-        u, lam = traj.hold(gait.u, t), traj.forces(t)
+        u, lam = traj.torques(t), traj.forces(t)
         plant.SetPositionsAndVelocities(context, np.concatenate([q, v]))
         phi, _, _ = stance_mode.evaluate(context)
         if p_stance is None:
@@ -170,10 +211,9 @@ def dense_violations(gait: Gait, model: StepModel, num_samples: int = DEFAULT_SA
 
 def dynamics_residual_N(gait: Gait, model: StepModel, num_samples: int = DEFAULT_SAMPLES):
     """Largest component (N or N m) of ``M vdot + C - tau_g - tau_damping - B u - J^T lam``
-    along the gait's own interpolation (the collocation cubics, first-order-hold torques,
-    quadratic forces: :class:`DenseTrajectory`) on a dense time grid: how well the motion
-    between the knots obeys the dynamics that the collocation imposes only at knots and
-    midpoints."""
+    along the gait's own interpolation (:class:`DenseTrajectory`) on a dense time grid: how
+    well the motion between the knots obeys the dynamics that the collocation imposes only at
+    knots and interior nodes."""
     plant = model.plant
     context = plant.CreateDefaultContext()
     mode = ContactMode(plant, model.stance)
@@ -184,7 +224,7 @@ def dynamics_residual_N(gait: Gait, model: StepModel, num_samples: int = DEFAULT
         plant.SetPositionsAndVelocities(context, np.concatenate([traj.q(t), v]))
         _, J, _ = mode.evaluate(context, with_bias=False)
         residual = (model.inverse_dynamics(plant, context, False, vdot)
-                    - model.B @ traj.hold(gait.u, t) - J.T @ traj.forces(t))  # fmt: skip
+                    - model.B @ traj.torques(t) - J.T @ traj.forces(t))  # fmt: skip
         worst = max(worst, float(np.abs(residual).max()))
     return worst
 
@@ -263,7 +303,7 @@ def forward_simulation(gait: Gait, model: StepModel, *, rtol: float = 1e-10) -> 
 
     def rates(t, x):
         plant.SetPositionsAndVelocities(context, x)
-        vdot, _ = constrained_acceleration(model, context, traj.hold(gait.u, t), mode)
+        vdot, _ = constrained_acceleration(model, context, traj.torques(t), mode)
         return np.concatenate([plant.MapVelocityToQDot(context, x[nq:]), vdot])
 
     # interval by interval: the first-order hold of u has a kink at every knot, which an

@@ -244,3 +244,56 @@ def test_compiled_functions_equal_the_virtual_machine_and_are_cached(symbolic, t
     assert len(files) == 3
     function_set(quat, kinds, compiled=True, cache_dir=tmp_path)
     assert sorted(p.name for p in tmp_path.rglob("*.so")) == files
+
+
+# --- (d) Lobatto collocation: the same three checks on its own transcription -------------------
+@pytest.fixture(scope="module")
+def lobatto():
+    """A 7-knot Lobatto transcription on the graded mesh (two interval lengths), its twins,
+    both NLP interfaces and the clipped standing guess."""
+    tr = StepTranscription(GaitProblem(speed_mps=0.5, num_knots=7, refined_end_intervals=1,
+                                       collocation="lobatto"))  # fmt: skip
+    symbolic = SymbolicStep(tr)
+    exact, reference = ExactProgramNlp(tr.prog, symbolic), ProgramNlp(tr.prog, tr.jacobians)
+    guess = np.clip(standing_guess(tr), reference.lower, reference.upper)
+    return tr, symbolic, exact, reference, guess
+
+
+def test_lobatto_functions_match_their_drake_evaluators(lobatto):
+    """Every Lobatto binding (the nodes' dynamics, their quaternions per interval length and
+    phase, the quintic's task rows per length, ...) has a twin that equals its evaluator."""
+    tr, symbolic, *_ = lobatto
+    assert {"node", "interval", "interval_hb", "lquat_0", "lquat_1", "lquat_hb_0",
+            "lquat_hb_1"} <= set(symbolic.functions)  # fmt: skip
+    assert "mid" not in symbolic.functions and len(tr.vars.gam) == 0
+    bindings = _python_bindings(tr)
+    used = {symbolic.function_for(b.evaluator().get_description()).name() for b in bindings}
+    assert used == set(symbolic.functions)
+    for name, function in symbolic.functions.items():
+        mine = [b for b in bindings
+                if symbolic.function_for(b.evaluator().get_description()) is function]  # fmt: skip
+        assert mine, name
+        _check_twin(tr, symbolic, function, mine)
+
+
+def test_lobatto_exact_nlp_equals_drake_nlp_and_its_hessian_the_differences(lobatto):
+    tr, _, exact, reference, guess = lobatto
+    n, m = tr.prog.num_vars(), reference.num_constraints
+    assert exact.num_constraints == m
+    _assert_close(exact.constraints(guess), reference.constraints(guess), "constraints")
+    _assert_close(exact.objective(guess), reference.objective(guess), "objective")
+    _assert_close(exact.gradient(guess), reference.gradient(guess), "gradient")
+    J_exact = _dense(*exact.jacobianstructure(), exact.jacobian(guess), (m, n))
+    J_reference = _dense(*reference.jacobianstructure(), reference.jacobian(guess), (m, n))
+    _assert_close(J_exact, J_reference, "constraint Jacobian")
+    rng = np.random.default_rng(5)
+    x = _normalize_quaternions(tr, guess + rng.normal(scale=0.05, size=n))
+    lagrange = rng.normal(size=m)
+    lower = _dense(*exact.hessianstructure(), exact.hessian(x, lagrange, 0.7), (n, n))
+    H = lower + lower.T - np.diag(np.diag(lower))
+    d = rng.normal(size=n)
+    numeric = (_lagrangian_gradient(reference, x + HESSIAN_STEP * d, lagrange, 0.7)
+               - _lagrangian_gradient(reference, x - HESSIAN_STEP * d, lagrange, 0.7)
+               ) / (2 * HESSIAN_STEP)  # fmt: skip
+    np.testing.assert_allclose(H @ d, numeric, rtol=0,
+                               atol=HESSIAN_TOLERANCE * np.abs(numeric).max())  # fmt: skip

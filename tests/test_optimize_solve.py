@@ -109,3 +109,29 @@ def test_the_quasi_newton_mode_reaches_the_same_optimum(solved, tmp_path):
     assert "lbfgs Hessian" in lbfgs["solver_status"]
     assert lbfgs["cost"]["total"] == pytest.approx(REFERENCE_COST, rel=COST_TOLERANCE)
     assert max(lbfgs["max_violation"].values()) <= DENSE_TOLERANCE, lbfgs["max_violation"]
+
+
+LOBATTO_KNOTS = "7"
+LOBATTO_REFERENCE_COST = 3711.1  # N^2 m^2 s, the cold Lobatto solve at 0.3 m/s (session 20)
+LOBATTO_DENSE_TOLERANCE = 1e-4  # 7 Lobatto knots; the quintic's error falls as h^5 to h^6
+
+
+def test_a_coarse_lobatto_solve_converges_and_passes_the_dense_check(tmp_path):
+    """``--collocation lobatto`` cold at 0.3 m/s on 7 knots: IPOPT status 0, the cost against
+    its reference, the dense grid, the forward simulation and the dynamics between knots
+    along the quintic."""
+    result = subprocess.run(
+        [sys.executable, "-m", "optimize.solve", "--speed", "0.3", "--knots", LOBATTO_KNOTS,
+         "--collocation", "lobatto", "--no-replay", "--out", str(tmp_path), "--json"],
+        capture_output=True, text=True, timeout=900,
+    )  # fmt: skip
+    assert result.returncode == 0, result.stderr
+    solved = json.loads(result.stdout)
+    assert "IPOPT status 0, exact Hessian" in solved["solver_status"]
+    assert solved["cost"]["total"] == pytest.approx(LOBATTO_REFERENCE_COST, rel=COST_TOLERANCE)
+    assert max(solved["max_violation"].values()) <= LOBATTO_DENSE_TOLERANCE
+    assert solved["forward_sim_deviation_m"] <= 1e-3
+    assert solved["dynamics_residual_N"] <= 1.0
+    assert solved["periodicity_residual"] <= PERIODICITY_TOLERANCE
+    gait = Gait.load(solved["files"]["gait"])
+    assert gait.problem.collocation == "lobatto" and gait.uc.shape == (12, 10)

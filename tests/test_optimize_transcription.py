@@ -10,11 +10,16 @@ import pytest
 from pydrake.autodiffutils import ExtractGradient, InitializeAutoDiff
 
 from optimize.config import ConfigError, GaitProblem, SolverConfig
-from optimize.dircon import StepTranscription, interval_lengths
+from optimize.dircon import (
+    LOBATTO_NODES,
+    StepTranscription,
+    interval_lengths,
+    quintic_state,
+)
 from optimize.gait import ARRAY_FIELDS, Gait
 from optimize.initial_guess import standing_guess
 from optimize.nlp import num_nlp_constraints
-from optimize.quaternion import position_rate
+from optimize.quaternion import position_rate, quaternion_rate
 from optimize.solver import primal_dual_start
 from optimize.validate import DenseTrajectory, impact_map
 
@@ -88,7 +93,7 @@ def test_graded_mesh_halves_the_end_intervals(graded, graded_guess):
     np.testing.assert_allclose(tr.hs, [h / 2] + [h] * (KNOTS - 2) + [h / 2])
     assert tr.times[0] == 0.0 and tr.times[-1] == T
     np.testing.assert_allclose(np.diff(tr.times), tr.hs)
-    assert tr._simpson_weights().sum() == pytest.approx(T)
+    assert tr._quadrature_weights().sum() == pytest.approx(T)
     np.testing.assert_array_equal(interval_lengths(GaitProblem(num_knots=KNOTS,
                                                                refined_end_intervals=0)),
                                   np.full(KNOTS - 1, 0.4 / (KNOTS - 1)))  # fmt: skip
@@ -173,6 +178,8 @@ def test_mirrored_left_stance_step_has_the_same_cost_and_residuals(transcription
                               for n in coords.actuator_names])  # fmt: skip
     force_sign = np.array([1, -1, 1, -1, 1, 1, 1])  # y components flip; rods swap
     for name, variables in vars(right.vars).items():
+        if variables.size == 0:  # a group of the other collocation
+            continue
         values = (
             right.prog.GetSolution(variables, guess)
             if False
@@ -180,7 +187,7 @@ def test_mirrored_left_stance_step_has_the_same_cost_and_residuals(transcription
         )
         if name in mirror_by_name:
             values = np.apply_along_axis(mirror_by_name[name], -1, values)
-        elif name == "u":
+        elif name in ("u", "uc"):
             values = values[..., actuator_perm] * actuator_sign
         elif name in ("lam", "lamc", "gam", "impulse", "p_stance"):
             sign = force_sign[: values.shape[-1]]
@@ -288,7 +295,9 @@ def test_primal_dual_start_needs_a_solved_ipopt_gait_of_the_same_transcription(
      ({"num_knots": 7, "refined_end_intervals": 4}, "4 refined end intervals"),
      ({"refined_end_intervals": -1}, "-1 refined end intervals"),
      ({"solver": SolverConfig(cold_start="guess")}, "cold start 'guess'"),
-     ({"solver": SolverConfig(hessian="bfgs")}, "Hessian 'bfgs'")],
+     ({"solver": SolverConfig(hessian="bfgs")}, "Hessian 'bfgs'"),
+     ({"collocation": "gauss"}, "collocation 'gauss'"),
+     ({"collocation": "lobatto", "num_knots": 12}, "12 knots: Lobatto collocation needs an odd")],
 )  # fmt: skip
 def test_bad_problems_are_refused(change, message):
     with pytest.raises(ConfigError, match=message):
@@ -304,6 +313,9 @@ def test_problem_key_changes_with_every_setting():
     assert GaitProblem(lift_off_pitch_rate=False).key() != base.key()
     assert GaitProblem(swing_pitch_rate=True).key() != base.key()
     assert GaitProblem(foot_distance_margin_m=0.0).key() != base.key()
+    assert GaitProblem(collocation="lobatto", num_knots=11).key() != GaitProblem(
+        num_knots=11).key()
+    assert GaitProblem(collocation="hermite_simpson").key() == base.key()
     warm = GaitProblem()
     warm.solver.warm_start_mu_init = 1e-3  # shapes only where a warm solve starts
     warm.solver.warm_start_max_iterations = 50  # and when a warm start is given up
@@ -360,3 +372,61 @@ def test_swing_pitch_rate_is_the_swing_foots_and_held_inside_the_swing():
     assert [(lo[-1], hi[-1]) for lo, hi in bounds[1:-1]] == [(0.0, 0.0)] * (tr.N - 2)
     for lo, hi in (bounds[0], bounds[-1]):
         assert (lo[-1], hi[-1]) == (-np.inf, np.inf)
+
+
+def _random_state(rng, nq=19, nv=18):
+    q = rng.uniform(-1.0, 1.0, nq)
+    q[:4] /= np.linalg.norm(q[:4])
+    return q, rng.uniform(-1.0, 1.0, nv), rng.uniform(-5.0, 5.0, nv)
+
+
+def test_lobatto_quintic_passes_through_its_knots_with_their_rates():
+    """The quintic of an interval (SI, h = 30 ms) is each knot's (q, v, a) at its ends, and its
+    v and a are its q's and v's rates (central differences in time, step 1e-6 s; the
+    quaternion's through ``quaternion_rate``), to 1e-6 of the largest value."""
+    rng = np.random.default_rng(4)
+    (q0, v0, a0), (q1, v1, a1) = _random_state(rng), _random_state(rng)
+    q1[:4] = q0[:4] + 0.01 * q1[:4]  # a nearby orientation, as on a short interval
+    q1[:4] /= np.linalg.norm(q1[:4])
+    h = 0.03
+    for s, knot in ((0.0, (q0, v0, a0)), (1.0, (q1, v1, a1))):
+        for got, want in zip(quintic_state(q0, v0, a0, q1, v1, a1, h, s), knot, strict=True):
+            np.testing.assert_allclose(got, want, rtol=0, atol=1e-9)
+    step = 1e-6
+    for s in (0.2, *LOBATTO_NODES, 0.9):
+        q, v, a = quintic_state(q0, v0, a0, q1, v1, a1, h, s)
+        plus, minus = (quintic_state(q0, v0, a0, q1, v1, a1, h, s + d / h) for d in (step, -step))
+        q_rate = (plus[0] - minus[0]) / (2 * step)
+        np.testing.assert_allclose(q_rate[4:], v[3:], rtol=0, atol=1e-6 * np.abs(v).max())
+        np.testing.assert_allclose(q_rate[:4], quaternion_rate(q[:4], v[:3]), rtol=0,
+                                   atol=1e-6 * np.abs(v).max())  # fmt: skip
+        np.testing.assert_allclose((plus[1] - minus[1]) / (2 * step), a, rtol=0,
+                                   atol=1e-6 * np.abs(a).max())  # fmt: skip
+        assert np.linalg.norm(q[:4]) == pytest.approx(1.0, abs=1e-12)
+
+
+def test_lobatto_torques_and_forces_pass_through_the_node_values():
+    """Between knots a Lobatto gait's torques and forces are the cubics through the knot, the
+    two nodes and the knot (its dense trajectory, :class:`DenseTrajectory`)."""
+    tr = StepTranscription(GaitProblem(speed_mps=0.3, num_knots=7, collocation="lobatto"))
+    x = standing_guess(tr)
+    V = tr.vars
+    rng = np.random.default_rng(2)
+    uc = rng.uniform(-0.5, 0.5, V.uc.shape)
+    tr.prog.SetDecisionVariableValueInVector(V.uc, uc, x)
+    assert len(tr.node_times) == 2 * (tr.N - 1) == len(V.uc) == len(V.lamc)
+    assert len(V.gam) == len(V.vhat) == 0
+    gait = Gait(problem=tr.problem, status="solved", solver="ipopt", solver_status="",
+                iterations=0, solve_time_s=0.0, dynamics_time_s=0.0, cost={},
+                times_s=tr.times.copy(),
+                **{name: tr.to_physical(name, x[tr.prog.FindDecisionVariableIndices(
+                    getattr(V, name).ravel())].reshape(getattr(V, name).shape))
+                   for name in Gait.trajectory_fields()})  # fmt: skip
+    traj = DenseTrajectory(gait, tr.model)
+    for n, t in enumerate(tr.node_times):
+        np.testing.assert_allclose(traj.torques(t), gait.uc[n], rtol=0, atol=1e-9)
+        np.testing.assert_allclose(traj.forces(t), gait.lamc[n], rtol=0, atol=1e-9)
+    for k, t in enumerate(tr.times):
+        np.testing.assert_allclose(traj.torques(t), gait.u[k], rtol=0, atol=1e-9)
+        np.testing.assert_allclose(traj.q(t), gait.q[k], rtol=0, atol=1e-9)
+    assert tr._quadrature_weights().sum() == pytest.approx(tr.problem.step_time_s)

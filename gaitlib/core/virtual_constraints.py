@@ -4,10 +4,11 @@ The step's phase is ``tau = t / step_time_s`` in [0, 1]. The outputs h0 of
 :mod:`cassie_model.outputs` (9, rad or m, for the gait's stance leg) are sampled on a uniform
 phase grid of the interpolated solution (:class:`optimize.validate.DenseTrajectory`, as the
 collocation defines it) and fitted by least squares with one Bezier polynomial per output.
-The feedforward profiles are the solution's own knot values: motor torques ``u`` (N m, 10
+The feedforward profiles are the solution's own values: motor torques ``u`` (N m, 10
 motors in the plant's actuator order) and stance constraint forces ``lam`` (N, 7: front toe
-point xyz, rear toe point yz, the two achilles rods), at the knot phases; between knots they
-are first-order holds, as the transcription defines them.
+point xyz, rear toe point yz, the two achilles rods), at the knot phases (Hermite-Simpson,
+whose torques are first-order holds between knots) or at the knots and the interior nodes
+(Lobatto, whose torques are free at the nodes); between them, first-order holds.
 
 A :class:`GaitFit` is stored as one NumPy file (``allow_pickle=False``), written atomically.
 """
@@ -80,11 +81,12 @@ class GaitFit:
     num_samples: int
     """Uniform phase samples of h0 that were fitted (and on which ``fit_error`` is taken)."""
     phase: np.ndarray
-    """Knot phases of the feedforward profiles, ``(N,)``, from 0 to 1."""
+    """Phases of the feedforward profiles, ``(n,)``, from 0 to 1: the knots' (and, of a
+    Lobatto gait, the interior nodes')."""
     u_ff: np.ndarray
-    """Motor torques at the knot phases, ``(N, 10)`` (N m)."""
+    """Motor torques at those phases, ``(n, 10)`` (N m)."""
     lam_ff: np.ndarray
-    """Stance constraint forces at the knot phases, ``(N, 7)`` (N)."""
+    """Stance constraint forces at those phases, ``(n, 7)`` (N)."""
     grid: dict[str, float] = field(default_factory=dict)
     """The gait's value on every grid axis by name (``GaitProblem.grid_point()``); an axis
     missing here (files written before the axes existed) is at its default."""
@@ -193,6 +195,10 @@ def fit_gait(gait: Gait, config: FitConfig | None = None) -> GaitFit:
     h = sample_outputs(gait, samples, model)
     coefficients = bezier.fit(samples, h, config.degree)
     x = model.coords.q_index("pelvis_x")
+    trajectory = DenseTrajectory(gait, model)
+    times = np.asarray(gait.times_s, dtype=float)
+    if trajectory.lobatto:
+        times = np.sort(np.concatenate([times, trajectory.node_times()]))
     return GaitFit(
         speed_mps=float(gait.speed_mps),
         problem_key=gait.problem.key(),
@@ -203,9 +209,9 @@ def fit_gait(gait: Gait, config: FitConfig | None = None) -> GaitFit:
         coefficients=coefficients,
         fit_error=bezier.fit_error(coefficients, samples, h),
         num_samples=config.num_samples,
-        phase=np.asarray(gait.times_s, dtype=float) / gait.problem.step_time_s,
-        u_ff=np.asarray(gait.u, dtype=float),
-        lam_ff=np.asarray(gait.lam, dtype=float),
+        phase=times / gait.problem.step_time_s,
+        u_ff=np.array([trajectory.torques(t) for t in times]),
+        lam_ff=np.array([trajectory.forces(t) for t in times]),
         grid=gait.problem.grid_point(),
     )
 
