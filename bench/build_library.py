@@ -3,7 +3,8 @@
 Run from the repository root::
 
     python -m bench.build_library [--speeds -1:1:0.1] [--step-height A:B:S] [--lateral A:B:S]
-        [--workers 1,2] [--first-guess cold|warm] [--compiled] [--out out/bench]
+        [--workers 1,2] [--first-guess cold|warm] [--knots N]
+        [--collocation hermite_simpson|lobatto] [--compiled] [--out out/bench]
 
 Each build goes into a fresh temporary cache (the shipped ``library_cache/`` is not touched).
 Prints the wall time of every build and the per-gait solve-time distribution as a Markdown
@@ -31,7 +32,7 @@ from gaitlib.core.build_plan import (
     parse_step_heights,
 )
 from gaitlib.core.builder import FIRST_GUESSES, build_library
-from optimize.config import GaitProblem, SolverConfig
+from optimize.config import COLLOCATIONS, ConfigError, GaitProblem, SolverConfig
 from optimize.dircon import StepTranscription
 from optimize.exact_nlp import ExactProgramNlp
 from optimize.symbolic import SymbolicStep
@@ -51,6 +52,10 @@ def main(argv: list[str] | None = None) -> None:
         action="store_true",
         help="as for python -m gaitlib.build (compiled once before the timing)",
     )
+    parser.add_argument("--knots", type=int, default=GaitProblem.num_knots,
+                        help=f"collocation knots (default {GaitProblem.num_knots})")
+    parser.add_argument("--collocation", choices=COLLOCATIONS, default=GaitProblem.collocation,
+                        help="transcription between knots (lobatto needs odd --knots)")
     parser.add_argument("--out", type=Path, default=Path("out/bench"))
     argv = sys.argv[1:] if argv is None else argv
     args = parser.parse_args(attach_speed_values(argv, ("--speeds", "--step-height", "--lateral")))
@@ -61,7 +66,12 @@ def main(argv: list[str] | None = None) -> None:
         worker_counts = [int(w) for w in args.workers.split(",")]
     except (SpeedSpecError, ValueError) as e:
         parser.error(str(e))
-    template = GaitProblem(solver=SolverConfig(compiled=args.compiled))
+    template = GaitProblem(num_knots=args.knots, collocation=args.collocation,
+                           solver=SolverConfig(compiled=args.compiled))
+    try:
+        template.validate()
+    except ConfigError as e:
+        parser.error(str(e))
     if args.compiled:  # the first transcription compiles: outside the timed builds
         transcription = StepTranscription(template)
         ExactProgramNlp(transcription.prog, SymbolicStep(transcription), compiled=True)
@@ -86,6 +96,7 @@ def main(argv: list[str] | None = None) -> None:
                           "cores": os.cpu_count(), "python": platform.python_version()},
               "speeds": speeds, "step_heights": heights, "lateral_speeds": laterals,
               "first_guess": args.first_guess,
+              "knots": args.knots, "collocation": args.collocation,
               "compiled": args.compiled,
               "builds": rows}  # fmt: skip
     args.out.mkdir(parents=True, exist_ok=True)

@@ -4,6 +4,7 @@ Run from the repository root::
 
     python -m bench.solve_gait [--speeds -1,-0.5,0,0.5,1] [--solver ipopt] [--knots 18]
                                [--collocation hermite_simpson|lobatto]
+                               [--cold-start touchdown_first|standing]
                                [--hessian exact,lbfgs] [--swing-foot-pitch whole_swing|touchdown]
                                [--out out/bench]
 
@@ -33,6 +34,7 @@ from tqdm import tqdm
 from common.cli import OneLineParser, atomic_write_text
 from gaitlib.core.build_plan import SPEED_DECIMALS, SpeedSpecError, parse_speeds
 from optimize.config import (
+    COLD_STARTS,
     COLLOCATIONS,
     HESSIANS,
     SWING_FOOT_PITCH_READINGS,
@@ -87,6 +89,8 @@ def main(argv: list[str] | None = None) -> None:
         default=GaitProblem.swing_foot_pitch,
         help="reading of the paper's swing-foot pitch row (default: whole_swing)",
     )
+    parser.add_argument("--cold-start", choices=COLD_STARTS, default=SolverConfig.cold_start,
+                        help="how a cold solve starts (default: touchdown_first)")
     parser.add_argument("--out", type=Path, default=Path("out/bench"))
     args = parser.parse_args(argv)
     try:
@@ -99,7 +103,8 @@ def main(argv: list[str] | None = None) -> None:
             parser.error(f"unknown Hessian mode {mode!r}; choose from {', '.join(HESSIANS)}")
 
     def problem(speed: float, mode: str) -> GaitProblem:
-        solver = SolverConfig(name=args.solver, hessian=mode, compiled=args.compiled)
+        solver = SolverConfig(name=args.solver, hessian=mode, compiled=args.compiled,
+                              cold_start=args.cold_start)
         return GaitProblem(speed_mps=speed, num_knots=args.knots, solver=solver,
                            collocation=args.collocation,
                            swing_foot_pitch=args.swing_foot_pitch).validate()  # fmt: skip
@@ -140,6 +145,7 @@ def main(argv: list[str] | None = None) -> None:
     report = {"machine": {"cpu": platform.processor() or platform.machine(),
                           "python": platform.python_version()},
               "solver": args.solver, "knots": args.knots, "collocation": args.collocation,
+              "cold_start": args.cold_start,
               "swing_foot_pitch": args.swing_foot_pitch, "rows": rows,
               "summary": summary}  # fmt: skip
     args.out.mkdir(parents=True, exist_ok=True)

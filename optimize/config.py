@@ -143,7 +143,8 @@ class GaitProblem:
     ``lobatto`` (quintic Hermite q through each interval's knot positions, velocities and
     accelerations, the dynamics at the knots and at the two interior Lobatto points
     ``(1 -+ 1/sqrt(5)) / 2`` of every interval, where the torques are free: order 6 in place
-    of 4, at fewer knots; it needs an odd knot count, so that mid-step is a knot)."""
+    of 4, at fewer knots; it needs an odd knot count, so that mid-step is a knot). The knot
+    count and cold start it was measured with: docs/benchmarks.md, session 20."""
     stance: str = "right"
     posture_weight: float = DEFAULT_POSTURE_WEIGHT
     """c in the cost ||u||^2 + c (torso and hip posture)^2 (N^2 m^2 / rad^2)."""

@@ -80,7 +80,7 @@ LOBATTO_NODES = ((1 - 1 / np.sqrt(5)) / 2, (1 + 1 / np.sqrt(5)) / 2)
 the four-point Gauss-Lobatto rule."""
 LOBATTO_WEIGHTS = (1 / 12, 5 / 12, 5 / 12, 1 / 12)
 """Quadrature weights (times the interval's length) of the knot, the two nodes and the knot."""
-LOBATTO_INTERVAL_PHASES = (0.1, 0.5, 0.9)
+LOBATTO_INTERVAL_PHASES = (0.1, 0.19, 0.38, 0.5, 0.62, 0.81, 0.9)
 """Phases between the Lobatto nodes where the interpolated swing-foot height, foot distance,
 pelvis-to-stance distance, joint positions and speeds and the stance forces are bounded."""
 INDEFINITE = QuadraticConstraint.HessianType.kIndefinite
@@ -260,7 +260,7 @@ def lagrange_basis(s: float) -> tuple[float, float, float, float]:
     """Cubic Lagrange basis at phase ``s`` through the knot, the two :data:`LOBATTO_NODES` and
     the knot: how the torques and forces of a Lobatto interval are interpolated.
 
-    >>> [float(round(b, 12)) for b in lagrange_basis(LOBATTO_NODES[0])]
+    >>> [abs(round(b, 12)) for b in lagrange_basis(LOBATTO_NODES[0])]
     [0.0, 1.0, 0.0, 0.0]
     """
     nodes = (0.0, *LOBATTO_NODES, 1.0)
@@ -976,7 +976,10 @@ class StepTranscription:
         Residuals: ``M (v_post - v) - J_sw^T impulse`` (18), ``J_sw v_post`` (7), the swing
         toe points' height (2) and their pre-impact velocity (front xyz, rear xyz); with
         ``GaitProblem.lift_off_pitch_rate``, also the stance foot's pitch rate after the impact
-        (rad/s): the rate at which it lifts off, knot 0's swing foot mirrored.
+        (rad/s): the rate at which it lifts off, knot 0's swing foot mirrored; under Lobatto
+        collocation, also the swing foot's pitch rate before it (rad/s): a pitch held at 0
+        through the swing lands at rate 0, and the last interval's quintic has room between
+        its four zeros to bend where the rate is left free (:meth:`_add_impact_and_periodicity`).
         """
         m = self.model
         q, v, v_post, impulse = split_vector(x, (m.nq, m.nv, m.nv, NUM_LAMBDA))
@@ -990,6 +993,8 @@ class StepTranscription:
         lift_off = []
         if self.problem.lift_off_pitch_rate:
             lift_off = [self._foot_pitch_rate(context, ad, m.stance, v_post)]
+        if self.lobatto:
+            lift_off.append(self._foot_pitch_rate(context, ad, m.swing, v))
         return np.concatenate(
             [
                 (M @ (v_post - v) - J.T @ impulse) / IMPULSE_SCALE_NS,
@@ -1011,9 +1016,16 @@ class StepTranscription:
                              [0, 0, vz_lo, -np.inf, 0, vz_lo]])  # fmt: skip
         hi = np.concatenate([np.zeros(m.nv + NUM_LAMBDA), np.negative(free),
                              [0, 0, vz_hi, np.inf, 0, vz_hi]])  # fmt: skip
+        rate_lo, rate_hi = self._swing_pitch_bounds()
         if p.lift_off_pitch_rate:
-            rate_lo, rate_hi = self._swing_pitch_bounds()
             lo, hi = np.append(lo, rate_lo), np.append(hi, rate_hi)
+        if self.lobatto:
+            # the touchdown rate; held at 0, it makes the flat foot's rear point land as fast
+            # as its front one, whose speed bounds then cover the rear point's
+            lo, hi = np.append(lo, rate_lo), np.append(hi, rate_hi)
+            if p.swing_foot_pitch == "whole_swing":
+                rear_vz = m.nv + NUM_LAMBDA + 2 + 5
+                lo[rear_vz], hi[rear_vz] = -np.inf, np.inf
         x = np.concatenate([V.q[-1], V.v[-1], V.v_post, V.impulse])
         self.impact_binding = prog.AddConstraint(self._timed(self.impact_function), lo, hi, x,
                                                  description=f"{self.prefix}impact")  # fmt: skip

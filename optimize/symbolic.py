@@ -257,6 +257,8 @@ class SymbolicStep:
         if self.tr.problem.lift_off_pitch_rate:
             pitch = self._swing_foot_pitch(q, self.stance)
             rows.append(ca.jtimes(pitch, q, position_rate(q, v_post)))
+        if self.tr.lobatto:
+            rows.append(ca.jtimes(self._swing_foot_pitch(q), q, position_rate(q, v)))
         return ca.Function("impact", [x], [ca.vertcat(*rows)])
 
     def _clearance(self) -> ca.Function:

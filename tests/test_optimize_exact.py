@@ -177,7 +177,10 @@ def _check_twin(tr, symbolic, function, bindings) -> None:
 # --- (b) the two NLP interfaces at the initial guess --------------------------------------------
 def test_exact_nlp_equals_drake_nlp_at_the_initial_guess(tr, nlps, guess):
     """Constraints, objective, gradient and dense Jacobian agree row for row."""
-    exact, reference = nlps
+    _assert_same_nlp(tr, *nlps, guess)
+
+
+def _assert_same_nlp(tr, exact, reference, guess) -> None:
     n, m = tr.prog.num_vars(), reference.num_constraints
     assert exact.num_constraints == m
     _assert_close(exact.constraints(guess), reference.constraints(guess), "constraints")
@@ -278,14 +281,8 @@ def test_lobatto_functions_match_their_drake_evaluators(lobatto):
 
 def test_lobatto_exact_nlp_equals_drake_nlp_and_its_hessian_the_differences(lobatto):
     tr, _, exact, reference, guess = lobatto
+    _assert_same_nlp(tr, exact, reference, guess)
     n, m = tr.prog.num_vars(), reference.num_constraints
-    assert exact.num_constraints == m
-    _assert_close(exact.constraints(guess), reference.constraints(guess), "constraints")
-    _assert_close(exact.objective(guess), reference.objective(guess), "objective")
-    _assert_close(exact.gradient(guess), reference.gradient(guess), "gradient")
-    J_exact = _dense(*exact.jacobianstructure(), exact.jacobian(guess), (m, n))
-    J_reference = _dense(*reference.jacobianstructure(), reference.jacobian(guess), (m, n))
-    _assert_close(J_exact, J_reference, "constraint Jacobian")
     rng = np.random.default_rng(5)
     x = _normalize_quaternions(tr, guess + rng.normal(scale=0.05, size=n))
     lagrange = rng.normal(size=m)

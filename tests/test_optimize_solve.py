@@ -30,6 +30,17 @@ COST_TOLERANCE = 0.01  # relative: the same optimum found through another CPU's 
 DENSE_TOLERANCE = 1e-3  # in each constraint's units; 8 knots interpolate coarsely
 
 
+def _solve(arguments: list[str], out) -> dict:
+    """``optimize.solve`` with ``arguments`` into ``out`` (no replay): its JSON report."""
+    result = subprocess.run(
+        [sys.executable, "-m", "optimize.solve", *arguments, "--no-replay", "--out", str(out),
+         "--json"],
+        capture_output=True, text=True, timeout=1200,
+    )  # fmt: skip
+    assert result.returncode == 0, result.stderr
+    return json.loads(result.stdout)
+
+
 @pytest.fixture(scope="module")
 def solved(tmp_path_factory):
     out = tmp_path_factory.mktemp("gait")
@@ -99,13 +110,7 @@ def test_gait_keeps_its_multipliers_and_warm_starts_primal_dual(solved, warm):
 def test_the_quasi_newton_mode_reaches_the_same_optimum(solved, tmp_path):
     """``--hessian lbfgs`` (IPOPT's L-BFGS on Drake AutoDiff Jacobians) solves the same
     problem to the exact-Hessian reference cost (about a minute here)."""
-    result = subprocess.run(
-        [sys.executable, "-m", "optimize.solve", "--speed", "0.3", "--knots", KNOTS,
-         "--hessian", "lbfgs", "--no-replay", "--out", str(tmp_path), "--json"],
-        capture_output=True, text=True, timeout=1200,
-    )  # fmt: skip
-    assert result.returncode == 0, result.stderr
-    lbfgs = json.loads(result.stdout)
+    lbfgs = _solve(["--speed", "0.3", "--knots", KNOTS, "--hessian", "lbfgs"], tmp_path)
     assert "lbfgs Hessian" in lbfgs["solver_status"]
     assert lbfgs["cost"]["total"] == pytest.approx(REFERENCE_COST, rel=COST_TOLERANCE)
     assert max(lbfgs["max_violation"].values()) <= DENSE_TOLERANCE, lbfgs["max_violation"]
@@ -120,13 +125,8 @@ def test_a_coarse_lobatto_solve_converges_and_passes_the_dense_check(tmp_path):
     """``--collocation lobatto`` cold at 0.3 m/s on 7 knots: IPOPT status 0, the cost against
     its reference, the dense grid, the forward simulation and the dynamics between knots
     along the quintic."""
-    result = subprocess.run(
-        [sys.executable, "-m", "optimize.solve", "--speed", "0.3", "--knots", LOBATTO_KNOTS,
-         "--collocation", "lobatto", "--no-replay", "--out", str(tmp_path), "--json"],
-        capture_output=True, text=True, timeout=900,
-    )  # fmt: skip
-    assert result.returncode == 0, result.stderr
-    solved = json.loads(result.stdout)
+    solved = _solve(["--speed", "0.3", "--knots", LOBATTO_KNOTS, "--collocation", "lobatto"],
+                    tmp_path)  # fmt: skip
     assert "IPOPT status 0, exact Hessian" in solved["solver_status"]
     assert solved["cost"]["total"] == pytest.approx(LOBATTO_REFERENCE_COST, rel=COST_TOLERANCE)
     assert max(solved["max_violation"].values()) <= LOBATTO_DENSE_TOLERANCE
