@@ -121,10 +121,12 @@ LOBATTO_REFERENCE_COST = 3711.1  # N^2 m^2 s, the cold Lobatto solve at 0.3 m/s 
 LOBATTO_DENSE_TOLERANCE = 1e-4  # 7 Lobatto knots; the quintic's error falls as h^5 to h^6
 
 
+@pytest.mark.slow
 def test_a_coarse_lobatto_solve_converges_and_passes_the_dense_check(tmp_path):
     """``--collocation lobatto`` cold at 0.3 m/s on 7 knots: IPOPT status 0, the cost against
     its reference, the dense grid, the forward simulation and the dynamics between knots
-    along the quintic."""
+    along the quintic (about a minute here; its twins are checked in the default suite,
+    ``tests/test_optimize_exact.py``)."""
     solved = _solve(["--speed", "0.3", "--knots", LOBATTO_KNOTS, "--collocation", "lobatto"],
                     tmp_path)  # fmt: skip
     assert "IPOPT status 0, exact Hessian" in solved["solver_status"]
