@@ -585,16 +585,45 @@ class StepTranscription:
         qc, vc, ac, u0, u1, lamc, gam, vhat = split_vector(
             x, (m.nq, m.nv, m.nv, m.nu, m.nu, NUM_LAMBDA, NUM_LAMBDA, m.nv)
         )
-        ac, lamc = ac * ACCELERATION_SCALE, lamc * FORCE_SCALE_N
-        u0, u1 = u0 * self.torque_limits, u1 * self.torque_limits
+        dynamics, J, tasks = self._node_rows(qc, vc, ac, (u0 + u1) / 2, lamc)
+        return np.concatenate([dynamics, vc + J.tdot(gam) - vhat, tasks])
+
+    def _node_rows(self, qc, vc, ac, u, lamc):
+        """At an interior node (decision units): the scaled dynamics residual under torques
+        ``u``, the stance constraints' Jacobian, and the task rows with the swing-foot pitch."""
+        m = self.model
+        ac, lamc, u = ac * ACCELERATION_SCALE, lamc * FORCE_SCALE_N, u * self.torque_limits
         plant, context, ad = m.bind(qc, vc)
-        mode = m.mode(m.stance, ad)
-        _, J, _ = mode.evaluate(context, with_bias=False)
+        _, J, _ = m.mode(m.stance, ad).evaluate(context, with_bias=False)
         J = GradientMatrix(J)
-        generalized_force = m.B @ ((u0 + u1) / 2) + J.tdot(lamc)
-        dynamics = (m.inverse_dynamics(plant, context, ad, ac) - generalized_force) / FORCE_SCALE_N
-        return np.concatenate([dynamics, vc + J.tdot(gam) - vhat, *self._task_rows(context, qc)[0],
-                               [self._swing_foot_pitch(context, ad)]])  # fmt: skip
+        dynamics = (m.inverse_dynamics(plant, context, ad, ac) - m.B @ u
+                    - J.tdot(lamc)) / FORCE_SCALE_N  # fmt: skip
+        tasks = np.concatenate([*self._task_rows(context, qc)[0],
+                                [self._swing_foot_pitch(context, ad)]])  # fmt: skip
+        return dynamics, J, tasks
+
+    def _node_bounds(self, leading: int) -> tuple[np.ndarray, np.ndarray]:
+        """Bounds of an interior node's rows: ``leading`` equality rows (dynamics, and DIRCON's
+        correction under Hermite-Simpson), then the task rows and the swing-foot pitch."""
+        p = self.problem
+        pitch_lo, pitch_hi = self._swing_pitch_bounds()
+        floor = p.swing_floor_m
+        lo = np.concatenate([np.zeros(leading), [floor, floor, p.foot_distance_floor_m],
+                             [p.pelvis_stance_distance_m[0], pitch_lo]])  # fmt: skip
+        hi = np.concatenate([np.zeros(leading), [np.inf] * 3,
+                             [p.pelvis_stance_distance_m[1], pitch_hi]])  # fmt: skip
+        implied = self._implied_swing_height_rows(leading)
+        lo[implied], hi[implied] = -np.inf, np.inf
+        return lo, hi
+
+    def _interval_task_bounds(self, phases: int) -> tuple[np.ndarray, np.ndarray]:
+        """Bounds of an interval's task rows at ``phases`` phases."""
+        p = self.problem
+        floor = p.swing_floor_m
+        lo = np.tile([floor, floor, p.foot_distance_floor_m, p.pelvis_stance_distance_m[0]],
+                     phases)  # fmt: skip
+        hi = np.tile([np.inf, np.inf, np.inf, p.pelvis_stance_distance_m[1]], phases)
+        return lo, hi
 
     def _state_jacobian(self, function, x):
         """Values and AutoDiff Jacobian of ``function`` in the leading state ``(q, v)`` of
@@ -698,21 +727,9 @@ class StepTranscription:
             )  # fmt: skip
             x = np.concatenate([V.qc[j], V.vc[j], V.ac[j], V.u[k0], V.u[k1], V.lamc[j],
                                 V.gam[j], V.vhat[j]])  # fmt: skip
-            n, p = 2 * m.nv, self.problem
-            pitch_lo, pitch_hi = self._swing_pitch_bounds()
-            floor = p.swing_floor_m
-            lo = np.concatenate([np.zeros(n), [floor, floor, p.foot_distance_floor_m],
-                                 [p.pelvis_stance_distance_m[0], pitch_lo]])  # fmt: skip
-            hi = np.concatenate([np.zeros(n), [np.inf] * 3,
-                                 [p.pelvis_stance_distance_m[1], pitch_hi]])  # fmt: skip
-            implied = self._implied_swing_height_rows(n)
-            lo[implied], hi[implied] = -np.inf, np.inf
+            lo, hi = self._node_bounds(2 * m.nv)
             self._add_interval_joint_limits(q0, q1, v0, v1, a0, a1, h)
-            task_lo = np.tile([floor, floor, p.foot_distance_floor_m,
-                               p.pelvis_stance_distance_m[0]],
-                              len(INTERVAL_TASK_PHASES))  # fmt: skip
-            task_hi = np.tile([np.inf, np.inf, np.inf, p.pelvis_stance_distance_m[1]],
-                              len(INTERVAL_TASK_PHASES))  # fmt: skip
+            task_lo, task_hi = self._interval_task_bounds(len(INTERVAL_TASK_PHASES))
             self.interval_bindings.append(prog.AddConstraint(
                 self._timed(partial(self.interval_task_function, h=h)), task_lo, task_hi,
                 np.concatenate([q0, v0, q1, v1]), description=f"{self.prefix}interval{j}",
@@ -731,16 +748,9 @@ class StepTranscription:
         height, the foot distance, the pelvis-to-stance distance and the swing-foot pitch;
         ``x`` = (qc, vc, ac, uc, lamc)."""
         m = self.model
-        qc, vc, ac, uc, lamc = split_vector(x, (m.nq, m.nv, m.nv, m.nu, NUM_LAMBDA))
-        ac, lamc = ac * ACCELERATION_SCALE, lamc * FORCE_SCALE_N
-        uc = uc * self.torque_limits
-        plant, context, ad = m.bind(qc, vc)
-        _, J, _ = m.mode(m.stance, ad).evaluate(context, with_bias=False)
-        J = GradientMatrix(J)
-        dynamics = (m.inverse_dynamics(plant, context, ad, ac) - m.B @ uc
-                    - J.tdot(lamc)) / FORCE_SCALE_N  # fmt: skip
-        return np.concatenate([dynamics, *self._task_rows(context, qc)[0],
-                               [self._swing_foot_pitch(context, ad)]])  # fmt: skip
+        dynamics, _, tasks = self._node_rows(*split_vector(x, (m.nq, m.nv, m.nv, m.nu,
+                                                               NUM_LAMBDA)))  # fmt: skip
+        return np.concatenate([dynamics, tasks])
 
     @staticmethod
     def node_quaternion_function(x, h: float, s: float):
@@ -778,16 +788,9 @@ class StepTranscription:
         return np.concatenate(rows)
 
     def _add_lobatto_constraints(self) -> None:
-        V, prog, m, p = self.vars, self.prog, self.model, self.problem
+        V, prog, m = self.vars, self.prog, self.model
         self.midpoint_bindings, self.interval_bindings = [], []
-        pitch_lo, pitch_hi = self._swing_pitch_bounds()
-        floor = p.swing_floor_m
-        lo = np.concatenate([np.zeros(m.nv), [floor, floor, p.foot_distance_floor_m],
-                             [p.pelvis_stance_distance_m[0], pitch_lo]])  # fmt: skip
-        hi = np.concatenate([np.zeros(m.nv), [np.inf] * 3,
-                             [p.pelvis_stance_distance_m[1], pitch_hi]])  # fmt: skip
-        implied = self._implied_swing_height_rows(m.nv)
-        lo[implied], hi[implied] = -np.inf, np.inf
+        lo, hi = self._node_bounds(m.nv)
         acc = ACCELERATION_SCALE
         for n, (j, s) in enumerate(self.node_phases):
             h, k0, k1 = float(self.hs[j]), j, j + 1
@@ -811,10 +814,7 @@ class StepTranscription:
             x = np.concatenate([V.qc[n], V.vc[n], V.ac[n], V.uc[n], V.lamc[n]])
             self.midpoint_bindings.append(prog.AddConstraint(
                 self._timed(self.node_function), lo, hi, x, description=f"{self.prefix}node{n}"))
-        task_lo = np.tile([floor, floor, p.foot_distance_floor_m, p.pelvis_stance_distance_m[0]],
-                          len(LOBATTO_INTERVAL_PHASES))  # fmt: skip
-        task_hi = np.tile([np.inf, np.inf, np.inf, p.pelvis_stance_distance_m[1]],
-                          len(LOBATTO_INTERVAL_PHASES))  # fmt: skip
+        task_lo, task_hi = self._interval_task_bounds(len(LOBATTO_INTERVAL_PHASES))
         plant = m.plant
         q_lo, q_hi = plant.GetPositionLowerLimits()[7:], plant.GetPositionUpperLimits()[7:]
         v_lo, v_hi = plant.GetVelocityLowerLimits()[6:], plant.GetVelocityUpperLimits()[6:]

@@ -179,7 +179,7 @@ def guess_from_gait(tr: StepTranscription, gait: Gait) -> np.ndarray:
     put(V.uc, [traj.torques(t) for t in mids], "uc")
     same_knots = (len(gait.times_s) == tr.N and np.allclose(gait.times_s, times)
                   and gait.problem.collocation == tr.problem.collocation)  # fmt: skip
-    if same_knots and not tr.lobatto:  # the midpoint forces and velocity corrections themselves
+    if same_knots:  # the node forces (and DIRCON's velocity corrections) themselves
         put(V.lamc, gait.lamc, "lamc")
         put(V.gam, gait.gam)
     else:

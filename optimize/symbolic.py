@@ -176,24 +176,22 @@ class SymbolicStep:
         qc, vc, ac, u0, u1, lamc, gam, vhat = split_vector(
             x, (nq, nv, nv, nu, nu, NUM_LAMBDA, NUM_LAMBDA, nv)
         )
-        ac, lamc = ac * ACCELERATION_SCALE, lamc * FORCE_SCALE_N
-        u = (u0 + u1) / 2 * self.torque_limits
-        _, J, _ = self._stance(qc, vc, ca.SX.zeros(nv))
+        dynamics, J, tasks = self._node_rows(qc, vc, ac, (u0 + u1) / 2, lamc)
+        return ca.Function("mid", [x], [ca.vertcat(dynamics, vc + J.T @ gam - vhat, tasks)])
+
+    def _node_rows(self, qc, vc, ac, u, lamc):
+        """:meth:`optimize.dircon.StepTranscription._node_rows`: the dynamics residual, the
+        stance Jacobian, and the task rows with the swing-foot pitch (decision units in)."""
+        ac, lamc, u = ac * ACCELERATION_SCALE, lamc * FORCE_SCALE_N, u * self.torque_limits
+        _, J, _ = self._stance(qc, vc, ca.SX.zeros(self.nv))
         dynamics = (self._id(qc, vc, ac) - self.B @ u - J.T @ lamc) / FORCE_SCALE_N
-        rows = ca.vertcat(dynamics, vc + J.T @ gam - vhat, self._task_rows(qc),
-                          self._swing_foot_pitch(qc))  # fmt: skip
-        return ca.Function("mid", [x], [rows])
+        return dynamics, J, ca.vertcat(self._task_rows(qc), self._swing_foot_pitch(qc))
 
     def _node(self) -> ca.Function:
         nq, nv, nu = self.nq, self.nv, self.nu
         x = ca.SX.sym("x", nq + 2 * nv + nu + NUM_LAMBDA)
-        qc, vc, ac, uc, lamc = split_vector(x, (nq, nv, nv, nu, NUM_LAMBDA))
-        ac, lamc = ac * ACCELERATION_SCALE, lamc * FORCE_SCALE_N
-        _, J, _ = self._stance(qc, vc, ca.SX.zeros(nv))
-        dynamics = (self._id(qc, vc, ac) - self.B @ (uc * self.torque_limits)
-                    - J.T @ lamc) / FORCE_SCALE_N  # fmt: skip
-        rows = ca.vertcat(dynamics, self._task_rows(qc), self._swing_foot_pitch(qc))
-        return ca.Function("node", [x], [rows])
+        dynamics, _, tasks = self._node_rows(*split_vector(x, (nq, nv, nv, nu, NUM_LAMBDA)))
+        return ca.Function("node", [x], [ca.vertcat(dynamics, tasks)])
 
     def _node_quaternion(self, h: float, s: float, name: str) -> ca.Function:
         """The pelvis rotation at a Lobatto node of phase ``s`` in an interval of length
