@@ -36,6 +36,10 @@ that quintic's, and the dynamics hold there with torques ``uc`` of their own. Wi
 contact held at position, velocity and acceleration at both knots, its drift along the quintic
 has no first-order part, so no velocity correction (``gam``, ``vhat``: no rows) is needed. The
 cost and the average yaw use the Lobatto quadrature of the four nodes (exact to degree 5).
+The task rows between the points hold on configurations of their own (``qp``, one per
+interval phase of :data:`LOBATTO_INTERVAL_PHASES`), tied to the quintic as the nodes' are: each
+row then depends on one configuration, not on both knots' (q, v, a), which keeps the Hessian
+and the KKT system sparse.
 """
 
 from __future__ import annotations
@@ -97,7 +101,8 @@ PAIR_PREFIX = "b_"
 def _group(rows: str, columns: str):
     """A decision-variable group: ``rows`` ``"knots"``, ``"nodes"`` (the interior collocation
     nodes), ``"corrections"`` (DIRCON's, one per Hermite-Simpson midpoint), ``"free_torques"``
-    (one per Lobatto node) or ``"one"`` (a vector); ``columns`` the name of its width (``nq``,
+    (one per Lobatto node), ``"phases"`` (one per Lobatto interval phase) or ``"one"`` (a
+    vector); ``columns`` the name of its width (``nq``,
     ``nv``, ``nu``, ``lambda``, ``foot``)."""
     return field(metadata={"rows": rows, "columns": columns})
 
@@ -119,6 +124,7 @@ class StepVariables:
     gam: np.ndarray = _group("corrections", "lambda")
     vhat: np.ndarray = _group("corrections", "nv")
     uc: np.ndarray = _group("free_torques", "nu")
+    qp: np.ndarray = _group("phases", "nq")
     p_stance: np.ndarray = _group("one", "foot")
     v_post: np.ndarray = _group("one", "nv")
     impulse: np.ndarray = _group("one", "lambda")
@@ -278,6 +284,20 @@ def _dot(a, b):
     return sum(a[i] * b[i] for i in range(len(a)))
 
 
+def _rotation_quintic(x, h: float, s: float):
+    """The pelvis quaternion (4), angular velocity (3, rad/s) and acceleration (3, rad/s^2) at
+    phase ``s`` of a Lobatto interval of length ``h`` (s) from ``x`` = (quat0, omega0, alpha0,
+    quat1, omega1, alpha1), accelerations in decision units."""
+    q0, w0, al0, q1, w1, al1 = split_vector(x, (4, 3, 3) * 2)
+    zero = np.zeros(3, dtype=x.dtype)
+    q, v, a = quintic_state(
+        np.concatenate([q0, zero]), np.concatenate([w0, zero]),
+        np.concatenate([al0 * ACCELERATION_SCALE, zero]), np.concatenate([q1, zero]),
+        np.concatenate([w1, zero]), np.concatenate([al1 * ACCELERATION_SCALE, zero]), h, s,
+    )  # fmt: skip
+    return q[:4], v[:3], a[:3]
+
+
 def quintic_state(q0, v0, a0, q1, v1, a1, h: float, s: float):
     """``(q, v, a)`` at phase ``s`` of a Lobatto interval of length ``h`` (s) from its knots'
     positions, velocities and accelerations (SI; float or AutoDiffXd arrays).
@@ -375,6 +395,9 @@ class StepTranscription:
         """``(interval, phase in it)`` of each interior node (the rows of ``qc``)."""
         self.node_times = np.array([self.times[j] + s * self.hs[j] for j, s in self.node_phases])
         """Times (s) of the interior nodes."""
+        self.task_phases = ([(j, s) for j in range(self.N - 1) for s in LOBATTO_INTERVAL_PHASES]
+                            if self.lobatto else [])  # fmt: skip
+        """``(interval, phase in it)`` of each Lobatto task configuration (the rows of ``qp``)."""
         self.prog = prog if prog is not None else MathematicalProgram()
         self.evaluation_time_s = 0.0
         """Wall time spent in the Python evaluators (dynamics and kinematics), s."""
@@ -415,7 +438,7 @@ class StepTranscription:
         declares every binding dense, which doubles the KKT fill.
         """
         rng = np.random.default_rng(0)
-        interval = self.quintic_task_function if self.lobatto else self.interval_task_function
+        interval = self.phase_task_function if self.lobatto else self.interval_task_function
         groups = [
             (self.knot_function, self.knot_bindings),
             (self.node_function if self.lobatto else self.midpoint_function,
@@ -442,7 +465,8 @@ class StepTranscription:
         sizes = {"nq": m.nq, "nv": m.nv, "nu": m.nu, "lambda": NUM_LAMBDA, "foot": FOOT_ROWS}
         nodes = len(self.node_phases)
         rows = {"knots": N, "nodes": nodes, "corrections": 0 if self.lobatto else N - 1,
-                "free_torques": nodes if self.lobatto else 0}  # fmt: skip
+                "free_torques": nodes if self.lobatto else 0,
+                "phases": len(self.task_phases)}  # fmt: skip
 
         def group(spec) -> np.ndarray:
             name, cols = self.prefix + spec.name, sizes[spec.metadata["columns"]]
@@ -762,30 +786,31 @@ class StepTranscription:
         knots and the node, accelerations in decision units; ``h``: the interval's length
         (s), ``s``: the node's phase.
         """
-        q0, w0, al0, q1, w1, al1, qc, wc, alc = split_vector(x, (4, 3, 3) * 3)
-        zero = np.zeros(3, dtype=x.dtype)
-        q, v, a = quintic_state(
-            np.concatenate([q0, zero]), np.concatenate([w0, zero]),
-            np.concatenate([al0 * ACCELERATION_SCALE, zero]), np.concatenate([q1, zero]),
-            np.concatenate([w1, zero]), np.concatenate([al1 * ACCELERATION_SCALE, zero]), h, s,
-        )  # fmt: skip
-        return np.concatenate([qc - q[:4], wc - v[:3], alc - a[:3] / ACCELERATION_SCALE])
+        q, v, a = _rotation_quintic(x[:20], h, s)
+        qc, wc, alc = split_vector(x[20:], (4, 3, 3))
+        return np.concatenate([qc - q, wc - v, alc - a / ACCELERATION_SCALE])
 
-    def quintic_task_function(self, x, h: float | None = None):
-        """Swing toe points' heights, foot distance and pelvis-to-stance distance (m) on the
-        quintic of a Lobatto interval of length ``h`` (the first interval's if None) at
-        :data:`LOBATTO_INTERVAL_PHASES`; ``x`` = (q0, v0, a0, q1, v1, a1), accelerations in
-        decision units."""
+    @staticmethod
+    def phase_quaternion_function(x, h: float, s: float):
+        """A task configuration's quaternion against its interval's normalized quintic (4
+        residuals); ``x`` = (quat0, omega0, alpha0, quat1, omega1, alpha1, quat) of the two
+        knots and the configuration, as in :meth:`node_quaternion_function`."""
+        return x[20:] - _rotation_quintic(x[:20], h, s)[0]
+
+    def task_configurations(self, q, v, a) -> np.ndarray:
+        """The Lobatto task configurations (rows of ``qp``, shape (phases, nq)) on the
+        quintics of the knots' positions ``q``, velocities ``v`` and accelerations ``a``
+        (SI), as their constraints define them; none under Hermite-Simpson."""
+        rows = [quintic_state(q[j], v[j], a[j], q[j + 1], v[j + 1], a[j + 1], self.hs[j], s)[0]
+                for j, s in self.task_phases]  # fmt: skip
+        return np.array(rows).reshape(-1, self.model.nq)
+
+    def phase_task_function(self, q):
+        """Swing toe points' heights, foot distance and pelvis-to-stance distance (m) at a
+        Lobatto task configuration ``q``."""
         m = self.model
-        q0, v0, a0, q1, v1, a1 = split_vector(x, (m.nq, m.nv, m.nv) * 2)
-        a0, a1 = a0 * ACCELERATION_SCALE, a1 * ACCELERATION_SCALE
-        h = self.hs[0] if h is None else h
-        rows = []
-        for s in LOBATTO_INTERVAL_PHASES:
-            q, _, _ = quintic_state(q0, v0, a0, q1, v1, a1, h, s)
-            _, context, _ = m.bind(q, np.zeros(m.nv, dtype=q.dtype))
-            rows += self._task_rows(context, q)[0]
-        return np.concatenate(rows)
+        _, context, _ = m.bind(q, np.zeros(m.nv, dtype=q.dtype))
+        return np.concatenate(self._task_rows(context, q)[0])
 
     def _add_lobatto_constraints(self) -> None:
         V, prog, m = self.vars, self.prog, self.model
@@ -814,23 +839,30 @@ class StepTranscription:
             x = np.concatenate([V.qc[n], V.vc[n], V.ac[n], V.uc[n], V.lamc[n]])
             self.midpoint_bindings.append(prog.AddConstraint(
                 self._timed(self.node_function), lo, hi, x, description=f"{self.prefix}node{n}"))
-        task_lo, task_hi = self._interval_task_bounds(len(LOBATTO_INTERVAL_PHASES))
+        task_lo, task_hi = self._interval_task_bounds(1)
         plant = m.plant
         q_lo, q_hi = plant.GetPositionLowerLimits()[7:], plant.GetPositionUpperLimits()[7:]
         v_lo, v_hi = plant.GetVelocityLowerLimits()[6:], plant.GetVelocityUpperLimits()[6:]
-        for j in range(self.N - 1):
-            h = float(self.hs[j])
-            x = np.concatenate([V.q[j], V.v[j], V.a[j], V.q[j + 1], V.v[j + 1], V.a[j + 1]])
+        for n, (j, s) in enumerate(self.task_phases):
+            # the task configuration on the quintic (as a node's), its rows on it alone
+            h, qp = float(self.hs[j]), V.qp[n]
+            c = self._quintic_coefficients(j, j + 1, h, slice(4, None), slice(3, None))
+            H, dH, _ = quintic_basis(s)
+            prog.AddLinearEqualityConstraint(qp[4:] - sum(H[i] * c[i] for i in range(6)),
+                                             np.zeros(m.nq - 4))  # fmt: skip
+            rotation = np.concatenate([V.q[j][:4], V.v[j][:3], V.a[j][:3], V.q[j + 1][:4],
+                                       V.v[j + 1][:3], V.a[j + 1][:3], qp[:4]])  # fmt: skip
+            prog.AddConstraint(
+                self._timed(partial(self.phase_quaternion_function, h=h, s=s)), np.zeros(4),
+                np.zeros(4), rotation, description=f"{self.prefix}pquat{n}",
+            )  # fmt: skip
             self.interval_bindings.append(prog.AddConstraint(
-                self._timed(partial(self.quintic_task_function, h=h)), task_lo, task_hi, x,
-                description=f"{self.prefix}interval{j}",
+                self._timed(self.phase_task_function), task_lo, task_hi, qp,
+                description=f"{self.prefix}phase{n}",
             ))  # fmt: skip
-            # joint positions and speeds on the quintic, between the nodes: linear
-            c = self._quintic_coefficients(j, j + 1, h, slice(7, None), slice(6, None))
-            for s in LOBATTO_INTERVAL_PHASES:
-                H, dH, _ = quintic_basis(s)
-                prog.AddLinearConstraint(sum(H[i] * c[i] for i in range(6)), q_lo, q_hi)
-                prog.AddLinearConstraint(sum(dH[i] * c[i] for i in range(6)) / h, v_lo, v_hi)
+            prog.AddBoundingBoxConstraint(q_lo, q_hi, qp[7:])
+            # joint speeds on the quintic: linear in the knots
+            prog.AddLinearConstraint(sum(dH[i] * c[i][3:] for i in range(6)) / h, v_lo, v_hi)
 
     def _quintic_coefficients(self, k0: int, k1: int, h: float, q_part: slice, v_part: slice):
         """The quintic's coefficient vectors ``(x0, h xdot0, h^2 xddot0, x1, h xdot1,

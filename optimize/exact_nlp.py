@@ -25,6 +25,7 @@ from pathlib import Path
 
 import casadi as ca
 import numpy as np
+import scipy.sparse as sp
 
 from optimize.nlp import ProgramNlp
 from optimize.symbolic import SymbolicStep
@@ -183,11 +184,50 @@ class ExactProgramNlp(ProgramNlp):
             group.jac_offsets = offset + np.arange(len(blocks) * len(r))
             offset += len(blocks) * len(r)
             self.groups.append(group)
+        self._fixed_evaluation(n, sum(len(r) for r in fixed_rows))
         self._rows = np.concatenate(jac_rows).astype(np.int64)
         self._cols = np.concatenate(jac_cols).astype(np.int64)
         self.num_nonzeros = offset
         self._add_cost_groups(symbolic)
         self._hessian_pattern(n)
+
+    def _fixed_evaluation(self, n: int, nonzeros: int) -> None:
+        """The linear rows as one sparse matrix with their constant Jacobian values, and the
+        quadratic rows (one each: the friction cones) stacked by size, evaluated at once."""
+        lin_rows, lin_cols, lin_values = [], [], []
+        self._fixed_jacobian = np.zeros(nonzeros)
+        quadratic: dict[int, list] = {}
+        offset = 0
+        for b in self._fixed:
+            i, j = b.pattern
+            if b.kind == "linear":
+                values = b.matrices[0][i, j]
+                self._fixed_jacobian[offset : offset + len(i)] = values
+                lin_rows.append(b.row + i)
+                lin_cols.append(b.index[j])
+                lin_values.append(values)
+            else:  # one row, its Jacobian dense in its variables
+                quadratic.setdefault(len(b.index), []).append((b, offset))
+            offset += len(i)
+        rows = np.concatenate(lin_rows) if lin_rows else np.zeros(0, dtype=np.int64)
+        self._linear_rows = np.unique(rows)
+        local = np.searchsorted(self._linear_rows, rows)
+        self._linear = sp.csr_matrix(
+            (np.concatenate(lin_values) if lin_values else np.zeros(0),
+             (local, np.concatenate(lin_cols) if lin_cols else rows)),
+            shape=(len(self._linear_rows), n),
+        )  # fmt: skip
+        self._quadratic_rows = []
+        for size, members in quadratic.items():
+            blocks = [b for b, _ in members]
+            Q = np.array([b.matrices[0] for b in blocks])
+            self._quadratic_rows.append({
+                "index": np.array([b.index for b in blocks]), "Q": Q,
+                "lin": np.array([b.matrices[1] for b in blocks]),
+                "rows": np.array([b.row for b in blocks]),
+                "jac": np.array([o + np.arange(size) for _, o in members]),
+                "tril": np.nonzero(np.tril(np.abs(Q).sum(axis=0))),
+            })  # fmt: skip
 
     def _add_cost_groups(self, symbolic: SymbolicStep) -> None:
         """Quadratic costs keep their matrices; the others are weighted symbolic costs."""
@@ -230,11 +270,9 @@ class ExactProgramNlp(ProgramNlp):
         for index, (Q, _, _) in self._quadratic_costs:
             i, j = np.nonzero(np.tril(Q))
             add(index[i], index[j])
-        for b in self._fixed:
-            if b.kind == "quadratic":
-                Q, _ = b.matrices
-                i, j = np.nonzero(np.tril(Q))
-                add(b.index[i], b.index[j])
+        for group in self._quadratic_rows:
+            i, j = group["tril"]
+            add(group["index"][:, i].ravel(), group["index"][:, j].ravel())
         for group in self._symbolic_groups():
             r, c = group.hessian.sparsity_out(0).get_triplet()
             # the mapped output is the instances' blocks side by side: columns c + i * n_local
@@ -281,13 +319,11 @@ class ExactProgramNlp(ProgramNlp):
     def constraints(self, x: np.ndarray) -> np.ndarray:
         start = time.perf_counter()
         c = np.empty(self.num_constraints)
-        for b in self._fixed:
-            xi = x[b.index]
-            if b.kind == "linear":
-                c[b.row : b.row + b.rows] = b.matrices[0] @ xi
-            else:
-                Q, lin = b.matrices
-                c[b.row] = 0.5 * xi @ Q @ xi + lin @ xi
+        c[self._linear_rows] = self._linear @ x
+        for group in self._quadratic_rows:
+            xi = x[group["index"]]
+            c[group["rows"]] = (0.5 * np.einsum("bi,bij,bj->b", xi, group["Q"], xi)
+                                + np.einsum("bi,bi->b", group["lin"], xi))  # fmt: skip
         for group in self.groups:
             values = np.asarray(group.value(self._local(group, x)))  # (rows, instances)
             c[group.rows] = values.T
@@ -297,16 +333,10 @@ class ExactProgramNlp(ProgramNlp):
     def jacobian(self, x: np.ndarray) -> np.ndarray:
         start = time.perf_counter()
         values = np.empty(self.num_nonzeros)
-        offset = 0
-        for b in self._fixed:
-            i, j = b.pattern
-            xi = x[b.index]
-            if b.kind == "linear":
-                values[offset : offset + len(i)] = b.matrices[0][i, j]
-            else:
-                Q, lin = b.matrices
-                values[offset : offset + len(i)] = (Q @ xi + lin)[j]
-            offset += len(i)
+        values[: len(self._fixed_jacobian)] = self._fixed_jacobian
+        for group in self._quadratic_rows:
+            xi = x[group["index"]]
+            values[group["jac"]] = np.einsum("bij,bj->bi", group["Q"], xi) + group["lin"]
         for group in self.groups:
             # the mapped Jacobian's nonzeros: instance by instance, each in column order
             values[group.jac_offsets] = group.jacobian(self._local(group, x)).nonzeros()
@@ -322,11 +352,9 @@ class ExactProgramNlp(ProgramNlp):
         for _, (Q, _, _) in self._quadratic_costs:
             i, j = np.nonzero(np.tril(Q))
             parts.append(obj_factor * Q[i, j])
-        for b in self._fixed:
-            if b.kind == "quadratic":
-                Q, _ = b.matrices
-                i, j = np.nonzero(np.tril(Q))
-                parts.append(lagrange[b.row] * Q[i, j])
+        for group in self._quadratic_rows:
+            i, j = group["tril"]
+            parts.append((lagrange[group["rows"], None] * group["Q"][:, i, j]).ravel())
         for group in self.groups:
             weights = lagrange[group.rows].T  # (rows, instances)
             parts.append(np.asarray(group.hessian(self._local(group, x), weights).nonzeros()))

@@ -127,6 +127,8 @@ def standing_guess(tr: StepTranscription) -> np.ndarray:
         put(V.uc, tr.to_decision("uc", between(u)))
     put(V.ac, tr.to_decision("ac", between(a)))
     put(V.lamc, tr.to_decision("lamc", between(lam)))
+    if len(V.qp):
+        put(V.qp, tr.task_configurations(q, v, a))
     plant.SetPositions(context, q[0])
     points = m.mode(m.stance, False).kin.contact_points_W(context, m.stance)
     put(V.p_stance, points.T.reshape(-1)[POINT_ROWS])

@@ -167,9 +167,12 @@ def guess_from_gait(tr: StepTranscription, gait: Gait) -> np.ndarray:
         values = tr.to_decision(name, values)
         tr.prog.SetDecisionVariableValueInVector(variables, values, guess)
 
-    put(V.q, [traj.q(t) for t in times])
-    put(V.v, [traj.v_and_vdot(t)[0] for t in times])
-    put(V.a, [traj.v_and_vdot(t)[1] for t in times], "a")
+    q = [traj.q(t) for t in times]
+    v, a = zip(*(traj.v_and_vdot(t) for t in times), strict=True)
+    put(V.q, q)
+    put(V.v, v)
+    put(V.a, a, "a")
+    put(V.qp, tr.task_configurations(q, v, a))
     put(V.u, [traj.torques(t) for t in times], "u")
     put(V.lam, [traj.forces(t) for t in times], "lam")
     put(V.qc, [traj.q(t) for t in mids])

@@ -71,9 +71,10 @@ class SymbolicStep:
             :class:`~optimize.pair.PairTranscription` (its two steps share every function).
 
     Attributes:
-        functions: binding description prefix (``knot``, ``mid``, ``interval``, ``quat``,
-            ``impact``, ``clearance``, ``average_yaw``, ``posture``) -> ``casadi.Function``
-            of the binding's local vector.
+        functions: binding description prefix (``knot``, ``mid``, ``interval``, ``quat``;
+            under Lobatto ``node``, ``phase``, ``lquat``, ``pquat``; ``impact``,
+            ``clearance``, ``average_yaw``, ``posture``) -> ``casadi.Function`` of the
+            binding's local vector.
     """
 
     def __init__(self, tr: StepTranscription) -> None:
@@ -106,12 +107,14 @@ class SymbolicStep:
         }
         if tr.lobatto:
             self.functions["node"] = self._node()
+            self.functions["phase"] = self._phase()
             for h, suffix in self._length_suffix.items():
-                name = "interval" + suffix
-                self.functions[name] = self._quintic_interval(h, name)
                 for i, s in enumerate(LOBATTO_NODES):
                     name = f"lquat{suffix}_{i}"
                     self.functions[name] = self._node_quaternion(h, s, name)
+                for i, s in enumerate(LOBATTO_INTERVAL_PHASES):
+                    name = f"pquat{suffix}_{i}"
+                    self.functions[name] = self._phase_quaternion(h, s, name)
         else:
             self.functions["mid"] = self._midpoint()
             for h, suffix in self._length_suffix.items():
@@ -130,6 +133,11 @@ class SymbolicStep:
             node = int(local[len(name) :])
             interval = self.tr.node_phases[node][0]
             name += f"{self._length_suffix[float(self.tr.hs[interval])]}_{node % 2}"
+        elif name == "pquat" and local != name:
+            phase = int(local[len(name) :])
+            interval = self.tr.task_phases[phase][0]
+            count = len(LOBATTO_INTERVAL_PHASES)
+            name += f"{self._length_suffix[float(self.tr.hs[interval])]}_{phase % count}"
         try:
             return self.functions[name]
         except KeyError:
@@ -193,28 +201,37 @@ class SymbolicStep:
         dynamics, _, tasks = self._node_rows(*split_vector(x, (nq, nv, nv, nu, NUM_LAMBDA)))
         return ca.Function("node", [x], [ca.vertcat(dynamics, tasks)])
 
-    def _node_quaternion(self, h: float, s: float, name: str) -> ca.Function:
-        """The pelvis rotation at a Lobatto node of phase ``s`` in an interval of length
-        ``h``."""
-        x = ca.SX.sym("x", 30)
-        q0, w0, al0, q1, w1, al1, qc, wc, alc = split_vector(x, (4, 3, 3) * 3)
+    @staticmethod
+    def _rotation_quintic(x, h: float, s: float):
+        """:func:`optimize.dircon._rotation_quintic`: quaternion, angular velocity and
+        acceleration at phase ``s`` from the two knots' (quat, omega, alpha)."""
+        q0, w0, al0, q1, w1, al1 = split_vector(x, (4, 3, 3) * 2)
         z = ca.SX.zeros(3)
         acc = ACCELERATION_SCALE
         q, v, a = quintic_state(ca.vertcat(q0, z), ca.vertcat(w0, z), ca.vertcat(al0 * acc, z),
                                 ca.vertcat(q1, z), ca.vertcat(w1, z), ca.vertcat(al1 * acc, z),
                                 h, s)  # fmt: skip
-        rows = ca.vertcat(qc - q[:4], wc - v[:3], alc - a[:3] / acc)
+        return q[:4], v[:3], a[:3]
+
+    def _node_quaternion(self, h: float, s: float, name: str) -> ca.Function:
+        """The pelvis rotation at a Lobatto node of phase ``s`` in an interval of length
+        ``h``."""
+        x = ca.SX.sym("x", 30)
+        q, v, a = self._rotation_quintic(x[:20], h, s)
+        qc, wc, alc = split_vector(x[20:], (4, 3, 3))
+        rows = ca.vertcat(qc - q, wc - v, alc - a / ACCELERATION_SCALE)
         return ca.Function(name, [x], [rows])
 
-    def _quintic_interval(self, h: float, name: str) -> ca.Function:
-        """The interval task rows on the quintic of a Lobatto interval of length ``h``."""
-        nq, nv = self.nq, self.nv
-        x = ca.SX.sym("x", 2 * (nq + 2 * nv))
-        q0, v0, a0, q1, v1, a1 = split_vector(x, (nq, nv, nv) * 2)
-        acc = ACCELERATION_SCALE
-        rows = [self._task_rows(quintic_state(q0, v0, a0 * acc, q1, v1, a1 * acc, h, s)[0])
-                for s in LOBATTO_INTERVAL_PHASES]  # fmt: skip
-        return ca.Function(name, [x], [ca.vertcat(*rows)])
+    def _phase_quaternion(self, h: float, s: float, name: str) -> ca.Function:
+        """A Lobatto task configuration's quaternion at phase ``s`` of an interval of length
+        ``h``."""
+        x = ca.SX.sym("x", 24)
+        return ca.Function(name, [x], [x[20:] - self._rotation_quintic(x[:20], h, s)[0]])
+
+    def _phase(self) -> ca.Function:
+        """The task rows at a Lobatto task configuration."""
+        q = ca.SX.sym("q", self.nq)
+        return ca.Function("phase", [q], [self._task_rows(q)])
 
     def _interval(self, h: float, name: str) -> ca.Function:
         """The interval task rows on the cubic of an interval of length ``h``."""

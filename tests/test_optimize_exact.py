@@ -73,9 +73,10 @@ def guess(tr, nlps) -> np.ndarray:
 
 
 def _quaternion_indices(tr) -> list[np.ndarray]:
-    """Decision-variable indices of every knot's and midpoint's pelvis quaternion."""
+    """Decision-variable indices of every knot's, interior node's and Lobatto task
+    configuration's pelvis quaternion."""
     return [np.asarray(tr.prog.FindDecisionVariableIndices(q[:4]))
-            for q in (*tr.vars.q, *tr.vars.qc)]  # fmt: skip
+            for q in (*tr.vars.q, *tr.vars.qc, *tr.vars.qp)]  # fmt: skip
 
 
 def _normalize_quaternions(tr, x: np.ndarray) -> np.ndarray:
@@ -263,12 +264,13 @@ def lobatto():
 
 
 def test_lobatto_functions_match_their_drake_evaluators(lobatto):
-    """Every Lobatto binding (the nodes' dynamics, their quaternions per interval length and
-    phase, the quintic's task rows per length, ...) has a twin that equals its evaluator."""
+    """Every Lobatto binding (the nodes' dynamics, their quaternions and the task
+    configurations' per interval length and phase, the task rows, ...) has a twin that equals
+    its evaluator."""
     tr, symbolic, *_ = lobatto
-    assert {"node", "interval", "interval_hb", "lquat_0", "lquat_1", "lquat_hb_0",
-            "lquat_hb_1"} <= set(symbolic.functions)  # fmt: skip
-    assert "mid" not in symbolic.functions and len(tr.vars.gam) == 0
+    assert {"node", "phase", "lquat_0", "lquat_1", "lquat_hb_0", "lquat_hb_1", "pquat_0",
+            "pquat_hb_6"} <= set(symbolic.functions)  # fmt: skip
+    assert not {"mid", "interval"} & set(symbolic.functions) and len(tr.vars.gam) == 0
     bindings = _python_bindings(tr)
     used = {symbolic.function_for(b.evaluator().get_description()).name() for b in bindings}
     assert used == set(symbolic.functions)

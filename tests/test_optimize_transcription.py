@@ -405,6 +405,35 @@ def test_lobatto_quintic_passes_through_its_knots_with_their_rates():
         assert np.linalg.norm(q[:4]) == pytest.approx(1.0, abs=1e-12)
 
 
+def test_lobatto_task_configurations_lie_on_their_quintics():
+    """``task_configurations`` of any knot values (random here) satisfies every constraint
+    that ties the task configurations to the quintic (its linear rows and the quaternion
+    rows) to 1e-12; so every guess starts feasible in them. Seven per interval."""
+    tr = StepTranscription(GaitProblem(speed_mps=0.3, num_knots=7, collocation="lobatto"))
+    V, prog = tr.vars, tr.prog
+    rng = np.random.default_rng(7)
+    x = rng.uniform(-1.0, 1.0, prog.num_vars())
+    q = x[prog.FindDecisionVariableIndices(V.q.ravel())].reshape(V.q.shape)
+    q[:, :4] /= np.linalg.norm(q[:, :4], axis=1, keepdims=True)
+    v = x[prog.FindDecisionVariableIndices(V.v.ravel())].reshape(V.v.shape)
+    a = tr.to_physical("a", x[prog.FindDecisionVariableIndices(V.a.ravel())].reshape(V.a.shape))
+    prog.SetDecisionVariableValueInVector(V.q, q, x)
+    prog.SetDecisionVariableValueInVector(V.qp, tr.task_configurations(q, v, a), x)
+    assert V.qp.shape == (7 * (tr.N - 1), tr.model.nq)
+    phase_vars = {int(i) for i in prog.FindDecisionVariableIndices(V.qp.ravel())}
+    checked = 0
+    for binding in prog.GetAllConstraints():
+        index = prog.FindDecisionVariableIndices(binding.variables())
+        e = binding.evaluator()
+        if not phase_vars & set(index) or np.isinf(e.lower_bound()).any():
+            continue
+        if not np.array_equal(e.lower_bound(), e.upper_bound()):
+            continue  # the task rows' and the speed limits' inequalities
+        np.testing.assert_allclose(e.Eval(x[index]), e.lower_bound(), rtol=0, atol=1e-12)
+        checked += 1
+    assert checked == 2 * len(V.qp)
+
+
 def test_lobatto_torques_and_forces_pass_through_the_node_values():
     """Between knots a Lobatto gait's torques and forces are the cubics through the knot, the
     two nodes and the knot (its dense trajectory, :class:`DenseTrajectory`)."""
