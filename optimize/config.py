@@ -18,6 +18,9 @@ from cassie_model.cost import DEFAULT_POSTURE_WEIGHT
 
 FORMULATION_VERSION = 7
 """Bumped whenever the transcription changes what a given configuration solves."""
+LOBATTO_REVISION = 2
+"""In the key of a Lobatto problem only; bumped whenever that transcription changes what it
+solves (2: the phase bands of :data:`optimize.dircon.LOBATTO_PHASE_BAND`)."""
 
 SOLVERS = ("ipopt", "snopt")
 HESSIANS = ("exact", "lbfgs")
@@ -76,8 +79,10 @@ class SolverConfig:
     ``touchdown_first`` solves the same problem with the touchdown-only reading from the
     standing guess, then this one from that optimum (primal-dual); ``standing`` starts this
     one from the standing guess directly. The first converges in fewer and steadier
-    iterations (docs/benchmarks.md, session 7). The ``lbfgs`` mode always starts directly:
-    its second stage needs more iterations than a warm start's cap."""
+    iterations (docs/benchmarks.md, session 7). Under Lobatto collocation the first stage
+    also leaves the phase bands free, and with ``standing`` it leaves only them
+    (``optimize.solver._first_stage``). The ``lbfgs`` mode always starts directly: its
+    second stage needs more iterations than a warm start's cap."""
     tolerance: float = 1e-6
     """Constraint and optimality tolerance (relative, solver units)."""
     max_iterations: int = 3000
@@ -290,6 +295,8 @@ class GaitProblem:
                 payload.pop(name)
         if payload["collocation"] == "hermite_simpson":  # the keys from before the choice
             payload.pop("collocation")
+        else:
+            payload["lobatto_revision"] = LOBATTO_REVISION
         payload["formulation_version"] = FORMULATION_VERSION
         payload["model_sha256"] = _model_digest()
         text = json.dumps(payload, sort_keys=True)

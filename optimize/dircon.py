@@ -55,7 +55,7 @@ from pydrake.solvers import MathematicalProgram, QuadraticConstraint
 
 from cassie_model.autodiff import GradientMatrix
 from cassie_model.builder import make_plant
-from cassie_model.contact import FOOT_ROWS, NUM_CONSTRAINTS, ContactMode
+from cassie_model.contact import FOOT_ROWS, NUM_CONSTRAINTS, POINT_ROWS, ContactMode
 from cassie_model.coordinates import CassieCoordinates
 from cassie_model.cost import POSTURE_JOINTS, posture_integrand, torque_integrand
 from cassie_model.outputs import swing_side
@@ -86,7 +86,14 @@ LOBATTO_WEIGHTS = (1 / 12, 5 / 12, 5 / 12, 1 / 12)
 """Quadrature weights (times the interval's length) of the knot, the two nodes and the knot."""
 LOBATTO_INTERVAL_PHASES = (0.1, 0.19, 0.38, 0.5, 0.62, 0.81, 0.9)
 """Phases between the Lobatto nodes where the interpolated swing-foot height, foot distance,
-pelvis-to-stance distance, joint positions and speeds and the stance forces are bounded."""
+pelvis-to-stance distance, joint positions and speeds and the stance forces are bounded, and
+the swing-foot pitch and stance toe points held within :data:`LOBATTO_PHASE_BAND`."""
+LOBATTO_PHASE_BAND = 2e-7
+"""Between the Lobatto points, how far (rad, m) the quintic's swing-foot pitch may leave its
+bounds and the stance toe points their footholds. Their exact rows hold at the knots (and the
+pitch at the nodes); equalities at the interval phases too would over-determine the quintic,
+and without any row there its bulge between the points reaches about 1e-6 in a few
+intervals."""
 INDEFINITE = QuadraticConstraint.HessianType.kIndefinite
 """The friction cones' Hessian type, given so that Drake need not factor each to find it."""
 INTERVAL_FORCE_PHASES = (1 / 4, 3 / 4)
@@ -369,6 +376,9 @@ class StepTranscription:
         periodic: add the step's own periodicity (its final state mirrored and shifted is
             its initial one); False leaves the step's ends to its caller. A periodic step
             must walk straight (``problem.lateral_speed_mps == 0``).
+        phase_bands: under Lobatto collocation, hold the swing-foot pitch and the stance toe
+            points within :data:`LOBATTO_PHASE_BAND` at the interval phases; False leaves
+            those rows free (the same rows, other bounds: the first stage of a cold solve).
 
     Raises:
         ConfigError: a periodic step with a lateral speed.
@@ -376,13 +386,13 @@ class StepTranscription:
 
     def __init__(self, problem: GaitProblem, *, prog: MathematicalProgram | None = None,
                  model: StepModel | None = None, prefix: str = "",
-                 periodic: bool = True) -> None:  # fmt: skip
+                 periodic: bool = True, phase_bands: bool = True) -> None:  # fmt: skip
         self.problem = problem.validate()
         if periodic and problem.lateral_speed_mps != 0.0:
             raise ConfigError(f"lateral speed {problem.lateral_speed_mps} m/s: one step "
                               "walks straight; a lateral gait is a two-step pair "
                               "(optimize.pair)")  # fmt: skip
-        self.prefix, self.periodic = prefix, periodic
+        self.prefix, self.periodic, self.phase_bands = prefix, periodic, phase_bands
         self.model = model if model is not None else StepModel(problem.stance)
         self.N = problem.num_knots
         self.hs = interval_lengths(problem)
@@ -649,6 +659,15 @@ class StepTranscription:
         hi = np.tile([np.inf, np.inf, np.inf, p.pelvis_stance_distance_m[1]], phases)
         return lo, hi
 
+    def _phase_bounds(self) -> tuple[np.ndarray, np.ndarray]:
+        """Bounds of a Lobatto task configuration's rows (:meth:`phase_task_function`); the
+        pitch and the stance toe points free without ``phase_bands``."""
+        lo, hi = self._interval_task_bounds(1)
+        pitch_lo, pitch_hi = self._swing_pitch_bounds()
+        band = LOBATTO_PHASE_BAND if self.phase_bands else np.inf
+        return (np.concatenate([lo, [pitch_lo - band], np.full(FOOT_ROWS, -band)]),
+                np.concatenate([hi, [pitch_hi + band], np.full(FOOT_ROWS, band)]))
+
     def _state_jacobian(self, function, x):
         """Values and AutoDiff Jacobian of ``function`` in the leading state ``(q, v)`` of
         ``x`` only (the other variables passed as floats)."""
@@ -805,12 +824,18 @@ class StepTranscription:
                 for j, s in self.task_phases]  # fmt: skip
         return np.array(rows).reshape(-1, self.model.nq)
 
-    def phase_task_function(self, q):
-        """Swing toe points' heights, foot distance and pelvis-to-stance distance (m) at a
-        Lobatto task configuration ``q``."""
+    def phase_task_function(self, x):
+        """At a Lobatto task configuration: the swing toe points' heights, the foot distance
+        and the pelvis-to-stance distance (m), the swing-foot pitch (rad) and the stance toe
+        points' offsets from their footholds (m); ``x`` = (q, p_stance)."""
         m = self.model
+        q, p_stance = split_vector(x, (m.nq, FOOT_ROWS))
+        ad = x.dtype == object
         _, context, _ = m.bind(q, np.zeros(m.nv, dtype=q.dtype))
-        return np.concatenate(self._task_rows(context, q)[0])
+        stance = m.mode(m.stance, ad).kin.contact_points_W(context, m.stance)
+        return np.concatenate([*self._task_rows(context, q)[0],
+                               [self._swing_foot_pitch(context, ad)],
+                               stance.T.reshape(-1)[POINT_ROWS] - p_stance])  # fmt: skip
 
     def _add_lobatto_constraints(self) -> None:
         V, prog, m = self.vars, self.prog, self.model
@@ -839,7 +864,7 @@ class StepTranscription:
             x = np.concatenate([V.qc[n], V.vc[n], V.ac[n], V.uc[n], V.lamc[n]])
             self.midpoint_bindings.append(prog.AddConstraint(
                 self._timed(self.node_function), lo, hi, x, description=f"{self.prefix}node{n}"))
-        task_lo, task_hi = self._interval_task_bounds(1)
+        task_lo, task_hi = self._phase_bounds()
         plant = m.plant
         q_lo, q_hi = plant.GetPositionLowerLimits()[7:], plant.GetPositionUpperLimits()[7:]
         v_lo, v_hi = plant.GetVelocityLowerLimits()[6:], plant.GetVelocityUpperLimits()[6:]
@@ -857,8 +882,8 @@ class StepTranscription:
                 np.zeros(4), rotation, description=f"{self.prefix}pquat{n}",
             )  # fmt: skip
             self.interval_bindings.append(prog.AddConstraint(
-                self._timed(self.phase_task_function), task_lo, task_hi, qp,
-                description=f"{self.prefix}phase{n}",
+                self._timed(self.phase_task_function), task_lo, task_hi,
+                np.concatenate([qp, V.p_stance]), description=f"{self.prefix}phase{n}",
             ))  # fmt: skip
             prog.AddBoundingBoxConstraint(q_lo, q_hi, qp[7:])
             # joint speeds on the quintic: linear in the knots

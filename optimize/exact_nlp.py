@@ -238,6 +238,8 @@ class ExactProgramNlp(ProgramNlp):
             else:
                 generic.append((evaluator, index))
         self._quadratic_costs = quadratic
+        self._quadratic_cost_lower = [Q[np.nonzero(np.tril(Q))] for _, (Q, _, _) in quadratic]
+        """Each quadratic cost's lower-triangle nonzeros, in :meth:`_hessian_pattern`'s order."""
         self.cost_group = None
         if not generic:
             return
@@ -348,10 +350,7 @@ class ExactProgramNlp(ProgramNlp):
 
     def hessian(self, x: np.ndarray, lagrange: np.ndarray, obj_factor: float) -> np.ndarray:
         start = time.perf_counter()
-        parts = []
-        for _, (Q, _, _) in self._quadratic_costs:
-            i, j = np.nonzero(np.tril(Q))
-            parts.append(obj_factor * Q[i, j])
+        parts = [obj_factor * values for values in self._quadratic_cost_lower]
         for group in self._quadratic_rows:
             i, j = group["tril"]
             parts.append((lagrange[group["rows"], None] * group["Q"][:, i, j]).ravel())

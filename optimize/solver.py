@@ -228,18 +228,32 @@ COLD_TOUCHDOWN_FIRST = "cold, touchdown-only first"
 """``Gait.initial_guess`` of a cold solve started from the touchdown-only optimum."""
 
 
-def _touchdown_first(problem: GaitProblem) -> bool:
+COLD_UNBANDED_FIRST = "cold, without the Lobatto phase bands first"
+"""``Gait.initial_guess`` of a cold Lobatto solve started from the optimum without the bands
+of :data:`optimize.dircon.LOBATTO_PHASE_BAND`."""
+
+
+def _first_stage(problem: GaitProblem) -> tuple[StepTranscription, str] | None:
+    """The relaxed transcription a cold exact-Hessian IPOPT solve starts from, with its
+    ``Gait.initial_guess`` label, or None (the solve starts from the standing guess).
+
+    Under ``cold_start: touchdown_first`` and the whole-swing reading, the touchdown-only
+    reading; under Lobatto collocation, the program without its phase bands (whose narrow
+    two-sided bounds slow the barrier method from far away, while from the unbanded optimum
+    a few iterations hold them). Its rows are the problem's (only bounds differ), so its
+    multipliers carry over.
+    """
     settings = problem.solver
-    return (settings.name == "ipopt" and settings.hessian == "exact"
-            and settings.cold_start == "touchdown_first"
-            and problem.swing_foot_pitch == "whole_swing")  # fmt: skip
-
-
-def _touchdown_first_solve(problem: GaitProblem) -> SolveOutcome:
-    """The problem under the touchdown-only pitch reading, from the standing guess. Its rows
-    are the whole-swing problem's (only bounds differ), so its multipliers carry over."""
-    relaxed = StepTranscription(dataclasses.replace(problem, swing_foot_pitch="touchdown"))
-    return _run_ipopt(relaxed, standing_guess(relaxed), problem.solver)
+    if settings.name != "ipopt" or settings.hessian != "exact":
+        return None
+    touchdown = (settings.cold_start == "touchdown_first"
+                 and problem.swing_foot_pitch == "whole_swing")  # fmt: skip
+    lobatto = problem.collocation == "lobatto"
+    if not (touchdown or lobatto):
+        return None
+    relaxed = dataclasses.replace(problem, swing_foot_pitch="touchdown") if touchdown else problem
+    label = COLD_TOUCHDOWN_FIRST if touchdown else COLD_UNBANDED_FIRST
+    return StepTranscription(relaxed, phase_bands=not lobatto), label
 
 
 def _after(first: SolveOutcome, second: SolveOutcome) -> SolveOutcome:
@@ -257,19 +271,22 @@ def solve_gait(problem: GaitProblem, *, warm_start: Gait | None = None) -> Gait:
     ``warm_start``: a gait to start from; primal-dual (:func:`primal_dual_start`) when it
     qualifies, else primal-only (:func:`guess_from_gait`); with none, the standing guess, or
     first the touchdown-only optimum (``SolverConfig.cold_start``). ``Gait.initial_guess``
-    records which (``cold``, :data:`COLD_TOUCHDOWN_FIRST`, ``warm-primal-dual`` or
+    records which (``cold``, :data:`COLD_TOUCHDOWN_FIRST`, :data:`COLD_UNBANDED_FIRST`,
+    ``warm-primal-dual`` or
     ``warm-primal``); ``iterations`` and times count both stages of a two-stage solve.
     """
     problem.validate()
     tr = StepTranscription(problem)
     settings = problem.solver
     multipliers, first = None, None
-    if warm_start is None and _touchdown_first(problem):
-        first = _touchdown_first_solve(problem)
+    stage = _first_stage(problem) if warm_start is None else None
+    if stage is not None:
+        relaxed, label = stage
+        first = _run_ipopt(relaxed, standing_guess(relaxed), settings)
     if first is not None and first.success:
-        guess, multipliers, kind = first.x, first.multipliers, COLD_TOUCHDOWN_FIRST
+        guess, multipliers, kind = first.x, first.multipliers, label
     elif first is not None:  # recorded: the second stage starts from the standing guess
-        guess, kind = standing_guess(tr), f"cold (touchdown-only first failed: {first.status})"
+        guess, kind = standing_guess(tr), f"{label}: failed, {first.status}; then cold"
     elif warm_start is None:
         guess, kind = standing_guess(tr), "cold"
     elif (start := primal_dual_start(tr, warm_start)) is not None:

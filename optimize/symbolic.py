@@ -229,9 +229,13 @@ class SymbolicStep:
         return ca.Function(name, [x], [x[20:] - self._rotation_quintic(x[:20], h, s)[0]])
 
     def _phase(self) -> ca.Function:
-        """The task rows at a Lobatto task configuration."""
-        q = ca.SX.sym("q", self.nq)
-        return ca.Function("phase", [q], [self._task_rows(q)])
+        """The rows at a Lobatto task configuration: tasks, swing-foot pitch, stance toe
+        points from their footholds."""
+        x = ca.SX.sym("x", self.nq + FOOT_ROWS)
+        q, p_stance = x[: self.nq], x[self.nq :]
+        phi = self.sym.contact_phi(q, self.stance)[:FOOT_ROWS]
+        return ca.Function("phase", [x], [ca.vertcat(self._task_rows(q),
+                                                     self._swing_foot_pitch(q), phi - p_stance)])
 
     def _interval(self, h: float, name: str) -> ca.Function:
         """The interval task rows on the cubic of an interval of length ``h``."""

@@ -12,15 +12,16 @@ from pydrake.autodiffutils import ExtractGradient, InitializeAutoDiff
 from optimize.config import ConfigError, GaitProblem, SolverConfig
 from optimize.dircon import (
     LOBATTO_NODES,
+    LOBATTO_PHASE_BAND,
     StepTranscription,
     interval_lengths,
     quintic_state,
 )
 from optimize.gait import ARRAY_FIELDS, Gait
 from optimize.initial_guess import standing_guess
-from optimize.nlp import num_nlp_constraints
+from optimize.nlp import ProgramNlp, num_nlp_constraints
 from optimize.quaternion import position_rate, quaternion_rate
-from optimize.solver import primal_dual_start
+from optimize.solver import COLD_UNBANDED_FIRST, _first_stage, primal_dual_start
 from optimize.validate import DenseTrajectory, impact_map
 
 KNOTS = 6
@@ -432,6 +433,28 @@ def test_lobatto_task_configurations_lie_on_their_quintics():
         np.testing.assert_allclose(e.Eval(x[index]), e.lower_bound(), rtol=0, atol=1e-12)
         checked += 1
     assert checked == 2 * len(V.qp)
+
+
+def test_a_cold_lobatto_solve_first_leaves_only_the_phase_bands_free():
+    """The first stage of a cold Lobatto solve (``cold_start: standing``) is the same program
+    (rows, variables) with only the phase rows' pitch and stance-point bounds opened, from
+    +-LOBATTO_PHASE_BAND to infinite; so its multipliers start the banded solve."""
+    problem = GaitProblem(speed_mps=0.3, num_knots=7, collocation="lobatto",
+                          solver=SolverConfig(cold_start="standing"))  # fmt: skip
+    relaxed, label = _first_stage(problem)
+    assert label == COLD_UNBANDED_FIRST and not relaxed.phase_bands
+    banded = StepTranscription(problem)
+    a, b = ProgramNlp(banded.prog), ProgramNlp(relaxed.prog)
+    assert a.num_constraints == b.num_constraints
+    assert banded.prog.num_vars() == relaxed.prog.num_vars()
+    differ = np.flatnonzero((a.constraint_lower != b.constraint_lower)
+                            | (a.constraint_upper != b.constraint_upper))  # fmt: skip
+    assert len(differ) == len(banded.vars.qp) * 6  # the pitch and five stance-point rows
+    np.testing.assert_array_equal(a.constraint_upper[differ], LOBATTO_PHASE_BAND)
+    np.testing.assert_array_equal(a.constraint_lower[differ], -LOBATTO_PHASE_BAND)
+    assert np.isinf(b.constraint_upper[differ]).all() and np.isinf(b.constraint_lower[differ]).all()
+    assert _first_stage(dataclasses.replace(problem, collocation="hermite_simpson",
+                                            num_knots=6)) is None  # fmt: skip
 
 
 def test_lobatto_torques_and_forces_pass_through_the_node_values():
