@@ -38,6 +38,7 @@ keeps every earlier key."""
 
 
 WARM_START_FIELDS = ("primal_dual_warm_start", "warm_start_mu_init", "second_stage_mu_init",
+                     "banded_stage_mu_init",
                      "warm_start_bound_push", "warm_start_mult_bound_push",
                      "warm_start_max_iterations")  # fmt: skip
 """:class:`SolverConfig` fields that shape only a warm start (not in :meth:`GaitProblem.key`)."""
@@ -108,6 +109,10 @@ class SolverConfig:
     """IPOPT's ``mu_init`` in the second stage of a ``touchdown_first`` cold solve, started
     primal-dual from the touchdown-only optimum, which lies farther from its optimum than a
     neighbouring gait does."""
+    banded_stage_mu_init: float = 1e-7
+    """IPOPT's ``mu_init`` in the second stage of a cold Lobatto solve, started primal-dual
+    from the optimum without the phase bands, which lies within the bands' width of its own
+    (a few iterations; docs/benchmarks.md, session 21)."""
     warm_start_bound_push: float = 1e-6
     """IPOPT's ``warm_start_bound_push`` and ``warm_start_slack_bound_push`` in a
     primal-dual warm start: how far the start is moved inside its bounds."""
@@ -234,6 +239,7 @@ class GaitProblem:
             raise ConfigError(f"objective scale {self.solver.objective_scale} must be positive")
         if not (self.solver.warm_start_mu_init > 0 and self.solver.warm_start_bound_push > 0
                 and self.solver.exact_mu_init > 0 and self.solver.second_stage_mu_init > 0
+                and self.solver.banded_stage_mu_init > 0
                 and self.solver.warm_start_mult_bound_push > 0
                 and self.solver.warm_start_max_iterations > 0):  # fmt: skip
             raise ConfigError(

@@ -95,17 +95,18 @@ def _warm_start_options(settings: SolverConfig) -> dict:
 
 
 def _run_ipopt(tr: StepTranscription | PairTranscription, guess, settings: SolverConfig,
-               multipliers: tuple | None = None, *, last_stage: bool = False) -> SolveOutcome:
+               multipliers: tuple | None = None, *,
+               last_stage_mu_init: float | None = None) -> SolveOutcome:
     """IPOPT on ``tr`` from ``guess`` (and ``multipliers``: a primal-dual warm start, capped
     at ``warm_start_max_iterations`` so that a wandering start gives way to a cold retry,
-    unless ``last_stage``: the second stage of a cold solve, which has no retry after it and
-    runs to ``max_iterations``)."""
+    unless ``last_stage_mu_init`` is given: the barrier parameter of the second stage of a
+    cold solve, which has no retry after it and runs to ``max_iterations``)."""
     options = _ipopt_options(settings)
     if multipliers is not None:
         options |= _warm_start_options(settings)
-        if last_stage:
+        if last_stage_mu_init is not None:
             options["max_iter"] = settings.max_iterations
-            options["mu_init"] = settings.second_stage_mu_init
+            options["mu_init"] = last_stage_mu_init
     if settings.hessian == "exact" and tr.problem.lift_off_pitch_rate:
         # An impulse-free touchdown leaves the lift-off rate row, the impact's rows and the
         # touchdown speed bounds dependent at the optimum; IPOPT's permanent perturbation of
@@ -295,7 +296,11 @@ def solve_gait(problem: GaitProblem, *, warm_start: Gait | None = None) -> Gait:
         guess, kind = guess_from_gait(tr, warm_start), "warm-primal"
     tr.evaluation_time_s = 0.0
     if settings.name == "ipopt":
-        outcome = _run_ipopt(tr, guess, settings, multipliers, last_stage=first is not None)
+        mu_init = None
+        if first is not None:
+            mu_init = (settings.banded_stage_mu_init if label == COLD_UNBANDED_FIRST
+                       else settings.second_stage_mu_init)  # fmt: skip
+        outcome = _run_ipopt(tr, guess, settings, multipliers, last_stage_mu_init=mu_init)
     else:
         outcome = _run_snopt(tr.prog, guess, settings)
     if first is not None:
