@@ -4,7 +4,7 @@ Run from the repository root::
 
     python -m bench.solve_gait [--speeds -1,-0.5,0,0.5,1] [--solver ipopt] [--knots 18]
                                [--collocation hermite_simpson|lobatto]
-                               [--cold-start touchdown_first|standing]
+                               [--cold-start auto|touchdown_first|standing]
                                [--hessian exact,lbfgs] [--swing-foot-pitch whole_swing|touchdown]
                                [--out out/bench]
 
@@ -90,7 +90,7 @@ def main(argv: list[str] | None = None) -> None:
         help="reading of the paper's swing-foot pitch row (default: whole_swing)",
     )
     parser.add_argument("--cold-start", choices=COLD_STARTS, default=SolverConfig.cold_start,
-                        help="how a cold solve starts (default: touchdown_first)")
+                        help="how a cold solve starts (default: auto, standing under Lobatto)")
     parser.add_argument("--out", type=Path, default=Path("out/bench"))
     args = parser.parse_args(argv)
     try:

@@ -18,14 +18,15 @@ from cassie_model.cost import DEFAULT_POSTURE_WEIGHT
 
 FORMULATION_VERSION = 7
 """Bumped whenever the transcription changes what a given configuration solves."""
-LOBATTO_REVISION = 2
+LOBATTO_REVISION = 3
 """In the key of a Lobatto problem only; bumped whenever that transcription changes what it
-solves (2: the phase bands of :data:`optimize.dircon.LOBATTO_PHASE_BAND`)."""
+solves (2: the phase bands of :data:`optimize.dircon.LOBATTO_PHASE_BAND`; 3: the friction
+cones on the forces' Bezier control points)."""
 
 SOLVERS = ("ipopt", "snopt")
 HESSIANS = ("exact", "lbfgs")
 SWING_FOOT_PITCH_READINGS = ("whole_swing", "touchdown")
-COLD_STARTS = ("touchdown_first", "standing")
+COLD_STARTS = ("auto", "touchdown_first", "standing")
 COLLOCATIONS = ("hermite_simpson", "lobatto")
 SPEED_RANGE_MPS = (-2.0, 2.0)
 LATERAL_SPEED_RANGE_MPS = (-0.5, 0.5)
@@ -75,15 +76,16 @@ class SolverConfig:
     for minutes) instead of in CasADi's virtual machine."""
     exact_mu_init: float = 1e-4
     """IPOPT's first barrier parameter ``mu_init`` in a cold exact-Hessian solve."""
-    cold_start: str = "touchdown_first"
+    cold_start: str = "auto"
     """Exact-Hessian IPOPT, a solve with no gait to start from, under the whole-swing reading:
     ``touchdown_first`` solves the same problem with the touchdown-only reading from the
-    standing guess, then this one from that optimum (primal-dual); ``standing`` starts this
-    one from the standing guess directly. The first converges in fewer and steadier
-    iterations (docs/benchmarks.md, session 7). Under Lobatto collocation the first stage
-    also leaves the phase bands free, and with ``standing`` it leaves only them
-    (``optimize.solver._first_stage``). The ``lbfgs`` mode always starts directly: its
-    second stage needs more iterations than a warm start's cap."""
+    standing guess, then this one from that optimum (primal-dual); ``standing`` starts from
+    the standing guess; ``auto`` is ``standing`` under Lobatto collocation and
+    ``touchdown_first`` under Hermite-Simpson, the start each converges best from
+    (docs/benchmarks.md, sessions 7 and 21: under Lobatto the touchdown-only optimum leads
+    +1 m/s to a poorer one). Under Lobatto a cold solve passes through the program without
+    its phase bands too (``optimize.solver._cold_stages``). The ``lbfgs`` mode always starts
+    directly: its second stage needs more iterations than a warm start's cap."""
     tolerance: float = 1e-6
     """Constraint and optimality tolerance (relative, solver units)."""
     max_iterations: int = 3000
@@ -140,7 +142,8 @@ class GaitProblem:
     state repeats mirrored and shifted by the step's length and this height."""
     step_time_s: float = 0.4
     num_knots: int = 18
-    """Collocation knots over the step (>= 5)."""
+    """Collocation knots over the step (>= 5; odd under Lobatto collocation, where 11 keep
+    every dense-grid row under 1e-6: docs/benchmarks.md, sessions 20 and 21)."""
     refined_end_intervals: int = 2
     """Graded mesh: the first and last this many intervals are half as long as the others
     (lift-off and touchdown, where the motion changes fastest); 0 is the uniform mesh. With
@@ -154,7 +157,7 @@ class GaitProblem:
     accelerations, the dynamics at the knots and at the two interior Lobatto points
     ``(1 -+ 1/sqrt(5)) / 2`` of every interval, where the torques are free: order 6 in place
     of 4, at fewer knots; it needs an odd knot count, so that mid-step is a knot). The knot
-    count and cold start it was measured with: docs/benchmarks.md, session 20."""
+    count and cold start it was measured with: docs/benchmarks.md, sessions 20 and 21."""
     stance: str = "right"
     posture_weight: float = DEFAULT_POSTURE_WEIGHT
     """c in the cost ||u||^2 + c (torso and hip posture)^2 (N^2 m^2 / rad^2)."""

@@ -47,6 +47,7 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass, field, fields
 from functools import partial
+from math import comb
 
 import numpy as np
 from pydrake.autodiffutils import AutoDiffXd, ExtractGradient, ExtractValue, InitializeAutoDiff
@@ -86,7 +87,8 @@ LOBATTO_WEIGHTS = (1 / 12, 5 / 12, 5 / 12, 1 / 12)
 """Quadrature weights (times the interval's length) of the knot, the two nodes and the knot."""
 LOBATTO_INTERVAL_PHASES = (0.1, 0.19, 0.38, 0.5, 0.62, 0.81, 0.9)
 """Phases between the Lobatto nodes where the interpolated swing-foot height, foot distance,
-pelvis-to-stance distance, joint positions and speeds and the stance forces are bounded, and
+pelvis-to-stance distance, joint positions and speeds are bounded (the stance forces' cones:
+:func:`bezier_control_weights`), and
 the swing-foot pitch and stance toe points held within :data:`LOBATTO_PHASE_BAND`."""
 LOBATTO_PHASE_BAND = 2e-7
 """Between the Lobatto points, how far (rad, m) the quintic's swing-foot pitch may leave its
@@ -285,6 +287,22 @@ def lagrange_basis(s: float) -> tuple[float, float, float, float]:
                 b *= (s - sj) / (si - sj)
         out.append(float(b))
     return tuple(out)
+
+
+def bezier_control_weights() -> np.ndarray:
+    """Weights (2, 4) that make the two inner Bezier control points of a Lobatto interval's
+    force cubic from its values at the knot, the two :data:`LOBATTO_NODES` and the knot.
+
+    A cubic lies in the convex hull of its four control points (the outer two are the knot
+    values), so a convex set (a friction cone) that holds the four holds the whole cubic.
+
+    >>> w = bezier_control_weights(); np.round(w.sum(axis=1), 12).tolist()
+    [1.0, 1.0]
+    """
+    nodes = (0.0, *LOBATTO_NODES, 1.0)
+    bernstein = np.array([[comb(3, k) * s**k * (1 - s) ** (3 - k) for k in range(4)]
+                          for s in nodes])  # fmt: skip
+    return np.linalg.inv(bernstein)[1:3]
 
 
 def _dot(a, b):
@@ -1117,18 +1135,21 @@ class StepTranscription:
             self._mid_step_q(), description=f"{self.prefix}clearance",
         )  # fmt: skip
         mu = p.friction_coefficient
-        # dimensionless: the cones are scale-free; between the knots the forces are the
-        # quadratics of force_basis, held in the cones at INTERVAL_FORCE_PHASES too
+        # dimensionless: the cones are scale-free. Between the knots, Hermite-Simpson's forces
+        # are the quadratics of force_basis, held in the cones at INTERVAL_FORCE_PHASES too;
+        # Lobatto's are cubics, held in them whole by their inner Bezier control points (the
+        # nodes' values lie in their hull)
         if self.lobatto:
-            between = [sum(b * f for b, f in zip(lagrange_basis(s), (V.lam[j], V.lamc[2 * j],
-                                                                     V.lamc[2 * j + 1],
-                                                                     V.lam[j + 1]), strict=True))
-                       for j in range(self.N - 1) for s in LOBATTO_INTERVAL_PHASES]  # fmt: skip
+            forces = [*V.lam, *[sum(w * f for w, f in zip(weights, (V.lam[j], V.lamc[2 * j],
+                                                                    V.lamc[2 * j + 1],
+                                                                    V.lam[j + 1]), strict=True))
+                                for j in range(self.N - 1)
+                                for weights in bezier_control_weights()]]  # fmt: skip
         else:
-            between = [b0 * V.lam[j] + bc * V.lamc[j] + b1 * V.lam[j + 1]
-                       for j in range(self.N - 1)
-                       for b0, bc, b1 in map(force_basis, INTERVAL_FORCE_PHASES)]  # fmt: skip
-        forces = [*V.lam, *V.lamc, *between, V.impulse]
+            forces = [*V.lam, *V.lamc, *[b0 * V.lam[j] + bc * V.lamc[j] + b1 * V.lam[j + 1]
+                                         for j in range(self.N - 1) for b0, bc, b1 in
+                                         map(force_basis, INTERVAL_FORCE_PHASES)]]  # fmt: skip
+        forces.append(V.impulse)
         for f in forces:
             # front point: full cone; rear point: y only (its x is not a constraint direction)
             cone = f[0] * f[0] + f[1] * f[1] - mu * mu * f[2] * f[2]

@@ -166,7 +166,10 @@ class Gait:
         meta = yaml.safe_load(stem.with_suffix(".yaml").read_text())
         if not isinstance(meta, dict) or "problem" not in meta:
             raise ValueError(f"{stem.with_suffix('.yaml')} is not a gait file")
-        problem = yaml_load_typed(schema=GaitProblem, data=yaml.safe_dump(meta.pop("problem")))
+        stored = meta.pop("problem")
+        if isinstance(stored, dict):  # files from before the choice are Hermite-Simpson's
+            stored.setdefault("collocation", "hermite_simpson")
+        problem = yaml_load_typed(schema=GaitProblem, data=yaml.safe_dump(stored))
         meta.pop("problem_key", None)
         with np.load(stem.with_suffix(".npz"), allow_pickle=False) as arrays:
             data = {name: arrays[name] for name in ARRAY_FIELDS if name != "uc"}

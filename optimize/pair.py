@@ -83,6 +83,7 @@ class PairTranscription:
         self.pin = self.prog.AddLinearEqualityConstraint(pa - pb, 0.0)
         self.N, self.hs, self.times = self.a.N, self.a.hs, self.a.times
         self.lobatto, self.node_phases = self.a.lobatto, self.a.node_phases
+        self.task_phases = self.a.task_phases
         self.torque_limits, self.units = self.a.torque_limits, self.a.units
         self.jacobians = {**self.a.jacobians, **self.b.jacobians}
         self.posture_costs = [*self.a.posture_costs, *self.b.posture_costs]

@@ -228,33 +228,69 @@ def primal_dual_start(tr: StepTranscription, gait: Gait) -> tuple | None:
 COLD_TOUCHDOWN_FIRST = "cold, touchdown-only first"
 """``Gait.initial_guess`` of a cold solve started from the touchdown-only optimum."""
 
-
 COLD_UNBANDED_FIRST = "cold, without the Lobatto phase bands first"
 """``Gait.initial_guess`` of a cold Lobatto solve started from the optimum without the bands
 of :data:`optimize.dircon.LOBATTO_PHASE_BAND`."""
 
 
-def _first_stage(problem: GaitProblem) -> tuple[StepTranscription, str] | None:
-    """The relaxed transcription a cold exact-Hessian IPOPT solve starts from, with its
-    ``Gait.initial_guess`` label, or None (the solve starts from the standing guess).
+@dataclass
+class _Stage:
+    """A relaxation a cold solve passes through: its transcription, its label in
+    ``Gait.initial_guess`` and the barrier parameter of the stage after it."""
+
+    transcription: StepTranscription
+    label: str
+    next_mu_init: float
+
+
+def _cold_stages(problem: GaitProblem) -> list[_Stage]:
+    """The relaxed programs a cold exact-Hessian IPOPT solve passes through before its own,
+    each from the last one's optimum (primal-dual; the first from the standing guess).
 
     Under ``cold_start: touchdown_first`` and the whole-swing reading, the touchdown-only
-    reading; under Lobatto collocation, the program without its phase bands (whose narrow
-    two-sided bounds slow the barrier method from far away, while from the unbanded optimum
-    a few iterations hold them). Its rows are the problem's (only bounds differ), so its
-    multipliers carry over.
+    reading; then, under Lobatto collocation, the program without its phase bands, whose
+    narrow two-sided bounds slow the barrier method from far away, while from the unbanded
+    optimum a few iterations hold them. Their rows are the problem's (only bounds differ), so
+    the multipliers carry over.
     """
     settings = problem.solver
     if settings.name != "ipopt" or settings.hessian != "exact":
-        return None
-    touchdown = (settings.cold_start == "touchdown_first"
-                 and problem.swing_foot_pitch == "whole_swing")  # fmt: skip
+        return []
     lobatto = problem.collocation == "lobatto"
-    if not (touchdown or lobatto):
+    stages = []
+    cold_start = settings.cold_start
+    if cold_start == "auto":
+        cold_start = "standing" if lobatto else "touchdown_first"
+    if cold_start == "touchdown_first" and problem.swing_foot_pitch == "whole_swing":
+        relaxed = dataclasses.replace(problem, swing_foot_pitch="touchdown")
+        stages.append(_Stage(StepTranscription(relaxed, phase_bands=not lobatto),
+                             "touchdown-only first", settings.second_stage_mu_init))  # fmt: skip
+    if lobatto:
+        stages.append(_Stage(StepTranscription(problem, phase_bands=False),
+                             "without the Lobatto phase bands first",
+                             settings.banded_stage_mu_init))  # fmt: skip
+    return stages
+
+
+def _run_cold_stages(stages: list[_Stage], settings: SolverConfig):
+    """Solve ``stages`` in turn; ``(accumulated outcome, label, mu_init of the next stage)``
+    of the last, or None without stages. A failed stage is named in the label and the next
+    one starts from the standing guess again."""
+    if not stages:
         return None
-    relaxed = dataclasses.replace(problem, swing_foot_pitch="touchdown") if touchdown else problem
-    label = COLD_TOUCHDOWN_FIRST if touchdown else COLD_UNBANDED_FIRST
-    return StepTranscription(relaxed, phase_bands=not lobatto), label
+    total, labels, mu_init = None, [], None
+    for stage in stages:
+        relaxed = stage.transcription
+        if total is not None and total.success:
+            outcome = _run_ipopt(relaxed, total.x, settings, total.multipliers,
+                                 last_stage_mu_init=mu_init)  # fmt: skip
+        else:
+            outcome = _run_ipopt(relaxed, standing_guess(relaxed), settings)
+        labels.append(stage.label if outcome.success
+                      else f"{stage.label} (failed: {outcome.status})")  # fmt: skip
+        total = outcome if total is None else _after(total, outcome)
+        mu_init = stage.next_mu_init
+    return total, "cold, " + ", then ".join(labels), mu_init
 
 
 def _after(first: SolveOutcome, second: SolveOutcome) -> SolveOutcome:
@@ -271,23 +307,22 @@ def solve_gait(problem: GaitProblem, *, warm_start: Gait | None = None) -> Gait:
 
     ``warm_start``: a gait to start from; primal-dual (:func:`primal_dual_start`) when it
     qualifies, else primal-only (:func:`guess_from_gait`); with none, the standing guess, or
-    first the touchdown-only optimum (``SolverConfig.cold_start``). ``Gait.initial_guess``
-    records which (``cold``, :data:`COLD_TOUCHDOWN_FIRST`, :data:`COLD_UNBANDED_FIRST`,
-    ``warm-primal-dual`` or
-    ``warm-primal``); ``iterations`` and times count both stages of a two-stage solve.
+    first the relaxations of :func:`_cold_stages` (``SolverConfig.cold_start``, the
+    collocation). ``Gait.initial_guess`` records which (``cold``, :data:`COLD_TOUCHDOWN_FIRST`,
+    :data:`COLD_UNBANDED_FIRST`, both, ``warm-primal-dual`` or ``warm-primal``);
+    ``iterations`` and times count every stage.
     """
     problem.validate()
     tr = StepTranscription(problem)
     settings = problem.solver
-    multipliers, first = None, None
-    stage = _first_stage(problem) if warm_start is None else None
-    if stage is not None:
-        relaxed, label = stage
-        first = _run_ipopt(relaxed, standing_guess(relaxed), settings)
+    multipliers, first, mu_init = None, None, None
+    staged = _run_cold_stages(_cold_stages(problem), settings) if warm_start is None else None
+    if staged is not None:
+        first, kind, mu_init = staged
     if first is not None and first.success:
-        guess, multipliers, kind = first.x, first.multipliers, label
-    elif first is not None:  # recorded: the second stage starts from the standing guess
-        guess, kind = standing_guess(tr), f"{label}: failed, {first.status}; then cold"
+        guess, multipliers = first.x, first.multipliers
+    elif first is not None:  # recorded: the last stage starts from the standing guess
+        guess, kind, mu_init = standing_guess(tr), f"{kind}; then cold", None
     elif warm_start is None:
         guess, kind = standing_guess(tr), "cold"
     elif (start := primal_dual_start(tr, warm_start)) is not None:
@@ -296,10 +331,6 @@ def solve_gait(problem: GaitProblem, *, warm_start: Gait | None = None) -> Gait:
         guess, kind = guess_from_gait(tr, warm_start), "warm-primal"
     tr.evaluation_time_s = 0.0
     if settings.name == "ipopt":
-        mu_init = None
-        if first is not None:
-            mu_init = (settings.banded_stage_mu_init if label == COLD_UNBANDED_FIRST
-                       else settings.second_stage_mu_init)  # fmt: skip
         outcome = _run_ipopt(tr, guess, settings, multipliers, last_stage_mu_init=mu_init)
     else:
         outcome = _run_snopt(tr.prog, guess, settings)

@@ -21,7 +21,7 @@ from optimize.gait import ARRAY_FIELDS, Gait
 from optimize.initial_guess import standing_guess
 from optimize.nlp import ProgramNlp, num_nlp_constraints
 from optimize.quaternion import position_rate, quaternion_rate
-from optimize.solver import COLD_UNBANDED_FIRST, _first_stage, primal_dual_start
+from optimize.solver import COLD_UNBANDED_FIRST, _cold_stages, primal_dual_start
 from optimize.validate import DenseTrajectory, impact_map
 
 KNOTS = 6
@@ -255,10 +255,14 @@ def test_solver_arrays_load_back_and_older_files_have_none(transcription, guess,
     with np.load(tmp_path / "g.npz") as arrays:  # a file written before the solver arrays
         old = {name: arrays[name] for name in ARRAY_FIELDS}
     np.savez(tmp_path / "old.npz", **old)
-    (tmp_path / "old.yaml").write_text(
-        (tmp_path / "g.yaml").read_text().replace("initial_guess: warm-primal-dual\n", "")
-    )
+    text = (tmp_path / "g.yaml").read_text()
+    assert "  collocation: hermite_simpson\n" in text
+    (tmp_path / "old.yaml").write_text(text.replace("initial_guess: warm-primal-dual\n", "")
+                                       .replace("  collocation: hermite_simpson\n", ""))
     old_gait = Gait.load(tmp_path / "old")
+    # a file from before the collocation choice is Hermite-Simpson's, whatever the default
+    assert old_gait.problem.collocation == "hermite_simpson"
+    assert old_gait.problem.key() == gait.problem.key()
     assert old_gait.multipliers is None and old_gait.decision.shape == (0,)
     assert old_gait.initial_guess == ""
     assert primal_dual_start(tr, old_gait) is None
@@ -436,13 +440,16 @@ def test_lobatto_task_configurations_lie_on_their_quintics():
 
 
 def test_a_cold_lobatto_solve_first_leaves_only_the_phase_bands_free():
-    """The first stage of a cold Lobatto solve (``cold_start: standing``) is the same program
+    """The relaxations of a cold Lobatto solve: with ``cold_start: standing`` the same program
     (rows, variables) with only the phase rows' pitch and stance-point bounds opened, from
-    +-LOBATTO_PHASE_BAND to infinite; so its multipliers start the banded solve."""
+    +-LOBATTO_PHASE_BAND to infinite, so that its multipliers start the banded solve; with
+    ``touchdown_first`` the touchdown-only reading before it. None under Hermite-Simpson from
+    standing."""
     problem = GaitProblem(speed_mps=0.3, num_knots=7, collocation="lobatto",
                           solver=SolverConfig(cold_start="standing"))  # fmt: skip
-    relaxed, label = _first_stage(problem)
-    assert label == COLD_UNBANDED_FIRST and not relaxed.phase_bands
+    (stage,) = _cold_stages(problem)
+    relaxed = stage.transcription
+    assert "cold, " + stage.label == COLD_UNBANDED_FIRST and not relaxed.phase_bands
     banded = StepTranscription(problem)
     a, b = ProgramNlp(banded.prog), ProgramNlp(relaxed.prog)
     assert a.num_constraints == b.num_constraints
@@ -453,8 +460,12 @@ def test_a_cold_lobatto_solve_first_leaves_only_the_phase_bands_free():
     np.testing.assert_array_equal(a.constraint_upper[differ], LOBATTO_PHASE_BAND)
     np.testing.assert_array_equal(a.constraint_lower[differ], -LOBATTO_PHASE_BAND)
     assert np.isinf(b.constraint_upper[differ]).all() and np.isinf(b.constraint_lower[differ]).all()
-    assert _first_stage(dataclasses.replace(problem, collocation="hermite_simpson",
-                                            num_knots=6)) is None  # fmt: skip
+    touchdown = dataclasses.replace(problem, solver=SolverConfig(cold_start="touchdown_first"))
+    first, second = _cold_stages(touchdown)
+    assert first.transcription.problem.swing_foot_pitch == "touchdown"
+    assert not first.transcription.phase_bands and second.label == stage.label
+    assert _cold_stages(dataclasses.replace(problem, collocation="hermite_simpson",
+                                            num_knots=6)) == []  # fmt: skip
 
 
 def test_lobatto_torques_and_forces_pass_through_the_node_values():
