@@ -20,7 +20,10 @@ from gaitlib.core.manifest import Manifest, verify
 from gaitlib.core.virtual_constraints import FitConfig
 from optimize.config import ConfigError, GaitProblem
 
-TEMPLATE = GaitProblem(num_knots=6)
+HS = "hermite_simpson"
+"""The transcription these tests' references were solved with."""
+
+TEMPLATE = GaitProblem(collocation=HS, num_knots=6)
 
 
 def build(cache, speeds, **kwargs):
@@ -95,7 +98,7 @@ def test_rerun_reuses_verified_gaits_unless_forced_or_changed(tmp_path):
     build(tmp_path, [0.0, 0.1])
     assert all(r.reused for r in build(tmp_path, [0.0, 0.1]))
     assert not any(r.reused for r in build(tmp_path, [0.0, 0.1], force=True))
-    changed = GaitProblem(num_knots=7)
+    changed = GaitProblem(collocation=HS, num_knots=7)
     results = build(tmp_path, [0.0, 0.1, 0.2], problem_template=changed)
     assert not any(r.reused for r in results)
     assert GaitLibrary.load(tmp_path).gait(0.1).problem.num_knots == 7
@@ -233,7 +236,8 @@ from gaitlib_synthetic import fake_solve, synthetic_cost
 from gaitlib.core.builder import build_library
 from optimize.config import GaitProblem
 build_library([round(0.1 * i, 1) for i in range(-5, 6)], cache_dir=Path(sys.argv[1]),
-              problem_template=GaitProblem(num_knots=6), executor="inline",
+              problem_template=GaitProblem(collocation="hermite_simpson", num_knots=6),
+              executor="inline",
               solve=partial(fake_solve, delay_s=0.15))
 """
 

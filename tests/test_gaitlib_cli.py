@@ -17,6 +17,9 @@ import gaitlib.report as report_cli
 from gaitlib.core.builder import build_library
 from optimize.config import GaitProblem
 
+HS = "hermite_simpson"
+"""The transcription these tests' references were solved with."""
+
 
 @pytest.mark.parametrize(
     "args, message",
@@ -28,8 +31,10 @@ from optimize.config import GaitProblem
         (["--speeds", "0.5", "--knots", "3"], "3 knots: at least 5 are needed"),
         (["--speeds", "0.5", "--workers", "0"], "--workers 0: at least 1"),
         (["--speeds", "0.5", "--scheduler", "tcp://x:1"], "--scheduler needs --executor dask"),
-        (["--speeds", "0.5", "--executor", "dask", "--scheduler-timeout", "0"],
-         "--scheduler-timeout 0: it must be positive"),
+        (
+            ["--speeds", "0.5", "--executor", "dask", "--scheduler-timeout", "0"],
+            "--scheduler-timeout 0: it must be positive",
+        ),
         (["--speeds", "0.5", "--config", "/no/such.yaml"], "cannot read config"),
         (["--speeds", "0.5", "--executor", "mpi"], "invalid choice: 'mpi'"),
         (["--speeds", "0.5", "--degree", "0"], "Bezier degree 0 must be >= 1"),
@@ -55,7 +60,7 @@ def fake_build(fail=None):
 def test_build_json_lists_every_gait(tmp_path, capsys, monkeypatch):
     monkeypatch.setattr(build_cli, "build_library", fake_build())
     args = ["--speeds", "-0.1:0.1:0.1", "--cache", str(tmp_path), "--executor", "inline",
-            "--knots", "6"]  # fmt: skip
+            "--knots", "6", "--collocation", HS]  # fmt: skip
     code, out, _ = run_main(build_cli.main, [*args, "--json"], capsys)
     assert code == 0
     gaits = json.loads(out)["gaits"]
@@ -73,7 +78,18 @@ def test_build_json_lists_every_gait(tmp_path, capsys, monkeypatch):
 
 def test_build_exits_1_when_a_gait_failed(tmp_path, capsys, monkeypatch):
     monkeypatch.setattr(build_cli, "build_library", fake_build({0.1: "always"}))
-    args = ["--speeds", "0,0.1", "--cache", str(tmp_path), "--executor", "inline", "--knots", "6"]
+    args = [
+        "--speeds",
+        "0,0.1",
+        "--cache",
+        str(tmp_path),
+        "--executor",
+        "inline",
+        "--knots",
+        "6",
+        "--collocation",
+        HS,
+    ]
     code, out, _ = run_main(build_cli.main, args, capsys)
     assert code == 1
     assert "failed" in out and "Infeasible (synthetic)" in out and "1 failed" in out
@@ -82,7 +98,7 @@ def test_build_exits_1_when_a_gait_failed(tmp_path, capsys, monkeypatch):
 @pytest.fixture()
 def cache(tmp_path):
     folder = tmp_path / "cache"
-    template = GaitProblem(num_knots=6)
+    template = GaitProblem(collocation=HS, num_knots=6)
     build_library([0.0, 0.2, 0.4], cache_dir=folder, problem_template=template,
                   executor="inline", solve=partial(fake_solve, fail={0.4: "always"}))  # fmt: skip
     return folder

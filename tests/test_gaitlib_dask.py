@@ -33,6 +33,9 @@ from gaitlib.core.builder import build_library
 from gaitlib.core.library import GaitLibrary
 from gaitlib.core.manifest import Manifest
 
+HS = "hermite_simpson"
+"""The transcription these tests' references were solved with."""
+
 TESTS = Path(__file__).resolve().parent
 REPO = TESTS.parent
 DASK = shutil.which("dask", path=str(Path(sys.executable).parent)) or shutil.which("dask")
@@ -182,6 +185,7 @@ def test_a_grid_is_built_on_two_dask_worker_processes(cluster, tmp_path, capsys,
     monkeypatch.setattr(build_cli, "build_library", partial(build_library, solve=solve))
     cache = tmp_path / "cache"
     argv = ["--speeds", "0,0.1", "--step-height", "-0.05:0.05:0.05", "--knots", "6",
+            "--collocation", HS,
             "--executor", "dask", "--scheduler", cluster.address, "--workers", "2",
             "--cache", str(cache), "--json"]  # fmt: skip
     code, out, err = run_main(build_cli.main, argv, capsys)
@@ -221,6 +225,7 @@ def test_an_unreachable_scheduler_is_one_error_line(tmp_path):
     started = time.monotonic()
     result = subprocess.run(
         [sys.executable, "-m", "gaitlib.build", "--speeds", "0", "--knots", "6",
+         "--collocation", HS,
          "--executor", "dask", "--scheduler", address, "--scheduler-timeout", "1",
          "--cache", str(tmp_path)],
         capture_output=True, text=True, timeout=120,
@@ -240,6 +245,7 @@ def test_the_real_build_command_solves_on_the_dask_workers(cluster, tmp_path):
     cache = tmp_path / "cache"
     result = subprocess.run(
         [sys.executable, "-m", "gaitlib.build", "--speeds", "0,0.1", "--knots", "8",
+         "--collocation", HS,
          "--executor", "dask", "--scheduler", cluster.address, "--workers", "2",
          "--cache", str(cache), "--json"],
         capture_output=True, text=True, timeout=1200,

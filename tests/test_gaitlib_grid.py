@@ -21,7 +21,10 @@ from gaitlib.core.manifest import MANIFEST_NAME, Manifest
 from gaitlib.core.plots import write_report
 from optimize.config import GaitProblem
 
-TEMPLATE = GaitProblem(num_knots=6)
+HS = "hermite_simpson"
+"""The transcription these tests' references were solved with."""
+
+TEMPLATE = GaitProblem(collocation=HS, num_knots=6)
 ACTUATORS = [f"{joint}_{side}" for side in ("left", "right")
              for joint in ("hip_roll", "hip_yaw", "hip_pitch", "knee", "toe")]  # fmt: skip
 SPEEDS = [0.0, 0.1, 0.2]

@@ -13,6 +13,9 @@ from gaitlib.core.virtual_constraints import GaitFit, fit_gait, sample_outputs
 from optimize.config import GaitProblem
 from optimize.gait import gait_file_stem
 
+HS = "hermite_simpson"
+"""The transcription these tests' references were solved with."""
+
 
 def hand_fit(speed_mps: float, seed: int) -> GaitFit:
     rng = np.random.default_rng(seed)
@@ -97,9 +100,11 @@ def test_an_empty_library_has_no_outputs():
 def cache(tmp_path):
     manifest = Manifest(tmp_path)
     for speed in (0.0, 0.2):
-        gait = synthetic_gait(GaitProblem(speed_mps=speed, num_knots=6))
+        gait = synthetic_gait(GaitProblem(collocation=HS, speed_mps=speed, num_knots=6))
         manifest.store(gait, fit_gait(gait), stem=gait_file_stem(speed), initial_guess="cold")
-    failed = synthetic_gait(GaitProblem(speed_mps=0.4, num_knots=6), status="failed")
+    failed = synthetic_gait(
+        GaitProblem(collocation=HS, speed_mps=0.4, num_knots=6), status="failed"
+    )
     manifest.store(failed, None, stem=gait_file_stem(0.4), initial_guess="cold")
     return tmp_path
 

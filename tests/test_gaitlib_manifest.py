@@ -9,10 +9,13 @@ from gaitlib.core.manifest import Manifest, ManifestEntry, ManifestError, remove
 from gaitlib.core.virtual_constraints import fit_gait
 from optimize.config import GaitProblem
 
+HS = "hermite_simpson"
+"""The transcription these tests' references were solved with."""
+
 
 @pytest.fixture()
 def stored(tmp_path):
-    gait = synthetic_gait(GaitProblem(speed_mps=0.3, num_knots=6))
+    gait = synthetic_gait(GaitProblem(collocation=HS, speed_mps=0.3, num_knots=6))
     manifest = Manifest(tmp_path)
     entry = manifest.store(gait, fit_gait(gait), stem="gait_p0_30", initial_guess="cold")
     return manifest, entry
@@ -24,7 +27,10 @@ def test_store_writes_three_checksummed_files_and_the_manifest(stored, tmp_path)
     assert verify(entry, tmp_path) == []
     reloaded = Manifest.load(tmp_path)
     assert reloaded.entries == manifest.entries
-    assert reloaded.entries["gait_p0_30"].problem_key == GaitProblem(0.3, num_knots=6).key()
+    assert (
+        reloaded.entries["gait_p0_30"].problem_key
+        == GaitProblem(0.3, collocation=HS, num_knots=6).key()
+    )
     assert entry.status == "solved" and entry.iterations == 7 and entry.cost["total"] > 0
 
 
@@ -42,14 +48,14 @@ def test_altered_and_missing_files_are_named(stored, tmp_path):
 
 
 def test_failed_gait_has_no_fit(tmp_path):
-    gait = synthetic_gait(GaitProblem(speed_mps=-0.3, num_knots=6), status="failed")
+    gait = synthetic_gait(GaitProblem(collocation=HS, speed_mps=-0.3, num_knots=6), status="failed")
     entry = Manifest(tmp_path).store(gait, None, stem="gait_m0_30", initial_guess="cold")
     assert entry.status == "failed" and entry.fit_name is None
     assert sorted(entry.sha256) == ["gait_m0_30.npz", "gait_m0_30.yaml"]
 
 
 def test_solved_gait_without_fit_is_refused(tmp_path):
-    gait = synthetic_gait(GaitProblem(speed_mps=0.3, num_knots=6))
+    gait = synthetic_gait(GaitProblem(collocation=HS, speed_mps=0.3, num_knots=6))
     with pytest.raises(ValueError, match="needs its fit"):
         Manifest(tmp_path).store(gait, None, stem="gait_p0_30", initial_guess="cold")
 

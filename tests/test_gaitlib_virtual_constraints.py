@@ -13,10 +13,13 @@ from gaitlib.core import bezier
 from gaitlib.core.virtual_constraints import FitConfig, GaitFit, fit_gait, sample_outputs
 from optimize.config import GaitProblem
 
+HS = "hermite_simpson"
+"""The transcription these tests' references were solved with."""
+
 
 @pytest.fixture(scope="module")
 def gait():
-    return synthetic_gait(GaitProblem(speed_mps=0.5, num_knots=10))
+    return synthetic_gait(GaitProblem(collocation=HS, speed_mps=0.5, num_knots=10))
 
 
 @pytest.fixture(scope="module")

@@ -39,6 +39,9 @@ from optimize.initial_guess import standing_guess
 from optimize.nlp import ProgramNlp
 from optimize.symbolic import SymbolicStep
 
+HS = "hermite_simpson"
+"""The transcription these tests' references were solved with."""
+
 TOLERANCE = 1e-9
 HESSIAN_STEP = 1e-6
 HESSIAN_TOLERANCE = 1e-5
@@ -53,7 +56,7 @@ def _assert_close(actual, expected, name: str, tolerance: float = TOLERANCE) -> 
 
 @pytest.fixture(scope="module")
 def tr() -> StepTranscription:
-    return StepTranscription(GaitProblem(speed_mps=0.5, num_knots=6))
+    return StepTranscription(GaitProblem(collocation=HS, speed_mps=0.5, num_knots=6))
 
 
 @pytest.fixture(scope="module")
@@ -122,7 +125,8 @@ def test_symbolic_function_matches_drake_evaluator(tr, symbolic, name):
 
 def test_graded_mesh_and_lift_off_rate_have_their_twins():
     """A graded mesh (one function per interval length) with the lift-off pitch-rate row."""
-    tr = StepTranscription(GaitProblem(speed_mps=0.5, num_knots=7, refined_end_intervals=1,
+    tr = StepTranscription(GaitProblem(collocation=HS,
+                                       speed_mps=0.5, num_knots=7, refined_end_intervals=1,
                                        lift_off_pitch_rate=True))  # fmt: skip
     symbolic = SymbolicStep(tr)
     assert {"quat", "quat_hb", "interval", "interval_hb"} <= set(symbolic.functions)
@@ -145,7 +149,8 @@ def test_graded_mesh_and_lift_off_rate_have_their_twins():
 
 def test_swing_pitch_rate_row_has_its_twin():
     """The knot function with the swing-foot pitch-rate row (``swing_pitch_rate``)."""
-    tr = StepTranscription(GaitProblem(speed_mps=0.5, num_knots=7, refined_end_intervals=1,
+    tr = StepTranscription(GaitProblem(collocation=HS,
+                                       speed_mps=0.5, num_knots=7, refined_end_intervals=1,
                                        swing_pitch_rate=True))  # fmt: skip
     symbolic = SymbolicStep(tr)
     function = symbolic.functions["knot"]

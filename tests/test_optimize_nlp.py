@@ -10,6 +10,9 @@ from optimize.dircon import StepTranscription
 from optimize.initial_guess import standing_guess
 from optimize.nlp import ProgramNlp, solve_ipopt
 
+HS = "hermite_simpson"
+"""The transcription these tests' references were solved with."""
+
 
 def _dense_jacobian(nlp: ProgramNlp, x: np.ndarray) -> np.ndarray:
     J = np.zeros((nlp.num_constraints, len(x)))
@@ -36,7 +39,7 @@ def test_constrained_quadratic_has_its_closed_form_optimum():
 
 def test_step_jacobian_matches_finite_differences_on_its_declared_pattern():
     """The sparsity patterns the transcription declares hold every nonzero of its Jacobian."""
-    tr = StepTranscription(GaitProblem(speed_mps=0.3, num_knots=5))
+    tr = StepTranscription(GaitProblem(collocation=HS, speed_mps=0.3, num_knots=5))
     x = standing_guess(tr)
     x = x + np.random.default_rng(1).normal(scale=1e-3, size=len(x))
     nlp = ProgramNlp(tr.prog, tr.jacobians)
@@ -60,7 +63,7 @@ def test_closed_form_jacobian_columns_equal_full_autodiff():
     """Knot and midpoint Jacobians (AutoDiff over the state, the linear columns in closed
     form) and the interval tasks' (no AutoDiff) equal AutoDiff over every variable, at a
     random point."""
-    tr = StepTranscription(GaitProblem(speed_mps=0.3, num_knots=5))
+    tr = StepTranscription(GaitProblem(collocation=HS, speed_mps=0.3, num_knots=5))
     rng = np.random.default_rng(2)
     x = standing_guess(tr) + rng.normal(scale=0.05, size=tr.prog.num_vars())
     bindings = {b.evaluator().get_description(): b for b in tr.prog.GetAllConstraints()}
@@ -76,7 +79,7 @@ def test_closed_form_jacobian_columns_equal_full_autodiff():
 
 
 def test_bounds_come_from_the_bounding_boxes():
-    tr = StepTranscription(GaitProblem(speed_mps=0.3, num_knots=5))
+    tr = StepTranscription(GaitProblem(collocation=HS, speed_mps=0.3, num_knots=5))
     nlp = ProgramNlp(tr.prog)
     index = tr.prog.FindDecisionVariableIndices(tr.vars.u[0])
     assert np.all(nlp.lower[index] >= -1.0) and np.all(nlp.upper[index] <= 1.0)

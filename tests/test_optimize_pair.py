@@ -30,6 +30,9 @@ from optimize.solver import solve_gait, solve_gait_pair
 from optimize.symbolic import SymbolicStep
 from optimize.validate import PERIODICITY_TOLERANCE, impact_map, periodicity_residual
 
+HS = "hermite_simpson"
+"""The transcription these tests' references were solved with."""
+
 KNOTS = 7
 SPEED_MPS = 0.3
 LATERAL_MPS = 0.2
@@ -42,7 +45,7 @@ DENSE_TOLERANCE = 3e-3
 
 @pytest.fixture(scope="module")
 def straight():
-    return solve_gait(GaitProblem(speed_mps=SPEED_MPS, num_knots=KNOTS))
+    return solve_gait(GaitProblem(collocation=HS, speed_mps=SPEED_MPS, num_knots=KNOTS))
 
 
 @pytest.fixture(scope="module")
@@ -52,7 +55,8 @@ def lateral(straight, tmp_path_factory):
     straight.save(out / "straight")
     result = subprocess.run(
         [sys.executable, "-m", "optimize.solve", "--speed", str(SPEED_MPS), "--lateral-speed",
-         str(LATERAL_MPS), "--knots", str(KNOTS), "--warm-start", str(out / "straight"),
+         str(LATERAL_MPS), "--knots", str(KNOTS),
+                           "--collocation", HS, "--warm-start", str(out / "straight"),
          "--no-replay", "--out", str(out), "--json"],
         capture_output=True, text=True, timeout=600,
     )  # fmt: skip
@@ -145,7 +149,7 @@ def test_lateral_speed_is_refused_outside_its_range_and_by_one_step():
     with pytest.raises(ConfigError, match=r"lateral speed 0.7 m/s is outside \[-0.5, 0.5\] m/s"):
         GaitProblem(lateral_speed_mps=0.7).validate()
     with pytest.raises(ConfigError, match="a lateral gait is a two-step pair"):
-        StepTranscription(GaitProblem(lateral_speed_mps=0.2, num_knots=KNOTS))
+        StepTranscription(GaitProblem(collocation=HS, lateral_speed_mps=0.2, num_knots=KNOTS))
 
 
 def test_one_step_records_are_as_before(straight):

@@ -23,6 +23,9 @@ from optimize.gait import Gait
 from optimize.solver import COLD_TOUCHDOWN_FIRST
 from optimize.validate import PERIODICITY_TOLERANCE, periodicity_residual
 
+HS = "hermite_simpson"
+"""The transcription these tests' references were solved with."""
+
 KNOTS = "8"
 REFERENCE_COST = 3780.8  # N^2 m^2 s, the cold solve at 0.3 m/s (docs/benchmarks.md, session 14)
 REFERENCE_WARM_COST = 3814.5  # at 0.4 m/s, warm from the 0.3 m/s gait
@@ -46,6 +49,7 @@ def solved(tmp_path_factory):
     out = tmp_path_factory.mktemp("gait")
     result = subprocess.run(
         [sys.executable, "-m", "optimize.solve", "--speed", "0.3", "--knots", KNOTS,
+         "--collocation", HS,
          "--no-replay", "--out", str(out), "--json"],
         capture_output=True, text=True, timeout=600,
     )  # fmt: skip
@@ -86,6 +90,7 @@ def warm(solved, tmp_path_factory):
     out = tmp_path_factory.mktemp("warm")
     result = subprocess.run(
         [sys.executable, "-m", "optimize.solve", "--speed", "0.4", "--knots", KNOTS,
+         "--collocation", HS,
          "--warm-start", solved["files"]["gait"], "--no-replay", "--out", str(out), "--json"],
         capture_output=True, text=True, timeout=600,
     )  # fmt: skip
@@ -110,7 +115,9 @@ def test_gait_keeps_its_multipliers_and_warm_starts_primal_dual(solved, warm):
 def test_the_quasi_newton_mode_reaches_the_same_optimum(solved, tmp_path):
     """``--hessian lbfgs`` (IPOPT's L-BFGS on Drake AutoDiff Jacobians) solves the same
     problem to the exact-Hessian reference cost (about a minute here)."""
-    lbfgs = _solve(["--speed", "0.3", "--knots", KNOTS, "--hessian", "lbfgs"], tmp_path)
+    lbfgs = _solve(
+        ["--speed", "0.3", "--knots", KNOTS, "--collocation", HS, "--hessian", "lbfgs"], tmp_path
+    )
     assert "lbfgs Hessian" in lbfgs["solver_status"]
     assert lbfgs["cost"]["total"] == pytest.approx(REFERENCE_COST, rel=COST_TOLERANCE)
     assert max(lbfgs["max_violation"].values()) <= DENSE_TOLERANCE, lbfgs["max_violation"]

@@ -23,6 +23,9 @@ from optimize.replay import walking_positions
 from optimize.solver import solve_gait
 from optimize.validate import PERIODICITY_TOLERANCE, periodicity_residual
 
+HS = "hermite_simpson"
+"""The transcription these tests' references were solved with."""
+
 KNOTS = 7
 SPEED_MPS = 0.3
 SHIPPED = Path(__file__).resolve().parents[1] / "library_cache"
@@ -34,7 +37,9 @@ SHIPPED = Path(__file__).resolve().parents[1] / "library_cache"
     ids=["up", "down"],
 )
 def staircase(request):
-    problem = GaitProblem(speed_mps=SPEED_MPS, num_knots=KNOTS, step_height_m=request.param)
+    problem = GaitProblem(
+        collocation=HS, speed_mps=SPEED_MPS, num_knots=KNOTS, step_height_m=request.param
+    )
     return solve_gait(problem)
 
 
@@ -115,7 +120,7 @@ def staircase_line():
     """Coarse gaits at 0.3 m/s and step heights 0, 0.05 and 0.1 m, each warm from the last."""
     gaits, start = {}, None
     for h in (0.1, 0.05, 0.0):
-        problem = GaitProblem(speed_mps=SPEED_MPS, num_knots=KNOTS, step_height_m=h)
+        problem = GaitProblem(collocation=HS, speed_mps=SPEED_MPS, num_knots=KNOTS, step_height_m=h)
         gaits[h] = start = solve_gait(problem, warm_start=start)
         assert start.status == "solved", start.solver_status
     return gaits

@@ -24,12 +24,15 @@ from optimize.quaternion import position_rate, quaternion_rate
 from optimize.solver import COLD_UNBANDED_FIRST, _cold_stages, primal_dual_start
 from optimize.validate import DenseTrajectory, impact_map
 
+HS = "hermite_simpson"
+"""The transcription these tests' references were solved with."""
+
 KNOTS = 6
 
 
 @pytest.fixture(scope="module")
 def transcription():
-    return StepTranscription(GaitProblem(speed_mps=0.3, num_knots=KNOTS))
+    return StepTranscription(GaitProblem(collocation=HS, speed_mps=0.3, num_knots=KNOTS))
 
 
 @pytest.fixture(scope="module")
@@ -42,7 +45,11 @@ def graded():
     """A graded mesh and the lift-off pitch rate: the options the default problem leaves off."""
     return StepTranscription(
         GaitProblem(
-            speed_mps=0.3, num_knots=KNOTS + 1, refined_end_intervals=1, lift_off_pitch_rate=True
+            collocation=HS,
+            speed_mps=0.3,
+            num_knots=KNOTS + 1,
+            refined_end_intervals=1,
+            lift_off_pitch_rate=True,
         )
     )
 
@@ -95,7 +102,7 @@ def test_graded_mesh_halves_the_end_intervals(graded, graded_guess):
     assert tr.times[0] == 0.0 and tr.times[-1] == T
     np.testing.assert_allclose(np.diff(tr.times), tr.hs)
     assert tr._quadrature_weights().sum() == pytest.approx(T)
-    np.testing.assert_array_equal(interval_lengths(GaitProblem(num_knots=KNOTS,
+    np.testing.assert_array_equal(interval_lengths(GaitProblem(collocation=HS, num_knots=KNOTS,
                                                                refined_end_intervals=0)),
                                   np.full(KNOTS - 1, 0.4 / (KNOTS - 1)))  # fmt: skip
     # the dense trajectory interpolates each interval on its own length
@@ -167,7 +174,9 @@ def test_impact_map_enforces_the_new_contact_and_loses_energy(transcription, gue
 
 def test_mirrored_left_stance_step_has_the_same_cost_and_residuals(transcription, guess):
     right = transcription
-    left = StepTranscription(GaitProblem(speed_mps=0.3, num_knots=KNOTS, stance="left"))
+    left = StepTranscription(
+        GaitProblem(collocation=HS, speed_mps=0.3, num_knots=KNOTS, stance="left")
+    )
     coords = right.model.coords
     mirrored = np.zeros(left.prog.num_vars())
     mirror_by_name = {"q": coords.mirror_q, "qc": coords.mirror_q, "v": coords.mirror_v,
@@ -257,8 +266,11 @@ def test_solver_arrays_load_back_and_older_files_have_none(transcription, guess,
     np.savez(tmp_path / "old.npz", **old)
     text = (tmp_path / "g.yaml").read_text()
     assert "  collocation: hermite_simpson\n" in text
-    (tmp_path / "old.yaml").write_text(text.replace("initial_guess: warm-primal-dual\n", "")
-                                       .replace("  collocation: hermite_simpson\n", ""))
+    (tmp_path / "old.yaml").write_text(
+        text.replace("initial_guess: warm-primal-dual\n", "").replace(
+            "  collocation: hermite_simpson\n", ""
+        )
+    )
     old_gait = Gait.load(tmp_path / "old")
     # a file from before the collocation choice is Hermite-Simpson's, whatever the default
     assert old_gait.problem.collocation == "hermite_simpson"
@@ -277,13 +289,16 @@ def test_primal_dual_start_needs_a_solved_ipopt_gait_of_the_same_transcription(
     np.testing.assert_array_equal(x, guess)
     np.testing.assert_array_equal(mult_g, gait.mult_g)
     np.testing.assert_array_equal(mult_x_U, gait.mult_x_U)
-    other_speed = dataclasses.replace(gait, problem=GaitProblem(speed_mps=0.4, num_knots=KNOTS))
+    other_speed = dataclasses.replace(
+        gait, problem=GaitProblem(collocation=HS, speed_mps=0.4, num_knots=KNOTS)
+    )
     assert primal_dual_start(tr, other_speed) is not None  # the speed is only a bound
     for change in [{"status": "failed"}, {"solver": "snopt"}, {"mult_g": gait.mult_g[:-1]},
                    {"decision": guess[:-1]},
-                   {"problem": GaitProblem(speed_mps=0.3, num_knots=KNOTS, stance="left")},
-                   {"problem": GaitProblem(speed_mps=0.3, num_knots=KNOTS + 1)},
-                   {"problem": GaitProblem(speed_mps=0.3, num_knots=KNOTS,
+                   {"problem": GaitProblem(collocation=HS,
+                                           speed_mps=0.3, num_knots=KNOTS, stance="left")},
+                   {"problem": GaitProblem(collocation=HS, speed_mps=0.3, num_knots=KNOTS + 1)},
+                   {"problem": GaitProblem(collocation=HS, speed_mps=0.3, num_knots=KNOTS,
                                            refined_end_intervals=1)}]:  # fmt: skip
         assert primal_dual_start(tr, dataclasses.replace(gait, **change)) is None, change
     tr.problem.solver.primal_dual_warm_start = False
@@ -318,8 +333,10 @@ def test_problem_key_changes_with_every_setting():
     assert GaitProblem(lift_off_pitch_rate=False).key() != base.key()
     assert GaitProblem(swing_pitch_rate=True).key() != base.key()
     assert GaitProblem(foot_distance_margin_m=0.0).key() != base.key()
-    assert GaitProblem(collocation="lobatto", num_knots=11).key() != GaitProblem(
-        num_knots=11).key()
+    assert (
+        GaitProblem(collocation="lobatto", num_knots=11).key()
+        != GaitProblem(collocation=HS, num_knots=11).key()
+    )
     assert GaitProblem(collocation="hermite_simpson").key() == base.key()
     warm = GaitProblem()
     warm.solver.warm_start_mu_init = 1e-3  # shapes only where a warm solve starts
@@ -339,7 +356,9 @@ def test_every_evaluator_matches_its_bounds(transcription, guess):
 
 def test_foot_distance_margin_bounds_every_collocation_point():
     """Knots, midpoints and interval phases keep the paper's 0.2 m plus the margin."""
-    p = GaitProblem(num_knots=7, refined_end_intervals=1, foot_distance_margin_m=1e-3)
+    p = GaitProblem(
+        collocation=HS, num_knots=7, refined_end_intervals=1, foot_distance_margin_m=1e-3
+    )
     tr = StepTranscription(p)
     floor = p.min_foot_distance_m + 1e-3
     n_eq = tr.model.nv + 3 * 7 + 1
@@ -356,7 +375,7 @@ def test_foot_distance_margin_bounds_every_collocation_point():
 def test_swing_pitch_rate_is_the_swing_foots_and_held_inside_the_swing():
     """With ``swing_pitch_rate`` the knot's last row is the swing foot's pitch rate
     (finite differences of its pitch along qdot), held at 0 at interior knots only."""
-    tr = StepTranscription(GaitProblem(num_knots=7, refined_end_intervals=1,
+    tr = StepTranscription(GaitProblem(collocation=HS, num_knots=7, refined_end_intervals=1,
                                        swing_pitch_rate=True))  # fmt: skip
     m, rng = tr.model, np.random.default_rng(3)
     q = tr.model.plant.GetPositions(tr.model.plant.CreateDefaultContext())
