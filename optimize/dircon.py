@@ -94,8 +94,7 @@ LOBATTO_PHASE_BAND = 2e-7
 """Between the Lobatto points, how far (rad, m) the quintic's swing-foot pitch may leave its
 bounds and the stance toe points their footholds. Their exact rows hold at the knots (and the
 pitch at the nodes); equalities at the interval phases too would over-determine the quintic,
-and without any row there its bulge between the points reaches about 1e-6 in a few
-intervals."""
+and without any row there it bulges between the points (docs/benchmarks.md, session 21)."""
 INDEFINITE = QuadraticConstraint.HessianType.kIndefinite
 """The friction cones' Hessian type, given so that Drake need not factor each to find it."""
 INTERVAL_FORCE_PHASES = (1 / 4, 3 / 4)
