@@ -2,22 +2,23 @@
 
 Run from the repository root::
 
-    python -m bench.solve_gait [--speeds -1,-0.5,0,0.5,1] [--solver ipopt] [--knots 18]
+    python -m bench.solve_gait [--speeds -1,-0.5,0,0.5,1] [--solver ipopt] [--knots 11]
                                [--collocation hermite_simpson|lobatto]
                                [--cold-start auto|touchdown_first|standing]
                                [--hessian exact,lbfgs] [--swing-foot-pitch whole_swing|touchdown]
-                               [--out out/bench]
+                               [--cold-only] [--out out/bench]
 
 For every speed v: a cold solve (standing-pose guess), then a warm solve started from the cold
 solution of the neighbouring library speed one 0.1 m/s step nearer zero, v - 0.1 sign(v) (0.1
 for v = 0), as the library build warm-starts each speed from that neighbour (a neighbour not
-in the list gets a cold solve of its own, a row of kind ``cold``). An IPOPT warm solve is
-primal-dual (the neighbour's decision vector and multipliers, optimize.solver). Each IPOPT
-Hessian mode of ``--hessian`` runs the whole set in turn, in the same process, and the summary
-gives each mode's medians and the ratio of the cold medians. Prints IPOPT's wall time, the
-end-to-end time of each solve (transcription, symbolic functions, IPOPT and validation),
-iterations, time in the cost and constraint callbacks, worst dense-grid violation and
-forward-simulation deviation, as a Markdown table for
+in the list gets a cold solve of its own, a row of kind ``cold``; ``--cold-only`` runs the cold
+solves at the listed speeds alone, for the cold medians and their ratio where a quasi-Newton
+solve takes minutes). An IPOPT warm solve is primal-dual (the neighbour's decision vector and
+multipliers, optimize.solver). Each IPOPT Hessian mode of ``--hessian`` runs the whole set in
+turn, in the same process, and the summary gives each mode's medians and the ratio of the cold
+medians. Prints IPOPT's wall time, the end-to-end time of each solve (transcription, symbolic
+functions, IPOPT and validation), iterations, time in the cost and constraint callbacks, worst
+dense-grid violation and forward-simulation deviation, as a Markdown table for
 ``docs/benchmarks.md``, and writes ``DIR/solve_gait.json``.
 """
 
@@ -91,6 +92,8 @@ def main(argv: list[str] | None = None) -> None:
     )
     parser.add_argument("--cold-start", choices=COLD_STARTS, default=SolverConfig.cold_start,
                         help="how a cold solve starts (default: auto, standing under Lobatto)")
+    parser.add_argument("--cold-only", action="store_true",
+                        help="only the cold solves at --speeds (no warm solves, no neighbours)")
     parser.add_argument("--out", type=Path, default=Path("out/bench"))
     args = parser.parse_args(argv)
     try:
@@ -121,7 +124,9 @@ def main(argv: list[str] | None = None) -> None:
         return gait, row
 
     rows = []
-    cold_speeds = sorted({*speeds, *(warm_neighbour(v) for v in speeds)})
+    kinds = ("cold",) if args.cold_only else ("cold", "warm")
+    neighbours = [] if args.cold_only else [warm_neighbour(v) for v in speeds]
+    cold_speeds = sorted({*speeds, *neighbours})
     if args.compiled and "exact" in modes:  # compile once, outside the timed solves
         solve_gait(problem(cold_speeds[0], "exact"))
     for mode in modes:
@@ -129,11 +134,12 @@ def main(argv: list[str] | None = None) -> None:
         for speed in tqdm(cold_speeds, desc=f"{mode}: cold solves", disable=None):
             cold[speed], row = timed("cold", mode, speed)
             rows.append(row)
-        for speed in tqdm(speeds, desc=f"{mode}: warm solves", disable=None):
+        for speed in tqdm(speeds if "warm" in kinds else [], desc=f"{mode}: warm solves",
+                          disable=None):  # fmt: skip
             rows.append(timed("warm", mode, speed, cold[warm_neighbour(speed)])[1])
     summary = {}
     for mode in modes:
-        for kind in ("cold", "warm"):
+        for kind in kinds:
             picked = [r for r in rows if r["hessian"] == mode and r["kind"] == kind
                       and r["speed_mps"] in speeds]  # fmt: skip
             summary[f"{mode}_{kind}_median_s"] = _median([r["solve_time_s"] for r in picked])

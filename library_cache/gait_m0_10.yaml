@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.0
   step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 11
-solve_time_s: 1.2478252220025752
-dynamics_time_s: 0.35426630402798764
+iterations: 14
+solve_time_s: 2.3465407760013477
+dynamics_time_s: 0.6617236470192438
 cost:
-  total: 3685.8576783380745
-  torque: 3613.232322127683
-  posture: 72.62535621039153
+  total: 3681.663609610486
+  torque: 3608.0520159298426
+  posture: 73.61159368064372
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.79210173485711e-06
-    stance_foot_height_m: 2.73224497748803e-07
-    rod_closure_m: 1.2981926644783925e-10
+    stance_foot_drift_m: 7.666150800278437e-08
+    stance_foot_height_m: 4.185311249654822e-08
+    rod_closure_m: 3.721389862931801e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,23 +67,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 8.938212582113382e-06
-    average_torso_yaw_rad: 2.6119481115422104e-07
+    swing_foot_pitch_rad: 5.4820975912404846e-08
+    average_torso_yaw_rad: 2.8698161959953277e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.4121832220070311e-11
-    touchdown_foot_height_m: 1.5002651898576858e-12
-    impact_velocity_xy_mps: 8.171630039299771e-12
+    touchdown_foot_pitch_rad: 7.346588022160822e-13
+    touchdown_foot_height_m: 2.9502095211242363e-13
+    impact_velocity_xy_mps: 1.1057482186827006e-11
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 2.7755575615628914e-17
-    unit_quaternion: 1.5136780717739384e-12
-  worst_violation: 8.938212582113382e-06
+    average_sagittal_velocity_mps: 5.551115123125783e-17
+    unit_quaternion: 2.304822999121825e-13
+  worst_violation: 2.8698161959953277e-07
   forward_simulation:
-    pelvis_deviation_m: 1.0089776702713983e-05
-    swing_foot_deviation_m: 6.511199642579388e-05
-    forward_sim_deviation_m: 6.511199642579388e-05
-    integrator_steps: 99
-  forward_sim_deviation_m: 6.511199642579388e-05
-  periodicity_residual: 1.7015380326945717e-08
-  dynamics_residual_N: 0.17682063996952557
+    pelvis_deviation_m: 9.045695912795785e-08
+    swing_foot_deviation_m: 1.3742705131607868e-06
+    forward_sim_deviation_m: 1.3742705131607868e-06
+    integrator_steps: 109
+  forward_sim_deviation_m: 1.3742705131607868e-06
+  periodicity_residual: 4.2251054876984995e-09
+  dynamics_residual_N: 0.029083654598196063
 initial_guess: warm-primal-dual
-problem_key: e7a193cb015af01b
+problem_key: a232e2ed3761fbb0

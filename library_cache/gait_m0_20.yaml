@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.0
   step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 11
-solve_time_s: 1.1475806559974444
-dynamics_time_s: 0.31426392999856034
+iterations: 14
+solve_time_s: 1.6450971379963448
+dynamics_time_s: 0.46393094298400683
 cost:
-  total: 3676.551411981611
-  torque: 3595.807848618568
-  posture: 80.74356336304312
+  total: 3672.294851954849
+  torque: 3590.562542694404
+  posture: 81.73230926044528
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.4929134907332164e-06
-    stance_foot_height_m: 2.876852580671607e-07
-    rod_closure_m: 1.3504219964488584e-10
+    stance_foot_drift_m: 8.023605205242923e-08
+    stance_foot_height_m: 4.6026965017098576e-08
+    rod_closure_m: 3.318467722834839e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,23 +67,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.115887231030923e-06
-    average_torso_yaw_rad: 2.7379731432135247e-07
+    swing_foot_pitch_rad: 7.196739368685471e-08
+    average_torso_yaw_rad: 2.8909874020725075e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 3.300573823245397e-11
-    touchdown_foot_height_m: 3.1219887786093636e-12
-    impact_velocity_xy_mps: 3.697264716606696e-12
+    touchdown_foot_pitch_rad: 1.1735205615167213e-12
+    touchdown_foot_height_m: 3.743602650096989e-13
+    impact_velocity_xy_mps: 1.0812648519598067e-11
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 5.828670879282072e-16
-    unit_quaternion: 1.0682565942943256e-12
-  worst_violation: 9.115887231030923e-06
+    average_sagittal_velocity_mps: 2.7755575615628914e-17
+    unit_quaternion: 1.1679546219056647e-13
+  worst_violation: 2.8909874020725075e-07
   forward_simulation:
-    pelvis_deviation_m: 9.989557815018962e-06
-    swing_foot_deviation_m: 7.237598963117974e-05
-    forward_sim_deviation_m: 7.237598963117974e-05
-    integrator_steps: 99
-  forward_sim_deviation_m: 7.237598963117974e-05
-  periodicity_residual: 1.7627600379377384e-08
-  dynamics_residual_N: 0.18416826552747345
+    pelvis_deviation_m: 8.562283923620263e-08
+    swing_foot_deviation_m: 1.3298784382939273e-06
+    forward_sim_deviation_m: 1.3298784382939273e-06
+    integrator_steps: 108
+  forward_sim_deviation_m: 1.3298784382939273e-06
+  periodicity_residual: 4.218005278389114e-09
+  dynamics_residual_N: 0.0319262558099922
 initial_guess: warm-primal-dual
-problem_key: d13ad29ba6d77bcc
+problem_key: 6f6d4431b25d644c

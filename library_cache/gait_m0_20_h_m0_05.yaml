@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.0
   step_height_m: -0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 28
-solve_time_s: 5.9576168449930265
-dynamics_time_s: 2.1720917799539166
+iterations: 33
+solve_time_s: 4.678205329000775
+dynamics_time_s: 1.5465273660229286
 cost:
-  total: 3962.4148674248218
-  torque: 3872.5924533031734
-  posture: 89.82241412164815
+  total: 3956.5738119477237
+  torque: 3865.6742787660896
+  posture: 90.89953318163398
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.5814442300143838e-06
-    stance_foot_height_m: 7.049624024327295e-07
-    rod_closure_m: 1.1060596882828122e-10
+    stance_foot_drift_m: 1.06031884536395e-07
+    stance_foot_height_m: 5.9590729455105684e-08
+    rod_closure_m: 4.1797676431087893e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,23 +67,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.255839976856739e-06
-    average_torso_yaw_rad: 2.5492208839781195e-07
+    swing_foot_pitch_rad: 9.607075441345e-08
+    average_torso_yaw_rad: 2.459531346253249e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 2.7169525319538858e-11
-    touchdown_foot_height_m: 2.4025434419705505e-12
-    impact_velocity_xy_mps: 1.5868452385436882e-12
+    touchdown_foot_pitch_rad: 9.375851219130096e-11
+    touchdown_foot_height_m: 8.48912606876695e-12
+    impact_velocity_xy_mps: 1.3294372547267841e-11
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 2.498001805406602e-16
-    unit_quaternion: 5.551115123125783e-15
-  worst_violation: 9.255839976856739e-06
+    average_sagittal_velocity_mps: 2.220446049250313e-16
+    unit_quaternion: 6.217248937900877e-15
+  worst_violation: 2.459531346253249e-07
   forward_simulation:
-    pelvis_deviation_m: 8.824089265557916e-06
-    swing_foot_deviation_m: 7.502717906128614e-05
-    forward_sim_deviation_m: 7.502717906128614e-05
-    integrator_steps: 100
-  forward_sim_deviation_m: 7.502717906128614e-05
-  periodicity_residual: 1.8093446241262967e-08
-  dynamics_residual_N: 0.17825873572671114
+    pelvis_deviation_m: 1.2034503702287009e-07
+    swing_foot_deviation_m: 1.4526174195739837e-06
+    forward_sim_deviation_m: 1.4526174195739837e-06
+    integrator_steps: 109
+  forward_sim_deviation_m: 1.4526174195739837e-06
+  periodicity_residual: 4.259702784947805e-09
+  dynamics_residual_N: 0.03383629125015997
 initial_guess: warm-primal-dual
-problem_key: 7c2e36081136a1f4
+problem_key: 7da09a2b4d715807

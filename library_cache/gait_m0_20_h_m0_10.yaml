@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.0
   step_height_m: -0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 11
-solve_time_s: 2.136815021003713
-dynamics_time_s: 0.6880123789960635
+iterations: 13
+solve_time_s: 1.9104827169940108
+dynamics_time_s: 0.5496729259612039
 cost:
-  total: 4247.458256211026
-  torque: 4153.6319805487665
-  posture: 93.82627566225993
+  total: 4241.6777156598355
+  torque: 4146.700599263927
+  posture: 94.97711639590891
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.5613750987547581e-06
-    stance_foot_height_m: 1.3167309217340661e-06
-    rod_closure_m: 1.0349454626634724e-10
+    stance_foot_drift_m: 1.1333416354009085e-07
+    stance_foot_height_m: 8.562393256916767e-08
+    rod_closure_m: 6.294564869335773e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,23 +67,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.474234786734059e-06
-    average_torso_yaw_rad: 2.485565192149363e-07
+    swing_foot_pitch_rad: 1.0345044023495389e-07
+    average_torso_yaw_rad: 2.466894474567778e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 4.9323112565548045e-12
-    touchdown_foot_height_m: 9.278966484060902e-13
-    impact_velocity_xy_mps: 1.762331600096978e-13
+    touchdown_foot_pitch_rad: 1.4531786631505135e-10
+    touchdown_foot_height_m: 1.2860087994504e-11
+    impact_velocity_xy_mps: 1.434591941767982e-11
     impact_velocity_z_mps: 0.0
     average_sagittal_velocity_mps: 2.7755575615628914e-17
-    unit_quaternion: 4.440892098500626e-16
-  worst_violation: 9.474234786734059e-06
+    unit_quaternion: 6.661338147750939e-15
+  worst_violation: 2.466894474567778e-07
   forward_simulation:
-    pelvis_deviation_m: 8.2024709986013e-06
-    swing_foot_deviation_m: 7.030485015149336e-05
-    forward_sim_deviation_m: 7.030485015149336e-05
-    integrator_steps: 99
-  forward_sim_deviation_m: 7.030485015149336e-05
-  periodicity_residual: 1.8477785385107026e-08
-  dynamics_residual_N: 0.167701841695294
+    pelvis_deviation_m: 1.1770506656784167e-07
+    swing_foot_deviation_m: 1.221795882405913e-06
+    forward_sim_deviation_m: 1.221795882405913e-06
+    integrator_steps: 109
+  forward_sim_deviation_m: 1.221795882405913e-06
+  periodicity_residual: 4.2120520959976204e-09
+  dynamics_residual_N: 0.03932162593235944
 initial_guess: warm-primal-dual
-problem_key: d9475788e4a8196e
+problem_key: 0c1fa24e7da1c0fd

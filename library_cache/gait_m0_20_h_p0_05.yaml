@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.0
   step_height_m: 0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 27
-solve_time_s: 5.8173737290053396
-dynamics_time_s: 2.1537052890635096
+iterations: 26
+solve_time_s: 5.0443595579999965
+dynamics_time_s: 1.751892794010928
 cost:
-  total: 4111.137506616098
-  torque: 4019.9611762378777
-  posture: 91.17633037822031
+  total: 4101.868654448599
+  torque: 4009.3659827855886
+  posture: 92.50267166301076
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.097567559686264e-06
-    stance_foot_height_m: 9.22611759629488e-07
-    rod_closure_m: 2.0219992347136895e-10
+    stance_foot_drift_m: 9.083670284015799e-08
+    stance_foot_height_m: 7.700101881807919e-08
+    rod_closure_m: 6.192291124307303e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,23 +67,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.299869181738909e-06
-    average_torso_yaw_rad: 3.067836858213977e-07
+    swing_foot_pitch_rad: 8.08518379748165e-08
+    average_torso_yaw_rad: 2.817438074403017e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 2.081331831247208e-10
-    touchdown_foot_height_m: 1.8941952173445742e-11
-    impact_velocity_xy_mps: 1.109854652625586e-09
+    touchdown_foot_pitch_rad: 5.776432867631349e-11
+    touchdown_foot_height_m: 5.131506330968705e-12
+    impact_velocity_xy_mps: 5.903973976373322e-10
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 9.103828801926284e-15
-    unit_quaternion: 7.69762031893606e-12
-  worst_violation: 9.299869181738909e-06
+    average_sagittal_velocity_mps: 6.744604874597826e-15
+    unit_quaternion: 5.8331117713805725e-12
+  worst_violation: 2.817438074403017e-07
   forward_simulation:
-    pelvis_deviation_m: 1.3781224236299014e-05
-    swing_foot_deviation_m: 0.00011124318949147455
-    forward_sim_deviation_m: 0.00011124318949147455
-    integrator_steps: 101
-  forward_sim_deviation_m: 0.00011124318949147455
-  periodicity_residual: 2.1119571091965383e-08
-  dynamics_residual_N: 0.2272762544600031
+    pelvis_deviation_m: 6.583927309599555e-08
+    swing_foot_deviation_m: 2.1584258532220302e-06
+    forward_sim_deviation_m: 2.1584258532220302e-06
+    integrator_steps: 112
+  forward_sim_deviation_m: 2.1584258532220302e-06
+  periodicity_residual: 4.032340128468093e-09
+  dynamics_residual_N: 0.05149812851594149
 initial_guess: warm-primal-dual
-problem_key: f7995b150070d6b8
+problem_key: cfc100a8fe2ef42e

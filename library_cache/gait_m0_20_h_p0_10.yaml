@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.0
   step_height_m: 0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 10
-solve_time_s: 1.9126598209986696
-dynamics_time_s: 0.49925194599927636
+iterations: 12
+solve_time_s: 2.134720781003125
+dynamics_time_s: 0.600430818994937
 cost:
-  total: 4541.919239324779
-  torque: 4446.399427734701
-  posture: 95.5198115900779
+  total: 4528.642113935981
+  torque: 4431.684763336076
+  posture: 96.95735059990493
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.289232016131071e-06
-    stance_foot_height_m: 1.3177371629355394e-06
-    rod_closure_m: 3.036610962681152e-10
+    stance_foot_drift_m: 9.235957524472704e-08
+    stance_foot_height_m: 9.234918654094093e-08
+    rod_closure_m: 1.1786882581077407e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,23 +67,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.1026946487044789e-05
-    average_torso_yaw_rad: 3.5099808619616494e-07
+    swing_foot_pitch_rad: 8.473505244358197e-08
+    average_torso_yaw_rad: 3.2740199389997204e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.8698057148056131e-10
-    touchdown_foot_height_m: 1.8069129525954963e-11
-    impact_velocity_xy_mps: 4.2166681257782557e-10
+    touchdown_foot_pitch_rad: 1.276598769241063e-10
+    touchdown_foot_height_m: 1.1380757447554402e-11
+    impact_velocity_xy_mps: 4.273819076416885e-10
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 5.717648576819556e-15
-    unit_quaternion: 3.178346474896898e-12
-  worst_violation: 1.1026946487044789e-05
+    average_sagittal_velocity_mps: 5.6343818499726694e-15
+    unit_quaternion: 3.978595231046711e-12
+  worst_violation: 3.2740199389997204e-07
   forward_simulation:
-    pelvis_deviation_m: 1.92842155722618e-05
-    swing_foot_deviation_m: 0.00015528723857977474
-    forward_sim_deviation_m: 0.00015528723857977474
-    integrator_steps: 102
-  forward_sim_deviation_m: 0.00015528723857977474
-  periodicity_residual: 2.416968425400512e-08
-  dynamics_residual_N: 0.2470550281317916
+    pelvis_deviation_m: 1.0644869771678436e-07
+    swing_foot_deviation_m: 2.723101065272277e-06
+    forward_sim_deviation_m: 2.723101065272277e-06
+    integrator_steps: 112
+  forward_sim_deviation_m: 2.723101065272277e-06
+  periodicity_residual: 3.818898530738579e-09
+  dynamics_residual_N: 0.06960756888247488
 initial_guess: warm-primal-dual
-problem_key: 0eb81c0790cb6492
+problem_key: 11c949893ea422c5

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.1
   step_height_m: -0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 10
-solve_time_s: 8.294554081003298
-dynamics_time_s: 2.1742193719837815
+iterations: 14
+solve_time_s: 7.958383479002805
+dynamics_time_s: 1.95927727399976
 cost:
-  total: 4019.2128108580823
-  torque: 3945.1906844905284
-  posture: 74.02212636755414
+  total: 4013.4134662426113
+  torque: 3938.7786792568177
+  posture: 74.63478698579377
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.1289812423830323e-06
-    stance_foot_height_m: 6.69767862310211e-07
-    rod_closure_m: 1.133335647551803e-10
+    stance_foot_drift_m: 1.0510073222835814e-07
+    stance_foot_height_m: 5.788917136623217e-08
+    rod_closure_m: 4.1947334494807365e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.209183895311374e-06
-    average_torso_yaw_rad: 2.665717666584474e-07
+    swing_foot_pitch_rad: 9.360963465523247e-08
+    average_torso_yaw_rad: 2.6090603974222946e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 9.930823761181069e-12
-    touchdown_foot_height_m: 1.0758754998008158e-12
-    impact_velocity_xy_mps: 2.2398749521812533e-13
+    touchdown_foot_pitch_rad: 1.6195661906276147e-10
+    touchdown_foot_height_m: 1.565647611556642e-11
+    impact_velocity_xy_mps: 1.3455838006326548e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 3.9745984281580604e-14
-  worst_violation: 9.209183895311374e-06
+    unit_quaternion: 1.0369483049998962e-13
+  worst_violation: 2.6090603974222946e-07
   forward_simulation:
-    pelvis_deviation_m: 1.0195422236861684e-05
-    swing_foot_deviation_m: 9.193555198569728e-05
-    forward_sim_deviation_m: 9.193555198569728e-05
-    integrator_steps: 100
-  forward_sim_deviation_m: 9.193555198569728e-05
-  periodicity_residual: 1.7333020144172373e-08
-  dynamics_residual_N: 0.15328499353710612
+    pelvis_deviation_m: 1.2694853675402605e-07
+    swing_foot_deviation_m: 1.2925291262709992e-06
+    forward_sim_deviation_m: 1.2925291262709992e-06
+    integrator_steps: 109
+  forward_sim_deviation_m: 1.2925291262709992e-06
+  periodicity_residual: 4.2587551957185e-09
+  dynamics_residual_N: 0.028538573609068862
   pair:
-    periodicity_a_to_b: 1.7333020144172373e-08
-    periodicity_b_to_a: 1.67716744173263e-08
-    average_sagittal_velocity_mps: -0.20000000000000004
-    average_lateral_velocity_mps: -0.10000000000000005
-    average_sagittal_velocity_error_mps: 2.7755575615628914e-17
-    average_lateral_velocity_error_mps: 4.163336342344337e-17
+    periodicity_a_to_b: 4.2587551957185e-09
+    periodicity_b_to_a: 4.1658579641445925e-09
+    average_sagittal_velocity_mps: -0.2000000000000001
+    average_lateral_velocity_mps: -0.10000000000000002
+    average_sagittal_velocity_error_mps: 8.326672684688674e-17
+    average_lateral_velocity_error_mps: 1.3877787807814457e-17
 initial_guess: warm-primal-dual from one step
 partner: gait_m0_20_vy_p0_10_h_m0_05
 step_cost:
-  total: 4052.7372210280096
-  torque: 3977.6088311540966
-  posture: 75.12838987391316
-problem_key: f31e641c7c8f12f6
+  total: 4046.837142986243
+  torque: 3971.29306105912
+  posture: 75.54408192712305
+problem_key: 3922ee8ee6f7225f

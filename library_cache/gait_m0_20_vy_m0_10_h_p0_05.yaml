@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.1
   step_height_m: 0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 12
-solve_time_s: 7.260505824000575
-dynamics_time_s: 2.230181434984843
+iterations: 14
+solve_time_s: 5.2388894020041334
+dynamics_time_s: 1.247588892969361
 cost:
-  total: 4165.973327416274
-  torque: 4091.07501363577
-  posture: 74.898313780504
+  total: 4156.871945604733
+  torque: 4081.1444010907226
+  posture: 75.72754451401069
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.971518820643615e-06
-    stance_foot_height_m: 1.029336520144697e-06
-    rod_closure_m: 1.840052554769045e-10
+    stance_foot_drift_m: 8.960767271248837e-08
+    stance_foot_height_m: 7.369725740780098e-08
+    rod_closure_m: 5.671663139139582e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.06471476758144e-06
-    average_torso_yaw_rad: 3.0752809627238915e-07
+    swing_foot_pitch_rad: 7.785125852866564e-08
+    average_torso_yaw_rad: 2.822618129753557e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 3.965749164069171e-12
-    touchdown_foot_height_m: 6.496816973289299e-13
-    impact_velocity_xy_mps: 7.950680044888081e-13
+    touchdown_foot_pitch_rad: 5.94417982818934e-11
+    touchdown_foot_height_m: 8.19024015275005e-12
+    impact_velocity_xy_mps: 1.5159551999127663e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 1.1102230246251565e-16
-  worst_violation: 9.06471476758144e-06
+    unit_quaternion: 9.459100169806334e-14
+  worst_violation: 2.822618129753557e-07
   forward_simulation:
-    pelvis_deviation_m: 1.4929757740701899e-05
-    swing_foot_deviation_m: 0.00012251104830698215
-    forward_sim_deviation_m: 0.00012251104830698215
-    integrator_steps: 100
-  forward_sim_deviation_m: 0.00012251104830698215
-  periodicity_residual: 3.340805843077277e-08
-  dynamics_residual_N: 0.20758839810371477
+    pelvis_deviation_m: 5.799621410792967e-08
+    swing_foot_deviation_m: 2.055598531062904e-06
+    forward_sim_deviation_m: 2.055598531062904e-06
+    integrator_steps: 114
+  forward_sim_deviation_m: 2.055598531062904e-06
+  periodicity_residual: 4.0520456989767695e-09
+  dynamics_residual_N: 0.043456375767059185
   pair:
-    periodicity_a_to_b: 1.9064271161717272e-08
-    periodicity_b_to_a: 3.340805843077277e-08
-    average_sagittal_velocity_mps: -0.20000000000000004
-    average_lateral_velocity_mps: -0.09999999999999991
-    average_sagittal_velocity_error_mps: 2.7755575615628914e-17
-    average_lateral_velocity_error_mps: 9.71445146547012e-17
+    periodicity_a_to_b: 4.0520456989767695e-09
+    periodicity_b_to_a: 4.0150154312357245e-09
+    average_sagittal_velocity_mps: -0.20000000000000046
+    average_lateral_velocity_mps: -0.09999999999999988
+    average_sagittal_velocity_error_mps: 4.440892098500626e-16
+    average_lateral_velocity_error_mps: 1.249000902703301e-16
 initial_guess: warm-primal-dual from one step
 partner: gait_m0_20_vy_p0_10_h_p0_05
 step_cost:
-  total: 4131.594974530273
-  torque: 4056.925025073768
-  posture: 74.6699494565054
-problem_key: 4394f6b6c110d948
+  total: 4122.66473464076
+  torque: 4047.3430962804537
+  posture: 75.32163836030642
+problem_key: ce41ae1c4648821c

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.1
   step_height_m: 0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 12
-solve_time_s: 6.685120604997792
-dynamics_time_s: 2.0231952439498855
+iterations: 16
+solve_time_s: 7.233799569003168
+dynamics_time_s: 1.9781804609810933
 cost:
-  total: 4594.472826682233
-  torque: 4515.813363587693
-  posture: 78.65946309454019
+  total: 4581.535295317673
+  torque: 4501.962600078539
+  posture: 79.57269523913529
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 3.3420921453780617e-06
-    stance_foot_height_m: 1.3565133239606952e-06
-    rod_closure_m: 2.7760249654562585e-10
+    stance_foot_drift_m: 8.854238365413325e-08
+    stance_foot_height_m: 8.854046193440546e-08
+    rod_closure_m: 1.1004075428644455e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.1161452383356507e-05
-    average_torso_yaw_rad: 3.5623255927975733e-07
+    swing_foot_pitch_rad: 8.136346425508258e-08
+    average_torso_yaw_rad: 3.29586676441724e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 7.520048023117291e-12
-    touchdown_foot_height_m: 1.2671530491559224e-12
-    impact_velocity_xy_mps: 5.586864304518713e-12
+    touchdown_foot_pitch_rad: 4.255284141812471e-11
+    touchdown_foot_height_m: 4.017133847789012e-12
+    impact_velocity_xy_mps: 1.6119201026038033e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 1.9384494009955233e-13
-  worst_violation: 1.1161452383356507e-05
+    unit_quaternion: 3.1086244689504383e-15
+  worst_violation: 3.29586676441724e-07
   forward_simulation:
-    pelvis_deviation_m: 2.0340417315963092e-05
-    swing_foot_deviation_m: 0.000165585882994206
-    forward_sim_deviation_m: 0.000165585882994206
-    integrator_steps: 101
-  forward_sim_deviation_m: 0.000165585882994206
-  periodicity_residual: 2.6309223266629544e-07
-  dynamics_residual_N: 0.23434340319402125
+    pelvis_deviation_m: 1.1426688298101614e-07
+    swing_foot_deviation_m: 2.7293697924677902e-06
+    forward_sim_deviation_m: 2.7293697924677902e-06
+    integrator_steps: 114
+  forward_sim_deviation_m: 2.7293697924677902e-06
+  periodicity_residual: 3.8691156944992144e-09
+  dynamics_residual_N: 0.0698114814543942
   pair:
-    periodicity_a_to_b: 2.1766685787127926e-08
-    periodicity_b_to_a: 2.6309223266629544e-07
-    average_sagittal_velocity_mps: -0.20000000000000115
-    average_lateral_velocity_mps: -0.09999999999999634
-    average_sagittal_velocity_error_mps: 1.1379786002407855e-15
-    average_lateral_velocity_error_mps: 3.6637359812630166e-15
+    periodicity_a_to_b: 3.833536155184447e-09
+    periodicity_b_to_a: 3.8691156944992144e-09
+    average_sagittal_velocity_mps: -0.2000000000000001
+    average_lateral_velocity_mps: -0.09999999999999999
+    average_sagittal_velocity_error_mps: 8.326672684688674e-17
+    average_lateral_velocity_error_mps: 1.3877787807814457e-17
 initial_guess: warm-primal-dual from one step
 partner: gait_m0_20_vy_p0_10_h_p0_10
 step_cost:
-  total: 4560.356120752043
-  torque: 4481.917034206422
-  posture: 78.43908654562124
-problem_key: 92e49013030f1028
+  total: 4547.513508977081
+  torque: 4468.379642213696
+  posture: 79.13386676338534
+problem_key: c70a37c86b358271

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.2
   step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 12
-solve_time_s: 5.029320982997888
-dynamics_time_s: 1.3468012970261043
+iterations: 17
+solve_time_s: 10.392782538001484
+dynamics_time_s: 2.4428636049851775
 cost:
-  total: 3825.1821531983423
-  torque: 3753.401350833945
-  posture: 71.78080236439715
+  total: 3820.114088261883
+  torque: 3748.0016562453948
+  posture: 72.11243201648773
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.6929930006663882e-06
-    stance_foot_height_m: 4.068176671437329e-07
-    rod_closure_m: 1.4380985291495563e-10
+    stance_foot_drift_m: 7.362469126026561e-08
+    stance_foot_height_m: 3.924304249613986e-08
+    rod_closure_m: 3.0012214935482007e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.241089714210434e-06
-    average_torso_yaw_rad: 2.7154140692876774e-07
+    swing_foot_pitch_rad: 6.651410120551896e-08
+    average_torso_yaw_rad: 2.8209306788596657e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 3.891352328796557e-12
-    touchdown_foot_height_m: 6.13474548938342e-13
-    impact_velocity_xy_mps: 1.666063120797645e-13
+    touchdown_foot_pitch_rad: 1.2720362938030614e-10
+    touchdown_foot_height_m: 1.1594780691126516e-11
+    impact_velocity_xy_mps: 1.0152666034268787e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 1.7763568394002505e-14
-  worst_violation: 9.241089714210434e-06
+    unit_quaternion: 6.372680161348399e-14
+  worst_violation: 2.8209306788596657e-07
   forward_simulation:
-    pelvis_deviation_m: 1.1519441149997769e-05
-    swing_foot_deviation_m: 0.00010107320775473357
-    forward_sim_deviation_m: 0.00010107320775473357
-    integrator_steps: 99
-  forward_sim_deviation_m: 0.00010107320775473357
-  periodicity_residual: 1.7395596296765348e-08
-  dynamics_residual_N: 0.12090430562746235
+    pelvis_deviation_m: 9.957809091349481e-08
+    swing_foot_deviation_m: 1.1540057398179215e-06
+    forward_sim_deviation_m: 1.1540057398179215e-06
+    integrator_steps: 111
+  forward_sim_deviation_m: 1.1540057398179215e-06
+  periodicity_residual: 4.153979660248552e-09
+  dynamics_residual_N: 0.030913249292098044
   pair:
-    periodicity_a_to_b: 1.7395596296765348e-08
-    periodicity_b_to_a: 1.623680240259162e-08
+    periodicity_a_to_b: 4.153979660248552e-09
+    periodicity_b_to_a: 3.968875839088781e-09
     average_sagittal_velocity_mps: -0.19999999999999998
-    average_lateral_velocity_mps: -0.20000000000000007
+    average_lateral_velocity_mps: -0.20000000000000023
     average_sagittal_velocity_error_mps: 2.7755575615628914e-17
-    average_lateral_velocity_error_mps: 5.551115123125783e-17
+    average_lateral_velocity_error_mps: 2.220446049250313e-16
 initial_guess: warm-primal-dual
 partner: gait_m0_20_vy_p0_20
 step_cost:
-  total: 3808.4406495407907
-  torque: 3735.725170342818
-  posture: 72.71547919797285
-problem_key: 3f25c704430babb3
+  total: 3804.020010658932
+  torque: 3731.162352379942
+  posture: 72.85765827898956
+problem_key: b361f4cf618912c7

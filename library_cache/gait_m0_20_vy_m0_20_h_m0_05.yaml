@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.2
   step_height_m: -0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 9
-solve_time_s: 7.0278136230044765
-dynamics_time_s: 1.9710046030158992
+iterations: 10
+solve_time_s: 5.119457929999044
+dynamics_time_s: 1.154829780010914
 cost:
-  total: 4114.685984933854
-  torque: 4034.403943213911
-  posture: 80.28204171994369
+  total: 4108.860473735702
+  torque: 4028.4272432532
+  posture: 80.4332304825022
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.5563560500790894e-06
-    stance_foot_height_m: 7.854474785157217e-07
-    rod_closure_m: 1.1782319564446198e-10
+    stance_foot_drift_m: 1.0363099972598988e-07
+    stance_foot_height_m: 6.094640524201278e-08
+    rod_closure_m: 4.196731850925062e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.145769098388447e-06
-    average_torso_yaw_rad: 2.884537361297042e-07
+    swing_foot_pitch_rad: 8.971656519177965e-08
+    average_torso_yaw_rad: 2.861136196057523e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.967736616354784e-12
-    touchdown_foot_height_m: 4.419589694215631e-13
-    impact_velocity_xy_mps: 5.515726764215856e-13
+    touchdown_foot_pitch_rad: 2.0244457035023423e-10
+    touchdown_foot_height_m: 1.8422596781419998e-11
+    impact_velocity_xy_mps: 1.437257517861168e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 1.3100631690576847e-14
-  worst_violation: 9.145769098388447e-06
+    unit_quaternion: 2.282618538629322e-13
+  worst_violation: 2.861136196057523e-07
   forward_simulation:
-    pelvis_deviation_m: 1.095674603983375e-05
-    swing_foot_deviation_m: 0.00010715239528672731
-    forward_sim_deviation_m: 0.00010715239528672731
-    integrator_steps: 100
-  forward_sim_deviation_m: 0.00010715239528672731
-  periodicity_residual: 1.6930044421936685e-08
-  dynamics_residual_N: 0.11721805308441091
+    pelvis_deviation_m: 1.4050439274341535e-07
+    swing_foot_deviation_m: 1.2037912861977474e-06
+    forward_sim_deviation_m: 1.2037912861977474e-06
+    integrator_steps: 110
+  forward_sim_deviation_m: 1.2037912861977474e-06
+  periodicity_residual: 4.252705021468017e-09
+  dynamics_residual_N: 0.030019427240063123
   pair:
-    periodicity_a_to_b: 1.6930044421936685e-08
-    periodicity_b_to_a: 1.4587815698463569e-08
-    average_sagittal_velocity_mps: -0.19999999999999998
+    periodicity_a_to_b: 4.252705021468017e-09
+    periodicity_b_to_a: 4.06205931738346e-09
+    average_sagittal_velocity_mps: -0.20000000000000012
     average_lateral_velocity_mps: -0.20000000000000007
-    average_sagittal_velocity_error_mps: 2.7755575615628914e-17
+    average_sagittal_velocity_error_mps: 1.1102230246251565e-16
     average_lateral_velocity_error_mps: 5.551115123125783e-17
 initial_guess: warm-primal-dual
 partner: gait_m0_20_vy_p0_20_h_m0_05
 step_cost:
-  total: 4198.873765438886
-  torque: 4116.252112222513
-  posture: 82.6216532163735
-problem_key: bbd2e9a52547761c
+  total: 4192.790251952804
+  torque: 4110.408765105058
+  posture: 82.38148684774656
+problem_key: 9b25c3267636134a

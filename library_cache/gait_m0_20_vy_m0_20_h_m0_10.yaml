@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.2
   step_height_m: -0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -44,18 +46,18 @@ solver_status: Algorithm terminated successfully at a locally optimal point, sat
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
 iterations: 10
-solve_time_s: 8.696957484004088
-dynamics_time_s: 2.5117118089692667
+solve_time_s: 3.923536674999923
+dynamics_time_s: 0.9414458280225517
 cost:
-  total: 4400.512618976485
-  torque: 4315.879451344674
-  posture: 84.63316763181055
+  total: 4394.722483024489
+  torque: 4309.893312399019
+  posture: 84.82917062546998
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.2580440752068e-06
-    stance_foot_height_m: 1.4433806592717424e-06
-    rod_closure_m: 9.717082694038481e-11
+    stance_foot_drift_m: 1.1066919633484495e-07
+    stance_foot_height_m: 9.165622781581728e-08
+    rod_closure_m: 6.258105145207082e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.468098945380723e-06
-    average_torso_yaw_rad: 2.91156434210774e-07
+    swing_foot_pitch_rad: 9.87837571100014e-08
+    average_torso_yaw_rad: 2.9578434513797495e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 2.4146746096449095e-12
-    touchdown_foot_height_m: 4.873323966592125e-13
-    impact_velocity_xy_mps: 1.1950171754926409e-12
+    touchdown_foot_pitch_rad: 2.9816373753399773e-10
+    touchdown_foot_height_m: 3.0968755337923426e-11
+    impact_velocity_xy_mps: 1.254690795704505e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 1.509903313490213e-14
-  worst_violation: 9.468098945380723e-06
+    unit_quaternion: 6.707967514785196e-13
+  worst_violation: 2.9578434513797495e-07
   forward_simulation:
-    pelvis_deviation_m: 1.0268478694516039e-05
-    swing_foot_deviation_m: 0.00010514101529817136
-    forward_sim_deviation_m: 0.00010514101529817136
-    integrator_steps: 99
-  forward_sim_deviation_m: 0.00010514101529817136
-  periodicity_residual: 1.6983203038334338e-08
-  dynamics_residual_N: 0.10495752996481755
+    pelvis_deviation_m: 1.5475573969250292e-07
+    swing_foot_deviation_m: 1.037802515321256e-06
+    forward_sim_deviation_m: 1.037802515321256e-06
+    integrator_steps: 109
+  forward_sim_deviation_m: 1.037802515321256e-06
+  periodicity_residual: 4.17790702034182e-09
+  dynamics_residual_N: 0.04181983202107631
   pair:
-    periodicity_a_to_b: 1.6983203038334338e-08
-    periodicity_b_to_a: 1.521414369487495e-08
-    average_sagittal_velocity_mps: -0.19999999999999996
-    average_lateral_velocity_mps: -0.20000000000000007
-    average_sagittal_velocity_error_mps: 5.551115123125783e-17
-    average_lateral_velocity_error_mps: 5.551115123125783e-17
+    periodicity_a_to_b: 4.17790702034182e-09
+    periodicity_b_to_a: 3.9894168524234885e-09
+    average_sagittal_velocity_mps: -0.20000000000000012
+    average_lateral_velocity_mps: -0.20000000000000004
+    average_sagittal_velocity_error_mps: 1.1102230246251565e-16
+    average_lateral_velocity_error_mps: 2.7755575615628914e-17
 initial_guess: warm-primal-dual
 partner: gait_m0_20_vy_p0_20_h_m0_10
 step_cost:
-  total: 4483.062087721004
-  torque: 4395.807509012344
-  posture: 87.25457870866016
-problem_key: 515c0dd6392f155b
+  total: 4476.789676892093
+  torque: 4389.7554754704815
+  posture: 87.03420142161154
+problem_key: 4e7fcff211aa012f

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.2
   step_height_m: 0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 9
-solve_time_s: 6.1379095330048585
-dynamics_time_s: 1.6882718780107098
+iterations: 10
+solve_time_s: 4.660823539001285
+dynamics_time_s: 1.3155625599611085
 cost:
-  total: 4686.823544116285
-  torque: 4602.130726125393
-  posture: 84.69281799089296
+  total: 4674.01892944405
+  torque: 4588.9518146980845
+  posture: 85.06711474596536
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 4.317746219797969e-06
-    stance_foot_height_m: 1.3863444413217407e-06
-    rod_closure_m: 2.550776256882159e-10
+    stance_foot_drift_m: 8.381867190598857e-08
+    stance_foot_height_m: 8.381729346695899e-08
+    rod_closure_m: 1.0173739628527301e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.1945177571341815e-05
-    average_torso_yaw_rad: 3.6679766414951786e-07
+    swing_foot_pitch_rad: 7.711033865588751e-08
+    average_torso_yaw_rad: 3.40747510820197e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 9.786517771394532e-11
-    touchdown_foot_height_m: 9.872574979752358e-12
-    impact_velocity_xy_mps: 4.556643951048045e-11
+    touchdown_foot_pitch_rad: 2.2865950868285803e-10
+    touchdown_foot_height_m: 2.0745696827084714e-11
+    impact_velocity_xy_mps: 1.574760634392991e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 4.531930386519889e-13
-  worst_violation: 1.1945177571341815e-05
+    unit_quaternion: 1.5543122344752192e-15
+  worst_violation: 3.40747510820197e-07
   forward_simulation:
-    pelvis_deviation_m: 2.1353165225746964e-05
-    swing_foot_deviation_m: 0.00017733325070494926
-    forward_sim_deviation_m: 0.00017733325070494926
-    integrator_steps: 101
-  forward_sim_deviation_m: 0.00017733325070494926
-  periodicity_residual: 2.1557737373001373e-08
-  dynamics_residual_N: 0.21735482196787714
+    pelvis_deviation_m: 1.2295171539340514e-07
+    swing_foot_deviation_m: 2.784320723467513e-06
+    forward_sim_deviation_m: 2.784320723467513e-06
+    integrator_steps: 117
+  forward_sim_deviation_m: 2.784320723467513e-06
+  periodicity_residual: 3.861253761172634e-09
+  dynamics_residual_N: 0.0725222329637063
   pair:
-    periodicity_a_to_b: 2.0128418487530553e-08
-    periodicity_b_to_a: 2.1557737373001373e-08
-    average_sagittal_velocity_mps: -0.20000000000000095
-    average_lateral_velocity_mps: -0.1999999999999999
-    average_sagittal_velocity_error_mps: 9.43689570931383e-16
-    average_lateral_velocity_error_mps: 1.1102230246251565e-16
+    periodicity_a_to_b: 3.7840308664272015e-09
+    periodicity_b_to_a: 3.861253761172634e-09
+    average_sagittal_velocity_mps: -0.20000000000000004
+    average_lateral_velocity_mps: -0.19999999999999998
+    average_sagittal_velocity_error_mps: 2.7755575615628914e-17
+    average_lateral_velocity_error_mps: 2.7755575615628914e-17
 initial_guess: warm-primal-dual
 partner: gait_m0_20_vy_p0_20_h_p0_10
 step_cost:
-  total: 4599.187271477658
-  torque: 4514.977790367013
-  posture: 84.20948111064551
-problem_key: 2cc6b60258bd0035
+  total: 4586.809029915231
+  torque: 4502.581551200806
+  posture: 84.22747871442526
+problem_key: 3ce9fca7909a0aa5

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.3
   step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 12
-solve_time_s: 5.901028052001493
-dynamics_time_s: 1.5645010220323456
+iterations: 16
+solve_time_s: 8.444040922993736
+dynamics_time_s: 2.0551435569504974
 cost:
-  total: 3959.3082810588458
-  torque: 3859.9891568705225
-  posture: 99.31912418832331
+  total: 3954.0632589887823
+  torque: 3854.6723385931946
+  posture: 99.39092039558763
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.7428376954130584e-06
-    stance_foot_height_m: 3.8538508691926543e-07
-    rod_closure_m: 1.513655867313446e-10
+    stance_foot_drift_m: 6.665969828900664e-08
+    stance_foot_height_m: 3.5791484546965346e-08
+    rod_closure_m: 2.4576229940009853e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.33198873988126e-06
-    average_torso_yaw_rad: 2.925252896247214e-07
+    swing_foot_pitch_rad: 6.415759947059389e-08
+    average_torso_yaw_rad: 3.0735881330790516e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 8.386317611838898e-11
-    touchdown_foot_height_m: 7.83747372556931e-12
-    impact_velocity_xy_mps: 3.180290406024078e-11
+    touchdown_foot_pitch_rad: 7.44644687592246e-13
+    touchdown_foot_height_m: 3.382016888764383e-13
+    impact_velocity_xy_mps: 7.54893630244835e-12
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 1.709077324107966e-12
-  worst_violation: 9.33198873988126e-06
+    unit_quaternion: 1.1102230246251565e-16
+  worst_violation: 3.0735881330790516e-07
   forward_simulation:
-    pelvis_deviation_m: 1.1258613669192027e-05
-    swing_foot_deviation_m: 0.00011130426749734986
-    forward_sim_deviation_m: 0.00011130426749734986
-    integrator_steps: 100
-  forward_sim_deviation_m: 0.00011130426749734986
-  periodicity_residual: 1.8412652624810733e-08
-  dynamics_residual_N: 0.11155578030813373
+    pelvis_deviation_m: 1.0291877803141912e-07
+    swing_foot_deviation_m: 1.2136938709980008e-06
+    forward_sim_deviation_m: 1.2136938709980008e-06
+    integrator_steps: 111
+  forward_sim_deviation_m: 1.2136938709980008e-06
+  periodicity_residual: 4.0786375943291375e-09
+  dynamics_residual_N: 0.02593023626189961
   pair:
-    periodicity_a_to_b: 1.8412652624810733e-08
-    periodicity_b_to_a: 1.5434648059642342e-08
-    average_sagittal_velocity_mps: -0.19999999999999948
-    average_lateral_velocity_mps: -0.29999999999999943
-    average_sagittal_velocity_error_mps: 5.273559366969494e-16
-    average_lateral_velocity_error_mps: 5.551115123125783e-16
+    periodicity_a_to_b: 4.0786375943291375e-09
+    periodicity_b_to_a: 3.799422887418302e-09
+    average_sagittal_velocity_mps: -0.20000000000000004
+    average_lateral_velocity_mps: -0.3
+    average_sagittal_velocity_error_mps: 2.7755575615628914e-17
+    average_lateral_velocity_error_mps: 0.0
 initial_guess: warm-primal-dual
 partner: gait_m0_20_vy_p0_30
 step_cost:
-  total: 3950.5866354116893
-  torque: 3849.882447452245
-  posture: 100.70418795944457
-problem_key: 0671ae8607c8757e
+  total: 3946.2254936568224
+  torque: 3845.7691078406738
+  posture: 100.45638581614864
+problem_key: 5fbec9459d0d3585

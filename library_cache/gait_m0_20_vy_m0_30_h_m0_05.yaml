@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.3
   step_height_m: -0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 9
-solve_time_s: 5.142438884999137
-dynamics_time_s: 1.502773347994662
+iterations: 10
+solve_time_s: 5.872935861996666
+dynamics_time_s: 1.1799551109434105
 cost:
-  total: 4250.898638467022
-  torque: 4141.767925624216
-  posture: 109.13071284280534
+  total: 4244.997342921664
+  torque: 4136.126991598992
+  posture: 108.87035132267197
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.589402303826427e-06
-    stance_foot_height_m: 9.428227385963051e-07
-    rod_closure_m: 1.2406087268601595e-10
+    stance_foot_drift_m: 1.0159269325793474e-07
+    stance_foot_height_m: 7.105011876756828e-08
+    rod_closure_m: 4.205691350733787e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.023391694231635e-06
-    average_torso_yaw_rad: 3.1899411042930325e-07
+    swing_foot_pitch_rad: 8.417775120101812e-08
+    average_torso_yaw_rad: 3.2098971788300373e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.2347225013954765e-10
-    touchdown_foot_height_m: 1.2159911966236336e-11
-    impact_velocity_xy_mps: 3.0120239635778034e-10
+    touchdown_foot_pitch_rad: 3.2784815437657833e-11
+    touchdown_foot_height_m: 6.4221267193076415e-12
+    impact_velocity_xy_mps: 2.1496813010224436e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 2.44626541245907e-12
-  worst_violation: 9.023391694231635e-06
+    unit_quaternion: 2.156053113822054e-13
+  worst_violation: 3.2098971788300373e-07
   forward_simulation:
-    pelvis_deviation_m: 1.0688361703213928e-05
-    swing_foot_deviation_m: 0.00011515111706127896
-    forward_sim_deviation_m: 0.00011515111706127896
-    integrator_steps: 101
-  forward_sim_deviation_m: 0.00011515111706127896
-  periodicity_residual: 1.6783798920116944e-08
-  dynamics_residual_N: 0.10447277012167788
+    pelvis_deviation_m: 1.5242719095717462e-07
+    swing_foot_deviation_m: 1.270819530228081e-06
+    forward_sim_deviation_m: 1.270819530228081e-06
+    integrator_steps: 111
+  forward_sim_deviation_m: 1.270819530228081e-06
+  periodicity_residual: 4.216377191834653e-09
+  dynamics_residual_N: 0.03161455701524574
   pair:
-    periodicity_a_to_b: 1.6783798920116944e-08
-    periodicity_b_to_a: 1.4860869632093987e-08
-    average_sagittal_velocity_mps: -0.20000000000000118
-    average_lateral_velocity_mps: -0.3000000000000001
-    average_sagittal_velocity_error_mps: 1.1657341758564144e-15
-    average_lateral_velocity_error_mps: 1.1102230246251565e-16
+    periodicity_a_to_b: 4.216377191834653e-09
+    periodicity_b_to_a: 3.948007920584473e-09
+    average_sagittal_velocity_mps: -0.2000000000000001
+    average_lateral_velocity_mps: -0.29999999999999993
+    average_sagittal_velocity_error_mps: 8.326672684688674e-17
+    average_lateral_velocity_error_mps: 5.551115123125783e-17
 initial_guess: warm-primal-dual
 partner: gait_m0_20_vy_p0_30_h_m0_05
 step_cost:
-  total: 4407.741308061189
-  torque: 4295.049609622765
-  posture: 112.69169843842374
-problem_key: 49bffe26797b6051
+  total: 4401.424118294425
+  torque: 4289.503655633638
+  posture: 111.9204626607871
+problem_key: f5a431af03eedac5

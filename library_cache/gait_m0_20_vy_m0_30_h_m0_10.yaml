@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.3
   step_height_m: -0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 9
-solve_time_s: 7.082360162996338
-dynamics_time_s: 1.8549444479795056
+iterations: 10
+solve_time_s: 5.426771689002635
+dynamics_time_s: 1.1331352669658372
 cost:
-  total: 4538.965524135343
-  torque: 4423.7446699369975
-  posture: 115.22085419834491
+  total: 4533.099704613287
+  torque: 4418.082444932708
+  posture: 115.0172596805782
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.547835642463525e-06
-    stance_foot_height_m: 1.5566146853857044e-06
-    rod_closure_m: 1.0331979716227124e-10
+    stance_foot_drift_m: 1.0856466370334772e-07
+    stance_foot_height_m: 1.0172769954880367e-07
+    rod_closure_m: 6.211575698245042e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.399610058435764e-06
-    average_torso_yaw_rad: 3.2574134159121804e-07
+    swing_foot_pitch_rad: 9.387571473766294e-08
+    average_torso_yaw_rad: 3.3440349459835667e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.1207091524181775e-10
-    touchdown_foot_height_m: 1.082001155339185e-11
-    impact_velocity_xy_mps: 1.3464118708839123e-10
+    touchdown_foot_pitch_rad: 6.242166604694845e-10
+    touchdown_foot_height_m: 5.680152181941622e-11
+    impact_velocity_xy_mps: 2.273448096445918e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 1.1834977442504169e-12
-  worst_violation: 9.399610058435764e-06
+    unit_quaternion: 2.5424107263916085e-13
+  worst_violation: 3.3440349459835667e-07
   forward_simulation:
-    pelvis_deviation_m: 9.856561842008427e-06
-    swing_foot_deviation_m: 0.00011188425544535259
-    forward_sim_deviation_m: 0.00011188425544535259
-    integrator_steps: 100
-  forward_sim_deviation_m: 0.00011188425544535259
-  periodicity_residual: 1.6712530997997632e-08
-  dynamics_residual_N: 0.09725336904954673
+    pelvis_deviation_m: 1.732374787371817e-07
+    swing_foot_deviation_m: 1.193171577678447e-06
+    forward_sim_deviation_m: 1.193171577678447e-06
+    integrator_steps: 109
+  forward_sim_deviation_m: 1.193171577678447e-06
+  periodicity_residual: 4.161235550581566e-09
+  dynamics_residual_N: 0.04310132917288456
   pair:
-    periodicity_a_to_b: 1.6712530997997632e-08
-    periodicity_b_to_a: 1.5031806549492543e-08
-    average_sagittal_velocity_mps: -0.20000000000000082
-    average_lateral_velocity_mps: -0.3000000000000001
-    average_sagittal_velocity_error_mps: 8.049116928532385e-16
-    average_lateral_velocity_error_mps: 1.1102230246251565e-16
+    periodicity_a_to_b: 4.161235550581566e-09
+    periodicity_b_to_a: 3.877697496434962e-09
+    average_sagittal_velocity_mps: -0.2000000000000001
+    average_lateral_velocity_mps: -0.3
+    average_sagittal_velocity_error_mps: 8.326672684688674e-17
+    average_lateral_velocity_error_mps: 0.0
 initial_guess: warm-primal-dual
 partner: gait_m0_20_vy_p0_30_h_m0_10
 step_cost:
-  total: 4693.411864183009
-  torque: 4574.231434791539
-  posture: 119.18042939147006
-problem_key: 80e286115ee7ff5a
+  total: 4686.790192436778
+  torque: 4568.3415018164615
+  posture: 118.4486906203164
+problem_key: ba6cbce5d8952404

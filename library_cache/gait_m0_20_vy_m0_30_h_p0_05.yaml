@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.3
   step_height_m: 0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -44,18 +46,18 @@ solver_status: Algorithm terminated successfully at a locally optimal point, sat
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
 iterations: 10
-solve_time_s: 5.621319737998419
-dynamics_time_s: 1.8013403459844994
+solve_time_s: 5.372037441004068
+dynamics_time_s: 1.375882937987626
 cost:
-  total: 4393.35083130304
-  torque: 4284.62118724084
-  posture: 108.72964406219957
+  total: 4384.247888487722
+  torque: 4275.7136296411245
+  posture: 108.53425884659691
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 4.3055345173154125e-06
-    stance_foot_height_m: 1.0856511292595128e-06
-    rod_closure_m: 1.5948531384424314e-10
+    stance_foot_drift_m: 8.709273199847267e-08
+    stance_foot_height_m: 6.585129953828872e-08
+    rod_closure_m: 6.271649866107509e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.548866027500613e-06
-    average_torso_yaw_rad: 3.3642202929497927e-07
+    swing_foot_pitch_rad: 6.889836513402829e-08
+    average_torso_yaw_rad: 3.1082490934723956e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.3006754947866675e-11
-    touchdown_foot_height_m: 1.4283504934375912e-12
-    impact_velocity_xy_mps: 3.3059032941706867e-12
+    touchdown_foot_pitch_rad: 2.4688744944391824e-10
+    touchdown_foot_height_m: 2.2763950446869075e-11
+    impact_velocity_xy_mps: 1.9539555303621503e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 1.9984014443252818e-15
-  worst_violation: 9.548866027500613e-06
+    unit_quaternion: 1.1590728377086634e-13
+  worst_violation: 3.1082490934723956e-07
   forward_simulation:
-    pelvis_deviation_m: 1.6220699867421897e-05
-    swing_foot_deviation_m: 0.0001406718590346174
-    forward_sim_deviation_m: 0.0001406718590346174
-    integrator_steps: 99
-  forward_sim_deviation_m: 0.0001406718590346174
-  periodicity_residual: 1.7474872660017127e-08
-  dynamics_residual_N: 0.1560285958438108
+    pelvis_deviation_m: 8.802581736747552e-08
+    swing_foot_deviation_m: 2.0665113887999335e-06
+    forward_sim_deviation_m: 2.0665113887999335e-06
+    integrator_steps: 115
+  forward_sim_deviation_m: 2.0665113887999335e-06
+  periodicity_residual: 3.998264275217878e-09
+  dynamics_residual_N: 0.04206386393212824
   pair:
-    periodicity_a_to_b: 1.7474872660017127e-08
-    periodicity_b_to_a: 1.5485052684560685e-08
-    average_sagittal_velocity_mps: -0.2000000000000001
+    periodicity_a_to_b: 3.998264275217878e-09
+    periodicity_b_to_a: 3.90505494607396e-09
+    average_sagittal_velocity_mps: -0.20000000000000007
     average_lateral_velocity_mps: -0.3
-    average_sagittal_velocity_error_mps: 8.326672684688674e-17
+    average_sagittal_velocity_error_mps: 5.551115123125783e-17
     average_lateral_velocity_error_mps: 0.0
 initial_guess: warm-primal-dual
 partner: gait_m0_20_vy_p0_30_h_p0_05
 step_cost:
-  total: 4228.090117152155
-  torque: 4119.978583788173
-  posture: 108.11153336398152
-problem_key: 6f8191152719af00
+  total: 4219.434618169044
+  torque: 4111.910350466803
+  posture: 107.52426770224137
+problem_key: 14dd717bc57af2a4

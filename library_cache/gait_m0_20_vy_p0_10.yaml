@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.1
   step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -44,18 +46,18 @@ solver_status: Algorithm terminated successfully at a locally optimal point, sat
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
 iterations: 17
-solve_time_s: 13.151469928001461
-dynamics_time_s: 3.900270179998188
+solve_time_s: 10.061506555997767
+dynamics_time_s: 2.363864749961067
 cost:
-  total: 3732.110963396074
-  torque: 3666.3572983235094
-  posture: 65.75366507256471
+  total: 3727.4845602359774
+  torque: 3661.1014976571523
+  posture: 66.38306257882488
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.3855690078196092e-06
-    stance_foot_height_m: 2.5961955871928177e-07
-    rod_closure_m: 1.2093726020623308e-10
+    stance_foot_drift_m: 7.71264583587783e-08
+    stance_foot_height_m: 4.6601649865418704e-08
+    rod_closure_m: 3.496658518287177e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 8.291632566370035e-06
-    average_torso_yaw_rad: 2.645377066187016e-07
+    swing_foot_pitch_rad: 4.921651992293736e-08
+    average_torso_yaw_rad: 2.7795407774140613e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.7952155273300985e-11
-    touchdown_foot_height_m: 1.6409096303959814e-12
-    impact_velocity_xy_mps: 1.0705880626460385e-12
+    touchdown_foot_pitch_rad: 3.91156280597222e-12
+    touchdown_foot_height_m: 3.9017400421670345e-13
+    impact_velocity_xy_mps: 1.3592087958619326e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 7.216449660063518e-14
-  worst_violation: 8.291632566370035e-06
+    unit_quaternion: 5.089262344881718e-13
+  worst_violation: 2.7795407774140613e-07
   forward_simulation:
-    pelvis_deviation_m: 1.075036459677587e-05
-    swing_foot_deviation_m: 8.217491999060224e-05
-    forward_sim_deviation_m: 8.217491999060224e-05
-    integrator_steps: 99
-  forward_sim_deviation_m: 8.217491999060224e-05
-  periodicity_residual: 1.8160142112311206e-08
-  dynamics_residual_N: 0.19266399572178372
+    pelvis_deviation_m: 8.989958001291735e-08
+    swing_foot_deviation_m: 1.512102386617975e-06
+    forward_sim_deviation_m: 1.512102386617975e-06
+    integrator_steps: 110
+  forward_sim_deviation_m: 1.512102386617975e-06
+  periodicity_residual: 4.322206814677543e-09
+  dynamics_residual_N: 0.030211141031581512
   pair:
-    periodicity_a_to_b: 1.8160142112311206e-08
-    periodicity_b_to_a: 1.7038441157968265e-08
-    average_sagittal_velocity_mps: -0.2000000000000001
-    average_lateral_velocity_mps: 0.10000000000000026
-    average_sagittal_velocity_error_mps: 8.326672684688674e-17
-    average_lateral_velocity_error_mps: 2.498001805406602e-16
+    periodicity_a_to_b: 4.23289348017164e-09
+    periodicity_b_to_a: 4.322206814677543e-09
+    average_sagittal_velocity_mps: -0.19999999999999968
+    average_lateral_velocity_mps: 0.10000000000000034
+    average_sagittal_velocity_error_mps: 3.3306690738754696e-16
+    average_lateral_velocity_error_mps: 3.3306690738754696e-16
 initial_guess: warm-primal-dual from one step
 partner: gait_m0_20_vy_m0_10
 step_cost:
-  total: 3742.8142975294995
-  torque: 3677.554198923994
-  posture: 65.2600986055056
-problem_key: a06d48a894f715c6
+  total: 3736.7584785863064
+  torque: 3670.7462472077736
+  posture: 66.01223137853282
+problem_key: 37818c1f36fd7a17

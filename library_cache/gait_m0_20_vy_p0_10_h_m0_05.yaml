@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.1
   step_height_m: -0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 10
-solve_time_s: 5.918952051993983
-dynamics_time_s: 1.6915929300448624
+iterations: 14
+solve_time_s: 7.389389399002539
+dynamics_time_s: 1.62185330997454
 cost:
-  total: 4019.2128108580573
-  torque: 3945.1906844962864
-  posture: 74.02212636177087
+  total: 4013.4134662444467
+  torque: 3938.778679258675
+  posture: 74.63478698577163
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.4990117687685434e-06
-    stance_foot_height_m: 8.188657764085505e-07
-    rod_closure_m: 8.920375549337223e-11
+    stance_foot_drift_m: 1.0113639459241597e-07
+    stance_foot_height_m: 5.740723143382587e-08
+    rod_closure_m: 4.141442744298729e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 8.431668474688041e-06
-    average_torso_yaw_rad: 2.6751646743370977e-07
+    swing_foot_pitch_rad: 6.595036829686921e-08
+    average_torso_yaw_rad: 2.6097046711151214e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 9.808403171973928e-11
-    touchdown_foot_height_m: 8.719670818724268e-12
-    impact_velocity_xy_mps: 7.110264200332894e-12
+    touchdown_foot_pitch_rad: 1.9622968948110264e-10
+    touchdown_foot_height_m: 1.7475909608322127e-11
+    impact_velocity_xy_mps: 1.531393761800004e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 5.839773109528323e-14
-  worst_violation: 8.431668474688041e-06
+    unit_quaternion: 1.1479706074624119e-13
+  worst_violation: 2.6097046711151214e-07
   forward_simulation:
-    pelvis_deviation_m: 9.079239477624679e-06
-    swing_foot_deviation_m: 8.30422030726329e-05
-    forward_sim_deviation_m: 8.30422030726329e-05
-    integrator_steps: 100
-  forward_sim_deviation_m: 8.30422030726329e-05
-  periodicity_residual: 1.733302085193955e-08
-  dynamics_residual_N: 0.17837088674224333
+    pelvis_deviation_m: 1.1954253289306318e-07
+    swing_foot_deviation_m: 1.4609459701680894e-06
+    forward_sim_deviation_m: 1.4609459701680894e-06
+    integrator_steps: 109
+  forward_sim_deviation_m: 1.4609459701680894e-06
+  periodicity_residual: 4.258756694519583e-09
+  dynamics_residual_N: 0.03309009651604278
   pair:
-    periodicity_a_to_b: 1.6771673931603726e-08
-    periodicity_b_to_a: 1.733302085193955e-08
-    average_sagittal_velocity_mps: -0.19999999999999998
+    periodicity_a_to_b: 4.165857270255202e-09
+    periodicity_b_to_a: 4.258756694519583e-09
+    average_sagittal_velocity_mps: -0.20000000000000007
     average_lateral_velocity_mps: 0.10000000000000002
-    average_sagittal_velocity_error_mps: 2.7755575615628914e-17
+    average_sagittal_velocity_error_mps: 5.551115123125783e-17
     average_lateral_velocity_error_mps: 1.3877787807814457e-17
 initial_guess: warm-primal-dual from one step
 partner: gait_m0_20_vy_m0_10_h_m0_05
 step_cost:
-  total: 3985.6884007004205
-  torque: 3912.772537842791
-  posture: 72.91586285762979
-problem_key: b233073b8d8e4e09
+  total: 3979.9897895033973
+  torque: 3906.2642974584983
+  posture: 73.72549204489883
+problem_key: df92ad1503808a07

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.1
   step_height_m: 0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 12
-solve_time_s: 8.9292174949951
-dynamics_time_s: 2.4592421100169304
+iterations: 14
+solve_time_s: 6.514877478999551
+dynamics_time_s: 1.568064093007706
 cost:
-  total: 4165.973327416222
-  torque: 4091.0750136358383
-  posture: 74.89831378038343
+  total: 4156.871945604968
+  torque: 4081.144401092086
+  posture: 75.72754451288094
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.955341065507099e-06
-    stance_foot_height_m: 8.872674442314543e-07
-    rod_closure_m: 2.082443106843357e-10
+    stance_foot_drift_m: 8.470180011543871e-08
+    stance_foot_height_m: 7.304529831692053e-08
+    rod_closure_m: 6.036260380426484e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.214093464291066e-06
-    average_torso_yaw_rad: 3.043965173881401e-07
+    swing_foot_pitch_rad: 6.410461110046685e-08
+    average_torso_yaw_rad: 2.8227598079889134e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 3.881843856267063e-12
-    touchdown_foot_height_m: 3.5187130986713555e-13
-    impact_velocity_xy_mps: 1.7704085593372998e-11
+    touchdown_foot_pitch_rad: 5.001961812443447e-11
+    touchdown_foot_height_m: 4.526115593428415e-12
+    impact_velocity_xy_mps: 1.7923734870438357e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 2.220446049250313e-16
-  worst_violation: 9.214093464291066e-06
+    unit_quaternion: 8.748557434046234e-14
+  worst_violation: 2.8227598079889134e-07
   forward_simulation:
-    pelvis_deviation_m: 1.4718198243067274e-05
-    swing_foot_deviation_m: 0.00012629959500366157
-    forward_sim_deviation_m: 0.00012629959500366157
-    integrator_steps: 101
-  forward_sim_deviation_m: 0.00012629959500366157
-  periodicity_residual: 3.3408064092910195e-08
-  dynamics_residual_N: 0.2246600269358776
+    pelvis_deviation_m: 5.9249523509395385e-08
+    swing_foot_deviation_m: 2.267087743305364e-06
+    forward_sim_deviation_m: 2.267087743305364e-06
+    integrator_steps: 114
+  forward_sim_deviation_m: 2.267087743305364e-06
+  periodicity_residual: 4.052046032043677e-09
+  dynamics_residual_N: 0.05018570709980086
   pair:
-    periodicity_a_to_b: 3.3408064092910195e-08
-    periodicity_b_to_a: 1.9064271383761877e-08
-    average_sagittal_velocity_mps: -0.20000000000000004
-    average_lateral_velocity_mps: 0.09999999999999991
-    average_sagittal_velocity_error_mps: 2.7755575615628914e-17
-    average_lateral_velocity_error_mps: 9.71445146547012e-17
+    periodicity_a_to_b: 4.0150168745256565e-09
+    periodicity_b_to_a: 4.052046032043677e-09
+    average_sagittal_velocity_mps: -0.20000000000000037
+    average_lateral_velocity_mps: 0.09999999999999988
+    average_sagittal_velocity_error_mps: 3.608224830031759e-16
+    average_lateral_velocity_error_mps: 1.249000902703301e-16
 initial_guess: warm-primal-dual from one step
 partner: gait_m0_20_vy_m0_10_h_p0_05
 step_cost:
-  total: 4200.351680304499
-  torque: 4125.225002199961
-  posture: 75.12667810453796
-problem_key: 0f85357db235724f
+  total: 4191.079156566002
+  torque: 4114.945705899694
+  posture: 76.13345066630762
+problem_key: 41645ffbf516258e

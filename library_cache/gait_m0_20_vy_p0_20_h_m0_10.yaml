@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.2
   step_height_m: -0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -44,18 +46,18 @@ solver_status: Algorithm terminated successfully at a locally optimal point, sat
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
 iterations: 10
-solve_time_s: 7.8547896960008075
-dynamics_time_s: 2.106590429022617
+solve_time_s: 4.8892002049979055
+dynamics_time_s: 1.1663137759896927
 cost:
-  total: 4400.512618976428
-  torque: 4315.879451340784
-  posture: 84.6331676356442
+  total: 4394.72248443227
+  torque: 4309.893315881862
+  posture: 84.82916855040881
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.5603124409596658e-06
-    stance_foot_height_m: 1.3757220460181019e-06
-    rod_closure_m: 1.0954670504048636e-10
+    stance_foot_drift_m: 1.0642704009744541e-07
+    stance_foot_height_m: 8.377960174915655e-08
+    rod_closure_m: 6.306721811455418e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 7.834214836284575e-06
-    average_torso_yaw_rad: 2.9409914758152353e-07
+    swing_foot_pitch_rad: 6.150470436432347e-08
+    average_torso_yaw_rad: 2.9592444491816777e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 6.346559289123682e-11
-    touchdown_foot_height_m: 5.626721311102756e-12
-    impact_velocity_xy_mps: 7.0947531703724476e-12
+    touchdown_foot_pitch_rad: 2.5436158626494767e-10
+    touchdown_foot_height_m: 2.8326174739135013e-11
+    impact_velocity_xy_mps: 5.5793036857210154e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 2.55351295663786e-14
-  worst_violation: 7.834214836284575e-06
+    unit_quaternion: 7.362999099314038e-13
+  worst_violation: 2.9592444491816777e-07
   forward_simulation:
-    pelvis_deviation_m: 8.288085331500805e-06
-    swing_foot_deviation_m: 8.44776888431475e-05
-    forward_sim_deviation_m: 8.44776888431475e-05
-    integrator_steps: 99
-  forward_sim_deviation_m: 8.44776888431475e-05
-  periodicity_residual: 1.6983202622000704e-08
-  dynamics_residual_N: 0.1616250604297953
+    pelvis_deviation_m: 1.172857792230723e-07
+    swing_foot_deviation_m: 1.200502851026588e-06
+    forward_sim_deviation_m: 1.200502851026588e-06
+    integrator_steps: 108
+  forward_sim_deviation_m: 1.200502851026588e-06
+  periodicity_residual: 4.207905301978343e-09
+  dynamics_residual_N: 0.03866517184417262
   pair:
-    periodicity_a_to_b: 1.5214143028741134e-08
-    periodicity_b_to_a: 1.6983202622000704e-08
-    average_sagittal_velocity_mps: -0.19999999999999998
-    average_lateral_velocity_mps: 0.20000000000000007
-    average_sagittal_velocity_error_mps: 2.7755575615628914e-17
-    average_lateral_velocity_error_mps: 5.551115123125783e-17
+    periodicity_a_to_b: 4.001381725959874e-09
+    periodicity_b_to_a: 4.207905301978343e-09
+    average_sagittal_velocity_mps: -0.20000000000000012
+    average_lateral_velocity_mps: 0.20000000000000004
+    average_sagittal_velocity_error_mps: 1.1102230246251565e-16
+    average_lateral_velocity_error_mps: 2.7755575615628914e-17
 initial_guess: warm-primal-dual
 partner: gait_m0_20_vy_m0_20_h_m0_10
 step_cost:
-  total: 4317.963150238183
-  torque: 4235.9513936785515
-  posture: 82.0117565596314
-problem_key: 2ac56abb62ec429e
+  total: 4312.655285513163
+  torque: 4230.031148915801
+  posture: 82.62413659736202
+problem_key: 0664fd046412de5e

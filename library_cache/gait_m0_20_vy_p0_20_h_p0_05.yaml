@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.2
   step_height_m: 0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -44,18 +46,18 @@ solver_status: Algorithm terminated successfully at a locally optimal point, sat
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
 iterations: 11
-solve_time_s: 9.331220918997133
-dynamics_time_s: 2.49877784804994
+solve_time_s: 5.062954964996607
+dynamics_time_s: 1.4599864040355897
 cost:
-  total: 4259.372905596035
-  torque: 4178.813146394299
-  posture: 80.55975920173631
+  total: 4250.32514656581
+  torque: 4169.445170063705
+  posture: 80.87997650210579
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.071378726237194e-06
-    stance_foot_height_m: 8.218286642533434e-07
-    rod_closure_m: 2.1445989428769963e-10
+    stance_foot_drift_m: 8.155787770136591e-08
+    stance_foot_height_m: 7.134506421757614e-08
+    rod_closure_m: 6.109601713433221e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.016119807619345e-05
-    average_torso_yaw_rad: 3.1036008022030867e-07
+    swing_foot_pitch_rad: 6.852088350895143e-08
+    average_torso_yaw_rad: 2.921726011663136e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.2840694846033575e-11
-    touchdown_foot_height_m: 1.3568104972883077e-12
-    impact_velocity_xy_mps: 3.211103258293768e-13
+    touchdown_foot_pitch_rad: 1.1229665194948447e-11
+    touchdown_foot_height_m: 1.169501995246236e-12
+    impact_velocity_xy_mps: 2.172753448513587e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 3.774758283725532e-15
-  worst_violation: 1.016119807619345e-05
+    unit_quaternion: 7.704947790898586e-14
+  worst_violation: 2.921726011663136e-07
   forward_simulation:
-    pelvis_deviation_m: 1.5558588227773174e-05
-    swing_foot_deviation_m: 0.00014125235072777473
-    forward_sim_deviation_m: 0.00014125235072777473
-    integrator_steps: 100
-  forward_sim_deviation_m: 0.00014125235072777473
-  periodicity_residual: 1.817847516960569e-08
-  dynamics_residual_N: 0.21670251594575518
+    pelvis_deviation_m: 5.223751747212512e-08
+    swing_foot_deviation_m: 2.3323231499177552e-06
+    forward_sim_deviation_m: 2.3323231499177552e-06
+    integrator_steps: 114
+  forward_sim_deviation_m: 2.3323231499177552e-06
+  periodicity_residual: 4.0462849737465945e-09
+  dynamics_residual_N: 0.048369931480009676
   pair:
-    periodicity_a_to_b: 1.7035222898975633e-08
-    periodicity_b_to_a: 1.817847516960569e-08
+    periodicity_a_to_b: 3.9769234572162304e-09
+    periodicity_b_to_a: 4.0462849737465945e-09
     average_sagittal_velocity_mps: -0.2000000000000001
-    average_lateral_velocity_mps: 0.19999999999999998
+    average_lateral_velocity_mps: 0.20000000000000004
     average_sagittal_velocity_error_mps: 8.326672684688674e-17
     average_lateral_velocity_error_mps: 2.7755575615628914e-17
 initial_guess: warm-primal-dual
 partner: gait_m0_20_vy_m0_20_h_p0_05
 step_cost:
-  total: 4347.073566428458
-  torque: 4266.0364977586305
-  posture: 81.037068669828
-problem_key: 2f8150dbe02c206c
+  total: 4337.723787992346
+  torque: 4256.0452866662445
+  posture: 81.67850132610135
+problem_key: 723874569af2c803

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.2
   step_height_m: 0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 9
-solve_time_s: 4.719436826002493
-dynamics_time_s: 1.4523047709517414
+iterations: 10
+solve_time_s: 5.200712448997365
+dynamics_time_s: 1.2355631129539688
 cost:
-  total: 4686.823544115881
-  torque: 4602.130726117473
-  posture: 84.69281799840772
+  total: 4674.01892944397
+  torque: 4588.951814697517
+  posture: 85.06711474645343
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.1432273628052556e-06
-    stance_foot_height_m: 1.3017949847260457e-06
-    rod_closure_m: 3.153360905727709e-10
+    stance_foot_drift_m: 8.50722079170918e-08
+    stance_foot_height_m: 8.44953232589929e-08
+    rod_closure_m: 1.1834355717610379e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.4374081160933393e-05
-    average_torso_yaw_rad: 3.596285854699853e-07
+    swing_foot_pitch_rad: 7.918433304952545e-08
+    average_torso_yaw_rad: 3.4073986463704475e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 2.5039508119720453e-11
-    touchdown_foot_height_m: 2.4048818492161672e-12
-    impact_velocity_xy_mps: 1.9353858793369483e-12
+    touchdown_foot_pitch_rad: 1.689253746011876e-11
+    touchdown_foot_height_m: 1.6599638330561106e-12
+    impact_velocity_xy_mps: 2.635701802210927e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 4.4941828036826337e-13
-  worst_violation: 1.4374081160933393e-05
+    unit_quaternion: 4.440892098500626e-16
+  worst_violation: 3.4073986463704475e-07
   forward_simulation:
-    pelvis_deviation_m: 2.0908150927233036e-05
-    swing_foot_deviation_m: 0.00018814531559959992
-    forward_sim_deviation_m: 0.00018814531559959992
-    integrator_steps: 102
-  forward_sim_deviation_m: 0.00018814531559959992
-  periodicity_residual: 2.155771516854088e-08
-  dynamics_residual_N: 0.22597951933066796
+    pelvis_deviation_m: 1.0871559565958295e-07
+    swing_foot_deviation_m: 3.0816143742745104e-06
+    forward_sim_deviation_m: 3.0816143742745104e-06
+    integrator_steps: 113
+  forward_sim_deviation_m: 3.0816143742745104e-06
+  periodicity_residual: 3.861256203663288e-09
+  dynamics_residual_N: 0.06929978575630003
   pair:
-    periodicity_a_to_b: 2.155771516854088e-08
-    periodicity_b_to_a: 2.0128422706378046e-08
-    average_sagittal_velocity_mps: -0.200000000000001
-    average_lateral_velocity_mps: 0.1999999999999999
-    average_sagittal_velocity_error_mps: 9.992007221626409e-16
-    average_lateral_velocity_error_mps: 1.1102230246251565e-16
+    periodicity_a_to_b: 3.861256203663288e-09
+    periodicity_b_to_a: 3.784032420739436e-09
+    average_sagittal_velocity_mps: -0.20000000000000004
+    average_lateral_velocity_mps: 0.19999999999999998
+    average_sagittal_velocity_error_mps: 2.7755575615628914e-17
+    average_lateral_velocity_error_mps: 2.7755575615628914e-17
 initial_guess: warm-primal-dual
 partner: gait_m0_20_vy_m0_20_h_p0_10
 step_cost:
-  total: 4774.459816743861
-  torque: 4689.283661857691
-  posture: 85.17615488616988
-problem_key: 5ad2c0501a8c6a83
+  total: 4761.228828972365
+  torque: 4675.322078195352
+  posture: 85.90675077701209
+problem_key: 00f8f96e900a0f53

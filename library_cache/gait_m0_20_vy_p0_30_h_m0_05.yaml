@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.3
   step_height_m: -0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 9
-solve_time_s: 6.953274532002979
-dynamics_time_s: 1.815010426020308
+iterations: 10
+solve_time_s: 4.158005206998496
+dynamics_time_s: 0.9098344170124619
 cost:
-  total: 4250.898638468334
-  torque: 4141.7679256293495
-  posture: 109.13071283898381
+  total: 4244.997341075043
+  torque: 4136.126988891366
+  posture: 108.87035218367649
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.39917758838859e-06
-    stance_foot_height_m: 1.042026252798256e-06
-    rod_closure_m: 1.0611389544834537e-10
+    stance_foot_drift_m: 9.547885670979639e-08
+    stance_foot_height_m: 5.0606157875332514e-08
+    rod_closure_m: 4.692168875664038e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 6.938096980140306e-06
-    average_torso_yaw_rad: 3.2525933524598055e-07
+    swing_foot_pitch_rad: 6.157866094538265e-08
+    average_torso_yaw_rad: 3.213185782864039e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 2.656621472676264e-10
-    touchdown_foot_height_m: 2.3249888125853602e-11
-    impact_velocity_xy_mps: 3.9246050853591896e-11
+    touchdown_foot_pitch_rad: 7.529341659865783e-11
+    touchdown_foot_height_m: 7.825275150086242e-12
+    impact_velocity_xy_mps: 1.6580990920556093e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 2.4449331448295197e-12
-  worst_violation: 6.938096980140306e-06
+    unit_quaternion: 7.438494264988549e-14
+  worst_violation: 3.213185782864039e-07
   forward_simulation:
-    pelvis_deviation_m: 9.106424520026012e-06
-    swing_foot_deviation_m: 9.48817650174027e-05
-    forward_sim_deviation_m: 9.48817650174027e-05
-    integrator_steps: 98
-  forward_sim_deviation_m: 9.48817650174027e-05
-  periodicity_residual: 1.6783799183794912e-08
-  dynamics_residual_N: 0.16557141059287162
+    pelvis_deviation_m: 1.1871401066120981e-07
+    swing_foot_deviation_m: 1.4810356230744697e-06
+    forward_sim_deviation_m: 1.4810356230744697e-06
+    integrator_steps: 110
+  forward_sim_deviation_m: 1.4810356230744697e-06
+  periodicity_residual: 4.216499802089935e-09
+  dynamics_residual_N: 0.03220764825283595
   pair:
-    periodicity_a_to_b: 1.486086315116708e-08
-    periodicity_b_to_a: 1.6783799183794912e-08
-    average_sagittal_velocity_mps: -0.20000000000000118
-    average_lateral_velocity_mps: 0.3000000000000001
-    average_sagittal_velocity_error_mps: 1.1657341758564144e-15
-    average_lateral_velocity_error_mps: 1.1102230246251565e-16
+    periodicity_a_to_b: 3.946430585100025e-09
+    periodicity_b_to_a: 4.216499802089935e-09
+    average_sagittal_velocity_mps: -0.2000000000000001
+    average_lateral_velocity_mps: 0.3
+    average_sagittal_velocity_error_mps: 8.326672684688674e-17
+    average_lateral_velocity_error_mps: 0.0
 initial_guess: warm-primal-dual
 partner: gait_m0_20_vy_m0_30_h_m0_05
 step_cost:
-  total: 4094.055968921728
-  torque: 3988.486241673253
-  posture: 105.5697272484747
-problem_key: adef709262a2b068
+  total: 4088.570568040266
+  torque: 3982.750328182816
+  posture: 105.82023985745016
+problem_key: 68ad234850f58d18

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.3
   step_height_m: 0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 9
-solve_time_s: 3.8712641689999145
-dynamics_time_s: 1.076311324031849
+iterations: 10
+solve_time_s: 4.461414453006
+dynamics_time_s: 1.146456227012095
 cost:
-  total: 4820.998541536963
-  torque: 4706.73214312228
-  posture: 114.26639841468267
+  total: 4808.246798532045
+  torque: 4694.1570585805675
+  posture: 114.08973995147716
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.727620061121483e-06
-    stance_foot_height_m: 1.3804207158740756e-06
-    rod_closure_m: 3.200788523116671e-10
-    friction_cone_N: 0.0
+    stance_foot_drift_m: 8.588890880456557e-08
+    stance_foot_height_m: 8.589971411954167e-08
+    rod_closure_m: 1.2078926747705054e-10
+    friction_cone_N: 2.9217165115827606e-09
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.6002157208050902e-05
-    average_torso_yaw_rad: 3.748641648265369e-07
+    swing_foot_pitch_rad: 8.382370752309803e-08
+    average_torso_yaw_rad: 3.5943479295892124e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.0933549876801893e-12
-    touchdown_foot_height_m: 6.005057562319394e-13
-    impact_velocity_xy_mps: 4.183081832309643e-13
+    touchdown_foot_pitch_rad: 2.243283397690676e-11
+    touchdown_foot_height_m: 2.5903723610554152e-12
+    impact_velocity_xy_mps: 3.207289902412702e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 2.6645352591003757e-15
-  worst_violation: 1.6002157208050902e-05
+    unit_quaternion: 1.0391687510491465e-13
+  worst_violation: 3.5943479295892124e-07
   forward_simulation:
-    pelvis_deviation_m: 2.152167934089344e-05
-    swing_foot_deviation_m: 0.00020333373885041904
-    forward_sim_deviation_m: 0.00020333373885041904
-    integrator_steps: 102
-  forward_sim_deviation_m: 0.00020333373885041904
-  periodicity_residual: 1.875416977270561e-08
-  dynamics_residual_N: 0.20822058773911145
+    pelvis_deviation_m: 1.02863180379164e-07
+    swing_foot_deviation_m: 3.303239728708666e-06
+    forward_sim_deviation_m: 3.303239728708666e-06
+    integrator_steps: 113
+  forward_sim_deviation_m: 3.303239728708666e-06
+  periodicity_residual: 3.886226673799342e-09
+  dynamics_residual_N: 0.06879370025194476
   pair:
-    periodicity_a_to_b: 1.6823297865897757e-08
-    periodicity_b_to_a: 1.875416977270561e-08
-    average_sagittal_velocity_mps: -0.2000000000000001
+    periodicity_a_to_b: 3.886226673799342e-09
+    periodicity_b_to_a: 3.759402122938127e-09
+    average_sagittal_velocity_mps: -0.20000000000000004
     average_lateral_velocity_mps: 0.3
-    average_sagittal_velocity_error_mps: 8.326672684688674e-17
+    average_sagittal_velocity_error_mps: 2.7755575615628914e-17
     average_lateral_velocity_error_mps: 0.0
 initial_guess: warm-primal-dual
 partner: gait_m0_20_vy_m0_30_h_p0_10
 step_cost:
-  total: 4986.746988505882
-  torque: 4871.902228602873
-  posture: 114.84475990300874
-problem_key: d59fc595bc3aa690
+  total: 4973.411253467956
+  torque: 4858.280748857929
+  posture: 115.1305046100266
+problem_key: de0a63f27bea5651

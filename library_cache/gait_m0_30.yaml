@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.0
   step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 13
-solve_time_s: 1.913655693999317
-dynamics_time_s: 0.5478557620081119
+iterations: 15
+solve_time_s: 2.075970330995915
+dynamics_time_s: 0.5984309059786028
 cost:
-  total: 3670.5003992807397
-  torque: 3572.771590251447
-  posture: 97.72880902929295
+  total: 3666.0067991767114
+  torque: 3567.271189837628
+  posture: 98.7356093390835
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 9.645439999761418e-07
-    stance_foot_height_m: 3.4950042526737946e-07
-    rod_closure_m: 1.3629153361449653e-10
+    stance_foot_drift_m: 8.920524988131895e-08
+    stance_foot_height_m: 5.393067199765955e-08
+    rod_closure_m: 2.995148573603501e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,23 +67,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.416237021752452e-06
-    average_torso_yaw_rad: 3.0857893849693934e-07
+    swing_foot_pitch_rad: 1.0093904102667012e-07
+    average_torso_yaw_rad: 3.303805000951822e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 8.485177877062918e-12
-    touchdown_foot_height_m: 1.268075922045142e-12
-    impact_velocity_xy_mps: 4.018063659572135e-11
+    touchdown_foot_pitch_rad: 9.745030595018981e-12
+    touchdown_foot_height_m: 1.2526091275333329e-12
+    impact_velocity_xy_mps: 2.2769137270062245e-11
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 1.4432899320127035e-15
-    unit_quaternion: 6.075140390748857e-13
-  worst_violation: 9.416237021752452e-06
+    average_sagittal_velocity_mps: 1.1102230246251565e-16
+    unit_quaternion: 2.1471713296250527e-13
+  worst_violation: 3.303805000951822e-07
   forward_simulation:
-    pelvis_deviation_m: 9.459839243377577e-06
-    swing_foot_deviation_m: 7.827246663621456e-05
-    forward_sim_deviation_m: 7.827246663621456e-05
-    integrator_steps: 99
-  forward_sim_deviation_m: 7.827246663621456e-05
-  periodicity_residual: 2.343639132762476e-08
-  dynamics_residual_N: 0.1943904287982008
+    pelvis_deviation_m: 6.204981599822227e-08
+    swing_foot_deviation_m: 7.547202834220412e-07
+    forward_sim_deviation_m: 7.547202834220412e-07
+    integrator_steps: 106
+  forward_sim_deviation_m: 7.547202834220412e-07
+  periodicity_residual: 4.297384392781822e-09
+  dynamics_residual_N: 0.04400092438260028
 initial_guess: warm-primal-dual
-problem_key: 8f7ec8ecab758486
+problem_key: 14b188785a0e7342

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.0
   step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 22
-solve_time_s: 2.3902265729993815
-dynamics_time_s: 0.7006251560014789
+iterations: 15
+solve_time_s: 2.618506235994573
+dynamics_time_s: 0.7570272599550663
 cost:
-  total: 3684.280324073773
-  torque: 3563.956405812847
-  posture: 120.323918260926
+  total: 3679.2883690119365
+  torque: 3557.036075640806
+  posture: 122.25229337113048
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.2596851528129394e-06
-    stance_foot_height_m: 4.2417932302751815e-07
-    rod_closure_m: 1.3336720616763387e-10
+    stance_foot_drift_m: 1.449004902454032e-07
+    stance_foot_height_m: 6.423948575862148e-08
+    rod_closure_m: 3.11294323651623e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,23 +67,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.625003680372498e-06
-    average_torso_yaw_rad: 3.9989218899249244e-07
+    swing_foot_pitch_rad: 1.8885663822614575e-07
+    average_torso_yaw_rad: 4.1394865058939564e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 9.171673679930854e-11
-    touchdown_foot_height_m: 9.143664991828615e-12
-    impact_velocity_xy_mps: 2.6127081401150498e-11
+    touchdown_foot_pitch_rad: 1.0444161924562102e-11
+    touchdown_foot_height_m: 1.5507595207964187e-12
+    impact_velocity_xy_mps: 1.7967165949484e-11
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 4.440892098500626e-16
-    unit_quaternion: 2.2142288003124122e-12
-  worst_violation: 9.625003680372498e-06
+    average_sagittal_velocity_mps: 1.6653345369377348e-16
+    unit_quaternion: 2.461142400989047e-12
+  worst_violation: 4.1394865058939564e-07
   forward_simulation:
-    pelvis_deviation_m: 8.954058587747309e-06
-    swing_foot_deviation_m: 8.796377574086781e-05
-    forward_sim_deviation_m: 8.796377574086781e-05
-    integrator_steps: 101
-  forward_sim_deviation_m: 8.796377574086781e-05
-  periodicity_residual: 2.788515168772321e-08
-  dynamics_residual_N: 0.2090512851372779
+    pelvis_deviation_m: 8.071038335143632e-08
+    swing_foot_deviation_m: 2.8604644758249474e-06
+    forward_sim_deviation_m: 2.8604644758249474e-06
+    integrator_steps: 104
+  forward_sim_deviation_m: 2.8604644758249474e-06
+  periodicity_residual: 4.324997970872602e-09
+  dynamics_residual_N: 0.07054970355200041
 initial_guess: warm-primal-dual
-problem_key: 56c64d2c09d1abc9
+problem_key: b25e17e25b5dbf26

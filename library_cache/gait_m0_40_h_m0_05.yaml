@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.0
   step_height_m: -0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 22
-solve_time_s: 7.424507880998135
-dynamics_time_s: 2.63756166301755
+iterations: 31
+solve_time_s: 12.05985311800032
+dynamics_time_s: 4.330694486154243
 cost:
-  total: 3964.811422486692
-  torque: 3836.7643122289533
-  posture: 128.04711025773886
+  total: 3959.3104429239297
+  torque: 3829.7864267986447
+  posture: 129.52401612528521
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.3941272251488668e-06
-    stance_foot_height_m: 9.80836902128579e-07
-    rod_closure_m: 1.064938137673721e-10
+    stance_foot_drift_m: 1.242290785935518e-07
+    stance_foot_height_m: 9.58842333240173e-08
+    rod_closure_m: 4.0925263178337445e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,23 +67,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 8.749036811175466e-06
-    average_torso_yaw_rad: 3.679470992538729e-07
+    swing_foot_pitch_rad: 1.8364369025119012e-07
+    average_torso_yaw_rad: 3.752413955363139e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 3.142144370078231e-11
-    touchdown_foot_height_m: 3.3161598467223996e-12
-    impact_velocity_xy_mps: 2.639758550637694e-11
+    touchdown_foot_pitch_rad: 3.3916522590687084e-11
+    touchdown_foot_height_m: 3.3913427621712344e-12
+    impact_velocity_xy_mps: 1.0174583398026016e-11
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 4.440892098500626e-16
-    unit_quaternion: 7.331912854624534e-13
-  worst_violation: 8.749036811175466e-06
+    average_sagittal_velocity_mps: 2.220446049250313e-16
+    unit_quaternion: 2.6645352591003757e-15
+  worst_violation: 3.752413955363139e-07
   forward_simulation:
-    pelvis_deviation_m: 9.007934914277031e-06
-    swing_foot_deviation_m: 8.495352431569294e-05
-    forward_sim_deviation_m: 8.495352431569294e-05
-    integrator_steps: 101
-  forward_sim_deviation_m: 8.495352431569294e-05
-  periodicity_residual: 2.514165436257043e-08
-  dynamics_residual_N: 0.20138376649265766
+    pelvis_deviation_m: 1.0624059483302736e-07
+    swing_foot_deviation_m: 2.2856625703849514e-06
+    forward_sim_deviation_m: 2.2856625703849514e-06
+    integrator_steps: 102
+  forward_sim_deviation_m: 2.2856625703849514e-06
+  periodicity_residual: 4.145481916073557e-09
+  dynamics_residual_N: 0.06602116329354857
 initial_guess: warm-primal-dual
-problem_key: 3476579f121d65aa
+problem_key: 551223a3c4914829

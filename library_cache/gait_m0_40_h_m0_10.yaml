@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.0
   step_height_m: -0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 12
-solve_time_s: 3.104442863994336
-dynamics_time_s: 0.9959011420432944
+iterations: 20
+solve_time_s: 6.066586927998287
+dynamics_time_s: 2.0229110390137066
 cost:
-  total: 4244.099482275299
-  torque: 4109.757710041188
-  posture: 134.34177223411072
+  total: 4238.633676363269
+  torque: 4102.945270681621
+  posture: 135.68840568164762
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.6874635442726271e-06
-    stance_foot_height_m: 1.6874638758615501e-06
-    rod_closure_m: 1.2314960162740363e-10
+    stance_foot_drift_m: 1.2148456227101256e-07
+    stance_foot_height_m: 1.1522824611143179e-07
+    rod_closure_m: 5.5307980417751423e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,23 +67,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 8.927949510957384e-06
-    average_torso_yaw_rad: 3.407924698575716e-07
+    swing_foot_pitch_rad: 1.7649642599138518e-07
+    average_torso_yaw_rad: 3.529015213697218e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 3.9606169759674766e-12
-    touchdown_foot_height_m: 7.815692537604946e-13
-    impact_velocity_xy_mps: 7.174261185127762e-13
+    touchdown_foot_pitch_rad: 1.861193982739779e-11
+    touchdown_foot_height_m: 2.0421719870711286e-12
+    impact_velocity_xy_mps: 1.0836907760047865e-11
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 3.3306690738754696e-16
-    unit_quaternion: 3.9745984281580604e-14
-  worst_violation: 8.927949510957384e-06
+    average_sagittal_velocity_mps: 1.1102230246251565e-16
+    unit_quaternion: 8.881784197001252e-16
+  worst_violation: 3.529015213697218e-07
   forward_simulation:
-    pelvis_deviation_m: 8.579705726510176e-06
-    swing_foot_deviation_m: 7.496919002938843e-05
-    forward_sim_deviation_m: 7.496919002938843e-05
-    integrator_steps: 100
-  forward_sim_deviation_m: 7.496919002938843e-05
-  periodicity_residual: 2.468314957981832e-08
-  dynamics_residual_N: 0.19374047921592563
+    pelvis_deviation_m: 8.489022002272651e-08
+    swing_foot_deviation_m: 1.2056173288964898e-06
+    forward_sim_deviation_m: 1.2056173288964898e-06
+    integrator_steps: 103
+  forward_sim_deviation_m: 1.2056173288964898e-06
+  periodicity_residual: 4.061071812166972e-09
+  dynamics_residual_N: 0.059444280277023864
 initial_guess: warm-primal-dual
-problem_key: 11f440fe0fa109ad
+problem_key: 7a80cbf2b0bd8bc4

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.0
   step_height_m: 0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -44,18 +46,18 @@ solver_status: Algorithm terminated successfully at a locally optimal point, sat
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
 iterations: 25
-solve_time_s: 7.347760356002254
-dynamics_time_s: 2.349724858904665
+solve_time_s: 8.257925762001832
+dynamics_time_s: 2.6640504100287217
 cost:
-  total: 4131.769929652784
-  torque: 4007.7018364320097
-  posture: 124.06809322077424
+  total: 4122.78001185041
+  torque: 3996.282274809417
+  posture: 126.49773704099366
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.2608637307148785e-06
-    stance_foot_height_m: 7.779825355533343e-07
-    rod_closure_m: 2.2046986458690299e-10
+    stance_foot_drift_m: 1.3440520647833853e-07
+    stance_foot_height_m: 9.299538560741949e-08
+    rod_closure_m: 6.703892996284821e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,23 +67,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.1019391902259768e-05
-    average_torso_yaw_rad: 4.2052953313945034e-07
+    swing_foot_pitch_rad: 1.9223238794286075e-07
+    average_torso_yaw_rad: 4.1681860773676305e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 3.338649486987459e-10
-    touchdown_foot_height_m: 3.0687626051406625e-11
-    impact_velocity_xy_mps: 5.61880750260535e-12
+    touchdown_foot_pitch_rad: 2.0293109382539403e-11
+    touchdown_foot_height_m: 2.1481011414081763e-12
+    impact_velocity_xy_mps: 1.1272508100568235e-11
     impact_velocity_z_mps: 0.0
     average_sagittal_velocity_mps: 5.551115123125783e-17
-    unit_quaternion: 3.397282455352979e-14
-  worst_violation: 1.1019391902259768e-05
+    unit_quaternion: 6.661338147750939e-16
+  worst_violation: 4.1681860773676305e-07
   forward_simulation:
-    pelvis_deviation_m: 1.2586065637850913e-05
-    swing_foot_deviation_m: 0.00012787679766171887
-    forward_sim_deviation_m: 0.00012787679766171887
-    integrator_steps: 101
-  forward_sim_deviation_m: 0.00012787679766171887
-  periodicity_residual: 2.8876032120983552e-08
-  dynamics_residual_N: 0.24319507316312183
+    pelvis_deviation_m: 1.0153049252810852e-07
+    swing_foot_deviation_m: 2.3728734420044124e-06
+    forward_sim_deviation_m: 2.3728734420044124e-06
+    integrator_steps: 110
+  forward_sim_deviation_m: 2.3728734420044124e-06
+  periodicity_residual: 3.943668613892726e-09
+  dynamics_residual_N: 0.07106009034305139
 initial_guess: warm-primal-dual
-problem_key: 2ccb0f8901ed8494
+problem_key: 3365ff120c1403e3

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.0
   step_height_m: 0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 25
-solve_time_s: 5.617525055000442
-dynamics_time_s: 1.709506356062775
+iterations: 16
+solve_time_s: 4.8750565580048715
+dynamics_time_s: 1.5222917290011537
 cost:
-  total: 4564.52051202976
-  torque: 4439.6306765939835
-  posture: 124.88983543577639
+  total: 4551.014703405364
+  torque: 4423.52462514851
+  posture: 127.49007825685466
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.5354080011784066e-06
-    stance_foot_height_m: 1.5353995439920665e-06
-    rod_closure_m: 3.2602753829991116e-10
+    stance_foot_drift_m: 1.1393639644252662e-07
+    stance_foot_height_m: 1.0868211317016652e-07
+    rod_closure_m: 1.259787829610559e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,23 +67,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.2232019975740706e-05
-    average_torso_yaw_rad: 4.420189466625645e-07
+    swing_foot_pitch_rad: 1.8767280323964552e-07
+    average_torso_yaw_rad: 4.4495768252068597e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.4157518830358834e-10
-    touchdown_foot_height_m: 1.5555501331476762e-11
-    impact_velocity_xy_mps: 2.5766278000105558e-11
+    touchdown_foot_pitch_rad: 1.8920109819922748e-11
+    touchdown_foot_height_m: 2.0275031653582687e-12
+    impact_velocity_xy_mps: 1.1100557972820724e-11
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 2.3869795029440866e-15
-    unit_quaternion: 6.552536291337674e-13
-  worst_violation: 1.2232019975740706e-05
+    average_sagittal_velocity_mps: 1.1102230246251565e-16
+    unit_quaternion: 1.5543122344752192e-15
+  worst_violation: 4.4495768252068597e-07
   forward_simulation:
-    pelvis_deviation_m: 1.7899673932611322e-05
-    swing_foot_deviation_m: 0.00017467433718976595
-    forward_sim_deviation_m: 0.00017467433718976595
-    integrator_steps: 102
-  forward_sim_deviation_m: 0.00017467433718976595
-  periodicity_residual: 3.080901866958641e-08
-  dynamics_residual_N: 0.26774081563856456
+    pelvis_deviation_m: 1.3406896454708056e-07
+    swing_foot_deviation_m: 2.4162015251945526e-06
+    forward_sim_deviation_m: 2.4162015251945526e-06
+    integrator_steps: 111
+  forward_sim_deviation_m: 2.4162015251945526e-06
+  periodicity_residual: 3.744985876963369e-09
+  dynamics_residual_N: 0.07466316787120775
 initial_guess: warm-primal-dual
-problem_key: dd7b066c2c8753a0
+problem_key: d06c5dcf7bb38d68

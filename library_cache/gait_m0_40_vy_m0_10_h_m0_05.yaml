@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.1
   step_height_m: -0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 15
-solve_time_s: 7.056265228995471
-dynamics_time_s: 1.957169605011586
+iterations: 17
+solve_time_s: 11.048188699998718
+dynamics_time_s: 2.6087872410207638
 cost:
-  total: 3985.620318212951
-  torque: 3875.1621639920063
-  posture: 110.45815422094496
+  total: 3978.9172820935637
+  torque: 3867.206644762344
+  posture: 111.7106373312198
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.023362526082373e-06
-    stance_foot_height_m: 9.10722131049202e-07
-    rod_closure_m: 1.0391854043945159e-10
+    stance_foot_drift_m: 1.289183020614093e-07
+    stance_foot_height_m: 8.280859991466327e-08
+    rod_closure_m: 4.530253949752705e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 8.364778835283433e-06
-    average_torso_yaw_rad: 2.610977587337148e-07
+    swing_foot_pitch_rad: 1.5497733275176425e-07
+    average_torso_yaw_rad: 2.9373351930503475e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 6.933844724013377e-11
-    touchdown_foot_height_m: 7.034969828900728e-12
-    impact_velocity_xy_mps: 3.3056002379794336e-11
+    touchdown_foot_pitch_rad: 4.288396701169366e-11
+    touchdown_foot_height_m: 4.499116357248312e-12
+    impact_velocity_xy_mps: 4.661811214834444e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 1.6042722705833512e-12
-  worst_violation: 8.364778835283433e-06
+    unit_quaternion: 6.892264536872972e-13
+  worst_violation: 2.9373351930503475e-07
   forward_simulation:
-    pelvis_deviation_m: 9.952441006996335e-06
-    swing_foot_deviation_m: 8.748409793504777e-05
-    forward_sim_deviation_m: 8.748409793504777e-05
-    integrator_steps: 101
-  forward_sim_deviation_m: 8.748409793504777e-05
-  periodicity_residual: 7.389383448186404e-08
-  dynamics_residual_N: 0.18207206391054243
+    pelvis_deviation_m: 1.0093660524344274e-07
+    swing_foot_deviation_m: 5.823266903029605e-07
+    forward_sim_deviation_m: 5.823266903029605e-07
+    integrator_steps: 104
+  forward_sim_deviation_m: 5.823266903029605e-07
+  periodicity_residual: 4.25027336936612e-09
+  dynamics_residual_N: 0.06600501187248042
   pair:
-    periodicity_a_to_b: 7.389383448186404e-08
-    periodicity_b_to_a: 2.7157445320336038e-08
-    average_sagittal_velocity_mps: -0.40000000000000324
-    average_lateral_velocity_mps: -0.0999999999999987
-    average_sagittal_velocity_error_mps: 3.219646771412954e-15
-    average_lateral_velocity_error_mps: 1.304512053934559e-15
+    periodicity_a_to_b: 4.25027336936612e-09
+    periodicity_b_to_a: 4.133102610159867e-09
+    average_sagittal_velocity_mps: -0.40000000000000174
+    average_lateral_velocity_mps: -0.09999999999999978
+    average_sagittal_velocity_error_mps: 1.7208456881689926e-15
+    average_lateral_velocity_error_mps: 2.220446049250313e-16
 initial_guess: warm-primal-dual from one step
 partner: gait_m0_40_vy_p0_10_h_m0_05
 step_cost:
-  total: 4001.1373369789976
-  torque: 3892.4030045532063
-  posture: 108.73433242579138
-problem_key: 29c5485867df0c2b
+  total: 3992.6150210281426
+  torque: 3882.3902686012134
+  posture: 110.22475242692904
+problem_key: ec31552f5b32d94d

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.1
   step_height_m: -0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 18
-solve_time_s: 8.254768280996359
-dynamics_time_s: 2.2595170510176104
+iterations: 17
+solve_time_s: 4.917230118000589
+dynamics_time_s: 1.0910314030115842
 cost:
-  total: 4264.947886697416
-  torque: 4149.138047405883
-  posture: 115.80983929153258
+  total: 4258.3167140339665
+  torque: 4141.114654920035
+  posture: 117.20205911393099
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.080704753174012e-06
-    stance_foot_height_m: 1.5898936250730022e-06
-    rod_closure_m: 1.202864474691978e-10
-    friction_cone_N: 7.161917972791014e-10
+    stance_foot_drift_m: 1.3686189537231996e-07
+    stance_foot_height_m: 1.0704195162886121e-07
+    rod_closure_m: 6.971978550041058e-11
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.064859651320347e-06
-    average_torso_yaw_rad: 2.426091527815092e-07
+    swing_foot_pitch_rad: 1.5844660629247208e-07
+    average_torso_yaw_rad: 2.85404072448937e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 2.221879388398341e-11
-    touchdown_foot_height_m: 3.100492085295059e-12
-    impact_velocity_xy_mps: 3.5419667199221294e-11
+    touchdown_foot_pitch_rad: 4.0004491211412384e-11
+    touchdown_foot_height_m: 4.120315200140112e-12
+    impact_velocity_xy_mps: 2.954089750595301e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 6.130651541980114e-13
-  worst_violation: 9.064859651320347e-06
+    unit_quaternion: 7.691625114603085e-13
+  worst_violation: 2.85404072448937e-07
   forward_simulation:
-    pelvis_deviation_m: 9.36663268015755e-06
-    swing_foot_deviation_m: 7.79810941835353e-05
-    forward_sim_deviation_m: 7.79810941835353e-05
-    integrator_steps: 99
-  forward_sim_deviation_m: 7.79810941835353e-05
-  periodicity_residual: 6.813701924901494e-08
-  dynamics_residual_N: 0.17674829434498207
+    pelvis_deviation_m: 1.2355352504416792e-07
+    swing_foot_deviation_m: 1.4389556986578822e-06
+    forward_sim_deviation_m: 1.4389556986578822e-06
+    integrator_steps: 101
+  forward_sim_deviation_m: 1.4389556986578822e-06
+  periodicity_residual: 4.189504021478996e-09
+  dynamics_residual_N: 0.07269013731940888
   pair:
-    periodicity_a_to_b: 6.813701924901494e-08
-    periodicity_b_to_a: 2.713762320416535e-08
-    average_sagittal_velocity_mps: -0.40000000000000274
-    average_lateral_velocity_mps: -0.09999999999999859
-    average_sagittal_velocity_error_mps: 2.7200464103316335e-15
-    average_lateral_velocity_error_mps: 1.4155343563970746e-15
+    periodicity_a_to_b: 4.189504021478996e-09
+    periodicity_b_to_a: 4.066040837358287e-09
+    average_sagittal_velocity_mps: -0.40000000000000185
+    average_lateral_velocity_mps: -0.09999999999999971
+    average_sagittal_velocity_error_mps: 1.8318679906315083e-15
+    average_lateral_velocity_error_mps: 2.914335439641036e-16
 initial_guess: warm-primal-dual from one step
 partner: gait_m0_40_vy_p0_10_h_m0_10
 step_cost:
-  total: 4281.886606799613
-  torque: 4167.536529837832
-  posture: 114.35007696178143
-problem_key: 52f49666b8a9947d
+  total: 4273.070527684167
+  torque: 4157.082301170071
+  posture: 115.9882265140955
+problem_key: b01fe1cacc271e18

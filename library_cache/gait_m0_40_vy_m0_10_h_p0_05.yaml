@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.1
   step_height_m: 0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -44,19 +46,19 @@ solver_status: Algorithm terminated successfully at a locally optimal point, sat
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
 iterations: 16
-solve_time_s: 8.81733162800083
-dynamics_time_s: 2.573605911959021
+solve_time_s: 7.222378197999205
+dynamics_time_s: 1.7497604390227934
 cost:
-  total: 4150.785373460766
-  torque: 4039.086598529484
-  posture: 111.69877493128175
+  total: 4140.133333103517
+  torque: 4026.8990949068047
+  posture: 113.23423819671228
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.1756213950119285e-06
-    stance_foot_height_m: 7.858822946571475e-07
-    rod_closure_m: 2.2094659435367703e-10
-    friction_cone_N: 2.4087467955387807e-09
+    stance_foot_drift_m: 1.1954068145081376e-07
+    stance_foot_height_m: 9.462405444610189e-08
+    rod_closure_m: 6.853428935471584e-11
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.0767023705778751e-05
-    average_torso_yaw_rad: 3.1213570695905017e-07
+    swing_foot_pitch_rad: 1.533861183993709e-07
+    average_torso_yaw_rad: 3.232429586730269e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 9.58308420054802e-11
-    touchdown_foot_height_m: 1.0079159729059484e-11
-    impact_velocity_xy_mps: 5.233824484918159e-11
+    touchdown_foot_pitch_rad: 4.975910984776866e-11
+    touchdown_foot_height_m: 4.788974772296228e-12
+    impact_velocity_xy_mps: 3.0643425297238736e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 9.43911615536308e-13
-  worst_violation: 1.0767023705778751e-05
+    unit_quaternion: 1.1723955140041653e-13
+  worst_violation: 3.232429586730269e-07
   forward_simulation:
-    pelvis_deviation_m: 1.6429873956363304e-05
-    swing_foot_deviation_m: 0.00014049590040943045
-    forward_sim_deviation_m: 0.00014049590040943045
-    integrator_steps: 100
-  forward_sim_deviation_m: 0.00014049590040943045
-  periodicity_residual: 6.610075586888087e-08
-  dynamics_residual_N: 0.24356758531466838
+    pelvis_deviation_m: 5.24459305016711e-08
+    swing_foot_deviation_m: 8.550792492148551e-07
+    forward_sim_deviation_m: 8.550792492148551e-07
+    integrator_steps: 107
+  forward_sim_deviation_m: 8.550792492148551e-07
+  periodicity_residual: 4.0361701758584445e-09
+  dynamics_residual_N: 0.06185359565639281
   pair:
-    periodicity_a_to_b: 6.610075586888087e-08
-    periodicity_b_to_a: 4.0411280766150526e-08
-    average_sagittal_velocity_mps: -0.39999999999999536
-    average_lateral_velocity_mps: -0.10000000000000259
-    average_sagittal_velocity_error_mps: 4.6629367034256575e-15
-    average_lateral_velocity_error_mps: 2.581268532253489e-15
+    periodicity_a_to_b: 4.0361701758584445e-09
+    periodicity_b_to_a: 3.96814947567492e-09
+    average_sagittal_velocity_mps: -0.3999999999999991
+    average_lateral_velocity_mps: -0.10000000000000162
+    average_sagittal_velocity_error_mps: 9.43689570931383e-16
+    average_lateral_velocity_error_mps: 1.609823385706477e-15
 initial_guess: warm-primal-dual from one step
 partner: gait_m0_40_vy_p0_10_h_p0_05
 step_cost:
-  total: 4116.7997232913785
-  torque: 4008.7450077805943
-  posture: 108.05471551078408
-problem_key: 1903517e4fad6522
+  total: 4105.141722429818
+  torque: 3995.285922128434
+  posture: 109.85580030138449
+problem_key: e21ff9860d59b283

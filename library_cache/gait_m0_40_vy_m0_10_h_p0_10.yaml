@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.1
   step_height_m: 0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 23
-solve_time_s: 18.23677642399707
-dynamics_time_s: 5.924105651982245
+iterations: 18
+solve_time_s: 7.438608522999857
+dynamics_time_s: 1.5446047910154448
 cost:
-  total: 4583.37326129314
-  torque: 4468.9158849629075
-  posture: 114.45737633023239
+  total: 4567.161606429475
+  torque: 4449.661601757312
+  posture: 117.50000467216191
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.5240809582438573e-06
-    stance_foot_height_m: 1.4607910645419997e-06
-    rod_closure_m: 3.163513895287906e-10
-    friction_cone_N: 1.2594568155111938e-08
+    stance_foot_drift_m: 1.1952807917048336e-07
+    stance_foot_height_m: 1.1318342481303478e-07
+    rod_closure_m: 1.308447794556855e-10
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.2216013914764692e-05
-    average_torso_yaw_rad: 3.3959545583104375e-07
+    swing_foot_pitch_rad: 1.610101951989748e-07
+    average_torso_yaw_rad: 3.5962781064625797e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 4.422450250073681e-11
-    touchdown_foot_height_m: 4.539132958392145e-12
-    impact_velocity_xy_mps: 5.710099060252105e-12
+    touchdown_foot_pitch_rad: 1.5650699120243678e-10
+    touchdown_foot_height_m: 1.3856887859375888e-11
+    impact_velocity_xy_mps: 7.215076626432282e-12
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 7.482903185973555e-14
-  worst_violation: 1.2216013914764692e-05
+    unit_quaternion: 1.7763568394002505e-15
+  worst_violation: 3.5962781064625797e-07
   forward_simulation:
-    pelvis_deviation_m: 2.071453459563266e-05
-    swing_foot_deviation_m: 0.00017959707054812142
-    forward_sim_deviation_m: 0.00017959707054812142
-    integrator_steps: 101
-  forward_sim_deviation_m: 0.00017959707054812142
-  periodicity_residual: 7.468037632740732e-08
-  dynamics_residual_N: 0.27207865751439897
+    pelvis_deviation_m: 1.2651566368681054e-07
+    swing_foot_deviation_m: 2.2905450823741876e-06
+    forward_sim_deviation_m: 2.2905450823741876e-06
+    integrator_steps: 109
+  forward_sim_deviation_m: 2.2905450823741876e-06
+  periodicity_residual: 3.627085298774091e-09
+  dynamics_residual_N: 0.0768203580877298
   pair:
-    periodicity_a_to_b: 7.468037632740732e-08
-    periodicity_b_to_a: 6.240349903485765e-08
-    average_sagittal_velocity_mps: -0.4000000000000012
-    average_lateral_velocity_mps: -0.09999999999999946
-    average_sagittal_velocity_error_mps: 1.1657341758564144e-15
-    average_lateral_velocity_error_mps: 5.412337245047638e-16
+    periodicity_a_to_b: 3.627085298774091e-09
+    periodicity_b_to_a: 3.5911920104325645e-09
+    average_sagittal_velocity_mps: -0.39999999999999997
+    average_lateral_velocity_mps: -0.10000000000000005
+    average_sagittal_velocity_error_mps: 5.551115123125783e-17
+    average_lateral_velocity_error_mps: 4.163336342344337e-17
 initial_guess: warm-primal-dual from one step
 partner: gait_m0_40_vy_p0_10_h_p0_10
 step_cost:
-  total: 4548.361259101123
-  torque: 4437.863635290359
-  posture: 110.49762381076451
-problem_key: 3591fa5f56b7a292
+  total: 4530.58282972848
+  torque: 4417.189846167143
+  posture: 113.39298356133689
+problem_key: 74207ab2da5186a2

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.2
   step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 14
-solve_time_s: 11.293102242001623
-dynamics_time_s: 3.2969282459671376
+iterations: 15
+solve_time_s: 6.9613359040013165
+dynamics_time_s: 1.7395447389499168
 cost:
-  total: 3765.025668426519
-  torque: 3673.969949417484
-  posture: 91.05571900903513
+  total: 3758.891461407855
+  torque: 3666.9917642426735
+  posture: 91.89969716518172
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.8764179382929624e-06
-    stance_foot_height_m: 5.031907875790997e-07
-    rod_closure_m: 1.1525391752087444e-10
+    stance_foot_drift_m: 1.0961657438690597e-07
+    stance_foot_height_m: 7.920408907208243e-08
+    rod_closure_m: 4.0532466272225065e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 7.451110051564175e-06
-    average_torso_yaw_rad: 2.4576271921619014e-07
+    swing_foot_pitch_rad: 1.749735796650523e-07
+    average_torso_yaw_rad: 2.7105630406106147e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 2.0782712170560203e-10
-    touchdown_foot_height_m: 1.8288134895350083e-11
-    impact_velocity_xy_mps: 7.743473397214817e-11
+    touchdown_foot_pitch_rad: 7.859241893794959e-11
+    touchdown_foot_height_m: 7.274139623980602e-12
+    impact_velocity_xy_mps: 1.2854967090802916e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 2.5701663020072374e-12
-  worst_violation: 7.451110051564175e-06
+    unit_quaternion: 3.566480444305853e-12
+  worst_violation: 2.7105630406106147e-07
   forward_simulation:
-    pelvis_deviation_m: 1.1254340701360214e-05
-    swing_foot_deviation_m: 0.00010105103605813856
-    forward_sim_deviation_m: 0.00010105103605813856
-    integrator_steps: 100
-  forward_sim_deviation_m: 0.00010105103605813856
-  periodicity_residual: 1.4054308694610995e-07
-  dynamics_residual_N: 0.20481870148724823
+    pelvis_deviation_m: 1.3367600504095047e-07
+    swing_foot_deviation_m: 7.660460929817567e-07
+    forward_sim_deviation_m: 7.660460929817567e-07
+    integrator_steps: 105
+  forward_sim_deviation_m: 7.660460929817567e-07
+  periodicity_residual: 4.370843298406868e-09
+  dynamics_residual_N: 0.07288902540410191
   pair:
-    periodicity_a_to_b: 5.1864516681376926e-08
-    periodicity_b_to_a: 1.4054308694610995e-07
-    average_sagittal_velocity_mps: -0.39999999999999936
-    average_lateral_velocity_mps: -0.1999999999999994
-    average_sagittal_velocity_error_mps: 6.661338147750939e-16
-    average_lateral_velocity_error_mps: 6.106226635438361e-16
+    periodicity_a_to_b: 4.370843298406868e-09
+    periodicity_b_to_a: 4.157666322335274e-09
+    average_sagittal_velocity_mps: -0.3999999999999999
+    average_lateral_velocity_mps: -0.20000000000000073
+    average_sagittal_velocity_error_mps: 1.1102230246251565e-16
+    average_lateral_velocity_error_mps: 7.216449660063518e-16
 initial_guess: warm-primal-dual
 partner: gait_m0_40_vy_p0_20
 step_cost:
-  total: 3730.7365329183353
-  torque: 3640.94363602272
-  posture: 89.79289689561544
-problem_key: 7c4ba233f61263a2
+  total: 3728.6073735956943
+  torque: 3637.725939619593
+  posture: 90.88143397610133
+problem_key: 279db26a5bfd5425

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.2
   step_height_m: -0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 14
-solve_time_s: 9.725254386001325
-dynamics_time_s: 2.7224564140706207
+iterations: 15
+solve_time_s: 9.542824189993553
+dynamics_time_s: 2.0475597259865026
 cost:
-  total: 4047.295004802727
-  torque: 3949.6674023966125
-  posture: 97.62760240611468
+  total: 4040.7732195409735
+  torque: 3942.4080908696983
+  posture: 98.36512867127539
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.02419601830206e-06
-    stance_foot_height_m: 9.856489121690126e-07
-    rod_closure_m: 1.0013767592909062e-10
+    stance_foot_drift_m: 1.258316515151403e-07
+    stance_foot_height_m: 8.623481545511069e-08
+    rod_closure_m: 5.07296427088022e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 8.000225182195779e-06
-    average_torso_yaw_rad: 2.621461852908742e-07
+    swing_foot_pitch_rad: 1.871166493395054e-07
+    average_torso_yaw_rad: 2.9339626166297386e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 2.9581335452103756e-11
-    touchdown_foot_height_m: 3.0982091892006736e-12
-    impact_velocity_xy_mps: 7.46607636825658e-13
+    touchdown_foot_pitch_rad: 3.440209124015354e-11
+    touchdown_foot_height_m: 3.108867330237075e-12
+    impact_velocity_xy_mps: 1.5772803202418473e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 6.439293542825908e-15
-  worst_violation: 8.000225182195779e-06
+    unit_quaternion: 2.646771690706373e-13
+  worst_violation: 2.9339626166297386e-07
   forward_simulation:
-    pelvis_deviation_m: 1.128447727129297e-05
-    swing_foot_deviation_m: 0.00010379374111017385
-    forward_sim_deviation_m: 0.00010379374111017385
-    integrator_steps: 100
-  forward_sim_deviation_m: 0.00010379374111017385
-  periodicity_residual: 1.0884843643088615e-07
-  dynamics_residual_N: 0.2017201075654711
+    pelvis_deviation_m: 1.763381990772129e-07
+    swing_foot_deviation_m: 1.1048723403942558e-06
+    forward_sim_deviation_m: 1.1048723403942558e-06
+    integrator_steps: 106
+  forward_sim_deviation_m: 1.1048723403942558e-06
+  periodicity_residual: 4.15618255783512e-09
+  dynamics_residual_N: 0.07403474889663642
   pair:
-    periodicity_a_to_b: 4.962480091436072e-08
-    periodicity_b_to_a: 1.0884843643088615e-07
-    average_sagittal_velocity_mps: -0.40000000000000036
-    average_lateral_velocity_mps: -0.20000000000000004
-    average_sagittal_velocity_error_mps: 3.3306690738754696e-16
-    average_lateral_velocity_error_mps: 2.7755575615628914e-17
+    periodicity_a_to_b: 4.15618255783512e-09
+    periodicity_b_to_a: 3.9330038115181765e-09
+    average_sagittal_velocity_mps: -0.40000000000000047
+    average_lateral_velocity_mps: -0.2000000000000001
+    average_sagittal_velocity_error_mps: 4.440892098500626e-16
+    average_lateral_velocity_error_mps: 8.326672684688674e-17
 initial_guess: warm-primal-dual
 partner: gait_m0_40_vy_p0_20_h_m0_05
 step_cost:
-  total: 4101.425462965858
-  torque: 4003.22783756745
-  posture: 98.19762539840835
-problem_key: b43a896fec816e92
+  total: 4092.391892058093
+  torque: 3993.4492530228767
+  posture: 98.94263903521659
+problem_key: af40ac657f3bb6af

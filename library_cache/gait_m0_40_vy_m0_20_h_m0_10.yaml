@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.2
   step_height_m: -0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 15
-solve_time_s: 8.323392469996179
-dynamics_time_s: 2.2304000229632948
+iterations: 14
+solve_time_s: 6.084679412997502
+dynamics_time_s: 1.3434876480023377
 cost:
-  total: 4326.651600740089
-  torque: 4223.79732876863
-  posture: 102.85427197145847
+  total: 4320.168872665588
+  torque: 4216.507509967736
+  posture: 103.66136269785129
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.097428686329006e-06
-    stance_foot_height_m: 1.643932158054695e-06
-    rod_closure_m: 1.1694456514277363e-10
+    stance_foot_drift_m: 1.3361685859136774e-07
+    stance_foot_height_m: 1.1422596386811978e-07
+    rod_closure_m: 7.318734507322233e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 8.573226873540675e-06
-    average_torso_yaw_rad: 2.5099738080710046e-07
+    swing_foot_pitch_rad: 1.8310532499242335e-07
+    average_torso_yaw_rad: 2.9325016917157096e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 8.355997917635018e-12
-    touchdown_foot_height_m: 1.177724584522366e-12
-    impact_velocity_xy_mps: 1.5078910342580798e-13
+    touchdown_foot_pitch_rad: 3.4161594518643935e-11
+    touchdown_foot_height_m: 3.31434879541348e-12
+    impact_velocity_xy_mps: 1.7915533639945025e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 1.865174681370263e-14
-  worst_violation: 8.573226873540675e-06
+    unit_quaternion: 3.084199562408685e-13
+  worst_violation: 2.9325016917157096e-07
   forward_simulation:
-    pelvis_deviation_m: 1.0750113103850156e-05
-    swing_foot_deviation_m: 9.538895568415016e-05
-    forward_sim_deviation_m: 9.538895568415016e-05
-    integrator_steps: 99
-  forward_sim_deviation_m: 9.538895568415016e-05
-  periodicity_residual: 1.3585906255553226e-07
-  dynamics_residual_N: 0.15988910170786852
+    pelvis_deviation_m: 1.9253451488926623e-07
+    swing_foot_deviation_m: 1.2233807933222572e-06
+    forward_sim_deviation_m: 1.2233807933222572e-06
+    integrator_steps: 104
+  forward_sim_deviation_m: 1.2233807933222572e-06
+  periodicity_residual: 4.105782214214315e-09
+  dynamics_residual_N: 0.0628288021171386
   pair:
-    periodicity_a_to_b: 4.7342142317496894e-08
-    periodicity_b_to_a: 1.3585906255553226e-07
-    average_sagittal_velocity_mps: -0.3999999999999997
-    average_lateral_velocity_mps: -0.2000000000000001
-    average_sagittal_velocity_error_mps: 3.3306690738754696e-16
-    average_lateral_velocity_error_mps: 8.326672684688674e-17
+    periodicity_a_to_b: 4.105782214214315e-09
+    periodicity_b_to_a: 3.873172560453497e-09
+    average_sagittal_velocity_mps: -0.40000000000000074
+    average_lateral_velocity_mps: -0.20000000000000007
+    average_sagittal_velocity_error_mps: 7.216449660063518e-16
+    average_lateral_velocity_error_mps: 5.551115123125783e-17
 initial_guess: warm-primal-dual
 partner: gait_m0_40_vy_p0_20_h_m0_10
 step_cost:
-  total: 4381.466647813569
-  torque: 4277.653950142817
-  posture: 103.81269767075155
-problem_key: c7e7b36901044bb0
+  total: 4371.82967447068
+  torque: 4267.2213986581655
+  posture: 104.60827581251442
+problem_key: cea817db2749f3e0

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.2
   step_height_m: 0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 21
-solve_time_s: 13.9130267799992
-dynamics_time_s: 4.848556899043615
+iterations: 16
+solve_time_s: 8.34117129399965
+dynamics_time_s: 2.0340509320085403
 cost:
-  total: 4209.688293468038
-  torque: 4111.043669597675
-  posture: 98.64462387036258
+  total: 4199.44484068396
+  torque: 4099.882183564378
+  posture: 99.56265711958241
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.4969360956639264e-06
-    stance_foot_height_m: 7.92715039832359e-07
-    rod_closure_m: 1.9983570354042968e-10
+    stance_foot_drift_m: 1.1689280694782145e-07
+    stance_foot_height_m: 9.039065707733274e-08
+    rod_closure_m: 6.677369768226527e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.598554866158074e-06
-    average_torso_yaw_rad: 2.830004994773148e-07
+    swing_foot_pitch_rad: 1.9259699943263265e-07
+    average_torso_yaw_rad: 2.9179409958104193e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 2.0308374658311644e-10
-    touchdown_foot_height_m: 1.8735117623958075e-11
-    impact_velocity_xy_mps: 2.405652343995257e-10
+    touchdown_foot_pitch_rad: 3.736746156843135e-11
+    touchdown_foot_height_m: 3.651308422281119e-12
+    impact_velocity_xy_mps: 1.0563100741323161e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 8.12527822802167e-12
-  worst_violation: 9.598554866158074e-06
+    unit_quaternion: 5.728750807065808e-14
+  worst_violation: 2.9179409958104193e-07
   forward_simulation:
-    pelvis_deviation_m: 1.7276562233577845e-05
-    swing_foot_deviation_m: 0.00014807654607203896
-    forward_sim_deviation_m: 0.00014807654607203896
-    integrator_steps: 100
-  forward_sim_deviation_m: 0.00014807654607203896
-  periodicity_residual: 3.484154361688141e-07
-  dynamics_residual_N: 0.23634254113229503
+    pelvis_deviation_m: 1.2522081656685637e-07
+    swing_foot_deviation_m: 1.2678833201073763e-06
+    forward_sim_deviation_m: 1.2678833201073763e-06
+    integrator_steps: 108
+  forward_sim_deviation_m: 1.2678833201073763e-06
+  periodicity_residual: 3.923000813088606e-09
+  dynamics_residual_N: 0.05445936176282906
   pair:
-    periodicity_a_to_b: 5.08120712172655e-08
-    periodicity_b_to_a: 3.484154361688141e-07
-    average_sagittal_velocity_mps: -0.3999999999999969
-    average_lateral_velocity_mps: -0.20000000000000115
-    average_sagittal_velocity_error_mps: 3.1086244689504383e-15
-    average_lateral_velocity_error_mps: 1.1379786002407855e-15
+    periodicity_a_to_b: 3.923000813088606e-09
+    periodicity_b_to_a: 3.786745250700108e-09
+    average_sagittal_velocity_mps: -0.40000000000000047
+    average_lateral_velocity_mps: -0.20000000000000004
+    average_sagittal_velocity_error_mps: 4.440892098500626e-16
+    average_lateral_velocity_error_mps: 2.7755575615628914e-17
 initial_guess: warm-primal-dual
 partner: gait_m0_40_vy_p0_20_h_p0_05
 step_cost:
-  total: 4140.09936509998
-  torque: 4044.506922647482
-  posture: 95.5924424524979
-problem_key: f260a5695c5a50ca
+  total: 4127.820302942548
+  torque: 4031.2597596637484
+  posture: 96.56054327879886
+problem_key: 86358c4560fe01ea

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.2
   step_height_m: 0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 36
-solve_time_s: 31.916753104000236
-dynamics_time_s: 11.24434361296153
+iterations: 15
+solve_time_s: 8.592907564001507
+dynamics_time_s: 2.133810148035991
 cost:
-  total: 4640.128739146328
-  torque: 4537.505575878722
-  posture: 102.62316326760597
+  total: 4624.301860258313
+  torque: 4520.820859109241
+  posture: 103.4810011490734
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 3.081053471215567e-06
-    stance_foot_height_m: 1.5126075088925384e-06
-    rod_closure_m: 2.978739477299541e-10
-    friction_cone_N: 6.601261020184042e-09
+    stance_foot_drift_m: 1.1752433363987347e-07
+    stance_foot_height_m: 1.0871925250344194e-07
+    rod_closure_m: 1.24373178422843e-10
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.2816296238276255e-05
-    average_torso_yaw_rad: 2.993770181812603e-07
+    swing_foot_pitch_rad: 1.93540401591376e-07
+    average_torso_yaw_rad: 3.331990434214324e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 4.026054363484264e-11
-    touchdown_foot_height_m: 4.162004074714787e-12
-    impact_velocity_xy_mps: 2.5643154266674628e-11
+    touchdown_foot_pitch_rad: 5.062501739841487e-11
+    touchdown_foot_height_m: 4.6015968813151176e-12
+    impact_velocity_xy_mps: 9.141496587483644e-12
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 2.6489921367556235e-12
-  worst_violation: 1.2816296238276255e-05
+    unit_quaternion: 9.14823772291129e-14
+  worst_violation: 3.331990434214324e-07
   forward_simulation:
-    pelvis_deviation_m: 2.3220269303800358e-05
-    swing_foot_deviation_m: 0.00019954139190856386
-    forward_sim_deviation_m: 0.00019954139190856386
-    integrator_steps: 101
-  forward_sim_deviation_m: 0.00019954139190856386
-  periodicity_residual: 7.256484439999156e-07
-  dynamics_residual_N: 0.27276923434561695
+    pelvis_deviation_m: 1.912420664979068e-07
+    swing_foot_deviation_m: 3.4041654528939886e-06
+    forward_sim_deviation_m: 3.4041654528939886e-06
+    integrator_steps: 108
+  forward_sim_deviation_m: 3.4041654528939886e-06
+  periodicity_residual: 3.730147524194649e-09
+  dynamics_residual_N: 0.0782666893824171
   pair:
-    periodicity_a_to_b: 5.744379905081587e-08
-    periodicity_b_to_a: 7.256484439999156e-07
-    average_sagittal_velocity_mps: -0.3999999999999998
-    average_lateral_velocity_mps: -0.20000000000000023
-    average_sagittal_velocity_error_mps: 2.220446049250313e-16
-    average_lateral_velocity_error_mps: 2.220446049250313e-16
+    periodicity_a_to_b: 3.730147524194649e-09
+    periodicity_b_to_a: 3.6891398824678845e-09
+    average_sagittal_velocity_mps: -0.4000000000000004
+    average_lateral_velocity_mps: -0.20000000000000004
+    average_sagittal_velocity_error_mps: 3.885780586188048e-16
+    average_lateral_velocity_error_mps: 2.7755575615628914e-17
 initial_guess: warm-primal-dual
 partner: gait_m0_40_vy_p0_20_h_p0_10
 step_cost:
-  total: 4573.038412323085
-  torque: 4473.75739961525
-  posture: 99.28101270783523
-problem_key: a53968b8f80f94b9
+  total: 4551.5507364993755
+  torque: 4451.830388214938
+  posture: 99.72034828443834
+problem_key: ab78e24a99423945

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.3
   step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 12
-solve_time_s: 10.214797706001264
-dynamics_time_s: 2.8020209419555613
+iterations: 19
+solve_time_s: 8.322773138002958
+dynamics_time_s: 2.0107524460327113
 cost:
-  total: 3864.7671301661926
-  torque: 3765.8688735120677
-  posture: 98.89825665412528
+  total: 3858.5783291896723
+  torque: 3759.0893611546107
+  posture: 99.48896803506156
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.3664746841012274e-06
-    stance_foot_height_m: 5.145195036068695e-07
-    rod_closure_m: 1.336339927604513e-10
+    stance_foot_drift_m: 1.0769996953985395e-07
+    stance_foot_height_m: 5.747200447492329e-08
+    rod_closure_m: 4.463296399137562e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 8.459343109444334e-06
-    average_torso_yaw_rad: 2.413395153231905e-07
+    swing_foot_pitch_rad: 1.439890949548855e-07
+    average_torso_yaw_rad: 2.681664635994065e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 5.4967087238871037e-11
-    touchdown_foot_height_m: 5.272733638594929e-12
-    impact_velocity_xy_mps: 3.0095046246736423e-11
+    touchdown_foot_pitch_rad: 5.264789519855994e-12
+    touchdown_foot_height_m: 9.297215775028178e-13
+    impact_velocity_xy_mps: 8.180437230387305e-12
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 7.123190925995004e-13
-  worst_violation: 8.459343109444334e-06
+    unit_quaternion: 2.220446049250313e-16
+  worst_violation: 2.681664635994065e-07
   forward_simulation:
-    pelvis_deviation_m: 1.1376773085997489e-05
-    swing_foot_deviation_m: 0.00010805534873622911
-    forward_sim_deviation_m: 0.00010805534873622911
-    integrator_steps: 100
-  forward_sim_deviation_m: 0.00010805534873622911
-  periodicity_residual: 3.9512345784142866e-08
-  dynamics_residual_N: 0.2054241987414258
+    pelvis_deviation_m: 1.479688793698352e-07
+    swing_foot_deviation_m: 1.2679032922841516e-06
+    forward_sim_deviation_m: 1.2679032922841516e-06
+    integrator_steps: 105
+  forward_sim_deviation_m: 1.2679032922841516e-06
+  periodicity_residual: 4.168566991591405e-09
+  dynamics_residual_N: 0.11927192655357644
   pair:
-    periodicity_a_to_b: 3.9512345784142866e-08
-    periodicity_b_to_a: 2.3065971022084852e-08
-    average_sagittal_velocity_mps: -0.39999999999999963
-    average_lateral_velocity_mps: -0.2999999999999993
-    average_sagittal_velocity_error_mps: 3.885780586188048e-16
-    average_lateral_velocity_error_mps: 6.661338147750939e-16
+    periodicity_a_to_b: 4.168566991591405e-09
+    periodicity_b_to_a: 3.8462360518742855e-09
+    average_sagittal_velocity_mps: -0.4000000000000001
+    average_lateral_velocity_mps: -0.3
+    average_sagittal_velocity_error_mps: 5.551115123125783e-17
+    average_lateral_velocity_error_mps: 0.0
 initial_guess: warm-primal-dual
 partner: gait_m0_40_vy_p0_30
 step_cost:
-  total: 3828.4087619531974
-  torque: 3729.751707125188
-  posture: 98.65705482800945
-problem_key: 45585d53cd0a8f58
+  total: 3822.2976376696984
+  torque: 3723.013062776639
+  posture: 99.28457489305929
+problem_key: c81b745b4c31c7d8

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.3
   step_height_m: 0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 13
-solve_time_s: 7.464215865002188
-dynamics_time_s: 1.9917768310187967
+iterations: 21
+solve_time_s: 10.965552980997018
+dynamics_time_s: 2.872875924971595
 cost:
-  total: 4308.487096510971
-  torque: 4201.548479750322
-  posture: 106.93861676064853
+  total: 4298.215038681054
+  torque: 4190.789196884635
+  posture: 107.42584179641847
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 3.292745619318249e-06
-    stance_foot_height_m: 8.07868444252513e-07
-    rod_closure_m: 1.8247003907845283e-10
+    stance_foot_drift_m: 1.1396725244083861e-07
+    stance_foot_height_m: 8.552586371751714e-08
+    rod_closure_m: 7.012690428354063e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.03435551619074e-05
-    average_torso_yaw_rad: 2.697716955011274e-07
+    swing_foot_pitch_rad: 1.7746772680421802e-07
+    average_torso_yaw_rad: 2.810921489863373e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 3.2555458349237164e-11
-    touchdown_foot_height_m: 4.066330605567714e-12
-    impact_velocity_xy_mps: 2.948019606208163e-10
+    touchdown_foot_pitch_rad: 8.310086715546996e-11
+    touchdown_foot_height_m: 7.60395912902112e-12
+    impact_velocity_xy_mps: 9.492554312040546e-12
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 1.2362777468410968e-11
-  worst_violation: 1.03435551619074e-05
+    unit_quaternion: 3.375077994860476e-14
+  worst_violation: 2.810921489863373e-07
   forward_simulation:
-    pelvis_deviation_m: 1.8102526535433124e-05
-    swing_foot_deviation_m: 0.00015654533753446065
-    forward_sim_deviation_m: 0.00015654533753446065
-    integrator_steps: 100
-  forward_sim_deviation_m: 0.00015654533753446065
-  periodicity_residual: 3.8672923752258725e-08
-  dynamics_residual_N: 0.22402950241950492
+    pelvis_deviation_m: 1.928376191602308e-07
+    swing_foot_deviation_m: 8.927060562444198e-07
+    forward_sim_deviation_m: 8.927060562444198e-07
+    integrator_steps: 108
+  forward_sim_deviation_m: 8.927060562444198e-07
+  periodicity_residual: 3.920548330427209e-09
+  dynamics_residual_N: 0.08874162466288382
   pair:
-    periodicity_a_to_b: 3.8672923752258725e-08
-    periodicity_b_to_a: 2.3933744763837694e-08
-    average_sagittal_velocity_mps: -0.40000000000000524
-    average_lateral_velocity_mps: -0.29999999999999793
-    average_sagittal_velocity_error_mps: 5.218048215738236e-15
-    average_lateral_velocity_error_mps: 2.0539125955565396e-15
+    periodicity_a_to_b: 3.920548330427209e-09
+    periodicity_b_to_a: 3.722483987722569e-09
+    average_sagittal_velocity_mps: -0.3999999999999999
+    average_lateral_velocity_mps: -0.3000000000000001
+    average_sagittal_velocity_error_mps: 1.1102230246251565e-16
+    average_lateral_velocity_error_mps: 1.1102230246251565e-16
 initial_guess: warm-primal-dual
 partner: gait_m0_40_vy_p0_30_h_p0_05
 step_cost:
-  total: 4184.599677525544
-  torque: 4080.2835036581964
-  posture: 104.31617386734807
-problem_key: 3eca3cfaf456b5c1
+  total: 4171.536399439057
+  torque: 4066.752360711514
+  posture: 104.78403872754306
+problem_key: c6bf857fc4ee2017

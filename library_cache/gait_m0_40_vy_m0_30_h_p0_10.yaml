@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.3
   step_height_m: 0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 16
-solve_time_s: 11.937741308000113
-dynamics_time_s: 3.3584813330235193
+iterations: 18
+solve_time_s: 8.547407163998287
+dynamics_time_s: 2.13845558900357
 cost:
-  total: 4737.020402717946
-  torque: 4625.582536896937
-  posture: 111.43786582100901
+  total: 4721.995936400421
+  torque: 4609.914719678224
+  posture: 112.08121672219686
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 3.7482372629016325e-06
-    stance_foot_height_m: 1.3650813828688935e-06
-    rod_closure_m: 2.7270097291420825e-10
+    stance_foot_drift_m: 1.1513358919024164e-07
+    stance_foot_height_m: 1.0335193254690234e-07
+    rod_closure_m: 1.1766176921668148e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.400077249170674e-05
-    average_torso_yaw_rad: 3.202872816119619e-07
+    swing_foot_pitch_rad: 1.842999760056713e-07
+    average_torso_yaw_rad: 3.2374966659246517e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 3.147757949466983e-11
-    touchdown_foot_height_m: 3.180608554309572e-12
-    impact_velocity_xy_mps: 9.025696856568288e-13
+    touchdown_foot_pitch_rad: 1.9180244123192002e-10
+    touchdown_foot_height_m: 1.6927168000613335e-11
+    impact_velocity_xy_mps: 1.0758841734181956e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 8.943956686380261e-13
-  worst_violation: 1.400077249170674e-05
+    unit_quaternion: 3.248512570053208e-13
+  worst_violation: 3.2374966659246517e-07
   forward_simulation:
-    pelvis_deviation_m: 2.5208102119576907e-05
-    swing_foot_deviation_m: 0.00021513307956098286
-    forward_sim_deviation_m: 0.00021513307956098286
-    integrator_steps: 101
-  forward_sim_deviation_m: 0.00021513307956098286
-  periodicity_residual: 3.672852177949437e-08
-  dynamics_residual_N: 0.23645223861059605
+    pelvis_deviation_m: 2.640115369077571e-07
+    swing_foot_deviation_m: 1.9415660850949853e-06
+    forward_sim_deviation_m: 1.9415660850949853e-06
+    integrator_steps: 108
+  forward_sim_deviation_m: 1.9415660850949853e-06
+  periodicity_residual: 3.804249359973255e-09
+  dynamics_residual_N: 0.08160385727182984
   pair:
-    periodicity_a_to_b: 3.672852177949437e-08
-    periodicity_b_to_a: 2.6784185980233133e-08
-    average_sagittal_velocity_mps: -0.400000000000001
-    average_lateral_velocity_mps: -0.29999999999999954
-    average_sagittal_velocity_error_mps: 9.992007221626409e-16
-    average_lateral_velocity_error_mps: 4.440892098500626e-16
+    periodicity_a_to_b: 3.804249359973255e-09
+    periodicity_b_to_a: 3.774410339829615e-09
+    average_sagittal_velocity_mps: -0.40000000000000124
+    average_lateral_velocity_mps: -0.2999999999999998
+    average_sagittal_velocity_error_mps: 1.2212453270876722e-15
+    average_lateral_velocity_error_mps: 1.6653345369377348e-16
 initial_guess: warm-primal-dual
 partner: gait_m0_40_vy_p0_30_h_p0_10
 step_cost:
-  total: 4609.654146700151
-  torque: 4501.714715126187
-  posture: 107.93943157396328
-problem_key: 754b874c8a27122b
+  total: 4594.287831858688
+  torque: 4485.571366793767
+  posture: 108.71646506492078
+problem_key: d64e7efcd3c1f6ec

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.1
   step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 23
-solve_time_s: 14.651746294999612
-dynamics_time_s: 3.7864589409946348
+iterations: 17
+solve_time_s: 8.887204588994791
+dynamics_time_s: 2.0316781450164854
 cost:
-  total: 3704.6664743426027
-  torque: 3600.997776595272
-  posture: 103.6686977473309
+  total: 3698.286832843089
+  torque: 3593.5200519290347
+  posture: 104.76678091405452
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.2408783663375722e-06
-    stance_foot_height_m: 3.7454670817616e-07
-    rod_closure_m: 1.3940937293455136e-10
+    stance_foot_drift_m: 8.20853509470032e-08
+    stance_foot_height_m: 5.884657266336246e-08
+    rod_closure_m: 3.053746144843217e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.157205823145076e-06
-    average_torso_yaw_rad: 2.670615904102106e-07
+    swing_foot_pitch_rad: 9.304753246951373e-08
+    average_torso_yaw_rad: 3.082426895396591e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 2.915393160112319e-11
-    touchdown_foot_height_m: 2.688085865010237e-12
-    impact_velocity_xy_mps: 3.5606118747866233e-12
+    touchdown_foot_pitch_rad: 6.09370553176613e-11
+    touchdown_foot_height_m: 5.746660092231792e-12
+    impact_velocity_xy_mps: 1.6196755048270006e-10
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 1.212363542890671e-13
-  worst_violation: 9.157205823145076e-06
+    unit_quaternion: 1.1730616478189404e-11
+  worst_violation: 3.082426895396591e-07
   forward_simulation:
-    pelvis_deviation_m: 8.821873343642667e-06
-    swing_foot_deviation_m: 8.792683755146068e-05
-    forward_sim_deviation_m: 8.792683755146068e-05
-    integrator_steps: 101
-  forward_sim_deviation_m: 8.792683755146068e-05
-  periodicity_residual: 1.6010332948290795e-07
-  dynamics_residual_N: 0.17938517503312923
+    pelvis_deviation_m: 6.798548049888314e-08
+    swing_foot_deviation_m: 1.6973542967340356e-06
+    forward_sim_deviation_m: 1.6973542967340356e-06
+    integrator_steps: 110
+  forward_sim_deviation_m: 1.6973542967340356e-06
+  periodicity_residual: 4.571494294225431e-09
+  dynamics_residual_N: 0.055743334251891596
   pair:
-    periodicity_a_to_b: 3.347453603197437e-08
-    periodicity_b_to_a: 1.6010332948290795e-07
-    average_sagittal_velocity_mps: -0.4000000000000002
-    average_lateral_velocity_mps: 0.09999999999999956
-    average_sagittal_velocity_error_mps: 1.6653345369377348e-16
-    average_lateral_velocity_error_mps: 4.440892098500626e-16
+    periodicity_a_to_b: 4.4721101266631536e-09
+    periodicity_b_to_a: 4.571494294225431e-09
+    average_sagittal_velocity_mps: -0.400000000000006
+    average_lateral_velocity_mps: 0.09999999999999573
+    average_sagittal_velocity_error_mps: 5.995204332975845e-15
+    average_lateral_velocity_error_mps: 4.274358644806853e-15
 initial_guess: warm-primal-dual from one step
 partner: gait_m0_40_vy_m0_10
 step_cost:
-  total: 3721.9247711773987
-  torque: 3615.9032876391193
-  posture: 106.02148353827961
-problem_key: fb87437a36125e14
+  total: 3713.570065199827
+  torque: 3606.7610108477675
+  posture: 106.80905435205919
+problem_key: 126caa6f77e8647f

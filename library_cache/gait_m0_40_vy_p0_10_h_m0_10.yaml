@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.1
   step_height_m: -0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 18
-solve_time_s: 9.321367725999153
-dynamics_time_s: 2.600519153951609
+iterations: 17
+solve_time_s: 6.810134254999866
+dynamics_time_s: 1.6080198499912512
 cost:
-  total: 4264.947886663923
-  torque: 4149.1380473582685
-  posture: 115.8098393056546
+  total: 4258.316714054392
+  torque: 4141.114654838522
+  posture: 117.20205921587028
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.7189049723032035e-06
-    stance_foot_height_m: 1.7189074697498974e-06
-    rod_closure_m: 1.1239087438497108e-10
+    stance_foot_drift_m: 1.1152305599837486e-07
+    stance_foot_height_m: 1.1152597635677441e-07
+    rod_closure_m: 6.786449180395948e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.60970387324878e-06
-    average_torso_yaw_rad: 2.443823036302065e-07
+    swing_foot_pitch_rad: 1.2149029441810557e-07
+    average_torso_yaw_rad: 2.857928719357918e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 7.639799078823471e-12
-    touchdown_foot_height_m: 1.5607654058058529e-12
-    impact_velocity_xy_mps: 2.1626034296673424e-12
+    touchdown_foot_pitch_rad: 8.625815744810876e-12
+    touchdown_foot_height_m: 9.761774721894767e-13
+    impact_velocity_xy_mps: 1.3989162259142596e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 2.278177646530821e-13
-  worst_violation: 9.60970387324878e-06
+    unit_quaternion: 3.5416114485542494e-13
+  worst_violation: 2.857928719357918e-07
   forward_simulation:
-    pelvis_deviation_m: 7.775609911467211e-06
-    swing_foot_deviation_m: 7.171347281960246e-05
-    forward_sim_deviation_m: 7.171347281960246e-05
-    integrator_steps: 99
-  forward_sim_deviation_m: 7.171347281960246e-05
-  periodicity_residual: 6.813732944532802e-08
-  dynamics_residual_N: 0.15968118861866998
+    pelvis_deviation_m: 1.1971945268378202e-07
+    swing_foot_deviation_m: 1.241403661628273e-06
+    forward_sim_deviation_m: 1.241403661628273e-06
+    integrator_steps: 106
+  forward_sim_deviation_m: 1.241403661628273e-06
+  periodicity_residual: 4.18950329983403e-09
+  dynamics_residual_N: 0.04591039083135229
   pair:
-    periodicity_a_to_b: 2.7137632363505304e-08
-    periodicity_b_to_a: 6.813732944532802e-08
-    average_sagittal_velocity_mps: -0.4000000000000027
-    average_lateral_velocity_mps: 0.09999999999999859
-    average_sagittal_velocity_error_mps: 2.6645352591003757e-15
-    average_lateral_velocity_error_mps: 1.4155343563970746e-15
+    periodicity_a_to_b: 4.066041392469799e-09
+    periodicity_b_to_a: 4.18950329983403e-09
+    average_sagittal_velocity_mps: -0.4000000000000018
+    average_lateral_velocity_mps: 0.09999999999999974
+    average_sagittal_velocity_error_mps: 1.7763568394002505e-15
+    average_lateral_velocity_error_mps: 2.636779683484747e-16
 initial_guess: warm-primal-dual from one step
 partner: gait_m0_40_vy_m0_10_h_m0_10
 step_cost:
-  total: 4248.009166919054
-  torque: 4130.73956529963
-  posture: 117.26960161942444
-problem_key: 754ddf627c1de0d3
+  total: 4243.562899600504
+  torque: 4125.14700794148
+  posture: 118.41589165902407
+problem_key: b78fa8502165017d

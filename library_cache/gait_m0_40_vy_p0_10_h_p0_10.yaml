@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.1
   step_height_m: 0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 23
-solve_time_s: 18.92054579500109
-dynamics_time_s: 5.727197887987131
+iterations: 18
+solve_time_s: 7.077949942002306
+dynamics_time_s: 1.77656735702476
 cost:
-  total: 4583.373261259334
-  torque: 4468.915884935843
-  posture: 114.45737632349214
+  total: 4567.161606430218
+  torque: 4449.661601757485
+  posture: 117.50000467273264
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.6069512873001512e-06
-    stance_foot_height_m: 1.6069548250466359e-06
-    rod_closure_m: 3.427419459356429e-10
-    friction_cone_N: 1.8562811261243392e-08
+    stance_foot_drift_m: 1.0115070275817928e-07
+    stance_foot_height_m: 1.0116388513697894e-07
+    rod_closure_m: 1.2793222037288388e-10
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.137517112437522e-05
-    average_torso_yaw_rad: 3.367178557241282e-07
+    swing_foot_pitch_rad: 1.0326138442939772e-07
+    average_torso_yaw_rad: 3.600396186670743e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.3525901634215516e-12
-    touchdown_foot_height_m: 4.493766470048399e-13
-    impact_velocity_xy_mps: 9.625633623500107e-13
+    touchdown_foot_pitch_rad: 2.450719279568432e-14
+    touchdown_foot_height_m: 2.133015986061082e-13
+    impact_velocity_xy_mps: 9.873222898970635e-12
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 2.220446049250313e-14
-  worst_violation: 1.137517112437522e-05
+    unit_quaternion: 4.440892098500626e-16
+  worst_violation: 3.600396186670743e-07
   forward_simulation:
-    pelvis_deviation_m: 1.788218107883795e-05
-    swing_foot_deviation_m: 0.00017635152976202444
-    forward_sim_deviation_m: 0.00017635152976202444
-    integrator_steps: 102
-  forward_sim_deviation_m: 0.00017635152976202444
-  periodicity_residual: 7.468040674751819e-08
-  dynamics_residual_N: 0.22525259498745598
+    pelvis_deviation_m: 1.2019884726027804e-07
+    swing_foot_deviation_m: 2.9891752529483048e-06
+    forward_sim_deviation_m: 2.9891752529483048e-06
+    integrator_steps: 114
+  forward_sim_deviation_m: 2.9891752529483048e-06
+  periodicity_residual: 3.6271399217469025e-09
+  dynamics_residual_N: 0.07418245536480228
   pair:
-    periodicity_a_to_b: 6.240370131749273e-08
-    periodicity_b_to_a: 7.468040674751819e-08
-    average_sagittal_velocity_mps: -0.4000000000000013
-    average_lateral_velocity_mps: 0.09999999999999946
-    average_sagittal_velocity_error_mps: 1.27675647831893e-15
-    average_lateral_velocity_error_mps: 5.412337245047638e-16
+    periodicity_a_to_b: 3.5912521845204992e-09
+    periodicity_b_to_a: 3.6271399217469025e-09
+    average_sagittal_velocity_mps: -0.3999999999999999
+    average_lateral_velocity_mps: 0.10000000000000006
+    average_sagittal_velocity_error_mps: 1.1102230246251565e-16
+    average_lateral_velocity_error_mps: 5.551115123125783e-17
 initial_guess: warm-primal-dual from one step
 partner: gait_m0_40_vy_m0_10_h_p0_10
 step_cost:
-  total: 4618.385263548667
-  torque: 4499.968134717656
-  posture: 118.41712883101188
-problem_key: a9de2c2182c90c1c
+  total: 4603.7403831338615
+  torque: 4482.133357350215
+  posture: 121.60702578364639
+problem_key: bcfbe8039ea16bc2

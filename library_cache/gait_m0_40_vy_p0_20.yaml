@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.2
   step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 14
-solve_time_s: 11.293102242001623
-dynamics_time_s: 3.2969282459671376
+iterations: 15
+solve_time_s: 7.575698935994296
+dynamics_time_s: 1.8276235640078085
 cost:
-  total: 3765.025668426519
-  torque: 3673.969949417484
-  posture: 91.05571900903513
+  total: 3758.891461318213
+  torque: 3666.991764124753
+  posture: 91.89969719346017
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.889774514873821e-06
-    stance_foot_height_m: 3.606277753157028e-07
-    rod_closure_m: 1.4581058582763262e-10
+    stance_foot_drift_m: 7.989122215168454e-08
+    stance_foot_height_m: 5.94485780672227e-08
+    rod_closure_m: 2.8980706723302774e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.183473067864682e-06
-    average_torso_yaw_rad: 2.4290770117807144e-07
+    swing_foot_pitch_rad: 5.622091528519296e-08
+    average_torso_yaw_rad: 2.715677198249927e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.4860031834232524e-11
-    touchdown_foot_height_m: 1.4506451595508452e-12
-    impact_velocity_xy_mps: 4.177644341574194e-12
+    touchdown_foot_pitch_rad: 5.505803438616151e-12
+    touchdown_foot_height_m: 6.236886007648934e-13
+    impact_velocity_xy_mps: 2.909219393165685e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 8.417710972707937e-13
-  worst_violation: 9.183473067864682e-06
+    unit_quaternion: 5.453415496958769e-13
+  worst_violation: 2.715677198249927e-07
   forward_simulation:
-    pelvis_deviation_m: 9.764794804589909e-06
-    swing_foot_deviation_m: 9.887339378919898e-05
-    forward_sim_deviation_m: 9.887339378919898e-05
-    integrator_steps: 101
-  forward_sim_deviation_m: 9.887339378919898e-05
-  periodicity_residual: 1.4054308694610995e-07
-  dynamics_residual_N: 0.2020599412615951
+    pelvis_deviation_m: 6.1162740096488e-08
+    swing_foot_deviation_m: 1.7888787989050883e-06
+    forward_sim_deviation_m: 1.7888787989050883e-06
+    integrator_steps: 110
+  forward_sim_deviation_m: 1.7888787989050883e-06
+  periodicity_residual: 4.3707870100995194e-09
+  dynamics_residual_N: 0.054066887303703126
   pair:
-    periodicity_a_to_b: 1.4054308694610995e-07
-    periodicity_b_to_a: 5.1864516681376926e-08
-    average_sagittal_velocity_mps: -0.39999999999999936
-    average_lateral_velocity_mps: 0.1999999999999994
-    average_sagittal_velocity_error_mps: 6.661338147750939e-16
-    average_lateral_velocity_error_mps: 6.106226635438361e-16
+    periodicity_a_to_b: 4.15757867022748e-09
+    periodicity_b_to_a: 4.3707870100995194e-09
+    average_sagittal_velocity_mps: -0.3999999999999999
+    average_lateral_velocity_mps: 0.20000000000000073
+    average_sagittal_velocity_error_mps: 1.1102230246251565e-16
+    average_lateral_velocity_error_mps: 7.216449660063518e-16
 initial_guess: warm-primal-dual
 partner: gait_m0_40_vy_m0_20
 step_cost:
-  total: 3799.314803934703
-  torque: 3706.996262812248
-  posture: 92.3185411224548
-problem_key: f477bc3b5a57917f
+  total: 3789.17554626824
+  torque: 3696.2575860283055
+  posture: 92.91796023993457
+problem_key: d5f9ce39c70ecdc6

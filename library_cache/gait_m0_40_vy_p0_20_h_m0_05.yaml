@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.2
   step_height_m: -0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 14
-solve_time_s: 7.862452850000409
-dynamics_time_s: 2.0895173790340777
+iterations: 16
+solve_time_s: 9.278471719000663
+dynamics_time_s: 2.1507682610172196
 cost:
-  total: 4047.2950047984614
-  torque: 3949.667402390531
-  posture: 97.62760240793045
+  total: 4040.7732152610943
+  torque: 3942.4080854982963
+  posture: 98.36512976279815
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.642341144511561e-06
-    stance_foot_height_m: 9.96458144074397e-07
-    rod_closure_m: 9.553313695676025e-11
+    stance_foot_drift_m: 9.533151332230538e-08
+    stance_foot_height_m: 8.539161221871039e-08
+    rod_closure_m: 4.7483350584798245e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.151077833522357e-06
-    average_torso_yaw_rad: 2.6485060562221607e-07
+    swing_foot_pitch_rad: 8.362009197838813e-08
+    average_torso_yaw_rad: 2.941631082085472e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 4.0344568295856425e-12
-    touchdown_foot_height_m: 3.8573311211820283e-13
-    impact_velocity_xy_mps: 5.040781160536856e-13
+    touchdown_foot_pitch_rad: 3.628735478724623e-13
+    touchdown_foot_height_m: 4.2001124800350453e-14
+    impact_velocity_xy_mps: 8.811067760822189e-12
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 4.218847493575595e-15
-  worst_violation: 9.151077833522357e-06
+    unit_quaternion: 1.1102230246251565e-16
+  worst_violation: 2.941631082085472e-07
   forward_simulation:
-    pelvis_deviation_m: 8.482136669348737e-06
-    swing_foot_deviation_m: 8.881869555697848e-05
-    forward_sim_deviation_m: 8.881869555697848e-05
-    integrator_steps: 101
-  forward_sim_deviation_m: 8.881869555697848e-05
-  periodicity_residual: 1.0884843587577464e-07
-  dynamics_residual_N: 0.1630307570602696
+    pelvis_deviation_m: 1.2190229260627008e-07
+    swing_foot_deviation_m: 1.6005564382261912e-06
+    forward_sim_deviation_m: 1.6005564382261912e-06
+    integrator_steps: 108
+  forward_sim_deviation_m: 1.6005564382261912e-06
+  periodicity_residual: 4.022299777972638e-09
+  dynamics_residual_N: 0.04964852438240985
   pair:
-    periodicity_a_to_b: 1.0884843587577464e-07
-    periodicity_b_to_a: 4.962484569798198e-08
-    average_sagittal_velocity_mps: -0.40000000000000036
-    average_lateral_velocity_mps: 0.20000000000000007
-    average_sagittal_velocity_error_mps: 3.3306690738754696e-16
-    average_lateral_velocity_error_mps: 5.551115123125783e-17
+    periodicity_a_to_b: 3.806141207762792e-09
+    periodicity_b_to_a: 4.022299777972638e-09
+    average_sagittal_velocity_mps: -0.4000000000000001
+    average_lateral_velocity_mps: 0.20000000000000004
+    average_sagittal_velocity_error_mps: 5.551115123125783e-17
+    average_lateral_velocity_error_mps: 2.7755575615628914e-17
 initial_guess: warm-primal-dual
 partner: gait_m0_40_vy_m0_20_h_m0_05
 step_cost:
-  total: 3993.164546636809
-  torque: 3896.1069672219837
-  posture: 97.05757941482534
-problem_key: 65a9f582fae5a1f2
+  total: 3989.154534697217
+  torque: 3891.3669182317863
+  posture: 97.78761646543101
+problem_key: 5a1b8cead2a38f48

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.2
   step_height_m: -0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 15
-solve_time_s: 7.546869696001522
-dynamics_time_s: 1.9556332290376304
+iterations: 14
+solve_time_s: 5.045859021003707
+dynamics_time_s: 1.1855224029932288
 cost:
-  total: 4326.651600723245
-  torque: 4223.797328744355
-  posture: 102.85427197889044
+  total: 4320.168878344766
+  torque: 4216.507513973875
+  posture: 103.66136437089062
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.727401933888928e-06
-    stance_foot_height_m: 1.7274025999949871e-06
-    rod_closure_m: 1.1062428750818754e-10
+    stance_foot_drift_m: 1.0704469682182305e-07
+    stance_foot_height_m: 1.0704043419684783e-07
+    rod_closure_m: 6.728573254122239e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.458066035077417e-06
-    average_torso_yaw_rad: 2.542729777551883e-07
+    swing_foot_pitch_rad: 8.885177379258451e-08
+    average_torso_yaw_rad: 2.9400761519831524e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 5.482768268764362e-12
-    touchdown_foot_height_m: 4.875821968397531e-13
-    impact_velocity_xy_mps: 3.212707877509047e-14
+    touchdown_foot_pitch_rad: 8.054750411386764e-12
+    touchdown_foot_height_m: 7.48776041170629e-13
+    impact_velocity_xy_mps: 1.2410908238613683e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 2.220446049250313e-15
-  worst_violation: 9.458066035077417e-06
+    unit_quaternion: 1.0680345496894006e-13
+  worst_violation: 2.9400761519831524e-07
   forward_simulation:
-    pelvis_deviation_m: 7.831675162301845e-06
-    swing_foot_deviation_m: 7.807016153992918e-05
-    forward_sim_deviation_m: 7.807016153992918e-05
-    integrator_steps: 99
-  forward_sim_deviation_m: 7.807016153992918e-05
-  periodicity_residual: 1.35859082650569e-07
-  dynamics_residual_N: 0.1497381751711302
+    pelvis_deviation_m: 1.1815370911148948e-07
+    swing_foot_deviation_m: 1.2371516801793106e-06
+    forward_sim_deviation_m: 1.2371516801793106e-06
+    integrator_steps: 109
+  forward_sim_deviation_m: 1.2371516801793106e-06
+  periodicity_residual: 4.104493855905389e-09
+  dynamics_residual_N: 0.04471075408577008
   pair:
-    periodicity_a_to_b: 1.35859082650569e-07
-    periodicity_b_to_a: 4.734229985814409e-08
-    average_sagittal_velocity_mps: -0.3999999999999998
-    average_lateral_velocity_mps: 0.20000000000000012
-    average_sagittal_velocity_error_mps: 2.220446049250313e-16
-    average_lateral_velocity_error_mps: 1.1102230246251565e-16
+    periodicity_a_to_b: 3.872449749753315e-09
+    periodicity_b_to_a: 4.104493855905389e-09
+    average_sagittal_velocity_mps: -0.4000000000000007
+    average_lateral_velocity_mps: 0.20000000000000004
+    average_sagittal_velocity_error_mps: 6.661338147750939e-16
+    average_lateral_velocity_error_mps: 2.7755575615628914e-17
 initial_guess: warm-primal-dual
 partner: gait_m0_40_vy_m0_20_h_m0_10
 step_cost:
-  total: 4271.836553619263
-  torque: 4169.94070734749
-  posture: 101.89584627177257
-problem_key: a7227c1e213719b5
+  total: 4268.508105213793
+  torque: 4165.793659296332
+  posture: 102.71444591746044
+problem_key: bf94a4d015687244

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.2
   step_height_m: 0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 21
-solve_time_s: 16.21374517199729
-dynamics_time_s: 5.720397706973017
+iterations: 16
+solve_time_s: 6.573654991007061
+dynamics_time_s: 1.6081898270349484
 cost:
-  total: 4209.688293476258
-  torque: 4111.043669621323
-  posture: 98.6446238549349
+  total: 4199.444840691857
+  torque: 4099.882183571408
+  posture: 99.56265712044956
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.155214558097196e-06
-    stance_foot_height_m: 8.694220178448453e-07
-    rod_closure_m: 2.45125586495476e-10
-    friction_cone_N: 1.0335857388581954e-08
+    stance_foot_drift_m: 8.260758538325419e-08
+    stance_foot_height_m: 8.175895908207886e-08
+    rod_closure_m: 6.849454337043426e-11
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.0360535776787101e-05
-    average_torso_yaw_rad: 2.786692614852878e-07
+    swing_foot_pitch_rad: 6.211958927458556e-08
+    average_torso_yaw_rad: 2.928518525708532e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 9.082453175769168e-11
-    touchdown_foot_height_m: 8.008843588314107e-12
-    impact_velocity_xy_mps: 4.827915844884956e-12
+    touchdown_foot_pitch_rad: 4.105432206123792e-12
+    touchdown_foot_height_m: 4.1251724258728473e-13
+    impact_velocity_xy_mps: 1.3617198189354307e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 1.9333423750822476e-12
-  worst_violation: 1.0360535776787101e-05
+    unit_quaternion: 5.484501741648273e-14
+  worst_violation: 2.928518525708532e-07
   forward_simulation:
-    pelvis_deviation_m: 1.4501517041697412e-05
-    swing_foot_deviation_m: 0.0001488348175363001
-    forward_sim_deviation_m: 0.0001488348175363001
-    integrator_steps: 100
-  forward_sim_deviation_m: 0.0001488348175363001
-  periodicity_residual: 3.484154038613241e-07
-  dynamics_residual_N: 0.20039739796987277
+    pelvis_deviation_m: 5.635100276603594e-08
+    swing_foot_deviation_m: 2.523491919732966e-06
+    forward_sim_deviation_m: 2.523491919732966e-06
+    integrator_steps: 114
+  forward_sim_deviation_m: 2.523491919732966e-06
+  periodicity_residual: 3.923146030260227e-09
+  dynamics_residual_N: 0.06771528647744773
   pair:
-    periodicity_a_to_b: 3.484154038613241e-07
-    periodicity_b_to_a: 5.0812031915370426e-08
-    average_sagittal_velocity_mps: -0.3999999999999969
-    average_lateral_velocity_mps: 0.20000000000000115
-    average_sagittal_velocity_error_mps: 3.1086244689504383e-15
-    average_lateral_velocity_error_mps: 1.1379786002407855e-15
+    periodicity_a_to_b: 3.786896241031457e-09
+    periodicity_b_to_a: 3.923146030260227e-09
+    average_sagittal_velocity_mps: -0.4000000000000004
+    average_lateral_velocity_mps: 0.20000000000000004
+    average_sagittal_velocity_error_mps: 3.885780586188048e-16
+    average_lateral_velocity_error_mps: 2.7755575615628914e-17
 initial_guess: warm-primal-dual
 partner: gait_m0_40_vy_m0_20_h_p0_05
 step_cost:
-  total: 4279.277221651854
-  torque: 4177.5804163809835
-  posture: 101.69680527087077
-problem_key: 33628819cd6a76a8
+  total: 4271.069378414284
+  torque: 4168.504607458859
+  posture: 102.56477095542519
+problem_key: 83fd5f21724f27cd

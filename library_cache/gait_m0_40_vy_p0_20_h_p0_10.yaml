@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.2
   step_height_m: 0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 36
-solve_time_s: 30.12170631099434
-dynamics_time_s: 10.66517260204273
+iterations: 15
+solve_time_s: 6.598661552001431
+dynamics_time_s: 1.6017504230403574
 cost:
-  total: 4640.128739087047
-  torque: 4537.50557579361
-  posture: 102.623163293436
+  total: 4624.301860283962
+  torque: 4520.820859137153
+  posture: 103.48100114680942
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.116721905878749e-06
-    stance_foot_height_m: 1.6963601897970748e-06
-    rod_closure_m: 3.545400639737295e-10
-    friction_cone_N: 1.963290136093388e-08
+    stance_foot_drift_m: 9.629015260137486e-08
+    stance_foot_height_m: 9.62945583896091e-08
+    rod_closure_m: 1.2987355635374342e-10
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.2857341941129334e-05
-    average_torso_yaw_rad: 2.983754206384949e-07
+    swing_foot_pitch_rad: 7.031614419157995e-08
+    average_torso_yaw_rad: 3.348781323481143e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.668120270665987e-11
-    touchdown_foot_height_m: 1.544903094341521e-12
-    impact_velocity_xy_mps: 1.191935439237568e-12
+    touchdown_foot_pitch_rad: 3.3059248255684816e-12
+    touchdown_foot_height_m: 3.4100500201361683e-13
+    impact_velocity_xy_mps: 1.612057156600427e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 2.0761170560490427e-13
-  worst_violation: 1.2857341941129334e-05
+    unit_quaternion: 1.6431300764452317e-14
+  worst_violation: 3.348781323481143e-07
   forward_simulation:
-    pelvis_deviation_m: 1.905909264361382e-05
-    swing_foot_deviation_m: 0.00019193764751017264
-    forward_sim_deviation_m: 0.00019193764751017264
-    integrator_steps: 102
-  forward_sim_deviation_m: 0.00019193764751017264
-  periodicity_residual: 7.256488601115052e-07
-  dynamics_residual_N: 0.2356648951898137
+    pelvis_deviation_m: 1.286265095077601e-07
+    swing_foot_deviation_m: 3.2180907987360064e-06
+    forward_sim_deviation_m: 3.2180907987360064e-06
+    integrator_steps: 115
+  forward_sim_deviation_m: 3.2180907987360064e-06
+  periodicity_residual: 3.730134867652168e-09
+  dynamics_residual_N: 0.07212633189707596
   pair:
-    periodicity_a_to_b: 7.256488601115052e-07
-    periodicity_b_to_a: 5.744381770256268e-08
-    average_sagittal_velocity_mps: -0.3999999999999998
-    average_lateral_velocity_mps: 0.20000000000000023
-    average_sagittal_velocity_error_mps: 2.220446049250313e-16
-    average_lateral_velocity_error_mps: 2.220446049250313e-16
+    periodicity_a_to_b: 3.689127003880799e-09
+    periodicity_b_to_a: 3.730134867652168e-09
+    average_sagittal_velocity_mps: -0.4000000000000004
+    average_lateral_velocity_mps: 0.20000000000000004
+    average_sagittal_velocity_error_mps: 3.885780586188048e-16
+    average_lateral_velocity_error_mps: 2.7755575615628914e-17
 initial_guess: warm-primal-dual
 partner: gait_m0_40_vy_m0_20_h_p0_10
 step_cost:
-  total: 4707.219065823103
-  torque: 4601.253752023872
-  posture: 105.96531379923051
-problem_key: 6bdcec3822d08057
+  total: 4697.052983968499
+  torque: 4589.811329963884
+  posture: 107.24165400461415
+problem_key: 38001fd864c52b00

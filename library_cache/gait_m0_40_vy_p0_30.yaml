@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.3
   step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 12
-solve_time_s: 10.214797706001264
-dynamics_time_s: 2.8020209419555613
+iterations: 19
+solve_time_s: 8.413721627002815
+dynamics_time_s: 1.7997987959970487
 cost:
-  total: 3864.7671301661926
-  torque: 3765.8688735120677
-  posture: 98.89825665412528
+  total: 3858.5783291896473
+  torque: 3759.089361154456
+  posture: 99.48896803519116
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.1383078416814527e-06
-    stance_foot_height_m: 3.84155082681914e-07
-    rod_closure_m: 1.4901402334288605e-10
+    stance_foot_drift_m: 7.948786862055357e-08
+    stance_foot_height_m: 6.163942941478373e-08
+    rod_closure_m: 2.919808839152438e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 8.989821663004332e-06
-    average_torso_yaw_rad: 2.3666172725608217e-07
+    swing_foot_pitch_rad: 5.473449428596009e-08
+    average_torso_yaw_rad: 2.687626452428543e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 4.4159972197628695e-11
-    touchdown_foot_height_m: 4.199599001886156e-12
-    impact_velocity_xy_mps: 3.349195920598902e-12
+    touchdown_foot_pitch_rad: 2.6281577209138085e-13
+    touchdown_foot_height_m: 3.039304918850405e-13
+    impact_velocity_xy_mps: 1.0574226390336339e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 3.623767952376511e-13
-  worst_violation: 8.989821663004332e-06
+    unit_quaternion: 0.0
+  worst_violation: 2.687626452428543e-07
   forward_simulation:
-    pelvis_deviation_m: 1.0088282434725205e-05
-    swing_foot_deviation_m: 0.00010329307246085049
-    forward_sim_deviation_m: 0.00010329307246085049
-    integrator_steps: 101
-  forward_sim_deviation_m: 0.00010329307246085049
-  periodicity_residual: 3.9512345784142866e-08
-  dynamics_residual_N: 0.17872743918331935
+    pelvis_deviation_m: 7.946016150880498e-08
+    swing_foot_deviation_m: 1.7973758207642851e-06
+    forward_sim_deviation_m: 1.7973758207642851e-06
+    integrator_steps: 109
+  forward_sim_deviation_m: 1.7973758207642851e-06
+  periodicity_residual: 4.168570211238176e-09
+  dynamics_residual_N: 0.052452682539753326
   pair:
-    periodicity_a_to_b: 2.3065971022084852e-08
-    periodicity_b_to_a: 3.9512345784142866e-08
-    average_sagittal_velocity_mps: -0.39999999999999963
-    average_lateral_velocity_mps: 0.2999999999999993
-    average_sagittal_velocity_error_mps: 3.885780586188048e-16
-    average_lateral_velocity_error_mps: 6.661338147750939e-16
+    periodicity_a_to_b: 3.846237661697671e-09
+    periodicity_b_to_a: 4.168570211238176e-09
+    average_sagittal_velocity_mps: -0.4000000000000001
+    average_lateral_velocity_mps: 0.3
+    average_sagittal_velocity_error_mps: 5.551115123125783e-17
+    average_lateral_velocity_error_mps: 0.0
 initial_guess: warm-primal-dual
 partner: gait_m0_40_vy_m0_30
 step_cost:
-  total: 3901.125498379188
-  torque: 3801.9860398989467
-  posture: 99.13945848024112
-problem_key: 8a7b987bb2b58658
+  total: 3894.859020709684
+  torque: 3795.165659532892
+  posture: 99.69336117679202
+problem_key: b2fd8909f8b4f257

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.3
   step_height_m: -0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 15
-solve_time_s: 8.00487178700132
-dynamics_time_s: 2.354188431003422
+iterations: 20
+solve_time_s: 10.590663128001324
+dynamics_time_s: 2.784066439009621
 cost:
-  total: 4149.003123195841
-  torque: 4042.541945553722
-  posture: 106.46117764211878
+  total: 4142.406650466334
+  torque: 4035.5741047585425
+  posture: 106.83254570779121
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.8424881039202923e-06
-    stance_foot_height_m: 1.0072274674380322e-06
-    rod_closure_m: 1.0232692471134897e-10
+    stance_foot_drift_m: 9.34683788700319e-08
+    stance_foot_height_m: 7.841235825922777e-08
+    rod_closure_m: 4.9133808133206e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 7.8494454157206e-06
-    average_torso_yaw_rad: 2.8300342445257247e-07
+    swing_foot_pitch_rad: 6.459587858729957e-08
+    average_torso_yaw_rad: 3.145717243901178e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.72653173245596e-11
-    touchdown_foot_height_m: 1.842359598214216e-12
-    impact_velocity_xy_mps: 2.1638524305700457e-12
+    touchdown_foot_pitch_rad: 3.352591931330393e-12
+    touchdown_foot_height_m: 5.469999453389107e-13
+    impact_velocity_xy_mps: 1.1878668838491424e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 2.2959412149248237e-13
-  worst_violation: 7.8494454157206e-06
+    unit_quaternion: 2.2426505097428162e-14
+  worst_violation: 3.145717243901178e-07
   forward_simulation:
-    pelvis_deviation_m: 8.428832461326712e-06
-    swing_foot_deviation_m: 9.131655994847377e-05
-    forward_sim_deviation_m: 9.131655994847377e-05
-    integrator_steps: 101
-  forward_sim_deviation_m: 9.131655994847377e-05
-  periodicity_residual: 3.9227374348804744e-08
-  dynamics_residual_N: 0.1538098269377457
+    pelvis_deviation_m: 1.1742442413687719e-07
+    swing_foot_deviation_m: 1.6633854366118665e-06
+    forward_sim_deviation_m: 1.6633854366118665e-06
+    integrator_steps: 111
+  forward_sim_deviation_m: 1.6633854366118665e-06
+  periodicity_residual: 4.110548901259392e-09
+  dynamics_residual_N: 0.04812627904394606
   pair:
-    periodicity_a_to_b: 2.2028403767748728e-08
-    periodicity_b_to_a: 3.9227374348804744e-08
-    average_sagittal_velocity_mps: -0.40000000000000013
-    average_lateral_velocity_mps: 0.30000000000000027
-    average_sagittal_velocity_error_mps: 1.1102230246251565e-16
-    average_lateral_velocity_error_mps: 2.7755575615628914e-16
+    periodicity_a_to_b: 3.785782881626787e-09
+    periodicity_b_to_a: 4.110548901259392e-09
+    average_sagittal_velocity_mps: -0.39999999999999963
+    average_lateral_velocity_mps: 0.30000000000000016
+    average_sagittal_velocity_error_mps: 3.885780586188048e-16
+    average_lateral_velocity_error_mps: 1.6653345369377348e-16
 initial_guess: warm-primal-dual
 partner: gait_m0_40_vy_m0_30_h_m0_05
 step_cost:
-  total: 4038.853889063101
-  torque: 3935.174145340925
-  posture: 103.67974372217613
-problem_key: 4ba28675aafbfba6
+  total: 4035.2631338234223
+  torque: 3931.1091858113646
+  posture: 104.15394801205757
+problem_key: 4748fcd7baee6bd6

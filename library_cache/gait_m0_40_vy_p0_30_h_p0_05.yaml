@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.3
   step_height_m: 0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 13
-solve_time_s: 10.416876264003804
-dynamics_time_s: 3.1931096200132743
+iterations: 19
+solve_time_s: 10.434478421004314
+dynamics_time_s: 2.8383394399425015
 cost:
-  total: 4308.4870965206455
-  torque: 4201.548479778134
-  posture: 106.93861674251204
+  total: 4298.215040595522
+  torque: 4190.789199154548
+  posture: 107.42584144097344
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.4164515283336963e-06
-    stance_foot_height_m: 8.727845442410564e-07
-    rod_closure_m: 2.519594533012537e-10
+    stance_foot_drift_m: 8.047941146838156e-08
+    stance_foot_height_m: 8.04675805363142e-08
+    rod_closure_m: 7.029399284874671e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.1514632542404276e-05
-    average_torso_yaw_rad: 2.6009693677463467e-07
+    swing_foot_pitch_rad: 6.800200329853983e-08
+    average_torso_yaw_rad: 2.828987773496861e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 8.944289897943107e-12
-    touchdown_foot_height_m: 9.748521434538304e-13
-    impact_velocity_xy_mps: 8.295608644459662e-11
+    touchdown_foot_pitch_rad: 3.3956784407422865e-12
+    touchdown_foot_height_m: 6.025041576762646e-13
+    impact_velocity_xy_mps: 1.8562127963167585e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 1.4688250615790821e-12
-  worst_violation: 1.1514632542404276e-05
+    unit_quaternion: 3.523847880160247e-13
+  worst_violation: 2.828987773496861e-07
   forward_simulation:
-    pelvis_deviation_m: 1.5351465741285185e-05
-    swing_foot_deviation_m: 0.00015907301255840023
-    forward_sim_deviation_m: 0.00015907301255840023
-    integrator_steps: 100
-  forward_sim_deviation_m: 0.00015907301255840023
-  periodicity_residual: 3.867286457737151e-08
-  dynamics_residual_N: 0.1909478085083549
+    pelvis_deviation_m: 5.3453380853710165e-08
+    swing_foot_deviation_m: 2.6909879726357873e-06
+    forward_sim_deviation_m: 2.6909879726357873e-06
+    integrator_steps: 113
+  forward_sim_deviation_m: 2.6909879726357873e-06
+  periodicity_residual: 4.031082356803495e-09
+  dynamics_residual_N: 0.06562417235448947
   pair:
-    periodicity_a_to_b: 2.3933543147336422e-08
-    periodicity_b_to_a: 3.867286457737151e-08
-    average_sagittal_velocity_mps: -0.4000000000000052
-    average_lateral_velocity_mps: 0.29999999999999793
-    average_sagittal_velocity_error_mps: 5.162537064506978e-15
-    average_lateral_velocity_error_mps: 2.0539125955565396e-15
+    periodicity_a_to_b: 3.840121776121919e-09
+    periodicity_b_to_a: 4.031082356803495e-09
+    average_sagittal_velocity_mps: -0.40000000000000036
+    average_lateral_velocity_mps: 0.30000000000000016
+    average_sagittal_velocity_error_mps: 3.3306690738754696e-16
+    average_lateral_velocity_error_mps: 1.6653345369377348e-16
 initial_guess: warm-primal-dual
 partner: gait_m0_40_vy_m0_30_h_p0_05
 step_cost:
-  total: 4432.37451531331
-  torque: 4322.813455669707
-  posture: 109.56105964360371
-problem_key: 22c8b01fdbaca24b
+  total: 4424.893695507916
+  torque: 4314.826047745694
+  posture: 110.06764776222204
+problem_key: 7059d54be9ca4cd6

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.2
   step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 18
-solve_time_s: 4.503528022003593
-dynamics_time_s: 1.228891408041818
+iterations: 20
+solve_time_s: 4.423932142002741
+dynamics_time_s: 1.0102392719199997
 cost:
-  total: 3764.193128562409
-  torque: 3632.157256011552
-  posture: 132.03587255085733
+  total: 3755.9396160739643
+  torque: 3618.5251722212274
+  posture: 137.41444385273653
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.896970433513557e-06
-    stance_foot_height_m: 6.921763719275331e-07
-    rod_closure_m: 1.3989209790565837e-10
+    stance_foot_drift_m: 1.2766016124765578e-07
+    stance_foot_height_m: 1.006795060723431e-07
+    rod_closure_m: 6.177969247289639e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.0114259167360197e-05
-    average_torso_yaw_rad: 3.143934726381088e-07
+    swing_foot_pitch_rad: 1.6603185323538928e-07
+    average_torso_yaw_rad: 3.336778227954352e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.064769893485872e-11
-    touchdown_foot_height_m: 1.6350670817288915e-12
-    impact_velocity_xy_mps: 5.999645225074346e-13
+    touchdown_foot_pitch_rad: 5.7440722335079576e-12
+    touchdown_foot_height_m: 1.2046197372939105e-12
+    impact_velocity_xy_mps: 9.584971705223211e-12
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 6.039613253960852e-14
-  worst_violation: 1.0114259167360197e-05
+    unit_quaternion: 3.312239371666692e-12
+  worst_violation: 3.336778227954352e-07
   forward_simulation:
-    pelvis_deviation_m: 1.213552081551919e-05
-    swing_foot_deviation_m: 0.00010670480850458904
-    forward_sim_deviation_m: 0.00010670480850458904
+    pelvis_deviation_m: 1.4192017914696983e-07
+    swing_foot_deviation_m: 5.341768397230112e-06
+    forward_sim_deviation_m: 5.341768397230112e-06
     integrator_steps: 102
-  forward_sim_deviation_m: 0.00010670480850458904
-  periodicity_residual: 2.7389881152029005e-07
-  dynamics_residual_N: 0.31714617177803817
+  forward_sim_deviation_m: 5.341768397230112e-06
+  periodicity_residual: 4.303610912081979e-09
+  dynamics_residual_N: 0.17806754712872497
   pair:
-    periodicity_a_to_b: 4.7842797168407e-08
-    periodicity_b_to_a: 2.7389881152029005e-07
-    average_sagittal_velocity_mps: -0.5000000000000001
-    average_lateral_velocity_mps: -0.19999999999999993
-    average_sagittal_velocity_error_mps: 1.1102230246251565e-16
-    average_lateral_velocity_error_mps: 8.326672684688674e-17
+    periodicity_a_to_b: 4.303610912081979e-09
+    periodicity_b_to_a: 4.065500158745294e-09
+    average_sagittal_velocity_mps: -0.5000000000000002
+    average_lateral_velocity_mps: -0.19999999999999954
+    average_sagittal_velocity_error_mps: 2.220446049250313e-16
+    average_lateral_velocity_error_mps: 4.718447854656915e-16
 initial_guess: warm-primal-dual
 partner: gait_m0_50_vy_p0_20
 step_cost:
-  total: 3728.5001088252848
-  torque: 3599.804552013651
-  posture: 128.69555681163362
-problem_key: f466ea4effe767a9
+  total: 3725.63061054846
+  torque: 3591.6945313474293
+  posture: 133.93607920103045
+problem_key: 279c2d4ba1c1db26

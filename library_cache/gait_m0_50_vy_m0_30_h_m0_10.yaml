@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.3
   step_height_m: -0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 12
-solve_time_s: 3.7194719160033856
-dynamics_time_s: 1.0975791120145004
+iterations: 21
+solve_time_s: 5.754154399000981
+dynamics_time_s: 1.4129272729842342
 cost:
-  total: 4382.562445084799
-  torque: 4226.043978291515
-  posture: 156.51846679328497
+  total: 4371.018306978769
+  torque: 4206.834667065908
+  posture: 164.18363991286049
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 4.197020947449559e-06
-    stance_foot_height_m: 1.8577402782979369e-06
-    rod_closure_m: 2.2423773948787584e-10
-    friction_cone_N: 4.777212865497701e-10
+    stance_foot_drift_m: 1.6320574706962798e-07
+    stance_foot_height_m: 1.5550329289515386e-07
+    rod_closure_m: 1.1574385894164152e-10
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.3686548401778892e-05
-    average_torso_yaw_rad: 1.9171122337627994e-07
+    swing_foot_pitch_rad: 1.8129188104691938e-07
+    average_torso_yaw_rad: 2.335450145676387e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 8.840094544157558e-13
-    touchdown_foot_height_m: 8.093248293761235e-13
-    impact_velocity_xy_mps: 6.824055209797564e-14
+    touchdown_foot_pitch_rad: 1.8406700044614714e-10
+    touchdown_foot_height_m: 1.7743445601681174e-11
+    impact_velocity_xy_mps: 1.687380790649229e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 3.774758283725532e-15
-  worst_violation: 1.3686548401778892e-05
+    unit_quaternion: 8.348877145181177e-14
+  worst_violation: 2.335450145676387e-07
   forward_simulation:
-    pelvis_deviation_m: 1.6203410758172146e-05
-    swing_foot_deviation_m: 0.00018051573562075533
-    forward_sim_deviation_m: 0.00018051573562075533
+    pelvis_deviation_m: 1.2563270823672405e-07
+    swing_foot_deviation_m: 6.001920585507274e-06
+    forward_sim_deviation_m: 6.001920585507274e-06
     integrator_steps: 99
-  forward_sim_deviation_m: 0.00018051573562075533
-  periodicity_residual: 3.016958490809074e-07
-  dynamics_residual_N: 0.49387676690233917
+  forward_sim_deviation_m: 6.001920585507274e-06
+  periodicity_residual: 4.443400425380162e-09
+  dynamics_residual_N: 0.16750828202498624
   pair:
-    periodicity_a_to_b: 7.639429550065913e-08
-    periodicity_b_to_a: 3.016958490809074e-07
-    average_sagittal_velocity_mps: -0.5
-    average_lateral_velocity_mps: -0.2999999999999998
-    average_sagittal_velocity_error_mps: 0.0
-    average_lateral_velocity_error_mps: 1.6653345369377348e-16
+    periodicity_a_to_b: 4.443400425380162e-09
+    periodicity_b_to_a: 4.043714696422285e-09
+    average_sagittal_velocity_mps: -0.49999999999999367
+    average_lateral_velocity_mps: -0.3000000000000009
+    average_sagittal_velocity_error_mps: 6.328271240363392e-15
+    average_lateral_velocity_error_mps: 8.881784197001252e-16
 initial_guess: warm-primal-dual
 partner: gait_m0_50_vy_p0_30_h_m0_10
 step_cost:
-  total: 4452.294801736628
-  torque: 4296.299043535217
-  posture: 155.99575820141155
-problem_key: 3280a710f9783772
+  total: 4433.509917944074
+  torque: 4270.527421423211
+  posture: 162.9824965208624
+problem_key: 5247f1b91449b779

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.3
   step_height_m: 0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 11
-solve_time_s: 2.9077042610006174
-dynamics_time_s: 0.7819349199562566
+iterations: 22
+solve_time_s: 5.316130693994637
+dynamics_time_s: 1.3882085210134392
 cost:
-  total: 4277.9417598280215
-  torque: 4130.452539922617
-  posture: 147.4892199054044
+  total: 4262.366996431476
+  torque: 4107.291682976985
+  posture: 155.07531345449087
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 3.7821822169020747e-06
-    stance_foot_height_m: 1.2197493570245688e-06
-    rod_closure_m: 2.4302704293432953e-10
+    stance_foot_drift_m: 1.616908236745651e-07
+    stance_foot_height_m: 1.1386214002900852e-07
+    rod_closure_m: 1.235516133846204e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.3511938078689809e-05
-    average_torso_yaw_rad: 2.583147307286173e-07
+    swing_foot_pitch_rad: 1.885808267193863e-07
+    average_torso_yaw_rad: 2.716419456743908e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 7.815606359609397e-11
-    touchdown_foot_height_m: 8.365974579760405e-12
-    impact_velocity_xy_mps: 2.087026645253287e-11
+    touchdown_foot_pitch_rad: 3.4878748183148813e-11
+    touchdown_foot_height_m: 3.803263259882783e-12
+    impact_velocity_xy_mps: 1.03492613784395e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 7.529532553007812e-13
-  worst_violation: 1.3511938078689809e-05
+    unit_quaternion: 9.992007221626409e-15
+  worst_violation: 2.716419456743908e-07
   forward_simulation:
-    pelvis_deviation_m: 2.3906772132681422e-05
-    swing_foot_deviation_m: 0.00021059164615755044
-    forward_sim_deviation_m: 0.00021059164615755044
-    integrator_steps: 101
-  forward_sim_deviation_m: 0.00021059164615755044
-  periodicity_residual: 6.150414175731811e-07
-  dynamics_residual_N: 0.43737820757989
+    pelvis_deviation_m: 1.2053228838595387e-07
+    swing_foot_deviation_m: 7.049859865904391e-06
+    forward_sim_deviation_m: 7.049859865904391e-06
+    integrator_steps: 106
+  forward_sim_deviation_m: 7.049859865904391e-06
+  periodicity_residual: 4.1185315158287494e-09
+  dynamics_residual_N: 0.20434061430598405
   pair:
-    periodicity_a_to_b: 5.070637376647369e-08
-    periodicity_b_to_a: 6.150414175731811e-07
-    average_sagittal_velocity_mps: -0.4999999999999938
-    average_lateral_velocity_mps: -0.300000000000001
-    average_sagittal_velocity_error_mps: 6.217248937900877e-15
-    average_lateral_velocity_error_mps: 9.992007221626409e-16
+    periodicity_a_to_b: 4.1185315158287494e-09
+    periodicity_b_to_a: 3.878304122295617e-09
+    average_sagittal_velocity_mps: -0.4999999999999985
+    average_lateral_velocity_mps: -0.30000000000000027
+    average_sagittal_velocity_error_mps: 1.4988010832439613e-15
+    average_lateral_velocity_error_mps: 2.7755575615628914e-16
 initial_guess: warm-primal-dual
 partner: gait_m0_50_vy_p0_30_h_p0_05
 step_cost:
-  total: 4203.855579324077
-  torque: 4063.0109376655287
-  posture: 140.844641658548
-problem_key: 366d3e682f6ec1e3
+  total: 4188.646149691926
+  torque: 4040.790088366779
+  posture: 147.85606132514758
+problem_key: d6ea9216aa4ea462

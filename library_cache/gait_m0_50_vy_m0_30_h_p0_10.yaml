@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.3
   step_height_m: 0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 10
-solve_time_s: 2.5463724650035147
-dynamics_time_s: 0.6891003100026865
+iterations: 17
+solve_time_s: 4.201896537997527
+dynamics_time_s: 1.0281983670356567
 cost:
-  total: 4710.543943182658
-  torque: 4562.937961109714
-  posture: 147.6059820729441
+  total: 4690.93156486573
+  torque: 4535.583152225534
+  posture: 155.34841264019548
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 4.138726403368764e-06
-    stance_foot_height_m: 1.5081057751636928e-06
-    rod_closure_m: 3.3288860556979216e-10
+    stance_foot_drift_m: 1.4789856210561947e-07
+    stance_foot_height_m: 1.3035091035729085e-07
+    rod_closure_m: 1.5700918343242165e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.513371994815472e-05
-    average_torso_yaw_rad: 3.1040651959934364e-07
+    swing_foot_pitch_rad: 1.8107266746968308e-07
+    average_torso_yaw_rad: 3.1964491075818675e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 7.60836144287031e-11
-    touchdown_foot_height_m: 8.034850562665952e-12
-    impact_velocity_xy_mps: 4.391702279615828e-12
+    touchdown_foot_pitch_rad: 6.401485637132968e-11
+    touchdown_foot_height_m: 6.194128543413058e-12
+    impact_velocity_xy_mps: 9.08840711022485e-12
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 1.177280495312516e-12
-  worst_violation: 1.513371994815472e-05
+    unit_quaternion: 1.021405182655144e-14
+  worst_violation: 3.1964491075818675e-07
   forward_simulation:
-    pelvis_deviation_m: 2.985954606271349e-05
-    swing_foot_deviation_m: 0.0002454884398984037
-    forward_sim_deviation_m: 0.0002454884398984037
-    integrator_steps: 101
-  forward_sim_deviation_m: 0.0002454884398984037
-  periodicity_residual: 1.0377294821228844e-06
-  dynamics_residual_N: 0.3841684093595674
+    pelvis_deviation_m: 1.76971542053553e-07
+    swing_foot_deviation_m: 4.9322150081269535e-06
+    forward_sim_deviation_m: 4.9322150081269535e-06
+    integrator_steps: 105
+  forward_sim_deviation_m: 4.9322150081269535e-06
+  periodicity_residual: 3.870866516209048e-09
+  dynamics_residual_N: 0.1429875274269441
   pair:
-    periodicity_a_to_b: 4.128373620737591e-08
-    periodicity_b_to_a: 1.0377294821228844e-06
-    average_sagittal_velocity_mps: -0.4999999999999961
-    average_lateral_velocity_mps: -0.30000000000000093
-    average_sagittal_velocity_error_mps: 3.885780586188048e-15
-    average_lateral_velocity_error_mps: 9.43689570931383e-16
+    periodicity_a_to_b: 3.870866516209048e-09
+    periodicity_b_to_a: 3.7779028794204805e-09
+    average_sagittal_velocity_mps: -0.49999999999999833
+    average_lateral_velocity_mps: -0.3000000000000003
+    average_sagittal_velocity_error_mps: 1.6653345369377348e-15
+    average_lateral_velocity_error_mps: 3.3306690738754696e-16
 initial_guess: warm-primal-dual
 partner: gait_m0_50_vy_p0_30_h_p0_10
 step_cost:
-  total: 4629.7481336183255
-  torque: 4489.848515071938
-  posture: 139.89961854638736
-problem_key: 584aba488ef442c8
+  total: 4610.662912257375
+  torque: 4463.693776849975
+  posture: 146.96913540740016
+problem_key: 71fc024766568dcb

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.2
   step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 18
-solve_time_s: 4.503528022003593
-dynamics_time_s: 1.228891408041818
+iterations: 24
+solve_time_s: 5.396416855997813
+dynamics_time_s: 1.175635502084333
 cost:
-  total: 3764.193128562409
-  torque: 3632.157256011552
-  posture: 132.03587255085733
+  total: 3755.9396161194727
+  torque: 3618.525172185781
+  posture: 137.41444393369162
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.6143845193439255e-06
-    stance_foot_height_m: 5.017234258053449e-07
-    rod_closure_m: 1.6331558327919993e-10
-    friction_cone_N: 1.6207431412084397e-08
+    stance_foot_drift_m: 1.1114978834547706e-07
+    stance_foot_height_m: 6.883958286740821e-08
+    rod_closure_m: 3.460176589697994e-11
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.001354216869613e-05
-    average_torso_yaw_rad: 3.12464028137888e-07
+    swing_foot_pitch_rad: 9.947265485646972e-08
+    average_torso_yaw_rad: 3.3472294070583525e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.1573561582165811e-11
-    touchdown_foot_height_m: 1.0981632270201658e-12
-    impact_velocity_xy_mps: 3.183356356295519e-13
+    touchdown_foot_pitch_rad: 2.406598375655423e-12
+    touchdown_foot_height_m: 5.169614736288963e-13
+    impact_velocity_xy_mps: 8.798947681576408e-12
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 2.220446049250313e-15
-  worst_violation: 1.001354216869613e-05
+    unit_quaternion: 1.6697754290362354e-13
+  worst_violation: 3.3472294070583525e-07
   forward_simulation:
-    pelvis_deviation_m: 9.04880597253577e-06
-    swing_foot_deviation_m: 0.00010460876694333336
-    forward_sim_deviation_m: 0.00010460876694333336
-    integrator_steps: 101
-  forward_sim_deviation_m: 0.00010460876694333336
-  periodicity_residual: 2.7389881152029005e-07
-  dynamics_residual_N: 0.1945734574689304
+    pelvis_deviation_m: 5.053353754622913e-08
+    swing_foot_deviation_m: 2.087195997339902e-06
+    forward_sim_deviation_m: 2.087195997339902e-06
+    integrator_steps: 108
+  forward_sim_deviation_m: 2.087195997339902e-06
+  periodicity_residual: 4.302745437723132e-09
+  dynamics_residual_N: 0.06983062714176569
   pair:
-    periodicity_a_to_b: 2.7389881152029005e-07
-    periodicity_b_to_a: 4.7842797168407e-08
-    average_sagittal_velocity_mps: -0.5000000000000001
-    average_lateral_velocity_mps: 0.19999999999999993
-    average_sagittal_velocity_error_mps: 1.1102230246251565e-16
-    average_lateral_velocity_error_mps: 8.326672684688674e-17
+    periodicity_a_to_b: 4.0644243526344326e-09
+    periodicity_b_to_a: 4.302745437723132e-09
+    average_sagittal_velocity_mps: -0.5000000000000002
+    average_lateral_velocity_mps: 0.19999999999999957
+    average_sagittal_velocity_error_mps: 2.220446049250313e-16
+    average_lateral_velocity_error_mps: 4.440892098500626e-16
 initial_guess: warm-primal-dual
 partner: gait_m0_50_vy_m0_20
 step_cost:
-  total: 3799.8861482995335
-  torque: 3664.5099600094522
-  posture: 135.37618829008107
-problem_key: 2ec9658238bc5bd6
+  total: 3786.2486219081998
+  torque: 3645.35581330872
+  posture: 140.89280859947976
+problem_key: 164dec9551d8b1c4

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.3
   step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 15
-solve_time_s: 3.9444936780055286
-dynamics_time_s: 1.0753911740030162
+iterations: 33
+solve_time_s: 7.300336574000539
+dynamics_time_s: 1.666573618989787
 cost:
-  total: 3824.0650029683475
-  torque: 3676.914562152597
-  posture: 147.15044081575053
+  total: 3813.391200184873
+  torque: 3660.7305769253217
+  posture: 152.66062325955153
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.3862514284545e-06
-    stance_foot_height_m: 4.915730289836717e-07
-    rod_closure_m: 1.7509671490500978e-10
+    stance_foot_drift_m: 8.13135440369539e-08
+    stance_foot_height_m: 7.016440080331865e-08
+    rod_closure_m: 3.729372366478856e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.982822563492906e-06
-    average_torso_yaw_rad: 1.9819575157361538e-07
+    swing_foot_pitch_rad: 7.928337278219544e-08
+    average_torso_yaw_rad: 2.3357311546489887e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.6440546847534718e-11
-    touchdown_foot_height_m: 1.4961504257726688e-12
-    impact_velocity_xy_mps: 7.895216598552413e-13
+    touchdown_foot_pitch_rad: 6.418815723467061e-13
+    touchdown_foot_height_m: 6.083328285555467e-14
+    impact_velocity_xy_mps: 1.031686671856824e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 8.260059303211165e-14
-  worst_violation: 9.982822563492906e-06
+    unit_quaternion: 2.220446049250313e-16
+  worst_violation: 2.3357311546489887e-07
   forward_simulation:
-    pelvis_deviation_m: 8.514036266480292e-06
-    swing_foot_deviation_m: 0.00010214989038834193
-    forward_sim_deviation_m: 0.00010214989038834193
-    integrator_steps: 101
-  forward_sim_deviation_m: 0.00010214989038834193
-  periodicity_residual: 1.307440258835335e-07
-  dynamics_residual_N: 0.30012916690033364
+    pelvis_deviation_m: 7.795827687100472e-08
+    swing_foot_deviation_m: 2.1752948579075666e-06
+    forward_sim_deviation_m: 2.1752948579075666e-06
+    integrator_steps: 108
+  forward_sim_deviation_m: 2.1752948579075666e-06
+  periodicity_residual: 4.321928814832177e-09
+  dynamics_residual_N: 0.06406240341627623
   pair:
-    periodicity_a_to_b: 1.307440258835335e-07
-    periodicity_b_to_a: 8.108705928933091e-08
-    average_sagittal_velocity_mps: -0.5
+    periodicity_a_to_b: 3.9737763080083255e-09
+    periodicity_b_to_a: 4.321928814832177e-09
+    average_sagittal_velocity_mps: -0.49999999999999994
     average_lateral_velocity_mps: 0.3
-    average_sagittal_velocity_error_mps: 0.0
+    average_sagittal_velocity_error_mps: 5.551115123125783e-17
     average_lateral_velocity_error_mps: 0.0
 initial_guess: warm-primal-dual
 partner: gait_m0_50_vy_m0_30
 step_cost:
-  total: 3866.9098593845574
-  torque: 3714.785089133694
-  posture: 152.1247702508634
-problem_key: 03c72fe619b503e1
+  total: 3856.556464555198
+  torque: 3698.5514219199317
+  posture: 158.00504263526648
+problem_key: 90c5034412860dbb

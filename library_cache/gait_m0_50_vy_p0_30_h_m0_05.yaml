@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.3
   step_height_m: -0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 12
-solve_time_s: 2.9788283800007775
-dynamics_time_s: 0.8301787670643535
+iterations: 27
+solve_time_s: 6.1626260170014575
+dynamics_time_s: 1.4378483360633254
 cost:
-  total: 4104.737974480958
-  torque: 3954.1333977109607
-  posture: 150.60457676999684
+  total: 4092.987519975659
+  torque: 3935.176663930085
+  posture: 157.8108560455742
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.0654832229433095e-06
-    stance_foot_height_m: 1.316934366092648e-06
-    rod_closure_m: 1.0451317589144082e-10
-    friction_cone_N: 1.0702439702568318e-08
+    stance_foot_drift_m: 1.0571228700045898e-07
+    stance_foot_height_m: 1.0571329415315356e-07
+    rod_closure_m: 5.299793937041386e-11
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.0517746044265769e-05
-    average_torso_yaw_rad: 2.0952252948548472e-07
+    swing_foot_pitch_rad: 1.0349038115068788e-07
+    average_torso_yaw_rad: 2.411705576031969e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 2.038791561700712e-11
-    touchdown_foot_height_m: 1.818802053410451e-12
-    impact_velocity_xy_mps: 2.861810614873672e-12
+    touchdown_foot_pitch_rad: 1.3325308669806682e-11
+    touchdown_foot_height_m: 1.6518661438702509e-12
+    impact_velocity_xy_mps: 1.0478104928851595e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 8.881784197001252e-15
-  worst_violation: 1.0517746044265769e-05
+    unit_quaternion: 1.1168843627729075e-13
+  worst_violation: 2.411705576031969e-07
   forward_simulation:
-    pelvis_deviation_m: 7.4468086422786715e-06
-    swing_foot_deviation_m: 8.11501342402665e-05
-    forward_sim_deviation_m: 8.11501342402665e-05
-    integrator_steps: 101
-  forward_sim_deviation_m: 8.11501342402665e-05
-  periodicity_residual: 2.5555854535341815e-07
-  dynamics_residual_N: 0.254980095626955
+    pelvis_deviation_m: 1.3051885858647698e-07
+    swing_foot_deviation_m: 1.872525553213865e-06
+    forward_sim_deviation_m: 1.872525553213865e-06
+    integrator_steps: 108
+  forward_sim_deviation_m: 1.872525553213865e-06
+  periodicity_residual: 4.34262223923676e-09
+  dynamics_residual_N: 0.058723279142878226
   pair:
-    periodicity_a_to_b: 2.5555854535341815e-07
-    periodicity_b_to_a: 8.291291011576496e-08
-    average_sagittal_velocity_mps: -0.49999999999999933
-    average_lateral_velocity_mps: 0.3000000000000004
-    average_sagittal_velocity_error_mps: 6.661338147750939e-16
-    average_lateral_velocity_error_mps: 3.885780586188048e-16
+    periodicity_a_to_b: 3.98689981029321e-09
+    periodicity_b_to_a: 4.34262223923676e-09
+    average_sagittal_velocity_mps: -0.49999999999999584
+    average_lateral_velocity_mps: 0.3000000000000014
+    average_sagittal_velocity_error_mps: 4.163336342344337e-15
+    average_lateral_velocity_error_mps: 1.3877787807814457e-15
 initial_guess: warm-primal-dual
 partner: gait_m0_50_vy_m0_30_h_m0_05
 step_cost:
-  total: 4036.0899106831635
-  torque: 3884.2103172294637
-  posture: 151.87959345369953
-problem_key: 865254c403fc44d0
+  total: 4031.351860460693
+  torque: 3871.5567440757904
+  posture: 159.79511638490254
+problem_key: 8564c5e1dde3096f

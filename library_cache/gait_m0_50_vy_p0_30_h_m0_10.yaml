@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.3
   step_height_m: -0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 12
-solve_time_s: 3.7194719160033856
-dynamics_time_s: 1.0975791120145004
+iterations: 29
+solve_time_s: 7.0039500200000475
+dynamics_time_s: 1.6883093289798126
 cost:
-  total: 4382.562445084799
-  torque: 4226.043978291515
-  posture: 156.51846679328497
+  total: 4371.018306436854
+  torque: 4206.834665689686
+  posture: 164.18364074716894
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.1035819454742755e-06
-    stance_foot_height_m: 2.1035819105438835e-06
-    rod_closure_m: 1.165783025669498e-10
-    friction_cone_N: 1.965842947802079e-08
+    stance_foot_drift_m: 1.1546771221809804e-07
+    stance_foot_height_m: 1.1546117122118726e-07
+    rod_closure_m: 7.257505707514156e-11
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.080199107527519e-05
-    average_torso_yaw_rad: 1.9611987130867606e-07
+    swing_foot_pitch_rad: 1.063406186764318e-07
+    average_torso_yaw_rad: 2.3451545812713456e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.844595929437247e-11
-    touchdown_foot_height_m: 1.6468770791533416e-12
-    impact_velocity_xy_mps: 9.380421786553406e-13
+    touchdown_foot_pitch_rad: 2.0882674463771947e-11
+    touchdown_foot_height_m: 2.1846413567061518e-12
+    impact_velocity_xy_mps: 1.5461044770848087e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 3.3306690738754696e-15
-  worst_violation: 1.080199107527519e-05
+    unit_quaternion: 3.1530333899354446e-14
+  worst_violation: 2.3451545812713456e-07
   forward_simulation:
-    pelvis_deviation_m: 7.024485750414958e-06
-    swing_foot_deviation_m: 6.67696922283481e-05
-    forward_sim_deviation_m: 6.67696922283481e-05
-    integrator_steps: 98
-  forward_sim_deviation_m: 6.67696922283481e-05
-  periodicity_residual: 3.016958490809074e-07
-  dynamics_residual_N: 0.21727542608243766
+    pelvis_deviation_m: 1.3028826127693644e-07
+    swing_foot_deviation_m: 1.5029389075969666e-06
+    forward_sim_deviation_m: 1.5029389075969666e-06
+    integrator_steps: 107
+  forward_sim_deviation_m: 1.5029389075969666e-06
+  periodicity_residual: 4.441887468953354e-09
+  dynamics_residual_N: 0.0516947376944934
   pair:
-    periodicity_a_to_b: 3.016958490809074e-07
-    periodicity_b_to_a: 7.639429550065913e-08
-    average_sagittal_velocity_mps: -0.5
-    average_lateral_velocity_mps: 0.2999999999999998
-    average_sagittal_velocity_error_mps: 0.0
-    average_lateral_velocity_error_mps: 1.6653345369377348e-16
+    periodicity_a_to_b: 4.041600165649584e-09
+    periodicity_b_to_a: 4.441887468953354e-09
+    average_sagittal_velocity_mps: -0.4999999999999938
+    average_lateral_velocity_mps: 0.30000000000000093
+    average_sagittal_velocity_error_mps: 6.217248937900877e-15
+    average_lateral_velocity_error_mps: 9.43689570931383e-16
 initial_guess: warm-primal-dual
 partner: gait_m0_50_vy_m0_30_h_m0_10
 step_cost:
-  total: 4312.830088432971
-  torque: 4155.7889130478125
-  posture: 157.04117538515843
-problem_key: 5413a240c9c3325c
+  total: 4308.526694907974
+  torque: 4143.141911223328
+  posture: 165.3847836846463
+problem_key: 5e6fb29d2228a294

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.3
   step_height_m: 0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 11
-solve_time_s: 2.9077042610006174
-dynamics_time_s: 0.7819349199562566
+iterations: 29
+solve_time_s: 6.267288258000917
+dynamics_time_s: 1.4301909760106355
 cost:
-  total: 4277.9417598280215
-  torque: 4130.452539922617
-  posture: 147.4892199054044
+  total: 4262.36699625158
+  torque: 4107.291682111513
+  posture: 155.0753141400665
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.6943103149934533e-06
-    stance_foot_height_m: 1.0803872235384815e-06
-    rod_closure_m: 2.9015889690953145e-10
-    friction_cone_N: 1.2396746142792742e-08
+    stance_foot_drift_m: 8.958861991148481e-08
+    stance_foot_height_m: 8.958568253197852e-08
+    rod_closure_m: 7.816358671419721e-11
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.1320475161081978e-05
-    average_torso_yaw_rad: 2.556796666136022e-07
+    swing_foot_pitch_rad: 8.252240991958776e-08
+    average_torso_yaw_rad: 2.724758918639476e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.7593260165817442e-11
-    touchdown_foot_height_m: 2.0401458300511877e-12
-    impact_velocity_xy_mps: 2.3425705819590803e-12
+    touchdown_foot_pitch_rad: 9.23471604633352e-12
+    touchdown_foot_height_m: 8.112954752448331e-13
+    impact_velocity_xy_mps: 1.5377527593299356e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 2.327027459614328e-13
-  worst_violation: 1.1320475161081978e-05
+    unit_quaternion: 1.1102230246251565e-15
+  worst_violation: 2.724758918639476e-07
   forward_simulation:
-    pelvis_deviation_m: 1.4531743005858808e-05
-    swing_foot_deviation_m: 0.00016312230606472166
-    forward_sim_deviation_m: 0.00016312230606472166
-    integrator_steps: 100
-  forward_sim_deviation_m: 0.00016312230606472166
-  periodicity_residual: 6.150414175731811e-07
-  dynamics_residual_N: 0.28498487741084944
+    pelvis_deviation_m: 6.644038332199024e-08
+    swing_foot_deviation_m: 2.884574475985437e-06
+    forward_sim_deviation_m: 2.884574475985437e-06
+    integrator_steps: 112
+  forward_sim_deviation_m: 2.884574475985437e-06
+  periodicity_residual: 4.1033310083093966e-09
+  dynamics_residual_N: 0.07574200890758931
   pair:
-    periodicity_a_to_b: 6.150414175731811e-07
-    periodicity_b_to_a: 5.070637376647369e-08
-    average_sagittal_velocity_mps: -0.4999999999999938
-    average_lateral_velocity_mps: 0.300000000000001
-    average_sagittal_velocity_error_mps: 6.217248937900877e-15
-    average_lateral_velocity_error_mps: 9.992007221626409e-16
+    periodicity_a_to_b: 3.86176979283448e-09
+    periodicity_b_to_a: 4.1033310083093966e-09
+    average_sagittal_velocity_mps: -0.49999999999999856
+    average_lateral_velocity_mps: 0.3000000000000002
+    average_sagittal_velocity_error_mps: 1.4432899320127035e-15
+    average_lateral_velocity_error_mps: 2.220446049250313e-16
 initial_guess: warm-primal-dual
 partner: gait_m0_50_vy_m0_30_h_p0_05
 step_cost:
-  total: 4352.0279403319655
-  torque: 4197.894142179704
-  posture: 154.13379815226085
-problem_key: aa3afd4f72096383
+  total: 4336.087845956894
+  torque: 4173.793279774254
+  posture: 162.29456618264015
+problem_key: 3a11e6e55b384a8a

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.0
   step_height_m: -0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 19
-solve_time_s: 3.2481794169943896
-dynamics_time_s: 1.0472338160470827
+iterations: 22
+solve_time_s: 7.7811373110016575
+dynamics_time_s: 2.7166701019596076
 cost:
-  total: 4026.550874996182
-  torque: 3893.665624175342
-  posture: 132.88525082083984
+  total: 4020.8979215202435
+  torque: 3887.4522535960673
+  posture: 133.44566792417618
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.7124955764835637e-06
-    stance_foot_height_m: 1.3971603970500124e-06
-    rod_closure_m: 1.200308741289291e-10
+    stance_foot_drift_m: 1.4080731815940828e-07
+    stance_foot_height_m: 1.4081498020401817e-07
+    rod_closure_m: 5.356981525039828e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,23 +67,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.970077131247601e-06
-    average_torso_yaw_rad: 4.83678257712488e-07
+    swing_foot_pitch_rad: 1.5183289552692103e-07
+    average_torso_yaw_rad: 4.7322794907429626e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 2.968139322788483e-11
-    touchdown_foot_height_m: 2.770561557952078e-12
-    impact_velocity_xy_mps: 9.84013218130464e-13
+    touchdown_foot_pitch_rad: 9.549136168709449e-11
+    touchdown_foot_height_m: 8.359729575246888e-12
+    impact_velocity_xy_mps: 1.3759240274913154e-11
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 1.1102230246251565e-16
-    unit_quaternion: 3.241851231905457e-14
-  worst_violation: 9.970077131247601e-06
+    average_sagittal_velocity_mps: 0.0
+    unit_quaternion: 1.800781745942004e-13
+  worst_violation: 4.7322794907429626e-07
   forward_simulation:
-    pelvis_deviation_m: 1.0619743052851073e-05
-    swing_foot_deviation_m: 0.00012183687306511803
-    forward_sim_deviation_m: 0.00012183687306511803
-    integrator_steps: 100
-  forward_sim_deviation_m: 0.00012183687306511803
-  periodicity_residual: 2.6554397042355404e-08
-  dynamics_residual_N: 0.28652529264211957
+    pelvis_deviation_m: 1.3199705459967198e-07
+    swing_foot_deviation_m: 4.049138345673279e-06
+    forward_sim_deviation_m: 4.049138345673279e-06
+    integrator_steps: 102
+  forward_sim_deviation_m: 4.049138345673279e-06
+  periodicity_residual: 4.226506172821942e-09
+  dynamics_residual_N: 0.08721858171434071
 initial_guess: warm-primal-dual
-problem_key: 9b9e80a470135ceb
+problem_key: '1707342034540751'

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.0
   step_height_m: -0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 10
-solve_time_s: 2.157670346998202
-dynamics_time_s: 0.6546435069903964
+iterations: 14
+solve_time_s: 4.861792219999188
+dynamics_time_s: 1.6199214089865563
 cost:
-  total: 4299.716742871601
-  torque: 4160.39098221874
-  posture: 139.32576065286102
+  total: 4294.067409972884
+  torque: 4154.034354150507
+  posture: 140.0330558223764
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.081689972358025e-06
-    stance_foot_height_m: 2.081695054417798e-06
-    rod_closure_m: 1.3055001524264753e-10
+    stance_foot_drift_m: 1.3963155819085582e-07
+    stance_foot_height_m: 1.396324202027066e-07
+    rod_closure_m: 7.375755561866981e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,23 +67,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.0146743577210827e-05
-    average_torso_yaw_rad: 4.462501664546925e-07
+    swing_foot_pitch_rad: 1.5538233830163051e-07
+    average_torso_yaw_rad: 4.4587435019940655e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 8.195587201154176e-12
-    touchdown_foot_height_m: 5.58034174424904e-12
-    impact_velocity_xy_mps: 5.976649175565285e-10
+    touchdown_foot_pitch_rad: 3.98257796691426e-12
+    touchdown_foot_height_m: 4.5047299224165727e-13
+    impact_velocity_xy_mps: 1.72148927057858e-11
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 3.552713678800501e-15
-    unit_quaternion: 5.722533558127907e-12
-  worst_violation: 1.0146743577210827e-05
+    average_sagittal_velocity_mps: 0.0
+    unit_quaternion: 1.6431300764452317e-14
+  worst_violation: 4.4587435019940655e-07
   forward_simulation:
-    pelvis_deviation_m: 1.0269686192186285e-05
-    swing_foot_deviation_m: 0.00010517743293467883
-    forward_sim_deviation_m: 0.00010517743293467883
+    pelvis_deviation_m: 1.3610671616708502e-07
+    swing_foot_deviation_m: 3.1713381113562687e-06
+    forward_sim_deviation_m: 3.1713381113562687e-06
     integrator_steps: 100
-  forward_sim_deviation_m: 0.00010517743293467883
-  periodicity_residual: 2.6402991681884203e-08
-  dynamics_residual_N: 0.22652579222725322
+  forward_sim_deviation_m: 3.1713381113562687e-06
+  periodicity_residual: 4.361230376837e-09
+  dynamics_residual_N: 0.07383266139446576
 initial_guess: warm-primal-dual
-problem_key: 922343b8aefe10f5
+problem_key: e5dee1af1f7703a6

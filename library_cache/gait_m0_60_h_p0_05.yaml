@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.0
   step_height_m: 0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 21
-solve_time_s: 3.6276129850011785
-dynamics_time_s: 1.094074048975017
+iterations: 16
+solve_time_s: 5.591038021993882
+dynamics_time_s: 1.8387888600846054
 cost:
-  total: 4208.375388182557
-  torque: 4078.268889619972
-  posture: 130.10649856258507
+  total: 4199.581770404071
+  torque: 4069.7067988655335
+  posture: 129.87497153853707
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.4980765717931277e-06
-    stance_foot_height_m: 1.0823262845335857e-06
-    rod_closure_m: 2.553554034889771e-10
+    stance_foot_drift_m: 1.1412081830919352e-07
+    stance_foot_height_m: 9.876194526081683e-08
+    rod_closure_m: 6.98752167238581e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,23 +67,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.066283861636343e-05
-    average_torso_yaw_rad: 5.252332441229354e-07
+    swing_foot_pitch_rad: 1.432123574219924e-07
+    average_torso_yaw_rad: 4.866209147452467e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 4.2373692247412083e-11
-    touchdown_foot_height_m: 3.937523918029484e-12
-    impact_velocity_xy_mps: 5.035425201804777e-12
+    touchdown_foot_pitch_rad: 1.6083991062999843e-10
+    touchdown_foot_height_m: 1.4299221529068262e-11
+    impact_velocity_xy_mps: 1.2804854399028898e-11
     impact_velocity_z_mps: 0.0
     average_sagittal_velocity_mps: 2.220446049250313e-16
-    unit_quaternion: 4.285460875053104e-14
-  worst_violation: 1.066283861636343e-05
+    unit_quaternion: 2.042810365310288e-14
+  worst_violation: 4.866209147452467e-07
   forward_simulation:
-    pelvis_deviation_m: 1.568783674107076e-05
-    swing_foot_deviation_m: 0.00018260557815593246
-    forward_sim_deviation_m: 0.00018260557815593246
-    integrator_steps: 101
-  forward_sim_deviation_m: 0.00018260557815593246
-  periodicity_residual: 2.592767356368597e-08
-  dynamics_residual_N: 0.34806805772973526
+    pelvis_deviation_m: 1.316211908775108e-07
+    swing_foot_deviation_m: 3.3506266267542307e-06
+    forward_sim_deviation_m: 3.3506266267542307e-06
+    integrator_steps: 107
+  forward_sim_deviation_m: 3.3506266267542307e-06
+  periodicity_residual: 4.056042279820815e-09
+  dynamics_residual_N: 0.08654816182477276
 initial_guess: warm-primal-dual
-problem_key: e3ffb0cbc332406e
+problem_key: 3076e8fdb52173d8

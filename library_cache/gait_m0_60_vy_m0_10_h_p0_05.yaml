@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.1
   step_height_m: 0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 12
-solve_time_s: 7.073092364997137
-dynamics_time_s: 1.7529777809904772
+iterations: 13
+solve_time_s: 5.2174240829990595
+dynamics_time_s: 1.2663974870447419
 cost:
-  total: 4219.37297317985
-  torque: 4086.1809711444557
-  posture: 133.19200203539378
+  total: 4210.351482789107
+  torque: 4076.6735372919793
+  posture: 133.67794549712755
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.9098166987724374e-06
-    stance_foot_height_m: 1.127725241495403e-06
-    rod_closure_m: 2.384866748528225e-10
+    stance_foot_drift_m: 1.0522346419183926e-07
+    stance_foot_height_m: 1.0377408051626125e-07
+    rod_closure_m: 7.289979730984442e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.0996482589333903e-05
-    average_torso_yaw_rad: 5.000814352960729e-07
+    swing_foot_pitch_rad: 2.141202799807631e-07
+    average_torso_yaw_rad: 4.705136282662486e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 4.2696781391395456e-11
-    touchdown_foot_height_m: 4.966846378628986e-12
-    impact_velocity_xy_mps: 1.5751743832892462e-10
+    touchdown_foot_pitch_rad: 3.23199346782137e-11
+    touchdown_foot_height_m: 3.242385526736058e-12
+    impact_velocity_xy_mps: 1.1591783088960028e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 1.8169910021015312e-12
-  worst_violation: 1.0996482589333903e-05
+    unit_quaternion: 1.4876988529977098e-14
+  worst_violation: 4.705136282662486e-07
   forward_simulation:
-    pelvis_deviation_m: 1.4940541638505846e-05
-    swing_foot_deviation_m: 0.00016912483417249675
-    forward_sim_deviation_m: 0.00016912483417249675
-    integrator_steps: 101
-  forward_sim_deviation_m: 0.00016912483417249675
-  periodicity_residual: 3.421150052140831e-08
-  dynamics_residual_N: 0.3696375657402111
+    pelvis_deviation_m: 2.346932066682891e-07
+    swing_foot_deviation_m: 2.621442443306904e-06
+    forward_sim_deviation_m: 2.621442443306904e-06
+    integrator_steps: 107
+  forward_sim_deviation_m: 2.621442443306904e-06
+  periodicity_residual: 4.070686121515621e-09
+  dynamics_residual_N: 0.15860773396291172
   pair:
-    periodicity_a_to_b: 2.440282009796846e-08
-    periodicity_b_to_a: 3.421150052140831e-08
-    average_sagittal_velocity_mps: -0.6000000000000032
-    average_lateral_velocity_mps: -0.09999999999999791
-    average_sagittal_velocity_error_mps: 3.219646771412954e-15
-    average_lateral_velocity_error_mps: 2.095545958979983e-15
+    periodicity_a_to_b: 4.070686121515621e-09
+    periodicity_b_to_a: 3.981658891483164e-09
+    average_sagittal_velocity_mps: -0.6000000000000001
+    average_lateral_velocity_mps: -0.09999999999999983
+    average_sagittal_velocity_error_mps: 1.1102230246251565e-16
+    average_lateral_velocity_error_mps: 1.8041124150158794e-16
 initial_guess: warm-primal-dual from one step
 partner: gait_m0_60_vy_p0_10_h_p0_05
 step_cost:
-  total: 4192.286420089199
-  torque: 4060.9155009750993
-  posture: 131.37091911409945
-problem_key: f86dd8aac3a21af4
+  total: 4182.666129443468
+  torque: 4051.2903572580085
+  posture: 131.37577218545928
+problem_key: 88613d7bb75325e1

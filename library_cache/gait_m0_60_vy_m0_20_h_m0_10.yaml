@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.2
   step_height_m: -0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 14
-solve_time_s: 7.984472715004813
-dynamics_time_s: 2.251716272010526
+iterations: 15
+solve_time_s: 4.145591553999111
+dynamics_time_s: 1.0502652590803336
 cost:
-  total: 4344.742996660048
-  torque: 4189.941370801087
-  posture: 154.8016258589616
+  total: 4338.847608144697
+  torque: 4182.6846305225845
+  posture: 156.162977622112
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.8915933368289792e-06
-    stance_foot_height_m: 1.934781835355448e-06
-    rod_closure_m: 1.5375389850191823e-10
+    stance_foot_drift_m: 1.6035039283879282e-07
+    stance_foot_height_m: 1.3766955020422245e-07
+    rod_closure_m: 8.637723869497904e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.0048213427528908e-05
-    average_torso_yaw_rad: 3.71368106729655e-07
+    swing_foot_pitch_rad: 2.1914520272536086e-07
+    average_torso_yaw_rad: 3.7923944572150134e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 4.095167829920407e-12
-    touchdown_foot_height_m: 1.4566681194594366e-12
-    impact_velocity_xy_mps: 1.8120616118721955e-11
+    touchdown_foot_pitch_rad: 8.150551255951715e-12
+    touchdown_foot_height_m: 5.187739127165969e-12
+    impact_velocity_xy_mps: 1.4751178056826575e-10
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 2.2448709557920665e-13
-  worst_violation: 1.0048213427528908e-05
+    unit_quaternion: 1.2314593789142236e-12
+  worst_violation: 3.7923944572150134e-07
   forward_simulation:
-    pelvis_deviation_m: 9.763287004460553e-06
-    swing_foot_deviation_m: 9.245629658809357e-05
-    forward_sim_deviation_m: 9.245629658809357e-05
-    integrator_steps: 99
-  forward_sim_deviation_m: 9.245629658809357e-05
-  periodicity_residual: 1.2001728511013e-07
-  dynamics_residual_N: 0.26889010894249665
+    pelvis_deviation_m: 1.4343433520260132e-07
+    swing_foot_deviation_m: 7.99142978045108e-06
+    forward_sim_deviation_m: 7.99142978045108e-06
+    integrator_steps: 100
+  forward_sim_deviation_m: 7.99142978045108e-06
+  periodicity_residual: 4.070084103080518e-09
+  dynamics_residual_N: 0.23484603686447159
   pair:
-    periodicity_a_to_b: 2.377595376135133e-08
-    periodicity_b_to_a: 1.2001728511013e-07
-    average_sagittal_velocity_mps: -0.6000000000000001
-    average_lateral_velocity_mps: -0.19999999999999993
-    average_sagittal_velocity_error_mps: 1.1102230246251565e-16
-    average_lateral_velocity_error_mps: 8.326672684688674e-17
+    periodicity_a_to_b: 4.070084103080518e-09
+    periodicity_b_to_a: 3.85144671710691e-09
+    average_sagittal_velocity_mps: -0.6000000000000008
+    average_lateral_velocity_mps: -0.19999999999999796
+    average_sagittal_velocity_error_mps: 7.771561172376096e-16
+    average_lateral_velocity_error_mps: 2.0539125955565396e-15
 initial_guess: warm-primal-dual
 partner: gait_m0_60_vy_p0_20_h_m0_10
 step_cost:
-  total: 4372.814120254087
-  torque: 4218.799058206768
-  posture: 154.0150620473195
-problem_key: 3c09ea4812731e29
+  total: 4365.271238702025
+  torque: 4210.676355400072
+  posture: 154.5948833019527
+problem_key: da8aaf9f625542ae

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.2
   step_height_m: 0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 14
-solve_time_s: 8.890669361993787
-dynamics_time_s: 2.4734662280243356
+iterations: 15
+solve_time_s: 6.228848963000928
+dynamics_time_s: 1.5043809029957629
 cost:
-  total: 4252.2904532159155
-  torque: 4108.648338080024
-  posture: 143.64211513589254
+  total: 4242.555700129729
+  torque: 4097.085987801134
+  posture: 145.46971232859525
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.3050781187278213e-06
-    stance_foot_height_m: 1.1492014595007594e-06
-    rod_closure_m: 2.2093937790401696e-10
+    stance_foot_drift_m: 1.7029202770135754e-07
+    stance_foot_height_m: 1.2077022770035084e-07
+    rod_closure_m: 8.968770170980633e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.134662858632258e-05
-    average_torso_yaw_rad: 4.5119018000699604e-07
+    swing_foot_pitch_rad: 2.202957892489805e-07
+    average_torso_yaw_rad: 4.31033701647765e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 6.63484503658486e-13
-    touchdown_foot_height_m: 8.061953882254613e-13
-    impact_velocity_xy_mps: 7.630781423406674e-12
+    touchdown_foot_pitch_rad: 2.503234692702042e-12
+    touchdown_foot_height_m: 8.901560044627388e-13
+    impact_velocity_xy_mps: 8.490085370849165e-12
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 2.1094237467877974e-13
-  worst_violation: 1.134662858632258e-05
+    unit_quaternion: 3.3306690738754696e-15
+  worst_violation: 4.31033701647765e-07
   forward_simulation:
-    pelvis_deviation_m: 1.3598149577269662e-05
-    swing_foot_deviation_m: 0.00014873646253897577
-    forward_sim_deviation_m: 0.00014873646253897577
-    integrator_steps: 102
-  forward_sim_deviation_m: 0.00014873646253897577
-  periodicity_residual: 1.4122989733245106e-07
-  dynamics_residual_N: 0.380301345710766
+    pelvis_deviation_m: 1.5720465810335116e-07
+    swing_foot_deviation_m: 7.188698499610535e-06
+    forward_sim_deviation_m: 7.188698499610535e-06
+    integrator_steps: 105
+  forward_sim_deviation_m: 7.188698499610535e-06
+  periodicity_residual: 3.968256945263704e-09
+  dynamics_residual_N: 0.21598161237846192
   pair:
-    periodicity_a_to_b: 2.503402019016221e-08
-    periodicity_b_to_a: 1.4122989733245106e-07
-    average_sagittal_velocity_mps: -0.6000000000000002
-    average_lateral_velocity_mps: -0.19999999999999998
-    average_sagittal_velocity_error_mps: 2.220446049250313e-16
+    periodicity_a_to_b: 3.968256945263704e-09
+    periodicity_b_to_a: 3.787725133541642e-09
+    average_sagittal_velocity_mps: -0.5999999999999999
+    average_lateral_velocity_mps: -0.20000000000000004
+    average_sagittal_velocity_error_mps: 1.1102230246251565e-16
     average_lateral_velocity_error_mps: 2.7755575615628914e-17
 initial_guess: warm-primal-dual
 partner: gait_m0_60_vy_p0_20_h_p0_05
 step_cost:
-  total: 4198.672156062164
-  torque: 4058.7573588398413
-  posture: 139.91479722232225
-problem_key: d5a2443805cdabe0
+  total: 4188.783929270441
+  torque: 4047.9353508348713
+  posture: 140.84857843557023
+problem_key: e0ce19e306cad968

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.2
   step_height_m: 0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 1
-solve_time_s: 3.522247804001381
-dynamics_time_s: 0.6662428570198244
+iterations: 15
+solve_time_s: 6.0778871630027425
+dynamics_time_s: 1.577753354977176
 cost:
-  total: 4682.485004467768
-  torque: 4538.664236216835
-  posture: 143.8207682509334
+  total: 4668.9520866777
+  torque: 4522.65911066234
+  posture: 146.29297601535998
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.417189192888136e-06
-    stance_foot_height_m: 1.9066416278856746e-06
-    rod_closure_m: 3.251139357729471e-10
+    stance_foot_drift_m: 1.8752349791040235e-07
+    stance_foot_height_m: 1.41434159800502e-07
+    rod_closure_m: 1.4213197285783963e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.3964453967108597e-05
-    average_torso_yaw_rad: 4.6486631423165586e-07
+    swing_foot_pitch_rad: 2.2019243430094268e-07
+    average_torso_yaw_rad: 4.568066459267276e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 3.8185070852756183e-13
-    touchdown_foot_height_m: 7.058797990566745e-13
-    impact_velocity_xy_mps: 2.4175106361212784e-14
+    touchdown_foot_pitch_rad: 1.5499208067114773e-12
+    touchdown_foot_height_m: 8.008455010255489e-13
+    impact_velocity_xy_mps: 6.84694835551003e-12
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 2.4202861936828413e-14
-  worst_violation: 1.3964453967108597e-05
+    unit_quaternion: 1.5987211554602254e-14
+  worst_violation: 4.568066459267276e-07
   forward_simulation:
-    pelvis_deviation_m: 2.0957822173929452e-05
-    swing_foot_deviation_m: 0.000210642569834301
-    forward_sim_deviation_m: 0.000210642569834301
-    integrator_steps: 104
-  forward_sim_deviation_m: 0.000210642569834301
-  periodicity_residual: 1.6368991730963955e-06
-  dynamics_residual_N: 0.3854596703125921
+    pelvis_deviation_m: 2.5726440133804105e-07
+    swing_foot_deviation_m: 8.06228685449928e-06
+    forward_sim_deviation_m: 8.06228685449928e-06
+    integrator_steps: 106
+  forward_sim_deviation_m: 8.06228685449928e-06
+  periodicity_residual: 3.768346967802927e-09
+  dynamics_residual_N: 0.20396369765713906
   pair:
-    periodicity_a_to_b: 2.497196982531591e-08
-    periodicity_b_to_a: 1.6368991730963955e-06
-    average_sagittal_velocity_mps: -0.6
-    average_lateral_velocity_mps: -0.19999999999999998
-    average_sagittal_velocity_error_mps: 0.0
-    average_lateral_velocity_error_mps: 2.7755575615628914e-17
+    periodicity_a_to_b: 3.768346967802927e-09
+    periodicity_b_to_a: 3.6556101479234826e-09
+    average_sagittal_velocity_mps: -0.5999999999999998
+    average_lateral_velocity_mps: -0.2000000000000001
+    average_sagittal_velocity_error_mps: 2.220446049250313e-16
+    average_lateral_velocity_error_mps: 8.326672684688674e-17
 initial_guess: warm-primal-dual
 partner: gait_m0_60_vy_p0_20_h_p0_10
 step_cost:
-  total: 4622.766651085721
-  torque: 4483.891383678776
-  posture: 138.8752674069447
-problem_key: 0e2d7dd55ad01f84
+  total: 4609.454381038291
+  torque: 4468.923474721208
+  posture: 140.53090631708343
+problem_key: c77e08732e3a4d50

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.3
   step_height_m: 0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 11
-solve_time_s: 13.222724792001827
-dynamics_time_s: 3.7317673659999855
+iterations: 15
+solve_time_s: 6.118009183999675
+dynamics_time_s: 1.5693100220305496
 cost:
-  total: 4737.983122587744
-  torque: 4575.129387916109
-  posture: 162.8537346716351
+  total: 4722.8403470209605
+  torque: 4556.277443881744
+  posture: 166.56290313921642
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.9772605065481184e-06
-    stance_foot_height_m: 1.7707186032098199e-06
-    rod_closure_m: 3.208696641721076e-10
+    stance_foot_drift_m: 1.8527474109075737e-07
+    stance_foot_height_m: 1.3184323406634224e-07
+    rod_closure_m: 1.482911571315526e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.4586915838797499e-05
-    average_torso_yaw_rad: 4.191219393138816e-07
+    swing_foot_pitch_rad: 1.8821364452057266e-07
+    average_torso_yaw_rad: 4.199848956771505e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 2.6655550605695613e-13
-    touchdown_foot_height_m: 8.172629240021934e-13
-    impact_velocity_xy_mps: 4.942365960936002e-13
+    touchdown_foot_pitch_rad: 2.2928308942941587e-11
+    touchdown_foot_height_m: 2.7343266539858746e-12
+    impact_velocity_xy_mps: 8.332336556837738e-12
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 2.4868995751603507e-14
-  worst_violation: 1.4586915838797499e-05
+    unit_quaternion: 1.0524914273446484e-13
+  worst_violation: 4.199848956771505e-07
   forward_simulation:
-    pelvis_deviation_m: 2.360976635321068e-05
-    swing_foot_deviation_m: 0.00021278779969749898
-    forward_sim_deviation_m: 0.00021278779969749898
-    integrator_steps: 102
-  forward_sim_deviation_m: 0.00021278779969749898
-  periodicity_residual: 3.639747860884057e-07
-  dynamics_residual_N: 0.41714191266155254
+    pelvis_deviation_m: 3.369910612964627e-07
+    swing_foot_deviation_m: 1.3868678204283093e-05
+    forward_sim_deviation_m: 1.3868678204283093e-05
+    integrator_steps: 105
+  forward_sim_deviation_m: 1.3868678204283093e-05
+  periodicity_residual: 3.834709660921476e-09
+  dynamics_residual_N: 0.23073699177078666
   pair:
-    periodicity_a_to_b: 2.483522010265915e-08
-    periodicity_b_to_a: 3.639747860884057e-07
-    average_sagittal_velocity_mps: -0.6
-    average_lateral_velocity_mps: -0.2999999999999999
-    average_sagittal_velocity_error_mps: 0.0
-    average_lateral_velocity_error_mps: 1.1102230246251565e-16
+    periodicity_a_to_b: 3.834709660921476e-09
+    periodicity_b_to_a: 3.6907925604623415e-09
+    average_sagittal_velocity_mps: -0.5999999999999992
+    average_lateral_velocity_mps: -0.30000000000000027
+    average_sagittal_velocity_error_mps: 7.771561172376096e-16
+    average_lateral_velocity_error_mps: 2.7755575615628914e-16
 initial_guess: warm-primal-dual
 partner: gait_m0_60_vy_p0_30_h_p0_10
 step_cost:
-  total: 4657.17480052222
-  torque: 4501.210981630322
-  posture: 155.96381889189757
-problem_key: 7fc4fdffa339ccbb
+  total: 4640.217267772818
+  torque: 4481.675348788264
+  posture: 158.5419189845535
+problem_key: a1b939401001f5a5

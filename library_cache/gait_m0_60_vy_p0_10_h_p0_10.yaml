@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.1
   step_height_m: 0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 13
-solve_time_s: 10.975675877001777
-dynamics_time_s: 3.3364792539941845
+iterations: 14
+solve_time_s: 6.139307361001556
+dynamics_time_s: 1.380077745001472
 cost:
-  total: 4649.38241699589
-  torque: 4516.010519437512
-  posture: 133.37189755837707
+  total: 4636.324380729985
+  torque: 4502.461242088268
+  posture: 133.8631386417166
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.7767918663591509e-06
-    stance_foot_height_m: 1.6265698244907756e-06
-    rod_closure_m: 3.91785048847737e-10
-    friction_cone_N: 1.4949810237042075e-08
+    stance_foot_drift_m: 1.2123583234546764e-07
+    stance_foot_height_m: 1.1150170877577414e-07
+    rod_closure_m: 1.323091636251661e-10
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.3060296277338806e-05
-    average_torso_yaw_rad: 5.069757050204116e-07
+    swing_foot_pitch_rad: 1.3126613827264318e-07
+    average_torso_yaw_rad: 4.958795131975021e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 3.316881450399538e-10
-    touchdown_foot_height_m: 2.909311680454607e-11
-    impact_velocity_xy_mps: 1.0141887329950805e-11
+    touchdown_foot_pitch_rad: 2.885340021414494e-11
+    touchdown_foot_height_m: 2.6675328612668636e-12
+    impact_velocity_xy_mps: 1.3672489355964768e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 7.289724379688778e-13
-  worst_violation: 1.3060296277338806e-05
+    unit_quaternion: 3.574918139293004e-14
+  worst_violation: 4.958795131975021e-07
   forward_simulation:
-    pelvis_deviation_m: 2.245884721243126e-05
-    swing_foot_deviation_m: 0.00024714687848000083
-    forward_sim_deviation_m: 0.00024714687848000083
-    integrator_steps: 101
-  forward_sim_deviation_m: 0.00024714687848000083
-  periodicity_residual: 6.345175651567558e-08
-  dynamics_residual_N: 0.3229567341718713
+    pelvis_deviation_m: 1.436605892004781e-07
+    swing_foot_deviation_m: 3.605951252129661e-06
+    forward_sim_deviation_m: 3.605951252129661e-06
+    integrator_steps: 114
+  forward_sim_deviation_m: 3.605951252129661e-06
+  periodicity_residual: 3.872478782085409e-09
+  dynamics_residual_N: 0.09292620026437959
   pair:
-    periodicity_a_to_b: 6.345175651567558e-08
-    periodicity_b_to_a: 2.5477793874628674e-08
-    average_sagittal_velocity_mps: -0.599999999999998
-    average_lateral_velocity_mps: 0.10000000000000138
-    average_sagittal_velocity_error_mps: 1.9984014443252818e-15
-    average_lateral_velocity_error_mps: 1.3739009929736312e-15
+    periodicity_a_to_b: 3.831424733036215e-09
+    periodicity_b_to_a: 3.872478782085409e-09
+    average_sagittal_velocity_mps: -0.5999999999999996
+    average_lateral_velocity_mps: 0.1000000000000002
+    average_sagittal_velocity_error_mps: 3.3306690738754696e-16
+    average_lateral_velocity_error_mps: 1.942890293094024e-16
 initial_guess: warm-primal-dual from one step
 partner: gait_m0_60_vy_m0_10_h_p0_10
 step_cost:
-  total: 4678.965623380456
-  torque: 4543.233248309705
-  posture: 135.73237507075055
-problem_key: 9a029e234056514b
+  total: 4666.934461712775
+  torque: 4530.217627231778
+  posture: 136.71683448099682
+problem_key: 20b3dbd787ddf3d8

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.2
   step_height_m: -0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 14
-solve_time_s: 8.935853465998662
-dynamics_time_s: 2.4640975500369677
+iterations: 15
+solve_time_s: 5.919882633002999
+dynamics_time_s: 1.538014051002392
 cost:
-  total: 4070.7836733885615
-  torque: 3923.29832307189
-  posture: 147.4853503166712
+  total: 4064.7603274502826
+  torque: 3915.896506797989
+  posture: 148.8638206522936
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.5394048881386957e-06
-    stance_foot_height_m: 1.5394042037764066e-06
-    rod_closure_m: 1.192050902432129e-10
-    friction_cone_N: 1.8884137641532477e-08
+    stance_foot_drift_m: 1.4219578317598014e-07
+    stance_foot_height_m: 1.3984438308745073e-07
+    rod_closure_m: 5.762335053560719e-11
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.046273717528377e-05
-    average_torso_yaw_rad: 4.0940823007207684e-07
+    swing_foot_pitch_rad: 1.3045356987121307e-07
+    average_torso_yaw_rad: 4.0675587988526357e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 2.773800466671019e-11
-    touchdown_foot_height_m: 2.4532598175142084e-12
-    impact_velocity_xy_mps: 1.2671322324742107e-12
+    touchdown_foot_pitch_rad: 3.014440412034617e-11
+    touchdown_foot_height_m: 2.6923671625489476e-12
+    impact_velocity_xy_mps: 1.3213568260395103e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 2.5091040356528538e-14
-  worst_violation: 1.046273717528377e-05
+    unit_quaternion: 1.554312234475219e-14
+  worst_violation: 4.0675587988526357e-07
   forward_simulation:
-    pelvis_deviation_m: 9.855759368651377e-06
-    swing_foot_deviation_m: 0.00011507353635836843
-    forward_sim_deviation_m: 0.00011507353635836843
-    integrator_steps: 101
-  forward_sim_deviation_m: 0.00011507353635836843
-  periodicity_residual: 1.718315723042707e-07
-  dynamics_residual_N: 0.23586591955209535
+    pelvis_deviation_m: 6.476269255341049e-08
+    swing_foot_deviation_m: 1.5543037239349706e-06
+    forward_sim_deviation_m: 1.5543037239349706e-06
+    integrator_steps: 104
+  forward_sim_deviation_m: 1.5543037239349706e-06
+  periodicity_residual: 4.351291660320555e-09
+  dynamics_residual_N: 0.07533849056301278
   pair:
-    periodicity_a_to_b: 1.718315723042707e-07
-    periodicity_b_to_a: 2.419534542164037e-08
-    average_sagittal_velocity_mps: -0.6
-    average_lateral_velocity_mps: 0.20000000000000018
-    average_sagittal_velocity_error_mps: 0.0
-    average_lateral_velocity_error_mps: 1.6653345369377348e-16
+    periodicity_a_to_b: 4.092057415139294e-09
+    periodicity_b_to_a: 4.351291660320555e-09
+    average_sagittal_velocity_mps: -0.5999999999999996
+    average_lateral_velocity_mps: 0.20000000000000004
+    average_sagittal_velocity_error_mps: 3.3306690738754696e-16
+    average_lateral_velocity_error_mps: 2.7755575615628914e-17
 initial_guess: warm-primal-dual
 partner: gait_m0_60_vy_m0_20_h_m0_05
 step_cost:
-  total: 4042.0031383463725
-  torque: 3893.7881382079518
-  posture: 148.2150001384206
-problem_key: a19f67103dfefbb4
+  total: 4037.3432300416057
+  torque: 3886.9656985695974
+  posture: 150.3775314720081
+problem_key: 1a7e3fbd36026381

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.2
   step_height_m: -0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 14
-solve_time_s: 7.747965153001132
-dynamics_time_s: 2.050180588987132
+iterations: 15
+solve_time_s: 4.664360972994473
+dynamics_time_s: 1.2143479600126739
 cost:
-  total: 4344.742996662671
-  torque: 4189.941370805702
-  posture: 154.80162585696897
+  total: 4338.847608206469
+  torque: 4182.684630575479
+  posture: 156.16297763099016
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.2935156525905054e-06
-    stance_foot_height_m: 2.293515747382735e-06
-    rod_closure_m: 1.246599490301037e-10
-    friction_cone_N: 2.1975788151165533e-08
+    stance_foot_drift_m: 1.3440510742562806e-07
+    stance_foot_height_m: 1.3440195961722523e-07
+    rod_closure_m: 7.764200393722831e-11
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.0293439968314388e-05
-    average_torso_yaw_rad: 3.738321951139451e-07
+    swing_foot_pitch_rad: 1.3407461753108344e-07
+    average_torso_yaw_rad: 3.79236391789611e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 9.701029044317638e-12
-    touchdown_foot_height_m: 1.2787687575510631e-12
-    impact_velocity_xy_mps: 1.3619425032196375e-11
+    touchdown_foot_pitch_rad: 1.4673602117608205e-11
+    touchdown_foot_height_m: 4.242189932668339e-12
+    impact_velocity_xy_mps: 1.2194467657877794e-10
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 5.138112157965224e-13
-  worst_violation: 1.0293439968314388e-05
+    unit_quaternion: 3.100630863173137e-12
+  worst_violation: 3.79236391789611e-07
   forward_simulation:
-    pelvis_deviation_m: 9.340432868463181e-06
-    swing_foot_deviation_m: 9.580414392071663e-05
-    forward_sim_deviation_m: 9.580414392071663e-05
-    integrator_steps: 99
-  forward_sim_deviation_m: 9.580414392071663e-05
-  periodicity_residual: 1.2001726856780692e-07
-  dynamics_residual_N: 0.18171218341455742
+    pelvis_deviation_m: 8.992072435857317e-08
+    swing_foot_deviation_m: 1.193304144640196e-06
+    forward_sim_deviation_m: 1.193304144640196e-06
+    integrator_steps: 105
+  forward_sim_deviation_m: 1.193304144640196e-06
+  periodicity_residual: 4.070083603480157e-09
+  dynamics_residual_N: 0.06434324392000335
   pair:
-    periodicity_a_to_b: 1.2001726856780692e-07
-    periodicity_b_to_a: 2.3775952540106005e-08
-    average_sagittal_velocity_mps: -0.6000000000000001
-    average_lateral_velocity_mps: 0.19999999999999993
-    average_sagittal_velocity_error_mps: 1.1102230246251565e-16
-    average_lateral_velocity_error_mps: 8.326672684688674e-17
+    periodicity_a_to_b: 3.851444718705466e-09
+    periodicity_b_to_a: 4.070083603480157e-09
+    average_sagittal_velocity_mps: -0.6000000000000008
+    average_lateral_velocity_mps: 0.19999999999999796
+    average_sagittal_velocity_error_mps: 7.771561172376096e-16
+    average_lateral_velocity_error_mps: 2.0539125955565396e-15
 initial_guess: warm-primal-dual
 partner: gait_m0_60_vy_m0_20_h_m0_10
 step_cost:
-  total: 4316.6718730879265
-  torque: 4161.083683421373
-  posture: 155.58818966655363
-problem_key: 883f515346c94c8e
+  total: 4312.4239779142845
+  torque: 4154.692905894574
+  posture: 157.73107201970973
+problem_key: b1342777a22fe12b

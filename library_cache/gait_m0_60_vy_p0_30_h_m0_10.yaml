@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.3
   step_height_m: -0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 26
-solve_time_s: 10.821619977999944
-dynamics_time_s: 3.1543108261030284
+iterations: 16
+solve_time_s: 3.942103578003298
+dynamics_time_s: 0.9700215429911623
 cost:
-  total: 4400.608392958028
-  torque: 4228.787978210583
-  posture: 171.82041474744508
+  total: 4393.686034183588
+  torque: 4218.122336373961
+  posture: 175.5636978096266
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.4013585892129763e-06
-    stance_foot_height_m: 2.4013617596907455e-06
-    rod_closure_m: 1.2169909524573086e-10
-    friction_cone_N: 3.15149754430366e-08
+    stance_foot_drift_m: 1.2993780945658173e-07
+    stance_foot_height_m: 1.2993881683132091e-07
+    rod_closure_m: 7.761513654003238e-11
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.1504283788452604e-05
-    average_torso_yaw_rad: 3.3552357269546907e-07
+    swing_foot_pitch_rad: 1.1749687472371865e-07
+    average_torso_yaw_rad: 3.504443082605205e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 2.789467564922546e-11
-    touchdown_foot_height_m: 3.063035936001768e-12
-    impact_velocity_xy_mps: 4.037881140561694e-12
+    touchdown_foot_pitch_rad: 1.076263607769433e-11
+    touchdown_foot_height_m: 9.456185834366693e-13
+    impact_velocity_xy_mps: 1.2044700306579337e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 7.194245199571014e-14
-  worst_violation: 1.1504283788452604e-05
+    unit_quaternion: 1.5543122344752192e-15
+  worst_violation: 3.504443082605205e-07
   forward_simulation:
-    pelvis_deviation_m: 9.048031559596381e-06
-    swing_foot_deviation_m: 9.35918426652627e-05
-    forward_sim_deviation_m: 9.35918426652627e-05
-    integrator_steps: 99
-  forward_sim_deviation_m: 9.35918426652627e-05
-  periodicity_residual: 7.287790967369645e-07
-  dynamics_residual_N: 0.24325443665308555
+    pelvis_deviation_m: 1.0115386002591165e-07
+    swing_foot_deviation_m: 1.3643939086030764e-06
+    forward_sim_deviation_m: 1.3643939086030764e-06
+    integrator_steps: 105
+  forward_sim_deviation_m: 1.3643939086030764e-06
+  periodicity_residual: 4.164365130510106e-09
+  dynamics_residual_N: 0.06466555461011225
   pair:
-    periodicity_a_to_b: 7.287790967369645e-07
-    periodicity_b_to_a: 2.7353340315006136e-08
-    average_sagittal_velocity_mps: -0.6000000000000032
-    average_lateral_velocity_mps: 0.299999999999999
-    average_sagittal_velocity_error_mps: 3.219646771412954e-15
-    average_lateral_velocity_error_mps: 9.992007221626409e-16
+    periodicity_a_to_b: 3.7872814884210015e-09
+    periodicity_b_to_a: 4.164365130510106e-09
+    average_sagittal_velocity_mps: -0.6000000000000001
+    average_lateral_velocity_mps: 0.3
+    average_sagittal_velocity_error_mps: 1.1102230246251565e-16
+    average_lateral_velocity_error_mps: 0.0
 initial_guess: warm-primal-dual
 partner: gait_m0_60_vy_m0_30_h_m0_10
 step_cost:
-  total: 4346.320919678232
-  torque: 4175.044204353935
-  posture: 171.27671532429707
-problem_key: f77aedb3fa6d71e4
+  total: 4342.103672474595
+  torque: 4165.744236457607
+  posture: 176.3594360169881
+problem_key: 7be78c9246c3e17e

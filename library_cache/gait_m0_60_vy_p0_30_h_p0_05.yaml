@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.3
   step_height_m: 0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 29
-solve_time_s: 36.98529415899975
-dynamics_time_s: 10.800078437016055
+iterations: 17
+solve_time_s: 7.312809889001073
+dynamics_time_s: 1.869485965988133
 cost:
-  total: 4306.94518914633
-  torque: 4144.751904854027
-  posture: 162.1932842923033
+  total: 4295.619189697571
+  torque: 4129.707705425673
+  posture: 165.91148427189762
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.7496876799361072e-06
-    stance_foot_height_m: 1.291226682277602e-06
-    rod_closure_m: 3.201104936678689e-10
-    friction_cone_N: 5.704050257382481e-09
+    stance_foot_drift_m: 1.489520469188932e-07
+    stance_foot_height_m: 9.310352108715669e-08
+    rod_closure_m: 8.006972862517614e-11
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.1742315479015316e-05
-    average_torso_yaw_rad: 3.849431198896681e-07
+    swing_foot_pitch_rad: 9.145120737281243e-08
+    average_torso_yaw_rad: 3.818610018571948e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 9.521999226816697e-13
-    touchdown_foot_height_m: 2.8299307341939084e-12
-    impact_velocity_xy_mps: 1.6702128569079377e-10
+    touchdown_foot_pitch_rad: 1.3584941689586931e-11
+    touchdown_foot_height_m: 1.2198506094129868e-12
+    impact_velocity_xy_mps: 1.2499013542915938e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 4.5425885275562905e-12
-  worst_violation: 1.1742315479015316e-05
+    unit_quaternion: 1.0702549957386509e-13
+  worst_violation: 3.818610018571948e-07
   forward_simulation:
-    pelvis_deviation_m: 1.6019098095862837e-05
-    swing_foot_deviation_m: 0.00020015769487612584
-    forward_sim_deviation_m: 0.00020015769487612584
-    integrator_steps: 100
-  forward_sim_deviation_m: 0.00020015769487612584
-  periodicity_residual: 1.263771072235187e-07
-  dynamics_residual_N: 0.3090770516500818
+    pelvis_deviation_m: 1.1437779471105147e-07
+    swing_foot_deviation_m: 2.965211973625036e-06
+    forward_sim_deviation_m: 2.965211973625036e-06
+    integrator_steps: 111
+  forward_sim_deviation_m: 2.965211973625036e-06
+  periodicity_residual: 4.029447886466642e-09
+  dynamics_residual_N: 0.09425322350173815
   pair:
-    periodicity_a_to_b: 1.263771072235187e-07
-    periodicity_b_to_a: 2.49761127335546e-08
-    average_sagittal_velocity_mps: -0.6000000000000014
-    average_lateral_velocity_mps: 0.29999999999999916
-    average_sagittal_velocity_error_mps: 1.4432899320127035e-15
-    average_lateral_velocity_error_mps: 8.326672684688674e-16
+    periodicity_a_to_b: 3.7753171699961285e-09
+    periodicity_b_to_a: 4.029447886466642e-09
+    average_sagittal_velocity_mps: -0.5999999999999998
+    average_lateral_velocity_mps: 0.2999999999999998
+    average_sagittal_velocity_error_mps: 2.220446049250313e-16
+    average_lateral_velocity_error_mps: 1.6653345369377348e-16
 initial_guess: warm-primal-dual
 partner: gait_m0_60_vy_m0_30_h_p0_05
 step_cost:
-  total: 4383.343840862923
-  torque: 4215.251602848574
-  posture: 168.0922380143485
-problem_key: 9839eee36eb49e11
+  total: 4372.194267394586
+  torque: 4199.39410168292
+  posture: 172.8001657116655
+problem_key: dfec4e6994ef52e1

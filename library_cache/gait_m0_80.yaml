@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.0
   step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 12
-solve_time_s: 2.5284147419952205
-dynamics_time_s: 0.7718309119736659
+iterations: 15
+solve_time_s: 2.1725329009932466
+dynamics_time_s: 0.6785626149794552
 cost:
-  total: 3874.9304490077316
-  torque: 3743.726221147854
-  posture: 131.20422785987742
+  total: 3868.298196715025
+  torque: 3736.6338896715138
+  posture: 131.66430704351126
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.736456442677503e-06
-    stance_foot_height_m: 1.0113629779345823e-06
-    rod_closure_m: 1.702854524054942e-10
+    stance_foot_drift_m: 1.4725975323870433e-07
+    stance_foot_height_m: 1.3069243386815144e-07
+    rod_closure_m: 4.7662984670182595e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,23 +67,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.068048140739697e-05
-    average_torso_yaw_rad: 4.90956187382003e-07
+    swing_foot_pitch_rad: 1.5164382078398856e-07
+    average_torso_yaw_rad: 4.734381707375071e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 8.650525838066399e-11
-    touchdown_foot_height_m: 7.847889005319075e-12
-    impact_velocity_xy_mps: 5.378045231374529e-12
+    touchdown_foot_pitch_rad: 1.4857529395227895e-10
+    touchdown_foot_height_m: 1.3623102645965446e-11
+    impact_velocity_xy_mps: 1.4523002592192746e-11
     impact_velocity_z_mps: 0.0
     average_sagittal_velocity_mps: 2.220446049250313e-16
-    unit_quaternion: 2.0961010704922955e-13
-  worst_violation: 1.068048140739697e-05
+    unit_quaternion: 3.11972669919669e-13
+  worst_violation: 4.734381707375071e-07
   forward_simulation:
-    pelvis_deviation_m: 1.0021532847500812e-05
-    swing_foot_deviation_m: 0.00015485691787507828
-    forward_sim_deviation_m: 0.00015485691787507828
-    integrator_steps: 101
-  forward_sim_deviation_m: 0.00015485691787507828
-  periodicity_residual: 3.779150170579726e-08
-  dynamics_residual_N: 0.4486908636293627
+    pelvis_deviation_m: 1.692968306593861e-07
+    swing_foot_deviation_m: 3.62375185810904e-06
+    forward_sim_deviation_m: 3.62375185810904e-06
+    integrator_steps: 100
+  forward_sim_deviation_m: 3.62375185810904e-06
+  periodicity_residual: 4.290887256619413e-09
+  dynamics_residual_N: 0.11232482263922705
 initial_guess: warm-primal-dual
-problem_key: 1ab14d71caa858b4
+problem_key: c100694bd692d15e

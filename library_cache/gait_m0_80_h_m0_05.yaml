@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.0
   step_height_m: -0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -44,18 +46,18 @@ solver_status: Algorithm terminated successfully at a locally optimal point, sat
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
 iterations: 14
-solve_time_s: 2.517247910000151
-dynamics_time_s: 0.7574321850188426
+solve_time_s: 2.1770374800034915
+dynamics_time_s: 0.6289979469584068
 cost:
-  total: 4124.925979935866
-  torque: 3990.131802409106
-  posture: 134.79417752675982
+  total: 4118.460601594722
+  torque: 3982.9388454424457
+  posture: 135.52175615227625
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.15724364047154e-06
-    stance_foot_height_m: 1.97041152813493e-06
-    rod_closure_m: 1.3573386858922731e-10
+    stance_foot_drift_m: 1.7989326960010654e-07
+    stance_foot_height_m: 1.7991198967420852e-07
+    rod_closure_m: 6.937184160449306e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,23 +67,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.0694789905574274e-05
-    average_torso_yaw_rad: 4.999336150992347e-07
+    swing_foot_pitch_rad: 1.6181844798719298e-07
+    average_torso_yaw_rad: 4.958081844272464e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.8395830945472212e-11
-    touchdown_foot_height_m: 1.80810921790453e-12
-    impact_velocity_xy_mps: 9.025731551037808e-13
+    touchdown_foot_pitch_rad: 2.3460958455970375e-10
+    touchdown_foot_height_m: 2.1786475401519567e-11
+    impact_velocity_xy_mps: 1.8430118542411833e-11
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 1.1102230246251565e-16
-    unit_quaternion: 7.149836278586008e-14
-  worst_violation: 1.0694789905574274e-05
+    average_sagittal_velocity_mps: 4.440892098500626e-16
+    unit_quaternion: 1.0063061495202419e-12
+  worst_violation: 4.958081844272464e-07
   forward_simulation:
-    pelvis_deviation_m: 1.1523297063223168e-05
-    swing_foot_deviation_m: 0.00015180081242184296
-    forward_sim_deviation_m: 0.00015180081242184296
-    integrator_steps: 100
-  forward_sim_deviation_m: 0.00015180081242184296
-  periodicity_residual: 3.335651049818367e-08
-  dynamics_residual_N: 0.406210862973964
+    pelvis_deviation_m: 1.1729479219520645e-07
+    swing_foot_deviation_m: 2.7808605043824466e-06
+    forward_sim_deviation_m: 2.7808605043824466e-06
+    integrator_steps: 97
+  forward_sim_deviation_m: 2.7808605043824466e-06
+  periodicity_residual: 4.176327450533535e-09
+  dynamics_residual_N: 0.12596471089455719
 initial_guess: warm-primal-dual
-problem_key: 2f800760f990628d
+problem_key: be3faa34526dd8cb

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.0
   step_height_m: -0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 13
-solve_time_s: 2.3488314999995055
-dynamics_time_s: 0.680143019897514
+iterations: 12
+solve_time_s: 2.119677155998943
+dynamics_time_s: 0.6318931770147174
 cost:
-  total: 4391.905257607829
-  torque: 4250.257727669393
-  posture: 141.6475299384364
+  total: 4385.432648914782
+  torque: 4242.869864833007
+  posture: 142.56278408177417
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.6170994457952457e-06
-    stance_foot_height_m: 2.617100751854673e-06
-    rod_closure_m: 1.5098922112599666e-10
+    stance_foot_drift_m: 1.630187973639119e-07
+    stance_foot_height_m: 1.630271803734762e-07
+    rod_closure_m: 9.020628688460874e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,23 +67,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.0982412224724271e-05
-    average_torso_yaw_rad: 4.6344149512889295e-07
+    swing_foot_pitch_rad: 1.6403244743785068e-07
+    average_torso_yaw_rad: 4.668436716674315e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.6882273083915367e-11
-    touchdown_foot_height_m: 1.7828793996699233e-12
-    impact_velocity_xy_mps: 4.5323467201541234e-13
+    touchdown_foot_pitch_rad: 9.358318232336172e-11
+    touchdown_foot_height_m: 9.071965401119542e-12
+    impact_velocity_xy_mps: 1.5338896819372394e-11
     impact_velocity_z_mps: 0.0
     average_sagittal_velocity_mps: 1.1102230246251565e-16
-    unit_quaternion: 6.439293542825908e-15
-  worst_violation: 1.0982412224724271e-05
+    unit_quaternion: 4.773959005888173e-14
+  worst_violation: 4.668436716674315e-07
   forward_simulation:
-    pelvis_deviation_m: 1.1522372664027464e-05
-    swing_foot_deviation_m: 0.00013170422273507578
-    forward_sim_deviation_m: 0.00013170422273507578
-    integrator_steps: 98
-  forward_sim_deviation_m: 0.00013170422273507578
-  periodicity_residual: 3.289894423552653e-08
-  dynamics_residual_N: 0.3432517817428753
+    pelvis_deviation_m: 1.0279082167217118e-07
+    swing_foot_deviation_m: 2.3045054129410988e-06
+    forward_sim_deviation_m: 2.3045054129410988e-06
+    integrator_steps: 96
+  forward_sim_deviation_m: 2.3045054129410988e-06
+  periodicity_residual: 4.102705064568113e-09
+  dynamics_residual_N: 0.11094199952655259
 initial_guess: warm-primal-dual
-problem_key: 7b06d231e1a356d7
+problem_key: 572e73d6e51c7142

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.0
   step_height_m: 0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 18
-solve_time_s: 3.3323210920061683
-dynamics_time_s: 1.1463270679669222
+iterations: 14
+solve_time_s: 1.9344812380004441
+dynamics_time_s: 0.5874702090659412
 cost:
-  total: 4323.0625978744465
-  torque: 4192.716384952342
-  posture: 130.34621292210414
+  total: 4312.646790995632
+  torque: 4181.511060882453
+  posture: 131.1357301131786
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.6715987248283604e-06
-    stance_foot_height_m: 1.5411860398092947e-06
-    rod_closure_m: 2.76161093992755e-10
+    stance_foot_drift_m: 1.4325963057504332e-07
+    stance_foot_height_m: 1.1064227230239698e-07
+    rod_closure_m: 7.654543665580604e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,23 +67,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.1256530447793383e-05
-    average_torso_yaw_rad: 4.874266032114938e-07
+    swing_foot_pitch_rad: 1.5446080356091612e-07
+    average_torso_yaw_rad: 4.860068292212791e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.9442479042986598e-11
-    touchdown_foot_height_m: 1.958669337831509e-12
-    impact_velocity_xy_mps: 1.4581183482853532e-12
+    touchdown_foot_pitch_rad: 1.434064644146035e-11
+    touchdown_foot_height_m: 1.577807329233849e-12
+    impact_velocity_xy_mps: 9.925870889104793e-12
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 2.220446049250313e-16
-    unit_quaternion: 1.4210854715202004e-14
-  worst_violation: 1.1256530447793383e-05
+    average_sagittal_velocity_mps: 1.1102230246251565e-16
+    unit_quaternion: 1.9984014443252818e-15
+  worst_violation: 4.860068292212791e-07
   forward_simulation:
-    pelvis_deviation_m: 1.582967608109872e-05
-    swing_foot_deviation_m: 0.00020719383652277696
-    forward_sim_deviation_m: 0.00020719383652277696
+    pelvis_deviation_m: 1.7485299126212316e-07
+    swing_foot_deviation_m: 4.39309736993938e-06
+    forward_sim_deviation_m: 4.39309736993938e-06
     integrator_steps: 101
-  forward_sim_deviation_m: 0.00020719383652277696
-  periodicity_residual: 4.3861819731816354e-08
-  dynamics_residual_N: 0.4663548603228449
+  forward_sim_deviation_m: 4.39309736993938e-06
+  periodicity_residual: 3.913048662873564e-09
+  dynamics_residual_N: 0.10548104802104774
 initial_guess: warm-primal-dual
-problem_key: ef5e2ad6c38b4073
+problem_key: d1ee7f08638b24ca

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.0
   step_height_m: 0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 11
-solve_time_s: 2.4163687549953465
-dynamics_time_s: 0.7041574000249966
+iterations: 12
+solve_time_s: 1.8861932410000009
+dynamics_time_s: 0.5817612510290928
 cost:
-  total: 4750.455216573595
-  torque: 4621.19185240239
-  posture: 129.26336417120444
+  total: 4735.3959141771875
+  torque: 4605.131969186839
+  posture: 130.26394499034797
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.228065278303548e-06
-    stance_foot_height_m: 2.1855677682161567e-06
-    rod_closure_m: 3.9204117729951804e-10
-    friction_cone_N: 6.493364926926287e-09
+    stance_foot_drift_m: 1.375269164938242e-07
+    stance_foot_height_m: 1.2274348226010146e-07
+    rod_closure_m: 1.4299950112928173e-10
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,23 +67,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.449360955559706e-05
-    average_torso_yaw_rad: 4.830713725562097e-07
+    swing_foot_pitch_rad: 1.5884744506258135e-07
+    average_torso_yaw_rad: 4.834058423550721e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 2.0683935452584335e-10
-    touchdown_foot_height_m: 1.9516693816612474e-11
-    impact_velocity_xy_mps: 2.304378909911975e-12
+    touchdown_foot_pitch_rad: 2.0712659792192268e-10
+    touchdown_foot_height_m: 1.8763282594314035e-11
+    impact_velocity_xy_mps: 3.560216184361753e-10
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 1.1102230246251565e-16
-    unit_quaternion: 1.7497114868092467e-13
-  worst_violation: 1.449360955559706e-05
+    average_sagittal_velocity_mps: 2.1094237467877974e-15
+    unit_quaternion: 5.6414872773302704e-12
+  worst_violation: 4.834058423550721e-07
   forward_simulation:
-    pelvis_deviation_m: 2.2629145461558312e-05
-    swing_foot_deviation_m: 0.00026380928395938204
-    forward_sim_deviation_m: 0.00026380928395938204
-    integrator_steps: 103
-  forward_sim_deviation_m: 0.00026380928395938204
-  periodicity_residual: 6.169628097296709e-08
-  dynamics_residual_N: 0.44973847286726
+    pelvis_deviation_m: 2.3238584159310677e-07
+    swing_foot_deviation_m: 5.135107119415127e-06
+    forward_sim_deviation_m: 5.135107119415127e-06
+    integrator_steps: 105
+  forward_sim_deviation_m: 5.135107119415127e-06
+  periodicity_residual: 3.928434577638029e-09
+  dynamics_residual_N: 0.07976191035172064
 initial_guess: warm-primal-dual
-problem_key: 523d86d549c6bc7c
+problem_key: f7f4412b0adeb2e1

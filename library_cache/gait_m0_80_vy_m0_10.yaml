@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.1
   step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 17
-solve_time_s: 16.275932513999578
-dynamics_time_s: 4.730671799996344
+iterations: 14
+solve_time_s: 9.5060519510007
+dynamics_time_s: 2.378924504999304
 cost:
-  total: 3884.6218963815627
-  torque: 3749.372425489237
-  posture: 135.24947089232603
+  total: 3878.040066307688
+  torque: 3742.298489514401
+  posture: 135.74157679328647
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.0494682076294124e-06
-    stance_foot_height_m: 9.360658149576428e-07
-    rod_closure_m: 1.5814571874273042e-10
+    stance_foot_drift_m: 1.2500879757737504e-07
+    stance_foot_height_m: 1.1756674297980219e-07
+    rod_closure_m: 4.788547336431748e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.383593523897639e-06
-    average_torso_yaw_rad: 4.918091297471776e-07
+    swing_foot_pitch_rad: 2.0415064462393666e-07
+    average_torso_yaw_rad: 4.684430311989625e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 5.520086039612337e-13
-    touchdown_foot_height_m: 6.375386329970922e-13
-    impact_velocity_xy_mps: 3.552713678800501e-15
+    touchdown_foot_pitch_rad: 4.198070190579558e-11
+    touchdown_foot_height_m: 3.953469496220663e-12
+    impact_velocity_xy_mps: 1.0623953106136952e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 4.440892098500626e-16
-  worst_violation: 9.383593523897639e-06
+    unit_quaternion: 1.3322676295501878e-14
+  worst_violation: 4.684430311989625e-07
   forward_simulation:
-    pelvis_deviation_m: 9.745854975720647e-06
-    swing_foot_deviation_m: 0.00014231351386533782
-    forward_sim_deviation_m: 0.00014231351386533782
-    integrator_steps: 103
-  forward_sim_deviation_m: 0.00014231351386533782
-  periodicity_residual: 9.441665779763575e-08
-  dynamics_residual_N: 0.4446132229686164
+    pelvis_deviation_m: 2.6283122740317803e-07
+    swing_foot_deviation_m: 8.996441623021201e-06
+    forward_sim_deviation_m: 8.996441623021201e-06
+    integrator_steps: 98
+  forward_sim_deviation_m: 8.996441623021201e-06
+  periodicity_residual: 4.2863390059544315e-09
+  dynamics_residual_N: 0.2646441423457322
   pair:
-    periodicity_a_to_b: 2.630665318914538e-08
-    periodicity_b_to_a: 9.441665779763575e-08
-    average_sagittal_velocity_mps: -0.8000000000000002
-    average_lateral_velocity_mps: -0.10000000000000002
+    periodicity_a_to_b: 4.2863390059544315e-09
+    periodicity_b_to_a: 4.15061712777387e-09
+    average_sagittal_velocity_mps: -0.7999999999999999
+    average_lateral_velocity_mps: -0.10000000000000005
     average_sagittal_velocity_error_mps: 1.1102230246251565e-16
-    average_lateral_velocity_error_mps: 1.3877787807814457e-17
+    average_lateral_velocity_error_mps: 4.163336342344337e-17
 initial_guess: warm-primal-dual from one step
 partner: gait_m0_80_vy_p0_10
 step_cost:
-  total: 3859.305270420431
-  torque: 3725.501269686377
-  posture: 133.80400073405403
-problem_key: c295b21718baa561
+  total: 3852.6417998778293
+  torque: 3718.5104697262905
+  posture: 134.13133015153866
+problem_key: 8525843948444d60

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.1
   step_height_m: -0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 11
-solve_time_s: 12.783518392003316
-dynamics_time_s: 3.195935226001893
+iterations: 12
+solve_time_s: 9.124823910999112
+dynamics_time_s: 2.309583988993836
 cost:
-  total: 4402.136325442712
-  torque: 4255.8895148361
-  posture: 146.24681060661254
+  total: 4395.670521278327
+  torque: 4248.447093287206
+  posture: 147.2234279911212
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.6406372822390667e-06
-    stance_foot_height_m: 2.5300829387189805e-06
-    rod_closure_m: 1.5822565480050343e-10
+    stance_foot_drift_m: 1.6538270757732176e-07
+    stance_foot_height_m: 1.6538395338633327e-07
+    rod_closure_m: 8.993661371192729e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.858051602286942e-06
-    average_torso_yaw_rad: 4.581795163454208e-07
+    swing_foot_pitch_rad: 1.8002397493122163e-07
+    average_torso_yaw_rad: 4.6365025437901386e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 5.802794013648264e-12
-    touchdown_foot_height_m: 1.0589029653118587e-12
-    impact_velocity_xy_mps: 3.8321082418413255e-13
+    touchdown_foot_pitch_rad: 1.6698071293908845e-11
+    touchdown_foot_height_m: 1.9077656121524456e-12
+    impact_velocity_xy_mps: 1.3979113006046262e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 7.105427357601002e-15
-  worst_violation: 9.858051602286942e-06
+    unit_quaternion: 1.1102230246251565e-15
+  worst_violation: 4.6365025437901386e-07
   forward_simulation:
-    pelvis_deviation_m: 1.1338318709413723e-05
-    swing_foot_deviation_m: 0.00012607939634177808
-    forward_sim_deviation_m: 0.00012607939634177808
-    integrator_steps: 99
-  forward_sim_deviation_m: 0.00012607939634177808
-  periodicity_residual: 5.638546585196025e-08
-  dynamics_residual_N: 0.3538157199857501
+    pelvis_deviation_m: 1.6589334649819577e-07
+    swing_foot_deviation_m: 6.0843981229984624e-06
+    forward_sim_deviation_m: 6.0843981229984624e-06
+    integrator_steps: 94
+  forward_sim_deviation_m: 6.0843981229984624e-06
+  periodicity_residual: 4.1408545481402825e-09
+  dynamics_residual_N: 0.21815617050810054
   pair:
-    periodicity_a_to_b: 2.632767592825047e-08
-    periodicity_b_to_a: 5.638546585196025e-08
+    periodicity_a_to_b: 4.1408545481402825e-09
+    periodicity_b_to_a: 3.991596608798886e-09
     average_sagittal_velocity_mps: -0.8000000000000002
-    average_lateral_velocity_mps: -0.09999999999999998
+    average_lateral_velocity_mps: -0.10000000000000002
     average_sagittal_velocity_error_mps: 1.1102230246251565e-16
-    average_lateral_velocity_error_mps: 2.7755575615628914e-17
+    average_lateral_velocity_error_mps: 1.3877787807814457e-17
 initial_guess: warm-primal-dual from one step
 partner: gait_m0_80_vy_p0_10_h_m0_10
 step_cost:
-  total: 4413.989322314915
-  torque: 4268.041789430681
-  posture: 145.9475328842336
-problem_key: fc174feaf4e299af
+  total: 4407.1900848604755
+  torque: 4260.452145171099
+  posture: 146.73793968937622
+problem_key: b98de180f563b168

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.1
   step_height_m: 0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 11
-solve_time_s: 10.683759130995895
-dynamics_time_s: 2.7206693240077584
+iterations: 14
+solve_time_s: 10.255993210004817
+dynamics_time_s: 2.2596310989101767
 cost:
-  total: 4760.324311984954
-  torque: 4626.3369841909125
-  posture: 133.98732779404133
+  total: 4745.333829332192
+  torque: 4610.483810894557
+  posture: 134.8500184376349
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.5196895518247997e-06
-    stance_foot_height_m: 2.329326354896799e-06
-    rod_closure_m: 3.631841494211585e-10
+    stance_foot_drift_m: 1.2807349971527549e-07
+    stance_foot_height_m: 1.2807064526942913e-07
+    rod_closure_m: 1.4645029633442164e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.427340875700027e-05
-    average_torso_yaw_rad: 4.843362819487163e-07
+    swing_foot_pitch_rad: 1.68606040309244e-07
+    average_torso_yaw_rad: 4.767242891298793e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.3118509338391147e-12
-    touchdown_foot_height_m: 6.951939024446574e-13
-    impact_velocity_xy_mps: 4.5029605044710763e-13
+    touchdown_foot_pitch_rad: 4.7020948250101503e-11
+    touchdown_foot_height_m: 4.274275378080006e-12
+    impact_velocity_xy_mps: 1.144054122270699e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 9.08162434143378e-14
-  worst_violation: 1.427340875700027e-05
+    unit_quaternion: 8.881784197001252e-16
+  worst_violation: 4.767242891298793e-07
   forward_simulation:
-    pelvis_deviation_m: 2.1037403663264536e-05
-    swing_foot_deviation_m: 0.0002423768014699929
-    forward_sim_deviation_m: 0.0002423768014699929
-    integrator_steps: 103
-  forward_sim_deviation_m: 0.0002423768014699929
-  periodicity_residual: 1.0203938991537598e-06
-  dynamics_residual_N: 0.47464118459489235
+    pelvis_deviation_m: 2.567342556636041e-07
+    swing_foot_deviation_m: 5.477923606283101e-06
+    forward_sim_deviation_m: 5.477923606283101e-06
+    integrator_steps: 106
+  forward_sim_deviation_m: 5.477923606283101e-06
+  periodicity_residual: 3.935850756420223e-09
+  dynamics_residual_N: 0.1179439394707611
   pair:
-    periodicity_a_to_b: 3.497008882469288e-08
-    periodicity_b_to_a: 1.0203938991537598e-06
-    average_sagittal_velocity_mps: -0.8000000000000003
-    average_lateral_velocity_mps: -0.10000000000000002
-    average_sagittal_velocity_error_mps: 2.220446049250313e-16
-    average_lateral_velocity_error_mps: 1.3877787807814457e-17
+    periodicity_a_to_b: 3.935850756420223e-09
+    periodicity_b_to_a: 3.865919695478226e-09
+    average_sagittal_velocity_mps: -0.8000000000000002
+    average_lateral_velocity_mps: -0.10000000000000003
+    average_sagittal_velocity_error_mps: 1.1102230246251565e-16
+    average_lateral_velocity_error_mps: 2.7755575615628914e-17
 initial_guess: warm-primal-dual from one step
 partner: gait_m0_80_vy_p0_10_h_p0_10
 step_cost:
-  total: 4730.259266456777
-  torque: 4598.436522593747
-  posture: 131.82274386302996
-problem_key: 7c477145c2af0ac1
+  total: 4715.068204164602
+  torque: 4582.832239940059
+  posture: 132.23596422454378
+problem_key: e52c15f550430207

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.2
   step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 48
-solve_time_s: 32.79980556000373
-dynamics_time_s: 9.315408465037763
+iterations: 15
+solve_time_s: 11.09773982600018
+dynamics_time_s: 2.602015739044873
 cost:
-  total: 3913.6493473513688
-  torque: 3766.3058459745635
-  posture: 147.3435013768052
+  total: 3907.1966811134125
+  torque: 3759.163181511997
+  posture: 148.03349960141512
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.130235524672175e-06
-    stance_foot_height_m: 8.751161550760167e-07
-    rod_closure_m: 1.4836387673966556e-10
+    stance_foot_drift_m: 1.0776831582681723e-07
+    stance_foot_height_m: 1.0718956523769751e-07
+    rod_closure_m: 6.118494599860469e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.0921193752313456e-05
-    average_torso_yaw_rad: 4.825562843313157e-07
+    swing_foot_pitch_rad: 2.1892614215894186e-07
+    average_torso_yaw_rad: 4.5475121397253043e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 3.872613874564792e-13
-    touchdown_foot_height_m: 7.713135685705197e-13
-    impact_velocity_xy_mps: 5.684341886080802e-14
+    touchdown_foot_pitch_rad: 2.813234767805893e-12
+    touchdown_foot_height_m: 9.498443698241488e-13
+    impact_velocity_xy_mps: 9.49676101646979e-12
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 1.9539925233402755e-14
-  worst_violation: 1.0921193752313456e-05
+    unit_quaternion: 4.6629367034256575e-15
+  worst_violation: 4.5475121397253043e-07
   forward_simulation:
-    pelvis_deviation_m: 9.350665511596502e-06
-    swing_foot_deviation_m: 0.00012970710748070626
-    forward_sim_deviation_m: 0.00012970710748070626
-    integrator_steps: 103
-  forward_sim_deviation_m: 0.00012970710748070626
-  periodicity_residual: 1.0595856839712425e-06
-  dynamics_residual_N: 0.44738945114793083
+    pelvis_deviation_m: 1.8789594827766232e-07
+    swing_foot_deviation_m: 5.68471494654127e-06
+    forward_sim_deviation_m: 5.68471494654127e-06
+    integrator_steps: 100
+  forward_sim_deviation_m: 5.68471494654127e-06
+  periodicity_residual: 4.2832158375638585e-09
+  dynamics_residual_N: 0.22172705590999264
   pair:
-    periodicity_a_to_b: 2.3982972607861086e-08
-    periodicity_b_to_a: 1.0595856839712425e-06
+    periodicity_a_to_b: 4.2832158375638585e-09
+    periodicity_b_to_a: 4.015431764869959e-09
     average_sagittal_velocity_mps: -0.8000000000000002
-    average_lateral_velocity_mps: -0.19999999999999993
+    average_lateral_velocity_mps: -0.19999999999999998
     average_sagittal_velocity_error_mps: 1.1102230246251565e-16
-    average_lateral_velocity_error_mps: 8.326672684688674e-17
+    average_lateral_velocity_error_mps: 2.7755575615628914e-17
 initial_guess: warm-primal-dual
 partner: gait_m0_80_vy_p0_20
 step_cost:
-  total: 3863.351565929206
-  torque: 3718.834748167872
-  posture: 144.51681776133415
-problem_key: 450e294d92eed6d4
+  total: 3856.9009681998373
+  torque: 3712.1472290562647
+  posture: 144.7537391435724
+problem_key: 5e3be8b7fbeeb867

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.2
   step_height_m: 0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 31
-solve_time_s: 27.48409182100295
-dynamics_time_s: 7.735826852993341
+iterations: 14
+solve_time_s: 8.879527309996774
+dynamics_time_s: 2.1030849189919536
 cost:
-  total: 4361.425578782163
-  torque: 4213.631245648864
-  posture: 147.794333133299
+  total: 4351.785529552784
+  torque: 4203.315926904919
+  posture: 148.46960264786563
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.1834928054381697e-06
-    stance_foot_height_m: 1.509649114841971e-06
-    rod_closure_m: 2.3824386907733697e-10
+    stance_foot_drift_m: 1.1863369704656623e-07
+    stance_foot_height_m: 1.1862718908572933e-07
+    rod_closure_m: 9.352318919297886e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.309806860107734e-05
-    average_torso_yaw_rad: 4.77542290888873e-07
+    swing_foot_pitch_rad: 2.185538899152654e-07
+    average_torso_yaw_rad: 4.618212304588476e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 3.4322005235124777e-13
-    touchdown_foot_height_m: 7.473674457081358e-13
-    impact_velocity_xy_mps: 2.2017110357097636e-14
+    touchdown_foot_pitch_rad: 9.506483309299949e-11
+    touchdown_foot_height_m: 8.363101877684187e-12
+    impact_velocity_xy_mps: 1.1285528067617179e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 1.554312234475219e-14
-  worst_violation: 1.309806860107734e-05
+    unit_quaternion: 1.7985612998927536e-14
+  worst_violation: 4.618212304588476e-07
   forward_simulation:
-    pelvis_deviation_m: 1.4609668560148462e-05
-    swing_foot_deviation_m: 0.00017786876047971837
-    forward_sim_deviation_m: 0.00017786876047971837
+    pelvis_deviation_m: 2.5124543779848694e-07
+    swing_foot_deviation_m: 5.62286198429779e-06
+    forward_sim_deviation_m: 5.62286198429779e-06
     integrator_steps: 103
-  forward_sim_deviation_m: 0.00017786876047971837
-  periodicity_residual: 1.6282440132853182e-06
-  dynamics_residual_N: 0.46628008722208847
+  forward_sim_deviation_m: 5.62286198429779e-06
+  periodicity_residual: 4.12882983358287e-09
+  dynamics_residual_N: 0.2326501059805537
   pair:
-    periodicity_a_to_b: 2.4200786485906178e-08
-    periodicity_b_to_a: 1.6282440132853182e-06
-    average_sagittal_velocity_mps: -0.7999999999999999
-    average_lateral_velocity_mps: -0.19999999999999998
+    periodicity_a_to_b: 4.12882983358287e-09
+    periodicity_b_to_a: 3.915556323619285e-09
+    average_sagittal_velocity_mps: -0.8000000000000002
+    average_lateral_velocity_mps: -0.20000000000000004
     average_sagittal_velocity_error_mps: 1.1102230246251565e-16
     average_lateral_velocity_error_mps: 2.7755575615628914e-17
 initial_guess: warm-primal-dual
 partner: gait_m0_80_vy_p0_20_h_p0_05
 step_cost:
-  total: 4306.282947313525
-  torque: 4162.307075324116
-  posture: 143.97587198940855
-problem_key: 5dbb7cac0d6c707a
+  total: 4296.412194435143
+  torque: 4152.28214455228
+  posture: 144.1300498828627
+problem_key: 8d0799608757100d

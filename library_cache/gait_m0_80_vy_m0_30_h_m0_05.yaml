@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.3
   step_height_m: -0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 18
-solve_time_s: 16.17454040899611
-dynamics_time_s: 5.593088613029977
+iterations: 17
+solve_time_s: 8.436922934000904
+dynamics_time_s: 2.020425596012501
 cost:
-  total: 4214.6872781129305
-  torque: 4040.2753879635643
-  posture: 174.41189014936631
+  total: 4208.51184246673
+  torque: 4033.026294568378
+  posture: 175.48554789835157
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.7273220290641165e-06
-    stance_foot_height_m: 1.8427327476422395e-06
-    rod_closure_m: 1.465759735808092e-10
+    stance_foot_drift_m: 1.7341104650153705e-07
+    stance_foot_height_m: 1.734110283355128e-07
+    rod_closure_m: 6.467071322902029e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.1246316168747277e-05
-    average_torso_yaw_rad: 4.555206636110837e-07
+    swing_foot_pitch_rad: 2.1457623383609378e-07
+    average_torso_yaw_rad: 4.5124125619129367e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 3.8039261012502646e-11
-    touchdown_foot_height_m: 3.8840111682425515e-12
-    impact_velocity_xy_mps: 2.079010574806972e-12
+    touchdown_foot_pitch_rad: 4.541389703940529e-13
+    touchdown_foot_height_m: 8.683401220288545e-13
+    impact_velocity_xy_mps: 6.797715168538332e-12
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 4.6851411639181606e-14
-  worst_violation: 1.1246316168747277e-05
+    unit_quaternion: 4.440892098500626e-14
+  worst_violation: 4.5124125619129367e-07
   forward_simulation:
-    pelvis_deviation_m: 1.1096338937349663e-05
-    swing_foot_deviation_m: 0.00012718964743986804
-    forward_sim_deviation_m: 0.00012718964743986804
-    integrator_steps: 100
-  forward_sim_deviation_m: 0.00012718964743986804
-  periodicity_residual: 1.2958052629796768e-06
-  dynamics_residual_N: 0.44949422684415197
+    pelvis_deviation_m: 1.957502336812565e-07
+    swing_foot_deviation_m: 2.7717721696493723e-06
+    forward_sim_deviation_m: 2.7717721696493723e-06
+    integrator_steps: 97
+  forward_sim_deviation_m: 2.7717721696493723e-06
+  periodicity_residual: 4.114101032071105e-09
+  dynamics_residual_N: 0.1144008326457513
   pair:
-    periodicity_a_to_b: 2.2275773892133088e-08
-    periodicity_b_to_a: 1.2958052629796768e-06
-    average_sagittal_velocity_mps: -0.8000000000000004
-    average_lateral_velocity_mps: -0.2999999999999996
-    average_sagittal_velocity_error_mps: 3.3306690738754696e-16
-    average_lateral_velocity_error_mps: 3.885780586188048e-16
+    periodicity_a_to_b: 4.114101032071105e-09
+    periodicity_b_to_a: 3.7054359025567862e-09
+    average_sagittal_velocity_mps: -0.8000000000000002
+    average_lateral_velocity_mps: -0.29999999999999993
+    average_sagittal_velocity_error_mps: 1.1102230246251565e-16
+    average_lateral_velocity_error_mps: 5.551115123125783e-17
 initial_guess: warm-primal-dual
 partner: gait_m0_80_vy_p0_30_h_m0_05
 step_cost:
-  total: 4258.372472032322
-  torque: 4084.3687569414706
-  posture: 174.00371509085133
-problem_key: 9b6bd4d102f60757
+  total: 4251.733850010145
+  torque: 4077.347601039503
+  posture: 174.386248970642
+problem_key: 88eea887da95412e

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.3
   step_height_m: -0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 39
-solve_time_s: 21.0246702450022
-dynamics_time_s: 6.573575157985033
+iterations: 21
+solve_time_s: 15.478571710002143
+dynamics_time_s: 3.7337625039654085
 cost:
-  total: 4483.531795424351
-  torque: 4300.029623702461
-  posture: 183.5021717218899
+  total: 4477.448111563325
+  torque: 4292.92353014779
+  posture: 184.5245814155349
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.9401174816701126e-06
-    stance_foot_height_m: 2.3871697433577865e-06
-    rod_closure_m: 1.662010529202007e-10
+    stance_foot_drift_m: 1.659146295074354e-07
+    stance_foot_height_m: 1.659146371540965e-07
+    rod_closure_m: 8.590461675339611e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.0667402505818971e-05
-    average_torso_yaw_rad: 4.116147195613526e-07
+    swing_foot_pitch_rad: 2.1656177226245961e-07
+    average_torso_yaw_rad: 4.231732980870817e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 5.717018838863373e-13
-    touchdown_foot_height_m: 9.039158310741868e-13
-    impact_velocity_xy_mps: 5.10702591327572e-15
+    touchdown_foot_pitch_rad: 4.772537090536188e-13
+    touchdown_foot_height_m: 8.601175327527244e-13
+    impact_velocity_xy_mps: 6.4643845831824365e-12
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 2.1760371282653068e-14
-  worst_violation: 1.0667402505818971e-05
+    unit_quaternion: 1.7763568394002505e-14
+  worst_violation: 4.231732980870817e-07
   forward_simulation:
-    pelvis_deviation_m: 1.126775494191823e-05
-    swing_foot_deviation_m: 0.00011042071272672588
-    forward_sim_deviation_m: 0.00011042071272672588
-    integrator_steps: 100
-  forward_sim_deviation_m: 0.00011042071272672588
-  periodicity_residual: 1.355981265049877e-06
-  dynamics_residual_N: 0.38375173369473714
+    pelvis_deviation_m: 1.9144640807674865e-07
+    swing_foot_deviation_m: 2.0528125092499463e-06
+    forward_sim_deviation_m: 2.0528125092499463e-06
+    integrator_steps: 96
+  forward_sim_deviation_m: 2.0528125092499463e-06
+  periodicity_residual: 3.951255544976107e-09
+  dynamics_residual_N: 0.11928632616926471
   pair:
-    periodicity_a_to_b: 2.1980017139711094e-08
-    periodicity_b_to_a: 1.355981265049877e-06
-    average_sagittal_velocity_mps: -0.7999999999999999
-    average_lateral_velocity_mps: -0.3
-    average_sagittal_velocity_error_mps: 1.1102230246251565e-16
-    average_lateral_velocity_error_mps: 0.0
+    periodicity_a_to_b: 3.951255544976107e-09
+    periodicity_b_to_a: 3.5445032464664905e-09
+    average_sagittal_velocity_mps: -0.8000000000000003
+    average_lateral_velocity_mps: -0.29999999999999993
+    average_sagittal_velocity_error_mps: 2.220446049250313e-16
+    average_lateral_velocity_error_mps: 5.551115123125783e-17
 initial_guess: warm-primal-dual
 partner: gait_m0_80_vy_p0_30_h_m0_10
 step_cost:
-  total: 4527.012090188627
-  torque: 4343.770751562492
-  posture: 183.24133862613488
-problem_key: bc259eee32cf019f
+  total: 4520.06268797072
+  torque: 4336.380851271167
+  posture: 183.68183669955314
+problem_key: a95620e558fb9d1a

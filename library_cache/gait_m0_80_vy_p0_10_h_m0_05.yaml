@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.1
   step_height_m: -0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 12
-solve_time_s: 5.398743824000121
-dynamics_time_s: 1.480854112021916
+iterations: 14
+solve_time_s: 8.164006298000459
+dynamics_time_s: 1.8585395580084878
 cost:
-  total: 4134.953749923896
-  torque: 3995.8053094654297
-  posture: 139.1484404584662
+  total: 4128.497234207713
+  torque: 3988.5345331908266
+  posture: 139.9627010168864
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.070883941995838e-06
-    stance_foot_height_m: 2.0469122103752846e-06
-    rod_closure_m: 1.399536042612226e-10
-    friction_cone_N: 6.253204777774791e-09
+    stance_foot_drift_m: 1.7924798029894662e-07
+    stance_foot_height_m: 1.7925015524666854e-07
+    rod_closure_m: 7.065614759937944e-11
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.1398241438696716e-05
-    average_torso_yaw_rad: 4.99624806938985e-07
+    swing_foot_pitch_rad: 1.5395668602990239e-07
+    average_torso_yaw_rad: 4.957361134571778e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 4.282902474992282e-11
-    touchdown_foot_height_m: 3.736497222739388e-12
-    impact_velocity_xy_mps: 1.7580260164296035e-12
+    touchdown_foot_pitch_rad: 2.2154462502894744e-11
+    touchdown_foot_height_m: 2.1234888847310174e-12
+    impact_velocity_xy_mps: 1.2289655404451594e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 1.0436096431476471e-14
-  worst_violation: 1.1398241438696716e-05
+    unit_quaternion: 4.39648317751562e-14
+  worst_violation: 4.957361134571778e-07
   forward_simulation:
-    pelvis_deviation_m: 1.1869432305515185e-05
-    swing_foot_deviation_m: 0.00015824603812207108
-    forward_sim_deviation_m: 0.00015824603812207108
-    integrator_steps: 101
-  forward_sim_deviation_m: 0.00015824603812207108
-  periodicity_residual: 6.472124608469798e-08
-  dynamics_residual_N: 0.3956686851303033
+    pelvis_deviation_m: 1.8098236746214452e-07
+    swing_foot_deviation_m: 2.450303421507623e-06
+    forward_sim_deviation_m: 2.450303421507623e-06
+    integrator_steps: 98
+  forward_sim_deviation_m: 2.450303421507623e-06
+  periodicity_residual: 4.2196018346096764e-09
+  dynamics_residual_N: 0.060949312554612334
   pair:
-    periodicity_a_to_b: 6.472124608469798e-08
-    periodicity_b_to_a: 2.644402963269954e-08
-    average_sagittal_velocity_mps: -0.8000000000000002
-    average_lateral_velocity_mps: 0.09999999999999995
+    periodicity_a_to_b: 4.076868176383641e-09
+    periodicity_b_to_a: 4.2196018346096764e-09
+    average_sagittal_velocity_mps: -0.7999999999999999
+    average_lateral_velocity_mps: 0.09999999999999977
     average_sagittal_velocity_error_mps: 1.1102230246251565e-16
-    average_lateral_velocity_error_mps: 5.551115123125783e-17
+    average_lateral_velocity_error_mps: 2.3592239273284576e-16
 initial_guess: warm-primal-dual from one step
 partner: gait_m0_80_vy_m0_10_h_m0_05
 step_cost:
-  total: 4122.899126171245
-  torque: 3983.422854760252
-  posture: 139.47627141099372
-problem_key: 44218b764be6ba36
+  total: 4116.570955243336
+  torque: 3976.1394182400454
+  posture: 140.4315370032914
+problem_key: 6614439aa4efe32b

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.1
   step_height_m: -0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 11
-solve_time_s: 9.693398196999624
-dynamics_time_s: 2.578334624035051
+iterations: 12
+solve_time_s: 9.036100374003581
+dynamics_time_s: 2.2915443029705784
 cost:
-  total: 4402.136325443543
-  torque: 4255.8895148364245
-  posture: 146.24681060711828
+  total: 4395.670521277518
+  torque: 4248.447093286686
+  posture: 147.22342799083157
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.722309092706432e-06
-    stance_foot_height_m: 2.7223095634826278e-06
-    rod_closure_m: 1.44404044277735e-10
-    friction_cone_N: 1.0598960055009484e-08
+    stance_foot_drift_m: 1.576987718049372e-07
+    stance_foot_height_m: 1.5770020490163406e-07
+    rod_closure_m: 9.089839991816007e-11
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.132413096268659e-05
-    average_torso_yaw_rad: 4.589922920211764e-07
+    swing_foot_pitch_rad: 1.5653946776831378e-07
+    average_torso_yaw_rad: 4.6379510489948095e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 3.37446539658862e-11
-    touchdown_foot_height_m: 3.0209446055806666e-12
-    impact_velocity_xy_mps: 1.228069729242165e-12
+    touchdown_foot_pitch_rad: 1.5349698277299535e-11
+    touchdown_foot_height_m: 1.5776963069313865e-12
+    impact_velocity_xy_mps: 1.4298269165879951e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 5.329070518200751e-15
-  worst_violation: 1.132413096268659e-05
+    unit_quaternion: 6.661338147750939e-16
+  worst_violation: 4.6379510489948095e-07
   forward_simulation:
-    pelvis_deviation_m: 1.166561400653862e-05
-    swing_foot_deviation_m: 0.00013498772962561499
-    forward_sim_deviation_m: 0.00013498772962561499
-    integrator_steps: 98
-  forward_sim_deviation_m: 0.00013498772962561499
-  periodicity_residual: 5.638546274333578e-08
-  dynamics_residual_N: 0.33205306894624265
+    pelvis_deviation_m: 1.599114573278916e-07
+    swing_foot_deviation_m: 2.512275319226368e-06
+    forward_sim_deviation_m: 2.512275319226368e-06
+    integrator_steps: 99
+  forward_sim_deviation_m: 2.512275319226368e-06
+  periodicity_residual: 4.14085488120719e-09
+  dynamics_residual_N: 0.07321312269539249
   pair:
-    periodicity_a_to_b: 5.638546274333578e-08
-    periodicity_b_to_a: 2.632767670540659e-08
+    periodicity_a_to_b: 3.991596497776584e-09
+    periodicity_b_to_a: 4.14085488120719e-09
     average_sagittal_velocity_mps: -0.8000000000000002
-    average_lateral_velocity_mps: 0.09999999999999998
+    average_lateral_velocity_mps: 0.10000000000000002
     average_sagittal_velocity_error_mps: 1.1102230246251565e-16
-    average_lateral_velocity_error_mps: 2.7755575615628914e-17
+    average_lateral_velocity_error_mps: 1.3877787807814457e-17
 initial_guess: warm-primal-dual from one step
 partner: gait_m0_80_vy_m0_10_h_m0_10
 step_cost:
-  total: 4390.283328568596
-  torque: 4243.737240239106
-  posture: 146.54608832948952
-problem_key: 4f42084e2fbd46b3
+  total: 4384.15095769713
+  torque: 4236.442041405203
+  posture: 147.70891629192735
+problem_key: 4c0401839ca05f10

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.1
   step_height_m: 0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 30
-solve_time_s: 35.6494188459983
-dynamics_time_s: 8.716113851951377
+iterations: 13
+solve_time_s: 6.624019943999883
+dynamics_time_s: 1.5333561960142106
 cost:
-  total: 4332.437504912865
-  torque: 4197.411975595406
-  posture: 135.02552931745862
+  total: 4322.441424510933
+  torque: 4187.029932687608
+  posture: 135.4114918233249
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.781767270517265e-06
-    stance_foot_height_m: 1.4937126732797457e-06
-    rod_closure_m: 3.018147953781636e-10
-    friction_cone_N: 1.8994694381217098e-08
+    stance_foot_drift_m: 1.6198382156440427e-07
+    stance_foot_height_m: 1.242287157379729e-07
+    rod_closure_m: 7.42474970394369e-11
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.210468620130147e-05
-    average_torso_yaw_rad: 4.892425294381574e-07
+    swing_foot_pitch_rad: 1.419640307630402e-07
+    average_torso_yaw_rad: 4.775823146685194e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.939131629958521e-12
-    touchdown_foot_height_m: 5.780098621954721e-13
-    impact_velocity_xy_mps: 1.6524281942764674e-13
+    touchdown_foot_pitch_rad: 4.3096336159653655e-11
+    touchdown_foot_height_m: 3.794048408778394e-12
+    impact_velocity_xy_mps: 2.644335618529059e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 3.352873534367973e-14
-  worst_violation: 1.210468620130147e-05
+    unit_quaternion: 6.306066779870889e-14
+  worst_violation: 4.775823146685194e-07
   forward_simulation:
-    pelvis_deviation_m: 1.731758372802865e-05
-    swing_foot_deviation_m: 0.0002280115498303329
-    forward_sim_deviation_m: 0.0002280115498303329
-    integrator_steps: 101
-  forward_sim_deviation_m: 0.0002280115498303329
-  periodicity_residual: 1.6623174281527042e-07
-  dynamics_residual_N: 0.45173485553238457
+    pelvis_deviation_m: 2.2411807606168388e-07
+    swing_foot_deviation_m: 3.549071873644299e-06
+    forward_sim_deviation_m: 3.549071873644299e-06
+    integrator_steps: 104
+  forward_sim_deviation_m: 3.549071873644299e-06
+  periodicity_residual: 4.1396656103032115e-09
+  dynamics_residual_N: 0.05312919123409188
   pair:
-    periodicity_a_to_b: 1.6623174281527042e-07
-    periodicity_b_to_a: 2.7013676850984325e-08
-    average_sagittal_velocity_mps: -0.8000000000000002
-    average_lateral_velocity_mps: 0.09999999999999995
-    average_sagittal_velocity_error_mps: 1.1102230246251565e-16
-    average_lateral_velocity_error_mps: 5.551115123125783e-17
+    periodicity_a_to_b: 4.031956102323875e-09
+    periodicity_b_to_a: 4.1396656103032115e-09
+    average_sagittal_velocity_mps: -0.8000000000000003
+    average_lateral_velocity_mps: 0.1000000000000001
+    average_sagittal_velocity_error_mps: 2.220446049250313e-16
+    average_lateral_velocity_error_mps: 9.71445146547012e-17
 initial_guess: warm-primal-dual from one step
 partner: gait_m0_80_vy_m0_10_h_p0_05
 step_cost:
-  total: 4360.263247899204
-  torque: 4223.241954371292
-  posture: 137.0212935279111
-problem_key: 4c39620888120b65
+  total: 4350.429310834742
+  torque: 4212.861304947189
+  posture: 137.56800588755362
+problem_key: 3f8b2bc1792204a2

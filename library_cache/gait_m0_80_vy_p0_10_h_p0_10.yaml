@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.1
   step_height_m: 0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 11
-solve_time_s: 5.778213659999892
-dynamics_time_s: 1.5170966229852638
+iterations: 15
+solve_time_s: 10.303920571997878
+dynamics_time_s: 2.573749312039581
 cost:
-  total: 4760.324311708688
-  torque: 4626.336984069336
-  posture: 133.9873276393524
+  total: 4745.333829329838
+  torque: 4610.483810871534
+  posture: 134.8500184583042
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.1873008739861644e-06
-    stance_foot_height_m: 2.1873007415296186e-06
-    rod_closure_m: 4.2338743622138963e-10
-    friction_cone_N: 2.5680389287069985e-08
+    stance_foot_drift_m: 1.5585948111296322e-07
+    stance_foot_height_m: 1.1895155320462703e-07
+    rod_closure_m: 1.4239398549165116e-10
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.455751377886825e-05
-    average_torso_yaw_rad: 4.840675265661842e-07
+    swing_foot_pitch_rad: 1.4535296745805263e-07
+    average_torso_yaw_rad: 4.777381257302718e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.745038641457091e-10
-    touchdown_foot_height_m: 1.6600998353766272e-11
-    impact_velocity_xy_mps: 1.986945330489931e-12
+    touchdown_foot_pitch_rad: 3.6342734677459845e-11
+    touchdown_foot_height_m: 3.1860902804936586e-12
+    impact_velocity_xy_mps: 1.3065284965030344e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 1.496580637194711e-13
-  worst_violation: 1.455751377886825e-05
+    unit_quaternion: 4.440892098500626e-15
+  worst_violation: 4.777381257302718e-07
   forward_simulation:
-    pelvis_deviation_m: 2.4036505723883894e-05
-    swing_foot_deviation_m: 0.0002860032185468172
-    forward_sim_deviation_m: 0.0002860032185468172
-    integrator_steps: 102
-  forward_sim_deviation_m: 0.0002860032185468172
-  periodicity_residual: 1.0203958584753536e-06
-  dynamics_residual_N: 0.4273514381025656
+    pelvis_deviation_m: 2.775439572601718e-07
+    swing_foot_deviation_m: 4.529574592212739e-06
+    forward_sim_deviation_m: 4.529574592212739e-06
+    integrator_steps: 106
+  forward_sim_deviation_m: 4.529574592212739e-06
+  periodicity_residual: 3.93581545132804e-09
+  dynamics_residual_N: 0.07208690509338567
   pair:
-    periodicity_a_to_b: 1.0203958584753536e-06
-    periodicity_b_to_a: 3.497009459785261e-08
-    average_sagittal_velocity_mps: -0.8000000000000003
-    average_lateral_velocity_mps: 0.10000000000000002
-    average_sagittal_velocity_error_mps: 2.220446049250313e-16
-    average_lateral_velocity_error_mps: 1.3877787807814457e-17
+    periodicity_a_to_b: 3.8658828360738084e-09
+    periodicity_b_to_a: 3.93581545132804e-09
+    average_sagittal_velocity_mps: -0.8000000000000002
+    average_lateral_velocity_mps: 0.10000000000000003
+    average_sagittal_velocity_error_mps: 1.1102230246251565e-16
+    average_lateral_velocity_error_mps: 2.7755575615628914e-17
 initial_guess: warm-primal-dual from one step
 partner: gait_m0_80_vy_m0_10_h_p0_10
 step_cost:
-  total: 4790.3893571575345
-  torque: 4654.237445693655
-  posture: 136.15191146387951
-problem_key: 10ba8f265deaa8af
+  total: 4775.59945451908
+  torque: 4638.135381851127
+  posture: 137.46407266795305
+problem_key: ae849a9ca275d06c

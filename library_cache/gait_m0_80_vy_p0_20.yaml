@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.2
   step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 48
-solve_time_s: 30.756147059000796
-dynamics_time_s: 8.857019646027766
+iterations: 15
+solve_time_s: 7.70424529400043
+dynamics_time_s: 1.7006844649949926
 cost:
-  total: 3913.649347317155
-  torque: 3766.3058459376416
-  posture: 147.34350137951392
+  total: 3907.1966823155476
+  torque: 3759.163174368856
+  posture: 148.03350794669166
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.206681469482663e-06
-    stance_foot_height_m: 1.2594354122374973e-06
-    rod_closure_m: 2.0825663415990903e-10
-    friction_cone_N: 2.0098603126985634e-08
+    stance_foot_drift_m: 1.7967748165703679e-07
+    stance_foot_height_m: 1.4108518721356322e-07
+    rod_closure_m: 4.75871564376007e-11
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.0283476268670738e-05
-    average_torso_yaw_rad: 4.841035456954867e-07
+    swing_foot_pitch_rad: 1.2417264331102924e-07
+    average_torso_yaw_rad: 4.5583829267757843e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 6.319565571084927e-11
-    touchdown_foot_height_m: 5.875945563449392e-12
-    impact_velocity_xy_mps: 7.120770986746017e-13
+    touchdown_foot_pitch_rad: 5.401210240791712e-12
+    touchdown_foot_height_m: 6.136896546493631e-13
+    impact_velocity_xy_mps: 1.0729328883685163e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 3.6415315207705135e-14
-  worst_violation: 1.0283476268670738e-05
+    unit_quaternion: 6.661338147750939e-16
+  worst_violation: 4.5583829267757843e-07
   forward_simulation:
-    pelvis_deviation_m: 1.235629009269339e-05
-    swing_foot_deviation_m: 0.000185872408264791
-    forward_sim_deviation_m: 0.000185872408264791
+    pelvis_deviation_m: 2.703739787043886e-07
+    swing_foot_deviation_m: 2.706777103780009e-06
+    forward_sim_deviation_m: 2.706777103780009e-06
     integrator_steps: 102
-  forward_sim_deviation_m: 0.000185872408264791
-  periodicity_residual: 1.0595859227802151e-06
-  dynamics_residual_N: 0.42905313534491896
+  forward_sim_deviation_m: 2.706777103780009e-06
+  periodicity_residual: 4.292628086322026e-09
+  dynamics_residual_N: 0.056444196211419495
   pair:
-    periodicity_a_to_b: 1.0595859227802151e-06
-    periodicity_b_to_a: 2.3982972607861086e-08
+    periodicity_a_to_b: 4.025649508188067e-09
+    periodicity_b_to_a: 4.292628086322026e-09
     average_sagittal_velocity_mps: -0.8000000000000002
-    average_lateral_velocity_mps: 0.19999999999999993
+    average_lateral_velocity_mps: 0.19999999999999998
     average_sagittal_velocity_error_mps: 1.1102230246251565e-16
-    average_lateral_velocity_error_mps: 8.326672684688674e-17
+    average_lateral_velocity_error_mps: 2.7755575615628914e-17
 initial_guess: warm-primal-dual
 partner: gait_m0_80_vy_m0_20
 step_cost:
-  total: 3963.9471287166944
-  torque: 3813.776943737046
-  posture: 150.1701849796483
-problem_key: fcf41451d2fd55ec
+  total: 3957.492377862476
+  torque: 3806.1791127446522
+  posture: 151.31326511782373
+problem_key: 7db3dfd737a36b1d

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.2
   step_height_m: -0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 13
-solve_time_s: 9.470117664997815
-dynamics_time_s: 2.65609467500326
+iterations: 15
+solve_time_s: 11.49653848199523
+dynamics_time_s: 2.8380743490488385
 cost:
-  total: 4432.735635300655
-  torque: 4272.613343706711
-  posture: 160.1222915939439
+  total: 4426.4141004597695
+  torque: 4265.270565208675
+  posture: 161.1435352510943
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.8362393832206956e-06
-    stance_foot_height_m: 2.836239375934857e-06
-    rod_closure_m: 1.385701553502372e-10
-    friction_cone_N: 3.035271943112947e-08
+    stance_foot_drift_m: 1.5032815299520497e-07
+    stance_foot_height_m: 1.4799442304286314e-07
+    rod_closure_m: 9.048417570767242e-11
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,26 +67,26 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.1850373910321549e-05
-    average_torso_yaw_rad: 4.445396672449718e-07
+    swing_foot_pitch_rad: 1.4688291164031466e-07
+    average_torso_yaw_rad: 4.4791751181694726e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 4.7176266562884544e-11
-    touchdown_foot_height_m: 4.2465475580399925e-12
-    impact_velocity_xy_mps: 5.099115574225266e-13
+    touchdown_foot_pitch_rad: 1.2979263924779306e-12
+    touchdown_foot_height_m: 3.3353875217301265e-13
+    impact_velocity_xy_mps: 1.109443266422705e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 1.84297022087776e-14
-  worst_violation: 1.1850373910321549e-05
+    unit_quaternion: 6.661338147750939e-16
+  worst_violation: 4.4791751181694726e-07
   forward_simulation:
-    pelvis_deviation_m: 1.1781360619603828e-05
-    swing_foot_deviation_m: 0.0001371029694841918
-    forward_sim_deviation_m: 0.0001371029694841918
-    integrator_steps: 98
-  forward_sim_deviation_m: 0.0001371029694841918
-  periodicity_residual: 6.804866028442547e-07
-  dynamics_residual_N: 0.316979166500305
+    pelvis_deviation_m: 1.8082877369852455e-07
+    swing_foot_deviation_m: 2.320872393066208e-06
+    forward_sim_deviation_m: 2.320872393066208e-06
+    integrator_steps: 101
+  forward_sim_deviation_m: 2.320872393066208e-06
+  periodicity_residual: 4.024672151103914e-09
+  dynamics_residual_N: 0.07093971713612746
   pair:
-    periodicity_a_to_b: 6.804866028442547e-07
-    periodicity_b_to_a: 2.3480754562932304e-08
+    periodicity_a_to_b: 3.743010679180259e-09
+    periodicity_b_to_a: 4.024672151103914e-09
     average_sagittal_velocity_mps: -0.8000000000000002
     average_lateral_velocity_mps: 0.19999999999999996
     average_sagittal_velocity_error_mps: 1.1102230246251565e-16
@@ -92,7 +94,7 @@ validation:
 initial_guess: warm-primal-dual
 partner: gait_m0_80_vy_m0_20_h_m0_10
 step_cost:
-  total: 4406.83851671778
-  torque: 4246.267743793474
-  posture: 160.57077292430583
-problem_key: 6cfabd4aaa7bba21
+  total: 4401.2554409538125
+  torque: 4239.282757121735
+  posture: 161.97268383207737
+problem_key: f40a6f41e9b93f11

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.3
   step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 16
-solve_time_s: 22.124562359000265
-dynamics_time_s: 7.487492053078313
+iterations: 17
+solve_time_s: 9.392444833996706
+dynamics_time_s: 2.20185662201402
 cost:
-  total: 3962.1846717859853
-  torque: 3794.3315697344724
-  posture: 167.8531020515129
+  total: 3955.6737743913573
+  torque: 3786.8261171446748
+  posture: 168.8476572466821
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.8222229016133804e-06
-    stance_foot_height_m: 1.3904276544365879e-06
-    rod_closure_m: 2.3136947913116046e-10
-    friction_cone_N: 2.246051494116363e-08
+    stance_foot_drift_m: 1.8644437721482277e-07
+    stance_foot_height_m: 1.236860814185503e-07
+    rod_closure_m: 4.762079619524684e-11
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.1118228043739134e-05
-    average_torso_yaw_rad: 4.65509269401013e-07
+    swing_foot_pitch_rad: 1.0833628275078461e-07
+    average_torso_yaw_rad: 4.4394267945482326e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 4.823648114212511e-11
-    touchdown_foot_height_m: 7.52093526346087e-12
-    impact_velocity_xy_mps: 1.4545099183242705e-09
+    touchdown_foot_pitch_rad: 9.226003261881811e-14
+    touchdown_foot_height_m: 6.140227215567506e-14
+    impact_velocity_xy_mps: 7.901084734390773e-12
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 7.890355036010988e-12
-  worst_violation: 1.1118228043739134e-05
+    unit_quaternion: 6.8833827526759706e-15
+  worst_violation: 4.4394267945482326e-07
   forward_simulation:
-    pelvis_deviation_m: 1.3310397981827511e-05
-    swing_foot_deviation_m: 0.00020340910466611135
-    forward_sim_deviation_m: 0.00020340910466611135
-    integrator_steps: 101
-  forward_sim_deviation_m: 0.00020340910466611135
-  periodicity_residual: 3.867075333841008e-07
-  dynamics_residual_N: 0.47036147225058755
+    pelvis_deviation_m: 3.275478984791762e-07
+    swing_foot_deviation_m: 2.340630935048982e-06
+    forward_sim_deviation_m: 2.340630935048982e-06
+    integrator_steps: 105
+  forward_sim_deviation_m: 2.340630935048982e-06
+  periodicity_residual: 4.212445614548699e-09
+  dynamics_residual_N: 0.05650473486197072
   pair:
-    periodicity_a_to_b: 3.867075333841008e-07
-    periodicity_b_to_a: 2.2926387677202342e-08
-    average_sagittal_velocity_mps: -0.7999999999999979
-    average_lateral_velocity_mps: 0.2999999999999996
-    average_sagittal_velocity_error_mps: 2.1094237467877974e-15
-    average_lateral_velocity_error_mps: 3.885780586188048e-16
+    periodicity_a_to_b: 3.819297655915932e-09
+    periodicity_b_to_a: 4.212445614548699e-09
+    average_sagittal_velocity_mps: -0.8000000000000003
+    average_lateral_velocity_mps: 0.2999999999999999
+    average_sagittal_velocity_error_mps: 2.220446049250313e-16
+    average_lateral_velocity_error_mps: 1.1102230246251565e-16
 initial_guess: warm-primal-dual
 partner: gait_m0_80_vy_m0_30
 step_cost:
-  total: 4025.2916730988222
-  torque: 3853.4314331990595
-  posture: 171.86023989976292
-problem_key: e457adc5a5545158
+  total: 4019.090016088284
+  torque: 3845.524329131764
+  posture: 173.56568695652
+problem_key: 9cc1f75e6b129a88

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.3
   step_height_m: -0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 18
-solve_time_s: 18.694566770005622
-dynamics_time_s: 6.276444661009009
+iterations: 17
+solve_time_s: 11.610337238998909
+dynamics_time_s: 2.9547553100128425
 cost:
-  total: 4214.687278114506
-  torque: 4040.27538802277
-  posture: 174.41189009173598
+  total: 4208.511842476233
+  torque: 4033.026294588587
+  posture: 175.48554788764667
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.4499300783492606e-06
-    stance_foot_height_m: 2.225032509711733e-06
-    rod_closure_m: 1.402414850915079e-10
-    friction_cone_N: 2.8080796294859792e-08
+    stance_foot_drift_m: 1.6662956929536232e-07
+    stance_foot_height_m: 1.5265037779654822e-07
+    rod_closure_m: 7.092593179436335e-11
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.2966968229724123e-05
-    average_torso_yaw_rad: 4.608222607779995e-07
+    swing_foot_pitch_rad: 1.313828544944519e-07
+    average_torso_yaw_rad: 4.521154971964033e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 7.33930747624912e-11
-    touchdown_foot_height_m: 6.903401461588743e-12
-    impact_velocity_xy_mps: 9.251124172271474e-12
+    touchdown_foot_pitch_rad: 1.8627057900875643e-13
+    touchdown_foot_height_m: 1.1455419945960443e-13
+    impact_velocity_xy_mps: 8.644938931379187e-12
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 1.3655743202889425e-13
-  worst_violation: 1.2966968229724123e-05
+    unit_quaternion: 4.440892098500626e-16
+  worst_violation: 4.521154971964033e-07
   forward_simulation:
-    pelvis_deviation_m: 1.2880951175815517e-05
-    swing_foot_deviation_m: 0.00017259871946265646
-    forward_sim_deviation_m: 0.00017259871946265646
-    integrator_steps: 98
-  forward_sim_deviation_m: 0.00017259871946265646
-  periodicity_residual: 1.2958052541534038e-06
-  dynamics_residual_N: 0.40202919548395855
+    pelvis_deviation_m: 2.4516650824545946e-07
+    swing_foot_deviation_m: 1.7405027904203698e-06
+    forward_sim_deviation_m: 1.7405027904203698e-06
+    integrator_steps: 104
+  forward_sim_deviation_m: 1.7405027904203698e-06
+  periodicity_residual: 4.113973384178848e-09
+  dynamics_residual_N: 0.05877588668374756
   pair:
-    periodicity_a_to_b: 1.2958052541534038e-06
-    periodicity_b_to_a: 2.2275774946844962e-08
-    average_sagittal_velocity_mps: -0.8000000000000003
-    average_lateral_velocity_mps: 0.2999999999999996
-    average_sagittal_velocity_error_mps: 2.220446049250313e-16
-    average_lateral_velocity_error_mps: 3.885780586188048e-16
+    periodicity_a_to_b: 3.705293072364668e-09
+    periodicity_b_to_a: 4.113973384178848e-09
+    average_sagittal_velocity_mps: -0.8000000000000002
+    average_lateral_velocity_mps: 0.29999999999999993
+    average_sagittal_velocity_error_mps: 1.1102230246251565e-16
+    average_lateral_velocity_error_mps: 5.551115123125783e-17
 initial_guess: warm-primal-dual
 partner: gait_m0_80_vy_m0_30_h_m0_05
 step_cost:
-  total: 4171.002084880576
-  torque: 3996.1820197384736
-  posture: 174.8200651421024
-problem_key: 3e40da2015e46422
+  total: 4165.289835003347
+  torque: 3988.704988186282
+  posture: 176.58484681706528
+problem_key: 351902996da1769d

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.3
   step_height_m: -0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 39
-solve_time_s: 22.91120667799987
-dynamics_time_s: 7.316929900989635
+iterations: 22
+solve_time_s: 14.090324924000015
+dynamics_time_s: 3.41691974211426
 cost:
-  total: 4483.531795413984
-  torque: 4300.029623673323
-  posture: 183.50217174066114
+  total: 4477.448111200873
+  torque: 4292.923529153544
+  posture: 184.52458204732915
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.952825078839094e-06
-    stance_foot_height_m: 2.9528250743704465e-06
-    rod_closure_m: 1.3596623826828136e-10
-    friction_cone_N: 3.417042248890582e-08
+    stance_foot_drift_m: 1.550503276881443e-07
+    stance_foot_height_m: 1.3650133713627444e-07
+    rod_closure_m: 9.038458870236354e-11
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,26 +67,26 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.3161918102888963e-05
-    average_torso_yaw_rad: 4.1655432978069014e-07
+    swing_foot_pitch_rad: 1.340330203110467e-07
+    average_torso_yaw_rad: 4.2381085126573514e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 6.320349323841542e-11
-    touchdown_foot_height_m: 5.892730747802943e-12
-    impact_velocity_xy_mps: 1.3204836529778774e-12
+    touchdown_foot_pitch_rad: 8.418379862933122e-14
+    touchdown_foot_height_m: 1.108696467966297e-13
+    impact_velocity_xy_mps: 8.565008077776604e-12
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 4.529709940470639e-14
-  worst_violation: 1.3161918102888963e-05
+    unit_quaternion: 2.220446049250313e-16
+  worst_violation: 4.2381085126573514e-07
   forward_simulation:
-    pelvis_deviation_m: 1.2233184188642394e-05
-    swing_foot_deviation_m: 0.00014266691052024054
-    forward_sim_deviation_m: 0.00014266691052024054
-    integrator_steps: 98
-  forward_sim_deviation_m: 0.00014266691052024054
-  periodicity_residual: 1.355981333328593e-06
-  dynamics_residual_N: 0.3340098637256368
+    pelvis_deviation_m: 2.0163789895489812e-07
+    swing_foot_deviation_m: 1.9262282856541926e-06
+    forward_sim_deviation_m: 1.9262282856541926e-06
+    integrator_steps: 104
+  forward_sim_deviation_m: 1.9262282856541926e-06
+  periodicity_residual: 3.953522176303181e-09
+  dynamics_residual_N: 0.06973265478433177
   pair:
-    periodicity_a_to_b: 1.355981333328593e-06
-    periodicity_b_to_a: 2.1980017472778002e-08
+    periodicity_a_to_b: 3.546625104711154e-09
+    periodicity_b_to_a: 3.953522176303181e-09
     average_sagittal_velocity_mps: -0.8000000000000002
     average_lateral_velocity_mps: 0.3
     average_sagittal_velocity_error_mps: 1.1102230246251565e-16
@@ -92,7 +94,7 @@ validation:
 initial_guess: warm-primal-dual
 partner: gait_m0_80_vy_m0_30_h_m0_10
 step_cost:
-  total: 4440.051500633518
-  torque: 4256.288495805616
-  posture: 183.7630048279022
-problem_key: 8e27e283544377a5
+  total: 4434.833533434295
+  torque: 4249.466206755742
+  posture: 185.3673266785525
+problem_key: c080beee4b8f26d9

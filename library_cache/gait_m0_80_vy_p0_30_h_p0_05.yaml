@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.3
   step_height_m: 0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,56 +45,56 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 15
-solve_time_s: 15.370021592003468
-dynamics_time_s: 4.5346626799946534
+iterations: 22
+solve_time_s: 13.333040743003949
+dynamics_time_s: 3.4041798589896644
 cost:
-  total: 4410.222842634993
-  torque: 4241.035695238053
-  posture: 169.18714739693976
+  total: 4400.576284392097
+  torque: 4230.11154405471
+  posture: 170.4647403373864
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 3.1515676537918758e-06
-    stance_foot_height_m: 1.7549623803764236e-06
-    rod_closure_m: 3.593003672364148e-10
-    friction_cone_N: 2.906690184094232e-08
+    stance_foot_drift_m: 1.792903192299189e-07
+    stance_foot_height_m: 1.1266626079309283e-07
+    rod_closure_m: 8.450318222941178e-11
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
     joint_limits_rad: 0.0
     joint_speed_limits_radps: 0.0
-    foot_distance_m: 0.0
+    foot_distance_m: 2.2152387564533527e-05
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.3629623960931647e-05
-    average_torso_yaw_rad: 4.5305004001984766e-07
+    swing_foot_pitch_rad: 1.078431980715199e-07
+    average_torso_yaw_rad: 4.408288155908005e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 4.725181714586993e-11
-    touchdown_foot_height_m: 4.673247899766864e-12
-    impact_velocity_xy_mps: 4.474365929846291e-11
+    touchdown_foot_pitch_rad: 1.241193832532077e-12
+    touchdown_foot_height_m: 1.346769917809354e-13
+    impact_velocity_xy_mps: 1.0172862552337847e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 2.6356694604601216e-13
-  worst_violation: 1.3629623960931647e-05
+    unit_quaternion: 1.9984014443252818e-15
+  worst_violation: 2.2152387564533527e-05
   forward_simulation:
-    pelvis_deviation_m: 1.875162070234414e-05
-    swing_foot_deviation_m: 0.0002624516503820912
-    forward_sim_deviation_m: 0.0002624516503820912
-    integrator_steps: 101
-  forward_sim_deviation_m: 0.0002624516503820912
-  periodicity_residual: 3.3012739375504196e-07
-  dynamics_residual_N: 0.4896188648312503
+    pelvis_deviation_m: 3.6399599110130143e-07
+    swing_foot_deviation_m: 3.110597084532891e-06
+    forward_sim_deviation_m: 3.110597084532891e-06
+    integrator_steps: 106
+  forward_sim_deviation_m: 3.110597084532891e-06
+  periodicity_residual: 4.016873278445132e-09
+  dynamics_residual_N: 0.05577891919033462
   pair:
-    periodicity_a_to_b: 3.3012739375504196e-07
-    periodicity_b_to_a: 2.29015079122874e-08
-    average_sagittal_velocity_mps: -0.8000000000000004
-    average_lateral_velocity_mps: 0.30000000000000016
-    average_sagittal_velocity_error_mps: 3.3306690738754696e-16
-    average_lateral_velocity_error_mps: 1.6653345369377348e-16
+    periodicity_a_to_b: 3.7004320718736494e-09
+    periodicity_b_to_a: 4.016873278445132e-09
+    average_sagittal_velocity_mps: -0.8000000000000002
+    average_lateral_velocity_mps: 0.30000000000000004
+    average_sagittal_velocity_error_mps: 1.1102230246251565e-16
+    average_lateral_velocity_error_mps: 5.551115123125783e-17
 initial_guess: warm-primal-dual
 partner: gait_m0_80_vy_m0_30_h_p0_05
 step_cost:
-  total: 4492.178945135913
-  torque: 4317.29936391985
-  posture: 174.8795812160626
-problem_key: cbe908eea5fe98a8
+  total: 4481.66430571253
+  torque: 4304.680045897365
+  posture: 176.9842598151653
+problem_key: fda8e61c339f2bf9

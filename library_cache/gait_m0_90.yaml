@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.0
   step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -44,18 +46,18 @@ solver_status: Algorithm terminated successfully at a locally optimal point, sat
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
 iterations: 14
-solve_time_s: 3.878643200005172
-dynamics_time_s: 1.3957344440277666
+solve_time_s: 2.871361553996394
+dynamics_time_s: 0.8994821309897816
 cost:
-  total: 3949.858275945399
-  torque: 3818.446225742389
-  posture: 131.41205020301
+  total: 3942.408238015011
+  torque: 3810.483369442628
+  posture: 131.9248685723834
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.001892552241924e-06
-    stance_foot_height_m: 1.3619382355847809e-06
-    rod_closure_m: 1.8025181347525177e-10
+    stance_foot_drift_m: 1.75304775508478e-07
+    stance_foot_height_m: 1.7531905573825446e-07
+    rod_closure_m: 5.2647664006144623e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,23 +67,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.846021515584604e-06
-    average_torso_yaw_rad: 4.1325373210032365e-07
+    swing_foot_pitch_rad: 1.5566954382295736e-07
+    average_torso_yaw_rad: 3.9687573012486474e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 2.709204917140523e-10
-    touchdown_foot_height_m: 2.62618329860409e-11
-    impact_velocity_xy_mps: 1.8732439210911167e-11
+    touchdown_foot_pitch_rad: 1.8120586525605877e-10
+    touchdown_foot_height_m: 1.7055530598941715e-11
+    impact_velocity_xy_mps: 1.578921680900347e-10
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 9.992007221626409e-16
-    unit_quaternion: 8.186784583585904e-13
-  worst_violation: 9.846021515584604e-06
+    average_sagittal_velocity_mps: 2.1094237467877974e-15
+    unit_quaternion: 4.690470234436361e-12
+  worst_violation: 3.9687573012486474e-07
   forward_simulation:
-    pelvis_deviation_m: 1.1475695303616394e-05
-    swing_foot_deviation_m: 0.00016547169097069506
-    forward_sim_deviation_m: 0.00016547169097069506
-    integrator_steps: 104
-  forward_sim_deviation_m: 0.00016547169097069506
-  periodicity_residual: 4.605221221032352e-08
-  dynamics_residual_N: 0.48258036447258235
+    pelvis_deviation_m: 1.7290220636857133e-07
+    swing_foot_deviation_m: 2.153865022894716e-06
+    forward_sim_deviation_m: 2.153865022894716e-06
+    integrator_steps: 98
+  forward_sim_deviation_m: 2.153865022894716e-06
+  periodicity_residual: 4.251812735223126e-09
+  dynamics_residual_N: 0.09958704076758451
 initial_guess: warm-primal-dual
-problem_key: dd7a95af6fa76aa7
+problem_key: 867777dd778fe2b2

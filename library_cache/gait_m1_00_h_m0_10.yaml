@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.0
   step_height_m: -0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 29
-solve_time_s: 5.621707853999396
-dynamics_time_s: 1.4306469510338502
+iterations: 14
+solve_time_s: 1.934705818996008
+dynamics_time_s: 0.607981517976441
 cost:
-  total: 4532.262579662536
-  torque: 4388.106301635975
-  posture: 144.15627802656135
+  total: 4523.481478629266
+  torque: 4378.338267873206
+  posture: 145.14321075606077
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 3.064718923487253e-06
-    stance_foot_height_m: 2.561562010360008e-06
-    rod_closure_m: 2.0028501079849548e-10
-    friction_cone_N: 2.073356462533421e-09
+    stance_foot_drift_m: 1.8543257661318702e-07
+    stance_foot_height_m: 1.8546391088863912e-07
+    rod_closure_m: 1.0667511318729339e-10
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,23 +67,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.1601252142201894e-05
-    average_torso_yaw_rad: 2.6075763770233226e-07
+    swing_foot_pitch_rad: 1.7234151813929125e-07
+    average_torso_yaw_rad: 2.7334878745493424e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 2.1522725953539763e-11
-    touchdown_foot_height_m: 2.1563306695782103e-12
-    impact_velocity_xy_mps: 5.857536677922326e-13
+    touchdown_foot_pitch_rad: 2.4400363714361317e-10
+    touchdown_foot_height_m: 3.408484605671447e-11
+    impact_velocity_xy_mps: 2.5399987668706103e-11
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 1.1102230246251565e-16
-    unit_quaternion: 5.981881656680343e-13
-  worst_violation: 1.1601252142201894e-05
+    average_sagittal_velocity_mps: 1.5543122344752192e-15
+    unit_quaternion: 1.638467139741806e-12
+  worst_violation: 2.7334878745493424e-07
   forward_simulation:
-    pelvis_deviation_m: 1.5004768121683447e-05
-    swing_foot_deviation_m: 0.0001579374093040636
-    forward_sim_deviation_m: 0.0001579374093040636
-    integrator_steps: 99
-  forward_sim_deviation_m: 0.0001579374093040636
-  periodicity_residual: 4.278508891619737e-08
-  dynamics_residual_N: 0.31323131076841193
+    pelvis_deviation_m: 1.878270726978442e-07
+    swing_foot_deviation_m: 2.077370178251939e-06
+    forward_sim_deviation_m: 2.077370178251939e-06
+    integrator_steps: 94
+  forward_sim_deviation_m: 2.077370178251939e-06
+  periodicity_residual: 4.040074719213749e-09
+  dynamics_residual_N: 0.12106022089123059
 initial_guess: warm-primal-dual
-problem_key: 830197ab8ce64b64
+problem_key: 9e0862e5db1a0343

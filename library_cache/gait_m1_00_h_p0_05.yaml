@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.0
   step_height_m: 0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 13
-solve_time_s: 2.1793368330036174
-dynamics_time_s: 0.7040582409972558
+iterations: 16
+solve_time_s: 2.3252650709982845
+dynamics_time_s: 0.7162644619893399
 cost:
-  total: 4479.637085041795
-  torque: 4348.930504328424
-  posture: 130.7065807133716
+  total: 4467.74098776875
+  torque: 4336.848482919834
+  posture: 130.8925048489158
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.5532140103257106e-06
-    stance_foot_height_m: 1.9585133342256422e-06
-    rod_closure_m: 2.9674929180600884e-10
-    friction_cone_N: 2.7026288654472268e-09
+    stance_foot_drift_m: 1.8095079087898647e-07
+    stance_foot_height_m: 1.8044612145468042e-07
+    rod_closure_m: 8.306610954633697e-11
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,23 +67,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.2826218589233322e-05
-    average_torso_yaw_rad: 2.622775691486605e-07
+    swing_foot_pitch_rad: 1.6482924386934057e-07
+    average_torso_yaw_rad: 2.5051579414310694e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 2.6266140860429116e-11
-    touchdown_foot_height_m: 2.402716914318148e-12
-    impact_velocity_xy_mps: 9.230394226733551e-13
+    touchdown_foot_pitch_rad: 1.9898050251920666e-11
+    touchdown_foot_height_m: 1.9620555180566157e-12
+    impact_velocity_xy_mps: 1.0082230189611963e-11
     impact_velocity_z_mps: 0.0
     average_sagittal_velocity_mps: 2.220446049250313e-16
-    unit_quaternion: 1.3344880755994382e-13
-  worst_violation: 1.2826218589233322e-05
+    unit_quaternion: 1.2101430968414206e-13
+  worst_violation: 2.5051579414310694e-07
   forward_simulation:
-    pelvis_deviation_m: 2.1659619271052783e-05
-    swing_foot_deviation_m: 0.0002760475001287714
-    forward_sim_deviation_m: 0.0002760475001287714
-    integrator_steps: 104
-  forward_sim_deviation_m: 0.0002760475001287714
-  periodicity_residual: 6.385009798659524e-08
-  dynamics_residual_N: 0.4073236838138019
+    pelvis_deviation_m: 1.4963663679999645e-07
+    swing_foot_deviation_m: 1.8921232643691816e-06
+    forward_sim_deviation_m: 1.8921232643691816e-06
+    integrator_steps: 101
+  forward_sim_deviation_m: 1.8921232643691816e-06
+  periodicity_residual: 3.927022373950706e-09
+  dynamics_residual_N: 0.11407713077564274
 initial_guess: warm-primal-dual
-problem_key: a57f2be0f12df8e8
+problem_key: 44f6e9482171db06

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.1
   step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -44,18 +46,18 @@ solver_status: Algorithm terminated successfully at a locally optimal point, sat
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
 iterations: 13
-solve_time_s: 9.061275298998225
-dynamics_time_s: 2.5021766479767393
+solve_time_s: 3.721572043999913
+dynamics_time_s: 0.8145289569874876
 cost:
-  total: 4046.272667713135
-  torque: 3910.87236046835
-  posture: 135.40030724478453
+  total: 4037.9589485262886
+  torque: 3902.073932852495
+  posture: 135.88501567379387
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.248883191988127e-06
-    stance_foot_height_m: 1.3067622947962598e-06
-    rod_closure_m: 1.7513734906771106e-10
+    stance_foot_drift_m: 1.705896692238973e-07
+    stance_foot_height_m: 1.702833693981165e-07
+    rod_closure_m: 5.841505057446739e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.662467273992403e-06
-    average_torso_yaw_rad: 2.62849503059482e-07
+    swing_foot_pitch_rad: 1.6821042940872777e-07
+    average_torso_yaw_rad: 2.5081350916089304e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.7433525784202706e-13
-    touchdown_foot_height_m: 6.249792350310202e-13
-    impact_velocity_xy_mps: 2.731148640577885e-14
+    touchdown_foot_pitch_rad: 3.783027353887321e-11
+    touchdown_foot_height_m: 3.4650685099002487e-12
+    impact_velocity_xy_mps: 1.3818047400748767e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 4.6629367034256575e-15
-  worst_violation: 9.662467273992403e-06
+    unit_quaternion: 2.398081733190338e-14
+  worst_violation: 2.5081350916089304e-07
   forward_simulation:
-    pelvis_deviation_m: 1.4471414348016104e-05
-    swing_foot_deviation_m: 0.00018822082115326868
-    forward_sim_deviation_m: 0.00018822082115326868
-    integrator_steps: 104
-  forward_sim_deviation_m: 0.00018822082115326868
-  periodicity_residual: 5.245130598741099e-07
-  dynamics_residual_N: 0.42784368863328837
+    pelvis_deviation_m: 1.321026777669277e-07
+    swing_foot_deviation_m: 6.26867531241716e-07
+    forward_sim_deviation_m: 6.26867531241716e-07
+    integrator_steps: 99
+  forward_sim_deviation_m: 6.26867531241716e-07
+  periodicity_residual: 4.327424446559647e-09
+  dynamics_residual_N: 0.17832794458755608
   pair:
-    periodicity_a_to_b: 3.534732329057988e-08
-    periodicity_b_to_a: 5.245130598741099e-07
-    average_sagittal_velocity_mps: -1.0
-    average_lateral_velocity_mps: -0.09999999999999995
-    average_sagittal_velocity_error_mps: 0.0
-    average_lateral_velocity_error_mps: 5.551115123125783e-17
+    periodicity_a_to_b: 4.327424446559647e-09
+    periodicity_b_to_a: 4.1722688082224124e-09
+    average_sagittal_velocity_mps: -1.0000000000000002
+    average_lateral_velocity_mps: -0.09999999999999991
+    average_sagittal_velocity_error_mps: 2.220446049250313e-16
+    average_lateral_velocity_error_mps: 9.71445146547012e-17
 initial_guess: warm-primal-dual from one step
 partner: gait_m1_00_vy_p0_10
 step_cost:
-  total: 4030.3244482476607
-  torque: 3896.486632477287
-  posture: 133.83781577037357
-problem_key: 709a304ba747a4aa
+  total: 4020.7430725012464
+  torque: 3886.6088070142932
+  posture: 134.13426548695293
+problem_key: 7ca3e4358c6f71ed

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.2
   step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 39
-solve_time_s: 17.188220442003512
-dynamics_time_s: 4.642193023013533
+iterations: 15
+solve_time_s: 4.298098490995471
+dynamics_time_s: 1.0087935000337893
 cost:
-  total: 4074.283729345195
-  torque: 3926.128446865596
-  posture: 148.15528247959892
+  total: 4066.21320433272
+  torque: 3917.3945959151233
+  posture: 148.81860841759664
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.15334168740533e-06
-    stance_foot_height_m: 1.2777564965330002e-06
-    rod_closure_m: 1.6998147334135183e-10
+    stance_foot_drift_m: 1.5357610545774225e-07
+    stance_foot_height_m: 1.4021952568499252e-07
+    rod_closure_m: 6.080791425944199e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.0475651870593766e-05
-    average_torso_yaw_rad: 2.4849016245272887e-07
+    swing_foot_pitch_rad: 1.9812166608937128e-07
+    average_torso_yaw_rad: 2.38630739865563e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 3.8483453881924426e-13
-    touchdown_foot_height_m: 7.788075739867395e-13
-    impact_velocity_xy_mps: 1.9317880628477724e-14
+    touchdown_foot_pitch_rad: 3.0075457748406376e-11
+    touchdown_foot_height_m: 3.1344232764851654e-12
+    impact_velocity_xy_mps: 1.643740005219385e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 7.327471962526033e-15
-  worst_violation: 1.0475651870593766e-05
+    unit_quaternion: 2.6134649999676185e-13
+  worst_violation: 2.38630739865563e-07
   forward_simulation:
-    pelvis_deviation_m: 1.3140593018650168e-05
-    swing_foot_deviation_m: 0.00016358821333523906
-    forward_sim_deviation_m: 0.00016358821333523906
-    integrator_steps: 104
-  forward_sim_deviation_m: 0.00016358821333523906
-  periodicity_residual: 1.6578290124302786e-06
-  dynamics_residual_N: 0.4411838496885103
+    pelvis_deviation_m: 7.625830670368407e-08
+    swing_foot_deviation_m: 3.6204194761547754e-07
+    forward_sim_deviation_m: 3.6204194761547754e-07
+    integrator_steps: 100
+  forward_sim_deviation_m: 3.6204194761547754e-07
+  periodicity_residual: 4.311811074853011e-09
+  dynamics_residual_N: 0.17628496626977253
   pair:
-    periodicity_a_to_b: 2.7212870568060765e-08
-    periodicity_b_to_a: 1.6578290124302786e-06
-    average_sagittal_velocity_mps: -1.0
-    average_lateral_velocity_mps: -0.20000000000000007
-    average_sagittal_velocity_error_mps: 0.0
-    average_lateral_velocity_error_mps: 5.551115123125783e-17
+    periodicity_a_to_b: 4.311811074853011e-09
+    periodicity_b_to_a: 4.00861949190201e-09
+    average_sagittal_velocity_mps: -0.9999999999999994
+    average_lateral_velocity_mps: -0.2000000000000004
+    average_sagittal_velocity_error_mps: 5.551115123125783e-16
+    average_lateral_velocity_error_mps: 3.885780586188048e-16
 initial_guess: warm-primal-dual
 partner: gait_m1_00_vy_p0_20
 step_cost:
-  total: 4049.8158808064295
-  torque: 3904.62804848769
-  posture: 145.18783231873942
-problem_key: 5022dc9c03151c96
+  total: 4040.2184920008563
+  torque: 3894.7375080610473
+  posture: 145.4809839398091
+problem_key: 16a1844187a4f593

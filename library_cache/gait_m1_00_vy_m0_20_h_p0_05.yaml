@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.2
   step_height_m: 0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 15
-solve_time_s: 10.700377778994152
-dynamics_time_s: 2.9460411360050784
+iterations: 14
+solve_time_s: 3.753880622003635
+dynamics_time_s: 0.8490489909963799
 cost:
-  total: 4516.844364566489
-  torque: 4368.49979090156
-  posture: 148.3445736649287
+  total: 4505.257201062073
+  torque: 4356.344727621459
+  posture: 148.9124734406144
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.0660101364977645e-06
-    stance_foot_height_m: 2.066013393295374e-06
-    rod_closure_m: 2.6198954117262474e-10
+    stance_foot_drift_m: 1.4307357018572553e-07
+    stance_foot_height_m: 1.3022174921717422e-07
+    rod_closure_m: 1.3020429179277926e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.2737553719300644e-05
-    average_torso_yaw_rad: 2.3007803820777536e-07
+    swing_foot_pitch_rad: 2.0312094850178174e-07
+    average_torso_yaw_rad: 2.100953025788166e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 2.5883733170247104e-13
-    touchdown_foot_height_m: 7.573178195663388e-13
-    impact_velocity_xy_mps: 6.639133687258436e-14
+    touchdown_foot_pitch_rad: 5.2978782085705594e-11
+    touchdown_foot_height_m: 4.715304535718445e-12
+    impact_velocity_xy_mps: 1.1657112775065315e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 6.217248937900877e-15
-  worst_violation: 1.2737553719300644e-05
+    unit_quaternion: 7.267519919196275e-13
+  worst_violation: 2.100953025788166e-07
   forward_simulation:
-    pelvis_deviation_m: 2.0365372188684988e-05
-    swing_foot_deviation_m: 0.00023676629198391032
-    forward_sim_deviation_m: 0.00023676629198391032
-    integrator_steps: 104
-  forward_sim_deviation_m: 0.00023676629198391032
-  periodicity_residual: 1.938454855410221e-06
-  dynamics_residual_N: 0.453916616619054
+    pelvis_deviation_m: 1.5325005914916835e-07
+    swing_foot_deviation_m: 4.40854945760905e-06
+    forward_sim_deviation_m: 4.40854945760905e-06
+    integrator_steps: 102
+  forward_sim_deviation_m: 4.40854945760905e-06
+  periodicity_residual: 4.195777281168489e-09
+  dynamics_residual_N: 0.08750351250063648
   pair:
-    periodicity_a_to_b: 2.8792673911759437e-08
-    periodicity_b_to_a: 1.938454855410221e-06
-    average_sagittal_velocity_mps: -1.0
+    periodicity_a_to_b: 4.195777281168489e-09
+    periodicity_b_to_a: 3.946534321563888e-09
+    average_sagittal_velocity_mps: -1.0000000000000002
     average_lateral_velocity_mps: -0.20000000000000018
-    average_sagittal_velocity_error_mps: 0.0
+    average_sagittal_velocity_error_mps: 2.220446049250313e-16
     average_lateral_velocity_error_mps: 1.6653345369377348e-16
 initial_guess: warm-primal-dual
 partner: gait_m1_00_vy_p0_20_h_p0_05
 step_cost:
-  total: 4459.847462348217
-  torque: 4315.544778939006
-  posture: 144.30268340921057
-problem_key: 8d642392e6741b64
+  total: 4446.7640575055275
+  torque: 4302.683531120287
+  posture: 144.08052638524111
+problem_key: 71f91101a48bcdbe

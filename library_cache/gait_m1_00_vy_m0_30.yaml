@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.3
   step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -44,18 +46,18 @@ solver_status: Algorithm terminated successfully at a locally optimal point, sat
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
 iterations: 19
-solve_time_s: 9.468200725998031
-dynamics_time_s: 2.9806676100124605
+solve_time_s: 4.947454064997146
+dynamics_time_s: 1.1302968920281273
 cost:
-  total: 4121.668197094669
-  torque: 3951.8387422416126
-  posture: 169.82945485305595
+  total: 4113.639478335612
+  torque: 3942.947080073136
+  posture: 170.69239826247622
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.0901213735186053e-06
-    stance_foot_height_m: 1.3352710274694424e-06
-    rod_closure_m: 1.6773926692081886e-10
+    stance_foot_drift_m: 1.27058165690086e-07
+    stance_foot_height_m: 1.2705828278392062e-07
+    rod_closure_m: 7.696143722313309e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.0253550174781375e-05
-    average_torso_yaw_rad: 2.2004580563488724e-07
+    swing_foot_pitch_rad: 2.2509319763917685e-07
+    average_torso_yaw_rad: 2.013788170018762e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 7.582768135848453e-11
-    touchdown_foot_height_m: 6.87551404698894e-12
-    impact_velocity_xy_mps: 6.229926297063315e-12
+    touchdown_foot_pitch_rad: 2.8561621396022285e-12
+    touchdown_foot_height_m: 1.0841119668647536e-12
+    impact_velocity_xy_mps: 6.9669339741729175e-12
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 1.7594148360444706e-11
-  worst_violation: 1.0253550174781375e-05
+    unit_quaternion: 4.440892098500626e-16
+  worst_violation: 2.2509319763917685e-07
   forward_simulation:
-    pelvis_deviation_m: 1.3107389531229834e-05
-    swing_foot_deviation_m: 0.00015551710030301013
-    forward_sim_deviation_m: 0.00015551710030301013
-    integrator_steps: 103
-  forward_sim_deviation_m: 0.00015551710030301013
-  periodicity_residual: 2.971600827905707e-07
-  dynamics_residual_N: 0.4564345787538997
+    pelvis_deviation_m: 1.4380952133153311e-07
+    swing_foot_deviation_m: 2.5949113181594117e-06
+    forward_sim_deviation_m: 2.5949113181594117e-06
+    integrator_steps: 97
+  forward_sim_deviation_m: 2.5949113181594117e-06
+  periodicity_residual: 4.233595085612052e-09
+  dynamics_residual_N: 0.2716093001422646
   pair:
-    periodicity_a_to_b: 2.5059213537570457e-08
-    periodicity_b_to_a: 2.971600827905707e-07
-    average_sagittal_velocity_mps: -0.9999999999999994
-    average_lateral_velocity_mps: -0.3000000000000001
-    average_sagittal_velocity_error_mps: 5.551115123125783e-16
-    average_lateral_velocity_error_mps: 1.1102230246251565e-16
+    periodicity_a_to_b: 4.233595085612052e-09
+    periodicity_b_to_a: 3.804727990996959e-09
+    average_sagittal_velocity_mps: -1.0
+    average_lateral_velocity_mps: -0.3
+    average_sagittal_velocity_error_mps: 0.0
+    average_lateral_velocity_error_mps: 0.0
 initial_guess: warm-primal-dual
 partner: gait_m1_00_vy_p0_30
 step_cost:
-  total: 4094.6377803681394
-  torque: 3928.97979353801
-  posture: 165.65798683012912
-problem_key: 23b6b39c1cf1ae94
+  total: 4085.8232311106167
+  torque: 3920.0438097269052
+  posture: 165.7794213837115
+problem_key: d4c6ed0c06868b3b

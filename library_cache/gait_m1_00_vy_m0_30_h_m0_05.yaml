@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.3
   step_height_m: -0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 26
-solve_time_s: 23.06206973100052
-dynamics_time_s: 7.118200654898828
+iterations: 14
+solve_time_s: 3.6663015310041374
+dynamics_time_s: 0.8320901929910178
 cost:
-  total: 4356.458731409356
-  torque: 4178.251088852796
-  posture: 178.2076425565598
+  total: 4348.500308360544
+  torque: 4169.1873021504725
+  posture: 179.31300621007176
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.565342729396458e-06
-    stance_foot_height_m: 1.798441457354083e-06
-    rod_closure_m: 1.887758838137188e-10
+    stance_foot_drift_m: 1.3546690615789947e-07
+    stance_foot_height_m: 1.3546702253008913e-07
+    rod_closure_m: 8.680700602781144e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.0765246438706645e-05
-    average_torso_yaw_rad: 2.3153247350176515e-07
+    swing_foot_pitch_rad: 2.239278701186594e-07
+    average_torso_yaw_rad: 2.4460150645179077e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 4.778902595158441e-13
-    touchdown_foot_height_m: 9.159339953157541e-13
-    impact_velocity_xy_mps: 2.375877272697835e-14
+    touchdown_foot_pitch_rad: 1.1486950934899251e-12
+    touchdown_foot_height_m: 9.35237998156424e-13
+    impact_velocity_xy_mps: 8.56289691930634e-12
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 6.217248937900877e-15
-  worst_violation: 1.0765246438706645e-05
+    unit_quaternion: 2.220446049250313e-16
+  worst_violation: 2.4460150645179077e-07
   forward_simulation:
-    pelvis_deviation_m: 1.4767714959870112e-05
-    swing_foot_deviation_m: 0.00015607000768559913
-    forward_sim_deviation_m: 0.00015607000768559913
-    integrator_steps: 100
-  forward_sim_deviation_m: 0.00015607000768559913
-  periodicity_residual: 1.8027289832023285e-06
-  dynamics_residual_N: 0.3965039258574272
+    pelvis_deviation_m: 1.8504618222858494e-07
+    swing_foot_deviation_m: 2.49192004547093e-06
+    forward_sim_deviation_m: 2.49192004547093e-06
+    integrator_steps: 94
+  forward_sim_deviation_m: 2.49192004547093e-06
+  periodicity_residual: 4.149529053698586e-09
+  dynamics_residual_N: 0.20847658423221738
   pair:
-    periodicity_a_to_b: 2.483082117699098e-08
-    periodicity_b_to_a: 1.8027289832023285e-06
+    periodicity_a_to_b: 4.149529053698586e-09
+    periodicity_b_to_a: 3.7034316724415817e-09
     average_sagittal_velocity_mps: -1.0
-    average_lateral_velocity_mps: -0.30000000000000016
+    average_lateral_velocity_mps: -0.3
     average_sagittal_velocity_error_mps: 0.0
-    average_lateral_velocity_error_mps: 1.6653345369377348e-16
+    average_lateral_velocity_error_mps: 0.0
 initial_guess: warm-primal-dual
 partner: gait_m1_00_vy_p0_30_h_m0_05
 step_cost:
-  total: 4399.60658667074
-  torque: 4221.6023792284595
-  posture: 178.00420744228052
-problem_key: 50a962172da0cb2e
+  total: 4390.540167425418
+  torque: 4212.074121303632
+  posture: 178.46604612178612
+problem_key: aa61a4e49f77b142

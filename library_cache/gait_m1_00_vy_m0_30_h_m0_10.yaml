@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.3
   step_height_m: -0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 18
-solve_time_s: 9.345850502999383
-dynamics_time_s: 3.0792422969752806
+iterations: 14
+solve_time_s: 4.830531908999546
+dynamics_time_s: 1.2308827050001128
 cost:
-  total: 4620.485858849705
-  torque: 4432.623243436099
-  posture: 187.86261541360602
+  total: 4612.376158759111
+  torque: 4423.277704273445
+  posture: 189.09845448566625
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.711111985340131e-06
-    stance_foot_height_m: 2.2430588591804135e-06
-    rod_closure_m: 2.1224400015285028e-10
+    stance_foot_drift_m: 1.3294278360803657e-07
+    stance_foot_height_m: 1.3294506528982453e-07
+    rod_closure_m: 1.1239387198713757e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.096164119902218e-05
-    average_torso_yaw_rad: 1.7859190148657514e-07
+    swing_foot_pitch_rad: 2.191422576450785e-07
+    average_torso_yaw_rad: 1.964395846898795e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 2.576835839896873e-12
-    touchdown_foot_height_m: 1.1056155990729621e-12
-    impact_velocity_xy_mps: 2.69428923616033e-11
+    touchdown_foot_pitch_rad: 2.459551417231811e-11
+    touchdown_foot_height_m: 2.5927593405583593e-12
+    impact_velocity_xy_mps: 1.4633579070721936e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 3.3009150968155154e-12
-  worst_violation: 1.096164119902218e-05
+    unit_quaternion: 1.1679546219056647e-13
+  worst_violation: 2.191422576450785e-07
   forward_simulation:
-    pelvis_deviation_m: 1.4770481395169957e-05
-    swing_foot_deviation_m: 0.0001303969032159276
-    forward_sim_deviation_m: 0.0001303969032159276
-    integrator_steps: 99
-  forward_sim_deviation_m: 0.0001303969032159276
-  periodicity_residual: 2.078653874915126e-06
-  dynamics_residual_N: 0.3344137859118135
+    pelvis_deviation_m: 2.237137361730855e-07
+    swing_foot_deviation_m: 2.742921007004269e-06
+    forward_sim_deviation_m: 2.742921007004269e-06
+    integrator_steps: 96
+  forward_sim_deviation_m: 2.742921007004269e-06
+  periodicity_residual: 4.22428181323653e-09
+  dynamics_residual_N: 0.19669690425623543
   pair:
-    periodicity_a_to_b: 2.4550410371304565e-08
-    periodicity_b_to_a: 2.078653874915126e-06
-    average_sagittal_velocity_mps: -1.0000000000000004
-    average_lateral_velocity_mps: -0.30000000000000066
-    average_sagittal_velocity_error_mps: 4.440892098500626e-16
-    average_lateral_velocity_error_mps: 6.661338147750939e-16
+    periodicity_a_to_b: 4.22428181323653e-09
+    periodicity_b_to_a: 3.742582133092753e-09
+    average_sagittal_velocity_mps: -1.0000000000000007
+    average_lateral_velocity_mps: -0.29999999999999993
+    average_sagittal_velocity_error_mps: 6.661338147750939e-16
+    average_lateral_velocity_error_mps: 5.551115123125783e-17
 initial_guess: warm-primal-dual
 partner: gait_m1_00_vy_p0_30_h_m0_10
 step_cost:
-  total: 4664.166600291777
-  torque: 4476.251248534357
-  posture: 187.91535175742086
-problem_key: ad442ba666d10867
+  total: 4654.627996134434
+  torque: 4466.165787601064
+  posture: 188.46220853337027
+problem_key: d0a0119faaca90f1

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.3
   step_height_m: 0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 33
-solve_time_s: 30.048065190996567
-dynamics_time_s: 8.080575693020364
+iterations: 13
+solve_time_s: 7.469484453002224
+dynamics_time_s: 1.8981626760214567
 cost:
-  total: 4988.396338122062
-  torque: 4814.3144961394555
-  posture: 174.08184198260744
+  total: 4972.757373418635
+  torque: 4799.489101388632
+  posture: 173.26827203000272
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.5441633177275547e-06
-    stance_foot_height_m: 2.5441752817892405e-06
-    rod_closure_m: 3.3191716042324515e-10
+    stance_foot_drift_m: 1.4991438089528852e-07
+    stance_foot_height_m: 1.4990857900160082e-07
+    rod_closure_m: 2.1866231048051077e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 2.0711945260686872e-05
-    average_torso_yaw_rad: 1.8158160924744773e-07
+    swing_foot_pitch_rad: 2.1147993200022238e-07
+    average_torso_yaw_rad: 1.440240680796595e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 5.531718999309508e-11
-    touchdown_foot_height_m: 4.9333176432853065e-12
-    impact_velocity_xy_mps: 1.6917335587951499e-12
+    touchdown_foot_pitch_rad: 5.1833349313334534e-11
+    touchdown_foot_height_m: 6.054157175583441e-12
+    impact_velocity_xy_mps: 1.1383286674382376e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 1.241229341530925e-13
-  worst_violation: 2.0711945260686872e-05
+    unit_quaternion: 7.038813976123492e-14
+  worst_violation: 2.1147993200022238e-07
   forward_simulation:
-    pelvis_deviation_m: 2.3192415432653736e-05
-    swing_foot_deviation_m: 0.00025129346814758454
-    forward_sim_deviation_m: 0.00025129346814758454
-    integrator_steps: 105
-  forward_sim_deviation_m: 0.00025129346814758454
-  periodicity_residual: 5.032385807623996e-06
-  dynamics_residual_N: 0.41765536028532324
+    pelvis_deviation_m: 4.040128509018577e-07
+    swing_foot_deviation_m: 8.134437936204457e-06
+    forward_sim_deviation_m: 8.134437936204457e-06
+    integrator_steps: 106
+  forward_sim_deviation_m: 8.134437936204457e-06
+  periodicity_residual: 4.180551016474965e-09
+  dynamics_residual_N: 0.2703141988855329
   pair:
-    periodicity_a_to_b: 2.7160443449858462e-08
-    periodicity_b_to_a: 5.032385807623996e-06
-    average_sagittal_velocity_mps: -0.9999999999999998
-    average_lateral_velocity_mps: -0.29999999999999977
-    average_sagittal_velocity_error_mps: 2.220446049250313e-16
-    average_lateral_velocity_error_mps: 2.220446049250313e-16
+    periodicity_a_to_b: 4.180551016474965e-09
+    periodicity_b_to_a: 3.878593002326625e-09
+    average_sagittal_velocity_mps: -1.0
+    average_lateral_velocity_mps: -0.2999999999999999
+    average_sagittal_velocity_error_mps: 0.0
+    average_lateral_velocity_error_mps: 1.1102230246251565e-16
 initial_guess: warm-primal-dual
 partner: gait_m1_00_vy_p0_30_h_p0_10
 step_cost:
-  total: 4898.493587006233
-  torque: 4731.582094079629
-  posture: 166.91149292660367
-problem_key: c37f7d0356d3d12b
+  total: 4879.314518115395
+  torque: 4714.822321793483
+  posture: 164.49219632191185
+problem_key: 9717a6e6f5346c79

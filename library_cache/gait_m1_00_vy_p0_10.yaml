@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.1
   step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -44,19 +46,19 @@ solver_status: Algorithm terminated successfully at a locally optimal point, sat
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
 iterations: 13
-solve_time_s: 7.731663790000312
-dynamics_time_s: 2.0276935020374367
+solve_time_s: 3.1214869120012736
+dynamics_time_s: 0.7318575920144212
 cost:
-  total: 4046.2726677131436
-  torque: 3910.87236046784
-  posture: 135.40030724530408
+  total: 4037.958948515058
+  torque: 3902.073932846105
+  posture: 135.88501566895297
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.9914851350509863e-06
-    stance_foot_height_m: 1.3799429436842092e-06
-    rod_closure_m: 2.0226531560751937e-10
-    friction_cone_N: 1.4831950566252021e-08
+    stance_foot_drift_m: 2.027530535408939e-07
+    stance_foot_height_m: 2.0275602488628586e-07
+    rod_closure_m: 5.7162052868875435e-11
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.0757318681544246e-05
-    average_torso_yaw_rad: 2.629303686222089e-07
+    swing_foot_pitch_rad: 1.5286038683719673e-07
+    average_torso_yaw_rad: 2.511159413862065e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 4.103606101985285e-11
-    touchdown_foot_height_m: 3.750395827228914e-12
-    impact_velocity_xy_mps: 4.1287459562333595e-13
+    touchdown_foot_pitch_rad: 3.957350676408182e-11
+    touchdown_foot_height_m: 3.592737218838238e-12
+    impact_velocity_xy_mps: 1.2694505169275061e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 1.1324274851176597e-14
-  worst_violation: 1.0757318681544246e-05
+    unit_quaternion: 2.957634137601417e-13
+  worst_violation: 2.511159413862065e-07
   forward_simulation:
-    pelvis_deviation_m: 1.5863424388555738e-05
-    swing_foot_deviation_m: 0.00022355390788126892
-    forward_sim_deviation_m: 0.00022355390788126892
-    integrator_steps: 104
-  forward_sim_deviation_m: 0.00022355390788126892
-  periodicity_residual: 5.245130587638869e-07
-  dynamics_residual_N: 0.42884975993693963
+    pelvis_deviation_m: 2.958131512348627e-07
+    swing_foot_deviation_m: 1.2708480494860416e-06
+    forward_sim_deviation_m: 1.2708480494860416e-06
+    integrator_steps: 102
+  forward_sim_deviation_m: 1.2708480494860416e-06
+  periodicity_residual: 4.3274836769580105e-09
+  dynamics_residual_N: 0.18420190374002843
   pair:
-    periodicity_a_to_b: 5.245130587638869e-07
-    periodicity_b_to_a: 3.534732151422304e-08
-    average_sagittal_velocity_mps: -1.0
-    average_lateral_velocity_mps: 0.09999999999999996
-    average_sagittal_velocity_error_mps: 0.0
-    average_lateral_velocity_error_mps: 4.163336342344337e-17
+    periodicity_a_to_b: 4.172325263063215e-09
+    periodicity_b_to_a: 4.3274836769580105e-09
+    average_sagittal_velocity_mps: -1.0000000000000002
+    average_lateral_velocity_mps: 0.09999999999999991
+    average_sagittal_velocity_error_mps: 2.220446049250313e-16
+    average_lateral_velocity_error_mps: 9.71445146547012e-17
 initial_guess: warm-primal-dual from one step
 partner: gait_m1_00_vy_m0_10
 step_cost:
-  total: 4062.2208871901275
-  torque: 3925.2580884703125
-  posture: 136.96279871981497
-problem_key: aa7e713a0d6b9c09
+  total: 4055.1748245524614
+  torque: 3917.539058724744
+  posture: 137.63576582771762
+problem_key: 55bc99087c56ea28

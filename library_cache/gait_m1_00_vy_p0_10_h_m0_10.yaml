@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.1
   step_height_m: -0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 20
-solve_time_s: 21.212493931001518
-dynamics_time_s: 5.878527149936417
+iterations: 13
+solve_time_s: 3.2558160359985777
+dynamics_time_s: 0.7232416950064362
 cost:
-  total: 4542.106966191948
-  torque: 4393.124502339122
-  posture: 148.98246385282698
+  total: 4533.354776316784
+  torque: 4383.342124292543
+  posture: 150.01265202424162
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 3.1778363661638664e-06
-    stance_foot_height_m: 2.7630269716499845e-06
-    rod_closure_m: 1.581706987607845e-10
-    friction_cone_N: 2.5865141550182742e-08
+    stance_foot_drift_m: 1.870297422906786e-07
+    stance_foot_height_m: 1.8703209069687032e-07
+    rod_closure_m: 1.059500265299107e-10
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.2039379864839656e-05
-    average_torso_yaw_rad: 2.502365485386026e-07
+    swing_foot_pitch_rad: 1.6698184066780187e-07
+    average_torso_yaw_rad: 2.6491302646653413e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.1228670584851219e-11
-    touchdown_foot_height_m: 1.2236323065906163e-12
-    impact_velocity_xy_mps: 1.186863107793812e-13
+    touchdown_foot_pitch_rad: 1.7146202819315642e-11
+    touchdown_foot_height_m: 1.609753996767438e-12
+    impact_velocity_xy_mps: 1.3182177571735565e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 1.1102230246251565e-15
-  worst_violation: 1.2039379864839656e-05
+    unit_quaternion: 4.973799150320701e-14
+  worst_violation: 2.6491302646653413e-07
   forward_simulation:
-    pelvis_deviation_m: 1.5246763855629637e-05
-    swing_foot_deviation_m: 0.00016969822610012948
-    forward_sim_deviation_m: 0.00016969822610012948
-    integrator_steps: 99
-  forward_sim_deviation_m: 0.00016969822610012948
-  periodicity_residual: 1.6672267066919488e-07
-  dynamics_residual_N: 0.3248390772020784
+    pelvis_deviation_m: 3.1448844016155715e-07
+    swing_foot_deviation_m: 2.7357158183551236e-06
+    forward_sim_deviation_m: 2.7357158183551236e-06
+    integrator_steps: 96
+  forward_sim_deviation_m: 2.7357158183551236e-06
+  periodicity_residual: 4.077583715123012e-09
+  dynamics_residual_N: 0.10161705130620291
   pair:
-    periodicity_a_to_b: 1.6672267066919488e-07
-    periodicity_b_to_a: 3.173728657657193e-08
-    average_sagittal_velocity_mps: -1.0
-    average_lateral_velocity_mps: 0.09999999999999999
-    average_sagittal_velocity_error_mps: 0.0
-    average_lateral_velocity_error_mps: 1.3877787807814457e-17
+    periodicity_a_to_b: 3.915684665400931e-09
+    periodicity_b_to_a: 4.077583715123012e-09
+    average_sagittal_velocity_mps: -1.0000000000000002
+    average_lateral_velocity_mps: 0.10000000000000016
+    average_sagittal_velocity_error_mps: 2.220446049250313e-16
+    average_lateral_velocity_error_mps: 1.5265566588595902e-16
 initial_guess: warm-primal-dual from one step
 partner: gait_m1_00_vy_m0_10_h_m0_10
 step_cost:
-  total: 4529.006860270616
-  torque: 4379.885514389688
-  posture: 149.1213458809279
-problem_key: 573eaa008001a249
+  total: 4520.705566096835
+  torque: 4370.50769920626
+  posture: 150.19786689057509
+problem_key: d34187e2f707b1ec

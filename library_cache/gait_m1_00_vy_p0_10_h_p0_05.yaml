@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.1
   step_height_m: 0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,56 +45,56 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 40
-solve_time_s: 19.389455060998444
-dynamics_time_s: 5.460073128931981
+iterations: 13
+solve_time_s: 5.084197506002965
+dynamics_time_s: 1.3024491890173522
 cost:
-  total: 4488.943906390293
-  torque: 4353.844836721577
-  posture: 135.09906966871569
+  total: 4477.107144952851
+  torque: 4341.705589867319
+  posture: 135.40155508553147
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.9497872022499205e-06
-    stance_foot_height_m: 2.010084694609171e-06
-    rod_closure_m: 3.1699365354853626e-10
-    friction_cone_N: 2.188656773015408e-08
+    stance_foot_drift_m: 1.9754444820913042e-07
+    stance_foot_height_m: 1.975476051768732e-07
+    rod_closure_m: 8.293499220712874e-11
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
     joint_limits_rad: 0.0
     joint_speed_limits_radps: 0.0
-    foot_distance_m: 0.0
+    foot_distance_m: 2.365767721512757e-05
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.3098471951357332e-05
-    average_torso_yaw_rad: 2.5134103036252714e-07
+    swing_foot_pitch_rad: 1.556128896382871e-07
+    average_torso_yaw_rad: 2.398082897970416e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 7.541344614519124e-11
-    touchdown_foot_height_m: 7.199345286590386e-12
-    impact_velocity_xy_mps: 5.940786057534453e-13
+    touchdown_foot_pitch_rad: 4.4004335609614545e-11
+    touchdown_foot_height_m: 4.0388456468143374e-12
+    impact_velocity_xy_mps: 1.7382525974163343e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 4.1522341120980855e-14
-  worst_violation: 1.3098471951357332e-05
+    unit_quaternion: 9.392486788328824e-14
+  worst_violation: 2.365767721512757e-05
   forward_simulation:
-    pelvis_deviation_m: 2.2415198473114372e-05
-    swing_foot_deviation_m: 0.0002986494298444222
-    forward_sim_deviation_m: 0.0002986494298444222
+    pelvis_deviation_m: 2.0509845960818196e-07
+    swing_foot_deviation_m: 2.275678474233742e-06
+    forward_sim_deviation_m: 2.275678474233742e-06
     integrator_steps: 103
-  forward_sim_deviation_m: 0.0002986494298444222
-  periodicity_residual: 8.882774246155023e-07
-  dynamics_residual_N: 0.40856192950297654
+  forward_sim_deviation_m: 2.275678474233742e-06
+  periodicity_residual: 4.087664873253516e-09
+  dynamics_residual_N: 0.09454011246881677
   pair:
-    periodicity_a_to_b: 8.882774246155023e-07
-    periodicity_b_to_a: 3.6193256280903086e-08
-    average_sagittal_velocity_mps: -1.0
-    average_lateral_velocity_mps: 0.09999999999999988
-    average_sagittal_velocity_error_mps: 0.0
-    average_lateral_velocity_error_mps: 1.249000902703301e-16
+    periodicity_a_to_b: 3.964521599897353e-09
+    periodicity_b_to_a: 4.087664873253516e-09
+    average_sagittal_velocity_mps: -0.9999999999999998
+    average_lateral_velocity_mps: 0.1000000000000004
+    average_sagittal_velocity_error_mps: 2.220446049250313e-16
+    average_lateral_velocity_error_mps: 3.885780586188048e-16
 initial_guess: warm-primal-dual from one step
 partner: gait_m1_00_vy_m0_10_h_p0_05
 step_cost:
-  total: 4517.48916656852
-  torque: 4380.327115067421
-  posture: 137.16205150109926
-problem_key: 55c3c578208ccc77
+  total: 4506.818946602159
+  torque: 4368.993617842587
+  posture: 137.82532875957156
+problem_key: 92ea92cd7e755236

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.2
   step_height_m: -0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 41
-solve_time_s: 12.66398886800016
-dynamics_time_s: 3.8869744339826866
+iterations: 14
+solve_time_s: 3.591377756005386
+dynamics_time_s: 0.887501544006227
 cost:
-  total: 4308.416808743104
-  torque: 4153.247515013633
-  posture: 155.16929372947118
+  total: 4300.184403301395
+  torque: 4144.016953039843
+  posture: 156.16745026155158
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 3.439956196130134e-06
-    stance_foot_height_m: 2.465689565252227e-06
-    rod_closure_m: 1.4648127155680868e-10
-    friction_cone_N: 2.8222582633687337e-08
+    stance_foot_drift_m: 1.8815606523531203e-07
+    stance_foot_height_m: 1.8815748883960204e-07
+    rod_closure_m: 8.428358011514092e-11
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.2883079189837329e-05
-    average_torso_yaw_rad: 2.6822152968076704e-07
+    swing_foot_pitch_rad: 1.5883421917513685e-07
+    average_torso_yaw_rad: 2.8489826385297463e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.0168905569374595e-10
-    touchdown_foot_height_m: 9.72642105745436e-12
-    impact_velocity_xy_mps: 1.8534011131388084e-12
+    touchdown_foot_pitch_rad: 1.8784723493488148e-11
+    touchdown_foot_height_m: 1.6726411922185491e-12
+    impact_velocity_xy_mps: 1.255786447051932e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 9.481304630298837e-14
-  worst_violation: 1.2883079189837329e-05
+    unit_quaternion: 7.327471962526033e-15
+  worst_violation: 2.8489826385297463e-07
   forward_simulation:
-    pelvis_deviation_m: 1.5808485868133417e-05
-    swing_foot_deviation_m: 0.0002129857229734972
-    forward_sim_deviation_m: 0.0002129857229734972
-    integrator_steps: 100
-  forward_sim_deviation_m: 0.0002129857229734972
-  periodicity_residual: 1.9146923628809986e-06
-  dynamics_residual_N: 0.38266630837457427
+    pelvis_deviation_m: 3.8879543049028515e-07
+    swing_foot_deviation_m: 1.770226088319245e-06
+    forward_sim_deviation_m: 1.770226088319245e-06
+    integrator_steps: 99
+  forward_sim_deviation_m: 1.770226088319245e-06
+  periodicity_residual: 4.200187753156115e-09
+  dynamics_residual_N: 0.07356829053935598
   pair:
-    periodicity_a_to_b: 1.9146923628809986e-06
-    periodicity_b_to_a: 2.7464463425719288e-08
-    average_sagittal_velocity_mps: -0.9999999999999999
-    average_lateral_velocity_mps: 0.1999999999999999
-    average_sagittal_velocity_error_mps: 1.1102230246251565e-16
-    average_lateral_velocity_error_mps: 1.1102230246251565e-16
+    periodicity_a_to_b: 3.889506716703295e-09
+    periodicity_b_to_a: 4.200187753156115e-09
+    average_sagittal_velocity_mps: -1.0
+    average_lateral_velocity_mps: 0.19999999999999996
+    average_sagittal_velocity_error_mps: 0.0
+    average_lateral_velocity_error_mps: 5.551115123125783e-17
 initial_guess: warm-primal-dual
 partner: gait_m1_00_vy_m0_20_h_m0_05
 step_cost:
-  total: 4280.99124758349
-  torque: 4125.592066751774
-  posture: 155.39918083171628
-problem_key: 3e812737cd6cd693
+  total: 4273.712548974648
+  torque: 4117.00609174631
+  posture: 156.70645722833785
+problem_key: 94a67726a6616043

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.2
   step_height_m: -0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 22
-solve_time_s: 18.988644570999895
-dynamics_time_s: 6.156468418921577
+iterations: 14
+solve_time_s: 3.6344437989973812
+dynamics_time_s: 0.8204368229926331
 cost:
-  total: 4571.378177588922
-  torque: 4407.889670998546
-  posture: 163.48850659037632
+  total: 4562.965235710468
+  torque: 4398.321464665451
+  posture: 164.64377104501781
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 3.224692316047828e-06
-    stance_foot_height_m: 3.008798580443617e-06
-    rod_closure_m: 1.5176615519862935e-10
-    friction_cone_N: 3.3074594338191145e-08
+    stance_foot_drift_m: 1.7035722340436044e-07
+    stance_foot_height_m: 1.7035736438186788e-07
+    rod_closure_m: 1.050851627937277e-10
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.3738846963539163e-05
-    average_torso_yaw_rad: 2.1778683151709756e-07
+    swing_foot_pitch_rad: 1.6075996506391612e-07
+    average_torso_yaw_rad: 2.3634368260866054e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.0259029179504574e-10
-    touchdown_foot_height_m: 9.771045084150387e-12
-    impact_velocity_xy_mps: 2.015523165033173e-12
+    touchdown_foot_pitch_rad: 1.3694587506705284e-12
+    touchdown_foot_height_m: 3.5713099144629723e-13
+    impact_velocity_xy_mps: 1.1673372338205645e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 1.0480505352461478e-13
-  worst_violation: 1.3738846963539163e-05
+    unit_quaternion: 2.220446049250313e-16
+  worst_violation: 2.3634368260866054e-07
   forward_simulation:
-    pelvis_deviation_m: 1.5402130750110716e-05
-    swing_foot_deviation_m: 0.0001806292889915577
-    forward_sim_deviation_m: 0.0001806292889915577
+    pelvis_deviation_m: 3.636386662945581e-07
+    swing_foot_deviation_m: 2.8161454558790646e-06
+    forward_sim_deviation_m: 2.8161454558790646e-06
     integrator_steps: 98
-  forward_sim_deviation_m: 0.0001806292889915577
-  periodicity_residual: 1.963883249134213e-06
-  dynamics_residual_N: 0.3241466054879538
+  forward_sim_deviation_m: 2.8161454558790646e-06
+  periodicity_residual: 3.98926813804934e-09
+  dynamics_residual_N: 0.08554958296355153
   pair:
-    periodicity_a_to_b: 1.963883249134213e-06
-    periodicity_b_to_a: 2.6999771751690105e-08
+    periodicity_a_to_b: 3.681875915262367e-09
+    periodicity_b_to_a: 3.98926813804934e-09
     average_sagittal_velocity_mps: -1.0
-    average_lateral_velocity_mps: 0.1999999999999999
+    average_lateral_velocity_mps: 0.19999999999999998
     average_sagittal_velocity_error_mps: 0.0
-    average_lateral_velocity_error_mps: 1.1102230246251565e-16
+    average_lateral_velocity_error_mps: 2.7755575615628914e-17
 initial_guess: warm-primal-dual
 partner: gait_m1_00_vy_m0_20_h_m0_10
 step_cost:
-  total: 4543.91057987214
-  torque: 4380.32259546298
-  posture: 163.5879844091601
-problem_key: c2ddb5be8ff29b69
+  total: 4536.394231018224
+  torque: 4371.37627554702
+  posture: 165.0179554712038
+problem_key: 61d491744792fcdf

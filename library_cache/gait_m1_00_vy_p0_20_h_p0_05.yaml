@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.2
   step_height_m: 0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 15
-solve_time_s: 10.312727490003454
-dynamics_time_s: 2.6267712909757392
+iterations: 14
+solve_time_s: 3.5207463719998486
+dynamics_time_s: 0.8523001829598797
 cost:
-  total: 4516.844364565228
-  torque: 4368.499790902131
-  posture: 148.34457366309687
+  total: 4505.257201061445
+  torque: 4356.344727621214
+  posture: 148.91247344023117
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 3.2917016355299422e-06
-    stance_foot_height_m: 2.209303915270966e-06
-    rod_closure_m: 3.4287384043096836e-10
-    friction_cone_N: 2.5280417336026443e-08
+    stance_foot_drift_m: 2.0334950201483792e-07
+    stance_foot_height_m: 2.0335365247953208e-07
+    rod_closure_m: 8.73814354207525e-11
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.4022907222261445e-05
-    average_torso_yaw_rad: 2.3084148634494941e-07
+    swing_foot_pitch_rad: 1.4434562818166333e-07
+    average_torso_yaw_rad: 2.1155989535746877e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 4.175747161557382e-11
-    touchdown_foot_height_m: 3.992070563008099e-12
-    impact_velocity_xy_mps: 1.3022465050749332e-12
+    touchdown_foot_pitch_rad: 5.359679301571882e-11
+    touchdown_foot_height_m: 5.1553830648920496e-12
+    impact_velocity_xy_mps: 1.2076555033768699e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 2.2648549702353193e-14
-  worst_violation: 1.4022907222261445e-05
+    unit_quaternion: 5.81756864903582e-14
+  worst_violation: 2.1155989535746877e-07
   forward_simulation:
-    pelvis_deviation_m: 2.2942564649608945e-05
-    swing_foot_deviation_m: 0.00032289799235046634
-    forward_sim_deviation_m: 0.00032289799235046634
-    integrator_steps: 102
-  forward_sim_deviation_m: 0.00032289799235046634
-  periodicity_residual: 1.9384548661793843e-06
-  dynamics_residual_N: 0.4186447802325226
+    pelvis_deviation_m: 4.1564092064913803e-07
+    swing_foot_deviation_m: 2.9636178143090666e-06
+    forward_sim_deviation_m: 2.9636178143090666e-06
+    integrator_steps: 104
+  forward_sim_deviation_m: 2.9636178143090666e-06
+  periodicity_residual: 4.195784719662754e-09
+  dynamics_residual_N: 0.06150048536147068
   pair:
-    periodicity_a_to_b: 1.9384548661793843e-06
-    periodicity_b_to_a: 2.8792675577093974e-08
-    average_sagittal_velocity_mps: -1.0
-    average_lateral_velocity_mps: 0.20000000000000012
-    average_sagittal_velocity_error_mps: 0.0
-    average_lateral_velocity_error_mps: 1.1102230246251565e-16
+    periodicity_a_to_b: 3.946540094723616e-09
+    periodicity_b_to_a: 4.195784719662754e-09
+    average_sagittal_velocity_mps: -1.0000000000000002
+    average_lateral_velocity_mps: 0.2000000000000002
+    average_sagittal_velocity_error_mps: 2.220446049250313e-16
+    average_lateral_velocity_error_mps: 1.942890293094024e-16
 initial_guess: warm-primal-dual
 partner: gait_m1_00_vy_m0_20_h_p0_05
 step_cost:
-  total: 4573.841266783371
-  torque: 4421.454802865714
-  posture: 152.38646391765693
-problem_key: 4c07ba134d3fe6ee
+  total: 4563.750344615483
+  torque: 4410.005924119644
+  posture: 153.7444204958395
+problem_key: b76396f19c60167a

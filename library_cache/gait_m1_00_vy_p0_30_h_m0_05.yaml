@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.3
   step_height_m: -0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 26
-solve_time_s: 24.82846375299414
-dynamics_time_s: 8.138384063066042
+iterations: 14
+solve_time_s: 3.403754105005646
+dynamics_time_s: 0.8171020450026845
 cost:
-  total: 4356.458731412865
-  torque: 4178.251088855308
-  posture: 178.2076425575564
+  total: 4348.500308355562
+  torque: 4169.187302152339
+  posture: 179.3130062032238
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 3.6218465345044804e-06
-    stance_foot_height_m: 2.7235153211499497e-06
-    rod_closure_m: 1.4573608986268027e-10
-    friction_cone_N: 3.139873106037649e-08
+    stance_foot_drift_m: 1.8147386844635793e-07
+    stance_foot_height_m: 1.6208270649242795e-07
+    rod_closure_m: 8.444334120838448e-11
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.4505115208783596e-05
-    average_torso_yaw_rad: 2.329088784943506e-07
+    swing_foot_pitch_rad: 1.511628005660655e-07
+    average_torso_yaw_rad: 2.479374122004753e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 3.557573115488192e-11
-    touchdown_foot_height_m: 3.369596268676389e-12
-    impact_velocity_xy_mps: 1.033296712082965e-12
+    touchdown_foot_pitch_rad: 1.4759615998816445e-12
+    touchdown_foot_height_m: 2.3175905639050143e-13
+    impact_velocity_xy_mps: 1.0501424382858282e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 2.220446049250313e-14
-  worst_violation: 1.4505115208783596e-05
+    unit_quaternion: 2.220446049250313e-16
+  worst_violation: 2.479374122004753e-07
   forward_simulation:
-    pelvis_deviation_m: 1.6065066727807212e-05
-    swing_foot_deviation_m: 0.00022761445912415786
-    forward_sim_deviation_m: 0.00022761445912415786
-    integrator_steps: 98
-  forward_sim_deviation_m: 0.00022761445912415786
-  periodicity_residual: 1.8027289571120875e-06
-  dynamics_residual_N: 0.4861393736426223
+    pelvis_deviation_m: 4.528516237144907e-07
+    swing_foot_deviation_m: 1.9689264669027258e-06
+    forward_sim_deviation_m: 1.9689264669027258e-06
+    integrator_steps: 102
+  forward_sim_deviation_m: 1.9689264669027258e-06
+  periodicity_residual: 4.149529275743191e-09
+  dynamics_residual_N: 0.07337892845174565
   pair:
-    periodicity_a_to_b: 1.8027289571120875e-06
-    periodicity_b_to_a: 2.4830820122279107e-08
+    periodicity_a_to_b: 3.703432005508489e-09
+    periodicity_b_to_a: 4.149529275743191e-09
     average_sagittal_velocity_mps: -1.0
-    average_lateral_velocity_mps: 0.30000000000000016
+    average_lateral_velocity_mps: 0.3
     average_sagittal_velocity_error_mps: 0.0
-    average_lateral_velocity_error_mps: 1.6653345369377348e-16
+    average_lateral_velocity_error_mps: 0.0
 initial_guess: warm-primal-dual
 partner: gait_m1_00_vy_m0_30_h_m0_05
 step_cost:
-  total: 4313.310876113719
-  torque: 4134.899798438733
-  posture: 178.41107767498605
-problem_key: c93ed22693289687
+  total: 4306.4604492989165
+  torque: 4126.300483005556
+  posture: 180.15996629336033
+problem_key: 6896e44c7b9a7011

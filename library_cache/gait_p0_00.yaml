@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.0
   step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 78
-solve_time_s: 10.263600233993202
-dynamics_time_s: 3.2131704739731504
+iterations: 38
+solve_time_s: 4.200750368996523
+dynamics_time_s: 1.3062120350296027
 cost:
-  total: 3694.4014958569655
-  torque: 3624.128152201423
-  posture: 70.27334365554289
+  total: 3690.1387361381576
+  torque: 3618.8105127131544
+  posture: 71.32822342500337
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.9980222621257537e-06
-    stance_foot_height_m: 3.1213830721521507e-07
-    rod_closure_m: 1.2726442122357184e-10
+    stance_foot_drift_m: 7.254774529730224e-08
+    stance_foot_height_m: 3.8179213006361845e-08
+    rod_closure_m: 3.691691397023078e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,23 +67,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 8.890315466947363e-06
-    average_torso_yaw_rad: 2.544266581239933e-07
+    swing_foot_pitch_rad: 6.196390605925004e-08
+    average_torso_yaw_rad: 2.8609438314653856e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 3.1191728552726674e-11
-    touchdown_foot_height_m: 3.1406890976803936e-12
-    impact_velocity_xy_mps: 4.241782272651484e-12
+    touchdown_foot_pitch_rad: 9.686826012129226e-12
+    touchdown_foot_height_m: 9.929973510125478e-13
+    impact_velocity_xy_mps: 8.960505080979342e-12
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 6.938893903907228e-17
-    unit_quaternion: 5.526690216584029e-13
-  worst_violation: 8.890315466947363e-06
+    average_sagittal_velocity_mps: 3.469446951953614e-17
+    unit_quaternion: 6.994405055138486e-14
+  worst_violation: 2.8609438314653856e-07
   forward_simulation:
-    pelvis_deviation_m: 9.94677195967653e-06
-    swing_foot_deviation_m: 5.854125048259858e-05
-    forward_sim_deviation_m: 5.854125048259858e-05
-    integrator_steps: 100
-  forward_sim_deviation_m: 5.854125048259858e-05
-  periodicity_residual: 1.7413352315642783e-08
-  dynamics_residual_N: 0.16550886991561864
-initial_guess: cold, touchdown-only first
-problem_key: df2d6b0d5b47ca34
+    pelvis_deviation_m: 8.7184772491951e-08
+    swing_foot_deviation_m: 1.4193898695245975e-06
+    forward_sim_deviation_m: 1.4193898695245975e-06
+    integrator_steps: 109
+  forward_sim_deviation_m: 1.4193898695245975e-06
+  periodicity_residual: 4.501319206262622e-09
+  dynamics_residual_N: 0.027273544949537154
+initial_guess: cold, without the Lobatto phase bands first
+problem_key: ccb30e4a61890092

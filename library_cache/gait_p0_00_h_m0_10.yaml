@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.0
   step_height_m: -0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 10
-solve_time_s: 1.7412020479969215
-dynamics_time_s: 0.44901893700443907
+iterations: 13
+solve_time_s: 1.8381419270008337
+dynamics_time_s: 0.5675109610310756
 cost:
-  total: 4276.272072371742
-  torque: 4192.814548221011
-  posture: 83.45752415073088
+  total: 4270.177394025318
+  torque: 4185.4853314806805
+  posture: 84.69206254463762
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.9848469404865066e-06
-    stance_foot_height_m: 1.1310848691201136e-06
-    rod_closure_m: 1.0075273948473296e-10
+    stance_foot_drift_m: 1.1079354132748076e-07
+    stance_foot_height_m: 7.979374782446369e-08
+    rod_closure_m: 6.208777936222987e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,23 +67,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.247097743670621e-06
-    average_torso_yaw_rad: 2.2384028689118973e-07
+    swing_foot_pitch_rad: 7.168576080676508e-08
+    average_torso_yaw_rad: 2.2439916927126206e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 2.268506709756364e-11
-    touchdown_foot_height_m: 2.1014301410104963e-12
-    impact_velocity_xy_mps: 8.252981631429179e-13
+    touchdown_foot_pitch_rad: 1.663790136146698e-10
+    touchdown_foot_height_m: 1.5567880318201333e-11
+    impact_velocity_xy_mps: 6.547462225170442e-12
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 6.938893903907228e-17
-    unit_quaternion: 2.1760371282653068e-14
-  worst_violation: 9.247097743670621e-06
+    average_sagittal_velocity_mps: 1.0408340855860843e-16
+    unit_quaternion: 9.414691248821327e-14
+  worst_violation: 2.2439916927126206e-07
   forward_simulation:
-    pelvis_deviation_m: 7.626570739887063e-06
-    swing_foot_deviation_m: 5.973440494642938e-05
-    forward_sim_deviation_m: 5.973440494642938e-05
-    integrator_steps: 100
-  forward_sim_deviation_m: 5.973440494642938e-05
-  periodicity_residual: 1.6950517288394362e-08
-  dynamics_residual_N: 0.15622989166773316
+    pelvis_deviation_m: 1.1212854204670181e-07
+    swing_foot_deviation_m: 1.3935069244148954e-06
+    forward_sim_deviation_m: 1.3935069244148954e-06
+    integrator_steps: 110
+  forward_sim_deviation_m: 1.3935069244148954e-06
+  periodicity_residual: 3.915132169851621e-09
+  dynamics_residual_N: 0.04427837148341496
 initial_guess: warm-primal-dual
-problem_key: 24b874cd0d645f2e
+problem_key: 0b95d551f2aab2b4

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.0
   step_height_m: 0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 25
-solve_time_s: 5.001228720000654
-dynamics_time_s: 1.6299267860813416
+iterations: 29
+solve_time_s: 4.127178820002882
+dynamics_time_s: 1.3315919430024223
 cost:
-  total: 4123.409099406429
-  torque: 4042.8398532716797
-  posture: 80.56924613474897
+  total: 4113.888823002578
+  torque: 4031.852471566806
+  posture: 82.03635143577142
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.788088240973652e-06
-    stance_foot_height_m: 1.1319758196071117e-06
-    rod_closure_m: 1.8781187716143677e-10
+    stance_foot_drift_m: 8.875605063407566e-08
+    stance_foot_height_m: 7.005228654100026e-08
+    rod_closure_m: 5.769806854516446e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,23 +67,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.414129845773422e-06
-    average_torso_yaw_rad: 2.9592752016655705e-07
+    swing_foot_pitch_rad: 7.924931812815444e-08
+    average_torso_yaw_rad: 2.816383459127293e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 3.3495762735156e-11
-    touchdown_foot_height_m: 3.3768057794425488e-12
-    impact_velocity_xy_mps: 4.8819670528388315e-11
+    touchdown_foot_pitch_rad: 5.336679937683595e-11
+    touchdown_foot_height_m: 5.123568236342635e-12
+    impact_velocity_xy_mps: 1.645745865974657e-11
     impact_velocity_z_mps: 0.0
     average_sagittal_velocity_mps: 0.0
-    unit_quaternion: 4.446665258228677e-12
-  worst_violation: 9.414129845773422e-06
+    unit_quaternion: 1.1102230246251565e-15
+  worst_violation: 2.816383459127293e-07
   forward_simulation:
-    pelvis_deviation_m: 1.3238472317339778e-05
-    swing_foot_deviation_m: 8.86221895185625e-05
-    forward_sim_deviation_m: 8.86221895185625e-05
-    integrator_steps: 101
-  forward_sim_deviation_m: 8.86221895185625e-05
-  periodicity_residual: 1.762111567771285e-08
-  dynamics_residual_N: 0.21896852195858152
+    pelvis_deviation_m: 9.267917237326117e-08
+    swing_foot_deviation_m: 2.4308769696943054e-06
+    forward_sim_deviation_m: 2.4308769696943054e-06
+    integrator_steps: 112
+  forward_sim_deviation_m: 2.4308769696943054e-06
+  periodicity_residual: 4.0704490888998635e-09
+  dynamics_residual_N: 0.03864269085954586
 initial_guess: warm-primal-dual
-problem_key: fcceac54943ab040
+problem_key: 7906e9895f6bf352

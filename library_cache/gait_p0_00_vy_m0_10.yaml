@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.1
   step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 13
-solve_time_s: 5.855459327001881
-dynamics_time_s: 1.4690195410439628
+iterations: 19
+solve_time_s: 8.105749825001112
+dynamics_time_s: 1.97050619401125
 cost:
-  total: 3757.886204578128
-  torque: 3697.294231085585
-  posture: 60.59197349254309
+  total: 3753.1007373375533
+  torque: 3691.9350786838913
+  posture: 61.165658653661566
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.9139103660119625e-06
-    stance_foot_height_m: 4.889952503195349e-07
-    rod_closure_m: 1.3132239740087925e-10
+    stance_foot_drift_m: 7.019235484517772e-08
+    stance_foot_height_m: 3.55666590970416e-08
+    rod_closure_m: 2.5588420271560608e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 8.98757265506846e-06
-    average_torso_yaw_rad: 2.5063514288535397e-07
+    swing_foot_pitch_rad: 4.26290702058432e-08
+    average_torso_yaw_rad: 2.7946646012729415e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 3.265293013876546e-11
-    touchdown_foot_height_m: 3.1776664632943152e-12
-    impact_velocity_xy_mps: 3.7076591796747493e-13
+    touchdown_foot_pitch_rad: 5.184703514827242e-13
+    touchdown_foot_height_m: 2.5826563110342704e-13
+    impact_velocity_xy_mps: 8.87677951977306e-12
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 1.0051959264956167e-12
-  worst_violation: 8.98757265506846e-06
+    unit_quaternion: 4.440892098500626e-16
+  worst_violation: 2.7946646012729415e-07
   forward_simulation:
-    pelvis_deviation_m: 1.109561663682896e-05
-    swing_foot_deviation_m: 7.607181113003809e-05
-    forward_sim_deviation_m: 7.607181113003809e-05
-    integrator_steps: 100
-  forward_sim_deviation_m: 7.607181113003809e-05
-  periodicity_residual: 1.8699726322957133e-08
-  dynamics_residual_N: 0.1488709034813347
+    pelvis_deviation_m: 7.517441343491345e-08
+    swing_foot_deviation_m: 1.3161616071495193e-06
+    forward_sim_deviation_m: 1.3161616071495193e-06
+    integrator_steps: 110
+  forward_sim_deviation_m: 1.3161616071495193e-06
+  periodicity_residual: 4.170164547012689e-09
+  dynamics_residual_N: 0.01743858653026109
   pair:
-    periodicity_a_to_b: 1.8699726322957133e-08
-    periodicity_b_to_a: 1.5110381168526033e-08
-    average_sagittal_velocity_mps: 1.3877787807814457e-16
-    average_lateral_velocity_mps: -0.10000000000000116
-    average_sagittal_velocity_error_mps: 1.3877787807814457e-16
-    average_lateral_velocity_error_mps: 1.1518563880486e-15
+    periodicity_a_to_b: 4.170164547012689e-09
+    periodicity_b_to_a: 4.092092109608814e-09
+    average_sagittal_velocity_mps: -1.734723475976807e-17
+    average_lateral_velocity_mps: -0.10000000000000003
+    average_sagittal_velocity_error_mps: 1.734723475976807e-17
+    average_lateral_velocity_error_mps: 2.7755575615628914e-17
 initial_guess: warm-primal-dual from one step
 partner: gait_p0_00_vy_p0_10
 step_cost:
-  total: 3755.8352392023767
-  torque: 3694.8817978769757
-  posture: 60.95344132540098
-problem_key: 4ba71ed414bb78c9
+  total: 3750.8146871310237
+  torque: 3689.46339393358
+  posture: 61.351293197443724
+problem_key: 7c8c067da55beaea

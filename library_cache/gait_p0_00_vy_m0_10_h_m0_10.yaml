@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.1
   step_height_m: -0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 18
-solve_time_s: 17.549049516004743
-dynamics_time_s: 5.686823776071833
+iterations: 13
+solve_time_s: 6.349400937004248
+dynamics_time_s: 1.705013568061986
 cost:
-  total: 4341.435473476016
-  torque: 4268.608907413366
-  posture: 72.82656606264982
+  total: 4335.254870968201
+  torque: 4261.7779998384285
+  posture: 73.47687112977272
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.6641347141281857e-06
-    stance_foot_height_m: 1.1952579711191347e-06
-    rod_closure_m: 9.771006226344525e-11
+    stance_foot_drift_m: 1.1096104535202045e-07
+    stance_foot_height_m: 7.38898476848604e-08
+    rod_closure_m: 6.176126277068761e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.277158740067994e-06
-    average_torso_yaw_rad: 2.3455415450261132e-07
+    swing_foot_pitch_rad: 7.142319599469344e-08
+    average_torso_yaw_rad: 2.398092130477753e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.1738786211517236e-11
-    touchdown_foot_height_m: 1.283112505134909e-12
-    impact_velocity_xy_mps: 1.8077804878058323e-12
+    touchdown_foot_pitch_rad: 5.932236550141835e-11
+    touchdown_foot_height_m: 5.362654764695662e-12
+    impact_velocity_xy_mps: 1.3983638899595086e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 3.3306690738754696e-15
-  worst_violation: 9.277158740067994e-06
+    unit_quaternion: 8.659739592076221e-15
+  worst_violation: 2.398092130477753e-07
   forward_simulation:
-    pelvis_deviation_m: 8.993345725594486e-06
-    swing_foot_deviation_m: 8.486349526685436e-05
-    forward_sim_deviation_m: 8.486349526685436e-05
-    integrator_steps: 100
-  forward_sim_deviation_m: 8.486349526685436e-05
-  periodicity_residual: 1.676945513007233e-08
-  dynamics_residual_N: 0.1307520472966761
+    pelvis_deviation_m: 1.3884663289145243e-07
+    swing_foot_deviation_m: 1.0763980116830222e-06
+    forward_sim_deviation_m: 1.0763980116830222e-06
+    integrator_steps: 111
+  forward_sim_deviation_m: 1.0763980116830222e-06
+  periodicity_residual: 4.2591222007559715e-09
+  dynamics_residual_N: 0.0418303201265946
   pair:
-    periodicity_a_to_b: 1.676945513007233e-08
-    periodicity_b_to_a: 1.5007942145983666e-08
+    periodicity_a_to_b: 4.2591222007559715e-09
+    periodicity_b_to_a: 4.180893471705804e-09
     average_sagittal_velocity_mps: 0.0
-    average_lateral_velocity_mps: -0.10000000000000002
+    average_lateral_velocity_mps: -0.09999999999999999
     average_sagittal_velocity_error_mps: 0.0
     average_lateral_velocity_error_mps: 1.3877787807814457e-17
 initial_guess: warm-primal-dual from one step
 partner: gait_p0_00_vy_p0_10_h_m0_10
 step_cost:
-  total: 4377.560685268478
-  torque: 4303.604311892854
-  posture: 73.95637337562385
-problem_key: ca5b05806825fc63
+  total: 4371.112183271678
+  torque: 4296.788343454646
+  posture: 74.32383981703258
+problem_key: 5c93d7302d4873c4

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.1
   step_height_m: 0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 87
-solve_time_s: 45.22133431400289
-dynamics_time_s: 15.963122041932365
+iterations: 15
+solve_time_s: 6.987292908001109
+dynamics_time_s: 1.8090180970393703
 cost:
-  total: 4615.775364663366
-  torque: 4542.096860732548
-  posture: 73.6785039308188
+  total: 4602.4926803947965
+  torque: 4527.88554924904
+  posture: 74.60713114575638
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 4.205547433230872e-06
-    stance_foot_height_m: 1.5160726481236453e-06
-    rod_closure_m: 2.660562881118267e-10
+    stance_foot_drift_m: 8.147971403138499e-08
+    stance_foot_height_m: 8.093964563860023e-08
+    rod_closure_m: 1.0264689098704594e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.0988778210300566e-05
-    average_torso_yaw_rad: 3.546040132007739e-07
+    swing_foot_pitch_rad: 5.80490093998007e-08
+    average_torso_yaw_rad: 3.4202711996731425e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 4.6327346952698966e-12
-    touchdown_foot_height_m: 5.840883332552949e-13
-    impact_velocity_xy_mps: 5.073519620917011e-12
+    touchdown_foot_pitch_rad: 2.8905597352047434e-11
+    touchdown_foot_height_m: 2.577826840877151e-12
+    impact_velocity_xy_mps: 1.7697356492589467e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 5.684341886080802e-14
-  worst_violation: 1.0988778210300566e-05
+    unit_quaternion: 9.769962616701378e-15
+  worst_violation: 3.4202711996731425e-07
   forward_simulation:
-    pelvis_deviation_m: 1.9609798679437014e-05
-    swing_foot_deviation_m: 0.00014438078102337526
-    forward_sim_deviation_m: 0.00014438078102337526
-    integrator_steps: 101
-  forward_sim_deviation_m: 0.00014438078102337526
-  periodicity_residual: 2.178972891009323e-08
-  dynamics_residual_N: 0.2264821072931733
+    pelvis_deviation_m: 1.1548627738758206e-07
+    swing_foot_deviation_m: 2.8358852432793576e-06
+    forward_sim_deviation_m: 2.8358852432793576e-06
+    integrator_steps: 113
+  forward_sim_deviation_m: 2.8358852432793576e-06
+  periodicity_residual: 3.9142362684430054e-09
+  dynamics_residual_N: 0.0706778857895074
   pair:
-    periodicity_a_to_b: 1.8485897257392025e-08
-    periodicity_b_to_a: 2.178972891009323e-08
-    average_sagittal_velocity_mps: 6.938893903907228e-17
-    average_lateral_velocity_mps: -0.10000000000000009
-    average_sagittal_velocity_error_mps: 6.938893903907228e-17
-    average_lateral_velocity_error_mps: 8.326672684688674e-17
+    periodicity_a_to_b: 3.833774631090137e-09
+    periodicity_b_to_a: 3.9142362684430054e-09
+    average_sagittal_velocity_mps: 3.469446951953614e-17
+    average_lateral_velocity_mps: -0.09999999999999999
+    average_sagittal_velocity_error_mps: 3.469446951953614e-17
+    average_lateral_velocity_error_mps: 1.3877787807814457e-17
 initial_guess: warm-primal-dual from one step
 partner: gait_p0_00_vy_p0_10_h_p0_10
 step_cost:
-  total: 4577.848123589423
-  torque: 4504.4550430736435
-  posture: 73.39308051577952
-problem_key: 8cd421047440b221
+  total: 4564.836231819683
+  torque: 4490.774112188726
+  posture: 74.0621196309572
+problem_key: e9666fb100ecd94a

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.2
   step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 11
-solve_time_s: 5.833328172004258
-dynamics_time_s: 1.517051845054084
+iterations: 15
+solve_time_s: 7.206997631001286
+dynamics_time_s: 1.6937995260232128
 cost:
-  total: 3859.8574797477067
-  torque: 3787.7572038735148
-  posture: 72.10027587419171
+  total: 3854.5387757126823
+  torque: 3782.303468062646
+  posture: 72.23530765003632
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 3.2203085556375965e-06
-    stance_foot_height_m: 5.123386038197175e-07
-    rod_closure_m: 1.397818527593131e-10
+    stance_foot_drift_m: 6.133177726797001e-08
+    stance_foot_height_m: 3.6558211617687686e-08
+    rod_closure_m: 2.2183366255035253e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.185302830537267e-06
-    average_torso_yaw_rad: 2.5958434593578706e-07
+    swing_foot_pitch_rad: 4.5509939972067907e-08
+    average_torso_yaw_rad: 2.8738550502615493e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 6.141987884325938e-11
-    touchdown_foot_height_m: 5.8361787624860995e-12
-    impact_velocity_xy_mps: 2.998447930918635e-11
+    touchdown_foot_pitch_rad: 1.2950221309940267e-12
+    touchdown_foot_height_m: 3.283207039572744e-13
+    impact_velocity_xy_mps: 8.849684440120908e-12
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 1.6076029396572267e-12
-  worst_violation: 9.185302830537267e-06
+    unit_quaternion: 3.9968028886505635e-15
+  worst_violation: 2.8738550502615493e-07
   forward_simulation:
-    pelvis_deviation_m: 1.1467972077895785e-05
-    swing_foot_deviation_m: 9.600551815720704e-05
-    forward_sim_deviation_m: 9.600551815720704e-05
-    integrator_steps: 100
-  forward_sim_deviation_m: 9.600551815720704e-05
-  periodicity_residual: 2.1247410719738014e-08
-  dynamics_residual_N: 0.11448254757260656
+    pelvis_deviation_m: 9.837819765897151e-08
+    swing_foot_deviation_m: 1.0270918689788455e-06
+    forward_sim_deviation_m: 1.0270918689788455e-06
+    integrator_steps: 110
+  forward_sim_deviation_m: 1.0270918689788455e-06
+  periodicity_residual: 4.1708326792289085e-09
+  dynamics_residual_N: 0.01787833476294054
   pair:
-    periodicity_a_to_b: 2.1247410719738014e-08
-    periodicity_b_to_a: 1.396302595768617e-08
-    average_sagittal_velocity_mps: 6.418476861114186e-16
-    average_lateral_velocity_mps: -0.2000000000000017
-    average_sagittal_velocity_error_mps: 6.418476861114186e-16
-    average_lateral_velocity_error_mps: 1.6930901125533637e-15
+    periodicity_a_to_b: 4.1708326792289085e-09
+    periodicity_b_to_a: 4.017877142103998e-09
+    average_sagittal_velocity_mps: 0.0
+    average_lateral_velocity_mps: -0.20000000000000004
+    average_sagittal_velocity_error_mps: 0.0
+    average_lateral_velocity_error_mps: 2.7755575615628914e-17
 initial_guess: warm-primal-dual
 partner: gait_p0_00_vy_p0_20
 step_cost:
-  total: 3858.9384084122735
-  torque: 3786.21790113279
-  posture: 72.72050727948361
-problem_key: 80b95bf87254d7be
+  total: 3852.879984051698
+  torque: 3780.385004428029
+  posture: 72.49497962366942
+problem_key: 78efb42d3b6cfb31

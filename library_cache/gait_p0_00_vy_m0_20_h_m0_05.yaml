@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.2
   step_height_m: -0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 8
-solve_time_s: 4.148742919001961
-dynamics_time_s: 1.0898937190140714
+iterations: 10
+solve_time_s: 4.6646276929968735
+dynamics_time_s: 1.06103899901791
 cost:
-  total: 4155.542731893327
-  torque: 4074.1721495604493
-  posture: 81.37058233287775
+  total: 4149.220381587599
+  torque: 4067.8177420479233
+  posture: 81.40263953967596
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 3.3141005207210084e-06
-    stance_foot_height_m: 6.275384103124337e-07
-    rod_closure_m: 1.1275635980467769e-10
+    stance_foot_drift_m: 1.0513089848673829e-07
+    stance_foot_height_m: 5.668108900985791e-08
+    rod_closure_m: 3.93565180445421e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 8.881370031616293e-06
-    average_torso_yaw_rad: 2.5294741056960295e-07
+    swing_foot_pitch_rad: 6.145507029685713e-08
+    average_torso_yaw_rad: 2.568131128680715e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 3.0432415355420517e-10
-    touchdown_foot_height_m: 2.8093728732248024e-11
-    impact_velocity_xy_mps: 2.4194146686085105e-11
+    touchdown_foot_pitch_rad: 1.2339928554281507e-10
+    touchdown_foot_height_m: 1.1479907302547332e-11
+    impact_velocity_xy_mps: 1.2793511909581223e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 3.042455176682779e-12
-  worst_violation: 8.881370031616293e-06
+    unit_quaternion: 6.661338147750939e-15
+  worst_violation: 2.568131128680715e-07
   forward_simulation:
-    pelvis_deviation_m: 1.0386143929729705e-05
-    swing_foot_deviation_m: 0.00010370783512960036
-    forward_sim_deviation_m: 0.00010370783512960036
-    integrator_steps: 99
-  forward_sim_deviation_m: 0.00010370783512960036
-  periodicity_residual: 1.7542516717039547e-08
-  dynamics_residual_N: 0.10595301186489792
+    pelvis_deviation_m: 1.463640545616557e-07
+    swing_foot_deviation_m: 1.1346237793149411e-06
+    forward_sim_deviation_m: 1.1346237793149411e-06
+    integrator_steps: 111
+  forward_sim_deviation_m: 1.1346237793149411e-06
+  periodicity_residual: 4.264281094901179e-09
+  dynamics_residual_N: 0.03258817789718904
   pair:
-    periodicity_a_to_b: 1.7542516717039547e-08
-    periodicity_b_to_a: 1.4147429394650857e-08
-    average_sagittal_velocity_mps: 2.42861286636753e-16
-    average_lateral_velocity_mps: -0.20000000000000034
-    average_sagittal_velocity_error_mps: 2.42861286636753e-16
-    average_lateral_velocity_error_mps: 3.3306690738754696e-16
+    periodicity_a_to_b: 4.264281094901179e-09
+    periodicity_b_to_a: 4.126295805040314e-09
+    average_sagittal_velocity_mps: 0.0
+    average_lateral_velocity_mps: -0.20000000000000004
+    average_sagittal_velocity_error_mps: 0.0
+    average_lateral_velocity_error_mps: 2.7755575615628914e-17
 initial_guess: warm-primal-dual
 partner: gait_p0_00_vy_p0_20_h_m0_05
 step_cost:
-  total: 4247.695055184848
-  torque: 4164.362758893669
-  posture: 83.33229629117851
-problem_key: 42bd4cdd0819f44c
+  total: 4240.978814614689
+  torque: 4158.148502444719
+  posture: 82.83031216997037
+problem_key: 425271dca96df7e9

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.2
   step_height_m: 0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 8
-solve_time_s: 3.954259277001256
-dynamics_time_s: 0.9988457129584276
+iterations: 9
+solve_time_s: 3.4877044999957434
+dynamics_time_s: 0.915609688978293
 cost:
-  total: 4289.388255659967
-  torque: 4208.568830612454
-  posture: 80.8194250475135
+  total: 4279.8645237625005
+  torque: 4198.850492690766
+  posture: 81.01403107173363
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 4.634956140198154e-06
-    stance_foot_height_m: 1.311410315951722e-06
-    rod_closure_m: 1.6385226508930373e-10
+    stance_foot_drift_m: 8.831122311203643e-08
+    stance_foot_height_m: 6.310659267372287e-08
+    rod_closure_m: 5.4364068802215115e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 8.966258126111369e-06
-    average_torso_yaw_rad: 3.2223443180423843e-07
+    swing_foot_pitch_rad: 4.5617000956681174e-08
+    average_torso_yaw_rad: 3.09524957471766e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 4.57046812474307e-11
-    touchdown_foot_height_m: 4.558360633399872e-12
-    impact_velocity_xy_mps: 1.066705057617412e-11
+    touchdown_foot_pitch_rad: 2.2225119604201775e-10
+    touchdown_foot_height_m: 2.0815793533301985e-11
+    impact_velocity_xy_mps: 1.6455080787541876e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 3.552713678800501e-13
-  worst_violation: 8.966258126111369e-06
+    unit_quaternion: 5.417888360170764e-14
+  worst_violation: 3.09524957471766e-07
   forward_simulation:
-    pelvis_deviation_m: 1.5864523056472815e-05
-    swing_foot_deviation_m: 0.00012328323769676333
-    forward_sim_deviation_m: 0.00012328323769676333
-    integrator_steps: 100
-  forward_sim_deviation_m: 0.00012328323769676333
-  periodicity_residual: 1.6790888457407505e-08
-  dynamics_residual_N: 0.17723891886129195
+    pelvis_deviation_m: 6.47639818836253e-08
+    swing_foot_deviation_m: 2.0129995789005955e-06
+    forward_sim_deviation_m: 2.0129995789005955e-06
+    integrator_steps: 116
+  forward_sim_deviation_m: 2.0129995789005955e-06
+  periodicity_residual: 3.973211315511094e-09
+  dynamics_residual_N: 0.03788452803223663
   pair:
-    periodicity_a_to_b: 1.6790888457407505e-08
-    periodicity_b_to_a: 1.4703741335608811e-08
-    average_sagittal_velocity_mps: 1.9081958235744878e-16
-    average_lateral_velocity_mps: -0.20000000000000018
-    average_sagittal_velocity_error_mps: 1.9081958235744878e-16
-    average_lateral_velocity_error_mps: 1.6653345369377348e-16
+    periodicity_a_to_b: 3.932183911814491e-09
+    periodicity_b_to_a: 3.973211315511094e-09
+    average_sagittal_velocity_mps: 1.734723475976807e-17
+    average_lateral_velocity_mps: -0.20000000000000007
+    average_sagittal_velocity_error_mps: 1.734723475976807e-17
+    average_lateral_velocity_error_mps: 5.551115123125783e-17
 initial_guess: warm-primal-dual
 partner: gait_p0_00_vy_p0_20_h_p0_05
 step_cost:
-  total: 4193.20939117748
-  torque: 4113.08588881558
-  posture: 80.12350236189981
-problem_key: d30161cffa0590a4
+  total: 4183.994046265704
+  torque: 4104.12225299381
+  posture: 79.87179327189367
+problem_key: 3f25c4e019c0a673

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.3
   step_height_m: 0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 7
-solve_time_s: 3.807329216004291
-dynamics_time_s: 0.8846085490222322
+iterations: 9
+solve_time_s: 3.2876382309987093
+dynamics_time_s: 0.8459252549582743
 cost:
-  total: 4432.9665678082365
-  torque: 4318.3453487872175
-  posture: 114.62121902101967
+  total: 4423.306508248382
+  torque: 4309.110043219669
+  posture: 114.1964650287128
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 5.13896839580974e-06
-    stance_foot_height_m: 1.2865901156886017e-06
-    rod_closure_m: 1.5468926140016492e-10
+    stance_foot_drift_m: 8.793218098102074e-08
+    stance_foot_height_m: 5.92759108325458e-08
+    rod_closure_m: 6.045108857932746e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.664364880611104e-06
-    average_torso_yaw_rad: 3.49588511126448e-07
+    swing_foot_pitch_rad: 4.378104962122738e-08
+    average_torso_yaw_rad: 3.3667844950529386e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 4.33797204685557e-11
-    touchdown_foot_height_m: 3.941194592904651e-12
-    impact_velocity_xy_mps: 4.522798802142347e-12
+    touchdown_foot_pitch_rad: 5.241334226699138e-10
+    touchdown_foot_height_m: 4.8588411072358895e-11
+    impact_velocity_xy_mps: 1.7187155561607104e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 9.325873406851315e-14
-  worst_violation: 9.664364880611104e-06
+    unit_quaternion: 5.262457136723242e-14
+  worst_violation: 3.3667844950529386e-07
   forward_simulation:
-    pelvis_deviation_m: 1.6275227880077227e-05
-    swing_foot_deviation_m: 0.0001344648938200056
-    forward_sim_deviation_m: 0.0001344648938200056
-    integrator_steps: 100
-  forward_sim_deviation_m: 0.0001344648938200056
-  periodicity_residual: 1.6693743054574384e-08
-  dynamics_residual_N: 0.17337758891869015
+    pelvis_deviation_m: 8.665056838144057e-08
+    swing_foot_deviation_m: 2.0915410681230973e-06
+    forward_sim_deviation_m: 2.0915410681230973e-06
+    integrator_steps: 116
+  forward_sim_deviation_m: 2.0915410681230973e-06
+  periodicity_residual: 3.949062632457867e-09
+  dynamics_residual_N: 0.04457865628387481
   pair:
-    periodicity_a_to_b: 1.6693743054574384e-08
-    periodicity_b_to_a: 1.4858563934794233e-08
-    average_sagittal_velocity_mps: 1.3877787807814457e-16
-    average_lateral_velocity_mps: -0.30000000000000004
-    average_sagittal_velocity_error_mps: 1.3877787807814457e-16
-    average_lateral_velocity_error_mps: 5.551115123125783e-17
+    periodicity_a_to_b: 3.931562742032213e-09
+    periodicity_b_to_a: 3.949062632457867e-09
+    average_sagittal_velocity_mps: 3.469446951953614e-17
+    average_lateral_velocity_mps: -0.3
+    average_sagittal_velocity_error_mps: 3.469446951953614e-17
+    average_lateral_velocity_error_mps: 0.0
 initial_guess: warm-primal-dual
 partner: gait_p0_00_vy_p0_30_h_p0_05
 step_cost:
-  total: 4252.334569492832
-  torque: 4138.894171823434
-  posture: 113.44039766939885
-problem_key: ff880237672ded23
+  total: 4243.148274485366
+  torque: 4130.680689130534
+  posture: 112.46758535483171
+problem_key: 9235fcb023e36c53

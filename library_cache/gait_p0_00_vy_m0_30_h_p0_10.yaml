@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.3
   step_height_m: 0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 7
-solve_time_s: 2.2220181330048945
-dynamics_time_s: 0.571569118044863
+iterations: 10
+solve_time_s: 2.363612002998707
+dynamics_time_s: 0.5517877490419778
 cost:
-  total: 4861.907808921608
-  torque: 4741.109063159844
-  posture: 120.79874576176411
+  total: 4848.669242931825
+  torque: 4728.26650773489
+  posture: 120.40273519693524
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 6.058530948482854e-06
-    stance_foot_height_m: 1.6051259027691223e-06
-    rod_closure_m: 2.3353574629680907e-10
+    stance_foot_drift_m: 8.138451895733922e-08
+    stance_foot_height_m: 7.27936526473405e-08
+    rod_closure_m: 1.0151357532350858e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.2829996495698194e-05
-    average_torso_yaw_rad: 4.0465009647141104e-07
+    swing_foot_pitch_rad: 4.4138070883287754e-08
+    average_torso_yaw_rad: 3.8970600900096217e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 3.8650389240643076e-11
-    touchdown_foot_height_m: 3.442315876789337e-12
-    impact_velocity_xy_mps: 2.672215313609394e-12
+    touchdown_foot_pitch_rad: 2.181464003863561e-10
+    touchdown_foot_height_m: 2.0345225504314612e-11
+    impact_velocity_xy_mps: 1.6241596012978726e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 2.55351295663786e-14
-  worst_violation: 1.2829996495698194e-05
+    unit_quaternion: 1.3322676295501878e-15
+  worst_violation: 3.8970600900096217e-07
   forward_simulation:
-    pelvis_deviation_m: 2.1599884763507465e-05
-    swing_foot_deviation_m: 0.00017775421283074074
-    forward_sim_deviation_m: 0.00017775421283074074
-    integrator_steps: 102
-  forward_sim_deviation_m: 0.00017775421283074074
-  periodicity_residual: 1.6992651064029474e-08
-  dynamics_residual_N: 0.21225979208246315
+    pelvis_deviation_m: 1.4070360727961682e-07
+    swing_foot_deviation_m: 3.006326745044811e-06
+    forward_sim_deviation_m: 3.006326745044811e-06
+    integrator_steps: 115
+  forward_sim_deviation_m: 3.006326745044811e-06
+  periodicity_residual: 4.109538820351588e-09
+  dynamics_residual_N: 0.08106027369757385
   pair:
-    periodicity_a_to_b: 1.6992651064029474e-08
-    periodicity_b_to_a: 1.558299400628016e-08
-    average_sagittal_velocity_mps: 1.0408340855860843e-16
-    average_lateral_velocity_mps: -0.30000000000000004
-    average_sagittal_velocity_error_mps: 1.0408340855860843e-16
-    average_lateral_velocity_error_mps: 5.551115123125783e-17
+    periodicity_a_to_b: 3.757002486892702e-09
+    periodicity_b_to_a: 4.109538820351588e-09
+    average_sagittal_velocity_mps: 0.0
+    average_lateral_velocity_mps: -0.3
+    average_sagittal_velocity_error_mps: 0.0
+    average_lateral_velocity_error_mps: 0.0
 initial_guess: warm-primal-dual
 partner: gait_p0_00_vy_p0_30_h_p0_10
 step_cost:
-  total: 4679.98310962487
-  torque: 4560.348666635492
-  posture: 119.63444298937827
-problem_key: 3ace668666f34b14
+  total: 4667.393279916862
+  torque: 4548.784301600479
+  posture: 118.6089783163838
+problem_key: 8f72cbc33ec0f8e8

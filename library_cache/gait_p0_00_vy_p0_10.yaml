@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.1
   step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 13
-solve_time_s: 10.242573857001844
-dynamics_time_s: 3.161027450027177
+iterations: 19
+solve_time_s: 9.125022353000531
+dynamics_time_s: 2.1749737830105005
 cost:
-  total: 3757.886204578497
-  torque: 3697.294231079197
-  posture: 60.59197349930041
+  total: 3753.100737337564
+  torque: 3691.935078683899
+  posture: 61.165658653665
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.880247713428873e-06
-    stance_foot_height_m: 3.1057456104793824e-07
-    rod_closure_m: 1.1194500881828162e-10
+    stance_foot_drift_m: 7.542417733430451e-08
+    stance_foot_height_m: 4.039106536735115e-08
+    rod_closure_m: 2.690325739962418e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 7.85068727395271e-06
-    average_torso_yaw_rad: 2.510510030455859e-07
+    swing_foot_pitch_rad: 6.540385956847043e-08
+    average_torso_yaw_rad: 2.794104890448297e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.0476824920155045e-12
-    touchdown_foot_height_m: 1.446689990025618e-13
-    impact_velocity_xy_mps: 5.646101641776369e-12
+    touchdown_foot_pitch_rad: 2.105390653811062e-13
+    touchdown_foot_height_m: 4.9432680171435095e-14
+    impact_velocity_xy_mps: 9.924644439607277e-12
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 3.588240815588506e-13
-  worst_violation: 7.85068727395271e-06
+    unit_quaternion: 1.1102230246251565e-15
+  worst_violation: 2.794104890448297e-07
   forward_simulation:
-    pelvis_deviation_m: 1.0491665677684528e-05
-    swing_foot_deviation_m: 6.810611332551988e-05
-    forward_sim_deviation_m: 6.810611332551988e-05
-    integrator_steps: 100
-  forward_sim_deviation_m: 6.810611332551988e-05
-  periodicity_residual: 1.869972710011325e-08
-  dynamics_residual_N: 0.1748130859991477
+    pelvis_deviation_m: 7.407080592024812e-08
+    swing_foot_deviation_m: 1.4598129827454524e-06
+    forward_sim_deviation_m: 1.4598129827454524e-06
+    integrator_steps: 110
+  forward_sim_deviation_m: 1.4598129827454524e-06
+  periodicity_residual: 4.170164991101899e-09
+  dynamics_residual_N: 0.016681015012920852
   pair:
-    periodicity_a_to_b: 1.5110379947280705e-08
-    periodicity_b_to_a: 1.869972710011325e-08
-    average_sagittal_velocity_mps: 1.214306433183765e-16
-    average_lateral_velocity_mps: 0.10000000000000116
-    average_sagittal_velocity_error_mps: 1.214306433183765e-16
-    average_lateral_velocity_error_mps: 1.1518563880486e-15
+    periodicity_a_to_b: 4.092092442675721e-09
+    periodicity_b_to_a: 4.170164991101899e-09
+    average_sagittal_velocity_mps: -1.734723475976807e-17
+    average_lateral_velocity_mps: 0.10000000000000005
+    average_sagittal_velocity_error_mps: 1.734723475976807e-17
+    average_lateral_velocity_error_mps: 4.163336342344337e-17
 initial_guess: warm-primal-dual from one step
 partner: gait_p0_00_vy_m0_10
 step_cost:
-  total: 3759.9371699026246
-  torque: 3699.706664238545
-  posture: 60.230505664079615
-problem_key: ded17c9d701360b8
+  total: 3755.386787544363
+  torque: 3694.4067634344124
+  posture: 60.980024109950804
+problem_key: 3d09e3bc62cbbaf0

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.1
   step_height_m: -0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 10
-solve_time_s: 5.307017891995201
-dynamics_time_s: 1.3908667900032015
+iterations: 13
+solve_time_s: 7.14829133299645
+dynamics_time_s: 1.589690982022148
 cost:
-  total: 4051.4558011703502
-  torque: 3981.7051979260405
-  posture: 69.75060324431026
+  total: 4045.2596684949876
+  torque: 3974.919263082643
+  posture: 70.34040541234512
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.068482822387141e-06
-    stance_foot_height_m: 8.6911031878939e-07
-    rod_closure_m: 8.893741298976465e-11
+    stance_foot_drift_m: 1.0179556572675885e-07
+    stance_foot_height_m: 6.094021386821025e-08
+    rod_closure_m: 3.987510321934451e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 8.09187116744857e-06
-    average_torso_yaw_rad: 2.37159430944986e-07
+    swing_foot_pitch_rad: 6.741070580543989e-08
+    average_torso_yaw_rad: 2.3592560925921556e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 4.3865846099676594e-11
-    touchdown_foot_height_m: 4.000341724541556e-12
-    impact_velocity_xy_mps: 4.396413788576581e-13
+    touchdown_foot_pitch_rad: 2.0122553643066837e-11
+    touchdown_foot_height_m: 1.7735743429447837e-12
+    impact_velocity_xy_mps: 1.4384821025309469e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 1.1324274851176597e-14
-  worst_violation: 8.09187116744857e-06
+    unit_quaternion: 4.884981308350689e-15
+  worst_violation: 2.3592560925921556e-07
   forward_simulation:
-    pelvis_deviation_m: 8.381572008869451e-06
-    swing_foot_deviation_m: 7.043727066638774e-05
-    forward_sim_deviation_m: 7.043727066638774e-05
-    integrator_steps: 100
-  forward_sim_deviation_m: 7.043727066638774e-05
-  periodicity_residual: 1.7293003251594996e-08
-  dynamics_residual_N: 0.17101911372774126
+    pelvis_deviation_m: 1.1179503562704152e-07
+    swing_foot_deviation_m: 1.5679604662245067e-06
+    forward_sim_deviation_m: 1.5679604662245067e-06
+    integrator_steps: 110
+  forward_sim_deviation_m: 1.5679604662245067e-06
+  periodicity_residual: 4.295065247905683e-09
+  dynamics_residual_N: 0.032184310037425945
   pair:
-    periodicity_a_to_b: 1.503465862917608e-08
-    periodicity_b_to_a: 1.7293003251594996e-08
-    average_sagittal_velocity_mps: 3.469446951953614e-17
-    average_lateral_velocity_mps: 0.10000000000000003
-    average_sagittal_velocity_error_mps: 3.469446951953614e-17
-    average_lateral_velocity_error_mps: 2.7755575615628914e-17
+    periodicity_a_to_b: 4.223089822286141e-09
+    periodicity_b_to_a: 4.295065247905683e-09
+    average_sagittal_velocity_mps: 0.0
+    average_lateral_velocity_mps: 0.10000000000000002
+    average_sagittal_velocity_error_mps: 0.0
+    average_lateral_velocity_error_mps: 1.3877787807814457e-17
 initial_guess: warm-primal-dual from one step
 partner: gait_p0_00_vy_m0_10_h_m0_05
 step_cost:
-  total: 4014.403696434467
-  torque: 3945.668200661208
-  posture: 68.73549577325862
-problem_key: e8a4d8409ca42e28
+  total: 4008.3566319714982
+  torque: 3938.7562330607266
+  posture: 69.60039891077184
+problem_key: dc8ee018b1d6eebe

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.1
   step_height_m: -0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 18
-solve_time_s: 9.273975949996384
-dynamics_time_s: 2.89719196002261
+iterations: 13
+solve_time_s: 6.149744075999479
+dynamics_time_s: 1.5385837809953955
 cost:
-  total: 4341.4354734760545
-  torque: 4268.6089074135725
-  posture: 72.8265660624825
+  total: 4335.254870968205
+  torque: 4261.7779998385995
+  posture: 73.4768711296049
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.877762425411822e-06
-    stance_foot_height_m: 1.1611213612192084e-06
-    rod_closure_m: 1.0400302841162556e-10
+    stance_foot_drift_m: 1.0740737986514315e-07
+    stance_foot_height_m: 7.669464988785402e-08
+    rod_closure_m: 6.136346986096441e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 8.431258642653415e-06
-    average_torso_yaw_rad: 2.3608008766973416e-07
+    swing_foot_pitch_rad: 7.153823021147452e-08
+    average_torso_yaw_rad: 2.3985771813923545e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 2.771827160238119e-11
-    touchdown_foot_height_m: 2.5246749135732216e-12
-    impact_velocity_xy_mps: 2.1451189349125377e-12
+    touchdown_foot_pitch_rad: 2.8902255462120745e-11
+    touchdown_foot_height_m: 2.667421838964401e-12
+    impact_velocity_xy_mps: 1.5165234085873225e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 4.440892098500626e-15
-  worst_violation: 8.431258642653415e-06
+    unit_quaternion: 9.325873406851315e-15
+  worst_violation: 2.3985771813923545e-07
   forward_simulation:
-    pelvis_deviation_m: 7.631149060973336e-06
-    swing_foot_deviation_m: 6.958276130771945e-05
-    forward_sim_deviation_m: 6.958276130771945e-05
-    integrator_steps: 100
-  forward_sim_deviation_m: 6.958276130771945e-05
-  periodicity_residual: 1.676946218692743e-08
-  dynamics_residual_N: 0.15691262124359895
+    pelvis_deviation_m: 1.1086718618388244e-07
+    swing_foot_deviation_m: 1.3452886878942648e-06
+    forward_sim_deviation_m: 1.3452886878942648e-06
+    integrator_steps: 110
+  forward_sim_deviation_m: 1.3452886878942648e-06
+  periodicity_residual: 4.259122228511547e-09
+  dynamics_residual_N: 0.03868651483783836
   pair:
-    periodicity_a_to_b: 1.5007949237533236e-08
-    periodicity_b_to_a: 1.676946218692743e-08
-    average_sagittal_velocity_mps: 3.469446951953614e-17
+    periodicity_a_to_b: 4.180893860283863e-09
+    periodicity_b_to_a: 4.259122228511547e-09
+    average_sagittal_velocity_mps: 0.0
     average_lateral_velocity_mps: 0.10000000000000002
-    average_sagittal_velocity_error_mps: 3.469446951953614e-17
+    average_sagittal_velocity_error_mps: 0.0
     average_lateral_velocity_error_mps: 1.3877787807814457e-17
 initial_guess: warm-primal-dual from one step
 partner: gait_p0_00_vy_m0_10_h_m0_10
 step_cost:
-  total: 4305.310261683522
-  torque: 4233.613502933973
-  posture: 71.69675874954922
-problem_key: 01a8ad23f2e1cf2f
+  total: 4299.397558663166
+  torque: 4226.767656221949
+  posture: 72.62990244121661
+problem_key: e3e5a492acb4e724

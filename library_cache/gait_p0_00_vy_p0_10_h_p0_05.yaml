@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.1
   step_height_m: 0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 9
-solve_time_s: 3.4525545629949193
-dynamics_time_s: 0.8848537180165295
+iterations: 14
+solve_time_s: 6.212565811998502
+dynamics_time_s: 1.6549551930002053
 cost:
-  total: 4186.907406343025
-  torque: 4117.255113468725
-  posture: 69.65229287430049
+  total: 4177.434835797047
+  torque: 4106.947189927375
+  posture: 70.48764586967211
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.694246260717681e-06
-    stance_foot_height_m: 1.1153423548002084e-06
-    rod_closure_m: 1.9315971044875369e-10
+    stance_foot_drift_m: 8.323772036911148e-08
+    stance_foot_height_m: 6.704712592758844e-08
+    rod_closure_m: 5.6518234536895307e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,26 +67,26 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 8.965395377919767e-06
-    average_torso_yaw_rad: 3.01036261879644e-07
+    swing_foot_pitch_rad: 8.257633031894473e-08
+    average_torso_yaw_rad: 2.9092240095088e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 2.2723936460163286e-11
-    touchdown_foot_height_m: 2.038855195785061e-12
-    impact_velocity_xy_mps: 2.7853024248992997e-12
+    touchdown_foot_pitch_rad: 1.3291531710904834e-11
+    touchdown_foot_height_m: 1.1902839824884381e-12
+    impact_velocity_xy_mps: 1.979785543945907e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 3.552713678800501e-15
-  worst_violation: 8.965395377919767e-06
+    unit_quaternion: 9.103828801926284e-15
+  worst_violation: 2.9092240095088e-07
   forward_simulation:
-    pelvis_deviation_m: 1.3881671318042427e-05
-    swing_foot_deviation_m: 0.00010454069660726292
-    forward_sim_deviation_m: 0.00010454069660726292
-    integrator_steps: 100
-  forward_sim_deviation_m: 0.00010454069660726292
-  periodicity_residual: 1.7000183927251555e-08
-  dynamics_residual_N: 0.2193224481386995
+    pelvis_deviation_m: 8.173914178251713e-08
+    swing_foot_deviation_m: 2.4693524366805197e-06
+    forward_sim_deviation_m: 2.4693524366805197e-06
+    integrator_steps: 112
+  forward_sim_deviation_m: 2.4693524366805197e-06
+  periodicity_residual: 4.062503444757226e-09
+  dynamics_residual_N: 0.037115941043552425
   pair:
-    periodicity_a_to_b: 1.5283756704675966e-08
-    periodicity_b_to_a: 1.7000183927251555e-08
+    periodicity_a_to_b: 4.057124192158312e-09
+    periodicity_b_to_a: 4.062503444757226e-09
     average_sagittal_velocity_mps: 1.734723475976807e-17
     average_lateral_velocity_mps: 0.09999999999999999
     average_sagittal_velocity_error_mps: 1.734723475976807e-17
@@ -92,7 +94,7 @@ validation:
 initial_guess: warm-primal-dual from one step
 partner: gait_p0_00_vy_m0_10_h_p0_05
 step_cost:
-  total: 4224.784068195707
-  torque: 4154.85793171961
-  posture: 69.92613647609679
-problem_key: 744c55e7c943bb57
+  total: 4215.136425947961
+  torque: 4144.130574050583
+  posture: 71.00585189737733
+problem_key: a408da5552bb0461

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.2
   step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 11
-solve_time_s: 11.104173157000332
-dynamics_time_s: 3.427588997001294
+iterations: 14
+solve_time_s: 4.942212804999144
+dynamics_time_s: 1.1095167609892087
 cost:
-  total: 3859.857479747511
-  torque: 3787.7572038660032
-  posture: 72.10027588150786
+  total: 3854.53877571083
+  torque: 3782.3034680593255
+  posture: 72.23530765150426
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.9248321326964524e-06
-    stance_foot_height_m: 4.067939229704387e-07
-    rod_closure_m: 1.1544432076959765e-10
+    stance_foot_drift_m: 7.713414026944143e-08
+    stance_foot_height_m: 4.4436493353006146e-08
+    rod_closure_m: 2.43717268588739e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 7.980062139486815e-06
-    average_torso_yaw_rad: 2.601892608062196e-07
+    swing_foot_pitch_rad: 6.845617075456704e-08
+    average_torso_yaw_rad: 2.87237983234755e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.7355548352580086e-11
-    touchdown_foot_height_m: 1.9594395550548427e-12
-    impact_velocity_xy_mps: 1.4718344598652067e-11
+    touchdown_foot_pitch_rad: 3.1954833203723445e-13
+    touchdown_foot_height_m: 3.0139085671621046e-13
+    impact_velocity_xy_mps: 1.1340514898677823e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 1.6260326418660043e-12
-  worst_violation: 7.980062139486815e-06
+    unit_quaternion: 1.1102230246251565e-16
+  worst_violation: 2.87237983234755e-07
   forward_simulation:
-    pelvis_deviation_m: 1.13279137425956e-05
-    swing_foot_deviation_m: 8.232507454963876e-05
-    forward_sim_deviation_m: 8.232507454963876e-05
-    integrator_steps: 99
-  forward_sim_deviation_m: 8.232507454963876e-05
-  periodicity_residual: 2.1247412274050248e-08
-  dynamics_residual_N: 0.18221969042582753
+    pelvis_deviation_m: 6.133324923566906e-08
+    swing_foot_deviation_m: 1.5346407309327243e-06
+    forward_sim_deviation_m: 1.5346407309327243e-06
+    integrator_steps: 110
+  forward_sim_deviation_m: 1.5346407309327243e-06
+  periodicity_residual: 4.171249234907748e-09
+  dynamics_residual_N: 0.015890767287999097
   pair:
-    periodicity_a_to_b: 1.3963026179730775e-08
-    periodicity_b_to_a: 2.1247412274050248e-08
-    average_sagittal_velocity_mps: 6.591949208711867e-16
-    average_lateral_velocity_mps: 0.20000000000000173
-    average_sagittal_velocity_error_mps: 6.591949208711867e-16
-    average_lateral_velocity_error_mps: 1.7208456881689926e-15
+    periodicity_a_to_b: 4.018496646551739e-09
+    periodicity_b_to_a: 4.171249234907748e-09
+    average_sagittal_velocity_mps: 0.0
+    average_lateral_velocity_mps: 0.20000000000000004
+    average_sagittal_velocity_error_mps: 0.0
+    average_lateral_velocity_error_mps: 2.7755575615628914e-17
 initial_guess: warm-primal-dual
 partner: gait_p0_00_vy_m0_20
 step_cost:
-  total: 3860.776551118566
-  torque: 3789.2965066361608
-  posture: 71.48004448240525
-problem_key: 25359a0cfe589569
+  total: 3856.1975673641014
+  torque: 3784.221931684249
+  posture: 71.9756356798527
+problem_key: 5db4cab1ede3df93

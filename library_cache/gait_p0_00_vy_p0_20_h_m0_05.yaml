@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.2
   step_height_m: -0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 8
-solve_time_s: 4.5887171369977295
-dynamics_time_s: 1.2374219779667328
+iterations: 10
+solve_time_s: 4.447279580999748
+dynamics_time_s: 1.0506050659678294
 cost:
-  total: 4155.542731893915
-  torque: 4074.172149581642
-  posture: 81.37058231227257
+  total: 4149.220381587482
+  torque: 4067.8177420480692
+  posture: 81.40263953941269
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.1705571308927585e-06
-    stance_foot_height_m: 9.726231159773446e-07
-    rod_closure_m: 9.69946345463768e-11
+    stance_foot_drift_m: 9.834320160995169e-08
+    stance_foot_height_m: 5.7405757251938194e-08
+    rod_closure_m: 4.202382886120404e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 7.089233588210156e-06
-    average_torso_yaw_rad: 2.5728387990846626e-07
+    swing_foot_pitch_rad: 6.893838565835445e-08
+    average_torso_yaw_rad: 2.571172464630074e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 4.550392914540631e-10
-    touchdown_foot_height_m: 4.14277639970706e-11
-    impact_velocity_xy_mps: 3.4610050936301207e-11
+    touchdown_foot_pitch_rad: 1.836364536272594e-11
+    touchdown_foot_height_m: 1.8356635655969455e-12
+    impact_velocity_xy_mps: 1.5474808500587356e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 2.547295707699959e-12
-  worst_violation: 7.089233588210156e-06
+    unit_quaternion: 7.327471962526033e-15
+  worst_violation: 2.571172464630074e-07
   forward_simulation:
-    pelvis_deviation_m: 8.33671043972374e-06
-    swing_foot_deviation_m: 7.883978587641931e-05
-    forward_sim_deviation_m: 7.883978587641931e-05
-    integrator_steps: 100
-  forward_sim_deviation_m: 7.883978587641931e-05
-  periodicity_residual: 1.754251777175142e-08
-  dynamics_residual_N: 0.16845890231395622
+    pelvis_deviation_m: 1.1034960562838692e-07
+    swing_foot_deviation_m: 1.512726559148841e-06
+    forward_sim_deviation_m: 1.512726559148841e-06
+    integrator_steps: 112
+  forward_sim_deviation_m: 1.512726559148841e-06
+  periodicity_residual: 4.264281205923481e-09
+  dynamics_residual_N: 0.028096210529550802
   pair:
-    periodicity_a_to_b: 1.4147429283628554e-08
-    periodicity_b_to_a: 1.754251777175142e-08
-    average_sagittal_velocity_mps: 2.42861286636753e-16
-    average_lateral_velocity_mps: 0.20000000000000032
-    average_sagittal_velocity_error_mps: 2.42861286636753e-16
-    average_lateral_velocity_error_mps: 3.0531133177191805e-16
+    periodicity_a_to_b: 4.126296304640675e-09
+    periodicity_b_to_a: 4.264281205923481e-09
+    average_sagittal_velocity_mps: 0.0
+    average_lateral_velocity_mps: 0.20000000000000004
+    average_sagittal_velocity_error_mps: 0.0
+    average_lateral_velocity_error_mps: 2.7755575615628914e-17
 initial_guess: warm-primal-dual
 partner: gait_p0_00_vy_m0_20_h_m0_05
 step_cost:
-  total: 4063.390408507582
-  torque: 3983.981540149032
-  posture: 79.4088683585499
-problem_key: a20368ddf64fd554
+  total: 4057.4619485591616
+  torque: 3977.486981652146
+  posture: 79.97496690701574
+problem_key: 369c00f703e1e7de

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.2
   step_height_m: -0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 9
-solve_time_s: 6.426994239001942
-dynamics_time_s: 1.943598267978814
+iterations: 10
+solve_time_s: 4.4064978919996065
+dynamics_time_s: 0.9992514629775542
 cost:
-  total: 4446.69135861591
-  torque: 4361.3961679106305
-  posture: 85.29519070527908
+  total: 4440.374484363179
+  torque: 4354.982148454216
+  posture: 85.39233590896347
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.0496286265020425e-06
-    stance_foot_height_m: 1.1890740966788438e-06
-    rod_closure_m: 1.1039769098886154e-10
+    stance_foot_drift_m: 1.0448886336722474e-07
+    stance_foot_height_m: 7.266264882149764e-08
+    rod_closure_m: 6.296019261498031e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,26 +67,26 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 7.498766666984493e-06
-    average_torso_yaw_rad: 2.6020288351052967e-07
+    swing_foot_pitch_rad: 7.203275003354081e-08
+    average_torso_yaw_rad: 2.64806299817328e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 2.2141612140438557e-11
-    touchdown_foot_height_m: 2.07556194453673e-12
-    impact_velocity_xy_mps: 3.0317007584934608e-12
+    touchdown_foot_pitch_rad: 2.413306026151124e-11
+    touchdown_foot_height_m: 2.5726087926614127e-12
+    impact_velocity_xy_mps: 1.6188148911633338e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 3.3306690738754696e-15
-  worst_violation: 7.498766666984493e-06
+    unit_quaternion: 1.3322676295501878e-14
+  worst_violation: 2.64806299817328e-07
   forward_simulation:
-    pelvis_deviation_m: 7.528137637839003e-06
-    swing_foot_deviation_m: 7.799949584522494e-05
-    forward_sim_deviation_m: 7.799949584522494e-05
-    integrator_steps: 99
-  forward_sim_deviation_m: 7.799949584522494e-05
-  periodicity_residual: 1.699204474348015e-08
-  dynamics_residual_N: 0.15332941772675568
+    pelvis_deviation_m: 1.120953385439373e-07
+    swing_foot_deviation_m: 1.2962592135630725e-06
+    forward_sim_deviation_m: 1.2962592135630725e-06
+    integrator_steps: 111
+  forward_sim_deviation_m: 1.2962592135630725e-06
+  periodicity_residual: 4.222075147830573e-09
+  dynamics_residual_N: 0.035236739116271565
   pair:
-    periodicity_a_to_b: 1.3763801751109916e-08
-    periodicity_b_to_a: 1.699204474348015e-08
+    periodicity_a_to_b: 4.072892891004987e-09
+    periodicity_b_to_a: 4.222075147830573e-09
     average_sagittal_velocity_mps: 0.0
     average_lateral_velocity_mps: 0.20000000000000004
     average_sagittal_velocity_error_mps: 0.0
@@ -92,7 +94,7 @@ validation:
 initial_guess: warm-primal-dual
 partner: gait_p0_00_vy_m0_20_h_m0_10
 step_cost:
-  total: 4356.512264701118
-  torque: 4273.383610257206
-  posture: 83.12865444391181
-problem_key: c5ab39999b21cfab
+  total: 4350.846692506577
+  torque: 4267.075707232266
+  posture: 83.77098527431134
+problem_key: 5b06b3d94bb7050c

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.2
   step_height_m: 0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 8
-solve_time_s: 4.488624825004081
-dynamics_time_s: 1.0975902200079872
+iterations: 9
+solve_time_s: 4.269497297995258
+dynamics_time_s: 1.0851121729720035
 cost:
-  total: 4289.388255659812
-  torque: 4208.568830607044
-  posture: 80.81942505276712
+  total: 4279.8645237623905
+  torque: 4198.850492690351
+  posture: 81.01403107203973
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.5269928021209864e-06
-    stance_foot_height_m: 1.0572748975132273e-06
-    rod_closure_m: 1.9836909892489984e-10
+    stance_foot_drift_m: 8.251295599559505e-08
+    stance_foot_height_m: 6.78894876912639e-08
+    rod_closure_m: 5.701261684976089e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.889797768322819e-06
-    average_torso_yaw_rad: 3.15616641010253e-07
+    swing_foot_pitch_rad: 8.502714408647237e-08
+    average_torso_yaw_rad: 3.093279110806535e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.1250571899192169e-10
-    touchdown_foot_height_m: 1.0037380648864058e-11
-    impact_velocity_xy_mps: 7.373726629289479e-12
+    touchdown_foot_pitch_rad: 4.554988013189823e-11
+    touchdown_foot_height_m: 4.351949356440343e-12
+    impact_velocity_xy_mps: 2.3780605197705473e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 5.739853037312059e-13
-  worst_violation: 9.889797768322819e-06
+    unit_quaternion: 5.395683899678261e-14
+  worst_violation: 3.093279110806535e-07
   forward_simulation:
-    pelvis_deviation_m: 1.4401446126508743e-05
-    swing_foot_deviation_m: 0.00012115178133808744
-    forward_sim_deviation_m: 0.00012115178133808744
-    integrator_steps: 100
-  forward_sim_deviation_m: 0.00012115178133808744
-  periodicity_residual: 1.6790895562834862e-08
-  dynamics_residual_N: 0.21288224598300154
+    pelvis_deviation_m: 7.151621230833808e-08
+    swing_foot_deviation_m: 2.468210319040846e-06
+    forward_sim_deviation_m: 2.468210319040846e-06
+    integrator_steps: 112
+  forward_sim_deviation_m: 2.468210319040846e-06
+  periodicity_residual: 3.97320754075281e-09
+  dynamics_residual_N: 0.035170411089421094
   pair:
-    periodicity_a_to_b: 1.4703742889921045e-08
-    periodicity_b_to_a: 1.6790895562834862e-08
-    average_sagittal_velocity_mps: 1.5612511283791264e-16
-    average_lateral_velocity_mps: 0.20000000000000018
-    average_sagittal_velocity_error_mps: 1.5612511283791264e-16
-    average_lateral_velocity_error_mps: 1.6653345369377348e-16
+    periodicity_a_to_b: 3.97320754075281e-09
+    periodicity_b_to_a: 3.932183911814491e-09
+    average_sagittal_velocity_mps: 1.734723475976807e-17
+    average_lateral_velocity_mps: 0.20000000000000007
+    average_sagittal_velocity_error_mps: 1.734723475976807e-17
+    average_lateral_velocity_error_mps: 5.551115123125783e-17
 initial_guess: warm-primal-dual
 partner: gait_p0_00_vy_m0_20_h_p0_05
 step_cost:
-  total: 4385.567120188703
-  torque: 4304.051772451543
-  posture: 81.51534773715923
-problem_key: 9b1062fe915d1f8b
+  total: 4375.735001259554
+  torque: 4293.578732387265
+  posture: 82.15626887228942
+problem_key: a842a39e4f7787fd

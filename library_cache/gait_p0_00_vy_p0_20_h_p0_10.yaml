@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.2
   step_height_m: 0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 9
-solve_time_s: 2.6169258849986363
-dynamics_time_s: 0.6944275350615499
+iterations: 10
+solve_time_s: 3.6947060960010276
+dynamics_time_s: 0.9978480749559822
 cost:
-  total: 4717.622816511582
-  torque: 4632.238058372395
-  posture: 85.38475813918633
+  total: 4704.415259469217
+  torque: 4618.769868192295
+  posture: 85.64539127692241
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.611154599332921e-06
-    stance_foot_height_m: 1.288903385777973e-06
-    rod_closure_m: 2.9303037774042195e-10
-    friction_cone_N: 9.464603219965352e-09
+    stance_foot_drift_m: 8.76676569117052e-08
+    stance_foot_height_m: 8.113518431412947e-08
+    rod_closure_m: 1.1170442348884535e-10
+    friction_cone_N: 3.7022391026394117e-10
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.4139628580725686e-05
-    average_torso_yaw_rad: 3.687239197010337e-07
+    swing_foot_pitch_rad: 9.695690884400145e-08
+    average_torso_yaw_rad: 3.618636346011629e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 7.553196388437687e-11
-    touchdown_foot_height_m: 6.63225030450576e-12
-    impact_velocity_xy_mps: 2.1288804052943533e-12
+    touchdown_foot_pitch_rad: 4.363712556171817e-12
+    touchdown_foot_height_m: 6.94472257478651e-13
+    impact_velocity_xy_mps: 2.536379117260186e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 4.973799150320701e-14
-  worst_violation: 1.4139628580725686e-05
+    unit_quaternion: 1.1102230246251565e-16
+  worst_violation: 3.618636346011629e-07
   forward_simulation:
-    pelvis_deviation_m: 1.9107301508061836e-05
-    swing_foot_deviation_m: 0.00016304338677851528
-    forward_sim_deviation_m: 0.00016304338677851528
-    integrator_steps: 102
-  forward_sim_deviation_m: 0.00016304338677851528
-  periodicity_residual: 1.7596315959877984e-08
-  dynamics_residual_N: 0.22140569833411838
+    pelvis_deviation_m: 1.167762219377027e-07
+    swing_foot_deviation_m: 3.2526607148354597e-06
+    forward_sim_deviation_m: 3.2526607148354597e-06
+    integrator_steps: 113
+  forward_sim_deviation_m: 3.2526607148354597e-06
+  periodicity_residual: 3.7230529770226894e-09
+  dynamics_residual_N: 0.06969507969756705
   pair:
-    periodicity_a_to_b: 1.6563618698839377e-08
-    periodicity_b_to_a: 1.7596315959877984e-08
-    average_sagittal_velocity_mps: 1.0408340855860843e-16
-    average_lateral_velocity_mps: 0.20000000000000012
-    average_sagittal_velocity_error_mps: 1.0408340855860843e-16
-    average_lateral_velocity_error_mps: 1.1102230246251565e-16
+    periodicity_a_to_b: 3.7230529770226894e-09
+    periodicity_b_to_a: 3.5285057098377592e-09
+    average_sagittal_velocity_mps: 0.0
+    average_lateral_velocity_mps: 0.20000000000000004
+    average_sagittal_velocity_error_mps: 0.0
+    average_lateral_velocity_error_mps: 2.7755575615628914e-17
 initial_guess: warm-primal-dual
 partner: gait_p0_00_vy_m0_20_h_p0_10
 step_cost:
-  total: 4814.157028128353
-  torque: 4728.070151131568
-  posture: 86.08687699678502
-problem_key: a0f58ff328626ea5
+  total: 4800.478376793231
+  torque: 4713.644410663113
+  posture: 86.8339661301181
+problem_key: a574becd41232640

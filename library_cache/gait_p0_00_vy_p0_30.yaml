@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.3
   step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 11
-solve_time_s: 8.400365255998622
-dynamics_time_s: 2.660073266008112
+iterations: 14
+solve_time_s: 5.19285459099774
+dynamics_time_s: 1.315281615970889
 cost:
-  total: 4003.490514064402
-  torque: 3898.3462586686082
-  posture: 105.14425539579328
+  total: 3997.8272040679954
+  torque: 3892.821831524638
+  posture: 105.00537254335711
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.74123309187968e-06
-    stance_foot_height_m: 4.7143131596399934e-07
-    rod_closure_m: 1.1822109957648763e-10
+    stance_foot_drift_m: 7.889493236490353e-08
+    stance_foot_height_m: 4.937617555100804e-08
+    rod_closure_m: 2.6248003770490413e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 8.262303504100476e-06
-    average_torso_yaw_rad: 2.806478697882169e-07
+    swing_foot_pitch_rad: 6.863306876457001e-08
+    average_torso_yaw_rad: 3.0879319522155195e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 2.1765466515428696e-10
-    touchdown_foot_height_m: 2.1668271343866508e-11
-    impact_velocity_xy_mps: 2.323287395800122e-10
+    touchdown_foot_pitch_rad: 2.437192582246139e-13
+    touchdown_foot_height_m: 5.296665883669505e-13
+    impact_velocity_xy_mps: 1.2473480581753904e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 4.384337337626221e-11
-  worst_violation: 8.262303504100476e-06
+    unit_quaternion: 3.552713678800501e-15
+  worst_violation: 3.0879319522155195e-07
   forward_simulation:
-    pelvis_deviation_m: 1.167985613657731e-05
-    swing_foot_deviation_m: 9.18647339203456e-05
-    forward_sim_deviation_m: 9.18647339203456e-05
-    integrator_steps: 99
-  forward_sim_deviation_m: 9.18647339203456e-05
-  periodicity_residual: 2.429338596954267e-08
-  dynamics_residual_N: 0.1855757018735229
+    pelvis_deviation_m: 5.878416713802213e-08
+    swing_foot_deviation_m: 1.603225335021019e-06
+    forward_sim_deviation_m: 1.603225335021019e-06
+    integrator_steps: 111
+  forward_sim_deviation_m: 1.603225335021019e-06
+  periodicity_residual: 4.138754561289204e-09
+  dynamics_residual_N: 0.02049532776339902
   pair:
-    periodicity_a_to_b: 1.4475776688449571e-08
-    periodicity_b_to_a: 2.429338596954267e-08
-    average_sagittal_velocity_mps: 1.474514954580286e-15
-    average_lateral_velocity_mps: 0.2999999999999936
-    average_sagittal_velocity_error_mps: 1.474514954580286e-15
-    average_lateral_velocity_error_mps: 6.38378239159465e-15
+    periodicity_a_to_b: 3.910089918512938e-09
+    periodicity_b_to_a: 4.138754561289204e-09
+    average_sagittal_velocity_mps: 0.0
+    average_lateral_velocity_mps: 0.2999999999999999
+    average_sagittal_velocity_error_mps: 0.0
+    average_lateral_velocity_error_mps: 1.1102230246251565e-16
 initial_guess: warm-primal-dual
 partner: gait_p0_00_vy_m0_30
 step_cost:
-  total: 4005.4244960865117
-  torque: 3900.9233250339835
-  posture: 104.50117105252818
-problem_key: fac3796afbf2d462
+  total: 4000.10749181874
+  torque: 3895.291827058759
+  posture: 104.81566475998112
+problem_key: 52ad82325e7c9dfa

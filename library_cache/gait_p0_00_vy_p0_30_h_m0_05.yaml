@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.3
   step_height_m: -0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 9
-solve_time_s: 5.757419697998557
-dynamics_time_s: 1.5356213489576476
+iterations: 10
+solve_time_s: 3.6718145109989564
+dynamics_time_s: 0.9803660440447857
 cost:
-  total: 4300.66845683159
-  torque: 4185.078989059089
-  posture: 115.58946777250156
+  total: 4294.20745878894
+  torque: 4179.021508901236
+  posture: 115.18594988770377
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 3.1052716519680557e-06
-    stance_foot_height_m: 1.0665639429349727e-06
-    rod_closure_m: 1.0730449861995339e-10
+    stance_foot_drift_m: 9.518278656917012e-08
+    stance_foot_height_m: 5.3142132111494433e-08
+    rod_closure_m: 4.640721140702908e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 6.950860464677899e-06
-    average_torso_yaw_rad: 2.872087670713038e-07
+    swing_foot_pitch_rad: 6.98253134181487e-08
+    average_torso_yaw_rad: 2.8738016412150225e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 2.191302289101296e-10
-    touchdown_foot_height_m: 1.9593028588449357e-11
-    impact_velocity_xy_mps: 1.6392331936287974e-11
+    touchdown_foot_pitch_rad: 1.0768961797912694e-11
+    touchdown_foot_height_m: 1.4295023498256398e-12
+    impact_velocity_xy_mps: 1.715249296763144e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 5.446754158811018e-13
-  worst_violation: 6.950860464677899e-06
+    unit_quaternion: 6.8833827526759706e-15
+  worst_violation: 2.8738016412150225e-07
   forward_simulation:
-    pelvis_deviation_m: 8.135750255739536e-06
-    swing_foot_deviation_m: 8.507193745975411e-05
-    forward_sim_deviation_m: 8.507193745975411e-05
-    integrator_steps: 100
-  forward_sim_deviation_m: 8.507193745975411e-05
-  periodicity_residual: 1.7120675654958006e-08
-  dynamics_residual_N: 0.16135602368951396
+    pelvis_deviation_m: 1.0858412148518446e-07
+    swing_foot_deviation_m: 1.4655181080778817e-06
+    forward_sim_deviation_m: 1.4655181080778817e-06
+    integrator_steps: 112
+  forward_sim_deviation_m: 1.4655181080778817e-06
+  periodicity_residual: 4.256953345382897e-09
+  dynamics_residual_N: 0.029244029757535372
   pair:
-    periodicity_a_to_b: 1.4366179579283767e-08
-    periodicity_b_to_a: 1.7120675654958006e-08
-    average_sagittal_velocity_mps: 1.734723475976807e-16
-    average_lateral_velocity_mps: 0.30000000000000016
-    average_sagittal_velocity_error_mps: 1.734723475976807e-16
-    average_lateral_velocity_error_mps: 1.6653345369377348e-16
+    periodicity_a_to_b: 4.043940071696284e-09
+    periodicity_b_to_a: 4.256953345382897e-09
+    average_sagittal_velocity_mps: 0.0
+    average_lateral_velocity_mps: 0.3
+    average_sagittal_velocity_error_mps: 0.0
+    average_lateral_velocity_error_mps: 0.0
 initial_guess: warm-primal-dual
 partner: gait_p0_00_vy_m0_30_h_m0_05
 step_cost:
-  total: 4130.384387277948
-  torque: 4017.367907223229
-  posture: 113.01648005471894
-problem_key: e5a68d80ba81bfe0
+  total: 4124.576470053244
+  torque: 4011.314097032958
+  posture: 113.26237302028555
+problem_key: df23a100c1b88551

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.3
   step_height_m: -0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 11
-solve_time_s: 10.284138797993364
-dynamics_time_s: 3.081602500991721
+iterations: 10
+solve_time_s: 4.80906812199828
+dynamics_time_s: 1.1510126080174814
 cost:
-  total: 4594.2387515388
-  torque: 4472.837640267973
-  posture: 121.40111127082645
+  total: 4587.787080013924
+  torque: 4466.679623389537
+  posture: 121.10745662438742
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 3.010063379271788e-06
-    stance_foot_height_m: 1.2667638185706598e-06
-    rod_closure_m: 1.1957124179673428e-10
+    stance_foot_drift_m: 1.0172898462501578e-07
+    stance_foot_height_m: 6.778747650704187e-08
+    rod_closure_m: 6.738221092206231e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 6.993073707698553e-06
-    average_torso_yaw_rad: 2.9384048738038265e-07
+    swing_foot_pitch_rad: 7.186821502704639e-08
+    average_torso_yaw_rad: 2.983185090442561e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.9675567908492042e-10
-    touchdown_foot_height_m: 1.7558843268261626e-11
-    impact_velocity_xy_mps: 1.5397239039316446e-11
+    touchdown_foot_pitch_rad: 1.2985152016554897e-11
+    touchdown_foot_height_m: 1.9173551635276453e-12
+    impact_velocity_xy_mps: 1.7865463448896168e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 2.091660178393795e-13
-  worst_violation: 6.993073707698553e-06
+    unit_quaternion: 1.4210854715202004e-14
+  worst_violation: 2.983185090442561e-07
   forward_simulation:
-    pelvis_deviation_m: 7.312045874904826e-06
-    swing_foot_deviation_m: 8.399005183192829e-05
-    forward_sim_deviation_m: 8.399005183192829e-05
-    integrator_steps: 99
-  forward_sim_deviation_m: 8.399005183192829e-05
-  periodicity_residual: 1.6756195764244808e-08
-  dynamics_residual_N: 0.14549895884276864
+    pelvis_deviation_m: 1.1472900665935088e-07
+    swing_foot_deviation_m: 1.2483550087888147e-06
+    forward_sim_deviation_m: 1.2483550087888147e-06
+    integrator_steps: 112
+  forward_sim_deviation_m: 1.2483550087888147e-06
+  periodicity_residual: 4.213661281005088e-09
+  dynamics_residual_N: 0.03999743591060678
   pair:
-    periodicity_a_to_b: 1.4271587883696313e-08
-    periodicity_b_to_a: 1.6756195764244808e-08
-    average_sagittal_velocity_mps: 1.214306433183765e-16
-    average_lateral_velocity_mps: 0.30000000000000016
-    average_sagittal_velocity_error_mps: 1.214306433183765e-16
-    average_lateral_velocity_error_mps: 1.6653345369377348e-16
+    periodicity_a_to_b: 3.983467763979398e-09
+    periodicity_b_to_a: 4.213661281005088e-09
+    average_sagittal_velocity_mps: 0.0
+    average_lateral_velocity_mps: 0.3
+    average_sagittal_velocity_error_mps: 0.0
+    average_lateral_velocity_error_mps: 0.0
 initial_guess: warm-primal-dual
 partner: gait_p0_00_vy_m0_30_h_m0_10
 step_cost:
-  total: 4426.769490478439
-  torque: 4308.180408125672
-  posture: 118.58908235276736
-problem_key: 596738b2d2c4f889
+  total: 4421.360636308202
+  torque: 4302.446258515541
+  posture: 118.91437779266113
+problem_key: fccc9797d572923a

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.3
   step_height_m: 0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 7
-solve_time_s: 4.515253969999321
-dynamics_time_s: 1.1778682220174232
+iterations: 9
+solve_time_s: 3.7000710490028723
+dynamics_time_s: 0.9272292740206467
 cost:
-  total: 4432.966567821761
-  torque: 4318.345348845983
-  posture: 114.62121897577732
+  total: 4423.306508248484
+  torque: 4309.1100432198
+  posture: 114.1964650286834
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 3.099660164401774e-06
-    stance_foot_height_m: 9.576821608722752e-07
-    rod_closure_m: 2.0300994219013546e-10
-    friction_cone_N: 0.0
+    stance_foot_drift_m: 8.130549619678185e-08
+    stance_foot_height_m: 7.029575564004853e-08
+    rod_closure_m: 5.750422360506491e-11
+    friction_cone_N: 3.049282374008596e-09
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.101739545634219e-05
-    average_torso_yaw_rad: 3.380483258217607e-07
+    swing_foot_pitch_rad: 8.652000542479127e-08
+    average_torso_yaw_rad: 3.3632935012972015e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 4.53506398372216e-11
-    touchdown_foot_height_m: 4.291983435322777e-12
-    impact_velocity_xy_mps: 3.225489320080044e-12
+    touchdown_foot_pitch_rad: 6.108326300195372e-11
+    touchdown_foot_height_m: 6.045497435991365e-12
+    impact_velocity_xy_mps: 2.768411476623822e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 9.747758156208874e-14
-  worst_violation: 1.101739545634219e-05
+    unit_quaternion: 4.196643033083092e-14
+  worst_violation: 3.3632935012972015e-07
   forward_simulation:
-    pelvis_deviation_m: 1.4782568529993198e-05
-    swing_foot_deviation_m: 0.00013735564758376493
-    forward_sim_deviation_m: 0.00013735564758376493
-    integrator_steps: 101
-  forward_sim_deviation_m: 0.00013735564758376493
-  periodicity_residual: 1.6689248982793004e-08
-  dynamics_residual_N: 0.19979117331716267
+    pelvis_deviation_m: 5.9397764845997685e-08
+    swing_foot_deviation_m: 2.5119991550273137e-06
+    forward_sim_deviation_m: 2.5119991550273137e-06
+    integrator_steps: 112
+  forward_sim_deviation_m: 2.5119991550273137e-06
+  periodicity_residual: 3.949061744279447e-09
+  dynamics_residual_N: 0.034783796465835515
   pair:
-    periodicity_a_to_b: 1.4854529828411955e-08
-    periodicity_b_to_a: 1.6689248982793004e-08
-    average_sagittal_velocity_mps: 1.5612511283791264e-16
-    average_lateral_velocity_mps: 0.30000000000000004
-    average_sagittal_velocity_error_mps: 1.5612511283791264e-16
-    average_lateral_velocity_error_mps: 5.551115123125783e-17
+    periodicity_a_to_b: 3.949061744279447e-09
+    periodicity_b_to_a: 3.93156351918833e-09
+    average_sagittal_velocity_mps: 1.734723475976807e-17
+    average_lateral_velocity_mps: 0.3
+    average_sagittal_velocity_error_mps: 1.734723475976807e-17
+    average_lateral_velocity_error_mps: 0.0
 initial_guess: warm-primal-dual
 partner: gait_p0_00_vy_m0_30_h_p0_05
 step_cost:
-  total: 4613.598566035548
-  torque: 4497.796525723038
-  posture: 115.80204031250983
-problem_key: a210fd997e9548a7
+  total: 4603.464742012172
+  torque: 4487.539397308195
+  posture: 115.9253447039769
+problem_key: 1447b7c6afe45ca5

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.0
   step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 11
-solve_time_s: 1.266199105004489
-dynamics_time_s: 0.34253970700956415
+iterations: 14
+solve_time_s: 2.383816970002954
+dynamics_time_s: 0.6511398250077036
 cost:
-  total: 3701.4089985061105
-  torque: 3628.3752235431493
-  posture: 73.03377496296125
+  total: 3696.943799611682
+  torque: 3622.7528318928644
+  posture: 74.19096771881776
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.1367174259101507e-06
-    stance_foot_height_m: 3.4011337841227673e-07
-    rod_closure_m: 1.280929806668496e-10
+    stance_foot_drift_m: 7.567407057929021e-08
+    stance_foot_height_m: 3.706500434352833e-08
+    rod_closure_m: 3.692579575442778e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,23 +67,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 8.997456954629856e-06
-    average_torso_yaw_rad: 2.5028063683661065e-07
+    swing_foot_pitch_rad: 7.100487655428131e-08
+    average_torso_yaw_rad: 2.814702518581574e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.4297798638471795e-11
-    touchdown_foot_height_m: 4.283615129274665e-12
-    impact_velocity_xy_mps: 7.381514843807224e-11
+    touchdown_foot_pitch_rad: 3.904441397676071e-13
+    touchdown_foot_height_m: 2.658914755038211e-13
+    impact_velocity_xy_mps: 1.0005463471629561e-11
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 3.3306690738754696e-16
-    unit_quaternion: 9.625411578895182e-12
-  worst_violation: 8.997456954629856e-06
+    average_sagittal_velocity_mps: 1.3877787807814457e-17
+    unit_quaternion: 4.04121180963557e-14
+  worst_violation: 2.814702518581574e-07
   forward_simulation:
-    pelvis_deviation_m: 9.60767568501545e-06
-    swing_foot_deviation_m: 5.3006934466275444e-05
-    forward_sim_deviation_m: 5.3006934466275444e-05
-    integrator_steps: 100
-  forward_sim_deviation_m: 5.3006934466275444e-05
-  periodicity_residual: 1.843985453220398e-08
-  dynamics_residual_N: 0.22999092724976578
+    pelvis_deviation_m: 1.04686844445809e-07
+    swing_foot_deviation_m: 1.5646379755219326e-06
+    forward_sim_deviation_m: 1.5646379755219326e-06
+    integrator_steps: 109
+  forward_sim_deviation_m: 1.5646379755219326e-06
+  periodicity_residual: 4.2504736397219745e-09
+  dynamics_residual_N: 0.025914403137335285
 initial_guess: warm-primal-dual
-problem_key: f01eb35513a754a3
+problem_key: 79ddfe0dd5cba7d9

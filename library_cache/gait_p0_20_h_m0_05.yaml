@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.0
   step_height_m: -0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 25
-solve_time_s: 4.052364499999385
-dynamics_time_s: 1.3367582580103772
+iterations: 27
+solve_time_s: 3.572605567998835
+dynamics_time_s: 1.1787843770653126
 cost:
-  total: 4008.827476661033
-  torque: 3917.772863368826
-  posture: 91.05461329220687
+  total: 4002.283151255083
+  torque: 3909.5318792226235
+  posture: 92.75127203245954
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.336799932986522e-06
-    stance_foot_height_m: 7.144456648858211e-07
-    rod_closure_m: 1.0414058504437662e-10
+    stance_foot_drift_m: 1.0373367941018952e-07
+    stance_foot_height_m: 6.969484665775294e-08
+    rod_closure_m: 4.2156056423436894e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,23 +67,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.164762522590377e-06
-    average_torso_yaw_rad: 2.2111394767942733e-07
+    swing_foot_pitch_rad: 9.497175517260567e-08
+    average_torso_yaw_rad: 2.108204705706068e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 6.133175638864501e-11
-    touchdown_foot_height_m: 5.785621981502231e-12
-    impact_velocity_xy_mps: 2.4555701916284534e-10
+    touchdown_foot_pitch_rad: 8.95785637966929e-13
+    touchdown_foot_height_m: 3.409633686501934e-13
+    impact_velocity_xy_mps: 9.655125657315189e-12
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 4.801714581503802e-15
-    unit_quaternion: 4.0243364196612674e-12
-  worst_violation: 9.164762522590377e-06
+    average_sagittal_velocity_mps: 9.159339953157541e-16
+    unit_quaternion: 1.1235457009206584e-13
+  worst_violation: 2.108204705706068e-07
   forward_simulation:
-    pelvis_deviation_m: 7.3342655254757306e-06
-    swing_foot_deviation_m: 3.965522841219586e-05
-    forward_sim_deviation_m: 3.965522841219586e-05
-    integrator_steps: 100
-  forward_sim_deviation_m: 3.965522841219586e-05
-  periodicity_residual: 1.8473692353637716e-08
-  dynamics_residual_N: 0.23129175226641152
+    pelvis_deviation_m: 1.1941145494991147e-07
+    swing_foot_deviation_m: 1.9023510990293352e-06
+    forward_sim_deviation_m: 1.9023510990293352e-06
+    integrator_steps: 112
+  forward_sim_deviation_m: 1.9023510990293352e-06
+  periodicity_residual: 4.183772439603217e-09
+  dynamics_residual_N: 0.049269016168850044
 initial_guess: warm-primal-dual
-problem_key: 297bd16159092aa7
+problem_key: 178b79db61715a02

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.0
   step_height_m: -0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 11
-solve_time_s: 2.899589931999799
-dynamics_time_s: 0.8369638210133417
+iterations: 14
+solve_time_s: 2.1195740929979365
+dynamics_time_s: 0.6300377890220261
 cost:
-  total: 4303.666647440699
-  torque: 4209.668311245105
-  posture: 93.99833619559426
+  total: 4297.081060769245
+  torque: 4201.279513952304
+  posture: 95.80154681694019
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.1929398973802305e-06
-    stance_foot_height_m: 1.0114063931226935e-06
-    rod_closure_m: 1.0304346265144204e-10
+    stance_foot_drift_m: 1.0672323606797374e-07
+    stance_foot_height_m: 8.61070527241603e-08
+    rod_closure_m: 6.646327932458007e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,23 +67,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.456615103755606e-06
-    average_torso_yaw_rad: 2.1317518762129254e-07
+    swing_foot_pitch_rad: 1.0077719429213092e-07
+    average_torso_yaw_rad: 2.0515012214572807e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 6.680379082524009e-10
-    touchdown_foot_height_m: 6.198645763344501e-11
-    impact_velocity_xy_mps: 6.937772578652357e-11
+    touchdown_foot_pitch_rad: 1.0912066298701777e-12
+    touchdown_foot_height_m: 3.5053904223758536e-13
+    impact_velocity_xy_mps: 1.040260759477274e-11
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 1.0075273948473296e-14
-    unit_quaternion: 3.3228975127030935e-12
-  worst_violation: 9.456615103755606e-06
+    average_sagittal_velocity_mps: 7.494005416219807e-16
+    unit_quaternion: 9.126033262418787e-14
+  worst_violation: 2.0515012214572807e-07
   forward_simulation:
-    pelvis_deviation_m: 6.745047482698255e-06
-    swing_foot_deviation_m: 3.8129386774855396e-05
-    forward_sim_deviation_m: 3.8129386774855396e-05
-    integrator_steps: 100
-  forward_sim_deviation_m: 3.8129386774855396e-05
-  periodicity_residual: 1.8080119124075367e-08
-  dynamics_residual_N: 0.20824031455916625
+    pelvis_deviation_m: 1.1770680995417125e-07
+    swing_foot_deviation_m: 1.6470157670641483e-06
+    forward_sim_deviation_m: 1.6470157670641483e-06
+    integrator_steps: 112
+  forward_sim_deviation_m: 1.6470157670641483e-06
+  periodicity_residual: 4.160366551264616e-09
+  dynamics_residual_N: 0.056933097719818804
 initial_guess: warm-primal-dual
-problem_key: 1083d1553be36816
+problem_key: 05fdff66a271d497

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.0
   step_height_m: 0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 28
-solve_time_s: 4.655897593998816
-dynamics_time_s: 1.5656974530065781
+iterations: 27
+solve_time_s: 3.7759282030019676
+dynamics_time_s: 1.1922690329956822
 cost:
-  total: 4138.959415566905
-  torque: 4048.1536363171917
-  posture: 90.80577924971288
+  total: 4128.992833572732
+  torque: 4036.122275248112
+  posture: 92.87055832461998
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.739967263618026e-06
-    stance_foot_height_m: 1.1129330309556096e-06
-    rod_closure_m: 1.8104029386734055e-10
+    stance_foot_drift_m: 8.69475076520354e-08
+    stance_foot_height_m: 6.470978263645177e-08
+    rod_closure_m: 5.7010729470619026e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,23 +67,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.0005196940654914e-05
-    average_torso_yaw_rad: 3.011689237380306e-07
+    swing_foot_pitch_rad: 1.1144121812057511e-07
+    average_torso_yaw_rad: 2.8775038468089806e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 9.46630106137196e-13
-    touchdown_foot_height_m: 2.513961261385589e-13
-    impact_velocity_xy_mps: 1.0786371795745708e-12
+    touchdown_foot_pitch_rad: 7.194054617650022e-12
+    touchdown_foot_height_m: 7.592051987082016e-13
+    impact_velocity_xy_mps: 1.6903991823923742e-11
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 8.326672684688674e-17
-    unit_quaternion: 9.103828801926284e-15
-  worst_violation: 1.0005196940654914e-05
+    average_sagittal_velocity_mps: 6.38378239159465e-16
+    unit_quaternion: 4.440892098500626e-14
+  worst_violation: 2.8775038468089806e-07
   forward_simulation:
-    pelvis_deviation_m: 1.1951897430968404e-05
-    swing_foot_deviation_m: 6.249113874603855e-05
-    forward_sim_deviation_m: 6.249113874603855e-05
-    integrator_steps: 100
-  forward_sim_deviation_m: 6.249113874603855e-05
-  periodicity_residual: 1.7310262112602004e-08
-  dynamics_residual_N: 0.3032493418964677
+    pelvis_deviation_m: 1.4993345600553132e-07
+    swing_foot_deviation_m: 2.9187500263638922e-06
+    forward_sim_deviation_m: 2.9187500263638922e-06
+    integrator_steps: 111
+  forward_sim_deviation_m: 2.9187500263638922e-06
+  periodicity_residual: 4.085162430556011e-09
+  dynamics_residual_N: 0.04118142202668729
 initial_guess: warm-primal-dual
-problem_key: c9b144908dfc568c
+problem_key: ec513e8496577766

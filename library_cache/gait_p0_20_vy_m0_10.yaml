@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.1
   step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 13
-solve_time_s: 9.999036516994238
-dynamics_time_s: 2.757893198009697
+iterations: 16
+solve_time_s: 3.6160530659981305
+dynamics_time_s: 0.8542505020377575
 cost:
-  total: 3763.3801157178495
-  torque: 3697.5039690560225
-  posture: 65.8761466618273
+  total: 3758.043299658792
+  torque: 3691.19149078978
+  posture: 66.85180886901193
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 3.1584960006880713e-06
-    stance_foot_height_m: 5.344716986835363e-07
-    rod_closure_m: 1.3531287201828945e-10
+    stance_foot_drift_m: 7.21205924564261e-08
+    stance_foot_height_m: 4.107457747537513e-08
+    rod_closure_m: 3.2705615993222636e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.216908484105626e-06
-    average_torso_yaw_rad: 2.505882372850869e-07
+    swing_foot_pitch_rad: 5.558613407519277e-08
+    average_torso_yaw_rad: 2.757661633951986e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 2.122131930967595e-11
-    touchdown_foot_height_m: 2.293443213119417e-12
-    impact_velocity_xy_mps: 3.896938327585531e-12
+    touchdown_foot_pitch_rad: 6.804326597152419e-12
+    touchdown_foot_height_m: 8.354289482426225e-13
+    impact_velocity_xy_mps: 1.4059642772928926e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 1.7212897773788427e-12
-  worst_violation: 9.216908484105626e-06
+    unit_quaternion: 7.633893517322576e-13
+  worst_violation: 2.757661633951986e-07
   forward_simulation:
-    pelvis_deviation_m: 1.0470136058039658e-05
-    swing_foot_deviation_m: 5.991620841623674e-05
-    forward_sim_deviation_m: 5.991620841623674e-05
-    integrator_steps: 100
-  forward_sim_deviation_m: 5.991620841623674e-05
-  periodicity_residual: 2.2560580070773995e-08
-  dynamics_residual_N: 0.3033039947942555
+    pelvis_deviation_m: 9.729335821509126e-08
+    swing_foot_deviation_m: 1.572352982990464e-06
+    forward_sim_deviation_m: 1.572352982990464e-06
+    integrator_steps: 108
+  forward_sim_deviation_m: 1.572352982990464e-06
+  periodicity_residual: 4.387936014538241e-09
+  dynamics_residual_N: 0.028681778169559635
   pair:
-    periodicity_a_to_b: 2.2560580070773995e-08
-    periodicity_b_to_a: 1.6951256842645535e-08
-    average_sagittal_velocity_mps: 0.20000000000000004
-    average_lateral_velocity_mps: -0.10000000000000053
-    average_sagittal_velocity_error_mps: 2.7755575615628914e-17
-    average_lateral_velocity_error_mps: 5.273559366969494e-16
+    periodicity_a_to_b: 4.387936014538241e-09
+    periodicity_b_to_a: 4.332677105978178e-09
+    average_sagittal_velocity_mps: 0.1999999999999995
+    average_lateral_velocity_mps: -0.09999999999999978
+    average_sagittal_velocity_error_mps: 4.996003610813204e-16
+    average_lateral_velocity_error_mps: 2.220446049250313e-16
 initial_guess: warm-primal-dual from one step
 partner: gait_p0_20_vy_p0_10
 step_cost:
-  total: 3760.695517844393
-  torque: 3694.4712054820584
-  posture: 66.22431236233487
-problem_key: d21df2a80ac7ef22
+  total: 3755.488866784374
+  torque: 3688.496595465425
+  posture: 66.99227131894875
+problem_key: c50a43ad2bbb02d3

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.1
   step_height_m: -0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 11
-solve_time_s: 5.218375533004291
-dynamics_time_s: 1.3910344429896213
+iterations: 13
+solve_time_s: 3.1789505499982624
+dynamics_time_s: 0.7792401450060424
 cost:
-  total: 4065.817106461853
-  torque: 3990.4604904021608
-  posture: 75.35661605969224
+  total: 4059.1098931052097
+  torque: 3982.6824095438205
+  posture: 76.42748356138921
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 3.3329079767857595e-06
-    stance_foot_height_m: 6.724092387333513e-07
-    rod_closure_m: 1.0876433087503301e-10
+    stance_foot_drift_m: 1.0470033974530057e-07
+    stance_foot_height_m: 6.522359796007349e-08
+    rod_closure_m: 4.1991965460397296e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.195105878450399e-06
-    average_torso_yaw_rad: 2.1662435869848986e-07
+    swing_foot_pitch_rad: 5.156841705074073e-08
+    average_torso_yaw_rad: 2.1292666252633913e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.2634333143060827e-11
-    touchdown_foot_height_m: 1.2061185383771544e-12
-    impact_velocity_xy_mps: 3.870583107495884e-12
+    touchdown_foot_pitch_rad: 6.583423694558204e-11
+    touchdown_foot_height_m: 6.960841625325287e-12
+    impact_velocity_xy_mps: 1.467976044541852e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 1.3988810110276972e-14
-  worst_violation: 9.195105878450399e-06
+    unit_quaternion: 8.837375276016246e-14
+  worst_violation: 2.1292666252633913e-07
   forward_simulation:
-    pelvis_deviation_m: 8.908561001756675e-06
-    swing_foot_deviation_m: 6.125135741249992e-05
-    forward_sim_deviation_m: 6.125135741249992e-05
-    integrator_steps: 100
-  forward_sim_deviation_m: 6.125135741249992e-05
-  periodicity_residual: 1.9577057641662066e-08
-  dynamics_residual_N: 0.23021932007142354
+    pelvis_deviation_m: 1.2246826555692246e-07
+    swing_foot_deviation_m: 1.2872173820156514e-06
+    forward_sim_deviation_m: 1.2872173820156514e-06
+    integrator_steps: 111
+  forward_sim_deviation_m: 1.2872173820156514e-06
+  periodicity_residual: 4.357799454624001e-09
+  dynamics_residual_N: 0.04781374439094144
   pair:
-    periodicity_a_to_b: 1.9577057641662066e-08
-    periodicity_b_to_a: 1.7034581412112004e-08
-    average_sagittal_velocity_mps: 0.20000000000000007
-    average_lateral_velocity_mps: -0.09999999999999999
-    average_sagittal_velocity_error_mps: 5.551115123125783e-17
-    average_lateral_velocity_error_mps: 1.3877787807814457e-17
+    periodicity_a_to_b: 4.357799454624001e-09
+    periodicity_b_to_a: 4.310015011554924e-09
+    average_sagittal_velocity_mps: 0.20000000000000037
+    average_lateral_velocity_mps: -0.09999999999999985
+    average_sagittal_velocity_error_mps: 3.608224830031759e-16
+    average_lateral_velocity_error_mps: 1.5265566588595902e-16
 initial_guess: warm-primal-dual from one step
 partner: gait_p0_20_vy_p0_10_h_m0_05
 step_cost:
-  total: 4100.182114536992
-  torque: 4023.9086683708806
-  posture: 76.27344616611178
-problem_key: a643eab5821e4778
+  total: 4093.334989178305
+  torque: 4016.300105370343
+  posture: 77.03488380796225
+problem_key: e4ba011fcfb97f70

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.1
   step_height_m: 0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 10
-solve_time_s: 4.725411118997727
-dynamics_time_s: 1.3148805649543647
+iterations: 14
+solve_time_s: 3.5513710610030103
+dynamics_time_s: 0.8245700110201142
 cost:
-  total: 4194.686806652544
-  torque: 4119.872040556118
-  posture: 74.81476609642601
+  total: 4184.665995899593
+  torque: 4108.525665180019
+  posture: 76.14033071957434
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 3.9309006579363315e-06
-    stance_foot_height_m: 1.2731526889547817e-06
-    rod_closure_m: 1.7420742626228503e-10
+    stance_foot_drift_m: 8.775843923780613e-08
+    stance_foot_height_m: 6.186750883124814e-08
+    rod_closure_m: 5.18530773874204e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.744378264625003e-06
-    average_torso_yaw_rad: 3.101998567517014e-07
+    swing_foot_pitch_rad: 7.567393711564144e-08
+    average_torso_yaw_rad: 3.0144199483474405e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.513160017517951e-12
-    touchdown_foot_height_m: 2.333827575640157e-13
-    impact_velocity_xy_mps: 5.582097284406728e-13
+    touchdown_foot_pitch_rad: 6.933625909791986e-13
+    touchdown_foot_height_m: 5.862810237289295e-13
+    impact_velocity_xy_mps: 1.615018074786409e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 1.7763568394002505e-15
-  worst_violation: 9.744378264625003e-06
+    unit_quaternion: 1.7319479184152442e-14
+  worst_violation: 3.0144199483474405e-07
   forward_simulation:
-    pelvis_deviation_m: 1.3796677828671484e-05
-    swing_foot_deviation_m: 8.113786996799191e-05
-    forward_sim_deviation_m: 8.113786996799191e-05
-    integrator_steps: 101
-  forward_sim_deviation_m: 8.113786996799191e-05
-  periodicity_residual: 1.7516376349391294e-08
-  dynamics_residual_N: 0.33484614390042466
+    pelvis_deviation_m: 9.847554610318366e-08
+    swing_foot_deviation_m: 2.4439087814701516e-06
+    forward_sim_deviation_m: 2.4439087814701516e-06
+    integrator_steps: 111
+  forward_sim_deviation_m: 2.4439087814701516e-06
+  periodicity_residual: 4.1180248100403105e-09
+  dynamics_residual_N: 0.038407947779603546
   pair:
-    periodicity_a_to_b: 1.7516376349391294e-08
-    periodicity_b_to_a: 1.5930616825698962e-08
-    average_sagittal_velocity_mps: 0.20000000000000004
-    average_lateral_velocity_mps: -0.10000000000000002
-    average_sagittal_velocity_error_mps: 2.7755575615628914e-17
-    average_lateral_velocity_error_mps: 1.3877787807814457e-17
+    periodicity_a_to_b: 4.0906338316659685e-09
+    periodicity_b_to_a: 4.1180248100403105e-09
+    average_sagittal_velocity_mps: 0.2000000000000001
+    average_lateral_velocity_mps: -0.09999999999999998
+    average_sagittal_velocity_error_mps: 8.326672684688674e-17
+    average_lateral_velocity_error_mps: 2.7755575615628914e-17
 initial_guess: warm-primal-dual from one step
 partner: gait_p0_20_vy_p0_10_h_p0_05
 step_cost:
-  total: 4160.212131238567
-  torque: 4085.719199009789
-  posture: 74.49293222877814
-problem_key: 299259817edbb607
+  total: 4150.401004418118
+  torque: 4074.8674673280343
+  posture: 75.53353709008366
+problem_key: 94b798b17b4a2b3d

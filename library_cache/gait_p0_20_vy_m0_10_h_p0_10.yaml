@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.1
   step_height_m: 0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 9
-solve_time_s: 3.4589543330002925
-dynamics_time_s: 1.0877107870401233
+iterations: 14
+solve_time_s: 3.5894044950036914
+dynamics_time_s: 0.8883260440197773
 cost:
-  total: 4624.5265432102215
-  torque: 4544.884155925061
-  posture: 79.6423872851602
+  total: 4610.6277460134515
+  torque: 4529.572760568388
+  posture: 81.05498544506314
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 4.349446582493921e-06
-    stance_foot_height_m: 1.5510680279537392e-06
-    rod_closure_m: 2.6468061076201366e-10
+    stance_foot_drift_m: 8.56468090199014e-08
+    stance_foot_height_m: 7.77850414496184e-08
+    rod_closure_m: 1.011971617614904e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.0509521599645719e-05
-    average_torso_yaw_rad: 3.5972041409015974e-07
+    swing_foot_pitch_rad: 8.447767050494256e-08
+    average_torso_yaw_rad: 3.52844395135098e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 2.559171564570113e-11
-    touchdown_foot_height_m: 2.442296365146035e-12
-    impact_velocity_xy_mps: 3.5951464028016744e-11
+    touchdown_foot_pitch_rad: 2.771302006106783e-12
+    touchdown_foot_height_m: 9.583722704320508e-13
+    impact_velocity_xy_mps: 1.6815361711559895e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 5.633271626948044e-13
-  worst_violation: 1.0509521599645719e-05
+    unit_quaternion: 4.773959005888173e-14
+  worst_violation: 3.52844395135098e-07
   forward_simulation:
-    pelvis_deviation_m: 1.8148844290193896e-05
-    swing_foot_deviation_m: 0.0001117818672902526
-    forward_sim_deviation_m: 0.0001117818672902526
-    integrator_steps: 101
-  forward_sim_deviation_m: 0.0001117818672902526
-  periodicity_residual: 1.688557205170582e-08
-  dynamics_residual_N: 0.35890370092104007
+    pelvis_deviation_m: 1.4610445642869736e-07
+    swing_foot_deviation_m: 3.184681003219555e-06
+    forward_sim_deviation_m: 3.184681003219555e-06
+    integrator_steps: 112
+  forward_sim_deviation_m: 3.184681003219555e-06
+  periodicity_residual: 3.948280147270111e-09
+  dynamics_residual_N: 0.07531335524447513
   pair:
-    periodicity_a_to_b: 1.688557205170582e-08
-    periodicity_b_to_a: 1.6693207482987305e-08
-    average_sagittal_velocity_mps: 0.20000000000000104
-    average_lateral_velocity_mps: -0.10000000000000005
-    average_sagittal_velocity_error_mps: 1.0269562977782698e-15
-    average_lateral_velocity_error_mps: 4.163336342344337e-17
+    periodicity_a_to_b: 3.815883831137512e-09
+    periodicity_b_to_a: 3.948280147270111e-09
+    average_sagittal_velocity_mps: 0.20000000000000012
+    average_lateral_velocity_mps: -0.09999999999999998
+    average_sagittal_velocity_error_mps: 1.1102230246251565e-16
+    average_lateral_velocity_error_mps: 2.7755575615628914e-17
 initial_guess: warm-primal-dual from one step
 partner: gait_p0_20_vy_p0_10_h_p0_10
 step_cost:
-  total: 4589.8203130428365
-  torque: 4510.510753049349
-  posture: 79.30955999348754
-problem_key: 7c6cad29fcf85de3
+  total: 4576.266537985832
+  torque: 4495.844747999332
+  posture: 80.42178998649985
+problem_key: 85f35237dc7456f6

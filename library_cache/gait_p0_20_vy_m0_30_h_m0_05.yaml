@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.3
   step_height_m: -0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 13
-solve_time_s: 11.109261801000684
-dynamics_time_s: 3.5265378039621282
+iterations: 10
+solve_time_s: 2.4581462599962833
+dynamics_time_s: 0.5794148369895993
 cost:
-  total: 4297.420532004175
-  torque: 4187.019882977049
-  posture: 110.40064902712633
+  total: 4290.24823576621
+  torque: 4180.0072058743335
+  posture: 110.24102989187665
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 3.779646759002886e-06
-    stance_foot_height_m: 7.108709010744674e-07
-    rod_closure_m: 1.2415157790712783e-10
+    stance_foot_drift_m: 1.0336251357601078e-07
+    stance_foot_height_m: 6.182277939581482e-08
+    rod_closure_m: 4.1216918766906474e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.091648333671409e-06
-    average_torso_yaw_rad: 2.4319562690598186e-07
+    swing_foot_pitch_rad: 4.8549829790935527e-08
+    average_torso_yaw_rad: 2.47227020779223e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 3.3568393142895927e-10
-    touchdown_foot_height_m: 3.210926663443914e-11
-    impact_velocity_xy_mps: 7.697788847321752e-11
+    touchdown_foot_pitch_rad: 3.6740877099379994e-10
+    touchdown_foot_height_m: 3.354098943031403e-11
+    impact_velocity_xy_mps: 2.0723371369629762e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 1.7670309659933991e-12
-  worst_violation: 9.091648333671409e-06
+    unit_quaternion: 1.6853185513809876e-13
+  worst_violation: 2.47227020779223e-07
   forward_simulation:
-    pelvis_deviation_m: 9.371100084682696e-06
-    swing_foot_deviation_m: 0.0001095130362012454
-    forward_sim_deviation_m: 0.0001095130362012454
-    integrator_steps: 99
-  forward_sim_deviation_m: 0.0001095130362012454
-  periodicity_residual: 2.145784305795928e-08
-  dynamics_residual_N: 0.2124678203459247
+    pelvis_deviation_m: 1.7660678992078754e-07
+    swing_foot_deviation_m: 1.126431584723054e-06
+    forward_sim_deviation_m: 1.126431584723054e-06
+    integrator_steps: 112
+  forward_sim_deviation_m: 1.126431584723054e-06
+  periodicity_residual: 4.326248359554086e-09
+  dynamics_residual_N: 0.044201268390128945
   pair:
-    periodicity_a_to_b: 2.145784305795928e-08
-    periodicity_b_to_a: 1.4872949538613511e-08
-    average_sagittal_velocity_mps: 0.2000000000000006
-    average_lateral_velocity_mps: -0.3000000000000001
-    average_sagittal_velocity_error_mps: 5.828670879282072e-16
-    average_lateral_velocity_error_mps: 1.1102230246251565e-16
+    periodicity_a_to_b: 4.326248359554086e-09
+    periodicity_b_to_a: 4.171322065538163e-09
+    average_sagittal_velocity_mps: 0.2000000000000001
+    average_lateral_velocity_mps: -0.3
+    average_sagittal_velocity_error_mps: 8.326672684688674e-17
+    average_lateral_velocity_error_mps: 0.0
 initial_guess: warm-primal-dual
 partner: gait_p0_20_vy_p0_30_h_m0_05
 step_cost:
-  total: 4455.941200087363
-  torque: 4343.5430195969375
-  posture: 112.39818049042532
-problem_key: 670da02a8b73e5c8
+  total: 4447.882547545916
+  torque: 4336.475718285964
+  posture: 111.40682925995256
+problem_key: a275f495a0146b7b

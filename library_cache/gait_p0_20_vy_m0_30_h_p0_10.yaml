@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.3
   step_height_m: 0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 7
-solve_time_s: 3.335188869998092
-dynamics_time_s: 0.8279594210180221
+iterations: 10
+solve_time_s: 3.784116611997888
+dynamics_time_s: 0.8669223020333447
 cost:
-  total: 4853.986516289571
-  torque: 4737.720646771797
-  posture: 116.26586951777506
+  total: 4839.936073900371
+  torque: 4723.9057555601485
+  posture: 116.03031834022289
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 6.52247448613974e-06
-    stance_foot_height_m: 1.6787566137210774e-06
-    rod_closure_m: 2.4159796385703203e-10
+    stance_foot_drift_m: 8.122301256574538e-08
+    stance_foot_height_m: 6.986391830332561e-08
+    rod_closure_m: 9.98842120125687e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.2528737098185676e-05
-    average_torso_yaw_rad: 4.190180779445069e-07
+    swing_foot_pitch_rad: 3.310811066485333e-08
+    average_torso_yaw_rad: 4.1170200127424277e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 9.220592582952889e-11
-    touchdown_foot_height_m: 8.721773303577152e-12
-    impact_velocity_xy_mps: 2.521017283818594e-10
+    touchdown_foot_pitch_rad: 1.99600263962991e-10
+    touchdown_foot_height_m: 2.006636523610439e-11
+    impact_velocity_xy_mps: 2.689964917479415e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 2.638778084929072e-12
-  worst_violation: 1.2528737098185676e-05
+    unit_quaternion: 5.326850072151501e-13
+  worst_violation: 4.1170200127424277e-07
   forward_simulation:
-    pelvis_deviation_m: 2.0730488216068633e-05
-    swing_foot_deviation_m: 0.00015716573706284385
-    forward_sim_deviation_m: 0.00015716573706284385
-    integrator_steps: 101
-  forward_sim_deviation_m: 0.00015716573706284385
-  periodicity_residual: 1.6723893159209524e-08
-  dynamics_residual_N: 0.38406029652852425
+    pelvis_deviation_m: 1.5301220584827078e-07
+    swing_foot_deviation_m: 3.135957785866532e-06
+    forward_sim_deviation_m: 3.135957785866532e-06
+    integrator_steps: 113
+  forward_sim_deviation_m: 3.135957785866532e-06
+  periodicity_residual: 4.433891809263457e-09
+  dynamics_residual_N: 0.08442330731236325
   pair:
-    periodicity_a_to_b: 1.6723893159209524e-08
-    periodicity_b_to_a: 1.508537161853951e-08
-    average_sagittal_velocity_mps: 0.20000000000000256
+    periodicity_a_to_b: 3.757268496329402e-09
+    periodicity_b_to_a: 4.433891809263457e-09
+    average_sagittal_velocity_mps: 0.20000000000000018
     average_lateral_velocity_mps: -0.3
-    average_sagittal_velocity_error_mps: 2.55351295663786e-15
+    average_sagittal_velocity_error_mps: 1.6653345369377348e-16
     average_lateral_velocity_error_mps: 0.0
 initial_guess: warm-primal-dual
 partner: gait_p0_20_vy_p0_30_h_p0_10
 step_cost:
-  total: 4684.318473581216
-  torque: 4569.977656397726
-  posture: 114.34081718348972
-problem_key: cac4713e010ddfef
+  total: 4671.047886920726
+  torque: 4557.740274116686
+  posture: 113.30761280403998
+problem_key: 51af55b2cbdabbcf

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.1
   step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 13
-solve_time_s: 3.636673854998662
-dynamics_time_s: 1.0290192969478085
+iterations: 16
+solve_time_s: 4.115972530998988
+dynamics_time_s: 0.9083670780310058
 cost:
-  total: 3763.380115719231
-  torque: 3697.503969160138
-  posture: 65.87614655909334
+  total: 3758.0432996726895
+  torque: 3691.1914908566655
+  posture: 66.85180881602432
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.0413963753851405e-06
-    stance_foot_height_m: 3.1042670405045936e-07
-    rod_closure_m: 1.087833156887541e-10
+    stance_foot_drift_m: 7.539828546232474e-08
+    stance_foot_height_m: 3.774738502326791e-08
+    rod_closure_m: 3.50005580074253e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 7.975545894281892e-06
-    average_torso_yaw_rad: 2.517915018875722e-07
+    swing_foot_pitch_rad: 9.149963286965748e-08
+    average_torso_yaw_rad: 2.758033984095326e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.4369012721433277e-11
-    touchdown_foot_height_m: 1.6012330350534398e-12
-    impact_velocity_xy_mps: 1.4723333663368976e-11
+    touchdown_foot_pitch_rad: 2.77102351527956e-12
+    touchdown_foot_height_m: 2.6069424396979457e-13
+    impact_velocity_xy_mps: 1.69735598189516e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 5.133671265866724e-13
-  worst_violation: 7.975545894281892e-06
+    unit_quaternion: 1.0820233597996776e-12
+  worst_violation: 2.758033984095326e-07
   forward_simulation:
-    pelvis_deviation_m: 9.35625992123109e-06
-    swing_foot_deviation_m: 5.389578877228689e-05
-    forward_sim_deviation_m: 5.389578877228689e-05
-    integrator_steps: 100
-  forward_sim_deviation_m: 5.389578877228689e-05
-  periodicity_residual: 2.2560579071573272e-08
-  dynamics_residual_N: 0.291986849826646
+    pelvis_deviation_m: 1.0333768808139416e-07
+    swing_foot_deviation_m: 1.8077633727454053e-06
+    forward_sim_deviation_m: 1.8077633727454053e-06
+    integrator_steps: 109
+  forward_sim_deviation_m: 1.8077633727454053e-06
+  periodicity_residual: 4.387937235783568e-09
+  dynamics_residual_N: 0.031639112499647126
   pair:
-    periodicity_a_to_b: 1.695125850798007e-08
-    periodicity_b_to_a: 2.2560579071573272e-08
-    average_sagittal_velocity_mps: 0.20000000000000004
-    average_lateral_velocity_mps: 0.10000000000000055
-    average_sagittal_velocity_error_mps: 2.7755575615628914e-17
-    average_lateral_velocity_error_mps: 5.412337245047638e-16
+    periodicity_a_to_b: 4.3326804366472516e-09
+    periodicity_b_to_a: 4.387937235783568e-09
+    average_sagittal_velocity_mps: 0.19999999999999948
+    average_lateral_velocity_mps: 0.09999999999999978
+    average_sagittal_velocity_error_mps: 5.273559366969494e-16
+    average_lateral_velocity_error_mps: 2.220446049250313e-16
 initial_guess: warm-primal-dual from one step
 partner: gait_p0_20_vy_m0_10
 step_cost:
-  total: 3766.0647135550803
-  torque: 3700.5367327547187
-  posture: 65.52798080036159
-problem_key: 0e0de8444d939eed
+  total: 3760.5977329232373
+  torque: 3693.8863866911397
+  posture: 66.71134623209774
+problem_key: d9f2dd944c2c41f9

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.1
   step_height_m: -0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 11
-solve_time_s: 5.277141379003297
-dynamics_time_s: 1.4246114749548724
+iterations: 13
+solve_time_s: 3.712318227997457
+dynamics_time_s: 0.9108698680138332
 cost:
-  total: 4065.817106460823
-  torque: 3990.460490401485
-  posture: 75.35661605933876
+  total: 4059.109893105371
+  torque: 3982.6824095439815
+  posture: 76.42748356138975
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.29453540262492e-06
-    stance_foot_height_m: 8.159208726224443e-07
-    rod_closure_m: 9.024281322211891e-11
+    stance_foot_drift_m: 1.0011777057394866e-07
+    stance_foot_height_m: 6.685583969767706e-08
+    rod_closure_m: 4.189626423567461e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 8.34437419064215e-06
-    average_torso_yaw_rad: 2.1853307638854992e-07
+    swing_foot_pitch_rad: 9.558106791904342e-08
+    average_torso_yaw_rad: 2.1301979091911324e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.8687649547998744e-11
-    touchdown_foot_height_m: 1.7740323099424415e-12
-    impact_velocity_xy_mps: 8.000408061731301e-13
+    touchdown_foot_pitch_rad: 1.8397541674839442e-11
+    touchdown_foot_height_m: 2.644100216553369e-12
+    impact_velocity_xy_mps: 1.7384942877646248e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 3.885780586188048e-14
-  worst_violation: 8.34437419064215e-06
+    unit_quaternion: 6.52811138479592e-14
+  worst_violation: 2.1301979091911324e-07
   forward_simulation:
-    pelvis_deviation_m: 7.369015195828472e-06
-    swing_foot_deviation_m: 4.789439839799565e-05
-    forward_sim_deviation_m: 4.789439839799565e-05
-    integrator_steps: 100
-  forward_sim_deviation_m: 4.789439839799565e-05
-  periodicity_residual: 1.957705875188509e-08
-  dynamics_residual_N: 0.22264087457400805
+    pelvis_deviation_m: 1.0922037593503986e-07
+    swing_foot_deviation_m: 1.8134298478394287e-06
+    forward_sim_deviation_m: 1.8134298478394287e-06
+    integrator_steps: 112
+  forward_sim_deviation_m: 1.8134298478394287e-06
+  periodicity_residual: 4.357799343601698e-09
+  dynamics_residual_N: 0.04103992442045268
   pair:
-    periodicity_a_to_b: 1.7034581301089702e-08
-    periodicity_b_to_a: 1.957705875188509e-08
-    average_sagittal_velocity_mps: 0.2000000000000001
-    average_lateral_velocity_mps: 0.09999999999999999
-    average_sagittal_velocity_error_mps: 8.326672684688674e-17
-    average_lateral_velocity_error_mps: 1.3877787807814457e-17
+    periodicity_a_to_b: 4.3100151225772265e-09
+    periodicity_b_to_a: 4.357799343601698e-09
+    average_sagittal_velocity_mps: 0.2000000000000004
+    average_lateral_velocity_mps: 0.09999999999999985
+    average_sagittal_velocity_error_mps: 3.885780586188048e-16
+    average_lateral_velocity_error_mps: 1.5265566588595902e-16
 initial_guess: warm-primal-dual from one step
 partner: gait_p0_20_vy_m0_10_h_m0_05
 step_cost:
-  total: 4031.452098389958
-  torque: 3957.012312436671
-  posture: 74.43978595328707
-problem_key: dad852b555216a28
+  total: 4024.8847970310717
+  torque: 3949.064713715822
+  posture: 75.82008331524966
+problem_key: cdddc7f75f3460ff

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.1
   step_height_m: 0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 9
-solve_time_s: 6.6787815499992575
-dynamics_time_s: 1.876750242037815
+iterations: 14
+solve_time_s: 3.3663509320031153
+dynamics_time_s: 0.8208121870193281
 cost:
-  total: 4624.526543212221
-  torque: 4544.8841548260125
-  posture: 79.64238838620943
+  total: 4610.62774601309
+  torque: 4529.572760567786
+  posture: 81.05498544530334
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.9662339332547916e-06
-    stance_foot_height_m: 1.3986249755570945e-06
-    rod_closure_m: 2.801791021411759e-10
-    friction_cone_N: 3.3066850660047644e-08
+    stance_foot_drift_m: 9.353154235836048e-08
+    stance_foot_height_m: 7.776381882873551e-08
+    rod_closure_m: 1.0943923545170264e-10
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.2018826582362565e-05
-    average_torso_yaw_rad: 3.577522154289258e-07
+    swing_foot_pitch_rad: 1.2436017740292112e-07
+    average_torso_yaw_rad: 3.5291715263011374e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 2.385955044165447e-10
-    touchdown_foot_height_m: 2.286776323856543e-11
-    impact_velocity_xy_mps: 1.4269389489451889e-11
+    touchdown_foot_pitch_rad: 3.339948447774438e-11
+    touchdown_foot_height_m: 3.6219360843858794e-12
+    impact_velocity_xy_mps: 2.4721249732625322e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 2.0408119638659628e-12
-  worst_violation: 1.2018826582362565e-05
+    unit_quaternion: 8.326672684688674e-14
+  worst_violation: 3.5291715263011374e-07
   forward_simulation:
-    pelvis_deviation_m: 1.6744993576101003e-05
-    swing_foot_deviation_m: 0.00010625624809986915
-    forward_sim_deviation_m: 0.00010625624809986915
-    integrator_steps: 101
-  forward_sim_deviation_m: 0.00010625624809986915
-  periodicity_residual: 1.6885567388769118e-08
-  dynamics_residual_N: 0.3055457319841981
+    pelvis_deviation_m: 1.6303392249110251e-07
+    swing_foot_deviation_m: 3.5433070008721763e-06
+    forward_sim_deviation_m: 3.5433070008721763e-06
+    integrator_steps: 113
+  forward_sim_deviation_m: 3.5433070008721763e-06
+  periodicity_residual: 3.948279703180901e-09
+  dynamics_residual_N: 0.0750713118237627
   pair:
-    periodicity_a_to_b: 1.669320459640744e-08
-    periodicity_b_to_a: 1.6885567388769118e-08
-    average_sagittal_velocity_mps: 0.20000000000000107
-    average_lateral_velocity_mps: 0.10000000000000003
-    average_sagittal_velocity_error_mps: 1.0547118733938987e-15
-    average_lateral_velocity_error_mps: 2.7755575615628914e-17
+    periodicity_a_to_b: 3.948279703180901e-09
+    periodicity_b_to_a: 3.815884053182117e-09
+    average_sagittal_velocity_mps: 0.20000000000000012
+    average_lateral_velocity_mps: 0.09999999999999995
+    average_sagittal_velocity_error_mps: 1.1102230246251565e-16
+    average_lateral_velocity_error_mps: 5.551115123125783e-17
 initial_guess: warm-primal-dual from one step
 partner: gait_p0_20_vy_m0_10_h_p0_10
 step_cost:
-  total: 4659.232771953186
-  torque: 4579.257556206159
-  posture: 79.9752157470265
-problem_key: 895ddddf58846e5f
+  total: 4644.988954039833
+  torque: 4563.3007731361095
+  posture: 81.68818090372328
+problem_key: a193c2cd384e1545

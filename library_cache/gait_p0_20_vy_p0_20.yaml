@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.2
   step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 11
-solve_time_s: 2.5709254520043032
-dynamics_time_s: 0.7162516340031289
+iterations: 15
+solve_time_s: 3.4436176309973234
+dynamics_time_s: 0.7864433119975729
 cost:
-  total: 3857.484532081795
-  torque: 3785.0501895416537
-  posture: 72.4343425401413
+  total: 3851.5206837725227
+  torque: 3778.7175369435763
+  posture: 72.8031468289465
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.349656699346392e-06
-    stance_foot_height_m: 3.8926831909952275e-07
-    rod_closure_m: 1.1196032989602145e-10
+    stance_foot_drift_m: 7.761782824800001e-08
+    stance_foot_height_m: 4.2236481909152523e-08
+    rod_closure_m: 2.3957724692991178e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 7.652910098106417e-06
-    average_torso_yaw_rad: 2.569151493663543e-07
+    swing_foot_pitch_rad: 9.202511832550911e-08
+    average_torso_yaw_rad: 2.8109174188468457e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 6.355160677244502e-11
-    touchdown_foot_height_m: 1.3027329215375971e-11
-    impact_velocity_xy_mps: 2.597912093782462e-10
+    touchdown_foot_pitch_rad: 4.451874795190057e-14
+    touchdown_foot_height_m: 2.3294560724806956e-13
+    impact_velocity_xy_mps: 1.1568047626579758e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 4.370837025646779e-11
-  worst_violation: 7.652910098106417e-06
+    unit_quaternion: 1.5054624213917123e-13
+  worst_violation: 2.8109174188468457e-07
   forward_simulation:
-    pelvis_deviation_m: 9.602414490362162e-06
-    swing_foot_deviation_m: 6.141085353576032e-05
-    forward_sim_deviation_m: 6.141085353576032e-05
-    integrator_steps: 100
-  forward_sim_deviation_m: 6.141085353576032e-05
-  periodicity_residual: 2.7098957189330974e-08
-  dynamics_residual_N: 0.2847931230582539
+    pelvis_deviation_m: 9.264864069821899e-08
+    swing_foot_deviation_m: 1.7183614753823425e-06
+    forward_sim_deviation_m: 1.7183614753823425e-06
+    integrator_steps: 111
+  forward_sim_deviation_m: 1.7183614753823425e-06
+  periodicity_residual: 4.266320186019357e-09
+  dynamics_residual_N: 0.02004940151565293
   pair:
-    periodicity_a_to_b: 1.494360568621289e-08
-    periodicity_b_to_a: 2.7098957189330974e-08
-    average_sagittal_velocity_mps: 0.20000000000000176
-    average_lateral_velocity_mps: 0.19999999999999885
-    average_sagittal_velocity_error_mps: 1.7486012637846216e-15
-    average_lateral_velocity_error_mps: 1.1657341758564144e-15
+    periodicity_a_to_b: 4.150565668936679e-09
+    periodicity_b_to_a: 4.266320186019357e-09
+    average_sagittal_velocity_mps: 0.20000000000000004
+    average_lateral_velocity_mps: 0.19999999999999984
+    average_sagittal_velocity_error_mps: 2.7755575615628914e-17
+    average_lateral_velocity_error_mps: 1.6653345369377348e-16
 initial_guess: warm-primal-dual
 partner: gait_p0_20_vy_m0_20
 step_cost:
-  total: 3862.9384305985186
-  torque: 3790.980134987807
-  posture: 71.95829561071167
-problem_key: 7126cc148ebfc72d
+  total: 3856.293851449119
+  torque: 3783.5024858441743
+  posture: 72.79136560494435
+problem_key: a0dfbb21e3f53351

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.2
   step_height_m: -0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 8
-solve_time_s: 2.4131982710023294
-dynamics_time_s: 0.6933905099940603
+iterations: 10
+solve_time_s: 2.7225078389965347
+dynamics_time_s: 0.6529221370074083
 cost:
-  total: 4161.366007109206
-  torque: 4079.7007975518836
-  posture: 81.6652095573228
+  total: 4154.4244596631615
+  torque: 4072.3732257019774
+  posture: 82.05123396118435
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.585318917114332e-06
-    stance_foot_height_m: 9.059503307332073e-07
-    rod_closure_m: 9.739309358991477e-11
+    stance_foot_drift_m: 9.660634975316995e-08
+    stance_foot_height_m: 6.326231639236513e-08
+    rod_closure_m: 4.3439474239903575e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 7.3839309916818454e-06
-    average_torso_yaw_rad: 2.2995553410157807e-07
+    swing_foot_pitch_rad: 9.517410867645538e-08
+    average_torso_yaw_rad: 2.2601333729576657e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 3.7904005974600874e-10
-    touchdown_foot_height_m: 3.54667337165715e-11
-    impact_velocity_xy_mps: 2.977744439913721e-11
+    touchdown_foot_pitch_rad: 1.5636583613743825e-11
+    touchdown_foot_height_m: 4.8030954213906796e-12
+    impact_velocity_xy_mps: 1.7393746057185744e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 5.394795721258561e-12
-  worst_violation: 7.3839309916818454e-06
+    unit_quaternion: 1.4988010832439613e-13
+  worst_violation: 2.2601333729576657e-07
   forward_simulation:
-    pelvis_deviation_m: 7.281250897520875e-06
-    swing_foot_deviation_m: 5.703963355742703e-05
-    forward_sim_deviation_m: 5.703963355742703e-05
-    integrator_steps: 100
-  forward_sim_deviation_m: 5.703963355742703e-05
-  periodicity_residual: 2.0384609000778653e-08
-  dynamics_residual_N: 0.20852778984383136
+    pelvis_deviation_m: 1.0118596803500403e-07
+    swing_foot_deviation_m: 1.7348156387388576e-06
+    forward_sim_deviation_m: 1.7348156387388576e-06
+    integrator_steps: 113
+  forward_sim_deviation_m: 1.7348156387388576e-06
+  periodicity_residual: 4.354282157059686e-09
+  dynamics_residual_N: 0.033841063151545114
   pair:
-    periodicity_a_to_b: 1.5676429931943403e-08
-    periodicity_b_to_a: 2.0384609000778653e-08
-    average_sagittal_velocity_mps: 0.20000000000000118
-    average_lateral_velocity_mps: 0.19999999999999982
-    average_sagittal_velocity_error_mps: 1.1657341758564144e-15
-    average_lateral_velocity_error_mps: 1.942890293094024e-16
+    periodicity_a_to_b: 4.250074736589227e-09
+    periodicity_b_to_a: 4.354282157059686e-09
+    average_sagittal_velocity_mps: 0.20000000000000018
+    average_lateral_velocity_mps: 0.20000000000000004
+    average_sagittal_velocity_error_mps: 1.6653345369377348e-16
+    average_lateral_velocity_error_mps: 2.7755575615628914e-17
 initial_guess: warm-primal-dual
 partner: gait_p0_20_vy_m0_20_h_m0_05
 step_cost:
-  total: 4075.6995366082074
-  torque: 3995.7372280091804
-  posture: 79.96230859902683
-problem_key: 41e13ee99937562c
+  total: 4069.232166318946
+  torque: 3988.233303644777
+  posture: 80.99886267416879
+problem_key: 83126f990b6d225b

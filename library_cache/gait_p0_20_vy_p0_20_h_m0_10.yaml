@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.2
   step_height_m: -0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 9
-solve_time_s: 4.3242317070034915
-dynamics_time_s: 1.1397216220284463
+iterations: 11
+solve_time_s: 2.840308451995952
+dynamics_time_s: 0.6627129919579602
 cost:
-  total: 4456.384865869801
-  torque: 4371.450986944872
-  posture: 84.93387892492764
+  total: 4449.388626630563
+  torque: 4363.977940686424
+  posture: 85.41068594413869
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.497359163786128e-06
-    stance_foot_height_m: 1.0848376365210632e-06
-    rod_closure_m: 1.1156076062945885e-10
+    stance_foot_drift_m: 1.0031915453900808e-07
+    stance_foot_height_m: 7.889056238830072e-08
+    rod_closure_m: 6.615141767696286e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 7.799373732143107e-06
-    average_torso_yaw_rad: 2.2894885963638256e-07
+    swing_foot_pitch_rad: 9.970627118360192e-08
+    average_torso_yaw_rad: 2.2715740349821788e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 2.2127846736692934e-11
-    touchdown_foot_height_m: 1.973990415571336e-12
-    impact_velocity_xy_mps: 1.4842252860775007e-12
+    touchdown_foot_pitch_rad: 1.341530099140382e-12
+    touchdown_foot_height_m: 3.775507684267154e-12
+    impact_velocity_xy_mps: 1.680576012554058e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 1.3100631690576847e-14
-  worst_violation: 7.799373732143107e-06
+    unit_quaternion: 1.5054624213917123e-13
+  worst_violation: 2.2715740349821788e-07
   forward_simulation:
-    pelvis_deviation_m: 6.583438107783362e-06
-    swing_foot_deviation_m: 5.913626027243595e-05
-    forward_sim_deviation_m: 5.913626027243595e-05
-    integrator_steps: 100
-  forward_sim_deviation_m: 5.913626027243595e-05
-  periodicity_residual: 1.9710862053656797e-08
-  dynamics_residual_N: 0.18951747581215983
+    pelvis_deviation_m: 1.0652969084105038e-07
+    swing_foot_deviation_m: 1.5175743154047928e-06
+    forward_sim_deviation_m: 1.5175743154047928e-06
+    integrator_steps: 113
+  forward_sim_deviation_m: 1.5175743154047928e-06
+  periodicity_residual: 4.330273972730225e-09
+  dynamics_residual_N: 0.03960888289432418
   pair:
-    periodicity_a_to_b: 1.4679380933024788e-08
-    periodicity_b_to_a: 1.9710862053656797e-08
-    average_sagittal_velocity_mps: 0.20000000000000004
-    average_lateral_velocity_mps: 0.20000000000000004
-    average_sagittal_velocity_error_mps: 2.7755575615628914e-17
+    periodicity_a_to_b: 4.213125293084374e-09
+    periodicity_b_to_a: 4.330273972730225e-09
+    average_sagittal_velocity_mps: 0.20000000000000012
+    average_lateral_velocity_mps: 0.19999999999999998
+    average_sagittal_velocity_error_mps: 1.1102230246251565e-16
     average_lateral_velocity_error_mps: 2.7755575615628914e-17
 initial_guess: warm-primal-dual
 partner: gait_p0_20_vy_m0_20_h_m0_10
 step_cost:
-  total: 4372.8661338570455
-  torque: 4289.772573231948
-  posture: 83.09356062509733
-problem_key: 0518a40c26da2108
+  total: 4366.623051500549
+  torque: 4282.403351693536
+  posture: 84.21969980701282
+problem_key: fee9b8671d60ea8f

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.2
   step_height_m: 0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 8
-solve_time_s: 3.7543167080002604
-dynamics_time_s: 0.9431375400163233
+iterations: 11
+solve_time_s: 2.7249822599987965
+dynamics_time_s: 0.6403380869887769
 cost:
-  total: 4289.170357570434
-  torque: 4208.270575954412
-  posture: 80.89978161602244
+  total: 4278.991570368929
+  torque: 4197.5576381438295
+  posture: 81.43393222510079
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.693236507353425e-06
-    stance_foot_height_m: 1.102946475463329e-06
-    rod_closure_m: 1.904463253765698e-10
+    stance_foot_drift_m: 8.495414716147565e-08
+    stance_foot_height_m: 6.380998113231229e-08
+    rod_closure_m: 5.607037056876152e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.563687147164904e-06
-    average_torso_yaw_rad: 3.2693303891255347e-07
+    swing_foot_pitch_rad: 1.156287078478624e-07
+    average_torso_yaw_rad: 3.2475112543941306e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.38295401831375e-10
-    touchdown_foot_height_m: 1.3088238826064469e-11
-    impact_velocity_xy_mps: 1.2179997787263586e-11
+    touchdown_foot_pitch_rad: 1.168748024426185e-10
+    touchdown_foot_height_m: 1.1622168505365238e-11
+    impact_velocity_xy_mps: 2.4610575648795555e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 3.028244321967577e-12
-  worst_violation: 9.563687147164904e-06
+    unit_quaternion: 9.50350909079134e-14
+  worst_violation: 3.2475112543941306e-07
   forward_simulation:
-    pelvis_deviation_m: 1.2782491783222281e-05
-    swing_foot_deviation_m: 8.841002427275773e-05
-    forward_sim_deviation_m: 8.841002427275773e-05
-    integrator_steps: 101
-  forward_sim_deviation_m: 8.841002427275773e-05
-  periodicity_residual: 1.768694057879827e-08
-  dynamics_residual_N: 0.27513484357844575
+    pelvis_deviation_m: 1.2193938658295718e-07
+    swing_foot_deviation_m: 2.873721152641167e-06
+    forward_sim_deviation_m: 2.873721152641167e-06
+    integrator_steps: 113
+  forward_sim_deviation_m: 2.873721152641167e-06
+  periodicity_residual: 4.133267950123809e-09
+  dynamics_residual_N: 0.04065367108828699
   pair:
-    periodicity_a_to_b: 1.494713219862831e-08
-    periodicity_b_to_a: 1.768694057879827e-08
-    average_sagittal_velocity_mps: 0.20000000000000073
-    average_lateral_velocity_mps: 0.20000000000000007
-    average_sagittal_velocity_error_mps: 7.216449660063518e-16
-    average_lateral_velocity_error_mps: 5.551115123125783e-17
+    periodicity_a_to_b: 4.133267950123809e-09
+    periodicity_b_to_a: 4.0875562934417076e-09
+    average_sagittal_velocity_mps: 0.20000000000000012
+    average_lateral_velocity_mps: 0.20000000000000004
+    average_sagittal_velocity_error_mps: 1.1102230246251565e-16
+    average_lateral_velocity_error_mps: 2.7755575615628914e-17
 initial_guess: warm-primal-dual
 partner: gait_p0_20_vy_m0_20_h_p0_05
 step_cost:
-  total: 4377.799909199845
-  torque: 4295.947677379434
-  posture: 81.85223182041139
-problem_key: 0dbdc6628b421490
+  total: 4367.2743519224205
+  torque: 4284.330335223781
+  posture: 82.9440166986397
+problem_key: 10b3504a10234e1a

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.3
   step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 11
-solve_time_s: 7.029135949000192
-dynamics_time_s: 1.9929207829627558
+iterations: 14
+solve_time_s: 3.4127621699954034
+dynamics_time_s: 0.8131064760746085
 cost:
-  total: 3992.5656132427557
-  torque: 3892.3419813461956
-  posture: 100.22363189655988
+  total: 3986.3771917892645
+  torque: 3886.19103589528
+  posture: 100.18615589398395
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 3.145963906048266e-06
-    stance_foot_height_m: 4.300622569175516e-07
-    rod_closure_m: 1.1432210733630654e-10
+    stance_foot_drift_m: 7.950463920547435e-08
+    stance_foot_height_m: 4.7987433464402596e-08
+    rod_closure_m: 2.5767943334642496e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 7.880665069862424e-06
-    average_torso_yaw_rad: 2.7788133712960354e-07
+    swing_foot_pitch_rad: 9.586973702902048e-08
+    average_torso_yaw_rad: 3.0479753549317486e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 4.34578968221978e-11
-    touchdown_foot_height_m: 4.5438583451407055e-12
-    impact_velocity_xy_mps: 3.3208720278884996e-11
+    touchdown_foot_pitch_rad: 3.1250649254886427e-13
+    touchdown_foot_height_m: 4.884356807899337e-13
+    impact_velocity_xy_mps: 1.2598547639158797e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 1.871613974913089e-12
-  worst_violation: 7.880665069862424e-06
+    unit_quaternion: 5.10702591327572e-15
+  worst_violation: 3.0479753549317486e-07
   forward_simulation:
-    pelvis_deviation_m: 9.881953594176202e-06
-    swing_foot_deviation_m: 6.883199906866629e-05
-    forward_sim_deviation_m: 6.883199906866629e-05
-    integrator_steps: 100
-  forward_sim_deviation_m: 6.883199906866629e-05
-  periodicity_residual: 3.490795430494131e-08
-  dynamics_residual_N: 0.27173457364789044
+    pelvis_deviation_m: 7.340766063676226e-08
+    swing_foot_deviation_m: 1.7566270957844749e-06
+    forward_sim_deviation_m: 1.7566270957844749e-06
+    integrator_steps: 112
+  forward_sim_deviation_m: 1.7566270957844749e-06
+  periodicity_residual: 4.180886192806099e-09
+  dynamics_residual_N: 0.017576418755993473
   pair:
-    periodicity_a_to_b: 1.448392661362874e-08
-    periodicity_b_to_a: 3.490795430494131e-08
-    average_sagittal_velocity_mps: 0.20000000000000037
-    average_lateral_velocity_mps: 0.30000000000000016
-    average_sagittal_velocity_error_mps: 3.608224830031759e-16
+    periodicity_a_to_b: 4.001142528409218e-09
+    periodicity_b_to_a: 4.180886192806099e-09
+    average_sagittal_velocity_mps: 0.20000000000000004
+    average_lateral_velocity_mps: 0.2999999999999998
+    average_sagittal_velocity_error_mps: 2.7755575615628914e-17
     average_lateral_velocity_error_mps: 1.6653345369377348e-16
 initial_guess: warm-primal-dual
 partner: gait_p0_20_vy_m0_30
 step_cost:
-  total: 3999.1634145971593
-  torque: 3899.0141273793206
-  posture: 100.14928721783852
-problem_key: 93cc424886e36e19
+  total: 3993.0692093173247
+  torque: 3892.32091385486
+  posture: 100.7482954624647
+problem_key: f4aae0d341af927d

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.3
   step_height_m: -0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 13
-solve_time_s: 4.567832355001883
-dynamics_time_s: 1.537485098990146
+iterations: 10
+solve_time_s: 2.484377066997695
+dynamics_time_s: 0.5846580360303051
 cost:
-  total: 4297.420532006772
-  torque: 4187.019882976216
-  posture: 110.40064903055693
+  total: 4290.248235765082
+  torque: 4180.007205870559
+  posture: 110.24102989452365
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 3.5016600236636997e-06
-    stance_foot_height_m: 9.799541661054123e-07
-    rod_closure_m: 1.0630318847404396e-10
+    stance_foot_drift_m: 9.272844700425331e-08
+    stance_foot_height_m: 5.8908673106206066e-08
+    rod_closure_m: 4.752143123454289e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 7.0434015009091545e-06
-    average_torso_yaw_rad: 2.521279962803061e-07
+    swing_foot_pitch_rad: 9.384282166886233e-08
+    average_torso_yaw_rad: 2.4787379424110476e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 3.181214643917519e-10
-    touchdown_foot_height_m: 2.9503358089932874e-11
-    impact_velocity_xy_mps: 1.2983281116873968e-11
+    touchdown_foot_pitch_rad: 1.4552339254554238e-12
+    touchdown_foot_height_m: 2.6206259384764508e-12
+    impact_velocity_xy_mps: 1.8178563689075222e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 2.4078516958070395e-12
-  worst_violation: 7.0434015009091545e-06
+    unit_quaternion: 1.2789769243681803e-13
+  worst_violation: 2.4787379424110476e-07
   forward_simulation:
-    pelvis_deviation_m: 7.08182172483251e-06
-    swing_foot_deviation_m: 6.55781340843992e-05
-    forward_sim_deviation_m: 6.55781340843992e-05
-    integrator_steps: 100
-  forward_sim_deviation_m: 6.55781340843992e-05
-  periodicity_residual: 2.1457845389427632e-08
-  dynamics_residual_N: 0.19000531942555554
+    pelvis_deviation_m: 9.521209634600757e-08
+    swing_foot_deviation_m: 1.6671210833671276e-06
+    forward_sim_deviation_m: 1.6671210833671276e-06
+    integrator_steps: 112
+  forward_sim_deviation_m: 1.6671210833671276e-06
+  periodicity_residual: 4.326168645540918e-09
+  dynamics_residual_N: 0.027746155430250496
   pair:
-    periodicity_a_to_b: 1.4872957532219289e-08
-    periodicity_b_to_a: 2.1457845389427632e-08
-    average_sagittal_velocity_mps: 0.20000000000000062
-    average_lateral_velocity_mps: 0.3000000000000001
-    average_sagittal_velocity_error_mps: 6.106226635438361e-16
-    average_lateral_velocity_error_mps: 1.1102230246251565e-16
+    periodicity_a_to_b: 4.171266776431537e-09
+    periodicity_b_to_a: 4.326168645540918e-09
+    average_sagittal_velocity_mps: 0.20000000000000007
+    average_lateral_velocity_mps: 0.3
+    average_sagittal_velocity_error_mps: 5.551115123125783e-17
+    average_lateral_velocity_error_mps: 0.0
 initial_guess: warm-primal-dual
 partner: gait_p0_20_vy_m0_30_h_m0_05
 step_cost:
-  total: 4138.899863908784
-  torque: 4030.496746344517
-  posture: 108.40311756426743
-problem_key: 41c6a2e31fda7005
+  total: 4132.613923997741
+  torque: 4023.5386934570397
+  posture: 109.07523054070133
+problem_key: 47ecbf357ac3120b

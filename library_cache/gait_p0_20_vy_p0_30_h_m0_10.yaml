@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.3
   step_height_m: -0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 14
-solve_time_s: 7.513690220999706
-dynamics_time_s: 2.4045497140468797
+iterations: 10
+solve_time_s: 2.4563019099950907
+dynamics_time_s: 0.5724562549949042
 cost:
-  total: 4594.290296960705
-  torque: 4478.987257551498
-  posture: 115.30303940920673
+  total: 4587.068119912007
+  torque: 4471.78033141179
+  posture: 115.28778850021683
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 3.4565543912817853e-06
-    stance_foot_height_m: 1.1622610376280096e-06
-    rod_closure_m: 1.193259935305946e-10
+    stance_foot_drift_m: 9.68493663044967e-08
+    stance_foot_height_m: 7.402268185907612e-08
+    rod_closure_m: 7.007072699849459e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 7.145745999805851e-06
-    average_torso_yaw_rad: 2.5446120025728004e-07
+    swing_foot_pitch_rad: 9.753593097863457e-08
+    average_torso_yaw_rad: 2.518532351652959e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 2.7682218975576894e-10
-    touchdown_foot_height_m: 2.5599855568714247e-11
-    impact_velocity_xy_mps: 1.3673950860493278e-11
+    touchdown_foot_pitch_rad: 2.944650610732361e-11
+    touchdown_foot_height_m: 6.823014375711978e-12
+    impact_velocity_xy_mps: 1.827153532640846e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 7.953637748414621e-13
-  worst_violation: 7.145745999805851e-06
+    unit_quaternion: 1.0835776720341528e-13
+  worst_violation: 2.518532351652959e-07
   forward_simulation:
-    pelvis_deviation_m: 6.395893026585979e-06
-    swing_foot_deviation_m: 6.838788146233386e-05
-    forward_sim_deviation_m: 6.838788146233386e-05
-    integrator_steps: 101
-  forward_sim_deviation_m: 6.838788146233386e-05
-  periodicity_residual: 1.9728144895481137e-08
-  dynamics_residual_N: 0.172786262448426
+    pelvis_deviation_m: 1.0554478004521521e-07
+    swing_foot_deviation_m: 1.4595339712796118e-06
+    forward_sim_deviation_m: 1.4595339712796118e-06
+    integrator_steps: 112
+  forward_sim_deviation_m: 1.4595339712796118e-06
+  periodicity_residual: 4.2982382653100615e-09
+  dynamics_residual_N: 0.0378224750196523
   pair:
-    periodicity_a_to_b: 1.4388320646041564e-08
-    periodicity_b_to_a: 1.9728144895481137e-08
-    average_sagittal_velocity_mps: 0.2000000000000005
-    average_lateral_velocity_mps: 0.3000000000000001
-    average_sagittal_velocity_error_mps: 4.996003610813204e-16
-    average_lateral_velocity_error_mps: 1.1102230246251565e-16
+    periodicity_a_to_b: 4.122702623732266e-09
+    periodicity_b_to_a: 4.2982382653100615e-09
+    average_sagittal_velocity_mps: 0.2000000000000001
+    average_lateral_velocity_mps: 0.3
+    average_sagittal_velocity_error_mps: 8.326672684688674e-17
+    average_lateral_velocity_error_mps: 0.0
 initial_guess: warm-primal-dual
 partner: gait_p0_20_vy_m0_30_h_m0_10
 step_cost:
-  total: 4439.018502855072
-  torque: 4325.81449197637
-  posture: 113.20401087870258
-problem_key: c6ffac9d143f2c7a
+  total: 4433.107101915638
+  torque: 4319.141630274072
+  posture: 113.96547164156583
+problem_key: 1de27e5325b57570

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.3
   step_height_m: 0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 7
-solve_time_s: 4.010522659998969
-dynamics_time_s: 1.0897560109951883
+iterations: 9
+solve_time_s: 2.18014542900346
+dynamics_time_s: 0.5126579110292369
 cost:
-  total: 4424.443541060718
-  torque: 4314.886962703116
-  posture: 109.55657835760132
+  total: 4414.038865176628
+  torque: 4304.720351268716
+  posture: 109.31851390791331
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 3.4776725101326456e-06
-    stance_foot_height_m: 1.0230792925267074e-06
-    rod_closure_m: 1.9461787736929637e-10
-    friction_cone_N: 0.0
+    stance_foot_drift_m: 8.314756302918447e-08
+    stance_foot_height_m: 6.676257325449741e-08
+    rod_closure_m: 5.613876030707843e-11
+    friction_cone_N: 5.011430930932787e-09
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.0663576649400333e-05
-    average_torso_yaw_rad: 3.550650689481197e-07
+    swing_foot_pitch_rad: 1.1590246556433985e-07
+    average_torso_yaw_rad: 3.572501431167068e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.0532948778721397e-10
-    touchdown_foot_height_m: 9.650544252615134e-12
-    impact_velocity_xy_mps: 7.846400612576687e-12
+    touchdown_foot_pitch_rad: 1.4952789171899953e-10
+    touchdown_foot_height_m: 1.483055345197215e-11
+    impact_velocity_xy_mps: 2.8932087980807278e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 6.643574579356937e-13
-  worst_violation: 1.0663576649400333e-05
+    unit_quaternion: 1.5565326805244695e-13
+  worst_violation: 3.572501431167068e-07
   forward_simulation:
-    pelvis_deviation_m: 1.302200649502133e-05
-    swing_foot_deviation_m: 0.00010526404510723166
-    forward_sim_deviation_m: 0.00010526404510723166
-    integrator_steps: 100
-  forward_sim_deviation_m: 0.00010526404510723166
-  periodicity_residual: 1.814746486417107e-08
-  dynamics_residual_N: 0.24626942842377275
+    pelvis_deviation_m: 1.078220772694027e-07
+    swing_foot_deviation_m: 2.8612542958424682e-06
+    forward_sim_deviation_m: 2.8612542958424682e-06
+    integrator_steps: 113
+  forward_sim_deviation_m: 2.8612542958424682e-06
+  periodicity_residual: 4.047252533112555e-09
+  dynamics_residual_N: 0.04065560367383014
   pair:
-    periodicity_a_to_b: 1.490929735226132e-08
-    periodicity_b_to_a: 1.814746486417107e-08
-    average_sagittal_velocity_mps: 0.20000000000000032
-    average_lateral_velocity_mps: 0.3000000000000001
-    average_sagittal_velocity_error_mps: 3.0531133177191805e-16
-    average_lateral_velocity_error_mps: 1.1102230246251565e-16
+    periodicity_a_to_b: 4.047252533112555e-09
+    periodicity_b_to_a: 3.928673386610626e-09
+    average_sagittal_velocity_mps: 0.20000000000000012
+    average_lateral_velocity_mps: 0.3
+    average_sagittal_velocity_error_mps: 1.1102230246251565e-16
+    average_lateral_velocity_error_mps: 0.0
 initial_guess: warm-primal-dual
 partner: gait_p0_20_vy_m0_30_h_p0_05
 step_cost:
-  total: 4592.484002809306
-  torque: 4481.0239075928175
-  posture: 111.46009521648814
-problem_key: c5863318e4ca8f91
+  total: 4581.577899349652
+  torque: 4469.623356857622
+  posture: 111.95454249203048
+problem_key: dbe96ab508a8c8f3

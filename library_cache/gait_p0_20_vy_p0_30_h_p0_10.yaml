@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.3
   step_height_m: 0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 7
-solve_time_s: 5.170469322998542
-dynamics_time_s: 1.5401251310031512
+iterations: 10
+solve_time_s: 2.533173498006363
+dynamics_time_s: 0.6024896170347347
 cost:
-  total: 4853.986516263664
-  torque: 4737.720646686705
-  posture: 116.26586957695955
+  total: 4839.936073921912
+  torque: 4723.905755573675
+  posture: 116.03031834823665
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 3.3159432181184556e-06
-    stance_foot_height_m: 1.366281229327193e-06
-    rod_closure_m: 2.8564983711731884e-10
-    friction_cone_N: 0.0
+    stance_foot_drift_m: 9.023940694685706e-08
+    stance_foot_height_m: 8.469792353582584e-08
+    rod_closure_m: 1.1104239749926137e-10
+    friction_cone_N: 9.630069015909078e-09
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.5409331419759164e-05
-    average_torso_yaw_rad: 4.097106080379505e-07
+    swing_foot_pitch_rad: 1.290015015509907e-07
+    average_torso_yaw_rad: 4.1166972854700043e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 5.3584340497301555e-11
-    touchdown_foot_height_m: 4.674621800759837e-12
-    impact_velocity_xy_mps: 2.1796777924243393e-11
+    touchdown_foot_pitch_rad: 2.809785459988708e-10
+    touchdown_foot_height_m: 2.766135931420166e-11
+    impact_velocity_xy_mps: 3.907938469355221e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 5.4360960177746165e-12
-  worst_violation: 1.5409331419759164e-05
+    unit_quaternion: 5.113687251423471e-13
+  worst_violation: 4.1166972854700043e-07
   forward_simulation:
-    pelvis_deviation_m: 1.727289560557633e-05
-    swing_foot_deviation_m: 0.00014541951955153784
-    forward_sim_deviation_m: 0.00014541951955153784
-    integrator_steps: 102
-  forward_sim_deviation_m: 0.00014541951955153784
-  periodicity_residual: 1.6723883833336117e-08
-  dynamics_residual_N: 0.2451352966324869
+    pelvis_deviation_m: 1.4898689208378828e-07
+    swing_foot_deviation_m: 3.854154922804673e-06
+    forward_sim_deviation_m: 3.854154922804673e-06
+    integrator_steps: 112
+  forward_sim_deviation_m: 3.854154922804673e-06
+  periodicity_residual: 4.434224432081635e-09
+  dynamics_residual_N: 0.0744735940912733
   pair:
-    periodicity_a_to_b: 1.5085375837387005e-08
-    periodicity_b_to_a: 1.6723883833336117e-08
-    average_sagittal_velocity_mps: 0.2000000000000026
+    periodicity_a_to_b: 4.434224432081635e-09
+    periodicity_b_to_a: 3.756903010909696e-09
+    average_sagittal_velocity_mps: 0.20000000000000018
     average_lateral_velocity_mps: 0.3
-    average_sagittal_velocity_error_mps: 2.581268532253489e-15
+    average_sagittal_velocity_error_mps: 1.6653345369377348e-16
     average_lateral_velocity_error_mps: 0.0
 initial_guess: warm-primal-dual
 partner: gait_p0_20_vy_m0_30_h_p0_10
 step_cost:
-  total: 5023.654558599366
-  torque: 4905.463636711288
-  posture: 118.1909218880785
-problem_key: 2da5637496bc6b85
+  total: 5008.824260965978
+  torque: 4890.071236899774
+  posture: 118.75302406620442
+problem_key: d1960b81db778404

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.0
   step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 13
-solve_time_s: 1.4038770680053858
-dynamics_time_s: 0.40136678997805575
+iterations: 16
+solve_time_s: 1.9756371490002493
+dynamics_time_s: 0.5515475560241612
 cost:
-  total: 3744.9665562006257
-  torque: 3626.4800271742397
-  posture: 118.48652902638618
+  total: 3739.4873537407125
+  torque: 3618.3816040914066
+  posture: 121.10574964930603
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.6236650970669064e-06
-    stance_foot_height_m: 5.661239268622831e-07
-    rod_closure_m: 1.347872924384319e-10
+    stance_foot_drift_m: 1.4299273987106176e-07
+    stance_foot_height_m: 5.470356375519847e-08
+    rod_closure_m: 3.1230129593495803e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,23 +67,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.680710398750551e-06
-    average_torso_yaw_rad: 4.212246872733593e-07
+    swing_foot_pitch_rad: 1.8690723855981856e-07
+    average_torso_yaw_rad: 3.937414834237138e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 6.249712114736448e-11
-    touchdown_foot_height_m: 1.7631215931679378e-11
-    impact_velocity_xy_mps: 8.61992144329804e-11
+    touchdown_foot_pitch_rad: 1.2723450207772406e-12
+    touchdown_foot_height_m: 5.0322246369916e-13
+    impact_velocity_xy_mps: 1.1856904347240516e-11
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 7.827072323607354e-15
-    unit_quaternion: 3.687494753989995e-12
-  worst_violation: 9.680710398750551e-06
+    average_sagittal_velocity_mps: 2.220446049250313e-16
+    unit_quaternion: 9.416911694870578e-13
+  worst_violation: 3.937414834237138e-07
   forward_simulation:
-    pelvis_deviation_m: 7.212556902882087e-06
-    swing_foot_deviation_m: 3.693323365548857e-05
-    forward_sim_deviation_m: 3.693323365548857e-05
-    integrator_steps: 100
-  forward_sim_deviation_m: 3.693323365548857e-05
-  periodicity_residual: 2.085975880916635e-08
-  dynamics_residual_N: 0.3387703586931803
+    pelvis_deviation_m: 2.243626880935284e-07
+    swing_foot_deviation_m: 1.6228523174532453e-06
+    forward_sim_deviation_m: 1.6228523174532453e-06
+    integrator_steps: 105
+  forward_sim_deviation_m: 1.6228523174532453e-06
+  periodicity_residual: 4.413265086711249e-09
+  dynamics_residual_N: 0.071242515070427
 initial_guess: warm-primal-dual
-problem_key: 9dc4b57bcdeaf1ec
+problem_key: 8cfa5a02e506d8d0

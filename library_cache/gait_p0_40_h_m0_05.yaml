@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.0
   step_height_m: -0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 21
-solve_time_s: 6.43749196799763
-dynamics_time_s: 2.088094859973353
+iterations: 24
+solve_time_s: 3.9896150290005608
+dynamics_time_s: 1.2760725398911745
 cost:
-  total: 4058.872014662229
-  torque: 3932.053904999717
-  posture: 126.81810966251233
+  total: 4052.4697366400815
+  torque: 3922.65006085352
+  posture: 129.81967578656176
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.8339522096233463e-06
-    stance_foot_height_m: 6.14798183126708e-07
-    rod_closure_m: 1.0319112231371719e-10
+    stance_foot_drift_m: 1.38433973673191e-07
+    stance_foot_height_m: 8.663781111972746e-08
+    rod_closure_m: 4.824574073580834e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,23 +67,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.731230882829049e-06
-    average_torso_yaw_rad: 3.91758441029141e-07
+    swing_foot_pitch_rad: 1.9565342607660528e-07
+    average_torso_yaw_rad: 3.4359570316114946e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 3.6800056400165034e-11
-    touchdown_foot_height_m: 7.290036629914454e-12
-    impact_velocity_xy_mps: 6.922440398682284e-11
+    touchdown_foot_pitch_rad: 1.3744158873951104e-11
+    touchdown_foot_height_m: 1.5384360452230794e-12
+    impact_velocity_xy_mps: 8.781474679364631e-12
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 2.9976021664879227e-15
-    unit_quaternion: 1.028066520802895e-12
-  worst_violation: 9.731230882829049e-06
+    average_sagittal_velocity_mps: 2.220446049250313e-16
+    unit_quaternion: 6.439293542825908e-15
+  worst_violation: 3.4359570316114946e-07
   forward_simulation:
-    pelvis_deviation_m: 5.75929132683618e-06
-    swing_foot_deviation_m: 2.768618931568305e-05
-    forward_sim_deviation_m: 2.768618931568305e-05
-    integrator_steps: 101
-  forward_sim_deviation_m: 2.768618931568305e-05
-  periodicity_residual: 1.999586785039753e-08
-  dynamics_residual_N: 0.2822768999821843
+    pelvis_deviation_m: 2.2859489366845278e-07
+    swing_foot_deviation_m: 5.176520102121507e-06
+    forward_sim_deviation_m: 5.176520102121507e-06
+    integrator_steps: 104
+  forward_sim_deviation_m: 5.176520102121507e-06
+  periodicity_residual: 4.295066302617556e-09
+  dynamics_residual_N: 0.09991978547295233
 initial_guess: warm-primal-dual
-problem_key: 5f73772feb6480e7
+problem_key: cdaab9b48da1d066

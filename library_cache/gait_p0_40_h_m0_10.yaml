@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.0
   step_height_m: -0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 11
-solve_time_s: 4.446048120997148
-dynamics_time_s: 1.2105568010010757
+iterations: 19
+solve_time_s: 2.6240150689991424
+dynamics_time_s: 0.8367008459972567
 cost:
-  total: 4358.733253620666
-  torque: 4229.443951890579
-  posture: 129.28930173008638
+  total: 4352.084897550404
+  torque: 4219.603797710351
+  posture: 132.48109984005322
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.7638487482818377e-06
-    stance_foot_height_m: 1.0394291518056598e-06
-    rod_closure_m: 1.1886824857754164e-10
+    stance_foot_drift_m: 1.2522793861602377e-07
+    stance_foot_height_m: 1.0404369261973745e-07
+    rod_closure_m: 7.681089098099392e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,23 +67,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.98030856715861e-06
-    average_torso_yaw_rad: 3.714356839852953e-07
+    swing_foot_pitch_rad: 1.9297400487817941e-07
+    average_torso_yaw_rad: 3.2499481758432695e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 3.6269292667880574e-11
-    touchdown_foot_height_m: 4.78762862687887e-12
-    impact_velocity_xy_mps: 7.185453620994764e-11
+    touchdown_foot_pitch_rad: 3.0029268055491116e-13
+    touchdown_foot_height_m: 3.1308289294429414e-13
+    impact_velocity_xy_mps: 9.92261221105517e-12
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 2.275957200481571e-15
-    unit_quaternion: 1.2512213487525514e-12
-  worst_violation: 9.98030856715861e-06
+    average_sagittal_velocity_mps: 5.551115123125783e-17
+    unit_quaternion: 1.1102230246251565e-15
+  worst_violation: 3.2499481758432695e-07
   forward_simulation:
-    pelvis_deviation_m: 5.373681339798904e-06
-    swing_foot_deviation_m: 2.2920499701367227e-05
-    forward_sim_deviation_m: 2.2920499701367227e-05
-    integrator_steps: 102
-  forward_sim_deviation_m: 2.2920499701367227e-05
-  periodicity_residual: 1.936189553131129e-08
-  dynamics_residual_N: 0.2590751558630924
+    pelvis_deviation_m: 1.8853045336337786e-07
+    swing_foot_deviation_m: 4.584401004265577e-06
+    forward_sim_deviation_m: 4.584401004265577e-06
+    integrator_steps: 106
+  forward_sim_deviation_m: 4.584401004265577e-06
+  periodicity_residual: 4.300168332527221e-09
+  dynamics_residual_N: 0.10820641329791769
 initial_guess: warm-primal-dual
-problem_key: b518167d52272cea
+problem_key: 44a10650e0c0d465

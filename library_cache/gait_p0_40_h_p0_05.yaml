@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.0
   step_height_m: 0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 19
-solve_time_s: 5.9612051410003914
-dynamics_time_s: 2.0653885830688523
+iterations: 25
+solve_time_s: 3.930580275002285
+dynamics_time_s: 1.2362018650019309
 cost:
-  total: 4185.658568436374
-  torque: 4060.288018906883
-  posture: 125.37054952949111
+  total: 4175.989488823781
+  torque: 4047.329722253318
+  posture: 128.65976657046338
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.839577900009104e-06
-    stance_foot_height_m: 8.099967942418185e-07
-    rod_closure_m: 1.7994461476433798e-10
+    stance_foot_drift_m: 1.0384025098120198e-07
+    stance_foot_height_m: 7.785773885327085e-08
+    rod_closure_m: 6.807499008942841e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,23 +67,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.1220974651964496e-05
-    average_torso_yaw_rad: 4.362940065737869e-07
+    swing_foot_pitch_rad: 1.7705694853734748e-07
+    average_torso_yaw_rad: 3.881680904862291e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 3.1218224965716795e-11
-    touchdown_foot_height_m: 2.7918500844492655e-12
-    impact_velocity_xy_mps: 6.059184404216822e-11
+    touchdown_foot_pitch_rad: 1.9385348639001855e-12
+    touchdown_foot_height_m: 4.1736059053221197e-13
+    impact_velocity_xy_mps: 1.1755203581376161e-11
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 6.106226635438361e-16
-    unit_quaternion: 8.193445921733655e-13
-  worst_violation: 1.1220974651964496e-05
+    average_sagittal_velocity_mps: 1.6653345369377348e-16
+    unit_quaternion: 1.3322676295501878e-15
+  worst_violation: 3.881680904862291e-07
   forward_simulation:
-    pelvis_deviation_m: 9.602256344071037e-06
-    swing_foot_deviation_m: 4.462076617609879e-05
-    forward_sim_deviation_m: 4.462076617609879e-05
-    integrator_steps: 100
-  forward_sim_deviation_m: 4.462076617609879e-05
-  periodicity_residual: 1.8626485909223334e-08
-  dynamics_residual_N: 0.3534975543859282
+    pelvis_deviation_m: 1.2347842442004453e-07
+    swing_foot_deviation_m: 4.831492649312001e-06
+    forward_sim_deviation_m: 4.831492649312001e-06
+    integrator_steps: 106
+  forward_sim_deviation_m: 4.831492649312001e-06
+  periodicity_residual: 3.97126753703958e-09
+  dynamics_residual_N: 0.0836408366323127
 initial_guess: warm-primal-dual
-problem_key: 0b263fbfb23b218c
+problem_key: 76247e18e9e58e95

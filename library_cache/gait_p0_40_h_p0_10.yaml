@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.0
   step_height_m: 0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 10
-solve_time_s: 3.824183031996654
-dynamics_time_s: 1.087759337031457
+iterations: 15
+solve_time_s: 2.5462884359949385
+dynamics_time_s: 0.7795576379648992
 cost:
-  total: 4618.847433859333
-  torque: 4488.7261431548695
-  posture: 130.12129070446343
+  total: 4605.0675765831
+  torque: 4471.400485187574
+  posture: 133.66709139552577
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.9898155391995243e-06
-    stance_foot_height_m: 1.453333193776607e-06
-    rod_closure_m: 2.711645352704295e-10
+    stance_foot_drift_m: 1.1299793517549617e-07
+    stance_foot_height_m: 1.0043263874021102e-07
+    rod_closure_m: 1.2422707307280234e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,23 +67,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.1127745197226148e-05
-    average_torso_yaw_rad: 4.4145473717316017e-07
+    swing_foot_pitch_rad: 1.70092881033938e-07
+    average_torso_yaw_rad: 4.006607723589309e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 5.3019720237307476e-11
-    touchdown_foot_height_m: 3.107990254047621e-11
-    impact_velocity_xy_mps: 1.2857801177934558e-09
+    touchdown_foot_pitch_rad: 2.0709532738046593e-11
+    touchdown_foot_height_m: 2.838479451483522e-12
+    impact_velocity_xy_mps: 4.9266653256996307e-11
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 1.3933298959045715e-14
-    unit_quaternion: 1.5972556610677202e-11
-  worst_violation: 1.1127745197226148e-05
+    average_sagittal_velocity_mps: 2.831068712794149e-15
+    unit_quaternion: 3.423927807943983e-13
+  worst_violation: 4.006607723589309e-07
   forward_simulation:
-    pelvis_deviation_m: 1.3099579605355535e-05
-    swing_foot_deviation_m: 6.868072108755348e-05
-    forward_sim_deviation_m: 6.868072108755348e-05
-    integrator_steps: 100
-  forward_sim_deviation_m: 6.868072108755348e-05
-  periodicity_residual: 1.7251491346570447e-08
-  dynamics_residual_N: 0.384358244037994
+    pelvis_deviation_m: 2.0009021978017088e-07
+    swing_foot_deviation_m: 2.730257713121067e-06
+    forward_sim_deviation_m: 2.730257713121067e-06
+    integrator_steps: 109
+  forward_sim_deviation_m: 2.730257713121067e-06
+  periodicity_residual: 3.749328403301888e-09
+  dynamics_residual_N: 0.0871582758596805
 initial_guess: warm-primal-dual
-problem_key: 78c155ef752b9a18
+problem_key: 2a161a958c8df7bf

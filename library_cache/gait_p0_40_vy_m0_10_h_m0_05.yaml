@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.1
   step_height_m: -0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 15
-solve_time_s: 11.439845975000935
-dynamics_time_s: 2.928589031944284
+iterations: 16
+solve_time_s: 3.9739500689975102
+dynamics_time_s: 0.9301185250005801
 cost:
-  total: 4077.6662022103947
-  torque: 3965.8832728349107
-  posture: 111.78292937548443
+  total: 4070.365004519595
+  torque: 3956.2343728401434
+  posture: 114.13063167945181
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.5237875849182245e-06
-    stance_foot_height_m: 5.343853948305832e-07
-    rod_closure_m: 1.126677640073126e-10
+    stance_foot_drift_m: 9.591928061547517e-08
+    stance_foot_height_m: 7.708351917184997e-08
+    rod_closure_m: 4.791744778742668e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.763554124587374e-06
-    average_torso_yaw_rad: 2.963718895440063e-07
+    swing_foot_pitch_rad: 1.0595120312264235e-07
+    average_torso_yaw_rad: 2.5513556775949575e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.0802293171490984e-10
-    touchdown_foot_height_m: 9.766402964128673e-12
-    impact_velocity_xy_mps: 3.7062675151133817e-10
+    touchdown_foot_pitch_rad: 8.728698213268087e-13
+    touchdown_foot_height_m: 6.16243167606001e-13
+    impact_velocity_xy_mps: 2.782596375539015e-10
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 5.7558402488666616e-12
-  worst_violation: 9.763554124587374e-06
+    unit_quaternion: 2.552846822823085e-12
+  worst_violation: 2.5513556775949575e-07
   forward_simulation:
-    pelvis_deviation_m: 7.6209930904109665e-06
-    swing_foot_deviation_m: 3.684385536070758e-05
-    forward_sim_deviation_m: 3.684385536070758e-05
-    integrator_steps: 101
-  forward_sim_deviation_m: 3.684385536070758e-05
-  periodicity_residual: 2.4100000217686102e-08
-  dynamics_residual_N: 0.35052428521747103
+    pelvis_deviation_m: 1.5611717590929963e-07
+    swing_foot_deviation_m: 2.1734374634345307e-06
+    forward_sim_deviation_m: 2.1734374634345307e-06
+    integrator_steps: 111
+  forward_sim_deviation_m: 2.1734374634345307e-06
+  periodicity_residual: 4.451637058977553e-09
+  dynamics_residual_N: 0.07024753118939131
   pair:
-    periodicity_a_to_b: 2.4100000217686102e-08
-    periodicity_b_to_a: 2.0277729384510224e-08
-    average_sagittal_velocity_mps: 0.40000000000001357
-    average_lateral_velocity_mps: -0.09999999999999072
-    average_sagittal_velocity_error_mps: 1.354472090042691e-14
-    average_lateral_velocity_error_mps: 9.284240043427872e-15
+    periodicity_a_to_b: 4.451637058977553e-09
+    periodicity_b_to_a: 4.4121094555649165e-09
+    average_sagittal_velocity_mps: 0.40000000000000535
+    average_lateral_velocity_mps: -0.09999999999999808
+    average_sagittal_velocity_error_mps: 5.329070518200751e-15
+    average_lateral_velocity_error_mps: 1.9290125052862095e-15
 initial_guess: warm-primal-dual from one step
 partner: gait_p0_40_vy_p0_10_h_m0_05
 step_cost:
-  total: 4116.396229475858
-  torque: 4001.06730799971
-  posture: 115.3289214761475
-problem_key: c51dc50c5ec60be9
+  total: 4107.420845741972
+  torque: 3990.168019222557
+  posture: 117.25282651941502
+problem_key: f1b1b1dc4c1af1a0

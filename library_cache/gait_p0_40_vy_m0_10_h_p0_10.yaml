@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.1
   step_height_m: 0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 14
-solve_time_s: 7.200931332998152
-dynamics_time_s: 2.240248154012079
+iterations: 17
+solve_time_s: 4.041699526998855
+dynamics_time_s: 0.9780355169568793
 cost:
-  total: 4638.973879710911
-  torque: 4520.307064886014
-  posture: 118.66681482489706
+  total: 4623.952921862338
+  torque: 4502.052802736156
+  posture: 121.90011912618178
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.8960535593397507e-06
-    stance_foot_height_m: 1.4752663803144217e-06
-    rod_closure_m: 2.6871793679106304e-10
+    stance_foot_drift_m: 9.361764899407099e-08
+    stance_foot_height_m: 8.364198187532645e-08
+    rod_closure_m: 1.0674960915224574e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.0950764841771516e-05
-    average_torso_yaw_rad: 3.955363139188789e-07
+    swing_foot_pitch_rad: 1.320588812701428e-07
+    average_torso_yaw_rad: 3.4222847456193313e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.1390990952718743e-11
-    touchdown_foot_height_m: 1.1050049764094183e-12
-    impact_velocity_xy_mps: 1.0438094832920797e-11
+    touchdown_foot_pitch_rad: 2.4032167013248485e-12
+    touchdown_foot_height_m: 8.619355229555481e-13
+    impact_velocity_xy_mps: 9.319717740596811e-12
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 5.684341886080802e-14
-  worst_violation: 1.0950764841771516e-05
+    unit_quaternion: 4.440892098500626e-15
+  worst_violation: 3.4222847456193313e-07
   forward_simulation:
-    pelvis_deviation_m: 1.573952045697468e-05
-    swing_foot_deviation_m: 9.237116762444047e-05
-    forward_sim_deviation_m: 9.237116762444047e-05
-    integrator_steps: 100
-  forward_sim_deviation_m: 9.237116762444047e-05
-  periodicity_residual: 1.75772503219207e-08
-  dynamics_residual_N: 0.4996893815300716
+    pelvis_deviation_m: 2.342906003588345e-07
+    swing_foot_deviation_m: 4.093822495891002e-06
+    forward_sim_deviation_m: 4.093822495891002e-06
+    integrator_steps: 111
+  forward_sim_deviation_m: 4.093822495891002e-06
+  periodicity_residual: 3.697351980136432e-09
+  dynamics_residual_N: 0.08417175381509878
   pair:
-    periodicity_a_to_b: 1.75772503219207e-08
-    periodicity_b_to_a: 1.68013569723513e-08
-    average_sagittal_velocity_mps: 0.40000000000000185
-    average_lateral_velocity_mps: -0.09999999999999953
-    average_sagittal_velocity_error_mps: 1.8318679906315083e-15
-    average_lateral_velocity_error_mps: 4.718447854656915e-16
+    periodicity_a_to_b: 3.575181928283655e-09
+    periodicity_b_to_a: 3.697351980136432e-09
+    average_sagittal_velocity_mps: 0.4000000000000001
+    average_lateral_velocity_mps: -0.10000000000000003
+    average_sagittal_velocity_error_mps: 5.551115123125783e-17
+    average_lateral_velocity_error_mps: 2.7755575615628914e-17
 initial_guess: warm-primal-dual from one step
 partner: gait_p0_40_vy_p0_10_h_p0_10
 step_cost:
-  total: 4623.997351273519
-  torque: 4502.854879628605
-  posture: 121.14247164491334
-problem_key: a249999356869a53
+  total: 4610.421593497947
+  torque: 4485.956101702407
+  posture: 124.46549179553948
+problem_key: 749dbfcbf921fd33

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.2
   step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 11
-solve_time_s: 10.567945995004266
-dynamics_time_s: 2.848817791964393
+iterations: 18
+solve_time_s: 6.135677632999432
+dynamics_time_s: 1.3947036060417304
 cost:
-  total: 3827.0283965825893
-  torque: 3737.223125936922
-  posture: 89.80527064566782
+  total: 3820.2597245651505
+  torque: 3728.756269445927
+  posture: 91.5034551192233
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 3.2849426291198247e-06
-    stance_foot_height_m: 6.168840538667286e-07
-    rod_closure_m: 1.5178580614616521e-10
-    friction_cone_N: 1.0557473515723876e-07
+    stance_foot_drift_m: 7.315740777058544e-08
+    stance_foot_height_m: 5.178245259668257e-08
+    rod_closure_m: 3.163813655504555e-11
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.760608603095896e-06
-    average_torso_yaw_rad: 3.2165525547060963e-07
+    swing_foot_pitch_rad: 7.615677078626253e-08
+    average_torso_yaw_rad: 2.842102063313175e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 8.455972146167927e-11
-    touchdown_foot_height_m: 1.0002838835010408e-11
-    impact_velocity_xy_mps: 4.1471248657387605e-10
+    touchdown_foot_pitch_rad: 3.876990158992592e-13
+    touchdown_foot_height_m: 4.315853230352218e-13
+    impact_velocity_xy_mps: 7.961680360130119e-12
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 1.2072565169773952e-11
-  worst_violation: 9.760608603095896e-06
+    unit_quaternion: 6.150635556423367e-14
+  worst_violation: 2.842102063313175e-07
   forward_simulation:
-    pelvis_deviation_m: 1.0677384946966664e-05
-    swing_foot_deviation_m: 6.38826882526598e-05
-    forward_sim_deviation_m: 6.38826882526598e-05
-    integrator_steps: 100
-  forward_sim_deviation_m: 6.38826882526598e-05
-  periodicity_residual: 3.408469773091838e-08
-  dynamics_residual_N: 0.46784518402325403
+    pelvis_deviation_m: 1.0895415342494036e-07
+    swing_foot_deviation_m: 1.696814782444961e-06
+    forward_sim_deviation_m: 1.696814782444961e-06
+    integrator_steps: 109
+  forward_sim_deviation_m: 1.696814782444961e-06
+  periodicity_residual: 4.269185893690519e-09
+  dynamics_residual_N: 0.05186434652385419
   pair:
-    periodicity_a_to_b: 3.408469773091838e-08
-    periodicity_b_to_a: 1.9308408649720832e-08
-    average_sagittal_velocity_mps: 0.39999999999999564
-    average_lateral_velocity_mps: -0.1999999999999986
-    average_sagittal_velocity_error_mps: 4.385380947269368e-15
-    average_lateral_velocity_error_mps: 1.4155343563970746e-15
+    periodicity_a_to_b: 4.269185893690519e-09
+    periodicity_b_to_a: 4.1934153927059015e-09
+    average_sagittal_velocity_mps: 0.4000000000000001
+    average_lateral_velocity_mps: -0.19999999999999996
+    average_sagittal_velocity_error_mps: 5.551115123125783e-17
+    average_lateral_velocity_error_mps: 5.551115123125783e-17
 initial_guess: warm-primal-dual
 partner: gait_p0_40_vy_p0_20
 step_cost:
-  total: 3812.5184231781254
-  torque: 3721.0270020675002
-  posture: 91.49142111062537
-problem_key: 5545386b2f4a13c3
+  total: 3805.976189035442
+  torque: 3712.939461622827
+  posture: 93.03672741261508
+problem_key: 274c6e752b03820b

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.2
   step_height_m: -0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 11
-solve_time_s: 7.914726975999656
-dynamics_time_s: 2.062188246018195
+iterations: 16
+solve_time_s: 3.7787359499998274
+dynamics_time_s: 0.9111545210180338
 cost:
-  total: 4139.327569485063
-  torque: 4040.136376470117
-  posture: 99.1911930149459
+  total: 4131.539632738907
+  torque: 4030.4129302125566
+  posture: 101.12670252635002
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 3.7390386423002964e-06
-    stance_foot_height_m: 5.252136669256502e-07
-    rod_closure_m: 1.2054901521452166e-10
-    friction_cone_N: 1.4973915495122305e-08
+    stance_foot_drift_m: 9.872058968907194e-08
+    stance_foot_height_m: 7.282882968223658e-08
+    rod_closure_m: 4.813882625853694e-11
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.799703109020696e-06
-    average_torso_yaw_rad: 2.653736771803428e-07
+    swing_foot_pitch_rad: 6.003785888318018e-08
+    average_torso_yaw_rad: 2.166223116127088e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 3.1572226591522e-11
-    touchdown_foot_height_m: 3.54411638925356e-12
-    impact_velocity_xy_mps: 5.274560822832175e-11
+    touchdown_foot_pitch_rad: 4.316050840312678e-12
+    touchdown_foot_height_m: 5.616895837334823e-13
+    impact_velocity_xy_mps: 7.697140667894953e-12
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 5.88640247656258e-13
-  worst_violation: 9.799703109020696e-06
+    unit_quaternion: 1.1102230246251565e-14
+  worst_violation: 2.166223116127088e-07
   forward_simulation:
-    pelvis_deviation_m: 9.083107446025804e-06
-    swing_foot_deviation_m: 4.524939668270978e-05
-    forward_sim_deviation_m: 4.524939668270978e-05
-    integrator_steps: 100
-  forward_sim_deviation_m: 4.524939668270978e-05
-  periodicity_residual: 2.8922134687192624e-08
-  dynamics_residual_N: 0.35474684826954217
+    pelvis_deviation_m: 1.4115587344769017e-07
+    swing_foot_deviation_m: 1.3483724337288078e-06
+    forward_sim_deviation_m: 1.3483724337288078e-06
+    integrator_steps: 111
+  forward_sim_deviation_m: 1.3483724337288078e-06
+  periodicity_residual: 4.237316497679444e-09
+  dynamics_residual_N: 0.06843720908947759
   pair:
-    periodicity_a_to_b: 2.8922134687192624e-08
-    periodicity_b_to_a: 1.8854001582191415e-08
-    average_sagittal_velocity_mps: 0.4000000000000024
-    average_lateral_velocity_mps: -0.20000000000000032
-    average_sagittal_velocity_error_mps: 2.3869795029440866e-15
-    average_lateral_velocity_error_mps: 3.0531133177191805e-16
+    periodicity_a_to_b: 4.237316497679444e-09
+    periodicity_b_to_a: 4.173366208171103e-09
+    average_sagittal_velocity_mps: 0.40000000000000013
+    average_lateral_velocity_mps: -0.2000000000000001
+    average_sagittal_velocity_error_mps: 1.1102230246251565e-16
+    average_lateral_velocity_error_mps: 8.326672684688674e-17
 initial_guess: warm-primal-dual
 partner: gait_p0_40_vy_p0_20_h_m0_05
 step_cost:
-  total: 4213.956927939456
-  torque: 4111.199297444002
-  posture: 102.75763049545485
-problem_key: 94f7ce77c832c230
+  total: 4205.792161699353
+  torque: 4101.612974442259
+  posture: 104.17918725709352
+problem_key: 21e92cf734777f35

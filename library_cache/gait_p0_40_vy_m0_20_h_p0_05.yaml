@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.2
   step_height_m: 0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 10
-solve_time_s: 8.209274405002361
-dynamics_time_s: 2.2378779059799854
+iterations: 15
+solve_time_s: 3.7924630560009973
+dynamics_time_s: 0.9524302569989231
 cost:
-  total: 4267.16502469737
-  torque: 4168.065984423607
-  posture: 99.09904027376334
+  total: 4256.019054628217
+  torque: 4154.834283882892
+  posture: 101.18477074532589
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 3.7745122665328035e-06
-    stance_foot_height_m: 1.0625272809094977e-06
-    rod_closure_m: 1.8235479792849674e-10
+    stance_foot_drift_m: 8.151142853740634e-08
+    stance_foot_height_m: 6.104377813648254e-08
+    rod_closure_m: 5.944134073843088e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.0903824239872783e-05
-    average_torso_yaw_rad: 3.708012136607094e-07
+    swing_foot_pitch_rad: 8.845606195903556e-08
+    average_torso_yaw_rad: 3.1470866762573196e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 3.3027898145420196e-11
-    touchdown_foot_height_m: 3.6027292260598642e-12
-    impact_velocity_xy_mps: 8.130067452594147e-11
+    touchdown_foot_pitch_rad: 7.839079157903965e-12
+    touchdown_foot_height_m: 1.1449244330385966e-12
+    impact_velocity_xy_mps: 9.886829419394894e-12
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 3.1508129438861943e-13
-  worst_violation: 1.0903824239872783e-05
+    unit_quaternion: 1.176836406102666e-14
+  worst_violation: 3.1470866762573196e-07
   forward_simulation:
-    pelvis_deviation_m: 1.3525371739401567e-05
-    swing_foot_deviation_m: 7.831535323017226e-05
-    forward_sim_deviation_m: 7.831535323017226e-05
-    integrator_steps: 100
-  forward_sim_deviation_m: 7.831535323017226e-05
-  periodicity_residual: 2.182517455651123e-08
-  dynamics_residual_N: 0.506227766036492
+    pelvis_deviation_m: 1.5486902425802327e-07
+    swing_foot_deviation_m: 2.88209557951146e-06
+    forward_sim_deviation_m: 2.88209557951146e-06
+    integrator_steps: 111
+  forward_sim_deviation_m: 2.88209557951146e-06
+  periodicity_residual: 3.961409644759328e-09
+  dynamics_residual_N: 0.0494389061038536
   pair:
-    periodicity_a_to_b: 2.182517455651123e-08
-    periodicity_b_to_a: 1.7344752079040404e-08
-    average_sagittal_velocity_mps: 0.4000000000000048
-    average_lateral_velocity_mps: -0.1999999999999987
-    average_sagittal_velocity_error_mps: 4.773959005888173e-15
-    average_lateral_velocity_error_mps: 1.304512053934559e-15
+    periodicity_a_to_b: 3.904739864779572e-09
+    periodicity_b_to_a: 3.961409644759328e-09
+    average_sagittal_velocity_mps: 0.40000000000000063
+    average_lateral_velocity_mps: -0.19999999999999996
+    average_sagittal_velocity_error_mps: 6.106226635438361e-16
+    average_lateral_velocity_error_mps: 5.551115123125783e-17
 initial_guess: warm-primal-dual
 partner: gait_p0_40_vy_p0_20_h_p0_05
 step_cost:
-  total: 4215.15390949778
-  torque: 4115.037669969029
-  posture: 100.11623952875104
-problem_key: a8ad6ef10bdc45b7
+  total: 4205.186893098404
+  torque: 4103.362495982366
+  posture: 101.82439711603752
+problem_key: 423e8820e34e11fc

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.2
   step_height_m: 0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 11
-solve_time_s: 7.23352736599918
-dynamics_time_s: 1.9170432949977112
+iterations: 16
+solve_time_s: 3.7288304179965053
+dynamics_time_s: 0.9158291899730102
 cost:
-  total: 4698.857817239557
-  torque: 4593.12693605962
-  posture: 105.73088117993755
+  total: 4683.44826574378
+  torque: 4575.5480681075405
+  posture: 107.90019763624073
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 4.296331292300004e-06
-    stance_foot_height_m: 1.5161931178273025e-06
-    rod_closure_m: 2.6237190198230564e-10
+    stance_foot_drift_m: 8.682890313693736e-08
+    stance_foot_height_m: 8.030070659803545e-08
+    rod_closure_m: 9.8292818329071e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.0889275087348119e-05
-    average_torso_yaw_rad: 4.0804494526531024e-07
+    swing_foot_pitch_rad: 9.554746143631225e-08
+    average_torso_yaw_rad: 3.5149002738921447e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 6.401493594013743e-11
-    touchdown_foot_height_m: 7.495018494729777e-12
-    impact_velocity_xy_mps: 1.5129682229275687e-10
+    touchdown_foot_pitch_rad: 4.979415990759497e-13
+    touchdown_foot_height_m: 6.68742838882963e-13
+    impact_velocity_xy_mps: 8.66299523435976e-12
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 7.571721027943568e-13
-  worst_violation: 1.0889275087348119e-05
+    unit_quaternion: 7.993605777301127e-15
+  worst_violation: 3.5149002738921447e-07
   forward_simulation:
-    pelvis_deviation_m: 1.7689331009983972e-05
-    swing_foot_deviation_m: 0.00010768309924270525
-    forward_sim_deviation_m: 0.00010768309924270525
-    integrator_steps: 100
-  forward_sim_deviation_m: 0.00010768309924270525
-  periodicity_residual: 1.7951406139360415e-08
-  dynamics_residual_N: 0.5563071925036134
+    pelvis_deviation_m: 2.0886961812004845e-07
+    swing_foot_deviation_m: 3.829216979192509e-06
+    forward_sim_deviation_m: 3.829216979192509e-06
+    integrator_steps: 112
+  forward_sim_deviation_m: 3.829216979192509e-06
+  periodicity_residual: 3.808631632296056e-09
+  dynamics_residual_N: 0.08546269105454485
   pair:
-    periodicity_a_to_b: 1.7951406139360415e-08
-    periodicity_b_to_a: 1.5769729522219222e-08
-    average_sagittal_velocity_mps: 0.40000000000000935
-    average_lateral_velocity_mps: -0.19999999999999785
-    average_sagittal_velocity_error_mps: 9.325873406851315e-15
-    average_lateral_velocity_error_mps: 2.1649348980190553e-15
+    periodicity_a_to_b: 3.559090577809343e-09
+    periodicity_b_to_a: 3.808631632296056e-09
+    average_sagittal_velocity_mps: 0.4000000000000002
+    average_lateral_velocity_mps: -0.20000000000000004
+    average_sagittal_velocity_error_mps: 1.6653345369377348e-16
+    average_lateral_velocity_error_mps: 2.7755575615628914e-17
 initial_guess: warm-primal-dual
 partner: gait_p0_40_vy_p0_20_h_p0_10
 step_cost:
-  total: 4643.864211363802
-  torque: 4536.947264674071
-  posture: 106.91694668973042
-problem_key: 429daf38ed0ac79e
+  total: 4630.322956398024
+  torque: 4521.588231815126
+  posture: 108.7347245828977
+problem_key: 70572ac7effd22d0

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.3
   step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 12
-solve_time_s: 14.10233673699986
-dynamics_time_s: 4.525985674023104
+iterations: 16
+solve_time_s: 3.9796216750037274
+dynamics_time_s: 0.9579905579594197
 cost:
-  total: 3928.4708835706706
-  torque: 3829.5319578710723
-  posture: 98.93892569959827
+  total: 3921.4060451731602
+  torque: 3821.41133516293
+  posture: 99.99471001023079
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 4.296947759011016e-06
-    stance_foot_height_m: 6.547571390902451e-07
-    rod_closure_m: 1.57144408596821e-10
-    friction_cone_N: 3.121402144146293e-07
+    stance_foot_drift_m: 7.45333132989856e-08
+    stance_foot_height_m: 5.4156381580627855e-08
+    rod_closure_m: 3.518729752016725e-11
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.727643793306085e-06
-    average_torso_yaw_rad: 3.2403484294873594e-07
+    swing_foot_pitch_rad: 3.477594241902231e-08
+    average_torso_yaw_rad: 2.8380370297766133e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 7.2249670994718484e-12
-    touchdown_foot_height_m: 8.209960489224954e-13
-    impact_velocity_xy_mps: 8.853741958331218e-11
+    touchdown_foot_pitch_rad: 3.4795439641405043e-13
+    touchdown_foot_height_m: 4.2806730382594083e-13
+    impact_velocity_xy_mps: 7.738529001627414e-12
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 5.061728813871014e-12
-  worst_violation: 9.727643793306085e-06
+    unit_quaternion: 1.1102230246251565e-16
+  worst_violation: 2.8380370297766133e-07
   forward_simulation:
-    pelvis_deviation_m: 1.1738809081284504e-05
-    swing_foot_deviation_m: 6.833793778460628e-05
-    forward_sim_deviation_m: 6.833793778460628e-05
-    integrator_steps: 99
-  forward_sim_deviation_m: 6.833793778460628e-05
-  periodicity_residual: 4.9054089013012e-08
-  dynamics_residual_N: 0.44719977697377544
+    pelvis_deviation_m: 1.0915383719873049e-07
+    swing_foot_deviation_m: 1.2936219548809801e-06
+    forward_sim_deviation_m: 1.2936219548809801e-06
+    integrator_steps: 110
+  forward_sim_deviation_m: 1.2936219548809801e-06
+  periodicity_residual: 4.262804553789579e-09
+  dynamics_residual_N: 0.051436788746881845
   pair:
-    periodicity_a_to_b: 4.9054089013012e-08
-    periodicity_b_to_a: 1.781854330751287e-08
-    average_sagittal_velocity_mps: 0.40000000000000047
-    average_lateral_velocity_mps: -0.29999999999999916
-    average_sagittal_velocity_error_mps: 4.440892098500626e-16
-    average_lateral_velocity_error_mps: 8.326672684688674e-16
+    periodicity_a_to_b: 4.262804553789579e-09
+    periodicity_b_to_a: 4.135696896057084e-09
+    average_sagittal_velocity_mps: 0.4000000000000001
+    average_lateral_velocity_mps: -0.3
+    average_sagittal_velocity_error_mps: 5.551115123125783e-17
+    average_lateral_velocity_error_mps: 0.0
 initial_guess: warm-primal-dual
 partner: gait_p0_40_vy_p0_30
 step_cost:
-  total: 3913.329748382688
-  torque: 3813.612419136951
-  posture: 99.71732924573739
-problem_key: e434a2a377511f24
+  total: 3902.482381355807
+  torque: 3802.3198899719155
+  posture: 100.16249138389158
+problem_key: 37b75e938c101a90

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.3
   step_height_m: -0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -44,19 +46,19 @@ solver_status: Algorithm terminated successfully at a locally optimal point, sat
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
 iterations: 19
-solve_time_s: 10.570258491999994
-dynamics_time_s: 3.4982586999467458
+solve_time_s: 5.041593450005166
+dynamics_time_s: 1.3697734399320325
 cost:
-  total: 4240.649513561655
-  torque: 4132.490081642833
-  posture: 108.15943191882266
+  total: 4232.382988340241
+  torque: 4123.0225444441085
+  posture: 109.3604438961338
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 4.531148416961339e-06
-    stance_foot_height_m: 7.690306190327734e-07
-    rod_closure_m: 1.3082723793189643e-10
-    friction_cone_N: 9.905782646110061e-08
+    stance_foot_drift_m: 9.993564950572242e-08
+    stance_foot_height_m: 7.110424821155092e-08
+    rod_closure_m: 4.827227506609688e-11
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.828145804451139e-06
-    average_torso_yaw_rad: 2.603894363309759e-07
+    swing_foot_pitch_rad: 4.700073144720565e-08
+    average_torso_yaw_rad: 2.0922277259435504e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 2.9359815891249266e-11
-    touchdown_foot_height_m: 3.950367810645616e-12
-    impact_velocity_xy_mps: 5.553708101041499e-11
+    touchdown_foot_pitch_rad: 9.475053630227564e-13
+    touchdown_foot_height_m: 3.592057207235655e-13
+    impact_velocity_xy_mps: 8.287643141202672e-12
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 1.006972283335017e-12
-  worst_violation: 9.828145804451139e-06
+    unit_quaternion: 4.440892098500626e-16
+  worst_violation: 2.0922277259435504e-07
   forward_simulation:
-    pelvis_deviation_m: 9.698636099008542e-06
-    swing_foot_deviation_m: 7.021849696901444e-05
-    forward_sim_deviation_m: 7.021849696901444e-05
-    integrator_steps: 100
-  forward_sim_deviation_m: 7.021849696901444e-05
-  periodicity_residual: 3.56048401872755e-08
-  dynamics_residual_N: 0.3084153170320878
+    pelvis_deviation_m: 1.7762088214096735e-07
+    swing_foot_deviation_m: 1.109110407521152e-06
+    forward_sim_deviation_m: 1.109110407521152e-06
+    integrator_steps: 111
+  forward_sim_deviation_m: 1.109110407521152e-06
+  periodicity_residual: 4.250677143602388e-09
+  dynamics_residual_N: 0.06682428912722216
   pair:
-    periodicity_a_to_b: 3.56048401872755e-08
-    periodicity_b_to_a: 1.7024962883915862e-08
-    average_sagittal_velocity_mps: 0.400000000000002
-    average_lateral_velocity_mps: -0.3000000000000004
-    average_sagittal_velocity_error_mps: 1.9984014443252818e-15
-    average_lateral_velocity_error_mps: 3.885780586188048e-16
+    periodicity_a_to_b: 4.250677143602388e-09
+    periodicity_b_to_a: 4.138533404862699e-09
+    average_sagittal_velocity_mps: 0.39999999999999986
+    average_lateral_velocity_mps: -0.30000000000000004
+    average_sagittal_velocity_error_mps: 1.6653345369377348e-16
+    average_lateral_velocity_error_mps: 5.551115123125783e-17
 initial_guess: warm-primal-dual
 partner: gait_p0_40_vy_p0_30_h_m0_05
 step_cost:
-  total: 4368.049070868916
-  torque: 4256.284863701385
-  posture: 111.7642071675313
-problem_key: 73e2ef65e22b236f
+  total: 4358.61069168942
+  torque: 4246.600738493044
+  posture: 112.0099531963753
+problem_key: ad81e8e7dd960066

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.3
   step_height_m: 0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 12
-solve_time_s: 10.97624070400343
-dynamics_time_s: 3.171738481010834
+iterations: 20
+solve_time_s: 8.911148929000774
+dynamics_time_s: 2.3228306880264427
 cost:
-  total: 4368.486374008826
-  torque: 4260.2207248180275
-  posture: 108.26564919079806
+  total: 4356.870455149321
+  torque: 4247.4456333941835
+  posture: 109.42482175513757
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 5.0147431603364545e-06
-    stance_foot_height_m: 1.1488846171636702e-06
-    rod_closure_m: 1.8402290802299603e-10
-    friction_cone_N: 3.964562456352379e-08
+    stance_foot_drift_m: 8.363564268920598e-08
+    stance_foot_height_m: 5.722819001324764e-08
+    rod_closure_m: 6.26172447226736e-11
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.0562938659776915e-05
-    average_torso_yaw_rad: 3.9368599648000654e-07
+    swing_foot_pitch_rad: 4.990197043037753e-08
+    average_torso_yaw_rad: 3.339388013058305e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.6677224266270954e-12
-    touchdown_foot_height_m: 6.012620956674652e-13
-    impact_velocity_xy_mps: 1.6105172750968677e-13
+    touchdown_foot_pitch_rad: 2.8733370667611525e-11
+    touchdown_foot_height_m: 3.4396374637424287e-12
+    impact_velocity_xy_mps: 9.625453971200126e-12
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 3.774758283725532e-15
-  worst_violation: 1.0562938659776915e-05
+    unit_quaternion: 1.3766765505351941e-14
+  worst_violation: 3.339388013058305e-07
   forward_simulation:
-    pelvis_deviation_m: 1.5086601095018904e-05
-    swing_foot_deviation_m: 9.259321291495035e-05
-    forward_sim_deviation_m: 9.259321291495035e-05
-    integrator_steps: 101
-  forward_sim_deviation_m: 9.259321291495035e-05
-  periodicity_residual: 2.348591476852846e-08
-  dynamics_residual_N: 0.5316134121709268
+    pelvis_deviation_m: 1.2875297393889997e-07
+    swing_foot_deviation_m: 2.51313269937854e-06
+    forward_sim_deviation_m: 2.51313269937854e-06
+    integrator_steps: 112
+  forward_sim_deviation_m: 2.51313269937854e-06
+  periodicity_residual: 4.003052112011574e-09
+  dynamics_residual_N: 0.05070709634145487
   pair:
-    periodicity_a_to_b: 2.348591476852846e-08
-    periodicity_b_to_a: 1.6075221820344154e-08
-    average_sagittal_velocity_mps: 0.40000000000000036
-    average_lateral_velocity_mps: -0.2999999999999999
-    average_sagittal_velocity_error_mps: 3.3306690738754696e-16
-    average_lateral_velocity_error_mps: 1.1102230246251565e-16
+    periodicity_a_to_b: 3.913607216077253e-09
+    periodicity_b_to_a: 4.003052112011574e-09
+    average_sagittal_velocity_mps: 0.40000000000000047
+    average_lateral_velocity_mps: -0.3
+    average_sagittal_velocity_error_mps: 4.440892098500626e-16
+    average_lateral_velocity_error_mps: 0.0
 initial_guess: warm-primal-dual
 partner: gait_p0_40_vy_p0_30_h_p0_05
 step_cost:
-  total: 4255.854053295769
-  torque: 4148.318298179574
-  posture: 107.53575511619374
-problem_key: f36fb3cbbc8f7fa6
+  total: 4245.365392924309
+  torque: 4137.360924952395
+  posture: 108.00446797191424
+problem_key: e6a5f0283f8d90cc

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.3
   step_height_m: 0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 12
-solve_time_s: 11.345765957004915
-dynamics_time_s: 3.4375088759843493
+iterations: 19
+solve_time_s: 5.58383861999755
+dynamics_time_s: 1.5217152340119355
 cost:
-  total: 4799.735631272417
-  torque: 4683.978243347531
-  posture: 115.75738792488517
+  total: 4783.913693473396
+  torque: 4667.042227934013
+  posture: 116.87146553938379
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 5.713305854013195e-06
-    stance_foot_height_m: 1.5575881882542997e-06
-    rod_closure_m: 2.5609392384495777e-10
+    stance_foot_drift_m: 8.200729924301431e-08
+    stance_foot_height_m: 7.624991296695249e-08
+    rod_closure_m: 1.0118372806289244e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.1535316181862265e-05
-    average_torso_yaw_rad: 4.386373320255455e-07
+    swing_foot_pitch_rad: 5.6503603247673754e-08
+    average_torso_yaw_rad: 3.755970276182567e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 3.857177525855821e-12
-    touchdown_foot_height_m: 1.0827727603412995e-12
-    impact_velocity_xy_mps: 1.5146994769565936e-11
+    touchdown_foot_pitch_rad: 1.145488470536463e-11
+    touchdown_foot_height_m: 1.934508109258104e-12
+    impact_velocity_xy_mps: 6.690544646081875e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 2.575717417130363e-13
-  worst_violation: 1.1535316181862265e-05
+    unit_quaternion: 1.7534862450929722e-12
+  worst_violation: 3.755970276182567e-07
   forward_simulation:
-    pelvis_deviation_m: 1.9415939116528472e-05
-    swing_foot_deviation_m: 0.0001240081573866638
-    forward_sim_deviation_m: 0.0001240081573866638
-    integrator_steps: 100
-  forward_sim_deviation_m: 0.0001240081573866638
-  periodicity_residual: 1.839756302857154e-08
-  dynamics_residual_N: 0.5863144267655258
+    pelvis_deviation_m: 1.982756481677218e-07
+    swing_foot_deviation_m: 3.65683596361926e-06
+    forward_sim_deviation_m: 3.65683596361926e-06
+    integrator_steps: 113
+  forward_sim_deviation_m: 3.65683596361926e-06
+  periodicity_residual: 4.02462418946925e-09
+  dynamics_residual_N: 0.08908522931113794
   pair:
-    periodicity_a_to_b: 1.839756302857154e-08
-    periodicity_b_to_a: 1.490219148081451e-08
-    average_sagittal_velocity_mps: 0.3999999999999972
-    average_lateral_velocity_mps: -0.3000000000000004
-    average_sagittal_velocity_error_mps: 2.831068712794149e-15
-    average_lateral_velocity_error_mps: 3.885780586188048e-16
+    periodicity_a_to_b: 3.6371059497497527e-09
+    periodicity_b_to_a: 4.02462418946925e-09
+    average_sagittal_velocity_mps: 0.4000000000000013
+    average_lateral_velocity_mps: -0.30000000000000004
+    average_sagittal_velocity_error_mps: 1.27675647831893e-15
+    average_lateral_velocity_error_mps: 5.551115123125783e-17
 initial_guess: warm-primal-dual
 partner: gait_p0_40_vy_p0_30_h_p0_10
 step_cost:
-  total: 4684.291922657916
-  torque: 4569.061293275937
-  posture: 115.23062938197883
-problem_key: 7375728a8cf8d821
+  total: 4670.056625095402
+  torque: 4554.417071983311
+  posture: 115.63955311209081
+problem_key: efecc32abe2ea939

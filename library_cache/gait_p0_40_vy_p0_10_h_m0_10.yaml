@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.1
   step_height_m: -0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 13
-solve_time_s: 5.015204850002192
-dynamics_time_s: 1.3344243909741635
+iterations: 18
+solve_time_s: 5.4952157709994935
+dynamics_time_s: 1.2623655869974755
 cost:
-  total: 4376.6967839312
-  torque: 4262.104717053501
-  posture: 114.59206687769819
+  total: 4369.180027566899
+  torque: 4251.969571905623
+  posture: 117.21045566127628
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.7335306079641066e-06
-    stance_foot_height_m: 1.0233679707608023e-06
-    rod_closure_m: 1.1676792865955576e-10
+    stance_foot_drift_m: 1.1151222868710509e-07
+    stance_foot_height_m: 1.0457176934791645e-07
+    rod_closure_m: 7.765776910417799e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.635474894140603e-06
-    average_torso_yaw_rad: 2.8622504796740715e-07
+    swing_foot_pitch_rad: 1.62083819191115e-07
+    average_torso_yaw_rad: 2.4476633393017127e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 4.0555823480507524e-11
-    touchdown_foot_height_m: 3.679404003698039e-12
-    impact_velocity_xy_mps: 1.739491606311816e-10
+    touchdown_foot_pitch_rad: 1.814168817342866e-14
+    touchdown_foot_height_m: 1.940114735532461e-13
+    impact_velocity_xy_mps: 9.066448113104197e-12
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 2.5086599464430037e-11
-  worst_violation: 9.635474894140603e-06
+    unit_quaternion: 8.215650382226158e-15
+  worst_violation: 2.4476633393017127e-07
   forward_simulation:
-    pelvis_deviation_m: 4.349744269863555e-06
-    swing_foot_deviation_m: 2.8624794447372524e-05
-    forward_sim_deviation_m: 2.8624794447372524e-05
-    integrator_steps: 102
-  forward_sim_deviation_m: 2.8624794447372524e-05
-  periodicity_residual: 2.2263633714381115e-08
-  dynamics_residual_N: 0.2963593761598773
+    pelvis_deviation_m: 1.9860355676735915e-07
+    swing_foot_deviation_m: 8.124452438080819e-07
+    forward_sim_deviation_m: 8.124452438080819e-07
+    integrator_steps: 107
+  forward_sim_deviation_m: 8.124452438080819e-07
+  periodicity_residual: 4.249454788052276e-09
+  dynamics_residual_N: 0.06843800978392522
   pair:
-    periodicity_a_to_b: 1.923889625388142e-08
-    periodicity_b_to_a: 2.2263633714381115e-08
-    average_sagittal_velocity_mps: 0.4000000000000059
-    average_lateral_velocity_mps: 0.0999999999999945
-    average_sagittal_velocity_error_mps: 5.88418203051333e-15
-    average_lateral_velocity_error_mps: 5.509481759702339e-15
+    periodicity_a_to_b: 4.215624960224318e-09
+    periodicity_b_to_a: 4.249454788052276e-09
+    average_sagittal_velocity_mps: 0.4000000000000002
+    average_lateral_velocity_mps: 0.10000000000000005
+    average_sagittal_velocity_error_mps: 1.6653345369377348e-16
+    average_lateral_velocity_error_mps: 4.163336342344337e-17
 initial_guess: warm-primal-dual from one step
 partner: gait_p0_40_vy_m0_10_h_m0_10
 step_cost:
-  total: 4337.384982807701
-  torque: 4226.68421524224
-  posture: 110.70076756546108
-problem_key: 8cd2fc06782be600
+  total: 4331.974035215101
+  torque: 4218.186510357996
+  posture: 113.78752485710544
+problem_key: 4f872ef57a053e37

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.1
   step_height_m: 0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 16
-solve_time_s: 12.394695429000421
-dynamics_time_s: 3.540874852980778
+iterations: 15
+solve_time_s: 3.933291219000239
+dynamics_time_s: 0.9148987689768546
 cost:
-  total: 4205.7618256650785
-  torque: 4093.869659859407
-  posture: 111.8921658056711
+  total: 4194.997911059985
+  torque: 4080.2142044534917
+  posture: 114.7837066064932
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.064436895002353e-06
-    stance_foot_height_m: 8.347847327630498e-07
-    rod_closure_m: 1.8139401092298613e-10
+    stance_foot_drift_m: 1.2544703648087463e-07
+    stance_foot_height_m: 5.865009377464814e-08
+    rod_closure_m: 7.612888097696668e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.0682952705676792e-05
-    average_torso_yaw_rad: 3.6617561080098254e-07
+    swing_foot_pitch_rad: 1.786883667406001e-07
+    average_torso_yaw_rad: 3.1164164482734916e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 9.309829000876137e-12
-    touchdown_foot_height_m: 1.073238720117331e-12
-    impact_velocity_xy_mps: 4.322653346378047e-13
+    touchdown_foot_pitch_rad: 7.504134261561648e-13
+    touchdown_foot_height_m: 1.865105292431224e-13
+    impact_velocity_xy_mps: 1.55876903181959e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 3.6193270602780103e-14
-  worst_violation: 1.0682952705676792e-05
+    unit_quaternion: 1.5787371410169726e-13
+  worst_violation: 3.1164164482734916e-07
   forward_simulation:
-    pelvis_deviation_m: 7.781749386758386e-06
-    swing_foot_deviation_m: 4.004527618605587e-05
-    forward_sim_deviation_m: 4.004527618605587e-05
-    integrator_steps: 100
-  forward_sim_deviation_m: 4.004527618605587e-05
-  periodicity_residual: 2.0341292872316785e-08
-  dynamics_residual_N: 0.2862520653064955
+    pelvis_deviation_m: 1.8184427463667174e-07
+    swing_foot_deviation_m: 2.269078405339986e-06
+    forward_sim_deviation_m: 2.269078405339986e-06
+    integrator_steps: 104
+  forward_sim_deviation_m: 2.269078405339986e-06
+  periodicity_residual: 4.063400282916518e-09
+  dynamics_residual_N: 0.0697774252656087
   pair:
-    periodicity_a_to_b: 1.8421750347386023e-08
-    periodicity_b_to_a: 2.0341292872316785e-08
-    average_sagittal_velocity_mps: 0.40000000000000047
-    average_lateral_velocity_mps: 0.10000000000000012
-    average_sagittal_velocity_error_mps: 4.440892098500626e-16
-    average_lateral_velocity_error_mps: 1.1102230246251565e-16
+    periodicity_a_to_b: 4.063400282916518e-09
+    periodicity_b_to_a: 4.018263055627358e-09
+    average_sagittal_velocity_mps: 0.4000000000000005
+    average_lateral_velocity_mps: 0.10000000000000003
+    average_sagittal_velocity_error_mps: 4.996003610813204e-16
+    average_lateral_velocity_error_mps: 2.7755575615628914e-17
 initial_guess: warm-primal-dual from one step
 partner: gait_p0_40_vy_m0_10_h_p0_05
 step_cost:
-  total: 4217.729787976834
-  torque: 4108.341218080051
-  posture: 109.38856989678364
-problem_key: 9a880e581b140c2c
+  total: 4206.033043036432
+  torque: 4093.684844294823
+  posture: 112.34819874160914
+problem_key: 4af0bdb8f6247f32

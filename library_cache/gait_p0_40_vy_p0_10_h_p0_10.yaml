@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.1
   step_height_m: 0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 14
-solve_time_s: 12.066314460003923
-dynamics_time_s: 3.5534602400221047
+iterations: 16
+solve_time_s: 4.812036559000262
+dynamics_time_s: 1.1270388760603964
 cost:
-  total: 4638.973879726938
-  torque: 4520.307064897148
-  posture: 118.66681482979084
+  total: 4623.952921708862
+  torque: 4502.052803178152
+  posture: 121.9001185307095
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.0989515634173284e-06
-    stance_foot_height_m: 1.382883843922822e-06
-    rod_closure_m: 2.6976021416658114e-10
+    stance_foot_drift_m: 1.388520325801279e-07
+    stance_foot_height_m: 7.99473364523906e-08
+    rod_closure_m: 1.431686991182346e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.1125179743067489e-05
-    average_torso_yaw_rad: 3.931324720504812e-07
+    swing_foot_pitch_rad: 1.9270344546971505e-07
+    average_torso_yaw_rad: 3.4053258880697296e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 2.3825606388256297e-11
-    touchdown_foot_height_m: 2.1395663019063704e-12
-    impact_velocity_xy_mps: 8.544387419817667e-12
+    touchdown_foot_pitch_rad: 1.9359090932435054e-13
+    touchdown_foot_height_m: 2.0701496072916825e-13
+    impact_velocity_xy_mps: 1.5474986743424513e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 1.2707612739859542e-12
-  worst_violation: 1.1125179743067489e-05
+    unit_quaternion: 1.7141843500212417e-13
+  worst_violation: 3.4053258880697296e-07
   forward_simulation:
-    pelvis_deviation_m: 1.052380046295305e-05
-    swing_foot_deviation_m: 5.0824312315788384e-05
-    forward_sim_deviation_m: 5.0824312315788384e-05
-    integrator_steps: 101
-  forward_sim_deviation_m: 5.0824312315788384e-05
-  periodicity_residual: 1.7577246769207022e-08
-  dynamics_residual_N: 0.25084302875395004
+    pelvis_deviation_m: 8.089118968430618e-07
+    swing_foot_deviation_m: 1.3377166346841298e-05
+    forward_sim_deviation_m: 1.3377166346841298e-05
+    integrator_steps: 103
+  forward_sim_deviation_m: 1.3377166346841298e-05
+  periodicity_residual: 3.6980791762175613e-09
+  dynamics_residual_N: 0.10369015218072697
   pair:
-    periodicity_a_to_b: 1.6801357638485115e-08
-    periodicity_b_to_a: 1.7577246769207022e-08
-    average_sagittal_velocity_mps: 0.40000000000000185
-    average_lateral_velocity_mps: 0.09999999999999953
-    average_sagittal_velocity_error_mps: 1.8318679906315083e-15
-    average_lateral_velocity_error_mps: 4.718447854656915e-16
+    periodicity_a_to_b: 3.6980791762175613e-09
+    periodicity_b_to_a: 3.578045415508768e-09
+    average_sagittal_velocity_mps: 0.4000000000000004
+    average_lateral_velocity_mps: 0.10000000000000005
+    average_sagittal_velocity_error_mps: 3.885780586188048e-16
+    average_lateral_velocity_error_mps: 4.163336342344337e-17
 initial_guess: warm-primal-dual from one step
 partner: gait_p0_40_vy_m0_10_h_p0_10
 step_cost:
-  total: 4653.95040791267
-  torque: 4537.759249937132
-  posture: 116.19115797553789
-problem_key: 790f6f56f047813e
+  total: 4637.484267279445
+  torque: 4518.149524794411
+  posture: 119.33474248503381
+problem_key: d160e461d1f34ebd

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.2
   step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 11
-solve_time_s: 5.196817120006017
-dynamics_time_s: 1.4074769260041649
+iterations: 18
+solve_time_s: 6.102816149003047
+dynamics_time_s: 1.4352038279175758
 cost:
-  total: 3827.028396570091
-  torque: 3737.223126054112
-  posture: 89.80527051597915
+  total: 3820.2597245654088
+  torque: 3728.7562694462044
+  posture: 91.50345511920412
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.365448865865316e-06
-    stance_foot_height_m: 4.065297653718658e-07
-    rod_closure_m: 1.1199063898459372e-10
+    stance_foot_drift_m: 1.0316605621174535e-07
+    stance_foot_height_m: 9.774059793465906e-08
+    rod_closure_m: 3.8820502368253074e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 8.066573048886779e-06
-    average_torso_yaw_rad: 3.203274678365356e-07
+    swing_foot_pitch_rad: 1.8533951256142174e-07
+    average_torso_yaw_rad: 2.835684748765579e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.5770975330081193e-10
-    touchdown_foot_height_m: 1.8682777547240903e-11
-    impact_velocity_xy_mps: 7.237009498617386e-10
+    touchdown_foot_pitch_rad: 2.9520027685710663e-14
+    touchdown_foot_height_m: 4.669875597329565e-14
+    impact_velocity_xy_mps: 1.0251161627460731e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 1.2077450151082303e-11
-  worst_violation: 8.066573048886779e-06
+    unit_quaternion: 1.1324274851176597e-14
+  worst_violation: 2.835684748765579e-07
   forward_simulation:
-    pelvis_deviation_m: 5.966405944926064e-06
-    swing_foot_deviation_m: 3.6260540748589645e-05
-    forward_sim_deviation_m: 3.6260540748589645e-05
-    integrator_steps: 100
-  forward_sim_deviation_m: 3.6260540748589645e-05
-  periodicity_residual: 3.408471616062059e-08
-  dynamics_residual_N: 0.3282222223558122
+    pelvis_deviation_m: 3.0693742419137227e-07
+    swing_foot_deviation_m: 4.312515813186486e-06
+    forward_sim_deviation_m: 4.312515813186486e-06
+    integrator_steps: 105
+  forward_sim_deviation_m: 4.312515813186486e-06
+  periodicity_residual: 4.269183895289075e-09
+  dynamics_residual_N: 0.07313489413966323
   pair:
-    periodicity_a_to_b: 1.9308412424479116e-08
-    periodicity_b_to_a: 3.408471616062059e-08
-    average_sagittal_velocity_mps: 0.3999999999999955
-    average_lateral_velocity_mps: 0.1999999999999986
-    average_sagittal_velocity_error_mps: 4.496403249731884e-15
-    average_lateral_velocity_error_mps: 1.4155343563970746e-15
+    periodicity_a_to_b: 4.193414726572087e-09
+    periodicity_b_to_a: 4.269183895289075e-09
+    average_sagittal_velocity_mps: 0.4000000000000001
+    average_lateral_velocity_mps: 0.19999999999999993
+    average_sagittal_velocity_error_mps: 5.551115123125783e-17
+    average_lateral_velocity_error_mps: 8.326672684688674e-17
 initial_guess: warm-primal-dual
 partner: gait_p0_40_vy_m0_20
 step_cost:
-  total: 3841.538370051739
-  torque: 3753.419249912868
-  posture: 88.11912013887107
-problem_key: 71dd7c1d9bd4148b
+  total: 3834.543260092197
+  torque: 3744.573077266307
+  posture: 89.97018282589052
+problem_key: f332c644b46febce

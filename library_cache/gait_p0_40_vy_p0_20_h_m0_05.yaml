@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.2
   step_height_m: -0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 11
-solve_time_s: 3.831499297004484
-dynamics_time_s: 1.1247593029547716
+iterations: 16
+solve_time_s: 6.446504851002828
+dynamics_time_s: 1.585836264959653
 cost:
-  total: 4139.3275694852455
-  torque: 4040.1363764593116
-  posture: 99.19119302593333
+  total: 4131.539632611822
+  torque: 4030.4129300974373
+  posture: 101.12670251438378
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.5687056316447965e-06
-    stance_foot_height_m: 6.970440491402274e-07
-    rod_closure_m: 1.0151235407818149e-10
+    stance_foot_drift_m: 9.929842947897782e-08
+    stance_foot_height_m: 8.218824472383535e-08
+    rod_closure_m: 5.113565126890762e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 8.552942205373503e-06
-    average_torso_yaw_rad: 2.689846058655807e-07
+    swing_foot_pitch_rad: 1.8582544905748654e-07
+    average_torso_yaw_rad: 2.1646948799008275e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 2.361228241460296e-11
-    touchdown_foot_height_m: 2.239312901775037e-12
-    impact_velocity_xy_mps: 1.3541390231353034e-12
+    touchdown_foot_pitch_rad: 7.42337192166678e-13
+    touchdown_foot_height_m: 1.0975248487810063e-13
+    impact_velocity_xy_mps: 1.0455204952665442e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 8.679723606519474e-13
-  worst_violation: 8.552942205373503e-06
+    unit_quaternion: 1.4654943925052066e-14
+  worst_violation: 2.1646948799008275e-07
   forward_simulation:
-    pelvis_deviation_m: 4.712540086014841e-06
-    swing_foot_deviation_m: 3.353342193741889e-05
-    forward_sim_deviation_m: 3.353342193741889e-05
-    integrator_steps: 101
-  forward_sim_deviation_m: 3.353342193741889e-05
-  periodicity_residual: 2.8922135131281834e-08
-  dynamics_residual_N: 0.3130088767283006
+    pelvis_deviation_m: 1.5637816730593694e-07
+    swing_foot_deviation_m: 3.5578367577238725e-06
+    forward_sim_deviation_m: 3.5578367577238725e-06
+    integrator_steps: 107
+  forward_sim_deviation_m: 3.5578367577238725e-06
+  periodicity_residual: 4.237381112659477e-09
+  dynamics_residual_N: 0.09463848276141462
   pair:
-    periodicity_a_to_b: 1.885400313650365e-08
-    periodicity_b_to_a: 2.8922135131281834e-08
-    average_sagittal_velocity_mps: 0.4000000000000024
-    average_lateral_velocity_mps: 0.20000000000000032
-    average_sagittal_velocity_error_mps: 2.3869795029440866e-15
-    average_lateral_velocity_error_mps: 3.0531133177191805e-16
+    periodicity_a_to_b: 4.173373313598461e-09
+    periodicity_b_to_a: 4.237381112659477e-09
+    average_sagittal_velocity_mps: 0.4000000000000002
+    average_lateral_velocity_mps: 0.20000000000000004
+    average_sagittal_velocity_error_mps: 1.6653345369377348e-16
+    average_lateral_velocity_error_mps: 2.7755575615628914e-17
 initial_guess: warm-primal-dual
 partner: gait_p0_40_vy_m0_20_h_m0_05
 step_cost:
-  total: 4064.69821084456
-  torque: 3969.073455294441
-  posture: 95.62475555011895
-problem_key: b2ad3e6668b22e3c
+  total: 4057.287103296357
+  torque: 3959.2128855928727
+  posture: 98.07421770348434
+problem_key: 83898bfa7f018b11

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.2
   step_height_m: -0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 11
-solve_time_s: 2.3877731510001468
-dynamics_time_s: 0.6300239589691046
+iterations: 15
+solve_time_s: 3.6728003099997295
+dynamics_time_s: 0.8893436770085827
 cost:
-  total: 4437.67660447883
-  torque: 4335.768405637276
-  posture: 101.90819884155445
+  total: 4429.669875481975
+  torque: 4325.6004543617455
+  posture: 104.06942112023034
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.4997032151002907e-06
-    stance_foot_height_m: 1.0339717351828814e-06
-    rod_closure_m: 1.1725231896519972e-10
+    stance_foot_drift_m: 9.998109551379031e-08
+    stance_foot_height_m: 9.998116717868655e-08
+    rod_closure_m: 7.757572362265819e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 8.904520821630477e-06
-    average_torso_yaw_rad: 2.6119990795161856e-07
+    swing_foot_pitch_rad: 1.8013170162826524e-07
+    average_torso_yaw_rad: 2.1036127512445366e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 2.0627815572458382e-11
-    touchdown_foot_height_m: 1.96037630573187e-12
-    impact_velocity_xy_mps: 1.416656939326466e-12
+    touchdown_foot_pitch_rad: 1.9685323044325658e-13
+    touchdown_foot_height_m: 4.835021272242557e-14
+    impact_velocity_xy_mps: 1.0903584675772682e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 8.701928067011977e-13
-  worst_violation: 8.904520821630477e-06
+    unit_quaternion: 5.551115123125783e-15
+  worst_violation: 2.1036127512445366e-07
   forward_simulation:
-    pelvis_deviation_m: 4.393465571445215e-06
-    swing_foot_deviation_m: 3.2882161077893274e-05
-    forward_sim_deviation_m: 3.2882161077893274e-05
-    integrator_steps: 102
-  forward_sim_deviation_m: 3.2882161077893274e-05
-  periodicity_residual: 2.59369262733955e-08
-  dynamics_residual_N: 0.3107687405075481
+    pelvis_deviation_m: 1.9040111141332806e-07
+    swing_foot_deviation_m: 3.7913150753490514e-06
+    forward_sim_deviation_m: 3.7913150753490514e-06
+    integrator_steps: 109
+  forward_sim_deviation_m: 3.7913150753490514e-06
+  periodicity_residual: 4.2241045106194974e-09
+  dynamics_residual_N: 0.08629407829324265
   pair:
-    periodicity_a_to_b: 1.7711075162019085e-08
-    periodicity_b_to_a: 2.59369262733955e-08
-    average_sagittal_velocity_mps: 0.4000000000000021
-    average_lateral_velocity_mps: 0.20000000000000032
-    average_sagittal_velocity_error_mps: 2.0539125955565396e-15
-    average_lateral_velocity_error_mps: 3.0531133177191805e-16
+    periodicity_a_to_b: 4.1475348711017546e-09
+    periodicity_b_to_a: 4.2241045106194974e-09
+    average_sagittal_velocity_mps: 0.4000000000000002
+    average_lateral_velocity_mps: 0.20000000000000004
+    average_sagittal_velocity_error_mps: 1.6653345369377348e-16
+    average_lateral_velocity_error_mps: 2.7755575615628914e-17
 initial_guess: warm-primal-dual
 partner: gait_p0_40_vy_m0_20_h_m0_10
 step_cost:
-  total: 4363.833386776822
-  torque: 4265.925209751631
-  posture: 97.90817702519172
-problem_key: da6ad2ddb352633a
+  total: 4356.7252360536195
+  torque: 4256.071982903627
+  posture: 100.65325314999268
+problem_key: 53f2b4a52f2870ab

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.2
   step_height_m: 0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 10
-solve_time_s: 5.191982199998165
-dynamics_time_s: 1.2918815889934194
+iterations: 15
+solve_time_s: 5.2178299439983675
+dynamics_time_s: 1.2830275109809008
 cost:
-  total: 4267.165024697257
-  torque: 4168.065984568579
-  posture: 99.09904012867892
+  total: 4256.019054691608
+  torque: 4154.834283953196
+  posture: 101.1847707384118
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.82098557188859e-06
-    stance_foot_height_m: 7.868623886284065e-07
-    rod_closure_m: 1.847495489926132e-10
+    stance_foot_drift_m: 1.2251678901953333e-07
+    stance_foot_height_m: 8.488340619977608e-08
+    rod_closure_m: 7.353495590223247e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.340811821023326e-06
-    average_torso_yaw_rad: 3.67120519809876e-07
+    swing_foot_pitch_rad: 1.9771943208021757e-07
+    average_torso_yaw_rad: 3.131638669337435e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 4.96604047417198e-11
-    touchdown_foot_height_m: 4.7892662058401925e-12
-    impact_velocity_xy_mps: 6.353084724963765e-11
+    touchdown_foot_pitch_rad: 2.9437276125621325e-12
+    touchdown_foot_height_m: 3.693018113537505e-13
+    impact_velocity_xy_mps: 1.7059179020567292e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 1.5799361818835678e-11
-  worst_violation: 9.340811821023326e-06
+    unit_quaternion: 6.261657858885883e-14
+  worst_violation: 3.131638669337435e-07
   forward_simulation:
-    pelvis_deviation_m: 8.086284604910043e-06
-    swing_foot_deviation_m: 4.5115959177160635e-05
-    forward_sim_deviation_m: 4.5115959177160635e-05
-    integrator_steps: 101
-  forward_sim_deviation_m: 4.5115959177160635e-05
-  periodicity_residual: 2.182517366833281e-08
-  dynamics_residual_N: 0.30562474375354043
+    pelvis_deviation_m: 6.847247798891475e-07
+    swing_foot_deviation_m: 9.322222065041782e-06
+    forward_sim_deviation_m: 9.322222065041782e-06
+    integrator_steps: 104
+  forward_sim_deviation_m: 9.322222065041782e-06
+  periodicity_residual: 3.961421857212599e-09
+  dynamics_residual_N: 0.07456388420934701
   pair:
-    periodicity_a_to_b: 1.7344752523129614e-08
-    periodicity_b_to_a: 2.182517366833281e-08
-    average_sagittal_velocity_mps: 0.4000000000000048
-    average_lateral_velocity_mps: 0.1999999999999987
-    average_sagittal_velocity_error_mps: 4.773959005888173e-15
-    average_lateral_velocity_error_mps: 1.304512053934559e-15
+    periodicity_a_to_b: 3.961421857212599e-09
+    periodicity_b_to_a: 3.904753631545077e-09
+    average_sagittal_velocity_mps: 0.40000000000000063
+    average_lateral_velocity_mps: 0.19999999999999996
+    average_sagittal_velocity_error_mps: 6.106226635438361e-16
+    average_lateral_velocity_error_mps: 5.551115123125783e-17
 initial_guess: warm-primal-dual
 partner: gait_p0_40_vy_m0_20_h_p0_05
 step_cost:
-  total: 4319.176139684999
-  torque: 4221.0942988754605
-  posture: 98.08184080953853
-problem_key: 0ab351ab99f3c70f
+  total: 4306.851216243431
+  torque: 4206.306071862628
+  posture: 100.5451443808023
+problem_key: 2442a4f52943a941

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.3
   step_height_m: -0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -44,18 +46,18 @@ solver_status: Algorithm terminated successfully at a locally optimal point, sat
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
 iterations: 19
-solve_time_s: 11.498971314998926
-dynamics_time_s: 3.8546948669973062
+solve_time_s: 4.992484732996672
+dynamics_time_s: 1.3682869109979947
 cost:
-  total: 4240.649513561736
-  torque: 4132.4900816509935
-  posture: 108.15943191074251
+  total: 4232.382988340307
+  torque: 4123.022544444293
+  posture: 109.36044389601331
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 3.412091270971196e-06
-    stance_foot_height_m: 7.595478695512914e-07
-    rod_closure_m: 1.0623624202565907e-10
+    stance_foot_drift_m: 9.557306074325922e-08
+    stance_foot_height_m: 7.761060350636173e-08
+    rod_closure_m: 5.287337234705092e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 7.576679494187888e-06
-    average_torso_yaw_rad: 2.6656163893106887e-07
+    swing_foot_pitch_rad: 1.696856002935821e-07
+    average_torso_yaw_rad: 2.0846036418971717e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.7748459125388815e-11
-    touchdown_foot_height_m: 1.62948821103015e-12
-    impact_velocity_xy_mps: 3.097869183399382e-12
+    touchdown_foot_pitch_rad: 7.893225731597029e-14
+    touchdown_foot_height_m: 2.5232593792168245e-13
+    impact_velocity_xy_mps: 1.2298016554765367e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 1.950883898871325e-12
-  worst_violation: 7.576679494187888e-06
+    unit_quaternion: 2.4646951146678475e-14
+  worst_violation: 2.0846036418971717e-07
   forward_simulation:
-    pelvis_deviation_m: 4.6097734202146695e-06
-    swing_foot_deviation_m: 3.578059142880176e-05
-    forward_sim_deviation_m: 3.578059142880176e-05
-    integrator_steps: 101
-  forward_sim_deviation_m: 3.578059142880176e-05
-  periodicity_residual: 3.560484351794457e-08
-  dynamics_residual_N: 0.3004806372798754
+    pelvis_deviation_m: 3.5714795150310546e-07
+    swing_foot_deviation_m: 4.853520962096379e-06
+    forward_sim_deviation_m: 4.853520962096379e-06
+    integrator_steps: 107
+  forward_sim_deviation_m: 4.853520962096379e-06
+  periodicity_residual: 4.250678253825413e-09
+  dynamics_residual_N: 0.06604319213135312
   pair:
-    periodicity_a_to_b: 1.7024965215384213e-08
-    periodicity_b_to_a: 3.560484351794457e-08
-    average_sagittal_velocity_mps: 0.400000000000002
-    average_lateral_velocity_mps: 0.3000000000000004
-    average_sagittal_velocity_error_mps: 1.9984014443252818e-15
-    average_lateral_velocity_error_mps: 3.885780586188048e-16
+    periodicity_a_to_b: 4.138532849751186e-09
+    periodicity_b_to_a: 4.250678253825413e-09
+    average_sagittal_velocity_mps: 0.3999999999999999
+    average_lateral_velocity_mps: 0.30000000000000004
+    average_sagittal_velocity_error_mps: 1.1102230246251565e-16
+    average_lateral_velocity_error_mps: 5.551115123125783e-17
 initial_guess: warm-primal-dual
 partner: gait_p0_40_vy_m0_30_h_m0_05
 step_cost:
-  total: 4113.249956345962
-  torque: 4008.695299689677
-  posture: 104.55465665628554
-problem_key: 42cc51a9f2597b18
+  total: 4106.155284992619
+  torque: 3999.444350396842
+  posture: 106.71093459577784
+problem_key: 74847c07b8c68a09

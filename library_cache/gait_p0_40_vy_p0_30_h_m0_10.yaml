@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.3
   step_height_m: -0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 18
-solve_time_s: 15.084415448996879
-dynamics_time_s: 4.830068554962054
+iterations: 20
+solve_time_s: 5.52739684900007
+dynamics_time_s: 1.550670223965426
 cost:
-  total: 4539.402296054412
-  torque: 4427.658775414146
-  posture: 111.74352064026644
+  total: 4530.911297546874
+  torque: 4417.715999295197
+  posture: 113.19529825167649
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 3.38677230980744e-06
-    stance_foot_height_m: 1.0476985758400836e-06
-    rod_closure_m: 1.206362787442572e-10
+    stance_foot_drift_m: 9.511833942016379e-08
+    stance_foot_height_m: 9.511836712716715e-08
+    rod_closure_m: 7.856515438220413e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 7.986329834908216e-06
-    average_torso_yaw_rad: 2.624236161707927e-07
+    swing_foot_pitch_rad: 1.6923518577994254e-07
+    average_torso_yaw_rad: 2.0561280248126024e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.553310437922828e-11
-    touchdown_foot_height_m: 1.4442336215836349e-12
-    impact_velocity_xy_mps: 3.273714632712199e-12
+    touchdown_foot_pitch_rad: 8.06032022793124e-14
+    touchdown_foot_height_m: 2.2969126600713707e-13
+    impact_velocity_xy_mps: 1.4251821944810672e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 1.1657341758564144e-12
-  worst_violation: 7.986329834908216e-06
+    unit_quaternion: 9.514611321037592e-13
+  worst_violation: 2.0561280248126024e-07
   forward_simulation:
-    pelvis_deviation_m: 4.2488924017401975e-06
-    swing_foot_deviation_m: 3.581385111660176e-05
-    forward_sim_deviation_m: 3.581385111660176e-05
-    integrator_steps: 102
-  forward_sim_deviation_m: 3.581385111660176e-05
-  periodicity_residual: 3.0932414185613766e-08
-  dynamics_residual_N: 0.2991668280676478
+    pelvis_deviation_m: 2.6269478662404245e-07
+    swing_foot_deviation_m: 3.7240756823713707e-06
+    forward_sim_deviation_m: 3.7240756823713707e-06
+    integrator_steps: 107
+  forward_sim_deviation_m: 3.7240756823713707e-06
+  periodicity_residual: 4.2237326969285505e-09
+  dynamics_residual_N: 0.055525258558478896
   pair:
-    periodicity_a_to_b: 1.5898653615842306e-08
-    periodicity_b_to_a: 3.0932414185613766e-08
-    average_sagittal_velocity_mps: 0.400000000000001
-    average_lateral_velocity_mps: 0.3000000000000004
-    average_sagittal_velocity_error_mps: 9.992007221626409e-16
-    average_lateral_velocity_error_mps: 3.885780586188048e-16
+    periodicity_a_to_b: 4.090504379661297e-09
+    periodicity_b_to_a: 4.2237326969285505e-09
+    average_sagittal_velocity_mps: 0.39999999999999813
+    average_lateral_velocity_mps: 0.30000000000000093
+    average_sagittal_velocity_error_mps: 1.887379141862766e-15
+    average_lateral_velocity_error_mps: 9.43689570931383e-16
 initial_guess: warm-primal-dual
 partner: gait_p0_40_vy_m0_30_h_m0_10
 step_cost:
-  total: 4414.26866660348
-  torque: 4306.5242484943965
-  posture: 107.74441810908294
-problem_key: 6e74f8f034a739cf
+  total: 4407.687172571291
+  torque: 4297.481073707533
+  posture: 110.2060988637581
+problem_key: 2041c813a626d47a

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.0
   step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 12
-solve_time_s: 1.5151721680012997
-dynamics_time_s: 0.4731033529533306
+iterations: 14
+solve_time_s: 2.653657504997682
+dynamics_time_s: 0.8403033570066327
 cost:
-  total: 3791.2593530568215
-  torque: 3668.1122149641847
-  posture: 123.14713809263705
+  total: 3784.983071749453
+  torque: 3659.6621416105545
+  posture: 125.3209301388983
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.6022865686471377e-06
-    stance_foot_height_m: 6.801001987827293e-07
-    rod_closure_m: 1.29939947690616e-10
+    stance_foot_drift_m: 9.083290800071531e-08
+    stance_foot_height_m: 5.7580671286583396e-08
+    rod_closure_m: 3.628930489441018e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,23 +67,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.631161806561842e-06
-    average_torso_yaw_rad: 4.770737524115425e-07
+    swing_foot_pitch_rad: 1.8352326739603993e-07
+    average_torso_yaw_rad: 4.3392137971643395e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 5.7140031810485795e-11
-    touchdown_foot_height_m: 6.380132533401195e-12
-    impact_velocity_xy_mps: 5.723671536728148e-12
+    touchdown_foot_pitch_rad: 1.4884539027028197e-12
+    touchdown_foot_height_m: 3.8901520893475094e-13
+    impact_velocity_xy_mps: 9.49890426732436e-12
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 2.220446049250313e-16
-    unit_quaternion: 1.3185674774263134e-11
-  worst_violation: 9.631161806561842e-06
+    average_sagittal_velocity_mps: 2.7755575615628914e-16
+    unit_quaternion: 1.234123914173324e-12
+  worst_violation: 4.3392137971643395e-07
   forward_simulation:
-    pelvis_deviation_m: 7.411454751306784e-06
-    swing_foot_deviation_m: 3.779018894576158e-05
-    forward_sim_deviation_m: 3.779018894576158e-05
-    integrator_steps: 101
-  forward_sim_deviation_m: 3.779018894576158e-05
-  periodicity_residual: 2.157822875936688e-08
-  dynamics_residual_N: 0.3929612187564242
+    pelvis_deviation_m: 2.435965154400964e-07
+    swing_foot_deviation_m: 6.789440946103022e-06
+    forward_sim_deviation_m: 6.789440946103022e-06
+    integrator_steps: 104
+  forward_sim_deviation_m: 6.789440946103022e-06
+  periodicity_residual: 4.372041173539287e-09
+  dynamics_residual_N: 0.15434049278599815
 initial_guess: warm-primal-dual
-problem_key: cacb21f3ef4930aa
+problem_key: 864c7bfa81b344c3

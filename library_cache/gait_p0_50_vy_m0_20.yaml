@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.2
   step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 16
-solve_time_s: 4.111704341004952
-dynamics_time_s: 1.117116585985059
+iterations: 20
+solve_time_s: 5.139504079001199
+dynamics_time_s: 1.1779550980209024
 cost:
-  total: 3841.328510127361
-  torque: 3709.729510023363
-  posture: 131.59900010399767
+  total: 3832.4106728748598
+  torque: 3695.3291574779496
+  posture: 137.0815153969099
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.4452172454475507e-06
-    stance_foot_height_m: 8.346651048929399e-07
-    rod_closure_m: 1.5439172162956538e-10
-    friction_cone_N: 4.196795514979206e-07
+    stance_foot_drift_m: 9.074068976766547e-08
+    stance_foot_height_m: 5.652577310388818e-08
+    rod_closure_m: 3.371769530247093e-11
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.948153144171632e-06
-    average_torso_yaw_rad: 3.652250207494302e-07
+    swing_foot_pitch_rad: 1.1878409493418802e-07
+    average_torso_yaw_rad: 3.144849023838277e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 3.232124756354205e-11
-    touchdown_foot_height_m: 3.121052027932336e-12
-    impact_velocity_xy_mps: 3.314418618033388e-12
+    touchdown_foot_pitch_rad: 4.2804040144280467e-13
+    touchdown_foot_height_m: 6.322581347362188e-13
+    impact_velocity_xy_mps: 8.633537895014198e-12
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 2.2661872378648695e-12
-  worst_violation: 9.948153144171632e-06
+    unit_quaternion: 1.8989254613188677e-12
+  worst_violation: 3.144849023838277e-07
   forward_simulation:
-    pelvis_deviation_m: 9.460897100329267e-06
-    swing_foot_deviation_m: 6.15691404505112e-05
-    forward_sim_deviation_m: 6.15691404505112e-05
-    integrator_steps: 100
-  forward_sim_deviation_m: 6.15691404505112e-05
-  periodicity_residual: 3.629828326801032e-08
-  dynamics_residual_N: 0.5069698081838823
+    pelvis_deviation_m: 2.182512796761776e-07
+    swing_foot_deviation_m: 3.025653098744164e-06
+    forward_sim_deviation_m: 3.025653098744164e-06
+    integrator_steps: 109
+  forward_sim_deviation_m: 3.025653098744164e-06
+  periodicity_residual: 4.313142287770688e-09
+  dynamics_residual_N: 0.06832539642653757
   pair:
-    periodicity_a_to_b: 3.629828326801032e-08
-    periodicity_b_to_a: 2.2772295604767123e-08
-    average_sagittal_velocity_mps: 0.5000000000000007
-    average_lateral_velocity_mps: -0.1999999999999999
-    average_sagittal_velocity_error_mps: 6.661338147750939e-16
-    average_lateral_velocity_error_mps: 1.1102230246251565e-16
+    periodicity_a_to_b: 4.313142287770688e-09
+    periodicity_b_to_a: 4.256815122616331e-09
+    average_sagittal_velocity_mps: 0.49999999999999967
+    average_lateral_velocity_mps: -0.2000000000000001
+    average_sagittal_velocity_error_mps: 3.3306690738754696e-16
+    average_lateral_velocity_error_mps: 8.326672684688674e-17
 initial_guess: warm-primal-dual
 partner: gait_p0_50_vy_p0_20
 step_cost:
-  total: 3843.798445348321
-  torque: 3707.6663461118774
-  posture: 136.13209923644348
-problem_key: 13ff2f41b105f737
+  total: 3825.3449840705
+  torque: 3684.296176582932
+  posture: 141.0488074875681
+problem_key: 5f3b9f1c39471e53

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.3
   step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 14
-solve_time_s: 3.9420266109955264
-dynamics_time_s: 1.0519182110147085
+iterations: 18
+solve_time_s: 3.796342020999873
+dynamics_time_s: 0.8682130419911118
 cost:
-  total: 3904.3713525398953
-  torque: 3761.722655007593
-  posture: 142.64869753230215
+  total: 3890.802243583599
+  torque: 3737.9747033964727
+  posture: 152.8275401871268
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.891149405909177e-06
-    stance_foot_height_m: 8.991757795284716e-07
-    rod_closure_m: 1.6731105390022094e-10
-    friction_cone_N: 1.3349382202693432e-06
+    stance_foot_drift_m: 9.013932551760195e-08
+    stance_foot_height_m: 5.761031535156391e-08
+    rod_closure_m: 3.6147085324955697e-11
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.0071200864531487e-05
-    average_torso_yaw_rad: 3.284708707676845e-07
+    swing_foot_pitch_rad: 9.796996844133523e-08
+    average_torso_yaw_rad: 2.2718145700642654e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 7.100664707960753e-11
-    touchdown_foot_height_m: 6.358455428845389e-12
-    impact_velocity_xy_mps: 3.435363105097622e-11
+    touchdown_foot_pitch_rad: 1.9494357905657982e-15
+    touchdown_foot_height_m: 6.879843916784978e-13
+    impact_velocity_xy_mps: 7.751704226427458e-12
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 4.568345701727594e-12
-  worst_violation: 1.0071200864531487e-05
+    unit_quaternion: 2.220446049250313e-15
+  worst_violation: 2.2718145700642654e-07
   forward_simulation:
-    pelvis_deviation_m: 1.0282860237837226e-05
-    swing_foot_deviation_m: 6.953749934057764e-05
-    forward_sim_deviation_m: 6.953749934057764e-05
-    integrator_steps: 100
-  forward_sim_deviation_m: 6.953749934057764e-05
-  periodicity_residual: 6.351733228271428e-08
-  dynamics_residual_N: 0.5413469610837822
+    pelvis_deviation_m: 1.775911561532012e-07
+    swing_foot_deviation_m: 2.500874151383555e-06
+    forward_sim_deviation_m: 2.500874151383555e-06
+    integrator_steps: 112
+  forward_sim_deviation_m: 2.500874151383555e-06
+  periodicity_residual: 4.315259483078648e-09
+  dynamics_residual_N: 0.0640569008066727
   pair:
-    periodicity_a_to_b: 6.351733228271428e-08
-    periodicity_b_to_a: 2.1581501252754265e-08
-    average_sagittal_velocity_mps: 0.4999999999999941
-    average_lateral_velocity_mps: -0.3000000000000012
-    average_sagittal_velocity_error_mps: 5.88418203051333e-15
-    average_lateral_velocity_error_mps: 1.2212453270876722e-15
+    periodicity_a_to_b: 4.315259483078648e-09
+    periodicity_b_to_a: 4.230137795602218e-09
+    average_sagittal_velocity_mps: 0.49999999999999994
+    average_lateral_velocity_mps: -0.3
+    average_sagittal_velocity_error_mps: 5.551115123125783e-17
+    average_lateral_velocity_error_mps: 0.0
 initial_guess: warm-primal-dual
 partner: gait_p0_50_vy_p0_30
 step_cost:
-  total: 3879.1207133546386
-  torque: 3731.9370382884276
-  posture: 147.18367506621095
-problem_key: 3e86375893e310c1
+  total: 3854.938347465281
+  torque: 3697.1499432525043
+  posture: 157.78840421277667
+problem_key: 04fb52101738f1ff

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.3
   step_height_m: -0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 11
-solve_time_s: 4.185357615002431
-dynamics_time_s: 1.302352759958012
+iterations: 29
+solve_time_s: 7.312496441001713
+dynamics_time_s: 1.8579868079614243
 cost:
-  total: 4216.6225897811055
-  torque: 4064.4497852997397
-  posture: 152.1728044813663
+  total: 4202.368119447302
+  torque: 4039.4357283690133
+  posture: 162.93239107828913
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 3.329348714720126e-06
-    stance_foot_height_m: 6.637068522830081e-07
-    rod_closure_m: 1.3272227761262911e-10
-    friction_cone_N: 7.700670324270974e-07
+    stance_foot_drift_m: 9.815462473361514e-08
+    stance_foot_height_m: 7.967601485525666e-08
+    rod_closure_m: 5.889821963478425e-11
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.0134002028042674e-05
-    average_torso_yaw_rad: 2.8218421134539127e-07
+    swing_foot_pitch_rad: 8.044584290725678e-08
+    average_torso_yaw_rad: 1.893730026345788e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 6.40866672203495e-11
-    touchdown_foot_height_m: 5.710903971944958e-12
-    impact_velocity_xy_mps: 4.459975444515152e-11
+    touchdown_foot_pitch_rad: 3.712083804872283e-12
+    touchdown_foot_height_m: 9.193618089042843e-13
+    impact_velocity_xy_mps: 1.1747366968073436e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 3.197442310920451e-13
-  worst_violation: 1.0134002028042674e-05
+    unit_quaternion: 6.23945339839338e-14
+  worst_violation: 1.893730026345788e-07
   forward_simulation:
-    pelvis_deviation_m: 9.037008088621903e-06
-    swing_foot_deviation_m: 5.177519895733749e-05
-    forward_sim_deviation_m: 5.177519895733749e-05
-    integrator_steps: 102
-  forward_sim_deviation_m: 5.177519895733749e-05
-  periodicity_residual: 4.397403774447639e-08
-  dynamics_residual_N: 0.4371968234641628
+    pelvis_deviation_m: 1.89398856006283e-07
+    swing_foot_deviation_m: 1.963633416540994e-06
+    forward_sim_deviation_m: 1.963633416540994e-06
+    integrator_steps: 109
+  forward_sim_deviation_m: 1.963633416540994e-06
+  periodicity_residual: 4.406821796365534e-09
+  dynamics_residual_N: 0.07787875368278208
   pair:
-    periodicity_a_to_b: 4.397403774447639e-08
-    periodicity_b_to_a: 1.9788869654036034e-08
-    average_sagittal_velocity_mps: 0.499999999999985
-    average_lateral_velocity_mps: -0.30000000000000226
-    average_sagittal_velocity_error_mps: 1.4988010832439613e-14
-    average_lateral_velocity_error_mps: 2.275957200481571e-15
+    periodicity_a_to_b: 4.406821796365534e-09
+    periodicity_b_to_a: 4.329134606351204e-09
+    average_sagittal_velocity_mps: 0.49999999999999867
+    average_lateral_velocity_mps: -0.30000000000000027
+    average_sagittal_velocity_error_mps: 1.3322676295501878e-15
+    average_lateral_velocity_error_mps: 2.7755575615628914e-16
 initial_guess: warm-primal-dual
 partner: gait_p0_50_vy_p0_30_h_m0_05
 step_cost:
-  total: 4297.788443999546
-  torque: 4137.872724053175
-  posture: 159.91571994637079
-problem_key: a82b44a63097bf8f
+  total: 4280.454158194145
+  torque: 4109.429795215933
+  posture: 171.02436297821183
+problem_key: 2fde4d21771c5ab7

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.3
   step_height_m: 0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 10
-solve_time_s: 2.6730328659905354
-dynamics_time_s: 0.7153693121072138
+iterations: 27
+solve_time_s: 7.081840399005159
+dynamics_time_s: 1.7844733460224234
 cost:
-  total: 4353.099921443317
-  torque: 4205.005143589031
-  posture: 148.09477785428527
+  total: 4335.939045308036
+  torque: 4178.04218713709
+  posture: 157.8968581709455
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 3.208431498188946e-06
-    stance_foot_height_m: 1.1326613991238799e-06
-    rod_closure_m: 2.1220081247719236e-10
-    friction_cone_N: 5.096440855751811e-07
+    stance_foot_drift_m: 8.760852798772589e-08
+    stance_foot_height_m: 7.645445178339205e-08
+    rod_closure_m: 6.618516845691147e-11
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.1852757724845599e-05
-    average_torso_yaw_rad: 3.6605684333550215e-07
+    swing_foot_pitch_rad: 1.0126268400934005e-07
+    average_torso_yaw_rad: 2.611494356110104e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.6357357659002613e-10
-    touchdown_foot_height_m: 1.8220563946513835e-11
-    impact_velocity_xy_mps: 1.5748891080136218e-10
+    touchdown_foot_pitch_rad: 1.0228729377502634e-11
+    touchdown_foot_height_m: 2.4409918530921004e-12
+    impact_velocity_xy_mps: 9.423267721686557e-12
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 4.25659507641285e-13
-  worst_violation: 1.1852757724845599e-05
+    unit_quaternion: 1.8207657603852567e-14
+  worst_violation: 2.611494356110104e-07
   forward_simulation:
-    pelvis_deviation_m: 1.2925691105298854e-05
-    swing_foot_deviation_m: 8.110885896340894e-05
-    forward_sim_deviation_m: 8.110885896340894e-05
-    integrator_steps: 100
-  forward_sim_deviation_m: 8.110885896340894e-05
-  periodicity_residual: 2.974972401759146e-08
-  dynamics_residual_N: 0.5766584422370364
+    pelvis_deviation_m: 2.3088630794199577e-07
+    swing_foot_deviation_m: 3.5441542940660646e-06
+    forward_sim_deviation_m: 3.5441542940660646e-06
+    integrator_steps: 111
+  forward_sim_deviation_m: 3.5441542940660646e-06
+  periodicity_residual: 4.140071840907922e-09
+  dynamics_residual_N: 0.06013815537983902
   pair:
-    periodicity_a_to_b: 2.974972401759146e-08
-    periodicity_b_to_a: 1.7568921428789963e-08
-    average_sagittal_velocity_mps: 0.4999999999999763
-    average_lateral_velocity_mps: -0.3000000000000043
-    average_sagittal_velocity_error_mps: 2.3703261575747092e-14
-    average_lateral_velocity_error_mps: 4.3298697960381105e-15
+    periodicity_a_to_b: 3.9828673692454686e-09
+    periodicity_b_to_a: 4.140071840907922e-09
+    average_sagittal_velocity_mps: 0.4999999999999944
+    average_lateral_velocity_mps: -0.3000000000000011
+    average_sagittal_velocity_error_mps: 5.6066262743570405e-15
+    average_lateral_velocity_error_mps: 1.1102230246251565e-15
 initial_guess: warm-primal-dual
 partner: gait_p0_50_vy_p0_30_h_p0_05
 step_cost:
-  total: 4284.6029761493955
-  torque: 4133.739788267582
-  posture: 150.8631878818129
-problem_key: 195782e98ec52948
+  total: 4275.310786190708
+  torque: 4113.8754943465
+  posture: 161.43529184420845
+problem_key: 96630ed02e8a2678

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.3
   step_height_m: 0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 9
-solve_time_s: 2.8555500689981272
-dynamics_time_s: 0.8203006189869484
+iterations: 17
+solve_time_s: 5.891420701002062
+dynamics_time_s: 1.3704362359712832
 cost:
-  total: 4790.376736734518
-  torque: 4637.526897097279
-  posture: 152.8498396372388
+  total: 4769.631348773324
+  torque: 4608.365010615467
+  posture: 161.26633815785658
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 3.7275016253196513e-06
-    stance_foot_height_m: 1.966106926501454e-06
-    rod_closure_m: 2.6455060364583005e-10
-    friction_cone_N: 2.2374641492413205e-07
+    stance_foot_drift_m: 9.749052538171599e-08
+    stance_foot_height_m: 9.748616026927781e-08
+    rod_closure_m: 1.0349132661957583e-10
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.1642239845679436e-05
-    average_torso_yaw_rad: 3.9419400200621513e-07
+    swing_foot_pitch_rad: 1.0247755671896554e-07
+    average_torso_yaw_rad: 3.0117116320532277e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 9.702835256254206e-11
-    touchdown_foot_height_m: 3.969413686633061e-11
-    impact_velocity_xy_mps: 7.869254137204962e-10
+    touchdown_foot_pitch_rad: 3.153709696288793e-11
+    touchdown_foot_height_m: 1.071530364438189e-11
+    impact_velocity_xy_mps: 2.480404076576903e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 1.0047518372857667e-12
-  worst_violation: 1.1642239845679436e-05
+    unit_quaternion: 1.2256862191861728e-13
+  worst_violation: 3.0117116320532277e-07
   forward_simulation:
-    pelvis_deviation_m: 1.711321598171363e-05
-    swing_foot_deviation_m: 0.0001170967091614226
-    forward_sim_deviation_m: 0.0001170967091614226
-    integrator_steps: 102
-  forward_sim_deviation_m: 0.0001170967091614226
-  periodicity_residual: 2.0334702366398005e-08
-  dynamics_residual_N: 0.6385091885043934
+    pelvis_deviation_m: 2.815097056551019e-07
+    swing_foot_deviation_m: 4.507578021630315e-06
+    forward_sim_deviation_m: 4.507578021630315e-06
+    integrator_steps: 111
+  forward_sim_deviation_m: 4.507578021630315e-06
+  periodicity_residual: 4.009801379822875e-09
+  dynamics_residual_N: 0.09308903192112439
   pair:
-    periodicity_a_to_b: 2.0334702366398005e-08
-    periodicity_b_to_a: 1.5598998981403156e-08
-    average_sagittal_velocity_mps: 0.4999999999999676
-    average_lateral_velocity_mps: -0.30000000000000815
-    average_sagittal_velocity_error_mps: 3.241851231905457e-14
-    average_lateral_velocity_error_mps: 8.1601392309949e-15
+    periodicity_a_to_b: 3.4632092749120602e-09
+    periodicity_b_to_a: 4.009801379822875e-09
+    average_sagittal_velocity_mps: 0.4999999999999855
+    average_lateral_velocity_mps: -0.3000000000000033
+    average_sagittal_velocity_error_mps: 1.4488410471358293e-14
+    average_lateral_velocity_error_mps: 3.3306690738754696e-15
 initial_guess: warm-primal-dual
 partner: gait_p0_50_vy_p0_30_h_p0_10
 step_cost:
-  total: 4713.933119011144
-  torque: 4558.916312681825
-  posture: 155.01680632931945
-problem_key: 764d27582b759c94
+  total: 4701.081664614855
+  torque: 4536.97109508073
+  posture: 164.11056953412455
+problem_key: 948735be884670d5

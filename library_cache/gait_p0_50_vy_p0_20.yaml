@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.2
   step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 26
-solve_time_s: 8.029654475001735
-dynamics_time_s: 2.3664176190650323
+iterations: 25
+solve_time_s: 5.533029322999937
+dynamics_time_s: 1.2555721590324538
 cost:
-  total: 3841.328525923629
-  torque: 3709.729532762375
-  posture: 131.59899316125393
+  total: 3832.41067286434
+  torque: 3695.3291574563746
+  posture: 137.0815154079657
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.3506953617941084e-06
-    stance_foot_height_m: 5.24265137399893e-07
-    rod_closure_m: 1.2294454343475536e-10
+    stance_foot_drift_m: 1.247176354274293e-07
+    stance_foot_height_m: 1.1261549877350507e-07
+    rod_closure_m: 6.369405003425754e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.184462451803084e-06
-    average_torso_yaw_rad: 3.6230332284628575e-07
+    swing_foot_pitch_rad: 1.7443840961111515e-07
+    average_torso_yaw_rad: 3.134170926326167e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 4.1316103438828194e-12
-    touchdown_foot_height_m: 6.025319132518803e-13
-    impact_velocity_xy_mps: 5.471179065352771e-13
+    touchdown_foot_pitch_rad: 6.926464717091949e-14
+    touchdown_foot_height_m: 1.9855644906030534e-13
+    impact_velocity_xy_mps: 9.961547212111732e-12
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 3.148592497836944e-13
-  worst_violation: 9.184462451803084e-06
+    unit_quaternion: 9.614531393253856e-14
+  worst_violation: 3.134170926326167e-07
   forward_simulation:
-    pelvis_deviation_m: 5.641277659049011e-06
-    swing_foot_deviation_m: 4.261106275640025e-05
-    forward_sim_deviation_m: 4.261106275640025e-05
-    integrator_steps: 100
-  forward_sim_deviation_m: 4.261106275640025e-05
-  periodicity_residual: 3.625606836976658e-08
-  dynamics_residual_N: 0.38272224739930394
+    pelvis_deviation_m: 6.007574591783112e-07
+    swing_foot_deviation_m: 1.3243001939182698e-05
+    forward_sim_deviation_m: 1.3243001939182698e-05
+    integrator_steps: 103
+  forward_sim_deviation_m: 1.3243001939182698e-05
+  periodicity_residual: 4.311996537609275e-09
+  dynamics_residual_N: 0.16506516900344081
   pair:
-    periodicity_a_to_b: 2.255421382990619e-08
-    periodicity_b_to_a: 3.625606836976658e-08
-    average_sagittal_velocity_mps: 0.5000000000000007
-    average_lateral_velocity_mps: 0.1999999999999999
-    average_sagittal_velocity_error_mps: 6.661338147750939e-16
-    average_lateral_velocity_error_mps: 1.1102230246251565e-16
+    periodicity_a_to_b: 4.255544361342345e-09
+    periodicity_b_to_a: 4.311996537609275e-09
+    average_sagittal_velocity_mps: 0.4999999999999997
+    average_lateral_velocity_mps: 0.2000000000000001
+    average_sagittal_velocity_error_mps: 2.7755575615628914e-16
+    average_lateral_velocity_error_mps: 8.326672684688674e-17
 initial_guess: warm-primal-dual
 partner: gait_p0_50_vy_m0_20
 step_cost:
-  total: 3838.8585907042952
-  torque: 3711.7926965097804
-  posture: 127.065894194515
-problem_key: 17ba0a59ea175d2e
+  total: 3839.4763621316706
+  torque: 3706.362138789594
+  posture: 133.11422334207631
+problem_key: 8ab1987e6ccbb602

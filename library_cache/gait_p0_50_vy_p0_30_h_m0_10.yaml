@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.3
   step_height_m: -0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 12
-solve_time_s: 3.148562596004922
-dynamics_time_s: 0.8880065580451628
+iterations: 27
+solve_time_s: 6.171348415999091
+dynamics_time_s: 1.4664225150409038
 cost:
-  total: 4516.449301428353
-  torque: 4360.98610692522
-  posture: 155.46319450313194
+  total: 4502.031237552119
+  torque: 4335.415884789139
+  posture: 166.61535276297934
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 7.382252392551525e-06
-    stance_foot_height_m: 1.2150028375554345e-06
-    rod_closure_m: 1.593527532151029e-10
+    stance_foot_drift_m: 1.69447084003016e-07
+    stance_foot_height_m: 1.2825419555551054e-07
+    rod_closure_m: 9.62627755285439e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.2483942927695633e-05
-    average_torso_yaw_rad: 2.8461049177575665e-07
+    swing_foot_pitch_rad: 2.0124708652829323e-07
+    average_torso_yaw_rad: 1.833480971224783e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 5.3385816321894936e-11
-    touchdown_foot_height_m: 5.540609637755267e-12
-    impact_velocity_xy_mps: 2.731971177061254e-10
+    touchdown_foot_pitch_rad: 1.454040393338751e-12
+    touchdown_foot_height_m: 1.957323192414151e-13
+    impact_velocity_xy_mps: 1.1841532095158147e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 2.227684703370869e-11
-  worst_violation: 1.2483942927695633e-05
+    unit_quaternion: 1.8207657603852567e-14
+  worst_violation: 2.0124708652829323e-07
   forward_simulation:
-    pelvis_deviation_m: 8.825488135746702e-06
-    swing_foot_deviation_m: 0.0002205849716582755
-    forward_sim_deviation_m: 0.0002205849716582755
-    integrator_steps: 99
-  forward_sim_deviation_m: 0.0002205849716582755
-  periodicity_residual: 3.764296585551108e-08
-  dynamics_residual_N: 0.5474889946579111
+    pelvis_deviation_m: 7.286911766543774e-07
+    swing_foot_deviation_m: 1.5060921022244551e-05
+    forward_sim_deviation_m: 1.5060921022244551e-05
+    integrator_steps: 106
+  forward_sim_deviation_m: 1.5060921022244551e-05
+  periodicity_residual: 4.406959019931378e-09
+  dynamics_residual_N: 0.20290434533642276
   pair:
-    periodicity_a_to_b: 1.8406731139286592e-08
-    periodicity_b_to_a: 3.764296585551108e-08
-    average_sagittal_velocity_mps: 0.5000000000000275
-    average_lateral_velocity_mps: 0.29999999999999444
-    average_sagittal_velocity_error_mps: 2.7533531010703882e-14
-    average_lateral_velocity_error_mps: 5.551115123125783e-15
+    periodicity_a_to_b: 4.310401702234401e-09
+    periodicity_b_to_a: 4.406959019931378e-09
+    average_sagittal_velocity_mps: 0.49999999999999745
+    average_lateral_velocity_mps: 0.30000000000000043
+    average_sagittal_velocity_error_mps: 2.55351295663786e-15
+    average_lateral_velocity_error_mps: 4.440892098500626e-16
 initial_guess: warm-primal-dual
 partner: gait_p0_50_vy_m0_30_h_m0_10
 step_cost:
-  total: 4433.188262075497
-  torque: 4286.709260046414
-  posture: 146.47900202908266
-problem_key: ec3e48f6c27cdb7a
+  total: 4421.98751704159
+  torque: 4264.629961167467
+  posture: 157.35755587412308
+problem_key: a65501f616fb7de4

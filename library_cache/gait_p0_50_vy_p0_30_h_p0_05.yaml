@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.3
   step_height_m: 0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 10
-solve_time_s: 2.6730328659905354
-dynamics_time_s: 0.7153693121072138
+iterations: 31
+solve_time_s: 8.147810622998804
+dynamics_time_s: 1.830138871948293
 cost:
-  total: 4353.099921443317
-  torque: 4205.005143589031
-  posture: 148.09477785428527
+  total: 4335.939045272577
+  torque: 4178.042188504087
+  posture: 157.8968567684895
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 6.017797042068285e-06
-    stance_foot_height_m: 1.143757106927823e-06
-    rod_closure_m: 1.6310752748438517e-10
+    stance_foot_drift_m: 1.7280519891416102e-07
+    stance_foot_height_m: 1.7280622147813895e-07
+    rod_closure_m: 1.527140636170543e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.2009444018081581e-05
-    average_torso_yaw_rad: 3.633701936003528e-07
+    swing_foot_pitch_rad: 1.8457666575314657e-07
+    average_torso_yaw_rad: 2.603604055593199e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 3.2358605118793916e-11
-    touchdown_foot_height_m: 1.1077479211696328e-11
-    impact_velocity_xy_mps: 1.0006617756630476e-10
+    touchdown_foot_pitch_rad: 2.126794663103397e-12
+    touchdown_foot_height_m: 5.120348589571222e-13
+    impact_velocity_xy_mps: 1.8873143011518406e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 2.652322805829499e-12
-  worst_violation: 1.2009444018081581e-05
+    unit_quaternion: 9.592326932761353e-14
+  worst_violation: 2.603604055593199e-07
   forward_simulation:
-    pelvis_deviation_m: 1.0702942962195312e-05
-    swing_foot_deviation_m: 0.00017723698520869002
-    forward_sim_deviation_m: 0.00017723698520869002
-    integrator_steps: 100
-  forward_sim_deviation_m: 0.00017723698520869002
-  periodicity_residual: 2.974972401759146e-08
-  dynamics_residual_N: 0.49893498483780974
+    pelvis_deviation_m: 8.39224527750641e-07
+    swing_foot_deviation_m: 1.4283062767439855e-05
+    forward_sim_deviation_m: 1.4283062767439855e-05
+    integrator_steps: 101
+  forward_sim_deviation_m: 1.4283062767439855e-05
+  periodicity_residual: 4.132699960024411e-09
+  dynamics_residual_N: 0.131477014458385
   pair:
-    periodicity_a_to_b: 1.7568921428789963e-08
-    periodicity_b_to_a: 2.974972401759146e-08
-    average_sagittal_velocity_mps: 0.4999999999999763
-    average_lateral_velocity_mps: 0.3000000000000043
-    average_sagittal_velocity_error_mps: 2.3703261575747092e-14
-    average_lateral_velocity_error_mps: 4.3298697960381105e-15
+    periodicity_a_to_b: 4.132699960024411e-09
+    periodicity_b_to_a: 3.977822959910782e-09
+    average_sagittal_velocity_mps: 0.49999999999999467
+    average_lateral_velocity_mps: 0.30000000000000104
+    average_sagittal_velocity_error_mps: 5.329070518200751e-15
+    average_lateral_velocity_error_mps: 1.0547118733938987e-15
 initial_guess: warm-primal-dual
 partner: gait_p0_50_vy_m0_30_h_p0_05
 step_cost:
-  total: 4421.596866737238
-  torque: 4276.2704989104805
-  posture: 145.32636782675763
-problem_key: 6e178cbfc822d6f8
+  total: 4396.567304919299
+  torque: 4242.208881673369
+  posture: 154.35842324593023
+problem_key: 9e6afeaeca977c5c

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.3
   step_height_m: 0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 9
-solve_time_s: 2.8555500689981272
-dynamics_time_s: 0.8203006189869484
+iterations: 31
+solve_time_s: 7.018571303997305
+dynamics_time_s: 1.5943676400202094
 cost:
-  total: 4790.376736734518
-  torque: 4637.526897097279
-  posture: 152.8498396372388
+  total: 4769.6313488375545
+  torque: 4608.365011223081
+  posture: 161.26633761447368
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 5.919490357914059e-06
-    stance_foot_height_m: 1.6190834367241225e-06
-    rod_closure_m: 2.4890145500222616e-10
-    friction_cone_N: 1.710614335284752e-08
+    stance_foot_drift_m: 1.6443862717319124e-07
+    stance_foot_height_m: 1.3816337864069883e-07
+    rod_closure_m: 2.599134241165757e-10
+    friction_cone_N: 1.30984821008996e-10
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.4065113661833887e-05
-    average_torso_yaw_rad: 3.9221742248549823e-07
+    swing_foot_pitch_rad: 1.8957363179820937e-07
+    average_torso_yaw_rad: 2.98951017023083e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 2.909767645402399e-11
-    touchdown_foot_height_m: 3.847636098619489e-11
-    impact_velocity_xy_mps: 4.1670222827860925e-11
+    touchdown_foot_pitch_rad: 9.574514639950308e-13
+    touchdown_foot_height_m: 4.243758122690622e-12
+    impact_velocity_xy_mps: 2.7055323259528308e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 4.562350497394618e-12
-  worst_violation: 1.4065113661833887e-05
+    unit_quaternion: 8.766321002440236e-13
+  worst_violation: 2.98951017023083e-07
   forward_simulation:
-    pelvis_deviation_m: 1.3671253569465154e-05
-    swing_foot_deviation_m: 0.00019574259126880876
-    forward_sim_deviation_m: 0.00019574259126880876
+    pelvis_deviation_m: 8.125397197241879e-07
+    swing_foot_deviation_m: 2.585482027957362e-06
+    forward_sim_deviation_m: 2.585482027957362e-06
     integrator_steps: 101
-  forward_sim_deviation_m: 0.00019574259126880876
-  periodicity_residual: 2.0334702366398005e-08
-  dynamics_residual_N: 0.380487395309153
+  forward_sim_deviation_m: 2.585482027957362e-06
+  periodicity_residual: 4.008083198669965e-09
+  dynamics_residual_N: 0.17809436201333284
   pair:
-    periodicity_a_to_b: 1.5598998981403156e-08
-    periodicity_b_to_a: 2.0334702366398005e-08
-    average_sagittal_velocity_mps: 0.4999999999999676
-    average_lateral_velocity_mps: 0.30000000000000815
-    average_sagittal_velocity_error_mps: 3.241851231905457e-14
-    average_lateral_velocity_error_mps: 8.1601392309949e-15
+    periodicity_a_to_b: 4.008083198669965e-09
+    periodicity_b_to_a: 3.4622642530734993e-09
+    average_sagittal_velocity_mps: 0.49999999999998557
+    average_lateral_velocity_mps: 0.3000000000000033
+    average_sagittal_velocity_error_mps: 1.4432899320127035e-14
+    average_lateral_velocity_error_mps: 3.3306690738754696e-15
 initial_guess: warm-primal-dual
 partner: gait_p0_50_vy_m0_30_h_p0_10
 step_cost:
-  total: 4866.820354457892
-  torque: 4716.137481512734
-  posture: 150.68287294515815
-problem_key: 6ed3a7522a8ac475
+  total: 4838.181032418463
+  torque: 4679.758925708839
+  posture: 158.42210670962308
+problem_key: 16873805d051c463

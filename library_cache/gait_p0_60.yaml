@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.0
   step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 11
-solve_time_s: 1.2583231009994051
-dynamics_time_s: 0.36848026694497094
+iterations: 16
+solve_time_s: 1.9506023849971825
+dynamics_time_s: 0.5490804079454392
 cost:
-  total: 3849.797344314095
-  torque: 3723.8361164829125
-  posture: 125.96122783118244
+  total: 3842.9685440507265
+  torque: 3714.7044288356765
+  posture: 128.26411521505
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.8079669722587122e-06
-    stance_foot_height_m: 8.089495393479029e-07
-    rod_closure_m: 1.2461864873358763e-10
+    stance_foot_drift_m: 1.1131860143398509e-07
+    stance_foot_height_m: 7.022765158293254e-08
+    rod_closure_m: 4.022959743110732e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,23 +67,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.56097245005047e-06
-    average_torso_yaw_rad: 5.169183962502096e-07
+    swing_foot_pitch_rad: 1.57290684003956e-07
+    average_torso_yaw_rad: 4.630153441122914e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.2272915704370708e-10
-    touchdown_foot_height_m: 3.2704637609182186e-11
-    impact_velocity_xy_mps: 1.3703214396532104e-09
+    touchdown_foot_pitch_rad: 2.0469075800940886e-13
+    touchdown_foot_height_m: 3.915825996791966e-13
+    impact_velocity_xy_mps: 6.957725845121998e-12
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 8.881784197001252e-15
-    unit_quaternion: 1.6153656190454058e-10
-  worst_violation: 9.56097245005047e-06
+    average_sagittal_velocity_mps: 2.220446049250313e-16
+    unit_quaternion: 1.887379141862766e-14
+  worst_violation: 4.630153441122914e-07
   forward_simulation:
-    pelvis_deviation_m: 7.566897250500117e-06
-    swing_foot_deviation_m: 3.882910597785663e-05
-    forward_sim_deviation_m: 3.882910597785663e-05
-    integrator_steps: 100
-  forward_sim_deviation_m: 3.882910597785663e-05
-  periodicity_residual: 2.3089540945875342e-08
-  dynamics_residual_N: 0.44072658113793395
+    pelvis_deviation_m: 3.6245993603183405e-07
+    swing_foot_deviation_m: 8.038539174653272e-06
+    forward_sim_deviation_m: 8.038539174653272e-06
+    integrator_steps: 104
+  forward_sim_deviation_m: 8.038539174653272e-06
+  periodicity_residual: 4.205737758056216e-09
+  dynamics_residual_N: 0.1069281235636339
 initial_guess: warm-primal-dual
-problem_key: b670e75d4d4fa72b
+problem_key: c0104bd47a5d4797

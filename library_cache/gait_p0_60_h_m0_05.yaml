@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.0
   step_height_m: -0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 19
-solve_time_s: 6.473178495005413
-dynamics_time_s: 2.135960547027935
+iterations: 21
+solve_time_s: 3.124836385002709
+dynamics_time_s: 1.031846011945163
 cost:
-  total: 4163.842446953217
-  torque: 4031.6711194611976
-  posture: 132.17132749201988
+  total: 4156.892075754405
+  torque: 4022.3318435895912
+  posture: 134.5602321648137
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.0156296480500213e-06
-    stance_foot_height_m: 6.971961406601612e-07
-    rod_closure_m: 1.1661904775195353e-10
+    stance_foot_drift_m: 1.064517507753937e-07
+    stance_foot_height_m: 9.2094258732911e-08
+    rod_closure_m: 5.496170185637084e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,23 +67,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.822005340269398e-06
-    average_torso_yaw_rad: 4.7227568363765286e-07
+    swing_foot_pitch_rad: 1.5102620519159673e-07
+    average_torso_yaw_rad: 4.0450674471895903e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 2.841044066124372e-11
-    touchdown_foot_height_m: 3.2636740532332453e-12
-    impact_velocity_xy_mps: 1.0267290490029168e-12
+    touchdown_foot_pitch_rad: 3.750435970221372e-12
+    touchdown_foot_height_m: 1.756046696943514e-12
+    impact_velocity_xy_mps: 1.1304825131563945e-11
     impact_velocity_z_mps: 0.0
     average_sagittal_velocity_mps: 1.1102230246251565e-16
-    unit_quaternion: 3.552713678800501e-15
-  worst_violation: 9.822005340269398e-06
+    unit_quaternion: 1.0880185641326534e-14
+  worst_violation: 4.0450674471895903e-07
   forward_simulation:
-    pelvis_deviation_m: 6.047318507637719e-06
-    swing_foot_deviation_m: 2.8081484876167216e-05
-    forward_sim_deviation_m: 2.8081484876167216e-05
-    integrator_steps: 101
-  forward_sim_deviation_m: 2.8081484876167216e-05
-  periodicity_residual: 2.2309956104749062e-08
-  dynamics_residual_N: 0.36525984866253225
+    pelvis_deviation_m: 2.9276557221709785e-07
+    swing_foot_deviation_m: 6.912353458395588e-06
+    forward_sim_deviation_m: 6.912353458395588e-06
+    integrator_steps: 106
+  forward_sim_deviation_m: 6.912353458395588e-06
+  periodicity_residual: 4.4688004408044435e-09
+  dynamics_residual_N: 0.09271588965632738
 initial_guess: warm-primal-dual
-problem_key: d1f7421873b94965
+problem_key: dc6761f7c0db4c49

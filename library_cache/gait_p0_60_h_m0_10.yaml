@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.0
   step_height_m: -0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 8
-solve_time_s: 1.969796747995133
-dynamics_time_s: 0.5306970250676386
+iterations: 15
+solve_time_s: 2.1245774469934986
+dynamics_time_s: 0.6694527760046185
 cost:
-  total: 4466.803649664135
-  torque: 4333.1427940689555
-  posture: 133.66085559517944
+  total: 4459.403387813282
+  torque: 4323.0457482804995
+  posture: 136.35763953278249
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.9130281424944995e-06
-    stance_foot_height_m: 1.1568551902957358e-06
-    rod_closure_m: 1.3570122803230333e-10
+    stance_foot_drift_m: 1.1347932511729386e-07
+    stance_foot_height_m: 1.0979099560048944e-07
+    rod_closure_m: 8.738909595962241e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,23 +67,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.0123110784582137e-05
-    average_torso_yaw_rad: 4.390161886325475e-07
+    swing_foot_pitch_rad: 1.5621421944516245e-07
+    average_torso_yaw_rad: 3.768253729755436e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 2.548735319741925e-10
-    touchdown_foot_height_m: 2.5848462259503435e-11
-    impact_velocity_xy_mps: 2.253380468331123e-11
+    touchdown_foot_pitch_rad: 2.344574489992319e-12
+    touchdown_foot_height_m: 2.055217107610474e-12
+    impact_velocity_xy_mps: 1.3981220695069574e-11
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 1.2212453270876722e-15
-    unit_quaternion: 7.474021401776554e-13
-  worst_violation: 1.0123110784582137e-05
+    average_sagittal_velocity_mps: 0.0
+    unit_quaternion: 1.7319479184152442e-14
+  worst_violation: 3.768253729755436e-07
   forward_simulation:
-    pelvis_deviation_m: 5.6304975117505395e-06
-    swing_foot_deviation_m: 2.2659588857489355e-05
-    forward_sim_deviation_m: 2.2659588857489355e-05
-    integrator_steps: 102
-  forward_sim_deviation_m: 2.2659588857489355e-05
-  periodicity_residual: 2.0390309662943196e-08
-  dynamics_residual_N: 0.351299812000466
+    pelvis_deviation_m: 2.738951730572221e-07
+    swing_foot_deviation_m: 5.549196654447946e-06
+    forward_sim_deviation_m: 5.549196654447946e-06
+    integrator_steps: 105
+  forward_sim_deviation_m: 5.549196654447946e-06
+  periodicity_residual: 4.60169302662905e-09
+  dynamics_residual_N: 0.09476366824787874
 initial_guess: warm-primal-dual
-problem_key: e8a2740b2c5d5b88
+problem_key: bec3a168aceb77f5

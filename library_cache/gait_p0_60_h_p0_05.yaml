@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.0
   step_height_m: 0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 14
-solve_time_s: 4.722785474004922
-dynamics_time_s: 1.4967671210179105
+iterations: 17
+solve_time_s: 3.4382440430053975
+dynamics_time_s: 1.0548202950012637
 cost:
-  total: 4292.034085139357
-  torque: 4159.966778108011
-  posture: 132.06730703134565
+  total: 4281.956582494681
+  torque: 4147.4464646978
+  posture: 134.51011779688065
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.8651597564339761e-06
-    stance_foot_height_m: 9.98345018557445e-07
-    rod_closure_m: 1.9048052024572826e-10
+    stance_foot_drift_m: 9.986104229642301e-08
+    stance_foot_height_m: 9.986058958910693e-08
+    rod_closure_m: 7.093903242605393e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,23 +67,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.1330768342865387e-05
-    average_torso_yaw_rad: 5.360855386612063e-07
+    swing_foot_pitch_rad: 1.6384221998159985e-07
+    average_torso_yaw_rad: 4.6695638828081823e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 8.898856108701756e-12
-    touchdown_foot_height_m: 1.0807674200030704e-12
-    impact_velocity_xy_mps: 8.668732398575685e-12
+    touchdown_foot_pitch_rad: 8.326597243160971e-12
+    touchdown_foot_height_m: 7.56332496631984e-13
+    impact_velocity_xy_mps: 4.498741656977501e-11
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 5.551115123125783e-16
-    unit_quaternion: 8.43769498715119e-14
-  worst_violation: 1.1330768342865387e-05
+    average_sagittal_velocity_mps: 8.881784197001252e-16
+    unit_quaternion: 2.9620750296999176e-13
+  worst_violation: 4.6695638828081823e-07
   forward_simulation:
-    pelvis_deviation_m: 1.0024336880217108e-05
-    swing_foot_deviation_m: 4.6523840192910635e-05
-    forward_sim_deviation_m: 4.6523840192910635e-05
-    integrator_steps: 101
-  forward_sim_deviation_m: 4.6523840192910635e-05
-  periodicity_residual: 2.0494166808049386e-08
-  dynamics_residual_N: 0.4601418742040373
+    pelvis_deviation_m: 3.0956359501879804e-07
+    swing_foot_deviation_m: 7.129325564611979e-06
+    forward_sim_deviation_m: 7.129325564611979e-06
+    integrator_steps: 104
+  forward_sim_deviation_m: 7.129325564611979e-06
+  periodicity_residual: 4.086340599229743e-09
+  dynamics_residual_N: 0.12820193550624737
 initial_guess: warm-primal-dual
-problem_key: 0cdffbe7028a16e5
+problem_key: 58cc71e159f3c8a0

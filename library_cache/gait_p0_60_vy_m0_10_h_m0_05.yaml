@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.1
   step_height_m: -0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 11
-solve_time_s: 2.635829899001692
-dynamics_time_s: 0.6850566430148319
+iterations: 13
+solve_time_s: 3.23796696899808
+dynamics_time_s: 0.7180352019859129
 cost:
-  total: 4174.594988302588
-  torque: 4038.8166363119562
-  posture: 135.77835199063108
+  total: 4167.362049885375
+  torque: 4028.8629376845242
+  posture: 138.49911220085087
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.307661131573102e-06
-    stance_foot_height_m: 6.536545539975736e-07
-    rod_closure_m: 1.1699785584795563e-10
-    friction_cone_N: 5.0541430646498956e-08
+    stance_foot_drift_m: 1.2161895102114073e-07
+    stance_foot_height_m: 8.788695812084191e-08
+    rod_closure_m: 5.298284033727896e-11
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.897942258186529e-06
-    average_torso_yaw_rad: 4.553359137822585e-07
+    swing_foot_pitch_rad: 1.3443011449349318e-07
+    average_torso_yaw_rad: 3.932033718973471e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 5.4276071927721274e-11
-    touchdown_foot_height_m: 4.997315061761043e-12
-    impact_velocity_xy_mps: 5.697545213401156e-11
+    touchdown_foot_pitch_rad: 1.1898719515151404e-12
+    touchdown_foot_height_m: 2.068692439571862e-13
+    impact_velocity_xy_mps: 1.071410928726868e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 5.278000259067994e-13
-  worst_violation: 9.897942258186529e-06
+    unit_quaternion: 1.3322676295501878e-15
+  worst_violation: 3.932033718973471e-07
   forward_simulation:
-    pelvis_deviation_m: 6.883208085556549e-06
-    swing_foot_deviation_m: 3.801279893127486e-05
-    forward_sim_deviation_m: 3.801279893127486e-05
-    integrator_steps: 100
-  forward_sim_deviation_m: 3.801279893127486e-05
-  periodicity_residual: 2.4548965527060318e-08
-  dynamics_residual_N: 0.4083930042704882
+    pelvis_deviation_m: 2.519062723454232e-07
+    swing_foot_deviation_m: 2.490174752155327e-06
+    forward_sim_deviation_m: 2.490174752155327e-06
+    integrator_steps: 105
+  forward_sim_deviation_m: 2.490174752155327e-06
+  periodicity_residual: 4.44998948800901e-09
+  dynamics_residual_N: 0.09564280536421066
   pair:
-    periodicity_a_to_b: 2.4548965527060318e-08
-    periodicity_b_to_a: 2.15083300059149e-08
-    average_sagittal_velocity_mps: 0.6000000000000013
-    average_lateral_velocity_mps: -0.09999999999999998
-    average_sagittal_velocity_error_mps: 1.3322676295501878e-15
-    average_lateral_velocity_error_mps: 2.7755575615628914e-17
+    periodicity_a_to_b: 4.44998948800901e-09
+    periodicity_b_to_a: 4.43839365260601e-09
+    average_sagittal_velocity_mps: 0.6
+    average_lateral_velocity_mps: -0.10000000000000009
+    average_sagittal_velocity_error_mps: 0.0
+    average_lateral_velocity_error_mps: 8.326672684688674e-17
 initial_guess: warm-primal-dual from one step
 partner: gait_p0_60_vy_p0_10_h_m0_05
 step_cost:
-  total: 4205.0944898318985
-  torque: 4066.673594177228
-  posture: 138.42089565466998
-problem_key: 92bf65de78bd6252
+  total: 4196.43374090505
+  torque: 4055.5954551042414
+  posture: 140.8382858008087
+problem_key: 430edfb82976ffb1

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.1
   step_height_m: -0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 11
-solve_time_s: 10.342254036993836
-dynamics_time_s: 2.9567963629742735
+iterations: 17
+solve_time_s: 4.382424510993587
+dynamics_time_s: 1.1445588770293398
 cost:
-  total: 4477.3711773527475
-  torque: 4339.8193409726055
-  posture: 137.55183638014213
+  total: 4469.716959929612
+  torque: 4329.174256482287
+  posture: 140.5427034473255
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.2168322206528313e-06
-    stance_foot_height_m: 1.1482707505741652e-06
-    rod_closure_m: 1.3693113309898308e-10
-    friction_cone_N: 3.426880367681376e-08
+    stance_foot_drift_m: 1.135902449461712e-07
+    stance_foot_height_m: 1.0511116767253359e-07
+    rod_closure_m: 8.67321769959517e-11
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.0207620178657907e-05
-    average_torso_yaw_rad: 4.26664284491657e-07
+    swing_foot_pitch_rad: 1.3925207097485236e-07
+    average_torso_yaw_rad: 3.674237171707572e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 3.54539510945774e-11
-    touchdown_foot_height_m: 3.615691079872363e-12
-    impact_velocity_xy_mps: 1.4596501785035798e-10
+    touchdown_foot_pitch_rad: 6.285140126399692e-13
+    touchdown_foot_height_m: 1.4266365866433262e-13
+    impact_velocity_xy_mps: 1.0713002533691007e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 3.90176779774265e-12
-  worst_violation: 1.0207620178657907e-05
+    unit_quaternion: 1.1102230246251565e-15
+  worst_violation: 3.674237171707572e-07
   forward_simulation:
-    pelvis_deviation_m: 6.491087213400075e-06
-    swing_foot_deviation_m: 3.2300939996242925e-05
-    forward_sim_deviation_m: 3.2300939996242925e-05
-    integrator_steps: 102
-  forward_sim_deviation_m: 3.2300939996242925e-05
-  periodicity_residual: 2.3451046438083267e-08
-  dynamics_residual_N: 0.3710747947694344
+    pelvis_deviation_m: 2.4816684683015976e-07
+    swing_foot_deviation_m: 1.8166889422734921e-06
+    forward_sim_deviation_m: 1.8166889422734921e-06
+    integrator_steps: 106
+  forward_sim_deviation_m: 1.8166889422734921e-06
+  periodicity_residual: 4.453566404549747e-09
+  dynamics_residual_N: 0.10058133651917345
   pair:
-    periodicity_a_to_b: 2.3451046438083267e-08
-    periodicity_b_to_a: 2.0632236585882424e-08
-    average_sagittal_velocity_mps: 0.6000000000000002
-    average_lateral_velocity_mps: -0.09999999999999763
-    average_sagittal_velocity_error_mps: 2.220446049250313e-16
-    average_lateral_velocity_error_mps: 2.373101715136272e-15
+    periodicity_a_to_b: 4.453566404549747e-09
+    periodicity_b_to_a: 4.432192612924268e-09
+    average_sagittal_velocity_mps: 0.5999999999999999
+    average_lateral_velocity_mps: -0.10000000000000009
+    average_sagittal_velocity_error_mps: 1.1102230246251565e-16
+    average_lateral_velocity_error_mps: 8.326672684688674e-17
 initial_guess: warm-primal-dual from one step
 partner: gait_p0_60_vy_p0_10_h_m0_10
 step_cost:
-  total: 4508.60970686436
-  torque: 4368.040836386642
-  posture: 140.5688704777189
-problem_key: f83d7cbcb6fd3d01
+  total: 4499.304008740839
+  torque: 4356.062188199811
+  posture: 143.24182054102747
+problem_key: a5b06c1f860a539d

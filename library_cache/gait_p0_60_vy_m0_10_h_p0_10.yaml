@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.1
   step_height_m: 0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 11
-solve_time_s: 8.554268320003757
-dynamics_time_s: 2.2843278200016357
+iterations: 13
+solve_time_s: 3.0527801569987787
+dynamics_time_s: 0.7113913289867924
 cost:
-  total: 4736.607611846847
-  torque: 4595.198864271853
-  posture: 141.40874757499387
+  total: 4721.872516308165
+  torque: 4577.385495495451
+  posture: 144.48702081271378
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.1826386469026016e-06
-    stance_foot_height_m: 1.753015055477869e-06
-    rod_closure_m: 2.7942903546573916e-10
-    friction_cone_N: 2.902153883062335e-08
+    stance_foot_drift_m: 1.0374861503237298e-07
+    stance_foot_height_m: 1.037483430763042e-07
+    rod_closure_m: 1.0973233433020368e-10
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.1614688191795228e-05
-    average_torso_yaw_rad: 5.142924813772952e-07
+    swing_foot_pitch_rad: 1.5260361928910661e-07
+    average_torso_yaw_rad: 4.559557997114126e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.8209480797655672e-11
-    touchdown_foot_height_m: 3.646374868715441e-12
-    impact_velocity_xy_mps: 7.739715118804114e-11
+    touchdown_foot_pitch_rad: 1.0419535378554746e-12
+    touchdown_foot_height_m: 4.1840142461779806e-13
+    impact_velocity_xy_mps: 8.365358752926433e-12
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 2.950750754848741e-12
-  worst_violation: 1.1614688191795228e-05
+    unit_quaternion: 1.7541523789077473e-14
+  worst_violation: 4.559557997114126e-07
   forward_simulation:
-    pelvis_deviation_m: 1.4287520377413818e-05
-    swing_foot_deviation_m: 9.173200905048476e-05
-    forward_sim_deviation_m: 9.173200905048476e-05
-    integrator_steps: 101
-  forward_sim_deviation_m: 9.173200905048476e-05
-  periodicity_residual: 1.8291163250694353e-08
-  dynamics_residual_N: 0.5560149363274949
+    pelvis_deviation_m: 2.9442448796353183e-07
+    swing_foot_deviation_m: 5.123349584646346e-06
+    forward_sim_deviation_m: 5.123349584646346e-06
+    integrator_steps: 109
+  forward_sim_deviation_m: 5.123349584646346e-06
+  periodicity_residual: 3.756182032077504e-09
+  dynamics_residual_N: 0.0976461839425724
   pair:
-    periodicity_a_to_b: 1.8291163250694353e-08
-    periodicity_b_to_a: 1.7537991947591536e-08
-    average_sagittal_velocity_mps: 0.5999999999999998
-    average_lateral_velocity_mps: -0.0999999999999956
-    average_sagittal_velocity_error_mps: 2.220446049250313e-16
-    average_lateral_velocity_error_mps: 4.399258735077183e-15
+    periodicity_a_to_b: 3.5729681435725524e-09
+    periodicity_b_to_a: 3.756182032077504e-09
+    average_sagittal_velocity_mps: 0.6
+    average_lateral_velocity_mps: -0.10000000000000016
+    average_sagittal_velocity_error_mps: 0.0
+    average_lateral_velocity_error_mps: 1.5265566588595902e-16
 initial_guess: warm-primal-dual from one step
 partner: gait_p0_60_vy_p0_10_h_p0_10
 step_cost:
-  total: 4729.751956362082
-  torque: 4585.600880274504
-  posture: 144.15107608757842
-problem_key: 300953c4df6fe878
+  total: 4713.656356597251
+  torque: 4566.8496862089105
+  posture: 146.80667038834088
+problem_key: a151fa26dde1dc49

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.2
   step_height_m: -0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 12
-solve_time_s: 10.29965543099388
-dynamics_time_s: 2.974876332023996
+iterations: 15
+solve_time_s: 3.55453667799884
+dynamics_time_s: 0.8570865810252144
 cost:
-  total: 4206.913578592205
-  torque: 4059.916834950886
-  posture: 146.99674364131914
+  total: 4198.632329934103
+  torque: 4048.0967394440313
+  posture: 150.53559049007123
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.623833279064014e-06
-    stance_foot_height_m: 7.289009892122444e-07
-    rod_closure_m: 1.1791356779866646e-10
-    friction_cone_N: 2.867271123229109e-07
+    stance_foot_drift_m: 1.3214057266452972e-07
+    stance_foot_height_m: 8.512773221058811e-08
+    rod_closure_m: 5.272526859556592e-11
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.93534894280275e-06
-    average_torso_yaw_rad: 4.21849084647442e-07
+    swing_foot_pitch_rad: 1.1427483921262191e-07
+    average_torso_yaw_rad: 3.581781367057975e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.0831996207434582e-10
-    touchdown_foot_height_m: 1.0449738296891553e-11
-    impact_velocity_xy_mps: 3.82804898890754e-12
+    touchdown_foot_pitch_rad: 2.1032422960010506e-12
+    touchdown_foot_height_m: 2.328692794151266e-13
+    impact_velocity_xy_mps: 1.0136749079014962e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 7.860379014346108e-14
-  worst_violation: 9.93534894280275e-06
+    unit_quaternion: 5.995204332975845e-15
+  worst_violation: 3.581781367057975e-07
   forward_simulation:
-    pelvis_deviation_m: 7.851587067091376e-06
-    swing_foot_deviation_m: 4.921594793732045e-05
-    forward_sim_deviation_m: 4.921594793732045e-05
-    integrator_steps: 102
-  forward_sim_deviation_m: 4.921594793732045e-05
-  periodicity_residual: 2.889309169695764e-08
-  dynamics_residual_N: 0.44765497104675234
+    pelvis_deviation_m: 2.5485929947349035e-07
+    swing_foot_deviation_m: 2.5240634426343975e-06
+    forward_sim_deviation_m: 2.5240634426343975e-06
+    integrator_steps: 108
+  forward_sim_deviation_m: 2.5240634426343975e-06
+  periodicity_residual: 4.447684220920678e-09
+  dynamics_residual_N: 0.09786772732853422
   pair:
-    periodicity_a_to_b: 2.889309169695764e-08
-    periodicity_b_to_a: 2.1157753993250594e-08
-    average_sagittal_velocity_mps: 0.5999999999999999
-    average_lateral_velocity_mps: -0.20000000000000023
+    periodicity_a_to_b: 4.447684220920678e-09
+    periodicity_b_to_a: 4.421469412818624e-09
+    average_sagittal_velocity_mps: 0.6000000000000001
+    average_lateral_velocity_mps: -0.19999999999999984
     average_sagittal_velocity_error_mps: 1.1102230246251565e-16
-    average_lateral_velocity_error_mps: 2.220446049250313e-16
+    average_lateral_velocity_error_mps: 1.6653345369377348e-16
 initial_guess: warm-primal-dual
 partner: gait_p0_60_vy_p0_20_h_m0_05
 step_cost:
-  total: 4266.174909209221
-  torque: 4113.992923282221
-  posture: 152.18198592699966
-problem_key: 425e9382eee6365e
+  total: 4254.960472277284
+  torque: 4099.736305069689
+  posture: 155.22416720759506
+problem_key: 9edaee1c825c46e5

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.2
   step_height_m: -0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 13
-solve_time_s: 9.612621741005569
-dynamics_time_s: 2.771917644000496
+iterations: 16
+solve_time_s: 4.015525164999417
+dynamics_time_s: 0.9923297859786544
 cost:
-  total: 4509.239310266621
-  torque: 4359.78624014126
-  posture: 149.4530701253609
+  total: 4500.544954315229
+  torque: 4347.3159966126
+  posture: 153.22895770262818
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.6517157526023682e-06
-    stance_foot_height_m: 1.1820765766015762e-06
-    rod_closure_m: 1.3891054972958727e-10
-    friction_cone_N: 2.5422799258348366e-07
+    stance_foot_drift_m: 1.2285451013449578e-07
+    stance_foot_height_m: 1.0162850994088757e-07
+    rod_closure_m: 8.824119213102222e-11
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.0266093774221134e-05
-    average_torso_yaw_rad: 3.982340416187457e-07
+    swing_foot_pitch_rad: 1.180162543875367e-07
+    average_torso_yaw_rad: 3.3544471974319805e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 6.24814063078283e-12
-    touchdown_foot_height_m: 1.0307033004863797e-12
-    impact_velocity_xy_mps: 5.1514348342607263e-14
+    touchdown_foot_pitch_rad: 2.634523225536064e-13
+    touchdown_foot_height_m: 5.673517211590706e-13
+    impact_velocity_xy_mps: 7.447448907571541e-12
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 3.9968028886505635e-15
-  worst_violation: 1.0266093774221134e-05
+    unit_quaternion: 2.220446049250313e-16
+  worst_violation: 3.3544471974319805e-07
   forward_simulation:
-    pelvis_deviation_m: 7.4624896948869996e-06
-    swing_foot_deviation_m: 4.192570450199682e-05
-    forward_sim_deviation_m: 4.192570450199682e-05
-    integrator_steps: 102
-  forward_sim_deviation_m: 4.192570450199682e-05
-  periodicity_residual: 2.7688821013782672e-08
-  dynamics_residual_N: 0.4076317574868078
+    pelvis_deviation_m: 2.599289002923124e-07
+    swing_foot_deviation_m: 2.021524021007247e-06
+    forward_sim_deviation_m: 2.021524021007247e-06
+    integrator_steps: 108
+  forward_sim_deviation_m: 2.021524021007247e-06
+  periodicity_residual: 4.300102718346466e-09
+  dynamics_residual_N: 0.10335526968405162
   pair:
-    periodicity_a_to_b: 2.7688821013782672e-08
-    periodicity_b_to_a: 2.0184593552130536e-08
-    average_sagittal_velocity_mps: 0.5999999999999999
-    average_lateral_velocity_mps: -0.20000000000000007
-    average_sagittal_velocity_error_mps: 1.1102230246251565e-16
-    average_lateral_velocity_error_mps: 5.551115123125783e-17
+    periodicity_a_to_b: 4.300102718346466e-09
+    periodicity_b_to_a: 4.253019936228952e-09
+    average_sagittal_velocity_mps: 0.6
+    average_lateral_velocity_mps: -0.20000000000000004
+    average_sagittal_velocity_error_mps: 0.0
+    average_lateral_velocity_error_mps: 2.7755575615628914e-17
 initial_guess: warm-primal-dual
 partner: gait_p0_60_vy_p0_20_h_m0_10
 step_cost:
-  total: 4569.641190507161
-  torque: 4414.245460460029
-  posture: 155.39573004713202
-problem_key: a47998f977884a56
+  total: 4557.723451566138
+  torque: 4399.070303070589
+  posture: 158.65314849554852
+problem_key: d9a7b32f3c6639e2

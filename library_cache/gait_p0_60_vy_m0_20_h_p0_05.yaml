@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.2
   step_height_m: 0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 12
-solve_time_s: 9.532022578001488
-dynamics_time_s: 2.640214828956232
+iterations: 17
+solve_time_s: 5.9382152179969125
+dynamics_time_s: 1.5901995390086086
 cost:
-  total: 4339.55044921678
-  torque: 4192.945528873968
-  posture: 146.60492034281282
+  total: 4327.917220017314
+  torque: 4177.113074417302
+  posture: 150.80414560001248
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.477646248902343e-06
-    stance_foot_height_m: 1.2001602090541685e-06
-    rod_closure_m: 1.9434664988438044e-10
-    friction_cone_N: 3.377328046155695e-07
+    stance_foot_drift_m: 9.757677489619088e-08
+    stance_foot_height_m: 9.70699307531464e-08
+    rod_closure_m: 7.016798253545176e-11
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.1533328251159777e-05
-    average_torso_yaw_rad: 4.7348431520813014e-07
+    swing_foot_pitch_rad: 1.3399730207215706e-07
+    average_torso_yaw_rad: 3.9986094790530127e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.5447368988847278e-11
-    touchdown_foot_height_m: 1.7943702079747936e-12
-    impact_velocity_xy_mps: 3.494010636373446e-13
+    touchdown_foot_pitch_rad: 3.334529811964743e-12
+    touchdown_foot_height_m: 2.856131997575062e-12
+    impact_velocity_xy_mps: 4.4144243815935624e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 5.1958437552457326e-14
-  worst_violation: 1.1533328251159777e-05
+    unit_quaternion: 1.4848122731336844e-12
+  worst_violation: 3.9986094790530127e-07
   forward_simulation:
-    pelvis_deviation_m: 1.1617529074396596e-05
-    swing_foot_deviation_m: 7.157789193689901e-05
-    forward_sim_deviation_m: 7.157789193689901e-05
-    integrator_steps: 101
-  forward_sim_deviation_m: 7.157789193689901e-05
-  periodicity_residual: 2.6559148214033712e-08
-  dynamics_residual_N: 0.5634910525013694
+    pelvis_deviation_m: 2.873847903266668e-07
+    swing_foot_deviation_m: 4.323890808190968e-06
+    forward_sim_deviation_m: 4.323890808190968e-06
+    integrator_steps: 110
+  forward_sim_deviation_m: 4.323890808190968e-06
+  periodicity_residual: 4.109209639224787e-09
+  dynamics_residual_N: 0.0764229400853651
   pair:
-    periodicity_a_to_b: 2.6559148214033712e-08
-    periodicity_b_to_a: 1.9795538319655748e-08
-    average_sagittal_velocity_mps: 0.6000000000000001
-    average_lateral_velocity_mps: -0.19999999999999968
-    average_sagittal_velocity_error_mps: 1.1102230246251565e-16
-    average_lateral_velocity_error_mps: 3.3306690738754696e-16
+    periodicity_a_to_b: 3.963734673817498e-09
+    periodicity_b_to_a: 4.109209639224787e-09
+    average_sagittal_velocity_mps: 0.6000000000000005
+    average_lateral_velocity_mps: -0.19999999999999782
+    average_sagittal_velocity_error_mps: 5.551115123125783e-16
+    average_lateral_velocity_error_mps: 2.192690473634684e-15
 initial_guess: warm-primal-dual
 partner: gait_p0_60_vy_p0_20_h_p0_05
 step_cost:
-  total: 4318.0258301894955
-  torque: 4167.621213259018
-  posture: 150.40461693047743
-problem_key: dcddd54e4b6e0f40
+  total: 4305.398984002463
+  torque: 4151.257829871212
+  posture: 154.14115413125097
+problem_key: 717d749c1b1ce8ff

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.3
   step_height_m: -0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 11
-solve_time_s: 8.082984458000283
-dynamics_time_s: 2.0579286310166935
+iterations: 17
+solve_time_s: 4.29483297799743
+dynamics_time_s: 1.1030278379985248
 cost:
-  total: 4260.636591071207
-  torque: 4094.108525840796
-  posture: 166.52806523041068
+  total: 4250.201498534166
+  torque: 4078.8923998465493
+  posture: 171.30909868761637
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 3.153378011822028e-06
-    stance_foot_height_m: 7.985609556740436e-07
-    rod_closure_m: 1.197690835397225e-10
-    friction_cone_N: 8.128423752358123e-07
+    stance_foot_drift_m: 1.311488093819202e-07
+    stance_foot_height_m: 8.371208021912269e-08
+    rod_closure_m: 5.5631499407127194e-11
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.920078532733075e-06
-    average_torso_yaw_rad: 3.734352213395631e-07
+    swing_foot_pitch_rad: 9.13927067541734e-08
+    average_torso_yaw_rad: 3.108688969915771e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 7.735703362838532e-11
-    touchdown_foot_height_m: 6.927645956888995e-12
-    impact_velocity_xy_mps: 6.426748022647644e-11
+    touchdown_foot_pitch_rad: 6.351102668047813e-12
+    touchdown_foot_height_m: 8.922654282095266e-13
+    impact_velocity_xy_mps: 1.0172598874369498e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 1.9604318168831014e-12
-  worst_violation: 9.920078532733075e-06
+    unit_quaternion: 4.463096558993129e-14
+  worst_violation: 3.108688969915771e-07
   forward_simulation:
-    pelvis_deviation_m: 8.746327324354508e-06
-    swing_foot_deviation_m: 5.7858358446812556e-05
-    forward_sim_deviation_m: 5.7858358446812556e-05
-    integrator_steps: 102
-  forward_sim_deviation_m: 5.7858358446812556e-05
-  periodicity_residual: 3.912461221666774e-08
-  dynamics_residual_N: 0.4733803448785707
+    pelvis_deviation_m: 2.3059147112737606e-07
+    swing_foot_deviation_m: 2.3936243014335426e-06
+    forward_sim_deviation_m: 2.3936243014335426e-06
+    integrator_steps: 108
+  forward_sim_deviation_m: 2.3936243014335426e-06
+  periodicity_residual: 4.438623690816712e-09
+  dynamics_residual_N: 0.09758939454302151
   pair:
-    periodicity_a_to_b: 3.912461221666774e-08
-    periodicity_b_to_a: 2.128726150907312e-08
-    average_sagittal_velocity_mps: 0.5999999999999992
-    average_lateral_velocity_mps: -0.3000000000000019
-    average_sagittal_velocity_error_mps: 7.771561172376096e-16
-    average_lateral_velocity_error_mps: 1.887379141862766e-15
+    periodicity_a_to_b: 4.438623690816712e-09
+    periodicity_b_to_a: 4.392251007345749e-09
+    average_sagittal_velocity_mps: 0.5999999999999996
+    average_lateral_velocity_mps: -0.3
+    average_sagittal_velocity_error_mps: 3.3306690738754696e-16
+    average_lateral_velocity_error_mps: 0.0
 initial_guess: warm-primal-dual
 partner: gait_p0_60_vy_p0_30_h_m0_05
 step_cost:
-  total: 4345.076569132781
-  torque: 4170.971236748201
-  posture: 174.10533238457958
-problem_key: 793bdf3279a24f14
+  total: 4330.108215375314
+  torque: 4151.748604162847
+  posture: 178.35961121246692
+problem_key: 021fdb14aa444108

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.3
   step_height_m: 0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 12
-solve_time_s: 9.10932137099735
-dynamics_time_s: 2.420473648016923
+iterations: 18
+solve_time_s: 5.822485058000893
+dynamics_time_s: 1.3588797730626538
 cost:
-  total: 4397.510281827479
-  torque: 4234.037119306438
-  posture: 163.47316252104147
+  total: 4383.908077224292
+  torque: 4214.269254834683
+  posture: 169.63882238960895
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.921218357043731e-06
-    stance_foot_height_m: 1.2954809611720464e-06
-    rod_closure_m: 2.0682799917182138e-10
-    friction_cone_N: 6.962897186846948e-07
+    stance_foot_drift_m: 9.192278727782055e-08
+    stance_foot_height_m: 9.192345153119508e-08
+    rod_closure_m: 7.186284900484452e-11
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.1675573038998615e-05
-    average_torso_yaw_rad: 4.5501810820819215e-07
+    swing_foot_pitch_rad: 1.1339264826352351e-07
+    average_torso_yaw_rad: 3.6669093121427694e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.2963270594415884e-10
-    touchdown_foot_height_m: 2.053980596716798e-11
-    impact_velocity_xy_mps: 2.3699930906673217e-11
+    touchdown_foot_pitch_rad: 4.665914888113405e-13
+    touchdown_foot_height_m: 5.669145708431245e-13
+    impact_velocity_xy_mps: 1.6610490760626817e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 5.857536677922326e-13
-  worst_violation: 1.1675573038998615e-05
+    unit_quaternion: 1.4921397450962104e-13
+  worst_violation: 3.6669093121427694e-07
   forward_simulation:
-    pelvis_deviation_m: 1.2327182326392481e-05
-    swing_foot_deviation_m: 7.903281938307379e-05
-    forward_sim_deviation_m: 7.903281938307379e-05
-    integrator_steps: 101
-  forward_sim_deviation_m: 7.903281938307379e-05
-  periodicity_residual: 3.1741370865034924e-08
-  dynamics_residual_N: 0.6025162509591624
+    pelvis_deviation_m: 2.6723139413667667e-07
+    swing_foot_deviation_m: 4.020204561647475e-06
+    forward_sim_deviation_m: 4.020204561647475e-06
+    integrator_steps: 110
+  forward_sim_deviation_m: 4.020204561647475e-06
+  periodicity_residual: 4.039477641271105e-09
+  dynamics_residual_N: 0.07667966147802119
   pair:
-    periodicity_a_to_b: 3.1741370865034924e-08
-    periodicity_b_to_a: 1.9213097335324392e-08
-    average_sagittal_velocity_mps: 0.5999999999999914
-    average_lateral_velocity_mps: -0.30000000000000315
-    average_sagittal_velocity_error_mps: 8.548717289613705e-15
-    average_lateral_velocity_error_mps: 3.164135620181696e-15
+    periodicity_a_to_b: 3.880362697827877e-09
+    periodicity_b_to_a: 4.039477641271105e-09
+    average_sagittal_velocity_mps: 0.5999999999999989
+    average_lateral_velocity_mps: -0.30000000000000027
+    average_sagittal_velocity_error_mps: 1.1102230246251565e-15
+    average_lateral_velocity_error_mps: 2.7755575615628914e-16
 initial_guess: warm-primal-dual
 partner: gait_p0_60_vy_p0_30_h_p0_05
 step_cost:
-  total: 4347.02978226622
-  torque: 4180.294937463107
-  posture: 166.73484480311222
-problem_key: f9734575162f2488
+  total: 4335.744764601079
+  torque: 4162.738819961012
+  posture: 173.005944640066
+problem_key: 992c76febe7d4ad4

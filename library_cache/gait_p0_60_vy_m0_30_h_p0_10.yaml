@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.3
   step_height_m: 0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 9
-solve_time_s: 6.490927077000379
-dynamics_time_s: 1.819040907015733
+iterations: 17
+solve_time_s: 6.3856972720022895
+dynamics_time_s: 1.6431211919843918
 cost:
-  total: 4834.21935657024
-  torque: 4666.932422427699
-  posture: 167.28693414254178
+  total: 4816.360504758696
+  torque: 4642.901933232535
+  posture: 173.45857152616082
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 3.268085234583995e-06
-    stance_foot_height_m: 2.0918878517739437e-06
-    rod_closure_m: 2.7230884214191065e-10
-    friction_cone_N: 3.2330452726212043e-07
+    stance_foot_drift_m: 9.82165915888733e-08
+    stance_foot_height_m: 9.821662926012831e-08
+    rod_closure_m: 1.0862377664011547e-10
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.183232781002551e-05
-    average_torso_yaw_rad: 4.805108868688023e-07
+    swing_foot_pitch_rad: 1.143172895694156e-07
+    average_torso_yaw_rad: 3.9934083799313125e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 9.46131209712427e-11
-    touchdown_foot_height_m: 8.454598132701108e-12
-    impact_velocity_xy_mps: 5.709774250628463e-10
+    touchdown_foot_pitch_rad: 3.7174546993973085e-13
+    touchdown_foot_height_m: 6.780548345020065e-13
+    impact_velocity_xy_mps: 1.5323731866745405e-12
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 6.780798145200606e-12
-  worst_violation: 1.183232781002551e-05
+    unit_quaternion: 1.5543122344752192e-15
+  worst_violation: 3.9934083799313125e-07
   forward_simulation:
-    pelvis_deviation_m: 1.6160211061767443e-05
-    swing_foot_deviation_m: 0.00011385839705695187
-    forward_sim_deviation_m: 0.00011385839705695187
-    integrator_steps: 102
-  forward_sim_deviation_m: 0.00011385839705695187
-  periodicity_residual: 2.1129275662445934e-08
-  dynamics_residual_N: 0.6580720915595535
+    pelvis_deviation_m: 3.1472066700495635e-07
+    swing_foot_deviation_m: 5.051775110724015e-06
+    forward_sim_deviation_m: 5.051775110724015e-06
+    integrator_steps: 112
+  forward_sim_deviation_m: 5.051775110724015e-06
+  periodicity_residual: 3.74733932773097e-09
+  dynamics_residual_N: 0.10047637185658687
   pair:
-    periodicity_a_to_b: 2.1129275662445934e-08
-    periodicity_b_to_a: 1.6505675493050376e-08
-    average_sagittal_velocity_mps: 0.600000000000005
-    average_lateral_velocity_mps: -0.29999999999999966
-    average_sagittal_velocity_error_mps: 4.9960036108132044e-15
-    average_lateral_velocity_error_mps: 3.3306690738754696e-16
+    periodicity_a_to_b: 3.371902757010048e-09
+    periodicity_b_to_a: 3.74733932773097e-09
+    average_sagittal_velocity_mps: 0.5999999999999998
+    average_lateral_velocity_mps: -0.3
+    average_sagittal_velocity_error_mps: 2.220446049250313e-16
+    average_lateral_velocity_error_mps: 0.0
 initial_guess: warm-primal-dual
 partner: gait_p0_60_vy_p0_30_h_p0_10
 step_cost:
-  total: 4775.079823523665
-  torque: 4605.1831061402245
-  posture: 169.89671738344114
-problem_key: 4e071713dc5657f6
+  total: 4760.563114795443
+  torque: 4584.408350502879
+  posture: 176.1547642925637
+problem_key: f5e2abcdd4ea2961

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.1
   step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 14
-solve_time_s: 11.18688524600293
-dynamics_time_s: 3.049852511023346
+iterations: 16
+solve_time_s: 3.7302481480001006
+dynamics_time_s: 0.8383392070172704
 cost:
-  total: 3861.0198185051986
-  torque: 3731.430290963231
-  posture: 129.58952754196736
+  total: 3853.940980449617
+  torque: 3721.8592839898174
+  posture: 132.08169645980007
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.084272249111563e-06
-    stance_foot_height_m: 7.253039516763593e-07
-    rod_closure_m: 1.1793976906204762e-10
+    stance_foot_drift_m: 9.968817696326404e-08
+    stance_foot_height_m: 7.638637438550644e-08
+    rod_closure_m: 5.4541482441550215e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.36666508455308e-06
-    average_torso_yaw_rad: 5.034166114558421e-07
+    swing_foot_pitch_rad: 2.1091991248826284e-07
+    average_torso_yaw_rad: 4.45906290023456e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 2.0647150792748493e-11
-    touchdown_foot_height_m: 8.855298438970038e-12
-    impact_velocity_xy_mps: 4.778335505051245e-10
+    touchdown_foot_pitch_rad: 2.567287582963489e-13
+    touchdown_foot_height_m: 2.918984498556654e-13
+    impact_velocity_xy_mps: 1.2704551928706398e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 1.6783463507863416e-11
-  worst_violation: 9.36666508455308e-06
+    unit_quaternion: 3.4572344986827375e-13
+  worst_violation: 4.45906290023456e-07
   forward_simulation:
-    pelvis_deviation_m: 6.989410978928541e-06
-    swing_foot_deviation_m: 3.272679459631285e-05
-    forward_sim_deviation_m: 3.272679459631285e-05
+    pelvis_deviation_m: 5.154367980846302e-07
+    swing_foot_deviation_m: 1.0467592971628054e-05
+    forward_sim_deviation_m: 1.0467592971628054e-05
     integrator_steps: 101
-  forward_sim_deviation_m: 3.272679459631285e-05
-  periodicity_residual: 2.5906419898191757e-08
-  dynamics_residual_N: 0.3828217909694569
+  forward_sim_deviation_m: 1.0467592971628054e-05
+  periodicity_residual: 4.372750606052023e-09
+  dynamics_residual_N: 0.16806945332764656
   pair:
-    periodicity_a_to_b: 2.2105361319191275e-08
-    periodicity_b_to_a: 2.5906419898191757e-08
-    average_sagittal_velocity_mps: 0.5999999999999922
-    average_lateral_velocity_mps: 0.09999999999999847
-    average_sagittal_velocity_error_mps: 7.771561172376096e-15
-    average_lateral_velocity_error_mps: 1.5404344466674047e-15
+    periodicity_a_to_b: 4.362189054418764e-09
+    periodicity_b_to_a: 4.372750606052023e-09
+    average_sagittal_velocity_mps: 0.5999999999999993
+    average_lateral_velocity_mps: 0.09999999999999991
+    average_sagittal_velocity_error_mps: 6.661338147750939e-16
+    average_lateral_velocity_error_mps: 9.71445146547012e-17
 initial_guess: warm-primal-dual from one step
 partner: gait_p0_60_vy_m0_10
 step_cost:
-  total: 3858.193367968509
-  torque: 3730.598665610804
-  posture: 127.59470235770482
-problem_key: 4caebd2d5384c2c0
+  total: 3855.9200966002777
+  torque: 3725.3957103323473
+  posture: 130.52438626793025
+problem_key: 433218691ed3f047

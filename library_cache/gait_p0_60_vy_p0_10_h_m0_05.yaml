@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.1
   step_height_m: -0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 11
-solve_time_s: 10.82083261400112
-dynamics_time_s: 3.2232081510373973
+iterations: 13
+solve_time_s: 3.5065983570020762
+dynamics_time_s: 0.8157032360104495
 cost:
-  total: 4174.594988294829
-  torque: 4038.8166364178423
-  posture: 135.77835187698622
+  total: 4167.362049886466
+  torque: 4028.8629376970935
+  posture: 138.49911218937308
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.1221717316777244e-06
-    stance_foot_height_m: 7.406408401230968e-07
-    rod_closure_m: 1.1660294951809647e-10
+    stance_foot_drift_m: 1.1106860012266573e-07
+    stance_foot_height_m: 9.775502931436142e-08
+    rod_closure_m: 5.816025439031591e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.693859758825985e-06
-    average_torso_yaw_rad: 4.562317290732372e-07
+    swing_foot_pitch_rad: 1.9132622876028611e-07
+    average_torso_yaw_rad: 3.9247075698839624e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.3102714930047173e-11
-    touchdown_foot_height_m: 2.295920398243112e-12
-    impact_velocity_xy_mps: 6.837451438368447e-11
+    touchdown_foot_pitch_rad: 2.194348580907085e-12
+    touchdown_foot_height_m: 2.985667268973202e-13
+    impact_velocity_xy_mps: 1.1766497498566508e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 7.462919171530302e-13
-  worst_violation: 9.693859758825985e-06
+    unit_quaternion: 1.9984014443252818e-15
+  worst_violation: 3.9247075698839624e-07
   forward_simulation:
-    pelvis_deviation_m: 5.323499930223985e-06
-    swing_foot_deviation_m: 2.4416439523671034e-05
-    forward_sim_deviation_m: 2.4416439523671034e-05
-    integrator_steps: 101
-  forward_sim_deviation_m: 2.4416439523671034e-05
-  periodicity_residual: 2.454897907178122e-08
-  dynamics_residual_N: 0.37110382513240125
+    pelvis_deviation_m: 3.582105762951382e-07
+    swing_foot_deviation_m: 8.924833205224975e-06
+    forward_sim_deviation_m: 8.924833205224975e-06
+    integrator_steps: 105
+  forward_sim_deviation_m: 8.924833205224975e-06
+  periodicity_residual: 4.449990598232034e-09
+  dynamics_residual_N: 0.13062269085824774
   pair:
-    periodicity_a_to_b: 2.150833311453937e-08
-    periodicity_b_to_a: 2.454897907178122e-08
-    average_sagittal_velocity_mps: 0.6000000000000013
-    average_lateral_velocity_mps: 0.09999999999999998
-    average_sagittal_velocity_error_mps: 1.3322676295501878e-15
-    average_lateral_velocity_error_mps: 2.7755575615628914e-17
+    periodicity_a_to_b: 4.438394540784429e-09
+    periodicity_b_to_a: 4.449990598232034e-09
+    average_sagittal_velocity_mps: 0.6
+    average_lateral_velocity_mps: 0.10000000000000009
+    average_sagittal_velocity_error_mps: 0.0
+    average_lateral_velocity_error_mps: 8.326672684688674e-17
 initial_guess: warm-primal-dual from one step
 partner: gait_p0_60_vy_m0_10_h_m0_05
 step_cost:
-  total: 4144.095486651566
-  torque: 4010.9596784853034
-  posture: 133.13580816626214
-problem_key: f63990f94df33d74
+  total: 4138.290358863604
+  torque: 4002.1304202760034
+  posture: 136.15993858760064
+problem_key: 7764fb122e665f5c

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.1
   step_height_m: -0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 11
-solve_time_s: 11.003021381999133
-dynamics_time_s: 3.216646919012419
+iterations: 17
+solve_time_s: 5.417887937001069
+dynamics_time_s: 1.3771362339684856
 cost:
-  total: 4477.371177351901
-  torque: 4339.819340994976
-  posture: 137.55183635692356
+  total: 4469.716959929965
+  torque: 4329.174256482646
+  posture: 140.54270344731907
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.0595338470486e-06
-    stance_foot_height_m: 1.1980188075536025e-06
-    rod_closure_m: 1.3487422290126005e-10
+    stance_foot_drift_m: 1.1768682355028925e-07
+    stance_foot_height_m: 1.1568546065543472e-07
+    rod_closure_m: 8.97876217820226e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.0004951943044214e-05
-    average_torso_yaw_rad: 4.2765748835878886e-07
+    swing_foot_pitch_rad: 1.6829585046253362e-07
+    average_torso_yaw_rad: 3.6658899652203605e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.9772928301689444e-10
-    touchdown_foot_height_m: 2.0015281099183824e-11
-    impact_velocity_xy_mps: 6.340816760541657e-11
+    touchdown_foot_pitch_rad: 2.2088301039227163e-12
+    touchdown_foot_height_m: 3.2124303217528904e-13
+    impact_velocity_xy_mps: 1.1872548083546874e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 1.5520917884259688e-12
-  worst_violation: 1.0004951943044214e-05
+    unit_quaternion: 1.7763568394002505e-15
+  worst_violation: 3.6658899652203605e-07
   forward_simulation:
-    pelvis_deviation_m: 4.837847381863113e-06
-    swing_foot_deviation_m: 1.9941157386869617e-05
-    forward_sim_deviation_m: 1.9941157386869617e-05
-    integrator_steps: 102
-  forward_sim_deviation_m: 1.9941157386869617e-05
-  periodicity_residual: 2.3451044439681823e-08
-  dynamics_residual_N: 0.37145779921982225
+    pelvis_deviation_m: 3.222689627717829e-07
+    swing_foot_deviation_m: 7.472891974228815e-06
+    forward_sim_deviation_m: 7.472891974228815e-06
+    integrator_steps: 105
+  forward_sim_deviation_m: 7.472891974228815e-06
+  periodicity_residual: 4.453566848638957e-09
+  dynamics_residual_N: 0.10711882519585103
   pair:
-    periodicity_a_to_b: 2.0632237918150054e-08
-    periodicity_b_to_a: 2.3451044439681823e-08
-    average_sagittal_velocity_mps: 0.6000000000000002
-    average_lateral_velocity_mps: 0.09999999999999763
-    average_sagittal_velocity_error_mps: 2.220446049250313e-16
-    average_lateral_velocity_error_mps: 2.373101715136272e-15
+    periodicity_a_to_b: 4.432193057013478e-09
+    periodicity_b_to_a: 4.453566848638957e-09
+    average_sagittal_velocity_mps: 0.6
+    average_lateral_velocity_mps: 0.10000000000000005
+    average_sagittal_velocity_error_mps: 0.0
+    average_lateral_velocity_error_mps: 4.163336342344337e-17
 initial_guess: warm-primal-dual from one step
 partner: gait_p0_60_vy_m0_10_h_m0_10
 step_cost:
-  total: 4446.13264794354
-  torque: 4311.597845675703
-  posture: 134.5348022678373
-problem_key: 43b341297e00bc9a
+  total: 4440.129911117055
+  torque: 4302.286324765766
+  posture: 137.84358635128862
+problem_key: c7ee127b19353929

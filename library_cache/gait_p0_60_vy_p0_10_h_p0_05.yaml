@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.1
   step_height_m: 0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 11
-solve_time_s: 3.975899994999054
-dynamics_time_s: 1.079582035970816
+iterations: 15
+solve_time_s: 4.312752295998507
+dynamics_time_s: 0.9481082530182903
 cost:
-  total: 4303.979185541269
-  torque: 4168.361784705437
-  posture: 135.61740083583206
+  total: 4293.529312914647
+  torque: 4155.044456389565
+  posture: 138.48485652508202
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.305536657934426e-06
-    stance_foot_height_m: 9.52444471589986e-07
-    rod_closure_m: 1.965361207112437e-10
+    stance_foot_drift_m: 1.6529556697009173e-07
+    stance_foot_height_m: 9.740874902519625e-08
+    rod_closure_m: 9.539569134631165e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.1141177976541406e-05
-    average_torso_yaw_rad: 5.153832804830668e-07
+    swing_foot_pitch_rad: 2.1796010736894534e-07
+    average_torso_yaw_rad: 4.5010167278535483e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 3.272378616209194e-11
-    touchdown_foot_height_m: 9.39606725758324e-12
-    impact_velocity_xy_mps: 3.04023028974143e-10
+    touchdown_foot_pitch_rad: 2.328581159628902e-13
+    touchdown_foot_height_m: 2.4148044674987545e-13
+    impact_velocity_xy_mps: 1.3655803267689781e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 4.8119286333303535e-12
-  worst_violation: 1.1141177976541406e-05
+    unit_quaternion: 2.220446049250313e-15
+  worst_violation: 4.5010167278535483e-07
   forward_simulation:
-    pelvis_deviation_m: 9.51230296276243e-06
-    swing_foot_deviation_m: 3.82445637402064e-05
-    forward_sim_deviation_m: 3.82445637402064e-05
-    integrator_steps: 101
-  forward_sim_deviation_m: 3.82445637402064e-05
-  periodicity_residual: 2.2366868801526607e-08
-  dynamics_residual_N: 0.394277315065656
+    pelvis_deviation_m: 6.170853223543468e-07
+    swing_foot_deviation_m: 1.0613241875708837e-05
+    forward_sim_deviation_m: 1.0613241875708837e-05
+    integrator_steps: 103
+  forward_sim_deviation_m: 1.0613241875708837e-05
+  periodicity_residual: 4.007704834663173e-09
+  dynamics_residual_N: 0.172736274950676
   pair:
-    periodicity_a_to_b: 1.993545861722623e-08
-    periodicity_b_to_a: 2.2366868801526607e-08
-    average_sagittal_velocity_mps: 0.6000000000000018
-    average_lateral_velocity_mps: 0.10000000000000633
-    average_sagittal_velocity_error_mps: 1.7763568394002505e-15
-    average_lateral_velocity_error_mps: 6.328271240363392e-15
+    periodicity_a_to_b: 4.007704834663173e-09
+    periodicity_b_to_a: 3.955484384476904e-09
+    average_sagittal_velocity_mps: 0.6
+    average_lateral_velocity_mps: 0.10000000000000002
+    average_sagittal_velocity_error_mps: 0.0
+    average_lateral_velocity_error_mps: 1.3877787807814457e-17
 initial_guess: warm-primal-dual from one step
 partner: gait_p0_60_vy_m0_10_h_p0_05
 step_cost:
-  total: 4311.87983056402
-  torque: 4178.398506849549
-  posture: 133.48132371447062
-problem_key: 787ee16c11ca4154
+  total: 4302.5665121695065
+  torque: 4165.822693585502
+  posture: 136.74381858400474
+problem_key: 4e2468c5ef9403bc

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.2
   step_height_m: -0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 12
-solve_time_s: 5.462989747997199
-dynamics_time_s: 1.5705932070486597
+iterations: 15
+solve_time_s: 3.6020464960020036
+dynamics_time_s: 0.8571168539783685
 cost:
-  total: 4206.913578592439
-  torque: 4059.9168349647302
-  posture: 146.99674362770884
+  total: 4198.632330033764
+  torque: 4048.09673960341
+  posture: 150.53559043035466
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.5380201213870413e-06
-    stance_foot_height_m: 7.809262787608628e-07
-    rod_closure_m: 1.1767153917929818e-10
+    stance_foot_drift_m: 1.602544344170287e-07
+    stance_foot_height_m: 1.0449464579037615e-07
+    rod_closure_m: 6.290334919611951e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.546802684744474e-06
-    average_torso_yaw_rad: 4.230038337931386e-07
+    swing_foot_pitch_rad: 2.156543126470751e-07
+    average_torso_yaw_rad: 3.573519902449855e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 4.5022617427156005e-11
-    touchdown_foot_height_m: 4.682275400735847e-12
-    impact_velocity_xy_mps: 5.211345244227061e-12
+    touchdown_foot_pitch_rad: 5.546542668198587e-12
+    touchdown_foot_height_m: 7.281952818516402e-13
+    impact_velocity_xy_mps: 1.2083154789233053e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 5.595524044110789e-14
-  worst_violation: 9.546802684744474e-06
+    unit_quaternion: 3.552713678800501e-14
+  worst_violation: 3.573519902449855e-07
   forward_simulation:
-    pelvis_deviation_m: 4.820935506332211e-06
-    swing_foot_deviation_m: 3.2453597543500814e-05
-    forward_sim_deviation_m: 3.2453597543500814e-05
-    integrator_steps: 100
-  forward_sim_deviation_m: 3.2453597543500814e-05
-  periodicity_residual: 2.8893115011641157e-08
-  dynamics_residual_N: 0.39562531036009574
+    pelvis_deviation_m: 7.128313778914379e-07
+    swing_foot_deviation_m: 1.360458515542135e-05
+    forward_sim_deviation_m: 1.360458515542135e-05
+    integrator_steps: 104
+  forward_sim_deviation_m: 1.360458515542135e-05
+  periodicity_residual: 4.4476942129278996e-09
+  dynamics_residual_N: 0.1665361127086733
   pair:
-    periodicity_a_to_b: 2.1157764873436236e-08
-    periodicity_b_to_a: 2.8893115011641157e-08
-    average_sagittal_velocity_mps: 0.6
-    average_lateral_velocity_mps: 0.20000000000000023
-    average_sagittal_velocity_error_mps: 0.0
-    average_lateral_velocity_error_mps: 2.220446049250313e-16
+    periodicity_a_to_b: 4.421474519844537e-09
+    periodicity_b_to_a: 4.4476942129278996e-09
+    average_sagittal_velocity_mps: 0.6000000000000001
+    average_lateral_velocity_mps: 0.1999999999999999
+    average_sagittal_velocity_error_mps: 1.1102230246251565e-16
+    average_lateral_velocity_error_mps: 1.1102230246251565e-16
 initial_guess: warm-primal-dual
 partner: gait_p0_60_vy_m0_20_h_m0_05
 step_cost:
-  total: 4147.652247938621
-  torque: 4005.840746601658
-  posture: 141.811501336963
-problem_key: ee1080be718186c9
+  total: 4142.304187634534
+  torque: 3996.4571739162666
+  posture: 145.84701371826768
+problem_key: 4308ea9bae844cdf

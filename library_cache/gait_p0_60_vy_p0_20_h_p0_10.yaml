@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.2
   step_height_m: 0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 10
-solve_time_s: 7.8994212269972195
-dynamics_time_s: 1.987896788996295
+iterations: 20
+solve_time_s: 5.3967405630028225
+dynamics_time_s: 1.4389752649949514
 cost:
-  total: 4773.962261548675
-  torque: 4624.439407823752
-  posture: 149.52285372492335
+  total: 4758.123935690816
+  torque: 4603.22461359469
+  posture: 154.89932209612675
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 3.087282814992487e-06
-    stance_foot_height_m: 1.6329199653900006e-06
-    rod_closure_m: 2.952282862622724e-10
+    stance_foot_drift_m: 1.7463546957141585e-07
+    stance_foot_height_m: 1.5392625517945957e-07
+    rod_closure_m: 1.9304735587866162e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.2068148434561773e-05
-    average_torso_yaw_rad: 4.983857934269705e-07
+    swing_foot_pitch_rad: 1.919069887174656e-07
+    average_torso_yaw_rad: 4.228067083987888e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.2426260710720848e-11
-    touchdown_foot_height_m: 1.0945411244023262e-12
-    impact_velocity_xy_mps: 4.475957148322718e-12
+    touchdown_foot_pitch_rad: 7.898158997679274e-12
+    touchdown_foot_height_m: 8.171102683363074e-13
+    impact_velocity_xy_mps: 2.062450687664863e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 2.020605904817785e-14
-  worst_violation: 1.2068148434561773e-05
+    unit_quaternion: 4.063416270128073e-14
+  worst_violation: 4.228067083987888e-07
   forward_simulation:
-    pelvis_deviation_m: 1.226483908658918e-05
-    swing_foot_deviation_m: 5.041181406684032e-05
-    forward_sim_deviation_m: 5.041181406684032e-05
-    integrator_steps: 101
-  forward_sim_deviation_m: 5.041181406684032e-05
-  periodicity_residual: 1.95344900255634e-08
-  dynamics_residual_N: 0.38452521507673154
+    pelvis_deviation_m: 6.31983988083878e-07
+    swing_foot_deviation_m: 1.4876378744377747e-05
+    forward_sim_deviation_m: 1.4876378744377747e-05
+    integrator_steps: 105
+  forward_sim_deviation_m: 1.4876378744377747e-05
+  periodicity_residual: 3.796284619994594e-09
+  dynamics_residual_N: 0.14756389292790928
   pair:
-    periodicity_a_to_b: 1.7202799185156437e-08
-    periodicity_b_to_a: 1.95344900255634e-08
-    average_sagittal_velocity_mps: 0.6000000000000003
-    average_lateral_velocity_mps: 0.19999999999999984
-    average_sagittal_velocity_error_mps: 3.3306690738754696e-16
-    average_lateral_velocity_error_mps: 1.6653345369377348e-16
+    periodicity_a_to_b: 3.796284619994594e-09
+    periodicity_b_to_a: 3.466989362266304e-09
+    average_sagittal_velocity_mps: 0.5999999999999998
+    average_lateral_velocity_mps: 0.2000000000000002
+    average_sagittal_velocity_error_mps: 2.220446049250313e-16
+    average_lateral_velocity_error_mps: 1.942890293094024e-16
 initial_guess: warm-primal-dual
 partner: gait_p0_60_vy_m0_20_h_p0_10
 step_cost:
-  total: 4800.858565796792
-  torque: 4654.6992095280075
-  posture: 146.15935626878493
-problem_key: cd376604aed4be15
+  total: 4784.123464884091
+  torque: 4632.494949694652
+  posture: 151.62851518943924
+problem_key: ff41f95e3ddff4fd

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.3
   step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -44,18 +46,18 @@ solver_status: Algorithm terminated successfully at a locally optimal point, sat
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
 iterations: 15
-solve_time_s: 11.031040298003063
-dynamics_time_s: 3.501397621985234
+solve_time_s: 4.863760530999571
+dynamics_time_s: 1.100533388009353
 cost:
-  total: 3950.4630616294653
-  torque: 3790.4941495062076
-  posture: 159.968912123258
+  total: 3940.2527071153763
+  torque: 3775.774636490808
+  posture: 164.4780706245686
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.891986634626087e-06
-    stance_foot_height_m: 5.84109300531821e-07
-    rod_closure_m: 1.290253459629298e-10
+    stance_foot_drift_m: 1.9379234449112825e-07
+    stance_foot_height_m: 1.8396514774726702e-07
+    rod_closure_m: 1.0178902165591808e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.085601182734864e-06
-    average_torso_yaw_rad: 4.11362891126945e-07
+    swing_foot_pitch_rad: 2.2091286429067666e-07
+    average_torso_yaw_rad: 3.4647007773197513e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 6.955785822758215e-12
-    touchdown_foot_height_m: 7.777528621133456e-13
-    impact_velocity_xy_mps: 1.165657549867874e-12
+    touchdown_foot_pitch_rad: 3.0761301087050515e-13
+    touchdown_foot_height_m: 2.8400892748692286e-14
+    impact_velocity_xy_mps: 1.0474817058658478e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 1.9317880628477724e-14
-  worst_violation: 9.085601182734864e-06
+    unit_quaternion: 3.3306690738754696e-14
+  worst_violation: 3.4647007773197513e-07
   forward_simulation:
-    pelvis_deviation_m: 6.911778587467687e-06
-    swing_foot_deviation_m: 5.8304144050943784e-05
-    forward_sim_deviation_m: 5.8304144050943784e-05
-    integrator_steps: 101
-  forward_sim_deviation_m: 5.8304144050943784e-05
-  periodicity_residual: 5.873282438173533e-08
-  dynamics_residual_N: 0.466738683821049
+    pelvis_deviation_m: 1.514960669892293e-06
+    swing_foot_deviation_m: 3.382043286740751e-05
+    forward_sim_deviation_m: 3.382043286740751e-05
+    integrator_steps: 100
+  forward_sim_deviation_m: 3.382043286740751e-05
+  periodicity_residual: 4.27543200842706e-09
+  dynamics_residual_N: 0.30217662326162653
   pair:
-    periodicity_a_to_b: 2.253320663392344e-08
-    periodicity_b_to_a: 5.873282438173533e-08
-    average_sagittal_velocity_mps: 0.5999999999999996
-    average_lateral_velocity_mps: 0.2999999999999999
-    average_sagittal_velocity_error_mps: 3.3306690738754696e-16
-    average_lateral_velocity_error_mps: 1.1102230246251565e-16
+    periodicity_a_to_b: 4.235719996970033e-09
+    periodicity_b_to_a: 4.27543200842706e-09
+    average_sagittal_velocity_mps: 0.5999999999999998
+    average_lateral_velocity_mps: 0.3
+    average_sagittal_velocity_error_mps: 2.220446049250313e-16
+    average_lateral_velocity_error_mps: 0.0
 initial_guess: warm-primal-dual
 partner: gait_p0_60_vy_m0_30
 step_cost:
-  total: 3985.1680202067196
-  torque: 3829.400494548793
-  posture: 155.76752565792634
-problem_key: 760036c189949c5f
+  total: 3974.7419200458867
+  torque: 3814.1857024605465
+  posture: 160.55621758534014
+problem_key: e6b820719b45aee6

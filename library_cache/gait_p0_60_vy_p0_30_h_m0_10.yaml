@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.3
   step_height_m: -0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 13
-solve_time_s: 10.7987799659968
-dynamics_time_s: 2.912003890982305
+iterations: 16
+solve_time_s: 4.214849051000783
+dynamics_time_s: 1.082263245996728
 cost:
-  total: 4562.426726806067
-  torque: 4392.524251881893
-  posture: 169.90247492417382
+  total: 4551.575615038519
+  torque: 4376.490023913553
+  posture: 175.08559112496647
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.993477090512675e-06
-    stance_foot_height_m: 1.3677422687763396e-06
-    rod_closure_m: 1.363630319772824e-10
+    stance_foot_drift_m: 1.929287111596123e-07
+    stance_foot_height_m: 1.2971002103651097e-07
+    rod_closure_m: 1.0042744413851779e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.650804147133887e-06
-    average_torso_yaw_rad: 3.6167996541832705e-07
+    swing_foot_pitch_rad: 2.1806738856023418e-07
+    average_torso_yaw_rad: 2.97089067082066e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 3.089099824372898e-12
-    touchdown_foot_height_m: 8.038847365554602e-13
-    impact_velocity_xy_mps: 3.138840576344393e-11
+    touchdown_foot_pitch_rad: 2.3228522054688707e-12
+    touchdown_foot_height_m: 3.366334988541553e-13
+    impact_velocity_xy_mps: 1.2943125737852057e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 4.3720582709738665e-13
-  worst_violation: 9.650804147133887e-06
+    unit_quaternion: 6.084022174945858e-14
+  worst_violation: 2.97089067082066e-07
   forward_simulation:
-    pelvis_deviation_m: 4.011789194855094e-06
-    swing_foot_deviation_m: 4.529283940765844e-05
-    forward_sim_deviation_m: 4.529283940765844e-05
-    integrator_steps: 101
-  forward_sim_deviation_m: 4.529283940765844e-05
-  periodicity_residual: 3.6477250109356874e-08
-  dynamics_residual_N: 0.40533217520293974
+    pelvis_deviation_m: 7.658972705077134e-07
+    swing_foot_deviation_m: 1.6643805299898654e-05
+    forward_sim_deviation_m: 1.6643805299898654e-05
+    integrator_steps: 103
+  forward_sim_deviation_m: 1.6643805299898654e-05
+  periodicity_residual: 4.442913370539259e-09
+  dynamics_residual_N: 0.2148816264216986
   pair:
-    periodicity_a_to_b: 2.0056968974557776e-08
-    periodicity_b_to_a: 3.6477250109356874e-08
-    average_sagittal_velocity_mps: 0.6000000000000009
-    average_lateral_velocity_mps: 0.29999999999999766
-    average_sagittal_velocity_error_mps: 8.881784197001252e-16
-    average_lateral_velocity_error_mps: 2.3314683517128287e-15
+    periodicity_a_to_b: 4.372747053338344e-09
+    periodicity_b_to_a: 4.442913370539259e-09
+    average_sagittal_velocity_mps: 0.5999999999999996
+    average_lateral_velocity_mps: 0.3
+    average_sagittal_velocity_error_mps: 3.3306690738754696e-16
+    average_lateral_velocity_error_mps: 0.0
 initial_guess: warm-primal-dual
 partner: gait_p0_60_vy_m0_30_h_m0_10
 step_cost:
-  total: 4475.784615305772
-  torque: 4314.689492846811
-  posture: 161.09512245896065
-problem_key: bd29a2e2a026880c
+  total: 4470.209570439969
+  torque: 4303.276908419696
+  posture: 166.93266202027255
+problem_key: a8acc63b1c7d9483

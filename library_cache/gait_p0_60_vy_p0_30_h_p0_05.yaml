@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.3
   step_height_m: 0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 12
-solve_time_s: 9.191573398995388
-dynamics_time_s: 2.4841909799870336
+iterations: 17
+solve_time_s: 4.5278801239983295
+dynamics_time_s: 1.1461173989955569
 cost:
-  total: 4397.510281827968
-  torque: 4234.037119422228
-  posture: 163.4731624057415
+  total: 4383.908078245042
+  torque: 4214.269252129606
+  posture: 169.63882611543664
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 3.476470999574932e-06
-    stance_foot_height_m: 1.0520705401792507e-06
-    rod_closure_m: 2.0697932257007778e-10
+    stance_foot_drift_m: 1.9497989113548275e-07
+    stance_foot_height_m: 1.949801710782184e-07
+    rod_closure_m: 1.4944490089874307e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.0996365712621806e-05
-    average_torso_yaw_rad: 4.5123117414867103e-07
+    swing_foot_pitch_rad: 2.0183009760639783e-07
+    average_torso_yaw_rad: 3.677138149245189e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.5289544258619228e-12
-    touchdown_foot_height_m: 1.1300849145357006e-11
-    impact_velocity_xy_mps: 4.426718713812505e-11
+    touchdown_foot_pitch_rad: 7.736196689446756e-12
+    touchdown_foot_height_m: 8.804068585277491e-13
+    impact_velocity_xy_mps: 1.7532566978090136e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 1.6027845717303535e-11
-  worst_violation: 1.0996365712621806e-05
+    unit_quaternion: 2.0028423364237824e-13
+  worst_violation: 3.677138149245189e-07
   forward_simulation:
-    pelvis_deviation_m: 9.94142066022535e-06
-    swing_foot_deviation_m: 8.00497252268641e-05
-    forward_sim_deviation_m: 8.00497252268641e-05
-    integrator_steps: 101
-  forward_sim_deviation_m: 8.00497252268641e-05
-  periodicity_residual: 3.17413744177486e-08
-  dynamics_residual_N: 0.4740777240113907
+    pelvis_deviation_m: 1.52365968121648e-06
+    swing_foot_deviation_m: 3.828949595120306e-05
+    forward_sim_deviation_m: 3.828949595120306e-05
+    integrator_steps: 103
+  forward_sim_deviation_m: 3.828949595120306e-05
+  periodicity_residual: 4.0395513600799404e-09
+  dynamics_residual_N: 0.25823362412317863
   pair:
-    periodicity_a_to_b: 1.9213096003056762e-08
-    periodicity_b_to_a: 3.17413744177486e-08
-    average_sagittal_velocity_mps: 0.5999999999999914
-    average_lateral_velocity_mps: 0.3000000000000032
-    average_sagittal_velocity_error_mps: 8.548717289613705e-15
-    average_lateral_velocity_error_mps: 3.219646771412954e-15
+    periodicity_a_to_b: 4.0395513600799404e-09
+    periodicity_b_to_a: 3.8804475188669585e-09
+    average_sagittal_velocity_mps: 0.5999999999999989
+    average_lateral_velocity_mps: 0.30000000000000027
+    average_sagittal_velocity_error_mps: 1.1102230246251565e-15
+    average_lateral_velocity_error_mps: 2.7755575615628914e-16
 initial_guess: warm-primal-dual
 partner: gait_p0_60_vy_m0_30_h_p0_05
 step_cost:
-  total: 4447.990781617083
-  torque: 4287.779301528302
-  posture: 160.21148008878038
-problem_key: 3881e9505374ec25
+  total: 4432.071388965346
+  torque: 4265.799682728657
+  posture: 166.27170623668886
+problem_key: 81a698bf43466814

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.3
   step_height_m: 0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 9
-solve_time_s: 8.04042445399682
-dynamics_time_s: 2.007762094006466
+iterations: 17
+solve_time_s: 6.07916490000207
+dynamics_time_s: 1.5276120760463527
 cost:
-  total: 4834.219356571111
-  torque: 4666.932422660655
-  posture: 167.28693391045732
+  total: 4816.360505190098
+  torque: 4642.901934145929
+  posture: 173.45857104416945
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 3.9349916645531335e-06
-    stance_foot_height_m: 1.7260232301752332e-06
-    rod_closure_m: 2.9347757557474097e-10
-    friction_cone_N: 1.2654342229444098e-09
+    stance_foot_drift_m: 1.709645000153026e-07
+    stance_foot_height_m: 1.7096450044551403e-07
+    rod_closure_m: 2.2266932742098788e-10
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.2112769093768526e-05
-    average_torso_yaw_rad: 4.772637241857482e-07
+    swing_foot_pitch_rad: 2.128724956230203e-07
+    average_torso_yaw_rad: 4.001842425580687e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 7.707830409473833e-12
-    touchdown_foot_height_m: 4.1039116549512755e-12
-    impact_velocity_xy_mps: 3.5124254416443734e-11
+    touchdown_foot_pitch_rad: 5.17197250558273e-13
+    touchdown_foot_height_m: 1.0150214002635494e-13
+    impact_velocity_xy_mps: 2.2352266847332214e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 1.2401191185062999e-11
-  worst_violation: 1.2112769093768526e-05
+    unit_quaternion: 6.661338147750939e-15
+  worst_violation: 4.001842425580687e-07
   forward_simulation:
-    pelvis_deviation_m: 1.2950371276118022e-05
-    swing_foot_deviation_m: 0.00010643307323422577
-    forward_sim_deviation_m: 0.00010643307323422577
-    integrator_steps: 102
-  forward_sim_deviation_m: 0.00010643307323422577
-  periodicity_residual: 2.1129274330178305e-08
-  dynamics_residual_N: 0.43906302137593656
+    pelvis_deviation_m: 5.842504487265384e-07
+    swing_foot_deviation_m: 1.7974103832900697e-05
+    forward_sim_deviation_m: 1.7974103832900697e-05
+    integrator_steps: 104
+  forward_sim_deviation_m: 1.7974103832900697e-05
+  periodicity_residual: 3.747009813537261e-09
+  dynamics_residual_N: 0.17832514983243186
   pair:
-    periodicity_a_to_b: 1.6505672828515117e-08
-    periodicity_b_to_a: 2.1129274330178305e-08
-    average_sagittal_velocity_mps: 0.600000000000005
-    average_lateral_velocity_mps: 0.29999999999999966
-    average_sagittal_velocity_error_mps: 4.9960036108132044e-15
-    average_lateral_velocity_error_mps: 3.3306690738754696e-16
+    periodicity_a_to_b: 3.747009813537261e-09
+    periodicity_b_to_a: 3.371710022292973e-09
+    average_sagittal_velocity_mps: 0.5999999999999998
+    average_lateral_velocity_mps: 0.3
+    average_sagittal_velocity_error_mps: 2.220446049250313e-16
+    average_lateral_velocity_error_mps: 0.0
 initial_guess: warm-primal-dual
 partner: gait_p0_60_vy_m0_30_h_p0_10
 step_cost:
-  total: 4893.358889247513
-  torque: 4728.681738739181
-  posture: 164.67715050833178
-problem_key: dcae26ad88f077c6
+  total: 4872.157893306191
+  torque: 4701.395514805327
+  posture: 170.76237850086355
+problem_key: 89e12f2b7372be39

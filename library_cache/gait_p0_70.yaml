@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.0
   step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 10
-solve_time_s: 1.0787368150049588
-dynamics_time_s: 0.30586768702050904
+iterations: 12
+solve_time_s: 1.7244137110028532
+dynamics_time_s: 0.49714834106271155
 cost:
-  total: 3920.1139047755287
-  torque: 3792.113860621563
-  posture: 128.00004415396552
+  total: 3912.9481142501163
+  torque: 3782.6479845429544
+  posture: 130.30012970716183
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 1.989402430402354e-06
-    stance_foot_height_m: 9.267778467714205e-07
-    rod_closure_m: 1.1905654240251806e-10
+    stance_foot_drift_m: 1.2703333421293372e-07
+    stance_foot_height_m: 9.934575647546628e-08
+    rod_closure_m: 4.25464108388951e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,23 +67,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.526259909527924e-06
-    average_torso_yaw_rad: 5.545273941225635e-07
+    swing_foot_pitch_rad: 1.6243334590695515e-07
+    average_torso_yaw_rad: 4.949441446792935e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 4.0051237885982094e-11
-    touchdown_foot_height_m: 4.61415627928119e-12
-    impact_velocity_xy_mps: 1.3016848883495857e-12
+    touchdown_foot_pitch_rad: 2.8701384006884695e-11
+    touchdown_foot_height_m: 3.6074129794450016e-12
+    impact_velocity_xy_mps: 1.0539080242191745e-11
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 2.220446049250313e-16
-    unit_quaternion: 7.549516567451064e-15
-  worst_violation: 9.526259909527924e-06
+    average_sagittal_velocity_mps: 6.661338147750939e-16
+    unit_quaternion: 5.728750807065808e-14
+  worst_violation: 4.949441446792935e-07
   forward_simulation:
-    pelvis_deviation_m: 7.814492161085644e-06
-    swing_foot_deviation_m: 4.1522812986516405e-05
-    forward_sim_deviation_m: 4.1522812986516405e-05
+    pelvis_deviation_m: 5.116939020957305e-07
+    swing_foot_deviation_m: 8.46531819569206e-06
+    forward_sim_deviation_m: 8.46531819569206e-06
     integrator_steps: 101
-  forward_sim_deviation_m: 4.1522812986516405e-05
-  periodicity_residual: 2.4352869054666826e-08
-  dynamics_residual_N: 0.4886706956282332
+  forward_sim_deviation_m: 8.46531819569206e-06
+  periodicity_residual: 4.488453830830963e-09
+  dynamics_residual_N: 0.1317339549845684
 initial_guess: warm-primal-dual
-problem_key: a2b14db529a07f20
+problem_key: 608713f24468690d

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.0
   step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 9
-solve_time_s: 0.9628126399984467
-dynamics_time_s: 0.25995531700755237
+iterations: 12
+solve_time_s: 2.2099072100027115
+dynamics_time_s: 0.6480972349672811
 cost:
-  total: 4000.3029507964275
-  torque: 3870.451729568167
-  posture: 129.85122122826056
+  total: 3992.753192879158
+  torque: 3860.673305498562
+  posture: 132.07988738059592
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.139525371022688e-06
-    stance_foot_height_m: 1.042241475845973e-06
-    rod_closure_m: 1.2578849073463516e-10
-    friction_cone_N: 4.1259841503469335e-09
+    stance_foot_drift_m: 1.394971396728728e-07
+    stance_foot_height_m: 1.2871500928990365e-07
+    rod_closure_m: 5.119027424171918e-11
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,23 +67,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.51502240163293e-06
-    average_torso_yaw_rad: 5.905478697113692e-07
+    swing_foot_pitch_rad: 1.659942408212461e-07
+    average_torso_yaw_rad: 5.291395229563203e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 3.168115628937035e-11
-    touchdown_foot_height_m: 3.761525813050781e-12
-    impact_velocity_xy_mps: 8.760252722880835e-13
+    touchdown_foot_pitch_rad: 3.2935120915550835e-12
+    touchdown_foot_height_m: 5.38000199945543e-13
+    impact_velocity_xy_mps: 8.725658542062253e-12
     impact_velocity_z_mps: 0.0
     average_sagittal_velocity_mps: 1.1102230246251565e-16
-    unit_quaternion: 2.886579864025407e-15
-  worst_violation: 9.51502240163293e-06
+    unit_quaternion: 4.440892098500626e-16
+  worst_violation: 5.291395229563203e-07
   forward_simulation:
-    pelvis_deviation_m: 8.10540906295649e-06
-    swing_foot_deviation_m: 4.512994621706301e-05
-    forward_sim_deviation_m: 4.512994621706301e-05
-    integrator_steps: 101
-  forward_sim_deviation_m: 4.512994621706301e-05
-  periodicity_residual: 2.4950928878553214e-08
-  dynamics_residual_N: 0.5358388679199138
+    pelvis_deviation_m: 4.898382667157069e-07
+    swing_foot_deviation_m: 6.253288698606889e-06
+    forward_sim_deviation_m: 6.253288698606889e-06
+    integrator_steps: 99
+  forward_sim_deviation_m: 6.253288698606889e-06
+  periodicity_residual: 4.315038992785958e-09
+  dynamics_residual_N: 0.13358936442916125
 initial_guess: warm-primal-dual
-problem_key: f725eec18dd579d3
+problem_key: 68b0a1768cd4b3f5

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.0
   step_height_m: -0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 15
-solve_time_s: 2.5910143950022757
-dynamics_time_s: 0.9325144169706618
+iterations: 16
+solve_time_s: 2.1396611079981085
+dynamics_time_s: 0.6624184360116487
 cost:
-  total: 4301.169334382683
-  torque: 4166.467874717394
-  posture: 134.7014596652892
+  total: 4293.260304109547
+  torque: 4156.209604037136
+  posture: 137.050700072411
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.2225428620639698e-06
-    stance_foot_height_m: 8.022016470682347e-07
-    rod_closure_m: 1.3773271412276245e-10
-    friction_cone_N: 6.832878417703736e-09
+    stance_foot_drift_m: 1.2717761350977685e-07
+    stance_foot_height_m: 1.0014166169219907e-07
+    rod_closure_m: 6.415235009882281e-11
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,23 +67,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.92528169915561e-06
-    average_torso_yaw_rad: 5.234105913758894e-07
+    swing_foot_pitch_rad: 1.5878408652952097e-07
+    average_torso_yaw_rad: 4.425516442522169e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 2.4823916435045437e-10
-    touchdown_foot_height_m: 2.6032280497911842e-11
-    impact_velocity_xy_mps: 2.9648505872614805e-11
+    touchdown_foot_pitch_rad: 1.5698130086560255e-12
+    touchdown_foot_height_m: 3.9316466748928747e-13
+    impact_velocity_xy_mps: 8.119545400614436e-12
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 4.440892098500626e-16
-    unit_quaternion: 5.018208071305708e-13
-  worst_violation: 9.92528169915561e-06
+    average_sagittal_velocity_mps: 1.1102230246251565e-16
+    unit_quaternion: 2.220446049250313e-16
+  worst_violation: 4.425516442522169e-07
   forward_simulation:
-    pelvis_deviation_m: 6.365174210029195e-06
-    swing_foot_deviation_m: 3.436503521546312e-05
-    forward_sim_deviation_m: 3.436503521546312e-05
-    integrator_steps: 101
-  forward_sim_deviation_m: 3.436503521546312e-05
-  periodicity_residual: 2.597601578280262e-08
-  dynamics_residual_N: 0.4472922820280303
+    pelvis_deviation_m: 3.469094969521966e-07
+    swing_foot_deviation_m: 4.59223942578539e-06
+    forward_sim_deviation_m: 4.59223942578539e-06
+    integrator_steps: 102
+  forward_sim_deviation_m: 4.59223942578539e-06
+  periodicity_residual: 4.3437458074890856e-09
+  dynamics_residual_N: 0.10759020171207467
 initial_guess: warm-primal-dual
-problem_key: 3bc87ed546a82c76
+problem_key: d74320ee212ae7c0

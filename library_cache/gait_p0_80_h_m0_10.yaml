@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.0
   step_height_m: -0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 8
-solve_time_s: 1.301470613994752
-dynamics_time_s: 0.3541957139968872
+iterations: 15
+solve_time_s: 2.0232210460017086
+dynamics_time_s: 0.613162134992308
 cost:
-  total: 4606.131527015243
-  torque: 4470.631747833797
-  posture: 135.49977918144572
+  total: 4597.554076945264
+  torque: 4459.346075582915
+  posture: 138.20800136234874
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.0732170802062466e-06
-    stance_foot_height_m: 1.3759613582617347e-06
-    rod_closure_m: 1.5883838688779406e-10
+    stance_foot_drift_m: 1.3033963877639998e-07
+    stance_foot_height_m: 1.1686531105337128e-07
+    rod_closure_m: 1.0107947812088014e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,23 +67,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.0263912495771614e-05
-    average_torso_yaw_rad: 4.817239425522653e-07
+    swing_foot_pitch_rad: 1.6375381919529586e-07
+    average_torso_yaw_rad: 4.0865225723837363e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.5665124945093864e-10
-    touchdown_foot_height_m: 1.9697604658475143e-11
-    impact_velocity_xy_mps: 2.3025474582549776e-10
+    touchdown_foot_pitch_rad: 1.689198047846431e-11
+    touchdown_foot_height_m: 3.647943058737724e-12
+    impact_velocity_xy_mps: 1.3431243096884149e-11
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 2.9976021664879227e-15
-    unit_quaternion: 6.626255100172784e-12
-  worst_violation: 1.0263912495771614e-05
+    average_sagittal_velocity_mps: 1.1102230246251565e-16
+    unit_quaternion: 3.907985046680551e-14
+  worst_violation: 4.0865225723837363e-07
   forward_simulation:
-    pelvis_deviation_m: 5.950499490304338e-06
-    swing_foot_deviation_m: 2.8347797502655055e-05
-    forward_sim_deviation_m: 2.8347797502655055e-05
-    integrator_steps: 102
-  forward_sim_deviation_m: 2.8347797502655055e-05
-  periodicity_residual: 2.5508738454860236e-08
-  dynamics_residual_N: 0.45451404791581673
+    pelvis_deviation_m: 3.19775936271817e-07
+    swing_foot_deviation_m: 2.281450980856086e-06
+    forward_sim_deviation_m: 2.281450980856086e-06
+    integrator_steps: 104
+  forward_sim_deviation_m: 2.281450980856086e-06
+  periodicity_residual: 4.638247119714833e-09
+  dynamics_residual_N: 0.10856163435127542
 initial_guess: warm-primal-dual
-problem_key: 308c57a37dec4b0a
+problem_key: 4c542d15638909e5

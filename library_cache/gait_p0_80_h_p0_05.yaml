@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.0
   step_height_m: 0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 8
-solve_time_s: 1.1868752969967318
-dynamics_time_s: 0.31546005798736587
+iterations: 15
+solve_time_s: 2.9943037620032555
+dynamics_time_s: 0.9326249049772741
 cost:
-  total: 4437.399134007392
-  torque: 4301.225539714139
-  posture: 136.17359429325265
+  total: 4426.404857587907
+  torque: 4287.594238220179
+  posture: 138.81061936772727
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.173847556352637e-06
-    stance_foot_height_m: 1.268181268672397e-06
-    rod_closure_m: 2.0846424586551393e-10
-    friction_cone_N: 3.578969023538751e-08
+    stance_foot_drift_m: 1.4053951156306477e-07
+    stance_foot_height_m: 1.4053932806401548e-07
+    rod_closure_m: 8.162892584095971e-11
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,23 +67,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.1279170779796842e-05
-    average_torso_yaw_rad: 6.019387679739776e-07
+    swing_foot_pitch_rad: 1.6764645087116845e-07
+    average_torso_yaw_rad: 5.32935161231575e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 4.672614979572367e-10
-    touchdown_foot_height_m: 4.530021496806924e-11
-    impact_velocity_xy_mps: 7.394179712960636e-11
+    touchdown_foot_pitch_rad: 2.725152097595429e-12
+    touchdown_foot_height_m: 5.100642130884125e-13
+    impact_velocity_xy_mps: 1.1039240702115372e-11
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 3.219646771412954e-15
-    unit_quaternion: 4.387601393318619e-12
-  worst_violation: 1.1279170779796842e-05
+    average_sagittal_velocity_mps: 1.1102230246251565e-16
+    unit_quaternion: 6.661338147750939e-16
+  worst_violation: 5.32935161231575e-07
   forward_simulation:
-    pelvis_deviation_m: 1.0397509583126864e-05
-    swing_foot_deviation_m: 4.965292917638474e-05
-    forward_sim_deviation_m: 4.965292917638474e-05
-    integrator_steps: 101
-  forward_sim_deviation_m: 4.965292917638474e-05
-  periodicity_residual: 2.338134352797283e-08
-  dynamics_residual_N: 0.5405340995900758
+    pelvis_deviation_m: 4.745065979233752e-07
+    swing_foot_deviation_m: 7.165377988361847e-06
+    forward_sim_deviation_m: 7.165377988361847e-06
+    integrator_steps: 102
+  forward_sim_deviation_m: 7.165377988361847e-06
+  periodicity_residual: 3.955292093849039e-09
+  dynamics_residual_N: 0.10433378972537
 initial_guess: warm-primal-dual
-problem_key: faf99b4faf4bc296
+problem_key: f546da84486ab240

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.0
   step_height_m: 0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 27
-solve_time_s: 5.320603782005492
-dynamics_time_s: 1.4256086200330174
+iterations: 14
+solve_time_s: 1.779892906997702
+dynamics_time_s: 0.534688552012085
 cost:
-  total: 4867.57785206826
-  torque: 4725.2543141923
-  posture: 142.32353787596043
+  total: 4852.131885996429
+  torque: 4706.998384539867
+  posture: 145.13350145656221
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.2058603089680773e-06
-    stance_foot_height_m: 1.928920019787783e-06
-    rod_closure_m: 3.031682682674841e-10
-    friction_cone_N: 1.0035787318981537e-08
+    stance_foot_drift_m: 1.2558843769799877e-07
+    stance_foot_height_m: 1.255855716641996e-07
+    rod_closure_m: 1.2468137633447895e-10
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,23 +67,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.213359441312753e-05
-    average_torso_yaw_rad: 6.094902542212732e-07
+    swing_foot_pitch_rad: 1.6933554687201893e-07
+    average_torso_yaw_rad: 5.342840559601283e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 4.317077277933018e-11
-    touchdown_foot_height_m: 4.9277804059499886e-12
-    impact_velocity_xy_mps: 9.450218385609332e-13
+    touchdown_foot_pitch_rad: 3.656847138512659e-11
+    touchdown_foot_height_m: 3.5268732379023504e-12
+    impact_velocity_xy_mps: 1.2817829263267466e-11
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 2.220446049250313e-16
-    unit_quaternion: 4.6769255135359344e-12
-  worst_violation: 1.213359441312753e-05
+    average_sagittal_velocity_mps: 1.1102230246251565e-16
+    unit_quaternion: 2.4424906541753444e-15
+  worst_violation: 5.342840559601283e-07
   forward_simulation:
-    pelvis_deviation_m: 1.3250783932985093e-05
-    swing_foot_deviation_m: 7.065515781036924e-05
-    forward_sim_deviation_m: 7.065515781036924e-05
-    integrator_steps: 101
-  forward_sim_deviation_m: 7.065515781036924e-05
-  periodicity_residual: 1.9330734346567624e-08
-  dynamics_residual_N: 0.5576236924250022
+    pelvis_deviation_m: 3.513773901631417e-07
+    swing_foot_deviation_m: 7.325914114257435e-06
+    forward_sim_deviation_m: 7.325914114257435e-06
+    integrator_steps: 105
+  forward_sim_deviation_m: 7.325914114257435e-06
+  periodicity_residual: 3.6743572628950005e-09
+  dynamics_residual_N: 0.12019260354043126
 initial_guess: warm-primal-dual
-problem_key: da7d0f510977e610
+problem_key: 21169c0ed5da4c63

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.1
   step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 10
-solve_time_s: 8.181729417003226
-dynamics_time_s: 2.0971187580144033
+iterations: 14
+solve_time_s: 3.9461321939961636
+dynamics_time_s: 0.8732798700002604
 cost:
-  total: 4010.4829401837524
-  torque: 3876.5064498342363
-  posture: 133.9764903495157
+  total: 4002.783263622361
+  torque: 3866.450159095142
+  posture: 136.33310452721872
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.374493355813967e-06
-    stance_foot_height_m: 1.1462725919217376e-06
-    rod_closure_m: 1.2179424135894124e-10
-    friction_cone_N: 1.7345284255315293e-07
+    stance_foot_drift_m: 1.5457587823619612e-07
+    stance_foot_height_m: 1.3017697986228427e-07
+    rod_closure_m: 5.2970738906310544e-11
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.56368155459168e-06
-    average_torso_yaw_rad: 5.815933696901206e-07
+    swing_foot_pitch_rad: 1.568352066066463e-07
+    average_torso_yaw_rad: 5.197965124883845e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.0898030361009705e-10
-    touchdown_foot_height_m: 1.018785750206419e-11
-    impact_velocity_xy_mps: 1.0868639538710867e-11
+    touchdown_foot_pitch_rad: 4.746279383969383e-13
+    touchdown_foot_height_m: 4.942227183057923e-13
+    impact_velocity_xy_mps: 7.732400006746354e-12
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 3.9102054927298013e-13
-  worst_violation: 9.56368155459168e-06
+    unit_quaternion: 2.220446049250313e-16
+  worst_violation: 5.197965124883845e-07
   forward_simulation:
-    pelvis_deviation_m: 8.62695158202903e-06
-    swing_foot_deviation_m: 5.5578825160439484e-05
-    forward_sim_deviation_m: 5.5578825160439484e-05
-    integrator_steps: 101
-  forward_sim_deviation_m: 5.5578825160439484e-05
-  periodicity_residual: 2.8125139550638778e-08
-  dynamics_residual_N: 0.58038282215729
+    pelvis_deviation_m: 3.963962090736063e-07
+    swing_foot_deviation_m: 3.5039211693076822e-06
+    forward_sim_deviation_m: 3.5039211693076822e-06
+    integrator_steps: 99
+  forward_sim_deviation_m: 3.5039211693076822e-06
+  periodicity_residual: 4.287706634187316e-09
+  dynamics_residual_N: 0.11924754570387819
   pair:
-    periodicity_a_to_b: 2.8125139550638778e-08
-    periodicity_b_to_a: 2.3412496386043813e-08
-    average_sagittal_velocity_mps: 0.8000000000000013
-    average_lateral_velocity_mps: -0.09999999999999891
-    average_sagittal_velocity_error_mps: 1.2212453270876722e-15
-    average_lateral_velocity_error_mps: 1.096345236817342e-15
+    periodicity_a_to_b: 4.287424637539061e-09
+    periodicity_b_to_a: 4.287706634187316e-09
+    average_sagittal_velocity_mps: 0.8000000000000002
+    average_lateral_velocity_mps: -0.10000000000000006
+    average_sagittal_velocity_error_mps: 1.1102230246251565e-16
+    average_lateral_velocity_error_mps: 5.551115123125783e-17
 initial_guess: warm-primal-dual from one step
 partner: gait_p0_80_vy_p0_10
 step_cost:
-  total: 4001.636286871417
-  torque: 3866.1224425096093
-  posture: 135.51384436180757
-problem_key: 08443bffa69b581d
+  total: 3993.0598375795475
+  torque: 3855.5352936987347
+  posture: 137.52454388081293
+problem_key: cfbcc5fb9ceb5646

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.1
   step_height_m: 0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 10
-solve_time_s: 3.1377682410020498
-dynamics_time_s: 0.7919262859941227
+iterations: 13
+solve_time_s: 3.1275665649955045
+dynamics_time_s: 0.7231363789833267
 cost:
-  total: 4878.737675664143
-  torque: 4731.595979807578
-  posture: 147.141695856565
+  total: 4863.150920091837
+  torque: 4713.260952434243
+  posture: 149.88996765759336
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.1331329930485143e-06
-    stance_foot_height_m: 2.009580169402836e-06
-    rod_closure_m: 2.9942315293851607e-10
-    friction_cone_N: 1.167968346756508e-07
+    stance_foot_drift_m: 1.213325640792018e-07
+    stance_foot_height_m: 1.2133191722857317e-07
+    rod_closure_m: 1.1830580959326653e-10
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.1992336516096897e-05
-    average_torso_yaw_rad: 6.045121353991621e-07
+    swing_foot_pitch_rad: 1.606961540628303e-07
+    average_torso_yaw_rad: 5.187405322307215e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 4.734232666471764e-11
-    touchdown_foot_height_m: 4.409542175842773e-12
-    impact_velocity_xy_mps: 9.910630476006599e-12
+    touchdown_foot_pitch_rad: 5.7828222428959385e-12
+    touchdown_foot_height_m: 6.640799021795374e-13
+    impact_velocity_xy_mps: 7.448098561513294e-12
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 5.950795411990839e-14
-  worst_violation: 1.1992336516096897e-05
+    unit_quaternion: 4.440892098500626e-16
+  worst_violation: 5.187405322307215e-07
   forward_simulation:
-    pelvis_deviation_m: 1.3828340278764493e-05
-    swing_foot_deviation_m: 8.7807965797163e-05
-    forward_sim_deviation_m: 8.7807965797163e-05
-    integrator_steps: 101
-  forward_sim_deviation_m: 8.7807965797163e-05
-  periodicity_residual: 2.0211437856687553e-08
-  dynamics_residual_N: 0.6120885665377394
+    pelvis_deviation_m: 3.8487050149503585e-07
+    swing_foot_deviation_m: 6.985111761301154e-06
+    forward_sim_deviation_m: 6.985111761301154e-06
+    integrator_steps: 108
+  forward_sim_deviation_m: 6.985111761301154e-06
+  periodicity_residual: 3.762410827334861e-09
+  dynamics_residual_N: 0.11967306907240527
   pair:
-    periodicity_a_to_b: 2.0211437856687553e-08
-    periodicity_b_to_a: 1.8636328036336636e-08
-    average_sagittal_velocity_mps: 0.7999999999999998
-    average_lateral_velocity_mps: -0.09999999999999996
-    average_sagittal_velocity_error_mps: 2.220446049250313e-16
-    average_lateral_velocity_error_mps: 4.163336342344337e-17
+    periodicity_a_to_b: 3.539663673279847e-09
+    periodicity_b_to_a: 3.762410827334861e-09
+    average_sagittal_velocity_mps: 0.8000000000000002
+    average_lateral_velocity_mps: -0.10000000000000009
+    average_sagittal_velocity_error_mps: 1.1102230246251565e-16
+    average_lateral_velocity_error_mps: 8.326672684688674e-17
 initial_guess: warm-primal-dual from one step
 partner: gait_p0_80_vy_p0_10_h_p0_10
 step_cost:
-  total: 4870.930477811383
-  torque: 4721.379976136761
-  posture: 149.55050167462156
-problem_key: 0fcc37acc22d9fa4
+  total: 4853.92938949046
+  torque: 4702.123338171901
+  posture: 151.80605131855955
+problem_key: 795650f577ed1c36

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.2
   step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 11
-solve_time_s: 9.118101705003937
-dynamics_time_s: 2.5065647319788695
+iterations: 14
+solve_time_s: 3.466852400000789
+dynamics_time_s: 0.7711465269894688
 cost:
-  total: 4040.8746074354567
-  torque: 3894.1316785753133
-  posture: 146.74292886014356
+  total: 4032.820012679338
+  torque: 3883.5373523170238
+  posture: 149.28266036231415
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.592218112308642e-06
-    stance_foot_height_m: 1.257210521340979e-06
-    rod_closure_m: 1.2816481209654285e-10
-    friction_cone_N: 5.027951702717846e-07
+    stance_foot_drift_m: 1.652807739283002e-07
+    stance_foot_height_m: 1.2977098321625968e-07
+    rod_closure_m: 5.3685722534169145e-11
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.55848514992645e-06
-    average_torso_yaw_rad: 5.726144901632962e-07
+    swing_foot_pitch_rad: 1.444179131016399e-07
+    average_torso_yaw_rad: 5.025333485865306e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 3.627002470091212e-10
-    touchdown_foot_height_m: 3.719225621923172e-11
-    impact_velocity_xy_mps: 1.3355806738335474e-10
+    touchdown_foot_pitch_rad: 3.1159145125941496e-13
+    touchdown_foot_height_m: 6.222383719389768e-13
+    impact_velocity_xy_mps: 6.294792812000516e-12
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 5.260236690673992e-13
-  worst_violation: 9.55848514992645e-06
+    unit_quaternion: 6.661338147750939e-16
+  worst_violation: 5.025333485865306e-07
   forward_simulation:
-    pelvis_deviation_m: 9.257684183306431e-06
-    swing_foot_deviation_m: 6.664068413701467e-05
-    forward_sim_deviation_m: 6.664068413701467e-05
-    integrator_steps: 101
-  forward_sim_deviation_m: 6.664068413701467e-05
-  periodicity_residual: 3.293331207743222e-08
-  dynamics_residual_N: 0.6229508870271729
+    pelvis_deviation_m: 3.8295521863569246e-07
+    swing_foot_deviation_m: 4.572221805797637e-06
+    forward_sim_deviation_m: 4.572221805797637e-06
+    integrator_steps: 104
+  forward_sim_deviation_m: 4.572221805797637e-06
+  periodicity_residual: 4.234835593308617e-09
+  dynamics_residual_N: 0.1272229231831048
   pair:
-    periodicity_a_to_b: 3.293331207743222e-08
-    periodicity_b_to_a: 2.1983812548143078e-08
+    periodicity_a_to_b: 4.234835593308617e-09
+    periodicity_b_to_a: 4.225180649797267e-09
     average_sagittal_velocity_mps: 0.8000000000000002
-    average_lateral_velocity_mps: -0.19999999999999937
+    average_lateral_velocity_mps: -0.2000000000000001
     average_sagittal_velocity_error_mps: 1.1102230246251565e-16
-    average_lateral_velocity_error_mps: 6.38378239159465e-16
+    average_lateral_velocity_error_mps: 8.326672684688674e-17
 initial_guess: warm-primal-dual
 partner: gait_p0_80_vy_p0_20
 step_cost:
-  total: 4021.0937544120557
-  torque: 3871.43813116814
-  posture: 149.6556232439156
-problem_key: d00f90206e8d330e
+  total: 4011.254135099937
+  torque: 3859.690814295893
+  posture: 151.56332080404394
+problem_key: a837af2c3daa6f4e

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.2
   step_height_m: -0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 10
-solve_time_s: 7.699335028002679
-dynamics_time_s: 2.0268674429753446
+iterations: 14
+solve_time_s: 5.543274989002384
+dynamics_time_s: 1.3150385680055479
 cost:
-  total: 4644.880406649842
-  torque: 4491.201770542178
-  posture: 153.6786361076645
+  total: 4635.764757433086
+  torque: 4479.227800106177
+  posture: 156.53695732690932
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.6351881170505465e-06
-    stance_foot_height_m: 1.4307324846044023e-06
-    rod_closure_m: 1.6696832805251915e-10
-    friction_cone_N: 4.62623035239367e-07
+    stance_foot_drift_m: 1.5664348299027075e-07
+    stance_foot_height_m: 1.0838949436597911e-07
+    rod_closure_m: 9.497747033293535e-11
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.0208167592680445e-05
-    average_torso_yaw_rad: 4.7526867341619525e-07
+    swing_foot_pitch_rad: 1.3032138686562642e-07
+    average_torso_yaw_rad: 3.994601099346299e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 3.2944112190829764e-10
-    touchdown_foot_height_m: 3.3848784886103545e-11
-    impact_velocity_xy_mps: 4.0948897050974153e-11
+    touchdown_foot_pitch_rad: 7.006510937716812e-12
+    touchdown_foot_height_m: 6.722677969861479e-13
+    impact_velocity_xy_mps: 1.2617275280124574e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 4.1300296516055823e-13
-  worst_violation: 1.0208167592680445e-05
+    unit_quaternion: 2.020605904817785e-14
+  worst_violation: 3.994601099346299e-07
   forward_simulation:
-    pelvis_deviation_m: 7.630045784441557e-06
-    swing_foot_deviation_m: 5.2922786334937145e-05
-    forward_sim_deviation_m: 5.2922786334937145e-05
-    integrator_steps: 103
-  forward_sim_deviation_m: 5.2922786334937145e-05
-  periodicity_residual: 3.183183538979506e-08
-  dynamics_residual_N: 0.46525198812936
+    pelvis_deviation_m: 3.49792362895259e-07
+    swing_foot_deviation_m: 2.3249720316806207e-06
+    forward_sim_deviation_m: 2.3249720316806207e-06
+    integrator_steps: 106
+  forward_sim_deviation_m: 2.3249720316806207e-06
+  periodicity_residual: 4.6116048757482986e-09
+  dynamics_residual_N: 0.12727171968224837
   pair:
-    periodicity_a_to_b: 3.183183538979506e-08
-    periodicity_b_to_a: 2.137973931226611e-08
-    average_sagittal_velocity_mps: 0.8000000000000002
-    average_lateral_velocity_mps: -0.20000000000000018
-    average_sagittal_velocity_error_mps: 1.1102230246251565e-16
-    average_lateral_velocity_error_mps: 1.6653345369377348e-16
+    periodicity_a_to_b: 4.6116048757482986e-09
+    periodicity_b_to_a: 4.598575076286693e-09
+    average_sagittal_velocity_mps: 0.8000000000000003
+    average_lateral_velocity_mps: -0.19999999999999993
+    average_sagittal_velocity_error_mps: 2.220446049250313e-16
+    average_lateral_velocity_error_mps: 8.326672684688674e-17
 initial_guess: warm-primal-dual
 partner: gait_p0_80_vy_p0_20_h_m0_10
 step_cost:
-  total: 4705.3904517915
-  torque: 4545.914092769562
-  posture: 159.47635902193778
-problem_key: 3ae04806290f36f5
+  total: 4693.991643545718
+  torque: 4532.281970177296
+  posture: 161.70967336842193
+problem_key: 4beb4fc58a31ba35

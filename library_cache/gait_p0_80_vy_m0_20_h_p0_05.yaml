@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.2
   step_height_m: 0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 12
-solve_time_s: 3.480334371000936
-dynamics_time_s: 1.0359327009791741
+iterations: 14
+solve_time_s: 3.7836109639974893
+dynamics_time_s: 0.9271838019994902
 cost:
-  total: 4479.6818414303325
-  torque: 4325.473980519124
-  posture: 154.2078609112083
+  total: 4468.119711462297
+  torque: 4311.064511095545
+  posture: 157.05520036675318
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.468527294186007e-06
-    stance_foot_height_m: 1.4917150865934037e-06
-    rod_closure_m: 2.006391719433509e-10
-    friction_cone_N: 5.017306053895666e-07
+    stance_foot_drift_m: 1.3753768833557611e-07
+    stance_foot_height_m: 1.3190446543354106e-07
+    rod_closure_m: 8.624423397662895e-11
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,26 +67,26 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.1257881970223063e-05
-    average_torso_yaw_rad: 5.868263959149262e-07
+    swing_foot_pitch_rad: 1.4635451611445608e-07
+    average_torso_yaw_rad: 5.01532863869756e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.6778149342056819e-10
-    touchdown_foot_height_m: 1.707052554866806e-11
-    impact_velocity_xy_mps: 5.773825861865589e-12
+    touchdown_foot_pitch_rad: 4.287167363089192e-13
+    touchdown_foot_height_m: 6.023168075408591e-13
+    impact_velocity_xy_mps: 6.4026054423516054e-12
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 8.79296635503124e-14
-  worst_violation: 1.1257881970223063e-05
+    unit_quaternion: 6.661338147750939e-15
+  worst_violation: 5.01532863869756e-07
   forward_simulation:
-    pelvis_deviation_m: 1.1379960664533043e-05
-    swing_foot_deviation_m: 7.322247785516422e-05
-    forward_sim_deviation_m: 7.322247785516422e-05
-    integrator_steps: 101
-  forward_sim_deviation_m: 7.322247785516422e-05
-  periodicity_residual: 2.92099961995973e-08
-  dynamics_residual_N: 0.6292536821474393
+    pelvis_deviation_m: 3.800407489839886e-07
+    swing_foot_deviation_m: 5.4829094200080895e-06
+    forward_sim_deviation_m: 5.4829094200080895e-06
+    integrator_steps: 107
+  forward_sim_deviation_m: 5.4829094200080895e-06
+  periodicity_residual: 3.985427099451044e-09
+  dynamics_residual_N: 0.1036576420974562
   pair:
-    periodicity_a_to_b: 2.92099961995973e-08
-    periodicity_b_to_a: 2.056645032055826e-08
+    periodicity_a_to_b: 3.8572149918536525e-09
+    periodicity_b_to_a: 3.985427099451044e-09
     average_sagittal_velocity_mps: 0.8000000000000003
     average_lateral_velocity_mps: -0.20000000000000004
     average_sagittal_velocity_error_mps: 2.220446049250313e-16
@@ -92,7 +94,7 @@ validation:
 initial_guess: warm-primal-dual
 partner: gait_p0_80_vy_p0_20_h_p0_05
 step_cost:
-  total: 4460.117473480993
-  torque: 4302.253314540474
-  posture: 157.8641589405192
-problem_key: a9e92d774d32796b
+  total: 4446.47977792031
+  torque: 4286.567574744067
+  posture: 159.9122031762426
+problem_key: e473aacf514241c5

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.2
   step_height_m: 0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 13
-solve_time_s: 3.2682659850033815
-dynamics_time_s: 0.9899775190933724
+iterations: 31
+solve_time_s: 8.261836136000056
+dynamics_time_s: 2.2204754110134672
 cost:
-  total: 4912.1563396800575
-  torque: 4751.676121974465
-  posture: 160.4802177055924
+  total: 4896.032396079017
+  torque: 4731.600912281965
+  posture: 164.43148379705235
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.4900159567992075e-06
-    stance_foot_height_m: 2.137293085041625e-06
-    rod_closure_m: 2.964254397497257e-10
-    friction_cone_N: 3.0047935216921196e-07
+    stance_foot_drift_m: 1.1633851371151138e-07
+    stance_foot_height_m: 1.1633777418501579e-07
+    rod_closure_m: 1.222587586724444e-10
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.1932360929190634e-05
-    average_torso_yaw_rad: 5.869389406410689e-07
+    swing_foot_pitch_rad: 1.4835625988227356e-07
+    average_torso_yaw_rad: 4.95619535893603e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 7.182692191899293e-11
-    touchdown_foot_height_m: 7.272640822897358e-12
-    impact_velocity_xy_mps: 1.202438149050522e-11
+    touchdown_foot_pitch_rad: 3.69986999287833e-12
+    touchdown_foot_height_m: 6.774303340506549e-13
+    impact_velocity_xy_mps: 3.3126557053009265e-12
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 1.0607070777268746e-12
-  worst_violation: 1.1932360929190634e-05
+    unit_quaternion: 4.884981308350689e-15
+  worst_violation: 4.95619535893603e-07
   forward_simulation:
-    pelvis_deviation_m: 1.4458784136494129e-05
-    swing_foot_deviation_m: 0.00010081634452005165
-    forward_sim_deviation_m: 0.00010081634452005165
-    integrator_steps: 102
-  forward_sim_deviation_m: 0.00010081634452005165
-  periodicity_residual: 2.182588332289015e-08
-  dynamics_residual_N: 0.6578451142701596
+    pelvis_deviation_m: 3.8517912769443225e-07
+    swing_foot_deviation_m: 6.44616682464366e-06
+    forward_sim_deviation_m: 6.44616682464366e-06
+    integrator_steps: 108
+  forward_sim_deviation_m: 6.44616682464366e-06
+  periodicity_residual: 3.7964529298051275e-09
+  dynamics_residual_N: 0.11955170698684014
   pair:
-    periodicity_a_to_b: 2.182588332289015e-08
-    periodicity_b_to_a: 1.8361055786897396e-08
-    average_sagittal_velocity_mps: 0.8000000000000007
-    average_lateral_velocity_mps: -0.19999999999999843
-    average_sagittal_velocity_error_mps: 6.661338147750939e-16
-    average_lateral_velocity_error_mps: 1.582067810090848e-15
+    periodicity_a_to_b: 3.415479898905005e-09
+    periodicity_b_to_a: 3.7964529298051275e-09
+    average_sagittal_velocity_mps: 0.8000000000000002
+    average_lateral_velocity_mps: -0.2000000000000001
+    average_sagittal_velocity_error_mps: 1.1102230246251565e-16
+    average_lateral_velocity_error_mps: 8.326672684688674e-17
 initial_guess: warm-primal-dual
 partner: gait_p0_80_vy_p0_20_h_p0_10
 step_cost:
-  total: 4891.43942490856
-  torque: 4726.833002530565
-  posture: 164.60642237799536
-problem_key: c777e54ccbfea0dc
+  total: 4874.986990321518
+  torque: 4706.830104630827
+  posture: 168.15688569069036
+problem_key: e0259b1b9e8cbd68

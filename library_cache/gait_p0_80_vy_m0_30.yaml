@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.3
   step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 15
-solve_time_s: 11.740514441000414
-dynamics_time_s: 3.5100248260205262
+iterations: 17
+solve_time_s: 4.113581386001897
+dynamics_time_s: 1.019738839000638
 cost:
-  total: 4091.308010695515
-  torque: 3923.0500196058224
-  posture: 168.25799108969255
+  total: 4082.583776873721
+  torque: 3911.5295417912694
+  posture: 171.0542350824517
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.7765230330017987e-06
-    stance_foot_height_m: 1.3656743020687423e-06
-    rod_closure_m: 1.345556999154951e-10
-    friction_cone_N: 1.270269486994767e-06
+    stance_foot_drift_m: 1.6894877316597778e-07
+    stance_foot_height_m: 1.1874667929512306e-07
+    rod_closure_m: 5.427736038399189e-11
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.483703833516492e-06
-    average_torso_yaw_rad: 5.517445419685532e-07
+    swing_foot_pitch_rad: 1.2795801177816345e-07
+    average_torso_yaw_rad: 4.776424273266432e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.3204487413635876e-10
-    touchdown_foot_height_m: 1.309632263746252e-11
-    impact_velocity_xy_mps: 8.54094572844133e-12
+    touchdown_foot_pitch_rad: 2.554954417757868e-13
+    touchdown_foot_height_m: 7.095157794623219e-13
+    impact_velocity_xy_mps: 7.82356818218588e-12
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 7.549516567451064e-14
-  worst_violation: 9.483703833516492e-06
+    unit_quaternion: 6.661338147750939e-16
+  worst_violation: 4.776424273266432e-07
   forward_simulation:
-    pelvis_deviation_m: 9.814188166326387e-06
-    swing_foot_deviation_m: 7.553551819365085e-05
-    forward_sim_deviation_m: 7.553551819365085e-05
-    integrator_steps: 101
-  forward_sim_deviation_m: 7.553551819365085e-05
-  periodicity_residual: 4.463246128239007e-08
-  dynamics_residual_N: 0.653595673419229
+    pelvis_deviation_m: 3.285592313318754e-07
+    swing_foot_deviation_m: 4.184353686296949e-06
+    forward_sim_deviation_m: 4.184353686296949e-06
+    integrator_steps: 107
+  forward_sim_deviation_m: 4.184353686296949e-06
+  periodicity_residual: 4.32901225977389e-09
+  dynamics_residual_N: 0.13146543315246717
   pair:
-    periodicity_a_to_b: 4.463246128239007e-08
-    periodicity_b_to_a: 2.1415477391428794e-08
-    average_sagittal_velocity_mps: 0.8000000000000005
-    average_lateral_velocity_mps: -0.2999999999999997
-    average_sagittal_velocity_error_mps: 4.440892098500626e-16
-    average_lateral_velocity_error_mps: 2.7755575615628914e-16
+    periodicity_a_to_b: 4.327813662996505e-09
+    periodicity_b_to_a: 4.32901225977389e-09
+    average_sagittal_velocity_mps: 0.8000000000000002
+    average_lateral_velocity_mps: -0.3
+    average_sagittal_velocity_error_mps: 1.1102230246251565e-16
+    average_lateral_velocity_error_mps: 0.0
 initial_guess: warm-primal-dual
 partner: gait_p0_80_vy_p0_30
 step_cost:
-  total: 4056.3058283078626
-  torque: 3884.012452381645
-  posture: 172.29337592621778
-problem_key: ecf65939c97cd819
+  total: 4045.492419368052
+  torque: 3871.1876440677925
+  posture: 174.30477530025993
+problem_key: ca0a6d7e7ecba66a

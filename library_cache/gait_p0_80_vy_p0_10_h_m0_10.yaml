@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.1
   step_height_m: -0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 10
-solve_time_s: 7.452166370996565
-dynamics_time_s: 1.9923010560232797
+iterations: 12
+solve_time_s: 3.074259715001972
+dynamics_time_s: 0.7442619479770656
 cost:
-  total: 4615.829164284054
-  torque: 4475.742746360249
-  posture: 140.0864179238045
+  total: 4607.11198319428
+  torque: 4464.329764484528
+  posture: 142.78221870975213
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.375966668757834e-06
-    stance_foot_height_m: 1.4235102344523076e-06
-    rod_closure_m: 1.5653267571025253e-10
+    stance_foot_drift_m: 1.3908267977591482e-07
+    stance_foot_height_m: 1.234553687612383e-07
+    rod_closure_m: 1.0504319636339687e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.0232680942909597e-05
-    average_torso_yaw_rad: 4.853594855365462e-07
+    swing_foot_pitch_rad: 2.002672025485965e-07
+    average_torso_yaw_rad: 4.062085696499365e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.8638221404606934e-10
-    touchdown_foot_height_m: 1.877030475494479e-11
-    impact_velocity_xy_mps: 3.059175135433634e-11
+    touchdown_foot_pitch_rad: 3.9291475124912014e-11
+    touchdown_foot_height_m: 7.58008933399168e-12
+    impact_velocity_xy_mps: 2.1856294551980682e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 3.623767952376511e-13
-  worst_violation: 1.0232680942909597e-05
+    unit_quaternion: 1.219024881038422e-13
+  worst_violation: 4.062085696499365e-07
   forward_simulation:
-    pelvis_deviation_m: 5.302123616018317e-06
-    swing_foot_deviation_m: 1.8863698725602983e-05
-    forward_sim_deviation_m: 1.8863698725602983e-05
-    integrator_steps: 102
-  forward_sim_deviation_m: 1.8863698725602983e-05
-  periodicity_residual: 2.7640955302388193e-08
-  dynamics_residual_N: 0.47517600742306954
+    pelvis_deviation_m: 3.9311520706455476e-07
+    swing_foot_deviation_m: 7.034153387261092e-06
+    forward_sim_deviation_m: 7.034153387261092e-06
+    integrator_steps: 103
+  forward_sim_deviation_m: 7.034153387261092e-06
+  periodicity_residual: 4.677722653667615e-09
+  dynamics_residual_N: 0.16646460945946018
   pair:
-    periodicity_a_to_b: 2.301801771409373e-08
-    periodicity_b_to_a: 2.7640955302388193e-08
-    average_sagittal_velocity_mps: 0.7999999999999996
-    average_lateral_velocity_mps: 0.09999999999999847
-    average_sagittal_velocity_error_mps: 4.440892098500626e-16
-    average_lateral_velocity_error_mps: 1.5404344466674047e-15
+    periodicity_a_to_b: 4.676210529908076e-09
+    periodicity_b_to_a: 4.677722653667615e-09
+    average_sagittal_velocity_mps: 0.7999999999999999
+    average_lateral_velocity_mps: 0.09999999999999948
+    average_sagittal_velocity_error_mps: 1.1102230246251565e-16
+    average_lateral_velocity_error_mps: 5.273559366969494e-16
 initial_guess: warm-primal-dual from one step
 partner: gait_p0_80_vy_m0_10_h_m0_10
 step_cost:
-  total: 4585.111729931452
-  torque: 4447.924007103736
-  posture: 137.187722827716
-problem_key: 2a86d76768cb7e52
+  total: 4577.616487281789
+  torque: 4437.410501069868
+  posture: 140.20598621192153
+problem_key: 7f52faeee7d2fd36

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.1
   step_height_m: 0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 14
-solve_time_s: 13.401358736002294
-dynamics_time_s: 4.717169086972717
+iterations: 13
+solve_time_s: 3.105454391996318
+dynamics_time_s: 0.7345498469585436
 cost:
-  total: 4448.0106089803685
-  torque: 4307.312162269996
-  posture: 140.69844671037208
+  total: 4436.869069796721
+  torque: 4293.582700024839
+  posture: 143.28636977188222
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.5251775088303008e-06
-    stance_foot_height_m: 1.2480107383847083e-06
-    rod_closure_m: 2.1426871388285917e-10
+    stance_foot_drift_m: 1.3883160054906085e-07
+    stance_foot_height_m: 1.3883134025033383e-07
+    rod_closure_m: 8.82605100116507e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.1188220816321818e-05
-    average_torso_yaw_rad: 6.022810758281316e-07
+    swing_foot_pitch_rad: 1.7408450474098023e-07
+    average_torso_yaw_rad: 5.208175342754674e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.7035084979253396e-11
-    touchdown_foot_height_m: 1.7451387557265718e-12
-    impact_velocity_xy_mps: 2.215588823517578e-12
+    touchdown_foot_pitch_rad: 8.736018543583679e-12
+    touchdown_foot_height_m: 8.376146998223533e-13
+    impact_velocity_xy_mps: 1.5280189873817518e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 5.728750807065808e-14
-  worst_violation: 1.1188220816321818e-05
+    unit_quaternion: 1.1102230246251565e-15
+  worst_violation: 5.208175342754674e-07
   forward_simulation:
-    pelvis_deviation_m: 1.0235307103610851e-05
-    swing_foot_deviation_m: 4.075492139908588e-05
-    forward_sim_deviation_m: 4.075492139908588e-05
-    integrator_steps: 101
-  forward_sim_deviation_m: 4.075492139908588e-05
-  periodicity_residual: 2.541479604545316e-08
-  dynamics_residual_N: 0.49878688058574916
+    pelvis_deviation_m: 5.445872400452891e-07
+    swing_foot_deviation_m: 1.0494744255194896e-05
+    forward_sim_deviation_m: 1.0494744255194896e-05
+    integrator_steps: 105
+  forward_sim_deviation_m: 1.0494744255194896e-05
+  periodicity_residual: 4.078437587651251e-09
+  dynamics_residual_N: 0.1892181969412583
   pair:
-    periodicity_a_to_b: 2.1605884636954897e-08
-    periodicity_b_to_a: 2.541479604545316e-08
+    periodicity_a_to_b: 4.078437587651251e-09
+    periodicity_b_to_a: 3.990942687437382e-09
     average_sagittal_velocity_mps: 0.8000000000000002
-    average_lateral_velocity_mps: 0.09999999999999998
+    average_lateral_velocity_mps: 0.10000000000000002
     average_sagittal_velocity_error_mps: 1.1102230246251565e-16
-    average_lateral_velocity_error_mps: 2.7755575615628914e-17
+    average_lateral_velocity_error_mps: 1.3877787807814457e-17
 initial_guess: warm-primal-dual from one step
 partner: gait_p0_80_vy_m0_10_h_p0_05
 step_cost:
-  total: 4456.494541844134
-  torque: 4317.739153045346
-  posture: 138.755388798788
-problem_key: 1f9df7d08ce1c24e
+  total: 4446.533392644718
+  torque: 4304.7298637178255
+  posture: 141.80352892689245
+problem_key: 956c73c70a5a098a

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.2
   step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 11
-solve_time_s: 8.520583208999597
-dynamics_time_s: 2.206422927949461
+iterations: 14
+solve_time_s: 3.374874870001804
+dynamics_time_s: 0.8189446549949935
 cost:
-  total: 4040.8746074336027
-  torque: 3894.131678574479
-  posture: 146.7429288591238
+  total: 4032.8200126644797
+  torque: 3883.537352281948
+  posture: 149.28266038253162
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.59274863381731e-06
-    stance_foot_height_m: 8.571437019253003e-07
-    rod_closure_m: 1.3710410584621968e-10
+    stance_foot_drift_m: 1.2185124871610942e-07
+    stance_foot_height_m: 1.2185125541214203e-07
+    rod_closure_m: 6.069422742172037e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.268073664105008e-06
-    average_torso_yaw_rad: 5.740989260285406e-07
+    swing_foot_pitch_rad: 2.1919715582572986e-07
+    average_torso_yaw_rad: 5.023640142689124e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.8841881746555616e-10
-    touchdown_foot_height_m: 2.033847396054611e-11
-    impact_velocity_xy_mps: 6.8614003367883925e-12
+    touchdown_foot_pitch_rad: 3.073743044471706e-13
+    touchdown_foot_height_m: 1.5039358647328527e-13
+    impact_velocity_xy_mps: 8.52557750823579e-12
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 3.503863865716994e-13
-  worst_violation: 9.268073664105008e-06
+    unit_quaternion: 1.4432899320127035e-14
+  worst_violation: 5.023640142689124e-07
   forward_simulation:
-    pelvis_deviation_m: 7.357241513034856e-06
-    swing_foot_deviation_m: 3.016758345792401e-05
-    forward_sim_deviation_m: 3.016758345792401e-05
-    integrator_steps: 101
-  forward_sim_deviation_m: 3.016758345792401e-05
-  periodicity_residual: 3.2933330285089824e-08
-  dynamics_residual_N: 0.519798400361374
+    pelvis_deviation_m: 9.369406854699326e-07
+    swing_foot_deviation_m: 1.4294453178214389e-05
+    forward_sim_deviation_m: 1.4294453178214389e-05
+    integrator_steps: 100
+  forward_sim_deviation_m: 1.4294453178214389e-05
+  periodicity_residual: 4.234820938364692e-09
+  dynamics_residual_N: 0.3161440550263954
   pair:
-    periodicity_a_to_b: 2.1983824094462534e-08
-    periodicity_b_to_a: 3.2933330285089824e-08
+    periodicity_a_to_b: 4.225158889425984e-09
+    periodicity_b_to_a: 4.234820938364692e-09
     average_sagittal_velocity_mps: 0.8000000000000002
-    average_lateral_velocity_mps: 0.19999999999999937
+    average_lateral_velocity_mps: 0.2000000000000001
     average_sagittal_velocity_error_mps: 1.1102230246251565e-16
-    average_lateral_velocity_error_mps: 6.38378239159465e-16
+    average_lateral_velocity_error_mps: 8.326672684688674e-17
 initial_guess: warm-primal-dual
 partner: gait_p0_80_vy_m0_20
 step_cost:
-  total: 4060.655460460201
-  torque: 3916.8252259813257
-  posture: 143.83023447887538
-problem_key: da8102de7eb50474
+  total: 4054.3858902491297
+  torque: 3907.383890302863
+  posture: 147.00199994626647
+problem_key: 177016e213d0e722

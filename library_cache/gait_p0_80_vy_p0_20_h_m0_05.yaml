@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.2
   step_height_m: -0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 12
-solve_time_s: 8.694606311997632
-dynamics_time_s: 2.3874085810239194
+iterations: 15
+solve_time_s: 3.939461351998034
+dynamics_time_s: 0.9413227270488278
 cost:
-  total: 4340.16556661932
-  torque: 4188.300667187907
-  posture: 151.86489943141453
+  total: 4331.727895728211
+  torque: 4177.2385852215075
+  posture: 154.48931050670356
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.7555024527115e-06
-    stance_foot_height_m: 8.926060322406171e-07
-    rod_closure_m: 1.3615886196305382e-10
+    stance_foot_drift_m: 1.3889815586587417e-07
+    stance_foot_height_m: 1.1948623803575975e-07
+    rod_closure_m: 7.423306414011677e-11
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.80574890517898e-06
-    average_torso_yaw_rad: 5.092894341234694e-07
+    swing_foot_pitch_rad: 2.178621276121482e-07
+    average_torso_yaw_rad: 4.2992910059304335e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.702090581770733e-10
-    touchdown_foot_height_m: 1.750916078790965e-11
-    impact_velocity_xy_mps: 1.834067619999047e-11
+    touchdown_foot_pitch_rad: 3.4799418081793965e-13
+    touchdown_foot_height_m: 1.621341949586963e-13
+    impact_velocity_xy_mps: 9.828134400063915e-12
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 2.0761170560490427e-13
-  worst_violation: 9.80574890517898e-06
+    unit_quaternion: 2.864375403532904e-14
+  worst_violation: 4.2992910059304335e-07
   forward_simulation:
-    pelvis_deviation_m: 5.260951124128292e-06
-    swing_foot_deviation_m: 2.149452334519426e-05
-    forward_sim_deviation_m: 2.149452334519426e-05
-    integrator_steps: 100
-  forward_sim_deviation_m: 2.149452334519426e-05
-  periodicity_residual: 3.1281473189537223e-08
-  dynamics_residual_N: 0.49657068883075084
+    pelvis_deviation_m: 6.007626368935895e-07
+    swing_foot_deviation_m: 9.880100841581108e-06
+    forward_sim_deviation_m: 9.880100841581108e-06
+    integrator_steps: 103
+  forward_sim_deviation_m: 9.880100841581108e-06
+  periodicity_residual: 4.378336804222727e-09
+  dynamics_residual_N: 0.19942494758106832
   pair:
-    periodicity_a_to_b: 2.2545022293485317e-08
-    periodicity_b_to_a: 3.1281473189537223e-08
-    average_sagittal_velocity_mps: 0.8000000000000003
+    periodicity_a_to_b: 4.374256290518019e-09
+    periodicity_b_to_a: 4.378336804222727e-09
+    average_sagittal_velocity_mps: 0.7999999999999999
     average_lateral_velocity_mps: 0.20000000000000004
-    average_sagittal_velocity_error_mps: 2.220446049250313e-16
+    average_sagittal_velocity_error_mps: 1.1102230246251565e-16
     average_lateral_velocity_error_mps: 2.7755575615628914e-17
 initial_guess: warm-primal-dual
 partner: gait_p0_80_vy_m0_20_h_m0_05
 step_cost:
-  total: 4280.209796451306
-  torque: 4133.495609196648
-  posture: 146.71418725465833
-problem_key: b8adec9f6303e9f1
+  total: 4273.787593329744
+  torque: 4123.860426023835
+  posture: 149.927167305908
+problem_key: f6d97549d2e2aac3

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.2
   step_height_m: -0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 10
-solve_time_s: 8.505426980002085
-dynamics_time_s: 2.396709508044296
+iterations: 14
+solve_time_s: 4.47176238099928
+dynamics_time_s: 1.0343982650520047
 cost:
-  total: 4644.880406650069
-  torque: 4491.201770550413
-  posture: 153.6786360996552
+  total: 4635.764757398472
+  torque: 4479.227800105782
+  posture: 156.53695729269018
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.744147564598398e-06
-    stance_foot_height_m: 1.5408961544782773e-06
-    rod_closure_m: 1.5532042318966433e-10
+    stance_foot_drift_m: 1.477017376877443e-07
+    stance_foot_height_m: 1.30887852313466e-07
+    rod_closure_m: 1.0970080399630433e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.016088558609206e-05
-    average_torso_yaw_rad: 4.788147127128117e-07
+    swing_foot_pitch_rad: 2.0857513199462717e-07
+    average_torso_yaw_rad: 3.9816489213876684e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.8911810793271484e-10
-    touchdown_foot_height_m: 1.9451149024796166e-11
-    impact_velocity_xy_mps: 1.2275513938675431e-11
+    touchdown_foot_pitch_rad: 4.987134165113983e-12
+    touchdown_foot_height_m: 1.0468570454946757e-12
+    impact_velocity_xy_mps: 1.3834261427397854e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 3.5704772471945034e-13
-  worst_violation: 1.016088558609206e-05
+    unit_quaternion: 2.7977620220553945e-14
+  worst_violation: 3.9816489213876684e-07
   forward_simulation:
-    pelvis_deviation_m: 4.716918906263135e-06
-    swing_foot_deviation_m: 1.6915374630858822e-05
-    forward_sim_deviation_m: 1.6915374630858822e-05
-    integrator_steps: 103
-  forward_sim_deviation_m: 1.6915374630858822e-05
-  periodicity_residual: 3.1831834723661245e-08
-  dynamics_residual_N: 0.4915153411287143
+    pelvis_deviation_m: 4.2551656552161284e-07
+    swing_foot_deviation_m: 5.151239116395542e-06
+    forward_sim_deviation_m: 5.151239116395542e-06
+    integrator_steps: 108
+  forward_sim_deviation_m: 5.151239116395542e-06
+  periodicity_residual: 4.6117296648162664e-09
+  dynamics_residual_N: 0.09500743030475789
   pair:
-    periodicity_a_to_b: 2.1379735537507827e-08
-    periodicity_b_to_a: 3.1831834723661245e-08
-    average_sagittal_velocity_mps: 0.8000000000000002
-    average_lateral_velocity_mps: 0.20000000000000018
-    average_sagittal_velocity_error_mps: 1.1102230246251565e-16
-    average_lateral_velocity_error_mps: 1.6653345369377348e-16
+    periodicity_a_to_b: 4.598697200819402e-09
+    periodicity_b_to_a: 4.6117296648162664e-09
+    average_sagittal_velocity_mps: 0.8000000000000003
+    average_lateral_velocity_mps: 0.19999999999999996
+    average_sagittal_velocity_error_mps: 2.220446049250313e-16
+    average_lateral_velocity_error_mps: 5.551115123125783e-17
 initial_guess: warm-primal-dual
 partner: gait_p0_80_vy_m0_20_h_m0_10
 step_cost:
-  total: 4584.370361522948
-  torque: 4436.489448338994
-  posture: 147.8809131839535
-problem_key: b539b0c905ecd0e4
+  total: 4577.537871222404
+  torque: 4426.173629978952
+  posture: 151.36424124345172
+problem_key: e95f2607a02cf0bc

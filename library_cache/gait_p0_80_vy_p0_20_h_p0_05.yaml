@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.2
   step_height_m: 0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,19 +45,19 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 12
-solve_time_s: 9.23454635500093
-dynamics_time_s: 2.7690200259312405
+iterations: 14
+solve_time_s: 3.5124912790051894
+dynamics_time_s: 0.8550763050152455
 cost:
-  total: 4479.681841431275
-  torque: 4325.473980526178
-  posture: 154.2078609050956
+  total: 4468.119711468533
+  torque: 4311.064511096015
+  posture: 157.05520037251836
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.9092715731066088e-06
-    stance_foot_height_m: 1.2595380612101525e-06
-    rod_closure_m: 2.214196603844698e-10
+    stance_foot_drift_m: 1.3726958809218148e-07
+    stance_foot_height_m: 1.3726959424698038e-07
+    rod_closure_m: 1.1726108972709426e-10
     friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
@@ -65,26 +67,26 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.1024598394021976e-05
-    average_torso_yaw_rad: 5.896981460605522e-07
+    swing_foot_pitch_rad: 2.0119934556190152e-07
+    average_torso_yaw_rad: 5.018314133903648e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 9.186974761666605e-12
-    touchdown_foot_height_m: 1.3484491301340995e-12
-    impact_velocity_xy_mps: 3.021805028424751e-12
+    touchdown_foot_pitch_rad: 6.560846045351139e-13
+    touchdown_foot_height_m: 1.5250994911397697e-13
+    impact_velocity_xy_mps: 1.4902727923232773e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 5.084821452783217e-14
-  worst_violation: 1.1024598394021976e-05
+    unit_quaternion: 4.0190073491430667e-14
+  worst_violation: 5.018314133903648e-07
   forward_simulation:
-    pelvis_deviation_m: 1.0235869420578033e-05
-    swing_foot_deviation_m: 3.58249020391433e-05
-    forward_sim_deviation_m: 3.58249020391433e-05
-    integrator_steps: 101
-  forward_sim_deviation_m: 3.58249020391433e-05
-  periodicity_residual: 2.920999309097283e-08
-  dynamics_residual_N: 0.5241081415350557
+    pelvis_deviation_m: 7.904420564741028e-07
+    swing_foot_deviation_m: 1.2671902857473928e-05
+    forward_sim_deviation_m: 1.2671902857473928e-05
+    integrator_steps: 103
+  forward_sim_deviation_m: 1.2671902857473928e-05
+  periodicity_residual: 3.985427099451044e-09
+  dynamics_residual_N: 0.2646883465676666
   pair:
-    periodicity_a_to_b: 2.056645032055826e-08
-    periodicity_b_to_a: 2.920999309097283e-08
+    periodicity_a_to_b: 3.985427099451044e-09
+    periodicity_b_to_a: 3.8572149918536525e-09
     average_sagittal_velocity_mps: 0.8000000000000003
     average_lateral_velocity_mps: 0.20000000000000004
     average_sagittal_velocity_error_mps: 2.220446049250313e-16
@@ -92,7 +94,7 @@ validation:
 initial_guess: warm-primal-dual
 partner: gait_p0_80_vy_m0_20_h_p0_05
 step_cost:
-  total: 4499.246209397022
-  torque: 4348.694646519159
-  posture: 150.5515628778627
-problem_key: c4c73bf7c7e6638b
+  total: 4489.759644915425
+  torque: 4335.561447345286
+  posture: 154.1981975701394
+problem_key: f149c288d287cc58

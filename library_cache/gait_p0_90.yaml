@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.0
   step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 9
-solve_time_s: 1.8680484270007582
-dynamics_time_s: 0.487308447030955
+iterations: 12
+solve_time_s: 1.8166240290011046
+dynamics_time_s: 0.5604537289837026
 cost:
-  total: 4090.2042393158786
-  torque: 3958.4932571392683
-  posture: 131.7109821766104
+  total: 4082.1886286510126
+  torque: 3948.2753719213088
+  posture: 133.91325672970365
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.2896765673532937e-06
-    stance_foot_height_m: 1.1583342587467849e-06
-    rod_closure_m: 1.345255018492253e-10
-    friction_cone_N: 2.19625188083067e-08
+    stance_foot_drift_m: 1.5344152017038315e-07
+    stance_foot_height_m: 1.5344861205301985e-07
+    rod_closure_m: 6.024314380681517e-11
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,23 +67,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.534595196918592e-06
-    average_torso_yaw_rad: 6.200510883490502e-07
+    swing_foot_pitch_rad: 1.6901943129748685e-07
+    average_torso_yaw_rad: 5.540433985619202e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.244107244428876e-10
-    touchdown_foot_height_m: 1.372572194791033e-11
-    impact_velocity_xy_mps: 6.275424624391235e-12
+    touchdown_foot_pitch_rad: 9.116417121369287e-11
+    touchdown_foot_height_m: 1.0668424477167093e-11
+    impact_velocity_xy_mps: 1.4118373137250728e-11
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 2.220446049250313e-16
-    unit_quaternion: 9.947598300641403e-14
-  worst_violation: 9.534595196918592e-06
+    average_sagittal_velocity_mps: 3.3306690738754696e-16
+    unit_quaternion: 1.0160761121369433e-12
+  worst_violation: 5.540433985619202e-07
   forward_simulation:
-    pelvis_deviation_m: 8.323430319853877e-06
-    swing_foot_deviation_m: 4.782327626613664e-05
-    forward_sim_deviation_m: 4.782327626613664e-05
-    integrator_steps: 101
-  forward_sim_deviation_m: 4.782327626613664e-05
-  periodicity_residual: 2.4964048161990604e-08
-  dynamics_residual_N: 0.5764041407077514
+    pelvis_deviation_m: 4.774744866306396e-07
+    swing_foot_deviation_m: 4.9032783442375524e-06
+    forward_sim_deviation_m: 4.9032783442375524e-06
+    integrator_steps: 98
+  forward_sim_deviation_m: 4.9032783442375524e-06
+  periodicity_residual: 4.461966796043271e-09
+  dynamics_residual_N: 0.13279600626315613
 initial_guess: warm-primal-dual
-problem_key: 75539ac89c852351
+problem_key: d403c7475bc34940

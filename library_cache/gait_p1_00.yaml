@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.0
   step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 9
-solve_time_s: 3.1325636689944076
-dynamics_time_s: 0.8681655880209291
+iterations: 19
+solve_time_s: 3.0521126259991433
+dynamics_time_s: 0.9838205000050948
 cost:
-  total: 4189.919980661842
-  torque: 4056.047468126383
-  posture: 133.87251253545833
+  total: 4181.313505731659
+  torque: 4045.339490230085
+  posture: 135.97401550157363
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.3985456833741647e-06
-    stance_foot_height_m: 1.1701819780177147e-06
-    rod_closure_m: 1.4496748246273228e-10
-    friction_cone_N: 3.6131200899151446e-08
+    stance_foot_drift_m: 1.702016185003985e-07
+    stance_foot_height_m: 1.7021067301448145e-07
+    rod_closure_m: 6.937661556349894e-11
+    friction_cone_N: 3.860917176753926e-09
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,23 +67,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.677397392619214e-06
-    average_torso_yaw_rad: 6.47921400837026e-07
+    swing_foot_pitch_rad: 1.7135111038907777e-07
+    average_torso_yaw_rad: 5.839251438041933e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 4.458673949814705e-11
-    touchdown_foot_height_m: 5.208056208516609e-12
-    impact_velocity_xy_mps: 8.920968076666508e-13
+    touchdown_foot_pitch_rad: 1.1559489838510232e-10
+    touchdown_foot_height_m: 1.2891555878358218e-11
+    impact_velocity_xy_mps: 5.4920185329284006e-11
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 0.0
-    unit_quaternion: 5.995204332975845e-15
-  worst_violation: 9.677397392619214e-06
+    average_sagittal_velocity_mps: 1.1102230246251565e-15
+    unit_quaternion: 1.0544898287889737e-12
+  worst_violation: 5.839251438041933e-07
   forward_simulation:
-    pelvis_deviation_m: 8.571471746136405e-06
-    swing_foot_deviation_m: 5.093174818735485e-05
-    forward_sim_deviation_m: 5.093174818735485e-05
-    integrator_steps: 102
-  forward_sim_deviation_m: 5.093174818735485e-05
-  periodicity_residual: 2.410765143068261e-08
-  dynamics_residual_N: 0.6148476967092087
+    pelvis_deviation_m: 4.982155729003433e-07
+    swing_foot_deviation_m: 4.1306130677263045e-06
+    forward_sim_deviation_m: 4.1306130677263045e-06
+    integrator_steps: 96
+  forward_sim_deviation_m: 4.1306130677263045e-06
+  periodicity_residual: 4.46614567550796e-09
+  dynamics_residual_N: 0.13072426301529383
 initial_guess: warm-primal-dual
-problem_key: 8deea372331d3952
+problem_key: 9fe59a3f0586b218

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.0
   step_height_m: -0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 17
-solve_time_s: 2.947167457001342
-dynamics_time_s: 0.9051946819599834
+iterations: 21
+solve_time_s: 2.9779359320018557
+dynamics_time_s: 0.9570471319384524
 cost:
-  total: 4469.14470828639
-  torque: 4332.5505310988
-  posture: 136.59417718758937
+  total: 4459.864890278725
+  torque: 4320.910619554208
+  posture: 138.95427072451707
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.3788950391651076e-06
-    stance_foot_height_m: 1.1022301965243897e-06
-    rod_closure_m: 1.6475021347162055e-10
-    friction_cone_N: 8.046159358269485e-08
+    stance_foot_drift_m: 1.4033803552582214e-07
+    stance_foot_height_m: 1.2305505386889237e-07
+    rod_closure_m: 7.584921579706361e-11
+    friction_cone_N: 2.4588115693897465e-09
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,23 +67,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.0219410170421457e-05
-    average_torso_yaw_rad: 5.576536594661691e-07
+    swing_foot_pitch_rad: 1.6392357184679155e-07
+    average_torso_yaw_rad: 4.810856813624882e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 5.7035319259449674e-11
-    touchdown_foot_height_m: 5.662401103556647e-12
-    impact_velocity_xy_mps: 1.0501664642059705e-12
+    touchdown_foot_pitch_rad: 3.838677778047391e-12
+    touchdown_foot_height_m: 4.883524140630868e-13
+    impact_velocity_xy_mps: 7.905325265927798e-12
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 2.220446049250313e-16
-    unit_quaternion: 1.9317880628477724e-14
-  worst_violation: 1.0219410170421457e-05
+    average_sagittal_velocity_mps: 0.0
+    unit_quaternion: 2.220446049250313e-15
+  worst_violation: 4.810856813624882e-07
   forward_simulation:
-    pelvis_deviation_m: 6.756072724244953e-06
-    swing_foot_deviation_m: 4.378444635192536e-05
-    forward_sim_deviation_m: 4.378444635192536e-05
-    integrator_steps: 102
-  forward_sim_deviation_m: 4.378444635192536e-05
-  periodicity_residual: 2.9383364186230665e-08
-  dynamics_residual_N: 0.5597444159634
+    pelvis_deviation_m: 3.8499816682467957e-07
+    swing_foot_deviation_m: 2.8436295109362076e-06
+    forward_sim_deviation_m: 2.8436295109362076e-06
+    integrator_steps: 101
+  forward_sim_deviation_m: 2.8436295109362076e-06
+  periodicity_residual: 4.3826022810833365e-09
+  dynamics_residual_N: 0.16624252969389453
 initial_guess: warm-primal-dual
-problem_key: 0ee59335a8f54e4a
+problem_key: 6190c99ef87244bb

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.0
   step_height_m: -0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 9
-solve_time_s: 1.6718885180016514
-dynamics_time_s: 0.4756692409864627
+iterations: 14
+solve_time_s: 2.3219426200012094
+dynamics_time_s: 0.6670025839921436
 cost:
-  total: 4775.190283861113
-  torque: 4638.229238051068
-  posture: 136.96104581004525
+  total: 4764.98215063392
+  torque: 4625.4401350396165
+  posture: 139.5420155943037
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.3635633180224547e-06
-    stance_foot_height_m: 1.7074982337425548e-06
-    rod_closure_m: 1.884858935596867e-10
-    friction_cone_N: 6.058286442038361e-08
+    stance_foot_drift_m: 1.4202907727689507e-07
+    stance_foot_height_m: 1.2565018486093704e-07
+    rod_closure_m: 1.183467768228752e-10
+    friction_cone_N: 1.3166107087492724e-09
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,23 +67,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.0583886684302611e-05
-    average_torso_yaw_rad: 5.232008569455455e-07
+    swing_foot_pitch_rad: 1.6896836515061816e-07
+    average_torso_yaw_rad: 4.4049976421697834e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.148724533948802e-10
-    touchdown_foot_height_m: 1.3117798514095114e-11
-    impact_velocity_xy_mps: 2.914367358552994e-10
+    touchdown_foot_pitch_rad: 1.1357229907578451e-10
+    touchdown_foot_height_m: 1.6258910884303646e-11
+    impact_velocity_xy_mps: 5.6620041988253433e-11
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 2.1094237467877974e-15
-    unit_quaternion: 2.766009643551115e-12
-  worst_violation: 1.0583886684302611e-05
+    average_sagittal_velocity_mps: 2.220446049250313e-16
+    unit_quaternion: 1.3888890038060708e-12
+  worst_violation: 4.4049976421697834e-07
   forward_simulation:
-    pelvis_deviation_m: 6.525290763581695e-06
-    swing_foot_deviation_m: 3.9582769603791585e-05
-    forward_sim_deviation_m: 3.9582769603791585e-05
+    pelvis_deviation_m: 3.8759642569908277e-07
+    swing_foot_deviation_m: 3.0435491074301277e-06
+    forward_sim_deviation_m: 3.0435491074301277e-06
     integrator_steps: 103
-  forward_sim_deviation_m: 3.9582769603791585e-05
-  periodicity_residual: 2.768320372936728e-08
-  dynamics_residual_N: 0.5577662835792054
+  forward_sim_deviation_m: 3.0435491074301277e-06
+  periodicity_residual: 4.556702126734535e-09
+  dynamics_residual_N: 0.20938033939660805
 initial_guess: warm-primal-dual
-problem_key: 557ce37bccc6253b
+problem_key: 72e0f0d35596377a

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.0
   step_height_m: 0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 10
-solve_time_s: 2.343724001002556
-dynamics_time_s: 0.7087231729819905
+iterations: 13
+solve_time_s: 2.18381192599918
+dynamics_time_s: 0.6866397609992418
 cost:
-  total: 4621.128869333748
-  torque: 4480.243089354607
-  posture: 140.88577997914152
+  total: 4608.877620586616
+  torque: 4465.672915319611
+  posture: 143.2047052670052
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.4038976664808587e-06
-    stance_foot_height_m: 1.6335300228043081e-06
-    rod_closure_m: 2.3330359866235995e-10
-    friction_cone_N: 7.187629360448777e-08
+    stance_foot_drift_m: 1.690411061613939e-07
+    stance_foot_height_m: 1.6903315685351528e-07
+    rod_closure_m: 1.0762679636400208e-10
+    friction_cone_N: 1.8058320766050733e-09
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,23 +67,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.1349154943273356e-05
-    average_torso_yaw_rad: 6.616298908008675e-07
+    swing_foot_pitch_rad: 1.7196686371330794e-07
+    average_torso_yaw_rad: 5.802558400132621e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 7.298798996209241e-11
-    touchdown_foot_height_m: 7.590331141393847e-12
-    impact_velocity_xy_mps: 2.5392830199644223e-12
+    touchdown_foot_pitch_rad: 1.0457585182434286e-10
+    touchdown_foot_height_m: 1.1806305932893224e-11
+    impact_velocity_xy_mps: 3.215911911769176e-11
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 2.220446049250313e-16
-    unit_quaternion: 1.1546319456101628e-14
-  worst_violation: 1.1349154943273356e-05
+    average_sagittal_velocity_mps: 8.881784197001252e-16
+    unit_quaternion: 2.9176661087149114e-13
+  worst_violation: 5.802558400132621e-07
   forward_simulation:
-    pelvis_deviation_m: 1.0945283596996087e-05
-    swing_foot_deviation_m: 5.428899896549856e-05
-    forward_sim_deviation_m: 5.428899896549856e-05
-    integrator_steps: 102
-  forward_sim_deviation_m: 5.428899896549856e-05
-  periodicity_residual: 2.382988339988401e-08
-  dynamics_residual_N: 0.6110082297931232
+    pelvis_deviation_m: 5.030753946698667e-07
+    swing_foot_deviation_m: 6.416982912322798e-06
+    forward_sim_deviation_m: 6.416982912322798e-06
+    integrator_steps: 101
+  forward_sim_deviation_m: 6.416982912322798e-06
+  periodicity_residual: 4.0668801659649034e-09
+  dynamics_residual_N: 0.14785592868225628
 initial_guess: warm-primal-dual
-problem_key: ad69bd82891b6e6b
+problem_key: 3102dcd5323ebcd4

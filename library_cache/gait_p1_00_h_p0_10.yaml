@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.0
   step_height_m: 0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 39
-solve_time_s: 11.695078675998957
-dynamics_time_s: 4.058866238963674
+iterations: 12
+solve_time_s: 1.6320961439996609
+dynamics_time_s: 0.4939676040230552
 cost:
-  total: 5049.484123667329
-  torque: 4901.961586642396
-  posture: 147.52253702493326
+  total: 5032.3999728027475
+  torque: 4882.33327960331
+  posture: 150.06669319943782
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.477641306744549e-06
-    stance_foot_height_m: 2.2163104974326497e-06
-    rod_closure_m: 3.3182034897549784e-10
-    friction_cone_N: 5.685933110553614e-08
+    stance_foot_drift_m: 1.439158974630983e-07
+    stance_foot_height_m: 1.439119898388741e-07
+    rod_closure_m: 1.44210088315333e-10
+    friction_cone_N: 0.0
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,23 +67,23 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.2849434762847505e-05
-    average_torso_yaw_rad: 6.678003584858518e-07
+    swing_foot_pitch_rad: 1.7284394344068555e-07
+    average_torso_yaw_rad: 5.754704728087694e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.1804907890780914e-11
-    touchdown_foot_height_m: 1.7596063495162184e-12
-    impact_velocity_xy_mps: 1.4290790772975015e-12
+    touchdown_foot_pitch_rad: 4.8843869636299975e-11
+    touchdown_foot_height_m: 5.033001793108838e-12
+    impact_velocity_xy_mps: 1.8916559291204393e-11
     impact_velocity_z_mps: 0.0
-    average_sagittal_velocity_mps: 0.0
-    unit_quaternion: 1.709077324107966e-12
-  worst_violation: 1.2849434762847505e-05
+    average_sagittal_velocity_mps: 6.661338147750939e-16
+    unit_quaternion: 1.6253665080512292e-13
+  worst_violation: 5.754704728087694e-07
   forward_simulation:
-    pelvis_deviation_m: 1.3390712831866951e-05
-    swing_foot_deviation_m: 6.452762058337603e-05
-    forward_sim_deviation_m: 6.452762058337603e-05
+    pelvis_deviation_m: 4.520668409812941e-07
+    swing_foot_deviation_m: 8.207888575192048e-06
+    forward_sim_deviation_m: 8.207888575192048e-06
     integrator_steps: 103
-  forward_sim_deviation_m: 6.452762058337603e-05
-  periodicity_residual: 2.0802574773881588e-08
-  dynamics_residual_N: 0.6089277109237727
+  forward_sim_deviation_m: 8.207888575192048e-06
+  periodicity_residual: 3.648801705224969e-09
+  dynamics_residual_N: 0.15200888940682944
 initial_guess: warm-primal-dual
-problem_key: 28ba5c4dd95b1255
+problem_key: d16f49dd74416dd2

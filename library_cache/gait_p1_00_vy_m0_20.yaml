@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.2
   step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 11
-solve_time_s: 5.423770446999697
-dynamics_time_s: 1.4482143470158917
+iterations: 13
+solve_time_s: 4.755992805999995
+dynamics_time_s: 1.0848361420066794
 cost:
-  total: 4228.5469818116235
-  torque: 4076.8281648343186
-  posture: 151.7188169773054
+  total: 4219.699627790923
+  torque: 4065.662633572693
+  posture: 154.03699421823006
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.7116861966713923e-06
-    stance_foot_height_m: 1.3982045182561742e-06
-    rod_closure_m: 1.4361245526117727e-10
-    friction_cone_N: 4.163352386505972e-07
+    stance_foot_drift_m: 1.7444284695911083e-07
+    stance_foot_height_m: 1.7237637128103556e-07
+    rod_closure_m: 7.116196520939866e-11
+    friction_cone_N: 4.607130706914406e-09
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.5786524113341e-06
-    average_torso_yaw_rad: 6.363563327367941e-07
+    swing_foot_pitch_rad: 1.5314125585673175e-07
+    average_torso_yaw_rad: 5.822906124235052e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 3.858597829074663e-11
-    touchdown_foot_height_m: 3.5605199344423966e-12
-    impact_velocity_xy_mps: 1.1785802368768916e-12
+    touchdown_foot_pitch_rad: 9.806171266915744e-11
+    touchdown_foot_height_m: 1.0332477928809425e-11
+    impact_velocity_xy_mps: 1.665209897055986e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 1.0147438445073931e-13
-  worst_violation: 9.5786524113341e-06
+    unit_quaternion: 2.651212582804874e-13
+  worst_violation: 5.822906124235052e-07
   forward_simulation:
-    pelvis_deviation_m: 9.38020431143953e-06
-    swing_foot_deviation_m: 7.101937797676805e-05
-    forward_sim_deviation_m: 7.101937797676805e-05
-    integrator_steps: 102
-  forward_sim_deviation_m: 7.101937797676805e-05
-  periodicity_residual: 2.7081260345340752e-08
-  dynamics_residual_N: 0.6934994271813721
+    pelvis_deviation_m: 5.060780660993773e-07
+    swing_foot_deviation_m: 5.915133007207969e-06
+    forward_sim_deviation_m: 5.915133007207969e-06
+    integrator_steps: 101
+  forward_sim_deviation_m: 5.915133007207969e-06
+  periodicity_residual: 4.4495878093187e-09
+  dynamics_residual_N: 0.16370120927849996
   pair:
-    periodicity_a_to_b: 2.7081260345340752e-08
-    periodicity_b_to_a: 2.2007752509267675e-08
-    average_sagittal_velocity_mps: 1.0000000000000002
-    average_lateral_velocity_mps: -0.20000000000000004
-    average_sagittal_velocity_error_mps: 2.220446049250313e-16
-    average_lateral_velocity_error_mps: 2.7755575615628914e-17
+    periodicity_a_to_b: 4.39799396900753e-09
+    periodicity_b_to_a: 4.4495878093187e-09
+    average_sagittal_velocity_mps: 1.0000000000000004
+    average_lateral_velocity_mps: -0.20000000000000023
+    average_sagittal_velocity_error_mps: 4.440892098500626e-16
+    average_lateral_velocity_error_mps: 2.220446049250313e-16
 initial_guess: warm-primal-dual
 partner: gait_p1_00_vy_p0_20
 step_cost:
-  total: 4206.72407529497
-  torque: 4052.32951108368
-  posture: 154.39456421129043
-problem_key: 7d7134738b10c360
+  total: 4196.85581525205
+  torque: 4040.8201260371175
+  posture: 156.03568921493235
+problem_key: 8fa213c834938c39

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.2
   step_height_m: -0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 11
-solve_time_s: 9.37508030400204
-dynamics_time_s: 2.781924501010508
+iterations: 12
+solve_time_s: 3.0831414429994766
+dynamics_time_s: 0.7325302180106519
 cost:
-  total: 4506.360487063355
-  torque: 4351.745459382814
-  posture: 154.61502768054103
+  total: 4496.836020355224
+  torque: 4339.933633025052
+  posture: 156.9023873301722
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.620257077146082e-06
-    stance_foot_height_m: 1.2357429105200324e-06
-    rod_closure_m: 1.7376655669920638e-10
-    friction_cone_N: 5.526732109253301e-07
+    stance_foot_drift_m: 1.6969555620416354e-07
+    stance_foot_height_m: 1.367610598032587e-07
+    rod_closure_m: 5.999689633995331e-11
+    friction_cone_N: 2.1665473647509887e-09
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.0033883766595033e-05
-    average_torso_yaw_rad: 5.540005654301305e-07
+    swing_foot_pitch_rad: 1.3545179000025522e-07
+    average_torso_yaw_rad: 4.7102389412684645e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 7.427744227654192e-11
-    touchdown_foot_height_m: 7.442317595529602e-12
-    impact_velocity_xy_mps: 2.986576264074614e-12
+    touchdown_foot_pitch_rad: 4.431982593245509e-12
+    touchdown_foot_height_m: 5.31200083919714e-13
+    impact_velocity_xy_mps: 9.02821827714062e-12
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 6.483702463810914e-14
-  worst_violation: 1.0033883766595033e-05
+    unit_quaternion: 2.4202861936828413e-14
+  worst_violation: 4.7102389412684645e-07
   forward_simulation:
-    pelvis_deviation_m: 8.176934877910033e-06
-    swing_foot_deviation_m: 6.994424584051146e-05
-    forward_sim_deviation_m: 6.994424584051146e-05
+    pelvis_deviation_m: 4.507059193025733e-07
+    swing_foot_deviation_m: 3.591610754141959e-06
+    forward_sim_deviation_m: 3.591610754141959e-06
     integrator_steps: 102
-  forward_sim_deviation_m: 6.994424584051146e-05
-  periodicity_residual: 3.170777018723925e-08
-  dynamics_residual_N: 0.5663706083710807
+  forward_sim_deviation_m: 3.591610754141959e-06
+  periodicity_residual: 4.5102810375396984e-09
+  dynamics_residual_N: 0.14617262562483546
   pair:
-    periodicity_a_to_b: 3.170777018723925e-08
-    periodicity_b_to_a: 2.392161890796274e-08
+    periodicity_a_to_b: 4.471738979106021e-09
+    periodicity_b_to_a: 4.5102810375396984e-09
     average_sagittal_velocity_mps: 1.0000000000000002
-    average_lateral_velocity_mps: -0.2000000000000001
+    average_lateral_velocity_mps: -0.20000000000000007
     average_sagittal_velocity_error_mps: 2.220446049250313e-16
-    average_lateral_velocity_error_mps: 8.326672684688674e-17
+    average_lateral_velocity_error_mps: 5.551115123125783e-17
 initial_guess: warm-primal-dual
 partner: gait_p1_00_vy_p0_20_h_m0_05
 step_cost:
-  total: 4567.363907257491
-  torque: 4407.367669382897
-  posture: 159.99623787459396
-problem_key: 1a0de36cb21df217
+  total: 4556.534421227752
+  torque: 4394.90288343691
+  posture: 161.63153779084254
+problem_key: 45f697ed629d247f

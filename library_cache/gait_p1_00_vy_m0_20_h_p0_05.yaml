@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.2
   step_height_m: 0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 12
-solve_time_s: 5.007353665001574
-dynamics_time_s: 1.7288264730159426
+iterations: 15
+solve_time_s: 4.316818692997913
+dynamics_time_s: 1.0271128290332854
 cost:
-  total: 4661.241077309326
-  torque: 4501.33393835324
-  posture: 159.90713895608607
+  total: 4648.658129476741
+  torque: 4486.207473173834
+  posture: 162.4506563029074
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.4633454803330013e-06
-    stance_foot_height_m: 1.8065164225158914e-06
-    rod_closure_m: 2.24902207968114e-10
-    friction_cone_N: 5.274479817751925e-07
+    stance_foot_drift_m: 1.5441925942799584e-07
+    stance_foot_height_m: 1.5441918416181366e-07
+    rod_closure_m: 1.0822043261526915e-10
+    friction_cone_N: 4.081343732633639e-09
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.1158005283175673e-05
-    average_torso_yaw_rad: 6.461473415955016e-07
+    swing_foot_pitch_rad: 1.540360678111979e-07
+    average_torso_yaw_rad: 5.749593153274099e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 5.144755994882199e-11
-    touchdown_foot_height_m: 4.9688239633916e-12
-    impact_velocity_xy_mps: 3.2609063019273243e-12
+    touchdown_foot_pitch_rad: 1.036304152503223e-12
+    touchdown_foot_height_m: 6.278380593194299e-13
+    impact_velocity_xy_mps: 6.124191865436446e-12
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 2.2071233729548112e-13
-  worst_violation: 1.1158005283175673e-05
+    unit_quaternion: 6.661338147750939e-16
+  worst_violation: 5.749593153274099e-07
   forward_simulation:
-    pelvis_deviation_m: 1.1435004134102477e-05
-    swing_foot_deviation_m: 7.464357446424139e-05
-    forward_sim_deviation_m: 7.464357446424139e-05
-    integrator_steps: 101
-  forward_sim_deviation_m: 7.464357446424139e-05
-  periodicity_residual: 2.7746989150756463e-08
-  dynamics_residual_N: 0.6873181396677026
+    pelvis_deviation_m: 4.891473674522372e-07
+    swing_foot_deviation_m: 6.911707126579957e-06
+    forward_sim_deviation_m: 6.911707126579957e-06
+    integrator_steps: 104
+  forward_sim_deviation_m: 6.911707126579957e-06
+  periodicity_residual: 4.023297250910218e-09
+  dynamics_residual_N: 0.13468366794286624
   pair:
-    periodicity_a_to_b: 2.7746989150756463e-08
-    periodicity_b_to_a: 2.139707255821577e-08
-    average_sagittal_velocity_mps: 1.0000000000000002
-    average_lateral_velocity_mps: -0.2000000000000001
-    average_sagittal_velocity_error_mps: 2.220446049250313e-16
-    average_lateral_velocity_error_mps: 8.326672684688674e-17
+    periodicity_a_to_b: 3.844104146111249e-09
+    periodicity_b_to_a: 4.023297250910218e-09
+    average_sagittal_velocity_mps: 0.9999999999999999
+    average_lateral_velocity_mps: -0.20000000000000004
+    average_sagittal_velocity_error_mps: 1.1102230246251565e-16
+    average_lateral_velocity_error_mps: 2.7755575615628914e-17
 initial_guess: warm-primal-dual
 partner: gait_p1_00_vy_p0_20_h_p0_05
 step_cost:
-  total: 4639.057473338884
-  torque: 4475.814265372513
-  posture: 163.24320796637122
-problem_key: 74eb27fee56a94d9
+  total: 4625.026082211998
+  torque: 4460.032325509884
+  posture: 164.99375670211433
+problem_key: 2f9ab97e23d10c0c

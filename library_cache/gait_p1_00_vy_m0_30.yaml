@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.3
   step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,56 +45,56 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 12
-solve_time_s: 6.416670685001009
-dynamics_time_s: 1.8169381910338416
+iterations: 18
+solve_time_s: 4.955528349004453
+dynamics_time_s: 1.1455746050341986
 cost:
-  total: 4276.81301704121
-  torque: 4102.542040002193
-  posture: 174.27097703901597
+  total: 4267.587859055779
+  torque: 4090.885278284194
+  posture: 176.70258077158476
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.804468906235369e-06
-    stance_foot_height_m: 1.5700838186458177e-06
-    rod_closure_m: 1.4977608042698876e-10
-    friction_cone_N: 7.800423846490332e-07
+    stance_foot_drift_m: 1.7508913487118694e-07
+    stance_foot_height_m: 1.5451405256661221e-07
+    rod_closure_m: 7.198919238504686e-11
+    friction_cone_N: 6.992000568355191e-09
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
     joint_limits_rad: 0.0
     joint_speed_limits_radps: 0.0
-    foot_distance_m: 0.0
+    foot_distance_m: 6.17560580854215e-05
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.865155724379299e-06
-    average_torso_yaw_rad: 6.275962443247525e-07
+    swing_foot_pitch_rad: 1.387683251672033e-07
+    average_torso_yaw_rad: 5.547355428443465e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.923630432671213e-10
-    touchdown_foot_height_m: 2.0229276587180323e-11
-    impact_velocity_xy_mps: 9.042986498508654e-11
+    touchdown_foot_pitch_rad: 3.52222069419234e-11
+    touchdown_foot_height_m: 4.593506131023162e-12
+    impact_velocity_xy_mps: 8.309686272411909e-12
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 7.287503933639528e-13
-  worst_violation: 9.865155724379299e-06
+    unit_quaternion: 1.06314956838105e-12
+  worst_violation: 6.17560580854215e-05
   forward_simulation:
-    pelvis_deviation_m: 9.788100114093854e-06
-    swing_foot_deviation_m: 7.958553137380198e-05
-    forward_sim_deviation_m: 7.958553137380198e-05
-    integrator_steps: 102
-  forward_sim_deviation_m: 7.958553137380198e-05
-  periodicity_residual: 2.8312877375924472e-08
-  dynamics_residual_N: 0.7192120878050048
+    pelvis_deviation_m: 4.5313704045594095e-07
+    swing_foot_deviation_m: 5.712290029795169e-06
+    forward_sim_deviation_m: 5.712290029795169e-06
+    integrator_steps: 105
+  forward_sim_deviation_m: 5.712290029795169e-06
+  periodicity_residual: 4.172783896194687e-09
+  dynamics_residual_N: 0.17978220846734416
   pair:
-    periodicity_a_to_b: 2.8312877375924472e-08
-    periodicity_b_to_a: 2.017552125366251e-08
-    average_sagittal_velocity_mps: 0.9999999999999993
-    average_lateral_velocity_mps: -0.3000000000000007
-    average_sagittal_velocity_error_mps: 6.661338147750939e-16
-    average_lateral_velocity_error_mps: 7.216449660063518e-16
+    periodicity_a_to_b: 4.162258093742821e-09
+    periodicity_b_to_a: 4.172783896194687e-09
+    average_sagittal_velocity_mps: 1.0000000000000002
+    average_lateral_velocity_mps: -0.30000000000000016
+    average_sagittal_velocity_error_mps: 2.220446049250313e-16
+    average_lateral_velocity_error_mps: 1.6653345369377348e-16
 initial_guess: warm-primal-dual
 partner: gait_p1_00_vy_p0_30
 step_cost:
-  total: 4244.9867626899695
-  torque: 4066.910632750054
-  posture: 178.0761299399152
-problem_key: e9bbe4fbbf1e0ba0
+  total: 4233.854232091583
+  torque: 4054.2096081508275
+  posture: 179.64462394075534
+problem_key: f9126f5dd231e6fd

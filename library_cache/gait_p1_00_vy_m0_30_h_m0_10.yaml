@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.3
   step_height_m: -0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 14
-solve_time_s: 7.635891786994762
-dynamics_time_s: 2.38651300498168
+iterations: 12
+solve_time_s: 2.887378835999698
+dynamics_time_s: 0.6729559130035341
 cost:
-  total: 4858.751550178898
-  torque: 4679.047650307248
-  posture: 179.70389987164953
+  total: 4847.776721586819
+  torque: 4665.561910243459
+  posture: 182.2148113433597
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 3.192887332095773e-06
-    stance_foot_height_m: 1.8890664562620785e-06
-    rod_closure_m: 2.083970773725241e-10
-    friction_cone_N: 1.2711949151951764e-06
+    stance_foot_drift_m: 1.6984141124054553e-07
+    stance_foot_height_m: 1.1813706305568994e-07
+    rod_closure_m: 1.1274925437732009e-10
+    friction_cone_N: 2.2410547894033772e-09
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.0274489562510758e-05
-    average_torso_yaw_rad: 5.064084732542967e-07
+    swing_foot_pitch_rad: 1.1743700977851696e-07
+    average_torso_yaw_rad: 4.3583801256712705e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.5760289239196589e-10
-    touchdown_foot_height_m: 1.6185774942556463e-11
-    impact_velocity_xy_mps: 1.3860829151113307e-11
+    touchdown_foot_pitch_rad: 1.6817663211999474e-11
+    touchdown_foot_height_m: 2.855549130487134e-12
+    impact_velocity_xy_mps: 1.0251561752272487e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 1.567634910770721e-13
-  worst_violation: 1.0274489562510758e-05
+    unit_quaternion: 1.800781745942004e-13
+  worst_violation: 4.3583801256712705e-07
   forward_simulation:
-    pelvis_deviation_m: 9.00921481576759e-06
-    swing_foot_deviation_m: 7.776272201724981e-05
-    forward_sim_deviation_m: 7.776272201724981e-05
-    integrator_steps: 103
-  forward_sim_deviation_m: 7.776272201724981e-05
-  periodicity_residual: 3.746431076478984e-08
-  dynamics_residual_N: 0.5530954302470903
+    pelvis_deviation_m: 4.5339566700601264e-07
+    swing_foot_deviation_m: 3.6991964006784587e-06
+    forward_sim_deviation_m: 3.6991964006784587e-06
+    integrator_steps: 108
+  forward_sim_deviation_m: 3.6991964006784587e-06
+  periodicity_residual: 4.54602533395132e-09
+  dynamics_residual_N: 0.1615218595496941
   pair:
-    periodicity_a_to_b: 3.746431076478984e-08
-    periodicity_b_to_a: 2.156234080175068e-08
+    periodicity_a_to_b: 4.51765069797716e-09
+    periodicity_b_to_a: 4.54602533395132e-09
     average_sagittal_velocity_mps: 1.0000000000000002
-    average_lateral_velocity_mps: -0.30000000000000004
+    average_lateral_velocity_mps: -0.3000000000000001
     average_sagittal_velocity_error_mps: 2.220446049250313e-16
-    average_lateral_velocity_error_mps: 5.551115123125783e-17
+    average_lateral_velocity_error_mps: 1.1102230246251565e-16
 initial_guess: warm-primal-dual
 partner: gait_p1_00_vy_p0_30_h_m0_10
 step_cost:
-  total: 4948.798105918842
-  torque: 4760.207055877808
-  posture: 188.59105004103418
-problem_key: 3616ab9d4ed1ebba
+  total: 4936.164255327169
+  torque: 4746.107192630241
+  posture: 190.0570626969276
+problem_key: dcd0bde56cb9e05c

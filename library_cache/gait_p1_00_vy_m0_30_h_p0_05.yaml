@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: -0.3
   step_height_m: 0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 13
-solve_time_s: 13.288504336996994
-dynamics_time_s: 3.9511468389828224
+iterations: 16
+solve_time_s: 4.252081874998112
+dynamics_time_s: 1.0872260450487374
 cost:
-  total: 4711.1119643778675
-  torque: 4527.118950139222
-  posture: 183.99301423864677
+  total: 4698.250666042486
+  torque: 4511.741243939972
+  posture: 186.5094221025146
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.765613152447277e-06
-    stance_foot_height_m: 2.0043131037303374e-06
-    rod_closure_m: 2.2225632445582733e-10
-    friction_cone_N: 4.490682560782307e-05
+    stance_foot_drift_m: 1.5238096487402153e-07
+    stance_foot_height_m: 1.377447144193522e-07
+    rod_closure_m: 1.0927991844766893e-10
+    friction_cone_N: 6.14367518989329e-09
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.0795477733319512e-05
-    average_torso_yaw_rad: 6.215771495155908e-07
+    swing_foot_pitch_rad: 1.398318046137647e-07
+    average_torso_yaw_rad: 5.481084053456358e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.3126689011830749e-10
-    touchdown_foot_height_m: 1.2324218034986956e-11
-    impact_velocity_xy_mps: 1.0039379050308384e-10
+    touchdown_foot_pitch_rad: 3.261127586789358e-13
+    touchdown_foot_height_m: 7.118541867079387e-13
+    impact_velocity_xy_mps: 3.4854896746594477e-12
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 1.3158363287857355e-12
-  worst_violation: 4.490682560782307e-05
+    unit_quaternion: 1.6653345369377348e-14
+  worst_violation: 5.481084053456358e-07
   forward_simulation:
-    pelvis_deviation_m: 1.1684191956900884e-05
-    swing_foot_deviation_m: 8.269592590636503e-05
-    forward_sim_deviation_m: 8.269592590636503e-05
-    integrator_steps: 101
-  forward_sim_deviation_m: 8.269592590636503e-05
-  periodicity_residual: 1.8589054162632124e-06
-  dynamics_residual_N: 0.7113210444720508
+    pelvis_deviation_m: 4.5722098400161194e-07
+    swing_foot_deviation_m: 6.530383832380898e-06
+    forward_sim_deviation_m: 6.530383832380898e-06
+    integrator_steps: 105
+  forward_sim_deviation_m: 6.530383832380898e-06
+  periodicity_residual: 3.92884036415353e-09
+  dynamics_residual_N: 0.1483170410578616
   pair:
-    periodicity_a_to_b: 1.2833148632651614e-06
-    periodicity_b_to_a: 1.8589054162632124e-06
-    average_sagittal_velocity_mps: 1.0000000000000004
-    average_lateral_velocity_mps: -0.2999999999999986
-    average_sagittal_velocity_error_mps: 4.440892098500626e-16
-    average_lateral_velocity_error_mps: 1.3877787807814457e-15
+    periodicity_a_to_b: 3.749947463660419e-09
+    periodicity_b_to_a: 3.92884036415353e-09
+    average_sagittal_velocity_mps: 1.0000000000000002
+    average_lateral_velocity_mps: -0.3
+    average_sagittal_velocity_error_mps: 2.220446049250313e-16
+    average_lateral_velocity_error_mps: 0.0
 initial_guess: warm-primal-dual
 partner: gait_p1_00_vy_p0_30_h_p0_05
 step_cost:
-  total: 4674.033908232743
-  torque: 4485.33277150932
-  posture: 188.7011367234227
-problem_key: 7e3e174e6c562dd4
+  total: 4658.733074491281
+  torque: 4468.589797383773
+  posture: 190.14327710750808
+problem_key: 0576183e77810a93

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.1
   step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 10
-solve_time_s: 5.65025277499808
-dynamics_time_s: 1.5734893080152688
+iterations: 11
+solve_time_s: 2.6190563779964577
+dynamics_time_s: 0.6210956330323825
 cost:
-  total: 4199.586550103074
-  torque: 4061.2748923081335
-  posture: 138.3116577949399
+  total: 4190.89870900405
+  torque: 4050.4139630966183
+  posture: 140.4847459074312
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.558620050677196e-06
-    stance_foot_height_m: 1.1825813016758113e-06
-    rod_closure_m: 1.5042245227192552e-10
-    friction_cone_N: 0.0
+    stance_foot_drift_m: 1.7023676347066585e-07
+    stance_foot_height_m: 1.7023717346215106e-07
+    rod_closure_m: 6.887013181966495e-11
+    friction_cone_N: 4.415606210909051e-09
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.651126124343579e-06
-    average_torso_yaw_rad: 6.464109346513043e-07
+    swing_foot_pitch_rad: 1.905427236218007e-07
+    average_torso_yaw_rad: 5.795090514404411e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 2.0607406173263274e-10
-    touchdown_foot_height_m: 2.3258485415400543e-11
-    impact_velocity_xy_mps: 3.7690117693500724e-10
+    touchdown_foot_pitch_rad: 2.079968419725928e-11
+    touchdown_foot_height_m: 2.15858581009698e-12
+    impact_velocity_xy_mps: 1.7070610902484087e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 5.228484312169712e-12
-  worst_violation: 9.651126124343579e-06
+    unit_quaternion: 5.1736392947532295e-14
+  worst_violation: 5.795090514404411e-07
   forward_simulation:
-    pelvis_deviation_m: 8.269559462484877e-06
-    swing_foot_deviation_m: 4.10189008233688e-05
-    forward_sim_deviation_m: 4.10189008233688e-05
-    integrator_steps: 102
-  forward_sim_deviation_m: 4.10189008233688e-05
-  periodicity_residual: 2.528930087564163e-08
-  dynamics_residual_N: 0.622574949326788
+    pelvis_deviation_m: 6.289318162143401e-07
+    swing_foot_deviation_m: 8.878598679451156e-06
+    forward_sim_deviation_m: 8.878598679451156e-06
+    integrator_steps: 95
+  forward_sim_deviation_m: 8.878598679451156e-06
+  periodicity_residual: 4.428625466346148e-09
+  dynamics_residual_N: 0.16533353181526422
   pair:
-    periodicity_a_to_b: 2.299355372770151e-08
-    periodicity_b_to_a: 2.528930087564163e-08
-    average_sagittal_velocity_mps: 1.0000000000000009
-    average_lateral_velocity_mps: 0.10000000000000034
-    average_sagittal_velocity_error_mps: 8.881784197001252e-16
-    average_lateral_velocity_error_mps: 3.3306690738754696e-16
+    periodicity_a_to_b: 4.428625466346148e-09
+    periodicity_b_to_a: 4.403744924275088e-09
+    average_sagittal_velocity_mps: 1.0000000000000002
+    average_lateral_velocity_mps: 0.10000000000000002
+    average_sagittal_velocity_error_mps: 2.220446049250313e-16
+    average_lateral_velocity_error_mps: 1.3877787807814457e-17
 initial_guess: warm-primal-dual from one step
 partner: gait_p1_00_vy_m0_10
 step_cost:
-  total: 4209.818894715156
-  torque: 4072.8913587713437
-  posture: 136.92753594381176
-problem_key: 7e45f8c3d7e27bad
+  total: 4201.9484219080405
+  torque: 4062.4844104422077
+  posture: 139.46401146583295
+problem_key: 7d42e27f8df358b7

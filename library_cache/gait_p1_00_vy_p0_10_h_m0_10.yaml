@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.1
   step_height_m: -0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 10
-solve_time_s: 9.394965876999777
-dynamics_time_s: 2.6836488669578102
+iterations: 13
+solve_time_s: 3.097648641996784
+dynamics_time_s: 0.7142232529949979
 cost:
-  total: 4784.471649114745
-  torque: 4642.785115562662
-  posture: 141.6865335520817
+  total: 4774.173305127036
+  torque: 4629.907614069869
+  posture: 144.26569105716698
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.6678845422151154e-06
-    stance_foot_height_m: 1.7433238582303945e-06
-    rod_closure_m: 1.84576909312284e-10
-    friction_cone_N: 0.0
+    stance_foot_drift_m: 1.5540998644925086e-07
+    stance_foot_height_m: 1.3304900346733373e-07
+    rod_closure_m: 1.2653422754027588e-10
+    friction_cone_N: 1.6444081804242736e-09
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.0620607626593013e-05
-    average_torso_yaw_rad: 5.233778585436027e-07
+    swing_foot_pitch_rad: 1.7749169316782723e-07
+    average_torso_yaw_rad: 4.343898634523967e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 2.6132600530334973e-10
-    touchdown_foot_height_m: 2.2883112071880873e-11
-    impact_velocity_xy_mps: 3.941491577563738e-10
+    touchdown_foot_pitch_rad: 1.4366864363623263e-11
+    touchdown_foot_height_m: 1.630917623174355e-12
+    impact_velocity_xy_mps: 1.448532006148584e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 1.4177325979858324e-11
-  worst_violation: 1.0620607626593013e-05
+    unit_quaternion: 4.5075054799781356e-14
+  worst_violation: 4.343898634523967e-07
   forward_simulation:
-    pelvis_deviation_m: 5.843996593473347e-06
-    swing_foot_deviation_m: 2.6206027538000983e-05
-    forward_sim_deviation_m: 2.6206027538000983e-05
-    integrator_steps: 102
-  forward_sim_deviation_m: 2.6206027538000983e-05
-  periodicity_residual: 3.0293536124048615e-08
-  dynamics_residual_N: 0.5890585384022184
+    pelvis_deviation_m: 3.7936215874974573e-07
+    swing_foot_deviation_m: 2.5427575355688286e-06
+    forward_sim_deviation_m: 2.5427575355688286e-06
+    integrator_steps: 105
+  forward_sim_deviation_m: 2.5427575355688286e-06
+  periodicity_residual: 4.541818032777201e-09
+  dynamics_residual_N: 0.1548325803690016
   pair:
-    periodicity_a_to_b: 2.5046878349144208e-08
-    periodicity_b_to_a: 3.0293536124048615e-08
-    average_sagittal_velocity_mps: 0.9999999999999983
-    average_lateral_velocity_mps: 0.10000000000000187
-    average_sagittal_velocity_error_mps: 1.6653345369377348e-15
-    average_lateral_velocity_error_mps: 1.8596235662471372e-15
+    periodicity_a_to_b: 4.541818032777201e-09
+    periodicity_b_to_a: 4.53444570780448e-09
+    average_sagittal_velocity_mps: 1.0
+    average_lateral_velocity_mps: 0.10000000000000005
+    average_sagittal_velocity_error_mps: 0.0
+    average_lateral_velocity_error_mps: 4.163336342344337e-17
 initial_guess: warm-primal-dual from one step
 partner: gait_p1_00_vy_m0_10_h_m0_10
 step_cost:
-  total: 4753.712801289885
-  torque: 4614.976412900937
-  posture: 138.73638838894718
-problem_key: a58d6c710e363b73
+  total: 4744.115845418433
+  torque: 4602.464955055632
+  posture: 141.65089036280142
+problem_key: ec1449b9f66ff449

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.2
   step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,48 +45,48 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 11
-solve_time_s: 11.906304535004892
-dynamics_time_s: 3.800299909977184
+iterations: 13
+solve_time_s: 4.296409563998168
+dynamics_time_s: 0.97647112802224
 cost:
-  total: 4228.54698181182
-  torque: 4076.828164825718
-  posture: 151.7188169861011
+  total: 4219.699624080813
+  torque: 4065.6626283999744
+  posture: 154.03699568083817
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 2.82767053316757e-06
-    stance_foot_height_m: 1.2354565808517237e-06
-    rod_closure_m: 1.566548002429613e-10
-    friction_cone_N: 0.0
+    stance_foot_drift_m: 1.686069610942753e-07
+    stance_foot_height_m: 1.6860737516583013e-07
+    rod_closure_m: 6.830469523322336e-11
+    friction_cone_N: 4.919752411977153e-09
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
     joint_limits_rad: 0.0
     joint_speed_limits_radps: 0.0
-    foot_distance_m: 0.0
+    foot_distance_m: 1.0495130918775075e-06
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.587500164495761e-06
-    average_torso_yaw_rad: 6.40490472113113e-07
+    swing_foot_pitch_rad: 2.0532116018985872e-07
+    average_torso_yaw_rad: 5.816831999665845e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 2.7346128288402578e-11
-    touchdown_foot_height_m: 3.0400820749676427e-12
-    impact_velocity_xy_mps: 9.917844323581448e-12
+    touchdown_foot_pitch_rad: 1.586196226177556e-11
+    touchdown_foot_height_m: 1.8127582768201478e-12
+    impact_velocity_xy_mps: 1.5659582246370374e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 1.4699352846037073e-13
-  worst_violation: 9.587500164495761e-06
+    unit_quaternion: 4.285460875053104e-14
+  worst_violation: 1.0495130918775075e-06
   forward_simulation:
-    pelvis_deviation_m: 8.052367005689714e-06
-    swing_foot_deviation_m: 3.2649417607335084e-05
-    forward_sim_deviation_m: 3.2649417607335084e-05
-    integrator_steps: 102
-  forward_sim_deviation_m: 3.2649417607335084e-05
-  periodicity_residual: 2.708126611850048e-08
-  dynamics_residual_N: 0.6563296117213042
+    pelvis_deviation_m: 5.858075962902229e-07
+    swing_foot_deviation_m: 6.6373886023051344e-06
+    forward_sim_deviation_m: 6.6373886023051344e-06
+    integrator_steps: 96
+  forward_sim_deviation_m: 6.6373886023051344e-06
+  periodicity_residual: 4.474281389832413e-09
+  dynamics_residual_N: 0.09986100868297854
   pair:
-    periodicity_a_to_b: 2.2007749844732416e-08
-    periodicity_b_to_a: 2.708126611850048e-08
+    periodicity_a_to_b: 4.474281389832413e-09
+    periodicity_b_to_a: 4.421993882175457e-09
     average_sagittal_velocity_mps: 1.0000000000000002
     average_lateral_velocity_mps: 0.20000000000000004
     average_sagittal_velocity_error_mps: 2.220446049250313e-16
@@ -92,7 +94,7 @@ validation:
 initial_guess: warm-primal-dual
 partner: gait_p1_00_vy_m0_20
 step_cost:
-  total: 4250.369888339727
-  torque: 4101.326818588898
-  posture: 149.04306975082903
-problem_key: 3008f9bc885c5ee1
+  total: 4242.543421718029
+  torque: 4090.5051224955464
+  posture: 152.0382992224825
+problem_key: a4c59fcb31b43e72

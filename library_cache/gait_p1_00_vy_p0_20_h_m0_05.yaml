@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.2
   step_height_m: -0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 11
-solve_time_s: 3.920659164999961
-dynamics_time_s: 0.9955252399959136
+iterations: 12
+solve_time_s: 3.2714525039991713
+dynamics_time_s: 0.6701988799832179
 cost:
-  total: 4506.360487063052
-  torque: 4351.745459373833
-  posture: 154.6150276892186
+  total: 4496.836020353489
+  torque: 4339.93363302356
+  posture: 156.9023873299298
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 3.013714363619968e-06
-    stance_foot_height_m: 1.2272805534618847e-06
-    rod_closure_m: 1.606665911424443e-10
-    friction_cone_N: 0.0
+    stance_foot_drift_m: 1.6278137589254005e-07
+    stance_foot_height_m: 1.3430755272519912e-07
+    rod_closure_m: 9.242262510866794e-11
+    friction_cone_N: 2.7664802545840975e-09
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.0243867991568884e-05
-    average_torso_yaw_rad: 5.595909926387442e-07
+    swing_foot_pitch_rad: 2.075361196381824e-07
+    average_torso_yaw_rad: 4.700353556949619e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 3.0091093019134775e-11
-    touchdown_foot_height_m: 3.240359369716117e-12
-    impact_velocity_xy_mps: 2.5399242171292302e-12
+    touchdown_foot_pitch_rad: 1.3132752154983446e-11
+    touchdown_foot_height_m: 1.5013545962005992e-12
+    impact_velocity_xy_mps: 1.3688977035242189e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 7.638334409421077e-14
-  worst_violation: 1.0243867991568884e-05
+    unit_quaternion: 2.5091040356528538e-14
+  worst_violation: 4.700353556949619e-07
   forward_simulation:
-    pelvis_deviation_m: 5.795492338312707e-06
-    swing_foot_deviation_m: 2.375228839366392e-05
-    forward_sim_deviation_m: 2.375228839366392e-05
-    integrator_steps: 102
-  forward_sim_deviation_m: 2.375228839366392e-05
-  periodicity_residual: 3.1707775960398976e-08
-  dynamics_residual_N: 0.6174823674020615
+    pelvis_deviation_m: 2.3619288897921082e-07
+    swing_foot_deviation_m: 3.5980709916732034e-06
+    forward_sim_deviation_m: 3.5980709916732034e-06
+    integrator_steps: 105
+  forward_sim_deviation_m: 3.5980709916732034e-06
+  periodicity_residual: 4.510282369807328e-09
+  dynamics_residual_N: 0.12990613070586932
   pair:
-    periodicity_a_to_b: 2.3921624237033257e-08
-    periodicity_b_to_a: 3.1707775960398976e-08
-    average_sagittal_velocity_mps: 1.0
-    average_lateral_velocity_mps: 0.2000000000000001
-    average_sagittal_velocity_error_mps: 0.0
-    average_lateral_velocity_error_mps: 8.326672684688674e-17
+    periodicity_a_to_b: 4.510282369807328e-09
+    periodicity_b_to_a: 4.471739867284441e-09
+    average_sagittal_velocity_mps: 1.0000000000000002
+    average_lateral_velocity_mps: 0.20000000000000004
+    average_sagittal_velocity_error_mps: 2.220446049250313e-16
+    average_lateral_velocity_error_mps: 2.7755575615628914e-17
 initial_guess: warm-primal-dual
 partner: gait_p1_00_vy_m0_20_h_m0_05
 step_cost:
-  total: 4445.357066881191
-  torque: 4296.123249391939
-  posture: 149.2338174892519
-problem_key: e0a7b6812561c0af
+  total: 4437.137619482619
+  torque: 4284.964382613733
+  posture: 152.17323686888625
+problem_key: 1a96c6ef312e7eb2

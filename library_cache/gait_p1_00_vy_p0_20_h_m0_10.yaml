@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.2
   step_height_m: -0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 11
-solve_time_s: 3.130106338998303
-dynamics_time_s: 0.8810609449865296
+iterations: 13
+solve_time_s: 3.1100280600003316
+dynamics_time_s: 0.7410401229935815
 cost:
-  total: 4812.327737948174
-  torque: 4656.433625079842
-  posture: 155.89411286833106
+  total: 4801.770625699248
+  torque: 4643.332522979138
+  posture: 158.43810272010904
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 3.046144486734681e-06
-    stance_foot_height_m: 1.8520169626085048e-06
-    rod_closure_m: 1.8253520916999832e-10
-    friction_cone_N: 0.0
+    stance_foot_drift_m: 1.6807445343824945e-07
+    stance_foot_height_m: 1.4125141439835787e-07
+    rod_closure_m: 1.343140043630342e-10
+    friction_cone_N: 2.3207883527178037e-09
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.0627005260344305e-05
-    average_torso_yaw_rad: 5.204501549681533e-07
+    swing_foot_pitch_rad: 2.0217259859543318e-07
+    average_torso_yaw_rad: 4.258453547558924e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.728871055404639e-11
-    touchdown_foot_height_m: 1.874833621684502e-12
-    impact_velocity_xy_mps: 2.8837002230552855e-12
+    touchdown_foot_pitch_rad: 1.4040950526963775e-11
+    touchdown_foot_height_m: 1.6454615447969445e-12
+    impact_velocity_xy_mps: 1.5485873000598005e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 8.415490526658687e-14
-  worst_violation: 1.0627005260344305e-05
+    unit_quaternion: 5.484501741648273e-14
+  worst_violation: 4.258453547558924e-07
   forward_simulation:
-    pelvis_deviation_m: 5.222044640438286e-06
-    swing_foot_deviation_m: 1.5294616576574515e-05
-    forward_sim_deviation_m: 1.5294616576574515e-05
-    integrator_steps: 102
-  forward_sim_deviation_m: 1.5294616576574515e-05
-  periodicity_residual: 3.3501615703812604e-08
-  dynamics_residual_N: 0.6134839352857888
+    pelvis_deviation_m: 2.597760045639742e-07
+    swing_foot_deviation_m: 3.088782550573029e-06
+    forward_sim_deviation_m: 3.088782550573029e-06
+    integrator_steps: 106
+  forward_sim_deviation_m: 3.088782550573029e-06
+  periodicity_residual: 4.530803732194499e-09
+  dynamics_residual_N: 0.1637888183293672
   pair:
-    periodicity_a_to_b: 2.3093856160727455e-08
-    periodicity_b_to_a: 3.3501615703812604e-08
-    average_sagittal_velocity_mps: 1.0
-    average_lateral_velocity_mps: 0.20000000000000007
-    average_sagittal_velocity_error_mps: 0.0
+    periodicity_a_to_b: 4.530803732194499e-09
+    periodicity_b_to_a: 4.513718288023938e-09
+    average_sagittal_velocity_mps: 1.0000000000000002
+    average_lateral_velocity_mps: 0.19999999999999996
+    average_sagittal_velocity_error_mps: 2.220446049250313e-16
     average_lateral_velocity_error_mps: 5.551115123125783e-17
 initial_guess: warm-primal-dual
 partner: gait_p1_00_vy_m0_20_h_m0_10
 step_cost:
-  total: 4751.3121114762125
-  torque: 4601.322516627579
-  posture: 149.98959484863326
-problem_key: 29f3ff9fa65cc122
+  total: 4742.4702065187685
+  torque: 4589.293220003458
+  posture: 153.17698651530986
+problem_key: e6d08065c952000b

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.2
   step_height_m: 0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 13
-solve_time_s: 12.459401915002672
-dynamics_time_s: 3.928707169055997
+iterations: 14
+solve_time_s: 3.8568031110044103
+dynamics_time_s: 0.9585549879993778
 cost:
-  total: 5091.57919837133
-  torque: 4923.638241203313
-  posture: 167.94095716801775
+  total: 5074.086285852043
+  torque: 4903.427165781419
+  posture: 170.6591200706245
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 3.442050559479548e-06
-    stance_foot_height_m: 2.2086980392757583e-06
-    rod_closure_m: 3.4559377581899753e-10
-    friction_cone_N: 0.0
+    stance_foot_drift_m: 1.530664215723676e-07
+    stance_foot_height_m: 1.5306635473000263e-07
+    rod_closure_m: 1.9240042892221254e-10
+    friction_cone_N: 1.4867352834183924e-09
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.2937587235597604e-05
-    average_torso_yaw_rad: 6.568511730993716e-07
+    swing_foot_pitch_rad: 2.1248163167822288e-07
+    average_torso_yaw_rad: 5.688806952027989e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 4.3026832806059414e-12
-    touchdown_foot_height_m: 5.401096236923308e-13
-    impact_velocity_xy_mps: 1.205213706612085e-11
+    touchdown_foot_pitch_rad: 8.291069770488008e-13
+    touchdown_foot_height_m: 1.412203687323199e-13
+    impact_velocity_xy_mps: 2.002040937545968e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 1.8340884366807586e-13
-  worst_violation: 1.2937587235597604e-05
+    unit_quaternion: 2.353672812205332e-14
+  worst_violation: 5.688806952027989e-07
   forward_simulation:
-    pelvis_deviation_m: 1.351662299342292e-05
-    swing_foot_deviation_m: 4.3239844151606984e-05
-    forward_sim_deviation_m: 4.3239844151606984e-05
-    integrator_steps: 103
-  forward_sim_deviation_m: 4.3239844151606984e-05
-  periodicity_residual: 2.300415857803273e-08
-  dynamics_residual_N: 0.6577931344563623
+    pelvis_deviation_m: 8.228444725410799e-07
+    swing_foot_deviation_m: 1.3526243804896933e-05
+    forward_sim_deviation_m: 1.3526243804896933e-05
+    integrator_steps: 102
+  forward_sim_deviation_m: 1.3526243804896933e-05
+  periodicity_residual: 3.744716536857595e-09
+  dynamics_residual_N: 0.3123325742447456
   pair:
-    periodicity_a_to_b: 1.9119690719549e-08
-    periodicity_b_to_a: 2.300415857803273e-08
-    average_sagittal_velocity_mps: 1.0000000000000002
-    average_lateral_velocity_mps: 0.19999999999999934
-    average_sagittal_velocity_error_mps: 2.220446049250313e-16
-    average_lateral_velocity_error_mps: 6.661338147750939e-16
+    periodicity_a_to_b: 3.744716536857595e-09
+    periodicity_b_to_a: 3.3491867057477975e-09
+    average_sagittal_velocity_mps: 1.0
+    average_lateral_velocity_mps: 0.2000000000000001
+    average_sagittal_velocity_error_mps: 0.0
+    average_lateral_velocity_error_mps: 8.326672684688674e-17
 initial_guess: warm-primal-dual
 partner: gait_p1_00_vy_m0_20_h_p0_10
 step_cost:
-  total: 5113.1735901922075
-  torque: 4949.374658053061
-  posture: 163.79893213914704
-problem_key: 349885b51b53ba03
+  total: 5097.500982645902
+  torque: 4930.114350285946
+  posture: 167.38663235995622
+problem_key: 7824b6dfb17bbfb3

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.3
   step_height_m: 0.0
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,56 +45,56 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 13
-solve_time_s: 9.680394738003088
-dynamics_time_s: 3.0540588459771243
+iterations: 14
+solve_time_s: 3.9483384109989856
+dynamics_time_s: 0.9181051780542475
 cost:
-  total: 4276.813018512294
-  torque: 4102.542040861281
-  posture: 174.27097765101297
+  total: 4267.587845578833
+  torque: 4090.8852472246454
+  posture: 176.70259835418761
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 3.124098411799725e-06
-    stance_foot_height_m: 1.3469255710218953e-06
-    rod_closure_m: 1.6389789525561582e-10
-    friction_cone_N: 1.5080658386384142e-08
+    stance_foot_drift_m: 1.6723470729063106e-07
+    stance_foot_height_m: 1.6723461978424004e-07
+    rod_closure_m: 6.936617946706747e-11
+    friction_cone_N: 5.953406183889176e-09
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
     joint_limits_rad: 0.0
     joint_speed_limits_radps: 0.0
-    foot_distance_m: 0.0
+    foot_distance_m: 8.248726131032669e-07
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 9.500880578306247e-06
-    average_torso_yaw_rad: 6.341950321169833e-07
+    swing_foot_pitch_rad: 2.089474611813407e-07
+    average_torso_yaw_rad: 5.53594473773518e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 2.114225178538675e-10
-    touchdown_foot_height_m: 2.3160438844538334e-11
-    impact_velocity_xy_mps: 1.533235552951019e-11
+    touchdown_foot_pitch_rad: 1.74087401005798e-11
+    touchdown_foot_height_m: 2.0732929262301525e-12
+    impact_velocity_xy_mps: 1.4458800476346845e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 1.5170087408478139e-12
-  worst_violation: 9.500880578306247e-06
+    unit_quaternion: 2.7111646261346323e-13
+  worst_violation: 8.248726131032669e-07
   forward_simulation:
-    pelvis_deviation_m: 8.08885530838394e-06
-    swing_foot_deviation_m: 2.9487318932604096e-05
-    forward_sim_deviation_m: 2.9487318932604096e-05
-    integrator_steps: 102
-  forward_sim_deviation_m: 2.9487318932604096e-05
-  periodicity_residual: 2.8281651687223075e-08
-  dynamics_residual_N: 0.6764009803771209
+    pelvis_deviation_m: 6.253404126954993e-07
+    swing_foot_deviation_m: 5.804572739509797e-06
+    forward_sim_deviation_m: 5.804572739509797e-06
+    integrator_steps: 96
+  forward_sim_deviation_m: 5.804572739509797e-06
+  periodicity_residual: 4.557236366053985e-09
+  dynamics_residual_N: 0.1946227636937916
   pair:
-    periodicity_a_to_b: 2.016642497437715e-08
-    periodicity_b_to_a: 2.8281651687223075e-08
-    average_sagittal_velocity_mps: 0.9999999999999993
-    average_lateral_velocity_mps: 0.3000000000000007
-    average_sagittal_velocity_error_mps: 6.661338147750939e-16
-    average_lateral_velocity_error_mps: 7.216449660063518e-16
+    periodicity_a_to_b: 4.557236366053985e-09
+    periodicity_b_to_a: 4.468172942750925e-09
+    average_sagittal_velocity_mps: 1.0000000000000004
+    average_lateral_velocity_mps: 0.29999999999999977
+    average_sagittal_velocity_error_mps: 4.440892098500626e-16
+    average_lateral_velocity_error_mps: 2.220446049250313e-16
 initial_guess: warm-primal-dual
 partner: gait_p1_00_vy_m0_30
 step_cost:
-  total: 4308.639271597412
-  torque: 4138.173445613514
-  posture: 170.46582598389764
-problem_key: fb253f390453f6c7
+  total: 4301.321464414431
+  torque: 4127.560910850162
+  posture: 173.76055356426917
+problem_key: b99f65b7d0fa7ef2

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.3
   step_height_m: -0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,56 +45,56 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 12
-solve_time_s: 2.8152090290022898
-dynamics_time_s: 0.7775742320227437
+iterations: 15
+solve_time_s: 4.796938531995693
+dynamics_time_s: 1.0767789090095903
 cost:
-  total: 4552.893295641852
-  torque: 4375.654570677096
-  posture: 177.23872496475718
+  total: 4542.8707097618135
+  torque: 4363.3390125923015
+  posture: 179.53169716951143
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 3.4267756631317647e-06
-    stance_foot_height_m: 1.3245835048109056e-06
-    rod_closure_m: 1.604296695489893e-10
-    friction_cone_N: 0.0
+    stance_foot_drift_m: 1.7356818682312536e-07
+    stance_foot_height_m: 1.510652401989776e-07
+    rod_closure_m: 9.898493136262232e-11
+    friction_cone_N: 3.784377281882222e-09
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
     joint_limits_rad: 0.0
     joint_speed_limits_radps: 0.0
-    foot_distance_m: 0.0
+    foot_distance_m: 5.246606991776703e-06
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.0198003480892503e-05
-    average_torso_yaw_rad: 5.501858512952772e-07
+    swing_foot_pitch_rad: 2.166586185218055e-07
+    average_torso_yaw_rad: 4.7014758179143336e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.885032797550126e-11
-    touchdown_foot_height_m: 1.8323884076743013e-12
-    impact_velocity_xy_mps: 7.355893671956437e-12
+    touchdown_foot_pitch_rad: 7.260454787740924e-12
+    touchdown_foot_height_m: 8.672923490493645e-13
+    impact_velocity_xy_mps: 1.1792213473055257e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 2.0339285811132868e-13
-  worst_violation: 1.0198003480892503e-05
+    unit_quaternion: 1.6653345369377348e-14
+  worst_violation: 5.246606991776703e-06
   forward_simulation:
-    pelvis_deviation_m: 5.323347166069835e-06
-    swing_foot_deviation_m: 1.8891642091294443e-05
-    forward_sim_deviation_m: 1.8891642091294443e-05
-    integrator_steps: 102
-  forward_sim_deviation_m: 1.8891642091294443e-05
-  periodicity_residual: 3.232295675559271e-08
-  dynamics_residual_N: 0.6359501672126164
+    pelvis_deviation_m: 3.320450830056829e-07
+    swing_foot_deviation_m: 6.9836807548866665e-06
+    forward_sim_deviation_m: 6.9836807548866665e-06
+    integrator_steps: 101
+  forward_sim_deviation_m: 6.9836807548866665e-06
+  periodicity_residual: 4.458428737308395e-09
+  dynamics_residual_N: 0.3329981868058596
   pair:
-    periodicity_a_to_b: 2.2250659537093043e-08
-    periodicity_b_to_a: 3.232295675559271e-08
-    average_sagittal_velocity_mps: 1.0
+    periodicity_a_to_b: 4.458428737308395e-09
+    periodicity_b_to_a: 4.411901510792404e-09
+    average_sagittal_velocity_mps: 1.0000000000000002
     average_lateral_velocity_mps: 0.3
-    average_sagittal_velocity_error_mps: 0.0
+    average_sagittal_velocity_error_mps: 2.220446049250313e-16
     average_lateral_velocity_error_mps: 0.0
 initial_guess: warm-primal-dual
 partner: gait_p1_00_vy_m0_30_h_m0_05
 step_cost:
-  total: 4462.711857595671
-  torque: 4293.484391465115
-  posture: 169.22746613055642
-problem_key: d0dc78ae38c141d2
+  total: 4454.179055426657
+  torque: 4281.732413951445
+  posture: 172.4466414752127
+problem_key: fa552cf974555221

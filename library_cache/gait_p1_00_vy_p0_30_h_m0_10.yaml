@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.3
   step_height_m: -0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 14
-solve_time_s: 3.843701116995362
-dynamics_time_s: 1.1446616689645452
+iterations: 12
+solve_time_s: 2.9819812099958654
+dynamics_time_s: 0.6577100059803342
 cost:
-  total: 4858.751550176825
-  torque: 4679.047650313397
-  posture: 179.70389986342792
+  total: 4847.776721585382
+  torque: 4665.561910236231
+  posture: 182.2148113491524
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 3.485901518843204e-06
-    stance_foot_height_m: 1.982416807620735e-06
-    rod_closure_m: 1.8182755301410225e-10
-    friction_cone_N: 0.0
+    stance_foot_drift_m: 1.8078807451082923e-07
+    stance_foot_height_m: 1.4974349565183287e-07
+    rod_closure_m: 1.391791126792441e-10
+    friction_cone_N: 3.2274008604609356e-09
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.0625070943581937e-05
-    average_torso_yaw_rad: 5.123304433062199e-07
+    swing_foot_pitch_rad: 2.1069444798548747e-07
+    average_torso_yaw_rad: 4.338837745099418e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 1.7783548969618996e-11
-    touchdown_foot_height_m: 1.7291029719146422e-12
-    impact_velocity_xy_mps: 5.513690198855059e-12
+    touchdown_foot_pitch_rad: 1.265820378539429e-11
+    touchdown_foot_height_m: 1.6537465841182097e-12
+    impact_velocity_xy_mps: 2.9170885108495415e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 1.8429702208777599e-13
-  worst_violation: 1.0625070943581937e-05
+    unit_quaternion: 1.816324868286756e-13
+  worst_violation: 4.338837745099418e-07
   forward_simulation:
-    pelvis_deviation_m: 4.63577111546874e-06
-    swing_foot_deviation_m: 1.5883558793822246e-05
-    forward_sim_deviation_m: 1.5883558793822246e-05
-    integrator_steps: 102
-  forward_sim_deviation_m: 1.5883558793822246e-05
-  periodicity_residual: 3.746432586382298e-08
-  dynamics_residual_N: 0.6337271723174354
+    pelvis_deviation_m: 3.0595295940734174e-07
+    swing_foot_deviation_m: 5.652282263154912e-06
+    forward_sim_deviation_m: 5.652282263154912e-06
+    integrator_steps: 100
+  forward_sim_deviation_m: 5.652282263154912e-06
+  periodicity_residual: 4.546023557594481e-09
+  dynamics_residual_N: 0.2991485304542554
   pair:
-    periodicity_a_to_b: 2.1562351015802506e-08
-    periodicity_b_to_a: 3.746432586382298e-08
+    periodicity_a_to_b: 4.546023557594481e-09
+    periodicity_b_to_a: 4.517652474334e-09
     average_sagittal_velocity_mps: 1.0000000000000002
-    average_lateral_velocity_mps: 0.3
+    average_lateral_velocity_mps: 0.3000000000000001
     average_sagittal_velocity_error_mps: 2.220446049250313e-16
-    average_lateral_velocity_error_mps: 0.0
+    average_lateral_velocity_error_mps: 1.1102230246251565e-16
 initial_guess: warm-primal-dual
 partner: gait_p1_00_vy_m0_30_h_m0_10
 step_cost:
-  total: 4768.7049944670625
-  torque: 4597.888244768494
-  posture: 170.81674969856877
-problem_key: 435502b777d6a4b8
+  total: 4759.389187860771
+  torque: 4585.0166278643155
+  posture: 174.37255999645583
+problem_key: a408101a1ef86e9b

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.3
   step_height_m: 0.05
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 13
-solve_time_s: 13.288504336996994
-dynamics_time_s: 3.9511468389828224
+iterations: 16
+solve_time_s: 4.042912641998555
+dynamics_time_s: 0.9969926689736894
 cost:
-  total: 4711.1119643778675
-  torque: 4527.118950139222
-  posture: 183.99301423864677
+  total: 4698.250665518504
+  torque: 4511.74124189348
+  posture: 186.50942362502377
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 3.282533560064471e-06
-    stance_foot_height_m: 1.746107355753146e-06
-    rod_closure_m: 2.543022459278177e-10
-    friction_cone_N: 8.81781977960502e-06
+    stance_foot_drift_m: 1.6911610919989606e-07
+    stance_foot_height_m: 1.6911610355163642e-07
+    rod_closure_m: 1.0765799363099404e-10
+    friction_cone_N: 4.504177323975576e-09
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.0898455663027671e-05
-    average_torso_yaw_rad: 6.280938588849871e-07
+    swing_foot_pitch_rad: 2.2223330069887508e-07
+    average_torso_yaw_rad: 5.479954709843374e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 4.776258523675975e-10
-    touchdown_foot_height_m: 5.138224568046468e-11
-    impact_velocity_xy_mps: 5.4835252115935373e-11
+    touchdown_foot_pitch_rad: 3.978440388909791e-17
+    touchdown_foot_height_m: 6.536438057480609e-15
+    impact_velocity_xy_mps: 1.5242249628254212e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 8.231193504570911e-13
-  worst_violation: 1.0898455663027671e-05
+    unit_quaternion: 3.9968028886505635e-14
+  worst_violation: 5.479954709843374e-07
   forward_simulation:
-    pelvis_deviation_m: 1.102921351212652e-05
-    swing_foot_deviation_m: 3.3893961119173664e-05
-    forward_sim_deviation_m: 3.3893961119173664e-05
+    pelvis_deviation_m: 9.471720551620236e-07
+    swing_foot_deviation_m: 7.319981513668293e-06
+    forward_sim_deviation_m: 7.319981513668293e-06
     integrator_steps: 103
-  forward_sim_deviation_m: 3.3893961119173664e-05
-  periodicity_residual: 1.8589054162632124e-06
-  dynamics_residual_N: 0.6143155116595622
+  forward_sim_deviation_m: 7.319981513668293e-06
+  periodicity_residual: 3.928856351365084e-09
+  dynamics_residual_N: 0.1316867053701145
   pair:
-    periodicity_a_to_b: 1.8589054162632124e-06
-    periodicity_b_to_a: 1.2833148632651614e-06
-    average_sagittal_velocity_mps: 1.0000000000000004
-    average_lateral_velocity_mps: 0.2999999999999986
-    average_sagittal_velocity_error_mps: 4.440892098500626e-16
-    average_lateral_velocity_error_mps: 1.3877787807814457e-15
+    periodicity_a_to_b: 3.928856351365084e-09
+    periodicity_b_to_a: 3.749955457266196e-09
+    average_sagittal_velocity_mps: 1.0000000000000002
+    average_lateral_velocity_mps: 0.3
+    average_sagittal_velocity_error_mps: 2.220446049250313e-16
+    average_lateral_velocity_error_mps: 0.0
 initial_guess: warm-primal-dual
 partner: gait_p1_00_vy_m0_30_h_p0_05
 step_cost:
-  total: 4748.190020522993
-  torque: 4568.905128769123
-  posture: 179.28489175387082
-problem_key: dc88f4b3d82e2ed8
+  total: 4737.768261041451
+  torque: 4554.892691353987
+  posture: 182.8755696874642
+problem_key: e63dddacf558932f

@@ -3,8 +3,9 @@ problem:
   lateral_speed_mps: 0.3
   step_height_m: 0.1
   step_time_s: 0.4
-  num_knots: 18
+  num_knots: 11
   refined_end_intervals: 2
+  collocation: lobatto
   stance: right
   posture_weight: 30000.0
   friction_coefficient: 0.6
@@ -26,7 +27,7 @@ problem:
     hessian: exact
     compiled: true
     exact_mu_init: 0.0001
-    cold_start: touchdown_first
+    cold_start: auto
     tolerance: 1.0e-06
     max_iterations: 3000
     acceptable_cost_change: 1.0e-05
@@ -35,6 +36,7 @@ problem:
     primal_dual_warm_start: true
     warm_start_mu_init: 1.0e-05
     second_stage_mu_init: 0.0001
+    banded_stage_mu_init: 1.0e-07
     warm_start_bound_push: 1.0e-06
     warm_start_mult_bound_push: 1.0e-06
     warm_start_max_iterations: 200
@@ -43,20 +45,20 @@ solver: ipopt
 solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
   the convergence tolerances (can be specified by options). (IPOPT status 0, exact
   Hessian)
-iterations: 15
-solve_time_s: 9.303113306996238
-dynamics_time_s: 3.0776402050614706
+iterations: 19
+solve_time_s: 4.675909232006234
+dynamics_time_s: 1.1734337269808748
 cost:
-  total: 5143.781234382399
-  torque: 4952.937923754894
-  posture: 190.8433106275055
+  total: 5125.924396960647
+  torque: 4931.252697603417
+  posture: 194.67169935723
 validation:
   num_samples: 201
   max_violation:
-    stance_foot_drift_m: 4.025593009257533e-06
-    stance_foot_height_m: 2.3444276279760423e-06
-    rod_closure_m: 3.541703597065293e-10
-    friction_cone_N: 8.074934874355236e-09
+    stance_foot_drift_m: 1.5704054556753277e-07
+    stance_foot_height_m: 1.5704052166998217e-07
+    rod_closure_m: 2.2578783287485749e-10
+    friction_cone_N: 3.392060049169357e-09
     normal_force_N: 0.0
     stance_toe_torque_Nm: 0.0
     torque_limits_Nm: 0.0
@@ -65,34 +67,34 @@ validation:
     foot_distance_m: 0.0
     pelvis_stance_distance_m: 0.0
     swing_foot_above_ground_m: 0.0
-    swing_foot_pitch_rad: 1.27709690174451e-05
-    average_torso_yaw_rad: 6.589139667700569e-07
+    swing_foot_pitch_rad: 2.069757400773676e-07
+    average_torso_yaw_rad: 5.534441301926173e-07
     swing_clearance_m: 0.0
-    touchdown_foot_pitch_rad: 6.125167038361628e-11
-    touchdown_foot_height_m: 6.25481610949663e-12
-    impact_velocity_xy_mps: 7.319522765669717e-11
+    touchdown_foot_pitch_rad: 1.5054418431634651e-13
+    touchdown_foot_height_m: 2.5618396293225487e-14
+    impact_velocity_xy_mps: 2.1871325714059586e-11
     impact_velocity_z_mps: 0.0
-    unit_quaternion: 1.3073986337985843e-12
-  worst_violation: 1.27709690174451e-05
+    unit_quaternion: 1.0169642905566434e-13
+  worst_violation: 5.534441301926173e-07
   forward_simulation:
-    pelvis_deviation_m: 1.386989245408764e-05
-    swing_foot_deviation_m: 3.9394364415468155e-05
-    forward_sim_deviation_m: 3.9394364415468155e-05
+    pelvis_deviation_m: 1.0863680983963422e-06
+    swing_foot_deviation_m: 1.3993515581413842e-05
+    forward_sim_deviation_m: 1.3993515581413842e-05
     integrator_steps: 103
-  forward_sim_deviation_m: 3.9394364415468155e-05
-  periodicity_residual: 2.3300915419355306e-08
-  dynamics_residual_N: 0.6818248623889112
+  forward_sim_deviation_m: 1.3993515581413842e-05
+  periodicity_residual: 3.6968343941623516e-09
+  dynamics_residual_N: 0.3265900613215571
   pair:
-    periodicity_a_to_b: 1.8181120609028767e-08
-    periodicity_b_to_a: 2.3300915419355306e-08
-    average_sagittal_velocity_mps: 1.0000000000000009
-    average_lateral_velocity_mps: 0.3
-    average_sagittal_velocity_error_mps: 8.881784197001252e-16
-    average_lateral_velocity_error_mps: 0.0
+    periodicity_a_to_b: 3.6968343941623516e-09
+    periodicity_b_to_a: 3.2724845056009144e-09
+    average_sagittal_velocity_mps: 1.0
+    average_lateral_velocity_mps: 0.3000000000000001
+    average_sagittal_velocity_error_mps: 0.0
+    average_lateral_velocity_error_mps: 1.1102230246251565e-16
 initial_guess: warm-primal-dual
 partner: gait_p1_00_vy_m0_30_h_p0_10
 step_cost:
-  total: 5186.247552657826
-  torque: 4999.887485892723
-  posture: 186.36006676510365
-problem_key: 241f87a5e7de3416
+  total: 5169.089427982713
+  torque: 4978.287007485766
+  posture: 190.8024204969467
+problem_key: f4feabf99accaa7e

@@ -1,7 +1,7 @@
 format_version: 2
 entries:
 - speed_mps: -1.0
-  problem_key: ad442ba666d10867
+  problem_key: d0a0119faaca90f1
   stem: gait_m1_00_vy_m0_30_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -9,15 +9,15 @@ entries:
     Hessian)
   initial_guess: warm from -1.00 m/s, vy -0.20 m/s, h -0.10 m
   cost:
-    total: 4620.485858849705
-    torque: 4432.623243436099
-    posture: 187.86261541360602
-  solve_time_s: 9.345850502999383
-  iterations: 18
+    total: 4612.376158759111
+    torque: 4423.277704273445
+    posture: 189.09845448566625
+  solve_time_s: 4.830531908999546
+  iterations: 14
   sha256:
-    gait_m1_00_vy_m0_30_h_m0_10.yaml: 3abe9ffbbbd1064c3ae85694cbe698a5940c3c8245f4576005704b82ef1aebe6
-    gait_m1_00_vy_m0_30_h_m0_10.npz: 284d93594783ae4da562b2150147fb5b7e5249342667c2802432f29fd692b888
-    gait_m1_00_vy_m0_30_h_m0_10_fit.npz: 9bed497a3b6cab96aaa02ea3b5f5d5619a1dc1ac87d195dd7b413696f7b30339
+    gait_m1_00_vy_m0_30_h_m0_10.yaml: 54e0c7529e64fce383df26e4a6e7fdac49e34a94f04c893b4bade3f2befe14a1
+    gait_m1_00_vy_m0_30_h_m0_10.npz: 97e47441a664bee22b8e0b2999bd1aa4361e4b0d86f0c73880e8cbde46d057c0
+    gait_m1_00_vy_m0_30_h_m0_10_fit.npz: 3839bc31297d5ed28d29d4b8925a5869c0b0f06c41de03cc7becac52a20847ef
   fit_config:
     degree: 5
     num_samples: 101
@@ -25,9 +25,9 @@ entries:
     speed_mps: -1.0
     lateral_speed_mps: -0.3
     step_height_m: -0.1
-  worker: vm:29666
+  worker: vm:32423
 - speed_mps: -0.8
-  problem_key: bc259eee32cf019f
+  problem_key: a95620e558fb9d1a
   stem: gait_m0_80_vy_m0_30_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -35,15 +35,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.80 m/s, vy -0.20 m/s, h -0.10 m
   cost:
-    total: 4483.531795424351
-    torque: 4300.029623702461
-    posture: 183.5021717218899
-  solve_time_s: 21.0246702450022
-  iterations: 39
+    total: 4477.448111563325
+    torque: 4292.92353014779
+    posture: 184.5245814155349
+  solve_time_s: 15.478571710002143
+  iterations: 21
   sha256:
-    gait_m0_80_vy_m0_30_h_m0_10.yaml: c816f1c36a2f3f501b3cd70c615f9df40f38b92fb086ddcab055d38061881b9d
-    gait_m0_80_vy_m0_30_h_m0_10.npz: 7577f57ad6770d48441548f1eee83b0f42feb826969dc056e5ce5f378e7e01b2
-    gait_m0_80_vy_m0_30_h_m0_10_fit.npz: b31261905bebc2ddefce0ced73061c569004975e176aff686e310ffe59eba158
+    gait_m0_80_vy_m0_30_h_m0_10.yaml: 8d43422fe534f5684c97696288cd301f15a7972d073b46da8a3ce6867309c0e9
+    gait_m0_80_vy_m0_30_h_m0_10.npz: 0a6d1445d03513b117a2b247449f58ee8a25abbfb2304e711ee4d6e22a60628e
+    gait_m0_80_vy_m0_30_h_m0_10_fit.npz: 5a0c8670854476f3de45d6cac79bb45c9585bcdffbb375690c526723115a8869
   fit_config:
     degree: 5
     num_samples: 101
@@ -51,9 +51,9 @@ entries:
     speed_mps: -0.8
     lateral_speed_mps: -0.3
     step_height_m: -0.1
-  worker: vm:29666
+  worker: vm:32423
 - speed_mps: -0.6
-  problem_key: fe4f3a49cf4bc6fe
+  problem_key: 4d6dc49d12f659f8
   stem: gait_m0_60_vy_m0_30_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -61,15 +61,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.60 m/s, vy -0.20 m/s, h -0.10 m
   cost:
-    total: 4400.608395156435
-    torque: 4228.7879861782385
-    posture: 171.82040897819707
-  solve_time_s: 14.686293400001887
-  iterations: 26
+    total: 4393.686034183382
+    torque: 4218.122336351655
+    posture: 175.56369783172602
+  solve_time_s: 4.5493728349974845
+  iterations: 16
   sha256:
-    gait_m0_60_vy_m0_30_h_m0_10.yaml: 12d26e7a05fc46415e1c8bd00a882deac53b4a392753f7f33c75931ecace796f
-    gait_m0_60_vy_m0_30_h_m0_10.npz: 38da33867a0594cf76e6cd06b8b3deebbaf29d83bd565991d672ba36231ec02d
-    gait_m0_60_vy_m0_30_h_m0_10_fit.npz: 480342633b6645d62a078bc3f6a1d7460b864bfd2e96c59c7a4bbe67849963d7
+    gait_m0_60_vy_m0_30_h_m0_10.yaml: b30d796d4b7dcf1b25b1d6f6ae316270cb1e501fdbf0b73040978fbabe58b598
+    gait_m0_60_vy_m0_30_h_m0_10.npz: 54ba382d056b4f20736b24061576132d904d84a10da691fad021beeb63210fd1
+    gait_m0_60_vy_m0_30_h_m0_10_fit.npz: ce87ca575cf2508fc075a9f56ecad3fb746f1f18cae88db341355eb06f445ff2
   fit_config:
     degree: 5
     num_samples: 101
@@ -77,25 +77,25 @@ entries:
     speed_mps: -0.6
     lateral_speed_mps: -0.3
     step_height_m: -0.1
-  worker: vm:29666
+  worker: vm:32423
 - speed_mps: -0.5
-  problem_key: 3280a710f9783772
+  problem_key: 5247f1b91449b779
   stem: gait_m0_50_vy_m0_30_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
     the convergence tolerances (can be specified by options). (IPOPT status 0, exact
     Hessian)
-  initial_guess: warm from -0.50 m/s, vy -0.30 m/s, h -0.05 m; pair re-solved
+  initial_guess: warm from -0.50 m/s, vy -0.30 m/s, h -0.05 m
   cost:
-    total: 4382.562445084799
-    torque: 4226.043978291515
-    posture: 156.51846679328497
-  solve_time_s: 3.7194719160033856
-  iterations: 12
+    total: 4371.018306978769
+    torque: 4206.834667065908
+    posture: 164.18363991286049
+  solve_time_s: 5.754154399000981
+  iterations: 21
   sha256:
-    gait_m0_50_vy_m0_30_h_m0_10.yaml: c89b4cc33c19440c49a3e0a056ff992a2d43bb1d59b7d6c8b3b8582cf1785972
-    gait_m0_50_vy_m0_30_h_m0_10.npz: ba4586e4766e5bca6f2386af04de6e99efeb80c35e0224a9bd47b7e95998dcdd
-    gait_m0_50_vy_m0_30_h_m0_10_fit.npz: c6038e5fa79637d6fa06330fe977725f08beef5dcb107b31d0bfc8bba049e5f3
+    gait_m0_50_vy_m0_30_h_m0_10.yaml: bee9285719876f8ad226f4d62842268ee91725fca8e111e52ce86a9dac501120
+    gait_m0_50_vy_m0_30_h_m0_10.npz: 5c8b2c800f4d768ee6e721e773fc537ec4ed85ea32b8bc09a9908f480c9ef6e8
+    gait_m0_50_vy_m0_30_h_m0_10_fit.npz: fb10a455c5f9e053e2e40fcf22ef946ec428af725dd2cc901d78f1e27370f689
   fit_config:
     degree: 5
     num_samples: 101
@@ -103,9 +103,9 @@ entries:
     speed_mps: -0.5
     lateral_speed_mps: -0.3
     step_height_m: -0.1
-  worker: vm:9949
+  worker: vm:1306
 - speed_mps: -0.4
-  problem_key: cf79c9c43f3ec6a9
+  problem_key: 2bac846504a1ef10
   stem: gait_m0_40_vy_m0_30_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -113,15 +113,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.40 m/s, vy -0.20 m/s, h -0.10 m
   cost:
-    total: 4429.507863478371
-    torque: 4316.916264233196
-    posture: 112.59159924517664
-  solve_time_s: 9.547734637002577
-  iterations: 16
+    total: 4422.936243945251
+    torque: 4309.903231145858
+    posture: 113.03301279939342
+  solve_time_s: 16.585262499000237
+  iterations: 23
   sha256:
-    gait_m0_40_vy_m0_30_h_m0_10.yaml: 894fca5d72f8d4101510574d33e47eda5f5ffd5a22a1064be300cdd8f6c5df60
-    gait_m0_40_vy_m0_30_h_m0_10.npz: 8c39cee71c8875a507ad84d1598732ce260fb08a58b6b01ef3e2a05ad1343d20
-    gait_m0_40_vy_m0_30_h_m0_10_fit.npz: 10dfdae8326fe34d62d6d60e0f7fe1148c6bb35e617e3f607d2d808ce3e48cde
+    gait_m0_40_vy_m0_30_h_m0_10.yaml: 784a2a8f603bf2a3aed3c922b4b06249d38d433f8c2d2d1e9be16495fa841191
+    gait_m0_40_vy_m0_30_h_m0_10.npz: 4a782d1527ac9def1cc84cb754c33b7ab7462a4df5e912d88fb66859463d30f9
+    gait_m0_40_vy_m0_30_h_m0_10_fit.npz: dc549191154b762d8336c5c68bedc40d5a3d82e392b1d78c57079d32476aa86d
   fit_config:
     degree: 5
     num_samples: 101
@@ -129,9 +129,9 @@ entries:
     speed_mps: -0.4
     lateral_speed_mps: -0.3
     step_height_m: -0.1
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: -0.2
-  problem_key: 80e286115ee7ff5a
+  problem_key: ba6cbce5d8952404
   stem: gait_m0_20_vy_m0_30_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -139,15 +139,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.20 m/s, vy -0.20 m/s, h -0.10 m
   cost:
-    total: 4538.965524135343
-    torque: 4423.7446699369975
-    posture: 115.22085419834491
-  solve_time_s: 7.082360162996338
-  iterations: 9
+    total: 4533.099704613287
+    torque: 4418.082444932708
+    posture: 115.0172596805782
+  solve_time_s: 5.426771689002635
+  iterations: 10
   sha256:
-    gait_m0_20_vy_m0_30_h_m0_10.yaml: 5570560af2785aca19f85a19fbe412cc7dc6641a94add5ff9301891977232b0c
-    gait_m0_20_vy_m0_30_h_m0_10.npz: e3551ae25823bdbd17bc8b6c52b742a443a0a863616d7f16774945061aee837e
-    gait_m0_20_vy_m0_30_h_m0_10_fit.npz: fd0db43f00d0ea110344b711604f679e68f24ed3d3f2c57b5847f4334eb8723e
+    gait_m0_20_vy_m0_30_h_m0_10.yaml: ca27e5ab3ecdad0ffff757ddc672bba9140c58974a3945dfe96af3d4f1097e06
+    gait_m0_20_vy_m0_30_h_m0_10.npz: 2c65e371dc1905c5fbe6ce6aa00a9e90535364bb2e103b082eb52439df0ef346
+    gait_m0_20_vy_m0_30_h_m0_10_fit.npz: bcff0c69c77d64b3b1d6fe9219548421302185af0a92d0530d65d91f82543c55
   fit_config:
     degree: 5
     num_samples: 101
@@ -155,9 +155,9 @@ entries:
     speed_mps: -0.2
     lateral_speed_mps: -0.3
     step_height_m: -0.1
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.0
-  problem_key: b3ba89ac3c61408b
+  problem_key: fd1d8eb539f54e6f
   stem: gait_p0_00_vy_m0_30_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -165,15 +165,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.00 m/s, vy -0.20 m/s, h -0.10 m
   cost:
-    total: 4594.238751538578
-    torque: 4472.837640268148
-    posture: 121.40111127043056
-  solve_time_s: 6.421293528001115
-  iterations: 11
+    total: 4587.7870800149885
+    torque: 4466.679623387951
+    posture: 121.10745662703746
+  solve_time_s: 5.193509058000927
+  iterations: 10
   sha256:
-    gait_p0_00_vy_m0_30_h_m0_10.yaml: 2a4aac59748b8e6d2f24e637bc97db3becb302e2e1e6a31b80fc9b26ffae3d0a
-    gait_p0_00_vy_m0_30_h_m0_10.npz: 1ba0122482a74560ffe88dd369bf68d6158006407bd47df927bec98cf623418c
-    gait_p0_00_vy_m0_30_h_m0_10_fit.npz: 132b5c7edcd73f4159f8d4ff5d68a2dae1e20b83a340a91d0209e68ef37e3205
+    gait_p0_00_vy_m0_30_h_m0_10.yaml: 811a4a6cf5cbc1e2105a11907359a0def81f68213b8fce7c08b3d554febcc8c0
+    gait_p0_00_vy_m0_30_h_m0_10.npz: 17054c2e40aa5e725bc0c2e1ff5b2a44c94995639863e8f87f3df2a05a5ee7da
+    gait_p0_00_vy_m0_30_h_m0_10_fit.npz: 44b52ec51ac440b7b23141d99682b9e93c6c55fdb1900e694078da784b89b071
   fit_config:
     degree: 5
     num_samples: 101
@@ -181,9 +181,9 @@ entries:
     speed_mps: 0.0
     lateral_speed_mps: -0.3
     step_height_m: -0.1
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.2
-  problem_key: 5bc73568797dc24e
+  problem_key: 74da9e2fdb8f726f
   stem: gait_p0_20_vy_m0_30_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -191,15 +191,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.20 m/s, vy -0.20 m/s, h -0.10 m
   cost:
-    total: 4594.29029645002
-    torque: 4478.98725695193
-    posture: 115.30303949808983
-  solve_time_s: 7.395999578999181
-  iterations: 14
+    total: 4587.068119911741
+    torque: 4471.78033139839
+    posture: 115.2877885133502
+  solve_time_s: 2.5704990249942057
+  iterations: 10
   sha256:
-    gait_p0_20_vy_m0_30_h_m0_10.yaml: 8bb84eadd98ec6c7e3010677b78e07d60580b0807b0ff4f3d3e08b525052089a
-    gait_p0_20_vy_m0_30_h_m0_10.npz: 20e113b5145f1df2e1071423fe25af7467b68523cfb67a0e0f5777fe1ae9bd0c
-    gait_p0_20_vy_m0_30_h_m0_10_fit.npz: 63b55b344bb309e4b36f57aba2d78197122f8d6f4db1f7566b54a8e2eaee0098
+    gait_p0_20_vy_m0_30_h_m0_10.yaml: b416755437eea9921e968e8c0feff76536128f4cf0c3ca199d5034a31c798020
+    gait_p0_20_vy_m0_30_h_m0_10.npz: a6262930b1f2846a514b5f5fe4bb52844c23c2724eafd72df08662f19ecacd6c
+    gait_p0_20_vy_m0_30_h_m0_10_fit.npz: 18ef90f829f979fd7d081d9dee040fe57dc05acfd9d1ee3b44c2563f156f3453
   fit_config:
     degree: 5
     num_samples: 101
@@ -207,9 +207,9 @@ entries:
     speed_mps: 0.2
     lateral_speed_mps: -0.3
     step_height_m: -0.1
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.4
-  problem_key: 30a8702ea0e0bcfc
+  problem_key: 3760f80fc794d8ac
   stem: gait_p0_40_vy_m0_30_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -217,15 +217,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.40 m/s, vy -0.20 m/s, h -0.10 m
   cost:
-    total: 4539.402296053737
-    torque: 4427.658775423626
-    posture: 111.7435206301096
-  solve_time_s: 13.720150768000167
-  iterations: 18
+    total: 4530.911297546987
+    torque: 4417.715999295295
+    posture: 113.19529825169352
+  solve_time_s: 6.157291902003635
+  iterations: 20
   sha256:
-    gait_p0_40_vy_m0_30_h_m0_10.yaml: c0269f6e749b8fe65e06084048ace2711d2acfd119331c68851ef40c31483c2e
-    gait_p0_40_vy_m0_30_h_m0_10.npz: 40b776de2f6fc64648f84c515a5ceba470087ceac59ff8c96361f61909ac6abb
-    gait_p0_40_vy_m0_30_h_m0_10_fit.npz: f5aa4b695f111cc5a242c3fef0b9f6c40597bef851a3f7d1973a5d6f522b7d58
+    gait_p0_40_vy_m0_30_h_m0_10.yaml: fc4eccde9ce0baa13a5dd691cbbb20b4563e55b28cd233b5fbfa01108a9ec962
+    gait_p0_40_vy_m0_30_h_m0_10.npz: 4642208d701bf72d1d452c76511511e80e6c135869520b97cbc7db5ee2cd170b
+    gait_p0_40_vy_m0_30_h_m0_10_fit.npz: 01b66ca9da6e1728a78cb0807fbd5e81126395bd43d082dbff21a303f9adf31f
   fit_config:
     degree: 5
     num_samples: 101
@@ -233,26 +233,25 @@ entries:
     speed_mps: 0.4
     lateral_speed_mps: -0.3
     step_height_m: -0.1
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.5
-  problem_key: 36e744a5effc70a1
+  problem_key: 26547c9e7bbcc73d
   stem: gait_p0_50_vy_m0_30_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
     the convergence tolerances (can be specified by options). (IPOPT status 0, exact
     Hessian)
-  initial_guess: the other step of +0.50 m/s, vy +0.30 m/s, h -0.10 m (was warm from
-    +0.50 m/s, vy -0.30 m/s, h -0.05 m)
+  initial_guess: warm from +0.50 m/s, vy -0.30 m/s, h -0.05 m
   cost:
-    total: 4516.449301428353
-    torque: 4360.98610692522
-    posture: 155.46319450313194
-  solve_time_s: 3.148562596004922
-  iterations: 12
+    total: 4502.031237194082
+    torque: 4335.415881710927
+    posture: 166.6153554831541
+  solve_time_s: 5.3500109990054625
+  iterations: 21
   sha256:
-    gait_p0_50_vy_m0_30_h_m0_10.yaml: 8d41c43ed8286b03252441ec8afd3a00a2ea66f0c06b904b0e255cfd6999cc85
-    gait_p0_50_vy_m0_30_h_m0_10.npz: 3de01003d70b5b9f2beae81b0b1592c24796564b432fb969620577109e0837ce
-    gait_p0_50_vy_m0_30_h_m0_10_fit.npz: 2212ae51fa8d960cef06060bc56a462de7f68c9539df67471e609aed8d136148
+    gait_p0_50_vy_m0_30_h_m0_10.yaml: 6b29b22c4a380cd99d76853c68a6efa6bac32a6d13a26f41a286ccbb0d4998c7
+    gait_p0_50_vy_m0_30_h_m0_10.npz: bc8e8f8b3e77633d51035b857f515c9be6eff6c56328cd64abc6086fb1d4f37d
+    gait_p0_50_vy_m0_30_h_m0_10_fit.npz: e8f730b4cc2d47f10d3cbe57139661b39610e3d76752a8e3ffa7ef672a6b9a33
   fit_config:
     degree: 5
     num_samples: 101
@@ -260,9 +259,9 @@ entries:
     speed_mps: 0.5
     lateral_speed_mps: -0.3
     step_height_m: -0.1
-  worker: vm:9949
+  worker: vm:1306
 - speed_mps: 0.6
-  problem_key: a8006afdd745d5dd
+  problem_key: 871edb578b86cf13
   stem: gait_p0_60_vy_m0_30_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -270,15 +269,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.60 m/s, vy -0.20 m/s, h -0.10 m
   cost:
-    total: 4562.426726806178
-    torque: 4392.524251878316
-    posture: 169.90247492786133
-  solve_time_s: 8.776757582003484
-  iterations: 13
+    total: 4551.575615001517
+    torque: 4376.490023839164
+    posture: 175.08559116235307
+  solve_time_s: 4.375968872998783
+  iterations: 16
   sha256:
-    gait_p0_60_vy_m0_30_h_m0_10.yaml: 96c44560b4e2fbf960b42dd9fda7dac466060783293c7dddab33278e9d874d94
-    gait_p0_60_vy_m0_30_h_m0_10.npz: ee75e5f0c2dee0904c4e11969a928a4bd3f0408a4322fb9fd713737d2f1b504f
-    gait_p0_60_vy_m0_30_h_m0_10_fit.npz: 238ceb42d4cc2031cb01779881086cbb63aba8f7ccde02aaaa8bd9222585b403
+    gait_p0_60_vy_m0_30_h_m0_10.yaml: cca78fb0e9fbb4db26b133f9112a0e56ca35d02e0ed1c27d56c0e66a9fbb16ba
+    gait_p0_60_vy_m0_30_h_m0_10.npz: 28d5eb4cb51917aa44f2e435a37d365a9b1be419fb33430b30891bad92b55e4e
+    gait_p0_60_vy_m0_30_h_m0_10_fit.npz: 084fe6b55ee63ab2fbcd62470e8e2e4955e496dd781370d2b87542c4465cfd93
   fit_config:
     degree: 5
     num_samples: 101
@@ -286,9 +285,9 @@ entries:
     speed_mps: 0.6
     lateral_speed_mps: -0.3
     step_height_m: -0.1
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.8
-  problem_key: d5cb67bd607b6945
+  problem_key: 731e68bbdc9baf88
   stem: gait_p0_80_vy_m0_30_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -296,15 +295,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.80 m/s, vy -0.20 m/s, h -0.10 m
   cost:
-    total: 4693.274160527512
-    torque: 4516.592567721179
-    posture: 176.6815928063334
-  solve_time_s: 18.9635769000015
-  iterations: 17
+    total: 4683.42449954012
+    torque: 4503.800859182171
+    posture: 179.62364035794866
+  solve_time_s: 3.7625671650021104
+  iterations: 14
   sha256:
-    gait_p0_80_vy_m0_30_h_m0_10.yaml: 7a9310b03c3d0cba97e93e1dd0a2d7261eb9b110108f0ccb6b36099af2fa631b
-    gait_p0_80_vy_m0_30_h_m0_10.npz: c5605300a8c2bef07572175dec5be286b3d9cdee7cf2d5cdba342a9c8d757aa7
-    gait_p0_80_vy_m0_30_h_m0_10_fit.npz: 4458f24a30e01753750face015d78c92037ff13b5a694b20af7a57d5eaf2e1e0
+    gait_p0_80_vy_m0_30_h_m0_10.yaml: 42d86212e5f3373129f34045235242d126ff24de689b0754c5178896d67b636f
+    gait_p0_80_vy_m0_30_h_m0_10.npz: 01610d8588167c858002d41efc53faa25db011a135b8547501000666837fe80f
+    gait_p0_80_vy_m0_30_h_m0_10_fit.npz: 0010a4b20e7a1918a78401a6943a8bc3fdb732751168e7b274e17c6c9de9ee6d
   fit_config:
     degree: 5
     num_samples: 101
@@ -312,9 +311,9 @@ entries:
     speed_mps: 0.8
     lateral_speed_mps: -0.3
     step_height_m: -0.1
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 1.0
-  problem_key: 3616ab9d4ed1ebba
+  problem_key: dcd0bde56cb9e05c
   stem: gait_p1_00_vy_m0_30_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -322,15 +321,15 @@ entries:
     Hessian)
   initial_guess: warm from +1.00 m/s, vy -0.20 m/s, h -0.10 m
   cost:
-    total: 4858.751550178898
-    torque: 4679.047650307248
-    posture: 179.70389987164953
-  solve_time_s: 7.635891786994762
-  iterations: 14
+    total: 4847.776721586819
+    torque: 4665.561910243459
+    posture: 182.2148113433597
+  solve_time_s: 2.887378835999698
+  iterations: 12
   sha256:
-    gait_p1_00_vy_m0_30_h_m0_10.yaml: 085695ff8dabe677c4f34129c09e4531a638963690a8621065ae7fba8cc72bab
-    gait_p1_00_vy_m0_30_h_m0_10.npz: ff93f8ba656e207528bd0bedd6d3f8e95b7da4d43f03caef1b1bd899ccc69739
-    gait_p1_00_vy_m0_30_h_m0_10_fit.npz: 4aceae08dbeeec5a86022daf2321e36354d25a92f549a957d8db49e80c739966
+    gait_p1_00_vy_m0_30_h_m0_10.yaml: 5c7318412903b88d4ac7c8cbdeb73f7b3ea1627e1bf03636c5c5edd0cb52a6e5
+    gait_p1_00_vy_m0_30_h_m0_10.npz: 52b298af499232ddf16ad8e03318b0279c6411aa8f2710077d524a05943f7d94
+    gait_p1_00_vy_m0_30_h_m0_10_fit.npz: 23bc8ca53bb1a062944efd24a739d8afec40fb375afb83fea0f426acb39f874e
   fit_config:
     degree: 5
     num_samples: 101
@@ -338,9 +337,9 @@ entries:
     speed_mps: 1.0
     lateral_speed_mps: -0.3
     step_height_m: -0.1
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: -1.0
-  problem_key: 50a962172da0cb2e
+  problem_key: aa61a4e49f77b142
   stem: gait_m1_00_vy_m0_30_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -348,15 +347,15 @@ entries:
     Hessian)
   initial_guess: warm from -1.00 m/s, vy -0.20 m/s, h -0.05 m
   cost:
-    total: 4356.458731409356
-    torque: 4178.251088852796
-    posture: 178.2076425565598
-  solve_time_s: 23.06206973100052
-  iterations: 26
+    total: 4348.500308360544
+    torque: 4169.1873021504725
+    posture: 179.31300621007176
+  solve_time_s: 3.6663015310041374
+  iterations: 14
   sha256:
-    gait_m1_00_vy_m0_30_h_m0_05.yaml: b5f29d21c4f908abbc4f2e9161a4ad346e9f3607bcb731c7001fa854d77db646
-    gait_m1_00_vy_m0_30_h_m0_05.npz: c6a5cbb9bb571651b68071b3ee154c4b626c77ed706d41d311daa865ff80dd86
-    gait_m1_00_vy_m0_30_h_m0_05_fit.npz: d0ddb3eaad9ec0b13a2fb8e33dd350141748d0cfb7fce0a9bc2690a1617e0f65
+    gait_m1_00_vy_m0_30_h_m0_05.yaml: cde425d8c7df376e03be1cab109a505ee9eba9b22b4da59a32c0460e8fe495c2
+    gait_m1_00_vy_m0_30_h_m0_05.npz: 0fb17b80c0ab48a514bcc7223c90f5375cfdf6b054b9e98cc98a0ac47f3c35e2
+    gait_m1_00_vy_m0_30_h_m0_05_fit.npz: 956a52fb65023ad9e1a35846336804991839a5697745986f28d5a271da55181b
   fit_config:
     degree: 5
     num_samples: 101
@@ -364,9 +363,9 @@ entries:
     speed_mps: -1.0
     lateral_speed_mps: -0.3
     step_height_m: -0.05
-  worker: vm:29666
+  worker: vm:32423
 - speed_mps: -0.8
-  problem_key: 9b6bd4d102f60757
+  problem_key: 88eea887da95412e
   stem: gait_m0_80_vy_m0_30_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -374,15 +373,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.80 m/s, vy -0.20 m/s, h -0.05 m
   cost:
-    total: 4214.6872781129305
-    torque: 4040.2753879635643
-    posture: 174.41189014936631
-  solve_time_s: 16.17454040899611
-  iterations: 18
+    total: 4208.51184246673
+    torque: 4033.026294568378
+    posture: 175.48554789835157
+  solve_time_s: 8.436922934000904
+  iterations: 17
   sha256:
-    gait_m0_80_vy_m0_30_h_m0_05.yaml: 0af40fc3b0950e0e0e44b09ac39cf54fb2a12044558c335b42bc169139d38b1c
-    gait_m0_80_vy_m0_30_h_m0_05.npz: 066e01d019807a8d618df5a11390c509fa86fd8564fd50ed67c72550d258373b
-    gait_m0_80_vy_m0_30_h_m0_05_fit.npz: 11df69978ec2b2ed0329274b565ffc64513efff96f7e41e8c5ec0f27cae99923
+    gait_m0_80_vy_m0_30_h_m0_05.yaml: c069700a95990534339b8cce320c0aaa77a03d53304d2bdf8e48133a24711e41
+    gait_m0_80_vy_m0_30_h_m0_05.npz: 557dd065191aaea9c1b330648f1b3c3006f4e56093392b67f3e95712b31495a8
+    gait_m0_80_vy_m0_30_h_m0_05_fit.npz: 62bfe71a2dd5af96ff00da59a69b5b92b60205937086b7ed2d7f1f1b5fec0e4d
   fit_config:
     degree: 5
     num_samples: 101
@@ -390,26 +389,25 @@ entries:
     speed_mps: -0.8
     lateral_speed_mps: -0.3
     step_height_m: -0.05
-  worker: vm:29666
+  worker: vm:32423
 - speed_mps: -0.6
-  problem_key: da0db1c377e955f7
+  problem_key: c48aced5206d5075
   stem: gait_m0_60_vy_m0_30_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
     the convergence tolerances (can be specified by options). (IPOPT status 0, exact
     Hessian)
-  initial_guess: the other step of -0.60 m/s, vy +0.30 m/s, h -0.05 m (was warm from
-    -0.60 m/s, vy -0.20 m/s, h -0.05 m)
+  initial_guess: warm from -0.60 m/s, vy -0.20 m/s, h -0.05 m
   cost:
-    total: 4125.905992201249
-    torque: 3960.955415951595
-    posture: 164.9505762496544
-  solve_time_s: 21.31714468500286
+    total: 4118.677568215716
+    torque: 3949.8259114435155
+    posture: 168.85165677220033
+  solve_time_s: 5.327474170000642
   iterations: 17
   sha256:
-    gait_m0_60_vy_m0_30_h_m0_05.yaml: ed6b028bee5ac7184c1d8ae3b710ae9165e11d39e5c916cff63fe2b3ab43c248
-    gait_m0_60_vy_m0_30_h_m0_05.npz: 7d309d7a976a5e4fe9c4cc5e0a71cbc296daf2592050b55c161fc6481492c93a
-    gait_m0_60_vy_m0_30_h_m0_05_fit.npz: d6e300e044bb2aa44e0bd2c6a34d2dd23c887f4df4810649559c64e2a393b798
+    gait_m0_60_vy_m0_30_h_m0_05.yaml: f34113880a778a8a78d081a84e7fb08ba4f0f3ec1f6f562c67294929bdcc83be
+    gait_m0_60_vy_m0_30_h_m0_05.npz: ed4d43fe4fd187a45ea516cb1e6e9c2077bcdfd076f6fcd1ef6b2cc7cc4b4bd2
+    gait_m0_60_vy_m0_30_h_m0_05_fit.npz: 196a29bf15bc63dac05884f84af7c715468f503e6f57429bcb4e52e88b6352d6
   fit_config:
     degree: 5
     num_samples: 101
@@ -417,25 +415,25 @@ entries:
     speed_mps: -0.6
     lateral_speed_mps: -0.3
     step_height_m: -0.05
-  worker: vm:9492
+  worker: vm:32423
 - speed_mps: -0.5
-  problem_key: 82fa0099cbbee117
+  problem_key: f74553439e6adac1
   stem: gait_m0_50_vy_m0_30_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
     the convergence tolerances (can be specified by options). (IPOPT status 0, exact
     Hessian)
-  initial_guess: warm from -0.50 m/s, vy -0.30 m/s; pair re-solved
+  initial_guess: warm from -0.50 m/s, vy -0.30 m/s
   cost:
-    total: 4104.737974480958
-    torque: 3954.1333977109607
-    posture: 150.60457676999684
-  solve_time_s: 2.9788283800007775
-  iterations: 12
+    total: 4092.987519663484
+    torque: 3935.17665984392
+    posture: 157.8108598195639
+  solve_time_s: 7.576769403996877
+  iterations: 28
   sha256:
-    gait_m0_50_vy_m0_30_h_m0_05.yaml: 34eb6bb278624fcfc3a1b0054be725513dd53a4c32c41f12857c94418db0fc4a
-    gait_m0_50_vy_m0_30_h_m0_05.npz: c4a156b5a96946e3eb2ccd32b9add88a7d2d38e332864a2aacbc5f727781f82a
-    gait_m0_50_vy_m0_30_h_m0_05_fit.npz: a82b261353fa96afe47df47a1157f6c940009eb16beb5e5fc3490af0f51898bd
+    gait_m0_50_vy_m0_30_h_m0_05.yaml: c026b3b5fbf72bf23932ea19c437a39361b7f0163341a528d5ee97f7817cc5f1
+    gait_m0_50_vy_m0_30_h_m0_05.npz: 67f0770e9cc47f071829bbf20859d3c44505382769160787d79e4203965360b8
+    gait_m0_50_vy_m0_30_h_m0_05_fit.npz: b7236554c8bcc43377e9f4e44bc562ac3691352eaf73095b37a0dc9927d257a1
   fit_config:
     degree: 5
     num_samples: 101
@@ -443,9 +441,9 @@ entries:
     speed_mps: -0.5
     lateral_speed_mps: -0.3
     step_height_m: -0.05
-  worker: vm:9949
+  worker: vm:1306
 - speed_mps: -0.4
-  problem_key: 2c75697d6aa06e1b
+  problem_key: 048c4339c404beb2
   stem: gait_m0_40_vy_m0_30_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -453,15 +451,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.40 m/s, vy -0.20 m/s, h -0.05 m
   cost:
-    total: 4149.003123198207
-    torque: 4042.5419455357114
-    posture: 106.46117766249522
-  solve_time_s: 11.461723023996456
-  iterations: 15
+    total: 4142.406650473006
+    torque: 4035.574104776163
+    posture: 106.83254569684391
+  solve_time_s: 10.88970261799841
+  iterations: 20
   sha256:
-    gait_m0_40_vy_m0_30_h_m0_05.yaml: 98dfe954a2eadc4110e28cb729ab8724169aa4b898195a1f6e6ecdc212ab6da0
-    gait_m0_40_vy_m0_30_h_m0_05.npz: 3d6c5d0aee554166d8c0a5824ff0ba740a09084b3ca47d1f97439459b5059e53
-    gait_m0_40_vy_m0_30_h_m0_05_fit.npz: 302c173ebb8ed66db82dc141f3c07e88d2ddfa516d573108240af86ca95144da
+    gait_m0_40_vy_m0_30_h_m0_05.yaml: 06c0fbe68c358685c2da05d5edbfc6bf8c50a54162a1c21958ded749704ecfab
+    gait_m0_40_vy_m0_30_h_m0_05.npz: 3ec99a8115791a54f2478821ceb99928d9b44acd7ebe4960b8a5baef28d6003a
+    gait_m0_40_vy_m0_30_h_m0_05_fit.npz: 7158eab28e8189dff6ba0674d6f984a789c23482d83de968df742ef528002603
   fit_config:
     degree: 5
     num_samples: 101
@@ -469,9 +467,9 @@ entries:
     speed_mps: -0.4
     lateral_speed_mps: -0.3
     step_height_m: -0.05
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: -0.2
-  problem_key: 49bffe26797b6051
+  problem_key: f5a431af03eedac5
   stem: gait_m0_20_vy_m0_30_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -479,15 +477,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.20 m/s, vy -0.20 m/s, h -0.05 m
   cost:
-    total: 4250.898638467022
-    torque: 4141.767925624216
-    posture: 109.13071284280534
-  solve_time_s: 5.142438884999137
-  iterations: 9
+    total: 4244.997342921664
+    torque: 4136.126991598992
+    posture: 108.87035132267197
+  solve_time_s: 5.872935861996666
+  iterations: 10
   sha256:
-    gait_m0_20_vy_m0_30_h_m0_05.yaml: 32d3ae2306d6b09f1209307525f02f71fa5eabb9348b25fee62a12ea25ddc017
-    gait_m0_20_vy_m0_30_h_m0_05.npz: b5b34b6e351dc01702ad092fac137d5ad12b863d782e4cbb988b6bd735d405ac
-    gait_m0_20_vy_m0_30_h_m0_05_fit.npz: 40ac218e4d54e052c3f33932460670bd53699b7440e90dd0b6af523eba97f989
+    gait_m0_20_vy_m0_30_h_m0_05.yaml: 6559da04c4994e33a85ce2907571903572cef71d554e04569622b9872ec8d148
+    gait_m0_20_vy_m0_30_h_m0_05.npz: a48e58d136faca7e36ab0cc3c38ccd077cf085e2c9837063b48c19b5a7989320
+    gait_m0_20_vy_m0_30_h_m0_05_fit.npz: 1460c7f963843e1360955b257c82c2da0a4a0bd4495b88aa502db8ef359b37f2
   fit_config:
     degree: 5
     num_samples: 101
@@ -495,9 +493,9 @@ entries:
     speed_mps: -0.2
     lateral_speed_mps: -0.3
     step_height_m: -0.05
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.0
-  problem_key: 96643f6c5e17f4ca
+  problem_key: 6b48471debea8787
   stem: gait_p0_00_vy_m0_30_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -505,15 +503,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.00 m/s, vy -0.20 m/s, h -0.05 m
   cost:
-    total: 4300.668456830872
-    torque: 4185.078989042217
-    posture: 115.58946778865487
-  solve_time_s: 2.869899607998377
-  iterations: 9
+    total: 4294.207458788848
+    torque: 4179.021508901238
+    posture: 115.18594988761046
+  solve_time_s: 4.797467994998442
+  iterations: 10
   sha256:
-    gait_p0_00_vy_m0_30_h_m0_05.yaml: fed0291ed8333bd9d8de56393e2756f212dddcf1d8da80d1bb508d187838c000
-    gait_p0_00_vy_m0_30_h_m0_05.npz: bd1d56ca5fb8574b63c49d928f019aef1bd205a6b1afdf2f07eb109bf43d4588
-    gait_p0_00_vy_m0_30_h_m0_05_fit.npz: c76556b35965ad892125b2aec869144d098db4f2e446c5aa0ff77b43191c52ea
+    gait_p0_00_vy_m0_30_h_m0_05.yaml: 0ede6a0bba4fe66b131d4d992c6813a1e6b9da79a56734d79678b88b12bc9041
+    gait_p0_00_vy_m0_30_h_m0_05.npz: f1114a1364c7dc3bf5f3d8991cc6e444c17bdc3887070d87a208426da5e850bf
+    gait_p0_00_vy_m0_30_h_m0_05_fit.npz: 66bbf08d8f4c81aac32dd09fba8fdaf9138a1c979315f0cf59109c7d99a8fba4
   fit_config:
     degree: 5
     num_samples: 101
@@ -521,9 +519,9 @@ entries:
     speed_mps: 0.0
     lateral_speed_mps: -0.3
     step_height_m: -0.05
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.2
-  problem_key: 670da02a8b73e5c8
+  problem_key: a275f495a0146b7b
   stem: gait_p0_20_vy_m0_30_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -531,15 +529,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.20 m/s, vy -0.20 m/s, h -0.05 m
   cost:
-    total: 4297.420532004175
-    torque: 4187.019882977049
-    posture: 110.40064902712633
-  solve_time_s: 11.109261801000684
-  iterations: 13
+    total: 4290.24823576621
+    torque: 4180.0072058743335
+    posture: 110.24102989187665
+  solve_time_s: 2.4581462599962833
+  iterations: 10
   sha256:
-    gait_p0_20_vy_m0_30_h_m0_05.yaml: 6b04c2c9fd39688167d29db889e2d1d7e12203ee86aca86451906a3ec1541180
-    gait_p0_20_vy_m0_30_h_m0_05.npz: fc8f06cd4d5a32a9327b7e48e0d8c1928eb1f0e13b4a9b1254bbaf5e1e8ca32e
-    gait_p0_20_vy_m0_30_h_m0_05_fit.npz: 6c76cac5d9d2cc0f0f55d7c75800b38e026898a7a492409d0f0432cf6197f40e
+    gait_p0_20_vy_m0_30_h_m0_05.yaml: 3517c60a629bd38681cb44152a8a582298a68da906aa44260f9fa733c0b9f8e8
+    gait_p0_20_vy_m0_30_h_m0_05.npz: 6312c1df1681fb693063492cbec35cec8c506a58f2af21f6223589a254ff02dd
+    gait_p0_20_vy_m0_30_h_m0_05_fit.npz: a5dbca049addc7e04bb36b74a621d5bb03dc42e55da2390fa8cc015f6a37677f
   fit_config:
     degree: 5
     num_samples: 101
@@ -547,9 +545,9 @@ entries:
     speed_mps: 0.2
     lateral_speed_mps: -0.3
     step_height_m: -0.05
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.4
-  problem_key: 73e2ef65e22b236f
+  problem_key: ad81e8e7dd960066
   stem: gait_p0_40_vy_m0_30_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -557,15 +555,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.40 m/s, vy -0.20 m/s, h -0.05 m
   cost:
-    total: 4240.649513561655
-    torque: 4132.490081642833
-    posture: 108.15943191882266
-  solve_time_s: 10.570258491999994
+    total: 4232.382988340241
+    torque: 4123.0225444441085
+    posture: 109.3604438961338
+  solve_time_s: 5.041593450005166
   iterations: 19
   sha256:
-    gait_p0_40_vy_m0_30_h_m0_05.yaml: 67be225fda26f61d84f128bd30c84b27b0079feb60ab2a264f22ab6563b5ef23
-    gait_p0_40_vy_m0_30_h_m0_05.npz: f0be6b0843336032fa5950c2ff3d72b2e8e5f746b9e6e05e53dfdeeaad4a27b1
-    gait_p0_40_vy_m0_30_h_m0_05_fit.npz: d7b2f3dde4e2dc93cefcb91bc1c4cd15eb85d03e080ac536250209e855e45f1f
+    gait_p0_40_vy_m0_30_h_m0_05.yaml: 05ffff6b2a129095cde0594b4af2b6e4a21a64d8bb921e49be687df9f5034926
+    gait_p0_40_vy_m0_30_h_m0_05.npz: 3fa4a014af76e4708509f8c3a1e3afb9b206b7b61c5111ab6cc70b0d3560551d
+    gait_p0_40_vy_m0_30_h_m0_05_fit.npz: 8e40a38d2cb089f93e2bfaedadc27ac66838c72689a4343ab6c43e3d8fb475ed
   fit_config:
     degree: 5
     num_samples: 101
@@ -573,26 +571,25 @@ entries:
     speed_mps: 0.4
     lateral_speed_mps: -0.3
     step_height_m: -0.05
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.5
-  problem_key: a82b44a63097bf8f
+  problem_key: 2fde4d21771c5ab7
   stem: gait_p0_50_vy_m0_30_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
     the convergence tolerances (can be specified by options). (IPOPT status 0, exact
     Hessian)
-  initial_guess: the other step of +0.50 m/s, vy +0.30 m/s, h -0.05 m (was warm from
-    +0.50 m/s, vy -0.30 m/s)
+  initial_guess: warm from +0.50 m/s, vy -0.30 m/s
   cost:
-    total: 4216.6225897811055
-    torque: 4064.4497852997397
-    posture: 152.1728044813663
-  solve_time_s: 4.185357615002431
-  iterations: 11
+    total: 4202.368119447302
+    torque: 4039.4357283690133
+    posture: 162.93239107828913
+  solve_time_s: 7.312496441001713
+  iterations: 29
   sha256:
-    gait_p0_50_vy_m0_30_h_m0_05.yaml: 502c70bcdebfeb578addbad4edebf4596855d718b630ee65abc3f820c4f0b458
-    gait_p0_50_vy_m0_30_h_m0_05.npz: b286ffcc5618fe1ff9a0b4ce53d754c24acbb1afc6eca390ee825766014d92c8
-    gait_p0_50_vy_m0_30_h_m0_05_fit.npz: dfcbcb0962a4fc10d157d1ffaae6cb29ff4764638dd58b4594118c21a394bcf1
+    gait_p0_50_vy_m0_30_h_m0_05.yaml: d149a3e54718a04f7caffe60c346a57968f2f44d8ff06eb33b5257af6519ff3d
+    gait_p0_50_vy_m0_30_h_m0_05.npz: 7e8fc7d729de131f4a64a10db973d6d1ed00119a9f662916bc7fddf6ac666f9a
+    gait_p0_50_vy_m0_30_h_m0_05_fit.npz: 342a1086d60c1adb582796ba0c4525dde3959cce5040a0d557315a44987529c0
   fit_config:
     degree: 5
     num_samples: 101
@@ -600,9 +597,9 @@ entries:
     speed_mps: 0.5
     lateral_speed_mps: -0.3
     step_height_m: -0.05
-  worker: vm:9949
+  worker: vm:1306
 - speed_mps: 0.6
-  problem_key: 793bdf3279a24f14
+  problem_key: 021fdb14aa444108
   stem: gait_p0_60_vy_m0_30_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -610,15 +607,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.60 m/s, vy -0.20 m/s, h -0.05 m
   cost:
-    total: 4260.636591071207
-    torque: 4094.108525840796
-    posture: 166.52806523041068
-  solve_time_s: 8.082984458000283
-  iterations: 11
+    total: 4250.201498534166
+    torque: 4078.8923998465493
+    posture: 171.30909868761637
+  solve_time_s: 4.29483297799743
+  iterations: 17
   sha256:
-    gait_p0_60_vy_m0_30_h_m0_05.yaml: 847a8dc14859b004dd00b62f0c71c599c83022ed0c6106be6b7ece598a123834
-    gait_p0_60_vy_m0_30_h_m0_05.npz: a805cf72e04c96269c7fa0bfbebf4bb034d66b14047e1b7c63bef73c7bfbbbb9
-    gait_p0_60_vy_m0_30_h_m0_05_fit.npz: b77d78abd41192e949c5f69f44c918362251875a89a526e8674afa02e496a6fb
+    gait_p0_60_vy_m0_30_h_m0_05.yaml: f6a8dea1518664b8824cf5569a799dbab7099082a3a7f4d033dae1ee2f621b95
+    gait_p0_60_vy_m0_30_h_m0_05.npz: a45052bba2cf6375221de32fe912d9c8082f07d8c3702a490f4ad0f87ad29149
+    gait_p0_60_vy_m0_30_h_m0_05_fit.npz: bb8dc3ee6990d45069019b06de8a0bf59865f87e0f9883dfc77e28c9fa394df6
   fit_config:
     degree: 5
     num_samples: 101
@@ -626,9 +623,9 @@ entries:
     speed_mps: 0.6
     lateral_speed_mps: -0.3
     step_height_m: -0.05
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.8
-  problem_key: aafcda07eba08b2e
+  problem_key: 8ee88f7dfdf27abc
   stem: gait_p0_80_vy_m0_30_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -636,15 +633,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.80 m/s, vy -0.20 m/s, h -0.05 m
   cost:
-    total: 4388.815944657741
-    torque: 4215.092413135325
-    posture: 173.72353152241607
-  solve_time_s: 7.039114475999668
-  iterations: 13
+    total: 4379.660860550264
+    torque: 4203.216186196642
+    posture: 176.44467435362247
+  solve_time_s: 3.6350183069953346
+  iterations: 15
   sha256:
-    gait_p0_80_vy_m0_30_h_m0_05.yaml: 191115014bfa7e0c657c9fdf70e4dacfa4879d0f7343fcaddf139cadb8883f6f
-    gait_p0_80_vy_m0_30_h_m0_05.npz: a86612fe94fc9e328e7dcc951a7018725927d5134cf92d251d848347d69938cf
-    gait_p0_80_vy_m0_30_h_m0_05_fit.npz: c6604e7a3e319599cc8648577d3c39d2e5edd0972bbf4e1e2d11a8fd62773503
+    gait_p0_80_vy_m0_30_h_m0_05.yaml: ddb2a98e95590762e7235a275a5c9b905c9a3c11568568c8257b64e49dc2ec5b
+    gait_p0_80_vy_m0_30_h_m0_05.npz: 42ed80bbfd0971495c71b671dfdbf36af42da3d2a41b55963f43eb3b2720c80a
+    gait_p0_80_vy_m0_30_h_m0_05_fit.npz: 2794024bdd30d058c6bfad01d535e3b10992f8cd5ca7c53c2dafc1fb306562cb
   fit_config:
     degree: 5
     num_samples: 101
@@ -652,9 +649,9 @@ entries:
     speed_mps: 0.8
     lateral_speed_mps: -0.3
     step_height_m: -0.05
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 1.0
-  problem_key: 7d2122e2ff627e77
+  problem_key: bdbf26603c3c1d41
   stem: gait_p1_00_vy_m0_30_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -662,15 +659,15 @@ entries:
     Hessian)
   initial_guess: warm from +1.00 m/s, vy -0.20 m/s, h -0.05 m
   cost:
-    total: 4552.893295642438
-    torque: 4375.654570676523
-    posture: 177.23872496591554
-  solve_time_s: 10.177955635997932
-  iterations: 12
+    total: 4542.870709768498
+    torque: 4363.339012599814
+    posture: 179.53169716868507
+  solve_time_s: 4.626585471996805
+  iterations: 15
   sha256:
-    gait_p1_00_vy_m0_30_h_m0_05.yaml: 4dcf9141e6ff1481c66c7729a20b06002b93a454c872a03e40f61477624f0b4d
-    gait_p1_00_vy_m0_30_h_m0_05.npz: f9826a0aadae7cc707abf6dc65fc7d1f030a47d7ea8ac1ee9cd55b4e7db9fbad
-    gait_p1_00_vy_m0_30_h_m0_05_fit.npz: 5d6173431e371544a145a7564bae6ba06cd6e42e76f0f64bb75ce7ff6aad04a0
+    gait_p1_00_vy_m0_30_h_m0_05.yaml: ff93a7e97e4d5c3359cc6d129545c22adcdef2a7d36e138fe564451372801116
+    gait_p1_00_vy_m0_30_h_m0_05.npz: a7ffe95cf4b3df61bb30ed4b824facf040caf1ee8829cecabb57581f41de801a
+    gait_p1_00_vy_m0_30_h_m0_05_fit.npz: 3871cef32eab44b1bc80d05db5805d8d84927a13ed4eaf98d05333672d4cbceb
   fit_config:
     degree: 5
     num_samples: 101
@@ -678,9 +675,9 @@ entries:
     speed_mps: 1.0
     lateral_speed_mps: -0.3
     step_height_m: -0.05
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: -1.0
-  problem_key: 23b6b39c1cf1ae94
+  problem_key: d4c6ed0c06868b3b
   stem: gait_m1_00_vy_m0_30
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -688,15 +685,15 @@ entries:
     Hessian)
   initial_guess: warm from -1.00 m/s, vy -0.20 m/s
   cost:
-    total: 4121.668197094669
-    torque: 3951.8387422416126
-    posture: 169.82945485305595
-  solve_time_s: 9.468200725998031
+    total: 4113.639478335612
+    torque: 3942.947080073136
+    posture: 170.69239826247622
+  solve_time_s: 4.947454064997146
   iterations: 19
   sha256:
-    gait_m1_00_vy_m0_30.yaml: 7e231cbbdccdbfd3b2d6c1e1dd7c48a94e3606cccc50be2301d70ef00715b29f
-    gait_m1_00_vy_m0_30.npz: f03b2f5bda4e0094a35b5e3bc58a182ab5db0617c4b8359fa4f52c83cd27c086
-    gait_m1_00_vy_m0_30_fit.npz: 11bdea66b40ebc09fd15e9a4176b17c5f2830becdd99350c35e0abeac7713bc5
+    gait_m1_00_vy_m0_30.yaml: de870e9df6c1511cbd0c1d4cee955c9398fbb7bbd76935e77edc196e0465016a
+    gait_m1_00_vy_m0_30.npz: 5cf2cea5553da9a5f54cc9b865a33f2fa1851fb561e261e8710e29f6b6cf65f8
+    gait_m1_00_vy_m0_30_fit.npz: 08e6ec73dc040804f0878d16adb239f6c7caf2fe95f64fced0f79c5c6cc721ca
   fit_config:
     degree: 5
     num_samples: 101
@@ -704,9 +701,9 @@ entries:
     speed_mps: -1.0
     lateral_speed_mps: -0.3
     step_height_m: 0.0
-  worker: vm:29666
+  worker: vm:32423
 - speed_mps: -0.8
-  problem_key: 825d5bb34f40eba0
+  problem_key: 80d9483e46ca1a9c
   stem: gait_m0_80_vy_m0_30
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -714,15 +711,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.80 m/s, vy -0.20 m/s
   cost:
-    total: 3962.184671791353
-    torque: 3794.331569876083
-    posture: 167.85310191526983
-  solve_time_s: 20.86277724699903
+    total: 3955.673774116937
+    torque: 3786.826115093905
+    posture: 168.84765902303164
+  solve_time_s: 8.222049773001345
   iterations: 16
   sha256:
-    gait_m0_80_vy_m0_30.yaml: 03baedbbf63ded129af282fceb79449c57041dfe6491f78f90f31ba318b4a818
-    gait_m0_80_vy_m0_30.npz: ed1cf7e4bad94c51a8f8e1c613e4497c15a4caf7ba9af719880727204062f768
-    gait_m0_80_vy_m0_30_fit.npz: c14ed0ae1cf2f833b6d2a79481be281743356c29720e77a61567e98f7c88a382
+    gait_m0_80_vy_m0_30.yaml: ddad050a41e99c00f4315f76f7b5da0f3075c523f6029de88a7cdd4a0b128533
+    gait_m0_80_vy_m0_30.npz: 6dcdd56aa5a1911f10352fcc67918d1818541f88d828c230ecea3f8265caffb7
+    gait_m0_80_vy_m0_30_fit.npz: db920afce927b77cdfa4aed2e454deb7f03da06eba62d5e0191b16146ac85087
   fit_config:
     degree: 5
     num_samples: 101
@@ -730,9 +727,9 @@ entries:
     speed_mps: -0.8
     lateral_speed_mps: -0.3
     step_height_m: 0.0
-  worker: vm:29666
+  worker: vm:32423
 - speed_mps: -0.6
-  problem_key: e7a4ec8ff385c016
+  problem_key: dd5ba3b6d62fba5e
   stem: gait_m0_60_vy_m0_30
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -740,15 +737,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.60 m/s, vy -0.20 m/s
   cost:
-    total: 3854.44940039642
-    torque: 3693.9148230025776
-    posture: 160.53457739384248
-  solve_time_s: 9.393356543005211
-  iterations: 14
+    total: 3846.88556810484
+    torque: 3682.997126382481
+    posture: 163.8884417223594
+  solve_time_s: 6.219485920999432
+  iterations: 15
   sha256:
-    gait_m0_60_vy_m0_30.yaml: 27b40c6dda03664009f50790d6d030a8e56c30d6ae55b2a8b899e367618ba95e
-    gait_m0_60_vy_m0_30.npz: 53916236a94911308ea5ca1d98135867be5eb35ed4a8614317e24dab2dd9d8b9
-    gait_m0_60_vy_m0_30_fit.npz: 7fa870f064f634cb1147ecddee849d88fa98559c47aa129ab871a78c03b004ea
+    gait_m0_60_vy_m0_30.yaml: d66a405d1bdf8934394baebf355c3da40dcb6f72e543ab641c20ce3635cf778c
+    gait_m0_60_vy_m0_30.npz: 1f91637d1986ad3b210e514945ab3ba8c53a2e0e3f3b98806a204c23d57a6934
+    gait_m0_60_vy_m0_30_fit.npz: 97b37b54b1b92d0f4d3afebc6cdf7a0ee7f833fc7adf819d5b4ca152211d28d6
   fit_config:
     degree: 5
     num_samples: 101
@@ -756,26 +753,25 @@ entries:
     speed_mps: -0.6
     lateral_speed_mps: -0.3
     step_height_m: 0.0
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: -0.5
-  problem_key: 1947b05ca705d9ae
+  problem_key: ca22f610368efd86
   stem: gait_m0_50_vy_m0_30
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
     the convergence tolerances (can be specified by options). (IPOPT status 0, exact
     Hessian)
-  initial_guess: the other step of -0.50 m/s, vy +0.30 m/s (was warm from -0.40 m/s,
-    vy -0.30 m/s)
+  initial_guess: warm from -0.40 m/s, vy -0.30 m/s
   cost:
-    total: 3824.0650029683475
-    torque: 3676.914562152597
-    posture: 147.15044081575053
-  solve_time_s: 3.9444936780055286
-  iterations: 15
+    total: 3813.3912001865474
+    torque: 3660.730576987098
+    posture: 152.66062319944902
+  solve_time_s: 4.374408407005831
+  iterations: 19
   sha256:
-    gait_m0_50_vy_m0_30.yaml: a92e3dfe67a1f0140a773ade9bf5b42a455000e32bd7b734cffc38ee8ffae59d
-    gait_m0_50_vy_m0_30.npz: 70450c81864e6f90bcbbca4f770a2b0899feb8bf337bc2590d192bdabed8b8d7
-    gait_m0_50_vy_m0_30_fit.npz: 824df010d3eeef228ecf438e39c8be3f461ad215ad41fcfba513c8cef09841a9
+    gait_m0_50_vy_m0_30.yaml: b86e26b13b935ad15827b100351dde4002c9f8a9fa70a3de628333528d89fb21
+    gait_m0_50_vy_m0_30.npz: 0e926e57bf7a174d223eacc99728834b4c179bf7e89cfc9ea1adbc841e7cdb3d
+    gait_m0_50_vy_m0_30_fit.npz: 674b26c92cc41286de4d228abafc51ff77fb0fee6d853f1989846ff9d111ebff
   fit_config:
     degree: 5
     num_samples: 101
@@ -783,25 +779,25 @@ entries:
     speed_mps: -0.5
     lateral_speed_mps: -0.3
     step_height_m: 0.0
-  worker: vm:9949
+  worker: vm:1306
 - speed_mps: -0.4
-  problem_key: 45585d53cd0a8f58
+  problem_key: c81b745b4c31c7d8
   stem: gait_m0_40_vy_m0_30
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
     the convergence tolerances (can be specified by options). (IPOPT status 0, exact
     Hessian)
-  initial_guess: warm from -0.40 m/s, vy -0.20 m/s; pair re-solved
+  initial_guess: warm from -0.40 m/s, vy -0.20 m/s
   cost:
-    total: 3864.7671301661926
-    torque: 3765.8688735120677
-    posture: 98.89825665412528
-  solve_time_s: 10.214797706001264
-  iterations: 12
+    total: 3858.5783291896723
+    torque: 3759.0893611546107
+    posture: 99.48896803506156
+  solve_time_s: 8.322773138002958
+  iterations: 19
   sha256:
-    gait_m0_40_vy_m0_30.yaml: fb9137984362c5cb3c1956fd48397532be8b5f6d5778f76fdcb7feae6f68f3d1
-    gait_m0_40_vy_m0_30.npz: 6bf5f3ad8c5f0bc629c74b1b1f92b8e793b6e8791408c087a1d9af7bf61679f8
-    gait_m0_40_vy_m0_30_fit.npz: 49361260b46e01de38c937144deb1d84249de403581bef399589ed92e591d81e
+    gait_m0_40_vy_m0_30.yaml: d937a4b2b986baab92cc3a55051eb8e9a5b2f14e537c4eb723354c422e50aa77
+    gait_m0_40_vy_m0_30.npz: 1348dc2e8d96e6d9e52f50ced5b8ca715ab2781cc19a1c072a531e1c910a1b85
+    gait_m0_40_vy_m0_30_fit.npz: f55b23288d3b824851b09056134fdd9561dd69f180e0bfe6c2eae445e93624c5
   fit_config:
     degree: 5
     num_samples: 101
@@ -809,9 +805,9 @@ entries:
     speed_mps: -0.4
     lateral_speed_mps: -0.3
     step_height_m: 0.0
-  worker: vm:9489
+  worker: vm:32423
 - speed_mps: -0.2
-  problem_key: 0671ae8607c8757e
+  problem_key: 5fbec9459d0d3585
   stem: gait_m0_20_vy_m0_30
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -819,15 +815,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.20 m/s, vy -0.20 m/s
   cost:
-    total: 3959.3082810588458
-    torque: 3859.9891568705225
-    posture: 99.31912418832331
-  solve_time_s: 5.901028052001493
-  iterations: 12
+    total: 3954.0632589887823
+    torque: 3854.6723385931946
+    posture: 99.39092039558763
+  solve_time_s: 8.444040922993736
+  iterations: 16
   sha256:
-    gait_m0_20_vy_m0_30.yaml: 69b25ba83b8761bc61331645edded106216d1b0014e0eef2da26f94906577787
-    gait_m0_20_vy_m0_30.npz: 3aa6b10574b77bd1167350c334a4c0b8ceb052bc09879f7d0a95d84a454ff634
-    gait_m0_20_vy_m0_30_fit.npz: 896cbc0ab80e0a92c279e6cb1d10518524ad6856e4e174fc2cf87ca774f47262
+    gait_m0_20_vy_m0_30.yaml: 5dedb22533b5ed7cbe0ed7145ffba06eae8eb70d483ebb232ec98b8037b4c3ae
+    gait_m0_20_vy_m0_30.npz: 76e647c18857583b2c8382c65f34b7652fa740e273f5d0aaba30f936e80d0a0e
+    gait_m0_20_vy_m0_30_fit.npz: 6748b0db62b47a380efb652971484eab027fe94361fb143ee8069c7f472a9eed
   fit_config:
     degree: 5
     num_samples: 101
@@ -835,9 +831,9 @@ entries:
     speed_mps: -0.2
     lateral_speed_mps: -0.3
     step_height_m: 0.0
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.0
-  problem_key: cf00387a68eba7ff
+  problem_key: b718be3e8c5bc741
   stem: gait_p0_00_vy_m0_30
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -845,15 +841,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.00 m/s, vy -0.20 m/s
   cost:
-    total: 4003.4905140641868
-    torque: 3898.346258655738
-    posture: 105.14425540844849
-  solve_time_s: 5.745398075996491
-  iterations: 11
+    total: 3997.8272040689853
+    torque: 3892.8218315239506
+    posture: 105.00537254503492
+  solve_time_s: 6.261005475003913
+  iterations: 14
   sha256:
-    gait_p0_00_vy_m0_30.yaml: ac897fde03d7b33a7b0a0ed61471b6323383a60a7ba9e9ea4c5ce2d53114756a
-    gait_p0_00_vy_m0_30.npz: b986ba1b798ad10e78ed09c72f0aa43fcc6087eee015344cd28ddc5008de7c46
-    gait_p0_00_vy_m0_30_fit.npz: cedfd888a4ea81d31d46f1b46793f85a3eae6dda01e9a06e8a568914658ef229
+    gait_p0_00_vy_m0_30.yaml: c10698b9942eddd9fe32cd982a46c824228620cb8c7d7b74d58c00373c83aa9c
+    gait_p0_00_vy_m0_30.npz: 916938939e0bd501e6440a447c57bbb6c2a86faa6d8e144170cf244c9e5251fe
+    gait_p0_00_vy_m0_30_fit.npz: 57bdd23aa845098dc7b2796f63f877fbe101cc9bc0b2bcab1994d14113341ab1
   fit_config:
     degree: 5
     num_samples: 101
@@ -861,9 +857,9 @@ entries:
     speed_mps: 0.0
     lateral_speed_mps: -0.3
     step_height_m: 0.0
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.2
-  problem_key: d26f1e45bee45dc1
+  problem_key: 38dd792717ed439d
   stem: gait_p0_20_vy_m0_30
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -871,15 +867,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.20 m/s, vy -0.20 m/s
   cost:
-    total: 3992.5656132201343
-    torque: 3892.3419813699616
-    posture: 100.22363185017278
-  solve_time_s: 2.897555404000741
-  iterations: 11
+    total: 3986.3771917893073
+    torque: 3886.1910358949654
+    posture: 100.18615589434205
+  solve_time_s: 3.2897087349992944
+  iterations: 14
   sha256:
-    gait_p0_20_vy_m0_30.yaml: ad5418598b4f2b116ee2837c2c60ace40927823bd4851391242f89622a72cc9e
-    gait_p0_20_vy_m0_30.npz: db854ced80ee3120ef353528f6502f128bc40bac3fc68ff073f373af0c78aee3
-    gait_p0_20_vy_m0_30_fit.npz: 75e02b5b4b478d643ab8f9c57cc82f2bc833dc8cdeea7a7e8a948b662a19d365
+    gait_p0_20_vy_m0_30.yaml: c48e7278b08f06303262976384090821377036bd41303c64fc5e836dca111216
+    gait_p0_20_vy_m0_30.npz: 1c64a51bedc65c22ba2acc84c00165503509e94faf650fe5db276e533549aaa6
+    gait_p0_20_vy_m0_30_fit.npz: 3e93d43ce1ed35b713ad88b9ce3076977ae5ffe5102a1b456ebcf16200e319d5
   fit_config:
     degree: 5
     num_samples: 101
@@ -887,9 +883,9 @@ entries:
     speed_mps: 0.2
     lateral_speed_mps: -0.3
     step_height_m: 0.0
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.4
-  problem_key: e434a2a377511f24
+  problem_key: 37b75e938c101a90
   stem: gait_p0_40_vy_m0_30
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -897,15 +893,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.40 m/s, vy -0.20 m/s
   cost:
-    total: 3928.4708835706706
-    torque: 3829.5319578710723
-    posture: 98.93892569959827
-  solve_time_s: 14.10233673699986
-  iterations: 12
+    total: 3921.4060451731602
+    torque: 3821.41133516293
+    posture: 99.99471001023079
+  solve_time_s: 3.9796216750037274
+  iterations: 16
   sha256:
-    gait_p0_40_vy_m0_30.yaml: 4e335f11090e7544e6e8f6ebff9ed8161ba6e18b82296e427347cedb3f3a365b
-    gait_p0_40_vy_m0_30.npz: f197d342fff33dbab5eafd28242dce287ad8570ee1545d7348642843693840d0
-    gait_p0_40_vy_m0_30_fit.npz: 675a0cea4e4f1e69fb832b998eb43f954912cf4488939c71fd39539b97acbe3d
+    gait_p0_40_vy_m0_30.yaml: 65f41698892cffa589e07550bfaf3d8f7a4671359c72c8049f89080a179db9ec
+    gait_p0_40_vy_m0_30.npz: 064d6653ba3730aad3ff6481c3165f38c4d5ae1854cb06e0c882bcc5a54802cb
+    gait_p0_40_vy_m0_30_fit.npz: 2c19cd015411eea877c421d8766634e1af13a5e79d5a9adbbdc87d314cef12b0
   fit_config:
     degree: 5
     num_samples: 101
@@ -913,26 +909,25 @@ entries:
     speed_mps: 0.4
     lateral_speed_mps: -0.3
     step_height_m: 0.0
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.5
-  problem_key: 3e86375893e310c1
+  problem_key: 04fb52101738f1ff
   stem: gait_p0_50_vy_m0_30
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
     the convergence tolerances (can be specified by options). (IPOPT status 0, exact
     Hessian)
-  initial_guess: the other step of +0.50 m/s, vy +0.30 m/s (was warm from +0.40 m/s,
-    vy -0.30 m/s)
+  initial_guess: warm from +0.40 m/s, vy -0.30 m/s
   cost:
-    total: 3904.3713525398953
-    torque: 3761.722655007593
-    posture: 142.64869753230215
-  solve_time_s: 3.9420266109955264
-  iterations: 14
+    total: 3890.802243583599
+    torque: 3737.9747033964727
+    posture: 152.8275401871268
+  solve_time_s: 3.796342020999873
+  iterations: 18
   sha256:
-    gait_p0_50_vy_m0_30.yaml: 04c68651f6f9bf9d09dd0d91402c7e0b398c1be207847d6be4e591696fafd26e
-    gait_p0_50_vy_m0_30.npz: a664b6124c2e26631a6976c424952f62f159fb1abf0a17b3cb8e7cd017c47339
-    gait_p0_50_vy_m0_30_fit.npz: d792cac895b079cecad5f11faacd55547da0932fa579e3dd0bdc8adb78f585cd
+    gait_p0_50_vy_m0_30.yaml: 1c2cd48fae58a33a9672e870a4a852fd9366e347643658a902b09a111095877b
+    gait_p0_50_vy_m0_30.npz: a642d89634a17db4e1ac99f7d9b8b0f25b19d546b6fcf79660757abfc8b8d7f7
+    gait_p0_50_vy_m0_30_fit.npz: 0a7b3d14d1ff2d99e858dad42259eed39efa5da0b37f481347a47e9662d83c6b
   fit_config:
     degree: 5
     num_samples: 101
@@ -940,9 +935,9 @@ entries:
     speed_mps: 0.5
     lateral_speed_mps: -0.3
     step_height_m: 0.0
-  worker: vm:9949
+  worker: vm:1306
 - speed_mps: 0.6
-  problem_key: 432c5acfe62e73e8
+  problem_key: 06f42f7b17e1a385
   stem: gait_p0_60_vy_m0_30
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -950,15 +945,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.60 m/s, vy -0.20 m/s
   cost:
-    total: 3950.46306162321
-    torque: 3790.4941495112794
-    posture: 159.9689121119307
-  solve_time_s: 11.936495615998865
+    total: 3940.2527071149552
+    torque: 3775.7746365072944
+    posture: 164.4780706076604
+  solve_time_s: 5.13702866499807
   iterations: 15
   sha256:
-    gait_p0_60_vy_m0_30.yaml: 672a74fb9a69cfa5ae217752b9c6da08b942a8a1ee5019c7f45e3dd634d67532
-    gait_p0_60_vy_m0_30.npz: e563d670d2c72ea41f4f3aceef1df4445697c28370502fd4ff0cedf676fa043a
-    gait_p0_60_vy_m0_30_fit.npz: 2cb9a01942a70eb07c5fa24fc1a5c8ec0e1e4806f5857511df1cd5b951786602
+    gait_p0_60_vy_m0_30.yaml: b4ee4c9d616ee37e15aa55c7f940d4783808a21d826b23ed8b7d9025997e6ffa
+    gait_p0_60_vy_m0_30.npz: 86373828b29699b01a460a1377c9905acb3cc7e6f1e1b188ab40b9cbca8dd319
+    gait_p0_60_vy_m0_30_fit.npz: 7dd6d9888ad871dbfd536256c1de9d343c606786e532682239a1e21bdd1f4bb0
   fit_config:
     degree: 5
     num_samples: 101
@@ -966,9 +961,9 @@ entries:
     speed_mps: 0.6
     lateral_speed_mps: -0.3
     step_height_m: 0.0
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.8
-  problem_key: ecf65939c97cd819
+  problem_key: ca0a6d7e7ecba66a
   stem: gait_p0_80_vy_m0_30
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -976,15 +971,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.80 m/s, vy -0.20 m/s
   cost:
-    total: 4091.308010695515
-    torque: 3923.0500196058224
-    posture: 168.25799108969255
-  solve_time_s: 11.740514441000414
-  iterations: 15
+    total: 4082.583776873721
+    torque: 3911.5295417912694
+    posture: 171.0542350824517
+  solve_time_s: 4.113581386001897
+  iterations: 17
   sha256:
-    gait_p0_80_vy_m0_30.yaml: 8d7f1f458e40a34ab2fd0786c170fcdd1e31ae1dc80d3af1d42286d22a91e281
-    gait_p0_80_vy_m0_30.npz: 6a4e337fa25eb3124857bbb04e023da79a880afa1c08ff28a8fba23bf93d5b84
-    gait_p0_80_vy_m0_30_fit.npz: cb3bc239f2906b14f35a3828f4bfdc336fbcd99382f770e9f57a5a55b77056f6
+    gait_p0_80_vy_m0_30.yaml: 8b3ba99e08e4c8c1aae9ef732846fbbcb134ce5c7cb4d9c51a22e2c7a269bc3b
+    gait_p0_80_vy_m0_30.npz: 3acd55ec5eb6eee3c63e32f8ea136ceefb6a560bd31e31ec8a546ded1589e1c4
+    gait_p0_80_vy_m0_30_fit.npz: baea27d5079c09973b1ad8528cc5ed0a4e3ad3f895e3fab47b7dd77e956aa3ca
   fit_config:
     degree: 5
     num_samples: 101
@@ -992,9 +987,9 @@ entries:
     speed_mps: 0.8
     lateral_speed_mps: -0.3
     step_height_m: 0.0
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 1.0
-  problem_key: e9bbe4fbbf1e0ba0
+  problem_key: f9126f5dd231e6fd
   stem: gait_p1_00_vy_m0_30
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -1002,15 +997,15 @@ entries:
     Hessian)
   initial_guess: warm from +1.00 m/s, vy -0.20 m/s
   cost:
-    total: 4276.81301704121
-    torque: 4102.542040002193
-    posture: 174.27097703901597
-  solve_time_s: 6.416670685001009
-  iterations: 12
+    total: 4267.587859055779
+    torque: 4090.885278284194
+    posture: 176.70258077158476
+  solve_time_s: 4.955528349004453
+  iterations: 18
   sha256:
-    gait_p1_00_vy_m0_30.yaml: 023b0a2bb549593d5fa9a316696624f2a1029e1a71bbf2caa7713886964199b4
-    gait_p1_00_vy_m0_30.npz: bb1108c43ee4c4b67d457922be0956ffd8164783a2bbe80e8f97d1f3737bdddd
-    gait_p1_00_vy_m0_30_fit.npz: 40757bbe5f78d7e0344914f3aec3b2558af39e2b201e9f9299549883648da3dc
+    gait_p1_00_vy_m0_30.yaml: dd4f9b948c01ea97171c5811cb69c283ea05631132e7c328fb5818c342c19bf8
+    gait_p1_00_vy_m0_30.npz: 37ccb3de41465218baba58084ce17e18bb6dbc573b07ae841f67d88d1d4bb312
+    gait_p1_00_vy_m0_30_fit.npz: d53638338727792b36977289b359ec9278f9dfc6a5cad130f84150b19aca9692
   fit_config:
     degree: 5
     num_samples: 101
@@ -1018,9 +1013,9 @@ entries:
     speed_mps: 1.0
     lateral_speed_mps: -0.3
     step_height_m: 0.0
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: -1.0
-  problem_key: 7bb64bf18210cd27
+  problem_key: 552274216df3caf8
   stem: gait_m1_00_vy_m0_30_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -1028,15 +1023,15 @@ entries:
     Hessian)
   initial_guess: warm from -1.00 m/s, vy -0.20 m/s, h +0.05 m
   cost:
-    total: 4563.6067638209115
-    torque: 4392.97770519724
-    posture: 170.62905862367307
-  solve_time_s: 19.165286837000167
-  iterations: 26
+    total: 4552.139798110332
+    torque: 4380.516459583636
+    posture: 171.62333852669684
+  solve_time_s: 3.792180816999462
+  iterations: 15
   sha256:
-    gait_m1_00_vy_m0_30_h_p0_05.yaml: 7839adb55f9ff09f40d6748961eba5027955cd206e34848912cd1499af09465a
-    gait_m1_00_vy_m0_30_h_p0_05.npz: 52afc5264219cc2e03394f264b6562acd7a5588efedebfed1e514e760ded5b22
-    gait_m1_00_vy_m0_30_h_p0_05_fit.npz: 98a4957af825d8a738d6e8ed92cd08b64fbb920526243038168ea95e32d1fe28
+    gait_m1_00_vy_m0_30_h_p0_05.yaml: 831e2a764a7b1c4a85ee4386882e3901e6e07ed2a72a04a20347355ffb3b0a2b
+    gait_m1_00_vy_m0_30_h_p0_05.npz: e70e8b1aa93202fc9f3686ea7ed7070b32bb6c60c0929aa94442af172b99c3ec
+    gait_m1_00_vy_m0_30_h_p0_05_fit.npz: 62dab2ac281e9f130e8c9cd0e3b84723b0f743ead9139e9f75fc80157bca8234
   fit_config:
     degree: 5
     num_samples: 101
@@ -1044,9 +1039,9 @@ entries:
     speed_mps: -1.0
     lateral_speed_mps: -0.3
     step_height_m: 0.05
-  worker: vm:29666
+  worker: vm:32423
 - speed_mps: -0.8
-  problem_key: a767741cd036eb0e
+  problem_key: cfdbe954bfe60414
   stem: gait_m0_80_vy_m0_30_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -1054,15 +1049,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.80 m/s, vy -0.20 m/s, h +0.05 m
   cost:
-    total: 4410.222842675831
-    torque: 4241.03569529092
-    posture: 169.18714738491116
-  solve_time_s: 17.554896750996704
-  iterations: 15
+    total: 4400.576284231753
+    torque: 4230.111543675126
+    posture: 170.4647405566261
+  solve_time_s: 12.162553891001153
+  iterations: 22
   sha256:
-    gait_m0_80_vy_m0_30_h_p0_05.yaml: 0be0555855053640e6506b1c3b7c6e8da7dce189b5d942e93ebb62e66e332c94
-    gait_m0_80_vy_m0_30_h_p0_05.npz: b91f59f45ad46b76a3c64cfb0454280823af519f8bbafacb1bd2d7cb7f872e5d
-    gait_m0_80_vy_m0_30_h_p0_05_fit.npz: cc2066ad6cc326cd53d68a14a9bceba6c81c065c43ca34f5970a21f00e307fe8
+    gait_m0_80_vy_m0_30_h_p0_05.yaml: 4d647fef18190673099fdff10ed44ad932cf19b499b2fa32329e16f2a9e962b4
+    gait_m0_80_vy_m0_30_h_p0_05.npz: fb6c6815cdbd9d10f60496395445825c93053d82330ee7776d841cc92b5938a3
+    gait_m0_80_vy_m0_30_h_p0_05_fit.npz: 321751984262445ecbe439e692e19603a1741f589589edcb6997d96d71f75904
   fit_config:
     degree: 5
     num_samples: 101
@@ -1070,9 +1065,9 @@ entries:
     speed_mps: -0.8
     lateral_speed_mps: -0.3
     step_height_m: 0.05
-  worker: vm:29666
+  worker: vm:32423
 - speed_mps: -0.6
-  problem_key: 4e9e7c6c33643360
+  problem_key: 2721fbe64c1119b9
   stem: gait_m0_60_vy_m0_30_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -1080,15 +1075,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.60 m/s, vy -0.20 m/s, h +0.05 m
   cost:
-    total: 4306.9451891608205
-    torque: 4144.751903822471
-    posture: 162.19328533834926
-  solve_time_s: 36.70599767599924
-  iterations: 29
+    total: 4295.619189709628
+    torque: 4129.70770549028
+    posture: 165.91148421934741
+  solve_time_s: 7.256112598995969
+  iterations: 17
   sha256:
-    gait_m0_60_vy_m0_30_h_p0_05.yaml: 9a05662a85c2f68697efcd368c694a4fd07005683a137567d642ed78cdf63773
-    gait_m0_60_vy_m0_30_h_p0_05.npz: 6e3ef706f2182410678fa406bbb04f6bb47edd8070d1f63269c38bb534c7c47d
-    gait_m0_60_vy_m0_30_h_p0_05_fit.npz: 9fa09fef3cf91a1075b78d5aa63c053c3a6bd3e4dc2e48429e0bf9a05064b988
+    gait_m0_60_vy_m0_30_h_p0_05.yaml: 4d0e180a5307a2243ea45f66280411ff6bcca8ae1bc88d97d2dd56c70d7c80ee
+    gait_m0_60_vy_m0_30_h_p0_05.npz: 9c0574e21bbd77c650fcfd2142e488101b6a188400179a15cba83bf4ef91aa7c
+    gait_m0_60_vy_m0_30_h_p0_05_fit.npz: 3337d615ebcc57ff49e1c01a3ed570a807cffa45a26fdcf1fc60d9ced9366f5b
   fit_config:
     degree: 5
     num_samples: 101
@@ -1096,25 +1091,25 @@ entries:
     speed_mps: -0.6
     lateral_speed_mps: -0.3
     step_height_m: 0.05
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: -0.5
-  problem_key: 366d3e682f6ec1e3
+  problem_key: d6ea9216aa4ea462
   stem: gait_m0_50_vy_m0_30_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
     the convergence tolerances (can be specified by options). (IPOPT status 0, exact
     Hessian)
-  initial_guess: warm from -0.50 m/s, vy -0.30 m/s; pair re-solved
+  initial_guess: warm from -0.50 m/s, vy -0.30 m/s
   cost:
-    total: 4277.9417598280215
-    torque: 4130.452539922617
-    posture: 147.4892199054044
-  solve_time_s: 2.9077042610006174
-  iterations: 11
+    total: 4262.366996431476
+    torque: 4107.291682976985
+    posture: 155.07531345449087
+  solve_time_s: 5.316130693994637
+  iterations: 22
   sha256:
-    gait_m0_50_vy_m0_30_h_p0_05.yaml: e69634fa1ba70c4556cf86e340a9bbb51bbff9aff0d35dd7915c086768892463
-    gait_m0_50_vy_m0_30_h_p0_05.npz: 14f81d2971519524c9dd913931a0086e897795505ffa083546c0fdff9c161e99
-    gait_m0_50_vy_m0_30_h_p0_05_fit.npz: 934bccac6848166cbbe59d66b01467ff5411583207e45c56111395dbdbe489cc
+    gait_m0_50_vy_m0_30_h_p0_05.yaml: caa127b3fb71e30838ea81b7ae4293260bfccbf2e5cf0857bbbd91c15b7d6073
+    gait_m0_50_vy_m0_30_h_p0_05.npz: 1fb288e73185db6faaeda1ead47a26367af8055d9e2015bb36f342deb68448dc
+    gait_m0_50_vy_m0_30_h_p0_05_fit.npz: ada3fef4d9d3e660b7e66d932f782eba062201568ac2505cd61f9147e50e546f
   fit_config:
     degree: 5
     num_samples: 101
@@ -1122,9 +1117,9 @@ entries:
     speed_mps: -0.5
     lateral_speed_mps: -0.3
     step_height_m: 0.05
-  worker: vm:9949
+  worker: vm:1306
 - speed_mps: -0.4
-  problem_key: 3eca3cfaf456b5c1
+  problem_key: c6bf857fc4ee2017
   stem: gait_m0_40_vy_m0_30_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -1132,15 +1127,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.40 m/s, vy -0.20 m/s, h +0.05 m
   cost:
-    total: 4308.487096510971
-    torque: 4201.548479750322
-    posture: 106.93861676064853
-  solve_time_s: 7.464215865002188
-  iterations: 13
+    total: 4298.215038681054
+    torque: 4190.789196884635
+    posture: 107.42584179641847
+  solve_time_s: 10.965552980997018
+  iterations: 21
   sha256:
-    gait_m0_40_vy_m0_30_h_p0_05.yaml: 59ebcb50f815193d8fde68d071dfa9a05ffb5a54354b30907a3413a4dab12184
-    gait_m0_40_vy_m0_30_h_p0_05.npz: 963eea9edf2b36f44a48d470a6dd630e935f5ef320976fd920f26c348c8f492f
-    gait_m0_40_vy_m0_30_h_p0_05_fit.npz: 71960c5634f3a986e770d8c4ae6ee11121021d17fc47ec81e2b0a9531a00eb6b
+    gait_m0_40_vy_m0_30_h_p0_05.yaml: 5c8a4abc66db489e49c1b9f22fa932f74eeff1de7cfc805d715826d934d7bc26
+    gait_m0_40_vy_m0_30_h_p0_05.npz: b06146195229a773ed24ef959680b2cbae1bf7ae4da0f528295608f5ebfa4bfc
+    gait_m0_40_vy_m0_30_h_p0_05_fit.npz: 4a16447e910735256a771dec31fbe9d008aad2c806154ddb87511cfb9053f6e0
   fit_config:
     degree: 5
     num_samples: 101
@@ -1148,9 +1143,9 @@ entries:
     speed_mps: -0.4
     lateral_speed_mps: -0.3
     step_height_m: 0.05
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: -0.2
-  problem_key: 6f8191152719af00
+  problem_key: 14dd717bc57af2a4
   stem: gait_m0_20_vy_m0_30_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -1158,15 +1153,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.20 m/s, vy -0.20 m/s, h +0.05 m
   cost:
-    total: 4393.35083130304
-    torque: 4284.62118724084
-    posture: 108.72964406219957
-  solve_time_s: 5.621319737998419
+    total: 4384.247888487722
+    torque: 4275.7136296411245
+    posture: 108.53425884659691
+  solve_time_s: 5.372037441004068
   iterations: 10
   sha256:
-    gait_m0_20_vy_m0_30_h_p0_05.yaml: 0268f4a65b8f629b3a4e0ebebae51b1fa6dd2c83eefeb934617610507994cd8b
-    gait_m0_20_vy_m0_30_h_p0_05.npz: 8fbebf42f5f3194d8cb8aee3b352a53038d26b869a985a153530241d715b769b
-    gait_m0_20_vy_m0_30_h_p0_05_fit.npz: 3d954037e138d47c4564a60eec7f4bbe344f11edd945d6af9e60eace8206adb9
+    gait_m0_20_vy_m0_30_h_p0_05.yaml: 80aa06a9271254ba7ff4c12d661d14110ac88fbb9a2beb86d4d0394ebcc93328
+    gait_m0_20_vy_m0_30_h_p0_05.npz: 8cc9ddd58ed2e7e75943b50c2eb9a3922f768ef99ceb8c691a1695f6e541cf67
+    gait_m0_20_vy_m0_30_h_p0_05_fit.npz: bc80b8bd49523b9841ce23183bea1de913b0a53f3944db2fa7c811816f2ec97a
   fit_config:
     degree: 5
     num_samples: 101
@@ -1174,9 +1169,9 @@ entries:
     speed_mps: -0.2
     lateral_speed_mps: -0.3
     step_height_m: 0.05
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.0
-  problem_key: ff880237672ded23
+  problem_key: 9235fcb023e36c53
   stem: gait_p0_00_vy_m0_30_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -1184,15 +1179,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.00 m/s, vy -0.20 m/s, h +0.05 m
   cost:
-    total: 4432.9665678082365
-    torque: 4318.3453487872175
-    posture: 114.62121902101967
-  solve_time_s: 3.807329216004291
-  iterations: 7
+    total: 4423.306508248382
+    torque: 4309.110043219669
+    posture: 114.1964650287128
+  solve_time_s: 3.2876382309987093
+  iterations: 9
   sha256:
-    gait_p0_00_vy_m0_30_h_p0_05.yaml: 06443f10bf6735b12178b28e8b16599dbedf291e2389e367aafa56054fa43e78
-    gait_p0_00_vy_m0_30_h_p0_05.npz: 9878aafd1bffd3f036cd60313e43753386ee284c5c2aed9406157f1b5a62937b
-    gait_p0_00_vy_m0_30_h_p0_05_fit.npz: 92f49f7568e1ed254ba334e0ac857963d89c02817ce3cb786f4ecc601dbec3ea
+    gait_p0_00_vy_m0_30_h_p0_05.yaml: d44b84acb9b64f67648b69ce2bad0888b1a44b4036e52665e6cf44c7b12a9f0f
+    gait_p0_00_vy_m0_30_h_p0_05.npz: bd1a8d02039d28dd46398258eaf055f4d516be5a8ccda3c2d60776c667d79649
+    gait_p0_00_vy_m0_30_h_p0_05_fit.npz: 5dc1c85eeda701be4e52100d819f6f8b4e83852fe19cb4ebede06002180d11ed
   fit_config:
     degree: 5
     num_samples: 101
@@ -1200,9 +1195,9 @@ entries:
     speed_mps: 0.0
     lateral_speed_mps: -0.3
     step_height_m: 0.05
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.2
-  problem_key: cefd88ee5708d188
+  problem_key: d0b0e2685fef7cd7
   stem: gait_p0_20_vy_m0_30_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -1210,15 +1205,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.20 m/s, vy -0.20 m/s, h +0.05 m
   cost:
-    total: 4424.443538363182
-    torque: 4314.886960243501
-    posture: 109.55657811968123
-  solve_time_s: 6.247322691997397
-  iterations: 7
+    total: 4414.038865191922
+    torque: 4304.7203512874985
+    posture: 109.3185139044234
+  solve_time_s: 2.193076862997259
+  iterations: 9
   sha256:
-    gait_p0_20_vy_m0_30_h_p0_05.yaml: 79e83ccb266ca678335877e76ea084f23784ad9e9eb63cb7e98b5895c1b7fccf
-    gait_p0_20_vy_m0_30_h_p0_05.npz: 2829d5c3d7f6ed333aa54fdf02303bc213831499f3fe27cfc10b4493617ca38d
-    gait_p0_20_vy_m0_30_h_p0_05_fit.npz: 7074134454618ed6f481b7f6aa8f511b66aabca4239c54b2b907d896541e214b
+    gait_p0_20_vy_m0_30_h_p0_05.yaml: 0dbaca5f557dc23853d5e1ee0b93a4d7e3186bb295cd1024753de1a730c1e47e
+    gait_p0_20_vy_m0_30_h_p0_05.npz: 4c9a229e5c58b8a2032853fa72415df4d629c93592e72c6c78dba703325a4be7
+    gait_p0_20_vy_m0_30_h_p0_05_fit.npz: 78108d927eacd848069c45cfcc70387f2ebd5c4518acc84936036f39c944a797
   fit_config:
     degree: 5
     num_samples: 101
@@ -1226,9 +1221,9 @@ entries:
     speed_mps: 0.2
     lateral_speed_mps: -0.3
     step_height_m: 0.05
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.4
-  problem_key: f36fb3cbbc8f7fa6
+  problem_key: e6a5f0283f8d90cc
   stem: gait_p0_40_vy_m0_30_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -1236,15 +1231,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.40 m/s, vy -0.20 m/s, h +0.05 m
   cost:
-    total: 4368.486374008826
-    torque: 4260.2207248180275
-    posture: 108.26564919079806
-  solve_time_s: 10.97624070400343
-  iterations: 12
+    total: 4356.870455149321
+    torque: 4247.4456333941835
+    posture: 109.42482175513757
+  solve_time_s: 8.911148929000774
+  iterations: 20
   sha256:
-    gait_p0_40_vy_m0_30_h_p0_05.yaml: 9eb56044d3e866d3dfcc24cde39c2ecba86ef6fe4a06b45a497ea01ba9cecdc6
-    gait_p0_40_vy_m0_30_h_p0_05.npz: 2bdc32c809ba26ca5b65e236a0796cc8c358c2ea35c5fa141aac02fbbf37352e
-    gait_p0_40_vy_m0_30_h_p0_05_fit.npz: 0c870578972d7bb585d7d108b0efae756e34e45d67245f85ea37f9bd49fdd43d
+    gait_p0_40_vy_m0_30_h_p0_05.yaml: 495eda86798b482d33e47bb63259ff2a22cc804563321326a0328ca969bb8f2d
+    gait_p0_40_vy_m0_30_h_p0_05.npz: 3fc8f1ec48185e7a84f4fa53d2231c87546c52a837eb2d62db7c2039c7751131
+    gait_p0_40_vy_m0_30_h_p0_05_fit.npz: e6c6eab6e45340d8b755f83c6cfa80793f0570f786678fe2f2042537ac2f384e
   fit_config:
     degree: 5
     num_samples: 101
@@ -1252,26 +1247,25 @@ entries:
     speed_mps: 0.4
     lateral_speed_mps: -0.3
     step_height_m: 0.05
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.5
-  problem_key: 195782e98ec52948
+  problem_key: 96630ed02e8a2678
   stem: gait_p0_50_vy_m0_30_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
     the convergence tolerances (can be specified by options). (IPOPT status 0, exact
     Hessian)
-  initial_guess: the other step of +0.50 m/s, vy +0.30 m/s, h +0.05 m (was warm from
-    +0.50 m/s, vy -0.30 m/s)
+  initial_guess: warm from +0.50 m/s, vy -0.30 m/s
   cost:
-    total: 4353.099921443317
-    torque: 4205.005143589031
-    posture: 148.09477785428527
-  solve_time_s: 2.6730328659905354
-  iterations: 10
+    total: 4335.939045308036
+    torque: 4178.04218713709
+    posture: 157.8968581709455
+  solve_time_s: 7.081840399005159
+  iterations: 27
   sha256:
-    gait_p0_50_vy_m0_30_h_p0_05.yaml: 11b7b10335a1ab32f3f5d97d63cf2ffd4fd8937fe68c9a2b3c6df7c801ca7162
-    gait_p0_50_vy_m0_30_h_p0_05.npz: d315db8cf97caa823fcc9798d5cba6defc8929390305fe7859eccdcb08445311
-    gait_p0_50_vy_m0_30_h_p0_05_fit.npz: 2ea904f3d2aaa743460ca375afe0f7ec23c35ea045cc9fd7babf000433a02d71
+    gait_p0_50_vy_m0_30_h_p0_05.yaml: c1a0d7b89137945df05127d5b5bcc61a6297b069e379252d00d992a42d81f814
+    gait_p0_50_vy_m0_30_h_p0_05.npz: bedc9e4689523ee3665d1b899c1e9b48d344eb0f20182c5a18308a7dceed4c35
+    gait_p0_50_vy_m0_30_h_p0_05_fit.npz: 6f5219dafb6c3d525aa8b7af67cc41de32c4e1922b9d1063b276612ca0fc9059
   fit_config:
     degree: 5
     num_samples: 101
@@ -1279,9 +1273,9 @@ entries:
     speed_mps: 0.5
     lateral_speed_mps: -0.3
     step_height_m: 0.05
-  worker: vm:9949
+  worker: vm:1306
 - speed_mps: 0.6
-  problem_key: f9734575162f2488
+  problem_key: 992c76febe7d4ad4
   stem: gait_p0_60_vy_m0_30_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -1289,15 +1283,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.60 m/s, vy -0.20 m/s, h +0.05 m
   cost:
-    total: 4397.510281827479
-    torque: 4234.037119306438
-    posture: 163.47316252104147
-  solve_time_s: 9.10932137099735
-  iterations: 12
+    total: 4383.908077224292
+    torque: 4214.269254834683
+    posture: 169.63882238960895
+  solve_time_s: 5.822485058000893
+  iterations: 18
   sha256:
-    gait_p0_60_vy_m0_30_h_p0_05.yaml: decdda51943cfef601e0f553bd357536107fbe6d46e54b9307eb753d09da1644
-    gait_p0_60_vy_m0_30_h_p0_05.npz: 874e773a7f634b4fed1c4ba59469d552d6f360b625ffb73731ad0532ca41ea62
-    gait_p0_60_vy_m0_30_h_p0_05_fit.npz: 531abaaeece7d1f7d1395dee0ba36cdea649c487e62ba05b4c041265cc0d2ffc
+    gait_p0_60_vy_m0_30_h_p0_05.yaml: 3a7ba36bacae0e388882811277962ece364a5e0a5f7e7266a1d5eb940578d795
+    gait_p0_60_vy_m0_30_h_p0_05.npz: e75b6ac79d6d801459dfdfe2a49b10be712a64a195b0d15e29bb03c0db39aee0
+    gait_p0_60_vy_m0_30_h_p0_05_fit.npz: 710fada396ae799df0f68af5a6de8e463ca875b65250d88a3eb67148285c90bc
   fit_config:
     degree: 5
     num_samples: 101
@@ -1305,9 +1299,9 @@ entries:
     speed_mps: 0.6
     lateral_speed_mps: -0.3
     step_height_m: 0.05
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.8
-  problem_key: 7db5e9e395cf7b6e
+  problem_key: 62a0606542212d7b
   stem: gait_p0_80_vy_m0_30_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -1315,15 +1309,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.80 m/s, vy -0.20 m/s, h +0.05 m
   cost:
-    total: 4532.222179558284
-    torque: 4356.326660376617
-    posture: 175.89551918166603
-  solve_time_s: 6.046699508005986
-  iterations: 12
+    total: 4519.906773512957
+    torque: 4339.951360105941
+    posture: 179.9554134070168
+  solve_time_s: 5.548249188999762
+  iterations: 22
   sha256:
-    gait_p0_80_vy_m0_30_h_p0_05.yaml: 324b6207c0b77b0f07263e7d69f7216b5fb89d056c013e7c7d826a168fd4d57e
-    gait_p0_80_vy_m0_30_h_p0_05.npz: 4810a34e2c78f2bdb54bec68094fca07bdd53d19b7773bed7a86561eed79f8d2
-    gait_p0_80_vy_m0_30_h_p0_05_fit.npz: a361b7fc3b8bd701528c67321c32ce194b03b94730ea213b8141fa3ed1c65431
+    gait_p0_80_vy_m0_30_h_p0_05.yaml: 1de77fa2288b9d2699c974608fe999c0e1172f8d3d5eb1d9f8bd9db53b5195ef
+    gait_p0_80_vy_m0_30_h_p0_05.npz: 45a90c6625f871171d38b95479b7a78fa43cebb20716d9efc3a76137550259d9
+    gait_p0_80_vy_m0_30_h_p0_05_fit.npz: 0be3256293ceeedf9b414a5740689b86b29d8ee8daf85f45c4651e6f18cfd4d0
   fit_config:
     degree: 5
     num_samples: 101
@@ -1331,25 +1325,25 @@ entries:
     speed_mps: 0.8
     lateral_speed_mps: -0.3
     step_height_m: 0.05
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 1.0
-  problem_key: 7e3e174e6c562dd4
+  problem_key: 0576183e77810a93
   stem: gait_p1_00_vy_m0_30_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
     the convergence tolerances (can be specified by options). (IPOPT status 0, exact
     Hessian)
-  initial_guess: cold; pair re-solved
+  initial_guess: warm from +1.00 m/s, vy -0.20 m/s, h +0.05 m
   cost:
-    total: 4711.1119643778675
-    torque: 4527.118950139222
-    posture: 183.99301423864677
-  solve_time_s: 13.288504336996994
-  iterations: 13
+    total: 4698.250666042486
+    torque: 4511.741243939972
+    posture: 186.5094221025146
+  solve_time_s: 4.252081874998112
+  iterations: 16
   sha256:
-    gait_p1_00_vy_m0_30_h_p0_05.yaml: 4c8049a83208f6d37cc5576038fb99f77f1df1a6b80fd0076c5d39203a9fec79
-    gait_p1_00_vy_m0_30_h_p0_05.npz: 6faaeaa07c540fe0dd4d4bd9c72a62148e3cef8cca3ff89a80af693522909407
-    gait_p1_00_vy_m0_30_h_p0_05_fit.npz: c6bd50de6d7ddadd51eef136afe50c57cd6c4cf41573274e6220ad75b10ba160
+    gait_p1_00_vy_m0_30_h_p0_05.yaml: f1258e3b92190235785cb8166c5b3b2f8506725a04d9ec6b74a3fbb2926a40a8
+    gait_p1_00_vy_m0_30_h_p0_05.npz: c2709d557697287378f697ca67785b5bc4a65797c6fdee3dedc2ff4ff7861a49
+    gait_p1_00_vy_m0_30_h_p0_05_fit.npz: 6755a36afae5318cd55220c9ddc736d6a82b1ebbe856bae0d4c839273a3a77ad
   fit_config:
     degree: 5
     num_samples: 101
@@ -1357,9 +1351,9 @@ entries:
     speed_mps: 1.0
     lateral_speed_mps: -0.3
     step_height_m: 0.05
-  worker: vm:9492
+  worker: vm:32423
 - speed_mps: -1.0
-  problem_key: c37f7d0356d3d12b
+  problem_key: 9717a6e6f5346c79
   stem: gait_m1_00_vy_m0_30_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -1367,15 +1361,15 @@ entries:
     Hessian)
   initial_guess: warm from -1.00 m/s, vy -0.20 m/s, h +0.10 m
   cost:
-    total: 4988.396338122062
-    torque: 4814.3144961394555
-    posture: 174.08184198260744
-  solve_time_s: 30.048065190996567
-  iterations: 33
+    total: 4972.757373418635
+    torque: 4799.489101388632
+    posture: 173.26827203000272
+  solve_time_s: 7.469484453002224
+  iterations: 13
   sha256:
-    gait_m1_00_vy_m0_30_h_p0_10.yaml: 94884ebc72ea5e2766315e9564a64c6fc19ed7a6040195ae826b130057f8ea5c
-    gait_m1_00_vy_m0_30_h_p0_10.npz: 92566d67d552fc22b75c6e2ba758a930437ad186f843dbaa26fcebf74931546d
-    gait_m1_00_vy_m0_30_h_p0_10_fit.npz: 1b506c0b7f080e111c273715ef1f118440d7d7a59118beaa0f0721e10e34cf4f
+    gait_m1_00_vy_m0_30_h_p0_10.yaml: 50853e5832661233c9bf0d8b2b71de8a863c69c2802eeec831d3d2d910886a04
+    gait_m1_00_vy_m0_30_h_p0_10.npz: 786623268b4eeae01ef0668d7ea95c3ec2cb366f62a93d20e4f2a4de26fac849
+    gait_m1_00_vy_m0_30_h_p0_10_fit.npz: ebedbc6f1b9cf51e82d55ce59eb40803fe50f3fce2f1d63ba602e0af2fa894ac
   fit_config:
     degree: 5
     num_samples: 101
@@ -1383,9 +1377,9 @@ entries:
     speed_mps: -1.0
     lateral_speed_mps: -0.3
     step_height_m: 0.1
-  worker: vm:29666
+  worker: vm:32423
 - speed_mps: -0.8
-  problem_key: be633d1e5ae4f833
+  problem_key: d6d6f8e358745303
   stem: gait_m0_80_vy_m0_30_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -1393,15 +1387,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.80 m/s, vy -0.20 m/s, h +0.10 m
   cost:
-    total: 4838.321693873446
-    torque: 4665.88628477476
-    posture: 172.43540909868648
-  solve_time_s: 18.842620524999802
-  iterations: 21
+    total: 4824.690508527949
+    torque: 4652.769031639946
+    posture: 171.92147688800242
+  solve_time_s: 5.139197693999449
+  iterations: 17
   sha256:
-    gait_m0_80_vy_m0_30_h_p0_10.yaml: fb32230f4668c9651fbffa8d6946d42711a84a164722e58cb90b4aabd2717bfd
-    gait_m0_80_vy_m0_30_h_p0_10.npz: ee759ed85e24a6ecdb4c4f05bd8b8b616fe41b42ac75a6f0e99a10ba9f6a3123
-    gait_m0_80_vy_m0_30_h_p0_10_fit.npz: 0a2ecd5b2fd5db373b7cae40d8ccd4b39bf6914442558245ca5f10f0ef5d14b0
+    gait_m0_80_vy_m0_30_h_p0_10.yaml: 1c67d714b2b0ae32d3c0750ac6309d48d85702ed86b43ed2548eace8c4adbc87
+    gait_m0_80_vy_m0_30_h_p0_10.npz: 124260dcdb9d749fd6638f756506b45c914f1c211c776612d8ac5f472e911b4f
+    gait_m0_80_vy_m0_30_h_p0_10_fit.npz: 8ebb0fd4c669731846cdda1213ce7b2074bb94ad876707870e050c0adaa03a6f
   fit_config:
     degree: 5
     num_samples: 101
@@ -1409,25 +1403,25 @@ entries:
     speed_mps: -0.8
     lateral_speed_mps: -0.3
     step_height_m: 0.1
-  worker: vm:29666
+  worker: vm:32423
 - speed_mps: -0.6
-  problem_key: 7fc4fdffa339ccbb
+  problem_key: a1b939401001f5a5
   stem: gait_m0_60_vy_m0_30_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
     the convergence tolerances (can be specified by options). (IPOPT status 0, exact
     Hessian)
-  initial_guess: warm from -0.60 m/s, vy -0.20 m/s, h +0.10 m; pair re-solved
+  initial_guess: warm from -0.60 m/s, vy -0.20 m/s, h +0.10 m
   cost:
-    total: 4737.983122587744
-    torque: 4575.129387916109
-    posture: 162.8537346716351
-  solve_time_s: 13.222724792001827
-  iterations: 11
+    total: 4722.8403470209605
+    torque: 4556.277443881744
+    posture: 166.56290313921642
+  solve_time_s: 6.118009183999675
+  iterations: 15
   sha256:
-    gait_m0_60_vy_m0_30_h_p0_10.yaml: 274e7364f8f22f75d5fd1dce853429f6755167741160dc27d0d106ad33380541
-    gait_m0_60_vy_m0_30_h_p0_10.npz: 25a6835ec38348a217390696a8a8e98824a118f693473c35f2440f31e84d027a
-    gait_m0_60_vy_m0_30_h_p0_10_fit.npz: 012928401819df819576a19231041ad3f954d1ef7b8f4e75ccfeaa0686feb6ea
+    gait_m0_60_vy_m0_30_h_p0_10.yaml: 8e041fbb34e657a3b8b310d034d896f48193401290fd8785c6b820d7c07684c3
+    gait_m0_60_vy_m0_30_h_p0_10.npz: b1b09182cfd09b10ad35adad5c4c41eec3d15bffcdb21b04a2fbb2d5db3087d2
+    gait_m0_60_vy_m0_30_h_p0_10_fit.npz: 57b018fc86e7269a83716de79ef1f483d8ca5967cd89284717519679461da495
   fit_config:
     degree: 5
     num_samples: 101
@@ -1435,25 +1429,25 @@ entries:
     speed_mps: -0.6
     lateral_speed_mps: -0.3
     step_height_m: 0.1
-  worker: vm:9489
+  worker: vm:32423
 - speed_mps: -0.5
-  problem_key: 584aba488ef442c8
+  problem_key: 71fc024766568dcb
   stem: gait_m0_50_vy_m0_30_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
     the convergence tolerances (can be specified by options). (IPOPT status 0, exact
     Hessian)
-  initial_guess: warm from -0.50 m/s, vy -0.30 m/s, h +0.05 m; pair re-solved
+  initial_guess: warm from -0.50 m/s, vy -0.30 m/s, h +0.05 m
   cost:
-    total: 4710.543943182658
-    torque: 4562.937961109714
-    posture: 147.6059820729441
-  solve_time_s: 2.5463724650035147
-  iterations: 10
+    total: 4690.93156486573
+    torque: 4535.583152225534
+    posture: 155.34841264019548
+  solve_time_s: 4.201896537997527
+  iterations: 17
   sha256:
-    gait_m0_50_vy_m0_30_h_p0_10.yaml: 6b9612e809319da3d8aedaf004e1e58898f59651850d68c16a97cdc66fae261e
-    gait_m0_50_vy_m0_30_h_p0_10.npz: a7ec0d5eb9f540ab95fa1d1dc9fde6aa258679db2ae4cbea62a7d1cc599a029b
-    gait_m0_50_vy_m0_30_h_p0_10_fit.npz: ef83f4bbb097148ac0cc801057ca53639f104f023b9a4f68db341564035939c8
+    gait_m0_50_vy_m0_30_h_p0_10.yaml: d65214a36448d47d781c97182869d6025b822db2192301f4611eb9065b465c6d
+    gait_m0_50_vy_m0_30_h_p0_10.npz: 292bc47a07426d4066c17b246ecc8fe8166770f073a3a3e2b5cc9131cf5ae13c
+    gait_m0_50_vy_m0_30_h_p0_10_fit.npz: a82f3cff6d9f612a95e969c4c647a82272b83ae117cf01a39a03470eb3f4009c
   fit_config:
     degree: 5
     num_samples: 101
@@ -1461,9 +1455,9 @@ entries:
     speed_mps: -0.5
     lateral_speed_mps: -0.3
     step_height_m: 0.1
-  worker: vm:9949
+  worker: vm:1306
 - speed_mps: -0.4
-  problem_key: 754b874c8a27122b
+  problem_key: d64e7efcd3c1f6ec
   stem: gait_m0_40_vy_m0_30_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -1471,15 +1465,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.40 m/s, vy -0.20 m/s, h +0.10 m
   cost:
-    total: 4737.020402717946
-    torque: 4625.582536896937
-    posture: 111.43786582100901
-  solve_time_s: 11.937741308000113
-  iterations: 16
+    total: 4721.995936400421
+    torque: 4609.914719678224
+    posture: 112.08121672219686
+  solve_time_s: 8.547407163998287
+  iterations: 18
   sha256:
-    gait_m0_40_vy_m0_30_h_p0_10.yaml: 2096963be2d2f0dca08c1e6bd401b2f50cd5cb633337190a5507164fff6c7d1f
-    gait_m0_40_vy_m0_30_h_p0_10.npz: 86967f838a5679ec223bd15df3bc8a7a92cafbdcbd586fcc8645f0ad5bc0067a
-    gait_m0_40_vy_m0_30_h_p0_10_fit.npz: 074abbce2b24f25251374057e579c1a4502e5632d270f55d321846b6291be5f4
+    gait_m0_40_vy_m0_30_h_p0_10.yaml: b82aa8f0394e7d571f762d0644a36b2961dd56f8c69822517f3df8d1c4c81494
+    gait_m0_40_vy_m0_30_h_p0_10.npz: bc64dafd9425660e927ace23bccdac77f937b6ca7d81f0c27199956227ba435b
+    gait_m0_40_vy_m0_30_h_p0_10_fit.npz: 79eedb23ae3af475908b64c125ad5a4084836b518632e0f7a65cc676b0241c8f
   fit_config:
     degree: 5
     num_samples: 101
@@ -1487,9 +1481,9 @@ entries:
     speed_mps: -0.4
     lateral_speed_mps: -0.3
     step_height_m: 0.1
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: -0.2
-  problem_key: 0c845f97a1b2ae3b
+  problem_key: 3c6f5a8ec076d5eb
   stem: gait_m0_20_vy_m0_30_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -1497,15 +1491,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.20 m/s, vy -0.20 m/s, h +0.10 m
   cost:
-    total: 4820.99854153655
-    torque: 4706.732143123146
-    posture: 114.26639841340403
-  solve_time_s: 7.40042348899442
-  iterations: 9
+    total: 4808.24679853252
+    torque: 4694.157058581242
+    posture: 114.08973995127667
+  solve_time_s: 3.9536279129970353
+  iterations: 10
   sha256:
-    gait_m0_20_vy_m0_30_h_p0_10.yaml: c8e9356ea354e151a608d405670a7676416cd2908a229d4b278882b45d656f41
-    gait_m0_20_vy_m0_30_h_p0_10.npz: 6967d7bcd8c9943e1137bcab95b2fcbe9c0ffdd9767c803d803107b7b3fd7392
-    gait_m0_20_vy_m0_30_h_p0_10_fit.npz: 67e52ff56e032b99cce535489f347c8c29e67d3689b16d1d03e4fc81f2873d7e
+    gait_m0_20_vy_m0_30_h_p0_10.yaml: 72ed41222bd261187939f6eb94317731443ca638cb9e83e522da1bc9b59ab3ff
+    gait_m0_20_vy_m0_30_h_p0_10.npz: 5c5fae41860115d3ae77e23f9b4986762a8e4be32c4fc2e89f542ea2db6c049a
+    gait_m0_20_vy_m0_30_h_p0_10_fit.npz: 4f06e82c606b90a5ba3706b189ceca1b7fb202484a0e8488ec6676efabaaa9f2
   fit_config:
     degree: 5
     num_samples: 101
@@ -1513,9 +1507,9 @@ entries:
     speed_mps: -0.2
     lateral_speed_mps: -0.3
     step_height_m: 0.1
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.0
-  problem_key: 3ace668666f34b14
+  problem_key: 8f72cbc33ec0f8e8
   stem: gait_p0_00_vy_m0_30_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -1523,15 +1517,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.00 m/s, vy -0.20 m/s, h +0.10 m
   cost:
-    total: 4861.907808921608
-    torque: 4741.109063159844
-    posture: 120.79874576176411
-  solve_time_s: 2.2220181330048945
-  iterations: 7
+    total: 4848.669242931825
+    torque: 4728.26650773489
+    posture: 120.40273519693524
+  solve_time_s: 2.363612002998707
+  iterations: 10
   sha256:
-    gait_p0_00_vy_m0_30_h_p0_10.yaml: d2fdc08ceb03e0ff1b7aaafb577a28546153c7720e236be1b5376bc91e3be123
-    gait_p0_00_vy_m0_30_h_p0_10.npz: a0f49ddfad91304192dc824649d0c7c970644a263a5b8cb5760fdaf2e1b0bbe7
-    gait_p0_00_vy_m0_30_h_p0_10_fit.npz: 58dec2009e147dc6e3528e4fd5d800f1bb7027d3c3d38cb5473c97701738435f
+    gait_p0_00_vy_m0_30_h_p0_10.yaml: 20c7666fc1ebf33950074f67451f4fbe1a92b71d6940ceac36e6f95e159ceee1
+    gait_p0_00_vy_m0_30_h_p0_10.npz: 0007d1862e72599945ae97430ea0efae3b5eaaf37e8f5d289176845473c3f6e7
+    gait_p0_00_vy_m0_30_h_p0_10_fit.npz: 3172e3f32c2d7bbd9cedd72212ed8df026e69a1874712969809d63e667e3433a
   fit_config:
     degree: 5
     num_samples: 101
@@ -1539,9 +1533,9 @@ entries:
     speed_mps: 0.0
     lateral_speed_mps: -0.3
     step_height_m: 0.1
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.2
-  problem_key: cac4713e010ddfef
+  problem_key: 51af55b2cbdabbcf
   stem: gait_p0_20_vy_m0_30_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -1549,15 +1543,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.20 m/s, vy -0.20 m/s, h +0.10 m
   cost:
-    total: 4853.986516289571
-    torque: 4737.720646771797
-    posture: 116.26586951777506
-  solve_time_s: 3.335188869998092
-  iterations: 7
+    total: 4839.936073900371
+    torque: 4723.9057555601485
+    posture: 116.03031834022289
+  solve_time_s: 3.784116611997888
+  iterations: 10
   sha256:
-    gait_p0_20_vy_m0_30_h_p0_10.yaml: 67bb9a95b9eb9a64d6eaf627594e9fe0d8847ef2a66952e1f2ea32602e6514d7
-    gait_p0_20_vy_m0_30_h_p0_10.npz: 012442df45e9abd7030abf083fed212bdd84dc87a079b37c9f6763aa97e0ac6a
-    gait_p0_20_vy_m0_30_h_p0_10_fit.npz: c7cd5636ffb9465dd852110b50e16e7e0f128774f2427dce201356b3cd4f595b
+    gait_p0_20_vy_m0_30_h_p0_10.yaml: 4f9ab9cee8a3ded99da4aba849a1f935d390a8f973997838a0c3a1a1fe5ed253
+    gait_p0_20_vy_m0_30_h_p0_10.npz: 595d4ca8d18abe6595c78bd742f79988a35bf3bb1b2a1876808e2aeece9ac3bd
+    gait_p0_20_vy_m0_30_h_p0_10_fit.npz: 14e20de4531d7441e5be44cd6a8266ad71d7a75efa00b3ee72b9a7c0a39515e9
   fit_config:
     degree: 5
     num_samples: 101
@@ -1565,9 +1559,9 @@ entries:
     speed_mps: 0.2
     lateral_speed_mps: -0.3
     step_height_m: 0.1
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.4
-  problem_key: 7375728a8cf8d821
+  problem_key: efecc32abe2ea939
   stem: gait_p0_40_vy_m0_30_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -1575,15 +1569,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.40 m/s, vy -0.20 m/s, h +0.10 m
   cost:
-    total: 4799.735631272417
-    torque: 4683.978243347531
-    posture: 115.75738792488517
-  solve_time_s: 11.345765957004915
-  iterations: 12
+    total: 4783.913693473396
+    torque: 4667.042227934013
+    posture: 116.87146553938379
+  solve_time_s: 5.58383861999755
+  iterations: 19
   sha256:
-    gait_p0_40_vy_m0_30_h_p0_10.yaml: 8010a7e41e55ef5f454fbac7845276b41fd43092975e781a18f9e9884713e418
-    gait_p0_40_vy_m0_30_h_p0_10.npz: 37d71116d72b640dcfd4c23a3c8fbebe5b4c04458223342203565a3c8d5a125c
-    gait_p0_40_vy_m0_30_h_p0_10_fit.npz: 10681b731321fb31fa0013070dd694019e94a7b92a1d54b339f333981034f755
+    gait_p0_40_vy_m0_30_h_p0_10.yaml: 16aaad8cc628cf8b5229439c8e0939b037575b5ee6653c8907b3588c70181c34
+    gait_p0_40_vy_m0_30_h_p0_10.npz: 270f682cfc869a8b32b93079583d1bb4c45f558839344003579bf3cb40de7e99
+    gait_p0_40_vy_m0_30_h_p0_10_fit.npz: 1e458089b2d885133ca23369c31591f3e37a07ea012fcb1b0df7bb4369a4d330
   fit_config:
     degree: 5
     num_samples: 101
@@ -1591,26 +1585,25 @@ entries:
     speed_mps: 0.4
     lateral_speed_mps: -0.3
     step_height_m: 0.1
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.5
-  problem_key: 764d27582b759c94
+  problem_key: 948735be884670d5
   stem: gait_p0_50_vy_m0_30_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
     the convergence tolerances (can be specified by options). (IPOPT status 0, exact
     Hessian)
-  initial_guess: the other step of +0.50 m/s, vy +0.30 m/s, h +0.10 m (was warm from
-    +0.50 m/s, vy -0.30 m/s, h +0.05 m)
+  initial_guess: warm from +0.50 m/s, vy -0.30 m/s, h +0.05 m
   cost:
-    total: 4790.376736734518
-    torque: 4637.526897097279
-    posture: 152.8498396372388
-  solve_time_s: 2.8555500689981272
-  iterations: 9
+    total: 4769.631348773324
+    torque: 4608.365010615467
+    posture: 161.26633815785658
+  solve_time_s: 5.891420701002062
+  iterations: 17
   sha256:
-    gait_p0_50_vy_m0_30_h_p0_10.yaml: a2578f179b70ae3d543a09828553b4e618dbd9ccde1f860b1c52508906de5ea2
-    gait_p0_50_vy_m0_30_h_p0_10.npz: 5ec12d7527a1a7139207352c5076b06d725cbd534c5de050f92cf03eb57dab94
-    gait_p0_50_vy_m0_30_h_p0_10_fit.npz: c239327ca0be5465a326a4276a1ab8ee95fa15bde0bfaac7db1fd459d5efc4d5
+    gait_p0_50_vy_m0_30_h_p0_10.yaml: 658ca8514780087ea5b3cce4c86c83dcc26ca1b2252d0293cc1ed9e822cea126
+    gait_p0_50_vy_m0_30_h_p0_10.npz: 7fe1d96db53c584d2aed4982af74fc7257c74f45f133749e662334888b1f3b9b
+    gait_p0_50_vy_m0_30_h_p0_10_fit.npz: 6c661d7a729e9f31a8f3d1617231bdf47d585a257fc037bdd10ac0a10b5ffe58
   fit_config:
     degree: 5
     num_samples: 101
@@ -1618,9 +1611,9 @@ entries:
     speed_mps: 0.5
     lateral_speed_mps: -0.3
     step_height_m: 0.1
-  worker: vm:9949
+  worker: vm:1306
 - speed_mps: 0.6
-  problem_key: 4e071713dc5657f6
+  problem_key: f5e2abcdd4ea2961
   stem: gait_p0_60_vy_m0_30_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -1628,15 +1621,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.60 m/s, vy -0.20 m/s, h +0.10 m
   cost:
-    total: 4834.21935657024
-    torque: 4666.932422427699
-    posture: 167.28693414254178
-  solve_time_s: 6.490927077000379
-  iterations: 9
+    total: 4816.360504758696
+    torque: 4642.901933232535
+    posture: 173.45857152616082
+  solve_time_s: 6.3856972720022895
+  iterations: 17
   sha256:
-    gait_p0_60_vy_m0_30_h_p0_10.yaml: 61fb23694442339f375cc20041061bc9f43cfb240ee03d1888e877067df193a2
-    gait_p0_60_vy_m0_30_h_p0_10.npz: 35b479d4a57f4bc4fc2852cb4cc56d3fbca9641b2ce37747ee9f31fdd40adf89
-    gait_p0_60_vy_m0_30_h_p0_10_fit.npz: c8ad41991067efca83ce0839a50dcaa63d366cb39f970bd0ab823ab9b8202654
+    gait_p0_60_vy_m0_30_h_p0_10.yaml: 4d502bacbdc48d4d61950192e4c473d37daa96dcfa74a76502ba8dd560bec8b4
+    gait_p0_60_vy_m0_30_h_p0_10.npz: 54aafbeceda8d35c9c62252cc8e8accb4b64818989aa78e571df1e834dc38490
+    gait_p0_60_vy_m0_30_h_p0_10_fit.npz: f975c664a5caa98ef2964823e59225b6e7fb6ed622b575ec1bf7099437288d80
   fit_config:
     degree: 5
     num_samples: 101
@@ -1644,9 +1637,9 @@ entries:
     speed_mps: 0.6
     lateral_speed_mps: -0.3
     step_height_m: 0.1
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.8
-  problem_key: 9d258aefc015536c
+  problem_key: 9df122824c88d490
   stem: gait_p0_80_vy_m0_30_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -1654,15 +1647,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.80 m/s, vy -0.20 m/s, h +0.10 m
   cost:
-    total: 4966.853211759773
-    torque: 4786.160288097272
-    posture: 180.69292366250085
-  solve_time_s: 6.9881446520012105
-  iterations: 13
+    total: 4950.050579058569
+    torque: 4764.867752625807
+    posture: 185.182826432762
+  solve_time_s: 4.2778870340043795
+  iterations: 18
   sha256:
-    gait_p0_80_vy_m0_30_h_p0_10.yaml: e96b96c0b90626e11b34f760e3fb89d405afa8282e66831f5209146f59a58b17
-    gait_p0_80_vy_m0_30_h_p0_10.npz: a6a303e6a088e496dd6ccdbe02f7e034273958cf6222d5e1073cd0b186ef708e
-    gait_p0_80_vy_m0_30_h_p0_10_fit.npz: 4939bf536a2eaf8ece98b81836ed6985c326aa06eca58c9f66436676a05dd74d
+    gait_p0_80_vy_m0_30_h_p0_10.yaml: 7b31b33dcb3db97f6e774be4217273426c4df0885706cd61078abb6d5cb59f9c
+    gait_p0_80_vy_m0_30_h_p0_10.npz: 99362884e4d3f14cf9ec5bbd4e5b6b40e2b780d1ba667efd2c668ff64647f820
+    gait_p0_80_vy_m0_30_h_p0_10_fit.npz: 985e98917814799a31ce28a84d064fcf7954c96fe2322fbde59277c7887e93fa
   fit_config:
     degree: 5
     num_samples: 101
@@ -1670,9 +1663,9 @@ entries:
     speed_mps: 0.8
     lateral_speed_mps: -0.3
     step_height_m: 0.1
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 1.0
-  problem_key: 140a853067e378ca
+  problem_key: 07d3bff14e6534d0
   stem: gait_p1_00_vy_m0_30_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -1680,15 +1673,15 @@ entries:
     Hessian)
   initial_guess: warm from +1.00 m/s, vy -0.20 m/s, h +0.10 m
   cost:
-    total: 5143.781234384153
-    torque: 4952.937923771002
-    posture: 190.8433106131516
-  solve_time_s: 8.56436930700147
-  iterations: 15
+    total: 5125.9243971469
+    torque: 4931.252698459839
+    posture: 194.67169868706168
+  solve_time_s: 4.535600703995442
+  iterations: 19
   sha256:
-    gait_p1_00_vy_m0_30_h_p0_10.yaml: 4d0eef57bfb0bb44afc8783b26f4d77275ff621affe2e3ba9a183485c6e15d8c
-    gait_p1_00_vy_m0_30_h_p0_10.npz: bc267509e780b80a11e2ef22d66c788ef2eaf155591cbde1c287303c9274e5e2
-    gait_p1_00_vy_m0_30_h_p0_10_fit.npz: 931596ccb88b74a62f08e4f460e30ae120bc9b7157482fd38057d0efca798c54
+    gait_p1_00_vy_m0_30_h_p0_10.yaml: 9008f23ea960025be551d9d836cd18b00bf7ea3eb68b055f9a296b73f300269d
+    gait_p1_00_vy_m0_30_h_p0_10.npz: 9b2653f9e436f421d8877d7d653bc2cb732469dbbe9090fa838a140b17716e30
+    gait_p1_00_vy_m0_30_h_p0_10_fit.npz: 52411d8d9d2a789bfaaa91bf0208b1085e731385d21dd37fdfb0d4221da757da
   fit_config:
     degree: 5
     num_samples: 101
@@ -1696,9 +1689,9 @@ entries:
     speed_mps: 1.0
     lateral_speed_mps: -0.3
     step_height_m: 0.1
-  worker: vm:2238
+  worker: vm:32423
 - speed_mps: -1.0
-  problem_key: ff517b722c3fc362
+  problem_key: e506209baac1d166
   stem: gait_m1_00_vy_m0_20_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -1706,15 +1699,15 @@ entries:
     Hessian)
   initial_guess: warm from -1.00 m/s, vy -0.10 m/s, h -0.10 m
   cost:
-    total: 4571.378177503422
-    torque: 4407.889670914276
-    posture: 163.48850658914597
-  solve_time_s: 18.759291009999288
-  iterations: 22
+    total: 4562.965235710504
+    torque: 4398.321464665223
+    posture: 164.64377104528202
+  solve_time_s: 3.395126071998675
+  iterations: 14
   sha256:
-    gait_m1_00_vy_m0_20_h_m0_10.yaml: 352e6187e76474e5f7e14ad7dff313f150c37fb92eb89a6a923c19047fcd8eb0
-    gait_m1_00_vy_m0_20_h_m0_10.npz: 74e4813c0f17bfb6130c4fddb3108a162803f4eb6a1ff91e0d2b0c8fea810b3c
-    gait_m1_00_vy_m0_20_h_m0_10_fit.npz: ab79d7db3951f0a4bdd8adf57c9e68d0a39c58a2870927dfa298378c6f40967a
+    gait_m1_00_vy_m0_20_h_m0_10.yaml: f41d958708ce000d8c7958b93bc05a24e49723e986f03519009df0acfbbb3894
+    gait_m1_00_vy_m0_20_h_m0_10.npz: 149db652587024f8e16ab3dc99b46854fbe6e8e1137aa0dc9febaa3464a4de69
+    gait_m1_00_vy_m0_20_h_m0_10_fit.npz: 2e13cc82688e721cce9e3c9bd6a8702b2ade747100cff90b915a6fcd99658532
   fit_config:
     degree: 5
     num_samples: 101
@@ -1722,9 +1715,9 @@ entries:
     speed_mps: -1.0
     lateral_speed_mps: -0.2
     step_height_m: -0.1
-  worker: vm:29666
+  worker: vm:32423
 - speed_mps: -0.8
-  problem_key: a5e01d8255ccc2c3
+  problem_key: 0a2a4e9e4c4a3ca3
   stem: gait_m0_80_vy_m0_20_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -1732,15 +1725,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.80 m/s, vy -0.10 m/s, h -0.10 m
   cost:
-    total: 4432.73563535441
-    torque: 4272.613343757701
-    posture: 160.12229159670872
-  solve_time_s: 13.163273731996014
-  iterations: 13
+    total: 4426.414100386766
+    torque: 4265.270564804892
+    posture: 161.14353558187298
+  solve_time_s: 9.66326307199779
+  iterations: 15
   sha256:
-    gait_m0_80_vy_m0_20_h_m0_10.yaml: 76e074bb922d032a11090cf8b12a584732717b1ed3c6433d5bf8f73197b43193
-    gait_m0_80_vy_m0_20_h_m0_10.npz: de0306916c214e9d06003550cd069c4aec53c34d7fee78259dfd1f114286aaf6
-    gait_m0_80_vy_m0_20_h_m0_10_fit.npz: 695c6983d268c7aaff8e8ec9160c86f35d4b7ba02868f17d354c973dc0942aa9
+    gait_m0_80_vy_m0_20_h_m0_10.yaml: 8b74df704fca3d076e05e8c381ea5263b329600bd35fc48174545a9e599452ad
+    gait_m0_80_vy_m0_20_h_m0_10.npz: 2a3e0f41be440592114e43cf6d036555e7d23b13e12a4fb255be7b7dcfe66c88
+    gait_m0_80_vy_m0_20_h_m0_10_fit.npz: 7628dcec2842960d5bdc88759c481b2a3ccd0ef3434a8d2f2f33aa0fadf9b228
   fit_config:
     degree: 5
     num_samples: 101
@@ -1748,9 +1741,9 @@ entries:
     speed_mps: -0.8
     lateral_speed_mps: -0.2
     step_height_m: -0.1
-  worker: vm:29666
+  worker: vm:32423
 - speed_mps: -0.6
-  problem_key: 3c09ea4812731e29
+  problem_key: da8aaf9f625542ae
   stem: gait_m0_60_vy_m0_20_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -1758,15 +1751,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.60 m/s, vy -0.10 m/s, h -0.10 m
   cost:
-    total: 4344.742996660048
-    torque: 4189.941370801087
-    posture: 154.8016258589616
-  solve_time_s: 7.984472715004813
-  iterations: 14
+    total: 4338.847608144697
+    torque: 4182.6846305225845
+    posture: 156.162977622112
+  solve_time_s: 4.145591553999111
+  iterations: 15
   sha256:
-    gait_m0_60_vy_m0_20_h_m0_10.yaml: ed03be09cc3d03203d435503aca42d554ac281ef4ae54598b1e78659e6b4d229
-    gait_m0_60_vy_m0_20_h_m0_10.npz: 277a7776c37b858e3dad616ae31b1635e128414cff56faed52ebd366c8e70ba0
-    gait_m0_60_vy_m0_20_h_m0_10_fit.npz: de2606c5e3f36cee730863a0aa8a5616e7a00f162fc1a5fccb07b0dd51d909ed
+    gait_m0_60_vy_m0_20_h_m0_10.yaml: adbeea3d461bea3ec402507b444db4479d421ad502ed129fe0e2a790170fb642
+    gait_m0_60_vy_m0_20_h_m0_10.npz: 08f5a387fbf5fe816085de560d166cb50f28a66b479694e596cc9f88e014f5e4
+    gait_m0_60_vy_m0_20_h_m0_10_fit.npz: 89ba013a31d1a8dfd9bd41a3ba48ab847b2a6d8626739d95a1cfd3b09d0c7da3
   fit_config:
     degree: 5
     num_samples: 101
@@ -1774,9 +1767,9 @@ entries:
     speed_mps: -0.6
     lateral_speed_mps: -0.2
     step_height_m: -0.1
-  worker: vm:29666
+  worker: vm:32423
 - speed_mps: -0.4
-  problem_key: c7e7b36901044bb0
+  problem_key: cea817db2749f3e0
   stem: gait_m0_40_vy_m0_20_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -1784,15 +1777,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.40 m/s, vy -0.10 m/s, h -0.10 m
   cost:
-    total: 4326.651600740089
-    torque: 4223.79732876863
-    posture: 102.85427197145847
-  solve_time_s: 8.323392469996179
-  iterations: 15
+    total: 4320.168872665588
+    torque: 4216.507509967736
+    posture: 103.66136269785129
+  solve_time_s: 6.084679412997502
+  iterations: 14
   sha256:
-    gait_m0_40_vy_m0_20_h_m0_10.yaml: 31d2d7d47e41faa1a977b3d17c776f2b0cb31470b38f6a43765756a4d800b7a0
-    gait_m0_40_vy_m0_20_h_m0_10.npz: 8f8e5116bfc0de565a021608526428adf5ba222c71e76b396c0ec340a26ef7cf
-    gait_m0_40_vy_m0_20_h_m0_10_fit.npz: aa39d42de98657a8ea2628165d1f50de245d11c3f3924e68b81ca48b8de82a29
+    gait_m0_40_vy_m0_20_h_m0_10.yaml: da8f2b907dba0efd212f85f3aed16dc0559290065037bd6e7a79ecdf5853480e
+    gait_m0_40_vy_m0_20_h_m0_10.npz: 5163d8501539b9cea50b2330963255de48c72a977b243fafa7e1649bfe0003f4
+    gait_m0_40_vy_m0_20_h_m0_10_fit.npz: 05f4361b43edfadfbeb3ed63efb22d474748a305636dd871cc5235aacd869c97
   fit_config:
     degree: 5
     num_samples: 101
@@ -1800,9 +1793,9 @@ entries:
     speed_mps: -0.4
     lateral_speed_mps: -0.2
     step_height_m: -0.1
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: -0.2
-  problem_key: 515c0dd6392f155b
+  problem_key: 4e7fcff211aa012f
   stem: gait_m0_20_vy_m0_20_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -1810,15 +1803,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.20 m/s, vy -0.10 m/s, h -0.10 m
   cost:
-    total: 4400.512618976485
-    torque: 4315.879451344674
-    posture: 84.63316763181055
-  solve_time_s: 8.696957484004088
+    total: 4394.722483024489
+    torque: 4309.893312399019
+    posture: 84.82917062546998
+  solve_time_s: 3.923536674999923
   iterations: 10
   sha256:
-    gait_m0_20_vy_m0_20_h_m0_10.yaml: d0923e7378a42d4cc43d0985c56647bf17e6e167340a59bd172ef3e069859f56
-    gait_m0_20_vy_m0_20_h_m0_10.npz: a5032367d6d8a05fd36c46606f2e19eeb15b0e2adb2671bb6dec8e67bccdeac0
-    gait_m0_20_vy_m0_20_h_m0_10_fit.npz: 801e6f52cd8d0ab4df2e2327f21be57211297c2d2260bc2115a6e31dd567ab0d
+    gait_m0_20_vy_m0_20_h_m0_10.yaml: ad8155cf9c9019aaee19e611666f719ded0c3b60698a62b4da50c52061edd693
+    gait_m0_20_vy_m0_20_h_m0_10.npz: 10cf4c35e74952bae3c954b81f1c821898d7ddd76b1cfff6580f2eb3725205e2
+    gait_m0_20_vy_m0_20_h_m0_10_fit.npz: 7e248cd4fb545cbdd19352fe93c343fba3f5fd3bc0c606a559efc122881fb52f
   fit_config:
     degree: 5
     num_samples: 101
@@ -1826,9 +1819,9 @@ entries:
     speed_mps: -0.2
     lateral_speed_mps: -0.2
     step_height_m: -0.1
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.0
-  problem_key: a2b34fff8df6b4f1
+  problem_key: ab3b587bca690337
   stem: gait_p0_00_vy_m0_20_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -1836,15 +1829,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.00 m/s, vy -0.10 m/s, h -0.10 m
   cost:
-    total: 4446.691358614436
-    torque: 4361.396167908799
-    posture: 85.29519070563597
-  solve_time_s: 5.5658191019974765
-  iterations: 9
+    total: 4440.374484363121
+    torque: 4354.982148454187
+    posture: 85.39233590893363
+  solve_time_s: 4.938891796002281
+  iterations: 10
   sha256:
-    gait_p0_00_vy_m0_20_h_m0_10.yaml: 52564f745077ecca02800b6729eed85df56ed193af4b9f1660a6d25aba9102d9
-    gait_p0_00_vy_m0_20_h_m0_10.npz: fffa449b529944a59126a34828ee4b2de9bebfb33d4462a033dbb15682aafa60
-    gait_p0_00_vy_m0_20_h_m0_10_fit.npz: f2d85eb476d51ddd5cafcdc077df015af55ce762c21a224da94dedde28101dca
+    gait_p0_00_vy_m0_20_h_m0_10.yaml: 18eee6e0be25ff1b371e3509887ecd5b652817e9d44c4fb48fceeae3536da8fd
+    gait_p0_00_vy_m0_20_h_m0_10.npz: 550af1c4d39d2546e2ba0793294c5b68ddf0b62d63ec8366727dd3af1a2987d8
+    gait_p0_00_vy_m0_20_h_m0_10_fit.npz: 2aef28367e46b0902caf22d78861fbc4ea1af415c482823765f7d9b7514187fd
   fit_config:
     degree: 5
     num_samples: 101
@@ -1852,9 +1845,9 @@ entries:
     speed_mps: 0.0
     lateral_speed_mps: -0.2
     step_height_m: -0.1
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.2
-  problem_key: 0b298465a684e171
+  problem_key: 43bcfe35515aea08
   stem: gait_p0_20_vy_m0_20_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -1862,15 +1855,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.20 m/s, vy -0.10 m/s, h -0.10 m
   cost:
-    total: 4456.3848650720665
-    torque: 4371.450986100015
-    posture: 84.93387897205054
-  solve_time_s: 3.4606408789986745
-  iterations: 9
+    total: 4449.388626629969
+    torque: 4363.977940686136
+    posture: 85.41068594383262
+  solve_time_s: 2.7670926810023957
+  iterations: 11
   sha256:
-    gait_p0_20_vy_m0_20_h_m0_10.yaml: 0c9d8caaf0190c20ffad0011df90e8f05d718cf732ad31dd75b9290c2b4a7bc5
-    gait_p0_20_vy_m0_20_h_m0_10.npz: 3487ccf03992d54e7b3cd1d06d728b3af4bdd7354d86d17f7a5f749feb760fce
-    gait_p0_20_vy_m0_20_h_m0_10_fit.npz: e5f8636272751f8c7b8a9613eaa89190eecbb276fcb4212e12065f3341004cb7
+    gait_p0_20_vy_m0_20_h_m0_10.yaml: 68f2417bb34ccaae46caa0599249959f710bd882a91943bf1ae9d5b17b0e01eb
+    gait_p0_20_vy_m0_20_h_m0_10.npz: 1e868d0bcca33d157f0f907201a96bf1e64b5e074ed6faa9c9fb637e378894c9
+    gait_p0_20_vy_m0_20_h_m0_10_fit.npz: bdfa23760851b7f03d0ab4a6c02df628120c7d95257dbbffe10e88f49ffd924a
   fit_config:
     degree: 5
     num_samples: 101
@@ -1878,9 +1871,9 @@ entries:
     speed_mps: 0.2
     lateral_speed_mps: -0.2
     step_height_m: -0.1
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.4
-  problem_key: ccb72bf5a2652e1b
+  problem_key: 8cae5a488a39adc2
   stem: gait_p0_40_vy_m0_20_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -1888,15 +1881,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.40 m/s, vy -0.10 m/s, h -0.10 m
   cost:
-    total: 4437.67660447918
-    torque: 4335.768405632136
-    posture: 101.90819884704462
-  solve_time_s: 5.212057626005844
-  iterations: 11
+    total: 4429.669875482286
+    torque: 4325.600454362054
+    posture: 104.0694211202325
+  solve_time_s: 3.9452848640066804
+  iterations: 15
   sha256:
-    gait_p0_40_vy_m0_20_h_m0_10.yaml: 68cf38cde09a77aee35f22bb15bc689dc4f2a57dbc111f0d7005d1c281fda784
-    gait_p0_40_vy_m0_20_h_m0_10.npz: ddbeb8313cb33ea3b895ba7cd1af51bd408ddb13d932ac79447c6a373d0d3aa4
-    gait_p0_40_vy_m0_20_h_m0_10_fit.npz: 88ffb89414d05de264bc1933c62aa0b5e173567dd92aee3ad439fd5b2a4c0256
+    gait_p0_40_vy_m0_20_h_m0_10.yaml: 9db5c49201b862db88fad8c04ab1a7fb7076059e3afcf0b6d76a482e1fa4dc1c
+    gait_p0_40_vy_m0_20_h_m0_10.npz: e6bfc14fe7906f822c68bdc8e97b1da91fd9c86c01b229933a3012e41fb16bcb
+    gait_p0_40_vy_m0_20_h_m0_10_fit.npz: fd3b6e688a2eb873360d12ebcb3342699f06cda2836d9b57f2d11db7e0df8499
   fit_config:
     degree: 5
     num_samples: 101
@@ -1904,9 +1897,9 @@ entries:
     speed_mps: 0.4
     lateral_speed_mps: -0.2
     step_height_m: -0.1
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.6
-  problem_key: a47998f977884a56
+  problem_key: d9a7b32f3c6639e2
   stem: gait_p0_60_vy_m0_20_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -1914,15 +1907,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.60 m/s, vy -0.10 m/s, h -0.10 m
   cost:
-    total: 4509.239310266621
-    torque: 4359.78624014126
-    posture: 149.4530701253609
-  solve_time_s: 9.612621741005569
-  iterations: 13
+    total: 4500.544954315229
+    torque: 4347.3159966126
+    posture: 153.22895770262818
+  solve_time_s: 4.015525164999417
+  iterations: 16
   sha256:
-    gait_p0_60_vy_m0_20_h_m0_10.yaml: 748368474e46315eff5886c26bcb323e528e9b1d9b210f751f631ff638bec4e9
-    gait_p0_60_vy_m0_20_h_m0_10.npz: 52083ec26be8512de89fece825da1d92e1fca7c52f911fbc5ff3fc9a414c2bbc
-    gait_p0_60_vy_m0_20_h_m0_10_fit.npz: 8f371b101cb1d4765b0343eefbb69bfc290ca21dd012a9904ecd212819286442
+    gait_p0_60_vy_m0_20_h_m0_10.yaml: 9e0e07554357bb31f0eec238d3e44f61ab44b0b889441ab9b018704b117f3fbd
+    gait_p0_60_vy_m0_20_h_m0_10.npz: 9b87c8a8363125ea780d48ac755e620bfed290c4480fd719b9b8df1a3d0ec925
+    gait_p0_60_vy_m0_20_h_m0_10_fit.npz: 1fb01df120505e8c564a0dfe2311d4faabb11416053892a4f0fdfbdea903155b
   fit_config:
     degree: 5
     num_samples: 101
@@ -1930,9 +1923,9 @@ entries:
     speed_mps: 0.6
     lateral_speed_mps: -0.2
     step_height_m: -0.1
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.8
-  problem_key: 3ae04806290f36f5
+  problem_key: 4beb4fc58a31ba35
   stem: gait_p0_80_vy_m0_20_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -1940,15 +1933,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.80 m/s, vy -0.10 m/s, h -0.10 m
   cost:
-    total: 4644.880406649842
-    torque: 4491.201770542178
-    posture: 153.6786361076645
-  solve_time_s: 7.699335028002679
-  iterations: 10
+    total: 4635.764757433086
+    torque: 4479.227800106177
+    posture: 156.53695732690932
+  solve_time_s: 5.543274989002384
+  iterations: 14
   sha256:
-    gait_p0_80_vy_m0_20_h_m0_10.yaml: c0f8193ce9fbca7fa18a19a66259373b7b9c58211d820febed7bb8fc10a6a13e
-    gait_p0_80_vy_m0_20_h_m0_10.npz: 910d95f77b8bc3f136fc5245f23e804c761ab221d017138459398dbcbf7ee62f
-    gait_p0_80_vy_m0_20_h_m0_10_fit.npz: 3208494848a3c4a28031d95b2da34837b310d3a1afac5593ebcc5f98826e8e0a
+    gait_p0_80_vy_m0_20_h_m0_10.yaml: cd1b505ecc7e86faf474087e6d98febd3057480d985ff8a5f361e25d24621327
+    gait_p0_80_vy_m0_20_h_m0_10.npz: 0ec9034b44e6401a8b4e546b4f091eb54ad93855357eaae43caa9b4a7b24c097
+    gait_p0_80_vy_m0_20_h_m0_10_fit.npz: e8fa562d60eff35a01a4481c2de14d192476a7643a4603bc88decfad913e5306
   fit_config:
     degree: 5
     num_samples: 101
@@ -1956,9 +1949,9 @@ entries:
     speed_mps: 0.8
     lateral_speed_mps: -0.2
     step_height_m: -0.1
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 1.0
-  problem_key: 01bf7e6cb833ce52
+  problem_key: ee544a9bea7b2b01
   stem: gait_p1_00_vy_m0_20_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -1966,15 +1959,15 @@ entries:
     Hessian)
   initial_guess: warm from +1.00 m/s, vy -0.10 m/s, h -0.10 m
   cost:
-    total: 4812.327737950082
-    torque: 4656.433625117041
-    posture: 155.89411283304125
-  solve_time_s: 8.357746484005474
-  iterations: 11
+    total: 4801.770625687574
+    torque: 4643.332522963424
+    posture: 158.43810272415007
+  solve_time_s: 3.009630697997636
+  iterations: 13
   sha256:
-    gait_p1_00_vy_m0_20_h_m0_10.yaml: 3161f4fdd73c40553712cc2dc1410d14a485ca4bbc3dc3bb7bb1dad2521ed68f
-    gait_p1_00_vy_m0_20_h_m0_10.npz: a3fdf748d81c684d06ab0229c3e154481f14c4a00a64fc0a98f3b41075149e66
-    gait_p1_00_vy_m0_20_h_m0_10_fit.npz: 45b4253ae3d5abe4d16a200562d70808df5ca1f006d68f4ac78ca5a8cc178983
+    gait_p1_00_vy_m0_20_h_m0_10.yaml: b8c6caf613707dcc5db8819a3501d435ea010e53fea690fe5747c8fa7ac26d27
+    gait_p1_00_vy_m0_20_h_m0_10.npz: fb70d16aadeaf047c24ab8f621bcd52e33ed3d85d31fa665c52e29a9db2d2df9
+    gait_p1_00_vy_m0_20_h_m0_10_fit.npz: b62a1a5135b6703e4b3f813a33ef32d3f8383cfe3cbed048dd17d883b2fa778e
   fit_config:
     degree: 5
     num_samples: 101
@@ -1982,9 +1975,9 @@ entries:
     speed_mps: 1.0
     lateral_speed_mps: -0.2
     step_height_m: -0.1
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: -1.0
-  problem_key: 0d270aac0bdc5e03
+  problem_key: 3d40d0619a28a9a4
   stem: gait_m1_00_vy_m0_20_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -1992,15 +1985,15 @@ entries:
     Hessian)
   initial_guess: warm from -1.00 m/s, vy -0.10 m/s, h -0.05 m
   cost:
-    total: 4308.416808698888
-    torque: 4153.247514968061
-    posture: 155.16929373082746
-  solve_time_s: 12.624590773004456
-  iterations: 41
+    total: 4300.184403313506
+    torque: 4144.016953051129
+    posture: 156.1674502623763
+  solve_time_s: 4.066913087001012
+  iterations: 14
   sha256:
-    gait_m1_00_vy_m0_20_h_m0_05.yaml: c7c1b5c88b7eddd1ea6a8c4b1cf0c7427afcc160e9c23def666ee65c895fdb71
-    gait_m1_00_vy_m0_20_h_m0_05.npz: 6a23a8b848172d0b0fb9e53f2dc53a8cc3c3ce89ce7c6b4f2b4e139e61185058
-    gait_m1_00_vy_m0_20_h_m0_05_fit.npz: 29b4ef2e3f4386d290cbfb147832297d9cbf088d478f4253208d1a4128e43cb3
+    gait_m1_00_vy_m0_20_h_m0_05.yaml: 32d1043615476fb17611346415b161891acb28ecf763e6eab1f320b52a92e1c9
+    gait_m1_00_vy_m0_20_h_m0_05.npz: 6b7428fc01e13f13bb8758a99b6076f356a19cb6d4a7dc48f4f83dc089b2affe
+    gait_m1_00_vy_m0_20_h_m0_05_fit.npz: 6de2ab1f12cba3640508b0e8f11b322764ec112d20245c5485a975e3ea2d9193
   fit_config:
     degree: 5
     num_samples: 101
@@ -2008,9 +2001,9 @@ entries:
     speed_mps: -1.0
     lateral_speed_mps: -0.2
     step_height_m: -0.05
-  worker: vm:29666
+  worker: vm:32423
 - speed_mps: -0.8
-  problem_key: 71a836a9eef41354
+  problem_key: 9d12c3f3ab470b55
   stem: gait_m0_80_vy_m0_20_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -2018,15 +2011,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.80 m/s, vy -0.10 m/s, h -0.05 m
   cost:
-    total: 4164.891100556055
-    torque: 4012.640590729954
-    posture: 152.2505098261005
-  solve_time_s: 5.176858160004485
-  iterations: 12
+    total: 4158.590811425649
+    torque: 4005.4337572048576
+    posture: 153.15705422079174
+  solve_time_s: 8.709029229001317
+  iterations: 16
   sha256:
-    gait_m0_80_vy_m0_20_h_m0_05.yaml: 04422f8b917259b616cdb702ecedbb72a0a925a1377a7df5a0536fdcff77c415
-    gait_m0_80_vy_m0_20_h_m0_05.npz: e3933fd9236ad0fb474bcd7789ca7c53b0de74b8ad6ea8b2f193e64aaf637526
-    gait_m0_80_vy_m0_20_h_m0_05_fit.npz: 3a57031664279ab5d134cc566392f79620385c726b1f21db1d7f45bd8270e71a
+    gait_m0_80_vy_m0_20_h_m0_05.yaml: aff2f90e913e46b3f98b71411166337e3c36de6440bfe566b914e77db6db42e9
+    gait_m0_80_vy_m0_20_h_m0_05.npz: ffb6b4f1c63b38cad65ac54846491bd56b70fe0eedd623e3c744c188c966cb2e
+    gait_m0_80_vy_m0_20_h_m0_05_fit.npz: 66d2a3da09cb094efa0da6eecaa439c6c552135f81f25ed2d572a7284590e346
   fit_config:
     degree: 5
     num_samples: 101
@@ -2034,9 +2027,9 @@ entries:
     speed_mps: -0.8
     lateral_speed_mps: -0.2
     step_height_m: -0.05
-  worker: vm:29666
+  worker: vm:32423
 - speed_mps: -0.6
-  problem_key: 5bbe3f6615c2578f
+  problem_key: c08d4e44b197fad9
   stem: gait_m0_60_vy_m0_20_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -2044,15 +2037,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.60 m/s, vy -0.10 m/s, h -0.05 m
   cost:
-    total: 4070.783673243486
-    torque: 3923.2983229317088
-    posture: 147.48535031177718
-  solve_time_s: 14.709507120001945
-  iterations: 14
+    total: 4064.76032168695
+    torque: 3915.896495107176
+    posture: 148.86382657977387
+  solve_time_s: 4.569756675999088
+  iterations: 15
   sha256:
-    gait_m0_60_vy_m0_20_h_m0_05.yaml: 0a3d1775c1ab56cbbe257dae04b19680ea9d9ed7ec9800041ce305b1edcc186c
-    gait_m0_60_vy_m0_20_h_m0_05.npz: 6116d9988dd367ab8b50615011385f0e55a168c1d4670dcc91d65e7fcdc15d1f
-    gait_m0_60_vy_m0_20_h_m0_05_fit.npz: 0bd1dfda984efb3c5ceb5f742154ce817edb79ffecbeac33a66c90ba24e6ddc7
+    gait_m0_60_vy_m0_20_h_m0_05.yaml: 6278c37ed23f0a11f23c266a67c5fd47ff3e3cb95ec7c14cfe0e65bec4453c8e
+    gait_m0_60_vy_m0_20_h_m0_05.npz: e577c90a717ab008a5a96793ffda0d5b6c4b5d7910c69171847938d209f29933
+    gait_m0_60_vy_m0_20_h_m0_05_fit.npz: 6942379becabcb5c9ac08caa74fe51107c7ad3ca1022ec198110f0d49f6202af
   fit_config:
     degree: 5
     num_samples: 101
@@ -2060,9 +2053,9 @@ entries:
     speed_mps: -0.6
     lateral_speed_mps: -0.2
     step_height_m: -0.05
-  worker: vm:29666
+  worker: vm:32423
 - speed_mps: -0.4
-  problem_key: b43a896fec816e92
+  problem_key: af40ac657f3bb6af
   stem: gait_m0_40_vy_m0_20_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -2070,15 +2063,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.40 m/s, vy -0.10 m/s, h -0.05 m
   cost:
-    total: 4047.295004802727
-    torque: 3949.6674023966125
-    posture: 97.62760240611468
-  solve_time_s: 9.725254386001325
-  iterations: 14
+    total: 4040.7732195409735
+    torque: 3942.4080908696983
+    posture: 98.36512867127539
+  solve_time_s: 9.542824189993553
+  iterations: 15
   sha256:
-    gait_m0_40_vy_m0_20_h_m0_05.yaml: 3759af9a89e1357a8c864e93198ff4578b6f6897d1e4c3b34111e82315e60ba0
-    gait_m0_40_vy_m0_20_h_m0_05.npz: 69207ccd9613d33949adcd578b211ea9eff7edcd54908106c37bc235ce2bca34
-    gait_m0_40_vy_m0_20_h_m0_05_fit.npz: 8ae0a33aa87e203e19c2c6870677ec32129ef44a9521d8df36ad605e30924486
+    gait_m0_40_vy_m0_20_h_m0_05.yaml: 57f95e5c782c1e3b2024d8865fe2ba219e500de814bcb288a6c09b311bf5712d
+    gait_m0_40_vy_m0_20_h_m0_05.npz: 277851508993d093c9e6d907f5ebf9226cce9e81aee80d38d2fb3d6d20361c55
+    gait_m0_40_vy_m0_20_h_m0_05_fit.npz: 59f9add7857181c1a6a344e0f0ab15152051c7e32e7739b42d99fc2d201fbd15
   fit_config:
     degree: 5
     num_samples: 101
@@ -2086,9 +2079,9 @@ entries:
     speed_mps: -0.4
     lateral_speed_mps: -0.2
     step_height_m: -0.05
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: -0.2
-  problem_key: bbd2e9a52547761c
+  problem_key: 9b25c3267636134a
   stem: gait_m0_20_vy_m0_20_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -2096,15 +2089,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.20 m/s, vy -0.10 m/s, h -0.05 m
   cost:
-    total: 4114.685984933854
-    torque: 4034.403943213911
-    posture: 80.28204171994369
-  solve_time_s: 7.0278136230044765
-  iterations: 9
+    total: 4108.860473735702
+    torque: 4028.4272432532
+    posture: 80.4332304825022
+  solve_time_s: 5.119457929999044
+  iterations: 10
   sha256:
-    gait_m0_20_vy_m0_20_h_m0_05.yaml: 8b46c2e43cbbe78014d58777a30555c5e6484ae2d119a1513d46ae00ca2e1ad1
-    gait_m0_20_vy_m0_20_h_m0_05.npz: 09cc8a950bdda526ca4113907e9f89b5d64e73f353857566b46d131ad635cf7c
-    gait_m0_20_vy_m0_20_h_m0_05_fit.npz: 86ee37fc237e6809959de1b0233d9e35c4968bdb3685b3e326ea8ac79a011620
+    gait_m0_20_vy_m0_20_h_m0_05.yaml: 177861f24056955c4aec1b892a47f117b6995897c2b4509644adf8d73f5c76dc
+    gait_m0_20_vy_m0_20_h_m0_05.npz: 00e94e6e8b2ba8661c45a55c53e4f0f66ac37c00725954a576d7c95537db412c
+    gait_m0_20_vy_m0_20_h_m0_05_fit.npz: afa3823ea48f68011e7d6a279fdc4231a808f6739a860ea9a5d9231b8033ffcc
   fit_config:
     degree: 5
     num_samples: 101
@@ -2112,9 +2105,9 @@ entries:
     speed_mps: -0.2
     lateral_speed_mps: -0.2
     step_height_m: -0.05
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.0
-  problem_key: 42bd4cdd0819f44c
+  problem_key: 425271dca96df7e9
   stem: gait_p0_00_vy_m0_20_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -2122,15 +2115,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.00 m/s, vy -0.10 m/s, h -0.05 m
   cost:
-    total: 4155.542731893327
-    torque: 4074.1721495604493
-    posture: 81.37058233287775
-  solve_time_s: 4.148742919001961
-  iterations: 8
+    total: 4149.220381587599
+    torque: 4067.8177420479233
+    posture: 81.40263953967596
+  solve_time_s: 4.6646276929968735
+  iterations: 10
   sha256:
-    gait_p0_00_vy_m0_20_h_m0_05.yaml: 35b2f4025f2b84c5a4ad61e2ef28aa9268c6a6d4e994dd9a916c37c642eae178
-    gait_p0_00_vy_m0_20_h_m0_05.npz: e4f3cfadd1910b7070c6a2e56ed9f26aab9f0a71d932ace61938496dd5bdf762
-    gait_p0_00_vy_m0_20_h_m0_05_fit.npz: e47fc887a4016e9a527e2b30ecc44ee8c34f0f903bf32563f6038829ebcace2a
+    gait_p0_00_vy_m0_20_h_m0_05.yaml: b4a2e23a8e64f76885ae72e22fc53f88c4e609bbdb9e088bc00ba967e060cd3e
+    gait_p0_00_vy_m0_20_h_m0_05.npz: 46de865397cc3befdfae283f4a44d95064c641a8ebab02a6a3617e522cac0e32
+    gait_p0_00_vy_m0_20_h_m0_05_fit.npz: db251591c1c09eca8c2c7aa54c6f59d3722214c3c9bf9787902de42c32ff3e42
   fit_config:
     degree: 5
     num_samples: 101
@@ -2138,9 +2131,9 @@ entries:
     speed_mps: 0.0
     lateral_speed_mps: -0.2
     step_height_m: -0.05
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.2
-  problem_key: b3d795d01efae7ce
+  problem_key: 3a93081329f6b21d
   stem: gait_p0_20_vy_m0_20_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -2148,15 +2141,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.20 m/s, vy -0.10 m/s, h -0.05 m
   cost:
-    total: 4161.366007113174
-    torque: 4079.700797546532
-    posture: 81.66520956664165
-  solve_time_s: 3.9634950350009603
-  iterations: 8
+    total: 4154.424458482286
+    torque: 4072.3732258289397
+    posture: 82.05123265334674
+  solve_time_s: 4.044746642997779
+  iterations: 16
   sha256:
-    gait_p0_20_vy_m0_20_h_m0_05.yaml: 818c15db96b90f118dbadd7cc931fc771cdd01556a373628e6632cb41f293f9e
-    gait_p0_20_vy_m0_20_h_m0_05.npz: 22e853abe938f257b97d83193130642c9744d8f3f342f89a485dcdaa8af8d02c
-    gait_p0_20_vy_m0_20_h_m0_05_fit.npz: 89e460577a7fa7eec55583a4e610a5ebfff77d3fa5fc297a2988a9f97b7ab79c
+    gait_p0_20_vy_m0_20_h_m0_05.yaml: 815539edc212b2eb9ae456c754117d435b59133146378f697884a31b66d88d73
+    gait_p0_20_vy_m0_20_h_m0_05.npz: f37c76b073d0591324a61925057ebd08bde2eaf2bfe06ed603a9913b8df97bfc
+    gait_p0_20_vy_m0_20_h_m0_05_fit.npz: 5584a377d878f42bba2c18ce67b1449c54a4f70071a4cf098d6b4f1f4f334a31
   fit_config:
     degree: 5
     num_samples: 101
@@ -2164,9 +2157,9 @@ entries:
     speed_mps: 0.2
     lateral_speed_mps: -0.2
     step_height_m: -0.05
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.4
-  problem_key: 94f7ce77c832c230
+  problem_key: 21e92cf734777f35
   stem: gait_p0_40_vy_m0_20_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -2174,15 +2167,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.40 m/s, vy -0.10 m/s, h -0.05 m
   cost:
-    total: 4139.327569485063
-    torque: 4040.136376470117
-    posture: 99.1911930149459
-  solve_time_s: 7.914726975999656
-  iterations: 11
+    total: 4131.539632738907
+    torque: 4030.4129302125566
+    posture: 101.12670252635002
+  solve_time_s: 3.7787359499998274
+  iterations: 16
   sha256:
-    gait_p0_40_vy_m0_20_h_m0_05.yaml: 306165b898fe5bc0dbcec6ef0ed70ac223e67bf2cf293b658b240b96e5f7e1cf
-    gait_p0_40_vy_m0_20_h_m0_05.npz: 4bced21f82d4fa626f2da65d38d662cd03b2c3686af87c953e0e9e8b87ffd43e
-    gait_p0_40_vy_m0_20_h_m0_05_fit.npz: 9d16ebd41653399066bc69176358902adc1f54adfba0158b3019c1d0a544db2f
+    gait_p0_40_vy_m0_20_h_m0_05.yaml: 90d448b9fc70f543c52320e8a03a9854ff2e34170b930478c88a82a3c8c81b22
+    gait_p0_40_vy_m0_20_h_m0_05.npz: ca97ea9c98aa77d564de3d1d25515d816382ff8b0fbc64bede40cf8a19aceaf7
+    gait_p0_40_vy_m0_20_h_m0_05_fit.npz: ad87dd0df1e118fab888f4100f0374830087ebc4326f98d33ca3eaa3dd58652d
   fit_config:
     degree: 5
     num_samples: 101
@@ -2190,9 +2183,9 @@ entries:
     speed_mps: 0.4
     lateral_speed_mps: -0.2
     step_height_m: -0.05
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.6
-  problem_key: 425e9382eee6365e
+  problem_key: 9edaee1c825c46e5
   stem: gait_p0_60_vy_m0_20_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -2200,15 +2193,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.60 m/s, vy -0.10 m/s, h -0.05 m
   cost:
-    total: 4206.913578592205
-    torque: 4059.916834950886
-    posture: 146.99674364131914
-  solve_time_s: 10.29965543099388
-  iterations: 12
+    total: 4198.632329934103
+    torque: 4048.0967394440313
+    posture: 150.53559049007123
+  solve_time_s: 3.55453667799884
+  iterations: 15
   sha256:
-    gait_p0_60_vy_m0_20_h_m0_05.yaml: 2d0b1bc15354ba96ae45d5b6c7086073de4af7de2bd3023b0bb8613ac9adcb98
-    gait_p0_60_vy_m0_20_h_m0_05.npz: bd283072888083f1d6529180dd28a05563d0043f3842927f48383fae0aa67342
-    gait_p0_60_vy_m0_20_h_m0_05_fit.npz: 5669258249934efa46cd21d0c474fcadec543e45bc1d561d77fc83242dcbc4ad
+    gait_p0_60_vy_m0_20_h_m0_05.yaml: 228bfed8b77c340343543b03f79783c9847545d7b049ed4fe149c9f35527c10d
+    gait_p0_60_vy_m0_20_h_m0_05.npz: 93209687670a5444c7b791b5017b3f55559b5122cd6a453fdee8a21f884aa98b
+    gait_p0_60_vy_m0_20_h_m0_05_fit.npz: 1e6debd3072110d01ee42edbddb1e26f673e7542cfbac80264af056d7b868b2f
   fit_config:
     degree: 5
     num_samples: 101
@@ -2216,9 +2209,9 @@ entries:
     speed_mps: 0.6
     lateral_speed_mps: -0.2
     step_height_m: -0.05
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.8
-  problem_key: e6df324ed902b6e6
+  problem_key: 8b87b514ed549fa8
   stem: gait_p0_80_vy_m0_20_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -2226,15 +2219,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.80 m/s, vy -0.10 m/s, h -0.05 m
   cost:
-    total: 4340.16556663857
-    torque: 4188.300667246833
-    posture: 151.86489939173765
-  solve_time_s: 9.359509349997097
-  iterations: 12
+    total: 4331.727895910787
+    torque: 4177.23858248428
+    posture: 154.48931342650698
+  solve_time_s: 4.794140514000901
+  iterations: 18
   sha256:
-    gait_p0_80_vy_m0_20_h_m0_05.yaml: 584b4147bacbd2558adbd40dc73896302c614ee2e83ad7472c0d82b0bfb9d1a8
-    gait_p0_80_vy_m0_20_h_m0_05.npz: 9f480332e33bc58b02ee31f393e677b811eba4556c66837d9ecac0a366f6c92c
-    gait_p0_80_vy_m0_20_h_m0_05_fit.npz: 98c925e4c29dd96f46776cda9dfd32cfb8680c1108076d100ee2950dcb0d9d65
+    gait_p0_80_vy_m0_20_h_m0_05.yaml: d30cc3e5e3480a5412a2295f5822446fe26b9a7cc392b55b582ee7e3a84fa584
+    gait_p0_80_vy_m0_20_h_m0_05.npz: 115e0050763afdb801284fd4e0c6e10b7bf5e7e0db90f631fc74f2f2e6440a10
+    gait_p0_80_vy_m0_20_h_m0_05_fit.npz: dbc373661db3913073f94eb6887178ba5ea319d63dd917458134025c938402bb
   fit_config:
     degree: 5
     num_samples: 101
@@ -2242,9 +2235,9 @@ entries:
     speed_mps: 0.8
     lateral_speed_mps: -0.2
     step_height_m: -0.05
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 1.0
-  problem_key: 1a0de36cb21df217
+  problem_key: 45f697ed629d247f
   stem: gait_p1_00_vy_m0_20_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -2252,15 +2245,15 @@ entries:
     Hessian)
   initial_guess: warm from +1.00 m/s, vy -0.10 m/s, h -0.05 m
   cost:
-    total: 4506.360487063355
-    torque: 4351.745459382814
-    posture: 154.61502768054103
-  solve_time_s: 9.37508030400204
-  iterations: 11
+    total: 4496.836020355224
+    torque: 4339.933633025052
+    posture: 156.9023873301722
+  solve_time_s: 3.0831414429994766
+  iterations: 12
   sha256:
-    gait_p1_00_vy_m0_20_h_m0_05.yaml: 17eb1b65ca80b861a85dc82f602af43508f1856e79523a8d662edf682a5d054f
-    gait_p1_00_vy_m0_20_h_m0_05.npz: 12afbfbc91df2fba93f70779df45d7d60933b2be84c6b9adb6222f9a9d1aac1b
-    gait_p1_00_vy_m0_20_h_m0_05_fit.npz: d34ff17ea22205ae3f21f0f5d0a9c7aae94e4d44691975fbd60567478ad36266
+    gait_p1_00_vy_m0_20_h_m0_05.yaml: 15a1f50dc03041cc8832f6146fc8e64a894a008042f973c4e5f81e5cdc6ee7ba
+    gait_p1_00_vy_m0_20_h_m0_05.npz: 799f0eb92eec849a2afa18a5c5ed2263021360788bb6072221526448aa4b6488
+    gait_p1_00_vy_m0_20_h_m0_05_fit.npz: c937149c4901ad564b16ca0d6468c4b16311b3ec3a242806712d076d8f4fc01b
   fit_config:
     degree: 5
     num_samples: 101
@@ -2268,9 +2261,9 @@ entries:
     speed_mps: 1.0
     lateral_speed_mps: -0.2
     step_height_m: -0.05
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: -1.0
-  problem_key: 5022dc9c03151c96
+  problem_key: 16a1844187a4f593
   stem: gait_m1_00_vy_m0_20
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -2278,15 +2271,15 @@ entries:
     Hessian)
   initial_guess: warm from -1.00 m/s, vy -0.10 m/s
   cost:
-    total: 4074.283729345195
-    torque: 3926.128446865596
-    posture: 148.15528247959892
-  solve_time_s: 17.188220442003512
-  iterations: 39
+    total: 4066.21320433272
+    torque: 3917.3945959151233
+    posture: 148.81860841759664
+  solve_time_s: 4.298098490995471
+  iterations: 15
   sha256:
-    gait_m1_00_vy_m0_20.yaml: d2b2a408fae3eb20a5a6e4f1d0fd0ccec096780e1857da168aa0291f4644f515
-    gait_m1_00_vy_m0_20.npz: 1a0962ea5910c0026b9726f13bedd51ae70c69e0e7a4ac64050109c32dfa39a2
-    gait_m1_00_vy_m0_20_fit.npz: f2b7a29d47ad003228b961229cc838a334fad8d3798b8f4f0489c5e4f16542e5
+    gait_m1_00_vy_m0_20.yaml: b165ef31fda69f5628ae202e8ebc1abbb1a6c8e3db35c0e535dd220c65a378a1
+    gait_m1_00_vy_m0_20.npz: db36c1436de0616394bb5b9987c8f2e59ff530aa617847e1dc12b16f79bc9235
+    gait_m1_00_vy_m0_20_fit.npz: b248fbe9bf4d8ee24b125b94c20b37066c83f9b086a37df8c5af24dd3323c7c5
   fit_config:
     degree: 5
     num_samples: 101
@@ -2294,9 +2287,9 @@ entries:
     speed_mps: -1.0
     lateral_speed_mps: -0.2
     step_height_m: 0.0
-  worker: vm:29666
+  worker: vm:32423
 - speed_mps: -0.8
-  problem_key: 450e294d92eed6d4
+  problem_key: 5e3be8b7fbeeb867
   stem: gait_m0_80_vy_m0_20
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -2304,15 +2297,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.80 m/s, vy -0.10 m/s
   cost:
-    total: 3913.6493473513688
-    torque: 3766.3058459745635
-    posture: 147.3435013768052
-  solve_time_s: 32.79980556000373
-  iterations: 48
+    total: 3907.1966811134125
+    torque: 3759.163181511997
+    posture: 148.03349960141512
+  solve_time_s: 11.09773982600018
+  iterations: 15
   sha256:
-    gait_m0_80_vy_m0_20.yaml: abbe94f9af237776412d78e0154bbea5ac3e721f8a61652d76ae53c67e488e7f
-    gait_m0_80_vy_m0_20.npz: 66424097e634edbf492b9f8511dca0b76367840fc9d18f09bce7f3d81c653c64
-    gait_m0_80_vy_m0_20_fit.npz: 091f514e81798aacaeaf9b9f0df320b75d6731d8fa507146311b6ed9db38dd9d
+    gait_m0_80_vy_m0_20.yaml: 7103dd39e6fedb1697ee76f631bf12234a65e4151e4c6d9a8da7efebeab0a41a
+    gait_m0_80_vy_m0_20.npz: 774e37c6b1ba94ac0d911faff34025d52c4d1565e406a10f6112f3fba10b8807
+    gait_m0_80_vy_m0_20_fit.npz: 4909827f44afe71b417a78e1a1de0aa215f938bdbf08e5ee4c6a0b860cbef973
   fit_config:
     degree: 5
     num_samples: 101
@@ -2320,9 +2313,9 @@ entries:
     speed_mps: -0.8
     lateral_speed_mps: -0.2
     step_height_m: 0.0
-  worker: vm:29666
+  worker: vm:32423
 - speed_mps: -0.6
-  problem_key: d040c45e62492f8b
+  problem_key: 0e5ea9245fc85302
   stem: gait_m0_60_vy_m0_20
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -2330,15 +2323,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.60 m/s, vy -0.10 m/s
   cost:
-    total: 3800.59133875309
-    torque: 3657.8061911788527
-    posture: 142.78514757423736
-  solve_time_s: 18.142732744003297
-  iterations: 18
+    total: 3794.35021069698
+    torque: 3650.019307640796
+    posture: 144.33090305618427
+  solve_time_s: 4.4189161239992245
+  iterations: 16
   sha256:
-    gait_m0_60_vy_m0_20.yaml: 62c73404cd1da0f073974a03346f5389f0c1438950ed2fb621247cccc966b089
-    gait_m0_60_vy_m0_20.npz: 87a16152c365a45d91db57d7ba29dbeecc5ef5cf2f39e01057e3a6c988a1b26c
-    gait_m0_60_vy_m0_20_fit.npz: a514d3c1b7b9a1c8fde08ee1c346c01a825e1966d67d77a40bb4a8166a163e4c
+    gait_m0_60_vy_m0_20.yaml: 7bbc1856e434e159a19c36554ad7fa4d3205dfa6fcdb0f41913114822410f568
+    gait_m0_60_vy_m0_20.npz: 82aac5a748533d1037aae58b1b7baa646519ae3a79d708698a5f2b89a45b6ba7
+    gait_m0_60_vy_m0_20_fit.npz: 330725b09cb103296af07a204cb23f5303aac62fb81bf4c9c6490947f7b0404b
   fit_config:
     degree: 5
     num_samples: 101
@@ -2346,25 +2339,25 @@ entries:
     speed_mps: -0.6
     lateral_speed_mps: -0.2
     step_height_m: 0.0
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: -0.5
-  problem_key: f466ea4effe767a9
+  problem_key: 279c2d4ba1c1db26
   stem: gait_m0_50_vy_m0_20
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
     the convergence tolerances (can be specified by options). (IPOPT status 0, exact
     Hessian)
-  initial_guess: warm from -0.40 m/s, vy -0.20 m/s; pair re-solved
+  initial_guess: warm from -0.40 m/s, vy -0.20 m/s
   cost:
-    total: 3764.193128562409
-    torque: 3632.157256011552
-    posture: 132.03587255085733
-  solve_time_s: 4.503528022003593
-  iterations: 18
+    total: 3755.9396160739643
+    torque: 3618.5251722212274
+    posture: 137.41444385273653
+  solve_time_s: 4.423932142002741
+  iterations: 20
   sha256:
-    gait_m0_50_vy_m0_20.yaml: cabbc3da66f013574c9afe5358e8dcb8180978d2fb85a0fae62af8b56cd7581a
-    gait_m0_50_vy_m0_20.npz: 45618d6c7626017a403d86f78b01233d098f4500676025069ab28837295153a8
-    gait_m0_50_vy_m0_20_fit.npz: 198ae1089cd360191cd0f71dfea202ffed5830b70c6c89c963683d4d1ecb59b3
+    gait_m0_50_vy_m0_20.yaml: 94c5f819807cad7fa7073b88cf3657adec01109fca36824d17988e03629d326d
+    gait_m0_50_vy_m0_20.npz: 312a6c05e08fec32afcf2fb10e1deb553e67f658dd9a155848b0667a8dca20cd
+    gait_m0_50_vy_m0_20_fit.npz: fb2edf9abf29e272399c4f0c4a585bd1efcb97edb5cc345a79a5e87f5b6a3935
   fit_config:
     degree: 5
     num_samples: 101
@@ -2372,25 +2365,25 @@ entries:
     speed_mps: -0.5
     lateral_speed_mps: -0.2
     step_height_m: 0.0
-  worker: vm:10121
+  worker: vm:1183
 - speed_mps: -0.4
-  problem_key: 7c4ba233f61263a2
+  problem_key: 279db26a5bfd5425
   stem: gait_m0_40_vy_m0_20
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
     the convergence tolerances (can be specified by options). (IPOPT status 0, exact
     Hessian)
-  initial_guess: warm from -0.40 m/s, vy -0.10 m/s; pair re-solved
+  initial_guess: warm from -0.40 m/s, vy -0.10 m/s
   cost:
-    total: 3765.025668426519
-    torque: 3673.969949417484
-    posture: 91.05571900903513
-  solve_time_s: 11.293102242001623
-  iterations: 14
+    total: 3758.891461407855
+    torque: 3666.9917642426735
+    posture: 91.89969716518172
+  solve_time_s: 6.9613359040013165
+  iterations: 15
   sha256:
-    gait_m0_40_vy_m0_20.yaml: ec6c297b0d5b5672942c54a47d217159a27131268db0d3f730228d0e99a159fa
-    gait_m0_40_vy_m0_20.npz: b3d7eb5f6fea626303d10f3c839c77c35c210b9433844d8dbee214df8a83f1f6
-    gait_m0_40_vy_m0_20_fit.npz: 1c6119f004c32f0a6376b047d38e863572ac8b8f90a445f49267adab126c955f
+    gait_m0_40_vy_m0_20.yaml: 834a91ac591a417780dbb96da43826ebc1b964b9de90f30c7a1c21f8176345a9
+    gait_m0_40_vy_m0_20.npz: fb1c7542feb754101b86c472bb784253e4a3216ccea353185b5548a12494cb6b
+    gait_m0_40_vy_m0_20_fit.npz: c0f83b4c251a702101a627c034e408d6b5bc8683042ec4de87f999d95fdf7fe8
   fit_config:
     degree: 5
     num_samples: 101
@@ -2398,9 +2391,9 @@ entries:
     speed_mps: -0.4
     lateral_speed_mps: -0.2
     step_height_m: 0.0
-  worker: vm:9492
+  worker: vm:32423
 - speed_mps: -0.2
-  problem_key: 3f25c704430babb3
+  problem_key: b361f4cf618912c7
   stem: gait_m0_20_vy_m0_20
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -2408,15 +2401,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.20 m/s, vy -0.10 m/s
   cost:
-    total: 3825.1821531983423
-    torque: 3753.401350833945
-    posture: 71.78080236439715
-  solve_time_s: 5.029320982997888
-  iterations: 12
+    total: 3820.114088261883
+    torque: 3748.0016562453948
+    posture: 72.11243201648773
+  solve_time_s: 10.392782538001484
+  iterations: 17
   sha256:
-    gait_m0_20_vy_m0_20.yaml: 47b04e2561a81bbe5d4fb256f4363e2960a6f1a5dc5bd180671a5c09402cea32
-    gait_m0_20_vy_m0_20.npz: 18b2e3fbecda4c53d9526c039523cb9811e1e53707bcf51ba7f58464b284e505
-    gait_m0_20_vy_m0_20_fit.npz: 922bad482ee6013b75127b28c1219127ddfdf7b0446cd5b90f4cf3a3012b92a3
+    gait_m0_20_vy_m0_20.yaml: c9eabd1c31de8b471407bee2ebeeb78cd32c1f17cfd454d6cdc16627edae4a5b
+    gait_m0_20_vy_m0_20.npz: 82f8ce505c51e530afb73c60eadd006d69a786da34e979fd940247d1202cebb3
+    gait_m0_20_vy_m0_20_fit.npz: 7c3ec7c67b181dcdc9f5dee6efe4c7dc1a9aee4a6278e6d60ed6fb20eb23fd91
   fit_config:
     degree: 5
     num_samples: 101
@@ -2424,9 +2417,9 @@ entries:
     speed_mps: -0.2
     lateral_speed_mps: -0.2
     step_height_m: 0.0
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.0
-  problem_key: 80b95bf87254d7be
+  problem_key: 78efb42d3b6cfb31
   stem: gait_p0_00_vy_m0_20
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -2434,15 +2427,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.00 m/s, vy -0.10 m/s
   cost:
-    total: 3859.8574797477067
-    torque: 3787.7572038735148
-    posture: 72.10027587419171
-  solve_time_s: 5.833328172004258
-  iterations: 11
+    total: 3854.5387757126823
+    torque: 3782.303468062646
+    posture: 72.23530765003632
+  solve_time_s: 7.206997631001286
+  iterations: 15
   sha256:
-    gait_p0_00_vy_m0_20.yaml: c34457cd3c18d0e874a6559c2e8caf8be4276567c6cfd33416573d9876b641a3
-    gait_p0_00_vy_m0_20.npz: 5823ec0e755afde951e2f6eda99c4162ad43e671ed9073c72d8f17afcf7427b0
-    gait_p0_00_vy_m0_20_fit.npz: 1d4ba26cd9902bb844fb62778248f161f16bc5b8721cbf85f724840bde2295fc
+    gait_p0_00_vy_m0_20.yaml: 6adcb4569b0dbb17cb374bc682846f365cba4ac14fe5a8f6b815261c3247cfb0
+    gait_p0_00_vy_m0_20.npz: fea84544e105c6838d42eb3a4ed290fb4a00a3b14aa2b1903f6a18c2cd2e4737
+    gait_p0_00_vy_m0_20_fit.npz: fb90af534b6a37f598c741e04e341d3cce2969ad2259ed1d7a5983ab578b2212
   fit_config:
     degree: 5
     num_samples: 101
@@ -2450,9 +2443,9 @@ entries:
     speed_mps: 0.0
     lateral_speed_mps: -0.2
     step_height_m: 0.0
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.2
-  problem_key: c76735fc1bfd1251
+  problem_key: be3c91b501bbba16
   stem: gait_p0_20_vy_m0_20
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -2460,15 +2453,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.20 m/s, vy -0.10 m/s
   cost:
-    total: 3857.4845320806753
-    torque: 3785.050189486731
-    posture: 72.43434259394374
-  solve_time_s: 5.452798983998946
-  iterations: 11
+    total: 3851.5206776925124
+    torque: 3778.717531940716
+    posture: 72.80314575179645
+  solve_time_s: 5.208684811004787
+  iterations: 16
   sha256:
-    gait_p0_20_vy_m0_20.yaml: e119af31eb4a568e14c0917ba903b9f0148b1c891727c75c01e6b1e408725b71
-    gait_p0_20_vy_m0_20.npz: bfa91762473959b38c91bd0e9070b9c2f290f932b71935673fb7f20cd7b3f4cb
-    gait_p0_20_vy_m0_20_fit.npz: f274a7cb2dfbeaa74e23dcfbfed5d7205e0720f9e1553a4c5babe2ac4d41fedb
+    gait_p0_20_vy_m0_20.yaml: 4e59cb1c797f0dae7401f2ed378c360384451df0ccbeac332f7850d2b120e570
+    gait_p0_20_vy_m0_20.npz: 8c2bcd4267b97d45213e79653155353c1b88ae3df7dd8b6dbda0bcb2f755834f
+    gait_p0_20_vy_m0_20_fit.npz: 9148dfef20744f16019e7868d9da0ef849b20838950d226760494b2da934acb5
   fit_config:
     degree: 5
     num_samples: 101
@@ -2476,9 +2469,9 @@ entries:
     speed_mps: 0.2
     lateral_speed_mps: -0.2
     step_height_m: 0.0
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.4
-  problem_key: 5545386b2f4a13c3
+  problem_key: 274c6e752b03820b
   stem: gait_p0_40_vy_m0_20
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -2486,15 +2479,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.40 m/s, vy -0.10 m/s
   cost:
-    total: 3827.0283965825893
-    torque: 3737.223125936922
-    posture: 89.80527064566782
-  solve_time_s: 10.567945995004266
-  iterations: 11
+    total: 3820.2597245651505
+    torque: 3728.756269445927
+    posture: 91.5034551192233
+  solve_time_s: 6.135677632999432
+  iterations: 18
   sha256:
-    gait_p0_40_vy_m0_20.yaml: 5b982fc324830c055496a556a97a51a9704c581d48c18f993a3d36a7449ab54b
-    gait_p0_40_vy_m0_20.npz: 55b86a115aa4139f2fcb66f5c1567ebb4dff7b8fe3db9fb102be9ce52e828be1
-    gait_p0_40_vy_m0_20_fit.npz: c38faa9f4927c8a22417249025a7346636a34944b0b8d9c95ad5b37484da35d5
+    gait_p0_40_vy_m0_20.yaml: f575ae9e2d551f4543c3795fd1f96cbfa520271b8b9c1c7c0d2371d2f5fe4e80
+    gait_p0_40_vy_m0_20.npz: c98cfd4fe9f082c5589a9b9304d642e8c9f3ce1c4d7c8466f55ae23efea0f1f7
+    gait_p0_40_vy_m0_20_fit.npz: 02e1c2386c511ad7bf452dbb9926164914a05c0543b37299e7f344e0b7e0e39b
   fit_config:
     degree: 5
     num_samples: 101
@@ -2502,9 +2495,9 @@ entries:
     speed_mps: 0.4
     lateral_speed_mps: -0.2
     step_height_m: 0.0
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.5
-  problem_key: 13ff2f41b105f737
+  problem_key: 5f3b9f1c39471e53
   stem: gait_p0_50_vy_m0_20
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -2512,15 +2505,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.40 m/s, vy -0.20 m/s
   cost:
-    total: 3841.328510127361
-    torque: 3709.729510023363
-    posture: 131.59900010399767
-  solve_time_s: 4.111704341004952
-  iterations: 16
+    total: 3832.4106728748598
+    torque: 3695.3291574779496
+    posture: 137.0815153969099
+  solve_time_s: 5.139504079001199
+  iterations: 20
   sha256:
-    gait_p0_50_vy_m0_20.yaml: c41c48dce4c668d1d9b2ddfee7e44a08b61f59da458313c21f17d4641f4b76b6
-    gait_p0_50_vy_m0_20.npz: d9358644f3f4f1a81e8beef8a196794e3516429fd1d9b1f6faf8e98f2fc46179
-    gait_p0_50_vy_m0_20_fit.npz: 15321bb7f086341995a2058653f5e49aa0487f237bb035f3a8c2ca6cd21488a1
+    gait_p0_50_vy_m0_20.yaml: 837e88dc6b13cd982b6c25afa4b2d2bbffb4bdda6d4de205d25dc173756146c4
+    gait_p0_50_vy_m0_20.npz: df22a6032da2f9931e169327bb422711d8b22e3c4b8fef1b295f7a282ca532d0
+    gait_p0_50_vy_m0_20_fit.npz: 85f15c63b45dece305da41d7b726724578075b177914fd1303fea2ba74185be8
   fit_config:
     degree: 5
     num_samples: 101
@@ -2528,9 +2521,9 @@ entries:
     speed_mps: 0.5
     lateral_speed_mps: -0.2
     step_height_m: 0.0
-  worker: vm:10013
+  worker: vm:1183
 - speed_mps: 0.6
-  problem_key: 1a560eaadd2b61bd
+  problem_key: b9707755e9a88cda
   stem: gait_p0_60_vy_m0_20
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -2538,15 +2531,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.60 m/s, vy -0.10 m/s
   cost:
-    total: 3894.748770785757
-    torque: 3754.2367947305356
-    posture: 140.5119760552216
-  solve_time_s: 10.544180309996591
-  iterations: 13
+    total: 3886.623410990579
+    torque: 3742.742742731143
+    posture: 143.88066825943565
+  solve_time_s: 5.336359394997999
+  iterations: 16
   sha256:
-    gait_p0_60_vy_m0_20.yaml: b224e0bdfba0828c6fa8fa55308e35187442f7e5cc1db4bca44119fe60551768
-    gait_p0_60_vy_m0_20.npz: 402da10e71b991b1edfab8b2dac299700f14dc76e00b313193133dfa1e2b078b
-    gait_p0_60_vy_m0_20_fit.npz: 089c33ede247efab1d35c01a6312e24fdd17810a6fd97b3accdb82236048e9bc
+    gait_p0_60_vy_m0_20.yaml: 67a9b71a41ae534ed9f6e6b81cf1e8dc115c45236b17c0851e89e30512f05bf3
+    gait_p0_60_vy_m0_20.npz: 09972ae68bddf36d6491a978815eac76a36a026a7985460e27908adb474d14ea
+    gait_p0_60_vy_m0_20_fit.npz: f4779713f85bd28b5505d53291ad139d3c7a1fe8aaad5314a36bcd14f65c4433
   fit_config:
     degree: 5
     num_samples: 101
@@ -2554,9 +2547,9 @@ entries:
     speed_mps: 0.6
     lateral_speed_mps: -0.2
     step_height_m: 0.0
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.8
-  problem_key: d00f90206e8d330e
+  problem_key: a837af2c3daa6f4e
   stem: gait_p0_80_vy_m0_20
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -2564,15 +2557,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.80 m/s, vy -0.10 m/s
   cost:
-    total: 4040.8746074354567
-    torque: 3894.1316785753133
-    posture: 146.74292886014356
-  solve_time_s: 9.118101705003937
-  iterations: 11
+    total: 4032.820012679338
+    torque: 3883.5373523170238
+    posture: 149.28266036231415
+  solve_time_s: 3.466852400000789
+  iterations: 14
   sha256:
-    gait_p0_80_vy_m0_20.yaml: 4a764f24b89a3ae7b3f121fed5080659d36573c25524e539885b112bc8049c3d
-    gait_p0_80_vy_m0_20.npz: 45aed1e3873b61e944295cb817a7c50e1284afeb63c37daf7051589193702440
-    gait_p0_80_vy_m0_20_fit.npz: 9b0ca49398449da107629be90508d9eed9f6a52471bb5c512859d53c7d6004a7
+    gait_p0_80_vy_m0_20.yaml: eaf83f242b428a5d10161d73c2369c828bfdcc071136c742744006df2cba1334
+    gait_p0_80_vy_m0_20.npz: 9313d4839ae8472a4414bc770a67d4c6f186b2d692018100a07262d4ea13e921
+    gait_p0_80_vy_m0_20_fit.npz: 3d7e356701bb94a3c2006a9c5beefe4b8522c5ff1b7d5ac1f511b9b81cc61d1b
   fit_config:
     degree: 5
     num_samples: 101
@@ -2580,9 +2573,9 @@ entries:
     speed_mps: 0.8
     lateral_speed_mps: -0.2
     step_height_m: 0.0
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 1.0
-  problem_key: 7d7134738b10c360
+  problem_key: 8fa213c834938c39
   stem: gait_p1_00_vy_m0_20
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -2590,15 +2583,15 @@ entries:
     Hessian)
   initial_guess: warm from +1.00 m/s, vy -0.10 m/s
   cost:
-    total: 4228.5469818116235
-    torque: 4076.8281648343186
-    posture: 151.7188169773054
-  solve_time_s: 5.423770446999697
-  iterations: 11
+    total: 4219.699627790923
+    torque: 4065.662633572693
+    posture: 154.03699421823006
+  solve_time_s: 4.755992805999995
+  iterations: 13
   sha256:
-    gait_p1_00_vy_m0_20.yaml: 1e8ac22f3e4d5540461ba496ae34e861bcaac49cd21be6ab46c030b37c063c6e
-    gait_p1_00_vy_m0_20.npz: 629501043f22cbebadfcc71695d86d584701d202ef903991389a66f6f78fd26b
-    gait_p1_00_vy_m0_20_fit.npz: 75f138f6d00517ad53862183c6c9a077d171581d446be9e0bb6381e1fda60086
+    gait_p1_00_vy_m0_20.yaml: c185cacf24e765b482a011cb3842abd4073dc1cbded53c05daf32b5f1be85c0f
+    gait_p1_00_vy_m0_20.npz: 4eac722e7b533bec8e53373c32eecd61bbc53f34c11aa1eacd7dbcc9371b316b
+    gait_p1_00_vy_m0_20_fit.npz: fa3a802c42446cc6bb677e163539a5faedc35341b2a28bf0235bc1598469e091
   fit_config:
     degree: 5
     num_samples: 101
@@ -2606,9 +2599,9 @@ entries:
     speed_mps: 1.0
     lateral_speed_mps: -0.2
     step_height_m: 0.0
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: -1.0
-  problem_key: 8d642392e6741b64
+  problem_key: 71f91101a48bcdbe
   stem: gait_m1_00_vy_m0_20_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -2616,15 +2609,15 @@ entries:
     Hessian)
   initial_guess: warm from -1.00 m/s, vy -0.10 m/s, h +0.05 m
   cost:
-    total: 4516.844364566489
-    torque: 4368.49979090156
-    posture: 148.3445736649287
-  solve_time_s: 10.700377778994152
-  iterations: 15
+    total: 4505.257201062073
+    torque: 4356.344727621459
+    posture: 148.9124734406144
+  solve_time_s: 3.753880622003635
+  iterations: 14
   sha256:
-    gait_m1_00_vy_m0_20_h_p0_05.yaml: 163dc3b58f56394d18efcb8cd7b9f3f13bbb5509d0cb273da40cb220393abc3b
-    gait_m1_00_vy_m0_20_h_p0_05.npz: 52db673a208302a45a4a8b9ec4cb5f8b989b11cc61810d5750476f302b0f6300
-    gait_m1_00_vy_m0_20_h_p0_05_fit.npz: 3293352e9873440b6c58c4abeaee829f13c5c2f5e03963d889e68ba4d4296b34
+    gait_m1_00_vy_m0_20_h_p0_05.yaml: f1a08c69b0833749e3e9be61700c527ecdf2d66a641ea149f69d0788c4012f90
+    gait_m1_00_vy_m0_20_h_p0_05.npz: 46bc7b2b59f6b424f93ad4588f73d8915886284d409d556d05bb274aa0f1d789
+    gait_m1_00_vy_m0_20_h_p0_05_fit.npz: 6bc7204af8a1061a02d3da3c385d1cd5a5824caa604f8a5b54a9644833a2cd6d
   fit_config:
     degree: 5
     num_samples: 101
@@ -2632,9 +2625,9 @@ entries:
     speed_mps: -1.0
     lateral_speed_mps: -0.2
     step_height_m: 0.05
-  worker: vm:29666
+  worker: vm:32423
 - speed_mps: -0.8
-  problem_key: 5dbb7cac0d6c707a
+  problem_key: 8d0799608757100d
   stem: gait_m0_80_vy_m0_20_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -2642,15 +2635,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.80 m/s, vy -0.10 m/s, h +0.05 m
   cost:
-    total: 4361.425578782163
-    torque: 4213.631245648864
-    posture: 147.794333133299
-  solve_time_s: 27.48409182100295
-  iterations: 31
+    total: 4351.785529552784
+    torque: 4203.315926904919
+    posture: 148.46960264786563
+  solve_time_s: 8.879527309996774
+  iterations: 14
   sha256:
-    gait_m0_80_vy_m0_20_h_p0_05.yaml: a88e020fd292078527a6bf51c16b5214b70cdd3a137515328e5c708055ae863c
-    gait_m0_80_vy_m0_20_h_p0_05.npz: 9ac5c81be7f0794b9f4a405a948a153506ba5102c3d3ebe51c5eb94ea6c5f1e1
-    gait_m0_80_vy_m0_20_h_p0_05_fit.npz: c933dbd3c9e6ac66b2c23763f415a874ddc09f877dfba93f237beb2be620ddbb
+    gait_m0_80_vy_m0_20_h_p0_05.yaml: c79785c208eec181f956595773dbb7e1069f62bf6675b9928c7bc74ac60195e2
+    gait_m0_80_vy_m0_20_h_p0_05.npz: e96e5944fa1422eab7ea552bae159d2cd86c66f65b99d593e031e017844f2d13
+    gait_m0_80_vy_m0_20_h_p0_05_fit.npz: 533dc751b79f5a23648823af5e5a8363f03dd757e5cae7aa1e7c5b346244c683
   fit_config:
     degree: 5
     num_samples: 101
@@ -2658,9 +2651,9 @@ entries:
     speed_mps: -0.8
     lateral_speed_mps: -0.2
     step_height_m: 0.05
-  worker: vm:29666
+  worker: vm:32423
 - speed_mps: -0.6
-  problem_key: d5a2443805cdabe0
+  problem_key: e0ce19e306cad968
   stem: gait_m0_60_vy_m0_20_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -2668,15 +2661,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.60 m/s, vy -0.10 m/s, h +0.05 m
   cost:
-    total: 4252.2904532159155
-    torque: 4108.648338080024
-    posture: 143.64211513589254
-  solve_time_s: 8.890669361993787
-  iterations: 14
+    total: 4242.555700129729
+    torque: 4097.085987801134
+    posture: 145.46971232859525
+  solve_time_s: 6.228848963000928
+  iterations: 15
   sha256:
-    gait_m0_60_vy_m0_20_h_p0_05.yaml: e19aa6ae0da7e6370f802ad9ed3ededd5340bb2f0261bc4ef1784d48da814a02
-    gait_m0_60_vy_m0_20_h_p0_05.npz: 435c18f20c8c33f92d940cc7bc51b528357d868bdf64457828c6b0ddb4f7481a
-    gait_m0_60_vy_m0_20_h_p0_05_fit.npz: a946bf06cadf45395f3ff0fec3a3efdd373c9fe138bd66a4c969bb1e44e1fd3c
+    gait_m0_60_vy_m0_20_h_p0_05.yaml: f6d4e16e5685ab01d0326d8ca205c9c209ed8d172c3d07ae86476abd86d3d783
+    gait_m0_60_vy_m0_20_h_p0_05.npz: 4b347917d203bcd7081c70d3dab62cce77eed6dc1c9dca385f6c921dc115efe4
+    gait_m0_60_vy_m0_20_h_p0_05_fit.npz: 4176921bcba056fc0fbb113e0e3f203922b183898c0bf4a73fb08ad070d69e47
   fit_config:
     degree: 5
     num_samples: 101
@@ -2684,9 +2677,9 @@ entries:
     speed_mps: -0.6
     lateral_speed_mps: -0.2
     step_height_m: 0.05
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: -0.4
-  problem_key: f260a5695c5a50ca
+  problem_key: 86358c4560fe01ea
   stem: gait_m0_40_vy_m0_20_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -2694,15 +2687,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.40 m/s, vy -0.10 m/s, h +0.05 m
   cost:
-    total: 4209.688293468038
-    torque: 4111.043669597675
-    posture: 98.64462387036258
-  solve_time_s: 13.9130267799992
-  iterations: 21
+    total: 4199.44484068396
+    torque: 4099.882183564378
+    posture: 99.56265711958241
+  solve_time_s: 8.34117129399965
+  iterations: 16
   sha256:
-    gait_m0_40_vy_m0_20_h_p0_05.yaml: c54d6784ce5835ad91353480319aa2aeae43be88476f87f4aee37657ea639512
-    gait_m0_40_vy_m0_20_h_p0_05.npz: ccd53a16dba3d1857988d2027e18d53ad38c13642e0e73dcb23c8e3a4e6a69a5
-    gait_m0_40_vy_m0_20_h_p0_05_fit.npz: 4aa2a0f0c75267076646417722f6a5d5ec39d8fd32485ad696945cc1e9c9f6ab
+    gait_m0_40_vy_m0_20_h_p0_05.yaml: 714990b11bfa71156a9cbab9d7422f48a23e8480b05502e57525aa4417900007
+    gait_m0_40_vy_m0_20_h_p0_05.npz: f85150dc5362080006629cf986f20e7d8fb46222a69416a4b7a2ded1b6cccae9
+    gait_m0_40_vy_m0_20_h_p0_05_fit.npz: 84b3418f1ca5fa9fe258345cfc3b20fd2ee9f1020f462446bb9b44c5be0957da
   fit_config:
     degree: 5
     num_samples: 101
@@ -2710,9 +2703,9 @@ entries:
     speed_mps: -0.4
     lateral_speed_mps: -0.2
     step_height_m: 0.05
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: -0.2
-  problem_key: 907272eb712de309
+  problem_key: 674b8c10b1d8b7ac
   stem: gait_m0_20_vy_m0_20_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -2720,15 +2713,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.20 m/s, vy -0.10 m/s, h +0.05 m
   cost:
-    total: 4259.372905595078
-    torque: 4178.813146388351
-    posture: 80.5597592067266
-  solve_time_s: 8.966413878995809
+    total: 4250.325146197466
+    torque: 4169.44516996538
+    posture: 80.87997623208605
+  solve_time_s: 4.641123699999298
   iterations: 11
   sha256:
-    gait_m0_20_vy_m0_20_h_p0_05.yaml: 8aa09296184619f39810a78ca5dd265a1cb0dd8fd1cf230e4167b96677538488
-    gait_m0_20_vy_m0_20_h_p0_05.npz: 5badcb8ca492ce41e9d92fb30165566eefb80075ec146f605e024a745bdafc27
-    gait_m0_20_vy_m0_20_h_p0_05_fit.npz: acd171d18e90dca1deb26b9c9353fa7d21372cca48975c64c95734bd7fbbf3eb
+    gait_m0_20_vy_m0_20_h_p0_05.yaml: 234266d4629de4da14b78a0f9597a4c194743d4840b2b156b0283fe3f62ba1ba
+    gait_m0_20_vy_m0_20_h_p0_05.npz: ab066991da3f410d0e6e59d5c66754849b364a14f55665db3dbca0d1728a49e7
+    gait_m0_20_vy_m0_20_h_p0_05_fit.npz: 006685c810c2cf384cfeafe23a0d87b52bcb25d8bb16a28ab23e943d84d46bb2
   fit_config:
     degree: 5
     num_samples: 101
@@ -2736,9 +2729,9 @@ entries:
     speed_mps: -0.2
     lateral_speed_mps: -0.2
     step_height_m: 0.05
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.0
-  problem_key: d30161cffa0590a4
+  problem_key: 3f25c4e019c0a673
   stem: gait_p0_00_vy_m0_20_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -2746,15 +2739,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.00 m/s, vy -0.10 m/s, h +0.05 m
   cost:
-    total: 4289.388255659967
-    torque: 4208.568830612454
-    posture: 80.8194250475135
-  solve_time_s: 3.954259277001256
-  iterations: 8
+    total: 4279.8645237625005
+    torque: 4198.850492690766
+    posture: 81.01403107173363
+  solve_time_s: 3.4877044999957434
+  iterations: 9
   sha256:
-    gait_p0_00_vy_m0_20_h_p0_05.yaml: 73c5676581cb3046dd9b91a9ecd4b335356d4108f4580666bd8529c2e39df2b9
-    gait_p0_00_vy_m0_20_h_p0_05.npz: bf732c6054d5ac728033b3c79af9dd4ae184914135af16226c3c5c9850d88270
-    gait_p0_00_vy_m0_20_h_p0_05_fit.npz: ea94c74276386f73450ab9c9781757958142c6900650dd51b97c3ab402a33be1
+    gait_p0_00_vy_m0_20_h_p0_05.yaml: 0f3c229fd5cd73ac7242bb9d34c7b4296d655cfca4655fefd92d573a913c4c94
+    gait_p0_00_vy_m0_20_h_p0_05.npz: e78ecd7397193f917de2c01b4f135e41db46e41f749ef565ede11a394ad2a575
+    gait_p0_00_vy_m0_20_h_p0_05_fit.npz: 873bb7aee24bda66bcaa3e19ba5652a18314cccc8e7001f872b0e7f0bcbb912a
   fit_config:
     degree: 5
     num_samples: 101
@@ -2762,9 +2755,9 @@ entries:
     speed_mps: 0.0
     lateral_speed_mps: -0.2
     step_height_m: 0.05
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.2
-  problem_key: 661f74f2eec58685
+  problem_key: 573a3ab538f88b3b
   stem: gait_p0_20_vy_m0_20_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -2772,15 +2765,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.20 m/s, vy -0.10 m/s, h +0.05 m
   cost:
-    total: 4289.170355541019
-    torque: 4208.270574038268
-    posture: 80.8997815027511
-  solve_time_s: 7.177955017003114
-  iterations: 8
+    total: 4278.991570370443
+    torque: 4197.5576381394
+    posture: 81.43393223104202
+  solve_time_s: 2.7237874189959257
+  iterations: 11
   sha256:
-    gait_p0_20_vy_m0_20_h_p0_05.yaml: f1b08b2672a34f2d2601828dc1f4cb52dba2d81c5a444823c478dbeda098d659
-    gait_p0_20_vy_m0_20_h_p0_05.npz: f0cedbf6d991e0b9d219abf3644d39fbf0ae7d228ceeedaf9246d936d5ec59e2
-    gait_p0_20_vy_m0_20_h_p0_05_fit.npz: 5a2b2c58d3cca01131b0f2ab23f57b7494524ca5113774d7e87bd565364cbcca
+    gait_p0_20_vy_m0_20_h_p0_05.yaml: a567031ce2b0dc816216d1a0e1e0105bc43c98a9cfe0c92acf4ca9e835290c4e
+    gait_p0_20_vy_m0_20_h_p0_05.npz: 74423af43170b78b92d37a62aa8e802e3a73ae2da794b3b8d793263d89cf0a23
+    gait_p0_20_vy_m0_20_h_p0_05_fit.npz: e1a099312b136fac6d960b4aaeae483e1d135bdf05d7e08fab5855735c65437a
   fit_config:
     degree: 5
     num_samples: 101
@@ -2788,9 +2781,9 @@ entries:
     speed_mps: 0.2
     lateral_speed_mps: -0.2
     step_height_m: 0.05
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.4
-  problem_key: a8ad6ef10bdc45b7
+  problem_key: 423e8820e34e11fc
   stem: gait_p0_40_vy_m0_20_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -2798,15 +2791,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.40 m/s, vy -0.10 m/s, h +0.05 m
   cost:
-    total: 4267.16502469737
-    torque: 4168.065984423607
-    posture: 99.09904027376334
-  solve_time_s: 8.209274405002361
-  iterations: 10
+    total: 4256.019054628217
+    torque: 4154.834283882892
+    posture: 101.18477074532589
+  solve_time_s: 3.7924630560009973
+  iterations: 15
   sha256:
-    gait_p0_40_vy_m0_20_h_p0_05.yaml: 3e1cb8116174d4297d51c1a1f17a53c021279ffcd51bcba040ca23fed3e1a29a
-    gait_p0_40_vy_m0_20_h_p0_05.npz: 3db341e5682bbab19246ba1a6d09f84d42ccb2d446cb6d1b7655ff09e42678d4
-    gait_p0_40_vy_m0_20_h_p0_05_fit.npz: 55765ffb2e10aa2abac35b38fc2d5b49c52d45f1715fdc3e76dc0d9c3fff2d5e
+    gait_p0_40_vy_m0_20_h_p0_05.yaml: 31eb107066c9007fae002de71003e8d0d3ae33804ac8e7de9f4d1fd6a45a5b33
+    gait_p0_40_vy_m0_20_h_p0_05.npz: a4c97b72c109d808c159d708f58b0df8878a7a9d2ad4cd4f88a69a30dba108fd
+    gait_p0_40_vy_m0_20_h_p0_05_fit.npz: 3dff168f7f9b954f2e16a50a5c72006bbea3262872cc4d796dd191fcec14d740
   fit_config:
     degree: 5
     num_samples: 101
@@ -2814,9 +2807,9 @@ entries:
     speed_mps: 0.4
     lateral_speed_mps: -0.2
     step_height_m: 0.05
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.6
-  problem_key: dcddd54e4b6e0f40
+  problem_key: 717d749c1b1ce8ff
   stem: gait_p0_60_vy_m0_20_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -2824,15 +2817,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.60 m/s, vy -0.10 m/s, h +0.05 m
   cost:
-    total: 4339.55044921678
-    torque: 4192.945528873968
-    posture: 146.60492034281282
-  solve_time_s: 9.532022578001488
-  iterations: 12
+    total: 4327.917220017314
+    torque: 4177.113074417302
+    posture: 150.80414560001248
+  solve_time_s: 5.9382152179969125
+  iterations: 17
   sha256:
-    gait_p0_60_vy_m0_20_h_p0_05.yaml: 075ae8210f778861d15cb5a5f6dfa771223e7ca787fd1835be5d631b14d15aa3
-    gait_p0_60_vy_m0_20_h_p0_05.npz: 0e8883ec3b7cd558f75938a5087b9926417f8797b99860c19e9f7e8089a396e8
-    gait_p0_60_vy_m0_20_h_p0_05_fit.npz: 05a722d11e48bd6af19c27582d8f53fe00477ad921d44a5e75737d3f9a6ab513
+    gait_p0_60_vy_m0_20_h_p0_05.yaml: ad3fffe1681c92935711070f09d2e7adea151a385ce735eadd8702ecac6a601a
+    gait_p0_60_vy_m0_20_h_p0_05.npz: 8487445516c4d2f00fca2c218b920284921ef33a47d1d342f8a6851f1c23aa38
+    gait_p0_60_vy_m0_20_h_p0_05_fit.npz: 219f94304aff04178519160037c6306d0f39371ec1ba9a877fcd00ab47df900a
   fit_config:
     degree: 5
     num_samples: 101
@@ -2840,9 +2833,9 @@ entries:
     speed_mps: 0.6
     lateral_speed_mps: -0.2
     step_height_m: 0.05
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.8
-  problem_key: a9e92d774d32796b
+  problem_key: e473aacf514241c5
   stem: gait_p0_80_vy_m0_20_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -2850,15 +2843,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.80 m/s, vy -0.10 m/s, h +0.05 m
   cost:
-    total: 4479.6818414303325
-    torque: 4325.473980519124
-    posture: 154.2078609112083
-  solve_time_s: 3.480334371000936
-  iterations: 12
+    total: 4468.119711462297
+    torque: 4311.064511095545
+    posture: 157.05520036675318
+  solve_time_s: 3.7836109639974893
+  iterations: 14
   sha256:
-    gait_p0_80_vy_m0_20_h_p0_05.yaml: 053b5caa27781bb341e3b16d15de194b9c1f3635f93c9209885a5ff2f24f78f3
-    gait_p0_80_vy_m0_20_h_p0_05.npz: ec291284576456356f3067e66de49ab6ebb434eede479da910a14f7691cc2393
-    gait_p0_80_vy_m0_20_h_p0_05_fit.npz: 95ba2c11e1b0471589f8cc484e7bb6c5bf0271a04f60390e0bacb1070b1a0148
+    gait_p0_80_vy_m0_20_h_p0_05.yaml: 29b2d6ccf0b6f21bbb41fe9fab9ca6ed5607d2bc42b269a2d0534c36b6741b96
+    gait_p0_80_vy_m0_20_h_p0_05.npz: 8f2e9696c8978e7773fabf23042f6f487b50f61c99f17cbf6225b8362b4fb7b5
+    gait_p0_80_vy_m0_20_h_p0_05_fit.npz: 92c672aa0bc2a2eb107f47ceb324411ccffedfcd2d56c7ee8131e0cfc85d1154
   fit_config:
     degree: 5
     num_samples: 101
@@ -2866,9 +2859,9 @@ entries:
     speed_mps: 0.8
     lateral_speed_mps: -0.2
     step_height_m: 0.05
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 1.0
-  problem_key: 74eb27fee56a94d9
+  problem_key: 2f9ab97e23d10c0c
   stem: gait_p1_00_vy_m0_20_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -2876,15 +2869,15 @@ entries:
     Hessian)
   initial_guess: warm from +1.00 m/s, vy -0.10 m/s, h +0.05 m
   cost:
-    total: 4661.241077309326
-    torque: 4501.33393835324
-    posture: 159.90713895608607
-  solve_time_s: 5.007353665001574
-  iterations: 12
+    total: 4648.658129476741
+    torque: 4486.207473173834
+    posture: 162.4506563029074
+  solve_time_s: 4.316818692997913
+  iterations: 15
   sha256:
-    gait_p1_00_vy_m0_20_h_p0_05.yaml: 337acb4de758c2a71cb7e51cf8790dcbd854a0c0fc64d24fe6cc77c62c16c88a
-    gait_p1_00_vy_m0_20_h_p0_05.npz: 3f5a740d62b15a5457c035936e70e0dced8b1e268c21bb17726afde3d06d5574
-    gait_p1_00_vy_m0_20_h_p0_05_fit.npz: 13c028a561264d6e6d06a92ab0e17cb7497d467a726d08d6aa650e6ad67664e1
+    gait_p1_00_vy_m0_20_h_p0_05.yaml: cba1497f990fa6fa98d87dcedf103d5ef9bec3f8789f8d406a74670f50525438
+    gait_p1_00_vy_m0_20_h_p0_05.npz: 6043e616f5bfcfdcd0a8ad99c05f1a20903432a1893353ea5f93042949e8f983
+    gait_p1_00_vy_m0_20_h_p0_05_fit.npz: 789ccaafbf5c160701ff5f369746daab01781d9ad50003e7b7e0c2cd11f59fc4
   fit_config:
     degree: 5
     num_samples: 101
@@ -2892,9 +2885,9 @@ entries:
     speed_mps: 1.0
     lateral_speed_mps: -0.2
     step_height_m: 0.05
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: -1.0
-  problem_key: a79bfb91cb1334e4
+  problem_key: b2d8f8c1abac2c7f
   stem: gait_m1_00_vy_m0_20_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -2902,15 +2895,15 @@ entries:
     Hessian)
   initial_guess: warm from -1.00 m/s, vy -0.10 m/s, h +0.10 m
   cost:
-    total: 4940.706993955224
-    torque: 4792.397401930713
-    posture: 148.30959202450975
-  solve_time_s: 12.751217551995069
-  iterations: 17
+    total: 4924.765495077208
+    torque: 4775.6796433127465
+    posture: 149.085851764461
+  solve_time_s: 6.645091985999898
+  iterations: 13
   sha256:
-    gait_m1_00_vy_m0_20_h_p0_10.yaml: 35bcd96bfb4ac8a5a347cc1a3c3edfc0398051b18a57ec84c0c74da108910c23
-    gait_m1_00_vy_m0_20_h_p0_10.npz: e0a5dd8306b7b75ab1fee0f4c28705d360743f9825ef4a27261ac7f7463d3cf9
-    gait_m1_00_vy_m0_20_h_p0_10_fit.npz: fe213202caebf7450edde8bab7e2dda2c9349177c71b5608edd2fa2731c4cb9c
+    gait_m1_00_vy_m0_20_h_p0_10.yaml: 4b89b175c06df495edcae743093233a12e317e6a8714b469dba30a59946d7ef5
+    gait_m1_00_vy_m0_20_h_p0_10.npz: c8172778edf9398de3224b830fa296ff0b4b13a1e8c42ad718198f7f3681feb7
+    gait_m1_00_vy_m0_20_h_p0_10_fit.npz: 5a113f6522f061131d4cdf75541a1d915098e95e8ba0d345ec70588869fa9186
   fit_config:
     degree: 5
     num_samples: 101
@@ -2918,9 +2911,9 @@ entries:
     speed_mps: -1.0
     lateral_speed_mps: -0.2
     step_height_m: 0.1
-  worker: vm:29666
+  worker: vm:32423
 - speed_mps: -0.8
-  problem_key: be0809de713a6ba9
+  problem_key: 44dfd94f64e7f25e
   stem: gait_m0_80_vy_m0_20_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -2928,15 +2921,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.80 m/s, vy -0.10 m/s, h +0.10 m
   cost:
-    total: 4788.637752481951
-    torque: 4640.557024805983
-    posture: 148.0807276759678
-  solve_time_s: 21.17084342999442
-  iterations: 45
+    total: 4775.125760353221
+    torque: 4626.430596286125
+    posture: 148.69516406709633
+  solve_time_s: 5.58085176700115
+  iterations: 14
   sha256:
-    gait_m0_80_vy_m0_20_h_p0_10.yaml: 8a3e216338f7770c1c92d08f4b3b037c9adca887e552da05fbabe6a97f5d5699
-    gait_m0_80_vy_m0_20_h_p0_10.npz: 8fdd7a700ce757c530bacf6e9110635ebffb1703872ebdf86e240f348b212f36
-    gait_m0_80_vy_m0_20_h_p0_10_fit.npz: a4db8d03e755351f18535dad30ff41ca00000507dc6e831102ec5c43950d93de
+    gait_m0_80_vy_m0_20_h_p0_10.yaml: a7eefbb6e925c7b833ab547b23a31d15e0958eb4b1c7a9fd400cce0b70cd8794
+    gait_m0_80_vy_m0_20_h_p0_10.npz: 5232f9c66a16c37f67d20fdffa00925ad7dc97605a9ffbe1411b9d00fecf2a41
+    gait_m0_80_vy_m0_20_h_p0_10_fit.npz: df72ef09c7941a13102e14e10b4bf8ad00e8b73043267a7fdefe77a7713bbe17
   fit_config:
     degree: 5
     num_samples: 101
@@ -2944,25 +2937,25 @@ entries:
     speed_mps: -0.8
     lateral_speed_mps: -0.2
     step_height_m: 0.1
-  worker: vm:29666
+  worker: vm:32423
 - speed_mps: -0.6
-  problem_key: 0e2d7dd55ad01f84
+  problem_key: c77e08732e3a4d50
   stem: gait_m0_60_vy_m0_20_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
     the convergence tolerances (can be specified by options). (IPOPT status 0, exact
     Hessian)
-  initial_guess: warm from -0.60 m/s, vy -0.10 m/s, h +0.10 m; pair re-solved
+  initial_guess: warm from -0.60 m/s, vy -0.10 m/s, h +0.10 m
   cost:
-    total: 4682.485004467768
-    torque: 4538.664236216835
-    posture: 143.8207682509334
-  solve_time_s: 3.522247804001381
-  iterations: 1
+    total: 4668.9520866777
+    torque: 4522.65911066234
+    posture: 146.29297601535998
+  solve_time_s: 6.0778871630027425
+  iterations: 15
   sha256:
-    gait_m0_60_vy_m0_20_h_p0_10.yaml: ad67053d5ac2de06dbdcbe54b49b0dcbd5b74ec4973fbdd1791ddea3f31eb766
-    gait_m0_60_vy_m0_20_h_p0_10.npz: 6a2757fbb1960485e1cefdc3d4d999895b757b2cdb61d9c4a36600f6ef6b3f09
-    gait_m0_60_vy_m0_20_h_p0_10_fit.npz: 3ca2d4aca8c79b0b4ee29a9c032b5c72fbac255b4c1926e94b80be9f3b1eedbe
+    gait_m0_60_vy_m0_20_h_p0_10.yaml: 6db7f36d00f93c0caf07189af838c382afbcecd27f71d7921d96ca7dfc8ceb03
+    gait_m0_60_vy_m0_20_h_p0_10.npz: ebe606109878f889ef92c9e0b441bb72a695965248fdd091fd9ee60a69d6b594
+    gait_m0_60_vy_m0_20_h_p0_10_fit.npz: 29f4836e620ba46a6e49ace69073a18280622b353702b332c5ab25d32b6f755a
   fit_config:
     degree: 5
     num_samples: 101
@@ -2970,9 +2963,9 @@ entries:
     speed_mps: -0.6
     lateral_speed_mps: -0.2
     step_height_m: 0.1
-  worker: vm:9489
+  worker: vm:32423
 - speed_mps: -0.4
-  problem_key: a53968b8f80f94b9
+  problem_key: ab78e24a99423945
   stem: gait_m0_40_vy_m0_20_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -2980,15 +2973,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.40 m/s, vy -0.10 m/s, h +0.10 m
   cost:
-    total: 4640.128739146328
-    torque: 4537.505575878722
-    posture: 102.62316326760597
-  solve_time_s: 31.916753104000236
-  iterations: 36
+    total: 4624.301860258313
+    torque: 4520.820859109241
+    posture: 103.4810011490734
+  solve_time_s: 8.592907564001507
+  iterations: 15
   sha256:
-    gait_m0_40_vy_m0_20_h_p0_10.yaml: 7fe023a22011865fa3d4d8bdaac5c8c73e1a90e8c674dc3a26e8f4f0226f435b
-    gait_m0_40_vy_m0_20_h_p0_10.npz: 76770ecc78c0b5ae306e0244e8d8523099e4b02256afbfdabbd71f40381ec343
-    gait_m0_40_vy_m0_20_h_p0_10_fit.npz: b799673003aeb36a012d1ce3ee099b9e840c0f00b45f51fef7a12991ac0a609a
+    gait_m0_40_vy_m0_20_h_p0_10.yaml: e390122a953d44d01ec50d6520858c68466a17e280a5b04ec0d0920d864abf28
+    gait_m0_40_vy_m0_20_h_p0_10.npz: 76312cc492d224509f812d296ad8a823e8c26b43a4bb6b0ddd584b6521499051
+    gait_m0_40_vy_m0_20_h_p0_10_fit.npz: b42ca455911d212ecdd6d13f67eae36925cefbfbbc05cb2a615c4008952a8d6f
   fit_config:
     degree: 5
     num_samples: 101
@@ -2996,9 +2989,9 @@ entries:
     speed_mps: -0.4
     lateral_speed_mps: -0.2
     step_height_m: 0.1
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: -0.2
-  problem_key: 2cc6b60258bd0035
+  problem_key: 3ce9fca7909a0aa5
   stem: gait_m0_20_vy_m0_20_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -3006,15 +2999,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.20 m/s, vy -0.10 m/s, h +0.10 m
   cost:
-    total: 4686.823544116285
-    torque: 4602.130726125393
-    posture: 84.69281799089296
-  solve_time_s: 6.1379095330048585
-  iterations: 9
+    total: 4674.01892944405
+    torque: 4588.9518146980845
+    posture: 85.06711474596536
+  solve_time_s: 4.660823539001285
+  iterations: 10
   sha256:
-    gait_m0_20_vy_m0_20_h_p0_10.yaml: 65ded214217445e410acf86c67293a68608fb64d950751f65fe8bb8a84ba8407
-    gait_m0_20_vy_m0_20_h_p0_10.npz: c1bda2d1ca114d88edf5d8e1e6dc2c72315619d3773e4ecca8fcfd7a3f37b427
-    gait_m0_20_vy_m0_20_h_p0_10_fit.npz: ebb505ac8f9b967d049d8fea20cad12f659ee38fd3b40c9dce881390bb7962d1
+    gait_m0_20_vy_m0_20_h_p0_10.yaml: 0224d1142fb9c12b625e645d0902ae783268802cb02c7dbccbffe21ea562dbb7
+    gait_m0_20_vy_m0_20_h_p0_10.npz: 9ada180109030e8743a19d83d1140d15475664f7ee7cfc870e0c2314bf0208c0
+    gait_m0_20_vy_m0_20_h_p0_10_fit.npz: 5746e87cae17ded1255fadab3a620cc71faf6670054fa5b4df7ecddec85f6968
   fit_config:
     degree: 5
     num_samples: 101
@@ -3022,9 +3015,9 @@ entries:
     speed_mps: -0.2
     lateral_speed_mps: -0.2
     step_height_m: 0.1
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.0
-  problem_key: fac1c972e5286387
+  problem_key: a1fcc684e5d3b157
   stem: gait_p0_00_vy_m0_20_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -3032,15 +3025,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.00 m/s, vy -0.10 m/s, h +0.10 m
   cost:
-    total: 4717.622816512666
-    torque: 4632.23805837795
-    posture: 85.38475813471563
-  solve_time_s: 2.5022377139976015
-  iterations: 9
+    total: 4704.4152593919225
+    torque: 4618.769872451814
+    posture: 85.6453869401092
+  solve_time_s: 4.310740262000763
+  iterations: 12
   sha256:
-    gait_p0_00_vy_m0_20_h_p0_10.yaml: 939aaa3f72de501ffeec46411bd7a79df8929a73c586c6bc3e0435a63c946df8
-    gait_p0_00_vy_m0_20_h_p0_10.npz: 9568c28fc16146575fa9579642c9b83b821d932db95e33a87d8783672c22eb08
-    gait_p0_00_vy_m0_20_h_p0_10_fit.npz: efe8c6791e65e1fdcb378bcf9e18ff2a30104d51d589c09af1f5e09980cbf2fc
+    gait_p0_00_vy_m0_20_h_p0_10.yaml: 12a9b8568989d988a805251364852570b8f93333beaf18200c8d820ae656839c
+    gait_p0_00_vy_m0_20_h_p0_10.npz: 66d428b6e914cd42db567aa66023f7b0bdd52756bb2409adaf990b24669fdd74
+    gait_p0_00_vy_m0_20_h_p0_10_fit.npz: 7ad7aacb48f493319939673c03f3440502f3b71e3cfc04431b320764e57495f2
   fit_config:
     degree: 5
     num_samples: 101
@@ -3048,9 +3041,9 @@ entries:
     speed_mps: 0.0
     lateral_speed_mps: -0.2
     step_height_m: 0.1
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.2
-  problem_key: 4a9531de314a274f
+  problem_key: 6cd0ede632b03bf7
   stem: gait_p0_20_vy_m0_20_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -3058,15 +3051,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.20 m/s, vy -0.10 m/s, h +0.10 m
   cost:
-    total: 4718.190540651358
-    torque: 4632.05170041217
-    posture: 86.13884023918699
-  solve_time_s: 3.662347151002905
-  iterations: 7
+    total: 4704.260440653722
+    torque: 4617.549073113641
+    posture: 86.71136754008151
+  solve_time_s: 3.61155070199311
+  iterations: 10
   sha256:
-    gait_p0_20_vy_m0_20_h_p0_10.yaml: 445b5aa762d6d502d70b1247a5602d95e5987d51198544b62ca5c8840129b349
-    gait_p0_20_vy_m0_20_h_p0_10.npz: 23bcd45439afcf83ef037ead61afba67647d9eb9874feca02e52f3ebb9e01f45
-    gait_p0_20_vy_m0_20_h_p0_10_fit.npz: 0bb499c4494a6559f9e855626b48981c7c57bc14da126da12f617bf8de5d2772
+    gait_p0_20_vy_m0_20_h_p0_10.yaml: 66ae789b05017453bda7c9ade3a2c955d1264d76e7af2b19d06887cc246ce84a
+    gait_p0_20_vy_m0_20_h_p0_10.npz: 33dca045a637266fa5e32b7422ff3a13dc1ad022c1decbe027cd39404de7d27a
+    gait_p0_20_vy_m0_20_h_p0_10_fit.npz: 3fde84ab133e2f05483826891becbff445b8462897b8deda46b6a21f30dc914f
   fit_config:
     degree: 5
     num_samples: 101
@@ -3074,9 +3067,9 @@ entries:
     speed_mps: 0.2
     lateral_speed_mps: -0.2
     step_height_m: 0.1
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.4
-  problem_key: 429daf38ed0ac79e
+  problem_key: 70572ac7effd22d0
   stem: gait_p0_40_vy_m0_20_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -3084,15 +3077,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.40 m/s, vy -0.10 m/s, h +0.10 m
   cost:
-    total: 4698.857817239557
-    torque: 4593.12693605962
-    posture: 105.73088117993755
-  solve_time_s: 7.23352736599918
-  iterations: 11
+    total: 4683.44826574378
+    torque: 4575.5480681075405
+    posture: 107.90019763624073
+  solve_time_s: 3.7288304179965053
+  iterations: 16
   sha256:
-    gait_p0_40_vy_m0_20_h_p0_10.yaml: fe2852afa910b95843aca4026e288cb4c5468de29a4ea0bf69c8848d1a71148c
-    gait_p0_40_vy_m0_20_h_p0_10.npz: 86e310dcd12f0b00df032d1d66b62851ca11611b762346523977771cc4c86aaf
-    gait_p0_40_vy_m0_20_h_p0_10_fit.npz: a4e249d33f0acc7c410663e43764cd18db0cd5b43ad759440118c82fde5f03cd
+    gait_p0_40_vy_m0_20_h_p0_10.yaml: 22508c7e470312b6d19192187a56261dada59b4e898474913b32ca3d40723709
+    gait_p0_40_vy_m0_20_h_p0_10.npz: 19ffaa0d8be2e9c8e29013d83061532a3bed0916fedd907baf1e710affa8c2f5
+    gait_p0_40_vy_m0_20_h_p0_10_fit.npz: c592704bda3a7df710151dba55f07bf11b0628cd4facf321a8089f521a0ac5ff
   fit_config:
     degree: 5
     num_samples: 101
@@ -3100,9 +3093,9 @@ entries:
     speed_mps: 0.4
     lateral_speed_mps: -0.2
     step_height_m: 0.1
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.6
-  problem_key: cf0e5900588927a1
+  problem_key: bcb9ecd9ef565275
   stem: gait_p0_60_vy_m0_20_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -3110,15 +3103,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.60 m/s, vy -0.10 m/s, h +0.10 m
   cost:
-    total: 4773.962261551585
-    torque: 4624.439407828093
-    posture: 149.52285372349124
-  solve_time_s: 7.409345970998402
-  iterations: 10
+    total: 4758.12393570175
+    torque: 4603.224615153372
+    posture: 154.89932054837823
+  solve_time_s: 5.4178712150023784
+  iterations: 20
   sha256:
-    gait_p0_60_vy_m0_20_h_p0_10.yaml: 466ae1c3d8afe87b74b0f6f6338477591b097f7d66d89d84c08ae25a49d0120f
-    gait_p0_60_vy_m0_20_h_p0_10.npz: 804d99fa5156f3738100efc98a4ae3d26c8ef9d8f2c7837baff896f062186ee7
-    gait_p0_60_vy_m0_20_h_p0_10_fit.npz: 1e26e89aa045d78a414d4bc5124e373724eca828044572463e3894d0f86f5640
+    gait_p0_60_vy_m0_20_h_p0_10.yaml: 74e05422b760ba9c81994eb48cdae416b9cd931e703eb6bcd218e0ff706fc270
+    gait_p0_60_vy_m0_20_h_p0_10.npz: 7ce18f56b141248e11d18d9c4081bda5e18ff4d15debe63dda42a6c30cdfd791
+    gait_p0_60_vy_m0_20_h_p0_10_fit.npz: 37315b0abafd332d637cf32c4cefdef7ab994e810145bde7056c1f678ef8b0d8
   fit_config:
     degree: 5
     num_samples: 101
@@ -3126,9 +3119,9 @@ entries:
     speed_mps: 0.6
     lateral_speed_mps: -0.2
     step_height_m: 0.1
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.8
-  problem_key: c777e54ccbfea0dc
+  problem_key: e0259b1b9e8cbd68
   stem: gait_p0_80_vy_m0_20_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -3136,15 +3129,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.80 m/s, vy -0.10 m/s, h +0.10 m
   cost:
-    total: 4912.1563396800575
-    torque: 4751.676121974465
-    posture: 160.4802177055924
-  solve_time_s: 3.2682659850033815
-  iterations: 13
+    total: 4896.032396079017
+    torque: 4731.600912281965
+    posture: 164.43148379705235
+  solve_time_s: 8.261836136000056
+  iterations: 31
   sha256:
-    gait_p0_80_vy_m0_20_h_p0_10.yaml: cf4e55ed43f937e5b9564a641ed32557cac18f28f000c1a13afe372935d9f0ca
-    gait_p0_80_vy_m0_20_h_p0_10.npz: defaf33535187c79331b75ddbb0ecc6e7c55d39302fadabcfd899533e7de1df4
-    gait_p0_80_vy_m0_20_h_p0_10_fit.npz: 23b93457de6eff2adbbc61b6cb0ec0671d9f3256bc527cfd9cc917d26dd11c6c
+    gait_p0_80_vy_m0_20_h_p0_10.yaml: dcdbe32877bac092326196bed666070b3b8600ca61a5a35b6d1ba972d9ec8241
+    gait_p0_80_vy_m0_20_h_p0_10.npz: bcbe894cb18fff0277e33f14fb8d261f5e13925baee95a6c62d3e0bd9ac6b677
+    gait_p0_80_vy_m0_20_h_p0_10_fit.npz: 0821c21df60568f6c8088a50d35b9e76b8a9021267b0dd471bbd808f53163e15
   fit_config:
     degree: 5
     num_samples: 101
@@ -3152,9 +3145,9 @@ entries:
     speed_mps: 0.8
     lateral_speed_mps: -0.2
     step_height_m: 0.1
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 1.0
-  problem_key: d75d4d7be61f248f
+  problem_key: c513c79712f33bb5
   stem: gait_p1_00_vy_m0_20_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -3162,15 +3155,15 @@ entries:
     Hessian)
   initial_guess: warm from +1.00 m/s, vy -0.10 m/s, h +0.10 m
   cost:
-    total: 5091.579198371055
-    torque: 4923.638241208417
-    posture: 167.94095716263806
-  solve_time_s: 7.889893403000315
-  iterations: 13
+    total: 5074.086285892035
+    torque: 4903.427165994781
+    posture: 170.65911989725402
+  solve_time_s: 3.7601400619969354
+  iterations: 14
   sha256:
-    gait_p1_00_vy_m0_20_h_p0_10.yaml: 85717a518c06a0d70dd891d4a2c844d7e1d112538d813620abf5240ab5b7a287
-    gait_p1_00_vy_m0_20_h_p0_10.npz: 226f3f7a95812394bc7368df1c1fb96c70fa48dea4f4a48ed6a77e97ceffe190
-    gait_p1_00_vy_m0_20_h_p0_10_fit.npz: 6c087fbbdcc776806441ca967227d6f2ad3fbe1310150a5b7e17e6c4f213c6cd
+    gait_p1_00_vy_m0_20_h_p0_10.yaml: 6731cc7ff2f0d4df7e8b10a99804f70b6ae10fc9bc37a1161a4ce7da32fc4624
+    gait_p1_00_vy_m0_20_h_p0_10.npz: 51fa2962dd0e813fe910651ac5acd8fda2bdc6dfca10c1ce3298af699f5f92d5
+    gait_p1_00_vy_m0_20_h_p0_10_fit.npz: fbb9790dfa05c57d78e37246f0c83b1a4c4f3048ebbfb4f8411a2ee99888fa0b
   fit_config:
     degree: 5
     num_samples: 101
@@ -3178,9 +3171,9 @@ entries:
     speed_mps: 1.0
     lateral_speed_mps: -0.2
     step_height_m: 0.1
-  worker: vm:2241
+  worker: vm:32426
 - speed_mps: -1.0
-  problem_key: cd5c272b1a56a106
+  problem_key: dde15b6dda501418
   stem: gait_m1_00_vy_m0_10_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -3188,15 +3181,15 @@ entries:
     Hessian)
   initial_guess: warm from -1.00 m/s, h -0.10 m
   cost:
-    total: 4542.106966176863
-    torque: 4393.124502327817
-    posture: 148.98246384904655
-  solve_time_s: 21.50761652700021
-  iterations: 20
+    total: 4533.35477631688
+    torque: 4383.3421242932045
+    posture: 150.01265202367523
+  solve_time_s: 3.19400209000014
+  iterations: 13
   sha256:
-    gait_m1_00_vy_m0_10_h_m0_10.yaml: 7936d603c9bea0c0e1139540af271b73eb1750e5e20a57fdb914e0b5ba824653
-    gait_m1_00_vy_m0_10_h_m0_10.npz: b598df8a1d8ca40dda8d2cc81ceed9f687641be453c39e2299b22ee6c131015e
-    gait_m1_00_vy_m0_10_h_m0_10_fit.npz: a729783a3a2f5621df920cd73b54b0f0f26a25eae123fa97941bfea26f44ab98
+    gait_m1_00_vy_m0_10_h_m0_10.yaml: 3a37fdcc18a03ab35a992c9cf11404cb65a8f711c0bb59a12052cc3b5163a4f8
+    gait_m1_00_vy_m0_10_h_m0_10.npz: 5a0d7573bd37ea6ee0ace31cac16cdbb2b1af93eb150d83fc340ee3e0a73009f
+    gait_m1_00_vy_m0_10_h_m0_10_fit.npz: 2e8f03838f20c55f0f624b099c862e3287feafc5216071b1a536262c5712551e
   fit_config:
     degree: 5
     num_samples: 101
@@ -3204,9 +3197,9 @@ entries:
     speed_mps: -1.0
     lateral_speed_mps: -0.1
     step_height_m: -0.1
-  worker: vm:29666
+  worker: vm:32423
 - speed_mps: -0.8
-  problem_key: fc174feaf4e299af
+  problem_key: b98de180f563b168
   stem: gait_m0_80_vy_m0_10_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -3214,15 +3207,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.80 m/s, h -0.10 m
   cost:
-    total: 4402.136325442712
-    torque: 4255.8895148361
-    posture: 146.24681060661254
-  solve_time_s: 12.783518392003316
-  iterations: 11
+    total: 4395.670521278327
+    torque: 4248.447093287206
+    posture: 147.2234279911212
+  solve_time_s: 9.124823910999112
+  iterations: 12
   sha256:
-    gait_m0_80_vy_m0_10_h_m0_10.yaml: 9b6c7ed578b4c2b92cda49fa6243c08f594d5a730b51910de32ba997b82639dd
-    gait_m0_80_vy_m0_10_h_m0_10.npz: 1d520899d813f0bf399f8b11d553c5313d7dc25a374c36f1a3ff340b0c4f47d2
-    gait_m0_80_vy_m0_10_h_m0_10_fit.npz: 0fde5d1449eecc53259c8425f549c67e984427abd1ec2f3fad4dc9ffbe0d0835
+    gait_m0_80_vy_m0_10_h_m0_10.yaml: 8cf1d76d3518b966339f9a47951e761531b71c17b64e726135e40e03843cfb9b
+    gait_m0_80_vy_m0_10_h_m0_10.npz: 3f40fdf3978dc8c23fa1450bdc75d4fc7d5b7a8c1a005bfa5cd4f6997033bb3d
+    gait_m0_80_vy_m0_10_h_m0_10_fit.npz: 8dc5d0e54caa8963b2d28fac5f5a1ea6c692e11f95b74d3b142517bb79b398bf
   fit_config:
     degree: 5
     num_samples: 101
@@ -3230,9 +3223,9 @@ entries:
     speed_mps: -0.8
     lateral_speed_mps: -0.1
     step_height_m: -0.1
-  worker: vm:29666
+  worker: vm:32423
 - speed_mps: -0.6
-  problem_key: c23daf9ef25c0d07
+  problem_key: 0bbd58599c692dac
   stem: gait_m0_60_vy_m0_10_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -3240,15 +3233,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.60 m/s, h -0.10 m
   cost:
-    total: 4310.960372779042
-    torque: 4167.862358303244
-    posture: 143.09801447579736
-  solve_time_s: 7.54916403000243
-  iterations: 12
+    total: 4305.322931151757
+    torque: 4161.442548806991
+    posture: 143.88038234476682
+  solve_time_s: 3.5902448010019725
+  iterations: 14
   sha256:
-    gait_m0_60_vy_m0_10_h_m0_10.yaml: f5ab88d7d4689fc7a22b9ba4cee0fc7f34384b720cd4865997918675285103d1
-    gait_m0_60_vy_m0_10_h_m0_10.npz: c872f4cd333ef43d9a8bb7d777fce128fd3d7c87c73c3cf152bec51018e7a364
-    gait_m0_60_vy_m0_10_h_m0_10_fit.npz: c09ce38f7837a14e8deecb81a0ada1e50a7123abb8d67a5d461763ad129ef58c
+    gait_m0_60_vy_m0_10_h_m0_10.yaml: c5dea7a0824c99a79fd5261c320878b49f70a1c0f41fe6ad5afe7d1feac59f21
+    gait_m0_60_vy_m0_10_h_m0_10.npz: e182850aeadea3009712305fb31f019eedf64a46d47989bc3ca0e33a713b950f
+    gait_m0_60_vy_m0_10_h_m0_10_fit.npz: ea3a5f4bbd836eb99dd720c7e3642d0bee29fd3c3952fb4670449ebe292fa452
   fit_config:
     degree: 5
     num_samples: 101
@@ -3256,9 +3249,9 @@ entries:
     speed_mps: -0.6
     lateral_speed_mps: -0.1
     step_height_m: -0.1
-  worker: vm:29666
+  worker: vm:32423
 - speed_mps: -0.4
-  problem_key: 52f49666b8a9947d
+  problem_key: b01fe1cacc271e18
   stem: gait_m0_40_vy_m0_10_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -3266,15 +3259,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.40 m/s, h -0.10 m
   cost:
-    total: 4264.947886697416
-    torque: 4149.138047405883
-    posture: 115.80983929153258
-  solve_time_s: 8.254768280996359
-  iterations: 18
+    total: 4258.3167140339665
+    torque: 4141.114654920035
+    posture: 117.20205911393099
+  solve_time_s: 4.917230118000589
+  iterations: 17
   sha256:
-    gait_m0_40_vy_m0_10_h_m0_10.yaml: eaa121a82462972b8e4db3a18d384ac01249ac560f535adee3a95d545fe5c22d
-    gait_m0_40_vy_m0_10_h_m0_10.npz: 12f5c3b2e91f60cfc1d4dd5903f462e1f32482cddc1027e8d189ad2d295f0cdb
-    gait_m0_40_vy_m0_10_h_m0_10_fit.npz: a19c370e6f841685b224465819772d7a43c4f9e7b831935261428ed23066980c
+    gait_m0_40_vy_m0_10_h_m0_10.yaml: 5b2561b3168c0035faafb57aedc44adf080c3072118b6edc4d7f61793f71df26
+    gait_m0_40_vy_m0_10_h_m0_10.npz: 6418d529f960a17863d8efa45167b5355133796688fd5f22286fd0ead2e55d1c
+    gait_m0_40_vy_m0_10_h_m0_10_fit.npz: bb8adeb260d86cf51e35fdb05e56f852531f1986fb1c013ec6a44d7fa9ea9d6c
   fit_config:
     degree: 5
     num_samples: 101
@@ -3282,9 +3275,9 @@ entries:
     speed_mps: -0.4
     lateral_speed_mps: -0.1
     step_height_m: -0.1
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: -0.2
-  problem_key: ba4d678872707016
+  problem_key: d18423c01305f7c3
   stem: gait_m0_20_vy_m0_10_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -3292,15 +3285,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.20 m/s, h -0.10 m
   cost:
-    total: 4304.063267936517
-    torque: 4226.369605374168
-    posture: 77.69366256234937
-  solve_time_s: 9.929029058999731
-  iterations: 10
+    total: 4298.309821680168
+    torque: 4219.947030051146
+    posture: 78.36279162902176
+  solve_time_s: 6.029750157998933
+  iterations: 14
   sha256:
-    gait_m0_20_vy_m0_10_h_m0_10.yaml: d40bd8864808b76a229f661e6570aacbd720e3da729783627c5efee6fe3a390d
-    gait_m0_20_vy_m0_10_h_m0_10.npz: 2b3203ef1eb43fa77988fd4e85095a006eeec0ffc884a05bdef89f157d83359d
-    gait_m0_20_vy_m0_10_h_m0_10_fit.npz: 3db611021eb5b13d339c44c3908709de90db64b0d7277efe3c0b4a7fda831949
+    gait_m0_20_vy_m0_10_h_m0_10.yaml: e76717681adf6bb493cddf791d44d9b943914ebd9d993576498c2e82142e9609
+    gait_m0_20_vy_m0_10_h_m0_10.npz: 780e7bee81c1323a8c89980bb43e77b6b38c9889fb75423363942d03c35f63b1
+    gait_m0_20_vy_m0_10_h_m0_10_fit.npz: ed607e77e42232885bec018eb0059c72b70b18e1b6534beafc11d35d14895b2d
   fit_config:
     degree: 5
     num_samples: 101
@@ -3308,9 +3301,9 @@ entries:
     speed_mps: -0.2
     lateral_speed_mps: -0.1
     step_height_m: -0.1
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.0
-  problem_key: ca5b05806825fc63
+  problem_key: 5c93d7302d4873c4
   stem: gait_p0_00_vy_m0_10_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -3318,15 +3311,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.00 m/s, h -0.10 m
   cost:
-    total: 4341.435473476016
-    torque: 4268.608907413366
-    posture: 72.82656606264982
-  solve_time_s: 17.549049516004743
-  iterations: 18
+    total: 4335.254870968201
+    torque: 4261.7779998384285
+    posture: 73.47687112977272
+  solve_time_s: 6.349400937004248
+  iterations: 13
   sha256:
-    gait_p0_00_vy_m0_10_h_m0_10.yaml: 302ce9a729dd8fbd36b5572dbd3a352ede439adad92ee9c21c1b0c7ec57c7709
-    gait_p0_00_vy_m0_10_h_m0_10.npz: 4ed5583da9a16eca8abca4e0302b05289c66f5eb4faf3735f4bff58b94db17bb
-    gait_p0_00_vy_m0_10_h_m0_10_fit.npz: 0e3eb487e5b7fe79cbea680147fa20895fd31bb3e439a5c2bc27bd0b3fe17fcd
+    gait_p0_00_vy_m0_10_h_m0_10.yaml: 8c28e9c8289845abae63d4ac2582c7e71cdef0b57e87043fc262830339ec7c11
+    gait_p0_00_vy_m0_10_h_m0_10.npz: ab9b472c4064b6a5aece1e2b9b2d1ee9255a1369de61a20b3a35d333c6a09af4
+    gait_p0_00_vy_m0_10_h_m0_10_fit.npz: bb8fe90e6d34e2300452bf81cb8cce8d76513850cb218df2d74625d86b0a778b
   fit_config:
     degree: 5
     num_samples: 101
@@ -3334,9 +3327,9 @@ entries:
     speed_mps: 0.0
     lateral_speed_mps: -0.1
     step_height_m: -0.1
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.2
-  problem_key: 68b80e5e1efeecb1
+  problem_key: adc355015cd7fea0
   stem: gait_p0_20_vy_m0_10_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -3344,15 +3337,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.20 m/s, h -0.10 m
   cost:
-    total: 4360.191742873575
-    torque: 4282.200967378503
-    posture: 77.99077549507251
-  solve_time_s: 2.683501179999439
-  iterations: 11
+    total: 4353.436923070426
+    torque: 4274.292025114601
+    posture: 79.1448979558257
+  solve_time_s: 3.7282158360030735
+  iterations: 15
   sha256:
-    gait_p0_20_vy_m0_10_h_m0_10.yaml: a0fa63bfad83315205efe3446f779ba68b94c4a1a45f7192974fc622a3f30a2a
-    gait_p0_20_vy_m0_10_h_m0_10.npz: c3caf642e49cf829295609e4d3570305615c6fa18a8817a1961d6e7dd38bdf58
-    gait_p0_20_vy_m0_10_h_m0_10_fit.npz: fc07329a3c4f0175085f860f6eb86af3a435ecb86e7c6d8a44886dd5e56d642f
+    gait_p0_20_vy_m0_10_h_m0_10.yaml: 2521e8cb26fec9ae453d2dd6530446519a0eaf79c27fbc4e8372f56388f9d23e
+    gait_p0_20_vy_m0_10_h_m0_10.npz: 09767f6f3a590934fffc5d20dee7019a6272765845271dff1e45a598188383de
+    gait_p0_20_vy_m0_10_h_m0_10_fit.npz: 8930353ea389fbc603e82224470ea76c23ef871bfaf4cc1b435277df8c0cb7ca
   fit_config:
     degree: 5
     num_samples: 101
@@ -3360,9 +3353,9 @@ entries:
     speed_mps: 0.2
     lateral_speed_mps: -0.1
     step_height_m: -0.1
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.4
-  problem_key: 4ecff471691a9118
+  problem_key: abb0da8a0559a835
   stem: gait_p0_40_vy_m0_10_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -3370,15 +3363,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.40 m/s, h -0.10 m
   cost:
-    total: 4376.696783922893
-    torque: 4262.104717071996
-    posture: 114.59206685089706
-  solve_time_s: 8.2259181279951
-  iterations: 13
+    total: 4369.18002756685
+    torque: 4251.96957190533
+    posture: 117.21045566152068
+  solve_time_s: 5.203098763995513
+  iterations: 18
   sha256:
-    gait_p0_40_vy_m0_10_h_m0_10.yaml: 0f6765dd5a097d5cfcba10f06f7d63a47a7951e32455d0ab6e082bae935b6e49
-    gait_p0_40_vy_m0_10_h_m0_10.npz: f1b67edf8f7e931a2d39791c03eef04205927910309b971a935c07126e49c730
-    gait_p0_40_vy_m0_10_h_m0_10_fit.npz: c8c7109969bb05660dda22f32f9bdc294abf6234fc8d47c0264b0733dc217ceb
+    gait_p0_40_vy_m0_10_h_m0_10.yaml: 1eb1057115c17eafbf717bb36b33324484adeec10b2bc2a219c12c1d7f90020a
+    gait_p0_40_vy_m0_10_h_m0_10.npz: e30c5d8ea2ef833f3287938276cf2a959972383a103f3e4fe5652110f9bd11ac
+    gait_p0_40_vy_m0_10_h_m0_10_fit.npz: 709b98523fb7311bdb7436c79de3eced3b4389305c483a4f9a710f28fd0c8b5f
   fit_config:
     degree: 5
     num_samples: 101
@@ -3386,9 +3379,9 @@ entries:
     speed_mps: 0.4
     lateral_speed_mps: -0.1
     step_height_m: -0.1
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.6
-  problem_key: f83d7cbcb6fd3d01
+  problem_key: a5b06c1f860a539d
   stem: gait_p0_60_vy_m0_10_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -3396,15 +3389,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.60 m/s, h -0.10 m
   cost:
-    total: 4477.3711773527475
-    torque: 4339.8193409726055
-    posture: 137.55183638014213
-  solve_time_s: 10.342254036993836
-  iterations: 11
+    total: 4469.716959929612
+    torque: 4329.174256482287
+    posture: 140.5427034473255
+  solve_time_s: 4.382424510993587
+  iterations: 17
   sha256:
-    gait_p0_60_vy_m0_10_h_m0_10.yaml: 5c5d8687d43ed41740a9bc46947e84dbfd9cdb3b6f3766253b56c0fb5e313535
-    gait_p0_60_vy_m0_10_h_m0_10.npz: b26c1b84d8fead5805bc6ec40dd939cc057d6a004330c24009a57881c3b5b20d
-    gait_p0_60_vy_m0_10_h_m0_10_fit.npz: fd33c93a697e534f1a92ff7c04977e77fcef5502e7e7ae6ddb7addaf45f8994a
+    gait_p0_60_vy_m0_10_h_m0_10.yaml: 914661e0a586150b07369703b6b2f61bd28917e3a24e04722010fbaa4527ef9e
+    gait_p0_60_vy_m0_10_h_m0_10.npz: e2c45a8dec7088cd50fed7a2865118a6bc0ff71f6d8e336a712f3eab86951138
+    gait_p0_60_vy_m0_10_h_m0_10_fit.npz: c57ffbbfc7913d8353f6f0a92133eddd44d9b7ce02a4b2aa67351928488da497
   fit_config:
     degree: 5
     num_samples: 101
@@ -3412,9 +3405,9 @@ entries:
     speed_mps: 0.6
     lateral_speed_mps: -0.1
     step_height_m: -0.1
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.8
-  problem_key: 96b567010158800b
+  problem_key: 94ab10cef575ba06
   stem: gait_p0_80_vy_m0_10_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -3422,15 +3415,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.80 m/s, h -0.10 m
   cost:
-    total: 4615.82916428037
-    torque: 4475.742746933825
-    posture: 140.08641734654407
-  solve_time_s: 7.317754580995825
-  iterations: 10
+    total: 4607.1119831768665
+    torque: 4464.329764477172
+    posture: 142.78221869969482
+  solve_time_s: 3.0541031999964616
+  iterations: 12
   sha256:
-    gait_p0_80_vy_m0_10_h_m0_10.yaml: d0897c25e4f0c7cb95bf4d00552d14403ba5e4871d37ebf8a63e7781d455c3ba
-    gait_p0_80_vy_m0_10_h_m0_10.npz: 14e101853ce7bce68db14540e309c10cfb4f1575f7d13d8e4f35c5cfda219d59
-    gait_p0_80_vy_m0_10_h_m0_10_fit.npz: ecbe918c5e8029c0df3db56f1a80a95c23f0f20ebb0cf549226fcfd50fc5d727
+    gait_p0_80_vy_m0_10_h_m0_10.yaml: ac40647b9975d988fbc1b278f8bb36886b68251a596b8e142fa05d96b692c828
+    gait_p0_80_vy_m0_10_h_m0_10.npz: 4d5aa225de1df68ef7831fd678a72481e716ae15c55a75d4d16ecdc0f042a11b
+    gait_p0_80_vy_m0_10_h_m0_10_fit.npz: db881756e7862186dff70c73159392664030806a14c94295899bcf5fa47377f8
   fit_config:
     degree: 5
     num_samples: 101
@@ -3438,9 +3431,9 @@ entries:
     speed_mps: 0.8
     lateral_speed_mps: -0.1
     step_height_m: -0.1
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 1.0
-  problem_key: 9103c8a4b456a18f
+  problem_key: f1481bf0891991c0
   stem: gait_p1_00_vy_m0_10_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -3448,15 +3441,15 @@ entries:
     Hessian)
   initial_guess: warm from +1.00 m/s, h -0.10 m
   cost:
-    total: 4784.47164910969
-    torque: 4642.7851154675955
-    posture: 141.68653364209325
-  solve_time_s: 9.656340304005425
-  iterations: 10
+    total: 4774.17330512674
+    torque: 4629.907614069722
+    posture: 144.26569105701844
+  solve_time_s: 3.0912714910009527
+  iterations: 13
   sha256:
-    gait_p1_00_vy_m0_10_h_m0_10.yaml: 987f34efec9c0c1de5461d9236675147df6a66d1d97cec7417e0654c4a99a691
-    gait_p1_00_vy_m0_10_h_m0_10.npz: 4f45341fc67de97c7ef1aa22c6b6f3152026595275feeaec2e4b3ff5f28e258f
-    gait_p1_00_vy_m0_10_h_m0_10_fit.npz: 8a7222e8e922061c076ed83ec767499e80a226e1f98a191faaae320ce53b787b
+    gait_p1_00_vy_m0_10_h_m0_10.yaml: 5d14908831349d030e44dd096364d6dd73b1b1f7652ca7e82fa353be16a0b7a2
+    gait_p1_00_vy_m0_10_h_m0_10.npz: c5fda126f07fd5175b108fbfc2d6619f9045c489ec2869428981de72e39b98eb
+    gait_p1_00_vy_m0_10_h_m0_10_fit.npz: a6de3d488f5ca2a76d4edbf22dbe4dc4a9a4ec2a36f7d342a18482340956c4ac
   fit_config:
     degree: 5
     num_samples: 101
@@ -3464,9 +3457,9 @@ entries:
     speed_mps: 1.0
     lateral_speed_mps: -0.1
     step_height_m: -0.1
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: -1.0
-  problem_key: 1cc51f648d1041d3
+  problem_key: e4ebd1e362759b07
   stem: gait_m1_00_vy_m0_10_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -3474,15 +3467,15 @@ entries:
     Hessian)
   initial_guess: warm from -1.00 m/s, h -0.05 m
   cost:
-    total: 4279.811031045683
-    torque: 4138.343084563463
-    posture: 141.46794648222098
-  solve_time_s: 5.045970577004482
-  iterations: 15
+    total: 4271.262427480129
+    torque: 4128.936360375303
+    posture: 142.3260671048264
+  solve_time_s: 4.688008005003212
+  iterations: 14
   sha256:
-    gait_m1_00_vy_m0_10_h_m0_05.yaml: 9351fc328137979967a635a7453afedb16e607b15abaa4fb655f60fecb8e36b4
-    gait_m1_00_vy_m0_10_h_m0_05.npz: f973cffb9073e9a487b85161480718bf7f374cc1e4fe529b2c2f04736153cf86
-    gait_m1_00_vy_m0_10_h_m0_05_fit.npz: 45a1b5bce8f78e7f66adc31c1268c2d3853d5e8da8759fab9724596a691f4709
+    gait_m1_00_vy_m0_10_h_m0_05.yaml: 35ef8fe481acee8b9aaf1707c0507c47041d33daf2c5999183a3239ff0d70a0c
+    gait_m1_00_vy_m0_10_h_m0_05.npz: 223ec22a6c8a9aad62b7034f21ed3218cb138f111d2d8e68d1fedc928ab5a880
+    gait_m1_00_vy_m0_10_h_m0_05_fit.npz: 6b168d4831bc36c456d1304a575382d978aac671bcda4be410091b20fa76e1a7
   fit_config:
     degree: 5
     num_samples: 101
@@ -3490,9 +3483,9 @@ entries:
     speed_mps: -1.0
     lateral_speed_mps: -0.1
     step_height_m: -0.05
-  worker: vm:29666
+  worker: vm:32423
 - speed_mps: -0.8
-  problem_key: 3f762be5e67e6ea4
+  problem_key: a0bb0099ac8a8927
   stem: gait_m0_80_vy_m0_10_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -3500,15 +3493,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.80 m/s, h -0.05 m
   cost:
-    total: 4134.953749923957
-    torque: 3995.8053094642137
-    posture: 139.14844045974309
-  solve_time_s: 7.4246447770055966
-  iterations: 12
+    total: 4128.497234225124
+    torque: 3988.5345331560575
+    posture: 139.9627010690668
+  solve_time_s: 9.300530370994238
+  iterations: 13
   sha256:
-    gait_m0_80_vy_m0_10_h_m0_05.yaml: c23001a19a2b8c53df40fdafd9a9483266ed67ce73a070ae55f3d58f7a83ec00
-    gait_m0_80_vy_m0_10_h_m0_05.npz: c1045c5536c488d07445ce9cc8779f1868e51ff6b68fd28fc314557830e76d1e
-    gait_m0_80_vy_m0_10_h_m0_05_fit.npz: cf73d1eb26a7ef2618d5b445c5cea21951de9e9cf9235ac40daea656235381e2
+    gait_m0_80_vy_m0_10_h_m0_05.yaml: 496f9be84c45859aadda206f4bab665ffe738064b649ae7d4490b98a0b1cee66
+    gait_m0_80_vy_m0_10_h_m0_05.npz: a27d04256c6991927fd7c13a271778c68610b65f148cc31effd45fec0ee9794c
+    gait_m0_80_vy_m0_10_h_m0_05_fit.npz: 3caec6f72549a658e8c5982c08db1e7ac0859d537a18f7c2a1fef85a587d7100
   fit_config:
     degree: 5
     num_samples: 101
@@ -3516,9 +3509,9 @@ entries:
     speed_mps: -0.8
     lateral_speed_mps: -0.1
     step_height_m: -0.05
-  worker: vm:29666
+  worker: vm:32423
 - speed_mps: -0.6
-  problem_key: 5f3dc3d2d2a5e395
+  problem_key: 7c6743e45dccba65
   stem: gait_m0_60_vy_m0_10_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -3526,15 +3519,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.60 m/s, h -0.05 m
   cost:
-    total: 4037.57834948397
-    torque: 3901.113024619908
-    posture: 136.46532486406193
-  solve_time_s: 8.592557089003094
-  iterations: 14
+    total: 4031.9113290679306
+    torque: 3894.759412928721
+    posture: 137.15191613920945
+  solve_time_s: 4.131168332001835
+  iterations: 15
   sha256:
-    gait_m0_60_vy_m0_10_h_m0_05.yaml: 15a4ca6ed7b5708b7fad2a337cbd7583c12741363c8134ee323716e0ea95c63a
-    gait_m0_60_vy_m0_10_h_m0_05.npz: 57d38416ceb4651b7263b7716a115e2152eef3997c0b4541fe486fe8f998d9c8
-    gait_m0_60_vy_m0_10_h_m0_05_fit.npz: 5a92719c7f80954646456c263f99c0771b033b7279650bb11929dfb2ebc07b24
+    gait_m0_60_vy_m0_10_h_m0_05.yaml: 0f87fb439af566aa864954011d7f00b7e27282096de6db0606fabee80b992c3a
+    gait_m0_60_vy_m0_10_h_m0_05.npz: 34d45e45ea09a7da7a101fb17a21a2d65613ec4479cf02f2691f20d48194e551
+    gait_m0_60_vy_m0_10_h_m0_05_fit.npz: 77ca5a3a2cd256cb193632116d298b2e2172b24bc193d42e7377cd90928e30ad
   fit_config:
     degree: 5
     num_samples: 101
@@ -3542,9 +3535,9 @@ entries:
     speed_mps: -0.6
     lateral_speed_mps: -0.1
     step_height_m: -0.05
-  worker: vm:29666
+  worker: vm:32423
 - speed_mps: -0.4
-  problem_key: 29c5485867df0c2b
+  problem_key: ec31552f5b32d94d
   stem: gait_m0_40_vy_m0_10_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -3552,15 +3545,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.40 m/s, h -0.05 m
   cost:
-    total: 3985.620318212951
-    torque: 3875.1621639920063
-    posture: 110.45815422094496
-  solve_time_s: 7.056265228995471
-  iterations: 15
+    total: 3978.9172820935637
+    torque: 3867.206644762344
+    posture: 111.7106373312198
+  solve_time_s: 11.048188699998718
+  iterations: 17
   sha256:
-    gait_m0_40_vy_m0_10_h_m0_05.yaml: adfb6574891ff0e8ae8515f0707eafc742b29842d5089708b37838cbfcb7e0dd
-    gait_m0_40_vy_m0_10_h_m0_05.npz: e803007a386b4ab3ca3d4c1df6c45dcd09721d5e706199f3a720e5b6625c1db6
-    gait_m0_40_vy_m0_10_h_m0_05_fit.npz: cee9ceae791f4da98da96cbabd28287259a861fb4a385ca7231b4d3120b8a129
+    gait_m0_40_vy_m0_10_h_m0_05.yaml: 7c418eb955fb606cd3a2cc9ef36f85f6d177256f1a4416bba74e148398c2f2f7
+    gait_m0_40_vy_m0_10_h_m0_05.npz: 3e483ba8dfcecb7686a83a85c9d56a40345d32c242b3663de00b1f7244d6b5b4
+    gait_m0_40_vy_m0_10_h_m0_05_fit.npz: 989c2078c3277355745fb27b4de21bdbf6c944b765dffa57c3a955b08136cc50
   fit_config:
     degree: 5
     num_samples: 101
@@ -3568,9 +3561,9 @@ entries:
     speed_mps: -0.4
     lateral_speed_mps: -0.1
     step_height_m: -0.05
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: -0.2
-  problem_key: f31e641c7c8f12f6
+  problem_key: 3922ee8ee6f7225f
   stem: gait_m0_20_vy_m0_10_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -3578,15 +3571,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.20 m/s, h -0.05 m
   cost:
-    total: 4019.2128108580823
-    torque: 3945.1906844905284
-    posture: 74.02212636755414
-  solve_time_s: 8.294554081003298
-  iterations: 10
+    total: 4013.4134662426113
+    torque: 3938.7786792568177
+    posture: 74.63478698579377
+  solve_time_s: 7.958383479002805
+  iterations: 14
   sha256:
-    gait_m0_20_vy_m0_10_h_m0_05.yaml: b301ca68fe291f6ac1c215558fc6a3b918632adf941ac7e216b9f05a6a418e74
-    gait_m0_20_vy_m0_10_h_m0_05.npz: 887d8590d0b621b59b0045a122faaf66b7a27473688acbf8d12b30d4ae5dc135
-    gait_m0_20_vy_m0_10_h_m0_05_fit.npz: 4f33659ab94e338cfcb5019ae8b5f33952409c4fbf19457cbcc85042b240ad8e
+    gait_m0_20_vy_m0_10_h_m0_05.yaml: e7a6ed215d64e36fbf4b4a8052d8f79c7d146a366117293b1209d8653bc6c623
+    gait_m0_20_vy_m0_10_h_m0_05.npz: e3017ceabf0951fc901ee5835e414fb67d85a949be60f36697d6c0a0ce6d9bd8
+    gait_m0_20_vy_m0_10_h_m0_05_fit.npz: 5120b04664009e6403e9cb34f784db8f82256f54eca877dd2a4a88b45f65f3cd
   fit_config:
     degree: 5
     num_samples: 101
@@ -3594,9 +3587,9 @@ entries:
     speed_mps: -0.2
     lateral_speed_mps: -0.1
     step_height_m: -0.05
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.0
-  problem_key: 80b7a20885b8842d
+  problem_key: 3ba2542c67c5a1f4
   stem: gait_p0_00_vy_m0_10_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -3604,15 +3597,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.00 m/s, h -0.05 m
   cost:
-    total: 4051.455801169604
-    torque: 3981.705197924395
-    posture: 69.75060324520845
-  solve_time_s: 6.461410167001304
-  iterations: 10
+    total: 4045.259668495004
+    torque: 3974.91926308264
+    posture: 70.34040541236347
+  solve_time_s: 5.442956915998366
+  iterations: 13
   sha256:
-    gait_p0_00_vy_m0_10_h_m0_05.yaml: 2c70b32354990dab791f6abe44b4bfc684d58e30bc1dd2d8855ca9f21918279e
-    gait_p0_00_vy_m0_10_h_m0_05.npz: 2858c8b65c1094ddaa8e50d2f78a90036b892c2aa719809dbceafa276d99d526
-    gait_p0_00_vy_m0_10_h_m0_05_fit.npz: 528fad9a406d6ed795f23b7217fe1b272b9203cbafb2c9d9137487039683bdad
+    gait_p0_00_vy_m0_10_h_m0_05.yaml: cb9e0a9be011c9788898075c5a818811af94e30ccfb9e325b49c80d617561835
+    gait_p0_00_vy_m0_10_h_m0_05.npz: fd680fc048ac13f8c86f4eecba7a46d5c5c89ef0efc3b33784d50c7cc5777c92
+    gait_p0_00_vy_m0_10_h_m0_05_fit.npz: 4706351daaae8ea15f24cb793e16ea116bff2d4222883415e8ce07635c714471
   fit_config:
     degree: 5
     num_samples: 101
@@ -3620,9 +3613,9 @@ entries:
     speed_mps: 0.0
     lateral_speed_mps: -0.1
     step_height_m: -0.05
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.2
-  problem_key: a643eab5821e4778
+  problem_key: e4ba011fcfb97f70
   stem: gait_p0_20_vy_m0_10_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -3630,15 +3623,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.20 m/s, h -0.05 m
   cost:
-    total: 4065.817106461853
-    torque: 3990.4604904021608
-    posture: 75.35661605969224
-  solve_time_s: 5.218375533004291
-  iterations: 11
+    total: 4059.1098931052097
+    torque: 3982.6824095438205
+    posture: 76.42748356138921
+  solve_time_s: 3.1789505499982624
+  iterations: 13
   sha256:
-    gait_p0_20_vy_m0_10_h_m0_05.yaml: 7f86206f5055e04b0dbcb8656f0d3fb663b98507270afcd0b1fc5c2691a73d56
-    gait_p0_20_vy_m0_10_h_m0_05.npz: c0d2b0fd6a6e3a01da6ad0dfd9092531385ec0f4c305cde4ed9edd033b6170d9
-    gait_p0_20_vy_m0_10_h_m0_05_fit.npz: 9baa2226e9346bf37a6128cffb31d4d61d8eaf7229d83fbe059073a21d74b052
+    gait_p0_20_vy_m0_10_h_m0_05.yaml: 6aeb9ea7f32d6aa66a6bcf4af50ef5696cf838db822238be65fe06c779aece18
+    gait_p0_20_vy_m0_10_h_m0_05.npz: b676d0adfc2a7862c373c3af1f8abfc6089842b51d0cfa638a164b419a2c2994
+    gait_p0_20_vy_m0_10_h_m0_05_fit.npz: c60076378629652036ed224008a126a338f66f5e0cfad9b3e9f612e2340ef451
   fit_config:
     degree: 5
     num_samples: 101
@@ -3646,9 +3639,9 @@ entries:
     speed_mps: 0.2
     lateral_speed_mps: -0.1
     step_height_m: -0.05
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.4
-  problem_key: c51dc50c5ec60be9
+  problem_key: f1b1b1dc4c1af1a0
   stem: gait_p0_40_vy_m0_10_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -3656,15 +3649,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.40 m/s, h -0.05 m
   cost:
-    total: 4077.6662022103947
-    torque: 3965.8832728349107
-    posture: 111.78292937548443
-  solve_time_s: 11.439845975000935
-  iterations: 15
+    total: 4070.365004519595
+    torque: 3956.2343728401434
+    posture: 114.13063167945181
+  solve_time_s: 3.9739500689975102
+  iterations: 16
   sha256:
-    gait_p0_40_vy_m0_10_h_m0_05.yaml: c1da92b95cee30c9019b1917f978b0213c4c2c8dd317f2c6be1792886c0e0de7
-    gait_p0_40_vy_m0_10_h_m0_05.npz: 376e24bda76855b382d3c195b2bba8a5daf97445db6f60808eba4d58aa2fe321
-    gait_p0_40_vy_m0_10_h_m0_05_fit.npz: 39c013f0275fb7a78556e42c9b4e1779ea36399babf7fe4522d088f9ccddb5eb
+    gait_p0_40_vy_m0_10_h_m0_05.yaml: f86a7a2b5c68c19dad26b9f1611fc38d48883ea92968fe3f7f40969486ab1a31
+    gait_p0_40_vy_m0_10_h_m0_05.npz: 0da30cfb4242150fc1f7f60613d38d8dbb4dca97f4bea3a8f3846dee6757fb81
+    gait_p0_40_vy_m0_10_h_m0_05_fit.npz: 7e39256ce7ae704cccacc3ce73f8e574f72a265946b2449aaf966d9f9a427abc
   fit_config:
     degree: 5
     num_samples: 101
@@ -3672,9 +3665,9 @@ entries:
     speed_mps: 0.4
     lateral_speed_mps: -0.1
     step_height_m: -0.05
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.6
-  problem_key: 92bf65de78bd6252
+  problem_key: 430edfb82976ffb1
   stem: gait_p0_60_vy_m0_10_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -3682,15 +3675,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.60 m/s, h -0.05 m
   cost:
-    total: 4174.594988302588
-    torque: 4038.8166363119562
-    posture: 135.77835199063108
-  solve_time_s: 2.635829899001692
-  iterations: 11
+    total: 4167.362049885375
+    torque: 4028.8629376845242
+    posture: 138.49911220085087
+  solve_time_s: 3.23796696899808
+  iterations: 13
   sha256:
-    gait_p0_60_vy_m0_10_h_m0_05.yaml: 675f594ec1dc7ff6d5a3074ffd6a6dd624132660a671f72290b5ae506455bfcc
-    gait_p0_60_vy_m0_10_h_m0_05.npz: e91b0ce3629ba00b04285bbe2db3850b16e3802a2175c8ed41ba29ab1af8b286
-    gait_p0_60_vy_m0_10_h_m0_05_fit.npz: 0e67478b49173a3c4d693ed65181aaf664530d0f27bd8559ed2b8bda53d98a90
+    gait_p0_60_vy_m0_10_h_m0_05.yaml: a85a85c544d35090c3c15604ca8dea02deadc6b96073c29647f415d8a4675efe
+    gait_p0_60_vy_m0_10_h_m0_05.npz: 99db82d7996ad9b1620d8b86fd34af78902aa07b1b0fbb879b42eb05acd52f46
+    gait_p0_60_vy_m0_10_h_m0_05_fit.npz: 840f50bedccae9c03e732d5fd955a6a59d839c0b89175a1f88adf7f6d77b5364
   fit_config:
     degree: 5
     num_samples: 101
@@ -3698,9 +3691,9 @@ entries:
     speed_mps: 0.6
     lateral_speed_mps: -0.1
     step_height_m: -0.05
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.8
-  problem_key: 8fd527a4528975eb
+  problem_key: a8139f61a5a864c7
   stem: gait_p0_80_vy_m0_10_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -3708,15 +3701,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.80 m/s, h -0.05 m
   cost:
-    total: 4310.905652606265
-    torque: 4171.890254722073
-    posture: 139.01539788419154
-  solve_time_s: 8.637091928998416
-  iterations: 10
+    total: 4302.878061623763
+    torque: 4161.462936541271
+    posture: 141.41512508249133
+  solve_time_s: 3.43176453000342
+  iterations: 12
   sha256:
-    gait_p0_80_vy_m0_10_h_m0_05.yaml: f465853ea01118a6828a5b0f367ff601413936d662a7f16cfbedb3f31d50066f
-    gait_p0_80_vy_m0_10_h_m0_05.npz: 31a8a1a6e8330ab7076d5cb11dc0fc2176d8f591bfd3a4d2178abfaa68eed628
-    gait_p0_80_vy_m0_10_h_m0_05_fit.npz: 2c6964098d96e57686e2a338a82f62936dbae5496bb65d62c76664689001aa44
+    gait_p0_80_vy_m0_10_h_m0_05.yaml: e66c8c85f7c2b4b6f3b38e4f9165ceb381f8a78086f06b020ba9898b514ca75b
+    gait_p0_80_vy_m0_10_h_m0_05.npz: 3ce6cb91a78f1a6d678ca305fc2e9a973aa93100109c283ecf74a105bb6512c8
+    gait_p0_80_vy_m0_10_h_m0_05_fit.npz: b65c5dc8481b03f5183e969b5c68ff6c41214281756ffde3f9518e1a7774ef72
   fit_config:
     degree: 5
     num_samples: 101
@@ -3724,9 +3717,9 @@ entries:
     speed_mps: 0.8
     lateral_speed_mps: -0.1
     step_height_m: -0.05
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 1.0
-  problem_key: add9872db1a08814
+  problem_key: e2b026f0fe203c3b
   stem: gait_p1_00_vy_m0_10_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -3734,15 +3727,15 @@ entries:
     Hessian)
   initial_guess: warm from +1.00 m/s, h -0.05 m
   cost:
-    total: 4478.445982509041
-    torque: 4337.358736222455
-    posture: 141.08724628658547
-  solve_time_s: 4.963794922005036
-  iterations: 10
+    total: 4469.1176890928145
+    torque: 4325.671353168672
+    posture: 143.44633592414334
+  solve_time_s: 3.437004979001358
+  iterations: 14
   sha256:
-    gait_p1_00_vy_m0_10_h_m0_05.yaml: f84567475dc3e3daeb36bc703ff5efa1b1155f50243c4f56a012fabc9565a4bf
-    gait_p1_00_vy_m0_10_h_m0_05.npz: 78c0d8741150dd553b7a775a889459ee38d00c677d62b586a209a735fb631c8c
-    gait_p1_00_vy_m0_10_h_m0_05_fit.npz: 0e00b6f423c91fcf357c3b2887b367375b6e6ab12560e000631a765f885c5f4d
+    gait_p1_00_vy_m0_10_h_m0_05.yaml: 453be1003f9295cadb95cbe1536045b270469028ac60ff9304041338ab0dedc2
+    gait_p1_00_vy_m0_10_h_m0_05.npz: e0537787096013aeee5f9f8bea0a5912c30e30b2012ab61d97f33e001d904daf
+    gait_p1_00_vy_m0_10_h_m0_05_fit.npz: 497a48e89b7b997f43a72ef11427be919103229f1c6e368963aff109abe87f68
   fit_config:
     degree: 5
     num_samples: 101
@@ -3750,9 +3743,9 @@ entries:
     speed_mps: 1.0
     lateral_speed_mps: -0.1
     step_height_m: -0.05
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: -1.0
-  problem_key: 709a304ba747a4aa
+  problem_key: 7ca3e4358c6f71ed
   stem: gait_m1_00_vy_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -3760,15 +3753,15 @@ entries:
     Hessian)
   initial_guess: warm from -1.00 m/s
   cost:
-    total: 4046.272667713135
-    torque: 3910.87236046835
-    posture: 135.40030724478453
-  solve_time_s: 9.061275298998225
+    total: 4037.9589485262886
+    torque: 3902.073932852495
+    posture: 135.88501567379387
+  solve_time_s: 3.721572043999913
   iterations: 13
   sha256:
-    gait_m1_00_vy_m0_10.yaml: 432d7bed63896984f69b174fc45faa61ff27facc2ffbe6520e76cf4c605d97e0
-    gait_m1_00_vy_m0_10.npz: a70ef81d0230303613bb36722133b22d424adf0e95792e9c738ec18f01427904
-    gait_m1_00_vy_m0_10_fit.npz: 48ffdae72c357f1dac273e4e646f3b0215f15dd1078c9211c41d76a118e1cdc8
+    gait_m1_00_vy_m0_10.yaml: ea0dd71362d9b2838b0bd676998525f5665aed6474404caf742a8085085711d1
+    gait_m1_00_vy_m0_10.npz: 2a3de2816477016bffdb09f1fe5bb07b4b5d6553d3dadff768bba98b598c26d3
+    gait_m1_00_vy_m0_10_fit.npz: b6b8eb13c53933bb4c9b025e631afbd9ce827683616aa3a543dd4f2577d295d4
   fit_config:
     degree: 5
     num_samples: 101
@@ -3776,9 +3769,9 @@ entries:
     speed_mps: -1.0
     lateral_speed_mps: -0.1
     step_height_m: 0.0
-  worker: vm:29666
+  worker: vm:32423
 - speed_mps: -0.8
-  problem_key: c295b21718baa561
+  problem_key: 8525843948444d60
   stem: gait_m0_80_vy_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -3786,15 +3779,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.80 m/s
   cost:
-    total: 3884.6218963815627
-    torque: 3749.372425489237
-    posture: 135.24947089232603
-  solve_time_s: 16.275932513999578
-  iterations: 17
+    total: 3878.040066307688
+    torque: 3742.298489514401
+    posture: 135.74157679328647
+  solve_time_s: 9.5060519510007
+  iterations: 14
   sha256:
-    gait_m0_80_vy_m0_10.yaml: c4b6f68795330d5250149a646cdcede5110c851093609f68ac7a6c65cd65f08e
-    gait_m0_80_vy_m0_10.npz: ab2d00217ee315c709c9715c9891abee205e135048788d2c461f00d8761a94fa
-    gait_m0_80_vy_m0_10_fit.npz: b9a306953e57ea5825f977d1bbc104855a813757f48eb909be96cd25d3c5e2e3
+    gait_m0_80_vy_m0_10.yaml: acf3f2d3230808722cf5bc8295bce411634e6fa2ce1c5246f6689efa66a117bb
+    gait_m0_80_vy_m0_10.npz: 6eb0235c206840c5db300d670a6718a7f72078e2298a58fad61a0967a54ad309
+    gait_m0_80_vy_m0_10_fit.npz: 1f0d48168e2c82ea2fd0e9a49f1b7db8e699d03d99f3f83ba08b1f0a20521858
   fit_config:
     degree: 5
     num_samples: 101
@@ -3802,9 +3795,9 @@ entries:
     speed_mps: -0.8
     lateral_speed_mps: -0.1
     step_height_m: 0.0
-  worker: vm:29666
+  worker: vm:32423
 - speed_mps: -0.6
-  problem_key: 64c238f483e337b5
+  problem_key: f6771efa2e6ae62e
   stem: gait_m0_60_vy_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -3812,15 +3805,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.60 m/s
   cost:
-    total: 3768.207385484475
-    torque: 3635.621578776705
-    posture: 132.5858067077698
-  solve_time_s: 5.595036311002332
-  iterations: 14
+    total: 3762.5194521894255
+    torque: 3629.5005937497062
+    posture: 133.01885843971937
+  solve_time_s: 4.299196772000869
+  iterations: 17
   sha256:
-    gait_m0_60_vy_m0_10.yaml: ef5bc7f390bed093c18d161ad7f2b2a6e1b5329cb144b90607eca4edf4755ffa
-    gait_m0_60_vy_m0_10.npz: 5abce9866b66e78b49a0b475fc1e7d7b71f99f33192dccc9b312d88b8607618f
-    gait_m0_60_vy_m0_10_fit.npz: 8e69367e9e1fec6e9ace65939eebb6e3165c9659179d5da5a6807bb0eb70be88
+    gait_m0_60_vy_m0_10.yaml: c598f2f1da7d28fb78de53fb7b0f27d3474b7260cbb5fc64f297ad7ba797c4a9
+    gait_m0_60_vy_m0_10.npz: ed69fb97136470c5da987367b5185af3410a76ba08cf53002b08027af70196b8
+    gait_m0_60_vy_m0_10_fit.npz: 527c2b6067e76eaaff70dc78ffd81bb57a7fcceddd098384a10af066a60c62dc
   fit_config:
     degree: 5
     num_samples: 101
@@ -3828,9 +3821,9 @@ entries:
     speed_mps: -0.6
     lateral_speed_mps: -0.1
     step_height_m: 0.0
-  worker: vm:29666
+  worker: vm:32423
 - speed_mps: -0.4
-  problem_key: 07c18d88abcf9c9d
+  problem_key: 3fa73f4f091a64f2
   stem: gait_m0_40_vy_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -3838,15 +3831,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.40 m/s
   cost:
-    total: 3704.6664750057153
-    torque: 3600.9977783185077
-    posture: 103.66869668720773
-  solve_time_s: 15.845572372003517
-  iterations: 23
+    total: 3698.286693239991
+    torque: 3593.5198254874795
+    posture: 104.76686775251206
+  solve_time_s: 10.492609461005486
+  iterations: 19
   sha256:
-    gait_m0_40_vy_m0_10.yaml: 7c035e85c04415f5db88933200438f47f3396c5af28728e3d57077df8a747174
-    gait_m0_40_vy_m0_10.npz: 00f73eac46736a93c8f860f52d4a9838821dc8d21c5b2c7778a5aa6921f34575
-    gait_m0_40_vy_m0_10_fit.npz: 7d4fa5fbf7b997ebf0f3c0969196b04e5ef0865c58f07fc5426c57ef0ca8eb10
+    gait_m0_40_vy_m0_10.yaml: 15e721646b58152c7a3810375281f7dae0dbcdc476a64bb8d4184a4f12f793d1
+    gait_m0_40_vy_m0_10.npz: 0d49d2a51c189c6d8a78618049372222e1dda4d3ea1f5697633014e9957b20c5
+    gait_m0_40_vy_m0_10_fit.npz: acd9d5ee4508ec48a4e14ff4119a1e8808cee8fff8e1a6d7cf80db9eab243e19
   fit_config:
     degree: 5
     num_samples: 101
@@ -3854,9 +3847,9 @@ entries:
     speed_mps: -0.4
     lateral_speed_mps: -0.1
     step_height_m: 0.0
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: -0.2
-  problem_key: 23aacfd7781e07dc
+  problem_key: ff6c3ba111dbc56e
   stem: gait_m0_20_vy_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -3864,15 +3857,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.20 m/s
   cost:
-    total: 3732.110963395905
-    torque: 3666.357298305941
-    posture: 65.75366508996399
-  solve_time_s: 8.491344349997235
+    total: 3727.4845602359896
+    torque: 3661.101497657142
+    posture: 66.38306257884784
+  solve_time_s: 10.903985917000682
   iterations: 17
   sha256:
-    gait_m0_20_vy_m0_10.yaml: 102f5e189e485c1a86bd2e2accf5e7876ad9d711e8eb0b046625c46a6e4278d9
-    gait_m0_20_vy_m0_10.npz: 72d12b336968358a856a2220d5f08290381ea515f45d383a3ec53455a8d943b9
-    gait_m0_20_vy_m0_10_fit.npz: f695fd49608899b9b44c31ab76340a8222375e4348471b11a61328627f9d8822
+    gait_m0_20_vy_m0_10.yaml: 4e9251b706e08f3d71298ab820bacd1873de293e26213204499c6ebcb6a98a1c
+    gait_m0_20_vy_m0_10.npz: 435268b6f8fd14038fc75182bfbbf1c09428f445be7f01ddff3c6ecb0d192c63
+    gait_m0_20_vy_m0_10_fit.npz: 50f9e356ba0f3fdcc390e603ebc54da405e76bd05798b41abc3ebcf4953ae41b
   fit_config:
     degree: 5
     num_samples: 101
@@ -3880,9 +3873,9 @@ entries:
     speed_mps: -0.2
     lateral_speed_mps: -0.1
     step_height_m: 0.0
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.0
-  problem_key: 4ba71ed414bb78c9
+  problem_key: 7c8c067da55beaea
   stem: gait_p0_00_vy_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -3890,15 +3883,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.00 m/s
   cost:
-    total: 3757.886204578128
-    torque: 3697.294231085585
-    posture: 60.59197349254309
-  solve_time_s: 5.855459327001881
-  iterations: 13
+    total: 3753.1007373375533
+    torque: 3691.9350786838913
+    posture: 61.165658653661566
+  solve_time_s: 8.105749825001112
+  iterations: 19
   sha256:
-    gait_p0_00_vy_m0_10.yaml: 93fb527c3093a8e7a8ac4ed6572ed79adf0b1070becdd4e170f51b80effa2aaf
-    gait_p0_00_vy_m0_10.npz: 26f33c4177cf32605fc25f69dafcd3b0d619d9bc428c0d37f371441458616509
-    gait_p0_00_vy_m0_10_fit.npz: 1e13dd0bbd548ea12e9120cedf434a7bc53bbfe457090079f756e92c1ba250d0
+    gait_p0_00_vy_m0_10.yaml: cf736eeeefdcb59fc774dea424884f545d24ad1f3d3ce79696acca7a57cec199
+    gait_p0_00_vy_m0_10.npz: 50204859a4470ff248f18a301e71a882ef7081ab2a31f27fe2ab57f0db6d2d1a
+    gait_p0_00_vy_m0_10_fit.npz: 2c854dd1b77ed39175fc4c4378f88872ff9676f3b82eae76bb5ffcf1105ca566
   fit_config:
     degree: 5
     num_samples: 101
@@ -3906,9 +3899,9 @@ entries:
     speed_mps: 0.0
     lateral_speed_mps: -0.1
     step_height_m: 0.0
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.2
-  problem_key: d21df2a80ac7ef22
+  problem_key: c50a43ad2bbb02d3
   stem: gait_p0_20_vy_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -3916,15 +3909,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.20 m/s
   cost:
-    total: 3763.3801157178495
-    torque: 3697.5039690560225
-    posture: 65.8761466618273
-  solve_time_s: 9.999036516994238
-  iterations: 13
+    total: 3758.043299658792
+    torque: 3691.19149078978
+    posture: 66.85180886901193
+  solve_time_s: 3.6160530659981305
+  iterations: 16
   sha256:
-    gait_p0_20_vy_m0_10.yaml: 762457302edbb15e8c75382f674ac724146018d032e9692e1cf51015612f54d0
-    gait_p0_20_vy_m0_10.npz: e31dadd22ebd9e2e963626e6fc51bfef738f9ec3d6ef67a8cd3ab6e301f555a7
-    gait_p0_20_vy_m0_10_fit.npz: 28ba5fe1ada09bb500e88f2684d57d6ddd5af5347c927f13143a9355e80dacc5
+    gait_p0_20_vy_m0_10.yaml: 0ced2ec28123f0daf6b48a765945df1541a48371a553e96b00067c8eab91294f
+    gait_p0_20_vy_m0_10.npz: 3ebdd8a99636f3bfcd577dcf61443a2f3c565d3fd0f6fc475be5b368747d62af
+    gait_p0_20_vy_m0_10_fit.npz: 9fc430b801ad38a2787b603bbc1c3d36fafd1c50c66c04018ea5dec741d21c3b
   fit_config:
     degree: 5
     num_samples: 101
@@ -3932,9 +3925,9 @@ entries:
     speed_mps: 0.2
     lateral_speed_mps: -0.1
     step_height_m: 0.0
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.4
-  problem_key: 7915111ea09ea1bf
+  problem_key: a516ba23a0a876da
   stem: gait_p0_40_vy_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -3942,15 +3935,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.40 m/s
   cost:
-    total: 3765.107731851278
-    torque: 3663.073216030774
-    posture: 102.0345158205038
-  solve_time_s: 11.18903128200327
-  iterations: 15
+    total: 3758.753698833621
+    torque: 3654.469394759163
+    posture: 104.28430407445794
+  solve_time_s: 5.992868373999954
+  iterations: 18
   sha256:
-    gait_p0_40_vy_m0_10.yaml: ab550cd7657d128a18caa6aa1b5b8f28043ede876804b01f61932d055bf56923
-    gait_p0_40_vy_m0_10.npz: 3f4b3ead4a8c4d1d7f82a782bed4a79a3246fdee766803fe018d97f9e8d15bb8
-    gait_p0_40_vy_m0_10_fit.npz: f557f1cf7a3d3bf8f567f561013801b55f3f14042f4ef3bf30ba258d19f870b5
+    gait_p0_40_vy_m0_10.yaml: b5c70f26174776caee530868195f9d5d0031ee19b419ebb1d3a0ce1cb886ff1e
+    gait_p0_40_vy_m0_10.npz: 1f5e0900497af21b898fcf611dd8594aa7d57a022c370a7968cf3c50be1bd20d
+    gait_p0_40_vy_m0_10_fit.npz: fd4b8cb11c2c392e75e5d5d45bc720e859d29437e3b77cd5e13820689342dc79
   fit_config:
     degree: 5
     num_samples: 101
@@ -3958,9 +3951,9 @@ entries:
     speed_mps: 0.4
     lateral_speed_mps: -0.1
     step_height_m: 0.0
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.6
-  problem_key: aaf4f25223187e46
+  problem_key: 80fa7deda8d892fc
   stem: gait_p0_60_vy_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -3968,15 +3961,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.60 m/s
   cost:
-    total: 3861.0198185083145
-    torque: 3731.4302913148686
-    posture: 129.5895271934463
-  solve_time_s: 10.907516207000299
-  iterations: 14
+    total: 3853.9409805348578
+    torque: 3721.8592844036043
+    posture: 132.08169613125355
+  solve_time_s: 5.3320943450016784
+  iterations: 16
   sha256:
-    gait_p0_60_vy_m0_10.yaml: 9ee4fd9fe0988dd7f63d703baf062907a6df3814302cc6195062331c76abbe32
-    gait_p0_60_vy_m0_10.npz: 5cfd97ec8c42c5266be77571f79c60d41f306c744c4a091f606973ed3379b654
-    gait_p0_60_vy_m0_10_fit.npz: f0801133ed0a2313080c2266f8fd50a16b24defbda80612ba52219d43240cfe1
+    gait_p0_60_vy_m0_10.yaml: cf8b9abf0f17163f90059b3b646253f771f086c0e882b9ba3f19df30c7dc3f4d
+    gait_p0_60_vy_m0_10.npz: 12e4f22f300da72e64ef68ba5145d9d7aa984bb9e6636529c844a1be1da2c433
+    gait_p0_60_vy_m0_10_fit.npz: 6075a2a93e9ee996eafdf50027c54262e8f0b1a1143cf90cd29503b636e8856d
   fit_config:
     degree: 5
     num_samples: 101
@@ -3984,9 +3977,9 @@ entries:
     speed_mps: 0.6
     lateral_speed_mps: -0.1
     step_height_m: 0.0
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.8
-  problem_key: 08443bffa69b581d
+  problem_key: cfbcc5fb9ceb5646
   stem: gait_p0_80_vy_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -3994,15 +3987,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.80 m/s
   cost:
-    total: 4010.4829401837524
-    torque: 3876.5064498342363
-    posture: 133.9764903495157
-  solve_time_s: 8.181729417003226
-  iterations: 10
+    total: 4002.783263622361
+    torque: 3866.450159095142
+    posture: 136.33310452721872
+  solve_time_s: 3.9461321939961636
+  iterations: 14
   sha256:
-    gait_p0_80_vy_m0_10.yaml: 51f3de0f19a21b5695258b299da278371430171ef389f540dc0baa31f1c43db8
-    gait_p0_80_vy_m0_10.npz: 8ec801ec6d38e974cae99422b6721c36327fdcb40f5714446f1def5051888696
-    gait_p0_80_vy_m0_10_fit.npz: f58c85f93dbb89b7983c97a887d605ed3c00c6777f42c8d5c39de5d1913b6f9c
+    gait_p0_80_vy_m0_10.yaml: f7462ddd0d6b51f91bb64b5664ac5dae6b9f21aab0d8ba78b81705b7b1413f7b
+    gait_p0_80_vy_m0_10.npz: 951f08943f3ad274df94cf2cac4d78811b48900668df7fc0724671b7fac70933
+    gait_p0_80_vy_m0_10_fit.npz: 72a06575ff27c4f9fbb3ed414db7e155b14a13387f08cdfe0a15731da5132f74
   fit_config:
     degree: 5
     num_samples: 101
@@ -4010,9 +4003,9 @@ entries:
     speed_mps: 0.8
     lateral_speed_mps: -0.1
     step_height_m: 0.0
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 1.0
-  problem_key: b6baab370cf95c60
+  problem_key: d344760ccd1a5891
   stem: gait_p1_00_vy_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -4020,15 +4013,15 @@ entries:
     Hessian)
   initial_guess: warm from +1.00 m/s
   cost:
-    total: 4199.586550105131
-    torque: 4061.274892417475
-    posture: 138.31165768765666
-  solve_time_s: 9.39713472600124
-  iterations: 10
+    total: 4190.89870900553
+    torque: 4050.413963098108
+    posture: 140.48474590742177
+  solve_time_s: 3.8534867099951953
+  iterations: 11
   sha256:
-    gait_p1_00_vy_m0_10.yaml: e99ea5ed1dfe8f0b7d64c89d8b605a203cd39b2c4a62ec093d91431f54a5a45e
-    gait_p1_00_vy_m0_10.npz: fabc33b33159cf0b63beb491da2f7679fe4ce92b04f7f178b289d9de1e8a0d4a
-    gait_p1_00_vy_m0_10_fit.npz: 13b51c8fffea597a72dd8e9e58976dd8427abc7b2e209b632437a1da8d75b986
+    gait_p1_00_vy_m0_10.yaml: 9e38ea961d0d2f278e804adfa50f7b2694db0723885943b1981ed90d8c38d212
+    gait_p1_00_vy_m0_10.npz: 16c295fdcf44725b06539069966c1a97a9efe0c8691ec58fdbd31aab567de6cc
+    gait_p1_00_vy_m0_10_fit.npz: b4d7b53826a00adf6f1f7b10f8ef3440d0f44f2461100b6777bc635916879141
   fit_config:
     degree: 5
     num_samples: 101
@@ -4036,9 +4029,9 @@ entries:
     speed_mps: 1.0
     lateral_speed_mps: -0.1
     step_height_m: 0.0
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: -1.0
-  problem_key: 5925bc251a492e17
+  problem_key: 87d7056b73887356
   stem: gait_m1_00_vy_m0_10_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -4046,15 +4039,15 @@ entries:
     Hessian)
   initial_guess: warm from -1.00 m/s, h +0.05 m
   cost:
-    total: 4488.943906390066
-    torque: 4353.844836727763
-    posture: 135.0990696623029
-  solve_time_s: 16.394368711000425
-  iterations: 40
+    total: 4477.107144927999
+    torque: 4341.705589835032
+    posture: 135.40155509296707
+  solve_time_s: 3.2066599710015
+  iterations: 13
   sha256:
-    gait_m1_00_vy_m0_10_h_p0_05.yaml: 940c93b94fe3c708e5fa3a8d836bc58a9d57321f9021dad545ab23c531232d7b
-    gait_m1_00_vy_m0_10_h_p0_05.npz: 721ba47bf60af12662af3f004dceceb5132b649fd3e062dd25936b4b143b799c
-    gait_m1_00_vy_m0_10_h_p0_05_fit.npz: ade1d8f1a829aed720dd30ae7424aa760893b516965899e99db1ef95046df96b
+    gait_m1_00_vy_m0_10_h_p0_05.yaml: f165b0aa60ffbf91b783436ec7045364bea1258597f233a1b854f8441da80aa3
+    gait_m1_00_vy_m0_10_h_p0_05.npz: 6d949993f8dc93b9529b53c9fcf92e42b2cafc6b59b64c74ee8fccf8c24ceb1b
+    gait_m1_00_vy_m0_10_h_p0_05_fit.npz: a53ec3713ff312a9bde816dab71800381fe80b91050cc662ace04434b023ba2b
   fit_config:
     degree: 5
     num_samples: 101
@@ -4062,9 +4055,9 @@ entries:
     speed_mps: -1.0
     lateral_speed_mps: -0.1
     step_height_m: 0.05
-  worker: vm:29666
+  worker: vm:32423
 - speed_mps: -0.8
-  problem_key: a6b62707c962d289
+  problem_key: 51ccc44be2daddf2
   stem: gait_m0_80_vy_m0_10_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -4072,15 +4065,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.80 m/s, h +0.05 m
   cost:
-    total: 4332.4375048717275
-    torque: 4197.411975547676
-    posture: 135.02552932405172
-  solve_time_s: 32.12234408700169
-  iterations: 30
+    total: 4322.441424532819
+    torque: 4187.029932796204
+    posture: 135.41149173661478
+  solve_time_s: 7.9601567150020855
+  iterations: 14
   sha256:
-    gait_m0_80_vy_m0_10_h_p0_05.yaml: a0d25d60134b7f389bd370b92eabda2c765c8a35da9458c6035068ad48ea0f70
-    gait_m0_80_vy_m0_10_h_p0_05.npz: ab6f0b0d3140d22daa0b1409df82c5ac12a642de8b62479f5292612cab843373
-    gait_m0_80_vy_m0_10_h_p0_05_fit.npz: d00f42ddf37c3d10407f14880a0d327bd0882ed5724c94696442cf7b9a928dbe
+    gait_m0_80_vy_m0_10_h_p0_05.yaml: 20d69c224de9973d739cdb18f333206c6662c257fd583c8deae50386b38486f8
+    gait_m0_80_vy_m0_10_h_p0_05.npz: 2eeb019e703e889d69cac44b2ffe6f72a81e78dda182fa953829491cffc050b1
+    gait_m0_80_vy_m0_10_h_p0_05_fit.npz: a68154f5ad74384368a0c4563d8c1d02c1dc04554b4058f9057a9134171d927b
   fit_config:
     degree: 5
     num_samples: 101
@@ -4088,9 +4081,9 @@ entries:
     speed_mps: -0.8
     lateral_speed_mps: -0.1
     step_height_m: 0.05
-  worker: vm:29666
+  worker: vm:32423
 - speed_mps: -0.6
-  problem_key: f86dd8aac3a21af4
+  problem_key: 88613d7bb75325e1
   stem: gait_m0_60_vy_m0_10_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -4098,15 +4091,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.60 m/s, h +0.05 m
   cost:
-    total: 4219.37297317985
-    torque: 4086.1809711444557
-    posture: 133.19200203539378
-  solve_time_s: 7.073092364997137
-  iterations: 12
+    total: 4210.351482789107
+    torque: 4076.6735372919793
+    posture: 133.67794549712755
+  solve_time_s: 5.2174240829990595
+  iterations: 13
   sha256:
-    gait_m0_60_vy_m0_10_h_p0_05.yaml: 74d32c4ccda32edb085b9eba142357c675f284317fa91ce5219d49ef7925e78f
-    gait_m0_60_vy_m0_10_h_p0_05.npz: a9542d22668dd2a3f81aff11ea98423326d7f2f1392078250cff6152ee71cafd
-    gait_m0_60_vy_m0_10_h_p0_05_fit.npz: 4b0039ec3449c43ab1183fb690ae0b9bc09754324a5a0d89172bd389ab26c4a7
+    gait_m0_60_vy_m0_10_h_p0_05.yaml: 50e8bbdd3fdd15ef35385b9ccc1f704680d62cc19150e94a0330605ff8cdc9a0
+    gait_m0_60_vy_m0_10_h_p0_05.npz: b7acb731f8a0e3cfdddd6a2ac6d4244e4c945f7f32c684b009e85f8be04c732c
+    gait_m0_60_vy_m0_10_h_p0_05_fit.npz: 1cbb15406202d6237e360b026cbd04e1df03d884e44af327f303d47ab7fc50d6
   fit_config:
     degree: 5
     num_samples: 101
@@ -4114,9 +4107,9 @@ entries:
     speed_mps: -0.6
     lateral_speed_mps: -0.1
     step_height_m: 0.05
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: -0.4
-  problem_key: 1903517e4fad6522
+  problem_key: e21ff9860d59b283
   stem: gait_m0_40_vy_m0_10_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -4124,15 +4117,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.40 m/s, h +0.05 m
   cost:
-    total: 4150.785373460766
-    torque: 4039.086598529484
-    posture: 111.69877493128175
-  solve_time_s: 8.81733162800083
+    total: 4140.133333103517
+    torque: 4026.8990949068047
+    posture: 113.23423819671228
+  solve_time_s: 7.222378197999205
   iterations: 16
   sha256:
-    gait_m0_40_vy_m0_10_h_p0_05.yaml: 8473cfc13a1175a010deb9f201a037f489b61c9ee476d36322962e08c1d17068
-    gait_m0_40_vy_m0_10_h_p0_05.npz: 55d26d568d73dd6f78714609f2e7ff02716d945509e23aaed88c9313cd2bd10f
-    gait_m0_40_vy_m0_10_h_p0_05_fit.npz: 5ffc4bf19319bb52f14eb6f6e2fbad89e3d28be061f440ce70dad80b4f243555
+    gait_m0_40_vy_m0_10_h_p0_05.yaml: 91297f18591baf96682cdc2ecdba1bbddb229241e7781a5b2c244ccd4a1d89ef
+    gait_m0_40_vy_m0_10_h_p0_05.npz: bc7f0a3fba3c2a66426ed0e40ce3717749ae92efb7513c1d1353bc8a18582c62
+    gait_m0_40_vy_m0_10_h_p0_05_fit.npz: ee565f4c22b96deba1590136e047f13d2963194099b41fe124d7b68767086bab
   fit_config:
     degree: 5
     num_samples: 101
@@ -4140,9 +4133,9 @@ entries:
     speed_mps: -0.4
     lateral_speed_mps: -0.1
     step_height_m: 0.05
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: -0.2
-  problem_key: 4394f6b6c110d948
+  problem_key: ce41ae1c4648821c
   stem: gait_m0_20_vy_m0_10_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -4150,15 +4143,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.20 m/s, h +0.05 m
   cost:
-    total: 4165.973327416274
-    torque: 4091.07501363577
-    posture: 74.898313780504
-  solve_time_s: 7.260505824000575
-  iterations: 12
+    total: 4156.871945604733
+    torque: 4081.1444010907226
+    posture: 75.72754451401069
+  solve_time_s: 5.2388894020041334
+  iterations: 14
   sha256:
-    gait_m0_20_vy_m0_10_h_p0_05.yaml: 35302393d06d2eb90d0d7de5fc76714d638e59ee87f8f1f42032070f5b8b0332
-    gait_m0_20_vy_m0_10_h_p0_05.npz: 486c77549ccdb267a80a96aefc0703fcc70c49a2fb17dac265737d1f4a4d91cd
-    gait_m0_20_vy_m0_10_h_p0_05_fit.npz: 371463375611710296739cfac43a6eff8cb1ed37bf5c1a0a7097c142e67217d7
+    gait_m0_20_vy_m0_10_h_p0_05.yaml: 09842e69508378b8bb4bf3b2d32695e714e672aaa8f845a7e2982bdd89fe30c1
+    gait_m0_20_vy_m0_10_h_p0_05.npz: c8fba9b8040dcb62c5e09940bea7c4b485b372492d67bacb9c1c8cba030e47a3
+    gait_m0_20_vy_m0_10_h_p0_05_fit.npz: ad24afe3fe4f95aa90cc21b3348763338e936df963a257460a668d2f007524de
   fit_config:
     degree: 5
     num_samples: 101
@@ -4166,9 +4159,9 @@ entries:
     speed_mps: -0.2
     lateral_speed_mps: -0.1
     step_height_m: 0.05
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.0
-  problem_key: 8aaa4786bdaa53fb
+  problem_key: ef8c0a30531f6f98
   stem: gait_p0_00_vy_m0_10_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -4176,15 +4169,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.00 m/s, h +0.05 m
   cost:
-    total: 4186.90740635148
-    torque: 4117.255113477038
-    posture: 69.65229287444112
-  solve_time_s: 2.1726948499999708
-  iterations: 9
+    total: 4177.434835796599
+    torque: 4106.9471899271575
+    posture: 70.4876458694417
+  solve_time_s: 7.238716310996097
+  iterations: 14
   sha256:
-    gait_p0_00_vy_m0_10_h_p0_05.yaml: b4cf0bdcc0bc02e69b4b01cd78a7363d29fef1880993a72c8f8b8ca6af0e594c
-    gait_p0_00_vy_m0_10_h_p0_05.npz: 11ea2ccff541dd34efe54ba8df6631580d2890b2863d8e38d3b217768883a6c8
-    gait_p0_00_vy_m0_10_h_p0_05_fit.npz: 5e2a89159a5f581fecb38aba5ea9d09e0fcb5a18c4d8e2894a294c190075ff42
+    gait_p0_00_vy_m0_10_h_p0_05.yaml: f6b058bc0a13f8505b1966fb8e031a131054bbd38de9cefc68df60a6d7d12d93
+    gait_p0_00_vy_m0_10_h_p0_05.npz: 626fe58165e5e2993ef0971ce02bfd2b927447da2b2dd387ad2259b4cd2008e2
+    gait_p0_00_vy_m0_10_h_p0_05_fit.npz: 0551ba4c51ef8e21db0620d5afb595049b0bb94dab3b686935ed42ff317b9585
   fit_config:
     degree: 5
     num_samples: 101
@@ -4192,9 +4185,9 @@ entries:
     speed_mps: 0.0
     lateral_speed_mps: -0.1
     step_height_m: 0.05
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.2
-  problem_key: 299259817edbb607
+  problem_key: 94b798b17b4a2b3d
   stem: gait_p0_20_vy_m0_10_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -4202,15 +4195,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.20 m/s, h +0.05 m
   cost:
-    total: 4194.686806652544
-    torque: 4119.872040556118
-    posture: 74.81476609642601
-  solve_time_s: 4.725411118997727
-  iterations: 10
+    total: 4184.665995899593
+    torque: 4108.525665180019
+    posture: 76.14033071957434
+  solve_time_s: 3.5513710610030103
+  iterations: 14
   sha256:
-    gait_p0_20_vy_m0_10_h_p0_05.yaml: 6bf4c13c65e1f21dca6fce03cab7290df03b71f1eea6957e9e9ed62b97c1db94
-    gait_p0_20_vy_m0_10_h_p0_05.npz: 3181ae905c01683a42cfcf1b2f3f509859c81506c31fd97de13b1cd1c1b809a7
-    gait_p0_20_vy_m0_10_h_p0_05_fit.npz: 4aac741156c4408573d57eb46fc0ec81d9cc687ed1c13f2293e9dff2e974873e
+    gait_p0_20_vy_m0_10_h_p0_05.yaml: dca7cd8db1154d76128a3c996ddf2fea764b365d9339b1dada236190ea8fd4d4
+    gait_p0_20_vy_m0_10_h_p0_05.npz: de583379a2dc643ddab031bd5a4bef575003f0cfcec2e0d81b1f8cc5f8a0f2da
+    gait_p0_20_vy_m0_10_h_p0_05_fit.npz: 55a4cd6236be56ebd08500c16b0d4152d544c3f3307848ac1577479cfdda80dd
   fit_config:
     degree: 5
     num_samples: 101
@@ -4218,9 +4211,9 @@ entries:
     speed_mps: 0.2
     lateral_speed_mps: -0.1
     step_height_m: 0.05
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.4
-  problem_key: c1296dbe2ddebcca
+  problem_key: 817d137dfd88f83f
   stem: gait_p0_40_vy_m0_10_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -4228,15 +4221,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.40 m/s, h +0.05 m
   cost:
-    total: 4205.761825664941
-    torque: 4093.869659838399
-    posture: 111.89216582654196
-  solve_time_s: 13.483086283005832
-  iterations: 16
+    total: 4194.997911059999
+    torque: 4080.2142044533607
+    posture: 114.78370660663796
+  solve_time_s: 3.591374019997602
+  iterations: 15
   sha256:
-    gait_p0_40_vy_m0_10_h_p0_05.yaml: e33d720aa1b9f789c0a379a06a5be992d8e891f8dfe7dc6aaecdb23130a95afc
-    gait_p0_40_vy_m0_10_h_p0_05.npz: 83628a40e40d7ece1092e353597040ce960a25e09391d4d6424b676228a47393
-    gait_p0_40_vy_m0_10_h_p0_05_fit.npz: ecdfba2e18ab3c2a5e27a4cde6a5ff2ef312586fe16359e3c38a20886b31c232
+    gait_p0_40_vy_m0_10_h_p0_05.yaml: 7c669bbe12951acc4a8ff314971ebedbf08321626959aaa1d1addfbba63135e1
+    gait_p0_40_vy_m0_10_h_p0_05.npz: 25a3baa3ed6de78ffaff2103ac6885ab523210371ba6b165788b2959a955e71d
+    gait_p0_40_vy_m0_10_h_p0_05_fit.npz: 3dff451e4e8a1ab00ec9b85f0f33ab4da77245a92b4e9469d76eaa1bc83f691b
   fit_config:
     degree: 5
     num_samples: 101
@@ -4244,9 +4237,9 @@ entries:
     speed_mps: 0.4
     lateral_speed_mps: -0.1
     step_height_m: 0.05
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.6
-  problem_key: 686e9555c48708bc
+  problem_key: b1bed04db5898872
   stem: gait_p0_60_vy_m0_10_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -4254,15 +4247,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.60 m/s, h +0.05 m
   cost:
-    total: 4303.979185541309
-    torque: 4168.361784563059
-    posture: 135.61740097825003
-  solve_time_s: 8.806805315005477
-  iterations: 11
+    total: 4293.529315014653
+    torque: 4155.044462300832
+    posture: 138.48485271382086
+  solve_time_s: 4.561913245001051
+  iterations: 15
   sha256:
-    gait_p0_60_vy_m0_10_h_p0_05.yaml: a22a28dafac724c105af8d34b2dd308e053f5f881ed0115f25f208af4aa29e80
-    gait_p0_60_vy_m0_10_h_p0_05.npz: 77ba253bfa2efdb8469b9b03520c23139dd12ad27a5c5da23f485420db959491
-    gait_p0_60_vy_m0_10_h_p0_05_fit.npz: 03d99275be4c3d67ee8ce4c0ce50d2ce96b2cedb940c962048dde85f33548475
+    gait_p0_60_vy_m0_10_h_p0_05.yaml: 6693facd77473adc979a8ebeed04a30f1a3855f0f526f20167a3c68e13b0ded1
+    gait_p0_60_vy_m0_10_h_p0_05.npz: 3d58210eb753aacf6f3b0e129c601aab98882b269dbcc4011e56d95be2238eaa
+    gait_p0_60_vy_m0_10_h_p0_05_fit.npz: c9cafe59e6743d6c5b00915faae2f2bf10e27836eb1d9e6e46348d76d89729b0
   fit_config:
     degree: 5
     num_samples: 101
@@ -4270,9 +4263,9 @@ entries:
     speed_mps: 0.6
     lateral_speed_mps: -0.1
     step_height_m: 0.05
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.8
-  problem_key: c87efcce1dae78e1
+  problem_key: 1cee764d78cc7887
   stem: gait_p0_80_vy_m0_10_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -4280,15 +4273,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.80 m/s, h +0.05 m
   cost:
-    total: 4448.01060897987
-    torque: 4307.312162269367
-    posture: 140.69844671050328
-  solve_time_s: 3.463840929995058
-  iterations: 14
+    total: 4436.869069796245
+    torque: 4293.582700022898
+    posture: 143.2863697733457
+  solve_time_s: 3.8802189389971318
+  iterations: 13
   sha256:
-    gait_p0_80_vy_m0_10_h_p0_05.yaml: 16f1b45c9848f7f52099a96d18ea7fe1a21fbb531139ceeadcc64f2a5d1c4631
-    gait_p0_80_vy_m0_10_h_p0_05.npz: c3f50986b848a7b0967343d2a6328a25e1a2d0633b7e0f244ed09f7c365cd342
-    gait_p0_80_vy_m0_10_h_p0_05_fit.npz: 6ce04ae31dd28da50341d8f7c2a347ada74654ec8c0141d0afc3169e70c45b83
+    gait_p0_80_vy_m0_10_h_p0_05.yaml: 4054c9f94ab81237d7798b1c4ee688b2aa78248e039eafdab3c2b8fe4523d102
+    gait_p0_80_vy_m0_10_h_p0_05.npz: 1aabf69363d76391af4140b6d106d4e43113f24c9a189815022f1e1dfd11276e
+    gait_p0_80_vy_m0_10_h_p0_05_fit.npz: 85e948238899a27e539e61368e98b8cb19c6bf3cebabae643e905f4a3e9568bc
   fit_config:
     degree: 5
     num_samples: 101
@@ -4296,9 +4289,9 @@ entries:
     speed_mps: 0.8
     lateral_speed_mps: -0.1
     step_height_m: 0.05
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 1.0
-  problem_key: 3a48890345762238
+  problem_key: 97bf9e12c578df4a
   stem: gait_p1_00_vy_m0_10_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -4306,15 +4299,15 @@ entries:
     Hessian)
   initial_guess: warm from +1.00 m/s, h +0.05 m
   cost:
-    total: 4631.170108812825
-    torque: 4485.551235921665
-    posture: 145.61887289116106
-  solve_time_s: 3.9608010520023527
-  iterations: 10
+    total: 4618.800829121388
+    torque: 4470.786490826009
+    posture: 148.01433829537967
+  solve_time_s: 4.150860465997539
+  iterations: 12
   sha256:
-    gait_p1_00_vy_m0_10_h_p0_05.yaml: 87ede4b988a32e723a3c60c543446e7678aa1211a5a5b347c65dd8ce5cc57c6f
-    gait_p1_00_vy_m0_10_h_p0_05.npz: eea1d2d377bb879f71babb5f84ae09ac01a062c12ab8f34088efa8825aabf03d
-    gait_p1_00_vy_m0_10_h_p0_05_fit.npz: 27c733e215a370bd31d74867fe2b208fe8caaaee98d4c9e52b703f0c18782795
+    gait_p1_00_vy_m0_10_h_p0_05.yaml: febaa1d103ec925ce776a499e16b0261f512aadae4a6a0a3e559ef776f8e5e8b
+    gait_p1_00_vy_m0_10_h_p0_05.npz: db1adb41a8db8cafe8147e71c9568d96ccf668f309f2d896b97c0817f0b75394
+    gait_p1_00_vy_m0_10_h_p0_05_fit.npz: b5e0d7bafb836fd24703ab7c938508278d7ff36f8c771034908885a612bf06fa
   fit_config:
     degree: 5
     num_samples: 101
@@ -4322,9 +4315,9 @@ entries:
     speed_mps: 1.0
     lateral_speed_mps: -0.1
     step_height_m: 0.05
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: -1.0
-  problem_key: 772c5a8abd0e5c77
+  problem_key: 45d7edde229ba404
   stem: gait_m1_00_vy_m0_10_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -4332,15 +4325,15 @@ entries:
     Hessian)
   initial_guess: warm from -1.00 m/s, h +0.10 m
   cost:
-    total: 4912.144481695108
-    torque: 4777.70523476513
-    posture: 134.43924692997751
-  solve_time_s: 30.61947282300389
-  iterations: 45
+    total: 4896.09809309882
+    torque: 4761.470426899475
+    posture: 134.62766619934487
+  solve_time_s: 7.105647111005965
+  iterations: 13
   sha256:
-    gait_m1_00_vy_m0_10_h_p0_10.yaml: 6d3f2e94356f8abaa16072d77a523b0a42798aeb65daf25c9334e73139ec09ef
-    gait_m1_00_vy_m0_10_h_p0_10.npz: c787ae54b5cb908852796e5caebc3e53862f3c6bb8f40da25838746073b03aa8
-    gait_m1_00_vy_m0_10_h_p0_10_fit.npz: cc17ff231937ba66ac07007fe0c076901f10217d90564ebc2b0f0e5591f7cb8b
+    gait_m1_00_vy_m0_10_h_p0_10.yaml: 76fea0c5a580bd94abf3b54c3e41b1e7a04061f660c34aa8bffcd0b775a61f27
+    gait_m1_00_vy_m0_10_h_p0_10.npz: d3528ddd3ad7bd43cba8d7d61e679a32d3cc7111de7b09522ca27aac9302d3da
+    gait_m1_00_vy_m0_10_h_p0_10_fit.npz: 0d1f32315642978795992890aec1830790751f30023c02e57d41cbcba992d739
   fit_config:
     degree: 5
     num_samples: 101
@@ -4348,9 +4341,9 @@ entries:
     speed_mps: -1.0
     lateral_speed_mps: -0.1
     step_height_m: 0.1
-  worker: vm:29666
+  worker: vm:32423
 - speed_mps: -0.8
-  problem_key: 7c477145c2af0ac1
+  problem_key: e52c15f550430207
   stem: gait_m0_80_vy_m0_10_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -4358,15 +4351,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.80 m/s, h +0.10 m
   cost:
-    total: 4760.324311984954
-    torque: 4626.3369841909125
-    posture: 133.98732779404133
-  solve_time_s: 10.683759130995895
-  iterations: 11
+    total: 4745.333829332192
+    torque: 4610.483810894557
+    posture: 134.8500184376349
+  solve_time_s: 10.255993210004817
+  iterations: 14
   sha256:
-    gait_m0_80_vy_m0_10_h_p0_10.yaml: 87202245ce4f81773251d4257b258aaafa6f529da95e7d55d27ee0aa8afd0785
-    gait_m0_80_vy_m0_10_h_p0_10.npz: 9802dff60c76fa03d4c9377f0b0ff4adf1dc6f0fb1a5cd2f51395f190d2267ee
-    gait_m0_80_vy_m0_10_h_p0_10_fit.npz: 9b5f3732d485240d4ea9a549145851f6333ac495ec30d28c502d8ec863961d31
+    gait_m0_80_vy_m0_10_h_p0_10.yaml: 4437564fab4ea9d0e399f8a7b56a5c68e778dbf8b139d3df286eb59328ee1728
+    gait_m0_80_vy_m0_10_h_p0_10.npz: c0388f06e0ccfca96b6013a3f17d5c292646f2ed6e0bf1c60d526d8f4d9ed4c0
+    gait_m0_80_vy_m0_10_h_p0_10_fit.npz: 9be07d5a052b90ac7ed8eb6a64717f80d3fd20d7367e0c330cf31ec34323c786
   fit_config:
     degree: 5
     num_samples: 101
@@ -4374,9 +4367,9 @@ entries:
     speed_mps: -0.8
     lateral_speed_mps: -0.1
     step_height_m: 0.1
-  worker: vm:29666
+  worker: vm:32423
 - speed_mps: -0.6
-  problem_key: d7f75d7721ba8c58
+  problem_key: 2c2e70711687e7e5
   stem: gait_m0_60_vy_m0_10_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -4384,15 +4377,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.60 m/s, h +0.10 m
   cost:
-    total: 4649.382416995248
-    torque: 4516.010519457688
-    posture: 133.3718975375594
-  solve_time_s: 11.086213759997918
-  iterations: 13
+    total: 4636.324380728388
+    torque: 4502.461242083255
+    posture: 133.86313864513343
+  solve_time_s: 8.002918917998613
+  iterations: 14
   sha256:
-    gait_m0_60_vy_m0_10_h_p0_10.yaml: be05b0d0ad289463b8ced5d89b594b69ed87e72b448fa94e34ba459745eb6ea5
-    gait_m0_60_vy_m0_10_h_p0_10.npz: f363d93d5355b8758bb938fbb1a67a451042217879ba3913086ba3fbd68e445c
-    gait_m0_60_vy_m0_10_h_p0_10_fit.npz: a8a559976670c8b5b9c809cb2a170a49b2496bff65e790a07dbdfa6c9bd04b17
+    gait_m0_60_vy_m0_10_h_p0_10.yaml: f42ead2d1750c21dc8f4f869ca222a0ca611612249aed0cfd3b056e51060fc5a
+    gait_m0_60_vy_m0_10_h_p0_10.npz: 83ceb3993291119b138d0a9242a458958ab98682c21fb207376a4d3ad4d089e8
+    gait_m0_60_vy_m0_10_h_p0_10_fit.npz: 85ab26971d1eac60fb16940b4769d2c0b092f3f6c8ff19dcaa10ec7b767d26ae
   fit_config:
     degree: 5
     num_samples: 101
@@ -4400,9 +4393,9 @@ entries:
     speed_mps: -0.6
     lateral_speed_mps: -0.1
     step_height_m: 0.1
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: -0.4
-  problem_key: 3591fa5f56b7a292
+  problem_key: 74207ab2da5186a2
   stem: gait_m0_40_vy_m0_10_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -4410,15 +4403,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.40 m/s, h +0.10 m
   cost:
-    total: 4583.37326129314
-    torque: 4468.9158849629075
-    posture: 114.45737633023239
-  solve_time_s: 18.23677642399707
-  iterations: 23
+    total: 4567.161606429475
+    torque: 4449.661601757312
+    posture: 117.50000467216191
+  solve_time_s: 7.438608522999857
+  iterations: 18
   sha256:
-    gait_m0_40_vy_m0_10_h_p0_10.yaml: c9079762e22e12e39831ca372a8cb0b72cd54c8df360a4a8791546e67c484a8b
-    gait_m0_40_vy_m0_10_h_p0_10.npz: 34d079b326fa28f1467df8d541bd23b8fb622c1841f42a1d5d9c4a8e18348718
-    gait_m0_40_vy_m0_10_h_p0_10_fit.npz: 6f3f5a50e59112775dd938b9c794ec3c2800660fcd794c9c3af764ef30eb6d57
+    gait_m0_40_vy_m0_10_h_p0_10.yaml: ab2ac2d0316c214923e545e6a84f4da95273523123e0831bc921369c64371ed3
+    gait_m0_40_vy_m0_10_h_p0_10.npz: 05649b2613517d64d52c2917320d91c3632eeb006bba62e54c9f3600f0475f78
+    gait_m0_40_vy_m0_10_h_p0_10_fit.npz: ca6b218831f4dbcec45d3c85220f2553fc3a32bf371cce40764db0010e69d42e
   fit_config:
     degree: 5
     num_samples: 101
@@ -4426,9 +4419,9 @@ entries:
     speed_mps: -0.4
     lateral_speed_mps: -0.1
     step_height_m: 0.1
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: -0.2
-  problem_key: 92e49013030f1028
+  problem_key: c70a37c86b358271
   stem: gait_m0_20_vy_m0_10_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -4436,15 +4429,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.20 m/s, h +0.10 m
   cost:
-    total: 4594.472826682233
-    torque: 4515.813363587693
-    posture: 78.65946309454019
-  solve_time_s: 6.685120604997792
-  iterations: 12
+    total: 4581.535295317673
+    torque: 4501.962600078539
+    posture: 79.57269523913529
+  solve_time_s: 7.233799569003168
+  iterations: 16
   sha256:
-    gait_m0_20_vy_m0_10_h_p0_10.yaml: 6c6cec941a30a3b79ac27d7c4e62aaf17cf9703d12e08be562762778d449c2f0
-    gait_m0_20_vy_m0_10_h_p0_10.npz: 87d03d571b159b3fa49d154b50080018b5b70f3425ece894441422eee6cc99b7
-    gait_m0_20_vy_m0_10_h_p0_10_fit.npz: 4be6e350448422b4da53583b8e2cb4ddacde513cd134ff01eef493187552f510
+    gait_m0_20_vy_m0_10_h_p0_10.yaml: 1fde9fc111c36b4f93e0afb5535cf3ef48f52c0ab729066fcf4e8739f718f90d
+    gait_m0_20_vy_m0_10_h_p0_10.npz: 792f6e9931006f8b995cb6c713d58aa19718ba2089bed3fa57350cfcdd3296cf
+    gait_m0_20_vy_m0_10_h_p0_10_fit.npz: 7b439cb298283bf29daed58cf3deff6422a490b6c9ca326e77519c027cf4c362
   fit_config:
     degree: 5
     num_samples: 101
@@ -4452,9 +4445,9 @@ entries:
     speed_mps: -0.2
     lateral_speed_mps: -0.1
     step_height_m: 0.1
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.0
-  problem_key: 8cd421047440b221
+  problem_key: e9666fb100ecd94a
   stem: gait_p0_00_vy_m0_10_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -4462,15 +4455,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.00 m/s, h +0.10 m
   cost:
-    total: 4615.775364663366
-    torque: 4542.096860732548
-    posture: 73.6785039308188
-  solve_time_s: 45.22133431400289
-  iterations: 87
+    total: 4602.4926803947965
+    torque: 4527.88554924904
+    posture: 74.60713114575638
+  solve_time_s: 6.987292908001109
+  iterations: 15
   sha256:
-    gait_p0_00_vy_m0_10_h_p0_10.yaml: 84cd13c46c69d91f1c76c91ef59e3208d2cbb83c7e1412157de1d335460a6276
-    gait_p0_00_vy_m0_10_h_p0_10.npz: a1e3bf1144c4ac36a0b647cdfb019964f9222a49219f9fac02dbe0014b6f7705
-    gait_p0_00_vy_m0_10_h_p0_10_fit.npz: 8c7123a74710a25dda9c2cbc4456c5775eba9ce03b9abc2f9660809370698016
+    gait_p0_00_vy_m0_10_h_p0_10.yaml: fb4cd8276a31cd41be015abf4dadbe391da965798b4be6fd26c0b4bcaeb8be74
+    gait_p0_00_vy_m0_10_h_p0_10.npz: cff764112dea07f3249d93b22a6614a73e5765d1e743537d3428130e0caf03ee
+    gait_p0_00_vy_m0_10_h_p0_10_fit.npz: 8c6356701a164171df22d6655b5f529803d990dde1a544d14af0669b03959250
   fit_config:
     degree: 5
     num_samples: 101
@@ -4478,9 +4471,9 @@ entries:
     speed_mps: 0.0
     lateral_speed_mps: -0.1
     step_height_m: 0.1
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.2
-  problem_key: 7c6cad29fcf85de3
+  problem_key: 85f35237dc7456f6
   stem: gait_p0_20_vy_m0_10_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -4488,15 +4481,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.20 m/s, h +0.10 m
   cost:
-    total: 4624.5265432102215
-    torque: 4544.884155925061
-    posture: 79.6423872851602
-  solve_time_s: 3.4589543330002925
-  iterations: 9
+    total: 4610.6277460134515
+    torque: 4529.572760568388
+    posture: 81.05498544506314
+  solve_time_s: 3.5894044950036914
+  iterations: 14
   sha256:
-    gait_p0_20_vy_m0_10_h_p0_10.yaml: 2400d8bf61e05c98b89c61eb22ca7fc21ed228f3004ede4fae2b5f01e67bd0ee
-    gait_p0_20_vy_m0_10_h_p0_10.npz: 0ce136129d49d0357c41bd74bf44fcc87af3edb8bd9a1356fe82bc2d2f1e27f7
-    gait_p0_20_vy_m0_10_h_p0_10_fit.npz: 2bdd3f63a59a0d8f7d639d10f7fcfa70039462e7fe76429f1c2abcd43ddc9571
+    gait_p0_20_vy_m0_10_h_p0_10.yaml: 813358974b2b7fe8645e2530e75697ac20ec7c7e6126b66766508dd20ebfea50
+    gait_p0_20_vy_m0_10_h_p0_10.npz: ff19213d403080171d04c5893a757a65ba2da1e63a67ad95bc78280d1ff5a977
+    gait_p0_20_vy_m0_10_h_p0_10_fit.npz: 57696d13098d4ee00205e565a53e0f43eae5864dbff4098e736543ba7c710c32
   fit_config:
     degree: 5
     num_samples: 101
@@ -4504,9 +4497,9 @@ entries:
     speed_mps: 0.2
     lateral_speed_mps: -0.1
     step_height_m: 0.1
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.4
-  problem_key: a249999356869a53
+  problem_key: 749dbfcbf921fd33
   stem: gait_p0_40_vy_m0_10_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -4514,15 +4507,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.40 m/s, h +0.10 m
   cost:
-    total: 4638.973879710911
-    torque: 4520.307064886014
-    posture: 118.66681482489706
-  solve_time_s: 7.200931332998152
-  iterations: 14
+    total: 4623.952921862338
+    torque: 4502.052802736156
+    posture: 121.90011912618178
+  solve_time_s: 4.041699526998855
+  iterations: 17
   sha256:
-    gait_p0_40_vy_m0_10_h_p0_10.yaml: b6394b2b7d49f802ad08ebf1c94a8e29a0606d3a8b1cf7841d530469a159337d
-    gait_p0_40_vy_m0_10_h_p0_10.npz: 8639241e6df9e177cef321f0f9c8da9dac55fbad25479fb86710e6a5e3a849bc
-    gait_p0_40_vy_m0_10_h_p0_10_fit.npz: 8ad02c95d49cc401520b16a88f077f48c03a94a54aac88bd8c974111631d900b
+    gait_p0_40_vy_m0_10_h_p0_10.yaml: 4a5499d6ff65fd5fe4d74a3558cb1f8b32e8165dcee20d3a87528f5bacb8d50f
+    gait_p0_40_vy_m0_10_h_p0_10.npz: b4261631fa8e12e791aa962c48220fe12b65098d061fa1d3292b94f8faa8e97d
+    gait_p0_40_vy_m0_10_h_p0_10_fit.npz: 3facddcc8056fbe6c1fd234167645d9185e5d4c591d6dc2273dfa12249b01365
   fit_config:
     degree: 5
     num_samples: 101
@@ -4530,9 +4523,9 @@ entries:
     speed_mps: 0.4
     lateral_speed_mps: -0.1
     step_height_m: 0.1
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.6
-  problem_key: 300953c4df6fe878
+  problem_key: a151fa26dde1dc49
   stem: gait_p0_60_vy_m0_10_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -4540,15 +4533,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.60 m/s, h +0.10 m
   cost:
-    total: 4736.607611846847
-    torque: 4595.198864271853
-    posture: 141.40874757499387
-  solve_time_s: 8.554268320003757
-  iterations: 11
+    total: 4721.872516308165
+    torque: 4577.385495495451
+    posture: 144.48702081271378
+  solve_time_s: 3.0527801569987787
+  iterations: 13
   sha256:
-    gait_p0_60_vy_m0_10_h_p0_10.yaml: 22b3565a9a0be8e295b8b29828e32d66f26333691e2e4cba924518621ff4e446
-    gait_p0_60_vy_m0_10_h_p0_10.npz: 3beb15c01c417de64de5f8ff3e80c9116326bf147afa99ba6ac022afa7500820
-    gait_p0_60_vy_m0_10_h_p0_10_fit.npz: fe4fbed8eacc20198de764782ebe369ca4c6e0479b7c8b4d194e3f71935cd082
+    gait_p0_60_vy_m0_10_h_p0_10.yaml: f846418e815f173395d09377487cd279e9d3844ae654f44cc8222b066f383735
+    gait_p0_60_vy_m0_10_h_p0_10.npz: 8b4684398393c2f3c1bf5a073efdc5089c0dc76df606947380862fd65cb9cc33
+    gait_p0_60_vy_m0_10_h_p0_10_fit.npz: 1406eb862441bfb228bfaf3c11044b07f43ab68bab7b8263695173b832598385
   fit_config:
     degree: 5
     num_samples: 101
@@ -4556,9 +4549,9 @@ entries:
     speed_mps: 0.6
     lateral_speed_mps: -0.1
     step_height_m: 0.1
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 0.8
-  problem_key: 0fcc37acc22d9fa4
+  problem_key: 795650f577ed1c36
   stem: gait_p0_80_vy_m0_10_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -4566,15 +4559,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.80 m/s, h +0.10 m
   cost:
-    total: 4878.737675664143
-    torque: 4731.595979807578
-    posture: 147.141695856565
-  solve_time_s: 3.1377682410020498
-  iterations: 10
+    total: 4863.150920091837
+    torque: 4713.260952434243
+    posture: 149.88996765759336
+  solve_time_s: 3.1275665649955045
+  iterations: 13
   sha256:
-    gait_p0_80_vy_m0_10_h_p0_10.yaml: 771a3651d80aecda242508917eef8cb550878e3672d7387e5e5be292bcba34dd
-    gait_p0_80_vy_m0_10_h_p0_10.npz: 58fcac47092f3e89e7d32067772114c1736acc01ec56af7796bdd6e39ece9714
-    gait_p0_80_vy_m0_10_h_p0_10_fit.npz: 323cc34de6c88000d72993f233357944164f67d5b8ac43939fa3a769db98e4cc
+    gait_p0_80_vy_m0_10_h_p0_10.yaml: 24c8715de30ca6586fbb5ca21ee68d1b5493e966441e19a70359fd3733287483
+    gait_p0_80_vy_m0_10_h_p0_10.npz: 96bfa19bd4bafe767d79ce4c5f0bbb6674adf08200c46a86b04cba8172d9d344
+    gait_p0_80_vy_m0_10_h_p0_10_fit.npz: e7fc58145dd5d1a469555ff07d2f32161338ea350b345630b237c6626ee84c0f
   fit_config:
     degree: 5
     num_samples: 101
@@ -4582,9 +4575,9 @@ entries:
     speed_mps: 0.8
     lateral_speed_mps: -0.1
     step_height_m: 0.1
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: 1.0
-  problem_key: d9ed26f4cc6bf57a
+  problem_key: 0867f1f951a54f9d
   stem: gait_p1_00_vy_m0_10_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -4592,15 +4585,15 @@ entries:
     Hessian)
   initial_guess: warm from +1.00 m/s, h +0.10 m
   cost:
-    total: 5060.021141074381
-    torque: 4907.410669108405
-    posture: 152.6104719659761
-  solve_time_s: 7.546818438997434
-  iterations: 11
+    total: 5042.811628671887
+    torque: 4887.615185402029
+    posture: 155.19644326985787
+  solve_time_s: 3.0910162219952326
+  iterations: 12
   sha256:
-    gait_p1_00_vy_m0_10_h_p0_10.yaml: 3eb0d5eb607217d7a1b71e1ccfd76094ffab7f8a7658b4619965c7c3009fefb5
-    gait_p1_00_vy_m0_10_h_p0_10.npz: 00b0ca2a2c5f63e6999f3e26664e9806500a079e18e0a57cedc0b2f981a071fa
-    gait_p1_00_vy_m0_10_h_p0_10_fit.npz: 1d553e47447f742f3e19ec540bd67c03e1020a373f42464561f075bf11a33fc7
+    gait_p1_00_vy_m0_10_h_p0_10.yaml: cda7b9e15eeaba9fa802cce8c4203cba084b99072fd0a58d61277a46ad0ca3a1
+    gait_p1_00_vy_m0_10_h_p0_10.npz: 1448463839fe5a9655df1ada286a37b47a86a6bc919a61dd20af3d51b7939087
+    gait_p1_00_vy_m0_10_h_p0_10_fit.npz: 36480db351c4f282f963b42e8874b012d20ae52e2d8c6562cbd4528eae871304
   fit_config:
     degree: 5
     num_samples: 101
@@ -4608,9 +4601,9 @@ entries:
     speed_mps: 1.0
     lateral_speed_mps: -0.1
     step_height_m: 0.1
-  worker: vm:2241
+  worker: vm:32423
 - speed_mps: -1.0
-  problem_key: 830197ab8ce64b64
+  problem_key: 9e0862e5db1a0343
   stem: gait_m1_00_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -4618,15 +4611,15 @@ entries:
     Hessian)
   initial_guess: warm from -1.00 m/s, h -0.05 m
   cost:
-    total: 4532.262579662536
-    torque: 4388.106301635975
-    posture: 144.15627802656135
-  solve_time_s: 5.621707853999396
-  iterations: 29
+    total: 4523.481478629266
+    torque: 4378.338267873206
+    posture: 145.14321075606077
+  solve_time_s: 1.934705818996008
+  iterations: 14
   sha256:
-    gait_m1_00_h_m0_10.yaml: bee8497b8dcbcb19f34bf6516affc3db02f354c95c7114db3485d3d42f6e0ff5
-    gait_m1_00_h_m0_10.npz: 26c9b42fa89485c57f7ba9f7e35ccd3c2b02d5295ec5495e2f272fd786f1a160
-    gait_m1_00_h_m0_10_fit.npz: 473a614b6d6af3bb04bd2efed9efb268689fc53ab3c820cda7c79775c5cd2655
+    gait_m1_00_h_m0_10.yaml: 321cee9abeea7a9578be84b3ef5542ddecac2045b4717443dfda761f1be7fd52
+    gait_m1_00_h_m0_10.npz: 07d20b2742a1f030bea505cb77f7854d6edbfc3788abb72ab3e14d18cd3bb789
+    gait_m1_00_h_m0_10_fit.npz: 0872f5a62e1ee4258a3ce7df9f987c71fb098c74f506d56b8eb5ef545c8f4aa8
   fit_config:
     degree: 5
     num_samples: 101
@@ -4634,9 +4627,9 @@ entries:
     speed_mps: -1.0
     lateral_speed_mps: 0.0
     step_height_m: -0.1
-  worker: vm:29669
+  worker: vm:32423
 - speed_mps: -0.8
-  problem_key: 7b06d231e1a356d7
+  problem_key: 572e73d6e51c7142
   stem: gait_m0_80_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -4644,15 +4637,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.80 m/s, h -0.05 m
   cost:
-    total: 4391.905257607829
-    torque: 4250.257727669393
-    posture: 141.6475299384364
-  solve_time_s: 2.3488314999995055
-  iterations: 13
+    total: 4385.432648914782
+    torque: 4242.869864833007
+    posture: 142.56278408177417
+  solve_time_s: 2.119677155998943
+  iterations: 12
   sha256:
-    gait_m0_80_h_m0_10.yaml: de43bc30141168fae4ad6b169c2c35f6df2450d44e9c8207116d34ac10ee765b
-    gait_m0_80_h_m0_10.npz: 5d1005216bd000b18227f401ab7ad5a98105910c9f3dbb0692badcfde8892ceb
-    gait_m0_80_h_m0_10_fit.npz: a1617fc7fd27d6cea16a061f22f46ab19cf4fae64c68f010b65ab6c0c46de69a
+    gait_m0_80_h_m0_10.yaml: e9da61f21e1b8c2344226029ed6db04c44431b852e10035adb6baf7fc6f993db
+    gait_m0_80_h_m0_10.npz: e6f0204d8b4ba06e93e4a4f74c912309a9f0ab8abde092b1befe4e5395588584
+    gait_m0_80_h_m0_10_fit.npz: 62b8edce69fb2951c0766a7606c911a0759bab15c75b7ec4bb0b841e45271d97
   fit_config:
     degree: 5
     num_samples: 101
@@ -4660,9 +4653,9 @@ entries:
     speed_mps: -0.8
     lateral_speed_mps: 0.0
     step_height_m: -0.1
-  worker: vm:29669
+  worker: vm:32423
 - speed_mps: -0.6
-  problem_key: 922343b8aefe10f5
+  problem_key: e5dee1af1f7703a6
   stem: gait_m0_60_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -4670,15 +4663,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.60 m/s, h -0.05 m
   cost:
-    total: 4299.716742871601
-    torque: 4160.39098221874
-    posture: 139.32576065286102
-  solve_time_s: 2.157670346998202
-  iterations: 10
+    total: 4294.067409972884
+    torque: 4154.034354150507
+    posture: 140.0330558223764
+  solve_time_s: 4.861792219999188
+  iterations: 14
   sha256:
-    gait_m0_60_h_m0_10.yaml: ee9aac56edf0d69b130305522c25d0fcaa61827a44f2a4861ab3e604fe3b25d1
-    gait_m0_60_h_m0_10.npz: e3ef1d437365bd6e753d682cbe6b749d0a3c1c1102d8a015c0f4e9b69d6797d2
-    gait_m0_60_h_m0_10_fit.npz: 1a764b06a3d979572fe55c8c56168cfa6d377d041cdfa38e78f48c6dee874802
+    gait_m0_60_h_m0_10.yaml: 08308dc113dde95e6b71b49bf95f1e5dbe1d241d0fd9f027cfd30984ff9cee3b
+    gait_m0_60_h_m0_10.npz: bbd6c6fd590d221508f1ec21efca176d381a434093f52350da7351c196041867
+    gait_m0_60_h_m0_10_fit.npz: b02af4f7768a4c560506ecf0759546420e8ecac9578adbf47f51888977ebb2a1
   fit_config:
     degree: 5
     num_samples: 101
@@ -4686,9 +4679,9 @@ entries:
     speed_mps: -0.6
     lateral_speed_mps: 0.0
     step_height_m: -0.1
-  worker: vm:29669
+  worker: vm:32423
 - speed_mps: -0.4
-  problem_key: 11f440fe0fa109ad
+  problem_key: 7a80cbf2b0bd8bc4
   stem: gait_m0_40_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -4696,15 +4689,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.40 m/s, h -0.05 m
   cost:
-    total: 4244.099482275299
-    torque: 4109.757710041188
-    posture: 134.34177223411072
-  solve_time_s: 3.104442863994336
-  iterations: 12
+    total: 4238.633676363269
+    torque: 4102.945270681621
+    posture: 135.68840568164762
+  solve_time_s: 6.066586927998287
+  iterations: 20
   sha256:
-    gait_m0_40_h_m0_10.yaml: 3e871ded9d5da1e83e360d30b6249b9fd30c9b096ab6796e4cd09754a80b3fdb
-    gait_m0_40_h_m0_10.npz: 83567e9f85de4e8a71a179154505e11e92479a963fea4263541e71a8a0fda653
-    gait_m0_40_h_m0_10_fit.npz: 702612bd96e374f7810acc1daee2e5aa7dada4ebe1346af0d76c6ae0a7c51974
+    gait_m0_40_h_m0_10.yaml: 45b8ecb08c1d528936e2f824a4a5c0d0ff325a09428aea48ae03762e4211db21
+    gait_m0_40_h_m0_10.npz: 5e0bffe63fd13da09a35eb9329cfc314ca77a039616cf74faa8f01877721bb85
+    gait_m0_40_h_m0_10_fit.npz: b7687ff846ce2402c2549a29ec47341f49f59d302bd8fa8b604a4d02b04ac3de
   fit_config:
     degree: 5
     num_samples: 101
@@ -4712,9 +4705,9 @@ entries:
     speed_mps: -0.4
     lateral_speed_mps: 0.0
     step_height_m: -0.1
-  worker: vm:29669
+  worker: vm:32423
 - speed_mps: -0.2
-  problem_key: d9475788e4a8196e
+  problem_key: 0c1fa24e7da1c0fd
   stem: gait_m0_20_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -4722,15 +4715,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.20 m/s, h -0.05 m
   cost:
-    total: 4247.458256211026
-    torque: 4153.6319805487665
-    posture: 93.82627566225993
-  solve_time_s: 2.136815021003713
-  iterations: 11
+    total: 4241.6777156598355
+    torque: 4146.700599263927
+    posture: 94.97711639590891
+  solve_time_s: 1.9104827169940108
+  iterations: 13
   sha256:
-    gait_m0_20_h_m0_10.yaml: 3c24039d9c5ff944faeaa17df57331973ae4dd618c06b899665cace7a936bc86
-    gait_m0_20_h_m0_10.npz: ab6620fb97bf5df4461d802eea25c98d1d559cf2fb1ef5bf8464add90f48d88a
-    gait_m0_20_h_m0_10_fit.npz: 2560b63bbc60d3240e3a6b21762a933744c16f842283d4fea3cb91f0c4cff9f0
+    gait_m0_20_h_m0_10.yaml: 1332120fa49a6a1fb809b416d8bd18132f7ceed2ec7cbec7b5cbd5075a77e099
+    gait_m0_20_h_m0_10.npz: 127d9f4196dde3aab0dae7f8583dbae77723b554d337124c6cacac181c84bca3
+    gait_m0_20_h_m0_10_fit.npz: f492eb1d8d786f6210c120bd02e588c1548effbe197858a3bec1ab0404f1be0e
   fit_config:
     degree: 5
     num_samples: 101
@@ -4738,9 +4731,9 @@ entries:
     speed_mps: -0.2
     lateral_speed_mps: 0.0
     step_height_m: -0.1
-  worker: vm:29669
+  worker: vm:32423
 - speed_mps: 0.0
-  problem_key: 24b874cd0d645f2e
+  problem_key: 0b95d551f2aab2b4
   stem: gait_p0_00_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -4748,15 +4741,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.00 m/s, h -0.05 m
   cost:
-    total: 4276.272072371742
-    torque: 4192.814548221011
-    posture: 83.45752415073088
-  solve_time_s: 1.7412020479969215
-  iterations: 10
+    total: 4270.177394025318
+    torque: 4185.4853314806805
+    posture: 84.69206254463762
+  solve_time_s: 1.8381419270008337
+  iterations: 13
   sha256:
-    gait_p0_00_h_m0_10.yaml: 0b17d2846f77f97b24409a54fcdeb9b838b5d9f7c6b1a5e1f947db449bb4e9de
-    gait_p0_00_h_m0_10.npz: 233dedcce296771498f330833c949e8bf0f3c701fef02716962105a6e40b9d08
-    gait_p0_00_h_m0_10_fit.npz: 06c869fa3cfb194e7cd0bac64e9365ff76d2a951045a44c98182a5ad90cec8e9
+    gait_p0_00_h_m0_10.yaml: 9caf7dd9d3b997f6b6bdc024394b62d44c1c6b560ad6d5ff1c65ab0d0295a3e4
+    gait_p0_00_h_m0_10.npz: d04ae8f5faeb593c9c3f140b620fd3b6c39ec1e7fd0ae72335b4110d5a61cdbc
+    gait_p0_00_h_m0_10_fit.npz: f2361b9181427757ca9ec358e384a7be4dd5dde639ca22497d71c5ba264bdc97
   fit_config:
     degree: 5
     num_samples: 101
@@ -4764,9 +4757,9 @@ entries:
     speed_mps: 0.0
     lateral_speed_mps: 0.0
     step_height_m: -0.1
-  worker: vm:29669
+  worker: vm:32423
 - speed_mps: 0.2
-  problem_key: 1083d1553be36816
+  problem_key: 05fdff66a271d497
   stem: gait_p0_20_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -4774,15 +4767,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.20 m/s, h -0.05 m
   cost:
-    total: 4303.666647440699
-    torque: 4209.668311245105
-    posture: 93.99833619559426
-  solve_time_s: 2.899589931999799
-  iterations: 11
+    total: 4297.081060769245
+    torque: 4201.279513952304
+    posture: 95.80154681694019
+  solve_time_s: 2.1195740929979365
+  iterations: 14
   sha256:
-    gait_p0_20_h_m0_10.yaml: b5126c384152b42d31d2f13e3d98bd092562b5c4879d4e2979ea93873da78f60
-    gait_p0_20_h_m0_10.npz: e7c140f720a53a8cb28a7341183043ed72f28105351fe0514343880277d02508
-    gait_p0_20_h_m0_10_fit.npz: ed97cb0f0c6341410dd539162cf5535bbe7bd0829cef27623e0b0a1f602969e4
+    gait_p0_20_h_m0_10.yaml: 3001cda59e57eb4cb8620b0bb956c3df52be2c279f5ef7847aafca63bb577a01
+    gait_p0_20_h_m0_10.npz: 7696b330de8d8df6d8f04aa31151704822781713e42b72704381430ec7f52a85
+    gait_p0_20_h_m0_10_fit.npz: ea783c0575bd41e0ec39d2128b06c0afacbc1486f7baabc00e6efd94fcec8a40
   fit_config:
     degree: 5
     num_samples: 101
@@ -4790,9 +4783,9 @@ entries:
     speed_mps: 0.2
     lateral_speed_mps: 0.0
     step_height_m: -0.1
-  worker: vm:29669
+  worker: vm:32423
 - speed_mps: 0.4
-  problem_key: b518167d52272cea
+  problem_key: 44a10650e0c0d465
   stem: gait_p0_40_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -4800,15 +4793,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.40 m/s, h -0.05 m
   cost:
-    total: 4358.733253620666
-    torque: 4229.443951890579
-    posture: 129.28930173008638
-  solve_time_s: 4.446048120997148
-  iterations: 11
+    total: 4352.084897550404
+    torque: 4219.603797710351
+    posture: 132.48109984005322
+  solve_time_s: 2.6240150689991424
+  iterations: 19
   sha256:
-    gait_p0_40_h_m0_10.yaml: 483138f4c2bb1556effa2b131e71554b2de0ff2b04c9a4d81670575373b0ea0f
-    gait_p0_40_h_m0_10.npz: 4ed84c50fcdbee545b69ce5a76bd8210c6836a8ebebfff339cbb81572cc52320
-    gait_p0_40_h_m0_10_fit.npz: be497bf59fb5ef233a8bbe463263a0357b826feb067ff9800950d5309ad88c9e
+    gait_p0_40_h_m0_10.yaml: 2817aa7f45c5acf61219d0f97eeb9752b4367c8f81a9d236a558907bdcea4b7a
+    gait_p0_40_h_m0_10.npz: fa3461e1c0eb419df946e5189a17278a5922ca78e9d3153442087ed9e2611cd1
+    gait_p0_40_h_m0_10_fit.npz: 98f3c03d1d75bd211e0d2b2a8c23d8b4c78bbb917ba678045db2d6c92de8da07
   fit_config:
     degree: 5
     num_samples: 101
@@ -4816,9 +4809,9 @@ entries:
     speed_mps: 0.4
     lateral_speed_mps: 0.0
     step_height_m: -0.1
-  worker: vm:29669
+  worker: vm:32423
 - speed_mps: 0.6
-  problem_key: e8a2740b2c5d5b88
+  problem_key: bec3a168aceb77f5
   stem: gait_p0_60_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -4826,15 +4819,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.60 m/s, h -0.05 m
   cost:
-    total: 4466.803649664135
-    torque: 4333.1427940689555
-    posture: 133.66085559517944
-  solve_time_s: 1.969796747995133
-  iterations: 8
+    total: 4459.403387813282
+    torque: 4323.0457482804995
+    posture: 136.35763953278249
+  solve_time_s: 2.1245774469934986
+  iterations: 15
   sha256:
-    gait_p0_60_h_m0_10.yaml: 986fee8d6fba4ccd0480baf222e58aa2b177728877f2032a8bc9bd0e048a06ef
-    gait_p0_60_h_m0_10.npz: 1ac081ebe5af0b6632d6dee24e65b0b4053107383810a77b8e0af94d5594266e
-    gait_p0_60_h_m0_10_fit.npz: 4ee435803283770dae955bf12114ff4c28f545a14cc8163c0ae4d3f6493fee3b
+    gait_p0_60_h_m0_10.yaml: 8f20625c978ae295d8f27ee80ebee0a589913deea791050f8606e2cfec1d336e
+    gait_p0_60_h_m0_10.npz: 273966a6b655391227eebe71c4cd27daecb5fe54354b5aded613fed03540497d
+    gait_p0_60_h_m0_10_fit.npz: 7f128d547e9bc692d87f8850bd8eb06794b69f462d2e6f584bec16bf5646d6a5
   fit_config:
     degree: 5
     num_samples: 101
@@ -4842,9 +4835,9 @@ entries:
     speed_mps: 0.6
     lateral_speed_mps: 0.0
     step_height_m: -0.1
-  worker: vm:29669
+  worker: vm:32423
 - speed_mps: 0.8
-  problem_key: 308c57a37dec4b0a
+  problem_key: 4c542d15638909e5
   stem: gait_p0_80_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -4852,15 +4845,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.80 m/s, h -0.05 m
   cost:
-    total: 4606.131527015243
-    torque: 4470.631747833797
-    posture: 135.49977918144572
-  solve_time_s: 1.301470613994752
-  iterations: 8
+    total: 4597.554076945264
+    torque: 4459.346075582915
+    posture: 138.20800136234874
+  solve_time_s: 2.0232210460017086
+  iterations: 15
   sha256:
-    gait_p0_80_h_m0_10.yaml: 98b75b20977293fcf4c3ad7073a53f330514e27ecf88ab773f8dd43d2edd9495
-    gait_p0_80_h_m0_10.npz: 7d880da3803642c0fd616006e07c936255f5d68ad1d776b163f2a1473135838e
-    gait_p0_80_h_m0_10_fit.npz: ed2262908e9d36b3e6a2be572fc35e86bf0309734611780ba6d36d7fec705053
+    gait_p0_80_h_m0_10.yaml: a074b74c8af5c14ce6211c51785ea970e7dd1f0852186963d9e6b54950324b76
+    gait_p0_80_h_m0_10.npz: e6f4b4caab4f046429857068525bc4631d0d45c40a3e4b866f28a7acd8b97e9f
+    gait_p0_80_h_m0_10_fit.npz: 938f58d9ab535a82be203b3744cf14b9156dbd0988e7cfd9592f5102c3e6398f
   fit_config:
     degree: 5
     num_samples: 101
@@ -4868,9 +4861,9 @@ entries:
     speed_mps: 0.8
     lateral_speed_mps: 0.0
     step_height_m: -0.1
-  worker: vm:29669
+  worker: vm:32423
 - speed_mps: 1.0
-  problem_key: 557ce37bccc6253b
+  problem_key: 72e0f0d35596377a
   stem: gait_p1_00_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -4878,15 +4871,15 @@ entries:
     Hessian)
   initial_guess: warm from +1.00 m/s, h -0.05 m
   cost:
-    total: 4775.190283861113
-    torque: 4638.229238051068
-    posture: 136.96104581004525
-  solve_time_s: 1.6718885180016514
-  iterations: 9
+    total: 4764.98215063392
+    torque: 4625.4401350396165
+    posture: 139.5420155943037
+  solve_time_s: 2.3219426200012094
+  iterations: 14
   sha256:
-    gait_p1_00_h_m0_10.yaml: 4768e3c0998d39b8bbb8b489dac382419b4704a215c7b79b2200b69ae0107b54
-    gait_p1_00_h_m0_10.npz: 7d71ccb9502d81ce2951266da815ec71200b0694c3d76d85014b847d1dd07507
-    gait_p1_00_h_m0_10_fit.npz: b20f24362e74e1613f9886d19f6c80e688bd1ef58f32fb3ad6b990e892cf9d94
+    gait_p1_00_h_m0_10.yaml: 614e9269e572ca562d9a8b68ef63bb6498b36f2ed1100fb1c573347567cad53d
+    gait_p1_00_h_m0_10.npz: d196fd73319e7241557636768761482cd7e402093f7aec594919a334c49dd658
+    gait_p1_00_h_m0_10_fit.npz: f232761e0507d80c4d45c4583888846a62a399f25537037167025b0a64653c56
   fit_config:
     degree: 5
     num_samples: 101
@@ -4894,9 +4887,9 @@ entries:
     speed_mps: 1.0
     lateral_speed_mps: 0.0
     step_height_m: -0.1
-  worker: vm:29669
+  worker: vm:32423
 - speed_mps: -1.0
-  problem_key: 2629446ff4d2aa2e
+  problem_key: cd40da3e20e4e930
   stem: gait_m1_00_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -4904,15 +4897,15 @@ entries:
     Hessian)
   initial_guess: warm from -1.00 m/s
   cost:
-    total: 4270.209243824626
-    torque: 4133.36708204057
-    posture: 136.8421617840567
-  solve_time_s: 2.4375727850056137
-  iterations: 14
+    total: 4261.619184313225
+    torque: 4123.900068914571
+    posture: 137.7191153986532
+  solve_time_s: 2.588186469001812
+  iterations: 16
   sha256:
-    gait_m1_00_h_m0_05.yaml: a99f9096710c08a62914324a23da4c108f85d1ec0ea77a2cc115ffb2c43563ff
-    gait_m1_00_h_m0_05.npz: b2ea59341e5166828756993938a5c44b468720b6d4db926c2ad330315d1afd89
-    gait_m1_00_h_m0_05_fit.npz: 61b50fadf2af73ac654a6c8d1e20dca5e7e95040a1009a0b222d28e328a9664b
+    gait_m1_00_h_m0_05.yaml: ecf6ab84877c3f325d318d7344923da67324827b50eb7b917cffe0aef54d2011
+    gait_m1_00_h_m0_05.npz: 1c7d5d682c5288666c6df7d0279bc5dcea652be8c64961af9e79d1117f214a94
+    gait_m1_00_h_m0_05_fit.npz: 1dd13b2d31506951974314e97c10ba2ba74cbd0645ad67621cdc0df321133fc2
   fit_config:
     degree: 5
     num_samples: 101
@@ -4920,9 +4913,9 @@ entries:
     speed_mps: -1.0
     lateral_speed_mps: 0.0
     step_height_m: -0.05
-  worker: vm:29669
+  worker: vm:32423
 - speed_mps: -0.8
-  problem_key: 2f800760f990628d
+  problem_key: be3faa34526dd8cb
   stem: gait_m0_80_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -4930,15 +4923,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.80 m/s
   cost:
-    total: 4124.925979935866
-    torque: 3990.131802409106
-    posture: 134.79417752675982
-  solve_time_s: 2.517247910000151
+    total: 4118.460601594722
+    torque: 3982.9388454424457
+    posture: 135.52175615227625
+  solve_time_s: 2.1770374800034915
   iterations: 14
   sha256:
-    gait_m0_80_h_m0_05.yaml: 39f297653dfc9170c4f71574fe1c4d8dc7a24c02f25c21d3d781a5e1ed36d960
-    gait_m0_80_h_m0_05.npz: 8bdef818c3286e8e7eb9c47772484ff765f4ff4da5c669e3ad0c9a7c2d88499b
-    gait_m0_80_h_m0_05_fit.npz: 8af46196ab2701a66e5d1684402fc1c339aae55bd12eee127fdb358ca998c58b
+    gait_m0_80_h_m0_05.yaml: 9671582f28472fb807815a10f0d1edc142fba347b4ccfab98c4e455c704a55a8
+    gait_m0_80_h_m0_05.npz: 1b54c670ddbaa9b76e04bd4e24517e21d5f1fe1319a15653d1cf847f80aee1af
+    gait_m0_80_h_m0_05_fit.npz: f829a30ab76a0bb1d7d9a3fe464e692947f6ec635ebac352449650a5b236fec9
   fit_config:
     degree: 5
     num_samples: 101
@@ -4946,9 +4939,9 @@ entries:
     speed_mps: -0.8
     lateral_speed_mps: 0.0
     step_height_m: -0.05
-  worker: vm:29669
+  worker: vm:32423
 - speed_mps: -0.6
-  problem_key: 9b9e80a470135ceb
+  problem_key: '1707342034540751'
   stem: gait_m0_60_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -4956,15 +4949,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.60 m/s
   cost:
-    total: 4026.550874996182
-    torque: 3893.665624175342
-    posture: 132.88525082083984
-  solve_time_s: 3.2481794169943896
-  iterations: 19
+    total: 4020.8979215202435
+    torque: 3887.4522535960673
+    posture: 133.44566792417618
+  solve_time_s: 7.7811373110016575
+  iterations: 22
   sha256:
-    gait_m0_60_h_m0_05.yaml: 827d88efd7d7e4db34cc1489b8a315f20b739c4226513128b0a277363b43c28e
-    gait_m0_60_h_m0_05.npz: 18f7ae9e51781e013d5ff1c9aee5b495cd730a5da4b888618136894b112a6413
-    gait_m0_60_h_m0_05_fit.npz: 72f2bf418cd1e3f4f16be2de9c5d5c444b7a8119c104c6c6b9ff867e6557ffc4
+    gait_m0_60_h_m0_05.yaml: 95cdfff86847c8826652aff2813caa8ad44ccfe1aa8f683b2b0d46656c45ea58
+    gait_m0_60_h_m0_05.npz: 2ffeb34938fbcd5a8a40c7bd114b222f108a7c1876a2b09055405356f13d2c54
+    gait_m0_60_h_m0_05_fit.npz: bf7c524f62eca9252f8981f04e865c1a6e777bc332d740fbed7742a052af0305
   fit_config:
     degree: 5
     num_samples: 101
@@ -4972,9 +4965,9 @@ entries:
     speed_mps: -0.6
     lateral_speed_mps: 0.0
     step_height_m: -0.05
-  worker: vm:29669
+  worker: vm:32423
 - speed_mps: -0.4
-  problem_key: 3476579f121d65aa
+  problem_key: 551223a3c4914829
   stem: gait_m0_40_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -4982,15 +4975,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.40 m/s
   cost:
-    total: 3964.811422486692
-    torque: 3836.7643122289533
-    posture: 128.04711025773886
-  solve_time_s: 7.424507880998135
-  iterations: 22
+    total: 3959.3104429239297
+    torque: 3829.7864267986447
+    posture: 129.52401612528521
+  solve_time_s: 12.05985311800032
+  iterations: 31
   sha256:
-    gait_m0_40_h_m0_05.yaml: 9148dad7aadaec8513c9c37b207cc36d8c9ed6441b6d6c38246d668594d43263
-    gait_m0_40_h_m0_05.npz: c01a3faf16752d8b8171421d700b408cfbca87e8b058358b592d8fcbab8ab440
-    gait_m0_40_h_m0_05_fit.npz: 9a093a55bf930c5fda145d8a05f8286ac1c7491e335819d8087298ee2ab864fd
+    gait_m0_40_h_m0_05.yaml: 4dc684248a7e773e5ee37c952e847c1946872b9252522fdf382467c4a8438879
+    gait_m0_40_h_m0_05.npz: 0545c4aa6c10fb280aa82f66233530e49d0baf7384785750b37dcbda96409283
+    gait_m0_40_h_m0_05_fit.npz: 3305b2aac682b69cb5804846d2bfceb488a92ace6c375ab0e541fb8cbebfbd2b
   fit_config:
     degree: 5
     num_samples: 101
@@ -4998,9 +4991,9 @@ entries:
     speed_mps: -0.4
     lateral_speed_mps: 0.0
     step_height_m: -0.05
-  worker: vm:29669
+  worker: vm:32423
 - speed_mps: -0.2
-  problem_key: 7c2e36081136a1f4
+  problem_key: 7da09a2b4d715807
   stem: gait_m0_20_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -5008,15 +5001,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.20 m/s
   cost:
-    total: 3962.4148674248218
-    torque: 3872.5924533031734
-    posture: 89.82241412164815
-  solve_time_s: 5.9576168449930265
-  iterations: 28
+    total: 3956.5738119477237
+    torque: 3865.6742787660896
+    posture: 90.89953318163398
+  solve_time_s: 4.678205329000775
+  iterations: 33
   sha256:
-    gait_m0_20_h_m0_05.yaml: bd3fdf7f3c079ce1e48666119824ba110de44221ee76d182a0d669b8bd6894ba
-    gait_m0_20_h_m0_05.npz: 67532476b7305d44188ae94b0504ea4a74f9566765e23ce526af96d65eb67f95
-    gait_m0_20_h_m0_05_fit.npz: 77f7d73a596d1d32112869ebbd75b773810a3bfce40337db1ada570f27edc3b7
+    gait_m0_20_h_m0_05.yaml: ea5c6964db4b40e5d88224bc161944e5e7f20922a9faee17f34bd7d3bdb4d354
+    gait_m0_20_h_m0_05.npz: 4bf8b1ab9869daae8b54b50e5f554ab531de4d69d12894ddbf016e9aa03e1f39
+    gait_m0_20_h_m0_05_fit.npz: 26c58442a02293b153d6be8958a7245a9f41baf3cdb73ac5b297698e015d0882
   fit_config:
     degree: 5
     num_samples: 101
@@ -5024,9 +5017,9 @@ entries:
     speed_mps: -0.2
     lateral_speed_mps: 0.0
     step_height_m: -0.05
-  worker: vm:29669
+  worker: vm:32423
 - speed_mps: 0.0
-  problem_key: f578f6b0f71618c6
+  problem_key: 6911ccc93474c59d
   stem: gait_p0_00_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -5034,15 +5027,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.00 m/s
   cost:
-    total: 3986.3096077958717
-    torque: 3906.068225774263
-    posture: 80.24138202160866
-  solve_time_s: 4.070805497001857
-  iterations: 24
+    total: 3980.185802746776
+    torque: 3898.7822907217255
+    posture: 81.40351202505036
+  solve_time_s: 5.2807470690022456
+  iterations: 31
   sha256:
-    gait_p0_00_h_m0_05.yaml: e4eff62a98b8046518702d0b4158558e50f46c1f010a0f2ddb10d700d16f66bb
-    gait_p0_00_h_m0_05.npz: b13a51685e011f5ebf0a9549cddb88e0ea36d709c2416a225aab2119b4444a7a
-    gait_p0_00_h_m0_05_fit.npz: b6c542be450e9af7e679097b1ba65143677120f4752dd7e0472986c02542a2f0
+    gait_p0_00_h_m0_05.yaml: 224d16238e1e1af9053a8435debadad1a1417da64cdd74c74b756ae40fa0356e
+    gait_p0_00_h_m0_05.npz: af5d5bb406a1ebd6cac2a6e9d9950f5dfec6fc9332671141075e3e0cc034f105
+    gait_p0_00_h_m0_05_fit.npz: 3f8696dda22581e04ad98627dfb922e9e1bfb05ce7856449bc4257004cbc9163
   fit_config:
     degree: 5
     num_samples: 101
@@ -5050,9 +5043,9 @@ entries:
     speed_mps: 0.0
     lateral_speed_mps: 0.0
     step_height_m: -0.05
-  worker: vm:29669
+  worker: vm:32423
 - speed_mps: 0.2
-  problem_key: 297bd16159092aa7
+  problem_key: 178b79db61715a02
   stem: gait_p0_20_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -5060,15 +5053,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.20 m/s
   cost:
-    total: 4008.827476661033
-    torque: 3917.772863368826
-    posture: 91.05461329220687
-  solve_time_s: 4.052364499999385
-  iterations: 25
+    total: 4002.283151255083
+    torque: 3909.5318792226235
+    posture: 92.75127203245954
+  solve_time_s: 3.572605567998835
+  iterations: 27
   sha256:
-    gait_p0_20_h_m0_05.yaml: 4088820d8c729150fd91519f73a6b1becd61a96d4d347d36cacacaeb805a7a1a
-    gait_p0_20_h_m0_05.npz: 306ca6c082fd3e42938a9a421da1e054050afcefa88d7989a998831f1bc63db9
-    gait_p0_20_h_m0_05_fit.npz: 1212942a0337b9e9fa14bfee3491ee0349d97422baa7111d227144ca77301ebb
+    gait_p0_20_h_m0_05.yaml: 6c143f9e4b6d3c402b1e337f88fff08391cc7af639e911a3f20e0916835e0216
+    gait_p0_20_h_m0_05.npz: 9f284c17d4b5012cef9d106b802df3b3696cf250cec08e5cd481dc911e01b8dd
+    gait_p0_20_h_m0_05_fit.npz: d53d8a73740d939e6a264849ba9171449d29b95120bed28f5a3264ece6ea77b4
   fit_config:
     degree: 5
     num_samples: 101
@@ -5076,9 +5069,9 @@ entries:
     speed_mps: 0.2
     lateral_speed_mps: 0.0
     step_height_m: -0.05
-  worker: vm:29669
+  worker: vm:32423
 - speed_mps: 0.4
-  problem_key: 5f73772feb6480e7
+  problem_key: cdaab9b48da1d066
   stem: gait_p0_40_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -5086,15 +5079,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.40 m/s
   cost:
-    total: 4058.872014662229
-    torque: 3932.053904999717
-    posture: 126.81810966251233
-  solve_time_s: 6.43749196799763
-  iterations: 21
+    total: 4052.4697366400815
+    torque: 3922.65006085352
+    posture: 129.81967578656176
+  solve_time_s: 3.9896150290005608
+  iterations: 24
   sha256:
-    gait_p0_40_h_m0_05.yaml: c16e36d02bc84ff32cece73ef06145eb45129091e9e77e7c759a64622e4fa53d
-    gait_p0_40_h_m0_05.npz: a674ad715a0fbe26dbc1b02ff0996ce96db5bca4013ba9ba02d847e33b7617d2
-    gait_p0_40_h_m0_05_fit.npz: 53279d5b0cc863d69aceab8e10d9858886d9fdc753054d6463ff3a791a756ff1
+    gait_p0_40_h_m0_05.yaml: 51d5a9dd84e3857db08230b17b99718cb5c7069ab022bfec433f945dec84f33a
+    gait_p0_40_h_m0_05.npz: c5a2b6896caa9eed90437b966d20a04c74a21546897a1d99d2d201e3eb53d0ed
+    gait_p0_40_h_m0_05_fit.npz: 353f5af0ab94d0b73f1dfddc23ad544e9012a678c6b789890e44e05bc29ed623
   fit_config:
     degree: 5
     num_samples: 101
@@ -5102,9 +5095,9 @@ entries:
     speed_mps: 0.4
     lateral_speed_mps: 0.0
     step_height_m: -0.05
-  worker: vm:29669
+  worker: vm:32423
 - speed_mps: 0.6
-  problem_key: d1f7421873b94965
+  problem_key: dc6761f7c0db4c49
   stem: gait_p0_60_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -5112,15 +5105,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.60 m/s
   cost:
-    total: 4163.842446953217
-    torque: 4031.6711194611976
-    posture: 132.17132749201988
-  solve_time_s: 6.473178495005413
-  iterations: 19
+    total: 4156.892075754405
+    torque: 4022.3318435895912
+    posture: 134.5602321648137
+  solve_time_s: 3.124836385002709
+  iterations: 21
   sha256:
-    gait_p0_60_h_m0_05.yaml: 53127f814add24d3924bcde648004aa804b1d19df865f2a69be2a6b477ec4710
-    gait_p0_60_h_m0_05.npz: c45597d358ea28ad5a3f5ca4620f6b1748ac04f1dcb53aa82d8d84dfbd3243d5
-    gait_p0_60_h_m0_05_fit.npz: eb70ed7b67b620a8922cb6efbebbdc0bd7376a46cefc5f11eb3dfa3e97f68965
+    gait_p0_60_h_m0_05.yaml: 76a9ddd6ed3d4d64ebe5409daebd40933c5b931d9c65590366eeadb4531dad29
+    gait_p0_60_h_m0_05.npz: 2a10512d396527f8f10b440f7d0e8f13b8f9374c084e4e9a8933b6b5372e4b9e
+    gait_p0_60_h_m0_05_fit.npz: ab26c4ce32076369e3208d5d1358d618efdfdb4238cc660b1d5c94eed014682a
   fit_config:
     degree: 5
     num_samples: 101
@@ -5128,9 +5121,9 @@ entries:
     speed_mps: 0.6
     lateral_speed_mps: 0.0
     step_height_m: -0.05
-  worker: vm:29669
+  worker: vm:32423
 - speed_mps: 0.8
-  problem_key: 3bc87ed546a82c76
+  problem_key: d74320ee212ae7c0
   stem: gait_p0_80_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -5138,15 +5131,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.80 m/s
   cost:
-    total: 4301.169334382683
-    torque: 4166.467874717394
-    posture: 134.7014596652892
-  solve_time_s: 2.5910143950022757
-  iterations: 15
+    total: 4293.260304109547
+    torque: 4156.209604037136
+    posture: 137.050700072411
+  solve_time_s: 2.1396611079981085
+  iterations: 16
   sha256:
-    gait_p0_80_h_m0_05.yaml: 01e66ddc7336effb2a94a6cd8ce2d1a547a5892a9ea779982b991c1077091b00
-    gait_p0_80_h_m0_05.npz: f417d0d4d11b8ed910cf657626c5d5f543c84d76535273111521b32484e2a578
-    gait_p0_80_h_m0_05_fit.npz: f013813afdb96b776b0e8a18cebc8df86ca2ac347a3b60ffff7dfef806659125
+    gait_p0_80_h_m0_05.yaml: f3f2ad602c0d690a11844308867c311172c59a9c936a86848eb9b61bb7fc856a
+    gait_p0_80_h_m0_05.npz: d510813a70cfd631066f2d197ba5f6a6357811ff0f268d42b5beab896a6b08e9
+    gait_p0_80_h_m0_05_fit.npz: 17a47d120d0e3fe59a1afc6d92d5d5c241c9dc5c47e9120b597db8076e9a0396
   fit_config:
     degree: 5
     num_samples: 101
@@ -5154,9 +5147,9 @@ entries:
     speed_mps: 0.8
     lateral_speed_mps: 0.0
     step_height_m: -0.05
-  worker: vm:29669
+  worker: vm:32423
 - speed_mps: 1.0
-  problem_key: 0ee59335a8f54e4a
+  problem_key: 6190c99ef87244bb
   stem: gait_p1_00_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -5164,15 +5157,15 @@ entries:
     Hessian)
   initial_guess: warm from +1.00 m/s
   cost:
-    total: 4469.14470828639
-    torque: 4332.5505310988
-    posture: 136.59417718758937
-  solve_time_s: 2.947167457001342
-  iterations: 17
+    total: 4459.864890278725
+    torque: 4320.910619554208
+    posture: 138.95427072451707
+  solve_time_s: 2.9779359320018557
+  iterations: 21
   sha256:
-    gait_p1_00_h_m0_05.yaml: c9580b0bc98ff70958bbf65c5443548692d9727f012a99b01e8099085553379c
-    gait_p1_00_h_m0_05.npz: f38132ffa129590336104eb9108928c2fe4d1c10dcdc183d1f4687263a9f9446
-    gait_p1_00_h_m0_05_fit.npz: 1fa73377b1aa5ae6e07b4a0ad98d38b76aacd7e1fa07f472aa4be6eca24b9cfd
+    gait_p1_00_h_m0_05.yaml: 5e71bac982ab3ca8351bca2e11ba9b150ccee37e9f514d1e7eb7f47f53da5bf5
+    gait_p1_00_h_m0_05.npz: a0d0aaf3dd973f630800cac00fcbd792cf70a416bf294619979cd171129687d7
+    gait_p1_00_h_m0_05_fit.npz: 6a86ab616477409dc14babadd038d9eefbebb92b2487f33afe9367958cdedc14
   fit_config:
     degree: 5
     num_samples: 101
@@ -5180,9 +5173,9 @@ entries:
     speed_mps: 1.0
     lateral_speed_mps: 0.0
     step_height_m: -0.05
-  worker: vm:29669
+  worker: vm:32423
 - speed_mps: -1.0
-  problem_key: 8e38ea7d36d3f20d
+  problem_key: 3bf5868aaa1ffa9e
   stem: gait_m1_00
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -5190,15 +5183,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.90 m/s
   cost:
-    total: 4036.972777734119
-    torque: 3905.7538415858717
-    posture: 131.21893614824754
-  solve_time_s: 2.1977724699972896
-  iterations: 19
+    total: 4028.608047076497
+    torque: 3896.897951887018
+    posture: 131.71009518947912
+  solve_time_s: 2.5106692600020324
+  iterations: 17
   sha256:
-    gait_m1_00.yaml: 3e69be18ec83367146e1d067bfb93872864ca4b64168d369cae6d38c03b59826
-    gait_m1_00.npz: f302453251e2767fc5cdd6c32fda4c962803ca36b2acaac1e8ab408738dd8b60
-    gait_m1_00_fit.npz: 591f56080f1e85f8868ca2f8b354d691604152e53808039c7c3ef346f000d04a
+    gait_m1_00.yaml: 88e91dec86d0d224234d5e3ee7238e23a24a7b81dac8802f7994d8dd59a8ec2f
+    gait_m1_00.npz: ac22b8a437c58451a6617ebf172f9b025016b20dcf341353af43de702d148ead
+    gait_m1_00_fit.npz: cb0fd45c05871e419d48d072303de35ec1bbbc54380a2787378d7aa7a02c1f76
   fit_config:
     degree: 5
     num_samples: 101
@@ -5206,9 +5199,9 @@ entries:
     speed_mps: -1.0
     lateral_speed_mps: 0.0
     step_height_m: 0.0
-  worker: vm:29315
+  worker: vm:32377
 - speed_mps: -0.9
-  problem_key: dd7a95af6fa76aa7
+  problem_key: 867777dd778fe2b2
   stem: gait_m0_90
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -5216,15 +5209,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.80 m/s
   cost:
-    total: 3949.858275945399
-    torque: 3818.446225742389
-    posture: 131.41205020301
-  solve_time_s: 3.878643200005172
+    total: 3942.408238015011
+    torque: 3810.483369442628
+    posture: 131.9248685723834
+  solve_time_s: 2.871361553996394
   iterations: 14
   sha256:
-    gait_m0_90.yaml: 4e3349c22ea022124fa7cad6aefab7d35114ec66369cd15a7a73ca3d877c8091
-    gait_m0_90.npz: bfda15aaf24fdd70148527b0454b806849674ddadee932630b14b322905a3d3b
-    gait_m0_90_fit.npz: d03981e313865cf0bca55ffc200aaf75efd3f0e1b451f9ab0c4abe98f959b8e3
+    gait_m0_90.yaml: eef85c5953cd09808fdc69708edebeba10176c495067c4ec85b3d57323fa675b
+    gait_m0_90.npz: 0482a7ca900dbbb417c863eeb265020aca41554aa3d05833c4a7a86d877142eb
+    gait_m0_90_fit.npz: e0ed94180702a16b3911d886d2a7543657be3464d900229adb31967920b3d971
   fit_config:
     degree: 5
     num_samples: 101
@@ -5232,9 +5225,9 @@ entries:
     speed_mps: -0.9
     lateral_speed_mps: 0.0
     step_height_m: 0.0
-  worker: vm:29392
+  worker: vm:32380
 - speed_mps: -0.8
-  problem_key: 1ab14d71caa858b4
+  problem_key: c100694bd692d15e
   stem: gait_m0_80
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -5242,15 +5235,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.70 m/s
   cost:
-    total: 3874.9304490077316
-    torque: 3743.726221147854
-    posture: 131.20422785987742
-  solve_time_s: 2.5284147419952205
-  iterations: 12
+    total: 3868.298196715025
+    torque: 3736.6338896715138
+    posture: 131.66430704351126
+  solve_time_s: 2.1725329009932466
+  iterations: 15
   sha256:
-    gait_m0_80.yaml: 5b8f6baaf0d64fcaa5ca3e89432f9eef9bbf05cdde835b192b1153715340c3b5
-    gait_m0_80.npz: 638b2a952fbb5b0209332da3be30c5513faf48738df61cfdbd582d8d960c36d0
-    gait_m0_80_fit.npz: 507a5051538ada5604c080c7926e751882c0b48560aeb410dfa791178049924d
+    gait_m0_80.yaml: 70742e5ee936e7e285cb12da264be345c878c0c011d970aeb94279c9fb148319
+    gait_m0_80.npz: 1775f7d7c4b944fb258ee9db646c069ad6f99b64c4882846f7ea737e38b773ad
+    gait_m0_80_fit.npz: 48c6bd468bae79bd8aac59d727d95f6b07c82dc23051a996fbcd3d83db9e6501
   fit_config:
     degree: 5
     num_samples: 101
@@ -5258,9 +5251,9 @@ entries:
     speed_mps: -0.8
     lateral_speed_mps: 0.0
     step_height_m: 0.0
-  worker: vm:29392
+  worker: vm:32380
 - speed_mps: -0.7
-  problem_key: e0b103fc7aef97a9
+  problem_key: 2296774613aad940
   stem: gait_m0_70
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -5268,15 +5261,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.60 m/s
   cost:
-    total: 3811.1874459854057
-    torque: 3680.5247619356282
-    posture: 130.6626840497773
-  solve_time_s: 1.3490318190015387
-  iterations: 13
+    total: 3805.101075430802
+    torque: 3674.136088977398
+    posture: 130.96498645340444
+  solve_time_s: 2.497982986002171
+  iterations: 16
   sha256:
-    gait_m0_70.yaml: e66a4c3f379959f4801f5272c42eea3b821f3cc2e8eeb722eaf6e88d60b11613
-    gait_m0_70.npz: 8ecbc10371145e5418772cf284a57ed5b5990bca4418b649aa7d662047ea653e
-    gait_m0_70_fit.npz: 63ce7ee61a3aaacec4a74b387b76731b6826af66165ed291d6e4702f1da56a79
+    gait_m0_70.yaml: 4b988d9faf013278a71ada34cddc8f42b28e04ff3ba902a6ef287cde2acf1096
+    gait_m0_70.npz: 6978cc3802039b8e764850a6c80233e0fd416773b75788046f415827b2bbf44a
+    gait_m0_70_fit.npz: 73c8f47fdb5624e0b40e9922527bd5506f5fbd02e708482d32f0eb5edd5c5a76
   fit_config:
     degree: 5
     num_samples: 101
@@ -5284,9 +5277,9 @@ entries:
     speed_mps: -0.7
     lateral_speed_mps: 0.0
     step_height_m: 0.0
-  worker: vm:29392
+  worker: vm:32380
 - speed_mps: -0.6
-  problem_key: 79c481ae1a8dba5a
+  problem_key: 7b5928a8bfdafc88
   stem: gait_m0_60
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -5294,15 +5287,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.50 m/s
   cost:
-    total: 3757.512968152024
-    torque: 3628.220989790409
-    posture: 129.2919783616146
-  solve_time_s: 1.4581113230015035
-  iterations: 11
+    total: 3751.8766584765885
+    torque: 3622.5367827923083
+    posture: 129.33987568428037
+  solve_time_s: 1.9697416009948938
+  iterations: 14
   sha256:
-    gait_m0_60.yaml: eefe1537f0b4c92d392899358d25fcb93fadcfb666953eba94fc516497833343
-    gait_m0_60.npz: 2a4f90c79a5c649ca32aa3864c3aef7297988e272b1fa3f966047f1079e302e3
-    gait_m0_60_fit.npz: 0d41b8aa9eaccde45310e55b292785e4ac98671947d850900a91b017c18d744a
+    gait_m0_60.yaml: 17b1d0f7a6b5656733a9b89e6b3d800bdf37384e660134229b5ab834c93cc3ff
+    gait_m0_60.npz: 0942ca7c3344b1e1c0673449f71f4dedea56049a72a99c5c3238ef8f57a9b661
+    gait_m0_60_fit.npz: 293ab78668128f2137857a6dfe1339ed1c9b13b45aca18776f321ff279e46e18
   fit_config:
     degree: 5
     num_samples: 101
@@ -5310,9 +5303,9 @@ entries:
     speed_mps: -0.6
     lateral_speed_mps: 0.0
     step_height_m: 0.0
-  worker: vm:29392
+  worker: vm:32380
 - speed_mps: -0.5
-  problem_key: 02069e735c5bfea4
+  problem_key: ebc736f9b3919742
   stem: gait_m0_50
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -5320,15 +5313,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.40 m/s
   cost:
-    total: 3715.027077792505
-    torque: 3588.7533041365155
-    posture: 126.27377365598983
-  solve_time_s: 1.3562869189991034
-  iterations: 12
+    total: 3709.738901781113
+    torque: 3583.1963440252475
+    posture: 126.5425577558652
+  solve_time_s: 2.1724988979985937
+  iterations: 15
   sha256:
-    gait_m0_50.yaml: 4b3bb0a147838ae30e6bb9d1849e518778f571d96e5bbc3d436bbaee98b0edc5
-    gait_m0_50.npz: 8696d58f886fc4662de0913677c48b923f53e845a8cb7104b648ebbc0e566d58
-    gait_m0_50_fit.npz: 775189df55fc9c3b36cab909568c4d46bcbc56124a16d6a22d6ed7820f3958bb
+    gait_m0_50.yaml: 0a56a8edce4a139665dc6922c856f21a2452b170902454079ad92fd31bc0c117
+    gait_m0_50.npz: e8dae13ad7ae0a4494dc09c3c3b98b42c4f726799fa1e239b98a5c7599d50b8b
+    gait_m0_50_fit.npz: b1fc68c99da91a6a042333103aa3a850ce1b03d8911534d9a8d70145302946c6
   fit_config:
     degree: 5
     num_samples: 101
@@ -5336,9 +5329,9 @@ entries:
     speed_mps: -0.5
     lateral_speed_mps: 0.0
     step_height_m: 0.0
-  worker: vm:29392
+  worker: vm:32380
 - speed_mps: -0.4
-  problem_key: 56c64d2c09d1abc9
+  problem_key: b25e17e25b5dbf26
   stem: gait_m0_40
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -5346,15 +5339,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.30 m/s
   cost:
-    total: 3684.280324073773
-    torque: 3563.956405812847
-    posture: 120.323918260926
-  solve_time_s: 2.3902265729993815
-  iterations: 22
+    total: 3679.2883690119365
+    torque: 3557.036075640806
+    posture: 122.25229337113048
+  solve_time_s: 2.618506235994573
+  iterations: 15
   sha256:
-    gait_m0_40.yaml: 7116ec36ee44740b8366ea44946554e7ac5d03b270a277b5442cd897a4b760f0
-    gait_m0_40.npz: 29d8c231411a8e8f0c4315ac541354ca7f8c01ad86f85d8deaf8e280126eefe7
-    gait_m0_40_fit.npz: caf9b470301710d468870a2016cde56960f963c608bac09ecfbca6dca0385014
+    gait_m0_40.yaml: f2e02e7f842bae9f7487ad48003603a4cba25397c715a1131a33141e25a54533
+    gait_m0_40.npz: edbea64e9a4f70b7fe917b7e98479646621c88c9cd8edd85a94e5ff0817dffee
+    gait_m0_40_fit.npz: ff191018a20a4c12f3eb047701d957ba2235dfa2c82b81807b9a95dda90e38fd
   fit_config:
     degree: 5
     num_samples: 101
@@ -5362,9 +5355,9 @@ entries:
     speed_mps: -0.4
     lateral_speed_mps: 0.0
     step_height_m: 0.0
-  worker: vm:29392
+  worker: vm:32380
 - speed_mps: -0.3
-  problem_key: 8f7ec8ecab758486
+  problem_key: 14b188785a0e7342
   stem: gait_m0_30
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -5372,15 +5365,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.20 m/s
   cost:
-    total: 3670.5003992807397
-    torque: 3572.771590251447
-    posture: 97.72880902929295
-  solve_time_s: 1.913655693999317
-  iterations: 13
+    total: 3666.0067991767114
+    torque: 3567.271189837628
+    posture: 98.7356093390835
+  solve_time_s: 2.075970330995915
+  iterations: 15
   sha256:
-    gait_m0_30.yaml: f56913e18385ab7bc121787749ad28c25c306d670122057fec9efa4f725e57b7
-    gait_m0_30.npz: 8f922b7f2c4a652b4c834d618596000fce7cf89d3b86b071313550e2578010c3
-    gait_m0_30_fit.npz: 034c848976e5359e35de31aad5c434bc6ba3ff4d9bb82f07e48be568fa1a4b13
+    gait_m0_30.yaml: 6667707c0c2a18ee17721d57b24bca6a036936c93b42a3021e5075f1e8e3830c
+    gait_m0_30.npz: 6c8948e61e940ea0b96e6f94a2f4b942a711ea0b171a9d2125623a9b8a7f13af
+    gait_m0_30_fit.npz: 405ac002a183d53063b980a2c30c50c38da04cd1eac0730b63be1dac99b23f25
   fit_config:
     degree: 5
     num_samples: 101
@@ -5388,9 +5381,9 @@ entries:
     speed_mps: -0.3
     lateral_speed_mps: 0.0
     step_height_m: 0.0
-  worker: vm:29392
+  worker: vm:32380
 - speed_mps: -0.2
-  problem_key: d13ad29ba6d77bcc
+  problem_key: 6f6d4431b25d644c
   stem: gait_m0_20
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -5398,15 +5391,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.10 m/s
   cost:
-    total: 3676.551411981611
-    torque: 3595.807848618568
-    posture: 80.74356336304312
-  solve_time_s: 1.1475806559974444
-  iterations: 11
+    total: 3672.294851954849
+    torque: 3590.562542694404
+    posture: 81.73230926044528
+  solve_time_s: 1.6450971379963448
+  iterations: 14
   sha256:
-    gait_m0_20.yaml: 3e9d571a9f09f88672e07172e4f4ef61a30ed8d6c270cf48b6f92cea5d414a86
-    gait_m0_20.npz: f388d9d382228cb5553f8f58b78f9f4d68d38abc6f9779d3fcb3e84e6bade269
-    gait_m0_20_fit.npz: 2468f35fa50ee193509b9d4ea595a078954439b3c5cc747ec28853c40e84d7ea
+    gait_m0_20.yaml: d945510a4e6f17354bf1d69e61edc9ab21c2d3b35a9dae7c0480af04746c796b
+    gait_m0_20.npz: 8807a4dadf4e58b155a6e15bd9ccd8e6cb9c6fe90f87fcd55fb79e9fb13914e8
+    gait_m0_20_fit.npz: 74d2b0e3eaae35e5fdb3fda170299421061add04191cfc9e28fe2dca0a2075e5
   fit_config:
     degree: 5
     num_samples: 101
@@ -5414,9 +5407,9 @@ entries:
     speed_mps: -0.2
     lateral_speed_mps: 0.0
     step_height_m: 0.0
-  worker: vm:29392
+  worker: vm:32380
 - speed_mps: -0.1
-  problem_key: e7a193cb015af01b
+  problem_key: a232e2ed3761fbb0
   stem: gait_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -5424,15 +5417,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.00 m/s
   cost:
-    total: 3685.8576783380745
-    torque: 3613.232322127683
-    posture: 72.62535621039153
-  solve_time_s: 1.2478252220025752
-  iterations: 11
+    total: 3681.663609610486
+    torque: 3608.0520159298426
+    posture: 73.61159368064372
+  solve_time_s: 2.3465407760013477
+  iterations: 14
   sha256:
-    gait_m0_10.yaml: cb295eeba3c6749e0e51343cd512c071e68dd1026076dbedad8d87be48faf6c8
-    gait_m0_10.npz: cd149d909ea2c2fefb4cc2262a07440d503652926d1ff31978d68c919174c57b
-    gait_m0_10_fit.npz: be4e44536f25f106bc835df4da69d06088f4a9cd9b9efb3975a3701be724f049
+    gait_m0_10.yaml: b45eae6edad292dc57afcbd3c09a8ee10c491505458e875c2edd955363986c4a
+    gait_m0_10.npz: e3f5ec715b96997a62b53af203c2665f8f03f81850c94f5e944db636609b4d6c
+    gait_m0_10_fit.npz: be457b849a70761176aeb05b4736e42b7f37af3e2bf21a74a00f4ebc0a6b40c7
   fit_config:
     degree: 5
     num_samples: 101
@@ -5440,9 +5433,9 @@ entries:
     speed_mps: -0.1
     lateral_speed_mps: 0.0
     step_height_m: 0.0
-  worker: vm:29392
+  worker: vm:32380
 - speed_mps: 0.0
-  problem_key: df2d6b0d5b47ca34
+  problem_key: ccb30e4a61890092
   stem: gait_p0_00
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -5450,15 +5443,15 @@ entries:
     Hessian)
   initial_guess: cold
   cost:
-    total: 3694.4014958569655
-    torque: 3624.128152201423
-    posture: 70.27334365554289
-  solve_time_s: 10.263600233993202
-  iterations: 78
+    total: 3690.1387361381576
+    torque: 3618.8105127131544
+    posture: 71.32822342500337
+  solve_time_s: 4.200750368996523
+  iterations: 38
   sha256:
-    gait_p0_00.yaml: 9aa20c37db1127f9fee75e64a0d5e1c0709c3da6231aab9e5dacdec71dc077eb
-    gait_p0_00.npz: 4f217300cfd39af99b7d87808ba3515766910910fde209b8d58ba6e68ddde8b0
-    gait_p0_00_fit.npz: 8dbf30e9477ba33a5adc3059a3316270afa99b67cc0c7c4b919be159f9f1a758
+    gait_p0_00.yaml: b352904ad6688194708b99d646591290db9812e77ffe98158982317863c8966f
+    gait_p0_00.npz: 139348d2a8bfa161f2c21e2ac59cdf2c12aea40eec9a17ce9793d49eecdbcbae
+    gait_p0_00_fit.npz: d90d67287411d83331c0dc93abb78fdd86ebba7b1aa605e583e26df89b54e923
   fit_config:
     degree: 5
     num_samples: 101
@@ -5466,9 +5459,9 @@ entries:
     speed_mps: 0.0
     lateral_speed_mps: 0.0
     step_height_m: 0.0
-  worker: vm:29315
+  worker: vm:32377
 - speed_mps: 0.1
-  problem_key: f01eb35513a754a3
+  problem_key: 79ddfe0dd5cba7d9
   stem: gait_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -5476,15 +5469,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.00 m/s
   cost:
-    total: 3701.4089985061105
-    torque: 3628.3752235431493
-    posture: 73.03377496296125
-  solve_time_s: 1.266199105004489
-  iterations: 11
+    total: 3696.943799611682
+    torque: 3622.7528318928644
+    posture: 74.19096771881776
+  solve_time_s: 2.383816970002954
+  iterations: 14
   sha256:
-    gait_p0_10.yaml: 0d97c06a2808af7543d319edbb2b98eed601db023c08b323aa8b4517198c3bbc
-    gait_p0_10.npz: 8b05b84aaeeb158f759f502d0fb88d239325bdcb79fd08749eb8578c987d34e0
-    gait_p0_10_fit.npz: beecd58e76a60e1589d3a404d949a087bddab5592a70a75ea5b313caa901a800
+    gait_p0_10.yaml: 9e1c67ba59c5e98a45afaf68c33e5c17cd901734c7c3f281ca89e7e0a508ff6c
+    gait_p0_10.npz: 34f883ae7626991009159ff6c39b9f40af016c4ab02eed8989e8a2a54e1cd05e
+    gait_p0_10_fit.npz: bec5688abff9f839789de23c3ede90ccfb27f5e2e2cbee1c9e56d742cb36fb05
   fit_config:
     degree: 5
     num_samples: 101
@@ -5492,9 +5485,9 @@ entries:
     speed_mps: 0.1
     lateral_speed_mps: 0.0
     step_height_m: 0.0
-  worker: vm:29315
+  worker: vm:32377
 - speed_mps: 0.2
-  problem_key: f87bc6820a23c55d
+  problem_key: 165c6ea49542ef45
   stem: gait_p0_20
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -5502,15 +5495,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.10 m/s
   cost:
-    total: 3707.2183084168196
-    torque: 3626.5487539070014
-    posture: 80.66955450981821
-  solve_time_s: 1.2938706900022225
-  iterations: 11
+    total: 3702.4716447725928
+    torque: 3620.231367256984
+    posture: 82.2402775156089
+  solve_time_s: 1.7024953619984444
+  iterations: 14
   sha256:
-    gait_p0_20.yaml: 4a5ff47217927de4113dccddcc33f954755f806c542d0f7feb2ef5401007f8cc
-    gait_p0_20.npz: de8d142be75387b12ab239a69b5959432fdf5add75f1c236fd11326470dce842
-    gait_p0_20_fit.npz: ed537c9613a455e1a38a8fec2a0a500b08fc2fae57e35671cfd6d10ad4f4d430
+    gait_p0_20.yaml: da6988de15ccc83b6c4f209b07d4897fcbbaf4b87ec49d8043d1198d660bb3c5
+    gait_p0_20.npz: 5e08c14e740cc57783f404cf083c779b803112e03f79e3c655fe391ab7e63d40
+    gait_p0_20_fit.npz: 79d6d66f2844ade580abf3b236b537926da58533fc743efe9c104f69e726089a
   fit_config:
     degree: 5
     num_samples: 101
@@ -5518,9 +5511,9 @@ entries:
     speed_mps: 0.2
     lateral_speed_mps: 0.0
     step_height_m: 0.0
-  worker: vm:29315
+  worker: vm:32377
 - speed_mps: 0.3
-  problem_key: 057f3c73cb9c9e5a
+  problem_key: dd301586bc4742c8
   stem: gait_p0_30
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -5528,15 +5521,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.20 m/s
   cost:
-    total: 3716.0504471455733
-    torque: 3619.4030825078785
-    posture: 96.64736463769468
-  solve_time_s: 1.4981609560054494
-  iterations: 12
+    total: 3711.153480141312
+    torque: 3612.6645784117663
+    posture: 98.48890172954556
+  solve_time_s: 1.8180236929983948
+  iterations: 15
   sha256:
-    gait_p0_30.yaml: d608a83f40e8d8f98aead83160fcb96207ef7c953ce32341538b6d737863fcc3
-    gait_p0_30.npz: 2508b51279c68d0f538a2447839eb9d72931b6d3a85517276cff0b0290383ded
-    gait_p0_30_fit.npz: 5187d83c59f56ac159cbec086ce592d5eadf0a949ebb34032c918af3c5318eec
+    gait_p0_30.yaml: 644fd3b410eb9833f266a041b858ee6edc3bde6a762260e3c7d26bb0e3597dee
+    gait_p0_30.npz: fd9f3951d70ea046203cc606f210aa910d8695c1939e6a7c91e1a2f6808c7f1d
+    gait_p0_30_fit.npz: 83c66f23ce31016d1be45e2a6564ddbcf6720a369df91c4e72a90cd424da4213
   fit_config:
     degree: 5
     num_samples: 101
@@ -5544,9 +5537,9 @@ entries:
     speed_mps: 0.3
     lateral_speed_mps: 0.0
     step_height_m: 0.0
-  worker: vm:29315
+  worker: vm:32377
 - speed_mps: 0.4
-  problem_key: 9dc4b57bcdeaf1ec
+  problem_key: 8cfa5a02e506d8d0
   stem: gait_p0_40
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -5554,15 +5547,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.30 m/s
   cost:
-    total: 3744.9665562006257
-    torque: 3626.4800271742397
-    posture: 118.48652902638618
-  solve_time_s: 1.4038770680053858
-  iterations: 13
+    total: 3739.4873537407125
+    torque: 3618.3816040914066
+    posture: 121.10574964930603
+  solve_time_s: 1.9756371490002493
+  iterations: 16
   sha256:
-    gait_p0_40.yaml: f6d01d35c99fba8895bca76007b2e38f06e5c2dc543de68ef3a65ec6ee0a7452
-    gait_p0_40.npz: 7696a623f25c089350496bf5d971f6d87f96a93d9d5582e1e5aea9492f018bbd
-    gait_p0_40_fit.npz: e5b766ace35f4fc7615ac8cf0c70995e123f72bd2975fa3bfe613a9146c8bcb4
+    gait_p0_40.yaml: 32a385e6e340a128ce616bb35ff614da1fad312bbaa0e2f269430ae6315a4724
+    gait_p0_40.npz: 2cb330611cce329c63b222b67b6546b02cea73c2f4200c22cf83111f67159bd4
+    gait_p0_40_fit.npz: 190a8ba66bbcbf2d068f93a6cc2fc009782802c8ae417825bd7071a1eb10f690
   fit_config:
     degree: 5
     num_samples: 101
@@ -5570,9 +5563,9 @@ entries:
     speed_mps: 0.4
     lateral_speed_mps: 0.0
     step_height_m: 0.0
-  worker: vm:29315
+  worker: vm:32377
 - speed_mps: 0.5
-  problem_key: cacb21f3ef4930aa
+  problem_key: 864c7bfa81b344c3
   stem: gait_p0_50
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -5580,15 +5573,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.40 m/s
   cost:
-    total: 3791.2593530568215
-    torque: 3668.1122149641847
-    posture: 123.14713809263705
-  solve_time_s: 1.5151721680012997
-  iterations: 12
+    total: 3784.983071749453
+    torque: 3659.6621416105545
+    posture: 125.3209301388983
+  solve_time_s: 2.653657504997682
+  iterations: 14
   sha256:
-    gait_p0_50.yaml: 946d01d5c6965dc18f7b75e659e7030ce4366d4d81a634dfd029bd902240c089
-    gait_p0_50.npz: 21017d3d2dadda494bc87b5fca7bc532b9ccba6e8ff0d6aafe8dc010e1c99a28
-    gait_p0_50_fit.npz: 26595a5d949490d2332c363575b3f46b727ce66c68c46a1465fd901f8596276a
+    gait_p0_50.yaml: 177f0a56675bffeb056c3f0ba97ee9be69624777c17ee978642bb13ca3fd7cc4
+    gait_p0_50.npz: 24cab4be6986218009bc9a56797d4632ee1a8082b06c26334363a0a0556885b8
+    gait_p0_50_fit.npz: 4a1c91748d48bb8a16a03c48d37bebac5e6ee71c86c750ae12a908e77c41bd31
   fit_config:
     degree: 5
     num_samples: 101
@@ -5596,9 +5589,9 @@ entries:
     speed_mps: 0.5
     lateral_speed_mps: 0.0
     step_height_m: 0.0
-  worker: vm:29315
+  worker: vm:32377
 - speed_mps: 0.6
-  problem_key: b670e75d4d4fa72b
+  problem_key: c0104bd47a5d4797
   stem: gait_p0_60
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -5606,15 +5599,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.50 m/s
   cost:
-    total: 3849.797344314095
-    torque: 3723.8361164829125
-    posture: 125.96122783118244
-  solve_time_s: 1.2583231009994051
-  iterations: 11
+    total: 3842.9685440507265
+    torque: 3714.7044288356765
+    posture: 128.26411521505
+  solve_time_s: 1.9506023849971825
+  iterations: 16
   sha256:
-    gait_p0_60.yaml: 60dc15d512403c421c08d51579cc05ef0d700faeb6f39eaf7942e8ae94776a3b
-    gait_p0_60.npz: 01d805f43b24cc0f62f19557675ba71856983c0140597742830896e6f6328d09
-    gait_p0_60_fit.npz: b0da609cf4dadbcda1c0bda0038e6b72cbdb731d8a8bba139967f05d097aec55
+    gait_p0_60.yaml: a891f0aeaf10e1540d8b6d4dca54d53c8b85581f0f2f6ed53b02c22b6d89f066
+    gait_p0_60.npz: e3f2e3aea2f62e4e0fb65bd078bd9d7445acc7f3b7f97ece76b4cd399b315068
+    gait_p0_60_fit.npz: b5d112ed4dacf75e10726b418d907747ee6763fe95ff91d248d16db97adfce7e
   fit_config:
     degree: 5
     num_samples: 101
@@ -5622,9 +5615,9 @@ entries:
     speed_mps: 0.6
     lateral_speed_mps: 0.0
     step_height_m: 0.0
-  worker: vm:29315
+  worker: vm:32377
 - speed_mps: 0.7
-  problem_key: a2b14db529a07f20
+  problem_key: 608713f24468690d
   stem: gait_p0_70
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -5632,15 +5625,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.60 m/s
   cost:
-    total: 3920.1139047755287
-    torque: 3792.113860621563
-    posture: 128.00004415396552
-  solve_time_s: 1.0787368150049588
-  iterations: 10
+    total: 3912.9481142501163
+    torque: 3782.6479845429544
+    posture: 130.30012970716183
+  solve_time_s: 1.7244137110028532
+  iterations: 12
   sha256:
-    gait_p0_70.yaml: 7366aba992f7d5f4418e916f7466205090287b68c72471dafef2d7d363cdf253
-    gait_p0_70.npz: ade41506bbd90ef84d4d4c9c1bbcc4fa5215462f5721c3e312e3df944fd31316
-    gait_p0_70_fit.npz: 143ea9e36af7668f9e934ff859ae3d6d1d07918bd01311faa1e4d3ee1f996903
+    gait_p0_70.yaml: 2dba6ac433faac210cbd67e7fd3e2b529b8aa5f5e6b5c0271d1079893eab60f0
+    gait_p0_70.npz: 04e591071bc1c4954dbb1317218f8f3f21c0744f5911f51ebae5ae24646928a0
+    gait_p0_70_fit.npz: 4f99e96af8d68a9bc29d039e202758bc182ceb0ab52848e8935df12b9451292a
   fit_config:
     degree: 5
     num_samples: 101
@@ -5648,9 +5641,9 @@ entries:
     speed_mps: 0.7
     lateral_speed_mps: 0.0
     step_height_m: 0.0
-  worker: vm:29315
+  worker: vm:32377
 - speed_mps: 0.8
-  problem_key: f725eec18dd579d3
+  problem_key: 68b0a1768cd4b3f5
   stem: gait_p0_80
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -5658,15 +5651,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.70 m/s
   cost:
-    total: 4000.3029507964275
-    torque: 3870.451729568167
-    posture: 129.85122122826056
-  solve_time_s: 0.9628126399984467
-  iterations: 9
+    total: 3992.753192879158
+    torque: 3860.673305498562
+    posture: 132.07988738059592
+  solve_time_s: 2.2099072100027115
+  iterations: 12
   sha256:
-    gait_p0_80.yaml: a6ccdf44b20f66ecb6aa0e520143e84c859bc8572fd545f053961cdad9d0d253
-    gait_p0_80.npz: b3093867c585ea4910529c5e802a92f4dadf25b25fd8c8ed60af9293a701911b
-    gait_p0_80_fit.npz: 86f3f2470e58125b7ca2eb4ca79086bbf077c5254b8a20abbf8c3d6274b7442f
+    gait_p0_80.yaml: f3fd716bc6188ef8856edac5f035dc021fe6e3a0c04b29adeaec192df0bc40f0
+    gait_p0_80.npz: 730c18f88978a996a463af7ab467f39805d7a5803e360b03e22a5f0c1028c743
+    gait_p0_80_fit.npz: e4c4faef4d47611817e6e17d7224fc3d0b60afdcaea090560f15674d37c75dac
   fit_config:
     degree: 5
     num_samples: 101
@@ -5674,9 +5667,9 @@ entries:
     speed_mps: 0.8
     lateral_speed_mps: 0.0
     step_height_m: 0.0
-  worker: vm:29315
+  worker: vm:32377
 - speed_mps: 0.9
-  problem_key: 75539ac89c852351
+  problem_key: d403c7475bc34940
   stem: gait_p0_90
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -5684,15 +5677,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.80 m/s
   cost:
-    total: 4090.2042393158786
-    torque: 3958.4932571392683
-    posture: 131.7109821766104
-  solve_time_s: 1.8680484270007582
-  iterations: 9
+    total: 4082.1886286510126
+    torque: 3948.2753719213088
+    posture: 133.91325672970365
+  solve_time_s: 1.8166240290011046
+  iterations: 12
   sha256:
-    gait_p0_90.yaml: 32a7ab19d4da2764a8f1178f99e45cdfe760f93e7e29d8ac3f358efd02ebc7ab
-    gait_p0_90.npz: 36362919513bc43d77993ae80f4835c44ae944e1663c0c41d6763de84889e027
-    gait_p0_90_fit.npz: 8d7763d03765c399ffc16a258c59b2e7ecc8b24044d2b035079c86dc0bb3912c
+    gait_p0_90.yaml: df81c46fdbe0498dfbd977ea65d71ce596f771efb9af161841607963da1523fc
+    gait_p0_90.npz: b3808b7fdbf8c0ca5bd6c7e92142af363e0d8e8e619aca3a0217985cfe6b5962
+    gait_p0_90_fit.npz: 69c3cc8fec3968bbaa82c76f57f9e5682f8ac8cc051b6b8245defcd23f6a771d
   fit_config:
     degree: 5
     num_samples: 101
@@ -5700,9 +5693,9 @@ entries:
     speed_mps: 0.9
     lateral_speed_mps: 0.0
     step_height_m: 0.0
-  worker: vm:29315
+  worker: vm:32377
 - speed_mps: 1.0
-  problem_key: 8deea372331d3952
+  problem_key: 9fe59a3f0586b218
   stem: gait_p1_00
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -5710,15 +5703,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.90 m/s
   cost:
-    total: 4189.919980661842
-    torque: 4056.047468126383
-    posture: 133.87251253545833
-  solve_time_s: 3.1325636689944076
-  iterations: 9
+    total: 4181.313505731659
+    torque: 4045.339490230085
+    posture: 135.97401550157363
+  solve_time_s: 3.0521126259991433
+  iterations: 19
   sha256:
-    gait_p1_00.yaml: f91f155dac5e4c3a9ab12492bf91edb916021f440701b6d521cef2e0e9ef1615
-    gait_p1_00.npz: 52946702b204902b7a763fbe0dbdd52c63512e57718f080c7ead4c6e82a1c739
-    gait_p1_00_fit.npz: 15d41da9c84c48b8ef36c2968e33e2b371ceafb79346e06471accfdeef7bd072
+    gait_p1_00.yaml: 5031d3bd73f3c150ffb7194d5a36ea86d6c63779a6ee25443050a0121dde54fe
+    gait_p1_00.npz: 06a77b01ee85d53d038a15370154507b3b930443ce341f6984dc3010e0cc39d6
+    gait_p1_00_fit.npz: 356a1323b87516f47ab8bd65bb3130be6a17824b0e35172b63aba15d64effae3
   fit_config:
     degree: 5
     num_samples: 101
@@ -5726,9 +5719,9 @@ entries:
     speed_mps: 1.0
     lateral_speed_mps: 0.0
     step_height_m: 0.0
-  worker: vm:29315
+  worker: vm:32377
 - speed_mps: -1.0
-  problem_key: a57f2be0f12df8e8
+  problem_key: 44f6e9482171db06
   stem: gait_m1_00_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -5736,15 +5729,15 @@ entries:
     Hessian)
   initial_guess: warm from -1.00 m/s
   cost:
-    total: 4479.637085041795
-    torque: 4348.930504328424
-    posture: 130.7065807133716
-  solve_time_s: 2.1793368330036174
-  iterations: 13
+    total: 4467.74098776875
+    torque: 4336.848482919834
+    posture: 130.8925048489158
+  solve_time_s: 2.3252650709982845
+  iterations: 16
   sha256:
-    gait_m1_00_h_p0_05.yaml: bab7b5354463541a868b17853fd473010af914a54f5e0f7eceea4108452aee29
-    gait_m1_00_h_p0_05.npz: 6565d11e311460a7ad8c428ad0bbea16a28c4edec890f3db9bbab1ce5e466e21
-    gait_m1_00_h_p0_05_fit.npz: 95e33c59da8e5224a0f30155b61bba99946886714f7019f99d85f745b36e0ffd
+    gait_m1_00_h_p0_05.yaml: 96755c7ca3bcf1c03de88db4ec2572ad652a12c400845e7e4230fcca264dc741
+    gait_m1_00_h_p0_05.npz: 8edbf9594be2876025faafbf300f70fd44cc1f27fba1990dc20a035e2c79b323
+    gait_m1_00_h_p0_05_fit.npz: 927d7338cefdd8fca2ee10c334b11b46544eba0071b4b20f0d44620db757f6cc
   fit_config:
     degree: 5
     num_samples: 101
@@ -5752,9 +5745,9 @@ entries:
     speed_mps: -1.0
     lateral_speed_mps: 0.0
     step_height_m: 0.05
-  worker: vm:29666
+  worker: vm:32426
 - speed_mps: -0.8
-  problem_key: ef5e2ad6c38b4073
+  problem_key: d1ee7f08638b24ca
   stem: gait_m0_80_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -5762,15 +5755,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.80 m/s
   cost:
-    total: 4323.0625978744465
-    torque: 4192.716384952342
-    posture: 130.34621292210414
-  solve_time_s: 3.3323210920061683
-  iterations: 18
+    total: 4312.646790995632
+    torque: 4181.511060882453
+    posture: 131.1357301131786
+  solve_time_s: 1.9344812380004441
+  iterations: 14
   sha256:
-    gait_m0_80_h_p0_05.yaml: 06ab6aa608b659c47a65d8ea86950dc128fb3d82859f62348477476e0a59d90a
-    gait_m0_80_h_p0_05.npz: 5511a9f952018cb6416611437458fdf3b97aff4d13cefb46db16d7b05c87b739
-    gait_m0_80_h_p0_05_fit.npz: eda78d704e24527d84d09aad12af82f55c2d4a9e1d3fef3a84d975fd689047bd
+    gait_m0_80_h_p0_05.yaml: 75bb3e173783071bc1261942003f178486d2139acf34577ce07e106d38983841
+    gait_m0_80_h_p0_05.npz: 5dc4434a7578885162eda07a802a0b324243b3ab385c8844bcc3460e33ee8cac
+    gait_m0_80_h_p0_05_fit.npz: 5670acbc4b14952382cdb8479a5eb1d215124db3a93b5d963484ea70cb0f2c18
   fit_config:
     degree: 5
     num_samples: 101
@@ -5778,9 +5771,9 @@ entries:
     speed_mps: -0.8
     lateral_speed_mps: 0.0
     step_height_m: 0.05
-  worker: vm:29666
+  worker: vm:32426
 - speed_mps: -0.6
-  problem_key: e3ffb0cbc332406e
+  problem_key: 3076e8fdb52173d8
   stem: gait_m0_60_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -5788,15 +5781,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.60 m/s
   cost:
-    total: 4208.375388182557
-    torque: 4078.268889619972
-    posture: 130.10649856258507
-  solve_time_s: 3.6276129850011785
-  iterations: 21
+    total: 4199.581770404071
+    torque: 4069.7067988655335
+    posture: 129.87497153853707
+  solve_time_s: 5.591038021993882
+  iterations: 16
   sha256:
-    gait_m0_60_h_p0_05.yaml: 87f7744944b979273f7264c5c535f206cbb51e65e6a2419b5dd95377ced02382
-    gait_m0_60_h_p0_05.npz: 2e2903529a6a5449acee0e8fb7a76b444b8931e7009212663a4a9de51a491cbd
-    gait_m0_60_h_p0_05_fit.npz: fd39fa9cd85572523c068f2aca2d4ce55475774c89aa7a27ad19c5237ea6b64b
+    gait_m0_60_h_p0_05.yaml: f93eba95678b4bfbae27dc13a660ddec4519f48b1304854774fcb3c52c54580d
+    gait_m0_60_h_p0_05.npz: 8af41c3d5b3e3a48fcde060b7cb390178069712dbcb72bc821af6739b7951c5e
+    gait_m0_60_h_p0_05_fit.npz: c0742ce01e85360c33bfd18d45fd0146a2849c18655fbedfcfd0f2bbf1e8fc9b
   fit_config:
     degree: 5
     num_samples: 101
@@ -5804,9 +5797,9 @@ entries:
     speed_mps: -0.6
     lateral_speed_mps: 0.0
     step_height_m: 0.05
-  worker: vm:29666
+  worker: vm:32426
 - speed_mps: -0.4
-  problem_key: 2ccb0f8901ed8494
+  problem_key: 3365ff120c1403e3
   stem: gait_m0_40_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -5814,15 +5807,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.40 m/s
   cost:
-    total: 4131.769929652784
-    torque: 4007.7018364320097
-    posture: 124.06809322077424
-  solve_time_s: 7.347760356002254
+    total: 4122.78001185041
+    torque: 3996.282274809417
+    posture: 126.49773704099366
+  solve_time_s: 8.257925762001832
   iterations: 25
   sha256:
-    gait_m0_40_h_p0_05.yaml: 31cf78021e114c6d29400496ea9820413a6ee12a57df510f1b7721c902a177a2
-    gait_m0_40_h_p0_05.npz: 09cd4a92d8cb501a669867e874e59779adb6c71a8c4ef86a4ae72a1bc9426efd
-    gait_m0_40_h_p0_05_fit.npz: 4b2d8fd0ab7f4ca9cc1d82de34dac832c65b71351f00e4506abb0358fca165f9
+    gait_m0_40_h_p0_05.yaml: 0ac81bb1a8a6aeb010c5b7ee2536a1e9af94789f7c9fa4a0e460f0abb581cd1a
+    gait_m0_40_h_p0_05.npz: 40d6abaf288d817a2e1f980015024149c9d7e32896f9e737f03011dce562e050
+    gait_m0_40_h_p0_05_fit.npz: 6c41f2c942bf47eca2b81545e0017b0e502e0a1a90fe2a0a181160f4bf0dc65a
   fit_config:
     degree: 5
     num_samples: 101
@@ -5830,9 +5823,9 @@ entries:
     speed_mps: -0.4
     lateral_speed_mps: 0.0
     step_height_m: 0.05
-  worker: vm:29666
+  worker: vm:32426
 - speed_mps: -0.2
-  problem_key: f7995b150070d6b8
+  problem_key: cfc100a8fe2ef42e
   stem: gait_m0_20_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -5840,15 +5833,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.20 m/s
   cost:
-    total: 4111.137506616098
-    torque: 4019.9611762378777
-    posture: 91.17633037822031
-  solve_time_s: 5.8173737290053396
-  iterations: 27
+    total: 4101.868654448599
+    torque: 4009.3659827855886
+    posture: 92.50267166301076
+  solve_time_s: 5.0443595579999965
+  iterations: 26
   sha256:
-    gait_m0_20_h_p0_05.yaml: b54914eefa7ac3683947e6d3ee5a4605174c6def2560542413268fbdcf851e3a
-    gait_m0_20_h_p0_05.npz: 1571fb2488317f5484affd1c09d4b2853d295e1b583d6becf9f2b7e292965409
-    gait_m0_20_h_p0_05_fit.npz: 795cd571965a18f7fde3de256b8ac0194aaf201c5ebb2a547bbe66a4924133bf
+    gait_m0_20_h_p0_05.yaml: eae1ecc2c8e7bbe4843762d4b9456cc83495ad1f28f1373a877c1f398fea7ba7
+    gait_m0_20_h_p0_05.npz: 824a027cc1820984678a297c992419fe8a3035c8b96f62af25b55d9381916687
+    gait_m0_20_h_p0_05_fit.npz: 662aec36f619ad93739291a9b0ba4f880af4058cafc405d546ab35d5a633aa45
   fit_config:
     degree: 5
     num_samples: 101
@@ -5856,9 +5849,9 @@ entries:
     speed_mps: -0.2
     lateral_speed_mps: 0.0
     step_height_m: 0.05
-  worker: vm:29666
+  worker: vm:32426
 - speed_mps: 0.0
-  problem_key: fcceac54943ab040
+  problem_key: 7906e9895f6bf352
   stem: gait_p0_00_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -5866,15 +5859,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.00 m/s
   cost:
-    total: 4123.409099406429
-    torque: 4042.8398532716797
-    posture: 80.56924613474897
-  solve_time_s: 5.001228720000654
-  iterations: 25
+    total: 4113.888823002578
+    torque: 4031.852471566806
+    posture: 82.03635143577142
+  solve_time_s: 4.127178820002882
+  iterations: 29
   sha256:
-    gait_p0_00_h_p0_05.yaml: 76fc3eb5a228ca91448b3d07c56bc408034ef3d3a593cbaceecfe329a6c29a19
-    gait_p0_00_h_p0_05.npz: 75dd65f8348432ba127dad4dde3c8558983d8c2f5a622426482f4a4f3f7fc52e
-    gait_p0_00_h_p0_05_fit.npz: b90f3c22f4a7e2b47efb77c1619191b56b4a650559a8bd10d7bfe99933e62e46
+    gait_p0_00_h_p0_05.yaml: 417d03b636bd449a10923592d60713dce008fcf8cc5d3e84419bb11cc6adeaee
+    gait_p0_00_h_p0_05.npz: 57fdbbf7b8058fb2ae1e44e9bba71040ca4919379d9b6af7d63190ddd9051db4
+    gait_p0_00_h_p0_05_fit.npz: 877591b59c3bb7861c66ede0fdddda4f08b157e55ebfcd2f2c26bf57685de1bf
   fit_config:
     degree: 5
     num_samples: 101
@@ -5882,9 +5875,9 @@ entries:
     speed_mps: 0.0
     lateral_speed_mps: 0.0
     step_height_m: 0.05
-  worker: vm:29666
+  worker: vm:32426
 - speed_mps: 0.2
-  problem_key: c9b144908dfc568c
+  problem_key: ec513e8496577766
   stem: gait_p0_20_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -5892,15 +5885,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.20 m/s
   cost:
-    total: 4138.959415566905
-    torque: 4048.1536363171917
-    posture: 90.80577924971288
-  solve_time_s: 4.655897593998816
-  iterations: 28
+    total: 4128.992833572732
+    torque: 4036.122275248112
+    posture: 92.87055832461998
+  solve_time_s: 3.7759282030019676
+  iterations: 27
   sha256:
-    gait_p0_20_h_p0_05.yaml: e2f5d4b0a8a2d89269b148980eb784631accc943f039b6b649ff43703e1e33be
-    gait_p0_20_h_p0_05.npz: c36c9437b00810f38c8280a08d624c1b097e94486123f201f4b17f6e65e42414
-    gait_p0_20_h_p0_05_fit.npz: ff89a7ba0c8f7cfa1ae2c98b5ca726f241cc74c9f5366bf7a99a05cd7e951452
+    gait_p0_20_h_p0_05.yaml: 21c4e97d754787da5c663aa3350190f40f36e4a30c2fd31bfbad373f21f9f79e
+    gait_p0_20_h_p0_05.npz: b7ebaccdd1d5507ae08ef197122ee0494fb71db856438a75cea276f5547f4a26
+    gait_p0_20_h_p0_05_fit.npz: 1abf8ed984a9dcfebbb19497a029cf0ebb59ba1197d16b6417fe395b833afd28
   fit_config:
     degree: 5
     num_samples: 101
@@ -5908,9 +5901,9 @@ entries:
     speed_mps: 0.2
     lateral_speed_mps: 0.0
     step_height_m: 0.05
-  worker: vm:29666
+  worker: vm:32426
 - speed_mps: 0.4
-  problem_key: 0b263fbfb23b218c
+  problem_key: 76247e18e9e58e95
   stem: gait_p0_40_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -5918,15 +5911,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.40 m/s
   cost:
-    total: 4185.658568436374
-    torque: 4060.288018906883
-    posture: 125.37054952949111
-  solve_time_s: 5.9612051410003914
-  iterations: 19
+    total: 4175.989488823781
+    torque: 4047.329722253318
+    posture: 128.65976657046338
+  solve_time_s: 3.930580275002285
+  iterations: 25
   sha256:
-    gait_p0_40_h_p0_05.yaml: e5f61ca44c3aba0e4190f8a8f3d396aef8090b03799f1fcf717b70d8c3ea72ff
-    gait_p0_40_h_p0_05.npz: 0400c76094a24e6f8fa97b8251ea38bedc3795b0a47c3d8b62f8a368b03a4afa
-    gait_p0_40_h_p0_05_fit.npz: a843aa16acae6f22c4bf517aba1640de9560ef91d8a32ff6cd9a90d8d5c44d3e
+    gait_p0_40_h_p0_05.yaml: e2cc095815e61111f5ebec49b8c810500a33c38667c26483045c35a3580ee938
+    gait_p0_40_h_p0_05.npz: a888dc9fac6bd6726909fe8b9bc64c775572a000bc2527dc3ca5f1e00b69ca0b
+    gait_p0_40_h_p0_05_fit.npz: 53427a7f2dd5f4a7e7687899af6cbcab123586bad86c537749e1cac8bcaac00a
   fit_config:
     degree: 5
     num_samples: 101
@@ -5934,9 +5927,9 @@ entries:
     speed_mps: 0.4
     lateral_speed_mps: 0.0
     step_height_m: 0.05
-  worker: vm:29666
+  worker: vm:32426
 - speed_mps: 0.6
-  problem_key: 0cdffbe7028a16e5
+  problem_key: 58cc71e159f3c8a0
   stem: gait_p0_60_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -5944,15 +5937,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.60 m/s
   cost:
-    total: 4292.034085139357
-    torque: 4159.966778108011
-    posture: 132.06730703134565
-  solve_time_s: 4.722785474004922
-  iterations: 14
+    total: 4281.956582494681
+    torque: 4147.4464646978
+    posture: 134.51011779688065
+  solve_time_s: 3.4382440430053975
+  iterations: 17
   sha256:
-    gait_p0_60_h_p0_05.yaml: 0ecd7d1bee99f4260111d94e86fa6a3fe5bdcd92e3bf13f54fd25dc009a84055
-    gait_p0_60_h_p0_05.npz: 25198e953d1582908fc1982a97a194da69419a775fe9cdc1e2a2da7454943188
-    gait_p0_60_h_p0_05_fit.npz: 7c61cfd60f81e31502096145b402abb51c282e64cbab45320d2b8281b86f49a9
+    gait_p0_60_h_p0_05.yaml: 064264573c85ae9282e14530e2df22ba09fa6cc2e4b94f607fcc6804bc8439a5
+    gait_p0_60_h_p0_05.npz: 14f0ae535e4f2f7411559daa67ce585cc0e0af02cd912dc28fdc2327bb607b62
+    gait_p0_60_h_p0_05_fit.npz: 772ec1237a11b450911bb4c06fa950865300528a413962c037b62815998c61ef
   fit_config:
     degree: 5
     num_samples: 101
@@ -5960,9 +5953,9 @@ entries:
     speed_mps: 0.6
     lateral_speed_mps: 0.0
     step_height_m: 0.05
-  worker: vm:29666
+  worker: vm:32426
 - speed_mps: 0.8
-  problem_key: faf99b4faf4bc296
+  problem_key: f546da84486ab240
   stem: gait_p0_80_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -5970,15 +5963,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.80 m/s
   cost:
-    total: 4437.399134007392
-    torque: 4301.225539714139
-    posture: 136.17359429325265
-  solve_time_s: 1.1868752969967318
-  iterations: 8
+    total: 4426.404857587907
+    torque: 4287.594238220179
+    posture: 138.81061936772727
+  solve_time_s: 2.9943037620032555
+  iterations: 15
   sha256:
-    gait_p0_80_h_p0_05.yaml: 7606b4dc674e199fa49915f5c595c8130a593d8463cd88e4e0e2fe07bdbbef5f
-    gait_p0_80_h_p0_05.npz: bdb503eeef05bbc81176c6f56e9c44727ba3ffa3db302f03d29730a4f4a01b9f
-    gait_p0_80_h_p0_05_fit.npz: d68fbab98ae8208beb45d61a1510eef0f96dc2f507ee0ecad70d1eb3bf9b953b
+    gait_p0_80_h_p0_05.yaml: fe2b31d63fcddfc513388c8dc40d7ffbb8ebef571ca89778e96adf626cf6f4ca
+    gait_p0_80_h_p0_05.npz: 800a476e56095866c5ca6a30af061944f877a3fe0e85ba9ee0a9f2ca6c55926c
+    gait_p0_80_h_p0_05_fit.npz: 5115cc72daa41a11bd3ce98ea069ba57e6a9bbc8f3d70b8a01c25b68d6e534bb
   fit_config:
     degree: 5
     num_samples: 101
@@ -5986,9 +5979,9 @@ entries:
     speed_mps: 0.8
     lateral_speed_mps: 0.0
     step_height_m: 0.05
-  worker: vm:29666
+  worker: vm:32426
 - speed_mps: 1.0
-  problem_key: ad69bd82891b6e6b
+  problem_key: 3102dcd5323ebcd4
   stem: gait_p1_00_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -5996,15 +5989,15 @@ entries:
     Hessian)
   initial_guess: warm from +1.00 m/s
   cost:
-    total: 4621.128869333748
-    torque: 4480.243089354607
-    posture: 140.88577997914152
-  solve_time_s: 2.343724001002556
-  iterations: 10
+    total: 4608.877620586616
+    torque: 4465.672915319611
+    posture: 143.2047052670052
+  solve_time_s: 2.18381192599918
+  iterations: 13
   sha256:
-    gait_p1_00_h_p0_05.yaml: d3bc9c30dcc1f86068551328df7b244968b269880d7ca98292116604a2235372
-    gait_p1_00_h_p0_05.npz: 895dc60db3bf921516c00296533d9c7c2b1596b9e51f60f2ae87b677f4429b22
-    gait_p1_00_h_p0_05_fit.npz: c10140caa727cf2cb22e38d247dff33506315c836acecbce65c72d862574b811
+    gait_p1_00_h_p0_05.yaml: b10820ea8210f88c4f4200e70c6a157838e1724c920af735fdcee37f64f8cbb3
+    gait_p1_00_h_p0_05.npz: 96313479952ea9fb2af7d4c427b67b955dcbdce7a287947e8134a61be4182aa0
+    gait_p1_00_h_p0_05_fit.npz: 36fc398079cc3cc8e9d53c5406c6e6bc260a46896ce322940ab3fd709d44b7a6
   fit_config:
     degree: 5
     num_samples: 101
@@ -6012,9 +6005,9 @@ entries:
     speed_mps: 1.0
     lateral_speed_mps: 0.0
     step_height_m: 0.05
-  worker: vm:29666
+  worker: vm:32426
 - speed_mps: -1.0
-  problem_key: dbded1b8ce76b636
+  problem_key: e9a7fcf9f7ce86ca
   stem: gait_m1_00_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -6022,15 +6015,15 @@ entries:
     Hessian)
   initial_guess: warm from -1.00 m/s, h +0.05 m
   cost:
-    total: 4902.792783704448
-    torque: 4772.835767133019
-    posture: 129.957016571429
-  solve_time_s: 1.78806307099876
-  iterations: 12
+    total: 4886.563114541697
+    torque: 4756.722363661053
+    posture: 129.84075088064372
+  solve_time_s: 2.226641565001046
+  iterations: 13
   sha256:
-    gait_m1_00_h_p0_10.yaml: 99099175655ea078dac665f329750dd35ee78759ef1f51bffed27c79415107b7
-    gait_m1_00_h_p0_10.npz: a256e020aa0d51412f7a3da826c3252d2a7dce089704c88f8116d8417ab2f3cf
-    gait_m1_00_h_p0_10_fit.npz: fa0bdd82deec2fc3bde575328e9a695a2db0fa7fdb35fd4149b825cc4163ef54
+    gait_m1_00_h_p0_10.yaml: a330c1719d2e193d81a2a02c8e40305293b839d754ed02982e267cf0e86bcf03
+    gait_m1_00_h_p0_10.npz: 9c80d990c45c83289a1bde888b4f1d69ec9bf79d4344b377d4af6b551dd88d43
+    gait_m1_00_h_p0_10_fit.npz: ef2de8000f6f1c8911d11e5a8ba2be8cf91a0c58e28892fdbdff7de85d652551
   fit_config:
     degree: 5
     num_samples: 101
@@ -6038,9 +6031,9 @@ entries:
     speed_mps: -1.0
     lateral_speed_mps: 0.0
     step_height_m: 0.1
-  worker: vm:29666
+  worker: vm:32426
 - speed_mps: -0.8
-  problem_key: 523d86d549c6bc7c
+  problem_key: f7f4412b0adeb2e1
   stem: gait_m0_80_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -6048,15 +6041,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.80 m/s, h +0.05 m
   cost:
-    total: 4750.455216573595
-    torque: 4621.19185240239
-    posture: 129.26336417120444
-  solve_time_s: 2.4163687549953465
-  iterations: 11
+    total: 4735.3959141771875
+    torque: 4605.131969186839
+    posture: 130.26394499034797
+  solve_time_s: 1.8861932410000009
+  iterations: 12
   sha256:
-    gait_m0_80_h_p0_10.yaml: 68db0b83049c38c46c2b16a9a8af55ff68ace0d19e91dd979b6fe6377067e342
-    gait_m0_80_h_p0_10.npz: 4ab0298e77055d522e9f4c0d818f084dc82a945645eef83fec7243d9a19cbdc2
-    gait_m0_80_h_p0_10_fit.npz: 30b1e25202c784899b0cf7df3a9c8fa1cf6bca8210ca53d1eef2588e24309bda
+    gait_m0_80_h_p0_10.yaml: 5e9d442bb0ce006fba2e164b42e4466f41d14bf444e47a83ad6c98c7267ae211
+    gait_m0_80_h_p0_10.npz: a2c82ac99e0fed8b4147e2c61550b01189922d8ece8364e4a7d748eb9c75cd1a
+    gait_m0_80_h_p0_10_fit.npz: 4d9f40a2f3d3792ff414b7c9ff094d0d1123ca1b89f545aa0d8839009bbb42a9
   fit_config:
     degree: 5
     num_samples: 101
@@ -6064,9 +6057,9 @@ entries:
     speed_mps: -0.8
     lateral_speed_mps: 0.0
     step_height_m: 0.1
-  worker: vm:29666
+  worker: vm:32426
 - speed_mps: -0.6
-  problem_key: a7dddb6bad3bfa42
+  problem_key: c2fa11fe01bf152f
   stem: gait_m0_60_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -6074,15 +6067,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.60 m/s, h +0.05 m
   cost:
-    total: 4638.069951754626
-    torque: 4507.821916207355
-    posture: 130.248035547272
-  solve_time_s: 1.802744041000551
-  iterations: 11
+    total: 4625.410643224017
+    torque: 4495.5907316930525
+    posture: 129.819911530964
+  solve_time_s: 3.6608770270031528
+  iterations: 12
   sha256:
-    gait_m0_60_h_p0_10.yaml: 2de6db1736a194ee29613fdc429eecd3ea3f0e6e5171c3a7cb67faeb1ae269ad
-    gait_m0_60_h_p0_10.npz: cbea48969404435a2defb6239b08ec8aa7e2cfae70470767f4e63a18138422b5
-    gait_m0_60_h_p0_10_fit.npz: fd6e679c7efbc21ccf8948c09012bf71da7e4b1f13074cc4754f97192af05a22
+    gait_m0_60_h_p0_10.yaml: 52d5863454417f878e66352227949cde6c3bbc81f3eb39111a0c98ed4b195410
+    gait_m0_60_h_p0_10.npz: 6d570d7cf62e1b0f0da6145351925118c6c37140b70044bdab61b2eb7225b275
+    gait_m0_60_h_p0_10_fit.npz: 8354fa8684b4bd138bbd56166d068a7bcb9fa1fa821d1fd229c6b452b11cadb9
   fit_config:
     degree: 5
     num_samples: 101
@@ -6090,9 +6083,9 @@ entries:
     speed_mps: -0.6
     lateral_speed_mps: 0.0
     step_height_m: 0.1
-  worker: vm:29666
+  worker: vm:32426
 - speed_mps: -0.4
-  problem_key: dd7b066c2c8753a0
+  problem_key: d06c5dcf7bb38d68
   stem: gait_m0_40_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -6100,15 +6093,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.40 m/s, h +0.05 m
   cost:
-    total: 4564.52051202976
-    torque: 4439.6306765939835
-    posture: 124.88983543577639
-  solve_time_s: 5.617525055000442
-  iterations: 25
+    total: 4551.014703405364
+    torque: 4423.52462514851
+    posture: 127.49007825685466
+  solve_time_s: 4.8750565580048715
+  iterations: 16
   sha256:
-    gait_m0_40_h_p0_10.yaml: 5a1006bbcc687aa4067a457931192a8017cb2e4404d9c40538264a1fb9d83e91
-    gait_m0_40_h_p0_10.npz: fae87503569dab93d5245ec0b717d416aefe31c017ca23c2d7c64258fd84f28b
-    gait_m0_40_h_p0_10_fit.npz: 7d7406577bb08bfb45b69859c31d44fd0945c2c1af2b3fe2c4101fe47a36a98b
+    gait_m0_40_h_p0_10.yaml: 51d1c422a022294abe47249ff9d896ffe0c9555f1c24daa3dec2ab687ac71c18
+    gait_m0_40_h_p0_10.npz: e56a3908268ad5edb4755cc3de74f81ee9a5ebe25c432c592debe213ecddc292
+    gait_m0_40_h_p0_10_fit.npz: d6b7ea8b52c35b694e10c20b49d711fd22c40ac589547ef11b1aac13e765872f
   fit_config:
     degree: 5
     num_samples: 101
@@ -6116,9 +6109,9 @@ entries:
     speed_mps: -0.4
     lateral_speed_mps: 0.0
     step_height_m: 0.1
-  worker: vm:29666
+  worker: vm:32426
 - speed_mps: -0.2
-  problem_key: 0eb81c0790cb6492
+  problem_key: 11c949893ea422c5
   stem: gait_m0_20_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -6126,15 +6119,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.20 m/s, h +0.05 m
   cost:
-    total: 4541.919239324779
-    torque: 4446.399427734701
-    posture: 95.5198115900779
-  solve_time_s: 1.9126598209986696
-  iterations: 10
+    total: 4528.642113935981
+    torque: 4431.684763336076
+    posture: 96.95735059990493
+  solve_time_s: 2.134720781003125
+  iterations: 12
   sha256:
-    gait_m0_20_h_p0_10.yaml: 3f84de89f026b4ec40f27fdc01395b817ff737ffd08bca3528ee9ffee7a66152
-    gait_m0_20_h_p0_10.npz: 0c1be174de2f4a5773af1a6dc36b1e655d9251a750bf7a8b2c0adecea9694063
-    gait_m0_20_h_p0_10_fit.npz: ae7516f9250ef12dfed701d48eb28f73969571fd9e7883c862f1bca22ae323fc
+    gait_m0_20_h_p0_10.yaml: 03004aee61f48b10a8d3649946917bae33f1ebefafaab5c744c05db6d4de279f
+    gait_m0_20_h_p0_10.npz: 80aba0312f9fe2b2aa9eb6f9a2f2c8b04e089e5c1ba861248437445c518760fb
+    gait_m0_20_h_p0_10_fit.npz: dfcd464be95be9663031a29b389d8a88448f2b126cc1cc4ab4aa97e17bebe25d
   fit_config:
     degree: 5
     num_samples: 101
@@ -6142,9 +6135,9 @@ entries:
     speed_mps: -0.2
     lateral_speed_mps: 0.0
     step_height_m: 0.1
-  worker: vm:29666
+  worker: vm:32426
 - speed_mps: 0.0
-  problem_key: 3ef7e34ed53ef7d0
+  problem_key: f34ac25bed0daf5e
   stem: gait_p0_00_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -6152,15 +6145,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.00 m/s, h +0.05 m
   cost:
-    total: 4554.107708411267
-    torque: 4469.074340423716
-    posture: 85.03336798755052
-  solve_time_s: 1.6916491959927953
-  iterations: 10
+    total: 4540.638380312803
+    torque: 4454.008178146002
+    posture: 86.63020216680034
+  solve_time_s: 1.4366332790013985
+  iterations: 11
   sha256:
-    gait_p0_00_h_p0_10.yaml: 25d25e57fbbf054039f90685f8330e5e105e1bab635ad6df01558bc5efb83921
-    gait_p0_00_h_p0_10.npz: 9021b4dde3bb53e2e14491470be619b70b5e097c8e2aa0b9a4833d28ae9085e6
-    gait_p0_00_h_p0_10_fit.npz: b6ac3a4b862e4a06b968eb43d0354019ca315126d146dfb4d83c5dd7564cb8b9
+    gait_p0_00_h_p0_10.yaml: f753213361fe8b31c408aeffef2f823a332a168293c38ff6efd4a72dbaded7a7
+    gait_p0_00_h_p0_10.npz: 64cd27ef001eca9b04b20ddbf3cbac850a46d11a324c2397329939848a6b9496
+    gait_p0_00_h_p0_10_fit.npz: 42e8cacdb67206110bd76e6f6236a0b6add8d28b15845842252c9774b2d65d80
   fit_config:
     degree: 5
     num_samples: 101
@@ -6168,9 +6161,9 @@ entries:
     speed_mps: 0.0
     lateral_speed_mps: 0.0
     step_height_m: 0.1
-  worker: vm:29666
+  worker: vm:32426
 - speed_mps: 0.2
-  problem_key: 0802a8150b4d019b
+  problem_key: 9077e2b1006da6a7
   stem: gait_p0_20_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -6178,15 +6171,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.20 m/s, h +0.05 m
   cost:
-    total: 4570.819910315806
-    torque: 4474.643683428807
-    posture: 96.17622688699883
-  solve_time_s: 2.8626390770004946
-  iterations: 9
+    total: 4556.844467274827
+    torque: 4458.418031057219
+    posture: 98.42643621760845
+  solve_time_s: 1.6790663689971552
+  iterations: 12
   sha256:
-    gait_p0_20_h_p0_10.yaml: 1e85ea93b606f849b196b7a0ace6e79f77bdab30a6c704a4ca5e41e913e80f70
-    gait_p0_20_h_p0_10.npz: 0baa5ef3d43a9763d25ac18de04fe69bd10ca89c30fea2ec69aaefce76b682d2
-    gait_p0_20_h_p0_10_fit.npz: abd1d82ab755d7f6d1c9676783c8e3b37e63e55fdff58e71e2d6a0a00dd04b22
+    gait_p0_20_h_p0_10.yaml: bc19495f444a559c1f16fa78721a0d716a0b8b3df93135cbd7269933bbe54931
+    gait_p0_20_h_p0_10.npz: 56e1f544163e22a6b5791db98ddb58f481f118733da99b98d63c9e5b9a053c5d
+    gait_p0_20_h_p0_10_fit.npz: b973aaa150a3d6a9fa633ef14501c5e9c9e923396d7b46413b2de09f40639ffc
   fit_config:
     degree: 5
     num_samples: 101
@@ -6194,9 +6187,9 @@ entries:
     speed_mps: 0.2
     lateral_speed_mps: 0.0
     step_height_m: 0.1
-  worker: vm:29666
+  worker: vm:32426
 - speed_mps: 0.4
-  problem_key: 78c155ef752b9a18
+  problem_key: 2a161a958c8df7bf
   stem: gait_p0_40_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -6204,15 +6197,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.40 m/s, h +0.05 m
   cost:
-    total: 4618.847433859333
-    torque: 4488.7261431548695
-    posture: 130.12129070446343
-  solve_time_s: 3.824183031996654
-  iterations: 10
+    total: 4605.0675765831
+    torque: 4471.400485187574
+    posture: 133.66709139552577
+  solve_time_s: 2.5462884359949385
+  iterations: 15
   sha256:
-    gait_p0_40_h_p0_10.yaml: d853aa483148a7d1cb41a550995075ba11d5155317a9d578a1e75e22a7db3833
-    gait_p0_40_h_p0_10.npz: 14a804aed63d27368a3df88deacef224efd0712ec1d82aa7babf3c30eb6a924a
-    gait_p0_40_h_p0_10_fit.npz: 7cb9fe8cc0fb0eb2a0b4109212f32b58bf6a4160510922a2684f1a85fd1df723
+    gait_p0_40_h_p0_10.yaml: da1375fe8ef7a7423e9ec4e11f6ed51dccee16902bcbfeb42795cdac192ba7f4
+    gait_p0_40_h_p0_10.npz: 93a824695b3a2ab5b0bf46c92403ad90febe7859c8fe33dd15124d43dcc376c3
+    gait_p0_40_h_p0_10_fit.npz: 2961846cc10470eb50df479fb5f004c530c4afce9e6588534b0a922f2f6398f7
   fit_config:
     degree: 5
     num_samples: 101
@@ -6220,9 +6213,9 @@ entries:
     speed_mps: 0.4
     lateral_speed_mps: 0.0
     step_height_m: 0.1
-  worker: vm:29666
+  worker: vm:32426
 - speed_mps: 0.6
-  problem_key: cf59a5b9894a512d
+  problem_key: 0ac12b3241c4adf2
   stem: gait_p0_60_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -6230,15 +6223,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.60 m/s, h +0.05 m
   cost:
-    total: 4723.848360794727
-    torque: 4586.207705302937
-    posture: 137.64065549179077
-  solve_time_s: 2.287741031999758
-  iterations: 9
+    total: 4709.570974695397
+    torque: 4569.207464246617
+    posture: 140.36351044877992
+  solve_time_s: 2.2962208969984204
+  iterations: 12
   sha256:
-    gait_p0_60_h_p0_10.yaml: c2f7272bdf7fe4bfe8cf754df023cba95339e50aed5b4ef25da0a9e35b7c9504
-    gait_p0_60_h_p0_10.npz: 2959666ef757cb8cee98588620c62f567a7cadcf42c3e4835c15a11519f13faf
-    gait_p0_60_h_p0_10_fit.npz: 374d6411cc1acb5651a736dd4c60406bd30b32d26f48f7d4bb5f5ebfa316abd3
+    gait_p0_60_h_p0_10.yaml: 54562d7fd24f4ee868a6b92aad7b4457b512e592288c2fb866279c221f080d20
+    gait_p0_60_h_p0_10.npz: dca6621d1376569f25d8f86b8194c67e16547234b1a1a7d7db5c7edfc1a4d309
+    gait_p0_60_h_p0_10_fit.npz: ef86b3ede386f9f5478708cb747372f802967f79c58f1c7e73cb55f156a4bc08
   fit_config:
     degree: 5
     num_samples: 101
@@ -6246,9 +6239,9 @@ entries:
     speed_mps: 0.6
     lateral_speed_mps: 0.0
     step_height_m: 0.1
-  worker: vm:29666
+  worker: vm:32426
 - speed_mps: 0.8
-  problem_key: da7d0f510977e610
+  problem_key: 21169c0ed5da4c63
   stem: gait_p0_80_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -6256,15 +6249,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.80 m/s, h +0.05 m
   cost:
-    total: 4867.57785206826
-    torque: 4725.2543141923
-    posture: 142.32353787596043
-  solve_time_s: 5.320603782005492
-  iterations: 27
+    total: 4852.131885996429
+    torque: 4706.998384539867
+    posture: 145.13350145656221
+  solve_time_s: 1.779892906997702
+  iterations: 14
   sha256:
-    gait_p0_80_h_p0_10.yaml: 09e9cf53118d67be28b03ffddaf32fecc2ff498a0d3097fb7b27cd9db4118f8f
-    gait_p0_80_h_p0_10.npz: 32cea460bc02d9842f858ddaa5db25d190249ff7591688490bc664cfdf2c4ada
-    gait_p0_80_h_p0_10_fit.npz: 37348d6193c2d0f22c73b6d13f1932b35ed1bc781bd26e0ab8b5c890ee18fa1d
+    gait_p0_80_h_p0_10.yaml: 8410ecfe7e5b46d54cfec8faeefdd1904daec5490c9cce30bce4432a0c519ebf
+    gait_p0_80_h_p0_10.npz: 5798ee30dc94c39ba14fe08f2af988560fbb7d6c1f235d978da3ee86ce9457e2
+    gait_p0_80_h_p0_10_fit.npz: 72918203540aa211191294d573db0f4764d6f5b5ef63c821dbd6e2cd10e965e1
   fit_config:
     degree: 5
     num_samples: 101
@@ -6272,9 +6265,9 @@ entries:
     speed_mps: 0.8
     lateral_speed_mps: 0.0
     step_height_m: 0.1
-  worker: vm:29666
+  worker: vm:32426
 - speed_mps: 1.0
-  problem_key: 28ba5c4dd95b1255
+  problem_key: d16f49dd74416dd2
   stem: gait_p1_00_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -6282,15 +6275,15 @@ entries:
     Hessian)
   initial_guess: warm from +1.00 m/s, h +0.05 m
   cost:
-    total: 5049.484123667329
-    torque: 4901.961586642396
-    posture: 147.52253702493326
-  solve_time_s: 11.695078675998957
-  iterations: 39
+    total: 5032.3999728027475
+    torque: 4882.33327960331
+    posture: 150.06669319943782
+  solve_time_s: 1.6320961439996609
+  iterations: 12
   sha256:
-    gait_p1_00_h_p0_10.yaml: 0a770ec3479e97bbe331e1b605a51deb8b28d1521b7610ac1db0332f46a379ae
-    gait_p1_00_h_p0_10.npz: 6709459e9631e50c1e161ae67f2ed70c5674978d57661a7e8349d9f5ccc41d86
-    gait_p1_00_h_p0_10_fit.npz: 3091c9c587a7bd07727a3424b3578e32f0d1372b89574909e8da3a47408647c3
+    gait_p1_00_h_p0_10.yaml: 3b382047820977d08e5a055f1769b2e40d50183828f049c834f6001050fc6c95
+    gait_p1_00_h_p0_10.npz: 3fd6c0b95d24bcb11f1443e572a8e8723f595cb4d8f89abc02d6b230bf34649e
+    gait_p1_00_h_p0_10_fit.npz: 658ebf811038b90bdae4f16589a666c638f1ce49f55d4f162266c1cfc78e7917
   fit_config:
     degree: 5
     num_samples: 101
@@ -6298,9 +6291,9 @@ entries:
     speed_mps: 1.0
     lateral_speed_mps: 0.0
     step_height_m: 0.1
-  worker: vm:29666
+  worker: vm:32426
 - speed_mps: -1.0
-  problem_key: 573eaa008001a249
+  problem_key: d34187e2f707b1ec
   stem: gait_m1_00_vy_p0_10_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -6308,15 +6301,15 @@ entries:
     Hessian)
   initial_guess: warm from -1.00 m/s, h -0.10 m
   cost:
-    total: 4542.106966191948
-    torque: 4393.124502339122
-    posture: 148.98246385282698
-  solve_time_s: 21.212493931001518
-  iterations: 20
+    total: 4533.354776316784
+    torque: 4383.342124292543
+    posture: 150.01265202424162
+  solve_time_s: 3.2558160359985777
+  iterations: 13
   sha256:
-    gait_m1_00_vy_p0_10_h_m0_10.yaml: 149e2e3b741403c45bbd55bb54b5c1bf4f670b1893fd6c742228d1b8835b2fe5
-    gait_m1_00_vy_p0_10_h_m0_10.npz: a384d5033e4ddf5efd9a19a6a8d0c00742e805bb02ee5dddc6e8e5c9e4c5b644
-    gait_m1_00_vy_p0_10_h_m0_10_fit.npz: 258da23ca63e5acafd17e027959338664de273d749e633da30609ab036d01ac5
+    gait_m1_00_vy_p0_10_h_m0_10.yaml: 71baaa195c2872bfd83c7ec5eb03be7e5a158b7f0a786a6e2c5265c2494d1a1b
+    gait_m1_00_vy_p0_10_h_m0_10.npz: 8e054b7953af113eb9f46985e69afb77cdec9a3440f1efb20222971061533655
+    gait_m1_00_vy_p0_10_h_m0_10_fit.npz: c1666c5d14f80d6933e9b2aaf15a973f4027e84c3f2ec9352854d4e733a85239
   fit_config:
     degree: 5
     num_samples: 101
@@ -6324,9 +6317,9 @@ entries:
     speed_mps: -1.0
     lateral_speed_mps: 0.1
     step_height_m: -0.1
-  worker: vm:29669
+  worker: vm:32426
 - speed_mps: -0.8
-  problem_key: 4f42084e2fbd46b3
+  problem_key: 4c0401839ca05f10
   stem: gait_m0_80_vy_p0_10_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -6334,15 +6327,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.80 m/s, h -0.10 m
   cost:
-    total: 4402.136325443543
-    torque: 4255.8895148364245
-    posture: 146.24681060711828
-  solve_time_s: 9.693398196999624
-  iterations: 11
+    total: 4395.670521277518
+    torque: 4248.447093286686
+    posture: 147.22342799083157
+  solve_time_s: 9.036100374003581
+  iterations: 12
   sha256:
-    gait_m0_80_vy_p0_10_h_m0_10.yaml: 1fb38434dc95c67d16fb66665afc6175b300ad18e7c78aa5f63000abbdfc0507
-    gait_m0_80_vy_p0_10_h_m0_10.npz: 503a6ada79794547da30fd05cf33433602b30e78e4070947918f54ab2390ef2b
-    gait_m0_80_vy_p0_10_h_m0_10_fit.npz: 651f6dd159893f057fc0b6dcea3704bf3fabab78c31593edb099e651287dd88e
+    gait_m0_80_vy_p0_10_h_m0_10.yaml: 52acd1d89f38eb6bc2b4ed78904a17c129b3580a07cd3f5bd4973e74180e6c51
+    gait_m0_80_vy_p0_10_h_m0_10.npz: 02df377a33acdb758367d4ad00a067017a2ce0d5aa19ad27a8aa3000b2aa6dea
+    gait_m0_80_vy_p0_10_h_m0_10_fit.npz: 24ee1a42825b7f4fefcbe99486527308e771c3447c2cb977de866b91926e6ce9
   fit_config:
     degree: 5
     num_samples: 101
@@ -6350,9 +6343,9 @@ entries:
     speed_mps: -0.8
     lateral_speed_mps: 0.1
     step_height_m: -0.1
-  worker: vm:29669
+  worker: vm:32426
 - speed_mps: -0.6
-  problem_key: 357d0943c5e07872
+  problem_key: 0baaed78740669d7
   stem: gait_m0_60_vy_p0_10_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -6360,15 +6353,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.60 m/s, h -0.10 m
   cost:
-    total: 4310.960372779449
-    torque: 4167.862358308716
-    posture: 143.09801447073312
-  solve_time_s: 8.15688300000329
-  iterations: 12
+    total: 4305.322931203263
+    torque: 4161.442549063357
+    posture: 143.8803821399068
+  solve_time_s: 3.406950999997207
+  iterations: 14
   sha256:
-    gait_m0_60_vy_p0_10_h_m0_10.yaml: 104e28ba6adb0da2c9e39f374f99ef92a027c74319f68991c91e0c3010f2a49e
-    gait_m0_60_vy_p0_10_h_m0_10.npz: a3b043e3e6e1816e5f838c0fece0e31829bdf03793cca949dc064cf9155f0e2e
-    gait_m0_60_vy_p0_10_h_m0_10_fit.npz: 854c8c915f1d586006f8935ca12259dbdc4a135b83bef0dcb452fecac439e0f0
+    gait_m0_60_vy_p0_10_h_m0_10.yaml: 19740f419cff7d6ab0ca234884fcfae478e02e9937dcf72c181fde57b4e83d22
+    gait_m0_60_vy_p0_10_h_m0_10.npz: 5c2421d2987101a80c8b164511cdb7ea12a0328e544c724ed2fbc9c37a34883d
+    gait_m0_60_vy_p0_10_h_m0_10_fit.npz: 7b20521cd9a16f969e4d3273a6432c64d47083b053d33cd464c42ff7125ba41c
   fit_config:
     degree: 5
     num_samples: 101
@@ -6376,9 +6369,9 @@ entries:
     speed_mps: -0.6
     lateral_speed_mps: 0.1
     step_height_m: -0.1
-  worker: vm:29669
+  worker: vm:32426
 - speed_mps: -0.4
-  problem_key: 754ddf627c1de0d3
+  problem_key: b78fa8502165017d
   stem: gait_m0_40_vy_p0_10_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -6386,15 +6379,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.40 m/s, h -0.10 m
   cost:
-    total: 4264.947886663923
-    torque: 4149.1380473582685
-    posture: 115.8098393056546
-  solve_time_s: 9.321367725999153
-  iterations: 18
+    total: 4258.316714054392
+    torque: 4141.114654838522
+    posture: 117.20205921587028
+  solve_time_s: 6.810134254999866
+  iterations: 17
   sha256:
-    gait_m0_40_vy_p0_10_h_m0_10.yaml: f33712995e48846f4600597f579322f8156a626e91cb0e17d3c4ac7746b89d0a
-    gait_m0_40_vy_p0_10_h_m0_10.npz: 5c39932692825ad0cf370ef487cde33617e85c37f6f72c43f3607af0621a1e8c
-    gait_m0_40_vy_p0_10_h_m0_10_fit.npz: d8eac95781f81b5e832555755c59f33e52dd9def59d3e6783c07617acde2928e
+    gait_m0_40_vy_p0_10_h_m0_10.yaml: 41497f9ef8cec1ac6af29a5fcfd9de21b301db36f58ccfe29221c00543bf3df0
+    gait_m0_40_vy_p0_10_h_m0_10.npz: 11249415b463b959ed336befdd51eeea5711c09e74ee0e91adf88fb5cc489fb2
+    gait_m0_40_vy_p0_10_h_m0_10_fit.npz: be6c03a0fccafe5e973260369ce0353fc810597b155c9903299d295f76f063ce
   fit_config:
     degree: 5
     num_samples: 101
@@ -6402,9 +6395,9 @@ entries:
     speed_mps: -0.4
     lateral_speed_mps: 0.1
     step_height_m: -0.1
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: -0.2
-  problem_key: 7fd6ff94b20c6a11
+  problem_key: d3cadb5bd8eed455
   stem: gait_m0_20_vy_p0_10_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -6412,15 +6405,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.20 m/s, h -0.10 m
   cost:
-    total: 4304.063267935946
-    torque: 4226.369605372473
-    posture: 77.69366256347226
-  solve_time_s: 4.507404366995615
-  iterations: 10
+    total: 4298.309823966676
+    torque: 4219.947025445685
+    posture: 78.36279852099018
+  solve_time_s: 5.210552705000737
+  iterations: 14
   sha256:
-    gait_m0_20_vy_p0_10_h_m0_10.yaml: bc33251d2414a413e426ffbd1db40362a8bd321b52d9b4397d8f1f5b44530c5c
-    gait_m0_20_vy_p0_10_h_m0_10.npz: d807ba291588107ccee88eabc59639ccd4f97c99283cb5d1eaea060552f314c3
-    gait_m0_20_vy_p0_10_h_m0_10_fit.npz: f5ad2ea8012c9dd48290f11989df8c30257e01ed1883295f07a035d33db66206
+    gait_m0_20_vy_p0_10_h_m0_10.yaml: a4dcc989583f5ff1acd16168b18bd7c6b34ed9504986b7306d45d829f00ec56e
+    gait_m0_20_vy_p0_10_h_m0_10.npz: 8dc2bf4bb1d09a0253315675ba8f6ae10a1bc121ffe09531d3a9135f16f62120
+    gait_m0_20_vy_p0_10_h_m0_10_fit.npz: f5bb5affaef3387a67699ec50e0c49ba2635b1e0f14fd4542abdc3e0024a76c8
   fit_config:
     degree: 5
     num_samples: 101
@@ -6428,9 +6421,9 @@ entries:
     speed_mps: -0.2
     lateral_speed_mps: 0.1
     step_height_m: -0.1
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.0
-  problem_key: 01a8ad23f2e1cf2f
+  problem_key: e3e5a492acb4e724
   stem: gait_p0_00_vy_p0_10_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -6438,15 +6431,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.00 m/s, h -0.10 m
   cost:
-    total: 4341.4354734760545
-    torque: 4268.6089074135725
-    posture: 72.8265660624825
-  solve_time_s: 9.273975949996384
-  iterations: 18
+    total: 4335.254870968205
+    torque: 4261.7779998385995
+    posture: 73.4768711296049
+  solve_time_s: 6.149744075999479
+  iterations: 13
   sha256:
-    gait_p0_00_vy_p0_10_h_m0_10.yaml: 4b32af0613943bdfe4a7464bb0f5c24eeb9e163b040b3ee2a14fc3de0938503d
-    gait_p0_00_vy_p0_10_h_m0_10.npz: 7fc138fba8e1af9e0d2d5fe764b43ef7cfe7a14d25f7aec1cdd2f323f568e0d9
-    gait_p0_00_vy_p0_10_h_m0_10_fit.npz: 7e131e6b80f9b5129a3bb2148d924d11e69e2a184a16d32835ad230d3e43c314
+    gait_p0_00_vy_p0_10_h_m0_10.yaml: cd3b60706805211d3546eb9ae0a9839e90f3562ecbed0e65393538ea1b501a39
+    gait_p0_00_vy_p0_10_h_m0_10.npz: d04854699fd8f508e3e898ec86b34f6061925d810d1a978acaba437a72cedc66
+    gait_p0_00_vy_p0_10_h_m0_10_fit.npz: 2e99cd4d23da89b87758f81de294bc52cae9cae6de53be7962ce0c654e8ff012
   fit_config:
     degree: 5
     num_samples: 101
@@ -6454,9 +6447,9 @@ entries:
     speed_mps: 0.0
     lateral_speed_mps: 0.1
     step_height_m: -0.1
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.2
-  problem_key: 9a549b278e652ffd
+  problem_key: ba53aee1b55a2219
   stem: gait_p0_20_vy_p0_10_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -6464,15 +6457,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.20 m/s, h -0.10 m
   cost:
-    total: 4360.191742666479
-    torque: 4282.200967209967
-    posture: 77.99077545651201
-  solve_time_s: 6.552188606001437
-  iterations: 11
+    total: 4353.436923070278
+    torque: 4274.292025110264
+    posture: 79.14489796001422
+  solve_time_s: 3.6739130770001793
+  iterations: 15
   sha256:
-    gait_p0_20_vy_p0_10_h_m0_10.yaml: e054a7b802d9b3e6a14c67140d74d7386c080f4263247f3014ed1756c25a1d52
-    gait_p0_20_vy_p0_10_h_m0_10.npz: 768aec59b22458bbd4c272655b5cccdfe1cf656f330a12adec5e57ed741567d3
-    gait_p0_20_vy_p0_10_h_m0_10_fit.npz: d6173a1c925ffa48a00904594f7714bd396cabdf23d4a91bb839b96def34a172
+    gait_p0_20_vy_p0_10_h_m0_10.yaml: 174ca5eaf0711f714f81866cbcc76be52659fb3780d9f4b4536cc90bfecb8b2c
+    gait_p0_20_vy_p0_10_h_m0_10.npz: 4b2659a0eafd631b88643241427c76b1724427642efb0020726b6dcc5c7b0111
+    gait_p0_20_vy_p0_10_h_m0_10_fit.npz: f46bf99f47246621988d88d1213838ca8ca02d4941bf88306b5f866cb4c80a9f
   fit_config:
     degree: 5
     num_samples: 101
@@ -6480,9 +6473,9 @@ entries:
     speed_mps: 0.2
     lateral_speed_mps: 0.1
     step_height_m: -0.1
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.4
-  problem_key: 8cd2fc06782be600
+  problem_key: 4f872ef57a053e37
   stem: gait_p0_40_vy_p0_10_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -6490,15 +6483,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.40 m/s, h -0.10 m
   cost:
-    total: 4376.6967839312
-    torque: 4262.104717053501
-    posture: 114.59206687769819
-  solve_time_s: 5.015204850002192
-  iterations: 13
+    total: 4369.180027566899
+    torque: 4251.969571905623
+    posture: 117.21045566127628
+  solve_time_s: 5.4952157709994935
+  iterations: 18
   sha256:
-    gait_p0_40_vy_p0_10_h_m0_10.yaml: 925c27a8730853d2eaf9ea28853491181a97765dcd167966903086c3999750e0
-    gait_p0_40_vy_p0_10_h_m0_10.npz: 066085e9841d634e82a6ec8999b9d18340f29cc3767b394a21036caf5665aea8
-    gait_p0_40_vy_p0_10_h_m0_10_fit.npz: 345f4aa5f4907ab04ab41fba57fa318fb5d29e126d90ac58e98f68ca7ce089eb
+    gait_p0_40_vy_p0_10_h_m0_10.yaml: fdc22f1eccd838de69776fcfd322d713c62e415d1a4febd056b3710634e6013d
+    gait_p0_40_vy_p0_10_h_m0_10.npz: 58635e726393ba5ecd5052d83c4cd54893b60766fc3eecd1386fbdbe8712f1d2
+    gait_p0_40_vy_p0_10_h_m0_10_fit.npz: e863e760be255db9d847cda49212303cc47dd3e9117d7eb8900f35660dd613e8
   fit_config:
     degree: 5
     num_samples: 101
@@ -6506,9 +6499,9 @@ entries:
     speed_mps: 0.4
     lateral_speed_mps: 0.1
     step_height_m: -0.1
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.6
-  problem_key: 43b341297e00bc9a
+  problem_key: c7ee127b19353929
   stem: gait_p0_60_vy_p0_10_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -6516,15 +6509,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.60 m/s, h -0.10 m
   cost:
-    total: 4477.371177351901
-    torque: 4339.819340994976
-    posture: 137.55183635692356
-  solve_time_s: 11.003021381999133
-  iterations: 11
+    total: 4469.716959929965
+    torque: 4329.174256482646
+    posture: 140.54270344731907
+  solve_time_s: 5.417887937001069
+  iterations: 17
   sha256:
-    gait_p0_60_vy_p0_10_h_m0_10.yaml: 91b4df3207207225e8da8eb0c6135e51ff4469ef7f5b755db1a61c4013bc661e
-    gait_p0_60_vy_p0_10_h_m0_10.npz: 40331d3635c3031601618700bc84793844794676b5355fb0a398d521e7c9d374
-    gait_p0_60_vy_p0_10_h_m0_10_fit.npz: cb62ce9aedda1a81261b29241f19b3ebdb2157da1a5260167a92758a9843f14b
+    gait_p0_60_vy_p0_10_h_m0_10.yaml: b02592d4f914879ba43ac22e628c3d8fb6a3c60c0f1b1d8f55edd8d27ffdd527
+    gait_p0_60_vy_p0_10_h_m0_10.npz: 796f20ec972248dbe54e31688ea2ddedbfda0068da5fbc4c64939bad9c8b7750
+    gait_p0_60_vy_p0_10_h_m0_10_fit.npz: 371353579c88a454a9289e2ad2a749628658a50a838317802df04336c371e111
   fit_config:
     degree: 5
     num_samples: 101
@@ -6532,9 +6525,9 @@ entries:
     speed_mps: 0.6
     lateral_speed_mps: 0.1
     step_height_m: -0.1
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.8
-  problem_key: 2a86d76768cb7e52
+  problem_key: 7f52faeee7d2fd36
   stem: gait_p0_80_vy_p0_10_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -6542,15 +6535,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.80 m/s, h -0.10 m
   cost:
-    total: 4615.829164284054
-    torque: 4475.742746360249
-    posture: 140.0864179238045
-  solve_time_s: 7.452166370996565
-  iterations: 10
+    total: 4607.11198319428
+    torque: 4464.329764484528
+    posture: 142.78221870975213
+  solve_time_s: 3.074259715001972
+  iterations: 12
   sha256:
-    gait_p0_80_vy_p0_10_h_m0_10.yaml: e8538f49145458d6f971f5835b60f0b507ff5c04d456cceea9959dd415a56c9f
-    gait_p0_80_vy_p0_10_h_m0_10.npz: 85a1e12e8a8b0c422ab89d43a7a01695602750eb09e85eb71219184ac9d4083c
-    gait_p0_80_vy_p0_10_h_m0_10_fit.npz: 8df2a105d4c1c911c1fb47377683bd91d0e513c27f40416b3562335018a1b6a7
+    gait_p0_80_vy_p0_10_h_m0_10.yaml: 85e25edc9bc3c1a6a51dadb0d5591b4954d5f40ebe3e905cb64944103d238090
+    gait_p0_80_vy_p0_10_h_m0_10.npz: b2e8a74364e76b374d93535e0d919fbfb7a5b1ce7fef402c6a4cc1b0fea69f3a
+    gait_p0_80_vy_p0_10_h_m0_10_fit.npz: d9b6dbe77ee83e2c9d07c99e236a1307e3930222772c0141709fd9fe5c2daced
   fit_config:
     degree: 5
     num_samples: 101
@@ -6558,9 +6551,9 @@ entries:
     speed_mps: 0.8
     lateral_speed_mps: 0.1
     step_height_m: -0.1
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 1.0
-  problem_key: a58d6c710e363b73
+  problem_key: ec1449b9f66ff449
   stem: gait_p1_00_vy_p0_10_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -6568,15 +6561,15 @@ entries:
     Hessian)
   initial_guess: warm from +1.00 m/s, h -0.10 m
   cost:
-    total: 4784.471649114745
-    torque: 4642.785115562662
-    posture: 141.6865335520817
-  solve_time_s: 9.394965876999777
-  iterations: 10
+    total: 4774.173305127036
+    torque: 4629.907614069869
+    posture: 144.26569105716698
+  solve_time_s: 3.097648641996784
+  iterations: 13
   sha256:
-    gait_p1_00_vy_p0_10_h_m0_10.yaml: 40679916fca0dc1713a1828757e1ffd9aebdb00baefa0298e9d303c3099e47c5
-    gait_p1_00_vy_p0_10_h_m0_10.npz: 887255ed5a607a9eb9f3921e00f68ae93617b1d01bfb6be2cc2082d4e96c6ca7
-    gait_p1_00_vy_p0_10_h_m0_10_fit.npz: aa199e27b55960251c472378c63a626081f23b09e7181507f6844145673d3576
+    gait_p1_00_vy_p0_10_h_m0_10.yaml: ea9029c80c4c22b5ecb553bc3ebf31967806d263bdf4bc4b9dea2aaa7b9f3e80
+    gait_p1_00_vy_p0_10_h_m0_10.npz: 40d5e6e47b42b390dd2bf4d19e79541c46288f66452028566b59a0e4a124b938
+    gait_p1_00_vy_p0_10_h_m0_10_fit.npz: 78a08b77bc23fedd1cd103c0464fa4d708a9cd12b3c260b1c1bda7718c35f916
   fit_config:
     degree: 5
     num_samples: 101
@@ -6584,9 +6577,9 @@ entries:
     speed_mps: 1.0
     lateral_speed_mps: 0.1
     step_height_m: -0.1
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: -1.0
-  problem_key: 8398f8f3766657bd
+  problem_key: 6a536af9ca97169c
   stem: gait_m1_00_vy_p0_10_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -6594,15 +6587,15 @@ entries:
     Hessian)
   initial_guess: warm from -1.00 m/s, h -0.05 m
   cost:
-    total: 4279.811031045536
-    torque: 4138.343084562628
-    posture: 141.4679464829078
-  solve_time_s: 5.2848565009990125
-  iterations: 15
+    total: 4271.262427480574
+    torque: 4128.936360375743
+    posture: 142.32606710483057
+  solve_time_s: 3.4562758529937128
+  iterations: 14
   sha256:
-    gait_m1_00_vy_p0_10_h_m0_05.yaml: b826dd9e681f6095e8d804ef7dfdf3f7088e3865d70c15fd83e20c4c4e3eb2dd
-    gait_m1_00_vy_p0_10_h_m0_05.npz: 6699d05f8a67a821d7826a49c31129b6fcd6fed716cba227418de54ed867437d
-    gait_m1_00_vy_p0_10_h_m0_05_fit.npz: 4efc6afa367f56cb9fb39870eb30ba7f30e682620474a3c4ca6613e5abe9183d
+    gait_m1_00_vy_p0_10_h_m0_05.yaml: db9a045368d90c1eb3fec24f993477c0ed68d56331d07594e2ab8e21458e54ae
+    gait_m1_00_vy_p0_10_h_m0_05.npz: 7be4f7b600ff82938059a179248450de98d4d632e63207591e98571bbf57e910
+    gait_m1_00_vy_p0_10_h_m0_05_fit.npz: 86ba725f183b102d70990c429f85fde1f60d3a408690e7a4ef53fa6b4ffb9a03
   fit_config:
     degree: 5
     num_samples: 101
@@ -6610,9 +6603,9 @@ entries:
     speed_mps: -1.0
     lateral_speed_mps: 0.1
     step_height_m: -0.05
-  worker: vm:29669
+  worker: vm:32426
 - speed_mps: -0.8
-  problem_key: 44218b764be6ba36
+  problem_key: 6614439aa4efe32b
   stem: gait_m0_80_vy_p0_10_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -6620,15 +6613,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.80 m/s, h -0.05 m
   cost:
-    total: 4134.953749923896
-    torque: 3995.8053094654297
-    posture: 139.1484404584662
-  solve_time_s: 5.398743824000121
-  iterations: 12
+    total: 4128.497234207713
+    torque: 3988.5345331908266
+    posture: 139.9627010168864
+  solve_time_s: 8.164006298000459
+  iterations: 14
   sha256:
-    gait_m0_80_vy_p0_10_h_m0_05.yaml: 9c68185632975d331494cb18dd55e6d8451030c88692a252cb4c11a1ee8dbe9c
-    gait_m0_80_vy_p0_10_h_m0_05.npz: 306b50d51c46389f187a81e8679a8b57604fe9f63d639cfa7d662d8d7cf8df69
-    gait_m0_80_vy_p0_10_h_m0_05_fit.npz: f06055505e1855cead446db32bd81918c2cd8aca071f706c5157071b1288c872
+    gait_m0_80_vy_p0_10_h_m0_05.yaml: 53558377cb73776a5c5d7a846d0c68408f2de8f27e8b25c3d093f29ad75f2109
+    gait_m0_80_vy_p0_10_h_m0_05.npz: 0ee71455fbbfe2ed88f9e48176ea32ac3490c8208f3ce098c092b13a6361b54a
+    gait_m0_80_vy_p0_10_h_m0_05_fit.npz: e459e059838be98f7401e4a17cdf132c1c09c1845aeabef5a57e5a4bbb976a5a
   fit_config:
     degree: 5
     num_samples: 101
@@ -6636,9 +6629,9 @@ entries:
     speed_mps: -0.8
     lateral_speed_mps: 0.1
     step_height_m: -0.05
-  worker: vm:29669
+  worker: vm:32426
 - speed_mps: -0.6
-  problem_key: d3334d46556d67c0
+  problem_key: 1d3764226b8d779a
   stem: gait_m0_60_vy_p0_10_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -6646,15 +6639,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.60 m/s, h -0.05 m
   cost:
-    total: 4037.578349484712
-    torque: 3901.1130245900795
-    posture: 136.46532489463243
-  solve_time_s: 14.9837730069994
+    total: 4031.9113152093387
+    torque: 3894.759331405485
+    posture: 137.1519838038531
+  solve_time_s: 3.5965936289940146
   iterations: 14
   sha256:
-    gait_m0_60_vy_p0_10_h_m0_05.yaml: 348b1a3edf9386f00ebef7331a6fdd5bd888b527f4af199453ffcea680b8cc49
-    gait_m0_60_vy_p0_10_h_m0_05.npz: 76ceb8284bd15b8e3224e9cb257b73e1a61af0fec15a8ab3245e82fa50513f11
-    gait_m0_60_vy_p0_10_h_m0_05_fit.npz: c473f03f3f0163075e9aee65a99c47372e25d34e7f172a89a8ca153cb526d372
+    gait_m0_60_vy_p0_10_h_m0_05.yaml: b68bbbbdb17c66f01db364dd25e21490dbb4a6537e310eded0c997a035415765
+    gait_m0_60_vy_p0_10_h_m0_05.npz: d1af2fa3542cc6ce3990d673448fec980098403a67a239d07267a38df932ac42
+    gait_m0_60_vy_p0_10_h_m0_05_fit.npz: 2c136160bac8c2b04529874dca64d1e639332723e0fc67583214c707e1d7eba9
   fit_config:
     degree: 5
     num_samples: 101
@@ -6662,9 +6655,9 @@ entries:
     speed_mps: -0.6
     lateral_speed_mps: 0.1
     step_height_m: -0.05
-  worker: vm:29669
+  worker: vm:32426
 - speed_mps: -0.4
-  problem_key: 68e6ee1270cc6bc4
+  problem_key: 64443bc94567a3a2
   stem: gait_m0_40_vy_p0_10_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -6672,15 +6665,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.40 m/s, h -0.05 m
   cost:
-    total: 3985.620318214871
-    torque: 3875.1621639835685
-    posture: 110.4581542313021
-  solve_time_s: 7.11959402699722
-  iterations: 15
+    total: 3978.9172820935173
+    torque: 3867.206644762222
+    posture: 111.7106373312956
+  solve_time_s: 11.551435023997328
+  iterations: 17
   sha256:
-    gait_m0_40_vy_p0_10_h_m0_05.yaml: af0598bc0c42ba70752f48d62eebb9f1004316fa0dc0d6fd5f25ee3bc8cd38d3
-    gait_m0_40_vy_p0_10_h_m0_05.npz: 5d518718a5844294c628128b7b7f2b7c6e0ca91831f1e0a9c5ad1d7116a2f689
-    gait_m0_40_vy_p0_10_h_m0_05_fit.npz: 48ad67f2ac115a2644c26176a4ffe2ea2221adfbb8e88ca0e8565cca3791d4de
+    gait_m0_40_vy_p0_10_h_m0_05.yaml: 82051102a3d0a3da1026a4e814af9f58d57d1b0cc4bd1cc1479b519202d6bed5
+    gait_m0_40_vy_p0_10_h_m0_05.npz: d282071a4fea77fe73e5cd21113e8d673e62665a39a8fbc4ba6aefabaf5dc049
+    gait_m0_40_vy_p0_10_h_m0_05_fit.npz: a710dacc0922dfe1edacc74d1d7fa8ddb98a1cb6311cd347569f3a3e0a661228
   fit_config:
     degree: 5
     num_samples: 101
@@ -6688,9 +6681,9 @@ entries:
     speed_mps: -0.4
     lateral_speed_mps: 0.1
     step_height_m: -0.05
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: -0.2
-  problem_key: b233073b8d8e4e09
+  problem_key: df92ad1503808a07
   stem: gait_m0_20_vy_p0_10_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -6698,15 +6691,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.20 m/s, h -0.05 m
   cost:
-    total: 4019.2128108580573
-    torque: 3945.1906844962864
-    posture: 74.02212636177087
-  solve_time_s: 5.918952051993983
-  iterations: 10
+    total: 4013.4134662444467
+    torque: 3938.778679258675
+    posture: 74.63478698577163
+  solve_time_s: 7.389389399002539
+  iterations: 14
   sha256:
-    gait_m0_20_vy_p0_10_h_m0_05.yaml: 2f2923bcb1fcb1308926c85d50dc94accb4e597f6db36065b0848d8d9a358b1b
-    gait_m0_20_vy_p0_10_h_m0_05.npz: 92d3a1ce77cf36cc53e5e27d9be538ee8a88993b57570dd72177c2846d3c57e0
-    gait_m0_20_vy_p0_10_h_m0_05_fit.npz: 436a8c4160639037af75d08733df2098e43fd9f73b7c3520a124dfc7e9f44641
+    gait_m0_20_vy_p0_10_h_m0_05.yaml: eab1359feeafe73bea8c0099f0bafc645d90c7076b88065f87eb90866405eaf9
+    gait_m0_20_vy_p0_10_h_m0_05.npz: 75900ef17fc51b6a39f47cd967e27c3dde25e8da906a148f13fe06106f85600e
+    gait_m0_20_vy_p0_10_h_m0_05_fit.npz: dd0ce6b0712725641c5c46f2800eed9c32732cefb3d499a54eeca057505bd5b7
   fit_config:
     degree: 5
     num_samples: 101
@@ -6714,9 +6707,9 @@ entries:
     speed_mps: -0.2
     lateral_speed_mps: 0.1
     step_height_m: -0.05
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.0
-  problem_key: e8a4d8409ca42e28
+  problem_key: dc8ee018b1d6eebe
   stem: gait_p0_00_vy_p0_10_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -6724,15 +6717,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.00 m/s, h -0.05 m
   cost:
-    total: 4051.4558011703502
-    torque: 3981.7051979260405
-    posture: 69.75060324431026
-  solve_time_s: 5.307017891995201
-  iterations: 10
+    total: 4045.2596684949876
+    torque: 3974.919263082643
+    posture: 70.34040541234512
+  solve_time_s: 7.14829133299645
+  iterations: 13
   sha256:
-    gait_p0_00_vy_p0_10_h_m0_05.yaml: be92abea3d922edb0ccdaf4b7b7b8eb0d2cd914d8b4805ae4f63db0715729b62
-    gait_p0_00_vy_p0_10_h_m0_05.npz: 1229e531f5854513e9155cdde1f8463f2fa8d80057a4ddc7cbcf437b9970e830
-    gait_p0_00_vy_p0_10_h_m0_05_fit.npz: 39abdd7eccde3b96b47e37f4250938b167f78028c6fd3ee497d10a0c18ea317d
+    gait_p0_00_vy_p0_10_h_m0_05.yaml: 72a0de69cc22735acb7e56d6d29b5fca1f023aadae17c3da518e5dd771b68300
+    gait_p0_00_vy_p0_10_h_m0_05.npz: 39c7cbe5f661d7fed55fc460147ac77c8efd5ea3547e9d0ab16c85ffb9ecd857
+    gait_p0_00_vy_p0_10_h_m0_05_fit.npz: b4a8c48fc68f5df8842e1ead4724b70c6ad2d52066e0064ec157057ec40e79cc
   fit_config:
     degree: 5
     num_samples: 101
@@ -6740,9 +6733,9 @@ entries:
     speed_mps: 0.0
     lateral_speed_mps: 0.1
     step_height_m: -0.05
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.2
-  problem_key: dad852b555216a28
+  problem_key: cdddc7f75f3460ff
   stem: gait_p0_20_vy_p0_10_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -6750,15 +6743,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.20 m/s, h -0.05 m
   cost:
-    total: 4065.817106460823
-    torque: 3990.460490401485
-    posture: 75.35661605933876
-  solve_time_s: 5.277141379003297
-  iterations: 11
+    total: 4059.109893105371
+    torque: 3982.6824095439815
+    posture: 76.42748356138975
+  solve_time_s: 3.712318227997457
+  iterations: 13
   sha256:
-    gait_p0_20_vy_p0_10_h_m0_05.yaml: c81b6632e0bc37e33cfed75aa015ae32fe3ed882f53f14c273bdffb58043ebaa
-    gait_p0_20_vy_p0_10_h_m0_05.npz: 5fef2db7ef017329646670122453634a9bf9f32b21323babb26ecaf42b8eb113
-    gait_p0_20_vy_p0_10_h_m0_05_fit.npz: 31b26bb90f68328df28caf5701555b100ec2c3cde39490159d151895de2343c8
+    gait_p0_20_vy_p0_10_h_m0_05.yaml: a880b41f74a18fb274908de3d5535436aecceadcb43382b190d756a1b0e4466d
+    gait_p0_20_vy_p0_10_h_m0_05.npz: 962ee666719c6163f4d913a33465237b88c6df7d751b3c1b4a7189152ef8ac50
+    gait_p0_20_vy_p0_10_h_m0_05_fit.npz: 4a096cc9cb8d223aa0e15e8bacfe8ac2e9e53a447db298fbfaa86e303e9ed8c7
   fit_config:
     degree: 5
     num_samples: 101
@@ -6766,9 +6759,9 @@ entries:
     speed_mps: 0.2
     lateral_speed_mps: 0.1
     step_height_m: -0.05
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.4
-  problem_key: 3bdb2655d2363b60
+  problem_key: 0a921961f798cfa1
   stem: gait_p0_40_vy_p0_10_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -6776,15 +6769,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.40 m/s, h -0.05 m
   cost:
-    total: 4077.666202210742
-    torque: 3965.8832728941406
-    posture: 111.7829293166013
-  solve_time_s: 11.194821299999603
-  iterations: 15
+    total: 4070.3650045196614
+    torque: 3956.234372839946
+    posture: 114.13063167971526
+  solve_time_s: 4.753639441994892
+  iterations: 16
   sha256:
-    gait_p0_40_vy_p0_10_h_m0_05.yaml: c38b35f2cbfcaea89f7c544cb7052e75a59a94ad2560e224a7a27194e7c37de6
-    gait_p0_40_vy_p0_10_h_m0_05.npz: 08456ec506cba734cc855a918c00f88467a32c4034d4c75ebe20bba4b144a71a
-    gait_p0_40_vy_p0_10_h_m0_05_fit.npz: 27c06e8ab132438442d6955a82a15f439f87aaf0eaff4d32d0c335550ccf480e
+    gait_p0_40_vy_p0_10_h_m0_05.yaml: 669055150ac623dcda26013ea1b72cef5a9f65c57b9f6c1fb1f50643a5257f3b
+    gait_p0_40_vy_p0_10_h_m0_05.npz: 904f54afa6d3fb449c4b40ef8c803ab1c38c686370c4a67adedadc0612c1c6f4
+    gait_p0_40_vy_p0_10_h_m0_05_fit.npz: bd580994874358345e98383d94912f45da66c4978b448261c7bb5970455b577f
   fit_config:
     degree: 5
     num_samples: 101
@@ -6792,9 +6785,9 @@ entries:
     speed_mps: 0.4
     lateral_speed_mps: 0.1
     step_height_m: -0.05
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.6
-  problem_key: f63990f94df33d74
+  problem_key: 7764fb122e665f5c
   stem: gait_p0_60_vy_p0_10_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -6802,15 +6795,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.60 m/s, h -0.05 m
   cost:
-    total: 4174.594988294829
-    torque: 4038.8166364178423
-    posture: 135.77835187698622
-  solve_time_s: 10.82083261400112
-  iterations: 11
+    total: 4167.362049886466
+    torque: 4028.8629376970935
+    posture: 138.49911218937308
+  solve_time_s: 3.5065983570020762
+  iterations: 13
   sha256:
-    gait_p0_60_vy_p0_10_h_m0_05.yaml: fdf2e9569e42860d14f25aaf8fa83fd317eb2a1c19929ce069c67cd90d7146b1
-    gait_p0_60_vy_p0_10_h_m0_05.npz: 16d1a032b7110a2b0a2c0705b52a9eb80ea02f62289ebce41d04d4cc16a10da3
-    gait_p0_60_vy_p0_10_h_m0_05_fit.npz: ab3421396f51bdebc08e69dbbc02ad575a31db2ab85743b7bc2dde954bffc6d5
+    gait_p0_60_vy_p0_10_h_m0_05.yaml: 7e184067614d970516041112fa63cb518be13a2141737f4d8896597841d3c4ff
+    gait_p0_60_vy_p0_10_h_m0_05.npz: c3ec71c0cb4d1a4c9181302c76b144392515f52c22bfe7af002b2fc35f57c4ec
+    gait_p0_60_vy_p0_10_h_m0_05_fit.npz: e44a77014f2492bc4b4ceeffff352451a943972249506be2dcb1669a1df7ba44
   fit_config:
     degree: 5
     num_samples: 101
@@ -6818,9 +6811,9 @@ entries:
     speed_mps: 0.6
     lateral_speed_mps: 0.1
     step_height_m: -0.05
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.8
-  problem_key: 16b67251a438ecd7
+  problem_key: 90608781d5e5f536
   stem: gait_p0_80_vy_p0_10_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -6828,15 +6821,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.80 m/s, h -0.05 m
   cost:
-    total: 4310.905652606263
-    torque: 4171.890254709231
-    posture: 139.01539789703216
-  solve_time_s: 6.973330884000461
-  iterations: 10
+    total: 4302.878061612415
+    torque: 4161.462936548447
+    posture: 141.41512506396825
+  solve_time_s: 2.904219521995401
+  iterations: 12
   sha256:
-    gait_p0_80_vy_p0_10_h_m0_05.yaml: 0bf75ae6b1bc073cd25f378b7e855261716e30acba8426bb2b4c20784df19459
-    gait_p0_80_vy_p0_10_h_m0_05.npz: 4f00fa06f6c5dbff753b9b4edd4cf7d9e4f6bb9ee14d9ef2c295887ae69c9cc6
-    gait_p0_80_vy_p0_10_h_m0_05_fit.npz: 83cec1f3f2abe38e493cc3d2fd186d7a5bd8e6d3e255609472b4a580fd23d310
+    gait_p0_80_vy_p0_10_h_m0_05.yaml: 8f6398fef0cbc5f620a55ead1070aca8f4545d0d20bfc97aa780fc1ed8f9c18f
+    gait_p0_80_vy_p0_10_h_m0_05.npz: 43357391f247dcfa5ab8f7dcb36791f1d0305730ef2a5b3bf91a7d7a76139261
+    gait_p0_80_vy_p0_10_h_m0_05_fit.npz: aceac80d5b6490c622fead9e0c66dfe59621bc8b275ccd1cae2a02100a621d3c
   fit_config:
     degree: 5
     num_samples: 101
@@ -6844,9 +6837,9 @@ entries:
     speed_mps: 0.8
     lateral_speed_mps: 0.1
     step_height_m: -0.05
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 1.0
-  problem_key: 97b1959626078ba9
+  problem_key: 21f2dd555de8f293
   stem: gait_p1_00_vy_p0_10_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -6854,15 +6847,15 @@ entries:
     Hessian)
   initial_guess: warm from +1.00 m/s, h -0.05 m
   cost:
-    total: 4478.445982509278
-    torque: 4337.358736268758
-    posture: 141.08724624051933
-  solve_time_s: 4.773481828000513
-  iterations: 10
+    total: 4469.117689089779
+    torque: 4325.671353171323
+    posture: 143.44633591845573
+  solve_time_s: 3.633486433995131
+  iterations: 14
   sha256:
-    gait_p1_00_vy_p0_10_h_m0_05.yaml: 99e53fec224f8b49222b893ea2a446d40b334300921f3a7759cf63bad7f600fb
-    gait_p1_00_vy_p0_10_h_m0_05.npz: f16f2b6a960123d0c2d330a18000366a5276bcde146fe62d6431aa81be29ec5c
-    gait_p1_00_vy_p0_10_h_m0_05_fit.npz: 2beb5d92ec5741cf7d09f639140304b34857cdfb39792d4b69ba14650a5882ff
+    gait_p1_00_vy_p0_10_h_m0_05.yaml: cc00165f7be2aa066ad56d100285ae054de4c68d0992185270cc80ba45c6520c
+    gait_p1_00_vy_p0_10_h_m0_05.npz: d41c563c14d2693c9eee3480542dca0ebc9732ecd48384904f59e500788d6277
+    gait_p1_00_vy_p0_10_h_m0_05_fit.npz: d205a70e164974e0db65ffb809963f92be630f1bdc23dfb80ff6200a0fc0d34e
   fit_config:
     degree: 5
     num_samples: 101
@@ -6870,9 +6863,9 @@ entries:
     speed_mps: 1.0
     lateral_speed_mps: 0.1
     step_height_m: -0.05
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: -1.0
-  problem_key: aa7e713a0d6b9c09
+  problem_key: 55bc99087c56ea28
   stem: gait_m1_00_vy_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -6880,15 +6873,15 @@ entries:
     Hessian)
   initial_guess: warm from -1.00 m/s
   cost:
-    total: 4046.2726677131436
-    torque: 3910.87236046784
-    posture: 135.40030724530408
-  solve_time_s: 7.731663790000312
+    total: 4037.958948515058
+    torque: 3902.073932846105
+    posture: 135.88501566895297
+  solve_time_s: 3.1214869120012736
   iterations: 13
   sha256:
-    gait_m1_00_vy_p0_10.yaml: c8f1962411ac09fb015636447d577dc1f1fa32599f22f07309d4c97114d5b13a
-    gait_m1_00_vy_p0_10.npz: d8faf3d2100186a499d0b85e318b734fb046554f3faee334f8e55932511001e8
-    gait_m1_00_vy_p0_10_fit.npz: 0be4afd4f0847ce623de5779e4daf69c338b245963046b42720f8a2311cf3f13
+    gait_m1_00_vy_p0_10.yaml: 6b209dafef3a06695687683c874ebae18bfe64863bba244480bf057fbd085ad1
+    gait_m1_00_vy_p0_10.npz: 46259fbcc1e9421fce7e12488aaa85257591dadf96788bdfae4899c37202009c
+    gait_m1_00_vy_p0_10_fit.npz: b57aec278146de01a3573549a042a64bf39e7b818275bbf5559ffdcd857f7102
   fit_config:
     degree: 5
     num_samples: 101
@@ -6896,9 +6889,9 @@ entries:
     speed_mps: -1.0
     lateral_speed_mps: 0.1
     step_height_m: 0.0
-  worker: vm:29669
+  worker: vm:32426
 - speed_mps: -0.8
-  problem_key: 5b88df2ff052b1fb
+  problem_key: 7bea901fab0620ef
   stem: gait_m0_80_vy_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -6906,15 +6899,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.80 m/s
   cost:
-    total: 3884.6218963817355
-    torque: 3749.3724254887325
-    posture: 135.24947089300338
-  solve_time_s: 17.700931357001537
-  iterations: 17
+    total: 3878.04006632638
+    torque: 3742.298489482146
+    posture: 135.74157684423406
+  solve_time_s: 6.764891880004143
+  iterations: 14
   sha256:
-    gait_m0_80_vy_p0_10.yaml: eec4ce9b334df8c70141ae5620a7605929eb83a0295bb190c992fd38cc68ee61
-    gait_m0_80_vy_p0_10.npz: e2f1810766ce44b0ed55d6f5b64aa0d8da912693107a36f3c59dd3f60ea587df
-    gait_m0_80_vy_p0_10_fit.npz: 42f29acc5d08991f9c6ff0fbf82dbfe13ca5a8011390ef4cc16b97f7b2aa23d7
+    gait_m0_80_vy_p0_10.yaml: 7d15336a87285355c4514b80676ee88c733271aae9dc381be6a918ff1d7d3186
+    gait_m0_80_vy_p0_10.npz: 9e413fcc65494f016db80ec7bec9da384d52a5c0f8fb3c8d23abed01500a5834
+    gait_m0_80_vy_p0_10_fit.npz: ae895865613f05e75802fd68f9b5ad72e0b237901724b538a4106492b292fe85
   fit_config:
     degree: 5
     num_samples: 101
@@ -6922,9 +6915,9 @@ entries:
     speed_mps: -0.8
     lateral_speed_mps: 0.1
     step_height_m: 0.0
-  worker: vm:29669
+  worker: vm:32426
 - speed_mps: -0.6
-  problem_key: d72cac58f4c44e32
+  problem_key: 37d9b43f6a5a90d0
   stem: gait_m0_60_vy_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -6932,15 +6925,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.60 m/s
   cost:
-    total: 3768.2073854844734
-    torque: 3635.621578792867
-    posture: 132.58580669160656
-  solve_time_s: 8.681793950003339
-  iterations: 14
+    total: 3762.519452213529
+    torque: 3629.5005938767054
+    posture: 133.01885833682354
+  solve_time_s: 4.620683393004583
+  iterations: 17
   sha256:
-    gait_m0_60_vy_p0_10.yaml: 61cc3f67d419bc5091ebdfa4d7fbfb26a322a36c5db9cd72f4a0f95de50b5323
-    gait_m0_60_vy_p0_10.npz: 2a6df28f9b0c75457983b24ac3088e50621229dfed0425c5eda4cc3894ec2fb7
-    gait_m0_60_vy_p0_10_fit.npz: 93cb601752c3aca1755c92350dfb88f58901469369af95d1de91b2615b620eb1
+    gait_m0_60_vy_p0_10.yaml: 3dcc74580b91fb6b577db8b082c33ad98d6d996c1b9e96d91cfe4d7c797a9c76
+    gait_m0_60_vy_p0_10.npz: 025c4d0ba054ee20321030815e87a40eadd22f52d1aee0f33fc311b1921049d8
+    gait_m0_60_vy_p0_10_fit.npz: b96b031a5cb0859e7f37c1e275140601eeec4e9b74d2d7a500e4f381a25f1cef
   fit_config:
     degree: 5
     num_samples: 101
@@ -6948,9 +6941,9 @@ entries:
     speed_mps: -0.6
     lateral_speed_mps: 0.1
     step_height_m: 0.0
-  worker: vm:29669
+  worker: vm:32426
 - speed_mps: -0.4
-  problem_key: fb87437a36125e14
+  problem_key: 126caa6f77e8647f
   stem: gait_m0_40_vy_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -6958,15 +6951,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.40 m/s
   cost:
-    total: 3704.6664743426027
-    torque: 3600.997776595272
-    posture: 103.6686977473309
-  solve_time_s: 14.651746294999612
-  iterations: 23
+    total: 3698.286832843089
+    torque: 3593.5200519290347
+    posture: 104.76678091405452
+  solve_time_s: 8.887204588994791
+  iterations: 17
   sha256:
-    gait_m0_40_vy_p0_10.yaml: bad791b857e482a3aa3c6bdb4406f86222a8fb6d295364792d0d7d656d381ac1
-    gait_m0_40_vy_p0_10.npz: bd9505ef2509ca0c2199eed9d5350b639185823e8a1707a1b1438a8b517e80af
-    gait_m0_40_vy_p0_10_fit.npz: c48c031945b1d6f8b0b1da6439939492c84c747769a0c61ca6f351d8fb6a45c7
+    gait_m0_40_vy_p0_10.yaml: 3b6a8a38af2bdb93027708059e4502a96c5234c6a4ed704261f851cb035b4432
+    gait_m0_40_vy_p0_10.npz: 5b1ed0e4787d63b788c71e7d58c433182336d7f0037df8ecf61b7e15d38a5b32
+    gait_m0_40_vy_p0_10_fit.npz: 7f9a19fce94d53ebf8a2bc7b6869f9d699e17129b40994e4b0b8b2314ffbb587
   fit_config:
     degree: 5
     num_samples: 101
@@ -6974,9 +6967,9 @@ entries:
     speed_mps: -0.4
     lateral_speed_mps: 0.1
     step_height_m: 0.0
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: -0.2
-  problem_key: a06d48a894f715c6
+  problem_key: 37818c1f36fd7a17
   stem: gait_m0_20_vy_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -6984,15 +6977,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.20 m/s
   cost:
-    total: 3732.110963396074
-    torque: 3666.3572983235094
-    posture: 65.75366507256471
-  solve_time_s: 13.151469928001461
+    total: 3727.4845602359774
+    torque: 3661.1014976571523
+    posture: 66.38306257882488
+  solve_time_s: 10.061506555997767
   iterations: 17
   sha256:
-    gait_m0_20_vy_p0_10.yaml: ce36365c647b173efb9c8812cabb8f7038b2996758f95505e78f65fbea22492e
-    gait_m0_20_vy_p0_10.npz: 7a4d9cac4e9097e695448dea473900b1887541d566d0da6f1c09f3087eed48fc
-    gait_m0_20_vy_p0_10_fit.npz: 431b38dbf02a207062fa2e84a28806322fe91017f4a46f2e3d3026827965d801
+    gait_m0_20_vy_p0_10.yaml: ad1d150d37a1ba73eab824e2cec76112be977724813054ed3b50fb3059f74182
+    gait_m0_20_vy_p0_10.npz: 74073c30501db4c21e067c8f19a830f059ff6702970df9eb1fb90dae32ed3421
+    gait_m0_20_vy_p0_10_fit.npz: b22e474047a629b9ed2338f8e1f237c6d7ccd640b76b937a398338bc6be10b6e
   fit_config:
     degree: 5
     num_samples: 101
@@ -7000,9 +6993,9 @@ entries:
     speed_mps: -0.2
     lateral_speed_mps: 0.1
     step_height_m: 0.0
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.0
-  problem_key: ded17c9d701360b8
+  problem_key: 3d09e3bc62cbbaf0
   stem: gait_p0_00_vy_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -7010,15 +7003,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.00 m/s
   cost:
-    total: 3757.886204578497
-    torque: 3697.294231079197
-    posture: 60.59197349930041
-  solve_time_s: 10.242573857001844
-  iterations: 13
+    total: 3753.100737337564
+    torque: 3691.935078683899
+    posture: 61.165658653665
+  solve_time_s: 9.125022353000531
+  iterations: 19
   sha256:
-    gait_p0_00_vy_p0_10.yaml: 077110cdbc04c87693f30da293ba7d88c5cfe5c483d1d298a9429c298583e2ca
-    gait_p0_00_vy_p0_10.npz: c3e7182c3a49e75edd3ee9577c4d51b86d6bef6ebfe98dcfbfb9681ba48cfd87
-    gait_p0_00_vy_p0_10_fit.npz: 0e0dc75ff3d9cc904c5497824995b5b2ab6dc78a710041bd68dbd562f30eb029
+    gait_p0_00_vy_p0_10.yaml: 14e4556093b2679fbb0193ff5cdbfe925143a8375170acf789338189f121c6fd
+    gait_p0_00_vy_p0_10.npz: 3535cebb4d3f0b0edc15429d4ba7bb9d0f09a96df9cd8634eb5a519ddb6d5ec9
+    gait_p0_00_vy_p0_10_fit.npz: 14b10db79ca7e5a0461cd325c3aea4464ef05d7cf59688d94f0c838fac83de32
   fit_config:
     degree: 5
     num_samples: 101
@@ -7026,9 +7019,9 @@ entries:
     speed_mps: 0.0
     lateral_speed_mps: 0.1
     step_height_m: 0.0
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.2
-  problem_key: 0e0de8444d939eed
+  problem_key: d9f2dd944c2c41f9
   stem: gait_p0_20_vy_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -7036,15 +7029,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.20 m/s
   cost:
-    total: 3763.380115719231
-    torque: 3697.503969160138
-    posture: 65.87614655909334
-  solve_time_s: 3.636673854998662
-  iterations: 13
+    total: 3758.0432996726895
+    torque: 3691.1914908566655
+    posture: 66.85180881602432
+  solve_time_s: 4.115972530998988
+  iterations: 16
   sha256:
-    gait_p0_20_vy_p0_10.yaml: 36a30034c9ce441b50c899272cc578ae94b228519b3471437deaaddf86d9ce2d
-    gait_p0_20_vy_p0_10.npz: e0443bae583b3f113df8372f0d3c4b642d6885b2bc414854a521b1fe1d5a75e1
-    gait_p0_20_vy_p0_10_fit.npz: f806efcdf80c3ff738716b46f7ae439866de02529faae4de828eab72391614e9
+    gait_p0_20_vy_p0_10.yaml: de242e29ca6d6ff446288cb7c96c497c6dae22dbd5f53fe359c45dc3b801efe5
+    gait_p0_20_vy_p0_10.npz: 067f076362672dadfd17707e74aef73662d2cffbeedc212f34466ec5548efca1
+    gait_p0_20_vy_p0_10_fit.npz: f18583277fa508a15ea32f1675326a29c85f3b5d60ef66415aca056df156cfcf
   fit_config:
     degree: 5
     num_samples: 101
@@ -7052,9 +7045,9 @@ entries:
     speed_mps: 0.2
     lateral_speed_mps: 0.1
     step_height_m: 0.0
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.4
-  problem_key: bb12d779f51394a2
+  problem_key: 8e3e4775957b7643
   stem: gait_p0_40_vy_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -7062,15 +7055,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.40 m/s
   cost:
-    total: 3765.107731851799
-    torque: 3663.0732160439475
-    posture: 102.03451580785216
-  solve_time_s: 7.974004651005089
-  iterations: 15
+    total: 3758.7536988338243
+    torque: 3654.4693947594133
+    posture: 104.28430407441044
+  solve_time_s: 4.108006830996601
+  iterations: 18
   sha256:
-    gait_p0_40_vy_p0_10.yaml: 20e45b9ba136281cecf1980295baeb978ac51327a11fc4fef269763e76b3b5e5
-    gait_p0_40_vy_p0_10.npz: 32029265979b97583bddbfd73f8340b658288ab30383ad4884a95f2b1ceaaf56
-    gait_p0_40_vy_p0_10_fit.npz: 7bc109f2f8f70a66bd98fbcee65e612d4d2683e3a13f930567d42558ab8f6f66
+    gait_p0_40_vy_p0_10.yaml: e9b9a595e1534d633a333818203d1e313ae37d31aa19fc0394aabeb83a4de601
+    gait_p0_40_vy_p0_10.npz: adb58334eb7cb0f5d3b0aa3c9f668aad3cf4e24121d4faaefb81587ce2abdb39
+    gait_p0_40_vy_p0_10_fit.npz: 63a804a5b7f81c9666ee8b736c41c9e677013ea43cac489169f32581cf9bd426
   fit_config:
     degree: 5
     num_samples: 101
@@ -7078,9 +7071,9 @@ entries:
     speed_mps: 0.4
     lateral_speed_mps: 0.1
     step_height_m: 0.0
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.6
-  problem_key: 4caebd2d5384c2c0
+  problem_key: 433218691ed3f047
   stem: gait_p0_60_vy_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -7088,15 +7081,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.60 m/s
   cost:
-    total: 3861.0198185051986
-    torque: 3731.430290963231
-    posture: 129.58952754196736
-  solve_time_s: 11.18688524600293
-  iterations: 14
+    total: 3853.940980449617
+    torque: 3721.8592839898174
+    posture: 132.08169645980007
+  solve_time_s: 3.7302481480001006
+  iterations: 16
   sha256:
-    gait_p0_60_vy_p0_10.yaml: 7312c06ce8d67916cd3cc625cbe0d237de4f4e0e64981eabdd4562360cfcc163
-    gait_p0_60_vy_p0_10.npz: 726a351b3aff08b2537bb7a6a433eabb2a922c285d11419a84996c7a45573260
-    gait_p0_60_vy_p0_10_fit.npz: e94fb946e3dd545c3ca8a874e94c2499ec80c73aa53174d826463f36ce3ade70
+    gait_p0_60_vy_p0_10.yaml: 94c7b0b4ccbee82572bc7081da650d7034538bcd7503d61c5dc0d2eaa7e12d11
+    gait_p0_60_vy_p0_10.npz: caf3f97827b3b2ff5a86abc474831b596d083ec065e332af2359b8a06de3ce61
+    gait_p0_60_vy_p0_10_fit.npz: 69b6ab5c212ecaf6da2a5993347576379234a35c105f2243d3f601c4a51e6f88
   fit_config:
     degree: 5
     num_samples: 101
@@ -7104,9 +7097,9 @@ entries:
     speed_mps: 0.6
     lateral_speed_mps: 0.1
     step_height_m: 0.0
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.8
-  problem_key: 913d814ea8d2766f
+  problem_key: f01558dc9823f51d
   stem: gait_p0_80_vy_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -7114,15 +7107,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.80 m/s
   cost:
-    total: 4010.482940182539
-    torque: 3876.5064498389993
-    posture: 133.97649034353998
-  solve_time_s: 7.120255474997975
-  iterations: 10
+    total: 4002.7832636186204
+    torque: 3866.4501591899134
+    posture: 136.3331044287069
+  solve_time_s: 3.3516304129952914
+  iterations: 14
   sha256:
-    gait_p0_80_vy_p0_10.yaml: a3269602c8a992c239f2a2b70cd1a13506bc508ee621f61388d54537f04f0364
-    gait_p0_80_vy_p0_10.npz: c5afdc8004a643bd0c7902e25377732a70415a0b284a0b2b260119437d9f84c0
-    gait_p0_80_vy_p0_10_fit.npz: 815a60f3c803b8e41421a098cbd644af816ea891ea2cba4e87a2b58add86d063
+    gait_p0_80_vy_p0_10.yaml: 5e4e650e2bb243a44af1fc94db1c2997015b59d46faab086c1edb758c0daafe3
+    gait_p0_80_vy_p0_10.npz: a85dadb574eb75a81a429f24d7fb0b095d71ad43e260efbdaaf95f0bb0d059af
+    gait_p0_80_vy_p0_10_fit.npz: 9d073cea8d5c6085d54aea3b1e5a61a83f52834dd0e0a1ca2c875461cc8a33ee
   fit_config:
     degree: 5
     num_samples: 101
@@ -7130,9 +7123,9 @@ entries:
     speed_mps: 0.8
     lateral_speed_mps: 0.1
     step_height_m: 0.0
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 1.0
-  problem_key: 7e45f8c3d7e27bad
+  problem_key: 7d42e27f8df358b7
   stem: gait_p1_00_vy_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -7140,15 +7133,15 @@ entries:
     Hessian)
   initial_guess: warm from +1.00 m/s
   cost:
-    total: 4199.586550103074
-    torque: 4061.2748923081335
-    posture: 138.3116577949399
-  solve_time_s: 5.65025277499808
-  iterations: 10
+    total: 4190.89870900405
+    torque: 4050.4139630966183
+    posture: 140.4847459074312
+  solve_time_s: 2.6190563779964577
+  iterations: 11
   sha256:
-    gait_p1_00_vy_p0_10.yaml: 83feef036b2c532941faf059b6849a9965916da74c30a350c9134e5dd01dcfa8
-    gait_p1_00_vy_p0_10.npz: 55062ce3bfa885f92d625b734ad8281d8120208b3c00390e04687b619f4028ac
-    gait_p1_00_vy_p0_10_fit.npz: 411b565a0a6401ce9f0a3c5b2ae3b2b07880332747112243fce6c783e9da3492
+    gait_p1_00_vy_p0_10.yaml: 2098be335db4ea51fcd0f37a42c1c0cb12fbbc4b557f8974b860b4d7fc7b5bbb
+    gait_p1_00_vy_p0_10.npz: 588c2a9f8af9796dbab42158952e8902eeeb0c3cbef9dfbe585e780a4ca1a478
+    gait_p1_00_vy_p0_10_fit.npz: ef721c2d3f354d6db6e8464a76970170007fcb0ff0f5031c3492ce0ca475afa0
   fit_config:
     degree: 5
     num_samples: 101
@@ -7156,9 +7149,9 @@ entries:
     speed_mps: 1.0
     lateral_speed_mps: 0.1
     step_height_m: 0.0
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: -1.0
-  problem_key: 55c3c578208ccc77
+  problem_key: 92ea92cd7e755236
   stem: gait_m1_00_vy_p0_10_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -7166,15 +7159,15 @@ entries:
     Hessian)
   initial_guess: warm from -1.00 m/s, h +0.05 m
   cost:
-    total: 4488.943906390293
-    torque: 4353.844836721577
-    posture: 135.09906966871569
-  solve_time_s: 19.389455060998444
-  iterations: 40
+    total: 4477.107144952851
+    torque: 4341.705589867319
+    posture: 135.40155508553147
+  solve_time_s: 5.084197506002965
+  iterations: 13
   sha256:
-    gait_m1_00_vy_p0_10_h_p0_05.yaml: 28b1904ea1714df24493a850f857513546684e3123ceb509a2d87f741a0ba5c9
-    gait_m1_00_vy_p0_10_h_p0_05.npz: 858b838188ca5b6a5505f31fc6b83577f7e73ce49ad3fef6d01dddc69334e0b7
-    gait_m1_00_vy_p0_10_h_p0_05_fit.npz: 7962cac22f20a5c1fb97b234dad3fa138a88f53fed578067eaa69f6a156f4879
+    gait_m1_00_vy_p0_10_h_p0_05.yaml: 52d48641c6207ae3731edf3fc16980e75c80c79ecd500092663f227847d94b6a
+    gait_m1_00_vy_p0_10_h_p0_05.npz: a3a630e45f46cd8d1d5311943f1bec4050c867677f3105af597ec9e9344123b0
+    gait_m1_00_vy_p0_10_h_p0_05_fit.npz: c1c4f4e5073d0bbee3d30a6c91fcac369e0438b662d6515fc218c18386abac1f
   fit_config:
     degree: 5
     num_samples: 101
@@ -7182,9 +7175,9 @@ entries:
     speed_mps: -1.0
     lateral_speed_mps: 0.1
     step_height_m: 0.05
-  worker: vm:29669
+  worker: vm:32426
 - speed_mps: -0.8
-  problem_key: 4c39620888120b65
+  problem_key: 3f8b2bc1792204a2
   stem: gait_m0_80_vy_p0_10_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -7192,15 +7185,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.80 m/s, h +0.05 m
   cost:
-    total: 4332.437504912865
-    torque: 4197.411975595406
-    posture: 135.02552931745862
-  solve_time_s: 35.6494188459983
-  iterations: 30
+    total: 4322.441424510933
+    torque: 4187.029932687608
+    posture: 135.4114918233249
+  solve_time_s: 6.624019943999883
+  iterations: 13
   sha256:
-    gait_m0_80_vy_p0_10_h_p0_05.yaml: 2efc8c7ae0052da4d339c210949f2aa23ddcc5ca278aa7070e90073c3ac55e8c
-    gait_m0_80_vy_p0_10_h_p0_05.npz: b557d7481c06bda8fb3f87013bd6fac049bc9ff2cf1a2961913d403a87e89540
-    gait_m0_80_vy_p0_10_h_p0_05_fit.npz: b0ef4663d65a232e8801d94e2850cac0c66dd3c61956a65d52807e709953ded1
+    gait_m0_80_vy_p0_10_h_p0_05.yaml: 715339917b1c3784000ec861cf578585cb2a1f279c97db001bf7df390776588f
+    gait_m0_80_vy_p0_10_h_p0_05.npz: 1854b85aff8ace478a75e554dbe1bf382e7c5ff8fb716b84368e2043a7b42160
+    gait_m0_80_vy_p0_10_h_p0_05_fit.npz: 3275116e456beeb9d4e6eaf948da6df42c868a1335f62120789aea4d5774e09d
   fit_config:
     degree: 5
     num_samples: 101
@@ -7208,9 +7201,9 @@ entries:
     speed_mps: -0.8
     lateral_speed_mps: 0.1
     step_height_m: 0.05
-  worker: vm:29669
+  worker: vm:32426
 - speed_mps: -0.6
-  problem_key: ef3827b4434872cb
+  problem_key: 5a637ee6006a2236
   stem: gait_m0_60_vy_p0_10_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -7218,15 +7211,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.60 m/s, h +0.05 m
   cost:
-    total: 4219.372973180164
-    torque: 4086.1809712752447
-    posture: 133.19200190491935
-  solve_time_s: 7.065314296996803
-  iterations: 12
+    total: 4210.351482789083
+    torque: 4076.6735372914954
+    posture: 133.67794549758776
+  solve_time_s: 6.193188669996744
+  iterations: 13
   sha256:
-    gait_m0_60_vy_p0_10_h_p0_05.yaml: 25fdf1e916564bfb209a5f6851dea317c9e391bb838b5b91a002d754434223f4
-    gait_m0_60_vy_p0_10_h_p0_05.npz: 5c6938232e33058737f26654daf25d3e2fe688c5ad7acd992af0e15b4ab94421
-    gait_m0_60_vy_p0_10_h_p0_05_fit.npz: a5fc2ee22ca74c9cd6cde31563a9e46163dabb2b11e1fef43ce23b7bf833a49b
+    gait_m0_60_vy_p0_10_h_p0_05.yaml: 4cac2fb90d505e9ed87bfc60c4d7b56c7f4704b87c45993e79b9d37c706a48ae
+    gait_m0_60_vy_p0_10_h_p0_05.npz: 7a877f6384cd8a441e49a9bff494823d2c9ae73aecdf5d5343f20d231c4c6541
+    gait_m0_60_vy_p0_10_h_p0_05_fit.npz: 6531ef0bede10aecac7214396ab03e5c54728c4367d736d16b6dde6242fe0902
   fit_config:
     degree: 5
     num_samples: 101
@@ -7234,9 +7227,9 @@ entries:
     speed_mps: -0.6
     lateral_speed_mps: 0.1
     step_height_m: 0.05
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: -0.4
-  problem_key: 32cbbe7bfe17a14d
+  problem_key: 99367836a8fa0b72
   stem: gait_m0_40_vy_p0_10_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -7244,15 +7237,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.40 m/s, h +0.05 m
   cost:
-    total: 4150.785373466981
-    torque: 4039.086597497255
-    posture: 111.69877596972492
-  solve_time_s: 12.163693301998137
-  iterations: 16
+    total: 4140.133334867158
+    torque: 4026.8991085874068
+    posture: 113.23422627975074
+  solve_time_s: 8.433157551000477
+  iterations: 17
   sha256:
-    gait_m0_40_vy_p0_10_h_p0_05.yaml: ca8cd705339aeec9f3335fcc7bcab326481c6a71023a2b987ecac978a2209cc7
-    gait_m0_40_vy_p0_10_h_p0_05.npz: 5267ad0167f782c0900dee1d64c5564109ec284347493ed4cc48123ae5e821d7
-    gait_m0_40_vy_p0_10_h_p0_05_fit.npz: dd865df4cc5a9249f5fc2d118b7bd423e4db41f5b6ce660cdc0085d8fba4102a
+    gait_m0_40_vy_p0_10_h_p0_05.yaml: 25c498cca3c5f9473f2905099e1169d9b0bfc6b073bab54d7557895d0debac10
+    gait_m0_40_vy_p0_10_h_p0_05.npz: f9586b6e99037c3e34eb645e5bbf9e675f7cda6aacae937ae5e086dc775b609d
+    gait_m0_40_vy_p0_10_h_p0_05_fit.npz: fc17277809401e066e1d8a8d579444b2cec32b843e1769a6d4857385d59fbfde
   fit_config:
     degree: 5
     num_samples: 101
@@ -7260,9 +7253,9 @@ entries:
     speed_mps: -0.4
     lateral_speed_mps: 0.1
     step_height_m: 0.05
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: -0.2
-  problem_key: 0f85357db235724f
+  problem_key: 41645ffbf516258e
   stem: gait_m0_20_vy_p0_10_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -7270,15 +7263,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.20 m/s, h +0.05 m
   cost:
-    total: 4165.973327416222
-    torque: 4091.0750136358383
-    posture: 74.89831378038343
-  solve_time_s: 8.9292174949951
-  iterations: 12
+    total: 4156.871945604968
+    torque: 4081.144401092086
+    posture: 75.72754451288094
+  solve_time_s: 6.514877478999551
+  iterations: 14
   sha256:
-    gait_m0_20_vy_p0_10_h_p0_05.yaml: d1e8d5ec8c2fca0e911a543ec8d01f61d5d93edf13a781cc425f8bee3be4d2c1
-    gait_m0_20_vy_p0_10_h_p0_05.npz: b700135011d6abd808dbb658c915d75f9864300ffe793b641cb63462e271d4f6
-    gait_m0_20_vy_p0_10_h_p0_05_fit.npz: faf070b89e94a6474f223463db71000656d6c9c2d91d11d5d7bab6b7ee6852cf
+    gait_m0_20_vy_p0_10_h_p0_05.yaml: 8bd563ef57cc42caf2650a80f7a75717740bf843495f31d43d3f1c4253508093
+    gait_m0_20_vy_p0_10_h_p0_05.npz: eb5c7d9cf755ea2cb65f4bdff250ccf050458c7e43c733e918f55fdf0437bb1a
+    gait_m0_20_vy_p0_10_h_p0_05_fit.npz: 91439db70d94e6975d59cf893ea2118033ebf7d0c43d26a73611c0345bebc06b
   fit_config:
     degree: 5
     num_samples: 101
@@ -7286,9 +7279,9 @@ entries:
     speed_mps: -0.2
     lateral_speed_mps: 0.1
     step_height_m: 0.05
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.0
-  problem_key: 744c55e7c943bb57
+  problem_key: a408da5552bb0461
   stem: gait_p0_00_vy_p0_10_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -7296,15 +7289,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.00 m/s, h +0.05 m
   cost:
-    total: 4186.907406343025
-    torque: 4117.255113468725
-    posture: 69.65229287430049
-  solve_time_s: 3.4525545629949193
-  iterations: 9
+    total: 4177.434835797047
+    torque: 4106.947189927375
+    posture: 70.48764586967211
+  solve_time_s: 6.212565811998502
+  iterations: 14
   sha256:
-    gait_p0_00_vy_p0_10_h_p0_05.yaml: 2ef89f6213cf7ed6eba435469efb06d51a30d060dc33f502a71ccc5db5801155
-    gait_p0_00_vy_p0_10_h_p0_05.npz: d78835160db323fc43272ad7811ba1c53d53483fe9f756f95595f69b632d8fd0
-    gait_p0_00_vy_p0_10_h_p0_05_fit.npz: 5f76cdbec2b6621f2fe4b5836d2eec01199e66032250c24fe9fc07a1a9192cbd
+    gait_p0_00_vy_p0_10_h_p0_05.yaml: 2661a0155dbe733432235f3ae1fac48da18d3e4be79a6e73da10e2d983bf6996
+    gait_p0_00_vy_p0_10_h_p0_05.npz: 8355070abe9e0d2a80a58599bfa1e74d88790cff933fcbfc70635192a5312355
+    gait_p0_00_vy_p0_10_h_p0_05_fit.npz: 0ebef592244ba56459ca25613c1fb508cd58deb105c0ab69ea3828638c9d49da
   fit_config:
     degree: 5
     num_samples: 101
@@ -7312,9 +7305,9 @@ entries:
     speed_mps: 0.0
     lateral_speed_mps: 0.1
     step_height_m: 0.05
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.2
-  problem_key: 70651d1ee55996bb
+  problem_key: 202ab74c4bf82990
   stem: gait_p0_20_vy_p0_10_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -7322,15 +7315,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.20 m/s, h +0.05 m
   cost:
-    total: 4194.686798087645
-    torque: 4119.872033110394
-    posture: 74.81476497725095
-  solve_time_s: 4.417698106000898
-  iterations: 9
+    total: 4184.665995923899
+    torque: 4108.525665201365
+    posture: 76.1403307225329
+  solve_time_s: 3.6861660089998622
+  iterations: 13
   sha256:
-    gait_p0_20_vy_p0_10_h_p0_05.yaml: 4c3ed219850d6cf1325746d8382d423b82dc231ae9c9f807a19fc05f93dc0711
-    gait_p0_20_vy_p0_10_h_p0_05.npz: 0e53edca2aee5682fda6218fc7ddf0bcb78edba4b4b96c37450d46c04ba9b684
-    gait_p0_20_vy_p0_10_h_p0_05_fit.npz: 46f34e57ab92890f0328448a6dac61d38d071f88fa97f44fae5ae823dc37af3f
+    gait_p0_20_vy_p0_10_h_p0_05.yaml: 871fa2df0a46f9ff7a113ce49e6c2a5b332a58f25e8f90f304adfc29e95a1583
+    gait_p0_20_vy_p0_10_h_p0_05.npz: e28706b59e8693222942abbcfa91daf74fc4451a0d51dcda5a09217a2ab2ecad
+    gait_p0_20_vy_p0_10_h_p0_05_fit.npz: ca6f5fab2dd66f74dcf4f21fbc289ec812c56cb0c882d9f5b1833c50f6fdf853
   fit_config:
     degree: 5
     num_samples: 101
@@ -7338,9 +7331,9 @@ entries:
     speed_mps: 0.2
     lateral_speed_mps: 0.1
     step_height_m: 0.05
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.4
-  problem_key: 9a880e581b140c2c
+  problem_key: 4af0bdb8f6247f32
   stem: gait_p0_40_vy_p0_10_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -7348,15 +7341,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.40 m/s, h +0.05 m
   cost:
-    total: 4205.7618256650785
-    torque: 4093.869659859407
-    posture: 111.8921658056711
-  solve_time_s: 12.394695429000421
-  iterations: 16
+    total: 4194.997911059985
+    torque: 4080.2142044534917
+    posture: 114.7837066064932
+  solve_time_s: 3.933291219000239
+  iterations: 15
   sha256:
-    gait_p0_40_vy_p0_10_h_p0_05.yaml: 0aa81afd7d49917a0b92481fe0f008b9c1e76ec773bbddcb361970a396cd1e4a
-    gait_p0_40_vy_p0_10_h_p0_05.npz: a6ef76567fed3ba942cc4a025a7be812d0e0334284236eec6211ec8efd6308da
-    gait_p0_40_vy_p0_10_h_p0_05_fit.npz: bd971fae014a7b082d256c5e7906e7caee09397777af5254605b248bdff33c60
+    gait_p0_40_vy_p0_10_h_p0_05.yaml: 8fd1b950562aca1f984f297c5e6c5c43015ad1d2211330300081bab107be6fb8
+    gait_p0_40_vy_p0_10_h_p0_05.npz: a901a1b95f34b3d31dc3bb44a778259be172d5863ea3a70966d5d0438925146b
+    gait_p0_40_vy_p0_10_h_p0_05_fit.npz: 8334fddca9777f7df1f0dc907b29dc61dfb44faf7d92b9a80442aedcb2ce5132
   fit_config:
     degree: 5
     num_samples: 101
@@ -7364,9 +7357,9 @@ entries:
     speed_mps: 0.4
     lateral_speed_mps: 0.1
     step_height_m: 0.05
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.6
-  problem_key: 787ee16c11ca4154
+  problem_key: 4e2468c5ef9403bc
   stem: gait_p0_60_vy_p0_10_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -7374,15 +7367,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.60 m/s, h +0.05 m
   cost:
-    total: 4303.979185541269
-    torque: 4168.361784705437
-    posture: 135.61740083583206
-  solve_time_s: 3.975899994999054
-  iterations: 11
+    total: 4293.529312914647
+    torque: 4155.044456389565
+    posture: 138.48485652508202
+  solve_time_s: 4.312752295998507
+  iterations: 15
   sha256:
-    gait_p0_60_vy_p0_10_h_p0_05.yaml: 042cb9f5f25faabbc83d11bfdbc0560ed973a0cd160a2fca42dbcbfde2ec9818
-    gait_p0_60_vy_p0_10_h_p0_05.npz: ee672a30e8d20e0de37bff91cf1ef4e085a690b52ef4cb35d191e50b9bb81526
-    gait_p0_60_vy_p0_10_h_p0_05_fit.npz: 4b6544a6febc1753d9df718fc0d32f3e4b40866b1bed7c1049fe7ca2a385a416
+    gait_p0_60_vy_p0_10_h_p0_05.yaml: d2f7d8b282bfe353b0ba0507908ed920bc90007796c4472aca03908bce190c67
+    gait_p0_60_vy_p0_10_h_p0_05.npz: a2cec525c0c868d57fc193159016823b4afa0926ce2ca1ab7e2ee0aee9ae21c6
+    gait_p0_60_vy_p0_10_h_p0_05_fit.npz: 44e15a0018ad06ff7b1c3fa0fb8dde210a0bbf87f36b72a95b762e932c484a4c
   fit_config:
     degree: 5
     num_samples: 101
@@ -7390,9 +7383,9 @@ entries:
     speed_mps: 0.6
     lateral_speed_mps: 0.1
     step_height_m: 0.05
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.8
-  problem_key: 1f9df7d08ce1c24e
+  problem_key: 956c73c70a5a098a
   stem: gait_p0_80_vy_p0_10_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -7400,15 +7393,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.80 m/s, h +0.05 m
   cost:
-    total: 4448.0106089803685
-    torque: 4307.312162269996
-    posture: 140.69844671037208
-  solve_time_s: 13.401358736002294
-  iterations: 14
+    total: 4436.869069796721
+    torque: 4293.582700024839
+    posture: 143.28636977188222
+  solve_time_s: 3.105454391996318
+  iterations: 13
   sha256:
-    gait_p0_80_vy_p0_10_h_p0_05.yaml: 6be18440222c89d4b7efc4c7b40819c8731d2b3b5ffdfc2969d33f90068dd318
-    gait_p0_80_vy_p0_10_h_p0_05.npz: 7df860a56649744d070c4fb6e2e81bb512dda2682fa62c7135fb6b57aace4ecc
-    gait_p0_80_vy_p0_10_h_p0_05_fit.npz: 4b31d7ab7e7c16ed65cf43929448ddc3178781e20de7ca81ccdeda9014f2ab0a
+    gait_p0_80_vy_p0_10_h_p0_05.yaml: f0af118b514ed130dc7f3d99c64e34bebbde141154109eaaff1c3a6a8fee6291
+    gait_p0_80_vy_p0_10_h_p0_05.npz: 0612981e6faef0a94d04c5da144200503d7356712a909424aa41e75cbfae48ce
+    gait_p0_80_vy_p0_10_h_p0_05_fit.npz: 72d36444a851bfccccde6e089f12c914d5514de18407ebf8c977c14b27333564
   fit_config:
     degree: 5
     num_samples: 101
@@ -7416,9 +7409,9 @@ entries:
     speed_mps: 0.8
     lateral_speed_mps: 0.1
     step_height_m: 0.05
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 1.0
-  problem_key: fe65cc08f19555c5
+  problem_key: cc44125bf0eb5fcc
   stem: gait_p1_00_vy_p0_10_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -7426,15 +7419,15 @@ entries:
     Hessian)
   initial_guess: warm from +1.00 m/s, h +0.05 m
   cost:
-    total: 4631.170108811657
-    torque: 4485.55123598733
-    posture: 145.61887282432662
-  solve_time_s: 5.295592426002258
-  iterations: 10
+    total: 4618.800829121292
+    torque: 4470.786490825738
+    posture: 148.01433829555424
+  solve_time_s: 2.8762941060049343
+  iterations: 12
   sha256:
-    gait_p1_00_vy_p0_10_h_p0_05.yaml: aaeeb4f06799624e8df87c11fe9e0867dcb30fcf011cb7ec17471d36b0cec6e2
-    gait_p1_00_vy_p0_10_h_p0_05.npz: 0102b6883e16f1d0aaa2c0fd01700d936176b69e371cc732e9b7293100c34491
-    gait_p1_00_vy_p0_10_h_p0_05_fit.npz: 168bf43d018503e9c7d7624d19c633dc95e387e8e7f6f01808d9c685ec9288d3
+    gait_p1_00_vy_p0_10_h_p0_05.yaml: 9aa99e30dd1c98051c0938a3ae37c7e9176ebf65f6775d33f1ad5f573cf73fb2
+    gait_p1_00_vy_p0_10_h_p0_05.npz: 64c87cac6ee8fe286bd5bc0a2815fb1751cba71ea7a2ac7db5c95740eaa174b1
+    gait_p1_00_vy_p0_10_h_p0_05_fit.npz: 6186aa4bc5c91385d24ffa2e8119136b405e62186f80735270ad414e8e4349c5
   fit_config:
     degree: 5
     num_samples: 101
@@ -7442,9 +7435,9 @@ entries:
     speed_mps: 1.0
     lateral_speed_mps: 0.1
     step_height_m: 0.05
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: -1.0
-  problem_key: fcf135db01f31a1b
+  problem_key: 4365d6484afe2f86
   stem: gait_m1_00_vy_p0_10_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -7452,15 +7445,15 @@ entries:
     Hessian)
   initial_guess: warm from -1.00 m/s, h +0.10 m
   cost:
-    total: 4912.144481380637
-    torque: 4777.7052346135115
-    posture: 134.4392467671256
-  solve_time_s: 34.978931446996285
-  iterations: 45
+    total: 4896.0980930742335
+    torque: 4761.470426864462
+    posture: 134.62766620977175
+  solve_time_s: 7.2230523219986935
+  iterations: 13
   sha256:
-    gait_m1_00_vy_p0_10_h_p0_10.yaml: c958c3311f125b1fe6f66540eb82094bfa0b1795165202c8ffaaa1c4f56d9ac1
-    gait_m1_00_vy_p0_10_h_p0_10.npz: 81f2ed27d74162409f3747f08ececa0dc6e28687bf0b66cc16eea8748c59190c
-    gait_m1_00_vy_p0_10_h_p0_10_fit.npz: b12d4115ab6fc0e9ab55a590adae1d3e6a54897041e038deeb2db6d99666fdc8
+    gait_m1_00_vy_p0_10_h_p0_10.yaml: f16a251d50112d50d0af10982756fac865b468e82576238fbcc30b6cf20dead3
+    gait_m1_00_vy_p0_10_h_p0_10.npz: f80546188cd640353f3d6b25f07d69a27545d1ab3a1c839e3f7133a0d2480744
+    gait_m1_00_vy_p0_10_h_p0_10_fit.npz: 654a09a71da3ed8d1b370000c64325881830b24476ce0cceba09d5a886cc3d99
   fit_config:
     degree: 5
     num_samples: 101
@@ -7468,9 +7461,9 @@ entries:
     speed_mps: -1.0
     lateral_speed_mps: 0.1
     step_height_m: 0.1
-  worker: vm:29669
+  worker: vm:32426
 - speed_mps: -0.8
-  problem_key: 10ba8f265deaa8af
+  problem_key: ae849a9ca275d06c
   stem: gait_m0_80_vy_p0_10_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -7478,15 +7471,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.80 m/s, h +0.10 m
   cost:
-    total: 4760.324311708688
-    torque: 4626.336984069336
-    posture: 133.9873276393524
-  solve_time_s: 5.778213659999892
-  iterations: 11
+    total: 4745.333829329838
+    torque: 4610.483810871534
+    posture: 134.8500184583042
+  solve_time_s: 10.303920571997878
+  iterations: 15
   sha256:
-    gait_m0_80_vy_p0_10_h_p0_10.yaml: 628a8d59fba96fcde613f04282d85e71f173d4162e6fc4aab19209d785ed8892
-    gait_m0_80_vy_p0_10_h_p0_10.npz: 23d6fb60cfa7b200650da40b9ad999e2c8dc62bf16fa101337c2d85bdd881e54
-    gait_m0_80_vy_p0_10_h_p0_10_fit.npz: a69e04ee7985e72f47c90aac363dd35f896b2e6f1cd2272a532fc62323b5490d
+    gait_m0_80_vy_p0_10_h_p0_10.yaml: 67c34834b505c8662f1405c8654cffb9e31331e1bf0e1eff762da4d684a3d626
+    gait_m0_80_vy_p0_10_h_p0_10.npz: dda91c705850bbdf2f26d4b1185c940113149e2efda7854be6811913627adf02
+    gait_m0_80_vy_p0_10_h_p0_10_fit.npz: 81ca7c548e1edcb616301e56eb8b73ac370c399b2fc59230b029fc347f781cb5
   fit_config:
     degree: 5
     num_samples: 101
@@ -7494,9 +7487,9 @@ entries:
     speed_mps: -0.8
     lateral_speed_mps: 0.1
     step_height_m: 0.1
-  worker: vm:29669
+  worker: vm:32426
 - speed_mps: -0.6
-  problem_key: 9a029e234056514b
+  problem_key: 20b3dbd787ddf3d8
   stem: gait_m0_60_vy_p0_10_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -7504,15 +7497,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.60 m/s, h +0.10 m
   cost:
-    total: 4649.38241699589
-    torque: 4516.010519437512
-    posture: 133.37189755837707
-  solve_time_s: 10.975675877001777
-  iterations: 13
+    total: 4636.324380729985
+    torque: 4502.461242088268
+    posture: 133.8631386417166
+  solve_time_s: 6.139307361001556
+  iterations: 14
   sha256:
-    gait_m0_60_vy_p0_10_h_p0_10.yaml: 280db0e8571cb310f6310071c5648eab5b2e74609684beb43d5e3581fd1d35e9
-    gait_m0_60_vy_p0_10_h_p0_10.npz: ab921af931411a138ba6550b7b71c364207de0e60ac1fd6f62fb8b7747617895
-    gait_m0_60_vy_p0_10_h_p0_10_fit.npz: 5c48c99d9d7cf6a58f4840110522c2f8d868fe5b23e9ca10ad16ee76304766f9
+    gait_m0_60_vy_p0_10_h_p0_10.yaml: 36669e6f9b9ef57d04d9a5cfa54e43cd5ba38390a02592a187b4ce5bc457325e
+    gait_m0_60_vy_p0_10_h_p0_10.npz: 98eb56650118599a53cfd70fae14e9dedf09f2647f015bc31fcc8142ef0458f9
+    gait_m0_60_vy_p0_10_h_p0_10_fit.npz: 5972478fa443619c329d22cdc08665db2535b6cd75b8bd2aca1b514fe8d08399
   fit_config:
     degree: 5
     num_samples: 101
@@ -7520,9 +7513,9 @@ entries:
     speed_mps: -0.6
     lateral_speed_mps: 0.1
     step_height_m: 0.1
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: -0.4
-  problem_key: a9de2c2182c90c1c
+  problem_key: bcfbe8039ea16bc2
   stem: gait_m0_40_vy_p0_10_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -7530,15 +7523,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.40 m/s, h +0.10 m
   cost:
-    total: 4583.373261259334
-    torque: 4468.915884935843
-    posture: 114.45737632349214
-  solve_time_s: 18.92054579500109
-  iterations: 23
+    total: 4567.161606430218
+    torque: 4449.661601757485
+    posture: 117.50000467273264
+  solve_time_s: 7.077949942002306
+  iterations: 18
   sha256:
-    gait_m0_40_vy_p0_10_h_p0_10.yaml: 2cb1cc9858335ed84160580cf86876971add4871fb64eef2fbfe0aae96d90133
-    gait_m0_40_vy_p0_10_h_p0_10.npz: cd692aac72b8b345e03d82f8407ab227ac242b45c102641b45e3cd2e105857b1
-    gait_m0_40_vy_p0_10_h_p0_10_fit.npz: afa09a85e5bcc58894c4e4d7225adee6275ccd9a3afcbb1abd8c2897e8d84d7d
+    gait_m0_40_vy_p0_10_h_p0_10.yaml: b1f0fa3779bb4dfcfa00392087e569cfb55d71e66ea79e6ad39279f3ff744b6a
+    gait_m0_40_vy_p0_10_h_p0_10.npz: fedff0305c066fa27ca06d5e3a895cdb9a82a22616d50378fdcad39cb2dba4e3
+    gait_m0_40_vy_p0_10_h_p0_10_fit.npz: d6ed47192dd8929e2d1ff5a65a33add5a074fbd78cbc30ec3b84c3d5e5a409b5
   fit_config:
     degree: 5
     num_samples: 101
@@ -7546,9 +7539,9 @@ entries:
     speed_mps: -0.4
     lateral_speed_mps: 0.1
     step_height_m: 0.1
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: -0.2
-  problem_key: bc70d9c18fd31f45
+  problem_key: 2022fcb37617b063
   stem: gait_m0_20_vy_p0_10_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -7556,15 +7549,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.20 m/s, h +0.10 m
   cost:
-    total: 4594.472826679187
-    torque: 4515.8133635886115
-    posture: 78.6594630905756
-  solve_time_s: 7.1597114780015545
-  iterations: 12
+    total: 4581.535295317664
+    torque: 4501.962600078357
+    posture: 79.57269523930768
+  solve_time_s: 7.10884862599778
+  iterations: 16
   sha256:
-    gait_m0_20_vy_p0_10_h_p0_10.yaml: 4babb001e76e54f1ede8bed04e3456b8ca3a27a5a8673b5f61c0cc927db2b42f
-    gait_m0_20_vy_p0_10_h_p0_10.npz: 7b8f842c74023b5aa88cdea1f8425cdd1c256357e76f32cc3724f2fad9acc1b5
-    gait_m0_20_vy_p0_10_h_p0_10_fit.npz: 3343d0e9560156bccd36c5555244053cd11a73a949ec3dbac6ddbbcdd1ff7db5
+    gait_m0_20_vy_p0_10_h_p0_10.yaml: b0c524403d604800fc3ae4fcdf7793b8e5e50a2bfc5f2e86a487f74d5d5b64e8
+    gait_m0_20_vy_p0_10_h_p0_10.npz: 44e3bddbd7cf03b240a145c5594b4cb483e99dff3da8086764bb5f54ba15f1ff
+    gait_m0_20_vy_p0_10_h_p0_10_fit.npz: e11c5bcfe3f607e20d3a5a7b60eecca5a4001054a93e75f44a7054a4c4f2cff1
   fit_config:
     degree: 5
     num_samples: 101
@@ -7572,9 +7565,9 @@ entries:
     speed_mps: -0.2
     lateral_speed_mps: 0.1
     step_height_m: 0.1
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.0
-  problem_key: 241e1d6f7d5e7646
+  problem_key: a98781afb47332ec
   stem: gait_p0_00_vy_p0_10_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -7582,15 +7575,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.00 m/s, h +0.10 m
   cost:
-    total: 4615.775364658188
-    torque: 4542.096860729358
-    posture: 73.67850392882929
-  solve_time_s: 48.72387794699898
-  iterations: 88
+    total: 4602.492680402867
+    torque: 4527.885549269802
+    posture: 74.60713113306545
+  solve_time_s: 5.270940155998687
+  iterations: 15
   sha256:
-    gait_p0_00_vy_p0_10_h_p0_10.yaml: b77c4310e139f97fb867d74006f324c2f815cf53408f25d5e5cf1e1ca082c08c
-    gait_p0_00_vy_p0_10_h_p0_10.npz: bed3ea37dc209f7b12292fef5c58998479f97d2811237fcba5e5bcfa04f61778
-    gait_p0_00_vy_p0_10_h_p0_10_fit.npz: 612a14e79cf19549a444ab528f8315c0a9e391393eb64696fa90bec2df516f79
+    gait_p0_00_vy_p0_10_h_p0_10.yaml: 00149474ab6638509176a1fe540d23497bef7df4ef6e7b21d7ed8d78ee3f80cd
+    gait_p0_00_vy_p0_10_h_p0_10.npz: 09c239a56841ad5c83ffbbbde06b0b7b3dfa87b5775109d7acbd57759c055381
+    gait_p0_00_vy_p0_10_h_p0_10_fit.npz: aa7a670893e2b0d0243f9f1be21eb7fe9d5828af66fecb7e87bedfd008066966
   fit_config:
     degree: 5
     num_samples: 101
@@ -7598,9 +7591,9 @@ entries:
     speed_mps: 0.0
     lateral_speed_mps: 0.1
     step_height_m: 0.1
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.2
-  problem_key: 895ddddf58846e5f
+  problem_key: a193c2cd384e1545
   stem: gait_p0_20_vy_p0_10_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -7608,15 +7601,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.20 m/s, h +0.10 m
   cost:
-    total: 4624.526543212221
-    torque: 4544.8841548260125
-    posture: 79.64238838620943
-  solve_time_s: 6.6787815499992575
-  iterations: 9
+    total: 4610.62774601309
+    torque: 4529.572760567786
+    posture: 81.05498544530334
+  solve_time_s: 3.3663509320031153
+  iterations: 14
   sha256:
-    gait_p0_20_vy_p0_10_h_p0_10.yaml: 5a1d49ff29a35e9736e89f68cda2a3f240dc25ab8cbbac470d7c07b7468bfcf1
-    gait_p0_20_vy_p0_10_h_p0_10.npz: 208fd29670bccdc5f7c1b27038e99d878087bf1b821f5c68bd88b113b9688a84
-    gait_p0_20_vy_p0_10_h_p0_10_fit.npz: 02572c97eb3a60761bf56990db98bf30e29828c7d8b9c0a6ceac966e6e080eb6
+    gait_p0_20_vy_p0_10_h_p0_10.yaml: 1449fe5f6c3797f4a6364433ebd95ea9ea94cd25a941d4b6e22aed3b2c94d604
+    gait_p0_20_vy_p0_10_h_p0_10.npz: e52d38eb16594ef4fb4e0a1122d48cc99455ef59a1afd48a5c9d64140601701e
+    gait_p0_20_vy_p0_10_h_p0_10_fit.npz: 4cf392fdef4451ce91644c995bb225bfc3fd0f1cc7a19013c11c49f9138b200c
   fit_config:
     degree: 5
     num_samples: 101
@@ -7624,9 +7617,9 @@ entries:
     speed_mps: 0.2
     lateral_speed_mps: 0.1
     step_height_m: 0.1
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.4
-  problem_key: 790f6f56f047813e
+  problem_key: d160e461d1f34ebd
   stem: gait_p0_40_vy_p0_10_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -7634,15 +7627,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.40 m/s, h +0.10 m
   cost:
-    total: 4638.973879726938
-    torque: 4520.307064897148
-    posture: 118.66681482979084
-  solve_time_s: 12.066314460003923
-  iterations: 14
+    total: 4623.952921708862
+    torque: 4502.052803178152
+    posture: 121.9001185307095
+  solve_time_s: 4.812036559000262
+  iterations: 16
   sha256:
-    gait_p0_40_vy_p0_10_h_p0_10.yaml: cdee95ce74b5803319f5e11087ae887012cd4591dab4d0b26c3029e0ba8eac69
-    gait_p0_40_vy_p0_10_h_p0_10.npz: f891e9357a506638afcea2d575ea475482daad927b5c6f81cd5bfb54a7a5b1d9
-    gait_p0_40_vy_p0_10_h_p0_10_fit.npz: d16fbb2972184e814d8084ef0cc8c25a5d5f0d1f510ce22ab7b12ae0129c802a
+    gait_p0_40_vy_p0_10_h_p0_10.yaml: 79eba60fe1febe657d5e495431c494fce88f778d91ac8094efd1f735485aeb44
+    gait_p0_40_vy_p0_10_h_p0_10.npz: f4cc11b481678da0ee772885cfeec559f0cadcd151846e0578723967a4ad628b
+    gait_p0_40_vy_p0_10_h_p0_10_fit.npz: ac7077df88b295ae2f7c2335f90b5de6b2995b35fdf75d7cfe869b3f9a0deef3
   fit_config:
     degree: 5
     num_samples: 101
@@ -7650,9 +7643,9 @@ entries:
     speed_mps: 0.4
     lateral_speed_mps: 0.1
     step_height_m: 0.1
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.6
-  problem_key: 9a50237ad796d177
+  problem_key: 4196129ddf4a802e
   stem: gait_p0_60_vy_p0_10_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -7660,15 +7653,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.60 m/s, h +0.10 m
   cost:
-    total: 4736.607611846857
-    torque: 4595.1988642521865
-    posture: 141.40874759467118
-  solve_time_s: 8.173688136004785
-  iterations: 11
+    total: 4721.872516309941
+    torque: 4577.3854954977705
+    posture: 144.48702081217084
+  solve_time_s: 3.312506733003829
+  iterations: 13
   sha256:
-    gait_p0_60_vy_p0_10_h_p0_10.yaml: 760cf2e1e228fd0a710f0567e4625ffc81c367d30982b59cffb2405c7dad4d0e
-    gait_p0_60_vy_p0_10_h_p0_10.npz: 90b6b3184eb9fd7dac226982465c363c801d2c390c741e9490bd69af4b85527e
-    gait_p0_60_vy_p0_10_h_p0_10_fit.npz: acd3f938de1c1c24a07c257b91ab5ec1a2e74f690315817251f1bed99d6d186b
+    gait_p0_60_vy_p0_10_h_p0_10.yaml: 8f50913dc112c918eebb285c53ee3f316683c66054c7a3263805b9a7e9f275ac
+    gait_p0_60_vy_p0_10_h_p0_10.npz: 161e2167d79ebc8b2cace6e940b71768a86e81fb65cf779765bc280da7d0cca1
+    gait_p0_60_vy_p0_10_h_p0_10_fit.npz: 5520e17858b976ab57fa990198b2117fd49ee33f0b202638c1a586e4746e96af
   fit_config:
     degree: 5
     num_samples: 101
@@ -7676,9 +7669,9 @@ entries:
     speed_mps: 0.6
     lateral_speed_mps: 0.1
     step_height_m: 0.1
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.8
-  problem_key: c19a080b7eeddaaf
+  problem_key: 1b6cdd43df1ad8d6
   stem: gait_p0_80_vy_p0_10_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -7686,15 +7679,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.80 m/s, h +0.10 m
   cost:
-    total: 4878.737675664168
-    torque: 4731.595979808915
-    posture: 147.14169585525374
-  solve_time_s: 5.375256220002484
-  iterations: 10
+    total: 4863.150920044023
+    torque: 4713.260952060481
+    posture: 149.88996798354174
+  solve_time_s: 3.1547422150033526
+  iterations: 13
   sha256:
-    gait_p0_80_vy_p0_10_h_p0_10.yaml: 81825450b3c0515f441d5a8e49b1baee3e3ab14c9d04c2eefb0c9d912f77d7c4
-    gait_p0_80_vy_p0_10_h_p0_10.npz: 9e2c255e07dd92a30285e882b861559d41fce3d4160909f3486fd99bab26f298
-    gait_p0_80_vy_p0_10_h_p0_10_fit.npz: 371d9a3e119f6605b2c8aad1fe43ff70b89e8c1da6c98f42f53c9f880b5393a3
+    gait_p0_80_vy_p0_10_h_p0_10.yaml: 146d825d6e07f4579d3fd66252bb7f471284271d5244bbf0e3e7e0c4bbfeb71f
+    gait_p0_80_vy_p0_10_h_p0_10.npz: a340d40e423abcab9a2a84065f5e2476e9f8c60dca83731300b36e013ef8bf77
+    gait_p0_80_vy_p0_10_h_p0_10_fit.npz: bff42f02ceab8996ecfbd47c1fd3eb21cf5d49c2073cafbfca21db3f833d489e
   fit_config:
     degree: 5
     num_samples: 101
@@ -7702,9 +7695,9 @@ entries:
     speed_mps: 0.8
     lateral_speed_mps: 0.1
     step_height_m: 0.1
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 1.0
-  problem_key: 5eaf934336ee449e
+  problem_key: 9313105971ac86fc
   stem: gait_p1_00_vy_p0_10_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -7712,15 +7705,15 @@ entries:
     Hessian)
   initial_guess: warm from +1.00 m/s, h +0.10 m
   cost:
-    total: 5060.021141073836
-    torque: 4907.41066907278
-    posture: 152.6104720010562
-  solve_time_s: 10.162523510000028
-  iterations: 11
+    total: 5042.811628671945
+    torque: 4887.615185400817
+    posture: 155.1964432711286
+  solve_time_s: 3.448573456000304
+  iterations: 12
   sha256:
-    gait_p1_00_vy_p0_10_h_p0_10.yaml: 67cf35c77b7420bd31e9b61d860854012190b611942bf9a6cd84bbd5d152d48c
-    gait_p1_00_vy_p0_10_h_p0_10.npz: de88e6056a6c6edd17be539ec7fbe11b1441eefaf3b959a2a0d718c27a6c0c5e
-    gait_p1_00_vy_p0_10_h_p0_10_fit.npz: 88736924fcc6d17c752ea9bc82599af82ccc83c10dcfc52ac97aa5b1f918b4a6
+    gait_p1_00_vy_p0_10_h_p0_10.yaml: ab9bf0d90d320180a97612089b8018eed545f26d2d2cafeffba1f3f51f889dbe
+    gait_p1_00_vy_p0_10_h_p0_10.npz: 2dc6be7091c5a6877fa066cf75c7f815b64d0052dddaf884e44900cdcf373140
+    gait_p1_00_vy_p0_10_h_p0_10_fit.npz: 507a700890d9febd6cc725ef1b2089697cda371f31beca787c3f2eb5b19785de
   fit_config:
     degree: 5
     num_samples: 101
@@ -7728,9 +7721,9 @@ entries:
     speed_mps: 1.0
     lateral_speed_mps: 0.1
     step_height_m: 0.1
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: -1.0
-  problem_key: c2ddb5be8ff29b69
+  problem_key: 61d491744792fcdf
   stem: gait_m1_00_vy_p0_20_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -7738,15 +7731,15 @@ entries:
     Hessian)
   initial_guess: warm from -1.00 m/s, vy +0.10 m/s, h -0.10 m
   cost:
-    total: 4571.378177588922
-    torque: 4407.889670998546
-    posture: 163.48850659037632
-  solve_time_s: 18.988644570999895
-  iterations: 22
+    total: 4562.965235710468
+    torque: 4398.321464665451
+    posture: 164.64377104501781
+  solve_time_s: 3.6344437989973812
+  iterations: 14
   sha256:
-    gait_m1_00_vy_p0_20_h_m0_10.yaml: 89556bc96c178427cd7d3028b93617ada269e6aaa987d8e0b40950263de05cf5
-    gait_m1_00_vy_p0_20_h_m0_10.npz: 9aeb2024e66432cf3d2fce569b3c5bdad6af6e4c2767d7015bb51157103f6bce
-    gait_m1_00_vy_p0_20_h_m0_10_fit.npz: 93ea10f12b99184fc7302493f4ad6a97915215439e307bd2ba71fe8cac3da34b
+    gait_m1_00_vy_p0_20_h_m0_10.yaml: c75792e334f40a8c7006fc341f4514f3db8623fd97bbba7a6b674f4923b5b4c6
+    gait_m1_00_vy_p0_20_h_m0_10.npz: 668e0f2400f254a93b32a31d14168edc8854eff5c6294d98269d134281306001
+    gait_m1_00_vy_p0_20_h_m0_10_fit.npz: 9ec4e33222de56d3defdf495f61e5f27317ac83a05842165c16ca45eeb11a5f3
   fit_config:
     degree: 5
     num_samples: 101
@@ -7754,9 +7747,9 @@ entries:
     speed_mps: -1.0
     lateral_speed_mps: 0.2
     step_height_m: -0.1
-  worker: vm:29669
+  worker: vm:32426
 - speed_mps: -0.8
-  problem_key: 6cfabd4aaa7bba21
+  problem_key: f40a6f41e9b93f11
   stem: gait_m0_80_vy_p0_20_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -7764,15 +7757,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.80 m/s, vy +0.10 m/s, h -0.10 m
   cost:
-    total: 4432.735635300655
-    torque: 4272.613343706711
-    posture: 160.1222915939439
-  solve_time_s: 9.470117664997815
-  iterations: 13
+    total: 4426.4141004597695
+    torque: 4265.270565208675
+    posture: 161.1435352510943
+  solve_time_s: 11.49653848199523
+  iterations: 15
   sha256:
-    gait_m0_80_vy_p0_20_h_m0_10.yaml: b92fd8c91e04b79021b2bb1589553420ae77f598d75fc73433ef2df02411d39b
-    gait_m0_80_vy_p0_20_h_m0_10.npz: e224badcc7a2d135d6e111c93a9b1b340a014314f2b0e9dcdc8bb1d687f58609
-    gait_m0_80_vy_p0_20_h_m0_10_fit.npz: 861be5fcc276b1ec56faee313168b0ea1aac24e4ba991b8c88588a61b184d7f0
+    gait_m0_80_vy_p0_20_h_m0_10.yaml: a2cb8d1aeb555d060472eeb10a85aa8dab03479d8e98d3e0385b76277ba07b04
+    gait_m0_80_vy_p0_20_h_m0_10.npz: b6f24f3d13a695929ff559479e89e93040759ed4aa37037b5aabd4268c071149
+    gait_m0_80_vy_p0_20_h_m0_10_fit.npz: b1bfdd6b27021a3b42c455ee958c38799f253e16eed4552fbace6898789488c6
   fit_config:
     degree: 5
     num_samples: 101
@@ -7780,9 +7773,9 @@ entries:
     speed_mps: -0.8
     lateral_speed_mps: 0.2
     step_height_m: -0.1
-  worker: vm:29669
+  worker: vm:32426
 - speed_mps: -0.6
-  problem_key: 883f515346c94c8e
+  problem_key: b1342777a22fe12b
   stem: gait_m0_60_vy_p0_20_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -7790,15 +7783,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.60 m/s, vy +0.10 m/s, h -0.10 m
   cost:
-    total: 4344.742996662671
-    torque: 4189.941370805702
-    posture: 154.80162585696897
-  solve_time_s: 7.747965153001132
-  iterations: 14
+    total: 4338.847608206469
+    torque: 4182.684630575479
+    posture: 156.16297763099016
+  solve_time_s: 4.664360972994473
+  iterations: 15
   sha256:
-    gait_m0_60_vy_p0_20_h_m0_10.yaml: a196fa444e0286f6532b88e969acc8abf229491e114b3f9f69d6724396bec7d1
-    gait_m0_60_vy_p0_20_h_m0_10.npz: 8915e4248e9e17edb9b944efbe748d20c1b68b7854186ca3a2ea7bf2f01b7c6e
-    gait_m0_60_vy_p0_20_h_m0_10_fit.npz: 91637067d03329aed3c1e530bc0e3febf23ba8aaa1fd595ba7fbfa11fdfa3ea6
+    gait_m0_60_vy_p0_20_h_m0_10.yaml: 29581a7f48fa146e4569c6ce560112911bd37c9c9e1feef84d61551349acd2f3
+    gait_m0_60_vy_p0_20_h_m0_10.npz: b22e3e5520f71f30f2fbd1485bcf35b3b6758454934ef7beba6a595ea23f8a10
+    gait_m0_60_vy_p0_20_h_m0_10_fit.npz: e05016dd4dcde4b588ec054e732909c4ce78a36202095b8628b37c8afeef8541
   fit_config:
     degree: 5
     num_samples: 101
@@ -7806,9 +7799,9 @@ entries:
     speed_mps: -0.6
     lateral_speed_mps: 0.2
     step_height_m: -0.1
-  worker: vm:29669
+  worker: vm:32426
 - speed_mps: -0.4
-  problem_key: a7227c1e213719b5
+  problem_key: bf94a4d015687244
   stem: gait_m0_40_vy_p0_20_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -7816,15 +7809,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.40 m/s, vy +0.10 m/s, h -0.10 m
   cost:
-    total: 4326.651600723245
-    torque: 4223.797328744355
-    posture: 102.85427197889044
-  solve_time_s: 7.546869696001522
-  iterations: 15
+    total: 4320.168878344766
+    torque: 4216.507513973875
+    posture: 103.66136437089062
+  solve_time_s: 5.045859021003707
+  iterations: 14
   sha256:
-    gait_m0_40_vy_p0_20_h_m0_10.yaml: 828de206ee4289a5076b40c29273732621436ba7f3d0a390572dd7bf8bee86be
-    gait_m0_40_vy_p0_20_h_m0_10.npz: 54952a34a15bb82348be33dabc24fd580836dc90ba05f08f1e2ad576194efa4a
-    gait_m0_40_vy_p0_20_h_m0_10_fit.npz: 3242b1219c8842077ecda5e7f8006a24dce698074586ba72e374f7adb001ef5a
+    gait_m0_40_vy_p0_20_h_m0_10.yaml: ca013a9e8d6dc3648a4593123a68d7568325ecebd2756d5a091d689767a5977f
+    gait_m0_40_vy_p0_20_h_m0_10.npz: 6793fa1af9488a1a1b51e3b766d5cf79af6c97d9e38b03c140edcaf1b60246c6
+    gait_m0_40_vy_p0_20_h_m0_10_fit.npz: 91d7d4c25654ac2519e1eb7440e10e9eddf664603bec362e49d25f338f6b32af
   fit_config:
     degree: 5
     num_samples: 101
@@ -7832,9 +7825,9 @@ entries:
     speed_mps: -0.4
     lateral_speed_mps: 0.2
     step_height_m: -0.1
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: -0.2
-  problem_key: 2ac56abb62ec429e
+  problem_key: 0664fd046412de5e
   stem: gait_m0_20_vy_p0_20_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -7842,15 +7835,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.20 m/s, vy +0.10 m/s, h -0.10 m
   cost:
-    total: 4400.512618976428
-    torque: 4315.879451340784
-    posture: 84.6331676356442
-  solve_time_s: 7.8547896960008075
+    total: 4394.72248443227
+    torque: 4309.893315881862
+    posture: 84.82916855040881
+  solve_time_s: 4.8892002049979055
   iterations: 10
   sha256:
-    gait_m0_20_vy_p0_20_h_m0_10.yaml: a736b2b2dfdd7232bfd9e37edfda70c79bfe0160bf30e546a98b9e456b419608
-    gait_m0_20_vy_p0_20_h_m0_10.npz: f288d97ccb525539fa4c64d5d65913fc868b07e7f8f812e2767c0603b57e5588
-    gait_m0_20_vy_p0_20_h_m0_10_fit.npz: e9ac102b2002ab38042dfbfa873e317b124e4ffe15bf58a9d344b65e910fef8e
+    gait_m0_20_vy_p0_20_h_m0_10.yaml: 077749a07fb3c199d672a712098b20fe94dc40fb5236da5e37f5bc35fc3721eb
+    gait_m0_20_vy_p0_20_h_m0_10.npz: d14cbc4e6662174316bcc0a2f5a822cba2b8edd5488360fc63babe8b27a6bbad
+    gait_m0_20_vy_p0_20_h_m0_10_fit.npz: 37ff28c7586cd08f54b638c2f3fc0255643d6b253666788d9e29099308e41e71
   fit_config:
     degree: 5
     num_samples: 101
@@ -7858,9 +7851,9 @@ entries:
     speed_mps: -0.2
     lateral_speed_mps: 0.2
     step_height_m: -0.1
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.0
-  problem_key: c5ab39999b21cfab
+  problem_key: 5b06b3d94bb7050c
   stem: gait_p0_00_vy_p0_20_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -7868,15 +7861,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.00 m/s, vy +0.10 m/s, h -0.10 m
   cost:
-    total: 4446.69135861591
-    torque: 4361.3961679106305
-    posture: 85.29519070527908
-  solve_time_s: 6.426994239001942
-  iterations: 9
+    total: 4440.374484363179
+    torque: 4354.982148454216
+    posture: 85.39233590896347
+  solve_time_s: 4.4064978919996065
+  iterations: 10
   sha256:
-    gait_p0_00_vy_p0_20_h_m0_10.yaml: e9c0e5b8aa144f100687fb8013d8469b25e6d25859dbd3bac7c1df8966533506
-    gait_p0_00_vy_p0_20_h_m0_10.npz: e685904f3396313a757ad2ebcb99df68a1f4091463e00886ed6933ec7c0f53c5
-    gait_p0_00_vy_p0_20_h_m0_10_fit.npz: 7a276fa4207e7222c86b7644055a2eeff3e40e833d64b57520288707d11f1dfc
+    gait_p0_00_vy_p0_20_h_m0_10.yaml: f589426f38d494b3dd06a87d97ced59e828620fc1d4da162c8a44cc8aa6db367
+    gait_p0_00_vy_p0_20_h_m0_10.npz: ee19907a827bcf8a6dde65a13ea47e053e8f47c43af5ee249ddb74e396947312
+    gait_p0_00_vy_p0_20_h_m0_10_fit.npz: 00d86f7fa0da7911789065e62a3df016667a6b9fc4bbefada7e7c9b652709ad4
   fit_config:
     degree: 5
     num_samples: 101
@@ -7884,9 +7877,9 @@ entries:
     speed_mps: 0.0
     lateral_speed_mps: 0.2
     step_height_m: -0.1
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.2
-  problem_key: 0518a40c26da2108
+  problem_key: fee9b8671d60ea8f
   stem: gait_p0_20_vy_p0_20_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -7894,15 +7887,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.20 m/s, vy +0.10 m/s, h -0.10 m
   cost:
-    total: 4456.384865869801
-    torque: 4371.450986944872
-    posture: 84.93387892492764
-  solve_time_s: 4.3242317070034915
-  iterations: 9
+    total: 4449.388626630563
+    torque: 4363.977940686424
+    posture: 85.41068594413869
+  solve_time_s: 2.840308451995952
+  iterations: 11
   sha256:
-    gait_p0_20_vy_p0_20_h_m0_10.yaml: 7cc756c4e0d1ba4f60d90af0ae9c064a0c796cda9faf4f5bc7bb562e3379aa49
-    gait_p0_20_vy_p0_20_h_m0_10.npz: 9881a769dfc7d5aee6fa120408e616818769e6031656c7a1f578050e43459183
-    gait_p0_20_vy_p0_20_h_m0_10_fit.npz: 523a23a98b57e714233fbc6796b797d7432717e3b32689b16b3a53ee0e739feb
+    gait_p0_20_vy_p0_20_h_m0_10.yaml: 2bb0079d5fc95c2c058667b6b6fe1a3cdeb9cdda6fd2b009725ea68f8cdd3a79
+    gait_p0_20_vy_p0_20_h_m0_10.npz: 4ee5908d5d064f4cdcedfe6a1dca56bd0228f4883ea924524aaad47479c02184
+    gait_p0_20_vy_p0_20_h_m0_10_fit.npz: b85800869b52a66d0929753580f9fe44e4c45d6354e543b57cc4b27f81203b62
   fit_config:
     degree: 5
     num_samples: 101
@@ -7910,9 +7903,9 @@ entries:
     speed_mps: 0.2
     lateral_speed_mps: 0.2
     step_height_m: -0.1
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.4
-  problem_key: da6ad2ddb352633a
+  problem_key: 53f2b4a52f2870ab
   stem: gait_p0_40_vy_p0_20_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -7920,15 +7913,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.40 m/s, vy +0.10 m/s, h -0.10 m
   cost:
-    total: 4437.67660447883
-    torque: 4335.768405637276
-    posture: 101.90819884155445
-  solve_time_s: 2.3877731510001468
-  iterations: 11
+    total: 4429.669875481975
+    torque: 4325.6004543617455
+    posture: 104.06942112023034
+  solve_time_s: 3.6728003099997295
+  iterations: 15
   sha256:
-    gait_p0_40_vy_p0_20_h_m0_10.yaml: f1c3aeffa47bc49c6c94af66e055138e7b61b5b21a20a3c6dd08f49984d77cf4
-    gait_p0_40_vy_p0_20_h_m0_10.npz: e3904521208b74b2656fb0dc89d2c81fb487f284d6b6e640ce5d5dc7de90da42
-    gait_p0_40_vy_p0_20_h_m0_10_fit.npz: 978c24b1d68e0321e4c7f537c25bf5607b2173ccd064a1b1fdf969b28dbb7f9d
+    gait_p0_40_vy_p0_20_h_m0_10.yaml: b86c03044d0d5a53fc137d947b60acb88789519b1347e30e5216141afacfe090
+    gait_p0_40_vy_p0_20_h_m0_10.npz: f94f77865ad0b32ba3ba885b89ae0b076486c60e6f92aaff36b7806afb3f4ba4
+    gait_p0_40_vy_p0_20_h_m0_10_fit.npz: f9a08dbaa7123d31e5795d5df977331105c1950a583fc4844fc069205d564f5d
   fit_config:
     degree: 5
     num_samples: 101
@@ -7936,9 +7929,9 @@ entries:
     speed_mps: 0.4
     lateral_speed_mps: 0.2
     step_height_m: -0.1
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.6
-  problem_key: 14bde9008ccf5df5
+  problem_key: f88650ff279b0d78
   stem: gait_p0_60_vy_p0_20_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -7946,15 +7939,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.60 m/s, vy +0.10 m/s, h -0.10 m
   cost:
-    total: 4509.239310337025
-    torque: 4359.786240208205
-    posture: 149.45307012882122
-  solve_time_s: 10.991335619000893
-  iterations: 13
+    total: 4500.544954314715
+    torque: 4347.315996611191
+    posture: 153.22895770352423
+  solve_time_s: 5.4847194440008025
+  iterations: 17
   sha256:
-    gait_p0_60_vy_p0_20_h_m0_10.yaml: 3f69e41e176c32c7901a1f7fef09541b20474a7266bc30002a6ca17b91f9a596
-    gait_p0_60_vy_p0_20_h_m0_10.npz: f8694636d5110c3958d18de6510a926da52e1b0f852146d806984e54b1f06ed8
-    gait_p0_60_vy_p0_20_h_m0_10_fit.npz: 6415eef2959a58191980333d96a25b6798bc6662ac4a1d33362fc6c87e3e04bd
+    gait_p0_60_vy_p0_20_h_m0_10.yaml: 361cbac1133c80276ee2d836d7d47e47b1c2912064e26a975e52043e781eaf68
+    gait_p0_60_vy_p0_20_h_m0_10.npz: 0e91416128f6655917c3819aa936dcfe7f371c6d3599355c09f82d66e5108ca6
+    gait_p0_60_vy_p0_20_h_m0_10_fit.npz: 119e628168a9714e9a65250afc4a02f0f92621be9e949d8654d03b75332eeb97
   fit_config:
     degree: 5
     num_samples: 101
@@ -7962,9 +7955,9 @@ entries:
     speed_mps: 0.6
     lateral_speed_mps: 0.2
     step_height_m: -0.1
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.8
-  problem_key: b539b0c905ecd0e4
+  problem_key: e95f2607a02cf0bc
   stem: gait_p0_80_vy_p0_20_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -7972,15 +7965,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.80 m/s, vy +0.10 m/s, h -0.10 m
   cost:
-    total: 4644.880406650069
-    torque: 4491.201770550413
-    posture: 153.6786360996552
-  solve_time_s: 8.505426980002085
-  iterations: 10
+    total: 4635.764757398472
+    torque: 4479.227800105782
+    posture: 156.53695729269018
+  solve_time_s: 4.47176238099928
+  iterations: 14
   sha256:
-    gait_p0_80_vy_p0_20_h_m0_10.yaml: 8bf918b8b9e0c49a94ced42c6ebc6ae7798cb184f61268526ff21f845b6cdea4
-    gait_p0_80_vy_p0_20_h_m0_10.npz: a35b1bfb57049c3a55c5e9b2baa1d5cb7e4d4cb142d18140f43246f7f90e06d9
-    gait_p0_80_vy_p0_20_h_m0_10_fit.npz: 7931c791926e3a613507883f9fad95bcf5926d45e57ac07277e6a7caad9753fe
+    gait_p0_80_vy_p0_20_h_m0_10.yaml: 1cc92674f22ebb650330c5b5a184b3ac9e3699d34bebee5b22ccab1816ccb9e5
+    gait_p0_80_vy_p0_20_h_m0_10.npz: f7307e5d7781a5742a0aef9f7eb2bec3f63f0bb67ea22d6be2dba0253dd53c2e
+    gait_p0_80_vy_p0_20_h_m0_10_fit.npz: ea2cf7262525929e728e5cd86b469ac540d49410752c7640d76d801ce87edff0
   fit_config:
     degree: 5
     num_samples: 101
@@ -7988,9 +7981,9 @@ entries:
     speed_mps: 0.8
     lateral_speed_mps: 0.2
     step_height_m: -0.1
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 1.0
-  problem_key: 29f3ff9fa65cc122
+  problem_key: e6d08065c952000b
   stem: gait_p1_00_vy_p0_20_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -7998,15 +7991,15 @@ entries:
     Hessian)
   initial_guess: warm from +1.00 m/s, vy +0.10 m/s, h -0.10 m
   cost:
-    total: 4812.327737948174
-    torque: 4656.433625079842
-    posture: 155.89411286833106
-  solve_time_s: 3.130106338998303
-  iterations: 11
+    total: 4801.770625699248
+    torque: 4643.332522979138
+    posture: 158.43810272010904
+  solve_time_s: 3.1100280600003316
+  iterations: 13
   sha256:
-    gait_p1_00_vy_p0_20_h_m0_10.yaml: ed2e695e24bd9219c3ecefb5618d3f0748797dba9480f0e1e3aacf79b0452277
-    gait_p1_00_vy_p0_20_h_m0_10.npz: b93cf7d02ecb22b697bcad9c22b2bd20c27b240b57a342f0d209a1c0b34bc6a4
-    gait_p1_00_vy_p0_20_h_m0_10_fit.npz: 84e1cf7123734b20872c5a962ef2d9f81ff890cf24783e645ea73106e4176ae4
+    gait_p1_00_vy_p0_20_h_m0_10.yaml: 78f7c5975660a9bfb652151eb7080a45d7c2abf57c93dde61d07963786fe1f37
+    gait_p1_00_vy_p0_20_h_m0_10.npz: 4e53b18e2f2e9e40d03c671dd879a19648efb275fa58ad005c671e0e43681aeb
+    gait_p1_00_vy_p0_20_h_m0_10_fit.npz: 699a76abedbda74a74b7c1172342e5f531053aca54ce0f6bd65465792303693c
   fit_config:
     degree: 5
     num_samples: 101
@@ -8014,9 +8007,9 @@ entries:
     speed_mps: 1.0
     lateral_speed_mps: 0.2
     step_height_m: -0.1
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: -1.0
-  problem_key: 3e812737cd6cd693
+  problem_key: 94a67726a6616043
   stem: gait_m1_00_vy_p0_20_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -8024,15 +8017,15 @@ entries:
     Hessian)
   initial_guess: warm from -1.00 m/s, vy +0.10 m/s, h -0.05 m
   cost:
-    total: 4308.416808743104
-    torque: 4153.247515013633
-    posture: 155.16929372947118
-  solve_time_s: 12.66398886800016
-  iterations: 41
+    total: 4300.184403301395
+    torque: 4144.016953039843
+    posture: 156.16745026155158
+  solve_time_s: 3.591377756005386
+  iterations: 14
   sha256:
-    gait_m1_00_vy_p0_20_h_m0_05.yaml: 6f2c60e1ea694370ffc783dea5bbe7ba17b2a878563e5415020b410dc13461eb
-    gait_m1_00_vy_p0_20_h_m0_05.npz: 37f665d7bc0fd3d7093766a7cab9ecbc1b523d4e080d56966e6d78776d4ea7eb
-    gait_m1_00_vy_p0_20_h_m0_05_fit.npz: 92627c1f4a9c6bc36f849f0ffaccfdd741f065140557dae29641c793c669d917
+    gait_m1_00_vy_p0_20_h_m0_05.yaml: 3bdd41b27df9855bd9cc9b6a044304251a55361139e9535e8cc9fdaf1a5c1003
+    gait_m1_00_vy_p0_20_h_m0_05.npz: 5ce583ad0c1d18bb84f29893c8fc416b2ba16dd697e86e988c9be50631bb0613
+    gait_m1_00_vy_p0_20_h_m0_05_fit.npz: 084e3859dfe1c5aa70ca7f25ecb021553f999d236a0778a24ea70bd45e46abc4
   fit_config:
     degree: 5
     num_samples: 101
@@ -8040,9 +8033,9 @@ entries:
     speed_mps: -1.0
     lateral_speed_mps: 0.2
     step_height_m: -0.05
-  worker: vm:29669
+  worker: vm:32426
 - speed_mps: -0.8
-  problem_key: 0d70bb0aa93eb04e
+  problem_key: 0905f66c6c71efac
   stem: gait_m0_80_vy_p0_20_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -8050,15 +8043,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.80 m/s, vy +0.10 m/s, h -0.05 m
   cost:
-    total: 4164.891100562718
-    torque: 4012.640590735483
-    posture: 152.25050982723462
-  solve_time_s: 10.252240320005512
-  iterations: 12
+    total: 4158.590811080021
+    torque: 4005.433755912535
+    posture: 153.1570551674862
+  solve_time_s: 8.812854048999725
+  iterations: 16
   sha256:
-    gait_m0_80_vy_p0_20_h_m0_05.yaml: deb22920f553f1550f3e85a0895a0b9d9f2078a03091957918e3de32cdb7608c
-    gait_m0_80_vy_p0_20_h_m0_05.npz: b9d7a4a5c702b63efe720fecfca76c5c6f7c33ddfea5413dd84d6e9f4fdd7bbe
-    gait_m0_80_vy_p0_20_h_m0_05_fit.npz: 07bb1f704690e94918f8e2342e31d291a73a2bd7e28f5132f74acd7f8399bfc7
+    gait_m0_80_vy_p0_20_h_m0_05.yaml: 0398c60c457ae1d1f730a9788331eb69d61315b39e45cafb4cf106c77a79d272
+    gait_m0_80_vy_p0_20_h_m0_05.npz: 4ab7404a512acbd2c617706d0f829853ab053e0fba5e53e35d0d68fdf0c9818b
+    gait_m0_80_vy_p0_20_h_m0_05_fit.npz: 055bdeaf0a7f3413ad633a0b4c6102bc2f07c12db875021f659a5d8d1abeb497
   fit_config:
     degree: 5
     num_samples: 101
@@ -8066,9 +8059,9 @@ entries:
     speed_mps: -0.8
     lateral_speed_mps: 0.2
     step_height_m: -0.05
-  worker: vm:29669
+  worker: vm:32426
 - speed_mps: -0.6
-  problem_key: a19f67103dfefbb4
+  problem_key: 1a7e3fbd36026381
   stem: gait_m0_60_vy_p0_20_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -8076,15 +8069,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.60 m/s, vy +0.10 m/s, h -0.05 m
   cost:
-    total: 4070.7836733885615
-    torque: 3923.29832307189
-    posture: 147.4853503166712
-  solve_time_s: 8.935853465998662
-  iterations: 14
+    total: 4064.7603274502826
+    torque: 3915.896506797989
+    posture: 148.8638206522936
+  solve_time_s: 5.919882633002999
+  iterations: 15
   sha256:
-    gait_m0_60_vy_p0_20_h_m0_05.yaml: 5852044e1cab648cc51a7b66d2335e1bbd59d4385cc7a452f12fa1a3fb397559
-    gait_m0_60_vy_p0_20_h_m0_05.npz: f1b592ec7c62fdd7acd44a9e4ddd3c9b2203d1dcc73a9842159f97b33ea904a0
-    gait_m0_60_vy_p0_20_h_m0_05_fit.npz: 00134c88a0493aac807f26933928682693041f74934bbdca67ccdbb6435c5662
+    gait_m0_60_vy_p0_20_h_m0_05.yaml: 19e18bd63f6f9a175674ffede3909a027008d2eea69ac505532e5b91dbb03cc2
+    gait_m0_60_vy_p0_20_h_m0_05.npz: 212faebdc23705610f82dbc4fa7a24c0ca3b6cd9a7e84d18fa3f29565eeb1ef0
+    gait_m0_60_vy_p0_20_h_m0_05_fit.npz: 692e695a777e64d42a14b1f21b13726663cfae7108a4c8cc14ce2f85bcd3544c
   fit_config:
     degree: 5
     num_samples: 101
@@ -8092,9 +8085,9 @@ entries:
     speed_mps: -0.6
     lateral_speed_mps: 0.2
     step_height_m: -0.05
-  worker: vm:29669
+  worker: vm:32426
 - speed_mps: -0.4
-  problem_key: 65a9f582fae5a1f2
+  problem_key: 5a1b8cead2a38f48
   stem: gait_m0_40_vy_p0_20_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -8102,15 +8095,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.40 m/s, vy +0.10 m/s, h -0.05 m
   cost:
-    total: 4047.2950047984614
-    torque: 3949.667402390531
-    posture: 97.62760240793045
-  solve_time_s: 7.862452850000409
-  iterations: 14
+    total: 4040.7732152610943
+    torque: 3942.4080854982963
+    posture: 98.36512976279815
+  solve_time_s: 9.278471719000663
+  iterations: 16
   sha256:
-    gait_m0_40_vy_p0_20_h_m0_05.yaml: 6a18763133c3afd4bc3d4e2e37c79d3d0b2e25584fe77af1834914fc76623a39
-    gait_m0_40_vy_p0_20_h_m0_05.npz: fe7001cac3dfc92fa62d3913aef0a217ed28e7819db8a2d8168af7ea5db8798e
-    gait_m0_40_vy_p0_20_h_m0_05_fit.npz: 81e6bf6616f26e893e1f101905ac099b4843f9cf8268b30469534f25b0939a96
+    gait_m0_40_vy_p0_20_h_m0_05.yaml: f091e31f27a5ea512efdaa20725e0d312b06897cfbbab8015c4d0e4f82263477
+    gait_m0_40_vy_p0_20_h_m0_05.npz: 47bcfde57ead6af5370d4eca8fb2a265b93675bb0cb355da6a9e04e5dbcaa149
+    gait_m0_40_vy_p0_20_h_m0_05_fit.npz: 79a5a269e6db30c5fd12f8e33b4324ecf9353b80e9da2b66013b566e153bc4f3
   fit_config:
     degree: 5
     num_samples: 101
@@ -8118,9 +8111,9 @@ entries:
     speed_mps: -0.4
     lateral_speed_mps: 0.2
     step_height_m: -0.05
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: -0.2
-  problem_key: ea1c07f31ee126f4
+  problem_key: 6b633cc0bf6b482b
   stem: gait_m0_20_vy_p0_20_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -8128,15 +8121,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.20 m/s, vy +0.10 m/s, h -0.05 m
   cost:
-    total: 4114.685984933648
-    torque: 4034.403943213582
-    posture: 80.28204172006555
-  solve_time_s: 8.192081503999361
-  iterations: 9
+    total: 4108.860473735144
+    torque: 4028.427243251456
+    posture: 80.43323048368867
+  solve_time_s: 4.605732151001575
+  iterations: 10
   sha256:
-    gait_m0_20_vy_p0_20_h_m0_05.yaml: 6243b13eb8bbd96344cf06ee672a6fcce59eafb967c209e4cc65ed78077b1711
-    gait_m0_20_vy_p0_20_h_m0_05.npz: a2d269f5fe6cb7a11b067d0f7eeb921160b84ebf692b84e787cce10c22b0e432
-    gait_m0_20_vy_p0_20_h_m0_05_fit.npz: b8671fb508332c958e10062dc142b8b0317e730f748c7f6c5f7f98941ef0218a
+    gait_m0_20_vy_p0_20_h_m0_05.yaml: c6532882db64c2fb799c8582054314ef5f5b1bcafc0fc819d8c55e24321886ed
+    gait_m0_20_vy_p0_20_h_m0_05.npz: 14e0b323050870f351f40b3a909016e4baf44929321dfe4b4a0350e15a056414
+    gait_m0_20_vy_p0_20_h_m0_05_fit.npz: 61846505b393f172067061d8b173583bb3ecfade153f05efdb302ba08abacf8c
   fit_config:
     degree: 5
     num_samples: 101
@@ -8144,9 +8137,9 @@ entries:
     speed_mps: -0.2
     lateral_speed_mps: 0.2
     step_height_m: -0.05
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.0
-  problem_key: a20368ddf64fd554
+  problem_key: 369c00f703e1e7de
   stem: gait_p0_00_vy_p0_20_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -8154,15 +8147,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.00 m/s, vy +0.10 m/s, h -0.05 m
   cost:
-    total: 4155.542731893915
-    torque: 4074.172149581642
-    posture: 81.37058231227257
-  solve_time_s: 4.5887171369977295
-  iterations: 8
+    total: 4149.220381587482
+    torque: 4067.8177420480692
+    posture: 81.40263953941269
+  solve_time_s: 4.447279580999748
+  iterations: 10
   sha256:
-    gait_p0_00_vy_p0_20_h_m0_05.yaml: 44e3ee6b13a880d6f27fae7e9c4746ab200357f9124256582245227915f79401
-    gait_p0_00_vy_p0_20_h_m0_05.npz: a64e5ee409f27abf766b308fee1246877e3416853e55c86cebbd8e1993ab13ba
-    gait_p0_00_vy_p0_20_h_m0_05_fit.npz: 75e54f95b8ba8d30fc012283dba9873229f715f75ee79f550fb2e2e33b3a73bf
+    gait_p0_00_vy_p0_20_h_m0_05.yaml: ef268a25667936336b51cb65f186d16dc106315798212874ece89b6c2fe2b142
+    gait_p0_00_vy_p0_20_h_m0_05.npz: 209a659306b862c59aa65bfcb33c3bae7027ce0372b600aedaec3b26695c5640
+    gait_p0_00_vy_p0_20_h_m0_05_fit.npz: 7e1abbb34c6f9b0052a039b45359b794b81b3191cdba1a7dc469bcf95210f469
   fit_config:
     degree: 5
     num_samples: 101
@@ -8170,9 +8163,9 @@ entries:
     speed_mps: 0.0
     lateral_speed_mps: 0.2
     step_height_m: -0.05
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.2
-  problem_key: 41e13ee99937562c
+  problem_key: 83126f990b6d225b
   stem: gait_p0_20_vy_p0_20_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -8180,15 +8173,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.20 m/s, vy +0.10 m/s, h -0.05 m
   cost:
-    total: 4161.366007109206
-    torque: 4079.7007975518836
-    posture: 81.6652095573228
-  solve_time_s: 2.4131982710023294
-  iterations: 8
+    total: 4154.4244596631615
+    torque: 4072.3732257019774
+    posture: 82.05123396118435
+  solve_time_s: 2.7225078389965347
+  iterations: 10
   sha256:
-    gait_p0_20_vy_p0_20_h_m0_05.yaml: ce2dbd28acdcd2a338dc82a3b212f0bb96d167c30ba0c72a068b5a182f342685
-    gait_p0_20_vy_p0_20_h_m0_05.npz: cbf3bd67db0fe31cdb7f0a3c811c7c72cc74c43594f0eb9bb877e3c1e8d4d313
-    gait_p0_20_vy_p0_20_h_m0_05_fit.npz: a18a34f286e7f93ba6d199bb17a20023ad414b9a6f13064b4048369be04db2fc
+    gait_p0_20_vy_p0_20_h_m0_05.yaml: 3e7cca9dcad170be41488c21e71be9869e68193ebebb2a125af971582c779aef
+    gait_p0_20_vy_p0_20_h_m0_05.npz: 308a92f76e11fc852aa9618e2ee8478397f06bd7e415ebb28192e799684bbeed
+    gait_p0_20_vy_p0_20_h_m0_05_fit.npz: 88f2e9923068b23a1f015584edfc0d41bd16a59400ad043e72111ae6ec1b5f13
   fit_config:
     degree: 5
     num_samples: 101
@@ -8196,9 +8189,9 @@ entries:
     speed_mps: 0.2
     lateral_speed_mps: 0.2
     step_height_m: -0.05
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.4
-  problem_key: b2ad3e6668b22e3c
+  problem_key: 83898bfa7f018b11
   stem: gait_p0_40_vy_p0_20_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -8206,15 +8199,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.40 m/s, vy +0.10 m/s, h -0.05 m
   cost:
-    total: 4139.3275694852455
-    torque: 4040.1363764593116
-    posture: 99.19119302593333
-  solve_time_s: 3.831499297004484
-  iterations: 11
+    total: 4131.539632611822
+    torque: 4030.4129300974373
+    posture: 101.12670251438378
+  solve_time_s: 6.446504851002828
+  iterations: 16
   sha256:
-    gait_p0_40_vy_p0_20_h_m0_05.yaml: 6a06800d1b96cb9ec1d6c09ebbfd664d77d6f636bdf556a40c91a31a7cb24c2a
-    gait_p0_40_vy_p0_20_h_m0_05.npz: 94690c9bb705af2bbcccff1a1fbf76b1b011ad518cbe7fe22cefc093a5905796
-    gait_p0_40_vy_p0_20_h_m0_05_fit.npz: 1260fdc83d6ba849f099e6a07697489bd74c815d15c6666fc0acf246d276d39c
+    gait_p0_40_vy_p0_20_h_m0_05.yaml: 506e3a3a18e6b008dccf5288ffc23afe298b7aee78741271284262daedcfd494
+    gait_p0_40_vy_p0_20_h_m0_05.npz: fd12afa2f835d672c5608ccc3355a4165d9fa9e10aa07158ee7c04891c2cc4d8
+    gait_p0_40_vy_p0_20_h_m0_05_fit.npz: 6894e698ed88595ea28ef7bb4d25f7cc5b19a0eb614dc26095196c6c31df0c27
   fit_config:
     degree: 5
     num_samples: 101
@@ -8222,9 +8215,9 @@ entries:
     speed_mps: 0.4
     lateral_speed_mps: 0.2
     step_height_m: -0.05
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.6
-  problem_key: ee1080be718186c9
+  problem_key: 4308ea9bae844cdf
   stem: gait_p0_60_vy_p0_20_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -8232,15 +8225,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.60 m/s, vy +0.10 m/s, h -0.05 m
   cost:
-    total: 4206.913578592439
-    torque: 4059.9168349647302
-    posture: 146.99674362770884
-  solve_time_s: 5.462989747997199
-  iterations: 12
+    total: 4198.632330033764
+    torque: 4048.09673960341
+    posture: 150.53559043035466
+  solve_time_s: 3.6020464960020036
+  iterations: 15
   sha256:
-    gait_p0_60_vy_p0_20_h_m0_05.yaml: 93c25a2f67796a7a63fbcac1834b6b1486367ff8508b0838a6e073462a16ee59
-    gait_p0_60_vy_p0_20_h_m0_05.npz: eed0bf60b925ea6cc487f0860e64d55281e1229e438c6c31071fa409f7fa49ba
-    gait_p0_60_vy_p0_20_h_m0_05_fit.npz: 71c04817e1265803f023be0427aa094de025c74ba2a463c6cb2ec7e1846f6aae
+    gait_p0_60_vy_p0_20_h_m0_05.yaml: 94c1f0040ab37e7238abcd06c8608c573493973f6de7848fa715d55a88e8f834
+    gait_p0_60_vy_p0_20_h_m0_05.npz: 9538336387a1780cda75ca0f7502d601e4958ab72b640ffdec12ade92d4b16be
+    gait_p0_60_vy_p0_20_h_m0_05_fit.npz: 3f2b7697a75d48ce684ece4f3fb8f62d49f48cd9185fe944620e7b1bacf97097
   fit_config:
     degree: 5
     num_samples: 101
@@ -8248,9 +8241,9 @@ entries:
     speed_mps: 0.6
     lateral_speed_mps: 0.2
     step_height_m: -0.05
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.8
-  problem_key: b8adec9f6303e9f1
+  problem_key: f6d97549d2e2aac3
   stem: gait_p0_80_vy_p0_20_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -8258,15 +8251,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.80 m/s, vy +0.10 m/s, h -0.05 m
   cost:
-    total: 4340.16556661932
-    torque: 4188.300667187907
-    posture: 151.86489943141453
-  solve_time_s: 8.694606311997632
-  iterations: 12
+    total: 4331.727895728211
+    torque: 4177.2385852215075
+    posture: 154.48931050670356
+  solve_time_s: 3.939461351998034
+  iterations: 15
   sha256:
-    gait_p0_80_vy_p0_20_h_m0_05.yaml: c8b64f78a7b3caa6ae9411bcd27126914286eb7cbdfd01e40f856c712d7065be
-    gait_p0_80_vy_p0_20_h_m0_05.npz: f44fbe1cfd701b5cbaf7c1acbdac2cb929d63d38e08d4cb58cfb14381ad09f1f
-    gait_p0_80_vy_p0_20_h_m0_05_fit.npz: 94727c772a2a092a3b8ed805b5732b82d5c4f60e502fb931264f0caf145038df
+    gait_p0_80_vy_p0_20_h_m0_05.yaml: 8d7819303fa23e8887267f0710529731b56373e6fe5f923f64af5ee056e82c24
+    gait_p0_80_vy_p0_20_h_m0_05.npz: 7fec4b5312cba92550a6dca6cfa0255961a9b5a6f46dcdcb02352a094986c4e0
+    gait_p0_80_vy_p0_20_h_m0_05_fit.npz: 9d3a402392924cff8aa845fcedee039863eaeea27e27d87f1bbcd0638321e9a5
   fit_config:
     degree: 5
     num_samples: 101
@@ -8274,9 +8267,9 @@ entries:
     speed_mps: 0.8
     lateral_speed_mps: 0.2
     step_height_m: -0.05
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 1.0
-  problem_key: e0a7b6812561c0af
+  problem_key: 1a96c6ef312e7eb2
   stem: gait_p1_00_vy_p0_20_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -8284,15 +8277,15 @@ entries:
     Hessian)
   initial_guess: warm from +1.00 m/s, vy +0.10 m/s, h -0.05 m
   cost:
-    total: 4506.360487063052
-    torque: 4351.745459373833
-    posture: 154.6150276892186
-  solve_time_s: 3.920659164999961
-  iterations: 11
+    total: 4496.836020353489
+    torque: 4339.93363302356
+    posture: 156.9023873299298
+  solve_time_s: 3.2714525039991713
+  iterations: 12
   sha256:
-    gait_p1_00_vy_p0_20_h_m0_05.yaml: f748fdb7e4215bdb948d18c4fbb6f7da05b05d9ddc09accbf154597aef091149
-    gait_p1_00_vy_p0_20_h_m0_05.npz: 27b4ea61a8062ad22b1c39b714a17b4f1a94a6b4efa002adde7678a488a80bc2
-    gait_p1_00_vy_p0_20_h_m0_05_fit.npz: ef86a16af31ab613e208c521ff7d9aded5aafc3918489d313513e0b1019cec8a
+    gait_p1_00_vy_p0_20_h_m0_05.yaml: 3215513e8923043cdb327fbe1dbe3facf3978ac41f0c49bf9aec670df3c13892
+    gait_p1_00_vy_p0_20_h_m0_05.npz: f48b2577ad3b6b3da0758db47823a6fac45134c2d0c8a09f2bddcbf42abe81e0
+    gait_p1_00_vy_p0_20_h_m0_05_fit.npz: 3b2a4523fbfacc89ddd7617795b78a545d8a000c631a57bfa5528c3b673ae15f
   fit_config:
     degree: 5
     num_samples: 101
@@ -8300,9 +8293,9 @@ entries:
     speed_mps: 1.0
     lateral_speed_mps: 0.2
     step_height_m: -0.05
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: -1.0
-  problem_key: c7a58d8b3c76baeb
+  problem_key: bf1b69bf17531735
   stem: gait_m1_00_vy_p0_20
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -8310,15 +8303,15 @@ entries:
     Hessian)
   initial_guess: warm from -1.00 m/s, vy +0.10 m/s
   cost:
-    total: 4074.2836324924256
-    torque: 3926.1282859156563
-    posture: 148.1553465767688
-  solve_time_s: 20.175673594996624
-  iterations: 47
+    total: 4066.213204340654
+    torque: 3917.3945959760713
+    posture: 148.81860836458287
+  solve_time_s: 4.020588822000718
+  iterations: 15
   sha256:
-    gait_m1_00_vy_p0_20.yaml: dda4dfc7d3b9544d545edb045b32ec0631943c3b06dcca1de348b0b9ad355710
-    gait_m1_00_vy_p0_20.npz: 5494d803409c74815454aafcb70e891d9c4f1b3821dbbc839757f5fde2420232
-    gait_m1_00_vy_p0_20_fit.npz: 41f41ded6ccc7ebac372697de583e7318895d606093dbb0422ba69815f485f50
+    gait_m1_00_vy_p0_20.yaml: 67cea0f5816003a541245c76124eb36c5270a65b3f3d5b86d3b33141720ba6f5
+    gait_m1_00_vy_p0_20.npz: b228115c75dbec101435612c923d47d6269c3545bfe3908c817e404422d6781e
+    gait_m1_00_vy_p0_20_fit.npz: 77e491b7d6fa4de7e3b3e68b0781608f1f8489a0a419da9e5e4c29b61d60e36c
   fit_config:
     degree: 5
     num_samples: 101
@@ -8326,9 +8319,9 @@ entries:
     speed_mps: -1.0
     lateral_speed_mps: 0.2
     step_height_m: 0.0
-  worker: vm:29669
+  worker: vm:32426
 - speed_mps: -0.8
-  problem_key: fcf41451d2fd55ec
+  problem_key: 7db3dfd737a36b1d
   stem: gait_m0_80_vy_p0_20
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -8336,15 +8329,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.80 m/s, vy +0.10 m/s
   cost:
-    total: 3913.649347317155
-    torque: 3766.3058459376416
-    posture: 147.34350137951392
-  solve_time_s: 30.756147059000796
-  iterations: 48
+    total: 3907.1966823155476
+    torque: 3759.163174368856
+    posture: 148.03350794669166
+  solve_time_s: 7.70424529400043
+  iterations: 15
   sha256:
-    gait_m0_80_vy_p0_20.yaml: 902202359f727f405c6917ad7bb081021da027757ec00f7d33629589c34700b1
-    gait_m0_80_vy_p0_20.npz: daa83f0f12bd75800c486a0598c43996f510ff8a04a618e204638282eb5781dd
-    gait_m0_80_vy_p0_20_fit.npz: 0962ad69019f0dd3c378eb98eda861abac92b005c63ae039f7a8f105b61eba94
+    gait_m0_80_vy_p0_20.yaml: a9194deb6be3373a3e4f1f3810eec9e5f699aa3669b51fdb50bcd97627e6a88d
+    gait_m0_80_vy_p0_20.npz: 312feccbc87e0e5b714fef3653c1a310407f615cdbbe002b8efefeb2d0bf6064
+    gait_m0_80_vy_p0_20_fit.npz: 5d556dea40a144653c79b9acd7f45c64767ba1849b6646f09357c962cf3e7e83
   fit_config:
     degree: 5
     num_samples: 101
@@ -8352,9 +8345,9 @@ entries:
     speed_mps: -0.8
     lateral_speed_mps: 0.2
     step_height_m: 0.0
-  worker: vm:29669
+  worker: vm:32426
 - speed_mps: -0.6
-  problem_key: 9b2c445fbbecd72d
+  problem_key: 18cfe3c75889ae6f
   stem: gait_m0_60_vy_p0_20
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -8362,15 +8355,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.60 m/s, vy +0.10 m/s
   cost:
-    total: 3800.5913387530863
-    torque: 3657.8061910627252
-    posture: 142.7851476903611
-  solve_time_s: 17.95732776600198
-  iterations: 18
+    total: 3794.350210683171
+    torque: 3650.0193076144506
+    posture: 144.33090306872057
+  solve_time_s: 5.780861008999636
+  iterations: 16
   sha256:
-    gait_m0_60_vy_p0_20.yaml: 43df1442554b2d0887633afe73a6b32120f4d1f55eed6cb82864e64517dad56f
-    gait_m0_60_vy_p0_20.npz: 21341bdf49dc9f1d8997f381fff1b9b9bdc95029c585ce2e701a8568b9e7cf48
-    gait_m0_60_vy_p0_20_fit.npz: d733131f03846b741cf3f48aecca83875504bce26911d4787f6437980357d5af
+    gait_m0_60_vy_p0_20.yaml: a2500ab582610ed3473b463d1293392e69c5dbcf010e1114db470ac63b602827
+    gait_m0_60_vy_p0_20.npz: 43b36186eacdfa8aece2f057f269b831e127d6b51e7efc61444a4675441448fc
+    gait_m0_60_vy_p0_20_fit.npz: 077ad7baf9feb939c9ac50e960ac0954eb4b6a02c243ba1c75f6037cf6ef9b8b
   fit_config:
     degree: 5
     num_samples: 101
@@ -8378,26 +8371,25 @@ entries:
     speed_mps: -0.6
     lateral_speed_mps: 0.2
     step_height_m: 0.0
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: -0.5
-  problem_key: 2ec9658238bc5bd6
+  problem_key: 164dec9551d8b1c4
   stem: gait_m0_50_vy_p0_20
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
     the convergence tolerances (can be specified by options). (IPOPT status 0, exact
     Hessian)
-  initial_guess: the other step of -0.50 m/s, vy -0.20 m/s (was warm from -0.50 m/s,
-    vy -0.20 m/s)
+  initial_guess: warm from -0.50 m/s, vy -0.20 m/s
   cost:
-    total: 3764.193128562409
-    torque: 3632.157256011552
-    posture: 132.03587255085733
-  solve_time_s: 4.503528022003593
-  iterations: 18
+    total: 3755.9396161194727
+    torque: 3618.525172185781
+    posture: 137.41444393369162
+  solve_time_s: 5.396416855997813
+  iterations: 24
   sha256:
-    gait_m0_50_vy_p0_20.yaml: fe33d60d54004caa7821e2a1561ce6ef8935e31a2c648be16be9aba8b22c4160
-    gait_m0_50_vy_p0_20.npz: 4da2231e27b3752c812026657c485da9cfd57dec08d7131c4d3539578d82f8c0
-    gait_m0_50_vy_p0_20_fit.npz: bd7a124d662c18206ca068ef7a664779bebcb1495e8c1be09619a3a4af714eaf
+    gait_m0_50_vy_p0_20.yaml: 341bfd188cd9bc1ab57cfc02b404d156d4568296c17883ccc28b4deb95d446d3
+    gait_m0_50_vy_p0_20.npz: a0d2e6f04e4f2f914d03a2b4b12a5fe4c0c1aeb3ecac83eb73421bd9ef18a29f
+    gait_m0_50_vy_p0_20_fit.npz: 33b112b0f1c03dbbff843aa8990c4d89ed50c19d952697f54a0b7a0f539b5b11
   fit_config:
     degree: 5
     num_samples: 101
@@ -8405,26 +8397,25 @@ entries:
     speed_mps: -0.5
     lateral_speed_mps: 0.2
     step_height_m: 0.0
-  worker: vm:10121
+  worker: vm:1183
 - speed_mps: -0.4
-  problem_key: f477bc3b5a57917f
+  problem_key: d5f9ce39c70ecdc6
   stem: gait_m0_40_vy_p0_20
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
     the convergence tolerances (can be specified by options). (IPOPT status 0, exact
     Hessian)
-  initial_guess: the other step of -0.40 m/s, vy -0.20 m/s (was warm from -0.40 m/s,
-    vy +0.10 m/s)
+  initial_guess: warm from -0.40 m/s, vy +0.10 m/s
   cost:
-    total: 3765.025668426519
-    torque: 3673.969949417484
-    posture: 91.05571900903513
-  solve_time_s: 11.293102242001623
-  iterations: 14
+    total: 3758.891461318213
+    torque: 3666.991764124753
+    posture: 91.89969719346017
+  solve_time_s: 7.575698935994296
+  iterations: 15
   sha256:
-    gait_m0_40_vy_p0_20.yaml: 6719c338197572ff7dafbdae29dd2f545fbb4f771b229c54eca948d066d2d6f2
-    gait_m0_40_vy_p0_20.npz: 9200fab89d4f3a4b1fb4cfb755ccdd4566810f8c0c0269999d7643ec9a7d3eaa
-    gait_m0_40_vy_p0_20_fit.npz: 636fe4532a9fffb03e5f99a882e7654d37c3dd3338523a9008b497e976ac9cc1
+    gait_m0_40_vy_p0_20.yaml: f8a02cdb5e2764d92b4e76eadde86553f79bda6ad1389f4309f638aafdace5e1
+    gait_m0_40_vy_p0_20.npz: 0d5c97790ea3f6bf3a19645fcf3a8a67c2598fbba8f2e2bed1b0c73743526312
+    gait_m0_40_vy_p0_20_fit.npz: 6b401c3f8d3b9e3f38da16c6528b2b2431edf1d01f3f4f836736d357d03c5810
   fit_config:
     degree: 5
     num_samples: 101
@@ -8432,9 +8423,9 @@ entries:
     speed_mps: -0.4
     lateral_speed_mps: 0.2
     step_height_m: 0.0
-  worker: vm:9492
+  worker: vm:32426
 - speed_mps: -0.2
-  problem_key: b396f97cb347e1d2
+  problem_key: ea9555e9a050aa4e
   stem: gait_m0_20_vy_p0_20
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -8442,15 +8433,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.20 m/s, vy +0.10 m/s
   cost:
-    total: 3825.1821531987907
-    torque: 3753.4013508325347
-    posture: 71.78080236625615
-  solve_time_s: 10.517572976998053
-  iterations: 12
+    total: 3820.1141186487657
+    torque: 3748.001696804655
+    posture: 72.11242184411103
+  solve_time_s: 8.72470564100513
+  iterations: 16
   sha256:
-    gait_m0_20_vy_p0_20.yaml: 1044e9d0cbd145d13a8b4f0ee260c93b8151e411647ed40b576eea5eb7243865
-    gait_m0_20_vy_p0_20.npz: 0702b4d49522d0ffbde40cb15fdc9d28bcbd21c1f18e5ba710797adc471de29b
-    gait_m0_20_vy_p0_20_fit.npz: d5526eb1c84c4bd4160b14e5d8ce706ab8faf3548c2bb6b495cc43deb8b94672
+    gait_m0_20_vy_p0_20.yaml: 9881d64eb7adde05d8d629b3e0d9a771b7e452a74e9b46f830970b7adb77a55b
+    gait_m0_20_vy_p0_20.npz: 5c294e5275dbb3372d48a138dd3ccab46a500aeceeb492ee9e39ba53d5faa9bc
+    gait_m0_20_vy_p0_20_fit.npz: ee052a60d88e2fe1170be139b1dee0d36cb9195f533f3055dc44f864eb986391
   fit_config:
     degree: 5
     num_samples: 101
@@ -8458,9 +8449,9 @@ entries:
     speed_mps: -0.2
     lateral_speed_mps: 0.2
     step_height_m: 0.0
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.0
-  problem_key: 25359a0cfe589569
+  problem_key: 5db4cab1ede3df93
   stem: gait_p0_00_vy_p0_20
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -8468,15 +8459,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.00 m/s, vy +0.10 m/s
   cost:
-    total: 3859.857479747511
-    torque: 3787.7572038660032
-    posture: 72.10027588150786
-  solve_time_s: 11.104173157000332
-  iterations: 11
+    total: 3854.53877571083
+    torque: 3782.3034680593255
+    posture: 72.23530765150426
+  solve_time_s: 4.942212804999144
+  iterations: 14
   sha256:
-    gait_p0_00_vy_p0_20.yaml: 0a6a4640c35c36513cac203466909c0f0c317fb521732dc81d55a33fc3b7fedc
-    gait_p0_00_vy_p0_20.npz: d8df3c6c1643d3747ef8a270640db65a1bc0a3b93d4a1e96dec0368590a7e59b
-    gait_p0_00_vy_p0_20_fit.npz: dc1595a7dc4481c66492218cf9b8a879314723c40e26f928a61260dba10a9b16
+    gait_p0_00_vy_p0_20.yaml: 7ba01746e754f75ce90c6acdf9f6fd0cfb601b74a94d3a54cb9856ed8160fad7
+    gait_p0_00_vy_p0_20.npz: 16f7860effe7bff41f73156f5810f4a970d8a86a596db0b778265a0e7bb391be
+    gait_p0_00_vy_p0_20_fit.npz: b38872942818177407908e89e675de7c34772c7e96496425b9b928c8c1c22ce8
   fit_config:
     degree: 5
     num_samples: 101
@@ -8484,9 +8475,9 @@ entries:
     speed_mps: 0.0
     lateral_speed_mps: 0.2
     step_height_m: 0.0
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.2
-  problem_key: 7126cc148ebfc72d
+  problem_key: a0dfbb21e3f53351
   stem: gait_p0_20_vy_p0_20
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -8494,15 +8485,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.20 m/s, vy +0.10 m/s
   cost:
-    total: 3857.484532081795
-    torque: 3785.0501895416537
-    posture: 72.4343425401413
-  solve_time_s: 2.5709254520043032
-  iterations: 11
+    total: 3851.5206837725227
+    torque: 3778.7175369435763
+    posture: 72.8031468289465
+  solve_time_s: 3.4436176309973234
+  iterations: 15
   sha256:
-    gait_p0_20_vy_p0_20.yaml: 74eec1c2b423096e8fc88e39c67479e57eacb211f0f2c6b40c0c506044e9e6ae
-    gait_p0_20_vy_p0_20.npz: 87d890a5ca97b9af622a6bce324b9f097a46ca075fe30b156be15ef5d5c58034
-    gait_p0_20_vy_p0_20_fit.npz: b6a898923d7b013676afde94ac2bd155b8b83f065c658173a193fca295a1d271
+    gait_p0_20_vy_p0_20.yaml: edac3c49ea24bcb5545ee499ab7d6fe8ab6c0202e498e30e5ce8e4c4ca5e4a27
+    gait_p0_20_vy_p0_20.npz: 1be4d50e7344fdb15e3632d76d74016299639eacef6bd85cf5fed1a9f2e1d632
+    gait_p0_20_vy_p0_20_fit.npz: 85eb486f3430bd8796adba49bf2f907d57e657fc1acfee6ce8996d6e13e4d687
   fit_config:
     degree: 5
     num_samples: 101
@@ -8510,9 +8501,9 @@ entries:
     speed_mps: 0.2
     lateral_speed_mps: 0.2
     step_height_m: 0.0
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.4
-  problem_key: 71dd7c1d9bd4148b
+  problem_key: f332c644b46febce
   stem: gait_p0_40_vy_p0_20
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -8520,15 +8511,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.40 m/s, vy +0.10 m/s
   cost:
-    total: 3827.028396570091
-    torque: 3737.223126054112
-    posture: 89.80527051597915
-  solve_time_s: 5.196817120006017
-  iterations: 11
+    total: 3820.2597245654088
+    torque: 3728.7562694462044
+    posture: 91.50345511920412
+  solve_time_s: 6.102816149003047
+  iterations: 18
   sha256:
-    gait_p0_40_vy_p0_20.yaml: 463d88b3ba05134d330d3e9d1f17a600ba87050457f7d838239148f5c36ae977
-    gait_p0_40_vy_p0_20.npz: 34bfae1cd4f6e3cf6efeb37912d9eb17a6f54002dda049949edaf4930d2b73b9
-    gait_p0_40_vy_p0_20_fit.npz: 769050b6e384272fb41c699190ad908d772c4f5273e5654c4f899b0f2727467f
+    gait_p0_40_vy_p0_20.yaml: c24c4f69e2021a08af26813fe43699eed6433a42ead079d893874d9ebb984934
+    gait_p0_40_vy_p0_20.npz: 67ba836aabd97a5c0c4e52a40ba9964a34bb57d8f6421229144100727c5ce408
+    gait_p0_40_vy_p0_20_fit.npz: ca95e83fab21e9d97b752df14fb29872650e2d8a1373cb6d2c704e58c1830311
   fit_config:
     degree: 5
     num_samples: 101
@@ -8536,9 +8527,9 @@ entries:
     speed_mps: 0.4
     lateral_speed_mps: 0.2
     step_height_m: 0.0
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.5
-  problem_key: 17ba0a59ea175d2e
+  problem_key: 8ab1987e6ccbb602
   stem: gait_p0_50_vy_p0_20
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -8546,15 +8537,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.50 m/s, vy -0.20 m/s
   cost:
-    total: 3841.328525923629
-    torque: 3709.729532762375
-    posture: 131.59899316125393
-  solve_time_s: 8.029654475001735
-  iterations: 26
+    total: 3832.41067286434
+    torque: 3695.3291574563746
+    posture: 137.0815154079657
+  solve_time_s: 5.533029322999937
+  iterations: 25
   sha256:
-    gait_p0_50_vy_p0_20.yaml: 285c1d475f6f128a1b46cafa1b7bbe227b5182663e3503fa41f086b1a2dfb586
-    gait_p0_50_vy_p0_20.npz: fa2fe57e3836dec29d977430002c8158f13665e77404e4b300d695a4d0f33400
-    gait_p0_50_vy_p0_20_fit.npz: 72ae94360e3145a737b195152fd5e8d54099dc543f8b65bceff3d2172ee0a60b
+    gait_p0_50_vy_p0_20.yaml: 7f04b53e8871b61eb0c2504a52dd96a98d1fca7be6c9fd79b91926e0b0867f03
+    gait_p0_50_vy_p0_20.npz: 88602fe5db40b8bc86b8177bb34733091b37a2499805bbc734b25065fc32baf3
+    gait_p0_50_vy_p0_20_fit.npz: dc579ab204c0cb807b3655b4d845c937dab5a92f30462c9d2458bb7919e5e010
   fit_config:
     degree: 5
     num_samples: 101
@@ -8562,9 +8553,9 @@ entries:
     speed_mps: 0.5
     lateral_speed_mps: 0.2
     step_height_m: 0.0
-  worker: vm:10013
+  worker: vm:1183
 - speed_mps: 0.6
-  problem_key: db63570a78e04d6b
+  problem_key: 4477da3e77a6e1a1
   stem: gait_p0_60_vy_p0_20
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -8572,15 +8563,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.60 m/s, vy +0.10 m/s
   cost:
-    total: 3894.7487707897317
-    torque: 3754.2367948117108
-    posture: 140.51197597802144
-  solve_time_s: 11.21669241899508
-  iterations: 13
+    total: 3886.6234109813095
+    torque: 3742.7427427104503
+    posture: 143.8806682708588
+  solve_time_s: 3.832867767996504
+  iterations: 16
   sha256:
-    gait_p0_60_vy_p0_20.yaml: 5aa8cbf2e8b1b277243681afae274782d616ec8e9c54db0c1fc9b02fc629a9f0
-    gait_p0_60_vy_p0_20.npz: be13a9bbc88346728250d3a5a9ef3584177fa1c86f20d66099c73dfc22b045e9
-    gait_p0_60_vy_p0_20_fit.npz: dcac0c09f5c942f625c8950fd91b9c23d37602a05ff6f15fc75351a7828dd8f2
+    gait_p0_60_vy_p0_20.yaml: 60e3bd938cb0161a1ea611d54ec1186a32dd37a927fcead8d3e401334fe1059a
+    gait_p0_60_vy_p0_20.npz: 0b3bafef81c6a7c8d6d9c4513f0389dd89924d35f7716140ab60e5e6015749fb
+    gait_p0_60_vy_p0_20_fit.npz: 9b67f7c9a81e929c508681f772c7ea3606a948a996fb65d5da0cf54ed3201a62
   fit_config:
     degree: 5
     num_samples: 101
@@ -8588,9 +8579,9 @@ entries:
     speed_mps: 0.6
     lateral_speed_mps: 0.2
     step_height_m: 0.0
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.8
-  problem_key: da8102de7eb50474
+  problem_key: 177016e213d0e722
   stem: gait_p0_80_vy_p0_20
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -8598,15 +8589,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.80 m/s, vy +0.10 m/s
   cost:
-    total: 4040.8746074336027
-    torque: 3894.131678574479
-    posture: 146.7429288591238
-  solve_time_s: 8.520583208999597
-  iterations: 11
+    total: 4032.8200126644797
+    torque: 3883.537352281948
+    posture: 149.28266038253162
+  solve_time_s: 3.374874870001804
+  iterations: 14
   sha256:
-    gait_p0_80_vy_p0_20.yaml: 6a1ee6d19090370e5e3b20de03848094a0851501b878dfa3ce3a97b5a0e7caac
-    gait_p0_80_vy_p0_20.npz: 1821cdd5a766669d54120e2ef0fa54a330c3832bd67293806148caee63d15713
-    gait_p0_80_vy_p0_20_fit.npz: 9e79d93ccc3ccf42e724518e5d43612641fbbb280afeb91c349cee463f8ae492
+    gait_p0_80_vy_p0_20.yaml: c3403b489215586a793a3b30d131f429f116fda6bdac8457e8cf0a52d3ae071e
+    gait_p0_80_vy_p0_20.npz: 523e3ae4405705902279891644b2ad62c3df191bbead6ce1e6d2684209954b04
+    gait_p0_80_vy_p0_20_fit.npz: 6bb703daa576c669141fbe603fff8505842549c1495b72e4313ac2f991d76a4e
   fit_config:
     degree: 5
     num_samples: 101
@@ -8614,9 +8605,9 @@ entries:
     speed_mps: 0.8
     lateral_speed_mps: 0.2
     step_height_m: 0.0
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 1.0
-  problem_key: 3008f9bc885c5ee1
+  problem_key: a4c59fcb31b43e72
   stem: gait_p1_00_vy_p0_20
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -8624,15 +8615,15 @@ entries:
     Hessian)
   initial_guess: warm from +1.00 m/s, vy +0.10 m/s
   cost:
-    total: 4228.54698181182
-    torque: 4076.828164825718
-    posture: 151.7188169861011
-  solve_time_s: 11.906304535004892
-  iterations: 11
+    total: 4219.699624080813
+    torque: 4065.6626283999744
+    posture: 154.03699568083817
+  solve_time_s: 4.296409563998168
+  iterations: 13
   sha256:
-    gait_p1_00_vy_p0_20.yaml: 69074ebfcdb0a4357c28227f36256be22bbc052ec4630ff27d42e588cd475534
-    gait_p1_00_vy_p0_20.npz: 96e2712ff1ff5fe33e1fd521acd0ac49aed32552a2d3bed467e5b3592b34f2c8
-    gait_p1_00_vy_p0_20_fit.npz: caaaf67ad19d769e8223a39d5abcce39af3e3eb788d58dcd7853c92c2d19215a
+    gait_p1_00_vy_p0_20.yaml: 8d0bc78d95912e61c18e2ee9417f2704591f9fbcb6a19cd07dcc57fde8aade53
+    gait_p1_00_vy_p0_20.npz: b9aca6ed30d0f5359b51896812f033a071e8b85bdf71ebbd8103a141038634c9
+    gait_p1_00_vy_p0_20_fit.npz: 708739262096623c9daaefe94ad6b88d27c8994a9ea5f38f70fbc60f78469f82
   fit_config:
     degree: 5
     num_samples: 101
@@ -8640,9 +8631,9 @@ entries:
     speed_mps: 1.0
     lateral_speed_mps: 0.2
     step_height_m: 0.0
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: -1.0
-  problem_key: 4c07ba134d3fe6ee
+  problem_key: b76396f19c60167a
   stem: gait_m1_00_vy_p0_20_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -8650,15 +8641,15 @@ entries:
     Hessian)
   initial_guess: warm from -1.00 m/s, vy +0.10 m/s, h +0.05 m
   cost:
-    total: 4516.844364565228
-    torque: 4368.499790902131
-    posture: 148.34457366309687
-  solve_time_s: 10.312727490003454
-  iterations: 15
+    total: 4505.257201061445
+    torque: 4356.344727621214
+    posture: 148.91247344023117
+  solve_time_s: 3.5207463719998486
+  iterations: 14
   sha256:
-    gait_m1_00_vy_p0_20_h_p0_05.yaml: 6e3b88c2b72aa780fc4d2cea8f25d9dd2418bb71c31ae215a650285eb7dbce82
-    gait_m1_00_vy_p0_20_h_p0_05.npz: 0247e2009b560ef6fc2a19f7cb175e91d9eff448934b791e2f824d0337eb6403
-    gait_m1_00_vy_p0_20_h_p0_05_fit.npz: 0179b44eb5e57e7ab3a6f8cf746462e7c1786807d3b1d6d16704b85078116a3f
+    gait_m1_00_vy_p0_20_h_p0_05.yaml: 77bbb82a7a1cb43342b7688ebd3b873177929c95533df0b0642e17198963c856
+    gait_m1_00_vy_p0_20_h_p0_05.npz: d27a8b7531bd5ac80f65309e23240f2af49e7ee78748c8690f54b853c0ba6525
+    gait_m1_00_vy_p0_20_h_p0_05_fit.npz: 0d81c6263603bec4513a73e912b1ef02ae05ceaf055c6ab93c802ddf29cdb560
   fit_config:
     degree: 5
     num_samples: 101
@@ -8666,9 +8657,9 @@ entries:
     speed_mps: -1.0
     lateral_speed_mps: 0.2
     step_height_m: 0.05
-  worker: vm:29669
+  worker: vm:32426
 - speed_mps: -0.8
-  problem_key: 65035f9df7de58f5
+  problem_key: 247814124ddf1e26
   stem: gait_m0_80_vy_p0_20_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -8676,15 +8667,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.80 m/s, vy +0.10 m/s, h +0.05 m
   cost:
-    total: 4361.425578776258
-    torque: 4213.631245656567
-    posture: 147.79433311969058
-  solve_time_s: 26.633506906997354
-  iterations: 31
+    total: 4351.785529699262
+    torque: 4203.315927547186
+    posture: 148.46960215207525
+  solve_time_s: 11.324791286999243
+  iterations: 14
   sha256:
-    gait_m0_80_vy_p0_20_h_p0_05.yaml: 8b8c31490a31c1efe3be3a9a97d684110e52dffdf159e267a4f462c7858af0f1
-    gait_m0_80_vy_p0_20_h_p0_05.npz: 5510268ea7592474c76b983fa8fcc62a16fd3e81059a79f3dbb868b828e5b52f
-    gait_m0_80_vy_p0_20_h_p0_05_fit.npz: 587caebb08e0717d2ef341226e162095938aa457644911fb80d8f4ca897e6eb5
+    gait_m0_80_vy_p0_20_h_p0_05.yaml: 4117b4996d196f174977ff1d48798995695fcef4fa8257bee804c0c4f242bea0
+    gait_m0_80_vy_p0_20_h_p0_05.npz: 09796353b38947065cdc0e9ddc88ee11529342dc7443f45fb8c7d6d0219f70ad
+    gait_m0_80_vy_p0_20_h_p0_05_fit.npz: 238d9034bee5c2824846cacd912eae0c527aaf8e5b58a5b6a7861df6525ad51a
   fit_config:
     degree: 5
     num_samples: 101
@@ -8692,9 +8683,9 @@ entries:
     speed_mps: -0.8
     lateral_speed_mps: 0.2
     step_height_m: 0.05
-  worker: vm:29669
+  worker: vm:32426
 - speed_mps: -0.6
-  problem_key: 65742068701cc472
+  problem_key: 7c83c107b121d74a
   stem: gait_m0_60_vy_p0_20_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -8702,15 +8693,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.60 m/s, vy +0.10 m/s, h +0.05 m
   cost:
-    total: 4252.290452765915
-    torque: 4108.6483375863645
-    posture: 143.64211517955016
-  solve_time_s: 7.102588606998324
-  iterations: 14
+    total: 4242.555700129624
+    torque: 4097.085987800868
+    posture: 145.4697123287567
+  solve_time_s: 6.241136409000319
+  iterations: 15
   sha256:
-    gait_m0_60_vy_p0_20_h_p0_05.yaml: 52329993fb1f22adc7ba153358508b57e2a726c9373e0ff8f6c932a552701498
-    gait_m0_60_vy_p0_20_h_p0_05.npz: 529df06d43151f1a7b0fcb0a224814f2565a5ca51e256afc273156918e4fbbfd
-    gait_m0_60_vy_p0_20_h_p0_05_fit.npz: 4fb9289ff3a701ea8cb0855067a94a12e5619330cb48604dc9663bfd986e6806
+    gait_m0_60_vy_p0_20_h_p0_05.yaml: 29f616631fc14e242bcbaf246824e5987729514cdd28acae8012f7535a23a02a
+    gait_m0_60_vy_p0_20_h_p0_05.npz: cdebb59338645f42e7c4fd9824d6ecec4a7ec665add0bd35d00c1343a1a122af
+    gait_m0_60_vy_p0_20_h_p0_05_fit.npz: ae1047c8058f1a41429594c2c39d8f0ac59b8a12ada1199633ded137e0adc95c
   fit_config:
     degree: 5
     num_samples: 101
@@ -8718,9 +8709,9 @@ entries:
     speed_mps: -0.6
     lateral_speed_mps: 0.2
     step_height_m: 0.05
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: -0.4
-  problem_key: 33628819cd6a76a8
+  problem_key: 83fd5f21724f27cd
   stem: gait_m0_40_vy_p0_20_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -8728,15 +8719,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.40 m/s, vy +0.10 m/s, h +0.05 m
   cost:
-    total: 4209.688293476258
-    torque: 4111.043669621323
-    posture: 98.6446238549349
-  solve_time_s: 16.21374517199729
-  iterations: 21
+    total: 4199.444840691857
+    torque: 4099.882183571408
+    posture: 99.56265712044956
+  solve_time_s: 6.573654991007061
+  iterations: 16
   sha256:
-    gait_m0_40_vy_p0_20_h_p0_05.yaml: bbba7da5b9c0c8712d46f4ad06729b75fa7941876c1b5ce72137e46a87770ba4
-    gait_m0_40_vy_p0_20_h_p0_05.npz: 598ee70234c15b7ef29b4a78b314ad47df5db17f5bfcab179849823cbb427c11
-    gait_m0_40_vy_p0_20_h_p0_05_fit.npz: 8b1baf1c74302ade0be3489193f923c29781957d1d1b959f8ac2d587a0fe4c1d
+    gait_m0_40_vy_p0_20_h_p0_05.yaml: beac218a015772b9b56a0201a9f3ac928a06aba2203271c3e4c97eff54c6e9e1
+    gait_m0_40_vy_p0_20_h_p0_05.npz: 05e0c933c91d0528c7999eeea3eceaa4e1fee4ca035cd7cbf2b6c91fd58497c6
+    gait_m0_40_vy_p0_20_h_p0_05_fit.npz: 2d0191c506df2ac811a26a88b8d0db1f4a9e9c4940750f9c064b09b595798621
   fit_config:
     degree: 5
     num_samples: 101
@@ -8744,9 +8735,9 @@ entries:
     speed_mps: -0.4
     lateral_speed_mps: 0.2
     step_height_m: 0.05
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: -0.2
-  problem_key: 2f8150dbe02c206c
+  problem_key: 723874569af2c803
   stem: gait_m0_20_vy_p0_20_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -8754,15 +8745,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.20 m/s, vy +0.10 m/s, h +0.05 m
   cost:
-    total: 4259.372905596035
-    torque: 4178.813146394299
-    posture: 80.55975920173631
-  solve_time_s: 9.331220918997133
+    total: 4250.32514656581
+    torque: 4169.445170063705
+    posture: 80.87997650210579
+  solve_time_s: 5.062954964996607
   iterations: 11
   sha256:
-    gait_m0_20_vy_p0_20_h_p0_05.yaml: fe87fc5397b3080ed5261bbfa515da3bffd3535ff08db632b17f81b5d04663fe
-    gait_m0_20_vy_p0_20_h_p0_05.npz: 677c0cbce06cec0014dd0ca894c5d6348285128fda5aa6d99a2994159e59b3e9
-    gait_m0_20_vy_p0_20_h_p0_05_fit.npz: 407d050c3e6648383b535161f1187474572907c06b965fe8cd29d5f69ab3ed2b
+    gait_m0_20_vy_p0_20_h_p0_05.yaml: 84c453d4fcc708e8425465de648f3c328cddcb6118b430a5dc4a5812dcf0982c
+    gait_m0_20_vy_p0_20_h_p0_05.npz: 8ccbc7257b58d42ef799dab90e60c7c5ed535e5cf4dede80a67e24a095cdf6f2
+    gait_m0_20_vy_p0_20_h_p0_05_fit.npz: aa57934dfbc905b8da33e332b0a94a4f061e1e1c021954436e36615f629b113f
   fit_config:
     degree: 5
     num_samples: 101
@@ -8770,9 +8761,9 @@ entries:
     speed_mps: -0.2
     lateral_speed_mps: 0.2
     step_height_m: 0.05
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.0
-  problem_key: 9b1062fe915d1f8b
+  problem_key: a842a39e4f7787fd
   stem: gait_p0_00_vy_p0_20_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -8780,15 +8771,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.00 m/s, vy +0.10 m/s, h +0.05 m
   cost:
-    total: 4289.388255659812
-    torque: 4208.568830607044
-    posture: 80.81942505276712
-  solve_time_s: 4.488624825004081
-  iterations: 8
+    total: 4279.8645237623905
+    torque: 4198.850492690351
+    posture: 81.01403107203973
+  solve_time_s: 4.269497297995258
+  iterations: 9
   sha256:
-    gait_p0_00_vy_p0_20_h_p0_05.yaml: a91f742e05ee5da4a7b03b6b05a97f0acc15d47e86ea0b7267960419defbbb37
-    gait_p0_00_vy_p0_20_h_p0_05.npz: 002ec733532ef8471094a2f8ab135aaa8109478b1ab5c4d3d3f1aec4702b47a0
-    gait_p0_00_vy_p0_20_h_p0_05_fit.npz: e829ddd92febe4ef8db045e75ac4dbfc6d35097e6c3684d25764c4f534a4e051
+    gait_p0_00_vy_p0_20_h_p0_05.yaml: d68cab35fdf4e93f9590a3210d929a547dc4acbffc5bbba31f2fa0734be26c9a
+    gait_p0_00_vy_p0_20_h_p0_05.npz: c6f1dc6107bb84a0b1c53e8ddafee89ff382f20fa1fb9ff463c0ea06e100746b
+    gait_p0_00_vy_p0_20_h_p0_05_fit.npz: 8043377ba6142456a5327c8e42f5891b08b9ddacb8b6b6ae053b05b23bff6637
   fit_config:
     degree: 5
     num_samples: 101
@@ -8796,9 +8787,9 @@ entries:
     speed_mps: 0.0
     lateral_speed_mps: 0.2
     step_height_m: 0.05
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.2
-  problem_key: 0dbdc6628b421490
+  problem_key: 10b3504a10234e1a
   stem: gait_p0_20_vy_p0_20_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -8806,15 +8797,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.20 m/s, vy +0.10 m/s, h +0.05 m
   cost:
-    total: 4289.170357570434
-    torque: 4208.270575954412
-    posture: 80.89978161602244
-  solve_time_s: 3.7543167080002604
-  iterations: 8
+    total: 4278.991570368929
+    torque: 4197.5576381438295
+    posture: 81.43393222510079
+  solve_time_s: 2.7249822599987965
+  iterations: 11
   sha256:
-    gait_p0_20_vy_p0_20_h_p0_05.yaml: a01afd43663aa339aa9bb964bfc3977438c1734a0b92963f19e942a578a04ffd
-    gait_p0_20_vy_p0_20_h_p0_05.npz: 3923421df15b6fc1d01dda32af440f3a392ea80fa97e3c0c581207419507912a
-    gait_p0_20_vy_p0_20_h_p0_05_fit.npz: 4959671aefc7c95ca4c7b2556b437b1c5bf9de63385b0192aa478482748caa88
+    gait_p0_20_vy_p0_20_h_p0_05.yaml: 5dc3a0db40e7479986a20c503e5953a4729634e422ab7231cf48908b5f5f50bf
+    gait_p0_20_vy_p0_20_h_p0_05.npz: bc8fd8066396329e12e360a4efe1f5b39ef4a7b847cd3403e84d6c2b4df65e9e
+    gait_p0_20_vy_p0_20_h_p0_05_fit.npz: 446cb15a4cb31961be490711a4dbf72eb7f1b473c7194809336c439bcea10d06
   fit_config:
     degree: 5
     num_samples: 101
@@ -8822,9 +8813,9 @@ entries:
     speed_mps: 0.2
     lateral_speed_mps: 0.2
     step_height_m: 0.05
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.4
-  problem_key: 0ab351ab99f3c70f
+  problem_key: 2442a4f52943a941
   stem: gait_p0_40_vy_p0_20_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -8832,15 +8823,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.40 m/s, vy +0.10 m/s, h +0.05 m
   cost:
-    total: 4267.165024697257
-    torque: 4168.065984568579
-    posture: 99.09904012867892
-  solve_time_s: 5.191982199998165
-  iterations: 10
+    total: 4256.019054691608
+    torque: 4154.834283953196
+    posture: 101.1847707384118
+  solve_time_s: 5.2178299439983675
+  iterations: 15
   sha256:
-    gait_p0_40_vy_p0_20_h_p0_05.yaml: c3ebcb901c487b534e0403d53d944e92ad2e18d4ba238dd43b17f9eb8525d23b
-    gait_p0_40_vy_p0_20_h_p0_05.npz: d908039a746e3d0025489799ea97dfc6a8e069554973daa4ab691ace6c5b456c
-    gait_p0_40_vy_p0_20_h_p0_05_fit.npz: fc74875b349563e7b3eb817dd9ffb6600ded734b83b30d22185bc074ae07ced1
+    gait_p0_40_vy_p0_20_h_p0_05.yaml: 4fb0347ff5906752b2705012cd01c64d5dbad7340afab0771a93b8cd028c2d12
+    gait_p0_40_vy_p0_20_h_p0_05.npz: bd58fdc59915047f030b8a0c7156eb9427a095126606487394c73a831a78225c
+    gait_p0_40_vy_p0_20_h_p0_05_fit.npz: 4a30dff501522dc64e0a2aea6aeb28dc3289bb4468c08c6b6bf32e0efd3a19c4
   fit_config:
     degree: 5
     num_samples: 101
@@ -8848,9 +8839,9 @@ entries:
     speed_mps: 0.4
     lateral_speed_mps: 0.2
     step_height_m: 0.05
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.6
-  problem_key: a4c571b6564a5557
+  problem_key: 3ece086e30284289
   stem: gait_p0_60_vy_p0_20_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -8858,15 +8849,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.60 m/s, vy +0.10 m/s, h +0.05 m
   cost:
-    total: 4339.5504492167765
-    torque: 4192.945528883785
-    posture: 146.60492033299187
-  solve_time_s: 3.221067578997463
-  iterations: 12
+    total: 4327.917219953614
+    torque: 4177.113074298059
+    posture: 150.8041456555548
+  solve_time_s: 6.886144738004077
+  iterations: 17
   sha256:
-    gait_p0_60_vy_p0_20_h_p0_05.yaml: 5999d9cfefb63bddee73c8a653f7c4d6bb83573873c112b133607682c616cdd5
-    gait_p0_60_vy_p0_20_h_p0_05.npz: 7be2e9e0389c08a4bbe8d282cc267b5eafc232e1dcb551b0dea1daf81d2bd04e
-    gait_p0_60_vy_p0_20_h_p0_05_fit.npz: ed6b7430c689823f5bcc5cd4d3957358464b2018d94f40334f40080650b4d1ef
+    gait_p0_60_vy_p0_20_h_p0_05.yaml: 41acb193b297596b00d836e20e155f6aec1049cadf7f2d754ee65acf2dd67d57
+    gait_p0_60_vy_p0_20_h_p0_05.npz: 4e255ba28983919c01108c23c9623f5cb59bbf119e1e4a1a0e6952ef6c7c5f2f
+    gait_p0_60_vy_p0_20_h_p0_05_fit.npz: ea323875d320e641dc81de665dc833d08e2f75f93423777d27a65576ada32da2
   fit_config:
     degree: 5
     num_samples: 101
@@ -8874,9 +8865,9 @@ entries:
     speed_mps: 0.6
     lateral_speed_mps: 0.2
     step_height_m: 0.05
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.8
-  problem_key: c4c73bf7c7e6638b
+  problem_key: f149c288d287cc58
   stem: gait_p0_80_vy_p0_20_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -8884,15 +8875,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.80 m/s, vy +0.10 m/s, h +0.05 m
   cost:
-    total: 4479.681841431275
-    torque: 4325.473980526178
-    posture: 154.2078609050956
-  solve_time_s: 9.23454635500093
-  iterations: 12
+    total: 4468.119711468533
+    torque: 4311.064511096015
+    posture: 157.05520037251836
+  solve_time_s: 3.5124912790051894
+  iterations: 14
   sha256:
-    gait_p0_80_vy_p0_20_h_p0_05.yaml: 475a2ec4e29748e67d65dd4ab33ad3dde86b6b4359cab81d6a86b20cdd723fdd
-    gait_p0_80_vy_p0_20_h_p0_05.npz: 5fbd4e3be92735e0ad03bd7e480f4b283732fe14e1ef07e71065729f089780ba
-    gait_p0_80_vy_p0_20_h_p0_05_fit.npz: 6f538793b3ccaf6d3101ce2c26403bade5250f97032ca6e01688ae89f35bd1e0
+    gait_p0_80_vy_p0_20_h_p0_05.yaml: 6adcc6fe34c62ef1a2a8f691a9a946c15079bcca66f8f090174cf9ef0b332244
+    gait_p0_80_vy_p0_20_h_p0_05.npz: 46f79615cdbc25f55b2eb17f1a659800dcefb4d6b872cff7836b158923392139
+    gait_p0_80_vy_p0_20_h_p0_05_fit.npz: abf02114fdf2b09c066aaf7eef6699038a99fa2104e5d53bea5ef386b5af5a75
   fit_config:
     degree: 5
     num_samples: 101
@@ -8900,9 +8891,9 @@ entries:
     speed_mps: 0.8
     lateral_speed_mps: 0.2
     step_height_m: 0.05
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 1.0
-  problem_key: 56f1c88c163321e0
+  problem_key: e9d22289d545ba20
   stem: gait_p1_00_vy_p0_20_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -8910,15 +8901,15 @@ entries:
     Hessian)
   initial_guess: warm from +1.00 m/s, vy +0.10 m/s, h +0.05 m
   cost:
-    total: 4661.241077309569
-    torque: 4501.333938353454
-    posture: 159.90713895611498
-  solve_time_s: 6.2441251869968255
-  iterations: 12
+    total: 4648.658129450312
+    torque: 4486.207472987799
+    posture: 162.45065646251373
+  solve_time_s: 4.705130027999985
+  iterations: 15
   sha256:
-    gait_p1_00_vy_p0_20_h_p0_05.yaml: 5b7fae81902044f4c298ad7b35e2658cd6110bc4965f81afec688d5d41669ee6
-    gait_p1_00_vy_p0_20_h_p0_05.npz: c3b67ab0890a8a8d4f71805cbb3a89612440387294386e552a7c08ebe74a9577
-    gait_p1_00_vy_p0_20_h_p0_05_fit.npz: 33243e15644b1e71f6888691d98fe6a1508999547cac04b01889b1e05a198b48
+    gait_p1_00_vy_p0_20_h_p0_05.yaml: 6a08c18c0981845e657608397ce041a889b54e46ffbdb0d89d6febf02a62f3a7
+    gait_p1_00_vy_p0_20_h_p0_05.npz: 43026cec9b0d6d1b1149934db8a494e875b7cdd89f05a2c58067e16c09132291
+    gait_p1_00_vy_p0_20_h_p0_05_fit.npz: 565c00a16fbcf22cbe09147ec27ab44ebf688f5caa929f926a9e99a201a63572
   fit_config:
     degree: 5
     num_samples: 101
@@ -8926,9 +8917,9 @@ entries:
     speed_mps: 1.0
     lateral_speed_mps: 0.2
     step_height_m: 0.05
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: -1.0
-  problem_key: 5f5a83b1fbaf223b
+  problem_key: 61feed62e34ab25d
   stem: gait_m1_00_vy_p0_20_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -8936,15 +8927,15 @@ entries:
     Hessian)
   initial_guess: warm from -1.00 m/s, vy +0.10 m/s, h +0.10 m
   cost:
-    total: 4940.706993891298
-    torque: 4792.3974016191205
-    posture: 148.30959227217826
-  solve_time_s: 13.633553225001378
-  iterations: 17
+    total: 4924.76549507627
+    torque: 4775.679643312021
+    posture: 149.08585176424904
+  solve_time_s: 6.625124584999867
+  iterations: 13
   sha256:
-    gait_m1_00_vy_p0_20_h_p0_10.yaml: 839a7e9851fc80ef82f5ce0b5827e33d107e23f9a9f2965b04e2be063dbafb6a
-    gait_m1_00_vy_p0_20_h_p0_10.npz: a36320317a41a45b05731e19757cba7031011db6fc4e04f064bbf6503df26a28
-    gait_m1_00_vy_p0_20_h_p0_10_fit.npz: 949dc6b815d9d69965c91353e0cf80af8130e395325b25b9d1455853552368ae
+    gait_m1_00_vy_p0_20_h_p0_10.yaml: 6abc08745c0a49c404ab971bb40677f9018d5aded6ae43386c0775a2c4edd1f6
+    gait_m1_00_vy_p0_20_h_p0_10.npz: 4f8cc107c6a7abdc57fbc782475b8425bdd41d06142b10d3067153f19151f7e0
+    gait_m1_00_vy_p0_20_h_p0_10_fit.npz: 18f559002e0f1cadf54b8abc4ce819fb653e1e28b4ffcdf1e4d9050534e3c872
   fit_config:
     degree: 5
     num_samples: 101
@@ -8952,9 +8943,9 @@ entries:
     speed_mps: -1.0
     lateral_speed_mps: 0.2
     step_height_m: 0.1
-  worker: vm:29669
+  worker: vm:32426
 - speed_mps: -0.8
-  problem_key: 5c2638056eec8fc4
+  problem_key: d4932ceb0f17f941
   stem: gait_m0_80_vy_p0_20_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -8962,15 +8953,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.80 m/s, vy +0.10 m/s, h +0.10 m
   cost:
-    total: 4788.637752831388
-    torque: 4640.557025450742
-    posture: 148.08072738064638
-  solve_time_s: 26.007324547994358
-  iterations: 45
+    total: 4775.125760373771
+    torque: 4626.430596434055
+    posture: 148.6951639397164
+  solve_time_s: 6.634716886001115
+  iterations: 14
   sha256:
-    gait_m0_80_vy_p0_20_h_p0_10.yaml: 6098857a9998724b2712ab336fbbb1cae3d297a22c680cab9b56668adf80ff61
-    gait_m0_80_vy_p0_20_h_p0_10.npz: 5470a1e04dba03a35f09705d8b182dd4e1e2e54336d10baffa13b810f3de4a69
-    gait_m0_80_vy_p0_20_h_p0_10_fit.npz: da596e3543e3e7a2a1617b8f36802bd1ceb5ff8716594045f542393993a07ce4
+    gait_m0_80_vy_p0_20_h_p0_10.yaml: 565de1d61bb1b39fd0d12ce889d6393036937a556f768f7d387a9db933d16485
+    gait_m0_80_vy_p0_20_h_p0_10.npz: 864fa44e57231bb4e1686224a47c4f04029dc01277a3735007921a4ef2aa1f17
+    gait_m0_80_vy_p0_20_h_p0_10_fit.npz: 3911b0bc69f5b998e8986613178e679d2594a26c6a61e05d466e206902befd12
   fit_config:
     degree: 5
     num_samples: 101
@@ -8978,26 +8969,25 @@ entries:
     speed_mps: -0.8
     lateral_speed_mps: 0.2
     step_height_m: 0.1
-  worker: vm:29669
+  worker: vm:32426
 - speed_mps: -0.6
-  problem_key: 819c4873df44fc0b
+  problem_key: 0d8e7bc5ee2091a9
   stem: gait_m0_60_vy_p0_20_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
     the convergence tolerances (can be specified by options). (IPOPT status 0, exact
     Hessian)
-  initial_guess: the other step of -0.60 m/s, vy -0.20 m/s, h +0.10 m (was warm from
-    -0.60 m/s, vy +0.10 m/s, h +0.10 m)
+  initial_guess: warm from -0.60 m/s, vy +0.10 m/s, h +0.10 m
   cost:
-    total: 4682.485004467768
-    torque: 4538.664236216835
-    posture: 143.8207682509334
-  solve_time_s: 3.522247804001381
-  iterations: 1
+    total: 4668.952086674308
+    torque: 4522.659110658373
+    posture: 146.29297601593493
+  solve_time_s: 8.69007566000073
+  iterations: 15
   sha256:
-    gait_m0_60_vy_p0_20_h_p0_10.yaml: 7338fee6c7f319cb20ed9c35ac351d7ced256bf33399c36f21c70a91220104e5
-    gait_m0_60_vy_p0_20_h_p0_10.npz: 91ac50f631497e5bd4525ee07b5a7fe0e77449a8a39dd451cebc91c2c8091ef5
-    gait_m0_60_vy_p0_20_h_p0_10_fit.npz: b6213a08928271733fa66f89d9e3cf3d907ac1011fe552ede3b217865d576166
+    gait_m0_60_vy_p0_20_h_p0_10.yaml: 9b9415457eda2fd9984ab6965534095157f9cee622ff748fa81d9fdc4f7783ae
+    gait_m0_60_vy_p0_20_h_p0_10.npz: 16eab42b1fcea74bc70a8537a6813303f6aa3318ec2c020b424e58e8d244bd76
+    gait_m0_60_vy_p0_20_h_p0_10_fit.npz: 1ff8f5e872a11674bc1509ac34fa607c3512d45993e1406532046cbfcd5c40b4
   fit_config:
     degree: 5
     num_samples: 101
@@ -9005,9 +8995,9 @@ entries:
     speed_mps: -0.6
     lateral_speed_mps: 0.2
     step_height_m: 0.1
-  worker: vm:9489
+  worker: vm:32426
 - speed_mps: -0.4
-  problem_key: 6bdcec3822d08057
+  problem_key: 38001fd864c52b00
   stem: gait_m0_40_vy_p0_20_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -9015,15 +9005,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.40 m/s, vy +0.10 m/s, h +0.10 m
   cost:
-    total: 4640.128739087047
-    torque: 4537.50557579361
-    posture: 102.623163293436
-  solve_time_s: 30.12170631099434
-  iterations: 36
+    total: 4624.301860283962
+    torque: 4520.820859137153
+    posture: 103.48100114680942
+  solve_time_s: 6.598661552001431
+  iterations: 15
   sha256:
-    gait_m0_40_vy_p0_20_h_p0_10.yaml: 0593afdf10f3f5afac6ebd6602b1ad918328a2102dd789a00b191d90713e1900
-    gait_m0_40_vy_p0_20_h_p0_10.npz: b7c638b2c2fa63f670feec47c401daad3564b45c9a5846a4feb457358888d31a
-    gait_m0_40_vy_p0_20_h_p0_10_fit.npz: 0d2ef2e61c5b4d57ee1090741f3784ff39ccbeed58bae67cabc4913c50338efe
+    gait_m0_40_vy_p0_20_h_p0_10.yaml: b717e15dd4a4251bcc03fec20233e60c7bb068c5aef67676058b93acc6c81722
+    gait_m0_40_vy_p0_20_h_p0_10.npz: 77bd0c5f7316de95e9b5468056abd22598fce34d9e28ce052ecf776126e250bd
+    gait_m0_40_vy_p0_20_h_p0_10_fit.npz: 86c4081be131ef443c9219a2a3c19f1025dca8229ebf5c42a32e922a4ccfdd30
   fit_config:
     degree: 5
     num_samples: 101
@@ -9031,9 +9021,9 @@ entries:
     speed_mps: -0.4
     lateral_speed_mps: 0.2
     step_height_m: 0.1
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: -0.2
-  problem_key: 5ad2c0501a8c6a83
+  problem_key: 00f8f96e900a0f53
   stem: gait_m0_20_vy_p0_20_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -9041,15 +9031,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.20 m/s, vy +0.10 m/s, h +0.10 m
   cost:
-    total: 4686.823544115881
-    torque: 4602.130726117473
-    posture: 84.69281799840772
-  solve_time_s: 4.719436826002493
-  iterations: 9
+    total: 4674.01892944397
+    torque: 4588.951814697517
+    posture: 85.06711474645343
+  solve_time_s: 5.200712448997365
+  iterations: 10
   sha256:
-    gait_m0_20_vy_p0_20_h_p0_10.yaml: f2ea79c8e88781ba729bded6e5e27fab71d98fc38a3815292eb64e9c42bb9e8e
-    gait_m0_20_vy_p0_20_h_p0_10.npz: d4a59bd6835555f217591adcb3d813c9e802549a8f9d21c82e4b0140c2af889f
-    gait_m0_20_vy_p0_20_h_p0_10_fit.npz: 6a43b4061e4fe7cda8dd039e5178ba415ae5db2ab5b3213eabe3939de6b92302
+    gait_m0_20_vy_p0_20_h_p0_10.yaml: 0240207df549cf1e5a277f0921ec55df84e3ea85e7e304fedd12e4b350c83dbb
+    gait_m0_20_vy_p0_20_h_p0_10.npz: c973ff9b554db6ebccd6ab97f13e7a908ea280f493908f9dbd8eadd3c6995260
+    gait_m0_20_vy_p0_20_h_p0_10_fit.npz: 81b8509d35fca4d3e40439d6a0db666cf0207b177c83d564738c0c027a99743b
   fit_config:
     degree: 5
     num_samples: 101
@@ -9057,9 +9047,9 @@ entries:
     speed_mps: -0.2
     lateral_speed_mps: 0.2
     step_height_m: 0.1
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.0
-  problem_key: a0f58ff328626ea5
+  problem_key: a574becd41232640
   stem: gait_p0_00_vy_p0_20_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -9067,15 +9057,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.00 m/s, vy +0.10 m/s, h +0.10 m
   cost:
-    total: 4717.622816511582
-    torque: 4632.238058372395
-    posture: 85.38475813918633
-  solve_time_s: 2.6169258849986363
-  iterations: 9
+    total: 4704.415259469217
+    torque: 4618.769868192295
+    posture: 85.64539127692241
+  solve_time_s: 3.6947060960010276
+  iterations: 10
   sha256:
-    gait_p0_00_vy_p0_20_h_p0_10.yaml: 61f60090e6b1104358aaac925d258b6f885dfc75210dcd6664779c9bd1c6ea82
-    gait_p0_00_vy_p0_20_h_p0_10.npz: 704f42e5f39d9f205cff92aac47bdc70310a5fdbf578080d97fa0c745552ad51
-    gait_p0_00_vy_p0_20_h_p0_10_fit.npz: 95d395ba35e5276fb91463f2c6b13b08607a263e3e51e358d128ea1fe82f34a0
+    gait_p0_00_vy_p0_20_h_p0_10.yaml: c75ab8e1e020c2ce2cb565655b5645aa052f792d14dcaddf4da7f94a24db3363
+    gait_p0_00_vy_p0_20_h_p0_10.npz: 2f5bcc592d93c30259bab287fb4c8da3f385a283238da640994127213264dec6
+    gait_p0_00_vy_p0_20_h_p0_10_fit.npz: a680313215242a29b48a3e2196ab26014baf5bdbb8b08654f68666e1dd90fcb4
   fit_config:
     degree: 5
     num_samples: 101
@@ -9083,9 +9073,9 @@ entries:
     speed_mps: 0.0
     lateral_speed_mps: 0.2
     step_height_m: 0.1
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.2
-  problem_key: 1b0e79bbda930bb8
+  problem_key: de878469a7ca5fb9
   stem: gait_p0_20_vy_p0_20_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -9093,15 +9083,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.20 m/s, vy +0.10 m/s, h +0.10 m
   cost:
-    total: 4718.190540699911
-    torque: 4632.051700450529
-    posture: 86.1388402493826
-  solve_time_s: 5.302360925001267
-  iterations: 7
+    total: 4704.260441368269
+    torque: 4617.54907410007
+    posture: 86.71136726819955
+  solve_time_s: 2.379835642001126
+  iterations: 10
   sha256:
-    gait_p0_20_vy_p0_20_h_p0_10.yaml: c9ec71f0664784d8de9934fb6afbda3d8b0740d91f2c376877bd041f0fd5ac61
-    gait_p0_20_vy_p0_20_h_p0_10.npz: 4844ced4e153518c92991fddf85d1787c87cd3fe1f218c6429a1395da1c256c1
-    gait_p0_20_vy_p0_20_h_p0_10_fit.npz: 3acb4ea9f36ca4ae49cc0f2bec2a55ef1612ac57982c023feb6a13891e47ea03
+    gait_p0_20_vy_p0_20_h_p0_10.yaml: 56531585ebec5567a5a15e09247b5aa58f37d8e16c0b06fb9c1a2e97dc6332d4
+    gait_p0_20_vy_p0_20_h_p0_10.npz: 30e6c1ebd04fc9df223651c01c41dc282a70a7094ba66a65cf5b186a2ece8903
+    gait_p0_20_vy_p0_20_h_p0_10_fit.npz: 14d0e6d185bd373200bf5c26de89147f8982bdd6e779cc5df83ebaf6148df0b1
   fit_config:
     degree: 5
     num_samples: 101
@@ -9109,9 +9099,9 @@ entries:
     speed_mps: 0.2
     lateral_speed_mps: 0.2
     step_height_m: 0.1
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.4
-  problem_key: a92e3e7d8403b517
+  problem_key: 4c119a6417df4e13
   stem: gait_p0_40_vy_p0_20_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -9119,15 +9109,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.40 m/s, vy +0.10 m/s, h +0.10 m
   cost:
-    total: 4698.857817240307
-    torque: 4593.126935986218
-    posture: 105.7308812540879
-  solve_time_s: 10.25230728599854
-  iterations: 11
+    total: 4683.448265748171
+    torque: 4575.548068257573
+    posture: 107.90019749059762
+  solve_time_s: 4.059289217999321
+  iterations: 16
   sha256:
-    gait_p0_40_vy_p0_20_h_p0_10.yaml: 096d66fbe7a832b3976f1997eba6993c7495823490ff75e00d9feee2209b2226
-    gait_p0_40_vy_p0_20_h_p0_10.npz: 1886f4f27073a05c08729bb347b0d3259a1bd2700c75da2233f16582f805e722
-    gait_p0_40_vy_p0_20_h_p0_10_fit.npz: b9c96f8f781d960a9882d96318ec49cf3ce42e96956f8db660fbee49dcdb7c23
+    gait_p0_40_vy_p0_20_h_p0_10.yaml: 359e0f898b4c765a57b38c392ca89ac5d5a9b89ab3e86bce83bfa2a4c3ea3f31
+    gait_p0_40_vy_p0_20_h_p0_10.npz: 871c37fb9859be0ae83775554057eb66e02ef7f3f4b200dd5d42bdd236aff2cd
+    gait_p0_40_vy_p0_20_h_p0_10_fit.npz: 788465f97c4034629681f4b5b851e4c456e13ce87b1c1365fa154504c2ab5fbb
   fit_config:
     degree: 5
     num_samples: 101
@@ -9135,9 +9125,9 @@ entries:
     speed_mps: 0.4
     lateral_speed_mps: 0.2
     step_height_m: 0.1
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.6
-  problem_key: cd376604aed4be15
+  problem_key: ff41f95e3ddff4fd
   stem: gait_p0_60_vy_p0_20_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -9145,15 +9135,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.60 m/s, vy +0.10 m/s, h +0.10 m
   cost:
-    total: 4773.962261548675
-    torque: 4624.439407823752
-    posture: 149.52285372492335
-  solve_time_s: 7.8994212269972195
-  iterations: 10
+    total: 4758.123935690816
+    torque: 4603.22461359469
+    posture: 154.89932209612675
+  solve_time_s: 5.3967405630028225
+  iterations: 20
   sha256:
-    gait_p0_60_vy_p0_20_h_p0_10.yaml: 60712c1cb3bb313f2286065a927c87480128574f576c792cdff17fe3dd1e9527
-    gait_p0_60_vy_p0_20_h_p0_10.npz: 4677993ed7faf050d3720ceb15d16a4987dece64e6e557c0eb16b3e635d24346
-    gait_p0_60_vy_p0_20_h_p0_10_fit.npz: ba30b36fe2caa0a024e94138cc5c9a5306acf7b3b65dd1ae98f046ac84093a1e
+    gait_p0_60_vy_p0_20_h_p0_10.yaml: 95b9f0728d3510c6ce410d30a0dde3dec39393597d9fc8191b5a4aaa0caf6012
+    gait_p0_60_vy_p0_20_h_p0_10.npz: 6c828c1fa44159e58b33faad5c73fabbab82539d0ce04f2c01cecf703da4e89f
+    gait_p0_60_vy_p0_20_h_p0_10_fit.npz: b2dd981581190e95d6651d496ab38f30e6472999850aa1046d5137ddc1be240b
   fit_config:
     degree: 5
     num_samples: 101
@@ -9161,9 +9151,9 @@ entries:
     speed_mps: 0.6
     lateral_speed_mps: 0.2
     step_height_m: 0.1
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.8
-  problem_key: 4d4227cefba8806c
+  problem_key: 2809beec3762f167
   stem: gait_p0_80_vy_p0_20_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -9171,15 +9161,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.80 m/s, vy +0.10 m/s, h +0.10 m
   cost:
-    total: 4912.156339680883
-    torque: 4751.676121977169
-    posture: 160.48021770371395
-  solve_time_s: 10.335085149003135
-  iterations: 13
+    total: 4896.032396006645
+    torque: 4731.600912056728
+    posture: 164.43148394991675
+  solve_time_s: 8.430858859996079
+  iterations: 31
   sha256:
-    gait_p0_80_vy_p0_20_h_p0_10.yaml: b2cb3b47bf8315f0e3dce9b7243da950a435209829ee573975bfea5d35a850f3
-    gait_p0_80_vy_p0_20_h_p0_10.npz: 2ee70f9cf9ba9ce97f6e2c0f7d6a215865ed1802afb161c572cc6986fb3db1d1
-    gait_p0_80_vy_p0_20_h_p0_10_fit.npz: fc429580ba61e0f71f8dcbff6762fc1361e1e3a2aab3ff94bc2d48cd1e010c11
+    gait_p0_80_vy_p0_20_h_p0_10.yaml: fddcaf76e6bc0007b0af350025a7682f65071f4955d13ab843e93f822e288217
+    gait_p0_80_vy_p0_20_h_p0_10.npz: 541ce6a048f293b6452ecfe3f6d761aebca165de13c1ab1810dadfe9b5500d54
+    gait_p0_80_vy_p0_20_h_p0_10_fit.npz: 8d01523b47af99bbd575f7981482acbfa066b8cbc29a8023e4ba0d867a94b0d1
   fit_config:
     degree: 5
     num_samples: 101
@@ -9187,9 +9177,9 @@ entries:
     speed_mps: 0.8
     lateral_speed_mps: 0.2
     step_height_m: 0.1
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 1.0
-  problem_key: 349885b51b53ba03
+  problem_key: 7824b6dfb17bbfb3
   stem: gait_p1_00_vy_p0_20_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -9197,15 +9187,15 @@ entries:
     Hessian)
   initial_guess: warm from +1.00 m/s, vy +0.10 m/s, h +0.10 m
   cost:
-    total: 5091.57919837133
-    torque: 4923.638241203313
-    posture: 167.94095716801775
-  solve_time_s: 12.459401915002672
-  iterations: 13
+    total: 5074.086285852043
+    torque: 4903.427165781419
+    posture: 170.6591200706245
+  solve_time_s: 3.8568031110044103
+  iterations: 14
   sha256:
-    gait_p1_00_vy_p0_20_h_p0_10.yaml: 3fc590614134fb401f196c240cdf1a6639761d56e888554c1c9f1a49f0d5414d
-    gait_p1_00_vy_p0_20_h_p0_10.npz: 247b555fbbc0a95d73ff04cd741238be9386439f7c21f459a4c854a46252139c
-    gait_p1_00_vy_p0_20_h_p0_10_fit.npz: 971cadb2eef8d0a3d267d88555dc213b8e8901e5b179c7564bdabc54088d3aee
+    gait_p1_00_vy_p0_20_h_p0_10.yaml: 78260eef307c22e7b9d54333901116e9aa0f30ec6752c64a770ed9cdd31d4df9
+    gait_p1_00_vy_p0_20_h_p0_10.npz: a59e2c5e9333f1e8baa76f3e51095f4c0b6255a97368ae7d0084753b87aef3d1
+    gait_p1_00_vy_p0_20_h_p0_10_fit.npz: 9ce4545eb566e9f0642ef9229f294f42be4cbab2cca241278659c9793e03d975
   fit_config:
     degree: 5
     num_samples: 101
@@ -9213,9 +9203,9 @@ entries:
     speed_mps: 1.0
     lateral_speed_mps: 0.2
     step_height_m: 0.1
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: -1.0
-  problem_key: 2806579ad94a96dc
+  problem_key: 39c3530eae06ef2a
   stem: gait_m1_00_vy_p0_30_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -9223,15 +9213,15 @@ entries:
     Hessian)
   initial_guess: warm from -1.00 m/s, vy +0.20 m/s, h -0.10 m
   cost:
-    total: 4620.485858868056
-    torque: 4432.623243524195
-    posture: 187.86261534386156
-  solve_time_s: 9.790142081998056
-  iterations: 18
+    total: 4612.376168296441
+    torque: 4423.277708784593
+    posture: 189.09845951184823
+  solve_time_s: 4.221876422001515
+  iterations: 15
   sha256:
-    gait_m1_00_vy_p0_30_h_m0_10.yaml: e96f3165ec8645a0a90b6b888d0288c8605fdb15906fca3683d4c937a92e8f9d
-    gait_m1_00_vy_p0_30_h_m0_10.npz: 46b7179a2b193cdf502b587a2ed192940c06608a673bafc97d1707cd597c2c02
-    gait_m1_00_vy_p0_30_h_m0_10_fit.npz: 9e975f3c4b7af3d1a79347d98faef2cc69c0f765201a0c4dc12624953a400ec0
+    gait_m1_00_vy_p0_30_h_m0_10.yaml: fe6b83e024988490a2cfeeef337d15bcf2e7dd608e29b7597177491d498525a5
+    gait_m1_00_vy_p0_30_h_m0_10.npz: f0b1211db5f4fd7c52e3e48d4f7f395d047b12ddc95c1361f37d13c1377484cb
+    gait_m1_00_vy_p0_30_h_m0_10_fit.npz: ec1d8a5a1e06b427a627d39170b4f8701f31429053ef73e1a9bf2102c6fc4fdd
   fit_config:
     degree: 5
     num_samples: 101
@@ -9239,9 +9229,9 @@ entries:
     speed_mps: -1.0
     lateral_speed_mps: 0.3
     step_height_m: -0.1
-  worker: vm:29669
+  worker: vm:32426
 - speed_mps: -0.8
-  problem_key: 8e27e283544377a5
+  problem_key: c080beee4b8f26d9
   stem: gait_m0_80_vy_p0_30_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -9249,15 +9239,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.80 m/s, vy +0.20 m/s, h -0.10 m
   cost:
-    total: 4483.531795413984
-    torque: 4300.029623673323
-    posture: 183.50217174066114
-  solve_time_s: 22.91120667799987
-  iterations: 39
+    total: 4477.448111200873
+    torque: 4292.923529153544
+    posture: 184.52458204732915
+  solve_time_s: 14.090324924000015
+  iterations: 22
   sha256:
-    gait_m0_80_vy_p0_30_h_m0_10.yaml: 026c71168ec70882252f6a0bbd8a3a9e2756f38086c234c0446581daff59c6dc
-    gait_m0_80_vy_p0_30_h_m0_10.npz: 034767f0bd3686955be4c3b3136c1ca3475e7804709738f5bce410fb2ac6c104
-    gait_m0_80_vy_p0_30_h_m0_10_fit.npz: 8e7f6b7a6fb5b6e174b16245b0b0f4fbac078a3f3bcfbbe3e204aab29b1ad635
+    gait_m0_80_vy_p0_30_h_m0_10.yaml: 4ea01b5d7910059cdd9a100d0c4534a29aa91223b08f05f01db16788a1e5f381
+    gait_m0_80_vy_p0_30_h_m0_10.npz: 3774997bbf191705bb4da3347962412ed7fa2e4ad75d0339484127419dd1d061
+    gait_m0_80_vy_p0_30_h_m0_10_fit.npz: 5a54d6791ab3a61b7203b5a853e2072c29d52c3a60f186cd5e7bc4a003749438
   fit_config:
     degree: 5
     num_samples: 101
@@ -9265,9 +9255,9 @@ entries:
     speed_mps: -0.8
     lateral_speed_mps: 0.3
     step_height_m: -0.1
-  worker: vm:29669
+  worker: vm:32426
 - speed_mps: -0.6
-  problem_key: f77aedb3fa6d71e4
+  problem_key: 7be78c9246c3e17e
   stem: gait_m0_60_vy_p0_30_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -9275,15 +9265,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.60 m/s, vy +0.20 m/s, h -0.10 m
   cost:
-    total: 4400.608392958028
-    torque: 4228.787978210583
-    posture: 171.82041474744508
-  solve_time_s: 10.821619977999944
-  iterations: 26
+    total: 4393.686034183588
+    torque: 4218.122336373961
+    posture: 175.5636978096266
+  solve_time_s: 3.942103578003298
+  iterations: 16
   sha256:
-    gait_m0_60_vy_p0_30_h_m0_10.yaml: f38b7d444cda07c1b735741b9d350749e3a91c6dd5402581ff6891a30e00951e
-    gait_m0_60_vy_p0_30_h_m0_10.npz: aea17fac639ea7e09a7c8ae93b3bea6401dfc58a81f8ce30500d9b9112108808
-    gait_m0_60_vy_p0_30_h_m0_10_fit.npz: 29e57db0c681d144b3222eb8e8c412e0a6fc0cee6452c11f11637e50e9b3f5a4
+    gait_m0_60_vy_p0_30_h_m0_10.yaml: 91ab9a610b5b489d454179156529cc016e82915097c85632e24930d170f79566
+    gait_m0_60_vy_p0_30_h_m0_10.npz: 875a924376fe78e5a858230faeb6aa34dba2ab0b050e024398670aa22a88afee
+    gait_m0_60_vy_p0_30_h_m0_10_fit.npz: d5ebbe089599742b208357982ea24b8d7e08de38e344536e5313d4bd66693920
   fit_config:
     degree: 5
     num_samples: 101
@@ -9291,26 +9281,25 @@ entries:
     speed_mps: -0.6
     lateral_speed_mps: 0.3
     step_height_m: -0.1
-  worker: vm:29669
+  worker: vm:32426
 - speed_mps: -0.5
-  problem_key: 5413a240c9c3325c
+  problem_key: 5e6fb29d2228a294
   stem: gait_m0_50_vy_p0_30_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
     the convergence tolerances (can be specified by options). (IPOPT status 0, exact
     Hessian)
-  initial_guess: the other step of -0.50 m/s, vy -0.30 m/s, h -0.10 m (was warm from
-    -0.50 m/s, vy -0.30 m/s, h -0.10 m)
+  initial_guess: warm from -0.50 m/s, vy -0.30 m/s, h -0.10 m
   cost:
-    total: 4382.562445084799
-    torque: 4226.043978291515
-    posture: 156.51846679328497
-  solve_time_s: 3.7194719160033856
-  iterations: 12
+    total: 4371.018306436854
+    torque: 4206.834665689686
+    posture: 164.18364074716894
+  solve_time_s: 7.0039500200000475
+  iterations: 29
   sha256:
-    gait_m0_50_vy_p0_30_h_m0_10.yaml: 13d61384fa10b22ace613494a36fc13d1f98fa1f8171ae1636bc60d9aa79ef0f
-    gait_m0_50_vy_p0_30_h_m0_10.npz: 5ec2a0fbb23fde38e6a6e96aaa5cded9781abe51a55f8f653ca80086d2fd6861
-    gait_m0_50_vy_p0_30_h_m0_10_fit.npz: 0b0b67ca473ebc038a5fbaeeb727c2242baff3bafaa3be59ffa79a8a4d196e09
+    gait_m0_50_vy_p0_30_h_m0_10.yaml: c3c83c0eed60717827eeff9502526378a4f12b404d31e017bfdc67a226e45dc8
+    gait_m0_50_vy_p0_30_h_m0_10.npz: 347a55d687abf9774de46849bab8f3a74d1ff7e304cb021e81ba1cfd1a7d2f1f
+    gait_m0_50_vy_p0_30_h_m0_10_fit.npz: 1e0845fe867b65a59f3c444b90563f266e5de366005c99e7c104e38cd1df1f62
   fit_config:
     degree: 5
     num_samples: 101
@@ -9318,9 +9307,9 @@ entries:
     speed_mps: -0.5
     lateral_speed_mps: 0.3
     step_height_m: -0.1
-  worker: vm:9949
+  worker: vm:1306
 - speed_mps: -0.4
-  problem_key: 478c6540c6dd03ef
+  problem_key: c2435f6421ea5e79
   stem: gait_m0_40_vy_p0_30_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -9328,15 +9317,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.40 m/s, vy +0.20 m/s, h -0.10 m
   cost:
-    total: 4429.50786346775
-    torque: 4316.9162641997955
-    posture: 112.59159926795527
-  solve_time_s: 6.929957938998996
-  iterations: 16
+    total: 4422.936247771401
+    torque: 4309.903254123907
+    posture: 113.03299364749381
+  solve_time_s: 15.674627185995632
+  iterations: 22
   sha256:
-    gait_m0_40_vy_p0_30_h_m0_10.yaml: 48cb3903ec04be644d5f8d27d8d12daef49c82713d8369c4d1b2e68d75591619
-    gait_m0_40_vy_p0_30_h_m0_10.npz: b0eb8abb14cbd0ec3c57d9eefa8b69b9d4452671c079f3e82a076a618ed97dd6
-    gait_m0_40_vy_p0_30_h_m0_10_fit.npz: f037225bbe38ce28040d1d748289d5a4945e5164d6f48376207bb6c8a69d6ac6
+    gait_m0_40_vy_p0_30_h_m0_10.yaml: e36468b3af07732f4e2292c67ef9e859c72a8cee1fba8773b7063cd6b4ad3bf9
+    gait_m0_40_vy_p0_30_h_m0_10.npz: 7f455e8400c1e7a5d73152d85db97d3683bc778e0aee503f7a454eb7d7d0fda2
+    gait_m0_40_vy_p0_30_h_m0_10_fit.npz: 7242a3d27c429262e3c95e28b63d9ee07992d417b008a63065268f64d894c73c
   fit_config:
     degree: 5
     num_samples: 101
@@ -9344,9 +9333,9 @@ entries:
     speed_mps: -0.4
     lateral_speed_mps: 0.3
     step_height_m: -0.1
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: -0.2
-  problem_key: 9ebeb325cbba4a04
+  problem_key: 04a9d99fcf0e37c4
   stem: gait_m0_20_vy_p0_30_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -9354,15 +9343,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.20 m/s, vy +0.20 m/s, h -0.10 m
   cost:
-    total: 4538.965524136591
-    torque: 4423.744669929012
-    posture: 115.22085420757885
-  solve_time_s: 7.009992736995628
-  iterations: 9
+    total: 4533.0997046215525
+    torque: 4418.082444922822
+    posture: 115.01725969873016
+  solve_time_s: 4.503103873998043
+  iterations: 10
   sha256:
-    gait_m0_20_vy_p0_30_h_m0_10.yaml: d25d9e6e0a8515ba5e63cefba1650d0c672c0b40655e7ab938a7881f0a91f9cc
-    gait_m0_20_vy_p0_30_h_m0_10.npz: 0745011209d4fc79c2d5e1d6aa9a54767352e6a568e4eb52fe2903f107b69526
-    gait_m0_20_vy_p0_30_h_m0_10_fit.npz: 01166f4d9abda783ab98a1a7a6ae2695ce1a267a5aeaa1bd3fe5b6e864848466
+    gait_m0_20_vy_p0_30_h_m0_10.yaml: ab4b593e4df63e9f5045c85f69c319dc68c7c0d1d9f8c442d5845c094bd8c4af
+    gait_m0_20_vy_p0_30_h_m0_10.npz: a1c80f49cbf655e597092bb5331f3affce27a8b529bdda24d509f9777ed0075f
+    gait_m0_20_vy_p0_30_h_m0_10_fit.npz: aac58eeb059c8f410fb9912b7fa671a5be278adf37b1c95aa255febfcd9994b2
   fit_config:
     degree: 5
     num_samples: 101
@@ -9370,9 +9359,9 @@ entries:
     speed_mps: -0.2
     lateral_speed_mps: 0.3
     step_height_m: -0.1
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.0
-  problem_key: 596738b2d2c4f889
+  problem_key: fccc9797d572923a
   stem: gait_p0_00_vy_p0_30_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -9380,15 +9369,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.00 m/s, vy +0.20 m/s, h -0.10 m
   cost:
-    total: 4594.2387515388
-    torque: 4472.837640267973
-    posture: 121.40111127082645
-  solve_time_s: 10.284138797993364
-  iterations: 11
+    total: 4587.787080013924
+    torque: 4466.679623389537
+    posture: 121.10745662438742
+  solve_time_s: 4.80906812199828
+  iterations: 10
   sha256:
-    gait_p0_00_vy_p0_30_h_m0_10.yaml: 5bb1c706d4417c1821e667b6db0f663bdcfe96cf64eb91f6e93b42775ac467ec
-    gait_p0_00_vy_p0_30_h_m0_10.npz: 29d5f570abdb4e3e28d9f33d9ef9b641e53c76feff0eeec7f258f4ad3d637fc3
-    gait_p0_00_vy_p0_30_h_m0_10_fit.npz: db2bea4de679c9b7ce4cf32deff91c694cedfd47f5fa28a326c45510994a6b33
+    gait_p0_00_vy_p0_30_h_m0_10.yaml: 8eb3feec643a0b8d73c7d67810af23faee4cf0c2b4236be5005be787188b0f0d
+    gait_p0_00_vy_p0_30_h_m0_10.npz: e2539b2b039ceacbc90a0e10032c5f544cade130914aa13ac8ff9fc8101ceea9
+    gait_p0_00_vy_p0_30_h_m0_10_fit.npz: df6c4f57c5f56670755555c618fef0fd08edec6f31ef42512618d45fa6ecfc88
   fit_config:
     degree: 5
     num_samples: 101
@@ -9396,9 +9385,9 @@ entries:
     speed_mps: 0.0
     lateral_speed_mps: 0.3
     step_height_m: -0.1
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.2
-  problem_key: c6ffac9d143f2c7a
+  problem_key: 1de27e5325b57570
   stem: gait_p0_20_vy_p0_30_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -9406,15 +9395,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.20 m/s, vy +0.20 m/s, h -0.10 m
   cost:
-    total: 4594.290296960705
-    torque: 4478.987257551498
-    posture: 115.30303940920673
-  solve_time_s: 7.513690220999706
-  iterations: 14
+    total: 4587.068119912007
+    torque: 4471.78033141179
+    posture: 115.28778850021683
+  solve_time_s: 2.4563019099950907
+  iterations: 10
   sha256:
-    gait_p0_20_vy_p0_30_h_m0_10.yaml: d2caeb729a257b8080946dd50ff0f58ec8ab0f2b382ed8c607f8a438cdee7863
-    gait_p0_20_vy_p0_30_h_m0_10.npz: 576a44a0059c8b3a2a625528616c2716bd5fb31c6ee6a08bd1d5e849a510b26a
-    gait_p0_20_vy_p0_30_h_m0_10_fit.npz: 660465ff1fba63df229ef91da1c010e64b87f45b56f35382f4c7efe93688798e
+    gait_p0_20_vy_p0_30_h_m0_10.yaml: a1b7480141003d0ee933a3b70ed56d6f4829a38fb2fdd2325740e98f85e31c5b
+    gait_p0_20_vy_p0_30_h_m0_10.npz: c48aefcbe51c7393ea02b422c12e8a7f7764c22cedc9baf726c18d05c630df1d
+    gait_p0_20_vy_p0_30_h_m0_10_fit.npz: 86ffc3b616755482e2cc86480a75c426b57b0585bdd504e5c2e2661e6c45f1fd
   fit_config:
     degree: 5
     num_samples: 101
@@ -9422,9 +9411,9 @@ entries:
     speed_mps: 0.2
     lateral_speed_mps: 0.3
     step_height_m: -0.1
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.4
-  problem_key: 6e74f8f034a739cf
+  problem_key: 2041c813a626d47a
   stem: gait_p0_40_vy_p0_30_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -9432,15 +9421,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.40 m/s, vy +0.20 m/s, h -0.10 m
   cost:
-    total: 4539.402296054412
-    torque: 4427.658775414146
-    posture: 111.74352064026644
-  solve_time_s: 15.084415448996879
-  iterations: 18
+    total: 4530.911297546874
+    torque: 4417.715999295197
+    posture: 113.19529825167649
+  solve_time_s: 5.52739684900007
+  iterations: 20
   sha256:
-    gait_p0_40_vy_p0_30_h_m0_10.yaml: cd09e1563a3da132365705bc0a14c7001bc9522e3ab6953ce8d7c68027321ee4
-    gait_p0_40_vy_p0_30_h_m0_10.npz: 6d7e17757f029d0f8ddf3354cc6e55507fef220d2fc5f9aa8a493406bf1ddb2b
-    gait_p0_40_vy_p0_30_h_m0_10_fit.npz: ca6ee38eeb1840753542681a0c5a9e2f22ac864c10337c4e7aea2415d63606d2
+    gait_p0_40_vy_p0_30_h_m0_10.yaml: 0814dded5db889da653a9ce005fc684b1864de2de460170f44f224333502b7b5
+    gait_p0_40_vy_p0_30_h_m0_10.npz: 195a6290530fae8dd3d4d162a15bd28895272b36d22a772283c3fc8dc4a706cf
+    gait_p0_40_vy_p0_30_h_m0_10_fit.npz: b65425354438b555abe72b7886f04e8427f0a020e9420202e22be234dd8a52d0
   fit_config:
     degree: 5
     num_samples: 101
@@ -9448,25 +9437,25 @@ entries:
     speed_mps: 0.4
     lateral_speed_mps: 0.3
     step_height_m: -0.1
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.5
-  problem_key: ec3e48f6c27cdb7a
+  problem_key: a65501f616fb7de4
   stem: gait_p0_50_vy_p0_30_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
     the convergence tolerances (can be specified by options). (IPOPT status 0, exact
     Hessian)
-  initial_guess: warm from +0.50 m/s, vy -0.30 m/s, h -0.10 m; pair re-solved
+  initial_guess: warm from +0.50 m/s, vy -0.30 m/s, h -0.10 m
   cost:
-    total: 4516.449301428353
-    torque: 4360.98610692522
-    posture: 155.46319450313194
-  solve_time_s: 3.148562596004922
-  iterations: 12
+    total: 4502.031237552119
+    torque: 4335.415884789139
+    posture: 166.61535276297934
+  solve_time_s: 6.171348415999091
+  iterations: 27
   sha256:
-    gait_p0_50_vy_p0_30_h_m0_10.yaml: f245a5171d6f7adcc33c0c0dd24db7b8dd03eaca7ebc931aab724584ff367287
-    gait_p0_50_vy_p0_30_h_m0_10.npz: e4d22dd2442ab7efc9afb6f1b5a60d2a73cb12e013313bc9a6b09876ffa116da
-    gait_p0_50_vy_p0_30_h_m0_10_fit.npz: 3a5947c8792988861300def4e3ff7870cefa1ab3dabdbe6a8419808c65935b10
+    gait_p0_50_vy_p0_30_h_m0_10.yaml: 892510b507c8c716fca024160d028efa59c44432d7c15c246c4467e622e5bc59
+    gait_p0_50_vy_p0_30_h_m0_10.npz: e4703d91a3ea27f8a1d36d7f033d4934f70f1983dddac208c56339fdc7695d0c
+    gait_p0_50_vy_p0_30_h_m0_10_fit.npz: bfed94de579707306195f9f99cf66060073ea730ee23ab03284d7df572dbd665
   fit_config:
     degree: 5
     num_samples: 101
@@ -9474,9 +9463,9 @@ entries:
     speed_mps: 0.5
     lateral_speed_mps: 0.3
     step_height_m: -0.1
-  worker: vm:9949
+  worker: vm:1306
 - speed_mps: 0.6
-  problem_key: bd29a2e2a026880c
+  problem_key: a8acc63b1c7d9483
   stem: gait_p0_60_vy_p0_30_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -9484,15 +9473,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.60 m/s, vy +0.20 m/s, h -0.10 m
   cost:
-    total: 4562.426726806067
-    torque: 4392.524251881893
-    posture: 169.90247492417382
-  solve_time_s: 10.7987799659968
-  iterations: 13
+    total: 4551.575615038519
+    torque: 4376.490023913553
+    posture: 175.08559112496647
+  solve_time_s: 4.214849051000783
+  iterations: 16
   sha256:
-    gait_p0_60_vy_p0_30_h_m0_10.yaml: 6b83e08dc412a8170e703c4a2d23e4a9cf088b415a3545666d4a5df62a763fdc
-    gait_p0_60_vy_p0_30_h_m0_10.npz: a9577009fa5083f07f3650b871ae573ae65da3f17b09e890c6e398bef3356f24
-    gait_p0_60_vy_p0_30_h_m0_10_fit.npz: d9d9d2c21f12f7c775b56720b506136afb45b0b828bca1abb3d454385edfe885
+    gait_p0_60_vy_p0_30_h_m0_10.yaml: bcbef1dda03c23a044c845c5b9c4ccf1620ba1746665301ce93d328784252a9c
+    gait_p0_60_vy_p0_30_h_m0_10.npz: 903cb574f786eac9e422f338446fb3deb3a0f4ca9c3d6d3a2a26f6ad9f0329dc
+    gait_p0_60_vy_p0_30_h_m0_10_fit.npz: 9d167d0d3d51dcd3247bb1ed18a8dd8df55973223c765a16b6c59ccdacc97425
   fit_config:
     degree: 5
     num_samples: 101
@@ -9500,9 +9489,9 @@ entries:
     speed_mps: 0.6
     lateral_speed_mps: 0.3
     step_height_m: -0.1
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.8
-  problem_key: 154924ebe3324cbb
+  problem_key: 31a08b3ab0a60185
   stem: gait_p0_80_vy_p0_30_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -9510,15 +9499,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.80 m/s, vy +0.20 m/s, h -0.10 m
   cost:
-    total: 4693.274160526858
-    torque: 4516.592567726287
-    posture: 176.6815928005713
-  solve_time_s: 13.367771397999604
-  iterations: 17
+    total: 4683.424499762467
+    torque: 4503.80085960557
+    posture: 179.62364015689786
+  solve_time_s: 4.022495348996017
+  iterations: 14
   sha256:
-    gait_p0_80_vy_p0_30_h_m0_10.yaml: 90c05f37d71c17a343bd27c95a8d6e1e59d833c46e15db4d4a89f875a303a120
-    gait_p0_80_vy_p0_30_h_m0_10.npz: 890af8551f63e13434391ddc5200ab43b1212822a9176f5761db876295e29b5e
-    gait_p0_80_vy_p0_30_h_m0_10_fit.npz: 516c6739dd05c5cf782ac5d1b7460c846316db520d1a49aa1b719ce5c8500413
+    gait_p0_80_vy_p0_30_h_m0_10.yaml: f90fa714daad3e4e3bd1912fc0fba58400a368677df5776b2d620e887c1210ab
+    gait_p0_80_vy_p0_30_h_m0_10.npz: 6e1f64e88b7277b628ebc562b2fe904354e7385a8058631f46c5d0ac54a05d41
+    gait_p0_80_vy_p0_30_h_m0_10_fit.npz: 892d4925db19018ecff09f431db6071c4aa9c09addaef26ecc1ea25f4b93da06
   fit_config:
     degree: 5
     num_samples: 101
@@ -9526,9 +9515,9 @@ entries:
     speed_mps: 0.8
     lateral_speed_mps: 0.3
     step_height_m: -0.1
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 1.0
-  problem_key: 435502b777d6a4b8
+  problem_key: a408101a1ef86e9b
   stem: gait_p1_00_vy_p0_30_h_m0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -9536,15 +9525,15 @@ entries:
     Hessian)
   initial_guess: warm from +1.00 m/s, vy +0.20 m/s, h -0.10 m
   cost:
-    total: 4858.751550176825
-    torque: 4679.047650313397
-    posture: 179.70389986342792
-  solve_time_s: 3.843701116995362
-  iterations: 14
+    total: 4847.776721585382
+    torque: 4665.561910236231
+    posture: 182.2148113491524
+  solve_time_s: 2.9819812099958654
+  iterations: 12
   sha256:
-    gait_p1_00_vy_p0_30_h_m0_10.yaml: b6c92aff18236aaf27b9233926a21d8817169fa09f475fbd0b93c58825b8019f
-    gait_p1_00_vy_p0_30_h_m0_10.npz: 543d8931095be153850e492320af5449bb6539f1d0ac98793c69df1605908ec7
-    gait_p1_00_vy_p0_30_h_m0_10_fit.npz: aa8d7360cd13f206dddfb55356c342dab36abc27696992e0845698582c276992
+    gait_p1_00_vy_p0_30_h_m0_10.yaml: 0b1e8bdd991dd2198a106a54cf4c0f617e1266080bf40ffedb3b1d22ee811ef9
+    gait_p1_00_vy_p0_30_h_m0_10.npz: f9e2da44f3176157c3dc2adc124d6f1c36b939d4cc9a99eadd1acaf711f81200
+    gait_p1_00_vy_p0_30_h_m0_10_fit.npz: e1115b4d839c3c5fbe73fc2b1430d501bbe2c820602ddb9598c10877fc2827ac
   fit_config:
     degree: 5
     num_samples: 101
@@ -9552,9 +9541,9 @@ entries:
     speed_mps: 1.0
     lateral_speed_mps: 0.3
     step_height_m: -0.1
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: -1.0
-  problem_key: c93ed22693289687
+  problem_key: 6896e44c7b9a7011
   stem: gait_m1_00_vy_p0_30_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -9562,15 +9551,15 @@ entries:
     Hessian)
   initial_guess: warm from -1.00 m/s, vy +0.20 m/s, h -0.05 m
   cost:
-    total: 4356.458731412865
-    torque: 4178.251088855308
-    posture: 178.2076425575564
-  solve_time_s: 24.82846375299414
-  iterations: 26
+    total: 4348.500308355562
+    torque: 4169.187302152339
+    posture: 179.3130062032238
+  solve_time_s: 3.403754105005646
+  iterations: 14
   sha256:
-    gait_m1_00_vy_p0_30_h_m0_05.yaml: c7324d96928000a553faa4b7360a3ab133a6adf310b76587ceec9dc9cd21c0e4
-    gait_m1_00_vy_p0_30_h_m0_05.npz: b99dc277f31aff5feab885cf1737e5834b254bd30b7d01fa1947afa3792a1a5f
-    gait_m1_00_vy_p0_30_h_m0_05_fit.npz: 0c0bcc1c476db991f96b034614c9d5bb27e015a641d17538c5b663b6dd7ba69b
+    gait_m1_00_vy_p0_30_h_m0_05.yaml: f55e08751b4dcd10e9f75a08ab2fe5f78ae630962703f495bbd5d8196b2ff07c
+    gait_m1_00_vy_p0_30_h_m0_05.npz: 7e5afb69894a0bc99fff89f4c3b6ebed318457d93f3f5e588402f39a84897f2f
+    gait_m1_00_vy_p0_30_h_m0_05_fit.npz: 93cd76faccbec16f7cca2e5ab42e49c878fd5cf0838997872c7852780424cf40
   fit_config:
     degree: 5
     num_samples: 101
@@ -9578,9 +9567,9 @@ entries:
     speed_mps: -1.0
     lateral_speed_mps: 0.3
     step_height_m: -0.05
-  worker: vm:29669
+  worker: vm:32426
 - speed_mps: -0.8
-  problem_key: 3e40da2015e46422
+  problem_key: 351902996da1769d
   stem: gait_m0_80_vy_p0_30_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -9588,15 +9577,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.80 m/s, vy +0.20 m/s, h -0.05 m
   cost:
-    total: 4214.687278114506
-    torque: 4040.27538802277
-    posture: 174.41189009173598
-  solve_time_s: 18.694566770005622
-  iterations: 18
+    total: 4208.511842476233
+    torque: 4033.026294588587
+    posture: 175.48554788764667
+  solve_time_s: 11.610337238998909
+  iterations: 17
   sha256:
-    gait_m0_80_vy_p0_30_h_m0_05.yaml: 90a3dad1342a6414ade918d83b74905e545bea37d327d704accee205f7e2ffe6
-    gait_m0_80_vy_p0_30_h_m0_05.npz: 0595f8138e2573b655ada5453f45c1d36dbb0dd90d3f6946326492ca804110b4
-    gait_m0_80_vy_p0_30_h_m0_05_fit.npz: bd8e792c62f09f746281950aef7faf8f5712a6cebf14799fcecd5f77afde40a0
+    gait_m0_80_vy_p0_30_h_m0_05.yaml: 1189d6785d3d710f187810133e81aeef93b95cc0252ced5e8c857cac2b5aecad
+    gait_m0_80_vy_p0_30_h_m0_05.npz: d5d0b4497c84e8e603234d2d6c782441193416d16ee7a54192b26861b9b4b93d
+    gait_m0_80_vy_p0_30_h_m0_05_fit.npz: f3316c2d6d01ab01772a40c2e885b93d1e04c02ce7a50e35f017b993a5f773d4
   fit_config:
     degree: 5
     num_samples: 101
@@ -9604,25 +9593,25 @@ entries:
     speed_mps: -0.8
     lateral_speed_mps: 0.3
     step_height_m: -0.05
-  worker: vm:29669
+  worker: vm:32426
 - speed_mps: -0.6
-  problem_key: 8b48e83c68390a5f
+  problem_key: 6a9c1d2f4adb4cda
   stem: gait_m0_60_vy_p0_30_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
     the convergence tolerances (can be specified by options). (IPOPT status 0, exact
     Hessian)
-  initial_guess: warm from -0.60 m/s, vy +0.20 m/s, h -0.05 m; pair re-solved
+  initial_guess: warm from -0.60 m/s, vy +0.20 m/s, h -0.05 m
   cost:
-    total: 4125.905992201249
-    torque: 3960.955415951595
-    posture: 164.9505762496544
-  solve_time_s: 21.31714468500286
+    total: 4118.67756779717
+    torque: 3949.825910330669
+    posture: 168.85165746650108
+  solve_time_s: 4.893499158002669
   iterations: 17
   sha256:
-    gait_m0_60_vy_p0_30_h_m0_05.yaml: 00f59ae3050d22074724145b7fc8c0d575a8d6ddcce8af83f2bf173eb9809ff5
-    gait_m0_60_vy_p0_30_h_m0_05.npz: 18862850b0fed4b82b5881cc77f6cc58f6c7c212fe06919f7e929add28d3cdda
-    gait_m0_60_vy_p0_30_h_m0_05_fit.npz: 5c42b195de5e2ce3544051e46047285bebd66a1840e3da772567eab91a3fea56
+    gait_m0_60_vy_p0_30_h_m0_05.yaml: c40a4db25d42b86ef799b2d9074059b42a2474685d083a83eaf8f433c0f80c4e
+    gait_m0_60_vy_p0_30_h_m0_05.npz: 5a7758b4ea22094582dba8b823df1f807ebd7d6f11338b89db4510e1744970d3
+    gait_m0_60_vy_p0_30_h_m0_05_fit.npz: 77c0bf2c05197570cbc48c837b93d5e41191478dbefc24f59db8f2f1d5347507
   fit_config:
     degree: 5
     num_samples: 101
@@ -9630,26 +9619,25 @@ entries:
     speed_mps: -0.6
     lateral_speed_mps: 0.3
     step_height_m: -0.05
-  worker: vm:9492
+  worker: vm:32426
 - speed_mps: -0.5
-  problem_key: 865254c403fc44d0
+  problem_key: 8564c5e1dde3096f
   stem: gait_m0_50_vy_p0_30_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
     the convergence tolerances (can be specified by options). (IPOPT status 0, exact
     Hessian)
-  initial_guess: the other step of -0.50 m/s, vy -0.30 m/s, h -0.05 m (was warm from
-    -0.50 m/s, vy -0.30 m/s, h -0.05 m)
+  initial_guess: warm from -0.50 m/s, vy -0.30 m/s, h -0.05 m
   cost:
-    total: 4104.737974480958
-    torque: 3954.1333977109607
-    posture: 150.60457676999684
-  solve_time_s: 2.9788283800007775
-  iterations: 12
+    total: 4092.987519975659
+    torque: 3935.176663930085
+    posture: 157.8108560455742
+  solve_time_s: 6.1626260170014575
+  iterations: 27
   sha256:
-    gait_m0_50_vy_p0_30_h_m0_05.yaml: 74b6ea83d2e1cbd3f82695cf3b5ab056a67deb5af9f40026db709d4557f69f07
-    gait_m0_50_vy_p0_30_h_m0_05.npz: 31aa14ff8d2ac1042037d33f4d3de50388d527cfff79b98e503a19844bcb6b56
-    gait_m0_50_vy_p0_30_h_m0_05_fit.npz: 20ed8440229722733df11bf04b2735de7c7d2f0b3971f06f4804474f3b895f59
+    gait_m0_50_vy_p0_30_h_m0_05.yaml: cf9a5e838f65b910d96efdb1249bd55e8b10f53f34cdc983a625941fe9df8970
+    gait_m0_50_vy_p0_30_h_m0_05.npz: bb2d5e6a0acdba83cc2bd3d354b2129ad3512167aa9fd44731faa2a17feef274
+    gait_m0_50_vy_p0_30_h_m0_05_fit.npz: 8f461a8740a0098700f4285bbd9d0f84cd0a1459cbaeb40a531411674443e079
   fit_config:
     degree: 5
     num_samples: 101
@@ -9657,9 +9645,9 @@ entries:
     speed_mps: -0.5
     lateral_speed_mps: 0.3
     step_height_m: -0.05
-  worker: vm:9949
+  worker: vm:1306
 - speed_mps: -0.4
-  problem_key: 4ba28675aafbfba6
+  problem_key: 4748fcd7baee6bd6
   stem: gait_m0_40_vy_p0_30_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -9667,15 +9655,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.40 m/s, vy +0.20 m/s, h -0.05 m
   cost:
-    total: 4149.003123195841
-    torque: 4042.541945553722
-    posture: 106.46117764211878
-  solve_time_s: 8.00487178700132
-  iterations: 15
+    total: 4142.406650466334
+    torque: 4035.5741047585425
+    posture: 106.83254570779121
+  solve_time_s: 10.590663128001324
+  iterations: 20
   sha256:
-    gait_m0_40_vy_p0_30_h_m0_05.yaml: c28e68922a4f22b9a7727c6d8a132196cf4164e20c2a4b01b6772c27ee15dfda
-    gait_m0_40_vy_p0_30_h_m0_05.npz: 8de1ac641d63db66f2619129c5472e46b62880ec92cd46ca28589c11581a6fd6
-    gait_m0_40_vy_p0_30_h_m0_05_fit.npz: 7a7b378d5c9cbc4b65c7af817507acdef29b3b65d3017212c6aedf483680c589
+    gait_m0_40_vy_p0_30_h_m0_05.yaml: 14055dfd09e32b29d14624348c0d2dda27477488853f68b0f7c953c6913f2bea
+    gait_m0_40_vy_p0_30_h_m0_05.npz: 73b77688b2f2a72e84f16964898e799c028085cd5da9f7a84d75706d447a4309
+    gait_m0_40_vy_p0_30_h_m0_05_fit.npz: 7c4ee4676b63c1b0a9a379e5d6890f93001069bb7fc77b2e9631a1d18aa84628
   fit_config:
     degree: 5
     num_samples: 101
@@ -9683,9 +9671,9 @@ entries:
     speed_mps: -0.4
     lateral_speed_mps: 0.3
     step_height_m: -0.05
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: -0.2
-  problem_key: adef709262a2b068
+  problem_key: 68ad234850f58d18
   stem: gait_m0_20_vy_p0_30_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -9693,15 +9681,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.20 m/s, vy +0.20 m/s, h -0.05 m
   cost:
-    total: 4250.898638468334
-    torque: 4141.7679256293495
-    posture: 109.13071283898381
-  solve_time_s: 6.953274532002979
-  iterations: 9
+    total: 4244.997341075043
+    torque: 4136.126988891366
+    posture: 108.87035218367649
+  solve_time_s: 4.158005206998496
+  iterations: 10
   sha256:
-    gait_m0_20_vy_p0_30_h_m0_05.yaml: 8ad5969a29f9670416816908ae8cba4dd2f1f69b6ceb41b987e069c66cf1fa1b
-    gait_m0_20_vy_p0_30_h_m0_05.npz: 46283bf5206feeb8c9afdf8bd7de8153c125c2c587c994159b1f0dc30df6ec3e
-    gait_m0_20_vy_p0_30_h_m0_05_fit.npz: ad8ee58634ef9100ab5d4870cbf11c20053d23648e44a156533f21856232b41e
+    gait_m0_20_vy_p0_30_h_m0_05.yaml: 379e8cf3f353c56b8d0609ab3d8e0429a5777ecc96cce2b614cc6070a26f1d95
+    gait_m0_20_vy_p0_30_h_m0_05.npz: 552ef5573bcec78c76b4ec7ebb4e7e754747a6aabf5a5753e32a7dd4078c2108
+    gait_m0_20_vy_p0_30_h_m0_05_fit.npz: 7351a8534b80e2351c382702d34d12ff975cf7b808041ae8ca934aa9e24cf566
   fit_config:
     degree: 5
     num_samples: 101
@@ -9709,9 +9697,9 @@ entries:
     speed_mps: -0.2
     lateral_speed_mps: 0.3
     step_height_m: -0.05
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.0
-  problem_key: e5a68d80ba81bfe0
+  problem_key: df23a100c1b88551
   stem: gait_p0_00_vy_p0_30_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -9719,15 +9707,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.00 m/s, vy +0.20 m/s, h -0.05 m
   cost:
-    total: 4300.66845683159
-    torque: 4185.078989059089
-    posture: 115.58946777250156
-  solve_time_s: 5.757419697998557
-  iterations: 9
+    total: 4294.20745878894
+    torque: 4179.021508901236
+    posture: 115.18594988770377
+  solve_time_s: 3.6718145109989564
+  iterations: 10
   sha256:
-    gait_p0_00_vy_p0_30_h_m0_05.yaml: 5d777408454101cccd1b3c3a69c6d63abe99a86f6607263dcea156a9a67601c2
-    gait_p0_00_vy_p0_30_h_m0_05.npz: 9b7e56d00b12cd88c0e5e32395bf912db474ac030dfc3250671d2b45cedc3fef
-    gait_p0_00_vy_p0_30_h_m0_05_fit.npz: 672a0e87baefc84814cbf307897130e6c59974214f58ed7230611e9214645b9a
+    gait_p0_00_vy_p0_30_h_m0_05.yaml: 3b6bd1231600ca424022b9786724d955bb6919e4c193297db53c903328e397c3
+    gait_p0_00_vy_p0_30_h_m0_05.npz: 6f5bbe646a9c5c0ec4dd76d919439d989a2492932722ecb85e7c26455124a93b
+    gait_p0_00_vy_p0_30_h_m0_05_fit.npz: e3fa918d841e6f212d9419144152607129c2808b937023fe7c1c9b2f03f4d81b
   fit_config:
     degree: 5
     num_samples: 101
@@ -9735,9 +9723,9 @@ entries:
     speed_mps: 0.0
     lateral_speed_mps: 0.3
     step_height_m: -0.05
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.2
-  problem_key: 41c6a2e31fda7005
+  problem_key: 47ecbf357ac3120b
   stem: gait_p0_20_vy_p0_30_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -9745,15 +9733,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.20 m/s, vy +0.20 m/s, h -0.05 m
   cost:
-    total: 4297.420532006772
-    torque: 4187.019882976216
-    posture: 110.40064903055693
-  solve_time_s: 4.567832355001883
-  iterations: 13
+    total: 4290.248235765082
+    torque: 4180.007205870559
+    posture: 110.24102989452365
+  solve_time_s: 2.484377066997695
+  iterations: 10
   sha256:
-    gait_p0_20_vy_p0_30_h_m0_05.yaml: bb94bc9c97b18347a2c78077e10f79ed6d3642440b1063e0498d9871c70244d8
-    gait_p0_20_vy_p0_30_h_m0_05.npz: fd7a8746185f3f3d9ca714eafcd820d6f409ca1ed5557a954c3d62a5839307b2
-    gait_p0_20_vy_p0_30_h_m0_05_fit.npz: 0416bd9af0b2addbb1692830c8a0d49aea317b21da466bdef8fe5eb573848966
+    gait_p0_20_vy_p0_30_h_m0_05.yaml: 7ee8c33feb4d7b963dc79584fd449c1780cf4f6c31abe9c501df0da6b74af4c1
+    gait_p0_20_vy_p0_30_h_m0_05.npz: f0e70f63060e7634ce0fe65523d141bc4bfc98cf49c9818c7c9cc144fa3cd8f3
+    gait_p0_20_vy_p0_30_h_m0_05_fit.npz: 92c6d8d538e524cae1f7062ec2f0729151cdab15a04df8aeee413488fa7f85ea
   fit_config:
     degree: 5
     num_samples: 101
@@ -9761,9 +9749,9 @@ entries:
     speed_mps: 0.2
     lateral_speed_mps: 0.3
     step_height_m: -0.05
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.4
-  problem_key: 42cc51a9f2597b18
+  problem_key: 74847c07b8c68a09
   stem: gait_p0_40_vy_p0_30_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -9771,15 +9759,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.40 m/s, vy +0.20 m/s, h -0.05 m
   cost:
-    total: 4240.649513561736
-    torque: 4132.4900816509935
-    posture: 108.15943191074251
-  solve_time_s: 11.498971314998926
+    total: 4232.382988340307
+    torque: 4123.022544444293
+    posture: 109.36044389601331
+  solve_time_s: 4.992484732996672
   iterations: 19
   sha256:
-    gait_p0_40_vy_p0_30_h_m0_05.yaml: 13e59e4799e34148701ff26b6e67c55568d30df8db52cd7c00d9fdf4f8f65f67
-    gait_p0_40_vy_p0_30_h_m0_05.npz: 869b05e646b07fca0a261a4b557debb74c9abedd239f092bb2cf468f4b497c3a
-    gait_p0_40_vy_p0_30_h_m0_05_fit.npz: 9cd421e9479183b225a448582d25a3379ef856ffb876c2774ef4f56cf9ba9ef9
+    gait_p0_40_vy_p0_30_h_m0_05.yaml: d237e18d83cb9406721a4ed69d303f001ba0035cb5abccb957015ebb02b76a16
+    gait_p0_40_vy_p0_30_h_m0_05.npz: e2664bda7c4beaa4f1497df1a2afcad37dfaaaf2fd196158091d796dba0253c8
+    gait_p0_40_vy_p0_30_h_m0_05_fit.npz: 3205f32bb248ee45c6c7e43d704e076dde09c6482080e0d0b2f74e10e1e2048a
   fit_config:
     degree: 5
     num_samples: 101
@@ -9787,25 +9775,25 @@ entries:
     speed_mps: 0.4
     lateral_speed_mps: 0.3
     step_height_m: -0.05
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.5
-  problem_key: 92a73f2216ef7913
+  problem_key: aaa37aca528ba242
   stem: gait_p0_50_vy_p0_30_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
     the convergence tolerances (can be specified by options). (IPOPT status 0, exact
     Hessian)
-  initial_guess: warm from +0.50 m/s, vy -0.30 m/s, h -0.05 m; pair re-solved
+  initial_guess: warm from +0.50 m/s, vy -0.30 m/s, h -0.05 m
   cost:
-    total: 4216.6225897811055
-    torque: 4064.4497852997397
-    posture: 152.1728044813663
-  solve_time_s: 4.185357615002431
-  iterations: 11
+    total: 4202.368118716249
+    torque: 4039.435721022118
+    posture: 162.93239769413123
+  solve_time_s: 6.172153065002931
+  iterations: 28
   sha256:
-    gait_p0_50_vy_p0_30_h_m0_05.yaml: e85fb82cf928aa06234331a1b5db0375feeec189da2e1c75c80cdf61be9368fc
-    gait_p0_50_vy_p0_30_h_m0_05.npz: 569006b8872eeb5fa13c7da1eae2311152851d709c694365986c9565a4432c3d
-    gait_p0_50_vy_p0_30_h_m0_05_fit.npz: ed2075f0cac94be6206e005be3c5c6c19247ae5c1a6f44c2d0d4e34f7d4fefd9
+    gait_p0_50_vy_p0_30_h_m0_05.yaml: 07b94d20ffc9e24d267a115aae467987753bd941d3e27ea4ed1ae4516579990a
+    gait_p0_50_vy_p0_30_h_m0_05.npz: a7c96b4017e4200831f315073a3fc19f33b6407c700bb2c38f88de9486ebc400
+    gait_p0_50_vy_p0_30_h_m0_05_fit.npz: febf088448c93b4bba4c720547cfa9d0bc776d2d365d7b125d8359716ec4552e
   fit_config:
     degree: 5
     num_samples: 101
@@ -9813,9 +9801,9 @@ entries:
     speed_mps: 0.5
     lateral_speed_mps: 0.3
     step_height_m: -0.05
-  worker: vm:9949
+  worker: vm:1306
 - speed_mps: 0.6
-  problem_key: 7e0e7e995ef30b72
+  problem_key: 145c4a9bd1cd90d8
   stem: gait_p0_60_vy_p0_30_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -9823,15 +9811,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.60 m/s, vy +0.20 m/s, h -0.05 m
   cost:
-    total: 4260.636591066471
-    torque: 4094.1085258392086
-    posture: 166.52806522726206
-  solve_time_s: 7.6980078339984175
-  iterations: 11
+    total: 4250.201498531016
+    torque: 4078.8923998454534
+    posture: 171.30909868556265
+  solve_time_s: 4.53099053799815
+  iterations: 17
   sha256:
-    gait_p0_60_vy_p0_30_h_m0_05.yaml: 4bc893488fdce546887014ac5c9d951f9435872e20145ded65627db038a5894d
-    gait_p0_60_vy_p0_30_h_m0_05.npz: b083f9d5be4e3bf352a0e10262afebd2ebd18c5066f078b8b09f18d0e0b13eae
-    gait_p0_60_vy_p0_30_h_m0_05_fit.npz: 5a425c687990be5069d3fb8253684b5b5475d20c9ca03c1d2fc03409bfa626b5
+    gait_p0_60_vy_p0_30_h_m0_05.yaml: aaca9a16665eac483e1bd5effdecc479b7fcd46797a6fb2a44409cdb6b3a638c
+    gait_p0_60_vy_p0_30_h_m0_05.npz: 6d6ad7fe3bf3af8e154f0fe8d138375162c7126219d58b0a519fdc5d16e0819f
+    gait_p0_60_vy_p0_30_h_m0_05_fit.npz: 7b9b4d3d8c81af0dcbeafbcbb31220f8022e254b495dca2fd155bc801b6afdf8
   fit_config:
     degree: 5
     num_samples: 101
@@ -9839,9 +9827,9 @@ entries:
     speed_mps: 0.6
     lateral_speed_mps: 0.3
     step_height_m: -0.05
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.8
-  problem_key: 03c4d06d30c88664
+  problem_key: 6e35b3700af451b7
   stem: gait_p0_80_vy_p0_30_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -9849,15 +9837,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.80 m/s, vy +0.20 m/s, h -0.05 m
   cost:
-    total: 4388.815944656986
-    torque: 4215.092413136155
-    posture: 173.72353152082962
-  solve_time_s: 8.886177643995325
-  iterations: 13
+    total: 4379.660860500155
+    torque: 4203.216185106203
+    posture: 176.444675393951
+  solve_time_s: 4.63148109499889
+  iterations: 15
   sha256:
-    gait_p0_80_vy_p0_30_h_m0_05.yaml: cffac00f8a67bde16e446eac31b7cd39d790aee85c4c124accaba38a40cf674c
-    gait_p0_80_vy_p0_30_h_m0_05.npz: ae0aea3bff143dc66bfbb8fe216fb0f1f82785acc4d7a834690edee2f14a448b
-    gait_p0_80_vy_p0_30_h_m0_05_fit.npz: e4f8f4ddd260ab207eec01fd29c637320e4b6843d197cdf619a6c9c8582bd9ea
+    gait_p0_80_vy_p0_30_h_m0_05.yaml: c27473f7773838d9d7c6e786b925ffc3853f9ad916fb965e197ee18f38fce28f
+    gait_p0_80_vy_p0_30_h_m0_05.npz: 9afc4114e08b1486443c62bff04cb7a3afae5e3a055d5b324fff8490a8b68055
+    gait_p0_80_vy_p0_30_h_m0_05_fit.npz: 075707712f23c3c972c953657fde7dab9f0b0115e5f6608c6201be9388539773
   fit_config:
     degree: 5
     num_samples: 101
@@ -9865,9 +9853,9 @@ entries:
     speed_mps: 0.8
     lateral_speed_mps: 0.3
     step_height_m: -0.05
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 1.0
-  problem_key: d0dc78ae38c141d2
+  problem_key: fa552cf974555221
   stem: gait_p1_00_vy_p0_30_h_m0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -9875,15 +9863,15 @@ entries:
     Hessian)
   initial_guess: warm from +1.00 m/s, vy +0.20 m/s, h -0.05 m
   cost:
-    total: 4552.893295641852
-    torque: 4375.654570677096
-    posture: 177.23872496475718
-  solve_time_s: 2.8152090290022898
-  iterations: 12
+    total: 4542.8707097618135
+    torque: 4363.3390125923015
+    posture: 179.53169716951143
+  solve_time_s: 4.796938531995693
+  iterations: 15
   sha256:
-    gait_p1_00_vy_p0_30_h_m0_05.yaml: cf95d01e13e729165c038de6dd2f41ab8b32e4a1df08f09443c0ab1db72b2dd6
-    gait_p1_00_vy_p0_30_h_m0_05.npz: 36853d50e0fead8bc7456fb176163eb7d6388731633c3db4eda52afd91401a77
-    gait_p1_00_vy_p0_30_h_m0_05_fit.npz: b214f5161cbee4844739321adc4e7b36d205d865ae7eb8ea0f8559b25c2d7d7a
+    gait_p1_00_vy_p0_30_h_m0_05.yaml: 2c73a3dc9bffa063c52bd058c47bdb84af8d870225e7690db7b3046a89a1fc49
+    gait_p1_00_vy_p0_30_h_m0_05.npz: ea92d19d7120e6c76bc3e52fdef6b4a807cee370d1fc8a3cf88fb3ae6be96a29
+    gait_p1_00_vy_p0_30_h_m0_05_fit.npz: af06ba245b89927a218808dc1d9dd8da7d6f690e11346b76e2e74b6dabc0361c
   fit_config:
     degree: 5
     num_samples: 101
@@ -9891,9 +9879,9 @@ entries:
     speed_mps: 1.0
     lateral_speed_mps: 0.3
     step_height_m: -0.05
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: -1.0
-  problem_key: deac1a3a6afd508b
+  problem_key: 6957d7bae3621f3d
   stem: gait_m1_00_vy_p0_30
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -9901,15 +9889,15 @@ entries:
     Hessian)
   initial_guess: warm from -1.00 m/s, vy +0.20 m/s
   cost:
-    total: 4121.668192065504
-    torque: 3951.838435777039
-    posture: 169.8297562884643
-  solve_time_s: 7.384217895996699
-  iterations: 19
+    total: 4113.639478633418
+    torque: 3942.9470797417935
+    posture: 170.69239889162375
+  solve_time_s: 3.6407371340028476
+  iterations: 15
   sha256:
-    gait_m1_00_vy_p0_30.yaml: faf8a7f5345d8a507a5f8ece7e51995c89572cad022b219ca8a3979c9f58b05a
-    gait_m1_00_vy_p0_30.npz: 4ccf92c8aa24b6fdb0fdda1bafb08d99c90986107d09fe36a7b143641bbcaa46
-    gait_m1_00_vy_p0_30_fit.npz: 15537afaee2fa2876fd719eb57042c7ee178a82efdf70637409e0fdaf5214218
+    gait_m1_00_vy_p0_30.yaml: 54c562c8b306459c7136ea65fdcdc4228da0c55e096a28d812dfab96c896a6db
+    gait_m1_00_vy_p0_30.npz: a74196f20f2e40273582f133914d1c7c931d87479e048907252c7bfd71b182a3
+    gait_m1_00_vy_p0_30_fit.npz: 4bf91d36aaf9a44ed11e5c6e897162caff58eafb96eac556df42e1d1f258847d
   fit_config:
     degree: 5
     num_samples: 101
@@ -9917,9 +9905,9 @@ entries:
     speed_mps: -1.0
     lateral_speed_mps: 0.3
     step_height_m: 0.0
-  worker: vm:29669
+  worker: vm:32426
 - speed_mps: -0.8
-  problem_key: e457adc5a5545158
+  problem_key: 9cc1f75e6b129a88
   stem: gait_m0_80_vy_p0_30
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -9927,15 +9915,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.80 m/s, vy +0.20 m/s
   cost:
-    total: 3962.1846717859853
-    torque: 3794.3315697344724
-    posture: 167.8531020515129
-  solve_time_s: 22.124562359000265
-  iterations: 16
+    total: 3955.6737743913573
+    torque: 3786.8261171446748
+    posture: 168.8476572466821
+  solve_time_s: 9.392444833996706
+  iterations: 17
   sha256:
-    gait_m0_80_vy_p0_30.yaml: 4a29b7de91d6adffbf6257e6b8a00878689d95a9fe2d8e866ca4d4e501146bb5
-    gait_m0_80_vy_p0_30.npz: 72ba06727036ee5fc577da00ec1860abdffa0edd4ca6030b4533c7c871ba9270
-    gait_m0_80_vy_p0_30_fit.npz: 8174b052b73c5058b19047d179e4501ec3955bef6b865dd413a33e7a54ebcd86
+    gait_m0_80_vy_p0_30.yaml: 0d1d2e16a33e1844ab7f4c5fda22a0f7ef098204ad3c6fda1a4ab0fa45d573e2
+    gait_m0_80_vy_p0_30.npz: 7fb593eef24a91af2da199f0640de408a8b12eb8812472dd7ba5e367aaa9089e
+    gait_m0_80_vy_p0_30_fit.npz: 9e56d46555fa80dc4cf7339607410621b0033999e5aae296280db6e2893338e7
   fit_config:
     degree: 5
     num_samples: 101
@@ -9943,9 +9931,9 @@ entries:
     speed_mps: -0.8
     lateral_speed_mps: 0.3
     step_height_m: 0.0
-  worker: vm:29669
+  worker: vm:32426
 - speed_mps: -0.6
-  problem_key: d48b825cb5b9d4dc
+  problem_key: dc596e379b837e76
   stem: gait_m0_60_vy_p0_30
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -9953,15 +9941,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.60 m/s, vy +0.20 m/s
   cost:
-    total: 3854.4494003968543
-    torque: 3693.9148230274513
-    posture: 160.53457736940308
-  solve_time_s: 10.2856677499949
-  iterations: 14
+    total: 3846.8855680982947
+    torque: 3682.997126366266
+    posture: 163.8884417320288
+  solve_time_s: 5.355391891003819
+  iterations: 15
   sha256:
-    gait_m0_60_vy_p0_30.yaml: db4a19c55742e2c31bfd2d43d38eb72451917467ce4cd5d0165d65295383cd9c
-    gait_m0_60_vy_p0_30.npz: e071df766f45aee5c6cd5ab0d2020c7fcaa6fce651469af7266d305b484adae3
-    gait_m0_60_vy_p0_30_fit.npz: 5e90618da9ba913323d451bc55e0ed836a1fd049d334fc9ea426ca93cd31b963
+    gait_m0_60_vy_p0_30.yaml: 5c81ef498d4805ce0fd94b070f85d590097222897cd6aef1a8ef9d2aee7c9ba0
+    gait_m0_60_vy_p0_30.npz: da88ba212d1000b88b86776c0c2b4bf774914bbcde2aa333ea4693d02c1e50d3
+    gait_m0_60_vy_p0_30_fit.npz: 15f96d2a8dc783aec405fe6e084de47f8587858de1b56ffcb45db625d35af6b4
   fit_config:
     degree: 5
     num_samples: 101
@@ -9969,25 +9957,25 @@ entries:
     speed_mps: -0.6
     lateral_speed_mps: 0.3
     step_height_m: 0.0
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: -0.5
-  problem_key: 03c72fe619b503e1
+  problem_key: 90c5034412860dbb
   stem: gait_m0_50_vy_p0_30
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
     the convergence tolerances (can be specified by options). (IPOPT status 0, exact
     Hessian)
-  initial_guess: warm from -0.50 m/s, vy -0.30 m/s; pair re-solved
+  initial_guess: warm from -0.50 m/s, vy -0.30 m/s
   cost:
-    total: 3824.0650029683475
-    torque: 3676.914562152597
-    posture: 147.15044081575053
-  solve_time_s: 3.9444936780055286
-  iterations: 15
+    total: 3813.391200184873
+    torque: 3660.7305769253217
+    posture: 152.66062325955153
+  solve_time_s: 7.300336574000539
+  iterations: 33
   sha256:
-    gait_m0_50_vy_p0_30.yaml: 3362cefbaae8a1db5234ed7541609e544a608bc2189692eb4d5dde286539bc66
-    gait_m0_50_vy_p0_30.npz: bb3d50199c2aef808516f3a692950616b1adf8545b32f9131b6bb539b2e37c12
-    gait_m0_50_vy_p0_30_fit.npz: c466870e5596d5446a982aad996f6ded2a300cfe4eb782a9e7c206977083d0e5
+    gait_m0_50_vy_p0_30.yaml: fab7ad87a3c7f5b8a4adaa999b5d227cfda310a369a9ba739d46ed291ca6f1a5
+    gait_m0_50_vy_p0_30.npz: 9ea186e1181dae7000934850ecd35de330c8db4642d5eac1e18811e7649d574c
+    gait_m0_50_vy_p0_30_fit.npz: dd343227ce7b0aa718eb9693fa1648aef9c6166937aa987c56e22f1760482fad
   fit_config:
     degree: 5
     num_samples: 101
@@ -9995,26 +9983,25 @@ entries:
     speed_mps: -0.5
     lateral_speed_mps: 0.3
     step_height_m: 0.0
-  worker: vm:9949
+  worker: vm:1306
 - speed_mps: -0.4
-  problem_key: 8a7b987bb2b58658
+  problem_key: b2fd8909f8b4f257
   stem: gait_m0_40_vy_p0_30
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
     the convergence tolerances (can be specified by options). (IPOPT status 0, exact
     Hessian)
-  initial_guess: the other step of -0.40 m/s, vy -0.30 m/s (was warm from -0.40 m/s,
-    vy +0.20 m/s)
+  initial_guess: warm from -0.40 m/s, vy +0.20 m/s
   cost:
-    total: 3864.7671301661926
-    torque: 3765.8688735120677
-    posture: 98.89825665412528
-  solve_time_s: 10.214797706001264
-  iterations: 12
+    total: 3858.5783291896473
+    torque: 3759.089361154456
+    posture: 99.48896803519116
+  solve_time_s: 8.413721627002815
+  iterations: 19
   sha256:
-    gait_m0_40_vy_p0_30.yaml: c15767277c074538f49995392bf31d5a92bda470305c5c1835e29a301fc60390
-    gait_m0_40_vy_p0_30.npz: afa6a91fdac1f7d72e33a581191b47e87964d188cc1bc403e2e3717201461215
-    gait_m0_40_vy_p0_30_fit.npz: 78857dd7bc30927b5b747e3d3e255361dffdebe867d1b1b49f988331bfa8e2ba
+    gait_m0_40_vy_p0_30.yaml: dbb3a7830eda4e409a1965298e4e1decfc1fbe0c1fe4579138a97245281e03de
+    gait_m0_40_vy_p0_30.npz: d1c8ee5335185ae1109da71791d800ca5cb9029692e96c6d41501558bdd56388
+    gait_m0_40_vy_p0_30_fit.npz: e0a7bbcb582479b152f8bc2412817855761c15a3c51c6c33398cbd1053176866
   fit_config:
     degree: 5
     num_samples: 101
@@ -10022,9 +10009,9 @@ entries:
     speed_mps: -0.4
     lateral_speed_mps: 0.3
     step_height_m: 0.0
-  worker: vm:9489
+  worker: vm:32426
 - speed_mps: -0.2
-  problem_key: 66fa4a28c3aa4bbd
+  problem_key: bc5869911d556c16
   stem: gait_m0_20_vy_p0_30
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -10032,15 +10019,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.20 m/s, vy +0.20 m/s
   cost:
-    total: 3959.3082810587653
-    torque: 3859.989156863162
-    posture: 99.31912419560342
-  solve_time_s: 9.467952171995421
-  iterations: 12
+    total: 3954.063258988832
+    torque: 3854.672338593132
+    posture: 99.39092039569952
+  solve_time_s: 7.235809458994481
+  iterations: 16
   sha256:
-    gait_m0_20_vy_p0_30.yaml: 721b032fcc01b1317b4283885adc72472546be370d7175c2b58a3e9929ff1b75
-    gait_m0_20_vy_p0_30.npz: 7c2ea81d2a27f0a2cf71491fedc83340515bc40ca2fc29d4ff44cc10890c5afe
-    gait_m0_20_vy_p0_30_fit.npz: b789f483489b21c766610195b76dc592e228e95208217abd0aafc73caad1e569
+    gait_m0_20_vy_p0_30.yaml: 284b48264924d18627f04c93d7a17d608425217fc948acf44c8c92a9b40bfd5c
+    gait_m0_20_vy_p0_30.npz: 46429c1754d3cdf06b61b77582973cf8da09b65a1ac58c5722c132d95b650e4f
+    gait_m0_20_vy_p0_30_fit.npz: 1405caa5086dd71f205c08f9c47fae2b8f752b117db9c38c9172b8e3130364f5
   fit_config:
     degree: 5
     num_samples: 101
@@ -10048,9 +10035,9 @@ entries:
     speed_mps: -0.2
     lateral_speed_mps: 0.3
     step_height_m: 0.0
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.0
-  problem_key: fac3796afbf2d462
+  problem_key: 52ad82325e7c9dfa
   stem: gait_p0_00_vy_p0_30
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -10058,15 +10045,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.00 m/s, vy +0.20 m/s
   cost:
-    total: 4003.490514064402
-    torque: 3898.3462586686082
-    posture: 105.14425539579328
-  solve_time_s: 8.400365255998622
-  iterations: 11
+    total: 3997.8272040679954
+    torque: 3892.821831524638
+    posture: 105.00537254335711
+  solve_time_s: 5.19285459099774
+  iterations: 14
   sha256:
-    gait_p0_00_vy_p0_30.yaml: 0bed97745e20fb06b7ab8886b480c617ff3ac0dd0e00b80459587cc5dcba99c8
-    gait_p0_00_vy_p0_30.npz: c31d06b5a5559cdf90682139c68ee57d05b0368d64345c3f642ac91eedf037bb
-    gait_p0_00_vy_p0_30_fit.npz: e320aa75986592b033e5181a9b0beb4f00ac7939846d679bde7bb4e17c557096
+    gait_p0_00_vy_p0_30.yaml: 139661499c647923bb49e7ddc7a3d4c0561a108670262cb6edbfacd75cc604dc
+    gait_p0_00_vy_p0_30.npz: 347484b6c62f582508ea3e21787fe569a8299fb113f5f14f35e6299bbe2ed6eb
+    gait_p0_00_vy_p0_30_fit.npz: 775bb6dcefd503a2e8064cf49500f2b3cea203dd595a8969651a324bf448f242
   fit_config:
     degree: 5
     num_samples: 101
@@ -10074,9 +10061,9 @@ entries:
     speed_mps: 0.0
     lateral_speed_mps: 0.3
     step_height_m: 0.0
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.2
-  problem_key: 93cc424886e36e19
+  problem_key: f4aae0d341af927d
   stem: gait_p0_20_vy_p0_30
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -10084,15 +10071,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.20 m/s, vy +0.20 m/s
   cost:
-    total: 3992.5656132427557
-    torque: 3892.3419813461956
-    posture: 100.22363189655988
-  solve_time_s: 7.029135949000192
-  iterations: 11
+    total: 3986.3771917892645
+    torque: 3886.19103589528
+    posture: 100.18615589398395
+  solve_time_s: 3.4127621699954034
+  iterations: 14
   sha256:
-    gait_p0_20_vy_p0_30.yaml: c703c50ab3c09de28f407a8583b30031f77f9435f3bcda1cbe63313059b1f13e
-    gait_p0_20_vy_p0_30.npz: bd19e2de930905b43e6b4951d3c38d2814558ab5c79aa3a1dc14eb94446c8c22
-    gait_p0_20_vy_p0_30_fit.npz: 7f43a01f476035bb4929c9318a8450494f4ff74f3daf51df6aca19ffaed14dda
+    gait_p0_20_vy_p0_30.yaml: 5aa1cc8d9e59cb5e7bc1c98d1f30ed52ef168d2c265da1e0e0d05a2d1699b1c6
+    gait_p0_20_vy_p0_30.npz: 55c42d192374eb9d3881489ea34c70e551b95634ad1b14edc1b585b5ccf5283d
+    gait_p0_20_vy_p0_30_fit.npz: 23b5feffaf87473f17a398ea738cf73c10ded2e090bf8ab3b1e16088f907405b
   fit_config:
     degree: 5
     num_samples: 101
@@ -10100,9 +10087,9 @@ entries:
     speed_mps: 0.2
     lateral_speed_mps: 0.3
     step_height_m: 0.0
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.4
-  problem_key: 6fb8c339a54a17a2
+  problem_key: 1b0090dd71e50a8a
   stem: gait_p0_40_vy_p0_30
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -10110,15 +10097,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.40 m/s, vy +0.20 m/s
   cost:
-    total: 3928.4708835666443
-    torque: 3829.531957841741
-    posture: 98.93892572490321
-  solve_time_s: 6.546311234000314
-  iterations: 12
+    total: 3921.4060452016456
+    torque: 3821.411335080835
+    posture: 99.99471012081038
+  solve_time_s: 6.096076567999262
+  iterations: 22
   sha256:
-    gait_p0_40_vy_p0_30.yaml: 6d0e8ce82c25b7562fd40f2aaa1c4d7c9398b83937f4b37b4c1e88b836e47b70
-    gait_p0_40_vy_p0_30.npz: 2dce1a1b0cb0cd5e5195f2b4c745148c55924754268856fff62af5cf2b804f5c
-    gait_p0_40_vy_p0_30_fit.npz: 86bde29dfc9e8c45240cb86f5f7709b3e5a9f584907ce13bb0681d957f436541
+    gait_p0_40_vy_p0_30.yaml: 0d489cd875ac8a769c8b2ee873ca14699bf5a7e18356b2a90cf6d798f8575cbf
+    gait_p0_40_vy_p0_30.npz: 58bfd9f8cbebfe9ec11c8066c8d5c8d7a419d49001b0825ea1686f0172ae0204
+    gait_p0_40_vy_p0_30_fit.npz: 1c8cafc735e873c6edf9148a57aec1755a53ae415f07f54eecb11e0011b74c3e
   fit_config:
     degree: 5
     num_samples: 101
@@ -10126,25 +10113,25 @@ entries:
     speed_mps: 0.4
     lateral_speed_mps: 0.3
     step_height_m: 0.0
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.5
-  problem_key: 15ef1167ae2de8c5
+  problem_key: a998ed8c1623e052
   stem: gait_p0_50_vy_p0_30
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
     the convergence tolerances (can be specified by options). (IPOPT status 0, exact
     Hessian)
-  initial_guess: warm from +0.50 m/s, vy -0.30 m/s; pair re-solved
+  initial_guess: warm from +0.50 m/s, vy -0.30 m/s
   cost:
-    total: 3904.3713525398953
-    torque: 3761.722655007593
-    posture: 142.64869753230215
-  solve_time_s: 3.9420266109955264
-  iterations: 14
+    total: 3890.8022435940784
+    torque: 3737.9747034079965
+    posture: 152.8275401860817
+  solve_time_s: 5.985370009999315
+  iterations: 28
   sha256:
-    gait_p0_50_vy_p0_30.yaml: c9629f80ccfc04262bf9df6c574a8f3da05d6c42f91ce17c9660f5954459b810
-    gait_p0_50_vy_p0_30.npz: 08086281dcf216fee1c8b7976ffcad16734d36a2131c22c71fcebf880fde4b76
-    gait_p0_50_vy_p0_30_fit.npz: d51387c7b100274df8c0a9bb335aa787e0845954107d5198dbf2684ad70b0f51
+    gait_p0_50_vy_p0_30.yaml: c4572a9545629be6a023a1e87ddbb1aa357f0e759c719e6350ad991697fd2aee
+    gait_p0_50_vy_p0_30.npz: 5bd418e0c24fc0cad185b37dd255103e000be429d966bc2e982c8617c81f5a95
+    gait_p0_50_vy_p0_30_fit.npz: a94def89cd8aacdefa8e3e7b6d934e85428889bc4533c7516ea376a831489d23
   fit_config:
     degree: 5
     num_samples: 101
@@ -10152,9 +10139,9 @@ entries:
     speed_mps: 0.5
     lateral_speed_mps: 0.3
     step_height_m: 0.0
-  worker: vm:9949
+  worker: vm:1306
 - speed_mps: 0.6
-  problem_key: 760036c189949c5f
+  problem_key: e6b820719b45aee6
   stem: gait_p0_60_vy_p0_30
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -10162,15 +10149,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.60 m/s, vy +0.20 m/s
   cost:
-    total: 3950.4630616294653
-    torque: 3790.4941495062076
-    posture: 159.968912123258
-  solve_time_s: 11.031040298003063
+    total: 3940.2527071153763
+    torque: 3775.774636490808
+    posture: 164.4780706245686
+  solve_time_s: 4.863760530999571
   iterations: 15
   sha256:
-    gait_p0_60_vy_p0_30.yaml: 9bd7053f40614ce5bd00c0d9e0979adc8f10895e49b6ac10f3f00bc3d8b72acf
-    gait_p0_60_vy_p0_30.npz: 3980a7f13d9f728f2d22eba8f46f1d6f05d289113e92737cc7c4a27e5440f0e2
-    gait_p0_60_vy_p0_30_fit.npz: 4054c5877d52a47be55ba2c03d67f079fc1d9ab4bac7c2c259fc2a34e9c1241a
+    gait_p0_60_vy_p0_30.yaml: 86fc09949fb5e9a6021d8c8e76b13bc15591c3c1fdbacb67fb3a04a95c142a0c
+    gait_p0_60_vy_p0_30.npz: 83aae03c36bf7416f67d00948d79e27a4b98129bcb8747f0f80f6865c7eefa5e
+    gait_p0_60_vy_p0_30_fit.npz: 368ac21643b9f8898633f6130d72871761ed741a8dd881344ace88eff76ebe38
   fit_config:
     degree: 5
     num_samples: 101
@@ -10178,9 +10165,9 @@ entries:
     speed_mps: 0.6
     lateral_speed_mps: 0.3
     step_height_m: 0.0
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.8
-  problem_key: 6517c9777974f050
+  problem_key: 29a526ed04b0b694
   stem: gait_p0_80_vy_p0_30
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -10188,15 +10175,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.80 m/s, vy +0.20 m/s
   cost:
-    total: 4091.308010692357
-    torque: 3923.050019623382
-    posture: 168.25799106897537
-  solve_time_s: 11.57807813600084
-  iterations: 15
+    total: 4082.5837764338257
+    torque: 3911.529540832661
+    posture: 171.05423560116495
+  solve_time_s: 4.130108895995363
+  iterations: 17
   sha256:
-    gait_p0_80_vy_p0_30.yaml: d3fbbef97c89f4486fd3e462238f759fe6640f1c0137efebe2fdb6f12f54af33
-    gait_p0_80_vy_p0_30.npz: 98f592174611f460d394c7923b7b6013fe7e26a4bb39189cbc0148db21c162df
-    gait_p0_80_vy_p0_30_fit.npz: d036f27c26b5a457ea2f7ff6fe55caa53253bb39d9efb2fee899036fce94584c
+    gait_p0_80_vy_p0_30.yaml: 84ecc67c84c672d3a9bfaf9ed60260573fd8795732e649e6ae6678d6b216ec37
+    gait_p0_80_vy_p0_30.npz: f334b9718721e9420aec4c11a1c8d41850be2924e93a9247e587bfa6a850e708
+    gait_p0_80_vy_p0_30_fit.npz: 0c017f956481c29179c34047d29c3c1859049ca2796ab187625f8b786db4905d
   fit_config:
     degree: 5
     num_samples: 101
@@ -10204,9 +10191,9 @@ entries:
     speed_mps: 0.8
     lateral_speed_mps: 0.3
     step_height_m: 0.0
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 1.0
-  problem_key: fb253f390453f6c7
+  problem_key: b99f65b7d0fa7ef2
   stem: gait_p1_00_vy_p0_30
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -10214,15 +10201,15 @@ entries:
     Hessian)
   initial_guess: warm from +1.00 m/s, vy +0.20 m/s
   cost:
-    total: 4276.813018512294
-    torque: 4102.542040861281
-    posture: 174.27097765101297
-  solve_time_s: 9.680394738003088
-  iterations: 13
+    total: 4267.587845578833
+    torque: 4090.8852472246454
+    posture: 176.70259835418761
+  solve_time_s: 3.9483384109989856
+  iterations: 14
   sha256:
-    gait_p1_00_vy_p0_30.yaml: ea23e867c2911d6c1d05cbe64ab43826dda8b8e5ed45f36b5217a07f9e514c0b
-    gait_p1_00_vy_p0_30.npz: 4d448b79081c27c0b74a3b858888e03e38fc2155d4c75787286e84b620980033
-    gait_p1_00_vy_p0_30_fit.npz: b6844288ffdfa35adfac9f5a47ceca88c3d23f959a6aeea0c0f5c1edbd0b5e22
+    gait_p1_00_vy_p0_30.yaml: 0f1299d51aadab392dcdf1b047b7cf60cc92e1194695a8d05063a1d0dc810f85
+    gait_p1_00_vy_p0_30.npz: 758d77541bbc3b9011de715534eaca1bff325da5e928c19780837bf1b2a91424
+    gait_p1_00_vy_p0_30_fit.npz: 33c3bcd59372104b889d6d17a81deb0529e8a5aa4d0ce196e3e6f5ff042acad2
   fit_config:
     degree: 5
     num_samples: 101
@@ -10230,9 +10217,9 @@ entries:
     speed_mps: 1.0
     lateral_speed_mps: 0.3
     step_height_m: 0.0
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: -1.0
-  problem_key: 3627db5812d54337
+  problem_key: 4bd55f4ec9f94143
   stem: gait_m1_00_vy_p0_30_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -10240,15 +10227,15 @@ entries:
     Hessian)
   initial_guess: warm from -1.00 m/s, vy +0.20 m/s, h +0.05 m
   cost:
-    total: 4563.606763817811
-    torque: 4392.977705025635
-    posture: 170.62905879217607
-  solve_time_s: 20.310903566998604
-  iterations: 26
+    total: 4552.139798110797
+    torque: 4380.516459583434
+    posture: 171.62333852736265
+  solve_time_s: 5.502818269000272
+  iterations: 15
   sha256:
-    gait_m1_00_vy_p0_30_h_p0_05.yaml: 605912dbaf765147e8cee2359fedda9272dfb3d7225775cdc2fa40cf614449aa
-    gait_m1_00_vy_p0_30_h_p0_05.npz: 7223ee738e5d9e53afbc8bb9eda5db69906595494ff9998f1ed96abc66dc8e1a
-    gait_m1_00_vy_p0_30_h_p0_05_fit.npz: bbc6aaccb9601035470f37d050e066b9526d1062d8e44a363c2f7ef13c0bac25
+    gait_m1_00_vy_p0_30_h_p0_05.yaml: 4e11c46783109ccf798a8ab57ad63ca5545f62c411e9a31a304816c8f94faa1b
+    gait_m1_00_vy_p0_30_h_p0_05.npz: f850d8ef9ba8a01310ac5620cacaa5d1849042f261f11b544d5b7164f337b173
+    gait_m1_00_vy_p0_30_h_p0_05_fit.npz: 2ad89701893e56a9c0cdaf3be166794a7533ac5fa9c6d10bd8cfef1a11bccf13
   fit_config:
     degree: 5
     num_samples: 101
@@ -10256,9 +10243,9 @@ entries:
     speed_mps: -1.0
     lateral_speed_mps: 0.3
     step_height_m: 0.05
-  worker: vm:29669
+  worker: vm:32426
 - speed_mps: -0.8
-  problem_key: cbe908eea5fe98a8
+  problem_key: fda8e61c339f2bf9
   stem: gait_m0_80_vy_p0_30_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -10266,15 +10253,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.80 m/s, vy +0.20 m/s, h +0.05 m
   cost:
-    total: 4410.222842634993
-    torque: 4241.035695238053
-    posture: 169.18714739693976
-  solve_time_s: 15.370021592003468
-  iterations: 15
+    total: 4400.576284392097
+    torque: 4230.11154405471
+    posture: 170.4647403373864
+  solve_time_s: 13.333040743003949
+  iterations: 22
   sha256:
-    gait_m0_80_vy_p0_30_h_p0_05.yaml: 1dcd65a4052d71ec11d61f4fc86b12dba6b11f359649ff6982ac7dc5e72d098f
-    gait_m0_80_vy_p0_30_h_p0_05.npz: 552b3b239a3fd5964ee82d0e15d6c678c8c40eff19e7dac3b245cf54d92b9788
-    gait_m0_80_vy_p0_30_h_p0_05_fit.npz: 68737414622c3938e322bd5a96d7e43801d134979130e5817750a3a98ae2b823
+    gait_m0_80_vy_p0_30_h_p0_05.yaml: 244427a15e88aa2de5f7c0864a0cad6ed089d0e5ccf167ef6afe6005627f9529
+    gait_m0_80_vy_p0_30_h_p0_05.npz: 96a4c8a30b5088e57e51291a0df9f261e6e496b4dbdf545854f80694cb8ad1ab
+    gait_m0_80_vy_p0_30_h_p0_05_fit.npz: 2b81f39228ef4026b037b476e85ad10dce5231ebf8e9e1575974b6be5190092b
   fit_config:
     degree: 5
     num_samples: 101
@@ -10282,9 +10269,9 @@ entries:
     speed_mps: -0.8
     lateral_speed_mps: 0.3
     step_height_m: 0.05
-  worker: vm:29669
+  worker: vm:32426
 - speed_mps: -0.6
-  problem_key: 9839eee36eb49e11
+  problem_key: dfec4e6994ef52e1
   stem: gait_m0_60_vy_p0_30_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -10292,15 +10279,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.60 m/s, vy +0.20 m/s, h +0.05 m
   cost:
-    total: 4306.94518914633
-    torque: 4144.751904854027
-    posture: 162.1932842923033
-  solve_time_s: 36.98529415899975
-  iterations: 29
+    total: 4295.619189697571
+    torque: 4129.707705425673
+    posture: 165.91148427189762
+  solve_time_s: 7.312809889001073
+  iterations: 17
   sha256:
-    gait_m0_60_vy_p0_30_h_p0_05.yaml: 0b07fbafe8fd995385ff63ca4d760d506b1b2ee09c6e9627d047d5d9f649ca5a
-    gait_m0_60_vy_p0_30_h_p0_05.npz: fb0d65434e25ac7c0a9414fb2ad3c38e2bfbea59b3b201f9247374564b6c9bcf
-    gait_m0_60_vy_p0_30_h_p0_05_fit.npz: b1472a0fe9fe7035a586a1c1da1dc6c7c197bd168acb5a8fc66c36814e6d30c4
+    gait_m0_60_vy_p0_30_h_p0_05.yaml: b361ab7c355789b392a3f67ef2a73ff70805e17edd8c1989079e620e1ad0233d
+    gait_m0_60_vy_p0_30_h_p0_05.npz: bd3064c5cef85851cd0850c5f29b722fb0eaf0c5892e9f7967c21fd3cf92d2fd
+    gait_m0_60_vy_p0_30_h_p0_05_fit.npz: 7d93669e2cf7537d810043c2701fc2d64a0e305147c40da447dcea37ddbdcb77
   fit_config:
     degree: 5
     num_samples: 101
@@ -10308,26 +10295,25 @@ entries:
     speed_mps: -0.6
     lateral_speed_mps: 0.3
     step_height_m: 0.05
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: -0.5
-  problem_key: aa3afd4f72096383
+  problem_key: 3a11e6e55b384a8a
   stem: gait_m0_50_vy_p0_30_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
     the convergence tolerances (can be specified by options). (IPOPT status 0, exact
     Hessian)
-  initial_guess: the other step of -0.50 m/s, vy -0.30 m/s, h +0.05 m (was warm from
-    -0.50 m/s, vy -0.30 m/s, h +0.05 m)
+  initial_guess: warm from -0.50 m/s, vy -0.30 m/s, h +0.05 m
   cost:
-    total: 4277.9417598280215
-    torque: 4130.452539922617
-    posture: 147.4892199054044
-  solve_time_s: 2.9077042610006174
-  iterations: 11
+    total: 4262.36699625158
+    torque: 4107.291682111513
+    posture: 155.0753141400665
+  solve_time_s: 6.267288258000917
+  iterations: 29
   sha256:
-    gait_m0_50_vy_p0_30_h_p0_05.yaml: 1a9f4c0036741c6e58d448e25b5f4b03a646c37ec2d58e009b37e5b54df05c8f
-    gait_m0_50_vy_p0_30_h_p0_05.npz: 9b8fca7ab91179b94beb9c8379415d5255eee9a3a056e495dd4150686da4f260
-    gait_m0_50_vy_p0_30_h_p0_05_fit.npz: 6f61f09a3de0d888d58c437b494e97fb92ff7f2f7ee65c5a3b8fa8ca564ef91e
+    gait_m0_50_vy_p0_30_h_p0_05.yaml: d03aa7df0784d2ad845391c29f2dc8afdc271f81f9a0a480f5db95b7396ef8d6
+    gait_m0_50_vy_p0_30_h_p0_05.npz: 0f3aef886521bf7d1dd005879aeaa01eda76c31fd470aa86ef2e6ec66ed3981b
+    gait_m0_50_vy_p0_30_h_p0_05_fit.npz: 3ff41416056b0cbb211259d8670a984adb6c55a2febcaf49316c3a5638102a1a
   fit_config:
     degree: 5
     num_samples: 101
@@ -10335,9 +10321,9 @@ entries:
     speed_mps: -0.5
     lateral_speed_mps: 0.3
     step_height_m: 0.05
-  worker: vm:9949
+  worker: vm:1306
 - speed_mps: -0.4
-  problem_key: 22c8b01fdbaca24b
+  problem_key: 7059d54be9ca4cd6
   stem: gait_m0_40_vy_p0_30_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -10345,15 +10331,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.40 m/s, vy +0.20 m/s, h +0.05 m
   cost:
-    total: 4308.4870965206455
-    torque: 4201.548479778134
-    posture: 106.93861674251204
-  solve_time_s: 10.416876264003804
-  iterations: 13
+    total: 4298.215040595522
+    torque: 4190.789199154548
+    posture: 107.42584144097344
+  solve_time_s: 10.434478421004314
+  iterations: 19
   sha256:
-    gait_m0_40_vy_p0_30_h_p0_05.yaml: 93a85cd458824c8f612edf7373d616d2ca107ece022129a2847f620768414be9
-    gait_m0_40_vy_p0_30_h_p0_05.npz: 560bd542bf0de9d85fd97faf37c7774e66b332ec567394ec6f00166a76e5f3f1
-    gait_m0_40_vy_p0_30_h_p0_05_fit.npz: efc68d2ccc657f23acbc0456b56c9c5313a0a1da000b2d3770e054f9b56b90de
+    gait_m0_40_vy_p0_30_h_p0_05.yaml: 626b277272df29905ac275de783d7bcd8ddb4c5d1f0dfa422ef7e85aceddaa0a
+    gait_m0_40_vy_p0_30_h_p0_05.npz: 33f6621bb26cd9b56727a7cc31335632ed284fd42a695a11a8159bc56bd53702
+    gait_m0_40_vy_p0_30_h_p0_05_fit.npz: d319b5210ef6d223f005ff9d1468b7cafd05bdda530044d2692eb1d309b4f285
   fit_config:
     degree: 5
     num_samples: 101
@@ -10361,9 +10347,9 @@ entries:
     speed_mps: -0.4
     lateral_speed_mps: 0.3
     step_height_m: 0.05
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: -0.2
-  problem_key: b52d1374383a048b
+  problem_key: 77a803530f2fb4ce
   stem: gait_m0_20_vy_p0_30_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -10371,15 +10357,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.20 m/s, vy +0.20 m/s, h +0.05 m
   cost:
-    total: 4393.350831303067
-    torque: 4284.6211872409785
-    posture: 108.72964406208764
-  solve_time_s: 7.07281306200457
+    total: 4384.247888490483
+    torque: 4275.713629637758
+    posture: 108.53425885272598
+  solve_time_s: 4.317765708998195
   iterations: 10
   sha256:
-    gait_m0_20_vy_p0_30_h_p0_05.yaml: 71bfd501fbc4d2148cf25a605ab249cde8ca9aee37298279fb91f1720d7d7226
-    gait_m0_20_vy_p0_30_h_p0_05.npz: 658ab9b4dd23c75c43957bbe1c7b32436fdd750d65c0b8d284eaeaa423ffbd68
-    gait_m0_20_vy_p0_30_h_p0_05_fit.npz: c9c73677f6c1070a0ec228a10a82d539574670e0eff883db727b4d0e91181267
+    gait_m0_20_vy_p0_30_h_p0_05.yaml: b8d895e03f7ae6a8650815f3b6b0e11ce372f8c8347d961a87a0c61148cdb270
+    gait_m0_20_vy_p0_30_h_p0_05.npz: 4ac1a6e6874deb78f33a763747087fb42ca4604f5f634c67535d20aa1b2dc3d9
+    gait_m0_20_vy_p0_30_h_p0_05_fit.npz: a38b0e79a3d1925b117998fdf33be68d038576d4bb6c6d62a008b2860b634da5
   fit_config:
     degree: 5
     num_samples: 101
@@ -10387,9 +10373,9 @@ entries:
     speed_mps: -0.2
     lateral_speed_mps: 0.3
     step_height_m: 0.05
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.0
-  problem_key: a210fd997e9548a7
+  problem_key: 1447b7c6afe45ca5
   stem: gait_p0_00_vy_p0_30_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -10397,15 +10383,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.00 m/s, vy +0.20 m/s, h +0.05 m
   cost:
-    total: 4432.966567821761
-    torque: 4318.345348845983
-    posture: 114.62121897577732
-  solve_time_s: 4.515253969999321
-  iterations: 7
+    total: 4423.306508248484
+    torque: 4309.1100432198
+    posture: 114.1964650286834
+  solve_time_s: 3.7000710490028723
+  iterations: 9
   sha256:
-    gait_p0_00_vy_p0_30_h_p0_05.yaml: 33d06ab712b831c43a2a58aa8879de87adf2b22949bbf2cab2c6c5e46f64635a
-    gait_p0_00_vy_p0_30_h_p0_05.npz: 102e12be52a19af0b58365735851891a8cb02518c96c030d57deabab6a21d4c4
-    gait_p0_00_vy_p0_30_h_p0_05_fit.npz: 98677bfbaba0d997edc07c91bf12bd2fbebf8342f8b0b9f61fa9cd4a6e1786b6
+    gait_p0_00_vy_p0_30_h_p0_05.yaml: a71aed1f078501249ed131acdbf0079d09b1db056ee3be3783cdd71d91a41e14
+    gait_p0_00_vy_p0_30_h_p0_05.npz: 6a6794500278e86d1d952629413eb6e6c196e69aa232a301e5043befc944bf16
+    gait_p0_00_vy_p0_30_h_p0_05_fit.npz: 8360265b82724c73bf62741a6db293e8b6bfaa647d858a8a0ebf9339d5b313b2
   fit_config:
     degree: 5
     num_samples: 101
@@ -10413,9 +10399,9 @@ entries:
     speed_mps: 0.0
     lateral_speed_mps: 0.3
     step_height_m: 0.05
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.2
-  problem_key: c5863318e4ca8f91
+  problem_key: dbe96ab508a8c8f3
   stem: gait_p0_20_vy_p0_30_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -10423,15 +10409,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.20 m/s, vy +0.20 m/s, h +0.05 m
   cost:
-    total: 4424.443541060718
-    torque: 4314.886962703116
-    posture: 109.55657835760132
-  solve_time_s: 4.010522659998969
-  iterations: 7
+    total: 4414.038865176628
+    torque: 4304.720351268716
+    posture: 109.31851390791331
+  solve_time_s: 2.18014542900346
+  iterations: 9
   sha256:
-    gait_p0_20_vy_p0_30_h_p0_05.yaml: faf9b06bd96942e8e872526ca775825f1e73baee4890a8ce47674fa8c50b06a9
-    gait_p0_20_vy_p0_30_h_p0_05.npz: 412fbb4dc99479f678d2a271bb822c9c6b1f674fb87e72fc62c92f83d06b3de7
-    gait_p0_20_vy_p0_30_h_p0_05_fit.npz: 39d08a76b116c196fc9d2fbe77ad5d9f7fa5a7261901685c9eb3a598cf8c1c4b
+    gait_p0_20_vy_p0_30_h_p0_05.yaml: 886e097c73eabdbc02cdb56c322fc16a4c12d80d87bbc4677855f27020211bde
+    gait_p0_20_vy_p0_30_h_p0_05.npz: 934a2b80e0536687a7df075644568dce5faec16d7a4f5d89d6adf4c75145af54
+    gait_p0_20_vy_p0_30_h_p0_05_fit.npz: 02f9d5693bdae441ab24b27f9e8cf1c1a2614faad622b7f354d61e6028ebbe70
   fit_config:
     degree: 5
     num_samples: 101
@@ -10439,9 +10425,9 @@ entries:
     speed_mps: 0.2
     lateral_speed_mps: 0.3
     step_height_m: 0.05
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.4
-  problem_key: f7b2889fcd9a9852
+  problem_key: 6275582ce03e9b21
   stem: gait_p0_40_vy_p0_30_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -10449,15 +10435,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.40 m/s, vy +0.20 m/s, h +0.05 m
   cost:
-    total: 4368.486374008175
-    torque: 4260.220724819757
-    posture: 108.26564918841652
-  solve_time_s: 8.638591775998066
-  iterations: 12
+    total: 4356.870450513456
+    torque: 4247.445620438557
+    posture: 109.42483007489855
+  solve_time_s: 5.944382816000143
+  iterations: 20
   sha256:
-    gait_p0_40_vy_p0_30_h_p0_05.yaml: f092e89b30a0c3e3f4f7a76d315a3eecf48a1959207328204ecf6ff927a73f67
-    gait_p0_40_vy_p0_30_h_p0_05.npz: 775d24adcdbc60b6439bac3b58d953bf522da95178655b47a5085409c78ccda1
-    gait_p0_40_vy_p0_30_h_p0_05_fit.npz: 6fc989bcd5e42feb08c6ff8c8a90ae82ff09e9e6fdc10c4145ec57938b24cc5a
+    gait_p0_40_vy_p0_30_h_p0_05.yaml: 880c3d25fbbdc405310ce00c2b7b7fcdb094068ad45456a05f2c80bc8e7c10f1
+    gait_p0_40_vy_p0_30_h_p0_05.npz: e77c28f5c0f534c1e7ba512158dfddd571ac11f55d76d6625184c685f7fe155b
+    gait_p0_40_vy_p0_30_h_p0_05_fit.npz: 2d12a8dc18a8d1a6d544c17ed392f67c06d92d9cb33374988891ff6899107377
   fit_config:
     degree: 5
     num_samples: 101
@@ -10465,25 +10451,25 @@ entries:
     speed_mps: 0.4
     lateral_speed_mps: 0.3
     step_height_m: 0.05
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.5
-  problem_key: 6e178cbfc822d6f8
+  problem_key: 9e6afeaeca977c5c
   stem: gait_p0_50_vy_p0_30_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
     the convergence tolerances (can be specified by options). (IPOPT status 0, exact
     Hessian)
-  initial_guess: warm from +0.50 m/s, vy -0.30 m/s, h +0.05 m; pair re-solved
+  initial_guess: warm from +0.50 m/s, vy -0.30 m/s, h +0.05 m
   cost:
-    total: 4353.099921443317
-    torque: 4205.005143589031
-    posture: 148.09477785428527
-  solve_time_s: 2.6730328659905354
-  iterations: 10
+    total: 4335.939045272577
+    torque: 4178.042188504087
+    posture: 157.8968567684895
+  solve_time_s: 8.147810622998804
+  iterations: 31
   sha256:
-    gait_p0_50_vy_p0_30_h_p0_05.yaml: 312adff6b9ae4169d2acd704527682b7d1c8bb80fabedf619b5bb72d781cf838
-    gait_p0_50_vy_p0_30_h_p0_05.npz: 4f9842ce676075e88a59e7e7018cc4553415aec2d552608ac85560d9345c445a
-    gait_p0_50_vy_p0_30_h_p0_05_fit.npz: 68c21de2af59b1cfa2e3f337211768de90b843d04b61915af2c9df071f5d8398
+    gait_p0_50_vy_p0_30_h_p0_05.yaml: 66ecde0a46914569bfc1ae3aafc40b95a2bc2a7369347b8f7ee8e0f90ed75df3
+    gait_p0_50_vy_p0_30_h_p0_05.npz: 021d7a33886086e28f25de8410c0b78a7c8d2844df2e0e24da3dbeff7fe1de6b
+    gait_p0_50_vy_p0_30_h_p0_05_fit.npz: 2d476786ee082bbd996ae30f05df41d51f2262a890b9d667d887f76cbc210ef1
   fit_config:
     degree: 5
     num_samples: 101
@@ -10491,9 +10477,9 @@ entries:
     speed_mps: 0.5
     lateral_speed_mps: 0.3
     step_height_m: 0.05
-  worker: vm:9949
+  worker: vm:1306
 - speed_mps: 0.6
-  problem_key: 3881e9505374ec25
+  problem_key: 81a698bf43466814
   stem: gait_p0_60_vy_p0_30_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -10501,15 +10487,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.60 m/s, vy +0.20 m/s, h +0.05 m
   cost:
-    total: 4397.510281827968
-    torque: 4234.037119422228
-    posture: 163.4731624057415
-  solve_time_s: 9.191573398995388
-  iterations: 12
+    total: 4383.908078245042
+    torque: 4214.269252129606
+    posture: 169.63882611543664
+  solve_time_s: 4.5278801239983295
+  iterations: 17
   sha256:
-    gait_p0_60_vy_p0_30_h_p0_05.yaml: 940e68bd17dd8bb26292b333b42b68955163d796532a37d668a37d2d82bed1c8
-    gait_p0_60_vy_p0_30_h_p0_05.npz: 3b170674e29edc98a9993939a90eae50651e6e77d6585d4a4e0962a6369b369a
-    gait_p0_60_vy_p0_30_h_p0_05_fit.npz: 6d4b6fd9510e98db541a438a0823600a61e3767ac036a8e72375c0ed78d8c0c0
+    gait_p0_60_vy_p0_30_h_p0_05.yaml: 5792dd5276440c5d6023cdd5d6e4bd8b7260891ccf5749004aecdcedb966279d
+    gait_p0_60_vy_p0_30_h_p0_05.npz: a57aaa58efbf439fd638ed25edcc1f4f896e0d64f957632d987bdf9bfa890f9e
+    gait_p0_60_vy_p0_30_h_p0_05_fit.npz: e4c0fd31fab70c99f3adf19fcf283fb8291169725a4940d8a6c3b1b6626e8958
   fit_config:
     degree: 5
     num_samples: 101
@@ -10517,9 +10503,9 @@ entries:
     speed_mps: 0.6
     lateral_speed_mps: 0.3
     step_height_m: 0.05
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.8
-  problem_key: de1e00dee5795cf4
+  problem_key: 376b32292b8298a2
   stem: gait_p0_80_vy_p0_30_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -10527,15 +10513,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.80 m/s, vy +0.20 m/s, h +0.05 m
   cost:
-    total: 4532.222179560045
-    torque: 4356.326660519009
-    posture: 175.89551904103632
-  solve_time_s: 9.886118097994768
-  iterations: 12
+    total: 4519.906773502064
+    torque: 4339.951360073135
+    posture: 179.95541342892892
+  solve_time_s: 5.903534461998788
+  iterations: 22
   sha256:
-    gait_p0_80_vy_p0_30_h_p0_05.yaml: 85fb4e39fa64cca0e412ad92e9c7aebfc5c52118a765433bae93a2146c7a1a86
-    gait_p0_80_vy_p0_30_h_p0_05.npz: fe08166e3fae1e68e347c559ae5a594d134fb667bb29fe29bab3595f732d08fe
-    gait_p0_80_vy_p0_30_h_p0_05_fit.npz: da11141f4438c583b132f3e03abeea0f24d51f2c8ab42204c387bd90e27d9f39
+    gait_p0_80_vy_p0_30_h_p0_05.yaml: 3573282d185f75dfa3e49411ca62c8ddb97f5ba1153b64d77813157b8564b0a8
+    gait_p0_80_vy_p0_30_h_p0_05.npz: 927878c6d90a2f3a7589b37d21e874bbf12e8ca873d838a2517c50008c1721ff
+    gait_p0_80_vy_p0_30_h_p0_05_fit.npz: 5c922313e3961eafae6776465deefd169671b185d14f5817080fef886a6b7d63
   fit_config:
     degree: 5
     num_samples: 101
@@ -10543,26 +10529,25 @@ entries:
     speed_mps: 0.8
     lateral_speed_mps: 0.3
     step_height_m: 0.05
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 1.0
-  problem_key: dc88f4b3d82e2ed8
+  problem_key: e63dddacf558932f
   stem: gait_p1_00_vy_p0_30_h_p0_05
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
     the convergence tolerances (can be specified by options). (IPOPT status 0, exact
     Hessian)
-  initial_guess: the other step of +1.00 m/s, vy -0.30 m/s, h +0.05 m (was warm from
-    +1.00 m/s, vy +0.20 m/s, h +0.05 m)
+  initial_guess: warm from +1.00 m/s, vy +0.20 m/s, h +0.05 m
   cost:
-    total: 4711.1119643778675
-    torque: 4527.118950139222
-    posture: 183.99301423864677
-  solve_time_s: 13.288504336996994
-  iterations: 13
+    total: 4698.250665518504
+    torque: 4511.74124189348
+    posture: 186.50942362502377
+  solve_time_s: 4.042912641998555
+  iterations: 16
   sha256:
-    gait_p1_00_vy_p0_30_h_p0_05.yaml: 35f9dc246893861a0e8fc44a106267ff1ab9697bf1dd7019ab81389db697813c
-    gait_p1_00_vy_p0_30_h_p0_05.npz: d542c21f04e6a9f0f470d9f88436188232be21eb9181fb5ba92f1cde81dee5b4
-    gait_p1_00_vy_p0_30_h_p0_05_fit.npz: 123b0d21e66ac842037b586c058e40a6646858a4527d67f94be22bd98c3d13e8
+    gait_p1_00_vy_p0_30_h_p0_05.yaml: eea06826b92a8118699f434560200c60cfae9b818239f2e69073f26fbe01863c
+    gait_p1_00_vy_p0_30_h_p0_05.npz: 36c080c964003b840e08f5eff481ee413d35eaefc10ac9e8a174d0f65355ceb6
+    gait_p1_00_vy_p0_30_h_p0_05_fit.npz: 47ae83da4e5bcce882f0fbf4012f8c04e298da56106ac6d217b190ad22a638e8
   fit_config:
     degree: 5
     num_samples: 101
@@ -10570,9 +10555,9 @@ entries:
     speed_mps: 1.0
     lateral_speed_mps: 0.3
     step_height_m: 0.05
-  worker: vm:9492
+  worker: vm:32426
 - speed_mps: -1.0
-  problem_key: 7658d860e3b86ccc
+  problem_key: 83abb29cf02936b0
   stem: gait_m1_00_vy_p0_30_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -10580,15 +10565,15 @@ entries:
     Hessian)
   initial_guess: warm from -1.00 m/s, vy +0.20 m/s, h +0.10 m
   cost:
-    total: 4988.396337939026
-    torque: 4814.314496169656
-    posture: 174.08184176937036
-  solve_time_s: 35.74201422499755
-  iterations: 33
+    total: 4972.757373420769
+    torque: 4799.4891013885
+    posture: 173.26827203226975
+  solve_time_s: 9.055483007003204
+  iterations: 13
   sha256:
-    gait_m1_00_vy_p0_30_h_p0_10.yaml: 826fa6d67536fd3ecd94734bf1775952192128bd8ea07e90c0f9e8608f0e4708
-    gait_m1_00_vy_p0_30_h_p0_10.npz: cf4757c085015e6be32b7e8343d6b699f3067b08054c01388c377a42cf4c1cd4
-    gait_m1_00_vy_p0_30_h_p0_10_fit.npz: 09957c305a74837bfa1c81a4df21f68940fdc10db98182b7c68a0e121e068c1c
+    gait_m1_00_vy_p0_30_h_p0_10.yaml: be9a47b47dd699c32973f069732e9092d6a92ca7e2e2e480ea47d81d3258fd67
+    gait_m1_00_vy_p0_30_h_p0_10.npz: b0d2dcddbe723b65e799da964c5d6252dd1ffb79e3ec6a36c5882484d04226a7
+    gait_m1_00_vy_p0_30_h_p0_10_fit.npz: e3b08fe84d0ac808a64e9d4f26edbd2561fc6acaa3e413d5edfcd79db1e337d2
   fit_config:
     degree: 5
     num_samples: 101
@@ -10596,9 +10581,9 @@ entries:
     speed_mps: -1.0
     lateral_speed_mps: 0.3
     step_height_m: 0.1
-  worker: vm:29669
+  worker: vm:32426
 - speed_mps: -0.8
-  problem_key: 6fd9db3641211ebf
+  problem_key: a3e05cc127934707
   stem: gait_m0_80_vy_p0_30_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -10606,15 +10591,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.80 m/s, vy +0.20 m/s, h +0.10 m
   cost:
-    total: 4838.321693979146
-    torque: 4665.886283679476
-    posture: 172.43541029966957
-  solve_time_s: 11.797669853993284
-  iterations: 21
+    total: 4824.690508512782
+    torque: 4652.769031575327
+    posture: 171.92147693745494
+  solve_time_s: 4.5150910270021996
+  iterations: 18
   sha256:
-    gait_m0_80_vy_p0_30_h_p0_10.yaml: c9e36a31135d9aaa3de7ba4f750fb0e7c0e042d24823f163903f3483ae71d9d7
-    gait_m0_80_vy_p0_30_h_p0_10.npz: 957ae06eee8c7c95a2b9672ededbb093924868c842f0f8f0da7e80a48f3072f6
-    gait_m0_80_vy_p0_30_h_p0_10_fit.npz: b68912d6e841153ed5db230a4e4d87a0dbfff4fb9eea729a78b1f0fe6f108458
+    gait_m0_80_vy_p0_30_h_p0_10.yaml: 023453ad72f3ac25c107bef7246c9b988f1a8876b133bc0c5c81027f6f95a3d3
+    gait_m0_80_vy_p0_30_h_p0_10.npz: 808fc37f122ee52b6733b5830c5b6ef8195aee79f061ff8054ebe4728897a309
+    gait_m0_80_vy_p0_30_h_p0_10_fit.npz: 45532b7493af005c532fd9eabd575b9e3e650058903b9505ddcffea1279fc150
   fit_config:
     degree: 5
     num_samples: 101
@@ -10622,26 +10607,25 @@ entries:
     speed_mps: -0.8
     lateral_speed_mps: 0.3
     step_height_m: 0.1
-  worker: vm:29669
+  worker: vm:32426
 - speed_mps: -0.6
-  problem_key: 46c3f4607643aed8
+  problem_key: c5adea863cf3aa47
   stem: gait_m0_60_vy_p0_30_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
     the convergence tolerances (can be specified by options). (IPOPT status 0, exact
     Hessian)
-  initial_guess: the other step of -0.60 m/s, vy -0.30 m/s, h +0.10 m (was warm from
-    -0.60 m/s, vy +0.20 m/s, h +0.10 m)
+  initial_guess: warm from -0.60 m/s, vy +0.20 m/s, h +0.10 m
   cost:
-    total: 4737.983122587744
-    torque: 4575.129387916109
-    posture: 162.8537346716351
-  solve_time_s: 13.222724792001827
-  iterations: 11
+    total: 4722.840347117194
+    torque: 4556.277443928073
+    posture: 166.56290318912147
+  solve_time_s: 4.952229731999978
+  iterations: 15
   sha256:
-    gait_m0_60_vy_p0_30_h_p0_10.yaml: 37731be941583757e57d9ab0d6ac1836e6d70a24626d81f27408cc508fe2e3f4
-    gait_m0_60_vy_p0_30_h_p0_10.npz: 175ac0799eb394867d144358ee2b8d88412c2812815cfa80cb45dd10ad3bd4da
-    gait_m0_60_vy_p0_30_h_p0_10_fit.npz: 2dee6743b0da40104e66e0509a93e054f263cdb8b59fb0be52f01145a158f991
+    gait_m0_60_vy_p0_30_h_p0_10.yaml: ca331a8356535f9cd49c349de20c7e619667ba67bf60490e1a060c01891f29f4
+    gait_m0_60_vy_p0_30_h_p0_10.npz: 1517cd66aaa7c1e13be90813ef62f6eecd5fdfbfa335dfe09428beb26bbd6c01
+    gait_m0_60_vy_p0_30_h_p0_10_fit.npz: b6ede22d40f67b839deea7a71601ebb5c9cc20e28bb65f078533c0980b970b63
   fit_config:
     degree: 5
     num_samples: 101
@@ -10649,26 +10633,25 @@ entries:
     speed_mps: -0.6
     lateral_speed_mps: 0.3
     step_height_m: 0.1
-  worker: vm:9489
+  worker: vm:32426
 - speed_mps: -0.5
-  problem_key: bf81ee1f1f5e4784
+  problem_key: 04b7ce2159259e24
   stem: gait_m0_50_vy_p0_30_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
     the convergence tolerances (can be specified by options). (IPOPT status 0, exact
     Hessian)
-  initial_guess: the other step of -0.50 m/s, vy -0.30 m/s, h +0.10 m (was warm from
-    -0.50 m/s, vy -0.30 m/s, h +0.10 m)
+  initial_guess: warm from -0.50 m/s, vy -0.30 m/s, h +0.10 m
   cost:
-    total: 4710.543943182658
-    torque: 4562.937961109714
-    posture: 147.6059820729441
-  solve_time_s: 2.5463724650035147
-  iterations: 10
+    total: 4690.931564889626
+    torque: 4535.58315200582
+    posture: 155.34841288380687
+  solve_time_s: 6.807277175998024
+  iterations: 32
   sha256:
-    gait_m0_50_vy_p0_30_h_p0_10.yaml: 0f1418c7c4cf65b2e6c6b6f6123578a07d90e8618e33c1a5110003edda0588ac
-    gait_m0_50_vy_p0_30_h_p0_10.npz: 53814874360117225c8047b2bf208655dc77a6004b059c27ce18a445ee0c4c34
-    gait_m0_50_vy_p0_30_h_p0_10_fit.npz: 85742c68a5dbc8d4221dcf46623f33bf12dc3dfccddcf51b2a46a4daf94bcab6
+    gait_m0_50_vy_p0_30_h_p0_10.yaml: 1812376091e7608d46e4f06ceb4dab8f31cdf633ef3add6a33dfb7e62030e730
+    gait_m0_50_vy_p0_30_h_p0_10.npz: eb84ab32afb44c9009f483b2ef83f9eb3113162689ec52a198df104d1e149937
+    gait_m0_50_vy_p0_30_h_p0_10_fit.npz: f52c1543a0cb3619612e5976f6a235cc1a5eccd1e2246a818e170652d58a9aa0
   fit_config:
     degree: 5
     num_samples: 101
@@ -10676,9 +10659,9 @@ entries:
     speed_mps: -0.5
     lateral_speed_mps: 0.3
     step_height_m: 0.1
-  worker: vm:9949
+  worker: vm:1306
 - speed_mps: -0.4
-  problem_key: 33b4e8c0555904c4
+  problem_key: d1a746399d79ae7f
   stem: gait_m0_40_vy_p0_30_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -10686,15 +10669,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.40 m/s, vy +0.20 m/s, h +0.10 m
   cost:
-    total: 4737.020402705055
-    torque: 4625.5825368804835
-    posture: 111.43786582457092
-  solve_time_s: 8.198313418994076
-  iterations: 16
+    total: 4721.995936391104
+    torque: 4609.914719649528
+    posture: 112.08121674157606
+  solve_time_s: 9.291713334001543
+  iterations: 18
   sha256:
-    gait_m0_40_vy_p0_30_h_p0_10.yaml: ba435e77ca2dc09e7b57b0a679cf96f3edc2a6169f8d0067b4ccf35a053c287b
-    gait_m0_40_vy_p0_30_h_p0_10.npz: 6d9da0f4d15b9bace81fa6897a4b2ebf2155cb18e48dfbd23567b11ed2b75339
-    gait_m0_40_vy_p0_30_h_p0_10_fit.npz: 633968312143ccf5cce24e34f16a335924b1a924692a1b102dcdb7049d7f74db
+    gait_m0_40_vy_p0_30_h_p0_10.yaml: ff53025079d3cf1ceb5ef0dd41ebee6a414c247768472f4aa917c320cb7d0a26
+    gait_m0_40_vy_p0_30_h_p0_10.npz: ee01fe5f01a1afc0d8ca6fee9fd946bcf2e7cc27bf7b0092f4a5b3ef31c542df
+    gait_m0_40_vy_p0_30_h_p0_10_fit.npz: d6bbef98cfcf716cbac96d41d1174d0a5538bc2e242527b1ca5edb08cce58105
   fit_config:
     degree: 5
     num_samples: 101
@@ -10702,9 +10685,9 @@ entries:
     speed_mps: -0.4
     lateral_speed_mps: 0.3
     step_height_m: 0.1
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: -0.2
-  problem_key: d59fc595bc3aa690
+  problem_key: de0a63f27bea5651
   stem: gait_m0_20_vy_p0_30_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -10712,15 +10695,15 @@ entries:
     Hessian)
   initial_guess: warm from -0.20 m/s, vy +0.20 m/s, h +0.10 m
   cost:
-    total: 4820.998541536963
-    torque: 4706.73214312228
-    posture: 114.26639841468267
-  solve_time_s: 3.8712641689999145
-  iterations: 9
+    total: 4808.246798532045
+    torque: 4694.1570585805675
+    posture: 114.08973995147716
+  solve_time_s: 4.461414453006
+  iterations: 10
   sha256:
-    gait_m0_20_vy_p0_30_h_p0_10.yaml: cfcf8a315bfab3c0aeaaa5aecb248da9e4fccdc9a9338beef1fdc309a8a3dfe7
-    gait_m0_20_vy_p0_30_h_p0_10.npz: 63fc46885cd4b78fac1f52172f71c84b5f8979b1f134211e280bcd2718c9af7d
-    gait_m0_20_vy_p0_30_h_p0_10_fit.npz: e06bd72017ceaf17be4c9624e5c0e8ae8c0066abb97a026e01fb2fe17a0439aa
+    gait_m0_20_vy_p0_30_h_p0_10.yaml: ffba14db710f3730a7b8f71bd7e8fbfcf1f5bc3550097928b86c0e357bb03a3e
+    gait_m0_20_vy_p0_30_h_p0_10.npz: 64650b36374f81dbde09c33ad838696b6fec0d5d114d0fb950be67e865c825c1
+    gait_m0_20_vy_p0_30_h_p0_10_fit.npz: d9ec39984d657baff9fed5fd06f7819462c5ee92351bb21adbfb214bf6b15cb9
   fit_config:
     degree: 5
     num_samples: 101
@@ -10728,9 +10711,9 @@ entries:
     speed_mps: -0.2
     lateral_speed_mps: 0.3
     step_height_m: 0.1
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.0
-  problem_key: 4cc71c8e8374d463
+  problem_key: 4525d08eb9102a33
   stem: gait_p0_00_vy_p0_30_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -10738,15 +10721,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.00 m/s, vy +0.20 m/s, h +0.10 m
   cost:
-    total: 4861.907808921021
-    torque: 4741.109063159891
-    posture: 120.79874576113005
-  solve_time_s: 3.5973847639979795
-  iterations: 7
+    total: 4848.669242931062
+    torque: 4728.266507770677
+    posture: 120.40273516038468
+  solve_time_s: 4.161073481998756
+  iterations: 10
   sha256:
-    gait_p0_00_vy_p0_30_h_p0_10.yaml: 7678c0b2e4b869524ba1dc4f36a3565bb554089d3408a3d78b94da0f52b4251e
-    gait_p0_00_vy_p0_30_h_p0_10.npz: 9f9d876b09aad2ff2ee7f7aff1be8edc559067584822865b131342d4f5d9ec2c
-    gait_p0_00_vy_p0_30_h_p0_10_fit.npz: 526fb10d678d11315030a3729f323f90e660d5f22217bdc03ffc47a49062bda7
+    gait_p0_00_vy_p0_30_h_p0_10.yaml: 50cf705c6b032ebd34c925cb9be518064ce73efce54fd6b3a4158c0659039a37
+    gait_p0_00_vy_p0_30_h_p0_10.npz: 6cd2c86d0f08aa5d3b27e78708e11f023ad49b459c0717619959e0322bb9b560
+    gait_p0_00_vy_p0_30_h_p0_10_fit.npz: 4f6b02c90bbc654771f5e77e6b55ebe78fc56800465d63cfb4eedf4847be7494
   fit_config:
     degree: 5
     num_samples: 101
@@ -10754,9 +10737,9 @@ entries:
     speed_mps: 0.0
     lateral_speed_mps: 0.3
     step_height_m: 0.1
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.2
-  problem_key: 2da5637496bc6b85
+  problem_key: d1960b81db778404
   stem: gait_p0_20_vy_p0_30_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -10764,15 +10747,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.20 m/s, vy +0.20 m/s, h +0.10 m
   cost:
-    total: 4853.986516263664
-    torque: 4737.720646686705
-    posture: 116.26586957695955
-  solve_time_s: 5.170469322998542
-  iterations: 7
+    total: 4839.936073921912
+    torque: 4723.905755573675
+    posture: 116.03031834823665
+  solve_time_s: 2.533173498006363
+  iterations: 10
   sha256:
-    gait_p0_20_vy_p0_30_h_p0_10.yaml: ae3d06e003299d0078212fe8654eb4bcd05e940df9eef9e2e78ec98bc9ca9c39
-    gait_p0_20_vy_p0_30_h_p0_10.npz: c73e5a054d4d8ddf8d3904056d2939e517356594e48cb88956b34e8a4d4a71f8
-    gait_p0_20_vy_p0_30_h_p0_10_fit.npz: 6729d74594759fdc156cbd0421840f508d103766b4b7b482dca9d4f817e319a8
+    gait_p0_20_vy_p0_30_h_p0_10.yaml: ad5815fd1b38ec478d8e937c309313684b769c6bb134e6a24843ede294e8ab41
+    gait_p0_20_vy_p0_30_h_p0_10.npz: d066a7f654b958fe3b49e17137e80aa38ee871275a511490867caa274292edc2
+    gait_p0_20_vy_p0_30_h_p0_10_fit.npz: 402e17a50d6543f0cddba7f9bf19eb92d811f52f2ca700ac8301f3d20081c636
   fit_config:
     degree: 5
     num_samples: 101
@@ -10780,9 +10763,9 @@ entries:
     speed_mps: 0.2
     lateral_speed_mps: 0.3
     step_height_m: 0.1
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.4
-  problem_key: 3e6d98d7f1bddbf9
+  problem_key: 3096e408fac1e689
   stem: gait_p0_40_vy_p0_30_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -10790,15 +10773,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.40 m/s, vy +0.20 m/s, h +0.10 m
   cost:
-    total: 4799.7356312715165
-    torque: 4683.978243343228
-    posture: 115.75738792828867
-  solve_time_s: 13.050853826003731
-  iterations: 12
+    total: 4783.913692946489
+    torque: 4667.042225951327
+    posture: 116.8714669951618
+  solve_time_s: 5.371730225000647
+  iterations: 19
   sha256:
-    gait_p0_40_vy_p0_30_h_p0_10.yaml: 99451e2814968ab5a18f4c41799a1a2fdf3c88c5c1422432c104be91e283bc46
-    gait_p0_40_vy_p0_30_h_p0_10.npz: f7343c8d3e6e4e8946e889f1003771266efb970b0c4808c7872cd54ef2acdd9d
-    gait_p0_40_vy_p0_30_h_p0_10_fit.npz: 6f76b9e8334a34b02e6f37d32299c2b1b259297013907ffe89f428386e303093
+    gait_p0_40_vy_p0_30_h_p0_10.yaml: 6692f13038a74d35b5a4de461e7518826191cc4cb34c3be865ec2ceba8d4b259
+    gait_p0_40_vy_p0_30_h_p0_10.npz: 4bc943aed4107da83925cc1bc1d6b35d765849b537a47e8545c4346c5b15a775
+    gait_p0_40_vy_p0_30_h_p0_10_fit.npz: 970b1e26720a5489ae6636ed091f1d564ba0af7ca585efac96fb439add642331
   fit_config:
     degree: 5
     num_samples: 101
@@ -10806,25 +10789,25 @@ entries:
     speed_mps: 0.4
     lateral_speed_mps: 0.3
     step_height_m: 0.1
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.5
-  problem_key: 6ed3a7522a8ac475
+  problem_key: 16873805d051c463
   stem: gait_p0_50_vy_p0_30_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
     the convergence tolerances (can be specified by options). (IPOPT status 0, exact
     Hessian)
-  initial_guess: warm from +0.50 m/s, vy -0.30 m/s, h +0.10 m; pair re-solved
+  initial_guess: warm from +0.50 m/s, vy -0.30 m/s, h +0.10 m
   cost:
-    total: 4790.376736734518
-    torque: 4637.526897097279
-    posture: 152.8498396372388
-  solve_time_s: 2.8555500689981272
-  iterations: 9
+    total: 4769.6313488375545
+    torque: 4608.365011223081
+    posture: 161.26633761447368
+  solve_time_s: 7.018571303997305
+  iterations: 31
   sha256:
-    gait_p0_50_vy_p0_30_h_p0_10.yaml: ec9d2e7bf876c187612274a5a3630a675c3acbd5261f8ef7139f15017101b95e
-    gait_p0_50_vy_p0_30_h_p0_10.npz: 9ffdfd5fad389f69543a62e97451d66652a4fe1619fb8cf737b7862584d4a61d
-    gait_p0_50_vy_p0_30_h_p0_10_fit.npz: ebca5fcec3b1e7ff28296c82ae8717d6367fda273b13264ac18fa5caa39bbd45
+    gait_p0_50_vy_p0_30_h_p0_10.yaml: a574e99ee410b92f4dee5aa225b14ce8ba67d37e253609bffd0f94c2cb39e569
+    gait_p0_50_vy_p0_30_h_p0_10.npz: e31093a71c0b8381f4b028bd55e93449a97d360c8b5fba49c7979901a90a21ae
+    gait_p0_50_vy_p0_30_h_p0_10_fit.npz: 1e810097ddd38e7cf4b0e030499fc2d2bea57d2215f3ab7b85d69a59bb031a18
   fit_config:
     degree: 5
     num_samples: 101
@@ -10832,9 +10815,9 @@ entries:
     speed_mps: 0.5
     lateral_speed_mps: 0.3
     step_height_m: 0.1
-  worker: vm:9949
+  worker: vm:1306
 - speed_mps: 0.6
-  problem_key: dcae26ad88f077c6
+  problem_key: 89e12f2b7372be39
   stem: gait_p0_60_vy_p0_30_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -10842,15 +10825,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.60 m/s, vy +0.20 m/s, h +0.10 m
   cost:
-    total: 4834.219356571111
-    torque: 4666.932422660655
-    posture: 167.28693391045732
-  solve_time_s: 8.04042445399682
-  iterations: 9
+    total: 4816.360505190098
+    torque: 4642.901934145929
+    posture: 173.45857104416945
+  solve_time_s: 6.07916490000207
+  iterations: 17
   sha256:
-    gait_p0_60_vy_p0_30_h_p0_10.yaml: cbf5df086b00324e00e98727075c7fdd7ccfc1da4f04756a1f1fd52ce407009d
-    gait_p0_60_vy_p0_30_h_p0_10.npz: 89076c1795ec31c0edea904df6fe405ed123fb1e8cba811195932f21cc6749c9
-    gait_p0_60_vy_p0_30_h_p0_10_fit.npz: 4e8b7a5eb488e214c05648436f7f0eaf33d2cc0aac02ce96c6c359d1f9e43694
+    gait_p0_60_vy_p0_30_h_p0_10.yaml: a900b9219cce8647bdccb9e492ed28faae3e5729b10394121c1a4df4d1c6dd18
+    gait_p0_60_vy_p0_30_h_p0_10.npz: 092f12fe56a559890fdee25b3d6d9a2f7ee8558c7dafef809ce9ccc3186d52fb
+    gait_p0_60_vy_p0_30_h_p0_10_fit.npz: 9e5f8557ddadb4ac7c9e236afee359decfd1b9a5a4ac1578ec5c7b6e18614b56
   fit_config:
     degree: 5
     num_samples: 101
@@ -10858,9 +10841,9 @@ entries:
     speed_mps: 0.6
     lateral_speed_mps: 0.3
     step_height_m: 0.1
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 0.8
-  problem_key: ad6df4e0af1ea4a3
+  problem_key: ceaf31fdb63a45e4
   stem: gait_p0_80_vy_p0_30_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -10868,15 +10851,15 @@ entries:
     Hessian)
   initial_guess: warm from +0.80 m/s, vy +0.20 m/s, h +0.10 m
   cost:
-    total: 4966.853211760196
-    torque: 4786.160288098361
-    posture: 180.69292366183612
-  solve_time_s: 10.914448322997487
-  iterations: 13
+    total: 4950.0505790631505
+    torque: 4764.867752641946
+    posture: 185.18282642120377
+  solve_time_s: 5.082301540998742
+  iterations: 18
   sha256:
-    gait_p0_80_vy_p0_30_h_p0_10.yaml: ffe1d05012388566bd8db7ff33cd99ad2fe1ab7818fa6eda5754b6fe7354e6c7
-    gait_p0_80_vy_p0_30_h_p0_10.npz: 3a598f4638460335e8f77cfb5946671b21eaefa0971cac9513ae33b41e91fb8c
-    gait_p0_80_vy_p0_30_h_p0_10_fit.npz: 3379fbd4c45f4a33b6485f0f3db4e405c23f354c9e1e93099b294082dca3397c
+    gait_p0_80_vy_p0_30_h_p0_10.yaml: b6fb2711e8aea9642a98992d9d5bbf8a89ff37b4caf84cc8586a7b3c1469dff7
+    gait_p0_80_vy_p0_30_h_p0_10.npz: 4bf4fbad5e71054c005abed486b74bee5f790c7d36790537960b0350e985bcaf
+    gait_p0_80_vy_p0_30_h_p0_10_fit.npz: 3f16730bd2c14a9062c741ad666504c23220f9785054d7ac9e17f615b7eaefb9
   fit_config:
     degree: 5
     num_samples: 101
@@ -10884,9 +10867,9 @@ entries:
     speed_mps: 0.8
     lateral_speed_mps: 0.3
     step_height_m: 0.1
-  worker: vm:2238
+  worker: vm:32426
 - speed_mps: 1.0
-  problem_key: 241f87a5e7de3416
+  problem_key: f4feabf99accaa7e
   stem: gait_p1_00_vy_p0_30_h_p0_10
   status: solved
   solver_status: Algorithm terminated successfully at a locally optimal point, satisfying
@@ -10894,15 +10877,15 @@ entries:
     Hessian)
   initial_guess: warm from +1.00 m/s, vy +0.20 m/s, h +0.10 m
   cost:
-    total: 5143.781234382399
-    torque: 4952.937923754894
-    posture: 190.8433106275055
-  solve_time_s: 9.303113306996238
-  iterations: 15
+    total: 5125.924396960647
+    torque: 4931.252697603417
+    posture: 194.67169935723
+  solve_time_s: 4.675909232006234
+  iterations: 19
   sha256:
-    gait_p1_00_vy_p0_30_h_p0_10.yaml: 7bb69c3149ec5b826ee15d5829c5d929ed78be990cf6f7b4a454b895d26a4904
-    gait_p1_00_vy_p0_30_h_p0_10.npz: f0b3a72c7f7ff904baabfd253dcd4aa255a77fc292d9f184e8153610de94cb54
-    gait_p1_00_vy_p0_30_h_p0_10_fit.npz: 738c6b022fef5d3bda57bd9fa53ba3f76f2b7b2ba5ed1f67fa591d0b2fa182cc
+    gait_p1_00_vy_p0_30_h_p0_10.yaml: 19e7654f173d7691d1c673c14e6ad22f3bbec1554ff29802b9883335f18b8cc0
+    gait_p1_00_vy_p0_30_h_p0_10.npz: 19ad20e0838302db754611be1917b9896818c4d77ebc2662eae8026f7f16d889
+    gait_p1_00_vy_p0_30_h_p0_10_fit.npz: e307319553bd20d7cfb24d6feeb87c40c7577fd57f73c14567c5d8aeb28a7c44
   fit_config:
     degree: 5
     num_samples: 101
@@ -10910,4 +10893,4 @@ entries:
     speed_mps: 1.0
     lateral_speed_mps: 0.3
     step_height_m: 0.1
-  worker: vm:2238
+  worker: vm:32426
