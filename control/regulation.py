@@ -120,7 +120,7 @@ class RegulationConfig:
     sagittal_prediction_deadband_mps: float = 0.3
     sagittal_kd_rad_per_mps: float = 0.1
     sagittal_ki_rad_per_m: float = 0.1
-    lateral_kp_rad_per_mps: float = 0.3
+    lateral_kp_rad_per_mps: float = 0.25
     lateral_command_gain: float = 0.5
     lateral_integral_gain: float = 0.1
     max_lateral_shift_mps: float = 0.15

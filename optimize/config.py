@@ -141,16 +141,18 @@ class GaitProblem:
     """Height each step lands above the last (m), in [-0.2, 0.2]: a periodic staircase, the
     state repeats mirrored and shifted by the step's length and this height."""
     step_time_s: float = 0.4
-    num_knots: int = 18
-    """Collocation knots over the step (>= 5; odd under Lobatto collocation, where 11 keep
-    every dense-grid row under 1e-6: docs/benchmarks.md, sessions 20 and 21)."""
+    num_knots: int = 11
+    """Collocation knots over the step (>= 5; odd under Lobatto collocation, so that mid-step
+    is a knot). The default 11 keep every dense-grid row of the speed line under 1e-6 under
+    Lobatto collocation (docs/benchmarks.md, sessions 20 and 21)."""
     refined_end_intervals: int = 2
     """Graded mesh: the first and last this many intervals are half as long as the others
     (lift-off and touchdown, where the motion changes fastest); 0 is the uniform mesh. With
-    the default 18 knots the regular interval is the 16-knot uniform mesh's (26.7 ms), and the
-    lift-off and touchdown halves resolve what it left in intervals 0, 1 and N-2: stance-foot
-    drift, dynamics residual, forward-simulation error (docs/benchmarks.md, "formulation 5")."""
-    collocation: str = "hermite_simpson"
+    the default 11 knots and a 0.4 s step the regular interval is 50 ms and the end halves
+    25 ms; the halves resolve the stance-foot drift, dynamics residual and forward-simulation
+    error that a uniform mesh leaves at lift-off and touchdown (docs/benchmarks.md,
+    "formulation 5")."""
+    collocation: str = "lobatto"
     """The transcription between knots (:mod:`optimize.dircon`): ``hermite_simpson`` (cubic
     q per interval, the dynamics at knots and interval midpoints, first-order-hold torques) or
     ``lobatto`` (quintic Hermite q through each interval's knot positions, velocities and

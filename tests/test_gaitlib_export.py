@@ -330,7 +330,7 @@ def test_the_mirror_is_the_physical_one(fixed_plant):
     contact = {side: ContactMode(fixed_plant, side) for side in ("right", "left")}
     gait = Gait.load(DEFAULT_CACHE_DIR / "gait_p0_50")
     assert gait.problem.stance == "right"
-    for k in (0, 5, 11):
+    for k in (0, len(gait.q) // 2, len(gait.q) - 1):  # lift-off, mid-step, touchdown
         q, q_mirror = gait.q[k], coords.mirror_q(gait.q[k])
         h = virtual_outputs(kin, coords, context, q, "right")
         h_mirror = virtual_outputs(kin, coords, context, q_mirror, "left")

@@ -1,10 +1,11 @@
 """Regression of gait costs: re-solve small problems and compare with stored reference costs.
 
-The shipped library's 18-knot gaits take seconds to minutes each, so the suite re-solves the
-same default problem at 7 knots (seconds each here) and compares with costs recorded from this
-code on the development machine (docs/benchmarks.md). A change of formulation, cost or solver
-settings that moves a cost by more than the tolerance fails here; an intended change updates
-the references (and bumps ``optimize.config.FORMULATION_VERSION`` if the library is affected).
+The shipped library's hundreds of 11-knot gaits take hours together, so the suite re-solves
+the same default problem (Lobatto collocation) at 7 knots and compares with costs recorded
+from this code on the development machine (docs/benchmarks.md). A change of formulation, cost
+or solver settings that moves a cost by more than the tolerance fails here; an intended change
+updates the references (and bumps ``optimize.config.FORMULATION_VERSION`` if the library is
+affected).
 """
 
 import pytest
@@ -12,7 +13,7 @@ import pytest
 from optimize.config import GaitProblem
 from optimize.solver import solve_gait
 
-REFERENCE_COSTS = {0.0: 3742.41, 0.6: 3987.69}
+REFERENCE_COSTS = {0.0: 3690.97, 0.6: 3844.17}
 """Paper's cost (N^2 m^2 s) of the default problem at 7 knots, by speed (m/s)."""
 KNOTS = 7  # at 6, the whole-swing toe motion is too coarse for a forward simulation within 1 cm
 COST_TOLERANCE = 0.01  # relative: IPOPT stops at its tolerance (status 0) on every CPU

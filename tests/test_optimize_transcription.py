@@ -337,7 +337,7 @@ def test_problem_key_changes_with_every_setting():
         GaitProblem(collocation="lobatto", num_knots=11).key()
         != GaitProblem(collocation=HS, num_knots=11).key()
     )
-    assert GaitProblem(collocation="hermite_simpson").key() == base.key()
+    assert GaitProblem(collocation="lobatto").key() == base.key()  # the default
     warm = GaitProblem()
     warm.solver.warm_start_mu_init = 1e-3  # shapes only where a warm solve starts
     warm.solver.warm_start_max_iterations = 50  # and when a warm start is given up
