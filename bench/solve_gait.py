@@ -125,8 +125,8 @@ def main(argv: list[str] | None = None) -> None:
 
     rows = []
     kinds = ("cold",) if args.cold_only else ("cold", "warm")
-    neighbours = [] if args.cold_only else [warm_neighbour(v) for v in speeds]
-    cold_speeds = sorted({*speeds, *neighbours})
+    warm_speeds = [] if args.cold_only else speeds
+    cold_speeds = sorted({*speeds, *(warm_neighbour(v) for v in warm_speeds)})
     if args.compiled and "exact" in modes:  # compile once, outside the timed solves
         solve_gait(problem(cold_speeds[0], "exact"))
     for mode in modes:
@@ -134,8 +134,7 @@ def main(argv: list[str] | None = None) -> None:
         for speed in tqdm(cold_speeds, desc=f"{mode}: cold solves", disable=None):
             cold[speed], row = timed("cold", mode, speed)
             rows.append(row)
-        for speed in tqdm(speeds if "warm" in kinds else [], desc=f"{mode}: warm solves",
-                          disable=None):  # fmt: skip
+        for speed in tqdm(warm_speeds, desc=f"{mode}: warm solves", disable=None):
             rows.append(timed("warm", mode, speed, cold[warm_neighbour(speed)])[1])
     summary = {}
     for mode in modes:
