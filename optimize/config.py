@@ -27,7 +27,10 @@ SOLVERS = ("ipopt", "snopt")
 HESSIANS = ("exact", "lbfgs")
 SWING_FOOT_PITCH_READINGS = ("whole_swing", "touchdown")
 COLD_STARTS = ("auto", "touchdown_first", "standing")
-COLLOCATIONS = ("hermite_simpson", "lobatto")
+HERMITE_SIMPSON = "hermite_simpson"
+"""The cubic transcription, the default until 2026-12-25 (files without a collocation field
+are its)."""
+COLLOCATIONS = (HERMITE_SIMPSON, "lobatto")
 SPEED_RANGE_MPS = (-2.0, 2.0)
 LATERAL_SPEED_RANGE_MPS = (-0.5, 0.5)
 STEP_HEIGHT_RANGE_M = (-0.2, 0.2)
@@ -304,7 +307,7 @@ class GaitProblem:
         for name, default in GRID_AXES.items():
             if name != "speed_mps" and payload[name] == default:
                 payload.pop(name)
-        if payload["collocation"] == "hermite_simpson":  # the keys from before the choice
+        if payload["collocation"] == HERMITE_SIMPSON:  # the keys from before the choice
             payload.pop("collocation")
         else:
             payload["lobatto_revision"] = LOBATTO_REVISION

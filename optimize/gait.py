@@ -22,7 +22,7 @@ import yaml
 from pydrake.common.yaml import yaml_load_typed
 
 from common.cli import atomic_write_bytes, atomic_write_text
-from optimize.config import GaitProblem
+from optimize.config import HERMITE_SIMPSON, GaitProblem
 
 SOLVER_ARRAY_FIELDS = ("decision", "mult_g", "mult_x_L", "mult_x_U")
 """Optional arrays (empty when absent): IPOPT's final decision vector (solver scaling) and
@@ -168,7 +168,7 @@ class Gait:
             raise ValueError(f"{stem.with_suffix('.yaml')} is not a gait file")
         stored = meta.pop("problem")
         if isinstance(stored, dict):  # files from before the choice are Hermite-Simpson's
-            stored.setdefault("collocation", "hermite_simpson")
+            stored.setdefault("collocation", HERMITE_SIMPSON)
         problem = yaml_load_typed(schema=GaitProblem, data=yaml.safe_dump(stored))
         meta.pop("problem_key", None)
         with np.load(stem.with_suffix(".npz"), allow_pickle=False) as arrays:

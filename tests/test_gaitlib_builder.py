@@ -18,10 +18,8 @@ from gaitlib.core.builder import BuildError, build_library, build_lock
 from gaitlib.core.library import GaitLibrary
 from gaitlib.core.manifest import Manifest, verify
 from gaitlib.core.virtual_constraints import FitConfig
+from optimize.config import HERMITE_SIMPSON as HS  # the references' transcription
 from optimize.config import ConfigError, GaitProblem
-
-HS = "hermite_simpson"
-"""The transcription these tests' references were solved with."""
 
 TEMPLATE = GaitProblem(collocation=HS, num_knots=6)
 

@@ -15,10 +15,8 @@ from gaitlib_synthetic import fake_solve
 import gaitlib.build as build_cli
 import gaitlib.report as report_cli
 from gaitlib.core.builder import build_library
+from optimize.config import HERMITE_SIMPSON as HS  # the references' transcription
 from optimize.config import GaitProblem
-
-HS = "hermite_simpson"
-"""The transcription these tests' references were solved with."""
 
 
 @pytest.mark.parametrize(

@@ -32,9 +32,7 @@ from gaitlib.core.build_plan import GridPoint
 from gaitlib.core.builder import build_library
 from gaitlib.core.library import GaitLibrary
 from gaitlib.core.manifest import Manifest
-
-HS = "hermite_simpson"
-"""The transcription these tests' references were solved with."""
+from optimize.config import HERMITE_SIMPSON as HS  # the references' transcription
 
 TESTS = Path(__file__).resolve().parent
 REPO = TESTS.parent

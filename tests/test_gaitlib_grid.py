@@ -19,10 +19,8 @@ from gaitlib.core.export import build_export
 from gaitlib.core.library import GaitLibrary
 from gaitlib.core.manifest import MANIFEST_NAME, Manifest
 from gaitlib.core.plots import write_report
+from optimize.config import HERMITE_SIMPSON as HS  # the references' transcription
 from optimize.config import GaitProblem
-
-HS = "hermite_simpson"
-"""The transcription these tests' references were solved with."""
 
 TEMPLATE = GaitProblem(collocation=HS, num_knots=6)
 ACTUATORS = [f"{joint}_{side}" for side in ("left", "right")

@@ -10,11 +10,9 @@ from gaitlib.core import bezier
 from gaitlib.core.library import CacheIntegrityError, GaitLibrary
 from gaitlib.core.manifest import DEFAULT_CACHE_DIR, MANIFEST_NAME, Manifest
 from gaitlib.core.virtual_constraints import GaitFit, fit_gait, sample_outputs
+from optimize.config import HERMITE_SIMPSON as HS  # the references' transcription
 from optimize.config import GaitProblem
 from optimize.gait import gait_file_stem
-
-HS = "hermite_simpson"
-"""The transcription these tests' references were solved with."""
 
 
 def hand_fit(speed_mps: float, seed: int) -> GaitFit:

@@ -7,10 +7,8 @@ from gaitlib_synthetic import synthetic_gait
 
 from gaitlib.core.manifest import Manifest, ManifestEntry, ManifestError, remove_temp_files, verify
 from gaitlib.core.virtual_constraints import fit_gait
+from optimize.config import HERMITE_SIMPSON as HS  # the references' transcription
 from optimize.config import GaitProblem
-
-HS = "hermite_simpson"
-"""The transcription these tests' references were solved with."""
 
 
 @pytest.fixture()

@@ -11,10 +11,8 @@ from gaitlib_synthetic import synthetic_gait
 from cassie_model.outputs import OUTPUT_NAMES
 from gaitlib.core import bezier
 from gaitlib.core.virtual_constraints import FitConfig, GaitFit, fit_gait, sample_outputs
+from optimize.config import HERMITE_SIMPSON as HS  # the references' transcription
 from optimize.config import GaitProblem
-
-HS = "hermite_simpson"
-"""The transcription these tests' references were solved with."""
 
 
 @pytest.fixture(scope="module")

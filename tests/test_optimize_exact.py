@@ -32,15 +32,13 @@ import pytest
 import scipy.sparse as sp
 from pydrake.autodiffutils import ExtractGradient, ExtractValue, InitializeAutoDiff
 
+from optimize.config import HERMITE_SIMPSON as HS  # the references' transcription
 from optimize.config import GaitProblem
 from optimize.dircon import StepTranscription
 from optimize.exact_nlp import ExactProgramNlp, function_set
 from optimize.initial_guess import standing_guess
 from optimize.nlp import ProgramNlp
 from optimize.symbolic import SymbolicStep
-
-HS = "hermite_simpson"
-"""The transcription these tests' references were solved with."""
 
 TOLERANCE = 1e-9
 HESSIAN_STEP = 1e-6

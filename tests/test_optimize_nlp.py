@@ -5,13 +5,11 @@ import pytest
 from pydrake.autodiffutils import ExtractGradient, ExtractValue, InitializeAutoDiff
 from pydrake.solvers import BoundingBoxConstraint, MathematicalProgram
 
+from optimize.config import HERMITE_SIMPSON as HS  # the references' transcription
 from optimize.config import GaitProblem
 from optimize.dircon import StepTranscription
 from optimize.initial_guess import standing_guess
 from optimize.nlp import ProgramNlp, solve_ipopt
-
-HS = "hermite_simpson"
-"""The transcription these tests' references were solved with."""
 
 
 def _dense_jacobian(nlp: ProgramNlp, x: np.ndarray) -> np.ndarray:

@@ -19,6 +19,7 @@ import numpy as np
 import pytest
 
 from cassie_model.kinematics import CassieKinematics
+from optimize.config import HERMITE_SIMPSON as HS  # the references' transcription
 from optimize.config import ConfigError, GaitProblem
 from optimize.dircon import NUM_LAMBDA, PAIR_PREFIX, StepModel, StepTranscription
 from optimize.exact_nlp import ExactProgramNlp
@@ -29,9 +30,6 @@ from optimize.replay import walking_positions
 from optimize.solver import solve_gait, solve_gait_pair
 from optimize.symbolic import SymbolicStep
 from optimize.validate import PERIODICITY_TOLERANCE, impact_map, periodicity_residual
-
-HS = "hermite_simpson"
-"""The transcription these tests' references were solved with."""
 
 KNOTS = 7
 SPEED_MPS = 0.3

@@ -18,13 +18,11 @@ import sys
 import numpy as np
 import pytest
 
+from optimize.config import HERMITE_SIMPSON as HS  # the references' transcription
 from optimize.dircon import StepModel
 from optimize.gait import Gait
 from optimize.solver import COLD_TOUCHDOWN_FIRST
 from optimize.validate import PERIODICITY_TOLERANCE, periodicity_residual
-
-HS = "hermite_simpson"
-"""The transcription these tests' references were solved with."""
 
 KNOTS = "8"
 REFERENCE_COST = 3780.8  # N^2 m^2 s, the cold solve at 0.3 m/s (docs/benchmarks.md, session 14)

@@ -16,15 +16,13 @@ from cassie_model.kinematics import CassieKinematics
 from gaitlib.core import bezier
 from gaitlib.core.library import GaitLibrary
 from gaitlib.core.virtual_constraints import fit_gait
+from optimize.config import HERMITE_SIMPSON as HS  # the references' transcription
 from optimize.config import ConfigError, GaitProblem
 from optimize.dircon import StepModel
 from optimize.gait import Gait, gait_file_stem
 from optimize.replay import walking_positions
 from optimize.solver import solve_gait
 from optimize.validate import PERIODICITY_TOLERANCE, periodicity_residual
-
-HS = "hermite_simpson"
-"""The transcription these tests' references were solved with."""
 
 KNOTS = 7
 SPEED_MPS = 0.3

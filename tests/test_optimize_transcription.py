@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 from pydrake.autodiffutils import ExtractGradient, InitializeAutoDiff
 
+from optimize.config import HERMITE_SIMPSON as HS  # the references' transcription
 from optimize.config import ConfigError, GaitProblem, SolverConfig
 from optimize.dircon import (
     LOBATTO_NODES,
@@ -23,9 +24,6 @@ from optimize.nlp import ProgramNlp, num_nlp_constraints
 from optimize.quaternion import position_rate, quaternion_rate
 from optimize.solver import COLD_UNBANDED_FIRST, _cold_stages, primal_dual_start
 from optimize.validate import DenseTrajectory, impact_map
-
-HS = "hermite_simpson"
-"""The transcription these tests' references were solved with."""
 
 KNOTS = 6
 
