@@ -108,9 +108,9 @@ class RegulationConfig:
         max_yaw_offset_rad: bound on the turning offset (rad).
         lip_com_height_m: pendulum height of the touchdown predictions (``library``) and of
             the ``lip`` baseline's placement (m).
-        lip_step_width_m: lateral foot spacing of the ``lip`` walk primitive (m); the
-            optimized gaits' feet land 0.145 to 0.16 m apart (a 0.27 m primitive, the
-            planner's default, let the sway grow until a fall at 0.5 m/s within 12 s).
+        lip_step_width_m: lateral foot spacing of the ``lip`` walk primitive (m); wider
+            primitives let the sway grow until a fall walking backwards (docs/benchmarks.md,
+            "Session 23").
     """
 
     mode: str = "library"
@@ -130,7 +130,7 @@ class RegulationConfig:
     heading_kp: float = 0.5
     max_yaw_offset_rad: float = 0.3
     lip_com_height_m: float = 0.85
-    lip_step_width_m: float = 0.15
+    lip_step_width_m: float = 0.1
 
     def __post_init__(self) -> None:
         if self.mode not in REGULATORS:
