@@ -5,7 +5,8 @@ The walking controller is not told about the terrain; it is a disturbance. Kinds
 * ``flat``: the half-space z <= 0.
 * ``slope`` along x: flat up to ``slope_start_m``, then a plane rising (``slope_deg`` > 0,
   uphill) or falling (< 0, downhill) along +x; two boxes, the flat one ending where the
-  sloped slab begins.
+  sloped slab begins downhill and running on under it uphill (so that no pair of end faces
+  meets at the concave edge).
 * ``side_slope``: the plane through the origin rising towards +y by ``slope_deg``.
 * ``bumps``: the flat ground with ``bump_count`` square blocks (side ``bump_size_m``, height
   ``bump_height_m``) at seeded uniform positions in ``bump_region_m``.
@@ -295,7 +296,10 @@ def add_terrain(plant: MultibodyPlant, terrain: Terrain, material: ProximityProp
     shapes = []
     if terrain.kind == "slope":
         angle = math.radians(terrain.slope_deg)
-        flat_centre = [terrain.slope_start_m - _SLAB_LENGTH_M / 2, 0.0, -_SLAB_THICKNESS_M / 2]
+        # uphill, the flat box runs on under the slab: where two end faces met at the
+        # concave edge, a contact point there got only their sideways forces and sank
+        flat_end = terrain.slope_start_m + (_SLAB_LENGTH_M / 2 if angle > 0 else 0.0)
+        flat_centre = [flat_end - _SLAB_LENGTH_M / 2, 0.0, -_SLAB_THICKNESS_M / 2]
         shapes.append((RigidTransform(flat_centre), "flat"))
         # the slab's top-left edge sits at (slope_start_m, 0); it turns about y by -angle
         rotation = RollPitchYaw(0.0, -angle, 0.0).ToRotationMatrix()

@@ -302,3 +302,20 @@ def test_cassie_stands_on_the_landing(compliant_plant) -> None:
     force = ground_reaction_force_W(sim, simulator.get_context())
     weight = sim.plant.CalcTotalMass(sim.plant.CreateDefaultContext()) * GRAVITY_MPS2
     assert force[2] == pytest.approx(weight, rel=0.05)
+
+
+@pytest.mark.parametrize("slope_deg", [5.0, 15.0])
+def test_contact_points_at_the_foot_of_an_uphill_slope_rest_on_it(slope_deg) -> None:
+    # At the concave edge where the flat ground meets an uphill slab, a loaded zero-radius
+    # contact point within its penetration depth of the edge is nearer the flat box's end
+    # face and the slab's end face than either top: boxes that met there pushed it only
+    # sideways, and it sank through the ground (0.07 to 0.9 m). Where the flat box runs on
+    # under the slab, both tops carry a point within the sag of the edge: it sinks less.
+    slope = Terrain(kind="slope", slope_deg=slope_deg, slope_start_m=0.0)
+    offset_m, mass_kg, stiffness_N_per_m = 3e-4, 10.0, 1e5  # two 2e5 N/m in series
+    xs = np.array([-offset_m, offset_m, 3 * offset_m])
+    positions = _dropped_spheres(slope, xs, radius_m=0.0, mass_kg=mass_kg, drop_m=0.002,
+                                 time_step_s=5e-4, duration_s=0.5)  # fmt: skip
+    sag_m = mass_kg * GRAVITY_MPS2 / stiffness_N_per_m
+    depth_m = slope.height_m(positions[:, 0], 0.0) - positions[:, 2]
+    assert np.all((depth_m > -1e-4) & (depth_m < sag_m + 1e-4)), depth_m
