@@ -72,7 +72,7 @@ GUIDANCE = {
     "min_forward_speed_mps": -0.25,
     "max_lateral_speed_mps": 0.2,
     "slow_down_radius_m": 1.0,
-    "margins_m": [0.2, 0.15, 0.1, 0.05],
+    "margins_m": [0.25, 0.2, 0.15, 0.1, 0.05],
     "cross_track_gain_per_s": 0.4,
     "preview_s": 0.0,
     "max_turn_rate_radps": 0.5,

@@ -95,7 +95,14 @@ class RegulationConfig:
         sagittal_kd_rad_per_mps: Kd of the swing leg pitch offset (rad per m/s).
         sagittal_ki_rad_per_m: Ki of the swing leg pitch offset (rad per m).
         lateral_kp_rad_per_mps: Kp of the swing leg roll offset, per m/s of predicted
-            touchdown velocity error (rad per m/s).
+            touchdown velocity error (rad per m/s), on gaits of lateral speed up to
+            ``lateral_kp_taper_mps[0]``.
+        lateral_kp_at_taper_end_rad_per_mps: the Kp on gaits of lateral speed from
+            ``lateral_kp_taper_mps[1]`` on (rad per m/s), linear in between: the gaits at the
+            library's lateral end sway into a fall with the higher gain, and lateral commands
+            near 0 are followed more closely with it (docs/benchmarks.md, "Session 23").
+        lateral_kp_taper_mps: the gait lateral speeds (m/s, magnitude) between which the Kp
+            tapers.
         lateral_command_gain: ``k_y``, the touchdown velocity shift per m/s of lateral
             command (dimensionless).
         lateral_integral_gain: ``g``, the stride integral's share of each stride's lateral
@@ -120,7 +127,9 @@ class RegulationConfig:
     sagittal_prediction_deadband_mps: float = 0.3
     sagittal_kd_rad_per_mps: float = 0.1
     sagittal_ki_rad_per_m: float = 0.1
-    lateral_kp_rad_per_mps: float = 0.25
+    lateral_kp_rad_per_mps: float = 0.3
+    lateral_kp_at_taper_end_rad_per_mps: float = 0.25
+    lateral_kp_taper_mps: tuple[float, float] = (0.2, 0.3)
     lateral_command_gain: float = 0.5
     lateral_integral_gain: float = 0.1
     max_lateral_shift_mps: float = 0.15
@@ -140,6 +149,10 @@ class RegulationConfig:
         band = self.sagittal_prediction_deadband_mps
         if not band >= 0.0:
             raise ValueError(f"sagittal_prediction_deadband_mps {band} must be >= 0 m/s")
+        start, end = self.lateral_kp_taper_mps
+        if not 0.0 <= start < end:
+            raise ValueError(f"lateral_kp_taper_mps {self.lateral_kp_taper_mps}: need "
+                             "0 <= start < end (m/s)")  # fmt: skip
 
 
 def sagittal_proportional_rad(error_mps: float, config: RegulationConfig) -> float:
@@ -197,6 +210,21 @@ def blend(tau: float) -> tuple[float, float]:
     return 3 * tau**2 - 2 * tau**3, 6 * tau * (1 - tau)
 
 
+def lateral_kp(lateral_gait_mps: float, config: RegulationConfig) -> float:
+    """The library rule's lateral Kp (rad per m/s) on a gait of this lateral speed (m/s):
+    ``lateral_kp_rad_per_mps`` up to the taper's start, ``lateral_kp_at_taper_end_rad_per_mps``
+    from its end on, linear in between.
+
+    >>> config = RegulationConfig()
+    >>> [round(lateral_kp(vy, config), 3) for vy in (0.0, -0.2, 0.25, -0.3, 0.4)]
+    [0.3, 0.3, 0.275, 0.25, 0.25]
+    """
+    start, end = config.lateral_kp_taper_mps
+    share = min(max((abs(lateral_gait_mps) - start) / (end - start), 0.0), 1.0)
+    return (config.lateral_kp_rad_per_mps
+            + share * (config.lateral_kp_at_taper_end_rad_per_mps - config.lateral_kp_rad_per_mps))
+
+
 def library_offsets(
     v_hat_x_mps: float,
     v_last_x_mps: float,
@@ -208,6 +236,7 @@ def library_offsets(
     lateral_shift_mps: float = 0.0,
     touchdown_x_mps: float | None = None,
     gait_touchdown_x_mps: float = 0.0,
+    lateral_gait_mps: float = 0.0,
 ) -> tuple[float, float]:
     """Swing leg (pitch, roll) offsets (rad) of the library rule (module docstring).
 
@@ -224,6 +253,8 @@ def library_offsets(
         touchdown_x_mps: predicted sagittal touchdown velocity of the robot (m/s, heading
             frame); None: the windowed estimate alone.
         gait_touchdown_x_mps: the same prediction along the gait at this phase (m/s).
+        lateral_gait_mps: the lateral speed of the gait walked (m/s), which sets the lateral
+            Kp (:func:`lateral_kp`).
     """
     error = v_hat_x_mps - command.vx_mps
     if touchdown_x_mps is not None:
@@ -235,7 +266,7 @@ def library_offsets(
     )
     target_y = (gait_touchdown_y_mps + config.lateral_command_gain * command.vy_mps
                 + lateral_shift_mps)  # fmt: skip
-    roll = config.lateral_kp_rad_per_mps * (touchdown_y_mps - target_y)
+    roll = lateral_kp(lateral_gait_mps, config) * (touchdown_y_mps - target_y)
     limit = config.max_offset_rad
     return min(max(pitch, -limit), limit), min(max(roll, -limit), limit)
 

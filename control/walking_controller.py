@@ -771,6 +771,7 @@ class WalkingController(LeafSystem):
                 v_hat[0], memory.touchdown_speed_mps, memory.distance_error_m,
                 touchdown_y, gait_touchdown_y, beyond, config,
                 memory.lateral_shift_mps, touchdown_x, gait_touchdown_x,
+                memory.lookup_lateral_mps,
             )  # fmt: skip
             if self._terrain is not None:
                 pitch = self._pitch_on_tread(snapshot, yaw, memory, pitch, roll,

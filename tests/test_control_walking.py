@@ -38,6 +38,7 @@ from control.phase import PhaseConfig, StepPhase
 from control.regulation import (
     RegulationConfig,
     keep_foot_depth,
+    lateral_kp,
     library_offsets,
     lip_foot_offset_H,
     sagittal_error_mps,
@@ -578,3 +579,13 @@ def test_measured_lateral_speed_and_yaw_rate_on_a_turning_glide():
         measured = _measured_speed(times, positions, window, lateral=lateral)
         np.testing.assert_allclose(measured[50:], expected, atol=1e-5)
     assert _yaw_rate(times, positions) == pytest.approx(r, abs=1e-9)
+
+
+def test_lateral_kp_tapers_with_the_gaits_lateral_speed():
+    config = RegulationConfig(lateral_kp_rad_per_mps=0.4, lateral_kp_at_taper_end_rad_per_mps=0.2,
+                              lateral_kp_taper_mps=(0.1, 0.3))  # fmt: skip
+    speeds = [0.0, 0.1, 0.2, -0.2, 0.3, 0.5]
+    assert [lateral_kp(vy, config) for vy in speeds] == pytest.approx(
+        [0.4, 0.4, 0.3, 0.3, 0.2, 0.2], abs=1e-12)  # fmt: skip
+    with pytest.raises(ValueError, match="lateral_kp_taper_mps"):
+        RegulationConfig(lateral_kp_taper_mps=(0.3, 0.2))
