@@ -1,4 +1,5 @@
-"""The stairs terrain and ``Terrain.height_m`` of every kind, checked against Drake's geometry."""
+"""The stairs and slope terrains' contact geometry and ``Terrain.height_m`` of every kind, checked
+against Drake's geometry."""
 
 from __future__ import annotations
 
