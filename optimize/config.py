@@ -143,6 +143,25 @@ class GaitProblem:
     step_height_m: float = 0.0
     """Height each step lands above the last (m), in [-0.2, 0.2]: a periodic staircase, the
     state repeats mirrored and shifted by the step's length and this height."""
+    lift_off_height_m: float | None = None
+    """Height (m) of the tread the swing foot lifts off, above the stance foot; None: one
+    step height below (``-step_height_m``, the periodic staircase). Set only for a step of a
+    two-step unit whose steps rise differently (:func:`optimize.pair.stair_pattern_steps`),
+    in [-0.2, 0.2]."""
+    edge_x_m: float | None = None
+    """x (m, step frame: the stance foot's front toe point at 0) of a stair edge that the
+    swing foot crosses between its lift-off tread (:attr:`lift_off_m`, behind the edge) and
+    its landing tread (:attr:`step_height_m`, ahead of it); None: no edge (a periodic gait
+    on flat ground or its staircase). At every interior knot and Lobatto node both swing toe
+    points keep, before the first of :attr:`edge_phases`, :attr:`edge_margin_m` behind the
+    edge and above the lift-off tread; between the two, that margin above the higher tread;
+    from the second on, that margin past the edge and above the landing tread. So the sole
+    between the points never enters either tread's block."""
+    edge_phases: list[float] = field(default_factory=lambda: [0.3, 0.7])
+    """Phases of the step (0 < first < second < 1) at which the swing foot is over the edge:
+    from the first it is above the higher tread, from the second past the edge."""
+    edge_margin_m: float = 0.02
+    """Distance (m) the swing toe points keep from the edge's riser and over its tread."""
     step_time_s: float = 0.4
     num_knots: int = 11
     """Collocation knots over the step (>= 5; odd under Lobatto collocation, so that mid-step
@@ -224,6 +243,17 @@ class GaitProblem:
         lo, hi = STEP_HEIGHT_RANGE_M
         if not lo <= self.step_height_m <= hi:
             raise ConfigError(f"step height {self.step_height_m} m is outside [{lo}, {hi}] m")
+        if self.lift_off_height_m is not None and not lo <= self.lift_off_height_m <= hi:
+            raise ConfigError(f"lift-off height {self.lift_off_height_m} m is outside "
+                              f"[{lo}, {hi}] m")  # fmt: skip
+        phases = list(self.edge_phases)
+        if not (len(phases) == 2 and 0.0 < phases[0] < phases[1] < 1.0
+                and self.edge_margin_m >= 0.0):  # fmt: skip
+            raise ConfigError(f"edge phases {phases}: need 0 < first < second < 1, and edge "
+                              f"margin {self.edge_margin_m} m >= 0")  # fmt: skip
+        if self.edge_x_m is not None and self.step_height_m == self.lift_off_m:
+            raise ConfigError(f"edge at x {self.edge_x_m} m: the lift-off and landing treads "
+                              "are at one height, there is no edge between them")  # fmt: skip
         if self.num_knots < MIN_KNOTS:
             raise ConfigError(f"{self.num_knots} knots: at least {MIN_KNOTS} are needed")
         if not 0 <= 2 * self.refined_end_intervals <= self.num_knots - 1:
@@ -274,10 +304,17 @@ class GaitProblem:
         return {name: float(getattr(self, name)) for name in GRID_AXES}
 
     @property
+    def lift_off_m(self) -> float:
+        """Height (m, world z) of the tread the swing foot lifts off (:attr:`lift_off_height_m`,
+        by default one step height below the stance foot)."""
+        return -self.step_height_m if self.lift_off_height_m is None else self.lift_off_height_m
+
+    @property
     def swing_floor_m(self) -> float:
         """Lowest height (m, world z) the swing toe points may take between lift-off and
-        touchdown: the lower of the two treads they move between (0 on flat ground)."""
-        return -abs(self.step_height_m)
+        touchdown: the lowest of the stance tread and the two treads they move between (0 on
+        flat ground)."""
+        return min(0.0, self.step_height_m, self.lift_off_m)
 
     @property
     def mid_step_floor_m(self) -> float:
@@ -306,6 +343,11 @@ class GaitProblem:
             payload["solver"].pop(name)
         for name, default in GRID_AXES.items():
             if name != "speed_mps" and payload[name] == default:
+                payload.pop(name)
+        if payload["lift_off_height_m"] is None:  # the keys from before these fields
+            payload.pop("lift_off_height_m")
+        if payload["edge_x_m"] is None:
+            for name in ("edge_x_m", "edge_phases", "edge_margin_m"):
                 payload.pop(name)
         if payload["collocation"] == HERMITE_SIMPSON:  # the keys from before the choice
             payload.pop("collocation")

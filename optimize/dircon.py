@@ -210,6 +210,34 @@ def step_shift_q(problem: GaitProblem, coords: CassieCoordinates) -> np.ndarray:
     return shift
 
 
+def stair_edge_bounds(problem: GaitProblem, phase: float) -> tuple[np.ndarray, np.ndarray]:
+    """Bounds of the stair edge's rows ``[x_front, x_rear, z_front, z_rear]`` of the swing
+    toe points (m, step frame) at ``phase`` of the step
+    (:attr:`~optimize.config.GaitProblem.edge_x_m`, which must be set). A height bound no
+    higher than the swing floor is left free: the floor rows hold it there, and both active
+    at once would be rank deficient.
+
+    >>> from optimize.config import GaitProblem
+    >>> up = GaitProblem(step_height_m=0.1, lift_off_height_m=0.0, edge_x_m=0.05)
+    >>> for phase in (0.1, 0.5):  # behind the riser, then above the landing tread
+    ...     print(*(np.round(b, 6).tolist() for b in stair_edge_bounds(up, phase)))
+    [-inf, -inf, -inf, -inf] [0.03, 0.03, inf, inf]
+    [-inf, -inf, 0.12, 0.12] [inf, inf, inf, inf]
+    """
+    first, second = problem.edge_phases
+    e, margin = problem.edge_x_m, problem.edge_margin_m
+    lift, land = problem.lift_off_m, problem.step_height_m
+    if phase < first:  # on the lift-off side
+        x_lo, x_hi, z_lo = -np.inf, e - margin, lift
+    elif phase < second:  # over the edge
+        x_lo, x_hi, z_lo = -np.inf, np.inf, max(lift, land) + margin
+    else:  # on the landing side
+        x_lo, x_hi, z_lo = e + margin, np.inf, land
+    if z_lo <= problem.swing_floor_m:
+        z_lo = -np.inf
+    return (np.array([x_lo, x_lo, z_lo, z_lo]), np.array([x_hi, x_hi, np.inf, np.inf]))
+
+
 def add_step_coupling(before: StepTranscription, after: StepTranscription) -> list:
     """Constrain ``after``'s start to ``before``'s end mirrored and moved back by
     ``before``'s step (:func:`step_shift_q`): ``q0' = mirror(qN) - shift``,
@@ -409,6 +437,11 @@ class StepTranscription:
             raise ConfigError(f"lateral speed {problem.lateral_speed_mps} m/s: one step "
                               "walks straight; a lateral gait is a two-step pair "
                               "(optimize.pair)")  # fmt: skip
+        if periodic and problem.lift_off_m != -problem.step_height_m:
+            raise ConfigError(f"lift-off height {problem.lift_off_height_m} m: one periodic "
+                              f"step lifts off one step height ({problem.step_height_m} m) "
+                              "below; steps that rise differently are a two-step pair "
+                              "(optimize.pair)")  # fmt: skip
         self.prefix, self.periodic, self.phase_bands = prefix, periodic, phase_bands
         self.model = model if model is not None else StepModel(problem.stance)
         self.N = problem.num_knots
@@ -444,6 +477,7 @@ class StepTranscription:
                 self._add_midpoint_constraints()
             self._add_impact_and_periodicity()
             self._add_task_constraints()
+            self._add_edge_constraints()
             self._add_cost()
         self._declare_sparsity()
 
@@ -1123,6 +1157,30 @@ class StepTranscription:
         m = self.model
         plant, context, ad = m.bind(q, np.zeros(m.nv, dtype=q.dtype))
         return m.mode(m.swing, ad).kin.contact_points_W(context, m.swing)[2]
+
+    def edge_function(self, q):
+        """Swing toe points' x (m, step frame) and height (m): ``[x_front, x_rear, z_front,
+        z_rear]``, at a configuration."""
+        m = self.model
+        plant, context, ad = m.bind(q, np.zeros(m.nv, dtype=q.dtype))
+        points = m.mode(m.swing, ad).kin.contact_points_W(context, m.swing)
+        return np.concatenate([points[0], points[2]])
+
+    def _add_edge_constraints(self) -> None:
+        """The stair edge's rows (:attr:`~optimize.config.GaitProblem.edge_x_m`) at every
+        interior knot and Lobatto node; the swing's end knots are the treads' footholds."""
+        V, p = self.vars, self.problem
+        self.edge_bindings = []
+        if p.edge_x_m is None:
+            return
+        points = [(self.times[k], V.q[k]) for k in range(1, self.N - 1)]
+        if self.lobatto:
+            points += [(t, V.qc[i]) for i, t in enumerate(self.node_times)]
+        for i, (t, q) in enumerate(sorted(points, key=lambda item: item[0])):
+            lo, hi = stair_edge_bounds(p, t / p.step_time_s)
+            self.edge_bindings.append(self.prog.AddConstraint(
+                self._timed(self.edge_function), lo, hi, q,
+                description=f"{self.prefix}edge{i}"))  # fmt: skip
 
     def _mid_step_q(self):
         return self.vars.q[self.N // 2] if self.N % 2 else self.vars.qc[self.N // 2 - 1]

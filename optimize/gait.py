@@ -200,6 +200,20 @@ def gait_file_stem(speed_mps: float, **axes: float) -> str:
     return "gait_" + "_".join(parts)
 
 
+def stair_pattern_stem(run_m: float, rise_m: float, split_m: float, step: str) -> str:
+    """File stem of step ``step`` (``a`` or ``b``) of a stair pattern
+    (:func:`optimize.pair.stair_pattern_steps`), each length to 0.001 m.
+
+    >>> stair_pattern_stem(0.3, -0.1, 0.03, "a")
+    'stairs_run_0_300_rise_m0_100_split_0_030_a'
+    """
+    def mm(value: float, sign: bool = False) -> str:
+        text = f"{value:+.3f}" if sign else f"{value:.3f}"
+        return text.replace("+", "p").replace("-", "m").replace(".", "_")
+
+    return f"stairs_run_{mm(run_m)}_rise_{mm(rise_m, True)}_split_{mm(split_m)}_{step}"
+
+
 def _signed(value: float) -> str:
     return f"{value:+.2f}".replace("+", "p").replace("-", "m").replace(".", "_")
 

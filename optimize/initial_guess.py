@@ -82,8 +82,9 @@ def standing_guess(tr: StepTranscription) -> np.ndarray:
     for t in times:
         s = t / p.step_time_s
         # from the tread one step height below to the one above, over the higher one
-        rise = p.step_height_m * (2 * s - 1)
-        lift = p.swing_clearance_m + GUESS_CLEARANCE_MARGIN_M + abs(p.step_height_m)
+        rise = p.lift_off_m + (p.step_height_m - p.lift_off_m) * s
+        lift = (p.swing_clearance_m + GUESS_CLEARANCE_MARGIN_M
+                + max(abs(p.step_height_m), abs(p.lift_off_m)))  # fmt: skip
         swing = [-step + 2 * step * s, lateral[m.swing], rise + lift * np.sin(np.pi * s)]
         pelvis = [-step / 2 + step * s, 0.0]
         q_seed = _foot_ik(tr, q_seed, (0.0, lateral[m.stance]), swing, pelvis)

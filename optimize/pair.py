@@ -39,7 +39,8 @@ import dataclasses
 import numpy as np
 from pydrake.solvers import BoundingBoxConstraint, MathematicalProgram
 
-from optimize.config import GaitProblem
+from cassie_model.parameters import TOE_CONTACT_POINTS_M
+from optimize.config import ConfigError, GaitProblem
 from optimize.dircon import PAIR_PREFIX, StepModel, StepTranscription, add_step_coupling
 
 FRONT_TOE_Y = 1
@@ -54,6 +55,77 @@ def step_problems(problem: GaitProblem) -> tuple[GaitProblem, GaitProblem]:
             dataclasses.replace(problem, lateral_speed_mps=-vy))  # fmt: skip
 
 
+def sole_length_m() -> float:
+    """Distance between a foot's two toe contact points (m): the sole, along the foot."""
+    return float(np.linalg.norm(TOE_CONTACT_POINTS_M["toe_front"]
+                                - TOE_CONTACT_POINTS_M["toe_rear"]))  # fmt: skip
+
+
+def stair_pattern_steps(problem: GaitProblem, *, run_m: float, rise_m: float, split_m: float,
+                        first_foot_m: float | None = None,
+                        ) -> tuple[GaitProblem, GaitProblem]:  # fmt: skip
+    """The two steps of a walk with two footsteps on every tread of a staircase.
+
+    The robot puts one foot on a tread with its sole's midpoint ``first_foot_m`` past the
+    tread's rear edge, then the other ``split_m`` ahead of it on the same tread, then the
+    first on the next tread: every swing foot moves one tread on (``run_m`` along x,
+    ``rise_m`` up; down where negative) over one stair edge, and the steps alternate between
+
+    * step A, ``split_m`` long, landing on the stance tread (step height 0), the swing foot
+      lifting off the tread behind (``-rise_m``) over the stance tread's rear edge, and
+    * step B, ``run_m - split_m`` long and ``rise_m`` high, lifting off the stance tread
+      and landing on the next over its edge.
+
+    Both walk straight, in ``problem.step_time_s`` each; their speeds are their lengths over
+    it. Each carries its edge (:attr:`~optimize.config.GaitProblem.edge_x_m`, crossed at
+    ``problem.edge_phases``).
+    ``rise_m = 0`` is the same uneven walk on flat ground, without edges.
+
+    Args:
+        problem: knots, stance, step time and the paper's constraints of both steps.
+        run_m: tread depth (m).
+        rise_m: height of each tread above the last (m).
+        split_m: distance between the two feet on a tread (m), in (0, ``run_m``).
+        first_foot_m: the first foot's sole midpoint from the tread's rear edge (m); None:
+            the two soles centred on the tread.
+
+    >>> from optimize.config import GaitProblem
+    >>> a, b = stair_pattern_steps(GaitProblem(step_time_s=0.5), run_m=0.3, rise_m=0.1,
+    ...                            split_m=0.05)
+    >>> round(a.speed_mps, 6), a.step_height_m, a.lift_off_height_m
+    (0.1, 0.0, -0.1)
+    >>> round(b.speed_mps, 6), b.step_height_m, b.lift_off_height_m
+    (0.5, 0.1, 0.0)
+    >>> round(b.edge_x_m - a.edge_x_m, 6)  # the next tread's edge, one tread less the split on
+    0.25
+
+    Raises:
+        ConfigError: a split outside (0, ``run_m``), soles that do not fit on the tread with
+            the edge margin, or a problem with lateral speed.
+    """
+    if not 0.0 < split_m < run_m:
+        raise ConfigError(f"split {split_m} m: need 0 < split < run ({run_m} m)")
+    if problem.lateral_speed_mps != 0.0:
+        raise ConfigError(f"lateral speed {problem.lateral_speed_mps} m/s: a stair pattern "
+                          "walks straight")  # fmt: skip
+    half = sole_length_m() / 2
+    first = (run_m - split_m) / 2 if first_foot_m is None else first_foot_m
+    margin = problem.edge_margin_m
+    if first - half < margin or first + split_m + half > run_m - margin:
+        raise ConfigError(f"feet at {first:.3f} and {first + split_m:.3f} m on a {run_m} m "
+                          f"tread: the {2 * half:.3f} m soles need {margin} m from its "
+                          "edges")  # fmt: skip
+    T = problem.step_time_s
+    edges = {}
+    if rise_m != 0.0:
+        edges = [{"edge_x_m": -half - first}, {"edge_x_m": -half - first - split_m + run_m}]
+    a = dataclasses.replace(problem, speed_mps=split_m / T, step_height_m=0.0,
+                            lift_off_height_m=-rise_m, **(edges[0] if edges else {}))  # fmt: skip
+    b = dataclasses.replace(problem, speed_mps=(run_m - split_m) / T, step_height_m=rise_m,
+                            lift_off_height_m=0.0, **(edges[1] if edges else {}))  # fmt: skip
+    return a.validate(), b.validate()
+
+
 class PairTranscription:
     """The program of a two-step gait: steps A and B coupled (see module docstring).
 
@@ -65,13 +137,23 @@ class PairTranscription:
     Args:
         problem: a :class:`~optimize.config.GaitProblem` with the gait's lateral speed
             (m/s, +y left; 0 allowed); its stance is step A's and B's.
+        steps: the problems of steps A and B themselves, in place of
+            :func:`step_problems` of ``problem`` (two steps of other lengths and heights,
+            :func:`stair_pattern_steps`); same knots, stance and step time as ``problem``.
     """
 
-    def __init__(self, problem: GaitProblem) -> None:
+    def __init__(self, problem: GaitProblem,
+                 steps: tuple[GaitProblem, GaitProblem] | None = None) -> None:  # fmt: skip
         self.problem = problem.validate()
         self.prog = MathematicalProgram()
         self.model = StepModel(problem.stance)
-        problem_a, problem_b = step_problems(problem)
+        problem_a, problem_b = step_problems(problem) if steps is None else steps
+        same = [(s.num_knots, s.stance, s.step_time_s, s.collocation)
+                for s in (problem_a, problem_b)]  # fmt: skip
+        if any(x != (problem.num_knots, problem.stance, problem.step_time_s,
+                     problem.collocation) for x in same):  # fmt: skip
+            raise ConfigError("the steps of a pair need the knots, stance, step time and "
+                              "collocation of its problem")  # fmt: skip
         self.a = StepTranscription(problem_a, prog=self.prog, model=self.model, periodic=False)
         self.b = StepTranscription(problem_b, prog=self.prog, model=self.model,
                                    prefix=PAIR_PREFIX, periodic=False)  # fmt: skip

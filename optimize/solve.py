@@ -3,7 +3,10 @@
 With ``--lateral-speed`` other than 0 the gait's periodic unit is two steps
 (:mod:`optimize.pair`): both are written, the gait's right step (``..._vy_p0_20``) and the
 right step of the mirrored gait (``..._vy_m0_20``), each naming the other as its partner;
-the JSON is the first's summary with the second's under ``partner_step``.
+the JSON is the first's summary with the second's under ``partner_step``. With
+``--stair-pattern RUN:RISE:SPLIT`` the pair is the walk with two footsteps on every tread
+(:func:`optimize.solver.solve_stair_pattern`; its speed is the tread over two step times), written
+as ``stairs_run_..._a`` and ``..._b``.
 
 Exit codes: 0 solved, 2 bad input, 3 the solver failed (the gait is still written, with
 status ``failed`` and the solver's reason).
@@ -18,17 +21,22 @@ from tqdm import tqdm
 
 from common.cli import OneLineParser, fail, print_json
 from optimize.config import SOLVERS, ConfigError, GaitProblem
-from optimize.gait import Gait, gait_file_stem
+from optimize.gait import Gait, gait_file_stem, stair_pattern_stem
 from optimize.options import add_problem_options, problem_from_options
+from optimize.pair import stair_pattern_steps
 from optimize.replay import write_replay
-from optimize.solver import solve_gait, solve_gait_pair
+from optimize.solver import solve_gait, solve_gait_pair, solve_stair_pattern
 
 EXIT_SOLVER_FAILED = 3
 
 
 def _parser() -> OneLineParser:
     parser = OneLineParser(prog="optimize.solve", description=__doc__.splitlines()[0])
-    parser.add_argument("--speed", type=float, required=True, help="target speed (m/s), -2..2")
+    parser.add_argument("--speed", type=float, default=None,
+                        help="target speed (m/s), -2..2; required but with --stair-pattern")
+    parser.add_argument("--stair-pattern", default=None, metavar="RUN:RISE:SPLIT",
+                        help="two footsteps per tread of stairs RUN deep and RISE high (m; "
+                        "negative: down), the feet SPLIT apart on a tread (m)")  # fmt: skip
     parser.add_argument("--step-height", type=float, default=None,
                         help="height each step lands above the last (m), -0.2..0.2; a periodic "
                         "staircase (default: the config's, 0 = flat ground)")  # fmt: skip
@@ -50,7 +58,10 @@ def _problem(args) -> GaitProblem:
         problem = problem_from_options(args)
     except ConfigError as e:
         fail(str(e))
-    problem.speed_mps = args.speed
+    if args.speed is None and args.stair_pattern is None:
+        fail("--speed is required (or --stair-pattern)")
+    if args.speed is not None:
+        problem.speed_mps = args.speed
     if args.step_height is not None:
         problem.step_height_m = args.step_height
     if args.lateral_speed is not None:
@@ -63,9 +74,26 @@ def _problem(args) -> GaitProblem:
         fail(str(e))
 
 
+def _stair_pattern(text: str | None) -> tuple[float, float, float] | None:
+    if text is None:
+        return None
+    try:
+        run, rise, split = (float(part) for part in text.split(":"))
+    except ValueError:
+        fail(f"--stair-pattern {text!r}: expected RUN:RISE:SPLIT in m")
+    return run, rise, split
+
+
 def main(argv: list[str] | None = None) -> None:
     args = _parser().parse_args(argv)
     problem = _problem(args)
+    pattern = _stair_pattern(args.stair_pattern)
+    if pattern is not None:
+        try:
+            stair_pattern_steps(problem, run_m=pattern[0], rise_m=pattern[1],
+                                split_m=pattern[2])  # fmt: skip
+        except ConfigError as e:
+            fail(f"--stair-pattern {args.stair_pattern}: {e}")
     warm = None
     if args.warm_start is not None:
         try:
@@ -77,24 +105,31 @@ def main(argv: list[str] | None = None) -> None:
     except OSError as e:
         fail(f"cannot write to {args.out}: {e.strerror}")
     stages = ["solve and validate", "write"] + ([] if args.no_replay else ["replay"])
-    name = gait_file_stem(**problem.grid_point())
-    pair = problem.lateral_speed_mps != 0.0
+    name = (gait_file_stem(**problem.grid_point()) if pattern is None
+            else stair_pattern_stem(*pattern, "a"))  # fmt: skip
+    pair = problem.lateral_speed_mps != 0.0 or pattern is not None
     with tqdm(total=len(stages), desc=name, disable=None, leave=False) as bar:
         bar.set_postfix_str(stages[0])
         try:
-            gaits = (solve_gait_pair(problem, warm_start=warm) if pair
-                     else (solve_gait(problem, warm_start=warm),))  # fmt: skip
+            if pattern is not None:
+                gaits = solve_stair_pattern(problem, run_m=pattern[0], rise_m=pattern[1],
+                                            split_m=pattern[2], warm_start=warm)  # fmt: skip
+            elif pair:
+                gaits = solve_gait_pair(problem, warm_start=warm)
+            else:
+                gaits = (solve_gait(problem, warm_start=warm),)
         except ConfigError as e:
             fail(str(e))
         bar.update(1)
         files = []
-        for gait in gaits:
-            stem = args.out / gait_file_stem(**gait.problem.grid_point())
+        for gait, step in zip(gaits, "ab", strict=False):
+            stem = args.out / (gait_file_stem(**gait.problem.grid_point()) if pattern is None
+                               else stair_pattern_stem(*pattern, step))  # fmt: skip
             meta, npz = gait.save(stem)
             files.append({"gait": str(meta), "arrays": str(npz)})
         bar.update(1)
         if not args.no_replay:
-            stem = args.out / gait_file_stem(**gaits[0].problem.grid_point())
+            stem = Path(files[0]["gait"]).with_suffix("")
             partner = gaits[1] if pair else None
             replay = write_replay(gaits[0], stem.with_suffix(".html"), steps=args.steps,
                                   partner=partner)  # fmt: skip

@@ -17,10 +17,10 @@ from cassie_model.contact import FOOT_ROWS
 from optimize.config import ConfigError, GaitProblem, SolverConfig
 from optimize.dircon import StepTranscription
 from optimize.exact_nlp import ExactProgramNlp
-from optimize.gait import Gait, gait_file_stem
+from optimize.gait import Gait, gait_file_stem, stair_pattern_stem
 from optimize.initial_guess import standing_guess
 from optimize.nlp import num_nlp_constraints, solve_ipopt
-from optimize.pair import PairTranscription
+from optimize.pair import PairTranscription, stair_pattern_steps
 from optimize.symbolic import SymbolicStep
 from optimize.validate import DenseTrajectory, validate, validate_pair
 
@@ -409,7 +409,8 @@ def _pair_start(tr: PairTranscription, gait: Gait) -> tuple[np.ndarray, tuple | 
     return guess, None, "warm-primal"
 
 
-def solve_gait_pair(problem: GaitProblem, *, warm_start: Gait | None = None) -> tuple[Gait, Gait]:
+def solve_gait_pair(problem: GaitProblem, *, warm_start: Gait | None = None,
+                    steps: tuple[GaitProblem, GaitProblem] | None = None) -> tuple[Gait, Gait]:
     """Optimize a two-step gait (:mod:`optimize.pair`); any lateral speed in range, 0 too.
 
     Returns ``(a, b)``: step A, the gait's right step (``lateral_speed_mps = +vy``), and step
@@ -421,6 +422,9 @@ def solve_gait_pair(problem: GaitProblem, *, warm_start: Gait | None = None) -> 
     ``warm_start``: a pair's step A, a one-step gait (primal-dual when it is one of the same
     knots, else primal) or None: the straight one-step gait at the same speed is solved
     first (:data:`COLD_STRAIGHT_FIRST`; its iterations and times are counted in).
+    ``steps``: the problems of steps A and B (:class:`~optimize.pair.PairTranscription`),
+    such as a stair pattern's; ``problem`` then gives the knots, stance, step time and the
+    straight gait of a cold start.
 
     Raises:
         ConfigError: a bad problem, or a solver other than IPOPT.
@@ -429,7 +433,7 @@ def solve_gait_pair(problem: GaitProblem, *, warm_start: Gait | None = None) -> 
     settings = problem.solver
     if settings.name != "ipopt":
         raise ConfigError(f"a two-step gait is solved with IPOPT, not {settings.name!r}")
-    tr = PairTranscription(problem)
+    tr = PairTranscription(problem, steps)
     first = None
     if warm_start is None:
         warm_start = solve_gait(dataclasses.replace(problem, lateral_speed_mps=0.0))
@@ -457,4 +461,49 @@ def solve_gait_pair(problem: GaitProblem, *, warm_start: Gait | None = None) -> 
         gait.validation["pair"] = pair
         gait.validation["periodicity_residual"] = max(pair["periodicity_a_to_b"],
                                                       pair["periodicity_b_to_a"])  # fmt: skip
+    return a, b
+
+
+# --- stair patterns (two footsteps per tread) ----------------------------------------------------
+STAIR_RISE_STAGES = (0.0, 0.2, 0.5, 0.8, 1.0)
+"""Fractions of the rise that :func:`solve_stair_pattern` solves in turn, each from the last:
+from flat ground (no edge) the first edge takes a few hundred iterations, each later stage a
+few dozen (docs/benchmarks.md, session 24)."""
+
+
+def solve_stair_pattern(problem: GaitProblem, *, run_m: float, rise_m: float, split_m: float,
+                        warm_start: Gait | None = None) -> tuple[Gait, Gait]:  # fmt: skip
+    """Optimize the two-step walk of :func:`optimize.pair.stair_pattern_steps` on stairs of
+    ``rise_m`` (m; negative: down) and ``run_m`` (m), the feet ``split_m`` apart on a tread.
+
+    The pattern is solved at each fraction of the rise in :data:`STAIR_RISE_STAGES`, each
+    stage warm-started from the one before (primal-dual); the first from ``warm_start`` (a
+    one-step gait of the same knots and step time, or a pattern's step A) or, without one,
+    cold from the straight gait at the pattern's mean speed. Returns ``(a, b)`` of the last
+    stage (:func:`solve_gait_pair`; of the stage that failed, if one did, with its status),
+    naming each other by :func:`~optimize.gait.stair_pattern_stem` (``partner``), with every
+    stage's iterations and solve time added in.
+
+    Raises:
+        ConfigError: a bad problem or pattern.
+    """
+    T = problem.step_time_s
+    base = dataclasses.replace(problem, speed_mps=run_m / (2 * T), step_height_m=0.0,
+                               lateral_speed_mps=0.0, lift_off_height_m=None,
+                               edge_x_m=None)  # fmt: skip
+    stair_pattern_steps(base, run_m=run_m, rise_m=rise_m, split_m=split_m)  # refuse it early
+    stages = [f * rise_m for f in STAIR_RISE_STAGES] if rise_m != 0.0 else [0.0]
+    iterations, seconds, warm = 0, 0.0, warm_start
+    for rise in stages:
+        steps = stair_pattern_steps(base, run_m=run_m, rise_m=rise, split_m=split_m)
+        a, b = solve_gait_pair(base, warm_start=warm, steps=steps)
+        iterations += a.iterations
+        seconds += a.solve_time_s
+        if a.status != "solved":
+            break
+        warm = a
+    stems = [stair_pattern_stem(run_m, rise_m, split_m, step) for step in "ab"]
+    a.partner, b.partner = stems[1], stems[0]
+    for gait in (a, b):
+        gait.iterations, gait.solve_time_s = iterations, seconds
     return a, b

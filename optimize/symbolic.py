@@ -73,8 +73,8 @@ class SymbolicStep:
     Attributes:
         functions: binding description prefix (``knot``, ``mid``, ``interval``, ``quat``;
             under Lobatto ``node``, ``phase``, ``lquat``, ``pquat``; ``impact``,
-            ``clearance``, ``average_yaw``, ``posture``) -> ``casadi.Function`` of the
-            binding's local vector.
+            ``clearance``, ``average_yaw``, ``posture``; ``edge`` where a step crosses a stair
+            edge) -> ``casadi.Function`` of the binding's local vector.
     """
 
     def __init__(self, tr: StepTranscription) -> None:
@@ -105,6 +105,8 @@ class SymbolicStep:
             "average_yaw": self._yaw_sum(),
             "posture": self._posture(),
         }
+        if any(step.problem.edge_x_m is not None for step in getattr(tr, "steps", (tr,))):
+            self.functions["edge"] = self._edge()
         if tr.lobatto:
             self.functions["node"] = self._node()
             self.functions["phase"] = self._phase()
@@ -283,6 +285,12 @@ class SymbolicStep:
     def _clearance(self) -> ca.Function:
         q = ca.SX.sym("q", self.nq)
         return ca.Function("clearance", [q], [self.sym.toe_points_W(q, self.swing)[2, :].T])
+
+    def _edge(self) -> ca.Function:
+        """The swing toe points' x and z at a configuration (the stair edge's rows)."""
+        q = ca.SX.sym("q", self.nq)
+        points = self.sym.toe_points_W(q, self.swing)
+        return ca.Function("edge", [q], [ca.vertcat(points[0, :].T, points[2, :].T)])
 
     def _yaw_sum(self) -> ca.Function:
         quats = ca.SX.sym("quats", 4 * (self.tr.N + len(self.tr.node_phases)))

@@ -128,6 +128,34 @@ def _cone_violation(f: np.ndarray, mu: float) -> tuple[float, float]:
     return max(front, rear), max(-f[2], -f[4])
 
 
+SOLE_SAMPLES = 21
+"""Points along the sole, toe point to toe point, that :func:`stair_penetration_m` checks."""
+
+
+def stair_penetration_m(problem, points_W: np.ndarray) -> float:
+    """How deep (m, >= 0) the sole between two toe points (columns of ``points_W``, step frame)
+    reaches into the block of the higher of the two treads around a stair edge
+    (``problem.edge_x_m``): the lesser of the depth below its top and the distance past the
+    edge, at the deepest of :data:`SOLE_SAMPLES` points. It is the geometry that the edge rows
+    of the transcription (time windows at the collocation points) stand in for.
+
+    >>> from optimize.config import GaitProblem
+    >>> up = GaitProblem(step_height_m=0.1, lift_off_height_m=0.0, edge_x_m=0.0)
+    >>> points = np.array([[0.02, -0.15], [0.0, 0.0], [0.09, 0.09]])  # front toe 2 cm past it
+    >>> round(stair_penetration_m(up, points), 6)
+    0.01
+    """
+    s = np.linspace(0.0, 1.0, SOLE_SAMPLES)[:, None]
+    sole = points_W[:, 1] + s * (points_W[:, 0] - points_W[:, 1])
+    x, z = sole[:, 0] - problem.edge_x_m, sole[:, 2]
+    lift, land = problem.lift_off_m, problem.step_height_m
+    if land > lift:  # the block ahead of the edge, up to the landing tread
+        depth = np.minimum(land - z, x)
+    else:  # the block behind it, up to the lift-off tread
+        depth = np.minimum(lift - z, -x)
+    return float(max(depth.max(), 0.0))
+
+
 def dense_violations(gait: Gait, model: StepModel, num_samples: int = DEFAULT_SAMPLES) -> dict:
     """Worst violation of every constraint on a dense time grid (see module docstring)."""
     p, plant = gait.problem, model.plant
@@ -171,6 +199,8 @@ def dense_violations(gait: Gait, model: StepModel, num_samples: int = DEFAULT_SA
         stance_points = kin.contact_points_W(context, model.stance)
         if 0.0 < t < T:
             record("swing_foot_above_ground_m", p.swing_floor_m - swing_points[2].min())
+            if p.edge_x_m is not None:
+                record("stair_edge_m", stair_penetration_m(p, swing_points))
             if p.swing_foot_pitch == "whole_swing":
                 record("swing_foot_pitch_rad", abs(kin.foot_pitch_rad(context, model.swing)))
         gap = (swing_points.mean(axis=1) - stance_points.mean(axis=1))[:2]
