@@ -20,6 +20,10 @@ import pytest
         (["--speed", "0.5", "--solver", "cplex"], "unknown solver 'cplex'"),
         (["--speed", "0.5", "--warm-start", "/no/such/gait"], "cannot read warm start"),
         (["--speed", "fast"], "invalid float value: 'fast'"),
+        ([], "--speed is required (or --stair-pattern)"),
+        (["--stair-pattern", "0.3:0.1"], "--stair-pattern '0.3:0.1': expected RUN:RISE:SPLIT"),
+        (["--stair-pattern", "0.3:0.1:0.2"], "0.174 m soles need 0.02 m from its edges"),
+        (["--stair-pattern", "0.3:0.25:0.03"], "0.3:0.25:0.03: lift-off height -0.25 m is outside"),
     ],
 )
 def test_bad_input_gives_one_line_and_exit_code_2(tmp_path, args, message):
