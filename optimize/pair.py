@@ -1,4 +1,6 @@
 """A gait with lateral speed: its periodic unit, two steps, as one program of two right steps.
+The same program holds a stair pattern's two steps (:func:`stair_pattern_steps`), each with
+its own length, height and stair edge.
 
 A gait walking sideways at ``vy`` is not its own mirror image: its left step is not the right
 step mirrored. By the sagittal symmetry of the robot, though, the left step of the gait at
@@ -116,13 +118,13 @@ def stair_pattern_steps(problem: GaitProblem, *, run_m: float, rise_m: float, sp
                           f"tread: the {2 * half:.3f} m soles need {margin} m from its "
                           "edges")  # fmt: skip
     T = problem.step_time_s
-    edges = {}
-    if rise_m != 0.0:
-        edges = [{"edge_x_m": -half - first}, {"edge_x_m": -half - first - split_m + run_m}]
+    # the stance tread's rear edge (A), the next tread's (B); flat ground has none
+    edge_a, edge_b = ((-half - first, -half - first - split_m + run_m) if rise_m != 0.0
+                      else (None, None))  # fmt: skip
     a = dataclasses.replace(problem, speed_mps=split_m / T, step_height_m=0.0,
-                            lift_off_height_m=-rise_m, **(edges[0] if edges else {}))  # fmt: skip
+                            lift_off_height_m=-rise_m, edge_x_m=edge_a)  # fmt: skip
     b = dataclasses.replace(problem, speed_mps=(run_m - split_m) / T, step_height_m=rise_m,
-                            lift_off_height_m=0.0, **(edges[1] if edges else {}))  # fmt: skip
+                            lift_off_height_m=0.0, edge_x_m=edge_b)  # fmt: skip
     return a.validate(), b.validate()
 
 
