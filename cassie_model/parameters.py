@@ -32,6 +32,10 @@ TOE_CONTACT_POINTS_M = {
 }
 """Sole contact points in the ``toe_<side>`` frame (m); the same on both sides."""
 
+SOLE_LENGTH_M = float(np.linalg.norm(TOE_CONTACT_POINTS_M["toe_front"]
+                                     - TOE_CONTACT_POINTS_M["toe_rear"]))  # fmt: skip
+"""Distance between a foot's two sole contact points (m), along the foot."""
+
 KNEE_SPRING_STIFFNESS_NM_PER_RAD = 1500.0
 """Shin (knee) leaf spring on joint ``knee_joint_<side>``, rest at 0 rad."""
 

@@ -24,10 +24,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from cassie_model.parameters import TOE_CONTACT_POINTS_M
+from cassie_model.parameters import SOLE_LENGTH_M
 
-SOLE_HALF_LENGTH_M = float(np.linalg.norm(TOE_CONTACT_POINTS_M["toe_front"]
-                                          - TOE_CONTACT_POINTS_M["toe_rear"])) / 2  # fmt: skip
+SOLE_HALF_LENGTH_M = SOLE_LENGTH_M / 2
 """Half the distance between a foot's two sole contact points (m)."""
 
 HeightMap = Callable[[np.ndarray, np.ndarray], np.ndarray]

@@ -1152,18 +1152,20 @@ class StepTranscription:
         return self.vars.q[0], self.vars.v[0]
 
     # --- task constraints ----------------------------------------------------------------------
-    def clearance_function(self, q):
-        """Swing toe points' height (m) at mid-step."""
+    def _swing_points(self, q):
+        """Swing toe points (3 x 2, m, step frame) at configuration ``q``."""
         m = self.model
         plant, context, ad = m.bind(q, np.zeros(m.nv, dtype=q.dtype))
-        return m.mode(m.swing, ad).kin.contact_points_W(context, m.swing)[2]
+        return m.mode(m.swing, ad).kin.contact_points_W(context, m.swing)
+
+    def clearance_function(self, q):
+        """Swing toe points' height (m) at mid-step."""
+        return self._swing_points(q)[2]
 
     def edge_function(self, q):
         """Swing toe points' x (m, step frame) and height (m): ``[x_front, x_rear, z_front,
         z_rear]``, at a configuration."""
-        m = self.model
-        plant, context, ad = m.bind(q, np.zeros(m.nv, dtype=q.dtype))
-        points = m.mode(m.swing, ad).kin.contact_points_W(context, m.swing)
+        points = self._swing_points(q)
         return np.concatenate([points[0], points[2]])
 
     def _add_edge_constraints(self) -> None:

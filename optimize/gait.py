@@ -208,14 +208,13 @@ def stair_pattern_stem(run_m: float, rise_m: float, split_m: float, step: str) -
     'stairs_run_0_300_rise_m0_100_split_0_030_a'
     """
     def mm(value: float, sign: bool = False) -> str:
-        text = f"{value:+.3f}" if sign else f"{value:.3f}"
-        return text.replace("+", "p").replace("-", "m").replace(".", "_")
+        return _signed(value, 3) if sign else _signed(value, 3)[1:]
 
     return f"stairs_run_{mm(run_m)}_rise_{mm(rise_m, True)}_split_{mm(split_m)}_{step}"
 
 
-def _signed(value: float) -> str:
-    return f"{value:+.2f}".replace("+", "p").replace("-", "m").replace(".", "_")
+def _signed(value: float, decimals: int = 2) -> str:
+    return f"{value:+.{decimals}f}".replace("+", "p").replace("-", "m").replace(".", "_")
 
 
 def _plain(value):

@@ -41,7 +41,7 @@ import dataclasses
 import numpy as np
 from pydrake.solvers import BoundingBoxConstraint, MathematicalProgram
 
-from cassie_model.parameters import TOE_CONTACT_POINTS_M
+from cassie_model.parameters import SOLE_LENGTH_M
 from optimize.config import ConfigError, GaitProblem
 from optimize.dircon import PAIR_PREFIX, StepModel, StepTranscription, add_step_coupling
 
@@ -55,12 +55,6 @@ def step_problems(problem: GaitProblem) -> tuple[GaitProblem, GaitProblem]:
     vy = problem.lateral_speed_mps
     return (dataclasses.replace(problem, lateral_speed_mps=vy),
             dataclasses.replace(problem, lateral_speed_mps=-vy))  # fmt: skip
-
-
-def sole_length_m() -> float:
-    """Distance between a foot's two toe contact points (m): the sole, along the foot."""
-    return float(np.linalg.norm(TOE_CONTACT_POINTS_M["toe_front"]
-                                - TOE_CONTACT_POINTS_M["toe_rear"]))  # fmt: skip
 
 
 def stair_pattern_steps(problem: GaitProblem, *, run_m: float, rise_m: float, split_m: float,
@@ -110,7 +104,7 @@ def stair_pattern_steps(problem: GaitProblem, *, run_m: float, rise_m: float, sp
     if problem.lateral_speed_mps != 0.0:
         raise ConfigError(f"lateral speed {problem.lateral_speed_mps} m/s: a stair pattern "
                           "walks straight")  # fmt: skip
-    half = sole_length_m() / 2
+    half = SOLE_LENGTH_M / 2
     first = (run_m - split_m) / 2 if first_foot_m is None else first_foot_m
     margin = problem.edge_margin_m
     if first - half < margin or first + split_m + half > run_m - margin:

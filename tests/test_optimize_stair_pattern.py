@@ -21,10 +21,11 @@ import pytest
 from pydrake.autodiffutils import ExtractGradient, ExtractValue, InitializeAutoDiff
 
 from cassie_model.kinematics import CassieKinematics
+from cassie_model.parameters import SOLE_LENGTH_M
 from optimize.config import ConfigError, GaitProblem
 from optimize.dircon import StepModel, StepTranscription, stair_edge_bounds
 from optimize.gait import Gait
-from optimize.pair import sole_length_m, stair_pattern_steps
+from optimize.pair import stair_pattern_steps
 from optimize.symbolic import SymbolicStep
 from optimize.validate import PERIODICITY_TOLERANCE, DenseTrajectory
 
@@ -41,10 +42,10 @@ def test_pattern_steps_move_one_tread_per_swing():
     assert a.lift_off_m == -RISE_M and b.lift_off_m == 0.0
     assert (a.speed_mps + b.speed_mps) * T == pytest.approx(RUN_M)
     # the soles centred on the tread: first foot's midpoint at (run - split) / 2 from its edge
-    half, first = sole_length_m() / 2, (RUN_M - SPLIT_M) / 2
+    half, first = SOLE_LENGTH_M / 2, (RUN_M - SPLIT_M) / 2
     assert a.edge_x_m == pytest.approx(-half - first)  # the stance tread's rear edge
     assert b.edge_x_m == pytest.approx(-half - first - SPLIT_M + RUN_M)  # the next one's
-    assert sole_length_m() == pytest.approx(0.1744, abs=1e-4)
+    assert SOLE_LENGTH_M == pytest.approx(0.1744, abs=1e-4)
     down_a, down_b = stair_pattern_steps(GaitProblem(), run_m=RUN_M, rise_m=-RISE_M,
                                          split_m=SPLIT_M)  # fmt: skip
     assert (down_a.lift_off_m, down_b.step_height_m) == (RISE_M, -RISE_M)

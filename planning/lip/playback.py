@@ -39,6 +39,7 @@ from cassie_model.coordinates import CassieCoordinates
 from cassie_model.kinematics import CassieKinematics
 from cassie_model.parameters import (
     SIDES,
+    SOLE_LENGTH_M,
     TOE_CONTACT_POINTS_M,
 )
 from cassie_model.standing import add_rod_closure, solve_standing_pose
@@ -48,10 +49,6 @@ from planning.lip.swing import wrap_angle_rad
 
 SOLE_MIDPOINT_TOE_M = np.mean(list(TOE_CONTACT_POINTS_M.values()), axis=0)
 """Sole midpoint in the ``toe_<side>`` frame (m): the point placed on a footstep."""
-SOLE_LENGTH_M = float(
-    np.linalg.norm(TOE_CONTACT_POINTS_M["toe_front"] - TOE_CONTACT_POINTS_M["toe_rear"])
-)
-"""Distance between the front and rear toe contact points (m)."""
 
 
 class PlaybackError(RuntimeError):
